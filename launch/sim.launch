@@ -1,0 +1,25 @@
+<launch>
+  <!-- One benchmark environment. Interactive use: mode:=free_running; evaluation and
+       collection use lockstep (the sim steps when the action for its observation arrives). -->
+  <arg name="env" default="pointmass" doc="environment: pointmass or pinpad"/>
+  <arg name="mode" default="lockstep" doc="lockstep or free_running"/>
+  <arg name="rate" default="10" doc="steps per second in free_running mode"/>
+  <arg name="initial_task" default="-1" doc="task to start in; -1 waits for a reset call"/>
+  <arg name="initial_seed" default="0" doc="seed of the initial episode"/>
+  <arg name="use_sim_time" default="true" doc="publish /clock and stamp with sim time"/>
+  <arg name="ns" default="sim" doc="namespace of the sim's topics and services"/>
+  <arg name="launch_prefix" default="" doc="debug prefix for the node, e.g. 'gdb -ex run --args'"/>
+
+  <param name="/use_sim_time" value="$(arg use_sim_time)"/>
+  <group ns="$(arg ns)">
+    <node pkg="ssosil_sim" type="sim_node" name="sim_node" output="screen" required="true"
+          launch-prefix="$(arg launch_prefix)">
+      <rosparam file="$(find ssosil_sim)/config/sim.yaml" command="load"/>
+      <param name="env" value="$(arg env)"/>
+      <param name="mode" value="$(arg mode)"/>
+      <param name="rate" value="$(arg rate)"/>
+      <param name="initial_task" value="$(arg initial_task)"/>
+      <param name="initial_seed" value="$(arg initial_seed)"/>
+    </node>
+  </group>
+</launch>

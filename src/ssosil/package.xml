@@ -1,0 +1,17 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>ssosil</name>
+  <version>0.1.0</version>
+  <description>Bringup package of ssosil: exposes the workspace's top-level launch/, test/ and bags/ (through symlinks) so `roslaunch ssosil X.launch` and `rostest ssosil X.test` work.</description>
+  <maintainer email="maintainers@ssosil.org">ssosil maintainers</maintainer>
+  <license>BSD-3-Clause</license>
+  <buildtool_depend>catkin</buildtool_depend>
+  <exec_depend>ssosil_sim</exec_depend>
+  <exec_depend>ssosil_learning</exec_depend>
+  <depend>roscpp</depend>
+  <depend>rosbag</depend>
+  <depend>ssosil_msgs</depend>
+  <test_depend>rostest</test_depend>
+  <test_depend>roslaunch</test_depend>
+  <test_depend>gtest</test_depend>
+</package>

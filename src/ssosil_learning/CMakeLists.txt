@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.10)
+project(ssosil_learning)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS roscpp rosbag_storage sensor_msgs std_msgs ssosil_msgs)
+find_package(Torch REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(yaml-cpp REQUIRED)
+
+catkin_package(INCLUDE_DIRS include LIBRARIES ssosil_learning)
+
+# ROS-free core (rosbag_storage reads bags; it needs no ROS master).
+file(GLOB core_sources CONFIGURE_DEPENDS
+  src/data/*.cpp src/nn/*.cpp src/losses/*.cpp src/train/*.cpp src/*.cpp)
+add_library(ssosil_learning ${core_sources})
+target_include_directories(ssosil_learning PUBLIC include PRIVATE src)
+target_include_directories(ssosil_learning SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(ssosil_learning PRIVATE ${TORCH_LIBRARIES} ${OpenCV_LIBS} yaml-cpp
+                      ${catkin_LIBRARIES})
+target_compile_options(ssosil_learning PRIVATE ${TORCH_CXX_FLAGS})
+add_dependencies(ssosil_learning ${catkin_EXPORTED_TARGETS})
+
+# ROS-free command-line tools: src/tools/<name>.cpp -> <name>.
+file(GLOB tool_sources CONFIGURE_DEPENDS src/tools/*.cpp)
+foreach(src ${tool_sources})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${PROJECT_NAME}_${name} ${src})
+  set_target_properties(${PROJECT_NAME}_${name} PROPERTIES OUTPUT_NAME ${name})
+  target_link_libraries(${PROJECT_NAME}_${name} ssosil_learning)
+  install(TARGETS ${PROJECT_NAME}_${name} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endforeach()
+
+install(TARGETS ssosil_learning
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  file(GLOB unit_tests CONFIGURE_DEPENDS test/unit/test_*.cpp)
+  foreach(src ${unit_tests})
+    get_filename_component(name ${src} NAME_WE)
+    catkin_add_gtest(${PROJECT_NAME}_${name} ${src} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(${PROJECT_NAME}_${name} ssosil_learning ${TORCH_LIBRARIES}
+                          ${catkin_LIBRARIES} ${OpenCV_LIBS} yaml-cpp)
+    target_include_directories(${PROJECT_NAME}_${name} PRIVATE src)
+    target_include_directories(${PROJECT_NAME}_${name} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+    target_compile_options(${PROJECT_NAME}_${name} PRIVATE ${TORCH_CXX_FLAGS})
+  endforeach()
+endif()

@@ -1,0 +1,101 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace ssosil_learning {
+
+// One demo episode as training code sees it: no task. The true task lives only in the
+// bag's episode info and is read by the evaluation-only path (ground_truth.h).
+struct DemoEpisode {
+  std::string file;           // bag file name, relative to the dataset directory
+  std::uint32_t seed = 0;
+  int num_frames = 0;         // steps + 1 observations
+  std::size_t first_frame = 0;   // index of frame 0 in the dataset's frame buffer
+  std::size_t first_action = 0;  // index of action 0 in the action buffer
+  std::uint64_t file_bytes = 0;  // size of the bag on disk (0 for in-memory episodes)
+  int numSteps() const { return num_frames - 1; }
+};
+
+struct DatasetLoadOptions {
+  // Broken bags are an error unless this is set; skipped files are then listed in
+  // DemoDataset::skipped().
+  bool skip_invalid = false;
+  // Only these bag files (relative names) are loaded when non-empty.
+  std::vector<std::string> only_files;
+  // When false, frames are validated but not kept (summaries of large datasets): frame()
+  // then throws and pixelBytes() is 0, while totalFrames() still counts them.
+  bool keep_frames = true;
+};
+
+// All demos of one dataset directory in memory: frames as uint8 HWC rgb in one contiguous
+// buffer, actions as float (continuous: action_dim values; discrete: the index as a float).
+class DemoDataset {
+ public:
+  // Reads every *.bag in `dir` with rosbag's storage API, validating each bag: the image,
+  // action and episode_info topics present, images == actions + 1, rgb8, one image size
+  // and one env per dataset, no empty episode. Throws DataError naming the file.
+  static DemoDataset load(const std::string& dir, const DatasetLoadOptions& options = {});
+
+  // Builds a dataset from memory (tests, synthetic data). `frames` holds all frames of all
+  // episodes back to back, in `episodes` order; `actions` likewise. Each episode's
+  // first_frame / first_action are recomputed from that order. Throws DataError when the
+  // buffer sizes do not match the episodes or a file name repeats.
+  static DemoDataset fromMemory(std::string env, int width, int height, int action_dim,
+                                bool discrete_actions, std::vector<DemoEpisode> episodes,
+                                std::vector<std::uint8_t> frames, std::vector<float> actions);
+
+  const std::string& dir() const { return dir_; }
+  const std::string& env() const { return env_; }
+  int imageWidth() const { return width_; }
+  int imageHeight() const { return height_; }
+  std::size_t frameBytes() const { return static_cast<std::size_t>(width_) * height_ * 3; }
+  int actionDim() const { return action_dim_; }        // 2 (pointmass) or 1 (pinpad index)
+  int numActionClasses() const { return discrete_ ? 5 : 0; }
+  bool discreteActions() const { return discrete_; }
+
+  std::size_t numEpisodes() const { return episodes_.size(); }
+  const DemoEpisode& episode(std::size_t i) const { return episodes_[i]; }
+  const std::vector<DemoEpisode>& episodes() const { return episodes_; }
+  // Index of the episode with this file name, or -1.
+  long findEpisode(const std::string& file) const;
+
+  const std::uint8_t* frame(std::size_t episode, int t) const;
+  const float* action(std::size_t episode, int t) const;
+  std::size_t totalFrames() const { return total_frames_; }
+  std::size_t totalActions() const { return actions_.size() / (action_dim_ > 0 ? action_dim_ : 1); }
+  std::size_t pixelBytes() const { return frames_.size(); }
+  // Bytes allocated for pixels (>= pixelBytes(); the loader reserves once, up front).
+  std::size_t pixelCapacityBytes() const { return frames_.capacity(); }
+  // Sum of the loaded bags' sizes on disk.
+  std::uint64_t bytesOnDisk() const;
+
+  // Stable hash of the dataset's files and contents summary (names, sizes, frame counts);
+  // checkpoints record it so a changed dataset is detected.
+  const std::string& fingerprint() const { return fingerprint_; }
+  const std::vector<std::string>& skipped() const { return skipped_; }
+
+ private:
+  void computeFingerprint();
+  void buildIndex();  // index_by_file_; throws DataError on a repeated file name
+
+  std::string dir_;
+  std::string env_;
+  int width_ = 0;
+  int height_ = 0;
+  int action_dim_ = 0;
+  bool discrete_ = false;
+  std::vector<DemoEpisode> episodes_;
+  std::vector<std::uint8_t> frames_;
+  std::vector<float> actions_;
+  std::size_t total_frames_ = 0;
+  std::unordered_map<std::string, std::size_t> index_by_file_;  // findEpisode
+  std::string fingerprint_;
+  std::vector<std::string> skipped_;
+};
+
+}  // namespace ssosil_learning

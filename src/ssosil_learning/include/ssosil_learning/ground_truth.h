@@ -1,0 +1,28 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace ssosil_learning {
+
+class DemoDataset;
+
+// Evaluation-only path to the true task of every dataset episode, read from each bag's
+// episode info. Training code never calls this; the split tool (labelling), TR-score
+// evaluation and closed-loop evaluation do.
+std::vector<int> readTrueTasks(const DemoDataset& dataset);
+
+// The whole episode info of one bag, for evaluation and dataset statistics.
+struct EpisodeTruth {
+  int task_id = -1;
+  std::string task_name;
+  bool success = false;
+  std::string source;  // who acted, e.g. "expert"
+};
+
+// One entry per dataset episode, in dataset order. Throws DataError naming the bag when one
+// cannot be read (or the dataset was built in memory and has no bags).
+std::vector<EpisodeTruth> readEpisodeTruth(const DemoDataset& dataset);
+
+}  // namespace ssosil_learning

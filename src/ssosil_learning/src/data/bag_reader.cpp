@@ -1,0 +1,265 @@
+#include "data/bag_reader.h"
+
+#include <cmath>
+#include <string>
+
+#include <boost/shared_ptr.hpp>
+#include <ros/message_traits.h>
+#include <ros/serialization.h>
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <sensor_msgs/Image.h>
+#include <ssosil_msgs/Action.h>
+#include <ssosil_msgs/EpisodeInfo.h>
+
+#include "ssosil_learning/errors.h"
+
+namespace ssosil_learning {
+namespace detail {
+
+// A sensor_msgs/Image read without copying its pixels: `data` points into the bag's
+// decompressed chunk buffer. rosbag deserializes a message straight from that buffer
+// (Bag::instantiateBuffer) and keeps it until the next chunk is read, so the pointer stays
+// valid until the next call on the bag; the reader copies the pixels into the dataset
+// buffer at once. This saves the per-frame vector a sensor_msgs::Image would allocate and
+// fill, i.e. one of the two copies of every pixel.
+struct ImageView {
+  std::uint32_t height = 0;
+  std::uint32_t width = 0;
+  std::string encoding;
+  std::uint8_t is_bigendian = 0;
+  std::uint32_t step = 0;
+  const std::uint8_t* data = nullptr;
+  std::uint32_t data_size = 0;
+};
+
+}  // namespace detail
+}  // namespace ssosil_learning
+
+namespace ros {
+namespace message_traits {
+
+// Same wire type as sensor_msgs/Image, so rosbag's md5 check accepts it for that topic.
+template <>
+struct MD5Sum<ssosil_learning::detail::ImageView> {
+  static const char* value() { return MD5Sum<sensor_msgs::Image>::value(); }
+  static const char* value(const ssosil_learning::detail::ImageView&) { return value(); }
+};
+template <>
+struct DataType<ssosil_learning::detail::ImageView> {
+  static const char* value() { return DataType<sensor_msgs::Image>::value(); }
+  static const char* value(const ssosil_learning::detail::ImageView&) { return value(); }
+};
+template <>
+struct Definition<ssosil_learning::detail::ImageView> {
+  static const char* value() { return Definition<sensor_msgs::Image>::value(); }
+  static const char* value(const ssosil_learning::detail::ImageView&) { return value(); }
+};
+
+}  // namespace message_traits
+
+namespace serialization {
+
+template <>
+struct Serializer<ssosil_learning::detail::ImageView> {
+  // Field order of sensor_msgs/Image: header, height, width, encoding, is_bigendian, step,
+  // data. IStream::advance throws StreamOverrunException on a short message.
+  template <typename Stream>
+  inline static void read(Stream& stream, ssosil_learning::detail::ImageView& m) {
+    std::uint32_t seq = 0;
+    ros::Time stamp;
+    std::uint32_t frame_id_len = 0;
+    stream.next(seq);
+    stream.next(stamp);
+    stream.next(frame_id_len);
+    stream.advance(frame_id_len);
+    stream.next(m.height);
+    stream.next(m.width);
+    stream.next(m.encoding);
+    stream.next(m.is_bigendian);
+    stream.next(m.step);
+    stream.next(m.data_size);
+    m.data = stream.advance(m.data_size);
+  }
+};
+
+}  // namespace serialization
+}  // namespace ros
+
+namespace ssosil_learning {
+namespace detail {
+namespace {
+
+std::string sizeText(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
+
+EpisodeInfoFields toFields(const ssosil_msgs::EpisodeInfo& m) {
+  EpisodeInfoFields f;
+  f.env = m.env;
+  f.task_id = m.task_id;
+  f.task_name = m.task_name;
+  f.seed = m.seed;
+  f.success = m.success;
+  f.steps = m.steps;
+  f.image_width = m.image_width;
+  f.image_height = m.image_height;
+  f.source = m.source;
+  return f;
+}
+
+}  // namespace
+
+BagCounts countBagMessages(const std::string& path) {
+  rosbag::Bag bag(path, rosbag::bagmode::Read);
+  BagCounts c;
+  // View::size() sums the index entries of the matching connections: no chunk is read.
+  c.images = rosbag::View(bag, rosbag::TopicQuery(IMAGE_TOPIC)).size();
+  c.actions = rosbag::View(bag, rosbag::TopicQuery(ACTION_TOPIC)).size();
+  c.infos = rosbag::View(bag, rosbag::TopicQuery(EPISODE_INFO_TOPIC)).size();
+  return c;
+}
+
+EpisodeInfoFields readEpisodeInfo(const std::string& path) {
+  rosbag::Bag bag(path, rosbag::bagmode::Read);
+  rosbag::View view(bag, rosbag::TopicQuery(EPISODE_INFO_TOPIC));
+  for (const rosbag::MessageInstance& m : view) {
+    auto info = m.instantiate<ssosil_msgs::EpisodeInfo>();
+    if (!info)
+      throw DataError(std::string(EPISODE_INFO_TOPIC) + " is " + m.getDataType() +
+                      ", expected ssosil_msgs/EpisodeInfo");
+    return toFields(*info);
+  }
+  throw DataError(std::string("missing topic ") + EPISODE_INFO_TOPIC);
+}
+
+EpisodeContents readEpisodeBag(const std::string& path, const EpisodeExpectation& expect,
+                               bool keep_frames, std::size_t reserve_frames,
+                               std::size_t reserve_actions, std::vector<std::uint8_t>& frames,
+                               std::vector<float>& actions) {
+  rosbag::Bag bag(path, rosbag::bagmode::Read);
+  // One view over the three topics, in bag order: the recorder writes the episode info last
+  // and a bag's chunks are then decompressed once each, in file order.
+  rosbag::View view(bag, rosbag::TopicQuery(std::vector<std::string>{
+                             IMAGE_TOPIC, ACTION_TOPIC, EPISODE_INFO_TOPIC}));
+  EpisodeContents out;
+  bool have_info = false;
+  bool have_action_type = false;
+  std::size_t frame_bytes = 0;
+
+  for (const rosbag::MessageInstance& m : view) {
+    const std::string& topic = m.getTopic();
+    if (topic == IMAGE_TOPIC) {
+      auto img = m.instantiate<ImageView>();
+      if (!img) throw DataError("/image is " + m.getDataType() + ", expected sensor_msgs/Image");
+      const std::string at = "image " + std::to_string(out.num_images);
+      if (img->encoding != "rgb8")
+        throw DataError(at + " has encoding '" + img->encoding + "', expected rgb8");
+      const int w = static_cast<int>(img->width);
+      const int h = static_cast<int>(img->height);
+      if (out.num_images == 0) {
+        if (w <= 0 || h <= 0) throw DataError(at + " is empty (" + sizeText(w, h) + ")");
+        if (expect.known && (w != expect.width || h != expect.height))
+          throw DataError("image size " + sizeText(w, h) + " differs from the dataset's " +
+                          sizeText(expect.width, expect.height) + " (" + expect.first_file +
+                          ")");
+        out.width = w;
+        out.height = h;
+        frame_bytes = static_cast<std::size_t>(w) * h * 3;
+        if (keep_frames && frames.capacity() < frames.size() + reserve_frames * frame_bytes)
+          frames.reserve(frames.size() + reserve_frames * frame_bytes);
+      } else if (w != out.width || h != out.height) {
+        throw DataError(at + " is " + sizeText(w, h) + ", image 0 is " +
+                        sizeText(out.width, out.height));
+      }
+      if (img->step != img->width * 3 || img->data_size != frame_bytes)
+        throw DataError(at + " has step " + std::to_string(img->step) + " and " +
+                        std::to_string(img->data_size) + " data bytes, expected " +
+                        std::to_string(img->width * 3) + " and " + std::to_string(frame_bytes));
+      // Copied at once: img->data is only valid until the next read from the bag.
+      if (keep_frames) frames.insert(frames.end(), img->data, img->data + frame_bytes);
+      ++out.num_images;
+    } else if (topic == ACTION_TOPIC) {
+      auto act = m.instantiate<ssosil_msgs::Action>();
+      if (!act)
+        throw DataError("/action is " + m.getDataType() + ", expected ssosil_msgs/Action");
+      const std::string at = "action " + std::to_string(out.num_actions);
+      bool discrete = false;
+      int dim = 0;
+      if (act->type == ssosil_msgs::Action::TYPE_CONTINUOUS) {
+        dim = static_cast<int>(act->continuous.size());
+        if (dim == 0) throw DataError(at + " is continuous with no values");
+      } else if (act->type == ssosil_msgs::Action::TYPE_DISCRETE) {
+        discrete = true;
+        dim = 1;
+        if (act->discrete < 0 || act->discrete > 4)
+          throw DataError(at + " is discrete " + std::to_string(act->discrete) +
+                          ", expected 0..4");
+      } else {
+        throw DataError(at + " has unknown type " + std::to_string(act->type));
+      }
+      if (!have_action_type) {
+        // Compared with the dataset after the loop, once env mismatches (the likelier
+        // cause) can be named first.
+        have_action_type = true;
+        out.discrete = discrete;
+        out.action_dim = dim;
+        const std::size_t want = actions.size() + reserve_actions * dim;
+        if (actions.capacity() < want) actions.reserve(want);
+      } else if (discrete != out.discrete || dim != out.action_dim) {
+        throw DataError(at + " changes the action type or dimension within the episode");
+      }
+      if (discrete) {
+        actions.push_back(static_cast<float>(act->discrete));
+      } else {
+        for (int k = 0; k < dim; ++k) {
+          const float v = act->continuous[k];
+          if (!std::isfinite(v))
+            throw DataError(at + " has a " + (std::isnan(v) ? "NaN" : "non-finite") +
+                            " value");
+          actions.push_back(v);
+        }
+      }
+      ++out.num_actions;
+    } else if (topic == EPISODE_INFO_TOPIC && !have_info) {
+      auto info = m.instantiate<ssosil_msgs::EpisodeInfo>();
+      if (!info)
+        throw DataError("/episode_info is " + m.getDataType() +
+                        ", expected ssosil_msgs/EpisodeInfo");
+      out.info = toFields(*info);
+      have_info = true;
+    }
+  }
+
+  if (out.num_images == 0) throw DataError(std::string("missing topic ") + IMAGE_TOPIC);
+  if (!have_info) throw DataError(std::string("missing topic ") + EPISODE_INFO_TOPIC);
+  if (out.num_actions == 0) {
+    if (out.num_images > 1) throw DataError(std::string("missing topic ") + ACTION_TOPIC);
+    throw DataError("empty episode (0 actions)");
+  }
+  if (out.num_images != out.num_actions + 1)
+    throw DataError(std::to_string(out.num_images) + " images for " +
+                    std::to_string(out.num_actions) + " actions (expected actions + 1)");
+  if (out.info.steps != static_cast<std::uint32_t>(out.num_actions))
+    throw DataError("episode_info says " + std::to_string(out.info.steps) +
+                    " steps but the bag holds " + std::to_string(out.num_actions) + " actions");
+  if (out.info.env.empty()) throw DataError("episode_info has an empty env");
+  if (expect.known && out.info.env != expect.env)
+    throw DataError("env '" + out.info.env + "' differs from the dataset's '" + expect.env +
+                    "' (" + expect.first_file + ")");
+  if (out.info.image_width != static_cast<std::uint32_t>(out.width) ||
+      out.info.image_height != static_cast<std::uint32_t>(out.height))
+    throw DataError("episode_info says images are " +
+                    sizeText(out.info.image_width, out.info.image_height) + ", they are " +
+                    sizeText(out.width, out.height));
+  if ((out.info.env == "pointmass" && out.discrete) || (out.info.env == "pinpad" && !out.discrete))
+    throw DataError("env '" + out.info.env + "' with " +
+                    (out.discrete ? "discrete" : "continuous") + " actions");
+  if (expect.known && (out.discrete != expect.discrete || out.action_dim != expect.action_dim))
+    throw DataError(std::string("actions are ") + (out.discrete ? "discrete" : "continuous") +
+                    " with " + std::to_string(out.action_dim) +
+                    " value(s); the dataset's are " + (expect.discrete ? "discrete" : "continuous") +
+                    " with " + std::to_string(expect.action_dim) + " (" + expect.first_file + ")");
+  return out;
+}
+
+}  // namespace detail
+}  // namespace ssosil_learning

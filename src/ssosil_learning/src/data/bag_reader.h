@@ -1,0 +1,82 @@
+#pragma once
+
+// Private: reads demo bags with rosbag's storage API. Only src/data/*.cpp include this, so
+// the public headers stay free of rosbag and message types.
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace ssosil_learning {
+namespace detail {
+
+// Topics of a demo bag, fixed by the recorder (whatever namespace the nodes ran in).
+constexpr const char* IMAGE_TOPIC = "/image";
+constexpr const char* ACTION_TOPIC = "/action";
+constexpr const char* STATUS_TOPIC = "/status";
+constexpr const char* EPISODE_INFO_TOPIC = "/episode_info";
+
+// Message counts from the bag index alone: opening a bag reads its header and index, not
+// its (compressed) chunks, so this is cheap enough to run over every bag before loading.
+struct BagCounts {
+  std::size_t images = 0;
+  std::size_t actions = 0;
+  std::size_t infos = 0;
+};
+
+// Throws rosbag::BagException (unreadable, truncated, not a bag).
+BagCounts countBagMessages(const std::string& path);
+
+// The fields of ssosil_msgs/EpisodeInfo, without the message type.
+struct EpisodeInfoFields {
+  std::string env;
+  int task_id = -1;
+  std::string task_name;
+  std::uint32_t seed = 0;
+  bool success = false;
+  std::uint32_t steps = 0;
+  std::uint32_t image_width = 0;
+  std::uint32_t image_height = 0;
+  std::string source;
+};
+
+// Reads only the episode info of a bag. Throws DataError (problem text only, no file name)
+// when the topic is missing, rosbag::BagException when the bag is unreadable.
+EpisodeInfoFields readEpisodeInfo(const std::string& path);
+
+// What one episode bag must agree with: the dataset's first valid bag, once there is one.
+struct EpisodeExpectation {
+  bool known = false;
+  std::string env;
+  std::string first_file;  // named in mismatch messages
+  int width = 0;
+  int height = 0;
+  int action_dim = 0;
+  bool discrete = false;
+};
+
+struct EpisodeContents {
+  EpisodeInfoFields info;
+  int width = 0;
+  int height = 0;
+  int num_images = 0;
+  int num_actions = 0;
+  int action_dim = 0;
+  bool discrete = false;
+};
+
+// Reads one episode bag, appending its frames (rgb8 HWC) to `frames` and its actions to
+// `actions`. `reserve_frames` / `reserve_actions` are the totals the caller expects over the
+// whole dataset: when the first frame (action) shows the per-item size, the buffers are
+// reserved for them so they never reallocate. Throws DataError carrying the problem (no
+// file name; the caller adds it) and rosbag::BagException / ros::Exception for unreadable
+// data; on any throw the buffers may hold a partial episode, which the caller rolls back.
+// With `keep_frames` false the frames are validated but not stored.
+EpisodeContents readEpisodeBag(const std::string& path, const EpisodeExpectation& expect,
+                               bool keep_frames, std::size_t reserve_frames,
+                               std::size_t reserve_actions, std::vector<std::uint8_t>& frames,
+                               std::vector<float>& actions);
+
+}  // namespace detail
+}  // namespace ssosil_learning

@@ -1,0 +1,46 @@
+#include "nn/frame_encoder.h"
+
+#include <string>
+
+#include "ssosil_learning/errors.h"
+
+namespace ssosil_learning {
+
+FrameEncoderImpl::FrameEncoderImpl(const FrameEncoderOptions& options) : options_(options) {
+  if (options_.channels.size() != options_.strides.size() ||
+      options_.channels.size() < static_cast<std::size_t>(NUM_FILM_LAYERS))
+    throw ConfigError("model.conv_channels / model.conv_strides: need matching sizes >= 3");
+  int in = options_.in_channels;
+  int side = options_.image_size;
+  const int first_film = static_cast<int>(options_.channels.size()) - NUM_FILM_LAYERS;
+  for (std::size_t i = 0; i < options_.channels.size(); ++i) {
+    const int out = options_.channels[i];
+    const int stride = options_.strides[i];
+    convs_.push_back(register_module(
+        "conv" + std::to_string(i),
+        torch::nn::Conv2d(torch::nn::Conv2dOptions(in, out, 3).stride(stride).padding(1))));
+    if (options_.film_dim > 0 && static_cast<int>(i) >= first_film)
+      films_.push_back(register_module("film" + std::to_string(i),
+                                       torch::nn::Linear(options_.film_dim, 2 * out)));
+    side = (side + 2 - 3) / stride + 1;
+    in = out;
+  }
+  fc_ = register_module("fc", torch::nn::Linear(in * side * side, options_.feature_dim));
+}
+
+torch::Tensor FrameEncoderImpl::forward(const torch::Tensor& x, const torch::Tensor& z) {
+  const bool modulate = z.defined() && !films_.empty();
+  const int first_film = static_cast<int>(convs_.size()) - NUM_FILM_LAYERS;
+  torch::Tensor h = x;
+  for (std::size_t i = 0; i < convs_.size(); ++i) {
+    h = convs_[i]->forward(h);
+    if (modulate && static_cast<int>(i) >= first_film) {
+      const auto gb = films_[i - first_film]->forward(z).chunk(2, 1);
+      h = h * (1 + gb[0].unsqueeze(-1).unsqueeze(-1)) + gb[1].unsqueeze(-1).unsqueeze(-1);
+    }
+    h = torch::relu(h);
+  }
+  return torch::relu(fc_->forward(h.flatten(1)));
+}
+
+}  // namespace ssosil_learning

@@ -1,0 +1,100 @@
+// dataset_summary: statistics of a directory of demo bags.
+
+#include <algorithm>
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <map>
+#include <string>
+
+#include "cli_args.h"
+#include "ssosil_learning/demo_dataset.h"
+#include "ssosil_learning/ground_truth.h"
+
+namespace {
+
+const char* USAGE =
+    "usage: dataset_summary DIR [--skip-invalid]\n"
+    "\n"
+    "Prints the env, episode count, episodes per task (with task names), episode length\n"
+    "(steps) min/mean/max, expert success rate, bytes on disk and bytes per frame of the\n"
+    "demo bags in DIR. Every bag is read and validated; a broken one is an error (exit\n"
+    "status 1) unless --skip-invalid, which lists the skipped files instead.\n";
+
+std::string bytesText(double b) {
+  const char* units[] = {"B", "KiB", "MiB", "GiB", "TiB"};
+  int u = 0;
+  while (b >= 1024.0 && u < 4) {
+    b /= 1024.0;
+    ++u;
+  }
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), u == 0 ? "%.0f %s" : "%.2f %s", b, units[u]);
+  return buf;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace ssosil_learning;
+  try {
+    const cli::Args args = cli::parseArgs(argc, argv, {}, {"skip-invalid"});
+    if (args.help) {
+      std::cout << USAGE;
+      return 0;
+    }
+    if (args.positional.size() != 1) throw cli::UsageError("expected one dataset directory");
+    const std::string dir = args.positional[0];
+
+    DatasetLoadOptions load;
+    load.skip_invalid = args.flag("skip-invalid");
+    load.keep_frames = false;  // validate every frame, keep none: summaries of big datasets
+    const DemoDataset ds = DemoDataset::load(dir, load);
+    const std::vector<EpisodeTruth> truth = readEpisodeTruth(ds);
+
+    int min_len = ds.episode(0).numSteps(), max_len = min_len;
+    double sum_len = 0.0;
+    std::size_t successes = 0;
+    std::map<int, std::pair<std::string, std::size_t>> per_task;
+    for (std::size_t i = 0; i < ds.numEpisodes(); ++i) {
+      const int len = ds.episode(i).numSteps();
+      min_len = std::min(min_len, len);
+      max_len = std::max(max_len, len);
+      sum_len += len;
+      if (truth[i].success) ++successes;
+      auto& entry = per_task[truth[i].task_id];
+      if (entry.first.empty()) entry.first = truth[i].task_name;
+      ++entry.second;
+    }
+    const double n = static_cast<double>(ds.numEpisodes());
+
+    std::printf("dataset      %s\n", dir.c_str());
+    std::printf("env          %s\n", ds.env().c_str());
+    std::printf("episodes     %zu\n", ds.numEpisodes());
+    std::printf("image        %dx%d rgb8\n", ds.imageWidth(), ds.imageHeight());
+    std::printf("actions      %s, dim %d\n", ds.discreteActions() ? "discrete" : "continuous",
+                ds.actionDim());
+    std::printf("length       min %d  mean %.1f  max %d steps\n", min_len, sum_len / n, max_len);
+    std::printf("success      %.1f%% (%zu/%zu)\n", 100.0 * successes / n, successes,
+                ds.numEpisodes());
+    std::printf("frames       %zu (%s of raw pixels)\n", ds.totalFrames(),
+                bytesText(static_cast<double>(ds.totalFrames()) * ds.frameBytes()).c_str());
+    std::printf("on disk      %s, %.0f bytes per frame (raw %zu)\n",
+                bytesText(static_cast<double>(ds.bytesOnDisk())).c_str(),
+                static_cast<double>(ds.bytesOnDisk()) / static_cast<double>(ds.totalFrames()),
+                ds.frameBytes());
+    std::printf("fingerprint  %s\n", ds.fingerprint().c_str());
+    std::printf("per task\n");
+    for (const auto& kv : per_task)
+      std::printf("  %4d  %-28s %zu\n", kv.first, kv.second.first.c_str(), kv.second.second);
+    std::printf("skipped      %zu\n", ds.skipped().size());
+    for (const std::string& s : ds.skipped()) std::printf("  %s\n", s.c_str());
+    return 0;
+  } catch (const cli::UsageError& e) {
+    std::cerr << "dataset_summary: " << e.what() << "\n(see dataset_summary --help)\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "dataset_summary: " << e.what() << "\n";
+    return 1;
+  }
+}

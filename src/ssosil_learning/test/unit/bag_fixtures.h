@@ -1,0 +1,199 @@
+#pragma once
+
+// Test helpers: tiny synthetic demo bags written with rosbag, laid out as the recorder writes
+// them (/image, /action, /status per step; a latched /episode_info last), plus knobs that
+// break them in each way the dataset loader must refuse. Pixel and action values are pure
+// functions of (seed, t, i), so tests can check loaded bytes exactly.
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <boost/make_shared.hpp>
+#include <ros/time.h>
+#include <rosbag/bag.h>
+#include <sensor_msgs/Image.h>
+#include <ssosil_msgs/Action.h>
+#include <ssosil_msgs/EpisodeInfo.h>
+#include <ssosil_msgs/EpisodeStatus.h>
+
+namespace ssosil_learning {
+namespace test {
+
+struct FixtureEpisode {
+  std::string env = "pointmass";  // "pinpad" writes discrete actions
+  int task_id = 0;
+  std::string task_name;  // default: "task<id>"
+  std::uint32_t seed = 0;
+  bool success = true;
+  int steps = 5;
+  int width = 8;
+  int height = 8;
+  std::string encoding = "rgb8";
+  std::string compression = "lz4";  // "lz4", "bz2" or "none"
+
+  // Faults.
+  bool write_images = true;
+  bool write_actions = true;
+  bool write_info = true;
+  bool write_status = true;
+  int extra_images = 0;       // images written = steps + 1 + extra_images
+  int info_steps = -1;        // steps claimed by episode_info; -1: the real count
+  int nan_action_at = -1;     // this action's first value is NaN (continuous)
+  int action_dim = 2;         // continuous values per action
+};
+
+inline std::uint8_t fixturePixel(std::uint32_t seed, int t, std::size_t i) {
+  return static_cast<std::uint8_t>((seed * 131u + static_cast<std::uint32_t>(t) * 17u +
+                                    static_cast<std::uint32_t>(i) * 7u) &
+                                   0xffu);
+}
+
+inline float fixtureAction(std::uint32_t seed, int t, int k) {
+  return static_cast<float>(((seed * 7 + t * 3 + k) % 21) - 10) / 10.0f;
+}
+
+inline int fixtureDiscreteAction(std::uint32_t seed, int t) {
+  return static_cast<int>((seed + static_cast<std::uint32_t>(t)) % 5);
+}
+
+// Expected dataset contents of one fixture episode (frames then actions), as loaded.
+inline std::vector<std::uint8_t> fixtureFrames(const FixtureEpisode& e) {
+  const std::size_t fb = static_cast<std::size_t>(e.width) * e.height * 3;
+  std::vector<std::uint8_t> out;
+  for (int t = 0; t <= e.steps; ++t)
+    for (std::size_t i = 0; i < fb; ++i) out.push_back(fixturePixel(e.seed, t, i));
+  return out;
+}
+
+inline std::vector<float> fixtureActions(const FixtureEpisode& e) {
+  std::vector<float> out;
+  for (int t = 0; t < e.steps; ++t) {
+    if (e.env == "pinpad")
+      out.push_back(static_cast<float>(fixtureDiscreteAction(e.seed, t)));
+    else
+      for (int k = 0; k < e.action_dim; ++k) out.push_back(fixtureAction(e.seed, t, k));
+  }
+  return out;
+}
+
+inline void writeDemoBag(const std::string& path, const FixtureEpisode& e) {
+  rosbag::Bag bag;
+  if (e.compression == "lz4")
+    bag.setCompression(rosbag::compression::LZ4);
+  else if (e.compression == "bz2")
+    bag.setCompression(rosbag::compression::BZ2);
+  else
+    bag.setCompression(rosbag::compression::Uncompressed);
+  bag.open(path, rosbag::bagmode::Write);
+  const bool discrete = e.env == "pinpad";
+  const std::string name = e.task_name.empty() ? "task" + std::to_string(e.task_id) : e.task_name;
+  const int images = e.steps + 1 + e.extra_images;
+  ros::Time last(1.0);
+  for (int t = 0; t < images; ++t) {
+    const ros::Time stamp(1.0 + 0.1 * t);
+    last = stamp;
+    if (e.write_images) {
+      sensor_msgs::Image img;
+      img.header.stamp = stamp;
+      img.header.frame_id = "camera";
+      img.width = e.width;
+      img.height = e.height;
+      img.encoding = e.encoding;
+      img.step = e.width * 3;
+      img.data.resize(static_cast<std::size_t>(e.width) * e.height * 3);
+      for (std::size_t i = 0; i < img.data.size(); ++i) img.data[i] = fixturePixel(e.seed, t, i);
+      bag.write("/image", stamp, img);
+    }
+    if (e.write_status) {
+      ssosil_msgs::EpisodeStatus st;
+      st.header.stamp = stamp;
+      st.env = e.env;
+      st.episode = 1;
+      st.task_id = e.task_id;
+      st.task_name = name;
+      st.seed = e.seed;
+      st.step = t;
+      st.done = t == e.steps;
+      st.success = st.done && e.success;
+      bag.write("/status", stamp, st);
+    }
+    if (e.write_actions && t < e.steps) {
+      ssosil_msgs::Action a;
+      a.header.stamp = stamp;
+      a.observation_seq = t;
+      if (discrete) {
+        a.type = ssosil_msgs::Action::TYPE_DISCRETE;
+        a.discrete = fixtureDiscreteAction(e.seed, t);
+      } else {
+        a.type = ssosil_msgs::Action::TYPE_CONTINUOUS;
+        for (int k = 0; k < e.action_dim; ++k) a.continuous.push_back(fixtureAction(e.seed, t, k));
+        if (t == e.nan_action_at) a.continuous[0] = std::numeric_limits<float>::quiet_NaN();
+      }
+      bag.write("/action", stamp, a);
+    }
+  }
+  if (e.write_info) {
+    ssosil_msgs::EpisodeInfo info;
+    info.env = e.env;
+    info.task_id = e.task_id;
+    info.task_name = name;
+    info.seed = e.seed;
+    info.success = e.success;
+    info.steps = e.info_steps >= 0 ? e.info_steps : e.steps;
+    info.image_width = e.width;
+    info.image_height = e.height;
+    info.source = "expert";
+    auto header = boost::make_shared<ros::M_string>();
+    (*header)["latching"] = "1";
+    (*header)["callerid"] = "/recorder";
+    bag.write("/episode_info", last, info, header);
+  }
+  bag.close();
+}
+
+// Keeps the first `fraction` of a file: a bag cut off mid-write.
+inline void truncateFile(const std::string& path, double fraction) {
+  const auto size = std::filesystem::file_size(path);
+  std::filesystem::resize_file(path, static_cast<std::uintmax_t>(size * fraction));
+}
+
+inline void writeRandomBytes(const std::string& path, std::size_t n, std::uint32_t seed = 1) {
+  std::mt19937 rng(seed);
+  std::ofstream f(path, std::ios::binary);
+  for (std::size_t i = 0; i < n; ++i) f.put(static_cast<char>(rng() & 0xff));
+}
+
+// A fresh directory under the system temp dir, removed with everything in it.
+class TempDir {
+ public:
+  TempDir() {
+    std::string tmpl = (std::filesystem::temp_directory_path() / "ssosil_test_XXXXXX").string();
+    if (!::mkdtemp(&tmpl[0])) throw std::runtime_error("mkdtemp failed");
+    path_ = tmpl;
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+
+  const std::string& path() const { return path_; }
+  std::string file(const std::string& name) const { return path_ + "/" + name; }
+
+ private:
+  std::string path_;
+};
+
+}  // namespace test
+}  // namespace ssosil_learning

@@ -1,0 +1,396 @@
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "bag_fixtures.h"
+#include "ssosil_learning/demo_dataset.h"
+#include "ssosil_learning/episode_strip.h"
+#include "ssosil_learning/errors.h"
+#include "ssosil_learning/ground_truth.h"
+
+namespace ssosil_learning {
+namespace {
+
+using test::FixtureEpisode;
+using test::TempDir;
+using test::writeDemoBag;
+
+FixtureEpisode episode(std::uint32_t seed, int task, int steps) {
+  FixtureEpisode e;
+  e.seed = seed;
+  e.task_id = task;
+  e.steps = steps;
+  return e;
+}
+
+// Three good bags written out of name order, so the test also sees the sort.
+std::vector<FixtureEpisode> writeGoodDataset(const TempDir& dir) {
+  std::vector<FixtureEpisode> eps = {episode(3, 1, 4), episode(1, 0, 6), episode(2, 2, 3)};
+  writeDemoBag(dir.file("c.bag"), eps[0]);
+  writeDemoBag(dir.file("a.bag"), eps[1]);
+  writeDemoBag(dir.file("b.bag"), eps[2]);
+  return {eps[1], eps[2], eps[0]};  // a, b, c
+}
+
+// The DataError message of loading `dir`, or "" when it loaded.
+std::string loadError(const std::string& dir, const DatasetLoadOptions& o = {}) {
+  try {
+    DemoDataset::load(dir, o);
+  } catch (const DataError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(DemoDataset, LoadsGoodDatasetExactly) {
+  TempDir dir;
+  const auto eps = writeGoodDataset(dir);
+  const DemoDataset ds = DemoDataset::load(dir.path());
+  ASSERT_EQ(ds.numEpisodes(), 3u);
+  EXPECT_EQ(ds.env(), "pointmass");
+  EXPECT_EQ(ds.imageWidth(), 8);
+  EXPECT_EQ(ds.imageHeight(), 8);
+  EXPECT_EQ(ds.actionDim(), 2);
+  EXPECT_FALSE(ds.discreteActions());
+  EXPECT_EQ(ds.episode(0).file, "a.bag");
+  EXPECT_EQ(ds.episode(1).file, "b.bag");
+  EXPECT_EQ(ds.episode(2).file, "c.bag");
+  EXPECT_TRUE(ds.skipped().empty());
+
+  std::size_t frames = 0;
+  for (std::size_t i = 0; i < eps.size(); ++i) {
+    const DemoEpisode& ep = ds.episode(i);
+    EXPECT_EQ(ep.seed, eps[i].seed);
+    EXPECT_EQ(ep.num_frames, eps[i].steps + 1);
+    EXPECT_EQ(ep.numSteps(), eps[i].steps);
+    EXPECT_EQ(ep.first_frame, frames);
+    EXPECT_GT(ep.file_bytes, 0u);
+    frames += ep.num_frames;
+
+    const std::vector<std::uint8_t> want_frames = test::fixtureFrames(eps[i]);
+    ASSERT_EQ(want_frames.size(), ep.num_frames * ds.frameBytes());
+    EXPECT_EQ(0, std::memcmp(ds.frame(i, 0), want_frames.data(), want_frames.size()));
+    const std::vector<float> want_actions = test::fixtureActions(eps[i]);
+    ASSERT_EQ(want_actions.size(), static_cast<std::size_t>(ep.numSteps() * 2));
+    EXPECT_EQ(0, std::memcmp(ds.action(i, 0), want_actions.data(),
+                             want_actions.size() * sizeof(float)));
+    // Last frame and last action, through the per-step accessors.
+    EXPECT_EQ(ds.frame(i, ep.num_frames - 1)[5], test::fixturePixel(ep.seed, ep.num_frames - 1, 5));
+    EXPECT_EQ(ds.action(i, ep.numSteps() - 1)[1], test::fixtureAction(ep.seed, ep.numSteps() - 1, 1));
+  }
+  EXPECT_EQ(ds.totalFrames(), frames);
+  EXPECT_EQ(ds.findEpisode("b.bag"), 1);
+  EXPECT_EQ(ds.findEpisode("nope.bag"), -1);
+  EXPECT_THROW(ds.frame(0, 7), std::out_of_range);
+  EXPECT_THROW(ds.action(0, 6), std::out_of_range);
+}
+
+TEST(DemoDataset, PixelBytesAccounting) {
+  TempDir dir;
+  const auto eps = writeGoodDataset(dir);
+  const DemoDataset ds = DemoDataset::load(dir.path());
+  const std::size_t frames = (6 + 1) + (3 + 1) + (4 + 1);
+  EXPECT_EQ(ds.totalFrames(), frames);
+  EXPECT_EQ(ds.frameBytes(), 8u * 8u * 3u);
+  EXPECT_EQ(ds.pixelBytes(), frames * ds.frameBytes());
+  // Reserved once from the index counts: no growth slack.
+  EXPECT_LE(static_cast<double>(ds.pixelCapacityBytes()), 1.3 * ds.pixelBytes());
+  EXPECT_EQ(ds.totalActions(), 6u + 3u + 4u);
+
+  DatasetLoadOptions no_frames;
+  no_frames.keep_frames = false;
+  const DemoDataset light = DemoDataset::load(dir.path(), no_frames);
+  EXPECT_EQ(light.pixelBytes(), 0u);
+  EXPECT_EQ(light.totalFrames(), frames);
+  EXPECT_EQ(light.fingerprint(), ds.fingerprint());
+  EXPECT_THROW(light.frame(0, 0), DataError);
+}
+
+TEST(DemoDataset, ReadsDiscretePinpadActions) {
+  TempDir dir;
+  FixtureEpisode e = episode(4, 7, 9);
+  e.env = "pinpad";
+  e.width = e.height = 16;
+  writeDemoBag(dir.file("p.bag"), e);
+  const DemoDataset ds = DemoDataset::load(dir.path());
+  EXPECT_EQ(ds.env(), "pinpad");
+  EXPECT_TRUE(ds.discreteActions());
+  EXPECT_EQ(ds.actionDim(), 1);
+  EXPECT_EQ(ds.numActionClasses(), 5);
+  for (int t = 0; t < 9; ++t)
+    EXPECT_EQ(*ds.action(0, t), static_cast<float>(test::fixtureDiscreteAction(4, t)));
+}
+
+TEST(DemoDataset, ReadsEveryCompression) {
+  TempDir dir;
+  std::vector<FixtureEpisode> eps;
+  const char* kinds[] = {"lz4", "bz2", "none"};
+  for (int k = 0; k < 3; ++k) {
+    eps.push_back(episode(10 + k, k, 5));
+    eps.back().compression = kinds[k];
+    writeDemoBag(dir.file(std::string("e") + std::to_string(k) + ".bag"), eps.back());
+  }
+  const DemoDataset ds = DemoDataset::load(dir.path());
+  ASSERT_EQ(ds.numEpisodes(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto want = test::fixtureFrames(eps[i]);
+    EXPECT_EQ(0, std::memcmp(ds.frame(i, 0), want.data(), want.size())) << kinds[i];
+  }
+}
+
+TEST(DemoDataset, IgnoresActiveBagsAndOtherFiles) {
+  TempDir dir;
+  writeGoodDataset(dir);
+  test::writeRandomBytes(dir.file("d.bag.active"), 1000);  // still being recorded
+  writeDemoBag(dir.file("e.bag.active"), episode(9, 0, 3));
+  { std::ofstream(dir.file("index.csv")) << "file,env\n"; }
+  { std::ofstream(dir.file("labels_15_seed0.yaml")) << "env: pointmass\n"; }
+  const DemoDataset ds = DemoDataset::load(dir.path());
+  EXPECT_EQ(ds.numEpisodes(), 3u);
+  EXPECT_EQ(ds.findEpisode("e.bag.active"), -1);
+}
+
+TEST(DemoDataset, OnlyFiles) {
+  TempDir dir;
+  writeGoodDataset(dir);
+  DatasetLoadOptions o;
+  o.only_files = {"c.bag", "a.bag"};
+  const DemoDataset ds = DemoDataset::load(dir.path(), o);
+  ASSERT_EQ(ds.numEpisodes(), 2u);
+  EXPECT_EQ(ds.episode(0).file, "a.bag");
+  EXPECT_EQ(ds.episode(1).file, "c.bag");
+  o.only_files = {"missing.bag"};
+  EXPECT_NE(loadError(dir.path(), o).find("missing.bag"), std::string::npos);
+}
+
+TEST(DemoDataset, MissingOrEmptyDirectory) {
+  TempDir dir;
+  EXPECT_NE(loadError(dir.file("nope")).find("not a directory"), std::string::npos);
+  EXPECT_NE(loadError(dir.path()).find("no .bag files"), std::string::npos);
+}
+
+// One broken bag beside a good one: load fails naming it; with skip_invalid it is listed.
+struct BadCase {
+  const char* name;
+  std::function<void(const std::string& path)> write;
+  const char* problem;  // expected in the message
+};
+
+class BadBag : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(BadBag, IsRefusedNamingTheFileOrSkipped) {
+  const BadCase& c = GetParam();
+  TempDir dir;
+  writeDemoBag(dir.file("a_good.bag"), episode(1, 0, 5));
+  const std::string bad = std::string("z_") + c.name + ".bag";
+  c.write(dir.file(bad));
+
+  const std::string msg = loadError(dir.path());
+  ASSERT_FALSE(msg.empty()) << c.name << " loaded";
+  EXPECT_NE(msg.find(bad), std::string::npos) << msg;
+  EXPECT_NE(msg.find(c.problem), std::string::npos) << msg;
+
+  DatasetLoadOptions skip;
+  skip.skip_invalid = true;
+  const DemoDataset ds = DemoDataset::load(dir.path(), skip);
+  ASSERT_EQ(ds.numEpisodes(), 1u);
+  EXPECT_EQ(ds.episode(0).file, "a_good.bag");
+  ASSERT_EQ(ds.skipped().size(), 1u);
+  EXPECT_EQ(ds.skipped()[0].rfind(bad + ": ", 0), 0u) << ds.skipped()[0];
+  EXPECT_NE(ds.skipped()[0].find(c.problem), std::string::npos);
+  // The good bag's data is intact (a rolled-back partial episode would shift it).
+  const auto want = test::fixtureFrames(episode(1, 0, 5));
+  EXPECT_EQ(ds.pixelBytes(), want.size());
+  EXPECT_EQ(0, std::memcmp(ds.frame(0, 0), want.data(), want.size()));
+  EXPECT_EQ(ds.totalActions(), 5u);
+}
+
+FixtureEpisode with(std::function<void(FixtureEpisode&)> f) {
+  FixtureEpisode e = episode(2, 1, 5);
+  f(e);
+  return e;
+}
+
+const BadCase BAD_CASES[] = {
+    {"truncated",
+     [](const std::string& p) {
+       writeDemoBag(p, episode(2, 1, 20));
+       test::truncateFile(p, 0.5);
+     },
+     "cannot read bag"},
+    {"not_a_bag", [](const std::string& p) { test::writeRandomBytes(p, 4096); },
+     "cannot read bag"},
+    {"empty_file", [](const std::string& p) { std::ofstream{p}; }, "cannot read bag"},
+    {"no_images",
+     [](const std::string& p) { writeDemoBag(p, with([](FixtureEpisode& e) { e.write_images = false; })); },
+     "missing topic /image"},
+    {"no_actions",
+     [](const std::string& p) { writeDemoBag(p, with([](FixtureEpisode& e) { e.write_actions = false; })); },
+     "missing topic /action"},
+    {"no_info",
+     [](const std::string& p) { writeDemoBag(p, with([](FixtureEpisode& e) { e.write_info = false; })); },
+     "missing topic /episode_info"},
+    {"extra_image",
+     [](const std::string& p) { writeDemoBag(p, with([](FixtureEpisode& e) { e.extra_images = 1; })); },
+     "7 images for 5 actions"},
+    {"info_steps",
+     [](const std::string& p) { writeDemoBag(p, with([](FixtureEpisode& e) { e.info_steps = 9; })); },
+     "episode_info says 9 steps"},
+    {"bgr8",
+     [](const std::string& p) { writeDemoBag(p, with([](FixtureEpisode& e) { e.encoding = "bgr8"; })); },
+     "encoding 'bgr8'"},
+    {"image_size",
+     [](const std::string& p) {
+       writeDemoBag(p, with([](FixtureEpisode& e) { e.width = 16; }));
+     },
+     "image size 16x8 differs"},
+    {"env",
+     [](const std::string& p) {
+       writeDemoBag(p, with([](FixtureEpisode& e) {
+         e.env = "pinpad";
+       }));
+     },
+     "env 'pinpad' differs"},
+    {"empty_episode",
+     [](const std::string& p) { writeDemoBag(p, with([](FixtureEpisode& e) { e.steps = 0; })); },
+     "empty episode"},
+    {"nan_action",
+     [](const std::string& p) { writeDemoBag(p, with([](FixtureEpisode& e) { e.nan_action_at = 3; })); },
+     "action 3 has a NaN"},
+    {"action_dim",
+     [](const std::string& p) { writeDemoBag(p, with([](FixtureEpisode& e) { e.action_dim = 3; })); },
+     "continuous with 3 value(s); the dataset's are continuous with 2"},
+};
+
+INSTANTIATE_TEST_SUITE_P(AllProblems, BadBag, ::testing::ValuesIn(BAD_CASES),
+                         [](const ::testing::TestParamInfo<BadCase>& info) {
+                           return std::string(info.param.name);
+                         });
+
+TEST(DemoDataset, FirstValidBagSetsTheStandard) {
+  // A broken first bag (by name) must not fix image size or env for the rest.
+  TempDir dir;
+  FixtureEpisode odd = episode(1, 0, 4);
+  odd.width = 32;
+  odd.nan_action_at = 2;
+  writeDemoBag(dir.file("a.bag"), odd);
+  writeDemoBag(dir.file("b.bag"), episode(2, 0, 4));
+  writeDemoBag(dir.file("c.bag"), episode(3, 0, 4));
+  DatasetLoadOptions skip;
+  skip.skip_invalid = true;
+  const DemoDataset ds = DemoDataset::load(dir.path(), skip);
+  EXPECT_EQ(ds.numEpisodes(), 2u);
+  EXPECT_EQ(ds.imageWidth(), 8);
+  ASSERT_EQ(ds.skipped().size(), 1u);
+  EXPECT_LE(static_cast<double>(ds.pixelCapacityBytes()), 1.3 * ds.pixelBytes());
+}
+
+TEST(DemoDataset, AllInvalidIsAnError) {
+  TempDir dir;
+  test::writeRandomBytes(dir.file("x.bag"), 100);
+  DatasetLoadOptions skip;
+  skip.skip_invalid = true;
+  EXPECT_NE(loadError(dir.path(), skip).find("no valid demo bags"), std::string::npos);
+}
+
+TEST(DemoDataset, FingerprintStableAndSensitive) {
+  TempDir dir;
+  writeGoodDataset(dir);
+  const std::string fp = DemoDataset::load(dir.path()).fingerprint();
+  EXPECT_EQ(fp.size(), 16u);
+  EXPECT_EQ(DemoDataset::load(dir.path()).fingerprint(), fp);
+
+  // Same name, same length, other actions.
+  writeDemoBag(dir.file("b.bag"), episode(5, 2, 3));
+  const std::string fp2 = DemoDataset::load(dir.path()).fingerprint();
+  EXPECT_NE(fp2, fp);
+  // Other length.
+  writeDemoBag(dir.file("b.bag"), episode(5, 2, 4));
+  const std::string fp3 = DemoDataset::load(dir.path()).fingerprint();
+  EXPECT_NE(fp3, fp2);
+  // An added bag; and removing it again restores the fingerprint.
+  writeDemoBag(dir.file("d.bag"), episode(6, 2, 4));
+  EXPECT_NE(DemoDataset::load(dir.path()).fingerprint(), fp3);
+  std::filesystem::remove(dir.file("d.bag"));
+  EXPECT_EQ(DemoDataset::load(dir.path()).fingerprint(), fp3);
+  // A renamed bag.
+  std::filesystem::rename(dir.file("c.bag"), dir.file("c2.bag"));
+  EXPECT_NE(DemoDataset::load(dir.path()).fingerprint(), fp3);
+}
+
+TEST(DemoDataset, FromMemory) {
+  std::vector<DemoEpisode> eps(2);
+  eps[0].file = "m0.bag";
+  eps[0].num_frames = 3;
+  eps[1].file = "m1.bag";
+  eps[1].num_frames = 2;
+  const std::size_t fb = 4 * 2 * 3;
+  std::vector<std::uint8_t> frames(5 * fb);
+  for (std::size_t i = 0; i < frames.size(); ++i) frames[i] = static_cast<std::uint8_t>(i);
+  std::vector<float> actions = {0, 1, 2};
+  const DemoDataset ds =
+      DemoDataset::fromMemory("pinpad", 4, 2, 1, true, eps, frames, actions);
+  EXPECT_EQ(ds.numEpisodes(), 2u);
+  EXPECT_EQ(ds.episode(1).first_frame, 3u);
+  EXPECT_EQ(ds.episode(1).first_action, 2u);
+  EXPECT_EQ(ds.frame(1, 0)[0], static_cast<std::uint8_t>(3 * fb));
+  EXPECT_EQ(*ds.action(1, 0), 2.0f);
+  EXPECT_EQ(ds.totalFrames(), 5u);
+  EXPECT_EQ(ds.findEpisode("m1.bag"), 1);
+  EXPECT_FALSE(ds.fingerprint().empty());
+  EXPECT_THROW(DemoDataset::fromMemory("pinpad", 4, 2, 1, true, eps, {}, actions), DataError);
+  EXPECT_THROW(DemoDataset::fromMemory("pinpad", 4, 2, 1, true, eps, frames, {0}), DataError);
+  eps[1].file = "m0.bag";
+  EXPECT_THROW(DemoDataset::fromMemory("pinpad", 4, 2, 1, true, eps, frames, actions),
+               DataError);
+  EXPECT_THROW(readTrueTasks(ds), DataError);  // no bags behind it
+}
+
+TEST(GroundTruth, ReadsTasksFromEpisodeInfo) {
+  TempDir dir;
+  writeGoodDataset(dir);  // a: task 0, b: task 2, c: task 1
+  const DemoDataset ds = DemoDataset::load(dir.path());
+  EXPECT_EQ(readTrueTasks(ds), (std::vector<int>{0, 2, 1}));
+  const auto truth = readEpisodeTruth(ds);
+  ASSERT_EQ(truth.size(), 3u);
+  EXPECT_EQ(truth[1].task_name, "task2");
+  EXPECT_TRUE(truth[1].success);
+  EXPECT_EQ(truth[1].source, "expert");
+  std::filesystem::remove(dir.file("b.bag"));
+  try {
+    readTrueTasks(ds);
+    FAIL() << "no error for a removed bag";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("b.bag"), std::string::npos);
+  }
+}
+
+TEST(EpisodeStrip, WritesPngOfTheRightSize) {
+  TempDir dir;
+  writeGoodDataset(dir);
+  const DemoDataset ds = DemoDataset::load(dir.path());
+  EpisodeStripOptions o;
+  o.scale = 2;
+  o.every = 4;  // a.bag has 7 frames: 0, 4 and the last (6)
+  o.gap = 1;
+  const std::string png = dir.file("strip.png");
+  writeEpisodeStrip(ds, 0, png, o);
+  std::ifstream f(png, std::ios::binary);
+  unsigned char head[24] = {};
+  f.read(reinterpret_cast<char*>(head), sizeof(head));
+  ASSERT_TRUE(f.good());
+  EXPECT_EQ(0, std::memcmp(head, "\x89PNG", 4));
+  auto be32 = [&](int off) {
+    return (head[off] << 24) | (head[off + 1] << 16) | (head[off + 2] << 8) | head[off + 3];
+  };
+  EXPECT_EQ(be32(16), 3 * 16 + 2);  // IHDR width
+  EXPECT_EQ(be32(20), 16);          // IHDR height
+  EXPECT_THROW(writeEpisodeStrip(ds, 5, png, o), DataError);
+}
+
+}  // namespace
+}  // namespace ssosil_learning

@@ -1,0 +1,11 @@
+# Summary of one recorded episode; latched on the `episode_info` topic of every demo bag.
+
+string env                # "pointmass" or "pinpad"
+int32 task_id
+string task_name
+uint32 seed
+bool success
+uint32 steps              # actions in the bag; the bag holds steps + 1 images
+uint32 image_width
+uint32 image_height
+string source             # who acted, e.g. "expert"

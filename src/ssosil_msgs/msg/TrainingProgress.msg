@@ -1,0 +1,11 @@
+# Progress of the learner, published every few seconds on `progress`.
+
+std_msgs/Header header
+string phase              # "teacher", "relabel", "student_round_1", ..., "done"
+uint32 step
+uint32 total_steps
+float32 loss              # total weighted loss of the last step
+string[] loss_names       # e.g. imitation, contrastive, self_supervised, pseudo_imitation
+float32[] loss_values
+float32 iterations_per_second
+float32 eta_seconds       # remaining time of this phase

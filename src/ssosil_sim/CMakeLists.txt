@@ -1,0 +1,72 @@
+cmake_minimum_required(VERSION 3.10)
+project(ssosil_sim)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS roscpp rosbag rosbag_storage sensor_msgs std_msgs geometry_msgs
+             rosgraph_msgs tf2_ros ssosil_msgs)
+set(OpenGL_GL_PREFERENCE GLVND)
+find_package(mujoco REQUIRED)
+find_package(OpenGL REQUIRED COMPONENTS EGL OpenGL)
+find_library(OSMESA_LIBRARY OSMesa REQUIRED)
+
+catkin_package(INCLUDE_DIRS include LIBRARIES ssosil_sim)
+
+# ROS-free core: environments, renderer, experts.
+add_library(ssosil_sim
+  src/env_config.cpp
+  src/make_env.cpp
+  src/point_mass_env.cpp
+  src/pin_pad_env.cpp
+  src/pin_pad_layout.cpp
+  src/detail/offscreen_context.cpp
+  src/experts/make_expert.cpp
+  src/experts/point_mass_expert.cpp
+  src/experts/pin_pad_expert.cpp)
+target_include_directories(ssosil_sim PUBLIC include PRIVATE src)
+target_link_libraries(ssosil_sim PRIVATE mujoco::mujoco OpenGL::EGL OpenGL::OpenGL ${OSMESA_LIBRARY})
+target_compile_definitions(ssosil_sim PRIVATE
+  SSOSIL_SIM_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
+
+# ROS glue shared by the nodes.
+add_library(ssosil_sim_ros
+  src/ros_glue/params.cpp
+  src/ros_glue/conversions.cpp
+  src/ros_glue/episode_bag_writer.cpp
+  src/ros_glue/episode_recorder.cpp)
+target_include_directories(ssosil_sim_ros PUBLIC src)
+target_include_directories(ssosil_sim_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
+target_link_libraries(ssosil_sim_ros PUBLIC ssosil_sim ${catkin_LIBRARIES})
+add_dependencies(ssosil_sim_ros ${catkin_EXPORTED_TARGETS})
+
+foreach(node sim_node expert_node recorder_node collector_node)
+  add_executable(${PROJECT_NAME}_${node} src/nodes/${node}.cpp)
+  set_target_properties(${PROJECT_NAME}_${node} PROPERTIES OUTPUT_NAME ${node})
+  target_link_libraries(${PROJECT_NAME}_${node} ssosil_sim_ros)
+  install(TARGETS ${PROJECT_NAME}_${node} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endforeach()
+
+# ROS-free benchmark of the raw core loop (bench/sim_bench.sh runs it beside the node).
+add_executable(${PROJECT_NAME}_raw_loop_bench src/tools/raw_loop_bench.cpp)
+set_target_properties(${PROJECT_NAME}_raw_loop_bench PROPERTIES OUTPUT_NAME raw_loop_bench)
+target_link_libraries(${PROJECT_NAME}_raw_loop_bench ssosil_sim)
+
+install(TARGETS ssosil_sim ssosil_sim_ros
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY launch config models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  foreach(t point_mass_env pin_pad_env experts)
+    catkin_add_gtest(${PROJECT_NAME}_test_${t} test/unit/test_${t}.cpp)
+    target_link_libraries(${PROJECT_NAME}_test_${t} ssosil_sim)
+    target_include_directories(${PROJECT_NAME}_test_${t} PRIVATE src)
+  endforeach()
+endif()

@@ -1,0 +1,25 @@
+#pragma once
+
+#include <string>
+
+namespace ssosil_sim {
+
+struct EnvConfig {
+  std::string env = "pointmass";  // "pointmass" or "pinpad"
+
+  // pointmass
+  std::string model_path;          // MJCF; empty = the installed models/point_mass.xml
+  int image_size = 64;             // square image, pixels
+  int max_steps = 50;              // fixed episode length (steps)
+  int frame_skip = 10;             // physics steps per action
+  bool shadows = false;            // shadows and reflections are off by default (speed)
+  std::string render_backend = "auto";  // "auto" (EGL, then OSMesa), "egl", "osmesa"
+
+  // pinpad
+  int pinpad_max_steps = 60;       // step limit
+
+  // Throws ConfigError naming the field.
+  void validate() const;
+};
+
+}  // namespace ssosil_sim

@@ -1,0 +1,17 @@
+#include <memory>
+
+#include "ssosil_sim/env.h"
+#include "ssosil_sim/errors.h"
+#include "ssosil_sim/pin_pad_env.h"
+#include "ssosil_sim/point_mass_env.h"
+
+namespace ssosil_sim {
+
+std::unique_ptr<Env> makeEnv(const EnvConfig& config) {
+  config.validate();  // also rejects unknown env names with the message below
+  if (config.env == "pointmass") return std::make_unique<PointMassEnv>(config);
+  if (config.env == "pinpad") return std::make_unique<PinPadEnv>(config);
+  throw ConfigError("unknown env '" + config.env + "': expected pointmass or pinpad");
+}
+
+}  // namespace ssosil_sim

@@ -1,0 +1,120 @@
+// collector_node: runs the episodes of a demo dataset: for every task and episode it
+// resets the sim with a fresh seed and waits until the recorder has written the bag.
+#include <sstream>
+#include <vector>
+
+#include <ros/callback_queue.h>
+#include <ros/ros.h>
+#include <ros/topic.h>
+#include <ssosil_msgs/EpisodeInfo.h>
+#include <ssosil_msgs/Reset.h>
+#include <std_msgs/Bool.h>
+
+#include "ros_glue/params.h"
+#include "ssosil_sim/errors.h"
+
+namespace ssosil_sim {
+
+class CollectorNode {
+ public:
+  CollectorNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
+      : nh_(nh), options_(loadCollectorOptions(pnh)) {
+    recorded_sub_ = nh.subscribe("episode_recorded", 100, &CollectorNode::onRecorded, this);
+    reset_client_ = nh.serviceClient<ssosil_msgs::Reset>("reset", true);
+  }
+
+  // Returns the process exit code.
+  int run() {
+    if (!ros::service::waitForService(nh_.resolveName("reset"), ros::Duration(30.0)))
+      throw ConfigError("no reset service at " + nh_.resolveName("reset") + " after 30 s");
+    reset_client_ = nh_.serviceClient<ssosil_msgs::Reset>("reset", true);
+    if (!ros::topic::waitForMessage<std_msgs::Bool>("recorder_ready", nh_, ros::Duration(30.0)))
+      throw ConfigError("no recorder on " + nh_.resolveName("recorder_ready") + " after 30 s");
+    const std::vector<int> tasks = parseTasks();
+    int seed = options_.seed;
+    int written = 0, failed = 0, successes = 0;
+    const ros::WallTime start = ros::WallTime::now();
+    for (int task : tasks) {
+      for (int e = 0; e < options_.episodes_per_task && ros::ok(); ++e, ++seed) {
+        ssosil_msgs::Reset srv;
+        srv.request.task_id = task;
+        srv.request.seed = static_cast<std::uint32_t>(seed);
+        recorded_ = false;
+        if (!reset_client_.call(srv)) {
+          // A persistent connection can break; reconnect once before giving up.
+          reset_client_ = nh_.serviceClient<ssosil_msgs::Reset>("reset", true);
+          if (!reset_client_.call(srv)) throw ConfigError("reset service call failed");
+        }
+        if (!srv.response.success) throw ConfigError("reset refused: " + srv.response.message);
+        const ros::WallTime deadline =
+            ros::WallTime::now() + ros::WallDuration(options_.episode_timeout);
+        while (ros::ok() && !recorded_ && ros::WallTime::now() < deadline)
+          ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.01));
+        if (!recorded_) {
+          ++failed;
+          ROS_ERROR("collector: task %d seed %d was not recorded within %.0f s", task, seed,
+                    options_.episode_timeout);
+          continue;
+        }
+        ++written;
+        successes += last_.success ? 1 : 0;
+      }
+      ROS_INFO("collector: task %d done (%d bags so far)", task, written);
+    }
+    const double seconds = (ros::WallTime::now() - start).toSec();
+    ROS_INFO("collector: %d episodes recorded (%d expert successes), %d failed, %.1f s "
+             "(%.1f episodes/s)", written, successes, failed, seconds, written / seconds);
+    return failed == 0 && ros::ok() ? 0 : 1;
+  }
+
+ private:
+  std::vector<int> parseTasks() const {
+    std::vector<int> tasks;
+    if (options_.tasks == "all") {
+      // sim_node sets `num_tasks` in its namespace before it offers `reset`.
+      int num_tasks = 0;
+      if (!nh_.getParam("num_tasks", num_tasks) || num_tasks <= 0)
+        throw ConfigError("~tasks is 'all' but " + nh_.resolveName("num_tasks") +
+                          " is not set by sim_node");
+      for (int t = 0; t < num_tasks; ++t) tasks.push_back(t);
+      return tasks;
+    }
+    std::stringstream ss(options_.tasks);
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+      try {
+        tasks.push_back(std::stoi(item));
+      } catch (const std::exception&) {
+        throw ConfigError("~tasks: '" + item + "' is not a task id");
+      }
+    }
+    return tasks;
+  }
+
+  void onRecorded(const ssosil_msgs::EpisodeInfo::ConstPtr& msg) {
+    last_ = *msg;
+    recorded_ = true;
+  }
+
+  ros::NodeHandle nh_;
+  CollectorOptions options_;
+  ros::Subscriber recorded_sub_;
+  ros::ServiceClient reset_client_;
+  bool recorded_ = false;
+  ssosil_msgs::EpisodeInfo last_;
+};
+
+}  // namespace ssosil_sim
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "collector_node");
+  ros::NodeHandle nh;
+  ros::NodeHandle pnh("~");
+  try {
+    ssosil_sim::CollectorNode node(nh, pnh);
+    return node.run();
+  } catch (const std::exception& e) {
+    ROS_FATAL("collector_node: %s", e.what());
+    return 1;
+  }
+}

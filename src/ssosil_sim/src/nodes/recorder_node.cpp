@@ -1,0 +1,109 @@
+// recorder_node: writes one demo bag per episode of the sim (image, applied action,
+// status, latched episode info) plus the dataset's index.csv.
+#include <sys/stat.h>
+
+#include <ros/ros.h>
+#include <sensor_msgs/Image.h>
+#include <ssosil_msgs/Action.h>
+#include <ssosil_msgs/EpisodeInfo.h>
+#include <ssosil_msgs/EpisodeStatus.h>
+#include <std_msgs/Bool.h>
+
+#include "ros_glue/episode_recorder.h"
+#include "ros_glue/params.h"
+#include "ssosil_sim/errors.h"
+
+namespace ssosil_sim {
+
+class RecorderNode {
+ public:
+  RecorderNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : options_(loadRecorderOptions(pnh)) {
+    makeDirs(options_.out_dir);
+    recorder_ = std::make_unique<EpisodeRecorder>(options_.out_dir, options_.compression);
+    recorded_pub_ = nh.advertise<ssosil_msgs::EpisodeInfo>("episode_recorded", 100);
+    ready_pub_ = nh.advertise<std_msgs::Bool>("recorder_ready", 1, true);
+    const auto hints = ros::TransportHints().tcpNoDelay();
+    image_sub_ = nh.subscribe("image", 1000, &RecorderNode::onImage, this, hints);
+    action_sub_ = nh.subscribe("action_applied", 1000, &RecorderNode::onAction, this, hints);
+    status_sub_ = nh.subscribe("status", 1000, &RecorderNode::onStatus, this, hints);
+    timer_ = nh.createWallTimer(ros::WallDuration(0.05), &RecorderNode::onTimer, this);
+    ROS_INFO("recorder_node: writing demo bags (%s) to %s", options_.compression.c_str(),
+             options_.out_dir.c_str());
+  }
+
+  ~RecorderNode() {
+    if (recorder_ && recorder_->recording())
+      ROS_WARN("recorder_node: shutting down mid-episode, partial bag removed");
+    if (recorder_) recorder_->abortOpenEpisode();
+  }
+
+ private:
+  static void makeDirs(const std::string& dir) {
+    std::string path;
+    for (std::size_t i = 0; i <= dir.size(); ++i) {
+      if (i == dir.size() || (dir[i] == '/' && i > 0)) {
+        path = dir.substr(0, i);
+        if (::mkdir(path.c_str(), 0755) != 0 && errno != EEXIST)
+          throw ConfigError("~out_dir: cannot create " + path);
+      }
+    }
+  }
+
+  template <class Msg>
+  void handle(const Msg& msg) {
+    try {
+      std::optional<EpisodeRecorder::Result> done;
+      if constexpr (std::is_same_v<Msg, sensor_msgs::Image>) done = recorder_->addImage(msg);
+      if constexpr (std::is_same_v<Msg, ssosil_msgs::Action>) done = recorder_->addAction(msg);
+      if constexpr (std::is_same_v<Msg, ssosil_msgs::EpisodeStatus>)
+        done = recorder_->addStatus(msg);
+      if (done) {
+        ROS_DEBUG("recorded %s", done->path.c_str());
+        recorded_pub_.publish(done->info);
+      }
+    } catch (const std::exception& e) {
+      ROS_ERROR_THROTTLE(1.0, "recorder_node: %s", e.what());
+    }
+  }
+
+  void onImage(const sensor_msgs::Image::ConstPtr& msg) { handle(*msg); }
+  void onAction(const ssosil_msgs::Action::ConstPtr& msg) { handle(*msg); }
+  void onStatus(const ssosil_msgs::EpisodeStatus::ConstPtr& msg) { handle(*msg); }
+
+  void onTimer(const ros::WallTimerEvent&) {
+    // Collectors wait for this before the first reset, so no episode starts unrecorded.
+    if (!ready_ && image_sub_.getNumPublishers() > 0 && action_sub_.getNumPublishers() > 0 &&
+        status_sub_.getNumPublishers() > 0) {
+      std_msgs::Bool ready;
+      ready.data = true;
+      ready_pub_.publish(ready);
+      ready_ = true;
+    }
+    const std::string dropped = recorder_->dropStale(options_.finalize_timeout);
+    if (!dropped.empty()) ROS_ERROR("recorder_node: %s", dropped.c_str());
+  }
+
+  RecorderOptions options_;
+  std::unique_ptr<EpisodeRecorder> recorder_;
+  ros::Publisher recorded_pub_, ready_pub_;
+  bool ready_ = false;
+  ros::Subscriber image_sub_, action_sub_, status_sub_;
+  ros::WallTimer timer_;
+};
+
+}  // namespace ssosil_sim
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "recorder_node");
+  ros::NodeHandle nh;
+  ros::NodeHandle pnh("~");
+  try {
+    // Destroyed when ros::spin returns after SIGINT, which removes a partial bag.
+    ssosil_sim::RecorderNode node(nh, pnh);
+    ros::spin();
+  } catch (const std::exception& e) {
+    ROS_FATAL("recorder_node: %s", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,248 @@
+// sim_node: one benchmark environment behind ROS topics and a reset service.
+#include <algorithm>
+#include <memory>
+#include <optional>
+
+#include <ros/ros.h>
+#include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <ssosil_msgs/Action.h>
+#include <ssosil_msgs/EpisodeStatus.h>
+#include <ssosil_msgs/Reset.h>
+#include <ssosil_msgs/SimState.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include "ros_glue/conversions.h"
+#include "ros_glue/params.h"
+#include "ssosil_sim/env.h"
+#include "ssosil_sim/errors.h"
+
+namespace ssosil_sim {
+
+class SimNode {
+ public:
+  SimNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
+      : env_config_(loadEnvConfig(pnh)), options_(loadSimNodeOptions(pnh)) {
+    env_ = makeEnv(env_config_);
+    nh.param("/use_sim_time", use_sim_time_, false);
+    sim_time_ = ros::Time(1.0);  // rosbag needs stamps >= ros::TIME_MIN
+    camera_info_ = makeCameraInfo(env_->imageWidth(), env_->imageHeight(), 45.0);
+    camera_info_.header.frame_id = options_.camera_frame;
+
+    // Latched: a node connecting while the sim waits in lockstep still gets the observation.
+    image_pub_ = nh.advertise<sensor_msgs::Image>("image", 100, true);
+    camera_info_pub_ = nh.advertise<sensor_msgs::CameraInfo>("camera_info", 100);
+    state_pub_ = nh.advertise<ssosil_msgs::SimState>("state", 100, true);
+    status_pub_ = nh.advertise<ssosil_msgs::EpisodeStatus>("status", 100, true);
+    applied_pub_ = nh.advertise<ssosil_msgs::Action>("action_applied", 100);
+    if (use_sim_time_) clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10, true);
+    action_sub_ = nh.subscribe("action", 100, &SimNode::onAction, this,
+                               ros::TransportHints().tcpNoDelay());
+    nh.setParam("num_tasks", env_->numTasks());
+    reset_srv_ = nh.advertiseService("reset", &SimNode::onReset, this);
+    if (options_.mode == "free_running")
+      timer_ = nh.createWallTimer(ros::WallDuration(1.0 / options_.rate), &SimNode::onTimer,
+                                  this);
+    if (use_sim_time_) publishClock();
+    if (options_.initial_task >= 0) {
+      std::string error;
+      if (!reset(options_.initial_task, static_cast<std::uint32_t>(options_.initial_seed),
+                 &error))
+        throw ConfigError("~initial_task: " + error);
+    }
+    ROS_INFO("sim_node: env %s (%d tasks, %dx%d images, %d steps max), %s mode, sim time %s",
+             env_->name().c_str(), env_->numTasks(), env_->imageWidth(), env_->imageHeight(),
+             env_->maxSteps(), options_.mode.c_str(), use_sim_time_ ? "on" : "off");
+  }
+
+ private:
+  bool reset(int task_id, std::uint32_t seed, std::string* error) {
+    try {
+      const std::string task_name = env_->taskName(task_id);
+      env_->reset(task_id, seed);
+      task_name_ = task_name;
+    } catch (const SimError& e) {
+      *error = e.what();
+      return false;
+    }
+    ++episode_;
+    seed_ = seed;
+    latest_action_.reset();
+    advanceClock();
+    publishObservation();
+    return true;
+  }
+
+  bool onReset(ssosil_msgs::Reset::Request& req, ssosil_msgs::Reset::Response& res) {
+    try {
+      std::string error;
+      res.success = reset(req.task_id, req.seed, &error);
+      res.message = res.success ? "episode " + std::to_string(episode_) + ": " + task_name_
+                                : error;
+      res.episode = episode_;
+      res.task_name = res.success ? task_name_ : "";
+      if (!res.success) ROS_WARN("reset refused: %s", error.c_str());
+    } catch (const std::exception& e) {
+      res.success = false;
+      res.message = e.what();
+    }
+    return true;
+  }
+
+  void onAction(const ssosil_msgs::Action::ConstPtr& msg) {
+    if (episode_ == 0 || env_->done()) {
+      reject("no episode running (call reset first)");
+      return;
+    }
+    Action action;
+    std::string error;
+    if (!fromActionMsg(*msg, action, &error)) {
+      reject(error);
+      return;
+    }
+    if (options_.mode == "free_running") {
+      latest_action_ = action;  // applied at the next tick
+      return;
+    }
+    const auto step = static_cast<std::uint32_t>(env_->state().step);
+    if (msg->observation_seq != step) {
+      reject("stale action for observation " + std::to_string(msg->observation_seq) +
+             ", current is " + std::to_string(step));
+      return;
+    }
+    apply(action, msg->header.stamp);
+  }
+
+  void onTimer(const ros::WallTimerEvent&) {
+    if (episode_ == 0 || env_->done()) return;
+    Action action = latest_action_ ? *latest_action_
+                    : env_->actionType() == ActionType::Continuous
+                        ? Action::makeContinuous(0.f, 0.f)
+                        : Action::makeDiscrete(0);
+    apply(action, stamp_);
+  }
+
+  void apply(const Action& action, const ros::Time& observation_stamp) {
+    const auto step = static_cast<std::uint32_t>(env_->state().step);
+    const ActionCheck check = env_->step(action);
+    if (check == ActionCheck::Rejected) {
+      reject("invalid action for " + env_->name() + " (wrong type or dimension, NaN/inf, or "
+             "index out of range)");
+      return;
+    }
+    if (check == ActionCheck::Clamped) {
+      ++clamped_;
+      ROS_WARN_THROTTLE(1.0, "action out of [-1, 1] clamped (%u so far)", clamped_);
+    }
+    ssosil_msgs::Action applied = toActionMsg(action, step);
+    if (check == ActionCheck::Clamped)
+      for (float& v : applied.continuous) v = std::max(-1.f, std::min(1.f, v));
+    applied.header.stamp = observation_stamp;
+    applied_pub_.publish(applied);
+    advanceClock();
+    publishObservation();
+  }
+
+  void reject(const std::string& why) {
+    ++rejected_;
+    ROS_WARN_THROTTLE(1.0, "action rejected: %s (%u rejected so far)", why.c_str(), rejected_);
+    if (episode_ > 0) status_pub_.publish(makeStatus());
+  }
+
+  void advanceClock() {
+    // Sim time only moves forward, across resets too, so tf and controllers never see
+    // time jump back.
+    sim_time_ += ros::Duration(env_->stepSeconds());
+    if (use_sim_time_) publishClock();
+  }
+
+  void publishClock() {
+    rosgraph_msgs::Clock clock;
+    clock.clock = sim_time_;
+    clock_pub_.publish(clock);
+  }
+
+  ssosil_msgs::EpisodeStatus makeStatus() const {
+    const EnvState state = env_->state();
+    ssosil_msgs::EpisodeStatus status;
+    status.header.stamp = stamp_;
+    status.env = env_->name();
+    status.episode = episode_;
+    status.task_id = state.task_id;
+    status.task_name = task_name_;
+    status.seed = seed_;
+    status.step = static_cast<std::uint32_t>(state.step);
+    status.max_steps = static_cast<std::uint32_t>(env_->maxSteps());
+    status.done = state.done;
+    status.success = state.success;
+    status.rejected_actions = rejected_;
+    status.clamped_actions = clamped_;
+    return status;
+  }
+
+  void publishObservation() {
+    // Every message of one observation carries the same, unique stamp.
+    stamp_ = use_sim_time_ ? sim_time_ : ros::Time::now();
+    const EnvState state = env_->state();
+
+    auto image = boost::make_shared<sensor_msgs::Image>();
+    toImageMsg(env_->image(), *image);
+    image->header.stamp = stamp_;
+    image->header.frame_id = options_.camera_frame;
+    image->header.seq = static_cast<std::uint32_t>(state.step);
+    image_pub_.publish(image);
+    camera_info_.header.stamp = stamp_;
+    camera_info_pub_.publish(camera_info_);
+
+    auto sim_state = boost::make_shared<ssosil_msgs::SimState>();
+    toSimStateMsg(state, env_->name(), episode_, *sim_state);
+    sim_state->header.stamp = stamp_;
+    sim_state->header.frame_id = options_.world_frame;
+    state_pub_.publish(sim_state);
+
+    geometry_msgs::TransformStamped tf =
+        toAgentTransform(state, options_.world_frame, options_.agent_frame);
+    tf.header.stamp = stamp_;
+    tf_broadcaster_.sendTransform(tf);
+
+    status_pub_.publish(makeStatus());
+  }
+
+  EnvConfig env_config_;
+  SimNodeOptions options_;
+  std::unique_ptr<Env> env_;
+  bool use_sim_time_ = false;
+  ros::Time sim_time_;
+  ros::Time stamp_;
+  std::uint64_t episode_ = 0;
+  std::uint32_t seed_ = 0;
+  std::string task_name_;
+  std::uint32_t rejected_ = 0;
+  std::uint32_t clamped_ = 0;
+  std::optional<Action> latest_action_;
+  sensor_msgs::CameraInfo camera_info_;
+
+  ros::Publisher image_pub_, camera_info_pub_, state_pub_, status_pub_, applied_pub_,
+      clock_pub_;
+  ros::Subscriber action_sub_;
+  ros::ServiceServer reset_srv_;
+  ros::WallTimer timer_;
+  tf2_ros::TransformBroadcaster tf_broadcaster_;
+};
+
+}  // namespace ssosil_sim
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "sim_node");
+  ros::NodeHandle nh;
+  ros::NodeHandle pnh("~");
+  try {
+    ssosil_sim::SimNode node(nh, pnh);
+    ros::spin();
+  } catch (const std::exception& e) {
+    ROS_FATAL("sim_node: %s", e.what());
+    return 1;
+  }
+  return 0;
+}

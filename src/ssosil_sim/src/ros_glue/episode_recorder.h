@@ -1,0 +1,75 @@
+#pragma once
+
+#include <deque>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <sensor_msgs/Image.h>
+#include <ssosil_msgs/Action.h>
+#include <ssosil_msgs/EpisodeInfo.h>
+#include <ssosil_msgs/EpisodeStatus.h>
+
+#include "ros_glue/episode_bag_writer.h"
+
+namespace ssosil_sim {
+
+// Bag topics of a demo (fixed, whatever the namespace the nodes ran in).
+constexpr const char* BAG_IMAGE_TOPIC = "/image";
+constexpr const char* BAG_ACTION_TOPIC = "/action";
+constexpr const char* BAG_STATUS_TOPIC = "/status";
+constexpr const char* BAG_EPISODE_INFO_TOPIC = "/episode_info";
+
+// Assembles the image, applied-action and status streams of the sim into one bag per
+// episode. Messages of one observation share its stamp; an episode opens with the status of
+// step 0 and is complete when, after the `done` status, it holds steps + 1 images and
+// `steps` actions. Messages arriving before their episode opens (topics are not ordered
+// against each other) wait in a bounded queue.
+class EpisodeRecorder {
+ public:
+  struct Result {
+    ssosil_msgs::EpisodeInfo info;
+    std::string path;
+  };
+
+  EpisodeRecorder(const std::string& out_dir, const std::string& compression);
+
+  // Each returns a finished episode when that message completed one.
+  std::optional<Result> addImage(const sensor_msgs::Image& msg);
+  std::optional<Result> addAction(const ssosil_msgs::Action& msg);
+  std::optional<Result> addStatus(const ssosil_msgs::EpisodeStatus& msg);
+
+  // Drops an episode that ended but stayed incomplete for `timeout` seconds (steady clock);
+  // returns a description of what was dropped, empty when nothing was.
+  std::string dropStale(double timeout);
+  // Removes the partial bag of an episode in progress (shutdown, SIGINT).
+  void abortOpenEpisode();
+  bool recording() const { return writer_.isOpen(); }
+  std::size_t episodesWritten() const { return episodes_written_; }
+
+ private:
+  struct Pending {
+    ros::Time stamp;
+    std::shared_ptr<sensor_msgs::Image> image;
+    std::shared_ptr<ssosil_msgs::Action> action;
+  };
+  void open(const ssosil_msgs::EpisodeStatus& status);
+  std::optional<Result> tryFinalize();
+  bool belongs(const ros::Time& stamp) const;
+
+  std::string out_dir_;
+  EpisodeBagWriter writer_;
+  std::deque<Pending> pending_;
+  ssosil_msgs::EpisodeInfo info_;
+  std::uint64_t episode_ = 0;
+  ros::Time start_stamp_;
+  ros::Time end_stamp_;  // stamp of the final observation, once done
+  ros::Time last_stamp_;
+  std::uint32_t images_ = 0;
+  std::uint32_t actions_ = 0;
+  bool done_ = false;
+  double done_wall_ = 0.0;
+  std::size_t episodes_written_ = 0;
+};
+
+}  // namespace ssosil_sim
