@@ -14,6 +14,8 @@
   <group ns="$(arg ns)">
     <node pkg="ssosil_sim" type="sim_node" name="sim_node" output="screen" required="true"
           launch-prefix="$(arg launch_prefix)">
+      <!-- Single-threaded llvmpipe renders 64x64 faster than its thread pool here. -->
+      <env name="LP_NUM_THREADS" value="0"/>
       <rosparam file="$(find ssosil_sim)/config/sim.yaml" command="load"/>
       <param name="env" value="$(arg env)"/>
       <param name="mode" value="$(arg mode)"/>

@@ -29,7 +29,9 @@ add_library(ssosil_sim
   src/experts/point_mass_expert.cpp
   src/experts/pin_pad_expert.cpp)
 target_include_directories(ssosil_sim PUBLIC include PRIVATE src)
-target_link_libraries(ssosil_sim PRIVATE mujoco::mujoco OpenGL::EGL OpenGL::OpenGL ${OSMESA_LIBRARY})
+# libEGL and libOSMesa are dlopen()ed at run time: MuJoCo binds its GL entry points once per
+# process and prefers eglGetProcAddress when libEGL is linked, which breaks OSMesa.
+target_link_libraries(ssosil_sim PRIVATE mujoco::mujoco ${CMAKE_DL_LIBS})
 target_compile_definitions(ssosil_sim PRIVATE
   SSOSIL_SIM_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
 
@@ -68,5 +70,17 @@ if(CATKIN_ENABLE_TESTING)
     catkin_add_gtest(${PROJECT_NAME}_test_${t} test/unit/test_${t}.cpp)
     target_link_libraries(${PROJECT_NAME}_test_${t} ssosil_sim)
     target_include_directories(${PROJECT_NAME}_test_${t} PRIVATE src)
+  endforeach()
+
+  # ROS glue without a master: EpisodeRecorder and EpisodeBagWriter.
+  catkin_add_gtest(${PROJECT_NAME}_test_episode_recorder test/unit/test_episode_recorder.cpp)
+  target_link_libraries(${PROJECT_NAME}_test_episode_recorder ssosil_sim_ros)
+
+  # Node tests: each gtest runs under its .test launch file and needs the node binaries.
+  foreach(t sim_node bad_params recorder_sigint)
+    add_rostest_gtest(${PROJECT_NAME}_test_${t} test/rostest/${t}.test test/rostest/test_${t}.cpp)
+    target_link_libraries(${PROJECT_NAME}_test_${t} ssosil_sim_ros)
+    add_dependencies(${PROJECT_NAME}_test_${t} ${PROJECT_NAME}_sim_node ${PROJECT_NAME}_recorder_node
+                     ${PROJECT_NAME}_collector_node ${PROJECT_NAME}_expert_node)
   endforeach()
 endif()

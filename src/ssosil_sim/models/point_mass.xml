@@ -10,7 +10,8 @@
   <option timestep="0.01" integrator="Euler" gravity="0 0 -9.81"/>
 
   <visual>
-    <!-- Offscreen buffer >= the largest image size EnvConfig::validate() allows. -->
+    <!-- Offscreen buffer >= the largest image size EnvConfig::validate() allows; PointMassEnv
+         shrinks it to the configured image size at load time. -->
     <global offwidth="512" offheight="512" fovy="45"/>
     <!-- Small shadow map: the shadow pass dominates render time on llvmpipe. No multisampling:
          4x MSAA costs ~2.5x in step+image throughput at 64x64 on llvmpipe. -->
@@ -23,6 +24,7 @@
   </visual>
 
   <default>
+    <!-- Nothing collides unless it says so; frictionless, so the agent slides along walls. -->
     <geom contype="0" conaffinity="0" friction="0 0 0"/>
     <default class="wall">
       <geom type="box" contype="1" conaffinity="1" rgba="0.32 0.32 0.32 1"/>
@@ -50,14 +52,14 @@
     <!-- Goal objects: static bodies the agent passes over. Half-size 0.1 m = the success
          radius. Both shapes exist in each body; one is hidden at reset. -->
     <body name="target" pos="0.5 0.5 0">
-      <geom name="target_cube" class="object" type="box" pos="0 0 0.01" size="0.1 0.1 0.01"/>
-      <geom name="target_cylinder" class="object" type="cylinder" pos="0 0 0.01"
+      <geom name="target_cube" class="object" type="box" pos="0 0 0.012" size="0.1 0.1 0.01"/>
+      <geom name="target_cylinder" class="object" type="cylinder" pos="0 0 0.012"
             size="0.1 0.01"/>
     </body>
     <body name="distractor" pos="-0.5 -0.5 0">
-      <geom name="distractor_cube" class="object" type="box" pos="0 0 0.01"
+      <geom name="distractor_cube" class="object" type="box" pos="0 0 0.012"
             size="0.1 0.1 0.01"/>
-      <geom name="distractor_cylinder" class="object" type="cylinder" pos="0 0 0.01"
+      <geom name="distractor_cylinder" class="object" type="cylinder" pos="0 0 0.012"
             size="0.1 0.01"/>
     </body>
 

@@ -20,8 +20,7 @@ void EnvConfig::validate() const {
     throw ConfigError("frame_skip must be > 0, got " + std::to_string(frame_skip));
   }
   if (render_backend != "auto" && render_backend != "egl" && render_backend != "osmesa") {
-    throw ConfigError("render_backend must be auto, egl or osmesa, got '" + render_backend +
-                      "'");
+    throw ConfigError("render_backend must be auto, egl or osmesa, got '" + render_backend + "'");
   }
 }
 

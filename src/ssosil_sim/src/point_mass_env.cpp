@@ -108,7 +108,7 @@ struct PointMassEnv::Impl {
   std::unique_ptr<mjData, DataDeleter> data;
 
   // Model indices.
-  int goal_body[2] = {-1, -1};                  // target, distractor
+  int goal_body[2] = {-1, -1};  // target, distractor
   int goal_geom[2][NUM_SHAPES] = {{-1, -1}, {-1, -1}};
   int qpos_x = -1, qpos_y = -1, qvel_x = -1, qvel_y = -1;
   int camera = -1;
@@ -137,6 +137,7 @@ struct PointMassEnv::Impl {
     if (render_ready) {
       gl->makeCurrent();
       mjr_freeContext(&render_context);
+      gl->release();
       mjv_freeScene(&scene);
     }
   }
@@ -176,8 +177,8 @@ struct PointMassEnv::Impl {
   }
 
   void initRenderer() {
-    gl.reset(new detail::OffscreenContext(config.render_backend, config.image_size,
-                                          config.image_size));
+    gl.reset(
+        new detail::OffscreenContext(config.render_backend, config.image_size, config.image_size));
     mjv_defaultScene(&scene);
     mjv_defaultCamera(&cam);
     mjv_defaultOption(&option);
@@ -193,6 +194,7 @@ struct PointMassEnv::Impl {
       }
     }
     render_ready = true;
+    gl->release();
     if (render_context.offWidth < config.image_size ||
         render_context.offHeight < config.image_size) {
       throw RenderError("pointmass: offscreen buffer smaller than the image");
@@ -268,9 +270,7 @@ struct PointMassEnv::Impl {
     frame_dirty = true;
   }
 
-  Vec2 agentPosition() const {
-    return Vec2{data->qpos[qpos_x], data->qpos[qpos_y]};
-  }
+  Vec2 agentPosition() const { return Vec2{data->qpos[qpos_x], data->qpos[qpos_y]}; }
 
   void render() {
     frame_dirty = false;
@@ -291,6 +291,9 @@ struct PointMassEnv::Impl {
       std::memcpy(frame.rgb.data() + row * y, raw_pixels.data() + row * (frame.height - 1 - y),
                   row);
     }
+    // Leave no context current, so the next call may come from another thread (EGL lets a
+    // context be current on one thread only); measured free at this frame rate.
+    gl->release();
   }
 };
 
@@ -311,8 +314,8 @@ int PointMassEnv::numTasks() const { return NUM_TASKS; }
 
 std::string PointMassEnv::taskName(int task_id) const {
   if (task_id < 0 || task_id >= NUM_TASKS) {
-    throw UnknownTaskError("pointmass: unknown task " + std::to_string(task_id) +
-                           ": expected 0.." + std::to_string(NUM_TASKS - 1));
+    throw UnknownTaskError("pointmass: unknown task " + std::to_string(task_id) + ": expected 0.." +
+                           std::to_string(NUM_TASKS - 1));
   }
   return "go to the " + point_mass::objectName(task_id);
 }
@@ -325,8 +328,8 @@ int PointMassEnv::imageHeight() const { return impl_->config.image_size; }
 
 void PointMassEnv::reset(int task_id, std::uint32_t seed) {
   if (task_id < 0 || task_id >= NUM_TASKS) {
-    throw UnknownTaskError("pointmass: unknown task " + std::to_string(task_id) +
-                           ": expected 0.." + std::to_string(NUM_TASKS - 1));
+    throw UnknownTaskError("pointmass: unknown task " + std::to_string(task_id) + ": expected 0.." +
+                           std::to_string(NUM_TASKS - 1));
   }
   impl_->resetEpisode(task_id, seed);
   impl_->render();

@@ -1,6 +1,10 @@
 #include "data/bag_reader.h"
 
+#include <sys/mman.h>
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 #include <boost/shared_ptr.hpp>
@@ -92,6 +96,20 @@ namespace {
 
 std::string sizeText(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
 
+// Asks for transparent huge pages on a large, not yet touched buffer. Filling gigabytes of
+// fresh 4 KiB pages is dominated by page faults (one per 4 KiB, expensive in VMs); 2 MiB
+// pages cut them 512-fold. Only a hint: without THP nothing changes.
+template <typename T>
+void adviseHugePages(std::vector<T>& v) {
+  constexpr std::uintptr_t HUGE = 2u << 20;
+  const std::size_t bytes = v.capacity() * sizeof(T);
+  if (bytes < 8 * HUGE) return;
+  const auto begin = reinterpret_cast<std::uintptr_t>(v.data());
+  const std::uintptr_t first = (begin + HUGE - 1) & ~(HUGE - 1);
+  const std::uintptr_t last = (begin + bytes) & ~(HUGE - 1);
+  if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+}
+
 EpisodeInfoFields toFields(const ssosil_msgs::EpisodeInfo& m) {
   EpisodeInfoFields f;
   f.env = m.env;
@@ -108,34 +126,58 @@ EpisodeInfoFields toFields(const ssosil_msgs::EpisodeInfo& m) {
 
 }  // namespace
 
-BagCounts countBagMessages(const std::string& path) {
-  rosbag::Bag bag(path, rosbag::bagmode::Read);
-  BagCounts c;
-  // View::size() sums the index entries of the matching connections: no chunk is read.
-  c.images = rosbag::View(bag, rosbag::TopicQuery(IMAGE_TOPIC)).size();
-  c.actions = rosbag::View(bag, rosbag::TopicQuery(ACTION_TOPIC)).size();
-  c.infos = rosbag::View(bag, rosbag::TopicQuery(EPISODE_INFO_TOPIC)).size();
-  return c;
-}
+BagReader::BagReader() : bag_(std::make_unique<rosbag::Bag>()) {}
 
-EpisodeInfoFields readEpisodeInfo(const std::string& path) {
-  rosbag::Bag bag(path, rosbag::bagmode::Read);
-  rosbag::View view(bag, rosbag::TopicQuery(EPISODE_INFO_TOPIC));
-  for (const rosbag::MessageInstance& m : view) {
-    auto info = m.instantiate<ssosil_msgs::EpisodeInfo>();
-    if (!info)
-      throw DataError(std::string(EPISODE_INFO_TOPIC) + " is " + m.getDataType() +
-                      ", expected ssosil_msgs/EpisodeInfo");
-    return toFields(*info);
+BagReader::~BagReader() = default;
+
+template <typename F>
+auto BagReader::withBag(const std::string& path, F&& body) -> decltype(body()) {
+  try {
+    bag_->open(path, rosbag::bagmode::Read);
+    auto result = body();
+    bag_->close();  // also resets rosbag's decompressed-chunk cache for the next file
+    return result;
+  } catch (const DataError&) {
+    bag_->close();  // the bag was read fine; its contents were refused
+    throw;
+  } catch (...) {
+    bag_ = std::make_unique<rosbag::Bag>();
+    throw;
   }
-  throw DataError(std::string("missing topic ") + EPISODE_INFO_TOPIC);
 }
 
-EpisodeContents readEpisodeBag(const std::string& path, const EpisodeExpectation& expect,
-                               bool keep_frames, std::size_t reserve_frames,
-                               std::size_t reserve_actions, std::vector<std::uint8_t>& frames,
-                               std::vector<float>& actions) {
-  rosbag::Bag bag(path, rosbag::bagmode::Read);
+BagCounts BagReader::countMessages(const std::string& path) {
+  return withBag(path, [&] {
+    BagCounts c;
+    // View::size() sums the index entries of the matching connections: no chunk is read.
+    c.images = rosbag::View(*bag_, rosbag::TopicQuery(IMAGE_TOPIC)).size();
+    c.actions = rosbag::View(*bag_, rosbag::TopicQuery(ACTION_TOPIC)).size();
+    c.infos = rosbag::View(*bag_, rosbag::TopicQuery(EPISODE_INFO_TOPIC)).size();
+    return c;
+  });
+}
+
+EpisodeInfoFields BagReader::readEpisodeInfo(const std::string& path) {
+  return withBag(path, [&] {
+    rosbag::View view(*bag_, rosbag::TopicQuery(EPISODE_INFO_TOPIC));
+    for (const rosbag::MessageInstance& m : view) {
+      auto info = m.instantiate<ssosil_msgs::EpisodeInfo>();
+      if (!info)
+        throw DataError(std::string(EPISODE_INFO_TOPIC) + " is " + m.getDataType() +
+                        ", expected ssosil_msgs/EpisodeInfo");
+      return toFields(*info);
+    }
+    throw DataError(std::string("missing topic ") + EPISODE_INFO_TOPIC);
+  });
+}
+
+namespace {
+
+// One episode from an open bag (see BagReader::readEpisode).
+EpisodeContents readOpenEpisode(rosbag::Bag& bag, const EpisodeExpectation& expect,
+                                bool keep_frames, std::size_t reserve_frames,
+                                std::size_t reserve_actions, std::vector<std::uint8_t>& frames,
+                                std::vector<float>& actions) {
   // One view over the three topics, in bag order: the recorder writes the episode info last
   // and a bag's chunks are then decompressed once each, in file order.
   rosbag::View view(bag, rosbag::TopicQuery(std::vector<std::string>{
@@ -164,8 +206,10 @@ EpisodeContents readEpisodeBag(const std::string& path, const EpisodeExpectation
         out.width = w;
         out.height = h;
         frame_bytes = static_cast<std::size_t>(w) * h * 3;
-        if (keep_frames && frames.capacity() < frames.size() + reserve_frames * frame_bytes)
+        if (keep_frames && frames.capacity() < frames.size() + reserve_frames * frame_bytes) {
           frames.reserve(frames.size() + reserve_frames * frame_bytes);
+          adviseHugePages(frames);
+        }
       } else if (w != out.width || h != out.height) {
         throw DataError(at + " is " + sizeText(w, h) + ", image 0 is " +
                         sizeText(out.width, out.height));
@@ -259,6 +303,19 @@ EpisodeContents readEpisodeBag(const std::string& path, const EpisodeExpectation
                     " value(s); the dataset's are " + (expect.discrete ? "discrete" : "continuous") +
                     " with " + std::to_string(expect.action_dim) + " (" + expect.first_file + ")");
   return out;
+}
+
+}  // namespace
+
+EpisodeContents BagReader::readEpisode(const std::string& path, const EpisodeExpectation& expect,
+                                       bool keep_frames, std::size_t reserve_frames,
+                                       std::size_t reserve_actions,
+                                       std::vector<std::uint8_t>& frames,
+                                       std::vector<float>& actions) {
+  return withBag(path, [&] {
+    return readOpenEpisode(*bag_, expect, keep_frames, reserve_frames, reserve_actions, frames,
+                           actions);
+  });
 }
 
 }  // namespace detail

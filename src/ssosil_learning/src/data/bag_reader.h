@@ -5,8 +5,13 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
+
+namespace rosbag {
+class Bag;
+}
 
 namespace ssosil_learning {
 namespace detail {
@@ -25,8 +30,6 @@ struct BagCounts {
   std::size_t infos = 0;
 };
 
-// Throws rosbag::BagException (unreadable, truncated, not a bag).
-BagCounts countBagMessages(const std::string& path);
 
 // The fields of ssosil_msgs/EpisodeInfo, without the message type.
 struct EpisodeInfoFields {
@@ -41,9 +44,6 @@ struct EpisodeInfoFields {
   std::string source;
 };
 
-// Reads only the episode info of a bag. Throws DataError (problem text only, no file name)
-// when the topic is missing, rosbag::BagException when the bag is unreadable.
-EpisodeInfoFields readEpisodeInfo(const std::string& path);
 
 // What one episode bag must agree with: the dataset's first valid bag, once there is one.
 struct EpisodeExpectation {
@@ -66,17 +66,45 @@ struct EpisodeContents {
   bool discrete = false;
 };
 
-// Reads one episode bag, appending its frames (rgb8 HWC) to `frames` and its actions to
-// `actions`. `reserve_frames` / `reserve_actions` are the totals the caller expects over the
-// whole dataset: when the first frame (action) shows the per-item size, the buffers are
-// reserved for them so they never reallocate. Throws DataError carrying the problem (no
-// file name; the caller adds it) and rosbag::BagException / ros::Exception for unreadable
-// data; on any throw the buffers may hold a partial episode, which the caller rolls back.
-// With `keep_frames` false the frames are validated but not stored.
-EpisodeContents readEpisodeBag(const std::string& path, const EpisodeExpectation& expect,
-                               bool keep_frames, std::size_t reserve_frames,
-                               std::size_t reserve_actions, std::vector<std::uint8_t>& frames,
-                               std::vector<float>& actions);
+// Reads demo bags one after another through a single rosbag::Bag. Constructing and
+// destroying a rosbag::Bag loads and unloads its encryptor plugin (pluginlib: a package
+// scan, dlopen, dlclose), which costs milliseconds, far more than reading a small bag;
+// reopening one Bag object pays that once. Not thread-safe; use one reader per thread.
+//
+// Every method throws DataError carrying the problem (no file name: the caller adds it)
+// and rosbag::BagException / ros::Exception for unreadable data (truncated, not a bag).
+class BagReader {
+ public:
+  BagReader();
+  ~BagReader();
+  BagReader(const BagReader&) = delete;
+  BagReader& operator=(const BagReader&) = delete;
+
+  // Message counts from the index alone.
+  BagCounts countMessages(const std::string& path);
+
+  // Only the episode info.
+  EpisodeInfoFields readEpisodeInfo(const std::string& path);
+
+  // Reads one episode, appending its frames (rgb8 HWC) to `frames` and its actions to
+  // `actions`. `reserve_frames` / `reserve_actions` are the counts the caller still
+  // expects over the dataset: when the first frame (action) shows the per-item size, the
+  // buffers are reserved for them so they never reallocate. On a throw the buffers may
+  // hold a partial episode, which the caller rolls back. With `keep_frames` false the
+  // frames are validated but not stored.
+  EpisodeContents readEpisode(const std::string& path, const EpisodeExpectation& expect,
+                              bool keep_frames, std::size_t reserve_frames,
+                              std::size_t reserve_actions, std::vector<std::uint8_t>& frames,
+                              std::vector<float>& actions);
+
+ private:
+  // Opens `path` on bag_ and runs `body`; closes afterwards. After a failure bag_ is
+  // replaced, since a Bag that threw mid-open is not known to be reusable.
+  template <typename F>
+  auto withBag(const std::string& path, F&& body) -> decltype(body());
+
+  std::unique_ptr<rosbag::Bag> bag_;
+};
 
 }  // namespace detail
 }  // namespace ssosil_learning

@@ -82,6 +82,7 @@ DemoDataset DemoDataset::load(const std::string& dir, const DatasetLoadOptions& 
 
   // Pass 1, index only: drop what the counts already show is broken and learn how many
   // frames and actions to reserve, so the pixel buffer is allocated once.
+  detail::BagReader reader;
   std::vector<Candidate> candidates;
   candidates.reserve(files.size());
   for (const std::string& file : files) {
@@ -100,7 +101,7 @@ DemoDataset DemoDataset::load(const std::string& dir, const DatasetLoadOptions& 
     }
     std::string problem;
     try {
-      c.counts = detail::countBagMessages(c.path);
+      c.counts = reader.countMessages(c.path);
       problem = countProblem(c.counts);
     } catch (const std::exception& e) {
       problem = std::string("cannot read bag: ") + e.what();
@@ -128,8 +129,8 @@ DemoDataset DemoDataset::load(const std::string& dir, const DatasetLoadOptions& 
     std::string problem;
     detail::EpisodeContents got;
     try {
-      got = detail::readEpisodeBag(c.path, expect, options.keep_frames, frames_left,
-                                   actions_left, ds.frames_, ds.actions_);
+      got = reader.readEpisode(c.path, expect, options.keep_frames, frames_left, actions_left,
+                               ds.frames_, ds.actions_);
     } catch (const DataError& e) {
       problem = e.what();
     } catch (const std::exception& e) {

@@ -14,11 +14,12 @@ std::vector<EpisodeTruth> readEpisodeTruth(const DemoDataset& dataset) {
     throw DataError("readEpisodeTruth: the dataset has no directory (built in memory)");
   std::vector<EpisodeTruth> out;
   out.reserve(dataset.numEpisodes());
+  detail::BagReader reader;
   for (const DemoEpisode& ep : dataset.episodes()) {
     const std::string path = (std::filesystem::path(dataset.dir()) / ep.file).string();
     detail::EpisodeInfoFields info;
     try {
-      info = detail::readEpisodeInfo(path);
+      info = reader.readEpisodeInfo(path);
     } catch (const std::exception& e) {
       throw DataError(path + ": cannot read episode info: " + e.what());
     }

@@ -130,4 +130,46 @@ DemoInput TensorBuilder::demos(const std::vector<std::size_t>& episodes,
   return input;
 }
 
+DemoInput concatDemoInputs(const std::vector<DemoInput>& inputs) {
+  DemoInput out;
+  if (inputs.empty()) return out;
+  const std::size_t num_segments = inputs[0].segments.size();
+  out.segments.resize(num_segments);
+  for (std::size_t s = 0; s < num_segments; ++s) {
+    std::vector<torch::Tensor> frames;
+    for (const auto& in : inputs) {
+      frames.push_back(in.segments.at(s).frames);
+      const auto& l = in.segments[s].lengths;
+      out.segments[s].lengths.insert(out.segments[s].lengths.end(), l.begin(), l.end());
+    }
+    out.segments[s].frames = torch::cat(frames, 0);
+  }
+  return out;
+}
+
+DemoInput demoInputTo(const DemoInput& input, const torch::Device& device) {
+  DemoInput out = input;
+  for (auto& s : out.segments) s.frames = s.frames.to(device);
+  return out;
+}
+
+std::vector<float> embedEpisodes(OneShotModel& model, const TensorBuilder& builder,
+                                 const std::vector<std::size_t>& episodes,
+                                 const torch::Device& device, int chunk) {
+  const bool was_training = model->is_training();
+  model->eval();
+  torch::NoGradGuard no_grad;
+  std::vector<float> out;
+  for (std::size_t begin = 0; begin < episodes.size(); begin += chunk) {
+    const std::size_t end = std::min(episodes.size(), begin + static_cast<std::size_t>(chunk));
+    const std::vector<std::size_t> part(episodes.begin() + begin, episodes.begin() + end);
+    const auto z = model->embed(demoInputTo(builder.demos(part), device))
+                       .to(torch::kCPU, torch::kFloat)
+                       .contiguous();
+    out.insert(out.end(), z.data_ptr<float>(), z.data_ptr<float>() + z.numel());
+  }
+  model->train(was_training);
+  return out;
+}
+
 }  // namespace ssosil_learning

@@ -52,6 +52,16 @@ class TensorBuilder {
   std::vector<int> first_press_;  // per episode (compositional only)
 };
 
+// Concatenation along the batch (segment by segment) and device moves of demo inputs.
+DemoInput concatDemoInputs(const std::vector<DemoInput>& inputs);
+DemoInput demoInputTo(const DemoInput& input, const torch::Device& device);
+
+// z of dataset episodes in chunks, row-major [N x E], under eval() and NoGradGuard; the
+// model's train/eval mode is restored afterwards.
+std::vector<float> embedEpisodes(OneShotModel& model, const TensorBuilder& builder,
+                                 const std::vector<std::size_t>& episodes,
+                                 const torch::Device& device, int chunk = 128);
+
 // Evenly spaced indices 0 .. count-1 (first and last included), at most `max` (0 = all).
 std::vector<int> evenlySpaced(int count, int max);
 

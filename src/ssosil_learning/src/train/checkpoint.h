@@ -47,6 +47,9 @@ void writeCheckpointMeta(const CheckpointMeta& meta, const std::string& path);
 void loadModelState(const std::string& checkpoint_dir, OneShotModel& model);
 void loadOptimizerState(const std::string& checkpoint_dir, torch::optim::Optimizer& optimizer);
 
+// "cpu", "cuda", "cuda:N". Throws ConfigError (key "device") if unknown or unavailable.
+torch::Device parseDevice(const std::string& device);
+
 // Removes all but the newest `keep` complete checkpoints (keep <= 0: keeps all), never the
 // one `latest` points at.
 void pruneCheckpoints(const std::string& run_dir, int keep);

@@ -153,7 +153,11 @@ inline void writeDemoBag(const std::string& path, const FixtureEpisode& e) {
     info.image_width = e.width;
     info.image_height = e.height;
     info.source = "expert";
+    // A custom connection header replaces rosbag's, so it must carry the type fields too.
     auto header = boost::make_shared<ros::M_string>();
+    (*header)["type"] = ros::message_traits::datatype(info);
+    (*header)["md5sum"] = ros::message_traits::md5sum(info);
+    (*header)["message_definition"] = ros::message_traits::definition(info);
     (*header)["latching"] = "1";
     (*header)["callerid"] = "/recorder";
     bag.write("/episode_info", last, info, header);

@@ -22,13 +22,17 @@ constexpr int NUM_TASKS = NUM_OBJECTS;
 constexpr double OBJECT_RADIUS = 0.1;
 // The floor spans [-ARENA_HALF_SIZE, ARENA_HALF_SIZE] in x and y (m).
 constexpr double ARENA_HALF_SIZE = 1.0;
+// The shipped model's camera "top": at (0, 0, CAMERA_HEIGHT) m looking straight down, image
+// right = +x and image up = +y, vertical field of view CAMERA_FOVY_DEG (camera_info, tf).
+constexpr double CAMERA_HEIGHT = 2.7;
+constexpr double CAMERA_FOVY_DEG = 45.0;
 
 inline int objectShape(int object_id) { return object_id / NUM_COLOURS; }
 inline int objectColour(int object_id) { return object_id % NUM_COLOURS; }
 inline int objectId(int shape, int colour) { return shape * NUM_COLOURS + colour; }
 
-std::string shapeName(int shape);    // "cube", "cylinder"
-std::string colourName(int colour);  // "red", ...
+std::string shapeName(int shape);       // "cube", "cylinder"
+std::string colourName(int colour);     // "red", ...
 std::string objectName(int object_id);  // "red cube"; throws UnknownTaskError if out of range
 
 }  // namespace point_mass

@@ -198,9 +198,16 @@ struct OffscreenContext::Impl {
     const EglApi& api = egl();
     try {
       // Surfaceless configs are pbuffer-capable only; the default EGL_WINDOW_BIT matches none.
-      const EGLint config_attribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT,
-                                       EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
-                                       EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8,
+      const EGLint config_attribs[] = {EGL_SURFACE_TYPE,
+                                       EGL_PBUFFER_BIT,
+                                       EGL_RENDERABLE_TYPE,
+                                       EGL_OPENGL_BIT,
+                                       EGL_RED_SIZE,
+                                       8,
+                                       EGL_GREEN_SIZE,
+                                       8,
+                                       EGL_BLUE_SIZE,
+                                       8,
                                        EGL_NONE};
       EGLConfig config = nullptr;
       EGLint num_configs = 0;
@@ -236,8 +243,7 @@ struct OffscreenContext::Impl {
       throw RenderError("OSMesa: OSMesaCreateContextExt failed");
     }
     osmesa_buffer.assign(static_cast<std::size_t>(width) * height * 4, 0);
-    if (!api.makeCurrent(osmesa_context, osmesa_buffer.data(), GL_UNSIGNED_BYTE, width,
-                         height)) {
+    if (!api.makeCurrent(osmesa_context, osmesa_buffer.data(), GL_UNSIGNED_BYTE, width, height)) {
       destroy();
       throw RenderError("OSMesa: OSMesaMakeCurrent failed");
     }
@@ -248,8 +254,7 @@ struct OffscreenContext::Impl {
     if (egl_context != EGL_NO_CONTEXT) {
       const EglApi& api = egl();
       if (api.getCurrentContext() == egl_context) return true;
-      return api.makeCurrent(egl_display, EGL_NO_SURFACE, EGL_NO_SURFACE, egl_context) ==
-             EGL_TRUE;
+      return api.makeCurrent(egl_display, EGL_NO_SURFACE, EGL_NO_SURFACE, egl_context) == EGL_TRUE;
     }
     if (osmesa_context != nullptr) {
       const OsmesaApi& api = osmesa();
@@ -258,6 +263,21 @@ struct OffscreenContext::Impl {
                              height) != 0;
     }
     return false;
+  }
+
+  void release() {
+    if (egl_context != EGL_NO_CONTEXT) {
+      const EglApi& api = egl();
+      if (api.getCurrentContext() == egl_context) {
+        api.makeCurrent(egl_display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+      }
+    }
+    if (osmesa_context != nullptr) {
+      const OsmesaApi& api = osmesa();
+      if (api.getCurrentContext() == osmesa_context) {
+        api.makeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+      }
+    }
   }
 
   void destroy() {
@@ -310,8 +330,8 @@ OffscreenContext::OffscreenContext(const std::string& backend, int width, int he
       try {
         impl_->initOsmesa();
       } catch (const RenderError& osmesa_error) {
-        throw RenderError(std::string("no headless OpenGL context: ") + egl_error.what() +
-                          "; " + osmesa_error.what());
+        throw RenderError(std::string("no headless OpenGL context: ") + egl_error.what() + "; " +
+                          osmesa_error.what());
       }
     }
   }
@@ -321,6 +341,8 @@ OffscreenContext::OffscreenContext(const std::string& backend, int width, int he
 OffscreenContext::~OffscreenContext() = default;
 
 bool OffscreenContext::makeCurrent() { return impl_->makeCurrent(); }
+
+void OffscreenContext::release() { impl_->release(); }
 
 const std::string& OffscreenContext::backend() const { return impl_->backend; }
 

@@ -23,6 +23,10 @@ class OffscreenContext {
   // returns false instead of throwing.
   bool makeCurrent();
 
+  // Makes no context current on the calling thread, so that another thread may take this
+  // one (a context is current on at most one thread). Hot path: no throw.
+  void release();
+
   // "egl" or "osmesa": the backend actually in use.
   const std::string& backend() const;
 

@@ -38,7 +38,7 @@ inline int uniformInt(std::mt19937& rng, int n) {
 inline double gaussian(std::mt19937& rng) {
   const double u1 = 1.0 - uniform01(rng);  // (0, 1]: log is finite
   const double u2 = uniform01(rng);
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
 }
 
 }  // namespace detail

@@ -7,6 +7,7 @@
 #include <ros/ros.h>
 #include <ros/topic.h>
 #include <ssosil_msgs/EpisodeInfo.h>
+#include <ssosil_msgs/EpisodeStatus.h>
 #include <ssosil_msgs/Reset.h>
 #include <std_msgs/Bool.h>
 
@@ -19,7 +20,10 @@ class CollectorNode {
  public:
   CollectorNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
       : nh_(nh), options_(loadCollectorOptions(pnh)) {
-    recorded_sub_ = nh.subscribe("episode_recorded", 100, &CollectorNode::onRecorded, this);
+    if (options_.wait_for_recorder)
+      recorded_sub_ = nh.subscribe("episode_recorded", 100, &CollectorNode::onRecorded, this);
+    else
+      status_sub_ = nh.subscribe("status", 100, &CollectorNode::onStatus, this);
     reset_client_ = nh.serviceClient<ssosil_msgs::Reset>("reset", true);
   }
 
@@ -28,11 +32,13 @@ class CollectorNode {
     if (!ros::service::waitForService(nh_.resolveName("reset"), ros::Duration(30.0)))
       throw ConfigError("no reset service at " + nh_.resolveName("reset") + " after 30 s");
     reset_client_ = nh_.serviceClient<ssosil_msgs::Reset>("reset", true);
-    if (!ros::topic::waitForMessage<std_msgs::Bool>("recorder_ready", nh_, ros::Duration(30.0)))
+    if (options_.wait_for_recorder &&
+        !ros::topic::waitForMessage<std_msgs::Bool>("recorder_ready", nh_, ros::Duration(30.0)))
       throw ConfigError("no recorder on " + nh_.resolveName("recorder_ready") + " after 30 s");
     const std::vector<int> tasks = parseTasks();
     int seed = options_.seed;
     int written = 0, failed = 0, successes = 0;
+    long steps = 0;
     const ros::WallTime start = ros::WallTime::now();
     for (int task : tasks) {
       for (int e = 0; e < options_.episodes_per_task && ros::ok(); ++e, ++seed) {
@@ -40,6 +46,8 @@ class CollectorNode {
         srv.request.task_id = task;
         srv.request.seed = static_cast<std::uint32_t>(seed);
         recorded_ = false;
+        expected_task_ = task;
+        expected_seed_ = static_cast<std::uint32_t>(seed);
         if (!reset_client_.call(srv)) {
           // A persistent connection can break; reconnect once before giving up.
           reset_client_ = nh_.serviceClient<ssosil_msgs::Reset>("reset", true);
@@ -58,12 +66,15 @@ class CollectorNode {
         }
         ++written;
         successes += last_.success ? 1 : 0;
+        steps += last_.steps;
       }
       ROS_INFO("collector: task %d done (%d bags so far)", task, written);
     }
     const double seconds = (ros::WallTime::now() - start).toSec();
-    ROS_INFO("collector: %d episodes recorded (%d expert successes), %d failed, %.1f s "
-             "(%.1f episodes/s)", written, successes, failed, seconds, written / seconds);
+    ROS_INFO("collector: %d episodes %s (%d expert successes), %d failed, %ld steps, %.2f s, "
+             "%.1f episodes/s, %.0f steps/s", written,
+             options_.wait_for_recorder ? "recorded" : "run", successes, failed, steps, seconds,
+             written / seconds, steps / seconds);
     return failed == 0 && ros::ok() ? 0 : 1;
   }
 
@@ -92,13 +103,23 @@ class CollectorNode {
   }
 
   void onRecorded(const ssosil_msgs::EpisodeInfo::ConstPtr& msg) {
+    if (msg->task_id != expected_task_ || msg->seed != expected_seed_) return;
     last_ = *msg;
+    recorded_ = true;
+  }
+
+  void onStatus(const ssosil_msgs::EpisodeStatus::ConstPtr& msg) {
+    if (!msg->done || msg->task_id != expected_task_ || msg->seed != expected_seed_) return;
+    last_.success = msg->success;
+    last_.steps = msg->step;
     recorded_ = true;
   }
 
   ros::NodeHandle nh_;
   CollectorOptions options_;
-  ros::Subscriber recorded_sub_;
+  ros::Subscriber recorded_sub_, status_sub_;
+  int expected_task_ = -1;
+  std::uint32_t expected_seed_ = 0;
   ros::ServiceClient reset_client_;
   bool recorded_ = false;
   ssosil_msgs::EpisodeInfo last_;

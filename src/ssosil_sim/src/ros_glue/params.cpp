@@ -76,6 +76,7 @@ CollectorOptions loadCollectorOptions(const ros::NodeHandle& pnh) {
   }
   pnh.param("seed", o.seed, o.seed);
   pnh.param("episode_timeout", o.episode_timeout, o.episode_timeout);
+  pnh.param("wait_for_recorder", o.wait_for_recorder, o.wait_for_recorder);
   o.validate();
   return o;
 }

@@ -37,6 +37,7 @@ struct CollectorOptions {
   std::string tasks = "all";  // "all" or a comma list of task ids
   int seed = 0;               // episode seeds are seed, seed + 1, ...
   double episode_timeout = 30.0;  // s (wall) per episode before giving up
+  bool wait_for_recorder = true;  // false: only run the episodes (benchmarks), no bags
 
   void validate() const;
 };

@@ -179,3 +179,147 @@ TEST(PinPadExpert, NoopWhenDoneOrNoTask) {
 
 }  // namespace
 }  // namespace ssosil_sim
+
+// ---- pointmass ----
+
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "experts/point_mass_expert.h"
+#include "ssosil_sim/env.h"
+#include "ssosil_sim/env_config.h"
+#include "ssosil_sim/errors.h"
+#include "ssosil_sim/expert.h"
+#include "ssosil_sim/point_mass_env.h"
+
+namespace ssosil_sim {
+namespace {
+
+EnvConfig pointMassExpertConfig() {
+  EnvConfig config;
+  config.env = "pointmass";
+  return config;
+}
+
+// The env renders offscreen; without a GL context these tests are skipped.
+#define POINT_MASS_ENV_OR_SKIP(var)                         \
+  std::unique_ptr<Env> var;                                 \
+  try {                                                     \
+    var = makeEnv(pointMassExpertConfig());                 \
+  } catch (const RenderError& e) {                          \
+    GTEST_SKIP() << "no headless GL context: " << e.what(); \
+  }
+
+EnvState pointMassState(double ax, double ay, double tx, double ty) {
+  EnvState s;
+  s.task_id = 0;
+  s.agent_position = {ax, ay};
+  s.object_positions = {{tx, ty}, {-tx, -ty}};
+  s.object_ids = {0, 6};
+  return s;
+}
+
+TEST(PointMassExpert, SucceedsOnSeededEpisodesOfAllTasks) {
+  POINT_MASS_ENV_OR_SKIP(env);
+  auto expert = makeExpert("pointmass");
+  const int episodes = 300;  // 30 per task
+  int successes = 0;
+  for (int e = 0; e < episodes; ++e) {
+    const int task = e % env->numTasks();
+    const std::uint32_t seed = 5000u + static_cast<std::uint32_t>(e);
+    env->reset(task, seed);
+    expert->reset(seed);
+    while (!env->done()) {
+      const ActionCheck check = env->step(expert->act(env->state()));
+      ASSERT_NE(check, ActionCheck::Rejected);
+      ASSERT_NE(check, ActionCheck::Clamped);  // the expert clips its own output
+    }
+    if (env->success()) ++successes;
+  }
+  EXPECT_GE(successes, static_cast<int>(std::ceil(0.99 * episodes)))
+      << successes << "/" << episodes;
+}
+
+TEST(PointMassExpert, ReachesTheTargetWellBeforeTheEnd) {
+  // Demonstrations should end with the agent settled on the target, so the final frame
+  // shows it there: within 60% of the episode the agent is on the target and stays.
+  POINT_MASS_ENV_OR_SKIP(env);
+  auto expert = makeExpert("pointmass");
+  for (int e = 0; e < 50; ++e) {
+    const std::uint32_t seed = 77u + static_cast<std::uint32_t>(e);
+    env->reset(e % env->numTasks(), seed);
+    expert->reset(seed);
+    int settled_at = -1;
+    while (!env->done()) {
+      env->step(expert->act(env->state()));
+      const EnvState s = env->state();
+      const double d = std::hypot(s.agent_position.x - s.object_positions[0].x,
+                                  s.agent_position.y - s.object_positions[0].y);
+      if (d > point_mass::OBJECT_RADIUS) {
+        settled_at = -1;
+      } else if (settled_at < 0) {
+        settled_at = s.step;
+      }
+    }
+    ASSERT_GE(settled_at, 0) << "episode " << e;
+    EXPECT_LE(settled_at, static_cast<int>(0.6 * env->maxSteps())) << "episode " << e;
+  }
+}
+
+TEST(PointMassExpert, DeterministicPerSeedAndNoisy) {
+  PointMassExpert a, b;
+  const EnvState s = pointMassState(0.0, 0.0, 0.05, -0.03);  // small error: not saturated
+  a.reset(3);
+  b.reset(3);
+  std::vector<float> first;
+  for (int i = 0; i < 20; ++i) {
+    const Action x = a.act(s), y = b.act(s);
+    ASSERT_EQ(x.continuous, y.continuous);
+    first.insert(first.end(), x.continuous.begin(), x.continuous.end());
+  }
+  b.reset(4);
+  bool differs = false;
+  for (int i = 0; i < 20; ++i) differs = differs || b.act(s).continuous != a.act(s).continuous;
+  EXPECT_TRUE(differs);
+  // Re-seeding replays the noise.
+  a.reset(3);
+  std::vector<float> again;
+  for (int i = 0; i < 20; ++i) {
+    const Action x = a.act(s);
+    again.insert(again.end(), x.continuous.begin(), x.continuous.end());
+  }
+  EXPECT_EQ(first, again);
+}
+
+TEST(PointMassExpert, PushesTowardTheTargetWithinRange) {
+  PointMassExpert expert;
+  expert.reset(1);
+  const Action right_up = expert.act(pointMassState(-0.5, -0.5, 0.5, 0.5));
+  ASSERT_EQ(right_up.type, ActionType::Continuous);
+  ASSERT_EQ(right_up.continuous.size(), 2u);
+  EXPECT_EQ(right_up.continuous[0], 1.0f);  // far away: saturated toward the target
+  EXPECT_EQ(right_up.continuous[1], 1.0f);
+  const Action left_down = expert.act(pointMassState(0.5, 0.5, -0.5, -0.5));
+  EXPECT_EQ(left_down.continuous[0], -1.0f);
+  EXPECT_EQ(left_down.continuous[1], -1.0f);
+  for (int i = 0; i < 200; ++i) {
+    const Action a = expert.act(pointMassState(0.01 * i - 1.0, 0.9, 0.3, -0.2));
+    for (float v : a.continuous) {
+      EXPECT_GE(v, -1.0f);
+      EXPECT_LE(v, 1.0f);
+    }
+  }
+}
+
+TEST(PointMassExpert, ZeroActionWithoutTarget) {
+  auto expert = makeExpert("pointmass");
+  expert->reset(0);
+  const Action a = expert->act(EnvState());
+  EXPECT_EQ(a.type, ActionType::Continuous);
+  EXPECT_EQ(a.continuous, (std::vector<float>{0.0f, 0.0f}));
+}
+
+}  // namespace
+}  // namespace ssosil_sim

@@ -10,6 +10,7 @@
 #include <memory>
 #include <set>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "ssosil_sim/env.h"
@@ -37,12 +38,12 @@ EnvConfig pointMassConfig() {
 }
 
 // Creates `var` through makeEnv(), or skips the test when no GL context is available.
-#define MAKE_ENV_OR_SKIP(var, config)                             \
-  std::unique_ptr<Env> var;                                       \
-  try {                                                           \
-    var = makeEnv(config);                                        \
-  } catch (const RenderError& e) {                                \
-    GTEST_SKIP() << "no headless GL context: " << e.what();       \
+#define MAKE_ENV_OR_SKIP(var, config)                       \
+  std::unique_ptr<Env> var;                                 \
+  try {                                                     \
+    var = makeEnv(config);                                  \
+  } catch (const RenderError& e) {                          \
+    GTEST_SKIP() << "no headless GL context: " << e.what(); \
   }
 
 void expectSameState(const EnvState& a, const EnvState& b) {
@@ -69,11 +70,11 @@ double distance(const Vec2& a, const Vec2& b) { return std::hypot(a.x - b.x, a.y
 // Which of the five object colours a pixel shows, or -1 (floor, wall, agent, edges).
 int pixelColour(const std::uint8_t* p) {
   const int r = p[0], g = p[1], b = p[2];
-  if (r > 150 && g < 90 && b < 90) return 0;   // red
-  if (g > 130 && r < 90 && b < 110) return 1;  // green
-  if (b > 150 && r < 100 && g < 130) return 2; // blue
-  if (r > 150 && g > 150 && b < 90) return 3;  // yellow
-  if (r > 150 && b > 150 && g < 90) return 4;  // magenta
+  if (r > 150 && g < 90 && b < 90) return 0;    // red
+  if (g > 130 && r < 90 && b < 110) return 1;   // green
+  if (b > 150 && r < 100 && g < 130) return 2;  // blue
+  if (r > 150 && g > 150 && b < 90) return 3;   // yellow
+  if (r > 150 && b > 150 && g < 90) return 4;   // magenta
   return -1;
 }
 
@@ -101,10 +102,11 @@ ColourBlob findColour(const Image& image, int colour) {
   return blob;
 }
 
-// Where the top-down camera (2.7 m up, 45 degree fovy, see point_mass.xml) shows a point on
-// an object's top face (z = 0.02 m): image x right = world x, image up = world y.
+// Where the top-down camera (see point_mass.xml) shows a point on
+// an object's top face (z = 0.022 m): image x right = world x, image up = world y.
 void expectedPixel(const Vec2& p, int size, double* row, double* col) {
-  const double half_extent = (2.7 - 0.02) * std::tan(22.5 * M_PI / 180.0);
+  const double half_extent =
+      (pm::CAMERA_HEIGHT - 0.022) * std::tan(0.5 * pm::CAMERA_FOVY_DEG * M_PI / 180.0);
   *col = (p.x / half_extent + 1.0) * 0.5 * size - 0.5;
   *row = (1.0 - p.y / half_extent) * 0.5 * size - 0.5;
 }
@@ -237,6 +239,18 @@ TEST(PointMassEnv, ImageSizeFollowsConfig) {
   EXPECT_EQ(env->image().width, 32);
   EXPECT_EQ(env->image().height, 32);
   EXPECT_EQ(env->image().rgb.size(), 32u * 32u * 3u);
+}
+
+TEST(PointMassEnv, ShadowsOptionRenders) {
+  MAKE_ENV_OR_SKIP(plain, pointMassConfig());
+  EnvConfig c = pointMassConfig();
+  c.shadows = true;
+  MAKE_ENV_OR_SKIP(shadowed, c);
+  plain->reset(2, 9);
+  shadowed->reset(2, 9);
+  expectSameState(plain->state(), shadowed->state());
+  EXPECT_EQ(shadowed->image().rgb.size(), plain->image().rgb.size());
+  EXPECT_NE(shadowed->image().rgb, plain->image().rgb);  // the agent casts a shadow
 }
 
 TEST(PointMassEnv, DeterministicForSameSeedTaskAndActions) {
@@ -468,6 +482,39 @@ TEST(PointMassEnv, SuccessOnlyWhenEndingOnTheTarget) {
   EXPECT_TRUE(env->success());
   const EnvState s = env->state();
   EXPECT_LE(distance(s.agent_position, s.object_positions[0]), pm::OBJECT_RADIUS);
+}
+
+TEST(PointMassEnv, UsableFromAnotherThread) {
+  // Created on this thread, driven from a worker: the GL context must follow the caller.
+  MAKE_ENV_OR_SKIP(here, pointMassConfig());
+  MAKE_ENV_OR_SKIP(there, pointMassConfig());
+  here->reset(8, 31);
+  here->image();  // the context was last used on this thread
+  std::vector<std::uint8_t> worker_image;
+  std::thread worker([&] {
+    there->reset(8, 31);
+    there->step(Action::makeContinuous(0.5f, 0.5f));
+    worker_image = there->image().rgb;
+  });
+  worker.join();
+  here->step(Action::makeContinuous(0.5f, 0.5f));
+  EXPECT_EQ(here->image().rgb, worker_image);
+  // And back on this thread.
+  there->step(Action::makeContinuous(0.5f, 0.5f));
+  here->step(Action::makeContinuous(0.5f, 0.5f));
+  EXPECT_EQ(here->image().rgb, there->image().rgb);
+}
+
+TEST(PointMassEnv, OneRenderBackendPerProcess) {
+  // MuJoCo 2.2 binds its GL functions once per process, so the other backend is refused.
+  MAKE_ENV_OR_SKIP(env, pointMassConfig());
+  const std::string used = static_cast<PointMassEnv&>(*env).renderBackend();
+  EnvConfig other = pointMassConfig();
+  other.render_backend = used == "egl" ? "osmesa" : "egl";
+  EXPECT_THROW(makeEnv(other), RenderError);
+  EnvConfig same = pointMassConfig();
+  same.render_backend = used;
+  EXPECT_NO_THROW(makeEnv(same));
 }
 
 }  // namespace

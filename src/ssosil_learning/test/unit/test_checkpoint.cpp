@@ -1,0 +1,138 @@
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "nn/one_shot_model.h"
+#include "ssosil_learning/embedder.h"
+#include "ssosil_learning/errors.h"
+#include "ssosil_learning/trainer.h"
+#include "synthetic_data.h"
+#include "train/checkpoint.h"
+
+using namespace ssosil_learning;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path freshDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("ssosil_test_ckpt_" + name + "_" +
+                                                    std::to_string(::getpid()));
+  fs::remove_all(dir);
+  return dir;
+}
+
+}  // namespace
+
+TEST(Checkpoint, RoundTripGivesIdenticalOutputs) {
+  const fs::path run = freshDir("roundtrip");
+  TrainerConfig cfg = testing_data::tinyConfig();
+  cfg.model.conv_film = true;
+  ModelIo io;
+  io.image_size = 16;
+  torch::manual_seed(1);
+  OneShotModel a(cfg.model, io);
+  torch::optim::Adam opt(a->parameters(), torch::optim::AdamOptions(1e-3));
+  CheckpointMeta meta;
+  meta.step = 500;
+  meta.config = cfg;
+  meta.io = io;
+  meta.dataset_fingerprint = "abc";
+  meta.git_commit = "deadbeef";
+  meta.compute_seconds = 12.5;
+  const std::string dir = writeCheckpoint(run.string(), meta, a, &opt);
+  EXPECT_EQ(fs::path(dir).filename(), "ckpt_000500");
+  EXPECT_TRUE(fs::exists(run / "ckpt_000500" / "model.pt"));
+  EXPECT_TRUE(fs::exists(run / "ckpt_000500" / "optim.pt"));
+  EXPECT_FALSE(fs::exists(run / "ckpt_000500.tmp"));
+  EXPECT_EQ(fs::canonical(run / "latest"), fs::canonical(dir));
+  EXPECT_EQ(resolveCheckpoint(run.string()), latestCheckpoint(run.string()));
+
+  const CheckpointMeta back = readCheckpointMeta(dir);
+  EXPECT_EQ(back.step, 500);
+  EXPECT_EQ(back.git_commit, "deadbeef");
+  EXPECT_EQ(back.dataset_fingerprint, "abc");
+  EXPECT_DOUBLE_EQ(back.compute_seconds, 12.5);
+  EXPECT_TRUE(back.config.model == cfg.model);
+  EXPECT_DOUBLE_EQ(back.config.optim.lr, cfg.optim.lr);
+
+  torch::manual_seed(2);  // different initial weights
+  OneShotModel b(back.config.model, back.io);
+  loadModelState(dir, b);
+  a->eval();
+  b->eval();
+  DemoInput demos;
+  demos.segments.push_back({torch::rand({3, 6, 16, 16}), {1, 1, 1}});
+  const auto states = torch::rand({3, 6, 16, 16});
+  const auto za = a->embed(demos), zb = b->embed(demos);
+  EXPECT_TRUE(torch::equal(za, zb));
+  EXPECT_TRUE(torch::equal(a->act(states, za), b->act(states, zb)));
+  fs::remove_all(run);
+}
+
+TEST(Checkpoint, LatestIgnoresPartialWrites) {
+  const fs::path run = freshDir("partial");
+  TrainerConfig cfg = testing_data::tinyConfig();
+  ModelIo io;
+  io.image_size = 16;
+  OneShotModel model(cfg.model, io);
+  CheckpointMeta meta;
+  meta.config = cfg;
+  meta.io = io;
+  meta.step = 100;
+  writeCheckpoint(run.string(), meta, model, nullptr);
+  // A kill during the next write leaves a .tmp directory and an untouched `latest`.
+  fs::create_directories(run / "ckpt_000200.tmp");
+  std::ofstream(run / "ckpt_000200.tmp" / "model.pt") << "partial";
+  EXPECT_EQ(fs::path(latestCheckpoint(run.string())).filename(), "ckpt_000100");
+  // A dangling `latest` falls back to the newest complete checkpoint.
+  meta.step = 150;
+  writeCheckpoint(run.string(), meta, model, nullptr);
+  fs::remove_all(run / "ckpt_000150");
+  EXPECT_EQ(fs::path(latestCheckpoint(run.string())).filename(), "ckpt_000100");
+  EXPECT_THROW(resolveCheckpoint((run / "nothing").string()), CheckpointError);
+  fs::remove_all(run);
+}
+
+TEST(Checkpoint, ResumeGivesTheSameNextStep) {
+  const fs::path run = freshDir("resume");
+  const auto data = testing_data::makeSynthetic({});
+  TrainerConfig cfg = testing_data::tinyConfig();
+  cfg.run_dir = run.string();
+  cfg.steps = 20;
+  cfg.loss.self_supervised_weight = 0.05;  // exercises the augmentation stream too
+
+  StepMetrics expected;
+  std::vector<float> z_before;
+  {
+    Trainer trainer(cfg, data.dataset, data.labels);
+    for (int i = 0; i < 4; ++i) trainer.step();
+    trainer.saveCheckpoint();
+    z_before = trainer.embed({0, 1, 2});
+    expected = trainer.step();  // what the run would have done next
+  }
+  // "Kill" after step 5 without a checkpoint; restart from the same run dir.
+  Trainer resumed(cfg, data.dataset, data.labels);
+  ASSERT_EQ(resumed.currentStep(), 4);
+  EXPECT_EQ(resumed.embed({0, 1, 2}), z_before);
+  const StepMetrics next = resumed.step();
+  EXPECT_EQ(next.step, 5);
+  EXPECT_DOUBLE_EQ(next.lr, expected.lr);
+  EXPECT_NEAR(next.total_loss, expected.total_loss, 1e-5);
+  for (const auto& [name, value] : expected.losses) EXPECT_NEAR(next.loss(name), value, 1e-5) << name;
+  EXPECT_NEAR(next.grad_norm, expected.grad_norm, 1e-4);
+
+  // The Embedder reads the same checkpoint.
+  Embedder embedder(run.string());
+  EXPECT_EQ(embedder.step(), 4);
+  const auto z = embedder.embed(*data.dataset, {0, 1, 2});
+  ASSERT_EQ(z.size(), z_before.size());
+  for (std::size_t i = 0; i < z.size(); ++i) EXPECT_NEAR(z[i], z_before[i], 1e-6);
+
+  // A run dir whose checkpoint has another model refuses to resume.
+  TrainerConfig other = cfg;
+  other.model.hidden = 48;
+  EXPECT_THROW(Trainer(other, data.dataset, data.labels), CheckpointError);
+  fs::remove_all(run);
+}

@@ -1,0 +1,204 @@
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include <random>
+
+#include "data/augment.h"
+#include "data/frame_store.h"
+#include "nn/demo_encoder.h"
+#include "nn/frame_encoder.h"
+#include "nn/one_shot_model.h"
+#include "synthetic_data.h"
+#include "train/batch_tensors.h"
+
+using namespace ssosil_learning;
+using testing_data::makeSynthetic;
+using testing_data::SyntheticSpec;
+
+namespace {
+
+ModelConfig smallModel(const std::string& encoder) {
+  ModelConfig m = testing_data::tinyConfig().model;
+  m.demo_encoder = encoder;
+  return m;
+}
+
+DemoInput randomDemos(const std::vector<int64_t>& lengths, int channels, int size,
+                      int segments = 1) {
+  DemoInput in;
+  int64_t total = 0;
+  for (auto l : lengths) total += l;
+  for (int s = 0; s < segments; ++s) in.segments.push_back({torch::rand({total, channels, size, size}), lengths});
+  return in;
+}
+
+}  // namespace
+
+TEST(FrameEncoder, ShapesAndFilm) {
+  torch::manual_seed(0);
+  FrameEncoderOptions o;
+  o.in_channels = 6;
+  o.image_size = 32;
+  o.channels = {8, 16, 16, 32, 32};
+  o.strides = {2, 1, 2, 1, 1};
+  o.feature_dim = 24;
+  o.film_dim = 10;
+  FrameEncoder enc(o);
+  const auto x = torch::rand({5, 6, 32, 32});
+  const auto plain = enc->forward(x);
+  EXPECT_EQ(plain.sizes(), (std::vector<int64_t>{5, 24}));
+  const auto z = torch::randn({5, 10});
+  const auto modulated = enc->forward(x, z);
+  EXPECT_EQ(modulated.sizes(), plain.sizes());
+  EXPECT_FALSE(torch::allclose(plain, modulated));  // z acts on the conv layers
+  // Without z the same weights run unmodulated.
+  EXPECT_TRUE(torch::equal(plain, enc->forward(x, torch::Tensor())));
+}
+
+TEST(OneShotModel, OutputShapes) {
+  torch::manual_seed(0);
+  for (const std::string kind : {"final_frame", "transformer", "compositional"}) {
+    ModelConfig m = smallModel(kind);
+    m.conv_film = kind == "final_frame";
+    ModelIo io;
+    io.image_size = 16;
+    io.action_dim = 2;
+    OneShotModel model(m, io);
+    const int segments = kind == "compositional" ? 2 : 1;
+    const auto z = model->embed(randomDemos({3, 1, 4}, 6, 16, segments));
+    EXPECT_EQ(z.sizes(), (std::vector<int64_t>{3, 16})) << kind;
+    EXPECT_TRUE(torch::allclose(z.norm(2, 1), torch::ones({3}), 1e-4, 1e-5)) << kind;
+    const auto a = model->act(torch::rand({3, 6, 16, 16}), z);
+    EXPECT_EQ(a.sizes(), (std::vector<int64_t>{3, 2})) << kind;
+    EXPECT_LE(a.abs().max().item<float>(), 1.0f);
+    EXPECT_EQ(model->project(z).sizes(), z.sizes());
+  }
+  ModelIo io;
+  io.image_size = 16;
+  io.discrete = true;
+  io.num_classes = 5;
+  OneShotModel model(smallModel("final_frame"), io);
+  const auto logits = model->act(torch::rand({4, 6, 16, 16}), torch::randn({4, 16}));
+  EXPECT_EQ(logits.sizes(), (std::vector<int64_t>{4, 5}));
+}
+
+TEST(OneShotModel, FrameStackingRepeatsFrameZero) {
+  // Frame t is filled with the value t.
+  const auto frames = torch::arange(5, torch::kFloat).view({5, 1, 1, 1}).expand({5, 3, 2, 2});
+  const auto stacked = stackFrames(frames.contiguous(), 3);
+  ASSERT_EQ(stacked.sizes(), (std::vector<int64_t>{5, 9, 2, 2}));
+  const std::vector<std::vector<float>> expect = {{0, 0, 0}, {0, 0, 1}, {0, 1, 2}, {1, 2, 3}, {2, 3, 4}};
+  for (int t = 0; t < 5; ++t)
+    for (int slot = 0; slot < 3; ++slot)
+      EXPECT_EQ(stacked[t][3 * slot][0][0].item<float>(), expect[t][slot]) << t << " " << slot;
+  EXPECT_EQ(stackedFrameIndex(0, 2, 0), 0);
+  EXPECT_EQ(stackedFrameIndex(4, 2, 0), 3);
+}
+
+TEST(TensorBuilder, StatesStackDatasetFrames) {
+  SyntheticSpec spec;
+  spec.tasks = 2;
+  spec.demos_per_task = 2;
+  const auto data = makeSynthetic(spec);
+  ModelConfig m = smallModel("final_frame");
+  const FrameStore store(*data.dataset, 0);
+  const TensorBuilder builder(store, m);
+  const auto states = builder.states({1, 1}, {0, 5});
+  ASSERT_EQ(states.sizes(), (std::vector<int64_t>{2, 6, 16, 16}));
+  auto frameTensor = [&](std::size_t e, int t) {
+    return torch::from_blob(const_cast<std::uint8_t*>(data.dataset->frame(e, t)), {16, 16, 3},
+                            torch::kUInt8)
+        .permute({2, 0, 1})
+        .to(torch::kFloat)
+        .div(255.0);
+  };
+  // t = 0: frame 0 twice; t = 5: frames 4 and 5, oldest first.
+  EXPECT_TRUE(torch::allclose(states[0].slice(0, 0, 3), frameTensor(1, 0)));
+  EXPECT_TRUE(torch::allclose(states[0].slice(0, 3, 6), frameTensor(1, 0)));
+  EXPECT_TRUE(torch::allclose(states[1].slice(0, 0, 3), frameTensor(1, 4)));
+  EXPECT_TRUE(torch::allclose(states[1].slice(0, 3, 6), frameTensor(1, 5)));
+  const auto actions = builder.actions({1}, {3});
+  EXPECT_FLOAT_EQ(actions[0][0].item<float>(), data.dataset->action(1, 3)[0]);
+
+  // Demo tokens: the final frame (final_frame encoder).
+  const auto demos = builder.demos({0, 3});
+  ASSERT_EQ(demos.segments.size(), 1u);
+  EXPECT_EQ(demos.segments[0].lengths, (std::vector<int64_t>{1, 1}));
+  EXPECT_TRUE(torch::allclose(demos.segments[0].frames[1].slice(0, 3, 6), frameTensor(3, 11)));
+}
+
+TEST(TensorBuilder, CompositionalSegments) {
+  SyntheticSpec spec;
+  spec.status_bar = true;
+  spec.tasks = 2;
+  spec.demos_per_task = 2;
+  spec.frames = 10;
+  const auto data = makeSynthetic(spec);
+  EXPECT_EQ(firstStatusChange(*data.dataset, 0, 2), 5);  // changes at frames / 2
+  ModelConfig m = smallModel("compositional");
+  m.frame_stack = 1;
+  m.max_demo_frames = 4;
+  const FrameStore store(*data.dataset, 0);
+  const TensorBuilder builder(store, m);
+  const auto tokens = builder.tokenFrames(0);
+  EXPECT_EQ(tokens[0], (std::vector<int>{0, 2, 3, 5}));  // 0..5 subsampled to 4
+  EXPECT_EQ(tokens[1], (std::vector<int>{9}));
+  const auto demos = builder.demos({0});
+  ASSERT_EQ(demos.segments.size(), 2u);
+  // The final frame's status bar (rows 14-15) is blanked; the rest is kept.
+  const auto last = demos.segments[1].frames[0];
+  EXPECT_EQ(last.slice(1, 14, 16).abs().sum().item<float>(), 0.0f);
+  EXPECT_GT(last.slice(1, 0, 14).sum().item<float>(), 0.0f);
+  EXPECT_EQ(evenlySpaced(3, 0), (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(evenlySpaced(11, 3), (std::vector<int>{0, 5, 10}));
+}
+
+TEST(DemoEncoder, TransformerPaddingMaskInvariance) {
+  torch::manual_seed(1);
+  ModelConfig m = smallModel("transformer");
+  DemoEncoder enc(m, 12);
+  enc->eval();
+  torch::NoGradGuard no_grad;
+  const auto short_demo = torch::randn({5, 12});
+  const auto long_demo = torch::randn({10, 12});
+  const auto alone = enc->forward({TokenSequence{short_demo, {5}}});
+  // Batched with a longer demo, the short one is padded to 10 tokens: z must not change.
+  const auto batched = enc->forward({TokenSequence{torch::cat({long_demo, short_demo}), {10, 5}}});
+  EXPECT_TRUE(torch::allclose(alone[0], batched[1], 1e-5, 1e-5));
+  // The tokens do matter.
+  const auto other = enc->forward({TokenSequence{short_demo.flip(0), {5}}});
+  EXPECT_FALSE(torch::allclose(alone[0], other[0], 1e-4, 1e-4));
+
+  ModelConfig c = smallModel("compositional");
+  DemoEncoder comp(c, 12);
+  comp->eval();
+  const auto s2 = torch::randn({1, 12});
+  const auto z1 = comp->forward({TokenSequence{short_demo, {5}}, TokenSequence{s2, {1}}});
+  const auto z2 = comp->forward({TokenSequence{torch::cat({long_demo, short_demo}), {10, 5}},
+                                 TokenSequence{torch::cat({torch::randn({1, 12}), s2}), {1, 1}}});
+  EXPECT_EQ(z1.sizes(), (std::vector<int64_t>{1, 16}));
+  EXPECT_TRUE(torch::allclose(z1[0], z2[1], 1e-5, 1e-5));
+}
+
+TEST(Augment, SeededCropAndFlips) {
+  AugmentConfig cfg;
+  Augmenter aug(cfg);
+  std::mt19937 a(7), b(7);
+  const auto pa = aug.sample(a);
+  const auto pb = aug.sample(b);
+  EXPECT_EQ(pa.x, pb.x);
+  EXPECT_EQ(pa.hflip, pb.hflip);
+  EXPECT_GE(pa.width * pa.height, cfg.crop_scale_min - 1e-9);
+  EXPECT_LE(pa.x + pa.width, 1.0 + 1e-9);
+
+  // Full crop + both flips = rotation by 180 degrees.
+  std::vector<std::uint8_t> src(4 * 4 * 3), dst(src.size());
+  for (std::size_t i = 0; i < src.size(); ++i) src[i] = static_cast<std::uint8_t>(i);
+  AugmentParams p;
+  p.hflip = p.vflip = true;
+  aug.apply(p, src.data(), dst.data(), 4);
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c)
+      for (int ch = 0; ch < 3; ++ch)
+        EXPECT_EQ(dst[(r * 4 + c) * 3 + ch], src[((3 - r) * 4 + (3 - c)) * 3 + ch]);
+}

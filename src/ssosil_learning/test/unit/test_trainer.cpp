@@ -1,0 +1,178 @@
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <numeric>
+
+#include "ssosil_learning/embedder.h"
+#include "ssosil_learning/errors.h"
+#include "ssosil_learning/trainer.h"
+#include "synthetic_data.h"
+
+using namespace ssosil_learning;
+using testing_data::makeSynthetic;
+using testing_data::SyntheticSpec;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string readFile(const fs::path& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+double mean(const std::vector<double>& v, std::size_t begin, std::size_t end) {
+  return std::accumulate(v.begin() + begin, v.begin() + end, 0.0) / (end - begin);
+}
+
+}  // namespace
+
+TEST(Retrieval, ScoresByHand) {
+  // 1-D points: tasks 0 at 0.0, 0.1; task 1 at 1.0, 1.2, 5.0.
+  const std::vector<float> e = {0.0f, 0.1f, 1.0f, 1.2f, 5.0f};
+  const std::vector<int> t = {0, 0, 1, 1, 1};
+  // TR@1: 0->1 ok, 1->0 ok, 2->3 ok, 3->2 ok, 4->3 ok.
+  EXPECT_DOUBLE_EQ(retrievalScore(e, 1, t, 1), 1.0);
+  // TR@2: 0:{1,2} 1/2; 1:{0,2} 1/2; 2:{3,1} 1/2; 3:{2,1} 1/2; 4:{3,2} 1.
+  EXPECT_DOUBLE_EQ(retrievalScore(e, 1, t, 2), (0.5 * 4 + 1.0) / 5);
+  // Unknown tasks (-1) are neither queries nor neighbours.
+  EXPECT_DOUBLE_EQ(retrievalScore(e, 1, {0, 0, -1, 1, 1}, 1), 1.0);
+}
+
+TEST(Trainer, OverfitsTinySyntheticDataset) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto data = makeSynthetic({});  // 4 tasks x 6 demos, continuous actions
+  TrainerConfig cfg = testing_data::tinyConfig();
+  cfg.steps = 200;
+  Trainer trainer(cfg, data.dataset, data.labels);
+
+  const auto before = trainer.embed();
+  const double tr_before = retrievalScore(before, trainer.embeddingDim(), data.tasks, 1);
+
+  std::vector<double> imitation;
+  trainer.run([&](const StepMetrics& m) {
+    EXPECT_FALSE(m.skipped);
+    imitation.push_back(m.loss("imitation"));
+    return true;
+  });
+  ASSERT_EQ(imitation.size(), 200u);
+  const double start = mean(imitation, 0, 10);
+  const double end = mean(imitation, 190, 200);
+  EXPECT_LT(end, 0.2 * start) << "imitation " << start << " -> " << end;
+
+  const auto after = trainer.embed();
+  const double tr_after = retrievalScore(after, trainer.embeddingDim(), data.tasks, 1);
+  const double tr5 = retrievalScore(after, trainer.embeddingDim(), data.tasks, 5);
+  EXPECT_DOUBLE_EQ(tr_after, 1.0) << "TR@1 before training " << tr_before;
+  EXPECT_DOUBLE_EQ(tr5, 1.0);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::cout << "imitation " << start << " -> " << end << ", TR@1 " << tr_before << " -> "
+            << tr_after << ", " << seconds << " s\n";
+}
+
+TEST(Trainer, DiscreteCompositionalWithSelfSupervisionAndFiles) {
+  SyntheticSpec spec;
+  spec.discrete = true;
+  spec.status_bar = true;
+  spec.labelled_fraction = 0.5;  // half the demos unlabelled: the SSL loss uses them
+  const auto data = makeSynthetic(spec);
+  TrainerConfig cfg = testing_data::tinyConfig();
+  cfg.model.demo_encoder = "compositional";
+  cfg.model.frame_stack = 1;
+  cfg.loss.self_supervised_weight = 0.05;
+  cfg.steps = 60;
+  cfg.checkpoint_every = 25;
+  cfg.plot_script = "";  // finds scripts/plot_losses.py (tests run in the package dir)
+  const fs::path run = fs::temp_directory_path() / ("ssosil_test_trainer_" + std::to_string(::getpid()));
+  fs::remove_all(run);
+  cfg.run_dir = run.string();
+
+  std::vector<std::string> log;
+  TrainerHooks hooks;
+  hooks.log = [&](const std::string& m) { log.push_back(m); };
+  hooks.git_commit = "0123456789abcdef";
+  std::vector<double> imitation;
+  {
+    Trainer trainer(cfg, data.dataset, data.labels, hooks);
+    EXPECT_EQ(trainer.labelledEpisodes().size(), 12u);
+    EXPECT_EQ(trainer.unlabelledEpisodes().size(), 12u);
+    // Stop after 40 steps: a checkpoint is written at the stop.
+    trainer.run([&](const StepMetrics& m) {
+      EXPECT_TRUE(std::isfinite(m.loss("self_supervised")));
+      EXPECT_TRUE(std::isfinite(m.loss("contrastive")));
+      imitation.push_back(m.loss("imitation"));
+      if (m.step == 25) {
+        EXPECT_FALSE(m.checkpoint.empty());
+      }
+      return m.step < 40;
+    });
+    EXPECT_EQ(trainer.currentStep(), 40);
+  }
+  EXPECT_TRUE(fs::exists(run / "config.yaml"));
+  EXPECT_TRUE(fs::exists(run / "ckpt_000025" / "meta.yaml"));
+  EXPECT_EQ(fs::canonical(run / "latest").filename(), "ckpt_000040");
+
+  // The same run dir resumes at 40 and finishes.
+  {
+    Trainer trainer(cfg, data.dataset, data.labels, hooks);
+    EXPECT_EQ(trainer.currentStep(), 40);
+    trainer.run([&](const StepMetrics& m) {
+      imitation.push_back(m.loss("imitation"));
+      return true;
+    });
+    EXPECT_EQ(trainer.currentStep(), 60);
+  }
+  ASSERT_EQ(imitation.size(), 60u);
+  EXPECT_LT(mean(imitation, 50, 60), 0.5 * mean(imitation, 0, 10));
+
+  // metrics.csv: a header and rows every metrics_every (10) steps, none duplicated.
+  std::ifstream csv(run / "metrics.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("step,phase,", 0), 0u);
+  int rows = 0;
+  while (std::getline(csv, line)) ++rows;
+  EXPECT_EQ(rows, 6);
+  const auto meta = readFile(run / "ckpt_000060" / "meta.yaml");
+  EXPECT_NE(meta.find("git_commit: 0123456789abcdef"), std::string::npos);
+  if (fs::exists(run / "loss_curves.png")) {
+    std::cout << "loss curves written\n";
+  } else {
+    std::cout << "no loss plot (matplotlib missing?):";
+    for (const auto& l : log) std::cout << " " << l;
+    std::cout << "\n";
+  }
+  fs::remove_all(run);
+}
+
+TEST(Trainer, RefusesBadInput) {
+  const auto data = makeSynthetic({});
+  TrainerConfig cfg = testing_data::tinyConfig();
+  cfg.env = "pointmass";  // the dataset is "synthetic"
+  EXPECT_THROW(Trainer(cfg, data.dataset, data.labels), ConfigError);
+  cfg = testing_data::tinyConfig();
+  Trainer trainer(cfg, data.dataset, data.labels);
+  EXPECT_THROW(trainer.setPseudoPairs({{0, 0}}), DataError);
+  EXPECT_THROW(trainer.setPseudoPairs({{0, 999}}), DataError);
+  EXPECT_THROW(trainer.saveCheckpoint(), CheckpointError);  // no run_dir
+}
+
+TEST(Trainer, PseudoPairsAddAnImitationLoss) {
+  SyntheticSpec spec;
+  spec.labelled_fraction = 0.34;  // 2 of 6 labelled per task
+  const auto data = makeSynthetic(spec);
+  TrainerConfig cfg = testing_data::tinyConfig();
+  Trainer trainer(cfg, data.dataset, data.labels);
+  // Perfect pseudo-pairs among the unlabelled demos (true tasks stand in for a kNN).
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  for (auto a : trainer.unlabelledEpisodes())
+    for (auto b : trainer.unlabelledEpisodes())
+      if (a != b && data.tasks[a] == data.tasks[b]) pairs.emplace_back(a, b);
+  trainer.setPseudoPairs(pairs);
+  const StepMetrics m = trainer.step();
+  EXPECT_TRUE(std::isfinite(m.loss("pseudo_imitation")));
+  EXPECT_TRUE(std::isfinite(m.loss("imitation")));
+}

@@ -1,0 +1,342 @@
+// Unit tests of EpisodeRecorder and EpisodeBagWriter (no master, no ros::init): messages are
+// fed by hand in the orders the sim's separate topics can deliver them.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <ros/time.h>
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+
+#include "ros_glue/episode_bag_writer.h"
+#include "ros_glue/episode_recorder.h"
+
+namespace ssosil_sim {
+namespace {
+
+namespace fs = std::filesystem;
+using Result = EpisodeRecorder::Result;
+
+constexpr int TASK = 3;
+constexpr std::uint32_t SEED = 42;
+const char* BASE_NAME = "pointmass_task03_seed000042";
+
+// Stamp of observation `k` (sim time counted across episodes, as sim_node does).
+ros::Time stampOf(int k) { return ros::Time(10.0 + 0.1 * k); }
+
+ssosil_msgs::EpisodeStatus makeStatus(std::uint64_t episode, std::uint32_t step, int k,
+                                      bool done = false) {
+  ssosil_msgs::EpisodeStatus s;
+  s.header.stamp = stampOf(k);
+  s.env = "pointmass";
+  s.episode = episode;
+  s.task_id = TASK;
+  s.task_name = "go to the red ball";
+  s.seed = SEED;
+  s.step = step;
+  s.max_steps = 50;
+  s.done = done;
+  s.success = done;
+  return s;
+}
+
+sensor_msgs::Image makeImage(int k) {
+  sensor_msgs::Image image;
+  image.header.stamp = stampOf(k);
+  image.width = 4;
+  image.height = 4;
+  image.encoding = "rgb8";
+  image.step = 12;
+  image.data.assign(48, static_cast<std::uint8_t>(k));
+  return image;
+}
+
+// The applied action answering observation `k` (stamped with that observation's stamp).
+ssosil_msgs::Action makeAction(std::uint32_t seq, int k) {
+  ssosil_msgs::Action a;
+  a.header.stamp = stampOf(k);
+  a.observation_seq = seq;
+  a.type = ssosil_msgs::Action::TYPE_CONTINUOUS;
+  a.continuous = {0.f, 0.f};
+  return a;
+}
+
+std::size_t countMessages(const std::string& path, const std::string& topic) {
+  rosbag::Bag bag(path, rosbag::bagmode::Read);
+  rosbag::View view(bag, rosbag::TopicQuery(topic));
+  return view.size();
+}
+
+std::vector<ros::Time> imageStamps(const std::string& path) {
+  rosbag::Bag bag(path, rosbag::bagmode::Read);
+  rosbag::View view(bag, rosbag::TopicQuery(BAG_IMAGE_TOPIC));
+  std::vector<ros::Time> stamps;
+  for (const rosbag::MessageInstance& m : view)
+    stamps.push_back(m.instantiate<sensor_msgs::Image>()->header.stamp);
+  return stamps;
+}
+
+class EpisodeRecorderTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    char dir[] = "/tmp/ssosil_test_episode_recorder_XXXXXX";
+    ASSERT_NE(::mkdtemp(dir), nullptr);
+    out_dir_ = dir;
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(out_dir_, ec);
+  }
+
+  std::vector<std::string> files() const {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(out_dir_)) names.push_back(e.path().filename());
+    return names;
+  }
+  std::size_t countFilesEndingWith(const std::string& suffix) const {
+    std::size_t n = 0;
+    for (const std::string& name : files())
+      if (name.size() >= suffix.size() &&
+          name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+        ++n;
+    return n;
+  }
+  std::vector<std::string> indexDataLines() const {
+    std::ifstream in(out_dir_ + "/index.csv");
+    std::vector<std::string> lines;
+    std::string line;
+    std::getline(in, line);  // header
+    while (std::getline(in, line))
+      if (!line.empty()) lines.push_back(line);
+    return lines;
+  }
+
+  // Feeds a whole episode of `steps` steps whose first observation is `k0`, in sim order.
+  std::optional<Result> recordEpisode(EpisodeRecorder& recorder, std::uint64_t episode,
+                                      std::uint32_t steps, int k0) {
+    std::optional<Result> result;
+    auto keep = [&](std::optional<Result> r) {
+      if (r) {
+        EXPECT_FALSE(result) << "two results for one episode";
+        result = r;
+      }
+    };
+    for (std::uint32_t i = 0; i <= steps; ++i) {
+      if (i > 0) keep(recorder.addAction(makeAction(i - 1, k0 + static_cast<int>(i) - 1)));
+      keep(recorder.addImage(makeImage(k0 + static_cast<int>(i))));
+      keep(recorder.addStatus(makeStatus(episode, i, k0 + static_cast<int>(i), i == steps)));
+    }
+    return result;
+  }
+
+  std::string out_dir_;
+};
+
+TEST_F(EpisodeRecorderTest, OutOfOrderMessagesGiveACompleteBag) {
+  EpisodeRecorder recorder(out_dir_, "lz4");
+  // Three steps; stamps t0..t3. Images and actions come before the status that opens the
+  // episode or announces their step; the last image comes after the final (done) status.
+  std::vector<std::optional<Result>> results;
+  results.push_back(recorder.addAction(makeAction(0, 0)));  // before the episode opens
+  results.push_back(recorder.addImage(makeImage(0)));
+  results.push_back(recorder.addStatus(makeStatus(1, 0, 0)));
+  EXPECT_TRUE(recorder.recording());
+  results.push_back(recorder.addAction(makeAction(1, 1)));
+  results.push_back(recorder.addImage(makeImage(1)));
+  results.push_back(recorder.addAction(makeAction(2, 2)));  // before the image and status of 2
+  results.push_back(recorder.addStatus(makeStatus(1, 1, 1)));
+  results.push_back(recorder.addImage(makeImage(3)));  // final image before its status
+  results.push_back(recorder.addStatus(makeStatus(1, 2, 2)));
+  results.push_back(recorder.addStatus(makeStatus(1, 3, 3, true)));
+  for (const auto& r : results) EXPECT_FALSE(r) << "finished before image 2 arrived";
+  EXPECT_EQ(countFilesEndingWith(".bag"), 0u);
+
+  const std::optional<Result> result = recorder.addImage(makeImage(2));
+  ASSERT_TRUE(result);
+  EXPECT_FALSE(recorder.recording());
+  EXPECT_EQ(result->path, out_dir_ + "/" + BASE_NAME + ".bag");
+  EXPECT_EQ(result->info.env, "pointmass");
+  EXPECT_EQ(result->info.task_id, TASK);
+  EXPECT_EQ(result->info.seed, SEED);
+  EXPECT_EQ(result->info.steps, 3u);
+  EXPECT_TRUE(result->info.success);
+  EXPECT_EQ(result->info.image_width, 4u);
+  EXPECT_EQ(result->info.image_height, 4u);
+
+  EXPECT_EQ(countMessages(result->path, BAG_IMAGE_TOPIC), 4u);
+  EXPECT_EQ(countMessages(result->path, BAG_ACTION_TOPIC), 3u);
+  EXPECT_EQ(countMessages(result->path, BAG_STATUS_TOPIC), 4u);
+  EXPECT_EQ(countMessages(result->path, BAG_EPISODE_INFO_TOPIC), 1u);
+  const std::vector<ros::Time> stamps = imageStamps(result->path);
+  ASSERT_EQ(stamps.size(), 4u);
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(stamps[k], stampOf(k));
+  EXPECT_EQ(countFilesEndingWith(".active"), 0u);
+  EXPECT_EQ(indexDataLines().size(), 1u);
+  EXPECT_EQ(recorder.episodesWritten(), 1u);
+}
+
+TEST_F(EpisodeRecorderTest, NextEpisodeImageIsNotMixedIn) {
+  EpisodeRecorder recorder(out_dir_, "lz4");
+  // Episode 1: two steps, t0..t2; its last action comes after episode 2's first image (t3).
+  EXPECT_FALSE(recorder.addStatus(makeStatus(1, 0, 0)));
+  EXPECT_FALSE(recorder.addImage(makeImage(0)));
+  EXPECT_FALSE(recorder.addAction(makeAction(0, 0)));
+  EXPECT_FALSE(recorder.addStatus(makeStatus(1, 1, 1)));
+  EXPECT_FALSE(recorder.addImage(makeImage(1)));
+  EXPECT_FALSE(recorder.addStatus(makeStatus(1, 2, 2, true)));
+  EXPECT_FALSE(recorder.addImage(makeImage(2)));
+  EXPECT_FALSE(recorder.addImage(makeImage(3)));  // episode 2, step 0
+  const std::optional<Result> first = recorder.addAction(makeAction(1, 1));
+  ASSERT_TRUE(first);
+  EXPECT_EQ(first->info.steps, 2u);
+  EXPECT_EQ(countMessages(first->path, BAG_IMAGE_TOPIC), 3u);
+  EXPECT_EQ(countMessages(first->path, BAG_ACTION_TOPIC), 2u);
+  const std::vector<ros::Time> first_stamps = imageStamps(first->path);
+  ASSERT_EQ(first_stamps.size(), 3u);
+  EXPECT_EQ(first_stamps.back(), stampOf(2));
+
+  // Episode 2 (one step, t3..t4) picks up the image that waited.
+  EXPECT_FALSE(recorder.addStatus(makeStatus(2, 0, 3)));
+  EXPECT_FALSE(recorder.addAction(makeAction(0, 3)));
+  EXPECT_FALSE(recorder.addStatus(makeStatus(2, 1, 4, true)));
+  const std::optional<Result> second = recorder.addImage(makeImage(4));
+  ASSERT_TRUE(second);
+  EXPECT_NE(second->path, first->path);
+  EXPECT_EQ(second->info.steps, 1u);
+  const std::vector<ros::Time> second_stamps = imageStamps(second->path);
+  ASSERT_EQ(second_stamps.size(), 2u);
+  EXPECT_EQ(second_stamps[0], stampOf(3));
+  EXPECT_EQ(second_stamps[1], stampOf(4));
+  EXPECT_EQ(countMessages(second->path, BAG_ACTION_TOPIC), 1u);
+  EXPECT_EQ(indexDataLines().size(), 2u);
+}
+
+TEST_F(EpisodeRecorderTest, AbortOpenEpisodeRemovesPartialBag) {
+  EpisodeRecorder recorder(out_dir_, "lz4");
+  EXPECT_FALSE(recorder.addStatus(makeStatus(1, 0, 0)));
+  EXPECT_FALSE(recorder.addImage(makeImage(0)));
+  EXPECT_FALSE(recorder.addAction(makeAction(0, 0)));
+  ASSERT_TRUE(recorder.recording());
+  EXPECT_TRUE(fs::exists(out_dir_ + "/" + BASE_NAME + ".bag.active"));
+
+  recorder.abortOpenEpisode();
+  EXPECT_FALSE(recorder.recording());
+  EXPECT_TRUE(files().empty()) << "left: " << files().front();
+  EXPECT_EQ(recorder.episodesWritten(), 0u);
+  recorder.abortOpenEpisode();  // nothing open: no-op
+}
+
+TEST_F(EpisodeRecorderTest, ResetMidEpisodeDropsTheIncompleteOne) {
+  EpisodeRecorder recorder(out_dir_, "lz4");
+  EXPECT_FALSE(recorder.addStatus(makeStatus(1, 0, 0)));
+  EXPECT_FALSE(recorder.addImage(makeImage(0)));
+  // A new episode starts before episode 1 ended: episode 1 is no demo.
+  const std::optional<Result> result = recordEpisode(recorder, 2, 2, 1);
+  ASSERT_TRUE(result);
+  EXPECT_EQ(countMessages(result->path, BAG_IMAGE_TOPIC), 3u);
+  EXPECT_EQ(countFilesEndingWith(".bag"), 1u);
+  EXPECT_EQ(countFilesEndingWith(".active"), 0u);
+}
+
+TEST_F(EpisodeRecorderTest, TakenNameGetsDupSuffix) {
+  EpisodeRecorder recorder(out_dir_, "none");
+  const std::optional<Result> first = recordEpisode(recorder, 1, 2, 0);
+  const std::optional<Result> second = recordEpisode(recorder, 2, 2, 3);  // same task and seed
+  ASSERT_TRUE(first && second);
+  EXPECT_EQ(first->path, out_dir_ + "/" + BASE_NAME + ".bag");
+  EXPECT_EQ(second->path, out_dir_ + "/" + BASE_NAME + "_dup1.bag");
+  EXPECT_TRUE(fs::exists(first->path));
+  EXPECT_TRUE(fs::exists(second->path));
+  EXPECT_EQ(countMessages(first->path, BAG_IMAGE_TOPIC), 3u);
+  EXPECT_EQ(countMessages(second->path, BAG_IMAGE_TOPIC), 3u);
+  const std::vector<std::string> lines = indexDataLines();
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(lines[1].rfind(std::string(BASE_NAME) + "_dup1.bag,", 0), 0u) << lines[1];
+}
+
+TEST_F(EpisodeRecorderTest, BagWriterNumbersDuplicates) {
+  EpisodeBagWriter writer(out_dir_, "lz4");
+  std::vector<std::string> paths;
+  for (int i = 0; i < 3; ++i) {
+    writer.open("demo");
+    ASSERT_TRUE(writer.isOpen());
+    EXPECT_EQ(writer.activePath(), out_dir_ + "/demo.bag.active");
+    writer.write(BAG_IMAGE_TOPIC, stampOf(i), makeImage(i));
+    paths.push_back(writer.finalize());
+    EXPECT_FALSE(writer.isOpen());
+  }
+  EXPECT_EQ(paths[0], out_dir_ + "/demo.bag");
+  EXPECT_EQ(paths[1], out_dir_ + "/demo_dup1.bag");
+  EXPECT_EQ(paths[2], out_dir_ + "/demo_dup2.bag");
+  for (const std::string& p : paths) EXPECT_EQ(countMessages(p, BAG_IMAGE_TOPIC), 1u);
+
+  writer.open("aborted");
+  writer.abort();
+  EXPECT_FALSE(fs::exists(out_dir_ + "/aborted.bag.active"));
+  EXPECT_EQ(files().size(), 3u);
+}
+
+TEST_F(EpisodeRecorderTest, EpisodeInfoConnectionIsLatched) {
+  EpisodeRecorder recorder(out_dir_, "lz4");
+  const std::optional<Result> result = recordEpisode(recorder, 1, 1, 0);
+  ASSERT_TRUE(result);
+  rosbag::Bag bag(result->path, rosbag::bagmode::Read);
+  rosbag::View view(bag);
+  bool saw_info = false, saw_image = false;
+  for (const rosbag::ConnectionInfo* c : view.getConnections()) {
+    ASSERT_TRUE(c->header) << c->topic;
+    const auto latching = c->header->find("latching");
+    const bool latched = latching != c->header->end() && latching->second == "1";
+    if (c->topic == BAG_EPISODE_INFO_TOPIC) {
+      saw_info = true;
+      EXPECT_TRUE(latched);
+      EXPECT_EQ(c->datatype, "ssosil_msgs/EpisodeInfo");
+    } else {
+      EXPECT_FALSE(latched) << c->topic;
+      saw_image = saw_image || c->topic == BAG_IMAGE_TOPIC;
+    }
+  }
+  EXPECT_TRUE(saw_info);
+  EXPECT_TRUE(saw_image);
+  rosbag::View info_view(bag, rosbag::TopicQuery(BAG_EPISODE_INFO_TOPIC));
+  ASSERT_EQ(info_view.size(), 1u);
+  const auto info = info_view.begin()->instantiate<ssosil_msgs::EpisodeInfo>();
+  ASSERT_TRUE(info);
+  EXPECT_EQ(info->steps, 1u);
+  EXPECT_EQ(info->seed, SEED);
+}
+
+TEST_F(EpisodeRecorderTest, DropStaleDropsIncompleteFinishedEpisode) {
+  EpisodeRecorder recorder(out_dir_, "lz4");
+  EXPECT_FALSE(recorder.addStatus(makeStatus(1, 0, 0)));
+  EXPECT_FALSE(recorder.addImage(makeImage(0)));
+  EXPECT_FALSE(recorder.addAction(makeAction(0, 0)));
+  EXPECT_EQ(recorder.dropStale(0.0), "") << "an episode still running is never stale";
+  EXPECT_FALSE(recorder.addStatus(makeStatus(1, 1, 1, true)));  // done; image 1 never comes
+  EXPECT_EQ(recorder.dropStale(3600.0), "") << "dropped before its timeout";
+  EXPECT_TRUE(recorder.recording());
+
+  const std::string dropped = recorder.dropStale(0.0);
+  EXPECT_NE(dropped.find("incomplete"), std::string::npos) << dropped;
+  EXPECT_FALSE(recorder.recording());
+  EXPECT_TRUE(files().empty()) << "left: " << files().front();
+  EXPECT_EQ(recorder.dropStale(0.0), "");  // nothing left to drop
+  // The missing image arriving late starts nothing.
+  EXPECT_FALSE(recorder.addImage(makeImage(1)));
+  EXPECT_TRUE(files().empty());
+  EXPECT_EQ(recorder.episodesWritten(), 0u);
+}
+
+}  // namespace
+}  // namespace ssosil_sim
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::Time::init();
+  return RUN_ALL_TESTS();
+}
