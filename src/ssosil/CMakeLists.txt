@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.10)
 project(ssosil)
 
-# launch/, test/ and bags/ here are symlinks to the workspace's top-level folders, so
+# The workspace's top-level launch/, test/ and bags/ are symlinks to the folders here, so
 # `roslaunch ssosil <file>.launch` and `rostest ssosil <file>.test` find them.
 find_package(catkin REQUIRED COMPONENTS roscpp rosbag ssosil_msgs)
 catkin_package()

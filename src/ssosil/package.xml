@@ -2,7 +2,7 @@
 <package format="3">
   <name>ssosil</name>
   <version>0.1.0</version>
-  <description>Bringup package of ssosil: exposes the workspace's top-level launch/, test/ and bags/ (through symlinks) so `roslaunch ssosil X.launch` and `rostest ssosil X.test` work.</description>
+  <description>Bringup package of ssosil: holds the launch files, system rostests and sample bags (the workspace's top-level launch/, test/ and bags/ are symlinks to them), so `roslaunch ssosil X.launch` and `rostest ssosil X.test` work.</description>
   <maintainer email="maintainers@ssosil.org">ssosil maintainers</maintainer>
   <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>

@@ -12,17 +12,19 @@ find_package(catkin REQUIRED COMPONENTS roscpp rosbag_storage sensor_msgs std_ms
 find_package(Torch REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(yaml-cpp REQUIRED)
+find_package(OpenMP REQUIRED)
+find_package(faiss REQUIRED)
 
 catkin_package(INCLUDE_DIRS include LIBRARIES ssosil_learning)
 
 # ROS-free core (rosbag_storage reads bags; it needs no ROS master).
 file(GLOB core_sources CONFIGURE_DEPENDS
-  src/data/*.cpp src/nn/*.cpp src/losses/*.cpp src/train/*.cpp src/*.cpp)
+  src/data/*.cpp src/nn/*.cpp src/losses/*.cpp src/train/*.cpp src/knn/*.cpp src/*.cpp)
 add_library(ssosil_learning ${core_sources})
 target_include_directories(ssosil_learning PUBLIC include PRIVATE src)
 target_include_directories(ssosil_learning SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(ssosil_learning PRIVATE ${TORCH_LIBRARIES} ${OpenCV_LIBS} yaml-cpp
-                      ${catkin_LIBRARIES})
+                      faiss OpenMP::OpenMP_CXX ${catkin_LIBRARIES})
 target_compile_options(ssosil_learning PRIVATE ${TORCH_CXX_FLAGS})
 add_dependencies(ssosil_learning ${catkin_EXPORTED_TARGETS})
 
@@ -47,7 +49,8 @@ if(CATKIN_ENABLE_TESTING)
   foreach(src ${unit_tests})
     get_filename_component(name ${src} NAME_WE)
     catkin_add_gtest(${PROJECT_NAME}_${name} ${src} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-    target_link_libraries(${PROJECT_NAME}_${name} ssosil_learning ${TORCH_LIBRARIES}
+    # These tests define no main(): gtest_main provides it.
+    target_link_libraries(${PROJECT_NAME}_${name} GTest::gtest_main ssosil_learning ${TORCH_LIBRARIES}
                           ${catkin_LIBRARIES} ${OpenCV_LIBS} yaml-cpp)
     target_include_directories(${PROJECT_NAME}_${name} PRIVATE src)
     target_include_directories(${PROJECT_NAME}_${name} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})

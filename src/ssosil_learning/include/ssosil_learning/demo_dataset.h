@@ -30,12 +30,22 @@ struct DatasetLoadOptions {
   // When false, frames are validated but not kept (summaries of large datasets): frame()
   // then throws and pixelBytes() is 0, while totalFrames() still counts them.
   bool keep_frames = true;
+  // Bags read in parallel (each thread its own rosbag::Bag); 0: the hardware's cores, at
+  // most 4. The result does not depend on it.
+  int num_threads = 0;
 };
 
 // All demos of one dataset directory in memory: frames as uint8 HWC rgb in one contiguous
 // buffer, actions as float (continuous: action_dim values; discrete: the index as a float).
 class DemoDataset {
  public:
+  DemoDataset();  // empty
+  ~DemoDataset();
+  DemoDataset(const DemoDataset& other);  // deep copy, frames included
+  DemoDataset& operator=(const DemoDataset& other);
+  DemoDataset(DemoDataset&& other) noexcept;
+  DemoDataset& operator=(DemoDataset&& other) noexcept;
+
   // Reads every *.bag in `dir` with rosbag's storage API, validating each bag: the image,
   // action and episode_info topics present, images == actions + 1, rgb8, one image size
   // and one env per dataset, no empty episode. Throws DataError naming the file.
@@ -68,9 +78,10 @@ class DemoDataset {
   const float* action(std::size_t episode, int t) const;
   std::size_t totalFrames() const { return total_frames_; }
   std::size_t totalActions() const { return actions_.size() / (action_dim_ > 0 ? action_dim_ : 1); }
-  std::size_t pixelBytes() const { return frames_.size(); }
-  // Bytes allocated for pixels (>= pixelBytes(); the loader reserves once, up front).
-  std::size_t pixelCapacityBytes() const { return frames_.capacity(); }
+  std::size_t pixelBytes() const { return frames_size_; }
+  // Bytes allocated for pixels (>= pixelBytes(); the loader allocates once, up front, from
+  // the bag indexes: more only when bags it counted turned out broken).
+  std::size_t pixelCapacityBytes() const { return frames_capacity_; }
   // Sum of the loaded bags' sizes on disk.
   std::uint64_t bytesOnDisk() const;
 
@@ -90,7 +101,11 @@ class DemoDataset {
   int action_dim_ = 0;
   bool discrete_ = false;
   std::vector<DemoEpisode> episodes_;
-  std::vector<std::uint8_t> frames_;
+  // Not a std::vector: the loader fills the buffer in place from several threads and must
+  // not pay for zero-filling gigabytes first.
+  std::unique_ptr<std::uint8_t[]> frames_;
+  std::size_t frames_size_ = 0;
+  std::size_t frames_capacity_ = 0;
   std::vector<float> actions_;
   std::size_t total_frames_ = 0;
   std::unordered_map<std::string, std::size_t> index_by_file_;  // findEpisode

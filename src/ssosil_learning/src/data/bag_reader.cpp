@@ -1,10 +1,8 @@
 #include "data/bag_reader.h"
 
-#include <sys/mman.h>
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <string>
 
 #include <boost/shared_ptr.hpp>
@@ -96,20 +94,6 @@ namespace {
 
 std::string sizeText(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
 
-// Asks for transparent huge pages on a large, not yet touched buffer. Filling gigabytes of
-// fresh 4 KiB pages is dominated by page faults (one per 4 KiB, expensive in VMs); 2 MiB
-// pages cut them 512-fold. Only a hint: without THP nothing changes.
-template <typename T>
-void adviseHugePages(std::vector<T>& v) {
-  constexpr std::uintptr_t HUGE = 2u << 20;
-  const std::size_t bytes = v.capacity() * sizeof(T);
-  if (bytes < 8 * HUGE) return;
-  const auto begin = reinterpret_cast<std::uintptr_t>(v.data());
-  const std::uintptr_t first = (begin + HUGE - 1) & ~(HUGE - 1);
-  const std::uintptr_t last = (begin + bytes) & ~(HUGE - 1);
-  if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
-}
-
 EpisodeInfoFields toFields(const ssosil_msgs::EpisodeInfo& m) {
   EpisodeInfoFields f;
   f.env = m.env;
@@ -175,9 +159,7 @@ namespace {
 
 // One episode from an open bag (see BagReader::readEpisode).
 EpisodeContents readOpenEpisode(rosbag::Bag& bag, const EpisodeExpectation& expect,
-                                bool keep_frames, std::size_t reserve_frames,
-                                std::size_t reserve_actions, std::vector<std::uint8_t>& frames,
-                                std::vector<float>& actions) {
+                                const FrameDest& dest) {
   // One view over the three topics, in bag order: the recorder writes the episode info last
   // and a bag's chunks are then decompressed once each, in file order.
   rosbag::View view(bag, rosbag::TopicQuery(std::vector<std::string>{
@@ -192,13 +174,14 @@ EpisodeContents readOpenEpisode(rosbag::Bag& bag, const EpisodeExpectation& expe
     if (topic == IMAGE_TOPIC) {
       auto img = m.instantiate<ImageView>();
       if (!img) throw DataError("/image is " + m.getDataType() + ", expected sensor_msgs/Image");
-      const std::string at = "image " + std::to_string(out.num_images);
+      // Message text built only on failure.
+      auto at = [&] { return "image " + std::to_string(out.num_images); };
       if (img->encoding != "rgb8")
-        throw DataError(at + " has encoding '" + img->encoding + "', expected rgb8");
+        throw DataError(at() + " has encoding '" + img->encoding + "', expected rgb8");
       const int w = static_cast<int>(img->width);
       const int h = static_cast<int>(img->height);
       if (out.num_images == 0) {
-        if (w <= 0 || h <= 0) throw DataError(at + " is empty (" + sizeText(w, h) + ")");
+        if (w <= 0 || h <= 0) throw DataError(at() + " is empty (" + sizeText(w, h) + ")");
         if (expect.known && (w != expect.width || h != expect.height))
           throw DataError("image size " + sizeText(w, h) + " differs from the dataset's " +
                           sizeText(expect.width, expect.height) + " (" + expect.first_file +
@@ -206,39 +189,36 @@ EpisodeContents readOpenEpisode(rosbag::Bag& bag, const EpisodeExpectation& expe
         out.width = w;
         out.height = h;
         frame_bytes = static_cast<std::size_t>(w) * h * 3;
-        if (keep_frames && frames.capacity() < frames.size() + reserve_frames * frame_bytes) {
-          frames.reserve(frames.size() + reserve_frames * frame_bytes);
-          adviseHugePages(frames);
-        }
       } else if (w != out.width || h != out.height) {
-        throw DataError(at + " is " + sizeText(w, h) + ", image 0 is " +
+        throw DataError(at() + " is " + sizeText(w, h) + ", image 0 is " +
                         sizeText(out.width, out.height));
       }
       if (img->step != img->width * 3 || img->data_size != frame_bytes)
-        throw DataError(at + " has step " + std::to_string(img->step) + " and " +
+        throw DataError(at() + " has step " + std::to_string(img->step) + " and " +
                         std::to_string(img->data_size) + " data bytes, expected " +
                         std::to_string(img->width * 3) + " and " + std::to_string(frame_bytes));
       // Copied at once: img->data is only valid until the next read from the bag.
-      if (keep_frames) frames.insert(frames.end(), img->data, img->data + frame_bytes);
+      if (std::uint8_t* to = dest(static_cast<std::size_t>(out.num_images), frame_bytes))
+        std::memcpy(to, img->data, frame_bytes);
       ++out.num_images;
     } else if (topic == ACTION_TOPIC) {
       auto act = m.instantiate<ssosil_msgs::Action>();
       if (!act)
         throw DataError("/action is " + m.getDataType() + ", expected ssosil_msgs/Action");
-      const std::string at = "action " + std::to_string(out.num_actions);
+      auto at = [&] { return "action " + std::to_string(out.num_actions); };
       bool discrete = false;
       int dim = 0;
       if (act->type == ssosil_msgs::Action::TYPE_CONTINUOUS) {
         dim = static_cast<int>(act->continuous.size());
-        if (dim == 0) throw DataError(at + " is continuous with no values");
+        if (dim == 0) throw DataError(at() + " is continuous with no values");
       } else if (act->type == ssosil_msgs::Action::TYPE_DISCRETE) {
         discrete = true;
         dim = 1;
         if (act->discrete < 0 || act->discrete > 4)
-          throw DataError(at + " is discrete " + std::to_string(act->discrete) +
+          throw DataError(at() + " is discrete " + std::to_string(act->discrete) +
                           ", expected 0..4");
       } else {
-        throw DataError(at + " has unknown type " + std::to_string(act->type));
+        throw DataError(at() + " has unknown type " + std::to_string(act->type));
       }
       if (!have_action_type) {
         // Compared with the dataset after the loop, once env mismatches (the likelier
@@ -246,20 +226,18 @@ EpisodeContents readOpenEpisode(rosbag::Bag& bag, const EpisodeExpectation& expe
         have_action_type = true;
         out.discrete = discrete;
         out.action_dim = dim;
-        const std::size_t want = actions.size() + reserve_actions * dim;
-        if (actions.capacity() < want) actions.reserve(want);
       } else if (discrete != out.discrete || dim != out.action_dim) {
-        throw DataError(at + " changes the action type or dimension within the episode");
+        throw DataError(at() + " changes the action type or dimension within the episode");
       }
       if (discrete) {
-        actions.push_back(static_cast<float>(act->discrete));
+        out.actions.push_back(static_cast<float>(act->discrete));
       } else {
         for (int k = 0; k < dim; ++k) {
           const float v = act->continuous[k];
           if (!std::isfinite(v))
-            throw DataError(at + " has a " + (std::isnan(v) ? "NaN" : "non-finite") +
+            throw DataError(at() + " has a " + (std::isnan(v) ? "NaN" : "non-finite") +
                             " value");
-          actions.push_back(v);
+          out.actions.push_back(v);
         }
       }
       ++out.num_actions;
@@ -308,14 +286,8 @@ EpisodeContents readOpenEpisode(rosbag::Bag& bag, const EpisodeExpectation& expe
 }  // namespace
 
 EpisodeContents BagReader::readEpisode(const std::string& path, const EpisodeExpectation& expect,
-                                       bool keep_frames, std::size_t reserve_frames,
-                                       std::size_t reserve_actions,
-                                       std::vector<std::uint8_t>& frames,
-                                       std::vector<float>& actions) {
-  return withBag(path, [&] {
-    return readOpenEpisode(*bag_, expect, keep_frames, reserve_frames, reserve_actions, frames,
-                           actions);
-  });
+                                       const FrameDest& dest) {
+  return withBag(path, [&] { return readOpenEpisode(*bag_, expect, dest); });
 }
 
 }  // namespace detail

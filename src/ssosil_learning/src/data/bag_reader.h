@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -64,7 +65,13 @@ struct EpisodeContents {
   int num_actions = 0;
   int action_dim = 0;
   bool discrete = false;
+  std::vector<float> actions;  // num_actions * action_dim
 };
+
+// Where frame t of an episode goes (frame_bytes = width * height * 3, checked against the
+// expectation before the call); nullptr: validate the frame but keep nothing. May throw
+// DataError (e.g. more frames than the slot holds).
+using FrameDest = std::function<std::uint8_t*(std::size_t t, std::size_t frame_bytes)>;
 
 // Reads demo bags one after another through a single rosbag::Bag. Constructing and
 // destroying a rosbag::Bag loads and unloads its encryptor plugin (pluginlib: a package
@@ -86,16 +93,10 @@ class BagReader {
   // Only the episode info.
   EpisodeInfoFields readEpisodeInfo(const std::string& path);
 
-  // Reads one episode, appending its frames (rgb8 HWC) to `frames` and its actions to
-  // `actions`. `reserve_frames` / `reserve_actions` are the counts the caller still
-  // expects over the dataset: when the first frame (action) shows the per-item size, the
-  // buffers are reserved for them so they never reallocate. On a throw the buffers may
-  // hold a partial episode, which the caller rolls back. With `keep_frames` false the
-  // frames are validated but not stored.
+  // Reads and validates one episode, copying each frame (rgb8 HWC) straight from rosbag's
+  // chunk buffer to `dest`. On a throw `dest` may have received part of the episode.
   EpisodeContents readEpisode(const std::string& path, const EpisodeExpectation& expect,
-                              bool keep_frames, std::size_t reserve_frames,
-                              std::size_t reserve_actions, std::vector<std::uint8_t>& frames,
-                              std::vector<float>& actions);
+                              const FrameDest& dest);
 
  private:
   // Opens `path` on bag_ and runs `body`; closes afterwards. After a failure bag_ is

@@ -1,11 +1,19 @@
 #include "ssosil_learning/demo_dataset.h"
 
+#include <sys/mman.h>
+#include <unistd.h>
+
 #include <algorithm>
-#include <cstdio>
+#include <atomic>
+#include <cstdint>
+#include <cstring>
 #include <exception>
 #include <filesystem>
+#include <functional>
+#include <mutex>
 #include <stdexcept>
 #include <system_error>
+#include <thread>
 #include <utility>
 
 #include "data/bag_reader.h"
@@ -36,7 +44,7 @@ std::vector<std::string> listBags(const std::string& dir) {
   return files;
 }
 
-// The count checks that need only the bag index; readEpisodeBag repeats them on the data.
+// The count checks that need only the bag index; BagReader::readEpisode repeats them on the data.
 std::string countProblem(const detail::BagCounts& c) {
   using namespace detail;
   if (c.images == 0) return std::string("missing topic ") + IMAGE_TOPIC;
@@ -50,14 +58,110 @@ std::string countProblem(const detail::BagCounts& c) {
   return "";
 }
 
+// Transparent huge pages for a large buffer not yet touched. Filling gigabytes of fresh
+// 4 KiB pages is dominated by page faults (one per 4 KiB; very expensive in VMs); 2 MiB
+// pages cut them 512-fold. Only a hint: without THP nothing changes.
+void adviseHugePages(void* data, std::size_t bytes) {
+  constexpr std::uintptr_t HUGE_PAGE = std::uintptr_t(2) << 20;
+  if (bytes < 8 * HUGE_PAGE) return;
+  const auto begin = reinterpret_cast<std::uintptr_t>(data);
+  const std::uintptr_t first = (begin + HUGE_PAGE - 1) & ~(HUGE_PAGE - 1);
+  const std::uintptr_t last = (begin + bytes) & ~(HUGE_PAGE - 1);
+  if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+}
+
+// Gives the pages of [data, data + bytes) back to the system (the range stays mapped).
+void releasePages(std::uint8_t* data, std::size_t bytes) {
+  const std::uintptr_t page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
+  const auto begin = reinterpret_cast<std::uintptr_t>(data);
+  const std::uintptr_t first = (begin + page - 1) & ~(page - 1);
+  const std::uintptr_t last = (begin + bytes) & ~(page - 1);
+  if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_DONTNEED);
+}
+
+int resolveThreads(int requested, std::size_t work) {
+  int n = requested;
+  if (n <= 0) n = std::min(4, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  return static_cast<int>(std::max<std::size_t>(1, std::min<std::size_t>(n, work)));
+}
+
+// Runs fn(worker, i) for every i in [0, n) on `workers` threads, indices handed out in
+// increasing order. fn returns false for a failed item; with stop_on_failure, items above
+// the lowest failed one are not started, yet every item below it still runs, so the lowest
+// failure is the same whatever the thread count.
+void parallelFor(std::size_t n, int workers, bool stop_on_failure,
+                 const std::function<bool(int, std::size_t)>& fn) {
+  std::atomic<std::size_t> next{0};
+  std::atomic<std::size_t> limit{n};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  auto work = [&](int w) {
+    try {
+      for (std::size_t i = next++; i < limit.load(); i = next++) {
+        if (fn(w, i) || !stop_on_failure) continue;
+        std::size_t cur = limit.load();
+        while (i < cur && !limit.compare_exchange_weak(cur, i)) {
+        }
+      }
+    } catch (...) {  // fn reports bag problems itself; this is bad_alloc and the like
+      std::lock_guard<std::mutex> lock(error_mutex);
+      if (!error) error = std::current_exception();
+      limit = 0;
+    }
+  };
+  if (workers <= 1) {
+    work(0);
+  } else {
+    std::vector<std::thread> threads;
+    for (int w = 1; w < workers; ++w) threads.emplace_back(work, w);
+    work(0);
+    for (std::thread& t : threads) t.join();
+  }
+  if (error) std::rethrow_exception(error);
+}
+
 struct Candidate {
   std::string file;
   std::string path;
   std::uint64_t bytes = 0;
   detail::BagCounts counts;
+  std::string problem;             // empty while the bag is valid
+  std::size_t slot_frame = 0;      // where its frames go in the buffer (frame index)
+  detail::EpisodeContents contents;
 };
 
 }  // namespace
+
+DemoDataset::DemoDataset() = default;
+DemoDataset::~DemoDataset() = default;
+DemoDataset::DemoDataset(DemoDataset&& other) noexcept = default;
+DemoDataset& DemoDataset::operator=(DemoDataset&& other) noexcept = default;
+
+DemoDataset::DemoDataset(const DemoDataset& other)
+    : dir_(other.dir_),
+      env_(other.env_),
+      width_(other.width_),
+      height_(other.height_),
+      action_dim_(other.action_dim_),
+      discrete_(other.discrete_),
+      episodes_(other.episodes_),
+      frames_size_(other.frames_size_),
+      frames_capacity_(other.frames_size_),
+      actions_(other.actions_),
+      total_frames_(other.total_frames_),
+      index_by_file_(other.index_by_file_),
+      fingerprint_(other.fingerprint_),
+      skipped_(other.skipped_) {
+  if (frames_size_ > 0) {
+    frames_.reset(new std::uint8_t[frames_size_]);
+    std::memcpy(frames_.get(), other.frames_.get(), frames_size_);
+  }
+}
+
+DemoDataset& DemoDataset::operator=(const DemoDataset& other) {
+  if (this != &other) *this = DemoDataset(other);
+  return *this;
+}
 
 DemoDataset DemoDataset::load(const std::string& dir, const DatasetLoadOptions& options) {
   DemoDataset ds;
@@ -75,110 +179,164 @@ DemoDataset DemoDataset::load(const std::string& dir, const DatasetLoadOptions& 
     files.erase(std::unique(files.begin(), files.end()), files.end());
   }
 
-  auto fail = [&](const std::string& file, const std::string& problem) {
-    if (!options.skip_invalid) throw DataError((fs::path(dir) / file).string() + ": " + problem);
-    ds.skipped_.push_back(file + ": " + problem);
+  std::vector<Candidate> cands(files.size());
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    cands[i].file = files[i];
+    cands[i].path = (fs::path(dir) / files[i]).string();
+  }
+  const bool stop = !options.skip_invalid;
+  // First problem in file order, which (see parallelFor) does not depend on thread timing.
+  auto throwFirstProblem = [&] {
+    if (!stop) return;
+    for (const Candidate& c : cands)
+      if (!c.problem.empty()) throw DataError(c.path + ": " + c.problem);
   };
 
+  const int workers = resolveThreads(options.num_threads, cands.size());
+  std::vector<std::unique_ptr<detail::BagReader>> readers;
+  for (int w = 0; w < workers; ++w) readers.push_back(std::make_unique<detail::BagReader>());
+
   // Pass 1, index only: drop what the counts already show is broken and learn how many
-  // frames and actions to reserve, so the pixel buffer is allocated once.
-  detail::BagReader reader;
-  std::vector<Candidate> candidates;
-  candidates.reserve(files.size());
-  for (const std::string& file : files) {
-    Candidate c;
-    c.file = file;
-    c.path = (fs::path(dir) / file).string();
-    if (!endsWith(file, ".bag")) {
-      fail(file, "not a .bag file");
-      continue;
+  // frames each bag holds, so the pixel buffer is allocated once and each bag's frames get
+  // a fixed slot in it.
+  parallelFor(cands.size(), workers, stop, [&](int w, std::size_t i) {
+    Candidate& c = cands[i];
+    if (!endsWith(c.file, ".bag")) {
+      c.problem = "not a .bag file";
+      return false;
     }
     std::error_code ec;
     c.bytes = fs::file_size(c.path, ec);
     if (ec) {
-      fail(file, "cannot stat: " + ec.message());
-      continue;
+      c.problem = "cannot read bag: " + ec.message();
+      return false;
     }
-    std::string problem;
     try {
-      c.counts = reader.countMessages(c.path);
-      problem = countProblem(c.counts);
+      c.counts = readers[w]->countMessages(c.path);
+      c.problem = countProblem(c.counts);
     } catch (const std::exception& e) {
-      problem = std::string("cannot read bag: ") + e.what();
+      c.problem = std::string("cannot read bag: ") + e.what();
     }
-    if (!problem.empty()) {
-      fail(file, problem);
-      continue;
-    }
-    candidates.push_back(std::move(c));
-  }
+    return c.problem.empty();
+  });
+  throwFirstProblem();
 
-  std::size_t frames_left = 0;
-  std::size_t actions_left = 0;
-  for (const Candidate& c : candidates) {
-    frames_left += c.counts.images;
-    actions_left += c.counts.actions;
-  }
-
-  // Pass 2: read and validate each bag; the first valid one fixes env, image size and
-  // action type for the rest.
-  detail::EpisodeExpectation expect;
-  for (const Candidate& c : candidates) {
-    const std::size_t frames_before = ds.frames_.size();
-    const std::size_t actions_before = ds.actions_.size();
-    std::string problem;
-    detail::EpisodeContents got;
+  auto readInto = [&](detail::BagReader& reader, Candidate& c, const detail::FrameDest& dest,
+                      const detail::EpisodeExpectation& expect) {
     try {
-      got = reader.readEpisode(c.path, expect, options.keep_frames, frames_left, actions_left,
-                               ds.frames_, ds.actions_);
+      c.contents = reader.readEpisode(c.path, expect, dest);
     } catch (const DataError& e) {
-      problem = e.what();
+      c.problem = e.what();
     } catch (const std::exception& e) {
-      problem = std::string("cannot read bag: ") + e.what();
+      c.problem = std::string("cannot read bag: ") + e.what();
     }
-    frames_left -= c.counts.images;
-    actions_left -= c.counts.actions;
-    if (!problem.empty()) {
-      ds.frames_.resize(frames_before);  // roll back the partial episode
-      ds.actions_.resize(actions_before);
-      fail(c.file, problem);
+    return c.problem.empty();
+  };
+
+  // Pass 2a: the first valid bag fixes env, image size and action type for the rest. Its
+  // frames go through a small scratch buffer, as the frame size is not known before it.
+  detail::EpisodeExpectation expect;
+  std::size_t first = 0;
+  std::vector<std::uint8_t> scratch;
+  for (; first < cands.size() && !expect.known; ++first) {
+    Candidate& c = cands[first];
+    if (!c.problem.empty()) continue;
+    scratch.clear();
+    const detail::FrameDest to_scratch = [&](std::size_t t, std::size_t fb) -> std::uint8_t* {
+      if (!options.keep_frames) return nullptr;
+      scratch.resize((t + 1) * fb);
+      return scratch.data() + t * fb;
+    };
+    if (!readInto(*readers[0], c, to_scratch, expect)) {
+      throwFirstProblem();
       continue;
     }
-    if (!expect.known) {
-      expect.known = true;
-      expect.env = got.info.env;
-      expect.first_file = c.file;
-      expect.width = got.width;
-      expect.height = got.height;
-      expect.action_dim = got.action_dim;
-      expect.discrete = got.discrete;
+    expect.known = true;
+    expect.env = c.contents.info.env;
+    expect.first_file = c.file;
+    expect.width = c.contents.width;
+    expect.height = c.contents.height;
+    expect.action_dim = c.contents.action_dim;
+    expect.discrete = c.contents.discrete;
+  }
+  if (!expect.known) {
+    std::size_t skipped = 0;
+    for (const Candidate& c : cands) skipped += c.problem.empty() ? 0 : 1;
+    throw DataError(dir + ": no valid demo bags (" + std::to_string(skipped) + " skipped)");
+  }
+  const std::size_t first_valid = first - 1;
+  const std::size_t fb = static_cast<std::size_t>(expect.width) * expect.height * 3;
+
+  // One allocation for every frame the indexes promise, never zero-filled: the readers
+  // write every byte of the slots of valid bags.
+  std::size_t slot_frames = 0;
+  for (std::size_t i = first_valid; i < cands.size(); ++i) {
+    if (!cands[i].problem.empty()) continue;
+    cands[i].slot_frame = slot_frames;
+    slot_frames += cands[i].counts.images;
+  }
+  if (options.keep_frames) {
+    ds.frames_capacity_ = slot_frames * fb;
+    ds.frames_.reset(new std::uint8_t[ds.frames_capacity_]);
+    adviseHugePages(ds.frames_.get(), ds.frames_capacity_);
+    std::memcpy(ds.frames_.get(), scratch.data(), scratch.size());
+  }
+  scratch = std::vector<std::uint8_t>();
+
+  // Pass 2b: the remaining bags in parallel, each straight into its slot.
+  const std::size_t rest_begin = first_valid + 1;
+  parallelFor(cands.size() - rest_begin, workers, stop, [&](int w, std::size_t k) {
+    Candidate& c = cands[rest_begin + k];
+    if (!c.problem.empty()) return false;
+    std::uint8_t* slot =
+        options.keep_frames ? ds.frames_.get() + c.slot_frame * fb : nullptr;
+    const std::size_t slot_len = c.counts.images;
+    const detail::FrameDest to_slot = [&](std::size_t t, std::size_t bytes) -> std::uint8_t* {
+      if (bytes != fb || t >= slot_len)  // the reader checks sizes; this guards the slot
+        throw DataError("image " + std::to_string(t) + " does not fit the indexed slot");
+      return slot ? slot + t * fb : nullptr;
+    };
+    return readInto(*readers[w], c, to_slot, expect);
+  });
+  throwFirstProblem();
+
+  // Assemble in file order; bags refused in pass 2 leave holes, closed by moving later
+  // frames down (only then is anything copied).
+  std::size_t num_actions = 0;
+  for (std::size_t i = first_valid; i < cands.size(); ++i)
+    if (cands[i].problem.empty()) num_actions += cands[i].contents.actions.size();
+  ds.actions_.reserve(num_actions);
+  for (Candidate& c : cands) {
+    if (!c.problem.empty()) {
+      ds.skipped_.push_back(c.file + ": " + c.problem);
+      continue;
     }
+    const std::size_t n = static_cast<std::size_t>(c.contents.num_images);
+    if (options.keep_frames && c.slot_frame != ds.total_frames_)
+      std::memmove(ds.frames_.get() + ds.total_frames_ * fb, ds.frames_.get() + c.slot_frame * fb,
+                   n * fb);
     DemoEpisode ep;
     ep.file = c.file;
-    ep.seed = got.info.seed;
-    ep.num_frames = got.num_images;
+    ep.seed = c.contents.info.seed;
+    ep.num_frames = c.contents.num_images;
     ep.first_frame = ds.total_frames_;
-    ep.first_action = actions_before / got.action_dim;
+    ep.first_action = ds.actions_.size() / expect.action_dim;
     ep.file_bytes = c.bytes;
-    ds.total_frames_ += got.num_images;
+    ds.actions_.insert(ds.actions_.end(), c.contents.actions.begin(), c.contents.actions.end());
+    ds.total_frames_ += n;
     ds.episodes_.push_back(std::move(ep));
+    c.contents = detail::EpisodeContents();
   }
-
-  if (ds.episodes_.empty())
-    throw DataError(dir + ": no valid demo bags (" + std::to_string(ds.skipped_.size()) +
-                    " skipped)");
+  if (options.keep_frames) {
+    ds.frames_size_ = ds.total_frames_ * fb;
+    if (ds.frames_size_ < ds.frames_capacity_)
+      releasePages(ds.frames_.get() + ds.frames_size_, ds.frames_capacity_ - ds.frames_size_);
+  }
   ds.env_ = expect.env;
   ds.width_ = expect.width;
   ds.height_ = expect.height;
   ds.action_dim_ = expect.action_dim;
   ds.discrete_ = expect.discrete;
-
-  // Only skipped bags leave reserved room unused; give it back when it is a lot (the copy
-  // is rare and bounded by what is kept).
-  if (ds.frames_.capacity() > ds.frames_.size() + ds.frames_.size() / 4) ds.frames_.shrink_to_fit();
-  if (ds.actions_.capacity() > ds.actions_.size() + ds.actions_.size() / 4)
-    ds.actions_.shrink_to_fit();
-
   ds.buildIndex();
   ds.computeFingerprint();
   return ds;
@@ -213,7 +371,9 @@ DemoDataset DemoDataset::fromMemory(std::string env, int width, int height, int 
     throw DataError("fromMemory: " + std::to_string(actions.size()) + " action values, episodes need " +
                     std::to_string(num_actions * action_dim));
   ds.episodes_ = std::move(episodes);
-  ds.frames_ = std::move(frames);
+  ds.frames_size_ = ds.frames_capacity_ = frames.size();
+  ds.frames_.reset(new std::uint8_t[frames.size()]);
+  std::memcpy(ds.frames_.get(), frames.data(), frames.size());
   ds.actions_ = std::move(actions);
   ds.buildIndex();
   ds.computeFingerprint();
@@ -229,8 +389,8 @@ const std::uint8_t* DemoDataset::frame(std::size_t episode, int t) const {
   if (episode >= episodes_.size() || t < 0 || t >= episodes_[episode].num_frames)
     throw std::out_of_range("DemoDataset::frame(" + std::to_string(episode) + ", " +
                             std::to_string(t) + ") out of range");
-  if (frames_.empty()) throw DataError(dir_ + ": frames were not kept (keep_frames = false)");
-  return frames_.data() + (episodes_[episode].first_frame + t) * frameBytes();
+  if (!frames_) throw DataError(dir_ + ": frames were not kept (keep_frames = false)");
+  return frames_.get() + (episodes_[episode].first_frame + t) * frameBytes();
 }
 
 const float* DemoDataset::action(std::size_t episode, int t) const {

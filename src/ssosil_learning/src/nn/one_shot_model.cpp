@@ -1,5 +1,7 @@
 #include "nn/one_shot_model.h"
 
+#include <cmath>
+
 namespace ssosil_learning {
 
 OneShotModelImpl::OneShotModelImpl(const ModelConfig& config, const ModelIo& io)
@@ -44,8 +46,12 @@ torch::Tensor OneShotModelImpl::embed(const DemoInput& demos) {
 }
 
 torch::Tensor OneShotModelImpl::act(const torch::Tensor& states, const torch::Tensor& z) {
-  const auto features = frames_->forward(states, config_.conv_film ? z : torch::Tensor());
-  return policy_->forward(features, z);
+  // z is unit length (components ~ 1/sqrt(E)); the FiLM layers see it rescaled to unit
+  // variance components, so Adam's per-weight steps move gamma/beta sqrt(E) times faster
+  // and the conditioning bites sooner.
+  const auto zc = z * std::sqrt(static_cast<double>(config_.embedding_dim));
+  const auto features = frames_->forward(states, config_.conv_film ? zc : torch::Tensor());
+  return policy_->forward(features, zc);
 }
 
 torch::Tensor OneShotModelImpl::project(const torch::Tensor& z) { return projection_->forward(z); }

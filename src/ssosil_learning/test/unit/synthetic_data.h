@@ -1,8 +1,9 @@
 #pragma once
 
 // Tiny synthetic demo datasets for the learning tests (no bags): every demo of task k ends
-// in a frame showing a task-specific colour patch, and its actions depend only on k, so a
-// policy can only imitate well by reading the conditioning demo.
+// in a frame showing a task-specific colour patch (beside a distractor patch), and its
+// actions depend only on k, so a policy can only imitate well by reading the conditioning
+// demo's final frame.
 
 #include <cmath>
 #include <cstdint>
@@ -77,12 +78,22 @@ inline Synthetic makeSynthetic(const SyntheticSpec& spec) {
         // A wandering white "agent" plus a grey distractor: the same for every task.
         setPixel(frames, base, spec.size, row(rng), col(rng), 255, 255, 255);
         setPixel(frames, base, spec.size, row(rng), col(rng), 128, 128, 128);
-        if (t == spec.frames - 1) {  // final frame: the task's colour patch
+        if (t == spec.frames - 1) {
+          // Final frame: the task's colour patch and a distractor patch of another colour,
+          // at two of four random places (so a random CNN does not already sort tasks).
+          const int p = spec.size / 4;
+          const int places[4][2] = {{1, 1}, {1, 2 * p + 1}, {2 * p - 1, 1}, {2 * p - 1, 2 * p + 1}};
+          const int target_place = std::uniform_int_distribution<int>(0, 3)(rng);
+          const int other_place = (target_place + std::uniform_int_distribution<int>(1, 3)(rng)) % 4;
           const auto* c = COLOURS[task % 8];
-          const int r0 = spec.size / 4;
-          for (int r = r0; r < r0 + spec.size / 4; ++r)
-            for (int cc = r0; cc < r0 + spec.size / 4; ++cc)
-              setPixel(frames, base, spec.size, r, cc, c[0], c[1], c[2]);
+          const auto* o = COLOURS[(task + std::uniform_int_distribution<int>(1, 7)(rng)) % 8];
+          for (int r = 0; r < p; ++r)
+            for (int cc = 0; cc < p; ++cc) {
+              setPixel(frames, base, spec.size, places[target_place][0] + r,
+                       places[target_place][1] + cc, c[0], c[1], c[2]);
+              setPixel(frames, base, spec.size, places[other_place][0] + r,
+                       places[other_place][1] + cc, o[0], o[1], o[2]);
+            }
         }
         if (spec.status_bar && t >= spec.frames / 2) {
           const auto* c = COLOURS[(task + 3) % 8];

@@ -289,6 +289,66 @@ TEST(DemoDataset, FirstValidBagSetsTheStandard) {
   EXPECT_LE(static_cast<double>(ds.pixelCapacityBytes()), 1.3 * ds.pixelBytes());
 }
 
+TEST(DemoDataset, ThreadCountDoesNotChangeTheResult) {
+  // Broken bags between good ones: found by the index (no /action) and by the data (NaN);
+  // the later good bags' frames are moved down over the holes.
+  TempDir dir;
+  std::vector<FixtureEpisode> good;
+  for (int k = 0; k < 9; ++k) {
+    const std::string name = "e" + std::to_string(k) + ".bag";
+    FixtureEpisode e = episode(20 + k, k % 3, 3 + k);
+    if (k == 2) e.write_actions = false;
+    if (k == 4 || k == 5) e.nan_action_at = 1;
+    writeDemoBag(dir.file(name), e);
+    if (k != 2 && k != 4 && k != 5) good.push_back(e);
+  }
+  DatasetLoadOptions o;
+  o.num_threads = 1;
+  EXPECT_NE(loadError(dir.path(), o).find("e2.bag"), std::string::npos);
+  o.num_threads = 3;
+  EXPECT_NE(loadError(dir.path(), o).find("e2.bag"), std::string::npos);
+
+  o.skip_invalid = true;
+  std::vector<DemoDataset> loaded;
+  for (int threads : {1, 2, 3, 8}) {
+    o.num_threads = threads;
+    loaded.push_back(DemoDataset::load(dir.path(), o));
+  }
+  for (const DemoDataset& ds : loaded) {
+    ASSERT_EQ(ds.numEpisodes(), good.size());
+    EXPECT_EQ(ds.skipped(), loaded[0].skipped());
+    EXPECT_EQ(ds.fingerprint(), loaded[0].fingerprint());
+    for (std::size_t i = 0; i < good.size(); ++i) {
+      const auto frames = test::fixtureFrames(good[i]);
+      EXPECT_EQ(0, std::memcmp(ds.frame(i, 0), frames.data(), frames.size())) << i;
+      const auto actions = test::fixtureActions(good[i]);
+      EXPECT_EQ(0, std::memcmp(ds.action(i, 0), actions.data(), actions.size() * sizeof(float)));
+    }
+  }
+  ASSERT_EQ(loaded[0].skipped().size(), 3u);
+  EXPECT_EQ(loaded[0].skipped()[0].rfind("e2.bag: missing topic /action", 0), 0u);
+  EXPECT_EQ(loaded[0].skipped()[1].rfind("e4.bag: action 1 has a NaN", 0), 0u);
+  EXPECT_EQ(loaded[0].skipped()[2].rfind("e5.bag: ", 0), 0u);
+}
+
+TEST(DemoDataset, CopiesAreDeep) {
+  TempDir dir;
+  writeGoodDataset(dir);
+  const DemoDataset ds = DemoDataset::load(dir.path());
+  DemoDataset copy = ds;
+  EXPECT_NE(copy.frame(0, 0), ds.frame(0, 0));
+  EXPECT_EQ(0, std::memcmp(copy.frame(0, 0), ds.frame(0, 0), ds.pixelBytes()));
+  EXPECT_EQ(copy.fingerprint(), ds.fingerprint());
+  EXPECT_EQ(copy.findEpisode("c.bag"), 2);
+  DemoDataset moved = std::move(copy);
+  EXPECT_EQ(moved.numEpisodes(), 3u);
+  DemoDataset empty;
+  EXPECT_EQ(empty.numEpisodes(), 0u);
+  EXPECT_EQ(empty.totalFrames(), 0u);
+  empty = ds;
+  EXPECT_EQ(empty.pixelBytes(), ds.pixelBytes());
+}
+
 TEST(DemoDataset, AllInvalidIsAnError) {
   TempDir dir;
   test::writeRandomBytes(dir.file("x.bag"), 100);

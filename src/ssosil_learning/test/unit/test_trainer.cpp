@@ -37,8 +37,9 @@ TEST(Retrieval, ScoresByHand) {
   EXPECT_DOUBLE_EQ(retrievalScore(e, 1, t, 1), 1.0);
   // TR@2: 0:{1,2} 1/2; 1:{0,2} 1/2; 2:{3,1} 1/2; 3:{2,1} 1/2; 4:{3,2} 1.
   EXPECT_DOUBLE_EQ(retrievalScore(e, 1, t, 2), (0.5 * 4 + 1.0) / 5);
-  // Unknown tasks (-1) are neither queries nor neighbours.
-  EXPECT_DOUBLE_EQ(retrievalScore(e, 1, {0, 0, -1, 1, 1}, 1), 1.0);
+  // Unknown tasks (-1) are neither queries nor neighbours: without 1.0, 1.2's nearest is
+  // 0.1 (task 0), so TR@1 = 3/4.
+  EXPECT_DOUBLE_EQ(retrievalScore(e, 1, {0, 0, -1, 1, 1}, 1), 0.75);
 }
 
 TEST(Trainer, OverfitsTinySyntheticDataset) {
@@ -126,6 +127,8 @@ TEST(Trainer, DiscreteCompositionalWithSelfSupervisionAndFiles) {
     EXPECT_EQ(trainer.currentStep(), 60);
   }
   ASSERT_EQ(imitation.size(), 60u);
+  for (double v : imitation) std::cout << v << " ";
+  std::cout << "\n";
   EXPECT_LT(mean(imitation, 50, 60), 0.5 * mean(imitation, 0, 10));
 
   // metrics.csv: a header and rows every metrics_every (10) steps, none duplicated.

@@ -29,8 +29,10 @@ EpisodeRecorder::EpisodeRecorder(const std::string& out_dir, const std::string& 
     : out_dir_(out_dir), writer_(out_dir, compression) {}
 
 bool EpisodeRecorder::belongs(const ros::Time& stamp) const {
-  // Once done, later stamps belong to the next episode even if this one is still open.
-  return writer_.isOpen() && stamp >= start_stamp_ && (!done_ || stamp <= end_stamp_);
+  // Only up to the newest status of this episode: the sim publishes an observation's image
+  // before its status, so a later stamp may still be the first image of a next episode (a
+  // reset mid-episode). Once done, later stamps belong to the next episode.
+  return writer_.isOpen() && stamp >= start_stamp_ && stamp <= status_stamp_;
 }
 
 std::optional<EpisodeRecorder::Result> EpisodeRecorder::addImage(const sensor_msgs::Image& msg) {
@@ -64,9 +66,12 @@ std::optional<EpisodeRecorder::Result> EpisodeRecorder::addAction(
 std::optional<EpisodeRecorder::Result> EpisodeRecorder::addStatus(
     const ssosil_msgs::EpisodeStatus& msg) {
   if (msg.step == 0 && msg.episode != episode_) open(msg);
-  if (!belongs(msg.header.stamp) || msg.episode != episode_) return std::nullopt;
+  if (!writer_.isOpen() || msg.episode != episode_ || msg.header.stamp < start_stamp_ ||
+      (done_ && msg.header.stamp > end_stamp_))
+    return std::nullopt;
   writer_.write(BAG_STATUS_TOPIC, bagStamp(msg.header.stamp), msg);
   last_stamp_ = std::max(last_stamp_, msg.header.stamp);
+  status_stamp_ = std::max(status_stamp_, msg.header.stamp);
   if (msg.done && !done_) {
     done_ = true;
     end_stamp_ = msg.header.stamp;
@@ -74,6 +79,8 @@ std::optional<EpisodeRecorder::Result> EpisodeRecorder::addStatus(
     info_.steps = msg.step;
     info_.success = msg.success;
   }
+  // Messages that waited for this status.
+  if (std::optional<Result> result = flushPending()) return result;
   return tryFinalize();
 }
 
@@ -84,6 +91,7 @@ void EpisodeRecorder::open(const ssosil_msgs::EpisodeStatus& status) {
   episode_ = status.episode;
   start_stamp_ = status.header.stamp;
   last_stamp_ = status.header.stamp;
+  status_stamp_ = status.header.stamp;
   images_ = actions_ = 0;
   done_ = false;
   info_ = ssosil_msgs::EpisodeInfo();
@@ -92,13 +100,20 @@ void EpisodeRecorder::open(const ssosil_msgs::EpisodeStatus& status) {
   info_.task_name = status.task_name;
   info_.seed = status.seed;
   info_.source = "expert";
+  flushPending();  // cannot complete the episode: it is not done yet
+}
+
+std::optional<EpisodeRecorder::Result> EpisodeRecorder::flushPending() {
   std::deque<Pending> pending;
   pending.swap(pending_);
+  std::optional<Result> result;
   for (const Pending& p : pending) {
-    if (p.stamp < start_stamp_) continue;  // left over from an earlier episode
-    if (p.image) addImage(*p.image);
-    if (p.action) addAction(*p.action);
+    if (writer_.isOpen() && p.stamp < start_stamp_) continue;  // left over from an earlier episode
+    // Whatever does not belong (yet) goes back to pending_.
+    std::optional<Result> r = p.image ? addImage(*p.image) : addAction(*p.action);
+    if (r) result = std::move(r);
   }
+  return result;
 }
 
 std::optional<EpisodeRecorder::Result> EpisodeRecorder::tryFinalize() {

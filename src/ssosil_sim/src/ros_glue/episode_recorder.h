@@ -23,8 +23,9 @@ constexpr const char* BAG_EPISODE_INFO_TOPIC = "/episode_info";
 // Assembles the image, applied-action and status streams of the sim into one bag per
 // episode. Messages of one observation share its stamp; an episode opens with the status of
 // step 0 and is complete when, after the `done` status, it holds steps + 1 images and
-// `steps` actions. Messages arriving before their episode opens (topics are not ordered
-// against each other) wait in a bounded queue.
+// `steps` actions. Images and actions are written once a status of their episode with the
+// same or a later stamp has arrived; until then (topics are not ordered against each other)
+// they wait in a bounded queue.
 class EpisodeRecorder {
  public:
   struct Result {
@@ -54,6 +55,7 @@ class EpisodeRecorder {
     std::shared_ptr<ssosil_msgs::Action> action;
   };
   void open(const ssosil_msgs::EpisodeStatus& status);
+  std::optional<Result> flushPending();  // writes what now belongs, keeps the rest
   std::optional<Result> tryFinalize();
   bool belongs(const ros::Time& stamp) const;
 
@@ -63,7 +65,8 @@ class EpisodeRecorder {
   ssosil_msgs::EpisodeInfo info_;
   std::uint64_t episode_ = 0;
   ros::Time start_stamp_;
-  ros::Time end_stamp_;  // stamp of the final observation, once done
+  ros::Time end_stamp_;     // stamp of the final observation, once done
+  ros::Time status_stamp_;  // stamp of the newest status of this episode
   ros::Time last_stamp_;
   std::uint32_t images_ = 0;
   std::uint32_t actions_ = 0;

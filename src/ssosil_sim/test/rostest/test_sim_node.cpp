@@ -219,7 +219,7 @@ class PointMassSimTest : public ::testing::Test {
     clock_ = std::make_unique<MessageLog<rosgraph_msgs::Clock>>();
     clock_->subscribe(nh, "/clock");
     rosout_ = std::make_unique<MessageLog<rosgraph_msgs::Log>>();
-    rosout_->subscribe(nh, "/rosout_agg");
+    rosout_->subscribe(nh, "/rosout");  // rostest runs no rosout node, so no /rosout_agg
     // TransformListener shares the node's /tf subscription; this one tells when it is up.
     tf_probe_ = std::make_unique<MessageLog<tf2_msgs::TFMessage>>();
     tf_probe_->subscribe(nh, "/tf");
@@ -236,11 +236,18 @@ class PointMassSimTest : public ::testing::Test {
   }
   void SetUp() override {
     ASSERT_TRUE(sim_->connect()) << "sim_node in /sim is not up";
-    ASSERT_TRUE(waitUntil([] {
-      return clock_->subscriber().getNumPublishers() > 0 &&
-             rosout_->subscriber().getNumPublishers() > 0 &&
+    // Every node publishes /rosout: the log of the sim is connected once the subscription has
+    // as many publishers as the master knows nodes (this one included).
+    ros::V_string nodes;
+    ASSERT_TRUE(waitUntil([&] {
+      return ros::master::getNodes(nodes) &&
+             rosout_->subscriber().getNumPublishers() >= nodes.size() &&
+             clock_->subscriber().getNumPublishers() > 0 &&
              tf_probe_->subscriber().getNumPublishers() > 0;
-    }));
+    })) << "publishers: /rosout "
+        << rosout_->subscriber().getNumPublishers() << " of " << nodes.size() << " nodes, /clock "
+        << clock_->subscriber().getNumPublishers() << ", /tf "
+        << tf_probe_->subscriber().getNumPublishers();
   }
 
   static std::unique_ptr<SimClient> sim_;
@@ -262,7 +269,8 @@ std::unique_ptr<tf2_ros::TransformListener> PointMassSimTest::tf_listener_;
 TEST_F(PointMassSimTest, ActionBeforeAnyResetIsRejected) {
   // The status topic is latched: a reset before this test would have delivered one by now.
   ASSERT_EQ(sim_->status.size(), 0u) << "the sim was reset before this test ran";
-  sim_->publishRaw(continuousAction(0, {0.f, 0.f}));
+  // Sequence 1, so that even delivered after the reset below it could not take a step.
+  sim_->publishRaw(continuousAction(1, {0.f, 0.f}));
   // No status exists before the first reset; the sim's warning is the only acknowledgement.
   const std::string sim_name = sim_->resolve("sim_node");
   ASSERT_TRUE(rosout_->waitFor(0, [&](const rosgraph_msgs::Log& m) {

@@ -231,11 +231,12 @@ TEST_F(EpisodeRecorderTest, AbortOpenEpisodeRemovesPartialBag) {
   recorder.abortOpenEpisode();  // nothing open: no-op
 }
 
-TEST_F(EpisodeRecorderTest, ResetMidEpisodeDropsTheIncompleteOne) {
+TEST_F(EpisodeRecorderTest, ResetMidEpisodeKeepsTheNextEpisodeWhole) {
   EpisodeRecorder recorder(out_dir_, "lz4");
   EXPECT_FALSE(recorder.addStatus(makeStatus(1, 0, 0)));
   EXPECT_FALSE(recorder.addImage(makeImage(0)));
-  // A new episode starts before episode 1 ended: episode 1 is no demo.
+  // A new episode starts before episode 1 ended: episode 1 is no demo, and the first image
+  // of episode 2, which the sim publishes before its status, must not go into episode 1.
   const std::optional<Result> result = recordEpisode(recorder, 2, 2, 1);
   ASSERT_TRUE(result);
   EXPECT_EQ(countMessages(result->path, BAG_IMAGE_TOPIC), 3u);

@@ -1,0 +1,46 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace ssosil_learning {
+
+struct KnnOptions {
+  int k = 10;                    // neighbours per item, itself excluded; 0 < k < N
+  std::string index = "flat";    // "flat": exact L2 (FAISS IndexFlatL2); "ivf": approximate
+                                 // (IndexIVFFlat), for large sets
+  int ivf_lists = 0;             // ivf: inverted lists; 0 = about 4 * sqrt(N)
+  int ivf_probe = 16;            // ivf: lists visited per query
+  int threads = 2;               // OpenMP threads FAISS may use
+
+  void validate(std::size_t num_items) const;  // throws ConfigError naming the option
+};
+
+// k nearest neighbours (L2) of every item among all items, the item itself excluded.
+// Row i of `ids` / `distances` holds item i's neighbours, nearest first (squared L2).
+struct KnnResult {
+  std::size_t num_items = 0;
+  int k = 0;
+  std::vector<std::int64_t> ids;
+  std::vector<float> distances;
+
+  const std::int64_t* neighbours(std::size_t i) const { return ids.data() + i * k; }
+};
+
+// `embeddings` is row-major [num_items x dim]. Throws ConfigError for a bad k / index.
+KnnResult nearestNeighbours(const std::vector<float>& embeddings, int dim,
+                            const KnnOptions& options);
+
+// Every (item, neighbour) of the kNN result as a pseudo-pair of dataset episode indices:
+// `items[i]` is the episode index of row i.
+std::vector<std::pair<std::size_t, std::size_t>> pseudoPairs(
+    const KnnResult& knn, const std::vector<std::size_t>& items);
+
+// TR@k from a kNN result: the share of each item's k neighbours with its task, averaged
+// over items; `tasks[i]` is row i's true task (evaluation only).
+double trScore(const KnnResult& knn, const std::vector<int>& tasks, int k);
+
+}  // namespace ssosil_learning

@@ -1,0 +1,112 @@
+#include "ssosil_learning/knn.h"
+
+#include <omp.h>
+
+#include <cmath>
+#include <memory>
+
+#include <faiss/IndexFlat.h>
+#include <faiss/IndexIVFFlat.h>
+
+#include "ssosil_learning/errors.h"
+
+namespace ssosil_learning {
+
+void KnnOptions::validate(std::size_t num_items) const {
+  if (k <= 0 || static_cast<std::size_t>(k) >= num_items)
+    throw ConfigError("k must be in [1, " + std::to_string(num_items) + ") for " +
+                      std::to_string(num_items) + " demos, got " + std::to_string(k));
+  if (index != "flat" && index != "ivf")
+    throw ConfigError("index must be 'flat' or 'ivf', got '" + index + "'");
+  if (ivf_lists < 0) throw ConfigError("ivf_lists must be >= 0");
+  if (ivf_probe <= 0) throw ConfigError("ivf_probe must be > 0");
+  if (threads <= 0) throw ConfigError("threads must be > 0");
+}
+
+KnnResult nearestNeighbours(const std::vector<float>& embeddings, int dim,
+                            const KnnOptions& options) {
+  if (dim <= 0 || embeddings.size() % static_cast<std::size_t>(dim) != 0)
+    throw ConfigError("embeddings are not a whole number of rows of dim " +
+                      std::to_string(dim));
+  const std::size_t n = embeddings.size() / dim;
+  options.validate(n);
+  omp_set_num_threads(options.threads);
+
+  faiss::IndexFlatL2 flat(dim);
+  std::unique_ptr<faiss::IndexIVFFlat> ivf;
+  faiss::Index* index = &flat;
+  if (options.index == "ivf") {
+    const int lists = options.ivf_lists > 0
+                          ? options.ivf_lists
+                          : std::max(1, static_cast<int>(4 * std::sqrt(static_cast<double>(n))));
+    ivf = std::make_unique<faiss::IndexIVFFlat>(&flat, dim, lists, faiss::METRIC_L2);
+    ivf->train(static_cast<faiss::Index::idx_t>(n), embeddings.data());
+    ivf->nprobe = static_cast<std::size_t>(options.ivf_probe);
+    index = ivf.get();
+  }
+  index->add(static_cast<faiss::Index::idx_t>(n), embeddings.data());
+
+  // One extra neighbour, because an item is (almost always) its own nearest.
+  const int kk = options.k + 1;
+  std::vector<faiss::Index::idx_t> raw_ids(n * kk);
+  std::vector<float> raw_dist(n * kk);
+  index->search(static_cast<faiss::Index::idx_t>(n), embeddings.data(), kk, raw_dist.data(),
+                raw_ids.data());
+
+  KnnResult result;
+  result.num_items = n;
+  result.k = options.k;
+  result.ids.resize(n * options.k);
+  result.distances.resize(n * options.k);
+  for (std::size_t i = 0; i < n; ++i) {
+    int out = 0;
+    for (int j = 0; j < kk && out < options.k; ++j) {
+      const faiss::Index::idx_t id = raw_ids[i * kk + j];
+      // Drop the item itself (ties may place it anywhere) and empty slots (ivf).
+      if (id < 0 || static_cast<std::size_t>(id) == i) continue;
+      result.ids[i * options.k + out] = id;
+      result.distances[i * options.k + out] = raw_dist[i * kk + j];
+      ++out;
+    }
+    for (; out < options.k; ++out) {  // ivf found fewer than k: mark as missing
+      result.ids[i * options.k + out] = -1;
+      result.distances[i * options.k + out] = INFINITY;
+    }
+  }
+  return result;
+}
+
+std::vector<std::pair<std::size_t, std::size_t>> pseudoPairs(
+    const KnnResult& knn, const std::vector<std::size_t>& items) {
+  if (items.size() != knn.num_items)
+    throw ConfigError("pseudoPairs: " + std::to_string(items.size()) + " items for a kNN of " +
+                      std::to_string(knn.num_items));
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  pairs.reserve(knn.num_items * knn.k);
+  for (std::size_t i = 0; i < knn.num_items; ++i)
+    for (int j = 0; j < knn.k; ++j) {
+      const std::int64_t id = knn.neighbours(i)[j];
+      if (id >= 0) pairs.emplace_back(items[i], items[static_cast<std::size_t>(id)]);
+    }
+  return pairs;
+}
+
+double trScore(const KnnResult& knn, const std::vector<int>& tasks, int k) {
+  if (tasks.size() != knn.num_items)
+    throw ConfigError("trScore: " + std::to_string(tasks.size()) + " tasks for a kNN of " +
+                      std::to_string(knn.num_items));
+  if (k <= 0 || k > knn.k)
+    throw ConfigError("trScore: k must be in [1, " + std::to_string(knn.k) + "]");
+  double total = 0.0;
+  for (std::size_t i = 0; i < knn.num_items; ++i) {
+    int same = 0;
+    for (int j = 0; j < k; ++j) {
+      const std::int64_t id = knn.neighbours(i)[j];
+      same += id >= 0 && tasks[static_cast<std::size_t>(id)] == tasks[i] ? 1 : 0;
+    }
+    total += static_cast<double>(same) / k;
+  }
+  return knn.num_items ? total / knn.num_items : 0.0;
+}
+
+}  // namespace ssosil_learning

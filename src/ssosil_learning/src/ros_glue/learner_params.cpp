@@ -1,0 +1,36 @@
+#include "ros_glue/learner_params.h"
+
+#include "ssosil_learning/errors.h"
+
+namespace ssosil_learning {
+
+void LearnerNodeOptions::validate() const {
+  if (config.empty()) throw ConfigError("~config (trainer YAML) is required");
+  if (dataset.empty()) throw ConfigError("~dataset (demo bag directory) is required");
+  if (run_dir.empty()) throw ConfigError("~run_dir is required");
+  if (!(labelled_fraction > 0.0 && labelled_fraction <= 1.0))
+    throw ConfigError("~labelled_fraction must be in (0, 1], got " +
+                      std::to_string(labelled_fraction));
+  if (steps < 0) throw ConfigError("~steps must be >= 0 (0 = the config's)");
+  if (!(progress_period > 0.0)) throw ConfigError("~progress_period must be > 0");
+}
+
+LearnerNodeOptions loadLearnerNodeOptions(const ros::NodeHandle& pnh) {
+  LearnerNodeOptions o;
+  pnh.param("config", o.config, o.config);
+  pnh.param("dataset", o.dataset, o.dataset);
+  pnh.param("labels", o.labels, o.labels);
+  pnh.param("labelled_fraction", o.labelled_fraction, o.labelled_fraction);
+  pnh.param("split_seed", o.split_seed, o.split_seed);
+  pnh.param("held_out_tasks", o.held_out_tasks, o.held_out_tasks);
+  pnh.param("run_dir", o.run_dir, o.run_dir);
+  pnh.param("steps", o.steps, o.steps);
+  pnh.param("seed", o.seed, o.seed);
+  pnh.param("overrides", o.overrides, o.overrides);
+  pnh.param("progress_period", o.progress_period, o.progress_period);
+  pnh.param("exit_when_done", o.exit_when_done, o.exit_when_done);
+  o.validate();
+  return o;
+}
+
+}  // namespace ssosil_learning
