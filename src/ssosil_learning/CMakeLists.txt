@@ -38,7 +38,23 @@ foreach(src ${tool_sources})
   install(TARGETS ${PROJECT_NAME}_${name} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endforeach()
 
-install(TARGETS ssosil_learning
+# ROS glue shared by the nodes, and the nodes.
+file(GLOB ros_glue_sources CONFIGURE_DEPENDS src/ros_glue/*.cpp)
+add_library(ssosil_learning_ros ${ros_glue_sources})
+target_include_directories(ssosil_learning_ros PUBLIC src)
+target_include_directories(ssosil_learning_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
+target_link_libraries(ssosil_learning_ros PUBLIC ssosil_learning ${catkin_LIBRARIES})
+add_dependencies(ssosil_learning_ros ${catkin_EXPORTED_TARGETS})
+file(GLOB node_sources CONFIGURE_DEPENDS src/nodes/*.cpp)
+foreach(src ${node_sources})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${PROJECT_NAME}_${name} ${src})
+  set_target_properties(${PROJECT_NAME}_${name} PROPERTIES OUTPUT_NAME ${name})
+  target_link_libraries(${PROJECT_NAME}_${name} ssosil_learning_ros)
+  install(TARGETS ${PROJECT_NAME}_${name} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endforeach()
+
+install(TARGETS ssosil_learning ssosil_learning_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})

@@ -50,8 +50,8 @@ std::vector<double> retrievalScores(const std::vector<float>& embeddings, int di
   return scores;
 }
 
-double retrievalScore(const std::vector<float>& embeddings, int dim,
-                      const std::vector<int>& tasks, int k) {
+double retrievalScore(const std::vector<float>& embeddings, int dim, const std::vector<int>& tasks,
+                      int k) {
   return retrievalScores(embeddings, dim, tasks, {k})[0];
 }
 

@@ -43,9 +43,12 @@ std::string formatDuration(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0) return "?";
   const long s = std::lround(seconds);
   std::ostringstream os;
-  if (s >= 3600) os << s / 3600 << "h" << std::setw(2) << std::setfill('0') << (s % 3600) / 60 << "m";
-  else if (s >= 60) os << s / 60 << "m" << std::setw(2) << std::setfill('0') << s % 60 << "s";
-  else os << s << "s";
+  if (s >= 3600)
+    os << s / 3600 << "h" << std::setw(2) << std::setfill('0') << (s % 3600) / 60 << "m";
+  else if (s >= 60)
+    os << s / 60 << "m" << std::setw(2) << std::setfill('0') << s % 60 << "s";
+  else
+    os << s << "s";
   return os.str();
 }
 
@@ -88,7 +91,8 @@ std::string formatMetrics(const StepMetrics& m) {
 }
 
 std::string currentGitCommit(const std::string& dir) {
-  const auto [status, out] = runCommand("git -C " + shellQuote(dir) + " rev-parse HEAD 2>/dev/null");
+  const auto [status, out] =
+      runCommand("git -C " + shellQuote(dir) + " rev-parse HEAD 2>/dev/null");
   std::string commit = out.substr(0, out.find_first_of("\r\n"));
   if (status != 0 || commit.size() < 7) return "unknown";
   return commit;
@@ -138,7 +142,8 @@ struct Trainer::Impl {
   }
 
   void init(const LabelSet& labels) {
-    if (!dataset || dataset->numEpisodes() == 0) throw DataError("training needs a non-empty dataset");
+    if (!dataset || dataset->numEpisodes() == 0)
+      throw DataError("training needs a non-empty dataset");
     if (dataset->env() != cfg.env)
       throw ConfigError("config key 'env': '" + cfg.env + "' but the dataset is '" +
                         dataset->env() + "'");
@@ -158,7 +163,8 @@ struct Trainer::Impl {
     }
     for (const auto& f : labels.unlabelled) {
       const long e = dataset->findEpisode(f);
-      if (e < 0) throw DataError("labels file " + cfg.labels_file + ": " + f + " is not in the dataset");
+      if (e < 0)
+        throw DataError("labels file " + cfg.labels_file + ": " + f + " is not in the dataset");
       unlabelled.push_back(static_cast<std::size_t>(e));
     }
     for (auto e : labelled) training_set.insert(e);
@@ -230,25 +236,24 @@ struct Trainer::Impl {
     const bool ssl = L.self_supervised_weight > 0;
     const bool pseudo = imitation && pseudo_pairs && L.pseudo_pair_weight > 0;
 
-    // Every demo of this step goes through one embedding pass: [labelled a | labelled b
-    // (contrastive) | pseudo a | ssl view 1 | ssl view 2]. Fewer, larger convolutions are
-    // faster on this CPU than several small ones.
+    // Every demo of this step goes through one embedding pass: [labelled a | pseudo a |
+    // ssl view 1 | ssl view 2]. Fewer, larger convolutions are faster on this CPU than
+    // several small ones. Labelled pairs come in same-task groups, so the z(a) of a group
+    // are each other's InfoNCE positives and the b's need no embedding.
     std::vector<DemoInput> parts;
     std::int64_t z_rows = 0;
     PairBatch lab, pse;
     std::int64_t pse_z0 = 0, ssl_z0 = 0, ssl_n = 0;
     if (imitation || contrastive) {
-      lab = sampler->samplePairs(*task_pairs, O.batch_size, O.samples_per_pair, s,
+      lab = sampler->samplePairs(*task_pairs, O.batch_size, O.pairs_per_task, O.samples_per_pair, s,
                                  BatchSampler::LABELLED);
       std::vector<std::size_t> eps;
       for (const auto& p : lab.pairs) eps.push_back(p.a);
-      if (contrastive)
-        for (const auto& p : lab.pairs) eps.push_back(p.b);
       parts.push_back(builder->demos(eps));
       z_rows += static_cast<std::int64_t>(eps.size());
     }
     if (pseudo) {
-      pse = sampler->samplePairs(*pseudo_pairs, O.pseudo_batch_size, O.samples_per_pair, s,
+      pse = sampler->samplePairs(*pseudo_pairs, O.pseudo_batch_size, 1, O.samples_per_pair, s,
                                  BatchSampler::PSEUDO);
       std::vector<std::size_t> eps;
       for (const auto& p : pse.pairs) eps.push_back(p.a);
@@ -282,7 +287,8 @@ struct Trainer::Impl {
       const auto zi = torch::tensor(z_index, torch::kLong).to(device);
       const auto out = model->act(states, z.index_select(0, zi));
       const int64_t n_lab = static_cast<int64_t>(lab.sample_t.size());
-      const auto l_im = imitationLoss(out.slice(0, 0, n_lab), target.slice(0, 0, n_lab), io.discrete);
+      const auto l_im =
+          imitationLoss(out.slice(0, 0, n_lab), target.slice(0, 0, n_lab), io.discrete);
       total = total + l_im;
       m.losses["imitation"] = l_im.item<double>();
       if (pseudo) {
@@ -293,7 +299,6 @@ struct Trainer::Impl {
     }
     if (contrastive) {
       std::vector<int64_t> tasks;
-      for (const auto& p : lab.pairs) tasks.push_back(p.task);
       for (const auto& p : lab.pairs) tasks.push_back(p.task);
       const auto l_c = infoNce(z.slice(0, 0, static_cast<int64_t>(tasks.size())),
                                torch::tensor(tasks, torch::kLong), L.temperature);
@@ -433,10 +438,10 @@ struct Trainer::Impl {
   std::string findPlotScript() const {
     if (cfg.plot_script == "none") return "";
     if (!cfg.plot_script.empty()) return cfg.plot_script;
-    std::vector<fs::path> candidates = {fs::current_path() / "scripts" / "plot_losses.py",
-                                        // this source tree: <pkg>/src/trainer.cpp
-                                        fs::path(__FILE__).parent_path().parent_path() /
-                                            "scripts" / "plot_losses.py"};
+    std::vector<fs::path> candidates = {
+        fs::current_path() / "scripts" / "plot_losses.py",
+        // this source tree: <pkg>/src/trainer.cpp
+        fs::path(__FILE__).parent_path().parent_path() / "scripts" / "plot_losses.py"};
     std::error_code ec;
     const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
     if (!ec)  // installed: <prefix>/lib/ssosil_learning/train -> <prefix>/share/...
@@ -456,9 +461,9 @@ struct Trainer::Impl {
     }
     const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
     const fs::path run(cfg.run_dir);
-    const auto [status, output] =
-        runCommand(python + " " + shellQuote(script) + " " + shellQuote((run / "metrics.csv").string()) +
-                   " " + shellQuote((run / "loss_curves.png").string()) + " 2>&1");
+    const auto [status, output] = runCommand(
+        python + " " + shellQuote(script) + " " + shellQuote((run / "metrics.csv").string()) + " " +
+        shellQuote((run / "loss_curves.png").string()) + " 2>&1");
     if (status != 0) {
       log("loss plot failed (" + script + "): " + output);
     } else {

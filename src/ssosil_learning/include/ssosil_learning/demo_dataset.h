@@ -12,9 +12,9 @@ namespace ssosil_learning {
 // One demo episode as training code sees it: no task. The true task lives only in the
 // bag's episode info and is read by the evaluation-only path (ground_truth.h).
 struct DemoEpisode {
-  std::string file;           // bag file name, relative to the dataset directory
+  std::string file;  // bag file name, relative to the dataset directory
   std::uint32_t seed = 0;
-  int num_frames = 0;         // steps + 1 observations
+  int num_frames = 0;            // steps + 1 observations
   std::size_t first_frame = 0;   // index of frame 0 in the dataset's frame buffer
   std::size_t first_action = 0;  // index of action 0 in the action buffer
   std::uint64_t file_bytes = 0;  // size of the bag on disk (0 for in-memory episodes)
@@ -46,9 +46,14 @@ class DemoDataset {
   DemoDataset(DemoDataset&& other) noexcept;
   DemoDataset& operator=(DemoDataset&& other) noexcept;
 
-  // Reads every *.bag in `dir` with rosbag's storage API, validating each bag: the image,
-  // action and episode_info topics present, images == actions + 1, rgb8, one image size
-  // and one env per dataset, no empty episode. Throws DataError naming the file.
+  // Reads every *.bag in `dir` (sorted by name; `.bag.active` files, still being
+  // recorded, and other files are ignored) with rosbag's storage API, validating each bag:
+  // readable, the image, action and episode_info topics present, images == actions + 1,
+  // episode_info steps == actions, rgb8, one image size, env and action type per dataset
+  // (the first valid bag's), no empty episode, no NaN/inf or out-of-range action. Throws
+  // DataError "<dir>/<file>: <problem>" for the first broken bag in name order, unless
+  // skip_invalid. Memory: the pixels plus a few MB; the buffer is sized from the bag
+  // indexes up front.
   static DemoDataset load(const std::string& dir, const DatasetLoadOptions& options = {});
 
   // Builds a dataset from memory (tests, synthetic data). `frames` holds all frames of all
@@ -64,7 +69,7 @@ class DemoDataset {
   int imageWidth() const { return width_; }
   int imageHeight() const { return height_; }
   std::size_t frameBytes() const { return static_cast<std::size_t>(width_) * height_ * 3; }
-  int actionDim() const { return action_dim_; }        // 2 (pointmass) or 1 (pinpad index)
+  int actionDim() const { return action_dim_; }  // 2 (pointmass) or 1 (pinpad index)
   int numActionClasses() const { return discrete_ ? 5 : 0; }
   bool discreteActions() const { return discrete_; }
 

@@ -45,7 +45,7 @@ class Embedder {
 // Returns one score per k.
 std::vector<double> retrievalScores(const std::vector<float>& embeddings, int dim,
                                     const std::vector<int>& tasks, const std::vector<int>& ks);
-double retrievalScore(const std::vector<float>& embeddings, int dim,
-                      const std::vector<int>& tasks, int k);
+double retrievalScore(const std::vector<float>& embeddings, int dim, const std::vector<int>& tasks,
+                      int k);
 
 }  // namespace ssosil_learning

@@ -56,9 +56,13 @@ int numTasksForEnv(const std::string& env);
 
 struct SplitOptions {
   std::uint32_t seed = 0;
-  double labelled_fraction = 1.0;   // of each training task's training demos, in (0, 1]
-  double validation_fraction = 0.1; // of each training task's demos, in [0, 1)
-  std::vector<int> held_out_tasks;  // excluded from training entirely
+  double labelled_fraction = 1.0;    // of each training task's training demos, in (0, 1]
+  double validation_fraction = 0.1;  // of each training task's demos, in [0, 1)
+  std::vector<int> held_out_tasks;   // excluded from training entirely
+
+  // Fractions in range; throws ConfigError naming the field. (Held-out task ids are
+  // checked by makeSplit, which knows the number of tasks.)
+  void validate() const;
 };
 
 // Makes a seeded, per-task stratified, episode-level split. `true_tasks[i]` is the task of
@@ -73,7 +77,7 @@ struct SplitOptions {
 // unlabelled. Sections are sorted by file name. Throws ConfigError for fractions out of
 // range or a held-out task outside [0, num_tasks), DataError when true_tasks does not match
 // the dataset or a training task has fewer than 2 demos.
-LabelSet makeSplit(const DemoDataset& dataset, const std::vector<int>& true_tasks,
-                   int num_tasks, const SplitOptions& options);
+LabelSet makeSplit(const DemoDataset& dataset, const std::vector<int>& true_tasks, int num_tasks,
+                   const SplitOptions& options);
 
 }  // namespace ssosil_learning

@@ -26,13 +26,13 @@ struct StepMetrics {
   double total_loss = 0.0;
   // "imitation", "contrastive", "self_supervised", "pseudo_imitation": those that are on.
   std::map<std::string, double> losses;
-  double grad_norm = 0.0;         // before clipping
-  bool skipped = false;           // non-finite loss: no update was applied
+  double grad_norm = 0.0;  // before clipping
+  bool skipped = false;    // non-finite loss: no update was applied
   double step_seconds = 0.0;
-  double it_per_s = 0.0;          // smoothed
+  double it_per_s = 0.0;  // smoothed
   double eta_seconds = 0.0;
-  double compute_seconds = 0.0;   // training time so far, over all resumes
-  std::string checkpoint;         // directory written after this step, if any
+  double compute_seconds = 0.0;  // training time so far, over all resumes
+  std::string checkpoint;        // directory written after this step, if any
 
   double loss(const std::string& name) const;  // NaN if that loss is off
 };

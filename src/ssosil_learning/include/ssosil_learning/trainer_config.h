@@ -14,11 +14,11 @@ struct ModelConfig {
   // very slow in Debian's libtorch 1.13 on this CPU (PLATFORM.md).
   std::vector<int> conv_channels = {32, 64, 64, 128, 128};
   std::vector<int> conv_strides = {2, 2, 2, 1, 1};
-  int feature_dim = 128;    // frame feature after the CNN's flatten + linear
-  int embedding_dim = 64;   // z
-  int hidden = 128;         // policy MLP width
-  int film_blocks = 3;      // FiLM blocks of the policy MLP
-  bool conv_film = false;   // z also modulates the last 3 conv layers (policy pass only)
+  int feature_dim = 128;   // frame feature after the CNN's flatten + linear
+  int embedding_dim = 64;  // z
+  int hidden = 128;        // policy MLP width
+  int film_blocks = 3;     // FiLM blocks of the policy MLP
+  bool conv_film = false;  // z also modulates the last 3 conv layers (policy pass only)
   // "final_frame" (pointmass), "transformer" or "compositional" (pinpad).
   std::string demo_encoder = "final_frame";
   int transformer_layers = 2;
@@ -46,23 +46,26 @@ struct AugmentConfig {
 
 struct LossConfig {
   bool imitation = true;
-  double contrastive_weight = 10.0;       // InfoNCE on z; 0 = "Imitation" variant
+  double contrastive_weight = 10.0;  // InfoNCE on z; 0 = "Imitation" variant
   double temperature = 0.1;
-  double self_supervised_weight = 0.0;    // InfoNCE on two augmented views; 0 = off
-  double pseudo_pair_weight = 0.5;        // student: imitation on kNN pseudo-pairs
+  double self_supervised_weight = 0.0;  // InfoNCE on two augmented views; 0 = off
+  double pseudo_pair_weight = 0.5;      // student: imitation on kNN pseudo-pairs
   AugmentConfig augment;
 
   void validate() const;
 };
 
 struct OptimConfig {
-  int batch_size = 64;          // labelled pairs per step
-  int samples_per_pair = 1;     // timesteps of demo B imitated per pair
-  int ssl_batch_size = 32;      // demos per self-supervised batch (two views each)
-  int pseudo_batch_size = 32;   // pseudo-pairs per step (student)
+  int batch_size = 64;  // labelled pairs per step
+  // Pairs are drawn in same-task groups of this size with distinct conditioning demos, so
+  // InfoNCE finds positives among the batch's z(a) alone (one embedding per pair).
+  int pairs_per_task = 2;
+  int samples_per_pair = 1;    // timesteps of demo B imitated per pair
+  int ssl_batch_size = 32;     // demos per self-supervised batch (two views each)
+  int pseudo_batch_size = 32;  // pseudo-pairs per step (student)
   double lr = 1e-3;
-  int warmup_steps = 4000;      // linear warm-up from 0
-  bool cosine_decay = false;    // cosine from lr to min_lr_ratio*lr at `steps`
+  int warmup_steps = 4000;    // linear warm-up from 0
+  bool cosine_decay = false;  // cosine from lr to min_lr_ratio*lr at `steps`
   double min_lr_ratio = 0.0;
   double grad_clip_norm = 0.0;  // 0 = no clipping
   double weight_decay = 0.0;    // Adam's L2 term
@@ -74,18 +77,18 @@ struct TrainerConfig {
   std::string env = "pointmass";  // must match the dataset's env
   std::string phase = "teacher";  // shown in progress ("teacher", "student_1", ...)
   unsigned seed = 0;
-  int threads = 2;                // torch::set_num_threads at start
-  std::string device = "cpu";     // "cpu" or "cuda[:N]"
+  int threads = 2;             // torch::set_num_threads at start
+  std::string device = "cpu";  // "cpu" or "cuda[:N]"
   std::string dataset_dir;
   std::string labels_file;
   std::string run_dir;
   int steps = 200000;
-  int checkpoint_every = 500;     // 0 = only at the end
-  int keep_checkpoints = 0;       // newest N checkpoints kept; 0 = all
+  int checkpoint_every = 500;  // 0 = only at the end
+  int keep_checkpoints = 0;    // newest N checkpoints kept; 0 = all
   double log_every_seconds = 5.0;
-  int metrics_every = 10;         // metrics.csv row every N steps
-  bool resume = true;             // continue from run_dir/latest when it exists
-  std::string plot_script;        // empty = find scripts/plot_losses.py; "none" = no plot
+  int metrics_every = 10;   // metrics.csv row every N steps
+  bool resume = true;       // continue from run_dir/latest when it exists
+  std::string plot_script;  // empty = find scripts/plot_losses.py; "none" = no plot
   ModelConfig model;
   LossConfig loss;
   OptimConfig optim;

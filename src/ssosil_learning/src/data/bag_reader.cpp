@@ -5,7 +5,6 @@
 #include <cstring>
 #include <string>
 
-#include <boost/shared_ptr.hpp>
 #include <ros/message_traits.h>
 #include <ros/serialization.h>
 #include <rosbag/bag.h>
@@ -13,6 +12,7 @@
 #include <sensor_msgs/Image.h>
 #include <ssosil_msgs/Action.h>
 #include <ssosil_msgs/EpisodeInfo.h>
+#include <boost/shared_ptr.hpp>
 
 #include "ssosil_learning/errors.h"
 
@@ -162,8 +162,8 @@ EpisodeContents readOpenEpisode(rosbag::Bag& bag, const EpisodeExpectation& expe
                                 const FrameDest& dest) {
   // One view over the three topics, in bag order: the recorder writes the episode info last
   // and a bag's chunks are then decompressed once each, in file order.
-  rosbag::View view(bag, rosbag::TopicQuery(std::vector<std::string>{
-                             IMAGE_TOPIC, ACTION_TOPIC, EPISODE_INFO_TOPIC}));
+  rosbag::View view(bag, rosbag::TopicQuery(std::vector<std::string>{IMAGE_TOPIC, ACTION_TOPIC,
+                                                                     EPISODE_INFO_TOPIC}));
   EpisodeContents out;
   bool have_info = false;
   bool have_action_type = false;
@@ -184,8 +184,7 @@ EpisodeContents readOpenEpisode(rosbag::Bag& bag, const EpisodeExpectation& expe
         if (w <= 0 || h <= 0) throw DataError(at() + " is empty (" + sizeText(w, h) + ")");
         if (expect.known && (w != expect.width || h != expect.height))
           throw DataError("image size " + sizeText(w, h) + " differs from the dataset's " +
-                          sizeText(expect.width, expect.height) + " (" + expect.first_file +
-                          ")");
+                          sizeText(expect.width, expect.height) + " (" + expect.first_file + ")");
         out.width = w;
         out.height = h;
         frame_bytes = static_cast<std::size_t>(w) * h * 3;
@@ -203,8 +202,7 @@ EpisodeContents readOpenEpisode(rosbag::Bag& bag, const EpisodeExpectation& expe
       ++out.num_images;
     } else if (topic == ACTION_TOPIC) {
       auto act = m.instantiate<ssosil_msgs::Action>();
-      if (!act)
-        throw DataError("/action is " + m.getDataType() + ", expected ssosil_msgs/Action");
+      if (!act) throw DataError("/action is " + m.getDataType() + ", expected ssosil_msgs/Action");
       auto at = [&] { return "action " + std::to_string(out.num_actions); };
       bool discrete = false;
       int dim = 0;
@@ -235,8 +233,7 @@ EpisodeContents readOpenEpisode(rosbag::Bag& bag, const EpisodeExpectation& expe
         for (int k = 0; k < dim; ++k) {
           const float v = act->continuous[k];
           if (!std::isfinite(v))
-            throw DataError(at() + " has a " + (std::isnan(v) ? "NaN" : "non-finite") +
-                            " value");
+            throw DataError(at() + " has a " + (std::isnan(v) ? "NaN" : "non-finite") + " value");
           out.actions.push_back(v);
         }
       }
@@ -265,8 +262,8 @@ EpisodeContents readOpenEpisode(rosbag::Bag& bag, const EpisodeExpectation& expe
                     " steps but the bag holds " + std::to_string(out.num_actions) + " actions");
   if (out.info.env.empty()) throw DataError("episode_info has an empty env");
   if (expect.known && out.info.env != expect.env)
-    throw DataError("env '" + out.info.env + "' differs from the dataset's '" + expect.env +
-                    "' (" + expect.first_file + ")");
+    throw DataError("env '" + out.info.env + "' differs from the dataset's '" + expect.env + "' (" +
+                    expect.first_file + ")");
   if (out.info.image_width != static_cast<std::uint32_t>(out.width) ||
       out.info.image_height != static_cast<std::uint32_t>(out.height))
     throw DataError("episode_info says images are " +
@@ -277,9 +274,9 @@ EpisodeContents readOpenEpisode(rosbag::Bag& bag, const EpisodeExpectation& expe
                     (out.discrete ? "discrete" : "continuous") + " actions");
   if (expect.known && (out.discrete != expect.discrete || out.action_dim != expect.action_dim))
     throw DataError(std::string("actions are ") + (out.discrete ? "discrete" : "continuous") +
-                    " with " + std::to_string(out.action_dim) +
-                    " value(s); the dataset's are " + (expect.discrete ? "discrete" : "continuous") +
-                    " with " + std::to_string(expect.action_dim) + " (" + expect.first_file + ")");
+                    " with " + std::to_string(out.action_dim) + " value(s); the dataset's are " +
+                    (expect.discrete ? "discrete" : "continuous") + " with " +
+                    std::to_string(expect.action_dim) + " (" + expect.first_file + ")");
   return out;
 }
 

@@ -31,7 +31,6 @@ struct BagCounts {
   std::size_t infos = 0;
 };
 
-
 // The fields of ssosil_msgs/EpisodeInfo, without the message type.
 struct EpisodeInfoFields {
   std::string env;
@@ -44,7 +43,6 @@ struct EpisodeInfoFields {
   std::uint32_t image_height = 0;
   std::string source;
 };
-
 
 // What one episode bag must agree with: the dataset's first valid bag, once there is one.
 struct EpisodeExpectation {

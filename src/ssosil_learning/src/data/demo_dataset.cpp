@@ -26,7 +26,8 @@ namespace fs = std::filesystem;
 namespace {
 
 bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 // Bag files of `dir` (relative names, sorted). `.bag.active` files are still being written
@@ -125,8 +126,8 @@ struct Candidate {
   std::string path;
   std::uint64_t bytes = 0;
   detail::BagCounts counts;
-  std::string problem;             // empty while the bag is valid
-  std::size_t slot_frame = 0;      // where its frames go in the buffer (frame index)
+  std::string problem;         // empty while the bag is valid
+  std::size_t slot_frame = 0;  // where its frames go in the buffer (frame index)
   detail::EpisodeContents contents;
 };
 
@@ -288,8 +289,7 @@ DemoDataset DemoDataset::load(const std::string& dir, const DatasetLoadOptions& 
   parallelFor(cands.size() - rest_begin, workers, stop, [&](int w, std::size_t k) {
     Candidate& c = cands[rest_begin + k];
     if (!c.problem.empty()) return false;
-    std::uint8_t* slot =
-        options.keep_frames ? ds.frames_.get() + c.slot_frame * fb : nullptr;
+    std::uint8_t* slot = options.keep_frames ? ds.frames_.get() + c.slot_frame * fb : nullptr;
     const std::size_t slot_len = c.counts.images;
     const detail::FrameDest to_slot = [&](std::size_t t, std::size_t bytes) -> std::uint8_t* {
       if (bytes != fb || t >= slot_len)  // the reader checks sizes; this guards the slot
@@ -344,8 +344,7 @@ DemoDataset DemoDataset::load(const std::string& dir, const DatasetLoadOptions& 
 
 DemoDataset DemoDataset::fromMemory(std::string env, int width, int height, int action_dim,
                                     bool discrete_actions, std::vector<DemoEpisode> episodes,
-                                    std::vector<std::uint8_t> frames,
-                                    std::vector<float> actions) {
+                                    std::vector<std::uint8_t> frames, std::vector<float> actions) {
   if (width <= 0 || height <= 0) throw DataError("fromMemory: image size must be positive");
   if (action_dim <= 0 || (discrete_actions && action_dim != 1))
     throw DataError("fromMemory: action_dim must be positive (1 for discrete actions)");
@@ -365,11 +364,12 @@ DemoDataset DemoDataset::fromMemory(std::string env, int width, int height, int 
     num_actions += ep.numSteps();
   }
   if (frames.size() != ds.total_frames_ * ds.frameBytes())
-    throw DataError("fromMemory: " + std::to_string(frames.size()) + " frame bytes, episodes need " +
+    throw DataError("fromMemory: " + std::to_string(frames.size()) +
+                    " frame bytes, episodes need " +
                     std::to_string(ds.total_frames_ * ds.frameBytes()));
   if (actions.size() != num_actions * action_dim)
-    throw DataError("fromMemory: " + std::to_string(actions.size()) + " action values, episodes need " +
-                    std::to_string(num_actions * action_dim));
+    throw DataError("fromMemory: " + std::to_string(actions.size()) +
+                    " action values, episodes need " + std::to_string(num_actions * action_dim));
   ds.episodes_ = std::move(episodes);
   ds.frames_size_ = ds.frames_capacity_ = frames.size();
   ds.frames_.reset(new std::uint8_t[frames.size()]);

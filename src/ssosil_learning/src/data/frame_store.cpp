@@ -15,8 +15,8 @@ FrameStore::FrameStore(const DemoDataset& dataset, int image_size) : dataset_(da
   const int h = dataset.imageHeight();
   if (image_size == 0) {
     if (w != h)
-      throw ConfigError("model.image_size: must be set for non-square " + std::to_string(w) +
-                        "x" + std::to_string(h) + " images");
+      throw ConfigError("model.image_size: must be set for non-square " + std::to_string(w) + "x" +
+                        std::to_string(h) + " images");
     size_ = w;
     return;
   }

@@ -7,7 +7,6 @@
 #include <fstream>
 #include <map>
 #include <random>
-#include <set>
 #include <utility>
 
 #include <yaml-cpp/yaml.h>
@@ -18,9 +17,9 @@
 namespace ssosil_learning {
 namespace {
 
-const char* const KNOWN_KEYS[] = {"env",           "dataset_fingerprint", "seed",
-                                  "labelled_fraction", "held_out_tasks", "labelled",
-                                  "unlabelled",    "validation",          "held_out"};
+const char* const KNOWN_KEYS[] = {
+    "env",      "dataset_fingerprint", "seed",       "labelled_fraction", "held_out_tasks",
+    "labelled", "unlabelled",          "validation", "held_out"};
 
 std::vector<LabelledDemo> parseLabelled(const YAML::Node& node, const std::string& where) {
   std::vector<LabelledDemo> out;
@@ -47,8 +46,8 @@ std::vector<LabelledDemo> parseLabelled(const YAML::Node& node, const std::strin
 void emitLabelled(YAML::Emitter& out, const char* key, const std::vector<LabelledDemo>& demos) {
   out << YAML::Key << key << YAML::Value << YAML::BeginSeq;
   for (const LabelledDemo& d : demos)
-    out << YAML::Flow << YAML::BeginMap << YAML::Key << "file" << YAML::Value << d.file
-        << YAML::Key << "task" << YAML::Value << d.task_id << YAML::EndMap;
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "file" << YAML::Value << d.file << YAML::Key
+        << "task" << YAML::Value << d.task_id << YAML::EndMap;
   out << YAML::EndSeq;
 }
 
@@ -193,8 +192,7 @@ void LabelSet::validate(const DemoDataset& dataset, int num_tasks) const {
     if (!ins.second) {
       if (ins.first->second == section)
         throw DataError(file + ": listed twice in '" + section + "'");
-      throw DataError(file + ": listed in both '" + ins.first->second + "' and '" + section +
-                      "'");
+      throw DataError(file + ": listed in both '" + ins.first->second + "' and '" + section + "'");
     }
   };
   auto checkTask = [&](const LabelledDemo& d, const std::string& section) {
@@ -232,14 +230,16 @@ void LabelSet::validate(const DemoDataset& dataset, int num_tasks) const {
                       " labelled demo(s), needs at least 2 (label more or hold it out)");
 }
 
-LabelSet makeSplit(const DemoDataset& dataset, const std::vector<int>& true_tasks,
-                   int num_tasks, const SplitOptions& options) {
-  if (!(options.labelled_fraction > 0.0 && options.labelled_fraction <= 1.0))
-    throw ConfigError("labelled_fraction " + doubleText(options.labelled_fraction) +
-                      " outside (0, 1]");
-  if (!(options.validation_fraction >= 0.0 && options.validation_fraction < 1.0))
-    throw ConfigError("validation_fraction " + doubleText(options.validation_fraction) +
-                      " outside [0, 1)");
+void SplitOptions::validate() const {
+  if (!(labelled_fraction > 0.0 && labelled_fraction <= 1.0))
+    throw ConfigError("labelled_fraction " + doubleText(labelled_fraction) + " outside (0, 1]");
+  if (!(validation_fraction >= 0.0 && validation_fraction < 1.0))
+    throw ConfigError("validation_fraction " + doubleText(validation_fraction) + " outside [0, 1)");
+}
+
+LabelSet makeSplit(const DemoDataset& dataset, const std::vector<int>& true_tasks, int num_tasks,
+                   const SplitOptions& options) {
+  options.validate();
   if (num_tasks <= 0) throw ConfigError("num_tasks must be positive");
   for (int t : options.held_out_tasks)
     if (t < 0 || t >= num_tasks)
@@ -278,7 +278,8 @@ LabelSet makeSplit(const DemoDataset& dataset, const std::vector<int>& true_task
     const long n = static_cast<long>(demos.size());
     if (n < 2)
       throw DataError("makeSplit: training task " + std::to_string(t) + " has " +
-                      std::to_string(n) + " demo(s), needs at least 2 (hold it out or record more)");
+                      std::to_string(n) +
+                      " demo(s), needs at least 2 (hold it out or record more)");
     std::seed_seq seq{options.seed, static_cast<std::uint32_t>(t)};
     std::mt19937 rng(seq);
     shuffleSeeded(demos, rng);

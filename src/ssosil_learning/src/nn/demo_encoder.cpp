@@ -53,7 +53,8 @@ torch::Tensor DemoEncoderImpl::encodeSequence(const TokenSequence& tokens, int s
 
   // True where a position is padding; the class token (position 0) is always valid.
   auto lengths = torch::tensor(tokens.lengths, torch::kLong).to(device);
-  auto positions = torch::arange(t_max + 1, torch::TensorOptions().dtype(torch::kLong).device(device));
+  auto positions =
+      torch::arange(t_max + 1, torch::TensorOptions().dtype(torch::kLong).device(device));
   auto pad_mask = positions.unsqueeze(0) > lengths.unsqueeze(1);  // [B, T+1]
   auto out = transformer_->forward(seq, /*src_mask=*/torch::Tensor(), pad_mask);
   return heads_[segment]->forward(norm_->forward(out[0]));

@@ -11,7 +11,7 @@ struct FilmPolicyOptions {
   int z_dim = 64;
   int hidden = 128;
   int blocks = 3;
-  int out_dim = 2;        // continuous: action_dim; discrete: number of classes
+  int out_dim = 2;  // continuous: action_dim; discrete: number of classes
   bool discrete = false;
 };
 

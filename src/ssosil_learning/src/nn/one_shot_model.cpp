@@ -25,8 +25,8 @@ OneShotModelImpl::OneShotModelImpl(const ModelConfig& config, const ModelIo& io)
   po.out_dim = io_.outDim();
   po.discrete = io_.discrete;
   policy_ = register_module("policy", FilmPolicy(po));
-  projection_ = register_module(
-      "projection", torch::nn::Linear(config_.embedding_dim, config_.embedding_dim));
+  projection_ = register_module("projection",
+                                torch::nn::Linear(config_.embedding_dim, config_.embedding_dim));
 }
 
 torch::Tensor OneShotModelImpl::embed(const DemoInput& demos) {
@@ -37,8 +37,7 @@ torch::Tensor OneShotModelImpl::embed(const DemoInput& demos) {
     frames.push_back(s.frames);
     sizes.push_back(s.frames.size(0));
   }
-  const auto features =
-      torch::split_with_sizes(frames_->forward(torch::cat(frames, 0)), sizes, 0);
+  const auto features = torch::split_with_sizes(frames_->forward(torch::cat(frames, 0)), sizes, 0);
   std::vector<TokenSequence> tokens;
   for (std::size_t i = 0; i < demos.segments.size(); ++i)
     tokens.push_back({features[i], demos.segments[i].lengths});

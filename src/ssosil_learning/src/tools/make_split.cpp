@@ -43,9 +43,9 @@ std::string percentText(double fraction) {
 int main(int argc, char** argv) {
   using namespace ssosil_learning;
   try {
-    const cli::Args args = cli::parseArgs(
-        argc, argv, {"dataset", "fraction", "seed", "held-out", "validation", "out"},
-        {"skip-invalid"});
+    const cli::Args args =
+        cli::parseArgs(argc, argv, {"dataset", "fraction", "seed", "held-out", "validation", "out"},
+                       {"skip-invalid"});
     if (args.help) {
       std::cout << USAGE;
       return 0;
@@ -62,10 +62,13 @@ int main(int argc, char** argv) {
     if (seed < 0 || seed > 0xffffffffL) throw cli::UsageError("--seed must be in 0..2^32-1");
     split.seed = static_cast<std::uint32_t>(seed);
     split.validation_fraction = cli::toDouble("validation", args.get("validation", "0.1"));
-    if (args.has("held-out")) split.held_out_tasks = cli::toIntList("held-out", args.get("held-out", ""));
-    const std::string out = args.get(
-        "out", dir + "/labels_" + percentText(split.labelled_fraction) + "_seed" +
-                   std::to_string(split.seed) + ".yaml");
+    if (args.has("held-out"))
+      split.held_out_tasks = cli::toIntList("held-out", args.get("held-out", ""));
+    const std::string out =
+        args.get("out", dir + "/labels_" + percentText(split.labelled_fraction) + "_seed" +
+                            std::to_string(split.seed) + ".yaml");
+
+    split.validate();  // before the (long) load
 
     DatasetLoadOptions load;
     load.skip_invalid = args.flag("skip-invalid");
@@ -98,9 +101,8 @@ int main(int argc, char** argv) {
                 "validation", "held_out");
     for (int t = 0; t < num_tasks; ++t) {
       const auto nm = names.find(t);
-      std::printf("%4d  %-28s %9d %11d %11d %9d\n", t,
-                  nm == names.end() ? "-" : nm->second.c_str(), lab[t], unl[t], val[t],
-                  held[t]);
+      std::printf("%4d  %-28s %9d %11d %11d %9d\n", t, nm == names.end() ? "-" : nm->second.c_str(),
+                  lab[t], unl[t], val[t], held[t]);
     }
     std::printf("total %-28s %9zu %11zu %11zu %9zu\n", "", labels.labelled.size(),
                 labels.unlabelled.size(), labels.validation.size(), labels.held_out.size());

@@ -36,8 +36,18 @@ int main(int argc, char** argv) {
   std::vector<std::string> overrides;
   try {
     for (int i = 1; i < argc; ++i) {
-      const std::string arg = argv[i];
+      std::string arg = argv[i];
+      // "--name VALUE" or "--name=VALUE".
+      std::string inline_value;
+      bool has_inline = false;
+      const auto eq = arg.find('=');
+      if (arg.rfind("--", 0) == 0 && eq != std::string::npos) {
+        inline_value = arg.substr(eq + 1);
+        arg = arg.substr(0, eq);
+        has_inline = true;
+      }
       auto value = [&]() -> std::string {
+        if (has_inline) return inline_value;
         if (i + 1 >= argc) throw ConfigError("missing value after " + arg);
         return argv[++i];
       };
@@ -83,8 +93,8 @@ int main(int argc, char** argv) {
     auto last_print = std::chrono::steady_clock::now();
     trainer.run([&](const StepMetrics& m) {
       const auto now = std::chrono::steady_clock::now();
-      const bool due = std::chrono::duration<double>(now - last_print).count() >=
-                       config.log_every_seconds;
+      const bool due =
+          std::chrono::duration<double>(now - last_print).count() >= config.log_every_seconds;
       if (due || m.step == m.total_steps || m.step == 1 || !m.checkpoint.empty() || m.skipped) {
         std::cout << formatMetrics(m);
         if (!m.checkpoint.empty()) std::cout << " | saved " << m.checkpoint;

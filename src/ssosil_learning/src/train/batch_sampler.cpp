@@ -28,6 +28,34 @@ DemoPair TaskPairSource::sample(std::mt19937& rng) const {
   return {demos[i], demos[j], task};
 }
 
+std::vector<DemoPair> PairSource::sampleGroup(std::mt19937& rng, int size) const {
+  std::vector<DemoPair> out;
+  for (int i = 0; i < size; ++i) out.push_back(sample(rng));
+  return out;
+}
+
+std::vector<DemoPair> TaskPairSource::sampleGroup(std::mt19937& rng, int size) const {
+  if (tasks_.empty()) throw DataError("no task has two labelled demos: no pair to draw");
+  const int task = tasks_[std::uniform_int_distribution<std::size_t>(0, tasks_.size() - 1)(rng)];
+  std::vector<std::size_t> demos = demos_.at(task);
+  std::vector<DemoPair> out;
+  for (int i = 0; i < size; ++i) {
+    // a: without replacement while the task has unused demos (partial Fisher-Yates).
+    const std::size_t k = static_cast<std::size_t>(i) % demos.size();
+    if (k == 0 && i > 0) std::shuffle(demos.begin(), demos.end(), rng);
+    const std::size_t j = std::uniform_int_distribution<std::size_t>(k, demos.size() - 1)(rng);
+    std::swap(demos[k], demos[j]);
+    const std::size_t a = demos[k];
+    // b: any other demo of the task.
+    std::size_t b;
+    do {
+      b = demos[std::uniform_int_distribution<std::size_t>(0, demos.size() - 1)(rng)];
+    } while (b == a);
+    out.push_back({a, b, task});
+  }
+  return out;
+}
+
 PseudoPairSource::PseudoPairSource(std::vector<std::pair<std::size_t, std::size_t>> pairs)
     : pairs_(std::move(pairs)) {}
 
@@ -47,19 +75,24 @@ std::mt19937 BatchSampler::generator(std::uint64_t step, Stream stream) const {
   return std::mt19937(seq);
 }
 
-PairBatch BatchSampler::samplePairs(const PairSource& source, int num_pairs,
-                                    int samples_per_pair, std::uint64_t step,
-                                    Stream stream) const {
+PairBatch BatchSampler::samplePairs(const PairSource& source, int num_pairs, int group_size,
+                                    int samples_per_pair, std::uint64_t step, Stream stream) const {
   auto rng = generator(step, stream);
   PairBatch batch;
-  for (int p = 0; p < num_pairs; ++p) {
-    batch.pairs.push_back(source.sample(rng));
-    const std::size_t b = batch.pairs.back().b;
+  while (static_cast<int>(batch.pairs.size()) < num_pairs) {
+    const int n =
+        std::min(std::max(group_size, 1), num_pairs - static_cast<int>(batch.pairs.size()));
+    const auto group =
+        n == 1 ? std::vector<DemoPair>{source.sample(rng)} : source.sampleGroup(rng, n);
+    batch.pairs.insert(batch.pairs.end(), group.begin(), group.end());
+  }
+  for (std::size_t p = 0; p < batch.pairs.size(); ++p) {
+    const std::size_t b = batch.pairs[p].b;
     const int steps = dataset_.episode(b).numSteps();
     if (steps < 1) throw DataError("demo " + dataset_.episode(b).file + " has no actions");
     std::uniform_int_distribution<int> pick_t(0, steps - 1);
     for (int s = 0; s < samples_per_pair; ++s) {
-      batch.sample_pair.push_back(static_cast<std::size_t>(p));
+      batch.sample_pair.push_back(p);
       batch.sample_episode.push_back(b);
       batch.sample_t.push_back(pick_t(rng));
     }

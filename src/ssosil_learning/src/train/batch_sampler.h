@@ -25,16 +25,22 @@ class PairSource {
  public:
   virtual ~PairSource() = default;
   virtual DemoPair sample(std::mt19937& rng) const = 0;
+  // `size` pairs that belong together (the same task, distinct a's where the source knows
+  // tasks); by default independent draws.
+  virtual std::vector<DemoPair> sampleGroup(std::mt19937& rng, int size) const;
   virtual bool empty() const = 0;
 };
 
 // Same-task pairs (a != b) from labelled demos: a task uniformly among tasks with at least
-// two demos, then two distinct demos of it.
+// two demos, then two distinct demos of it. A group is `size` pairs of one task whose a's
+// are distinct demos (as many as the task has), so the a's are InfoNCE positives of each
+// other and the batch needs no second embedding pass over the b's.
 class TaskPairSource : public PairSource {
  public:
   // (episode index, task id) of every labelled training demo.
   explicit TaskPairSource(const std::vector<std::pair<std::size_t, int>>& labelled);
   DemoPair sample(std::mt19937& rng) const override;
+  std::vector<DemoPair> sampleGroup(std::mt19937& rng, int size) const override;
   bool empty() const override { return tasks_.empty(); }
   const std::vector<int>& tasks() const { return tasks_; }
 
@@ -72,8 +78,10 @@ class BatchSampler {
 
   BatchSampler(const DemoDataset& dataset, std::uint32_t seed);
 
-  PairBatch samplePairs(const PairSource& source, int num_pairs, int samples_per_pair,
-                        std::uint64_t step, Stream stream) const;
+  // num_pairs pairs in groups of group_size (see PairSource::sampleGroup), each with
+  // samples_per_pair imitation timesteps of its b.
+  PairBatch samplePairs(const PairSource& source, int num_pairs, int group_size,
+                        int samples_per_pair, std::uint64_t step, Stream stream) const;
   // n distinct demos of `pool` (all of it, shuffled, if n exceeds it).
   std::vector<std::size_t> sampleDemos(const std::vector<std::size_t>& pool, int n,
                                        std::uint64_t step) const;

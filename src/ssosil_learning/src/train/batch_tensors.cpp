@@ -105,8 +105,8 @@ torch::Tensor TensorBuilder::actions(const std::vector<std::size_t>& episodes,
   return out;
 }
 
-DemoInput TensorBuilder::demos(const std::vector<std::size_t>& episodes,
-                               const Augmenter* augmenter, std::mt19937* rng) const {
+DemoInput TensorBuilder::demos(const std::vector<std::size_t>& episodes, const Augmenter* augmenter,
+                               std::mt19937* rng) const {
   std::vector<AugmentParams> params;
   if (augmenter && rng)
     for (std::size_t d = 0; d < episodes.size(); ++d) params.push_back(augmenter->sample(*rng));

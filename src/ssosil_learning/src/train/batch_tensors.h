@@ -43,8 +43,8 @@ class TensorBuilder {
     bool blank;
     int demo;  // index into the batch, for the augmentation draw
   };
-  torch::Tensor gather(const std::vector<Token>& tokens,
-                       const std::vector<AugmentParams>* params, const Augmenter* augmenter) const;
+  torch::Tensor gather(const std::vector<Token>& tokens, const std::vector<AugmentParams>* params,
+                       const Augmenter* augmenter) const;
 
   const FrameStore& store_;
   ModelConfig model_;

@@ -59,6 +59,7 @@ void visitFields(LossConfig& c, V& v) {
 template <class V>
 void visitFields(OptimConfig& c, V& v) {
   v.field("batch_size", c.batch_size);
+  v.field("pairs_per_task", c.pairs_per_task);
   v.field("samples_per_pair", c.samples_per_pair);
   v.field("ssl_batch_size", c.ssl_batch_size);
   v.field("pseudo_batch_size", c.pseudo_batch_size);
@@ -226,8 +227,7 @@ void ModelConfig::validate() const {
   require(demo_encoder == "final_frame" || demo_encoder == "transformer" ||
               demo_encoder == "compositional",
           "model.demo_encoder", "final_frame, transformer or compositional");
-  require(transformer_layers >= 1 && transformer_layers <= 12, "model.transformer_layers",
-          "1..12");
+  require(transformer_layers >= 1 && transformer_layers <= 12, "model.transformer_layers", "1..12");
   require(transformer_heads >= 1 && transformer_heads <= 16, "model.transformer_heads", "1..16");
   require(d_model >= 2 && d_model <= 1024, "model.d_model", "2..1024");
   require(d_model % transformer_heads == 0, "model.d_model",
@@ -242,8 +242,8 @@ void ModelConfig::validate() const {
 bool ModelConfig::operator==(const ModelConfig& o) const {
   return frame_stack == o.frame_stack && image_size == o.image_size &&
          conv_channels == o.conv_channels && conv_strides == o.conv_strides &&
-         feature_dim == o.feature_dim && embedding_dim == o.embedding_dim &&
-         hidden == o.hidden && film_blocks == o.film_blocks && conv_film == o.conv_film &&
+         feature_dim == o.feature_dim && embedding_dim == o.embedding_dim && hidden == o.hidden &&
+         film_blocks == o.film_blocks && conv_film == o.conv_film &&
          demo_encoder == o.demo_encoder && transformer_layers == o.transformer_layers &&
          transformer_heads == o.transformer_heads && d_model == o.d_model &&
          max_demo_frames == o.max_demo_frames && status_rows == o.status_rows;
@@ -275,6 +275,8 @@ void LossConfig::validate() const {
 
 void OptimConfig::validate() const {
   require(batch_size >= 2 && batch_size <= 65536, "optim.batch_size", "2..65536");
+  require(pairs_per_task >= 1 && pairs_per_task <= batch_size, "optim.pairs_per_task",
+          "1..optim.batch_size");
   require(samples_per_pair >= 1 && samples_per_pair <= 64, "optim.samples_per_pair", "1..64");
   require(ssl_batch_size >= 2 && ssl_batch_size <= 65536, "optim.ssl_batch_size", "2..65536");
   require(pseudo_batch_size >= 1 && pseudo_batch_size <= 65536, "optim.pseudo_batch_size",

@@ -18,13 +18,13 @@
 #include <string>
 #include <vector>
 
-#include <boost/make_shared.hpp>
 #include <ros/time.h>
 #include <rosbag/bag.h>
 #include <sensor_msgs/Image.h>
 #include <ssosil_msgs/Action.h>
 #include <ssosil_msgs/EpisodeInfo.h>
 #include <ssosil_msgs/EpisodeStatus.h>
+#include <boost/make_shared.hpp>
 
 namespace ssosil_learning {
 namespace test {
@@ -46,16 +46,16 @@ struct FixtureEpisode {
   bool write_actions = true;
   bool write_info = true;
   bool write_status = true;
-  int extra_images = 0;       // images written = steps + 1 + extra_images
-  int info_steps = -1;        // steps claimed by episode_info; -1: the real count
-  int nan_action_at = -1;     // this action's first value is NaN (continuous)
-  int action_dim = 2;         // continuous values per action
+  int extra_images = 0;    // images written = steps + 1 + extra_images
+  int info_steps = -1;     // steps claimed by episode_info; -1: the real count
+  int nan_action_at = -1;  // this action's first value is NaN (continuous)
+  int action_dim = 2;      // continuous values per action
 };
 
 inline std::uint8_t fixturePixel(std::uint32_t seed, int t, std::size_t i) {
-  return static_cast<std::uint8_t>((seed * 131u + static_cast<std::uint32_t>(t) * 17u +
-                                    static_cast<std::uint32_t>(i) * 7u) &
-                                   0xffu);
+  return static_cast<std::uint8_t>(
+      (seed * 131u + static_cast<std::uint32_t>(t) * 17u + static_cast<std::uint32_t>(i) * 7u) &
+      0xffu);
 }
 
 inline float fixtureAction(std::uint32_t seed, int t, int k) {

@@ -84,7 +84,8 @@ inline Synthetic makeSynthetic(const SyntheticSpec& spec) {
           const int p = spec.size / 4;
           const int places[4][2] = {{1, 1}, {1, 2 * p + 1}, {2 * p - 1, 1}, {2 * p - 1, 2 * p + 1}};
           const int target_place = std::uniform_int_distribution<int>(0, 3)(rng);
-          const int other_place = (target_place + std::uniform_int_distribution<int>(1, 3)(rng)) % 4;
+          const int other_place =
+              (target_place + std::uniform_int_distribution<int>(1, 3)(rng)) % 4;
           const auto* c = COLOURS[task % 8];
           const auto* o = COLOURS[(task + std::uniform_int_distribution<int>(1, 7)(rng)) % 8];
           for (int r = 0; r < p; ++r)
@@ -111,8 +112,9 @@ inline Synthetic makeSynthetic(const SyntheticSpec& spec) {
           actions.push_back(static_cast<float>(0.8 * std::sin(angle)) + noise(rng));
         }
       }
-      const bool labelled = d < std::max(2, static_cast<int>(std::ceil(
-                                                spec.labelled_fraction * spec.demos_per_task)));
+      const bool labelled =
+          d <
+          std::max(2, static_cast<int>(std::ceil(spec.labelled_fraction * spec.demos_per_task)));
       if (labelled) {
         out.labels.labelled.push_back({ep.file, task});
       } else {
@@ -122,9 +124,9 @@ inline Synthetic makeSynthetic(const SyntheticSpec& spec) {
       episodes.push_back(ep);
     }
   }
-  out.dataset = std::make_shared<DemoDataset>(DemoDataset::fromMemory(
-      spec.env, spec.size, spec.size, action_dim, spec.discrete, std::move(episodes),
-      std::move(frames), std::move(actions)));
+  out.dataset = std::make_shared<DemoDataset>(
+      DemoDataset::fromMemory(spec.env, spec.size, spec.size, action_dim, spec.discrete,
+                              std::move(episodes), std::move(frames), std::move(actions)));
   return out;
 }
 

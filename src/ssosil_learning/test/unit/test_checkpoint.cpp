@@ -17,8 +17,8 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("ssosil_test_ckpt_" + name + "_" +
-                                                    std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("ssosil_test_ckpt_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   return dir;
 }
@@ -120,7 +120,8 @@ TEST(Checkpoint, ResumeGivesTheSameNextStep) {
   EXPECT_EQ(next.step, 5);
   EXPECT_DOUBLE_EQ(next.lr, expected.lr);
   EXPECT_NEAR(next.total_loss, expected.total_loss, 1e-5);
-  for (const auto& [name, value] : expected.losses) EXPECT_NEAR(next.loss(name), value, 1e-5) << name;
+  for (const auto& [name, value] : expected.losses)
+    EXPECT_NEAR(next.loss(name), value, 1e-5) << name;
   EXPECT_NEAR(next.grad_norm, expected.grad_norm, 1e-4);
 
   // The Embedder reads the same checkpoint.

@@ -76,11 +76,12 @@ TEST(DemoDataset, LoadsGoodDatasetExactly) {
     EXPECT_EQ(0, std::memcmp(ds.frame(i, 0), want_frames.data(), want_frames.size()));
     const std::vector<float> want_actions = test::fixtureActions(eps[i]);
     ASSERT_EQ(want_actions.size(), static_cast<std::size_t>(ep.numSteps() * 2));
-    EXPECT_EQ(0, std::memcmp(ds.action(i, 0), want_actions.data(),
-                             want_actions.size() * sizeof(float)));
+    EXPECT_EQ(
+        0, std::memcmp(ds.action(i, 0), want_actions.data(), want_actions.size() * sizeof(float)));
     // Last frame and last action, through the per-step accessors.
     EXPECT_EQ(ds.frame(i, ep.num_frames - 1)[5], test::fixturePixel(ep.seed, ep.num_frames - 1, 5));
-    EXPECT_EQ(ds.action(i, ep.numSteps() - 1)[1], test::fixtureAction(ep.seed, ep.numSteps() - 1, 1));
+    EXPECT_EQ(ds.action(i, ep.numSteps() - 1)[1],
+              test::fixtureAction(ep.seed, ep.numSteps() - 1, 1));
   }
   EXPECT_EQ(ds.totalFrames(), frames);
   EXPECT_EQ(ds.findEpisode("b.bag"), 1);
@@ -222,47 +223,58 @@ const BadCase BAD_CASES[] = {
        test::truncateFile(p, 0.5);
      },
      "cannot read bag"},
-    {"not_a_bag", [](const std::string& p) { test::writeRandomBytes(p, 4096); },
-     "cannot read bag"},
+    {"not_a_bag", [](const std::string& p) { test::writeRandomBytes(p, 4096); }, "cannot read bag"},
     {"empty_file", [](const std::string& p) { std::ofstream{p}; }, "cannot read bag"},
     {"no_images",
-     [](const std::string& p) { writeDemoBag(p, with([](FixtureEpisode& e) { e.write_images = false; })); },
+     [](const std::string& p) {
+       writeDemoBag(p, with([](FixtureEpisode& e) { e.write_images = false; }));
+     },
      "missing topic /image"},
     {"no_actions",
-     [](const std::string& p) { writeDemoBag(p, with([](FixtureEpisode& e) { e.write_actions = false; })); },
+     [](const std::string& p) {
+       writeDemoBag(p, with([](FixtureEpisode& e) { e.write_actions = false; }));
+     },
      "missing topic /action"},
     {"no_info",
-     [](const std::string& p) { writeDemoBag(p, with([](FixtureEpisode& e) { e.write_info = false; })); },
+     [](const std::string& p) {
+       writeDemoBag(p, with([](FixtureEpisode& e) { e.write_info = false; }));
+     },
      "missing topic /episode_info"},
     {"extra_image",
-     [](const std::string& p) { writeDemoBag(p, with([](FixtureEpisode& e) { e.extra_images = 1; })); },
+     [](const std::string& p) {
+       writeDemoBag(p, with([](FixtureEpisode& e) { e.extra_images = 1; }));
+     },
      "7 images for 5 actions"},
     {"info_steps",
-     [](const std::string& p) { writeDemoBag(p, with([](FixtureEpisode& e) { e.info_steps = 9; })); },
+     [](const std::string& p) {
+       writeDemoBag(p, with([](FixtureEpisode& e) { e.info_steps = 9; }));
+     },
      "episode_info says 9 steps"},
     {"bgr8",
-     [](const std::string& p) { writeDemoBag(p, with([](FixtureEpisode& e) { e.encoding = "bgr8"; })); },
+     [](const std::string& p) {
+       writeDemoBag(p, with([](FixtureEpisode& e) { e.encoding = "bgr8"; }));
+     },
      "encoding 'bgr8'"},
     {"image_size",
-     [](const std::string& p) {
-       writeDemoBag(p, with([](FixtureEpisode& e) { e.width = 16; }));
-     },
+     [](const std::string& p) { writeDemoBag(p, with([](FixtureEpisode& e) { e.width = 16; })); },
      "image size 16x8 differs"},
     {"env",
      [](const std::string& p) {
-       writeDemoBag(p, with([](FixtureEpisode& e) {
-         e.env = "pinpad";
-       }));
+       writeDemoBag(p, with([](FixtureEpisode& e) { e.env = "pinpad"; }));
      },
      "env 'pinpad' differs"},
     {"empty_episode",
      [](const std::string& p) { writeDemoBag(p, with([](FixtureEpisode& e) { e.steps = 0; })); },
      "empty episode"},
     {"nan_action",
-     [](const std::string& p) { writeDemoBag(p, with([](FixtureEpisode& e) { e.nan_action_at = 3; })); },
+     [](const std::string& p) {
+       writeDemoBag(p, with([](FixtureEpisode& e) { e.nan_action_at = 3; }));
+     },
      "action 3 has a NaN"},
     {"action_dim",
-     [](const std::string& p) { writeDemoBag(p, with([](FixtureEpisode& e) { e.action_dim = 3; })); },
+     [](const std::string& p) {
+       writeDemoBag(p, with([](FixtureEpisode& e) { e.action_dim = 3; }));
+     },
      "continuous with 3 value(s); the dataset's are continuous with 2"},
 };
 
@@ -392,8 +404,7 @@ TEST(DemoDataset, FromMemory) {
   std::vector<std::uint8_t> frames(5 * fb);
   for (std::size_t i = 0; i < frames.size(); ++i) frames[i] = static_cast<std::uint8_t>(i);
   std::vector<float> actions = {0, 1, 2};
-  const DemoDataset ds =
-      DemoDataset::fromMemory("pinpad", 4, 2, 1, true, eps, frames, actions);
+  const DemoDataset ds = DemoDataset::fromMemory("pinpad", 4, 2, 1, true, eps, frames, actions);
   EXPECT_EQ(ds.numEpisodes(), 2u);
   EXPECT_EQ(ds.episode(1).first_frame, 3u);
   EXPECT_EQ(ds.episode(1).first_action, 2u);
@@ -405,8 +416,7 @@ TEST(DemoDataset, FromMemory) {
   EXPECT_THROW(DemoDataset::fromMemory("pinpad", 4, 2, 1, true, eps, {}, actions), DataError);
   EXPECT_THROW(DemoDataset::fromMemory("pinpad", 4, 2, 1, true, eps, frames, {0}), DataError);
   eps[1].file = "m0.bag";
-  EXPECT_THROW(DemoDataset::fromMemory("pinpad", 4, 2, 1, true, eps, frames, actions),
-               DataError);
+  EXPECT_THROW(DemoDataset::fromMemory("pinpad", 4, 2, 1, true, eps, frames, actions), DataError);
   EXPECT_THROW(readTrueTasks(ds), DataError);  // no bags behind it
 }
 

@@ -143,7 +143,8 @@ TEST(LabelSet, ValidateErrorsNameFileOrTask) {
 
   auto fails = [&](LabelSet ls, int num_tasks, const std::string& expected) {
     const std::string msg = errorOf([&] { ls.validate(ds, num_tasks); });
-    EXPECT_NE(msg.find(expected), std::string::npos) << "'" << msg << "' lacks '" << expected << "'";
+    EXPECT_NE(msg.find(expected), std::string::npos)
+        << "'" << msg << "' lacks '" << expected << "'";
   };
   {  // a bag the dataset does not have
     LabelSet ls = good;

@@ -12,7 +12,8 @@ namespace {
 
 // Straight from the definition, one (anchor, positive) at a time.
 double referenceInfoNce(const torch::Tensor& z, const std::vector<int64_t>& labels, double tau) {
-  const auto zn = torch::nn::functional::normalize(z, torch::nn::functional::NormalizeFuncOptions().dim(1));
+  const auto zn =
+      torch::nn::functional::normalize(z, torch::nn::functional::NormalizeFuncOptions().dim(1));
   const auto s = (torch::matmul(zn, zn.t()) / tau).to(torch::kDouble);
   const auto acc = s.accessor<double, 2>();
   const int n = static_cast<int>(labels.size());
@@ -51,8 +52,9 @@ TEST(InfoNce, MatchesHandComputedValue) {
   // Same with tau = 1: (log(1 + e^-0.6) + log(1 + e^0.2)) / 2 = (0.437488 + 0.798139) / 2.
   EXPECT_NEAR(infoNce(z, labels, 1.0).item<double>(), 0.617813, 1e-5);
   // Cosine similarity: scaling an embedding changes nothing.
-  EXPECT_NEAR(infoNce(z * torch::tensor({3.0f, 0.5f, 2.0f}).view({3, 1}), labels, 0.5).item<double>(),
-              0.588149, 1e-5);
+  EXPECT_NEAR(
+      infoNce(z * torch::tensor({3.0f, 0.5f, 2.0f}).view({3, 1}), labels, 0.5).item<double>(),
+      0.588149, 1e-5);
 }
 
 TEST(InfoNce, SameTaskItemsAreNeverNegatives) {
@@ -90,7 +92,7 @@ TEST(InfoNce, SelfSupervisedViews) {
 
 TEST(ImitationLoss, ContinuousAndDiscrete) {
   const auto out = torch::tensor({0.5f, -0.5f, 0.0f, 1.0f}).view({2, 2});
-  const auto target = torch::tensor({0.5f, 0.5f, 0.0f, 2.0f}).view({2, 2});  // 2 clips to 1
+  const auto target = torch::tensor({0.5f, 0.5f, 0.0f, 2.0f}).view({2, 2});   // 2 clips to 1
   EXPECT_NEAR(imitationLoss(out, target, false).item<double>(), 0.25, 1e-6);  // (0+1+0+0)/4
 
   const auto logits = torch::tensor({0.0f, 0.0f, 0.0f, 0.0f, 0.0f}).view({1, 5});

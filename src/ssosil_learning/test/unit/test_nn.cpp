@@ -28,7 +28,8 @@ DemoInput randomDemos(const std::vector<int64_t>& lengths, int channels, int siz
   DemoInput in;
   int64_t total = 0;
   for (auto l : lengths) total += l;
-  for (int s = 0; s < segments; ++s) in.segments.push_back({torch::rand({total, channels, size, size}), lengths});
+  for (int s = 0; s < segments; ++s)
+    in.segments.push_back({torch::rand({total, channels, size, size}), lengths});
   return in;
 }
 
@@ -87,7 +88,8 @@ TEST(OneShotModel, FrameStackingRepeatsFrameZero) {
   const auto frames = torch::arange(5, torch::kFloat).view({5, 1, 1, 1}).expand({5, 3, 2, 2});
   const auto stacked = stackFrames(frames.contiguous(), 3);
   ASSERT_EQ(stacked.sizes(), (std::vector<int64_t>{5, 9, 2, 2}));
-  const std::vector<std::vector<float>> expect = {{0, 0, 0}, {0, 0, 1}, {0, 1, 2}, {1, 2, 3}, {2, 3, 4}};
+  const std::vector<std::vector<float>> expect = {
+      {0, 0, 0}, {0, 0, 1}, {0, 1, 2}, {1, 2, 3}, {2, 3, 4}};
   for (int t = 0; t < 5; ++t)
     for (int slot = 0; slot < 3; ++slot)
       EXPECT_EQ(stacked[t][3 * slot][0][0].item<float>(), expect[t][slot]) << t << " " << slot;

@@ -87,7 +87,8 @@ TEST(Trainer, DiscreteCompositionalWithSelfSupervisionAndFiles) {
   cfg.steps = 60;
   cfg.checkpoint_every = 25;
   cfg.plot_script = "";  // finds scripts/plot_losses.py (tests run in the package dir)
-  const fs::path run = fs::temp_directory_path() / ("ssosil_test_trainer_" + std::to_string(::getpid()));
+  const fs::path run =
+      fs::temp_directory_path() / ("ssosil_test_trainer_" + std::to_string(::getpid()));
   fs::remove_all(run);
   cfg.run_dir = run.string();
 

@@ -43,11 +43,13 @@ TEST(TrainerConfig, DefaultsAreValidAndRoundTrip) {
 TEST(TrainerConfig, UnknownKeysAreRefusedByName) {
   EXPECT_NE(configError([] { trainerConfigFromYaml("stepz: 10\n"); }).find("'stepz'"),
             std::string::npos);
-  EXPECT_NE(configError([] { trainerConfigFromYaml("optim:\n  learning_rate: 0.1\n"); })
-                .find("'optim.learning_rate'"),
+  EXPECT_NE(configError([] {
+              trainerConfigFromYaml("optim:\n  learning_rate: 0.1\n");
+            }).find("'optim.learning_rate'"),
             std::string::npos);
-  EXPECT_NE(configError([] { trainerConfigFromYaml("loss:\n  augment:\n    hflip: 0.5\n"); })
-                .find("'loss.augment.hflip'"),
+  EXPECT_NE(configError([] {
+              trainerConfigFromYaml("loss:\n  augment:\n    hflip: 0.5\n");
+            }).find("'loss.augment.hflip'"),
             std::string::npos);
   TrainerConfig c;
   EXPECT_NE(configError([&] { applyOverride(c, "model.hiden=3"); }).find("'model.hiden'"),
@@ -59,14 +61,17 @@ TEST(TrainerConfig, OutOfRangeValuesAreRefusedByName) {
             std::string::npos);
   EXPECT_NE(configError([] { trainerConfigFromYaml("threads: 0\n"); }).find("'threads'"),
             std::string::npos);
-  EXPECT_NE(configError([] { trainerConfigFromYaml("loss:\n  temperature: 0\n"); })
-                .find("'loss.temperature'"),
+  EXPECT_NE(configError([] {
+              trainerConfigFromYaml("loss:\n  temperature: 0\n");
+            }).find("'loss.temperature'"),
             std::string::npos);
-  EXPECT_NE(configError([] { trainerConfigFromYaml("model:\n  demo_encoder: lstm\n"); })
-                .find("'model.demo_encoder'"),
+  EXPECT_NE(configError([] {
+              trainerConfigFromYaml("model:\n  demo_encoder: lstm\n");
+            }).find("'model.demo_encoder'"),
             std::string::npos);
-  EXPECT_NE(configError([] { trainerConfigFromYaml("model:\n  conv_strides: [2, 2]\n"); })
-                .find("'model.conv_strides'"),
+  EXPECT_NE(configError([] {
+              trainerConfigFromYaml("model:\n  conv_strides: [2, 2]\n");
+            }).find("'model.conv_strides'"),
             std::string::npos);
   EXPECT_NE(configError([] { trainerConfigFromYaml("seed: -1\n"); }).find("'seed'"),
             std::string::npos);

@@ -1,0 +1,30 @@
+<launch>
+  <!-- Trains the teacher on the labelled split of a demo dataset (made by collect.launch).
+       roslaunch ssosil train.launch env:=pointmass dataset:=$PWD/data/pm -->
+  <arg name="env" default="pointmass" doc="environment of the dataset: pointmass or pinpad"/>
+  <arg name="dataset" doc="directory of demo bags"/>
+  <arg name="labels" default="" doc="labels file; empty: make a split with labelled_fraction into run_dir"/>
+  <arg name="labelled_fraction" default="1.0" doc="share of each training task's demos that keep their label"/>
+  <arg name="split_seed" default="0" doc="seed of the split"/>
+  <arg name="held_out_tasks" default="[]" doc="YAML list of task ids excluded from training, e.g. [9]"/>
+  <arg name="config" default="$(find ssosil_learning)/config/$(arg env).yaml" doc="trainer YAML"/>
+  <arg name="run_dir" default="$(arg dataset)/../runs/$(arg env)_teacher" doc="checkpoints, metrics, plots"/>
+  <arg name="steps" default="0" doc="training steps; 0 = the config's"/>
+  <arg name="seed" default="-1" doc="training seed; -1 = the config's"/>
+  <arg name="exit_when_done" default="true" doc="end the launch when training finishes"/>
+  <arg name="launch_prefix" default="" doc="debug prefix for the node"/>
+
+  <node pkg="ssosil_learning" type="learner_node" name="learner" output="screen"
+        required="$(arg exit_when_done)" launch-prefix="$(arg launch_prefix)">
+    <param name="config" value="$(arg config)"/>
+    <param name="dataset" value="$(arg dataset)"/>
+    <param name="labels" value="$(arg labels)"/>
+    <param name="labelled_fraction" value="$(arg labelled_fraction)"/>
+    <param name="split_seed" value="$(arg split_seed)"/>
+    <rosparam param="held_out_tasks" subst_value="true">$(arg held_out_tasks)</rosparam>
+    <param name="run_dir" value="$(arg run_dir)"/>
+    <param name="steps" value="$(arg steps)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param name="exit_when_done" value="$(arg exit_when_done)"/>
+  </node>
+</launch>
