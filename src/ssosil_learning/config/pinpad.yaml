@@ -8,8 +8,12 @@
 # - lr 1e-3 with a 100-step warm-up, cosine decay and gradient clipping at 1.0 instead of
 #   3e-4 for 60k steps: the prototype reached 96-98 % training-task success from 2000 it.
 # - 3000 steps instead of 60k; InfoNCE weight 1 instead of 10 (as for pointmass).
-# - Demo tokens subsampled to at most 24 frames per segment: the CNN over every frame of
-#   every demo dominates the step time; 24 evenly spaced frames keep the path's shape.
+# - Narrower CNN (32 channels in every layer, paper-scale: 32-64-64-64-64) and demo tokens
+#   subsampled to at most 8 evenly spaced frames per segment: the CNN over every frame of
+#   every demo dominates the step time, and at 8x8 feature maps 64-channel convolutions are
+#   slow here. Measured on a synthetic batch of pinpad shape (2 threads): 64 channels with
+#   all frames ~3-4 it/s; this config ~10 it/s. The first press and the final frame, which
+#   decide the task, are always tokens (the subsampling keeps both ends).
 #
 # Variants: +Contrastive (this file); +Contrastive+Relabel is the student stage.
 env: pinpad
@@ -29,7 +33,7 @@ resume: true
 model:
   frame_stack: 1                  # one pixel per cell plus the status bar: a frame is Markov
   image_size: 16
-  conv_channels: [32, 64, 64, 64, 64]
+  conv_channels: [32, 32, 32, 32, 32]
   conv_strides: [2, 1, 1, 1, 1]   # 16 -> 8 -> 8 ...; stride-2 first conv (PLATFORM.md)
   feature_dim: 128
   embedding_dim: 64               # z1: 32, z2: 32
@@ -40,7 +44,7 @@ model:
   transformer_layers: 2
   transformer_heads: 2
   d_model: 64
-  max_demo_frames: 24
+  max_demo_frames: 8
   status_rows: 2
 loss:
   imitation: true

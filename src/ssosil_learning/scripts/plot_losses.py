@@ -63,8 +63,11 @@ def main():
     for ax, name in zip(axes[:, 0], names):
         xs = [p[0] for p in cols[name]]
         ys = [p[1] for p in cols[name]]
-        ax.plot(xs, ys, lw=0.6, alpha=0.4, color="C0")
-        ax.plot(xs, smooth(ys, 10), lw=1.4, color="C0")
+        if name == "lr":
+            ax.plot(xs, ys, lw=1.4, color="C1")
+        else:
+            ax.plot(xs, ys, lw=0.6, alpha=0.4, color="C0")
+            ax.plot(xs, smooth(ys, max(1, len(ys) // 25)), lw=1.4, color="C0")
         if name != "lr" and min(ys) > 0:
             ax.set_yscale("log")
         ax.set_ylabel(name)

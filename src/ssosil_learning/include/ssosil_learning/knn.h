@@ -14,6 +14,9 @@ struct KnnOptions {
                                  // (IndexIVFFlat), for large sets
   int ivf_lists = 0;             // ivf: inverted lists; 0 = about 4 * sqrt(N)
   int ivf_probe = 16;            // ivf: lists visited per query
+  // ivf: k-means sees at most this many items per list (a seeded FAISS sample). FAISS's own
+  // default, 256, makes a 1M-item build cluster every item: minutes on 2 cores.
+  int ivf_train_per_list = 64;
   int threads = 2;               // OpenMP threads FAISS may use
 
   void validate(std::size_t num_items) const;  // throws ConfigError naming the option
@@ -26,6 +29,8 @@ struct KnnResult {
   int k = 0;
   std::vector<std::int64_t> ids;
   std::vector<float> distances;
+  double build_seconds = 0.0;   // index train + add
+  double search_seconds = 0.0;  // the queries
 
   const std::int64_t* neighbours(std::size_t i) const { return ids.data() + i * k; }
 };
@@ -33,6 +38,13 @@ struct KnnResult {
 // `embeddings` is row-major [num_items x dim]. Throws ConfigError for a bad k / index.
 KnnResult nearestNeighbours(const std::vector<float>& embeddings, int dim,
                             const KnnOptions& options);
+
+// The same for some items only: row q holds item queries[q]'s k nearest neighbours among all
+// items (item indices, itself excluded), so num_items of the result is queries.size().
+// E.g. unlabelled demos searched among unlabelled and labelled ones, or a sample of queries.
+// (pseudoPairs and trScore below take all-items results, whose rows are the items.)
+KnnResult nearestNeighboursOf(const std::vector<float>& embeddings, int dim,
+                              const std::vector<std::size_t>& queries, const KnnOptions& options);
 
 // Every (item, neighbour) of the kNN result as a pseudo-pair of dataset episode indices:
 // `items[i]` is the episode index of row i.

@@ -2,6 +2,8 @@
 
 #include <omp.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <memory>
 
@@ -20,18 +22,42 @@ void KnnOptions::validate(std::size_t num_items) const {
     throw ConfigError("index must be 'flat' or 'ivf', got '" + index + "'");
   if (ivf_lists < 0) throw ConfigError("ivf_lists must be >= 0");
   if (ivf_probe <= 0) throw ConfigError("ivf_probe must be > 0");
+  if (ivf_train_per_list <= 0) throw ConfigError("ivf_train_per_list must be > 0");
   if (threads <= 0) throw ConfigError("threads must be > 0");
 }
 
-KnnResult nearestNeighbours(const std::vector<float>& embeddings, int dim,
-                            const KnnOptions& options) {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// Builds the index over all n items and searches the rows `queries` (null: every item, in
+// order). Row q's self is item queries[q] (or q).
+KnnResult search(const std::vector<float>& embeddings, int dim, const std::vector<std::size_t>* queries,
+                 const KnnOptions& options) {
   if (dim <= 0 || embeddings.size() % static_cast<std::size_t>(dim) != 0)
     throw ConfigError("embeddings are not a whole number of rows of dim " +
                       std::to_string(dim));
   const std::size_t n = embeddings.size() / dim;
   options.validate(n);
+  const std::size_t nq = queries ? queries->size() : n;
+  std::vector<float> query_rows;  // a copy only for a subset of the items
+  if (queries) {
+    query_rows.resize(nq * dim);
+    for (std::size_t q = 0; q < nq; ++q) {
+      if ((*queries)[q] >= n)
+        throw ConfigError("query " + std::to_string((*queries)[q]) + " is not one of the " +
+                          std::to_string(n) + " items");
+      std::copy_n(embeddings.data() + (*queries)[q] * dim, dim, query_rows.data() + q * dim);
+    }
+  }
+  const float* query_data = queries ? query_rows.data() : embeddings.data();
   omp_set_num_threads(options.threads);
 
+  const auto t_build = Clock::now();
   faiss::IndexFlatL2 flat(dim);
   std::unique_ptr<faiss::IndexIVFFlat> ivf;
   faiss::Index* index = &flat;
@@ -40,30 +66,35 @@ KnnResult nearestNeighbours(const std::vector<float>& embeddings, int dim,
                           ? options.ivf_lists
                           : std::max(1, static_cast<int>(4 * std::sqrt(static_cast<double>(n))));
     ivf = std::make_unique<faiss::IndexIVFFlat>(&flat, dim, lists, faiss::METRIC_L2);
+    ivf->cp.max_points_per_centroid = options.ivf_train_per_list;
+    ivf->verbose = false;
     ivf->train(static_cast<faiss::Index::idx_t>(n), embeddings.data());
     ivf->nprobe = static_cast<std::size_t>(options.ivf_probe);
     index = ivf.get();
   }
   index->add(static_cast<faiss::Index::idx_t>(n), embeddings.data());
+  KnnResult result;
+  result.build_seconds = secondsSince(t_build);
 
   // One extra neighbour, because an item is (almost always) its own nearest.
+  const auto t_search = Clock::now();
   const int kk = options.k + 1;
-  std::vector<faiss::Index::idx_t> raw_ids(n * kk);
-  std::vector<float> raw_dist(n * kk);
-  index->search(static_cast<faiss::Index::idx_t>(n), embeddings.data(), kk, raw_dist.data(),
+  std::vector<faiss::Index::idx_t> raw_ids(nq * kk);
+  std::vector<float> raw_dist(nq * kk);
+  index->search(static_cast<faiss::Index::idx_t>(nq), query_data, kk, raw_dist.data(),
                 raw_ids.data());
 
-  KnnResult result;
-  result.num_items = n;
+  result.num_items = nq;
   result.k = options.k;
-  result.ids.resize(n * options.k);
-  result.distances.resize(n * options.k);
-  for (std::size_t i = 0; i < n; ++i) {
+  result.ids.resize(nq * options.k);
+  result.distances.resize(nq * options.k);
+  for (std::size_t i = 0; i < nq; ++i) {
+    const std::size_t self = queries ? (*queries)[i] : i;
     int out = 0;
     for (int j = 0; j < kk && out < options.k; ++j) {
       const faiss::Index::idx_t id = raw_ids[i * kk + j];
       // Drop the item itself (ties may place it anywhere) and empty slots (ivf).
-      if (id < 0 || static_cast<std::size_t>(id) == i) continue;
+      if (id < 0 || static_cast<std::size_t>(id) == self) continue;
       result.ids[i * options.k + out] = id;
       result.distances[i * options.k + out] = raw_dist[i * kk + j];
       ++out;
@@ -73,7 +104,20 @@ KnnResult nearestNeighbours(const std::vector<float>& embeddings, int dim,
       result.distances[i * options.k + out] = INFINITY;
     }
   }
+  result.search_seconds = secondsSince(t_search);
   return result;
+}
+
+}  // namespace
+
+KnnResult nearestNeighbours(const std::vector<float>& embeddings, int dim,
+                            const KnnOptions& options) {
+  return search(embeddings, dim, nullptr, options);
+}
+
+KnnResult nearestNeighboursOf(const std::vector<float>& embeddings, int dim,
+                              const std::vector<std::size_t>& queries, const KnnOptions& options) {
+  return search(embeddings, dim, &queries, options);
 }
 
 std::vector<std::pair<std::size_t, std::size_t>> pseudoPairs(

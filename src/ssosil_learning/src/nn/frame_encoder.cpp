@@ -28,10 +28,21 @@ FrameEncoderImpl::FrameEncoderImpl(const FrameEncoderOptions& options) : options
   fc_ = register_module("fc", torch::nn::Linear(in * side * side, options_.feature_dim));
 }
 
+void FrameEncoderImpl::ensureChannelsLast() {
+  // Channels-last (NHWC) convolutions run 1.5-2x faster in Debian's libtorch 1.13 (oneDNN)
+  // on this CPU, weights included. Checked on every call because loading a checkpoint or
+  // moving the module restores the default layout.
+  torch::NoGradGuard no_grad;
+  for (auto& conv : convs_)
+    if (!conv->weight.is_contiguous(torch::MemoryFormat::ChannelsLast))
+      conv->weight.set_data(conv->weight.contiguous(torch::MemoryFormat::ChannelsLast));
+}
+
 torch::Tensor FrameEncoderImpl::forward(const torch::Tensor& x, const torch::Tensor& z) {
+  ensureChannelsLast();
   const bool modulate = z.defined() && !films_.empty();
   const int first_film = static_cast<int>(convs_.size()) - NUM_FILM_LAYERS;
-  torch::Tensor h = x;
+  torch::Tensor h = x.contiguous(torch::MemoryFormat::ChannelsLast);
   for (std::size_t i = 0; i < convs_.size(); ++i) {
     h = convs_[i]->forward(h);
     if (modulate && static_cast<int>(i) >= first_film) {

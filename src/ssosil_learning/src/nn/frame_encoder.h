@@ -32,6 +32,8 @@ class FrameEncoderImpl : public torch::nn::Module {
   static constexpr int NUM_FILM_LAYERS = 3;
 
  private:
+  void ensureChannelsLast();
+
   FrameEncoderOptions options_;
   std::vector<torch::nn::Conv2d> convs_;
   std::vector<torch::nn::Linear> films_;  // one per modulated layer: z -> [gamma, beta]

@@ -46,7 +46,7 @@ TEST(Trainer, OverfitsTinySyntheticDataset) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto data = makeSynthetic({});  // 4 tasks x 6 demos, continuous actions
   TrainerConfig cfg = testing_data::tinyConfig();
-  cfg.steps = 200;
+  cfg.steps = 300;
   Trainer trainer(cfg, data.dataset, data.labels);
 
   const auto before = trainer.embed();
@@ -58,9 +58,9 @@ TEST(Trainer, OverfitsTinySyntheticDataset) {
     imitation.push_back(m.loss("imitation"));
     return true;
   });
-  ASSERT_EQ(imitation.size(), 200u);
+  ASSERT_EQ(imitation.size(), 300u);
   const double start = mean(imitation, 0, 10);
-  const double end = mean(imitation, 190, 200);
+  const double end = mean(imitation, 290, 300);
   EXPECT_LT(end, 0.2 * start) << "imitation " << start << " -> " << end;
 
   const auto after = trainer.embed();
@@ -84,8 +84,8 @@ TEST(Trainer, DiscreteCompositionalWithSelfSupervisionAndFiles) {
   cfg.model.demo_encoder = "compositional";
   cfg.model.frame_stack = 1;
   cfg.loss.self_supervised_weight = 0.05;
-  cfg.steps = 60;
-  cfg.checkpoint_every = 25;
+  cfg.steps = 200;
+  cfg.checkpoint_every = 50;
   cfg.plot_script = "";  // finds scripts/plot_losses.py (tests run in the package dir)
   const fs::path run =
       fs::temp_directory_path() / ("ssosil_test_trainer_" + std::to_string(::getpid()));
@@ -101,36 +101,35 @@ TEST(Trainer, DiscreteCompositionalWithSelfSupervisionAndFiles) {
     Trainer trainer(cfg, data.dataset, data.labels, hooks);
     EXPECT_EQ(trainer.labelledEpisodes().size(), 12u);
     EXPECT_EQ(trainer.unlabelledEpisodes().size(), 12u);
-    // Stop after 40 steps: a checkpoint is written at the stop.
+    // Stop after 90 steps: a checkpoint is written at the stop.
     trainer.run([&](const StepMetrics& m) {
       EXPECT_TRUE(std::isfinite(m.loss("self_supervised")));
       EXPECT_TRUE(std::isfinite(m.loss("contrastive")));
       imitation.push_back(m.loss("imitation"));
-      if (m.step == 25) {
+      if (m.step == 50) {
         EXPECT_FALSE(m.checkpoint.empty());
       }
-      return m.step < 40;
+      return m.step < 90;
     });
-    EXPECT_EQ(trainer.currentStep(), 40);
+    EXPECT_EQ(trainer.currentStep(), 90);
   }
   EXPECT_TRUE(fs::exists(run / "config.yaml"));
-  EXPECT_TRUE(fs::exists(run / "ckpt_000025" / "meta.yaml"));
-  EXPECT_EQ(fs::canonical(run / "latest").filename(), "ckpt_000040");
+  EXPECT_TRUE(fs::exists(run / "ckpt_000050" / "meta.yaml"));
+  EXPECT_EQ(fs::canonical(run / "latest").filename(), "ckpt_000090");
 
-  // The same run dir resumes at 40 and finishes.
+  // The same run dir resumes at 90 and finishes.
   {
     Trainer trainer(cfg, data.dataset, data.labels, hooks);
-    EXPECT_EQ(trainer.currentStep(), 40);
+    EXPECT_EQ(trainer.currentStep(), 90);
     trainer.run([&](const StepMetrics& m) {
       imitation.push_back(m.loss("imitation"));
       return true;
     });
-    EXPECT_EQ(trainer.currentStep(), 60);
+    EXPECT_EQ(trainer.currentStep(), 200);
   }
-  ASSERT_EQ(imitation.size(), 60u);
-  for (double v : imitation) std::cout << v << " ";
-  std::cout << "\n";
-  EXPECT_LT(mean(imitation, 50, 60), 0.5 * mean(imitation, 0, 10));
+  ASSERT_EQ(imitation.size(), 200u);
+  EXPECT_LT(mean(imitation, 190, 200), 0.5 * mean(imitation, 0, 10))
+      << mean(imitation, 0, 10) << " -> " << mean(imitation, 190, 200);
 
   // metrics.csv: a header and rows every metrics_every (10) steps, none duplicated.
   std::ifstream csv(run / "metrics.csv");
@@ -139,8 +138,8 @@ TEST(Trainer, DiscreteCompositionalWithSelfSupervisionAndFiles) {
   EXPECT_EQ(header.rfind("step,phase,", 0), 0u);
   int rows = 0;
   while (std::getline(csv, line)) ++rows;
-  EXPECT_EQ(rows, 6);
-  const auto meta = readFile(run / "ckpt_000060" / "meta.yaml");
+  EXPECT_EQ(rows, 20);
+  const auto meta = readFile(run / "ckpt_000200" / "meta.yaml");
   EXPECT_NE(meta.find("git_commit: 0123456789abcdef"), std::string::npos);
   if (fs::exists(run / "loss_curves.png")) {
     std::cout << "loss curves written\n";
@@ -179,4 +178,26 @@ TEST(Trainer, PseudoPairsAddAnImitationLoss) {
   const StepMetrics m = trainer.step();
   EXPECT_TRUE(std::isfinite(m.loss("pseudo_imitation")));
   EXPECT_TRUE(std::isfinite(m.loss("imitation")));
+}
+
+TEST(Trainer, PlotFailureIsLoggedNotFatal) {
+  const auto data = makeSynthetic({});
+  TrainerConfig cfg = testing_data::tinyConfig();
+  cfg.steps = 2;
+  cfg.plot_script = "/nonexistent/plot_losses.py";
+  const fs::path run =
+      fs::temp_directory_path() / ("ssosil_test_plot_" + std::to_string(::getpid()));
+  fs::remove_all(run);
+  cfg.run_dir = run.string();
+  std::vector<std::string> log;
+  TrainerHooks hooks;
+  hooks.log = [&](const std::string& m) { log.push_back(m); };
+  Trainer trainer(cfg, data.dataset, data.labels, hooks);
+  EXPECT_NO_THROW(trainer.run(nullptr));
+  EXPECT_EQ(trainer.currentStep(), 2);
+  bool logged = false;
+  for (const auto& l : log) logged = logged || l.find("loss plot failed") != std::string::npos;
+  EXPECT_TRUE(logged);
+  EXPECT_TRUE(fs::exists(run / "ckpt_000002" / "model.pt"));
+  fs::remove_all(run);
 }

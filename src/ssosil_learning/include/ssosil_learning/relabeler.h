@@ -1,0 +1,132 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace ssosil_learning {
+
+class DemoDataset;
+struct LabelSet;
+
+// One relabelling (DESIGN.md step 2): embed the training demos with a teacher's encoder, find
+// every unlabelled demo's k nearest neighbours (L2, itself excluded) and make them
+// pseudo-pairs (unlabelled demo, neighbour). Torch-free to callers.
+//
+// Neighbour pool. By default (`neighbours = "unlabelled"`) an unlabelled demo's neighbours are
+// drawn from the unlabelled demos only, as the paper relabels the unlabelled set: the
+// labelled demos already have exact pairs, and a labelled neighbour would let the student's
+// pseudo-pair batches re-weight the labelled set. `"training"` draws them from unlabelled ∪
+// labelled demos (queries are still the unlabelled demos only).
+//
+// Round r's teacher is the encoder trained just before it: `<pipeline_dir>/teacher` for
+// round 1, `<pipeline_dir>/student_<r-1>` for round r > 1 (its latest checkpoint). Output:
+//   <pipeline_dir>/relabel_round_<r>/embeddings.csv   row,episode,file,split,label,true_task,z_0..
+//   <pipeline_dir>/relabel_round_<r>/pseudo_pairs.csv query_file,neighbour_file,query_episode,
+//                                                     neighbour_episode,rank,distance,same_task
+//   <pipeline_dir>/relabel_round_<r>/relabel.yaml     request, teacher, dataset, counts, TR, time
+// written into a staging directory and swapped in only when complete, so a killed or failed
+// relabel leaves the previous round's files as they were. `true_task` / `same_task` are
+// evaluation-only columns (-1 / empty when unknown): nothing that trains reads them.
+struct RelabelRequest {
+  int k = 10;      // neighbours per unlabelled demo; 0 < k < pool size
+  int round = 1;   // >= 1; picks the teacher (see above) and the output directory
+  std::string index = "flat";  // "flat": exact (FAISS IndexFlatL2); "ivf": approximate
+  int ivf_lists = 0;           // ivf: inverted lists; 0 = about 4 * sqrt(N)
+  int ivf_probe = 16;          // ivf: lists visited per query
+  std::string neighbours = "unlabelled";  // or "training" (unlabelled ∪ labelled)
+  int threads = 2;                        // torch and FAISS threads
+  std::string pipeline_dir;               // required: teachers are found and output goes here
+  // A checkpoint or run directory to use instead of the round's teacher (output still goes
+  // to relabel_round_<round>/).
+  std::string teacher_checkpoint;
+  // TR@k reported over all embedded training demos (each capped at N - 1).
+  std::vector<int> report_ks = {1, 10, 50, 100, 200};
+
+  void validate() const;  // throws ConfigError naming the field
+};
+
+struct RelabelResult {
+  int round = 0;
+  int k = 0;
+  std::size_t num_demos = 0;       // embedded training demos (labelled + unlabelled)
+  std::size_t num_labelled = 0;
+  std::size_t num_unlabelled = 0;  // the queries
+  std::size_t num_pairs = 0;
+  // Share of the pseudo-pairs whose two demos have the same true task, i.e. TR@k of the
+  // unlabelled demos searched in the neighbour pool; -1 when no ground truth is available.
+  double tr_score = -1.0;
+  // (k, TR@k) over every embedded training demo; empty without ground truth.
+  std::vector<std::pair<int, double>> tr_scores;
+  std::string dir;    // <pipeline_dir>/relabel_round_<r>
+  std::vector<std::string> files;  // absolute paths of the files written
+  std::string teacher_checkpoint;  // the checkpoint directory used
+  std::int64_t teacher_step = 0;
+  std::string dataset_fingerprint;
+  std::string git_commit = "unknown";
+  double embed_seconds = 0.0;
+  double knn_seconds = 0.0;
+  double seconds = 0.0;  // the whole relabel, files included
+  // (unlabelled demo, neighbour) as dataset episode indices: what Trainer::setPseudoPairs
+  // takes.
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+};
+
+struct RelabelHooks {
+  std::function<void(const std::string&)> log;  // may be empty
+  std::string git_commit = "unknown";           // recorded in relabel.yaml
+  // Evaluation only: the true task of every dataset episode, for the TR scores. Empty: read
+  // from the bags' episode info (readTrueTasks) when the dataset has a directory; if that
+  // fails the scores are -1. Called after the pseudo-pairs are made.
+  std::function<std::vector<int>(const DemoDataset&)> true_tasks;
+  // Test seam: called with the staging directory once every file is in it, before it replaces
+  // relabel_round_<r>/. Throwing here is what a kill or a full disk looks like.
+  std::function<void(const std::string& staging_dir)> before_commit;
+};
+
+// Runs one relabel. Throws, with nothing written or overwritten:
+//   ConfigError: bad request fields, k <= 0 or k >= pool size, a round without a teacher
+//                checkpoint;
+//   DataError:   no unlabelled demos in `labels`, a labels file naming demos not in the
+//                dataset, or a dataset that changed since the teacher was trained (its
+//                fingerprint differs from the checkpoint's);
+//   LearningError: files that cannot be written.
+RelabelResult relabel(const RelabelRequest& request, const DemoDataset& dataset,
+                      const LabelSet& labels, const RelabelHooks& hooks = {});
+
+// The pure part of a relabel, on embeddings already computed: no model, no files, no tasks.
+// `embeddings` row i is dataset episode episodes[i]; `unlabelled[i]` marks the queries.
+// Pairs come query by query (in row order), neighbours nearest first.
+struct PseudoPairs {
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;  // episode indices
+  std::vector<std::size_t> query_rows;     // row of each pair's query demo
+  std::vector<std::size_t> neighbour_rows;
+  std::vector<int> ranks;                  // 1 = nearest
+  std::vector<float> distances;            // squared L2
+  double seconds = 0.0;
+};
+PseudoPairs makePseudoPairs(const std::vector<float>& embeddings, int dim,
+                            const std::vector<std::size_t>& episodes,
+                            const std::vector<bool>& unlabelled, const RelabelRequest& request);
+
+// Evaluation only: the share of pairs whose episodes have the same true task
+// (`true_tasks[episode]`; pairs with an unknown (-1) task count as wrong); -1 for no pairs.
+double pseudoPairPrecision(const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
+                           const std::vector<int>& true_tasks);
+
+// Where round r lives and which encoder relabels it.
+std::string relabelDir(const std::string& pipeline_dir, int round);    // .../relabel_round_<r>
+std::string teacherRunDir(const std::string& pipeline_dir, int round);  // teacher/ or student_<r-1>/
+
+// The summary of a completed relabel directory (its relabel.yaml) and its pseudo-pairs mapped
+// onto `dataset` by file name. Throws DataError if the directory is incomplete or names a
+// demo the dataset lacks. `pairs` is filled; `tr_scores`, `files` and the counts as recorded.
+RelabelResult loadRelabelResult(const std::string& dir, const DemoDataset& dataset);
+// True when `dir` holds a complete relabel (relabel.yaml and both CSV files). Also puts back
+// a previous result that a kill between the two renames of a non-atomic swap left aside.
+bool relabelComplete(const std::string& dir);
+
+}  // namespace ssosil_learning
