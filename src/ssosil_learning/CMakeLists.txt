@@ -34,7 +34,10 @@ foreach(src ${tool_sources})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${PROJECT_NAME}_${name} ${src})
   set_target_properties(${PROJECT_NAME}_${name} PROPERTIES OUTPUT_NAME ${name})
-  target_link_libraries(${PROJECT_NAME}_${name} ssosil_learning)
+  # rosbag_storage (no ROS master) for the tools that read bags directly.
+  target_include_directories(${PROJECT_NAME}_${name} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(${PROJECT_NAME}_${name} ssosil_learning ${catkin_LIBRARIES})
+  add_dependencies(${PROJECT_NAME}_${name} ${catkin_EXPORTED_TARGETS})
   install(TARGETS ${PROJECT_NAME}_${name} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endforeach()
 
@@ -72,4 +75,16 @@ if(CATKIN_ENABLE_TESTING)
     target_include_directories(${PROJECT_NAME}_${name} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
     target_compile_options(${PROJECT_NAME}_${name} PRIVATE ${TORCH_CXX_FLAGS})
   endforeach()
+  # ROS glue without a master (message types, no node).
+  target_link_libraries(${PROJECT_NAME}_test_demo_gatherer ssosil_learning_ros)
+
+  # Node tests: each gtest runs under its .test launch file (test main: ros::init, spinner).
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(${PROJECT_NAME}_test_policy_node test/rostest/policy_node.test
+                    test/rostest/test_policy_node.cpp)
+  target_link_libraries(${PROJECT_NAME}_test_policy_node ssosil_learning_ros ${catkin_LIBRARIES}
+                        GTest::gtest)
+  target_include_directories(${PROJECT_NAME}_test_policy_node PRIVATE test/unit)
+  add_dependencies(${PROJECT_NAME}_test_policy_node ${PROJECT_NAME}_policy_node
+                   ${PROJECT_NAME}_train_main ${catkin_EXPORTED_TARGETS})
 endif()

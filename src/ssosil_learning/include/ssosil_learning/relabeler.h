@@ -43,7 +43,7 @@ struct RelabelRequest {
   // A checkpoint or run directory to use instead of the round's teacher (output still goes
   // to relabel_round_<round>/).
   std::string teacher_checkpoint;
-  // TR@k reported over all embedded training demos (each capped at N - 1).
+  // TR@k reported for the unlabelled demos (each capped at pool size - 1).
   std::vector<int> report_ks = {1, 10, 50, 100, 200};
 
   void validate() const;  // throws ConfigError naming the field
@@ -59,7 +59,8 @@ struct RelabelResult {
   // Share of the pseudo-pairs whose two demos have the same true task, i.e. TR@k of the
   // unlabelled demos searched in the neighbour pool; -1 when no ground truth is available.
   double tr_score = -1.0;
-  // (k, TR@k) over every embedded training demo; empty without ground truth.
+  // (k, TR@k) of the unlabelled demos, neighbours from the same pool, for each report k
+  // (capped at pool size - 1); empty without ground truth.
   std::vector<std::pair<int, double>> tr_scores;
   std::string dir;    // <pipeline_dir>/relabel_round_<r>
   std::vector<std::string> files;  // absolute paths of the files written
@@ -99,23 +100,34 @@ RelabelResult relabel(const RelabelRequest& request, const DemoDataset& dataset,
 
 // The pure part of a relabel, on embeddings already computed: no model, no files, no tasks.
 // `embeddings` row i is dataset episode episodes[i]; `unlabelled[i]` marks the queries.
-// Pairs come query by query (in row order), neighbours nearest first.
+// One kNN search serves both the pairs (each query's first k neighbours) and the TR scores
+// (up to `search_k` = max(k, the largest report k), capped at pool size - 1).
 struct PseudoPairs {
-  std::vector<std::pair<std::size_t, std::size_t>> pairs;  // episode indices
-  std::vector<std::size_t> query_rows;     // row of each pair's query demo
-  std::vector<std::size_t> neighbour_rows;
-  std::vector<int> ranks;                  // 1 = nearest
-  std::vector<float> distances;            // squared L2
-  double seconds = 0.0;
+  // (query, neighbour) episode indices, query by query in row order, nearest first.
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  std::vector<int> ranks;        // 1 = nearest
+  std::vector<float> distances;  // squared L2
+  std::vector<std::size_t> query_episodes;
+  int search_k = 0;
+  // [query_episodes.size() x search_k] neighbour episode indices, nearest first; -1 where an
+  // approximate index found fewer.
+  std::vector<std::int64_t> search_neighbours;
+  std::size_t pool_size = 0;
+  double seconds = 0.0;  // the kNN search
 };
 PseudoPairs makePseudoPairs(const std::vector<float>& embeddings, int dim,
                             const std::vector<std::size_t>& episodes,
                             const std::vector<bool>& unlabelled, const RelabelRequest& request);
 
-// Evaluation only: the share of pairs whose episodes have the same true task
-// (`true_tasks[episode]`; pairs with an unknown (-1) task count as wrong); -1 for no pairs.
+// Evaluation only (true_tasks[episode], -1 = unknown). The share of pairs whose two episodes
+// share a known task (-1 for no pairs).
 double pseudoPairPrecision(const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
                            const std::vector<int>& true_tasks);
+// (k, TR@k) of the queries with a known task, neighbours from the pool; each k capped at
+// search_k (and the capped value reported). Empty when no query has a known task.
+std::vector<std::pair<int, double>> queryRetrievalScores(const PseudoPairs& pseudo_pairs,
+                                                         const std::vector<int>& true_tasks,
+                                                         const std::vector<int>& ks);
 
 // Where round r lives and which encoder relabels it.
 std::string relabelDir(const std::string& pipeline_dir, int round);    // .../relabel_round_<r>

@@ -20,6 +20,7 @@
 #include <optional>
 #include <random>
 
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <sensor_msgs/Image.h>
 #include <ssosil_msgs/Action.h>

@@ -1,0 +1,42 @@
+<launch>
+  <!-- Closed-loop evaluation: the sim in lockstep driven by evaluator_node, which owns the
+       policy. Per seed, `trials` episodes on training tasks and `trials` on held-out tasks,
+       each conditioned on a demo never used in training (the labels file's validation and
+       held_out sections) and reset with a fresh seed. Writes results.md, summary.csv,
+       trials.csv and results.json to `out`; the launch ends when the evaluation does.
+         roslaunch ssosil eval.launch checkpoint:=runs/pointmass_teacher dataset:=data/pointmass
+       Random baseline: policy:=random (no checkpoint needed). -->
+  <arg name="env" default="pointmass" doc="environment: pointmass or pinpad"/>
+  <arg name="policy" default="checkpoint" doc="checkpoint (the one-shot policy) or random (uniform random actions, the baseline)"/>
+  <arg name="checkpoint" default="" doc="checkpoint or run dir; a comma list gives one per seed"/>
+  <arg name="dataset" doc="directory of demo bags the labels file describes"/>
+  <arg name="labels" default="$(arg dataset)/labels.yaml" doc="labels file: its validation + held_out demos condition the policy"/>
+  <arg name="trials" default="100" doc="episodes per seed on training tasks, and as many on held-out tasks"/>
+  <arg name="seeds" default="0,1,2" doc="evaluation seeds, comma separated (task order, demo choice, reset seeds)"/>
+  <arg name="out" default="$(arg dataset)/../eval/$(arg env)_$(arg policy)" doc="output directory of the result files"/>
+  <arg name="threads" default="1" doc="torch threads of the policy (the sim uses the other core)"/>
+  <arg name="episode_timeout" default="30.0" doc="wall seconds one episode may take before it counts as failed"/>
+  <arg name="ns" default="sim" doc="namespace of the sim's topics and services"/>
+  <arg name="launch_prefix" default="" doc="debug prefix for the evaluator node"/>
+
+  <include file="$(find ssosil)/launch/sim.launch">
+    <arg name="env" value="$(arg env)"/>
+    <arg name="mode" value="lockstep"/>
+    <arg name="use_sim_time" value="true"/>
+    <arg name="ns" value="$(arg ns)"/>
+  </include>
+  <node pkg="ssosil_learning" type="evaluator_node" name="evaluator_node" output="screen"
+        required="true" launch-prefix="$(arg launch_prefix)">
+    <param name="env" value="$(arg env)"/>
+    <param name="policy" value="$(arg policy)"/>
+    <param name="checkpoint" value="$(arg checkpoint)" type="str"/>
+    <param name="dataset" value="$(arg dataset)"/>
+    <param name="labels" value="$(arg labels)"/>
+    <param name="trials" value="$(arg trials)"/>
+    <param name="seeds" value="$(arg seeds)" type="str"/>
+    <param name="out" value="$(arg out)"/>
+    <param name="threads" value="$(arg threads)"/>
+    <param name="episode_timeout" value="$(arg episode_timeout)"/>
+    <param name="sim_ns" value="$(arg ns)"/>
+  </node>
+</launch>

@@ -1,0 +1,47 @@
+<launch>
+  <!-- One-shot policy: starts the sim and the policy node, conditions the policy on a demo bag
+       and runs fresh episodes of the demonstrated task (the bag's task id, a new seed),
+       printing success; the launch ends after the last episode.
+         roslaunch ssosil policy.launch checkpoint:=runs/pointmass_teacher demo:=bags/pointmass/pointmass_task03_seed900003.bag
+       With demo:="" the policy waits for a demo: `rosservice call /policy/set_demo "bag_path: ..."`
+       or `rosbag play --prefix /demo BAG` (then give task:=N, or episodes:=0 and reset the sim
+       yourself: `rosservice call /sim/reset "{task_id: 3, seed: 7}"`). -->
+  <arg name="env" default="pointmass" doc="environment: pointmass or pinpad (must match the checkpoint and the demo)"/>
+  <arg name="checkpoint" doc="checkpoint directory or run directory (its latest checkpoint)"/>
+  <arg name="demo" default="" doc="demo bag to condition on; empty: wait for policy/set_demo or a bag played on demo_topic_prefix"/>
+  <arg name="task" default="-1" doc="task of the episodes the policy runs; -1: the demo's task"/>
+  <arg name="seed" default="-1" doc="reset seed of the first episode (then seed+1, ...); -1: a fresh seed from the clock (printed)"/>
+  <arg name="episodes" default="1" doc="episodes to run; 0: only answer the sim (reset it yourself)"/>
+  <arg name="exit_when_done" default="true" doc="end the launch after the last episode (needs episodes > 0)"/>
+  <arg name="mode" default="lockstep" doc="sim mode: lockstep (the sim waits for each action) or free_running"/>
+  <arg name="rate" default="10" doc="sim steps per second in free_running mode"/>
+  <arg name="demo_topic_prefix" default="/demo" doc="topics a demo is played on: rosbag play --prefix /demo BAG"/>
+  <arg name="threads" default="1" doc="torch threads of the policy (the sim uses the other core)"/>
+  <arg name="stuck_timeout" default="5.0" doc="warn when the sim gives no new observation this many seconds after an action"/>
+  <arg name="use_sim_time" default="true" doc="sim publishes /clock and stamps with sim time"/>
+  <arg name="ns" default="sim" doc="namespace of the sim's topics and services"/>
+  <arg name="launch_prefix" default="" doc="debug prefix for the policy node, e.g. 'gdb -ex run --args'"/>
+
+  <include file="$(find ssosil)/launch/sim.launch">
+    <arg name="env" value="$(arg env)"/>
+    <arg name="mode" value="$(arg mode)"/>
+    <arg name="rate" value="$(arg rate)"/>
+    <arg name="use_sim_time" value="$(arg use_sim_time)"/>
+    <arg name="ns" value="$(arg ns)"/>
+  </include>
+  <node pkg="ssosil_learning" type="policy_node" name="policy_node" output="screen"
+        required="$(arg exit_when_done)" launch-prefix="$(arg launch_prefix)">
+    <rosparam file="$(find ssosil_learning)/config/policy.yaml" command="load"/>
+    <param name="env" value="$(arg env)"/>
+    <param name="checkpoint" value="$(arg checkpoint)"/>
+    <param name="demo" value="$(arg demo)"/>
+    <param name="task" value="$(arg task)"/>
+    <param name="seed" value="$(arg seed)" type="str"/>
+    <param name="episodes" value="$(arg episodes)"/>
+    <param name="exit_when_done" value="$(arg exit_when_done)"/>
+    <param name="demo_topic_prefix" value="$(arg demo_topic_prefix)"/>
+    <param name="threads" value="$(arg threads)"/>
+    <param name="stuck_timeout" value="$(arg stuck_timeout)"/>
+    <param name="sim_ns" value="$(arg ns)"/>
+  </node>
+</launch>

@@ -1,0 +1,181 @@
+#include "result_files.h"
+
+#include <fcntl.h>
+#include <stdio.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+#include <vector>
+
+#include "ssosil_learning/errors.h"
+
+namespace ssosil_learning {
+namespace detail {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Siblings of `final_dir` named `<name><marker><anything>`.
+std::vector<fs::path> siblings(const fs::path& final_dir, const std::string& marker) {
+  std::vector<fs::path> out;
+  const fs::path parent = final_dir.parent_path().empty() ? fs::path(".") : final_dir.parent_path();
+  const std::string prefix = final_dir.filename().string() + marker;
+  std::error_code ec;
+  if (!fs::is_directory(parent, ec)) return out;
+  for (const auto& entry : fs::directory_iterator(parent, ec))
+    if (entry.path().filename().string().rfind(prefix, 0) == 0) out.push_back(entry.path());
+  return out;
+}
+
+}  // namespace
+
+std::string utcNow() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  std::ostringstream os;
+  os << std::put_time(&tm, "%Y-%m-%dT%H:%M:%SZ");
+  return os.str();
+}
+
+void writeFileAtomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw LearningError("cannot write " + tmp);
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw LearningError("cannot rename " + tmp + " to " + path + ": " + ec.message());
+  }
+}
+
+std::string makeStagingDir(const std::string& final_dir) {
+  removeStaleSiblings(final_dir);
+  const fs::path staging = final_dir + ".tmp." + std::to_string(::getpid());
+  std::error_code ec;
+  fs::remove_all(staging, ec);
+  fs::create_directories(staging, ec);
+  if (ec || !fs::is_directory(staging))
+    throw LearningError("cannot create " + staging.string() + ": " + ec.message());
+  return staging.string();
+}
+
+void commitDir(const std::string& staging_dir, const std::string& final_dir) {
+  std::error_code ec;
+  if (!fs::exists(final_dir, ec)) {
+    fs::rename(staging_dir, final_dir, ec);
+    if (ec)
+      throw LearningError("cannot rename " + staging_dir + " to " + final_dir + ": " +
+                          ec.message());
+    return;
+  }
+  // Swap the two directories atomically: a kill leaves one complete version in place.
+  if (::renameat2(AT_FDCWD, staging_dir.c_str(), AT_FDCWD, final_dir.c_str(), RENAME_EXCHANGE) ==
+      0) {
+    fs::remove_all(staging_dir, ec);  // now holds the previous contents
+    return;
+  }
+  // No RENAME_EXCHANGE here (EINVAL/ENOSYS on some file systems): park the old one aside.
+  const std::string parked = final_dir + ".old." + std::to_string(::getpid());
+  fs::remove_all(parked, ec);
+  fs::rename(final_dir, parked, ec);
+  if (ec) throw LearningError("cannot move " + final_dir + " aside: " + ec.message());
+  fs::rename(staging_dir, final_dir, ec);
+  if (ec) {
+    std::error_code ec2;
+    fs::rename(parked, final_dir, ec2);
+    throw LearningError("cannot rename " + staging_dir + " to " + final_dir + ": " +
+                        ec.message());
+  }
+  fs::remove_all(parked, ec);
+}
+
+void recoverDir(const std::string& final_dir) {
+  std::error_code ec;
+  if (fs::exists(final_dir, ec)) return;
+  for (const fs::path& parked : siblings(final_dir, ".old.")) {
+    fs::rename(parked, final_dir, ec);
+    if (!ec) return;
+  }
+}
+
+void removeStaleSiblings(const std::string& final_dir) {
+  recoverDir(final_dir);
+  std::error_code ec;
+  for (const fs::path& p : siblings(final_dir, ".tmp.")) fs::remove_all(p, ec);
+  for (const fs::path& p : siblings(final_dir, ".old.")) fs::remove_all(p, ec);
+}
+
+std::string formatFloat(float v) {
+  if (!std::isfinite(v)) return std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
+  char buf[32];
+  for (int precision = 6; precision <= 9; ++precision) {
+    std::snprintf(buf, sizeof(buf), "%.*g", precision, static_cast<double>(v));
+    if (std::strtof(buf, nullptr) == v) break;
+  }
+  return buf;
+}
+
+std::string formatDouble(double v) {
+  if (!std::isfinite(v)) return std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
+  char buf[40];
+  for (int precision = 6; precision <= 17; ++precision) {
+    std::snprintf(buf, sizeof(buf), "%.*g", precision, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  return buf;
+}
+
+std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::vector<std::string> parseCsvLine(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        fields.back() += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        fields.back() += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      fields.emplace_back();
+    } else if (c != '\r') {
+      fields.back() += c;
+    }
+  }
+  return fields;
+}
+
+}  // namespace detail
+}  // namespace ssosil_learning

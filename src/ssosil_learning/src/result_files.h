@@ -1,0 +1,43 @@
+#pragma once
+
+// Small helpers for the result files of relabelling, pipelines and reports: atomic writes,
+// directories swapped in whole, provenance stamps. Private to the core.
+
+#include <string>
+#include <vector>
+
+namespace ssosil_learning {
+namespace detail {
+
+// UTC now, ISO 8601 ("2024-05-01T12:00:00Z").
+std::string utcNow();
+
+// Writes `text` to `path` through `path`.tmp.<pid> and a rename. Throws LearningError.
+void writeFileAtomically(const std::string& path, const std::string& text);
+
+// A fresh staging directory beside `final_dir` (`<final_dir>.tmp.<pid>`), after removing the
+// staging directories that killed runs left behind. Throws LearningError.
+std::string makeStagingDir(const std::string& final_dir);
+
+// Replaces `final_dir` by `staging_dir` in one step where the file system can
+// (renameat2 RENAME_EXCHANGE, then the old contents are removed); elsewhere by two renames,
+// the old directory parked at `<final_dir>.old.<pid>` in between (recoverDir puts it back
+// if a kill struck there). Throws LearningError; then `final_dir` is as it was.
+void commitDir(const std::string& staging_dir, const std::string& final_dir);
+
+// If `final_dir` is missing but a parked `<final_dir>.old.*` exists, renames it back.
+void recoverDir(const std::string& final_dir);
+
+// Removes `<final_dir>.tmp.*` and `<final_dir>.old.*` siblings (after recoverDir).
+void removeStaleSiblings(const std::string& final_dir);
+
+// Shortest text that reads back as the same float / double.
+std::string formatFloat(float v);
+std::string formatDouble(double v);
+
+// CSV: a field quoted only when it must be; one line split into fields (quotes honoured).
+std::string csvField(const std::string& s);
+std::vector<std::string> parseCsvLine(const std::string& line);
+
+}  // namespace detail
+}  // namespace ssosil_learning

@@ -1,0 +1,225 @@
+// Evaluation planning and result files (the episodes themselves run in evaluator_node).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <set>
+
+#include "bag_fixtures.h"
+#include "ssosil_learning/errors.h"
+#include "ssosil_learning/evaluation.h"
+#include "ssosil_learning/labels.h"
+
+using namespace ssosil_learning;
+namespace fs = std::filesystem;
+
+namespace {
+
+LabelSet exampleLabels() {
+  LabelSet l;
+  l.env = "pointmass";
+  l.dataset_fingerprint = "feedface";
+  l.held_out_tasks = {9};
+  for (int t = 0; t < 9; ++t) {
+    for (int d = 0; d < 4; ++d)
+      l.labelled.push_back({"pointmass_task0" + std::to_string(t) + "_seed00" +
+                                std::to_string(t) + std::to_string(d) + "0.bag",
+                            t});
+    for (int d = 0; d < 2; ++d)
+      l.validation.push_back({"pointmass_task0" + std::to_string(t) + "_seed00" +
+                                  std::to_string(t) + std::to_string(d) + "9.bag",
+                              t});
+  }
+  for (int d = 0; d < 3; ++d)
+    l.held_out.push_back({"pointmass_task09_seed0009" + std::to_string(d) + "5.bag", 9});
+  return l;
+}
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+}  // namespace
+
+TEST(Evaluation, PlansBalancedDeterministicTrialsOnUnseenDemos) {
+  const LabelSet labels = exampleLabels();
+  const auto avoid = demoSeedsOfLabels(labels);
+  EXPECT_EQ(avoid.size(), 9u * 6u + 3u);
+  const auto plan = planTrials(labels, 100, 0, avoid);
+  ASSERT_EQ(plan.size(), 200u);
+  const auto again = planTrials(labels, 100, 0, avoid);
+  const auto other = planTrials(labels, 100, 1, avoid);
+  std::set<std::string> validation, held_out;
+  for (const auto& d : labels.validation) validation.insert(d.file);
+  for (const auto& d : labels.held_out) held_out.insert(d.file);
+  std::map<int, int> per_task;
+  std::set<std::uint32_t> reset_seeds;
+  bool differs = false;
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    const EvalTrial& t = plan[i];
+    EXPECT_EQ(t.demo_file, again[i].demo_file);
+    EXPECT_EQ(t.reset_seed, again[i].reset_seed);
+    differs |= t.demo_file != other[i].demo_file || t.task_id != other[i].task_id;
+    if (t.group == "train") {
+      EXPECT_TRUE(validation.count(t.demo_file)) << t.demo_file;
+      EXPECT_NE(t.task_id, 9);
+    } else {
+      ASSERT_EQ(t.group, "held_out");
+      EXPECT_TRUE(held_out.count(t.demo_file)) << t.demo_file;
+      EXPECT_EQ(t.task_id, 9);
+    }
+    // The demo shows the trial's task.
+    EXPECT_NE(t.demo_file.find("task0" + std::to_string(t.task_id)), std::string::npos);
+    ++per_task[t.task_id];
+    EXPECT_FALSE(avoid.count(t.reset_seed));
+    EXPECT_TRUE(reset_seeds.insert(t.reset_seed).second) << "reset seed repeated";
+  }
+  EXPECT_TRUE(differs) << "another seed should plan other trials";
+  for (int task = 0; task < 9; ++task) {  // 100 trials over 9 tasks: 11 or 12 each
+    EXPECT_GE(per_task[task], 11);
+    EXPECT_LE(per_task[task], 12);
+  }
+  EXPECT_EQ(per_task[9], 100);
+  // Reset seeds avoid the demos' own seeds even when they would collide.
+  std::set<std::uint32_t> clash = {1000000000u};
+  EXPECT_NE(planTrials(labels, 1, 0, clash)[0].reset_seed, 1000000000u);
+}
+
+TEST(Evaluation, RefusesLabelsWithoutUnseenDemos) {
+  LabelSet l = exampleLabels();
+  l.validation.clear();
+  const auto plan = planTrials(l, 10, 0);
+  EXPECT_EQ(plan.size(), 10u);  // held-out only
+  l.held_out.clear();
+  EXPECT_THROW(planTrials(l, 10, 0), DataError);
+  EXPECT_THROW(planTrials(exampleLabels(), 0, 0), ConfigError);
+}
+
+TEST(Evaluation, ConfigAndLists) {
+  EXPECT_EQ(parseIntList("seeds", "0,1, 2"), (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(parseIntList("seeds", "[3]"), (std::vector<int>{3}));
+  EXPECT_THROW(parseIntList("seeds", "0,x"), ConfigError);
+  EXPECT_EQ(parseStringList("a, b,,c"), (std::vector<std::string>{"a", "b", "c"}));
+  EvalConfig c;
+  c.checkpoints = {"a"};
+  c.dataset_dir = "d";
+  c.labels_file = "l";
+  c.out_dir = "o";
+  EXPECT_NO_THROW(c.validate());
+  EXPECT_EQ(c.checkpointFor(2), "a");
+  c.checkpoints = {"a", "b"};
+  EXPECT_THROW(c.validate(), ConfigError);  // 2 checkpoints, 3 seeds
+  c.checkpoints = {"a", "b", "c"};
+  EXPECT_EQ(c.checkpointFor(1), "b");
+  c.policy = "random";
+  c.checkpoints.clear();
+  EXPECT_NO_THROW(c.validate());
+  c.policy = "greedy";
+  EXPECT_THROW(c.validate(), ConfigError);
+}
+
+TEST(Evaluation, MeanStdAndAggregation) {
+  const MeanStd m = meanStd({0.5, 0.7, 0.9});
+  EXPECT_NEAR(m.mean, 0.7, 1e-12);
+  EXPECT_NEAR(m.std, 0.2, 1e-12);  // sample std (n - 1)
+  EXPECT_EQ(meanStd({0.4}).std, 0.0);
+  EXPECT_EQ(meanStd({}).n, 0);
+
+  EvalConfig c;
+  c.seeds = {0, 1};
+  c.checkpoints = {"ck"};
+  std::vector<TrialResult> trials;
+  for (int seed : {0, 1})
+    for (int i = 0; i < 4; ++i)
+      for (const char* group : {"train", "held_out"}) {
+        TrialResult r;
+        r.trial.seed = seed;
+        r.trial.index = i;
+        r.trial.group = group;
+        r.success = std::string(group) == "train" ? i < 2 + seed : i == 0;
+        r.seconds = 0.5;
+        trials.push_back(r);
+      }
+  const auto seeds = aggregate(c, trials);
+  ASSERT_EQ(seeds.size(), 2u);
+  EXPECT_EQ(seeds[0].train.trials, 4);
+  EXPECT_EQ(seeds[0].train.successes, 2);
+  EXPECT_EQ(seeds[1].train.successes, 3);
+  EXPECT_EQ(seeds[1].held_out.successes, 1);
+  EXPECT_DOUBLE_EQ(seeds[0].seconds, 4.0);
+  EXPECT_EQ(seeds[1].checkpoint, "ck");
+}
+
+TEST(Evaluation, WritesMarkdownCsvAndJsonWithTheirProvenance) {
+  test::TempDir tmp;
+  EvalReport r;
+  r.config.env = "pointmass";
+  r.config.checkpoints = {"/runs/pm"};
+  r.config.dataset_dir = "/data/pm";
+  r.config.labels_file = "/data/pm/labels.yaml";
+  r.config.seeds = {0, 1, 2};
+  r.config.trials = 2;
+  r.config.out_dir = tmp.file("out");
+  r.checkpoint_step = "/runs/pm/ckpt_004000@4000";
+  r.dataset_fingerprint = "feedface";
+  r.checkpoint_fingerprint = "feedface";
+  r.git_commit = "0123abcd";
+  r.started = utcTimestamp();
+  r.compute_seconds = 12.5;
+  for (int seed : {0, 1, 2})
+    for (int i = 0; i < 2; ++i) {
+      TrialResult t;
+      t.trial.seed = seed;
+      t.trial.index = i;
+      t.trial.group = "train";
+      t.trial.task_id = i;
+      t.trial.demo_file = "a,\"b\".bag";
+      t.success = i == 0 || seed == 2;
+      t.steps = 50;
+      r.trials.push_back(t);
+    }
+  r.seeds = aggregate(r.config, r.trials);
+  const MeanStd tr = r.train();
+  EXPECT_NEAR(tr.mean, (0.5 + 0.5 + 1.0) / 3, 1e-12);
+  EXPECT_EQ(r.heldOut().n, 0);
+  const auto files = writeEvalReport(r);
+  ASSERT_EQ(files.size(), 4u);
+  const std::string md = readFile(tmp.file("out/results.md"));
+  EXPECT_NE(md.find("66.7 ± 28.9 %"), std::string::npos) << md;
+  EXPECT_NE(md.find("| n/a |"), std::string::npos) << md;
+  for (const std::string& f : files) {
+    const std::string text = readFile(f);
+    EXPECT_NE(text.find("feedface"), std::string::npos) << f;
+    EXPECT_NE(text.find("0123abcd"), std::string::npos) << f;
+    if (fs::path(f).filename() != "trials.csv") {
+      EXPECT_NE(text.find("12.5"), std::string::npos) << f;
+      EXPECT_NE(text.find("/runs/pm"), std::string::npos) << f;
+    }
+  }
+  const std::string json = readFile(tmp.file("out/results.json"));
+  EXPECT_NE(json.find("\"seeds\": [0, 1, 2]"), std::string::npos);
+  EXPECT_NE(json.find("\"held_out\": null"), std::string::npos);
+  EXPECT_NE(json.find("a,\\\"b\\\".bag"), std::string::npos) << "JSON strings are escaped";
+  const std::string trials = readFile(tmp.file("out/trials.csv"));
+  EXPECT_NE(trials.find("\"a,\"\"b\"\".bag\""), std::string::npos) << "CSV fields are quoted";
+  const std::string summary = readFile(tmp.file("out/summary.csv"));
+  EXPECT_EQ(std::count(summary.begin(), summary.end(), '\n'), 1 + 3 + 2);
+}
+
+TEST(Evaluation, RandomPolicyIsSeededAndInRange) {
+  RandomPolicy a(false, 2, 7), b(false, 2, 7);
+  for (int i = 0; i < 100; ++i) {
+    const auto x = a.continuous();
+    EXPECT_EQ(x, b.continuous());
+    ASSERT_EQ(x.size(), 2u);
+    for (float v : x) EXPECT_TRUE(v >= -1.0f && v <= 1.0f);
+  }
+  RandomPolicy d(true, 1, 3);
+  std::set<int> seen;
+  for (int i = 0; i < 200; ++i) seen.insert(d.discrete());
+  EXPECT_EQ(seen, (std::set<int>{0, 1, 2, 3, 4}));
+}

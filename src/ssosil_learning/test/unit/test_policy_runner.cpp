@@ -1,0 +1,386 @@
+// PolicyRunner: conditioning and acting exactly as the trainer embeds demos and builds
+// states, and refusing bad checkpoints and demos with a clear typed error while keeping the
+// previous conditioning.
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bag_fixtures.h"
+#include "data/frame_store.h"
+#include "nn/one_shot_model.h"
+#include "ssosil_learning/demo_dataset.h"
+#include "ssosil_learning/embedder.h"
+#include "ssosil_learning/errors.h"
+#include "ssosil_learning/labels.h"
+#include "ssosil_learning/policy_runner.h"
+#include "ssosil_learning/trainer.h"
+#include "synthetic_data.h"
+#include "train/batch_tensors.h"
+#include "train/checkpoint.h"
+
+using namespace ssosil_learning;
+namespace fs = std::filesystem;
+using test::FixtureEpisode;
+using test::writeDemoBag;
+
+namespace {
+
+// Demo bags of one env: `tasks` tasks x `per_task` demos, 16x16, 6 steps; labels make
+// every task a training task (the others of the env are held out, with no demos).
+struct BagSet {
+  std::string dir;
+  std::string labels;
+  std::vector<std::string> files;
+};
+
+BagSet writeBagSet(const std::string& dir, const std::string& env, int tasks, int per_task) {
+  fs::create_directories(dir);
+  BagSet set;
+  set.dir = dir;
+  LabelSet labels;
+  labels.env = env;
+  for (int t = 0; t < tasks; ++t) {
+    for (int d = 0; d < per_task; ++d) {
+      FixtureEpisode e;
+      e.env = env;
+      e.task_id = t;
+      e.seed = static_cast<std::uint32_t>(100 * t + d);
+      e.width = e.height = 16;
+      e.steps = 6;
+      char name[64];
+      std::snprintf(name, sizeof(name), "%s_task%02d_seed%06u.bag", env.c_str(), t, e.seed);
+      writeDemoBag(dir + "/" + name, e);
+      set.files.push_back(name);
+      labels.labelled.push_back({name, t});
+    }
+  }
+  for (int t = tasks; t < numTasksForEnv(env); ++t) labels.held_out_tasks.push_back(t);
+  set.labels = dir + "/labels.yaml";
+  labels.save(set.labels);
+  return set;
+}
+
+TrainerConfig tinyEnvConfig(const std::string& env, const BagSet& bags, const std::string& run) {
+  TrainerConfig c = testing_data::tinyConfig();
+  c.env = env;
+  c.steps = 15;
+  c.dataset_dir = bags.dir;
+  c.labels_file = bags.labels;
+  c.run_dir = run;
+  c.resume = false;
+  c.optim.batch_size = 8;
+  if (env == "pinpad") {
+    c.model.frame_stack = 1;
+    c.model.demo_encoder = "transformer";
+    c.model.image_size = 16;
+  } else {
+    c.model.conv_film = true;
+    c.model.image_size = 8;  // the 16x16 bags are resized, as the trainer does
+    c.model.conv_strides = {2, 1, 1, 1, 1};
+  }
+  return c;
+}
+
+class PolicyRunnerTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    tmp_ = new test::TempDir();
+    pm_ = writeBagSet(tmp_->file("pm"), "pointmass", 3, 3);
+    pp_ = writeBagSet(tmp_->file("pp"), "pinpad", 2, 2);
+    pm_run_ = tmp_->file("run_pm");
+    pp_run_ = tmp_->file("run_pp");
+    {
+      Trainer t(tinyEnvConfig("pointmass", pm_, pm_run_));
+      t.run({});
+    }
+    {
+      Trainer t(tinyEnvConfig("pinpad", pp_, pp_run_));
+      t.run({});
+    }
+  }
+  static void TearDownTestSuite() {
+    delete tmp_;
+    tmp_ = nullptr;
+  }
+
+  static PolicyRunnerConfig config(const std::string& checkpoint, const std::string& env = "") {
+    PolicyRunnerConfig c;
+    c.checkpoint = checkpoint;
+    c.env = env;
+    c.threads = 1;
+    return c;
+  }
+  static std::string pmBag(std::size_t i) { return pm_.dir + "/" + pm_.files.at(i); }
+
+  static test::TempDir* tmp_;
+  static BagSet pm_, pp_;
+  static std::string pm_run_, pp_run_;
+};
+
+test::TempDir* PolicyRunnerTest::tmp_ = nullptr;
+BagSet PolicyRunnerTest::pm_;
+BagSet PolicyRunnerTest::pp_;
+std::string PolicyRunnerTest::pm_run_;
+std::string PolicyRunnerTest::pp_run_;
+
+// A demo bag's frames as a RecordedDemo, as a topic gatherer would assemble them.
+RecordedDemo recordingOf(const std::string& bag) {
+  DatasetLoadOptions o;
+  o.only_files = {fs::path(bag).filename().string()};
+  const DemoDataset ds = DemoDataset::load(fs::path(bag).parent_path().string(), o);
+  RecordedDemo d;
+  d.env = ds.env();
+  d.width = ds.imageWidth();
+  d.height = ds.imageHeight();
+  d.num_frames = ds.episode(0).num_frames;
+  d.expected_frames = d.num_frames;
+  d.frames.assign(ds.frame(0, 0), ds.frame(0, 0) + ds.frameBytes() * d.num_frames);
+  d.source = "memory";
+  return d;
+}
+
+void expectEmbeddingKept(const PolicyRunner& r, const std::vector<float>& z) {
+  EXPECT_TRUE(r.conditioned());
+  EXPECT_EQ(r.embedding(), z) << "the previous conditioning must be kept";
+}
+
+}  // namespace
+
+TEST_F(PolicyRunnerTest, ActsOnlyWhenConditionedAndClipsActions) {
+  PolicyRunner r(config(pm_run_, "pointmass"));
+  EXPECT_EQ(r.env(), "pointmass");
+  EXPECT_EQ(r.modelImageSize(), 8);
+  EXPECT_EQ(r.frameStack(), 2);
+  EXPECT_FALSE(r.discrete());
+  EXPECT_EQ(r.numThreads(), 1);
+  EXPECT_EQ(fs::path(r.checkpointDir()).filename(), "ckpt_000015");
+  EXPECT_EQ(r.checkpoint().step, 15);
+
+  std::vector<std::uint8_t> img(16 * 16 * 3, 90);
+  const PolicyAction before = r.act(img.data(), 16, 16);
+  EXPECT_FALSE(before);
+  EXPECT_NE(before.error.find("not conditioned"), std::string::npos) << before.error;
+
+  const DemoSummary s = r.setDemoFromBag(pmBag(4));
+  EXPECT_EQ(s.task_id, 1);
+  EXPECT_EQ(s.num_frames, 7);
+  EXPECT_EQ(s.width, 16);
+  EXPECT_EQ(r.embedding().size(), static_cast<std::size_t>(r.embeddingDim()));
+  for (int t = 0; t < 5; ++t) {
+    const PolicyAction a = r.act(img.data(), 16, 16);
+    ASSERT_TRUE(a) << a.error;
+    EXPECT_EQ(a.frame, t);
+    ASSERT_EQ(a.continuous.size(), 2u);
+    for (float v : a.continuous) {
+      EXPECT_GE(v, -1.0f);
+      EXPECT_LE(v, 1.0f);
+    }
+  }
+  // Observations of another size than the demo's are refused, not resized silently.
+  std::vector<std::uint8_t> other(12 * 12 * 3, 0);
+  const PolicyAction bad = r.act(other.data(), 12, 12);
+  EXPECT_FALSE(bad);
+  EXPECT_NE(bad.error.find("12x12"), std::string::npos) << bad.error;
+}
+
+// The embedding and every action equal what the trainer's own path (FrameStore resize,
+// TensorBuilder tokens and stacked states, the loaded model) computes for the same demo.
+TEST_F(PolicyRunnerTest, MatchesTheTrainerPathExactly) {
+  PolicyRunner r(config(pm_run_));
+  const std::size_t demo_ep = 2, play_ep = 7;
+  r.setDemoFromBag(pmBag(demo_ep));
+
+  const DemoDataset ds = DemoDataset::load(pm_.dir);
+  const Embedder embedder(pm_run_, 1);
+  const auto z_ref = embedder.embed(ds, {demo_ep});
+  EXPECT_EQ(r.embedding(), z_ref);
+
+  const CheckpointMeta meta = readCheckpointMeta(resolveCheckpoint(pm_run_));
+  OneShotModel model(meta.config.model, meta.io);
+  loadModelState(resolveCheckpoint(pm_run_), model);
+  model->eval();
+  torch::NoGradGuard no_grad;
+  const FrameStore store(ds, meta.io.image_size);
+  const TensorBuilder builder(store, meta.config.model);
+  const auto z = torch::tensor(z_ref).reshape({1, -1});
+  r.resetEpisode();
+  for (int t = 0; t < ds.episode(play_ep).num_frames; ++t) {
+    const PolicyAction a = r.act(ds.frame(play_ep, t), 16, 16);
+    ASSERT_TRUE(a) << a.error;
+    const auto ref = model->act(builder.states({play_ep}, {t}), z).contiguous();
+    ASSERT_EQ(ref.numel(), 2);
+    EXPECT_FLOAT_EQ(a.continuous[0], ref.data_ptr<float>()[0]) << "t=" << t;
+    EXPECT_FLOAT_EQ(a.continuous[1], ref.data_ptr<float>()[1]) << "t=" << t;
+  }
+}
+
+TEST_F(PolicyRunnerTest, BagAndMemoryDemosGiveTheSameEmbedding) {
+  PolicyRunner a(config(pm_run_));
+  PolicyRunner b(config(pm_run_));
+  a.setDemoFromBag(pmBag(5));
+  const DemoSummary s = b.setDemo(recordingOf(pmBag(5)));
+  EXPECT_EQ(s.source, "memory");
+  EXPECT_EQ(a.embedding(), b.embedding());
+  // And from a loaded dataset.
+  const DemoDataset ds = DemoDataset::load(pm_.dir);
+  PolicyRunner c(config(pm_run_));
+  c.setDemo(ds, 5);
+  EXPECT_EQ(a.embedding(), c.embedding());
+  // Another demo gives another z.
+  c.setDemoFromBag(pmBag(0));
+  EXPECT_NE(a.embedding(), c.embedding());
+}
+
+TEST_F(PolicyRunnerTest, ResetEpisodeRestartsTheFrameStack) {
+  PolicyRunner r(config(pm_run_));
+  r.setDemoFromBag(pmBag(1));
+  std::vector<std::uint8_t> f0(16 * 16 * 3), f1(16 * 16 * 3);
+  for (std::size_t i = 0; i < f0.size(); ++i) {
+    f0[i] = static_cast<std::uint8_t>(i * 7);
+    f1[i] = static_cast<std::uint8_t>(255 - i * 3);
+  }
+  r.act(f0.data(), 16, 16);
+  const PolicyAction second = r.act(f1.data(), 16, 16);  // stack [f0, f1]
+  r.resetEpisode();
+  const PolicyAction first = r.act(f1.data(), 16, 16);  // stack [f1, f1]
+  EXPECT_EQ(first.frame, 0);
+  PolicyRunner fresh(config(pm_run_));
+  fresh.setDemoFromBag(pmBag(1));
+  const PolicyAction ref = fresh.act(f1.data(), 16, 16);
+  EXPECT_EQ(first.continuous, ref.continuous);
+  EXPECT_NE(first.continuous, second.continuous);
+}
+
+TEST_F(PolicyRunnerTest, DiscreteActionsAreTheArgmax) {
+  PolicyRunner r(config(pp_run_, "pinpad"));
+  EXPECT_TRUE(r.discrete());
+  r.setDemoFromBag(pp_.dir + "/" + pp_.files[0]);
+  const DemoDataset ds = DemoDataset::load(pp_.dir);
+  const CheckpointMeta meta = readCheckpointMeta(resolveCheckpoint(pp_run_));
+  OneShotModel model(meta.config.model, meta.io);
+  loadModelState(resolveCheckpoint(pp_run_), model);
+  model->eval();
+  torch::NoGradGuard no_grad;
+  const FrameStore store(ds, meta.io.image_size);
+  const TensorBuilder builder(store, meta.config.model);
+  const auto z = torch::tensor(r.embedding()).reshape({1, -1});
+  for (int t = 0; t < ds.episode(3).num_frames; ++t) {
+    const PolicyAction a = r.act(ds.frame(3, t), 16, 16);
+    ASSERT_TRUE(a) << a.error;
+    EXPECT_TRUE(a.discrete);
+    EXPECT_GE(a.index, 0);
+    EXPECT_LT(a.index, 5);
+    EXPECT_EQ(a.index, model->act(builder.states({3}, {t}), z).argmax(1).item<int64_t>());
+  }
+}
+
+TEST_F(PolicyRunnerTest, RefusesBadDemosAndKeepsTheConditioning) {
+  PolicyRunner r(config(pm_run_));
+  r.setDemoFromBag(pmBag(3));
+  const std::vector<float> z = r.embedding();
+  auto expectRefused = [&](const std::function<void()>& f, const std::string& needle) {
+    try {
+      f();
+      ADD_FAILURE() << "not refused (expected '" << needle << "')";
+    } catch (const DemoError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+    expectEmbeddingKept(r, z);
+  };
+  // Another environment.
+  expectRefused([&] { r.setDemoFromBag(pp_.dir + "/" + pp_.files[0]); }, "pinpad");
+  // Another image size than the observations the policy was set up for.
+  FixtureEpisode big;
+  big.width = big.height = 12;
+  writeDemoBag(tmp_->file("big.bag"), big);
+  expectRefused([&] { r.setDemoFromBag(tmp_->file("big.bag")); }, "12x12");
+  // Missing, truncated, empty.
+  expectRefused([&] { r.setDemoFromBag(tmp_->file("nope.bag")); }, "does not exist");
+  fs::copy_file(pmBag(0), tmp_->file("cut.bag"), fs::copy_options::overwrite_existing);
+  test::truncateFile(tmp_->file("cut.bag"), 0.6);
+  expectRefused([&] { r.setDemoFromBag(tmp_->file("cut.bag")); }, "cut.bag");
+  FixtureEpisode empty;
+  empty.width = empty.height = 16;
+  empty.steps = 0;
+  writeDemoBag(tmp_->file("empty.bag"), empty);
+  expectRefused([&] { r.setDemoFromBag(tmp_->file("empty.bag")); }, "empty");
+  // In memory: lost frames, broken buffers, one frame.
+  RecordedDemo d = recordingOf(pmBag(0));
+  RecordedDemo cut = d;
+  cut.num_frames -= 2;
+  cut.frames.resize(cut.frames.size() - 2 * 16 * 16 * 3);
+  expectRefused([&] { r.setDemo(cut); }, "truncated: 5 of 7 frames");
+  RecordedDemo bytes = d;
+  bytes.frames.pop_back();
+  expectRefused([&] { r.setDemo(bytes); }, "frame bytes");
+  RecordedDemo one = d;
+  one.num_frames = 1;
+  one.expected_frames = -1;
+  one.frames.resize(16 * 16 * 3);
+  expectRefused([&] { r.setDemo(one); }, "single frame");
+  RecordedDemo none = d;
+  none.num_frames = 0;
+  none.frames.clear();
+  expectRefused([&] { r.setDemo(none); }, "empty");
+  RecordedDemo other_env = d;
+  other_env.env = "pinpad";
+  expectRefused([&] { r.setDemo(other_env); }, "'pinpad' demo");
+  // Still acting on the kept demo.
+  std::vector<std::uint8_t> img(16 * 16 * 3, 10);
+  EXPECT_TRUE(r.act(img.data(), 16, 16));
+}
+
+TEST_F(PolicyRunnerTest, FixedObservationSizeRefusesOtherDemos) {
+  PolicyRunnerConfig c = config(pm_run_);
+  c.image_width = c.image_height = 64;
+  PolicyRunner r(c);
+  EXPECT_THROW(r.setDemoFromBag(pmBag(0)), DemoError);
+  EXPECT_FALSE(r.conditioned());
+  c.image_width = 0;
+  EXPECT_THROW(PolicyRunner bad(c), ConfigError);
+  c = config("");
+  EXPECT_THROW(PolicyRunner bad(c), ConfigError);
+}
+
+TEST_F(PolicyRunnerTest, RefusesBadCheckpoints) {
+  auto expectRefused = [&](const PolicyRunnerConfig& c, const std::string& needle) {
+    try {
+      PolicyRunner r(c);
+      ADD_FAILURE() << "checkpoint " << c.checkpoint << " not refused";
+    } catch (const CheckpointError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  expectRefused(config(tmp_->file("no_such_run")), "does not exist");
+  expectRefused(config(pm_run_, "pinpad"), "trained for env 'pointmass'");
+  expectRefused(config(pm_.dir), "no complete checkpoint");
+
+  // A checkpoint without model.pt.
+  const fs::path src = resolveCheckpoint(pm_run_);
+  const fs::path run2 = tmp_->file("run_copy");
+  fs::create_directories(run2);
+  fs::copy(src, run2 / "ckpt_000015", fs::copy_options::recursive);
+  fs::remove(run2 / "ckpt_000015" / "model.pt");
+  expectRefused(config((run2 / "ckpt_000015").string()), "no model.pt");
+
+  // model.pt of another architecture (the pinpad model's weights).
+  fs::copy_file(fs::path(resolveCheckpoint(pp_run_)) / "model.pt", run2 / "ckpt_000015" / "model.pt");
+  expectRefused(config((run2 / "ckpt_000015").string()), "model.pt");
+
+  // A run config.yaml whose architecture differs from the checkpoint's.
+  const fs::path run3 = tmp_->file("run_arch");
+  fs::create_directories(run3);
+  fs::copy(src, run3 / "ckpt_000015", fs::copy_options::recursive);
+  TrainerConfig other = readCheckpointMeta(src.string()).config;
+  other.model.hidden *= 2;
+  saveTrainerConfig(other, (run3 / "config.yaml").string());
+  expectRefused(config((run3 / "ckpt_000015").string()), "model.hidden");
+  // The same checkpoint with a matching config.yaml loads.
+  saveTrainerConfig(readCheckpointMeta(src.string()).config, (run3 / "config.yaml").string());
+  EXPECT_NO_THROW(PolicyRunner ok(config((run3 / "ckpt_000015").string())));
+}
