@@ -39,7 +39,7 @@ std::string absolute(const std::string& path) {
 
 void emitScores(YAML::Emitter& y, const std::vector<std::pair<int, double>>& scores) {
   y << YAML::BeginMap;
-  for (const auto& [k, s] : scores) y << YAML::Key << k << YAML::Value << s;
+  for (const auto& [k, s] : scores) y << YAML::Key << k << YAML::Value << detail::formatDouble(s);
   y << YAML::EndMap;
 }
 
@@ -204,11 +204,11 @@ struct Pipeline::Impl {
     y << YAML::Key << "dataset_dir" << YAML::Value << absolute(dataset->dir());
     y << YAML::Key << "dataset_fingerprint" << YAML::Value << dataset->fingerprint();
     y << YAML::Key << "labels_file" << YAML::Value << base.labels_file;
-    y << YAML::Key << "labelled_fraction" << YAML::Value << labels.labelled_fraction;
+    y << YAML::Key << "labelled_fraction" << YAML::Value << detail::formatDouble(labels.labelled_fraction);
     y << YAML::Key << "seed" << YAML::Value << base.seed;
     y << YAML::Key << "git_commit" << YAML::Value << hooks.git_commit;
     y << YAML::Key << "updated" << YAML::Value << detail::utcNow();
-    y << YAML::Key << "seconds_this_run" << YAML::Value << seconds;
+    y << YAML::Key << "seconds_this_run" << YAML::Value << detail::formatDouble(seconds);
     y << YAML::Key << "phases" << YAML::Value << YAML::BeginSeq;
     for (const PhaseResult& p : result.phases) {
       y << YAML::BeginMap;
@@ -217,7 +217,7 @@ struct Pipeline::Impl {
       y << YAML::Key << "complete" << YAML::Value << p.complete;
       if (!p.checkpoint.empty()) y << YAML::Key << "checkpoint" << YAML::Value << p.checkpoint;
       y << YAML::Key << "step" << YAML::Value << p.step;
-      y << YAML::Key << "compute_seconds" << YAML::Value << p.compute_seconds;
+      y << YAML::Key << "compute_seconds" << YAML::Value << detail::formatDouble(p.compute_seconds);
       y << YAML::Key << "tr_scores" << YAML::Value;
       emitScores(y, p.tr_scores);
       y << YAML::EndMap;
@@ -356,8 +356,8 @@ struct Pipeline::Impl {
       << YAML::Comment("every dataset demo; evaluation only");
     emitScores(y, result.tr_scores);
     y << YAML::Key << "embeddings" << YAML::Value << (tasks.empty() ? "" : "embeddings.csv");
-    y << YAML::Key << "compute_seconds" << YAML::Value << result.compute_seconds;
-    y << YAML::Key << "seconds_this_run" << YAML::Value << secondsSince(t0);
+    y << YAML::Key << "compute_seconds" << YAML::Value << detail::formatDouble(result.compute_seconds);
+    y << YAML::Key << "seconds_this_run" << YAML::Value << detail::formatDouble(secondsSince(t0));
     y << YAML::Key << "git_commit" << YAML::Value << hooks.git_commit;
     y << YAML::Key << "created" << YAML::Value << detail::utcNow();
     y << YAML::EndMap;

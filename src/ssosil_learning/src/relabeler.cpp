@@ -116,20 +116,20 @@ std::string summaryYaml(const RelabelRequest& req, const RelabelResult& r,
   y << YAML::Key << "dataset_dir" << YAML::Value << absolute(dataset.dir());
   y << YAML::Key << "dataset_fingerprint" << YAML::Value << r.dataset_fingerprint;
   y << YAML::Key << "labels_fingerprint" << YAML::Value << labels.dataset_fingerprint;
-  y << YAML::Key << "labelled_fraction" << YAML::Value << labels.labelled_fraction;
+  y << YAML::Key << "labelled_fraction" << YAML::Value << detail::formatDouble(labels.labelled_fraction);
   y << YAML::Key << "num_demos" << YAML::Value << r.num_demos;
   y << YAML::Key << "num_labelled" << YAML::Value << r.num_labelled;
   y << YAML::Key << "num_unlabelled" << YAML::Value << r.num_unlabelled;
   y << YAML::Key << "pool_size" << YAML::Value << pool_size;
   y << YAML::Key << "num_pairs" << YAML::Value << r.num_pairs;
   // Evaluation only: share of same-task pairs (-1: no ground truth) and TR@k of the queries.
-  y << YAML::Key << "tr_score" << YAML::Value << r.tr_score;
+  y << YAML::Key << "tr_score" << YAML::Value << detail::formatDouble(r.tr_score);
   y << YAML::Key << "tr_scores" << YAML::Value << YAML::BeginMap;
-  for (const auto& [k, s] : r.tr_scores) y << YAML::Key << k << YAML::Value << s;
+  for (const auto& [k, s] : r.tr_scores) y << YAML::Key << k << YAML::Value << detail::formatDouble(s);
   y << YAML::EndMap;
-  y << YAML::Key << "embed_seconds" << YAML::Value << r.embed_seconds;
-  y << YAML::Key << "knn_seconds" << YAML::Value << r.knn_seconds;
-  y << YAML::Key << "seconds" << YAML::Value << r.seconds;
+  y << YAML::Key << "embed_seconds" << YAML::Value << detail::formatDouble(r.embed_seconds);
+  y << YAML::Key << "knn_seconds" << YAML::Value << detail::formatDouble(r.knn_seconds);
+  y << YAML::Key << "seconds" << YAML::Value << detail::formatDouble(r.seconds);
   y << YAML::Key << "git_commit" << YAML::Value << r.git_commit;
   y << YAML::Key << "created" << YAML::Value << detail::utcNow();
   y << YAML::Key << "files" << YAML::Value << YAML::Flow

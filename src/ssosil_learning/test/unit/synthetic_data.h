@@ -135,7 +135,7 @@ inline TrainerConfig tinyConfig() {
   TrainerConfig c;
   c.env = "synthetic";
   c.seed = 3;
-  c.threads = 2;
+  c.threads = 1;  // tiny models: one thread is as fast, and robust on a busy machine
   c.steps = 150;
   c.checkpoint_every = 0;
   c.plot_script = "none";

@@ -1,0 +1,301 @@
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iterator>
+#include <map>
+#include <numeric>
+#include <string>
+#include <vector>
+
+#include "bag_fixtures.h"
+#include "ssosil_learning/demo_dataset.h"
+#include "ssosil_learning/embedder.h"
+#include "ssosil_learning/errors.h"
+#include "ssosil_learning/ground_truth.h"
+#include "ssosil_learning/labels.h"
+#include "ssosil_learning/pipeline.h"
+#include "ssosil_learning/relabeler.h"
+#include "synthetic_data.h"
+
+using namespace ssosil_learning;
+namespace fs = std::filesystem;
+
+namespace {
+
+double mean(const std::vector<double>& v, std::size_t begin, std::size_t end) {
+  return std::accumulate(v.begin() + begin, v.begin() + end, 0.0) / (end - begin);
+}
+
+// What a pipeline run reported, phase by phase.
+struct Recorder {
+  std::vector<std::string> events;  // "phase:event" except steps
+  std::map<std::string, std::vector<StepMetrics>> steps;
+  std::function<bool(const PipelineProgress&)> callback(
+      std::function<bool(const PipelineProgress&)> stop_when = {}) {
+    return [this, stop_when](const PipelineProgress& p) {
+      if (p.event == "step") {
+        steps[p.phase].push_back(*p.metrics);
+      } else {
+        events.push_back(p.phase + ":" + p.event);
+      }
+      return !(stop_when && stop_when(p));
+    };
+  }
+};
+
+PipelineHooks syntheticHooks(const testing_data::Synthetic& data) {
+  PipelineHooks h;
+  const std::vector<int> tasks = data.tasks;
+  h.true_tasks = [tasks](const DemoDataset&) { return tasks; };  // in memory: no bags
+  h.git_commit = "feedbeef";
+  return h;
+}
+
+testing_data::Synthetic fewLabels() {
+  testing_data::SyntheticSpec spec;
+  spec.labelled_fraction = 0.2;  // 2 labelled + 4 unlabelled demos per task
+  return testing_data::makeSynthetic(spec);
+}
+
+}  // namespace
+
+TEST(Pipeline, StudentTrainsOnPseudoPairsAndImprovesOnItsStart) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto data = fewLabels();
+  ASSERT_EQ(data.labels.unlabelled.size(), 16u);
+  test::TempDir dir;
+  TrainerConfig cfg = testing_data::tinyConfig();
+  PipelineOptions opts;
+  opts.dir = dir.path();
+  opts.rounds = 1;
+  opts.k = 3;
+  opts.teacher_steps = 150;
+  opts.student_steps = 150;
+  Pipeline pipeline(cfg, opts, data.dataset, data.labels, syntheticHooks(data));
+  EXPECT_EQ(pipeline.phaseNames(), (std::vector<std::string>{"teacher", "relabel_round_1", "student_1"}));
+  EXPECT_EQ(pipeline.trainerConfig("student_1").phase, "student_1");
+  EXPECT_EQ(pipeline.trainerConfig("student_1").seed, cfg.seed + 1);
+
+  Recorder rec;
+  const PipelineResult result = pipeline.run(rec.callback());
+  ASSERT_TRUE(result.complete);
+  EXPECT_EQ(rec.events, (std::vector<std::string>{"teacher:start", "teacher:done",
+                                                  "relabel_round_1:start", "relabel_round_1:done",
+                                                  "student_1:start", "student_1:done"}));
+  ASSERT_EQ(result.relabels.size(), 1u);
+  EXPECT_EQ(result.relabels[0].num_pairs, 16u * 3u);
+  EXPECT_GE(result.relabels[0].tr_score, 0.0);
+
+  // The student: a fresh model, labelled batches plus imitation-only pseudo-pair batches.
+  const auto& s = rec.steps["student_1"];
+  ASSERT_EQ(s.size(), 150u);
+  std::vector<double> pseudo, imitation, contrastive;
+  for (const auto& m : s) {
+    EXPECT_EQ(m.phase, "student_1");
+    EXPECT_FALSE(m.skipped);
+    pseudo.push_back(m.loss("pseudo_imitation"));
+    imitation.push_back(m.loss("imitation"));
+    contrastive.push_back(m.loss("contrastive"));
+  }
+  EXPECT_TRUE(std::isfinite(pseudo[0]));
+  EXPECT_TRUE(std::isfinite(contrastive[0]));
+  EXPECT_LT(mean(pseudo, 140, 150), 0.5 * mean(pseudo, 0, 10))
+      << mean(pseudo, 0, 10) << " -> " << mean(pseudo, 140, 150);
+  EXPECT_LT(mean(imitation, 140, 150), 0.5 * mean(imitation, 0, 10))
+      << mean(imitation, 0, 10) << " -> " << mean(imitation, 140, 150);
+  // It starts from scratch: its first loss is far above where the teacher ended.
+  const auto& t = rec.steps["teacher"];
+  ASSERT_EQ(t.size(), 150u);
+  EXPECT_GT(imitation[0], 2.0 * t.back().loss("imitation"));
+
+  for (const char* f : {"pipeline.yaml", "teacher/phase.yaml", "teacher/embeddings.csv",
+                        "teacher/latest", "relabel_round_1/relabel.yaml",
+                        "relabel_round_1/pseudo_pairs.csv", "student_1/phase.yaml",
+                        "student_1/embeddings.csv", "student_1/metrics.csv"})
+    EXPECT_TRUE(fs::exists(dir.file(f))) << f;
+  ASSERT_EQ(result.phases.size(), 3u);
+  EXPECT_EQ(result.phases[2].step, 150);
+  EXPECT_FALSE(result.phases[2].tr_scores.empty());
+  EXPECT_EQ(result.phases[2].tr_scores.back().first, 23);  // 200 capped at 24 demos - 1
+
+  // Re-running skips every finished phase.
+  Recorder again;
+  const PipelineResult second = pipeline.run(again.callback());
+  EXPECT_TRUE(second.complete);
+  EXPECT_EQ(again.events, (std::vector<std::string>{"teacher:skipped", "relabel_round_1:skipped",
+                                                    "student_1:skipped"}));
+  EXPECT_TRUE(again.steps.empty());
+  EXPECT_EQ(second.relabels[0].pairs, result.relabels[0].pairs);
+  std::cout << "pseudo_imitation " << mean(pseudo, 0, 10) << " -> " << mean(pseudo, 140, 150)
+            << ", pseudo-pair precision " << result.relabels[0].tr_score << ", "
+            << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()
+            << " s\n";
+}
+
+TEST(Pipeline, ResumesAnInterruptedStudentThenRunsMoreRounds) {
+  const auto data = fewLabels();
+  test::TempDir dir;
+  TrainerConfig cfg = testing_data::tinyConfig();
+  cfg.checkpoint_every = 20;
+  PipelineOptions opts;
+  opts.dir = dir.path();
+  opts.rounds = 1;
+  opts.k = 3;
+  opts.teacher_steps = 100;
+  opts.student_steps = 60;
+  {
+    Pipeline pipeline(cfg, opts, data.dataset, data.labels, syntheticHooks(data));
+    Recorder rec;
+    const auto result = pipeline.run(rec.callback([](const PipelineProgress& p) {
+      return p.phase == "student_1" && p.event == "step" && p.metrics->step == 30;
+    }));
+    EXPECT_FALSE(result.complete);
+    EXPECT_EQ(rec.events.back(), "student_1:stopped");
+    EXPECT_FALSE(fs::exists(dir.file("student_1/phase.yaml")));
+    EXPECT_TRUE(fs::exists(dir.file("student_1/ckpt_000030/model.pt")));
+  }
+  {
+    Pipeline pipeline(cfg, opts, data.dataset, data.labels, syntheticHooks(data));
+    Recorder rec;
+    const auto result = pipeline.run(rec.callback());
+    EXPECT_TRUE(result.complete);
+    EXPECT_EQ(rec.events, (std::vector<std::string>{"teacher:skipped", "relabel_round_1:skipped",
+                                                    "student_1:start", "student_1:done"}));
+    ASSERT_EQ(rec.steps["student_1"].size(), 30u);
+    EXPECT_EQ(rec.steps["student_1"].front().step, 31);  // the step after the checkpoint
+    // The pseudo-pairs were set again after the resume.
+    EXPECT_TRUE(std::isfinite(rec.steps["student_1"].front().loss("pseudo_imitation")));
+  }
+  // Two rounds: student_1's encoder relabels round 2.
+  opts.rounds = 2;
+  {
+    Pipeline pipeline(cfg, opts, data.dataset, data.labels, syntheticHooks(data));
+    Recorder rec;
+    const auto result = pipeline.run(rec.callback());
+    EXPECT_TRUE(result.complete);
+    EXPECT_EQ(rec.events,
+              (std::vector<std::string>{"teacher:skipped", "relabel_round_1:skipped",
+                                        "student_1:skipped", "relabel_round_2:start",
+                                        "relabel_round_2:done", "student_2:start",
+                                        "student_2:done"}));
+    ASSERT_EQ(result.relabels.size(), 2u);
+    EXPECT_EQ(result.relabels[1].teacher_checkpoint,
+              fs::path(dir.file("student_1/ckpt_000060")).lexically_normal().string());
+    EXPECT_EQ(rec.steps["student_2"].front().phase, "student_2");
+  }
+  // Settings that shape the results cannot change under an existing pipeline dir.
+  opts.k = 4;
+  Pipeline changed(cfg, opts, data.dataset, data.labels, syntheticHooks(data));
+  try {
+    changed.run();
+    ADD_FAILURE() << "a changed k was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("other settings"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Pipeline, RefusesWhatCannotWork) {
+  const auto data = fewLabels();
+  test::TempDir dir;
+  PipelineOptions opts;
+  opts.dir = dir.path();
+  TrainerConfig cfg = testing_data::tinyConfig();
+  LabelSet no_unlabelled = data.labels;
+  no_unlabelled.unlabelled.clear();
+  EXPECT_THROW(Pipeline(cfg, opts, data.dataset, no_unlabelled), DataError);
+  opts.rounds = 0;  // the teacher alone needs no unlabelled demos
+  EXPECT_NO_THROW(Pipeline(cfg, opts, data.dataset, no_unlabelled));
+  opts.rounds = 1;
+  cfg.loss.pseudo_pair_weight = 0;
+  EXPECT_THROW(Pipeline(cfg, opts, data.dataset, data.labels), ConfigError);
+  cfg = testing_data::tinyConfig();
+  opts.k = 0;
+  EXPECT_THROW(Pipeline(cfg, opts, data.dataset, data.labels), ConfigError);
+  opts.k = 3;
+  opts.dir = "";
+  EXPECT_THROW(Pipeline(cfg, opts, data.dataset, data.labels), ConfigError);
+}
+
+// The true tasks of unlabelled demos must not reach training: two bag datasets identical
+// except for the task ids in the unlabelled bags' episode info (and status) give identical
+// pseudo-pairs and bit-identical teacher and student losses and embeddings. Using an
+// unlabelled demo's true task anywhere in training (pairs, batches, seeds) would break it.
+TEST(Pipeline, UnlabelledTrueTasksNeverReachTraining) {
+  const int tasks = 4, per_task = 6, labelled_per_task = 2;
+  test::TempDir root;
+  LabelSet labels;
+  labels.env = "pointmass";
+  const auto writeDataset = [&](const std::string& name, bool permute_unlabelled) {
+    const std::string dir = root.file(name);
+    fs::create_directories(dir);
+    labels.labelled.clear();
+    labels.unlabelled.clear();
+    int n = 0;
+    for (int task = 0; task < tasks; ++task)
+      for (int d = 0; d < per_task; ++d, ++n) {
+        char file[32];
+        std::snprintf(file, sizeof(file), "demo_%03d.bag", n);
+        test::FixtureEpisode e;
+        e.width = e.height = 16;
+        e.steps = 8;
+        e.seed = static_cast<std::uint32_t>(n);
+        e.compression = "none";  // equal sizes on disk, so equal fingerprints
+        const bool labelled = d < labelled_per_task;
+        e.task_id = labelled || !permute_unlabelled ? task : (task + 1 + d % 3) % tasks;
+        test::writeDemoBag(dir + "/" + file, e);
+        if (labelled)
+          labels.labelled.push_back({file, task});
+        else
+          labels.unlabelled.push_back(file);
+      }
+    return dir;
+  };
+  const auto a = std::make_shared<DemoDataset>(DemoDataset::load(writeDataset("a", false)));
+  const auto b = std::make_shared<DemoDataset>(DemoDataset::load(writeDataset("b", true)));
+  ASSERT_NE(readTrueTasks(*a), readTrueTasks(*b));  // the ground truth does differ
+  EXPECT_EQ(a->fingerprint(), b->fingerprint());
+
+  TrainerConfig cfg = testing_data::tinyConfig();
+  cfg.env = "pointmass";
+  PipelineOptions opts;
+  opts.rounds = 1;
+  opts.k = 3;
+  opts.teacher_steps = 25;
+  opts.student_steps = 25;
+  const auto run = [&](const std::shared_ptr<DemoDataset>& dataset, const std::string& name,
+                       Recorder& rec) {
+    opts.dir = root.file(name);
+    Pipeline pipeline(cfg, opts, dataset, labels);  // ground truth read from the bags
+    const PipelineResult r = pipeline.run(rec.callback());
+    EXPECT_TRUE(r.complete);
+    return r;
+  };
+  Recorder rec_a, rec_b;
+  const PipelineResult ra = run(a, "run_a", rec_a);
+  const PipelineResult rb = run(b, "run_b", rec_b);
+
+  ASSERT_EQ(ra.relabels.size(), 1u);
+  EXPECT_EQ(ra.relabels[0].num_pairs, 16u * 3u);
+  EXPECT_EQ(ra.relabels[0].pairs, rb.relabels[0].pairs);
+  for (const std::string phase : {"teacher", "student_1"}) {
+    const auto& sa = rec_a.steps[phase];
+    const auto& sb = rec_b.steps[phase];
+    ASSERT_EQ(sa.size(), 25u) << phase;
+    ASSERT_EQ(sb.size(), 25u) << phase;
+    for (std::size_t i = 0; i < sa.size(); ++i) {
+      EXPECT_EQ(sa[i].total_loss, sb[i].total_loss) << phase << " step " << i + 1;
+      EXPECT_EQ(sa[i].losses, sb[i].losses) << phase << " step " << i + 1;
+    }
+  }
+  EXPECT_TRUE(std::isfinite(rec_a.steps["student_1"].back().loss("pseudo_imitation")));
+  const Embedder ea(root.file("run_a/student_1"), 2), eb(root.file("run_b/student_1"), 2);
+  EXPECT_EQ(ea.embed(*a), eb.embed(*b));  // bit-identical
+  // Only evaluation saw the difference: scores are computed from each dataset's own truth.
+  std::cout << "pseudo-pair precision a " << ra.relabels[0].tr_score << ", b "
+            << rb.relabels[0].tr_score << "\n";
+}
