@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # The main job on a small built-in default: installs and builds, collects a demo dataset
-# with the scripted expert, and prints its summary.
+# with the scripted expert, labels a fraction of it, trains a teacher, relabels the rest
+# with kNN pseudo-pairs, trains a student, evaluates both in closed loop, and prints the
+# retrieval and success tables.
 # Usage: scripts/main_job.sh [--env pointmass|pinpad] [--episodes-per-task N] [--out DIR]
-#                            [--seed S]
+#          [--seed S] [--fraction F] [--steps N] [--k K] [--trials N]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ws=$PWD
@@ -11,13 +13,21 @@ env_name=pointmass
 episodes=20
 seed=0
 out=""
+fraction=0.3
+steps=800
+k=10
+trials=20
 while [ $# -gt 0 ]; do
   case "$1" in
     --env) env_name=$2; shift 2 ;;
     --episodes-per-task) episodes=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
     --seed) seed=$2; shift 2 ;;
-    -h|--help) sed -n '2,5p' "$0"; exit 0 ;;
+    --fraction) fraction=$2; shift 2 ;;
+    --steps) steps=$2; shift 2 ;;
+    --k) k=$2; shift 2 ;;
+    --trials) trials=$2; shift 2 ;;
+    -h|--help) sed -n '2,7p' "$0"; exit 0 ;;
     *) echo "main_job: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -43,3 +53,31 @@ else
 fi
 echo "[main_job] dataset summary"
 devel/lib/ssosil_learning/dataset_summary "$dataset"
+
+# Labelling: a seeded split keeps the task of `fraction` of each training task's demos;
+# the last task is held out of training entirely.
+if [ "$env_name" = pointmass ]; then held_out=9; else held_out=29; fi
+labels="$out/labels.yaml"
+[ -f "$labels" ] || devel/lib/ssosil_learning/make_split --dataset "$dataset" \
+  --fraction "$fraction" --seed "$seed" --held-out "$held_out" --out "$labels"
+
+echo "[main_job] teacher -> relabel (k=$k) -> student, $steps steps each"
+devel/lib/ssosil_learning/pipeline --config "src/ssosil_learning/config/$env_name.yaml" \
+  --dataset "$dataset" --labels "$labels" --out "$out/pipeline" --rounds 1 --k "$k" \
+  --teacher-steps "$steps" --student-steps "$steps" --seed "$seed"
+
+for phase in teacher student_1; do
+  echo "[main_job] closed-loop evaluation of the $phase ($trials trials per task group)"
+  roslaunch ssosil eval.launch env:="$env_name" checkpoint:="$out/pipeline/$phase" \
+    dataset:="$dataset" labels:="$labels" trials:="$trials" seeds:="$seed" \
+    out:="$out/eval_$phase" >"$out/eval_$phase.log" 2>&1 || true
+done
+
+echo
+echo "[main_job] retrieval (TR score, $out/pipeline/report/)"
+cat "$out"/pipeline/report/*.md 2>/dev/null || echo "(no retrieval report)"
+for phase in teacher student_1; do
+  echo
+  echo "[main_job] closed-loop success of the $phase ($out/eval_$phase/)"
+  cat "$out/eval_$phase"/*.md 2>/dev/null || { echo "(evaluation failed, see $out/eval_$phase.log)"; }
+done

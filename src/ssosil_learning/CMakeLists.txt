@@ -38,6 +38,11 @@ foreach(src ${tool_sources})
   target_include_directories(${PROJECT_NAME}_${name} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(${PROJECT_NAME}_${name} ssosil_learning ${catkin_LIBRARIES})
   add_dependencies(${PROJECT_NAME}_${name} ${catkin_EXPORTED_TARGETS})
+  if(name MATCHES "^bench_")
+    # Benchmarks time FAISS and torch directly beside the core, in the same process.
+    target_link_libraries(${PROJECT_NAME}_${name} ${TORCH_LIBRARIES} faiss OpenMP::OpenMP_CXX)
+    target_compile_options(${PROJECT_NAME}_${name} PRIVATE ${TORCH_CXX_FLAGS})
+  endif()
   install(TARGETS ${PROJECT_NAME}_${name} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endforeach()
 

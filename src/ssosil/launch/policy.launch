@@ -4,7 +4,7 @@
        printing success; the launch ends after the last episode.
          roslaunch ssosil policy.launch checkpoint:=runs/pointmass_teacher demo:=bags/pointmass/pointmass_task03_seed900003.bag
        With demo:="" the policy waits for a demo: `rosservice call /policy/set_demo "bag_path: ..."`
-       or `rosbag play --prefix /demo BAG` (then give task:=N, or episodes:=0 and reset the sim
+       or `rosbag play -p /demo BAG` (then give task:=N, or episodes:=0 and reset the sim
        yourself: `rosservice call /sim/reset "{task_id: 3, seed: 7}"`). -->
   <arg name="env" default="pointmass" doc="environment: pointmass or pinpad (must match the checkpoint and the demo)"/>
   <arg name="checkpoint" doc="checkpoint directory or run directory (its latest checkpoint)"/>
@@ -15,7 +15,7 @@
   <arg name="exit_when_done" default="true" doc="end the launch after the last episode (needs episodes > 0)"/>
   <arg name="mode" default="lockstep" doc="sim mode: lockstep (the sim waits for each action) or free_running"/>
   <arg name="rate" default="10" doc="sim steps per second in free_running mode"/>
-  <arg name="demo_topic_prefix" default="/demo" doc="topics a demo is played on: rosbag play --prefix /demo BAG"/>
+  <arg name="demo_topic_prefix" default="/demo" doc="topics a demo is played on: rosbag play -p /demo BAG"/>
   <arg name="threads" default="1" doc="torch threads of the policy (the sim uses the other core)"/>
   <arg name="stuck_timeout" default="5.0" doc="warn when the sim gives no new observation this many seconds after an action"/>
   <arg name="use_sim_time" default="true" doc="sim publishes /clock and stamps with sim time"/>

@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "encoder_view.h"
 #include "result_files.h"
 #include "ssosil_learning/demo_dataset.h"
 #include "ssosil_learning/embedder.h"
@@ -80,17 +81,36 @@ std::string teacherFingerprint(const std::string& checkpoint_dir) {
 
 void writePairs(const std::string& path, const DemoDataset& dataset, const PseudoPairs& pp,
                 const std::vector<int>& true_tasks) {
-  std::ofstream out(path);
-  out << "query_file,neighbour_file,query_episode,neighbour_episode,rank,distance,same_task\n";
+  // k * N lines (1.6 M for 8000 demos at k = 200): built in a buffer, written in large
+  // blocks; file names quoted once per episode.
+  std::vector<std::string> names(dataset.numEpisodes());
+  for (std::size_t e = 0; e < names.size(); ++e) names[e] = detail::csvField(dataset.episode(e).file);
+  const auto name = [&](std::size_t e) -> const std::string& { return names[e]; };
+  std::ofstream out(path, std::ios::binary);
+  std::string buf = "query_file,neighbour_file,query_episode,neighbour_episode,rank,distance,same_task\n";
   for (std::size_t i = 0; i < pp.pairs.size(); ++i) {
     const auto [a, b] = pp.pairs[i];
-    out << detail::csvField(dataset.episode(a).file) << ","
-        << detail::csvField(dataset.episode(b).file) << "," << a << "," << b << "," << pp.ranks[i]
-        << "," << detail::formatFloat(pp.distances[i]) << ",";
+    buf += name(a);
+    buf += ',';
+    buf += name(b);
+    buf += ',';
+    detail::appendInt(buf, static_cast<long long>(a));
+    buf += ',';
+    detail::appendInt(buf, static_cast<long long>(b));
+    buf += ',';
+    detail::appendInt(buf, pp.ranks[i]);
+    buf += ',';
+    detail::appendFloat(buf, pp.distances[i]);
+    buf += ',';
     if (!true_tasks.empty() && true_tasks[a] >= 0 && true_tasks[b] >= 0)
-      out << (true_tasks[a] == true_tasks[b] ? 1 : 0);
-    out << "\n";
+      buf += true_tasks[a] == true_tasks[b] ? '1' : '0';
+    buf += '\n';
+    if (buf.size() > (1u << 20)) {
+      out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
+      buf.clear();
+    }
   }
+  out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
   out.flush();
   if (!out) throw LearningError("cannot write " + path);
 }
@@ -361,7 +381,7 @@ RelabelResult relabel(const RelabelRequest& request, const DemoDataset& dataset,
 
   // Step 2 of the method: embed with the teacher, k nearest neighbours, pseudo-pairs.
   const auto t_embed = Clock::now();
-  const std::vector<float> z = embedder->embed(dataset, rows);
+  const std::vector<float> z = detail::embedEpisodesOf(*embedder, dataset, rows);
   r.embed_seconds = secondsSince(t_embed);
   const int dim = embedder->dim();
   PseudoPairs pp = makePseudoPairs(z, dim, rows, is_unlabelled, request);

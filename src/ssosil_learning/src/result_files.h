@@ -34,6 +34,9 @@ void removeStaleSiblings(const std::string& final_dir);
 // Shortest text that reads back as the same float / double.
 std::string formatFloat(float v);
 std::string formatDouble(double v);
+// The same, appended to a buffer (large CSV files are built in memory, then written once).
+void appendFloat(std::string& out, float v);
+void appendInt(std::string& out, long long v);
 
 // CSV: a field quoted only when it must be; one line split into fields (quotes honoured).
 std::string csvField(const std::string& s);

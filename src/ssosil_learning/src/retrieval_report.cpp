@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 
+#include "encoder_view.h"
 #include "result_files.h"
 #include "ssosil_learning/demo_dataset.h"
 #include "ssosil_learning/embedder.h"
@@ -176,7 +177,7 @@ EncoderScores evaluateEncoder(const std::string& checkpoint, const DemoDataset& 
     s.seconds = secondsSince(t0);
     return s;
   }
-  s.embeddings = embedder.embed(dataset, s.episodes);
+  s.embeddings = detail::embedEpisodesOf(embedder, dataset, s.episodes);
   const std::size_t n = s.episodes.size();
   if (n >= 2 && !ks.empty()) {
     int k_max = 1;
@@ -210,22 +211,36 @@ void writeEmbeddingsCsv(const std::string& path, const DemoDataset& dataset,
     for (const auto& l : labels->validation) split[l.file] = {"validation", -1};
     for (const auto& l : labels->held_out) split[l.file] = {"held_out", -1};
   }
-  std::ofstream out(path);
-  out << "row,episode,file,split,label,true_task";
-  for (int c = 0; c < dim; ++c) out << ",z_" << c;
-  out << "\n";
+  std::ofstream out(path, std::ios::binary);
+  std::string buf = "row,episode,file,split,label,true_task";
+  for (int c = 0; c < dim; ++c) buf += ",z_" + std::to_string(c);
+  buf += '\n';
   for (std::size_t i = 0; i < episodes.size(); ++i) {
     const std::size_t e = episodes[i];
     const std::string& file = dataset.episode(e).file;
     const auto it = split.find(file);
-    const std::string which = it != split.end() ? it->second.first : (labels ? "unused" : "");
-    const int label = it != split.end() ? it->second.second : -1;
-    const int task = e < true_tasks.size() ? true_tasks[e] : -1;
-    out << i << "," << e << "," << detail::csvField(file) << "," << which << "," << label << ","
-        << task;
-    for (int c = 0; c < dim; ++c) out << "," << detail::formatFloat(z[i * dim + c]);
-    out << "\n";
+    detail::appendInt(buf, static_cast<long long>(i));
+    buf += ',';
+    detail::appendInt(buf, static_cast<long long>(e));
+    buf += ',';
+    buf += detail::csvField(file);
+    buf += ',';
+    buf += it != split.end() ? it->second.first : (labels ? "unused" : "");
+    buf += ',';
+    detail::appendInt(buf, it != split.end() ? it->second.second : -1);
+    buf += ',';
+    detail::appendInt(buf, e < true_tasks.size() ? true_tasks[e] : -1);
+    for (int c = 0; c < dim; ++c) {
+      buf += ',';
+      detail::appendFloat(buf, z[i * dim + c]);
+    }
+    buf += '\n';
+    if (buf.size() > (1u << 20)) {
+      out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
+      buf.clear();
+    }
   }
+  out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
   out.flush();
   if (!out) throw LearningError("cannot write " + path);
 }

@@ -26,6 +26,17 @@ FrameEncoderImpl::FrameEncoderImpl(const FrameEncoderOptions& options) : options
     in = out;
   }
   fc_ = register_module("fc", torch::nn::Linear(in * side * side, options_.feature_dim));
+
+  // He initialisation (ReLU gain): torch's default init shrinks the signal at every layer,
+  // and on real frames (a uniform floor with small objects) five layers left every frame
+  // with almost the same feature, z collapsed to one point and no loss could move it.
+  torch::NoGradGuard no_grad;
+  for (auto& conv : convs_) {
+    torch::nn::init::kaiming_normal_(conv->weight, 0.0, torch::kFanIn, torch::kReLU);
+    torch::nn::init::zeros_(conv->bias);
+  }
+  torch::nn::init::kaiming_normal_(fc_->weight, 0.0, torch::kFanIn, torch::kReLU);
+  torch::nn::init::zeros_(fc_->bias);
 }
 
 void FrameEncoderImpl::ensureChannelsLast() {
@@ -42,7 +53,8 @@ torch::Tensor FrameEncoderImpl::forward(const torch::Tensor& x, const torch::Ten
   ensureChannelsLast();
   const bool modulate = z.defined() && !films_.empty();
   const int first_film = static_cast<int>(convs_.size()) - NUM_FILM_LAYERS;
-  torch::Tensor h = x.contiguous(torch::MemoryFormat::ChannelsLast);
+  // Centred pixels: a mid-grey floor would otherwise be a large constant in every feature.
+  torch::Tensor h = (x - 0.5).contiguous(torch::MemoryFormat::ChannelsLast);
   for (std::size_t i = 0; i < convs_.size(); ++i) {
     h = convs_[i]->forward(h);
     if (modulate && static_cast<int>(i) >= first_film) {

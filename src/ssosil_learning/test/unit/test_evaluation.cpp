@@ -191,14 +191,12 @@ TEST(Evaluation, WritesMarkdownCsvAndJsonWithTheirProvenance) {
   const std::string md = readFile(tmp.file("out/results.md"));
   EXPECT_NE(md.find("66.7 ± 28.9 %"), std::string::npos) << md;
   EXPECT_NE(md.find("| n/a |"), std::string::npos) << md;
+  // Every result file but the per-episode trials.csv carries the provenance.
   for (const std::string& f : files) {
+    if (fs::path(f).filename() == "trials.csv") continue;
     const std::string text = readFile(f);
-    EXPECT_NE(text.find("feedface"), std::string::npos) << f;
-    EXPECT_NE(text.find("0123abcd"), std::string::npos) << f;
-    if (fs::path(f).filename() != "trials.csv") {
-      EXPECT_NE(text.find("12.5"), std::string::npos) << f;
-      EXPECT_NE(text.find("/runs/pm"), std::string::npos) << f;
-    }
+    for (const char* needle : {"feedface", "0123abcd", "12.5", "/runs/pm", "/data/pm"})
+      EXPECT_NE(text.find(needle), std::string::npos) << f << " lacks " << needle;
   }
   const std::string json = readFile(tmp.file("out/results.json"));
   EXPECT_NE(json.find("\"seeds\": [0, 1, 2]"), std::string::npos);

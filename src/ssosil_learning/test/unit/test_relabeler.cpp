@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "bag_fixtures.h"
+#include "encoder_view.h"
+#include "ssosil_learning/embedder.h"
 #include "ssosil_learning/demo_dataset.h"
 #include "ssosil_learning/errors.h"
 #include "ssosil_learning/labels.h"
@@ -200,15 +202,20 @@ TEST_F(RelabelerTest, WritesInspectableFilesAndScores) {
   EXPECT_EQ(line, "query_file,neighbour_file,query_episode,neighbour_episode,rank,distance,same_task");
   std::size_t same = 0, n = 0;
   while (std::getline(pairs_csv, line)) {
-    if (n == 0) EXPECT_EQ(line.rfind(data_->dataset->episode(r.pairs[0].first).file + ",", 0), 0u);
+    if (n == 0) {
+      EXPECT_EQ(line.rfind(data_->dataset->episode(r.pairs[0].first).file + ",", 0), 0u);
+    }
     same += line.back() == '1' ? 1 : 0;
     ++n;
   }
   EXPECT_EQ(n, 24u);
   EXPECT_DOUBLE_EQ(static_cast<double>(same) / n, r.tr_score);  // the same_task column
   // TR@2 of the queries equals the pair precision at k = 2.
-  for (const auto& [k, score] : r.tr_scores)
-    if (k == 2) EXPECT_DOUBLE_EQ(score, r.tr_score);
+  for (const auto& [k, score] : r.tr_scores) {
+    if (k == 2) {
+      EXPECT_DOUBLE_EQ(score, r.tr_score);
+    }
+  }
   std::ifstream emb_csv(dir / "embeddings.csv");
   std::getline(emb_csv, line);
   EXPECT_EQ(line.rfind("row,episode,file,split,label,true_task,z_0,", 0), 0u) << line;
@@ -334,4 +341,16 @@ TEST_F(RelabelerTest, KilledRelabelLeavesPreviousPairsIntact) {
   fs::rename(dir_.file("relabel_round_1"), dir_.file("relabel_round_1.old.4242"));
   EXPECT_TRUE(relabelComplete(dir_.file("relabel_round_1")));
   EXPECT_EQ(loadRelabelResult(dir_.file("relabel_round_1"), *data_->dataset).pairs, second.pairs);
+}
+
+// The relabeler embeds final-frame encoders through a dataset of just the frames they read;
+// that must give the very z of the full dataset.
+TEST_F(RelabelerTest, TrimmedEmbeddingEqualsFullEmbedding) {
+  const Embedder embedder(dir_.file("teacher"), 2);
+  ASSERT_EQ(embedder.config().model.demo_encoder, "final_frame");
+  const std::vector<std::size_t> some = {3, 0, 17, 5, 23};
+  EXPECT_EQ(detail::embedEpisodesOf(embedder, *data_->dataset, some),
+            embedder.embed(*data_->dataset, some));
+  EXPECT_EQ(detail::embedEpisodesOf(embedder, *data_->dataset, {}),
+            embedder.embed(*data_->dataset));
 }

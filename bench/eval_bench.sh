@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Evaluation throughput: eval.launch with 100 trials x 3 seeds of pointmass (per seed 100
+# episodes on training tasks + 100 on the held-out task: 600 episodes, 30000 steps), once
+# with the one-shot policy and once with the random policy (sim + ROS alone), wall time of
+# each. Without a checkpoint, collects a small dataset (30 demos per task), splits it
+# (task 9 held out) and trains a short teacher of config/pointmass.yaml: throughput does
+# not depend on how well the policy was trained.
+# Usage: bench/eval_bench.sh [work_dir] [checkpoint dataset_dir]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+work=${1:-/tmp/ssosil_eval_bench}
+checkpoint=${2:-}
+dataset=${3:-$work/pm30}
+trials=${TRIALS:-100}
+seeds=${SEEDS:-0,1,2}
+export PATH="/usr/bin:$PATH"
+devel=${DEVEL:-devel}
+set +u; source "$devel/setup.bash"; set -u
+mkdir -p "$work"
+if [ -z "$checkpoint" ]; then
+  if [ ! -f "$dataset/labels.yaml" ]; then
+    rm -rf "$dataset"
+    roslaunch ssosil collect.launch env:=pointmass episodes_per_task:=30 out:="$dataset" \
+      >"$work/collect.log" 2>&1
+    "$devel/lib/ssosil_learning/make_split" --dataset "$dataset" --fraction 1 --held-out 9 \
+      --out "$dataset/labels.yaml" >/dev/null
+  fi
+  checkpoint="$work/run"
+  "$devel/lib/ssosil_learning/train_main" --config src/ssosil_learning/config/pointmass.yaml \
+    --dataset "$dataset" --labels "$dataset/labels.yaml" --run-dir "$checkpoint" --steps 50 \
+    --set resume=false --set plot_script=none >"$work/train.log" 2>&1
+fi
+echo "machine: $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
+for policy in checkpoint random; do
+  start=$(date +%s.%N)
+  roslaunch ssosil eval.launch env:=pointmass policy:="$policy" checkpoint:="$checkpoint" \
+    dataset:="$dataset" trials:="$trials" seeds:="$seeds" out:="$work/eval_$policy" \
+    >"$work/eval_$policy.log" 2>&1 || true
+  end=$(date +%s.%N)
+  /usr/bin/python3 - "$work/eval_$policy/results.json" "$policy" "$start" "$end" <<'PY'
+import json, sys
+path, policy, start, end = sys.argv[1], sys.argv[2], float(sys.argv[3]), float(sys.argv[4])
+r = json.load(open(path))
+wall = end - start
+n = len(r["trials"])
+print(f"eval_bench policy={policy} episodes={n} steps={r['steps']:.0f} launch_wall={wall:.1f}s "
+      f"evaluation={r['compute_seconds']:.1f}s steps_per_s={r['steps'] / r['compute_seconds']:.0f} "
+      f"train={r['summary']['train']['mean']:.2f} (goal: 100 trials x 3 seeds < 300 s)")
+PY
+done

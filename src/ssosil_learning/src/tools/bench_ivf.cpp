@@ -1,0 +1,225 @@
+// bench_ivf: the approximate (IVF) kNN index on many synthetic embeddings.
+//   bench_ivf [--n 1000000] [--dim 128] [--k 200] [--queries 1000] [--clusters 1000]
+//             [--noise 0.05] [--lists 0] [--train-per-list 64] [--probes 8,16,32,64]
+//             [--threads 2] [--seed 0]
+// Synthetic z: a mixture of `clusters` Gaussians (per-dimension std `noise`) around random
+// unit centres, each point normalised to unit length like the encoder's z (--clusters 0:
+// one isotropic Gaussian, the worst case for IVF). Prints, in one run:
+//   1. exact FAISS search (IndexFlatL2) of a query sample: the ground truth and its time;
+//   2. one IVF build (train + add, the settings of KnnOptions) and, for each probe count,
+//      the sample's search time and recall@k against exact;
+//   3. the core's nearestNeighboursOf (knn.h) with the smallest probe count reaching recall
+//      0.95: build + search time, recall, and the all-vs-all search time extrapolated.
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <random>
+#include <string>
+#include <unordered_set>
+#include <vector>
+
+#include <faiss/IndexFlat.h>
+#include <faiss/IndexIVFFlat.h>
+
+#include "cli_args.h"
+#include "ssosil_learning/knn.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::vector<float> makeEmbeddings(std::size_t n, int dim, int clusters, double noise,
+                                  unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<float> normal;
+  std::vector<float> centres(static_cast<std::size_t>(std::max(clusters, 1)) * dim, 0.0f);
+  if (clusters > 0) {
+    for (int c = 0; c < clusters; ++c) {
+      double norm = 0;
+      for (int d = 0; d < dim; ++d) {
+        centres[c * dim + d] = normal(rng);
+        norm += centres[c * dim + d] * centres[c * dim + d];
+      }
+      for (int d = 0; d < dim; ++d) centres[c * dim + d] /= static_cast<float>(std::sqrt(norm));
+    }
+  }
+  std::uniform_int_distribution<int> pick(0, std::max(clusters, 1) - 1);
+  const float sigma = clusters > 0 ? static_cast<float>(noise) : 1.0f;
+  std::vector<float> x(n * dim);
+  for (std::size_t i = 0; i < n; ++i) {
+    const float* c = centres.data() + static_cast<std::size_t>(pick(rng)) * dim;
+    double norm = 0;
+    for (int d = 0; d < dim; ++d) {
+      const float v = c[d] + sigma * normal(rng);
+      x[i * dim + d] = v;
+      norm += v * v;
+    }
+    const float inv = static_cast<float>(1.0 / std::sqrt(norm));
+    for (int d = 0; d < dim; ++d) x[i * dim + d] *= inv;
+  }
+  return x;
+}
+
+// Mean share of the exact k neighbours (self dropped) that `found` has.
+double recall(const std::vector<std::vector<std::int64_t>>& exact, const std::int64_t* found,
+              int stride, int k) {
+  double total = 0;
+  for (std::size_t q = 0; q < exact.size(); ++q) {
+    const std::unordered_set<std::int64_t> truth(exact[q].begin(), exact[q].end());
+    int hits = 0;
+    for (int j = 0; j < k; ++j) hits += truth.count(found[q * stride + j]) ? 1 : 0;
+    total += static_cast<double>(hits) / k;
+  }
+  return total / exact.size();
+}
+
+// Row q of a k+1 FAISS search with the query item itself removed, k kept.
+std::vector<std::int64_t> dropSelf(const faiss::Index::idx_t* ids, int kk, std::int64_t self,
+                                   int k) {
+  std::vector<std::int64_t> out;
+  for (int j = 0; j < kk && static_cast<int>(out.size()) < k; ++j)
+    if (ids[j] >= 0 && ids[j] != self) out.push_back(ids[j]);
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace ssosil_learning;
+  try {
+    const cli::Args args = cli::parseArgs(
+        argc, argv,
+        {"n", "dim", "k", "queries", "clusters", "noise", "lists", "train-per-list", "probes",
+         "threads", "seed"},
+        {});
+    if (args.help) {
+      std::cout << "usage: bench_ivf [--n 1000000] [--dim 128] [--k 200] [--queries 1000]\n"
+                   "                 [--clusters 1000] [--noise 0.05] [--lists 0]\n"
+                   "                 [--train-per-list 64] [--probes 8,16,32,64] [--threads 2]\n";
+      return 0;
+    }
+    const std::size_t n = static_cast<std::size_t>(cli::toLong("n", args.get("n", "1000000")));
+    const int dim = static_cast<int>(cli::toLong("dim", args.get("dim", "128")));
+    const int k = static_cast<int>(cli::toLong("k", args.get("k", "200")));
+    const std::size_t nq =
+        static_cast<std::size_t>(cli::toLong("queries", args.get("queries", "1000")));
+    const int clusters = static_cast<int>(cli::toLong("clusters", args.get("clusters", "1000")));
+    const double noise = cli::toDouble("noise", args.get("noise", "0.05"));
+    const int threads = static_cast<int>(cli::toLong("threads", args.get("threads", "2")));
+    const unsigned seed = static_cast<unsigned>(cli::toLong("seed", args.get("seed", "0")));
+    KnnOptions defaults;
+    const int lists_opt = static_cast<int>(cli::toLong("lists", args.get("lists", "0")));
+    const int lists = lists_opt > 0
+                          ? lists_opt
+                          : std::max(1, static_cast<int>(4 * std::sqrt(static_cast<double>(n))));
+    const int train_per_list = static_cast<int>(cli::toLong(
+        "train-per-list", args.get("train-per-list", std::to_string(defaults.ivf_train_per_list))));
+    const std::vector<int> probes = cli::toIntList("probes", args.get("probes", "8,16,32,64"));
+    omp_set_num_threads(threads);
+
+    std::cout << "bench_ivf: n=" << n << " dim=" << dim << " k=" << k << " queries=" << nq
+              << " clusters=" << clusters << " noise=" << noise << " lists=" << lists
+              << " train_per_list=" << train_per_list << " threads=" << threads
+              << " seed=" << seed << std::endl;
+    auto t = Clock::now();
+    const std::vector<float> x = makeEmbeddings(n, dim, clusters, noise, seed);
+    std::cout << "synthesised " << n << "x" << dim << " in " << std::fixed << std::setprecision(2)
+              << secondsSince(t) << " s" << std::endl;
+
+    // A seeded query sample (distinct items).
+    std::vector<std::size_t> queries(n);
+    for (std::size_t i = 0; i < n; ++i) queries[i] = i;
+    std::shuffle(queries.begin(), queries.end(), std::mt19937(seed + 1));
+    queries.resize(std::min(nq, n));
+    std::vector<float> qx(queries.size() * dim);
+    for (std::size_t q = 0; q < queries.size(); ++q)
+      std::copy_n(x.data() + queries[q] * dim, dim, qx.data() + q * dim);
+    const int kk = k + 1;
+    const auto nqi = static_cast<faiss::Index::idx_t>(queries.size());
+
+    // 1. Exact ground truth.
+    t = Clock::now();
+    faiss::IndexFlatL2 flat(dim);
+    flat.add(static_cast<faiss::Index::idx_t>(n), x.data());
+    std::vector<faiss::Index::idx_t> ids(queries.size() * kk);
+    std::vector<float> dist(queries.size() * kk);
+    flat.search(nqi, qx.data(), kk, dist.data(), ids.data());
+    const double exact_s = secondsSince(t);
+    std::vector<std::vector<std::int64_t>> exact(queries.size());
+    for (std::size_t q = 0; q < queries.size(); ++q)
+      exact[q] = dropSelf(ids.data() + q * kk, kk, static_cast<std::int64_t>(queries[q]), k);
+    std::cout << "exact (FAISS IndexFlatL2): " << queries.size() << " queries in " << exact_s
+              << " s = " << std::setprecision(0) << queries.size() / exact_s
+              << " queries/s; all-vs-all extrapolated " << std::setprecision(1)
+              << exact_s * n / queries.size() << " s" << std::endl;
+
+    // 2. One IVF index, several probe counts.
+    t = Clock::now();
+    faiss::IndexFlatL2 coarse(dim);
+    faiss::IndexIVFFlat ivf(&coarse, dim, lists, faiss::METRIC_L2);
+    ivf.cp.max_points_per_centroid = train_per_list;
+    ivf.train(static_cast<faiss::Index::idx_t>(n), x.data());
+    const double train_s = secondsSince(t);
+    t = Clock::now();
+    ivf.add(static_cast<faiss::Index::idx_t>(n), x.data());
+    const double add_s = secondsSince(t);
+    std::cout << std::setprecision(2) << "IVF build: train " << train_s << " s (k-means on "
+              << std::min<std::size_t>(n, static_cast<std::size_t>(lists) * train_per_list)
+              << " points) + add " << add_s << " s = " << train_s + add_s << " s" << std::endl;
+    int chosen = -1;
+    for (int p : probes) {
+      ivf.nprobe = static_cast<std::size_t>(p);
+      t = Clock::now();
+      ivf.search(nqi, qx.data(), kk, dist.data(), ids.data());
+      const double s = secondsSince(t);
+      std::vector<std::int64_t> found(queries.size() * k, -1);
+      for (std::size_t q = 0; q < queries.size(); ++q) {
+        const auto row = dropSelf(ids.data() + q * kk, kk, static_cast<std::int64_t>(queries[q]), k);
+        std::copy(row.begin(), row.end(), found.begin() + q * k);
+      }
+      const double r = recall(exact, found.data(), k, k);
+      std::cout << "  probe " << std::setw(4) << p << ": recall@" << k << " " << std::setprecision(4)
+                << r << ", " << std::setprecision(3) << s << " s (" << std::setprecision(0)
+                << queries.size() / s << " queries/s), speed-up over exact " << std::setprecision(1)
+                << exact_s / s << "x; all-vs-all extrapolated " << s * n / queries.size() << " s"
+                << std::endl;
+      if (chosen < 0 && r >= 0.95) chosen = p;
+    }
+    if (chosen < 0) {
+      std::cout << "no probe count reached recall 0.95: try larger --probes" << std::endl;
+      chosen = probes.back();
+    }
+
+    // 3. The core's own path with that probe count.
+    KnnOptions options;
+    options.k = k;
+    options.index = "ivf";
+    options.ivf_lists = lists;
+    options.ivf_probe = chosen;
+    options.ivf_train_per_list = train_per_list;
+    options.threads = threads;
+    const KnnResult knn = nearestNeighboursOf(x, dim, queries, options);
+    const double r = recall(exact, knn.ids.data(), k, k);
+    std::cout << std::setprecision(2) << "core nearestNeighboursOf (ivf, probe " << chosen
+              << "): build " << knn.build_seconds << " s, search " << knn.search_seconds
+              << " s for " << queries.size() << " queries, recall@" << k << " "
+              << std::setprecision(4) << r << "; all-vs-all relabel of " << n
+              << " extrapolated: " << std::setprecision(1)
+              << knn.build_seconds + knn.search_seconds * n / queries.size()
+              << " s (exact: " << exact_s * n / queries.size() << " s), ratio exact/ivf "
+              << exact_s / knn.search_seconds << "x (goal recall >= 0.95: "
+              << (r >= 0.95 ? "met" : "NOT met") << ")" << std::endl;
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "bench_ivf: " << e.what() << "\n";
+    return 1;
+  }
+}
