@@ -26,7 +26,7 @@ if [ -z "$checkpoint" ]; then
       --out "$dataset/labels.yaml" >/dev/null
   fi
   checkpoint="$work/run"
-  "$devel/lib/ssosil_learning/train_main" --config src/ssosil_learning/config/pointmass.yaml \
+  "$devel/lib/ssosil_learning/train" --config src/ssosil_learning/config/pointmass.yaml \
     --dataset "$dataset" --labels "$dataset/labels.yaml" --run-dir "$checkpoint" --steps 50 \
     --set resume=false --set plot_script=none >"$work/train.log" 2>&1
 fi

@@ -61,10 +61,14 @@ labels="$out/labels.yaml"
 [ -f "$labels" ] || devel/lib/ssosil_learning/make_split --dataset "$dataset" \
   --fraction "$fraction" --seed "$seed" --held-out "$held_out" --out "$labels"
 
-echo "[main_job] teacher -> relabel (k=$k) -> student, $steps steps each"
-devel/lib/ssosil_learning/pipeline --config "src/ssosil_learning/config/$env_name.yaml" \
-  --dataset "$dataset" --labels "$labels" --out "$out/pipeline" --rounds 1 --k "$k" \
-  --teacher-steps "$steps" --student-steps "$steps" --seed "$seed"
+echo "[main_job] train.launch: teacher -> relabel (k=$k) -> student, $steps steps each"
+roslaunch ssosil train.launch env:="$env_name" dataset:="$dataset" labels:="$labels" \
+  run_dir:="$out/pipeline" rounds:=1 k:="$k" steps:="$steps" seed:="$seed" \
+  >"$out/train.log" 2>&1 || true
+# roslaunch exits 0 even when its required node failed: the log says whether it completed.
+grep -q "learner: pipeline complete" "$out/train.log" ||
+  { tail -40 "$out/train.log"; echo "[main_job] training failed, see $out/train.log" >&2; exit 1; }
+grep -oE "learner: (teacher|relabel_round_1|student_1): done.*" "$out/train.log" || true
 
 for phase in teacher student_1; do
   echo "[main_job] closed-loop evaluation of the $phase ($trials trials per task group)"

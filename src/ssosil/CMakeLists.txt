@@ -11,10 +11,25 @@ if(CATKIN_ENABLE_TESTING)
   find_package(roslaunch REQUIRED)
   roslaunch_add_file_check(launch/sim.launch)
   roslaunch_add_file_check(launch/collect.launch out:=/tmp/ssosil_check)
+  roslaunch_add_file_check(launch/policy.launch checkpoint:=/tmp/ssosil_check)
+  roslaunch_add_file_check(launch/eval.launch dataset:=/tmp/ssosil_check)
+  roslaunch_add_file_check(launch/train.launch dataset:=/tmp/ssosil_check)
 
   add_rostest_gtest(${PROJECT_NAME}_test_collect test/collect.test test/test_collect.cpp)
   target_include_directories(${PROJECT_NAME}_test_collect SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(${PROJECT_NAME}_test_collect ${catkin_LIBRARIES})
   add_dependencies(${PROJECT_NAME}_test_collect ${catkin_EXPORTED_TARGETS})
   add_rostest(test/collect_pinpad.test DEPENDENCIES ${PROJECT_NAME}_test_collect)
+
+  # eval.launch end to end: collect, split, train (the ssosil_learning tools) and evaluate.
+  add_rostest_gtest(${PROJECT_NAME}_test_eval test/eval.test test/test_eval.cpp)
+  target_include_directories(${PROJECT_NAME}_test_eval SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(${PROJECT_NAME}_test_eval ${catkin_LIBRARIES})
+  add_dependencies(${PROJECT_NAME}_test_eval ${catkin_EXPORTED_TARGETS})
+
+  # train.launch end to end (teacher -> relabel -> student) and the /relabel service.
+  add_rostest_gtest(${PROJECT_NAME}_test_learner test/learner.test test/test_learner.cpp)
+  target_include_directories(${PROJECT_NAME}_test_learner SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(${PROJECT_NAME}_test_learner ${catkin_LIBRARIES})
+  add_dependencies(${PROJECT_NAME}_test_learner ${catkin_EXPORTED_TARGETS})
 endif()

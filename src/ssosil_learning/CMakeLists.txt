@@ -91,5 +91,5 @@ if(CATKIN_ENABLE_TESTING)
                         GTest::gtest)
   target_include_directories(${PROJECT_NAME}_test_policy_node PRIVATE test/unit)
   add_dependencies(${PROJECT_NAME}_test_policy_node ${PROJECT_NAME}_policy_node
-                   ${PROJECT_NAME}_train_main ${catkin_EXPORTED_TARGETS})
+                   ${PROJECT_NAME}_train ${catkin_EXPORTED_TARGETS})
 endif()

@@ -14,5 +14,6 @@
   <depend>ssosil_msgs</depend>
   <depend>yaml-cpp</depend>
   <test_depend>rostest</test_depend>
+  <test_depend>ssosil_sim</test_depend>
   <test_depend>gtest</test_depend>
 </package>

@@ -17,6 +17,7 @@
   <arg name="threads" default="1" doc="torch threads of the policy (the sim uses the other core)"/>
   <arg name="episode_timeout" default="30.0" doc="wall seconds one episode may take before it counts as failed"/>
   <arg name="ns" default="sim" doc="namespace of the sim's topics and services"/>
+  <arg name="base_dir" default="$(optenv PWD)" doc="relative checkpoint, dataset, labels and out paths are relative to this directory; default: where roslaunch was started"/>
   <arg name="launch_prefix" default="" doc="debug prefix for the evaluator node"/>
 
   <include file="$(find ssosil)/launch/sim.launch">
@@ -28,6 +29,7 @@
   <node pkg="ssosil_learning" type="evaluator_node" name="evaluator_node" output="screen"
         required="true" launch-prefix="$(arg launch_prefix)">
     <param name="env" value="$(arg env)"/>
+    <param name="base_dir" value="$(arg base_dir)"/>
     <param name="policy" value="$(arg policy)"/>
     <param name="checkpoint" value="$(arg checkpoint)" type="str"/>
     <param name="dataset" value="$(arg dataset)"/>

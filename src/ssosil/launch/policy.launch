@@ -20,6 +20,7 @@
   <arg name="stuck_timeout" default="5.0" doc="warn when the sim gives no new observation this many seconds after an action"/>
   <arg name="use_sim_time" default="true" doc="sim publishes /clock and stamps with sim time"/>
   <arg name="ns" default="sim" doc="namespace of the sim's topics and services"/>
+  <arg name="base_dir" default="$(optenv PWD)" doc="relative checkpoint and demo paths (also in set_demo / load_checkpoint calls) are relative to this directory; default: where roslaunch was started"/>
   <arg name="launch_prefix" default="" doc="debug prefix for the policy node, e.g. 'gdb -ex run --args'"/>
 
   <include file="$(find ssosil)/launch/sim.launch">
@@ -33,6 +34,7 @@
         required="$(arg exit_when_done)" launch-prefix="$(arg launch_prefix)">
     <rosparam file="$(find ssosil_learning)/config/policy.yaml" command="load"/>
     <param name="env" value="$(arg env)"/>
+    <param name="base_dir" value="$(arg base_dir)"/>
     <param name="checkpoint" value="$(arg checkpoint)"/>
     <param name="demo" value="$(arg demo)"/>
     <param name="task" value="$(arg task)"/>

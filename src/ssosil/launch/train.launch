@@ -1,6 +1,9 @@
 <launch>
-  <!-- Trains the teacher on the labelled split of a demo dataset (made by collect.launch).
-       roslaunch ssosil train.launch env:=pointmass dataset:=$PWD/data/pm -->
+  <!-- The whole pipeline on a demo dataset (made by collect.launch): teacher on the labelled
+       split -> relabel (kNN pseudo-pairs) -> student, for `rounds` rounds; then the retrieval
+       report. Re-launching resumes. rounds:=0 exit_when_done:=false trains the teacher and
+       keeps the node up for `rosservice call /relabel "{k: 10, round: 1}"`.
+       roslaunch ssosil train.launch env:=pointmass dataset:=$PWD/data/pm labelled_fraction:=0.15 -->
   <arg name="env" default="pointmass" doc="environment of the dataset: pointmass or pinpad"/>
   <arg name="dataset" doc="directory of demo bags"/>
   <arg name="labels" default="" doc="labels file; empty: make a split with labelled_fraction into run_dir"/>
@@ -8,8 +11,11 @@
   <arg name="split_seed" default="0" doc="seed of the split"/>
   <arg name="held_out_tasks" default="[]" doc="YAML list of task ids excluded from training, e.g. [9]"/>
   <arg name="config" default="$(find ssosil_learning)/config/$(arg env).yaml" doc="trainer YAML"/>
-  <arg name="run_dir" default="$(arg dataset)/../runs/$(arg env)_teacher" doc="checkpoints, metrics, plots"/>
-  <arg name="steps" default="0" doc="training steps; 0 = the config's"/>
+  <arg name="run_dir" default="$(arg dataset)/../runs/$(arg env)" doc="pipeline dir: teacher/, relabel_round_1/, student_1/, report/"/>
+  <arg name="rounds" default="1" doc="students trained in turn after the teacher; 0 = the teacher only"/>
+  <arg name="k" default="10" doc="neighbours per unlabelled demo in each relabel"/>
+  <arg name="index" default="flat" doc="kNN index: flat (exact) or ivf (approximate, for large sets)"/>
+  <arg name="steps" default="0" doc="steps of every training phase; 0 = the config's"/>
   <arg name="seed" default="-1" doc="training seed; -1 = the config's"/>
   <arg name="exit_when_done" default="true" doc="end the launch when training finishes"/>
   <arg name="launch_prefix" default="" doc="debug prefix for the node"/>
@@ -23,6 +29,9 @@
     <param name="split_seed" value="$(arg split_seed)"/>
     <rosparam param="held_out_tasks" subst_value="true">$(arg held_out_tasks)</rosparam>
     <param name="run_dir" value="$(arg run_dir)"/>
+    <param name="rounds" value="$(arg rounds)"/>
+    <param name="k" value="$(arg k)"/>
+    <param name="index" value="$(arg index)"/>
     <param name="steps" value="$(arg steps)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="exit_when_done" value="$(arg exit_when_done)"/>

@@ -35,11 +35,21 @@ std::string jsonEscape(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
       default:
         if (static_cast<unsigned char>(c) < 0x20) {
           char buf[8];
@@ -181,8 +191,9 @@ std::vector<EvalTrial> planTrials(const LabelSet& labels, int trials, int seed,
   if (seed < 0 || seed > MAX_EVAL_SEED)
     throw ConfigError("eval: seed " + std::to_string(seed) + " out of [0, 3000]");
   if (labels.validation.empty() && labels.held_out.empty())
-    throw DataError("labels file has no validation and no held-out demos: nothing was kept out "
-                    "of training to condition the policy on (make the split with --validation > 0)");
+    throw DataError(
+        "labels file has no validation and no held-out demos: nothing was kept out "
+        "of training to condition the policy on (make the split with --validation > 0)");
   const std::vector<std::pair<std::string, const std::vector<LabelledDemo>*>> groups = {
       {"train", &labels.validation}, {"held_out", &labels.held_out}};
   std::vector<EvalTrial> out;
@@ -294,10 +305,11 @@ std::string formatMarkdown(const EvalReport& r) {
       os << "n/a";
     os << " | " << std::fixed << std::setprecision(1) << s.seconds << std::defaultfloat << " |\n";
   }
-  os << "\n- env: " << c.env << "\n- policy: " << c.policy << "\n- checkpoints: "
-     << (r.checkpoint_step.empty() ? "-" : r.checkpoint_step) << "\n- dataset: " << c.dataset_dir
-     << "\n- labels: " << c.labels_file << "\n- dataset fingerprint (labels): "
-     << r.dataset_fingerprint << "\n- dataset fingerprint (checkpoint): "
+  os << "\n- env: " << c.env << "\n- policy: " << c.policy
+     << "\n- checkpoints: " << (r.checkpoint_step.empty() ? "-" : r.checkpoint_step)
+     << "\n- dataset: " << c.dataset_dir << "\n- labels: " << c.labels_file
+     << "\n- dataset fingerprint (labels): " << r.dataset_fingerprint
+     << "\n- dataset fingerprint (checkpoint): "
      << (r.checkpoint_fingerprint.empty() ? "-" : r.checkpoint_fingerprint)
      << "\n- seeds: " << joinedInts(c.seeds, ",") << "\n- trials: " << c.trials
      << " per seed and group\n- git commit: " << r.git_commit << "\n- started: " << r.started
@@ -337,8 +349,8 @@ std::vector<std::string> writeEvalReport(const EvalReport& r) {
       os << "seed," << s.seed << "," << csvField(s.checkpoint) << "," << s.train.trials << ","
          << s.train.successes << "," << jsonNumber(s.train.rate()) << "," << s.held_out.trials
          << "," << s.held_out.successes << ","
-         << (s.held_out.trials ? jsonNumber(s.held_out.rate()) : "") << ","
-         << jsonNumber(s.seconds) << "," << meta() << "\n";
+         << (s.held_out.trials ? jsonNumber(s.held_out.rate()) : "") << "," << jsonNumber(s.seconds)
+         << "," << meta() << "\n";
     }
     const MeanStd tr = r.train(), ho = r.heldOut();
     os << "mean,,,,," << jsonNumber(tr.mean) << ",,," << (ho.n ? jsonNumber(ho.mean) : "") << ",,"
@@ -364,19 +376,18 @@ std::vector<std::string> writeEvalReport(const EvalReport& r) {
   {
     std::ostringstream os;
     const MeanStd tr = r.train(), ho = r.heldOut();
-    os << "{\n  \"config\": {\"env\": " << jsonEscape(c.env) << ", \"policy\": "
-       << jsonEscape(c.policy) << ", \"dataset\": " << jsonEscape(c.dataset_dir)
+    os << "{\n  \"config\": {\"env\": " << jsonEscape(c.env)
+       << ", \"policy\": " << jsonEscape(c.policy) << ", \"dataset\": " << jsonEscape(c.dataset_dir)
        << ", \"labels\": " << jsonEscape(c.labels_file) << ", \"trials_per_group\": " << c.trials
-       << ", \"threads\": " << c.threads << ", \"episode_timeout\": "
-       << jsonNumber(c.episode_timeout) << "},\n";
+       << ", \"threads\": " << c.threads
+       << ", \"episode_timeout\": " << jsonNumber(c.episode_timeout) << "},\n";
     os << "  \"checkpoints\": [";
     for (std::size_t i = 0; i < c.checkpoints.size(); ++i)
       os << (i ? ", " : "") << jsonEscape(c.checkpoints[i]);
     os << "],\n  \"checkpoint_steps\": " << jsonEscape(r.checkpoint_step) << ",\n";
     os << "  \"seeds\": [" << joinedInts(c.seeds, ", ") << "],\n";
     os << "  \"dataset_fingerprint\": " << jsonEscape(r.dataset_fingerprint) << ",\n";
-    os << "  \"checkpoint_dataset_fingerprint\": " << jsonEscape(r.checkpoint_fingerprint)
-       << ",\n";
+    os << "  \"checkpoint_dataset_fingerprint\": " << jsonEscape(r.checkpoint_fingerprint) << ",\n";
     os << "  \"git_commit\": " << jsonEscape(r.git_commit) << ",\n";
     os << "  \"started\": " << jsonEscape(r.started) << ",\n";
     os << "  \"compute_seconds\": " << jsonNumber(r.compute_seconds) << ",\n";
@@ -392,11 +403,12 @@ std::vector<std::string> writeEvalReport(const EvalReport& r) {
     for (std::size_t i = 0; i < r.seeds.size(); ++i) {
       const auto& s = r.seeds[i];
       os << "    {\"seed\": " << s.seed << ", \"checkpoint\": " << jsonEscape(s.checkpoint)
-         << ", \"train\": {\"trials\": " << s.train.trials << ", \"successes\": "
-         << s.train.successes << ", \"success\": " << jsonNumber(s.train.rate())
-         << "}, \"held_out\": {\"trials\": " << s.held_out.trials << ", \"successes\": "
-         << s.held_out.successes << ", \"success\": "
-         << (s.held_out.trials ? jsonNumber(s.held_out.rate()) : "null")
+         << ", \"train\": {\"trials\": " << s.train.trials
+         << ", \"successes\": " << s.train.successes
+         << ", \"success\": " << jsonNumber(s.train.rate())
+         << "}, \"held_out\": {\"trials\": " << s.held_out.trials
+         << ", \"successes\": " << s.held_out.successes
+         << ", \"success\": " << (s.held_out.trials ? jsonNumber(s.held_out.rate()) : "null")
          << "}, \"seconds\": " << jsonNumber(s.seconds) << "}"
          << (i + 1 < r.seeds.size() ? "," : "") << "\n";
     }

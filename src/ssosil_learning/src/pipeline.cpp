@@ -148,6 +148,7 @@ struct Pipeline::Impl {
     c.labels_file = defaults.labels_file;
     c.run_dir = defaults.run_dir;
     c.phase = defaults.phase;
+    c.threads = defaults.threads;  // a resumed run may use other cores
     c.resume = defaults.resume;
     c.log_every_seconds = defaults.log_every_seconds;
     c.plot_script = defaults.plot_script;
@@ -195,8 +196,7 @@ struct Pipeline::Impl {
                       "' there, '" + lb + "' now); use a new pipeline dir or remove it");
   }
 
-  void writeSummary(const PipelineResult& result, const std::string& status,
-                    double seconds) const {
+  void writeSummary(const PipelineResult& result, const std::string& status, double seconds) const {
     YAML::Emitter y;
     y << YAML::BeginMap;
     y << YAML::Key << "status" << YAML::Value << status;
@@ -204,7 +204,8 @@ struct Pipeline::Impl {
     y << YAML::Key << "dataset_dir" << YAML::Value << absolute(dataset->dir());
     y << YAML::Key << "dataset_fingerprint" << YAML::Value << dataset->fingerprint();
     y << YAML::Key << "labels_file" << YAML::Value << base.labels_file;
-    y << YAML::Key << "labelled_fraction" << YAML::Value << detail::formatDouble(labels.labelled_fraction);
+    y << YAML::Key << "labelled_fraction" << YAML::Value
+      << detail::formatDouble(labels.labelled_fraction);
     y << YAML::Key << "seed" << YAML::Value << base.seed;
     y << YAML::Key << "git_commit" << YAML::Value << hooks.git_commit;
     y << YAML::Key << "updated" << YAML::Value << detail::utcNow();
@@ -237,8 +238,7 @@ struct Pipeline::Impl {
         *true_tasks = hooks.true_tasks(*dataset);
       else if (!dataset->dir().empty())
         *true_tasks = readTrueTasks(*dataset);
-      if (!true_tasks->empty() && true_tasks->size() != dataset->numEpisodes())
-        true_tasks->clear();
+      if (!true_tasks->empty() && true_tasks->size() != dataset->numEpisodes()) true_tasks->clear();
     } catch (const std::exception& e) {
       log(std::string("pipeline: no ground truth (") + e.what() + "): TR scores are skipped");
       true_tasks->clear();
@@ -274,8 +274,9 @@ struct Pipeline::Impl {
                          const std::function<bool(const PipelineProgress&)>& emit) {
     const TrainerConfig cfg = phaseConfig(phase);
     if (auto done = finishedPhase(phase, cfg.steps)) {
-      PipelineProgress p{phase, round, "skipped", nullptr, nullptr,
-                         phase + ": already trained (" + std::to_string(done->step) + " steps)"};
+      PipelineProgress p{
+          phase,   round,   "skipped",
+          nullptr, nullptr, phase + ": already trained (" + std::to_string(done->step) + " steps)"};
       emit(p);
       return *done;
     }
@@ -291,13 +292,16 @@ struct Pipeline::Impl {
       Trainer trainer(cfg, dataset, labels, th);
       // Pseudo-pairs are not in checkpoints: set them on every (re)start.
       if (pseudo_pairs) trainer.setPseudoPairs(*pseudo_pairs);
-      PipelineProgress start{phase, round, "start", nullptr, nullptr,
-                             phase + ": training from step " +
-                                 std::to_string(trainer.currentStep()) + " to " +
-                                 std::to_string(cfg.steps) + " in " + result.dir +
-                                 (pseudo_pairs ? ", " + std::to_string(pseudo_pairs->size()) +
-                                                     " pseudo-pairs"
-                                               : std::string())};
+      PipelineProgress start{
+          phase,
+          round,
+          "start",
+          nullptr,
+          nullptr,
+          phase + ": training from step " + std::to_string(trainer.currentStep()) + " to " +
+              std::to_string(cfg.steps) + " in " + result.dir +
+              (pseudo_pairs ? ", " + std::to_string(pseudo_pairs->size()) + " pseudo-pairs"
+                            : std::string())};
       if (!emit(start)) stopped = true;
       if (!stopped && trainer.currentStep() < cfg.steps) {
         trainer.run([&](const StepMetrics& m) {
@@ -316,9 +320,13 @@ struct Pipeline::Impl {
       if (!stopped) throw;  // stopped before the first step: no checkpoint yet
     }
     if (stopped) {
-      PipelineProgress p{phase, round, "stopped", nullptr, nullptr,
-                         phase + ": stopped at step " + std::to_string(result.step) +
-                             "; run again to resume"};
+      PipelineProgress p{
+          phase,
+          round,
+          "stopped",
+          nullptr,
+          nullptr,
+          phase + ": stopped at step " + std::to_string(result.step) + "; run again to resume"};
       emit(p);
       return result;
     }
@@ -329,8 +337,8 @@ struct Pipeline::Impl {
       const EncoderScores s =
           evaluateEncoder(result.checkpoint, *dataset, tasks, opts.report_ks, {}, cfg.threads);
       result.tr_scores = s.tr_scores;
-      writeEmbeddingsCsv((fs::path(cfg.run_dir) / "embeddings.csv").string(), *dataset,
-                         s.episodes, s.embeddings, s.dim, &labels, tasks);
+      writeEmbeddingsCsv((fs::path(cfg.run_dir) / "embeddings.csv").string(), *dataset, s.episodes,
+                         s.embeddings, s.dim, &labels, tasks);
     }
     YAML::Node meta = YAML::LoadFile((fs::path(result.checkpoint) / "meta.yaml").string());
     result.compute_seconds = meta["compute_seconds"].as<double>(0.0);
@@ -343,7 +351,8 @@ struct Pipeline::Impl {
     y << YAML::Key << "complete" << YAML::Value << true;
     y << YAML::Key << "step" << YAML::Value << result.step;
     y << YAML::Key << "checkpoint" << YAML::Value << result.checkpoint;
-    y << YAML::Key << "config" << YAML::Value << absolute((fs::path(cfg.run_dir) / "config.yaml").string());
+    y << YAML::Key << "config" << YAML::Value
+      << absolute((fs::path(cfg.run_dir) / "config.yaml").string());
     y << YAML::Key << "seed" << YAML::Value << cfg.seed;
     y << YAML::Key << "dataset_dir" << YAML::Value << absolute(dataset->dir());
     y << YAML::Key << "dataset_fingerprint" << YAML::Value << dataset->fingerprint();
@@ -356,7 +365,8 @@ struct Pipeline::Impl {
       << YAML::Comment("every dataset demo; evaluation only");
     emitScores(y, result.tr_scores);
     y << YAML::Key << "embeddings" << YAML::Value << (tasks.empty() ? "" : "embeddings.csv");
-    y << YAML::Key << "compute_seconds" << YAML::Value << detail::formatDouble(result.compute_seconds);
+    y << YAML::Key << "compute_seconds" << YAML::Value
+      << detail::formatDouble(result.compute_seconds);
     y << YAML::Key << "seconds_this_run" << YAML::Value << detail::formatDouble(secondsSince(t0));
     y << YAML::Key << "git_commit" << YAML::Value << hooks.git_commit;
     y << YAML::Key << "created" << YAML::Value << detail::utcNow();
@@ -366,7 +376,11 @@ struct Pipeline::Impl {
     std::string scores;
     for (const auto& [k, v] : result.tr_scores)
       scores += " TR@" + std::to_string(k) + " " + detail::formatDouble(v);
-    PipelineProgress p{phase, round, "done", nullptr, nullptr,
+    PipelineProgress p{phase,
+                       round,
+                       "done",
+                       nullptr,
+                       nullptr,
                        phase + ": done at step " + std::to_string(result.step) +
                            (scores.empty() ? std::string() : "," + scores)};
     emit(p);
@@ -381,16 +395,20 @@ struct Pipeline::Impl {
     if (relabelComplete(dir)) {
       RelabelResult done = loadRelabelResult(dir, *dataset);
       if (done.k == request.k && done.teacher_checkpoint == absolute(teacher.checkpoint)) {
-        PipelineProgress p{phase, round, "skipped", nullptr, &done,
-                           phase + ": already made (" + std::to_string(done.num_pairs) +
-                               " pseudo-pairs)"};
+        PipelineProgress p{
+            phase,
+            round,
+            "skipped",
+            nullptr,
+            &done,
+            phase + ": already made (" + std::to_string(done.num_pairs) + " pseudo-pairs)"};
         emit(p);
         return done;
       }
       log(phase + ": " + dir + " was made with another teacher or k; relabelling again");
     }
-    PipelineProgress start{phase, round, "start", nullptr, nullptr,
-                           phase + ": relabelling with " + teacher.checkpoint};
+    PipelineProgress start{phase,   round,   "start",
+                           nullptr, nullptr, phase + ": relabelling with " + teacher.checkpoint};
     emit(start);
     RelabelHooks rh;
     rh.log = hooks.log;
@@ -472,9 +490,8 @@ PipelineResult Pipeline::run(const std::function<bool(const PipelineProgress&)>&
     result.relabels.push_back(rel);
     if (!keep_going) return finish(false);
     const std::string student_phase = "student_" + std::to_string(round);
-    PhaseResult student =
-        im.trainPhase(student_phase, round, &result.relabels.back().pairs,
-                      (fs::path(rel.dir) / "pseudo_pairs.csv").string(), emit);
+    PhaseResult student = im.trainPhase(student_phase, round, &result.relabels.back().pairs,
+                                        (fs::path(rel.dir) / "pseudo_pairs.csv").string(), emit);
     result.phases.push_back(student);
     if (!student.complete || !keep_going) return finish(false);
     teacher = student;  // the student's encoder relabels the next round

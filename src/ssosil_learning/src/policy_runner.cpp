@@ -78,7 +78,8 @@ void initTorchThreadsOnce() {
 
 void PolicyRunnerConfig::validate() const {
   if (checkpoint.empty()) throw ConfigError("policy: checkpoint is unset");
-  if (threads < 0) throw ConfigError("policy: threads must be >= 0, got " + std::to_string(threads));
+  if (threads < 0)
+    throw ConfigError("policy: threads must be >= 0, got " + std::to_string(threads));
   if (image_width < 0 || image_height < 0 || (image_width == 0) != (image_height == 0))
     throw ConfigError("policy: image_width and image_height must both be > 0 or both 0");
 }
@@ -168,8 +169,10 @@ struct PolicyRunner::Impl {
     std::size_t i = 0;
     for (const auto& p : model->named_parameters()) {
       if (p.value().sizes().vec() != expected[i].second)
-        throw CheckpointError("checkpoint " + dir + ": model.pt does not fit the architecture of "
-                              "its config: '" + p.key() + "' is " + shapeText(p.value().sizes()) +
+        throw CheckpointError("checkpoint " + dir +
+                              ": model.pt does not fit the architecture of "
+                              "its config: '" +
+                              p.key() + "' is " + shapeText(p.value().sizes()) +
                               ", the config makes " + shapeText(expected[i].second));
       ++i;
     }
@@ -194,7 +197,8 @@ struct PolicyRunner::Impl {
   // [1, 3k, S, S] float in [0, 1] from the stack slots, laid out exactly as
   // TensorBuilder::gather lays out training states.
   torch::Tensor stateTensor() {
-    auto raw = torch::from_blob(frames.data(), {1, stack, image_size, image_size, 3}, torch::kUInt8);
+    auto raw =
+        torch::from_blob(frames.data(), {1, stack, image_size, image_size, 3}, torch::kUInt8);
     return raw.permute({0, 1, 4, 2, 3})
         .reshape({1, 3 * stack, image_size, image_size})
         .to(torch::kFloat)
@@ -251,9 +255,9 @@ struct PolicyRunner::Impl {
       ep.num_frames = demo.num_frames;
       const int a_dim = meta.io.discrete ? 1 : meta.io.action_dim;
       const std::size_t n_actions = static_cast<std::size_t>(demo.num_frames - 1) * a_dim;
-      const DemoDataset ds = DemoDataset::fromMemory(
-          demo.env, demo.width, demo.height, a_dim, meta.io.discrete, {ep}, demo.frames,
-          std::vector<float>(n_actions, 0.0f));
+      const DemoDataset ds =
+          DemoDataset::fromMemory(demo.env, demo.width, demo.height, a_dim, meta.io.discrete, {ep},
+                                  demo.frames, std::vector<float>(n_actions, 0.0f));
       const FrameStore store(ds, image_size);
       const TensorBuilder builder(store, model_config);
       z_new = embedEpisodes(model, builder, {0}, torch::Device(torch::kCPU));
@@ -305,7 +309,8 @@ PolicyRunner::~PolicyRunner() = default;
 DemoSummary PolicyRunner::setDemoFromBag(const std::string& bag_path) {
   std::error_code ec;
   if (bag_path.empty()) throw DemoError("demo bag path is empty");
-  if (!fs::is_regular_file(bag_path, ec)) throw DemoError("demo bag " + bag_path + " does not exist");
+  if (!fs::is_regular_file(bag_path, ec))
+    throw DemoError("demo bag " + bag_path + " does not exist");
   const fs::path path(bag_path);
   DatasetLoadOptions options;
   options.only_files = {path.filename().string()};
@@ -387,8 +392,8 @@ PolicyAction PolicyRunner::act(const std::uint8_t* rgb, int w, int h) {
     return out;
   }
   if (w != im.input_w || h != im.input_h) {
-    out.error = "observation is " + sizeText(w, h) + ", the demo was " +
-                sizeText(im.input_w, im.input_h);
+    out.error =
+        "observation is " + sizeText(w, h) + ", the demo was " + sizeText(im.input_w, im.input_h);
     return out;
   }
   initTorchThreadsOnce();

@@ -84,10 +84,12 @@ void writePairs(const std::string& path, const DemoDataset& dataset, const Pseud
   // k * N lines (1.6 M for 8000 demos at k = 200): built in a buffer, written in large
   // blocks; file names quoted once per episode.
   std::vector<std::string> names(dataset.numEpisodes());
-  for (std::size_t e = 0; e < names.size(); ++e) names[e] = detail::csvField(dataset.episode(e).file);
+  for (std::size_t e = 0; e < names.size(); ++e)
+    names[e] = detail::csvField(dataset.episode(e).file);
   const auto name = [&](std::size_t e) -> const std::string& { return names[e]; };
   std::ofstream out(path, std::ios::binary);
-  std::string buf = "query_file,neighbour_file,query_episode,neighbour_episode,rank,distance,same_task\n";
+  std::string buf =
+      "query_file,neighbour_file,query_episode,neighbour_episode,rank,distance,same_task\n";
   for (std::size_t i = 0; i < pp.pairs.size(); ++i) {
     const auto [a, b] = pp.pairs[i];
     buf += name(a);
@@ -136,7 +138,8 @@ std::string summaryYaml(const RelabelRequest& req, const RelabelResult& r,
   y << YAML::Key << "dataset_dir" << YAML::Value << absolute(dataset.dir());
   y << YAML::Key << "dataset_fingerprint" << YAML::Value << r.dataset_fingerprint;
   y << YAML::Key << "labels_fingerprint" << YAML::Value << labels.dataset_fingerprint;
-  y << YAML::Key << "labelled_fraction" << YAML::Value << detail::formatDouble(labels.labelled_fraction);
+  y << YAML::Key << "labelled_fraction" << YAML::Value
+    << detail::formatDouble(labels.labelled_fraction);
   y << YAML::Key << "num_demos" << YAML::Value << r.num_demos;
   y << YAML::Key << "num_labelled" << YAML::Value << r.num_labelled;
   y << YAML::Key << "num_unlabelled" << YAML::Value << r.num_unlabelled;
@@ -145,7 +148,8 @@ std::string summaryYaml(const RelabelRequest& req, const RelabelResult& r,
   // Evaluation only: share of same-task pairs (-1: no ground truth) and TR@k of the queries.
   y << YAML::Key << "tr_score" << YAML::Value << detail::formatDouble(r.tr_score);
   y << YAML::Key << "tr_scores" << YAML::Value << YAML::BeginMap;
-  for (const auto& [k, s] : r.tr_scores) y << YAML::Key << k << YAML::Value << detail::formatDouble(s);
+  for (const auto& [k, s] : r.tr_scores)
+    y << YAML::Key << k << YAML::Value << detail::formatDouble(s);
   y << YAML::EndMap;
   y << YAML::Key << "embed_seconds" << YAML::Value << detail::formatDouble(r.embed_seconds);
   y << YAML::Key << "knn_seconds" << YAML::Value << detail::formatDouble(r.knn_seconds);
@@ -168,8 +172,8 @@ void RelabelRequest::validate() const {
   if (ivf_lists < 0) throw ConfigError("relabel: ivf_lists must be >= 0");
   if (ivf_probe <= 0) throw ConfigError("relabel: ivf_probe must be > 0");
   if (neighbours != "unlabelled" && neighbours != "training")
-    throw ConfigError("relabel: neighbours must be 'unlabelled' or 'training', got '" +
-                      neighbours + "'");
+    throw ConfigError("relabel: neighbours must be 'unlabelled' or 'training', got '" + neighbours +
+                      "'");
   if (threads <= 0) throw ConfigError("relabel: threads must be > 0");
   if (pipeline_dir.empty()) throw ConfigError("relabel: pipeline_dir is unset");
   for (int rk : report_ks)
@@ -207,8 +211,7 @@ PseudoPairs makePseudoPairs(const std::vector<float>& embeddings, int dim,
   for (int rk : request.report_ks) report_k = std::max(report_k, rk);
 
   KnnOptions knn_options;
-  knn_options.k =
-      std::max(request.k, static_cast<int>(std::min<std::size_t>(report_k, pool - 1)));
+  knn_options.k = std::max(request.k, static_cast<int>(std::min<std::size_t>(report_k, pool - 1)));
   knn_options.index = request.index;
   knn_options.ivf_lists = request.ivf_lists;
   knn_options.ivf_probe = request.ivf_probe;
@@ -242,7 +245,8 @@ PseudoPairs makePseudoPairs(const std::vector<float>& embeddings, int dim,
     for (int j = 0; j < out.search_k; ++j) {
       const std::int64_t id = knn.neighbours(q)[j];
       const std::int64_t b =
-          id < 0 ? -1 : static_cast<std::int64_t>(episodes[row_of_id[static_cast<std::size_t>(id)]]);
+          id < 0 ? -1
+                 : static_cast<std::int64_t>(episodes[row_of_id[static_cast<std::size_t>(id)]]);
       out.search_neighbours[q * out.search_k + j] = b;
       if (j < request.k && b >= 0) {
         out.pairs.emplace_back(a, static_cast<std::size_t>(b));
@@ -333,8 +337,7 @@ RelabelResult relabel(const RelabelRequest& request, const DemoDataset& dataset,
   std::sort(rows.begin(), rows.end());
   std::vector<bool> is_unlabelled(rows.size());
   for (std::size_t i = 0; i < rows.size(); ++i) is_unlabelled[i] = unlabelled_set.count(rows[i]);
-  const std::size_t pool =
-      request.neighbours == "unlabelled" ? unlabelled_set.size() : rows.size();
+  const std::size_t pool = request.neighbours == "unlabelled" ? unlabelled_set.size() : rows.size();
   if (static_cast<std::size_t>(request.k) >= pool)
     throw ConfigError(round_name + ": k = " + std::to_string(request.k) + " must be below the " +
                       std::to_string(pool) + " demos of the neighbour pool ('" +
@@ -360,9 +363,9 @@ RelabelResult relabel(const RelabelRequest& request, const DemoDataset& dataset,
   const std::string fingerprint = teacherFingerprint(embedder->checkpointDir());
   if (!fingerprint.empty() && fingerprint != dataset.fingerprint())
     throw DataError(round_name + ": the dataset changed since the teacher was trained: " +
-                    embedder->checkpointDir() + " was trained on dataset " + fingerprint +
-                    ", " + (dataset.dir().empty() ? std::string("this one") : dataset.dir()) +
-                    " is now " + dataset.fingerprint() + " (retrain the teacher on it)");
+                    embedder->checkpointDir() + " was trained on dataset " + fingerprint + ", " +
+                    (dataset.dir().empty() ? std::string("this one") : dataset.dir()) + " is now " +
+                    dataset.fingerprint() + " (retrain the teacher on it)");
   if (embedder->config().env != dataset.env())
     throw DataError(round_name + ": the teacher was trained on env '" + embedder->config().env +
                     "', the dataset is '" + dataset.env() + "'");
@@ -403,12 +406,11 @@ RelabelResult relabel(const RelabelRequest& request, const DemoDataset& dataset,
   const std::string staging = detail::makeStagingDir(r.dir);
   try {
     const fs::path s(staging);
-    writeEmbeddingsCsv((s / EMBEDDINGS_FILE).string(), dataset, rows, z, dim, &labels,
-                       true_tasks);
+    writeEmbeddingsCsv((s / EMBEDDINGS_FILE).string(), dataset, rows, z, dim, &labels, true_tasks);
     writePairs((s / PAIRS_FILE).string(), dataset, pp, true_tasks);
     r.seconds = secondsSince(t0);
-    const std::string summary = summaryYaml(request, r, dataset, labels,
-                                            embedder->config().seed, pp.pool_size);
+    const std::string summary =
+        summaryYaml(request, r, dataset, labels, embedder->config().seed, pp.pool_size);
     std::ofstream((s / SUMMARY_FILE).string()) << summary;
     if (!fs::exists(s / SUMMARY_FILE) || fs::file_size(s / SUMMARY_FILE) != summary.size())
       throw LearningError("cannot write " + (s / SUMMARY_FILE).string());
@@ -455,7 +457,8 @@ RelabelResult loadRelabelResult(const std::string& dir, const DemoDataset& datas
     r.num_pairs = n["num_pairs"].as<std::size_t>(0);
     r.tr_score = n["tr_score"].as<double>(-1.0);
     if (const YAML::Node scores = n["tr_scores"])
-      for (const auto& kv : scores) r.tr_scores.emplace_back(kv.first.as<int>(), kv.second.as<double>());
+      for (const auto& kv : scores)
+        r.tr_scores.emplace_back(kv.first.as<int>(), kv.second.as<double>());
     r.embed_seconds = n["embed_seconds"].as<double>(0.0);
     r.knn_seconds = n["knn_seconds"].as<double>(0.0);
     r.seconds = n["seconds"].as<double>(0.0);
@@ -480,7 +483,8 @@ RelabelResult loadRelabelResult(const std::string& dir, const DemoDataset& datas
     ++line_no;
     if (line.empty()) continue;
     const auto fields = detail::parseCsvLine(line);
-    if (fields.size() < 2) throw DataError(pairs_path + ":" + std::to_string(line_no) + ": too few fields");
+    if (fields.size() < 2)
+      throw DataError(pairs_path + ":" + std::to_string(line_no) + ": too few fields");
     const long a = dataset.findEpisode(fields[0]);
     const long b = dataset.findEpisode(fields[1]);
     if (a < 0 || b < 0)

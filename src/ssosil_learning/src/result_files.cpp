@@ -104,8 +104,7 @@ void commitDir(const std::string& staging_dir, const std::string& final_dir) {
   if (ec) {
     std::error_code ec2;
     fs::rename(parked, final_dir, ec2);
-    throw LearningError("cannot rename " + staging_dir + " to " + final_dir + ": " +
-                        ec.message());
+    throw LearningError("cannot rename " + staging_dir + " to " + final_dir + ": " + ec.message());
   }
   fs::remove_all(parked, ec);
 }

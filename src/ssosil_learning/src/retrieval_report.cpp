@@ -271,17 +271,18 @@ void RetrievalReportOptions::validate() const {
   if (ks.empty()) throw ConfigError("report: ks is empty");
   for (int k : ks)
     if (k < 1) throw ConfigError("report: every k must be >= 1, got " + std::to_string(k));
-  if (subset != "all" && subset != "training" && subset != "labelled" &&
-      subset != "unlabelled" && subset != "evaluation")
-    throw ConfigError("report: subset must be all, training, labelled, unlabelled or evaluation, "
-                      "got '" + subset + "'");
+  if (subset != "all" && subset != "training" && subset != "labelled" && subset != "unlabelled" &&
+      subset != "evaluation")
+    throw ConfigError(
+        "report: subset must be all, training, labelled, unlabelled or evaluation, "
+        "got '" +
+        subset + "'");
   if (threads <= 0) throw ConfigError("report: threads must be > 0");
   if (tsne_max_points < 10) throw ConfigError("report: tsne_max_points must be >= 10");
 }
 
 RetrievalReport writeRetrievalReport(const std::vector<ReportEntry>& entries,
-                                     const DemoDataset& dataset,
-                                     const std::vector<int>& true_tasks,
+                                     const DemoDataset& dataset, const std::vector<int>& true_tasks,
                                      const RetrievalReportOptions& options) {
   const auto t0 = Clock::now();
   options.validate();
@@ -314,9 +315,9 @@ RetrievalReport writeRetrievalReport(const std::vector<ReportEntry>& entries,
     if (row.entry.method.empty()) row.entry.method = describeMethod(cfg);
     if (row.entry.fraction.empty())
       row.entry.fraction = have_labels ? percent(labels.labelled_fraction) : "?";
-    const std::vector<std::size_t> episodes =
-        options.subset == "all" ? std::vector<std::size_t>{}
-                                : subsetEpisodes(options.subset, labels, dataset);
+    const std::vector<std::size_t> episodes = options.subset == "all"
+                                                  ? std::vector<std::size_t>{}
+                                                  : subsetEpisodes(options.subset, labels, dataset);
     row.scores = evaluateEncoder(entries[i].checkpoint, dataset, true_tasks, options.ks, episodes,
                                  options.threads);
     std::ostringstream name;
@@ -348,9 +349,9 @@ RetrievalReport writeRetrievalReport(const std::vector<ReportEntry>& entries,
                           std::string(" ") + shellQuote(script) + " --out " + shellQuote(png) +
                           " --max-points " + std::to_string(options.tsne_max_points);
     for (const auto& row : report.rows)
-      command += " " + shellQuote(row.embeddings_file + "=" + row.entry.fraction + " " +
-                                  row.entry.method + " (step " +
-                                  std::to_string(row.scores.step) + ")");
+      command +=
+          " " + shellQuote(row.embeddings_file + "=" + row.entry.fraction + " " + row.entry.method +
+                           " (step " + std::to_string(row.scores.step) + ")");
     const auto [status, output] = runCommand(command + " 2>&1");
     if (status == 0 && fs::exists(png))
       report.tsne_file = png;

@@ -1,7 +1,7 @@
 # Progress of the learner, published every few seconds on `progress`.
 
 std_msgs/Header header
-string phase              # "teacher", "relabel", "student_round_1", ..., "done"
+string phase              # "loading", "teacher", "relabel_round_1", "student_1", ..., "done", "failed"
 uint32 step
 uint32 total_steps
 float32 loss              # total weighted loss of the last step

@@ -23,8 +23,8 @@ struct EvalConfig {
   std::string labels_file;  // its validation + held_out demos condition the policy
   int trials = 100;         // per seed and per group (training tasks, held-out tasks)
   std::vector<int> seeds = {0, 1, 2};
-  std::string out_dir;           // results.md, summary.csv, trials.csv, results.json
-  int threads = 1;               // torch threads of the policy
+  std::string out_dir;            // results.md, summary.csv, trials.csv, results.json
+  int threads = 1;                // torch threads of the policy
   double episode_timeout = 30.0;  // wall seconds one episode may take
   std::string sim_ns = "sim";
 
@@ -35,8 +35,8 @@ struct EvalConfig {
 
 // One episode to run.
 struct EvalTrial {
-  int seed = 0;   // evaluation seed
-  int index = 0;  // trial index within (seed, group)
+  int seed = 0;       // evaluation seed
+  int index = 0;      // trial index within (seed, group)
   std::string group;  // "train" or "held_out"
   int task_id = -1;
   std::string demo_file;  // conditioning demo, relative to the dataset directory
@@ -108,8 +108,7 @@ struct EvalReport {
 };
 
 // Aggregates trial results per seed (in config.seeds order).
-std::vector<SeedResult> aggregate(const EvalConfig& config,
-                                  const std::vector<TrialResult>& trials);
+std::vector<SeedResult> aggregate(const EvalConfig& config, const std::vector<TrialResult>& trials);
 
 // results.md (table: train / held-out success, mean ± std over seeds, then the per-seed
 // rows and the run's metadata), summary.csv (one row per seed plus a "mean" and a "std"

@@ -9,15 +9,16 @@
 namespace ssosil_learning {
 
 struct KnnOptions {
-  int k = 10;                    // neighbours per item, itself excluded; 0 < k < N
-  std::string index = "flat";    // "flat": exact L2 (FAISS IndexFlatL2); "ivf": approximate
-                                 // (IndexIVFFlat), for large sets
-  int ivf_lists = 0;             // ivf: inverted lists; 0 = about 4 * sqrt(N)
-  int ivf_probe = 16;            // ivf: lists visited per query
+  int k = 10;                  // neighbours per item, itself excluded; 0 < k < N
+  std::string index = "flat";  // "flat": exact L2 (FAISS IndexFlatL2); "ivf": approximate
+                               // (IndexIVFFlat), for large sets
+  int ivf_lists = 0;           // ivf: inverted lists; 0 = about 4 * sqrt(N)
+  int ivf_probe = 16;          // ivf: lists visited per query
   // ivf: k-means sees at most this many items per list (a seeded FAISS sample). FAISS's own
   // default, 256, makes a 1M-item build cluster every item: minutes on 2 cores.
   int ivf_train_per_list = 64;
-  int threads = 2;               // OpenMP threads FAISS may use
+  int ivf_iterations = 10;  // ivf: k-means iterations (FAISS's default 25; 10 suffices here)
+  int threads = 2;          // OpenMP threads FAISS may use
 
   void validate(std::size_t num_items) const;  // throws ConfigError naming the option
 };
@@ -48,8 +49,8 @@ KnnResult nearestNeighboursOf(const std::vector<float>& embeddings, int dim,
 
 // Every (item, neighbour) of the kNN result as a pseudo-pair of dataset episode indices:
 // `items[i]` is the episode index of row i.
-std::vector<std::pair<std::size_t, std::size_t>> pseudoPairs(
-    const KnnResult& knn, const std::vector<std::size_t>& items);
+std::vector<std::pair<std::size_t, std::size_t>> pseudoPairs(const KnnResult& knn,
+                                                             const std::vector<std::size_t>& items);
 
 // TR@k from a kNN result: the share of each item's k neighbours with its task, averaged
 // over items; `tasks[i]` is row i's true task (evaluation only).

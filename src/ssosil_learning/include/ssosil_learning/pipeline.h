@@ -35,15 +35,15 @@ struct LabelSet;
 // incomplete relabel. Raising `rounds` continues a finished pipeline; changing anything else
 // that shapes the results (config, k, steps, index, dataset, labels) is refused: use a new dir.
 struct PipelineOptions {
-  std::string dir;        // required
-  int rounds = 1;         // students trained in turn; 0 = the teacher only
-  int k = 10;             // neighbours per unlabelled demo
-  int teacher_steps = 0;  // 0: config.steps
-  int student_steps = 0;  // 0: config.steps
+  std::string dir;             // required
+  int rounds = 1;              // students trained in turn; 0 = the teacher only
+  int k = 10;                  // neighbours per unlabelled demo
+  int teacher_steps = 0;       // 0: config.steps
+  int student_steps = 0;       // 0: config.steps
   std::string index = "flat";  // kNN: "flat" (exact) or "ivf"
   int ivf_lists = 0;
   int ivf_probe = 16;
-  std::string neighbours = "unlabelled";  // or "training" (relabeler.h)
+  std::string neighbours = "unlabelled";               // or "training" (relabeler.h)
   std::vector<int> report_ks = {1, 10, 50, 100, 200};  // TR@k after every phase
 
   void validate() const;  // throws ConfigError naming the field

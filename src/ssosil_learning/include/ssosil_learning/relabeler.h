@@ -32,8 +32,8 @@ struct LabelSet;
 // relabel leaves the previous round's files as they were. `true_task` / `same_task` are
 // evaluation-only columns (-1 / empty when unknown): nothing that trains reads them.
 struct RelabelRequest {
-  int k = 10;      // neighbours per unlabelled demo; 0 < k < pool size
-  int round = 1;   // >= 1; picks the teacher (see above) and the output directory
+  int k = 10;                  // neighbours per unlabelled demo; 0 < k < pool size
+  int round = 1;               // >= 1; picks the teacher (see above) and the output directory
   std::string index = "flat";  // "flat": exact (FAISS IndexFlatL2); "ivf": approximate
   int ivf_lists = 0;           // ivf: inverted lists; 0 = about 4 * sqrt(N)
   int ivf_probe = 16;          // ivf: lists visited per query
@@ -52,7 +52,7 @@ struct RelabelRequest {
 struct RelabelResult {
   int round = 0;
   int k = 0;
-  std::size_t num_demos = 0;       // embedded training demos (labelled + unlabelled)
+  std::size_t num_demos = 0;  // embedded training demos (labelled + unlabelled)
   std::size_t num_labelled = 0;
   std::size_t num_unlabelled = 0;  // the queries
   std::size_t num_pairs = 0;
@@ -62,7 +62,7 @@ struct RelabelResult {
   // (k, TR@k) of the unlabelled demos, neighbours from the same pool, for each report k
   // (capped at pool size - 1); empty without ground truth.
   std::vector<std::pair<int, double>> tr_scores;
-  std::string dir;    // <pipeline_dir>/relabel_round_<r>
+  std::string dir;                 // <pipeline_dir>/relabel_round_<r>
   std::vector<std::string> files;  // absolute paths of the files written
   std::string teacher_checkpoint;  // the checkpoint directory used
   std::int64_t teacher_step = 0;
@@ -130,8 +130,9 @@ std::vector<std::pair<int, double>> queryRetrievalScores(const PseudoPairs& pseu
                                                          const std::vector<int>& ks);
 
 // Where round r lives and which encoder relabels it.
-std::string relabelDir(const std::string& pipeline_dir, int round);    // .../relabel_round_<r>
-std::string teacherRunDir(const std::string& pipeline_dir, int round);  // teacher/ or student_<r-1>/
+std::string relabelDir(const std::string& pipeline_dir, int round);  // .../relabel_round_<r>
+std::string teacherRunDir(const std::string& pipeline_dir,
+                          int round);  // teacher/ or student_<r-1>/
 
 // The summary of a completed relabel directory (its relabel.yaml) and its pseudo-pairs mapped
 // onto `dataset` by file name. Throws DataError if the directory is incomplete or names a

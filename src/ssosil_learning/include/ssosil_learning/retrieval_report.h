@@ -97,8 +97,7 @@ struct RetrievalReport {
 // picture), report.csv (one line per entry) and embeddings/<n>_<name>.csv. A failed t-SNE
 // plot is reported in tsne_error, not thrown.
 RetrievalReport writeRetrievalReport(const std::vector<ReportEntry>& entries,
-                                     const DemoDataset& dataset,
-                                     const std::vector<int>& true_tasks,
+                                     const DemoDataset& dataset, const std::vector<int>& true_tasks,
                                      const RetrievalReportOptions& options);
 
 }  // namespace ssosil_learning

@@ -19,6 +19,8 @@ struct ModelConfig {
   int hidden = 128;        // policy MLP width
   int film_blocks = 3;     // FiLM blocks of the policy MLP
   bool conv_film = false;  // z also modulates the last 3 conv layers (policy pass only)
+  bool group_norm = false;  // GroupNorm after every conv layer (not in the paper)
+  bool coord_conv = false;  // x/y coordinate input channels (not in the paper)
   // "final_frame" (pointmass), "transformer" or "compositional" (pinpad).
   std::string demo_encoder = "final_frame";
   int transformer_layers = 2;

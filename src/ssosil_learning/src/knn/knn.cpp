@@ -23,6 +23,7 @@ void KnnOptions::validate(std::size_t num_items) const {
   if (ivf_lists < 0) throw ConfigError("ivf_lists must be >= 0");
   if (ivf_probe <= 0) throw ConfigError("ivf_probe must be > 0");
   if (ivf_train_per_list <= 0) throw ConfigError("ivf_train_per_list must be > 0");
+  if (ivf_iterations <= 0) throw ConfigError("ivf_iterations must be > 0");
   if (threads <= 0) throw ConfigError("threads must be > 0");
 }
 
@@ -36,11 +37,10 @@ double secondsSince(Clock::time_point t0) {
 
 // Builds the index over all n items and searches the rows `queries` (null: every item, in
 // order). Row q's self is item queries[q] (or q).
-KnnResult search(const std::vector<float>& embeddings, int dim, const std::vector<std::size_t>* queries,
-                 const KnnOptions& options) {
+KnnResult search(const std::vector<float>& embeddings, int dim,
+                 const std::vector<std::size_t>* queries, const KnnOptions& options) {
   if (dim <= 0 || embeddings.size() % static_cast<std::size_t>(dim) != 0)
-    throw ConfigError("embeddings are not a whole number of rows of dim " +
-                      std::to_string(dim));
+    throw ConfigError("embeddings are not a whole number of rows of dim " + std::to_string(dim));
   const std::size_t n = embeddings.size() / dim;
   options.validate(n);
   const std::size_t nq = queries ? queries->size() : n;
@@ -67,6 +67,7 @@ KnnResult search(const std::vector<float>& embeddings, int dim, const std::vecto
                           : std::max(1, static_cast<int>(4 * std::sqrt(static_cast<double>(n))));
     ivf = std::make_unique<faiss::IndexIVFFlat>(&flat, dim, lists, faiss::METRIC_L2);
     ivf->cp.max_points_per_centroid = options.ivf_train_per_list;
+    ivf->cp.niter = options.ivf_iterations;
     ivf->verbose = false;
     ivf->train(static_cast<faiss::Index::idx_t>(n), embeddings.data());
     ivf->nprobe = static_cast<std::size_t>(options.ivf_probe);

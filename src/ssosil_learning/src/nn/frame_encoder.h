@@ -13,6 +13,8 @@ struct FrameEncoderOptions {
   std::vector<int> strides = {2, 2, 2, 1, 1};
   int feature_dim = 128;
   int film_dim = 0;  // > 0: the last 3 conv layers can be FiLM-modulated by a z of this size
+  bool group_norm = false;      // GroupNorm after every conv (before FiLM and ReLU)
+  bool coord_channels = false;  // two extra input channels: pixel x and y in [-1, 1]
 };
 
 // 5-layer CNN (3x3 convs, ReLU), flatten, linear, ReLU. Shared by the policy's state pass
@@ -36,6 +38,7 @@ class FrameEncoderImpl : public torch::nn::Module {
 
   FrameEncoderOptions options_;
   std::vector<torch::nn::Conv2d> convs_;
+  std::vector<torch::nn::GroupNorm> norms_;
   std::vector<torch::nn::Linear> films_;  // one per modulated layer: z -> [gamma, beta]
   torch::nn::Linear fc_{nullptr};
 };

@@ -14,6 +14,8 @@ OneShotModelImpl::OneShotModelImpl(const ModelConfig& config, const ModelIo& io)
   fo.strides = config_.conv_strides;
   fo.feature_dim = config_.feature_dim;
   fo.film_dim = config_.conv_film ? config_.embedding_dim : 0;
+  fo.group_norm = config_.group_norm;
+  fo.coord_channels = config_.coord_conv;
   frames_ = register_module("frame_encoder", FrameEncoder(fo));
   demo_ = register_module("demo_encoder", DemoEncoder(config_, config_.feature_dim));
 

@@ -107,8 +107,8 @@ class EvaluatorNode {
         const CheckpointSummary cs = runner->checkpoint();
         ckpt_steps.push_back(cs.dir + "@" + std::to_string(cs.step));
         if (!cs.dataset_fingerprint.empty() &&
-            std::find(ckpt_fingerprints.begin(), ckpt_fingerprints.end(),
-                      cs.dataset_fingerprint) == ckpt_fingerprints.end())
+            std::find(ckpt_fingerprints.begin(), ckpt_fingerprints.end(), cs.dataset_fingerprint) ==
+                ckpt_fingerprints.end())
           ckpt_fingerprints.push_back(cs.dataset_fingerprint);
         if (!labels.dataset_fingerprint.empty() && !cs.dataset_fingerprint.empty() &&
             labels.dataset_fingerprint != cs.dataset_fingerprint)
@@ -202,7 +202,8 @@ class EvaluatorNode {
     srv.request.task_id = task;
     srv.request.seed = seed;
     if (!reset_client_.isValid())  // a persistent connection breaks if the sim restarts
-      reset_client_ = ros::NodeHandle(config_.sim_ns).serviceClient<ssosil_msgs::Reset>("reset", true);
+      reset_client_ =
+          ros::NodeHandle(config_.sim_ns).serviceClient<ssosil_msgs::Reset>("reset", true);
     if (!reset_client_.call(srv)) {
       *error = "reset call failed";
       reset_client_ = ros::ServiceClient();

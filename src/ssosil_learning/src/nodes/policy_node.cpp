@@ -55,8 +55,7 @@ class PolicyNode {
  public:
   PolicyNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
       : options_(loadPolicyNodeOptions(pnh)),
-        gatherer_("topic " + options_.demo_topic_prefix, options_.demo_gap,
-                  options_.demo_timeout) {
+        gatherer_("topic " + options_.demo_topic_prefix, options_.demo_gap, options_.demo_timeout) {
     // A bad ~checkpoint or ~demo is a startup error (main logs it and exits 1).
     if (!options_.checkpoint.empty()) runner_ = makeRunner(options_.checkpoint);
     if (!options_.demo.empty()) {
@@ -73,8 +72,8 @@ class PolicyNode {
     ros::NodeHandle policy(nh, "policy");
     status_pub_ = policy.advertise<ssosil_msgs::PolicyStatus>("status", 10, true);
     action_pub_ = sim.advertise<ssosil_msgs::Action>("action", 10);
-    image_sub_ = sim.subscribe("image", 5, &PolicyNode::onImage, this,
-                               ros::TransportHints().tcpNoDelay());
+    image_sub_ =
+        sim.subscribe("image", 5, &PolicyNode::onImage, this, ros::TransportHints().tcpNoDelay());
     status_sub_ = sim.subscribe("status", 20, &PolicyNode::onStatus, this,
                                 ros::TransportHints().tcpNoDelay());
     // Large queues: rosbag play may publish a whole demo faster than it is handled.
@@ -112,7 +111,8 @@ class PolicyNode {
 
   std::string runningText() const {
     return "an episode is running (episode " + std::to_string(episode_) + ", step " +
-           std::to_string(last_step_) + "); demos and checkpoints change only between episodes "
+           std::to_string(last_step_) +
+           "); demos and checkpoints change only between episodes "
            "(after the sim's status says done). Previous conditioning kept";
   }
 
@@ -131,6 +131,9 @@ class PolicyNode {
       episode_done_ = false;
       answered_step_ = -1;
       if (runner_) runner_->resetEpisode();
+      // A demo that waited for an episode the sim abandoned (reset before done) applies now,
+      // before this episode's first action.
+      applyPendingDemo();
       publishStatus();
     }
     const bool new_observation = static_cast<long>(msg->step) != last_step_ || !sim_status_;
@@ -227,7 +230,8 @@ class PolicyNode {
     try {
       if (!runner_) throw ConfigError("no checkpoint loaded (call policy/load_checkpoint first)");
       if (episodeRunning()) throw DemoError(runningText());
-      const DemoSummary s = condition([&] { return runner_->setDemoFromBag(req.bag_path); });
+      const std::string bag = resolvePath(options_.base_dir, req.bag_path);
+      const DemoSummary s = condition([&] { return runner_->setDemoFromBag(bag); });
       res.success = true;
       res.message = "conditioned on " + s.source;
       res.task_id = s.task_id;
@@ -268,7 +272,8 @@ class PolicyNode {
 
   void applyGathered(const RecordedDemo& demo) {
     try {
-      if (!runner_) throw ConfigError("no checkpoint loaded: demo from " + demo.source + " dropped");
+      if (!runner_)
+        throw ConfigError("no checkpoint loaded: demo from " + demo.source + " dropped");
       condition([&] { return runner_->setDemo(demo); });
     } catch (const std::exception& e) {
       refuseGathered(e.what());
@@ -294,7 +299,7 @@ class PolicyNode {
                         ssosil_msgs::LoadCheckpoint::Response& res) {
     try {
       if (episodeRunning()) throw CheckpointError(runningText());
-      auto next = makeRunner(req.checkpoint);
+      auto next = makeRunner(resolvePath(options_.base_dir, req.checkpoint));
       std::string note;
       if (runner_ && runner_->conditioned()) {
         try {
@@ -302,8 +307,8 @@ class PolicyNode {
           ++conditionings_;
           note = "; still conditioned on " + next->demo().source;
         } catch (const DemoError& e) {
-          note = std::string("; now unconditioned: the current demo does not fit (") + e.what() +
-                 ")";
+          note =
+              std::string("; now unconditioned: the current demo does not fit (") + e.what() + ")";
         }
       }
       runner_ = std::move(next);
@@ -378,10 +383,11 @@ class PolicyNode {
     handleGathered(gatherer_.poll(now));
     if (awaiting_answer_ && !sim_stuck_ && now - action_wall_ > options_.stuck_timeout) {
       sim_stuck_ = true;
-      ROS_WARN("policy: no new observation %.1f s after the action for step %ld of episode %lu "
-               "(is the sim in lockstep and running? did it reject the action? see its status); "
-               "sending the action once more",
-               options_.stuck_timeout, answered_step_, static_cast<unsigned long>(episode_));
+      ROS_WARN(
+          "policy: no new observation %.1f s after the action for step %ld of episode %lu "
+          "(is the sim in lockstep and running? did it reject the action? see its status); "
+          "sending the action once more",
+          options_.stuck_timeout, answered_step_, static_cast<unsigned long>(episode_));
       if (last_action_) action_pub_.publish(last_action_);
       publishStatus();
     }

@@ -48,10 +48,9 @@ std::optional<DemoGatherer::Outcome> DemoGatherer::addImage(const sensor_msgs::I
       error_ = "frame " + std::to_string(demo_.num_frames) + " of " + source_ +
                " changes the image size";
     } else if (w <= 0 || h <= 0 || msg.step != msg.width * 3 || msg.data.size() != fb) {
-      error_ = "frame " + std::to_string(demo_.num_frames) + " of " + source_ +
-               " has step " + std::to_string(msg.step) + " and " +
-               std::to_string(msg.data.size()) + " bytes for " + std::to_string(w) + "x" +
-               std::to_string(h) + " rgb8";
+      error_ = "frame " + std::to_string(demo_.num_frames) + " of " + source_ + " has step " +
+               std::to_string(msg.step) + " and " + std::to_string(msg.data.size()) +
+               " bytes for " + std::to_string(w) + "x" + std::to_string(h) + " rgb8";
     }
   }
   if (error_.empty()) demo_.frames.insert(demo_.frames.end(), msg.data.begin(), msg.data.end());

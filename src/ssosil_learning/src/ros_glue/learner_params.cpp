@@ -11,7 +11,13 @@ void LearnerNodeOptions::validate() const {
   if (!(labelled_fraction > 0.0 && labelled_fraction <= 1.0))
     throw ConfigError("~labelled_fraction must be in (0, 1], got " +
                       std::to_string(labelled_fraction));
+  if (rounds < 0) throw ConfigError("~rounds must be >= 0 (0 = the teacher only)");
+  if (k <= 0) throw ConfigError("~k must be > 0, got " + std::to_string(k));
   if (steps < 0) throw ConfigError("~steps must be >= 0 (0 = the config's)");
+  if (index != "flat" && index != "ivf")
+    throw ConfigError("~index must be 'flat' or 'ivf', got '" + index + "'");
+  if (neighbours != "unlabelled" && neighbours != "training")
+    throw ConfigError("~neighbours must be 'unlabelled' or 'training', got '" + neighbours + "'");
   if (!(progress_period > 0.0)) throw ConfigError("~progress_period must be > 0");
 }
 
@@ -24,9 +30,14 @@ LearnerNodeOptions loadLearnerNodeOptions(const ros::NodeHandle& pnh) {
   pnh.param("split_seed", o.split_seed, o.split_seed);
   pnh.param("held_out_tasks", o.held_out_tasks, o.held_out_tasks);
   pnh.param("run_dir", o.run_dir, o.run_dir);
+  pnh.param("rounds", o.rounds, o.rounds);
+  pnh.param("k", o.k, o.k);
   pnh.param("steps", o.steps, o.steps);
   pnh.param("seed", o.seed, o.seed);
+  pnh.param("index", o.index, o.index);
+  pnh.param("neighbours", o.neighbours, o.neighbours);
   pnh.param("overrides", o.overrides, o.overrides);
+  pnh.param("report", o.report, o.report);
   pnh.param("progress_period", o.progress_period, o.progress_period);
   pnh.param("exit_when_done", o.exit_when_done, o.exit_when_done);
   o.validate();

@@ -9,18 +9,23 @@ namespace ssosil_learning {
 
 // Parameters of learner_node (private namespace).
 struct LearnerNodeOptions {
-  std::string config;       // trainer YAML (config/<env>.yaml)
-  std::string dataset;      // demo bag directory (required)
-  std::string labels;       // labels file; empty = make a split into run_dir/labels.yaml
+  std::string config;   // trainer YAML (config/<env>.yaml)
+  std::string dataset;  // demo bag directory (required)
+  std::string labels;   // labels file; empty = make a split into run_dir/labels.yaml
   double labelled_fraction = 1.0;  // for the split made when `labels` is empty
   int split_seed = 0;
   std::vector<int> held_out_tasks;
-  std::string run_dir;      // required
-  int steps = 0;            // 0 = the config's
-  int seed = -1;            // -1 = the config's
-  std::vector<std::string> overrides;  // "key=value" trainer config overrides
-  double progress_period = 2.0;        // s between progress messages and log lines
-  bool exit_when_done = true;          // false: stay up (e.g. for /relabel) after training
+  std::string run_dir;  // pipeline dir (required): teacher/, relabel_round_<r>/, student_<r>/
+  int rounds = 1;       // students trained in turn after the teacher; 0 = the teacher only
+  int k = 10;           // neighbours per unlabelled demo in the pipeline's relabels
+  int steps = 0;        // steps of every training phase; 0 = the config's
+  int seed = -1;        // -1 = the config's
+  std::string index = "flat";             // kNN index of the pipeline's relabels
+  std::string neighbours = "unlabelled";  // relabel neighbour pool (relabeler.h)
+  std::vector<std::string> overrides;     // "key=value" trainer config overrides
+  bool report = true;                     // retrieval report + t-SNE into run_dir/report
+  double progress_period = 2.0;           // s between progress messages and log lines
+  bool exit_when_done = true;             // false: stay up (e.g. for /relabel) after training
 
   void validate() const;  // throws ConfigError naming the parameter
 };

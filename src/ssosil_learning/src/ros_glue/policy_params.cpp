@@ -2,6 +2,8 @@
 
 #include <xmlrpcpp/XmlRpcValue.h>
 
+#include <filesystem>
+
 #include "ssosil_learning/errors.h"
 
 namespace ssosil_learning {
@@ -17,8 +19,7 @@ void PolicyNodeOptions::validate() const {
   if (!(demo_timeout > 0)) throw ConfigError("~demo_timeout must be > 0");
   if (!(status_period > 0)) throw ConfigError("~status_period must be > 0");
   if (episodes < 0) throw ConfigError("~episodes must be >= 0");
-  if (episodes > 0 && checkpoint.empty())
-    throw ConfigError("~episodes > 0 needs ~checkpoint");
+  if (episodes > 0 && checkpoint.empty()) throw ConfigError("~episodes > 0 needs ~checkpoint");
   if (episodes > 0 && demo.empty() && task < 0)
     throw ConfigError("~episodes > 0 without ~demo needs ~task (or play a demo and set ~task)");
   if (seed < -1 || seed > 4294967295L) throw ConfigError("~seed must be -1 or in [0, 2^32)");
@@ -26,10 +27,18 @@ void PolicyNodeOptions::validate() const {
     throw ConfigError("~exit_when_done needs ~episodes > 0 (otherwise the node never finishes)");
 }
 
+std::string resolvePath(const std::string& base_dir, const std::string& path) {
+  if (path.empty() || base_dir.empty() || std::filesystem::path(path).is_absolute()) return path;
+  return (std::filesystem::path(base_dir) / path).lexically_normal().string();
+}
+
 PolicyNodeOptions loadPolicyNodeOptions(const ros::NodeHandle& pnh) {
   PolicyNodeOptions o;
+  pnh.param("base_dir", o.base_dir, o.base_dir);
   pnh.param("checkpoint", o.checkpoint, o.checkpoint);
   pnh.param("demo", o.demo, o.demo);
+  o.checkpoint = resolvePath(o.base_dir, o.checkpoint);
+  o.demo = resolvePath(o.base_dir, o.demo);
   pnh.param("demo_topic_prefix", o.demo_topic_prefix, o.demo_topic_prefix);
   pnh.param("sim_ns", o.sim_ns, o.sim_ns);
   pnh.param("env", o.env, o.env);
@@ -94,7 +103,8 @@ EvalConfig loadEvalConfig(const ros::NodeHandle& pnh) {
   c.checkpoints = listParam(pnh, "checkpoint");
   pnh.param("dataset", c.dataset_dir, c.dataset_dir);
   pnh.param("labels", c.labels_file, c.labels_file);
-  if (c.labels_file.empty() && !c.dataset_dir.empty()) c.labels_file = c.dataset_dir + "/labels.yaml";
+  if (c.labels_file.empty() && !c.dataset_dir.empty())
+    c.labels_file = c.dataset_dir + "/labels.yaml";
   pnh.param("trials", c.trials, c.trials);
   if (pnh.hasParam("seeds")) {
     c.seeds.clear();
@@ -105,6 +115,12 @@ EvalConfig loadEvalConfig(const ros::NodeHandle& pnh) {
   pnh.param("threads", c.threads, c.threads);
   pnh.param("episode_timeout", c.episode_timeout, c.episode_timeout);
   pnh.param("sim_ns", c.sim_ns, c.sim_ns);
+  std::string base_dir;
+  pnh.param("base_dir", base_dir, base_dir);
+  for (std::string& ck : c.checkpoints) ck = resolvePath(base_dir, ck);
+  c.dataset_dir = resolvePath(base_dir, c.dataset_dir);
+  c.labels_file = resolvePath(base_dir, c.labels_file);
+  c.out_dir = resolvePath(base_dir, c.out_dir);
   c.validate();
   return c;
 }

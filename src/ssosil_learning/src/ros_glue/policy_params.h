@@ -13,11 +13,15 @@ struct PolicyNodeOptions {
   std::string checkpoint;  // checkpoint or run dir; empty: start without a model and wait
                            // for policy/load_checkpoint
   std::string demo;        // demo bag to condition on at start; empty: none yet
+  // Relative paths (checkpoint, demo, and those in service requests) are taken relative to
+  // this directory; the launch files pass the directory roslaunch was started in (nodes
+  // run in ROS_HOME). Empty: the node's working directory.
+  std::string base_dir;
   std::string demo_topic_prefix = "/demo";  // gathers <prefix>/image + <prefix>/episode_info
   std::string sim_ns = "sim";               // the sim's topics and reset service
-  std::string env;           // expected env of checkpoint and sim; empty: the checkpoint's
-  int threads = 1;           // torch intra-op threads
-  int image_width = 0;       // observation size; 0: the first demo's
+  std::string env;      // expected env of checkpoint and sim; empty: the checkpoint's
+  int threads = 1;      // torch intra-op threads
+  int image_width = 0;  // observation size; 0: the first demo's
   int image_height = 0;
   double stuck_timeout = 5.0;  // s (wall) without a new observation after an action
   double demo_gap = 2.0;       // s (wall) without demo frames that starts a new gathered demo
@@ -36,8 +40,12 @@ struct PolicyNodeOptions {
 
 PolicyNodeOptions loadPolicyNodeOptions(const ros::NodeHandle& pnh);
 
+// `path` as is when empty or absolute, else `base_dir`/`path` (base_dir empty: as is).
+std::string resolvePath(const std::string& base_dir, const std::string& path);
+
 // Parameters of evaluator_node (private namespace) into the core's EvalConfig. `seeds` and
 // `checkpoint` may be comma lists ("0,1,2"); seeds may also be a YAML list or one integer.
+// Relative paths are resolved against ~base_dir as for policy_node.
 EvalConfig loadEvalConfig(const ros::NodeHandle& pnh);
 
 }  // namespace ssosil_learning

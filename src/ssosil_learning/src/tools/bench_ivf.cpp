@@ -1,10 +1,15 @@
 // bench_ivf: the approximate (IVF) kNN index on many synthetic embeddings.
-//   bench_ivf [--n 1000000] [--dim 128] [--k 200] [--queries 1000] [--clusters 1000]
-//             [--noise 0.05] [--lists 0] [--train-per-list 64] [--probes 8,16,32,64]
+//   bench_ivf [--n 1000000] [--dim 128] [--k 200] [--queries 1000] [--per-cluster 100]
+//             [--noise 0.05] [--lists 0] [--train-per-list 64] [--iterations 10]
+//             [--probes 8,16,32,64]
 //             [--threads 2] [--seed 0]
-// Synthetic z: a mixture of `clusters` Gaussians (per-dimension std `noise`) around random
-// unit centres, each point normalised to unit length like the encoder's z (--clusters 0:
-// one isotropic Gaussian, the worst case for IVF). Prints, in one run:
+// Synthetic z: a mixture of n / per_cluster Gaussians (per-dimension std `noise`) around
+// random unit centres, each point normalised to unit length like the encoder's z. With 100
+// points per cluster, fewer than k, a demo's 200 neighbours span several clusters, which is
+// what makes IVF recall depend on the probe count (1000-point clusters give recall 1.0 at
+// any probe count); --per-cluster 0: one isotropic Gaussian, the worst case. --latent D puts
+// the mixture in a D-dim space mapped linearly to dim (a low intrinsic dimension, as an
+// encoder's embeddings have). Prints, in one run:
 //   1. exact FAISS search (IndexFlatL2) of a query sample: the ground truth and its time;
 //   2. one IVF build (train + add, the settings of KnnOptions) and, for each probe count,
 //      the sample's search time and recall@k against exact;
@@ -36,34 +41,50 @@ double secondsSince(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-std::vector<float> makeEmbeddings(std::size_t n, int dim, int clusters, double noise,
+// `latent` > 0: the mixture lives in a latent space of that dimension, mapped to `dim` by a
+// fixed random matrix (embeddings of a low intrinsic dimension, as an encoder's are).
+std::vector<float> makeEmbeddings(std::size_t n, int dim, int clusters, double noise, int latent,
                                   unsigned seed) {
   std::mt19937 rng(seed);
   std::normal_distribution<float> normal;
-  std::vector<float> centres(static_cast<std::size_t>(std::max(clusters, 1)) * dim, 0.0f);
+  const int space = latent > 0 ? latent : dim;
+  std::vector<float> centres(static_cast<std::size_t>(std::max(clusters, 1)) * space, 0.0f);
   if (clusters > 0) {
     for (int c = 0; c < clusters; ++c) {
       double norm = 0;
-      for (int d = 0; d < dim; ++d) {
-        centres[c * dim + d] = normal(rng);
-        norm += centres[c * dim + d] * centres[c * dim + d];
+      for (int d = 0; d < space; ++d) {
+        centres[c * space + d] = normal(rng);
+        norm += centres[c * space + d] * centres[c * space + d];
       }
-      for (int d = 0; d < dim; ++d) centres[c * dim + d] /= static_cast<float>(std::sqrt(norm));
+      for (int d = 0; d < space; ++d)
+        centres[c * space + d] /= static_cast<float>(std::sqrt(norm));
     }
+  }
+  std::vector<float> w;  // [dim x latent]
+  if (latent > 0) {
+    w.resize(static_cast<std::size_t>(dim) * latent);
+    for (float& v : w) v = normal(rng);
   }
   std::uniform_int_distribution<int> pick(0, std::max(clusters, 1) - 1);
   const float sigma = clusters > 0 ? static_cast<float>(noise) : 1.0f;
-  std::vector<float> x(n * dim);
+  std::vector<float> x(n * dim), u(space);
   for (std::size_t i = 0; i < n; ++i) {
-    const float* c = centres.data() + static_cast<std::size_t>(pick(rng)) * dim;
-    double norm = 0;
-    for (int d = 0; d < dim; ++d) {
-      const float v = c[d] + sigma * normal(rng);
-      x[i * dim + d] = v;
-      norm += v * v;
+    const float* c = centres.data() + static_cast<std::size_t>(pick(rng)) * space;
+    for (int d = 0; d < space; ++d) u[d] = c[d] + sigma * normal(rng);
+    float* row = x.data() + i * dim;
+    if (latent > 0) {
+      for (int d = 0; d < dim; ++d) {
+        float v = 0;
+        for (int l = 0; l < latent; ++l) v += w[d * latent + l] * u[l];
+        row[d] = v;
+      }
+    } else {
+      std::copy(u.begin(), u.end(), row);
     }
+    double norm = 0;
+    for (int d = 0; d < dim; ++d) norm += row[d] * row[d];
     const float inv = static_cast<float>(1.0 / std::sqrt(norm));
-    for (int d = 0; d < dim; ++d) x[i * dim + d] *= inv;
+    for (int d = 0; d < dim; ++d) row[d] *= inv;
   }
   return x;
 }
@@ -95,15 +116,16 @@ std::vector<std::int64_t> dropSelf(const faiss::Index::idx_t* ids, int kk, std::
 int main(int argc, char** argv) {
   using namespace ssosil_learning;
   try {
-    const cli::Args args = cli::parseArgs(
-        argc, argv,
-        {"n", "dim", "k", "queries", "clusters", "noise", "lists", "train-per-list", "probes",
-         "threads", "seed"},
-        {});
+    const cli::Args args =
+        cli::parseArgs(argc, argv,
+                       {"n", "dim", "k", "queries", "per-cluster", "noise", "latent", "lists", "train-per-list",
+                        "iterations", "probes", "threads", "seed"},
+                       {});
     if (args.help) {
       std::cout << "usage: bench_ivf [--n 1000000] [--dim 128] [--k 200] [--queries 1000]\n"
-                   "                 [--clusters 1000] [--noise 0.05] [--lists 0]\n"
-                   "                 [--train-per-list 64] [--probes 8,16,32,64] [--threads 2]\n";
+                   "                 [--per-cluster 100] [--noise 0.05] [--latent 0] [--lists 0]\n"
+                   "                 [--train-per-list 64] [--iterations 10]\n"
+                   "                 [--probes 8,16,32,64] [--threads 2] [--seed 0]\n";
       return 0;
     }
     const std::size_t n = static_cast<std::size_t>(cli::toLong("n", args.get("n", "1000000")));
@@ -111,8 +133,11 @@ int main(int argc, char** argv) {
     const int k = static_cast<int>(cli::toLong("k", args.get("k", "200")));
     const std::size_t nq =
         static_cast<std::size_t>(cli::toLong("queries", args.get("queries", "1000")));
-    const int clusters = static_cast<int>(cli::toLong("clusters", args.get("clusters", "1000")));
+    const long per_cluster = cli::toLong("per-cluster", args.get("per-cluster", "100"));
+    const int clusters =
+        per_cluster > 0 ? static_cast<int>(std::max<long>(1, static_cast<long>(n) / per_cluster)) : 0;
     const double noise = cli::toDouble("noise", args.get("noise", "0.05"));
+    const int latent = static_cast<int>(cli::toLong("latent", args.get("latent", "0")));
     const int threads = static_cast<int>(cli::toLong("threads", args.get("threads", "2")));
     const unsigned seed = static_cast<unsigned>(cli::toLong("seed", args.get("seed", "0")));
     KnnOptions defaults;
@@ -122,15 +147,18 @@ int main(int argc, char** argv) {
                           : std::max(1, static_cast<int>(4 * std::sqrt(static_cast<double>(n))));
     const int train_per_list = static_cast<int>(cli::toLong(
         "train-per-list", args.get("train-per-list", std::to_string(defaults.ivf_train_per_list))));
+    const int iterations = static_cast<int>(
+        cli::toLong("iterations", args.get("iterations", std::to_string(defaults.ivf_iterations))));
     const std::vector<int> probes = cli::toIntList("probes", args.get("probes", "8,16,32,64"));
     omp_set_num_threads(threads);
 
     std::cout << "bench_ivf: n=" << n << " dim=" << dim << " k=" << k << " queries=" << nq
-              << " clusters=" << clusters << " noise=" << noise << " lists=" << lists
-              << " train_per_list=" << train_per_list << " threads=" << threads
-              << " seed=" << seed << std::endl;
+              << " clusters=" << clusters << " noise=" << noise << " latent=" << latent
+              << " lists=" << lists
+              << " train_per_list=" << train_per_list << " iterations=" << iterations
+              << " threads=" << threads << " seed=" << seed << std::endl;
     auto t = Clock::now();
-    const std::vector<float> x = makeEmbeddings(n, dim, clusters, noise, seed);
+    const std::vector<float> x = makeEmbeddings(n, dim, clusters, noise, latent, seed);
     std::cout << "synthesised " << n << "x" << dim << " in " << std::fixed << std::setprecision(2)
               << secondsSince(t) << " s" << std::endl;
 
@@ -166,6 +194,7 @@ int main(int argc, char** argv) {
     faiss::IndexFlatL2 coarse(dim);
     faiss::IndexIVFFlat ivf(&coarse, dim, lists, faiss::METRIC_L2);
     ivf.cp.max_points_per_centroid = train_per_list;
+    ivf.cp.niter = iterations;
     ivf.train(static_cast<faiss::Index::idx_t>(n), x.data());
     const double train_s = secondsSince(t);
     t = Clock::now();
@@ -182,15 +211,16 @@ int main(int argc, char** argv) {
       const double s = secondsSince(t);
       std::vector<std::int64_t> found(queries.size() * k, -1);
       for (std::size_t q = 0; q < queries.size(); ++q) {
-        const auto row = dropSelf(ids.data() + q * kk, kk, static_cast<std::int64_t>(queries[q]), k);
+        const auto row =
+            dropSelf(ids.data() + q * kk, kk, static_cast<std::int64_t>(queries[q]), k);
         std::copy(row.begin(), row.end(), found.begin() + q * k);
       }
       const double r = recall(exact, found.data(), k, k);
-      std::cout << "  probe " << std::setw(4) << p << ": recall@" << k << " " << std::setprecision(4)
-                << r << ", " << std::setprecision(3) << s << " s (" << std::setprecision(0)
-                << queries.size() / s << " queries/s), speed-up over exact " << std::setprecision(1)
-                << exact_s / s << "x; all-vs-all extrapolated " << s * n / queries.size() << " s"
-                << std::endl;
+      std::cout << "  probe " << std::setw(4) << p << ": recall@" << k << " "
+                << std::setprecision(4) << r << ", " << std::setprecision(3) << s << " s ("
+                << std::setprecision(0) << queries.size() / s << " queries/s), speed-up over exact "
+                << std::setprecision(1) << exact_s / s << "x; all-vs-all extrapolated "
+                << s * n / queries.size() << " s" << std::endl;
       if (chosen < 0 && r >= 0.95) chosen = p;
     }
     if (chosen < 0) {
@@ -205,6 +235,7 @@ int main(int argc, char** argv) {
     options.ivf_lists = lists;
     options.ivf_probe = chosen;
     options.ivf_train_per_list = train_per_list;
+    options.ivf_iterations = iterations;
     options.threads = threads;
     const KnnResult knn = nearestNeighboursOf(x, dim, queries, options);
     const double r = recall(exact, knn.ids.data(), k, k);
@@ -215,8 +246,8 @@ int main(int argc, char** argv) {
               << " extrapolated: " << std::setprecision(1)
               << knn.build_seconds + knn.search_seconds * n / queries.size()
               << " s (exact: " << exact_s * n / queries.size() << " s), ratio exact/ivf "
-              << exact_s / knn.search_seconds << "x (goal recall >= 0.95: "
-              << (r >= 0.95 ? "met" : "NOT met") << ")" << std::endl;
+              << exact_s / knn.search_seconds
+              << "x (goal recall >= 0.95: " << (r >= 0.95 ? "met" : "NOT met") << ")" << std::endl;
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "bench_ivf: " << e.what() << "\n";

@@ -27,6 +27,7 @@
 #include <faiss/IndexFlat.h>
 
 #include "../data/frame_store.h"
+#include "../encoder_view.h"
 #include "cli_args.h"
 #include "ssosil_learning/demo_dataset.h"
 #include "ssosil_learning/embedder.h"
@@ -51,10 +52,9 @@ double secondsSince(Clock::time_point t0) {
 // Pointmass-like demos: a grey floor, a target and a distractor square (colours by task) and
 // a white agent walking from a random start to the target.
 DemoDataset synthesise(int episodes, int frames, int size, std::vector<int>& tasks) {
-  static const std::uint8_t COLOURS[10][3] = {{230, 25, 75},  {60, 180, 75},  {255, 225, 25},
-                                              {0, 130, 200},  {245, 130, 48}, {145, 30, 180},
-                                              {70, 240, 240}, {240, 50, 230}, {210, 245, 60},
-                                              {128, 128, 0}};
+  static const std::uint8_t COLOURS[10][3] = {
+      {230, 25, 75},  {60, 180, 75},  {255, 225, 25}, {0, 130, 200},  {245, 130, 48},
+      {145, 30, 180}, {70, 240, 240}, {240, 50, 230}, {210, 245, 60}, {128, 128, 0}};
   std::mt19937 rng(7);
   std::uniform_int_distribution<int> pos(4, size - 8);
   const std::size_t fb = static_cast<std::size_t>(size) * size * 3;
@@ -157,9 +157,9 @@ int main(int argc, char** argv) {
           labels.labelled.push_back({dataset->episode(e).file, tasks[e]});
         else
           labels.unlabelled.push_back(dataset->episode(e).file);
-      source = "synthetic fromMemory " + std::to_string(episodes) + " x " +
-               std::to_string(frames) + " frames " + std::to_string(size) + "x" +
-               std::to_string(size) + " (made in " + std::to_string(secondsSince(t)) + " s)";
+      source = "synthetic fromMemory " + std::to_string(episodes) + " x " + std::to_string(frames) +
+               " frames " + std::to_string(size) + "x" + std::to_string(size) + " (made in " +
+               std::to_string(secondsSince(t)) + " s)";
     }
     const std::size_t n = labels.labelled.size() + labels.unlabelled.size();
 
@@ -197,11 +197,12 @@ int main(int argc, char** argv) {
     const RelabelResult r = relabel(request, *dataset, labels, hooks);
     const double rate = r.num_demos / r.embed_seconds;
     std::cout << std::fixed << std::setprecision(2) << "relabel(): " << r.num_demos
-              << " demos embedded in " << r.embed_seconds << " s (" << std::setprecision(0)
-              << rate << " demos/s), kNN " << std::setprecision(2) << r.knn_seconds << " s, files "
+              << " demos embedded in " << r.embed_seconds << " s (" << std::setprecision(0) << rate
+              << " demos/s), kNN " << std::setprecision(2) << r.knn_seconds << " s, files "
               << r.seconds - r.embed_seconds - r.knn_seconds << " s, total " << r.seconds
-              << " s -> " << r.num_pairs << " pairs (goal < 10 s: "
-              << (r.seconds < 10 ? "met" : "NOT met") << ")" << std::endl;
+              << " s -> " << r.num_pairs
+              << " pairs (goal < 10 s: " << (r.seconds < 10 ? "met" : "NOT met") << ")"
+              << std::endl;
     t = Clock::now();
     const FrameStore store(*dataset, probe.config().model.image_size);
     const double resize_s = secondsSince(t);
@@ -215,8 +216,12 @@ int main(int argc, char** argv) {
     for (const auto& f : labels.unlabelled) rows.push_back(dataset->findEpisode(f));
     std::sort(rows.begin(), rows.end());
     t = Clock::now();
-    const std::vector<float> z = probe.embed(*dataset, rows);
+    const std::vector<float> z = ssosil_learning::detail::embedEpisodesOf(probe, *dataset, rows);
     const double embed2_s = secondsSince(t);
+    t = Clock::now();
+    const std::vector<float> z_full = probe.embed(*dataset, rows);
+    const double embed_full_s = secondsSince(t);
+    if (z_full != z) throw std::runtime_error("trimmed and full embeddings differ");
     const int dim = probe.dim();
     const int kk = k + 1;
 
@@ -267,7 +272,9 @@ int main(int argc, char** argv) {
     std::cout << std::setprecision(3) << "same embeddings (" << n << "x" << dim
               << "), all-vs-all k=" << k << ":\n"
               << "  embedding again (warm): " << embed2_s << " s (" << std::setprecision(0)
-              << n / embed2_s << " demos/s)\n"
+              << n / embed2_s << " demos/s); through Embedder::embed on the whole dataset "
+              << std::setprecision(3) << embed_full_s << " s (" << std::setprecision(0)
+              << n / embed_full_s << " demos/s, bit-identical z)\n"
               << std::setprecision(3) << "  core nearestNeighbours (flat): " << core_s
               << " s (build " << core.build_seconds << ", search " << core.search_seconds << ")\n"
               << "  FAISS IndexFlatL2 add+search: " << faiss_s << " s\n"

@@ -66,9 +66,9 @@ std::string makeCheckpoint(TrainerConfig config, const DemoDataset& demo, const 
     labels.labelled.push_back({ep.file, 0});
   }
   for (int t = 1; t < numTasksForEnv(demo.env()); ++t) labels.held_out_tasks.push_back(t);
-  auto ds = std::make_shared<DemoDataset>(DemoDataset::fromMemory(
-      demo.env(), demo.imageWidth(), demo.imageHeight(), demo.actionDim(),
-      demo.discreteActions(), eps, frames, actions));
+  auto ds = std::make_shared<DemoDataset>(
+      DemoDataset::fromMemory(demo.env(), demo.imageWidth(), demo.imageHeight(), demo.actionDim(),
+                              demo.discreteActions(), eps, frames, actions));
   config.env = demo.env();
   config.steps = 1;
   config.run_dir = dir;
@@ -118,8 +118,8 @@ int main(int argc, char** argv) {
     const fs::path demo_path(args.get("demo", ""));
     DatasetLoadOptions o;
     o.only_files = {demo_path.filename().string()};
-    const DemoDataset demo = DemoDataset::load(
-        demo_path.has_parent_path() ? demo_path.parent_path().string() : ".", o);
+    const DemoDataset demo =
+        DemoDataset::load(demo_path.has_parent_path() ? demo_path.parent_path().string() : ".", o);
 
     std::string checkpoint = args.get("checkpoint", "");
     fs::path tmp;
@@ -167,7 +167,8 @@ int main(int argc, char** argv) {
         "threads=%d steps=%d\n"
         "  act (image->action): p50 %.3f ms  p99 %.3f ms\n"
         "  bare forward:        p50 %.3f ms  p99 %.3f ms\n"
-        "  overhead act/forward: p50 %.2fx  p99 %.2fx   (goal: act p99 <= 2 ms, overhead <= 1.3x)\n",
+        "  overhead act/forward: p50 %.2fx  p99 %.2fx   (goal: act p99 <= 2 ms, overhead <= "
+        "1.3x)\n",
         runner.env().c_str(), w, h, runner.modelImageSize(), runner.frameStack(),
         [&] {
           std::string s;

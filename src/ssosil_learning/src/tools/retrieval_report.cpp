@@ -20,7 +20,8 @@
 namespace {
 
 void usage(std::ostream& os) {
-  os << "usage: retrieval_report --dataset DIR --out DIR [--entry [[FRACTION:]METHOD=]CHECKPOINT ...]\n"
+  os << "usage: retrieval_report --dataset DIR --out DIR [--entry [[FRACTION:]METHOD=]CHECKPOINT "
+        "...]\n"
         "                        [--pipeline DIR ...] [--ks 1,10,50,100,200] [--subset all]\n"
         "                        [--labels FILE] [--threads N] [--tsne-max-points N] [--no-tsne]\n"
         "  e.g. --entry '15%:+Contrastive=runs/pm15/teacher' --entry runs/pm15/student_1\n";

@@ -38,6 +38,8 @@ void visitFields(ModelConfig& c, V& v) {
   v.field("hidden", c.hidden);
   v.field("film_blocks", c.film_blocks);
   v.field("conv_film", c.conv_film);
+  v.field("group_norm", c.group_norm);
+  v.field("coord_conv", c.coord_conv);
   v.field("demo_encoder", c.demo_encoder);
   v.field("transformer_layers", c.transformer_layers);
   v.field("transformer_heads", c.transformer_heads);

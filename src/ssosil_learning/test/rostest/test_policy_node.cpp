@@ -69,7 +69,7 @@ class Recorder {
     const auto deadline =
         std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
     std::unique_lock<std::mutex> lock(mutex_);
-    for (std::size_t next = first;; ) {
+    for (std::size_t next = first;;) {
       for (; next < msgs_.size(); ++next)
         if (pred(msgs_[next])) return msgs_[next];
       if (cv_.wait_until(lock, deadline) == std::cv_status::timeout) {
@@ -135,7 +135,8 @@ class PolicyClient {
   ssosil_msgs::PolicyStatus current() {
     // A fresh message (published on every change and every second).
     const std::size_t n = status.size();
-    auto s = status.waitFor(n, [](const ssosil_msgs::PolicyStatus&) { return true; }, 3.0);
+    auto s = status.waitFor(
+        n, [](const ssosil_msgs::PolicyStatus&) { return true; }, 3.0);
     return s ? *s : status.latest().value_or(ssosil_msgs::PolicyStatus());
   }
 
@@ -341,7 +342,8 @@ TEST_F(PolicyNodeTest, RunsAFullEpisodeAgainstTheSim) {
   ASSERT_TRUE(done) << "the episode did not end";
   EXPECT_EQ(done->step, 50u);
   EXPECT_EQ(done->rejected_actions, 0u) << "every action answered the current observation";
-  std::printf("episode of task 3 with the tiny policy: %s\n", done->success ? "success" : "failure");
+  std::printf("episode of task 3 with the tiny policy: %s\n",
+              done->success ? "success" : "failure");
   // Every applied action answered its observation in order.
   const auto last = applied.waitFor(0, [](const auto& a) { return a.observation_seq == 49; });
   ASSERT_TRUE(last);
@@ -394,9 +396,8 @@ TEST_F(PolicyNodeTest, PlayedDemoMissingFramesIsRefused) {
   ros::NodeHandle nh;
   ros::Publisher images = nh.advertise<sensor_msgs::Image>("/demo/image", 100);
   ros::Publisher infos = nh.advertise<ssosil_msgs::EpisodeInfo>("/demo/episode_info", 1, true);
-  ASSERT_TRUE(waitUntil([&] {
-    return images.getNumSubscribers() > 0 && infos.getNumSubscribers() > 0;
-  }));
+  ASSERT_TRUE(
+      waitUntil([&] { return images.getNumSubscribers() > 0 && infos.getNumSubscribers() > 0; }));
   // 10 of a 50-step episode's 51 frames, then its info.
   const DemoDataset ds = [&] {
     DatasetLoadOptions o;
@@ -437,9 +438,8 @@ class FakeSim {
     actions.subscribe(nh_, "sim/action");
   }
   bool connected() {
-    return waitUntil([&] {
-      return image_pub_.getNumSubscribers() > 0 && status_pub_.getNumSubscribers() > 0;
-    });
+    return waitUntil(
+        [&] { return image_pub_.getNumSubscribers() > 0 && status_pub_.getNumSubscribers() > 0; });
   }
   // Publishes observation `step` of `episode` (image first or status first).
   ros::Time observe(std::uint64_t episode, std::uint32_t step, bool done = false,
@@ -514,7 +514,8 @@ TEST_F(PolicyNodeTest, AnswersEachObservationAndHandlesAStuckSim) {
   // once more, and the node still answers its services.
   const auto stuck = policy.status.waitLatest([](const auto& s) { return s.sim_stuck; }, 5.0);
   ASSERT_TRUE(stuck) << "sim_stuck not reported";
-  auto resent = sim.actions.waitFor(2, [](const auto&) { return true; }, 3.0);
+  auto resent = sim.actions.waitFor(
+      2, [](const auto&) { return true; }, 3.0);
   ASSERT_TRUE(resent);
   EXPECT_EQ(resent->observation_seq, 1u);
   EXPECT_FALSE(policy.setDemo(fixture->bag("pointmass", 6)).success);
@@ -542,9 +543,7 @@ TEST_F(PolicyNodeTest, AnswersEachObservationAndHandlesAStuckSim) {
   const std::size_t n_actions = sim.actions.size();
   ssosil_msgs::EpisodeStatus st;
   sim.observe(2, 0);
-  ASSERT_TRUE(sim.actions.waitFor(n_actions, [](const auto& a) {
-    return a.observation_seq == 0;
-  }));
+  ASSERT_TRUE(sim.actions.waitFor(n_actions, [](const auto& a) { return a.observation_seq == 0; }));
 }
 
 TEST_F(PolicyNodeTest, BadCheckpointAtStartupExitsWithAClearMessage) {

@@ -25,8 +25,8 @@ LabelSet exampleLabels() {
   l.held_out_tasks = {9};
   for (int t = 0; t < 9; ++t) {
     for (int d = 0; d < 4; ++d)
-      l.labelled.push_back({"pointmass_task0" + std::to_string(t) + "_seed00" +
-                                std::to_string(t) + std::to_string(d) + "0.bag",
+      l.labelled.push_back({"pointmass_task0" + std::to_string(t) + "_seed00" + std::to_string(t) +
+                                std::to_string(d) + "0.bag",
                             t});
     for (int d = 0; d < 2; ++d)
       l.validation.push_back({"pointmass_task0" + std::to_string(t) + "_seed00" +

@@ -77,7 +77,8 @@ TEST(Pipeline, StudentTrainsOnPseudoPairsAndImprovesOnItsStart) {
   opts.teacher_steps = 150;
   opts.student_steps = 150;
   Pipeline pipeline(cfg, opts, data.dataset, data.labels, syntheticHooks(data));
-  EXPECT_EQ(pipeline.phaseNames(), (std::vector<std::string>{"teacher", "relabel_round_1", "student_1"}));
+  EXPECT_EQ(pipeline.phaseNames(),
+            (std::vector<std::string>{"teacher", "relabel_round_1", "student_1"}));
   EXPECT_EQ(pipeline.trainerConfig("student_1").phase, "student_1");
   EXPECT_EQ(pipeline.trainerConfig("student_1").seed, cfg.seed + 1);
 
@@ -119,10 +120,10 @@ TEST(Pipeline, StudentTrainsOnPseudoPairsAndImprovesOnItsStart) {
   ASSERT_EQ(t.size(), 150u);
   EXPECT_GT(imitation[0], 2.0 * t.back().loss("imitation"));
 
-  for (const char* f : {"pipeline.yaml", "teacher/phase.yaml", "teacher/embeddings.csv",
-                        "teacher/latest", "relabel_round_1/relabel.yaml",
-                        "relabel_round_1/pseudo_pairs.csv", "student_1/phase.yaml",
-                        "student_1/embeddings.csv", "student_1/metrics.csv"})
+  for (const char* f :
+       {"pipeline.yaml", "teacher/phase.yaml", "teacher/embeddings.csv", "teacher/latest",
+        "relabel_round_1/relabel.yaml", "relabel_round_1/pseudo_pairs.csv", "student_1/phase.yaml",
+        "student_1/embeddings.csv", "student_1/metrics.csv"})
     EXPECT_TRUE(fs::exists(dir.file(f))) << f;
   ASSERT_EQ(result.phases.size(), 3u);
   EXPECT_EQ(result.phases[2].step, 150);
@@ -186,11 +187,10 @@ TEST(Pipeline, ResumesAnInterruptedStudentThenRunsMoreRounds) {
     Recorder rec;
     const auto result = pipeline.run(rec.callback());
     EXPECT_TRUE(result.complete);
-    EXPECT_EQ(rec.events,
-              (std::vector<std::string>{"teacher:skipped", "relabel_round_1:skipped",
-                                        "student_1:skipped", "relabel_round_2:start",
-                                        "relabel_round_2:done", "student_2:start",
-                                        "student_2:done"}));
+    EXPECT_EQ(rec.events, (std::vector<std::string>{"teacher:skipped", "relabel_round_1:skipped",
+                                                    "student_1:skipped", "relabel_round_2:start",
+                                                    "relabel_round_2:done", "student_2:start",
+                                                    "student_2:done"}));
     ASSERT_EQ(result.relabels.size(), 2u);
     EXPECT_EQ(result.relabels[1].teacher_checkpoint,
               fs::path(dir.file("student_1/ckpt_000060")).lexically_normal().string());

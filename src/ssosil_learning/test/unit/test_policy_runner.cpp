@@ -369,7 +369,8 @@ TEST_F(PolicyRunnerTest, RefusesBadCheckpoints) {
   expectRefused(config((run2 / "ckpt_000015").string()), "no model.pt");
 
   // model.pt of another architecture (the pinpad model's weights).
-  fs::copy_file(fs::path(resolveCheckpoint(pp_run_)) / "model.pt", run2 / "ckpt_000015" / "model.pt");
+  fs::copy_file(fs::path(resolveCheckpoint(pp_run_)) / "model.pt",
+                run2 / "ckpt_000015" / "model.pt");
   expectRefused(config((run2 / "ckpt_000015").string()), "model.pt");
 
   // A run config.yaml whose architecture differs from the checkpoint's.

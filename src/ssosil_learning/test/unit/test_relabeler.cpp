@@ -4,19 +4,20 @@
 #include <fstream>
 #include <iterator>
 #include <map>
-#include <set>
 #include <memory>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "bag_fixtures.h"
 #include "encoder_view.h"
-#include "ssosil_learning/embedder.h"
 #include "ssosil_learning/demo_dataset.h"
+#include "ssosil_learning/embedder.h"
 #include "ssosil_learning/errors.h"
 #include "ssosil_learning/labels.h"
 #include "ssosil_learning/relabeler.h"
+#include "ssosil_learning/retrieval_report.h"
 #include "ssosil_learning/trainer.h"
 #include "synthetic_data.h"
 
@@ -129,8 +130,9 @@ TEST(PseudoPairs, HandMadeEmbeddingGivesHandComputedPairsAndTr) {
   // k = 2: 11->{12, 15} 1/2; 12->{11, 15} 1/2; 14->{15, 12} 1/2; 15->{12, 11} 0.
   req.k = 2;
   pp = makePseudoPairs(z, 1, episodes, unlabelled, req);
-  EXPECT_EQ(pp.pairs,
-            (Pairs{{11, 12}, {11, 15}, {12, 11}, {12, 15}, {14, 15}, {14, 12}, {15, 12}, {15, 11}}));
+  EXPECT_EQ(
+      pp.pairs,
+      (Pairs{{11, 12}, {11, 15}, {12, 11}, {12, 15}, {14, 15}, {14, 12}, {15, 12}, {15, 11}}));
   EXPECT_DOUBLE_EQ(pseudoPairPrecision(pp.pairs, tasks), 3.0 / 8.0);
   // TR@k of the queries: k=1 3/4; k=2 3/8; k=3 (capped from 50): every query 1/3.
   const auto tr = queryRetrievalScores(pp, tasks, req.report_ks);
@@ -180,7 +182,8 @@ TEST_F(RelabelerTest, WritesInspectableFilesAndScores) {
   ASSERT_FALSE(r.tr_scores.empty());
   EXPECT_EQ(r.tr_scores.back().first, 11);  // 200 capped at 12 unlabelled - 1
   // Queries are unlabelled demos; neighbours too (the default pool).
-  std::set<std::string> unlabelled(data_->labels.unlabelled.begin(), data_->labels.unlabelled.end());
+  std::set<std::string> unlabelled(data_->labels.unlabelled.begin(),
+                                   data_->labels.unlabelled.end());
   for (const auto& [a, b] : r.pairs) {
     EXPECT_NE(a, b);
     EXPECT_TRUE(unlabelled.count(data_->dataset->episode(a).file));
@@ -192,14 +195,15 @@ TEST_F(RelabelerTest, WritesInspectableFilesAndScores) {
   for (const char* f : {"embeddings.csv", "pseudo_pairs.csv", "relabel.yaml"})
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   const std::string yaml = readFile(dir / "relabel.yaml");
-  for (const char* key : {"k: 2", "round: 1", "num_pairs: 24", "git_commit: feedbeef",
-                          "dataset_fingerprint: ", "teacher_checkpoint: ", "tr_score: ",
-                          "seconds: ", "seed: "})
+  for (const char* key :
+       {"k: 2", "round: 1", "num_pairs: 24", "git_commit: feedbeef",
+        "dataset_fingerprint: ", "teacher_checkpoint: ", "tr_score: ", "seconds: ", "seed: "})
     EXPECT_NE(yaml.find(key), std::string::npos) << key << " in\n" << yaml;
   std::ifstream pairs_csv(dir / "pseudo_pairs.csv");
   std::string line;
   std::getline(pairs_csv, line);
-  EXPECT_EQ(line, "query_file,neighbour_file,query_episode,neighbour_episode,rank,distance,same_task");
+  EXPECT_EQ(line,
+            "query_file,neighbour_file,query_episode,neighbour_episode,rank,distance,same_task");
   std::size_t same = 0, n = 0;
   while (std::getline(pairs_csv, line)) {
     if (n == 0) {
@@ -259,13 +263,13 @@ TEST_F(RelabelerTest, BadRequestsGiveClearErrorsAndTouchNothing) {
     EXPECT_TRUE(entriesWith(dir_.path(), ".tmp.").empty());
   };
 
-  expectError([&] { relabel(request(0), *data_->dataset, data_->labels, hooks()); },
-              "ConfigError", "k must be > 0");
-  expectError([&] { relabel(request(-3), *data_->dataset, data_->labels, hooks()); },
-              "ConfigError", "k must be > 0");
+  expectError([&] { relabel(request(0), *data_->dataset, data_->labels, hooks()); }, "ConfigError",
+              "k must be > 0");
+  expectError([&] { relabel(request(-3), *data_->dataset, data_->labels, hooks()); }, "ConfigError",
+              "k must be > 0");
   // 12 unlabelled demos: k = 12 leaves no neighbour for the last.
-  expectError([&] { relabel(request(12), *data_->dataset, data_->labels, hooks()); },
-              "ConfigError", "must be below the 12 demos");
+  expectError([&] { relabel(request(12), *data_->dataset, data_->labels, hooks()); }, "ConfigError",
+              "must be below the 12 demos");
   RelabelRequest training_pool = request(24);
   training_pool.neighbours = "training";
   expectError([&] { relabel(training_pool, *data_->dataset, data_->labels, hooks()); },
@@ -304,12 +308,12 @@ TEST_F(RelabelerTest, BadRequestsGiveClearErrorsAndTouchNothing) {
   // Unknown kNN index and pool.
   RelabelRequest bad_index = request(2);
   bad_index.index = "hnsw";
-  expectError([&] { relabel(bad_index, *data_->dataset, data_->labels, hooks()); },
-              "ConfigError", "index must be");
+  expectError([&] { relabel(bad_index, *data_->dataset, data_->labels, hooks()); }, "ConfigError",
+              "index must be");
   RelabelRequest bad_pool = request(2);
   bad_pool.neighbours = "everything";
-  expectError([&] { relabel(bad_pool, *data_->dataset, data_->labels, hooks()); },
-              "ConfigError", "neighbours must be");
+  expectError([&] { relabel(bad_pool, *data_->dataset, data_->labels, hooks()); }, "ConfigError",
+              "neighbours must be");
 }
 
 TEST_F(RelabelerTest, KilledRelabelLeavesPreviousPairsIntact) {
@@ -353,4 +357,50 @@ TEST_F(RelabelerTest, TrimmedEmbeddingEqualsFullEmbedding) {
             embedder.embed(*data_->dataset, some));
   EXPECT_EQ(detail::embedEpisodesOf(embedder, *data_->dataset, {}),
             embedder.embed(*data_->dataset));
+}
+
+TEST_F(RelabelerTest, RetrievalReportTablesEveryEncoder) {
+  std::vector<int> tasks = data_->tasks;
+  RetrievalReportOptions options;
+  options.out_dir = dir_.file("report");
+  options.ks = {1, 10, 50};
+  options.tsne_script = "none";  // the picture is scripts/plot_tsne.py's business
+  options.git_commit = "feedbeef";
+  const std::string teacher = dir_.file("teacher");
+  // Two "seeds" of one method give mean ± std; a third row with its own name.
+  const RetrievalReport report = writeRetrievalReport(
+      {{teacher, "+Contrastive", "50%"}, {teacher, "+Contrastive", "50%"}, {teacher, "", ""}},
+      *data_->dataset, tasks, options);
+  ASSERT_EQ(report.rows.size(), 3u);
+  EXPECT_EQ(report.rows[2].entry.method, "+Contrastive");  // from its config
+  const auto& scores = report.rows[0].scores.tr_scores;
+  ASSERT_EQ(scores.size(), 3u);
+  EXPECT_EQ(scores[2].first, 23);  // 50 capped at 24 demos - 1
+  // The same encoder scored by the brute-force reference gives the same TR.
+  const Embedder embedder(teacher, 2);
+  const auto z = embedder.embed(*data_->dataset);
+  EXPECT_NEAR(scores[0].second, retrievalScore(z, embedder.dim(), tasks, 1), 1e-12);
+  EXPECT_NEAR(scores[1].second, retrievalScore(z, embedder.dim(), tasks, 10), 1e-12);
+
+  const std::string md = readFile(report.markdown_file);
+  EXPECT_NE(md.find("| Labelled | Method | n | TR@1 | TR@10 | TR@23 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 50% | +Contrastive | 2 |"), std::string::npos) << md;
+  EXPECT_NE(md.find(" ± 0.000"), std::string::npos) << md;
+  EXPECT_NE(md.find("feedbeef"), std::string::npos);
+  EXPECT_NE(md.find(data_->dataset->fingerprint()), std::string::npos);
+  const std::string csv = readFile(report.csv_file);
+  EXPECT_EQ(csv.rfind("labelled,method,seed,step,checkpoint,subset,num_demos,tr_at_1,tr_at_10,"
+                      "tr_at_23,dataset_fingerprint",
+                      0),
+            0u)
+      << csv;
+  EXPECT_TRUE(fs::exists(report.rows[0].embeddings_file));
+
+  TrainerConfig c;
+  c.loss.contrastive_weight = 0;
+  EXPECT_EQ(describeMethod(c), "Imitation");
+  c.loss.contrastive_weight = 1;
+  c.loss.self_supervised_weight = 0.05;
+  c.phase = "student_2";
+  EXPECT_EQ(describeMethod(c), "+Contrastive+Aug+Relabel x2");
 }

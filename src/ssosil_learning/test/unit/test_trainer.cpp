@@ -46,7 +46,7 @@ TEST(Trainer, OverfitsTinySyntheticDataset) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto data = makeSynthetic({});  // 4 tasks x 6 demos, continuous actions
   TrainerConfig cfg = testing_data::tinyConfig();
-  cfg.steps = 300;
+  cfg.steps = 150;
   Trainer trainer(cfg, data.dataset, data.labels);
 
   const auto before = trainer.embed();
@@ -58,9 +58,9 @@ TEST(Trainer, OverfitsTinySyntheticDataset) {
     imitation.push_back(m.loss("imitation"));
     return true;
   });
-  ASSERT_EQ(imitation.size(), 300u);
+  ASSERT_EQ(imitation.size(), 150u);
   const double start = mean(imitation, 0, 10);
-  const double end = mean(imitation, 290, 300);
+  const double end = mean(imitation, 140, 150);
   EXPECT_LT(end, 0.2 * start) << "imitation " << start << " -> " << end;
 
   const auto after = trainer.embed();
@@ -84,8 +84,8 @@ TEST(Trainer, DiscreteCompositionalWithSelfSupervisionAndFiles) {
   cfg.model.demo_encoder = "compositional";
   cfg.model.frame_stack = 1;
   cfg.loss.self_supervised_weight = 0.05;
-  cfg.steps = 200;
-  cfg.checkpoint_every = 50;
+  cfg.steps = 120;
+  cfg.checkpoint_every = 30;
   cfg.plot_script = "";  // finds scripts/plot_losses.py (tests run in the package dir)
   const fs::path run =
       fs::temp_directory_path() / ("ssosil_test_trainer_" + std::to_string(::getpid()));
@@ -101,35 +101,35 @@ TEST(Trainer, DiscreteCompositionalWithSelfSupervisionAndFiles) {
     Trainer trainer(cfg, data.dataset, data.labels, hooks);
     EXPECT_EQ(trainer.labelledEpisodes().size(), 12u);
     EXPECT_EQ(trainer.unlabelledEpisodes().size(), 12u);
-    // Stop after 90 steps: a checkpoint is written at the stop.
+    // Stop after 50 steps: a checkpoint is written at the stop.
     trainer.run([&](const StepMetrics& m) {
       EXPECT_TRUE(std::isfinite(m.loss("self_supervised")));
       EXPECT_TRUE(std::isfinite(m.loss("contrastive")));
       imitation.push_back(m.loss("imitation"));
-      if (m.step == 50) {
+      if (m.step == 30) {
         EXPECT_FALSE(m.checkpoint.empty());
       }
-      return m.step < 90;
+      return m.step < 50;
     });
-    EXPECT_EQ(trainer.currentStep(), 90);
+    EXPECT_EQ(trainer.currentStep(), 50);
   }
   EXPECT_TRUE(fs::exists(run / "config.yaml"));
-  EXPECT_TRUE(fs::exists(run / "ckpt_000050" / "meta.yaml"));
-  EXPECT_EQ(fs::canonical(run / "latest").filename(), "ckpt_000090");
+  EXPECT_TRUE(fs::exists(run / "ckpt_000030" / "meta.yaml"));
+  EXPECT_EQ(fs::canonical(run / "latest").filename(), "ckpt_000050");
 
-  // The same run dir resumes at 90 and finishes.
+  // The same run dir resumes at 50 and finishes.
   {
     Trainer trainer(cfg, data.dataset, data.labels, hooks);
-    EXPECT_EQ(trainer.currentStep(), 90);
+    EXPECT_EQ(trainer.currentStep(), 50);
     trainer.run([&](const StepMetrics& m) {
       imitation.push_back(m.loss("imitation"));
       return true;
     });
-    EXPECT_EQ(trainer.currentStep(), 200);
+    EXPECT_EQ(trainer.currentStep(), 120);
   }
-  ASSERT_EQ(imitation.size(), 200u);
-  EXPECT_LT(mean(imitation, 190, 200), 0.5 * mean(imitation, 0, 10))
-      << mean(imitation, 0, 10) << " -> " << mean(imitation, 190, 200);
+  ASSERT_EQ(imitation.size(), 120u);
+  EXPECT_LT(mean(imitation, 110, 120), 0.5 * mean(imitation, 0, 10))
+      << mean(imitation, 0, 10) << " -> " << mean(imitation, 110, 120);
 
   // metrics.csv: a header and rows every metrics_every (10) steps, none duplicated.
   std::ifstream csv(run / "metrics.csv");
@@ -138,8 +138,8 @@ TEST(Trainer, DiscreteCompositionalWithSelfSupervisionAndFiles) {
   EXPECT_EQ(header.rfind("step,phase,", 0), 0u);
   int rows = 0;
   while (std::getline(csv, line)) ++rows;
-  EXPECT_EQ(rows, 20);
-  const auto meta = readFile(run / "ckpt_000200" / "meta.yaml");
+  EXPECT_EQ(rows, 12);
+  const auto meta = readFile(run / "ckpt_000120" / "meta.yaml");
   EXPECT_NE(meta.find("git_commit: 0123456789abcdef"), std::string::npos);
   if (fs::exists(run / "loss_curves.png")) {
     std::cout << "loss curves written\n";

@@ -1,0 +1,582 @@
+#!/usr/bin/python3
+"""Training throughput of the one-shot model in PyTorch (Debian's python3-torch), for
+comparison with the C++ trainer (bench_train, same config, same synthetic batch shapes).
+
+The model mirrors src/ssosil_learning/src/nn/*.cpp layer by layer, with the same parameter
+names, so the parameter list of the C++ model (bench_train --dump-params) can be compared
+name by name (--cxx-params):
+  FrameEncoder  5 3x3 convs (padding 1, the config's strides), x - 0.5 input centring,
+                channels-last, optional GroupNorm / CoordConv, FiLM h*(1+g)+b on the last 3
+                convs in the policy pass only (conv_film), flatten, linear, ReLU
+  DemoEncoder   final_frame: linear of the last token's feature; transformer /
+                compositional: in_proj, sinusoidal positions, class token per segment,
+                post-norm TransformerEncoder (ReLU FFN 2*d_model, dropout 0), padding mask,
+                LayerNorm, one head per segment; unit z, [z1, z2] / sqrt(2)
+  FilmPolicy    input + GELU, residual FiLM blocks h += GELU(W h * (1 + g) + b), head (tanh
+                for continuous actions); z rescaled by sqrt(E) for the policy pass
+  projection    linear E -> E (the self-supervised head)
+One training step, as Trainer::doStep: one embedding pass over every demo of the step (the
+conditioning demos a, then the self-supervised views when that loss is on), the policy pass
+on demo b's states conditioned on z(a), imitation loss (MSE on clipped actions / cross-
+entropy) + weight * supervised InfoNCE over the batch's z(a) (+ NT-Xent on the projected
+views), zero_grad, backward, clip_grad_norm_, Adam with the config's lr schedule. Batches are
+gathered each step from a uint8 frame buffer (stacked frames, HWC -> CHW, / 255) like
+TensorBuilder does.
+
+Prints key=value lines: params, flops_step (forward MACs of every Conv2d/Linear call counted
+with forward hooks from the actual tensors, plus the attention matmuls, x2 for FLOPs, x3 for
+forward + backward), it_per_s, samples_per_s, gflops.
+"""
+
+import argparse
+import math
+import os
+import random
+import sys
+import time
+
+import torch
+import torch.nn as nn
+import torch.nn.functional as F
+import yaml
+
+MODEL_DEFAULTS = dict(frame_stack=2, image_size=0, conv_channels=[32, 64, 64, 128, 128],
+                      conv_strides=[2, 2, 2, 1, 1], feature_dim=128, embedding_dim=64,
+                      hidden=128, film_blocks=3, conv_film=False, group_norm=False,
+                      coord_conv=False, demo_encoder="final_frame", transformer_layers=2,
+                      transformer_heads=2, d_model=64, max_demo_frames=0, status_rows=2)
+LOSS_DEFAULTS = dict(imitation=True, contrastive_weight=10.0, temperature=0.1,
+                     self_supervised_weight=0.0, pseudo_pair_weight=0.5)
+OPTIM_DEFAULTS = dict(batch_size=64, pairs_per_task=2, samples_per_pair=1, ssl_batch_size=32,
+                      pseudo_batch_size=32, lr=1e-3, warmup_steps=4000, cosine_decay=False,
+                      min_lr_ratio=0.0, grad_clip_norm=0.0, weight_decay=0.0)
+# tasks, default image side, action dim, discrete, default frames per demo (as bench_train)
+ENVS = {"pointmass": (10, 64, 2, False, 51), "pinpad": (30, 16, 1, True, 19)}
+NUM_CLASSES = 5
+
+
+def load_config(path, overrides):
+    with open(path) as f:
+        raw = yaml.safe_load(f)
+    cfg = {"env": raw.get("env", "pointmass"), "seed": raw.get("seed", 0),
+           "steps": raw.get("steps", 200000)}
+    for section, defaults in (("model", MODEL_DEFAULTS), ("loss", LOSS_DEFAULTS),
+                              ("optim", OPTIM_DEFAULTS)):
+        merged = dict(defaults)
+        for k, v in (raw.get(section) or {}).items():
+            if k == "augment":
+                continue
+            if k not in defaults:
+                sys.exit(f"train_bench.py: unknown key {section}.{k}")
+            merged[k] = v
+        cfg[section] = merged
+    for o in overrides:
+        key, _, value = o.partition("=")
+        section, _, name = key.partition(".")
+        if section not in ("model", "loss", "optim") or name not in cfg[section]:
+            sys.exit(f"train_bench.py: cannot override '{key}'")
+        cfg[section][name] = yaml.safe_load(value)
+    return cfg
+
+
+# ---------------------------------------------------------------- model (mirrors src/nn)
+
+def he_init(module):
+    nn.init.kaiming_normal_(module.weight, a=0.0, mode="fan_in", nonlinearity="relu")
+    nn.init.zeros_(module.bias)
+
+
+class FrameEncoder(nn.Module):
+    NUM_FILM_LAYERS = 3
+
+    def __init__(self, in_channels, image_size, channels, strides, feature_dim, film_dim,
+                 group_norm, coord_channels):
+        super().__init__()
+        self.coord = coord_channels
+        self.group_norm = group_norm
+        self.first_film = len(channels) - self.NUM_FILM_LAYERS
+        self.has_film = film_dim > 0
+        cin = in_channels + (2 if coord_channels else 0)
+        side = image_size
+        # Registered in the C++ order: conv_i, norm_i, film_i per layer, then fc.
+        for i, (cout, stride) in enumerate(zip(channels, strides)):
+            self.add_module(f"conv{i}", nn.Conv2d(cin, cout, 3, stride=stride, padding=1))
+            if group_norm:
+                groups = 8
+                while cout % groups:
+                    groups //= 2
+                self.add_module(f"norm{i}", nn.GroupNorm(groups, cout))
+            if film_dim > 0 and i >= self.first_film:
+                self.add_module(f"film{i}", nn.Linear(film_dim, 2 * cout))
+            side = (side + 2 - 3) // stride + 1
+            cin = cout
+        self.num_layers = len(channels)
+        self.fc = nn.Linear(cin * side * side, feature_dim)
+        with torch.no_grad():
+            for i in range(self.num_layers):
+                he_init(getattr(self, f"conv{i}"))
+            he_init(self.fc)
+            for i in range(self.num_layers):  # channels-last weights, as the C++ encoder
+                conv = getattr(self, f"conv{i}")
+                conv.weight.data = conv.weight.data.contiguous(memory_format=torch.channels_last)
+
+    def forward(self, x, z=None):
+        modulate = z is not None and self.has_film
+        h = x - 0.5
+        if self.coord:
+            n, _, hh, ww = h.shape
+            ys = torch.linspace(-1.0, 1.0, hh, dtype=h.dtype).view(1, 1, -1, 1).expand(n, 1, hh, ww)
+            xs = torch.linspace(-1.0, 1.0, ww, dtype=h.dtype).view(1, 1, 1, -1).expand(n, 1, hh, ww)
+            h = torch.cat([h, xs, ys], 1)
+        h = h.contiguous(memory_format=torch.channels_last)
+        for i in range(self.num_layers):
+            h = getattr(self, f"conv{i}")(h)
+            if self.group_norm:
+                h = getattr(self, f"norm{i}")(h)
+            if modulate and i >= self.first_film:
+                g, b = getattr(self, f"film{i}")(z).chunk(2, 1)
+                h = h * (1 + g.unsqueeze(-1).unsqueeze(-1)) + b.unsqueeze(-1).unsqueeze(-1)
+            h = torch.relu(h)
+        return torch.relu(self.fc(h.flatten(1)))
+
+
+class EncoderLayer(nn.TransformerEncoderLayer):
+    """libtorch 1.13's TransformerEncoderLayer calls its attention with need_weights=true
+    (head-averaged weights computed and dropped); Python's layer passes False. Same here."""
+
+    def _sa_block(self, x, attn_mask, key_padding_mask):
+        x = self.self_attn(x, x, x, attn_mask=attn_mask, key_padding_mask=key_padding_mask,
+                           need_weights=True)[0]
+        return self.dropout1(x)
+
+
+def sinusoidal_positions(length, d):
+    pos = torch.arange(length, dtype=torch.float).unsqueeze(1)
+    i = torch.arange(d, dtype=torch.float).unsqueeze(0)
+    angle = pos * torch.exp(-math.log(10000.0) * (2 * torch.floor(i / 2)) / d)
+    even = (torch.arange(d) % 2 == 0).unsqueeze(0)
+    return torch.where(even, torch.sin(angle), torch.cos(angle))
+
+
+class DemoEncoder(nn.Module):
+    def __init__(self, m, feature_dim):
+        super().__init__()
+        self.kind = m["demo_encoder"]
+        self.embedding_dim = m["embedding_dim"]
+        self.d_model = m["d_model"]
+        if self.kind == "final_frame":
+            self.final_head = nn.Linear(feature_dim, self.embedding_dim)
+            self.num_segments = 1
+            return
+        self.num_segments = 2 if self.kind == "compositional" else 1
+        d = self.d_model
+        self.in_proj = nn.Linear(feature_dim, d)
+        self.cls = nn.Parameter(torch.randn(self.num_segments, d) * 0.02)
+        layer = EncoderLayer(d, m["transformer_heads"], dim_feedforward=2 * d, dropout=0.0)
+        self.transformer = nn.TransformerEncoder(layer, m["transformer_layers"],
+                                                 enable_nested_tensor=False)
+        self.norm = nn.LayerNorm(d)
+        for s in range(self.num_segments):
+            self.add_module(f"head{s}", nn.Linear(d, self.embedding_dim // self.num_segments))
+
+    def encode_sequence(self, features, lengths, segment):
+        batch = len(lengths)
+        x = self.in_proj(features)
+        pieces = torch.split(x, lengths, 0)
+        padded = nn.utils.rnn.pad_sequence(pieces, batch_first=False)  # [T, B, d]
+        t_max = padded.size(0)
+        padded = padded + sinusoidal_positions(t_max, self.d_model).unsqueeze(1)
+        cls = self.cls[segment].view(1, 1, self.d_model).expand(1, batch, self.d_model)
+        seq = torch.cat([cls, padded], 0)
+        lens = torch.tensor(lengths, dtype=torch.long)
+        pad_mask = torch.arange(t_max + 1).unsqueeze(0) > lens.unsqueeze(1)
+        out = self.transformer(seq, src_key_padding_mask=pad_mask)
+        return getattr(self, f"head{segment}")(self.norm(out[0]))
+
+    def forward(self, segments):  # [(features, lengths)] per segment
+        if self.kind == "final_frame":
+            features, lengths = segments[0]
+            last, offset = [], 0
+            for n in lengths:
+                offset += n
+                last.append(offset - 1)
+            idx = torch.tensor(last, dtype=torch.long)
+            return F.normalize(self.final_head(features.index_select(0, idx)), dim=1)
+        if self.num_segments == 1:
+            return F.normalize(self.encode_sequence(*segments[0], 0), dim=1)
+        parts = [F.normalize(self.encode_sequence(f, l, s), dim=1)
+                 for s, (f, l) in enumerate(segments)]
+        return torch.cat(parts, 1) / math.sqrt(self.num_segments)
+
+
+class FilmPolicy(nn.Module):
+    def __init__(self, feature_dim, z_dim, hidden, blocks, out_dim, discrete):
+        super().__init__()
+        self.discrete = discrete
+        self.blocks = blocks
+        self.input = nn.Linear(feature_dim, hidden)
+        for b in range(blocks):
+            self.add_module(f"block{b}", nn.Linear(hidden, hidden))
+            self.add_module(f"film{b}", nn.Linear(z_dim, 2 * hidden))
+        self.head = nn.Linear(hidden, out_dim)
+
+    def forward(self, features, z):
+        h = F.gelu(self.input(features))
+        for b in range(self.blocks):
+            g, beta = getattr(self, f"film{b}")(z).chunk(2, 1)
+            h = h + F.gelu(getattr(self, f"block{b}")(h) * (1 + g) + beta)
+        out = self.head(h)
+        return out if self.discrete else torch.tanh(out)
+
+
+class OneShotModel(nn.Module):
+    def __init__(self, m, image_size, out_dim, discrete):
+        super().__init__()
+        self.m = m
+        self.frame_encoder = FrameEncoder(
+            3 * m["frame_stack"], image_size, m["conv_channels"], m["conv_strides"],
+            m["feature_dim"], m["embedding_dim"] if m["conv_film"] else 0, m["group_norm"],
+            m["coord_conv"])
+        self.demo_encoder = DemoEncoder(m, m["feature_dim"])
+        self.policy = FilmPolicy(m["feature_dim"], m["embedding_dim"], m["hidden"],
+                                 m["film_blocks"], out_dim, discrete)
+        self.projection = nn.Linear(m["embedding_dim"], m["embedding_dim"])
+
+    def embed(self, segments):  # [(frames, lengths)]; one CNN call for all segments
+        sizes = [f.size(0) for f, _ in segments]
+        feats = torch.split(self.frame_encoder(torch.cat([f for f, _ in segments], 0)), sizes, 0)
+        return self.demo_encoder([(feats[i], segments[i][1]) for i in range(len(segments))])
+
+    def act(self, states, z):
+        zc = z * math.sqrt(self.m["embedding_dim"])
+        features = self.frame_encoder(states, zc if self.m["conv_film"] else None)
+        return self.policy(features, zc)
+
+
+# ---------------------------------------------------------------- losses (mirrors src/losses)
+
+def imitation_loss(output, target, discrete):
+    if discrete:
+        return F.cross_entropy(output, target.view(-1))
+    return F.mse_loss(output, target.clamp(-1.0, 1.0))
+
+
+def info_nce(embeddings, labels, temperature):
+    n = embeddings.size(0)
+    z = F.normalize(embeddings, dim=1)
+    s = torch.matmul(z, z.t()) / temperature
+    l = labels.view(-1)
+    same = l.unsqueeze(0) == l.unsqueeze(1)
+    eye = torch.eye(n, dtype=torch.bool)
+    positive = same & ~eye
+    negative = ~same
+    neg_lse = torch.logsumexp(s.masked_fill(~negative, -1e9), 1, keepdim=True)
+    terms = F.softplus(neg_lse - s) * positive
+    num_pos = positive.sum(1)
+    has_pos = num_pos > 0
+    if not has_pos.any().item():
+        return (s * 0).sum()
+    per_anchor = terms.sum(1) / num_pos.clamp_min(1)
+    return per_anchor.masked_select(has_pos).mean()
+
+
+def self_supervised_info_nce(v1, v2, temperature):
+    ids = torch.arange(v1.size(0), dtype=torch.long)
+    return info_nce(torch.cat([v1, v2], 0), torch.cat([ids, ids], 0), temperature)
+
+
+# ---------------------------------------------------------------- synthetic data + batches
+
+def evenly_spaced(count, mx):
+    if mx <= 0 or count <= mx:
+        return list(range(count))
+    return [int(round(i * (count - 1) / (mx - 1))) for i in range(mx)]
+
+
+class Batches:
+    """Synthetic demos shaped like bench_train's (random frames; pinpad status bar changes
+    at `press`), and per-step batch building like BatchSampler + TensorBuilder."""
+
+    def __init__(self, cfg, size, frames, press, demos_per_task, seed):
+        tasks, _, action_dim, discrete, _ = ENVS[cfg["env"]]
+        m = cfg["model"]
+        g = torch.Generator().manual_seed(seed)
+        self.num_tasks, self.discrete, self.k = tasks, discrete, m["frame_stack"]
+        n_eps = tasks * demos_per_task
+        self.pixels = torch.randint(0, 256, (n_eps, frames, size, size, 3), dtype=torch.uint8,
+                                    generator=g)
+        if discrete and m["status_rows"] > 0:
+            self.pixels[:, :press, size - m["status_rows"]:] = 0
+            self.pixels[:, press:, size - m["status_rows"]:] = 255
+        if discrete:
+            self.actions = torch.randint(0, NUM_CLASSES, (n_eps, frames - 1), generator=g)
+        else:
+            self.actions = torch.rand((n_eps, frames - 1, action_dim), generator=g) * 2 - 1
+        self.frames, self.demos_per_task = frames, demos_per_task
+        kind = m["demo_encoder"]
+        if kind == "final_frame":
+            self.token_frames = [[frames - 1]]
+        elif kind == "transformer":
+            self.token_frames = [evenly_spaced(frames, m["max_demo_frames"])]
+        else:  # first status change = press (status rows differ from frame 0's from there)
+            first = press if m["status_rows"] > 0 else frames - 1
+            self.token_frames = [evenly_spaced(first + 1, m["max_demo_frames"]), [frames - 1]]
+        self.rng = random.Random(seed)
+
+    def gather(self, eps, ts):
+        """[N, 3k, S, S] float in [0, 1]: the frame stacks ending at (eps[i], ts[i])."""
+        e = torch.tensor(eps, dtype=torch.long)
+        t = torch.tensor(ts, dtype=torch.long)
+        idx = (t.unsqueeze(1) - (self.k - 1) + torch.arange(self.k).unsqueeze(0)).clamp_min(0)
+        raw = self.pixels[e.unsqueeze(1), idx]  # [N, k, S, S, 3]
+        n, k, s = raw.size(0), raw.size(1), raw.size(2)
+        return raw.permute(0, 1, 4, 2, 3).reshape(n, 3 * k, s, s).to(torch.float).div_(255.0)
+
+    def demos(self, eps):
+        segments = []
+        for tf in self.token_frames:
+            all_e = [e for e in eps for _ in tf]
+            all_t = [t for _ in eps for t in tf]
+            segments.append((self.gather(all_e, all_t), [len(tf)] * len(eps)))
+        return segments
+
+    def pairs(self, num_pairs, group_size):
+        """Same-task groups with distinct a's; b another demo of the task; a timestep of b."""
+        a, b, task, t = [], [], [], []
+        while len(a) < num_pairs:
+            n = min(max(group_size, 1), num_pairs - len(a))
+            k = self.rng.randrange(self.num_tasks)
+            demos = [k * self.demos_per_task + d for d in range(self.demos_per_task)]
+            self.rng.shuffle(demos)
+            for i in range(n):
+                ai = demos[i % len(demos)]
+                bi = self.rng.choice([d for d in demos if d != ai])
+                a.append(ai)
+                b.append(bi)
+                task.append(k)
+                t.append(self.rng.randrange(self.frames - 1))
+        return a, b, task, t
+
+    def targets(self, eps, ts):
+        return self.actions[torch.tensor(eps), torch.tensor(ts)]
+
+
+def concat_segments(parts):
+    out = []
+    for s in range(len(parts[0])):
+        out.append((torch.cat([p[s][0] for p in parts], 0), sum((p[s][1] for p in parts), [])))
+    return out
+
+
+# ---------------------------------------------------------------- FLOP count (hooks)
+
+def count_forward_macs(model, run_forward):
+    """Forward MACs of one step: every Conv2d / Linear call from its actual tensors, and the
+    attention of every MultiheadAttention call (in/out projections and the two matmuls, which
+    do not go through Linear modules)."""
+    counts = {"conv": 0, "linear": 0, "attention": 0}
+
+    def conv_hook(mod, inp, out):
+        counts["conv"] += out.numel() * (mod.in_channels // mod.groups) * \
+            mod.kernel_size[0] * mod.kernel_size[1]
+
+    def linear_hook(mod, inp, out):
+        counts["linear"] += out.numel() * mod.in_features
+
+    def mha_hook(mod, inp, out):
+        length, batch, d = inp[0].shape
+        counts["linear"] += length * batch * (3 * d * d + d * d)
+        counts["attention"] += batch * 2 * length * length * d
+
+    handles = []
+    for mod in model.modules():
+        if isinstance(mod, nn.Conv2d):
+            handles.append(mod.register_forward_hook(conv_hook))
+        elif isinstance(mod, nn.MultiheadAttention):
+            handles.append(mod.register_forward_hook(mha_hook))
+        elif isinstance(mod, nn.Linear) and not isinstance(
+                mod, nn.modules.linear.NonDynamicallyQuantizableLinear):
+            handles.append(mod.register_forward_hook(linear_hook))
+    extra = run_forward()  # returns the MACs of the loss matmuls
+    for h in handles:
+        h.remove()
+    counts["attention"] += extra
+    return counts
+
+
+# ---------------------------------------------------------------- main
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--config", required=True)
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
+    ap.add_argument("--steps", type=int, default=100)
+    ap.add_argument("--warmup", type=int, default=10)
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--batch", type=int)
+    ap.add_argument("--demo-frames", type=int)
+    ap.add_argument("--press", type=int)
+    ap.add_argument("--demos-per-task", type=int, default=4)
+    ap.add_argument("--cxx-params", help="bench_train --dump-params output to compare against")
+    args = ap.parse_args()
+
+    cfg = load_config(args.config, args.set)
+    if cfg["env"] not in ENVS:
+        sys.exit(f"train_bench.py: env '{cfg['env']}' unknown (pointmass or pinpad)")
+    m, L, O = cfg["model"], cfg["loss"], cfg["optim"]
+    if args.batch:
+        O["batch_size"] = args.batch
+    tasks, default_image, action_dim, discrete, default_frames = ENVS[cfg["env"]]
+    size = m["image_size"] or default_image
+    frames = args.demo_frames or default_frames
+    press = args.press if args.press is not None else frames // 2
+    torch.set_num_threads(args.threads)
+    torch.manual_seed(cfg["seed"])
+    total_steps = args.warmup + args.steps
+
+    out_dim = NUM_CLASSES if discrete else action_dim
+    model = OneShotModel(m, size, out_dim, discrete)
+    params = list(model.parameters())
+    opt = torch.optim.Adam(params, lr=O["lr"], weight_decay=O["weight_decay"])
+    data = Batches(cfg, size, frames, press, args.demos_per_task, cfg["seed"] + 12345)
+    batch = O["batch_size"]
+    ssl_on = L["self_supervised_weight"] > 0
+    n_eps = tasks * args.demos_per_task
+    ssl_n = min(O["ssl_batch_size"], n_eps) if ssl_on else 0
+    contrastive = L["contrastive_weight"] > 0
+    max_norm = O["grad_clip_norm"] if O["grad_clip_norm"] > 0 else float("inf")
+
+    def lr_at(s):
+        if s < O["warmup_steps"]:
+            return O["lr"] * (s + 1) / O["warmup_steps"]
+        if not O["cosine_decay"]:
+            return O["lr"]
+        span = max(1, total_steps - O["warmup_steps"])
+        p = min(1.0, (s - O["warmup_steps"]) / span)
+        r = O["min_lr_ratio"]
+        return O["lr"] * (r + (1.0 - r) * 0.5 * (1.0 + math.cos(math.pi * p)))
+
+    def forward(step):
+        """Losses of one step; returns (total, loss matmul MACs)."""
+        a, b, task, t = data.pairs(batch, O["pairs_per_task"])
+        parts = [data.demos(a)]
+        if ssl_on:  # two views of ssl_n demos (no crop / flip augmentation here)
+            pool = list(range(n_eps))
+            data.rng.shuffle(pool)
+            parts += [data.demos(pool[:ssl_n]), data.demos(pool[:ssl_n])]
+        z = model.embed(concat_segments(parts))
+        total = torch.zeros(())
+        # one imitation timestep per pair (samples_per_pair copies)
+        spp = O["samples_per_pair"]
+        eps = [e for e in b for _ in range(spp)]
+        ts = [x for x in t for _ in range(spp)]
+        zi = torch.tensor([i for i in range(batch) for _ in range(spp)], dtype=torch.long)
+        states = data.gather(eps, ts)
+        target = data.targets(eps, ts)
+        out = model.act(states, z.index_select(0, zi))
+        l_im = imitation_loss(out, target, discrete)
+        total = total + l_im
+        l_im.item()
+        extra = 0
+        if contrastive:
+            l_c = info_nce(z[:batch], torch.tensor(task, dtype=torch.long), L["temperature"])
+            total = total + L["contrastive_weight"] * l_c
+            l_c.item()
+            extra += batch * batch * m["embedding_dim"]
+        if ssl_on:
+            p = model.projection(z[batch:batch + 2 * ssl_n])
+            l_s = self_supervised_info_nce(p[:ssl_n], p[ssl_n:], L["temperature"])
+            total = total + L["self_supervised_weight"] * l_s
+            l_s.item()
+            extra += 4 * ssl_n * ssl_n * m["embedding_dim"]
+        return total, extra
+
+    def train_step(step):
+        model.train()
+        for group in opt.param_groups:
+            group["lr"] = lr_at(step)
+        total, _ = forward(step)
+        opt.zero_grad()
+        total.backward()
+        gn = float(torch.nn.utils.clip_grad_norm_(params, max_norm))
+        loss = total.item()
+        if math.isfinite(loss) and math.isfinite(gn):
+            opt.step()
+        else:
+            opt.zero_grad()
+        return loss
+
+    with torch.no_grad():
+        macs = count_forward_macs(model, lambda: forward(0)[1])
+    flops_fwd = 2.0 * sum(macs.values())
+    flops_step = 3.0 * flops_fwd
+
+    num_params = sum(p.numel() for p in params)
+    per_module = {}
+    for name, p in model.named_parameters():
+        top = name.split(".")[0]
+        per_module[top] = per_module.get(top, 0) + p.numel()
+
+    match = ""
+    if args.cxx_params:
+        cxx = {}
+        with open(args.cxx_params) as f:
+            for line in f:
+                parts = line.split()
+                if parts:
+                    cxx[parts[0]] = [int(x) for x in parts[1:]]
+        py = {n: list(p.shape) for n, p in model.named_parameters()}
+        missing = sorted(set(cxx) - set(py))
+        extra = sorted(set(py) - set(cxx))
+        shape = sorted(n for n in set(cxx) & set(py) if cxx[n] != py[n])
+        ok = not (missing or extra or shape)
+        match = "1" if ok else "0"
+        for n in missing:
+            print(f"param mismatch: only in C++: {n} {cxx[n]}", file=sys.stderr)
+        for n in extra:
+            print(f"param mismatch: only in PyTorch: {n} {py[n]}", file=sys.stderr)
+        for n in shape:
+            print(f"param mismatch: {n} C++ {cxx[n]} PyTorch {py[n]}", file=sys.stderr)
+
+    step = 0
+    for _ in range(args.warmup):
+        train_step(step)
+        step += 1
+    times = []
+    last = 0.0
+    t0 = time.perf_counter()
+    for _ in range(args.steps):
+        s0 = time.perf_counter()
+        last = train_step(step)
+        times.append(time.perf_counter() - s0)
+        step += 1
+    seconds = time.perf_counter() - t0
+    it_per_s = args.steps / seconds
+    times.sort()
+
+    tokens = [len(tf) for tf in data.token_frames]
+    embed_images = sum((batch + 2 * ssl_n) * t for t in tokens)
+    kv = [("impl", "pytorch"), ("torch_version", torch.__version__), ("env", cfg["env"]),
+          ("config", args.config), ("torch_threads", torch.get_num_threads()),
+          ("batch", batch), ("image_size", size), ("frame_stack", m["frame_stack"]),
+          ("demo_encoder", m["demo_encoder"]), ("conv_film", int(bool(m["conv_film"]))),
+          ("demo_frames", frames), ("press", press), ("demos_per_task", args.demos_per_task),
+          ("demo_tokens", ",".join(map(str, tokens))), ("embed_images", embed_images),
+          ("policy_images", batch * O["samples_per_pair"]), ("ssl_demos", ssl_n),
+          ("params", num_params)]
+    kv += [(f"params_{k}", v) for k, v in sorted(per_module.items())]
+    if match:
+        kv.append(("params_match_cxx", match))
+    kv += [("macs_fwd_conv", macs["conv"]), ("macs_fwd_linear", macs["linear"]),
+           ("macs_fwd_attention", macs["attention"]), ("flops_fwd", flops_fwd),
+           ("flops_step", flops_step), ("warmup", args.warmup), ("steps", args.steps),
+           ("seconds", f"{seconds:.6g}"), ("median_step_ms", f"{1e3 * times[len(times) // 2]:.6g}"),
+           ("min_step_ms", f"{1e3 * times[0]:.6g}"),
+           ("it_per_s", f"{it_per_s:.6g}"), ("samples_per_s", f"{it_per_s * batch:.6g}"),
+           ("gflops", f"{flops_step * it_per_s / 1e9:.6g}"), ("last_loss", f"{last:.6g}")]
+    for k, v in kv:
+        print(f"{k}={v}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,148 @@
+// System test of eval.launch (eval.test): on a tiny one-task pinpad dataset collected by the
+// expert, a teacher trained here succeeds well above the random policy, both measured by
+// eval.launch in this test, and the result files carry their provenance.
+#include <sys/wait.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+
+namespace {
+
+int lineCount(const std::string& path) {
+  std::ifstream in(path);
+  int n = 0;
+  for (std::string line; std::getline(in, line);) ++n;
+  return n;
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// Runs a shell command, output to `log`; returns its exit status (-1 if it did not exit).
+int run(const std::string& command, const std::string& log) {
+  const std::string full = command + " >" + log + " 2>&1";
+  const int status = std::system(full.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string tail(const std::string& path, std::size_t chars = 3000) {
+  const std::string text = readFile(path);
+  return text.size() > chars ? text.substr(text.size() - chars) : text;
+}
+
+// The "mean" row of summary.csv as column -> value.
+std::map<std::string, std::string> meanRow(const std::string& path) {
+  std::ifstream in(path);
+  std::string header, line;
+  std::getline(in, header);
+  std::vector<std::string> names;
+  std::stringstream hs(header);
+  for (std::string f; std::getline(hs, f, ',');) names.push_back(f);
+  std::map<std::string, std::string> row;
+  while (std::getline(in, line)) {
+    if (line.rfind("mean,", 0) != 0) continue;
+    std::stringstream ls(line);
+    std::size_t i = 0;
+    for (std::string f; std::getline(ls, f, ',') && i < names.size(); ++i) row[names[i]] = f;
+  }
+  return row;
+}
+
+double successOf(const std::string& out_dir) {
+  const auto row = meanRow(out_dir + "/summary.csv");
+  const auto it = row.find("train_success");
+  return it == row.end() || it->second.empty() ? -1.0 : std::stod(it->second);
+}
+
+TEST(EvalLaunch, TrainedPolicySucceedsWellAboveRandom) {
+  ros::NodeHandle pnh("~");
+  std::string work, config;
+  int expected = 0, task = 0;
+  ASSERT_TRUE(pnh.getParam("work_dir", work));
+  ASSERT_TRUE(pnh.getParam("expected_bags", expected));
+  ASSERT_TRUE(pnh.getParam("task", task));
+  ASSERT_TRUE(pnh.getParam("config", config));
+  const std::string demos = work + "/demos";
+
+  // Collection runs on its own; wait (bounded) until the index lists every episode.
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(120.0);
+  while (ros::WallTime::now() < deadline && lineCount(demos + "/index.csv") < expected + 1)
+    ros::WallDuration(0.2).sleep();
+  ASSERT_EQ(lineCount(demos + "/index.csv"), expected + 1) << "collection did not finish";
+
+  // Every other task is held out (it has no demos); 10 % of task `task` is kept for
+  // conditioning (the labels' validation section).
+  std::string held_out;
+  for (int t = 0; t < 30; ++t)
+    if (t != task) held_out += (held_out.empty() ? "" : ",") + std::to_string(t);
+  const std::string labels = demos + "/labels.yaml";
+  ASSERT_EQ(run("rosrun ssosil_learning make_split --dataset " + demos +
+                    " --fraction 1 --validation 0.1 --held-out " + held_out + " --out " + labels,
+                work + "/split.log"),
+            0)
+      << tail(work + "/split.log");
+
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_EQ(run("rosrun ssosil_learning train --config " + config + " --dataset " + demos +
+                    " --labels " + labels + " --run-dir " + work + "/run",
+                work + "/train.log"),
+            0)
+      << tail(work + "/train.log");
+  const double train_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  // eval.launch with its own sim (namespace eval_sim, beside the collection's).
+  const std::string common = "roslaunch ssosil eval.launch env:=pinpad dataset:=" + demos +
+                             " trials:=30 seeds:=0,1 ns:=eval_sim episode_timeout:=20";
+  ASSERT_EQ(run(common + " checkpoint:=" + work + "/run out:=" + work + "/eval_policy",
+                work + "/eval_policy.log"),
+            0)
+      << tail(work + "/eval_policy.log");
+  ASSERT_EQ(
+      run(common + " policy:=random out:=" + work + "/eval_random", work + "/eval_random.log"), 0)
+      << tail(work + "/eval_random.log");
+
+  const double policy = successOf(work + "/eval_policy");
+  const double random = successOf(work + "/eval_random");
+  std::printf("trained %.1f s; success: policy %.2f, random %.2f (2 seeds x 30 trials)\n", train_s,
+              policy, random);
+  ASSERT_GE(policy, 0.0) << readFile(work + "/eval_policy/summary.csv");
+  ASSERT_GE(random, 0.0) << readFile(work + "/eval_random/summary.csv");
+  EXPECT_LE(random, 0.15) << "random actions should rarely press the two pads in order";
+  EXPECT_GE(policy, random + 0.3) << "the trained policy should be well above random";
+
+  // The result files record config, checkpoint, seeds, dataset fingerprint, commit, time.
+  const std::string json = readFile(work + "/eval_policy/results.json");
+  for (const char* key : {"\"config\"", "\"checkpoints\"", "\"seeds\": [0, 1]",
+                          "\"dataset_fingerprint\"", "\"git_commit\"", "\"compute_seconds\""})
+    EXPECT_NE(json.find(key), std::string::npos) << key;
+  const std::string md = readFile(work + "/eval_policy/results.md");
+  EXPECT_NE(md.find("| one-shot (checkpoint) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("/run"), std::string::npos);
+  EXPECT_EQ(lineCount(work + "/eval_policy/trials.csv"), 1 + 2 * 30);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_eval");
+  ros::NodeHandle nh;
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
+  const int rc = RUN_ALL_TESTS();
+  spinner.stop();
+  ros::shutdown();
+  return rc;
+}

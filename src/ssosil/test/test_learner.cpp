@@ -1,0 +1,163 @@
+// System test of train.launch and the learner's /relabel service (learner.test): the launch
+// runs teacher -> relabel -> student on a tiny pinpad dataset collected by the expert;
+// /relabel is refused while it trains and for bad requests (nothing written), and makes the
+// next round's pseudo-pairs once the pipeline is done.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <mutex>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+#include <ssosil_msgs/Relabel.h>
+#include <ssosil_msgs/TrainingProgress.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+int lineCount(const std::string& path) {
+  std::ifstream in(path);
+  int n = 0;
+  for (std::string line; std::getline(in, line);) ++n;
+  return n;
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+std::string tail(const std::string& path, std::size_t chars = 3000) {
+  const std::string text = readFile(path);
+  return text.size() > chars ? text.substr(text.size() - chars) : text;
+}
+
+class ProgressWatcher {
+ public:
+  explicit ProgressWatcher(ros::NodeHandle& nh)
+      : sub_(nh.subscribe("/progress", 100, &ProgressWatcher::onProgress, this)) {}
+  std::string phase() {
+    std::lock_guard<std::mutex> lock(m_);
+    return phase_;
+  }
+  bool sawTraining() {
+    std::lock_guard<std::mutex> lock(m_);
+    return saw_training_;
+  }
+
+ private:
+  void onProgress(const ssosil_msgs::TrainingProgress& msg) {
+    std::lock_guard<std::mutex> lock(m_);
+    phase_ = msg.phase;
+    if (msg.step > 0) saw_training_ = true;
+  }
+  ros::Subscriber sub_;
+  std::mutex m_;
+  std::string phase_;
+  bool saw_training_ = false;
+};
+
+ssosil_msgs::Relabel::Response callRelabel(int k, int round) {
+  ssosil_msgs::Relabel srv;
+  srv.request.k = k;
+  srv.request.round = round;
+  EXPECT_TRUE(ros::service::call("/relabel", srv)) << "the service call itself failed";
+  return srv.response;
+}
+
+TEST(TrainLaunch, RunsThePipelineAndServesRelabel) {
+  ros::NodeHandle nh;
+  ros::NodeHandle pnh("~");
+  std::string work, config;
+  int expected = 0;
+  ASSERT_TRUE(pnh.getParam("work_dir", work));
+  ASSERT_TRUE(pnh.getParam("expected_bags", expected));
+  ASSERT_TRUE(pnh.getParam("config", config));
+  const std::string demos = work + "/demos";
+  const std::string runs = work + "/runs";
+
+  const ros::WallTime collect_deadline = ros::WallTime::now() + ros::WallDuration(120.0);
+  while (ros::WallTime::now() < collect_deadline &&
+         lineCount(demos + "/index.csv") < expected + 1)
+    ros::WallDuration(0.2).sleep();
+  ASSERT_EQ(lineCount(demos + "/index.csv"), expected + 1) << "collection did not finish";
+
+  ProgressWatcher progress(nh);
+  // Tasks 7 and 12 have demos; every other task is held out. Kept up after training.
+  std::string held_out;
+  for (int t = 0; t < 30; ++t)
+    if (t != 7 && t != 12) held_out += (held_out.empty() ? "" : ",") + std::to_string(t);
+  const std::string log = work + "/train.log";
+  const std::string pid_file = work + "/train.pid";
+  const std::string launch = "roslaunch ssosil train.launch env:=pinpad dataset:=" + demos +
+                             " config:=" + config + " run_dir:=" + runs +
+                             " labelled_fraction:=0.5 held_out_tasks:=[" + held_out +
+                             "] rounds:=1 k:=3 steps:=300 exit_when_done:=false";
+  ASSERT_EQ(std::system(("(" + launch + " >" + log + " 2>&1 & echo $! >" + pid_file + ")").c_str()),
+            0);
+  ASSERT_TRUE(ros::service::waitForService("/relabel", ros::Duration(60.0))) << tail(log);
+
+  // While the pipeline runs: refused, nothing written.
+  const ssosil_msgs::Relabel::Response busy = callRelabel(3, 1);
+  EXPECT_FALSE(busy.success);
+  EXPECT_NE(busy.message.find("busy"), std::string::npos) << busy.message;
+
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(300.0);
+  while (ros::WallTime::now() < deadline && progress.phase() != "done" &&
+         progress.phase() != "failed")
+    ros::WallDuration(0.2).sleep();
+  ASSERT_EQ(progress.phase(), "done") << tail(log);
+  EXPECT_TRUE(progress.sawTraining()) << "no step progress was published";
+
+  for (const char* f : {"pipeline.yaml", "labels.yaml", "teacher/latest", "student_1/latest",
+                        "relabel_round_1/pseudo_pairs.csv", "relabel_round_1/relabel.yaml",
+                        "report/report.md"})
+    EXPECT_TRUE(fs::exists(runs + "/" + f)) << f;
+  const std::string pairs1 = readFile(runs + "/relabel_round_1/pseudo_pairs.csv");
+  ASSERT_FALSE(pairs1.empty());
+
+  // Bad requests: refused with a reason, no round written or overwritten.
+  for (const auto& [k, round] : {std::pair{0, 1}, std::pair{1000, 1}, std::pair{3, 7},
+                                 std::pair{3, -2}}) {
+    const ssosil_msgs::Relabel::Response r = callRelabel(k, round);
+    EXPECT_FALSE(r.success) << "k " << k << " round " << round;
+    EXPECT_NE(r.message.find("refused"), std::string::npos) << r.message;
+  }
+  EXPECT_EQ(readFile(runs + "/relabel_round_1/pseudo_pairs.csv"), pairs1);
+  EXPECT_FALSE(fs::exists(runs + "/relabel_round_7"));
+
+  // Round 0 = the next round: student_1's encoder relabels round 2.
+  const ssosil_msgs::Relabel::Response ok = callRelabel(3, 0);
+  ASSERT_TRUE(ok.success) << ok.message;
+  EXPECT_EQ(ok.round, 2);
+  EXPECT_GT(ok.num_unlabelled, 0u);
+  EXPECT_EQ(ok.num_pairs, 3u * ok.num_unlabelled);
+  EXPECT_GE(ok.tr_score, 0.0f);  // the bags carry the ground truth (evaluation only)
+  EXPECT_LE(ok.tr_score, 1.0f);
+  EXPECT_NE(ok.teacher_checkpoint.find("student_1"), std::string::npos) << ok.teacher_checkpoint;
+  EXPECT_EQ(lineCount(runs + "/relabel_round_2/pseudo_pairs.csv"),
+            static_cast<int>(ok.num_pairs) + 1);
+  for (const std::string& f : ok.files) EXPECT_TRUE(fs::exists(f)) << f;
+  EXPECT_EQ(readFile(runs + "/relabel_round_1/pseudo_pairs.csv"), pairs1);
+
+  std::system(("kill -INT $(cat " + pid_file + ") 2>/dev/null; sleep 3").c_str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_learner");
+  ros::NodeHandle nh;
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
+  const int rc = RUN_ALL_TESTS();
+  spinner.stop();
+  ros::shutdown();
+  return rc;
+}
