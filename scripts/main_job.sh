@@ -3,13 +3,15 @@
 # with the scripted expert, labels a fraction of it, trains a teacher, relabels the rest
 # with kNN pseudo-pairs, trains a student, evaluates both in closed loop, and prints the
 # retrieval and success tables.
-# Usage: scripts/main_job.sh [--env pointmass|pinpad] [--episodes-per-task N] [--out DIR]
-#          [--seed S] [--fraction F] [--steps N] [--k K] [--trials N]
+# Usage: scripts/main_job.sh [--env pinpad|pointmass] (default pinpad) [--episodes-per-task N] [--out DIR]
+#          [--seed S] [--fraction F] [--steps N] [--k K] [--trials N] [--threads N]
+# --threads 1 trains with one torch thread: slower on an idle machine, but it does not stall
+# when another process takes one of the two cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ws=$PWD
 
-env_name=pointmass
+env_name=pinpad
 episodes=20
 seed=0
 out=""
@@ -17,6 +19,7 @@ fraction=0.3
 steps=800
 k=10
 trials=20
+threads=0  # 0: the config's (2)
 while [ $# -gt 0 ]; do
   case "$1" in
     --env) env_name=$2; shift 2 ;;
@@ -27,7 +30,8 @@ while [ $# -gt 0 ]; do
     --steps) steps=$2; shift 2 ;;
     --k) k=$2; shift 2 ;;
     --trials) trials=$2; shift 2 ;;
-    -h|--help) sed -n '2,7p' "$0"; exit 0 ;;
+    --threads) threads=$2; shift 2 ;;
+    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
     *) echo "main_job: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -63,7 +67,7 @@ labels="$out/labels.yaml"
 
 echo "[main_job] train.launch: teacher -> relabel (k=$k) -> student, $steps steps each"
 roslaunch ssosil train.launch env:="$env_name" dataset:="$dataset" labels:="$labels" \
-  run_dir:="$out/pipeline" rounds:=1 k:="$k" steps:="$steps" seed:="$seed" \
+  run_dir:="$out/pipeline" rounds:=1 k:="$k" steps:="$steps" seed:="$seed" threads:="$threads" \
   >"$out/train.log" 2>&1 || true
 # roslaunch exits 0 even when its required node failed: the log says whether it completed.
 grep -q "learner: pipeline complete" "$out/train.log" ||

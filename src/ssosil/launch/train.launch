@@ -17,6 +17,7 @@
   <arg name="index" default="flat" doc="kNN index: flat (exact) or ivf (approximate, for large sets)"/>
   <arg name="steps" default="0" doc="steps of every training phase; 0 = the config's"/>
   <arg name="seed" default="-1" doc="training seed; -1 = the config's"/>
+  <arg name="threads" default="0" doc="torch threads of training; 0 = the config's (2). 1 is slower on an idle machine but does not stall when another process takes a core"/>
   <arg name="exit_when_done" default="true" doc="end the launch when training finishes"/>
   <arg name="launch_prefix" default="" doc="debug prefix for the node"/>
 
@@ -34,6 +35,7 @@
     <param name="index" value="$(arg index)"/>
     <param name="steps" value="$(arg steps)"/>
     <param name="seed" value="$(arg seed)"/>
+    <param name="threads" value="$(arg threads)"/>
     <param name="exit_when_done" value="$(arg exit_when_done)"/>
   </node>
 </launch>

@@ -82,8 +82,7 @@ TEST(TrainLaunch, RunsThePipelineAndServesRelabel) {
   const std::string runs = work + "/runs";
 
   const ros::WallTime collect_deadline = ros::WallTime::now() + ros::WallDuration(120.0);
-  while (ros::WallTime::now() < collect_deadline &&
-         lineCount(demos + "/index.csv") < expected + 1)
+  while (ros::WallTime::now() < collect_deadline && lineCount(demos + "/index.csv") < expected + 1)
     ros::WallDuration(0.2).sleep();
   ASSERT_EQ(lineCount(demos + "/index.csv"), expected + 1) << "collection did not finish";
 
@@ -114,16 +113,16 @@ TEST(TrainLaunch, RunsThePipelineAndServesRelabel) {
   ASSERT_EQ(progress.phase(), "done") << tail(log);
   EXPECT_TRUE(progress.sawTraining()) << "no step progress was published";
 
-  for (const char* f : {"pipeline.yaml", "labels.yaml", "teacher/latest", "student_1/latest",
-                        "relabel_round_1/pseudo_pairs.csv", "relabel_round_1/relabel.yaml",
-                        "report/report.md"})
+  for (const char* f :
+       {"pipeline.yaml", "labels.yaml", "teacher/latest", "student_1/latest",
+        "relabel_round_1/pseudo_pairs.csv", "relabel_round_1/relabel.yaml", "report/report.md"})
     EXPECT_TRUE(fs::exists(runs + "/" + f)) << f;
   const std::string pairs1 = readFile(runs + "/relabel_round_1/pseudo_pairs.csv");
   ASSERT_FALSE(pairs1.empty());
 
   // Bad requests: refused with a reason, no round written or overwritten.
-  for (const auto& [k, round] : {std::pair{0, 1}, std::pair{1000, 1}, std::pair{3, 7},
-                                 std::pair{3, -2}}) {
+  for (const auto& [k, round] :
+       {std::pair{0, 1}, std::pair{1000, 1}, std::pair{3, 7}, std::pair{3, -2}}) {
     const ssosil_msgs::Relabel::Response r = callRelabel(k, round);
     EXPECT_FALSE(r.success) << "k " << k << " round " << round;
     EXPECT_NE(r.message.find("refused"), std::string::npos) << r.message;

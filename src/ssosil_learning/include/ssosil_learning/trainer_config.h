@@ -14,11 +14,11 @@ struct ModelConfig {
   // very slow in Debian's libtorch 1.13 on this CPU (PLATFORM.md).
   std::vector<int> conv_channels = {32, 64, 64, 128, 128};
   std::vector<int> conv_strides = {2, 2, 2, 1, 1};
-  int feature_dim = 128;   // frame feature after the CNN's flatten + linear
-  int embedding_dim = 64;  // z
-  int hidden = 128;        // policy MLP width
-  int film_blocks = 3;     // FiLM blocks of the policy MLP
-  bool conv_film = false;  // z also modulates the last 3 conv layers (policy pass only)
+  int feature_dim = 128;    // frame feature after the CNN's flatten + linear
+  int embedding_dim = 64;   // z
+  int hidden = 128;         // policy MLP width
+  int film_blocks = 3;      // FiLM blocks of the policy MLP
+  bool conv_film = false;   // z also modulates the last 3 conv layers (policy pass only)
   bool group_norm = false;  // GroupNorm after every conv layer (not in the paper)
   bool coord_conv = false;  // x/y coordinate input channels (not in the paper)
   // "final_frame" (pointmass), "transformer" or "compositional" (pinpad).

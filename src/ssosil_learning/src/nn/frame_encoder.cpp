@@ -22,8 +22,9 @@ FrameEncoderImpl::FrameEncoderImpl(const FrameEncoderOptions& options) : options
     if (options_.group_norm) {
       int groups = 8;  // the largest of 8, 4, 2, 1 that divides the channels
       while (out % groups != 0) groups /= 2;
-      norms_.push_back(register_module("norm" + std::to_string(i),
-                                       torch::nn::GroupNorm(torch::nn::GroupNormOptions(groups, out))));
+      norms_.push_back(
+          register_module("norm" + std::to_string(i),
+                          torch::nn::GroupNorm(torch::nn::GroupNormOptions(groups, out))));
     }
     if (options_.film_dim > 0 && static_cast<int>(i) >= first_film)
       films_.push_back(register_module("film" + std::to_string(i),

@@ -12,8 +12,8 @@ struct FrameEncoderOptions {
   std::vector<int> channels = {32, 64, 64, 128, 128};
   std::vector<int> strides = {2, 2, 2, 1, 1};
   int feature_dim = 128;
-  int film_dim = 0;  // > 0: the last 3 conv layers can be FiLM-modulated by a z of this size
-  bool group_norm = false;      // GroupNorm after every conv (before FiLM and ReLU)
+  int film_dim = 0;         // > 0: the last 3 conv layers can be FiLM-modulated by a z of this size
+  bool group_norm = false;  // GroupNorm after every conv (before FiLM and ReLU)
   bool coord_channels = false;  // two extra input channels: pixel x and y in [-1, 1]
 };
 

@@ -35,6 +35,7 @@ class LearnerNode {
     config_ = loadTrainerConfig(options_.config);
     config_.dataset_dir = options_.dataset;
     if (options_.seed >= 0) config_.seed = static_cast<unsigned>(options_.seed);
+    if (options_.threads > 0) config_.threads = options_.threads;
     for (const std::string& o : options_.overrides) applyOverride(config_, o);
     config_.plot_script = "";  // the trainer finds scripts/plot_losses.py
     pipeline_options_.dir = options_.run_dir;
@@ -73,10 +74,11 @@ class LearnerNode {
     const LabelSet labels =
         makeSplit(dataset, readTrueTasks(dataset), envNumTasks(dataset.env()), split);
     labels.save(path);
-    ROS_INFO("learner: split %zu labelled, %zu unlabelled, %zu validation, %zu held-out demos "
-             "-> %s",
-             labels.labelled.size(), labels.unlabelled.size(), labels.validation.size(),
-             labels.held_out.size(), path.c_str());
+    ROS_INFO(
+        "learner: split %zu labelled, %zu unlabelled, %zu validation, %zu held-out demos "
+        "-> %s",
+        labels.labelled.size(), labels.unlabelled.size(), labels.validation.size(),
+        labels.held_out.size(), path.c_str());
     return path;
   }
 

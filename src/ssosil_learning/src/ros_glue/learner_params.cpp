@@ -14,6 +14,7 @@ void LearnerNodeOptions::validate() const {
   if (rounds < 0) throw ConfigError("~rounds must be >= 0 (0 = the teacher only)");
   if (k <= 0) throw ConfigError("~k must be > 0, got " + std::to_string(k));
   if (steps < 0) throw ConfigError("~steps must be >= 0 (0 = the config's)");
+  if (threads < 0) throw ConfigError("~threads must be >= 0 (0 = the config's)");
   if (index != "flat" && index != "ivf")
     throw ConfigError("~index must be 'flat' or 'ivf', got '" + index + "'");
   if (neighbours != "unlabelled" && neighbours != "training")
@@ -34,6 +35,7 @@ LearnerNodeOptions loadLearnerNodeOptions(const ros::NodeHandle& pnh) {
   pnh.param("k", o.k, o.k);
   pnh.param("steps", o.steps, o.steps);
   pnh.param("seed", o.seed, o.seed);
+  pnh.param("threads", o.threads, o.threads);
   pnh.param("index", o.index, o.index);
   pnh.param("neighbours", o.neighbours, o.neighbours);
   pnh.param("overrides", o.overrides, o.overrides);

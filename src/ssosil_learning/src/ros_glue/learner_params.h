@@ -9,9 +9,9 @@ namespace ssosil_learning {
 
 // Parameters of learner_node (private namespace).
 struct LearnerNodeOptions {
-  std::string config;   // trainer YAML (config/<env>.yaml)
-  std::string dataset;  // demo bag directory (required)
-  std::string labels;   // labels file; empty = make a split into run_dir/labels.yaml
+  std::string config;              // trainer YAML (config/<env>.yaml)
+  std::string dataset;             // demo bag directory (required)
+  std::string labels;              // labels file; empty = make a split into run_dir/labels.yaml
   double labelled_fraction = 1.0;  // for the split made when `labels` is empty
   int split_seed = 0;
   std::vector<int> held_out_tasks;
@@ -20,6 +20,7 @@ struct LearnerNodeOptions {
   int k = 10;           // neighbours per unlabelled demo in the pipeline's relabels
   int steps = 0;        // steps of every training phase; 0 = the config's
   int seed = -1;        // -1 = the config's
+  int threads = 0;      // torch threads of training; 0 = the config's
   std::string index = "flat";             // kNN index of the pipeline's relabels
   std::string neighbours = "unlabelled";  // relabel neighbour pool (relabeler.h)
   std::vector<std::string> overrides;     // "key=value" trainer config overrides

@@ -56,8 +56,7 @@ std::vector<float> makeEmbeddings(std::size_t n, int dim, int clusters, double n
         centres[c * space + d] = normal(rng);
         norm += centres[c * space + d] * centres[c * space + d];
       }
-      for (int d = 0; d < space; ++d)
-        centres[c * space + d] /= static_cast<float>(std::sqrt(norm));
+      for (int d = 0; d < space; ++d) centres[c * space + d] /= static_cast<float>(std::sqrt(norm));
     }
   }
   std::vector<float> w;  // [dim x latent]
@@ -118,8 +117,8 @@ int main(int argc, char** argv) {
   try {
     const cli::Args args =
         cli::parseArgs(argc, argv,
-                       {"n", "dim", "k", "queries", "per-cluster", "noise", "latent", "lists", "train-per-list",
-                        "iterations", "probes", "threads", "seed"},
+                       {"n", "dim", "k", "queries", "per-cluster", "noise", "latent", "lists",
+                        "train-per-list", "iterations", "probes", "threads", "seed"},
                        {});
     if (args.help) {
       std::cout << "usage: bench_ivf [--n 1000000] [--dim 128] [--k 200] [--queries 1000]\n"
@@ -135,7 +134,8 @@ int main(int argc, char** argv) {
         static_cast<std::size_t>(cli::toLong("queries", args.get("queries", "1000")));
     const long per_cluster = cli::toLong("per-cluster", args.get("per-cluster", "100"));
     const int clusters =
-        per_cluster > 0 ? static_cast<int>(std::max<long>(1, static_cast<long>(n) / per_cluster)) : 0;
+        per_cluster > 0 ? static_cast<int>(std::max<long>(1, static_cast<long>(n) / per_cluster))
+                        : 0;
     const double noise = cli::toDouble("noise", args.get("noise", "0.05"));
     const int latent = static_cast<int>(cli::toLong("latent", args.get("latent", "0")));
     const int threads = static_cast<int>(cli::toLong("threads", args.get("threads", "2")));
@@ -154,9 +154,9 @@ int main(int argc, char** argv) {
 
     std::cout << "bench_ivf: n=" << n << " dim=" << dim << " k=" << k << " queries=" << nq
               << " clusters=" << clusters << " noise=" << noise << " latent=" << latent
-              << " lists=" << lists
-              << " train_per_list=" << train_per_list << " iterations=" << iterations
-              << " threads=" << threads << " seed=" << seed << std::endl;
+              << " lists=" << lists << " train_per_list=" << train_per_list
+              << " iterations=" << iterations << " threads=" << threads << " seed=" << seed
+              << std::endl;
     auto t = Clock::now();
     const std::vector<float> x = makeEmbeddings(n, dim, clusters, noise, latent, seed);
     std::cout << "synthesised " << n << "x" << dim << " in " << std::fixed << std::setprecision(2)

@@ -103,7 +103,8 @@ SyntheticData makeData(const TrainerConfig& cfg, const EnvShape& env, int size, 
       for (int t = 0; t < frames; ++t) {
         const std::size_t base = pixels.size();
         pixels.resize(base + fb);
-        for (std::size_t i = 0; i < fb; ++i) pixels[base + i] = static_cast<std::uint8_t>(pixel(rng));
+        for (std::size_t i = 0; i < fb; ++i)
+          pixels[base + i] = static_cast<std::uint8_t>(pixel(rng));
         if (status_rows > 0) {
           const std::size_t off = static_cast<std::size_t>(size - status_rows) * size * 3;
           std::fill(pixels.begin() + base + off, pixels.begin() + base + fb,
@@ -183,7 +184,7 @@ MacCount countMacs(const TrainerConfig& cfg, int image_size, int out_dim,
       c.linear += rows * t * m.feature_dim * d;  // in_proj
       for (int l = 0; l < m.transformer_layers; ++l) {
         c.linear += rows * len * (3 * d * d + d * d + 2 * d * 2 * d);  // qkv, out, ffn
-        c.attention += rows * 2 * len * len * d;                    // q k^T, attn v
+        c.attention += rows * 2 * len * len * d;                       // q k^T, attn v
       }
       c.linear += rows * d * (m.embedding_dim / segments);  // head
     }
@@ -230,11 +231,10 @@ int main(int argc, char** argv) {
         rest.push_back(argv[i]);
       }
     }
-    const cli::Args args = cli::parseArgs(
-        static_cast<int>(rest.size()), rest.data(),
-        {"config", "steps", "warmup", "threads", "batch", "demo-frames", "press", "demos-per-task",
-         "dump-params"},
-        {});
+    const cli::Args args = cli::parseArgs(static_cast<int>(rest.size()), rest.data(),
+                                          {"config", "steps", "warmup", "threads", "batch",
+                                           "demo-frames", "press", "demos-per-task", "dump-params"},
+                                          {});
     if (args.help) {
       std::cout << USAGE;
       return 0;
@@ -262,11 +262,13 @@ int main(int argc, char** argv) {
     const int size = cfg.model.image_size > 0 ? cfg.model.image_size : env.default_image;
     const int frames = static_cast<int>(
         cli::toLong("demo-frames", args.get("demo-frames", std::to_string(env.default_frames))));
-    const int press = static_cast<int>(cli::toLong("press", args.get("press", std::to_string(frames / 2))));
+    const int press =
+        static_cast<int>(cli::toLong("press", args.get("press", std::to_string(frames / 2))));
     const int demos_per_task =
         static_cast<int>(cli::toLong("demos-per-task", args.get("demos-per-task", "4")));
     if (frames < 2 || press < 1 || press >= frames || demos_per_task < 2)
-      throw cli::UsageError("need --demo-frames >= 2, 1 <= --press < frames, --demos-per-task >= 2");
+      throw cli::UsageError(
+          "need --demo-frames >= 2, 1 <= --press < frames, --demos-per-task >= 2");
 
     const SyntheticData data = makeData(cfg, env, size, frames, press, demos_per_task);
     TrainerHooks hooks;
