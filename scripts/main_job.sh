@@ -72,7 +72,7 @@ roslaunch ssosil train.launch env:="$env_name" dataset:="$dataset" labels:="$lab
 # roslaunch exits 0 even when its required node failed: the log says whether it completed.
 grep -q "learner: pipeline complete" "$out/train.log" ||
   { tail -40 "$out/train.log"; echo "[main_job] training failed, see $out/train.log" >&2; exit 1; }
-grep -oE "learner: (teacher|relabel_round_1|student_1): done.*" "$out/train.log" || true
+grep -oE "learner: (teacher|relabel_round_1|student_1): done.*" "$out/train.log" | sort -u || true
 
 for phase in teacher student_1; do
   echo "[main_job] closed-loop evaluation of the $phase ($trials trials per task group)"

@@ -123,6 +123,7 @@ class LearnerNode {
       } else {
         ROS_INFO("learner: pipeline complete in %.1f s; summary %s", result.seconds,
                  result.summary_file.c_str());
+        phase_ = "report";
         if (options_.report) writeReport(pipeline.dataset());
         phase_ = "done";
       }
