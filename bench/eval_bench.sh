@@ -5,7 +5,8 @@
 # each. Without a checkpoint, collects a small dataset (30 demos per task), splits it
 # (task 9 held out) and trains a short teacher of config/pointmass.yaml: throughput does
 # not depend on how well the policy was trained.
-# Usage: bench/eval_bench.sh [work_dir] [checkpoint dataset_dir]
+# Usage: [LABELS=file] bench/eval_bench.sh [work_dir] [checkpoint dataset_dir]
+# (LABELS: the labels file of the checkpoint's split; default <dataset_dir>/labels.yaml)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 work=${1:-/tmp/ssosil_eval_bench}
@@ -13,6 +14,7 @@ checkpoint=${2:-}
 dataset=${3:-$work/pm30}
 trials=${TRIALS:-100}
 seeds=${SEEDS:-0,1,2}
+labels=${LABELS:-}
 export PATH="/usr/bin:$PATH"
 devel=${DEVEL:-devel}
 set +u; source "$devel/setup.bash"; set -u
@@ -34,7 +36,8 @@ echo "machine: $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
 for policy in checkpoint random; do
   start=$(date +%s.%N)
   roslaunch ssosil eval.launch env:=pointmass policy:="$policy" checkpoint:="$checkpoint" \
-    dataset:="$dataset" trials:="$trials" seeds:="$seeds" out:="$work/eval_$policy" \
+    dataset:="$dataset" ${labels:+labels:="$labels"} trials:="$trials" seeds:="$seeds" \
+    out:="$work/eval_$policy" \
     >"$work/eval_$policy.log" 2>&1 || true
   end=$(date +%s.%N)
   /usr/bin/python3 - "$work/eval_$policy/results.json" "$policy" "$start" "$end" <<'PY'

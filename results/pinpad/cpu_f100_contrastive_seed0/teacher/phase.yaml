@@ -1,0 +1,21 @@
+phase: teacher
+round: 0
+complete: true
+step: 3000
+checkpoint: /work/main/data/repro/pinpad/cpu_f100_contrastive_seed0/pipeline/teacher/ckpt_003000
+config: /work/main/data/repro/pinpad/cpu_f100_contrastive_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/repro/pinpad/demos_100pt_seed0
+dataset_fingerprint: d7a6bef7f2cd072e
+labels_file: /work/main/data/repro/pinpad/labels/bd5d8d4906ad_f100_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.998
+  10: 0.9972666666666663
+  50: 0.9960666666666663
+  100: 0.9856333333332729
+  200: 0.4946816666666358
+embeddings: embeddings.csv
+compute_seconds: 527.5254406100004
+seconds_this_run: 542.005276971
+git_commit: 3e8123efd6179d3a97db110c4790d70ac1b3c59e
+created: 2026-12-13T21:43:39Z

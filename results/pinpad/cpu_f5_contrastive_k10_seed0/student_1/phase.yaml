@@ -1,0 +1,23 @@
+phase: student_1
+round: 1
+complete: true
+step: 3000
+checkpoint: /work/main/data/repro/pinpad/cpu_f5_contrastive_k10_seed0/pipeline/student_1/ckpt_003000
+config: /work/main/data/repro/pinpad/cpu_f5_contrastive_k10_seed0/pipeline/student_1/config.yaml
+seed: 1
+dataset_dir: /work/main/data/repro/pinpad/demos_100pt_seed0
+dataset_fingerprint: d7a6bef7f2cd072e
+labels_file: /work/main/data/repro/pinpad/labels/bd5d8d4906ad_f5_seed0.yaml
+pseudo_pairs: /work/main/data/repro/pinpad/cpu_f5_contrastive_k10_seed0/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 22100
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.5266666666666666
+  10: 0.425466666666666
+  50: 0.3239266666666671
+  100: 0.2678233333333327
+  200: 0.21148833333333394
+embeddings: embeddings.csv
+compute_seconds: 528.4758080489997
+seconds_this_run: 535.464550303
+git_commit: 34306f7c3ae19808f5e3e9336baf93f730e963a6
+created: 2026-12-13T22:06:25Z

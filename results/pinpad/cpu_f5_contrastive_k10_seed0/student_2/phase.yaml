@@ -1,0 +1,23 @@
+phase: student_2
+round: 2
+complete: true
+step: 3000
+checkpoint: /work/main/data/repro/pinpad/cpu_f5_contrastive_k10_seed0/pipeline/student_2/ckpt_003000
+config: /work/main/data/repro/pinpad/cpu_f5_contrastive_k10_seed0/pipeline/student_2/config.yaml
+seed: 2
+dataset_dir: /work/main/data/repro/pinpad/demos_100pt_seed0
+dataset_fingerprint: d7a6bef7f2cd072e
+labels_file: /work/main/data/repro/pinpad/labels/bd5d8d4906ad_f5_seed0.yaml
+pseudo_pairs: /work/main/data/repro/pinpad/cpu_f5_contrastive_k10_seed0/pipeline/relabel_round_2/pseudo_pairs.csv
+num_pseudo_pairs: 22100
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.7283333333333334
+  10: 0.6283666666666673
+  50: 0.504053333333333
+  100: 0.40743666666666567
+  200: 0.29431000000000046
+embeddings: embeddings.csv
+compute_seconds: 577.7499269470012
+seconds_this_run: 584.182821426
+git_commit: dbf4e8d92bbd17a145cd0a090a5d582371963d14
+created: 2026-12-13T22:19:15Z

@@ -1,0 +1,21 @@
+phase: teacher
+round: 0
+complete: true
+step: 4000
+checkpoint: /work/main/data/repro/pointmass/cpu_f100_contrastive_seed0/pipeline/teacher/ckpt_004000
+config: /work/main/data/repro/pointmass/cpu_f100_contrastive_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /tmp/ssosil_collection_bench
+dataset_fingerprint: c2d0cea0c0d04d97
+labels_file: /work/main/data/repro/pointmass/labels/56320444e6c0_f100_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.976125
+  10: 0.9729999999999983
+  50: 0.9701124999999906
+  100: 0.9678199999999857
+  200: 0.9639693749999925
+embeddings: embeddings.csv
+compute_seconds: 2049.9424826100044
+seconds_this_run: 190.520486916
+git_commit: 3e8123efd6179d3a97db110c4790d70ac1b3c59e
+created: 2026-12-13T21:41:23Z

@@ -1,0 +1,21 @@
+phase: teacher
+round: 0
+complete: true
+step: 1000
+checkpoint: /work/main/data/repro_imitation/pointmass/cpu_f100_imitation_steps1000_seed0/pipeline/teacher/ckpt_001000
+config: /work/main/data/repro_imitation/pointmass/cpu_f100_imitation_steps1000_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /tmp/ssosil_collection_bench
+dataset_fingerprint: c2d0cea0c0d04d97
+labels_file: /work/main/data/repro_imitation/pointmass/labels/56320444e6c0_f100_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.128375
+  10: 0.11468750000000788
+  50: 0.10786249999999958
+  100: 0.10588750000000281
+  200: 0.1049387500000064
+embeddings: embeddings.csv
+compute_seconds: 431.5632373470003
+seconds_this_run: 463.949672494
+git_commit: dbf4e8d92bbd17a145cd0a090a5d582371963d14
+created: 2026-12-13T22:29:32Z

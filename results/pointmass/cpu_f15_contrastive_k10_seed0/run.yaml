@@ -1,0 +1,29 @@
+run: cpu_f15_contrastive_k10_seed0
+env: pointmass
+scale: cpu
+labelled_fraction: 0.15
+variant: contrastive
+config: src/ssosil_learning/config/pointmass.yaml
+overrides: []
+seed: 0
+k: 10
+steps: null
+rounds: 1
+methods:
+  +Contrastive: teacher
+  +Contrastive+Relabel: student_1
+not_applicable: {}
+iterative: false
+held_out_tasks:
+- 9
+dataset_dir: /tmp/ssosil_collection_bench
+labels_file: /work/main/data/repro/pointmass/labels/56320444e6c0_f15_seed0.yaml
+work_dir: /work/main/data/repro/pointmass/cpu_f15_contrastive_k10_seed0
+commands:
+  pipeline: /work/main/devel/lib/ssosil_learning/pipeline --config src/ssosil_learning/config/pointmass.yaml
+    --dataset /tmp/ssosil_collection_bench --labels /work/main/data/repro/pointmass/labels/56320444e6c0_f15_seed0.yaml
+    --out /work/main/data/repro/pointmass/cpu_f15_contrastive_k10_seed0/pipeline --rounds
+    1 --k 10 --seed 0 --set threads=1
+runner_git_commit: dbf4e8d92bbd-dirty
+updated: '2026-12-13T22:17:11Z'
+dataset_key: 56320444e6c0
