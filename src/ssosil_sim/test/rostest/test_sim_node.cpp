@@ -240,6 +240,7 @@ class PointMassSimTest : public ::testing::Test {
     // as many publishers as the master knows nodes (this one included).
     ros::V_string nodes;
     ASSERT_TRUE(waitUntil([&] {
+      nodes.clear();  // getNodes appends
       return ros::master::getNodes(nodes) &&
              rosout_->subscriber().getNumPublishers() >= nodes.size() &&
              clock_->subscriber().getNumPublishers() > 0 &&

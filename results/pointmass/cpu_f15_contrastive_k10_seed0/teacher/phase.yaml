@@ -1,0 +1,21 @@
+phase: teacher
+round: 0
+complete: true
+step: 4000
+checkpoint: /work/main/data/repro/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/teacher/ckpt_004000
+config: /work/main/data/repro/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /tmp/ssosil_collection_bench
+dataset_fingerprint: c2d0cea0c0d04d97
+labels_file: /work/main/data/repro/pointmass/labels/56320444e6c0_f15_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.581875
+  10: 0.5704625000000014
+  50: 0.5617175000000089
+  100: 0.5558087499999962
+  200: 0.5264868750000065
+embeddings: embeddings.csv
+compute_seconds: 1618.8615930530011
+seconds_this_run: 1644.07055092
+git_commit: dbf4e8d92bbd17a145cd0a090a5d582371963d14
+created: 2026-12-13T22:44:47Z
