@@ -9,11 +9,14 @@
 
 #include <gtest/gtest.h>
 #include <ros/ros.h>
+
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <sensor_msgs/Image.h>
 #include <ssosil_msgs/Action.h>
 #include <ssosil_msgs/EpisodeInfo.h>
+
+#include "system_test_files.h"
 
 namespace {
 
@@ -27,7 +30,8 @@ std::vector<std::string> listDir(const std::string& dir) {
 }
 
 bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 std::vector<std::string> bagsIn(const std::string& dir) {
@@ -37,12 +41,7 @@ std::vector<std::string> bagsIn(const std::string& dir) {
   return bags;
 }
 
-int lineCount(const std::string& path) {
-  std::ifstream in(path);
-  int n = 0;
-  for (std::string line; std::getline(in, line);) ++n;
-  return n;
-}
+using ssosil_test::lineCount;
 
 class CollectTest : public ::testing::Test {
  protected:

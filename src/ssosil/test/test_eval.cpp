@@ -15,30 +15,19 @@
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 
+#include "system_test_files.h"
+
 namespace {
 
-int lineCount(const std::string& path) {
-  std::ifstream in(path);
-  int n = 0;
-  for (std::string line; std::getline(in, line);) ++n;
-  return n;
-}
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
+using ssosil_test::lineCount;
+using ssosil_test::readFile;
+using ssosil_test::tail;
 
 // Runs a shell command, output to `log`; returns its exit status (-1 if it did not exit).
 int run(const std::string& command, const std::string& log) {
   const std::string full = command + " >" + log + " 2>&1";
   const int status = std::system(full.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string tail(const std::string& path, std::size_t chars = 3000) {
-  const std::string text = readFile(path);
-  return text.size() > chars ? text.substr(text.size() - chars) : text;
 }
 
 // The "mean" row of summary.csv as column -> value.

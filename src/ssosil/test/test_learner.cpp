@@ -16,26 +16,15 @@
 #include <ssosil_msgs/Relabel.h>
 #include <ssosil_msgs/TrainingProgress.h>
 
+#include "system_test_files.h"
+
 namespace {
 
+using ssosil_test::lineCount;
+using ssosil_test::readFile;
+using ssosil_test::tail;
+
 namespace fs = std::filesystem;
-
-int lineCount(const std::string& path) {
-  std::ifstream in(path);
-  int n = 0;
-  for (std::string line; std::getline(in, line);) ++n;
-  return n;
-}
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-std::string tail(const std::string& path, std::size_t chars = 3000) {
-  const std::string text = readFile(path);
-  return text.size() > chars ? text.substr(text.size() - chars) : text;
-}
 
 class ProgressWatcher {
  public:
