@@ -5,9 +5,9 @@
 #      the same embeddings. Uses the 8000-bag dataset of collection_bench.sh when it exists,
 #      else a DemoDataset::fromMemory of 8000 synthetic 51-frame 64x64 episodes (~10 GB RAM at
 #      peak). Goal: < 10 s on 2 cores.
-#  (b) bench_ivf: 1,000,000 synthetic 128-d unit embeddings with the IVF index: build and
-#      search time, recall@200 against exact search on 1000 sampled queries, per probe count.
-#      Goal: recall >= 0.95.
+#  (b) bench_ivf: 1,000,000 synthetic 128-d unit embeddings with the approximate indexes,
+#      IVF (per probe count) and HNSW (per efSearch): build and search time, recall@200
+#      against exact search on 1000 sampled queries. Goal: recall >= 0.95.
 # Usage: [DEVEL=devel] bench/relabel_bench.sh [a|b|all] (default all). Timings are noisy on
 # shared cores: the load average is printed beside them.
 set -euo pipefail
@@ -30,6 +30,6 @@ if [[ $which == a || $which == all ]]; then
 fi
 if [[ $which == b || $which == all ]]; then
   "$dir/bench_ivf" --n 1000000 --dim 128 --k 200 --queries 1000 --per-cluster 100 \
-    --probes 8,16,32,64,128
+    --probes 32,128,512 --hnsw-ef 256,512,1024
   echo "load average: $(cut -d' ' -f1-3 /proc/loadavg)"
 fi

@@ -43,7 +43,8 @@ import yaml
 MODEL_DEFAULTS = dict(frame_stack=2, image_size=0, conv_channels=[32, 64, 64, 128, 128],
                       conv_strides=[2, 2, 2, 1, 1], feature_dim=128, embedding_dim=64,
                       hidden=128, film_blocks=3, conv_film=False, group_norm=False,
-                      coord_conv=False, demo_encoder="final_frame", transformer_layers=2,
+                      coord_conv=False, input_scale=1.0, film_zero_init=False,
+                      demo_encoder="final_frame", transformer_layers=2,
                       transformer_heads=2, d_model=64, max_demo_frames=0, status_rows=2)
 LOSS_DEFAULTS = dict(imitation=True, contrastive_weight=10.0, temperature=0.1,
                      self_supervised_weight=0.0, pseudo_pair_weight=0.5)
@@ -81,6 +82,11 @@ def load_config(path, overrides):
 
 # ---------------------------------------------------------------- model (mirrors src/nn)
 
+def zero_init(module):
+    nn.init.zeros_(module.weight)
+    nn.init.zeros_(module.bias)
+
+
 def he_init(module):
     nn.init.kaiming_normal_(module.weight, a=0.0, mode="fan_in", nonlinearity="relu")
     nn.init.zeros_(module.bias)
@@ -90,9 +96,10 @@ class FrameEncoder(nn.Module):
     NUM_FILM_LAYERS = 3
 
     def __init__(self, in_channels, image_size, channels, strides, feature_dim, film_dim,
-                 group_norm, coord_channels):
+                 group_norm, coord_channels, input_scale=1.0, film_zero_init=False):
         super().__init__()
         self.coord = coord_channels
+        self.input_scale = input_scale
         self.group_norm = group_norm
         self.first_film = len(channels) - self.NUM_FILM_LAYERS
         self.has_film = film_dim > 0
@@ -116,6 +123,9 @@ class FrameEncoder(nn.Module):
             for i in range(self.num_layers):
                 he_init(getattr(self, f"conv{i}"))
             he_init(self.fc)
+            if film_zero_init and film_dim > 0:
+                for i in range(self.first_film, self.num_layers):
+                    zero_init(getattr(self, f"film{i}"))
             for i in range(self.num_layers):  # channels-last weights, as the C++ encoder
                 conv = getattr(self, f"conv{i}")
                 conv.weight.data = conv.weight.data.contiguous(memory_format=torch.channels_last)
@@ -123,6 +133,8 @@ class FrameEncoder(nn.Module):
     def forward(self, x, z=None):
         modulate = z is not None and self.has_film
         h = x - 0.5
+        if self.input_scale != 1.0:
+            h = h * self.input_scale
         if self.coord:
             n, _, hh, ww = h.shape
             ys = torch.linspace(-1.0, 1.0, hh, dtype=h.dtype).view(1, 1, -1, 1).expand(n, 1, hh, ww)
@@ -210,7 +222,8 @@ class DemoEncoder(nn.Module):
 
 
 class FilmPolicy(nn.Module):
-    def __init__(self, feature_dim, z_dim, hidden, blocks, out_dim, discrete):
+    def __init__(self, feature_dim, z_dim, hidden, blocks, out_dim, discrete,
+                 film_zero_init=False):
         super().__init__()
         self.discrete = discrete
         self.blocks = blocks
@@ -219,6 +232,10 @@ class FilmPolicy(nn.Module):
             self.add_module(f"block{b}", nn.Linear(hidden, hidden))
             self.add_module(f"film{b}", nn.Linear(z_dim, 2 * hidden))
         self.head = nn.Linear(hidden, out_dim)
+        if film_zero_init:
+            with torch.no_grad():
+                for b in range(blocks):
+                    zero_init(getattr(self, f"film{b}"))
 
     def forward(self, features, z):
         h = F.gelu(self.input(features))
@@ -236,10 +253,10 @@ class OneShotModel(nn.Module):
         self.frame_encoder = FrameEncoder(
             3 * m["frame_stack"], image_size, m["conv_channels"], m["conv_strides"],
             m["feature_dim"], m["embedding_dim"] if m["conv_film"] else 0, m["group_norm"],
-            m["coord_conv"])
+            m["coord_conv"], m["input_scale"], m["film_zero_init"])
         self.demo_encoder = DemoEncoder(m, m["feature_dim"])
         self.policy = FilmPolicy(m["feature_dim"], m["embedding_dim"], m["hidden"],
-                                 m["film_blocks"], out_dim, discrete)
+                                 m["film_blocks"], out_dim, discrete, m["film_zero_init"])
         self.projection = nn.Linear(m["embedding_dim"], m["embedding_dim"])
 
     def embed(self, segments):  # [(frames, lengths)]; one CNN call for all segments

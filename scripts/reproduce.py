@@ -390,6 +390,8 @@ def make_plan(args):
         spec = subset["envs"][env]
         for seed in seeds:
             for fraction in spec["fractions"]:
+                if args.fractions and not any(abs(fraction - f) < 1e-9 for f in args.fractions):
+                    continue
                 for method in spec["methods"]:
                     variant, phase = METHODS[method]
                     r = get(env, fraction, variant, seed, k_main)
@@ -399,7 +401,8 @@ def make_plan(args):
                     r.methods[method] = phase
                     r.rounds = max(r.rounds, round_of(phase))
             it = spec.get("iterative")
-            if it:
+            if it and (not args.fractions or
+                       any(abs(it["fraction"] - f) < 1e-9 for f in args.fractions)):
                 for k in (args.iter_k or it["ks"]):
                     r = get(env, it["fraction"], it["variant"], seed, k)
                     r.iterative = True
@@ -1139,6 +1142,9 @@ def parse_args(argv):
     p.add_argument("--scale", default="cpu", choices=list(SCALES))
     p.add_argument("--env", help="comma list: only these envs of the subset")
     p.add_argument("--seeds", help="comma list of seeds (default: the subset's)")
+    p.add_argument("--fractions", help="comma list of labelled fractions in %% (for example "
+                   "100,15): only these of the subset, so two runners with their own --work "
+                   "can share a subset")
     p.add_argument("--trials", type=int, help="evaluation trials per group and seed")
     p.add_argument("--steps", type=int, help="training steps of every phase (default: the "
                    "scale's, else the config's)")
@@ -1170,6 +1176,11 @@ def parse_args(argv):
 
     args.seeds = int_list("--seeds", args.seeds) if args.seeds else None
     args.iter_k = int_list("--iter-k", args.iter_k) if args.iter_k else None
+    if args.fractions:
+        try:
+            args.fractions = [float(x) / 100.0 for x in args.fractions.split(",") if x.strip()]
+        except ValueError:
+            p.error("--fractions takes a comma list of percentages, got '%s'" % args.fractions)
     if args.env:
         args.env = [e.strip() for e in args.env.split(",") if e.strip()]
         for e in args.env:

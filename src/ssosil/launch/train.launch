@@ -14,7 +14,7 @@
   <arg name="run_dir" default="$(arg dataset)/../runs/$(arg env)" doc="pipeline dir: teacher/, relabel_round_1/, student_1/, report/"/>
   <arg name="rounds" default="1" doc="students trained in turn after the teacher; 0 = the teacher only"/>
   <arg name="k" default="10" doc="neighbours per unlabelled demo in each relabel"/>
-  <arg name="index" default="flat" doc="kNN index: flat (exact) or ivf (approximate, for large sets)"/>
+  <arg name="index" default="flat" doc="kNN index: flat (exact), ivf or hnsw (approximate, for large sets)"/>
   <arg name="steps" default="0" doc="steps of every training phase; 0 = the config's"/>
   <arg name="seed" default="-1" doc="training seed; -1 = the config's"/>
   <arg name="threads" default="0" doc="torch threads of training; 0 = the config's (2). 1 is slower on an idle machine but does not stall when another process takes a core"/>

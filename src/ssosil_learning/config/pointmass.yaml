@@ -7,6 +7,11 @@
 #   conv-FiLM reached 90 % success at 2000 it where MLP-only FiLM plateaued at 65-74 %.
 # - Gradient clipping at norm 1.0 and cosine lr decay: without them InfoNCE spikes made
 #   success collapse twice in a 4000-step run.
+# - Centred pixels scaled by 4 and FiLM layers started at the identity: with neither, the
+#   imitation loss sat at the predict-the-mean level for all 4000 steps and the policy
+#   output a constant; measured on 60,000 frames with the task given (imitation only), the
+#   error on the first 8 steps of an episode fell from 0.63 to 0.19 in 1000 steps with
+#   both, vs 0.43 (FiLM init only) and 0.63 (neither).
 # - InfoNCE weight 1 instead of 10: the measured fix used 1; retrieval still reached TR@1
 #   = 1.0 within ~500 steps.
 # - 4000 steps with a 200-step warm-up instead of 200k with 4000 (the same 2-5 % share).
@@ -39,6 +44,8 @@ model:
   hidden: 128
   film_blocks: 3
   conv_film: true
+  input_scale: 4.0                # centred pixels x 4 (see the list above)
+  film_zero_init: true            # FiLM starts at the identity (see the list above)
   demo_encoder: final_frame
 loss:
   imitation: true

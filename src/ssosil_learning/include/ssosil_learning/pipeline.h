@@ -40,7 +40,7 @@ struct PipelineOptions {
   int k = 10;                  // neighbours per unlabelled demo
   int teacher_steps = 0;       // 0: config.steps
   int student_steps = 0;       // 0: config.steps
-  std::string index = "flat";  // kNN: "flat" (exact) or "ivf"
+  std::string index = "flat";  // kNN: "flat" (exact), "ivf" or "hnsw"
   int ivf_lists = 0;
   int ivf_probe = 16;
   std::string neighbours = "unlabelled";               // or "training" (relabeler.h)

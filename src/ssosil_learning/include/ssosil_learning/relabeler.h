@@ -34,7 +34,7 @@ struct LabelSet;
 struct RelabelRequest {
   int k = 10;                  // neighbours per unlabelled demo; 0 < k < pool size
   int round = 1;               // >= 1; picks the teacher (see above) and the output directory
-  std::string index = "flat";  // "flat": exact (FAISS IndexFlatL2); "ivf": approximate
+  std::string index = "flat";  // "flat": exact (FAISS IndexFlatL2); "ivf", "hnsw": approximate
   int ivf_lists = 0;           // ivf: inverted lists; 0 = about 4 * sqrt(N)
   int ivf_probe = 16;          // ivf: lists visited per query
   std::string neighbours = "unlabelled";  // or "training" (unlabelled ∪ labelled)

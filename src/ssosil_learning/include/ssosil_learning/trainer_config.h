@@ -21,6 +21,13 @@ struct ModelConfig {
   bool conv_film = false;   // z also modulates the last 3 conv layers (policy pass only)
   bool group_norm = false;  // GroupNorm after every conv layer (not in the paper)
   bool coord_conv = false;  // x/y coordinate input channels (not in the paper)
+  // Centred pixels (x - 0.5) are multiplied by this before the first conv. Pointmass frames
+  // are a mid-grey floor with a few small objects, so at 1 the first activations are tiny
+  // and imitation sat at the predict-the-mean loss for thousands of steps.
+  double input_scale = 1.0;
+  // Start every FiLM layer (conv and MLP) at the identity (gamma = beta = 0): random FiLM
+  // weights perturb every feature by a random z-dependent amount before z means anything.
+  bool film_zero_init = false;
   // "final_frame" (pointmass), "transformer" or "compositional" (pinpad).
   std::string demo_encoder = "final_frame";
   int transformer_layers = 2;

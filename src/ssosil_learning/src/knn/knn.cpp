@@ -8,22 +8,30 @@
 #include <memory>
 
 #include <faiss/IndexFlat.h>
+#include <faiss/IndexHNSW.h>
 #include <faiss/IndexIVFFlat.h>
 
 #include "ssosil_learning/errors.h"
 
 namespace ssosil_learning {
 
+bool isKnnIndex(const std::string& index) {
+  return index == "flat" || index == "ivf" || index == "hnsw";
+}
+
 void KnnOptions::validate(std::size_t num_items) const {
   if (k <= 0 || static_cast<std::size_t>(k) >= num_items)
     throw ConfigError("k must be in [1, " + std::to_string(num_items) + ") for " +
                       std::to_string(num_items) + " demos, got " + std::to_string(k));
-  if (index != "flat" && index != "ivf")
-    throw ConfigError("index must be 'flat' or 'ivf', got '" + index + "'");
+  if (!isKnnIndex(index))
+    throw ConfigError(std::string("index must be ") + KNN_INDEX_NAMES + ", got '" + index + "'");
   if (ivf_lists < 0) throw ConfigError("ivf_lists must be >= 0");
   if (ivf_probe <= 0) throw ConfigError("ivf_probe must be > 0");
   if (ivf_train_per_list <= 0) throw ConfigError("ivf_train_per_list must be > 0");
   if (ivf_iterations <= 0) throw ConfigError("ivf_iterations must be > 0");
+  if (hnsw_m < 2) throw ConfigError("hnsw_m must be >= 2");
+  if (hnsw_ef_construction <= 0) throw ConfigError("hnsw_ef_construction must be > 0");
+  if (hnsw_ef_search < 0) throw ConfigError("hnsw_ef_search must be >= 0");
   if (threads <= 0) throw ConfigError("threads must be > 0");
 }
 
@@ -60,6 +68,7 @@ KnnResult search(const std::vector<float>& embeddings, int dim,
   const auto t_build = Clock::now();
   faiss::IndexFlatL2 flat(dim);
   std::unique_ptr<faiss::IndexIVFFlat> ivf;
+  std::unique_ptr<faiss::IndexHNSWFlat> hnsw;
   faiss::Index* index = &flat;
   if (options.index == "ivf") {
     const int lists = options.ivf_lists > 0
@@ -72,6 +81,14 @@ KnnResult search(const std::vector<float>& embeddings, int dim,
     ivf->train(static_cast<faiss::Index::idx_t>(n), embeddings.data());
     ivf->nprobe = static_cast<std::size_t>(options.ivf_probe);
     index = ivf.get();
+  } else if (options.index == "hnsw") {
+    hnsw = std::make_unique<faiss::IndexHNSWFlat>(dim, options.hnsw_m, faiss::METRIC_L2);
+    hnsw->hnsw.efConstruction = options.hnsw_ef_construction;
+    // The candidate list must hold at least the k + 1 results asked for.
+    hnsw->hnsw.efSearch =
+        std::max(options.hnsw_ef_search > 0 ? options.hnsw_ef_search : 2 * (options.k + 1),
+                 options.k + 1);
+    index = hnsw.get();
   }
   index->add(static_cast<faiss::Index::idx_t>(n), embeddings.data());
   KnnResult result;
@@ -94,13 +111,13 @@ KnnResult search(const std::vector<float>& embeddings, int dim,
     int out = 0;
     for (int j = 0; j < kk && out < options.k; ++j) {
       const faiss::Index::idx_t id = raw_ids[i * kk + j];
-      // Drop the item itself (ties may place it anywhere) and empty slots (ivf).
+      // Drop the item itself (ties may place it anywhere) and empty slots (approximate).
       if (id < 0 || static_cast<std::size_t>(id) == self) continue;
       result.ids[i * options.k + out] = id;
       result.distances[i * options.k + out] = raw_dist[i * kk + j];
       ++out;
     }
-    for (; out < options.k; ++out) {  // ivf found fewer than k: mark as missing
+    for (; out < options.k; ++out) {  // an approximate index found fewer than k: missing
       result.ids[i * options.k + out] = -1;
       result.distances[i * options.k + out] = INFINITY;
     }

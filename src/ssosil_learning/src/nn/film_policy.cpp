@@ -13,6 +13,13 @@ FilmPolicyImpl::FilmPolicyImpl(const FilmPolicyOptions& options) : options_(opti
                                      torch::nn::Linear(options_.z_dim, 2 * options_.hidden)));
   }
   head_ = register_module("head", torch::nn::Linear(options_.hidden, options_.out_dim));
+  if (options_.film_zero_init) {
+    torch::NoGradGuard no_grad;
+    for (auto& film : films_) {
+      torch::nn::init::zeros_(film->weight);
+      torch::nn::init::zeros_(film->bias);
+    }
+  }
 }
 
 torch::Tensor FilmPolicyImpl::forward(const torch::Tensor& features, const torch::Tensor& z) {

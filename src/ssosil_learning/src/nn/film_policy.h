@@ -13,6 +13,7 @@ struct FilmPolicyOptions {
   int blocks = 3;
   int out_dim = 2;  // continuous: action_dim; discrete: number of classes
   bool discrete = false;
+  bool film_zero_init = false;  // FiLM layers start at the identity (gamma = beta = 0)
 };
 
 // MLP policy conditioned on z: an input layer, then `blocks` residual FiLM blocks

@@ -44,6 +44,11 @@ FrameEncoderImpl::FrameEncoderImpl(const FrameEncoderOptions& options) : options
   }
   torch::nn::init::kaiming_normal_(fc_->weight, 0.0, torch::kFanIn, torch::kReLU);
   torch::nn::init::zeros_(fc_->bias);
+  if (options_.film_zero_init)
+    for (auto& film : films_) {
+      torch::nn::init::zeros_(film->weight);
+      torch::nn::init::zeros_(film->bias);
+    }
 }
 
 void FrameEncoderImpl::ensureChannelsLast() {
@@ -62,6 +67,7 @@ torch::Tensor FrameEncoderImpl::forward(const torch::Tensor& x, const torch::Ten
   const int first_film = static_cast<int>(convs_.size()) - NUM_FILM_LAYERS;
   // Centred pixels: a mid-grey floor would otherwise be a large constant in every feature.
   torch::Tensor h = x - 0.5;
+  if (options_.input_scale != 1.0) h = h * options_.input_scale;
   if (options_.coord_channels) {
     // CoordConv: where a pixel is, as input, so positions need not be inferred from padding.
     const auto opts = torch::TensorOptions().dtype(h.dtype()).device(h.device());

@@ -15,6 +15,8 @@ struct FrameEncoderOptions {
   int film_dim = 0;         // > 0: the last 3 conv layers can be FiLM-modulated by a z of this size
   bool group_norm = false;  // GroupNorm after every conv (before FiLM and ReLU)
   bool coord_channels = false;  // two extra input channels: pixel x and y in [-1, 1]
+  double input_scale = 1.0;     // centred pixels (x - 0.5) are multiplied by this
+  bool film_zero_init = false;  // FiLM layers start at the identity
 };
 
 // 5-layer CNN (3x3 convs, ReLU), flatten, linear, ReLU. Shared by the policy's state pass

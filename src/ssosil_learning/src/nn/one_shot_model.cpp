@@ -16,6 +16,8 @@ OneShotModelImpl::OneShotModelImpl(const ModelConfig& config, const ModelIo& io)
   fo.film_dim = config_.conv_film ? config_.embedding_dim : 0;
   fo.group_norm = config_.group_norm;
   fo.coord_channels = config_.coord_conv;
+  fo.input_scale = config_.input_scale;
+  fo.film_zero_init = config_.film_zero_init;
   frames_ = register_module("frame_encoder", FrameEncoder(fo));
   demo_ = register_module("demo_encoder", DemoEncoder(config_, config_.feature_dim));
 
@@ -26,6 +28,7 @@ OneShotModelImpl::OneShotModelImpl(const ModelConfig& config, const ModelIo& io)
   po.blocks = config_.film_blocks;
   po.out_dim = io_.outDim();
   po.discrete = io_.discrete;
+  po.film_zero_init = config_.film_zero_init;
   policy_ = register_module("policy", FilmPolicy(po));
   projection_ = register_module("projection",
                                 torch::nn::Linear(config_.embedding_dim, config_.embedding_dim));

@@ -1,6 +1,7 @@
 #include "ros_glue/learner_params.h"
 
 #include "ssosil_learning/errors.h"
+#include "ssosil_learning/knn.h"
 
 namespace ssosil_learning {
 
@@ -15,8 +16,8 @@ void LearnerNodeOptions::validate() const {
   if (k <= 0) throw ConfigError("~k must be > 0, got " + std::to_string(k));
   if (steps < 0) throw ConfigError("~steps must be >= 0 (0 = the config's)");
   if (threads < 0) throw ConfigError("~threads must be >= 0 (0 = the config's)");
-  if (index != "flat" && index != "ivf")
-    throw ConfigError("~index must be 'flat' or 'ivf', got '" + index + "'");
+  if (!isKnnIndex(index))
+    throw ConfigError(std::string("~index must be ") + KNN_INDEX_NAMES + ", got '" + index + "'");
   if (neighbours != "unlabelled" && neighbours != "training")
     throw ConfigError("~neighbours must be 'unlabelled' or 'training', got '" + neighbours + "'");
   if (!(progress_period > 0.0)) throw ConfigError("~progress_period must be > 0");

@@ -1,7 +1,7 @@
-// bench_ivf: the approximate (IVF) kNN index on many synthetic embeddings.
+// bench_ivf: the approximate kNN indexes (IVF, HNSW) on many synthetic embeddings.
 //   bench_ivf [--n 1000000] [--dim 128] [--k 200] [--queries 1000] [--per-cluster 100]
 //             [--noise 0.05] [--lists 0] [--train-per-list 64] [--iterations 10]
-//             [--probes 8,16,32,64]
+//             [--probes 8,16,32,64] [--hnsw-ef 256,512] [--hnsw-m 32] [--hnsw-efc 64]
 //             [--threads 2] [--seed 0]
 // Synthetic z: a mixture of n / per_cluster Gaussians (per-dimension std `noise`) around
 // random unit centres, each point normalised to unit length like the encoder's z. With 100
@@ -14,7 +14,9 @@
 //   2. one IVF build (train + add, the settings of KnnOptions) and, for each probe count,
 //      the sample's search time and recall@k against exact;
 //   3. the core's nearestNeighboursOf (knn.h) with the smallest probe count reaching recall
-//      0.95: build + search time, recall, and the all-vs-all search time extrapolated.
+//      0.95: build + search time, recall, and the all-vs-all search time extrapolated;
+//   4. the same for HNSW (--hnsw-ef '' skips it): one build, each efSearch, then the core
+//      with the smallest efSearch reaching recall 0.95.
 #include <omp.h>
 
 #include <algorithm>
@@ -28,6 +30,7 @@
 #include <vector>
 
 #include <faiss/IndexFlat.h>
+#include <faiss/IndexHNSW.h>
 #include <faiss/IndexIVFFlat.h>
 
 #include "cli_args.h"
@@ -118,13 +121,15 @@ int main(int argc, char** argv) {
     const cli::Args args =
         cli::parseArgs(argc, argv,
                        {"n", "dim", "k", "queries", "per-cluster", "noise", "latent", "lists",
-                        "train-per-list", "iterations", "probes", "threads", "seed"},
+                        "train-per-list", "iterations", "probes", "hnsw-ef", "hnsw-m",
+                        "hnsw-efc", "threads", "seed"},
                        {});
     if (args.help) {
       std::cout << "usage: bench_ivf [--n 1000000] [--dim 128] [--k 200] [--queries 1000]\n"
                    "                 [--per-cluster 100] [--noise 0.05] [--latent 0] [--lists 0]\n"
                    "                 [--train-per-list 64] [--iterations 10]\n"
-                   "                 [--probes 8,16,32,64] [--threads 2] [--seed 0]\n";
+                   "                 [--probes 8,16,32,64] [--hnsw-ef 256,512] [--hnsw-m 32]\n"
+                   "                 [--hnsw-efc 64] [--threads 2] [--seed 0]\n";
       return 0;
     }
     const std::size_t n = static_cast<std::size_t>(cli::toLong("n", args.get("n", "1000000")));
@@ -150,6 +155,13 @@ int main(int argc, char** argv) {
     const int iterations = static_cast<int>(
         cli::toLong("iterations", args.get("iterations", std::to_string(defaults.ivf_iterations))));
     const std::vector<int> probes = cli::toIntList("probes", args.get("probes", "8,16,32,64"));
+    const std::string hnsw_ef_text = args.get("hnsw-ef", "256,512");
+    const std::vector<int> hnsw_efs =
+        hnsw_ef_text.empty() ? std::vector<int>{} : cli::toIntList("hnsw-ef", hnsw_ef_text);
+    const int hnsw_m = static_cast<int>(
+        cli::toLong("hnsw-m", args.get("hnsw-m", std::to_string(defaults.hnsw_m))));
+    const int hnsw_efc = static_cast<int>(cli::toLong(
+        "hnsw-efc", args.get("hnsw-efc", std::to_string(defaults.hnsw_ef_construction))));
     omp_set_num_threads(threads);
 
     std::cout << "bench_ivf: n=" << n << " dim=" << dim << " k=" << k << " queries=" << nq
@@ -248,6 +260,55 @@ int main(int argc, char** argv) {
               << " s (exact: " << exact_s * n / queries.size() << " s), ratio exact/ivf "
               << exact_s / knn.search_seconds
               << "x (goal recall >= 0.95: " << (r >= 0.95 ? "met" : "NOT met") << ")" << std::endl;
+    if (hnsw_efs.empty()) return 0;
+
+    // 4. One HNSW graph, several efSearch values, then the core with the chosen one.
+    t = Clock::now();
+    faiss::IndexHNSWFlat hnsw(dim, hnsw_m, faiss::METRIC_L2);
+    hnsw.hnsw.efConstruction = hnsw_efc;
+    hnsw.add(static_cast<faiss::Index::idx_t>(n), x.data());
+    std::cout << std::setprecision(2) << "HNSW build (M " << hnsw_m << ", efConstruction "
+              << hnsw_efc << "): " << secondsSince(t) << " s" << std::endl;
+    int chosen_ef = -1;
+    for (int ef : hnsw_efs) {
+      hnsw.hnsw.efSearch = std::max(ef, kk);
+      t = Clock::now();
+      hnsw.search(nqi, qx.data(), kk, dist.data(), ids.data());
+      const double s = secondsSince(t);
+      std::vector<std::int64_t> found(queries.size() * k, -1);
+      for (std::size_t q = 0; q < queries.size(); ++q) {
+        const auto row =
+            dropSelf(ids.data() + q * kk, kk, static_cast<std::int64_t>(queries[q]), k);
+        std::copy(row.begin(), row.end(), found.begin() + q * k);
+      }
+      const double hr = recall(exact, found.data(), k, k);
+      std::cout << "  efSearch " << std::setw(4) << hnsw.hnsw.efSearch << ": recall@" << k << " "
+                << std::setprecision(4) << hr << ", " << std::setprecision(3) << s << " s ("
+                << std::setprecision(0) << queries.size() / s << " queries/s), speed-up over exact "
+                << std::setprecision(1) << exact_s / s << "x" << std::endl;
+      if (chosen_ef < 0 && hr >= 0.95) chosen_ef = hnsw.hnsw.efSearch;
+    }
+    if (chosen_ef < 0) {
+      std::cout << "no efSearch reached recall 0.95: try larger --hnsw-ef" << std::endl;
+      chosen_ef = std::max(hnsw_efs.back(), kk);
+    }
+    KnnOptions hopt;
+    hopt.k = k;
+    hopt.index = "hnsw";
+    hopt.hnsw_m = hnsw_m;
+    hopt.hnsw_ef_construction = hnsw_efc;
+    hopt.hnsw_ef_search = chosen_ef;
+    hopt.threads = threads;
+    const KnnResult hk = nearestNeighboursOf(x, dim, queries, hopt);
+    const double hr = recall(exact, hk.ids.data(), k, k);
+    std::cout << std::setprecision(2) << "core nearestNeighboursOf (hnsw, efSearch " << chosen_ef
+              << "): build " << hk.build_seconds << " s, search " << hk.search_seconds << " s for "
+              << queries.size() << " queries, recall@" << k << " " << std::setprecision(4) << hr
+              << "; all-vs-all relabel of " << n << " extrapolated: " << std::setprecision(1)
+              << hk.build_seconds + hk.search_seconds * n / queries.size()
+              << " s, ratio exact/hnsw search " << exact_s / hk.search_seconds
+              << "x (goal recall >= 0.95: " << (hr >= 0.95 ? "met" : "NOT met") << ")"
+              << std::endl;
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "bench_ivf: " << e.what() << "\n";

@@ -1,7 +1,7 @@
 // pipeline: teacher -> relabel -> student rounds without ROS (DESIGN.md steps 1-4).
 //   pipeline --config config/pointmass.yaml --dataset DIR --labels FILE --out DIR
 //            [--rounds N] [--k K] [--teacher-steps N] [--student-steps N] [--seed S]
-//            [--index flat|ivf] [--ivf-probe N] [--neighbours unlabelled|training]
+//            [--index flat|ivf|hnsw] [--ivf-probe N] [--neighbours unlabelled|training]
 //            [--set key=value ...] [--no-report]
 // Ctrl-C stops after the current step (the trainer checkpoints); the same command resumes,
 // skipping finished phases. At the end, unless --no-report, <out>/report/ holds the TR table
@@ -29,7 +29,7 @@ void onSignal(int) { g_stop = true; }
 
 void usage(std::ostream& os) {
   os << "usage: pipeline --config FILE --dataset DIR --labels FILE --out DIR [--rounds N] [--k K]\n"
-        "                [--teacher-steps N] [--student-steps N] [--seed S] [--index flat|ivf]\n"
+        "                [--teacher-steps N] [--student-steps N] [--seed S] [--index flat|ivf|hnsw]\n"
         "                [--ivf-probe N] [--neighbours unlabelled|training]\n"
         "                [--set key=value ...] [--no-report]\n"
         "  Runs teacher/, relabel_round_1/, student_1/, ... under --out (default rounds 1, k 10).\n"

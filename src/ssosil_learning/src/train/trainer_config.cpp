@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
@@ -40,6 +41,8 @@ void visitFields(ModelConfig& c, V& v) {
   v.field("conv_film", c.conv_film);
   v.field("group_norm", c.group_norm);
   v.field("coord_conv", c.coord_conv);
+  v.field("input_scale", c.input_scale);
+  v.field("film_zero_init", c.film_zero_init);
   v.field("demo_encoder", c.demo_encoder);
   v.field("transformer_layers", c.transformer_layers);
   v.field("transformer_heads", c.transformer_heads);
@@ -226,6 +229,8 @@ void ModelConfig::validate() const {
   require(embedding_dim >= 2 && embedding_dim <= 4096, "model.embedding_dim", "2..4096");
   require(hidden >= 1 && hidden <= 4096, "model.hidden", "1..4096");
   require(film_blocks >= 0 && film_blocks <= 16, "model.film_blocks", "0..16");
+  require(std::isfinite(input_scale) && input_scale > 0 && input_scale <= 100, "model.input_scale",
+          "(0, 100]");
   require(demo_encoder == "final_frame" || demo_encoder == "transformer" ||
               demo_encoder == "compositional",
           "model.demo_encoder", "final_frame, transformer or compositional");
@@ -245,7 +250,9 @@ bool ModelConfig::operator==(const ModelConfig& o) const {
   return frame_stack == o.frame_stack && image_size == o.image_size &&
          conv_channels == o.conv_channels && conv_strides == o.conv_strides &&
          feature_dim == o.feature_dim && embedding_dim == o.embedding_dim && hidden == o.hidden &&
-         film_blocks == o.film_blocks && conv_film == o.conv_film &&
+         film_blocks == o.film_blocks && conv_film == o.conv_film && group_norm == o.group_norm &&
+         coord_conv == o.coord_conv && input_scale == o.input_scale &&
+         film_zero_init == o.film_zero_init &&
          demo_encoder == o.demo_encoder && transformer_layers == o.transformer_layers &&
          transformer_heads == o.transformer_heads && d_model == o.d_model &&
          max_demo_frames == o.max_demo_frames && status_rows == o.status_rows;

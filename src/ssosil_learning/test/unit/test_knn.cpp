@@ -87,20 +87,27 @@ TEST(Knn, PseudoPairsMapRowsToEpisodes) {
   EXPECT_EQ(pairs[2], (std::pair<std::size_t, std::size_t>(20, 21)));
 }
 
-TEST(Knn, ApproximateIndexHasHighRecall) {
+TEST(Knn, ApproximateIndexesHaveHighRecall) {
   const int dim = 16, k = 10;
   const auto x = randomEmbeddings(3000, dim, 3);
-  KnnOptions exact, approx;
-  exact.k = approx.k = k;
-  approx.index = "ivf";
-  approx.ivf_probe = 32;
+  KnnOptions exact;
+  exact.k = k;
   const KnnResult a = nearestNeighbours(x, dim, exact);
-  const KnnResult b = nearestNeighbours(x, dim, approx);
-  std::size_t hits = 0;
-  for (std::size_t i = 0; i < 3000; ++i)
-    for (int j = 0; j < k; ++j)
-      hits += std::count(b.neighbours(i), b.neighbours(i) + k, a.neighbours(i)[j]);
-  EXPECT_GT(static_cast<double>(hits) / (3000.0 * k), 0.9);
+  for (const std::string index : {"ivf", "hnsw"}) {
+    KnnOptions approx;
+    approx.k = k;
+    approx.index = index;
+    approx.ivf_probe = 32;
+    const KnnResult b = nearestNeighbours(x, dim, approx);
+    std::size_t hits = 0;
+    for (std::size_t i = 0; i < 3000; ++i) {
+      EXPECT_EQ(std::count(b.neighbours(i), b.neighbours(i) + k, static_cast<std::int64_t>(i)), 0)
+          << index;
+      for (int j = 0; j < k; ++j)
+        hits += std::count(b.neighbours(i), b.neighbours(i) + k, a.neighbours(i)[j]);
+    }
+    EXPECT_GT(static_cast<double>(hits) / (3000.0 * k), 0.9) << index;
+  }
 }
 
 TEST(Knn, BadKIsRefused) {
@@ -111,7 +118,10 @@ TEST(Knn, BadKIsRefused) {
     EXPECT_THROW(nearestNeighbours(x, 2, options), ConfigError) << k;
   }
   options.k = 2;
+  options.index = "lsh";
+  EXPECT_THROW(nearestNeighbours(x, 2, options), ConfigError);
   options.index = "hnsw";
+  options.hnsw_m = 1;
   EXPECT_THROW(nearestNeighbours(x, 2, options), ConfigError);
 }
 

@@ -56,6 +56,42 @@ TEST(FrameEncoder, ShapesAndFilm) {
   EXPECT_TRUE(torch::equal(plain, enc->forward(x, torch::Tensor())));
 }
 
+TEST(FrameEncoder, InputScaleMultipliesCentredPixels) {
+  FrameEncoderOptions o;
+  o.image_size = 16;
+  o.channels = {4, 4, 4, 4, 4};
+  o.feature_dim = 8;
+  torch::manual_seed(0);
+  FrameEncoder plain(o);
+  o.input_scale = 4.0;
+  torch::manual_seed(0);
+  FrameEncoder scaled(o);
+  const auto x = torch::rand({3, 6, 16, 16});
+  // Same weights: scaling the centred input by 4 is the plain encoder on 0.5 + 4 (x - 0.5).
+  EXPECT_TRUE(torch::allclose(scaled->forward(x), plain->forward(0.5 + 4.0 * (x - 0.5)), 1e-4,
+                              1e-5));
+  EXPECT_FALSE(torch::allclose(scaled->forward(x), plain->forward(x)));
+}
+
+TEST(OneShotModel, FilmZeroInitStartsIndependentOfZ) {
+  for (const bool zero : {false, true}) {
+    torch::manual_seed(0);
+    ModelConfig m = smallModel("final_frame");
+    m.conv_film = true;
+    m.film_zero_init = zero;
+    ModelIo io;
+    io.image_size = 16;
+    io.action_dim = 2;
+    OneShotModel model(m, io);
+    const auto states = torch::rand({1, 6, 16, 16}).expand({4, 6, 16, 16}).contiguous();
+    const auto z = torch::nn::functional::normalize(
+        torch::randn({4, m.embedding_dim}), torch::nn::functional::NormalizeFuncOptions().dim(1));
+    const auto a = model->act(states, z);
+    // Every row sees the same state: at the identity, z changes nothing until trained.
+    EXPECT_EQ(torch::allclose(a, a[0].expand_as(a), 1e-6, 1e-7), zero) << zero;
+  }
+}
+
 TEST(OneShotModel, OutputShapes) {
   torch::manual_seed(0);
   for (const std::string kind : {"final_frame", "transformer", "compositional"}) {

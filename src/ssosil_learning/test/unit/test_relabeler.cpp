@@ -307,7 +307,7 @@ TEST_F(RelabelerTest, BadRequestsGiveClearErrorsAndTouchNothing) {
               "the dataset changed since the teacher was trained");
   // Unknown kNN index and pool.
   RelabelRequest bad_index = request(2);
-  bad_index.index = "hnsw";
+  bad_index.index = "lsh";
   expectError([&] { relabel(bad_index, *data_->dataset, data_->labels, hooks()); }, "ConfigError",
               "index must be");
   RelabelRequest bad_pool = request(2);

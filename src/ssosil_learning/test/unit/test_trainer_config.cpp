@@ -38,6 +38,14 @@ TEST(TrainerConfig, DefaultsAreValidAndRoundTrip) {
   EXPECT_DOUBLE_EQ(back.optim.lr, 3e-4);
   EXPECT_TRUE(back.model == c.model);
   EXPECT_EQ(back.run_dir, "runs/x y");
+  // Every architecture and initialisation key takes part in the model check a resume makes.
+  for (const char* o : {"model.group_norm=true", "model.coord_conv=true", "model.input_scale=4",
+                        "model.film_zero_init=true"}) {
+    TrainerConfig d = c;
+    applyOverride(d, o);
+    EXPECT_TRUE(d.model != c.model) << o;
+    EXPECT_TRUE(trainerConfigFromYaml(trainerConfigToYaml(d)).model == d.model) << o;
+  }
 }
 
 TEST(TrainerConfig, UnknownKeysAreRefusedByName) {
@@ -72,6 +80,10 @@ TEST(TrainerConfig, OutOfRangeValuesAreRefusedByName) {
   EXPECT_NE(configError([] {
               trainerConfigFromYaml("model:\n  conv_strides: [2, 2]\n");
             }).find("'model.conv_strides'"),
+            std::string::npos);
+  EXPECT_NE(configError([] {
+              trainerConfigFromYaml("model:\n  input_scale: 0\n");
+            }).find("'model.input_scale'"),
             std::string::npos);
   EXPECT_NE(configError([] { trainerConfigFromYaml("seed: -1\n"); }).find("'seed'"),
             std::string::npos);
