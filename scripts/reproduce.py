@@ -202,8 +202,9 @@ def git_commit():
     try:
         head = subprocess.run(["git", "-C", REPO, "rev-parse", "--short=12", "HEAD"],
                               capture_output=True, text=True, check=True).stdout.strip()
-        dirty = subprocess.run(["git", "-C", REPO, "diff", "--quiet", "HEAD", "--"],
-                               capture_output=True).returncode != 0
+        # Changes to the code, not to results/ or data/ (which the runner itself writes).
+        dirty = subprocess.run(["git", "-C", REPO, "diff", "--quiet", "HEAD", "--", ":/src",
+                                ":/scripts"], capture_output=True).returncode != 0
         return head + ("-dirty" if dirty else "")
     except (OSError, subprocess.CalledProcessError):
         return "unknown"

@@ -2,25 +2,25 @@ status: complete
 rounds: 0
 dataset_dir: /tmp/ssosil_collection_bench
 dataset_fingerprint: c2d0cea0c0d04d97
-labels_file: /work/main/data/repro/pointmass/labels/56320444e6c0_f100_seed0.yaml
+labels_file: /work/main/data/repro_pm100/pointmass/labels/56320444e6c0_f100_seed0.yaml
 labelled_fraction: 1
 seed: 0
-git_commit: 3e8123efd6179d3a97db110c4790d70ac1b3c59e
-updated: 2026-12-13T21:41:23Z
-seconds_this_run: 190.532539349
+git_commit: 2f73a85f08c6d15e99505bac7a1a2215b9b7e2ed
+updated: 2026-12-14T00:21:15Z
+seconds_this_run: 1171.679963408
 phases:
   - phase: teacher
-    dir: /work/main/data/repro/pointmass/cpu_f100_contrastive_seed0/pipeline/teacher
+    dir: /work/main/data/repro_pm100/pointmass/cpu_f100_contrastive_seed0/pipeline/teacher
     complete: true
-    checkpoint: /work/main/data/repro/pointmass/cpu_f100_contrastive_seed0/pipeline/teacher/ckpt_004000
+    checkpoint: /work/main/data/repro_pm100/pointmass/cpu_f100_contrastive_seed0/pipeline/teacher/ckpt_004000
     step: 4000
-    compute_seconds: 2049.9424826100044
+    compute_seconds: 1132.7664724430008
     tr_scores:
-      1: 0.976125
-      10: 0.9729999999999983
-      50: 0.9701124999999906
-      100: 0.9678199999999857
-      200: 0.9639693749999925
+      1: 0.968875
+      10: 0.9638125000000013
+      50: 0.9587099999999971
+      100: 0.9564587499999908
+      200: 0.9539443749999927
 settings:
   k: 10
   index: flat
@@ -59,6 +59,8 @@ settings:
       conv_film: true
       group_norm: false
       coord_conv: false
+      input_scale: 4
+      film_zero_init: true
       demo_encoder: final_frame
       transformer_layers: 2
       transformer_heads: 2

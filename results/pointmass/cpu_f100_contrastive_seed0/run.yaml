@@ -17,17 +17,17 @@ iterative: false
 held_out_tasks:
 - 9
 dataset_dir: /tmp/ssosil_collection_bench
-labels_file: /work/main/data/repro/pointmass/labels/56320444e6c0_f100_seed0.yaml
-work_dir: /work/main/data/repro/pointmass/cpu_f100_contrastive_seed0
+labels_file: /work/main/data/repro_pm100/pointmass/labels/56320444e6c0_f100_seed0.yaml
+work_dir: /work/main/data/repro_pm100/pointmass/cpu_f100_contrastive_seed0
 commands:
   pipeline: /work/main/devel/lib/ssosil_learning/pipeline --config src/ssosil_learning/config/pointmass.yaml
-    --dataset /tmp/ssosil_collection_bench --labels /work/main/data/repro/pointmass/labels/56320444e6c0_f100_seed0.yaml
-    --out /work/main/data/repro/pointmass/cpu_f100_contrastive_seed0/pipeline --rounds
-    0 --k 10 --seed 0 --set threads=1
-  eval_teacher_100trials: roslaunch ssosil eval.launch env:=pointmass checkpoint:=/work/main/data/repro/pointmass/cpu_f100_contrastive_seed0/pipeline/teacher
-    dataset:=/tmp/ssosil_collection_bench labels:=/work/main/data/repro/pointmass/labels/56320444e6c0_f100_seed0.yaml
-    trials:=100 seeds:=0 out:=/work/main/data/repro/pointmass/cpu_f100_contrastive_seed0/eval_teacher_100trials
-    ns:=repro_18743_1
-runner_git_commit: dbf4e8d92bbd-dirty
-updated: '2026-12-13T23:02:39Z'
+    --dataset /tmp/ssosil_collection_bench --labels /work/main/data/repro_pm100/pointmass/labels/56320444e6c0_f100_seed0.yaml
+    --out /work/main/data/repro_pm100/pointmass/cpu_f100_contrastive_seed0/pipeline
+    --rounds 0 --k 10 --seed 0 --set threads=1
+  eval_teacher_100trials: roslaunch ssosil eval.launch env:=pointmass checkpoint:=/work/main/data/repro_pm100/pointmass/cpu_f100_contrastive_seed0/pipeline/teacher
+    dataset:=/tmp/ssosil_collection_bench labels:=/work/main/data/repro_pm100/pointmass/labels/56320444e6c0_f100_seed0.yaml
+    trials:=100 seeds:=0 out:=/work/main/data/repro_pm100/pointmass/cpu_f100_contrastive_seed0/eval_teacher_100trials
+    ns:=repro_13741_1
+runner_git_commit: 2f73a85f08c6-dirty
+updated: '2026-12-14T00:22:46Z'
 dataset_key: 56320444e6c0

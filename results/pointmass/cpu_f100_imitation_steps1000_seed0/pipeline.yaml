@@ -2,25 +2,25 @@ status: complete
 rounds: 0
 dataset_dir: /tmp/ssosil_collection_bench
 dataset_fingerprint: c2d0cea0c0d04d97
-labels_file: /work/main/data/repro_imitation/pointmass/labels/56320444e6c0_f100_seed0.yaml
+labels_file: /work/main/data/repro_imitation2/pointmass/labels/56320444e6c0_f100_seed0.yaml
 labelled_fraction: 1
 seed: 0
-git_commit: dbf4e8d92bbd17a145cd0a090a5d582371963d14
-updated: 2026-12-13T22:29:32Z
-seconds_this_run: 463.956440292
+git_commit: 305b1614564f41e82e35ee2f8f8fbe66fbe68bd8
+updated: 2026-12-14T00:52:33Z
+seconds_this_run: 336.317863209
 phases:
   - phase: teacher
-    dir: /work/main/data/repro_imitation/pointmass/cpu_f100_imitation_steps1000_seed0/pipeline/teacher
+    dir: /work/main/data/repro_imitation2/pointmass/cpu_f100_imitation_steps1000_seed0/pipeline/teacher
     complete: true
-    checkpoint: /work/main/data/repro_imitation/pointmass/cpu_f100_imitation_steps1000_seed0/pipeline/teacher/ckpt_001000
+    checkpoint: /work/main/data/repro_imitation2/pointmass/cpu_f100_imitation_steps1000_seed0/pipeline/teacher/ckpt_001000
     step: 1000
-    compute_seconds: 431.5632373470003
+    compute_seconds: 312.1588263950001
     tr_scores:
-      1: 0.128375
-      10: 0.11468750000000788
-      50: 0.10786249999999958
-      100: 0.10588750000000281
-      200: 0.1049387500000064
+      1: 0.179625
+      10: 0.14337500000000478
+      50: 0.12376499999999936
+      100: 0.11807125000000093
+      200: 0.11293125000000223
 settings:
   k: 10
   index: flat
@@ -59,6 +59,8 @@ settings:
       conv_film: true
       group_norm: false
       coord_conv: false
+      input_scale: 4
+      film_zero_init: true
       demo_encoder: final_frame
       transformer_layers: 2
       transformer_heads: 2

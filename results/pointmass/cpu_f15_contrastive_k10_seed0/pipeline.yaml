@@ -2,44 +2,44 @@ status: complete
 rounds: 1
 dataset_dir: /tmp/ssosil_collection_bench
 dataset_fingerprint: c2d0cea0c0d04d97
-labels_file: /work/main/data/repro/pointmass/labels/56320444e6c0_f15_seed0.yaml
+labels_file: /work/main/data/repro_pm15/pointmass/labels/56320444e6c0_f15_seed0.yaml
 labelled_fraction: 0.15
 seed: 0
-git_commit: dbf4e8d92bbd17a145cd0a090a5d582371963d14
-updated: 2026-12-13T23:01:15Z
-seconds_this_run: 2632.263660007
+git_commit: 2f73a85f08c6d15e99505bac7a1a2215b9b7e2ed
+updated: 2026-12-14T00:42:50Z
+seconds_this_run: 2464.641341401
 phases:
   - phase: teacher
-    dir: /work/main/data/repro/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/teacher
+    dir: /work/main/data/repro_pm15/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/teacher
     complete: true
-    checkpoint: /work/main/data/repro/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/teacher/ckpt_004000
+    checkpoint: /work/main/data/repro_pm15/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/teacher/ckpt_004000
     step: 4000
-    compute_seconds: 1618.8615930530011
+    compute_seconds: 1413.2468736919993
     tr_scores:
-      1: 0.581875
-      10: 0.5704625000000014
-      50: 0.5617175000000089
-      100: 0.5558087499999962
-      200: 0.5264868750000065
+      1: 0.39225
+      10: 0.37979999999999525
+      50: 0.3712274999999975
+      100: 0.3674637500000034
+      200: 0.35164875000000106
   - phase: relabel_round_1
-    dir: /work/main/data/repro/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/relabel_round_1
+    dir: /work/main/data/repro_pm15/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/relabel_round_1
     complete: true
     step: 0
-    compute_seconds: 3.671492062
+    compute_seconds: 5.574500541
     tr_scores:
-      10: 0.5606027596223675
+      10: 0.3304103122730574
   - phase: student_1
-    dir: /work/main/data/repro/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/student_1
+    dir: /work/main/data/repro_pm15/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/student_1
     complete: true
-    checkpoint: /work/main/data/repro/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/student_1/ckpt_004000
+    checkpoint: /work/main/data/repro_pm15/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/student_1/ckpt_004000
     step: 4000
-    compute_seconds: 965.2148308739995
+    compute_seconds: 992.5137382530027
     tr_scores:
-      1: 0.596875
-      10: 0.5898500000000023
-      50: 0.5814475000000073
-      100: 0.5737874999999926
-      200: 0.5492437499999976
+      1: 0.41125
+      10: 0.3977124999999966
+      50: 0.3837350000000015
+      100: 0.3762412500000026
+      200: 0.3546131250000004
 settings:
   k: 10
   index: flat
@@ -78,6 +78,8 @@ settings:
       conv_film: true
       group_norm: false
       coord_conv: false
+      input_scale: 4
+      film_zero_init: true
       demo_encoder: final_frame
       transformer_layers: 2
       transformer_heads: 2

@@ -17,21 +17,21 @@ iterative: false
 held_out_tasks:
 - 9
 dataset_dir: /tmp/ssosil_collection_bench
-labels_file: /work/main/data/repro/pointmass/labels/56320444e6c0_f15_seed0.yaml
-work_dir: /work/main/data/repro/pointmass/cpu_f15_contrastive_k10_seed0
+labels_file: /work/main/data/repro_pm15/pointmass/labels/56320444e6c0_f15_seed0.yaml
+work_dir: /work/main/data/repro_pm15/pointmass/cpu_f15_contrastive_k10_seed0
 commands:
   pipeline: /work/main/devel/lib/ssosil_learning/pipeline --config src/ssosil_learning/config/pointmass.yaml
-    --dataset /tmp/ssosil_collection_bench --labels /work/main/data/repro/pointmass/labels/56320444e6c0_f15_seed0.yaml
-    --out /work/main/data/repro/pointmass/cpu_f15_contrastive_k10_seed0/pipeline --rounds
-    1 --k 10 --seed 0 --set threads=1
-  eval_teacher_100trials: roslaunch ssosil eval.launch env:=pointmass checkpoint:=/work/main/data/repro/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/teacher
-    dataset:=/tmp/ssosil_collection_bench labels:=/work/main/data/repro/pointmass/labels/56320444e6c0_f15_seed0.yaml
-    trials:=100 seeds:=0 out:=/work/main/data/repro/pointmass/cpu_f15_contrastive_k10_seed0/eval_teacher_100trials
-    ns:=repro_18743_2
-  eval_student_1_100trials: roslaunch ssosil eval.launch env:=pointmass checkpoint:=/work/main/data/repro/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/student_1
-    dataset:=/tmp/ssosil_collection_bench labels:=/work/main/data/repro/pointmass/labels/56320444e6c0_f15_seed0.yaml
-    trials:=100 seeds:=0 out:=/work/main/data/repro/pointmass/cpu_f15_contrastive_k10_seed0/eval_student_1_100trials
-    ns:=repro_18743_3
-runner_git_commit: dbf4e8d92bbd-dirty
-updated: '2026-12-13T23:03:48Z'
+    --dataset /tmp/ssosil_collection_bench --labels /work/main/data/repro_pm15/pointmass/labels/56320444e6c0_f15_seed0.yaml
+    --out /work/main/data/repro_pm15/pointmass/cpu_f15_contrastive_k10_seed0/pipeline
+    --rounds 1 --k 10 --seed 0 --set threads=1
+  eval_teacher_100trials: roslaunch ssosil eval.launch env:=pointmass checkpoint:=/work/main/data/repro_pm15/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/teacher
+    dataset:=/tmp/ssosil_collection_bench labels:=/work/main/data/repro_pm15/pointmass/labels/56320444e6c0_f15_seed0.yaml
+    trials:=100 seeds:=0 out:=/work/main/data/repro_pm15/pointmass/cpu_f15_contrastive_k10_seed0/eval_teacher_100trials
+    ns:=repro_13743_1
+  eval_student_1_100trials: roslaunch ssosil eval.launch env:=pointmass checkpoint:=/work/main/data/repro_pm15/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/student_1
+    dataset:=/tmp/ssosil_collection_bench labels:=/work/main/data/repro_pm15/pointmass/labels/56320444e6c0_f15_seed0.yaml
+    trials:=100 seeds:=0 out:=/work/main/data/repro_pm15/pointmass/cpu_f15_contrastive_k10_seed0/eval_student_1_100trials
+    ns:=repro_13743_2
+runner_git_commit: 2f73a85f08c6-dirty
+updated: '2026-12-14T00:45:54Z'
 dataset_key: 56320444e6c0

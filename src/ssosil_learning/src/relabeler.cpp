@@ -168,8 +168,8 @@ void RelabelRequest::validate() const {
   if (k <= 0) throw ConfigError("relabel: k must be > 0, got " + std::to_string(k));
   if (round < 1) throw ConfigError("relabel: round must be >= 1, got " + std::to_string(round));
   if (!isKnnIndex(index))
-    throw ConfigError(std::string("relabel: index must be ") + KNN_INDEX_NAMES + ", got '" +
-                      index + "'");
+    throw ConfigError(std::string("relabel: index must be ") + KNN_INDEX_NAMES + ", got '" + index +
+                      "'");
   if (ivf_lists < 0) throw ConfigError("relabel: ivf_lists must be >= 0");
   if (ivf_probe <= 0) throw ConfigError("relabel: ivf_probe must be > 0");
   if (neighbours != "unlabelled" && neighbours != "training")

@@ -2,20 +2,20 @@ phase: teacher
 round: 0
 complete: true
 step: 4000
-checkpoint: /work/main/data/repro/pointmass/cpu_f100_contrastive_seed0/pipeline/teacher/ckpt_004000
-config: /work/main/data/repro/pointmass/cpu_f100_contrastive_seed0/pipeline/teacher/config.yaml
+checkpoint: /work/main/data/repro_pm100/pointmass/cpu_f100_contrastive_seed0/pipeline/teacher/ckpt_004000
+config: /work/main/data/repro_pm100/pointmass/cpu_f100_contrastive_seed0/pipeline/teacher/config.yaml
 seed: 0
 dataset_dir: /tmp/ssosil_collection_bench
 dataset_fingerprint: c2d0cea0c0d04d97
-labels_file: /work/main/data/repro/pointmass/labels/56320444e6c0_f100_seed0.yaml
+labels_file: /work/main/data/repro_pm100/pointmass/labels/56320444e6c0_f100_seed0.yaml
 tr_scores:  # every dataset demo; evaluation only
-  1: 0.976125
-  10: 0.9729999999999983
-  50: 0.9701124999999906
-  100: 0.9678199999999857
-  200: 0.9639693749999925
+  1: 0.968875
+  10: 0.9638125000000013
+  50: 0.9587099999999971
+  100: 0.9564587499999908
+  200: 0.9539443749999927
 embeddings: embeddings.csv
-compute_seconds: 2049.9424826100044
-seconds_this_run: 190.520486916
-git_commit: 3e8123efd6179d3a97db110c4790d70ac1b3c59e
-created: 2026-12-13T21:41:23Z
+compute_seconds: 1132.7664724430008
+seconds_this_run: 1171.672758043
+git_commit: 2f73a85f08c6d15e99505bac7a1a2215b9b7e2ed
+created: 2026-12-14T00:21:15Z

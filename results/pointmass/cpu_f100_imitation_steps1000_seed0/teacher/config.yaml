@@ -4,8 +4,8 @@ seed: 0
 threads: 1
 device: cpu
 dataset_dir: /tmp/ssosil_collection_bench
-labels_file: /work/main/data/repro_imitation/pointmass/labels/56320444e6c0_f100_seed0.yaml
-run_dir: /work/main/data/repro_imitation/pointmass/cpu_f100_imitation_steps1000_seed0/pipeline/teacher
+labels_file: /work/main/data/repro_imitation2/pointmass/labels/56320444e6c0_f100_seed0.yaml
+run_dir: /work/main/data/repro_imitation2/pointmass/cpu_f100_imitation_steps1000_seed0/pipeline/teacher
 steps: 1000
 checkpoint_every: 500
 keep_checkpoints: 0
@@ -25,6 +25,8 @@ model:
   conv_film: true
   group_norm: false
   coord_conv: false
+  input_scale: 4
+  film_zero_init: true
   demo_encoder: final_frame
   transformer_layers: 2
   transformer_heads: 2

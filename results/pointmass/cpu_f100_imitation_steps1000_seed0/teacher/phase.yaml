@@ -2,20 +2,20 @@ phase: teacher
 round: 0
 complete: true
 step: 1000
-checkpoint: /work/main/data/repro_imitation/pointmass/cpu_f100_imitation_steps1000_seed0/pipeline/teacher/ckpt_001000
-config: /work/main/data/repro_imitation/pointmass/cpu_f100_imitation_steps1000_seed0/pipeline/teacher/config.yaml
+checkpoint: /work/main/data/repro_imitation2/pointmass/cpu_f100_imitation_steps1000_seed0/pipeline/teacher/ckpt_001000
+config: /work/main/data/repro_imitation2/pointmass/cpu_f100_imitation_steps1000_seed0/pipeline/teacher/config.yaml
 seed: 0
 dataset_dir: /tmp/ssosil_collection_bench
 dataset_fingerprint: c2d0cea0c0d04d97
-labels_file: /work/main/data/repro_imitation/pointmass/labels/56320444e6c0_f100_seed0.yaml
+labels_file: /work/main/data/repro_imitation2/pointmass/labels/56320444e6c0_f100_seed0.yaml
 tr_scores:  # every dataset demo; evaluation only
-  1: 0.128375
-  10: 0.11468750000000788
-  50: 0.10786249999999958
-  100: 0.10588750000000281
-  200: 0.1049387500000064
+  1: 0.179625
+  10: 0.14337500000000478
+  50: 0.12376499999999936
+  100: 0.11807125000000093
+  200: 0.11293125000000223
 embeddings: embeddings.csv
-compute_seconds: 431.5632373470003
-seconds_this_run: 463.949672494
-git_commit: dbf4e8d92bbd17a145cd0a090a5d582371963d14
-created: 2026-12-13T22:29:32Z
+compute_seconds: 312.1588263950001
+seconds_this_run: 336.310293455
+git_commit: 305b1614564f41e82e35ee2f8f8fbe66fbe68bd8
+created: 2026-12-14T00:52:33Z

@@ -7,7 +7,7 @@ request:
   neighbours: unlabelled
   threads: 1
   report_ks: [1, 10, 50, 100, 200]
-teacher_checkpoint: /work/main/data/repro/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/teacher/ckpt_004000
+teacher_checkpoint: /work/main/data/repro_pm15/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/teacher/ckpt_004000
 teacher_step: 4000
 seed: 0
 dataset_dir: /tmp/ssosil_collection_bench
@@ -19,16 +19,16 @@ num_labelled: 972
 num_unlabelled: 5508
 pool_size: 5508
 num_pairs: 55080
-tr_score: 0.5606027596223675
+tr_score: 0.3304103122730574
 tr_scores:
-  1: 0.5731663035584604
-  10: 0.5606027596223667
-  50: 0.5449673202614456
-  100: 0.534974582425564
-  200: 0.524500726216412
-embed_seconds: 3.095832008
-knn_seconds: 0.520959405
-seconds: 3.671114778
-git_commit: dbf4e8d92bbd17a145cd0a090a5d582371963d14
-created: 2026-12-13T22:44:51Z
+  1: 0.34458968772694265
+  10: 0.3304103122730558
+  50: 0.3226978939724007
+  100: 0.31565722585330197
+  200: 0.3042356572258528
+embed_seconds: 4.814747269
+knn_seconds: 0.687019981
+seconds: 5.574047153
+git_commit: 2f73a85f08c6d15e99505bac7a1a2215b9b7e2ed
+created: 2026-12-14T00:25:59Z
 files: [embeddings.csv, pseudo_pairs.csv, relabel.yaml]

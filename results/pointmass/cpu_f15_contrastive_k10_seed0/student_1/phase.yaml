@@ -2,22 +2,22 @@ phase: student_1
 round: 1
 complete: true
 step: 4000
-checkpoint: /work/main/data/repro/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/student_1/ckpt_004000
-config: /work/main/data/repro/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/student_1/config.yaml
+checkpoint: /work/main/data/repro_pm15/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/student_1/ckpt_004000
+config: /work/main/data/repro_pm15/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/student_1/config.yaml
 seed: 1
 dataset_dir: /tmp/ssosil_collection_bench
 dataset_fingerprint: c2d0cea0c0d04d97
-labels_file: /work/main/data/repro/pointmass/labels/56320444e6c0_f15_seed0.yaml
-pseudo_pairs: /work/main/data/repro/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/relabel_round_1/pseudo_pairs.csv
+labels_file: /work/main/data/repro_pm15/pointmass/labels/56320444e6c0_f15_seed0.yaml
+pseudo_pairs: /work/main/data/repro_pm15/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/relabel_round_1/pseudo_pairs.csv
 num_pseudo_pairs: 55080
 tr_scores:  # every dataset demo; evaluation only
-  1: 0.596875
-  10: 0.5898500000000023
-  50: 0.5814475000000073
-  100: 0.5737874999999926
-  200: 0.5492437499999976
+  1: 0.41125
+  10: 0.3977124999999966
+  50: 0.3837350000000015
+  100: 0.3762412500000026
+  200: 0.3546131250000004
 embeddings: embeddings.csv
-compute_seconds: 965.2148308739995
-seconds_this_run: 984.51667602
-git_commit: dbf4e8d92bbd17a145cd0a090a5d582371963d14
-created: 2026-12-13T23:01:15Z
+compute_seconds: 992.5137382530027
+seconds_this_run: 1010.757456033
+git_commit: 2f73a85f08c6d15e99505bac7a1a2215b9b7e2ed
+created: 2026-12-14T00:42:50Z

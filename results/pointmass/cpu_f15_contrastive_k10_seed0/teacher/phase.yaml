@@ -2,20 +2,20 @@ phase: teacher
 round: 0
 complete: true
 step: 4000
-checkpoint: /work/main/data/repro/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/teacher/ckpt_004000
-config: /work/main/data/repro/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/teacher/config.yaml
+checkpoint: /work/main/data/repro_pm15/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/teacher/ckpt_004000
+config: /work/main/data/repro_pm15/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/teacher/config.yaml
 seed: 0
 dataset_dir: /tmp/ssosil_collection_bench
 dataset_fingerprint: c2d0cea0c0d04d97
-labels_file: /work/main/data/repro/pointmass/labels/56320444e6c0_f15_seed0.yaml
+labels_file: /work/main/data/repro_pm15/pointmass/labels/56320444e6c0_f15_seed0.yaml
 tr_scores:  # every dataset demo; evaluation only
-  1: 0.581875
-  10: 0.5704625000000014
-  50: 0.5617175000000089
-  100: 0.5558087499999962
-  200: 0.5264868750000065
+  1: 0.39225
+  10: 0.37979999999999525
+  50: 0.3712274999999975
+  100: 0.3674637500000034
+  200: 0.35164875000000106
 embeddings: embeddings.csv
-compute_seconds: 1618.8615930530011
-seconds_this_run: 1644.07055092
-git_commit: dbf4e8d92bbd17a145cd0a090a5d582371963d14
-created: 2026-12-13T22:44:47Z
+compute_seconds: 1413.2468736919993
+seconds_this_run: 1448.296332465
+git_commit: 2f73a85f08c6d15e99505bac7a1a2215b9b7e2ed
+created: 2026-12-14T00:25:54Z

@@ -9,21 +9,21 @@
 namespace ssosil_learning {
 
 struct KnnOptions {
-  int k = 10;                  // neighbours per item, itself excluded; 0 < k < N
+  int k = 10;  // neighbours per item, itself excluded; 0 < k < N
   // "flat": exact L2 (FAISS IndexFlatL2); "ivf" (IndexIVFFlat) or "hnsw" (IndexHNSWFlat):
   // approximate, for large sets. HNSW keeps its recall when an item's k neighbours spread over
   // many clusters, where IVF must visit many lists.
   std::string index = "flat";
-  int ivf_lists = 0;           // ivf: inverted lists; 0 = about 4 * sqrt(N)
-  int ivf_probe = 16;          // ivf: lists visited per query
+  int ivf_lists = 0;   // ivf: inverted lists; 0 = about 4 * sqrt(N)
+  int ivf_probe = 16;  // ivf: lists visited per query
   // ivf: k-means sees at most this many items per list (a seeded FAISS sample). FAISS's own
   // default, 256, makes a 1M-item build cluster every item: minutes on 2 cores.
   int ivf_train_per_list = 64;
-  int ivf_iterations = 10;  // ivf: k-means iterations (FAISS's default 25; 10 suffices here)
-  int hnsw_m = 32;                 // hnsw: graph links per item
-  int hnsw_ef_construction = 64;   // hnsw: candidate list while building
-  int hnsw_ef_search = 0;          // hnsw: candidate list per query; 0 = 2 * (k + 1)
-  int threads = 2;                 // OpenMP threads FAISS may use
+  int ivf_iterations = 10;        // ivf: k-means iterations (FAISS's default 25; 10 suffices here)
+  int hnsw_m = 32;                // hnsw: graph links per item
+  int hnsw_ef_construction = 64;  // hnsw: candidate list while building
+  int hnsw_ef_search = 0;         // hnsw: candidate list per query; 0 = 2 * (k + 1)
+  int threads = 2;                // OpenMP threads FAISS may use
 
   void validate(std::size_t num_items) const;  // throws ConfigError naming the option
 };

@@ -85,9 +85,8 @@ KnnResult search(const std::vector<float>& embeddings, int dim,
     hnsw = std::make_unique<faiss::IndexHNSWFlat>(dim, options.hnsw_m, faiss::METRIC_L2);
     hnsw->hnsw.efConstruction = options.hnsw_ef_construction;
     // The candidate list must hold at least the k + 1 results asked for.
-    hnsw->hnsw.efSearch =
-        std::max(options.hnsw_ef_search > 0 ? options.hnsw_ef_search : 2 * (options.k + 1),
-                 options.k + 1);
+    hnsw->hnsw.efSearch = std::max(
+        options.hnsw_ef_search > 0 ? options.hnsw_ef_search : 2 * (options.k + 1), options.k + 1);
     index = hnsw.get();
   }
   index->add(static_cast<faiss::Index::idx_t>(n), embeddings.data());

@@ -118,12 +118,11 @@ std::vector<std::int64_t> dropSelf(const faiss::Index::idx_t* ids, int kk, std::
 int main(int argc, char** argv) {
   using namespace ssosil_learning;
   try {
-    const cli::Args args =
-        cli::parseArgs(argc, argv,
-                       {"n", "dim", "k", "queries", "per-cluster", "noise", "latent", "lists",
-                        "train-per-list", "iterations", "probes", "hnsw-ef", "hnsw-m",
-                        "hnsw-efc", "threads", "seed"},
-                       {});
+    const cli::Args args = cli::parseArgs(
+        argc, argv,
+        {"n", "dim", "k", "queries", "per-cluster", "noise", "latent", "lists", "train-per-list",
+         "iterations", "probes", "hnsw-ef", "hnsw-m", "hnsw-efc", "threads", "seed"},
+        {});
     if (args.help) {
       std::cout << "usage: bench_ivf [--n 1000000] [--dim 128] [--k 200] [--queries 1000]\n"
                    "                 [--per-cluster 100] [--noise 0.05] [--latent 0] [--lists 0]\n"
@@ -307,8 +306,7 @@ int main(int argc, char** argv) {
               << "; all-vs-all relabel of " << n << " extrapolated: " << std::setprecision(1)
               << hk.build_seconds + hk.search_seconds * n / queries.size()
               << " s, ratio exact/hnsw search " << exact_s / hk.search_seconds
-              << "x (goal recall >= 0.95: " << (hr >= 0.95 ? "met" : "NOT met") << ")"
-              << std::endl;
+              << "x (goal recall >= 0.95: " << (hr >= 0.95 ? "met" : "NOT met") << ")" << std::endl;
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "bench_ivf: " << e.what() << "\n";

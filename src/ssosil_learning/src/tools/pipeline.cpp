@@ -29,7 +29,8 @@ void onSignal(int) { g_stop = true; }
 
 void usage(std::ostream& os) {
   os << "usage: pipeline --config FILE --dataset DIR --labels FILE --out DIR [--rounds N] [--k K]\n"
-        "                [--teacher-steps N] [--student-steps N] [--seed S] [--index flat|ivf|hnsw]\n"
+        "                [--teacher-steps N] [--student-steps N] [--seed S] [--index "
+        "flat|ivf|hnsw]\n"
         "                [--ivf-probe N] [--neighbours unlabelled|training]\n"
         "                [--set key=value ...] [--no-report]\n"
         "  Runs teacher/, relabel_round_1/, student_1/, ... under --out (default rounds 1, k 10).\n"

@@ -252,10 +252,10 @@ bool ModelConfig::operator==(const ModelConfig& o) const {
          feature_dim == o.feature_dim && embedding_dim == o.embedding_dim && hidden == o.hidden &&
          film_blocks == o.film_blocks && conv_film == o.conv_film && group_norm == o.group_norm &&
          coord_conv == o.coord_conv && input_scale == o.input_scale &&
-         film_zero_init == o.film_zero_init &&
-         demo_encoder == o.demo_encoder && transformer_layers == o.transformer_layers &&
-         transformer_heads == o.transformer_heads && d_model == o.d_model &&
-         max_demo_frames == o.max_demo_frames && status_rows == o.status_rows;
+         film_zero_init == o.film_zero_init && demo_encoder == o.demo_encoder &&
+         transformer_layers == o.transformer_layers && transformer_heads == o.transformer_heads &&
+         d_model == o.d_model && max_demo_frames == o.max_demo_frames &&
+         status_rows == o.status_rows;
 }
 
 void AugmentConfig::validate() const {

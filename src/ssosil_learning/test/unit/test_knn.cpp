@@ -27,7 +27,8 @@ std::vector<std::vector<std::int64_t>> bruteForce(const std::vector<float>& x, i
     for (std::size_t j = 0; j < n; ++j) {
       if (j == i) continue;
       float s = 0;
-      for (int c = 0; c < dim; ++c) s += (x[i * dim + c] - x[j * dim + c]) * (x[i * dim + c] - x[j * dim + c]);
+      for (int c = 0; c < dim; ++c)
+        s += (x[i * dim + c] - x[j * dim + c]) * (x[i * dim + c] - x[j * dim + c]);
       d.emplace_back(s, static_cast<std::int64_t>(j));
     }
     std::sort(d.begin(), d.end());

@@ -68,8 +68,8 @@ TEST(FrameEncoder, InputScaleMultipliesCentredPixels) {
   FrameEncoder scaled(o);
   const auto x = torch::rand({3, 6, 16, 16});
   // Same weights: scaling the centred input by 4 is the plain encoder on 0.5 + 4 (x - 0.5).
-  EXPECT_TRUE(torch::allclose(scaled->forward(x), plain->forward(0.5 + 4.0 * (x - 0.5)), 1e-4,
-                              1e-5));
+  EXPECT_TRUE(
+      torch::allclose(scaled->forward(x), plain->forward(0.5 + 4.0 * (x - 0.5)), 1e-4, 1e-5));
   EXPECT_FALSE(torch::allclose(scaled->forward(x), plain->forward(x)));
 }
 
