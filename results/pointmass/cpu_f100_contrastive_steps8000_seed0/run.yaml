@@ -24,6 +24,10 @@ commands:
     --dataset /tmp/ssosil_collection_bench --labels /work/main/data/repro_pm100_8k/pointmass/labels/56320444e6c0_f100_seed0.yaml
     --out /work/main/data/repro_pm100_8k/pointmass/cpu_f100_contrastive_steps8000_seed0/pipeline
     --rounds 0 --k 10 --seed 0 --teacher-steps 8000 --student-steps 8000 --set threads=1
+  eval_teacher_100trials: roslaunch ssosil eval.launch env:=pointmass checkpoint:=/work/main/data/repro_pm100_8k/pointmass/cpu_f100_contrastive_steps8000_seed0/pipeline/teacher
+    dataset:=/tmp/ssosil_collection_bench labels:=/work/main/data/repro_pm100_8k/pointmass/labels/56320444e6c0_f100_seed0.yaml
+    trials:=100 seeds:=0 out:=/work/main/data/repro_pm100_8k/pointmass/cpu_f100_contrastive_steps8000_seed0/eval_teacher_100trials
+    ns:=repro_15010_1
 runner_git_commit: 2f73a85f08c6-dirty
-updated: '2026-12-14T00:24:37Z'
+updated: '2026-12-14T01:13:47Z'
 dataset_key: 56320444e6c0

@@ -1,0 +1,21 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_pm100_8k/pointmass/cpu_f100_contrastive_steps8000_seed0/pipeline/teacher/ckpt_008000
+config: /work/main/data/repro_pm100_8k/pointmass/cpu_f100_contrastive_steps8000_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /tmp/ssosil_collection_bench
+dataset_fingerprint: c2d0cea0c0d04d97
+labels_file: /work/main/data/repro_pm100_8k/pointmass/labels/56320444e6c0_f100_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.98625
+  10: 0.9841249999999996
+  50: 0.9831924999999994
+  100: 0.9818412499999876
+  200: 0.9795381249999926
+embeddings: embeddings.csv
+compute_seconds: 2812.846141691996
+seconds_this_run: 2835.005385682
+git_commit: 2f73a85f08c6d15e99505bac7a1a2215b9b7e2ed
+created: 2026-12-14T01:12:12Z
