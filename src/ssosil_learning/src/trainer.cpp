@@ -1,5 +1,6 @@
 #include "ssosil_learning/trainer.h"
 
+#include <sys/wait.h>
 #include <torch/torch.h>
 
 #include <algorithm>
@@ -95,6 +96,11 @@ std::string currentGitCommit(const std::string& dir) {
       runCommand("git -C " + shellQuote(dir) + " rev-parse HEAD 2>/dev/null");
   std::string commit = out.substr(0, out.find_first_of("\r\n"));
   if (status != 0 || commit.size() < 7) return "unknown";
+  // Uncommitted changes to the code (not to results or data) would make the commit claim
+  // code that did not run.
+  const auto changed = runCommand("git -C " + shellQuote(dir) +
+                                  " diff --quiet HEAD -- ':/src' ':/scripts' 2>/dev/null");
+  if (WIFEXITED(changed.first) && WEXITSTATUS(changed.first) == 1) commit += "-dirty";
   return commit;
 }
 

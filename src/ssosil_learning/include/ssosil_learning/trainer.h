@@ -46,7 +46,8 @@ struct TrainerHooks {
   std::string git_commit = "unknown";           // recorded in every checkpoint
 };
 
-// `git -C dir rev-parse HEAD`, or "unknown".
+// `git -C dir rev-parse HEAD` (+ "-dirty" when src/ or scripts/ have uncommitted changes),
+// or "unknown".
 std::string currentGitCommit(const std::string& dir = ".");
 
 // Teacher / student training (torch behind a pimpl). Sets torch's thread count and seed

@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -200,4 +203,26 @@ TEST(Trainer, PlotFailureIsLoggedNotFatal) {
   EXPECT_TRUE(logged);
   EXPECT_TRUE(fs::exists(run / "ckpt_000002" / "model.pt"));
   fs::remove_all(run);
+}
+
+TEST(GitCommit, MarksUncommittedCodeChangesOnly) {
+  const fs::path repo = fs::temp_directory_path() / ("ssosil_git_" + std::to_string(::getpid()));
+  fs::remove_all(repo);
+  fs::create_directories(repo / "src");
+  fs::create_directories(repo / "results");
+  std::ofstream(repo / "src" / "a.cpp") << "int a;\n";
+  std::ofstream(repo / "results" / "r.md") << "r\n";
+  const std::string git = "git -C '" + repo.string() + "' ";
+  ASSERT_EQ(std::system((git + "init -q && " + git + "add -A && " + git +
+                         "-c user.name=t -c user.email=t@t commit -q -m init")
+                            .c_str()),
+            0);
+  const std::string clean = currentGitCommit(repo.string());
+  ASSERT_EQ(clean.size(), 40u) << clean;
+  std::ofstream(repo / "results" / "r.md") << "changed results\n";
+  EXPECT_EQ(currentGitCommit(repo.string()), clean);  // results are not code
+  std::ofstream(repo / "src" / "a.cpp") << "int b;\n";
+  EXPECT_EQ(currentGitCommit(repo.string()), clean + "-dirty");
+  EXPECT_EQ(currentGitCommit((repo / "missing").string()), "unknown");
+  fs::remove_all(repo);
 }
