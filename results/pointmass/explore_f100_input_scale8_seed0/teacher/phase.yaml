@@ -1,0 +1,21 @@
+phase: teacher
+round: 0
+complete: true
+step: 4000
+checkpoint: /work/main/data/pm100_s8/pipeline/teacher/ckpt_004000
+config: /work/main/data/pm100_s8/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /tmp/ssosil_collection_bench
+dataset_fingerprint: c2d0cea0c0d04d97
+labels_file: /work/main/data/repro_pm100/pointmass/labels/56320444e6c0_f100_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.96925
+  10: 0.9677000000000003
+  50: 0.965312499999988
+  100: 0.9644687499999773
+  200: 0.9634968749999809
+embeddings: embeddings.csv
+compute_seconds: 974.6615300860007
+seconds_this_run: 991.737317843
+git_commit: 9c36d6ab4a6d7a2e233fcd310aae011101539448
+created: 2026-12-14T01:54:50Z
