@@ -1182,6 +1182,16 @@ def parse_args(argv):
             args.fractions = [float(x) / 100.0 for x in args.fractions.split(",") if x.strip()]
         except ValueError:
             p.error("--fractions takes a comma list of percentages, got '%s'" % args.fractions)
+        known = set()
+        for spec in SUBSETS[args.subset]["envs"].values():
+            known.update(spec["fractions"])
+            if spec.get("iterative"):
+                known.add(spec["iterative"]["fraction"])
+        for f in args.fractions:
+            if not any(abs(f - k) < 1e-9 for k in known):
+                p.error("--fractions: subset %s has no %s labelled fraction (it has %s)" % (
+                    args.subset, fraction_label(f),
+                    ", ".join(fraction_label(k) for k in sorted(known, reverse=True))))
     if args.env:
         args.env = [e.strip() for e in args.env.split(",") if e.strip()]
         for e in args.env:
