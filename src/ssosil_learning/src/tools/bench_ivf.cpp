@@ -113,6 +113,52 @@ std::vector<std::int64_t> dropSelf(const faiss::Index::idx_t* ids, int kk, std::
   return out;
 }
 
+// Searches the query sample with `index` (k + 1 neighbours, self dropped): recall@k
+// against `exact` and the search time.
+struct SampleSearch {
+  double recall = 0.0;
+  double seconds = 0.0;
+};
+SampleSearch searchSample(faiss::Index& index, const std::vector<float>& qx,
+                          const std::vector<std::size_t>& queries,
+                          const std::vector<std::vector<std::int64_t>>& exact, int k) {
+  const int kk = k + 1;
+  std::vector<faiss::Index::idx_t> ids(queries.size() * kk);
+  std::vector<float> dist(queries.size() * kk);
+  const auto t = Clock::now();
+  index.search(static_cast<faiss::Index::idx_t>(queries.size()), qx.data(), kk, dist.data(),
+               ids.data());
+  SampleSearch out;
+  out.seconds = secondsSince(t);
+  std::vector<std::int64_t> found(queries.size() * k, -1);
+  for (std::size_t q = 0; q < queries.size(); ++q) {
+    const auto row = dropSelf(ids.data() + q * kk, kk, static_cast<std::int64_t>(queries[q]), k);
+    std::copy(row.begin(), row.end(), found.begin() + q * k);
+  }
+  out.recall = recall(exact, found.data(), k, k);
+  return out;
+}
+
+// The core's nearestNeighboursOf with `options` on the sample: times, recall, verdict.
+void reportCore(const std::string& setting, const std::vector<float>& x, int dim,
+                const std::vector<std::size_t>& queries,
+                const std::vector<std::vector<std::int64_t>>& exact, double exact_s,
+                const ssosil_learning::KnnOptions& options) {
+  const ssosil_learning::KnnResult knn =
+      ssosil_learning::nearestNeighboursOf(x, dim, queries, options);
+  const double r = recall(exact, knn.ids.data(), options.k, options.k);
+  const std::size_t n = x.size() / dim;
+  std::cout << std::setprecision(2) << "core nearestNeighboursOf (" << options.index << ", "
+            << setting << "): build " << knn.build_seconds << " s, search " << knn.search_seconds
+            << " s for " << queries.size() << " queries, recall@" << options.k << " "
+            << std::setprecision(4) << r << "; all-vs-all relabel of " << n
+            << " extrapolated: " << std::setprecision(1)
+            << knn.build_seconds + knn.search_seconds * static_cast<double>(n) / queries.size()
+            << " s (exact: " << exact_s * static_cast<double>(n) / queries.size()
+            << " s), ratio exact/" << options.index << " search " << exact_s / knn.search_seconds
+            << "x (goal recall >= 0.95: " << (r >= 0.95 ? "met" : "NOT met") << ")" << std::endl;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -217,22 +263,14 @@ int main(int argc, char** argv) {
     int chosen = -1;
     for (int p : probes) {
       ivf.nprobe = static_cast<std::size_t>(p);
-      t = Clock::now();
-      ivf.search(nqi, qx.data(), kk, dist.data(), ids.data());
-      const double s = secondsSince(t);
-      std::vector<std::int64_t> found(queries.size() * k, -1);
-      for (std::size_t q = 0; q < queries.size(); ++q) {
-        const auto row =
-            dropSelf(ids.data() + q * kk, kk, static_cast<std::int64_t>(queries[q]), k);
-        std::copy(row.begin(), row.end(), found.begin() + q * k);
-      }
-      const double r = recall(exact, found.data(), k, k);
+      const SampleSearch r = searchSample(ivf, qx, queries, exact, k);
       std::cout << "  probe " << std::setw(4) << p << ": recall@" << k << " "
-                << std::setprecision(4) << r << ", " << std::setprecision(3) << s << " s ("
-                << std::setprecision(0) << queries.size() / s << " queries/s), speed-up over exact "
-                << std::setprecision(1) << exact_s / s << "x; all-vs-all extrapolated "
-                << s * n / queries.size() << " s" << std::endl;
-      if (chosen < 0 && r >= 0.95) chosen = p;
+                << std::setprecision(4) << r.recall << ", " << std::setprecision(3) << r.seconds
+                << " s (" << std::setprecision(0) << queries.size() / r.seconds
+                << " queries/s), speed-up over exact " << std::setprecision(1)
+                << exact_s / r.seconds << "x; all-vs-all extrapolated "
+                << r.seconds * n / queries.size() << " s" << std::endl;
+      if (chosen < 0 && r.recall >= 0.95) chosen = p;
     }
     if (chosen < 0) {
       std::cout << "no probe count reached recall 0.95: try larger --probes" << std::endl;
@@ -248,17 +286,7 @@ int main(int argc, char** argv) {
     options.ivf_train_per_list = train_per_list;
     options.ivf_iterations = iterations;
     options.threads = threads;
-    const KnnResult knn = nearestNeighboursOf(x, dim, queries, options);
-    const double r = recall(exact, knn.ids.data(), k, k);
-    std::cout << std::setprecision(2) << "core nearestNeighboursOf (ivf, probe " << chosen
-              << "): build " << knn.build_seconds << " s, search " << knn.search_seconds
-              << " s for " << queries.size() << " queries, recall@" << k << " "
-              << std::setprecision(4) << r << "; all-vs-all relabel of " << n
-              << " extrapolated: " << std::setprecision(1)
-              << knn.build_seconds + knn.search_seconds * n / queries.size()
-              << " s (exact: " << exact_s * n / queries.size() << " s), ratio exact/ivf "
-              << exact_s / knn.search_seconds
-              << "x (goal recall >= 0.95: " << (r >= 0.95 ? "met" : "NOT met") << ")" << std::endl;
+    reportCore("probe " + std::to_string(chosen), x, dim, queries, exact, exact_s, options);
     if (hnsw_efs.empty()) return 0;
 
     // 4. One HNSW graph, several efSearch values, then the core with the chosen one.
@@ -271,21 +299,13 @@ int main(int argc, char** argv) {
     int chosen_ef = -1;
     for (int ef : hnsw_efs) {
       hnsw.hnsw.efSearch = std::max(ef, kk);
-      t = Clock::now();
-      hnsw.search(nqi, qx.data(), kk, dist.data(), ids.data());
-      const double s = secondsSince(t);
-      std::vector<std::int64_t> found(queries.size() * k, -1);
-      for (std::size_t q = 0; q < queries.size(); ++q) {
-        const auto row =
-            dropSelf(ids.data() + q * kk, kk, static_cast<std::int64_t>(queries[q]), k);
-        std::copy(row.begin(), row.end(), found.begin() + q * k);
-      }
-      const double hr = recall(exact, found.data(), k, k);
+      const SampleSearch r = searchSample(hnsw, qx, queries, exact, k);
       std::cout << "  efSearch " << std::setw(4) << hnsw.hnsw.efSearch << ": recall@" << k << " "
-                << std::setprecision(4) << hr << ", " << std::setprecision(3) << s << " s ("
-                << std::setprecision(0) << queries.size() / s << " queries/s), speed-up over exact "
-                << std::setprecision(1) << exact_s / s << "x" << std::endl;
-      if (chosen_ef < 0 && hr >= 0.95) chosen_ef = hnsw.hnsw.efSearch;
+                << std::setprecision(4) << r.recall << ", " << std::setprecision(3) << r.seconds
+                << " s (" << std::setprecision(0) << queries.size() / r.seconds
+                << " queries/s), speed-up over exact " << std::setprecision(1)
+                << exact_s / r.seconds << "x" << std::endl;
+      if (chosen_ef < 0 && r.recall >= 0.95) chosen_ef = hnsw.hnsw.efSearch;
     }
     if (chosen_ef < 0) {
       std::cout << "no efSearch reached recall 0.95: try larger --hnsw-ef" << std::endl;
@@ -298,15 +318,7 @@ int main(int argc, char** argv) {
     hopt.hnsw_ef_construction = hnsw_efc;
     hopt.hnsw_ef_search = chosen_ef;
     hopt.threads = threads;
-    const KnnResult hk = nearestNeighboursOf(x, dim, queries, hopt);
-    const double hr = recall(exact, hk.ids.data(), k, k);
-    std::cout << std::setprecision(2) << "core nearestNeighboursOf (hnsw, efSearch " << chosen_ef
-              << "): build " << hk.build_seconds << " s, search " << hk.search_seconds << " s for "
-              << queries.size() << " queries, recall@" << k << " " << std::setprecision(4) << hr
-              << "; all-vs-all relabel of " << n << " extrapolated: " << std::setprecision(1)
-              << hk.build_seconds + hk.search_seconds * n / queries.size()
-              << " s, ratio exact/hnsw search " << exact_s / hk.search_seconds
-              << "x (goal recall >= 0.95: " << (hr >= 0.95 ? "met" : "NOT met") << ")" << std::endl;
+    reportCore("efSearch " + std::to_string(chosen_ef), x, dim, queries, exact, exact_s, hopt);
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "bench_ivf: " << e.what() << "\n";
