@@ -1,15 +1,26 @@
-// Dataset loading benchmark: DemoDataset::load of a bag directory beside two baselines on
-// the same files in the same process: a plain sequential read of the bytes (read(2) into a
-// buffer) and a sequential rosbag read of every image message (one rosbag::Bag reused).
-// Prints seconds, MB/s, the ratios, and resident memory against the raw pixel bytes.
+// Dataset loading benchmark: DemoDataset::load of a bag directory beside three baselines on
+// the same files in the same process:
+//   plain_read   read(2) of every file's bytes into a reused buffer (what "reading the
+//                dataset" costs at the least);
+//   rosbag_read  rosbag's own sequential read of every image message (one Bag reused, one
+//                thread, sensor_msgs::Image instantiated): the decode cost of the bags;
+//   fresh_fill   writing the raw pixel bytes once into fresh memory, with the loader's
+//                page advice: the cost of the memory any loader that keeps the pixels must
+//                fill.
+// --cold drops the page cache (root) before each file reader, so the readers see the disk;
+// otherwise the cache is warmed first and every reader sees it warm.
+// Prints seconds, MB/s, the ratios and resident memory against the raw pixel bytes.
 #include <dirent.h>
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -17,9 +28,12 @@
 #include <rosbag/view.h>
 #include <sensor_msgs/Image.h>
 
+#include "cli_args.h"
 #include "ssosil_learning/demo_dataset.h"
 
 namespace {
+
+using namespace ssosil_learning;
 
 double now() {
   using namespace std::chrono;
@@ -44,6 +58,15 @@ std::vector<std::string> bags(const std::string& dir) {
   }
   std::sort(out.begin(), out.end());
   return out;
+}
+
+// Empties the page cache so the next reader reads from the disk.
+void dropPageCache() {
+  ::sync();
+  std::ofstream f("/proc/sys/vm/drop_caches");
+  f << "3\n";
+  f.flush();
+  if (!f) throw cli::UsageError("--cold: cannot write /proc/sys/vm/drop_caches (needs root)");
 }
 
 double plainRead(const std::vector<std::string>& files, std::size_t* bytes) {
@@ -73,40 +96,89 @@ double rosbagRead(const std::vector<std::string>& files, std::size_t* pixels) {
   return now() - t0;
 }
 
+// One write of `bytes` into fresh anonymous memory with huge-page advice (as the loader).
+double freshFill(std::size_t bytes) {
+  void* p = ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (p == MAP_FAILED) return 0;
+  ::madvise(p, bytes, MADV_HUGEPAGE);
+  const double t0 = now();
+  std::memset(p, 1, bytes);
+  const double t = now() - t0;
+  ::munmap(p, bytes);
+  return t;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: bench_dataset_load DIR\n");
+  try {
+    const cli::Args args = cli::parseArgs(argc, argv, {"threads", "repeat"}, {"cold"});
+    if (args.help || args.positional.size() != 1) {
+      std::cout << "usage: bench_dataset_load DIR [--threads 0] [--cold]\n"
+                   "  --threads  loader threads (0: the hardware's cores, at most 4)\n"
+                   "  --cold     drop the page cache before each reader (root)\n";
+      return args.help ? 0 : 1;
+    }
+    const std::string dir = args.positional[0];
+    const bool cold = args.flag("cold");
+    const int repeat = static_cast<int>(cli::toLong("repeat", args.get("repeat", "1")));
+    DatasetLoadOptions options;
+    options.num_threads = static_cast<int>(cli::toLong("threads", args.get("threads", "0")));
+    const std::vector<std::string> files = bags(dir);
+    if (files.empty()) {
+      std::fprintf(stderr, "no bags in %s\n", dir.c_str());
+      return 1;
+    }
+    std::size_t bytes = 0, pixels = 0;
+    auto prepare = [&] {
+      if (cold) dropPageCache();
+    };
+    if (!cold) plainRead(files, &bytes);  // warm the page cache for every reader alike
+    prepare();
+    const double t_plain = plainRead(files, &bytes);
+    prepare();
+    const double t_rosbag = rosbagRead(files, &pixels);
+    prepare();
+    const long rss0 = residentKiB();
+    const double t0 = now();
+    const auto dataset = DemoDataset::load(dir, options);
+    const double t_load = now() - t0;
+    const long rss1 = residentKiB();
+    for (int r = 1; r < repeat; ++r) {
+      // Again into memory the process has filled before (freed by the previous load).
+      DemoDataset again;
+      const double t1 = now();
+      again = DemoDataset::load(dir, options);
+      std::printf("dataset_load again (memory reused) %.2f s\n", now() - t1);
+    }
+    // While the dataset is held, so this memory is as fresh as the loader's was.
+    const double t_fill = freshFill(dataset.pixelBytes());
+    const double raw_mib = dataset.pixelBytes() / 1048576.0;
+    const double rss_mib = (rss1 - rss0) / 1024.0;
+    std::printf("bench_dataset_load bags=%zu bytes_on_disk=%zu raw_pixels_MiB=%.0f page_cache=%s "
+                "threads=%d\n",
+                files.size(), bytes, raw_mib, cold ? "cold" : "warm", options.num_threads);
+    std::printf("plain_read   %6.2f s  %5.0f MB/s of disk bytes\n", t_plain,
+                bytes / t_plain / 1e6);
+    std::printf("rosbag_read  %6.2f s  %5.0f MB/s of pixels (one thread, instantiate Image)\n",
+                t_rosbag, pixels / t_rosbag / 1e6);
+    std::printf("fresh_fill   %6.2f s  %5.0f MB/s (one write of the raw pixel bytes into fresh "
+                "memory)\n",
+                t_fill, dataset.pixelBytes() / t_fill / 1e6);
+    std::printf("dataset_load %6.2f s  %5.0f MB/s of pixels, episodes=%zu frames=%zu\n", t_load,
+                dataset.pixelBytes() / t_load / 1e6, dataset.numEpisodes(),
+                dataset.totalFrames());
+    std::printf("speed ratio load/plain_read=%.2f (goal >= 0.5) load/rosbag_read=%.2f "
+                "load/fresh_fill=%.2f\n",
+                t_plain / t_load, t_rosbag / t_load, t_fill / t_load);
+    std::printf("resident memory of the dataset %.0f MiB = %.3fx raw pixels (goal <= 1.3x)\n",
+                rss_mib, rss_mib / raw_mib);
+    return 0;
+  } catch (const cli::UsageError& e) {
+    std::fprintf(stderr, "bench_dataset_load: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_dataset_load: %s\n", e.what());
     return 1;
   }
-  const std::string dir = argv[1];
-  const std::vector<std::string> files = bags(dir);
-  if (files.empty()) {
-    std::fprintf(stderr, "no bags in %s\n", dir.c_str());
-    return 1;
-  }
-  std::size_t bytes = 0, pixels = 0;
-  plainRead(files, &bytes);  // warm the page cache so every reader sees the same cache
-  const double t_plain = plainRead(files, &bytes);
-  const double t_rosbag = rosbagRead(files, &pixels);
-  const long rss0 = residentKiB();
-  const double t0 = now();
-  const auto dataset = ssosil_learning::DemoDataset::load(dir);
-  const double t_load = now() - t0;
-  const long rss1 = residentKiB();
-  const double raw_mib = dataset.pixelBytes() / 1048576.0;
-  const double rss_mib = (rss1 - rss0) / 1024.0;
-  std::printf("bench_dataset_load bags=%zu bytes_on_disk=%zu raw_pixels_MiB=%.0f\n",
-              files.size(), bytes, raw_mib);
-  std::printf("plain_read   %.2f s  %.0f MB/s (disk bytes)\n", t_plain, bytes / t_plain / 1e6);
-  std::printf("rosbag_read  %.2f s  (sequential, one Bag reused, instantiate Image)\n",
-              t_rosbag);
-  std::printf("dataset_load %.2f s  episodes=%zu frames=%zu\n", t_load, dataset.numEpisodes(),
-              dataset.totalFrames());
-  std::printf("speed ratio load/plain_read=%.2f load/rosbag_read=%.2f (goal >= 0.5 vs plain read)\n",
-              t_plain / t_load, t_rosbag / t_load);
-  std::printf("resident memory of the dataset %.0f MiB = %.3fx raw pixels (goal <= 1.3x)\n",
-              rss_mib, rss_mib / raw_mib);
-  return 0;
 }
