@@ -423,6 +423,16 @@ def count_forward_macs(model, run_forward):
 
 # ---------------------------------------------------------------- main
 
+def keep_freed_heap_memory():
+    """The C++ trainer's keepFreedHeapMemory(), via ctypes: glibc keeps freed tensor buffers
+    instead of returning them to the kernel and faulting them in again every step."""
+    import ctypes
+    libc = ctypes.CDLL("libc.so.6")
+    M_TRIM_THRESHOLD, M_MMAP_THRESHOLD = -1, -3
+    libc.mallopt(M_MMAP_THRESHOLD, 32 << 20)
+    libc.mallopt(M_TRIM_THRESHOLD, 1 << 30)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--config", required=True)
@@ -435,7 +445,12 @@ def main():
     ap.add_argument("--press", type=int)
     ap.add_argument("--demos-per-task", type=int, default=4)
     ap.add_argument("--cxx-params", help="bench_train --dump-params output to compare against")
+    ap.add_argument("--default-heap", action="store_true",
+                    help="leave glibc's malloc settings alone (the C++ trainer keeps freed "
+                         "memory, see keep_freed_heap_memory; by default this script does too)")
     args = ap.parse_args()
+    if not args.default_heap:
+        keep_freed_heap_memory()
 
     cfg = load_config(args.config, args.set)
     if cfg["env"] not in ENVS:
@@ -575,6 +590,7 @@ def main():
     embed_images = sum((batch + 2 * ssl_n) * t for t in tokens)
     kv = [("impl", "pytorch"), ("torch_version", torch.__version__), ("env", cfg["env"]),
           ("config", args.config), ("torch_threads", torch.get_num_threads()),
+          ("heap", "default" if args.default_heap else "kept"),
           ("batch", batch), ("image_size", size), ("frame_stack", m["frame_stack"]),
           ("demo_encoder", m["demo_encoder"]), ("conv_film", int(bool(m["conv_film"]))),
           ("demo_frames", frames), ("press", press), ("demos_per_task", args.demos_per_task),

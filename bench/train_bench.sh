@@ -7,6 +7,10 @@
 # of both are counted independently (C++: from the config's layer shapes; Python: forward
 # hooks on the actual calls). Then a table: samples/s of both, the ratio C++/PyTorch (goal
 # >= 1.2), GFLOP/s of both and their share of the machine's estimated peak.
+# The C++ trainer keeps freed heap memory (keepFreedHeapMemory: no page faults for the
+# tensor buffers of every step); train_bench.py does the same by default, so the ratio
+# compares equal allocators. A third run, "py-dflt", is PyTorch with glibc's default
+# settings, as a plain PyTorch script runs; its ratio is printed beside.
 # Usage: bench/train_bench.sh [pointmass|pinpad|all] [steps] [warmup]
 #   env: THREADS (default 2), REPEATS (default 1; alternating order, best run of each kept),
 #        BATCH (optim.batch_size override for both), DEVEL (default devel)
@@ -88,12 +92,12 @@ run_cxx() {  # config out
     --warmup "$warmup" --threads "$threads" "${batch_args[@]}" --dump-params "$tmp/$1.params" >"$2" 2>"$2.log" ||
     { cat "$2.log"; exit 1; }
 }
-run_py() {  # config out (after run_cxx: uses its shapes and parameter list)
+run_py() {  # config out [extra args] (after run_cxx: uses its shapes and parameter list)
   local c="$tmp/$1.cxx.1"
   /usr/bin/python3 "$py" --config "src/ssosil_learning/config/$1.yaml" --steps "$steps" \
     --warmup "$warmup" --threads "$threads" "${batch_args[@]}" --demo-frames "$(get "$c" demo_frames)" \
     --press "$(get "$c" press)" --demos-per-task "$(get "$c" demos_per_task)" \
-    --cxx-params "$tmp/$1.params" >"$2" 2>"$2.log" || { cat "$2.log"; exit 1; }
+    --cxx-params "$tmp/$1.params" "${@:3}" >"$2" 2>"$2.log" || { cat "$2.log"; exit 1; }
 }
 best() {  # config impl -> file of the run with the most samples/s
   local best_file="" best_sps=-1 f sps
@@ -109,10 +113,12 @@ for c in "${configs[@]}"; do
   for r in $(seq 1 "$repeats"); do
     if (( r % 2 == 1 )); then
       run_cxx "$c" "$tmp/$c.cxx.$r"; run_py "$c" "$tmp/$c.py.$r"
+      run_py "$c" "$tmp/$c.pydflt.$r" --default-heap
     else
+      run_py "$c" "$tmp/$c.pydflt.$r" --default-heap
       run_py "$c" "$tmp/$c.py.$r"; run_cxx "$c" "$tmp/$c.cxx.$r"
     fi
-    for impl in cxx py; do
+    for impl in cxx py pydflt; do
       f="$tmp/$c.$impl.$r"
       printf '%-9s %-7s run %d: %7.1f samples/s %6.2f it/s  step median %7.1f ms, min %7.1f ms  %6.2f GFLOP/s  (load %s)\n' \
         "$c" "$impl" "$r" "$(get "$f" samples_per_s)" "$(get "$f" it_per_s)" \
@@ -151,17 +157,18 @@ fi
 echo
 # C++/Py: samples/s ratio (the goal is >= 1.2); "median" and "min": the same ratio from the
 # median and the fastest single step, less sensitive to other load on a shared machine.
-printf '%-10s %10s %10s %7s %7s %7s %9s %9s %9s %7s %7s\n' config "C++ smp/s" "Py smp/s" \
-  "C++/Py" median min "C++ GF/s" "Py GF/s" "peak GF/s" "C++ %pk" "Py %pk"
+printf '%-10s %10s %10s %7s %7s %7s %9s %9s %9s %7s %7s %11s %8s\n' config "C++ smp/s" "Py smp/s" \
+  "C++/Py" median min "C++ GF/s" "Py GF/s" "peak GF/s" "C++ %pk" "Py %pk" "Py-dflt s/s" "C++/dflt"
 for c in "${configs[@]}"; do
-  cx=$(best "$c" cxx); pf=$(best "$c" py)
+  cx=$(best "$c" cxx); pf=$(best "$c" py); pd=$(best "$c" pydflt)
   awk -v c="$c" -v a="$(get "$cx" samples_per_s)" -v b="$(get "$pf" samples_per_s)" \
+      -v d="$(get "$pd" samples_per_s)" \
       -v ma="$(get "$cx" median_step_ms)" -v mb="$(get "$pf" median_step_ms)" \
       -v na="$(get "$cx" min_step_ms)" -v nb="$(get "$pf" min_step_ms)" \
       -v ga="$(get "$cx" gflops)" -v gb="$(get "$pf" gflops)" -v p="$peak" 'BEGIN {
     r = a / b
-    printf "%-10s %10.1f %10.1f %6.2fx %6.2fx %6.2fx %9.2f %9.2f %9.1f %6.1f%% %6.1f%%  %s\n", c, a, b,
-           r, mb / ma, nb / na, ga, gb, p, 100 * ga / p, 100 * gb / p,
-           (r >= 1.2 ? "goal met (>= 1.2x)" : "goal not met (< 1.2x)")
+    printf "%-10s %10.1f %10.1f %6.2fx %6.2fx %6.2fx %9.2f %9.2f %9.1f %6.1f%% %6.1f%% %11.1f %7.2fx  %s\n", c, a, b,
+           r, mb / ma, nb / na, ga, gb, p, 100 * ga / p, 100 * gb / p, d, a / d,
+           (r >= 1.2 ? "goal met (>= 1.2x)" : "goal not met (< 1.2x) against equal allocators")
   }'
 done

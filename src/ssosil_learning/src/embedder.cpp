@@ -6,6 +6,7 @@
 
 #include "data/frame_store.h"
 #include "nn/one_shot_model.h"
+#include "process_heap.h"
 #include "ssosil_learning/demo_dataset.h"
 #include "ssosil_learning/errors.h"
 #include "train/batch_tensors.h"
@@ -22,6 +23,7 @@ struct Embedder::Impl {
 
 Embedder::Embedder(const std::string& checkpoint, int threads) : impl_(std::make_unique<Impl>()) {
   if (threads > 0) torch::set_num_threads(threads);
+  keepFreedHeapMemory();
   impl_->dir = resolveCheckpoint(checkpoint);
   impl_->meta = readCheckpointMeta(impl_->dir);
   // Embedding is cheap: fall back to the CPU when the training device is not here.

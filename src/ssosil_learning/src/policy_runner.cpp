@@ -14,6 +14,7 @@
 
 #include "data/frame_store.h"
 #include "nn/one_shot_model.h"
+#include "process_heap.h"
 #include "ssosil_learning/demo_dataset.h"
 #include "ssosil_learning/ground_truth.h"
 #include "train/batch_tensors.h"
@@ -301,6 +302,7 @@ PolicyRunner::PolicyRunner(const PolicyRunnerConfig& config) : impl_(std::make_u
   config.validate();
   impl_->config = config;
   if (config.threads > 0) torch::set_num_threads(config.threads);
+  keepFreedHeapMemory();
   impl_->load();
 }
 

@@ -21,6 +21,7 @@
 #include "losses/imitation_loss.h"
 #include "losses/info_nce.h"
 #include "nn/one_shot_model.h"
+#include "process_heap.h"
 #include "ssosil_learning/demo_dataset.h"
 #include "ssosil_learning/errors.h"
 #include "ssosil_learning/labels.h"
@@ -144,6 +145,7 @@ struct Trainer::Impl {
     // thread per physical core, which is 1 on these machines).
     torch::set_num_threads(config.threads);
     torch::manual_seed(config.seed);
+    keepFreedHeapMemory();
     device = parseDevice(config.device);
   }
 
