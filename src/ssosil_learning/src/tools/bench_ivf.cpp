@@ -9,7 +9,10 @@
 // what makes IVF recall depend on the probe count (1000-point clusters give recall 1.0 at
 // any probe count); --per-cluster 0: one isotropic Gaussian, the worst case. --latent D puts
 // the mixture in a D-dim space mapped linearly to dim (a low intrinsic dimension, as an
-// encoder's embeddings have). Prints, in one run:
+// encoder's embeddings have). --like EMBEDDINGS.csv instead samples embeddings shaped like a
+// trained encoder's: one Gaussian per true task with that task's mean and covariance in the
+// file (a relabel's embeddings.csv), n / tasks points each, mapped into dim by a random
+// orthonormal matrix (distances kept) and normalised to unit length. Prints, in one run:
 //   1. exact FAISS search (IndexFlatL2) of a query sample: the ground truth and its time;
 //   2. one IVF build (train + add, the settings of KnnOptions) and, for each probe count,
 //      the sample's search time and recall@k against exact;
@@ -18,13 +21,17 @@
 //   4. the same for HNSW (--hnsw-ef '' skips it): one build, each efSearch, then the core
 //      with the smallest efSearch reaching recall 0.95.
 #include <omp.h>
+#include <torch/torch.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <random>
+#include <sstream>
 #include <string>
 #include <unordered_set>
 #include <vector>
@@ -89,6 +96,74 @@ std::vector<float> makeEmbeddings(std::size_t n, int dim, int clusters, double n
     for (int d = 0; d < dim; ++d) row[d] *= inv;
   }
   return x;
+}
+
+// Rows of an embeddings.csv (z_* columns) grouped by its true_task column.
+std::map<int, std::vector<std::vector<float>>> readEmbeddingsByTask(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open");
+  auto split = [](const std::string& line) {
+    std::vector<std::string> out;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) out.push_back(cell);
+    return out;
+  };
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = split(line);
+  int task_col = -1, z_first = -1, z_count = 0;
+  for (std::size_t c = 0; c < header.size(); ++c) {
+    if (header[c] == "true_task") task_col = static_cast<int>(c);
+    if (header[c].rfind("z_", 0) == 0) {
+      if (z_first < 0) z_first = static_cast<int>(c);
+      ++z_count;
+    }
+  }
+  if (task_col < 0 || z_count == 0)
+    throw std::runtime_error(path + ": needs a true_task column and z_* columns");
+  std::map<int, std::vector<std::vector<float>>> by_task;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> cells = split(line);
+    if (static_cast<int>(cells.size()) < z_first + z_count) continue;
+    std::vector<float> z(z_count);
+    for (int d = 0; d < z_count; ++d) z[d] = std::stof(cells[z_first + d]);
+    by_task[std::stoi(cells[task_col])].push_back(std::move(z));
+  }
+  return by_task;
+}
+
+// n points: per task a Gaussian with the task's mean and covariance in `by_task`, mapped to
+// `dim` by a random orthonormal [dim x d] matrix, each row normalised to unit length.
+std::vector<float> sampleLike(const std::map<int, std::vector<std::vector<float>>>& by_task,
+                              std::size_t n, int dim, unsigned seed) {
+  torch::manual_seed(seed);
+  const int d = static_cast<int>(by_task.begin()->second.front().size());
+  if (dim < d)
+    throw std::runtime_error("--dim " + std::to_string(dim) + " is below the file's " +
+                             std::to_string(d) + " embedding dimensions");
+  const torch::Tensor q = std::get<0>(torch::linalg_qr(torch::randn({dim, d})));  // [dim x d]
+  std::vector<torch::Tensor> parts;
+  const std::size_t tasks = by_task.size();
+  std::size_t made = 0, t = 0;
+  for (const auto& [task, rows] : by_task) {
+    const std::size_t count = (n - made) / (tasks - t++);
+    torch::Tensor y = torch::empty({static_cast<long>(rows.size()), d});
+    for (std::size_t r = 0; r < rows.size(); ++r)
+      y[static_cast<long>(r)] = torch::from_blob(const_cast<float*>(rows[r].data()), {d}).clone();
+    const torch::Tensor mean = y.mean(0);
+    const torch::Tensor centred = y - mean;
+    const torch::Tensor cov = centred.t().matmul(centred) / std::max<long>(1, y.size(0) - 1) +
+                              1e-6 * torch::eye(d);
+    const torch::Tensor l = torch::linalg_cholesky(cov);
+    parts.push_back(mean + torch::randn({static_cast<long>(count), d}).matmul(l.t()));
+    made += count;
+    (void)task;
+  }
+  torch::Tensor x = torch::cat(parts).matmul(q.t());
+  x = x / x.norm(2, 1, true);
+  x = x.index_select(0, torch::randperm(x.size(0)));  // tasks interleaved, as in a dataset
+  x = x.contiguous();
+  return std::vector<float>(x.data_ptr<float>(), x.data_ptr<float>() + x.numel());
 }
 
 // Mean share of the exact k neighbours (self dropped) that `found` has.
@@ -166,12 +241,14 @@ int main(int argc, char** argv) {
   try {
     const cli::Args args = cli::parseArgs(
         argc, argv,
-        {"n", "dim", "k", "queries", "per-cluster", "noise", "latent", "lists", "train-per-list",
-         "iterations", "probes", "hnsw-ef", "hnsw-m", "hnsw-efc", "threads", "seed"},
+        {"n", "dim", "k", "queries", "per-cluster", "noise", "latent", "like", "lists",
+         "train-per-list", "iterations", "probes", "hnsw-ef", "hnsw-m", "hnsw-efc", "threads",
+         "seed"},
         {});
     if (args.help) {
       std::cout << "usage: bench_ivf [--n 1000000] [--dim 128] [--k 200] [--queries 1000]\n"
-                   "                 [--per-cluster 100] [--noise 0.05] [--latent 0] [--lists 0]\n"
+                   "                 [--per-cluster 100] [--noise 0.05] [--latent 0]\n"
+                   "                 [--like EMBEDDINGS.csv] [--lists 0]\n"
                    "                 [--train-per-list 64] [--iterations 10]\n"
                    "                 [--probes 8,16,32,64] [--hnsw-ef 256,512] [--hnsw-m 32]\n"
                    "                 [--hnsw-efc 64] [--threads 2] [--seed 0]\n";
@@ -209,13 +286,27 @@ int main(int argc, char** argv) {
         "hnsw-efc", args.get("hnsw-efc", std::to_string(defaults.hnsw_ef_construction))));
     omp_set_num_threads(threads);
 
-    std::cout << "bench_ivf: n=" << n << " dim=" << dim << " k=" << k << " queries=" << nq
-              << " clusters=" << clusters << " noise=" << noise << " latent=" << latent
-              << " lists=" << lists << " train_per_list=" << train_per_list
+    const std::string like = args.get("like", "");
+    std::cout << "bench_ivf: n=" << n << " dim=" << dim << " k=" << k << " queries=" << nq;
+    if (like.empty())
+      std::cout << " clusters=" << clusters << " noise=" << noise << " latent=" << latent;
+    else
+      std::cout << " like=" << like;
+    std::cout << " lists=" << lists << " train_per_list=" << train_per_list
               << " iterations=" << iterations << " threads=" << threads << " seed=" << seed
               << std::endl;
     auto t = Clock::now();
-    const std::vector<float> x = makeEmbeddings(n, dim, clusters, noise, latent, seed);
+    std::vector<float> x;
+    if (like.empty()) {
+      x = makeEmbeddings(n, dim, clusters, noise, latent, seed);
+    } else {
+      const auto by_task = readEmbeddingsByTask(like);
+      std::size_t rows = 0;
+      for (const auto& entry : by_task) rows += entry.second.size();
+      std::cout << like << ": " << rows << " embeddings of " << by_task.size()
+                << " tasks, dimension " << by_task.begin()->second.front().size() << std::endl;
+      x = sampleLike(by_task, n, dim, seed);
+    }
     std::cout << "synthesised " << n << "x" << dim << " in " << std::fixed << std::setprecision(2)
               << secondsSince(t) << " s" << std::endl;
 
