@@ -5,8 +5,8 @@
 //   rosbag_read  rosbag's own sequential read of every image message (one Bag reused, one
 //                thread, sensor_msgs::Image instantiated): the decode cost of the bags;
 //   fresh_fill   writing the raw pixel bytes once into fresh memory, with the loader's
-//                page advice: the cost of the memory any loader that keeps the pixels must
-//                fill.
+//                page advice and thread count: the cost of the memory any loader that keeps
+//                the pixels must fill.
 // --cold drops the page cache (root) before each file reader, so the readers see the disk;
 // otherwise the cache is warmed first and every reader sees it warm.
 // Prints seconds, MB/s, the ratios and resident memory against the raw pixel bytes.
@@ -22,6 +22,7 @@
 #include <fstream>
 #include <iostream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <rosbag/bag.h>
@@ -96,13 +97,21 @@ double rosbagRead(const std::vector<std::string>& files, std::size_t* pixels) {
   return now() - t0;
 }
 
-// One write of `bytes` into fresh anonymous memory with huge-page advice (as the loader).
-double freshFill(std::size_t bytes) {
+// One write of `bytes` into fresh anonymous memory with huge-page advice (as the loader),
+// split over `threads` threads.
+double freshFill(std::size_t bytes, int threads) {
   void* p = ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
   if (p == MAP_FAILED) return 0;
   ::madvise(p, bytes, MADV_HUGEPAGE);
+  auto* base = static_cast<std::uint8_t*>(p);
+  const std::size_t part = bytes / threads;
   const double t0 = now();
-  std::memset(p, 1, bytes);
+  std::vector<std::thread> workers;
+  for (int w = 1; w < threads; ++w)
+    workers.emplace_back(
+        [=] { std::memset(base + w * part, 1, w + 1 == threads ? bytes - w * part : part); });
+  std::memset(base, 1, threads == 1 ? bytes : part);
+  for (std::thread& t : workers) t.join();
   const double t = now() - t0;
   ::munmap(p, bytes);
   return t;
@@ -152,25 +161,30 @@ int main(int argc, char** argv) {
       std::printf("dataset_load again (memory reused) %.2f s\n", now() - t1);
     }
     // While the dataset is held, so this memory is as fresh as the loader's was.
-    const double t_fill = freshFill(dataset.pixelBytes());
+    const int fill_threads =
+        options.num_threads > 0
+            ? options.num_threads
+            : static_cast<int>(std::min(4u, std::max(1u, std::thread::hardware_concurrency())));
+    const double t_fill = freshFill(dataset.pixelBytes(), fill_threads);
     const double raw_mib = dataset.pixelBytes() / 1048576.0;
     const double rss_mib = (rss1 - rss0) / 1024.0;
-    std::printf("bench_dataset_load bags=%zu bytes_on_disk=%zu raw_pixels_MiB=%.0f page_cache=%s "
-                "threads=%d\n",
-                files.size(), bytes, raw_mib, cold ? "cold" : "warm", options.num_threads);
-    std::printf("plain_read   %6.2f s  %5.0f MB/s of disk bytes\n", t_plain,
-                bytes / t_plain / 1e6);
+    std::printf(
+        "bench_dataset_load bags=%zu bytes_on_disk=%zu raw_pixels_MiB=%.0f page_cache=%s "
+        "threads=%d\n",
+        files.size(), bytes, raw_mib, cold ? "cold" : "warm", options.num_threads);
+    std::printf("plain_read   %6.2f s  %5.0f MB/s of disk bytes\n", t_plain, bytes / t_plain / 1e6);
     std::printf("rosbag_read  %6.2f s  %5.0f MB/s of pixels (one thread, instantiate Image)\n",
                 t_rosbag, pixels / t_rosbag / 1e6);
-    std::printf("fresh_fill   %6.2f s  %5.0f MB/s (one write of the raw pixel bytes into fresh "
-                "memory)\n",
-                t_fill, dataset.pixelBytes() / t_fill / 1e6);
+    std::printf(
+        "fresh_fill   %6.2f s  %5.0f MB/s (one write of the raw pixel bytes into fresh "
+        "memory, %d threads as the loader)\n",
+        t_fill, dataset.pixelBytes() / t_fill / 1e6, fill_threads);
     std::printf("dataset_load %6.2f s  %5.0f MB/s of pixels, episodes=%zu frames=%zu\n", t_load,
-                dataset.pixelBytes() / t_load / 1e6, dataset.numEpisodes(),
-                dataset.totalFrames());
-    std::printf("speed ratio load/plain_read=%.2f (goal >= 0.5) load/rosbag_read=%.2f "
-                "load/fresh_fill=%.2f\n",
-                t_plain / t_load, t_rosbag / t_load, t_fill / t_load);
+                dataset.pixelBytes() / t_load / 1e6, dataset.numEpisodes(), dataset.totalFrames());
+    std::printf(
+        "speed ratio load/plain_read=%.2f (goal >= 0.5) load/rosbag_read=%.2f "
+        "load/fresh_fill=%.2f\n",
+        t_plain / t_load, t_rosbag / t_load, t_fill / t_load);
     std::printf("resident memory of the dataset %.0f MiB = %.3fx raw pixels (goal <= 1.3x)\n",
                 rss_mib, rss_mib / raw_mib);
     return 0;

@@ -152,8 +152,8 @@ std::vector<float> sampleLike(const std::map<int, std::vector<std::vector<float>
       y[static_cast<long>(r)] = torch::from_blob(const_cast<float*>(rows[r].data()), {d}).clone();
     const torch::Tensor mean = y.mean(0);
     const torch::Tensor centred = y - mean;
-    const torch::Tensor cov = centred.t().matmul(centred) / std::max<long>(1, y.size(0) - 1) +
-                              1e-6 * torch::eye(d);
+    const torch::Tensor cov =
+        centred.t().matmul(centred) / std::max<long>(1, y.size(0) - 1) + 1e-6 * torch::eye(d);
     const torch::Tensor l = torch::linalg_cholesky(cov);
     parts.push_back(mean + torch::randn({static_cast<long>(count), d}).matmul(l.t()));
     made += count;
@@ -239,12 +239,12 @@ void reportCore(const std::string& setting, const std::vector<float>& x, int dim
 int main(int argc, char** argv) {
   using namespace ssosil_learning;
   try {
-    const cli::Args args = cli::parseArgs(
-        argc, argv,
-        {"n", "dim", "k", "queries", "per-cluster", "noise", "latent", "like", "lists",
-         "train-per-list", "iterations", "probes", "hnsw-ef", "hnsw-m", "hnsw-efc", "threads",
-         "seed"},
-        {});
+    const cli::Args args =
+        cli::parseArgs(argc, argv,
+                       {"n", "dim", "k", "queries", "per-cluster", "noise", "latent", "like",
+                        "lists", "train-per-list", "iterations", "probes", "hnsw-ef", "hnsw-m",
+                        "hnsw-efc", "threads", "seed"},
+                       {});
     if (args.help) {
       std::cout << "usage: bench_ivf [--n 1000000] [--dim 128] [--k 200] [--queries 1000]\n"
                    "                 [--per-cluster 100] [--noise 0.05] [--latent 0]\n"
