@@ -122,6 +122,54 @@ TEST(EvalLaunch, TrainedPolicySucceedsWellAboveRandom) {
   EXPECT_EQ(lineCount(work + "/eval_policy/trials.csv"), 1 + 2 * 30);
 }
 
+// Pointmass trials record where each episode ended (from the sim's state): the random policy
+// on the sample bags (every task held out, so each bag conditions a trial).
+TEST(EvalLaunch, PointmassTrialsRecordWhereEpisodesEnd) {
+  ros::NodeHandle pnh("~");
+  std::string work, demos;
+  ASSERT_TRUE(pnh.getParam("work_dir", work));
+  ASSERT_TRUE(pnh.getParam("pointmass_demos", demos));
+  const std::string labels = work + "/pointmass_labels.yaml";
+  ASSERT_EQ(run("rosrun ssosil_learning make_split --dataset " + demos +
+                    " --fraction 1 --held-out 0,1,2,3,4,5,6,7,8,9 --out " + labels,
+                work + "/pointmass_split.log"),
+            0)
+      << tail(work + "/pointmass_split.log");
+  const std::string out = work + "/eval_pointmass_random";
+  ASSERT_EQ(run("roslaunch ssosil eval.launch env:=pointmass policy:=random dataset:=" + demos +
+                    " labels:=" + labels + " trials:=10 seeds:=0 ns:=eval_pm_sim out:=" + out,
+                work + "/eval_pointmass.log"),
+            0)
+      << tail(work + "/eval_pointmass.log");
+
+  std::ifstream in(out + "/trials.csv");
+  std::string header, line;
+  std::getline(in, header);
+  ASSERT_NE(header.find(",final_target_distance,final_distractor_distance,min_target_distance"),
+            std::string::npos)
+      << header;
+  int rows = 0;
+  while (std::getline(in, line)) {
+    ++rows;
+    // The last three cells: final distance to target and distractor, closest approach.
+    std::vector<double> v;
+    std::stringstream ls(line);
+    std::vector<std::string> cells;
+    for (std::string c; std::getline(ls, c, ',');) cells.push_back(c);
+    ASSERT_GE(cells.size(), 3u) << line;
+    for (std::size_t i = cells.size() - 3; i < cells.size(); ++i) {
+      ASSERT_FALSE(cells[i].empty()) << "no distance in: " << line;
+      v.push_back(std::stod(cells[i]));
+    }
+    EXPECT_GT(v[0], 0.0) << line;
+    EXPECT_GT(v[1], 0.0) << line;
+    EXPECT_LE(v[2], v[0]) << "closest approach above the final distance: " << line;
+  }
+  EXPECT_EQ(rows, 10);
+  const std::string md = readFile(out + "/results.md");
+  EXPECT_NE(md.find("Where failed episodes ended"), std::string::npos) << md;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {

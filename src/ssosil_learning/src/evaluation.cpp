@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -98,6 +99,46 @@ std::string joinedInts(const std::vector<int>& v, const std::string& sep) {
   std::vector<std::string> s;
   for (int x : v) s.push_back(std::to_string(x));
   return joined(s, sep);
+}
+
+// Empty for NaN (a CSV cell with no value).
+std::string csvNumber(double v) { return std::isfinite(v) ? jsonNumber(v) : std::string(); }
+
+double median(std::vector<double> v) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(v.begin(), v.end());
+  const std::size_t h = v.size() / 2;
+  return v.size() % 2 ? v[h] : 0.5 * (v[h - 1] + v[h]);
+}
+
+// results.md section: where the failed pointmass episodes of each group ended. Empty when
+// no trial has positions (pinpad, or a sim without the state topic).
+std::string failedEpisodesText(const EvalReport& r) {
+  std::ostringstream os;
+  bool any = false;
+  for (const char* group : {"train", "held_out"}) {
+    int failed = 0, at_distractor = 0;
+    std::vector<double> final_target, closest;
+    for (const TrialResult& t : r.trials) {
+      if (t.trial.group != group || t.success || !std::isfinite(t.final_target_distance)) continue;
+      ++failed;
+      if (t.final_distractor_distance < t.final_target_distance) ++at_distractor;
+      final_target.push_back(t.final_target_distance);
+      closest.push_back(t.min_target_distance);
+    }
+    if (failed == 0) continue;
+    if (!any)
+      os << "\nWhere failed episodes ended (pointmass; distances in m from the sim's state):\n\n"
+            "| group | failed | ended nearer the distractor | median final distance to target | "
+            "median closest approach to target |\n|---|---|---|---|---|\n";
+    any = true;
+    char buf[160];
+    std::snprintf(buf, sizeof(buf), "| %s | %d | %d (%.1f %%) | %.3f | %.3f |\n", group, failed,
+                  at_distractor, 100.0 * at_distractor / failed, median(final_target),
+                  median(closest));
+    os << buf;
+  }
+  return os.str();
 }
 
 void writeAtomically(const fs::path& path, const std::string& text) {
@@ -305,6 +346,7 @@ std::string formatMarkdown(const EvalReport& r) {
       os << "n/a";
     os << " | " << std::fixed << std::setprecision(1) << s.seconds << std::defaultfloat << " |\n";
   }
+  os << failedEpisodesText(r);
   os << "\n- env: " << c.env << "\n- policy: " << c.policy
      << "\n- checkpoints: " << (r.checkpoint_step.empty() ? "-" : r.checkpoint_step)
      << "\n- dataset: " << c.dataset_dir << "\n- labels: " << c.labels_file
@@ -363,12 +405,15 @@ std::vector<std::string> writeEvalReport(const EvalReport& r) {
 
   {
     std::ostringstream os;
-    os << "seed,group,trial,task_id,demo,reset_seed,success,steps,seconds,error\n";
+    os << "seed,group,trial,task_id,demo,reset_seed,success,steps,seconds,error,"
+          "final_target_distance,final_distractor_distance,min_target_distance\n";
     for (const auto& t : r.trials)
       os << t.trial.seed << "," << t.trial.group << "," << t.trial.index << "," << t.trial.task_id
          << "," << csvField(t.trial.demo_file) << "," << t.trial.reset_seed << ","
          << (t.success ? 1 : 0) << "," << t.steps << "," << jsonNumber(t.seconds) << ","
-         << csvField(t.error) << "\n";
+         << csvField(t.error) << "," << csvNumber(t.final_target_distance) << ","
+         << csvNumber(t.final_distractor_distance) << "," << csvNumber(t.min_target_distance)
+         << "\n";
     writeAtomically(out / "trials.csv", os.str());
     written.push_back((out / "trials.csv").string());
   }
@@ -421,13 +466,23 @@ std::vector<std::string> writeEvalReport(const EvalReport& r) {
          << ", \"reset_seed\": " << t.trial.reset_seed
          << ", \"success\": " << (t.success ? "true" : "false") << ", \"steps\": " << t.steps
          << ", \"seconds\": " << jsonNumber(t.seconds) << ", \"error\": " << jsonEscape(t.error)
-         << "}" << (i + 1 < r.trials.size() ? "," : "") << "\n";
+         << ", \"final_target_distance\": " << jsonNumber(t.final_target_distance)
+         << ", \"final_distractor_distance\": " << jsonNumber(t.final_distractor_distance)
+         << ", \"min_target_distance\": " << jsonNumber(t.min_target_distance) << "}"
+         << (i + 1 < r.trials.size() ? "," : "") << "\n";
     }
     os << "  ]\n}\n";
     writeAtomically(out / "results.json", os.str());
     written.push_back((out / "results.json").string());
   }
   return written;
+}
+
+void notePositions(TrialResult& r, const PointmassPositions& p) {
+  r.final_target_distance = std::hypot(p.agent_x - p.target_x, p.agent_y - p.target_y);
+  r.final_distractor_distance = std::hypot(p.agent_x - p.distractor_x, p.agent_y - p.distractor_y);
+  if (!(r.min_target_distance <= r.final_target_distance))  // also when still NaN
+    r.min_target_distance = r.final_target_distance;
 }
 
 RandomPolicy::RandomPolicy(bool discrete, int action_dim, std::uint32_t seed)

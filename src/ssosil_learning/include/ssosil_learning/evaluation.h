@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <random>
 #include <set>
 #include <string>
@@ -67,7 +68,25 @@ struct TrialResult {
   int steps = 0;
   double seconds = 0.0;
   std::string error;  // non-empty: the episode did not run to its end (counted as failure)
+  // Pointmass, from the sim's privileged state (NaN when not seen, and for pinpad): the
+  // agent's distance to the target and to the distractor at the last observation, and its
+  // closest approach to the target over the episode (m). Where a failed episode ends (near
+  // the target, at the distractor, elsewhere) says why it failed.
+  double final_target_distance = std::numeric_limits<double>::quiet_NaN();
+  double final_distractor_distance = std::numeric_limits<double>::quiet_NaN();
+  double min_target_distance = std::numeric_limits<double>::quiet_NaN();
 };
+
+// Pointmass positions of one observation, in m (x, y on the floor).
+struct PointmassPositions {
+  double agent_x = 0, agent_y = 0;
+  double target_x = 0, target_y = 0;
+  double distractor_x = 0, distractor_y = 0;
+};
+
+// Notes one observation of `r`'s episode: its distances become the final ones and the
+// closest approach is updated.
+void notePositions(TrialResult& r, const PointmassPositions& p);
 
 struct GroupRate {
   int trials = 0;

@@ -23,6 +23,7 @@
 #include <ssosil_msgs/Action.h>
 #include <ssosil_msgs/EpisodeStatus.h>
 #include <ssosil_msgs/Reset.h>
+#include <ssosil_msgs/SimState.h>
 
 #include "ros_glue/policy_params.h"
 #include "ssosil_learning/demo_dataset.h"
@@ -42,6 +43,19 @@ double secondsSince(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+// Pointmass states carry [target, distractor]; others are left out.
+void notePositions(TrialResult& r, const ssosil_msgs::SimState& s) {
+  if (s.env != "pointmass" || s.object_positions.size() < 2) return;
+  PointmassPositions p;
+  p.agent_x = s.agent_position.x;
+  p.agent_y = s.agent_position.y;
+  p.target_x = s.object_positions[0].x;
+  p.target_y = s.object_positions[0].y;
+  p.distractor_x = s.object_positions[1].x;
+  p.distractor_y = s.object_positions[1].y;
+  ssosil_learning::notePositions(r, p);
+}
+
 }  // namespace
 
 class EvaluatorNode {
@@ -53,6 +67,8 @@ class EvaluatorNode {
                                ros::TransportHints().tcpNoDelay());
     status_sub_ = sim.subscribe("status", 20, &EvaluatorNode::onStatus, this,
                                 ros::TransportHints().tcpNoDelay());
+    state_sub_ = sim.subscribe("state", 20, &EvaluatorNode::onState, this,
+                               ros::TransportHints().tcpNoDelay());
     reset_client_ = sim.serviceClient<ssosil_msgs::Reset>("reset", true);
     reset_name_ = sim.resolveName("reset");
   }
@@ -179,6 +195,15 @@ class EvaluatorNode {
     cv_.notify_all();
   }
 
+  // The sim's privileged state: only for the trial's distance columns, never a policy input.
+  void onState(const ssosil_msgs::SimState::ConstPtr& msg) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      state_ = msg;
+    }
+    cv_.notify_all();
+  }
+
   void onStatus(const ssosil_msgs::EpisodeStatus::ConstPtr& msg) {
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -246,10 +271,15 @@ class EvaluatorNode {
     while (true) {
       sensor_msgs::Image::ConstPtr image;
       ssosil_msgs::EpisodeStatus::ConstPtr status;
+      ssosil_msgs::SimState::ConstPtr state;
       {
         std::unique_lock<std::mutex> lock(mutex_);
+        // A sim that publishes its state (ours does, before the status of each observation)
+        // is waited for, so the final distances are those of the last observation.
+        const bool with_state = state_ != nullptr;
         const bool ready = cv_.wait_until(lock, deadline, [&] {
           return status_ && status_->episode == episode &&
+                 (!with_state || state_->header.stamp == status_->header.stamp) &&
                  (status_->done || (status_->step == expected_step && image_ &&
                                     image_->header.stamp == status_->header.stamp));
         });
@@ -262,7 +292,9 @@ class EvaluatorNode {
         }
         image = image_;
         status = status_;
+        if (state_ && state_->header.stamp == status->header.stamp) state = state_;
       }
+      if (state) notePositions(r, *state);
       if (status->done) {
         r.success = status->success;
         r.steps = static_cast<int>(status->step);
@@ -307,7 +339,7 @@ class EvaluatorNode {
 
   EvalConfig config_;
   ros::Publisher action_pub_;
-  ros::Subscriber image_sub_, status_sub_;
+  ros::Subscriber image_sub_, status_sub_, state_sub_;
   ros::ServiceClient reset_client_;
   std::string reset_name_;
 
@@ -315,6 +347,7 @@ class EvaluatorNode {
   std::condition_variable cv_;
   sensor_msgs::Image::ConstPtr image_;
   ssosil_msgs::EpisodeStatus::ConstPtr status_;
+  ssosil_msgs::SimState::ConstPtr state_;
 };
 
 }  // namespace ssosil_learning

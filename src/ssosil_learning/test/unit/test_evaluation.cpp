@@ -208,6 +208,51 @@ TEST(Evaluation, WritesMarkdownCsvAndJsonWithTheirProvenance) {
   EXPECT_EQ(std::count(summary.begin(), summary.end(), '\n'), 1 + 3 + 2);
 }
 
+TEST(Evaluation, RecordsWhereEpisodesEnd) {
+  TrialResult t;
+  EXPECT_TRUE(std::isnan(t.final_target_distance)) << "unknown until a state is seen";
+  PointmassPositions p;
+  p.target_x = 0.3;
+  p.distractor_x = -0.3;
+  p.agent_x = 0.2;  // 0.1 from the target
+  notePositions(t, p);
+  p.agent_x = -0.2;  // then ends 0.1 from the distractor
+  notePositions(t, p);
+  EXPECT_NEAR(t.final_target_distance, 0.5, 1e-12);
+  EXPECT_NEAR(t.final_distractor_distance, 0.1, 1e-12);
+  EXPECT_NEAR(t.min_target_distance, 0.1, 1e-12);
+
+  // Result files: distance columns per trial, and a summary of the failed episodes.
+  test::TempDir tmp;
+  EvalReport r;
+  r.config.env = "pointmass";
+  r.config.seeds = {0};
+  r.config.trials = 3;
+  r.config.out_dir = tmp.file("out");
+  for (int i = 0; i < 3; ++i) {
+    TrialResult trial = t;
+    trial.trial.group = "train";
+    trial.trial.index = i;
+    trial.success = i == 0;
+    if (i == 2) trial.final_target_distance = 0.05;  // failed next to the target
+    r.trials.push_back(trial);
+  }
+  TrialResult pinpad;  // no positions: empty cells
+  pinpad.trial.group = "held_out";
+  r.trials.push_back(pinpad);
+  r.seeds = aggregate(r.config, r.trials);
+  writeEvalReport(r);
+  const std::string trials = readFile(tmp.file("out/trials.csv"));
+  EXPECT_NE(trials.find(",final_target_distance,final_distractor_distance,min_target_distance\n"),
+            std::string::npos);
+  EXPECT_NE(trials.find(",0.5,0.1,0.1\n"), std::string::npos) << trials;
+  EXPECT_NE(trials.find(",,,\n"), std::string::npos) << trials;
+  const std::string md = readFile(tmp.file("out/results.md"));
+  // Two failures: one at the distractor (0.5 from the target), one 0.05 from it.
+  EXPECT_NE(md.find("| train | 2 | 1 (50.0 %) | 0.275 | 0.100 |"), std::string::npos) << md;
+  EXPECT_EQ(md.find("| held_out | "), std::string::npos) << "no positions, no row";
+}
+
 TEST(Evaluation, RandomPolicyIsSeededAndInRange) {
   RandomPolicy a(false, 2, 7), b(false, 2, 7);
   for (int i = 0; i < 100; ++i) {
