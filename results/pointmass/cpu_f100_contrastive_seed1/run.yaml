@@ -1,0 +1,29 @@
+run: cpu_f100_contrastive_seed1
+env: pointmass
+scale: cpu
+labelled_fraction: 1.0
+variant: contrastive
+config: src/ssosil_learning/config/pointmass.yaml
+overrides: []
+seed: 1
+k: 10
+steps: null
+rounds: 0
+methods:
+  +Contrastive: teacher
+not_applicable:
+  +Contrastive+Relabel: no unlabelled demos at 100 %
+iterative: false
+held_out_tasks:
+- 9
+dataset_dir: /tmp/ssosil_collection_bench
+labels_file: /work/main/data/repro_pm100_s1/pointmass/labels/56320444e6c0_f100_seed1.yaml
+work_dir: /work/main/data/repro_pm100_s1/pointmass/cpu_f100_contrastive_seed1
+commands:
+  pipeline: /work/main/devel/lib/ssosil_learning/pipeline --config src/ssosil_learning/config/pointmass.yaml
+    --dataset /tmp/ssosil_collection_bench --labels /work/main/data/repro_pm100_s1/pointmass/labels/56320444e6c0_f100_seed1.yaml
+    --out /work/main/data/repro_pm100_s1/pointmass/cpu_f100_contrastive_seed1/pipeline
+    --rounds 0 --k 10 --seed 1 --set threads=1
+runner_git_commit: ac7358b6c19f
+updated: '2026-12-14T03:32:41Z'
+dataset_key: 56320444e6c0
