@@ -129,6 +129,7 @@ std::map<int, std::vector<std::vector<float>>> readEmbeddingsByTask(const std::s
     for (int d = 0; d < z_count; ++d) z[d] = std::stof(cells[z_first + d]);
     by_task[std::stoi(cells[task_col])].push_back(std::move(z));
   }
+  if (by_task.empty()) throw std::runtime_error(path + ": no embeddings");
   return by_task;
 }
 
@@ -145,11 +146,12 @@ std::vector<float> sampleLike(const std::map<int, std::vector<std::vector<float>
   std::vector<torch::Tensor> parts;
   const std::size_t tasks = by_task.size();
   std::size_t made = 0, t = 0;
-  for (const auto& [task, rows] : by_task) {
+  for (const auto& entry : by_task) {
+    const std::vector<std::vector<float>>& rows = entry.second;
     const std::size_t count = (n - made) / (tasks - t++);
-    torch::Tensor y = torch::empty({static_cast<long>(rows.size()), d});
-    for (std::size_t r = 0; r < rows.size(); ++r)
-      y[static_cast<long>(r)] = torch::from_blob(const_cast<float*>(rows[r].data()), {d}).clone();
+    std::vector<float> flat;
+    for (const std::vector<float>& r : rows) flat.insert(flat.end(), r.begin(), r.end());
+    const torch::Tensor y = torch::from_blob(flat.data(), {static_cast<long>(rows.size()), d});
     const torch::Tensor mean = y.mean(0);
     const torch::Tensor centred = y - mean;
     const torch::Tensor cov =
@@ -157,7 +159,6 @@ std::vector<float> sampleLike(const std::map<int, std::vector<std::vector<float>
     const torch::Tensor l = torch::linalg_cholesky(cov);
     parts.push_back(mean + torch::randn({static_cast<long>(count), d}).matmul(l.t()));
     made += count;
-    (void)task;
   }
   torch::Tensor x = torch::cat(parts).matmul(q.t());
   x = x / x.norm(2, 1, true);
