@@ -24,6 +24,10 @@ commands:
     --dataset /tmp/ssosil_collection_bench --labels /work/main/data/repro_pm100_s1/pointmass/labels/56320444e6c0_f100_seed1.yaml
     --out /work/main/data/repro_pm100_s1/pointmass/cpu_f100_contrastive_seed1/pipeline
     --rounds 0 --k 10 --seed 1 --set threads=1
+  eval_teacher_100trials: roslaunch ssosil eval.launch env:=pointmass checkpoint:=/work/main/data/repro_pm100_s1/pointmass/cpu_f100_contrastive_seed1/pipeline/teacher
+    dataset:=/tmp/ssosil_collection_bench labels:=/work/main/data/repro_pm100_s1/pointmass/labels/56320444e6c0_f100_seed1.yaml
+    trials:=100 seeds:=1 out:=/work/main/data/repro_pm100_s1/pointmass/cpu_f100_contrastive_seed1/eval_teacher_100trials
+    ns:=repro_25195_1
 runner_git_commit: ac7358b6c19f
-updated: '2026-12-14T03:32:41Z'
+updated: '2026-12-14T03:45:10Z'
 dataset_key: 56320444e6c0

@@ -1,0 +1,21 @@
+phase: teacher
+round: 0
+complete: true
+step: 4000
+checkpoint: /work/main/data/repro_pm100_s1/pointmass/cpu_f100_contrastive_seed1/pipeline/teacher/ckpt_004000
+config: /work/main/data/repro_pm100_s1/pointmass/cpu_f100_contrastive_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /tmp/ssosil_collection_bench
+dataset_fingerprint: c2d0cea0c0d04d97
+labels_file: /work/main/data/repro_pm100_s1/pointmass/labels/56320444e6c0_f100_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.981625
+  10: 0.9801249999999999
+  50: 0.9791174999999933
+  100: 0.9777087499999829
+  200: 0.975251249999988
+embeddings: embeddings.csv
+compute_seconds: 610.2587085370003
+seconds_this_run: 630.437632813
+git_commit: ac7358b6c19ffac3ef3c33f8ad169dd11cde4c9d
+created: 2026-12-14T03:43:34Z

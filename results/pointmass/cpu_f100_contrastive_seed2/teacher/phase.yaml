@@ -1,0 +1,21 @@
+phase: teacher
+round: 0
+complete: true
+step: 4000
+checkpoint: /work/main/data/repro_pm100_s2/pointmass/cpu_f100_contrastive_seed2/pipeline/teacher/ckpt_004000
+config: /work/main/data/repro_pm100_s2/pointmass/cpu_f100_contrastive_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /tmp/ssosil_collection_bench
+dataset_fingerprint: c2d0cea0c0d04d97
+labels_file: /work/main/data/repro_pm100_s2/pointmass/labels/56320444e6c0_f100_seed2.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.98925
+  10: 0.9878750000000006
+  50: 0.9864450000000009
+  100: 0.984898749999989
+  200: 0.9820381249999904
+embeddings: embeddings.csv
+compute_seconds: 637.0898000649997
+seconds_this_run: 658.256953737
+git_commit: ac7358b6c19ffac3ef3c33f8ad169dd11cde4c9d
+created: 2026-12-14T03:44:02Z
