@@ -1,0 +1,21 @@
+phase: teacher
+round: 0
+complete: true
+step: 4000
+checkpoint: /work/main/data/pm100_64/pipeline/teacher/ckpt_004000
+config: /work/main/data/pm100_64/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /tmp/ssosil_collection_bench
+dataset_fingerprint: c2d0cea0c0d04d97
+labels_file: data/repro_pm100/pointmass/labels/56320444e6c0_f100_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.981625
+  10: 0.9797624999999975
+  50: 0.9752699999999954
+  100: 0.9711562499999888
+  200: 0.9638943749999935
+embeddings: embeddings.csv
+compute_seconds: 1328.4588721820016
+seconds_this_run: 1345.125129943
+git_commit: 44ad9131c068d7a59484aafa3fec2a63f1121de9
+created: 2026-12-14T04:08:50Z
