@@ -1,0 +1,23 @@
+phase: student_1
+round: 1
+complete: true
+step: 4000
+checkpoint: /work/main/data/repro_pm15_s1/pointmass/cpu_f15_contrastive_k10_seed1/pipeline/student_1/ckpt_004000
+config: /work/main/data/repro_pm15_s1/pointmass/cpu_f15_contrastive_k10_seed1/pipeline/student_1/config.yaml
+seed: 2
+dataset_dir: /tmp/ssosil_collection_bench
+dataset_fingerprint: c2d0cea0c0d04d97
+labels_file: /work/main/data/repro_pm15_s1/pointmass/labels/56320444e6c0_f15_seed1.yaml
+pseudo_pairs: /work/main/data/repro_pm15_s1/pointmass/cpu_f15_contrastive_k10_seed1/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 55080
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.4785
+  10: 0.45776250000000124
+  50: 0.4454025000000046
+  100: 0.43580000000000313
+  200: 0.41576812500000127
+embeddings: embeddings.csv
+compute_seconds: 896.481984945002
+seconds_this_run: 913.135599883
+git_commit: 0aaed999854fd9c363a8096a9a02800c57813ed6
+created: 2026-12-14T04:54:56Z

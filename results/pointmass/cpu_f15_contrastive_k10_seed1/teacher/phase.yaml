@@ -1,0 +1,21 @@
+phase: teacher
+round: 0
+complete: true
+step: 4000
+checkpoint: /work/main/data/repro_pm15_s1/pointmass/cpu_f15_contrastive_k10_seed1/pipeline/teacher/ckpt_004000
+config: /work/main/data/repro_pm15_s1/pointmass/cpu_f15_contrastive_k10_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /tmp/ssosil_collection_bench
+dataset_fingerprint: c2d0cea0c0d04d97
+labels_file: /work/main/data/repro_pm15_s1/pointmass/labels/56320444e6c0_f15_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.403375
+  10: 0.39191249999999656
+  50: 0.38162249999999837
+  100: 0.37552625000000156
+  200: 0.3589775000000011
+embeddings: embeddings.csv
+compute_seconds: 613.2004941550025
+seconds_this_run: 633.07779865
+git_commit: 0aaed999854fd9c363a8096a9a02800c57813ed6
+created: 2026-12-14T04:39:39Z

@@ -1,0 +1,23 @@
+phase: student_1
+round: 1
+complete: true
+step: 4000
+checkpoint: /work/main/data/repro_pm15_s2/pointmass/cpu_f15_contrastive_k10_seed2/pipeline/student_1/ckpt_004000
+config: /work/main/data/repro_pm15_s2/pointmass/cpu_f15_contrastive_k10_seed2/pipeline/student_1/config.yaml
+seed: 3
+dataset_dir: /tmp/ssosil_collection_bench
+dataset_fingerprint: c2d0cea0c0d04d97
+labels_file: /work/main/data/repro_pm15_s2/pointmass/labels/56320444e6c0_f15_seed2.yaml
+pseudo_pairs: /work/main/data/repro_pm15_s2/pointmass/cpu_f15_contrastive_k10_seed2/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 55080
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.40075
+  10: 0.391162499999998
+  50: 0.37699750000000193
+  100: 0.3677374999999997
+  200: 0.34626062499999893
+embeddings: embeddings.csv
+compute_seconds: 886.6332258590002
+seconds_this_run: 900.675331231
+git_commit: 0aaed999854fd9c363a8096a9a02800c57813ed6
+created: 2026-12-14T04:54:36Z

@@ -1,0 +1,21 @@
+phase: teacher
+round: 0
+complete: true
+step: 4000
+checkpoint: /work/main/data/repro_pm15_s2/pointmass/cpu_f15_contrastive_k10_seed2/pipeline/teacher/ckpt_004000
+config: /work/main/data/repro_pm15_s2/pointmass/cpu_f15_contrastive_k10_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /tmp/ssosil_collection_bench
+dataset_fingerprint: c2d0cea0c0d04d97
+labels_file: /work/main/data/repro_pm15_s2/pointmass/labels/56320444e6c0_f15_seed2.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.395
+  10: 0.38468749999999574
+  50: 0.3743324999999958
+  100: 0.36815375000000405
+  200: 0.3447812500000022
+embeddings: embeddings.csv
+compute_seconds: 609.1122615200001
+seconds_this_run: 628.906503468
+git_commit: 0aaed999854fd9c363a8096a9a02800c57813ed6
+created: 2026-12-14T04:39:31Z
