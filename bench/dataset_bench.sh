@@ -9,7 +9,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 dir=${1:-/tmp/ssosil_collection_bench}
-threads=${2:-0}
+threads=${2:-$(nproc)}
 export PATH="/usr/bin:$PATH"
 devel=${DEVEL:-devel}
 bin="$devel/lib/ssosil_learning/bench_dataset_load"

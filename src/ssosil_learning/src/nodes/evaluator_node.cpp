@@ -44,7 +44,7 @@ double secondsSince(Clock::time_point t0) {
 }
 
 // Pointmass states carry [target, distractor]; others are left out.
-void notePositions(TrialResult& r, const ssosil_msgs::SimState& s) {
+void notePointmassState(TrialResult& r, const ssosil_msgs::SimState& s) {
   if (s.env != "pointmass" || s.object_positions.size() < 2) return;
   PointmassPositions p;
   p.agent_x = s.agent_position.x;
@@ -53,7 +53,7 @@ void notePositions(TrialResult& r, const ssosil_msgs::SimState& s) {
   p.target_y = s.object_positions[0].y;
   p.distractor_x = s.object_positions[1].x;
   p.distractor_y = s.object_positions[1].y;
-  ssosil_learning::notePositions(r, p);
+  notePositions(r, p);
 }
 
 }  // namespace
@@ -294,7 +294,7 @@ class EvaluatorNode {
         status = status_;
         if (state_ && state_->header.stamp == status->header.stamp) state = state_;
       }
-      if (state) notePositions(r, *state);
+      if (state) notePointmassState(r, *state);
       if (status->done) {
         r.success = status->success;
         r.steps = static_cast<int>(status->step);

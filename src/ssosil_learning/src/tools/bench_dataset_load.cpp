@@ -21,6 +21,7 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -101,7 +102,8 @@ double rosbagRead(const std::vector<std::string>& files, std::size_t* pixels) {
 // split over `threads` threads.
 double freshFill(std::size_t bytes, int threads) {
   void* p = ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-  if (p == MAP_FAILED) return 0;
+  if (p == MAP_FAILED)
+    throw std::runtime_error("fresh_fill: cannot map " + std::to_string(bytes) + " bytes");
   ::madvise(p, bytes, MADV_HUGEPAGE);
   auto* base = static_cast<std::uint8_t*>(p);
   const std::size_t part = bytes / threads;
@@ -123,16 +125,22 @@ int main(int argc, char** argv) {
   try {
     const cli::Args args = cli::parseArgs(argc, argv, {"threads", "repeat"}, {"cold"});
     if (args.help || args.positional.size() != 1) {
-      std::cout << "usage: bench_dataset_load DIR [--threads 0] [--cold]\n"
-                   "  --threads  loader threads (0: the hardware's cores, at most 4)\n"
-                   "  --cold     drop the page cache before each reader (root)\n";
+      std::cout << "usage: bench_dataset_load DIR [--threads N] [--cold] [--repeat 1]\n"
+                   "  --threads  threads of the loader and of fresh_fill (default: the cores)\n"
+                   "  --cold     drop the page cache before each reader (root)\n"
+                   "  --repeat   load this many times (later loads reuse freed memory)\n";
       return args.help ? 0 : 1;
     }
     const std::string dir = args.positional[0];
     const bool cold = args.flag("cold");
     const int repeat = static_cast<int>(cli::toLong("repeat", args.get("repeat", "1")));
+    // One explicit count for the loader and the fill, so both get the same parallelism.
+    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    const int threads =
+        static_cast<int>(cli::toLong("threads", args.get("threads", std::to_string(cores))));
+    if (threads < 1) throw cli::UsageError("--threads must be at least 1");
     DatasetLoadOptions options;
-    options.num_threads = static_cast<int>(cli::toLong("threads", args.get("threads", "0")));
+    options.num_threads = threads;
     const std::vector<std::string> files = bags(dir);
     if (files.empty()) {
       std::fprintf(stderr, "no bags in %s\n", dir.c_str());
@@ -161,24 +169,20 @@ int main(int argc, char** argv) {
       std::printf("dataset_load again (memory reused) %.2f s\n", now() - t1);
     }
     // While the dataset is held, so this memory is as fresh as the loader's was.
-    const int fill_threads =
-        options.num_threads > 0
-            ? options.num_threads
-            : static_cast<int>(std::min(4u, std::max(1u, std::thread::hardware_concurrency())));
-    const double t_fill = freshFill(dataset.pixelBytes(), fill_threads);
+    const double t_fill = freshFill(dataset.pixelBytes(), threads);
     const double raw_mib = dataset.pixelBytes() / 1048576.0;
     const double rss_mib = (rss1 - rss0) / 1024.0;
     std::printf(
         "bench_dataset_load bags=%zu bytes_on_disk=%zu raw_pixels_MiB=%.0f page_cache=%s "
         "threads=%d\n",
-        files.size(), bytes, raw_mib, cold ? "cold" : "warm", options.num_threads);
+        files.size(), bytes, raw_mib, cold ? "cold" : "warm", threads);
     std::printf("plain_read   %6.2f s  %5.0f MB/s of disk bytes\n", t_plain, bytes / t_plain / 1e6);
     std::printf("rosbag_read  %6.2f s  %5.0f MB/s of pixels (one thread, instantiate Image)\n",
                 t_rosbag, pixels / t_rosbag / 1e6);
     std::printf(
         "fresh_fill   %6.2f s  %5.0f MB/s (one write of the raw pixel bytes into fresh "
         "memory, %d threads as the loader)\n",
-        t_fill, dataset.pixelBytes() / t_fill / 1e6, fill_threads);
+        t_fill, dataset.pixelBytes() / t_fill / 1e6, threads);
     std::printf("dataset_load %6.2f s  %5.0f MB/s of pixels, episodes=%zu frames=%zu\n", t_load,
                 dataset.pixelBytes() / t_load / 1e6, dataset.numEpisodes(), dataset.totalFrames());
     std::printf(
