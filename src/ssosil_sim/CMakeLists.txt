@@ -22,6 +22,8 @@ add_library(ssosil_sim
   src/env_config.cpp
   src/make_env.cpp
   src/point_mass_env.cpp
+  src/success_hold.cpp
+  src/dart_noise.cpp
   src/pin_pad_env.cpp
   src/pin_pad_layout.cpp
   src/detail/offscreen_context.cpp
@@ -66,7 +68,7 @@ install(DIRECTORY launch config models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTIN
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
-  foreach(t point_mass_env pin_pad_env experts)
+  foreach(t point_mass_env pin_pad_env experts success_hold)
     catkin_add_gtest(${PROJECT_NAME}_test_${t} test/unit/test_${t}.cpp)
     target_link_libraries(${PROJECT_NAME}_test_${t} ssosil_sim)
     target_include_directories(${PROJECT_NAME}_test_${t} PRIVATE src)

@@ -16,6 +16,7 @@
   <arg name="out" default="$(arg dataset)/../eval/$(arg env)_$(arg policy)" doc="output directory of the result files"/>
   <arg name="threads" default="1" doc="torch threads of the policy (the sim uses the other core)"/>
   <arg name="episode_timeout" default="30.0" doc="wall seconds one episode may take before it counts as failed"/>
+  <arg name="success_hold_steps" default="10" doc="pointmass success: consecutive steps the agent stays on the target"/>
   <arg name="ns" default="sim" doc="namespace of the sim's topics and services"/>
   <arg name="base_dir" default="$(optenv PWD)" doc="relative checkpoint, dataset, labels and out paths are relative to this directory; default: where roslaunch was started"/>
   <arg name="launch_prefix" default="" doc="debug prefix for the evaluator node"/>
@@ -25,6 +26,10 @@
     <arg name="mode" value="lockstep"/>
     <arg name="use_sim_time" value="true"/>
     <arg name="ns" value="$(arg ns)"/>
+    <arg name="success_hold_steps" value="$(arg success_hold_steps)"/>
+    <!-- Every trial runs to the step limit: success (the rule met at some step) is the same
+         as when the episode ends there, and "ends on the target" is read off the same trial. -->
+    <arg name="end_on_success" value="false"/>
   </include>
   <node pkg="ssosil_learning" type="evaluator_node" name="evaluator_node" output="screen"
         required="true" launch-prefix="$(arg launch_prefix)">

@@ -7,6 +7,8 @@
   <arg name="initial_task" default="-1" doc="task to start in; -1 waits for a reset call"/>
   <arg name="initial_seed" default="0" doc="seed of the initial episode"/>
   <arg name="use_sim_time" default="true" doc="publish /clock and stamp with sim time"/>
+  <arg name="success_hold_steps" default="10" doc="pointmass success: consecutive steps (0.1 s each) the agent's centre stays within the target's radius"/>
+  <arg name="end_on_success" default="true" doc="end an episode when it succeeds; false runs every episode to the step limit (evaluation)"/>
   <arg name="ns" default="sim" doc="namespace of the sim's topics and services"/>
   <arg name="launch_prefix" default="" doc="debug prefix for the node, e.g. 'gdb -ex run --args'"/>
 
@@ -22,6 +24,8 @@
       <param name="rate" value="$(arg rate)"/>
       <param name="initial_task" value="$(arg initial_task)"/>
       <param name="initial_seed" value="$(arg initial_seed)"/>
+      <param name="success_hold_steps" value="$(arg success_hold_steps)"/>
+      <param name="end_on_success" value="$(arg end_on_success)"/>
     </node>
   </group>
 </launch>

@@ -4,6 +4,8 @@
 
 #include <cstdio>
 #include <fstream>
+#include <map>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -43,6 +45,22 @@ std::vector<std::string> bagsIn(const std::string& dir) {
 
 using ssosil_test::lineCount;
 
+// The executed and the clean expert actions as the sim's topics carry them, by stamp (from
+// the moment this node subscribed; earlier episodes are simply not compared).
+struct ActionLog {
+  std::mutex mutex;
+  std::map<ros::Time, std::vector<float>> applied, expert;
+  void onApplied(const ssosil_msgs::Action::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex);
+    applied[m->header.stamp] = m->continuous;
+  }
+  void onExpert(const ssosil_msgs::Action::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex);
+    expert[m->header.stamp] = m->continuous;
+  }
+};
+ActionLog action_log;
+
 class CollectTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -50,6 +68,7 @@ class CollectTest : public ::testing::Test {
     ASSERT_TRUE(pnh.getParam("out_dir", out_dir_));
     ASSERT_TRUE(pnh.getParam("expected_bags", expected_));
     ASSERT_TRUE(pnh.getParam("env", env_));
+    pnh.param("dart_noise", dart_noise_, 0.0);
     image_size_ = env_ == "pinpad" ? 16u : 64u;
     // Collection runs on its own; wait (bounded) until the index lists every episode.
     const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(90.0);
@@ -60,6 +79,7 @@ class CollectTest : public ::testing::Test {
   std::string env_;
   unsigned image_size_ = 0;
   int expected_ = 0;
+  double dart_noise_ = 0.0;
 };
 
 TEST_F(CollectTest, WritesOneCompleteBagPerEpisode) {
@@ -81,6 +101,10 @@ TEST_F(CollectTest, WritesOneCompleteBagPerEpisode) {
     EXPECT_EQ(images.size(), info->steps + 1) << name;
     EXPECT_EQ(actions.size(), info->steps) << name;
     EXPECT_EQ(info->image_width, image_size_);
+    // The success rule the episode ran under (config/sim.yaml defaults).
+    EXPECT_EQ(info->max_steps, env_ == "pinpad" ? 60u : 50u);
+    EXPECT_EQ(info->success_hold_steps, env_ == "pinpad" ? 0u : 10u);
+    if (env_ == "pointmass") EXPECT_LT(info->steps, info->max_steps) << "ends on success";
     EXPECT_NE(name.find("task0" + std::to_string(info->task_id)), std::string::npos) << name;
     successes += info->success ? 1 : 0;
     for (const rosbag::MessageInstance& m : images) {
@@ -105,6 +129,31 @@ TEST_F(CollectTest, WritesOneCompleteBagPerEpisode) {
   EXPECT_EQ(successes, expected_);  // the expert solves every one of these episodes
 }
 
+TEST_F(CollectTest, DemosRecordTheCleanExpertActions) {
+  // With DART noise the sim executes perturbed actions; the bags hold the clean ones.
+  if (env_ != "pointmass") GTEST_SKIP() << "compares continuous actions";
+  std::lock_guard<std::mutex> lock(action_log.mutex);
+  int compared = 0, differ = 0;
+  for (const std::string& name : bagsIn(out_dir_)) {
+    rosbag::Bag bag(out_dir_ + "/" + name, rosbag::bagmode::Read);
+    for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery("/action"))) {
+      const auto action = m.instantiate<ssosil_msgs::Action>();
+      ASSERT_TRUE(action);
+      const auto clean = action_log.expert.find(action->header.stamp);
+      const auto applied = action_log.applied.find(action->header.stamp);
+      if (clean == action_log.expert.end() || applied == action_log.applied.end()) continue;
+      ++compared;
+      EXPECT_EQ(action->continuous, clean->second) << name << " at " << action->header.stamp;
+      differ += applied->second != clean->second ? 1 : 0;
+    }
+  }
+  ASSERT_GT(compared, 20) << "too few steps seen on the sim's topics";
+  if (dart_noise_ > 0)
+    EXPECT_GE(differ, 0.9 * compared) << "executed actions should carry the DART noise";
+  else
+    EXPECT_EQ(differ, 0) << "without noise the executed action is the expert's";
+}
+
 TEST_F(CollectTest, RosbagInfoReadsEveryBag) {
   for (const std::string& name : bagsIn(out_dir_)) {
     const std::string cmd = "rosbag info -y -k compression " + out_dir_ + "/" + name + " 2>&1";
@@ -124,6 +173,10 @@ int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   ros::init(argc, argv, "test_collect");
   ros::NodeHandle nh;
+  const ros::Subscriber applied =
+      nh.subscribe("sim/action_applied", 1000, &ActionLog::onApplied, &action_log);
+  const ros::Subscriber expert =
+      nh.subscribe("sim/expert_action", 1000, &ActionLog::onExpert, &action_log);
   ros::AsyncSpinner spinner(1);
   spinner.start();
   const int rc = RUN_ALL_TESTS();

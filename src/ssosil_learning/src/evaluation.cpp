@@ -141,6 +141,57 @@ std::string failedEpisodesText(const EvalReport& r) {
   return os.str();
 }
 
+std::string ruleText(const SuccessRule& rule) {
+  std::ostringstream os;
+  if (rule.hold_steps > 0)
+    os << rule.hold_steps << " consecutive steps within " << rule.radius
+       << " m of the target, step limit " << rule.max_steps;
+  else if (rule.max_steps > 0)
+    os << "the env's own, step limit " << rule.max_steps;
+  else
+    os << "-";
+  return os.str();
+}
+
+// Pointmass: the success rate beside the rates under earlier rules, pooled over seeds.
+std::string ruleComparisonText(const EvalReport& r) {
+  if (!(r.rule.radius > 0)) return "";
+  std::ostringstream os;
+  os << "\nSuccess beside earlier rules (pointmass, all seeds pooled; every trial runs to the "
+        "step limit):\n\n| group | success (" << r.rule.hold_steps
+     << " steps on the target) | ends on the target at step " << r.rule.max_steps
+     << " | ever within " << r.rule.radius
+     << " m | median step of success |\n|---|---|---|---|---|\n";
+  for (const char* group : {"train", "held_out"}) {
+    GroupRate g;
+    std::vector<double> success_steps;
+    for (const auto& s : r.seeds) {
+      const GroupRate& x = std::string(group) == "held_out" ? s.held_out : s.train;
+      g.trials += x.trials;
+      g.successes += x.successes;
+      g.ends_on_target += x.ends_on_target;
+      g.ever_within += x.ever_within;
+    }
+    for (const TrialResult& t : r.trials)
+      if (t.trial.group == group && t.success_step > 0) success_steps.push_back(t.success_step);
+    if (g.trials == 0) continue;
+    auto pct = [&](int n) { return percent(static_cast<double>(n) / g.trials); };
+    os << "| " << group << " | " << pct(g.successes) << " % | " << pct(g.ends_on_target) << " % | "
+       << pct(g.ever_within) << " % | ";
+    if (success_steps.empty())
+      os << "-";
+    else
+      os << median(success_steps);
+    os << " |\n";
+  }
+  const int other = trialsWithOtherDemoRule(r);
+  if (other > 0)
+    os << "\nWarning: " << other << " trials were conditioned on demos recorded under another "
+       << "success hold than " << r.rule.hold_steps << " steps (their final frames may not show "
+       << "the agent on the target).\n";
+  return os.str();
+}
+
 void writeAtomically(const fs::path& path, const std::string& text) {
   const fs::path tmp = path.string() + ".tmp";
   {
@@ -304,8 +355,8 @@ MeanStd EvalReport::heldOut() const {
   return meanStd(v);
 }
 
-std::vector<SeedResult> aggregate(const EvalConfig& config,
-                                  const std::vector<TrialResult>& trials) {
+std::vector<SeedResult> aggregate(const EvalConfig& config, const std::vector<TrialResult>& trials,
+                                  const SuccessRule& rule) {
   std::vector<SeedResult> out;
   for (std::size_t i = 0; i < config.seeds.size(); ++i) {
     SeedResult s;
@@ -316,11 +367,25 @@ std::vector<SeedResult> aggregate(const EvalConfig& config,
       GroupRate& g = r.trial.group == "held_out" ? s.held_out : s.train;
       ++g.trials;
       g.successes += r.success ? 1 : 0;
+      if (rule.radius > 0) {
+        g.ends_on_target += r.final_target_distance <= rule.radius ? 1 : 0;
+        g.ever_within += r.min_target_distance <= rule.radius ? 1 : 0;
+      }
       s.seconds += r.seconds;
     }
     out.push_back(s);
   }
   return out;
+}
+
+int trialsWithOtherDemoRule(const EvalReport& r) {
+  int n = 0;
+  for (const TrialResult& t : r.trials)
+    n += t.demo_success_hold_steps > 0 && r.rule.hold_steps > 0 &&
+                 t.demo_success_hold_steps != r.rule.hold_steps
+             ? 1
+             : 0;
+  return n;
 }
 
 std::string formatMarkdown(const EvalReport& r) {
@@ -329,7 +394,9 @@ std::string formatMarkdown(const EvalReport& r) {
   os << "# Closed-loop evaluation: " << c.env << ", policy " << c.policy << "\n\n";
   os << "| policy | train tasks success | held-out tasks success | seeds | trials per seed |\n";
   os << "|---|---|---|---|---|\n";
-  os << "| " << (c.policy == "random" ? "random" : "one-shot (checkpoint)") << " | "
+  os << "| "
+     << (c.policy == "random" ? "random" : r.oracle ? "oracle (true task)" : "one-shot (checkpoint)")
+     << " | "
      << meanStdText(r.train()) << " | " << meanStdText(r.heldOut()) << " | "
      << joinedInts(c.seeds, ", ") << " | " << c.trials << " per group |\n\n";
   os << "Mean ± sample standard deviation over seeds. Each trial conditions the policy on one "
@@ -346,6 +413,7 @@ std::string formatMarkdown(const EvalReport& r) {
       os << "n/a";
     os << " | " << std::fixed << std::setprecision(1) << s.seconds << std::defaultfloat << " |\n";
   }
+  os << ruleComparisonText(r);
   os << failedEpisodesText(r);
   os << "\n- env: " << c.env << "\n- policy: " << c.policy
      << "\n- checkpoints: " << (r.checkpoint_step.empty() ? "-" : r.checkpoint_step)
@@ -353,6 +421,7 @@ std::string formatMarkdown(const EvalReport& r) {
      << "\n- dataset fingerprint (labels): " << r.dataset_fingerprint
      << "\n- dataset fingerprint (checkpoint): "
      << (r.checkpoint_fingerprint.empty() ? "-" : r.checkpoint_fingerprint)
+     << "\n- success rule: " << ruleText(r.rule)
      << "\n- seeds: " << joinedInts(c.seeds, ",") << "\n- trials: " << c.trials
      << " per seed and group\n- git commit: " << r.git_commit << "\n- started: " << r.started
      << "\n- compute time: " << std::fixed << std::setprecision(1) << r.compute_seconds << " s ("
@@ -375,16 +444,18 @@ std::vector<std::string> writeEvalReport(const EvalReport& r) {
   {
     std::ostringstream os;
     os << "row,seed,checkpoint,train_trials,train_successes,train_success,held_out_trials,"
-          "held_out_successes,held_out_success,seconds,env,policy,trials_per_group,seeds,"
+          "held_out_successes,held_out_success,seconds,train_ends_on_target,train_ever_within,"
+          "held_out_ends_on_target,held_out_ever_within,env,policy,trials_per_group,seeds,"
           "dataset,labels,dataset_fingerprint,checkpoint_fingerprint,git_commit,"
-          "compute_seconds,started\n";
+          "compute_seconds,started,max_steps,success_hold_steps,success_radius\n";
     auto meta = [&] {
       std::ostringstream m;
       m << csvField(c.env) << "," << c.policy << "," << c.trials << ","
         << csvField(joinedInts(c.seeds, " ")) << "," << csvField(c.dataset_dir) << ","
         << csvField(c.labels_file) << "," << r.dataset_fingerprint << ","
         << r.checkpoint_fingerprint << "," << r.git_commit << "," << jsonNumber(r.compute_seconds)
-        << "," << r.started;
+        << "," << r.started << "," << r.rule.max_steps << "," << r.rule.hold_steps << ","
+        << jsonNumber(r.rule.radius);
       return m.str();
     };
     for (const auto& s : r.seeds) {
@@ -392,13 +463,14 @@ std::vector<std::string> writeEvalReport(const EvalReport& r) {
          << s.train.successes << "," << jsonNumber(s.train.rate()) << "," << s.held_out.trials
          << "," << s.held_out.successes << ","
          << (s.held_out.trials ? jsonNumber(s.held_out.rate()) : "") << "," << jsonNumber(s.seconds)
-         << "," << meta() << "\n";
+         << "," << s.train.ends_on_target << "," << s.train.ever_within << ","
+         << s.held_out.ends_on_target << "," << s.held_out.ever_within << "," << meta() << "\n";
     }
     const MeanStd tr = r.train(), ho = r.heldOut();
-    os << "mean,,,,," << jsonNumber(tr.mean) << ",,," << (ho.n ? jsonNumber(ho.mean) : "") << ",,"
-       << meta() << "\n";
-    os << "std,,,,," << jsonNumber(tr.std) << ",,," << (ho.n ? jsonNumber(ho.std) : "") << ",,"
-       << meta() << "\n";
+    os << "mean,,,,," << jsonNumber(tr.mean) << ",,," << (ho.n ? jsonNumber(ho.mean) : "")
+       << ",,,,,," << meta() << "\n";
+    os << "std,,,,," << jsonNumber(tr.std) << ",,," << (ho.n ? jsonNumber(ho.std) : "")
+       << ",,,,,," << meta() << "\n";
     writeAtomically(out / "summary.csv", os.str());
     written.push_back((out / "summary.csv").string());
   }
@@ -406,14 +478,15 @@ std::vector<std::string> writeEvalReport(const EvalReport& r) {
   {
     std::ostringstream os;
     os << "seed,group,trial,task_id,demo,reset_seed,success,steps,seconds,error,"
-          "final_target_distance,final_distractor_distance,min_target_distance\n";
+          "final_target_distance,final_distractor_distance,min_target_distance,success_step,"
+          "demo_success_hold_steps\n";
     for (const auto& t : r.trials)
       os << t.trial.seed << "," << t.trial.group << "," << t.trial.index << "," << t.trial.task_id
          << "," << csvField(t.trial.demo_file) << "," << t.trial.reset_seed << ","
          << (t.success ? 1 : 0) << "," << t.steps << "," << jsonNumber(t.seconds) << ","
          << csvField(t.error) << "," << csvNumber(t.final_target_distance) << ","
          << csvNumber(t.final_distractor_distance) << "," << csvNumber(t.min_target_distance)
-         << "\n";
+         << "," << t.success_step << "," << t.demo_success_hold_steps << "\n";
     writeAtomically(out / "trials.csv", os.str());
     written.push_back((out / "trials.csv").string());
   }
@@ -425,7 +498,12 @@ std::vector<std::string> writeEvalReport(const EvalReport& r) {
        << ", \"policy\": " << jsonEscape(c.policy) << ", \"dataset\": " << jsonEscape(c.dataset_dir)
        << ", \"labels\": " << jsonEscape(c.labels_file) << ", \"trials_per_group\": " << c.trials
        << ", \"threads\": " << c.threads
-       << ", \"episode_timeout\": " << jsonNumber(c.episode_timeout) << "},\n";
+       << ", \"episode_timeout\": " << jsonNumber(c.episode_timeout)
+       << ", \"oracle\": " << (r.oracle ? "true" : "false") << "},\n";
+    os << "  \"success_rule\": {\"max_steps\": " << r.rule.max_steps
+       << ", \"success_hold_steps\": " << r.rule.hold_steps
+       << ", \"success_radius\": " << jsonNumber(r.rule.radius)
+       << ", \"trials_with_demos_of_another_rule\": " << trialsWithOtherDemoRule(r) << "},\n";
     os << "  \"checkpoints\": [";
     for (std::size_t i = 0; i < c.checkpoints.size(); ++i)
       os << (i ? ", " : "") << jsonEscape(c.checkpoints[i]);
@@ -451,8 +529,12 @@ std::vector<std::string> writeEvalReport(const EvalReport& r) {
          << ", \"train\": {\"trials\": " << s.train.trials
          << ", \"successes\": " << s.train.successes
          << ", \"success\": " << jsonNumber(s.train.rate())
+         << ", \"ends_on_target\": " << s.train.ends_on_target
+         << ", \"ever_within\": " << s.train.ever_within
          << "}, \"held_out\": {\"trials\": " << s.held_out.trials
          << ", \"successes\": " << s.held_out.successes
+         << ", \"ends_on_target\": " << s.held_out.ends_on_target
+         << ", \"ever_within\": " << s.held_out.ever_within
          << ", \"success\": " << (s.held_out.trials ? jsonNumber(s.held_out.rate()) : "null")
          << "}, \"seconds\": " << jsonNumber(s.seconds) << "}"
          << (i + 1 < r.seeds.size() ? "," : "") << "\n";
@@ -468,7 +550,9 @@ std::vector<std::string> writeEvalReport(const EvalReport& r) {
          << ", \"seconds\": " << jsonNumber(t.seconds) << ", \"error\": " << jsonEscape(t.error)
          << ", \"final_target_distance\": " << jsonNumber(t.final_target_distance)
          << ", \"final_distractor_distance\": " << jsonNumber(t.final_distractor_distance)
-         << ", \"min_target_distance\": " << jsonNumber(t.min_target_distance) << "}"
+         << ", \"min_target_distance\": " << jsonNumber(t.min_target_distance)
+         << ", \"success_step\": " << t.success_step
+         << ", \"demo_success_hold_steps\": " << t.demo_success_hold_steps << "}"
          << (i + 1 < r.trials.size() ? "," : "") << "\n";
     }
     os << "  ]\n}\n";

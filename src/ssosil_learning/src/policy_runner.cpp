@@ -12,6 +12,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "data/bag_reader.h"
 #include "data/frame_store.h"
 #include "nn/one_shot_model.h"
 #include "process_heap.h"
@@ -259,9 +260,21 @@ struct PolicyRunner::Impl {
       const DemoDataset ds =
           DemoDataset::fromMemory(demo.env, demo.width, demo.height, a_dim, meta.io.discrete, {ep},
                                   demo.frames, std::vector<float>(n_actions, 0.0f));
-      const FrameStore store(ds, image_size);
-      const TensorBuilder builder(store, model_config);
-      z_new = embedEpisodes(model, builder, {0}, torch::Device(torch::kCPU));
+      if (model_config.conditioning == "task") {
+        if (demo.task_id < 0 || demo.task_id >= meta.io.num_tasks)
+          throw DataError("the oracle checkpoint needs the demo's true task (0.." +
+                          std::to_string(meta.io.num_tasks - 1) + "), it has " +
+                          std::to_string(demo.task_id));
+        torch::NoGradGuard no_grad;
+        model->eval();
+        const auto zt = model->embedTasks(torch::tensor({static_cast<int64_t>(demo.task_id)}, torch::kLong))
+                            .contiguous();
+        z_new.assign(zt.data_ptr<float>(), zt.data_ptr<float>() + zt.numel());
+      } else {
+        const FrameStore store(ds, image_size);
+        const TensorBuilder builder(store, model_config);
+        z_new = embedEpisodes(model, builder, {0}, torch::Device(torch::kCPU));
+      }
     } catch (const LearningError& e) {
       throw DemoError("demo " + src + ": " + e.what());
     } catch (const c10::Error& e) {
@@ -361,8 +374,20 @@ DemoSummary PolicyRunner::setDemo(const DemoDataset& dataset, std::size_t episod
   }
   demo.seed = ep.seed;
   demo.source = dataset.dir().empty() ? ep.file : (fs::path(dataset.dir()) / ep.file).string();
+  if (isOracle() && !dataset.dir().empty()) {
+    // The oracle is conditioned on the demo's true task, from its bag's episode info.
+    try {
+      const auto info = detail::BagReader().readEpisodeInfo(demo.source);
+      demo.task_id = info.task_id;
+      demo.task_name = info.task_name;
+    } catch (const std::exception& e) {
+      throw DemoError("demo " + demo.source + ": cannot read its task: " + e.what());
+    }
+  }
   return impl_->condition(demo);
 }
+
+bool PolicyRunner::isOracle() const { return impl_->model_config.conditioning == "task"; }
 
 DemoSummary PolicyRunner::setDemo(const RecordedDemo& demo) { return impl_->condition(demo); }
 

@@ -184,6 +184,7 @@ struct Trainer::Impl {
     io.action_dim = dataset->actionDim();
     io.discrete = dataset->discreteActions();
     io.num_classes = dataset->numActionClasses();
+    if (cfg.model.conditioning == "task") io.num_tasks = num_tasks;
     builder = std::make_unique<TensorBuilder>(*store, cfg.model);
     sampler = std::make_unique<BatchSampler>(*dataset, cfg.seed);
     task_pairs = std::make_unique<TaskPairSource>(with_tasks);
@@ -243,6 +244,8 @@ struct Trainer::Impl {
     const bool contrastive = L.contrastive_weight > 0;
     const bool ssl = L.self_supervised_weight > 0;
     const bool pseudo = imitation && pseudo_pairs && L.pseudo_pair_weight > 0;
+    // The oracle: z of a labelled pair is the embedding of its task id, not of demo a.
+    const bool oracle = cfg.model.conditioning == "task";
 
     // Every demo of this step goes through one embedding pass: [labelled a | pseudo a |
     // ssl view 1 | ssl view 2]. Fewer, larger convolutions are faster on this CPU than
@@ -257,7 +260,7 @@ struct Trainer::Impl {
                                  BatchSampler::LABELLED);
       std::vector<std::size_t> eps;
       for (const auto& p : lab.pairs) eps.push_back(p.a);
-      parts.push_back(builder->demos(eps));
+      if (!oracle) parts.push_back(builder->demos(eps));
       z_rows += static_cast<std::int64_t>(eps.size());
     }
     if (pseudo) {
@@ -278,7 +281,14 @@ struct Trainer::Impl {
       ssl_n = static_cast<std::int64_t>(demos.size());
       z_rows += 2 * ssl_n;
     }
-    const auto z = model->embed(demoInputTo(concatDemoInputs(parts), device));
+    torch::Tensor z;
+    if (oracle) {
+      std::vector<int64_t> tasks;
+      for (const auto& p : lab.pairs) tasks.push_back(p.task);
+      z = model->embedTasks(torch::tensor(tasks, torch::kLong).to(device));
+    } else {
+      z = model->embed(demoInputTo(concatDemoInputs(parts), device));
+    }
 
     StepMetrics m;
     auto total = torch::zeros({}, torch::TensorOptions().device(device));
@@ -383,7 +393,8 @@ struct Trainer::Impl {
       throw CheckpointError("checkpoint " + dir +
                             ": its model config differs from this run's (use a new run_dir)");
     if (m.io.image_size != io.image_size || m.io.discrete != io.discrete ||
-        m.io.action_dim != io.action_dim || m.io.num_classes != io.num_classes)
+        m.io.action_dim != io.action_dim || m.io.num_classes != io.num_classes ||
+        m.io.num_tasks != io.num_tasks)
       throw CheckpointError("checkpoint " + dir + ": image size or action space differ");
     if (!m.dataset_fingerprint.empty() && m.dataset_fingerprint != dataset->fingerprint())
       throw CheckpointError("checkpoint " + dir + " was trained on dataset " +
@@ -528,6 +539,8 @@ std::string Trainer::saveCheckpoint(const std::string& run_dir) const {
 void Trainer::resume(const std::string& checkpoint) { impl_->resumeFrom(checkpoint); }
 
 void Trainer::setPseudoPairs(std::vector<std::pair<std::size_t, std::size_t>> pairs) {
+  if (impl_->cfg.model.conditioning == "task" && !pairs.empty())
+    throw ConfigError("model.conditioning task (the oracle) trains on labelled demos only: no pseudo-pairs");
   for (const auto& [a, b] : pairs)
     if (!impl_->training_set.count(a) || !impl_->training_set.count(b) || a == b)
       throw DataError("pseudo-pair (" + std::to_string(a) + ", " + std::to_string(b) +

@@ -9,3 +9,5 @@ uint32 steps              # actions in the bag; the bag holds steps + 1 images
 uint32 image_width
 uint32 image_height
 string source             # who acted, e.g. "expert"
+uint32 max_steps          # the success rule the episode ran under: step limit and, for
+uint32 success_hold_steps # pointmass, consecutive steps on the target (0 for pinpad)

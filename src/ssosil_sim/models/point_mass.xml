@@ -64,10 +64,14 @@
     </body>
 
     <!-- Agent: a sphere on two slide joints; qpos = world (x, y) of its centre. It floats
-         above the floor (no floor contact, no friction) and collides with the walls only. -->
+         above the floor (no floor contact, no friction) and collides with the walls only.
+         Damping 5 with a 3 N force: terminal speed 0.6 m/s (0.3 arena widths per second),
+         slow and damped relative to the arena like dm_control's point_mass. At damping 2
+         (1.5 m/s) the right action near the target depended on a velocity a pixel policy
+         could not read from two frames, and learned policies stopped short of the target. -->
     <body name="agent" pos="0 0 0.08">
-      <joint name="agent_x" type="slide" axis="1 0 0" damping="2" limited="false"/>
-      <joint name="agent_y" type="slide" axis="0 1 0" damping="2" limited="false"/>
+      <joint name="agent_x" type="slide" axis="1 0 0" damping="5" limited="false"/>
+      <joint name="agent_y" type="slide" axis="0 1 0" damping="5" limited="false"/>
       <geom name="agent" type="sphere" size="0.06" mass="1" contype="1" conaffinity="1"
             rgba="0.95 0.95 0.95 1"/>
     </body>

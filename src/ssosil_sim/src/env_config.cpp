@@ -16,6 +16,10 @@ void EnvConfig::validate() const {
   if (max_steps <= 0) {
     throw ConfigError("max_steps must be > 0, got " + std::to_string(max_steps));
   }
+  if (success_hold_steps <= 0 || success_hold_steps > max_steps) {
+    throw ConfigError("success_hold_steps must be in [1, max_steps = " + std::to_string(max_steps) +
+                      "], got " + std::to_string(success_hold_steps));
+  }
   if (frame_skip <= 0) {
     throw ConfigError("frame_skip must be > 0, got " + std::to_string(frame_skip));
   }

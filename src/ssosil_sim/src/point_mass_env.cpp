@@ -12,6 +12,7 @@
 #include "detail/offscreen_context.h"
 #include "detail/seeded_random.h"
 #include "ssosil_sim/errors.h"
+#include "ssosil_sim/success_hold.h"
 
 #ifndef SSOSIL_SIM_MODEL_DIR
 #error "SSOSIL_SIM_MODEL_DIR must be defined by the build (the models/ directory)"
@@ -130,6 +131,7 @@ struct PointMassEnv::Impl {
   int step_count = 0;
   bool done = true;
   bool success = false;
+  SuccessHold hold{1};
   int object_ids[2] = {0, 0};
   Vec2 object_pos[2];
 
@@ -267,6 +269,7 @@ struct PointMassEnv::Impl {
     step_count = 0;
     done = false;
     success = false;
+    hold.reset();
     frame_dirty = true;
   }
 
@@ -300,6 +303,7 @@ struct PointMassEnv::Impl {
 PointMassEnv::PointMassEnv(const EnvConfig& config) : impl_(new Impl) {
   config.validate();
   impl_->config = config;
+  impl_->hold = SuccessHold(config.success_hold_steps);
   impl_->model_path = config.model_path.empty()
                           ? std::string(SSOSIL_SIM_MODEL_DIR) + "/point_mass.xml"
                           : config.model_path;
@@ -323,6 +327,7 @@ std::string PointMassEnv::taskName(int task_id) const {
 ActionType PointMassEnv::actionType() const { return ActionType::Continuous; }
 int PointMassEnv::actionDim() const { return 2; }
 int PointMassEnv::maxSteps() const { return impl_->config.max_steps; }
+int PointMassEnv::successHoldSteps() const { return impl_->config.success_hold_steps; }
 int PointMassEnv::imageWidth() const { return impl_->config.image_size; }
 int PointMassEnv::imageHeight() const { return impl_->config.image_size; }
 
@@ -355,10 +360,8 @@ ActionCheck PointMassEnv::step(const Action& action) {
   for (int i = 0; i < s.config.frame_skip; ++i) mj_step(m, d);
   ++s.step_count;
   s.frame_dirty = true;
-  if (s.step_count >= s.config.max_steps) {
-    s.done = true;
-    s.success = dist(s.agentPosition(), s.object_pos[0]) <= point_mass::OBJECT_RADIUS;
-  }
+  s.success = s.hold.update(dist(s.agentPosition(), s.object_pos[0]) <= point_mass::OBJECT_RADIUS);
+  if ((s.success && s.config.end_on_success) || s.step_count >= s.config.max_steps) s.done = true;
   return clamped ? ActionCheck::Clamped : ActionCheck::Applied;
 }
 

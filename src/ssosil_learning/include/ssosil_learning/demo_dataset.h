@@ -18,6 +18,9 @@ struct DemoEpisode {
   std::size_t first_frame = 0;   // index of frame 0 in the dataset's frame buffer
   std::size_t first_action = 0;  // index of action 0 in the action buffer
   std::uint64_t file_bytes = 0;  // size of the bag on disk (0 for in-memory episodes)
+  // The success rule it was recorded under (pointmass: consecutive steps on the target that
+  // ended it; 0 for pinpad and in-memory episodes).
+  int success_hold_steps = 0;
   int numSteps() const { return num_frames - 1; }
 };
 

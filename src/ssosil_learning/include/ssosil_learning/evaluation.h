@@ -75,6 +75,18 @@ struct TrialResult {
   double final_target_distance = std::numeric_limits<double>::quiet_NaN();
   double final_distractor_distance = std::numeric_limits<double>::quiet_NaN();
   double min_target_distance = std::numeric_limits<double>::quiet_NaN();
+  // The step at which the sim first reported success (0: never). The evaluation runs every
+  // episode to the step limit, so this is where an episode that ends on success would end.
+  int success_step = 0;
+  // The conditioning demo's success rule (its episode info; 0 unknown or pinpad).
+  int demo_success_hold_steps = 0;
+};
+
+// The sim's success rule during the evaluation (from its status messages).
+struct SuccessRule {
+  int max_steps = 0;
+  int hold_steps = 0;     // pointmass: consecutive steps within `radius`; 0 for pinpad
+  double radius = 0.0;    // m; 0 for pinpad
 };
 
 // Pointmass positions of one observation, in m (x, y on the floor).
@@ -91,6 +103,11 @@ void notePositions(TrialResult& r, const PointmassPositions& p);
 struct GroupRate {
   int trials = 0;
   int successes = 0;
+  // Pointmass, beside the success rule, so results under earlier rules stay comparable:
+  // trials whose last observation is within the radius ("ends on the target" at the step
+  // limit) and trials that ever came within it.
+  int ends_on_target = 0;
+  int ever_within = 0;
   double rate() const { return trials > 0 ? static_cast<double>(successes) / trials : 0.0; }
 };
 
@@ -119,6 +136,9 @@ struct EvalReport {
   std::string started;  // UTC, ISO 8601
   double compute_seconds = 0.0;
   double total_steps = 0.0;
+  // The checkpoints are oracles (conditioned on the true task, model.conditioning: task).
+  bool oracle = false;
+  SuccessRule rule;
   std::vector<SeedResult> seeds;
   std::vector<TrialResult> trials;
 
@@ -126,8 +146,12 @@ struct EvalReport {
   MeanStd heldOut() const;  // n = 0 when no held-out trials ran
 };
 
-// Aggregates trial results per seed (in config.seeds order).
-std::vector<SeedResult> aggregate(const EvalConfig& config, const std::vector<TrialResult>& trials);
+// Aggregates trial results per seed (in config.seeds order); `rule.radius` > 0 also counts
+// ends_on_target and ever_within from the trials' distances.
+std::vector<SeedResult> aggregate(const EvalConfig& config, const std::vector<TrialResult>& trials,
+                                  const SuccessRule& rule = {});
+// Trials conditioned on a demo recorded under another hold than `rule`'s (pointmass).
+int trialsWithOtherDemoRule(const EvalReport& report);
 
 // results.md (table: train / held-out success, mean ± std over seeds, then the per-seed
 // rows and the run's metadata), summary.csv (one row per seed plus a "mean" and a "std"

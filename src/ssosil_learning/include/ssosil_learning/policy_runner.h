@@ -118,6 +118,10 @@ class PolicyRunner {
   DemoSummary setDemo(const DemoDataset& dataset, std::size_t episode);
   // Conditions on a demo gathered in memory. Throws DemoError.
   DemoSummary setDemo(const RecordedDemo& demo);
+  // An oracle checkpoint (model.conditioning: task, the baseline that bounds the one-shot
+  // policy) is conditioned on the demo's true task (its episode info) instead of its frames;
+  // a demo without a known task is refused.
+  bool isOracle() const;
   // Forgets the conditioning (act() then fails until the next setDemo).
   void clearDemo();
 

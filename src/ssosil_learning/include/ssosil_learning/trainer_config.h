@@ -28,6 +28,10 @@ struct ModelConfig {
   // Start every FiLM layer (conv and MLP) at the identity (gamma = beta = 0): random FiLM
   // weights perturb every feature by a random z-dependent amount before z means anything.
   bool film_zero_init = false;
+  // What z comes from: "demo" (the one-shot policy: the demo encoder) or "task" (the oracle
+  // baseline: a learned embedding of the true task id, trained on labelled demos only; it
+  // bounds what the one-shot policy can reach with the same data, network and budget).
+  std::string conditioning = "demo";
   // "final_frame" (pointmass), "transformer" or "compositional" (pinpad).
   std::string demo_encoder = "final_frame";
   int transformer_layers = 2;

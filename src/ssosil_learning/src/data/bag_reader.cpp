@@ -105,6 +105,8 @@ EpisodeInfoFields toFields(const ssosil_msgs::EpisodeInfo& m) {
   f.image_width = m.image_width;
   f.image_height = m.image_height;
   f.source = m.source;
+  f.max_steps = m.max_steps;
+  f.success_hold_steps = m.success_hold_steps;
   return f;
 }
 

@@ -42,6 +42,8 @@ struct EpisodeInfoFields {
   std::uint32_t image_width = 0;
   std::uint32_t image_height = 0;
   std::string source;
+  std::uint32_t max_steps = 0;           // the success rule the episode ran under
+  std::uint32_t success_hold_steps = 0;  // (pointmass; 0 for pinpad)
 };
 
 // What one episode bag must agree with: the dataset's first valid bag, once there is one.

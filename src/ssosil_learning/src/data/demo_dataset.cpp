@@ -318,6 +318,7 @@ DemoDataset DemoDataset::load(const std::string& dir, const DatasetLoadOptions& 
     DemoEpisode ep;
     ep.file = c.file;
     ep.seed = c.contents.info.seed;
+    ep.success_hold_steps = static_cast<int>(c.contents.info.success_hold_steps);
     ep.num_frames = c.contents.num_images;
     ep.first_frame = ds.total_frames_;
     ep.first_action = ds.actions_.size() / expect.action_dim;

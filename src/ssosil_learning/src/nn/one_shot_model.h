@@ -18,6 +18,7 @@ struct ModelIo {
   int action_dim = 2;   // continuous action size (pointmass 2)
   bool discrete = false;
   int num_classes = 0;  // discrete action classes (pinpad 5)
+  int num_tasks = 0;    // task ids the oracle (model.conditioning: task) embeds; else 0
   int outDim() const { return discrete ? num_classes : action_dim; }
 };
 
@@ -41,6 +42,9 @@ class OneShotModelImpl : public torch::nn::Module {
 
   // Demo -> z, [B, embedding_dim], unit length. The CNN runs unmodulated here.
   torch::Tensor embed(const DemoInput& demos);
+  // Oracle only (conditioning "task"): task ids [B] (long) -> z, [B, embedding_dim], unit
+  // length like a demo's z.
+  torch::Tensor embedTasks(const torch::Tensor& task_ids);
   // States [N, 3 * frame_stack, S, S] and their demos' z [N, E] -> action output [N, out]:
   // tanh-squashed actions (continuous) or logits (discrete).
   torch::Tensor act(const torch::Tensor& states, const torch::Tensor& z);
@@ -57,6 +61,7 @@ class OneShotModelImpl : public torch::nn::Module {
   DemoEncoder demo_{nullptr};
   FilmPolicy policy_{nullptr};
   torch::nn::Linear projection_{nullptr};
+  torch::nn::Embedding task_embedding_{nullptr};
 };
 TORCH_MODULE(OneShotModel);
 

@@ -120,6 +120,7 @@ class EvaluatorNode {
         rc.threads = config_.threads;
         runner = std::make_unique<PolicyRunner>(rc);
         runner_checkpoint = checkpoint;
+        report.oracle = runner->isOracle();
         const CheckpointSummary cs = runner->checkpoint();
         ckpt_steps.push_back(cs.dir + "@" + std::to_string(cs.step));
         if (!cs.dataset_fingerprint.empty() &&
@@ -164,7 +165,11 @@ class EvaluatorNode {
       report.checkpoint_step += (i ? "," : "") + ckpt_steps[i];
     for (std::size_t i = 0; i < ckpt_fingerprints.size(); ++i)
       report.checkpoint_fingerprint += (i ? "," : "") + ckpt_fingerprints[i];
-    report.seeds = aggregate(config_, report.trials);
+    report.rule = rule_;
+    report.seeds = aggregate(config_, report.trials, rule_);
+    if (const int other = trialsWithOtherDemoRule(report))
+      ROS_WARN("evaluator: %d trials were conditioned on demos recorded under another success "
+               "hold than the sim's %d steps", other, rule_.hold_steps);
     report.compute_seconds = secondsSince(t0);
     for (const std::string& path : writeEvalReport(report))
       ROS_INFO("evaluator: wrote %s", path.c_str());
@@ -252,6 +257,7 @@ class EvaluatorNode {
         const long e = demos.findEpisode(trial.demo_file);
         if (e < 0) throw DataError("demo " + trial.demo_file + " is not in the dataset");
         runner->setDemo(demos, static_cast<std::size_t>(e));
+        r.demo_success_hold_steps = demos.episode(static_cast<std::size_t>(e)).success_hold_steps;
         runner->resetEpisode();
       } else {
         const bool discrete = config_.env == "pinpad";
@@ -295,6 +301,8 @@ class EvaluatorNode {
         if (state_ && state_->header.stamp == status->header.stamp) state = state_;
       }
       if (state) notePointmassState(r, *state);
+      noteRule(*status);
+      if (status->success && r.success_step == 0) r.success_step = static_cast<int>(status->step);
       if (status->done) {
         r.success = status->success;
         r.steps = static_cast<int>(status->step);
@@ -337,7 +345,22 @@ class EvaluatorNode {
     return r;
   }
 
+  // The sim's success rule, as its status reports it; a change mid-evaluation is an error.
+  void noteRule(const ssosil_msgs::EpisodeStatus& status) {
+    SuccessRule rule;
+    rule.max_steps = static_cast<int>(status.max_steps);
+    rule.hold_steps = static_cast<int>(status.success_hold_steps);
+    rule.radius = status.success_radius;
+    if (rule_.max_steps == 0) {
+      rule_ = rule;
+    } else if (rule.max_steps != rule_.max_steps || rule.hold_steps != rule_.hold_steps ||
+               rule.radius != rule_.radius) {
+      throw LearningError("the sim's success rule changed during the evaluation");
+    }
+  }
+
   EvalConfig config_;
+  SuccessRule rule_;
   ros::Publisher action_pub_;
   ros::Subscriber image_sub_, status_sub_, state_sub_;
   ros::ServiceClient reset_client_;

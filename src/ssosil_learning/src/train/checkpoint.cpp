@@ -103,6 +103,7 @@ void writeCheckpointMeta(const CheckpointMeta& meta, const std::string& path) {
   out << YAML::Key << "action_dim" << YAML::Value << meta.io.action_dim;
   out << YAML::Key << "discrete" << YAML::Value << meta.io.discrete;
   out << YAML::Key << "num_classes" << YAML::Value << meta.io.num_classes;
+  out << YAML::Key << "num_tasks" << YAML::Value << meta.io.num_tasks;
   out << YAML::EndMap;
   out << YAML::Key << "config" << YAML::Value << YAML::Load(trainerConfigToYaml(meta.config));
   out << YAML::EndMap;
@@ -128,6 +129,7 @@ CheckpointMeta readCheckpointMeta(const std::string& checkpoint_dir) {
     meta.io.action_dim = io["action_dim"].as<int>();
     meta.io.discrete = io["discrete"].as<bool>();
     meta.io.num_classes = io["num_classes"].as<int>();
+    meta.io.num_tasks = io["num_tasks"].as<int>(0);
     std::ostringstream config;
     config << n["config"];
     meta.config = trainerConfigFromYaml(config.str());

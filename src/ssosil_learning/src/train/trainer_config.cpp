@@ -43,6 +43,7 @@ void visitFields(ModelConfig& c, V& v) {
   v.field("coord_conv", c.coord_conv);
   v.field("input_scale", c.input_scale);
   v.field("film_zero_init", c.film_zero_init);
+  v.field("conditioning", c.conditioning);
   v.field("demo_encoder", c.demo_encoder);
   v.field("transformer_layers", c.transformer_layers);
   v.field("transformer_heads", c.transformer_heads);
@@ -231,6 +232,8 @@ void ModelConfig::validate() const {
   require(film_blocks >= 0 && film_blocks <= 16, "model.film_blocks", "0..16");
   require(std::isfinite(input_scale) && input_scale > 0 && input_scale <= 100, "model.input_scale",
           "(0, 100]");
+  require(conditioning == "demo" || conditioning == "task", "model.conditioning",
+          "demo (one-shot) or task (oracle)");
   require(demo_encoder == "final_frame" || demo_encoder == "transformer" ||
               demo_encoder == "compositional",
           "model.demo_encoder", "final_frame, transformer or compositional");
@@ -252,7 +255,8 @@ bool ModelConfig::operator==(const ModelConfig& o) const {
          feature_dim == o.feature_dim && embedding_dim == o.embedding_dim && hidden == o.hidden &&
          film_blocks == o.film_blocks && conv_film == o.conv_film && group_norm == o.group_norm &&
          coord_conv == o.coord_conv && input_scale == o.input_scale &&
-         film_zero_init == o.film_zero_init && demo_encoder == o.demo_encoder &&
+         film_zero_init == o.film_zero_init && conditioning == o.conditioning &&
+         demo_encoder == o.demo_encoder &&
          transformer_layers == o.transformer_layers && transformer_heads == o.transformer_heads &&
          d_model == o.d_model && max_demo_frames == o.max_demo_frames &&
          status_rows == o.status_rows;
@@ -310,6 +314,14 @@ void TrainerConfig::validate() const {
   model.validate();
   loss.validate();
   optim.validate();
+  if (model.conditioning == "task") {
+    // The oracle sees only labelled demos through their task id: no demo embedding to shape.
+    require(loss.imitation, "loss.imitation", "on for model.conditioning task (the oracle)");
+    require(loss.contrastive_weight == 0, "loss.contrastive_weight",
+            "0 for model.conditioning task (the oracle has no demo embedding)");
+    require(loss.self_supervised_weight == 0, "loss.self_supervised_weight",
+            "0 for model.conditioning task (the oracle has no demo embedding)");
+  }
 }
 
 TrainerConfig loadTrainerConfig(const std::string& path) {

@@ -243,14 +243,77 @@ TEST(Evaluation, RecordsWhereEpisodesEnd) {
   r.seeds = aggregate(r.config, r.trials);
   writeEvalReport(r);
   const std::string trials = readFile(tmp.file("out/trials.csv"));
-  EXPECT_NE(trials.find(",final_target_distance,final_distractor_distance,min_target_distance\n"),
+  EXPECT_NE(trials.find(",final_target_distance,final_distractor_distance,min_target_distance,"
+                        "success_step,demo_success_hold_steps\n"),
             std::string::npos);
-  EXPECT_NE(trials.find(",0.5,0.1,0.1\n"), std::string::npos) << trials;
-  EXPECT_NE(trials.find(",,,\n"), std::string::npos) << trials;
+  EXPECT_NE(trials.find(",0.5,0.1,0.1,0,0\n"), std::string::npos) << trials;
+  EXPECT_NE(trials.find(",,,0,0\n"), std::string::npos) << trials;
   const std::string md = readFile(tmp.file("out/results.md"));
   // Two failures: one at the distractor (0.5 from the target), one 0.05 from it.
   EXPECT_NE(md.find("| train | 2 | 1 (50.0 %) | 0.275 | 0.100 |"), std::string::npos) << md;
   EXPECT_EQ(md.find("| held_out | "), std::string::npos) << "no positions, no row";
+}
+
+TEST(Evaluation, ReportsSuccessBesideEarlierRules) {
+  // Four trials run to the step limit under "hold 10 steps within 0.1 m": success (met at
+  // some step), ends on the target (the old rule), ever within the radius, and one demo
+  // recorded under another hold.
+  test::TempDir tmp;
+  EvalReport r;
+  r.config.env = "pointmass";
+  r.config.seeds = {0};
+  r.config.trials = 4;
+  r.config.out_dir = tmp.file("out");
+  r.rule.max_steps = 50;
+  r.rule.hold_steps = 10;
+  r.rule.radius = 0.1;
+  struct Case {
+    bool success;
+    int success_step;
+    double final_d, min_d;
+    int demo_hold;
+  };
+  const Case cases[] = {{true, 20, 0.02, 0.01, 10},   // held, stayed: all three
+                        {true, 30, 0.40, 0.01, 10},   // held, then left: not "ends on"
+                        {false, 0, 0.08, 0.05, 10},   // arrived late: only the old rule
+                        {false, 0, 0.50, 0.30, 50}};  // never close; demo of another rule
+  for (int i = 0; i < 4; ++i) {
+    TrialResult t;
+    t.trial.group = "train";
+    t.trial.index = i;
+    t.success = cases[i].success;
+    t.success_step = cases[i].success_step;
+    t.final_target_distance = cases[i].final_d;
+    t.final_distractor_distance = 1.0;
+    t.min_target_distance = cases[i].min_d;
+    t.demo_success_hold_steps = cases[i].demo_hold;
+    r.trials.push_back(t);
+  }
+  r.seeds = aggregate(r.config, r.trials, r.rule);
+  ASSERT_EQ(r.seeds.size(), 1u);
+  EXPECT_EQ(r.seeds[0].train.successes, 2);
+  EXPECT_EQ(r.seeds[0].train.ends_on_target, 2);
+  EXPECT_EQ(r.seeds[0].train.ever_within, 3);
+  EXPECT_EQ(trialsWithOtherDemoRule(r), 1);
+  // Without a radius (pinpad) nothing is counted beside success.
+  const auto plain = aggregate(r.config, r.trials);
+  EXPECT_EQ(plain[0].train.ends_on_target, 0);
+  EXPECT_EQ(plain[0].train.ever_within, 0);
+
+  writeEvalReport(r);
+  const std::string md = readFile(tmp.file("out/results.md"));
+  EXPECT_NE(md.find("| train | 50.0 % | 50.0 % | 75.0 % | 25 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("1 trials were conditioned on demos recorded under another success hold"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("10 consecutive steps within 0.1 m of the target, step limit 50"),
+            std::string::npos)
+      << md;
+  const std::string json = readFile(tmp.file("out/results.json"));
+  EXPECT_NE(json.find("\"success_hold_steps\": 10"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"ends_on_target\": 2"), std::string::npos) << json;
+  const std::string summary = readFile(tmp.file("out/summary.csv"));
+  EXPECT_NE(summary.find("max_steps,success_hold_steps,success_radius"), std::string::npos);
 }
 
 TEST(Evaluation, RandomPolicyIsSeededAndInRange) {

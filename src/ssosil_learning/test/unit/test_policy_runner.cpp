@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -384,4 +385,72 @@ TEST_F(PolicyRunnerTest, RefusesBadCheckpoints) {
   // The same checkpoint with a matching config.yaml loads.
   saveTrainerConfig(readCheckpointMeta(src.string()).config, (run3 / "config.yaml").string());
   EXPECT_NO_THROW(PolicyRunner ok(config((run3 / "ckpt_000015").string())));
+}
+
+TEST_F(PolicyRunnerTest, OracleIsConditionedOnTheDemosTrueTask) {
+  // The oracle baseline trains on labelled demos through their task ids and is evaluated
+  // through the same runner calls as the one-shot policy (setDemo, act).
+  TrainerConfig c = tinyEnvConfig("pointmass", pm_, tmp_->file("run_oracle"));
+  c.loss.contrastive_weight = 0;
+  c.model.conditioning = "task";
+  std::vector<double> imitation;
+  {
+    Trainer t(c);
+    t.run([&](const StepMetrics& m) {
+      imitation.push_back(m.loss("imitation"));
+      return true;
+    });
+  }
+  ASSERT_FALSE(imitation.empty());
+  EXPECT_TRUE(std::isfinite(imitation.back()));
+
+  PolicyRunner oracle(config(tmp_->file("run_oracle")));
+  EXPECT_TRUE(oracle.isOracle());
+  PolicyRunner one_shot(config(pm_run_));
+  EXPECT_FALSE(one_shot.isOracle());
+
+  // pm_.files: 3 demos of task 0, then task 1, then task 2.
+  const std::vector<float> z0 = [&] {
+    oracle.setDemoFromBag(pmBag(0));
+    return oracle.embedding();
+  }();
+  oracle.setDemoFromBag(pmBag(1));
+  EXPECT_EQ(oracle.embedding(), z0) << "same task, same z, whatever the demo's frames";
+  const DemoDataset ds = DemoDataset::load(pm_.dir);
+  oracle.setDemo(ds, static_cast<std::size_t>(ds.findEpisode(pm_.files.at(2))));
+  EXPECT_EQ(oracle.embedding(), z0) << "the evaluator's path reads the task from the bag";
+  oracle.setDemoFromBag(pmBag(3));
+  EXPECT_NE(oracle.embedding(), z0) << "another task, another z";
+  double norm = 0;
+  for (float v : oracle.embedding()) norm += v * v;
+  EXPECT_NEAR(norm, 1.0, 1e-5);
+
+  oracle.resetEpisode();
+  const RecordedDemo rec = recordingOf(pmBag(0));
+  std::vector<std::uint8_t> obs(rec.frames.begin(), rec.frames.begin() + 16 * 16 * 3);
+  const PolicyAction a = oracle.act(obs.data(), 16, 16);
+  ASSERT_TRUE(a) << a.error;
+  ASSERT_EQ(a.continuous.size(), 2u);
+
+  // A demo whose task is unknown (an in-memory recording without episode info) is refused.
+  const std::vector<float> kept = oracle.embedding();
+  EXPECT_THROW(oracle.setDemo(rec), DemoError);
+  expectEmbeddingKept(oracle, kept);
+}
+
+TEST_F(PolicyRunnerTest, OracleConfigIsRefusedWithDemoLosses) {
+  TrainerConfig c = tinyEnvConfig("pointmass", pm_, tmp_->file("run_bad_oracle"));
+  c.model.conditioning = "task";
+  c.loss.contrastive_weight = 1.0;
+  EXPECT_THROW(c.validate(), ConfigError);
+  c.loss.contrastive_weight = 0;
+  c.loss.self_supervised_weight = 0.05;
+  EXPECT_THROW(c.validate(), ConfigError);
+  c.loss.self_supervised_weight = 0;
+  c.model.conditioning = "label";
+  EXPECT_THROW(c.validate(), ConfigError);
+  c.model.conditioning = "task";
+  EXPECT_NO_THROW(c.validate());
+  Trainer t(c);
+  EXPECT_THROW(t.setPseudoPairs({{0, 1}}), ConfigError);
 }

@@ -21,6 +21,10 @@ class Env {
   virtual ActionType actionType() const = 0;
   virtual int actionDim() const = 0;  // 2 (continuous) or 5 (number of discrete actions)
   virtual int maxSteps() const = 0;
+  // Consecutive steps on the goal that make a success; 0 where the rule does not apply.
+  virtual int successHoldSteps() const { return 0; }
+  // Distance to the goal (m) within which a step counts toward the hold; 0 where unused.
+  virtual double successRadius() const { return 0.0; }
   virtual int imageWidth() const = 0;
   virtual int imageHeight() const = 0;
   // Simulated seconds one step advances (sim-time stamps and /clock).

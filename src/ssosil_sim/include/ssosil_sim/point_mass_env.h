@@ -39,8 +39,9 @@ std::string objectName(int object_id);  // "red cube"; throws UnknownTaskError i
 
 // Semantic goal navigation in MuJoCo: a point mass on a walled floor, a target and a
 // distractor that differs from it in shape and colour, a fixed top-down RGB camera rendered
-// offscreen (EGL or OSMesa). Episodes have a fixed length of config.max_steps steps; success
-// means the agent's centre is within OBJECT_RADIUS of the target at the final step.
+// offscreen (EGL or OSMesa). Success means the agent's centre has stayed within
+// OBJECT_RADIUS of the target for config.success_hold_steps consecutive steps; the episode
+// ends then (unless config.end_on_success is false) or after config.max_steps steps.
 // As for PinPadEnv, there is no episode before the first reset(): done() is true, step()
 // rejects every action and image() is black.
 class PointMassEnv : public Env {
@@ -58,6 +59,8 @@ class PointMassEnv : public Env {
   ActionType actionType() const override;
   int actionDim() const override;
   int maxSteps() const override;
+  int successHoldSteps() const override;
+  double successRadius() const override { return point_mass::OBJECT_RADIUS; }
   int imageWidth() const override;
   int imageHeight() const override;
 

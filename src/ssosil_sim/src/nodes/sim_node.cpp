@@ -174,6 +174,8 @@ class SimNode {
     status.seed = seed_;
     status.step = static_cast<std::uint32_t>(state.step);
     status.max_steps = static_cast<std::uint32_t>(env_->maxSteps());
+    status.success_hold_steps = static_cast<std::uint32_t>(env_->successHoldSteps());
+    status.success_radius = static_cast<float>(env_->successRadius());
     status.done = state.done;
     status.success = state.success;
     status.rejected_actions = rejected_;

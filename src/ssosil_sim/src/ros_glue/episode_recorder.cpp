@@ -100,6 +100,8 @@ void EpisodeRecorder::open(const ssosil_msgs::EpisodeStatus& status) {
   info_.task_name = status.task_name;
   info_.seed = status.seed;
   info_.source = "expert";
+  info_.max_steps = status.max_steps;
+  info_.success_hold_steps = status.success_hold_steps;
   flushPending();  // cannot complete the episode: it is not done yet
 }
 

@@ -34,6 +34,8 @@ EnvConfig loadEnvConfig(const ros::NodeHandle& pnh) {
   pnh.param("model_path", c.model_path, c.model_path);
   pnh.param("image_size", c.image_size, c.image_size);
   pnh.param("max_steps", c.max_steps, c.max_steps);
+  pnh.param("success_hold_steps", c.success_hold_steps, c.success_hold_steps);
+  pnh.param("end_on_success", c.end_on_success, c.end_on_success);
   pnh.param("frame_skip", c.frame_skip, c.frame_skip);
   pnh.param("shadows", c.shadows, c.shadows);
   pnh.param("render_backend", c.render_backend, c.render_backend);
@@ -79,6 +81,16 @@ CollectorOptions loadCollectorOptions(const ros::NodeHandle& pnh) {
   pnh.param("wait_for_recorder", o.wait_for_recorder, o.wait_for_recorder);
   o.validate();
   return o;
+}
+
+DartNoise loadDartNoise(const ros::NodeHandle& pnh) {
+  double level = 0.0;
+  pnh.param("dart_noise", level, level);
+  try {
+    return DartNoise(level);
+  } catch (const ConfigError& e) {
+    throw ConfigError(std::string("~") + e.what());
+  }
 }
 
 }  // namespace ssosil_sim

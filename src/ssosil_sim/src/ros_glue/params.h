@@ -4,6 +4,7 @@
 
 #include <ros/node_handle.h>
 
+#include "ssosil_sim/dart_noise.h"
 #include "ssosil_sim/env_config.h"
 
 namespace ssosil_sim {
@@ -47,5 +48,8 @@ EnvConfig loadEnvConfig(const ros::NodeHandle& pnh);
 SimNodeOptions loadSimNodeOptions(const ros::NodeHandle& pnh);
 RecorderOptions loadRecorderOptions(const ros::NodeHandle& pnh);
 CollectorOptions loadCollectorOptions(const ros::NodeHandle& pnh);
+
+// expert_node's ~dart_noise (default 0, off); throws ConfigError outside [0, 1].
+DartNoise loadDartNoise(const ros::NodeHandle& pnh);
 
 }  // namespace ssosil_sim

@@ -188,6 +188,7 @@ TEST(PinPadExpert, NoopWhenDoneOrNoTask) {
 #include <vector>
 
 #include "experts/point_mass_expert.h"
+#include "ssosil_sim/dart_noise.h"
 #include "ssosil_sim/env.h"
 #include "ssosil_sim/env_config.h"
 #include "ssosil_sim/errors.h"
@@ -224,7 +225,7 @@ EnvState pointMassState(double ax, double ay, double tx, double ty) {
 TEST(PointMassExpert, SucceedsOnSeededEpisodesOfAllTasks) {
   POINT_MASS_ENV_OR_SKIP(env);
   auto expert = makeExpert("pointmass");
-  const int episodes = 300;  // 30 per task
+  const int episodes = 300;  // 30 per task, under the default success rule
   int successes = 0;
   for (int e = 0; e < episodes; ++e) {
     const int task = e % env->numTasks();
@@ -242,29 +243,22 @@ TEST(PointMassExpert, SucceedsOnSeededEpisodesOfAllTasks) {
       << successes << "/" << episodes;
 }
 
-TEST(PointMassExpert, ReachesTheTargetWellBeforeTheEnd) {
-  // Demonstrations should end with the agent settled on the target, so the final frame
-  // shows it there: within 60% of the episode the agent is on the target and stays.
+TEST(PointMassExpert, DemosEndWithTheAgentOnTheTarget) {
+  // A demo's final frame (the pointmass demo encoder's input) must show the agent on the
+  // target: every expert episode ends by the success rule, on the target.
   POINT_MASS_ENV_OR_SKIP(env);
   auto expert = makeExpert("pointmass");
   for (int e = 0; e < 50; ++e) {
     const std::uint32_t seed = 77u + static_cast<std::uint32_t>(e);
     env->reset(e % env->numTasks(), seed);
     expert->reset(seed);
-    int settled_at = -1;
-    while (!env->done()) {
-      env->step(expert->act(env->state()));
-      const EnvState s = env->state();
-      const double d = std::hypot(s.agent_position.x - s.object_positions[0].x,
-                                  s.agent_position.y - s.object_positions[0].y);
-      if (d > point_mass::OBJECT_RADIUS) {
-        settled_at = -1;
-      } else if (settled_at < 0) {
-        settled_at = s.step;
-      }
-    }
-    ASSERT_GE(settled_at, 0) << "episode " << e;
-    EXPECT_LE(settled_at, static_cast<int>(0.6 * env->maxSteps())) << "episode " << e;
+    while (!env->done()) env->step(expert->act(env->state()));
+    const EnvState s = env->state();
+    const double d = std::hypot(s.agent_position.x - s.object_positions[0].x,
+                                s.agent_position.y - s.object_positions[0].y);
+    EXPECT_TRUE(s.success) << "episode " << e;
+    EXPECT_LE(d, point_mass::OBJECT_RADIUS) << "episode " << e;
+    EXPECT_LT(s.step, env->maxSteps()) << "episode " << e;
   }
 }
 
@@ -319,6 +313,60 @@ TEST(PointMassExpert, ZeroActionWithoutTarget) {
   const Action a = expert->act(EnvState());
   EXPECT_EQ(a.type, ActionType::Continuous);
   EXPECT_EQ(a.continuous, (std::vector<float>{0.0f, 0.0f}));
+}
+
+}  // namespace
+}  // namespace ssosil_sim
+
+namespace ssosil_sim {
+namespace {
+
+TEST(DartNoise, RefusesLevelsOutsideZeroToOne) {
+  for (double bad : {-0.1, 1.5, std::nan("")}) {
+    try {
+      DartNoise noise(bad);
+      FAIL() << "accepted " << bad;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("dart_noise"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_NO_THROW(DartNoise(0.0));
+  EXPECT_NO_THROW(DartNoise(1.0));
+}
+
+TEST(DartNoise, PerturbsTheExecutedActionOnlyWhenEnabledAndPerSeed) {
+  const Action clean = Action::makeContinuous(0.5f, -0.99f);
+  DartNoise off;
+  off.reset(1);
+  EXPECT_FALSE(off.enabled());
+  EXPECT_EQ(off.perturb(clean).continuous, clean.continuous);
+
+  DartNoise a(0.3), b(0.3);
+  a.reset(7);
+  b.reset(7);
+  int changed = 0;
+  std::vector<float> first;
+  for (int i = 0; i < 50; ++i) {
+    const Action x = a.perturb(clean);
+    ASSERT_EQ(x.continuous, b.perturb(clean).continuous) << "same seed, same noise";
+    for (float v : x.continuous) EXPECT_TRUE(v >= -1.0f && v <= 1.0f) << v;
+    changed += x.continuous != clean.continuous ? 1 : 0;
+    first.insert(first.end(), x.continuous.begin(), x.continuous.end());
+  }
+  EXPECT_EQ(changed, 50);
+  a.reset(7);
+  EXPECT_EQ(a.perturb(clean).continuous, std::vector<float>(first.begin(), first.begin() + 2));
+
+  // Pinpad: at level 1 every move is redrawn, uniformly over the five.
+  DartNoise moves(1.0);
+  moves.reset(3);
+  std::set<int> seen;
+  for (int i = 0; i < 200; ++i) {
+    const int m = moves.perturb(Action::makeDiscrete(pin_pad::UP)).discrete;
+    ASSERT_TRUE(m >= 0 && m < pin_pad::NUM_MOVES);
+    seen.insert(m);
+  }
+  EXPECT_EQ(seen.size(), static_cast<std::size_t>(pin_pad::NUM_MOVES));
 }
 
 }  // namespace

@@ -130,6 +130,18 @@ TEST(EnvConfig, RejectsBadFields) {
   c.frame_skip = 0;
   expectInvalid(c);
   c = EnvConfig();
+  c.success_hold_steps = 0;
+  expectInvalid(c);
+  c.success_hold_steps = c.max_steps + 1;
+  expectInvalid(c);
+  try {
+    c.validate();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("success_hold_steps"), std::string::npos) << e.what();
+  }
+  c.success_hold_steps = c.max_steps;
+  EXPECT_NO_THROW(c.validate());
+  c = EnvConfig();
   c.render_backend = "glx";
   expectInvalid(c);
   c = EnvConfig();
@@ -464,24 +476,49 @@ TEST(PointMassEnv, WallsKeepTheAgentOnTheFloor) {
   }
 }
 
-TEST(PointMassEnv, SuccessOnlyWhenEndingOnTheTarget) {
+TEST(PointMassEnv, SuccessAfterHoldingOnTheTargetEndsTheEpisode) {
   MAKE_ENV_OR_SKIP(env, pointMassConfig());
-  // Standing still: the agent starts away from the target, so this fails.
+  // Standing still: the agent starts away from the target, so this fails at the limit.
   env->reset(6, 21);
   while (!env->done()) env->step(Action::makeContinuous(0.f, 0.f));
   EXPECT_FALSE(env->success());
+  EXPECT_EQ(env->state().step, env->maxSteps());
 
-  // The expert ends on the target.
+  // The expert: the episode ends with success right after the hold-th consecutive step on
+  // the target, before the step limit.
   auto expert = makeExpert("pointmass");
   env->reset(6, 21);
   expert->reset(21);
+  int on_target = 0;
   while (!env->done()) {
     EXPECT_FALSE(env->success());
     env->step(expert->act(env->state()));
+    const EnvState s = env->state();
+    on_target = distance(s.agent_position, s.object_positions[0]) <= pm::OBJECT_RADIUS
+                    ? on_target + 1
+                    : 0;
   }
   EXPECT_TRUE(env->success());
-  const EnvState s = env->state();
-  EXPECT_LE(distance(s.agent_position, s.object_positions[0]), pm::OBJECT_RADIUS);
+  EXPECT_EQ(on_target, env->successHoldSteps());
+  EXPECT_LT(env->state().step, env->maxSteps());
+}
+
+TEST(PointMassEnv, WithoutEndOnSuccessRunsToTheLimitAndKeepsTheSuccess) {
+  EnvConfig c = pointMassConfig();
+  c.end_on_success = false;
+  MAKE_ENV_OR_SKIP(env, c);
+  auto expert = makeExpert("pointmass");
+  env->reset(6, 21);
+  expert->reset(21);
+  while (!env->done()) env->step(expert->act(env->state()));
+  EXPECT_TRUE(env->success());
+  EXPECT_EQ(env->state().step, env->maxSteps());
+  // Met, then pushed off the target: still a success (the rule was met during the episode).
+  env->reset(6, 21);
+  expert->reset(21);
+  while (!env->success()) env->step(expert->act(env->state()));
+  while (!env->done()) env->step(Action::makeContinuous(1.f, 1.f));
+  EXPECT_TRUE(env->success());
 }
 
 TEST(PointMassEnv, UsableFromAnotherThread) {
