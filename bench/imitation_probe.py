@@ -9,7 +9,7 @@ and the rest. Predicting zero gives the 'early' error of the expert's own action
 
   /usr/bin/python3 bench/imitation_probe.py --dataset /tmp/ssosil_collection_bench \
       [--episodes 1200] [--steps 1000] [--input-scale 4] [--film-zero-init] \
-      [--coord-conv] [--spatial-softmax] [--no-conv-film] [--seed 0]
+      [--spatial-softmax] [--no-conv-film] [--seed 0]
 
 Frames are downscaled to 32x32 (2x2 means, as INTER_AREA does for a 64x64 frame) and
 stacked with the previous frame, as config/pointmass.yaml does. One torch thread.
@@ -102,7 +102,6 @@ def main():
     ap.add_argument("--lr", type=float, default=1e-3)
     ap.add_argument("--input-scale", type=float, default=1.0)
     ap.add_argument("--film-zero-init", action="store_true")
-    ap.add_argument("--coord-conv", action="store_true")
     ap.add_argument("--spatial-softmax", action="store_true")
     ap.add_argument("--no-conv-film", action="store_true")
     ap.add_argument("--seed", type=int, default=0)
@@ -122,7 +121,7 @@ def main():
     m = dict(tb.MODEL_DEFAULTS)
     m.update(frame_stack=2, image_size=32, conv_channels=[32, 64, 64, 128, 128],
              conv_strides=strides, feature_dim=128, embedding_dim=64, hidden=128,
-             film_blocks=3, conv_film=not args.no_conv_film, coord_conv=args.coord_conv,
+             film_blocks=3, conv_film=not args.no_conv_film,
              input_scale=args.input_scale, film_zero_init=args.film_zero_init,
              demo_encoder="final_frame")
     model = tb.OneShotModel(m, 32, 2, False)

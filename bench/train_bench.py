@@ -42,8 +42,8 @@ import yaml
 
 MODEL_DEFAULTS = dict(frame_stack=2, image_size=0, conv_channels=[32, 64, 64, 128, 128],
                       conv_strides=[2, 2, 2, 1, 1], feature_dim=128, embedding_dim=64,
-                      hidden=128, film_blocks=3, conv_film=False, group_norm=False,
-                      coord_conv=False, input_scale=1.0, film_zero_init=False,
+                      hidden=128, film_blocks=3, conv_film=False, shared_frame_encoder=True,
+                      input_scale=1.0, film_zero_init=False, conditioning="demo",
                       demo_encoder="final_frame", transformer_layers=2,
                       transformer_heads=2, d_model=64, max_demo_frames=0, status_rows=2)
 LOSS_DEFAULTS = dict(imitation=True, contrastive_weight=10.0, temperature=0.1,
@@ -96,23 +96,16 @@ class FrameEncoder(nn.Module):
     NUM_FILM_LAYERS = 3
 
     def __init__(self, in_channels, image_size, channels, strides, feature_dim, film_dim,
-                 group_norm, coord_channels, input_scale=1.0, film_zero_init=False):
+                 input_scale=1.0, film_zero_init=False):
         super().__init__()
-        self.coord = coord_channels
         self.input_scale = input_scale
-        self.group_norm = group_norm
         self.first_film = len(channels) - self.NUM_FILM_LAYERS
         self.has_film = film_dim > 0
-        cin = in_channels + (2 if coord_channels else 0)
+        cin = in_channels
         side = image_size
-        # Registered in the C++ order: conv_i, norm_i, film_i per layer, then fc.
+        # Registered in the C++ order: conv_i, film_i per layer, then fc.
         for i, (cout, stride) in enumerate(zip(channels, strides)):
             self.add_module(f"conv{i}", nn.Conv2d(cin, cout, 3, stride=stride, padding=1))
-            if group_norm:
-                groups = 8
-                while cout % groups:
-                    groups //= 2
-                self.add_module(f"norm{i}", nn.GroupNorm(groups, cout))
             if film_dim > 0 and i >= self.first_film:
                 self.add_module(f"film{i}", nn.Linear(film_dim, 2 * cout))
             side = (side + 2 - 3) // stride + 1
@@ -135,16 +128,9 @@ class FrameEncoder(nn.Module):
         h = x - 0.5
         if self.input_scale != 1.0:
             h = h * self.input_scale
-        if self.coord:
-            n, _, hh, ww = h.shape
-            ys = torch.linspace(-1.0, 1.0, hh, dtype=h.dtype).view(1, 1, -1, 1).expand(n, 1, hh, ww)
-            xs = torch.linspace(-1.0, 1.0, ww, dtype=h.dtype).view(1, 1, 1, -1).expand(n, 1, hh, ww)
-            h = torch.cat([h, xs, ys], 1)
         h = h.contiguous(memory_format=torch.channels_last)
         for i in range(self.num_layers):
             h = getattr(self, f"conv{i}")(h)
-            if self.group_norm:
-                h = getattr(self, f"norm{i}")(h)
             if modulate and i >= self.first_film:
                 g, b = getattr(self, f"film{i}")(z).chunk(2, 1)
                 h = h * (1 + g.unsqueeze(-1).unsqueeze(-1)) + b.unsqueeze(-1).unsqueeze(-1)
@@ -252,8 +238,12 @@ class OneShotModel(nn.Module):
         self.m = m
         self.frame_encoder = FrameEncoder(
             3 * m["frame_stack"], image_size, m["conv_channels"], m["conv_strides"],
-            m["feature_dim"], m["embedding_dim"] if m["conv_film"] else 0, m["group_norm"],
-            m["coord_conv"], m["input_scale"], m["film_zero_init"])
+            m["feature_dim"], m["embedding_dim"] if m["conv_film"] else 0, m["input_scale"],
+            m["film_zero_init"])
+        # The demo encoder's own CNN unless shared (model.shared_frame_encoder), never modulated.
+        self.demo_frame_encoder = None if m["shared_frame_encoder"] else FrameEncoder(
+            3 * m["frame_stack"], image_size, m["conv_channels"], m["conv_strides"],
+            m["feature_dim"], 0, m["input_scale"], m["film_zero_init"])
         self.demo_encoder = DemoEncoder(m, m["feature_dim"])
         self.policy = FilmPolicy(m["feature_dim"], m["embedding_dim"], m["hidden"],
                                  m["film_blocks"], out_dim, discrete, m["film_zero_init"])
@@ -261,7 +251,8 @@ class OneShotModel(nn.Module):
 
     def embed(self, segments):  # [(frames, lengths)]; one CNN call for all segments
         sizes = [f.size(0) for f, _ in segments]
-        feats = torch.split(self.frame_encoder(torch.cat([f for f, _ in segments], 0)), sizes, 0)
+        cnn = self.demo_frame_encoder or self.frame_encoder
+        feats = torch.split(cnn(torch.cat([f for f, _ in segments], 0)), sizes, 0)
         return self.demo_encoder([(feats[i], segments[i][1]) for i in range(len(segments))])
 
     def act(self, states, z):

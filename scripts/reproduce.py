@@ -62,12 +62,16 @@ METHODS = {
     "+Contrastive+Aug": ("aug", "teacher"),
     "+Contrastive+Relabel": ("contrastive", "student_1"),
     "+Contrastive+Aug+Relabel": ("aug", "student_1"),
+    # The bound beside the one-shot methods: the same network conditioned on the true task
+    # id instead of a demo, trained fully labelled.
+    "Oracle": ("oracle", "teacher"),
 }
 METHOD_ORDER = list(METHODS)
 VARIANTS = {
     "imitation": ["loss.contrastive_weight=0"],
     "contrastive": [],
     "aug": ["loss.self_supervised_weight=0.05"],
+    "oracle": ["loss.contrastive_weight=0", "model.conditioning=task"],
 }
 VARIANT_ORDER = list(VARIANTS)
 C, CR = "+Contrastive", "+Contrastive+Relabel"
@@ -89,13 +93,13 @@ ITERATIVE_KS = [10, 50, 100, 200]
 SUBSETS = {
     "cpu": {
         "doc": "pointmass {100, 15} % and pinpad {100, 5} % x {+Contrastive, "
-               "+Contrastive+Relabel}, seed 0, 100 trials",
-        "envs": {"pointmass": {"fractions": [1.0, 0.15], "methods": [C, CR]},
+               "+Contrastive+Relabel} (pointmass also the oracle), seed 0, 100 trials",
+        "envs": {"pointmass": {"fractions": [1.0, 0.15], "methods": [C, CR, "Oracle"]},
                  "pinpad": {"fractions": [1.0, 0.05], "methods": [C, CR]}},
         "seeds": [0], "trials": 100},
     "pointmass-cpu": {
-        "doc": "the pointmass half of cpu",
-        "envs": {"pointmass": {"fractions": [1.0, 0.15], "methods": [C, CR]}},
+        "doc": "the pointmass half of cpu, with the oracle beside it",
+        "envs": {"pointmass": {"fractions": [1.0, 0.15], "methods": [C, CR, "Oracle"]}},
         "seeds": [0], "trials": 100},
     "pinpad-cpu": {
         "doc": "the pinpad half of cpu",
@@ -107,7 +111,8 @@ SUBSETS = {
         "envs": {"pointmass": {"fractions": [1.0], "methods": ["Imitation"]}},
         "seeds": [0], "trials": 100},
     "full": {
-        "doc": "the whole protocol: pointmass {100, 30, 15} % x 5 methods, pinpad {100, 10, 5} "
+        "doc": "the whole protocol: pointmass {100, 30, 15} % x 5 methods (and the oracle at "
+               "100 %), pinpad {100, 10, 5} "
                "% x {+Contrastive, +Contrastive+Relabel}, iterative relabelling (pointmass "
                "15 %, k {10, 50, 100, 200} x rounds {1, 2}), seeds 0-2, 100 trials",
         "envs": {"pointmass": {"fractions": [1.0, 0.3, 0.15], "methods": METHOD_ORDER,
@@ -343,7 +348,7 @@ class Run:
         self.name = "%s_f%s_%s%s%s_seed%d" % (
             scale, pct_text(fraction), variant, "_k%d" % k if fraction < 1.0 else "",
             "_steps%d" % steps if steps_override else "", seed)
-        if variant == "imitation":
+        if variant in ("imitation", "oracle"):
             self.name = self.name.replace("_k%d_" % k, "_")
         self.rounds = 0
         self.methods = {}  # method -> phase evaluated
@@ -383,7 +388,7 @@ def make_plan(args):
 
     def get(env, fraction, variant, seed, k):
         # k only shapes relabelling: none at 100 %, and Imitation is never relabelled.
-        k = k if fraction < 1.0 and variant != "imitation" else DEFAULT_K
+        k = k if fraction < 1.0 and variant not in ("imitation", "oracle") else DEFAULT_K
         r = Run(env, args.scale, fraction, variant, seed, k, steps, args.steps is not None)
         return runs.setdefault((env, r.name), r)
 
@@ -396,6 +401,9 @@ def make_plan(args):
                 for method in spec["methods"]:
                     variant, phase = METHODS[method]
                     r = get(env, fraction, variant, seed, k_main)
+                    if variant == "oracle" and fraction < 1.0:
+                        r.na[method] = "the oracle is trained fully labelled (see 100 %)"
+                        continue
                     if round_of(phase) > 0 and fraction >= 1.0:
                         r.na[method] = "no unlabelled demos at 100 %"
                         continue

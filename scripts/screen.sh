@@ -86,6 +86,9 @@ t2=$(date +%s)
 import csv, os, sys
 out, name, steps, seed, oracle, train_s, eval_s, table, sets = sys.argv[1:]
 rows = list(csv.DictReader(open(os.path.join(out, "run", "metrics.csv"))))
+# Training compute time as the trainer recorded it (survives a resumed or re-evaluated run).
+meta = open(os.path.join(out, "run", "latest", "meta.yaml")).read()
+train_s = "%.0f" % float(meta.split("compute_seconds:")[1].split()[0])
 tail = rows[-max(1, len(rows) // 10):]
 imit = sum(float(r["imitation"]) for r in tail) / len(tail)
 seed_row = next(r for r in csv.DictReader(open(os.path.join(out, "eval", "summary.csv")))

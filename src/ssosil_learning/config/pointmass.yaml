@@ -1,51 +1,53 @@
-# Pointmass teacher, scaled to train a useful policy on 2 CPU cores in minutes. Where it
-# departs from the paper (config/pointmass_paper.yaml), and why (PLATFORM.md, "Learning
-# budget", measured on a prototype of this task):
-# - 32x32 frames instead of 64x64: 64x64 learned no faster and costs ~4x the convolutions.
-# - FiLM inside the policy CNN (z modulates the last 3 conv layers on the policy pass): the
-#   policy otherwise drives to *an* object long before it uses z to pick the right one;
-#   conv-FiLM reached 90 % success at 2000 it where MLP-only FiLM plateaued at 65-74 %.
+# Pointmass teacher, scaled to train a useful policy on one CPU core in minutes. Where it
+# departs from the paper (config/pointmass_paper.yaml), and why (measured closed loop with
+# scripts/screen.sh, 2000 demos, 100 + 100 trials; results/REPORT.md has the table):
+# - Five 3x3 stride-2 convolutions of 32 channels on 64x64 frames (64 -> 32 -> 16 -> 8 ->
+#   4 -> 4), as the method's first public prototype used: several times fewer FLOPs than
+#   32-64-64-128-128, so many more samples fit into the same minutes.
+# - The demo encoder has a CNN of its own (model.shared_frame_encoder: false): with one
+#   shared CNN the contrastive loss shaped the features the policy acts on and imitation
+#   lagged ~2000 steps behind the oracle (60 % vs 79 % training-task success at 8000 steps).
+# - FiLM inside the policy CNN (z modulates the last 3 conv layers on the policy pass).
 # - Gradient clipping at norm 1.0 and cosine lr decay: without them InfoNCE spikes made
-#   success collapse twice in a 4000-step run.
+#   success collapse.
 # - Centred pixels scaled by 4 and FiLM layers started at the identity: with neither, the
-#   imitation loss sat at the predict-the-mean level for all 4000 steps and the policy
-#   output a constant; measured on 60,000 frames with the task given (imitation only), the
-#   error on the first 8 steps of an episode fell from 0.63 to 0.19 in 1000 steps with
-#   both, vs 0.43 (FiLM init only) and 0.63 (neither).
-# - InfoNCE weight 1 instead of 10: the measured fix used 1; retrieval still reached TR@1
-#   = 1.0 within ~500 steps.
-# - 4000 steps with a 200-step warm-up instead of 200k with 4000 (the same 2-5 % share).
+#   imitation loss sat at the predict-the-mean level and the policy output a constant.
+# - InfoNCE weight 1 instead of 10: at 10 the imitation loss was 0.28 vs 0.11 at step 2000.
+# - 8000 steps with a 200-step warm-up instead of 200k with 4000.
 #
-# Variants (DESIGN.md):
+# Variants:
 #   Imitation:          --set loss.contrastive_weight=0
 #   +Contrastive:       this file
 #   +Contrastive+Aug:   --set loss.self_supervised_weight=0.05
+#   Oracle (the bound): --set loss.contrastive_weight=0 --set model.conditioning=task
 env: pointmass
 phase: teacher
 seed: 0
-threads: 2
+threads: 1
 device: cpu
 dataset_dir: data/pointmass
 labels_file: data/pointmass/labels.yaml
 run_dir: runs/pointmass_teacher
-steps: 4000
-checkpoint_every: 500
+steps: 8000
+checkpoint_every: 1000
 keep_checkpoints: 0
 log_every_seconds: 5
 metrics_every: 10
 resume: true
 model:
   frame_stack: 2
-  image_size: 32                  # frames are downscaled once (INTER_AREA) when loaded
-  conv_channels: [32, 64, 64, 128, 128]
-  conv_strides: [2, 1, 2, 1, 1]   # 32 -> 16 -> 16 -> 8 -> 8 -> 8; stride-2 first conv
+  image_size: 64
+  conv_channels: [32, 32, 32, 32, 32]
+  conv_strides: [2, 2, 2, 2, 1]   # 64 -> 32 -> 16 -> 8 -> 4 -> 4
   feature_dim: 128
   embedding_dim: 64
   hidden: 128
   film_blocks: 3
   conv_film: true
+  shared_frame_encoder: false     # the demo encoder's own CNN (see the list above)
   input_scale: 4.0                # centred pixels x 4 (see the list above)
   film_zero_init: true            # FiLM starts at the identity (see the list above)
+  conditioning: demo
   demo_encoder: final_frame
 loss:
   imitation: true

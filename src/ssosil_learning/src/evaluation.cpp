@@ -381,7 +381,7 @@ std::vector<SeedResult> aggregate(const EvalConfig& config, const std::vector<Tr
 int trialsWithOtherDemoRule(const EvalReport& r) {
   int n = 0;
   for (const TrialResult& t : r.trials)
-    n += t.demo_success_hold_steps > 0 && r.rule.hold_steps > 0 &&
+    n += t.demo_success_hold_steps != 0 && r.rule.hold_steps > 0 &&
                  t.demo_success_hold_steps != r.rule.hold_steps
              ? 1
              : 0;

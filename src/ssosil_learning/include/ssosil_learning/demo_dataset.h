@@ -19,7 +19,8 @@ struct DemoEpisode {
   std::size_t first_action = 0;  // index of action 0 in the action buffer
   std::uint64_t file_bytes = 0;  // size of the bag on disk (0 for in-memory episodes)
   // The success rule it was recorded under (pointmass: consecutive steps on the target that
-  // ended it; 0 for pinpad and in-memory episodes).
+  // ended it; -1 for a bag recorded before the rule was recorded, which ended on the target
+  // at the step limit; 0 for pinpad and in-memory episodes).
   int success_hold_steps = 0;
   int numSteps() const { return num_frames - 1; }
 };

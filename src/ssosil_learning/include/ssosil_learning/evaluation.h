@@ -78,7 +78,7 @@ struct TrialResult {
   // The step at which the sim first reported success (0: never). The evaluation runs every
   // episode to the step limit, so this is where an episode that ends on success would end.
   int success_step = 0;
-  // The conditioning demo's success rule (its episode info; 0 unknown or pinpad).
+  // The conditioning demo's success rule (DemoEpisode::success_hold_steps).
   int demo_success_hold_steps = 0;
 };
 

@@ -19,8 +19,10 @@ struct ModelConfig {
   int hidden = 128;         // policy MLP width
   int film_blocks = 3;      // FiLM blocks of the policy MLP
   bool conv_film = false;   // z also modulates the last 3 conv layers (policy pass only)
-  bool group_norm = false;  // GroupNorm after every conv layer (not in the paper)
-  bool coord_conv = false;  // x/y coordinate input channels (not in the paper)
+  // One CNN for the policy's states and the demo encoder's frames (the paper's); false
+  // gives the demo encoder a CNN of its own, so the contrastive loss does not shape the
+  // features the policy acts on.
+  bool shared_frame_encoder = true;
   // Centred pixels (x - 0.5) are multiplied by this before the first conv. Pointmass frames
   // are a mid-grey floor with a few small objects, so at 1 the first activations are tiny
   // and imitation sat at the predict-the-mean loss for thousands of steps.

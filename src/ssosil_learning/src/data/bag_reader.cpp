@@ -12,6 +12,7 @@
 #include <sensor_msgs/Image.h>
 #include <ssosil_msgs/Action.h>
 #include <ssosil_msgs/EpisodeInfo.h>
+#include <ssosil_msgs/EpisodeInfoV1.h>
 #include <boost/shared_ptr.hpp>
 
 #include "ssosil_learning/errors.h"
@@ -110,6 +111,30 @@ EpisodeInfoFields toFields(const ssosil_msgs::EpisodeInfo& m) {
   return f;
 }
 
+// The episode info of a bag, of the current definition or of the one before the success
+// rule was recorded; throws for anything else.
+EpisodeInfoFields infoFields(const rosbag::MessageInstance& m) {
+  if (auto info = m.instantiate<ssosil_msgs::EpisodeInfo>()) return toFields(*info);
+  if (auto old = m.instantiate<ssosil_msgs::EpisodeInfoV1>()) {
+    EpisodeInfoFields f;
+    f.env = old->env;
+    f.task_id = old->task_id;
+    f.task_name = old->task_name;
+    f.seed = old->seed;
+    f.success = old->success;
+    f.steps = old->steps;
+    f.image_width = old->image_width;
+    f.image_height = old->image_height;
+    f.source = old->source;
+    // Recorded before the hold rule: pointmass episodes ran their full length and counted
+    // a success when they ended on the target.
+    f.success_hold_steps = f.env == "pointmass" ? EARLIER_RULE : 0;
+    return f;
+  }
+  throw DataError(std::string(EPISODE_INFO_TOPIC) + " is " + m.getDataType() + " (md5 " +
+                  m.getMD5Sum() + "), not a ssosil_msgs/EpisodeInfo this reader knows");
+}
+
 }  // namespace
 
 BagReader::BagReader() : bag_(std::make_unique<rosbag::Bag>()) {}
@@ -146,13 +171,7 @@ BagCounts BagReader::countMessages(const std::string& path) {
 EpisodeInfoFields BagReader::readEpisodeInfo(const std::string& path) {
   return withBag(path, [&] {
     rosbag::View view(*bag_, rosbag::TopicQuery(EPISODE_INFO_TOPIC));
-    for (const rosbag::MessageInstance& m : view) {
-      auto info = m.instantiate<ssosil_msgs::EpisodeInfo>();
-      if (!info)
-        throw DataError(std::string(EPISODE_INFO_TOPIC) + " is " + m.getDataType() +
-                        ", expected ssosil_msgs/EpisodeInfo");
-      return toFields(*info);
-    }
+    for (const rosbag::MessageInstance& m : view) return infoFields(m);
     throw DataError(std::string("missing topic ") + EPISODE_INFO_TOPIC);
   });
 }
@@ -241,11 +260,7 @@ EpisodeContents readOpenEpisode(rosbag::Bag& bag, const EpisodeExpectation& expe
       }
       ++out.num_actions;
     } else if (topic == EPISODE_INFO_TOPIC && !have_info) {
-      auto info = m.instantiate<ssosil_msgs::EpisodeInfo>();
-      if (!info)
-        throw DataError("/episode_info is " + m.getDataType() +
-                        ", expected ssosil_msgs/EpisodeInfo");
-      out.info = toFields(*info);
+      out.info = infoFields(m);
       have_info = true;
     }
   }

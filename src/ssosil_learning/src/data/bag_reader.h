@@ -32,6 +32,8 @@ struct BagCounts {
 };
 
 // The fields of ssosil_msgs/EpisodeInfo, without the message type.
+constexpr std::int32_t EARLIER_RULE = -1;
+
 struct EpisodeInfoFields {
   std::string env;
   int task_id = -1;
@@ -42,8 +44,10 @@ struct EpisodeInfoFields {
   std::uint32_t image_width = 0;
   std::uint32_t image_height = 0;
   std::string source;
-  std::uint32_t max_steps = 0;           // the success rule the episode ran under
-  std::uint32_t success_hold_steps = 0;  // (pointmass; 0 for pinpad)
+  std::uint32_t max_steps = 0;  // the success rule the episode ran under (0: not recorded)
+  // Pointmass: consecutive steps on the target; 0 for pinpad; EARLIER_RULE for a bag
+  // recorded before the rule was recorded (it ended on the target at the step limit).
+  std::int32_t success_hold_steps = 0;
 };
 
 // What one episode bag must agree with: the dataset's first valid bag, once there is one.

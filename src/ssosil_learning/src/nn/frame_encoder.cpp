@@ -10,7 +10,7 @@ FrameEncoderImpl::FrameEncoderImpl(const FrameEncoderOptions& options) : options
   if (options_.channels.size() != options_.strides.size() ||
       options_.channels.size() < static_cast<std::size_t>(NUM_FILM_LAYERS))
     throw ConfigError("model.conv_channels / model.conv_strides: need matching sizes >= 3");
-  int in = options_.in_channels + (options_.coord_channels ? 2 : 0);
+  int in = options_.in_channels;
   int side = options_.image_size;
   const int first_film = static_cast<int>(options_.channels.size()) - NUM_FILM_LAYERS;
   for (std::size_t i = 0; i < options_.channels.size(); ++i) {
@@ -19,13 +19,6 @@ FrameEncoderImpl::FrameEncoderImpl(const FrameEncoderOptions& options) : options
     convs_.push_back(register_module(
         "conv" + std::to_string(i),
         torch::nn::Conv2d(torch::nn::Conv2dOptions(in, out, 3).stride(stride).padding(1))));
-    if (options_.group_norm) {
-      int groups = 8;  // the largest of 8, 4, 2, 1 that divides the channels
-      while (out % groups != 0) groups /= 2;
-      norms_.push_back(
-          register_module("norm" + std::to_string(i),
-                          torch::nn::GroupNorm(torch::nn::GroupNormOptions(groups, out))));
-    }
     if (options_.film_dim > 0 && static_cast<int>(i) >= first_film)
       films_.push_back(register_module("film" + std::to_string(i),
                                        torch::nn::Linear(options_.film_dim, 2 * out)));
@@ -68,20 +61,9 @@ torch::Tensor FrameEncoderImpl::forward(const torch::Tensor& x, const torch::Ten
   // Centred pixels: a mid-grey floor would otherwise be a large constant in every feature.
   torch::Tensor h = x - 0.5;
   if (options_.input_scale != 1.0) h = h * options_.input_scale;
-  if (options_.coord_channels) {
-    // CoordConv: where a pixel is, as input, so positions need not be inferred from padding.
-    const auto opts = torch::TensorOptions().dtype(h.dtype()).device(h.device());
-    const auto ramp = torch::linspace(-1.0, 1.0, h.size(2), opts);
-    const auto ys = ramp.view({1, 1, -1, 1}).expand({h.size(0), 1, h.size(2), h.size(3)});
-    const auto xs = torch::linspace(-1.0, 1.0, h.size(3), opts)
-                        .view({1, 1, 1, -1})
-                        .expand({h.size(0), 1, h.size(2), h.size(3)});
-    h = torch::cat({h, xs, ys}, 1);
-  }
   h = h.contiguous(torch::MemoryFormat::ChannelsLast);
   for (std::size_t i = 0; i < convs_.size(); ++i) {
     h = convs_[i]->forward(h);
-    if (!norms_.empty()) h = norms_[i]->forward(h);
     if (modulate && static_cast<int>(i) >= first_film) {
       const auto gb = films_[i - first_film]->forward(z).chunk(2, 1);
       h = h * (1 + gb[0].unsqueeze(-1).unsqueeze(-1)) + gb[1].unsqueeze(-1).unsqueeze(-1);

@@ -13,8 +13,6 @@ struct FrameEncoderOptions {
   std::vector<int> strides = {2, 2, 2, 1, 1};
   int feature_dim = 128;
   int film_dim = 0;         // > 0: the last 3 conv layers can be FiLM-modulated by a z of this size
-  bool group_norm = false;  // GroupNorm after every conv (before FiLM and ReLU)
-  bool coord_channels = false;  // two extra input channels: pixel x and y in [-1, 1]
   double input_scale = 1.0;     // centred pixels (x - 0.5) are multiplied by this
   bool film_zero_init = false;  // FiLM layers start at the identity
 };
@@ -40,7 +38,6 @@ class FrameEncoderImpl : public torch::nn::Module {
 
   FrameEncoderOptions options_;
   std::vector<torch::nn::Conv2d> convs_;
-  std::vector<torch::nn::GroupNorm> norms_;
   std::vector<torch::nn::Linear> films_;  // one per modulated layer: z -> [gamma, beta]
   torch::nn::Linear fc_{nullptr};
 };

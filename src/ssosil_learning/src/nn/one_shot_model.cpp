@@ -16,11 +16,14 @@ OneShotModelImpl::OneShotModelImpl(const ModelConfig& config, const ModelIo& io)
   fo.strides = config_.conv_strides;
   fo.feature_dim = config_.feature_dim;
   fo.film_dim = config_.conv_film ? config_.embedding_dim : 0;
-  fo.group_norm = config_.group_norm;
-  fo.coord_channels = config_.coord_conv;
   fo.input_scale = config_.input_scale;
   fo.film_zero_init = config_.film_zero_init;
   frames_ = register_module("frame_encoder", FrameEncoder(fo));
+  if (!config_.shared_frame_encoder) {
+    FrameEncoderOptions demo_fo = fo;
+    demo_fo.film_dim = 0;  // the embedding pass is never modulated
+    demo_frames_ = register_module("demo_frame_encoder", FrameEncoder(demo_fo));
+  }
   demo_ = register_module("demo_encoder", DemoEncoder(config_, config_.feature_dim));
 
   FilmPolicyOptions po;
@@ -56,7 +59,8 @@ torch::Tensor OneShotModelImpl::embed(const DemoInput& demos) {
     frames.push_back(s.frames);
     sizes.push_back(s.frames.size(0));
   }
-  const auto features = torch::split_with_sizes(frames_->forward(torch::cat(frames, 0)), sizes, 0);
+  FrameEncoder& cnn = demo_frames_ ? demo_frames_ : frames_;
+  const auto features = torch::split_with_sizes(cnn->forward(torch::cat(frames, 0)), sizes, 0);
   std::vector<TokenSequence> tokens;
   for (std::size_t i = 0; i < demos.segments.size(); ++i)
     tokens.push_back({features[i], demos.segments[i].lengths});

@@ -58,6 +58,7 @@ class OneShotModelImpl : public torch::nn::Module {
   ModelConfig config_;
   ModelIo io_;
   FrameEncoder frames_{nullptr};
+  FrameEncoder demo_frames_{nullptr};  // the demo encoder's own CNN, unless shared
   DemoEncoder demo_{nullptr};
   FilmPolicy policy_{nullptr};
   torch::nn::Linear projection_{nullptr};

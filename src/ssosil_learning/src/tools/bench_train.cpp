@@ -159,7 +159,7 @@ MacCount countMacs(const TrainerConfig& cfg, int image_size, int out_dim,
   const std::int64_t cnn_images = embed_images + states;
 
   // CNN: 3x3 convs, padding 1.
-  int in = 3 * m.frame_stack + (m.coord_conv ? 2 : 0);
+  int in = 3 * m.frame_stack;
   int side = image_size;
   const int first_film = static_cast<int>(m.conv_channels.size()) - 3;
   for (std::size_t i = 0; i < m.conv_channels.size(); ++i) {

@@ -39,8 +39,7 @@ void visitFields(ModelConfig& c, V& v) {
   v.field("hidden", c.hidden);
   v.field("film_blocks", c.film_blocks);
   v.field("conv_film", c.conv_film);
-  v.field("group_norm", c.group_norm);
-  v.field("coord_conv", c.coord_conv);
+  v.field("shared_frame_encoder", c.shared_frame_encoder);
   v.field("input_scale", c.input_scale);
   v.field("film_zero_init", c.film_zero_init);
   v.field("conditioning", c.conditioning);
@@ -253,8 +252,8 @@ bool ModelConfig::operator==(const ModelConfig& o) const {
   return frame_stack == o.frame_stack && image_size == o.image_size &&
          conv_channels == o.conv_channels && conv_strides == o.conv_strides &&
          feature_dim == o.feature_dim && embedding_dim == o.embedding_dim && hidden == o.hidden &&
-         film_blocks == o.film_blocks && conv_film == o.conv_film && group_norm == o.group_norm &&
-         coord_conv == o.coord_conv && input_scale == o.input_scale &&
+         film_blocks == o.film_blocks && conv_film == o.conv_film &&
+         shared_frame_encoder == o.shared_frame_encoder && input_scale == o.input_scale &&
          film_zero_init == o.film_zero_init && conditioning == o.conditioning &&
          demo_encoder == o.demo_encoder &&
          transformer_layers == o.transformer_layers && transformer_heads == o.transformer_heads &&

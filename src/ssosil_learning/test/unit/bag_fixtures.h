@@ -23,6 +23,7 @@
 #include <sensor_msgs/Image.h>
 #include <ssosil_msgs/Action.h>
 #include <ssosil_msgs/EpisodeInfo.h>
+#include <ssosil_msgs/EpisodeInfoV1.h>
 #include <ssosil_msgs/EpisodeStatus.h>
 #include <boost/make_shared.hpp>
 
@@ -40,6 +41,9 @@ struct FixtureEpisode {
   int height = 8;
   std::string encoding = "rgb8";
   std::string compression = "lz4";  // "lz4", "bz2" or "none"
+  int success_hold_steps = 10;       // the success rule in the episode info
+  // 1: the episode info of bags recorded before the success rule was recorded.
+  int info_version = 2;
 
   // Faults.
   bool write_images = true;
@@ -142,8 +146,7 @@ inline void writeDemoBag(const std::string& path, const FixtureEpisode& e) {
       bag.write("/action", stamp, a);
     }
   }
-  if (e.write_info) {
-    ssosil_msgs::EpisodeInfo info;
+  auto writeInfo = [&](auto info) {
     info.env = e.env;
     info.task_id = e.task_id;
     info.task_name = name;
@@ -154,13 +157,22 @@ inline void writeDemoBag(const std::string& path, const FixtureEpisode& e) {
     info.image_height = e.height;
     info.source = "expert";
     // A custom connection header replaces rosbag's, so it must carry the type fields too.
+    // The type name is always ssosil_msgs/EpisodeInfo, as the recorder of each time wrote it.
     auto header = boost::make_shared<ros::M_string>();
-    (*header)["type"] = ros::message_traits::datatype(info);
+    (*header)["type"] = "ssosil_msgs/EpisodeInfo";
     (*header)["md5sum"] = ros::message_traits::md5sum(info);
     (*header)["message_definition"] = ros::message_traits::definition(info);
     (*header)["latching"] = "1";
     (*header)["callerid"] = "/recorder";
     bag.write("/episode_info", last, info, header);
+  };
+  if (e.write_info && e.info_version == 1) {
+    writeInfo(ssosil_msgs::EpisodeInfoV1());
+  } else if (e.write_info) {
+    ssosil_msgs::EpisodeInfo info;
+    info.max_steps = 50;
+    info.success_hold_steps = e.env == "pointmass" ? e.success_hold_steps : 0;
+    writeInfo(info);
   }
   bag.close();
 }

@@ -420,6 +420,24 @@ TEST(DemoDataset, FromMemory) {
   EXPECT_THROW(readTrueTasks(ds), DataError);  // no bags behind it
 }
 
+TEST(DemoDataset, RecordsEachDemosSuccessRuleAndReadsOlderBags) {
+  // Bags recorded before the episode info carried the success rule still load; their
+  // pointmass episodes are marked as recorded under the earlier rule (-1).
+  test::TempDir tmp;
+  FixtureEpisode e;
+  e.task_id = 1;
+  e.seed = 1;
+  writeDemoBag(tmp.file("pointmass_task01_seed000001.bag"), e);
+  e.seed = 2;
+  e.info_version = 1;
+  writeDemoBag(tmp.file("pointmass_task01_seed000002.bag"), e);
+  const DemoDataset ds = DemoDataset::load(tmp.path());
+  ASSERT_EQ(ds.numEpisodes(), 2u);
+  EXPECT_EQ(ds.episode(0).success_hold_steps, 10);
+  EXPECT_EQ(ds.episode(1).success_hold_steps, -1);
+  EXPECT_EQ(readTrueTasks(ds), (std::vector<int>{1, 1}));
+}
+
 TEST(GroundTruth, ReadsTasksFromEpisodeInfo) {
   TempDir dir;
   writeGoodDataset(dir);  // a: task 0, b: task 2, c: task 1

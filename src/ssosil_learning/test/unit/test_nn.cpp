@@ -119,6 +119,32 @@ TEST(OneShotModel, OutputShapes) {
   EXPECT_EQ(logits.sizes(), (std::vector<int64_t>{4, 5}));
 }
 
+TEST(OneShotModel, SeparateFrameEncoderKeepsThePolicyCnnOutOfTheEmbedding) {
+  torch::manual_seed(0);
+  ModelConfig m = smallModel("final_frame");
+  m.conv_film = true;
+  ModelIo io;
+  io.image_size = 16;
+  io.action_dim = 2;
+  const DemoInput demos = randomDemos({2, 1}, 6, 16, 1);
+  for (const bool shared : {true, false}) {
+    m.shared_frame_encoder = shared;
+    OneShotModel model(m, io);
+    bool has_demo_cnn = false;
+    for (const auto& p : model->named_parameters())
+      has_demo_cnn = has_demo_cnn || p.key().rfind("demo_frame_encoder.", 0) == 0;
+    EXPECT_EQ(has_demo_cnn, !shared);
+    const auto before = model->embed(demos).clone();
+    {
+      // Perturb the policy's CNN only: the embedding moves exactly when the CNN is shared.
+      torch::NoGradGuard no_grad;
+      for (auto& p : model->named_parameters())
+        if (p.key().rfind("frame_encoder.", 0) == 0) p.value().add_(0.5);
+    }
+    EXPECT_EQ(torch::equal(model->embed(demos), before), !shared) << "shared " << shared;
+  }
+}
+
 TEST(OneShotModel, FrameStackingRepeatsFrameZero) {
   // Frame t is filled with the value t.
   const auto frames = torch::arange(5, torch::kFloat).view({5, 1, 1, 1}).expand({5, 3, 2, 2});

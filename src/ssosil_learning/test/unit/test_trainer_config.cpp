@@ -39,8 +39,8 @@ TEST(TrainerConfig, DefaultsAreValidAndRoundTrip) {
   EXPECT_TRUE(back.model == c.model);
   EXPECT_EQ(back.run_dir, "runs/x y");
   // Every architecture and initialisation key takes part in the model check a resume makes.
-  for (const char* o : {"model.group_norm=true", "model.coord_conv=true", "model.input_scale=4",
-                        "model.film_zero_init=true"}) {
+  for (const char* o : {"model.input_scale=4",
+                        "model.film_zero_init=true", "model.shared_frame_encoder=false"}) {
     TrainerConfig d = c;
     applyOverride(d, o);
     EXPECT_TRUE(d.model != c.model) << o;
