@@ -2,8 +2,8 @@
 # Policy latency, image -> action (PolicyRunner::act: resize to the model's size, frame
 # stack, tensor, forward, clip) beside the bare model forward pass, interleaved in one run,
 # p50 and p99 over >= 1000 steps of a 64x64 pointmass demo replayed as observations.
-# Models: config/pointmass.yaml (frames downscaled to 32x32) and the same at 64x64
-# (model.image_size=64), each with 1 and 2 torch threads. An untrained checkpoint of each
+# Models: config/pointmass.yaml (64x64 frames) and the same on frames downscaled to 32x32
+# (model.image_size=32), each with 1 and 2 torch threads. An untrained checkpoint of each
 # config is made first (speed does not depend on the weights); pass a checkpoint to time it.
 # Usage: bench/policy_bench.sh [steps] [checkpoint]
 set -euo pipefail
@@ -22,7 +22,7 @@ if [ -n "$checkpoint" ]; then
   done
   exit 0
 fi
-for size in 32 64; do
+for size in 64 32; do
   for threads in 1 2; do
     "$bin" --config src/ssosil_learning/config/pointmass.yaml --set model.image_size=$size \
       --demo "$demo" --steps "$steps" --threads "$threads"

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "detail/seeded_random.h"
@@ -17,7 +18,9 @@ constexpr std::uint32_t NOISE_STREAM = 0x9E3779B9u;
 
 DartNoise::DartNoise(double level) : level_(level), rng_(0) {
   if (!std::isfinite(level) || level < 0.0 || level > 1.0) {
-    throw ConfigError("dart_noise must be in [0, 1], got " + std::to_string(level));
+    char got[32];
+    std::snprintf(got, sizeof(got), "%g", level);
+    throw ConfigError(std::string("dart_noise must be in [0, 1], got ") + got);
   }
 }
 

@@ -40,6 +40,9 @@ void visitFields(ModelConfig& c, V& v) {
   v.field("film_blocks", c.film_blocks);
   v.field("conv_film", c.conv_film);
   v.field("shared_frame_encoder", c.shared_frame_encoder);
+  // Removed options (measured no gain): checkpoints that recorded them off still load.
+  v.retired("group_norm");
+  v.retired("coord_conv");
   v.field("input_scale", c.input_scale);
   v.field("film_zero_init", c.film_zero_init);
   v.field("conditioning", c.conditioning);
@@ -119,6 +122,22 @@ class Reader {
     }
   }
 
+  // A removed boolean option: accepted when false (as configs and checkpoints of earlier
+  // versions recorded it), refused when true.
+  void retired(const char* key) {
+    known_.insert(key);
+    const YAML::Node v = node_.IsMap() ? node_[key] : YAML::Node();
+    bool on = false;
+    try {
+      on = v && v.as<bool>();
+    } catch (const YAML::Exception&) {
+      on = true;
+    }
+    if (on)
+      throw ConfigError("config key '" + prefix_ + key + "' was removed (it measured no gain); " +
+                        "only false is accepted");
+  }
+
   template <class F>
   void section(const char* key, F&& visit) {
     known_.insert(key);
@@ -191,6 +210,7 @@ class Writer {
   void field(const char* key, const T& value) {
     out_ << YAML::Key << key << YAML::Value << value;
   }
+  void retired(const char*) {}  // never written
   template <class F>
   void section(const char* key, F&& visit) {
     out_ << YAML::Key << key << YAML::Value << YAML::BeginMap;

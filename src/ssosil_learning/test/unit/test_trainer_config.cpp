@@ -48,6 +48,15 @@ TEST(TrainerConfig, DefaultsAreValidAndRoundTrip) {
   }
 }
 
+TEST(TrainerConfig, RemovedOptionsLoadOnlyWhenOff) {
+  // Checkpoints of earlier versions recorded model.group_norm / coord_conv: false.
+  EXPECT_NO_THROW(trainerConfigFromYaml("model:\n  group_norm: false\n  coord_conv: false\n"));
+  EXPECT_NE(configError([] { trainerConfigFromYaml("model:\n  group_norm: true\n"); })
+                .find("'model.group_norm' was removed"),
+            std::string::npos);
+  EXPECT_EQ(trainerConfigToYaml(TrainerConfig()).find("group_norm"), std::string::npos);
+}
+
 TEST(TrainerConfig, UnknownKeysAreRefusedByName) {
   EXPECT_NE(configError([] { trainerConfigFromYaml("stepz: 10\n"); }).find("'stepz'"),
             std::string::npos);

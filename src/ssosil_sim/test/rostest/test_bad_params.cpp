@@ -62,6 +62,21 @@ TEST(BadParams, SimNodeUnknownInitialTask) {
   expectRefused(run, "unknown task 99");
 }
 
+TEST(BadParams, SimNodeHoldLongerThanTheStepLimit) {
+  const NodeRun run = runNode("sim_node __name:=bad_sim_hold _success_hold_steps:=51");
+  expectRefused(run, "success_hold_steps must be in [1, max_steps = 50], got 51");
+}
+
+TEST(BadParams, SimNodeHoldOfZeroSteps) {
+  const NodeRun run = runNode("sim_node __name:=bad_sim_hold0 _success_hold_steps:=0");
+  expectRefused(run, "success_hold_steps must be in [1, max_steps = 50], got 0");
+}
+
+TEST(BadParams, ExpertDartNoiseOutOfRange) {
+  const NodeRun run = runNode("expert_node __name:=bad_expert_dart _dart_noise:=1.5");
+  expectRefused(run, "~dart_noise must be in [0, 1], got 1.5");
+}
+
 TEST(BadParams, RecorderWithoutOutDir) {
   const NodeRun run = runNode("recorder_node __name:=bad_recorder");
   expectRefused(run, "~out_dir is required");

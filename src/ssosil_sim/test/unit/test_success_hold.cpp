@@ -62,3 +62,8 @@ TEST(SuccessHold, HoldBelowOneIsRefused) {
   EXPECT_THROW(SuccessHold(0), ConfigError);
   EXPECT_THROW(SuccessHold(-3), ConfigError);
 }
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
