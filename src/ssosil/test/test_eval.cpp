@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <algorithm>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -148,16 +149,25 @@ TEST(EvalLaunch, PointmassTrialsRecordWhereEpisodesEnd) {
   ASSERT_NE(header.find(",final_target_distance,final_distractor_distance,min_target_distance"),
             std::string::npos)
       << header;
+  // The distance columns, found by name.
+  std::vector<std::string> names;
+  {
+    std::stringstream hs(header);
+    for (std::string c; std::getline(hs, c, ',');) names.push_back(c);
+  }
+  std::vector<std::size_t> cols;
+  for (const char* name : {"final_target_distance", "final_distractor_distance", "min_target_distance"})
+    cols.push_back(std::find(names.begin(), names.end(), name) - names.begin());
   int rows = 0;
   while (std::getline(in, line)) {
     ++rows;
-    // The last three cells: final distance to target and distractor, closest approach.
+    // Final distance to target and distractor, closest approach.
     std::vector<double> v;
     std::stringstream ls(line);
     std::vector<std::string> cells;
     for (std::string c; std::getline(ls, c, ',');) cells.push_back(c);
-    ASSERT_GE(cells.size(), 3u) << line;
-    for (std::size_t i = cells.size() - 3; i < cells.size(); ++i) {
+    ASSERT_EQ(cells.size(), names.size()) << line;
+    for (std::size_t i : cols) {
       ASSERT_FALSE(cells[i].empty()) << "no distance in: " << line;
       v.push_back(std::stod(cells[i]));
     }

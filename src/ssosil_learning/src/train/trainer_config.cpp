@@ -126,10 +126,11 @@ class Reader {
   // versions recorded it), refused when true.
   void retired(const char* key) {
     known_.insert(key);
-    const YAML::Node v = node_.IsMap() ? node_[key] : YAML::Node();
+    if (!node_.IsMap() || !node_[key] || node_[key].IsNull()) return;
+    const YAML::Node v = node_[key];
     bool on = false;
     try {
-      on = v && v.as<bool>();
+      on = v.as<bool>();
     } catch (const YAML::Exception&) {
       on = true;
     }

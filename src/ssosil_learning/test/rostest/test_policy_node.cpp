@@ -241,6 +241,15 @@ class PolicyNodeTest : public ::testing::Test {
 
 // --- the real sim -------------------------------------------------------------------------
 
+// Frames of a demo bag as the dataset loader counts them (sample bags end on success, so
+// their lengths differ).
+unsigned framesOf(const std::string& bag) {
+  DatasetLoadOptions o;
+  o.only_files = {fs::path(bag).filename().string()};
+  const DemoDataset ds = DemoDataset::load(fs::path(bag).parent_path().string(), o);
+  return static_cast<unsigned>(ds.episode(0).num_frames);
+}
+
 TEST_F(PolicyNodeTest, StartsWithoutCheckpointAndRefusesBadOnesStayingUsable) {
   PolicyClient policy("/");
   ASSERT_TRUE(policy.connect());
@@ -287,7 +296,7 @@ TEST_F(PolicyNodeTest, RefusesBadDemoBagsAndKeepsTheConditioning) {
   auto res = policy.setDemo(good);
   ASSERT_TRUE(res.success) << res.message;
   EXPECT_EQ(res.task_id, 5);
-  EXPECT_EQ(res.frames, 51u);
+  EXPECT_EQ(res.frames, framesOf(good));
   const auto before = policy.waitConditionings(policy.current().conditionings);
   ASSERT_TRUE(before && before->conditioned);
   EXPECT_EQ(before->demo_source, good);
@@ -374,7 +383,7 @@ TEST_F(PolicyNodeTest, RosbagPlayGivesTheSameEmbeddingAsThePath) {
   ASSERT_TRUE(by_topic) << "the played demo was not taken: " << policy.current().last_error;
   EXPECT_EQ(by_topic->demo_source, "topic /demo");
   EXPECT_EQ(by_topic->demo_task_id, 7);
-  EXPECT_EQ(by_topic->demo_frames, 51u);
+  EXPECT_EQ(by_topic->demo_frames, framesOf(b));
 
   ASSERT_TRUE(policy.setDemo(b).success);
   const auto by_path_b = policy.waitConditionings(n + 2);
