@@ -70,7 +70,8 @@ torch::Tensor FrameEncoderImpl::forward(const torch::Tensor& x, const torch::Ten
     }
     h = torch::relu(h);
   }
-  return torch::relu(fc_->forward(h.flatten(1)));
+  const auto out = fc_->forward(h.flatten(1));
+  return options_.relu_output ? torch::relu(out) : out;
 }
 
 }  // namespace ssosil_learning
