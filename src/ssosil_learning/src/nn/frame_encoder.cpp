@@ -70,8 +70,7 @@ torch::Tensor FrameEncoderImpl::forward(const torch::Tensor& x, const torch::Ten
     }
     h = torch::relu(h);
   }
-  const auto out = fc_->forward(h.flatten(1));
-  return options_.relu_output ? torch::relu(out) : out;
+  return torch::relu(fc_->forward(h.flatten(1)));
 }
 
 }  // namespace ssosil_learning

@@ -12,10 +12,6 @@ struct FrameEncoderOptions {
   std::vector<int> channels = {32, 64, 64, 128, 128};
   std::vector<int> strides = {2, 2, 2, 1, 1};
   int feature_dim = 128;
-  // ReLU on the output features (the policy's input). The demo encoder's own CNN leaves it
-  // off: trained by InfoNCE alone, its ReLU outputs could all die, every demo then got the
-  // same z and the loss stayed at chance for the whole run.
-  bool relu_output = true;
   int film_dim = 0;         // > 0: the last 3 conv layers can be FiLM-modulated by a z of this size
   double input_scale = 1.0;     // centred pixels (x - 0.5) are multiplied by this
   bool film_zero_init = false;  // FiLM layers start at the identity

@@ -22,7 +22,6 @@ OneShotModelImpl::OneShotModelImpl(const ModelConfig& config, const ModelIo& io)
   if (!config_.shared_frame_encoder) {
     FrameEncoderOptions demo_fo = fo;
     demo_fo.film_dim = 0;  // the embedding pass is never modulated
-    demo_fo.relu_output = false;
     demo_frames_ = register_module("demo_frame_encoder", FrameEncoder(demo_fo));
   }
   demo_ = register_module("demo_encoder", DemoEncoder(config_, config_.feature_dim));
