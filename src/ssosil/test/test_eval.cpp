@@ -3,9 +3,9 @@
 // eval.launch in this test, and the result files carry their provenance.
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <algorithm>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -156,7 +156,8 @@ TEST(EvalLaunch, PointmassTrialsRecordWhereEpisodesEnd) {
     for (std::string c; std::getline(hs, c, ',');) names.push_back(c);
   }
   std::vector<std::size_t> cols;
-  for (const char* name : {"final_target_distance", "final_distractor_distance", "min_target_distance"})
+  for (const char* name :
+       {"final_target_distance", "final_distractor_distance", "min_target_distance"})
     cols.push_back(std::find(names.begin(), names.end(), name) - names.begin());
   int rows = 0;
   while (std::getline(in, line)) {

@@ -158,9 +158,9 @@ std::string ruleComparisonText(const EvalReport& r) {
   if (!(r.rule.radius > 0)) return "";
   std::ostringstream os;
   os << "\nSuccess beside earlier rules (pointmass, all seeds pooled; every trial runs to the "
-        "step limit):\n\n| group | success (" << r.rule.hold_steps
-     << " steps on the target) | ends on the target at step " << r.rule.max_steps
-     << " | ever within " << r.rule.radius
+        "step limit):\n\n| group | success ("
+     << r.rule.hold_steps << " steps on the target) | ends on the target at step "
+     << r.rule.max_steps << " | ever within " << r.rule.radius
      << " m | median step of success |\n|---|---|---|---|---|\n";
   for (const char* group : {"train", "held_out"}) {
     GroupRate g;
@@ -395,9 +395,10 @@ std::string formatMarkdown(const EvalReport& r) {
   os << "| policy | train tasks success | held-out tasks success | seeds | trials per seed |\n";
   os << "|---|---|---|---|---|\n";
   os << "| "
-     << (c.policy == "random" ? "random" : r.oracle ? "oracle (true task)" : "one-shot (checkpoint)")
-     << " | "
-     << meanStdText(r.train()) << " | " << meanStdText(r.heldOut()) << " | "
+     << (c.policy == "random" ? "random"
+         : r.oracle           ? "oracle (true task)"
+                              : "one-shot (checkpoint)")
+     << " | " << meanStdText(r.train()) << " | " << meanStdText(r.heldOut()) << " | "
      << joinedInts(c.seeds, ", ") << " | " << c.trials << " per group |\n\n";
   os << "Mean ± sample standard deviation over seeds. Each trial conditions the policy on one "
         "demo never used in training (labels' validation / held_out sections) and runs a fresh "
@@ -421,11 +422,10 @@ std::string formatMarkdown(const EvalReport& r) {
      << "\n- dataset fingerprint (labels): " << r.dataset_fingerprint
      << "\n- dataset fingerprint (checkpoint): "
      << (r.checkpoint_fingerprint.empty() ? "-" : r.checkpoint_fingerprint)
-     << "\n- success rule: " << ruleText(r.rule)
-     << "\n- seeds: " << joinedInts(c.seeds, ",") << "\n- trials: " << c.trials
-     << " per seed and group\n- git commit: " << r.git_commit << "\n- started: " << r.started
-     << "\n- compute time: " << std::fixed << std::setprecision(1) << r.compute_seconds << " s ("
-     << std::setprecision(0) << r.total_steps << " steps)\n";
+     << "\n- success rule: " << ruleText(r.rule) << "\n- seeds: " << joinedInts(c.seeds, ",")
+     << "\n- trials: " << c.trials << " per seed and group\n- git commit: " << r.git_commit
+     << "\n- started: " << r.started << "\n- compute time: " << std::fixed << std::setprecision(1)
+     << r.compute_seconds << " s (" << std::setprecision(0) << r.total_steps << " steps)\n";
   return os.str();
 }
 
@@ -469,8 +469,8 @@ std::vector<std::string> writeEvalReport(const EvalReport& r) {
     const MeanStd tr = r.train(), ho = r.heldOut();
     os << "mean,,,,," << jsonNumber(tr.mean) << ",,," << (ho.n ? jsonNumber(ho.mean) : "")
        << ",,,,,," << meta() << "\n";
-    os << "std,,,,," << jsonNumber(tr.std) << ",,," << (ho.n ? jsonNumber(ho.std) : "")
-       << ",,,,,," << meta() << "\n";
+    os << "std,,,,," << jsonNumber(tr.std) << ",,," << (ho.n ? jsonNumber(ho.std) : "") << ",,,,,,"
+       << meta() << "\n";
     writeAtomically(out / "summary.csv", os.str());
     written.push_back((out / "summary.csv").string());
   }
@@ -485,8 +485,8 @@ std::vector<std::string> writeEvalReport(const EvalReport& r) {
          << "," << csvField(t.trial.demo_file) << "," << t.trial.reset_seed << ","
          << (t.success ? 1 : 0) << "," << t.steps << "," << jsonNumber(t.seconds) << ","
          << csvField(t.error) << "," << csvNumber(t.final_target_distance) << ","
-         << csvNumber(t.final_distractor_distance) << "," << csvNumber(t.min_target_distance)
-         << "," << t.success_step << "," << t.demo_success_hold_steps << "\n";
+         << csvNumber(t.final_distractor_distance) << "," << csvNumber(t.min_target_distance) << ","
+         << t.success_step << "," << t.demo_success_hold_steps << "\n";
     writeAtomically(out / "trials.csv", os.str());
     written.push_back((out / "trials.csv").string());
   }

@@ -267,8 +267,9 @@ struct PolicyRunner::Impl {
                           std::to_string(demo.task_id));
         torch::NoGradGuard no_grad;
         model->eval();
-        const auto zt = model->embedTasks(torch::tensor({static_cast<int64_t>(demo.task_id)}, torch::kLong))
-                            .contiguous();
+        const auto zt =
+            model->embedTasks(torch::tensor({static_cast<int64_t>(demo.task_id)}, torch::kLong))
+                .contiguous();
         z_new.assign(zt.data_ptr<float>(), zt.data_ptr<float>() + zt.numel());
       } else {
         const FrameStore store(ds, image_size);

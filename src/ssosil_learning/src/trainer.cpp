@@ -540,7 +540,8 @@ void Trainer::resume(const std::string& checkpoint) { impl_->resumeFrom(checkpoi
 
 void Trainer::setPseudoPairs(std::vector<std::pair<std::size_t, std::size_t>> pairs) {
   if (impl_->cfg.model.conditioning == "task" && !pairs.empty())
-    throw ConfigError("model.conditioning task (the oracle) trains on labelled demos only: no pseudo-pairs");
+    throw ConfigError(
+        "model.conditioning task (the oracle) trains on labelled demos only: no pseudo-pairs");
   for (const auto& [a, b] : pairs)
     if (!impl_->training_set.count(a) || !impl_->training_set.count(b) || a == b)
       throw DataError("pseudo-pair (" + std::to_string(a) + ", " + std::to_string(b) +

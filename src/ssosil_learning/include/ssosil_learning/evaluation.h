@@ -85,8 +85,8 @@ struct TrialResult {
 // The sim's success rule during the evaluation (from its status messages).
 struct SuccessRule {
   int max_steps = 0;
-  int hold_steps = 0;     // pointmass: consecutive steps within `radius`; 0 for pinpad
-  double radius = 0.0;    // m; 0 for pinpad
+  int hold_steps = 0;   // pointmass: consecutive steps within `radius`; 0 for pinpad
+  double radius = 0.0;  // m; 0 for pinpad
 };
 
 // Pointmass positions of one observation, in m (x, y on the floor).

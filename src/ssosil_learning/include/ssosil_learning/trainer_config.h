@@ -14,11 +14,11 @@ struct ModelConfig {
   // very slow in Debian's libtorch 1.13 on this CPU (PLATFORM.md).
   std::vector<int> conv_channels = {32, 64, 64, 128, 128};
   std::vector<int> conv_strides = {2, 2, 2, 1, 1};
-  int feature_dim = 128;    // frame feature after the CNN's flatten + linear
-  int embedding_dim = 64;   // z
-  int hidden = 128;         // policy MLP width
-  int film_blocks = 3;      // FiLM blocks of the policy MLP
-  bool conv_film = false;   // z also modulates the last 3 conv layers (policy pass only)
+  int feature_dim = 128;   // frame feature after the CNN's flatten + linear
+  int embedding_dim = 64;  // z
+  int hidden = 128;        // policy MLP width
+  int film_blocks = 3;     // FiLM blocks of the policy MLP
+  bool conv_film = false;  // z also modulates the last 3 conv layers (policy pass only)
   // One CNN for the policy's states and the demo encoder's frames (the paper's); false
   // gives the demo encoder a CNN of its own, so the contrastive loss does not shape the
   // features the policy acts on.

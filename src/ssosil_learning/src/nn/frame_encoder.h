@@ -12,7 +12,7 @@ struct FrameEncoderOptions {
   std::vector<int> channels = {32, 64, 64, 128, 128};
   std::vector<int> strides = {2, 2, 2, 1, 1};
   int feature_dim = 128;
-  int film_dim = 0;         // > 0: the last 3 conv layers can be FiLM-modulated by a z of this size
+  int film_dim = 0;  // > 0: the last 3 conv layers can be FiLM-modulated by a z of this size
   double input_scale = 1.0;     // centred pixels (x - 0.5) are multiplied by this
   bool film_zero_init = false;  // FiLM layers start at the identity
 };

@@ -38,14 +38,16 @@ OneShotModelImpl::OneShotModelImpl(const ModelConfig& config, const ModelIo& io)
   projection_ = register_module("projection",
                                 torch::nn::Linear(config_.embedding_dim, config_.embedding_dim));
   if (config_.conditioning == "task") {
-    if (io_.num_tasks < 1) throw ConfigError("model.conditioning task: the env's task count is unknown");
-    task_embedding_ = register_module(
-        "task_embedding", torch::nn::Embedding(io_.num_tasks, config_.embedding_dim));
+    if (io_.num_tasks < 1)
+      throw ConfigError("model.conditioning task: the env's task count is unknown");
+    task_embedding_ = register_module("task_embedding",
+                                      torch::nn::Embedding(io_.num_tasks, config_.embedding_dim));
   }
 }
 
 torch::Tensor OneShotModelImpl::embedTasks(const torch::Tensor& task_ids) {
-  if (!task_embedding_) throw ConfigError("embedTasks: the model is not an oracle (model.conditioning task)");
+  if (!task_embedding_)
+    throw ConfigError("embedTasks: the model is not an oracle (model.conditioning task)");
   return torch::nn::functional::normalize(
       task_embedding_->forward(task_ids),
       torch::nn::functional::NormalizeFuncOptions().dim(1).eps(1e-6));

@@ -168,8 +168,10 @@ class EvaluatorNode {
     report.rule = rule_;
     report.seeds = aggregate(config_, report.trials, rule_);
     if (const int other = trialsWithOtherDemoRule(report))
-      ROS_WARN("evaluator: %d trials were conditioned on demos recorded under another success "
-               "hold than the sim's %d steps", other, rule_.hold_steps);
+      ROS_WARN(
+          "evaluator: %d trials were conditioned on demos recorded under another success "
+          "hold than the sim's %d steps",
+          other, rule_.hold_steps);
     report.compute_seconds = secondsSince(t0);
     for (const std::string& path : writeEvalReport(report))
       ROS_INFO("evaluator: wrote %s", path.c_str());

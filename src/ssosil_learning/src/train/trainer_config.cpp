@@ -276,10 +276,9 @@ bool ModelConfig::operator==(const ModelConfig& o) const {
          film_blocks == o.film_blocks && conv_film == o.conv_film &&
          shared_frame_encoder == o.shared_frame_encoder && input_scale == o.input_scale &&
          film_zero_init == o.film_zero_init && conditioning == o.conditioning &&
-         demo_encoder == o.demo_encoder &&
-         transformer_layers == o.transformer_layers && transformer_heads == o.transformer_heads &&
-         d_model == o.d_model && max_demo_frames == o.max_demo_frames &&
-         status_rows == o.status_rows;
+         demo_encoder == o.demo_encoder && transformer_layers == o.transformer_layers &&
+         transformer_heads == o.transformer_heads && d_model == o.d_model &&
+         max_demo_frames == o.max_demo_frames && status_rows == o.status_rows;
 }
 
 void AugmentConfig::validate() const {

@@ -41,7 +41,7 @@ struct FixtureEpisode {
   int height = 8;
   std::string encoding = "rgb8";
   std::string compression = "lz4";  // "lz4", "bz2" or "none"
-  int success_hold_steps = 10;       // the success rule in the episode info
+  int success_hold_steps = 10;      // the success rule in the episode info
   // 1: the episode info of bags recorded before the success rule was recorded.
   int info_version = 2;
 

@@ -39,8 +39,8 @@ TEST(TrainerConfig, DefaultsAreValidAndRoundTrip) {
   EXPECT_TRUE(back.model == c.model);
   EXPECT_EQ(back.run_dir, "runs/x y");
   // Every architecture and initialisation key takes part in the model check a resume makes.
-  for (const char* o : {"model.input_scale=4",
-                        "model.film_zero_init=true", "model.shared_frame_encoder=false"}) {
+  for (const char* o :
+       {"model.input_scale=4", "model.film_zero_init=true", "model.shared_frame_encoder=false"}) {
     TrainerConfig d = c;
     applyOverride(d, o);
     EXPECT_TRUE(d.model != c.model) << o;
@@ -51,8 +51,9 @@ TEST(TrainerConfig, DefaultsAreValidAndRoundTrip) {
 TEST(TrainerConfig, RemovedOptionsLoadOnlyWhenOff) {
   // Checkpoints of earlier versions recorded model.group_norm / coord_conv: false.
   EXPECT_NO_THROW(trainerConfigFromYaml("model:\n  group_norm: false\n  coord_conv: false\n"));
-  EXPECT_NE(configError([] { trainerConfigFromYaml("model:\n  group_norm: true\n"); })
-                .find("'model.group_norm' was removed"),
+  EXPECT_NE(configError([] {
+              trainerConfigFromYaml("model:\n  group_norm: true\n");
+            }).find("'model.group_norm' was removed"),
             std::string::npos);
   EXPECT_EQ(trainerConfigToYaml(TrainerConfig()).find("group_norm"), std::string::npos);
 }

@@ -20,8 +20,8 @@ class ExpertNode {
   ExpertNode(ros::NodeHandle& nh, const DartNoise& noise) : noise_(noise) {
     action_pub_ = nh.advertise<ssosil_msgs::Action>("action", 100);
     expert_action_pub_ = nh.advertise<ssosil_msgs::Action>("expert_action", 100);
-    state_sub_ = nh.subscribe("state", 100, &ExpertNode::onState, this,
-                              ros::TransportHints().tcpNoDelay());
+    state_sub_ =
+        nh.subscribe("state", 100, &ExpertNode::onState, this, ros::TransportHints().tcpNoDelay());
   }
 
  private:
@@ -41,8 +41,8 @@ class ExpertNode {
       const Action clean = expert_->act(toEnvState(*msg));
       auto label = boost::make_shared<ssosil_msgs::Action>(toActionMsg(clean, msg->step));
       label->header.stamp = msg->header.stamp;
-      auto action = boost::make_shared<ssosil_msgs::Action>(
-          toActionMsg(noise_.perturb(clean), msg->step));
+      auto action =
+          boost::make_shared<ssosil_msgs::Action>(toActionMsg(noise_.perturb(clean), msg->step));
       action->header.stamp = msg->header.stamp;
       // The label goes out first: a recorder then has it before the sim steps.
       expert_action_pub_.publish(label);
@@ -73,7 +73,8 @@ int main(int argc, char** argv) {
   ros::NodeHandle pnh("~");
   try {
     const ssosil_sim::DartNoise noise = ssosil_sim::loadDartNoise(pnh);
-    if (noise.enabled()) ROS_INFO("expert_node: DART noise %.3f on the executed action", noise.level());
+    if (noise.enabled())
+      ROS_INFO("expert_node: DART noise %.3f on the executed action", noise.level());
     ssosil_sim::ExpertNode node(nh, noise);
     ros::spin();
   } catch (const std::exception& e) {

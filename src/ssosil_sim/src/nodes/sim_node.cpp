@@ -37,18 +37,16 @@ class SimNode {
     status_pub_ = nh.advertise<ssosil_msgs::EpisodeStatus>("status", 100, true);
     applied_pub_ = nh.advertise<ssosil_msgs::Action>("action_applied", 100);
     if (use_sim_time_) clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10, true);
-    action_sub_ = nh.subscribe("action", 100, &SimNode::onAction, this,
-                               ros::TransportHints().tcpNoDelay());
+    action_sub_ =
+        nh.subscribe("action", 100, &SimNode::onAction, this, ros::TransportHints().tcpNoDelay());
     nh.setParam("num_tasks", env_->numTasks());
     reset_srv_ = nh.advertiseService("reset", &SimNode::onReset, this);
     if (options_.mode == "free_running")
-      timer_ = nh.createWallTimer(ros::WallDuration(1.0 / options_.rate), &SimNode::onTimer,
-                                  this);
+      timer_ = nh.createWallTimer(ros::WallDuration(1.0 / options_.rate), &SimNode::onTimer, this);
     if (use_sim_time_) publishClock();
     if (options_.initial_task >= 0) {
       std::string error;
-      if (!reset(options_.initial_task, static_cast<std::uint32_t>(options_.initial_seed),
-                 &error))
+      if (!reset(options_.initial_task, static_cast<std::uint32_t>(options_.initial_seed), &error))
         throw ConfigError("~initial_task: " + error);
     }
     ROS_INFO("sim_node: env %s (%d tasks, %dx%d images, %d steps max), %s mode, sim time %s",
@@ -78,8 +76,7 @@ class SimNode {
     try {
       std::string error;
       res.success = reset(req.task_id, req.seed, &error);
-      res.message = res.success ? "episode " + std::to_string(episode_) + ": " + task_name_
-                                : error;
+      res.message = res.success ? "episode " + std::to_string(episode_) + ": " + task_name_ : error;
       res.episode = episode_;
       res.task_name = res.success ? task_name_ : "";
       if (!res.success) ROS_WARN("reset refused: %s", error.c_str());
@@ -127,7 +124,8 @@ class SimNode {
     const auto step = static_cast<std::uint32_t>(env_->state().step);
     const ActionCheck check = env_->step(action);
     if (check == ActionCheck::Rejected) {
-      reject("invalid action for " + env_->name() + " (wrong type or dimension, NaN/inf, or "
+      reject("invalid action for " + env_->name() +
+             " (wrong type or dimension, NaN/inf, or "
              "index out of range)");
       return;
     }
@@ -225,8 +223,7 @@ class SimNode {
   std::optional<Action> latest_action_;
   sensor_msgs::CameraInfo camera_info_;
 
-  ros::Publisher image_pub_, camera_info_pub_, state_pub_, status_pub_, applied_pub_,
-      clock_pub_;
+  ros::Publisher image_pub_, camera_info_pub_, state_pub_, status_pub_, applied_pub_, clock_pub_;
   ros::Subscriber action_sub_;
   ros::ServiceServer reset_srv_;
   ros::WallTimer timer_;

@@ -51,8 +51,7 @@ std::optional<EpisodeRecorder::Result> EpisodeRecorder::addImage(const sensor_ms
   return tryFinalize();
 }
 
-std::optional<EpisodeRecorder::Result> EpisodeRecorder::addAction(
-    const ssosil_msgs::Action& msg) {
+std::optional<EpisodeRecorder::Result> EpisodeRecorder::addAction(const ssosil_msgs::Action& msg) {
   if (!belongs(msg.header.stamp)) {
     if (pending_.size() >= MAX_PENDING) pending_.pop_front();
     pending_.push_back({msg.header.stamp, nullptr, std::make_shared<ssosil_msgs::Action>(msg)});
@@ -138,9 +137,11 @@ std::optional<EpisodeRecorder::Result> EpisodeRecorder::tryFinalize() {
 std::string EpisodeRecorder::dropStale(double timeout) {
   if (!writer_.isOpen() || !done_ || wallNow() - done_wall_ < timeout) return "";
   char buf[256];
-  std::snprintf(buf, sizeof(buf), "episode %lu incomplete after %.1f s (%u/%u images, %u/%u "
-                "actions): partial bag removed", static_cast<unsigned long>(episode_), timeout,
-                images_, info_.steps + 1, actions_, info_.steps);
+  std::snprintf(buf, sizeof(buf),
+                "episode %lu incomplete after %.1f s (%u/%u images, %u/%u "
+                "actions): partial bag removed",
+                static_cast<unsigned long>(episode_), timeout, images_, info_.steps + 1, actions_,
+                info_.steps);
   writer_.abort();
   done_ = false;
   return buf;

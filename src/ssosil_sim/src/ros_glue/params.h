@@ -25,7 +25,7 @@ struct SimNodeOptions {
 
 // Options of recorder_node.
 struct RecorderOptions {
-  std::string out_dir;          // required: where bags and index.csv go
+  std::string out_dir;              // required: where bags and index.csv go
   std::string compression = "lz4";  // "lz4", "bz2" or "none"
   double finalize_timeout = 5.0;    // s (wall) to wait for an episode's last messages
 
@@ -35,8 +35,8 @@ struct RecorderOptions {
 // Options of collector_node: which episodes to run.
 struct CollectorOptions {
   int episodes_per_task = 1;
-  std::string tasks = "all";  // "all" or a comma list of task ids
-  int seed = 0;               // episode seeds are seed, seed + 1, ...
+  std::string tasks = "all";      // "all" or a comma list of task ids
+  int seed = 0;                   // episode seeds are seed, seed + 1, ...
   double episode_timeout = 30.0;  // s (wall) per episode before giving up
   bool wait_for_recorder = true;  // false: only run the episodes (benchmarks), no bags
 

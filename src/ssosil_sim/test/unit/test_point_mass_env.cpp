@@ -494,9 +494,8 @@ TEST(PointMassEnv, SuccessAfterHoldingOnTheTargetEndsTheEpisode) {
     EXPECT_FALSE(env->success());
     env->step(expert->act(env->state()));
     const EnvState s = env->state();
-    on_target = distance(s.agent_position, s.object_positions[0]) <= pm::OBJECT_RADIUS
-                    ? on_target + 1
-                    : 0;
+    on_target =
+        distance(s.agent_position, s.object_positions[0]) <= pm::OBJECT_RADIUS ? on_target + 1 : 0;
   }
   EXPECT_TRUE(env->success());
   EXPECT_EQ(on_target, env->successHoldSteps());

@@ -1,0 +1,21 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_pm100/pointmass/cpu_f100_contrastive_seed0/pipeline/teacher/ckpt_008000
+config: /work/main/data/repro_pm100/pointmass/cpu_f100_contrastive_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 9ba608f1d94189dc
+labels_file: /work/main/data/repro_pm100/pointmass/labels/144b72366a5c_f100_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.944875
+  10: 0.9428499999999995
+  50: 0.9388749999999868
+  100: 0.9351524999999776
+  200: 0.9274262499999747
+embeddings: embeddings.csv
+compute_seconds: 991.5188064379986
+seconds_this_run: 999.247745474
+git_commit: 3453d21499604be3866272811ed19b385cd79933
+created: 2026-12-17T02:28:04Z

@@ -1,0 +1,21 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_pm100/pointmass/cpu_f100_contrastive_seed1/pipeline/teacher/ckpt_008000
+config: /work/main/data/repro_pm100/pointmass/cpu_f100_contrastive_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 9ba608f1d94189dc
+labels_file: /work/main/data/repro_pm100/pointmass/labels/144b72366a5c_f100_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.120875
+  10: 0.11011250000000741
+  50: 0.10558749999999914
+  100: 0.10407125000000338
+  200: 0.1030875000000084
+embeddings: embeddings.csv
+compute_seconds: 799.7970557579987
+seconds_this_run: 807.102938012
+git_commit: 053c0ec8570eb93ed3b7564bdb23cf595b9f30e7
+created: 2026-12-17T02:50:58Z

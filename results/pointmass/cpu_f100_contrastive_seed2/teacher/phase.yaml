@@ -1,0 +1,21 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_pm100_s2/pointmass/cpu_f100_contrastive_seed2/pipeline/teacher/ckpt_008000
+config: /work/main/data/repro_pm100_s2/pointmass/cpu_f100_contrastive_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 9ba608f1d94189dc
+labels_file: /work/main/data/repro_pm100_s2/pointmass/labels/144b72366a5c_f100_seed2.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.938125
+  10: 0.9349125
+  50: 0.9321424999999973
+  100: 0.9316524999999978
+  200: 0.9302049999999954
+embeddings: embeddings.csv
+compute_seconds: 656.3389821730009
+seconds_this_run: 663.30612822
+git_commit: 2b33927fb5562cc97619a5cbf8ab73f325d5469f
+created: 2026-12-17T03:02:49Z

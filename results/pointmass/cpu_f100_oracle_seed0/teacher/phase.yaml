@@ -1,0 +1,21 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_pm100/pointmass/cpu_f100_oracle_seed0/pipeline/teacher/ckpt_008000
+config: /work/main/data/repro_pm100/pointmass/cpu_f100_oracle_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 9ba608f1d94189dc
+labels_file: /work/main/data/repro_pm100/pointmass/labels/144b72366a5c_f100_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.120875
+  10: 0.10898750000000793
+  50: 0.10373500000000004
+  100: 0.10238500000000363
+  200: 0.10129187500000764
+embeddings: embeddings.csv
+compute_seconds: 452.04566916899876
+seconds_this_run: 462.241341467
+git_commit: 3453d21499604be3866272811ed19b385cd79933-dirty
+created: 2026-12-17T02:36:39Z

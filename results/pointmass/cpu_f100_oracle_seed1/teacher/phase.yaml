@@ -1,0 +1,21 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_pm100/pointmass/cpu_f100_oracle_seed1/pipeline/teacher/ckpt_008000
+config: /work/main/data/repro_pm100/pointmass/cpu_f100_oracle_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 9ba608f1d94189dc
+labels_file: /work/main/data/repro_pm100/pointmass/labels/144b72366a5c_f100_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.12475
+  10: 0.1080125000000068
+  50: 0.10267750000000045
+  100: 0.10210500000000361
+  200: 0.10137562500000719
+embeddings: embeddings.csv
+compute_seconds: 330.389728245999
+seconds_this_run: 336.879302327
+git_commit: 2b33927fb5562cc97619a5cbf8ab73f325d5469f
+created: 2026-12-17T02:57:00Z

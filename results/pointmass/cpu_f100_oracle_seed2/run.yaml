@@ -1,0 +1,35 @@
+run: cpu_f100_oracle_seed2
+env: pointmass
+scale: cpu
+labelled_fraction: 1.0
+variant: oracle
+config: src/ssosil_learning/config/pointmass.yaml
+overrides:
+- loss.contrastive_weight=0
+- model.conditioning=task
+seed: 2
+k: 10
+steps: null
+rounds: 0
+methods:
+  Oracle: teacher
+not_applicable: {}
+iterative: false
+held_out_tasks:
+- 9
+dataset_dir: /work/main/data/pm800
+labels_file: /work/main/data/repro_pm100_s2/pointmass/labels/144b72366a5c_f100_seed2.yaml
+work_dir: /work/main/data/repro_pm100_s2/pointmass/cpu_f100_oracle_seed2
+commands:
+  pipeline: /work/main/devel/lib/ssosil_learning/pipeline --config src/ssosil_learning/config/pointmass.yaml
+    --dataset /work/main/data/pm800 --labels /work/main/data/repro_pm100_s2/pointmass/labels/144b72366a5c_f100_seed2.yaml
+    --out /work/main/data/repro_pm100_s2/pointmass/cpu_f100_oracle_seed2/pipeline
+    --rounds 0 --k 10 --seed 2 --set loss.contrastive_weight=0 --set model.conditioning=task
+    --set threads=1
+  eval_teacher_100trials: roslaunch ssosil eval.launch env:=pointmass checkpoint:=/work/main/data/repro_pm100_s2/pointmass/cpu_f100_oracle_seed2/pipeline/teacher
+    dataset:=/work/main/data/pm800 labels:=/work/main/data/repro_pm100_s2/pointmass/labels/144b72366a5c_f100_seed2.yaml
+    trials:=100 seeds:=2 out:=/work/main/data/repro_pm100_s2/pointmass/cpu_f100_oracle_seed2/eval_teacher_100trials
+    ns:=repro_31347_2
+runner_git_commit: 2b33927fb556
+updated: '2026-12-17T03:10:13Z'
+dataset_key: 144b72366a5c

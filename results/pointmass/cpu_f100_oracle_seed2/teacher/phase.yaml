@@ -1,0 +1,21 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_pm100_s2/pointmass/cpu_f100_oracle_seed2/pipeline/teacher/ckpt_008000
+config: /work/main/data/repro_pm100_s2/pointmass/cpu_f100_oracle_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 9ba608f1d94189dc
+labels_file: /work/main/data/repro_pm100_s2/pointmass/labels/144b72366a5c_f100_seed2.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.122875
+  10: 0.10822500000000757
+  50: 0.10302250000000064
+  100: 0.10219875000000364
+  200: 0.10130250000000697
+embeddings: embeddings.csv
+compute_seconds: 320.3379941920011
+seconds_this_run: 328.114941301
+git_commit: bb9552678f16ac1a32fbecbd59d12b8a0d2aaea7
+created: 2026-12-17T03:08:36Z
