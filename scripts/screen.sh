@@ -74,9 +74,11 @@ devel/lib/ssosil_learning/train --config "$config" --dataset "$dataset" --labels
   { tail -20 "$out/train.log"; echo "[screen] training failed, see $out/train.log" >&2; exit 1; }
 t1=$(date +%s)
 echo "[screen] $name: closed-loop evaluation, $trials trials per task group"
-roslaunch ssosil eval.launch env:="$env_name" checkpoint:="$out/run" dataset:="$dataset" \
-  labels:="$labels" trials:="$trials" seeds:=0 threads:=1 out:="$out/eval" \
-  >"$out/eval.log" 2>&1 || true
+# A master of its own, so screens side by side do not share node names.
+port=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("", 0)); print(s.getsockname()[1])')
+ROS_MASTER_URI=http://localhost:$port roslaunch -p "$port" ssosil eval.launch env:="$env_name" \
+  checkpoint:="$out/run" dataset:="$dataset" labels:="$labels" trials:="$trials" seeds:=0 \
+  threads:=1 out:="$out/eval" >"$out/eval.log" 2>&1 || true
 [ -f "$out/eval/summary.csv" ] ||
   { tail -20 "$out/eval.log"; echo "[screen] evaluation failed, see $out/eval.log" >&2; exit 1; }
 t2=$(date +%s)

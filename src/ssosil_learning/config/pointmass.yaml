@@ -1,12 +1,14 @@
 # Pointmass teacher, scaled to train a useful policy on one CPU core in minutes. Where it
 # departs from the paper (config/pointmass_paper.yaml), and why (measured closed loop with
-# scripts/screen.sh, 2000 demos, 100 + 100 trials; results/REPORT.md has the table):
+# scripts/screen.sh and the reproduction runner, 100 + 100 trials; results/REPORT.md):
 # - Five 3x3 stride-2 convolutions of 32 channels on 64x64 frames (64 -> 32 -> 16 -> 8 ->
 #   4 -> 4), as the method's first public prototype used: several times fewer FLOPs than
 #   32-64-64-128-128, so many more samples fit into the same minutes.
-# - The demo encoder has a CNN of its own (model.shared_frame_encoder: false): with one
-#   shared CNN the contrastive loss shaped the features the policy acts on and imitation
-#   lagged ~2000 steps behind the oracle (60 % vs 79 % training-task success at 8000 steps).
+# - One CNN for the policy and the demo encoder (model.shared_frame_encoder: true, the
+#   paper's). A demo encoder with a CNN of its own learned faster on 200 demos per task (79 %
+#   vs 60 % training-task success at 8000 steps) and reached 99 % on two of three seeds on
+#   800 per task, but on the third its InfoNCE loss never left chance (33 %); the shared
+#   CNN, trained by imitation too, started on every seed tried (800 per task: 89 / 96 / 94 %).
 # - FiLM inside the policy CNN (z modulates the last 3 conv layers on the policy pass).
 # - Gradient clipping at norm 1.0 and cosine lr decay: without them InfoNCE spikes made
 #   success collapse.
@@ -44,7 +46,7 @@ model:
   hidden: 128
   film_blocks: 3
   conv_film: true
-  shared_frame_encoder: false     # the demo encoder's own CNN (see the list above)
+  shared_frame_encoder: true      # see the list above
   input_scale: 4.0                # centred pixels x 4 (see the list above)
   film_zero_init: true            # FiLM starts at the identity (see the list above)
   conditioning: demo
