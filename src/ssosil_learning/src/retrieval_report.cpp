@@ -58,7 +58,7 @@ double percentValue(const std::string& text) {
   }
 }
 
-// DESIGN.md's protocol order; other names after them.
+// The experiment protocol's order (README, "Reproducing the results"); other names after.
 int methodRank(const std::string& method) {
   static const std::array<const char*, 5> ORDER = {"Imitation", "+Contrastive", "+Contrastive+Aug",
                                                    "+Contrastive+Relabel",

@@ -141,8 +141,8 @@ struct Trainer::Impl {
     config.validate();
     cfg = config;
     hooks = trainer_hooks;
-    // Threads and seed are set once, here at the start (PLATFORM.md: torch defaults to one
-    // thread per physical core, which is 1 on these machines).
+    // Threads and seed are set once, here at the start (torch defaults to one thread per
+    // physical core, which is 1 on 2-vCPU machines).
     torch::set_num_threads(config.threads);
     torch::manual_seed(config.seed);
     keepFreedHeapMemory();

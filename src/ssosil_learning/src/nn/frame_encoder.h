@@ -21,7 +21,7 @@ struct FrameEncoderOptions {
 // and the demo encoder's pass. With a z, the last 3 conv layers are modulated as
 // h * (1 + gamma(z)) + beta(z) before their ReLU; without one (the embedding pass), the same
 // weights run unmodulated. FiLM inside the CNN made pointmass conditioning bite much sooner
-// on this CPU (PLATFORM.md, learning budget).
+// (results/REPORT.md).
 class FrameEncoderImpl : public torch::nn::Module {
  public:
   explicit FrameEncoderImpl(const FrameEncoderOptions& options);

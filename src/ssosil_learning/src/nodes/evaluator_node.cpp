@@ -303,9 +303,9 @@ class EvaluatorNode {
         if (state_ && state_->header.stamp == status->header.stamp) state = state_;
       }
       if (state) notePointmassState(r, *state);
-      noteRule(*status);
       if (status->success && r.success_step == 0) r.success_step = static_cast<int>(status->step);
       if (status->done) {
+        noteRule(*status);  // once per trial: every status carries the rule
         r.success = status->success;
         r.steps = static_cast<int>(status->step);
         break;

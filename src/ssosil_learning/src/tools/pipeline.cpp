@@ -1,4 +1,4 @@
-// pipeline: teacher -> relabel -> student rounds without ROS (DESIGN.md steps 1-4).
+// pipeline: teacher -> relabel -> student rounds without ROS (teacher, relabel, student, iterate).
 //   pipeline --config config/pointmass.yaml --dataset DIR --labels FILE --out DIR
 //            [--rounds N] [--k K] [--teacher-steps N] [--student-steps N] [--seed S]
 //            [--index flat|ivf|hnsw] [--ivf-probe N] [--neighbours unlabelled|training]

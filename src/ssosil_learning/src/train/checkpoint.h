@@ -23,7 +23,7 @@ struct CheckpointMeta {
   std::string created;           // UTC, ISO 8601
 };
 
-// Layout (STYLE.md):
+// Layout:
 //   <run_dir>/config.yaml
 //   <run_dir>/ckpt_000500/{model.pt, optim.pt, meta.yaml}
 //   <run_dir>/latest -> ckpt_000500
