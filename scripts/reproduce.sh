@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs the experiment protocol of DESIGN.md (scripts/reproduce.py) in the built workspace.
+# Runs the experiment protocol (scripts/reproduce.py, README "Reproducing the results") in the built workspace.
 #   scripts/reproduce.sh [--subset cpu] [--scale cpu] [...]    (see --help)
 set -eo pipefail
 cd "$(dirname "$0")/.."

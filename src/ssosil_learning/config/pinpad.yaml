@@ -1,5 +1,5 @@
 # Pinpad teacher, scaled to 2 CPU cores. Where it departs from the paper
-# (config/pinpad_paper.yaml), and why (PLATFORM.md, "Learning budget"):
+# (config/pinpad_paper.yaml), and why (measured on this CPU; results/REPORT.md):
 # - Compositional demo encoder instead of one transformer pass: z = [z1, z2], z1 from the
 #   frames up to the first pad press (found from the status bar rows 14-15, no labels),
 #   z2 from the final frame with the status bar blanked, one shared transformer. With a
@@ -34,7 +34,7 @@ model:
   frame_stack: 1                  # one pixel per cell plus the status bar: a frame is Markov
   image_size: 16
   conv_channels: [32, 32, 32, 32, 32]
-  conv_strides: [2, 1, 1, 1, 1]   # 16 -> 8 -> 8 ...; stride-2 first conv (PLATFORM.md)
+  conv_strides: [2, 1, 1, 1, 1]   # 16 -> 8 -> 8 ...; stride-2 first conv: stride 1 is very slow here
   feature_dim: 128
   embedding_dim: 64               # z1: 32, z2: 32
   hidden: 128

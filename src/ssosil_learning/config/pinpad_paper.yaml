@@ -1,5 +1,5 @@
 # Pinpad (sequential goal navigation) teacher with the paper's hyper-parameters
-# (DESIGN.md): 16x16 frames, 5-layer CNN per frame, bidirectional transformer over the
+# (the method's): 16x16 frames, 5-layer CNN per frame, bidirectional transformer over the
 # frame tokens plus a class token (2 layers, 2 heads), 3 FiLM blocks x 128, InfoNCE weight
 # 10 (tau 0.1), lr 3e-4, 60k iterations. The paper gives no warm-up for pinpad: none here.
 # The CPU-scaled config/pinpad.yaml departs from this (compositional encoder, clipping,
@@ -24,7 +24,7 @@ model:
   frame_stack: 1                  # one pixel per cell plus the status bar: a frame is Markov
   image_size: 16
   conv_channels: [32, 64, 64, 64, 64]
-  conv_strides: [2, 1, 1, 1, 1]   # stride-2 first conv: stride 1 is very slow here (PLATFORM.md)
+  conv_strides: [2, 1, 1, 1, 1]   # stride-2 first conv: stride 1 is very slow here
   feature_dim: 128
   embedding_dim: 64
   hidden: 128

@@ -1,10 +1,10 @@
 # Pointmass (semantic goal navigation) teacher with the paper's hyper-parameters
-# (DESIGN.md): 64x64 frames, frame stack 2, 5-layer CNN, 3 FiLM blocks x 128 (GELU),
+# (the method's): 64x64 frames, frame stack 2, 5-layer CNN, 3 FiLM blocks x 128 (GELU),
 # final-frame demo encoder, InfoNCE weight 10 (tau 0.1), Adam lr 1e-3 with 4000 warm-up
 # steps, 200k iterations. At ~13 it/s on 2 CPU cores this is ~4.5 hours; the CPU-scaled
 # config/pointmass.yaml trains a useful teacher in minutes.
 #
-# Variants (DESIGN.md experiment protocol):
+# Variants (the experiment protocol):
 #   Imitation:          --set loss.contrastive_weight=0
 #   +Contrastive:       this file
 #   +Contrastive+Aug:   --set loss.self_supervised_weight=0.05
@@ -26,7 +26,7 @@ model:
   frame_stack: 2
   image_size: 64
   conv_channels: [32, 64, 64, 128, 128]
-  conv_strides: [2, 2, 2, 1, 1]   # stride-2 first conv: stride 1 is very slow here (PLATFORM.md)
+  conv_strides: [2, 2, 2, 1, 1]   # stride-2 first conv: stride 1 is very slow here
   feature_dim: 128
   embedding_dim: 64
   hidden: 128

@@ -16,7 +16,7 @@ namespace ssosil_learning {
 class DemoDataset;
 struct LabelSet;
 
-// Teacher -> relabel -> student rounds (DESIGN.md steps 1-4), torch-free to callers.
+// Teacher -> relabel -> student rounds (teacher, relabel, student, iterate), torch-free to callers.
 //
 //   <dir>/pipeline.yaml        settings, resolved teacher config, dataset, phases and TR, time
 //   <dir>/teacher/             Trainer run dir (phase "teacher"): checkpoints, metrics.csv,

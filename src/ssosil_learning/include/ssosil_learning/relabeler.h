@@ -12,7 +12,7 @@ namespace ssosil_learning {
 class DemoDataset;
 struct LabelSet;
 
-// One relabelling (DESIGN.md step 2): embed the training demos with a teacher's encoder, find
+// One relabelling (the method's second step): embed the training demos with a teacher's encoder, find
 // every unlabelled demo's k nearest neighbours (L2, itself excluded) and make them
 // pseudo-pairs (unlabelled demo, neighbour). Torch-free to callers.
 //

@@ -13,7 +13,7 @@ namespace ssosil_learning {
 class DemoDataset;
 struct LabelSet;
 
-// Retrieval evaluation of trained encoders (DESIGN.md's TR score), torch-free to callers.
+// Retrieval evaluation of trained encoders (the TR score), torch-free to callers.
 // True tasks are evaluation-only input here: they come from readTrueTasks (ground_truth.h).
 
 // One encoder scored on dataset episodes.
@@ -45,7 +45,7 @@ void writeEmbeddingsCsv(const std::string& path, const DemoDataset& dataset,
                         const std::vector<std::size_t>& episodes, const std::vector<float>& z,
                         int dim, const LabelSet* labels, const std::vector<int>& true_tasks);
 
-// DESIGN.md's method name of a run's config: "Imitation", "+Contrastive", "+Contrastive+Aug",
+// The protocol's method name of a run's config: "Imitation", "+Contrastive", "+Contrastive+Aug",
 // with "+Relabel" for a student phase ("+Relabel x2" for round 2, ...).
 std::string describeMethod(const TrainerConfig& config);
 

@@ -11,7 +11,7 @@ struct ModelConfig {
   int frame_stack = 2;  // policy input: the last frame_stack frames, frame 0 repeated at start
   int image_size = 0;   // square side the network sees; 0 = the dataset's own size
   // Frame encoder: 5 conv layers (3x3, padding 1, ReLU). A stride-2 first conv: stride 1 is
-  // very slow in Debian's libtorch 1.13 on this CPU (PLATFORM.md).
+  // very slow in Debian's libtorch 1.13 on this CPU.
   std::vector<int> conv_channels = {32, 64, 64, 128, 128};
   std::vector<int> conv_strides = {2, 2, 2, 1, 1};
   int feature_dim = 128;   // frame feature after the CNN's flatten + linear
