@@ -14,6 +14,8 @@
   <arg name="run_dir" default="$(arg dataset)/../runs/$(arg env)" doc="pipeline dir: teacher/, relabel_round_1/, student_1/, report/"/>
   <arg name="rounds" default="1" doc="students trained in turn after the teacher; 0 = the teacher only"/>
   <arg name="k" default="10" doc="neighbours per unlabelled demo in each relabel"/>
+  <arg name="selection" default="knn" doc="which neighbours become pseudo-pairs: knn (all k), mutual, propagation or kmeans"/>
+  <arg name="min_confidence" default="0.0" doc="propagation / kmeans: unlabelled demos whose pseudo-task is less certain get no pair"/>
   <arg name="index" default="flat" doc="kNN index: flat (exact), ivf or hnsw (approximate, for large sets)"/>
   <arg name="steps" default="0" doc="steps of every training phase; 0 = the config's"/>
   <arg name="seed" default="-1" doc="training seed; -1 = the config's"/>
@@ -33,6 +35,8 @@
     <param name="rounds" value="$(arg rounds)"/>
     <param name="k" value="$(arg k)"/>
     <param name="index" value="$(arg index)"/>
+    <param name="selection" value="$(arg selection)"/>
+    <param name="min_confidence" value="$(arg min_confidence)"/>
     <param name="steps" value="$(arg steps)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="threads" value="$(arg threads)"/>

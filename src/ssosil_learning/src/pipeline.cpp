@@ -77,6 +77,8 @@ void PipelineOptions::validate() const {
   probe.ivf_lists = ivf_lists;
   probe.ivf_probe = ivf_probe;
   probe.neighbours = neighbours;
+  probe.selection = selection;
+  probe.min_confidence = min_confidence;
   probe.pipeline_dir = dir;
   probe.report_ks = report_ks;
   probe.validate();
@@ -133,6 +135,8 @@ struct Pipeline::Impl {
     r.ivf_lists = opts.ivf_lists;
     r.ivf_probe = opts.ivf_probe;
     r.neighbours = opts.neighbours;
+    r.selection = opts.selection;
+    r.min_confidence = opts.min_confidence;
     r.threads = base.threads;
     r.pipeline_dir = opts.dir;
     r.report_ks = opts.report_ks;
@@ -162,6 +166,11 @@ struct Pipeline::Impl {
     y << YAML::Key << "ivf_lists" << YAML::Value << opts.ivf_lists;
     y << YAML::Key << "ivf_probe" << YAML::Value << opts.ivf_probe;
     y << YAML::Key << "neighbours" << YAML::Value << opts.neighbours;
+    // Written only when not the plain kNN, so pipelines made before these options resume.
+    if (opts.selection != "knn" || opts.min_confidence != 0) {
+      y << YAML::Key << "selection" << YAML::Value << opts.selection;
+      y << YAML::Key << "min_confidence" << YAML::Value << opts.min_confidence;
+    }
     y << YAML::Key << "teacher_steps" << YAML::Value << phaseConfig("teacher").steps;
     y << YAML::Key << "student_steps" << YAML::Value << phaseConfig("student_1").steps;
     y << YAML::Key << "dataset_fingerprint" << YAML::Value << dataset->fingerprint();

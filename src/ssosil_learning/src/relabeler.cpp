@@ -19,6 +19,7 @@
 #include "ssosil_learning/ground_truth.h"
 #include "ssosil_learning/knn.h"
 #include "ssosil_learning/labels.h"
+#include "ssosil_learning/pair_selection.h"
 #include "ssosil_learning/retrieval_report.h"
 
 namespace ssosil_learning {
@@ -32,6 +33,9 @@ using Clock = std::chrono::steady_clock;
 constexpr const char* EMBEDDINGS_FILE = "embeddings.csv";
 constexpr const char* PAIRS_FILE = "pseudo_pairs.csv";
 constexpr const char* SUMMARY_FILE = "relabel.yaml";
+// Neighbours per demo in label propagation's graph: the usual setting of kNN-graph methods;
+// a wide graph (the relabel's own k may be 200) would blur the tasks together.
+constexpr std::size_t PROPAGATION_GRAPH_K = 10;
 
 double secondsSince(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -129,6 +133,8 @@ std::string summaryYaml(const RelabelRequest& req, const RelabelResult& r,
   y << YAML::Key << "ivf_lists" << YAML::Value << req.ivf_lists;
   y << YAML::Key << "ivf_probe" << YAML::Value << req.ivf_probe;
   y << YAML::Key << "neighbours" << YAML::Value << req.neighbours;
+  y << YAML::Key << "selection" << YAML::Value << req.selection;
+  y << YAML::Key << "min_confidence" << YAML::Value << detail::formatDouble(req.min_confidence);
   y << YAML::Key << "threads" << YAML::Value << req.threads;
   y << YAML::Key << "report_ks" << YAML::Value << YAML::Flow << req.report_ks;
   y << YAML::EndMap;
@@ -145,8 +151,11 @@ std::string summaryYaml(const RelabelRequest& req, const RelabelResult& r,
   y << YAML::Key << "num_unlabelled" << YAML::Value << r.num_unlabelled;
   y << YAML::Key << "pool_size" << YAML::Value << pool_size;
   y << YAML::Key << "num_pairs" << YAML::Value << r.num_pairs;
+  y << YAML::Key << "num_covered" << YAML::Value << r.num_covered;
   // Evaluation only: share of same-task pairs (-1: no ground truth) and TR@k of the queries.
   y << YAML::Key << "tr_score" << YAML::Value << detail::formatDouble(r.tr_score);
+  y << YAML::Key << "pseudo_task_accuracy" << YAML::Value
+    << detail::formatDouble(r.pseudo_task_accuracy);
   y << YAML::Key << "tr_scores" << YAML::Value << YAML::BeginMap;
   for (const auto& [k, s] : r.tr_scores)
     y << YAML::Key << k << YAML::Value << detail::formatDouble(s);
@@ -175,6 +184,12 @@ void RelabelRequest::validate() const {
   if (neighbours != "unlabelled" && neighbours != "training")
     throw ConfigError("relabel: neighbours must be 'unlabelled' or 'training', got '" + neighbours +
                       "'");
+  if (!isPairSelection(selection))
+    throw ConfigError(std::string("relabel: selection must be ") + PAIR_SELECTION_NAMES +
+                      ", got '" + selection + "'");
+  if (!(min_confidence >= 0 && min_confidence <= 1))
+    throw ConfigError("relabel: min_confidence must be in [0, 1], got " +
+                      detail::formatDouble(min_confidence));
   if (threads <= 0) throw ConfigError("relabel: threads must be > 0");
   if (pipeline_dir.empty()) throw ConfigError("relabel: pipeline_dir is unset");
   for (int rk : report_ks)
@@ -193,11 +208,19 @@ std::string teacherRunDir(const std::string& pipeline_dir, int round) {
 
 PseudoPairs makePseudoPairs(const std::vector<float>& embeddings, int dim,
                             const std::vector<std::size_t>& episodes,
-                            const std::vector<bool>& unlabelled, const RelabelRequest& request) {
+                            const std::vector<bool>& unlabelled, const RelabelRequest& request,
+                            const std::vector<int>& row_tasks) {
   if (dim <= 0 || embeddings.size() != episodes.size() * static_cast<std::size_t>(dim))
     throw ConfigError("relabel: embeddings are not episodes.size() x dim");
   if (unlabelled.size() != episodes.size())
     throw ConfigError("relabel: the unlabelled mask does not match the episodes");
+  if (!isPairSelection(request.selection))
+    throw ConfigError(std::string("relabel: selection must be ") + PAIR_SELECTION_NAMES +
+                      ", got '" + request.selection + "'");
+  const bool uses_labels = selectionUsesLabels(request.selection);
+  if (uses_labels && row_tasks.size() != episodes.size())
+    throw ConfigError("relabel: selection '" + request.selection +
+                      "' needs the labelled demos' tasks (one per row)");
   std::vector<std::size_t> query_rows;
   for (std::size_t i = 0; i < episodes.size(); ++i)
     if (unlabelled[i]) query_rows.push_back(i);
@@ -210,9 +233,14 @@ PseudoPairs makePseudoPairs(const std::vector<float>& embeddings, int dim,
                       std::to_string(request.k));
   int report_k = 0;
   for (int rk : request.report_ks) report_k = std::max(report_k, rk);
+  // Mutual pairs are a subset of the kNN pairs; pseudo-task selections look further for k
+  // neighbours of the query's pseudo-task.
+  const int candidates = uses_labels ? CANDIDATES_PER_PAIR * request.k : request.k;
 
   KnnOptions knn_options;
-  knn_options.k = std::max(request.k, static_cast<int>(std::min<std::size_t>(report_k, pool - 1)));
+  knn_options.k = static_cast<int>(
+      std::min<std::size_t>(std::max(candidates, report_k), pool - 1));
+  knn_options.k = std::max(knn_options.k, request.k);
   knn_options.index = request.index;
   knn_options.ivf_lists = request.ivf_lists;
   knn_options.ivf_probe = request.ivf_probe;
@@ -222,20 +250,59 @@ PseudoPairs makePseudoPairs(const std::vector<float>& embeddings, int dim,
   out.pool_size = pool;
   out.search_k = knn_options.k;
   const auto t0 = Clock::now();
-  KnnResult knn;
-  std::vector<std::size_t> row_of_id;  // knn id -> row
+  std::vector<float> pool_z;  // the pool's rows, in pool order
+  std::vector<std::size_t> pool_rows;
   if (pool_is_queries) {
-    std::vector<float> pool_z(query_rows.size() * dim);
-    for (std::size_t q = 0; q < query_rows.size(); ++q)
-      std::copy_n(embeddings.data() + query_rows[q] * dim, dim, pool_z.data() + q * dim);
-    knn = nearestNeighbours(pool_z, dim, knn_options);
-    row_of_id = query_rows;
+    pool_rows = query_rows;
   } else {
-    knn = nearestNeighboursOf(embeddings, dim, query_rows, knn_options);
-    row_of_id.resize(episodes.size());
-    for (std::size_t i = 0; i < episodes.size(); ++i) row_of_id[i] = i;
+    pool_rows.resize(episodes.size());
+    for (std::size_t i = 0; i < episodes.size(); ++i) pool_rows[i] = i;
   }
-  out.seconds = secondsSince(t0);
+  pool_z.resize(pool_rows.size() * dim);
+  for (std::size_t p = 0; p < pool_rows.size(); ++p)
+    std::copy_n(embeddings.data() + pool_rows[p] * dim, dim, pool_z.data() + p * dim);
+  // Row q of `knn` is query q's neighbours, as pool indices.
+  KnnResult knn = pool_is_queries ? nearestNeighbours(pool_z, dim, knn_options)
+                                  : nearestNeighboursOf(pool_z, dim, query_rows, knn_options);
+  std::vector<std::size_t> pool_index_of_row(episodes.size(), 0);
+  for (std::size_t p = 0; p < pool_rows.size(); ++p) pool_index_of_row[pool_rows[p]] = p;
+
+  // "mutual": each pool item's own first k neighbours.
+  KnnResult pool_knn;
+  if (request.selection == "mutual") {
+    if (pool_is_queries) {
+      pool_knn = knn;
+    } else {
+      KnnOptions o = knn_options;
+      o.k = request.k;
+      pool_knn = nearestNeighbours(pool_z, dim, o);
+    }
+  }
+  const auto is_mutual = [&](std::size_t query_row, std::int64_t pool_id) {
+    const std::int64_t q = static_cast<std::int64_t>(pool_index_of_row[query_row]);
+    const std::int64_t* nb = pool_knn.neighbours(static_cast<std::size_t>(pool_id));
+    return std::find(nb, nb + std::min(request.k, pool_knn.k), q) != nb + std::min(request.k, pool_knn.k);
+  };
+
+  // "propagation" / "kmeans": pseudo-tasks of every row.
+  if (uses_labels) {
+    std::vector<int> tasks(episodes.size(), -1);
+    for (std::size_t i = 0; i < episodes.size(); ++i)
+      if (!unlabelled[i]) tasks[i] = row_tasks[i];
+    PseudoTasks pt;
+    if (request.selection == "propagation") {
+      KnnOptions o = knn_options;
+      o.k = static_cast<int>(std::min<std::size_t>(PROPAGATION_GRAPH_K, episodes.size() - 1));
+      pt = propagateTasks(nearestNeighbours(embeddings, dim, o), tasks);
+    } else {
+      pt = seededKMeans(embeddings, dim, tasks);
+    }
+    out.pseudo_tasks = std::move(pt.task);
+    out.confidence = std::move(pt.confidence);
+  }
+  const auto confident = [&](std::size_t row) {
+    return out.pseudo_tasks[row] >= 0 && out.confidence[row] >= request.min_confidence;
+  };
 
   out.query_episodes.reserve(query_rows.size());
   out.search_neighbours.resize(query_rows.size() * out.search_k);
@@ -243,19 +310,27 @@ PseudoPairs makePseudoPairs(const std::vector<float>& embeddings, int dim,
   for (std::size_t q = 0; q < query_rows.size(); ++q) {
     const std::size_t a = episodes[query_rows[q]];
     out.query_episodes.push_back(a);
+    const bool query_ok = !uses_labels || confident(query_rows[q]);
+    int kept = 0;
     for (int j = 0; j < out.search_k; ++j) {
       const std::int64_t id = knn.neighbours(q)[j];
-      const std::int64_t b =
-          id < 0 ? -1
-                 : static_cast<std::int64_t>(episodes[row_of_id[static_cast<std::size_t>(id)]]);
+      const std::size_t row = id < 0 ? 0 : pool_rows[static_cast<std::size_t>(id)];
+      const std::int64_t b = id < 0 ? -1 : static_cast<std::int64_t>(episodes[row]);
       out.search_neighbours[q * out.search_k + j] = b;
-      if (j < request.k && b >= 0) {
-        out.pairs.emplace_back(a, static_cast<std::size_t>(b));
-        out.ranks.push_back(j + 1);
-        out.distances.push_back(knn.distances[q * knn.k + j]);
-      }
+      if (b < 0 || !query_ok || kept >= request.k || j >= candidates) continue;
+      bool keep = true;
+      if (request.selection == "mutual") keep = is_mutual(query_rows[q], id);
+      if (uses_labels)
+        keep = confident(row) && out.pseudo_tasks[row] == out.pseudo_tasks[query_rows[q]];
+      if (!keep) continue;
+      out.pairs.emplace_back(a, static_cast<std::size_t>(b));
+      out.ranks.push_back(j + 1);
+      out.distances.push_back(knn.distances[q * knn.k + j]);
+      ++kept;
     }
+    if (kept > 0) ++out.covered_queries;
   }
+  out.seconds = secondsSince(t0);
   return out;
 }
 
@@ -388,12 +463,18 @@ RelabelResult relabel(const RelabelRequest& request, const DemoDataset& dataset,
   const std::vector<float> z = detail::embedEpisodesOf(*embedder, dataset, rows);
   r.embed_seconds = secondsSince(t_embed);
   const int dim = embedder->dim();
-  PseudoPairs pp = makePseudoPairs(z, dim, rows, is_unlabelled, request);
+  std::vector<int> row_tasks(rows.size(), -1);
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    if (!is_unlabelled[i]) row_tasks[i] = labelled_task.at(rows[i]);
+  PseudoPairs pp = makePseudoPairs(z, dim, rows, is_unlabelled, request, row_tasks);
   r.knn_seconds = pp.seconds;
   r.num_pairs = pp.pairs.size();
+  r.num_covered = pp.covered_queries;
   log(round_name + ": " + std::to_string(rows.size()) + " demos embedded in " +
       detail::formatDouble(r.embed_seconds) + " s, " + std::to_string(r.num_pairs) +
-      " pseudo-pairs (k " + std::to_string(request.k) + ", " + request.index + ") in " +
+      " pseudo-pairs for " + std::to_string(r.num_covered) + " of " +
+      std::to_string(r.num_unlabelled) + " unlabelled demos (k " + std::to_string(request.k) +
+      ", " + request.selection + ", " + request.index + ") in " +
       detail::formatDouble(r.knn_seconds) + " s");
 
   // Evaluation only, after the pairs are fixed.
@@ -401,6 +482,15 @@ RelabelResult relabel(const RelabelRequest& request, const DemoDataset& dataset,
   if (!true_tasks.empty()) {
     r.tr_score = pseudoPairPrecision(pp.pairs, true_tasks);
     r.tr_scores = queryRetrievalScores(pp, true_tasks, request.report_ks);
+    if (!pp.pseudo_tasks.empty()) {
+      std::set<std::size_t> covered;
+      for (const auto& pair : pp.pairs) covered.insert(pair.first);
+      std::size_t right = 0;
+      for (std::size_t i = 0; i < rows.size(); ++i)
+        if (is_unlabelled[i] && covered.count(rows[i]))
+          right += pp.pseudo_tasks[i] == true_tasks[rows[i]] ? 1 : 0;
+      if (!covered.empty()) r.pseudo_task_accuracy = static_cast<double>(right) / covered.size();
+    }
   }
 
   // Files: staged, then swapped in whole.
@@ -456,7 +546,9 @@ RelabelResult loadRelabelResult(const std::string& dir, const DemoDataset& datas
     r.num_labelled = n["num_labelled"].as<std::size_t>(0);
     r.num_unlabelled = n["num_unlabelled"].as<std::size_t>(0);
     r.num_pairs = n["num_pairs"].as<std::size_t>(0);
+    r.num_covered = n["num_covered"].as<std::size_t>(r.num_unlabelled);  // knn: every query
     r.tr_score = n["tr_score"].as<double>(-1.0);
+    r.pseudo_task_accuracy = n["pseudo_task_accuracy"].as<double>(-1.0);
     if (const YAML::Node scores = n["tr_scores"])
       for (const auto& kv : scores)
         r.tr_scores.emplace_back(kv.first.as<int>(), kv.second.as<double>());

@@ -38,7 +38,12 @@ struct RelabelRequest {
   int ivf_lists = 0;           // ivf: inverted lists; 0 = about 4 * sqrt(N)
   int ivf_probe = 16;          // ivf: lists visited per query
   std::string neighbours = "unlabelled";  // or "training" (unlabelled ∪ labelled)
-  int threads = 2;                        // torch and FAISS threads
+  // Which nearest neighbours become pairs (pair_selection.h): "knn" (all k), "mutual",
+  // "propagation" or "kmeans". The last two drop queries whose pseudo-task confidence is
+  // below min_confidence, so some unlabelled demos may get no pair.
+  std::string selection = "knn";
+  double min_confidence = 0.0;  // [0, 1]
+  int threads = 2;              // torch and FAISS threads
   std::string pipeline_dir;               // required: teachers are found and output goes here
   // A checkpoint or run directory to use instead of the round's teacher (output still goes
   // to relabel_round_<round>/).
@@ -56,9 +61,13 @@ struct RelabelResult {
   std::size_t num_labelled = 0;
   std::size_t num_unlabelled = 0;  // the queries
   std::size_t num_pairs = 0;
+  std::size_t num_covered = 0;  // unlabelled demos with at least one pair
   // Share of the pseudo-pairs whose two demos have the same true task, i.e. TR@k of the
   // unlabelled demos searched in the neighbour pool; -1 when no ground truth is available.
   double tr_score = -1.0;
+  // "propagation" / "kmeans", evaluation only: the share of the unlabelled demos with a pair
+  // whose pseudo-task is their true task; -1 otherwise.
+  double pseudo_task_accuracy = -1.0;
   // (k, TR@k) of the unlabelled demos, neighbours from the same pool, for each report k
   // (capped at pool size - 1); empty without ground truth.
   std::vector<std::pair<int, double>> tr_scores;
@@ -100,8 +109,12 @@ RelabelResult relabel(const RelabelRequest& request, const DemoDataset& dataset,
 
 // The pure part of a relabel, on embeddings already computed: no model, no files, no tasks.
 // `embeddings` row i is dataset episode episodes[i]; `unlabelled[i]` marks the queries.
-// One kNN search serves both the pairs (each query's first k neighbours) and the TR scores
-// (up to `search_k` = max(k, the largest report k), capped at pool size - 1).
+// One kNN search serves both the pairs and the TR scores (up to `search_k`, capped at pool
+// size - 1): "knn" pairs each query with its first k neighbours, "mutual" keeps those of
+// them that pass its test, "propagation" and "kmeans" keep up to k neighbours of the query's
+// pseudo-task among its first CANDIDATES_PER_PAIR * k.
+// `row_tasks[i]` is row i's task, -1 when unlabelled: needed by "propagation" and "kmeans".
+constexpr int CANDIDATES_PER_PAIR = 3;
 struct PseudoPairs {
   // (query, neighbour) episode indices, query by query in row order, nearest first.
   std::vector<std::pair<std::size_t, std::size_t>> pairs;
@@ -113,11 +126,16 @@ struct PseudoPairs {
   // approximate index found fewer.
   std::vector<std::int64_t> search_neighbours;
   std::size_t pool_size = 0;
-  double seconds = 0.0;  // the kNN search
+  std::size_t covered_queries = 0;  // queries with at least one pair
+  // "propagation" / "kmeans": every row's pseudo-task and its confidence; empty otherwise.
+  std::vector<int> pseudo_tasks;
+  std::vector<float> confidence;
+  double seconds = 0.0;  // the kNN search and the selection
 };
 PseudoPairs makePseudoPairs(const std::vector<float>& embeddings, int dim,
                             const std::vector<std::size_t>& episodes,
-                            const std::vector<bool>& unlabelled, const RelabelRequest& request);
+                            const std::vector<bool>& unlabelled, const RelabelRequest& request,
+                            const std::vector<int>& row_tasks = {});
 
 // Evaluation only (true_tasks[episode], -1 = unknown). The share of pairs whose two episodes
 // share a known task (-1 for no pairs).

@@ -39,7 +39,9 @@ struct ModelConfig {
   int transformer_layers = 2;
   int transformer_heads = 2;
   int d_model = 64;
-  int max_demo_frames = 0;  // transformer tokens per demo segment, evenly spaced; 0 = all
+  // Transformer tokens per demo segment, evenly spaced with both ends kept; 1 = its last frame
+  // only; 0 = all.
+  int max_demo_frames = 0;
   int status_rows = 2;      // pinpad status bar height (compositional encoder only)
 
   void validate() const;  // throws ConfigError naming the key ("model.<key>")

@@ -45,6 +45,8 @@ class LearnerNode {
     pipeline_options_.student_steps = options_.steps;
     pipeline_options_.index = options_.index;
     pipeline_options_.neighbours = options_.neighbours;
+    pipeline_options_.selection = options_.selection;
+    pipeline_options_.min_confidence = options_.min_confidence;
     pipeline_options_.validate();
     git_commit_ = currentGitCommit(options_.dataset);
     progress_pub_ = nh.advertise<ssosil_msgs::TrainingProgress>("progress", 10, true);
@@ -190,6 +192,8 @@ class LearnerNode {
       request.round = req.round == 0 ? nextRound() : req.round;
       request.index = options_.index;
       request.neighbours = options_.neighbours;
+      request.selection = options_.selection;
+      request.min_confidence = options_.min_confidence;
       request.threads = config_.threads;
       request.pipeline_dir = options_.run_dir;
       request.report_ks = pipeline_options_.report_ks;

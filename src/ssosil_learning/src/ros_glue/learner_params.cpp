@@ -2,6 +2,7 @@
 
 #include "ssosil_learning/errors.h"
 #include "ssosil_learning/knn.h"
+#include "ssosil_learning/pair_selection.h"
 
 namespace ssosil_learning {
 
@@ -20,6 +21,11 @@ void LearnerNodeOptions::validate() const {
     throw ConfigError(std::string("~index must be ") + KNN_INDEX_NAMES + ", got '" + index + "'");
   if (neighbours != "unlabelled" && neighbours != "training")
     throw ConfigError("~neighbours must be 'unlabelled' or 'training', got '" + neighbours + "'");
+  if (!isPairSelection(selection))
+    throw ConfigError(std::string("~selection must be ") + PAIR_SELECTION_NAMES + ", got '" +
+                      selection + "'");
+  if (!(min_confidence >= 0.0 && min_confidence <= 1.0))
+    throw ConfigError("~min_confidence must be in [0, 1], got " + std::to_string(min_confidence));
   if (!(progress_period > 0.0)) throw ConfigError("~progress_period must be > 0");
 }
 
@@ -39,6 +45,8 @@ LearnerNodeOptions loadLearnerNodeOptions(const ros::NodeHandle& pnh) {
   pnh.param("threads", o.threads, o.threads);
   pnh.param("index", o.index, o.index);
   pnh.param("neighbours", o.neighbours, o.neighbours);
+  pnh.param("selection", o.selection, o.selection);
+  pnh.param("min_confidence", o.min_confidence, o.min_confidence);
   pnh.param("overrides", o.overrides, o.overrides);
   pnh.param("report", o.report, o.report);
   pnh.param("progress_period", o.progress_period, o.progress_period);

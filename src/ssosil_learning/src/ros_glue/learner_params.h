@@ -23,6 +23,8 @@ struct LearnerNodeOptions {
   int threads = 0;      // torch threads of training; 0 = the config's
   std::string index = "flat";             // kNN index of the pipeline's relabels
   std::string neighbours = "unlabelled";  // relabel neighbour pool (relabeler.h)
+  std::string selection = "knn";          // which neighbours become pairs (pair_selection.h)
+  double min_confidence = 0.0;
   std::vector<std::string> overrides;     // "key=value" trainer config overrides
   bool report = true;                     // retrieval report + t-SNE into run_dir/report
   double progress_period = 2.0;           // s between progress messages and log lines

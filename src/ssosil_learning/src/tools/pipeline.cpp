@@ -2,6 +2,7 @@
 //   pipeline --config config/pointmass.yaml --dataset DIR --labels FILE --out DIR
 //            [--rounds N] [--k K] [--teacher-steps N] [--student-steps N] [--seed S]
 //            [--index flat|ivf|hnsw] [--ivf-probe N] [--neighbours unlabelled|training]
+//            [--selection knn|mutual|propagation|kmeans] [--min-confidence C]
 //            [--set key=value ...] [--no-report]
 // Ctrl-C stops after the current step (the trainer checkpoints); the same command resumes,
 // skipping finished phases. At the end, unless --no-report, <out>/report/ holds the TR table
@@ -32,6 +33,7 @@ void usage(std::ostream& os) {
         "                [--teacher-steps N] [--student-steps N] [--seed S] [--index "
         "flat|ivf|hnsw]\n"
         "                [--ivf-probe N] [--neighbours unlabelled|training]\n"
+        "                [--selection knn|mutual|propagation|kmeans] [--min-confidence C]\n"
         "                [--set key=value ...] [--no-report]\n"
         "  Runs teacher/, relabel_round_1/, student_1/, ... under --out (default rounds 1, k 10).\n"
         "  --set takes dotted config keys, e.g. --set optim.lr=3e-4 (applies to every phase).\n"
@@ -93,6 +95,10 @@ int main(int argc, char** argv) {
         options.ivf_probe = integer();
       } else if (arg == "--neighbours") {
         options.neighbours = value();
+      } else if (arg == "--selection") {
+        options.selection = value();
+      } else if (arg == "--min-confidence") {
+        options.min_confidence = cli::toDouble("min-confidence", value());
       } else if (arg == "--no-report" && !has_inline) {
         report = false;
       } else {

@@ -11,6 +11,7 @@ namespace ssosil_learning {
 
 std::vector<int> evenlySpaced(int count, int max) {
   std::vector<int> out;
+  if (max == 1) return {count - 1};  // the segment's end: where the agent got to
   if (max <= 0 || count <= max) {
     for (int i = 0; i < count; ++i) out.push_back(i);
     return out;

@@ -262,7 +262,7 @@ void ModelConfig::validate() const {
   require(d_model >= 2 && d_model <= 1024, "model.d_model", "2..1024");
   require(d_model % transformer_heads == 0, "model.d_model",
           "a multiple of model.transformer_heads");
-  require(max_demo_frames == 0 || max_demo_frames >= 2, "model.max_demo_frames", "0 or >= 2");
+  require(max_demo_frames >= 0, "model.max_demo_frames", "0 (all) or >= 1");
   require(status_rows >= 0 && status_rows <= 8, "model.status_rows", "0..8");
   if (demo_encoder == "compositional")
     require(embedding_dim % 2 == 0, "model.embedding_dim",

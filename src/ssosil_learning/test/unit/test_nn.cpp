@@ -215,6 +215,11 @@ TEST(TensorBuilder, CompositionalSegments) {
   EXPECT_GT(last.slice(1, 0, 14).sum().item<float>(), 0.0f);
   EXPECT_EQ(evenlySpaced(3, 0), (std::vector<int>{0, 1, 2}));
   EXPECT_EQ(evenlySpaced(11, 3), (std::vector<int>{0, 5, 10}));
+  EXPECT_EQ(evenlySpaced(11, 1), (std::vector<int>{10}));
+  // One token per segment: the first press and the final frame.
+  m.max_demo_frames = 1;
+  const TensorBuilder ends(store, m);
+  EXPECT_EQ(ends.tokenFrames(0), (std::vector<std::vector<int>>{{5}, {9}}));
 }
 
 TEST(DemoEncoder, TransformerPaddingMaskInvariance) {
