@@ -8,12 +8,15 @@
 # - lr 1e-3 with a 100-step warm-up, cosine decay and gradient clipping at 1.0 instead of
 #   3e-4 for 60k steps: the prototype reached 96-98 % training-task success from 2000 it.
 # - 3000 steps instead of 60k; InfoNCE weight 1 instead of 10 (as for pointmass).
-# - Narrower CNN (32 channels in every layer, paper-scale: 32-64-64-64-64) and demo tokens
-#   subsampled to at most 8 evenly spaced frames per segment: the CNN over every frame of
-#   every demo dominates the step time, and at 8x8 feature maps 64-channel convolutions are
-#   slow here. Measured on a synthetic batch of pinpad shape (2 threads): 64 channels with
-#   all frames ~3-4 it/s; this config ~10 it/s. The first press and the final frame, which
-#   decide the task, are always tokens (the subsampling keeps both ends).
+# - Narrower CNN (32 channels in every layer, paper-scale: 32-64-64-64-64): at 8x8 feature
+#   maps 64-channel convolutions are slow here.
+# - One token per demo segment (max_demo_frames 1): z1 from the frame of the first press, z2
+#   from the final frame, the two frames that decide the task. With up to 8 frames per
+#   segment the encoder could tell the few labelled demos apart by their start frames and
+#   paths instead of their pads. Measured (20 demos per task, task 29 held out, 2000 steps,
+#   1 thread, 100 + 100 trials): all labelled 96 % train / 84 % held-out in 124 s of
+#   training, against 94 % / 20 % in 375 s with 8 tokens; 30 % labelled 21 % / 10 % against
+#   4 % / 3 %.
 #
 # Variants: +Contrastive (this file); +Contrastive+Relabel is the student stage.
 env: pinpad
@@ -44,7 +47,7 @@ model:
   transformer_layers: 2
   transformer_heads: 2
   d_model: 64
-  max_demo_frames: 8
+  max_demo_frames: 1               # the segment's last frame: where the agent pressed
   status_rows: 2
 loss:
   imitation: true

@@ -38,7 +38,7 @@ constexpr int PROPAGATION_ITERATIONS = 40;
 }  // namespace
 
 bool isPairSelection(const std::string& s) {
-  return s == "knn" || s == "mutual" || s == "propagation" || s == "kmeans";
+  return s == "knn" || s == "mutual" || s == "propagation" || s == "kmeans" || s == "self";
 }
 
 bool selectionUsesLabels(const std::string& s) { return s == "propagation" || s == "kmeans"; }

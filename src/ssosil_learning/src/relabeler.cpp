@@ -312,6 +312,12 @@ PseudoPairs makePseudoPairs(const std::vector<float>& embeddings, int dim,
     out.query_episodes.push_back(a);
     const bool query_ok = !uses_labels || confident(query_rows[q]);
     int kept = 0;
+    if (request.selection == "self") {
+      out.pairs.emplace_back(a, a);
+      out.ranks.push_back(0);
+      out.distances.push_back(0.0f);
+      kept = request.k;  // no neighbour is paired
+    }
     for (int j = 0; j < out.search_k; ++j) {
       const std::int64_t id = knn.neighbours(q)[j];
       const std::size_t row = id < 0 ? 0 : pool_rows[static_cast<std::size_t>(id)];

@@ -543,9 +543,9 @@ void Trainer::setPseudoPairs(std::vector<std::pair<std::size_t, std::size_t>> pa
     throw ConfigError(
         "model.conditioning task (the oracle) trains on labelled demos only: no pseudo-pairs");
   for (const auto& [a, b] : pairs)
-    if (!impl_->training_set.count(a) || !impl_->training_set.count(b) || a == b)
+    if (!impl_->training_set.count(a) || !impl_->training_set.count(b))
       throw DataError("pseudo-pair (" + std::to_string(a) + ", " + std::to_string(b) +
-                      ") is not a pair of two distinct training demos");
+                      ") is not a pair of training demos");
   impl_->pseudo_pairs = std::make_unique<PseudoPairSource>(std::move(pairs));
   if (impl_->pseudo_pairs->empty()) impl_->pseudo_pairs.reset();
 }

@@ -15,8 +15,12 @@ struct KnnResult;
 //                  the labelled demos over the kNN graph of every training demo;
 //   "kmeans":      only neighbours in the same cluster of a k-means seeded with, and holding,
 //                  the labelled demos of each task.
-// The last two also drop demos whose pseudo-task is less certain than `min_confidence`.
-constexpr const char* PAIR_SELECTION_NAMES = "'knn', 'mutual', 'propagation' or 'kmeans'";
+//   "self":        the demo with itself (hindsight: a demo shows the task it does), no
+//                  neighbour at all; the kNN search still gives the TR scores.
+// "propagation" and "kmeans" also drop demos whose pseudo-task is less certain than
+// `min_confidence`.
+constexpr const char* PAIR_SELECTION_NAMES =
+    "'knn', 'mutual', 'propagation', 'kmeans' or 'self'";
 bool isPairSelection(const std::string& selection);
 // True for the selections that need the labelled demos' tasks.
 bool selectionUsesLabels(const std::string& selection);

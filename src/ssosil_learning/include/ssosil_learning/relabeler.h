@@ -118,7 +118,7 @@ constexpr int CANDIDATES_PER_PAIR = 3;
 struct PseudoPairs {
   // (query, neighbour) episode indices, query by query in row order, nearest first.
   std::vector<std::pair<std::size_t, std::size_t>> pairs;
-  std::vector<int> ranks;        // 1 = nearest
+  std::vector<int> ranks;        // 1 = nearest; 0 = the demo itself ("self")
   std::vector<float> distances;  // squared L2
   std::vector<std::size_t> query_episodes;
   int search_k = 0;

@@ -40,7 +40,8 @@ KnnResult graphOf(const std::vector<float>& z, int k) {
 }  // namespace
 
 TEST(PairSelection, NamesAreChecked) {
-  for (const char* s : {"knn", "mutual", "propagation", "kmeans"}) EXPECT_TRUE(isPairSelection(s));
+  for (const char* s : {"knn", "mutual", "propagation", "kmeans", "self"})
+    EXPECT_TRUE(isPairSelection(s));
   EXPECT_FALSE(isPairSelection("kNN"));
   EXPECT_FALSE(isPairSelection(""));
   EXPECT_TRUE(selectionUsesLabels("propagation"));
@@ -127,6 +128,14 @@ TEST(PairSelection, SelectionsFilterTheKnnPairs) {
     // They need the labelled demos' tasks.
     EXPECT_THROW(makePseudoPairs(z, 1, episodes, unlabelled, req), ConfigError) << selection;
   }
+
+  // "self": every unlabelled demo with itself; the TR scores still come from the search.
+  req.selection = "self";
+  pp = makePseudoPairs(z, 1, episodes, unlabelled, req);
+  EXPECT_EQ(pp.pairs, (Pairs{{11, 11}, {12, 12}, {14, 14}, {15, 15}}));
+  EXPECT_EQ(pp.ranks, (std::vector<int>{0, 0, 0, 0}));
+  EXPECT_EQ(pp.covered_queries, 4u);
+  EXPECT_EQ(pp.search_neighbours[0], 12);
 
   req.selection = "nearest";
   EXPECT_THROW(makePseudoPairs(z, 1, episodes, unlabelled, req), ConfigError);
