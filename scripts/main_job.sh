@@ -4,7 +4,7 @@
 # with kNN pseudo-pairs, trains a student, evaluates both in closed loop, and prints the
 # retrieval and success tables.
 # Usage: scripts/main_job.sh [--env pinpad|pointmass] (default pinpad) [--episodes-per-task N] [--out DIR]
-#          [--seed S] [--fraction F] [--steps N] [--k K] [--trials N] [--threads N]
+#          [--seed S] [--fraction F] [--steps N] [--k K] [--selection S] [--trials N] [--threads N]
 # --threads 1 trains with one torch thread: slower on an idle machine, but it does not stall
 # when another process takes one of the two cores.
 set -euo pipefail
@@ -12,13 +12,14 @@ cd "$(dirname "$0")/.."
 ws=$PWD
 
 env_name=pinpad
-episodes=20
+episodes=40
 seed=0
 out=""
-fraction=0.3
-steps=800
+fraction=0.15
+steps=3000
 k=10
-trials=20
+selection=self
+trials=50
 threads=0  # 0: the config's (2)
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -29,6 +30,7 @@ while [ $# -gt 0 ]; do
     --fraction) fraction=$2; shift 2 ;;
     --steps) steps=$2; shift 2 ;;
     --k) k=$2; shift 2 ;;
+    --selection) selection=$2; shift 2 ;;
     --trials) trials=$2; shift 2 ;;
     --threads) threads=$2; shift 2 ;;
     -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
@@ -39,6 +41,7 @@ case "$env_name" in pointmass|pinpad) ;; *)
   echo "main_job: --env must be pointmass or pinpad, got '$env_name'" >&2; exit 2 ;;
 esac
 [ -n "$out" ] || out="$ws/data/main_job/$env_name"
+out=$(realpath -m "$out")  # roslaunch runs its nodes in ~/.ros: relative paths would land there
 
 scripts/install_deps.sh
 export PATH="/usr/bin:$PATH"
@@ -65,9 +68,10 @@ labels="$out/labels.yaml"
 [ -f "$labels" ] || devel/lib/ssosil_learning/make_split --dataset "$dataset" \
   --fraction "$fraction" --seed "$seed" --held-out "$held_out" --out "$labels"
 
-echo "[main_job] train.launch: teacher -> relabel (k=$k) -> student, $steps steps each"
+echo "[main_job] train.launch: teacher -> relabel (k=$k, selection $selection) -> student, $steps steps each"
 roslaunch ssosil train.launch env:="$env_name" dataset:="$dataset" labels:="$labels" \
-  run_dir:="$out/pipeline" rounds:=1 k:="$k" steps:="$steps" seed:="$seed" threads:="$threads" \
+  run_dir:="$out/pipeline" rounds:=1 k:="$k" selection:="$selection" steps:="$steps" \
+  seed:="$seed" threads:="$threads" \
   >"$out/train.log" 2>&1 || true
 # roslaunch exits 0 even when its required node failed: the log says whether it completed.
 grep -q "learner: pipeline complete" "$out/train.log" ||
@@ -89,3 +93,30 @@ for phase in teacher student_1; do
   echo "[main_job] closed-loop success of the $phase ($out/eval_$phase/)"
   cat "$out/eval_$phase"/*.md 2>/dev/null || { echo "(evaluation failed, see $out/eval_$phase.log)"; }
 done
+
+# The point of the run in one line: few labels, then relabelling.
+/usr/bin/python3 - "$out" "$labels" "$selection" "$k" <<'PY'
+import csv, os, sys
+import yaml
+out, labels, selection, k = sys.argv[1:]
+def rates(phase):
+    path = os.path.join(out, "eval_" + phase, "summary.csv")
+    if not os.path.exists(path):
+        return None
+    row = next(r for r in csv.DictReader(open(path)) if r["row"] == "seed")
+    return [100 * float(row[g + "_success"] or "nan") for g in ("train", "held_out")]
+def labelled_share():
+    split = yaml.safe_load(open(labels))
+    n = {key: len(split.get(key) or []) for key in ("labelled", "unlabelled")}
+    total = n["labelled"] + n["unlabelled"]
+    return 100.0 * n["labelled"] / total if total else float("nan"), n
+teacher, student = rates("teacher"), rates("student_1")
+share, n = labelled_share()
+pairs = "each unlabelled demo with itself" if selection == "self" else "%s, k %s" % (selection, k)
+if teacher and student:
+    print("[main_job] %.0f %% of the training demos labelled (%d labelled, %d unlabelled), "
+          "pseudo-pairs %s: training-task success teacher %.0f %% -> student %.0f %% "
+          "(held-out task %.0f %% -> %.0f %%)"
+          % (share, n["labelled"], n["unlabelled"], pairs, teacher[0], student[0], teacher[1],
+             student[1]))
+PY

@@ -62,6 +62,9 @@ METHODS = {
     "+Contrastive+Aug": ("aug", "teacher"),
     "+Contrastive+Relabel": ("contrastive", "student_1"),
     "+Contrastive+Aug+Relabel": ("aug", "student_1"),
+    # The student on hindsight pairs: every unlabelled demo paired with itself (relabel
+    # selection "self") instead of with its nearest neighbours.
+    "+Contrastive+Self-pairs": ("self", "student_1"),
     # The bound beside the one-shot methods: the same network conditioned on the true task
     # id instead of a demo, trained fully labelled.
     "Oracle": ("oracle", "teacher"),
@@ -72,9 +75,12 @@ VARIANTS = {
     "contrastive": [],
     "aug": ["loss.self_supervised_weight=0.05"],
     "oracle": ["loss.contrastive_weight=0", "model.conditioning=task"],
+    "self": [],
 }
+# Variants that differ in how the pipeline relabels, not in what a phase trains.
+VARIANT_PIPELINE_ARGS = {"self": ["--selection", "self"]}
 VARIANT_ORDER = list(VARIANTS)
-C, CR = "+Contrastive", "+Contrastive+Relabel"
+C, CR, CS = "+Contrastive", "+Contrastive+Relabel", "+Contrastive+Self-pairs"
 
 SCALES = {
     "cpu": {"episodes": {"pointmass": 800, "pinpad": 100}, "config": "{env}.yaml",
@@ -93,17 +99,18 @@ ITERATIVE_KS = [10, 50, 100, 200]
 SUBSETS = {
     "cpu": {
         "doc": "pointmass {100, 15} % and pinpad {100, 5} % x {+Contrastive, "
-               "+Contrastive+Relabel} (pointmass also the oracle), seed 0, 100 trials",
-        "envs": {"pointmass": {"fractions": [1.0, 0.15], "methods": [C, CR, "Oracle"]},
-                 "pinpad": {"fractions": [1.0, 0.05], "methods": [C, CR]}},
+               "+Contrastive+Relabel, +Contrastive+Self-pairs} (pointmass also the oracle), "
+               "seed 0, 100 trials",
+        "envs": {"pointmass": {"fractions": [1.0, 0.15], "methods": [C, CR, CS, "Oracle"]},
+                 "pinpad": {"fractions": [1.0, 0.05], "methods": [C, CR, CS]}},
         "seeds": [0], "trials": 100},
     "pointmass-cpu": {
         "doc": "the pointmass half of cpu, with the oracle beside it",
-        "envs": {"pointmass": {"fractions": [1.0, 0.15], "methods": [C, CR, "Oracle"]}},
+        "envs": {"pointmass": {"fractions": [1.0, 0.15], "methods": [C, CR, CS, "Oracle"]}},
         "seeds": [0], "trials": 100},
     "pinpad-cpu": {
         "doc": "the pinpad half of cpu",
-        "envs": {"pinpad": {"fractions": [1.0, 0.05], "methods": [C, CR]}},
+        "envs": {"pinpad": {"fractions": [1.0, 0.05], "methods": [C, CR, CS]}},
         "seeds": [0], "trials": 100},
     "imitation-cpu": {
         "doc": "the Imitation baseline of the cpu subset: pointmass 100 % Imitation (retrieval "
@@ -113,12 +120,12 @@ SUBSETS = {
     "full": {
         "doc": "the whole protocol: pointmass {100, 30, 15} % x 5 methods (and the oracle at "
                "100 %), pinpad {100, 10, 5} "
-               "% x {+Contrastive, +Contrastive+Relabel}, iterative relabelling (pointmass "
+               "% x {+Contrastive, +Contrastive+Relabel, +Contrastive+Self-pairs}, iterative relabelling (pointmass "
                "15 %, k {10, 50, 100, 200} x rounds {1, 2}), seeds 0-2, 100 trials",
         "envs": {"pointmass": {"fractions": [1.0, 0.3, 0.15], "methods": METHOD_ORDER,
                                "iterative": {"fraction": 0.15, "variant": "contrastive",
                                              "ks": ITERATIVE_KS, "rounds": 2}},
-                 "pinpad": {"fractions": [1.0, 0.1, 0.05], "methods": [C, CR]}},
+                 "pinpad": {"fractions": [1.0, 0.1, 0.05], "methods": [C, CR, CS]}},
         "seeds": [0, 1, 2], "trials": 100},
     "iterative": {
         "doc": "iterative relabelling only (pointmass 15 %, k {10, 50, 100, 200} x rounds "
@@ -638,6 +645,7 @@ class Reproducer:
             cmd += ["--teacher-steps", str(run.steps), "--student-steps", str(run.steps)]
         for o in run.overrides:
             cmd += ["--set", o]
+        cmd += VARIANT_PIPELINE_ARGS.get(run.variant, [])
         if self.args.threads:  # a speed knob: a resumed pipeline may change it
             cmd += ["--set", "threads=%d" % self.args.threads]
         return cmd
