@@ -406,6 +406,8 @@ def make_plan(args):
                 if args.fractions and not any(abs(fraction - f) < 1e-9 for f in args.fractions):
                     continue
                 for method in spec["methods"]:
+                    if args.methods and method not in args.methods:
+                        continue
                     variant, phase = METHODS[method]
                     r = get(env, fraction, variant, seed, k_main)
                     if variant == "oracle" and fraction < 1.0:
@@ -1162,6 +1164,8 @@ def parse_args(argv):
     p.add_argument("--fractions", help="comma list of labelled fractions in %% (for example "
                    "100,15): only these of the subset, so two runners with their own --work "
                    "can share a subset")
+    p.add_argument("--methods", help="comma list of method names (for example "
+                   "'+Contrastive+Self-pairs'): only these of the subset")
     p.add_argument("--trials", type=int, help="evaluation trials per group and seed")
     p.add_argument("--steps", type=int, help="training steps of every phase (default: the "
                    "scale's, else the config's)")
@@ -1208,6 +1212,11 @@ def parse_args(argv):
                 p.error("--fractions: subset %s has no %s labelled fraction (it has %s)" % (
                     args.subset, fraction_label(f),
                     ", ".join(fraction_label(k) for k in sorted(known, reverse=True))))
+    if args.methods:
+        args.methods = [m.strip() for m in args.methods.split(",") if m.strip()]
+        for m in args.methods:
+            if m not in METHODS:
+                p.error("--methods: unknown method '%s' (%s)" % (m, ", ".join(METHOD_ORDER)))
     if args.env:
         args.env = [e.strip() for e in args.env.split(",") if e.strip()]
         for e in args.env:

@@ -191,10 +191,9 @@ PseudoTasks seededKMeans(const std::vector<float>& z, int dim, const std::vector
     if (row_tasks[i] >= 0) {
       out.confidence[i] = 1.0f;
     } else {
-      out.confidence[i] =
-          std::isfinite(second_d[i]) && second_d[i] > 0
-              ? static_cast<float>(std::max(0.0, 1.0 - best_d[i] / second_d[i]))
-              : 1.0f;  // one class: nothing to confuse it with
+      out.confidence[i] = std::isfinite(second_d[i]) && second_d[i] > 0
+                              ? static_cast<float>(std::max(0.0, 1.0 - best_d[i] / second_d[i]))
+                              : 1.0f;  // one class: nothing to confuse it with
     }
   }
   return out;

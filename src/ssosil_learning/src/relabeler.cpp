@@ -238,8 +238,7 @@ PseudoPairs makePseudoPairs(const std::vector<float>& embeddings, int dim,
   const int candidates = uses_labels ? CANDIDATES_PER_PAIR * request.k : request.k;
 
   KnnOptions knn_options;
-  knn_options.k = static_cast<int>(
-      std::min<std::size_t>(std::max(candidates, report_k), pool - 1));
+  knn_options.k = static_cast<int>(std::min<std::size_t>(std::max(candidates, report_k), pool - 1));
   knn_options.k = std::max(knn_options.k, request.k);
   knn_options.index = request.index;
   knn_options.ivf_lists = request.ivf_lists;
@@ -281,7 +280,8 @@ PseudoPairs makePseudoPairs(const std::vector<float>& embeddings, int dim,
   const auto is_mutual = [&](std::size_t query_row, std::int64_t pool_id) {
     const std::int64_t q = static_cast<std::int64_t>(pool_index_of_row[query_row]);
     const std::int64_t* nb = pool_knn.neighbours(static_cast<std::size_t>(pool_id));
-    return std::find(nb, nb + std::min(request.k, pool_knn.k), q) != nb + std::min(request.k, pool_knn.k);
+    return std::find(nb, nb + std::min(request.k, pool_knn.k), q) !=
+           nb + std::min(request.k, pool_knn.k);
   };
 
   // "propagation" / "kmeans": pseudo-tasks of every row.

@@ -19,8 +19,7 @@ struct KnnResult;
 //                  neighbour at all; the kNN search still gives the TR scores.
 // "propagation" and "kmeans" also drop demos whose pseudo-task is less certain than
 // `min_confidence`.
-constexpr const char* PAIR_SELECTION_NAMES =
-    "'knn', 'mutual', 'propagation', 'kmeans' or 'self'";
+constexpr const char* PAIR_SELECTION_NAMES = "'knn', 'mutual', 'propagation', 'kmeans' or 'self'";
 bool isPairSelection(const std::string& selection);
 // True for the selections that need the labelled demos' tasks.
 bool selectionUsesLabels(const std::string& selection);

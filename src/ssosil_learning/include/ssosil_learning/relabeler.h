@@ -12,8 +12,8 @@ namespace ssosil_learning {
 class DemoDataset;
 struct LabelSet;
 
-// One relabelling (the method's second step): embed the training demos with a teacher's encoder, find
-// every unlabelled demo's k nearest neighbours (L2, itself excluded) and make them
+// One relabelling (the method's second step): embed the training demos with a teacher's encoder,
+// find every unlabelled demo's k nearest neighbours (L2, itself excluded) and make them
 // pseudo-pairs (unlabelled demo, neighbour). Torch-free to callers.
 //
 // Neighbour pool. By default (`neighbours = "unlabelled"`) an unlabelled demo's neighbours are
@@ -44,7 +44,7 @@ struct RelabelRequest {
   std::string selection = "knn";
   double min_confidence = 0.0;  // [0, 1]
   int threads = 2;              // torch and FAISS threads
-  std::string pipeline_dir;               // required: teachers are found and output goes here
+  std::string pipeline_dir;     // required: teachers are found and output goes here
   // A checkpoint or run directory to use instead of the round's teacher (output still goes
   // to relabel_round_<round>/).
   std::string teacher_checkpoint;

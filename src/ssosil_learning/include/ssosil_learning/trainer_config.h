@@ -42,7 +42,7 @@ struct ModelConfig {
   // Transformer tokens per demo segment, evenly spaced with both ends kept; 1 = its last frame
   // only; 0 = all.
   int max_demo_frames = 0;
-  int status_rows = 2;      // pinpad status bar height (compositional encoder only)
+  int status_rows = 2;  // pinpad status bar height (compositional encoder only)
 
   void validate() const;  // throws ConfigError naming the key ("model.<key>")
   bool operator==(const ModelConfig& o) const;

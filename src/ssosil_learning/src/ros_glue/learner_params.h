@@ -25,10 +25,10 @@ struct LearnerNodeOptions {
   std::string neighbours = "unlabelled";  // relabel neighbour pool (relabeler.h)
   std::string selection = "knn";          // which neighbours become pairs (pair_selection.h)
   double min_confidence = 0.0;
-  std::vector<std::string> overrides;     // "key=value" trainer config overrides
-  bool report = true;                     // retrieval report + t-SNE into run_dir/report
-  double progress_period = 2.0;           // s between progress messages and log lines
-  bool exit_when_done = true;             // false: stay up (e.g. for /relabel) after training
+  std::vector<std::string> overrides;  // "key=value" trainer config overrides
+  bool report = true;                  // retrieval report + t-SNE into run_dir/report
+  double progress_period = 2.0;        // s between progress messages and log lines
+  bool exit_when_done = true;          // false: stay up (e.g. for /relabel) after training
 
   void validate() const;  // throws ConfigError naming the parameter
 };

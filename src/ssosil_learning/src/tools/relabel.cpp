@@ -42,11 +42,11 @@ const char* USAGE =
 int main(int argc, char** argv) {
   using namespace ssosil_learning;
   try {
-    const cli::Args args = cli::parseArgs(argc, argv,
-                                          {"teacher", "dataset", "labels", "out", "round", "k",
-                                           "selection", "min-confidence", "neighbours", "index",
-                                           "threads"},
-                                          {});
+    const cli::Args args =
+        cli::parseArgs(argc, argv,
+                       {"teacher", "dataset", "labels", "out", "round", "k", "selection",
+                        "min-confidence", "neighbours", "index", "threads"},
+                       {});
     if (args.help) {
       std::cout << USAGE;
       return 0;
@@ -73,11 +73,12 @@ int main(int argc, char** argv) {
     RelabelHooks hooks;
     hooks.log = [](const std::string& m) { std::cerr << m << "\n"; };
     const RelabelResult r = relabel(request, dataset, labels, hooks);
-    std::printf("selection %s k %d min_confidence %g: %zu pairs, %zu of %zu unlabelled demos "
-                "covered (%.3f)\n",
-                request.selection.c_str(), r.k, request.min_confidence, r.num_pairs,
-                r.num_covered, r.num_unlabelled,
-                r.num_unlabelled ? static_cast<double>(r.num_covered) / r.num_unlabelled : 0.0);
+    std::printf(
+        "selection %s k %d min_confidence %g: %zu pairs, %zu of %zu unlabelled demos "
+        "covered (%.3f)\n",
+        request.selection.c_str(), r.k, request.min_confidence, r.num_pairs, r.num_covered,
+        r.num_unlabelled,
+        r.num_unlabelled ? static_cast<double>(r.num_covered) / r.num_unlabelled : 0.0);
     if (r.tr_score >= 0) std::printf("pair precision %.3f\n", r.tr_score);
     if (r.pseudo_task_accuracy >= 0)
       std::printf("pseudo-task accuracy of the covered demos %.3f\n", r.pseudo_task_accuracy);

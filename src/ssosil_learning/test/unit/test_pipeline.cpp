@@ -197,14 +197,43 @@ TEST(Pipeline, ResumesAnInterruptedStudentThenRunsMoreRounds) {
     EXPECT_EQ(rec.steps["student_2"].front().phase, "student_2");
   }
   // Settings that shape the results cannot change under an existing pipeline dir.
-  opts.k = 4;
-  Pipeline changed(cfg, opts, data.dataset, data.labels, syntheticHooks(data));
-  try {
-    changed.run();
-    ADD_FAILURE() << "a changed k was accepted";
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("other settings"), std::string::npos) << e.what();
+  for (const char* change : {"k", "selection"}) {
+    PipelineOptions o = opts;
+    if (std::string(change) == "k") o.k = 4;
+    else o.selection = "mutual";
+    Pipeline changed(cfg, o, data.dataset, data.labels, syntheticHooks(data));
+    try {
+      changed.run();
+      ADD_FAILURE() << "a changed " << change << " was accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("other settings"), std::string::npos) << e.what();
+    }
   }
+}
+
+// Self pairs: every unlabelled demo conditions the imitation of its own actions.
+TEST(Pipeline, SelfPairsPairEveryUnlabelledDemoWithItself) {
+  const auto data = fewLabels();
+  test::TempDir dir;
+  PipelineOptions opts;
+  opts.dir = dir.path();
+  opts.k = 3;
+  opts.teacher_steps = 20;
+  opts.student_steps = 10;
+  opts.selection = "self";
+  Pipeline pipeline(testing_data::tinyConfig(), opts, data.dataset, data.labels,
+                    syntheticHooks(data));
+  Recorder rec;
+  const auto result = pipeline.run(rec.callback());
+  ASSERT_TRUE(result.complete);
+  ASSERT_EQ(result.relabels.size(), 1u);
+  const RelabelResult& r = result.relabels[0];
+  EXPECT_EQ(r.num_pairs, data.labels.unlabelled.size());
+  EXPECT_EQ(r.num_covered, data.labels.unlabelled.size());
+  for (const auto& [a, b] : r.pairs) EXPECT_EQ(a, b);
+  EXPECT_DOUBLE_EQ(r.tr_score, 1.0);
+  ASSERT_EQ(rec.steps["student_1"].size(), 10u);
+  EXPECT_TRUE(std::isfinite(rec.steps["student_1"].back().loss("pseudo_imitation")));
 }
 
 TEST(Pipeline, RefusesWhatCannotWork) {
@@ -225,6 +254,12 @@ TEST(Pipeline, RefusesWhatCannotWork) {
   opts.k = 0;
   EXPECT_THROW(Pipeline(cfg, opts, data.dataset, data.labels), ConfigError);
   opts.k = 3;
+  opts.selection = "nearest";
+  EXPECT_THROW(Pipeline(cfg, opts, data.dataset, data.labels), ConfigError);
+  opts.selection = "propagation";
+  opts.min_confidence = 1.5;
+  EXPECT_THROW(Pipeline(cfg, opts, data.dataset, data.labels), ConfigError);
+  opts.min_confidence = 0.0;
   opts.dir = "";
   EXPECT_THROW(Pipeline(cfg, opts, data.dataset, data.labels), ConfigError);
 }
