@@ -161,8 +161,9 @@ TEST(Trainer, RefusesBadInput) {
   EXPECT_THROW(Trainer(cfg, data.dataset, data.labels), ConfigError);
   cfg = testing_data::tinyConfig();
   Trainer trainer(cfg, data.dataset, data.labels);
-  EXPECT_THROW(trainer.setPseudoPairs({{0, 0}}), DataError);
+  EXPECT_NO_THROW(trainer.setPseudoPairs({{0, 0}}));  // a demo with itself: a self pair
   EXPECT_THROW(trainer.setPseudoPairs({{0, 999}}), DataError);
+  EXPECT_THROW(trainer.setPseudoPairs({{999, 999}}), DataError);
   EXPECT_THROW(trainer.saveCheckpoint(), CheckpointError);  // no run_dir
 }
 
