@@ -1,5 +1,5 @@
 env: pinpad
-dataset_fingerprint: "d7a6bef7f2cd072e"
+dataset_fingerprint: "cba148744d09dfee"
 seed: 0
 labelled_fraction: 1
 held_out_tasks: [5, 11, 18, 24]

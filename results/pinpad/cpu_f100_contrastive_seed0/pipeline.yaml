@@ -1,26 +1,26 @@
 status: complete
 rounds: 0
-dataset_dir: /work/main/data/repro/pinpad/demos_100pt_seed0
-dataset_fingerprint: d7a6bef7f2cd072e
-labels_file: /work/main/data/repro/pinpad/labels/bd5d8d4906ad_f100_seed0.yaml
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: cba148744d09dfee
+labels_file: /work/main/data/repro_ppB/pinpad/labels/5d18f2c4387c_f100_seed0.yaml
 labelled_fraction: 1
 seed: 0
-git_commit: 3e8123efd6179d3a97db110c4790d70ac1b3c59e
-updated: 2026-12-13T21:43:39Z
-seconds_this_run: 542.01209323
+git_commit: a8599999f1b1b5daf952496f4a10a36b5f452897-dirty
+updated: 2026-12-17T05:13:52Z
+seconds_this_run: 255.844258395
 phases:
   - phase: teacher
-    dir: /work/main/data/repro/pinpad/cpu_f100_contrastive_seed0/pipeline/teacher
+    dir: /work/main/data/repro_ppB/pinpad/cpu_f100_contrastive_seed0/pipeline/teacher
     complete: true
-    checkpoint: /work/main/data/repro/pinpad/cpu_f100_contrastive_seed0/pipeline/teacher/ckpt_003000
+    checkpoint: /work/main/data/repro_ppB/pinpad/cpu_f100_contrastive_seed0/pipeline/teacher/ckpt_003000
     step: 3000
-    compute_seconds: 527.5254406100004
+    compute_seconds: 251.76331712399923
     tr_scores:
-      1: 0.998
-      10: 0.9972666666666663
-      50: 0.9960666666666663
-      100: 0.9856333333332729
-      200: 0.4946816666666358
+      1: 0.9993333333333333
+      10: 0.9993333333333333
+      50: 0.9993333333333333
+      100: 0.9893566666666047
+      200: 0.494999999999969
 settings:
   k: 10
   index: flat
@@ -29,13 +29,13 @@ settings:
   neighbours: unlabelled
   teacher_steps: 3000
   student_steps: 3000
-  dataset_fingerprint: d7a6bef7f2cd072e
+  dataset_fingerprint: cba148744d09dfee
   labels_hash: b319d90bfc435843
   config:
     env: pinpad
     phase: teacher
     seed: 0
-    threads: 1
+    threads: 2
     device: cpu
     dataset_dir: ""
     labels_file: ""
@@ -57,13 +57,15 @@ settings:
       hidden: 128
       film_blocks: 3
       conv_film: false
-      group_norm: false
-      coord_conv: false
+      shared_frame_encoder: true
+      input_scale: 1
+      film_zero_init: false
+      conditioning: demo
       demo_encoder: compositional
       transformer_layers: 2
       transformer_heads: 2
       d_model: 64
-      max_demo_frames: 8
+      max_demo_frames: 1
       status_rows: 2
     loss:
       imitation: true

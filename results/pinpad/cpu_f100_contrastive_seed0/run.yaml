@@ -19,18 +19,18 @@ held_out_tasks:
 - 11
 - 18
 - 24
-dataset_dir: /work/main/data/repro/pinpad/demos_100pt_seed0
-labels_file: /work/main/data/repro/pinpad/labels/bd5d8d4906ad_f100_seed0.yaml
-work_dir: /work/main/data/repro/pinpad/cpu_f100_contrastive_seed0
+dataset_dir: /work/main/data/pp100/demos
+labels_file: /work/main/data/repro_ppB/pinpad/labels/5d18f2c4387c_f100_seed0.yaml
+work_dir: /work/main/data/repro_ppB/pinpad/cpu_f100_contrastive_seed0
 commands:
   pipeline: /work/main/devel/lib/ssosil_learning/pipeline --config src/ssosil_learning/config/pinpad.yaml
-    --dataset /work/main/data/repro/pinpad/demos_100pt_seed0 --labels /work/main/data/repro/pinpad/labels/bd5d8d4906ad_f100_seed0.yaml
-    --out /work/main/data/repro/pinpad/cpu_f100_contrastive_seed0/pipeline --rounds
+    --dataset /work/main/data/pp100/demos --labels /work/main/data/repro_ppB/pinpad/labels/5d18f2c4387c_f100_seed0.yaml
+    --out /work/main/data/repro_ppB/pinpad/cpu_f100_contrastive_seed0/pipeline --rounds
     0 --k 10 --seed 0 --set threads=1
-  eval_teacher_100trials: roslaunch ssosil eval.launch env:=pinpad checkpoint:=/work/main/data/repro/pinpad/cpu_f100_contrastive_seed0/pipeline/teacher
-    dataset:=/work/main/data/repro/pinpad/demos_100pt_seed0 labels:=/work/main/data/repro/pinpad/labels/bd5d8d4906ad_f100_seed0.yaml
-    trials:=100 seeds:=0 out:=/work/main/data/repro/pinpad/cpu_f100_contrastive_seed0/eval_teacher_100trials
-    ns:=repro_11817_11
-runner_git_commit: 3e8123efd617-dirty
-updated: '2026-12-13T22:07:55Z'
-dataset_key: bd5d8d4906ad
+  eval_teacher_100trials: roslaunch ssosil eval.launch env:=pinpad checkpoint:=/work/main/data/repro_ppB/pinpad/cpu_f100_contrastive_seed0/pipeline/teacher
+    dataset:=/work/main/data/pp100/demos labels:=/work/main/data/repro_ppB/pinpad/labels/5d18f2c4387c_f100_seed0.yaml
+    trials:=100 seeds:=0 out:=/work/main/data/repro_ppB/pinpad/cpu_f100_contrastive_seed0/eval_teacher_100trials
+    ns:=repro_8700_1
+runner_git_commit: a8599999f1b1-dirty
+updated: '2026-12-17T05:25:36Z'
+dataset_key: 5d18f2c4387c

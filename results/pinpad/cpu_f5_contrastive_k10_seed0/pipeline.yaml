@@ -1,64 +1,45 @@
 status: complete
-rounds: 2
-dataset_dir: /work/main/data/repro/pinpad/demos_100pt_seed0
-dataset_fingerprint: d7a6bef7f2cd072e
-labels_file: /work/main/data/repro/pinpad/labels/bd5d8d4906ad_f5_seed0.yaml
+rounds: 1
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: cba148744d09dfee
+labels_file: /work/main/data/repro_ppA/pinpad/labels/5d18f2c4387c_f5_seed0.yaml
 labelled_fraction: 0.05
 seed: 0
-git_commit: dbf4e8d92bbd17a145cd0a090a5d582371963d14
-updated: 2026-12-13T22:19:15Z
-seconds_this_run: 589.162745931
+git_commit: a8599999f1b1b5daf952496f4a10a36b5f452897-dirty
+updated: 2026-12-17T05:20:46Z
+seconds_this_run: 670.016045972
 phases:
   - phase: teacher
-    dir: /work/main/data/repro/pinpad/cpu_f5_contrastive_k10_seed0/pipeline/teacher
+    dir: /work/main/data/repro_ppA/pinpad/cpu_f5_contrastive_k10_seed0/pipeline/teacher
     complete: true
-    checkpoint: /work/main/data/repro/pinpad/cpu_f5_contrastive_k10_seed0/pipeline/teacher/ckpt_003000
+    checkpoint: /work/main/data/repro_ppA/pinpad/cpu_f5_contrastive_k10_seed0/pipeline/teacher/ckpt_003000
     step: 3000
-    compute_seconds: 768.9466841330026
+    compute_seconds: 258.96176008100014
     tr_scores:
-      1: 0.3576666666666667
-      10: 0.2666333333333381
-      50: 0.18950666666666727
-      100: 0.15815666666666625
-      200: 0.12788333333333318
+      1: 0.6996666666666667
+      10: 0.6158666666666665
+      50: 0.49720666666666535
+      100: 0.3775633333333315
+      200: 0.25231000000000003
   - phase: relabel_round_1
-    dir: /work/main/data/repro/pinpad/cpu_f5_contrastive_k10_seed0/pipeline/relabel_round_1
+    dir: /work/main/data/repro_ppA/pinpad/cpu_f5_contrastive_k10_seed0/pipeline/relabel_round_1
     complete: true
     step: 0
-    compute_seconds: 1.590171737
+    compute_seconds: 0.834422312
     tr_scores:
-      10: 0.2645701357466063
+      10: 0.6215384615384615
   - phase: student_1
-    dir: /work/main/data/repro/pinpad/cpu_f5_contrastive_k10_seed0/pipeline/student_1
+    dir: /work/main/data/repro_ppA/pinpad/cpu_f5_contrastive_k10_seed0/pipeline/student_1
     complete: true
-    checkpoint: /work/main/data/repro/pinpad/cpu_f5_contrastive_k10_seed0/pipeline/student_1/ckpt_003000
+    checkpoint: /work/main/data/repro_ppA/pinpad/cpu_f5_contrastive_k10_seed0/pipeline/student_1/ckpt_003000
     step: 3000
-    compute_seconds: 528.4758080489997
+    compute_seconds: 401.5093089440002
     tr_scores:
-      1: 0.5266666666666666
-      10: 0.425466666666666
-      50: 0.3239266666666671
-      100: 0.2678233333333327
-      200: 0.21148833333333394
-  - phase: relabel_round_2
-    dir: /work/main/data/repro/pinpad/cpu_f5_contrastive_k10_seed0/pipeline/relabel_round_2
-    complete: true
-    step: 0
-    compute_seconds: 4.964662087
-    tr_scores:
-      10: 0.4515837104072398
-  - phase: student_2
-    dir: /work/main/data/repro/pinpad/cpu_f5_contrastive_k10_seed0/pipeline/student_2
-    complete: true
-    checkpoint: /work/main/data/repro/pinpad/cpu_f5_contrastive_k10_seed0/pipeline/student_2/ckpt_003000
-    step: 3000
-    compute_seconds: 577.7499269470012
-    tr_scores:
-      1: 0.7283333333333334
-      10: 0.6283666666666673
-      50: 0.504053333333333
-      100: 0.40743666666666567
-      200: 0.29431000000000046
+      1: 0.82
+      10: 0.7717000000000047
+      50: 0.6922400000000042
+      100: 0.5577833333333296
+      200: 0.35397499999999316
 settings:
   k: 10
   index: flat
@@ -67,7 +48,7 @@ settings:
   neighbours: unlabelled
   teacher_steps: 3000
   student_steps: 3000
-  dataset_fingerprint: d7a6bef7f2cd072e
+  dataset_fingerprint: cba148744d09dfee
   labels_hash: 24b5691503b6a90e
   config:
     env: pinpad
@@ -95,13 +76,15 @@ settings:
       hidden: 128
       film_blocks: 3
       conv_film: false
-      group_norm: false
-      coord_conv: false
+      shared_frame_encoder: true
+      input_scale: 1
+      film_zero_init: false
+      conditioning: demo
       demo_encoder: compositional
       transformer_layers: 2
       transformer_heads: 2
       d_model: 64
-      max_demo_frames: 8
+      max_demo_frames: 1
       status_rows: 2
     loss:
       imitation: true

@@ -2,44 +2,44 @@ status: complete
 rounds: 1
 dataset_dir: /work/main/data/pm800
 dataset_fingerprint: 9ba608f1d94189dc
-labels_file: /work/main/data/repro_pm15/pointmass/labels/144b72366a5c_f15_seed0.yaml
+labels_file: /work/main/data/repro_pmB/pointmass/labels/144b72366a5c_f15_seed0.yaml
 labelled_fraction: 0.15
 seed: 0
-git_commit: 3453d21499604be3866272811ed19b385cd79933
-updated: 2026-12-17T02:48:14Z
-seconds_this_run: 2178.520571878
+git_commit: 059a7f5bf44faf5c9b71a256cfe1eab5d6ed7765-dirty
+updated: 2026-12-17T06:04:26Z
+seconds_this_run: 2695.935905898
 phases:
   - phase: teacher
-    dir: /work/main/data/repro_pm15/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/teacher
+    dir: /work/main/data/repro_pmB/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/teacher
     complete: true
-    checkpoint: /work/main/data/repro_pm15/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/teacher/ckpt_008000
+    checkpoint: /work/main/data/repro_pmB/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/teacher/ckpt_008000
     step: 8000
-    compute_seconds: 954.6531514709997
+    compute_seconds: 778.0639225099965
     tr_scores:
-      1: 0.261625
-      10: 0.2595624999999919
-      50: 0.2577699999999909
-      100: 0.25631374999999584
-      200: 0.22413249999999788
+      1: 0.3295
+      10: 0.31696249999999293
+      50: 0.31449499999999286
+      100: 0.31157499999999955
+      200: 0.2948475000000009
   - phase: relabel_round_1
-    dir: /work/main/data/repro_pm15/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/relabel_round_1
+    dir: /work/main/data/repro_pmB/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/relabel_round_1
     complete: true
     step: 0
-    compute_seconds: 2.305689623
+    compute_seconds: 2.367360694
     tr_scores:
-      10: 0.17505446623093682
+      10: 0.25168845315904137
   - phase: student_1
-    dir: /work/main/data/repro_pm15/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/student_1
+    dir: /work/main/data/repro_pmB/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/student_1
     complete: true
-    checkpoint: /work/main/data/repro_pm15/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/student_1/ckpt_008000
+    checkpoint: /work/main/data/repro_pmB/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/student_1/ckpt_008000
     step: 8000
-    compute_seconds: 1206.0393793780058
+    compute_seconds: 1898.0605758069987
     tr_scores:
-      1: 0.281125
-      10: 0.2760999999999909
-      50: 0.27359499999998843
-      100: 0.271292499999999
-      200: 0.24292374999999924
+      1: 0.365
+      10: 0.35731249999999526
+      50: 0.3463499999999983
+      100: 0.3408225000000012
+      200: 0.3214187500000011
 settings:
   k: 10
   index: flat
@@ -76,7 +76,7 @@ settings:
       hidden: 128
       film_blocks: 3
       conv_film: true
-      shared_frame_encoder: false
+      shared_frame_encoder: true
       input_scale: 4
       film_zero_init: true
       conditioning: demo

@@ -2,20 +2,20 @@ phase: teacher
 round: 0
 complete: true
 step: 3000
-checkpoint: /work/main/data/repro/pinpad/cpu_f100_contrastive_seed0/pipeline/teacher/ckpt_003000
-config: /work/main/data/repro/pinpad/cpu_f100_contrastive_seed0/pipeline/teacher/config.yaml
+checkpoint: /work/main/data/repro_ppB/pinpad/cpu_f100_contrastive_seed0/pipeline/teacher/ckpt_003000
+config: /work/main/data/repro_ppB/pinpad/cpu_f100_contrastive_seed0/pipeline/teacher/config.yaml
 seed: 0
-dataset_dir: /work/main/data/repro/pinpad/demos_100pt_seed0
-dataset_fingerprint: d7a6bef7f2cd072e
-labels_file: /work/main/data/repro/pinpad/labels/bd5d8d4906ad_f100_seed0.yaml
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: cba148744d09dfee
+labels_file: /work/main/data/repro_ppB/pinpad/labels/5d18f2c4387c_f100_seed0.yaml
 tr_scores:  # every dataset demo; evaluation only
-  1: 0.998
-  10: 0.9972666666666663
-  50: 0.9960666666666663
-  100: 0.9856333333332729
-  200: 0.4946816666666358
+  1: 0.9993333333333333
+  10: 0.9993333333333333
+  50: 0.9993333333333333
+  100: 0.9893566666666047
+  200: 0.494999999999969
 embeddings: embeddings.csv
-compute_seconds: 527.5254406100004
-seconds_this_run: 542.005276971
-git_commit: 3e8123efd6179d3a97db110c4790d70ac1b3c59e
-created: 2026-12-13T21:43:39Z
+compute_seconds: 251.76331712399923
+seconds_this_run: 255.839091616
+git_commit: a8599999f1b1b5daf952496f4a10a36b5f452897-dirty
+created: 2026-12-17T05:13:52Z

@@ -2,22 +2,22 @@ phase: student_1
 round: 1
 complete: true
 step: 3000
-checkpoint: /work/main/data/repro/pinpad/cpu_f5_contrastive_k10_seed0/pipeline/student_1/ckpt_003000
-config: /work/main/data/repro/pinpad/cpu_f5_contrastive_k10_seed0/pipeline/student_1/config.yaml
+checkpoint: /work/main/data/repro_ppA/pinpad/cpu_f5_contrastive_k10_seed0/pipeline/student_1/ckpt_003000
+config: /work/main/data/repro_ppA/pinpad/cpu_f5_contrastive_k10_seed0/pipeline/student_1/config.yaml
 seed: 1
-dataset_dir: /work/main/data/repro/pinpad/demos_100pt_seed0
-dataset_fingerprint: d7a6bef7f2cd072e
-labels_file: /work/main/data/repro/pinpad/labels/bd5d8d4906ad_f5_seed0.yaml
-pseudo_pairs: /work/main/data/repro/pinpad/cpu_f5_contrastive_k10_seed0/pipeline/relabel_round_1/pseudo_pairs.csv
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: cba148744d09dfee
+labels_file: /work/main/data/repro_ppA/pinpad/labels/5d18f2c4387c_f5_seed0.yaml
+pseudo_pairs: /work/main/data/repro_ppA/pinpad/cpu_f5_contrastive_k10_seed0/pipeline/relabel_round_1/pseudo_pairs.csv
 num_pseudo_pairs: 22100
 tr_scores:  # every dataset demo; evaluation only
-  1: 0.5266666666666666
-  10: 0.425466666666666
-  50: 0.3239266666666671
-  100: 0.2678233333333327
-  200: 0.21148833333333394
+  1: 0.82
+  10: 0.7717000000000047
+  50: 0.6922400000000042
+  100: 0.5577833333333296
+  200: 0.35397499999999316
 embeddings: embeddings.csv
-compute_seconds: 528.4758080489997
-seconds_this_run: 535.464550303
-git_commit: 34306f7c3ae19808f5e3e9336baf93f730e963a6
-created: 2026-12-13T22:06:25Z
+compute_seconds: 401.5093089440002
+seconds_this_run: 405.928666556
+git_commit: a8599999f1b1b5daf952496f4a10a36b5f452897-dirty
+created: 2026-12-17T05:20:46Z

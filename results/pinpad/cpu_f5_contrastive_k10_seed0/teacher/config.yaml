@@ -3,9 +3,9 @@ phase: teacher
 seed: 0
 threads: 1
 device: cpu
-dataset_dir: /work/main/data/repro/pinpad/demos_100pt_seed0
-labels_file: /work/main/data/repro/pinpad/labels/bd5d8d4906ad_f5_seed0.yaml
-run_dir: /work/main/data/repro/pinpad/cpu_f5_contrastive_k10_seed0/pipeline/teacher
+dataset_dir: /work/main/data/pp100/demos
+labels_file: /work/main/data/repro_ppA/pinpad/labels/5d18f2c4387c_f5_seed0.yaml
+run_dir: /work/main/data/repro_ppA/pinpad/cpu_f5_contrastive_k10_seed0/pipeline/teacher
 steps: 3000
 checkpoint_every: 500
 keep_checkpoints: 0
@@ -23,13 +23,15 @@ model:
   hidden: 128
   film_blocks: 3
   conv_film: false
-  group_norm: false
-  coord_conv: false
+  shared_frame_encoder: true
+  input_scale: 1
+  film_zero_init: false
+  conditioning: demo
   demo_encoder: compositional
   transformer_layers: 2
   transformer_heads: 2
   d_model: 64
-  max_demo_frames: 8
+  max_demo_frames: 1
   status_rows: 2
 loss:
   imitation: true

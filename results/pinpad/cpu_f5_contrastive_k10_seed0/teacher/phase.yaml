@@ -2,20 +2,20 @@ phase: teacher
 round: 0
 complete: true
 step: 3000
-checkpoint: /work/main/data/repro/pinpad/cpu_f5_contrastive_k10_seed0/pipeline/teacher/ckpt_003000
-config: /work/main/data/repro/pinpad/cpu_f5_contrastive_k10_seed0/pipeline/teacher/config.yaml
+checkpoint: /work/main/data/repro_ppA/pinpad/cpu_f5_contrastive_k10_seed0/pipeline/teacher/ckpt_003000
+config: /work/main/data/repro_ppA/pinpad/cpu_f5_contrastive_k10_seed0/pipeline/teacher/config.yaml
 seed: 0
-dataset_dir: /work/main/data/repro/pinpad/demos_100pt_seed0
-dataset_fingerprint: d7a6bef7f2cd072e
-labels_file: /work/main/data/repro/pinpad/labels/bd5d8d4906ad_f5_seed0.yaml
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: cba148744d09dfee
+labels_file: /work/main/data/repro_ppA/pinpad/labels/5d18f2c4387c_f5_seed0.yaml
 tr_scores:  # every dataset demo; evaluation only
-  1: 0.3576666666666667
-  10: 0.2666333333333381
-  50: 0.18950666666666727
-  100: 0.15815666666666625
-  200: 0.12788333333333318
+  1: 0.6996666666666667
+  10: 0.6158666666666665
+  50: 0.49720666666666535
+  100: 0.3775633333333315
+  200: 0.25231000000000003
 embeddings: embeddings.csv
-compute_seconds: 768.9466841330026
-seconds_this_run: 786.971100945
-git_commit: 34306f7c3ae19808f5e3e9336baf93f730e963a6
-created: 2026-12-13T21:57:28Z
+compute_seconds: 258.96176008100014
+seconds_this_run: 263.249121092
+git_commit: a8599999f1b1b5daf952496f4a10a36b5f452897-dirty
+created: 2026-12-17T05:13:59Z

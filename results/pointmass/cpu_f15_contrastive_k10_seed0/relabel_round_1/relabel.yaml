@@ -5,9 +5,11 @@ request:
   ivf_lists: 0
   ivf_probe: 16
   neighbours: unlabelled
+  selection: knn
+  min_confidence: 0
   threads: 1
   report_ks: [1, 10, 50, 100, 200]
-teacher_checkpoint: /work/main/data/repro_pm15/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/teacher/ckpt_008000
+teacher_checkpoint: /work/main/data/repro_pmB/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/teacher/ckpt_008000
 teacher_step: 8000
 seed: 0
 dataset_dir: /work/main/data/pm800
@@ -19,16 +21,18 @@ num_labelled: 972
 num_unlabelled: 5508
 pool_size: 5508
 num_pairs: 55080
-tr_score: 0.17505446623093682
+num_covered: 5508
+tr_score: 0.25168845315904137
+pseudo_task_accuracy: -1
 tr_scores:
-  1: 0.1830065359477124
-  10: 0.17505446623094303
-  50: 0.1696913580246896
-  100: 0.1664179375453878
-  200: 0.16294480755265
-embed_seconds: 1.7877137
-knn_seconds: 0.467030824
-seconds: 2.305381535
-git_commit: 3453d21499604be3866272811ed19b385cd79933
-created: 2026-12-17T02:28:01Z
+  1: 0.2643427741466957
+  10: 0.25168845315903954
+  50: 0.24472040668118955
+  100: 0.24095679012345622
+  200: 0.2336120188816242
+embed_seconds: 1.870159556
+knn_seconds: 0.453943354
+seconds: 2.367078174
+git_commit: 059a7f5bf44faf5c9b71a256cfe1eab5d6ed7765-dirty
+created: 2026-12-17T05:32:38Z
 files: [embeddings.csv, pseudo_pairs.csv, relabel.yaml]

@@ -4,8 +4,8 @@ seed: 1
 threads: 1
 device: cpu
 dataset_dir: /work/main/data/pm800
-labels_file: /work/main/data/repro_pm15/pointmass/labels/144b72366a5c_f15_seed0.yaml
-run_dir: /work/main/data/repro_pm15/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/student_1
+labels_file: /work/main/data/repro_pmB/pointmass/labels/144b72366a5c_f15_seed0.yaml
+run_dir: /work/main/data/repro_pmB/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/student_1
 steps: 8000
 checkpoint_every: 1000
 keep_checkpoints: 0
@@ -23,7 +23,7 @@ model:
   hidden: 128
   film_blocks: 3
   conv_film: true
-  shared_frame_encoder: false
+  shared_frame_encoder: true
   input_scale: 4
   film_zero_init: true
   conditioning: demo

@@ -2,22 +2,22 @@ phase: student_1
 round: 1
 complete: true
 step: 8000
-checkpoint: /work/main/data/repro_pm15/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/student_1/ckpt_008000
-config: /work/main/data/repro_pm15/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/student_1/config.yaml
+checkpoint: /work/main/data/repro_pmB/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/student_1/ckpt_008000
+config: /work/main/data/repro_pmB/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/student_1/config.yaml
 seed: 1
 dataset_dir: /work/main/data/pm800
 dataset_fingerprint: 9ba608f1d94189dc
-labels_file: /work/main/data/repro_pm15/pointmass/labels/144b72366a5c_f15_seed0.yaml
-pseudo_pairs: /work/main/data/repro_pm15/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/relabel_round_1/pseudo_pairs.csv
+labels_file: /work/main/data/repro_pmB/pointmass/labels/144b72366a5c_f15_seed0.yaml
+pseudo_pairs: /work/main/data/repro_pmB/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/relabel_round_1/pseudo_pairs.csv
 num_pseudo_pairs: 55080
 tr_scores:  # every dataset demo; evaluation only
-  1: 0.281125
-  10: 0.2760999999999909
-  50: 0.27359499999998843
-  100: 0.271292499999999
-  200: 0.24292374999999924
+  1: 0.365
+  10: 0.35731249999999526
+  50: 0.3463499999999983
+  100: 0.3408225000000012
+  200: 0.3214187500000011
 embeddings: embeddings.csv
-compute_seconds: 1206.0393793780058
-seconds_this_run: 1213.659435625
-git_commit: 3453d21499604be3866272811ed19b385cd79933
-created: 2026-12-17T02:48:14Z
+compute_seconds: 1898.0605758069987
+seconds_this_run: 1907.812449414
+git_commit: 059a7f5bf44faf5c9b71a256cfe1eab5d6ed7765-dirty
+created: 2026-12-17T06:04:26Z

@@ -2,20 +2,20 @@ phase: teacher
 round: 0
 complete: true
 step: 8000
-checkpoint: /work/main/data/repro_pm15/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/teacher/ckpt_008000
-config: /work/main/data/repro_pm15/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/teacher/config.yaml
+checkpoint: /work/main/data/repro_pmB/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/teacher/ckpt_008000
+config: /work/main/data/repro_pmB/pointmass/cpu_f15_contrastive_k10_seed0/pipeline/teacher/config.yaml
 seed: 0
 dataset_dir: /work/main/data/pm800
 dataset_fingerprint: 9ba608f1d94189dc
-labels_file: /work/main/data/repro_pm15/pointmass/labels/144b72366a5c_f15_seed0.yaml
+labels_file: /work/main/data/repro_pmB/pointmass/labels/144b72366a5c_f15_seed0.yaml
 tr_scores:  # every dataset demo; evaluation only
-  1: 0.261625
-  10: 0.2595624999999919
-  50: 0.2577699999999909
-  100: 0.25631374999999584
-  200: 0.22413249999999788
+  1: 0.3295
+  10: 0.31696249999999293
+  50: 0.31449499999999286
+  100: 0.31157499999999955
+  200: 0.2948475000000009
 embeddings: embeddings.csv
-compute_seconds: 954.6531514709997
-seconds_this_run: 962.544410978
-git_commit: 3453d21499604be3866272811ed19b385cd79933
-created: 2026-12-17T02:27:58Z
+compute_seconds: 778.0639225099965
+seconds_this_run: 785.743927433
+git_commit: 059a7f5bf44faf5c9b71a256cfe1eab5d6ed7765-dirty
+created: 2026-12-17T05:32:36Z

@@ -1,0 +1,21 @@
+phase: teacher
+round: 0
+complete: true
+step: 3000
+checkpoint: /work/main/data/repro_ppB/pinpad/cpu_f100_contrastive_seed1/pipeline/teacher/ckpt_003000
+config: /work/main/data/repro_ppB/pinpad/cpu_f100_contrastive_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: cba148744d09dfee
+labels_file: /work/main/data/repro_ppB/pinpad/labels/5d18f2c4387c_f100_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9993333333333333
+  10: 0.9993333333333333
+  50: 0.9993333333333333
+  100: 0.9893399999999382
+  200: 0.49483499999996905
+embeddings: embeddings.csv
+compute_seconds: 280.6430854300004
+seconds_this_run: 285.349795879
+git_commit: 059a7f5bf44faf5c9b71a256cfe1eab5d6ed7765-dirty
+created: 2026-12-17T05:19:48Z

@@ -1,0 +1,94 @@
+status: complete
+rounds: 0
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: cba148744d09dfee
+labels_file: /work/main/data/repro_ppB/pinpad/labels/5d18f2c4387c_f100_seed2.yaml
+labelled_fraction: 1
+seed: 2
+git_commit: 059a7f5bf44faf5c9b71a256cfe1eab5d6ed7765-dirty
+updated: 2026-12-17T05:24:58Z
+seconds_this_run: 282.966904643
+phases:
+  - phase: teacher
+    dir: /work/main/data/repro_ppB/pinpad/cpu_f100_contrastive_seed2/pipeline/teacher
+    complete: true
+    checkpoint: /work/main/data/repro_ppB/pinpad/cpu_f100_contrastive_seed2/pipeline/teacher/ckpt_003000
+    step: 3000
+    compute_seconds: 278.36152280100123
+    tr_scores:
+      1: 0.9993333333333333
+      10: 0.9981333333333332
+      50: 0.9980266666666666
+      100: 0.9870866666666062
+      200: 0.4942583333333028
+settings:
+  k: 10
+  index: flat
+  ivf_lists: 0
+  ivf_probe: 16
+  neighbours: unlabelled
+  teacher_steps: 3000
+  student_steps: 3000
+  dataset_fingerprint: cba148744d09dfee
+  labels_hash: fcf70992fe2e41ef
+  config:
+    env: pinpad
+    phase: teacher
+    seed: 2
+    threads: 2
+    device: cpu
+    dataset_dir: ""
+    labels_file: ""
+    run_dir: ""
+    steps: 3000
+    checkpoint_every: 500
+    keep_checkpoints: 0
+    log_every_seconds: 5
+    metrics_every: 10
+    resume: true
+    plot_script: ""
+    model:
+      frame_stack: 1
+      image_size: 16
+      conv_channels: [32, 32, 32, 32, 32]
+      conv_strides: [2, 1, 1, 1, 1]
+      feature_dim: 128
+      embedding_dim: 64
+      hidden: 128
+      film_blocks: 3
+      conv_film: false
+      shared_frame_encoder: true
+      input_scale: 1
+      film_zero_init: false
+      conditioning: demo
+      demo_encoder: compositional
+      transformer_layers: 2
+      transformer_heads: 2
+      d_model: 64
+      max_demo_frames: 1
+      status_rows: 2
+    loss:
+      imitation: true
+      contrastive_weight: 1
+      temperature: 0.1
+      self_supervised_weight: 0
+      pseudo_pair_weight: 0.5
+      augment:
+        crop_scale_min: 0.6
+        crop_scale_max: 1
+        crop_ratio_min: 0.75
+        crop_ratio_max: 1.3333333333333333
+        hflip_prob: 0.5
+        vflip_prob: 0.5
+    optim:
+      batch_size: 64
+      pairs_per_task: 2
+      samples_per_pair: 1
+      ssl_batch_size: 32
+      pseudo_batch_size: 32
+      lr: 0.001
+      warmup_steps: 100
+      cosine_decay: true
+      min_lr_ratio: 0
+      grad_clip_norm: 1
+      weight_decay: 0

@@ -1,0 +1,23 @@
+phase: student_1
+round: 1
+complete: true
+step: 3000
+checkpoint: /work/main/data/repro_ppA/pinpad/cpu_f5_contrastive_k10_seed1/pipeline/student_1/ckpt_003000
+config: /work/main/data/repro_ppA/pinpad/cpu_f5_contrastive_k10_seed1/pipeline/student_1/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: cba148744d09dfee
+labels_file: /work/main/data/repro_ppA/pinpad/labels/5d18f2c4387c_f5_seed1.yaml
+pseudo_pairs: /work/main/data/repro_ppA/pinpad/cpu_f5_contrastive_k10_seed1/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 22100
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.829
+  10: 0.760066666666671
+  50: 0.6837133333333371
+  100: 0.5625599999999912
+  200: 0.36271333333333494
+embeddings: embeddings.csv
+compute_seconds: 532.7287731840003
+seconds_this_run: 539.500883295
+git_commit: 059a7f5bf44faf5c9b71a256cfe1eab5d6ed7765-dirty
+created: 2026-12-17T05:46:14Z

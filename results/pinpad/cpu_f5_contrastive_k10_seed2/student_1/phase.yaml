@@ -1,0 +1,23 @@
+phase: student_1
+round: 1
+complete: true
+step: 3000
+checkpoint: /work/main/data/repro_ppA/pinpad/cpu_f5_contrastive_k10_seed2/pipeline/student_1/ckpt_003000
+config: /work/main/data/repro_ppA/pinpad/cpu_f5_contrastive_k10_seed2/pipeline/student_1/config.yaml
+seed: 3
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: cba148744d09dfee
+labels_file: /work/main/data/repro_ppA/pinpad/labels/5d18f2c4387c_f5_seed2.yaml
+pseudo_pairs: /work/main/data/repro_ppA/pinpad/cpu_f5_contrastive_k10_seed2/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 22100
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.8093333333333333
+  10: 0.7529000000000035
+  50: 0.6605533333333369
+  100: 0.5279033333333354
+  200: 0.34084499999999995
+embeddings: embeddings.csv
+compute_seconds: 351.8565601379996
+seconds_this_run: 355.378946026
+git_commit: d71b1126a9c78878879d24595efde29c242acead
+created: 2026-12-17T06:09:50Z

@@ -1,0 +1,21 @@
+phase: teacher
+round: 0
+complete: true
+step: 3000
+checkpoint: /work/main/data/repro_ppA/pinpad/cpu_f5_contrastive_k10_seed2/pipeline/teacher/ckpt_003000
+config: /work/main/data/repro_ppA/pinpad/cpu_f5_contrastive_k10_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: cba148744d09dfee
+labels_file: /work/main/data/repro_ppA/pinpad/labels/5d18f2c4387c_f5_seed2.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.5626666666666666
+  10: 0.46979999999999883
+  50: 0.36206666666666326
+  100: 0.2839199999999995
+  200: 0.20125666666666717
+embeddings: embeddings.csv
+compute_seconds: 274.98288692199986
+seconds_this_run: 279.238638271
+git_commit: d71b1126a9c78878879d24595efde29c242acead
+created: 2026-12-17T06:03:54Z

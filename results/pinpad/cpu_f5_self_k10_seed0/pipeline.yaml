@@ -1,0 +1,115 @@
+status: complete
+rounds: 1
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: cba148744d09dfee
+labels_file: /work/main/data/repro_ppA/pinpad/labels/5d18f2c4387c_f5_seed0.yaml
+labelled_fraction: 0.05
+seed: 0
+git_commit: 059a7f5bf44faf5c9b71a256cfe1eab5d6ed7765-dirty
+updated: 2026-12-17T05:30:35Z
+seconds_this_run: 530.234391908
+phases:
+  - phase: teacher
+    dir: /work/main/data/repro_ppA/pinpad/cpu_f5_self_k10_seed0/pipeline/teacher
+    complete: true
+    checkpoint: /work/main/data/repro_ppA/pinpad/cpu_f5_self_k10_seed0/pipeline/teacher/ckpt_003000
+    step: 3000
+    compute_seconds: 271.641178804
+    tr_scores:
+      1: 0.6996666666666667
+      10: 0.6158666666666665
+      50: 0.49720666666666535
+      100: 0.3775633333333315
+      200: 0.25231000000000003
+  - phase: relabel_round_1
+    dir: /work/main/data/repro_ppA/pinpad/cpu_f5_self_k10_seed0/pipeline/relabel_round_1
+    complete: true
+    step: 0
+    compute_seconds: 0.5263894
+    tr_scores:
+      10: 1
+  - phase: student_1
+    dir: /work/main/data/repro_ppA/pinpad/cpu_f5_self_k10_seed0/pipeline/student_1
+    complete: true
+    checkpoint: /work/main/data/repro_ppA/pinpad/cpu_f5_self_k10_seed0/pipeline/student_1/ckpt_003000
+    step: 3000
+    compute_seconds: 251.91643871600016
+    tr_scores:
+      1: 0.9836666666666667
+      10: 0.9759000000000005
+      50: 0.9711333333333363
+      100: 0.9293199999999927
+      200: 0.4804416666666473
+settings:
+  k: 10
+  index: flat
+  ivf_lists: 0
+  ivf_probe: 16
+  neighbours: unlabelled
+  selection: self
+  min_confidence: 0
+  teacher_steps: 3000
+  student_steps: 3000
+  dataset_fingerprint: cba148744d09dfee
+  labels_hash: 24b5691503b6a90e
+  config:
+    env: pinpad
+    phase: teacher
+    seed: 0
+    threads: 2
+    device: cpu
+    dataset_dir: ""
+    labels_file: ""
+    run_dir: ""
+    steps: 3000
+    checkpoint_every: 500
+    keep_checkpoints: 0
+    log_every_seconds: 5
+    metrics_every: 10
+    resume: true
+    plot_script: ""
+    model:
+      frame_stack: 1
+      image_size: 16
+      conv_channels: [32, 32, 32, 32, 32]
+      conv_strides: [2, 1, 1, 1, 1]
+      feature_dim: 128
+      embedding_dim: 64
+      hidden: 128
+      film_blocks: 3
+      conv_film: false
+      shared_frame_encoder: true
+      input_scale: 1
+      film_zero_init: false
+      conditioning: demo
+      demo_encoder: compositional
+      transformer_layers: 2
+      transformer_heads: 2
+      d_model: 64
+      max_demo_frames: 1
+      status_rows: 2
+    loss:
+      imitation: true
+      contrastive_weight: 1
+      temperature: 0.1
+      self_supervised_weight: 0
+      pseudo_pair_weight: 0.5
+      augment:
+        crop_scale_min: 0.6
+        crop_scale_max: 1
+        crop_ratio_min: 0.75
+        crop_ratio_max: 1.3333333333333333
+        hflip_prob: 0.5
+        vflip_prob: 0.5
+    optim:
+      batch_size: 64
+      pairs_per_task: 2
+      samples_per_pair: 1
+      ssl_batch_size: 32
+      pseudo_batch_size: 32
+      lr: 0.001
+      warmup_steps: 100
+      cosine_decay: true
+      min_lr_ratio: 0
+      grad_clip_norm: 1
+      weight_decay: 0

@@ -1,0 +1,23 @@
+phase: student_1
+round: 1
+complete: true
+step: 3000
+checkpoint: /work/main/data/repro_ppA/pinpad/cpu_f5_self_k10_seed0/pipeline/student_1/ckpt_003000
+config: /work/main/data/repro_ppA/pinpad/cpu_f5_self_k10_seed0/pipeline/student_1/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: cba148744d09dfee
+labels_file: /work/main/data/repro_ppA/pinpad/labels/5d18f2c4387c_f5_seed0.yaml
+pseudo_pairs: /work/main/data/repro_ppA/pinpad/cpu_f5_self_k10_seed0/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 2210
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9836666666666667
+  10: 0.9759000000000005
+  50: 0.9711333333333363
+  100: 0.9293199999999927
+  200: 0.4804416666666473
+embeddings: embeddings.csv
+compute_seconds: 251.91643871600016
+seconds_this_run: 254.771937741
+git_commit: 059a7f5bf44faf5c9b71a256cfe1eab5d6ed7765-dirty
+created: 2026-12-17T05:30:35Z

@@ -1,0 +1,21 @@
+phase: teacher
+round: 0
+complete: true
+step: 3000
+checkpoint: /work/main/data/repro_ppA/pinpad/cpu_f5_self_k10_seed0/pipeline/teacher/ckpt_003000
+config: /work/main/data/repro_ppA/pinpad/cpu_f5_self_k10_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: cba148744d09dfee
+labels_file: /work/main/data/repro_ppA/pinpad/labels/5d18f2c4387c_f5_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.6996666666666667
+  10: 0.6158666666666665
+  50: 0.49720666666666535
+  100: 0.3775633333333315
+  200: 0.25231000000000003
+embeddings: embeddings.csv
+compute_seconds: 271.641178804
+seconds_this_run: 274.928659199
+git_commit: 059a7f5bf44faf5c9b71a256cfe1eab5d6ed7765-dirty
+created: 2026-12-17T05:26:20Z

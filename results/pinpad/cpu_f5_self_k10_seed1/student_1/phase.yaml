@@ -1,0 +1,23 @@
+phase: student_1
+round: 1
+complete: true
+step: 3000
+checkpoint: /work/main/data/repro_ppA/pinpad/cpu_f5_self_k10_seed1/pipeline/student_1/ckpt_003000
+config: /work/main/data/repro_ppA/pinpad/cpu_f5_self_k10_seed1/pipeline/student_1/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: cba148744d09dfee
+labels_file: /work/main/data/repro_ppA/pinpad/labels/5d18f2c4387c_f5_seed1.yaml
+pseudo_pairs: /work/main/data/repro_ppA/pinpad/cpu_f5_self_k10_seed1/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 2210
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9846666666666667
+  10: 0.9813666666666675
+  50: 0.9670666666666712
+  100: 0.9013900000000005
+  200: 0.4795266666666515
+embeddings: embeddings.csv
+compute_seconds: 508.6321982030009
+seconds_this_run: 514.732253178
+git_commit: d71b1126a9c78878879d24595efde29c242acead
+created: 2026-12-17T05:57:57Z

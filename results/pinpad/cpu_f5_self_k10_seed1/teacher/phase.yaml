@@ -1,0 +1,21 @@
+phase: teacher
+round: 0
+complete: true
+step: 3000
+checkpoint: /work/main/data/repro_ppA/pinpad/cpu_f5_self_k10_seed1/pipeline/teacher/ckpt_003000
+config: /work/main/data/repro_ppA/pinpad/cpu_f5_self_k10_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: cba148744d09dfee
+labels_file: /work/main/data/repro_ppA/pinpad/labels/5d18f2c4387c_f5_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.7226666666666667
+  10: 0.6386000000000018
+  50: 0.529373333333334
+  100: 0.4187566666666666
+  200: 0.276756666666665
+embeddings: embeddings.csv
+compute_seconds: 297.7280920499994
+seconds_this_run: 303.704733224
+git_commit: 059a7f5bf44faf5c9b71a256cfe1eab5d6ed7765-dirty
+created: 2026-12-17T05:37:13Z

@@ -1,0 +1,23 @@
+phase: student_1
+round: 1
+complete: true
+step: 3000
+checkpoint: /work/main/data/repro_ppA/pinpad/cpu_f5_self_k10_seed2/pipeline/student_1/ckpt_003000
+config: /work/main/data/repro_ppA/pinpad/cpu_f5_self_k10_seed2/pipeline/student_1/config.yaml
+seed: 3
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: cba148744d09dfee
+labels_file: /work/main/data/repro_ppA/pinpad/labels/5d18f2c4387c_f5_seed2.yaml
+pseudo_pairs: /work/main/data/repro_ppA/pinpad/cpu_f5_self_k10_seed2/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 2210
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9856666666666667
+  10: 0.9821333333333331
+  50: 0.9788000000000017
+  100: 0.9288099999999853
+  200: 0.4793199999999855
+embeddings: embeddings.csv
+compute_seconds: 254.1585811790004
+seconds_this_run: 256.876547233
+git_commit: c6c652284fc1c3e627faf62db393ddadceedc133
+created: 2026-12-17T06:14:31Z

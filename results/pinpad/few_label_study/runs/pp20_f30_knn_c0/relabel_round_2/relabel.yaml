@@ -1,0 +1,38 @@
+round: 2
+k: 5
+request:
+  index: flat
+  ivf_lists: 0
+  ivf_probe: 16
+  neighbours: unlabelled
+  selection: knn
+  min_confidence: 0
+  threads: 1
+  report_ks: [1, 10, 50, 100, 200]
+teacher_checkpoint: /work/main/data/exp/pp20_f30_knn_c0/student_1/ckpt_002000
+teacher_step: 2000
+seed: 1
+dataset_dir: /work/main/data/main_job/pinpad/demos
+dataset_fingerprint: db0bae3763a92155
+labels_fingerprint: db0bae3763a92155
+labelled_fraction: 0.3
+num_demos: 522
+num_labelled: 145
+num_unlabelled: 377
+pool_size: 377
+num_pairs: 1885
+num_covered: 377
+tr_score: 0.583554376657825
+pseudo_task_accuracy: -1
+tr_scores:
+  1: 0.6657824933687002
+  10: 0.5180371352785148
+  50: 0.1877984084880634
+  100: 0.10493368700265232
+  200: 0.05774535809018547
+embed_seconds: 0.091009686
+knn_seconds: 0.008730902
+seconds: 0.112118566
+git_commit: e26a7765e6280131d675b6fb031b91d4c1c8f1da-dirty
+created: 2026-12-17T04:37:24Z
+files: [embeddings.csv, pseudo_pairs.csv, relabel.yaml]

@@ -1,0 +1,38 @@
+round: 1
+k: 5
+request:
+  index: flat
+  ivf_lists: 0
+  ivf_probe: 16
+  neighbours: unlabelled
+  selection: propagation
+  min_confidence: 0.3
+  threads: 1
+  report_ks: [1, 10, 50, 100, 200]
+teacher_checkpoint: /work/main/data/exp/pp20_f30_propagation_c0.3/teacher/ckpt_002000
+teacher_step: 2000
+seed: 0
+dataset_dir: /work/main/data/main_job/pinpad/demos
+dataset_fingerprint: db0bae3763a92155
+labels_fingerprint: db0bae3763a92155
+labelled_fraction: 0.3
+num_demos: 522
+num_labelled: 145
+num_unlabelled: 377
+pool_size: 377
+num_pairs: 792
+num_covered: 177
+tr_score: 0.6376262626262627
+pseudo_task_accuracy: 0.7005649717514124
+tr_scores:
+  1: 0.5278514588859416
+  10: 0.39336870026525134
+  50: 0.1575066312997347
+  100: 0.09732095490716168
+  200: 0.05555702917771867
+embed_seconds: 0.097221703
+knn_seconds: 0.015419824
+seconds: 0.124749913
+git_commit: e26a7765e6280131d675b6fb031b91d4c1c8f1da-dirty
+created: 2026-12-17T04:34:36Z
+files: [embeddings.csv, pseudo_pairs.csv, relabel.yaml]

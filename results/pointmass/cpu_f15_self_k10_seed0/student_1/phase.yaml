@@ -1,0 +1,23 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_pmC/pointmass/cpu_f15_self_k10_seed0/pipeline/student_1/ckpt_008000
+config: /work/main/data/repro_pmC/pointmass/cpu_f15_self_k10_seed0/pipeline/student_1/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 9ba608f1d94189dc
+labels_file: /work/main/data/repro_pmC/pointmass/labels/144b72366a5c_f15_seed0.yaml
+pseudo_pairs: /work/main/data/repro_pmC/pointmass/cpu_f15_self_k10_seed0/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 5508
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.528625
+  10: 0.5214875000000038
+  50: 0.512817500000006
+  100: 0.5064237499999983
+  200: 0.4898150000000007
+embeddings: embeddings.csv
+compute_seconds: 1891.8517980500033
+seconds_this_run: 1900.945114362
+git_commit: 059a7f5bf44faf5c9b71a256cfe1eab5d6ed7765-dirty
+created: 2026-12-17T06:04:52Z

@@ -1,0 +1,21 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_pmC/pointmass/cpu_f15_self_k10_seed0/pipeline/teacher/ckpt_008000
+config: /work/main/data/repro_pmC/pointmass/cpu_f15_self_k10_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 9ba608f1d94189dc
+labels_file: /work/main/data/repro_pmB/pointmass/labels/144b72366a5c_f15_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.3295
+  10: 0.31696249999999293
+  50: 0.31449499999999286
+  100: 0.31157499999999955
+  200: 0.2948475000000009
+embeddings: embeddings.csv
+compute_seconds: 778.0639225099965
+seconds_this_run: 785.743927433
+git_commit: 059a7f5bf44faf5c9b71a256cfe1eab5d6ed7765-dirty
+created: 2026-12-17T05:32:36Z
