@@ -44,8 +44,8 @@ struct PipelineOptions {
   int ivf_lists = 0;
   int ivf_probe = 16;
   std::string neighbours = "unlabelled";  // or "training" (relabeler.h)
-  std::string selection = "knn";          // or "mutual", "propagation", "kmeans" (pair_selection.h)
-  double min_confidence = 0.0;            // propagation / kmeans: queries less certain get no pair
+  std::string selection = "knn";  // or "mutual", "propagation", "kmeans", "self" (pair_selection.h)
+  double min_confidence = 0.0;    // propagation / kmeans: queries less certain get no pair
   std::vector<int> report_ks = {1, 10, 50, 100, 200};  // TR@k after every phase
 
   void validate() const;  // throws ConfigError naming the field

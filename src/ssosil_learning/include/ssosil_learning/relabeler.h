@@ -39,8 +39,9 @@ struct RelabelRequest {
   int ivf_probe = 16;          // ivf: lists visited per query
   std::string neighbours = "unlabelled";  // or "training" (unlabelled ∪ labelled)
   // Which nearest neighbours become pairs (pair_selection.h): "knn" (all k), "mutual",
-  // "propagation" or "kmeans". The last two drop queries whose pseudo-task confidence is
-  // below min_confidence, so some unlabelled demos may get no pair.
+  // "propagation", "kmeans" (these two drop queries whose pseudo-task confidence is below
+  // min_confidence, so some unlabelled demos may get no pair) or "self" (each unlabelled demo
+  // with itself).
   std::string selection = "knn";
   double min_confidence = 0.0;  // [0, 1]
   int threads = 2;              // torch and FAISS threads
