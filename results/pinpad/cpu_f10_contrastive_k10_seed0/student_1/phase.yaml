@@ -1,0 +1,23 @@
+phase: student_1
+round: 1
+complete: true
+step: 3000
+checkpoint: /work/main/data/repro_ppX/pinpad/cpu_f10_contrastive_k10_seed0/pipeline/student_1/ckpt_003000
+config: /work/main/data/repro_ppX/pinpad/cpu_f10_contrastive_k10_seed0/pipeline/student_1/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: cba148744d09dfee
+labels_file: /work/main/data/repro_ppX/pinpad/labels/5d18f2c4387c_f10_seed0.yaml
+pseudo_pairs: /work/main/data/repro_ppX/pinpad/cpu_f10_contrastive_k10_seed0/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 21060
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9433333333333334
+  10: 0.9283666666666668
+  50: 0.9177266666666674
+  100: 0.8540333333333548
+  200: 0.45737166666666745
+embeddings: embeddings.csv
+compute_seconds: 292.5262545179999
+seconds_this_run: 295.631552733
+git_commit: 8765248a4d677c6fb368e46e8ce723a5d6fdd4d6
+created: 2026-12-17T06:25:22Z

@@ -1,0 +1,23 @@
+phase: student_1
+round: 1
+complete: true
+step: 3000
+checkpoint: /work/main/data/repro_ppY/pinpad/cpu_f10_self_k10_seed0/pipeline/student_1/ckpt_003000
+config: /work/main/data/repro_ppY/pinpad/cpu_f10_self_k10_seed0/pipeline/student_1/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: cba148744d09dfee
+labels_file: /work/main/data/repro_ppY/pinpad/labels/5d18f2c4387c_f10_seed0.yaml
+pseudo_pairs: /work/main/data/repro_ppY/pinpad/cpu_f10_self_k10_seed0/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 2106
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9843333333333333
+  10: 0.9800666666666672
+  50: 0.9796933333333342
+  100: 0.9508899999999901
+  200: 0.48351833333331723
+embeddings: embeddings.csv
+compute_seconds: 288.93289217199964
+seconds_this_run: 291.961397165
+git_commit: 8765248a4d677c6fb368e46e8ce723a5d6fdd4d6
+created: 2026-12-17T06:25:19Z

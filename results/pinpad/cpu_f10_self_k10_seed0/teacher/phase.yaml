@@ -1,0 +1,21 @@
+phase: teacher
+round: 0
+complete: true
+step: 3000
+checkpoint: /work/main/data/repro_ppY/pinpad/cpu_f10_self_k10_seed0/pipeline/teacher/ckpt_003000
+config: /work/main/data/repro_ppY/pinpad/cpu_f10_self_k10_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: cba148744d09dfee
+labels_file: /work/main/data/repro_ppY/pinpad/labels/5d18f2c4387c_f10_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9103333333333333
+  10: 0.899300000000004
+  50: 0.8824600000000086
+  100: 0.7940466666666627
+  200: 0.4329533333333354
+embeddings: embeddings.csv
+compute_seconds: 190.4902443709997
+seconds_this_run: 193.675726547
+git_commit: 8765248a4d677c6fb368e46e8ce723a5d6fdd4d6
+created: 2026-12-17T06:20:26Z
