@@ -266,17 +266,15 @@ PseudoPairs makePseudoPairs(const std::vector<float>& embeddings, int dim,
   std::vector<std::size_t> pool_index_of_row(episodes.size(), 0);
   for (std::size_t p = 0; p < pool_rows.size(); ++p) pool_index_of_row[pool_rows[p]] = p;
 
-  // "mutual": each pool item's own first k neighbours.
-  KnnResult pool_knn;
-  if (request.selection == "mutual") {
-    if (pool_is_queries) {
-      pool_knn = knn;
-    } else {
-      KnnOptions o = knn_options;
-      o.k = request.k;
-      pool_knn = nearestNeighbours(pool_z, dim, o);
-    }
+  // "mutual": each pool item's own first k neighbours; when the pool is the queries, their
+  // search already holds them.
+  KnnResult training_pool_knn;
+  if (request.selection == "mutual" && !pool_is_queries) {
+    KnnOptions o = knn_options;
+    o.k = request.k;
+    training_pool_knn = nearestNeighbours(pool_z, dim, o);
   }
+  const KnnResult& pool_knn = pool_is_queries ? knn : training_pool_knn;
   const auto is_mutual = [&](std::size_t query_row, std::int64_t pool_id) {
     const std::int64_t q = static_cast<std::int64_t>(pool_index_of_row[query_row]);
     const std::int64_t* nb = pool_knn.neighbours(static_cast<std::size_t>(pool_id));
@@ -310,20 +308,21 @@ PseudoPairs makePseudoPairs(const std::vector<float>& embeddings, int dim,
   for (std::size_t q = 0; q < query_rows.size(); ++q) {
     const std::size_t a = episodes[query_rows[q]];
     out.query_episodes.push_back(a);
-    const bool query_ok = !uses_labels || confident(query_rows[q]);
+    const bool self = request.selection == "self";
+    const bool pair_neighbours = !self && (!uses_labels || confident(query_rows[q]));
     int kept = 0;
-    if (request.selection == "self") {
+    if (self) {
       out.pairs.emplace_back(a, a);
       out.ranks.push_back(0);
       out.distances.push_back(0.0f);
-      kept = request.k;  // no neighbour is paired
+      ++kept;
     }
     for (int j = 0; j < out.search_k; ++j) {
       const std::int64_t id = knn.neighbours(q)[j];
       const std::size_t row = id < 0 ? 0 : pool_rows[static_cast<std::size_t>(id)];
       const std::int64_t b = id < 0 ? -1 : static_cast<std::int64_t>(episodes[row]);
       out.search_neighbours[q * out.search_k + j] = b;
-      if (b < 0 || !query_ok || kept >= request.k || j >= candidates) continue;
+      if (b < 0 || !pair_neighbours || kept >= request.k || j >= candidates) continue;
       bool keep = true;
       if (request.selection == "mutual") keep = is_mutual(query_rows[q], id);
       if (uses_labels)
