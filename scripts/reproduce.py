@@ -419,7 +419,9 @@ def make_plan(args):
                     r.methods[method] = phase
                     r.rounds = max(r.rounds, round_of(phase))
             it = spec.get("iterative")
-            if it and (not args.fractions or
+            # --methods names methods; the iterative study is not one, so it runs only
+            # without the filter (or with --subset iterative).
+            if it and not args.methods and (not args.fractions or
                        any(abs(it["fraction"] - f) < 1e-9 for f in args.fractions)):
                 for k in (args.iter_k or it["ks"]):
                     r = get(env, it["fraction"], it["variant"], seed, k)
@@ -1165,7 +1167,7 @@ def parse_args(argv):
                    "100,15): only these of the subset, so two runners with their own --work "
                    "can share a subset")
     p.add_argument("--methods", help="comma list of method names (for example "
-                   "'+Contrastive+Self-pairs'): only these of the subset")
+                   "'+Contrastive+Self-pairs'): only these of the subset, and no iterative study")
     p.add_argument("--trials", type=int, help="evaluation trials per group and seed")
     p.add_argument("--steps", type=int, help="training steps of every phase (default: the "
                    "scale's, else the config's)")
