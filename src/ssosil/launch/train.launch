@@ -14,8 +14,9 @@
   <arg name="run_dir" default="$(arg dataset)/../runs/$(arg env)" doc="pipeline dir: teacher/, relabel_round_1/, student_1/, report/"/>
   <arg name="rounds" default="1" doc="students trained in turn after the teacher; 0 = the teacher only"/>
   <arg name="k" default="10" doc="neighbours per unlabelled demo in each relabel"/>
-  <arg name="selection" default="knn" doc="which neighbours become pseudo-pairs: knn (all k), mutual, propagation or kmeans"/>
+  <arg name="selection" default="knn" doc="which neighbours become pseudo-pairs: knn (all k), mutual, propagation, kmeans or self (each unlabelled demo with itself)"/>
   <arg name="min_confidence" default="0.0" doc="propagation / kmeans: unlabelled demos whose pseudo-task is less certain get no pair"/>
+  <arg name="stop_on_validation_tr" default="false" doc="end the rounds (at most `rounds`) once a student's TR@1 on the labels' validation demos is no better than its teacher's"/>
   <arg name="index" default="flat" doc="kNN index: flat (exact), ivf or hnsw (approximate, for large sets)"/>
   <arg name="steps" default="0" doc="steps of every training phase; 0 = the config's"/>
   <arg name="seed" default="-1" doc="training seed; -1 = the config's"/>
@@ -37,6 +38,7 @@
     <param name="index" value="$(arg index)"/>
     <param name="selection" value="$(arg selection)"/>
     <param name="min_confidence" value="$(arg min_confidence)"/>
+    <param name="stop_on_validation_tr" value="$(arg stop_on_validation_tr)"/>
     <param name="steps" value="$(arg steps)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="threads" value="$(arg threads)"/>

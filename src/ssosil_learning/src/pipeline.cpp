@@ -82,7 +82,29 @@ void PipelineOptions::validate() const {
   probe.pipeline_dir = dir;
   probe.report_ks = report_ks;
   probe.validate();
+  if (stop_on_validation_tr && rounds < 1)
+    throw ConfigError("pipeline: the stopping rule needs rounds >= 1 (the most rounds)");
 }
+
+namespace {
+
+// Removes from `now` the map keys that `stored` lacks and whose value equals `defaults`'.
+void dropNewDefaults(YAML::Node now, const YAML::Node& stored, const YAML::Node& defaults) {
+  if (!now.IsMap() || !stored.IsMap()) return;
+  std::vector<std::string> drop;
+  for (const auto& kv : now) {
+    const std::string key = kv.first.as<std::string>();
+    const YAML::Node def = defaults.IsMap() ? defaults[key] : YAML::Node();
+    if (stored[key]) {
+      if (kv.second.IsMap()) dropNewDefaults(kv.second, stored[key], def);
+    } else if (def && YAML::Dump(def) == YAML::Dump(kv.second)) {
+      drop.push_back(key);
+    }
+  }
+  for (const auto& key : drop) now.remove(key);
+}
+
+}  // namespace
 
 struct Pipeline::Impl {
   TrainerConfig base;
@@ -103,6 +125,9 @@ struct Pipeline::Impl {
       throw ConfigError(
           "pipeline: students learn from pseudo-pairs through the imitation loss: "
           "loss.imitation must be on and loss.pseudo_pair_weight > 0");
+    if (opts.stop_on_validation_tr && labels.validation.size() < 2)
+      throw ConfigError("pipeline: the stopping rule needs 2 or more validation demos in " +
+                        base.labels_file + ", it has " + std::to_string(labels.validation.size()));
     if (labels.unlabelled.empty() && opts.rounds > 0)
       throw DataError("pipeline: the labels file " + base.labels_file +
                       " has no unlabelled demos: there is nothing to relabel (rounds 0 trains "
@@ -192,8 +217,12 @@ struct Pipeline::Impl {
     } catch (const YAML::Exception& e) {
       throw ConfigError("pipeline: " + summary.string() + ": " + e.what());
     }
-    const YAML::Node now = YAML::Load(signature());
+    YAML::Node now = YAML::Load(signature());
     if (!stored) return;
+    // Config keys added since the dir was made compare equal while at their defaults.
+    YAML::Node defaults = YAML::Load(trainerConfigToYaml(TrainerConfig()));
+    if (now["config"] && stored["config"])
+      dropNewDefaults(now["config"], stored["config"], defaults);
     const std::string a = YAML::Dump(stored), b = YAML::Dump(now);
     if (a == b) return;
     // Name the first setting that differs.
@@ -230,13 +259,35 @@ struct Pipeline::Impl {
       y << YAML::Key << "compute_seconds" << YAML::Value << detail::formatDouble(p.compute_seconds);
       y << YAML::Key << "tr_scores" << YAML::Value;
       emitScores(y, p.tr_scores);
+      if (p.validation_tr >= 0)
+        y << YAML::Key << "validation_tr1" << YAML::Value << detail::formatDouble(p.validation_tr);
       y << YAML::EndMap;
     }
     y << YAML::EndSeq;
+    if (opts.stop_on_validation_tr)
+      y << YAML::Key << "stopped_by_rule" << YAML::Value << result.stopped_by_rule;
     y << YAML::Key << "settings" << YAML::Value << YAML::Load(signature());
     y << YAML::EndMap;
     detail::writeFileAtomically((fs::path(opts.dir) / SUMMARY_FILE).string(),
                                 std::string(y.c_str()) + "\n");
+  }
+
+  // The validation demos' tasks by episode (-1 elsewhere): labels the user gave, not the
+  // evaluation's ground truth.
+  std::vector<int> validationTasks() const {
+    std::vector<int> tasks(dataset->numEpisodes(), -1);
+    for (const auto& v : labels.validation) {
+      const long e = dataset->findEpisode(v.file);
+      if (e >= 0) tasks[static_cast<std::size_t>(e)] = v.task_id;
+    }
+    return tasks;
+  }
+
+  double validationTr(const PhaseResult& phase) const {
+    if (labels.validation.size() < 2 || phase.checkpoint.empty()) return -1.0;
+    const EncoderScores s =
+        evaluateEncoder(phase.checkpoint, *dataset, validationTasks(), {1}, {}, base.threads);
+    return s.tr_scores.empty() ? -1.0 : s.tr_scores.front().second;
   }
 
   const std::vector<int>& evaluationTasks() {
@@ -485,6 +536,7 @@ PipelineResult Pipeline::run(const std::function<bool(const PipelineProgress&)>&
   im.writeSummary(result, "running", 0.0);
 
   PhaseResult teacher = im.trainPhase("teacher", 0, nullptr, "", emit);
+  if (teacher.complete) teacher.validation_tr = im.validationTr(teacher);
   result.phases.push_back(teacher);
   if (!teacher.complete || !keep_going) return finish(false);
   for (int round = 1; round <= im.opts.rounds; ++round) {
@@ -501,8 +553,17 @@ PipelineResult Pipeline::run(const std::function<bool(const PipelineProgress&)>&
     const std::string student_phase = "student_" + std::to_string(round);
     PhaseResult student = im.trainPhase(student_phase, round, &result.relabels.back().pairs,
                                         (fs::path(rel.dir) / "pseudo_pairs.csv").string(), emit);
+    if (student.complete) student.validation_tr = im.validationTr(student);
     result.phases.push_back(student);
     if (!student.complete || !keep_going) return finish(false);
+    if (im.opts.stop_on_validation_tr && round < im.opts.rounds &&
+        !(student.validation_tr > teacher.validation_tr)) {
+      result.stopped_by_rule = student_phase + ": validation TR@1 " +
+                               detail::formatDouble(student.validation_tr) + ", not above " +
+                               teacher.phase + "'s " + detail::formatDouble(teacher.validation_tr);
+      im.log("pipeline: stopping rule: " + result.stopped_by_rule + "; no further round");
+      break;
+    }
     teacher = student;  // the student's encoder relabels the next round
   }
   return finish(true);

@@ -482,6 +482,13 @@ RelabelResult relabel(const RelabelRequest& request, const DemoDataset& dataset,
       ", " + request.selection + ", " + request.index + ") in " +
       detail::formatDouble(r.knn_seconds) + " s");
 
+  // A student cannot train on an empty round; refuse before anything is written.
+  if (pp.pairs.empty())
+    throw DataError(round_name + ": selection '" + request.selection + "' with min_confidence " +
+                    detail::formatDouble(request.min_confidence) +
+                    " leaves no pseudo-pair for any of the " + std::to_string(r.num_unlabelled) +
+                    " unlabelled demos; lower min_confidence or use another selection");
+
   // Evaluation only, after the pairs are fixed.
   const std::vector<int> true_tasks = evaluationTasks(dataset, hooks);
   if (!true_tasks.empty()) {

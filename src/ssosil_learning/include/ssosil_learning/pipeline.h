@@ -46,6 +46,10 @@ struct PipelineOptions {
   std::string neighbours = "unlabelled";  // or "training" (relabeler.h)
   std::string selection = "knn";  // or "mutual", "propagation", "kmeans", "self" (pair_selection.h)
   double min_confidence = 0.0;    // propagation / kmeans: queries less certain get no pair
+  // Stopping rule: end the rounds once a student's TR@1 on the labelled validation demos
+  // (the labels file's validation section) is no better than its teacher's; `rounds` is then
+  // the most rounds. Needs 2 or more validation demos.
+  bool stop_on_validation_tr = false;
   std::vector<int> report_ks = {1, 10, 50, 100, 200};  // TR@k after every phase
 
   void validate() const;  // throws ConfigError naming the field
@@ -72,12 +76,16 @@ struct PhaseResult {
   // (k, TR@k) over every dataset demo (training phases) or the relabel's TR; empty without
   // ground truth.
   std::vector<std::pair<int, double>> tr_scores;
+  // Training phases: TR@1 among the labelled validation demos (uses their labels only, so
+  // the stopping rule may read it); -1 with fewer than 2 validation demos.
+  double validation_tr = -1.0;
 };
 
 struct PipelineResult {
   bool complete = false;  // every phase finished; false when the progress callback stopped it
   std::vector<PhaseResult> phases;
   std::vector<RelabelResult> relabels;  // pairs included
+  std::string stopped_by_rule;          // why the stopping rule ended the rounds, else empty
   std::string summary_file;             // <dir>/pipeline.yaml
   double seconds = 0.0;                 // this call
 };

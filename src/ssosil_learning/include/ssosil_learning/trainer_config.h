@@ -49,7 +49,8 @@ struct ModelConfig {
   bool operator!=(const ModelConfig& o) const { return !(*this == o); }
 };
 
-// Random resized crop + flips for the self-supervised views.
+// Random resized crop + flips for the self-supervised views (and, with
+// loss.augment_pseudo_demos, the pseudo-pairs' conditioning demos).
 struct AugmentConfig {
   double crop_scale_min = 0.6;  // crop area, share of the image
   double crop_scale_max = 1.0;
@@ -57,6 +58,7 @@ struct AugmentConfig {
   double crop_ratio_max = 4.0 / 3.0;
   double hflip_prob = 0.5;
   double vflip_prob = 0.5;
+  double noise_std = 0.0;  // additive Gaussian pixel noise, in 0-255 pixel units
 
   void validate() const;
 };
@@ -67,6 +69,9 @@ struct LossConfig {
   double temperature = 0.1;
   double self_supervised_weight = 0.0;  // InfoNCE on two augmented views; 0 = off
   double pseudo_pair_weight = 0.5;      // student: imitation on kNN pseudo-pairs
+  // Student: condition each pseudo-pair on an augmented view (`augment`) of its demo a, so
+  // that z cannot carry the layout a shares with b when a pair is a demo with itself.
+  bool augment_pseudo_demos = false;
   AugmentConfig augment;
 
   void validate() const;

@@ -33,6 +33,8 @@ AugmentParams Augmenter::sample(std::mt19937& rng) const {
   }
   p.hflip = unit(rng) < config_.hflip_prob;
   p.vflip = unit(rng) < config_.vflip_prob;
+  // Drawn only with noise on, so views without it keep their earlier draws.
+  if (config_.noise_std > 0) p.noise_seed = (static_cast<std::uint64_t>(rng()) << 32) | rng();
   return p;
 }
 
@@ -51,6 +53,16 @@ void Augmenter::apply(const AugmentParams& p, const std::uint8_t* src, std::uint
     cv::flip(out, out, 1);
   } else if (p.vflip) {
     cv::flip(out, out, 0);
+  }
+  if (config_.noise_std > 0) {
+    // Every frame of the view gets the same noise: the view stays one consistent episode.
+    cv::Mat noise(size, size, CV_32FC3);
+    cv::RNG rng(p.noise_seed);
+    rng.fill(noise, cv::RNG::NORMAL, cv::Scalar::all(0.0), cv::Scalar::all(config_.noise_std));
+    cv::Mat sum;
+    out.convertTo(sum, CV_32FC3);
+    sum += noise;
+    sum.convertTo(out, CV_8UC3);  // saturates to [0, 255]
   }
 }
 

@@ -13,10 +13,11 @@ struct AugmentParams {
   double x = 0, y = 0, width = 1, height = 1;  // crop, as shares of the image side
   bool hflip = false;
   bool vflip = false;
+  std::uint64_t noise_seed = 0;  // the view's pixel noise (config noise_std)
 };
 
-// Random resized crop (back to the image size) plus random horizontal and vertical flips,
-// with OpenCV. Seeded through the generator the caller passes.
+// Random resized crop (back to the image size), random horizontal and vertical flips and
+// additive Gaussian pixel noise, with OpenCV. Seeded through the generator the caller passes.
 class Augmenter {
  public:
   explicit Augmenter(const AugmentConfig& config);

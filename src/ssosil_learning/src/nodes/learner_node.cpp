@@ -47,6 +47,7 @@ class LearnerNode {
     pipeline_options_.neighbours = options_.neighbours;
     pipeline_options_.selection = options_.selection;
     pipeline_options_.min_confidence = options_.min_confidence;
+    pipeline_options_.stop_on_validation_tr = options_.stop_on_validation_tr;
     pipeline_options_.validate();
     git_commit_ = currentGitCommit(options_.dataset);
     progress_pub_ = nh.advertise<ssosil_msgs::TrainingProgress>("progress", 10, true);

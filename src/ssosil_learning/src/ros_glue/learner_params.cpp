@@ -47,6 +47,7 @@ LearnerNodeOptions loadLearnerNodeOptions(const ros::NodeHandle& pnh) {
   pnh.param("neighbours", o.neighbours, o.neighbours);
   pnh.param("selection", o.selection, o.selection);
   pnh.param("min_confidence", o.min_confidence, o.min_confidence);
+  pnh.param("stop_on_validation_tr", o.stop_on_validation_tr, o.stop_on_validation_tr);
   pnh.param("overrides", o.overrides, o.overrides);
   pnh.param("report", o.report, o.report);
   pnh.param("progress_period", o.progress_period, o.progress_period);

@@ -25,6 +25,7 @@ struct LearnerNodeOptions {
   std::string neighbours = "unlabelled";  // relabel neighbour pool (relabeler.h)
   std::string selection = "knn";          // which neighbours become pairs (pair_selection.h)
   double min_confidence = 0.0;
+  bool stop_on_validation_tr = false;  // the pipeline's stopping rule (pipeline.h)
   std::vector<std::string> overrides;  // "key=value" trainer config overrides
   bool report = true;                  // retrieval report + t-SNE into run_dir/report
   double progress_period = 2.0;        // s between progress messages and log lines

@@ -2,8 +2,8 @@
 //   pipeline --config config/pointmass.yaml --dataset DIR --labels FILE --out DIR
 //            [--rounds N] [--k K] [--teacher-steps N] [--student-steps N] [--seed S]
 //            [--index flat|ivf|hnsw] [--ivf-probe N] [--neighbours unlabelled|training]
-//            [--selection knn|mutual|propagation|kmeans] [--min-confidence C]
-//            [--set key=value ...] [--no-report]
+//            [--selection knn|mutual|propagation|kmeans|self] [--min-confidence C]
+//            [--stop-on-validation-tr] [--set key=value ...] [--no-report]
 // Ctrl-C stops after the current step (the trainer checkpoints); the same command resumes,
 // skipping finished phases. At the end, unless --no-report, <out>/report/ holds the TR table
 // of every trained encoder and a t-SNE picture (ground truth from the bags, evaluation only).
@@ -33,9 +33,11 @@ void usage(std::ostream& os) {
         "                [--teacher-steps N] [--student-steps N] [--seed S] [--index "
         "flat|ivf|hnsw]\n"
         "                [--ivf-probe N] [--neighbours unlabelled|training]\n"
-        "                [--selection knn|mutual|propagation|kmeans] [--min-confidence C]\n"
-        "                [--set key=value ...] [--no-report]\n"
+        "                [--selection knn|mutual|propagation|kmeans|self] [--min-confidence C]\n"
+        "                [--stop-on-validation-tr] [--set key=value ...] [--no-report]\n"
         "  Runs teacher/, relabel_round_1/, student_1/, ... under --out (default rounds 1, k 10).\n"
+        "  --stop-on-validation-tr ends the rounds (at most --rounds) once a student's TR@1 on\n"
+        "  the labels file's validation demos is no better than its teacher's.\n"
         "  --set takes dotted config keys, e.g. --set optim.lr=3e-4 (applies to every phase).\n"
         "  Ctrl-C stops after the current step; the same command resumes.\n";
 }
@@ -99,6 +101,8 @@ int main(int argc, char** argv) {
         options.selection = value();
       } else if (arg == "--min-confidence") {
         options.min_confidence = cli::toDouble("min-confidence", value());
+      } else if (arg == "--stop-on-validation-tr" && !has_inline) {
+        options.stop_on_validation_tr = true;
       } else if (arg == "--no-report" && !has_inline) {
         report = false;
       } else {

@@ -15,7 +15,7 @@ namespace {
 
 const char* USAGE =
     "usage: relabel --teacher DIR --dataset DIR --labels FILE --out DIR [--round R] [--k K]\n"
-    "               [--selection knn|mutual|propagation|kmeans] [--min-confidence C]\n"
+    "               [--selection knn|mutual|propagation|kmeans|self] [--min-confidence C]\n"
     "               [--neighbours unlabelled|training] [--index flat|ivf|hnsw] [--threads N]\n"
     "\n"
     "Embeds the training demos with the teacher's encoder and writes the pseudo-pairs of the\n"

@@ -26,6 +26,7 @@ void visitFields(AugmentConfig& c, V& v) {
   v.field("crop_ratio_max", c.crop_ratio_max);
   v.field("hflip_prob", c.hflip_prob);
   v.field("vflip_prob", c.vflip_prob);
+  v.field("noise_std", c.noise_std);
 }
 
 template <class V>
@@ -61,6 +62,7 @@ void visitFields(LossConfig& c, V& v) {
   v.field("temperature", c.temperature);
   v.field("self_supervised_weight", c.self_supervised_weight);
   v.field("pseudo_pair_weight", c.pseudo_pair_weight);
+  v.field("augment_pseudo_demos", c.augment_pseudo_demos);
   v.section("augment", [&](V& sub) { visitFields(c.augment, sub); });
 }
 
@@ -290,6 +292,7 @@ void AugmentConfig::validate() const {
           "[crop_ratio_min, 10]");
   require(hflip_prob >= 0 && hflip_prob <= 1, "loss.augment.hflip_prob", "[0, 1]");
   require(vflip_prob >= 0 && vflip_prob <= 1, "loss.augment.vflip_prob", "[0, 1]");
+  require(noise_std >= 0 && noise_std <= 255, "loss.augment.noise_std", "[0, 255]");
 }
 
 void LossConfig::validate() const {

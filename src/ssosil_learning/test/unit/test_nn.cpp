@@ -8,6 +8,7 @@
 #include "nn/demo_encoder.h"
 #include "nn/frame_encoder.h"
 #include "nn/one_shot_model.h"
+#include "ssosil_learning/errors.h"
 #include "synthetic_data.h"
 #include "train/batch_tensors.h"
 
@@ -270,4 +271,44 @@ TEST(Augment, SeededCropAndFlips) {
     for (int c = 0; c < 4; ++c)
       for (int ch = 0; ch < 3; ++ch)
         EXPECT_EQ(dst[(r * 4 + c) * 3 + ch], src[((3 - r) * 4 + (3 - c)) * 3 + ch]);
+}
+
+TEST(Augment, PixelNoiseKeepsTheLayoutAndRepeatsPerView) {
+  // Pinpad's views: no crop, no flips, noise only; every pixel stays in place.
+  AugmentConfig cfg;
+  cfg.crop_scale_min = cfg.crop_scale_max = 1.0;
+  cfg.crop_ratio_min = cfg.crop_ratio_max = 1.0;
+  cfg.hflip_prob = cfg.vflip_prob = 0.0;
+  cfg.noise_std = 10.0;
+  const Augmenter aug(cfg);
+  std::mt19937 rng(3);
+  const AugmentParams p = aug.sample(rng), q = aug.sample(rng);
+  EXPECT_NE(p.noise_seed, q.noise_seed);
+
+  const int size = 16;
+  std::vector<std::uint8_t> src(size * size * 3, 128), a(src.size()), b(src.size()), c(src.size());
+  src[0] = 0;  // noise saturates at the range's ends
+  src[1] = 255;
+  aug.apply(p, src.data(), a.data(), size);
+  aug.apply(p, src.data(), b.data(), size);
+  aug.apply(q, src.data(), c.data(), size);
+  EXPECT_EQ(a, b);  // one view: the same noise on every frame
+  EXPECT_NE(a, c);
+  double sum = 0, sq = 0;
+  for (std::size_t i = 2; i < a.size(); ++i) {
+    const double d = static_cast<double>(a[i]) - 128.0;
+    sum += d;
+    sq += d * d;
+  }
+  const double n = static_cast<double>(a.size() - 2);
+  EXPECT_NEAR(sum / n, 0.0, 1.5);
+  EXPECT_NEAR(std::sqrt(sq / n), 10.0, 1.5);
+
+  // Off by default: the views of a config without noise draw no noise seed.
+  AugmentConfig plain = cfg;
+  plain.noise_std = 0.0;
+  std::mt19937 r1(3);
+  EXPECT_EQ(Augmenter(plain).sample(r1).noise_seed, 0u);
+  cfg.noise_std = -1.0;
+  EXPECT_THROW(cfg.validate(), ConfigError);
 }

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include <yaml-cpp/yaml.h>
+
 #include "bag_fixtures.h"
 #include "ssosil_learning/demo_dataset.h"
 #include "ssosil_learning/embedder.h"
@@ -199,8 +201,10 @@ TEST(Pipeline, ResumesAnInterruptedStudentThenRunsMoreRounds) {
   // Settings that shape the results cannot change under an existing pipeline dir.
   for (const char* change : {"k", "selection"}) {
     PipelineOptions o = opts;
-    if (std::string(change) == "k") o.k = 4;
-    else o.selection = "mutual";
+    if (std::string(change) == "k")
+      o.k = 4;
+    else
+      o.selection = "mutual";
     Pipeline changed(cfg, o, data.dataset, data.labels, syntheticHooks(data));
     try {
       changed.run();
@@ -208,6 +212,29 @@ TEST(Pipeline, ResumesAnInterruptedStudentThenRunsMoreRounds) {
     } catch (const ConfigError& e) {
       EXPECT_NE(std::string(e.what()).find("other settings"), std::string::npos) << e.what();
     }
+  }
+  // A dir made before a config key existed (here: the key removed from its settings) still
+  // resumes while the key keeps its default, and is refused once the key is set.
+  const std::string summary_file = dir.file("pipeline.yaml");
+  YAML::Node summary = YAML::LoadFile(summary_file);
+  ASSERT_TRUE(summary["settings"]["config"]["loss"]["augment_pseudo_demos"]);
+  summary["settings"]["config"]["loss"].remove("augment_pseudo_demos");
+  summary["settings"]["config"]["loss"]["augment"].remove("noise_std");
+  std::ofstream(summary_file) << YAML::Dump(summary) << "\n";
+  {
+    PipelineOptions o = opts;
+    o.rounds = 2;
+    Recorder rec;
+    EXPECT_NO_THROW(
+        Pipeline(cfg, o, data.dataset, data.labels, syntheticHooks(data)).run(rec.callback()));
+    EXPECT_TRUE(rec.steps.empty());
+    summary = YAML::LoadFile(summary_file);
+    summary["settings"]["config"]["loss"].remove("augment_pseudo_demos");
+    std::ofstream(summary_file) << YAML::Dump(summary) << "\n";
+    TrainerConfig set = cfg;
+    set.loss.augment_pseudo_demos = true;
+    EXPECT_THROW(Pipeline(set, o, data.dataset, data.labels, syntheticHooks(data)).run(),
+                 ConfigError);
   }
 }
 
@@ -234,6 +261,62 @@ TEST(Pipeline, SelfPairsPairEveryUnlabelledDemoWithItself) {
   EXPECT_DOUBLE_EQ(r.tr_score, 1.0);
   ASSERT_EQ(rec.steps["student_1"].size(), 10u);
   EXPECT_TRUE(std::isfinite(rec.steps["student_1"].back().loss("pseudo_imitation")));
+}
+
+TEST(Pipeline, StoppingRuleEndsTheRoundsWhenValidationRetrievalStalls) {
+  const auto data = fewLabels();
+  // Every other unlabelled demo becomes a validation demo, with its task.
+  LabelSet labels = data.labels;
+  labels.unlabelled.clear();
+  for (std::size_t i = 0; i < data.labels.unlabelled.size(); ++i) {
+    const std::string& f = data.labels.unlabelled[i];
+    if (i % 2 == 0)
+      labels.validation.push_back({f, data.tasks[data.dataset->findEpisode(f)]});
+    else
+      labels.unlabelled.push_back(f);
+  }
+  test::TempDir dir;
+  PipelineOptions opts;
+  opts.dir = dir.path();
+  opts.rounds = 3;
+  opts.k = 2;
+  opts.teacher_steps = 20;
+  opts.student_steps = 10;
+  opts.stop_on_validation_tr = true;
+  Pipeline pipeline(testing_data::tinyConfig(), opts, data.dataset, labels, syntheticHooks(data));
+  const auto result = pipeline.run();
+  ASSERT_TRUE(result.complete);
+  std::vector<double> tr;  // teacher, student_1, ...
+  for (const auto& p : result.phases)
+    if (p.phase == "teacher" || p.phase.rfind("student_", 0) == 0) tr.push_back(p.validation_tr);
+  ASSERT_GE(tr.size(), 2u);
+  for (double v : tr) EXPECT_TRUE(v >= 0 && v <= 1) << v;
+  // A round follows a student only when it retrieved better than its teacher.
+  for (std::size_t r = 1; r + 1 < tr.size(); ++r) EXPECT_GT(tr[r], tr[r - 1]) << "student_" << r;
+  const std::size_t students = tr.size() - 1;
+  if (students < 3) {
+    EXPECT_LE(tr.back(), tr[tr.size() - 2]);
+    EXPECT_NE(result.stopped_by_rule.find("not above"), std::string::npos);
+  } else {
+    EXPECT_TRUE(result.stopped_by_rule.empty()) << result.stopped_by_rule;
+  }
+  const YAML::Node summary = YAML::LoadFile(result.summary_file);
+  EXPECT_EQ(summary["stopped_by_rule"].as<std::string>(), result.stopped_by_rule);
+  EXPECT_TRUE(summary["phases"][0]["validation_tr1"]);
+  // The same command again retrains nothing and stops at the same round.
+  Recorder rec;
+  const auto again =
+      Pipeline(testing_data::tinyConfig(), opts, data.dataset, labels, syntheticHooks(data))
+          .run(rec.callback());
+  EXPECT_TRUE(rec.steps.empty());
+  EXPECT_EQ(again.phases.size(), result.phases.size());
+  EXPECT_EQ(again.stopped_by_rule, result.stopped_by_rule);
+
+  // The rule needs validation demos and a number of rounds.
+  opts.dir = dir.file("other");
+  EXPECT_THROW(Pipeline(testing_data::tinyConfig(), opts, data.dataset, data.labels), ConfigError);
+  opts.rounds = 0;
+  EXPECT_THROW(Pipeline(testing_data::tinyConfig(), opts, data.dataset, labels), ConfigError);
 }
 
 TEST(Pipeline, RefusesWhatCannotWork) {

@@ -305,6 +305,18 @@ TEST_F(RelabelerTest, BadRequestsGiveClearErrorsAndTouchNothing) {
   ASSERT_NE(other.dataset->fingerprint(), data_->dataset->fingerprint());
   expectError([&] { relabel(request(2), *other.dataset, other.labels, hooks()); }, "DataError",
               "the dataset changed since the teacher was trained");
+  // A confidence cut that no unlabelled demo passes (k-means confidence is below 1 for every
+  // demo off its centroid): the round is refused, nothing written.
+  RelabelRequest strict = request(2);
+  strict.selection = "kmeans";
+  strict.min_confidence = 1.0;
+  expectError([&] { relabel(strict, *data_->dataset, data_->labels, hooks()); }, "DataError",
+              "leaves no pseudo-pair");
+  // An unknown selection, with the known names in the message.
+  RelabelRequest unknown = request(2);
+  unknown.selection = "nearest";
+  expectError([&] { relabel(unknown, *data_->dataset, data_->labels, hooks()); }, "ConfigError",
+              "'knn', 'mutual', 'propagation', 'kmeans' or 'self'");
   // Unknown kNN index and pool.
   RelabelRequest bad_index = request(2);
   bad_index.index = "lsh";
