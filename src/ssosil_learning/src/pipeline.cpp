@@ -287,7 +287,10 @@ struct Pipeline::Impl {
     if (labels.validation.size() < 2 || phase.checkpoint.empty()) return -1.0;
     const EncoderScores s =
         evaluateEncoder(phase.checkpoint, *dataset, validationTasks(), {1}, {}, base.threads);
-    return s.tr_scores.empty() ? -1.0 : s.tr_scores.front().second;
+    if (s.tr_scores.empty()) return -1.0;
+    log(phase.phase + ": TR@1 among the " + std::to_string(s.episodes.size()) +
+        " validation demos " + detail::formatDouble(s.tr_scores.front().second));
+    return s.tr_scores.front().second;
   }
 
   const std::vector<int>& evaluationTasks() {

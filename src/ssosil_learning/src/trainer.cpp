@@ -191,10 +191,10 @@ struct Trainer::Impl {
     if ((cfg.loss.imitation || cfg.loss.contrastive_weight > 0) && task_pairs->empty())
       throw DataError("labels file " + cfg.labels_file +
                       ": no task has two labelled training demos, so no pair can be drawn");
-    if (cfg.loss.self_supervised_weight > 0 && training.size() < 2)
-      throw DataError("self-supervised loss needs two training demos");
-    if (cfg.loss.self_supervised_weight > 0 || cfg.loss.augment_pseudo_demos)
+    if (cfg.loss.self_supervised_weight > 0) {
+      if (training.size() < 2) throw DataError("self-supervised loss needs two training demos");
       augmenter = std::make_unique<Augmenter>(cfg.loss.augment);
+    }
 
     model = OneShotModel(cfg.model, io);
     model->to(device);
@@ -268,12 +268,7 @@ struct Trainer::Impl {
                                  BatchSampler::PSEUDO);
       std::vector<std::size_t> eps;
       for (const auto& p : pse.pairs) eps.push_back(p.a);
-      if (L.augment_pseudo_demos) {
-        auto rng = sampler->generator(s, BatchSampler::PSEUDO_AUGMENT);
-        parts.push_back(builder->demos(eps, augmenter.get(), &rng));
-      } else {
-        parts.push_back(builder->demos(eps));
-      }
+      parts.push_back(builder->demos(eps));
       pse_z0 = z_rows;
       z_rows += static_cast<std::int64_t>(eps.size());
     }

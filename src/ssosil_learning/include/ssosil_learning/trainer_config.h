@@ -49,8 +49,7 @@ struct ModelConfig {
   bool operator!=(const ModelConfig& o) const { return !(*this == o); }
 };
 
-// Random resized crop + flips for the self-supervised views (and, with
-// loss.augment_pseudo_demos, the pseudo-pairs' conditioning demos).
+// Random resized crop, flips and pixel noise for the self-supervised views.
 struct AugmentConfig {
   double crop_scale_min = 0.6;  // crop area, share of the image
   double crop_scale_max = 1.0;
@@ -69,9 +68,6 @@ struct LossConfig {
   double temperature = 0.1;
   double self_supervised_weight = 0.0;  // InfoNCE on two augmented views; 0 = off
   double pseudo_pair_weight = 0.5;      // student: imitation on kNN pseudo-pairs
-  // Student: condition each pseudo-pair on an augmented view (`augment`) of its demo a, so
-  // that z cannot carry the layout a shares with b when a pair is a demo with itself.
-  bool augment_pseudo_demos = false;
   AugmentConfig augment;
 
   void validate() const;

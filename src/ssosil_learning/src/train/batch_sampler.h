@@ -74,13 +74,7 @@ struct PairBatch {
 // a resumed run draws exactly the batches the uninterrupted run would have drawn.
 class BatchSampler {
  public:
-  enum Stream : std::uint32_t {
-    LABELLED = 0,
-    SELF_SUPERVISED = 1,
-    PSEUDO = 2,
-    AUGMENT = 3,
-    PSEUDO_AUGMENT = 4
-  };
+  enum Stream : std::uint32_t { LABELLED = 0, SELF_SUPERVISED = 1, PSEUDO = 2, AUGMENT = 3 };
 
   BatchSampler(const DemoDataset& dataset, std::uint32_t seed);
 

@@ -62,7 +62,6 @@ void visitFields(LossConfig& c, V& v) {
   v.field("temperature", c.temperature);
   v.field("self_supervised_weight", c.self_supervised_weight);
   v.field("pseudo_pair_weight", c.pseudo_pair_weight);
-  v.field("augment_pseudo_demos", c.augment_pseudo_demos);
   v.section("augment", [&](V& sub) { visitFields(c.augment, sub); });
 }
 

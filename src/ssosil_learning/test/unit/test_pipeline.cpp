@@ -217,8 +217,7 @@ TEST(Pipeline, ResumesAnInterruptedStudentThenRunsMoreRounds) {
   // resumes while the key keeps its default, and is refused once the key is set.
   const std::string summary_file = dir.file("pipeline.yaml");
   YAML::Node summary = YAML::LoadFile(summary_file);
-  ASSERT_TRUE(summary["settings"]["config"]["loss"]["augment_pseudo_demos"]);
-  summary["settings"]["config"]["loss"].remove("augment_pseudo_demos");
+  ASSERT_TRUE(summary["settings"]["config"]["loss"]["augment"]["noise_std"]);
   summary["settings"]["config"]["loss"]["augment"].remove("noise_std");
   std::ofstream(summary_file) << YAML::Dump(summary) << "\n";
   {
@@ -229,10 +228,10 @@ TEST(Pipeline, ResumesAnInterruptedStudentThenRunsMoreRounds) {
         Pipeline(cfg, o, data.dataset, data.labels, syntheticHooks(data)).run(rec.callback()));
     EXPECT_TRUE(rec.steps.empty());
     summary = YAML::LoadFile(summary_file);
-    summary["settings"]["config"]["loss"].remove("augment_pseudo_demos");
+    summary["settings"]["config"]["loss"]["augment"].remove("noise_std");
     std::ofstream(summary_file) << YAML::Dump(summary) << "\n";
     TrainerConfig set = cfg;
-    set.loss.augment_pseudo_demos = true;
+    set.loss.augment.noise_std = 8.0;
     EXPECT_THROW(Pipeline(set, o, data.dataset, data.labels, syntheticHooks(data)).run(),
                  ConfigError);
   }
