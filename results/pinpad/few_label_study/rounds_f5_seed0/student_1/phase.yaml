@@ -1,0 +1,23 @@
+phase: student_1
+round: 1
+complete: true
+step: 3000
+checkpoint: /work/main/data/exp/pp5_rounds_s0/student_1/ckpt_003000
+config: /work/main/data/exp/pp5_rounds_s0/student_1/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: cba148744d09dfee
+labels_file: /work/main/data/repro_ppA/pinpad/labels/5d18f2c4387c_f5_seed0.yaml
+pseudo_pairs: /work/main/data/exp/pp5_rounds_s0/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 22100
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.82
+  10: 0.7717000000000047
+  50: 0.6922400000000042
+  100: 0.5577833333333296
+  200: 0.35397499999999316
+embeddings: embeddings.csv
+compute_seconds: 401.5093089440002
+seconds_this_run: 405.928666556
+git_commit: a8599999f1b1b5daf952496f4a10a36b5f452897-dirty
+created: 2026-12-17T05:20:46Z

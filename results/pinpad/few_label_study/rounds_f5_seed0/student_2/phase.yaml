@@ -1,0 +1,23 @@
+phase: student_2
+round: 2
+complete: true
+step: 3000
+checkpoint: /work/main/data/exp/pp5_rounds_s0/student_2/ckpt_003000
+config: /work/main/data/exp/pp5_rounds_s0/student_2/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: cba148744d09dfee
+labels_file: /work/main/data/repro_ppA/pinpad/labels/5d18f2c4387c_f5_seed0.yaml
+pseudo_pairs: /work/main/data/exp/pp5_rounds_s0/relabel_round_2/pseudo_pairs.csv
+num_pseudo_pairs: 22100
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.8813333333333333
+  10: 0.8515666666666701
+  50: 0.8067533333333421
+  100: 0.6719633333333214
+  200: 0.4002150000000006
+embeddings: embeddings.csv
+compute_seconds: 1169.4384978369972
+seconds_this_run: 1184.850482187
+git_commit: 7ad2b31c87287c377ba05f72f1889eb0a616225f
+created: 2026-12-17T07:51:44Z

@@ -1,0 +1,23 @@
+phase: student_3
+round: 3
+complete: true
+step: 3000
+checkpoint: /work/main/data/exp/pp5_rounds_s0/student_3/ckpt_003000
+config: /work/main/data/exp/pp5_rounds_s0/student_3/config.yaml
+seed: 3
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: cba148744d09dfee
+labels_file: /work/main/data/repro_ppA/pinpad/labels/5d18f2c4387c_f5_seed0.yaml
+pseudo_pairs: /work/main/data/exp/pp5_rounds_s0/relabel_round_3/pseudo_pairs.csv
+num_pseudo_pairs: 22100
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9176666666666666
+  10: 0.8990333333333335
+  50: 0.8687266666666698
+  100: 0.7549366666666668
+  200: 0.42520666666666906
+embeddings: embeddings.csv
+compute_seconds: 1546.9471923100027
+seconds_this_run: 1564.09122061
+git_commit: 7ad2b31c87287c377ba05f72f1889eb0a616225f
+created: 2026-12-17T08:17:51Z

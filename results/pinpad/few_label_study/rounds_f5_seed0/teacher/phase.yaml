@@ -1,0 +1,21 @@
+phase: teacher
+round: 0
+complete: true
+step: 3000
+checkpoint: /work/main/data/exp/pp5_rounds_s0/teacher/ckpt_003000
+config: /work/main/data/exp/pp5_rounds_s0/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: cba148744d09dfee
+labels_file: /work/main/data/repro_ppA/pinpad/labels/5d18f2c4387c_f5_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.6996666666666667
+  10: 0.6158666666666665
+  50: 0.49720666666666535
+  100: 0.3775633333333315
+  200: 0.25231000000000003
+embeddings: embeddings.csv
+compute_seconds: 258.96176008100014
+seconds_this_run: 263.249121092
+git_commit: a8599999f1b1b5daf952496f4a10a36b5f452897-dirty
+created: 2026-12-17T05:13:59Z

@@ -1,0 +1,23 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_selfaug_s0/student_1/ckpt_008000
+config: /work/main/data/exp/pm15_selfaug_s0/student_1/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 9ba608f1d94189dc
+labels_file: /work/main/data/repro_pmC/pointmass/labels/144b72366a5c_f15_seed0.yaml
+pseudo_pairs: /work/main/data/exp/pm15_selfaug_s0/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 5508
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.53025
+  10: 0.5144500000000016
+  50: 0.5061150000000039
+  100: 0.5023862499999983
+  200: 0.4936343749999998
+embeddings: embeddings.csv
+compute_seconds: 2947.7741784019954
+seconds_this_run: 2978.763936434
+git_commit: fafb5a196643b2827b095ee7cbfd809cd8f02a80
+created: 2026-12-17T07:53:50Z
