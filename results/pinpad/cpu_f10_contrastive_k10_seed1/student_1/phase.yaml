@@ -1,0 +1,23 @@
+phase: student_1
+round: 1
+complete: true
+step: 3000
+checkpoint: /work/main/data/repro_pp10_s1/pinpad/cpu_f10_contrastive_k10_seed1/pipeline/student_1/ckpt_003000
+config: /work/main/data/repro_pp10_s1/pinpad/cpu_f10_contrastive_k10_seed1/pipeline/student_1/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: cba148744d09dfee
+labels_file: /work/main/data/repro_pp10_s1/pinpad/labels/5d18f2c4387c_f10_seed1.yaml
+pseudo_pairs: /work/main/data/repro_pp10_s1/pinpad/cpu_f10_contrastive_k10_seed1/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 21060
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.937
+  10: 0.9304666666666661
+  50: 0.9255866666666682
+  100: 0.8670200000000147
+  200: 0.46308333333333074
+embeddings: embeddings.csv
+compute_seconds: 330.3279824520001
+seconds_this_run: 334.337198086
+git_commit: c28b9e5ebf0328ae5026a569b9ca61a137468c61
+created: 2026-12-17T09:16:09Z

@@ -1,0 +1,21 @@
+phase: teacher
+round: 0
+complete: true
+step: 3000
+checkpoint: /work/main/data/repro_pp10_s2/pinpad/cpu_f10_contrastive_k10_seed2/pipeline/teacher/ckpt_003000
+config: /work/main/data/repro_pp10_s2/pinpad/cpu_f10_contrastive_k10_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: cba148744d09dfee
+labels_file: /work/main/data/repro_pp10_s2/pinpad/labels/5d18f2c4387c_f10_seed2.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9096666666666666
+  10: 0.8945333333333356
+  50: 0.8665866666666749
+  100: 0.760726666666666
+  200: 0.42068500000000214
+embeddings: embeddings.csv
+compute_seconds: 211.3060094990003
+seconds_this_run: 215.340230828
+git_commit: c28b9e5ebf0328ae5026a569b9ca61a137468c61
+created: 2026-12-17T09:10:34Z

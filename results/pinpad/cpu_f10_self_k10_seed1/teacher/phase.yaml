@@ -1,0 +1,21 @@
+phase: teacher
+round: 0
+complete: true
+step: 3000
+checkpoint: /work/main/data/repro_pp10_s1/pinpad/cpu_f10_self_k10_seed1/pipeline/teacher/ckpt_003000
+config: /work/main/data/repro_pp10_s1/pinpad/cpu_f10_self_k10_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: cba148744d09dfee
+labels_file: /work/main/data/repro_pp10_s1/pinpad/labels/5d18f2c4387c_f10_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9206666666666666
+  10: 0.9082000000000041
+  50: 0.8973200000000078
+  100: 0.8217300000000126
+  200: 0.43742833333334025
+embeddings: embeddings.csv
+compute_seconds: 210.93838973300046
+seconds_this_run: 214.769219236
+git_commit: c28b9e5ebf0328ae5026a569b9ca61a137468c61
+created: 2026-12-17T09:10:34Z

@@ -1,0 +1,23 @@
+phase: student_1
+round: 1
+complete: true
+step: 3000
+checkpoint: /work/main/data/repro_pp10_s2/pinpad/cpu_f10_self_k10_seed2/pipeline/student_1/ckpt_003000
+config: /work/main/data/repro_pp10_s2/pinpad/cpu_f10_self_k10_seed2/pipeline/student_1/config.yaml
+seed: 3
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: cba148744d09dfee
+labels_file: /work/main/data/repro_pp10_s2/pinpad/labels/5d18f2c4387c_f10_seed2.yaml
+pseudo_pairs: /work/main/data/repro_pp10_s2/pinpad/cpu_f10_self_k10_seed2/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 2106
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9883333333333333
+  10: 0.9864333333333333
+  50: 0.9862000000000001
+  100: 0.9623933333332929
+  200: 0.4871466666666443
+embeddings: embeddings.csv
+compute_seconds: 356.5214050669992
+seconds_this_run: 360.154052251
+git_commit: c28b9e5ebf0328ae5026a569b9ca61a137468c61
+created: 2026-12-17T09:23:38Z
