@@ -324,6 +324,8 @@ struct Pipeline::Impl {
       if (p.step != steps || !fs::exists(fs::path(p.checkpoint) / "model.pt")) return std::nullopt;
       p.complete = true;
       p.skipped = true;
+      // Not recorded (phase files from before the stopping rule): measured here, once.
+      p.validation_tr = n["validation_tr1"] ? n["validation_tr1"].as<double>() : validationTr(p);
       return p;
     } catch (const YAML::Exception&) {
       return std::nullopt;  // a damaged marker: the phase is redone (it resumes)
@@ -406,6 +408,7 @@ struct Pipeline::Impl {
     YAML::Node meta = YAML::LoadFile((fs::path(result.checkpoint) / "meta.yaml").string());
     result.compute_seconds = meta["compute_seconds"].as<double>(0.0);
     result.complete = true;
+    result.validation_tr = validationTr(result);
 
     YAML::Emitter y;
     y << YAML::BeginMap;
@@ -427,6 +430,9 @@ struct Pipeline::Impl {
     y << YAML::Key << "tr_scores" << YAML::Value
       << YAML::Comment("every dataset demo; evaluation only");
     emitScores(y, result.tr_scores);
+    if (result.validation_tr >= 0)
+      y << YAML::Key << "validation_tr1" << YAML::Value
+        << detail::formatDouble(result.validation_tr);
     y << YAML::Key << "embeddings" << YAML::Value << (tasks.empty() ? "" : "embeddings.csv");
     y << YAML::Key << "compute_seconds" << YAML::Value
       << detail::formatDouble(result.compute_seconds);
@@ -539,7 +545,6 @@ PipelineResult Pipeline::run(const std::function<bool(const PipelineProgress&)>&
   im.writeSummary(result, "running", 0.0);
 
   PhaseResult teacher = im.trainPhase("teacher", 0, nullptr, "", emit);
-  if (teacher.complete) teacher.validation_tr = im.validationTr(teacher);
   result.phases.push_back(teacher);
   if (!teacher.complete || !keep_going) return finish(false);
   for (int round = 1; round <= im.opts.rounds; ++round) {
@@ -556,7 +561,6 @@ PipelineResult Pipeline::run(const std::function<bool(const PipelineProgress&)>&
     const std::string student_phase = "student_" + std::to_string(round);
     PhaseResult student = im.trainPhase(student_phase, round, &result.relabels.back().pairs,
                                         (fs::path(rel.dir) / "pseudo_pairs.csv").string(), emit);
-    if (student.complete) student.validation_tr = im.validationTr(student);
     result.phases.push_back(student);
     if (!student.complete || !keep_going) return finish(false);
     if (im.opts.stop_on_validation_tr && round < im.opts.rounds &&
