@@ -33,4 +33,9 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(${PROJECT_NAME}_test_learner SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(${PROJECT_NAME}_test_learner ${catkin_LIBRARIES})
   add_dependencies(${PROJECT_NAME}_test_learner ${catkin_EXPORTED_TARGETS})
+
+  # Refused launches end by themselves and leave no directory behind.
+  add_rostest_gtest(${PROJECT_NAME}_test_bad_args test/bad_args.test test/test_bad_args.cpp)
+  target_include_directories(${PROJECT_NAME}_test_bad_args SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(${PROJECT_NAME}_test_bad_args ${catkin_LIBRARIES})
 endif()

@@ -56,8 +56,9 @@ class DemoDataset {
   // episode_info steps == actions, rgb8, one image size, env and action type per dataset
   // (the first valid bag's), no empty episode, no NaN/inf or out-of-range action. Throws
   // DataError "<dir>/<file>: <problem>" for the first broken bag in name order, unless
-  // skip_invalid. Memory: the pixels plus a few MB; the buffer is sized from the bag
-  // indexes up front.
+  // skip_invalid. A valid bag of another env, image size or action type is not skipped:
+  // the directory then holds two datasets and the load fails, listing those bags. Memory: the
+  // pixels plus a few MB; the buffer is sized from the bag indexes up front.
   static DemoDataset load(const std::string& dir, const DatasetLoadOptions& options = {});
 
   // Builds a dataset from memory (tests, synthetic data). `frames` holds all frames of all

@@ -204,8 +204,9 @@ EpisodeContents readOpenEpisode(rosbag::Bag& bag, const EpisodeExpectation& expe
       if (out.num_images == 0) {
         if (w <= 0 || h <= 0) throw DataError(at() + " is empty (" + sizeText(w, h) + ")");
         if (expect.known && (w != expect.width || h != expect.height))
-          throw DataError("image size " + sizeText(w, h) + " differs from the dataset's " +
-                          sizeText(expect.width, expect.height) + " (" + expect.first_file + ")");
+          throw DatasetMismatch("image size " + sizeText(w, h) + " differs from the dataset's " +
+                                sizeText(expect.width, expect.height) + " (" + expect.first_file +
+                                ")");
         out.width = w;
         out.height = h;
         frame_bytes = static_cast<std::size_t>(w) * h * 3;
@@ -279,8 +280,8 @@ EpisodeContents readOpenEpisode(rosbag::Bag& bag, const EpisodeExpectation& expe
                     " steps but the bag holds " + std::to_string(out.num_actions) + " actions");
   if (out.info.env.empty()) throw DataError("episode_info has an empty env");
   if (expect.known && out.info.env != expect.env)
-    throw DataError("env '" + out.info.env + "' differs from the dataset's '" + expect.env + "' (" +
-                    expect.first_file + ")");
+    throw DatasetMismatch("env '" + out.info.env + "' differs from the dataset's '" + expect.env +
+                          "' (" + expect.first_file + ")");
   if (out.info.image_width != static_cast<std::uint32_t>(out.width) ||
       out.info.image_height != static_cast<std::uint32_t>(out.height))
     throw DataError("episode_info says images are " +
@@ -290,10 +291,11 @@ EpisodeContents readOpenEpisode(rosbag::Bag& bag, const EpisodeExpectation& expe
     throw DataError("env '" + out.info.env + "' with " +
                     (out.discrete ? "discrete" : "continuous") + " actions");
   if (expect.known && (out.discrete != expect.discrete || out.action_dim != expect.action_dim))
-    throw DataError(std::string("actions are ") + (out.discrete ? "discrete" : "continuous") +
-                    " with " + std::to_string(out.action_dim) + " value(s); the dataset's are " +
-                    (expect.discrete ? "discrete" : "continuous") + " with " +
-                    std::to_string(expect.action_dim) + " (" + expect.first_file + ")");
+    throw DatasetMismatch(std::string("actions are ") + (out.discrete ? "discrete" : "continuous") +
+                          " with " + std::to_string(out.action_dim) +
+                          " value(s); the dataset's are " +
+                          (expect.discrete ? "discrete" : "continuous") + " with " +
+                          std::to_string(expect.action_dim) + " (" + expect.first_file + ")");
   return out;
 }
 

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "ssosil_learning/errors.h"
+
 namespace rosbag {
 class Bag;
 }
@@ -51,6 +53,14 @@ struct EpisodeInfoFields {
 };
 
 // What one episode bag must agree with: the dataset's first valid bag, once there is one.
+// A readable, valid bag that does not match the dataset's first bag (env, image size or
+// action type): a second dataset in the directory rather than a broken bag, so skipping
+// broken bags never skips it.
+class DatasetMismatch : public DataError {
+ public:
+  using DataError::DataError;
+};
+
 struct EpisodeExpectation {
   bool known = false;
   std::string env;

@@ -127,9 +127,21 @@ struct Candidate {
   std::uint64_t bytes = 0;
   detail::BagCounts counts;
   std::string problem;         // empty while the bag is valid
+  bool mismatch = false;       // valid, but not like the first valid bag (DatasetMismatch)
   std::size_t slot_frame = 0;  // where its frames go in the buffer (frame index)
   detail::EpisodeContents contents;
 };
+
+// "file: problem; ..." for the bags with a problem (only the mismatched ones if asked).
+std::string listProblems(const std::vector<Candidate>& cands, bool mismatched_only) {
+  std::string out;
+  for (const Candidate& c : cands) {
+    if (c.problem.empty() || (mismatched_only && !c.mismatch)) continue;
+    if (!out.empty()) out += "; ";
+    out += c.file + ": " + c.problem;
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -226,6 +238,9 @@ DemoDataset DemoDataset::load(const std::string& dir, const DatasetLoadOptions& 
                       const detail::EpisodeExpectation& expect) {
     try {
       c.contents = reader.readEpisode(c.path, expect, dest);
+    } catch (const detail::DatasetMismatch& e) {
+      c.problem = e.what();
+      c.mismatch = true;
     } catch (const DataError& e) {
       c.problem = e.what();
     } catch (const std::exception& e) {
@@ -260,11 +275,9 @@ DemoDataset DemoDataset::load(const std::string& dir, const DatasetLoadOptions& 
     expect.action_dim = c.contents.action_dim;
     expect.discrete = c.contents.discrete;
   }
-  if (!expect.known) {
-    std::size_t skipped = 0;
-    for (const Candidate& c : cands) skipped += c.problem.empty() ? 0 : 1;
-    throw DataError(dir + ": no valid demo bags (" + std::to_string(skipped) + " skipped)");
-  }
+  if (!expect.known)
+    throw DataError(dir + ": no valid demo bags (" + std::to_string(cands.size()) +
+                    " skipped: " + listProblems(cands, false) + ")");
   const std::size_t first_valid = first - 1;
   const std::size_t fb = static_cast<std::size_t>(expect.width) * expect.height * 3;
 
@@ -299,6 +312,16 @@ DemoDataset DemoDataset::load(const std::string& dir, const DatasetLoadOptions& 
     return readInto(*readers[w], c, to_slot, expect);
   });
   throwFirstProblem();
+  // Skipping is for broken bags; bags of another env, image size or action type are a
+  // second dataset, and keeping whichever comes first by name would be arbitrary.
+  const std::size_t mismatched =
+      std::count_if(cands.begin(), cands.end(), [](const Candidate& c) { return c.mismatch; });
+  if (mismatched > 0)
+    throw DataError(dir + ": mixes datasets: " + std::to_string(mismatched) + " of " +
+                    std::to_string(cands.size()) + " bags differ from " + expect.first_file + " (" +
+                    expect.env + ", " + std::to_string(expect.width) + "x" +
+                    std::to_string(expect.height) + "): " + listProblems(cands, true) +
+                    "; keep one dataset per directory (--skip-invalid skips broken bags only)");
 
   // Assemble in file order; bags refused in pass 2 leave holes, closed by moving later
   // frames down (only then is anything copied).

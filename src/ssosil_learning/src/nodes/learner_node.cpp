@@ -76,6 +76,7 @@ class LearnerNode {
     split.held_out_tasks = options_.held_out_tasks;
     const LabelSet labels =
         makeSplit(dataset, readTrueTasks(dataset), envNumTasks(dataset.env()), split);
+    fs::create_directories(options_.run_dir);
     labels.save(path);
     ROS_INFO(
         "learner: split %zu labelled, %zu unlabelled, %zu validation, %zu held-out demos "
@@ -87,7 +88,8 @@ class LearnerNode {
 
   void work() {
     try {
-      fs::create_directories(options_.run_dir);
+      // The run dir is made only once the dataset and labels are known good, so a mistyped
+      // dataset:= leaves nothing behind (the run_dir default is derived from it).
       auto dataset = std::make_shared<const DemoDataset>(DemoDataset::load(options_.dataset));
       ROS_INFO("learner: %zu demos of %s (%dx%d) from %s", dataset->numEpisodes(),
                dataset->env().c_str(), dataset->imageWidth(), dataset->imageHeight(),

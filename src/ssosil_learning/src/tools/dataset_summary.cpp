@@ -19,7 +19,9 @@ const char* USAGE =
     "Prints the env, episode count, episodes per task (with task names), episode length\n"
     "(steps) min/mean/max, expert success rate, bytes on disk and bytes per frame of the\n"
     "demo bags in DIR. Every bag is read and validated; a broken one is an error (exit\n"
-    "status 1) unless --skip-invalid, which lists the skipped files instead.\n";
+    "status 1) unless --skip-invalid, which lists the skipped files and why instead. A\n"
+    "directory mixing envs, image sizes or action types is refused either way, naming the\n"
+    "bags that differ from the first.\n";
 
 std::string bytesText(double b) {
   const char* units[] = {"B", "KiB", "MiB", "GiB", "TiB"};

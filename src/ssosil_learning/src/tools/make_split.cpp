@@ -28,7 +28,8 @@ const char* USAGE =
     "  --validation V     fraction of each training task's demos kept for validation,\n"
     "                     [0, 1) (default 0.1)\n"
     "  --out FILE         output (default DIR/labels_<100F>_seed<S>.yaml)\n"
-    "  --skip-invalid     skip broken bags (listed) instead of failing\n"
+    "  --skip-invalid     skip broken bags (listed with why) instead of failing; a\n"
+    "                     directory mixing envs or image sizes fails either way\n"
     "\n"
     "Tasks: 10 for pointmass, 30 for pinpad. Exit status 1 on any error.\n";
 

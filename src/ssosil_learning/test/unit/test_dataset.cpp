@@ -179,6 +179,7 @@ struct BadCase {
   const char* name;
   std::function<void(const std::string& path)> write;
   const char* problem;  // expected in the message
+  bool mixed = false;   // a valid bag of another dataset: refused even when skipping
 };
 
 class BadBag : public ::testing::TestWithParam<BadCase> {};
@@ -197,6 +198,13 @@ TEST_P(BadBag, IsRefusedNamingTheFileOrSkipped) {
 
   DatasetLoadOptions skip;
   skip.skip_invalid = true;
+  if (c.mixed) {
+    const std::string mixed = loadError(dir.path(), skip);
+    EXPECT_NE(mixed.find("mixes datasets: 1 of 2 bags differ from a_good.bag"), std::string::npos)
+        << mixed;
+    EXPECT_NE(mixed.find(msg.substr(msg.find(bad + ": "))), std::string::npos) << mixed;
+    return;
+  }
   const DemoDataset ds = DemoDataset::load(dir.path(), skip);
   ASSERT_EQ(ds.numEpisodes(), 1u);
   EXPECT_EQ(ds.episode(0).file, "a_good.bag");
@@ -257,12 +265,12 @@ const BadCase BAD_CASES[] = {
      "encoding 'bgr8'"},
     {"image_size",
      [](const std::string& p) { writeDemoBag(p, with([](FixtureEpisode& e) { e.width = 16; })); },
-     "image size 16x8 differs"},
+     "image size 16x8 differs", true},
     {"env",
      [](const std::string& p) {
        writeDemoBag(p, with([](FixtureEpisode& e) { e.env = "pinpad"; }));
      },
-     "env 'pinpad' differs"},
+     "env 'pinpad' differs", true},
     {"empty_episode",
      [](const std::string& p) { writeDemoBag(p, with([](FixtureEpisode& e) { e.steps = 0; })); },
      "empty episode"},
@@ -275,7 +283,7 @@ const BadCase BAD_CASES[] = {
      [](const std::string& p) {
        writeDemoBag(p, with([](FixtureEpisode& e) { e.action_dim = 3; }));
      },
-     "continuous with 3 value(s); the dataset's are continuous with 2"},
+     "continuous with 3 value(s); the dataset's are continuous with 2", true},
 };
 
 INSTANTIATE_TEST_SUITE_P(AllProblems, BadBag, ::testing::ValuesIn(BAD_CASES),
@@ -366,7 +374,33 @@ TEST(DemoDataset, AllInvalidIsAnError) {
   test::writeRandomBytes(dir.file("x.bag"), 100);
   DatasetLoadOptions skip;
   skip.skip_invalid = true;
-  EXPECT_NE(loadError(dir.path(), skip).find("no valid demo bags"), std::string::npos);
+  const std::string msg = loadError(dir.path(), skip);
+  EXPECT_NE(msg.find("no valid demo bags (1 skipped: x.bag: cannot read bag"), std::string::npos)
+      << msg;
+}
+
+TEST(DemoDataset, MixedDirectoryIsRefusedWhateverComesFirst) {
+  // The minority pinpad bag sorts first: it would have fixed the dataset and the majority
+  // would have been skipped as broken.
+  TempDir dir;
+  FixtureEpisode odd = episode(1, 0, 4);
+  odd.env = "pinpad";
+  writeDemoBag(dir.file("a.bag"), odd);
+  writeDemoBag(dir.file("b.bag"), episode(2, 0, 4));
+  writeDemoBag(dir.file("c.bag"), episode(3, 1, 4));
+  for (bool skip_invalid : {false, true}) {
+    DatasetLoadOptions o;
+    o.skip_invalid = skip_invalid;
+    const std::string msg = loadError(dir.path(), o);
+    EXPECT_NE(msg.find("env 'pointmass' differs from the dataset's 'pinpad' (a.bag)"),
+              std::string::npos)
+        << msg;
+    if (skip_invalid) {
+      EXPECT_NE(msg.find("2 of 3 bags differ from a.bag (pinpad, 8x8)"), std::string::npos) << msg;
+      EXPECT_NE(msg.find("b.bag: env"), std::string::npos) << msg;
+      EXPECT_NE(msg.find("c.bag: env"), std::string::npos) << msg;
+    }
+  }
 }
 
 TEST(DemoDataset, FingerprintStableAndSensitive) {

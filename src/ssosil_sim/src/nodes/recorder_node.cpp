@@ -1,7 +1,5 @@
 // recorder_node: writes one demo bag per episode of the sim (image, applied action,
 // status, latched episode info) plus the dataset's index.csv.
-#include <sys/stat.h>
-
 #include <ros/ros.h>
 #include <sensor_msgs/Image.h>
 #include <ssosil_msgs/Action.h>
@@ -9,6 +7,7 @@
 #include <ssosil_msgs/EpisodeStatus.h>
 #include <std_msgs/Bool.h>
 
+#include "ros_glue/episode_bag_writer.h"
 #include "ros_glue/episode_recorder.h"
 #include "ros_glue/params.h"
 #include "ssosil_sim/errors.h"
@@ -18,7 +17,10 @@ namespace ssosil_sim {
 class RecorderNode {
  public:
   RecorderNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : options_(loadRecorderOptions(pnh)) {
-    makeDirs(options_.out_dir);
+    // The directory itself is made with the first bag, so a launch that another node
+    // refuses (bad episodes_per_task, unknown task) leaves nothing behind.
+    const std::string why = uncreatableDirReason(options_.out_dir);
+    if (!why.empty()) throw ConfigError("~out_dir: cannot create " + options_.out_dir + ": " + why);
     recorder_ = std::make_unique<EpisodeRecorder>(options_.out_dir, options_.compression);
     recorded_pub_ = nh.advertise<ssosil_msgs::EpisodeInfo>("episode_recorded", 100);
     ready_pub_ = nh.advertise<std_msgs::Bool>("recorder_ready", 1, true);
@@ -38,17 +40,6 @@ class RecorderNode {
   }
 
  private:
-  static void makeDirs(const std::string& dir) {
-    std::string path;
-    for (std::size_t i = 0; i <= dir.size(); ++i) {
-      if (i == dir.size() || (dir[i] == '/' && i > 0)) {
-        path = dir.substr(0, i);
-        if (::mkdir(path.c_str(), 0755) != 0 && errno != EEXIST)
-          throw ConfigError("~out_dir: cannot create " + path);
-      }
-    }
-  }
-
   template <class Msg>
   void handle(const Msg& msg) {
     try {

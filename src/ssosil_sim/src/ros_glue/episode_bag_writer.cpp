@@ -26,6 +26,28 @@ rosbag::CompressionType parseCompression(const std::string& name) {
 
 }  // namespace
 
+void makeDirs(const std::string& dir) {
+  for (std::size_t i = 1; i <= dir.size(); ++i) {
+    if (i < dir.size() && dir[i] != '/') continue;
+    const std::string path = dir.substr(0, i);
+    if (::mkdir(path.c_str(), 0755) != 0 && errno != EEXIST)
+      throw std::runtime_error("cannot create " + path + ": " + std::strerror(errno));
+  }
+}
+
+std::string uncreatableDirReason(const std::string& dir) {
+  std::string path = dir;
+  while (!path.empty() && !fileExists(path)) {
+    const std::size_t slash = path.find_last_of('/');
+    path = slash == std::string::npos ? std::string() : path.substr(0, slash);
+  }
+  if (path.empty()) path = (!dir.empty() && dir[0] == '/') ? "/" : ".";
+  struct stat st;
+  if (::stat(path.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) return path + " is not a directory";
+  if (::access(path.c_str(), W_OK | X_OK) != 0) return path + " is not writable";
+  return std::string();
+}
+
 EpisodeBagWriter::EpisodeBagWriter(std::string out_dir, const std::string& compression)
     : out_dir_(std::move(out_dir)), compression_(parseCompression(compression)) {}
 
@@ -39,6 +61,7 @@ EpisodeBagWriter::~EpisodeBagWriter() {
 
 void EpisodeBagWriter::open(const std::string& base_name) {
   abort();
+  makeDirs(out_dir_);  // here, not at construction: a refused launch leaves no directory
   base_name_ = base_name;
   active_path_ = out_dir_ + "/" + base_name + ".bag.active";
   auto bag = std::make_unique<rosbag::Bag>();
@@ -78,8 +101,7 @@ void appendIndexLine(const std::string& out_dir, const std::string& csv_header,
   const std::string text = (is_new ? csv_header + "\n" : std::string()) + line + "\n";
   const ssize_t n = ::write(fd, text.data(), text.size());
   ::close(fd);
-  if (n != static_cast<ssize_t>(text.size()))
-    throw std::runtime_error("short write to " + path);
+  if (n != static_cast<ssize_t>(text.size())) throw std::runtime_error("short write to " + path);
 }
 
 }  // namespace ssosil_sim

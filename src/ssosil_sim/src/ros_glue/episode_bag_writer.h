@@ -15,8 +15,9 @@ class EpisodeBagWriter {
   EpisodeBagWriter(std::string out_dir, const std::string& compression);
   ~EpisodeBagWriter();  // an episode still open is aborted
 
-  // Starts a bag; throws rosbag::BagException if the file cannot be created. A bag already
-  // open is aborted first.
+  // Starts a bag, creating the output directory first if needed; throws
+  // rosbag::BagException or std::runtime_error if that fails. A bag already open is
+  // aborted first.
   void open(const std::string& base_name);
   bool isOpen() const { return bag_ != nullptr; }
   const std::string& activePath() const { return active_path_; }
@@ -51,6 +52,12 @@ class EpisodeBagWriter {
   std::string base_name_;
   std::string active_path_;
 };
+
+// Creates `dir` and its missing parents; throws std::runtime_error naming the one that fails.
+void makeDirs(const std::string& dir);
+// Why `dir` could not be created (its nearest existing ancestor is not a writable
+// directory), or "" when it exists or could be; creates nothing.
+std::string uncreatableDirReason(const std::string& dir);
 
 // Appends one line to `<out_dir>/index.csv` (header written when the file is new) with a
 // single write, so a kill never leaves a half line in the middle of the file.
