@@ -5,7 +5,7 @@ set -euo pipefail
 
 PACKAGES=(
   # build tools
-  build-essential cmake clang-format git
+  build-essential cmake clang-format git catkin-lint
   # ROS 1 from Debian
   catkin ros-message-generation ros-message-runtime ros-core-dev
   libroscpp-dev librosbag-dev libroslz4-dev libtf2-ros-dev libtf2-msgs-dev
@@ -19,6 +19,8 @@ PACKAGES=(
   libegl-mesa0 libgl1-mesa-dri
   # learning
   libtorch-dev libopenblas0-openmp libfaiss-dev libopencv-dev libyaml-cpp-dev
+  # content digests of demo bags
+  libxxhash-dev
   # plots, t-SNE and the PyTorch baseline of the training benchmark
   python3-matplotlib python3-sklearn python3-torch python3-yaml python3-numpy
 )

@@ -4,7 +4,9 @@ project(ssosil)
 # The workspace's top-level launch/, test/ and bags/ are symlinks to the folders here, so
 # `roslaunch ssosil <file>.launch` and `rostest ssosil <file>.test` find them.
 find_package(catkin REQUIRED COMPONENTS roscpp rosbag ssosil_msgs)
-catkin_package()
+catkin_package(CATKIN_DEPENDS roscpp ssosil_msgs)
+
+install(DIRECTORY launch bags DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)

@@ -15,7 +15,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(faiss REQUIRED)
 
-catkin_package(INCLUDE_DIRS include LIBRARIES ssosil_learning)
+catkin_package(INCLUDE_DIRS include LIBRARIES ssosil_learning
+  CATKIN_DEPENDS roscpp sensor_msgs ssosil_msgs std_msgs)
 
 # ROS-free core (rosbag_storage reads bags; it needs no ROS master).
 file(GLOB core_sources CONFIGURE_DEPENDS
@@ -50,6 +51,10 @@ endforeach()
 file(GLOB ros_glue_sources CONFIGURE_DEPENDS src/ros_glue/*.cpp)
 add_library(ssosil_learning_ros ${ros_glue_sources})
 target_include_directories(ssosil_learning_ros PUBLIC src)
+# The glue's headers include ROS message headers, and only this package's nodes and tests
+# use them (they are not installed); catkin exports no CMake targets, so the fixed path never
+# reaches another package.
+#catkin_lint: ignore_once external_interface_path
 target_include_directories(ssosil_learning_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(ssosil_learning_ros PUBLIC ssosil_learning ${catkin_LIBRARIES})
 add_dependencies(ssosil_learning_ros ${catkin_EXPORTED_TARGETS})
@@ -67,6 +72,11 @@ install(TARGETS ssosil_learning ssosil_learning_ros
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# The trainer and the retrieval report run these for their plots and look for them in
+# share/ssosil_learning/scripts of an install space; they are not meant for rosrun.
+#catkin_lint: ignore_once wrong_bin_install_destination
+catkin_install_python(PROGRAMS scripts/plot_losses.py scripts/plot_tsne.py
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
 
 if(CATKIN_ENABLE_TESTING)
   file(GLOB unit_tests CONFIGURE_DEPENDS test/unit/test_*.cpp)

@@ -7,7 +7,7 @@
   <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
   <depend>roscpp</depend>
-  <depend>rosbag</depend>
+  <exec_depend>rosbag</exec_depend>
   <depend>rosbag_storage</depend>
   <depend>sensor_msgs</depend>
   <depend>std_msgs</depend>

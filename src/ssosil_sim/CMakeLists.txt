@@ -15,7 +15,8 @@ find_package(mujoco REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS EGL OpenGL)
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 
-catkin_package(INCLUDE_DIRS include LIBRARIES ssosil_sim)
+catkin_package(INCLUDE_DIRS include LIBRARIES ssosil_sim
+  CATKIN_DEPENDS geometry_msgs rosgraph_msgs roscpp sensor_msgs ssosil_msgs std_msgs)
 
 # ROS-free core: environments, renderer, experts.
 add_library(ssosil_sim
@@ -44,6 +45,10 @@ add_library(ssosil_sim_ros
   src/ros_glue/episode_bag_writer.cpp
   src/ros_glue/episode_recorder.cpp)
 target_include_directories(ssosil_sim_ros PUBLIC src)
+# The glue's headers include ROS message headers, and only this package's nodes and tests
+# use them (they are not installed); catkin exports no CMake targets, so the fixed path never
+# reaches another package.
+#catkin_lint: ignore_once external_interface_path
 target_include_directories(ssosil_sim_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(ssosil_sim_ros PUBLIC ssosil_sim ${catkin_LIBRARIES})
 add_dependencies(ssosil_sim_ros ${catkin_EXPORTED_TARGETS})
@@ -59,12 +64,13 @@ endforeach()
 add_executable(${PROJECT_NAME}_raw_loop_bench src/tools/raw_loop_bench.cpp)
 set_target_properties(${PROJECT_NAME}_raw_loop_bench PROPERTIES OUTPUT_NAME raw_loop_bench)
 target_link_libraries(${PROJECT_NAME}_raw_loop_bench ssosil_sim)
+install(TARGETS ${PROJECT_NAME}_raw_loop_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(TARGETS ssosil_sim ssosil_sim_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-install(DIRECTORY launch config models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)

@@ -293,6 +293,7 @@ struct PolicyRunner::Impl {
     s.num_frames = demo.num_frames;
     s.width = demo.width;
     s.height = demo.height;
+    s.verified = demo.verified;
     {
       std::lock_guard<std::mutex> lock(mutex);
       z = torch::from_blob(z_new.data(), {1, static_cast<int64_t>(z_new.size())}, torch::kFloat)
@@ -353,6 +354,7 @@ DemoSummary PolicyRunner::setDemoFromBag(const std::string& bag_path) {
   demo.task_name = truth.task_name;
   demo.seed = ep.seed;
   demo.source = bag_path;
+  demo.verified = ep.verified;
   return impl_->condition(demo);
 }
 

@@ -1,5 +1,8 @@
 #include "ssosil_sim/point_mass_env.h"
 
+#include <dlfcn.h>
+#include <unistd.h>
+
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
@@ -300,13 +303,29 @@ struct PointMassEnv::Impl {
   }
 };
 
+namespace {
+
+// <prefix>/share/ssosil_sim/models/point_mass.xml beside the installed library
+// (<prefix>/lib/libssosil_sim.so) when there is one, else the source tree's models/ (devel
+// space and tests).
+std::string defaultModelPath() {
+  Dl_info info;
+  if (::dladdr(reinterpret_cast<void*>(&defaultModelPath), &info) != 0 && info.dli_fname) {
+    std::string lib_dir = info.dli_fname;
+    lib_dir = lib_dir.substr(0, lib_dir.find_last_of('/') + 1);
+    const std::string installed = lib_dir + "../share/ssosil_sim/models/point_mass.xml";
+    if (::access(installed.c_str(), R_OK) == 0) return installed;
+  }
+  return std::string(SSOSIL_SIM_MODEL_DIR) + "/point_mass.xml";
+}
+
+}  // namespace
+
 PointMassEnv::PointMassEnv(const EnvConfig& config) : impl_(new Impl) {
   config.validate();
   impl_->config = config;
   impl_->hold = SuccessHold(config.success_hold_steps);
-  impl_->model_path = config.model_path.empty()
-                          ? std::string(SSOSIL_SIM_MODEL_DIR) + "/point_mass.xml"
-                          : config.model_path;
+  impl_->model_path = config.model_path.empty() ? defaultModelPath() : config.model_path;
   impl_->load();
   impl_->initRenderer();
 }

@@ -22,6 +22,9 @@ struct DemoEpisode {
   // ended it; -1 for a bag recorded before the rule was recorded, which ended on the target
   // at the step limit; 0 for pinpad and in-memory episodes).
   int success_hold_steps = 0;
+  // Its bag's content digest matched the frames and actions read (false: the bag carries
+  // none, e.g. recorded by stock `rosbag record` or before digests were recorded).
+  bool verified = false;
   int numSteps() const { return num_frames - 1; }
 };
 

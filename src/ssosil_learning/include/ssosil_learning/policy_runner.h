@@ -53,6 +53,8 @@ struct RecordedDemo {
   std::string task_name;
   std::uint32_t seed = 0;
   std::string source;  // shown in messages, e.g. "topic /demo" or a bag path
+  // A bag whose content digest matched its frames (false: played, or a bag without one).
+  bool verified = false;
 };
 
 // What the current conditioning came from.
@@ -65,6 +67,7 @@ struct DemoSummary {
   int num_frames = 0;
   int width = 0;
   int height = 0;
+  bool verified = false;  // see RecordedDemo::verified
 };
 
 // Where a checkpoint came from (its meta.yaml), for result files.

@@ -13,6 +13,8 @@
 #include <ssosil_msgs/Action.h>
 #include <ssosil_msgs/EpisodeInfo.h>
 #include <ssosil_msgs/EpisodeInfoV1.h>
+#include <ssosil_msgs/EpisodeInfoV2.h>
+#include <ssosil_msgs/episode_digest.h>
 #include <boost/shared_ptr.hpp>
 
 #include "ssosil_learning/errors.h"
@@ -95,7 +97,9 @@ namespace {
 
 std::string sizeText(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
 
-EpisodeInfoFields toFields(const ssosil_msgs::EpisodeInfo& m) {
+// The current definition and EpisodeInfoV2 (before the content digest) share these fields.
+template <class Info>
+EpisodeInfoFields toFields(const Info& m) {
   EpisodeInfoFields f;
   f.env = m.env;
   f.task_id = m.task_id;
@@ -111,10 +115,15 @@ EpisodeInfoFields toFields(const ssosil_msgs::EpisodeInfo& m) {
   return f;
 }
 
-// The episode info of a bag, of the current definition or of the one before the success
-// rule was recorded; throws for anything else.
+// The episode info of a bag, of the current definition or of an earlier one (before the
+// content digest, before the success rule); throws for anything else.
 EpisodeInfoFields infoFields(const rosbag::MessageInstance& m) {
-  if (auto info = m.instantiate<ssosil_msgs::EpisodeInfo>()) return toFields(*info);
+  if (auto info = m.instantiate<ssosil_msgs::EpisodeInfo>()) {
+    EpisodeInfoFields f = toFields(*info);
+    f.content_digest = info->content_digest;
+    return f;
+  }
+  if (auto v2 = m.instantiate<ssosil_msgs::EpisodeInfoV2>()) return toFields(*v2);
   if (auto old = m.instantiate<ssosil_msgs::EpisodeInfoV1>()) {
     EpisodeInfoFields f;
     f.env = old->env;
@@ -189,6 +198,7 @@ EpisodeContents readOpenEpisode(rosbag::Bag& bag, const EpisodeExpectation& expe
   bool have_info = false;
   bool have_action_type = false;
   std::size_t frame_bytes = 0;
+  ssosil_msgs::EpisodeDigest digest;
 
   for (const rosbag::MessageInstance& m : view) {
     const std::string& topic = m.getTopic();
@@ -221,6 +231,7 @@ EpisodeContents readOpenEpisode(rosbag::Bag& bag, const EpisodeExpectation& expe
       // Copied at once: img->data is only valid until the next read from the bag.
       if (std::uint8_t* to = dest(static_cast<std::size_t>(out.num_images), frame_bytes))
         std::memcpy(to, img->data, frame_bytes);
+      digest.addImage(m.getTime().toNSec(), img->width, img->height, img->data, frame_bytes);
       ++out.num_images;
     } else if (topic == ACTION_TOPIC) {
       auto act = m.instantiate<ssosil_msgs::Action>();
@@ -259,6 +270,7 @@ EpisodeContents readOpenEpisode(rosbag::Bag& bag, const EpisodeExpectation& expe
           out.actions.push_back(v);
         }
       }
+      digest.addAction(m.getTime().toNSec(), *act);
       ++out.num_actions;
     } else if (topic == EPISODE_INFO_TOPIC && !have_info) {
       out.info = infoFields(m);
@@ -290,6 +302,15 @@ EpisodeContents readOpenEpisode(rosbag::Bag& bag, const EpisodeExpectation& expe
   if ((out.info.env == "pointmass" && out.discrete) || (out.info.env == "pinpad" && !out.discrete))
     throw DataError("env '" + out.info.env + "' with " +
                     (out.discrete ? "discrete" : "continuous") + " actions");
+  if (!out.info.content_digest.empty()) {
+    const std::string read = digest.text();
+    if (read != out.info.content_digest)
+      throw DataError(
+          "content digest mismatch: the frames or actions are not the ones recorded "
+          "(recorded " +
+          out.info.content_digest + ", read " + read + ")");
+    out.verified = true;
+  }
   if (expect.known && (out.discrete != expect.discrete || out.action_dim != expect.action_dim))
     throw DatasetMismatch(std::string("actions are ") + (out.discrete ? "discrete" : "continuous") +
                           " with " + std::to_string(out.action_dim) +

@@ -50,6 +50,9 @@ struct EpisodeInfoFields {
   // Pointmass: consecutive steps on the target; 0 for pinpad; EARLIER_RULE for a bag
   // recorded before the rule was recorded (it ended on the target at the step limit).
   std::int32_t success_hold_steps = 0;
+  // "xxh3-128:..." of the recorded frames and actions; "" for a bag recorded before the
+  // digest was recorded (read unverified).
+  std::string content_digest;
 };
 
 // What one episode bag must agree with: the dataset's first valid bag, once there is one.
@@ -80,6 +83,7 @@ struct EpisodeContents {
   int action_dim = 0;
   bool discrete = false;
   std::vector<float> actions;  // num_actions * action_dim
+  bool verified = false;       // the info's content digest matched what was read
 };
 
 // Where frame t of an episode goes (frame_bytes = width * height * 3, checked against the

@@ -346,6 +346,7 @@ DemoDataset DemoDataset::load(const std::string& dir, const DatasetLoadOptions& 
     ep.first_frame = ds.total_frames_;
     ep.first_action = ds.actions_.size() / expect.action_dim;
     ep.file_bytes = c.bytes;
+    ep.verified = c.contents.verified;
     ds.actions_.insert(ds.actions_.end(), c.contents.actions.begin(), c.contents.actions.end());
     ds.total_frames_ += n;
     ds.episodes_.push_back(std::move(ep));

@@ -62,8 +62,7 @@ class PolicyNode {
       if (!runner_) throw ConfigError("~demo needs ~checkpoint");
       const DemoSummary s = runner_->setDemoFromBag(options_.demo);
       ++conditionings_;
-      ROS_INFO("policy: conditioned on %s (task %d '%s', %d frames)", s.source.c_str(), s.task_id,
-               s.task_name.c_str(), s.num_frames);
+      logConditioned(s);
     }
     next_seed_ = options_.seed >= 0 ? static_cast<std::uint32_t>(options_.seed)
                                     : static_cast<std::uint32_t>(std::random_device{}());
@@ -214,13 +213,18 @@ class PolicyNode {
 
   // --- demos -------------------------------------------------------------------------------
 
+  static void logConditioned(const DemoSummary& s) {
+    ROS_INFO("policy: conditioned on %s (task %d '%s', %d frames%s)", s.source.c_str(), s.task_id,
+             s.task_name.c_str(), s.num_frames,
+             s.verified ? ", content digest verified" : ", content digest not checked");
+  }
+
   // Conditions on `demo` (bag path or gathered). Throws DemoError.
   DemoSummary condition(const std::function<DemoSummary()>& set) {
     const DemoSummary s = set();
     ++conditionings_;
     last_error_.clear();
-    ROS_INFO("policy: conditioned on %s (task %d '%s', %d frames)", s.source.c_str(), s.task_id,
-             s.task_name.c_str(), s.num_frames);
+    logConditioned(s);
     publishStatus();
     maybeAct();  // an episode waiting at its first observation starts now
     return s;

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "cli_args.h"
 #include "ssosil_learning/demo_dataset.h"
@@ -14,14 +15,19 @@
 namespace {
 
 const char* USAGE =
-    "usage: dataset_summary DIR [--skip-invalid]\n"
+    "usage: dataset_summary DIR [--skip-invalid] [--verify]\n"
     "\n"
     "Prints the env, episode count, episodes per task (with task names), episode length\n"
     "(steps) min/mean/max, expert success rate, bytes on disk and bytes per frame of the\n"
     "demo bags in DIR. Every bag is read and validated; a broken one is an error (exit\n"
     "status 1) unless --skip-invalid, which lists the skipped files and why instead. A\n"
     "directory mixing envs, image sizes or action types is refused either way, naming the\n"
-    "bags that differ from the first.\n";
+    "bags that differ from the first.\n"
+    "\n"
+    "Each bag's content digest (recorded in its episode info) is checked against the frames\n"
+    "and actions read; a mismatch is an error like any broken bag. Bags without a digest\n"
+    "(stock `rosbag record`, bags recorded before digests) are read and counted as not\n"
+    "verified; --verify makes them an error too, listing them.\n";
 
 std::string bytesText(double b) {
   const char* units[] = {"B", "KiB", "MiB", "GiB", "TiB"};
@@ -40,7 +46,7 @@ std::string bytesText(double b) {
 int main(int argc, char** argv) {
   using namespace ssosil_learning;
   try {
-    const cli::Args args = cli::parseArgs(argc, argv, {}, {"skip-invalid"});
+    const cli::Args args = cli::parseArgs(argc, argv, {}, {"skip-invalid", "verify"});
     if (args.help) {
       std::cout << USAGE;
       return 0;
@@ -89,8 +95,19 @@ int main(int argc, char** argv) {
     std::printf("per task\n");
     for (const auto& kv : per_task)
       std::printf("  %4d  %-28s %zu\n", kv.first, kv.second.first.c_str(), kv.second.second);
+    std::vector<std::string> unverified;
+    for (std::size_t i = 0; i < ds.numEpisodes(); ++i)
+      if (!ds.episode(i).verified) unverified.push_back(ds.episode(i).file);
+    std::printf("verified     %zu of %zu bags by their content digest\n",
+                ds.numEpisodes() - unverified.size(), ds.numEpisodes());
+    for (const std::string& f : unverified) std::printf("  no digest: %s\n", f.c_str());
     std::printf("skipped      %zu\n", ds.skipped().size());
     for (const std::string& s : ds.skipped()) std::printf("  %s\n", s.c_str());
+    if (args.flag("verify") && !unverified.empty()) {
+      std::cerr << "dataset_summary: --verify: " << unverified.size()
+                << " bag(s) carry no content digest (listed above)\n";
+      return 1;
+    }
     return 0;
   } catch (const cli::UsageError& e) {
     std::cerr << "dataset_summary: " << e.what() << "\n(see dataset_summary --help)\n";

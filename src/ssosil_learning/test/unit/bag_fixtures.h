@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <random>
 #include <stdexcept>
@@ -24,7 +25,9 @@
 #include <ssosil_msgs/Action.h>
 #include <ssosil_msgs/EpisodeInfo.h>
 #include <ssosil_msgs/EpisodeInfoV1.h>
+#include <ssosil_msgs/EpisodeInfoV2.h>
 #include <ssosil_msgs/EpisodeStatus.h>
+#include <ssosil_msgs/episode_digest.h>
 #include <boost/make_shared.hpp>
 
 namespace ssosil_learning {
@@ -42,18 +45,20 @@ struct FixtureEpisode {
   std::string encoding = "rgb8";
   std::string compression = "lz4";  // "lz4", "bz2" or "none"
   int success_hold_steps = 10;      // the success rule in the episode info
-  // 1: the episode info of bags recorded before the success rule was recorded.
-  int info_version = 2;
+  // Episode info definition: 3 the current (with the content digest), 2 before the digest
+  // was recorded, 1 before the success rule was recorded.
+  int info_version = 3;
 
   // Faults.
   bool write_images = true;
   bool write_actions = true;
   bool write_info = true;
   bool write_status = true;
-  int extra_images = 0;    // images written = steps + 1 + extra_images
-  int info_steps = -1;     // steps claimed by episode_info; -1: the real count
-  int nan_action_at = -1;  // this action's first value is NaN (continuous)
-  int action_dim = 2;      // continuous values per action
+  int extra_images = 0;       // images written = steps + 1 + extra_images
+  int info_steps = -1;        // steps claimed by episode_info; -1: the real count
+  int nan_action_at = -1;     // this action's first value is NaN (continuous)
+  int action_dim = 2;         // continuous values per action
+  int corrupt_image_at = -1;  // this image's first byte differs from the one digested
 };
 
 inline std::uint8_t fixturePixel(std::uint32_t seed, int t, std::size_t i) {
@@ -102,6 +107,7 @@ inline void writeDemoBag(const std::string& path, const FixtureEpisode& e) {
   const bool discrete = e.env == "pinpad";
   const std::string name = e.task_name.empty() ? "task" + std::to_string(e.task_id) : e.task_name;
   const int images = e.steps + 1 + e.extra_images;
+  ssosil_msgs::EpisodeDigest digest;
   ros::Time last(1.0);
   for (int t = 0; t < images; ++t) {
     const ros::Time stamp(1.0 + 0.1 * t);
@@ -116,6 +122,8 @@ inline void writeDemoBag(const std::string& path, const FixtureEpisode& e) {
       img.step = e.width * 3;
       img.data.resize(static_cast<std::size_t>(e.width) * e.height * 3);
       for (std::size_t i = 0; i < img.data.size(); ++i) img.data[i] = fixturePixel(e.seed, t, i);
+      digest.addImage(stamp.toNSec(), img.width, img.height, img.data.data(), img.data.size());
+      if (t == e.corrupt_image_at) img.data[0] ^= 0x10;
       bag.write("/image", stamp, img);
     }
     if (e.write_status) {
@@ -143,6 +151,7 @@ inline void writeDemoBag(const std::string& path, const FixtureEpisode& e) {
         for (int k = 0; k < e.action_dim; ++k) a.continuous.push_back(fixtureAction(e.seed, t, k));
         if (t == e.nan_action_at) a.continuous[0] = std::numeric_limits<float>::quiet_NaN();
       }
+      digest.addAction(stamp.toNSec(), a);
       bag.write("/action", stamp, a);
     }
   }
@@ -166,12 +175,18 @@ inline void writeDemoBag(const std::string& path, const FixtureEpisode& e) {
     (*header)["callerid"] = "/recorder";
     bag.write("/episode_info", last, info, header);
   };
-  if (e.write_info && e.info_version == 1) {
-    writeInfo(ssosil_msgs::EpisodeInfoV1());
-  } else if (e.write_info) {
-    ssosil_msgs::EpisodeInfo info;
+  auto withRule = [&](auto info) {
     info.max_steps = 50;
     info.success_hold_steps = e.env == "pointmass" ? e.success_hold_steps : 0;
+    return info;
+  };
+  if (e.write_info && e.info_version == 1) {
+    writeInfo(ssosil_msgs::EpisodeInfoV1());
+  } else if (e.write_info && e.info_version == 2) {
+    writeInfo(withRule(ssosil_msgs::EpisodeInfoV2()));
+  } else if (e.write_info) {
+    ssosil_msgs::EpisodeInfo info = withRule(ssosil_msgs::EpisodeInfo());
+    info.content_digest = digest.text();
     writeInfo(info);
   }
   bag.close();
@@ -181,6 +196,16 @@ inline void writeDemoBag(const std::string& path, const FixtureEpisode& e) {
 inline void truncateFile(const std::string& path, double fraction) {
   const auto size = std::filesystem::file_size(path);
   std::filesystem::resize_file(path, static_cast<std::uintmax_t>(size * fraction));
+}
+
+inline std::string readBinary(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+}
+
+inline void writeBinary(const std::string& path, const std::string& bytes) {
+  std::ofstream f(path, std::ios::binary | std::ios::trunc);
+  f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
 }
 
 inline void writeRandomBytes(const std::string& path, std::size_t n, std::uint32_t seed = 1) {

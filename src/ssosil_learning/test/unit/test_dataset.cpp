@@ -60,6 +60,7 @@ TEST(DemoDataset, LoadsGoodDatasetExactly) {
   EXPECT_EQ(ds.episode(1).file, "b.bag");
   EXPECT_EQ(ds.episode(2).file, "c.bag");
   EXPECT_TRUE(ds.skipped().empty());
+  for (std::size_t i = 0; i < ds.numEpisodes(); ++i) EXPECT_TRUE(ds.episode(i).verified) << i;
 
   std::size_t frames = 0;
   for (std::size_t i = 0; i < eps.size(); ++i) {
@@ -274,6 +275,11 @@ const BadCase BAD_CASES[] = {
     {"empty_episode",
      [](const std::string& p) { writeDemoBag(p, with([](FixtureEpisode& e) { e.steps = 0; })); },
      "empty episode"},
+    {"corrupt_image",
+     [](const std::string& p) {
+       writeDemoBag(p, with([](FixtureEpisode& e) { e.corrupt_image_at = 2; }));
+     },
+     "content digest mismatch: the frames or actions are not the ones recorded"},
     {"nan_action",
      [](const std::string& p) {
        writeDemoBag(p, with([](FixtureEpisode& e) { e.nan_action_at = 3; }));
@@ -465,11 +471,38 @@ TEST(DemoDataset, RecordsEachDemosSuccessRuleAndReadsOlderBags) {
   e.seed = 2;
   e.info_version = 1;
   writeDemoBag(tmp.file("pointmass_task01_seed000002.bag"), e);
+  e.seed = 3;
+  e.info_version = 2;  // the success rule, no content digest
+  writeDemoBag(tmp.file("pointmass_task01_seed000003.bag"), e);
   const DemoDataset ds = DemoDataset::load(tmp.path());
-  ASSERT_EQ(ds.numEpisodes(), 2u);
+  ASSERT_EQ(ds.numEpisodes(), 3u);
   EXPECT_EQ(ds.episode(0).success_hold_steps, 10);
   EXPECT_EQ(ds.episode(1).success_hold_steps, -1);
-  EXPECT_EQ(readTrueTasks(ds), (std::vector<int>{1, 1}));
+  EXPECT_EQ(ds.episode(2).success_hold_steps, 10);
+  EXPECT_EQ(readTrueTasks(ds), (std::vector<int>{1, 1, 1}));
+  // Only the current bags carry a content digest; the older ones load unverified.
+  EXPECT_TRUE(ds.episode(0).verified);
+  EXPECT_FALSE(ds.episode(1).verified);
+  EXPECT_FALSE(ds.episode(2).verified);
+}
+
+TEST(DemoDataset, AByteChangedAfterRecordingIsRefused) {
+  // One pixel byte flipped in the file of an uncompressed bag: rosbag reads it without
+  // complaint, the content digest does not match.
+  TempDir dir;
+  FixtureEpisode e = episode(4, 1, 6);
+  e.compression = "none";
+  writeDemoBag(dir.file("a.bag"), e);
+  ASSERT_TRUE(DemoDataset::load(dir.path()).episode(0).verified);
+  std::string bytes = test::readBinary(dir.file("a.bag"));
+  const std::vector<std::uint8_t> frames = test::fixtureFrames(e);
+  const std::size_t fb = frames.size() / 7;
+  const std::size_t at = bytes.find(std::string(frames.begin() + 3 * fb, frames.begin() + 4 * fb));
+  ASSERT_NE(at, std::string::npos) << "image 3 not found in the bag file";
+  bytes[at + 5] = static_cast<char>(bytes[at + 5] ^ 0x01);
+  test::writeBinary(dir.file("a.bag"), bytes);
+  const std::string msg = loadError(dir.path());
+  EXPECT_NE(msg.find("a.bag: content digest mismatch"), std::string::npos) << msg;
 }
 
 TEST(GroundTruth, ReadsTasksFromEpisodeInfo) {

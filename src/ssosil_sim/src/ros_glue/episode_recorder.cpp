@@ -42,6 +42,8 @@ std::optional<EpisodeRecorder::Result> EpisodeRecorder::addImage(const sensor_ms
     return std::nullopt;
   }
   writer_.write(BAG_IMAGE_TOPIC, bagStamp(msg.header.stamp), msg);
+  digest_.addImage(bagStamp(msg.header.stamp).toNSec(), msg.width, msg.height, msg.data.data(),
+                   msg.data.size());
   if (msg.width != info_.image_width || msg.height != info_.image_height) {
     info_.image_width = msg.width;
     info_.image_height = msg.height;
@@ -58,6 +60,7 @@ std::optional<EpisodeRecorder::Result> EpisodeRecorder::addAction(const ssosil_m
     return std::nullopt;
   }
   writer_.write(BAG_ACTION_TOPIC, bagStamp(msg.header.stamp), msg);
+  digest_.addAction(bagStamp(msg.header.stamp).toNSec(), msg);
   ++actions_;
   return tryFinalize();
 }
@@ -92,6 +95,7 @@ void EpisodeRecorder::open(const ssosil_msgs::EpisodeStatus& status) {
   last_stamp_ = status.header.stamp;
   status_stamp_ = status.header.stamp;
   images_ = actions_ = 0;
+  digest_ = ssosil_msgs::EpisodeDigest();
   done_ = false;
   info_ = ssosil_msgs::EpisodeInfo();
   info_.env = status.env;
@@ -119,6 +123,7 @@ std::optional<EpisodeRecorder::Result> EpisodeRecorder::flushPending() {
 
 std::optional<EpisodeRecorder::Result> EpisodeRecorder::tryFinalize() {
   if (!done_ || images_ != info_.steps + 1 || actions_ != info_.steps) return std::nullopt;
+  info_.content_digest = digest_.text();
   writer_.writeLatched(BAG_EPISODE_INFO_TOPIC, bagStamp(last_stamp_), info_);
   Result result;
   result.info = info_;

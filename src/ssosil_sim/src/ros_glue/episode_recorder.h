@@ -9,6 +9,7 @@
 #include <ssosil_msgs/Action.h>
 #include <ssosil_msgs/EpisodeInfo.h>
 #include <ssosil_msgs/EpisodeStatus.h>
+#include <ssosil_msgs/episode_digest.h>
 
 #include "ros_glue/episode_bag_writer.h"
 
@@ -63,6 +64,7 @@ class EpisodeRecorder {
   EpisodeBagWriter writer_;
   std::deque<Pending> pending_;
   ssosil_msgs::EpisodeInfo info_;
+  ssosil_msgs::EpisodeDigest digest_;  // of what was written so far
   std::uint64_t episode_ = 0;
   ros::Time start_stamp_;
   ros::Time end_stamp_;     // stamp of the final observation, once done

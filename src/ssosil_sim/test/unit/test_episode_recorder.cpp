@@ -62,7 +62,7 @@ ssosil_msgs::Action makeAction(std::uint32_t seq, int k) {
   a.header.stamp = stampOf(k);
   a.observation_seq = seq;
   a.type = ssosil_msgs::Action::TYPE_CONTINUOUS;
-  a.continuous = {0.f, 0.f};
+  a.continuous = {0.1f * k, -0.05f * k};
   return a;
 }
 
@@ -178,6 +178,29 @@ TEST_F(EpisodeRecorderTest, OutOfOrderMessagesGiveACompleteBag) {
   EXPECT_EQ(countFilesEndingWith(".active"), 0u);
   EXPECT_EQ(indexDataLines().size(), 1u);
   EXPECT_EQ(recorder.episodesWritten(), 1u);
+
+  // The content digest is that of the bag's messages in bag order (image 3 came before
+  // image 2), as a reader computes it.
+  ssosil_msgs::EpisodeDigest digest;
+  {
+    rosbag::Bag bag(result->path, rosbag::bagmode::Read);
+    rosbag::View view(
+        bag, rosbag::TopicQuery(std::vector<std::string>{BAG_IMAGE_TOPIC, BAG_ACTION_TOPIC}));
+    for (const rosbag::MessageInstance& m : view) {
+      if (auto im = m.instantiate<sensor_msgs::Image>())
+        digest.addImage(m.getTime().toNSec(), im->width, im->height, im->data.data(),
+                        im->data.size());
+      if (auto a = m.instantiate<ssosil_msgs::Action>()) digest.addAction(m.getTime().toNSec(), *a);
+    }
+  }
+  EXPECT_EQ(digest.numImages(), 4u);
+  EXPECT_EQ(result->info.content_digest, digest.text());
+  EXPECT_EQ(result->info.content_digest.rfind("xxh3-128:", 0), 0u);
+  EXPECT_EQ(result->info.content_digest.size(), 9u + 32u);
+  // Any other content gives another digest.
+  ssosil_msgs::EpisodeDigest other = digest;
+  other.addAction(0, makeAction(0, 0));
+  EXPECT_NE(other.text(), digest.text());
 }
 
 TEST_F(EpisodeRecorderTest, NextEpisodeImageIsNotMixedIn) {

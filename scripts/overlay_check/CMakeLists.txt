@@ -1,0 +1,8 @@
+cmake_minimum_required(VERSION 3.10)
+project(ssosil_overlay_check)
+set(CMAKE_CXX_STANDARD 17)
+find_package(catkin REQUIRED COMPONENTS ssosil_learning ssosil_sim)
+catkin_package()
+add_executable(overlay_check main.cpp)
+target_include_directories(overlay_check SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(overlay_check ${catkin_LIBRARIES})
