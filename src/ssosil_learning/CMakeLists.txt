@@ -92,6 +92,10 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   # ROS glue without a master (message types, no node).
   target_link_libraries(${PROJECT_NAME}_test_demo_gatherer ssosil_learning_ros)
+  # Runs the built tool.
+  target_compile_definitions(${PROJECT_NAME}_test_dataset_summary PRIVATE
+    DATASET_SUMMARY="$<TARGET_FILE:${PROJECT_NAME}_dataset_summary>")
+  add_dependencies(${PROJECT_NAME}_test_dataset_summary ${PROJECT_NAME}_dataset_summary)
 
   # Node tests: each gtest runs under its .test launch file (test main: ros::init, spinner).
   find_package(rostest REQUIRED)

@@ -1,0 +1,24 @@
+phase: student_2
+round: 2
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_aug_rounds_s0/student_2/ckpt_008000
+config: /work/main/data/exp/pm15_aug_rounds_s0/student_2/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 9ba608f1d94189dc
+labels_file: /work/main/data/repro_pmD/pointmass/labels/144b72366a5c_f15_seed0.yaml
+pseudo_pairs: /work/main/data/exp/pm15_aug_rounds_s0/relabel_round_2/pseudo_pairs.csv
+num_pseudo_pairs: 55080
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.6595
+  10: 0.6363000000000046
+  50: 0.6183075000000117
+  100: 0.6093987500000051
+  200: 0.599527500000001
+validation_tr1: 0.6416666666666667
+embeddings: embeddings.csv
+compute_seconds: 3641.841811592013
+seconds_this_run: 3655.984493247
+git_commit: 64e20d5e981e255bac445e4892c42f78366a9e77
+created: 2026-12-17T10:53:12Z

@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_augself_s0/student_1/ckpt_008000
+config: /work/main/data/exp/pm15_augself_s0/student_1/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 9ba608f1d94189dc
+labels_file: /work/main/data/repro_pmD/pointmass/labels/144b72366a5c_f15_seed0.yaml
+pseudo_pairs: /work/main/data/exp/pm15_augself_s0/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 5508
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.68575
+  10: 0.658450000000004
+  50: 0.6404975000000059
+  100: 0.6309212500000029
+  200: 0.6156175000000002
+validation_tr1: 0.6388888888888888
+embeddings: embeddings.csv
+compute_seconds: 3820.5771969869947
+seconds_this_run: 3409.873134426
+git_commit: 64e20d5e981e255bac445e4892c42f78366a9e77
+created: 2026-12-17T10:48:59Z
