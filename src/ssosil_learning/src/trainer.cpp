@@ -202,11 +202,16 @@ struct Trainer::Impl {
         model->parameters(),
         torch::optim::AdamOptions(cfg.optim.lr).weight_decay(cfg.optim.weight_decay));
 
+    std::size_t verified = 0;  // bags without a content digest load too, unverified
+    for (std::size_t i = 0; i < dataset->numEpisodes(); ++i)
+      verified += dataset->episode(i).verified;
     log(cfg.phase + ": " + std::to_string(labelled.size()) + " labelled (" +
         std::to_string(task_pairs->tasks().size()) + " tasks with pairs), " +
-        std::to_string(unlabelled.size()) + " unlabelled demos, images " +
-        std::to_string(io.image_size) + "x" + std::to_string(io.image_size) + ", " +
-        std::to_string(torch::get_num_threads()) + " threads");
+        std::to_string(unlabelled.size()) + " unlabelled demos (" + std::to_string(verified) +
+        " of " + std::to_string(dataset->numEpisodes()) +
+        " bags verified by their content digest), images " + std::to_string(io.image_size) + "x" +
+        std::to_string(io.image_size) + ", " + std::to_string(torch::get_num_threads()) +
+        " threads");
 
     if (!cfg.run_dir.empty()) {
       std::error_code ec;
