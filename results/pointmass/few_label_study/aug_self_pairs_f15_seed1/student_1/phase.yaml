@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_augself_s1/student_1/ckpt_008000
+config: /work/main/data/exp/pm15_augself_s1/student_1/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 9ba608f1d94189dc
+labels_file: /work/main/data/repro_pmE/pointmass/labels/144b72366a5c_f15_seed1.yaml
+pseudo_pairs: /work/main/data/exp/pm15_augself_s1/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 5508
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.657625
+  10: 0.6228125000000037
+  50: 0.5958525000000082
+  100: 0.5807000000000058
+  200: 0.561705000000001
+validation_tr1: 0.5888888888888889
+embeddings: embeddings.csv
+compute_seconds: 3289.260555639999
+seconds_this_run: 3300.231277957
+git_commit: fbdcc4ff0d56235e45157ead544eb30b123d9510-dirty
+created: 2026-12-17T11:55:31Z

@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_augself_s2/student_1/ckpt_008000
+config: /work/main/data/exp/pm15_augself_s2/student_1/config.yaml
+seed: 3
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 9ba608f1d94189dc
+labels_file: /work/main/data/repro_pmF/pointmass/labels/144b72366a5c_f15_seed2.yaml
+pseudo_pairs: /work/main/data/exp/pm15_augself_s2/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 5508
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.6685
+  10: 0.6415750000000044
+  50: 0.6179000000000116
+  100: 0.6053800000000088
+  200: 0.5898218749999995
+validation_tr1: 0.6472222222222223
+embeddings: embeddings.csv
+compute_seconds: 3296.6298936150047
+seconds_this_run: 3308.557500626
+git_commit: fbdcc4ff0d56235e45157ead544eb30b123d9510-dirty
+created: 2026-12-17T11:55:41Z
