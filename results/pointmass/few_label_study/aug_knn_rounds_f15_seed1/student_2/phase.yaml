@@ -1,0 +1,24 @@
+phase: student_2
+round: 2
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_aug_rounds_s1/student_2/ckpt_008000
+config: /work/main/data/exp/pm15_aug_rounds_s1/student_2/config.yaml
+seed: 3
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 9ba608f1d94189dc
+labels_file: /work/main/data/repro_pmE/pointmass/labels/144b72366a5c_f15_seed1.yaml
+pseudo_pairs: /work/main/data/exp/pm15_aug_rounds_s1/relabel_round_2/pseudo_pairs.csv
+num_pseudo_pairs: 55080
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.62475
+  10: 0.6053000000000057
+  50: 0.5867525000000096
+  100: 0.5765349999999996
+  200: 0.5633118750000026
+validation_tr1: 0.5875
+embeddings: embeddings.csv
+compute_seconds: 2329.038916420992
+seconds_this_run: 2339.827946696
+git_commit: d5dc6cc64d15d8085741fcd981f09fc6c0be38fd
+created: 2026-12-17T12:38:24Z

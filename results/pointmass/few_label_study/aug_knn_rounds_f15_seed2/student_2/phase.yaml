@@ -1,0 +1,24 @@
+phase: student_2
+round: 2
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_aug_rounds_s2/student_2/ckpt_008000
+config: /work/main/data/exp/pm15_aug_rounds_s2/student_2/config.yaml
+seed: 4
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 9ba608f1d94189dc
+labels_file: /work/main/data/repro_pmF/pointmass/labels/144b72366a5c_f15_seed2.yaml
+pseudo_pairs: /work/main/data/exp/pm15_aug_rounds_s2/relabel_round_2/pseudo_pairs.csv
+num_pseudo_pairs: 55080
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.528625
+  10: 0.5151625000000029
+  50: 0.49812750000000533
+  100: 0.4889999999999979
+  200: 0.4758237499999989
+validation_tr1: 0.5347222222222222
+embeddings: embeddings.csv
+compute_seconds: 2335.8136934930053
+seconds_this_run: 2347.938890208
+git_commit: d5dc6cc64d15d8085741fcd981f09fc6c0be38fd
+created: 2026-12-17T12:38:33Z
