@@ -8,7 +8,8 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS roscpp rosbag_storage sensor_msgs std_msgs ssosil_msgs)
+find_package(catkin REQUIRED COMPONENTS cv_bridge roscpp rosbag_storage sensor_msgs std_msgs
+             std_srvs ssosil_msgs)
 find_package(Torch REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(yaml-cpp REQUIRED)
@@ -16,7 +17,7 @@ find_package(OpenMP REQUIRED)
 find_package(faiss REQUIRED)
 
 catkin_package(INCLUDE_DIRS include LIBRARIES ssosil_learning
-  CATKIN_DEPENDS roscpp sensor_msgs ssosil_msgs std_msgs)
+  CATKIN_DEPENDS cv_bridge roscpp sensor_msgs ssosil_msgs std_msgs std_srvs)
 
 # ROS-free core (rosbag_storage reads bags; it needs no ROS master).
 file(GLOB core_sources CONFIGURE_DEPENDS
@@ -99,11 +100,13 @@ if(CATKIN_ENABLE_TESTING)
 
   # Node tests: each gtest runs under its .test launch file (test main: ros::init, spinner).
   find_package(rostest REQUIRED)
-  add_rostest_gtest(${PROJECT_NAME}_test_policy_node test/rostest/policy_node.test
-                    test/rostest/test_policy_node.cpp)
-  target_link_libraries(${PROJECT_NAME}_test_policy_node ssosil_learning_ros ${catkin_LIBRARIES}
-                        GTest::gtest)
-  target_include_directories(${PROJECT_NAME}_test_policy_node PRIVATE test/unit)
-  add_dependencies(${PROJECT_NAME}_test_policy_node ${PROJECT_NAME}_policy_node
-                   ${PROJECT_NAME}_train ${catkin_EXPORTED_TARGETS})
+  foreach(t policy_node own_demo)
+    add_rostest_gtest(${PROJECT_NAME}_test_${t} test/rostest/${t}.test
+                      test/rostest/test_${t}.cpp)
+    target_link_libraries(${PROJECT_NAME}_test_${t} ssosil_learning_ros ${catkin_LIBRARIES}
+                          GTest::gtest)
+    target_include_directories(${PROJECT_NAME}_test_${t} PRIVATE test/unit test/rostest)
+    add_dependencies(${PROJECT_NAME}_test_${t} ${PROJECT_NAME}_policy_node
+                     ${PROJECT_NAME}_train ${catkin_EXPORTED_TARGETS})
+  endforeach()
 endif()

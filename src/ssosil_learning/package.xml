@@ -6,11 +6,13 @@
   <maintainer email="maintainers@ssosil.org">ssosil maintainers</maintainer>
   <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
+  <depend>cv_bridge</depend>
   <depend>roscpp</depend>
   <exec_depend>rosbag</exec_depend>
   <depend>rosbag_storage</depend>
   <depend>sensor_msgs</depend>
   <depend>std_msgs</depend>
+  <depend>std_srvs</depend>
   <depend>ssosil_msgs</depend>
   <depend>yaml-cpp</depend>
   <test_depend>rostest</test_depend>

@@ -15,7 +15,8 @@
   <arg name="exit_when_done" default="true" doc="end the launch after the last episode (needs episodes > 0)"/>
   <arg name="mode" default="lockstep" doc="sim mode: lockstep (the sim waits for each action) or free_running"/>
   <arg name="rate" default="10" doc="sim steps per second in free_running mode"/>
-  <arg name="demo_topic_prefix" default="/demo" doc="topics a demo is played on: rosbag play -p /demo BAG"/>
+  <arg name="demo_image_topic" default="" doc="image topic of a demo bag not recorded by our recorder (stock rosbag record, a camera bag); empty: the bag's only image topic"/>
+  <arg name="demo_topic_prefix" default="/demo" doc="topics a demo is played on: rosbag play -p /demo BAG (our bags), or rosbag play BAG /camera/image:=/demo/image (any image bag; it takes effect when its frames stop, or on rosservice call /policy/finish_demo)"/>
   <arg name="threads" default="1" doc="torch threads of the policy (the sim uses the other core)"/>
   <arg name="stuck_timeout" default="5.0" doc="warn when the sim gives no new observation this many seconds after an action"/>
   <arg name="use_sim_time" default="true" doc="sim publishes /clock and stamps with sim time"/>
@@ -37,6 +38,7 @@
     <param name="base_dir" value="$(arg base_dir)"/>
     <param name="checkpoint" value="$(arg checkpoint)"/>
     <param name="demo" value="$(arg demo)"/>
+    <param name="demo_image_topic" value="$(arg demo_image_topic)"/>
     <param name="task" value="$(arg task)"/>
     <param name="seed" value="$(arg seed)" type="str"/>
     <param name="episodes" value="$(arg episodes)"/>

@@ -128,10 +128,14 @@ struct Pipeline::Impl {
     if (opts.stop_on_validation_tr && labels.validation.size() < 2)
       throw ConfigError("pipeline: the stopping rule needs 2 or more validation demos in " +
                         base.labels_file + ", it has " + std::to_string(labels.validation.size()));
-    if (labels.unlabelled.empty() && opts.rounds > 0)
-      throw DataError("pipeline: the labels file " + base.labels_file +
-                      " has no unlabelled demos: there is nothing to relabel (rounds 0 trains "
-                      "the teacher only)");
+    if (labels.unlabelled.empty() && opts.rounds > 0) {
+      // Every demo labelled (train.launch's default split): the teacher is the result.
+      log("the labels (" +
+          (base.labels_file.empty() ? std::string("in memory") : base.labels_file) +
+          ") leave no unlabelled demo: the teacher trains and the " + std::to_string(opts.rounds) +
+          " relabel round(s) are skipped");
+      opts.rounds = 0;
+    }
   }
 
   TrainerConfig phaseConfig(const std::string& phase) const {
@@ -234,10 +238,12 @@ struct Pipeline::Impl {
                       "' there, '" + lb + "' now); use a new pipeline dir or remove it");
   }
 
-  void writeSummary(const PipelineResult& result, const std::string& status, double seconds) const {
+  void writeSummary(const PipelineResult& result, const std::string& status, double seconds,
+                    const std::string& error = "") const {
     YAML::Emitter y;
     y << YAML::BeginMap;
     y << YAML::Key << "status" << YAML::Value << status;
+    if (!error.empty()) y << YAML::Key << "error" << YAML::Value << error;
     y << YAML::Key << "rounds" << YAML::Value << opts.rounds;
     y << YAML::Key << "dataset_dir" << YAML::Value << absolute(dataset->dir());
     y << YAML::Key << "dataset_fingerprint" << YAML::Value << dataset->fingerprint();
@@ -543,37 +549,49 @@ PipelineResult Pipeline::run(const std::function<bool(const PipelineProgress&)>&
     return result;
   };
   im.writeSummary(result, "running", 0.0);
-
-  PhaseResult teacher = im.trainPhase("teacher", 0, nullptr, "", emit);
-  result.phases.push_back(teacher);
-  if (!teacher.complete || !keep_going) return finish(false);
-  for (int round = 1; round <= im.opts.rounds; ++round) {
-    RelabelResult rel = im.relabelPhase(round, teacher, emit);
-    PhaseResult rel_phase;
-    rel_phase.phase = "relabel_round_" + std::to_string(round);
-    rel_phase.dir = rel.dir;
-    rel_phase.complete = true;
-    rel_phase.compute_seconds = rel.seconds;
-    if (rel.tr_score >= 0) rel_phase.tr_scores.emplace_back(rel.k, rel.tr_score);
-    result.phases.push_back(rel_phase);
-    result.relabels.push_back(rel);
-    if (!keep_going) return finish(false);
-    const std::string student_phase = "student_" + std::to_string(round);
-    PhaseResult student = im.trainPhase(student_phase, round, &result.relabels.back().pairs,
-                                        (fs::path(rel.dir) / "pseudo_pairs.csv").string(), emit);
-    result.phases.push_back(student);
-    if (!student.complete || !keep_going) return finish(false);
-    if (im.opts.stop_on_validation_tr && round < im.opts.rounds &&
-        !(student.validation_tr > teacher.validation_tr)) {
-      result.stopped_by_rule = student_phase + ": validation TR@1 " +
-                               detail::formatDouble(student.validation_tr) + ", not above " +
-                               teacher.phase + "'s " + detail::formatDouble(teacher.validation_tr);
-      im.log("pipeline: stopping rule: " + result.stopped_by_rule + "; no further round");
-      break;
+  // The phases in turn; any throw is recorded in pipeline.yaml before it propagates.
+  const auto phases = [&]() -> PipelineResult {
+    PhaseResult teacher = im.trainPhase("teacher", 0, nullptr, "", emit);
+    result.phases.push_back(teacher);
+    if (!teacher.complete || !keep_going) return finish(false);
+    for (int round = 1; round <= im.opts.rounds; ++round) {
+      RelabelResult rel = im.relabelPhase(round, teacher, emit);
+      PhaseResult rel_phase;
+      rel_phase.phase = "relabel_round_" + std::to_string(round);
+      rel_phase.dir = rel.dir;
+      rel_phase.complete = true;
+      rel_phase.compute_seconds = rel.seconds;
+      if (rel.tr_score >= 0) rel_phase.tr_scores.emplace_back(rel.k, rel.tr_score);
+      result.phases.push_back(rel_phase);
+      result.relabels.push_back(rel);
+      if (!keep_going) return finish(false);
+      const std::string student_phase = "student_" + std::to_string(round);
+      PhaseResult student = im.trainPhase(student_phase, round, &result.relabels.back().pairs,
+                                          (fs::path(rel.dir) / "pseudo_pairs.csv").string(), emit);
+      result.phases.push_back(student);
+      if (!student.complete || !keep_going) return finish(false);
+      if (im.opts.stop_on_validation_tr && round < im.opts.rounds &&
+          !(student.validation_tr > teacher.validation_tr)) {
+        result.stopped_by_rule =
+            student_phase + ": validation TR@1 " + detail::formatDouble(student.validation_tr) +
+            ", not above " + teacher.phase + "'s " + detail::formatDouble(teacher.validation_tr);
+        im.log("pipeline: stopping rule: " + result.stopped_by_rule + "; no further round");
+        break;
+      }
+      teacher = student;  // the student's encoder relabels the next round
     }
-    teacher = student;  // the student's encoder relabels the next round
+    return finish(true);
+  };
+  try {
+    return phases();
+  } catch (const std::exception& e) {
+    // Recorded where a script looks (roslaunch does not pass on the node's exit status).
+    try {
+      im.writeSummary(result, "failed", secondsSince(t0), e.what());
+    } catch (const std::exception&) {  // the original error matters more
+    }
+    throw;
   }
-  return finish(true);
 }
 
 std::vector<std::string> Pipeline::phaseNames() const {

@@ -214,8 +214,9 @@ struct PolicyRunner::Impl {
 
   DemoSummary condition(const RecordedDemo& demo) {
     const std::string src = demo.source.empty() ? std::string("in-memory demo") : demo.source;
-    if (demo.env.empty()) throw DemoError("demo " + src + ": no env in its episode info");
-    if (demo.env != meta.config.env)
+    // A demo without episode info (a camera bag, frames played without it) names no env:
+    // its frames are taken as this checkpoint's.
+    if (!demo.env.empty() && demo.env != meta.config.env)
       throw DemoError("demo " + src + " is a '" + demo.env + "' demo, the checkpoint is for '" +
                       meta.config.env + "'");
     if (demo.num_frames <= 0) throw DemoError("demo " + src + " is empty (no frames)");
@@ -236,15 +237,12 @@ struct PolicyRunner::Impl {
                       " (frames of more than one episode?)");
     if (demo.num_frames < 2)
       throw DemoError("demo " + src + " has a single frame: an episode needs at least one step");
-    int want_w = 0, want_h = 0;
-    {
-      std::lock_guard<std::mutex> lock(mutex);
-      want_w = input_w;
-      want_h = input_h;
-    }
-    if (want_w > 0 && (demo.width != want_w || demo.height != want_h))
+    // Frames are resized to the model's (square) size like observations, so only the shape
+    // must agree: a frame of another aspect ratio would be distorted.
+    if (demo.width != demo.height)
       throw DemoError("demo " + src + " has " + sizeText(demo.width, demo.height) +
-                      " images, this policy takes " + sizeText(want_w, want_h) + " observations");
+                      " images, the model takes square frames (" +
+                      sizeText(image_size, image_size) + "): another aspect ratio");
 
     // One-episode dataset through the trainer's own path: FrameStore (INTER_AREA resize to
     // the model's size) and TensorBuilder (tokens per the demo encoder).
@@ -258,8 +256,8 @@ struct PolicyRunner::Impl {
       const int a_dim = meta.io.discrete ? 1 : meta.io.action_dim;
       const std::size_t n_actions = static_cast<std::size_t>(demo.num_frames - 1) * a_dim;
       const DemoDataset ds =
-          DemoDataset::fromMemory(demo.env, demo.width, demo.height, a_dim, meta.io.discrete, {ep},
-                                  demo.frames, std::vector<float>(n_actions, 0.0f));
+          DemoDataset::fromMemory(meta.config.env, demo.width, demo.height, a_dim, meta.io.discrete,
+                                  {ep}, demo.frames, std::vector<float>(n_actions, 0.0f));
       if (model_config.conditioning == "task") {
         if (demo.task_id < 0 || demo.task_id >= meta.io.num_tasks)
           throw DataError("the oracle checkpoint needs the demo's true task (0.." +
@@ -286,7 +284,7 @@ struct PolicyRunner::Impl {
 
     DemoSummary s;
     s.source = src;
-    s.env = demo.env;
+    s.env = meta.config.env;
     s.task_id = demo.task_id;
     s.task_name = demo.task_name;
     s.seed = demo.seed;
@@ -302,8 +300,6 @@ struct PolicyRunner::Impl {
       summary = s;
       recording = demo;
       recording.source = src;
-      input_w = demo.width;
-      input_h = demo.height;
       conditioned = true;
       if (config.warm_up) {
         forward(torch::zeros({1, 3 * stack, image_size, image_size}));
@@ -323,7 +319,8 @@ PolicyRunner::PolicyRunner(const PolicyRunnerConfig& config) : impl_(std::make_u
 
 PolicyRunner::~PolicyRunner() = default;
 
-DemoSummary PolicyRunner::setDemoFromBag(const std::string& bag_path) {
+DemoSummary PolicyRunner::setDemoFromBag(const std::string& bag_path,
+                                         const std::string& image_topic) {
   std::error_code ec;
   if (bag_path.empty()) throw DemoError("demo bag path is empty");
   if (!fs::is_regular_file(bag_path, ec))
@@ -332,6 +329,8 @@ DemoSummary PolicyRunner::setDemoFromBag(const std::string& bag_path) {
   DatasetLoadOptions options;
   options.only_files = {path.filename().string()};
   options.num_threads = 1;
+  options.topics.image = image_topic;
+  options.require_actions = false;  // frames are all a demo needs
   DemoDataset ds;
   EpisodeTruth truth;
   try {
@@ -421,9 +420,9 @@ PolicyAction PolicyRunner::act(const std::uint8_t* rgb, int w, int h) {
     out.error = "empty observation";
     return out;
   }
-  if (w != im.input_w || h != im.input_h) {
-    out.error =
-        "observation is " + sizeText(w, h) + ", the demo was " + sizeText(im.input_w, im.input_h);
+  if (im.input_w > 0 ? (w != im.input_w || h != im.input_h) : w != h) {
+    out.error = "observation is " + sizeText(w, h) + ", this policy takes " +
+                (im.input_w > 0 ? sizeText(im.input_w, im.input_h) : std::string("square frames"));
     return out;
   }
   initTorchThreadsOnce();

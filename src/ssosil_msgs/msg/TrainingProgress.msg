@@ -9,3 +9,5 @@ string[] loss_names       # e.g. imitation, contrastive, self_supervised, pseudo
 float32[] loss_values
 float32 iterations_per_second
 float32 eta_seconds       # remaining time of this phase
+string message            # phase "failed": why (also in the run dir's pipeline.yaml, when
+                          # it was made); otherwise the phase's last log line, if any

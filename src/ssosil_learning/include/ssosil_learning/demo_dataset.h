@@ -28,6 +28,14 @@ struct DemoEpisode {
   int numSteps() const { return num_frames - 1; }
 };
 
+// Topics to read from bags our recorder did not write (stock `rosbag record`, a camera bag);
+// empty: found by type (the bag's only image topic, its only or .../action_applied action
+// topic). Bags of our recorder always use their fixed topics.
+struct BagTopicNames {
+  std::string image;
+  std::string action;
+};
+
 struct DatasetLoadOptions {
   // Broken bags are an error unless this is set; skipped files are then listed in
   // DemoDataset::skipped().
@@ -40,6 +48,10 @@ struct DatasetLoadOptions {
   // Bags read in parallel (each thread its own rosbag::Bag); 0: the hardware's cores, at
   // most 4. The result does not depend on it.
   int num_threads = 0;
+  BagTopicNames topics;
+  // A bag without actions (images only) is a broken training demo; false accepts it (a demo
+  // to condition a policy on; its episode then has no actions: actionDim() may be 0).
+  bool require_actions = true;
 };
 
 // All demos of one dataset directory in memory: frames as uint8 HWC rgb in one contiguous
@@ -56,8 +68,11 @@ class DemoDataset {
   // Reads every *.bag in `dir` (sorted by name; `.bag.active` files, still being
   // recorded, and other files are ignored) with rosbag's storage API, validating each bag:
   // readable, the image, action and episode_info topics present, images == actions + 1,
-  // episode_info steps == actions, rgb8, one image size, env and action type per dataset
-  // (the first valid bag's), no empty episode, no NaN/inf or out-of-range action. Throws
+  // episode_info steps == actions, colour frames (stored as rgb8), one image size, env and
+  // action type per dataset (the first valid bag's), no empty episode, no NaN/inf or
+  // out-of-range action. A bag without episode info (stock `rosbag record` of the sim's
+  // image and action topics, optionally its status) is an unverified episode whose actions
+  // are matched to frames by stamp; its task is its status' or unknown. Throws
   // DataError "<dir>/<file>: <problem>" for the first broken bag in name order, unless
   // skip_invalid. A valid bag of another env, image size or action type is not skipped:
   // the directory then holds two datasets and the load fails, listing those bags. Memory: the
@@ -102,6 +117,8 @@ class DemoDataset {
   // checkpoints record it so a changed dataset is detected.
   const std::string& fingerprint() const { return fingerprint_; }
   const std::vector<std::string>& skipped() const { return skipped_; }
+  // The topic options it was loaded with (to read the same bags' episode info again).
+  const BagTopicNames& topics() const { return topics_; }
 
  private:
   void computeFingerprint();
@@ -124,6 +141,7 @@ class DemoDataset {
   std::unordered_map<std::string, std::size_t> index_by_file_;  // findEpisode
   std::string fingerprint_;
   std::vector<std::string> skipped_;
+  BagTopicNames topics_;
 };
 
 }  // namespace ssosil_learning

@@ -13,12 +13,15 @@ class DemoDataset;
 // evaluation and closed-loop evaluation do.
 std::vector<int> readTrueTasks(const DemoDataset& dataset);
 
-// The whole episode info of one bag, for evaluation and dataset statistics.
+// The whole episode info of one bag, for evaluation and dataset statistics. A bag without
+// episode info has its EpisodeStatus topic's task, or task -1 (unknown) without one.
 struct EpisodeTruth {
   int task_id = -1;
   std::string task_name;
   bool success = false;
-  std::string source;  // who acted, e.g. "expert"
+  std::string source;  // who acted, e.g. "expert"; "rosbag record" for a bag without info
+  std::string topics;  // a bag without episode info: the topics read
+  bool taskKnown() const { return task_id >= 0; }
 };
 
 // One entry per dataset episode, in dataset order. Throws DataError naming the bag when one

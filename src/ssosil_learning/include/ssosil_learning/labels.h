@@ -74,6 +74,7 @@ struct SplitOptions {
 // others'): v = round(validation_fraction * n), raised to 1 when the fraction is positive
 // and n >= 3, and capped so that 2 demos remain; those go to validation. Of the r = n - v
 // left, max(2, round(labelled_fraction * r)) (at most r) are labelled, the rest
+// unlabelled. Demos of unknown task (task -1: a bag without episode info or status) are
 // unlabelled. Sections are sorted by file name. Throws ConfigError for fractions out of
 // range or a held-out task outside [0, num_tasks), DataError when true_tasks does not match
 // the dataset or a training task has fewer than 2 demos.

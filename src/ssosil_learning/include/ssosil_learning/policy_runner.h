@@ -28,8 +28,8 @@ struct PolicyRunnerConfig {
   // One is fastest for one observation at a time on 2 cores (bench/policy_bench.sh) and
   // leaves a core to the sim; 0 leaves the count as the entry point set it.
   int threads = 1;
-  // Size of the observations (and demos) the policy gets, before resizing to the model's
-  // image size. 0: fixed by the first accepted demo.
+  // Size of the observations the policy gets, before resizing to the model's image size
+  // (0: any square size). Demos may have any square size; both are resized to the model's.
   int image_width = 0;
   int image_height = 0;
   // One forward pass on a blank observation after each new conditioning, so the first real
@@ -41,7 +41,7 @@ struct PolicyRunnerConfig {
 
 // A demo gathered in memory (e.g. played with rosbag play): rgb8 HWC frames back to back.
 struct RecordedDemo {
-  std::string env;  // of its episode info; must match the checkpoint's
+  std::string env;  // of its episode info; must match the checkpoint's ("": unknown)
   int width = 0;
   int height = 0;
   int num_frames = 0;
@@ -114,9 +114,11 @@ class PolicyRunner {
   PolicyRunner(const PolicyRunner&) = delete;
   PolicyRunner& operator=(const PolicyRunner&) = delete;
 
-  // Conditions on the demo bag at `bag_path`, read and validated by the dataset loader.
-  // Throws DemoError (previous conditioning kept).
-  DemoSummary setDemoFromBag(const std::string& bag_path);
+  // Conditions on the demo bag at `bag_path`, read and validated by the dataset loader: a
+  // bag of our recorder, or any bag with one image topic (`image_topic`, or found when the
+  // bag has exactly one; actions and episode info optional). Throws DemoError (previous
+  // conditioning kept).
+  DemoSummary setDemoFromBag(const std::string& bag_path, const std::string& image_topic = "");
   // Conditions on episode `episode` of a loaded dataset. Throws DemoError.
   DemoSummary setDemo(const DemoDataset& dataset, std::size_t episode);
   // Conditions on a demo gathered in memory. Throws DemoError.

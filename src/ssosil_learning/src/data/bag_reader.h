@@ -25,9 +25,31 @@ constexpr const char* ACTION_TOPIC = "/action";
 constexpr const char* STATUS_TOPIC = "/status";
 constexpr const char* EPISODE_INFO_TOPIC = "/episode_info";
 
+// Topics to read from a bag that our recorder did not write (stock `rosbag record`, a
+// camera bag); empty: found by type (see BagTopics).
+struct TopicChoice {
+  std::string image;   // sensor_msgs/Image or sensor_msgs/CompressedImage
+  std::string action;  // ssosil_msgs/Action
+};
+
+// Where a bag holds its episode. Our recorder's bags (an /episode_info topic) use the fixed
+// topics above. Any other bag: the image topic is the one chosen or the bag's only
+// Image/CompressedImage topic; the action topic the one chosen, the only ssosil_msgs/Action
+// topic, or of several the one named .../action_applied (what the sim applied); the status
+// topic its only ssosil_msgs/EpisodeStatus topic. Action and status are optional.
+struct BagTopics {
+  bool recorder = false;  // written by our recorder
+  std::string image;
+  bool compressed = false;
+  std::string action;        // "": none
+  std::string status;        // "": none
+  std::string text() const;  // "/sim/image, /sim/action, /sim/status"
+};
+
 // Message counts from the bag index alone: opening a bag reads its header and index, not
 // its (compressed) chunks, so this is cheap enough to run over every bag before loading.
 struct BagCounts {
+  BagTopics topics;
   std::size_t images = 0;
   std::size_t actions = 0;
   std::size_t infos = 0;
@@ -53,7 +75,14 @@ struct EpisodeInfoFields {
   // "xxh3-128:..." of the recorded frames and actions; "" for a bag recorded before the
   // digest was recorded (read unverified).
   std::string content_digest;
+  // A bag not written by our recorder: the topics read ("" for ours). Its info comes from
+  // its EpisodeStatus topic where it has one (else env "" or inferred from the actions, task
+  // -1), source is "rosbag record".
+  std::string topics;
 };
+
+// Source of a bag read without episode info.
+constexpr const char* FOREIGN_SOURCE = "rosbag record";
 
 // What one episode bag must agree with: the dataset's first valid bag, once there is one.
 // A readable, valid bag that does not match the dataset's first bag (env, image size or
@@ -84,6 +113,9 @@ struct EpisodeContents {
   bool discrete = false;
   std::vector<float> actions;  // num_actions * action_dim
   bool verified = false;       // the info's content digest matched what was read
+  // A bag without episode info: frames before the first one an action answers (e.g. a
+  // latched frame of an earlier state) and after the episode's last one, left out.
+  int dropped_frames = 0;
 };
 
 // Where frame t of an episode goes (frame_bytes = width * height * 3, checked against the
@@ -105,16 +137,19 @@ class BagReader {
   BagReader(const BagReader&) = delete;
   BagReader& operator=(const BagReader&) = delete;
 
-  // Message counts from the index alone.
-  BagCounts countMessages(const std::string& path);
+  // Message counts from the index alone, and the topics they count.
+  BagCounts countMessages(const std::string& path, const TopicChoice& choice = {});
 
-  // Only the episode info.
-  EpisodeInfoFields readEpisodeInfo(const std::string& path);
+  // Only the episode info (for a bag without one, what its topics tell: reads the episode).
+  EpisodeInfoFields readEpisodeInfo(const std::string& path, const TopicChoice& choice = {});
 
-  // Reads and validates one episode, copying each frame (rgb8 HWC) straight from rosbag's
-  // chunk buffer to `dest`. On a throw `dest` may have received part of the episode.
+  // Reads and validates one episode, copying each frame (rgb8 HWC; bgr8, rgba8, bgra8 and
+  // compressed frames converted) straight from rosbag's chunk buffer to `dest`. A bag
+  // without actions is an error unless !require_actions (a demo to condition on: its
+  // actions are then empty). On a throw `dest` may have received part of the episode.
   EpisodeContents readEpisode(const std::string& path, const EpisodeExpectation& expect,
-                              const FrameDest& dest);
+                              const FrameDest& dest, const TopicChoice& choice = {},
+                              bool require_actions = true);
 
  private:
   // Opens `path` on bag_ and runs `body`; closes afterwards. After a failure bag_ is

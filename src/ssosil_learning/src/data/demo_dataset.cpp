@@ -46,8 +46,17 @@ std::vector<std::string> listBags(const std::string& dir) {
 }
 
 // The count checks that need only the bag index; BagReader::readEpisode repeats them on the data.
-std::string countProblem(const detail::BagCounts& c) {
+std::string countProblem(const detail::BagCounts& c, bool require_actions) {
   using namespace detail;
+  if (!c.topics.recorder) {
+    // Stamps, not counts, pair the frames and actions of such a bag (see BagReader).
+    if (c.images == 0) return "no frames on " + c.topics.image;
+    if (require_actions && c.topics.action.empty())
+      return "no ssosil_msgs/Action topic (topics read: " + c.topics.text() +
+             "): a bag without actions can condition a policy but is no training demo";
+    if (require_actions && c.actions == 0) return "no actions on " + c.topics.action;
+    return "";
+  }
   if (c.images == 0) return std::string("missing topic ") + IMAGE_TOPIC;
   if (c.infos == 0) return std::string("missing topic ") + EPISODE_INFO_TOPIC;
   if (c.actions == 0)
@@ -179,6 +188,8 @@ DemoDataset& DemoDataset::operator=(const DemoDataset& other) {
 DemoDataset DemoDataset::load(const std::string& dir, const DatasetLoadOptions& options) {
   DemoDataset ds;
   ds.dir_ = dir;
+  ds.topics_ = options.topics;
+  const detail::TopicChoice choice{options.topics.image, options.topics.action};
 
   std::vector<std::string> files;
   if (options.only_files.empty()) {
@@ -225,8 +236,10 @@ DemoDataset DemoDataset::load(const std::string& dir, const DatasetLoadOptions& 
       return false;
     }
     try {
-      c.counts = readers[w]->countMessages(c.path);
-      c.problem = countProblem(c.counts);
+      c.counts = readers[w]->countMessages(c.path, choice);
+      c.problem = countProblem(c.counts, options.require_actions);
+    } catch (const DataError& e) {  // readable, but its topics are not a demo's
+      c.problem = e.what();
     } catch (const std::exception& e) {
       c.problem = std::string("cannot read bag: ") + e.what();
     }
@@ -237,7 +250,7 @@ DemoDataset DemoDataset::load(const std::string& dir, const DatasetLoadOptions& 
   auto readInto = [&](detail::BagReader& reader, Candidate& c, const detail::FrameDest& dest,
                       const detail::EpisodeExpectation& expect) {
     try {
-      c.contents = reader.readEpisode(c.path, expect, dest);
+      c.contents = reader.readEpisode(c.path, expect, dest, choice, options.require_actions);
     } catch (const detail::DatasetMismatch& e) {
       c.problem = e.what();
       c.mismatch = true;
@@ -312,6 +325,23 @@ DemoDataset DemoDataset::load(const std::string& dir, const DatasetLoadOptions& 
     return readInto(*readers[w], c, to_slot, expect);
   });
   throwFirstProblem();
+  // Bags without episode info may not name their env, so the first valid bag may not fix
+  // it: the first that names one does, in file order.
+  std::string env;
+  for (Candidate& c : cands) {
+    if (!c.problem.empty() || c.contents.info.env.empty()) continue;
+    if (env.empty()) {
+      env = c.contents.info.env;
+      if (expect.env.empty()) {
+        expect.env = env;
+        expect.first_file = c.file;
+      }
+    } else if (c.contents.info.env != env) {
+      c.problem = "env '" + c.contents.info.env + "' differs from the dataset's '" + env + "' (" +
+                  expect.first_file + ")";
+      c.mismatch = true;
+    }
+  }
   // Skipping is for broken bags; bags of another env, image size or action type are a
   // second dataset, and keeping whichever comes first by name would be arbitrary.
   const std::size_t mismatched =
@@ -344,7 +374,7 @@ DemoDataset DemoDataset::load(const std::string& dir, const DatasetLoadOptions& 
     ep.success_hold_steps = static_cast<int>(c.contents.info.success_hold_steps);
     ep.num_frames = c.contents.num_images;
     ep.first_frame = ds.total_frames_;
-    ep.first_action = ds.actions_.size() / expect.action_dim;
+    ep.first_action = expect.action_dim > 0 ? ds.actions_.size() / expect.action_dim : 0;
     ep.file_bytes = c.bytes;
     ep.verified = c.contents.verified;
     ds.actions_.insert(ds.actions_.end(), c.contents.actions.begin(), c.contents.actions.end());

@@ -19,7 +19,7 @@ std::vector<EpisodeTruth> readEpisodeTruth(const DemoDataset& dataset) {
     const std::string path = (std::filesystem::path(dataset.dir()) / ep.file).string();
     detail::EpisodeInfoFields info;
     try {
-      info = reader.readEpisodeInfo(path);
+      info = reader.readEpisodeInfo(path, {dataset.topics().image, dataset.topics().action});
     } catch (const std::exception& e) {
       throw DataError(path + ": cannot read episode info: " + e.what());
     }
@@ -28,6 +28,7 @@ std::vector<EpisodeTruth> readEpisodeTruth(const DemoDataset& dataset) {
     t.task_name = info.task_name;
     t.success = info.success;
     t.source = info.source;
+    t.topics = info.topics;
     out.push_back(std::move(t));
   }
   return out;

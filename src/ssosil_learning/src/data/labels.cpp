@@ -250,8 +250,13 @@ LabelSet makeSplit(const DemoDataset& dataset, const std::vector<int>& true_task
                     std::to_string(dataset.numEpisodes()) + " episodes");
 
   std::vector<std::vector<std::size_t>> by_task(num_tasks);
+  std::vector<std::size_t> task_unknown;  // bags without episode info or status
   for (std::size_t i = 0; i < true_tasks.size(); ++i) {
     const int t = true_tasks[i];
+    if (t == -1) {
+      task_unknown.push_back(i);
+      continue;
+    }
     if (t < 0 || t >= num_tasks)
       throw DataError(dataset.episode(i).file + ": task " + std::to_string(t) + " outside [0, " +
                       std::to_string(num_tasks) + ")");
@@ -299,6 +304,9 @@ LabelSet makeSplit(const DemoDataset& dataset, const std::vector<int>& true_task
         ls.unlabelled.push_back(dataset.episode(i).file);
     }
   }
+
+  // A demo of unknown task cannot be labelled or held out: it is unlabelled training data.
+  for (std::size_t i : task_unknown) ls.unlabelled.push_back(dataset.episode(i).file);
 
   auto byFile = [](const LabelledDemo& a, const LabelledDemo& b) { return a.file < b.file; };
   std::sort(ls.labelled.begin(), ls.labelled.end(), byFile);

@@ -118,7 +118,7 @@ class LearnerNode {
           }
         } else {
           if (!p.message.empty()) ROS_INFO("learner: %s", p.message.c_str());
-          publishPhase(p.phase);
+          publishPhase(p.phase, p.message);
         }
         return !stop_ && ros::ok();
       });
@@ -134,10 +134,10 @@ class LearnerNode {
       }
       publishPhase(phase_);
     } catch (const std::exception& e) {
-      ROS_ERROR("learner: %s", e.what());
+      ROS_ERROR("learner: FAILED: %s", e.what());
       failed_ = true;
       phase_ = "failed";
-      publishPhase("failed");
+      publishPhase("failed", e.what());
     }
     training_ = false;
     finished_ = true;
@@ -249,10 +249,11 @@ class LearnerNode {
     progress_pub_.publish(msg);
   }
 
-  void publishPhase(const std::string& phase) {
+  void publishPhase(const std::string& phase, const std::string& message = "") {
     ssosil_msgs::TrainingProgress msg;
     msg.header.stamp = ros::Time::now();
     msg.phase = phase;
+    msg.message = message;
     progress_pub_.publish(msg);
   }
 

@@ -6,8 +6,13 @@
 //   <sim_ns>/image, <sim_ns>/status (sub)  observation and its step (paired by stamp)
 //   <sim_ns>/action (pub)                  observation_seq = status.step, stamp = image stamp
 //   <sim_ns>/reset (client)                only with ~episodes > 0 (policy.launch)
-//   <demo_topic_prefix>/image, /episode_info (sub)   a demo played with rosbag play
-//   policy/set_demo (srv, ssosil_msgs/SetDemo)
+//   <demo_topic_prefix>/image, /image/compressed, /episode_info (sub)   a demo played with
+//       rosbag play: a bag of our recorder (`rosbag play -p /demo BAG`) or any image bag
+//       (`rosbag play BAG /camera/image:=/demo/image`), which takes effect when its frames
+//       stop for ~demo_gap s or on policy/finish_demo
+//   policy/set_demo (srv, ssosil_msgs/SetDemo)  a bag path (our recorder's or any image bag;
+//       ~demo_image_topic picks the topic of a bag with several)
+//   policy/finish_demo (srv, std_srvs/Trigger)  the played frames so far are the demo
 //   policy/load_checkpoint (srv, ssosil_msgs/LoadCheckpoint)
 //   policy/status (pub, ssosil_msgs/PolicyStatus, latched)
 //
@@ -22,6 +27,7 @@
 
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
+#include <sensor_msgs/CompressedImage.h>
 #include <sensor_msgs/Image.h>
 #include <ssosil_msgs/Action.h>
 #include <ssosil_msgs/EpisodeInfo.h>
@@ -30,6 +36,7 @@
 #include <ssosil_msgs/PolicyStatus.h>
 #include <ssosil_msgs/Reset.h>
 #include <ssosil_msgs/SetDemo.h>
+#include <std_srvs/Trigger.h>
 
 #include "ros_glue/demo_gatherer.h"
 #include "ros_glue/policy_params.h"
@@ -60,7 +67,7 @@ class PolicyNode {
     if (!options_.checkpoint.empty()) runner_ = makeRunner(options_.checkpoint);
     if (!options_.demo.empty()) {
       if (!runner_) throw ConfigError("~demo needs ~checkpoint");
-      const DemoSummary s = runner_->setDemoFromBag(options_.demo);
+      const DemoSummary s = runner_->setDemoFromBag(options_.demo, options_.demo_image_topic);
       ++conditionings_;
       logConditioned(s);
     }
@@ -78,9 +85,12 @@ class PolicyNode {
     // Large queues: rosbag play may publish a whole demo faster than it is handled.
     demo_image_sub_ = nh.subscribe(joinNs(options_.demo_topic_prefix, "image"), 2000,
                                    &PolicyNode::onDemoImage, this);
+    demo_compressed_sub_ = nh.subscribe(joinNs(options_.demo_topic_prefix, "image/compressed"),
+                                        2000, &PolicyNode::onDemoCompressedImage, this);
     demo_info_sub_ = nh.subscribe(joinNs(options_.demo_topic_prefix, "episode_info"), 10,
                                   &PolicyNode::onDemoInfo, this);
     set_demo_srv_ = policy.advertiseService("set_demo", &PolicyNode::onSetDemo, this);
+    finish_demo_srv_ = policy.advertiseService("finish_demo", &PolicyNode::onFinishDemo, this);
     load_srv_ = policy.advertiseService("load_checkpoint", &PolicyNode::onLoadCheckpoint, this);
     if (options_.episodes > 0) reset_client_ = sim.serviceClient<ssosil_msgs::Reset>("reset");
     timer_ = nh.createWallTimer(ros::WallDuration(0.05), &PolicyNode::onTimer, this);
@@ -214,8 +224,11 @@ class PolicyNode {
   // --- demos -------------------------------------------------------------------------------
 
   static void logConditioned(const DemoSummary& s) {
-    ROS_INFO("policy: conditioned on %s (task %d '%s', %d frames%s)", s.source.c_str(), s.task_id,
-             s.task_name.c_str(), s.num_frames,
+    const std::string task = s.task_id >= 0
+                                 ? "task " + std::to_string(s.task_id) + " '" + s.task_name + "'"
+                                 : std::string("task unknown");
+    ROS_INFO("policy: conditioned on %s (%s, %d frames of %dx%d%s)", s.source.c_str(), task.c_str(),
+             s.num_frames, s.width, s.height,
              s.verified ? ", content digest verified" : ", content digest not checked");
   }
 
@@ -235,7 +248,8 @@ class PolicyNode {
       if (!runner_) throw ConfigError("no checkpoint loaded (call policy/load_checkpoint first)");
       if (episodeRunning()) throw DemoError(runningText());
       const std::string bag = resolvePath(options_.base_dir, req.bag_path);
-      const DemoSummary s = condition([&] { return runner_->setDemoFromBag(bag); });
+      const DemoSummary s =
+          condition([&] { return runner_->setDemoFromBag(bag, options_.demo_image_topic); });
       res.success = true;
       res.message = "conditioned on " + s.source;
       res.task_id = s.task_id;
@@ -254,33 +268,55 @@ class PolicyNode {
     handleGathered(gatherer_.addImage(*msg, wallNow()));
   }
 
+  void onDemoCompressedImage(const sensor_msgs::CompressedImage::ConstPtr& msg) {
+    handleGathered(gatherer_.addCompressedImage(*msg, wallNow()));
+  }
+
   void onDemoInfo(const ssosil_msgs::EpisodeInfo::ConstPtr& msg) {
     handleGathered(gatherer_.addInfo(*msg, wallNow()));
   }
 
-  void handleGathered(std::optional<DemoGatherer::Outcome> outcome) {
-    if (!outcome) return;
+  bool onFinishDemo(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+    auto outcome = gatherer_.finish();
+    if (!outcome) {
+      res.success = false;
+      res.message = "no demo frames played on " + options_.demo_topic_prefix +
+                    "/image since the last demo; previous conditioning kept";
+      return true;
+    }
+    res.message = handleGathered(std::move(outcome));
+    res.success = last_error_.empty();
+    return true;
+  }
+
+  // Conditions on (or queues, during an episode) a gathered demo; says what happened.
+  std::string handleGathered(std::optional<DemoGatherer::Outcome> outcome) {
+    if (!outcome) return "";
     if (!outcome->error.empty()) {
       refuseGathered(outcome->error);
-      return;
+      return outcome->error;
     }
     if (episodeRunning()) {
       ROS_INFO("policy: demo from %s (%d frames) takes effect when episode %lu ends",
                outcome->demo.source.c_str(), outcome->demo.num_frames,
                static_cast<unsigned long>(episode_));
       pending_demo_ = std::move(outcome->demo);
-      return;
+      last_error_.clear();
+      return "demo of " + std::to_string(pending_demo_->num_frames) +
+             " frames takes effect when episode " + std::to_string(episode_) + " ends";
     }
-    applyGathered(outcome->demo);
+    return applyGathered(outcome->demo);
   }
 
-  void applyGathered(const RecordedDemo& demo) {
+  std::string applyGathered(const RecordedDemo& demo) {
     try {
       if (!runner_)
         throw ConfigError("no checkpoint loaded: demo from " + demo.source + " dropped");
-      condition([&] { return runner_->setDemo(demo); });
+      const DemoSummary s = condition([&] { return runner_->setDemo(demo); });
+      return "conditioned on " + s.source + " (" + std::to_string(s.num_frames) + " frames)";
     } catch (const std::exception& e) {
       refuseGathered(e.what());
+      return e.what();
     }
   }
 
@@ -433,8 +469,8 @@ class PolicyNode {
   std::optional<RecordedDemo> pending_demo_;
 
   ros::Publisher status_pub_, action_pub_;
-  ros::Subscriber image_sub_, status_sub_, demo_image_sub_, demo_info_sub_;
-  ros::ServiceServer set_demo_srv_, load_srv_;
+  ros::Subscriber image_sub_, status_sub_, demo_image_sub_, demo_compressed_sub_, demo_info_sub_;
+  ros::ServiceServer set_demo_srv_, finish_demo_srv_, load_srv_;
   ros::ServiceClient reset_client_;
   ros::WallTimer timer_;
 

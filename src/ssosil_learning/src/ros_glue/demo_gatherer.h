@@ -5,6 +5,7 @@
 #include <string>
 
 #include <ros/time.h>
+#include <sensor_msgs/CompressedImage.h>
 #include <sensor_msgs/Image.h>
 #include <ssosil_msgs/EpisodeInfo.h>
 
@@ -12,14 +13,16 @@
 
 namespace ssosil_learning {
 
-// Assembles a demo played on topics (`rosbag play --prefix /demo bag`: <prefix>/image frames,
-// then the latched <prefix>/episode_info) into a RecordedDemo. A demo is complete when its
-// episode info has arrived and steps + 1 frames are in; topics are not ordered against each
-// other, so frames that arrive shortly after the info still count. Frames whose stamp goes
-// back (the same or another bag played again), that come after a pause longer than
-// `gap_seconds` or that change the image size start a new demo. The gatherer does not judge
-// the demo: a frame count that does not match the info reaches PolicyRunner::setDemo, which
-// refuses it as truncated.
+// Assembles a demo played on topics into a RecordedDemo: frames on <prefix>/image (any
+// colour encoding, converted to rgb8) or <prefix>/image/compressed, and, for a bag of our
+// recorder, the latched <prefix>/episode_info after them. A demo with episode info is
+// complete when steps + 1 frames are in (topics are not ordered against each other, so
+// frames that arrive shortly after the info still count). A demo without it (any image
+// bag: `rosbag play BAG /camera/image:=/demo/image`) is complete when its frames stop for
+// `gap_seconds`, or when finish() is called. Frames whose stamp goes back (the same or
+// another bag played again) or that change the image size start a new demo. The gatherer
+// does not judge the demo: a frame count that does not match the info, or a single frame,
+// reaches PolicyRunner::setDemo, which refuses it.
 class DemoGatherer {
  public:
   struct Outcome {
@@ -31,16 +34,24 @@ class DemoGatherer {
 
   // `wall_now`: seconds on a steady clock. Each returns a demo attempt when one finished.
   std::optional<Outcome> addImage(const sensor_msgs::Image& msg, double wall_now);
+  std::optional<Outcome> addCompressedImage(const sensor_msgs::CompressedImage& msg,
+                                            double wall_now);
   std::optional<Outcome> addInfo(const ssosil_msgs::EpisodeInfo& msg, double wall_now);
-  // Delivers a demo whose info came but whose frames stayed short for complete_timeout.
+  // Delivers a demo whose info came but whose frames stayed short for complete_timeout, or
+  // one without info whose frames stopped for gap_seconds.
   std::optional<Outcome> poll(double wall_now);
+  // Delivers the frames gathered so far as a demo now (nullopt: none gathered).
+  std::optional<Outcome> finish();
 
   std::size_t framesGathered() const { return static_cast<std::size_t>(demo_.num_frames); }
   bool waitingForFrames() const { return info_pending_; }
 
  private:
   void restart();
-  Outcome finish();
+  Outcome take();
+  // Adds one frame (packed rgb8 of w x h, or nullptr with `error` set) and its stamp.
+  std::optional<Outcome> addFrame(const std::uint8_t* rgb, int w, int h, const ros::Time& stamp,
+                                  const std::string& error, double wall_now);
 
   std::string source_;
   double gap_seconds_;

@@ -37,6 +37,7 @@ PolicyNodeOptions loadPolicyNodeOptions(const ros::NodeHandle& pnh) {
   pnh.param("base_dir", o.base_dir, o.base_dir);
   pnh.param("checkpoint", o.checkpoint, o.checkpoint);
   pnh.param("demo", o.demo, o.demo);
+  pnh.param("demo_image_topic", o.demo_image_topic, o.demo_image_topic);
   o.checkpoint = resolvePath(o.base_dir, o.checkpoint);
   o.demo = resolvePath(o.base_dir, o.demo);
   pnh.param("demo_topic_prefix", o.demo_topic_prefix, o.demo_topic_prefix);

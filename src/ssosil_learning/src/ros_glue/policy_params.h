@@ -13,6 +13,9 @@ struct PolicyNodeOptions {
   std::string checkpoint;  // checkpoint or run dir; empty: start without a model and wait
                            // for policy/load_checkpoint
   std::string demo;        // demo bag to condition on at start; empty: none yet
+  // Image topic of demo bags not written by our recorder (path and set_demo); empty: the
+  // bag's only sensor_msgs/Image or CompressedImage topic.
+  std::string demo_image_topic;
   // Relative paths (checkpoint, demo, and those in service requests) are taken relative to
   // this directory; the launch files pass the directory roslaunch was started in (nodes
   // run in ROS_HOME). Empty: the node's working directory.
@@ -21,10 +24,12 @@ struct PolicyNodeOptions {
   std::string sim_ns = "sim";               // the sim's topics and reset service
   std::string env;      // expected env of checkpoint and sim; empty: the checkpoint's
   int threads = 1;      // torch intra-op threads
-  int image_width = 0;  // observation size; 0: the first demo's
+  int image_width = 0;  // observation size; 0: any square size
   int image_height = 0;
   double stuck_timeout = 5.0;  // s (wall) without a new observation after an action
-  double demo_gap = 2.0;       // s (wall) without demo frames that starts a new gathered demo
+  // s (wall) without played frames that ends a demo without episode info (any image bag);
+  // frames after such a pause start a new demo.
+  double demo_gap = 2.0;
   double demo_timeout = 1.0;   // s (wall) to wait for missing frames after the episode info
   double status_period = 1.0;  // s between heartbeat status messages
   // Episodes this node starts itself (policy.launch): resets the sim with `task` (-1: the

@@ -27,7 +27,11 @@ const char* USAGE =
     "Each bag's content digest (recorded in its episode info) is checked against the frames\n"
     "and actions read; a mismatch is an error like any broken bag. Bags without a digest\n"
     "(stock `rosbag record`, bags recorded before digests) are read and counted as not\n"
-    "verified; --verify makes them an error too, listing them.\n";
+    "verified; --verify makes them an error too, listing them.\n"
+    "\n"
+    "Bags without episode info (a stock `rosbag record` of the sim's image, action and\n"
+    "status topics during a policy or teleop run) are listed under sources with the topics\n"
+    "read and their task (from the status topic, else unknown).\n";
 
 std::string bytesText(double b) {
   const char* units[] = {"B", "KiB", "MiB", "GiB", "TiB"};
@@ -64,6 +68,7 @@ int main(int argc, char** argv) {
     double sum_len = 0.0;
     std::size_t successes = 0;
     std::map<int, std::pair<std::string, std::size_t>> per_task;
+    std::map<std::string, std::size_t> per_source;
     for (std::size_t i = 0; i < ds.numEpisodes(); ++i) {
       const int len = ds.episode(i).numSteps();
       min_len = std::min(min_len, len);
@@ -71,8 +76,10 @@ int main(int argc, char** argv) {
       sum_len += len;
       if (truth[i].success) ++successes;
       auto& entry = per_task[truth[i].task_id];
-      if (entry.first.empty()) entry.first = truth[i].task_name;
+      if (entry.first.empty())
+        entry.first = truth[i].taskKnown() ? truth[i].task_name : "(unknown: no episode info)";
       ++entry.second;
+      ++per_source[truth[i].source.empty() ? "-" : truth[i].source];
     }
     const double n = static_cast<double>(ds.numEpisodes());
 
@@ -95,6 +102,13 @@ int main(int argc, char** argv) {
     std::printf("per task\n");
     for (const auto& kv : per_task)
       std::printf("  %4d  %-28s %zu\n", kv.first, kv.second.first.c_str(), kv.second.second);
+    std::printf("sources\n");
+    for (const auto& kv : per_source) std::printf("  %-34s %zu\n", kv.first.c_str(), kv.second);
+    for (std::size_t i = 0; i < ds.numEpisodes(); ++i)
+      if (!truth[i].topics.empty())
+        std::printf("  %s: %s (%s), task %s\n", truth[i].source.c_str(), ds.episode(i).file.c_str(),
+                    truth[i].topics.c_str(),
+                    truth[i].taskKnown() ? std::to_string(truth[i].task_id).c_str() : "unknown");
     std::vector<std::string> unverified;
     for (std::size_t i = 0; i < ds.numEpisodes(); ++i)
       if (!ds.episode(i).verified) unverified.push_back(ds.episode(i).file);

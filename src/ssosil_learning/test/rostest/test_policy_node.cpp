@@ -26,130 +26,23 @@
 #include <vector>
 
 #include "bag_fixtures.h"
+#include "policy_test_support.h"
 #include "ssosil_learning/demo_dataset.h"
 #include "ssosil_learning/labels.h"
 #include "ssosil_learning/trainer.h"
 #include "ssosil_learning/trainer_config.h"
+#include "tiny_checkpoint.h"
 
 namespace fs = std::filesystem;
 using namespace ssosil_learning;
 
 namespace {
 
-constexpr double WAIT_S = 15.0;  // wall seconds; every wait is bounded
-
-bool waitUntil(const std::function<bool()>& done, double timeout_s = WAIT_S) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (!done()) {
-    if (std::chrono::steady_clock::now() > deadline || !ros::ok()) return false;
-    ros::WallDuration(0.01).sleep();
-  }
-  return true;
-}
-
-// Every message of one topic, in arrival order, with bounded waits.
-template <class Msg>
-class Recorder {
- public:
-  void subscribe(ros::NodeHandle& nh, const std::string& topic) {
-    sub_ = nh.subscribe(topic, 1000, &Recorder::onMessage, this);
-  }
-  std::size_t size() const {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return msgs_.size();
-  }
-  std::optional<Msg> latest() const {
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (msgs_.empty()) return std::nullopt;
-    return msgs_.back();
-  }
-  // The first message at index >= first satisfying pred.
-  std::optional<Msg> waitFor(std::size_t first, const std::function<bool(const Msg&)>& pred,
-                             double timeout_s = WAIT_S) const {
-    const auto deadline =
-        std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-    std::unique_lock<std::mutex> lock(mutex_);
-    for (std::size_t next = first;;) {
-      for (; next < msgs_.size(); ++next)
-        if (pred(msgs_[next])) return msgs_[next];
-      if (cv_.wait_until(lock, deadline) == std::cv_status::timeout) {
-        for (; next < msgs_.size(); ++next)
-          if (pred(msgs_[next])) return msgs_[next];
-        return std::nullopt;
-      }
-    }
-  }
-  // Waits for a message after `first` (or the latest one) that satisfies pred.
-  std::optional<Msg> waitLatest(const std::function<bool(const Msg&)>& pred,
-                                double timeout_s = WAIT_S) const {
-    std::size_t first = size();
-    first = first > 0 ? first - 1 : 0;
-    return waitFor(first, pred, timeout_s);
-  }
-
- private:
-  void onMessage(const typename Msg::ConstPtr& msg) {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      msgs_.push_back(*msg);
-    }
-    cv_.notify_all();
-  }
-  mutable std::mutex mutex_;
-  mutable std::condition_variable cv_;
-  std::vector<Msg> msgs_;
-  ros::Subscriber sub_;
-};
-
-// Client side of one policy_node (services and status under <ns>/policy).
-class PolicyClient {
- public:
-  explicit PolicyClient(const std::string& ns) : nh_(ns) {
-    status.subscribe(nh_, "policy/status");
-    set_demo_ = nh_.serviceClient<ssosil_msgs::SetDemo>("policy/set_demo");
-    load_ = nh_.serviceClient<ssosil_msgs::LoadCheckpoint>("policy/load_checkpoint");
-  }
-  bool connect() {
-    return set_demo_.waitForExistence(ros::Duration(WAIT_S)) &&
-           load_.waitForExistence(ros::Duration(WAIT_S)) &&
-           status.waitFor(0, [](const ssosil_msgs::PolicyStatus&) { return true; }).has_value();
-  }
-  ssosil_msgs::SetDemo::Response setDemo(const std::string& bag) {
-    ssosil_msgs::SetDemo srv;
-    srv.request.bag_path = bag;
-    EXPECT_TRUE(set_demo_.call(srv)) << "set_demo call failed";
-    return srv.response;
-  }
-  ssosil_msgs::LoadCheckpoint::Response load(const std::string& checkpoint) {
-    ssosil_msgs::LoadCheckpoint srv;
-    srv.request.checkpoint = checkpoint;
-    EXPECT_TRUE(load_.call(srv)) << "load_checkpoint call failed";
-    return srv.response;
-  }
-  // The status once it reflects `conditionings` accepted demos.
-  std::optional<ssosil_msgs::PolicyStatus> waitConditionings(std::uint32_t n,
-                                                             double timeout_s = WAIT_S) {
-    return status.waitLatest(
-        [&](const ssosil_msgs::PolicyStatus& s) { return s.conditionings >= n; }, timeout_s);
-  }
-  ssosil_msgs::PolicyStatus current() {
-    // A fresh message (published on every change and every second).
-    const std::size_t n = status.size();
-    auto s = status.waitFor(
-        n, [](const ssosil_msgs::PolicyStatus&) { return true; }, 3.0);
-    return s ? *s : status.latest().value_or(ssosil_msgs::PolicyStatus());
-  }
-
-  Recorder<ssosil_msgs::PolicyStatus> status;
-
- private:
-  ros::NodeHandle nh_;
-  ros::ServiceClient set_demo_, load_;
-};
-
-std::string contains(const std::string& text, const std::string& needle) {
-  return text.find(needle) != std::string::npos ? "" : "'" + text + "' lacks '" + needle + "'";
-}
+using test::contains;
+using test::PolicyClient;
+using test::Recorder;
+using test::WAIT_S;
+using test::waitUntil;
 
 // Tiny checkpoints trained once for the whole suite, on copies of the sample bags (two of
 // each, so every task has a pair).
@@ -169,58 +62,6 @@ struct Fixture {
 };
 Fixture* fixture = nullptr;
 
-std::string trainTiny(const std::string& env, const std::string& samples, const std::string& dir) {
-  const std::string data = dir + "/data_" + env;
-  fs::create_directories(data);
-  LabelSet labels;
-  labels.env = env;
-  std::set<int> tasks;
-  for (const auto& e : fs::directory_iterator(samples + "/" + env)) {
-    if (e.path().extension() != ".bag") continue;
-    const std::string name = e.path().stem().string();  // <env>_taskTT_seedSSSSSS
-    const int task = std::stoi(name.substr(name.find("_task") + 5, 2));
-    for (int copy = 0; copy < 2; ++copy) {
-      const std::string file = name + "_copy" + std::to_string(copy) + ".bag";
-      fs::copy_file(e.path(), data + "/" + file);
-      labels.labelled.push_back({file, task});
-    }
-    tasks.insert(task);
-  }
-  for (int t = 0; t < numTasksForEnv(env); ++t)
-    if (!tasks.count(t)) labels.held_out_tasks.push_back(t);
-  labels.save(data + "/labels.yaml");
-  TrainerConfig c;
-  c.env = env;
-  c.threads = 1;
-  c.steps = 10;
-  c.checkpoint_every = 0;
-  c.plot_script = "none";
-  c.resume = false;
-  c.dataset_dir = data;
-  c.labels_file = data + "/labels.yaml";
-  c.run_dir = dir + "/run_" + env;
-  c.model.conv_channels = {8, 8, 8, 8, 8};
-  c.model.conv_strides = {2, 2, 1, 1, 1};
-  c.model.feature_dim = 16;
-  c.model.embedding_dim = 8;
-  c.model.hidden = 16;
-  c.model.d_model = 16;
-  c.model.max_demo_frames = 4;
-  c.optim.batch_size = 8;
-  c.optim.warmup_steps = 2;
-  if (env == "pinpad") {
-    c.model.frame_stack = 1;
-    c.model.image_size = 16;
-    c.model.demo_encoder = "transformer";
-  } else {
-    c.model.image_size = 16;
-    c.model.conv_film = true;
-  }
-  Trainer trainer(c);
-  trainer.run({});
-  return c.run_dir;
-}
-
 class PolicyNodeTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -228,8 +69,8 @@ class PolicyNodeTest : public ::testing::Test {
     ros::NodeHandle pnh("~");
     ASSERT_TRUE(pnh.getParam("sample_bags", fixture->samples));
     const auto t0 = std::chrono::steady_clock::now();
-    fixture->pm_run = trainTiny("pointmass", fixture->samples, fixture->tmp.path());
-    fixture->pp_run = trainTiny("pinpad", fixture->samples, fixture->tmp.path());
+    fixture->pm_run = test::trainTinyCheckpoint("pointmass", fixture->samples, fixture->tmp.path());
+    fixture->pp_run = test::trainTinyCheckpoint("pinpad", fixture->samples, fixture->tmp.path());
     std::printf("tiny checkpoints trained in %.1f s\n",
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
@@ -576,13 +417,5 @@ TEST_F(PolicyNodeTest, BadCheckpointAtStartupExitsWithAClearMessage) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "test_policy_node");
-  ros::NodeHandle nh;
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  const int rc = RUN_ALL_TESTS();
-  spinner.stop();
-  ros::shutdown();
-  return rc;
+  return ssosil_learning::test::runNodeTests(argc, argv, "test_policy_node");
 }

@@ -21,6 +21,7 @@
 
 #include <ros/time.h>
 #include <rosbag/bag.h>
+#include <sensor_msgs/CompressedImage.h>
 #include <sensor_msgs/Image.h>
 #include <ssosil_msgs/Action.h>
 #include <ssosil_msgs/EpisodeInfo.h>
@@ -29,6 +30,8 @@
 #include <ssosil_msgs/EpisodeStatus.h>
 #include <ssosil_msgs/episode_digest.h>
 #include <boost/make_shared.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 namespace ssosil_learning {
 namespace test {
@@ -59,6 +62,19 @@ struct FixtureEpisode {
   int nan_action_at = -1;     // this action's first value is NaN (continuous)
   int action_dim = 2;         // continuous values per action
   int corrupt_image_at = -1;  // this image's first byte differs from the one digested
+
+  // Bags of other writers (stock `rosbag record`; write_info = false): topic names, frames
+  // as PNG sensor_msgs/CompressedImage, frames without an answering action before and after
+  // the episode (a latched earlier frame; the next episode's first), the status' episode.
+  std::string image_topic = "/image";
+  std::string action_topic = "/action";
+  std::string status_topic = "/status";
+  bool compressed = false;
+  int leading_frames = 0;
+  int trailing_frames = 0;
+  int changing_size_at = -1;   // this image and the later ones are twice as wide
+  int second_episode_at = -1;  // the status says episode 2 from this image on
+  int unanswered_at = -1;      // no action answers this image
 };
 
 inline std::uint8_t fixturePixel(std::uint32_t seed, int t, std::size_t i) {
@@ -109,37 +125,50 @@ inline void writeDemoBag(const std::string& path, const FixtureEpisode& e) {
   const int images = e.steps + 1 + e.extra_images;
   ssosil_msgs::EpisodeDigest digest;
   ros::Time last(1.0);
-  for (int t = 0; t < images; ++t) {
-    const ros::Time stamp(1.0 + 0.1 * t);
-    last = stamp;
-    if (e.write_images) {
-      sensor_msgs::Image img;
-      img.header.stamp = stamp;
-      img.header.frame_id = "camera";
-      img.width = e.width;
-      img.height = e.height;
-      img.encoding = e.encoding;
-      img.step = e.width * 3;
-      img.data.resize(static_cast<std::size_t>(e.width) * e.height * 3);
-      for (std::size_t i = 0; i < img.data.size(); ++i) img.data[i] = fixturePixel(e.seed, t, i);
-      digest.addImage(stamp.toNSec(), img.width, img.height, img.data.data(), img.data.size());
-      if (t == e.corrupt_image_at) img.data[0] ^= 0x10;
-      bag.write("/image", stamp, img);
+  auto writeFrame = [&](int t, const ros::Time& stamp, int width) {
+    sensor_msgs::Image img;
+    img.header.stamp = stamp;
+    img.header.frame_id = "camera";
+    img.width = width;
+    img.height = e.height;
+    img.encoding = e.encoding;
+    img.step = width * 3;
+    img.data.resize(static_cast<std::size_t>(width) * e.height * 3);
+    for (std::size_t i = 0; i < img.data.size(); ++i) img.data[i] = fixturePixel(e.seed, t, i);
+    digest.addImage(stamp.toNSec(), img.width, img.height, img.data.data(), img.data.size());
+    if (t == e.corrupt_image_at) img.data[0] ^= 0x10;
+    if (!e.compressed) {
+      bag.write(e.image_topic, stamp, img);
+      return;
     }
+    sensor_msgs::CompressedImage c;
+    c.header = img.header;
+    c.format = "rgb8; png compressed bgr8";
+    cv::Mat rgb(e.height, width, CV_8UC3, img.data.data()), bgr;
+    cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+    cv::imencode(".png", bgr, c.data);
+    bag.write(e.image_topic, stamp, c);
+  };
+  for (int t = -e.leading_frames; t < images + e.trailing_frames; ++t) {
+    const ros::Time stamp(1.0 + 0.1 * t);  // leading frames: 0.9, 0.8, ...
+    const bool in_episode = t >= 0 && t < images;
+    last = stamp;
+    const int width = e.changing_size_at >= 0 && t >= e.changing_size_at ? 2 * e.width : e.width;
+    if (e.write_images) writeFrame(t, stamp, width);
     if (e.write_status) {
       ssosil_msgs::EpisodeStatus st;
       st.header.stamp = stamp;
       st.env = e.env;
-      st.episode = 1;
+      st.episode = e.second_episode_at >= 0 && t >= e.second_episode_at ? 2 : 1;
       st.task_id = e.task_id;
       st.task_name = name;
       st.seed = e.seed;
       st.step = t;
       st.done = t == e.steps;
       st.success = st.done && e.success;
-      bag.write("/status", stamp, st);
+      bag.write(e.status_topic, stamp, st);
     }
-    if (e.write_actions && t < e.steps) {
+    if (e.write_actions && in_episode && t < e.steps && t != e.unanswered_at) {
       ssosil_msgs::Action a;
       a.header.stamp = stamp;
       a.observation_seq = t;
@@ -152,7 +181,7 @@ inline void writeDemoBag(const std::string& path, const FixtureEpisode& e) {
         if (t == e.nan_action_at) a.continuous[0] = std::numeric_limits<float>::quiet_NaN();
       }
       digest.addAction(stamp.toNSec(), a);
-      bag.write("/action", stamp, a);
+      bag.write(e.action_topic, stamp, a);
     }
   }
   auto writeInfo = [&](auto info) {

@@ -244,11 +244,14 @@ const BadCase BAD_CASES[] = {
        writeDemoBag(p, with([](FixtureEpisode& e) { e.write_actions = false; }));
      },
      "missing topic /action"},
-    {"no_info",
+    {"no_info_no_actions",
      [](const std::string& p) {
-       writeDemoBag(p, with([](FixtureEpisode& e) { e.write_info = false; }));
+       writeDemoBag(p, with([](FixtureEpisode& e) {
+         e.write_info = false;
+         e.write_actions = false;
+       }));
      },
-     "missing topic /episode_info"},
+     "no ssosil_msgs/Action topic (topics read: /image, /status)"},
     {"extra_image",
      [](const std::string& p) {
        writeDemoBag(p, with([](FixtureEpisode& e) { e.extra_images = 1; }));
@@ -259,11 +262,11 @@ const BadCase BAD_CASES[] = {
        writeDemoBag(p, with([](FixtureEpisode& e) { e.info_steps = 9; }));
      },
      "episode_info says 9 steps"},
-    {"bgr8",
+    {"mono8",
      [](const std::string& p) {
-       writeDemoBag(p, with([](FixtureEpisode& e) { e.encoding = "bgr8"; }));
+       writeDemoBag(p, with([](FixtureEpisode& e) { e.encoding = "mono8"; }));
      },
-     "encoding 'bgr8'"},
+     "encoding 'mono8', expected a colour image"},
     {"image_size",
      [](const std::string& p) { writeDemoBag(p, with([](FixtureEpisode& e) { e.width = 16; })); },
      "image size 16x8 differs", true},

@@ -1,5 +1,5 @@
-// dataset_summary as a user runs it: the verified count, --verify, and a refused mixed
-// directory (exit status and what it prints).
+// dataset_summary as a user runs it: the verified count, --verify, rollouts recorded with
+// stock rosbag, and a refused mixed directory (exit status and what it prints).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -59,6 +59,31 @@ TEST(DatasetSummary, CountsVerifiedBagsAndVerifyRequiresEvery) {
   const ToolRun all = runSummary(dir.path() + " --verify");
   EXPECT_EQ(all.exit_code, 0) << all.output;
   EXPECT_NE(all.output.find("verified     1 of 1 bags"), std::string::npos) << all.output;
+}
+
+TEST(DatasetSummary, ListsRolloutsRecordedWithStockRosbagAndTheirSource) {
+  TempDir dir;
+  writeDemoBag(dir.file("a.bag"), episode(1, 0));
+  FixtureEpisode rollout = episode(2, 3);
+  rollout.write_info = false;  // `rosbag record /sim/image /sim/action /sim/status`
+  rollout.image_topic = "/sim/image";
+  rollout.action_topic = "/sim/action";
+  rollout.status_topic = "/sim/status";
+  writeDemoBag(dir.file("rollout.bag"), rollout);
+  rollout.write_status = false;
+  writeDemoBag(dir.file("rollout_no_status.bag"), rollout);
+  const ToolRun run = runSummary(dir.path());
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("episodes     3"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("rosbag record: rollout.bag (/sim/image, /sim/action, /sim/status), "
+                            "task 3"),
+            std::string::npos)
+      << run.output;
+  EXPECT_NE(run.output.find("rosbag record: rollout_no_status.bag (/sim/image, /sim/action), "
+                            "task unknown"),
+            std::string::npos)
+      << run.output;
+  EXPECT_NE(run.output.find("verified     1 of 3 bags"), std::string::npos) << run.output;
 }
 
 TEST(DatasetSummary, RefusesAMixedDirectoryAlsoWhenSkipping) {

@@ -1,6 +1,8 @@
 // DemoGatherer (ROS glue, no master): assembling a demo played on topics.
 #include <gtest/gtest.h>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include "ros_glue/demo_gatherer.h"
 
 using ssosil_learning::DemoGatherer;
@@ -90,17 +92,73 @@ TEST(DemoGatherer, StartsAgainWhenStampsGoBackOrAfterAPause) {
   EXPECT_EQ(out->demo.frames[0], 1);
 }
 
-TEST(DemoGatherer, RefusesFramesThatAreNotRgb8OrDoNotMatchTheInfo) {
+TEST(DemoGatherer, RefusesFramesThatAreNotColourOrDoNotMatchTheInfo) {
   DemoGatherer g("topic /demo", 2.0, 1.0);
-  g.addImage(frame(1.0, 0, 4, "bgr8"), 10.0);
-  g.addImage(frame(1.1, 0, 4, "bgr8"), 10.0);
+  g.addImage(frame(1.0, 0, 4, "mono8"), 10.0);
+  g.addImage(frame(1.1, 0, 4, "mono8"), 10.0);
   auto out = g.addInfo(info(1), 10.0);
   ASSERT_TRUE(out);
-  EXPECT_NE(out->error.find("bgr8"), std::string::npos) << out->error;
+  EXPECT_NE(out->error.find("encoding 'mono8', expected a colour image"), std::string::npos)
+      << out->error;
 
   g.addImage(frame(2.0, 0), 11.0);
   g.addImage(frame(2.1, 0), 11.0);
   out = g.addInfo(info(1, 8), 11.0);
   ASSERT_TRUE(out);
   EXPECT_NE(out->error.find("8x8"), std::string::npos) << out->error;
+}
+
+TEST(DemoGatherer, ADemoWithoutInfoEndsWhenItsFramesStopOrOnFinish) {
+  DemoGatherer g("topic /demo", 2.0, 1.0);
+  for (int t = 0; t < 3; ++t) EXPECT_FALSE(g.addImage(frame(1.0 + 0.1 * t, t), 10.0 + 0.1 * t));
+  EXPECT_FALSE(g.poll(11.0));  // 0.8 s after the last frame: may go on
+  const auto out = g.poll(12.5);
+  ASSERT_TRUE(out);
+  EXPECT_TRUE(out->error.empty()) << out->error;
+  EXPECT_EQ(out->demo.num_frames, 3);
+  EXPECT_EQ(out->demo.expected_frames, -1);
+  EXPECT_EQ(out->demo.env, "");
+  EXPECT_EQ(out->demo.task_id, -1);
+  EXPECT_FALSE(g.poll(20.0));  // delivered once
+
+  EXPECT_FALSE(g.finish());  // nothing gathered
+  g.addImage(frame(3.0, 7), 30.0);
+  g.addImage(frame(3.1, 8), 30.1);
+  const auto now = g.finish();
+  ASSERT_TRUE(now);
+  EXPECT_EQ(now->demo.num_frames, 2);
+  EXPECT_EQ(now->demo.frames[0], 7);
+}
+
+TEST(DemoGatherer, ConvertsColourEncodingsAndDecodesCompressedFrames) {
+  DemoGatherer g("topic /demo", 2.0, 1.0);
+  sensor_msgs::Image bgr = frame(1.0, 0, 2, "bgr8");
+  for (std::size_t p = 0; p < bgr.data.size(); p += 3) {
+    bgr.data[p] = 10;      // blue
+    bgr.data[p + 2] = 30;  // red
+  }
+  g.addImage(bgr, 10.0);
+  sensor_msgs::CompressedImage png;
+  png.header.stamp = ros::Time(1.1);
+  png.format = "bgr8; png compressed bgr8";
+  const cv::Mat pixels(2, 2, CV_8UC3, cv::Scalar(10, 20, 30));  // B, G, R
+  cv::imencode(".png", pixels, png.data);
+  g.addCompressedImage(png, 10.1);
+  const auto out = g.finish();
+  ASSERT_TRUE(out);
+  EXPECT_TRUE(out->error.empty()) << out->error;
+  ASSERT_EQ(out->demo.num_frames, 2);
+  ASSERT_EQ(out->demo.frames.size(), 2u * 12u);
+  for (int f = 0; f < 2; ++f) {
+    EXPECT_EQ(out->demo.frames[f * 12 + 0], 30) << "frame " << f << ": red first";
+    EXPECT_EQ(out->demo.frames[f * 12 + 2], 10) << "frame " << f;
+  }
+  sensor_msgs::CompressedImage junk = png;
+  junk.data.assign(10, 0);
+  junk.header.stamp = ros::Time(1.2);
+  g.addImage(frame(1.15, 0, 2), 10.2);
+  g.addCompressedImage(junk, 10.2);
+  const auto bad = g.finish();
+  ASSERT_TRUE(bad);
+  EXPECT_NE(bad->error.find("cannot be decoded"), std::string::npos) << bad->error;
 }

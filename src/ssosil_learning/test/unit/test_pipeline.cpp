@@ -324,12 +324,6 @@ TEST(Pipeline, RefusesWhatCannotWork) {
   PipelineOptions opts;
   opts.dir = dir.path();
   TrainerConfig cfg = testing_data::tinyConfig();
-  LabelSet no_unlabelled = data.labels;
-  no_unlabelled.unlabelled.clear();
-  EXPECT_THROW(Pipeline(cfg, opts, data.dataset, no_unlabelled), DataError);
-  opts.rounds = 0;  // the teacher alone needs no unlabelled demos
-  EXPECT_NO_THROW(Pipeline(cfg, opts, data.dataset, no_unlabelled));
-  opts.rounds = 1;
   cfg.loss.pseudo_pair_weight = 0;
   EXPECT_THROW(Pipeline(cfg, opts, data.dataset, data.labels), ConfigError);
   cfg = testing_data::tinyConfig();
@@ -344,6 +338,57 @@ TEST(Pipeline, RefusesWhatCannotWork) {
   opts.min_confidence = 0.0;
   opts.dir = "";
   EXPECT_THROW(Pipeline(cfg, opts, data.dataset, data.labels), ConfigError);
+}
+
+TEST(Pipeline, EveryDemoLabelledTrainsTheTeacherAndSkipsTheRounds) {
+  const auto data = fewLabels();
+  LabelSet all = data.labels;
+  for (const std::string& f : all.unlabelled)
+    all.labelled.push_back({f, data.tasks[data.dataset->findEpisode(f)]});
+  all.unlabelled.clear();
+  test::TempDir dir;
+  PipelineOptions opts;
+  opts.dir = dir.path();
+  opts.rounds = 2;
+  opts.teacher_steps = 5;
+  std::vector<std::string> lines;
+  PipelineHooks hooks = syntheticHooks(data);
+  hooks.log = [&](const std::string& l) { lines.push_back(l); };
+  Pipeline pipeline(testing_data::tinyConfig(), opts, data.dataset, all, hooks);
+  EXPECT_EQ(pipeline.phaseNames(), std::vector<std::string>{"teacher"});
+  const auto result = pipeline.run();
+  ASSERT_TRUE(result.complete);
+  ASSERT_EQ(result.phases.size(), 1u);
+  EXPECT_EQ(result.phases[0].phase, "teacher");
+  bool said = false;
+  for (const std::string& l : lines)
+    said = said || l.find(
+                       "leave no unlabelled demo: the teacher trains and the 2 relabel "
+                       "round(s) are skipped") != std::string::npos;
+  EXPECT_TRUE(said);
+  EXPECT_EQ(YAML::LoadFile(result.summary_file)["status"].as<std::string>(), "complete");
+}
+
+TEST(Pipeline, AFailedRunSaysSoInItsSummary) {
+  const auto data = fewLabels();
+  test::TempDir dir;
+  PipelineOptions opts;
+  opts.dir = dir.path();
+  opts.teacher_steps = 5;
+  // The teacher's run dir cannot be made: a file is in the way.
+  std::ofstream(dir.file("teacher")) << "not a directory";
+  Pipeline pipeline(testing_data::tinyConfig(), opts, data.dataset, data.labels,
+                    syntheticHooks(data));
+  std::string error;
+  try {
+    pipeline.run();
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  ASSERT_FALSE(error.empty()) << "the run must fail";
+  const YAML::Node summary = YAML::LoadFile(dir.file("pipeline.yaml"));
+  EXPECT_EQ(summary["status"].as<std::string>(), "failed");
+  EXPECT_EQ(summary["error"].as<std::string>(), error);
 }
 
 // The true tasks of unlabelled demos must not reach training: two bag datasets identical

@@ -182,11 +182,13 @@ TEST_F(PolicyRunnerTest, ActsOnlyWhenConditionedAndClipsActions) {
       EXPECT_LE(v, 1.0f);
     }
   }
-  // Observations of another size than the demo's are refused, not resized silently.
+  // Observations of another size are resized as training frames are; another aspect ratio
+  // is refused, not distorted.
   std::vector<std::uint8_t> other(12 * 12 * 3, 0);
-  const PolicyAction bad = r.act(other.data(), 12, 12);
+  EXPECT_TRUE(r.act(other.data(), 12, 12));
+  const PolicyAction bad = r.act(other.data(), 12, 8);
   EXPECT_FALSE(bad);
-  EXPECT_NE(bad.error.find("12x12"), std::string::npos) << bad.error;
+  EXPECT_NE(bad.error.find("12x8"), std::string::npos) << bad.error;
 }
 
 // The embedding and every action equal what the trainer's own path (FrameStore resize,
@@ -295,11 +297,12 @@ TEST_F(PolicyRunnerTest, RefusesBadDemosAndKeepsTheConditioning) {
   };
   // Another environment.
   expectRefused([&] { r.setDemoFromBag(pp_.dir + "/" + pp_.files[0]); }, "pinpad");
-  // Another image size than the observations the policy was set up for.
-  FixtureEpisode big;
-  big.width = big.height = 12;
-  writeDemoBag(tmp_->file("big.bag"), big);
-  expectRefused([&] { r.setDemoFromBag(tmp_->file("big.bag")); }, "12x12");
+  // Frames of another aspect ratio than the model's (square) frames.
+  FixtureEpisode wide;
+  wide.width = 24;
+  wide.height = 16;
+  writeDemoBag(tmp_->file("wide.bag"), wide);
+  expectRefused([&] { r.setDemoFromBag(tmp_->file("wide.bag")); }, "24x16");
   // Missing, truncated, empty.
   expectRefused([&] { r.setDemoFromBag(tmp_->file("nope.bag")); }, "does not exist");
   fs::copy_file(pmBag(0), tmp_->file("cut.bag"), fs::copy_options::overwrite_existing);
@@ -336,12 +339,18 @@ TEST_F(PolicyRunnerTest, RefusesBadDemosAndKeepsTheConditioning) {
   EXPECT_TRUE(r.act(img.data(), 16, 16));
 }
 
-TEST_F(PolicyRunnerTest, FixedObservationSizeRefusesOtherDemos) {
+TEST_F(PolicyRunnerTest, AFixedObservationSizeTakesDemosOfAnySquareSize) {
   PolicyRunnerConfig c = config(pm_run_);
   c.image_width = c.image_height = 64;
   PolicyRunner r(c);
-  EXPECT_THROW(r.setDemoFromBag(pmBag(0)), DemoError);
-  EXPECT_FALSE(r.conditioned());
+  // A 16x16 demo (resized to the model's size like a 64x64 one would be).
+  r.setDemoFromBag(pmBag(0));
+  EXPECT_TRUE(r.conditioned());
+  std::vector<std::uint8_t> obs(64 * 64 * 3, 10);
+  EXPECT_TRUE(r.act(obs.data(), 64, 64));
+  const PolicyAction bad = r.act(obs.data(), 16, 16);
+  EXPECT_FALSE(bad);
+  EXPECT_NE(bad.error.find("this policy takes 64x64"), std::string::npos) << bad.error;
   c.image_width = 0;
   EXPECT_THROW(PolicyRunner bad(c), ConfigError);
   c = config("");

@@ -1,0 +1,198 @@
+// own_demo.test: a demo recorded with stock `rosbag record` while a test controller drives
+// the sim conditions the policy by path and by `rosbag play` with a remap, with the same z
+// as our recorder's bag of the same episode; a played demo of one frame is refused and the
+// conditioning kept.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+#include <sensor_msgs/Image.h>
+#include <ssosil_msgs/Action.h>
+#include <ssosil_msgs/EpisodeStatus.h>
+#include <ssosil_msgs/Reset.h>
+#include <std_srvs/Trigger.h>
+
+#include "policy_test_support.h"
+#include "tiny_checkpoint.h"
+
+namespace fs = std::filesystem;
+using namespace ssosil_learning;
+using test::contains;
+using test::PolicyClient;
+using test::Recorder;
+using test::waitUntil;
+
+namespace {
+
+// Nodes subscribed to `topic`, from the master.
+std::vector<std::string> subscribersOf(const std::string& topic) {
+  XmlRpc::XmlRpcValue request, response, payload;
+  request[0] = ros::this_node::getName();
+  std::vector<std::string> out;
+  if (!ros::master::execute("getSystemState", request, response, payload, false)) return out;
+  XmlRpc::XmlRpcValue& subs = payload[1];
+  for (int i = 0; i < subs.size(); ++i)
+    if (static_cast<std::string>(subs[i][0]) == topic)
+      for (int j = 0; j < subs[i][1].size(); ++j) out.push_back(subs[i][1][j]);
+  return out;
+}
+
+bool subscribed(const std::string& topic, const std::string& node) {
+  for (const std::string& n : subscribersOf(topic))
+    if (n == node) return true;
+  return false;
+}
+
+// Starts a command (argv) in its own process; stop() sends SIGINT and waits.
+class Child {
+ public:
+  explicit Child(const std::vector<std::string>& argv) {
+    pid_ = fork();
+    if (pid_ == 0) {
+      std::vector<char*> args;
+      for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+      args.push_back(nullptr);
+      execvp(args[0], args.data());
+      _exit(127);
+    }
+  }
+  int stop() {
+    if (pid_ <= 0) return -1;
+    kill(pid_, SIGINT);
+    int status = 0;
+    waitpid(pid_, &status, 0);
+    pid_ = -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+  ~Child() {
+    if (pid_ > 0) stop();
+  }
+
+ private:
+  pid_t pid_ = -1;
+};
+
+std::vector<std::string> bagsIn(const std::string& dir) {
+  std::vector<std::string> out;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.path().extension() == ".bag") out.push_back(e.path().string());
+  return out;
+}
+
+}  // namespace
+
+TEST(OwnDemo, StockRosbagRecordConditionsLikeOurRecorder) {
+  ros::NodeHandle nh, pnh("~");
+  std::string samples, out;
+  ASSERT_TRUE(pnh.getParam("sample_bags", samples));
+  ASSERT_TRUE(pnh.getParam("out_dir", out));
+  fs::create_directories(out);
+  test::TempDir tmp;
+  const std::string run = test::trainTinyCheckpoint("pointmass", samples, tmp.path());
+
+  PolicyClient policy("/");
+  ASSERT_TRUE(policy.connect());
+  ASSERT_TRUE(policy.load(run).success);
+
+  // Stock rosbag record of the sim's topics, started before the episode.
+  const std::string stock = out + "/stock.bag";
+  Child record({"rosbag", "record", "-q", "-O", stock, "/sim/image", "/sim/action", "/sim/status",
+                "__name:=stock_record"});
+  ASSERT_TRUE(waitUntil([&] {
+    return subscribed("/sim/image", "/stock_record") &&
+           subscribed("/sim/status", "/stock_record") && subscribed("/sim/image", "/sim/recorder");
+  }));
+
+  // The test controller: a constant push answering each observation, until done.
+  Recorder<ssosil_msgs::EpisodeStatus> status;
+  status.subscribe(nh, "/sim/status");
+  ros::Publisher actions = nh.advertise<ssosil_msgs::Action>("/sim/action", 10);
+  ros::ServiceClient reset = nh.serviceClient<ssosil_msgs::Reset>("/sim/reset");
+  ASSERT_TRUE(reset.waitForExistence(ros::Duration(test::WAIT_S)));
+  ASSERT_TRUE(waitUntil([&] { return actions.getNumSubscribers() > 0; }));
+  ros::WallDuration(0.5).sleep();  // rosbag's subscriptions connect
+  ssosil_msgs::Reset srv;
+  srv.request.task_id = 3;
+  srv.request.seed = 777;
+  ASSERT_TRUE(reset.call(srv) && srv.response.success) << srv.response.message;
+  std::uint32_t answered = 0;  // observations before this step have their action
+  for (;;) {
+    const auto st = status.waitFor(0, [&](const ssosil_msgs::EpisodeStatus& s) {
+      return s.episode == srv.response.episode && (s.done || s.step >= answered);
+    });
+    ASSERT_TRUE(st) << "no observation after step " << answered;
+    if (st->done) break;
+    ssosil_msgs::Action a;
+    a.header.stamp = st->header.stamp;
+    a.observation_seq = st->step;
+    a.type = ssosil_msgs::Action::TYPE_CONTINUOUS;
+    a.continuous = {0.6f, -0.4f};
+    actions.publish(a);
+    answered = st->step + 1;
+  }
+  ASSERT_TRUE(waitUntil([&] { return bagsIn(out + "/ours").size() == 1; }))
+      << "our recorder wrote no bag";
+  const std::string ours = bagsIn(out + "/ours")[0];
+  ros::WallDuration(0.5).sleep();  // the last frames reach rosbag
+  EXPECT_EQ(record.stop(), 0);
+  ASSERT_TRUE(fs::exists(stock));
+
+  auto by_ours = policy.setDemo(ours);
+  ASSERT_TRUE(by_ours.success) << by_ours.message;
+  const auto z_ours = policy.waitConditionings(policy.current().conditionings);
+  ASSERT_TRUE(z_ours);
+  auto by_path = policy.setDemo(stock);
+  ASSERT_TRUE(by_path.success) << by_path.message;
+  EXPECT_EQ(by_path.frames, by_ours.frames);
+  EXPECT_EQ(by_path.task_id, 3) << "the task comes from the recorded status";
+  const auto z_path = policy.waitConditionings(z_ours->conditionings + 1);
+  ASSERT_TRUE(z_path);
+  EXPECT_EQ(z_path->demo_source, stock);
+  EXPECT_EQ(z_path->embedding, z_ours->embedding) << "stock bag by path and our bag must agree";
+
+  // Played with a remap: no episode info, so it takes effect when its frames stop.
+  const std::string play = "rosbag play -q -r 10 " + stock +
+                           " /sim/image:=/demo/image --topics /sim/image --wait-for-subscribers";
+  EXPECT_EQ(std::system(play.c_str()), 0) << play;
+  const auto z_play = policy.waitConditionings(z_path->conditionings + 1);
+  ASSERT_TRUE(z_play) << "the played demo was not taken: " << policy.current().last_error;
+  EXPECT_EQ(z_play->demo_source, "topic /demo");
+  EXPECT_EQ(z_play->demo_frames, by_ours.frames);
+  EXPECT_EQ(z_play->embedding, z_ours->embedding) << "played stock bag and our bag must agree";
+
+  // A played demo that stops after one frame is refused; the conditioning stays.
+  ros::Publisher images = nh.advertise<sensor_msgs::Image>("/demo/image", 10);
+  ASSERT_TRUE(waitUntil([&] { return images.getNumSubscribers() > 0; }));
+  sensor_msgs::Image one;
+  one.header.stamp = ros::Time::now();
+  one.width = one.height = 64;
+  one.encoding = "rgb8";
+  one.step = 64 * 3;
+  one.data.assign(64 * 64 * 3, 100);
+  images.publish(one);
+  ros::ServiceClient finish = nh.serviceClient<std_srvs::Trigger>("/policy/finish_demo");
+  ASSERT_TRUE(finish.waitForExistence(ros::Duration(test::WAIT_S)));
+  ros::WallDuration(0.3).sleep();  // the frame arrives
+  std_srvs::Trigger fin;
+  ASSERT_TRUE(finish.call(fin));
+  EXPECT_FALSE(fin.response.success);
+  EXPECT_EQ(contains(fin.response.message, "single frame"), "");
+  const auto after = policy.current();
+  EXPECT_EQ(after.conditionings, z_play->conditionings);
+  EXPECT_EQ(after.embedding, z_ours->embedding);
+  EXPECT_EQ(contains(after.last_error, "single frame"), "");
+  // Nothing gathered since: finish_demo says so.
+  ASSERT_TRUE(finish.call(fin));
+  EXPECT_FALSE(fin.response.success);
+  EXPECT_EQ(contains(fin.response.message, "no demo frames"), "");
+  fs::remove_all(out);
+}
+
+int main(int argc, char** argv) { return test::runNodeTests(argc, argv, "test_own_demo"); }
