@@ -9,7 +9,7 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS roscpp rosbag rosbag_storage sensor_msgs std_msgs geometry_msgs
-             rosgraph_msgs tf2_ros ssosil_msgs)
+             rosgraph_msgs tf2_ros ssosil_msgs cv_bridge image_transport visualization_msgs)
 set(OpenGL_GL_PREFERENCE GLVND)
 find_package(mujoco REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS EGL OpenGL)
@@ -30,7 +30,9 @@ add_library(ssosil_sim
   src/detail/offscreen_context.cpp
   src/experts/make_expert.cpp
   src/experts/point_mass_expert.cpp
-  src/experts/pin_pad_expert.cpp)
+  src/experts/pin_pad_expert.cpp
+  src/teleop/teleop_keys.cpp
+  src/teleop/teleop_mapping.cpp)
 target_include_directories(ssosil_sim PUBLIC include PRIVATE src)
 # libEGL and libOSMesa are dlopen()ed at run time: MuJoCo binds its GL entry points once per
 # process and prefers eglGetProcAddress when libEGL is linked, which breaks OSMesa.
@@ -43,7 +45,8 @@ add_library(ssosil_sim_ros
   src/ros_glue/params.cpp
   src/ros_glue/conversions.cpp
   src/ros_glue/episode_bag_writer.cpp
-  src/ros_glue/episode_recorder.cpp)
+  src/ros_glue/episode_recorder.cpp
+  src/ros_glue/state_markers.cpp)
 target_include_directories(ssosil_sim_ros PUBLIC src)
 # The glue's headers include ROS message headers, and only this package's nodes and tests
 # use them (they are not installed); catkin exports no CMake targets, so the fixed path never
@@ -53,12 +56,14 @@ target_include_directories(ssosil_sim_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(ssosil_sim_ros PUBLIC ssosil_sim ${catkin_LIBRARIES})
 add_dependencies(ssosil_sim_ros ${catkin_EXPORTED_TARGETS})
 
-foreach(node sim_node expert_node recorder_node collector_node)
+foreach(node sim_node expert_node recorder_node collector_node teleop_node state_markers_node)
   add_executable(${PROJECT_NAME}_${node} src/nodes/${node}.cpp)
   set_target_properties(${PROJECT_NAME}_${node} PROPERTIES OUTPUT_NAME ${node})
   target_link_libraries(${PROJECT_NAME}_${node} ssosil_sim_ros)
   install(TARGETS ${PROJECT_NAME}_${node} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endforeach()
+# Reading keys from a terminal is the teleop node's alone.
+target_sources(${PROJECT_NAME}_teleop_node PRIVATE src/teleop/terminal_input.cpp)
 
 # ROS-free benchmark of the raw core loop (bench/sim_bench.sh runs it beside the node).
 add_executable(${PROJECT_NAME}_raw_loop_bench src/tools/raw_loop_bench.cpp)
@@ -74,7 +79,7 @@ install(DIRECTORY config models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
-  foreach(t point_mass_env pin_pad_env experts success_hold)
+  foreach(t point_mass_env pin_pad_env experts success_hold teleop_keys teleop_mapping)
     catkin_add_gtest(${PROJECT_NAME}_test_${t} test/unit/test_${t}.cpp)
     target_link_libraries(${PROJECT_NAME}_test_${t} ssosil_sim)
     target_include_directories(${PROJECT_NAME}_test_${t} PRIVATE src)
@@ -83,12 +88,15 @@ if(CATKIN_ENABLE_TESTING)
   # ROS glue without a master: EpisodeRecorder and EpisodeBagWriter.
   catkin_add_gtest(${PROJECT_NAME}_test_episode_recorder test/unit/test_episode_recorder.cpp)
   target_link_libraries(${PROJECT_NAME}_test_episode_recorder ssosil_sim_ros)
+  catkin_add_gtest(${PROJECT_NAME}_test_state_markers test/unit/test_state_markers.cpp)
+  target_link_libraries(${PROJECT_NAME}_test_state_markers ssosil_sim_ros)
 
   # Node tests: each gtest runs under its .test launch file and needs the node binaries.
   foreach(t sim_node bad_params recorder_sigint)
     add_rostest_gtest(${PROJECT_NAME}_test_${t} test/rostest/${t}.test test/rostest/test_${t}.cpp)
     target_link_libraries(${PROJECT_NAME}_test_${t} ssosil_sim_ros)
     add_dependencies(${PROJECT_NAME}_test_${t} ${PROJECT_NAME}_sim_node ${PROJECT_NAME}_recorder_node
-                     ${PROJECT_NAME}_collector_node ${PROJECT_NAME}_expert_node)
+                     ${PROJECT_NAME}_collector_node ${PROJECT_NAME}_expert_node
+                     ${PROJECT_NAME}_teleop_node ${PROJECT_NAME}_state_markers_node)
   endforeach()
 endif()

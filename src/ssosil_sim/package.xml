@@ -2,7 +2,7 @@
 <package format="3">
   <name>ssosil_sim</name>
   <version>0.1.0</version>
-  <description>The two ssosil benchmark environments (MuJoCo pointmass semantic goal navigation, pinpad sequential navigation) with headless rendering, scripted experts, and the sim, expert, recorder and collector nodes.</description>
+  <description>The two ssosil benchmark environments (MuJoCo pointmass semantic goal navigation, pinpad sequential navigation) with headless rendering, scripted experts, keyboard teleoperation, and the sim, expert, recorder, collector, teleop and state-markers nodes.</description>
   <maintainer email="maintainers@ssosil.org">ssosil maintainers</maintainer>
   <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
@@ -15,6 +15,9 @@
   <depend>rosgraph_msgs</depend>
   <depend>tf2_ros</depend>
   <depend>ssosil_msgs</depend>
+  <depend>cv_bridge</depend>
+  <depend>image_transport</depend>
+  <depend>visualization_msgs</depend>
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
 </package>

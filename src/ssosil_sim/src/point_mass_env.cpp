@@ -24,6 +24,26 @@
 namespace ssosil_sim {
 namespace point_mass {
 
+namespace {
+
+// Saturated colours, far apart in RGB and from the grey floor/walls and the white agent, so
+// they stay distinguishable at 64x64. Order matches point_mass::colourName().
+constexpr float COLOUR_RGBA[NUM_COLOURS][4] = {
+    {0.90f, 0.10f, 0.10f, 1.0f},  // red
+    {0.10f, 0.80f, 0.15f, 1.0f},  // green
+    {0.15f, 0.25f, 0.95f, 1.0f},  // blue
+    {0.95f, 0.90f, 0.10f, 1.0f},  // yellow
+    {0.90f, 0.10f, 0.90f, 1.0f},  // magenta
+};
+
+}  // namespace
+
+std::array<float, 4> colourRgba(int colour) {
+  if (colour < 0 || colour >= NUM_COLOURS) return {0.5f, 0.5f, 0.5f, 1.0f};
+  const float* c = COLOUR_RGBA[colour];
+  return {c[0], c[1], c[2], c[3]};
+}
+
 std::string shapeName(int shape) {
   static const char* const NAMES[NUM_SHAPES] = {"cube", "cylinder"};
   return (shape >= 0 && shape < NUM_SHAPES) ? NAMES[shape] : "unknown";
@@ -49,16 +69,6 @@ namespace {
 using point_mass::NUM_COLOURS;
 using point_mass::NUM_SHAPES;
 using point_mass::NUM_TASKS;
-
-// Saturated colours, far apart in RGB and from the grey floor/walls and the white agent, so
-// they stay distinguishable at 64x64. Order matches point_mass::colourName().
-constexpr float COLOUR_RGBA[NUM_COLOURS][4] = {
-    {0.90f, 0.10f, 0.10f, 1.0f},  // red
-    {0.10f, 0.80f, 0.15f, 1.0f},  // green
-    {0.15f, 0.25f, 0.95f, 1.0f},  // blue
-    {0.95f, 0.90f, 0.10f, 1.0f},  // yellow
-    {0.90f, 0.10f, 0.90f, 1.0f},  // magenta
-};
 
 constexpr int VISIBLE_GROUP = 0;
 constexpr int HIDDEN_GROUP = 5;  // turned off in mjvOption::geomgroup
@@ -259,7 +269,8 @@ struct PointMassEnv::Impl {
       for (int s = 0; s < NUM_SHAPES; ++s) {
         const int geom = goal_geom[g][s];
         m->geom_group[geom] = s == shapes[g] ? VISIBLE_GROUP : HIDDEN_GROUP;
-        std::memcpy(m->geom_rgba + 4 * geom, COLOUR_RGBA[colours[g]], 4 * sizeof(float));
+        std::memcpy(m->geom_rgba + 4 * geom, point_mass::COLOUR_RGBA[colours[g]],
+                    4 * sizeof(float));
       }
     }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -31,7 +32,9 @@ inline int objectShape(int object_id) { return object_id / NUM_COLOURS; }
 inline int objectColour(int object_id) { return object_id % NUM_COLOURS; }
 inline int objectId(int shape, int colour) { return shape * NUM_COLOURS + colour; }
 
-std::string shapeName(int shape);       // "cube", "cylinder"
+std::string shapeName(int shape);  // "cube", "cylinder"
+// The rgba (each in [0, 1]) the renderer gives a colour; grey for an unknown one.
+std::array<float, 4> colourRgba(int colour);
 std::string colourName(int colour);     // "red", ...
 std::string objectName(int object_id);  // "red cube"; throws UnknownTaskError if out of range
 

@@ -21,7 +21,8 @@ class RecorderNode {
     // refuses (bad episodes_per_task, unknown task) leaves nothing behind.
     const std::string why = uncreatableDirReason(options_.out_dir);
     if (!why.empty()) throw ConfigError("~out_dir: cannot create " + options_.out_dir + ": " + why);
-    recorder_ = std::make_unique<EpisodeRecorder>(options_.out_dir, options_.compression);
+    recorder_ =
+        std::make_unique<EpisodeRecorder>(options_.out_dir, options_.compression, options_.source);
     recorded_pub_ = nh.advertise<ssosil_msgs::EpisodeInfo>("episode_recorded", 100);
     ready_pub_ = nh.advertise<std_msgs::Bool>("recorder_ready", 1, true);
     const auto hints = ros::TransportHints().tcpNoDelay();

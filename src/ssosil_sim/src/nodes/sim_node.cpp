@@ -3,6 +3,7 @@
 #include <memory>
 #include <optional>
 
+#include <image_transport/image_transport.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/CameraInfo.h>
@@ -23,7 +24,7 @@ namespace ssosil_sim {
 class SimNode {
  public:
   SimNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
-      : env_config_(loadEnvConfig(pnh)), options_(loadSimNodeOptions(pnh)) {
+      : env_config_(loadEnvConfig(pnh)), options_(loadSimNodeOptions(pnh)), image_transport_(nh) {
     env_ = makeEnv(env_config_);
     nh.param("/use_sim_time", use_sim_time_, false);
     sim_time_ = ros::Time(1.0);  // rosbag needs stamps >= ros::TIME_MIN
@@ -31,8 +32,9 @@ class SimNode {
     camera_info_.header.frame_id = options_.camera_frame;
 
     // Latched: a node connecting while the sim waits in lockstep still gets the observation.
-    image_pub_ = nh.advertise<sensor_msgs::Image>("image", 100, true);
-    camera_info_pub_ = nh.advertise<sensor_msgs::CameraInfo>("camera_info", 100);
+    // image_transport offers `image` in every transport whose plugin is installed, beside
+    // `camera_info`.
+    camera_pub_ = image_transport_.advertiseCamera("image", 100, true);
     state_pub_ = nh.advertise<ssosil_msgs::SimState>("state", 100, true);
     status_pub_ = nh.advertise<ssosil_msgs::EpisodeStatus>("status", 100, true);
     applied_pub_ = nh.advertise<ssosil_msgs::Action>("action_applied", 100);
@@ -191,9 +193,9 @@ class SimNode {
     image->header.stamp = stamp_;
     image->header.frame_id = options_.camera_frame;
     image->header.seq = static_cast<std::uint32_t>(state.step);
-    image_pub_.publish(image);
-    camera_info_.header.stamp = stamp_;
-    camera_info_pub_.publish(camera_info_);
+    auto camera_info = boost::make_shared<sensor_msgs::CameraInfo>(camera_info_);
+    camera_info->header.stamp = stamp_;
+    camera_pub_.publish(image, camera_info);
 
     auto sim_state = boost::make_shared<ssosil_msgs::SimState>();
     toSimStateMsg(state, env_->name(), episode_, *sim_state);
@@ -223,7 +225,9 @@ class SimNode {
   std::optional<Action> latest_action_;
   sensor_msgs::CameraInfo camera_info_;
 
-  ros::Publisher image_pub_, camera_info_pub_, state_pub_, status_pub_, applied_pub_, clock_pub_;
+  image_transport::ImageTransport image_transport_;
+  image_transport::CameraPublisher camera_pub_;
+  ros::Publisher state_pub_, status_pub_, applied_pub_, clock_pub_;
   ros::Subscriber action_sub_;
   ros::ServiceServer reset_srv_;
   ros::WallTimer timer_;

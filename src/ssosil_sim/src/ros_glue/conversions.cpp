@@ -1,18 +1,24 @@
 #include "ros_glue/conversions.h"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
+#include <cv_bridge/cv_bridge.h>
 #include <sensor_msgs/image_encodings.h>
 
 namespace ssosil_sim {
 
 void toImageMsg(const Image& image, sensor_msgs::Image& msg) {
-  msg.width = static_cast<std::uint32_t>(image.width);
-  msg.height = static_cast<std::uint32_t>(image.height);
-  msg.encoding = sensor_msgs::image_encodings::RGB8;
-  msg.is_bigendian = 0;
-  msg.step = static_cast<std::uint32_t>(image.width * 3);
-  msg.data = image.rgb;
+  if (image.rgb.size() != static_cast<std::size_t>(image.width) * image.height * 3)
+    throw std::invalid_argument("image of " + std::to_string(image.width) + "x" +
+                                std::to_string(image.height) + " holds " +
+                                std::to_string(image.rgb.size()) + " bytes, not w * h * 3");
+  // The cv::Mat only views the pixels; toImageMsg copies them into the message.
+  const cv::Mat view(image.height, image.width, CV_8UC3,
+                     const_cast<std::uint8_t*>(image.rgb.data()));
+  const std_msgs::Header header = msg.header;
+  cv_bridge::CvImage(header, sensor_msgs::image_encodings::RGB8, view).toImageMsg(msg);
 }
 
 sensor_msgs::CameraInfo makeCameraInfo(int width, int height, double fovy_deg) {

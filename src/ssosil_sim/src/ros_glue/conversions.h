@@ -12,7 +12,8 @@
 
 namespace ssosil_sim {
 
-// Core image -> rgb8 sensor_msgs/Image (copies the pixels).
+// Core image -> rgb8 sensor_msgs/Image (copies the pixels; keeps msg.header). Throws
+// std::invalid_argument when the pixels do not fill width x height.
 void toImageMsg(const Image& image, sensor_msgs::Image& msg);
 
 // A pinhole camera_info matching the image size; the fixed top-down camera has no

@@ -25,8 +25,9 @@ std::string baseName(const ssosil_msgs::EpisodeStatus& s) {
 
 }  // namespace
 
-EpisodeRecorder::EpisodeRecorder(const std::string& out_dir, const std::string& compression)
-    : out_dir_(out_dir), writer_(out_dir, compression) {}
+EpisodeRecorder::EpisodeRecorder(const std::string& out_dir, const std::string& compression,
+                                 const std::string& source)
+    : out_dir_(out_dir), source_(source), writer_(out_dir, compression) {}
 
 bool EpisodeRecorder::belongs(const ros::Time& stamp) const {
   // Only up to the newest status of this episode: the sim publishes an observation's image
@@ -102,7 +103,7 @@ void EpisodeRecorder::open(const ssosil_msgs::EpisodeStatus& status) {
   info_.task_id = status.task_id;
   info_.task_name = status.task_name;
   info_.seed = status.seed;
-  info_.source = "expert";
+  info_.source = source_;
   info_.max_steps = status.max_steps;
   info_.success_hold_steps = status.success_hold_steps;
   flushPending();  // cannot complete the episode: it is not done yet

@@ -34,7 +34,9 @@ class EpisodeRecorder {
     std::string path;
   };
 
-  EpisodeRecorder(const std::string& out_dir, const std::string& compression);
+  // `source` (who acted: "expert", "teleop") goes into every episode info.
+  EpisodeRecorder(const std::string& out_dir, const std::string& compression,
+                  const std::string& source = "expert");
 
   // Each returns a finished episode when that message completed one.
   std::optional<Result> addImage(const sensor_msgs::Image& msg);
@@ -61,6 +63,7 @@ class EpisodeRecorder {
   bool belongs(const ros::Time& stamp) const;
 
   std::string out_dir_;
+  std::string source_;
   EpisodeBagWriter writer_;
   std::deque<Pending> pending_;
   ssosil_msgs::EpisodeInfo info_;

@@ -3,6 +3,19 @@
 #include "ssosil_sim/errors.h"
 
 namespace ssosil_sim {
+namespace {
+
+// Like NodeHandle::param, but a value of the wrong type is an error instead of the default.
+template <class T>
+void strictParam(const ros::NodeHandle& pnh, const std::string& name, T& value,
+                 const char* type_name) {
+  if (!pnh.hasParam(name)) return;
+  if (!pnh.getParam(name, value))
+    throw ConfigError("~" + name + " must be " + type_name + " (check the launch file or _" + name +
+                      ":=...)");
+}
+
+}  // namespace
 
 void SimNodeOptions::validate() const {
   if (mode != "lockstep" && mode != "free_running")
@@ -18,6 +31,7 @@ void RecorderOptions::validate() const {
   if (compression != "lz4" && compression != "bz2" && compression != "none")
     throw ConfigError("~compression must be lz4, bz2 or none, got '" + compression + "'");
   if (!(finalize_timeout > 0.0)) throw ConfigError("~finalize_timeout must be > 0");
+  if (source.empty()) throw ConfigError("~source must not be empty");
 }
 
 void CollectorOptions::validate() const {
@@ -26,6 +40,26 @@ void CollectorOptions::validate() const {
   if (tasks.empty()) throw ConfigError("~tasks must be 'all' or a comma list of task ids");
   if (seed < 0) throw ConfigError("~seed must be >= 0");
   if (!(episode_timeout > 0.0)) throw ConfigError("~episode_timeout must be > 0");
+}
+
+void TeleopOptions::validate() const {
+  if (env != "pointmass" && env != "pinpad")
+    throw ConfigError("~env must be pointmass or pinpad, got '" + env + "'");
+  if (sim_ns.empty()) throw ConfigError("~sim_ns must not be empty");
+  if (key_source != "tty" && key_source != "stdin" && key_source != "topic")
+    throw ConfigError("~key_source must be tty, stdin or topic, got '" + key_source + "'");
+  if (task < 0) throw ConfigError("~task must be a task id (>= 0), got " + std::to_string(task));
+  if (seed < 0) throw ConfigError("~seed must be >= 0, got " + std::to_string(seed));
+  if (!(rate > 0.0)) throw ConfigError("~rate must be > 0 Hz");
+  if (!(hold_seconds > 0.0)) throw ConfigError("~hold_seconds must be > 0");
+  if (!(force > 0.0 && force <= 1.0))
+    throw ConfigError("~force must be in (0, 1], got " + std::to_string(force));
+}
+
+void StateMarkersOptions::validate() const {
+  if (sim_ns.empty()) throw ConfigError("~sim_ns must not be empty");
+  if (policy_status_topic.empty()) throw ConfigError("~policy_status_topic must not be empty");
+  if (frame_id.empty()) throw ConfigError("~frame_id must not be empty");
 }
 
 EnvConfig loadEnvConfig(const ros::NodeHandle& pnh) {
@@ -62,6 +96,7 @@ RecorderOptions loadRecorderOptions(const ros::NodeHandle& pnh) {
   pnh.param("out_dir", o.out_dir, o.out_dir);
   pnh.param("compression", o.compression, o.compression);
   pnh.param("finalize_timeout", o.finalize_timeout, o.finalize_timeout);
+  pnh.param("source", o.source, o.source);
   o.validate();
   return o;
 }
@@ -79,6 +114,30 @@ CollectorOptions loadCollectorOptions(const ros::NodeHandle& pnh) {
   pnh.param("seed", o.seed, o.seed);
   pnh.param("episode_timeout", o.episode_timeout, o.episode_timeout);
   pnh.param("wait_for_recorder", o.wait_for_recorder, o.wait_for_recorder);
+  o.validate();
+  return o;
+}
+
+TeleopOptions loadTeleopOptions(const ros::NodeHandle& pnh) {
+  TeleopOptions o;
+  strictParam(pnh, "env", o.env, "a string");
+  strictParam(pnh, "sim_ns", o.sim_ns, "a string");
+  strictParam(pnh, "key_source", o.key_source, "a string");
+  strictParam(pnh, "task", o.task, "an integer");
+  strictParam(pnh, "seed", o.seed, "an integer");
+  strictParam(pnh, "rate", o.rate, "a number");
+  strictParam(pnh, "hold_seconds", o.hold_seconds, "a number");
+  strictParam(pnh, "force", o.force, "a number");
+  strictParam(pnh, "wait_for_recorder", o.wait_for_recorder, "true or false");
+  o.validate();
+  return o;
+}
+
+StateMarkersOptions loadStateMarkersOptions(const ros::NodeHandle& pnh) {
+  StateMarkersOptions o;
+  pnh.param("sim_ns", o.sim_ns, o.sim_ns);
+  pnh.param("policy_status_topic", o.policy_status_topic, o.policy_status_topic);
+  pnh.param("frame_id", o.frame_id, o.frame_id);
   o.validate();
   return o;
 }

@@ -28,6 +28,7 @@ struct RecorderOptions {
   std::string out_dir;              // required: where bags and index.csv go
   std::string compression = "lz4";  // "lz4", "bz2" or "none"
   double finalize_timeout = 5.0;    // s (wall) to wait for an episode's last messages
+  std::string source = "expert";    // who acted, written into every episode info
 
   void validate() const;
 };
@@ -43,11 +44,37 @@ struct CollectorOptions {
   void validate() const;
 };
 
+// Options of teleop_node.
+struct TeleopOptions {
+  std::string env = "pointmass";   // must be the sim's env
+  std::string sim_ns = "sim";      // namespace of the sim's topics and services
+  std::string key_source = "tty";  // "tty", "stdin" or "topic" (teleop/keys, std_msgs/String)
+  int task = 0;                    // task of every episode
+  int seed = 0;                    // seed of the first episode; then seed + 1, ...
+  double rate = 10.0;              // Hz: pointmass actions per second
+  double hold_seconds = 0.25;      // pointmass: a key counts as held this long after a press
+  double force = 1.0;              // pointmass: force magnitude per axis, in (0, 1]
+  bool wait_for_recorder = false;  // wait for <sim_ns>/recorder_ready before the first reset
+
+  void validate() const;
+};
+
+// Options of state_markers_node.
+struct StateMarkersOptions {
+  std::string sim_ns = "sim";
+  std::string policy_status_topic = "/policy/status";
+  std::string frame_id = "world";  // used until a state names its frame
+
+  void validate() const;
+};
+
 // Read from the private node handle, falling back to the struct defaults; validated.
 EnvConfig loadEnvConfig(const ros::NodeHandle& pnh);
 SimNodeOptions loadSimNodeOptions(const ros::NodeHandle& pnh);
 RecorderOptions loadRecorderOptions(const ros::NodeHandle& pnh);
 CollectorOptions loadCollectorOptions(const ros::NodeHandle& pnh);
+TeleopOptions loadTeleopOptions(const ros::NodeHandle& pnh);
+StateMarkersOptions loadStateMarkersOptions(const ros::NodeHandle& pnh);
 
 // expert_node's ~dart_noise (default 0, off); throws ConfigError outside [0, 1].
 DartNoise loadDartNoise(const ros::NodeHandle& pnh);

@@ -1,0 +1,220 @@
+// teleop_node: drive the sim from the keyboard, through the same <sim_ns>/action topic the
+// expert and the policy use, in the sim's lockstep mode: every action answers the
+// observation of its EpisodeStatus (observation_seq = its step, stamp = its stamp).
+// Pointmass: one action per observation at ~rate Hz, the force of the keys held; pinpad:
+// one move per key press. r starts a new episode, q quits.
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <ros/ros.h>
+#include <ros/topic.h>
+#include <ssosil_msgs/Action.h>
+#include <ssosil_msgs/EpisodeStatus.h>
+#include <ssosil_msgs/Reset.h>
+#include <std_msgs/Bool.h>
+#include <std_msgs/String.h>
+
+#include "ros_glue/conversions.h"
+#include "ros_glue/params.h"
+#include "ssosil_sim/errors.h"
+#include "ssosil_sim/teleop_keys.h"
+#include "ssosil_sim/teleop_mapping.h"
+#include "teleop/terminal_input.h"
+
+namespace ssosil_sim {
+
+using teleop::Key;
+
+class TeleopNode {
+ public:
+  TeleopNode(ros::NodeHandle& nh, const TeleopOptions& options)
+      : options_(options),
+        sim_(nh, options.sim_ns),
+        mapping_(options.env == "pinpad" ? ActionType::Discrete : ActionType::Continuous,
+                 options.hold_seconds, options.force),
+        next_seed_(static_cast<std::uint32_t>(options.seed)) {
+    if (options_.key_source == "topic") {
+      keys_sub_ = nh.subscribe("teleop/keys", 100, &TeleopNode::onKeyText, this);
+    } else {
+      input_ = teleop::TerminalInput::open(options_.key_source);
+      key_timer_ = nh.createWallTimer(ros::WallDuration(0.01), &TeleopNode::onKeyTimer, this);
+    }
+    action_pub_ = sim_.advertise<ssosil_msgs::Action>("action", 100);
+    status_sub_ = sim_.subscribe("status", 100, &TeleopNode::onStatus, this,
+                                 ros::TransportHints().tcpNoDelay());
+    reset_client_ = sim_.serviceClient<ssosil_msgs::Reset>("reset");
+  }
+
+  // Waits for the sim (and the recorder) and starts the first episode; throws ConfigError
+  // when that cannot be done (no sim, a task the sim does not know).
+  void start() {
+    const std::string reset_name = sim_.resolveName("reset");
+    if (!ros::service::waitForService(reset_name, ros::Duration(30.0)))
+      throw ConfigError("no reset service at " + reset_name + " after 30 s (is the sim up?)");
+    if (options_.wait_for_recorder &&
+        !ros::topic::waitForMessage<std_msgs::Bool>("recorder_ready", sim_, ros::Duration(30.0)))
+      throw ConfigError("no recorder on " + sim_.resolveName("recorder_ready") + " after 30 s");
+    std::string error;
+    if (!startEpisode(&error))
+      throw ConfigError("~task " + std::to_string(options_.task) + ": " + error);
+    act_timer_ =
+        sim_.createWallTimer(ros::WallDuration(1.0 / options_.rate), &TeleopNode::onActTimer, this);
+    if (input_) ROS_INFO("teleop: reading keys from %s", input_->description().c_str());
+  }
+
+  int exitCode() const { return exit_code_; }
+
+ private:
+  static double now() { return ros::SteadyTime::now().toSec(); }
+
+  bool startEpisode(std::string* error) {
+    ssosil_msgs::Reset srv;
+    srv.request.task_id = options_.task;
+    srv.request.seed = next_seed_;
+    if (!reset_client_.call(srv)) {
+      *error = "the reset service call failed";
+      return false;
+    }
+    if (!srv.response.success) {
+      *error = srv.response.message;
+      return false;
+    }
+    mapping_.clear();
+    engaged_ = false;
+    answered_.reset();
+    latest_.reset();
+    reported_done_ = false;
+    episode_ = srv.response.episode;
+    ROS_INFO("teleop: %s episode %lu, task %d '%s', seed %u. %s", options_.env.c_str(),
+             static_cast<unsigned long>(episode_), options_.task, srv.response.task_name.c_str(),
+             next_seed_, helpLine().c_str());
+    ++next_seed_;
+    return true;
+  }
+
+  std::string helpLine() const {
+    if (options_.env == "pinpad")
+      return "Keys: arrows/WASD move one cell, space waits a step, r new episode, q quit.";
+    return "Keys: arrows/WASD push (the sim waits for the first one), space lets go, "
+           "r new episode, q quit.";
+  }
+
+  void onKeyText(const std_msgs::String::ConstPtr& msg) {
+    try {
+      for (Key key : teleop::parseKeyText(msg->data)) handleKey(key);
+    } catch (const std::invalid_argument& e) {
+      ROS_ERROR("teleop: message '%s' on %s ignored: %s", msg->data.c_str(),
+                keys_sub_.getTopic().c_str(), e.what());
+    }
+  }
+
+  void onKeyTimer(const ros::WallTimerEvent&) {
+    std::string bytes;
+    const bool open = input_->readAvailable(&bytes);
+    for (Key key : decoder_.feed(bytes)) handleKey(key);
+    if (!open) {
+      ROS_WARN("teleop: %s ended; no more keys (Ctrl-C quits)", input_->description().c_str());
+      key_timer_.stop();
+    }
+  }
+
+  void handleKey(Key key) {
+    if (!ros::ok()) return;
+    if (key == Key::Quit) {
+      ROS_INFO("teleop: quit");
+      ros::shutdown();
+      return;
+    }
+    if (key == Key::Reset) {
+      std::string error;
+      if (!startEpisode(&error)) ROS_ERROR("teleop: new episode refused: %s", error.c_str());
+      return;
+    }
+    if (latest_ && latest_->done) {
+      ROS_INFO_THROTTLE(2.0, "teleop: the episode is over; r starts a new one, q quits");
+      return;
+    }
+    if (!mapping_.press(key, now())) {
+      ROS_WARN_THROTTLE(1.0, "teleop: %zu moves already waiting; %s dropped",
+                        mapping_.queuedMoves(), teleop::keyName(key).c_str());
+      return;
+    }
+    engaged_ = true;
+    if (mapping_.actionType() == ActionType::Discrete) act();
+  }
+
+  void onStatus(const ssosil_msgs::EpisodeStatus::ConstPtr& msg) {
+    if (msg->env != options_.env) {
+      ROS_FATAL("teleop_node: ~env is %s but the sim in %s runs %s", options_.env.c_str(),
+                sim_.getNamespace().c_str(), msg->env.c_str());
+      exit_code_ = 1;
+      ros::shutdown();
+      return;
+    }
+    if (msg->episode != episode_) return;  // an earlier episode, or one someone else started
+    latest_ = *msg;
+    if (msg->done && !reported_done_) {
+      reported_done_ = true;
+      ROS_INFO("teleop: episode %lu over after %u steps: %s. r: next episode (seed %u), q: quit",
+               static_cast<unsigned long>(episode_), msg->step,
+               msg->success ? "SUCCESS" : "failure", next_seed_);
+      return;
+    }
+    // Pinpad moves queued while the sim stepped are taken one per observation.
+    if (mapping_.actionType() == ActionType::Discrete) act();
+  }
+
+  void onActTimer(const ros::WallTimerEvent&) { act(); }
+
+  // Answers the current observation once, if there is one and an action for it.
+  void act() {
+    if (!latest_ || latest_->done || !engaged_) return;
+    const std::uint32_t step = latest_->step;
+    if (answered_ && *answered_ == step) return;
+    // An action published before the sim's subscription is up would be lost and, in
+    // lockstep, stall the episode; the timer tries again.
+    if (action_pub_.getNumSubscribers() == 0) return;
+    const std::optional<Action> action = mapping_.next(now());
+    if (!action) return;
+    auto msg = boost::make_shared<ssosil_msgs::Action>(toActionMsg(*action, step));
+    msg->header.stamp = latest_->header.stamp;
+    action_pub_.publish(msg);
+    answered_ = step;
+  }
+
+  TeleopOptions options_;
+  ros::NodeHandle sim_;
+  teleop::TeleopMapping mapping_;
+  teleop::KeyDecoder decoder_;
+  std::unique_ptr<teleop::TerminalInput> input_;
+  std::uint32_t next_seed_;
+  std::uint64_t episode_ = 0;
+  std::optional<ssosil_msgs::EpisodeStatus> latest_;  // newest status of episode_
+  std::optional<std::uint32_t> answered_;             // step of episode_ last answered
+  bool engaged_ = false;                              // a movement key was pressed in this episode
+  bool reported_done_ = false;
+  int exit_code_ = 0;
+
+  ros::Publisher action_pub_;
+  ros::Subscriber status_sub_, keys_sub_;
+  ros::ServiceClient reset_client_;
+  ros::WallTimer key_timer_, act_timer_;
+};
+
+}  // namespace ssosil_sim
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "teleop_node");
+  ros::NodeHandle nh;
+  ros::NodeHandle pnh("~");
+  try {
+    ssosil_sim::TeleopNode node(nh, ssosil_sim::loadTeleopOptions(pnh));
+    node.start();
+    ros::spin();
+    return node.exitCode();
+  } catch (const std::exception& e) {
+    ROS_FATAL("teleop_node: %s", e.what());
+    return 1;
+  }
+}
