@@ -6,7 +6,7 @@ project(ssosil)
 find_package(catkin REQUIRED COMPONENTS roscpp rosbag ssosil_msgs)
 catkin_package(CATKIN_DEPENDS roscpp ssosil_msgs)
 
-install(DIRECTORY launch bags DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY launch bags rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
@@ -16,6 +16,15 @@ if(CATKIN_ENABLE_TESTING)
   roslaunch_add_file_check(launch/policy.launch checkpoint:=/tmp/ssosil_check)
   roslaunch_add_file_check(launch/eval.launch dataset:=/tmp/ssosil_check)
   roslaunch_add_file_check(launch/train.launch dataset:=/tmp/ssosil_check)
+  roslaunch_add_file_check(launch/teleop.launch)
+  roslaunch_add_file_check(launch/teleop.launch record:=true out:=/tmp/ssosil_check rviz:=true)
+
+  # The rviz config parses and shows what the sim publishes (rviz itself is not started).
+  find_package(yaml-cpp REQUIRED)
+  catkin_add_gtest(${PROJECT_NAME}_test_rviz_config test/test_rviz_config.cpp)
+  target_link_libraries(${PROJECT_NAME}_test_rviz_config yaml-cpp)
+  target_compile_definitions(${PROJECT_NAME}_test_rviz_config PRIVATE
+    SSOSIL_RVIZ_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/rviz/ssosil.rviz")
 
   add_rostest_gtest(${PROJECT_NAME}_test_collect test/collect.test test/test_collect.cpp)
   target_include_directories(${PROJECT_NAME}_test_collect SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})

@@ -99,4 +99,12 @@ if(CATKIN_ENABLE_TESTING)
                      ${PROJECT_NAME}_collector_node ${PROJECT_NAME}_expert_node
                      ${PROJECT_NAME}_teleop_node ${PROJECT_NAME}_state_markers_node)
   endforeach()
+
+  # teleop_node drives the sim from scripted keys while the recorder records (both envs).
+  add_rostest_gtest(${PROJECT_NAME}_test_teleop test/rostest/teleop_pointmass.test
+                    test/rostest/test_teleop.cpp)
+  target_link_libraries(${PROJECT_NAME}_test_teleop ssosil_sim_ros)
+  add_dependencies(${PROJECT_NAME}_test_teleop ${PROJECT_NAME}_sim_node ${PROJECT_NAME}_recorder_node
+                   ${PROJECT_NAME}_teleop_node)
+  add_rostest(test/rostest/teleop_pinpad.test DEPENDENCIES ${PROJECT_NAME}_test_teleop)
 endif()

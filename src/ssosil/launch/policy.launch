@@ -22,6 +22,7 @@
   <arg name="ns" default="sim" doc="namespace of the sim's topics and services"/>
   <arg name="base_dir" default="$(optenv PWD)" doc="relative checkpoint and demo paths (also in set_demo / load_checkpoint calls) are relative to this directory; default: where roslaunch was started"/>
   <arg name="launch_prefix" default="" doc="debug prefix for the policy node, e.g. 'gdb -ex run --args'"/>
+  <arg name="rviz" default="false" doc="watch the sim and the policy's status in rviz (see sim.launch)"/>
 
   <include file="$(find ssosil)/launch/sim.launch">
     <arg name="env" value="$(arg env)"/>
@@ -29,6 +30,7 @@
     <arg name="rate" value="$(arg rate)"/>
     <arg name="use_sim_time" value="$(arg use_sim_time)"/>
     <arg name="ns" value="$(arg ns)"/>
+    <arg name="rviz" value="$(arg rviz)"/>
   </include>
   <node pkg="ssosil_learning" type="policy_node" name="policy_node" output="screen"
         required="$(arg exit_when_done)" launch-prefix="$(arg launch_prefix)">

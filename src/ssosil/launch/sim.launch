@@ -11,6 +11,7 @@
   <arg name="end_on_success" default="true" doc="end an episode when it succeeds; false runs every episode to the step limit (evaluation)"/>
   <arg name="ns" default="sim" doc="namespace of the sim's topics and services"/>
   <arg name="launch_prefix" default="" doc="debug prefix for the node, e.g. 'gdb -ex run --args'"/>
+  <arg name="rviz" default="false" doc="watch the sim in rviz: starts state_markers_node (the scene on ns/markers) and rviz with ssosil.rviz"/>
 
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
   <group ns="$(arg ns)">
@@ -27,5 +28,12 @@
       <param name="success_hold_steps" value="$(arg success_hold_steps)"/>
       <param name="end_on_success" value="$(arg end_on_success)"/>
     </node>
+  </group>
+
+  <group if="$(arg rviz)">
+    <node pkg="ssosil_sim" type="state_markers_node" name="state_markers_node" output="screen">
+      <param name="sim_ns" value="$(arg ns)"/>
+    </node>
+    <node pkg="rviz" type="rviz" name="rviz" args="-d $(find ssosil)/rviz/ssosil.rviz"/>
   </group>
 </launch>

@@ -42,6 +42,7 @@ class SimNode {
     action_sub_ =
         nh.subscribe("action", 100, &SimNode::onAction, this, ros::TransportHints().tcpNoDelay());
     nh.setParam("num_tasks", env_->numTasks());
+    nh.setParam("env", env_->name());  // clients check it before they reset
     reset_srv_ = nh.advertiseService("reset", &SimNode::onReset, this);
     if (options_.mode == "free_running")
       timer_ = nh.createWallTimer(ros::WallDuration(1.0 / options_.rate), &SimNode::onTimer, this);

@@ -38,6 +38,7 @@ class TeleopNode {
       keys_sub_ = nh.subscribe("teleop/keys", 100, &TeleopNode::onKeyText, this);
     } else {
       input_ = teleop::TerminalInput::open(options_.key_source);
+      ROS_INFO("teleop: reading keys from %s", input_->description().c_str());
       key_timer_ = nh.createWallTimer(ros::WallDuration(0.01), &TeleopNode::onKeyTimer, this);
     }
     action_pub_ = sim_.advertise<ssosil_msgs::Action>("action", 100);
@@ -52,6 +53,11 @@ class TeleopNode {
     const std::string reset_name = sim_.resolveName("reset");
     if (!ros::service::waitForService(reset_name, ros::Duration(30.0)))
       throw ConfigError("no reset service at " + reset_name + " after 30 s (is the sim up?)");
+    // sim_node sets `env` in its namespace before it offers `reset`.
+    std::string sim_env;
+    if (sim_.getParam("env", sim_env) && sim_env != options_.env)
+      throw ConfigError("~env is " + options_.env + " but the sim in " + sim_.getNamespace() +
+                        " runs " + sim_env);
     if (options_.wait_for_recorder &&
         !ros::topic::waitForMessage<std_msgs::Bool>("recorder_ready", sim_, ros::Duration(30.0)))
       throw ConfigError("no recorder on " + sim_.resolveName("recorder_ready") + " after 30 s");
@@ -60,7 +66,6 @@ class TeleopNode {
       throw ConfigError("~task " + std::to_string(options_.task) + ": " + error);
     act_timer_ =
         sim_.createWallTimer(ros::WallDuration(1.0 / options_.rate), &TeleopNode::onActTimer, this);
-    if (input_) ROS_INFO("teleop: reading keys from %s", input_->description().c_str());
   }
 
   int exitCode() const { return exit_code_; }

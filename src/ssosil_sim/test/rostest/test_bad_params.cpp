@@ -93,6 +93,39 @@ TEST(BadParams, CollectorZeroEpisodesPerTask) {
   expectRefused(run, "~episodes_per_task must be >= 1, got 0");
 }
 
+TEST(BadParams, TeleopUnknownKeySource) {
+  const NodeRun run = runNode("teleop_node __name:=bad_teleop_keys _key_source:=joystick");
+  expectRefused(run, "~key_source must be tty, stdin or topic, got 'joystick'");
+}
+
+TEST(BadParams, TeleopNegativeTask) {
+  const NodeRun run = runNode("teleop_node __name:=bad_teleop_task _key_source:=topic _task:=-2");
+  expectRefused(run, "~task must be a task id (>= 0), got -2");
+}
+
+TEST(BadParams, TeleopTaskNotAnInteger) {
+  const NodeRun run = runNode("teleop_node __name:=bad_teleop_task_type _task:=red");
+  expectRefused(run, "~task must be an integer");
+}
+
+TEST(BadParams, TeleopUnknownEnv) {
+  const NodeRun run = runNode("teleop_node __name:=bad_teleop_env _env:=gridworld");
+  expectRefused(run, "~env must be pointmass or pinpad, got 'gridworld'");
+}
+
+TEST(BadParams, TeleopForceOutOfRange) {
+  const NodeRun run =
+      runNode("teleop_node __name:=bad_teleop_force _key_source:=topic _force:=1.5");
+  expectRefused(run, "~force must be in (0, 1]");
+}
+
+TEST(BadParams, TeleopTtyWithoutATerminal) {
+  // rostest starts this test in a session of its own, so there is no /dev/tty, and stdin is
+  // /dev/null: the tty key source has nothing to read.
+  const NodeRun run = runNode("teleop_node __name:=bad_teleop_tty _key_source:=tty </dev/null");
+  expectRefused(run, "no terminal to read keys from");
+}
+
 }  // namespace
 }  // namespace ssosil_sim
 

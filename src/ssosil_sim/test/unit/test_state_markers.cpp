@@ -245,3 +245,9 @@ TEST(StateMarkers, InfoMarkerFacesTheViewAboveTheScene) {
 
 }  // namespace
 }  // namespace ssosil_sim
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::Time::init();
+  return RUN_ALL_TESTS();
+}

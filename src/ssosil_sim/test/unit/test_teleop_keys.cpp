@@ -53,13 +53,14 @@ TEST(KeyDecoder, WasdEitherCaseSpaceResetQuit) {
 TEST(KeyDecoder, OtherKeysAndSequencesAreSkipped) {
   // F1..F4 (ESC O P..S), Home (ESC [ H), Delete (ESC [ 3 ~), Page Up (ESC [ 5 ~), letters.
   EXPECT_TRUE(decode("\x1bOP\x1bOS\x1b[H\x1b[3~\x1b[5~xyz\n\t1").empty());
-  // The 'A' of a Page-Up-like sequence's tail is not an arrow; the next real key counts.
+  // A sequence ends at its final byte ('~'); the key after it counts.
   EXPECT_EQ(decode("\x1b[5~d"), Keys{Key::Right});
   // A lone Esc, then a plain key: the key counts.
   EXPECT_EQ(decode("\x1bw"), Keys{Key::Up});
   EXPECT_EQ(decode("\x1b\x1b[A"), Keys{Key::Up});
-  // Characters that also end escape sequences mean nothing outside one.
-  EXPECT_TRUE(decode("ABCD[O").empty());
+  // Final bytes of arrow sequences mean nothing outside one ('A' and 'D' are WASD keys).
+  EXPECT_TRUE(decode("BC[O").empty());
+  EXPECT_EQ(decode("AD"), (Keys{Key::Left, Key::Right}));
 }
 
 TEST(ParseKeyText, NamesAndCharacters) {
@@ -80,4 +81,9 @@ TEST(ParseKeyText, UnknownTokenIsRefusedByName) {
     EXPECT_NE(std::string(e.what()).find("unknown key 'jump'"), std::string::npos) << e.what();
   }
   EXPECT_THROW(parseKeyText("dx"), std::invalid_argument);
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
 }

@@ -155,3 +155,8 @@ TEST(TeleopMapping, BadOptionsAreRefused) {
   EXPECT_THROW(TeleopMapping(ActionType::Continuous, 0.25, 1.5), ConfigError);
   EXPECT_NO_THROW(TeleopMapping(ActionType::Continuous, 0.25, 1.0));
 }
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
