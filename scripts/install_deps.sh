@@ -14,6 +14,8 @@ PACKAGES=(
   python3-rostest python3-rosbag python3-rosservice python3-roslaunch python3-rostopic
   python3-sensor-msgs python3-catkin-pkg rosbash rosout
   libgtest-dev googletest
+  # teleoperation and viewing: rviz markers, rviz itself, the camera viewer
+  libvisualization-msgs-dev python3-visualization-msgs rviz ros-image-view
   # simulation and headless rendering
   libmujoco-dev libqhull-dev libegl-dev libgl-dev libopengl-dev libosmesa6-dev
   libegl-mesa0 libgl1-mesa-dri

@@ -16,7 +16,8 @@ find_package(OpenGL REQUIRED COMPONENTS EGL OpenGL)
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 
 catkin_package(INCLUDE_DIRS include LIBRARIES ssosil_sim
-  CATKIN_DEPENDS geometry_msgs rosgraph_msgs roscpp sensor_msgs ssosil_msgs std_msgs)
+  CATKIN_DEPENDS geometry_msgs rosgraph_msgs roscpp sensor_msgs ssosil_msgs std_msgs
+                 visualization_msgs)
 
 # ROS-free core: environments, renderer, experts.
 add_library(ssosil_sim
