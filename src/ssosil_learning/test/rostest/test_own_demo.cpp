@@ -18,6 +18,7 @@
 #include <ssosil_msgs/Reset.h>
 #include <std_srvs/Trigger.h>
 
+#include "bag_fixtures.h"
 #include "policy_test_support.h"
 #include "tiny_checkpoint.h"
 

@@ -102,7 +102,9 @@ TEST(ForeignBag, WithoutStatusTheTaskIsUnknownAndTheDemoUnlabelled) {
     EXPECT_EQ(readEpisodeTruth(ds)[0].task_id, -1);
   }
   // Beside pointmass bags it is another dataset.
-  EXPECT_NE(loadError(dir.path()).find("mixes datasets"), std::string::npos);
+  const std::string mixed = loadError(dir.path());
+  EXPECT_NE(mixed.find("env 'pinpad' differs from the dataset's 'pointmass'"), std::string::npos)
+      << mixed;
   std::filesystem::remove(dir.file("teleop_pinpad.bag"));
   e.env = "pointmass";
   writeDemoBag(dir.file("teleop.bag"), e);
