@@ -31,10 +31,20 @@ class SimNode {
     camera_info_ = makeCameraInfo(env_->imageWidth(), env_->imageHeight(), 45.0);
     camera_info_.header.frame_id = options_.camera_frame;
 
-    // Latched: a node connecting while the sim waits in lockstep still gets the observation.
     // image_transport offers `image` in every transport whose plugin is installed, beside
-    // `camera_info`.
-    camera_pub_ = image_transport_.advertiseCamera("image", 100, true);
+    // `camera_info`. Each new subscriber gets the last observation at once, so a node
+    // connecting while the sim waits in lockstep still gets it. image_transport cannot latch
+    // (it publishes only to transports that have subscribers, so nothing is kept for a later
+    // one): the connect callbacks do what latching does for the other topics.
+    camera_pub_ = image_transport_.advertiseCamera(
+        "image", 100,
+        [this](const image_transport::SingleSubscriberPublisher& pub) {
+          if (last_image_) pub.publish(*last_image_);
+        },
+        image_transport::SubscriberStatusCallback(),
+        [this](const ros::SingleSubscriberPublisher& pub) {
+          if (last_camera_info_) pub.publish(*last_camera_info_);
+        });
     state_pub_ = nh.advertise<ssosil_msgs::SimState>("state", 100, true);
     status_pub_ = nh.advertise<ssosil_msgs::EpisodeStatus>("status", 100, true);
     applied_pub_ = nh.advertise<ssosil_msgs::Action>("action_applied", 100);
@@ -196,6 +206,8 @@ class SimNode {
     image->header.seq = static_cast<std::uint32_t>(state.step);
     auto camera_info = boost::make_shared<sensor_msgs::CameraInfo>(camera_info_);
     camera_info->header.stamp = stamp_;
+    last_image_ = image;
+    last_camera_info_ = camera_info;
     camera_pub_.publish(image, camera_info);
 
     auto sim_state = boost::make_shared<ssosil_msgs::SimState>();
@@ -228,6 +240,8 @@ class SimNode {
 
   image_transport::ImageTransport image_transport_;
   image_transport::CameraPublisher camera_pub_;
+  sensor_msgs::ImageConstPtr last_image_;  // for subscribers that connect later
+  sensor_msgs::CameraInfoConstPtr last_camera_info_;
   ros::Publisher state_pub_, status_pub_, applied_pub_, clock_pub_;
   ros::Subscriber action_sub_;
   ros::ServiceServer reset_srv_;

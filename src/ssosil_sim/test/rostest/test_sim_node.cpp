@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <condition_variable>
 #include <functional>
 #include <limits>
@@ -326,6 +327,31 @@ TEST_F(PointMassSimTest, ResetWithValidTaskSucceeds) {
   EXPECT_EQ(state->task_id, 3);
   EXPECT_EQ(state->step, 0u);
   EXPECT_EQ(state->object_positions.size(), 2u);
+}
+
+// A node that subscribes after the observation was published (the sim waits in lockstep)
+// still gets its image and camera_info, as with a latched topic. (Another process: a
+// second subscription in this one would share the test's existing connection.)
+TEST_F(PointMassSimTest, ALateSubscriberGetsTheLastObservation) {
+  const ssosil_msgs::Reset::Response res = sim_->callReset(2, 11);
+  ASSERT_TRUE(res.success) << res.message;
+  const auto s = sim_->status.waitFor(
+      0, [&](const Status& m) { return m.episode == res.episode && m.step == 0; });
+  ASSERT_TRUE(s);
+  ASSERT_TRUE(sim_->images.waitForStamp(s->header.stamp));
+  ros::WallDuration(0.5).sleep();  // long after the publication
+  const std::string want = "secs: " + std::to_string(s->header.stamp.sec) +
+                           "\nnsecs: " + std::to_string(s->header.stamp.nsec);
+  for (const std::string topic : {"/sim/image/header/stamp", "/sim/camera_info/header/stamp"}) {
+    const std::string cmd = "timeout 20 rostopic echo -n 1 " + topic + " 2>/dev/null";
+    FILE* pipe = ::popen(cmd.c_str(), "r");
+    ASSERT_TRUE(pipe);
+    std::string out;
+    char buf[256];
+    while (std::fgets(buf, sizeof(buf), pipe)) out += buf;
+    ::pclose(pipe);
+    EXPECT_NE(out.find(want), std::string::npos) << topic << ": got '" << out << "'";
+  }
 }
 
 TEST_F(PointMassSimTest, ResetWithBadTaskFailsAndKeepsEpisode) {
