@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 3000
+checkpoint: /work/main/data/exp/pp5_rounds_s1/student_1/ckpt_003000
+config: /work/main/data/exp/pp5_rounds_s1/student_1/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: d60c6936aadc0163
+labels_file: /work/main/data/exp/labels/pp100_f5_seed1.yaml
+pseudo_pairs: /work/main/data/exp/pp5_rounds_s1/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 22100
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.829
+  10: 0.760066666666671
+  50: 0.6837133333333371
+  100: 0.5625599999999912
+  200: 0.36271333333333494
+validation_tr1: 0.8076923076923077
+embeddings: embeddings.csv
+compute_seconds: 695.782422889
+seconds_this_run: 705.330013643
+git_commit: 8811966d235349c7cd643797a41bf900cabe6315-dirty
+created: 2026-12-17T14:03:49Z

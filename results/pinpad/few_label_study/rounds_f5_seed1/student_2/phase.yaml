@@ -1,0 +1,24 @@
+phase: student_2
+round: 2
+complete: true
+step: 3000
+checkpoint: /work/main/data/exp/pp5_rounds_s1/student_2/ckpt_003000
+config: /work/main/data/exp/pp5_rounds_s1/student_2/config.yaml
+seed: 3
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: d60c6936aadc0163
+labels_file: /work/main/data/exp/labels/pp100_f5_seed1.yaml
+pseudo_pairs: /work/main/data/exp/pp5_rounds_s1/relabel_round_2/pseudo_pairs.csv
+num_pseudo_pairs: 22100
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.891
+  10: 0.845300000000003
+  50: 0.7903133333333399
+  100: 0.6664933333333365
+  200: 0.40213000000000027
+validation_tr1: 0.8538461538461538
+embeddings: embeddings.csv
+compute_seconds: 443.95021302700025
+seconds_this_run: 449.855830486
+git_commit: 8811966d235349c7cd643797a41bf900cabe6315-dirty
+created: 2026-12-17T14:11:20Z

@@ -1,0 +1,24 @@
+phase: student_3
+round: 3
+complete: true
+step: 3000
+checkpoint: /work/main/data/exp/pp5_rounds_s1/student_3/ckpt_003000
+config: /work/main/data/exp/pp5_rounds_s1/student_3/config.yaml
+seed: 4
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: d60c6936aadc0163
+labels_file: /work/main/data/exp/labels/pp100_f5_seed1.yaml
+pseudo_pairs: /work/main/data/exp/pp5_rounds_s1/relabel_round_3/pseudo_pairs.csv
+num_pseudo_pairs: 22100
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9353333333333333
+  10: 0.9063333333333347
+  50: 0.8772000000000033
+  100: 0.7623033333333396
+  200: 0.42875166666666936
+validation_tr1: 0.8961538461538462
+embeddings: embeddings.csv
+compute_seconds: 484.1516793760002
+seconds_this_run: 488.849275251
+git_commit: 8811966d235349c7cd643797a41bf900cabe6315-dirty
+created: 2026-12-17T14:19:30Z

@@ -1,0 +1,24 @@
+phase: student_4
+round: 4
+complete: true
+step: 3000
+checkpoint: /work/main/data/exp/pp5_rounds_s1/student_4/ckpt_003000
+config: /work/main/data/exp/pp5_rounds_s1/student_4/config.yaml
+seed: 5
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: d60c6936aadc0163
+labels_file: /work/main/data/exp/labels/pp100_f5_seed1.yaml
+pseudo_pairs: /work/main/data/exp/pp5_rounds_s1/relabel_round_4/pseudo_pairs.csv
+num_pseudo_pairs: 22100
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9306666666666666
+  10: 0.9152666666666669
+  50: 0.8913600000000028
+  100: 0.7942066666666786
+  200: 0.44103833333333303
+validation_tr1: 0.9192307692307692
+embeddings: embeddings.csv
+compute_seconds: 707.9090966900006
+seconds_this_run: 718.414472953
+git_commit: 8811966d235349c7cd643797a41bf900cabe6315-dirty
+created: 2026-12-17T14:31:30Z
