@@ -50,12 +50,14 @@ bool subscribed(const std::string& topic, const std::string& node) {
   return false;
 }
 
-// Starts a command (argv) in its own process; stop() sends SIGINT and waits.
+// Starts a command (argv) in its own process group; stop() sends SIGINT to the group (the
+// `rosbag` script and the recorder it starts) and waits for the command to exit.
 class Child {
  public:
   explicit Child(const std::vector<std::string>& argv) {
     pid_ = fork();
     if (pid_ == 0) {
+      setpgid(0, 0);
       std::vector<char*> args;
       for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
       args.push_back(nullptr);
@@ -65,7 +67,7 @@ class Child {
   }
   int stop() {
     if (pid_ <= 0) return -1;
-    kill(pid_, SIGINT);
+    kill(-pid_, SIGINT);
     int status = 0;
     waitpid(pid_, &status, 0);
     pid_ = -1;
@@ -142,8 +144,10 @@ TEST(OwnDemo, StockRosbagRecordConditionsLikeOurRecorder) {
       << "our recorder wrote no bag";
   const std::string ours = bagsIn(out + "/ours")[0];
   ros::WallDuration(0.5).sleep();  // the last frames reach rosbag
-  EXPECT_EQ(record.stop(), 0);
-  ASSERT_TRUE(fs::exists(stock));
+  record.stop();
+  // The recorder may still be closing the bag (stock.bag.active) when the script exits.
+  ASSERT_TRUE(waitUntil([&] { return fs::exists(stock) && !fs::exists(stock + ".active"); }, 30.0))
+      << "rosbag record left no " << stock;
 
   auto by_ours = policy.setDemo(ours);
   ASSERT_TRUE(by_ours.success) << by_ours.message;
