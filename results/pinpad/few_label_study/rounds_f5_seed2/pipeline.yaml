@@ -1,0 +1,157 @@
+status: complete
+rounds: 4
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: d60c6936aadc0163
+labels_file: /work/main/data/exp/labels/pp100_f5_seed2.yaml
+labelled_fraction: 0.05
+seed: 2
+git_commit: 5df9370956d5687e61cbe37472c4cb18711137db-dirty
+updated: 2026-12-17T15:15:49Z
+seconds_this_run: 2320.276572067
+phases:
+  - phase: teacher
+    dir: /work/main/data/exp/pp5_rounds_s2/teacher
+    complete: true
+    checkpoint: /work/main/data/exp/pp5_rounds_s2/teacher/ckpt_003000
+    step: 3000
+    compute_seconds: 569.3246458539994
+    tr_scores:
+      1: 0.5626666666666666
+      10: 0.46979999999999883
+      50: 0.36206666666666326
+      100: 0.2839199999999995
+      200: 0.20125666666666717
+    validation_tr1: 0.4807692307692308
+  - phase: relabel_round_1
+    dir: /work/main/data/exp/pp5_rounds_s2/relabel_round_1
+    complete: true
+    step: 0
+    compute_seconds: 1.964814297
+    tr_scores:
+      10: 0.472579185520362
+  - phase: student_1
+    dir: /work/main/data/exp/pp5_rounds_s2/student_1
+    complete: true
+    checkpoint: /work/main/data/exp/pp5_rounds_s2/student_1/ckpt_003000
+    step: 3000
+    compute_seconds: 534.4166773850009
+    tr_scores:
+      1: 0.8093333333333333
+      10: 0.7529000000000035
+      50: 0.6605533333333369
+      100: 0.5279033333333354
+      200: 0.34084499999999995
+    validation_tr1: 0.7038461538461539
+  - phase: relabel_round_2
+    dir: /work/main/data/exp/pp5_rounds_s2/relabel_round_2
+    complete: true
+    step: 0
+    compute_seconds: 0.97072636
+    tr_scores:
+      10: 0.7613574660633484
+  - phase: student_2
+    dir: /work/main/data/exp/pp5_rounds_s2/student_2
+    complete: true
+    checkpoint: /work/main/data/exp/pp5_rounds_s2/student_2/ckpt_003000
+    step: 3000
+    compute_seconds: 478.9378523219991
+    tr_scores:
+      1: 0.8873333333333333
+      10: 0.8421666666666677
+      50: 0.7733200000000034
+      100: 0.6454366666666635
+      200: 0.39106000000000224
+    validation_tr1: 0.85
+  - phase: relabel_round_3
+    dir: /work/main/data/exp/pp5_rounds_s2/relabel_round_3
+    complete: true
+    step: 0
+    compute_seconds: 1.448295624
+    tr_scores:
+      10: 0.8414027149321267
+  - phase: student_3
+    dir: /work/main/data/exp/pp5_rounds_s2/student_3
+    complete: true
+    checkpoint: /work/main/data/exp/pp5_rounds_s2/student_3/ckpt_003000
+    step: 3000
+    compute_seconds: 700.0969562030007
+    tr_scores:
+      1: 0.893
+      10: 0.8682000000000015
+      50: 0.8288733333333355
+      100: 0.7171766666666702
+      200: 0.41317500000000723
+    validation_tr1: 0.85
+stopped_by_rule: "student_3: validation TR@1 0.85, not above student_2's 0.85"
+settings:
+  k: 10
+  index: flat
+  ivf_lists: 0
+  ivf_probe: 16
+  neighbours: unlabelled
+  teacher_steps: 3000
+  student_steps: 3000
+  dataset_fingerprint: d60c6936aadc0163
+  labels_hash: 3d77abc7204f9706
+  config:
+    env: pinpad
+    phase: teacher
+    seed: 2
+    threads: 2
+    device: cpu
+    dataset_dir: ""
+    labels_file: ""
+    run_dir: ""
+    steps: 3000
+    checkpoint_every: 500
+    keep_checkpoints: 0
+    log_every_seconds: 5
+    metrics_every: 10
+    resume: true
+    plot_script: ""
+    model:
+      frame_stack: 1
+      image_size: 16
+      conv_channels: [32, 32, 32, 32, 32]
+      conv_strides: [2, 1, 1, 1, 1]
+      feature_dim: 128
+      embedding_dim: 64
+      hidden: 128
+      film_blocks: 3
+      conv_film: false
+      shared_frame_encoder: true
+      input_scale: 1
+      film_zero_init: false
+      conditioning: demo
+      demo_encoder: compositional
+      transformer_layers: 2
+      transformer_heads: 2
+      d_model: 64
+      max_demo_frames: 1
+      status_rows: 2
+    loss:
+      imitation: true
+      contrastive_weight: 1
+      temperature: 0.1
+      self_supervised_weight: 0
+      pseudo_pair_weight: 0.5
+      augment:
+        crop_scale_min: 0.6
+        crop_scale_max: 1
+        crop_ratio_min: 0.75
+        crop_ratio_max: 1.3333333333333333
+        hflip_prob: 0.5
+        vflip_prob: 0.5
+        noise_std: 0
+    optim:
+      batch_size: 64
+      pairs_per_task: 2
+      samples_per_pair: 1
+      ssl_batch_size: 32
+      pseudo_batch_size: 32
+      lr: 0.001
+      warmup_steps: 100
+      cosine_decay: true
+      min_lr_ratio: 0
+      grad_clip_norm: 1
+      weight_decay: 0

@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 3000
+checkpoint: /work/main/data/exp/pp5_rounds_s2/student_1/ckpt_003000
+config: /work/main/data/exp/pp5_rounds_s2/student_1/config.yaml
+seed: 3
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: d60c6936aadc0163
+labels_file: /work/main/data/exp/labels/pp100_f5_seed2.yaml
+pseudo_pairs: /work/main/data/exp/pp5_rounds_s2/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 22100
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.8093333333333333
+  10: 0.7529000000000035
+  50: 0.6605533333333369
+  100: 0.5279033333333354
+  200: 0.34084499999999995
+validation_tr1: 0.7038461538461539
+embeddings: embeddings.csv
+compute_seconds: 534.4166773850009
+seconds_this_run: 540.441853777
+git_commit: 5df9370956d5687e61cbe37472c4cb18711137db-dirty
+created: 2026-12-17T14:55:51Z

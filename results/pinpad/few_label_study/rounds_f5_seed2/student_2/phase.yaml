@@ -1,0 +1,24 @@
+phase: student_2
+round: 2
+complete: true
+step: 3000
+checkpoint: /work/main/data/exp/pp5_rounds_s2/student_2/ckpt_003000
+config: /work/main/data/exp/pp5_rounds_s2/student_2/config.yaml
+seed: 4
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: d60c6936aadc0163
+labels_file: /work/main/data/exp/labels/pp100_f5_seed2.yaml
+pseudo_pairs: /work/main/data/exp/pp5_rounds_s2/relabel_round_2/pseudo_pairs.csv
+num_pseudo_pairs: 22100
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.8873333333333333
+  10: 0.8421666666666677
+  50: 0.7733200000000034
+  100: 0.6454366666666635
+  200: 0.39106000000000224
+validation_tr1: 0.85
+embeddings: embeddings.csv
+compute_seconds: 478.9378523219991
+seconds_this_run: 485.52715322
+git_commit: 5df9370956d5687e61cbe37472c4cb18711137db-dirty
+created: 2026-12-17T15:03:58Z

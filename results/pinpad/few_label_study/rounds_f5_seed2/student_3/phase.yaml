@@ -1,0 +1,24 @@
+phase: student_3
+round: 3
+complete: true
+step: 3000
+checkpoint: /work/main/data/exp/pp5_rounds_s2/student_3/ckpt_003000
+config: /work/main/data/exp/pp5_rounds_s2/student_3/config.yaml
+seed: 5
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: d60c6936aadc0163
+labels_file: /work/main/data/exp/labels/pp100_f5_seed2.yaml
+pseudo_pairs: /work/main/data/exp/pp5_rounds_s2/relabel_round_3/pseudo_pairs.csv
+num_pseudo_pairs: 22100
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.893
+  10: 0.8682000000000015
+  50: 0.8288733333333355
+  100: 0.7171766666666702
+  200: 0.41317500000000723
+validation_tr1: 0.85
+embeddings: embeddings.csv
+compute_seconds: 700.0969562030007
+seconds_this_run: 709.863097974
+git_commit: 5df9370956d5687e61cbe37472c4cb18711137db-dirty
+created: 2026-12-17T15:15:49Z
