@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm30_augself_s0/student_1/ckpt_008000
+config: /work/main/data/exp/pm30_augself_s0/student_1/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f30_seed0.yaml
+pseudo_pairs: /work/main/data/exp/pm30_augself_s0/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 4536
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.86125
+  10: 0.8458749999999892
+  50: 0.8332099999999742
+  100: 0.8286537499999763
+  200: 0.8239137499999964
+validation_tr1: 0.8513888888888889
+embeddings: embeddings.csv
+compute_seconds: 3549.547359073987
+seconds_this_run: 3564.562825519
+git_commit: 8811966d235349c7cd643797a41bf900cabe6315-dirty
+created: 2026-12-17T15:24:00Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm30_augself_s0/teacher/ckpt_008000
+config: /work/main/data/exp/pm30_augself_s0/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f30_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.891625
+  10: 0.8754374999999854
+  50: 0.8649324999999602
+  100: 0.8594062499999683
+  200: 0.8529881249999873
+validation_tr1: 0.9041666666666667
+embeddings: embeddings.csv
+compute_seconds: 2405.543634190009
+seconds_this_run: 2431.66072363
+git_commit: 8811966d235349c7cd643797a41bf900cabe6315-dirty
+created: 2026-12-17T14:24:29Z
