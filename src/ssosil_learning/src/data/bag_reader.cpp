@@ -258,6 +258,19 @@ ActionRead readAction(const ssosil_msgs::Action& act, int index) {
   return a;
 }
 
+// Appends one action's values; every action of an episode has the first one's type.
+void appendAction(EpisodeContents& out, const ActionRead& a) {
+  if (out.num_actions == 0) {
+    out.discrete = a.discrete;
+    out.action_dim = a.dim;
+  } else if (a.discrete != out.discrete || a.dim != out.action_dim) {
+    throw DataError("action " + std::to_string(out.num_actions) +
+                    " changes the action type or dimension within the episode");
+  }
+  out.actions.insert(out.actions.end(), a.values.begin(), a.values.end());
+  ++out.num_actions;
+}
+
 // Size of the first frame against the dataset, or a later frame against the first.
 void checkFrameSize(EpisodeContents& out, const FrameRead& f, const EpisodeExpectation& expect) {
   auto at = [&] { return "image " + std::to_string(out.num_images); };
@@ -444,38 +457,27 @@ EpisodeContents readRecorderEpisode(rosbag::Bag& bag, const EpisodeExpectation& 
                                                                      EPISODE_INFO_TOPIC}));
   EpisodeContents out;
   bool have_info = false;
-  bool have_action_type = false;
   ssosil_msgs::EpisodeDigest digest;
 
   for (const rosbag::MessageInstance& m : view) {
     const std::string& topic = m.getTopic();
     if (topic == IMAGE_TOPIC) {
-      auto img = m.instantiate<ImageView>();
-      if (!img) throw DataError("/image is " + m.getDataType() + ", expected sensor_msgs/Image");
       const FrameRead f = readFrame(m, false, out.num_images);
       checkFrameSize(out, f, expect);
       const std::size_t frame_bytes = static_cast<std::size_t>(f.width) * f.height * 3;
       if (std::uint8_t* to = dest(static_cast<std::size_t>(out.num_images), frame_bytes))
         copyRgb(f, to);
-      digest.addImage(m.getTime().toNSec(), img->width, img->height, img->data, img->data_size);
+      // f.pixels wraps the message's own bytes (step * height of them, as readFrame checked).
+      digest.addImage(m.getTime().toNSec(), f.width, f.height, f.pixels.data,
+                      f.pixels.step[0] * static_cast<std::size_t>(f.height));
       ++out.num_images;
     } else if (topic == ACTION_TOPIC) {
       auto act = m.instantiate<ssosil_msgs::Action>();
       if (!act) throw DataError("/action is " + m.getDataType() + ", expected ssosil_msgs/Action");
-      const ActionRead a = readAction(*act, out.num_actions);
-      if (!have_action_type) {
-        // Compared with the dataset after the loop, once env mismatches (the likelier
-        // cause) can be named first.
-        have_action_type = true;
-        out.discrete = a.discrete;
-        out.action_dim = a.dim;
-      } else if (a.discrete != out.discrete || a.dim != out.action_dim) {
-        throw DataError("action " + std::to_string(out.num_actions) +
-                        " changes the action type or dimension within the episode");
-      }
-      out.actions.insert(out.actions.end(), a.values.begin(), a.values.end());
+      // The type is compared with the dataset's after the loop, once env mismatches (the
+      // likelier cause) can be named first.
+      appendAction(out, readAction(*act, out.num_actions));
       digest.addAction(m.getTime().toNSec(), *act);
-      ++out.num_actions;
     } else if (topic == EPISODE_INFO_TOPIC && !have_info) {
       out.info = infoFields(m);
       have_info = true;
@@ -600,18 +602,7 @@ EpisodeContents readForeignEpisode(rosbag::Bag& bag, const BagTopics& topics,
       phase = Phase::After;  // the episode's last observation
       continue;
     }
-    if (by_answers) {
-      const ActionRead& a = answer->second;
-      if (out.num_actions == 0) {
-        out.discrete = a.discrete;
-        out.action_dim = a.dim;
-      } else if (a.discrete != out.discrete || a.dim != out.action_dim) {
-        throw DataError("action " + std::to_string(out.num_actions) +
-                        " changes the action type or dimension within the episode");
-      }
-      out.actions.insert(out.actions.end(), a.values.begin(), a.values.end());
-      ++out.num_actions;
-    }
+    if (by_answers) appendAction(out, answer->second);
   }
   if (last_answered && out.num_actions > 0) {
     // The bag ends before the observation the last action led to: that action is no step.
