@@ -568,21 +568,16 @@ EpisodeContents readForeignEpisode(rosbag::Bag& bag, const BagTopics& topics,
     const auto answer = answers.find(f.stamp.toNSec());
     const bool answered = answer != answers.end();
     const auto st = statusOf(f.stamp);
-    if (!by_answers && st && st->episode != last_episode) {
-      ++out.dropped_frames;
-      continue;
-    }
-    if (phase == Phase::Before && !answered) {
-      ++out.dropped_frames;
-      continue;
-    }
+    // Left out: frames of an earlier episode, and frames before the first answered one
+    // (e.g. a latched frame of an earlier state).
+    if (!by_answers && st && st->episode != last_episode) continue;
+    if (phase == Phase::Before && !answered) continue;
     if (phase == Phase::After) {
       if (answered)
         throw DataError("image " + std::to_string(index) + " is answered by an action, image " +
                         std::to_string(last_kept) +
                         " before it was not (lost actions, or more than one episode: record "
                         "one episode per bag)");
-      ++out.dropped_frames;
       continue;
     }
     phase = Phase::In;

@@ -113,9 +113,6 @@ struct EpisodeContents {
   bool discrete = false;
   std::vector<float> actions;  // num_actions * action_dim
   bool verified = false;       // the info's content digest matched what was read
-  // A bag without episode info: frames before the first one an action answers (e.g. a
-  // latched frame of an earlier state) and after the episode's last one, left out.
-  int dropped_frames = 0;
 };
 
 // Where frame t of an episode goes (frame_bytes = width * height * 3, checked against the
