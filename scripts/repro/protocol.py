@@ -1,0 +1,145 @@
+"""The experiment protocol (protocol.yaml beside this file): envs, methods, variants,
+scales, subsets. Every name a subset or a method uses is checked when the file is loaded."""
+
+import collections
+import os
+
+from .files import load_yaml
+
+DEFAULT_PATH = os.path.join(os.path.dirname(os.path.abspath(__file__)), "protocol.yaml")
+
+Method = collections.namedtuple("Method", ["variant", "phase"])
+
+
+class ProtocolError(Exception):
+    pass
+
+
+def pct_text(fraction):
+    """A fraction as it appears in file names: 0.15 -> '15', 0.005 -> '0p5'."""
+    return ("%g" % (fraction * 100.0)).replace(".", "p")
+
+
+def fraction_label(fraction):
+    return "%g %%" % (fraction * 100.0)
+
+
+def same_fraction(a, b):
+    return abs(a - b) < 1e-9
+
+
+def round_of(phase):
+    """teacher -> 0, student_<r> -> r."""
+    return 0 if phase == "teacher" else int(phase.split("_")[1])
+
+
+def _known(what, name, known):
+    if name not in known:
+        raise ProtocolError("unknown %s '%s' (known: %s)" % (what, name, ", ".join(known)))
+
+
+class Protocol:
+    """The protocol file's contents, checked; lookups name the known entries on a miss."""
+
+    def __init__(self, data, path="<protocol>"):
+        self.path = path
+        try:
+            self._read(data)
+        except (KeyError, TypeError, ValueError, AttributeError) as e:
+            raise ProtocolError("%s: malformed protocol (%s: %s)" % (path, type(e).__name__, e))
+        except ProtocolError as e:
+            raise ProtocolError("%s: %s" % (path, e))
+
+    def _read(self, d):
+        self.config_dir = d["config_dir"]
+        self.envs = list(d["envs"])
+        self.num_tasks = {e: int(v["tasks"]) for e, v in d["envs"].items()}
+        self.held_out = {e: [int(t) for t in v.get("held_out") or []]
+                         for e, v in d["envs"].items()}
+        for env, tasks in self.held_out.items():
+            if any(not 0 <= t < self.num_tasks[env] for t in tasks):
+                raise ProtocolError("%s: held-out tasks %s are not all in 0-%d" % (
+                    env, tasks, self.num_tasks[env] - 1))
+        coll = d["collection"]
+        self.collection_seed = int(coll["seed"])
+        self.collect_chunks = int(coll["chunks"])
+        self.known_datasets = {}
+        for k in coll.get("known_datasets") or []:
+            _known("env", k["env"], self.envs)
+            key = (k["env"], int(k["episodes_per_task"]), int(k["seed"]))
+            self.known_datasets[key] = list(k["dirs"])
+        self.default_k = int(d["default_k"])
+        self.variants = {v: list(s.get("overrides") or []) for v, s in d["variants"].items()}
+        self.variant_order = list(self.variants)
+        self.relabelled = {v: bool(s.get("relabels", True)) for v, s in d["variants"].items()}
+        self.fully_labelled_only = {v: s["fully_labelled_only"]
+                                    for v, s in d["variants"].items()
+                                    if s.get("fully_labelled_only")}
+        self.variant_pipeline_args = {v: list(s["pipeline_args"])
+                                      for v, s in d["variants"].items() if s.get("pipeline_args")}
+        self.methods = collections.OrderedDict()
+        for name, m in d["methods"].items():
+            _known("variant", m["variant"], self.variant_order)
+            round_of(m["phase"])  # teacher or student_<r>
+            self.methods[name] = Method(m["variant"], m["phase"])
+        self.method_order = list(self.methods)
+        self.scales = {}
+        for name, s in d["scales"].items():
+            for env in self.envs:
+                if env not in (s.get("episodes") or {}):
+                    raise ProtocolError("scale %s has no episodes for %s" % (name, env))
+            self.scales[name] = {"doc": s["doc"], "episodes": dict(s["episodes"]),
+                                 "config": s["config"], "steps": s.get("steps"), "k": s["k"]}
+        self.subsets = {}
+        for name, s in d["subsets"].items():
+            self.subsets[name] = self._read_subset(s)
+
+    def _read_subset(self, s):
+        envs = {}
+        for env, spec in s["envs"].items():
+            _known("env", env, self.envs)
+            out = {"fractions": [float(f) for f in spec.get("fractions") or []],
+                   "methods": list(spec.get("methods") or [])}
+            for f in out["fractions"]:
+                if not 0.0 < f <= 1.0:
+                    raise ProtocolError("labelled fraction %g is not in (0, 1]" % f)
+            for m in out["methods"]:
+                _known("method", m, self.method_order)
+            it = spec.get("iterative")
+            if it:
+                _known("variant", it["variant"], self.variant_order)
+                out["iterative"] = {"fraction": float(it["fraction"]), "variant": it["variant"],
+                                    "ks": [int(k) for k in it["ks"]],
+                                    "rounds": int(it["rounds"])}
+            envs[env] = out
+        return {"doc": s["doc"], "envs": envs, "seeds": [int(x) for x in s["seeds"]],
+                "trials": int(s["trials"])}
+
+    def subset(self, name):
+        _known("subset", name, list(self.subsets))
+        return self.subsets[name]
+
+    def scale(self, name):
+        _known("scale", name, list(self.scales))
+        return self.scales[name]
+
+    def method(self, name):
+        _known("method", name, self.method_order)
+        return self.methods[name]
+
+    def subset_fractions(self, name):
+        """Every labelled fraction a subset trains at (its methods' and its iterative
+        study's)."""
+        known = set()
+        for spec in self.subset(name)["envs"].values():
+            known.update(spec["fractions"])
+            if spec.get("iterative"):
+                known.add(spec["iterative"]["fraction"])
+        return known
+
+
+def load(path=DEFAULT_PATH):
+    data = load_yaml(path)
+    if not isinstance(data, dict):
+        raise ProtocolError("%s: missing or not a YAML mapping" % path)
+    return Protocol(data, path)

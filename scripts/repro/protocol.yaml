@@ -1,0 +1,173 @@
+# The experiment protocol that scripts/reproduce.py runs (README, "Reproducing the results").
+# Read by repro/protocol.py, which checks every name used below against its definition.
+# The order of envs, methods, variants and scales is the order of the plan and the summary.
+
+# Training configs (scales name files in it), relative to the repository root.
+config_dir: src/ssosil_learning/config
+
+envs:
+  pointmass:
+    tasks: 10
+    # Held out of training entirely: one target object.
+    held_out: [9]
+  pinpad:
+    tasks: 30
+    # Held out of training entirely: 4 of the 30 pairs.
+    held_out: [5, 11, 18, 24]
+
+collection:
+  # Episode seeds are seed, seed + 1, ... over the tasks in order.
+  seed: 0
+  # Collection runs in up to this many launches, so a kill loses one chunk.
+  chunks: 10
+  # Datasets made earlier with the exact arguments the runner would use; each is verified
+  # episode by episode before it is used, never modified.
+  known_datasets:
+    - {env: pointmass, episodes_per_task: 800, seed: 0, dirs: [/tmp/ssosil_collection_bench]}
+
+# The pipeline's default k; used where no relabelling happens (100 %).
+default_k: 10
+
+# Variants are config overrides (config file header). relabels: false: the variant is never
+# relabelled, so its runs have no k. fully_labelled_only: below 100 % its methods are n/a,
+# for this reason. pipeline_args: how the pipeline relabels, not what a phase trains.
+variants:
+  imitation:
+    overrides: [loss.contrastive_weight=0]
+    relabels: false
+  contrastive:
+    overrides: []
+  aug:
+    overrides: [loss.self_supervised_weight=0.05]
+  oracle:
+    overrides: [loss.contrastive_weight=0, model.conditioning=task]
+    relabels: false
+    fully_labelled_only: the oracle is trained fully labelled (see 100 %)
+  self:
+    overrides: []
+    pipeline_args: [--selection, self]
+
+# Method -> the variant trained and the phase evaluated.
+methods:
+  Imitation: {variant: imitation, phase: teacher}
+  +Contrastive: {variant: contrastive, phase: teacher}
+  +Contrastive+Aug: {variant: aug, phase: teacher}
+  +Contrastive+Relabel: {variant: contrastive, phase: student_1}
+  +Contrastive+Aug+Relabel: {variant: aug, phase: student_1}
+  # The student on hindsight pairs: every unlabelled demo paired with itself (relabel
+  # selection "self") instead of with its nearest neighbours.
+  +Contrastive+Self-pairs: {variant: self, phase: student_1}
+  # The bound beside the one-shot methods: the same network conditioned on the true task
+  # id instead of a demo, trained fully labelled.
+  Oracle: {variant: oracle, phase: teacher}
+
+# episodes: demos per task; config: the training config ({env} is the env's name);
+# steps: training steps of every phase (null: the config's); k: neighbours per unlabelled
+# demo for the +Relabel methods.
+scales:
+  cpu:
+    doc: >-
+      CPU-scaled configs (config/<env>.yaml, their steps); pointmass 800 demos per task (the
+      paper's 8000), pinpad 100 per task; k 10
+    episodes: {pointmass: 800, pinpad: 100}
+    config: "{env}.yaml"
+    steps: null
+    k: 10
+  paper:
+    doc: the paper's hyper-parameters (config/<env>_paper.yaml); datasets as cpu
+    episodes: {pointmass: 800, pinpad: 100}
+    config: "{env}_paper.yaml"
+    steps: null
+    k: 10
+  tiny:
+    doc: "smoke test: 4 demos per task, 20 training steps, k 3"
+    episodes: {pointmass: 4, pinpad: 4}
+    config: "{env}.yaml"
+    steps: 20
+    k: 3
+
+# Per env: the labelled fractions, the methods run at each, and optionally the iterative
+# relabelling study (one fraction and variant, every k, that many rounds; retrieval only).
+subsets:
+  cpu:
+    doc: >-
+      pointmass {100, 15} % and pinpad {100, 5} % x {+Contrastive, +Contrastive+Relabel,
+      +Contrastive+Self-pairs} (pointmass also the oracle), seed 0, 100 trials
+    envs:
+      pointmass:
+        fractions: [1.0, 0.15]
+        methods: [+Contrastive, +Contrastive+Relabel, +Contrastive+Self-pairs, Oracle]
+      pinpad:
+        fractions: [1.0, 0.05]
+        methods: [+Contrastive, +Contrastive+Relabel, +Contrastive+Self-pairs]
+    seeds: [0]
+    trials: 100
+  pointmass-cpu:
+    doc: the pointmass half of cpu, with the oracle beside it
+    envs:
+      pointmass:
+        fractions: [1.0, 0.15]
+        methods: [+Contrastive, +Contrastive+Relabel, +Contrastive+Self-pairs, Oracle]
+    seeds: [0]
+    trials: 100
+  pinpad-cpu:
+    doc: the pinpad half of cpu
+    envs:
+      pinpad:
+        fractions: [1.0, 0.05]
+        methods: [+Contrastive, +Contrastive+Relabel, +Contrastive+Self-pairs]
+    seeds: [0]
+    trials: 100
+  imitation-cpu:
+    doc: >-
+      the Imitation baseline of the cpu subset: pointmass 100 % Imitation (retrieval beside
+      +Contrastive), seed 0, 100 trials
+    envs:
+      pointmass:
+        fractions: [1.0]
+        methods: [Imitation]
+    seeds: [0]
+    trials: 100
+  full:
+    doc: >-
+      the whole protocol: pointmass {100, 30, 15} % x 5 methods (and the oracle at 100 %),
+      pinpad {100, 10, 5} % x {+Contrastive, +Contrastive+Relabel, +Contrastive+Self-pairs},
+      iterative relabelling (pointmass 15 %, k {10, 50, 100, 200} x rounds {1, 2}), seeds 0-2,
+      100 trials
+    envs:
+      pointmass:
+        fractions: [1.0, 0.3, 0.15]
+        methods: [Imitation, +Contrastive, +Contrastive+Aug, +Contrastive+Relabel,
+                  +Contrastive+Aug+Relabel, +Contrastive+Self-pairs, Oracle]
+        iterative: {fraction: 0.15, variant: contrastive, ks: [10, 50, 100, 200], rounds: 2}
+      pinpad:
+        fractions: [1.0, 0.1, 0.05]
+        methods: [+Contrastive, +Contrastive+Relabel, +Contrastive+Self-pairs]
+    seeds: [0, 1, 2]
+    trials: 100
+  iterative:
+    doc: >-
+      iterative relabelling only (pointmass 15 %, k {10, 50, 100, 200} x rounds {1, 2};
+      retrieval, no evaluation), seed 0
+    envs:
+      pointmass:
+        fractions: []
+        methods: []
+        iterative: {fraction: 0.15, variant: contrastive, ks: [10, 50, 100, 200], rounds: 2}
+    seeds: [0]
+    trials: 100
+  tiny:
+    doc: >-
+      smoke test of every code path: pointmass {100, 50} % x {Imitation, +Contrastive,
+      +Contrastive+Relabel} + iterative (50 %, k {3, 5}), pinpad 50 % x {+Contrastive,
+      +Contrastive+Relabel}, seed 0, 4 trials
+    envs:
+      pointmass:
+        fractions: [1.0, 0.5]
+        methods: [Imitation, +Contrastive, +Contrastive+Relabel]
+        iterative: {fraction: 0.5, variant: contrastive, ks: [3, 5], rounds: 2}
+      pinpad:
+        fractions: [0.5]
+        methods: [+Contrastive, +Contrastive+Relabel]
+    seeds: [0]
+    trials: 4

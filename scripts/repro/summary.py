@@ -1,0 +1,379 @@
+"""results/summary.md and summary.csv, regenerated from the files under results/<env>/<run>/:
+success, retrieval, iterative relabelling and provenance tables per (env, scale, steps)."""
+
+import csv
+import io
+import math
+import os
+
+from .files import load_json, load_yaml, utc_now, write_atomically
+from .protocol import fraction_label, round_of
+
+CSV_HEADER = ["table", "env", "scale", "steps", "labelled_fraction", "method", "k", "phase",
+              "metric", "mean", "std", "n", "runs"]
+
+
+# ----------------------------------------------------------------------------- numbers
+
+def mean_std(values):
+    """(mean, sample std, n) over the values that are not None."""
+    values = [v for v in values if v is not None]
+    n = len(values)
+    if n == 0:
+        return None, None, 0
+    m = sum(values) / n
+    s = math.sqrt(sum((v - m) ** 2 for v in values) / (n - 1)) if n > 1 else 0.0
+    return m, s, n
+
+
+def ms_text(values, scale=1.0, digits=1):
+    m, s, n = mean_std(values)
+    if n == 0:
+        return "–"
+    if n == 1:
+        return "%.*f" % (digits, m * scale)
+    return "%.*f ± %.*f" % (digits, m * scale, digits, s * scale)
+
+
+def scores_of(node):
+    out = {}
+    for k, v in (node or {}).items():
+        try:
+            out[int(k)] = float(v)
+        except (TypeError, ValueError):
+            pass
+    return out
+
+
+def round_of_any(phase):
+    """Sort key of a phase or relabel round: teacher, relabel 1, student 1, relabel 2, ..."""
+    parts = phase.rsplit("_", 1)
+    if phase == "teacher" or len(parts) < 2 or not parts[1].isdigit():
+        return (0, 0)
+    return (int(parts[1]), 0 if phase.startswith("relabel") else 1)
+
+
+# ------------------------------------------------------------------------ reading runs
+
+def read_phase(sub, entry):
+    """What the summary uses of a phase.yaml or relabel.yaml; None where there is none."""
+    if entry == "teacher" or entry.startswith("student_"):
+        y = load_yaml(os.path.join(sub, "phase.yaml"))
+        if y:
+            return {"tr": scores_of(y.get("tr_scores")),
+                    "seconds": float(y.get("compute_seconds") or 0.0),
+                    "step": y.get("step"), "git": y.get("git_commit"),
+                    "fingerprint": y.get("dataset_fingerprint")}
+    elif entry.startswith("relabel_round_"):
+        y = load_yaml(os.path.join(sub, "relabel.yaml"))
+        if y:
+            return {"tr": scores_of(y.get("tr_scores")),
+                    "tr_k": float(y["tr_score"]) if y.get("tr_score") is not None else None,
+                    "k": y.get("k"),
+                    "seconds": float(y.get("seconds") or 0.0),
+                    "pairs": y.get("num_pairs")}
+    return None
+
+
+def read_run(rdir):
+    """run.yaml of rdir with _dir, _pipeline, _phases and _evals added; None without one."""
+    rec = load_yaml(os.path.join(rdir, "run.yaml"))
+    if not isinstance(rec, dict):
+        return None
+    rec["_dir"] = rdir
+    rec["_pipeline"] = load_yaml(os.path.join(rdir, "pipeline.yaml")) or {}
+    entries = sorted(os.listdir(rdir))
+    phases = {}
+    for entry in entries:
+        ph = read_phase(os.path.join(rdir, entry), entry)
+        if ph:
+            phases[entry] = ph
+    rec["_phases"] = phases
+    evals = {}
+    for entry in entries:
+        if entry.startswith("eval_"):
+            res = load_json(os.path.join(rdir, entry, "results.json"))
+            if res:
+                evals[entry] = res
+    rec["_evals"] = evals
+    return rec
+
+
+def collect_runs(results):
+    """Every run under results/<env>/<run>/ that has a run.yaml, in name order."""
+    runs = []
+    for env in sorted(os.listdir(results)) if os.path.isdir(results) else []:
+        edir = os.path.join(results, env)
+        if not os.path.isdir(edir):
+            continue
+        for name in sorted(os.listdir(edir)):
+            rec = read_run(os.path.join(edir, name))
+            if rec is not None:
+                runs.append(rec)
+    return runs
+
+
+def best_eval(rec, phase):
+    """The results.json of `phase` with the most trials (several trial counts may exist)."""
+    best = None
+    for name, res in rec["_evals"].items():
+        if not name.startswith("eval_%s_" % phase):
+            continue
+        trials = (res.get("config") or {}).get("trials_per_group", 0)
+        if best is None or trials > best[0]:
+            best = (trials, name, res)
+    return best
+
+
+def method_rows(runs, protocol):
+    """[((fraction, method, k or None), [run, ...]), ...] over runs claiming the method; a
+    teacher method keeps one run per seed (the default-k one first). n/a rows: no runs."""
+    rows = {}
+    for rec in runs:
+        for method, phase in (rec.get("methods") or {}).items():
+            k = rec.get("k") if round_of(phase) > 0 else None
+            rows.setdefault((rec["labelled_fraction"], method, k), []).append(rec)
+        for method in (rec.get("not_applicable") or {}):
+            rows.setdefault((rec["labelled_fraction"], method, None), [])
+    for key, members in rows.items():
+        if key[2] is None:
+            by_seed = {}
+            for rec in sorted(members, key=lambda r: (r.get("k") != protocol.default_k,
+                                                      r.get("k") or 0)):
+                by_seed.setdefault(rec.get("seed"), rec)
+            rows[key] = list(by_seed.values())
+    order = protocol.method_order
+    return sorted(rows.items(), key=lambda kv: (
+        -kv[0][0], order.index(kv[0][1]) if kv[0][1] in order else 99, kv[0][2] or 0))
+
+
+def na_reason(runs, fraction, method):
+    for rec in runs:
+        if rec["labelled_fraction"] == fraction and method in (rec.get("not_applicable") or {}):
+            return rec["not_applicable"][method]
+    return ""
+
+
+def run_names(recs):
+    return " ".join(r["run"] for r in recs)
+
+
+# ------------------------------------------------------------------------------ tables
+
+class _Group:
+    """The runs of one (env, scale, steps) and where its tables go: md (text) and csv
+    (rows, each starting with its table and this group's key)."""
+
+    def __init__(self, key, members, protocol, md, rows_csv):
+        self.env, self.scale, self.steps = key
+        self.members = members
+        self.protocol = protocol
+        self.md = md
+        self.rows_csv = rows_csv
+        self.rows = method_rows(members, protocol)
+
+    def csv_row(self, table, *rest):
+        self.rows_csv.append([table, self.env, self.scale, self.steps] + list(rest))
+
+    def phase_of(self, method):
+        return self.protocol.methods[method][1]
+
+    def write(self):
+        title = "%s, scale %s%s" % (self.env, self.scale,
+                                    "" if self.steps is None else ", %s steps" % self.steps)
+        self.md.write("\n## %s\n" % title)
+        self.success()
+        self.na_notes()
+        self.retrieval()
+        self.iterative()
+        self.provenance()
+
+    def success(self):
+        md = self.md
+        md.write("\n### Closed-loop success\n\n")
+        md.write("| Labelled | Method | k | Train tasks (%) | Held-out tasks (%) | seeds | "
+                 "trials per seed |\n|---|---|---|---|---|---|---|\n")
+        for (fraction, method, k), recs in self.rows:
+            if not recs:
+                md.write("| %s | %s | – | n/a | n/a | – | – |\n" % (
+                    fraction_label(fraction), method))
+                continue
+            train, held, trials = self.successes(recs, self.phase_of(method))
+            md.write("| %s | %s | %s | %s | %s | %d | %s |\n" % (
+                fraction_label(fraction), method, k if k is not None else "–",
+                ms_text(train, 100.0), ms_text(held, 100.0), mean_std(train)[2],
+                ", ".join(str(t) for t in sorted(trials)) or "–"))
+            for metric, vals in (("train_success", train), ("held_out_success", held)):
+                m, s, nn = mean_std(vals)
+                self.csv_row("success", fraction, method, k, "", metric, m, s, nn,
+                             run_names(recs))
+
+    @staticmethod
+    def successes(recs, phase):
+        """Per-seed success on train and held-out tasks (None: no trials), and the trial
+        counts, from each run's largest evaluation of phase."""
+        train, held, trials = [], [], set()
+        for rec in recs:
+            be = best_eval(rec, phase)
+            if not be:
+                continue
+            trials.add(be[0])
+            for s in be[2].get("per_seed", []):
+                train.append(s["train"]["success"] if s["train"]["trials"] else None)
+                held.append(s["held_out"]["success"] if s["held_out"]["trials"] else None)
+        return train, held, trials
+
+    def na_notes(self):
+        na = sorted({(f, m) for (f, m, _), recs in self.rows if not recs})
+        for f, m in na:
+            self.md.write("\nn/a: %s at %s: %s.\n" % (
+                m, fraction_label(f), na_reason(self.members, f, m)))
+
+    def retrieval(self):
+        md = self.md
+        ks = sorted({kk for (_, method, _), recs in self.rows for rec in recs
+                     for kk in rec["_phases"].get(self.phase_of(method), {}).get("tr", {})})
+        md.write("\n### Trajectory retrieval (encoder of the method's model)\n\n")
+        md.write("| Labelled | Method | k | %s | seeds |\n|---|---|---|%s---|\n" % (
+            " | ".join("TR@%d" % kk for kk in ks), "---|" * len(ks)))
+        for (fraction, method, k), recs in self.rows:
+            if not recs:
+                continue
+            phase = self.phase_of(method)
+            cells = []
+            present = [rec for rec in recs if phase in rec["_phases"]]
+            for kk in ks:
+                vals = [rec["_phases"][phase]["tr"].get(kk) for rec in present]
+                cells.append(ms_text(vals, 1.0, 3))
+                m, s, nn = mean_std(vals)
+                self.csv_row("retrieval", fraction, method, k, "", "tr_at_%d" % kk, m, s, nn,
+                             run_names(present))
+            md.write("| %s | %s | %s | %s | %d |\n" % (
+                fraction_label(fraction), method, k if k is not None else "–",
+                " | ".join(cells), len(present)))
+
+    def iterative(self):
+        it = {}
+        for rec in self.members:
+            if rec.get("iterative"):
+                it.setdefault((rec["labelled_fraction"], rec.get("variant"), rec.get("k")),
+                              []).append(rec)
+        if not it:
+            return
+        max_round = max([int(p.split("_")[1]) for recs in it.values() for rec in recs
+                         for p in rec["_phases"] if p.startswith("student_")] + [1])
+        cols = ["Teacher TR@k"]
+        for r in range(1, max_round + 1):
+            cols += ["Round %d pseudo-pairs TR@k" % r, "Student %d TR@k" % r]
+        self.md.write("\n### Iterative relabelling\n\nPseudo-pairs TR@k: share of the k "
+                      "pseudo-pairs of each unlabelled demo with its true task (relabel round "
+                      "r, made by the previous round's encoder). Teacher / Student TR@k: the "
+                      "encoder's TR@k over every demo (– where k is not a reported k).\n\n")
+        self.md.write("| Labelled | Variant | k | %s | seeds |\n|---|---|---|%s---|\n" % (
+            " | ".join(cols), "---|" * len(cols)))
+        for (fraction, variant, k), recs in sorted(it.items(), key=lambda kv: (
+                -kv[0][0], str(kv[0][1]), kv[0][2] or 0)):
+            self.iterative_row(fraction, variant, k, recs, max_round)
+
+    def iterative_row(self, fraction, variant, k, recs, max_round):
+        cells = []
+
+        def add(name, vals):
+            cells.append(ms_text(vals, 1.0, 3))
+            m, s, nn = mean_std(vals)
+            self.csv_row("iterative", fraction, variant, k, name, "tr_at_k", m, s, nn,
+                         run_names(recs))
+
+        add("teacher", [rec["_phases"].get("teacher", {}).get("tr", {}).get(k)
+                        for rec in recs])
+        for r in range(1, max_round + 1):
+            add("relabel_round_%d" % r,
+                [rec["_phases"].get("relabel_round_%d" % r, {}).get("tr_k") for rec in recs])
+            add("student_%d" % r,
+                [rec["_phases"].get("student_%d" % r, {}).get("tr", {}).get(k)
+                 for rec in recs])
+        self.md.write("| %s | %s | %s | %s | %d |\n" % (
+            fraction_label(fraction), variant, k, " | ".join(cells), len(recs)))
+
+    def provenance(self):
+        self.md.write("\n### Provenance\n\n| Run | Config | Seed | Dataset | Fingerprint | Git "
+                      "commit | Training compute (s) | Eval compute (s) | Status |\n"
+                      "|---|---|---|---|---|---|---|---|---|\n")
+        for rec in sorted(self.members, key=lambda r: r["run"]):
+            self.provenance_row(rec)
+
+    def provenance_row(self, rec):
+        p = rec["_pipeline"]
+        phases = rec["_phases"]
+        train_parts = ["%s %.0f" % (name, ph["seconds"]) for name, ph in sorted(
+            phases.items(), key=lambda kv: (round_of_any(kv[0]), kv[0]))]
+        total_train = sum(ph["seconds"] for ph in phases.values())
+        eval_parts = ["%s %.0f" % (name[len("eval_"):], float(res.get("compute_seconds") or 0))
+                      for name, res in sorted(rec["_evals"].items())]
+        total_eval = sum(float(res.get("compute_seconds") or 0)
+                         for res in rec["_evals"].values())
+        commits = sorted({c for c in [p.get("git_commit")] + [
+            res.get("git_commit") for res in rec["_evals"].values()] if c})
+        cfg = "`%s`%s" % (rec.get("config"), "".join(
+            " `--set %s`" % o for o in rec.get("overrides") or []))
+        if rec.get("steps"):
+            cfg += " (%s steps)" % rec["steps"]
+        status = p.get("status") or ("n/a" if not rec.get("methods") and
+                                     not rec.get("iterative") else "not run")
+        self.md.write("| %s | %s | %s | `%s` | %s | %s | %s | %s | %s |\n" % (
+            rec["run"], cfg, rec.get("seed"), p.get("dataset_dir") or rec.get("dataset_dir"),
+            p.get("dataset_fingerprint") or "–", ", ".join(commits) or "–",
+            "%.0f (%s)" % (total_train, ", ".join(train_parts)) if phases else "–",
+            "%.0f (%s)" % (total_eval, ", ".join(eval_parts)) if eval_parts else "–", status))
+        for metric, total in (("training_compute_seconds", total_train),
+                              ("eval_compute_seconds", total_eval)):
+            self.csv_row("provenance", rec.get("labelled_fraction"), rec.get("variant"),
+                         rec.get("k"), "", metric, total, "", "", rec["run"])
+
+
+# ------------------------------------------------------------------------------- files
+
+def group_order(protocol):
+    def key(group):
+        env, scale, steps = group
+        return (protocol.envs.index(env) if env in protocol.envs else 9,
+                list(protocol.scales).index(scale) if scale in protocol.scales else 9,
+                steps or 0)
+    return key
+
+
+def render(runs, protocol):
+    """(summary.md text, summary.csv rows without the header) of the runs."""
+    groups = {}
+    for rec in runs:
+        groups.setdefault((rec.get("env"), rec.get("scale"), rec.get("steps")), []).append(rec)
+    md = io.StringIO()
+    rows_csv = []
+    md.write("# Results\n\nRegenerated by `scripts/reproduce.py` from the files under "
+             "`results/<env>/<run>/` (%s). Success: closed-loop success rate in %%, mean ± "
+             "sample std over seeds (one value: one seed). TR@k: trajectory retrieval over "
+             "every dataset demo (k capped at N - 1). Protocol: README, \"Reproducing the "
+             "results\".\n" % utc_now())
+    if not runs:
+        md.write("\nNo results yet.\n")
+    for key in sorted(groups, key=group_order(protocol)):
+        _Group(key, groups[key], protocol, md, rows_csv).write()
+    return md.getvalue(), rows_csv
+
+
+def csv_text(rows):
+    out = io.StringIO()
+    w = csv.writer(out, lineterminator="\n")
+    w.writerow(CSV_HEADER)
+    for row in rows:
+        w.writerow(["" if v is None else ("%.6g" % v if isinstance(v, float) else v)
+                    for v in row])
+    return out.getvalue()
+
+
+def write_summary(results, protocol):
+    """Rewrites <results>/summary.md and summary.csv from whatever runs exist."""
+    md, rows = render(collect_runs(results), protocol)
+    os.makedirs(results, exist_ok=True)
+    write_atomically(os.path.join(results, "summary.md"), md)
+    write_atomically(os.path.join(results, "summary.csv"), csv_text(rows))
