@@ -1,0 +1,125 @@
+"""Which runs and evaluations a subset, a scale and the filters give."""
+
+import unittest
+
+from repro import protocol
+from repro.cli import parse_args
+from repro.plan import make_plan
+
+PROTOCOL = protocol.load()
+
+
+def plan_of(*argv):
+    """({env: {run name: Run}} in plan order, seeds, trials)."""
+    plan, seeds, trials = make_plan(parse_args(list(argv), PROTOCOL), PROTOCOL)
+    return {env: {r.name: r for r in runs} for env, runs in plan.items()}, seeds, trials
+
+
+def counts(plan):
+    """(pipelines, evaluations) as the printed plan counts them."""
+    runs = [r for by_name in plan.values() for r in by_name.values()]
+    return sum(1 for r in runs if r.active), sum(len(r.eval_phases()) for r in runs)
+
+
+class PlanTest(unittest.TestCase):
+    def test_cpu_subset(self):
+        plan, seeds, trials = plan_of("--subset", "cpu")
+        self.assertEqual(list(plan), ["pointmass", "pinpad"])
+        self.assertEqual((seeds, trials), ([0], 100))
+        self.assertEqual(list(plan["pointmass"]), [
+            "cpu_f100_contrastive_seed0", "cpu_f100_oracle_seed0", "cpu_f100_self_seed0",
+            "cpu_f15_contrastive_k10_seed0", "cpu_f15_oracle_seed0", "cpu_f15_self_k10_seed0"])
+        self.assertEqual(list(plan["pinpad"]), [
+            "cpu_f100_contrastive_seed0", "cpu_f100_self_seed0",
+            "cpu_f5_contrastive_k10_seed0", "cpu_f5_self_k10_seed0"])
+        f15 = plan["pointmass"]["cpu_f15_contrastive_k10_seed0"]
+        # One pipeline serves the teacher method and the relabelled student.
+        self.assertEqual(f15.methods, {"+Contrastive": "teacher",
+                                       "+Contrastive+Relabel": "student_1"})
+        self.assertEqual((f15.rounds, f15.k, f15.eval_phases()), (1, 10, ["teacher", "student_1"]))
+        self.assertEqual(f15.config, "src/ssosil_learning/config/pointmass.yaml")
+        self.assertEqual(counts(plan), (7, 9))
+
+    def test_not_applicable_methods(self):
+        plan, _, _ = plan_of("--subset", "cpu", "--env", "pointmass")
+        f100 = plan["pointmass"]["cpu_f100_contrastive_seed0"]
+        self.assertEqual(f100.na, {"+Contrastive+Relabel": "no unlabelled demos at 100 %"})
+        self_100 = plan["pointmass"]["cpu_f100_self_seed0"]
+        self.assertFalse(self_100.active)
+        self.assertIn("+Contrastive+Self-pairs", self_100.na)
+        oracle_15 = plan["pointmass"]["cpu_f15_oracle_seed0"]
+        self.assertEqual(oracle_15.na,
+                         {"Oracle": "the oracle is trained fully labelled (see 100 %)"})
+        self.assertEqual(oracle_15.methods, {})
+
+    def test_full_subset(self):
+        plan, seeds, _ = plan_of("--subset", "full")
+        self.assertEqual(seeds, [0, 1, 2])
+        self.assertEqual(counts(plan), (60, 69))
+        it = [r for r in plan["pointmass"].values() if r.iterative]
+        self.assertEqual(sorted((r.seed, r.k) for r in it),
+                         [(s, k) for s in (0, 1, 2) for k in (10, 50, 100, 200)])
+        self.assertTrue(all(r.fraction == 0.15 and r.rounds == 2 for r in it))
+        # The iterative k 10 run is the +Relabel run of 15 %: one pipeline, two rounds.
+        r = plan["pointmass"]["cpu_f15_contrastive_k10_seed1"]
+        self.assertEqual((r.iterative, r.rounds), (True, 2))
+        self.assertIn("+Contrastive+Relabel", r.methods)
+        # Runs go by seed, then labelled fraction (largest first), variant and k.
+        names = list(plan["pinpad"])
+        self.assertEqual(names[:3], ["cpu_f100_contrastive_seed0", "cpu_f100_self_seed0",
+                                     "cpu_f10_contrastive_k10_seed0"])
+        self.assertTrue(names[-1].endswith("_seed2"))
+
+    def test_variants_without_relabelling_have_no_k(self):
+        plan, _, _ = plan_of("--subset", "full", "--seeds", "0", "--k", "5")
+        pm = plan["pointmass"]
+        self.assertIn("cpu_f30_imitation_seed0", pm)
+        self.assertEqual(pm["cpu_f30_imitation_seed0"].k, 10)  # the pipeline's default
+        self.assertIn("cpu_f30_aug_k5_seed0", pm)
+        self.assertEqual(pm["cpu_f30_aug_k5_seed0"].overrides,
+                         ["loss.self_supervised_weight=0.05"])
+
+    def test_scale_tiny(self):
+        plan, _, trials = plan_of("--subset", "tiny", "--scale", "tiny")
+        self.assertEqual(trials, 4)
+        r = plan["pointmass"]["tiny_f50_contrastive_k3_seed0"]
+        self.assertEqual((r.k, r.steps, r.rounds, r.iterative), (3, 20, 2, True))
+        self.assertEqual(list(plan["pinpad"]), ["tiny_f50_contrastive_k3_seed0"])
+        self.assertEqual(counts(plan), (6, 7))
+
+    def test_overrides(self):
+        plan, seeds, trials = plan_of("--subset", "full", "--env", "pinpad", "--seeds", "3,4",
+                                      "--trials", "7", "--steps", "50")
+        self.assertEqual(list(plan), ["pinpad"])
+        self.assertEqual((seeds, trials), ([3, 4], 7))
+        self.assertIn("cpu_f10_self_k10_steps50_seed4", plan["pinpad"])
+        self.assertEqual(plan["pinpad"]["cpu_f10_self_k10_steps50_seed4"].steps, 50)
+
+    def test_fraction_filter(self):
+        plan, _, _ = plan_of("--subset", "full", "--fractions", "15", "--seeds", "0")
+        self.assertEqual(list(plan["pinpad"]), [])
+        self.assertEqual({r.fraction for r in plan["pointmass"].values()}, {0.15})
+        self.assertTrue(any(r.iterative for r in plan["pointmass"].values()))
+
+    def test_method_filter_leaves_the_iterative_study_out(self):
+        plan, _, _ = plan_of("--subset", "full", "--seeds", "0", "--methods",
+                             "+Contrastive+Self-pairs,Oracle")
+        runs = [r for by_name in plan.values() for r in by_name.values()]
+        self.assertFalse(any(r.iterative for r in runs))
+        self.assertEqual({m for r in runs for m in list(r.methods) + list(r.na)},
+                         {"+Contrastive+Self-pairs", "Oracle"})
+        self.assertEqual(counts(plan), (5, 5))
+
+    def test_iterative_k(self):
+        plan, _, _ = plan_of("--subset", "iterative", "--iter-k", "7,9")
+        self.assertEqual(list(plan["pointmass"]), ["cpu_f15_contrastive_k7_seed0",
+                                                   "cpu_f15_contrastive_k9_seed0"])
+        self.assertEqual(counts(plan), (2, 0))
+
+    def test_unknown_fraction_is_refused(self):
+        with self.assertRaises(SystemExit):
+            parse_args(["--subset", "cpu", "--fractions", "30"], PROTOCOL)
+
+
+if __name__ == "__main__":
+    unittest.main()

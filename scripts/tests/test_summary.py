@@ -1,0 +1,184 @@
+"""summary.md and summary.csv from a small results tree."""
+
+import json
+import os
+import shutil
+import tempfile
+import unittest
+
+import yaml
+
+from repro import protocol
+from repro.summary import write_summary
+
+PROTOCOL = protocol.load()
+
+
+def write(path, text):
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "w") as f:
+        f.write(text)
+
+
+def add_run(results, env, name, scale="cpu", fraction=1.0, variant="contrastive", seed=0,
+            k=10, steps=None, methods=None, na=None, iterative=False):
+    rdir = os.path.join(results, env, name)
+    rec = {"run": name, "env": env, "scale": scale, "labelled_fraction": fraction,
+           "variant": variant, "config": "config/%s.yaml" % env,
+           "overrides": ["a=1"] if variant == "oracle" else [], "seed": seed, "k": k,
+           "steps": steps, "methods": methods or {}, "not_applicable": na or {},
+           "iterative": iterative, "dataset_dir": "/data/%s" % env}
+    write(os.path.join(rdir, "run.yaml"), yaml.safe_dump(rec, sort_keys=False))
+    return rdir
+
+
+def add_pipeline(rdir, seconds_by_phase, tr_by_phase, commit="abc"):
+    write(os.path.join(rdir, "pipeline.yaml"), yaml.safe_dump({
+        "status": "complete", "dataset_dir": "/data/ds", "dataset_fingerprint": "fp1",
+        "git_commit": commit}))
+    for phase, seconds in seconds_by_phase.items():
+        tr = tr_by_phase.get(phase, {})
+        if phase.startswith("relabel_round_"):
+            write(os.path.join(rdir, phase, "relabel.yaml"), yaml.safe_dump(
+                {"tr_score": tr, "k": 10, "seconds": seconds, "num_pairs": 5}))
+        else:
+            write(os.path.join(rdir, phase, "phase.yaml"), yaml.safe_dump(
+                {"tr_scores": tr, "compute_seconds": seconds, "step": 100}))
+
+
+def add_eval(rdir, phase, trials, train, held, seconds=10.0, commit="abc"):
+    per_seed = [{"train": {"trials": trials, "success": train},
+                 "held_out": {"trials": trials if held is not None else 0,
+                              "success": held or 0.0}}]
+    write(os.path.join(rdir, "eval_%s_%dtrials" % (phase, trials), "results.json"),
+          json.dumps({"config": {"trials_per_group": trials}, "per_seed": per_seed,
+                      "compute_seconds": seconds, "git_commit": commit}))
+
+
+def make_tree(results):
+    relabel_na = {"+Contrastive+Relabel": "no unlabelled demos at 100 %"}
+    for seed, (train, held, tr1, secs) in enumerate([(0.9, 0.5, 0.9, 100.0),
+                                                     (0.8, 0.7, 0.7, 50.0)]):
+        r = add_run(results, "pointmass", "cpu_f100_contrastive_seed%d" % seed, seed=seed,
+                    methods={"+Contrastive": "teacher"}, na=relabel_na)
+        add_pipeline(r, {"teacher": secs}, {"teacher": {1: tr1, 10: tr1 - 0.1}})
+        add_eval(r, "teacher", 100, train, held)
+        add_eval(r, "teacher", 10, 0.0, 0.0, seconds=1.0)  # fewer trials: not the table's
+    r = add_run(results, "pointmass", "cpu_f15_contrastive_k10_seed0", fraction=0.15,
+                methods={"+Contrastive": "teacher", "+Contrastive+Relabel": "student_1"},
+                iterative=True)
+    add_pipeline(r, {"teacher": 30.0, "relabel_round_1": 2.0, "student_1": 40.0},
+                 {"teacher": {1: 0.5, 10: 0.4}, "relabel_round_1": 0.45,
+                  "student_1": {1: 0.6, 10: 0.55}}, commit="def")
+    add_eval(r, "teacher", 100, 0.2, 0.1)
+    add_eval(r, "student_1", 100, 0.6, None)
+    add_run(results, "pointmass", "cpu_f15_oracle_seed0", fraction=0.15, variant="oracle",
+            na={"Oracle": "the oracle is trained fully labelled (see 100 %)"})
+    add_run(results, "pinpad", "tiny_f50_contrastive_k3_steps20_seed0", scale="tiny",
+            fraction=0.5, k=3, steps=20, methods={"+Contrastive": "teacher"})
+    os.makedirs(os.path.join(results, "pinpad", "notes"))  # no run.yaml: not a run
+    write(os.path.join(results, "REPORT.md"), "# report\n")
+
+
+SUCCESS = """
+### Closed-loop success
+
+| Labelled | Method | k | Train tasks (%) | Held-out tasks (%) | seeds | trials per seed |
+|---|---|---|---|---|---|---|
+| 100 % | +Contrastive | – | 85.0 ± 7.1 | 60.0 ± 14.1 | 2 | 100 |
+| 100 % | +Contrastive+Relabel | – | n/a | n/a | – | – |
+| 15 % | +Contrastive | – | 20.0 | 10.0 | 1 | 100 |
+| 15 % | +Contrastive+Relabel | 10 | 60.0 | – | 1 | 100 |
+| 15 % | Oracle | – | n/a | n/a | – | – |
+
+n/a: Oracle at 15 %: the oracle is trained fully labelled (see 100 %).
+
+n/a: +Contrastive+Relabel at 100 %: no unlabelled demos at 100 %.
+"""
+
+RETRIEVAL = """
+### Trajectory retrieval (encoder of the method's model)
+
+| Labelled | Method | k | TR@1 | TR@10 | seeds |
+|---|---|---|---|---|---|
+| 100 % | +Contrastive | – | 0.800 ± 0.141 | 0.700 ± 0.141 | 2 |
+| 15 % | +Contrastive | – | 0.500 | 0.400 | 1 |
+| 15 % | +Contrastive+Relabel | 10 | 0.600 | 0.550 | 1 |
+"""
+
+ITERATIVE_ROW = ("| 15 % | contrastive | 10 | 0.400 | 0.450 | 0.550 | 1 |\n")
+
+PROVENANCE_ROW = ("| cpu_f15_contrastive_k10_seed0 | `config/pointmass.yaml` | 0 | `/data/ds` | "
+                  "fp1 | abc, def | 72 (teacher 30, relabel_round_1 2, student_1 40) | "
+                  "20 (student_1_100trials 10, teacher_100trials 10) | complete |\n")
+
+
+class SummaryTest(unittest.TestCase):
+    def setUp(self):
+        self.results = tempfile.mkdtemp(prefix="repro_summary_")
+
+    def tearDown(self):
+        shutil.rmtree(self.results)
+
+    def read(self, name):
+        with open(os.path.join(self.results, name)) as f:
+            return f.read()
+
+    def test_no_results(self):
+        write_summary(self.results, PROTOCOL)
+        md = self.read("summary.md")
+        self.assertTrue(md.startswith("# Results\n\nRegenerated by `scripts/reproduce.py` "))
+        self.assertTrue(md.endswith("\n\nNo results yet.\n"))
+        self.assertEqual(self.read("summary.csv"), "table,env,scale,steps,labelled_fraction,"
+                         "method,k,phase,metric,mean,std,n,runs\n")
+
+    def test_tables(self):
+        make_tree(self.results)
+        write_summary(self.results, PROTOCOL)
+        md = self.read("summary.md")
+        # One section per (env, scale, steps), in the protocol's env and scale order.
+        self.assertEqual([line for line in md.splitlines() if line.startswith("## ")],
+                         ["## pointmass, scale cpu", "## pinpad, scale tiny, 20 steps"])
+        pointmass, pinpad = md.split("\n## ")[1:]
+        self.assertIn(SUCCESS, pointmass)
+        self.assertIn(RETRIEVAL, pointmass)
+        self.assertIn("| Labelled | Variant | k | Teacher TR@k | Round 1 pseudo-pairs TR@k | "
+                      "Student 1 TR@k | seeds |\n|---|---|---|---|---|---|---|\n" +
+                      ITERATIVE_ROW, pointmass)
+        self.assertIn(PROVENANCE_ROW, pointmass)
+        self.assertIn("| cpu_f15_oracle_seed0 | `config/pointmass.yaml` `--set a=1` | 0 | "
+                      "`/data/pointmass` | – | – | – | – | n/a |\n", pointmass)
+        self.assertIn("| 50 % | +Contrastive | – | – | – | 0 | – |\n", pinpad)
+        self.assertIn("| tiny_f50_contrastive_k3_steps20_seed0 | `config/pinpad.yaml` "
+                      "(20 steps) | 0 | `/data/pinpad` | – | – | – | – | not run |\n", pinpad)
+        self.assertNotIn("Iterative relabelling", pinpad)
+
+    def test_csv(self):
+        make_tree(self.results)
+        write_summary(self.results, PROTOCOL)
+        rows = self.read("summary.csv").splitlines()
+        self.assertEqual(rows[0], "table,env,scale,steps,labelled_fraction,method,k,phase,"
+                         "metric,mean,std,n,runs")
+        runs = "cpu_f100_contrastive_seed0 cpu_f100_contrastive_seed1"
+        for row in [
+                "success,pointmass,cpu,,1,+Contrastive,,,train_success,0.85,0.0707107,2,"
+                + runs,
+                "success,pointmass,cpu,,0.15,+Contrastive+Relabel,10,,held_out_success,,,0,"
+                "cpu_f15_contrastive_k10_seed0",
+                "retrieval,pointmass,cpu,,1,+Contrastive,,,tr_at_10,0.7,0.141421,2," + runs,
+                "iterative,pointmass,cpu,,0.15,contrastive,10,relabel_round_1,tr_at_k,0.45,0,"
+                "1,cpu_f15_contrastive_k10_seed0",
+                "provenance,pointmass,cpu,,0.15,contrastive,10,,training_compute_seconds,72,,,"
+                "cpu_f15_contrastive_k10_seed0",
+                "provenance,pinpad,tiny,20,0.5,contrastive,3,,eval_compute_seconds,0,,,"
+                "tiny_f50_contrastive_k3_steps20_seed0"]:
+            self.assertIn(row, rows)
+        # n/a rows are in summary.md only; pinpad has no retrieval (no phase.yaml).
+        self.assertEqual([r.split(",")[0] for r in rows[1:]],
+                         ["success"] * 6 + ["retrieval"] * 6 + ["iterative"] * 3 +
+                         ["provenance"] * 8 + ["success"] * 2 + ["provenance"] * 2)
+        self.assertEqual(rows[1].split(",")[4:8], ["1", "+Contrastive", "", ""])
+
+
+if __name__ == "__main__":
+    unittest.main()
