@@ -25,6 +25,8 @@ PACKAGES=(
   libxxhash-dev
   # plots, t-SNE and the PyTorch baseline of the training benchmark
   python3-matplotlib python3-sklearn python3-torch python3-yaml python3-numpy
+  # tests of the experiment runner (scripts/tests, run by catkin's run_tests)
+  python3-pytest
 )
 
 missing=()

@@ -49,4 +49,22 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(${PROJECT_NAME}_test_bad_args test/bad_args.test test/test_bad_args.cpp)
   target_include_directories(${PROJECT_NAME}_test_bad_args SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(${PROJECT_NAME}_test_bad_args ${catkin_LIBRARIES})
+
+  # The experiment runner (scripts/repro): its plan, resume and summary, with a fake command
+  # layer in place of ROS and the learning tools. pytest writes the JUnit file that
+  # catkin_test_results reads (Debian's python3-pytest; scripts/install_deps.sh installs it).
+  get_filename_component(_repro_scripts "${CMAKE_CURRENT_SOURCE_DIR}/../../scripts" ABSOLUTE)
+  execute_process(COMMAND ${PYTHON_EXECUTABLE} -c "import pytest"
+                  RESULT_VARIABLE _repro_no_pytest OUTPUT_QUIET ERROR_QUIET)
+  if(_repro_no_pytest)
+    message(WARNING "pytest not found for ${PYTHON_EXECUTABLE}: the runner tests "
+                    "(scripts/tests) will fail; install python3-pytest")
+  endif()
+  set(_repro_results "${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}")
+  set(_repro_xml "${_repro_results}/pytest-reproduce.xml")
+  set(_repro_pytest "${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider")
+  catkin_run_tests_target("pytest" "reproduce" "pytest-reproduce.xml"
+    COMMAND "\"${CMAKE_COMMAND}\" -E make_directory ${_repro_results}"
+            "${_repro_pytest} ${_repro_scripts}/tests --junitxml=${_repro_xml}"
+    WORKING_DIRECTORY "${_repro_scripts}")
 endif()

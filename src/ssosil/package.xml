@@ -16,4 +16,5 @@
   <test_depend>roslaunch</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>yaml-cpp</test_depend>
+  <test_depend>python3-pytest</test_depend>
 </package>
