@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Installs the Debian packages ssosil needs, builds the workspace and runs every gtest and
-# rostest. Exits non-zero when anything fails; the verdict comes from catkin_test_results.
+# Installs the Debian packages ssosil needs, builds the workspace and runs every gtest,
+# rostest and the experiment runner's Python tests (scripts/tests). Exits non-zero when
+# anything fails; the verdict comes from catkin_test_results.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install_deps.sh
