@@ -2,7 +2,7 @@
 """Training throughput of the one-shot model in PyTorch (Debian's python3-torch), for
 comparison with the C++ trainer (bench_train, same config, same synthetic batch shapes).
 
-The model mirrors src/ssosil_learning/src/nn/*.cpp layer by layer, with the same parameter
+The model mirrors src/ssosil_learning/model/src/*.cpp layer by layer, with the same parameter
 names, so the parameter list of the C++ model (bench_train --dump-params) can be compared
 name by name (--cxx-params):
   FrameEncoder  5 3x3 convs (padding 1, the config's strides), x - 0.5 input centring,
@@ -80,7 +80,7 @@ def load_config(path, overrides):
     return cfg
 
 
-# ---------------------------------------------------------------- model (mirrors src/nn)
+# ------------------------------------------------------------ model (mirrors model/src)
 
 def zero_init(module):
     nn.init.zeros_(module.weight)
@@ -261,7 +261,7 @@ class OneShotModel(nn.Module):
         return self.policy(features, zc)
 
 
-# ---------------------------------------------------------------- losses (mirrors src/losses)
+# ----------------------------------------------------------- losses (mirrors model/src)
 
 def imitation_loss(output, target, discrete):
     if discrete:

@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <exception>
 
-#include <ssosil_learning/demo_dataset.h>
+#include <ssosil_learning/data/demo_dataset.h>
 #include <ssosil_sim/env.h>
 #include <ssosil_sim/env_config.h>
 

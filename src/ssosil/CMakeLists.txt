@@ -10,6 +10,7 @@ install(DIRECTORY launch bags rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATIO
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
+  find_package(ssosil_testing REQUIRED)
   find_package(roslaunch REQUIRED)
   roslaunch_add_file_check(launch/sim.launch)
   roslaunch_add_file_check(launch/collect.launch out:=/tmp/ssosil_check)
@@ -27,7 +28,8 @@ if(CATKIN_ENABLE_TESTING)
     SSOSIL_RVIZ_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/rviz/ssosil.rviz")
 
   add_rostest_gtest(${PROJECT_NAME}_test_collect test/collect.test test/test_collect.cpp)
-  target_include_directories(${PROJECT_NAME}_test_collect SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_include_directories(${PROJECT_NAME}_test_collect SYSTEM PRIVATE ${catkin_INCLUDE_DIRS}
+                             ${ssosil_testing_INCLUDE_DIRS})
   target_link_libraries(${PROJECT_NAME}_test_collect ${catkin_LIBRARIES})
   add_dependencies(${PROJECT_NAME}_test_collect ${catkin_EXPORTED_TARGETS})
   add_rostest(test/collect_pinpad.test DEPENDENCIES ${PROJECT_NAME}_test_collect)
@@ -35,19 +37,22 @@ if(CATKIN_ENABLE_TESTING)
 
   # eval.launch end to end: collect, split, train (the ssosil_learning tools) and evaluate.
   add_rostest_gtest(${PROJECT_NAME}_test_eval test/eval.test test/test_eval.cpp)
-  target_include_directories(${PROJECT_NAME}_test_eval SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_include_directories(${PROJECT_NAME}_test_eval SYSTEM PRIVATE ${catkin_INCLUDE_DIRS}
+                             ${ssosil_testing_INCLUDE_DIRS})
   target_link_libraries(${PROJECT_NAME}_test_eval ${catkin_LIBRARIES})
   add_dependencies(${PROJECT_NAME}_test_eval ${catkin_EXPORTED_TARGETS})
 
   # train.launch end to end (teacher -> relabel -> student) and the /relabel service.
   add_rostest_gtest(${PROJECT_NAME}_test_learner test/learner.test test/test_learner.cpp)
-  target_include_directories(${PROJECT_NAME}_test_learner SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_include_directories(${PROJECT_NAME}_test_learner SYSTEM PRIVATE ${catkin_INCLUDE_DIRS}
+                             ${ssosil_testing_INCLUDE_DIRS})
   target_link_libraries(${PROJECT_NAME}_test_learner ${catkin_LIBRARIES})
   add_dependencies(${PROJECT_NAME}_test_learner ${catkin_EXPORTED_TARGETS})
 
   # Refused launches end by themselves and leave no directory behind.
   add_rostest_gtest(${PROJECT_NAME}_test_bad_args test/bad_args.test test/test_bad_args.cpp)
-  target_include_directories(${PROJECT_NAME}_test_bad_args SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_include_directories(${PROJECT_NAME}_test_bad_args SYSTEM PRIVATE ${catkin_INCLUDE_DIRS}
+                             ${ssosil_testing_INCLUDE_DIRS})
   target_link_libraries(${PROJECT_NAME}_test_bad_args ${catkin_LIBRARIES})
 
   # The experiment runner (scripts/repro): its plan, resume and summary, with a fake command

@@ -15,6 +15,7 @@
   <test_depend>rostest</test_depend>
   <test_depend>roslaunch</test_depend>
   <test_depend>gtest</test_depend>
+  <test_depend>ssosil_testing</test_depend>
   <test_depend>yaml-cpp</test_depend>
   <test_depend>python3-pytest</test_depend>
 </package>

@@ -8,58 +8,99 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS cv_bridge roscpp rosbag_storage sensor_msgs std_msgs
-             std_srvs ssosil_msgs)
+find_package(catkin REQUIRED COMPONENTS cv_bridge roscpp rosbag_storage roscpp_serialization
+             rostime sensor_msgs std_msgs std_srvs ssosil_msgs)
 find_package(Torch REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(yaml-cpp REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(faiss REQUIRED)
 
-catkin_package(INCLUDE_DIRS include LIBRARIES ssosil_learning
+set(layers util data config model train relabel policy pipeline)
+set(layer_libraries)
+foreach(layer ${layers})
+  list(APPEND layer_libraries ssosil_learning_${layer})
+endforeach()
+set(layer_include_dirs)
+foreach(layer ${layers})
+  list(APPEND layer_include_dirs ${layer}/include)
+endforeach()
+catkin_package(INCLUDE_DIRS ${layer_include_dirs} LIBRARIES ${layer_libraries}
   CATKIN_DEPENDS cv_bridge roscpp sensor_msgs ssosil_msgs std_msgs std_srvs)
 
-# ROS-free core (rosbag_storage reads bags; it needs no ROS master).
-file(GLOB core_sources CONFIGURE_DEPENDS
-  src/data/*.cpp src/nn/*.cpp src/losses/*.cpp src/train/*.cpp src/knn/*.cpp src/*.cpp)
-add_library(ssosil_learning ${core_sources})
-target_include_directories(ssosil_learning PUBLIC include PRIVATE src)
-target_include_directories(ssosil_learning SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(ssosil_learning PRIVATE ${TORCH_LIBRARIES} ${OpenCV_LIBS} yaml-cpp
-                      faiss OpenMP::OpenMP_CXX ${catkin_LIBRARIES})
-target_compile_options(ssosil_learning PRIVATE ${TORCH_CXX_FLAGS})
-add_dependencies(ssosil_learning ${catkin_EXPORTED_TARGETS})
+# The ROS-free core, one library per layer (<layer>/include, <layer>/src), each linking only
+# the layers before it, so a header of a later layer does not even resolve in an earlier one:
+#   util <- data <- config <- model <- {train, relabel, policy} <- pipeline
+# (config needs only util; data reads bags with rosbag_storage, needing no ROS master, and
+# links neither torch nor FAISS, so the tools that only read bags stay light.)
+foreach(layer ${layers})
+  file(GLOB sources CONFIGURE_DEPENDS ${layer}/src/*.cpp)
+  add_library(ssosil_learning_${layer} ${sources})
+  target_include_directories(ssosil_learning_${layer} PUBLIC ${layer}/include)
+  target_include_directories(ssosil_learning_${layer} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  add_dependencies(ssosil_learning_${layer} ${catkin_EXPORTED_TARGETS})
+endforeach()
+target_link_libraries(ssosil_learning_data PUBLIC ssosil_learning_util
+  PRIVATE ${rosbag_storage_LIBRARIES} ${roscpp_serialization_LIBRARIES} ${rostime_LIBRARIES}
+          ${OpenCV_LIBS} yaml-cpp)
+target_link_libraries(ssosil_learning_config PUBLIC ssosil_learning_util PRIVATE yaml-cpp)
+target_link_libraries(ssosil_learning_model PUBLIC ssosil_learning_data ssosil_learning_config
+  PRIVATE ${TORCH_LIBRARIES} ${OpenCV_LIBS} yaml-cpp)
+target_link_libraries(ssosil_learning_train PUBLIC ssosil_learning_model PRIVATE ${TORCH_LIBRARIES})
+target_link_libraries(ssosil_learning_relabel PUBLIC ssosil_learning_model
+  PRIVATE ${TORCH_LIBRARIES} faiss OpenMP::OpenMP_CXX yaml-cpp)
+target_link_libraries(ssosil_learning_policy PUBLIC ssosil_learning_model
+  PRIVATE ${TORCH_LIBRARIES} ${OpenCV_LIBS})
+target_link_libraries(ssosil_learning_pipeline PUBLIC ssosil_learning_train ssosil_learning_relabel
+  PRIVATE yaml-cpp)
+foreach(layer model train relabel policy pipeline)
+  target_compile_options(ssosil_learning_${layer} PRIVATE ${TORCH_CXX_FLAGS})
+endforeach()
 
-# ROS-free command-line tools: src/tools/<name>.cpp -> <name>.
-file(GLOB tool_sources CONFIGURE_DEPENDS src/tools/*.cpp)
-foreach(src ${tool_sources})
-  get_filename_component(name ${src} NAME_WE)
-  add_executable(${PROJECT_NAME}_${name} ${src})
-  set_target_properties(${PROJECT_NAME}_${name} PROPERTIES OUTPUT_NAME ${name})
-  # rosbag_storage (no ROS master) for the tools that read bags directly.
-  target_include_directories(${PROJECT_NAME}_${name} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-  target_link_libraries(${PROJECT_NAME}_${name} ssosil_learning ${catkin_LIBRARIES})
-  add_dependencies(${PROJECT_NAME}_${name} ${catkin_EXPORTED_TARGETS})
-  if(name MATCHES "^bench_")
-    # Benchmarks time FAISS and torch directly beside the core, in the same process.
-    target_link_libraries(${PROJECT_NAME}_${name} ${TORCH_LIBRARIES} faiss OpenMP::OpenMP_CXX)
-    target_compile_options(${PROJECT_NAME}_${name} PRIVATE ${TORCH_CXX_FLAGS})
-  endif()
-  install(TARGETS ${PROJECT_NAME}_${name} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# ROS-free command-line tools: tools/<name>.cpp -> <name> (target ssosil_learning_tool_<name>),
+# each linking the highest layers it uses; the benchmarks also time torch and FAISS directly
+# beside the core, in the same process.
+set(tool_libraries_dataset_summary ssosil_learning_data)
+set(tool_libraries_dump_episode ssosil_learning_data)
+set(tool_libraries_make_split ssosil_learning_data)
+set(tool_libraries_train ssosil_learning_train)
+set(tool_libraries_relabel ssosil_learning_relabel)
+set(tool_libraries_retrieval_report ssosil_learning_relabel)
+set(tool_libraries_pipeline ssosil_learning_pipeline)
+set(tool_libraries_bench_dataset_load ssosil_learning_data ${rosbag_storage_LIBRARIES}
+    ${roscpp_serialization_LIBRARIES})
+set(tool_libraries_bench_ivf ssosil_learning_relabel ${TORCH_LIBRARIES} faiss OpenMP::OpenMP_CXX)
+set(tool_libraries_bench_relabel ssosil_learning_relabel ssosil_learning_train ${TORCH_LIBRARIES}
+    faiss OpenMP::OpenMP_CXX)
+set(tool_libraries_bench_train ssosil_learning_train ${TORCH_LIBRARIES})
+set(tool_libraries_policy_bench ssosil_learning_policy ssosil_learning_train ${TORCH_LIBRARIES})
+set(tools dataset_summary dump_episode make_split train relabel retrieval_report pipeline
+    bench_dataset_load bench_ivf bench_relabel bench_train policy_bench)
+foreach(tool ${tools})
+  add_executable(${PROJECT_NAME}_tool_${tool} tools/${tool}.cpp)
+  set_target_properties(${PROJECT_NAME}_tool_${tool} PROPERTIES OUTPUT_NAME ${tool})
+  target_include_directories(${PROJECT_NAME}_tool_${tool} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(${PROJECT_NAME}_tool_${tool} ${tool_libraries_${tool}})
+  add_dependencies(${PROJECT_NAME}_tool_${tool} ${catkin_EXPORTED_TARGETS})
+  install(TARGETS ${PROJECT_NAME}_tool_${tool} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endforeach()
+foreach(tool bench_ivf bench_relabel bench_train policy_bench)
+  target_compile_options(${PROJECT_NAME}_tool_${tool} PRIVATE ${TORCH_CXX_FLAGS})
 endforeach()
 
 # ROS glue shared by the nodes, and the nodes.
-file(GLOB ros_glue_sources CONFIGURE_DEPENDS src/ros_glue/*.cpp)
+file(GLOB ros_glue_sources CONFIGURE_DEPENDS ros_glue/src/*.cpp)
 add_library(ssosil_learning_ros ${ros_glue_sources})
-target_include_directories(ssosil_learning_ros PUBLIC src)
+target_include_directories(ssosil_learning_ros PUBLIC ros_glue/include)
 # The glue's headers include ROS message headers, and only this package's nodes and tests
 # use them (they are not installed); catkin exports no CMake targets, so the fixed path never
 # reaches another package.
 #catkin_lint: ignore_once external_interface_path
 target_include_directories(ssosil_learning_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
-target_link_libraries(ssosil_learning_ros PUBLIC ssosil_learning ${catkin_LIBRARIES})
+target_link_libraries(ssosil_learning_ros PUBLIC ssosil_learning_policy ssosil_learning_pipeline
+                      ${catkin_LIBRARIES})
 add_dependencies(ssosil_learning_ros ${catkin_EXPORTED_TARGETS})
-file(GLOB node_sources CONFIGURE_DEPENDS src/nodes/*.cpp)
+file(GLOB node_sources CONFIGURE_DEPENDS nodes/*.cpp)
 foreach(src ${node_sources})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${PROJECT_NAME}_${name} ${src})
@@ -68,10 +109,12 @@ foreach(src ${node_sources})
   install(TARGETS ${PROJECT_NAME}_${name} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endforeach()
 
-install(TARGETS ssosil_learning ssosil_learning_ros
+install(TARGETS ${layer_libraries} ssosil_learning_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+foreach(layer ${layers})
+  install(DIRECTORY ${layer}/include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+endforeach()
 install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 # The trainer and the retrieval report run these for their plots and look for them in
 # share/ssosil_learning/scripts of an install space; they are not meant for rosrun.
@@ -85,9 +128,8 @@ if(CATKIN_ENABLE_TESTING)
     get_filename_component(name ${src} NAME_WE)
     catkin_add_gtest(${PROJECT_NAME}_${name} ${src} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
     # These tests define no main(): gtest_main provides it.
-    target_link_libraries(${PROJECT_NAME}_${name} GTest::gtest_main ssosil_learning ${TORCH_LIBRARIES}
-                          ${catkin_LIBRARIES} ${OpenCV_LIBS} yaml-cpp)
-    target_include_directories(${PROJECT_NAME}_${name} PRIVATE src)
+    target_link_libraries(${PROJECT_NAME}_${name} GTest::gtest_main ${layer_libraries}
+                          ${TORCH_LIBRARIES} ${catkin_LIBRARIES} ${OpenCV_LIBS} yaml-cpp)
     target_include_directories(${PROJECT_NAME}_${name} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
     target_compile_options(${PROJECT_NAME}_${name} PRIVATE ${TORCH_CXX_FLAGS})
   endforeach()
@@ -95,18 +137,21 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(${PROJECT_NAME}_test_demo_gatherer ssosil_learning_ros)
   # Runs the built tool.
   target_compile_definitions(${PROJECT_NAME}_test_dataset_summary PRIVATE
-    DATASET_SUMMARY="$<TARGET_FILE:${PROJECT_NAME}_dataset_summary>")
-  add_dependencies(${PROJECT_NAME}_test_dataset_summary ${PROJECT_NAME}_dataset_summary)
+    DATASET_SUMMARY="$<TARGET_FILE:${PROJECT_NAME}_tool_dataset_summary>")
+  add_dependencies(${PROJECT_NAME}_test_dataset_summary ${PROJECT_NAME}_tool_dataset_summary)
 
   # Node tests: each gtest runs under its .test launch file (test main: ros::init, spinner).
   find_package(rostest REQUIRED)
+  find_package(ssosil_testing REQUIRED)
   foreach(t policy_node own_demo)
     add_rostest_gtest(${PROJECT_NAME}_test_${t} test/rostest/${t}.test
                       test/rostest/test_${t}.cpp)
     target_link_libraries(${PROJECT_NAME}_test_${t} ssosil_learning_ros ${catkin_LIBRARIES}
                           GTest::gtest)
     target_include_directories(${PROJECT_NAME}_test_${t} PRIVATE test/unit test/rostest)
+    target_include_directories(${PROJECT_NAME}_test_${t} SYSTEM PRIVATE
+                               ${ssosil_testing_INCLUDE_DIRS})
     add_dependencies(${PROJECT_NAME}_test_${t} ${PROJECT_NAME}_policy_node
-                     ${PROJECT_NAME}_train ${catkin_EXPORTED_TARGETS})
+                     ${PROJECT_NAME}_tool_train ${catkin_EXPORTED_TARGETS})
   endforeach()
 endif()

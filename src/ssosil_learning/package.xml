@@ -10,6 +10,8 @@
   <depend>roscpp</depend>
   <exec_depend>rosbag</exec_depend>
   <depend>rosbag_storage</depend>
+  <depend>roscpp_serialization</depend>
+  <depend>rostime</depend>
   <depend>sensor_msgs</depend>
   <depend>std_msgs</depend>
   <depend>std_srvs</depend>
@@ -18,4 +20,5 @@
   <test_depend>rostest</test_depend>
   <test_depend>ssosil_sim</test_depend>
   <test_depend>gtest</test_depend>
+  <test_depend>ssosil_testing</test_depend>
 </package>

@@ -80,6 +80,7 @@ install(DIRECTORY config models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
+  find_package(ssosil_testing REQUIRED)
   foreach(t point_mass_env pin_pad_env experts success_hold teleop_keys teleop_mapping)
     catkin_add_gtest(${PROJECT_NAME}_test_${t} test/unit/test_${t}.cpp)
     target_link_libraries(${PROJECT_NAME}_test_${t} ssosil_sim)
@@ -96,6 +97,7 @@ if(CATKIN_ENABLE_TESTING)
   foreach(t sim_node bad_params recorder_sigint)
     add_rostest_gtest(${PROJECT_NAME}_test_${t} test/rostest/${t}.test test/rostest/test_${t}.cpp)
     target_link_libraries(${PROJECT_NAME}_test_${t} ssosil_sim_ros)
+    target_include_directories(${PROJECT_NAME}_test_${t} SYSTEM PRIVATE ${ssosil_testing_INCLUDE_DIRS})
     add_dependencies(${PROJECT_NAME}_test_${t} ${PROJECT_NAME}_sim_node ${PROJECT_NAME}_recorder_node
                      ${PROJECT_NAME}_collector_node ${PROJECT_NAME}_expert_node
                      ${PROJECT_NAME}_teleop_node ${PROJECT_NAME}_state_markers_node)
@@ -105,6 +107,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(${PROJECT_NAME}_test_teleop test/rostest/teleop_pointmass.test
                     test/rostest/test_teleop.cpp)
   target_link_libraries(${PROJECT_NAME}_test_teleop ssosil_sim_ros)
+  target_include_directories(${PROJECT_NAME}_test_teleop SYSTEM PRIVATE ${ssosil_testing_INCLUDE_DIRS})
   add_dependencies(${PROJECT_NAME}_test_teleop ${PROJECT_NAME}_sim_node ${PROJECT_NAME}_recorder_node
                    ${PROJECT_NAME}_teleop_node)
   add_rostest(test/rostest/teleop_pinpad.test DEPENDENCIES ${PROJECT_NAME}_test_teleop)

@@ -20,4 +20,5 @@
   <depend>visualization_msgs</depend>
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
+  <test_depend>ssosil_testing</test_depend>
 </package>

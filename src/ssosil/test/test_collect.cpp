@@ -11,12 +11,14 @@
 
 #include <gtest/gtest.h>
 #include <ros/ros.h>
+#include <ssosil_testing/node_test.h>
 
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <sensor_msgs/Image.h>
 #include <ssosil_msgs/Action.h>
 #include <ssosil_msgs/EpisodeInfo.h>
+#include <ssosil_msgs/demo_bag.h>
 
 #include "system_test_files.h"
 
@@ -91,9 +93,9 @@ TEST_F(CollectTest, WritesOneCompleteBagPerEpisode) {
   int successes = 0;
   for (const std::string& name : bags) {
     rosbag::Bag bag(out_dir_ + "/" + name, rosbag::bagmode::Read);
-    rosbag::View images(bag, rosbag::TopicQuery("/image"));
-    rosbag::View actions(bag, rosbag::TopicQuery("/action"));
-    rosbag::View infos(bag, rosbag::TopicQuery("/episode_info"));
+    rosbag::View images(bag, rosbag::TopicQuery(ssosil_msgs::demo_bag::IMAGE_TOPIC));
+    rosbag::View actions(bag, rosbag::TopicQuery(ssosil_msgs::demo_bag::ACTION_TOPIC));
+    rosbag::View infos(bag, rosbag::TopicQuery(ssosil_msgs::demo_bag::EPISODE_INFO_TOPIC));
     ASSERT_EQ(infos.size(), 1u) << name;
     const auto info = infos.begin()->instantiate<ssosil_msgs::EpisodeInfo>();
     ASSERT_TRUE(info) << name;
@@ -136,7 +138,8 @@ TEST_F(CollectTest, DemosRecordTheCleanExpertActions) {
   int compared = 0, differ = 0;
   for (const std::string& name : bagsIn(out_dir_)) {
     rosbag::Bag bag(out_dir_ + "/" + name, rosbag::bagmode::Read);
-    for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery("/action"))) {
+    for (const rosbag::MessageInstance& m :
+         rosbag::View(bag, rosbag::TopicQuery(ssosil_msgs::demo_bag::ACTION_TOPIC))) {
       const auto action = m.instantiate<ssosil_msgs::Action>();
       ASSERT_TRUE(action);
       const auto clean = action_log.expert.find(action->header.stamp);
@@ -157,13 +160,9 @@ TEST_F(CollectTest, DemosRecordTheCleanExpertActions) {
 TEST_F(CollectTest, RosbagInfoReadsEveryBag) {
   for (const std::string& name : bagsIn(out_dir_)) {
     const std::string cmd = "rosbag info -y -k compression " + out_dir_ + "/" + name + " 2>&1";
-    FILE* p = popen(cmd.c_str(), "r");
-    ASSERT_NE(p, nullptr);
-    char buf[256];
-    std::string out;
-    while (fgets(buf, sizeof(buf), p)) out += buf;
-    EXPECT_EQ(pclose(p), 0) << out;
-    EXPECT_NE(out.find("lz4"), std::string::npos) << name << ": " << out;
+    const ssosil_testing::CommandRun run = ssosil_testing::runCommand(cmd);
+    EXPECT_EQ(run.exitCode(), 0) << run.output;
+    EXPECT_NE(run.output.find("lz4"), std::string::npos) << name << ": " << run.output;
   }
 }
 

@@ -15,6 +15,7 @@
 
 #include <gtest/gtest.h>
 #include <ros/ros.h>
+#include <ssosil_testing/node_test.h>
 
 #include "system_test_files.h"
 
@@ -183,14 +184,4 @@ TEST(EvalLaunch, PointmassTrialsRecordWhereEpisodesEnd) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "test_eval");
-  ros::NodeHandle nh;
-  ros::AsyncSpinner spinner(1);
-  spinner.start();
-  const int rc = RUN_ALL_TESTS();
-  spinner.stop();
-  ros::shutdown();
-  return rc;
-}
+int main(int argc, char** argv) { return ssosil_testing::runNodeTests(argc, argv, "test_eval"); }

@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 #include <ros/ros.h>
+#include <ssosil_testing/node_test.h>
 #include <ssosil_msgs/Relabel.h>
 #include <ssosil_msgs/TrainingProgress.h>
 
@@ -138,14 +139,4 @@ TEST(TrainLaunch, RunsThePipelineAndServesRelabel) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "test_learner");
-  ros::NodeHandle nh;
-  ros::AsyncSpinner spinner(1);
-  spinner.start();
-  const int rc = RUN_ALL_TESTS();
-  spinner.stop();
-  ros::shutdown();
-  return rc;
-}
+int main(int argc, char** argv) { return ssosil_testing::runNodeTests(argc, argv, "test_learner"); }

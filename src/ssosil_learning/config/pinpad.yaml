@@ -50,7 +50,6 @@ model:
   max_demo_frames: 1               # the segment's last frame: where the agent pressed
   status_rows: 2
 loss:
-  imitation: true
   contrastive_weight: 1.0
   temperature: 0.1
   self_supervised_weight: 0.0

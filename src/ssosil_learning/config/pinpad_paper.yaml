@@ -36,7 +36,6 @@ model:
   d_model: 64
   max_demo_frames: 0              # every frame is a token
 loss:
-  imitation: true
   contrastive_weight: 10.0
   temperature: 0.1
   self_supervised_weight: 0.0

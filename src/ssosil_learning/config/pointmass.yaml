@@ -52,7 +52,6 @@ model:
   conditioning: demo
   demo_encoder: final_frame
 loss:
-  imitation: true
   contrastive_weight: 1.0
   temperature: 0.1
   self_supervised_weight: 0.0     # 0.05 for +Aug (paper weight)

@@ -34,7 +34,6 @@ model:
   conv_film: false                # the paper conditions only the MLP
   demo_encoder: final_frame
 loss:
-  imitation: true
   contrastive_weight: 10.0
   temperature: 0.1
   self_supervised_weight: 0.0     # 0.05 for +Aug

@@ -26,7 +26,7 @@ namespace fs = std::filesystem;
 using namespace ssosil_learning;
 using test::contains;
 using test::PolicyClient;
-using test::Recorder;
+using test::MessageLog;
 using test::waitUntil;
 
 namespace {
@@ -114,7 +114,7 @@ TEST(OwnDemo, StockRosbagRecordConditionsLikeOurRecorder) {
   }));
 
   // The test controller: a constant push answering each observation, until done.
-  Recorder<ssosil_msgs::EpisodeStatus> status;
+  MessageLog<ssosil_msgs::EpisodeStatus> status;
   status.subscribe(nh, "/sim/status");
   ros::Publisher actions = nh.advertise<ssosil_msgs::Action>("/sim/action", 10);
   ros::ServiceClient reset = nh.serviceClient<ssosil_msgs::Reset>("/sim/reset");

@@ -27,10 +27,10 @@
 
 #include "bag_fixtures.h"
 #include "policy_test_support.h"
-#include "ssosil_learning/demo_dataset.h"
-#include "ssosil_learning/labels.h"
-#include "ssosil_learning/trainer.h"
-#include "ssosil_learning/trainer_config.h"
+#include "ssosil_learning/config/experiment_config.h"
+#include "ssosil_learning/data/demo_dataset.h"
+#include "ssosil_learning/data/labels.h"
+#include "ssosil_learning/train/trainer.h"
 #include "tiny_checkpoint.h"
 
 namespace fs = std::filesystem;
@@ -40,7 +40,7 @@ namespace {
 
 using test::contains;
 using test::PolicyClient;
-using test::Recorder;
+using test::MessageLog;
 using test::WAIT_S;
 using test::waitUntil;
 
@@ -174,13 +174,12 @@ TEST_F(PolicyNodeTest, RunsAFullEpisodeAgainstTheSim) {
   ASSERT_TRUE(policy.load(fixture->pm_run).success);
   ASSERT_TRUE(policy.setDemo(fixture->bag("pointmass", 3)).success);
   ros::NodeHandle nh;
-  Recorder<ssosil_msgs::EpisodeStatus> sim_status;
+  MessageLog<ssosil_msgs::EpisodeStatus> sim_status;
   sim_status.subscribe(nh, "/sim/status");
-  Recorder<ssosil_msgs::Action> applied;
+  MessageLog<ssosil_msgs::Action> applied;
   applied.subscribe(nh, "/sim/action_applied");
   ros::ServiceClient reset = nh.serviceClient<ssosil_msgs::Reset>("/sim/reset");
   ASSERT_TRUE(reset.waitForExistence(ros::Duration(WAIT_S)));
-  ASSERT_TRUE(waitUntil([&] { return applied.size() > 0 || true; }));
   ros::WallDuration(0.5).sleep();  // subscriptions connect
   ssosil_msgs::Reset srv;
   srv.request.task_id = 3;
@@ -314,7 +313,7 @@ class FakeSim {
     if (!status_first) status_pub_.publish(st);
     return stamp;
   }
-  Recorder<ssosil_msgs::Action> actions;
+  MessageLog<ssosil_msgs::Action> actions;
 
  private:
   ros::NodeHandle nh_;
@@ -403,15 +402,10 @@ TEST_F(PolicyNodeTest, BadCheckpointAtStartupExitsWithAClearMessage) {
   ASSERT_TRUE(fs::exists(exe)) << exe;
   const std::string cmd = exe.string() + " __name:=bad_policy __ns:=/bad _checkpoint:=" +
                           fixture->tmp.file("missing_run") + " 2>&1";
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  ASSERT_TRUE(pipe);
-  std::string output;
-  char buf[512];
-  while (std::fgets(buf, sizeof(buf), pipe)) output += buf;
-  const int status = ::pclose(pipe);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 1) << output;
-  EXPECT_EQ(contains(output, "does not exist"), "");
+  const ssosil_testing::CommandRun run = ssosil_testing::runCommand(cmd);
+  ASSERT_TRUE(run.exited()) << run.output;
+  EXPECT_EQ(run.exitCode(), 1) << run.output;
+  EXPECT_EQ(contains(run.output, "does not exist"), "");
 }
 
 }  // namespace

@@ -7,9 +7,9 @@
 #include <set>
 #include <string>
 
-#include "ssosil_learning/labels.h"
-#include "ssosil_learning/trainer.h"
-#include "ssosil_learning/trainer_config.h"
+#include "ssosil_learning/config/experiment_config.h"
+#include "ssosil_learning/data/labels.h"
+#include "ssosil_learning/train/trainer.h"
 
 namespace ssosil_learning {
 namespace test {
@@ -39,7 +39,7 @@ inline std::string trainTinyCheckpoint(const std::string& env, const std::string
   for (int t = 0; t < numTasksForEnv(env); ++t)
     if (!tasks.count(t)) labels.held_out_tasks.push_back(t);
   labels.save(data + "/labels.yaml");
-  TrainerConfig c;
+  ExperimentConfig c;
   c.env = env;
   c.threads = 1;
   c.steps = 10;

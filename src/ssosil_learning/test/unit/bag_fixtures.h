@@ -28,6 +28,7 @@
 #include <ssosil_msgs/EpisodeInfoV1.h>
 #include <ssosil_msgs/EpisodeInfoV2.h>
 #include <ssosil_msgs/EpisodeStatus.h>
+#include <ssosil_msgs/demo_bag.h>
 #include <ssosil_msgs/episode_digest.h>
 #include <boost/make_shared.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -66,9 +67,9 @@ struct FixtureEpisode {
   // Bags of other writers (stock `rosbag record`; write_info = false): topic names, frames
   // as PNG sensor_msgs/CompressedImage, frames without an answering action before and after
   // the episode (a latched earlier frame; the next episode's first), the status' episode.
-  std::string image_topic = "/image";
-  std::string action_topic = "/action";
-  std::string status_topic = "/status";
+  std::string image_topic = ssosil_msgs::demo_bag::IMAGE_TOPIC;
+  std::string action_topic = ssosil_msgs::demo_bag::ACTION_TOPIC;
+  std::string status_topic = ssosil_msgs::demo_bag::STATUS_TOPIC;
   bool compressed = false;
   int leading_frames = 0;
   int trailing_frames = 0;
@@ -202,7 +203,7 @@ inline void writeDemoBag(const std::string& path, const FixtureEpisode& e) {
     (*header)["message_definition"] = ros::message_traits::definition(info);
     (*header)["latching"] = "1";
     (*header)["callerid"] = "/recorder";
-    bag.write("/episode_info", last, info, header);
+    bag.write(ssosil_msgs::demo_bag::EPISODE_INFO_TOPIC, last, info, header);
   };
   auto withRule = [&](auto info) {
     info.max_steps = 50;

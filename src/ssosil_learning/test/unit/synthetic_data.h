@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "ssosil_learning/demo_dataset.h"
-#include "ssosil_learning/labels.h"
-#include "ssosil_learning/trainer_config.h"
+#include "ssosil_learning/config/experiment_config.h"
+#include "ssosil_learning/data/demo_dataset.h"
+#include "ssosil_learning/data/labels.h"
 
 namespace ssosil_learning {
 namespace testing_data {
@@ -131,8 +131,8 @@ inline Synthetic makeSynthetic(const SyntheticSpec& spec) {
 }
 
 // A small, fast model for 16x16 synthetic frames.
-inline TrainerConfig tinyConfig() {
-  TrainerConfig c;
+inline ExperimentConfig tinyConfig() {
+  ExperimentConfig c;
   c.env = "synthetic";
   c.seed = 3;
   c.threads = 1;  // tiny models: one thread is as fast, and robust on a busy machine

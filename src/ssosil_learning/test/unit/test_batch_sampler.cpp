@@ -2,8 +2,8 @@
 
 #include <set>
 
+#include "ssosil_learning/train/batch_sampler.h"
 #include "synthetic_data.h"
-#include "train/batch_sampler.h"
 
 using namespace ssosil_learning;
 

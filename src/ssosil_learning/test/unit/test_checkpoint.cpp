@@ -4,12 +4,12 @@
 #include <filesystem>
 #include <fstream>
 
-#include "nn/one_shot_model.h"
-#include "ssosil_learning/embedder.h"
-#include "ssosil_learning/errors.h"
-#include "ssosil_learning/trainer.h"
+#include "ssosil_learning/model/checkpoint.h"
+#include "ssosil_learning/model/one_shot_model.h"
+#include "ssosil_learning/relabel/embedder.h"
+#include "ssosil_learning/train/trainer.h"
+#include "ssosil_learning/util/errors.h"
 #include "synthetic_data.h"
-#include "train/checkpoint.h"
 
 using namespace ssosil_learning;
 namespace fs = std::filesystem;
@@ -27,7 +27,7 @@ fs::path freshDir(const std::string& name) {
 
 TEST(Checkpoint, RoundTripGivesIdenticalOutputs) {
   const fs::path run = freshDir("roundtrip");
-  TrainerConfig cfg = testing_data::tinyConfig();
+  ExperimentConfig cfg = testing_data::tinyConfig();
   cfg.model.conv_film = true;
   ModelIo io;
   io.image_size = 16;
@@ -73,7 +73,7 @@ TEST(Checkpoint, RoundTripGivesIdenticalOutputs) {
 
 TEST(Checkpoint, LatestIgnoresPartialWrites) {
   const fs::path run = freshDir("partial");
-  TrainerConfig cfg = testing_data::tinyConfig();
+  ExperimentConfig cfg = testing_data::tinyConfig();
   ModelIo io;
   io.image_size = 16;
   OneShotModel model(cfg.model, io);
@@ -98,7 +98,7 @@ TEST(Checkpoint, LatestIgnoresPartialWrites) {
 TEST(Checkpoint, ResumeGivesTheSameNextStep) {
   const fs::path run = freshDir("resume");
   const auto data = testing_data::makeSynthetic({});
-  TrainerConfig cfg = testing_data::tinyConfig();
+  ExperimentConfig cfg = testing_data::tinyConfig();
   cfg.run_dir = run.string();
   cfg.steps = 20;
   cfg.loss.self_supervised_weight = 0.05;  // exercises the augmentation stream too
@@ -132,7 +132,7 @@ TEST(Checkpoint, ResumeGivesTheSameNextStep) {
   for (std::size_t i = 0; i < z.size(); ++i) EXPECT_NEAR(z[i], z_before[i], 1e-6);
 
   // A run dir whose checkpoint has another model refuses to resume.
-  TrainerConfig other = cfg;
+  ExperimentConfig other = cfg;
   other.model.hidden = 48;
   EXPECT_THROW(Trainer(other, data.dataset, data.labels), CheckpointError);
   fs::remove_all(run);

@@ -7,10 +7,10 @@
 #include <vector>
 
 #include "bag_fixtures.h"
-#include "ssosil_learning/demo_dataset.h"
-#include "ssosil_learning/episode_strip.h"
-#include "ssosil_learning/errors.h"
-#include "ssosil_learning/ground_truth.h"
+#include "ssosil_learning/data/demo_dataset.h"
+#include "ssosil_learning/data/episode_strip.h"
+#include "ssosil_learning/data/ground_truth.h"
+#include "ssosil_learning/util/errors.h"
 
 namespace ssosil_learning {
 namespace {
@@ -247,9 +247,9 @@ const BadCase BAD_CASES[] = {
     {"no_info_no_actions",
      [](const std::string& p) {
        writeDemoBag(p, with([](FixtureEpisode& e) {
-         e.write_info = false;
-         e.write_actions = false;
-       }));
+                      e.write_info = false;
+                      e.write_actions = false;
+                    }));
      },
      "no ssosil_msgs/Action topic (topics read: /image, /status)"},
     {"extra_image",

@@ -3,7 +3,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "ros_glue/demo_gatherer.h"
+#include "ssosil_learning/ros_glue/demo_gatherer.h"
 
 using ssosil_learning::DemoGatherer;
 

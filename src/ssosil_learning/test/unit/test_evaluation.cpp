@@ -9,9 +9,10 @@
 #include <set>
 
 #include "bag_fixtures.h"
-#include "ssosil_learning/errors.h"
-#include "ssosil_learning/evaluation.h"
-#include "ssosil_learning/labels.h"
+#include "ssosil_learning/data/labels.h"
+#include "ssosil_learning/policy/evaluation.h"
+#include "ssosil_learning/util/errors.h"
+#include "ssosil_learning/util/run_files.h"
 
 using namespace ssosil_learning;
 namespace fs = std::filesystem;
@@ -168,7 +169,7 @@ TEST(Evaluation, WritesMarkdownCsvAndJsonWithTheirProvenance) {
   r.dataset_fingerprint = "feedface";
   r.checkpoint_fingerprint = "feedface";
   r.git_commit = "0123abcd";
-  r.started = utcTimestamp();
+  r.started = utcNow();
   r.compute_seconds = 12.5;
   for (int seed : {0, 1, 2})
     for (int i = 0; i < 2; ++i) {

@@ -8,10 +8,10 @@
 #include <vector>
 
 #include "bag_fixtures.h"
-#include "ssosil_learning/demo_dataset.h"
-#include "ssosil_learning/errors.h"
-#include "ssosil_learning/ground_truth.h"
-#include "ssosil_learning/labels.h"
+#include "ssosil_learning/data/demo_dataset.h"
+#include "ssosil_learning/data/ground_truth.h"
+#include "ssosil_learning/data/labels.h"
+#include "ssosil_learning/util/errors.h"
 
 namespace ssosil_learning {
 namespace {

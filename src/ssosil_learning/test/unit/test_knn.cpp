@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "ssosil_learning/errors.h"
-#include "ssosil_learning/knn.h"
+#include "ssosil_learning/relabel/knn.h"
+#include "ssosil_learning/util/errors.h"
 
 namespace ssosil_learning {
 namespace {

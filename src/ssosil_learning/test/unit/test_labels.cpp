@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "bag_fixtures.h"
-#include "ssosil_learning/demo_dataset.h"
-#include "ssosil_learning/errors.h"
-#include "ssosil_learning/labels.h"
+#include "ssosil_learning/data/demo_dataset.h"
+#include "ssosil_learning/data/labels.h"
+#include "ssosil_learning/util/errors.h"
 
 namespace ssosil_learning {
 namespace {
@@ -350,6 +350,15 @@ TEST(Labels, NumTasksForEnv) {
   EXPECT_EQ(numTasksForEnv("pointmass"), 10);
   EXPECT_EQ(numTasksForEnv("pinpad"), 30);
   EXPECT_NE(errorOf([] { numTasksForEnv("cartpole"); }).find("cartpole"), std::string::npos);
+}
+
+TEST(Labels, NumTasksForLabelsIsTheEnvsCountOrTheLabelsLargestIdPlusOne) {
+  LabelSet labels;
+  labels.labelled = {{"a.bag", 3}, {"b.bag", 7}};
+  EXPECT_EQ(numTasksForLabels("pointmass", labels), 10);
+  EXPECT_EQ(numTasksForLabels("pinpad", labels), 30);
+  EXPECT_EQ(numTasksForLabels("synthetic", labels), 8);
+  EXPECT_EQ(numTasksForLabels("synthetic", LabelSet()), 0);
 }
 
 }  // namespace

@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "losses/imitation_loss.h"
-#include "losses/info_nce.h"
+#include "ssosil_learning/model/imitation_loss.h"
+#include "ssosil_learning/model/info_nce.h"
 
 using namespace ssosil_learning;
 

@@ -3,14 +3,14 @@
 
 #include <random>
 
-#include "data/augment.h"
-#include "data/frame_store.h"
-#include "nn/demo_encoder.h"
-#include "nn/frame_encoder.h"
-#include "nn/one_shot_model.h"
-#include "ssosil_learning/errors.h"
+#include "ssosil_learning/data/frame_store.h"
+#include "ssosil_learning/model/augment.h"
+#include "ssosil_learning/model/batch_tensors.h"
+#include "ssosil_learning/model/demo_encoder.h"
+#include "ssosil_learning/model/frame_encoder.h"
+#include "ssosil_learning/model/one_shot_model.h"
+#include "ssosil_learning/util/errors.h"
 #include "synthetic_data.h"
-#include "train/batch_tensors.h"
 
 using namespace ssosil_learning;
 using testing_data::makeSynthetic;

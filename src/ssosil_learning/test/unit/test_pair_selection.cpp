@@ -2,10 +2,10 @@
 
 #include <vector>
 
-#include "ssosil_learning/errors.h"
-#include "ssosil_learning/knn.h"
-#include "ssosil_learning/pair_selection.h"
-#include "ssosil_learning/relabeler.h"
+#include "ssosil_learning/relabel/knn.h"
+#include "ssosil_learning/relabel/pair_selection.h"
+#include "ssosil_learning/relabel/relabeler.h"
+#include "ssosil_learning/util/errors.h"
 
 using namespace ssosil_learning;
 

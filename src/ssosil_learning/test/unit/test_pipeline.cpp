@@ -15,13 +15,13 @@
 #include <yaml-cpp/yaml.h>
 
 #include "bag_fixtures.h"
-#include "ssosil_learning/demo_dataset.h"
-#include "ssosil_learning/embedder.h"
-#include "ssosil_learning/errors.h"
-#include "ssosil_learning/ground_truth.h"
-#include "ssosil_learning/labels.h"
-#include "ssosil_learning/pipeline.h"
-#include "ssosil_learning/relabeler.h"
+#include "ssosil_learning/data/demo_dataset.h"
+#include "ssosil_learning/data/ground_truth.h"
+#include "ssosil_learning/data/labels.h"
+#include "ssosil_learning/pipeline/pipeline.h"
+#include "ssosil_learning/relabel/embedder.h"
+#include "ssosil_learning/relabel/relabeler.h"
+#include "ssosil_learning/util/errors.h"
 #include "synthetic_data.h"
 
 using namespace ssosil_learning;
@@ -71,7 +71,7 @@ TEST(Pipeline, StudentTrainsOnPseudoPairsAndImprovesOnItsStart) {
   const auto data = fewLabels();
   ASSERT_EQ(data.labels.unlabelled.size(), 16u);
   test::TempDir dir;
-  TrainerConfig cfg = testing_data::tinyConfig();
+  ExperimentConfig cfg = testing_data::tinyConfig();
   PipelineOptions opts;
   opts.dir = dir.path();
   opts.rounds = 1;
@@ -151,7 +151,7 @@ TEST(Pipeline, StudentTrainsOnPseudoPairsAndImprovesOnItsStart) {
 TEST(Pipeline, ResumesAnInterruptedStudentThenRunsMoreRounds) {
   const auto data = fewLabels();
   test::TempDir dir;
-  TrainerConfig cfg = testing_data::tinyConfig();
+  ExperimentConfig cfg = testing_data::tinyConfig();
   cfg.checkpoint_every = 20;
   PipelineOptions opts;
   opts.dir = dir.path();
@@ -230,7 +230,7 @@ TEST(Pipeline, ResumesAnInterruptedStudentThenRunsMoreRounds) {
     summary = YAML::LoadFile(summary_file);
     summary["settings"]["config"]["loss"]["augment"].remove("noise_std");
     std::ofstream(summary_file) << YAML::Dump(summary) << "\n";
-    TrainerConfig set = cfg;
+    ExperimentConfig set = cfg;
     set.loss.augment.noise_std = 8.0;
     EXPECT_THROW(Pipeline(set, o, data.dataset, data.labels, syntheticHooks(data)).run(),
                  ConfigError);
@@ -323,7 +323,7 @@ TEST(Pipeline, RefusesWhatCannotWork) {
   test::TempDir dir;
   PipelineOptions opts;
   opts.dir = dir.path();
-  TrainerConfig cfg = testing_data::tinyConfig();
+  ExperimentConfig cfg = testing_data::tinyConfig();
   cfg.loss.pseudo_pair_weight = 0;
   EXPECT_THROW(Pipeline(cfg, opts, data.dataset, data.labels), ConfigError);
   cfg = testing_data::tinyConfig();
@@ -431,7 +431,7 @@ TEST(Pipeline, UnlabelledTrueTasksNeverReachTraining) {
   ASSERT_NE(readTrueTasks(*a), readTrueTasks(*b));  // the ground truth does differ
   EXPECT_EQ(a->fingerprint(), b->fingerprint());
 
-  TrainerConfig cfg = testing_data::tinyConfig();
+  ExperimentConfig cfg = testing_data::tinyConfig();
   cfg.env = "pointmass";
   PipelineOptions opts;
   opts.rounds = 1;

@@ -12,17 +12,17 @@
 #include <vector>
 
 #include "bag_fixtures.h"
-#include "data/frame_store.h"
-#include "nn/one_shot_model.h"
-#include "ssosil_learning/demo_dataset.h"
-#include "ssosil_learning/embedder.h"
-#include "ssosil_learning/errors.h"
-#include "ssosil_learning/labels.h"
-#include "ssosil_learning/policy_runner.h"
-#include "ssosil_learning/trainer.h"
+#include "ssosil_learning/data/demo_dataset.h"
+#include "ssosil_learning/data/frame_store.h"
+#include "ssosil_learning/data/labels.h"
+#include "ssosil_learning/model/batch_tensors.h"
+#include "ssosil_learning/model/checkpoint.h"
+#include "ssosil_learning/model/one_shot_model.h"
+#include "ssosil_learning/policy/policy_runner.h"
+#include "ssosil_learning/relabel/embedder.h"
+#include "ssosil_learning/train/trainer.h"
+#include "ssosil_learning/util/errors.h"
 #include "synthetic_data.h"
-#include "train/batch_tensors.h"
-#include "train/checkpoint.h"
 
 using namespace ssosil_learning;
 namespace fs = std::filesystem;
@@ -66,8 +66,8 @@ BagSet writeBagSet(const std::string& dir, const std::string& env, int tasks, in
   return set;
 }
 
-TrainerConfig tinyEnvConfig(const std::string& env, const BagSet& bags, const std::string& run) {
-  TrainerConfig c = testing_data::tinyConfig();
+ExperimentConfig tinyEnvConfig(const std::string& env, const BagSet& bags, const std::string& run) {
+  ExperimentConfig c = testing_data::tinyConfig();
   c.env = env;
   c.steps = 15;
   c.dataset_dir = bags.dir;
@@ -387,19 +387,19 @@ TEST_F(PolicyRunnerTest, RefusesBadCheckpoints) {
   const fs::path run3 = tmp_->file("run_arch");
   fs::create_directories(run3);
   fs::copy(src, run3 / "ckpt_000015", fs::copy_options::recursive);
-  TrainerConfig other = readCheckpointMeta(src.string()).config;
+  ExperimentConfig other = readCheckpointMeta(src.string()).config;
   other.model.hidden *= 2;
-  saveTrainerConfig(other, (run3 / "config.yaml").string());
+  saveExperimentConfig(other, (run3 / "config.yaml").string());
   expectRefused(config((run3 / "ckpt_000015").string()), "model.hidden");
   // The same checkpoint with a matching config.yaml loads.
-  saveTrainerConfig(readCheckpointMeta(src.string()).config, (run3 / "config.yaml").string());
+  saveExperimentConfig(readCheckpointMeta(src.string()).config, (run3 / "config.yaml").string());
   EXPECT_NO_THROW(PolicyRunner ok(config((run3 / "ckpt_000015").string())));
 }
 
 TEST_F(PolicyRunnerTest, OracleIsConditionedOnTheDemosTrueTask) {
   // The oracle baseline trains on labelled demos through their task ids and is evaluated
   // through the same runner calls as the one-shot policy (setDemo, act).
-  TrainerConfig c = tinyEnvConfig("pointmass", pm_, tmp_->file("run_oracle"));
+  ExperimentConfig c = tinyEnvConfig("pointmass", pm_, tmp_->file("run_oracle"));
   c.loss.contrastive_weight = 0;
   c.model.conditioning = "task";
   std::vector<double> imitation;
@@ -448,7 +448,7 @@ TEST_F(PolicyRunnerTest, OracleIsConditionedOnTheDemosTrueTask) {
 }
 
 TEST_F(PolicyRunnerTest, OracleConfigIsRefusedWithDemoLosses) {
-  TrainerConfig c = tinyEnvConfig("pointmass", pm_, tmp_->file("run_bad_oracle"));
+  ExperimentConfig c = tinyEnvConfig("pointmass", pm_, tmp_->file("run_bad_oracle"));
   c.model.conditioning = "task";
   c.loss.contrastive_weight = 1.0;
   EXPECT_THROW(c.validate(), ConfigError);

@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "process_heap.h"
+#include "ssosil_learning/util/process_heap.h"
 
 namespace {
 

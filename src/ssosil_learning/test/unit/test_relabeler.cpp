@@ -11,14 +11,14 @@
 #include <vector>
 
 #include "bag_fixtures.h"
-#include "encoder_view.h"
-#include "ssosil_learning/demo_dataset.h"
-#include "ssosil_learning/embedder.h"
-#include "ssosil_learning/errors.h"
-#include "ssosil_learning/labels.h"
-#include "ssosil_learning/relabeler.h"
-#include "ssosil_learning/retrieval_report.h"
-#include "ssosil_learning/trainer.h"
+#include "ssosil_learning/data/demo_dataset.h"
+#include "ssosil_learning/data/labels.h"
+#include "ssosil_learning/relabel/embedder.h"
+#include "ssosil_learning/relabel/encoder_view.h"
+#include "ssosil_learning/relabel/relabeler.h"
+#include "ssosil_learning/relabel/retrieval_report.h"
+#include "ssosil_learning/train/trainer.h"
+#include "ssosil_learning/util/errors.h"
 #include "synthetic_data.h"
 
 using namespace ssosil_learning;
@@ -60,7 +60,7 @@ class RelabelerTest : public ::testing::Test {
     spec.labelled_fraction = 0.5;  // 3 labelled + 3 unlabelled demos per task
     data_ = new testing_data::Synthetic(testing_data::makeSynthetic(spec));
     teacher_root_ = new test::TempDir();
-    TrainerConfig cfg = testing_data::tinyConfig();
+    ExperimentConfig cfg = testing_data::tinyConfig();
     cfg.steps = 200;
     cfg.run_dir = teacher_root_->file("teacher");
     Trainer trainer(cfg, data_->dataset, data_->labels);
@@ -408,7 +408,7 @@ TEST_F(RelabelerTest, RetrievalReportTablesEveryEncoder) {
       << csv;
   EXPECT_TRUE(fs::exists(report.rows[0].embeddings_file));
 
-  TrainerConfig c;
+  ExperimentConfig c;
   c.loss.contrastive_weight = 0;
   EXPECT_EQ(describeMethod(c), "Imitation");
   c.loss.contrastive_weight = 1;

@@ -9,9 +9,10 @@
 #include <iterator>
 #include <numeric>
 
-#include "ssosil_learning/embedder.h"
-#include "ssosil_learning/errors.h"
-#include "ssosil_learning/trainer.h"
+#include "ssosil_learning/relabel/embedder.h"
+#include "ssosil_learning/train/trainer.h"
+#include "ssosil_learning/util/errors.h"
+#include "ssosil_learning/util/run_files.h"
 #include "synthetic_data.h"
 
 using namespace ssosil_learning;
@@ -48,7 +49,7 @@ TEST(Retrieval, ScoresByHand) {
 TEST(Trainer, OverfitsTinySyntheticDataset) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto data = makeSynthetic({});  // 4 tasks x 6 demos, continuous actions
-  TrainerConfig cfg = testing_data::tinyConfig();
+  ExperimentConfig cfg = testing_data::tinyConfig();
   cfg.steps = 150;
   Trainer trainer(cfg, data.dataset, data.labels);
 
@@ -83,7 +84,7 @@ TEST(Trainer, DiscreteCompositionalWithSelfSupervisionAndFiles) {
   spec.status_bar = true;
   spec.labelled_fraction = 0.5;  // half the demos unlabelled: the SSL loss uses them
   const auto data = makeSynthetic(spec);
-  TrainerConfig cfg = testing_data::tinyConfig();
+  ExperimentConfig cfg = testing_data::tinyConfig();
   cfg.model.demo_encoder = "compositional";
   cfg.model.frame_stack = 1;
   cfg.loss.self_supervised_weight = 0.05;
@@ -156,7 +157,7 @@ TEST(Trainer, DiscreteCompositionalWithSelfSupervisionAndFiles) {
 
 TEST(Trainer, RefusesBadInput) {
   const auto data = makeSynthetic({});
-  TrainerConfig cfg = testing_data::tinyConfig();
+  ExperimentConfig cfg = testing_data::tinyConfig();
   cfg.env = "pointmass";  // the dataset is "synthetic"
   EXPECT_THROW(Trainer(cfg, data.dataset, data.labels), ConfigError);
   cfg = testing_data::tinyConfig();
@@ -171,7 +172,7 @@ TEST(Trainer, PseudoPairsAddAnImitationLoss) {
   SyntheticSpec spec;
   spec.labelled_fraction = 0.34;  // 2 of 6 labelled per task
   const auto data = makeSynthetic(spec);
-  TrainerConfig cfg = testing_data::tinyConfig();
+  ExperimentConfig cfg = testing_data::tinyConfig();
   Trainer trainer(cfg, data.dataset, data.labels);
   // Perfect pseudo-pairs among the unlabelled demos (true tasks stand in for a kNN).
   std::vector<std::pair<std::size_t, std::size_t>> pairs;
@@ -186,7 +187,7 @@ TEST(Trainer, PseudoPairsAddAnImitationLoss) {
 
 TEST(Trainer, PlotFailureIsLoggedNotFatal) {
   const auto data = makeSynthetic({});
-  TrainerConfig cfg = testing_data::tinyConfig();
+  ExperimentConfig cfg = testing_data::tinyConfig();
   cfg.steps = 2;
   cfg.plot_script = "/nonexistent/plot_losses.py";
   const fs::path run =

@@ -42,7 +42,7 @@ std::optional<EpisodeRecorder::Result> EpisodeRecorder::addImage(const sensor_ms
     pending_.push_back({msg.header.stamp, std::make_shared<sensor_msgs::Image>(msg), nullptr});
     return std::nullopt;
   }
-  writer_.write(BAG_IMAGE_TOPIC, bagStamp(msg.header.stamp), msg);
+  writer_.write(demo_bag::IMAGE_TOPIC, bagStamp(msg.header.stamp), msg);
   digest_.addImage(bagStamp(msg.header.stamp).toNSec(), msg.width, msg.height, msg.data.data(),
                    msg.data.size());
   if (msg.width != info_.image_width || msg.height != info_.image_height) {
@@ -60,7 +60,7 @@ std::optional<EpisodeRecorder::Result> EpisodeRecorder::addAction(const ssosil_m
     pending_.push_back({msg.header.stamp, nullptr, std::make_shared<ssosil_msgs::Action>(msg)});
     return std::nullopt;
   }
-  writer_.write(BAG_ACTION_TOPIC, bagStamp(msg.header.stamp), msg);
+  writer_.write(demo_bag::ACTION_TOPIC, bagStamp(msg.header.stamp), msg);
   digest_.addAction(bagStamp(msg.header.stamp).toNSec(), msg);
   ++actions_;
   return tryFinalize();
@@ -72,7 +72,7 @@ std::optional<EpisodeRecorder::Result> EpisodeRecorder::addStatus(
   if (!writer_.isOpen() || msg.episode != episode_ || msg.header.stamp < start_stamp_ ||
       (done_ && msg.header.stamp > end_stamp_))
     return std::nullopt;
-  writer_.write(BAG_STATUS_TOPIC, bagStamp(msg.header.stamp), msg);
+  writer_.write(demo_bag::STATUS_TOPIC, bagStamp(msg.header.stamp), msg);
   last_stamp_ = std::max(last_stamp_, msg.header.stamp);
   status_stamp_ = std::max(status_stamp_, msg.header.stamp);
   if (msg.done && !done_) {
@@ -125,7 +125,7 @@ std::optional<EpisodeRecorder::Result> EpisodeRecorder::flushPending() {
 std::optional<EpisodeRecorder::Result> EpisodeRecorder::tryFinalize() {
   if (!done_ || images_ != info_.steps + 1 || actions_ != info_.steps) return std::nullopt;
   info_.content_digest = digest_.text();
-  writer_.writeLatched(BAG_EPISODE_INFO_TOPIC, bagStamp(last_stamp_), info_);
+  writer_.writeLatched(demo_bag::EPISODE_INFO_TOPIC, bagStamp(last_stamp_), info_);
   Result result;
   result.info = info_;
   result.path = writer_.finalize();

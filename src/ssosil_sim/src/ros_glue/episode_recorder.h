@@ -9,17 +9,15 @@
 #include <ssosil_msgs/Action.h>
 #include <ssosil_msgs/EpisodeInfo.h>
 #include <ssosil_msgs/EpisodeStatus.h>
+#include <ssosil_msgs/demo_bag.h>
 #include <ssosil_msgs/episode_digest.h>
 
 #include "ros_glue/episode_bag_writer.h"
 
 namespace ssosil_sim {
 
-// Bag topics of a demo (fixed, whatever the namespace the nodes ran in).
-constexpr const char* BAG_IMAGE_TOPIC = "/image";
-constexpr const char* BAG_ACTION_TOPIC = "/action";
-constexpr const char* BAG_STATUS_TOPIC = "/status";
-constexpr const char* BAG_EPISODE_INFO_TOPIC = "/episode_info";
+// The bag topics (ssosil_msgs/demo_bag.h).
+namespace demo_bag = ssosil_msgs::demo_bag;
 
 // Assembles the image, applied-action and status streams of the sim into one bag per
 // episode. Messages of one observation share its stamp; an episode opens with the status of

@@ -21,12 +21,14 @@
 #include <vector>
 
 #include <ros/ros.h>
+#include <ssosil_testing/node_test.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <ssosil_msgs/Action.h>
 #include <ssosil_msgs/EpisodeInfo.h>
 #include <ssosil_msgs/EpisodeStatus.h>
 #include <ssosil_msgs/Reset.h>
+#include <ssosil_msgs/demo_bag.h>
 #include <std_msgs/Bool.h>
 
 namespace ssosil_sim {
@@ -34,62 +36,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double WAIT_S = 20.0;  // wall seconds; every wait below is bounded by it
+using ssosil_testing::MessageLog;
+using ssosil_testing::WAIT_S;
+using ssosil_testing::waitUntil;
+
 constexpr std::uint32_t EPISODE_STEPS = 50;
 constexpr std::uint32_t PARTIAL_STEPS = 10;
-
-bool waitUntil(const std::function<bool()>& done, double timeout_s = WAIT_S) {
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s);
-  while (!done()) {
-    if (ros::WallTime::now() > deadline || !ros::ok()) return false;
-    ros::WallDuration(0.01).sleep();
-  }
-  return true;
-}
-
-// Keeps every message of one topic; waits for one matching a predicate.
-template <class Msg>
-class MessageLog {
- public:
-  void subscribe(ros::NodeHandle& nh, const std::string& topic) {
-    sub_ = nh.subscribe(topic, 1000, &MessageLog::onMessage, this);
-  }
-  const ros::Subscriber& subscriber() const { return sub_; }
-  std::size_t size() const {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return msgs_.size();
-  }
-  std::optional<Msg> waitFor(std::size_t first, const std::function<bool(const Msg&)>& pred,
-                             double timeout_s = WAIT_S) const {
-    const auto deadline =
-        std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-    std::unique_lock<std::mutex> lock(mutex_);
-    std::size_t next = first;
-    while (true) {
-      for (; next < msgs_.size(); ++next)
-        if (pred(msgs_[next])) return msgs_[next];
-      if (cv_.wait_until(lock, deadline) == std::cv_status::timeout) {
-        for (; next < msgs_.size(); ++next)
-          if (pred(msgs_[next])) return msgs_[next];
-        return std::nullopt;
-      }
-    }
-  }
-
- private:
-  void onMessage(const typename Msg::ConstPtr& msg) {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      msgs_.push_back(*msg);
-    }
-    cv_.notify_all();
-  }
-
-  mutable std::mutex mutex_;
-  mutable std::condition_variable cv_;
-  std::vector<Msg> msgs_;
-  ros::Subscriber sub_;
-};
 
 std::size_t countMessages(const rosbag::Bag& bag, const std::string& topic) {
   rosbag::View view(bag, rosbag::TopicQuery(topic));
@@ -261,9 +213,9 @@ TEST_F(RecorderSigintTest, CompleteEpisodeKeptPartialEpisodeRemoved) {
   ASSERT_TRUE(fs::exists(bag_path));
   rosbag::Bag bag;
   ASSERT_NO_THROW(bag.open(bag_path, rosbag::bagmode::Read));
-  EXPECT_EQ(countMessages(bag, "/image"), EPISODE_STEPS + 1);
-  EXPECT_EQ(countMessages(bag, "/action"), EPISODE_STEPS);
-  rosbag::View info_view(bag, rosbag::TopicQuery("/episode_info"));
+  EXPECT_EQ(countMessages(bag, ssosil_msgs::demo_bag::IMAGE_TOPIC), EPISODE_STEPS + 1);
+  EXPECT_EQ(countMessages(bag, ssosil_msgs::demo_bag::ACTION_TOPIC), EPISODE_STEPS);
+  rosbag::View info_view(bag, rosbag::TopicQuery(ssosil_msgs::demo_bag::EPISODE_INFO_TOPIC));
   ASSERT_EQ(info_view.size(), 1u);
   const auto bag_info = info_view.begin()->instantiate<ssosil_msgs::EpisodeInfo>();
   ASSERT_TRUE(bag_info);
@@ -291,14 +243,4 @@ TEST_F(RecorderSigintTest, CompleteEpisodeKeptPartialEpisodeRemoved) {
 }  // namespace
 }  // namespace ssosil_sim
 
-int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "test_recorder_sigint");
-  ros::NodeHandle nh;
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  const int result = RUN_ALL_TESTS();
-  spinner.stop();
-  ros::shutdown();
-  return result;
-}
+int main(int argc, char** argv) { return ssosil_testing::runNodeTests(argc, argv, "test_recorder_sigint"); }

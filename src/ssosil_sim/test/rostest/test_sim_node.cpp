@@ -17,6 +17,7 @@
 #include <vector>
 
 #include <ros/ros.h>
+#include <ssosil_testing/node_test.h>
 #include <rosgraph_msgs/Clock.h>
 #include <rosgraph_msgs/Log.h>
 #include <sensor_msgs/CameraInfo.h>
@@ -33,82 +34,11 @@
 namespace ssosil_sim {
 namespace {
 
-constexpr double WAIT_S = 10.0;  // wall seconds; every wait below is bounded by it
+using ssosil_testing::MessageLog;
+using ssosil_testing::WAIT_S;
+using ssosil_testing::waitUntil;
+
 using Status = ssosil_msgs::EpisodeStatus;
-
-// Waits (wall time) until `done()` holds; polls, so it also works for ROS connection counts.
-bool waitUntil(const std::function<bool()>& done, double timeout_s = WAIT_S) {
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s);
-  while (!done()) {
-    if (ros::WallTime::now() > deadline || !ros::ok()) return false;
-    ros::WallDuration(0.01).sleep();
-  }
-  return true;
-}
-
-// Keeps every message received on one topic, in arrival order.
-template <class Msg>
-class MessageLog {
- public:
-  void subscribe(ros::NodeHandle& nh, const std::string& topic) {
-    sub_ = nh.subscribe(topic, 1000, &MessageLog::onMessage, this);
-  }
-  const ros::Subscriber& subscriber() const { return sub_; }
-
-  std::size_t size() const {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return msgs_.size();
-  }
-  std::vector<Msg> all() const {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return msgs_;
-  }
-  std::optional<Msg> latest() const {
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (msgs_.empty()) return std::nullopt;
-    return msgs_.back();
-  }
-
-  // The first message at index >= `first` that satisfies `pred`, waiting up to `timeout_s`.
-  std::optional<Msg> waitFor(std::size_t first, const std::function<bool(const Msg&)>& pred,
-                             double timeout_s = WAIT_S) const {
-    const auto deadline =
-        std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-    std::unique_lock<std::mutex> lock(mutex_);
-    std::size_t next = first;
-    while (true) {
-      for (; next < msgs_.size(); ++next)
-        if (pred(msgs_[next])) return msgs_[next];
-      if (cv_.wait_until(lock, deadline) == std::cv_status::timeout) {
-        for (; next < msgs_.size(); ++next)
-          if (pred(msgs_[next])) return msgs_[next];
-        return std::nullopt;
-      }
-    }
-  }
-  std::optional<Msg> waitForNext(std::size_t first, double timeout_s = WAIT_S) const {
-    return waitFor(
-        first, [](const Msg&) { return true; }, timeout_s);
-  }
-  std::optional<Msg> waitForStamp(const ros::Time& stamp, double timeout_s = WAIT_S) const {
-    return waitFor(
-        0, [&](const Msg& m) { return m.header.stamp == stamp; }, timeout_s);
-  }
-
- private:
-  void onMessage(const typename Msg::ConstPtr& msg) {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      msgs_.push_back(*msg);
-    }
-    cv_.notify_all();
-  }
-
-  mutable std::mutex mutex_;
-  mutable std::condition_variable cv_;
-  std::vector<Msg> msgs_;
-  ros::Subscriber sub_;
-};
 
 ssosil_msgs::Action continuousAction(std::uint32_t seq, std::vector<float> values) {
   ssosil_msgs::Action a;
@@ -344,12 +274,7 @@ TEST_F(PointMassSimTest, ALateSubscriberGetsTheLastObservation) {
                            "\nnsecs: " + std::to_string(s->header.stamp.nsec);
   for (const std::string topic : {"/sim/image/header/stamp", "/sim/camera_info/header/stamp"}) {
     const std::string cmd = "timeout 20 rostopic echo -n 1 " + topic + " 2>/dev/null";
-    FILE* pipe = ::popen(cmd.c_str(), "r");
-    ASSERT_TRUE(pipe);
-    std::string out;
-    char buf[256];
-    while (std::fgets(buf, sizeof(buf), pipe)) out += buf;
-    ::pclose(pipe);
+    const std::string out = ssosil_testing::runCommand(cmd).output;
     EXPECT_NE(out.find(want), std::string::npos) << topic << ": got '" << out << "'";
   }
 }
@@ -656,14 +581,4 @@ TEST_F(PinPadSimTest, ResetWithTask30IsRefused) {
 }  // namespace
 }  // namespace ssosil_sim
 
-int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "test_sim_node");
-  ros::NodeHandle nh;  // keeps the node up between fixtures
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  const int result = RUN_ALL_TESTS();
-  spinner.stop();
-  ros::shutdown();
-  return result;
-}
+int main(int argc, char** argv) { return ssosil_testing::runNodeTests(argc, argv, "test_sim_node"); }

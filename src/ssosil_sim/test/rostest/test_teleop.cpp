@@ -20,6 +20,7 @@
 #include <vector>
 
 #include <ros/ros.h>
+#include <ssosil_testing/node_test.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <sensor_msgs/Image.h>
@@ -27,6 +28,7 @@
 #include <ssosil_msgs/EpisodeInfo.h>
 #include <ssosil_msgs/EpisodeStatus.h>
 #include <ssosil_msgs/SimState.h>
+#include <ssosil_msgs/demo_bag.h>
 #include <ssosil_msgs/episode_digest.h>
 #include <std_msgs/String.h>
 
@@ -39,83 +41,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double WAIT_S = 30.0;  // wall seconds; every wait below is bounded by it
-
-bool waitUntil(const std::function<bool()>& done, double timeout_s = WAIT_S) {
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s);
-  while (!done()) {
-    if (ros::WallTime::now() > deadline || !ros::ok()) return false;
-    ros::WallDuration(0.01).sleep();
-  }
-  return true;
-}
-
-// Keeps every message of one topic; waits for one matching a predicate.
-template <class Msg>
-class MessageLog {
- public:
-  void subscribe(ros::NodeHandle& nh, const std::string& topic) {
-    sub_ = nh.subscribe(topic, 1000, &MessageLog::onMessage, this);
-  }
-  std::vector<Msg> all() const {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return msgs_;
-  }
-  std::optional<Msg> waitFor(const std::function<bool(const Msg&)>& pred,
-                             double timeout_s = WAIT_S) const {
-    const auto deadline =
-        std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-    std::unique_lock<std::mutex> lock(mutex_);
-    std::size_t next = 0;
-    while (true) {
-      for (; next < msgs_.size(); ++next)
-        if (pred(msgs_[next])) return msgs_[next];
-      if (cv_.wait_until(lock, deadline) == std::cv_status::timeout) {
-        for (; next < msgs_.size(); ++next)
-          if (pred(msgs_[next])) return msgs_[next];
-        return std::nullopt;
-      }
-    }
-  }
-
- private:
-  void onMessage(const typename Msg::ConstPtr& msg) {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      msgs_.push_back(*msg);
-    }
-    cv_.notify_all();
-  }
-
-  mutable std::mutex mutex_;
-  mutable std::condition_variable cv_;
-  std::vector<Msg> msgs_;
-  ros::Subscriber sub_;
-};
-
-struct NodeRun {
-  bool exited = false;
-  int exit_code = -1;
-  std::string output;
-};
+using ssosil_testing::CommandRun;
+using ssosil_testing::MessageLog;
+using ssosil_testing::runCommand;
+using ssosil_testing::WAIT_S;
+using ssosil_testing::waitUntil;
 
 // Runs `rosrun ssosil_sim teleop_node <args>` under this test's master, bounded by timeout.
-NodeRun runTeleop(const std::string& args) {
+CommandRun runTeleop(const std::string& args) {
   const std::string command =
       "timeout -k 5 40 rosrun ssosil_sim teleop_node " + args + " </dev/null 2>&1";
-  NodeRun run;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) {
-    ADD_FAILURE() << "popen failed for: " << command;
-    return run;
-  }
-  std::array<char, 4096> buf;
-  std::size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) run.output.append(buf.data(), n);
-  const int status = ::pclose(pipe);
-  run.exited = status != -1 && WIFEXITED(status);
-  run.exit_code = run.exited ? WEXITSTATUS(status) : -1;
-  return run;
+  return runCommand(command);
 }
 
 class TeleopTest : public ::testing::Test {
@@ -164,7 +100,9 @@ class TeleopTest : public ::testing::Test {
     Bag out;
     rosbag::Bag bag(path, rosbag::bagmode::Read);
     ssosil_msgs::EpisodeDigest digest;
-    rosbag::View view(bag, rosbag::TopicQuery(std::vector<std::string>{"/image", "/action"}));
+    rosbag::View view(
+        bag, rosbag::TopicQuery(std::vector<std::string>{ssosil_msgs::demo_bag::IMAGE_TOPIC,
+                                                         ssosil_msgs::demo_bag::ACTION_TOPIC}));
     for (const rosbag::MessageInstance& m : view) {
       if (auto im = m.instantiate<sensor_msgs::Image>()) {
         digest.addImage(m.getTime().toNSec(), im->width, im->height, im->data.data(),
@@ -177,7 +115,8 @@ class TeleopTest : public ::testing::Test {
       }
     }
     out.digest = digest.text();
-    for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery("/episode_info")))
+    for (const rosbag::MessageInstance& m :
+         rosbag::View(bag, rosbag::TopicQuery(ssosil_msgs::demo_bag::EPISODE_INFO_TOPIC)))
       if (auto info = m.instantiate<ssosil_msgs::EpisodeInfo>()) {
         out.info = *info;
         ++out.infos;
@@ -310,20 +249,20 @@ TEST_F(TeleopTest, KeysDriveTheSimAndTheRecorderWritesTheDemo) {
 
 // After the recorded episode; neither changes the sim (a refused reset changes nothing).
 TEST_F(TeleopTest, UnknownTaskEndsTheNodeWithTheSimsReason) {
-  const NodeRun run =
+  const CommandRun run =
       runTeleop("__name:=teleop_bad_task _env:=" + env_ + " _key_source:=topic _task:=99");
-  ASSERT_TRUE(run.exited) << run.output;
-  EXPECT_EQ(run.exit_code, 1) << run.output;
+  ASSERT_TRUE(run.exited()) << run.output;
+  EXPECT_EQ(run.exitCode(), 1) << run.output;
   EXPECT_NE(run.output.find("~task 99"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("unknown task"), std::string::npos) << run.output;
 }
 
 TEST_F(TeleopTest, WrongEnvEndsTheNode) {
   const std::string other = env_ == "pinpad" ? "pointmass" : "pinpad";
-  const NodeRun run =
+  const CommandRun run =
       runTeleop("__name:=teleop_wrong_env _env:=" + other + " _key_source:=topic _task:=1");
-  ASSERT_TRUE(run.exited) << run.output;
-  EXPECT_EQ(run.exit_code, 1) << run.output;
+  ASSERT_TRUE(run.exited()) << run.output;
+  EXPECT_EQ(run.exitCode(), 1) << run.output;
   EXPECT_NE(run.output.find("~env is " + other + " but the sim in /sim runs " + env_),
             std::string::npos)
       << run.output;
@@ -332,14 +271,4 @@ TEST_F(TeleopTest, WrongEnvEndsTheNode) {
 }  // namespace
 }  // namespace ssosil_sim
 
-int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "test_teleop");
-  ros::NodeHandle nh;
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  const int result = RUN_ALL_TESTS();
-  spinner.stop();
-  ros::shutdown();
-  return result;
-}
+int main(int argc, char** argv) { return ssosil_testing::runNodeTests(argc, argv, "test_teleop"); }

@@ -74,7 +74,7 @@ std::size_t countMessages(const std::string& path, const std::string& topic) {
 
 std::vector<ros::Time> imageStamps(const std::string& path) {
   rosbag::Bag bag(path, rosbag::bagmode::Read);
-  rosbag::View view(bag, rosbag::TopicQuery(BAG_IMAGE_TOPIC));
+  rosbag::View view(bag, rosbag::TopicQuery(demo_bag::IMAGE_TOPIC));
   std::vector<ros::Time> stamps;
   for (const rosbag::MessageInstance& m : view)
     stamps.push_back(m.instantiate<sensor_msgs::Image>()->header.stamp);
@@ -168,10 +168,10 @@ TEST_F(EpisodeRecorderTest, OutOfOrderMessagesGiveACompleteBag) {
   EXPECT_EQ(result->info.image_width, 4u);
   EXPECT_EQ(result->info.image_height, 4u);
 
-  EXPECT_EQ(countMessages(result->path, BAG_IMAGE_TOPIC), 4u);
-  EXPECT_EQ(countMessages(result->path, BAG_ACTION_TOPIC), 3u);
-  EXPECT_EQ(countMessages(result->path, BAG_STATUS_TOPIC), 4u);
-  EXPECT_EQ(countMessages(result->path, BAG_EPISODE_INFO_TOPIC), 1u);
+  EXPECT_EQ(countMessages(result->path, demo_bag::IMAGE_TOPIC), 4u);
+  EXPECT_EQ(countMessages(result->path, demo_bag::ACTION_TOPIC), 3u);
+  EXPECT_EQ(countMessages(result->path, demo_bag::STATUS_TOPIC), 4u);
+  EXPECT_EQ(countMessages(result->path, demo_bag::EPISODE_INFO_TOPIC), 1u);
   const std::vector<ros::Time> stamps = imageStamps(result->path);
   ASSERT_EQ(stamps.size(), 4u);
   for (int k = 0; k < 4; ++k) EXPECT_EQ(stamps[k], stampOf(k));
@@ -184,8 +184,8 @@ TEST_F(EpisodeRecorderTest, OutOfOrderMessagesGiveACompleteBag) {
   ssosil_msgs::EpisodeDigest digest;
   {
     rosbag::Bag bag(result->path, rosbag::bagmode::Read);
-    rosbag::View view(
-        bag, rosbag::TopicQuery(std::vector<std::string>{BAG_IMAGE_TOPIC, BAG_ACTION_TOPIC}));
+    rosbag::View view(bag, rosbag::TopicQuery(std::vector<std::string>{demo_bag::IMAGE_TOPIC,
+                                                                       demo_bag::ACTION_TOPIC}));
     for (const rosbag::MessageInstance& m : view) {
       if (auto im = m.instantiate<sensor_msgs::Image>())
         digest.addImage(m.getTime().toNSec(), im->width, im->height, im->data.data(),
@@ -217,8 +217,8 @@ TEST_F(EpisodeRecorderTest, NextEpisodeImageIsNotMixedIn) {
   const std::optional<Result> first = recorder.addAction(makeAction(1, 1));
   ASSERT_TRUE(first);
   EXPECT_EQ(first->info.steps, 2u);
-  EXPECT_EQ(countMessages(first->path, BAG_IMAGE_TOPIC), 3u);
-  EXPECT_EQ(countMessages(first->path, BAG_ACTION_TOPIC), 2u);
+  EXPECT_EQ(countMessages(first->path, demo_bag::IMAGE_TOPIC), 3u);
+  EXPECT_EQ(countMessages(first->path, demo_bag::ACTION_TOPIC), 2u);
   const std::vector<ros::Time> first_stamps = imageStamps(first->path);
   ASSERT_EQ(first_stamps.size(), 3u);
   EXPECT_EQ(first_stamps.back(), stampOf(2));
@@ -235,7 +235,7 @@ TEST_F(EpisodeRecorderTest, NextEpisodeImageIsNotMixedIn) {
   ASSERT_EQ(second_stamps.size(), 2u);
   EXPECT_EQ(second_stamps[0], stampOf(3));
   EXPECT_EQ(second_stamps[1], stampOf(4));
-  EXPECT_EQ(countMessages(second->path, BAG_ACTION_TOPIC), 1u);
+  EXPECT_EQ(countMessages(second->path, demo_bag::ACTION_TOPIC), 1u);
   EXPECT_EQ(indexDataLines().size(), 2u);
 }
 
@@ -262,7 +262,7 @@ TEST_F(EpisodeRecorderTest, ResetMidEpisodeKeepsTheNextEpisodeWhole) {
   // of episode 2, which the sim publishes before its status, must not go into episode 1.
   const std::optional<Result> result = recordEpisode(recorder, 2, 2, 1);
   ASSERT_TRUE(result);
-  EXPECT_EQ(countMessages(result->path, BAG_IMAGE_TOPIC), 3u);
+  EXPECT_EQ(countMessages(result->path, demo_bag::IMAGE_TOPIC), 3u);
   EXPECT_EQ(countFilesEndingWith(".bag"), 1u);
   EXPECT_EQ(countFilesEndingWith(".active"), 0u);
 }
@@ -276,8 +276,8 @@ TEST_F(EpisodeRecorderTest, TakenNameGetsDupSuffix) {
   EXPECT_EQ(second->path, out_dir_ + "/" + BASE_NAME + "_dup1.bag");
   EXPECT_TRUE(fs::exists(first->path));
   EXPECT_TRUE(fs::exists(second->path));
-  EXPECT_EQ(countMessages(first->path, BAG_IMAGE_TOPIC), 3u);
-  EXPECT_EQ(countMessages(second->path, BAG_IMAGE_TOPIC), 3u);
+  EXPECT_EQ(countMessages(first->path, demo_bag::IMAGE_TOPIC), 3u);
+  EXPECT_EQ(countMessages(second->path, demo_bag::IMAGE_TOPIC), 3u);
   const std::vector<std::string> lines = indexDataLines();
   ASSERT_EQ(lines.size(), 2u);
   EXPECT_EQ(lines[1].rfind(std::string(BASE_NAME) + "_dup1.bag,", 0), 0u) << lines[1];
@@ -290,14 +290,14 @@ TEST_F(EpisodeRecorderTest, BagWriterNumbersDuplicates) {
     writer.open("demo");
     ASSERT_TRUE(writer.isOpen());
     EXPECT_EQ(writer.activePath(), out_dir_ + "/demo.bag.active");
-    writer.write(BAG_IMAGE_TOPIC, stampOf(i), makeImage(i));
+    writer.write(demo_bag::IMAGE_TOPIC, stampOf(i), makeImage(i));
     paths.push_back(writer.finalize());
     EXPECT_FALSE(writer.isOpen());
   }
   EXPECT_EQ(paths[0], out_dir_ + "/demo.bag");
   EXPECT_EQ(paths[1], out_dir_ + "/demo_dup1.bag");
   EXPECT_EQ(paths[2], out_dir_ + "/demo_dup2.bag");
-  for (const std::string& p : paths) EXPECT_EQ(countMessages(p, BAG_IMAGE_TOPIC), 1u);
+  for (const std::string& p : paths) EXPECT_EQ(countMessages(p, demo_bag::IMAGE_TOPIC), 1u);
 
   writer.open("aborted");
   writer.abort();
@@ -316,18 +316,18 @@ TEST_F(EpisodeRecorderTest, EpisodeInfoConnectionIsLatched) {
     ASSERT_TRUE(c->header) << c->topic;
     const auto latching = c->header->find("latching");
     const bool latched = latching != c->header->end() && latching->second == "1";
-    if (c->topic == BAG_EPISODE_INFO_TOPIC) {
+    if (c->topic == demo_bag::EPISODE_INFO_TOPIC) {
       saw_info = true;
       EXPECT_TRUE(latched);
       EXPECT_EQ(c->datatype, "ssosil_msgs/EpisodeInfo");
     } else {
       EXPECT_FALSE(latched) << c->topic;
-      saw_image = saw_image || c->topic == BAG_IMAGE_TOPIC;
+      saw_image = saw_image || c->topic == demo_bag::IMAGE_TOPIC;
     }
   }
   EXPECT_TRUE(saw_info);
   EXPECT_TRUE(saw_image);
-  rosbag::View info_view(bag, rosbag::TopicQuery(BAG_EPISODE_INFO_TOPIC));
+  rosbag::View info_view(bag, rosbag::TopicQuery(demo_bag::EPISODE_INFO_TOPIC));
   ASSERT_EQ(info_view.size(), 1u);
   const auto info = info_view.begin()->instantiate<ssosil_msgs::EpisodeInfo>();
   ASSERT_TRUE(info);

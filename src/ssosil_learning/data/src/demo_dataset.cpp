@@ -1,0 +1,491 @@
+#include "ssosil_learning/data/demo_dataset.h"
+
+#include <sys/mman.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstdint>
+#include <cstring>
+#include <exception>
+#include <filesystem>
+#include <functional>
+#include <mutex>
+#include <stdexcept>
+#include <system_error>
+#include <thread>
+#include <utility>
+
+#include "ssosil_learning/data/bag_reader.h"
+#include "ssosil_learning/util/errors.h"
+#include "ssosil_learning/util/fnv_hash.h"
+
+namespace ssosil_learning {
+namespace fs = std::filesystem;
+
+namespace {
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// Bag files of `dir` (relative names, sorted). `.bag.active` files are still being written
+// by the recorder and do not end in `.bag`, so they are left out here.
+std::vector<std::string> listBags(const std::string& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw DataError(dir + ": not a directory");
+  std::vector<std::string> files;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (endsWith(name, ".bag") && it->is_regular_file(ec)) files.push_back(name);
+  }
+  if (ec) throw DataError(dir + ": cannot list: " + ec.message());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// The count checks that need only the bag index; BagReader::readEpisode repeats them on the data.
+std::string countProblem(const detail::BagCounts& c, bool require_actions) {
+  using namespace detail;
+  if (!c.topics.recorder) {
+    // Stamps, not counts, pair the frames and actions of such a bag (see BagReader).
+    if (c.images == 0) return "no frames on " + c.topics.image;
+    if (require_actions && c.topics.action.empty())
+      return "no ssosil_msgs/Action topic (topics read: " + c.topics.text() +
+             "): a bag without actions can condition a policy but is no training demo";
+    if (require_actions && c.actions == 0) return "no actions on " + c.topics.action;
+    return "";
+  }
+  if (c.images == 0) return std::string("missing topic ") + demo_bag::IMAGE_TOPIC;
+  if (c.infos == 0) return std::string("missing topic ") + demo_bag::EPISODE_INFO_TOPIC;
+  if (c.actions == 0)
+    return c.images > 1 ? std::string("missing topic ") + demo_bag::ACTION_TOPIC
+                        : std::string("empty episode (0 actions)");
+  if (c.images != c.actions + 1)
+    return std::to_string(c.images) + " images for " + std::to_string(c.actions) +
+           " actions (expected actions + 1)";
+  return "";
+}
+
+// Transparent huge pages for a large buffer not yet touched. Filling gigabytes of fresh
+// 4 KiB pages is dominated by page faults (one per 4 KiB; very expensive in VMs); 2 MiB
+// pages cut them 512-fold. Only a hint: without THP nothing changes.
+void adviseHugePages(void* data, std::size_t bytes) {
+  constexpr std::uintptr_t HUGE_PAGE = std::uintptr_t(2) << 20;
+  if (bytes < 8 * HUGE_PAGE) return;
+  const auto begin = reinterpret_cast<std::uintptr_t>(data);
+  const std::uintptr_t first = (begin + HUGE_PAGE - 1) & ~(HUGE_PAGE - 1);
+  const std::uintptr_t last = (begin + bytes) & ~(HUGE_PAGE - 1);
+  if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+}
+
+// Gives the pages of [data, data + bytes) back to the system (the range stays mapped).
+void releasePages(std::uint8_t* data, std::size_t bytes) {
+  const std::uintptr_t page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
+  const auto begin = reinterpret_cast<std::uintptr_t>(data);
+  const std::uintptr_t first = (begin + page - 1) & ~(page - 1);
+  const std::uintptr_t last = (begin + bytes) & ~(page - 1);
+  if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_DONTNEED);
+}
+
+int resolveThreads(int requested, std::size_t work) {
+  int n = requested;
+  if (n <= 0) n = std::min(4, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  return static_cast<int>(std::max<std::size_t>(1, std::min<std::size_t>(n, work)));
+}
+
+// Runs fn(worker, i) for every i in [0, n) on `workers` threads, indices handed out in
+// increasing order. fn returns false for a failed item; with stop_on_failure, items above
+// the lowest failed one are not started, yet every item below it still runs, so the lowest
+// failure is the same whatever the thread count.
+void parallelFor(std::size_t n, int workers, bool stop_on_failure,
+                 const std::function<bool(int, std::size_t)>& fn) {
+  std::atomic<std::size_t> next{0};
+  std::atomic<std::size_t> limit{n};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  auto work = [&](int w) {
+    try {
+      for (std::size_t i = next++; i < limit.load(); i = next++) {
+        if (fn(w, i) || !stop_on_failure) continue;
+        std::size_t cur = limit.load();
+        while (i < cur && !limit.compare_exchange_weak(cur, i)) {
+        }
+      }
+    } catch (...) {  // fn reports bag problems itself; this is bad_alloc and the like
+      std::lock_guard<std::mutex> lock(error_mutex);
+      if (!error) error = std::current_exception();
+      limit = 0;
+    }
+  };
+  if (workers <= 1) {
+    work(0);
+  } else {
+    std::vector<std::thread> threads;
+    for (int w = 1; w < workers; ++w) threads.emplace_back(work, w);
+    work(0);
+    for (std::thread& t : threads) t.join();
+  }
+  if (error) std::rethrow_exception(error);
+}
+
+struct Candidate {
+  std::string file;
+  std::string path;
+  std::uint64_t bytes = 0;
+  detail::BagCounts counts;
+  std::string problem;         // empty while the bag is valid
+  bool mismatch = false;       // valid, but not like the first valid bag (DatasetMismatch)
+  std::size_t slot_frame = 0;  // where its frames go in the buffer (frame index)
+  detail::EpisodeContents contents;
+};
+
+// "file: problem; ..." for the bags with a problem (only the mismatched ones if asked).
+std::string listProblems(const std::vector<Candidate>& cands, bool mismatched_only) {
+  std::string out;
+  for (const Candidate& c : cands) {
+    if (c.problem.empty() || (mismatched_only && !c.mismatch)) continue;
+    if (!out.empty()) out += "; ";
+    out += c.file + ": " + c.problem;
+  }
+  return out;
+}
+
+}  // namespace
+
+DemoDataset::DemoDataset() = default;
+DemoDataset::~DemoDataset() = default;
+DemoDataset::DemoDataset(DemoDataset&& other) noexcept = default;
+DemoDataset& DemoDataset::operator=(DemoDataset&& other) noexcept = default;
+
+DemoDataset::DemoDataset(const DemoDataset& other)
+    : dir_(other.dir_),
+      env_(other.env_),
+      width_(other.width_),
+      height_(other.height_),
+      action_dim_(other.action_dim_),
+      discrete_(other.discrete_),
+      episodes_(other.episodes_),
+      frames_size_(other.frames_size_),
+      frames_capacity_(other.frames_size_),
+      actions_(other.actions_),
+      total_frames_(other.total_frames_),
+      index_by_file_(other.index_by_file_),
+      fingerprint_(other.fingerprint_),
+      skipped_(other.skipped_) {
+  if (frames_size_ > 0) {
+    frames_.reset(new std::uint8_t[frames_size_]);
+    std::memcpy(frames_.get(), other.frames_.get(), frames_size_);
+  }
+}
+
+DemoDataset& DemoDataset::operator=(const DemoDataset& other) {
+  if (this != &other) *this = DemoDataset(other);
+  return *this;
+}
+
+DemoDataset DemoDataset::load(const std::string& dir, const DatasetLoadOptions& options) {
+  DemoDataset ds;
+  ds.dir_ = dir;
+  ds.topics_ = options.topics;
+  const detail::TopicChoice choice{options.topics.image, options.topics.action};
+
+  std::vector<std::string> files;
+  if (options.only_files.empty()) {
+    files = listBags(dir);
+    if (files.empty()) throw DataError(dir + ": no .bag files");
+  } else {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) throw DataError(dir + ": not a directory");
+    files = options.only_files;
+    std::sort(files.begin(), files.end());
+    files.erase(std::unique(files.begin(), files.end()), files.end());
+  }
+
+  std::vector<Candidate> cands(files.size());
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    cands[i].file = files[i];
+    cands[i].path = (fs::path(dir) / files[i]).string();
+  }
+  const bool stop = !options.skip_invalid;
+  // First problem in file order, which (see parallelFor) does not depend on thread timing.
+  auto throwFirstProblem = [&] {
+    if (!stop) return;
+    for (const Candidate& c : cands)
+      if (!c.problem.empty()) throw DataError(c.path + ": " + c.problem);
+  };
+
+  const int workers = resolveThreads(options.num_threads, cands.size());
+  std::vector<std::unique_ptr<detail::BagReader>> readers;
+  for (int w = 0; w < workers; ++w) readers.push_back(std::make_unique<detail::BagReader>());
+
+  // Pass 1, index only: drop what the counts already show is broken and learn how many
+  // frames each bag holds, so the pixel buffer is allocated once and each bag's frames get
+  // a fixed slot in it.
+  parallelFor(cands.size(), workers, stop, [&](int w, std::size_t i) {
+    Candidate& c = cands[i];
+    if (!endsWith(c.file, ".bag")) {
+      c.problem = "not a .bag file";
+      return false;
+    }
+    std::error_code ec;
+    c.bytes = fs::file_size(c.path, ec);
+    if (ec) {
+      c.problem = "cannot read bag: " + ec.message();
+      return false;
+    }
+    try {
+      c.counts = readers[w]->countMessages(c.path, choice);
+      c.problem = countProblem(c.counts, options.require_actions);
+    } catch (const DataError& e) {  // readable, but its topics are not a demo's
+      c.problem = e.what();
+    } catch (const std::exception& e) {
+      c.problem = std::string("cannot read bag: ") + e.what();
+    }
+    return c.problem.empty();
+  });
+  throwFirstProblem();
+
+  auto readInto = [&](detail::BagReader& reader, Candidate& c, const detail::FrameDest& dest,
+                      const detail::EpisodeExpectation& expect) {
+    try {
+      c.contents = reader.readEpisode(c.path, expect, dest, choice, options.require_actions);
+    } catch (const detail::DatasetMismatch& e) {
+      c.problem = e.what();
+      c.mismatch = true;
+    } catch (const DataError& e) {
+      c.problem = e.what();
+    } catch (const std::exception& e) {
+      c.problem = std::string("cannot read bag: ") + e.what();
+    }
+    return c.problem.empty();
+  };
+
+  // Pass 2a: the first valid bag fixes env, image size and action type for the rest. Its
+  // frames go through a small scratch buffer, as the frame size is not known before it.
+  detail::EpisodeExpectation expect;
+  std::size_t first = 0;
+  std::vector<std::uint8_t> scratch;
+  for (; first < cands.size() && !expect.known; ++first) {
+    Candidate& c = cands[first];
+    if (!c.problem.empty()) continue;
+    scratch.clear();
+    const detail::FrameDest to_scratch = [&](std::size_t t, std::size_t fb) -> std::uint8_t* {
+      if (!options.keep_frames) return nullptr;
+      scratch.resize((t + 1) * fb);
+      return scratch.data() + t * fb;
+    };
+    if (!readInto(*readers[0], c, to_scratch, expect)) {
+      throwFirstProblem();
+      continue;
+    }
+    expect.known = true;
+    expect.env = c.contents.info.env;
+    expect.first_file = c.file;
+    expect.width = c.contents.width;
+    expect.height = c.contents.height;
+    expect.action_dim = c.contents.action_dim;
+    expect.discrete = c.contents.discrete;
+  }
+  if (!expect.known)
+    throw DataError(dir + ": no valid demo bags (" + std::to_string(cands.size()) +
+                    " skipped: " + listProblems(cands, false) + ")");
+  const std::size_t first_valid = first - 1;
+  const std::size_t fb = static_cast<std::size_t>(expect.width) * expect.height * 3;
+
+  // One allocation for every frame the indexes promise, never zero-filled: the readers
+  // write every byte of the slots of valid bags.
+  std::size_t slot_frames = 0;
+  for (std::size_t i = first_valid; i < cands.size(); ++i) {
+    if (!cands[i].problem.empty()) continue;
+    cands[i].slot_frame = slot_frames;
+    slot_frames += cands[i].counts.images;
+  }
+  if (options.keep_frames) {
+    ds.frames_capacity_ = slot_frames * fb;
+    ds.frames_.reset(new std::uint8_t[ds.frames_capacity_]);
+    adviseHugePages(ds.frames_.get(), ds.frames_capacity_);
+    std::memcpy(ds.frames_.get(), scratch.data(), scratch.size());
+  }
+  scratch = std::vector<std::uint8_t>();
+
+  // Pass 2b: the remaining bags in parallel, each straight into its slot.
+  const std::size_t rest_begin = first_valid + 1;
+  parallelFor(cands.size() - rest_begin, workers, stop, [&](int w, std::size_t k) {
+    Candidate& c = cands[rest_begin + k];
+    if (!c.problem.empty()) return false;
+    std::uint8_t* slot = options.keep_frames ? ds.frames_.get() + c.slot_frame * fb : nullptr;
+    const std::size_t slot_len = c.counts.images;
+    const detail::FrameDest to_slot = [&](std::size_t t, std::size_t bytes) -> std::uint8_t* {
+      if (bytes != fb || t >= slot_len)  // the reader checks sizes; this guards the slot
+        throw DataError("image " + std::to_string(t) + " does not fit the indexed slot");
+      return slot ? slot + t * fb : nullptr;
+    };
+    return readInto(*readers[w], c, to_slot, expect);
+  });
+  throwFirstProblem();
+  // Bags without episode info may not name their env, so the first valid bag may not fix
+  // it: the first that names one does, in file order.
+  std::string env;
+  for (Candidate& c : cands) {
+    if (!c.problem.empty() || c.contents.info.env.empty()) continue;
+    if (env.empty()) {
+      env = c.contents.info.env;
+      if (expect.env.empty()) {
+        expect.env = env;
+        expect.first_file = c.file;
+      }
+    } else if (c.contents.info.env != env) {
+      c.problem = "env '" + c.contents.info.env + "' differs from the dataset's '" + env + "' (" +
+                  expect.first_file + ")";
+      c.mismatch = true;
+    }
+  }
+  // Skipping is for broken bags; bags of another env, image size or action type are a
+  // second dataset, and keeping whichever comes first by name would be arbitrary.
+  const std::size_t mismatched =
+      std::count_if(cands.begin(), cands.end(), [](const Candidate& c) { return c.mismatch; });
+  if (mismatched > 0)
+    throw DataError(dir + ": mixes datasets: " + std::to_string(mismatched) + " of " +
+                    std::to_string(cands.size()) + " bags differ from " + expect.first_file + " (" +
+                    expect.env + ", " + std::to_string(expect.width) + "x" +
+                    std::to_string(expect.height) + "): " + listProblems(cands, true) +
+                    "; keep one dataset per directory (--skip-invalid skips broken bags only)");
+
+  // Assemble in file order; bags refused in pass 2 leave holes, closed by moving later
+  // frames down (only then is anything copied).
+  std::size_t num_actions = 0;
+  for (std::size_t i = first_valid; i < cands.size(); ++i)
+    if (cands[i].problem.empty()) num_actions += cands[i].contents.actions.size();
+  ds.actions_.reserve(num_actions);
+  for (Candidate& c : cands) {
+    if (!c.problem.empty()) {
+      ds.skipped_.push_back(c.file + ": " + c.problem);
+      continue;
+    }
+    const std::size_t n = static_cast<std::size_t>(c.contents.num_images);
+    if (options.keep_frames && c.slot_frame != ds.total_frames_)
+      std::memmove(ds.frames_.get() + ds.total_frames_ * fb, ds.frames_.get() + c.slot_frame * fb,
+                   n * fb);
+    DemoEpisode ep;
+    ep.file = c.file;
+    ep.seed = c.contents.info.seed;
+    ep.success_hold_steps = static_cast<int>(c.contents.info.success_hold_steps);
+    ep.num_frames = c.contents.num_images;
+    ep.first_frame = ds.total_frames_;
+    ep.first_action = expect.action_dim > 0 ? ds.actions_.size() / expect.action_dim : 0;
+    ep.file_bytes = c.bytes;
+    ep.verified = c.contents.verified;
+    ds.actions_.insert(ds.actions_.end(), c.contents.actions.begin(), c.contents.actions.end());
+    ds.total_frames_ += n;
+    ds.episodes_.push_back(std::move(ep));
+    c.contents = detail::EpisodeContents();
+  }
+  if (options.keep_frames) {
+    ds.frames_size_ = ds.total_frames_ * fb;
+    if (ds.frames_size_ < ds.frames_capacity_)
+      releasePages(ds.frames_.get() + ds.frames_size_, ds.frames_capacity_ - ds.frames_size_);
+  }
+  ds.env_ = expect.env;
+  ds.width_ = expect.width;
+  ds.height_ = expect.height;
+  ds.action_dim_ = expect.action_dim;
+  ds.discrete_ = expect.discrete;
+  ds.buildIndex();
+  ds.computeFingerprint();
+  return ds;
+}
+
+DemoDataset DemoDataset::fromMemory(std::string env, int width, int height, int action_dim,
+                                    bool discrete_actions, std::vector<DemoEpisode> episodes,
+                                    std::vector<std::uint8_t> frames, std::vector<float> actions) {
+  if (width <= 0 || height <= 0) throw DataError("fromMemory: image size must be positive");
+  if (action_dim <= 0 || (discrete_actions && action_dim != 1))
+    throw DataError("fromMemory: action_dim must be positive (1 for discrete actions)");
+  DemoDataset ds;
+  ds.env_ = std::move(env);
+  ds.width_ = width;
+  ds.height_ = height;
+  ds.action_dim_ = action_dim;
+  ds.discrete_ = discrete_actions;
+  std::size_t num_actions = 0;
+  for (DemoEpisode& ep : episodes) {
+    if (ep.num_frames < 2)
+      throw DataError("fromMemory: " + ep.file + ": an episode needs at least 2 frames");
+    ep.first_frame = ds.total_frames_;
+    ep.first_action = num_actions;
+    ds.total_frames_ += ep.num_frames;
+    num_actions += ep.numSteps();
+  }
+  if (frames.size() != ds.total_frames_ * ds.frameBytes())
+    throw DataError("fromMemory: " + std::to_string(frames.size()) +
+                    " frame bytes, episodes need " +
+                    std::to_string(ds.total_frames_ * ds.frameBytes()));
+  if (actions.size() != num_actions * action_dim)
+    throw DataError("fromMemory: " + std::to_string(actions.size()) +
+                    " action values, episodes need " + std::to_string(num_actions * action_dim));
+  ds.episodes_ = std::move(episodes);
+  ds.frames_size_ = ds.frames_capacity_ = frames.size();
+  ds.frames_.reset(new std::uint8_t[frames.size()]);
+  std::memcpy(ds.frames_.get(), frames.data(), frames.size());
+  ds.actions_ = std::move(actions);
+  ds.buildIndex();
+  ds.computeFingerprint();
+  return ds;
+}
+
+long DemoDataset::findEpisode(const std::string& file) const {
+  const auto it = index_by_file_.find(file);
+  return it == index_by_file_.end() ? -1 : static_cast<long>(it->second);
+}
+
+const std::uint8_t* DemoDataset::frame(std::size_t episode, int t) const {
+  if (episode >= episodes_.size() || t < 0 || t >= episodes_[episode].num_frames)
+    throw std::out_of_range("DemoDataset::frame(" + std::to_string(episode) + ", " +
+                            std::to_string(t) + ") out of range");
+  if (!frames_) throw DataError(dir_ + ": frames were not kept (keep_frames = false)");
+  return frames_.get() + (episodes_[episode].first_frame + t) * frameBytes();
+}
+
+const float* DemoDataset::action(std::size_t episode, int t) const {
+  if (episode >= episodes_.size() || t < 0 || t >= episodes_[episode].numSteps())
+    throw std::out_of_range("DemoDataset::action(" + std::to_string(episode) + ", " +
+                            std::to_string(t) + ") out of range");
+  return actions_.data() + (episodes_[episode].first_action + t) * action_dim_;
+}
+
+std::uint64_t DemoDataset::bytesOnDisk() const {
+  std::uint64_t total = 0;
+  for (const DemoEpisode& ep : episodes_) total += ep.file_bytes;
+  return total;
+}
+
+void DemoDataset::buildIndex() {
+  index_by_file_.clear();
+  index_by_file_.reserve(episodes_.size());
+  for (std::size_t i = 0; i < episodes_.size(); ++i)
+    if (!index_by_file_.emplace(episodes_[i].file, i).second)
+      throw DataError(episodes_[i].file + ": appears twice in the dataset");
+}
+
+void DemoDataset::computeFingerprint() {
+  // Names, sizes and frame counts catch added, removed and re-recorded bags; the actions
+  // (a few MB at most) catch a bag rewritten with the same length. Pixels are left out to
+  // keep this cheap.
+  detail::Fnv1a64 h;
+  h.addString("ssosil_dataset_v1");
+  h.addString(env_);
+  h.addValue(static_cast<std::int32_t>(width_));
+  h.addValue(static_cast<std::int32_t>(height_));
+  h.addValue(static_cast<std::int32_t>(action_dim_));
+  for (const DemoEpisode& ep : episodes_) {
+    h.addString(ep.file);
+    h.addValue(static_cast<std::uint64_t>(ep.file_bytes));
+    h.addValue(static_cast<std::int32_t>(ep.num_frames));
+  }
+  h.addBytes(actions_.data(), actions_.size() * sizeof(float));
+  fingerprint_ = h.hex();
+}
+
+}  // namespace ssosil_learning

@@ -1,0 +1,44 @@
+#include "ssosil_learning/data/ground_truth.h"
+
+#include <exception>
+#include <filesystem>
+
+#include "ssosil_learning/data/bag_reader.h"
+#include "ssosil_learning/data/demo_dataset.h"
+#include "ssosil_learning/util/errors.h"
+
+namespace ssosil_learning {
+
+std::vector<EpisodeTruth> readEpisodeTruth(const DemoDataset& dataset) {
+  if (dataset.dir().empty() && dataset.numEpisodes() > 0)
+    throw DataError("readEpisodeTruth: the dataset has no directory (built in memory)");
+  std::vector<EpisodeTruth> out;
+  out.reserve(dataset.numEpisodes());
+  detail::BagReader reader;
+  for (const DemoEpisode& ep : dataset.episodes()) {
+    const std::string path = (std::filesystem::path(dataset.dir()) / ep.file).string();
+    detail::EpisodeInfoFields info;
+    try {
+      info = reader.readEpisodeInfo(path, {dataset.topics().image, dataset.topics().action});
+    } catch (const std::exception& e) {
+      throw DataError(path + ": cannot read episode info: " + e.what());
+    }
+    EpisodeTruth t;
+    t.task_id = info.task_id;
+    t.task_name = info.task_name;
+    t.success = info.success;
+    t.source = info.source;
+    t.topics = info.topics;
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
+std::vector<int> readTrueTasks(const DemoDataset& dataset) {
+  std::vector<int> tasks;
+  tasks.reserve(dataset.numEpisodes());
+  for (const EpisodeTruth& t : readEpisodeTruth(dataset)) tasks.push_back(t.task_id);
+  return tasks;
+}
+
+}  // namespace ssosil_learning

@@ -1,0 +1,79 @@
+#pragma once
+
+#include <torch/torch.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "ssosil_learning/config/experiment_config.h"
+#include "ssosil_learning/model/demo_encoder.h"
+#include "ssosil_learning/model/film_policy.h"
+#include "ssosil_learning/model/frame_encoder.h"
+
+namespace ssosil_learning {
+
+// What the model needs to know about the data; recorded in every checkpoint's meta.yaml.
+struct ModelIo {
+  int image_size = 64;  // side of the square frames the network sees
+  int action_dim = 2;   // continuous action size (pointmass 2)
+  bool discrete = false;
+  int num_classes = 0;  // discrete action classes (pinpad 5)
+  int num_tasks = 0;    // task ids the oracle (model.conditioning: task) embeds; else 0
+  int outDim() const { return discrete ? num_classes : action_dim; }
+};
+
+// One segment of a batch of demos: stacked frames of every token of every demo, packed.
+struct DemoFrames {
+  torch::Tensor frames;          // [sum(lengths), 3 * frame_stack, S, S], float in [0, 1]
+  std::vector<int64_t> lengths;  // tokens per demo
+};
+struct DemoInput {
+  std::vector<DemoFrames> segments;  // 1, or 2 for the compositional encoder
+  int64_t batchSize() const {
+    return segments.empty() ? 0 : static_cast<int64_t>(segments[0].lengths.size());
+  }
+};
+
+// Frame encoder (shared by both passes) + demo encoder + FiLM policy + the one-layer
+// projection head of the self-supervised loss.
+class OneShotModelImpl : public torch::nn::Module {
+ public:
+  OneShotModelImpl(const ModelConfig& config, const ModelIo& io);
+
+  // Demo -> z, [B, embedding_dim], unit length. The CNN runs unmodulated here.
+  torch::Tensor embed(const DemoInput& demos);
+  // Oracle only (conditioning "task"): task ids [B] (long) -> z, [B, embedding_dim], unit
+  // length like a demo's z.
+  torch::Tensor embedTasks(const torch::Tensor& task_ids);
+  // States [N, 3 * frame_stack, S, S] and their demos' z [N, E] -> action output [N, out]:
+  // tanh-squashed actions (continuous) or logits (discrete).
+  torch::Tensor act(const torch::Tensor& states, const torch::Tensor& z);
+  // Self-supervised projection head g(z).
+  torch::Tensor project(const torch::Tensor& z);
+
+  const ModelConfig& config() const { return config_; }
+  const ModelIo& io() const { return io_; }
+
+ private:
+  ModelConfig config_;
+  ModelIo io_;
+  FrameEncoder frames_{nullptr};
+  FrameEncoder demo_frames_{nullptr};  // the demo encoder's own CNN, unless shared
+  DemoEncoder demo_{nullptr};
+  FilmPolicy policy_{nullptr};
+  torch::nn::Linear projection_{nullptr};
+  torch::nn::Embedding task_embedding_{nullptr};
+};
+TORCH_MODULE(OneShotModel);
+
+// Frame stacking: [T, C, H, W] frames of one episode -> [T, C * k, H, W], where row t holds
+// frames t-k+1 .. t (oldest first) and frame 0 repeats before the start.
+torch::Tensor stackFrames(const torch::Tensor& episode_frames, int k);
+
+// Index of frame `t - k + 1 + i` for stack slot i, clamped at frame 0.
+inline int stackedFrameIndex(int t, int k, int i) {
+  const int s = t - k + 1 + i;
+  return s < 0 ? 0 : s;
+}
+
+}  // namespace ssosil_learning

@@ -1,0 +1,18 @@
+#include "ssosil_learning/model/imitation_loss.h"
+
+namespace ssosil_learning {
+
+torch::Tensor imitationLoss(const torch::Tensor& output, const torch::Tensor& target,
+                            bool discrete) {
+  if (discrete) return torch::nn::functional::cross_entropy(output, target.view({-1}));
+  return torch::mse_loss(output, target.clamp(-1.0, 1.0));
+}
+
+double imitationAccuracy(const torch::Tensor& output, const torch::Tensor& target, bool discrete) {
+  torch::NoGradGuard no_grad;
+  if (discrete)
+    return (output.argmax(1) == target.view({-1})).to(torch::kFloat).mean().item<double>();
+  return (output - target.clamp(-1.0, 1.0)).abs().mean().item<double>();
+}
+
+}  // namespace ssosil_learning

@@ -1,0 +1,393 @@
+// evaluator_node: closed-loop evaluation of a one-shot policy against sim_node. Per seed,
+// `trials` episodes on training tasks and as many on held-out tasks: each is conditioned on a
+// demo never used in training (the labels file's validation / held_out sections), resets the
+// sim with a fresh seed and runs in lockstep until the episode ends. Writes results.md,
+// summary.csv, trials.csv and results.json to ~out, then exits (0 when every episode ran).
+//
+// The evaluator owns the policy (PolicyRunner) rather than calling policy_node's set_demo:
+// one ROS hop less per step, and no set_demo / episode-running hand-shake per trial. It
+// drives the sim exactly as policy_node does (image and status paired by stamp, the action
+// answering observation_seq = status.step with the observation's stamp).
+#include <algorithm>
+#include <chrono>
+#include <condition_variable>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <set>
+
+#include <ros/ros.h>
+#include <sensor_msgs/Image.h>
+#include <ssosil_msgs/Action.h>
+#include <ssosil_msgs/EpisodeStatus.h>
+#include <ssosil_msgs/Reset.h>
+#include <ssosil_msgs/SimState.h>
+
+#include "ssosil_learning/data/demo_dataset.h"
+#include "ssosil_learning/data/labels.h"
+#include "ssosil_learning/policy/evaluation.h"
+#include "ssosil_learning/policy/policy_runner.h"
+#include "ssosil_learning/ros_glue/policy_params.h"
+#include "ssosil_learning/util/errors.h"
+#include "ssosil_learning/util/run_files.h"
+
+namespace ssosil_learning {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Pointmass states carry [target, distractor]; others are left out.
+void notePointmassState(TrialResult& r, const ssosil_msgs::SimState& s) {
+  if (s.env != "pointmass" || s.object_positions.size() < 2) return;
+  PointmassPositions p;
+  p.agent_x = s.agent_position.x;
+  p.agent_y = s.agent_position.y;
+  p.target_x = s.object_positions[0].x;
+  p.target_y = s.object_positions[0].y;
+  p.distractor_x = s.object_positions[1].x;
+  p.distractor_y = s.object_positions[1].y;
+  notePositions(r, p);
+}
+
+}  // namespace
+
+class EvaluatorNode {
+ public:
+  EvaluatorNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : config_(loadEvalConfig(pnh)) {
+    ros::NodeHandle sim(nh, config_.sim_ns);
+    action_pub_ = sim.advertise<ssosil_msgs::Action>("action", 10);
+    image_sub_ = sim.subscribe("image", 5, &EvaluatorNode::onImage, this,
+                               ros::TransportHints().tcpNoDelay());
+    status_sub_ = sim.subscribe("status", 20, &EvaluatorNode::onStatus, this,
+                                ros::TransportHints().tcpNoDelay());
+    state_sub_ = sim.subscribe("state", 20, &EvaluatorNode::onState, this,
+                               ros::TransportHints().tcpNoDelay());
+    reset_client_ = sim.serviceClient<ssosil_msgs::Reset>("reset", true);
+    reset_name_ = sim.resolveName("reset");
+  }
+
+  // Runs the whole evaluation; throws on set-up errors (labels, dataset, checkpoint, sim).
+  int run() {
+    const auto t0 = Clock::now();
+    EvalReport report;
+    report.config = config_;
+    report.started = utcNow();
+    report.git_commit = currentGitCommit(std::filesystem::path(__FILE__).parent_path().string());
+
+    const LabelSet labels = LabelSet::load(config_.labels_file);
+    if (!labels.env.empty() && labels.env != config_.env)
+      throw ConfigError("~env is '" + config_.env + "' but labels file " + config_.labels_file +
+                        " is for '" + labels.env + "'");
+    report.dataset_fingerprint = labels.dataset_fingerprint;
+    const std::set<std::uint32_t> avoid = demoSeedsOfLabels(labels);
+
+    // Only the demos kept out of training are read (and only for the one-shot policy).
+    DemoDataset demos;
+    if (config_.policy == "checkpoint") {
+      DatasetLoadOptions options;
+      for (const auto& d : labels.validation) options.only_files.push_back(d.file);
+      for (const auto& d : labels.held_out) options.only_files.push_back(d.file);
+      if (options.only_files.empty())
+        throw DataError("labels file " + config_.labels_file +
+                        " has no validation or held-out demos to condition on");
+      demos = DemoDataset::load(config_.dataset_dir, options);
+      if (demos.env() != config_.env)
+        throw DataError("dataset " + config_.dataset_dir + " is '" + demos.env() + "', ~env is '" +
+                        config_.env + "'");
+      ROS_INFO("evaluator: %zu conditioning demos from %s", demos.numEpisodes(),
+               config_.dataset_dir.c_str());
+    }
+
+    waitForSim();
+
+    std::unique_ptr<PolicyRunner> runner;
+    std::string runner_checkpoint;
+    std::vector<std::string> ckpt_steps, ckpt_fingerprints;
+    for (std::size_t si = 0; si < config_.seeds.size(); ++si) {
+      const int seed = config_.seeds[si];
+      const std::string checkpoint = config_.checkpointFor(si);
+      if (config_.policy == "checkpoint" && checkpoint != runner_checkpoint) {
+        PolicyRunnerConfig rc;
+        rc.checkpoint = checkpoint;
+        rc.env = config_.env;
+        rc.threads = config_.threads;
+        runner = std::make_unique<PolicyRunner>(rc);
+        runner_checkpoint = checkpoint;
+        report.oracle = runner->isOracle();
+        const CheckpointSummary cs = runner->checkpoint();
+        ckpt_steps.push_back(cs.dir + "@" + std::to_string(cs.step));
+        if (!cs.dataset_fingerprint.empty() &&
+            std::find(ckpt_fingerprints.begin(), ckpt_fingerprints.end(), cs.dataset_fingerprint) ==
+                ckpt_fingerprints.end())
+          ckpt_fingerprints.push_back(cs.dataset_fingerprint);
+        if (!labels.dataset_fingerprint.empty() && !cs.dataset_fingerprint.empty() &&
+            labels.dataset_fingerprint != cs.dataset_fingerprint)
+          ROS_WARN("evaluator: checkpoint %s was trained on dataset %s, the labels file is of %s",
+                   cs.dir.c_str(), cs.dataset_fingerprint.c_str(),
+                   labels.dataset_fingerprint.c_str());
+        ROS_INFO("evaluator: seed %d: checkpoint %s (step %ld, %d threads)", seed, cs.dir.c_str(),
+                 static_cast<long>(cs.step), runner->numThreads());
+      }
+      const std::vector<EvalTrial> plan = planTrials(labels, config_.trials, seed, avoid);
+      const auto seed_t0 = Clock::now();
+      auto last_log = Clock::now();
+      std::map<std::string, std::pair<int, int>> so_far;  // group -> (successes, trials)
+      std::size_t done = 0;
+      for (const EvalTrial& trial : plan) {
+        if (!ros::ok()) throw LearningError("interrupted");
+        TrialResult r = runTrial(trial, runner.get(), demos);
+        report.total_steps += r.steps;
+        auto& g = so_far[trial.group];
+        g.first += r.success ? 1 : 0;
+        g.second += 1;
+        if (!r.error.empty())
+          ROS_WARN("evaluator: seed %d %s trial %d (task %d): %s", seed, trial.group.c_str(),
+                   trial.index, trial.task_id, r.error.c_str());
+        report.trials.push_back(std::move(r));
+        ++done;
+        if (secondsSince(last_log) > 10.0) {
+          last_log = Clock::now();
+          ROS_INFO("evaluator: seed %d: %zu/%zu trials, %s", seed, done, plan.size(),
+                   progressText(so_far).c_str());
+        }
+      }
+      ROS_INFO("evaluator: seed %d done in %.1f s: %s", seed, secondsSince(seed_t0),
+               progressText(so_far).c_str());
+    }
+    for (std::size_t i = 0; i < ckpt_steps.size(); ++i)
+      report.checkpoint_step += (i ? "," : "") + ckpt_steps[i];
+    for (std::size_t i = 0; i < ckpt_fingerprints.size(); ++i)
+      report.checkpoint_fingerprint += (i ? "," : "") + ckpt_fingerprints[i];
+    report.rule = rule_;
+    report.seeds = aggregate(config_, report.trials, rule_);
+    if (const int other = trialsWithOtherDemoRule(report))
+      ROS_WARN(
+          "evaluator: %d trials were conditioned on demos recorded under another success "
+          "hold than the sim's %d steps",
+          other, rule_.hold_steps);
+    report.compute_seconds = secondsSince(t0);
+    for (const std::string& path : writeEvalReport(report))
+      ROS_INFO("evaluator: wrote %s", path.c_str());
+    std::cout << formatMarkdown(report) << std::flush;
+    int failed = 0;
+    for (const auto& t : report.trials) failed += t.error.empty() ? 0 : 1;
+    if (failed > 0) ROS_WARN("evaluator: %d episodes did not run to their end", failed);
+    return failed > 0 ? 1 : 0;
+  }
+
+ private:
+  static std::string progressText(const std::map<std::string, std::pair<int, int>>& so_far) {
+    std::string out;
+    for (const auto& [group, g] : so_far) {
+      char buf[96];
+      std::snprintf(buf, sizeof(buf), "%s%s %d/%d (%.0f %%)", out.empty() ? "" : ", ",
+                    group.c_str(), g.first, g.second, g.second ? 100.0 * g.first / g.second : 0.0);
+      out += buf;
+    }
+    return out;
+  }
+
+  void onImage(const sensor_msgs::Image::ConstPtr& msg) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      image_ = msg;
+    }
+    cv_.notify_all();
+  }
+
+  // The sim's privileged state: only for the trial's distance columns, never a policy input.
+  void onState(const ssosil_msgs::SimState::ConstPtr& msg) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      state_ = msg;
+    }
+    cv_.notify_all();
+  }
+
+  void onStatus(const ssosil_msgs::EpisodeStatus::ConstPtr& msg) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      status_ = msg;
+    }
+    cv_.notify_all();
+  }
+
+  void waitForSim() {
+    if (!ros::service::waitForService(reset_name_, ros::Duration(30.0)))
+      throw LearningError("the sim's reset service " + reset_name_ + " did not appear in 30 s");
+    const auto t0 = Clock::now();
+    while (action_pub_.getNumSubscribers() == 0 && secondsSince(t0) < 10.0 && ros::ok())
+      ros::WallDuration(0.01).sleep();
+    if (action_pub_.getNumSubscribers() == 0)
+      throw LearningError("the sim does not subscribe to " + action_pub_.getTopic());
+  }
+
+  bool reset(int task, std::uint32_t seed, std::uint64_t* episode, std::string* error) {
+    ssosil_msgs::Reset srv;
+    srv.request.task_id = task;
+    srv.request.seed = seed;
+    if (!reset_client_.isValid())  // a persistent connection breaks if the sim restarts
+      reset_client_ =
+          ros::NodeHandle(config_.sim_ns).serviceClient<ssosil_msgs::Reset>("reset", true);
+    if (!reset_client_.call(srv)) {
+      *error = "reset call failed";
+      reset_client_ = ros::ServiceClient();
+      return false;
+    }
+    if (!srv.response.success) {
+      *error = "reset refused: " + srv.response.message;
+      return false;
+    }
+    *episode = srv.response.episode;
+    return true;
+  }
+
+  TrialResult runTrial(const EvalTrial& trial, PolicyRunner* runner, const DemoDataset& demos) {
+    TrialResult r;
+    r.trial = trial;
+    const auto t0 = Clock::now();
+    std::unique_ptr<RandomPolicy> random;
+    try {
+      if (runner) {
+        const long e = demos.findEpisode(trial.demo_file);
+        if (e < 0) throw DataError("demo " + trial.demo_file + " is not in the dataset");
+        runner->setDemo(demos, static_cast<std::size_t>(e));
+        r.demo_success_hold_steps = demos.episode(static_cast<std::size_t>(e)).success_hold_steps;
+        runner->resetEpisode();
+      } else {
+        const bool discrete = config_.env == "pinpad";
+        random = std::make_unique<RandomPolicy>(discrete, discrete ? 1 : 2,
+                                                trial.reset_seed ^ 0x9e3779b9u);
+      }
+    } catch (const std::exception& e) {
+      r.error = e.what();
+      return r;
+    }
+    std::uint64_t episode = 0;
+    if (!reset(trial.task_id, trial.reset_seed, &episode, &r.error)) return r;
+
+    const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(
+                                   std::chrono::duration<double>(config_.episode_timeout));
+    std::uint32_t expected_step = 0;
+    while (true) {
+      sensor_msgs::Image::ConstPtr image;
+      ssosil_msgs::EpisodeStatus::ConstPtr status;
+      ssosil_msgs::SimState::ConstPtr state;
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        // A sim that publishes its state (ours does, before the status of each observation)
+        // is waited for, so the final distances are those of the last observation.
+        const bool with_state = state_ != nullptr;
+        const bool ready = cv_.wait_until(lock, deadline, [&] {
+          return status_ && status_->episode == episode &&
+                 (!with_state || state_->header.stamp == status_->header.stamp) &&
+                 (status_->done || (status_->step == expected_step && image_ &&
+                                    image_->header.stamp == status_->header.stamp));
+        });
+        if (!ready || !ros::ok()) {
+          r.error = "timeout at step " + std::to_string(expected_step) + " after " +
+                    std::to_string(config_.episode_timeout) + " s";
+          r.steps = static_cast<int>(expected_step);
+          r.seconds = secondsSince(t0);
+          return r;
+        }
+        image = image_;
+        status = status_;
+        if (state_ && state_->header.stamp == status->header.stamp) state = state_;
+      }
+      if (state) notePointmassState(r, *state);
+      if (status->success && r.success_step == 0) r.success_step = static_cast<int>(status->step);
+      if (status->done) {
+        noteRule(*status);  // once per trial: every status carries the rule
+        r.success = status->success;
+        r.steps = static_cast<int>(status->step);
+        break;
+      }
+      if (status->env != config_.env) {
+        r.error = "the sim runs '" + status->env + "', ~env is '" + config_.env + "'";
+        return r;
+      }
+      auto action = boost::make_shared<ssosil_msgs::Action>();
+      action->header.stamp = image->header.stamp;
+      action->observation_seq = status->step;
+      if (runner) {
+        const PolicyAction a = runner->act(image->data.data(), static_cast<int>(image->width),
+                                           static_cast<int>(image->height));
+        if (!a) {
+          r.error = "act failed at step " + std::to_string(status->step) + ": " + a.error;
+          r.steps = static_cast<int>(status->step);
+          r.seconds = secondsSince(t0);
+          return r;
+        }
+        if (a.discrete) {
+          action->type = ssosil_msgs::Action::TYPE_DISCRETE;
+          action->discrete = a.index;
+        } else {
+          action->type = ssosil_msgs::Action::TYPE_CONTINUOUS;
+          action->continuous = a.continuous;
+        }
+      } else if (random->isDiscrete()) {
+        action->type = ssosil_msgs::Action::TYPE_DISCRETE;
+        action->discrete = random->discrete();
+      } else {
+        action->type = ssosil_msgs::Action::TYPE_CONTINUOUS;
+        action->continuous = random->continuous();
+      }
+      action_pub_.publish(action);
+      expected_step = status->step + 1;
+    }
+    r.seconds = secondsSince(t0);
+    return r;
+  }
+
+  // The sim's success rule, as its status reports it; a change mid-evaluation is an error.
+  void noteRule(const ssosil_msgs::EpisodeStatus& status) {
+    SuccessRule rule;
+    rule.max_steps = static_cast<int>(status.max_steps);
+    rule.hold_steps = static_cast<int>(status.success_hold_steps);
+    rule.radius = status.success_radius;
+    if (rule_.max_steps == 0) {
+      rule_ = rule;
+    } else if (rule.max_steps != rule_.max_steps || rule.hold_steps != rule_.hold_steps ||
+               rule.radius != rule_.radius) {
+      throw LearningError("the sim's success rule changed during the evaluation");
+    }
+  }
+
+  EvalConfig config_;
+  SuccessRule rule_;
+  ros::Publisher action_pub_;
+  ros::Subscriber image_sub_, status_sub_, state_sub_;
+  ros::ServiceClient reset_client_;
+  std::string reset_name_;
+
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  sensor_msgs::Image::ConstPtr image_;
+  ssosil_msgs::EpisodeStatus::ConstPtr status_;
+  ssosil_msgs::SimState::ConstPtr state_;
+};
+
+}  // namespace ssosil_learning
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "evaluator_node");
+  ros::NodeHandle nh;
+  ros::NodeHandle pnh("~");
+  // Callbacks on one spinner thread; the policy runs on this (main) thread.
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
+  try {
+    ssosil_learning::EvaluatorNode node(nh, pnh);
+    const int rc = node.run();
+    spinner.stop();
+    return rc;
+  } catch (const std::exception& e) {
+    ROS_FATAL("evaluator_node: %s", e.what());
+    spinner.stop();
+    return 1;
+  }
+}

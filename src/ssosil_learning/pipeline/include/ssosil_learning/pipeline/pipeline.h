@@ -1,0 +1,133 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "ssosil_learning/config/experiment_config.h"
+#include "ssosil_learning/relabel/relabeler.h"
+#include "ssosil_learning/train/trainer.h"
+
+namespace ssosil_learning {
+
+class DemoDataset;
+struct LabelSet;
+
+// Teacher -> relabel -> student rounds (teacher, relabel, student, iterate), torch-free to callers.
+//
+//   <dir>/pipeline.yaml        settings, resolved teacher config, dataset, phases and TR, time
+//   <dir>/teacher/             Trainer run dir (phase "teacher"): checkpoints, metrics.csv,
+//                              embeddings.csv (every dataset demo), phase.yaml (TR, time)
+//   <dir>/relabel_round_1/     pseudo-pairs from the teacher's encoder (relabeler.h)
+//   <dir>/student_1/           phase "student_1": a fresh model (seed = config.seed + 1) on
+//                              labelled batches (imitation + contrastive, + self-supervised if
+//                              configured, as the teacher) and pseudo-pair batches
+//                              (imitation only, weight loss.pseudo_pair_weight)
+//   <dir>/relabel_round_2/     pseudo-pairs from student_1's encoder, the next teacher
+//   <dir>/student_2/ ...
+//
+// A phase is finished when its phase.yaml exists (written after its last checkpoint and its
+// TR scores). Re-running skips finished phases, resumes an interrupted training phase from
+// its latest checkpoint (pseudo-pairs are reloaded from relabel_round_<r>/) and redoes an
+// incomplete relabel. Raising `rounds` continues a finished pipeline; changing anything else
+// that shapes the results (config, k, steps, index, dataset, labels) is refused: use a new dir.
+struct PipelineOptions {
+  std::string dir;             // required
+  int rounds = 1;              // students trained in turn; 0 = the teacher only
+  int k = 10;                  // neighbours per unlabelled demo
+  int teacher_steps = 0;       // 0: config.steps
+  int student_steps = 0;       // 0: config.steps
+  std::string index = "flat";  // kNN: "flat" (exact), "ivf" or "hnsw"
+  int ivf_lists = 0;
+  int ivf_probe = 16;
+  std::string neighbours = "unlabelled";  // or "training" (relabeler.h)
+  std::string selection = "knn";  // or "mutual", "propagation", "kmeans", "self" (pair_selection.h)
+  double min_confidence = 0.0;    // propagation / kmeans: queries less certain get no pair
+  // Stopping rule: end the rounds once a student's TR@1 on the labelled validation demos
+  // (the labels file's validation section) is no better than its teacher's; `rounds` is then
+  // the most rounds. Needs 2 or more validation demos.
+  bool stop_on_validation_tr = false;
+  std::vector<int> report_ks = {1, 10, 50, 100, 200};  // TR@k after every phase
+
+  void validate() const;  // throws ConfigError naming the field
+};
+
+struct PipelineProgress {
+  std::string phase;  // "teacher", "relabel_round_1", "student_1", ...
+  int round = 0;      // 0 for the teacher
+  // "start", "step" (training), "done", "skipped" (already finished), "stopped"
+  std::string event;
+  const StepMetrics* metrics = nullptr;    // "step" events
+  const RelabelResult* relabel = nullptr;  // relabel "done" / "skipped"
+  std::string message;                     // one line for a log (empty for "step")
+};
+
+struct PhaseResult {
+  std::string phase;
+  std::string dir;
+  bool complete = false;
+  bool skipped = false;    // finished by an earlier run
+  std::string checkpoint;  // latest checkpoint directory (training phases)
+  std::int64_t step = 0;
+  double compute_seconds = 0.0;  // training time over all resumes, or the relabel's time
+  // (k, TR@k) over every dataset demo (training phases) or the relabel's TR; empty without
+  // ground truth.
+  std::vector<std::pair<int, double>> tr_scores;
+  // Training phases: TR@1 among the labelled validation demos (uses their labels only, so
+  // the stopping rule may read it); -1 with fewer than 2 validation demos.
+  double validation_tr = -1.0;
+};
+
+struct PipelineResult {
+  bool complete = false;  // every phase finished; false when the progress callback stopped it
+  std::vector<PhaseResult> phases;
+  std::vector<RelabelResult> relabels;  // pairs included
+  std::string stopped_by_rule;          // why the stopping rule ended the rounds, else empty
+  std::string summary_file;             // <dir>/pipeline.yaml
+  double seconds = 0.0;                 // this call
+};
+
+struct PipelineHooks {
+  std::function<void(const std::string&)> log;  // phase boundaries and trainer notes
+  std::string git_commit = "unknown";
+  // Evaluation only (TR scores): see RelabelHooks::true_tasks.
+  std::function<std::vector<int>(const DemoDataset&)> true_tasks;
+};
+
+class Pipeline {
+ public:
+  // Loads config.dataset_dir and config.labels_file. Throws ConfigError, DataError.
+  Pipeline(const ExperimentConfig& config, const PipelineOptions& options,
+           const PipelineHooks& hooks = {});
+  // With a dataset already in memory (tests, the learner node).
+  Pipeline(const ExperimentConfig& config, const PipelineOptions& options,
+           std::shared_ptr<const DemoDataset> dataset, const LabelSet& labels,
+           const PipelineHooks& hooks = {});
+  ~Pipeline();
+  Pipeline(const Pipeline&) = delete;
+  Pipeline& operator=(const Pipeline&) = delete;
+
+  // Runs (or continues) every phase. `progress` sees every phase event and every training
+  // step; returning false stops after the current step (the trainer checkpoints) or after
+  // the current relabel. Throws what Trainer and relabel() throw, and ConfigError when `dir`
+  // was made with other settings.
+  PipelineResult run(const std::function<bool(const PipelineProgress&)>& progress = {});
+
+  // "teacher", "relabel_round_1", "student_1", ... in order.
+  std::vector<std::string> phaseNames() const;
+  // The resolved ExperimentConfig of "teacher" or "student_<r>".
+  ExperimentConfig trainerConfig(const std::string& phase) const;
+  // The relabel request of round r.
+  RelabelRequest relabelRequest(int round) const;
+  const PipelineOptions& options() const;
+  const DemoDataset& dataset() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ssosil_learning

@@ -1,0 +1,170 @@
+#include "ssosil_learning/relabel/knn.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+#include <faiss/IndexFlat.h>
+#include <faiss/IndexHNSW.h>
+#include <faiss/IndexIVFFlat.h>
+
+#include "ssosil_learning/util/errors.h"
+#include "ssosil_learning/util/run_files.h"
+
+namespace ssosil_learning {
+
+bool isKnnIndex(const std::string& index) {
+  return index == "flat" || index == "ivf" || index == "hnsw";
+}
+
+void KnnOptions::validate(std::size_t num_items) const {
+  if (k <= 0 || static_cast<std::size_t>(k) >= num_items)
+    throw ConfigError("k must be in [1, " + std::to_string(num_items) + ") for " +
+                      std::to_string(num_items) + " demos, got " + std::to_string(k));
+  if (!isKnnIndex(index))
+    throw ConfigError(std::string("index must be ") + KNN_INDEX_NAMES + ", got '" + index + "'");
+  if (ivf_lists < 0) throw ConfigError("ivf_lists must be >= 0");
+  if (ivf_probe <= 0) throw ConfigError("ivf_probe must be > 0");
+  if (ivf_train_per_list <= 0) throw ConfigError("ivf_train_per_list must be > 0");
+  if (ivf_iterations <= 0) throw ConfigError("ivf_iterations must be > 0");
+  if (hnsw_m < 2) throw ConfigError("hnsw_m must be >= 2");
+  if (hnsw_ef_construction <= 0) throw ConfigError("hnsw_ef_construction must be > 0");
+  if (hnsw_ef_search < 0) throw ConfigError("hnsw_ef_search must be >= 0");
+  if (threads <= 0) throw ConfigError("threads must be > 0");
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Builds the index over all n items and searches the rows `queries` (null: every item, in
+// order). Row q's self is item queries[q] (or q).
+KnnResult search(const std::vector<float>& embeddings, int dim,
+                 const std::vector<std::size_t>* queries, const KnnOptions& options) {
+  if (dim <= 0 || embeddings.size() % static_cast<std::size_t>(dim) != 0)
+    throw ConfigError("embeddings are not a whole number of rows of dim " + std::to_string(dim));
+  const std::size_t n = embeddings.size() / dim;
+  options.validate(n);
+  const std::size_t nq = queries ? queries->size() : n;
+  std::vector<float> query_rows;  // a copy only for a subset of the items
+  if (queries) {
+    query_rows.resize(nq * dim);
+    for (std::size_t q = 0; q < nq; ++q) {
+      if ((*queries)[q] >= n)
+        throw ConfigError("query " + std::to_string((*queries)[q]) + " is not one of the " +
+                          std::to_string(n) + " items");
+      std::copy_n(embeddings.data() + (*queries)[q] * dim, dim, query_rows.data() + q * dim);
+    }
+  }
+  const float* query_data = queries ? query_rows.data() : embeddings.data();
+  omp_set_num_threads(options.threads);
+
+  const auto t_build = Clock::now();
+  faiss::IndexFlatL2 flat(dim);
+  std::unique_ptr<faiss::IndexIVFFlat> ivf;
+  std::unique_ptr<faiss::IndexHNSWFlat> hnsw;
+  faiss::Index* index = &flat;
+  if (options.index == "ivf") {
+    const int lists = options.ivf_lists > 0
+                          ? options.ivf_lists
+                          : std::max(1, static_cast<int>(4 * std::sqrt(static_cast<double>(n))));
+    ivf = std::make_unique<faiss::IndexIVFFlat>(&flat, dim, lists, faiss::METRIC_L2);
+    ivf->cp.max_points_per_centroid = options.ivf_train_per_list;
+    ivf->cp.niter = options.ivf_iterations;
+    ivf->verbose = false;
+    ivf->train(static_cast<faiss::Index::idx_t>(n), embeddings.data());
+    ivf->nprobe = static_cast<std::size_t>(options.ivf_probe);
+    index = ivf.get();
+  } else if (options.index == "hnsw") {
+    hnsw = std::make_unique<faiss::IndexHNSWFlat>(dim, options.hnsw_m, faiss::METRIC_L2);
+    hnsw->hnsw.efConstruction = options.hnsw_ef_construction;
+    // The candidate list must hold at least the k + 1 results asked for.
+    hnsw->hnsw.efSearch = std::max(
+        options.hnsw_ef_search > 0 ? options.hnsw_ef_search : 2 * (options.k + 1), options.k + 1);
+    index = hnsw.get();
+  }
+  index->add(static_cast<faiss::Index::idx_t>(n), embeddings.data());
+  KnnResult result;
+  result.build_seconds = secondsSince(t_build);
+
+  // One extra neighbour, because an item is (almost always) its own nearest.
+  const auto t_search = Clock::now();
+  const int kk = options.k + 1;
+  std::vector<faiss::Index::idx_t> raw_ids(nq * kk);
+  std::vector<float> raw_dist(nq * kk);
+  index->search(static_cast<faiss::Index::idx_t>(nq), query_data, kk, raw_dist.data(),
+                raw_ids.data());
+
+  result.num_items = nq;
+  result.k = options.k;
+  result.ids.resize(nq * options.k);
+  result.distances.resize(nq * options.k);
+  for (std::size_t i = 0; i < nq; ++i) {
+    const std::size_t self = queries ? (*queries)[i] : i;
+    int out = 0;
+    for (int j = 0; j < kk && out < options.k; ++j) {
+      const faiss::Index::idx_t id = raw_ids[i * kk + j];
+      // Drop the item itself (ties may place it anywhere) and empty slots (approximate).
+      if (id < 0 || static_cast<std::size_t>(id) == self) continue;
+      result.ids[i * options.k + out] = id;
+      result.distances[i * options.k + out] = raw_dist[i * kk + j];
+      ++out;
+    }
+    for (; out < options.k; ++out) {  // an approximate index found fewer than k: missing
+      result.ids[i * options.k + out] = -1;
+      result.distances[i * options.k + out] = INFINITY;
+    }
+  }
+  result.search_seconds = secondsSince(t_search);
+  return result;
+}
+
+}  // namespace
+
+KnnResult nearestNeighbours(const std::vector<float>& embeddings, int dim,
+                            const KnnOptions& options) {
+  return search(embeddings, dim, nullptr, options);
+}
+
+KnnResult nearestNeighboursOf(const std::vector<float>& embeddings, int dim,
+                              const std::vector<std::size_t>& queries, const KnnOptions& options) {
+  return search(embeddings, dim, &queries, options);
+}
+
+std::vector<std::pair<std::size_t, std::size_t>> pseudoPairs(
+    const KnnResult& knn, const std::vector<std::size_t>& items) {
+  if (items.size() != knn.num_items)
+    throw ConfigError("pseudoPairs: " + std::to_string(items.size()) + " items for a kNN of " +
+                      std::to_string(knn.num_items));
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  pairs.reserve(knn.num_items * knn.k);
+  for (std::size_t i = 0; i < knn.num_items; ++i)
+    for (int j = 0; j < knn.k; ++j) {
+      const std::int64_t id = knn.neighbours(i)[j];
+      if (id >= 0) pairs.emplace_back(items[i], items[static_cast<std::size_t>(id)]);
+    }
+  return pairs;
+}
+
+double trScore(const KnnResult& knn, const std::vector<int>& tasks, int k) {
+  if (tasks.size() != knn.num_items)
+    throw ConfigError("trScore: " + std::to_string(tasks.size()) + " tasks for a kNN of " +
+                      std::to_string(knn.num_items));
+  if (k <= 0 || k > knn.k)
+    throw ConfigError("trScore: k must be in [1, " + std::to_string(knn.k) + "]");
+  double total = 0.0;
+  for (std::size_t i = 0; i < knn.num_items; ++i) {
+    int same = 0;
+    for (int j = 0; j < k; ++j) {
+      const std::int64_t id = knn.neighbours(i)[j];
+      same += id >= 0 && tasks[static_cast<std::size_t>(id)] == tasks[i] ? 1 : 0;
+    }
+    total += static_cast<double>(same) / k;
+  }
+  return knn.num_items ? total / knn.num_items : 0.0;
+}
+
+}  // namespace ssosil_learning

@@ -1,0 +1,56 @@
+#pragma once
+
+#include <string>
+
+#include <ros/node_handle.h>
+
+#include "ssosil_learning/policy/evaluation.h"
+
+namespace ssosil_learning {
+
+// Parameters of policy_node (private namespace); defaults live here.
+struct PolicyNodeOptions {
+  std::string checkpoint;  // checkpoint or run dir; empty: start without a model and wait
+                           // for policy/load_checkpoint
+  std::string demo;        // demo bag to condition on at start; empty: none yet
+  // Image topic of demo bags not written by our recorder (path and set_demo); empty: the
+  // bag's only sensor_msgs/Image or CompressedImage topic.
+  std::string demo_image_topic;
+  // Relative paths (checkpoint, demo, and those in service requests) are taken relative to
+  // this directory; the launch files pass the directory roslaunch was started in (nodes
+  // run in ROS_HOME). Empty: the node's working directory.
+  std::string base_dir;
+  std::string demo_topic_prefix = "/demo";  // gathers <prefix>/image + <prefix>/episode_info
+  std::string sim_ns = "sim";               // the sim's topics and reset service
+  std::string env;      // expected env of checkpoint and sim; empty: the checkpoint's
+  int threads = 1;      // torch intra-op threads
+  int image_width = 0;  // observation size; 0: any square size
+  int image_height = 0;
+  double stuck_timeout = 5.0;  // s (wall) without a new observation after an action
+  // s (wall) without played frames that ends a demo without episode info (any image bag);
+  // frames after such a pause start a new demo.
+  double demo_gap = 2.0;
+  double demo_timeout = 1.0;   // s (wall) to wait for missing frames after the episode info
+  double status_period = 1.0;  // s between heartbeat status messages
+  // Episodes this node starts itself (policy.launch): resets the sim with `task` (-1: the
+  // demo's task) and `seed` (-1: a fresh seed from the clock; then seed + 1, ...), prints
+  // each result. 0: only answer observations (evaluation, interactive use).
+  int episodes = 0;
+  int task = -1;
+  long seed = -1;
+  bool exit_when_done = false;  // shut down after `episodes` episodes
+
+  void validate() const;  // throws ConfigError naming the parameter
+};
+
+PolicyNodeOptions loadPolicyNodeOptions(const ros::NodeHandle& pnh);
+
+// `path` as is when empty or absolute, else `base_dir`/`path` (base_dir empty: as is).
+std::string resolvePath(const std::string& base_dir, const std::string& path);
+
+// Parameters of evaluator_node (private namespace) into the core's EvalConfig. `seeds` and
+// `checkpoint` may be comma lists ("0,1,2"); seeds may also be a YAML list or one integer.
+// Relative paths are resolved against ~base_dir as for policy_node.
+EvalConfig loadEvalConfig(const ros::NodeHandle& pnh);
+
+}  // namespace ssosil_learning

@@ -1,0 +1,438 @@
+// bench_ivf: the approximate kNN indexes (IVF, HNSW) on many synthetic embeddings
+// (bench_ivf --help).
+#include <omp.h>
+#include <torch/torch.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <random>
+#include <sstream>
+#include <string>
+#include <unordered_set>
+#include <vector>
+
+#include <faiss/IndexFlat.h>
+#include <faiss/IndexHNSW.h>
+#include <faiss/IndexIVFFlat.h>
+
+#include "ssosil_learning/relabel/knn.h"
+#include "ssosil_learning/util/run_files.h"
+#include "tool_cli.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+const char* DESCRIPTION =
+    "The approximate kNN indexes (IVF, HNSW) on many synthetic embeddings.\n"
+    "\n"
+    "Synthetic z: a mixture of n / per_cluster Gaussians (per-dimension std `noise`) around\n"
+    "random unit centres, each point normalised to unit length like the encoder's z. With 100\n"
+    "points per cluster, fewer than k, a demo's 200 neighbours span several clusters, which is\n"
+    "what makes IVF recall depend on the probe count (1000-point clusters give recall 1.0 at\n"
+    "any probe count); --per-cluster 0: one isotropic Gaussian, the worst case. --latent D puts\n"
+    "the mixture in a D-dim space mapped linearly to dim (a low intrinsic dimension, as an\n"
+    "encoder's embeddings have). --like EMBEDDINGS.csv instead samples embeddings shaped like a\n"
+    "trained encoder's: one Gaussian per true task with that task's mean and covariance in the\n"
+    "file (a relabel's embeddings.csv), n / tasks points each, mapped into dim by a random\n"
+    "orthonormal matrix (distances kept) and normalised to unit length. Prints, in one run:\n"
+    "  1. exact FAISS search (IndexFlatL2) of a query sample: the ground truth and its time;\n"
+    "  2. one IVF build (train + add, the settings of KnnOptions) and, for each probe count,\n"
+    "     the sample's search time and recall@k against exact;\n"
+    "  3. the core's nearestNeighboursOf (knn.h) with the smallest probe count reaching recall\n"
+    "     0.95: build + search time, recall, and the all-vs-all search time extrapolated;\n"
+    "  4. the same for HNSW (--hnsw-ef '' skips it): one build, each efSearch, then the core\n"
+    "     with the smallest efSearch reaching recall 0.95.\n";
+
+// "9" or "9,8" -> {9, 8}; every item must be an integer. The lists are read as text because
+// CLI11 reads an empty value as {0}, and an empty --hnsw-ef means no HNSW.
+std::vector<int> intList(const std::string& name, const std::string& text) {
+  std::vector<int> out;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = text.find(',', start);
+    const std::string item =
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    char* end = nullptr;
+    errno = 0;
+    const long v = std::strtol(item.c_str(), &end, 10);
+    if (item.empty() || *end != '\0' || errno != 0)
+      throw ssosil_learning::cli::UsageError("--" + name + ": '" + item + "' is not an integer");
+    out.push_back(static_cast<int>(v));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+// `latent` > 0: the mixture lives in a latent space of that dimension, mapped to `dim` by a
+// fixed random matrix (embeddings of a low intrinsic dimension, as an encoder's are).
+std::vector<float> makeEmbeddings(std::size_t n, int dim, int clusters, double noise, int latent,
+                                  unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<float> normal;
+  const int space = latent > 0 ? latent : dim;
+  std::vector<float> centres(static_cast<std::size_t>(std::max(clusters, 1)) * space, 0.0f);
+  if (clusters > 0) {
+    for (int c = 0; c < clusters; ++c) {
+      double norm = 0;
+      for (int d = 0; d < space; ++d) {
+        centres[c * space + d] = normal(rng);
+        norm += centres[c * space + d] * centres[c * space + d];
+      }
+      for (int d = 0; d < space; ++d) centres[c * space + d] /= static_cast<float>(std::sqrt(norm));
+    }
+  }
+  std::vector<float> w;  // [dim x latent]
+  if (latent > 0) {
+    w.resize(static_cast<std::size_t>(dim) * latent);
+    for (float& v : w) v = normal(rng);
+  }
+  std::uniform_int_distribution<int> pick(0, std::max(clusters, 1) - 1);
+  const float sigma = clusters > 0 ? static_cast<float>(noise) : 1.0f;
+  std::vector<float> x(n * dim), u(space);
+  for (std::size_t i = 0; i < n; ++i) {
+    const float* c = centres.data() + static_cast<std::size_t>(pick(rng)) * space;
+    for (int d = 0; d < space; ++d) u[d] = c[d] + sigma * normal(rng);
+    float* row = x.data() + i * dim;
+    if (latent > 0) {
+      for (int d = 0; d < dim; ++d) {
+        float v = 0;
+        for (int l = 0; l < latent; ++l) v += w[d * latent + l] * u[l];
+        row[d] = v;
+      }
+    } else {
+      std::copy(u.begin(), u.end(), row);
+    }
+    double norm = 0;
+    for (int d = 0; d < dim; ++d) norm += row[d] * row[d];
+    const float inv = static_cast<float>(1.0 / std::sqrt(norm));
+    for (int d = 0; d < dim; ++d) row[d] *= inv;
+  }
+  return x;
+}
+
+// Rows of an embeddings.csv (z_* columns) grouped by its true_task column.
+std::map<int, std::vector<std::vector<float>>> readEmbeddingsByTask(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open");
+  auto split = [](const std::string& line) {
+    std::vector<std::string> out;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) out.push_back(cell);
+    return out;
+  };
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = split(line);
+  int task_col = -1, z_first = -1, z_count = 0;
+  for (std::size_t c = 0; c < header.size(); ++c) {
+    if (header[c] == "true_task") task_col = static_cast<int>(c);
+    if (header[c].rfind("z_", 0) == 0) {
+      if (z_first < 0) z_first = static_cast<int>(c);
+      ++z_count;
+    }
+  }
+  if (task_col < 0 || z_count == 0)
+    throw std::runtime_error(path + ": needs a true_task column and z_* columns");
+  std::map<int, std::vector<std::vector<float>>> by_task;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> cells = split(line);
+    if (static_cast<int>(cells.size()) < z_first + z_count) continue;
+    std::vector<float> z(z_count);
+    for (int d = 0; d < z_count; ++d) z[d] = std::stof(cells[z_first + d]);
+    by_task[std::stoi(cells[task_col])].push_back(std::move(z));
+  }
+  if (by_task.empty()) throw std::runtime_error(path + ": no embeddings");
+  return by_task;
+}
+
+// n points: per task a Gaussian with the task's mean and covariance in `by_task`, mapped to
+// `dim` by a random orthonormal [dim x d] matrix, each row normalised to unit length.
+std::vector<float> sampleLike(const std::map<int, std::vector<std::vector<float>>>& by_task,
+                              std::size_t n, int dim, unsigned seed) {
+  torch::manual_seed(seed);
+  const int d = static_cast<int>(by_task.begin()->second.front().size());
+  if (dim < d)
+    throw std::runtime_error("--dim " + std::to_string(dim) + " is below the file's " +
+                             std::to_string(d) + " embedding dimensions");
+  const torch::Tensor q = std::get<0>(torch::linalg_qr(torch::randn({dim, d})));  // [dim x d]
+  std::vector<torch::Tensor> parts;
+  const std::size_t tasks = by_task.size();
+  std::size_t made = 0, t = 0;
+  for (const auto& entry : by_task) {
+    const std::vector<std::vector<float>>& rows = entry.second;
+    const std::size_t count = (n - made) / (tasks - t++);
+    std::vector<float> flat;
+    for (const std::vector<float>& r : rows) flat.insert(flat.end(), r.begin(), r.end());
+    const torch::Tensor y = torch::from_blob(flat.data(), {static_cast<long>(rows.size()), d});
+    const torch::Tensor mean = y.mean(0);
+    const torch::Tensor centred = y - mean;
+    const torch::Tensor cov =
+        centred.t().matmul(centred) / std::max<long>(1, y.size(0) - 1) + 1e-6 * torch::eye(d);
+    const torch::Tensor l = torch::linalg_cholesky(cov);
+    parts.push_back(mean + torch::randn({static_cast<long>(count), d}).matmul(l.t()));
+    made += count;
+  }
+  torch::Tensor x = torch::cat(parts).matmul(q.t());
+  x = x / x.norm(2, 1, true);
+  x = x.index_select(0, torch::randperm(x.size(0)));  // tasks interleaved, as in a dataset
+  x = x.contiguous();
+  return std::vector<float>(x.data_ptr<float>(), x.data_ptr<float>() + x.numel());
+}
+
+// Mean share of the exact k neighbours (self dropped) that `found` has.
+double recall(const std::vector<std::vector<std::int64_t>>& exact, const std::int64_t* found,
+              int stride, int k) {
+  double total = 0;
+  for (std::size_t q = 0; q < exact.size(); ++q) {
+    const std::unordered_set<std::int64_t> truth(exact[q].begin(), exact[q].end());
+    int hits = 0;
+    for (int j = 0; j < k; ++j) hits += truth.count(found[q * stride + j]) ? 1 : 0;
+    total += static_cast<double>(hits) / k;
+  }
+  return total / exact.size();
+}
+
+// Row q of a k+1 FAISS search with the query item itself removed, k kept.
+std::vector<std::int64_t> dropSelf(const faiss::Index::idx_t* ids, int kk, std::int64_t self,
+                                   int k) {
+  std::vector<std::int64_t> out;
+  for (int j = 0; j < kk && static_cast<int>(out.size()) < k; ++j)
+    if (ids[j] >= 0 && ids[j] != self) out.push_back(ids[j]);
+  return out;
+}
+
+// Searches the query sample with `index` (k + 1 neighbours, self dropped): recall@k
+// against `exact` and the search time.
+struct SampleSearch {
+  double recall = 0.0;
+  double seconds = 0.0;
+};
+SampleSearch searchSample(faiss::Index& index, const std::vector<float>& qx,
+                          const std::vector<std::size_t>& queries,
+                          const std::vector<std::vector<std::int64_t>>& exact, int k) {
+  const int kk = k + 1;
+  std::vector<faiss::Index::idx_t> ids(queries.size() * kk);
+  std::vector<float> dist(queries.size() * kk);
+  const auto t = Clock::now();
+  index.search(static_cast<faiss::Index::idx_t>(queries.size()), qx.data(), kk, dist.data(),
+               ids.data());
+  SampleSearch out;
+  out.seconds = ssosil_learning::secondsSince(t);
+  std::vector<std::int64_t> found(queries.size() * k, -1);
+  for (std::size_t q = 0; q < queries.size(); ++q) {
+    const auto row = dropSelf(ids.data() + q * kk, kk, static_cast<std::int64_t>(queries[q]), k);
+    std::copy(row.begin(), row.end(), found.begin() + q * k);
+  }
+  out.recall = recall(exact, found.data(), k, k);
+  return out;
+}
+
+// The core's nearestNeighboursOf with `options` on the sample: times, recall, verdict.
+void reportCore(const std::string& setting, const std::vector<float>& x, int dim,
+                const std::vector<std::size_t>& queries,
+                const std::vector<std::vector<std::int64_t>>& exact, double exact_s,
+                const ssosil_learning::KnnOptions& options) {
+  const ssosil_learning::KnnResult knn =
+      ssosil_learning::nearestNeighboursOf(x, dim, queries, options);
+  const double r = recall(exact, knn.ids.data(), options.k, options.k);
+  const std::size_t n = x.size() / dim;
+  std::cout << std::setprecision(2) << "core nearestNeighboursOf (" << options.index << ", "
+            << setting << "): build " << knn.build_seconds << " s, search " << knn.search_seconds
+            << " s for " << queries.size() << " queries, recall@" << options.k << " "
+            << std::setprecision(4) << r << "; all-vs-all relabel of " << n
+            << " extrapolated: " << std::setprecision(1)
+            << knn.build_seconds + knn.search_seconds * static_cast<double>(n) / queries.size()
+            << " s (exact: " << exact_s * static_cast<double>(n) / queries.size()
+            << " s), ratio exact/" << options.index << " search " << exact_s / knn.search_seconds
+            << "x (goal recall >= 0.95: " << (r >= 0.95 ? "met" : "NOT met") << ")" << std::endl;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace ssosil_learning;
+  CLI::App app(DESCRIPTION, "bench_ivf");
+  const KnnOptions defaults;
+  std::size_t n = 1000000, nq = 1000;
+  int dim = 128, k = 200, latent = 0, lists_opt = 0, threads = 2;
+  int train_per_list = defaults.ivf_train_per_list, iterations = defaults.ivf_iterations;
+  int hnsw_m = defaults.hnsw_m, hnsw_efc = defaults.hnsw_ef_construction;
+  long per_cluster = 100;
+  long seed_arg = 0;  // long: a negative --seed is taken modulo 2^32, not refused
+  double noise = 0.05;
+  std::string like, probes_text = "8,16,32,64", hnsw_ef_text = "256,512";
+  app.add_option("--n", n, "embeddings")->capture_default_str();
+  app.add_option("--dim", dim, "embedding dimension")->capture_default_str();
+  app.add_option("--k", k, "neighbours per query")->capture_default_str();
+  app.add_option("--queries", nq, "size of the query sample")->capture_default_str();
+  app.add_option("--per-cluster", per_cluster, "points per Gaussian; 0: one isotropic Gaussian")
+      ->capture_default_str();
+  app.add_option("--noise", noise, "per-dimension std around a cluster centre")
+      ->capture_default_str();
+  app.add_option("--latent", latent, "dimension of the mixture's space; 0: dim itself")
+      ->capture_default_str();
+  app.add_option("--like", like, "embeddings.csv whose per-task Gaussians are sampled instead");
+  app.add_option("--lists", lists_opt, "IVF lists; 0: 4 sqrt(n)")->capture_default_str();
+  app.add_option("--train-per-list", train_per_list, "IVF k-means training points per list")
+      ->capture_default_str();
+  app.add_option("--iterations", iterations, "IVF k-means iterations")->capture_default_str();
+  app.add_option("--probes", probes_text, "IVF probe counts tried, comma-separated")
+      ->type_name("INT[,INT...]")
+      ->capture_default_str();
+  app.add_option("--hnsw-ef", hnsw_ef_text,
+                 "HNSW efSearch values tried, comma-separated; '': no HNSW")
+      ->type_name("INT[,INT...]")
+      ->capture_default_str();
+  app.add_option("--hnsw-m", hnsw_m, "HNSW graph links per item")->capture_default_str();
+  app.add_option("--hnsw-efc", hnsw_efc, "HNSW efConstruction")->capture_default_str();
+  app.add_option("--threads", threads, "OpenMP (FAISS) threads")->capture_default_str();
+  app.add_option("--seed", seed_arg, "seed of the embeddings and of the query sample")
+      ->capture_default_str();
+  return cli::runTool(app, argc, argv, [&] {
+    const int clusters =
+        per_cluster > 0 ? static_cast<int>(std::max<long>(1, static_cast<long>(n) / per_cluster))
+                        : 0;
+    const unsigned seed = static_cast<unsigned>(seed_arg);
+    const int lists = lists_opt > 0
+                          ? lists_opt
+                          : std::max(1, static_cast<int>(4 * std::sqrt(static_cast<double>(n))));
+    const std::vector<int> probes = intList("probes", probes_text);
+    const std::vector<int> hnsw_efs =
+        hnsw_ef_text.empty() ? std::vector<int>{} : intList("hnsw-ef", hnsw_ef_text);
+    omp_set_num_threads(threads);
+
+    std::cout << "bench_ivf: n=" << n << " dim=" << dim << " k=" << k << " queries=" << nq;
+    if (like.empty())
+      std::cout << " clusters=" << clusters << " noise=" << noise << " latent=" << latent;
+    else
+      std::cout << " like=" << like;
+    std::cout << " lists=" << lists << " train_per_list=" << train_per_list
+              << " iterations=" << iterations << " threads=" << threads << " seed=" << seed
+              << std::endl;
+    auto t = Clock::now();
+    std::vector<float> x;
+    if (like.empty()) {
+      x = makeEmbeddings(n, dim, clusters, noise, latent, seed);
+    } else {
+      const auto by_task = readEmbeddingsByTask(like);
+      std::size_t rows = 0;
+      for (const auto& entry : by_task) rows += entry.second.size();
+      std::cout << like << ": " << rows << " embeddings of " << by_task.size()
+                << " tasks, dimension " << by_task.begin()->second.front().size() << std::endl;
+      x = sampleLike(by_task, n, dim, seed);
+    }
+    std::cout << "synthesised " << n << "x" << dim << " in " << std::fixed << std::setprecision(2)
+              << secondsSince(t) << " s" << std::endl;
+
+    // A seeded query sample (distinct items).
+    std::vector<std::size_t> queries(n);
+    for (std::size_t i = 0; i < n; ++i) queries[i] = i;
+    std::shuffle(queries.begin(), queries.end(), std::mt19937(seed + 1));
+    queries.resize(std::min(nq, n));
+    std::vector<float> qx(queries.size() * dim);
+    for (std::size_t q = 0; q < queries.size(); ++q)
+      std::copy_n(x.data() + queries[q] * dim, dim, qx.data() + q * dim);
+    const int kk = k + 1;
+    const auto nqi = static_cast<faiss::Index::idx_t>(queries.size());
+
+    // 1. Exact ground truth.
+    t = Clock::now();
+    faiss::IndexFlatL2 flat(dim);
+    flat.add(static_cast<faiss::Index::idx_t>(n), x.data());
+    std::vector<faiss::Index::idx_t> ids(queries.size() * kk);
+    std::vector<float> dist(queries.size() * kk);
+    flat.search(nqi, qx.data(), kk, dist.data(), ids.data());
+    const double exact_s = secondsSince(t);
+    std::vector<std::vector<std::int64_t>> exact(queries.size());
+    for (std::size_t q = 0; q < queries.size(); ++q)
+      exact[q] = dropSelf(ids.data() + q * kk, kk, static_cast<std::int64_t>(queries[q]), k);
+    std::cout << "exact (FAISS IndexFlatL2): " << queries.size() << " queries in " << exact_s
+              << " s = " << std::setprecision(0) << queries.size() / exact_s
+              << " queries/s; all-vs-all extrapolated " << std::setprecision(1)
+              << exact_s * n / queries.size() << " s" << std::endl;
+
+    // 2. One IVF index, several probe counts.
+    t = Clock::now();
+    faiss::IndexFlatL2 coarse(dim);
+    faiss::IndexIVFFlat ivf(&coarse, dim, lists, faiss::METRIC_L2);
+    ivf.cp.max_points_per_centroid = train_per_list;
+    ivf.cp.niter = iterations;
+    ivf.train(static_cast<faiss::Index::idx_t>(n), x.data());
+    const double train_s = secondsSince(t);
+    t = Clock::now();
+    ivf.add(static_cast<faiss::Index::idx_t>(n), x.data());
+    const double add_s = secondsSince(t);
+    std::cout << std::setprecision(2) << "IVF build: train " << train_s << " s (k-means on "
+              << std::min<std::size_t>(n, static_cast<std::size_t>(lists) * train_per_list)
+              << " points) + add " << add_s << " s = " << train_s + add_s << " s" << std::endl;
+    int chosen = -1;
+    for (int p : probes) {
+      ivf.nprobe = static_cast<std::size_t>(p);
+      const SampleSearch r = searchSample(ivf, qx, queries, exact, k);
+      std::cout << "  probe " << std::setw(4) << p << ": recall@" << k << " "
+                << std::setprecision(4) << r.recall << ", " << std::setprecision(3) << r.seconds
+                << " s (" << std::setprecision(0) << queries.size() / r.seconds
+                << " queries/s), speed-up over exact " << std::setprecision(1)
+                << exact_s / r.seconds << "x; all-vs-all extrapolated "
+                << r.seconds * n / queries.size() << " s" << std::endl;
+      if (chosen < 0 && r.recall >= 0.95) chosen = p;
+    }
+    if (chosen < 0) {
+      std::cout << "no probe count reached recall 0.95: try larger --probes" << std::endl;
+      chosen = probes.back();
+    }
+
+    // 3. The core's own path with that probe count.
+    KnnOptions options;
+    options.k = k;
+    options.index = "ivf";
+    options.ivf_lists = lists;
+    options.ivf_probe = chosen;
+    options.ivf_train_per_list = train_per_list;
+    options.ivf_iterations = iterations;
+    options.threads = threads;
+    reportCore("probe " + std::to_string(chosen), x, dim, queries, exact, exact_s, options);
+    if (hnsw_efs.empty()) return 0;
+
+    // 4. One HNSW graph, several efSearch values, then the core with the chosen one.
+    t = Clock::now();
+    faiss::IndexHNSWFlat hnsw(dim, hnsw_m, faiss::METRIC_L2);
+    hnsw.hnsw.efConstruction = hnsw_efc;
+    hnsw.add(static_cast<faiss::Index::idx_t>(n), x.data());
+    std::cout << std::setprecision(2) << "HNSW build (M " << hnsw_m << ", efConstruction "
+              << hnsw_efc << "): " << secondsSince(t) << " s" << std::endl;
+    int chosen_ef = -1;
+    for (int ef : hnsw_efs) {
+      hnsw.hnsw.efSearch = std::max(ef, kk);
+      const SampleSearch r = searchSample(hnsw, qx, queries, exact, k);
+      std::cout << "  efSearch " << std::setw(4) << hnsw.hnsw.efSearch << ": recall@" << k << " "
+                << std::setprecision(4) << r.recall << ", " << std::setprecision(3) << r.seconds
+                << " s (" << std::setprecision(0) << queries.size() / r.seconds
+                << " queries/s), speed-up over exact " << std::setprecision(1)
+                << exact_s / r.seconds << "x" << std::endl;
+      if (chosen_ef < 0 && r.recall >= 0.95) chosen_ef = hnsw.hnsw.efSearch;
+    }
+    if (chosen_ef < 0) {
+      std::cout << "no efSearch reached recall 0.95: try larger --hnsw-ef" << std::endl;
+      chosen_ef = std::max(hnsw_efs.back(), kk);
+    }
+    KnnOptions hopt;
+    hopt.k = k;
+    hopt.index = "hnsw";
+    hopt.hnsw_m = hnsw_m;
+    hopt.hnsw_ef_construction = hnsw_efc;
+    hopt.hnsw_ef_search = chosen_ef;
+    hopt.threads = threads;
+    reportCore("efSearch " + std::to_string(chosen_ef), x, dim, queries, exact, exact_s, hopt);
+    return 0;
+  });
+}

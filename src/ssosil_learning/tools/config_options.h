@@ -1,0 +1,62 @@
+#pragma once
+
+// What train and pipeline share: the experiment config from --config, a few named options
+// for its keys (--dataset, --labels, --seed, ...) and repeatable --set overrides; and the
+// Ctrl-C flag both poll between steps (the trainer checkpoints, the same command resumes).
+
+#include <atomic>
+#include <csignal>
+#include <list>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "ssosil_learning/config/experiment_config.h"
+#include "ssosil_learning/util/errors.h"
+#include "tool_cli.h"
+
+namespace ssosil_learning {
+namespace cli {
+
+class ConfigOptions {
+ public:
+  explicit ConfigOptions(CLI::App& app) : app_(app) {
+    app.add_option("--config", path_, "experiment config (YAML)")->required();
+  }
+  // `--<flag> VALUE` sets config key `key`.
+  void addNamed(const char* flag, const char* key, const std::string& description) {
+    named_.emplace_back(key, "");
+    app_.add_option(flag, named_.back().second, description + " (config key " + key + ")");
+  }
+  CLI::Option* addOverrides() { return cli::addOverrides(app_, overrides_); }
+
+  // The file, then the named options, then the --set overrides in the order given; a bad
+  // key or value is a usage error.
+  ExperimentConfig load() const {
+    try {
+      ExperimentConfig config = loadExperimentConfig(path_);
+      for (const auto& [key, value] : named_)
+        if (!value.empty()) applyOverride(config, key + "=" + value);
+      for (const auto& o : overrides_) applyOverride(config, o);
+      return config;
+    } catch (const ConfigError& e) {
+      throw UsageError(e.what());
+    }
+  }
+
+ private:
+  CLI::App& app_;
+  std::string path_;
+  std::list<std::pair<std::string, std::string>> named_;  // CLI11 holds their addresses
+  std::vector<std::string> overrides_;
+};
+
+// Set by SIGINT / SIGTERM once stopOnSignals() ran.
+inline std::atomic<bool> g_stop{false};
+inline void stopOnSignals() {
+  std::signal(SIGINT, [](int) { g_stop = true; });
+  std::signal(SIGTERM, [](int) { g_stop = true; });
+}
+
+}  // namespace cli
+}  // namespace ssosil_learning

@@ -1,0 +1,111 @@
+// pipeline: teacher -> relabel -> student rounds without ROS (pipeline --help).
+#include <chrono>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "config_options.h"
+#include "ssosil_learning/config/experiment_config.h"
+#include "ssosil_learning/data/ground_truth.h"
+#include "ssosil_learning/pipeline/pipeline.h"
+#include "ssosil_learning/relabel/retrieval_report.h"
+#include "ssosil_learning/train/trainer.h"
+#include "ssosil_learning/util/errors.h"
+#include "ssosil_learning/util/run_files.h"
+
+int main(int argc, char** argv) {
+  using namespace ssosil_learning;
+  CLI::App app(
+      "Runs teacher/, relabel_round_1/, student_1/, ... under --out. Ctrl-C stops after the\n"
+      "current step (the trainer checkpoints); the same command resumes, skipping finished\n"
+      "phases. At the end, unless --no-report, <out>/report/ holds the TR table of every\n"
+      "trained encoder and a t-SNE picture (ground truth from the bags, evaluation only).",
+      "pipeline");
+  cli::ConfigOptions config_options(app);
+  config_options.addNamed("--dataset", "dataset_dir", "demo bags directory");
+  config_options.addNamed("--labels", "labels_file", "labels file");
+  config_options.addNamed("--seed", "seed", "training seed");
+  PipelineOptions options;
+  bool no_report = false;
+  app.add_option("--out", options.dir, "pipeline directory")->required();
+  app.add_option("--rounds", options.rounds, "students trained in turn; 0: the teacher only")
+      ->capture_default_str();
+  app.add_option("--k", options.k, "neighbours per unlabelled demo")->capture_default_str();
+  app.add_option("--teacher-steps", options.teacher_steps, "0: the config's steps")
+      ->capture_default_str();
+  app.add_option("--student-steps", options.student_steps, "0: the config's steps")
+      ->capture_default_str();
+  app.add_option("--index", options.index, "kNN index: flat, ivf or hnsw")->capture_default_str();
+  app.add_option("--ivf-probe", options.ivf_probe, "ivf: lists visited per query")
+      ->capture_default_str();
+  app.add_option("--neighbours", options.neighbours, "neighbour pool: unlabelled or training")
+      ->capture_default_str();
+  app.add_option("--selection", options.selection,
+                 "which neighbours become pairs: knn, mutual, propagation, kmeans or self")
+      ->capture_default_str();
+  app.add_option("--min-confidence", options.min_confidence,
+                 "propagation / kmeans: pseudo-task confidence cut")
+      ->capture_default_str();
+  app.add_flag("--stop-on-validation-tr", options.stop_on_validation_tr,
+               "end the rounds (at most --rounds) once a student's TR@1 on the labels file's "
+               "validation demos is no better than its teacher's");
+  app.add_flag("--no-report", no_report, "no retrieval report at the end");
+  config_options.addOverrides()->description(
+      "config override for every phase, repeatable: dotted key=value, e.g. --set "
+      "optim.lr=3e-4 (applied after the named options, in the order given)");
+  return cli::runTool(
+      app, argc, argv,
+      [&] {
+        const ExperimentConfig config = config_options.load();
+        const bool report = !no_report;
+
+        PipelineHooks hooks;
+        hooks.log = [](const std::string& msg) { std::cerr << "[pipeline] " << msg << std::endl; };
+        hooks.git_commit = currentGitCommit(".");
+        cli::stopOnSignals();
+
+        Pipeline pipeline(config, options, hooks);
+        auto last_print = std::chrono::steady_clock::now();
+        const PipelineResult result = pipeline.run([&](const PipelineProgress& p) {
+          if (p.event == "step" && p.metrics) {
+            const StepMetrics& m = *p.metrics;
+            const auto now = std::chrono::steady_clock::now();
+            if (std::chrono::duration<double>(now - last_print).count() >=
+                    config.log_every_seconds ||
+                m.step == m.total_steps || m.step == 1 || !m.checkpoint.empty()) {
+              std::cout << formatMetrics(m);
+              if (!m.checkpoint.empty()) std::cout << " | saved " << m.checkpoint;
+              std::cout << std::endl;
+              last_print = now;
+            }
+          }
+          return !cli::g_stop.load();
+        });
+        std::cerr << "[pipeline] " << (result.complete ? "complete" : "stopped") << " after "
+                  << result.seconds << " s; summary " << result.summary_file << std::endl;
+        if (!result.complete) return 0;
+
+        if (report) {
+          std::vector<int> tasks;
+          try {
+            tasks = readTrueTasks(pipeline.dataset());  // evaluation only
+          } catch (const std::exception& e) {
+            std::cerr << "[pipeline] no report: " << e.what() << std::endl;
+          }
+          if (!tasks.empty()) {
+            RetrievalReportOptions ro;
+            ro.out_dir = options.dir + "/report";
+            ro.ks = options.report_ks;
+            ro.threads = config.threads;
+            ro.git_commit = hooks.git_commit;
+            const RetrievalReport r =
+                writeRetrievalReport(pipelineEntries(options.dir), pipeline.dataset(), tasks, ro);
+            std::cerr << "[pipeline] report " << r.markdown_file;
+            if (!r.tsne_error.empty()) std::cerr << " (" << r.tsne_error << ")";
+            std::cerr << std::endl;
+          }
+        }
+        return 0;
+      },
+      2);
+}

@@ -1,0 +1,65 @@
+// relabel: one relabel (pseudo-pairs from a teacher's embedding) without ROS, e.g. to compare
+// pair selections on one teacher before training students on them.
+
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <string>
+
+#include "ssosil_learning/data/demo_dataset.h"
+#include "ssosil_learning/data/labels.h"
+#include "ssosil_learning/relabel/relabeler.h"
+#include "tool_cli.h"
+
+int main(int argc, char** argv) {
+  using namespace ssosil_learning;
+  CLI::App app(
+      "Embeds the training demos with the teacher's encoder and writes the pseudo-pairs of the\n"
+      "unlabelled demos to OUT/relabel_round_<R>/ (embeddings.csv, pseudo_pairs.csv,\n"
+      "relabel.yaml), as train.launch and the /relabel service do. Prints the number of pairs,\n"
+      "the unlabelled demos they cover and, from the bags' ground truth (evaluation only),\n"
+      "their precision.",
+      "relabel");
+  RelabelRequest request;
+  std::string dataset_dir, labels_file;
+  app.add_option("--teacher", request.teacher_checkpoint,
+                 "checkpoint or run directory (its latest checkpoint)")
+      ->required();
+  app.add_option("--dataset", dataset_dir, "the demo bags the teacher was trained on")->required();
+  app.add_option("--labels", labels_file, "labels file (its unlabelled demos are the queries)")
+      ->required();
+  app.add_option("--out", request.pipeline_dir, "pipeline directory the round is written into")
+      ->required();
+  app.add_option("--round", request.round, "round number of the output directory")
+      ->capture_default_str();
+  app.add_option("--k", request.k, "pairs per unlabelled demo, at most")->capture_default_str();
+  app.add_option("--selection", request.selection,
+                 "which neighbours become pairs: knn, mutual, propagation, kmeans or self")
+      ->capture_default_str();
+  app.add_option("--min-confidence", request.min_confidence,
+                 "propagation / kmeans: pseudo-task confidence cut")
+      ->capture_default_str();
+  app.add_option("--neighbours", request.neighbours, "neighbour pool: unlabelled or training")
+      ->capture_default_str();
+  app.add_option("--index", request.index, "kNN index: flat, ivf or hnsw")->capture_default_str();
+  app.add_option("--threads", request.threads, "torch and FAISS threads")->capture_default_str();
+  return cli::runTool(app, argc, argv, [&] {
+    request.validate();  // before the (long) load
+    const DemoDataset dataset = DemoDataset::load(dataset_dir);
+    const LabelSet labels = LabelSet::load(labels_file);
+    RelabelHooks hooks;
+    hooks.log = [](const std::string& m) { std::cerr << m << "\n"; };
+    const RelabelResult r = relabel(request, dataset, labels, hooks);
+    std::printf(
+        "selection %s k %d min_confidence %g: %zu pairs, %zu of %zu unlabelled demos "
+        "covered (%.3f)\n",
+        request.selection.c_str(), r.k, request.min_confidence, r.num_pairs, r.num_covered,
+        r.num_unlabelled,
+        r.num_unlabelled ? static_cast<double>(r.num_covered) / r.num_unlabelled : 0.0);
+    if (r.tr_score >= 0) std::printf("pair precision %.3f\n", r.tr_score);
+    if (r.pseudo_task_accuracy >= 0)
+      std::printf("pseudo-task accuracy of the covered demos %.3f\n", r.pseudo_task_accuracy);
+    std::printf("wrote %s\n", r.dir.c_str());
+    return 0;
+  });
+}

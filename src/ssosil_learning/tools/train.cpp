@@ -1,0 +1,60 @@
+// train: teacher/student training without ROS (train --help).
+#include <chrono>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "config_options.h"
+#include "ssosil_learning/config/experiment_config.h"
+#include "ssosil_learning/train/trainer.h"
+#include "ssosil_learning/util/errors.h"
+#include "ssosil_learning/util/run_files.h"
+
+int main(int argc, char** argv) {
+  using namespace ssosil_learning;
+  CLI::App app(
+      "Teacher/student training without ROS. Ctrl-C stops after the current step and writes a\n"
+      "checkpoint; rerunning the same command resumes from it.",
+      "train");
+  cli::ConfigOptions config_options(app);
+  config_options.addNamed("--dataset", "dataset_dir", "demo bags directory");
+  config_options.addNamed("--labels", "labels_file", "labels file");
+  config_options.addNamed("--run-dir", "run_dir", "run directory");
+  config_options.addNamed("--steps", "steps", "training steps");
+  config_options.addNamed("--seed", "seed", "training seed");
+  config_options.addOverrides();
+  return cli::runTool(
+      app, argc, argv,
+      [&] {
+        const ExperimentConfig config = config_options.load();
+        if (config.run_dir.empty())
+          throw cli::UsageError("config key 'run_dir' is unset (--run-dir)");
+        TrainerHooks hooks;
+        hooks.log = [](const std::string& msg) { std::cerr << "[train] " << msg << std::endl; };
+        hooks.git_commit = currentGitCommit(".");
+
+        cli::stopOnSignals();
+        Trainer trainer(config, hooks);
+        std::cerr << "[train] " << config.phase << ": run dir " << config.run_dir << ", step "
+                  << trainer.currentStep() << "/" << config.steps << ", commit " << hooks.git_commit
+                  << std::endl;
+
+        auto last_print = std::chrono::steady_clock::now();
+        trainer.run([&](const StepMetrics& m) {
+          const auto now = std::chrono::steady_clock::now();
+          const bool due =
+              std::chrono::duration<double>(now - last_print).count() >= config.log_every_seconds;
+          if (due || m.step == m.total_steps || m.step == 1 || !m.checkpoint.empty() || m.skipped) {
+            std::cout << formatMetrics(m);
+            if (!m.checkpoint.empty()) std::cout << " | saved " << m.checkpoint;
+            std::cout << std::endl;
+            last_print = now;
+          }
+          return !cli::g_stop.load();
+        });
+        std::cerr << "[train] done at step " << trainer.currentStep() << "; latest checkpoint in "
+                  << config.run_dir << "/latest" << std::endl;
+        return 0;
+      },
+      2);
+}

@@ -1,0 +1,525 @@
+#include "ssosil_learning/train/trainer.h"
+
+#include <torch/torch.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <numeric>
+#include <set>
+#include <sstream>
+
+#include "ssosil_learning/data/demo_dataset.h"
+#include "ssosil_learning/data/frame_store.h"
+#include "ssosil_learning/data/labels.h"
+#include "ssosil_learning/model/augment.h"
+#include "ssosil_learning/model/batch_tensors.h"
+#include "ssosil_learning/model/checkpoint.h"
+#include "ssosil_learning/model/imitation_loss.h"
+#include "ssosil_learning/model/info_nce.h"
+#include "ssosil_learning/model/one_shot_model.h"
+#include "ssosil_learning/train/batch_sampler.h"
+#include "ssosil_learning/util/errors.h"
+#include "ssosil_learning/util/process_heap.h"
+#include "ssosil_learning/util/run_files.h"
+
+namespace ssosil_learning {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+const std::array<const char*, 4> LOSS_NAMES = {"imitation", "contrastive", "self_supervised",
+                                               "pseudo_imitation"};
+constexpr int MAX_SKIPPED_IN_A_ROW = 20;
+
+std::string formatDuration(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0) return "?";
+  const long s = std::lround(seconds);
+  std::ostringstream os;
+  if (s >= 3600)
+    os << s / 3600 << "h" << std::setw(2) << std::setfill('0') << (s % 3600) / 60 << "m";
+  else if (s >= 60)
+    os << s / 60 << "m" << std::setw(2) << std::setfill('0') << s % 60 << "s";
+  else
+    os << s << "s";
+  return os.str();
+}
+
+}  // namespace
+
+double StepMetrics::loss(const std::string& name) const {
+  const auto it = losses.find(name);
+  return it == losses.end() ? std::numeric_limits<double>::quiet_NaN() : it->second;
+}
+
+std::string formatMetrics(const StepMetrics& m) {
+  std::ostringstream os;
+  os << m.phase << " step " << m.step << "/" << m.total_steps << " | total " << std::setprecision(4)
+     << m.total_loss;
+  for (const char* name : LOSS_NAMES) {
+    const auto it = m.losses.find(name);
+    if (it != m.losses.end()) os << " " << name << " " << it->second;
+  }
+  os << " | lr " << std::setprecision(3) << m.lr << " | " << std::fixed << std::setprecision(1)
+     << m.it_per_s << " it/s | ETA " << formatDuration(m.eta_seconds);
+  if (m.skipped) os << " | SKIPPED (non-finite loss)";
+  return os.str();
+}
+
+struct Trainer::Impl {
+  ExperimentConfig cfg;
+  TrainerHooks hooks;
+  std::shared_ptr<const DemoDataset> dataset;
+  std::vector<std::size_t> labelled;
+  std::vector<std::size_t> unlabelled;
+  std::vector<std::size_t> training;  // labelled + unlabelled: the self-supervised pool
+  std::set<std::size_t> training_set;
+
+  std::unique_ptr<FrameStore> store;
+  std::unique_ptr<TensorBuilder> builder;
+  std::unique_ptr<BatchSampler> sampler;
+  std::unique_ptr<TaskPairSource> task_pairs;
+  std::unique_ptr<PseudoPairSource> pseudo_pairs;
+  std::unique_ptr<Augmenter> augmenter;
+
+  torch::Device device{torch::kCPU};
+  ModelIo io;
+  OneShotModel model{nullptr};
+  std::unique_ptr<torch::optim::Adam> optimizer;
+
+  std::int64_t step = 0;
+  std::int64_t saved_step = -1;  // step of the last checkpoint written or resumed from
+  bool resumed = false;
+  double compute_seconds = 0.0;
+  double ema_step_seconds = 0.0;
+  int skipped_in_a_row = 0;
+
+  void log(const std::string& msg) const {
+    if (hooks.log) hooks.log(msg);
+  }
+
+  void setUp(const ExperimentConfig& config, const TrainerHooks& trainer_hooks) {
+    config.validate();
+    cfg = config;
+    hooks = trainer_hooks;
+    // Threads and seed are set once, here at the start (torch defaults to one thread per
+    // physical core, which is 1 on 2-vCPU machines).
+    torch::set_num_threads(config.threads);
+    torch::manual_seed(config.seed);
+    keepFreedHeapMemory();
+    device = parseDevice(config.device);
+  }
+
+  void init(const LabelSet& labels) {
+    if (!dataset || dataset->numEpisodes() == 0)
+      throw DataError("training needs a non-empty dataset");
+    if (dataset->env() != cfg.env)
+      throw ConfigError("config key 'env': '" + cfg.env + "' but the dataset is '" +
+                        dataset->env() + "'");
+    if (!labels.env.empty() && labels.env != dataset->env())
+      throw DataError("labels file " + cfg.labels_file + " is for env '" + labels.env +
+                      "', the dataset for '" + dataset->env() + "'");
+    const int num_tasks = numTasksForLabels(cfg.env, labels);
+    labels.validate(*dataset, num_tasks);
+
+    std::vector<std::pair<std::size_t, int>> with_tasks;
+    for (const auto& l : labels.labelled) {
+      const auto e = static_cast<std::size_t>(dataset->findEpisode(l.file));
+      labelled.push_back(e);
+      with_tasks.emplace_back(e, l.task_id);
+    }
+    for (const auto& f : labels.unlabelled) {
+      const long e = dataset->findEpisode(f);
+      if (e < 0)
+        throw DataError("labels file " + cfg.labels_file + ": " + f + " is not in the dataset");
+      unlabelled.push_back(static_cast<std::size_t>(e));
+    }
+    for (auto e : labelled) training_set.insert(e);
+    for (auto e : unlabelled) training_set.insert(e);
+    training.assign(training_set.begin(), training_set.end());
+
+    store = std::make_unique<FrameStore>(*dataset, cfg.model.image_size);
+    io.image_size = store->size();
+    io.action_dim = dataset->actionDim();
+    io.discrete = dataset->discreteActions();
+    io.num_classes = dataset->numActionClasses();
+    if (cfg.model.conditioning == "task") io.num_tasks = num_tasks;
+    builder = std::make_unique<TensorBuilder>(*store, cfg.model);
+    sampler = std::make_unique<BatchSampler>(*dataset, cfg.seed);
+    task_pairs = std::make_unique<TaskPairSource>(with_tasks);
+    if (task_pairs->empty())
+      throw DataError("labels file " + cfg.labels_file +
+                      ": no task has two labelled training demos, so no pair can be drawn");
+    if (cfg.loss.self_supervised_weight > 0) {
+      if (training.size() < 2) throw DataError("self-supervised loss needs two training demos");
+      augmenter = std::make_unique<Augmenter>(cfg.loss.augment);
+    }
+
+    model = OneShotModel(cfg.model, io);
+    model->to(device);
+    optimizer = std::make_unique<torch::optim::Adam>(
+        model->parameters(),
+        torch::optim::AdamOptions(cfg.optim.lr).weight_decay(cfg.optim.weight_decay));
+
+    std::size_t verified = 0;  // bags without a content digest load too, unverified
+    for (std::size_t i = 0; i < dataset->numEpisodes(); ++i)
+      verified += dataset->episode(i).verified;
+    log(cfg.phase + ": " + std::to_string(labelled.size()) + " labelled (" +
+        std::to_string(task_pairs->tasks().size()) + " tasks with pairs), " +
+        std::to_string(unlabelled.size()) + " unlabelled demos (" + std::to_string(verified) +
+        " of " + std::to_string(dataset->numEpisodes()) +
+        " bags verified by their content digest), images " + std::to_string(io.image_size) + "x" +
+        std::to_string(io.image_size) + ", " + std::to_string(torch::get_num_threads()) +
+        " threads");
+
+    if (!cfg.run_dir.empty()) {
+      std::error_code ec;
+      fs::create_directories(cfg.run_dir, ec);
+      if (!fs::is_directory(cfg.run_dir))
+        throw CheckpointError("cannot create run_dir " + cfg.run_dir);
+      if (cfg.resume) {
+        const std::string latest = latestCheckpoint(cfg.run_dir);
+        if (!latest.empty()) resumeFrom(latest);
+      }
+      saveExperimentConfig(cfg, (fs::path(cfg.run_dir) / "config.yaml").string());
+    }
+  }
+
+  double lrAt(std::int64_t s) const {
+    const OptimConfig& o = cfg.optim;
+    if (s < o.warmup_steps) return o.lr * static_cast<double>(s + 1) / o.warmup_steps;
+    if (!o.cosine_decay) return o.lr;
+    const double span = std::max<std::int64_t>(1, cfg.steps - o.warmup_steps);
+    const double p = std::min(1.0, static_cast<double>(s - o.warmup_steps) / span);
+    return o.lr * (o.min_lr_ratio + (1.0 - o.min_lr_ratio) * 0.5 * (1.0 + std::cos(M_PI * p)));
+  }
+
+  StepMetrics doStep() {
+    const auto t0 = Clock::now();
+    model->train();
+    const std::int64_t s = step;
+    const double lr = lrAt(s);
+    for (auto& group : optimizer->param_groups())
+      static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
+
+    const LossConfig& L = cfg.loss;
+    const OptimConfig& O = cfg.optim;
+    const bool contrastive = L.contrastive_weight > 0;
+    const bool ssl = L.self_supervised_weight > 0;
+    const bool pseudo = pseudo_pairs && L.pseudo_pair_weight > 0;
+    // The oracle: z of a labelled pair is the embedding of its task id, not of demo a.
+    const bool oracle = cfg.model.conditioning == "task";
+
+    // Every demo of this step goes through one embedding pass: [labelled a | pseudo a |
+    // ssl view 1 | ssl view 2]. Fewer, larger convolutions are faster on this CPU than
+    // several small ones. Labelled pairs come in same-task groups, so the z(a) of a group
+    // are each other's InfoNCE positives and the b's need no embedding.
+    std::vector<DemoInput> parts;
+    std::int64_t z_rows = 0;
+    PairBatch lab, pse;
+    std::int64_t pse_z0 = 0, ssl_z0 = 0, ssl_n = 0;
+    {  // labelled pairs: imitation and InfoNCE
+      lab = sampler->samplePairs(*task_pairs, O.batch_size, O.pairs_per_task, O.samples_per_pair, s,
+                                 BatchSampler::LABELLED);
+      std::vector<std::size_t> eps;
+      for (const auto& p : lab.pairs) eps.push_back(p.a);
+      if (!oracle) parts.push_back(builder->demos(eps));
+      z_rows += static_cast<std::int64_t>(eps.size());
+    }
+    if (pseudo) {
+      pse = sampler->samplePairs(*pseudo_pairs, O.pseudo_batch_size, 1, O.samples_per_pair, s,
+                                 BatchSampler::PSEUDO);
+      std::vector<std::size_t> eps;
+      for (const auto& p : pse.pairs) eps.push_back(p.a);
+      parts.push_back(builder->demos(eps));
+      pse_z0 = z_rows;
+      z_rows += static_cast<std::int64_t>(eps.size());
+    }
+    if (ssl) {
+      const auto demos = sampler->sampleDemos(training, O.ssl_batch_size, s);
+      auto rng = sampler->generator(s, BatchSampler::AUGMENT);
+      parts.push_back(builder->demos(demos, augmenter.get(), &rng));
+      parts.push_back(builder->demos(demos, augmenter.get(), &rng));
+      ssl_z0 = z_rows;
+      ssl_n = static_cast<std::int64_t>(demos.size());
+      z_rows += 2 * ssl_n;
+    }
+    torch::Tensor z;
+    if (oracle) {
+      std::vector<int64_t> tasks;
+      for (const auto& p : lab.pairs) tasks.push_back(p.task);
+      z = model->embedTasks(torch::tensor(tasks, torch::kLong).to(device));
+    } else {
+      z = model->embed(demoInputTo(concatDemoInputs(parts), device));
+    }
+
+    StepMetrics m;
+    auto total = torch::zeros({}, torch::TensorOptions().device(device));
+    {  // one policy pass for labelled and pseudo samples, each conditioned on z(a)
+      std::vector<std::size_t> eps = lab.sample_episode;
+      std::vector<int> ts = lab.sample_t;
+      std::vector<int64_t> z_index(lab.sample_pair.begin(), lab.sample_pair.end());
+      eps.insert(eps.end(), pse.sample_episode.begin(), pse.sample_episode.end());
+      ts.insert(ts.end(), pse.sample_t.begin(), pse.sample_t.end());
+      for (auto p : pse.sample_pair) z_index.push_back(pse_z0 + static_cast<int64_t>(p));
+      const auto states = builder->states(eps, ts).to(device);
+      const auto target = builder->actions(eps, ts).to(device);
+      const auto zi = torch::tensor(z_index, torch::kLong).to(device);
+      const auto out = model->act(states, z.index_select(0, zi));
+      const int64_t n_lab = static_cast<int64_t>(lab.sample_t.size());
+      const auto l_im =
+          imitationLoss(out.slice(0, 0, n_lab), target.slice(0, 0, n_lab), io.discrete);
+      total = total + l_im;
+      m.losses["imitation"] = l_im.item<double>();
+      if (pseudo) {
+        const auto l_ps = imitationLoss(out.slice(0, n_lab), target.slice(0, n_lab), io.discrete);
+        total = total + L.pseudo_pair_weight * l_ps;
+        m.losses["pseudo_imitation"] = l_ps.item<double>();
+      }
+    }
+    if (contrastive) {
+      std::vector<int64_t> tasks;
+      for (const auto& p : lab.pairs) tasks.push_back(p.task);
+      const auto l_c = infoNce(z.slice(0, 0, static_cast<int64_t>(tasks.size())),
+                               torch::tensor(tasks, torch::kLong), L.temperature);
+      total = total + L.contrastive_weight * l_c;
+      m.losses["contrastive"] = l_c.item<double>();
+    }
+    if (ssl) {
+      const auto p = model->project(z.slice(0, ssl_z0, ssl_z0 + 2 * ssl_n));
+      const auto l_s =
+          selfSupervisedInfoNce(p.slice(0, 0, ssl_n), p.slice(0, ssl_n, 2 * ssl_n), L.temperature);
+      total = total + L.self_supervised_weight * l_s;
+      m.losses["self_supervised"] = l_s.item<double>();
+    }
+
+    optimizer->zero_grad();
+    total.backward();
+    const double max_norm =
+        O.grad_clip_norm > 0 ? O.grad_clip_norm : std::numeric_limits<double>::infinity();
+    m.grad_norm = torch::nn::utils::clip_grad_norm_(model->parameters(), max_norm);
+    m.total_loss = total.item<double>();
+    if (std::isfinite(m.total_loss) && std::isfinite(m.grad_norm)) {
+      optimizer->step();
+      skipped_in_a_row = 0;
+    } else {
+      optimizer->zero_grad();
+      m.skipped = true;
+      if (++skipped_in_a_row >= MAX_SKIPPED_IN_A_ROW)
+        throw LearningError(cfg.phase + ": " + std::to_string(MAX_SKIPPED_IN_A_ROW) +
+                            " non-finite losses in a row at step " + std::to_string(s) +
+                            " (lower optim.lr or set optim.grad_clip_norm)");
+    }
+    ++step;
+
+    const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
+    compute_seconds += dt;
+    ema_step_seconds = ema_step_seconds == 0 ? dt : 0.9 * ema_step_seconds + 0.1 * dt;
+    m.step = step;
+    m.total_steps = cfg.steps;
+    m.phase = cfg.phase;
+    m.lr = lr;
+    m.step_seconds = dt;
+    m.it_per_s = 1.0 / ema_step_seconds;
+    m.eta_seconds = std::max<std::int64_t>(0, cfg.steps - step) * ema_step_seconds;
+    m.compute_seconds = compute_seconds;
+    return m;
+  }
+
+  CheckpointMeta meta() const {
+    CheckpointMeta meta;
+    meta.step = step;
+    meta.config = cfg;
+    meta.io = io;
+    meta.dataset_fingerprint = dataset->fingerprint();
+    meta.labels_file = cfg.labels_file;
+    meta.git_commit = hooks.git_commit;
+    meta.seed = cfg.seed;
+    meta.compute_seconds = compute_seconds;
+    return meta;
+  }
+
+  std::string save(const std::string& run_dir) {
+    const std::string dir = run_dir.empty() ? cfg.run_dir : run_dir;
+    if (dir.empty()) throw CheckpointError("cannot save a checkpoint: run_dir is unset");
+    const std::string written = writeCheckpoint(dir, meta(), model, optimizer.get());
+    if (dir == cfg.run_dir) saved_step = step;
+    pruneCheckpoints(dir, cfg.keep_checkpoints);
+    return written;
+  }
+
+  void resumeFrom(const std::string& path) {
+    const std::string dir = resolveCheckpoint(path);
+    const CheckpointMeta m = readCheckpointMeta(dir);
+    if (m.config.model != cfg.model)
+      throw CheckpointError("checkpoint " + dir +
+                            ": its model config differs from this run's (use a new run_dir)");
+    if (m.io.image_size != io.image_size || m.io.discrete != io.discrete ||
+        m.io.action_dim != io.action_dim || m.io.num_classes != io.num_classes ||
+        m.io.num_tasks != io.num_tasks)
+      throw CheckpointError("checkpoint " + dir + ": image size or action space differ");
+    if (!m.dataset_fingerprint.empty() && m.dataset_fingerprint != dataset->fingerprint())
+      throw CheckpointError("checkpoint " + dir + " was trained on dataset " +
+                            m.dataset_fingerprint + ", this run's is " + dataset->fingerprint());
+    loadModelState(dir, model);
+    model->to(device);
+    if (fs::exists(fs::path(dir) / "optim.pt")) {
+      loadOptimizerState(dir, *optimizer);
+    } else {
+      log("warning: " + dir + " has no optimizer state; Adam restarts");
+    }
+    step = m.step;
+    compute_seconds = m.compute_seconds;
+    saved_step = step;
+    resumed = true;
+    ema_step_seconds = 0;
+    log(cfg.phase + ": resumed from " + dir + " at step " + std::to_string(step));
+  }
+
+  // metrics.csv: a header, then one row every metrics_every steps. After a resume, rows
+  // past the resumed step (written by the killed run) are dropped so the curve is clean.
+  std::ofstream openCsv() const {
+    const fs::path path = fs::path(cfg.run_dir) / "metrics.csv";
+    std::string header = "step,phase,compute_seconds,lr,total_loss";
+    for (const char* name : LOSS_NAMES) header += std::string(",") + name;
+    header += ",grad_norm,it_per_s,skipped";
+    std::vector<std::string> kept;
+    if (fs::exists(path)) {
+      std::ifstream in(path);
+      std::string line;
+      bool first = true;
+      while (std::getline(in, line)) {
+        if (first) {
+          first = false;
+          continue;
+        }
+        if (line.empty()) continue;
+        const long row_step = std::atol(line.substr(0, line.find(',')).c_str());
+        if (row_step <= step) kept.push_back(line);
+      }
+    }
+    std::ofstream out(path, std::ios::trunc);
+    out << header << "\n";
+    for (const auto& line : kept) out << line << "\n";
+    return out;
+  }
+
+  void writeCsvRow(std::ofstream& out, const StepMetrics& m) const {
+    out << m.step << "," << m.phase << "," << m.compute_seconds << "," << m.lr << ","
+        << m.total_loss;
+    for (const char* name : LOSS_NAMES) {
+      out << ",";
+      const auto it = m.losses.find(name);
+      if (it != m.losses.end()) out << it->second;
+    }
+    out << "," << m.grad_norm << "," << m.it_per_s << "," << (m.skipped ? 1 : 0) << "\n";
+    out.flush();
+  }
+
+  void plot() const {
+    if (cfg.run_dir.empty()) return;
+    const std::string script = findScript(cfg.plot_script, "plot_losses.py");
+    if (script.empty()) {
+      if (cfg.plot_script != "none") log("loss plot skipped: scripts/plot_losses.py not found");
+      return;
+    }
+    const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+    const fs::path run(cfg.run_dir);
+    const auto [status, output] = runCommand(
+        python + " " + shellQuote(script) + " " + shellQuote((run / "metrics.csv").string()) + " " +
+        shellQuote((run / "loss_curves.png").string()) + " 2>&1");
+    if (status != 0) {
+      log("loss plot failed (" + script + "): " + output);
+    } else {
+      log("loss curves: " + (run / "loss_curves.png").string());
+    }
+  }
+};
+
+Trainer::Trainer(const ExperimentConfig& config, const TrainerHooks& hooks)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->setUp(config, hooks);
+  if (config.dataset_dir.empty()) throw ConfigError("config key 'dataset_dir' is unset");
+  if (config.labels_file.empty()) throw ConfigError("config key 'labels_file' is unset");
+  impl_->dataset = std::make_shared<DemoDataset>(DemoDataset::load(config.dataset_dir));
+  impl_->init(LabelSet::load(config.labels_file));
+}
+
+Trainer::Trainer(const ExperimentConfig& config, std::shared_ptr<const DemoDataset> dataset,
+                 const LabelSet& labels, const TrainerHooks& hooks)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->setUp(config, hooks);
+  impl_->dataset = std::move(dataset);
+  impl_->init(labels);
+}
+
+Trainer::~Trainer() = default;
+
+StepMetrics Trainer::step() { return impl_->doStep(); }
+
+void Trainer::run(const std::function<bool(const StepMetrics&)>& keep_going) {
+  Impl& im = *impl_;
+  const bool files = !im.cfg.run_dir.empty();
+  std::ofstream csv;
+  if (files) csv = im.openCsv();
+  while (im.step < im.cfg.steps) {
+    StepMetrics m = im.doStep();
+    if (files && (m.step % im.cfg.metrics_every == 0 || m.step == im.cfg.steps))
+      im.writeCsvRow(csv, m);
+    if (files && im.cfg.checkpoint_every > 0 && m.step % im.cfg.checkpoint_every == 0)
+      m.checkpoint = im.save("");
+    if (keep_going && !keep_going(m)) {
+      im.log(im.cfg.phase + ": stopped at step " + std::to_string(m.step));
+      break;
+    }
+  }
+  if (files && im.saved_step != im.step) im.save("");
+  im.plot();
+}
+
+std::string Trainer::saveCheckpoint(const std::string& run_dir) const {
+  return impl_->save(run_dir);
+}
+
+void Trainer::resume(const std::string& checkpoint) { impl_->resumeFrom(checkpoint); }
+
+void Trainer::setPseudoPairs(std::vector<std::pair<std::size_t, std::size_t>> pairs) {
+  if (impl_->cfg.model.conditioning == "task" && !pairs.empty())
+    throw ConfigError(
+        "model.conditioning task (the oracle) trains on labelled demos only: no pseudo-pairs");
+  for (const auto& [a, b] : pairs)
+    if (!impl_->training_set.count(a) || !impl_->training_set.count(b))
+      throw DataError("pseudo-pair (" + std::to_string(a) + ", " + std::to_string(b) +
+                      ") is not a pair of training demos");
+  impl_->pseudo_pairs = std::make_unique<PseudoPairSource>(std::move(pairs));
+  if (impl_->pseudo_pairs->empty()) impl_->pseudo_pairs.reset();
+}
+
+std::vector<float> Trainer::embed(const std::vector<std::size_t>& episodes) const {
+  std::vector<std::size_t> which = episodes;
+  if (which.empty()) {
+    which.resize(impl_->dataset->numEpisodes());
+    std::iota(which.begin(), which.end(), 0);
+  }
+  for (std::size_t e : which)
+    if (e >= impl_->dataset->numEpisodes()) throw DataError("embed: episode index out of range");
+  return embedEpisodes(impl_->model, *impl_->builder, which, impl_->device);
+}
+
+int Trainer::embeddingDim() const { return impl_->cfg.model.embedding_dim; }
+std::int64_t Trainer::currentStep() const { return impl_->step; }
+const ExperimentConfig& Trainer::config() const { return impl_->cfg; }
+const DemoDataset& Trainer::dataset() const { return *impl_->dataset; }
+const std::vector<std::size_t>& Trainer::labelledEpisodes() const { return impl_->labelled; }
+const std::vector<std::size_t>& Trainer::unlabelledEpisodes() const { return impl_->unlabelled; }
+
+}  // namespace ssosil_learning

@@ -1,0 +1,64 @@
+#pragma once
+
+// The run files every phase writes (configs, checkpoints' meta, relabel.yaml, pipeline.yaml,
+// evaluation results, reports): atomic writes, directories swapped in whole, provenance
+// stamps, number formatting, and the helper scripts the writers run for their plots.
+
+#include <chrono>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace ssosil_learning {
+
+// UTC now, ISO 8601 ("2024-05-01T12:00:00Z").
+std::string utcNow();
+
+// Seconds of the steady clock since `t0`.
+double secondsSince(std::chrono::steady_clock::time_point t0);
+
+// `git -C dir rev-parse HEAD` (+ "-dirty" when src/ or scripts/ have uncommitted changes),
+// or "unknown".
+std::string currentGitCommit(const std::string& dir = ".");
+
+// (exit status as pclose returns it, stdout) of a shell command.
+std::pair<int, std::string> runCommand(const std::string& command);
+// `s` in single quotes for a POSIX shell.
+std::string shellQuote(const std::string& s);
+
+// A helper script of this package (scripts/<name>): `configured` if set ("none": no script,
+// ""), else the first of ./scripts/<name>, the source tree's, the install space's
+// share/ssosil_learning/scripts/<name>; "" if none exists.
+std::string findScript(const std::string& configured, const std::string& name);
+
+// Writes `text` to `path` through `path`.tmp.<pid> and a rename. Throws LearningError.
+void writeFileAtomically(const std::string& path, const std::string& text);
+
+// A fresh staging directory beside `final_dir` (`<final_dir>.tmp.<pid>`), after removing the
+// staging directories that killed runs left behind. Throws LearningError.
+std::string makeStagingDir(const std::string& final_dir);
+
+// Replaces `final_dir` by `staging_dir` in one step where the file system can
+// (renameat2 RENAME_EXCHANGE, then the old contents are removed); elsewhere by two renames,
+// the old directory parked at `<final_dir>.old.<pid>` in between (recoverDir puts it back
+// if a kill struck there). Throws LearningError; then `final_dir` is as it was.
+void commitDir(const std::string& staging_dir, const std::string& final_dir);
+
+// If `final_dir` is missing but a parked `<final_dir>.old.*` exists, renames it back.
+void recoverDir(const std::string& final_dir);
+
+// Removes `<final_dir>.tmp.*` and `<final_dir>.old.*` siblings (after recoverDir).
+void removeStaleSiblings(const std::string& final_dir);
+
+// Shortest text that reads back as the same float / double.
+std::string formatFloat(float v);
+std::string formatDouble(double v);
+// The same, appended to a buffer (large CSV files are built in memory, then written once).
+void appendFloat(std::string& out, float v);
+void appendInt(std::string& out, long long v);
+
+// CSV: a field quoted only when it must be; one line split into fields (quotes honoured).
+std::string csvField(const std::string& s);
+std::vector<std::string> parseCsvLine(const std::string& line);
+
+}  // namespace ssosil_learning

@@ -1,0 +1,7 @@
+cmake_minimum_required(VERSION 3.10)
+project(ssosil_testing)
+
+find_package(catkin REQUIRED COMPONENTS roscpp)
+catkin_package(INCLUDE_DIRS include CATKIN_DEPENDS roscpp)
+
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})

@@ -1,0 +1,150 @@
+#pragma once
+// What the node tests (rostest gtests) of every ssosil package share: bounded waits, a log
+// of every message of a topic, a shell-command runner, and the test main().
+
+#include <sys/wait.h>
+
+#include <array>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <functional>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+
+namespace ssosil_testing {
+
+// Wall seconds; every wait is bounded, and the bound only matters when a test fails.
+inline constexpr double WAIT_S = 30.0;
+
+// Polls until `done()` holds (so it also works for connection counts); false on timeout or
+// shutdown.
+inline bool waitUntil(const std::function<bool()>& done, double timeout_s = WAIT_S) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (!done()) {
+    if (std::chrono::steady_clock::now() > deadline || !ros::ok()) return false;
+    ros::WallDuration(0.01).sleep();
+  }
+  return true;
+}
+
+// Every message of one topic, in arrival order, with bounded waits.
+template <class Msg>
+class MessageLog {
+ public:
+  void subscribe(ros::NodeHandle& nh, const std::string& topic) {
+    sub_ = nh.subscribe(topic, 1000, &MessageLog::onMessage, this);
+  }
+  const ros::Subscriber& subscriber() const { return sub_; }
+
+  std::size_t size() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return msgs_.size();
+  }
+  std::vector<Msg> all() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return msgs_;
+  }
+  std::optional<Msg> latest() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (msgs_.empty()) return std::nullopt;
+    return msgs_.back();
+  }
+
+  // The first message at index >= `first` that satisfies `pred`.
+  std::optional<Msg> waitFor(std::size_t first, const std::function<bool(const Msg&)>& pred,
+                             double timeout_s = WAIT_S) const {
+    const auto deadline =
+        std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    std::unique_lock<std::mutex> lock(mutex_);
+    for (std::size_t next = first;;) {
+      for (; next < msgs_.size(); ++next)
+        if (pred(msgs_[next])) return msgs_[next];
+      if (cv_.wait_until(lock, deadline) == std::cv_status::timeout) {
+        for (; next < msgs_.size(); ++next)
+          if (pred(msgs_[next])) return msgs_[next];
+        return std::nullopt;
+      }
+    }
+  }
+  // The first message of the whole log that satisfies `pred`.
+  std::optional<Msg> waitFor(const std::function<bool(const Msg&)>& pred,
+                             double timeout_s = WAIT_S) const {
+    return waitFor(0, pred, timeout_s);
+  }
+  // Any message at index >= `first`.
+  std::optional<Msg> waitForNext(std::size_t first, double timeout_s = WAIT_S) const {
+    return waitFor(
+        first, [](const Msg&) { return true; }, timeout_s);
+  }
+  // The first message stamped `stamp` (messages with a header).
+  std::optional<Msg> waitForStamp(const ros::Time& stamp, double timeout_s = WAIT_S) const {
+    return waitFor(
+        0, [&](const Msg& m) { return m.header.stamp == stamp; }, timeout_s);
+  }
+  // The latest message or a later one that satisfies `pred`.
+  std::optional<Msg> waitLatest(const std::function<bool(const Msg&)>& pred,
+                                double timeout_s = WAIT_S) const {
+    const std::size_t n = size();
+    return waitFor(n > 0 ? n - 1 : 0, pred, timeout_s);
+  }
+
+ private:
+  void onMessage(const typename Msg::ConstPtr& msg) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      msgs_.push_back(*msg);
+    }
+    cv_.notify_all();
+  }
+
+  mutable std::mutex mutex_;
+  mutable std::condition_variable cv_;
+  std::vector<Msg> msgs_;
+  ros::Subscriber sub_;
+};
+
+// A finished shell command: its pclose status and what it printed on stdout (add 2>&1 to
+// the command for stderr).
+struct CommandRun {
+  int status = -1;
+  std::string output;
+
+  bool exited() const { return status != -1 && WIFEXITED(status); }  // not by a signal
+  int exitCode() const { return exited() ? WEXITSTATUS(status) : -1; }
+};
+
+// Runs `command` through /bin/sh and waits for it; bound it with `timeout` in the command.
+inline CommandRun runCommand(const std::string& command) {
+  CommandRun run;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (!pipe) {
+    ADD_FAILURE() << "popen failed for: " << command;
+    return run;
+  }
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) run.output.append(buf.data(), n);
+  run.status = ::pclose(pipe);
+  return run;
+}
+
+// The main() of a node test: gtest, ros::init as `name`, callbacks on two spinner threads.
+inline int runNodeTests(int argc, char** argv, const char* name) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, name);
+  ros::NodeHandle nh;
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  const int rc = RUN_ALL_TESTS();
+  spinner.stop();
+  ros::shutdown();
+  return rc;
+}
+
+}  // namespace ssosil_testing
