@@ -82,25 +82,7 @@ void PipelineOptions::validate() const {
     throw ConfigError("pipeline: the stopping rule needs rounds >= 1 (the most rounds)");
 }
 
-namespace {
-
-// Removes from `now` the map keys that `stored` lacks and whose value equals `defaults`'.
-void dropNewDefaults(YAML::Node now, const YAML::Node& stored, const YAML::Node& defaults) {
-  if (!now.IsMap() || !stored.IsMap()) return;
-  std::vector<std::string> drop;
-  for (const auto& kv : now) {
-    const std::string key = kv.first.as<std::string>();
-    const YAML::Node def = defaults.IsMap() ? defaults[key] : YAML::Node();
-    if (stored[key]) {
-      if (kv.second.IsMap()) dropNewDefaults(kv.second, stored[key], def);
-    } else if (def && YAML::Dump(def) == YAML::Dump(kv.second)) {
-      drop.push_back(key);
-    }
-  }
-  for (const auto& key : drop) now.remove(key);
-}
-
-}  // namespace
+namespace {}  // namespace
 
 struct Pipeline::Impl {
   ExperimentConfig base;
@@ -217,12 +199,19 @@ struct Pipeline::Impl {
     } catch (const YAML::Exception& e) {
       throw ConfigError("pipeline: " + summary.string() + ": " + e.what());
     }
-    YAML::Node now = YAML::Load(signature());
+    const YAML::Node now = YAML::Load(signature());
     if (!stored) return;
-    // Config keys added since the dir was made compare equal while at their defaults.
-    YAML::Node defaults = YAML::Load(experimentConfigToYaml(ExperimentConfig()));
-    if (now["config"] && stored["config"])
-      dropNewDefaults(now["config"], stored["config"], defaults);
+    // The stored config through the loader: keys added since the dir was made compare equal
+    // at their defaults, keys removed since (retired at the value the code now always has)
+    // drop out.
+    if (stored["config"]) {
+      try {
+        stored["config"] = YAML::Load(
+            experimentConfigToYaml(experimentConfigFromYaml(YAML::Dump(stored["config"]))));
+      } catch (const ConfigError& e) {
+        throw ConfigError("pipeline: " + summary.string() + ": " + e.what());
+      }
+    }
     const std::string a = YAML::Dump(stored), b = YAML::Dump(now);
     if (a == b) return;
     // Name the first setting that differs.

@@ -235,6 +235,28 @@ TEST(Pipeline, ResumesAnInterruptedStudentThenRunsMoreRounds) {
     EXPECT_THROW(Pipeline(set, o, data.dataset, data.labels, syntheticHooks(data)).run(),
                  ConfigError);
   }
+  // A dir made before a key was removed (loss.imitation, always on now) resumes while it
+  // records the value the code keeps, and is refused, naming the key, otherwise.
+  for (const bool recorded : {true, false}) {
+    summary = YAML::LoadFile(summary_file);
+    summary["settings"]["config"]["loss"]["imitation"] = recorded;
+    std::ofstream(summary_file) << YAML::Dump(summary) << "\n";
+    PipelineOptions o = opts;
+    o.rounds = 2;
+    Recorder rec;
+    if (recorded) {
+      EXPECT_NO_THROW(
+          Pipeline(cfg, o, data.dataset, data.labels, syntheticHooks(data)).run(rec.callback()));
+      EXPECT_TRUE(rec.steps.empty());
+    } else {
+      try {
+        Pipeline(cfg, o, data.dataset, data.labels, syntheticHooks(data)).run();
+        ADD_FAILURE() << "imitation: false was accepted";
+      } catch (const ConfigError& e) {
+        EXPECT_NE(std::string(e.what()).find("loss.imitation"), std::string::npos) << e.what();
+      }
+    }
+  }
 }
 
 // Self pairs: every unlabelled demo conditions the imitation of its own actions.
