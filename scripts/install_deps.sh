@@ -9,7 +9,7 @@ PACKAGES=(
   # ROS 1 from Debian
   catkin ros-message-generation ros-message-runtime ros-core-dev
   libroscpp-dev librosbag-dev libroslz4-dev libtf2-ros-dev libtf2-msgs-dev
-  libcv-bridge-dev libimage-transport-dev libsensor-msgs-dev libstd-msgs-dev
+  libcv-bridge-dev libimage-transport-dev libmessage-filters-dev libsensor-msgs-dev libstd-msgs-dev
   libstd-srvs-dev python3-std-srvs libgeometry-msgs-dev libros-rosgraph-msgs-dev python3-rosgraph-msgs python3-std-msgs
   python3-rostest python3-rosbag python3-rosservice python3-roslaunch python3-rostopic
   python3-sensor-msgs python3-catkin-pkg rosbash rosout

@@ -30,6 +30,7 @@
 #include "ssosil_learning/policy/evaluation.h"
 #include "ssosil_learning/policy/policy_runner.h"
 #include "ssosil_learning/ros_glue/policy_params.h"
+#include "ssosil_learning/ros_glue/sim_client.h"
 #include "ssosil_learning/util/errors.h"
 #include "ssosil_learning/util/run_files.h"
 
@@ -58,11 +59,11 @@ class EvaluatorNode {
  public:
   EvaluatorNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : config_(loadEvalConfig(pnh)) {
     ros::NodeHandle sim(nh, config_.sim_ns);
-    action_pub_ = sim.advertise<ssosil_msgs::Action>("action", 10);
-    image_sub_ = sim.subscribe("image", 5, &EvaluatorNode::onImage, this,
-                               ros::TransportHints().tcpNoDelay());
-    status_sub_ = sim.subscribe("status", 20, &EvaluatorNode::onStatus, this,
-                                ros::TransportHints().tcpNoDelay());
+    sim_ = std::make_unique<SimClient>(
+        sim, [this](const SimClient::Status::ConstPtr& s) { onStatus(s); },
+        [this](const SimClient::Image::ConstPtr& image, const SimClient::Status::ConstPtr&) {
+          onImage(image);
+        });
     state_sub_ = sim.subscribe("state", 20, &EvaluatorNode::onState, this,
                                ros::TransportHints().tcpNoDelay());
     reset_client_ = sim.serviceClient<ssosil_msgs::Reset>("reset", true);
@@ -190,6 +191,7 @@ class EvaluatorNode {
     return out;
   }
 
+  // The image of an observation whose status has come (paired by stamp).
   void onImage(const sensor_msgs::Image::ConstPtr& msg) {
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -219,10 +221,10 @@ class EvaluatorNode {
     if (!ros::service::waitForService(reset_name_, ros::Duration(30.0)))
       throw LearningError("the sim's reset service " + reset_name_ + " did not appear in 30 s");
     const auto t0 = Clock::now();
-    while (action_pub_.getNumSubscribers() == 0 && secondsSince(t0) < 10.0 && ros::ok())
+    while (sim_->actionPublisher().getNumSubscribers() == 0 && secondsSince(t0) < 10.0 && ros::ok())
       ros::WallDuration(0.01).sleep();
-    if (action_pub_.getNumSubscribers() == 0)
-      throw LearningError("the sim does not subscribe to " + action_pub_.getTopic());
+    if (sim_->actionPublisher().getNumSubscribers() == 0)
+      throw LearningError("the sim does not subscribe to " + sim_->actionPublisher().getTopic());
   }
 
   bool reset(int task, std::uint32_t seed, std::uint64_t* episode, std::string* error) {
@@ -310,33 +312,23 @@ class EvaluatorNode {
         r.error = "the sim runs '" + status->env + "', ~env is '" + config_.env + "'";
         return r;
       }
-      auto action = boost::make_shared<ssosil_msgs::Action>();
-      action->header.stamp = image->header.stamp;
-      action->observation_seq = status->step;
+      PolicyAction a;
       if (runner) {
-        const PolicyAction a = runner->act(image->data.data(), static_cast<int>(image->width),
-                                           static_cast<int>(image->height));
+        a = runner->act(image->data.data(), static_cast<int>(image->width),
+                        static_cast<int>(image->height));
         if (!a) {
           r.error = "act failed at step " + std::to_string(status->step) + ": " + a.error;
           r.steps = static_cast<int>(status->step);
           r.seconds = secondsSince(t0);
           return r;
         }
-        if (a.discrete) {
-          action->type = ssosil_msgs::Action::TYPE_DISCRETE;
-          action->discrete = a.index;
-        } else {
-          action->type = ssosil_msgs::Action::TYPE_CONTINUOUS;
-          action->continuous = a.continuous;
-        }
       } else if (random->isDiscrete()) {
-        action->type = ssosil_msgs::Action::TYPE_DISCRETE;
-        action->discrete = random->discrete();
+        a.discrete = true;
+        a.index = random->discrete();
       } else {
-        action->type = ssosil_msgs::Action::TYPE_CONTINUOUS;
-        action->continuous = random->continuous();
+        a.continuous = random->continuous();
       }
-      action_pub_.publish(action);
+      sim_->send(SimClient::actionFor(*status, a), 0.0);
       expected_step = status->step + 1;
     }
     r.seconds = secondsSince(t0);
@@ -359,8 +351,8 @@ class EvaluatorNode {
 
   EvalConfig config_;
   SuccessRule rule_;
-  ros::Publisher action_pub_;
-  ros::Subscriber image_sub_, status_sub_, state_sub_;
+  std::unique_ptr<SimClient> sim_;
+  ros::Subscriber state_sub_;
   ros::ServiceClient reset_client_;
   std::string reset_name_;
 

@@ -41,6 +41,7 @@
 #include "ssosil_learning/policy/policy_runner.h"
 #include "ssosil_learning/ros_glue/demo_gatherer.h"
 #include "ssosil_learning/ros_glue/policy_params.h"
+#include "ssosil_learning/ros_glue/sim_client.h"
 #include "ssosil_learning/util/errors.h"
 
 namespace ssosil_learning {
@@ -77,11 +78,12 @@ class PolicyNode {
     ros::NodeHandle sim(nh, options_.sim_ns);
     ros::NodeHandle policy(nh, "policy");
     status_pub_ = policy.advertise<ssosil_msgs::PolicyStatus>("status", 10, true);
-    action_pub_ = sim.advertise<ssosil_msgs::Action>("action", 10);
-    image_sub_ =
-        sim.subscribe("image", 5, &PolicyNode::onImage, this, ros::TransportHints().tcpNoDelay());
-    status_sub_ = sim.subscribe("status", 20, &PolicyNode::onStatus, this,
-                                ros::TransportHints().tcpNoDelay());
+    sim_ = std::make_unique<SimClient>(
+        sim, [this](const SimClient::Status::ConstPtr& s) { onStatus(s); },
+        [this](const SimClient::Image::ConstPtr& image, const SimClient::Status::ConstPtr&) {
+          image_ = image;
+          maybeAct();
+        });
     // Large queues: rosbag play may publish a whole demo faster than it is handled.
     demo_image_sub_ = nh.subscribe(joinNs(options_.demo_topic_prefix, "image"), 2000,
                                    &PolicyNode::onDemoImage, this);
@@ -127,11 +129,6 @@ class PolicyNode {
 
   // --- the sim ---------------------------------------------------------------------------
 
-  void onImage(const sensor_msgs::Image::ConstPtr& msg) {
-    image_ = msg;
-    maybeAct();
-  }
-
   void onStatus(const ssosil_msgs::EpisodeStatus::ConstPtr& msg) {
     if (msg->episode != episode_) {
       // A new episode (the sim was reset): the frame stack starts again.
@@ -174,7 +171,7 @@ class PolicyNode {
   void maybeAct() {
     if (!image_ || !sim_status_ || !runner_ || !runner_->conditioned()) return;
     const ssosil_msgs::EpisodeStatus& st = *sim_status_;
-    // Image and status of one observation share its stamp; the step comes from the status.
+    // The image paired with the latest status (the step comes from the status).
     if (image_->header.stamp != st.header.stamp || st.done || st.episode == 0) return;
     if (static_cast<long>(st.step) == answered_step_) return;
     if (st.env != runner_->env()) {
@@ -195,21 +192,8 @@ class PolicyNode {
       ROS_ERROR_THROTTLE(5.0, "policy: cannot act on step %u: %s", st.step, a.error.c_str());
       return;
     }
-    auto msg = boost::make_shared<ssosil_msgs::Action>();
-    msg->header.stamp = image_->header.stamp;
-    msg->observation_seq = st.step;
-    if (a.discrete) {
-      msg->type = ssosil_msgs::Action::TYPE_DISCRETE;
-      msg->discrete = a.index;
-    } else {
-      msg->type = ssosil_msgs::Action::TYPE_CONTINUOUS;
-      msg->continuous = a.continuous;
-    }
-    // An action published before the sim's subscription is connected is lost and the
-    // lockstep episode would stall; connections are made off this thread (bounded wait).
-    for (int i = 0; i < 500 && action_pub_.getNumSubscribers() == 0 && ros::ok(); ++i)
-      ros::WallDuration(0.01).sleep();
-    action_pub_.publish(msg);
+    const ssosil_msgs::Action::Ptr msg = SimClient::actionFor(st, a);
+    sim_->send(msg);
     last_action_ = msg;
     answered_step_ = st.step;
     ++actions_;
@@ -428,7 +412,7 @@ class PolicyNode {
           "(is the sim in lockstep and running? did it reject the action? see its status); "
           "sending the action once more",
           options_.stuck_timeout, answered_step_, static_cast<unsigned long>(episode_));
-      if (last_action_) action_pub_.publish(last_action_);
+      if (last_action_) sim_->send(last_action_, 0.0);
       publishStatus();
     }
     startOwnEpisode();
@@ -468,8 +452,9 @@ class PolicyNode {
   DemoGatherer gatherer_;
   std::optional<RecordedDemo> pending_demo_;
 
-  ros::Publisher status_pub_, action_pub_;
-  ros::Subscriber image_sub_, status_sub_, demo_image_sub_, demo_compressed_sub_, demo_info_sub_;
+  ros::Publisher status_pub_;
+  std::unique_ptr<SimClient> sim_;
+  ros::Subscriber demo_image_sub_, demo_compressed_sub_, demo_info_sub_;
   ros::ServiceServer set_demo_srv_, finish_demo_srv_, load_srv_;
   ros::ServiceClient reset_client_;
   ros::WallTimer timer_;

@@ -1,0 +1,46 @@
+#include "ssosil_learning/ros_glue/sim_client.h"
+
+#include <utility>
+
+#include <boost/make_shared.hpp>
+
+namespace ssosil_learning {
+
+SimClient::SimClient(ros::NodeHandle& sim, StatusCallback on_status,
+                     ObservationCallback on_observation)
+    : on_status_(std::move(on_status)),
+      on_observation_(std::move(on_observation)),
+      image_sub_(sim, "image", 5, ros::TransportHints().tcpNoDelay()),
+      status_sub_(sim, "status", 20, ros::TransportHints().tcpNoDelay()),
+      pairs_(10) {
+  // Registered before the synchronizer's inputs, so a status is seen before the observation
+  // it completes.
+  status_sub_.registerCallback(&SimClient::onStatus, this);
+  pairs_.connectInput(image_sub_, status_sub_);
+  pairs_.registerCallback(&SimClient::onObservation, this);
+  action_pub_ = sim.advertise<ssosil_msgs::Action>("action", 10);
+}
+
+ssosil_msgs::Action::Ptr SimClient::actionFor(const Status& status, const PolicyAction& action) {
+  auto msg = boost::make_shared<ssosil_msgs::Action>();
+  msg->header.stamp = status.header.stamp;
+  msg->observation_seq = status.step;
+  if (action.discrete) {
+    msg->type = ssosil_msgs::Action::TYPE_DISCRETE;
+    msg->discrete = action.index;
+  } else {
+    msg->type = ssosil_msgs::Action::TYPE_CONTINUOUS;
+    msg->continuous = action.continuous;
+  }
+  return msg;
+}
+
+bool SimClient::send(const ssosil_msgs::Action::ConstPtr& action, double wait_s) {
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(wait_s);
+  while (action_pub_.getNumSubscribers() == 0 && ros::WallTime::now() < deadline && ros::ok())
+    ros::WallDuration(0.01).sleep();
+  action_pub_.publish(action);
+  return action_pub_.getNumSubscribers() > 0;
+}
+
+}  // namespace ssosil_learning
