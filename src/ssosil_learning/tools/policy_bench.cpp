@@ -1,5 +1,6 @@
 // policy_bench: latency of the one-shot policy, image -> action, beside the bare model forward
 // pass (policy_bench --help).
+#include <torch/torch.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -14,6 +15,8 @@
 #include "ssosil_learning/config/experiment_config.h"
 #include "ssosil_learning/data/demo_dataset.h"
 #include "ssosil_learning/data/labels.h"
+#include "ssosil_learning/model/checkpoint.h"
+#include "ssosil_learning/model/one_shot_model.h"
 #include "ssosil_learning/policy/policy_runner.h"
 #include "ssosil_learning/train/trainer.h"
 #include "ssosil_learning/util/errors.h"
@@ -27,11 +30,12 @@ using Clock = std::chrono::steady_clock;
 
 const char* DESCRIPTION =
     "Latency of the one-shot policy, image -> action (PolicyRunner::act: resize, frame stack,\n"
-    "tensor, forward, clip), beside the bare model forward pass on the same state in the same\n"
-    "run, interleaved so both see the same machine load, over --steps steps of the demo's\n"
-    "frames replayed as observations. No ROS. Give one of --checkpoint and --config; with\n"
-    "--config an untrained checkpoint of its model is made first in a temp dir (the speed of\n"
-    "a forward pass does not depend on the weights).\n";
+    "tensor, forward, clip), beside the bare forward pass of the same model (loaded on its\n"
+    "own; a state of the same shape, the same z) in the same run, interleaved so both see the\n"
+    "same machine load, over --steps steps of the demo's frames replayed as observations. No\n"
+    "ROS. Give one of --checkpoint and --config; with --config an untrained checkpoint of its\n"
+    "model is made first in a temp dir (the speed of a forward pass does not depend on the\n"
+    "weights).\n";
 
 double percentile(std::vector<double> v, double p) {
   std::sort(v.begin(), v.end());
@@ -75,6 +79,30 @@ std::string makeCheckpoint(ExperimentConfig config, const DemoDataset& demo,
   trainer.run({});
   return dir;
 }
+
+// The checkpoint's model loaded by itself (the model layer, as the runner loads it), for the
+// bare forward pass beside act(): a state of the runner's shape, the runner's z.
+class BareModel {
+ public:
+  BareModel(const std::string& checkpoint, const std::vector<float>& z) {
+    const std::string dir = resolveCheckpoint(checkpoint);
+    const CheckpointMeta meta = readCheckpointMeta(dir);
+    model_ = OneShotModel(meta.config.model, meta.io);
+    loadModelState(dir, model_);
+    model_->eval();
+    const int s = meta.io.image_size;
+    state_ = torch::rand({1, 3 * meta.config.model.frame_stack, s, s});
+    z_ = torch::tensor(z).unsqueeze(0);
+  }
+  void forward() {
+    torch::NoGradGuard no_grad;
+    model_->act(state_, z_);
+  }
+
+ private:
+  OneShotModel model_{nullptr};
+  torch::Tensor state_, z_;
+};
 
 }  // namespace
 
@@ -122,6 +150,7 @@ int main(int argc, char** argv) {
         rc.threads = threads;
         PolicyRunner runner(rc);
         runner.setDemoFromBag(demo_path.string());
+        BareModel bare(checkpoint, runner.embedding());
         const int w = demo.imageWidth(), h = demo.imageHeight();
         const int frames = demo.episode(0).num_frames;
 
@@ -138,7 +167,7 @@ int main(int argc, char** argv) {
           const PolicyAction a = runner.act(demo.frame(0, t), w, h);
           const auto t1 = Clock::now();
           if (!a) throw LearningError("act failed: " + a.error);
-          runner.forwardOnly();
+          bare.forward();
           const auto t2 = Clock::now();
           ++t;
           if (i < warmup) continue;

@@ -472,13 +472,6 @@ PolicyAction PolicyRunner::act(const std::uint8_t* rgb, int w, int h) {
   return out;
 }
 
-void PolicyRunner::forwardOnly() {
-  std::lock_guard<std::mutex> lock(impl_->mutex);
-  if (!impl_->conditioned || !impl_->last_state.defined()) return;
-  initTorchThreadsOnce();
-  impl_->forward(impl_->last_state);
-}
-
 bool PolicyRunner::conditioned() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
   return impl_->conditioned;

@@ -154,10 +154,6 @@ class PolicyRunner {
   int embeddingDim() const;
   int numThreads() const;  // torch's intra-op threads as set
 
-  // Benchmarks only: the bare model forward pass on a prepared [1, 3k, S, S] state (the
-  // stack of the last act() call) with the current z, no stacking, resizing or copying.
-  void forwardOnly();
-
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
