@@ -185,72 +185,219 @@ DemoDataset& DemoDataset::operator=(const DemoDataset& other) {
   return *this;
 }
 
-DemoDataset DemoDataset::load(const std::string& dir, const DatasetLoadOptions& options) {
-  DemoDataset ds;
-  ds.dir_ = dir;
-  ds.topics_ = options.topics;
-  const detail::TopicChoice choice{options.topics.image, options.topics.action};
+// DemoDataset::load in its passes. Pass 1 reads only the bags' indexes; pass 2 reads the
+// first valid bag (it fixes env, image size and action type) and then the rest in parallel,
+// each straight into its slot of one frame buffer; then the dataset is assembled in file
+// order.
+class DemoDataset::Loader {
+ public:
+  Loader(DemoDataset& ds, const std::string& dir, const DatasetLoadOptions& options)
+      : ds_(ds),
+        dir_(dir),
+        options_(options),
+        choice_{options.topics.image, options.topics.action},
+        stop_(!options.skip_invalid) {}
 
-  std::vector<std::string> files;
-  if (options.only_files.empty()) {
-    files = listBags(dir);
-    if (files.empty()) throw DataError(dir + ": no .bag files");
-  } else {
-    std::error_code ec;
-    if (!fs::is_directory(dir, ec)) throw DataError(dir + ": not a directory");
-    files = options.only_files;
-    std::sort(files.begin(), files.end());
-    files.erase(std::unique(files.begin(), files.end()), files.end());
+  void listBagsToRead() {
+    std::vector<std::string> files;
+    if (options_.only_files.empty()) {
+      files = listBags(dir_);
+      if (files.empty()) throw DataError(dir_ + ": no .bag files");
+    } else {
+      std::error_code ec;
+      if (!fs::is_directory(dir_, ec)) throw DataError(dir_ + ": not a directory");
+      files = options_.only_files;
+      std::sort(files.begin(), files.end());
+      files.erase(std::unique(files.begin(), files.end()), files.end());
+    }
+    cands_.resize(files.size());
+    for (std::size_t i = 0; i < files.size(); ++i) {
+      cands_[i].file = files[i];
+      cands_[i].path = (fs::path(dir_) / files[i]).string();
+    }
+    workers_ = resolveThreads(options_.num_threads, cands_.size());
+    for (int w = 0; w < workers_; ++w) readers_.push_back(std::make_unique<detail::BagReader>());
   }
 
-  std::vector<Candidate> cands(files.size());
-  for (std::size_t i = 0; i < files.size(); ++i) {
-    cands[i].file = files[i];
-    cands[i].path = (fs::path(dir) / files[i]).string();
-  }
-  const bool stop = !options.skip_invalid;
   // First problem in file order, which (see parallelFor) does not depend on thread timing.
-  auto throwFirstProblem = [&] {
-    if (!stop) return;
-    for (const Candidate& c : cands)
+  void throwFirstProblem() const {
+    if (!stop_) return;
+    for (const Candidate& c : cands_)
       if (!c.problem.empty()) throw DataError(c.path + ": " + c.problem);
-  };
-
-  const int workers = resolveThreads(options.num_threads, cands.size());
-  std::vector<std::unique_ptr<detail::BagReader>> readers;
-  for (int w = 0; w < workers; ++w) readers.push_back(std::make_unique<detail::BagReader>());
+  }
 
   // Pass 1, index only: drop what the counts already show is broken and learn how many
   // frames each bag holds, so the pixel buffer is allocated once and each bag's frames get
   // a fixed slot in it.
-  parallelFor(cands.size(), workers, stop, [&](int w, std::size_t i) {
-    Candidate& c = cands[i];
-    if (!endsWith(c.file, ".bag")) {
-      c.problem = "not a .bag file";
-      return false;
-    }
-    std::error_code ec;
-    c.bytes = fs::file_size(c.path, ec);
-    if (ec) {
-      c.problem = "cannot read bag: " + ec.message();
-      return false;
-    }
-    try {
-      c.counts = readers[w]->countMessages(c.path, choice);
-      c.problem = countProblem(c.counts, options.require_actions);
-    } catch (const DataError& e) {  // readable, but its topics are not a demo's
-      c.problem = e.what();
-    } catch (const std::exception& e) {
-      c.problem = std::string("cannot read bag: ") + e.what();
-    }
-    return c.problem.empty();
-  });
-  throwFirstProblem();
+  void indexBags() {
+    parallelFor(cands_.size(), workers_, stop_, [&](int w, std::size_t i) {
+      Candidate& c = cands_[i];
+      if (!endsWith(c.file, ".bag")) {
+        c.problem = "not a .bag file";
+        return false;
+      }
+      std::error_code ec;
+      c.bytes = fs::file_size(c.path, ec);
+      if (ec) {
+        c.problem = "cannot read bag: " + ec.message();
+        return false;
+      }
+      try {
+        c.counts = readers_[w]->countMessages(c.path, choice_);
+        c.problem = countProblem(c.counts, options_.require_actions);
+      } catch (const DataError& e) {  // readable, but its topics are not a demo's
+        c.problem = e.what();
+      } catch (const std::exception& e) {
+        c.problem = std::string("cannot read bag: ") + e.what();
+      }
+      return c.problem.empty();
+    });
+    throwFirstProblem();
+  }
 
-  auto readInto = [&](detail::BagReader& reader, Candidate& c, const detail::FrameDest& dest,
-                      const detail::EpisodeExpectation& expect) {
+  // Pass 2a: the first valid bag fixes env, image size and action type for the rest. Its
+  // frames go through a small scratch buffer, as the frame size is not known before it;
+  // then the one buffer for every frame is allocated.
+  void readFirstValidBag() {
+    std::size_t first = 0;
+    std::vector<std::uint8_t> scratch;
+    for (; first < cands_.size() && !expect_.known; ++first) {
+      Candidate& c = cands_[first];
+      if (!c.problem.empty()) continue;
+      scratch.clear();
+      const detail::FrameDest to_scratch = [&](std::size_t t, std::size_t fb) -> std::uint8_t* {
+        if (!options_.keep_frames) return nullptr;
+        scratch.resize((t + 1) * fb);
+        return scratch.data() + t * fb;
+      };
+      if (!readInto(*readers_[0], c, to_scratch)) {
+        throwFirstProblem();
+        continue;
+      }
+      expect_.known = true;
+      expect_.env = c.contents.info.env;
+      expect_.first_file = c.file;
+      expect_.width = c.contents.width;
+      expect_.height = c.contents.height;
+      expect_.action_dim = c.contents.action_dim;
+      expect_.discrete = c.contents.discrete;
+    }
+    if (!expect_.known)
+      throw DataError(dir_ + ": no valid demo bags (" + std::to_string(cands_.size()) +
+                      " skipped: " + listProblems(cands_, false) + ")");
+    first_valid_ = first - 1;
+    fb_ = static_cast<std::size_t>(expect_.width) * expect_.height * 3;
+
+    // One allocation for every frame the indexes promise, never zero-filled: the readers
+    // write every byte of the slots of valid bags.
+    std::size_t slot_frames = 0;
+    for (std::size_t i = first_valid_; i < cands_.size(); ++i) {
+      if (!cands_[i].problem.empty()) continue;
+      cands_[i].slot_frame = slot_frames;
+      slot_frames += cands_[i].counts.images;
+    }
+    if (options_.keep_frames) {
+      ds_.frames_capacity_ = slot_frames * fb_;
+      ds_.frames_.reset(new std::uint8_t[ds_.frames_capacity_]);
+      adviseHugePages(ds_.frames_.get(), ds_.frames_capacity_);
+      std::memcpy(ds_.frames_.get(), scratch.data(), scratch.size());
+    }
+  }
+
+  // Pass 2b: the remaining bags in parallel, each straight into its slot.
+  void readOtherBags() {
+    const std::size_t rest_begin = first_valid_ + 1;
+    parallelFor(cands_.size() - rest_begin, workers_, stop_, [&](int w, std::size_t k) {
+      Candidate& c = cands_[rest_begin + k];
+      if (!c.problem.empty()) return false;
+      std::uint8_t* slot = options_.keep_frames ? ds_.frames_.get() + c.slot_frame * fb_ : nullptr;
+      const std::size_t slot_len = c.counts.images;
+      const detail::FrameDest to_slot = [&](std::size_t t, std::size_t bytes) -> std::uint8_t* {
+        if (bytes != fb_ || t >= slot_len)  // the reader checks sizes; this guards the slot
+          throw DataError("image " + std::to_string(t) + " does not fit the indexed slot");
+        return slot ? slot + t * fb_ : nullptr;
+      };
+      return readInto(*readers_[w], c, to_slot);
+    });
+    throwFirstProblem();
+  }
+
+  // Bags without episode info may not name their env, so the first valid bag may not fix
+  // it: the first that names one does, in file order. Skipping is for broken bags; bags of
+  // another env, image size or action type are a second dataset, and keeping whichever
+  // comes first by name would be arbitrary.
+  void refuseMixedDatasets() {
+    std::string env;
+    for (Candidate& c : cands_) {
+      if (!c.problem.empty() || c.contents.info.env.empty()) continue;
+      if (env.empty()) {
+        env = c.contents.info.env;
+        if (expect_.env.empty()) {
+          expect_.env = env;
+          expect_.first_file = c.file;
+        }
+      } else if (c.contents.info.env != env) {
+        c.problem = "env '" + c.contents.info.env + "' differs from the dataset's '" + env + "' (" +
+                    expect_.first_file + ")";
+        c.mismatch = true;
+      }
+    }
+    const std::size_t mismatched =
+        std::count_if(cands_.begin(), cands_.end(), [](const Candidate& c) { return c.mismatch; });
+    if (mismatched > 0)
+      throw DataError(dir_ + ": mixes datasets: " + std::to_string(mismatched) + " of " +
+                      std::to_string(cands_.size()) + " bags differ from " + expect_.first_file +
+                      " (" + expect_.env + ", " + std::to_string(expect_.width) + "x" +
+                      std::to_string(expect_.height) + "): " + listProblems(cands_, true) +
+                      "; keep one dataset per directory (--skip-invalid skips broken bags only)");
+  }
+
+  // In file order; bags refused in pass 2 leave holes, closed by moving later frames down
+  // (only then is anything copied).
+  void assemble() {
+    std::size_t num_actions = 0;
+    for (std::size_t i = first_valid_; i < cands_.size(); ++i)
+      if (cands_[i].problem.empty()) num_actions += cands_[i].contents.actions.size();
+    ds_.actions_.reserve(num_actions);
+    for (Candidate& c : cands_) {
+      if (!c.problem.empty()) {
+        ds_.skipped_.push_back(c.file + ": " + c.problem);
+        continue;
+      }
+      const std::size_t n = static_cast<std::size_t>(c.contents.num_images);
+      if (options_.keep_frames && c.slot_frame != ds_.total_frames_)
+        std::memmove(ds_.frames_.get() + ds_.total_frames_ * fb_,
+                     ds_.frames_.get() + c.slot_frame * fb_, n * fb_);
+      DemoEpisode ep;
+      ep.file = c.file;
+      ep.seed = c.contents.info.seed;
+      ep.success_hold_steps = static_cast<int>(c.contents.info.success_hold_steps);
+      ep.num_frames = c.contents.num_images;
+      ep.first_frame = ds_.total_frames_;
+      ep.first_action = expect_.action_dim > 0 ? ds_.actions_.size() / expect_.action_dim : 0;
+      ep.file_bytes = c.bytes;
+      ep.verified = c.contents.verified;
+      ds_.actions_.insert(ds_.actions_.end(), c.contents.actions.begin(), c.contents.actions.end());
+      ds_.total_frames_ += n;
+      ds_.episodes_.push_back(std::move(ep));
+      c.contents = detail::EpisodeContents();
+    }
+    if (options_.keep_frames) {
+      ds_.frames_size_ = ds_.total_frames_ * fb_;
+      if (ds_.frames_size_ < ds_.frames_capacity_)
+        releasePages(ds_.frames_.get() + ds_.frames_size_, ds_.frames_capacity_ - ds_.frames_size_);
+    }
+    ds_.env_ = expect_.env;
+    ds_.width_ = expect_.width;
+    ds_.height_ = expect_.height;
+    ds_.action_dim_ = expect_.action_dim;
+    ds_.discrete_ = expect_.discrete;
+  }
+
+ private:
+  bool readInto(detail::BagReader& reader, Candidate& c, const detail::FrameDest& dest) {
     try {
-      c.contents = reader.readEpisode(c.path, expect, dest, choice, options.require_actions);
+      c.contents = reader.readEpisode(c.path, expect_, dest, choice_, options_.require_actions);
     } catch (const detail::DatasetMismatch& e) {
       c.problem = e.what();
       c.mismatch = true;
@@ -260,138 +407,32 @@ DemoDataset DemoDataset::load(const std::string& dir, const DatasetLoadOptions& 
       c.problem = std::string("cannot read bag: ") + e.what();
     }
     return c.problem.empty();
-  };
+  }
 
-  // Pass 2a: the first valid bag fixes env, image size and action type for the rest. Its
-  // frames go through a small scratch buffer, as the frame size is not known before it.
-  detail::EpisodeExpectation expect;
-  std::size_t first = 0;
-  std::vector<std::uint8_t> scratch;
-  for (; first < cands.size() && !expect.known; ++first) {
-    Candidate& c = cands[first];
-    if (!c.problem.empty()) continue;
-    scratch.clear();
-    const detail::FrameDest to_scratch = [&](std::size_t t, std::size_t fb) -> std::uint8_t* {
-      if (!options.keep_frames) return nullptr;
-      scratch.resize((t + 1) * fb);
-      return scratch.data() + t * fb;
-    };
-    if (!readInto(*readers[0], c, to_scratch, expect)) {
-      throwFirstProblem();
-      continue;
-    }
-    expect.known = true;
-    expect.env = c.contents.info.env;
-    expect.first_file = c.file;
-    expect.width = c.contents.width;
-    expect.height = c.contents.height;
-    expect.action_dim = c.contents.action_dim;
-    expect.discrete = c.contents.discrete;
-  }
-  if (!expect.known)
-    throw DataError(dir + ": no valid demo bags (" + std::to_string(cands.size()) +
-                    " skipped: " + listProblems(cands, false) + ")");
-  const std::size_t first_valid = first - 1;
-  const std::size_t fb = static_cast<std::size_t>(expect.width) * expect.height * 3;
+  DemoDataset& ds_;
+  const std::string& dir_;
+  const DatasetLoadOptions& options_;
+  const detail::TopicChoice choice_;
+  const bool stop_;
+  std::vector<Candidate> cands_;
+  int workers_ = 1;
+  std::vector<std::unique_ptr<detail::BagReader>> readers_;
+  detail::EpisodeExpectation expect_;
+  std::size_t first_valid_ = 0;
+  std::size_t fb_ = 0;  // bytes per frame
+};
 
-  // One allocation for every frame the indexes promise, never zero-filled: the readers
-  // write every byte of the slots of valid bags.
-  std::size_t slot_frames = 0;
-  for (std::size_t i = first_valid; i < cands.size(); ++i) {
-    if (!cands[i].problem.empty()) continue;
-    cands[i].slot_frame = slot_frames;
-    slot_frames += cands[i].counts.images;
-  }
-  if (options.keep_frames) {
-    ds.frames_capacity_ = slot_frames * fb;
-    ds.frames_.reset(new std::uint8_t[ds.frames_capacity_]);
-    adviseHugePages(ds.frames_.get(), ds.frames_capacity_);
-    std::memcpy(ds.frames_.get(), scratch.data(), scratch.size());
-  }
-  scratch = std::vector<std::uint8_t>();
-
-  // Pass 2b: the remaining bags in parallel, each straight into its slot.
-  const std::size_t rest_begin = first_valid + 1;
-  parallelFor(cands.size() - rest_begin, workers, stop, [&](int w, std::size_t k) {
-    Candidate& c = cands[rest_begin + k];
-    if (!c.problem.empty()) return false;
-    std::uint8_t* slot = options.keep_frames ? ds.frames_.get() + c.slot_frame * fb : nullptr;
-    const std::size_t slot_len = c.counts.images;
-    const detail::FrameDest to_slot = [&](std::size_t t, std::size_t bytes) -> std::uint8_t* {
-      if (bytes != fb || t >= slot_len)  // the reader checks sizes; this guards the slot
-        throw DataError("image " + std::to_string(t) + " does not fit the indexed slot");
-      return slot ? slot + t * fb : nullptr;
-    };
-    return readInto(*readers[w], c, to_slot, expect);
-  });
-  throwFirstProblem();
-  // Bags without episode info may not name their env, so the first valid bag may not fix
-  // it: the first that names one does, in file order.
-  std::string env;
-  for (Candidate& c : cands) {
-    if (!c.problem.empty() || c.contents.info.env.empty()) continue;
-    if (env.empty()) {
-      env = c.contents.info.env;
-      if (expect.env.empty()) {
-        expect.env = env;
-        expect.first_file = c.file;
-      }
-    } else if (c.contents.info.env != env) {
-      c.problem = "env '" + c.contents.info.env + "' differs from the dataset's '" + env + "' (" +
-                  expect.first_file + ")";
-      c.mismatch = true;
-    }
-  }
-  // Skipping is for broken bags; bags of another env, image size or action type are a
-  // second dataset, and keeping whichever comes first by name would be arbitrary.
-  const std::size_t mismatched =
-      std::count_if(cands.begin(), cands.end(), [](const Candidate& c) { return c.mismatch; });
-  if (mismatched > 0)
-    throw DataError(dir + ": mixes datasets: " + std::to_string(mismatched) + " of " +
-                    std::to_string(cands.size()) + " bags differ from " + expect.first_file + " (" +
-                    expect.env + ", " + std::to_string(expect.width) + "x" +
-                    std::to_string(expect.height) + "): " + listProblems(cands, true) +
-                    "; keep one dataset per directory (--skip-invalid skips broken bags only)");
-
-  // Assemble in file order; bags refused in pass 2 leave holes, closed by moving later
-  // frames down (only then is anything copied).
-  std::size_t num_actions = 0;
-  for (std::size_t i = first_valid; i < cands.size(); ++i)
-    if (cands[i].problem.empty()) num_actions += cands[i].contents.actions.size();
-  ds.actions_.reserve(num_actions);
-  for (Candidate& c : cands) {
-    if (!c.problem.empty()) {
-      ds.skipped_.push_back(c.file + ": " + c.problem);
-      continue;
-    }
-    const std::size_t n = static_cast<std::size_t>(c.contents.num_images);
-    if (options.keep_frames && c.slot_frame != ds.total_frames_)
-      std::memmove(ds.frames_.get() + ds.total_frames_ * fb, ds.frames_.get() + c.slot_frame * fb,
-                   n * fb);
-    DemoEpisode ep;
-    ep.file = c.file;
-    ep.seed = c.contents.info.seed;
-    ep.success_hold_steps = static_cast<int>(c.contents.info.success_hold_steps);
-    ep.num_frames = c.contents.num_images;
-    ep.first_frame = ds.total_frames_;
-    ep.first_action = expect.action_dim > 0 ? ds.actions_.size() / expect.action_dim : 0;
-    ep.file_bytes = c.bytes;
-    ep.verified = c.contents.verified;
-    ds.actions_.insert(ds.actions_.end(), c.contents.actions.begin(), c.contents.actions.end());
-    ds.total_frames_ += n;
-    ds.episodes_.push_back(std::move(ep));
-    c.contents = detail::EpisodeContents();
-  }
-  if (options.keep_frames) {
-    ds.frames_size_ = ds.total_frames_ * fb;
-    if (ds.frames_size_ < ds.frames_capacity_)
-      releasePages(ds.frames_.get() + ds.frames_size_, ds.frames_capacity_ - ds.frames_size_);
-  }
-  ds.env_ = expect.env;
-  ds.width_ = expect.width;
-  ds.height_ = expect.height;
-  ds.action_dim_ = expect.action_dim;
-  ds.discrete_ = expect.discrete;
+DemoDataset DemoDataset::load(const std::string& dir, const DatasetLoadOptions& options) {
+  DemoDataset ds;
+  ds.dir_ = dir;
+  ds.topics_ = options.topics;
+  Loader loader(ds, dir, options);
+  loader.listBagsToRead();
+  loader.indexBags();
+  loader.readFirstValidBag();
+  loader.readOtherBags();
+  loader.refuseMixedDatasets();
+  loader.assemble();
   ds.buildIndex();
   ds.computeFingerprint();
   return ds;

@@ -121,6 +121,8 @@ class DemoDataset {
   const BagTopicNames& topics() const { return topics_; }
 
  private:
+  class Loader;  // load()'s passes
+
   void computeFingerprint();
   void buildIndex();  // index_by_file_; throws DataError on a repeated file name
 
