@@ -411,6 +411,128 @@ std::string formatMarkdown(const EvalReport& r) {
   return os.str();
 }
 
+namespace {
+
+// summary.csv: per seed, then mean and std; metadata on every row.
+std::string formatSummaryCsv(const EvalReport& r) {
+  const EvalConfig& c = r.config;
+  std::ostringstream os;
+  os << "row,seed,checkpoint,train_trials,train_successes,train_success,held_out_trials,"
+        "held_out_successes,held_out_success,seconds,train_ends_on_target,train_ever_within,"
+        "held_out_ends_on_target,held_out_ever_within,env,policy,trials_per_group,seeds,"
+        "dataset,labels,dataset_fingerprint,checkpoint_fingerprint,git_commit,"
+        "compute_seconds,started,max_steps,success_hold_steps,success_radius\n";
+  auto meta = [&] {
+    std::ostringstream m;
+    m << csvField(c.env) << "," << c.policy << "," << c.trials << ","
+      << csvField(joinedInts(c.seeds, " ")) << "," << csvField(c.dataset_dir) << ","
+      << csvField(c.labels_file) << "," << r.dataset_fingerprint << "," << r.checkpoint_fingerprint
+      << "," << r.git_commit << "," << jsonNumber(r.compute_seconds) << "," << r.started << ","
+      << r.rule.max_steps << "," << r.rule.hold_steps << "," << jsonNumber(r.rule.radius);
+    return m.str();
+  };
+  for (const auto& s : r.seeds) {
+    os << "seed," << s.seed << "," << csvField(s.checkpoint) << "," << s.train.trials << ","
+       << s.train.successes << "," << jsonNumber(s.train.rate()) << "," << s.held_out.trials << ","
+       << s.held_out.successes << "," << (s.held_out.trials ? jsonNumber(s.held_out.rate()) : "")
+       << "," << jsonNumber(s.seconds) << "," << s.train.ends_on_target << ","
+       << s.train.ever_within << "," << s.held_out.ends_on_target << "," << s.held_out.ever_within
+       << "," << meta() << "\n";
+  }
+  const MeanStd tr = r.train(), ho = r.heldOut();
+  os << "mean,,,,," << jsonNumber(tr.mean) << ",,," << (ho.n ? jsonNumber(ho.mean) : "") << ",,,,,,"
+     << meta() << "\n";
+  os << "std,,,,," << jsonNumber(tr.std) << ",,," << (ho.n ? jsonNumber(ho.std) : "") << ",,,,,,"
+     << meta() << "\n";
+  return os.str();
+}
+
+// trials.csv: one row per trial.
+std::string formatTrialsCsv(const EvalReport& r) {
+  std::ostringstream os;
+  os << "seed,group,trial,task_id,demo,reset_seed,success,steps,seconds,error,"
+        "final_target_distance,final_distractor_distance,min_target_distance,success_step,"
+        "demo_success_hold_steps\n";
+  for (const auto& t : r.trials)
+    os << t.trial.seed << "," << t.trial.group << "," << t.trial.index << "," << t.trial.task_id
+       << "," << csvField(t.trial.demo_file) << "," << t.trial.reset_seed << ","
+       << (t.success ? 1 : 0) << "," << t.steps << "," << jsonNumber(t.seconds) << ","
+       << csvField(t.error) << "," << csvNumber(t.final_target_distance) << ","
+       << csvNumber(t.final_distractor_distance) << "," << csvNumber(t.min_target_distance) << ","
+       << t.success_step << "," << t.demo_success_hold_steps << "\n";
+  return os.str();
+}
+
+// results.json: config, rule, provenance, summary, per seed and per trial.
+std::string formatResultsJson(const EvalReport& r) {
+  const EvalConfig& c = r.config;
+  std::ostringstream os;
+  const MeanStd tr = r.train(), ho = r.heldOut();
+  os << "{\n  \"config\": {\"env\": " << jsonEscape(c.env)
+     << ", \"policy\": " << jsonEscape(c.policy) << ", \"dataset\": " << jsonEscape(c.dataset_dir)
+     << ", \"labels\": " << jsonEscape(c.labels_file) << ", \"trials_per_group\": " << c.trials
+     << ", \"threads\": " << c.threads << ", \"episode_timeout\": " << jsonNumber(c.episode_timeout)
+     << ", \"oracle\": " << (r.oracle ? "true" : "false") << "},\n";
+  os << "  \"success_rule\": {\"max_steps\": " << r.rule.max_steps
+     << ", \"success_hold_steps\": " << r.rule.hold_steps
+     << ", \"success_radius\": " << jsonNumber(r.rule.radius)
+     << ", \"trials_with_demos_of_another_rule\": " << trialsWithOtherDemoRule(r) << "},\n";
+  os << "  \"checkpoints\": [";
+  for (std::size_t i = 0; i < c.checkpoints.size(); ++i)
+    os << (i ? ", " : "") << jsonEscape(c.checkpoints[i]);
+  os << "],\n  \"checkpoint_steps\": " << jsonEscape(r.checkpoint_step) << ",\n";
+  os << "  \"seeds\": [" << joinedInts(c.seeds, ", ") << "],\n";
+  os << "  \"dataset_fingerprint\": " << jsonEscape(r.dataset_fingerprint) << ",\n";
+  os << "  \"checkpoint_dataset_fingerprint\": " << jsonEscape(r.checkpoint_fingerprint) << ",\n";
+  os << "  \"git_commit\": " << jsonEscape(r.git_commit) << ",\n";
+  os << "  \"started\": " << jsonEscape(r.started) << ",\n";
+  os << "  \"compute_seconds\": " << jsonNumber(r.compute_seconds) << ",\n";
+  os << "  \"steps\": " << jsonNumber(r.total_steps) << ",\n";
+  os << "  \"summary\": {\"train\": {\"mean\": " << jsonNumber(tr.mean)
+     << ", \"std\": " << jsonNumber(tr.std) << ", \"seeds\": " << tr.n << "}, \"held_out\": ";
+  if (ho.n)
+    os << "{\"mean\": " << jsonNumber(ho.mean) << ", \"std\": " << jsonNumber(ho.std)
+       << ", \"seeds\": " << ho.n << "}";
+  else
+    os << "null";
+  os << "},\n  \"per_seed\": [\n";
+  for (std::size_t i = 0; i < r.seeds.size(); ++i) {
+    const auto& s = r.seeds[i];
+    os << "    {\"seed\": " << s.seed << ", \"checkpoint\": " << jsonEscape(s.checkpoint)
+       << ", \"train\": {\"trials\": " << s.train.trials << ", \"successes\": " << s.train.successes
+       << ", \"success\": " << jsonNumber(s.train.rate())
+       << ", \"ends_on_target\": " << s.train.ends_on_target
+       << ", \"ever_within\": " << s.train.ever_within
+       << "}, \"held_out\": {\"trials\": " << s.held_out.trials
+       << ", \"successes\": " << s.held_out.successes
+       << ", \"ends_on_target\": " << s.held_out.ends_on_target
+       << ", \"ever_within\": " << s.held_out.ever_within
+       << ", \"success\": " << (s.held_out.trials ? jsonNumber(s.held_out.rate()) : "null")
+       << "}, \"seconds\": " << jsonNumber(s.seconds) << "}" << (i + 1 < r.seeds.size() ? "," : "")
+       << "\n";
+  }
+  os << "  ],\n  \"trials\": [\n";
+  for (std::size_t i = 0; i < r.trials.size(); ++i) {
+    const auto& t = r.trials[i];
+    os << "    {\"seed\": " << t.trial.seed << ", \"group\": " << jsonEscape(t.trial.group)
+       << ", \"trial\": " << t.trial.index << ", \"task_id\": " << t.trial.task_id
+       << ", \"demo\": " << jsonEscape(t.trial.demo_file)
+       << ", \"reset_seed\": " << t.trial.reset_seed
+       << ", \"success\": " << (t.success ? "true" : "false") << ", \"steps\": " << t.steps
+       << ", \"seconds\": " << jsonNumber(t.seconds) << ", \"error\": " << jsonEscape(t.error)
+       << ", \"final_target_distance\": " << jsonNumber(t.final_target_distance)
+       << ", \"final_distractor_distance\": " << jsonNumber(t.final_distractor_distance)
+       << ", \"min_target_distance\": " << jsonNumber(t.min_target_distance)
+       << ", \"success_step\": " << t.success_step
+       << ", \"demo_success_hold_steps\": " << t.demo_success_hold_steps << "}"
+       << (i + 1 < r.trials.size() ? "," : "") << "\n";
+  }
+  os << "  ]\n}\n";
+  return os.str();
+}
+
+}  // namespace
+
 std::vector<std::string> writeEvalReport(const EvalReport& r) {
   const EvalConfig& c = r.config;
   std::error_code ec;
@@ -418,128 +540,13 @@ std::vector<std::string> writeEvalReport(const EvalReport& r) {
   if (!fs::is_directory(c.out_dir, ec)) throw DataError("cannot create " + c.out_dir);
   const fs::path out(c.out_dir);
   std::vector<std::string> written;
-
-  writeFileAtomically((out / "results.md").string(), formatMarkdown(r));
-  written.push_back((out / "results.md").string());
-
-  // summary.csv: per seed, then mean and std; metadata on every row.
-  {
-    std::ostringstream os;
-    os << "row,seed,checkpoint,train_trials,train_successes,train_success,held_out_trials,"
-          "held_out_successes,held_out_success,seconds,train_ends_on_target,train_ever_within,"
-          "held_out_ends_on_target,held_out_ever_within,env,policy,trials_per_group,seeds,"
-          "dataset,labels,dataset_fingerprint,checkpoint_fingerprint,git_commit,"
-          "compute_seconds,started,max_steps,success_hold_steps,success_radius\n";
-    auto meta = [&] {
-      std::ostringstream m;
-      m << csvField(c.env) << "," << c.policy << "," << c.trials << ","
-        << csvField(joinedInts(c.seeds, " ")) << "," << csvField(c.dataset_dir) << ","
-        << csvField(c.labels_file) << "," << r.dataset_fingerprint << ","
-        << r.checkpoint_fingerprint << "," << r.git_commit << "," << jsonNumber(r.compute_seconds)
-        << "," << r.started << "," << r.rule.max_steps << "," << r.rule.hold_steps << ","
-        << jsonNumber(r.rule.radius);
-      return m.str();
-    };
-    for (const auto& s : r.seeds) {
-      os << "seed," << s.seed << "," << csvField(s.checkpoint) << "," << s.train.trials << ","
-         << s.train.successes << "," << jsonNumber(s.train.rate()) << "," << s.held_out.trials
-         << "," << s.held_out.successes << ","
-         << (s.held_out.trials ? jsonNumber(s.held_out.rate()) : "") << "," << jsonNumber(s.seconds)
-         << "," << s.train.ends_on_target << "," << s.train.ever_within << ","
-         << s.held_out.ends_on_target << "," << s.held_out.ever_within << "," << meta() << "\n";
-    }
-    const MeanStd tr = r.train(), ho = r.heldOut();
-    os << "mean,,,,," << jsonNumber(tr.mean) << ",,," << (ho.n ? jsonNumber(ho.mean) : "")
-       << ",,,,,," << meta() << "\n";
-    os << "std,,,,," << jsonNumber(tr.std) << ",,," << (ho.n ? jsonNumber(ho.std) : "") << ",,,,,,"
-       << meta() << "\n";
-    writeFileAtomically((out / "summary.csv").string(), os.str());
-    written.push_back((out / "summary.csv").string());
-  }
-
-  {
-    std::ostringstream os;
-    os << "seed,group,trial,task_id,demo,reset_seed,success,steps,seconds,error,"
-          "final_target_distance,final_distractor_distance,min_target_distance,success_step,"
-          "demo_success_hold_steps\n";
-    for (const auto& t : r.trials)
-      os << t.trial.seed << "," << t.trial.group << "," << t.trial.index << "," << t.trial.task_id
-         << "," << csvField(t.trial.demo_file) << "," << t.trial.reset_seed << ","
-         << (t.success ? 1 : 0) << "," << t.steps << "," << jsonNumber(t.seconds) << ","
-         << csvField(t.error) << "," << csvNumber(t.final_target_distance) << ","
-         << csvNumber(t.final_distractor_distance) << "," << csvNumber(t.min_target_distance) << ","
-         << t.success_step << "," << t.demo_success_hold_steps << "\n";
-    writeFileAtomically((out / "trials.csv").string(), os.str());
-    written.push_back((out / "trials.csv").string());
-  }
-
-  {
-    std::ostringstream os;
-    const MeanStd tr = r.train(), ho = r.heldOut();
-    os << "{\n  \"config\": {\"env\": " << jsonEscape(c.env)
-       << ", \"policy\": " << jsonEscape(c.policy) << ", \"dataset\": " << jsonEscape(c.dataset_dir)
-       << ", \"labels\": " << jsonEscape(c.labels_file) << ", \"trials_per_group\": " << c.trials
-       << ", \"threads\": " << c.threads
-       << ", \"episode_timeout\": " << jsonNumber(c.episode_timeout)
-       << ", \"oracle\": " << (r.oracle ? "true" : "false") << "},\n";
-    os << "  \"success_rule\": {\"max_steps\": " << r.rule.max_steps
-       << ", \"success_hold_steps\": " << r.rule.hold_steps
-       << ", \"success_radius\": " << jsonNumber(r.rule.radius)
-       << ", \"trials_with_demos_of_another_rule\": " << trialsWithOtherDemoRule(r) << "},\n";
-    os << "  \"checkpoints\": [";
-    for (std::size_t i = 0; i < c.checkpoints.size(); ++i)
-      os << (i ? ", " : "") << jsonEscape(c.checkpoints[i]);
-    os << "],\n  \"checkpoint_steps\": " << jsonEscape(r.checkpoint_step) << ",\n";
-    os << "  \"seeds\": [" << joinedInts(c.seeds, ", ") << "],\n";
-    os << "  \"dataset_fingerprint\": " << jsonEscape(r.dataset_fingerprint) << ",\n";
-    os << "  \"checkpoint_dataset_fingerprint\": " << jsonEscape(r.checkpoint_fingerprint) << ",\n";
-    os << "  \"git_commit\": " << jsonEscape(r.git_commit) << ",\n";
-    os << "  \"started\": " << jsonEscape(r.started) << ",\n";
-    os << "  \"compute_seconds\": " << jsonNumber(r.compute_seconds) << ",\n";
-    os << "  \"steps\": " << jsonNumber(r.total_steps) << ",\n";
-    os << "  \"summary\": {\"train\": {\"mean\": " << jsonNumber(tr.mean)
-       << ", \"std\": " << jsonNumber(tr.std) << ", \"seeds\": " << tr.n << "}, \"held_out\": ";
-    if (ho.n)
-      os << "{\"mean\": " << jsonNumber(ho.mean) << ", \"std\": " << jsonNumber(ho.std)
-         << ", \"seeds\": " << ho.n << "}";
-    else
-      os << "null";
-    os << "},\n  \"per_seed\": [\n";
-    for (std::size_t i = 0; i < r.seeds.size(); ++i) {
-      const auto& s = r.seeds[i];
-      os << "    {\"seed\": " << s.seed << ", \"checkpoint\": " << jsonEscape(s.checkpoint)
-         << ", \"train\": {\"trials\": " << s.train.trials
-         << ", \"successes\": " << s.train.successes
-         << ", \"success\": " << jsonNumber(s.train.rate())
-         << ", \"ends_on_target\": " << s.train.ends_on_target
-         << ", \"ever_within\": " << s.train.ever_within
-         << "}, \"held_out\": {\"trials\": " << s.held_out.trials
-         << ", \"successes\": " << s.held_out.successes
-         << ", \"ends_on_target\": " << s.held_out.ends_on_target
-         << ", \"ever_within\": " << s.held_out.ever_within
-         << ", \"success\": " << (s.held_out.trials ? jsonNumber(s.held_out.rate()) : "null")
-         << "}, \"seconds\": " << jsonNumber(s.seconds) << "}"
-         << (i + 1 < r.seeds.size() ? "," : "") << "\n";
-    }
-    os << "  ],\n  \"trials\": [\n";
-    for (std::size_t i = 0; i < r.trials.size(); ++i) {
-      const auto& t = r.trials[i];
-      os << "    {\"seed\": " << t.trial.seed << ", \"group\": " << jsonEscape(t.trial.group)
-         << ", \"trial\": " << t.trial.index << ", \"task_id\": " << t.trial.task_id
-         << ", \"demo\": " << jsonEscape(t.trial.demo_file)
-         << ", \"reset_seed\": " << t.trial.reset_seed
-         << ", \"success\": " << (t.success ? "true" : "false") << ", \"steps\": " << t.steps
-         << ", \"seconds\": " << jsonNumber(t.seconds) << ", \"error\": " << jsonEscape(t.error)
-         << ", \"final_target_distance\": " << jsonNumber(t.final_target_distance)
-         << ", \"final_distractor_distance\": " << jsonNumber(t.final_distractor_distance)
-         << ", \"min_target_distance\": " << jsonNumber(t.min_target_distance)
-         << ", \"success_step\": " << t.success_step
-         << ", \"demo_success_hold_steps\": " << t.demo_success_hold_steps << "}"
-         << (i + 1 < r.trials.size() ? "," : "") << "\n";
-    }
-    os << "  ]\n}\n";
-    writeFileAtomically((out / "results.json").string(), os.str());
-    written.push_back((out / "results.json").string());
+  for (const auto& [name, text] :
+       {std::pair<const char*, std::string>{"results.md", formatMarkdown(r)},
+        {"summary.csv", formatSummaryCsv(r)},
+        {"trials.csv", formatTrialsCsv(r)},
+        {"results.json", formatResultsJson(r)}}) {
+    writeFileAtomically((out / name).string(), text);
+    written.push_back((out / name).string());
   }
   return written;
 }
