@@ -84,84 +84,20 @@ class EvaluatorNode {
                         " is for '" + labels.env + "'");
     report.dataset_fingerprint = labels.dataset_fingerprint;
     const std::set<std::uint32_t> avoid = demoSeedsOfLabels(labels);
-
-    // Only the demos kept out of training are read (and only for the one-shot policy).
-    DemoDataset demos;
-    if (config_.policy == "checkpoint") {
-      DatasetLoadOptions options;
-      for (const auto& d : labels.validation) options.only_files.push_back(d.file);
-      for (const auto& d : labels.held_out) options.only_files.push_back(d.file);
-      if (options.only_files.empty())
-        throw DataError("labels file " + config_.labels_file +
-                        " has no validation or held-out demos to condition on");
-      demos = DemoDataset::load(config_.dataset_dir, options);
-      if (demos.env() != config_.env)
-        throw DataError("dataset " + config_.dataset_dir + " is '" + demos.env() + "', ~env is '" +
-                        config_.env + "'");
-      ROS_INFO("evaluator: %zu conditioning demos from %s", demos.numEpisodes(),
-               config_.dataset_dir.c_str());
-    }
+    const DemoDataset demos = loadConditioningDemos(labels);
 
     waitForSim();
 
-    std::unique_ptr<PolicyRunner> runner;
-    std::string runner_checkpoint;
-    std::vector<std::string> ckpt_steps, ckpt_fingerprints;
+    Checkpoints checkpoints;
     for (std::size_t si = 0; si < config_.seeds.size(); ++si) {
       const int seed = config_.seeds[si];
-      const std::string checkpoint = config_.checkpointFor(si);
-      if (config_.policy == "checkpoint" && checkpoint != runner_checkpoint) {
-        PolicyRunnerConfig rc;
-        rc.checkpoint = checkpoint;
-        rc.env = config_.env;
-        rc.threads = config_.threads;
-        runner = std::make_unique<PolicyRunner>(rc);
-        runner_checkpoint = checkpoint;
-        report.oracle = runner->isOracle();
-        const CheckpointSummary cs = runner->checkpoint();
-        ckpt_steps.push_back(cs.dir + "@" + std::to_string(cs.step));
-        if (!cs.dataset_fingerprint.empty() &&
-            std::find(ckpt_fingerprints.begin(), ckpt_fingerprints.end(), cs.dataset_fingerprint) ==
-                ckpt_fingerprints.end())
-          ckpt_fingerprints.push_back(cs.dataset_fingerprint);
-        if (!labels.dataset_fingerprint.empty() && !cs.dataset_fingerprint.empty() &&
-            labels.dataset_fingerprint != cs.dataset_fingerprint)
-          ROS_WARN("evaluator: checkpoint %s was trained on dataset %s, the labels file is of %s",
-                   cs.dir.c_str(), cs.dataset_fingerprint.c_str(),
-                   labels.dataset_fingerprint.c_str());
-        ROS_INFO("evaluator: seed %d: checkpoint %s (step %ld, %d threads)", seed, cs.dir.c_str(),
-                 static_cast<long>(cs.step), runner->numThreads());
-      }
-      const std::vector<EvalTrial> plan = planTrials(labels, config_.trials, seed, avoid);
-      const auto seed_t0 = Clock::now();
-      auto last_log = Clock::now();
-      std::map<std::string, std::pair<int, int>> so_far;  // group -> (successes, trials)
-      std::size_t done = 0;
-      for (const EvalTrial& trial : plan) {
-        if (!ros::ok()) throw LearningError("interrupted");
-        TrialResult r = runTrial(trial, runner.get(), demos);
-        report.total_steps += r.steps;
-        auto& g = so_far[trial.group];
-        g.first += r.success ? 1 : 0;
-        g.second += 1;
-        if (!r.error.empty())
-          ROS_WARN("evaluator: seed %d %s trial %d (task %d): %s", seed, trial.group.c_str(),
-                   trial.index, trial.task_id, r.error.c_str());
-        report.trials.push_back(std::move(r));
-        ++done;
-        if (secondsSince(last_log) > 10.0) {
-          last_log = Clock::now();
-          ROS_INFO("evaluator: seed %d: %zu/%zu trials, %s", seed, done, plan.size(),
-                   progressText(so_far).c_str());
-        }
-      }
-      ROS_INFO("evaluator: seed %d done in %.1f s: %s", seed, secondsSince(seed_t0),
-               progressText(so_far).c_str());
+      if (config_.policy == "checkpoint")
+        checkpoints.use(config_.checkpointFor(si), seed, labels, config_, report);
+      runSeed(seed, planTrials(labels, config_.trials, seed, avoid), checkpoints.runner.get(),
+              demos, report);
     }
-    for (std::size_t i = 0; i < ckpt_steps.size(); ++i)
-      report.checkpoint_step += (i ? "," : "") + ckpt_steps[i];
-    for (std::size_t i = 0; i < ckpt_fingerprints.size(); ++i)
-      report.checkpoint_fingerprint += (i ? "," : "") + ckpt_fingerprints[i];
+    report.checkpoint_step = joined(checkpoints.steps);
+    report.checkpoint_fingerprint = joined(checkpoints.fingerprints);
     report.rule = rule_;
     report.seeds = aggregate(config_, report.trials, rule_);
     if (const int other = trialsWithOtherDemoRule(report))
@@ -180,6 +116,91 @@ class EvaluatorNode {
   }
 
  private:
+  // The policy of each seed's checkpoint, loaded when it changes, and what the report says
+  // of the checkpoints used.
+  struct Checkpoints {
+    std::unique_ptr<PolicyRunner> runner;
+    std::string loaded;
+    std::vector<std::string> steps, fingerprints;
+
+    void use(const std::string& checkpoint, int seed, const LabelSet& labels,
+             const EvalConfig& config, EvalReport& report) {
+      if (checkpoint == loaded) return;
+      PolicyRunnerConfig rc;
+      rc.checkpoint = checkpoint;
+      rc.env = config.env;
+      rc.threads = config.threads;
+      runner = std::make_unique<PolicyRunner>(rc);
+      loaded = checkpoint;
+      report.oracle = runner->isOracle();
+      const CheckpointSummary cs = runner->checkpoint();
+      steps.push_back(cs.dir + "@" + std::to_string(cs.step));
+      if (!cs.dataset_fingerprint.empty() &&
+          std::find(fingerprints.begin(), fingerprints.end(), cs.dataset_fingerprint) ==
+              fingerprints.end())
+        fingerprints.push_back(cs.dataset_fingerprint);
+      if (!labels.dataset_fingerprint.empty() && !cs.dataset_fingerprint.empty() &&
+          labels.dataset_fingerprint != cs.dataset_fingerprint)
+        ROS_WARN("evaluator: checkpoint %s was trained on dataset %s, the labels file is of %s",
+                 cs.dir.c_str(), cs.dataset_fingerprint.c_str(),
+                 labels.dataset_fingerprint.c_str());
+      ROS_INFO("evaluator: seed %d: checkpoint %s (step %ld, %d threads)", seed, cs.dir.c_str(),
+               static_cast<long>(cs.step), runner->numThreads());
+    }
+  };
+
+  static std::string joined(const std::vector<std::string>& items) {
+    std::string out;
+    for (std::size_t i = 0; i < items.size(); ++i) out += (i ? "," : "") + items[i];
+    return out;
+  }
+
+  // Only the demos kept out of training are read (and only for the one-shot policy).
+  DemoDataset loadConditioningDemos(const LabelSet& labels) const {
+    if (config_.policy != "checkpoint") return DemoDataset();
+    DatasetLoadOptions options;
+    for (const auto& d : labels.validation) options.only_files.push_back(d.file);
+    for (const auto& d : labels.held_out) options.only_files.push_back(d.file);
+    if (options.only_files.empty())
+      throw DataError("labels file " + config_.labels_file +
+                      " has no validation or held-out demos to condition on");
+    DemoDataset demos = DemoDataset::load(config_.dataset_dir, options);
+    if (demos.env() != config_.env)
+      throw DataError("dataset " + config_.dataset_dir + " is '" + demos.env() + "', ~env is '" +
+                      config_.env + "'");
+    ROS_INFO("evaluator: %zu conditioning demos from %s", demos.numEpisodes(),
+             config_.dataset_dir.c_str());
+    return demos;
+  }
+
+  void runSeed(int seed, const std::vector<EvalTrial>& plan, PolicyRunner* runner,
+               const DemoDataset& demos, EvalReport& report) {
+    const auto seed_t0 = Clock::now();
+    auto last_log = Clock::now();
+    std::map<std::string, std::pair<int, int>> so_far;  // group -> (successes, trials)
+    std::size_t done = 0;
+    for (const EvalTrial& trial : plan) {
+      if (!ros::ok()) throw LearningError("interrupted");
+      TrialResult r = runTrial(trial, runner, demos);
+      report.total_steps += r.steps;
+      auto& g = so_far[trial.group];
+      g.first += r.success ? 1 : 0;
+      g.second += 1;
+      if (!r.error.empty())
+        ROS_WARN("evaluator: seed %d %s trial %d (task %d): %s", seed, trial.group.c_str(),
+                 trial.index, trial.task_id, r.error.c_str());
+      report.trials.push_back(std::move(r));
+      ++done;
+      if (secondsSince(last_log) > 10.0) {
+        last_log = Clock::now();
+        ROS_INFO("evaluator: seed %d: %zu/%zu trials, %s", seed, done, plan.size(),
+                 progressText(so_far).c_str());
+      }
+    }
+    ROS_INFO("evaluator: seed %d done in %.1f s: %s", seed, secondsSince(seed_t0),
+             progressText(so_far).c_str());
+  }
+
   static std::string progressText(const std::map<std::string, std::pair<int, int>>& so_far) {
     std::string out;
     for (const auto& [group, g] : so_far) {
