@@ -203,79 +203,65 @@ struct Trainer::Impl {
     return o.lr * (o.min_lr_ratio + (1.0 - o.min_lr_ratio) * 0.5 * (1.0 + std::cos(M_PI * p)));
   }
 
-  StepMetrics doStep() {
-    const auto t0 = Clock::now();
-    model->train();
-    const std::int64_t s = step;
-    const double lr = lrAt(s);
-    for (auto& group : optimizer->param_groups())
-      static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
-
-    const LossConfig& L = cfg.loss;
-    const OptimConfig& O = cfg.optim;
-    const bool contrastive = L.contrastive_weight > 0;
-    const bool ssl = L.self_supervised_weight > 0;
-    const bool pseudo = pseudo_pairs && L.pseudo_pair_weight > 0;
-    // The oracle: z of a labelled pair is the embedding of its task id, not of demo a.
-    const bool oracle = cfg.model.conditioning == "task";
-
-    // Every demo of this step goes through one embedding pass: [labelled a | pseudo a |
-    // ssl view 1 | ssl view 2]. Fewer, larger convolutions are faster on this CPU than
-    // several small ones. Labelled pairs come in same-task groups, so the z(a) of a group
-    // are each other's InfoNCE positives and the b's need no embedding.
-    std::vector<DemoInput> parts;
-    std::int64_t z_rows = 0;
+  // The demos of one step and where their rows of z are.
+  struct StepBatch {
+    std::vector<DemoInput> parts;  // [labelled a | pseudo a | ssl view 1 | ssl view 2]
     PairBatch lab, pse;
     std::int64_t pse_z0 = 0, ssl_z0 = 0, ssl_n = 0;
+  };
+
+  // Every demo of this step goes through one embedding pass: fewer, larger convolutions are
+  // faster on this CPU than several small ones. Labelled pairs come in same-task groups, so
+  // the z(a) of a group are each other's InfoNCE positives and the b's need no embedding.
+  StepBatch sampleBatch(std::int64_t s, bool pseudo, bool ssl, bool oracle) {
+    const OptimConfig& O = cfg.optim;
+    StepBatch b;
+    std::int64_t z_rows = 0;
     {  // labelled pairs: imitation and InfoNCE
-      lab = sampler->samplePairs(*task_pairs, O.batch_size, O.pairs_per_task, O.samples_per_pair, s,
-                                 BatchSampler::LABELLED);
+      b.lab = sampler->samplePairs(*task_pairs, O.batch_size, O.pairs_per_task, O.samples_per_pair,
+                                   s, BatchSampler::LABELLED);
       std::vector<std::size_t> eps;
-      for (const auto& p : lab.pairs) eps.push_back(p.a);
-      if (!oracle) parts.push_back(builder->demos(eps));
+      for (const auto& p : b.lab.pairs) eps.push_back(p.a);
+      if (!oracle) b.parts.push_back(builder->demos(eps));
       z_rows += static_cast<std::int64_t>(eps.size());
     }
     if (pseudo) {
-      pse = sampler->samplePairs(*pseudo_pairs, O.pseudo_batch_size, 1, O.samples_per_pair, s,
-                                 BatchSampler::PSEUDO);
+      b.pse = sampler->samplePairs(*pseudo_pairs, O.pseudo_batch_size, 1, O.samples_per_pair, s,
+                                   BatchSampler::PSEUDO);
       std::vector<std::size_t> eps;
-      for (const auto& p : pse.pairs) eps.push_back(p.a);
-      parts.push_back(builder->demos(eps));
-      pse_z0 = z_rows;
+      for (const auto& p : b.pse.pairs) eps.push_back(p.a);
+      b.parts.push_back(builder->demos(eps));
+      b.pse_z0 = z_rows;
       z_rows += static_cast<std::int64_t>(eps.size());
     }
     if (ssl) {
       const auto demos = sampler->sampleDemos(training, O.ssl_batch_size, s);
       auto rng = sampler->generator(s, BatchSampler::AUGMENT);
-      parts.push_back(builder->demos(demos, augmenter.get(), &rng));
-      parts.push_back(builder->demos(demos, augmenter.get(), &rng));
-      ssl_z0 = z_rows;
-      ssl_n = static_cast<std::int64_t>(demos.size());
-      z_rows += 2 * ssl_n;
+      b.parts.push_back(builder->demos(demos, augmenter.get(), &rng));
+      b.parts.push_back(builder->demos(demos, augmenter.get(), &rng));
+      b.ssl_z0 = z_rows;
+      b.ssl_n = static_cast<std::int64_t>(demos.size());
     }
-    torch::Tensor z;
-    if (oracle) {
-      std::vector<int64_t> tasks;
-      for (const auto& p : lab.pairs) tasks.push_back(p.task);
-      z = model->embedTasks(torch::tensor(tasks, torch::kLong).to(device));
-    } else {
-      z = model->embed(demoInputTo(concatDemoInputs(parts), device));
-    }
+    return b;
+  }
 
-    StepMetrics m;
+  // The weighted sum of this step's losses (each also recorded in `m`).
+  torch::Tensor lossOf(const StepBatch& b, const torch::Tensor& z, bool pseudo, bool contrastive,
+                       bool ssl, StepMetrics& m) {
+    const LossConfig& L = cfg.loss;
     auto total = torch::zeros({}, torch::TensorOptions().device(device));
     {  // one policy pass for labelled and pseudo samples, each conditioned on z(a)
-      std::vector<std::size_t> eps = lab.sample_episode;
-      std::vector<int> ts = lab.sample_t;
-      std::vector<int64_t> z_index(lab.sample_pair.begin(), lab.sample_pair.end());
-      eps.insert(eps.end(), pse.sample_episode.begin(), pse.sample_episode.end());
-      ts.insert(ts.end(), pse.sample_t.begin(), pse.sample_t.end());
-      for (auto p : pse.sample_pair) z_index.push_back(pse_z0 + static_cast<int64_t>(p));
+      std::vector<std::size_t> eps = b.lab.sample_episode;
+      std::vector<int> ts = b.lab.sample_t;
+      std::vector<int64_t> z_index(b.lab.sample_pair.begin(), b.lab.sample_pair.end());
+      eps.insert(eps.end(), b.pse.sample_episode.begin(), b.pse.sample_episode.end());
+      ts.insert(ts.end(), b.pse.sample_t.begin(), b.pse.sample_t.end());
+      for (auto p : b.pse.sample_pair) z_index.push_back(b.pse_z0 + static_cast<int64_t>(p));
       const auto states = builder->states(eps, ts).to(device);
       const auto target = builder->actions(eps, ts).to(device);
       const auto zi = torch::tensor(z_index, torch::kLong).to(device);
       const auto out = model->act(states, z.index_select(0, zi));
-      const int64_t n_lab = static_cast<int64_t>(lab.sample_t.size());
+      const int64_t n_lab = static_cast<int64_t>(b.lab.sample_t.size());
       const auto l_im =
           imitationLoss(out.slice(0, 0, n_lab), target.slice(0, 0, n_lab), io.discrete);
       total = total + l_im;
@@ -288,20 +274,26 @@ struct Trainer::Impl {
     }
     if (contrastive) {
       std::vector<int64_t> tasks;
-      for (const auto& p : lab.pairs) tasks.push_back(p.task);
+      for (const auto& p : b.lab.pairs) tasks.push_back(p.task);
       const auto l_c = infoNce(z.slice(0, 0, static_cast<int64_t>(tasks.size())),
                                torch::tensor(tasks, torch::kLong), L.temperature);
       total = total + L.contrastive_weight * l_c;
       m.losses["contrastive"] = l_c.item<double>();
     }
     if (ssl) {
-      const auto p = model->project(z.slice(0, ssl_z0, ssl_z0 + 2 * ssl_n));
-      const auto l_s =
-          selfSupervisedInfoNce(p.slice(0, 0, ssl_n), p.slice(0, ssl_n, 2 * ssl_n), L.temperature);
+      const auto p = model->project(z.slice(0, b.ssl_z0, b.ssl_z0 + 2 * b.ssl_n));
+      const auto l_s = selfSupervisedInfoNce(p.slice(0, 0, b.ssl_n),
+                                             p.slice(0, b.ssl_n, 2 * b.ssl_n), L.temperature);
       total = total + L.self_supervised_weight * l_s;
       m.losses["self_supervised"] = l_s.item<double>();
     }
+    return total;
+  }
 
+  // Backward, clipping and the optimizer step; a non-finite loss or gradient skips the step
+  // (too many in a row are an error).
+  void applyGradients(const torch::Tensor& total, std::int64_t s, StepMetrics& m) {
+    const OptimConfig& O = cfg.optim;
     optimizer->zero_grad();
     total.backward();
     const double max_norm =
@@ -319,6 +311,34 @@ struct Trainer::Impl {
                             " non-finite losses in a row at step " + std::to_string(s) +
                             " (lower optim.lr or set optim.grad_clip_norm)");
     }
+  }
+
+  StepMetrics doStep() {
+    const auto t0 = Clock::now();
+    model->train();
+    const std::int64_t s = step;
+    const double lr = lrAt(s);
+    for (auto& group : optimizer->param_groups())
+      static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
+
+    const LossConfig& L = cfg.loss;
+    const bool contrastive = L.contrastive_weight > 0;
+    const bool ssl = L.self_supervised_weight > 0;
+    const bool pseudo = pseudo_pairs && L.pseudo_pair_weight > 0;
+    // The oracle: z of a labelled pair is the embedding of its task id, not of demo a.
+    const bool oracle = cfg.model.conditioning == "task";
+
+    const StepBatch b = sampleBatch(s, pseudo, ssl, oracle);
+    torch::Tensor z;
+    if (oracle) {
+      std::vector<int64_t> tasks;
+      for (const auto& p : b.lab.pairs) tasks.push_back(p.task);
+      z = model->embedTasks(torch::tensor(tasks, torch::kLong).to(device));
+    } else {
+      z = model->embed(demoInputTo(concatDemoInputs(b.parts), device));
+    }
+    StepMetrics m;
+    applyGradients(lossOf(b, z, pseudo, contrastive, ssl, m), s, m);
     ++step;
 
     const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
