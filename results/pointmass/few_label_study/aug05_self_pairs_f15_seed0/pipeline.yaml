@@ -1,15 +1,47 @@
-status: running
+status: complete
 rounds: 1
 dataset_dir: /work/main/data/pm800
 dataset_fingerprint: a9ad4a38e0fb0313
 labels_file: /work/main/data/exp/labels/pm800_f15_seed0.yaml
 labelled_fraction: 0.15
 seed: 0
-git_commit: 7f482dad11a35eeb0eecb035cfb019c9011a17df
-updated: 2026-12-17T16:03:49Z
-seconds_this_run: 0
+git_commit: ba61a37e5a17be506dd7ef85589f2a4997347ab9-dirty
+updated: 2026-12-17T17:39:57Z
+seconds_this_run: 1722.699312729
 phases:
-  []
+  - phase: teacher
+    dir: /work/main/data/exp/pm15_aug05self_s0/teacher
+    complete: true
+    checkpoint: /work/main/data/exp/pm15_aug05self_s0/teacher/ckpt_008000
+    step: 8000
+    compute_seconds: 2434.949045620994
+    tr_scores:
+      1: 0.814625
+      10: 0.7965249999999876
+      50: 0.7825974999999724
+      100: 0.7773624999999783
+      200: 0.7718062499999927
+    validation_tr1: 0.8361111111111111
+  - phase: relabel_round_1
+    dir: /work/main/data/exp/pm15_aug05self_s0/relabel_round_1
+    complete: true
+    step: 0
+    compute_seconds: 2.991338617
+    tr_scores:
+      10: 1
+  - phase: student_1
+    dir: /work/main/data/exp/pm15_aug05self_s0/student_1
+    complete: true
+    checkpoint: /work/main/data/exp/pm15_aug05self_s0/student_1/ckpt_008000
+    step: 8000
+    compute_seconds: 2234.054343666004
+    tr_scores:
+      1: 0.843125
+      10: 0.8208249999999904
+      50: 0.8000674999999754
+      100: 0.792562499999981
+      200: 0.7848918749999826
+    validation_tr1: 0.8138888888888889
 settings:
   k: 10
   index: flat
@@ -59,7 +91,6 @@ settings:
       max_demo_frames: 0
       status_rows: 2
     loss:
-      imitation: true
       contrastive_weight: 1
       temperature: 0.1
       self_supervised_weight: 0.5

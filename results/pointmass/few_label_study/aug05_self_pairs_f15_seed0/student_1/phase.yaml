@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_aug05self_s0/student_1/ckpt_008000
+config: /work/main/data/exp/pm15_aug05self_s0/student_1/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed0.yaml
+pseudo_pairs: /work/main/data/exp/pm15_aug05self_s0/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 5508
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.843125
+  10: 0.8208249999999904
+  50: 0.8000674999999754
+  100: 0.792562499999981
+  200: 0.7848918749999826
+validation_tr1: 0.8138888888888889
+embeddings: embeddings.csv
+compute_seconds: 2234.054343666004
+seconds_this_run: 1722.678636019
+git_commit: ba61a37e5a17be506dd7ef85589f2a4997347ab9-dirty
+created: 2026-12-17T17:39:57Z
