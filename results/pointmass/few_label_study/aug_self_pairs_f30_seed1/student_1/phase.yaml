@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm30_augself_s1/student_1/ckpt_008000
+config: /work/main/data/exp/pm30_augself_s1/student_1/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f30_seed1.yaml
+pseudo_pairs: /work/main/data/exp/pm30_augself_s1/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 4536
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.897
+  10: 0.8900749999999857
+  50: 0.8828324999999627
+  100: 0.8789174999999524
+  200: 0.8747143749999593
+validation_tr1: 0.8958333333333334
+embeddings: embeddings.csv
+compute_seconds: 2690.478333406995
+seconds_this_run: 2706.585039372
+git_commit: ba61a37e5a17be506dd7ef85589f2a4997347ab9-dirty
+created: 2026-12-17T18:14:10Z

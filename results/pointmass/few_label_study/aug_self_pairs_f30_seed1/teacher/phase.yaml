@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm30_augself_s1/teacher/ckpt_008000
+config: /work/main/data/exp/pm30_augself_s1/teacher/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f30_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.845
+  10: 0.8285124999999925
+  50: 0.8161724999999735
+  100: 0.8115249999999661
+  200: 0.8068831249999802
+validation_tr1: 0.8263888888888888
+embeddings: embeddings.csv
+compute_seconds: 2097.8058050890054
+seconds_this_run: 1065.167298891
+git_commit: ba61a37e5a17be506dd7ef85589f2a4997347ab9-dirty
+created: 2026-12-17T17:28:59Z
