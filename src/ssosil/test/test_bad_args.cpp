@@ -20,9 +20,8 @@ CommandRun runLaunch(const std::string& args) {
 }
 
 void expectEndedSaying(const CommandRun& run, const std::string& expected) {
-  EXPECT_TRUE(run.exited() && run.exitCode() != 124)
-      << "the launch did not end by itself:\n"
-      << run.output;
+  EXPECT_TRUE(run.exited() && run.exitCode() != 124) << "the launch did not end by itself:\n"
+                                                     << run.output;
   EXPECT_NE(run.output.find(expected), std::string::npos) << "expected '" << expected << "' in:\n"
                                                           << run.output;
 }
@@ -80,4 +79,6 @@ TEST_F(BadArgs, CollectLaunchIntoAFileIsRefused) {
 
 }  // namespace
 
-int main(int argc, char** argv) { return ssosil_testing::runNodeTests(argc, argv, "test_bad_args"); }
+int main(int argc, char** argv) {
+  return ssosil_testing::runNodeTests(argc, argv, "test_bad_args");
+}

@@ -13,9 +13,9 @@
 
 #include <gtest/gtest.h>
 #include <ros/ros.h>
-#include <ssosil_testing/node_test.h>
 #include <ssosil_msgs/Relabel.h>
 #include <ssosil_msgs/TrainingProgress.h>
+#include <ssosil_testing/node_test.h>
 
 #include "system_test_files.h"
 

@@ -8,10 +8,10 @@
 
 #include <gtest/gtest.h>
 #include <ros/ros.h>
-#include <ssosil_testing/node_test.h>
 #include <ssosil_msgs/LoadCheckpoint.h>
 #include <ssosil_msgs/PolicyStatus.h>
 #include <ssosil_msgs/SetDemo.h>
+#include <ssosil_testing/node_test.h>
 
 namespace ssosil_learning {
 namespace test {

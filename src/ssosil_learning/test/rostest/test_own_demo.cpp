@@ -25,8 +25,8 @@
 namespace fs = std::filesystem;
 using namespace ssosil_learning;
 using test::contains;
-using test::PolicyClient;
 using test::MessageLog;
+using test::PolicyClient;
 using test::waitUntil;
 
 namespace {

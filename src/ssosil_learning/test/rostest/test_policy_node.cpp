@@ -39,8 +39,8 @@ using namespace ssosil_learning;
 namespace {
 
 using test::contains;
-using test::PolicyClient;
 using test::MessageLog;
+using test::PolicyClient;
 using test::WAIT_S;
 using test::waitUntil;
 

@@ -58,8 +58,9 @@ TEST(ExperimentConfig, RemovedOptionsLoadOnlyAtTheirFixedValue) {
   EXPECT_EQ(experimentConfigToYaml(ExperimentConfig()).find("group_norm"), std::string::npos);
   // Training without imitation was removed the other way round: only true loads.
   EXPECT_NO_THROW(experimentConfigFromYaml("loss:\n  imitation: true\n"));
-  EXPECT_NE(configError([] { experimentConfigFromYaml("loss:\n  imitation: false\n"); })
-                .find("'loss.imitation' was removed"),
+  EXPECT_NE(configError([] {
+              experimentConfigFromYaml("loss:\n  imitation: false\n");
+            }).find("'loss.imitation' was removed"),
             std::string::npos);
 }
 

@@ -1,8 +1,8 @@
 #include "ssosil_learning/util/run_files.h"
 
 #include <fcntl.h>
-#include <sys/wait.h>
 #include <stdio.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <array>

@@ -71,10 +71,11 @@ class CollectorNode {
       ROS_INFO("collector: task %d done (%d bags so far)", task, written);
     }
     const double seconds = (ros::WallTime::now() - start).toSec();
-    ROS_INFO("collector: %d episodes %s (%d expert successes), %d failed, %ld steps, %.2f s, "
-             "%.1f episodes/s, %.0f steps/s", written,
-             options_.wait_for_recorder ? "recorded" : "run", successes, failed, steps, seconds,
-             written / seconds, steps / seconds);
+    ROS_INFO(
+        "collector: %d episodes %s (%d expert successes), %d failed, %ld steps, %.2f s, "
+        "%.1f episodes/s, %.0f steps/s",
+        written, options_.wait_for_recorder ? "recorded" : "run", successes, failed, steps, seconds,
+        written / seconds, steps / seconds);
     return failed == 0 && ros::ok() ? 0 : 1;
   }
 

@@ -85,7 +85,8 @@ TEST(BadParams, TeleopUnknownKeySource) {
 }
 
 TEST(BadParams, TeleopNegativeTask) {
-  const CommandRun run = runNode("teleop_node __name:=bad_teleop_task _key_source:=topic _task:=-2");
+  const CommandRun run =
+      runNode("teleop_node __name:=bad_teleop_task _key_source:=topic _task:=-2");
   expectRefused(run, "~task must be a task id (>= 0), got -2");
 }
 
@@ -115,4 +116,6 @@ TEST(BadParams, TeleopTtyWithoutATerminal) {
 }  // namespace
 }  // namespace ssosil_sim
 
-int main(int argc, char** argv) { return ssosil_testing::runNodeTests(argc, argv, "test_bad_params"); }
+int main(int argc, char** argv) {
+  return ssosil_testing::runNodeTests(argc, argv, "test_bad_params");
+}

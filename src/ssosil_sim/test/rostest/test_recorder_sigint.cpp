@@ -21,7 +21,6 @@
 #include <vector>
 
 #include <ros/ros.h>
-#include <ssosil_testing/node_test.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <ssosil_msgs/Action.h>
@@ -29,6 +28,7 @@
 #include <ssosil_msgs/EpisodeStatus.h>
 #include <ssosil_msgs/Reset.h>
 #include <ssosil_msgs/demo_bag.h>
+#include <ssosil_testing/node_test.h>
 #include <std_msgs/Bool.h>
 
 namespace ssosil_sim {
@@ -243,4 +243,6 @@ TEST_F(RecorderSigintTest, CompleteEpisodeKeptPartialEpisodeRemoved) {
 }  // namespace
 }  // namespace ssosil_sim
 
-int main(int argc, char** argv) { return ssosil_testing::runNodeTests(argc, argv, "test_recorder_sigint"); }
+int main(int argc, char** argv) {
+  return ssosil_testing::runNodeTests(argc, argv, "test_recorder_sigint");
+}

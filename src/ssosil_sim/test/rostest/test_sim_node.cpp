@@ -6,8 +6,8 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <condition_variable>
+#include <cstdio>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -17,7 +17,6 @@
 #include <vector>
 
 #include <ros/ros.h>
-#include <ssosil_testing/node_test.h>
 #include <rosgraph_msgs/Clock.h>
 #include <rosgraph_msgs/Log.h>
 #include <sensor_msgs/CameraInfo.h>
@@ -27,6 +26,7 @@
 #include <ssosil_msgs/EpisodeStatus.h>
 #include <ssosil_msgs/Reset.h>
 #include <ssosil_msgs/SimState.h>
+#include <ssosil_testing/node_test.h>
 #include <tf2_msgs/TFMessage.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
@@ -581,4 +581,6 @@ TEST_F(PinPadSimTest, ResetWithTask30IsRefused) {
 }  // namespace
 }  // namespace ssosil_sim
 
-int main(int argc, char** argv) { return ssosil_testing::runNodeTests(argc, argv, "test_sim_node"); }
+int main(int argc, char** argv) {
+  return ssosil_testing::runNodeTests(argc, argv, "test_sim_node");
+}

@@ -20,7 +20,6 @@
 #include <vector>
 
 #include <ros/ros.h>
-#include <ssosil_testing/node_test.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <sensor_msgs/Image.h>
@@ -30,6 +29,7 @@
 #include <ssosil_msgs/SimState.h>
 #include <ssosil_msgs/demo_bag.h>
 #include <ssosil_msgs/episode_digest.h>
+#include <ssosil_testing/node_test.h>
 #include <std_msgs/String.h>
 
 #include "ssosil_sim/env_config.h"
