@@ -241,10 +241,7 @@ class EvaluatorNode {
   void waitForSim() {
     if (!ros::service::waitForService(reset_name_, ros::Duration(30.0)))
       throw LearningError("the sim's reset service " + reset_name_ + " did not appear in 30 s");
-    const auto t0 = Clock::now();
-    while (sim_->actionPublisher().getNumSubscribers() == 0 && secondsSince(t0) < 10.0 && ros::ok())
-      ros::WallDuration(0.01).sleep();
-    if (sim_->actionPublisher().getNumSubscribers() == 0)
+    if (!sim_->waitForSubscriber(10.0))
       throw LearningError("the sim does not subscribe to " + sim_->actionPublisher().getTopic());
   }
 

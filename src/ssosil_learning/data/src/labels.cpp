@@ -84,16 +84,22 @@ bool contains(const std::vector<int>& v, int x) {
   return std::find(v.begin(), v.end(), x) != v.end();
 }
 
+// The task counts of the known envs; 0 for any other.
+int knownNumTasks(const std::string& env) {
+  if (env == "pointmass") return 10;
+  if (env == "pinpad") return 30;
+  return 0;
+}
+
 }  // namespace
 
 int numTasksForEnv(const std::string& env) {
-  if (env == "pointmass") return 10;
-  if (env == "pinpad") return 30;
+  if (const int n = knownNumTasks(env)) return n;
   throw DataError("unknown env '" + env + "' (expected pointmass or pinpad)");
 }
 
 int numTasksForLabels(const std::string& env, const LabelSet& labels) {
-  if (env == "pointmass" || env == "pinpad") return numTasksForEnv(env);
+  if (const int n = knownNumTasks(env)) return n;
   int num_tasks = 0;
   for (const auto& l : labels.labelled) num_tasks = std::max(num_tasks, l.task_id + 1);
   return num_tasks;

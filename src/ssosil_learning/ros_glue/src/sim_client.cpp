@@ -35,12 +35,17 @@ ssosil_msgs::Action::Ptr SimClient::actionFor(const Status& status, const Policy
   return msg;
 }
 
-bool SimClient::send(const ssosil_msgs::Action::ConstPtr& action, double wait_s) {
+bool SimClient::waitForSubscriber(double wait_s) const {
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(wait_s);
   while (action_pub_.getNumSubscribers() == 0 && ros::WallTime::now() < deadline && ros::ok())
     ros::WallDuration(0.01).sleep();
-  action_pub_.publish(action);
   return action_pub_.getNumSubscribers() > 0;
+}
+
+bool SimClient::send(const ssosil_msgs::Action::ConstPtr& action, double wait_s) {
+  const bool connected = waitForSubscriber(wait_s);
+  action_pub_.publish(action);
+  return connected;
 }
 
 }  // namespace ssosil_learning

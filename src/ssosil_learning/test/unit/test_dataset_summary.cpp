@@ -3,11 +3,10 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <string>
 
 #include "bag_fixtures.h"
+#include "ssosil_learning/util/run_files.h"
 
 namespace ssosil_learning {
 namespace {
@@ -22,15 +21,8 @@ struct ToolRun {
 };
 
 ToolRun runSummary(const std::string& args) {
-  ToolRun run;
-  FILE* pipe = ::popen((std::string(DATASET_SUMMARY) + " " + args + " 2>&1").c_str(), "r");
-  if (!pipe) return run;
-  std::array<char, 4096> buf;
-  std::size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) run.output.append(buf.data(), n);
-  const int status = ::pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
+  const auto [status, output] = runCommand(std::string(DATASET_SUMMARY) + " " + args + " 2>&1");
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
 }
 
 FixtureEpisode episode(std::uint32_t seed, int task, int info_version = 3) {

@@ -31,8 +31,10 @@ class SimClient {
   // The action answering `status`'s observation: observation_seq its step, its stamp.
   static ssosil_msgs::Action::Ptr actionFor(const Status& status, const PolicyAction& action);
 
-  // Waits up to `wait_s` for the sim's subscription before publishing: an action sent before
-  // it is connected is lost, and the lockstep episode would stall. False if none came.
+  // Waits up to `wait_s` for the sim's subscription to the actions; false if none came.
+  bool waitForSubscriber(double wait_s) const;
+  // Publishes after waitForSubscriber(wait_s): an action sent before the sim's subscription
+  // is connected is lost, and the lockstep episode would stall. False if none came.
   bool send(const ssosil_msgs::Action::ConstPtr& action, double wait_s = 5.0);
 
   const ros::Publisher& actionPublisher() const { return action_pub_; }
