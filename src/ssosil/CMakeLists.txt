@@ -49,6 +49,14 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(${PROJECT_NAME}_test_learner ${catkin_LIBRARIES})
   add_dependencies(${PROJECT_NAME}_test_learner ${catkin_EXPORTED_TARGETS})
 
+  # Several collection workers write the bags of one.
+  add_rostest_gtest(${PROJECT_NAME}_test_parallel_collect test/parallel_collect.test
+                    test/test_parallel_collect.cpp)
+  target_include_directories(${PROJECT_NAME}_test_parallel_collect SYSTEM PRIVATE
+                             ${catkin_INCLUDE_DIRS} ${ssosil_testing_INCLUDE_DIRS})
+  target_link_libraries(${PROJECT_NAME}_test_parallel_collect ${catkin_LIBRARIES})
+  add_dependencies(${PROJECT_NAME}_test_parallel_collect ${catkin_EXPORTED_TARGETS})
+
   # Refused launches end by themselves and leave no directory behind.
   add_rostest_gtest(${PROJECT_NAME}_test_bad_args test/bad_args.test test/test_bad_args.cpp)
   target_include_directories(${PROJECT_NAME}_test_bad_args SYSTEM PRIVATE ${catkin_INCLUDE_DIRS}

@@ -67,6 +67,13 @@ TEST_F(BadArgs, CollectLaunchWithAnUnknownTaskCreatesNothing) {
   EXPECT_FALSE(fs::exists(work_ / "unknown")) << "the output directory was created";
 }
 
+TEST_F(BadArgs, CollectLaunchWithZeroWorkersCreatesNothing) {
+  const fs::path out = work_ / "noworkers" / "demos";
+  const CommandRun run = runLaunch("collect.launch env:=pinpad workers:=0 out:=" + out.string());
+  expectEndedSaying(run, "~workers must be >= 1, got 0");
+  EXPECT_FALSE(fs::exists(work_ / "noworkers")) << "the output directory was created";
+}
+
 TEST_F(BadArgs, CollectLaunchIntoAFileIsRefused) {
   const fs::path file = work_ / "a_file";
   {

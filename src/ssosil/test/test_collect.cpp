@@ -7,6 +7,7 @@
 #include <map>
 #include <mutex>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -18,6 +19,7 @@
 #include <sensor_msgs/Image.h>
 #include <ssosil_msgs/Action.h>
 #include <ssosil_msgs/EpisodeInfo.h>
+#include <ssosil_msgs/EpisodeStatus.h>
 #include <ssosil_msgs/demo_bag.h>
 
 #include "system_test_files.h"
@@ -47,18 +49,36 @@ std::vector<std::string> bagsIn(const std::string& dir) {
 
 using ssosil_test::lineCount;
 
-// The executed and the clean expert actions as the sim's topics carry them, by stamp (from
-// the moment this node subscribed; earlier episodes are simply not compared).
+// The executed and the clean expert actions as the sim's topics carry them (from the moment
+// this node subscribed; earlier episodes are simply not compared). A bag's clock starts with
+// its episode, so the live stamp only says which episode (seed, from the status of that
+// stamp) an action answered; observation_seq says which step.
 struct ActionLog {
+  using Key = std::pair<std::uint32_t, std::uint32_t>;  // seed, observation_seq
   std::mutex mutex;
-  std::map<ros::Time, std::vector<float>> applied, expert;
+  std::map<ros::Time, std::uint32_t> seed_at;
+  std::vector<ssosil_msgs::Action> applied, expert;
+  void onStatus(const ssosil_msgs::EpisodeStatus::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex);
+    seed_at[m->header.stamp] = m->seed;
+  }
   void onApplied(const ssosil_msgs::Action::ConstPtr& m) {
     std::lock_guard<std::mutex> lock(mutex);
-    applied[m->header.stamp] = m->continuous;
+    applied.push_back(*m);
   }
   void onExpert(const ssosil_msgs::Action::ConstPtr& m) {
     std::lock_guard<std::mutex> lock(mutex);
-    expert[m->header.stamp] = m->continuous;
+    expert.push_back(*m);
+  }
+  // Call with `mutex` held.
+  std::map<Key, std::vector<float>> bySeedAndStep(
+      const std::vector<ssosil_msgs::Action>& actions) const {
+    std::map<Key, std::vector<float>> out;
+    for (const ssosil_msgs::Action& a : actions) {
+      const auto seed = seed_at.find(a.header.stamp);
+      if (seed != seed_at.end()) out[{seed->second, a.observation_seq}] = a.continuous;
+    }
+    return out;
   }
 };
 ActionLog action_log;
@@ -135,18 +155,25 @@ TEST_F(CollectTest, DemosRecordTheCleanExpertActions) {
   // With DART noise the sim executes perturbed actions; the bags hold the clean ones.
   if (env_ != "pointmass") GTEST_SKIP() << "compares continuous actions";
   std::lock_guard<std::mutex> lock(action_log.mutex);
+  const auto clean_of = action_log.bySeedAndStep(action_log.expert);
+  const auto applied_of = action_log.bySeedAndStep(action_log.applied);
   int compared = 0, differ = 0;
   for (const std::string& name : bagsIn(out_dir_)) {
     rosbag::Bag bag(out_dir_ + "/" + name, rosbag::bagmode::Read);
+    rosbag::View infos(bag, rosbag::TopicQuery(ssosil_msgs::demo_bag::EPISODE_INFO_TOPIC));
+    ASSERT_EQ(infos.size(), 1u) << name;
+    const std::uint32_t seed = infos.begin()->instantiate<ssosil_msgs::EpisodeInfo>()->seed;
     for (const rosbag::MessageInstance& m :
          rosbag::View(bag, rosbag::TopicQuery(ssosil_msgs::demo_bag::ACTION_TOPIC))) {
       const auto action = m.instantiate<ssosil_msgs::Action>();
       ASSERT_TRUE(action);
-      const auto clean = action_log.expert.find(action->header.stamp);
-      const auto applied = action_log.applied.find(action->header.stamp);
-      if (clean == action_log.expert.end() || applied == action_log.applied.end()) continue;
+      const ActionLog::Key key{seed, action->observation_seq};
+      const auto clean = clean_of.find(key);
+      const auto applied = applied_of.find(key);
+      if (clean == clean_of.end() || applied == applied_of.end()) continue;
       ++compared;
-      EXPECT_EQ(action->continuous, clean->second) << name << " at " << action->header.stamp;
+      EXPECT_EQ(action->continuous, clean->second)
+          << name << " at step " << action->observation_seq;
       differ += applied->second != clean->second ? 1 : 0;
     }
   }
@@ -176,6 +203,8 @@ int main(int argc, char** argv) {
       nh.subscribe("sim/action_applied", 1000, &ActionLog::onApplied, &action_log);
   const ros::Subscriber expert =
       nh.subscribe("sim/expert_action", 1000, &ActionLog::onExpert, &action_log);
+  const ros::Subscriber status =
+      nh.subscribe("sim/status", 1000, &ActionLog::onStatus, &action_log);
   ros::AsyncSpinner spinner(1);
   spinner.start();
   const int rc = RUN_ALL_TESTS();

@@ -1,5 +1,7 @@
 // collector_node: runs the episodes of a demo dataset: for every task and episode it
-// resets the sim with a fresh seed and waits until the recorder has written the bag.
+// resets the sim with a fresh seed and waits until the recorder has written the bag. As one
+// of several parallel workers it runs its share of the episodes and then waits for the rest.
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -10,6 +12,7 @@
 #include <ssosil_msgs/EpisodeStatus.h>
 #include <ssosil_msgs/Reset.h>
 #include <std_msgs/Bool.h>
+#include <std_msgs/UInt32.h>
 
 #include "ros_glue/params.h"
 #include "ssosil_sim/errors.h"
@@ -42,6 +45,8 @@ class CollectorNode {
     const ros::WallTime start = ros::WallTime::now();
     for (int task : tasks) {
       for (int e = 0; e < options_.episodes_per_task && ros::ok(); ++e, ++seed) {
+        // The serial run's episode index is seed - options_.seed.
+        if ((seed - options_.seed) % options_.workers != options_.worker) continue;
         ssosil_msgs::Reset srv;
         srv.request.task_id = task;
         srv.request.seed = static_cast<std::uint32_t>(seed);
@@ -72,10 +77,11 @@ class CollectorNode {
     }
     const double seconds = (ros::WallTime::now() - start).toSec();
     ROS_INFO(
-        "collector: %d episodes %s (%d expert successes), %d failed, %ld steps, %.2f s, "
+        "collector: %s%d episodes %s (%d expert successes), %d failed, %ld steps, %.2f s, "
         "%.1f episodes/s, %.0f steps/s",
-        written, options_.wait_for_recorder ? "recorded" : "run", successes, failed, steps, seconds,
-        written / seconds, steps / seconds);
+        workerLabel().c_str(), written, options_.wait_for_recorder ? "recorded" : "run", successes,
+        failed, steps, seconds, written / seconds, steps / seconds);
+    if (options_.workers > 1) waitForAllWorkers();
     return failed == 0 && ros::ok() ? 0 : 1;
   }
 
@@ -101,6 +107,35 @@ class CollectorNode {
       }
     }
     return tasks;
+  }
+
+  std::string workerLabel() const {
+    if (options_.workers == 1) return "";
+    return "worker " + std::to_string(options_.worker) + "/" + std::to_string(options_.workers) +
+           ": ";
+  }
+
+  // The launch ends when a required node exits: a worker that is done waits until every
+  // worker has announced itself on the barrier (latched, one message per worker).
+  void waitForAllWorkers() {
+    std::set<std::uint32_t> done;
+    const boost::function<void(const std_msgs::UInt32::ConstPtr&)> on_done =
+        [&done](const std_msgs::UInt32::ConstPtr& m) { done.insert(m->data); };
+    ros::Subscriber sub =
+        nh_.subscribe<std_msgs::UInt32>(options_.barrier, options_.workers, on_done);
+    ros::Publisher pub = nh_.advertise<std_msgs::UInt32>(options_.barrier, 1, true);
+    std_msgs::UInt32 me;
+    me.data = static_cast<std::uint32_t>(options_.worker);
+    pub.publish(me);
+    const ros::WallTime start = ros::WallTime::now();
+    while (ros::ok() && static_cast<int>(done.size()) < options_.workers) {
+      ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.05));
+      ROS_INFO_THROTTLE(30.0, "collector: %swaiting for %d other workers (%.0f s)",
+                        workerLabel().c_str(), options_.workers - static_cast<int>(done.size()),
+                        (ros::WallTime::now() - start).toSec());
+    }
+    // Stay a moment, so the workers still connecting get this one's latched message.
+    ros::WallDuration(0.5).sleep();
   }
 
   void onRecorded(const ssosil_msgs::EpisodeInfo::ConstPtr& msg) {

@@ -195,8 +195,10 @@ class SimNode {
   }
 
   void publishObservation() {
-    // Every message of one observation carries the same, unique stamp.
-    stamp_ = use_sim_time_ ? sim_time_ : ros::Time::now();
+    // Every message of one observation carries the same, unique stamp. In lockstep the
+    // simulated time is the observation's time with or without /use_sim_time, so stamps do
+    // not depend on how fast the clients answer (parallel collection has no shared /clock).
+    stamp_ = use_sim_time_ || options_.mode == "lockstep" ? sim_time_ : ros::Time::now();
     const EnvState state = env_->state();
 
     auto image = boost::make_shared<sensor_msgs::Image>();

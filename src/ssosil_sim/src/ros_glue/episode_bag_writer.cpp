@@ -1,6 +1,7 @@
 #include "ros_glue/episode_bag_writer.h"
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -95,12 +96,20 @@ void EpisodeBagWriter::abort() {
 void appendIndexLine(const std::string& out_dir, const std::string& csv_header,
                      const std::string& line) {
   const std::string path = out_dir + "/index.csv";
-  const bool is_new = !fileExists(path);
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
   if (fd < 0) throw std::runtime_error("cannot open " + path + ": " + std::strerror(errno));
+  // Recorders of parallel collection workers share the index: the lock makes "empty, so
+  // write the header first" one step.
+  if (::flock(fd, LOCK_EX) != 0) {
+    const int err = errno;
+    ::close(fd);
+    throw std::runtime_error("cannot lock " + path + ": " + std::strerror(err));
+  }
+  struct stat st {};
+  const bool is_new = ::fstat(fd, &st) == 0 && st.st_size == 0;
   const std::string text = (is_new ? csv_header + "\n" : std::string()) + line + "\n";
   const ssize_t n = ::write(fd, text.data(), text.size());
-  ::close(fd);
+  ::close(fd);  // releases the lock
   if (n != static_cast<ssize_t>(text.size())) throw std::runtime_error("short write to " + path);
 }
 

@@ -1,7 +1,9 @@
 #include "ros_glue/episode_recorder.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <tuple>
 
 namespace ssosil_sim {
 namespace {
@@ -14,9 +16,6 @@ double wallNow() {
   return duration<double>(steady_clock::now().time_since_epoch()).count();
 }
 
-// rosbag refuses stamps below ros::TIME_MIN.
-ros::Time bagStamp(const ros::Time& t) { return t < ros::TIME_MIN ? ros::TIME_MIN : t; }
-
 std::string baseName(const ssosil_msgs::EpisodeStatus& s) {
   char buf[128];
   std::snprintf(buf, sizeof(buf), "%s_task%02d_seed%06u", s.env.c_str(), s.task_id, s.seed);
@@ -24,6 +23,9 @@ std::string baseName(const ssosil_msgs::EpisodeStatus& s) {
 }
 
 }  // namespace
+
+// A freshly started sim's first observation; rosbag refuses stamps below ros::TIME_MIN.
+const ros::Time EpisodeRecorder::EPISODE_START(1.0);
 
 EpisodeRecorder::EpisodeRecorder(const std::string& out_dir, const std::string& compression,
                                  const std::string& source)
@@ -42,9 +44,7 @@ std::optional<EpisodeRecorder::Result> EpisodeRecorder::addImage(const sensor_ms
     pending_.push_back({msg.header.stamp, std::make_shared<sensor_msgs::Image>(msg), nullptr});
     return std::nullopt;
   }
-  writer_.write(demo_bag::IMAGE_TOPIC, bagStamp(msg.header.stamp), msg);
-  digest_.addImage(bagStamp(msg.header.stamp).toNSec(), msg.width, msg.height, msg.data.data(),
-                   msg.data.size());
+  keep({msg.header.stamp, 0, nullptr, std::make_shared<sensor_msgs::Image>(msg), nullptr});
   if (msg.width != info_.image_width || msg.height != info_.image_height) {
     info_.image_width = msg.width;
     info_.image_height = msg.height;
@@ -60,8 +60,7 @@ std::optional<EpisodeRecorder::Result> EpisodeRecorder::addAction(const ssosil_m
     pending_.push_back({msg.header.stamp, nullptr, std::make_shared<ssosil_msgs::Action>(msg)});
     return std::nullopt;
   }
-  writer_.write(demo_bag::ACTION_TOPIC, bagStamp(msg.header.stamp), msg);
-  digest_.addAction(bagStamp(msg.header.stamp).toNSec(), msg);
+  keep({msg.header.stamp, 0, nullptr, nullptr, std::make_shared<ssosil_msgs::Action>(msg)});
   ++actions_;
   return tryFinalize();
 }
@@ -72,7 +71,7 @@ std::optional<EpisodeRecorder::Result> EpisodeRecorder::addStatus(
   if (!writer_.isOpen() || msg.episode != episode_ || msg.header.stamp < start_stamp_ ||
       (done_ && msg.header.stamp > end_stamp_))
     return std::nullopt;
-  writer_.write(demo_bag::STATUS_TOPIC, bagStamp(msg.header.stamp), msg);
+  keep({msg.header.stamp, 0, std::make_shared<ssosil_msgs::EpisodeStatus>(msg), nullptr, nullptr});
   last_stamp_ = std::max(last_stamp_, msg.header.stamp);
   status_stamp_ = std::max(status_stamp_, msg.header.stamp);
   if (msg.done && !done_) {
@@ -96,7 +95,9 @@ void EpisodeRecorder::open(const ssosil_msgs::EpisodeStatus& status) {
   last_stamp_ = status.header.stamp;
   status_stamp_ = status.header.stamp;
   images_ = actions_ = 0;
-  digest_ = ssosil_msgs::EpisodeDigest();
+  kept_.clear();
+  rejected_at_start_ = status.rejected_actions;
+  clamped_at_start_ = status.clamped_actions;
   done_ = false;
   info_ = ssosil_msgs::EpisodeInfo();
   info_.env = status.env;
@@ -124,8 +125,7 @@ std::optional<EpisodeRecorder::Result> EpisodeRecorder::flushPending() {
 
 std::optional<EpisodeRecorder::Result> EpisodeRecorder::tryFinalize() {
   if (!done_ || images_ != info_.steps + 1 || actions_ != info_.steps) return std::nullopt;
-  info_.content_digest = digest_.text();
-  writer_.writeLatched(demo_bag::EPISODE_INFO_TOPIC, bagStamp(last_stamp_), info_);
+  writeEpisode();
   Result result;
   result.info = info_;
   result.path = writer_.finalize();
@@ -140,6 +140,48 @@ std::optional<EpisodeRecorder::Result> EpisodeRecorder::tryFinalize() {
   return result;
 }
 
+void EpisodeRecorder::keep(Kept kept) {
+  kept.arrival = kept_.size();
+  kept_.push_back(std::move(kept));
+}
+
+void EpisodeRecorder::writeEpisode() {
+  std::stable_sort(kept_.begin(), kept_.end(), [](const Kept& a, const Kept& b) {
+    return std::make_tuple(a.stamp, a.rank(), a.arrival) <
+           std::make_tuple(b.stamp, b.rank(), b.arrival);
+  });
+  ssosil_msgs::EpisodeDigest digest;
+  std::uint32_t seq[3] = {0, 0, 0};
+  for (Kept& k : kept_) {
+    const ros::Time t = EPISODE_START + (k.stamp - start_stamp_);
+    if (k.status) {
+      ssosil_msgs::EpisodeStatus& s = *k.status;
+      s.header.stamp = t;
+      s.header.seq = seq[0]++;
+      s.episode = 1;
+      s.rejected_actions -= rejected_at_start_;
+      s.clamped_actions -= clamped_at_start_;
+      writer_.write(demo_bag::STATUS_TOPIC, t, s);
+    } else if (k.image) {
+      sensor_msgs::Image& im = *k.image;
+      im.header.stamp = t;
+      im.header.seq = seq[1]++;
+      writer_.write(demo_bag::IMAGE_TOPIC, t, im);
+      digest.addImage(t.toNSec(), im.width, im.height, im.data.data(), im.data.size());
+    } else {
+      ssosil_msgs::Action& a = *k.action;
+      a.header.stamp = t;
+      a.header.seq = seq[2]++;
+      writer_.write(demo_bag::ACTION_TOPIC, t, a);
+      digest.addAction(t.toNSec(), a);
+    }
+  }
+  kept_.clear();
+  info_.content_digest = digest.text();
+  writer_.writeLatched(demo_bag::EPISODE_INFO_TOPIC, EPISODE_START + (last_stamp_ - start_stamp_),
+                       info_);
+}
+
 std::string EpisodeRecorder::dropStale(double timeout) {
   if (!writer_.isOpen() || !done_ || wallNow() - done_wall_ < timeout) return "";
   char buf[256];
@@ -149,10 +191,14 @@ std::string EpisodeRecorder::dropStale(double timeout) {
                 static_cast<unsigned long>(episode_), timeout, images_, info_.steps + 1, actions_,
                 info_.steps);
   writer_.abort();
+  kept_.clear();
   done_ = false;
   return buf;
 }
 
-void EpisodeRecorder::abortOpenEpisode() { writer_.abort(); }
+void EpisodeRecorder::abortOpenEpisode() {
+  writer_.abort();
+  kept_.clear();
+}
 
 }  // namespace ssosil_sim

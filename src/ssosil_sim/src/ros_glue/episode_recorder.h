@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <sensor_msgs/Image.h>
 #include <ssosil_msgs/Action.h>
@@ -22,15 +23,25 @@ namespace demo_bag = ssosil_msgs::demo_bag;
 // Assembles the image, applied-action and status streams of the sim into one bag per
 // episode. Messages of one observation share its stamp; an episode opens with the status of
 // step 0 and is complete when, after the `done` status, it holds steps + 1 images and
-// `steps` actions. Images and actions are written once a status of their episode with the
+// `steps` actions. Images and actions belong to the episode once a status of it with the
 // same or a later stamp has arrived; until then (topics are not ordered against each other)
 // they wait in a bounded queue.
+//
+// A bag depends only on the episode (env, task, seed, actor), not on what the sim ran before
+// or how the topics interleaved: the complete episode is written at once, ordered by stamp
+// (status, image, action of each observation), its clock starting at EPISODE_START, each
+// header.seq counting that topic's messages in the episode, the status' episode counter 1 and
+// its rejected/clamped counts those of this episode. So serial and parallel collection of the
+// same seeds give byte-identical bags.
 class EpisodeRecorder {
  public:
   struct Result {
     ssosil_msgs::EpisodeInfo info;
     std::string path;
   };
+
+  // Bag time of an episode's first observation.
+  static const ros::Time EPISODE_START;
 
   // `source` (who acted: "expert", "teleop") goes into every episode info.
   EpisodeRecorder(const std::string& out_dir, const std::string& compression,
@@ -55,6 +66,17 @@ class EpisodeRecorder {
     std::shared_ptr<sensor_msgs::Image> image;
     std::shared_ptr<ssosil_msgs::Action> action;
   };
+  // A message of the open episode, kept until the episode is complete.
+  struct Kept {
+    ros::Time stamp;
+    std::size_t arrival;
+    std::shared_ptr<ssosil_msgs::EpisodeStatus> status;
+    std::shared_ptr<sensor_msgs::Image> image;
+    std::shared_ptr<ssosil_msgs::Action> action;
+    int rank() const { return status ? 0 : image ? 1 : 2; }
+  };
+  void keep(Kept kept);
+  void writeEpisode();  // the kept messages, canonical, into the open bag
   void open(const ssosil_msgs::EpisodeStatus& status);
   std::optional<Result> flushPending();  // writes what now belongs, keeps the rest
   std::optional<Result> tryFinalize();
@@ -65,7 +87,9 @@ class EpisodeRecorder {
   EpisodeBagWriter writer_;
   std::deque<Pending> pending_;
   ssosil_msgs::EpisodeInfo info_;
-  ssosil_msgs::EpisodeDigest digest_;  // of what was written so far
+  std::vector<Kept> kept_;
+  std::uint32_t rejected_at_start_ = 0;  // the sim's counts at step 0 of this episode
+  std::uint32_t clamped_at_start_ = 0;
   std::uint64_t episode_ = 0;
   ros::Time start_stamp_;
   ros::Time end_stamp_;     // stamp of the final observation, once done

@@ -40,6 +40,12 @@ struct CollectorOptions {
   int seed = 0;                   // episode seeds are seed, seed + 1, ...
   double episode_timeout = 30.0;  // s (wall) per episode before giving up
   bool wait_for_recorder = true;  // false: only run the episodes (benchmarks), no bags
+  // Parallel collection: this collector runs the episodes whose index (in task-major order,
+  // the serial collector's) is `worker` modulo `workers`, with the serial run's seeds; when
+  // done it announces `worker` on `barrier` (latched) and ends once all workers have.
+  int worker = 0;
+  int workers = 1;
+  std::string barrier = "collection_done";
 
   void validate() const;
 };

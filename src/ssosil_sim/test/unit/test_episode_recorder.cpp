@@ -27,7 +27,11 @@ constexpr std::uint32_t SEED = 42;
 const char* BASE_NAME = "pointmass_task03_seed000042";
 
 // Stamp of observation `k` (sim time counted across episodes, as sim_node does).
-ros::Time stampOf(int k) { return ros::Time(10.0 + 0.1 * k); }
+ros::Time stampOf(int k) { return ros::Time().fromNSec(10'000'000'000ull + 100'000'000ull * k); }
+// Its time in the bag of an episode whose first observation is `k0`.
+ros::Time bagTimeOf(int k, int k0) {
+  return EpisodeRecorder::EPISODE_START + (stampOf(k) - stampOf(k0));
+}
 
 ssosil_msgs::EpisodeStatus makeStatus(std::uint64_t episode, std::uint32_t step, int k,
                                       bool done = false) {
@@ -174,7 +178,7 @@ TEST_F(EpisodeRecorderTest, OutOfOrderMessagesGiveACompleteBag) {
   EXPECT_EQ(countMessages(result->path, demo_bag::EPISODE_INFO_TOPIC), 1u);
   const std::vector<ros::Time> stamps = imageStamps(result->path);
   ASSERT_EQ(stamps.size(), 4u);
-  for (int k = 0; k < 4; ++k) EXPECT_EQ(stamps[k], stampOf(k));
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(stamps[k], bagTimeOf(k, 0));
   EXPECT_EQ(countFilesEndingWith(".active"), 0u);
   EXPECT_EQ(indexDataLines().size(), 1u);
   EXPECT_EQ(recorder.episodesWritten(), 1u);
@@ -221,7 +225,7 @@ TEST_F(EpisodeRecorderTest, NextEpisodeImageIsNotMixedIn) {
   EXPECT_EQ(countMessages(first->path, demo_bag::ACTION_TOPIC), 2u);
   const std::vector<ros::Time> first_stamps = imageStamps(first->path);
   ASSERT_EQ(first_stamps.size(), 3u);
-  EXPECT_EQ(first_stamps.back(), stampOf(2));
+  EXPECT_EQ(first_stamps.back(), bagTimeOf(2, 0));
 
   // Episode 2 (one step, t3..t4) picks up the image that waited.
   EXPECT_FALSE(recorder.addStatus(makeStatus(2, 0, 3)));
@@ -233,10 +237,81 @@ TEST_F(EpisodeRecorderTest, NextEpisodeImageIsNotMixedIn) {
   EXPECT_EQ(second->info.steps, 1u);
   const std::vector<ros::Time> second_stamps = imageStamps(second->path);
   ASSERT_EQ(second_stamps.size(), 2u);
-  EXPECT_EQ(second_stamps[0], stampOf(3));
-  EXPECT_EQ(second_stamps[1], stampOf(4));
+  EXPECT_EQ(second_stamps[0], bagTimeOf(3, 3));
+  EXPECT_EQ(second_stamps[1], bagTimeOf(4, 3));
   EXPECT_EQ(countMessages(second->path, demo_bag::ACTION_TOPIC), 1u);
   EXPECT_EQ(indexDataLines().size(), 2u);
+}
+
+std::string fileBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+TEST_F(EpisodeRecorderTest, BagDependsOnlyOnTheEpisode) {
+  // The same episode recorded by a fresh recorder from a fresh sim, and by one whose sim ran
+  // other episodes first (later stamps, episode counter, rejected and clamped counts so far)
+  // and whose topics interleaved differently: the two bags are byte-identical.
+  const fs::path fresh_dir = fs::path(out_dir_) / "fresh", busy_dir = fs::path(out_dir_) / "busy";
+  EpisodeRecorder fresh(fresh_dir, "lz4");
+  const std::optional<Result> a = recordEpisode(fresh, 1, 3, 0);
+  ASSERT_TRUE(a);
+
+  EpisodeRecorder busy(busy_dir, "lz4");
+  const int k0 = 57;
+  auto status = [&](std::uint32_t step, bool done = false) {
+    ssosil_msgs::EpisodeStatus s = makeStatus(9, step, k0 + static_cast<int>(step), done);
+    s.header.seq = 1000 + step;
+    s.rejected_actions = 4;
+    s.clamped_actions = 2;
+    return s;
+  };
+  auto image = [&](int i) {
+    sensor_msgs::Image im = makeImage(k0 + i);
+    im.data.assign(48, static_cast<std::uint8_t>(i));  // the content of step i
+    im.header.seq = 500 + i;
+    return im;
+  };
+  auto action = [&](int i) {
+    ssosil_msgs::Action act = makeAction(i, k0 + i);
+    act.continuous = makeAction(i, i).continuous;
+    act.header.seq = 700 + i;
+    return act;
+  };
+  std::optional<Result> b;
+  auto take = [&](std::optional<Result> r) {
+    if (r) b = r;
+  };
+  take(busy.addImage(image(0)));  // before the status that opens the episode
+  take(busy.addStatus(status(0)));
+  take(busy.addAction(action(0)));
+  take(busy.addAction(action(1)));  // before the status of its step
+  take(busy.addStatus(status(1)));
+  take(busy.addImage(image(1)));
+  take(busy.addImage(image(2)));
+  take(busy.addStatus(status(2)));
+  take(busy.addStatus(status(3, true)));
+  take(busy.addAction(action(2)));
+  EXPECT_FALSE(b);
+  take(busy.addImage(image(3)));
+  ASSERT_TRUE(b);
+
+  EXPECT_EQ(a->info.content_digest, b->info.content_digest);
+  EXPECT_EQ(fileBytes(a->path), fileBytes(b->path));
+  rosbag::Bag bag(b->path, rosbag::bagmode::Read);
+  std::uint32_t seq = 0;
+  for (const rosbag::MessageInstance& m :
+       rosbag::View(bag, rosbag::TopicQuery(demo_bag::STATUS_TOPIC))) {
+    const auto s = m.instantiate<ssosil_msgs::EpisodeStatus>();
+    ASSERT_TRUE(s);
+    EXPECT_EQ(s->episode, 1u);
+    EXPECT_EQ(s->header.seq, seq);
+    EXPECT_EQ(s->header.stamp, bagTimeOf(k0 + static_cast<int>(seq), k0));
+    EXPECT_EQ(s->rejected_actions, 0u) << "counted from the episode's start";
+    EXPECT_EQ(s->clamped_actions, 0u);
+    ++seq;
+  }
+  EXPECT_EQ(seq, 4u);
 }
 
 TEST_F(EpisodeRecorderTest, AbortOpenEpisodeRemovesPartialBag) {
