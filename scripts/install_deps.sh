@@ -20,7 +20,9 @@ PACKAGES=(
   libmujoco-dev libqhull-dev libegl-dev libgl-dev libopengl-dev libosmesa6-dev
   libegl-mesa0 libgl1-mesa-dri
   # learning
-  libtorch-dev libopenblas0-openmp libfaiss-dev libopencv-dev libyaml-cpp-dev
+  libtorch-dev libopenblas0-openmp libfaiss-dev libopencv-dev libyaml-cpp-dev libcli11-dev
+  # data-parallel training: the headers of the Gloo backend libtorch carries
+  libgloo-dev
   # content digests of demo bags
   libxxhash-dev
   # plots, t-SNE and the PyTorch baseline of the training benchmark

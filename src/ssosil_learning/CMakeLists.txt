@@ -56,6 +56,14 @@ target_link_libraries(ssosil_learning_pipeline PUBLIC ssosil_learning_train ssos
 foreach(layer model train relabel policy pipeline)
   target_compile_options(ssosil_learning_${layer} PRIVATE ${TORCH_CXX_FLAGS})
 endforeach()
+# Data-parallel training uses libtorch's c10d Gloo process group, whose headers need Gloo's
+# (Debian's libgloo-dev; libtorch itself carries the Gloo code).
+find_path(GLOO_INCLUDE_DIR gloo/config.h)
+if(NOT GLOO_INCLUDE_DIR)
+  message(FATAL_ERROR "gloo/config.h not found: install libgloo-dev (scripts/install_deps.sh)")
+endif()
+target_include_directories(ssosil_learning_train SYSTEM PRIVATE ${GLOO_INCLUDE_DIR})
+target_compile_definitions(ssosil_learning_train PRIVATE USE_C10D_GLOO)
 
 # ROS-free command-line tools: tools/<name>.cpp -> <name> (target ssosil_learning_tool_<name>),
 # each linking the highest layers it uses; the benchmarks also time torch and FAISS directly

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "ssosil_learning/config/experiment_config.h"
+#include "ssosil_learning/train/distributed.h"
 #include "ssosil_learning/util/errors.h"
 #include "tool_cli.h"
 
@@ -49,6 +50,41 @@ class ConfigOptions {
   std::string path_;
   std::list<std::pair<std::string, std::string>> named_;  // CLI11 holds their addresses
   std::vector<std::string> overrides_;
+};
+
+// --workers, --rank, --store, --store-timeout: this process' place in a data-parallel run.
+class DistributedCliOptions {
+ public:
+  explicit DistributedCliOptions(CLI::App& app) {
+    app.add_option("--workers", options_.workers,
+                   "data-parallel worker processes (default 1); without --rank this process "
+                   "starts the others on this host itself");
+    app.add_option("--rank", rank_,
+                   "this worker, 0 .. workers-1, when each worker is started by hand (on "
+                   "several hosts: the same command but --rank on each)");
+    app.add_option("--store", options_.store,
+                   "rendezvous: HOST:PORT served by worker 0 (default " + options_.store +
+                       ") or file:PATH on a shared file system");
+    app.add_option("--store-timeout", options_.timeout_s,
+                   "seconds to wait for the other workers, at the start and in every step");
+  }
+  // Throws UsageError for a bad world size, rank or store.
+  DistributedOptions get() const {
+    DistributedOptions o = options_;
+    o.rank = rank_ < 0 ? 0 : rank_;
+    try {
+      o.validate();
+    } catch (const ConfigError& e) {
+      throw UsageError(e.what());
+    }
+    return o;
+  }
+  // True when this process is to start the other workers (--workers > 1 without --rank).
+  bool startsTheOthers() const { return options_.workers > 1 && rank_ < 0; }
+
+ private:
+  DistributedOptions options_;
+  int rank_ = -1;
 };
 
 // Set by SIGINT / SIGTERM once stopOnSignals() ran.

@@ -1,10 +1,12 @@
 // train: teacher/student training without ROS (train --help).
 #include <chrono>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "config_options.h"
+#include "local_workers.h"
 #include "ssosil_learning/config/experiment_config.h"
 #include "ssosil_learning/train/trainer.h"
 #include "ssosil_learning/util/errors.h"
@@ -14,7 +16,9 @@ int main(int argc, char** argv) {
   using namespace ssosil_learning;
   CLI::App app(
       "Teacher/student training without ROS. Ctrl-C stops after the current step and writes a\n"
-      "checkpoint; rerunning the same command resumes from it.",
+      "checkpoint; rerunning the same command resumes from it. With --workers N the steps\n"
+      "are shared by N data-parallel processes (libtorch c10d, Gloo) that reach the same\n"
+      "parameters as one process.",
       "train");
   cli::ConfigOptions config_options(app);
   config_options.addNamed("--dataset", "dataset_dir", "demo bags directory");
@@ -23,6 +27,7 @@ int main(int argc, char** argv) {
   config_options.addNamed("--steps", "steps", "training steps");
   config_options.addNamed("--seed", "seed", "training seed");
   config_options.addOverrides();
+  cli::DistributedCliOptions distributed(app);
   return cli::runTool(
       app, argc, argv,
       [&] {
@@ -30,12 +35,20 @@ int main(int argc, char** argv) {
         if (config.run_dir.empty())
           throw cli::UsageError("config key 'run_dir' is unset (--run-dir)");
         TrainerHooks hooks;
-        hooks.log = [](const std::string& msg) { std::cerr << "[train] " << msg << std::endl; };
+        hooks.distributed = distributed.get();
+        const bool lead = hooks.distributed.rank == 0;
+        const std::string who = hooks.distributed.enabled()
+                                    ? "[train " + std::to_string(hooks.distributed.rank) + "] "
+                                    : "[train] ";
+        hooks.log = [who](const std::string& msg) { std::cerr << who << msg << std::endl; };
         hooks.git_commit = currentGitCommit(".");
 
         cli::stopOnSignals();
+        std::unique_ptr<cli::LocalWorkers> others;
+        if (distributed.startsTheOthers())
+          others = std::make_unique<cli::LocalWorkers>(argc, argv, hooks.distributed.workers);
         Trainer trainer(config, hooks);
-        std::cerr << "[train] " << config.phase << ": run dir " << config.run_dir << ", step "
+        std::cerr << who << config.phase << ": run dir " << config.run_dir << ", step "
                   << trainer.currentStep() << "/" << config.steps << ", commit " << hooks.git_commit
                   << std::endl;
 
@@ -44,7 +57,8 @@ int main(int argc, char** argv) {
           const auto now = std::chrono::steady_clock::now();
           const bool due =
               std::chrono::duration<double>(now - last_print).count() >= config.log_every_seconds;
-          if (due || m.step == m.total_steps || m.step == 1 || !m.checkpoint.empty() || m.skipped) {
+          if (lead && (due || m.step == m.total_steps || m.step == 1 || !m.checkpoint.empty() ||
+                       m.skipped)) {
             std::cout << formatMetrics(m);
             if (!m.checkpoint.empty()) std::cout << " | saved " << m.checkpoint;
             std::cout << std::endl;
@@ -52,7 +66,8 @@ int main(int argc, char** argv) {
           }
           return !cli::g_stop.load();
         });
-        std::cerr << "[train] done at step " << trainer.currentStep() << "; latest checkpoint in "
+        if (others) others->wait();
+        std::cerr << who << "done at step " << trainer.currentStep() << "; latest checkpoint in "
                   << config.run_dir << "/latest" << std::endl;
         return 0;
       },

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <numeric>
 
 #include "ssosil_learning/data/demo_dataset.h"
 #include "ssosil_learning/util/errors.h"
@@ -151,6 +152,17 @@ DemoInput concatDemoInputs(const std::vector<DemoInput>& inputs) {
 DemoInput demoInputTo(const DemoInput& input, const torch::Device& device) {
   DemoInput out = input;
   for (auto& s : out.segments) s.frames = s.frames.to(device);
+  return out;
+}
+
+DemoInput sliceDemoInput(const DemoInput& input, int64_t begin, int64_t end) {
+  DemoInput out;
+  for (const DemoFrames& s : input.segments) {
+    const auto first = s.lengths.begin();
+    const int64_t f0 = std::accumulate(first, first + begin, int64_t{0});
+    const int64_t f1 = std::accumulate(first + begin, first + end, f0);
+    out.segments.push_back({s.frames.slice(0, f0, f1), {first + begin, first + end}});
+  }
   return out;
 }
 

@@ -28,6 +28,7 @@
 #include "ssosil_learning/util/errors.h"
 #include "ssosil_learning/util/process_heap.h"
 #include "ssosil_learning/util/run_files.h"
+#include "worker_group.h"
 
 namespace ssosil_learning {
 
@@ -95,6 +96,7 @@ struct Trainer::Impl {
   ModelIo io;
   OneShotModel model{nullptr};
   std::unique_ptr<torch::optim::Adam> optimizer;
+  std::unique_ptr<WorkerGroup> group;  // data-parallel workers, if any
 
   std::int64_t step = 0;
   std::int64_t saved_step = -1;  // step of the last checkpoint written or resumed from
@@ -105,6 +107,29 @@ struct Trainer::Impl {
 
   void log(const std::string& msg) const {
     if (hooks.log) hooks.log(msg);
+  }
+
+  // This process writes the run files: the only one, or worker 0.
+  bool writer() const { return !group || group->rank() == 0; }
+
+  // What every worker of a data-parallel run must share: the config but for where and how
+  // each process runs, the dataset's fingerprint and the labels.
+  std::string identity(const LabelSet& labels) const {
+    ExperimentConfig c = cfg;
+    const ExperimentConfig defaults;
+    c.threads = defaults.threads;
+    c.device = defaults.device;
+    c.dataset_dir = c.labels_file = c.run_dir = c.plot_script = "";
+    c.log_every_seconds = defaults.log_every_seconds;
+    std::string label_text;
+    for (const auto& l : labels.labelled)
+      label_text += l.file + "=" + std::to_string(l.task_id) + ";";
+    for (const auto& f : labels.unlabelled) label_text += f + ";";
+    std::ostringstream os;
+    os << experimentConfigToYaml(c) << "\ndataset_fingerprint: " << dataset->fingerprint()
+       << "\nlabels: " << labels.labelled.size() << " labelled, " << labels.unlabelled.size()
+       << " unlabelled, digest " << std::hex << std::hash<std::string>{}(label_text) << "\n";
+    return os.str();
   }
 
   void setUp(const ExperimentConfig& config, const TrainerHooks& trainer_hooks) {
@@ -170,6 +195,12 @@ struct Trainer::Impl {
         model->parameters(),
         torch::optim::AdamOptions(cfg.optim.lr).weight_decay(cfg.optim.weight_decay));
 
+    if (hooks.distributed.enabled()) {
+      group = std::make_unique<WorkerGroup>(hooks.distributed, identity(labels));
+      log(cfg.phase + ": worker " + std::to_string(group->rank()) + " of " +
+          std::to_string(group->size()) + " joined at " + hooks.distributed.store);
+    }
+
     std::size_t verified = 0;  // bags without a content digest load too, unverified
     for (std::size_t i = 0; i < dataset->numEpisodes(); ++i)
       verified += dataset->episode(i).verified;
@@ -183,14 +214,16 @@ struct Trainer::Impl {
 
     if (!cfg.run_dir.empty()) {
       std::error_code ec;
-      fs::create_directories(cfg.run_dir, ec);
-      if (!fs::is_directory(cfg.run_dir))
+      if (writer()) fs::create_directories(cfg.run_dir, ec);
+      if (writer() && !fs::is_directory(cfg.run_dir))
         throw CheckpointError("cannot create run_dir " + cfg.run_dir);
       if (cfg.resume) {
-        const std::string latest = latestCheckpoint(cfg.run_dir);
+        // Every worker continues from the checkpoint worker 0 found.
+        std::string latest = writer() ? latestCheckpoint(cfg.run_dir) : "";
+        if (group) latest = group->agree("resume", latest);
         if (!latest.empty()) resumeFrom(latest);
       }
-      saveExperimentConfig(cfg, (fs::path(cfg.run_dir) / "config.yaml").string());
+      if (writer()) saveExperimentConfig(cfg, (fs::path(cfg.run_dir) / "config.yaml").string());
     }
   }
 
@@ -245,29 +278,45 @@ struct Trainer::Impl {
     return b;
   }
 
-  // The weighted sum of this step's losses (each also recorded in `m`).
+  // This worker's share of the step's losses, weighted and summed (each part also recorded
+  // in `m`): the imitation samples [lab and pseudo] are split over the workers, each mean
+  // scaled by the share of samples it covers; the InfoNCE terms, cheap on the gathered z, are
+  // computed by every worker and scaled by 1 / workers. Summed over the workers, values and
+  // gradients are those of the whole batch in one process (one worker: the whole batch).
   torch::Tensor lossOf(const StepBatch& b, const torch::Tensor& z, bool pseudo, bool contrastive,
                        bool ssl, StepMetrics& m) {
     const LossConfig& L = cfg.loss;
+    const int rank = group ? group->rank() : 0, workers = group ? group->size() : 1;
     auto total = torch::zeros({}, torch::TensorOptions().device(device));
-    {  // one policy pass for labelled and pseudo samples, each conditioned on z(a)
-      std::vector<std::size_t> eps = b.lab.sample_episode;
-      std::vector<int> ts = b.lab.sample_t;
-      std::vector<int64_t> z_index(b.lab.sample_pair.begin(), b.lab.sample_pair.end());
-      eps.insert(eps.end(), b.pse.sample_episode.begin(), b.pse.sample_episode.end());
-      ts.insert(ts.end(), b.pse.sample_t.begin(), b.pse.sample_t.end());
-      for (auto p : b.pse.sample_pair) z_index.push_back(b.pse_z0 + static_cast<int64_t>(p));
+    const int64_t n_lab = static_cast<int64_t>(b.lab.sample_t.size());
+    const int64_t n_pse = static_cast<int64_t>(b.pse.sample_t.size());
+    const auto [a0, a1] = shardOf(n_lab, rank, workers);
+    const auto [p0, p1] = shardOf(n_pse, rank, workers);
+    m.losses["imitation"] = 0.0;
+    if (pseudo) m.losses["pseudo_imitation"] = 0.0;
+    if (a1 > a0 || p1 > p0) {  // one policy pass for labelled and pseudo samples
+      std::vector<std::size_t> eps(b.lab.sample_episode.begin() + a0,
+                                   b.lab.sample_episode.begin() + a1);
+      std::vector<int> ts(b.lab.sample_t.begin() + a0, b.lab.sample_t.begin() + a1);
+      std::vector<int64_t> z_index(b.lab.sample_pair.begin() + a0, b.lab.sample_pair.begin() + a1);
+      eps.insert(eps.end(), b.pse.sample_episode.begin() + p0, b.pse.sample_episode.begin() + p1);
+      ts.insert(ts.end(), b.pse.sample_t.begin() + p0, b.pse.sample_t.begin() + p1);
+      for (auto i = p0; i < p1; ++i)
+        z_index.push_back(b.pse_z0 + static_cast<int64_t>(b.pse.sample_pair[i]));
       const auto states = builder->states(eps, ts).to(device);
       const auto target = builder->actions(eps, ts).to(device);
       const auto zi = torch::tensor(z_index, torch::kLong).to(device);
       const auto out = model->act(states, z.index_select(0, zi));
-      const int64_t n_lab = static_cast<int64_t>(b.lab.sample_t.size());
-      const auto l_im =
-          imitationLoss(out.slice(0, 0, n_lab), target.slice(0, 0, n_lab), io.discrete);
-      total = total + l_im;
-      m.losses["imitation"] = l_im.item<double>();
-      if (pseudo) {
-        const auto l_ps = imitationLoss(out.slice(0, n_lab), target.slice(0, n_lab), io.discrete);
+      const int64_t n = a1 - a0;
+      if (n > 0) {
+        const auto l_im = imitationLoss(out.slice(0, 0, n), target.slice(0, 0, n), io.discrete) *
+                          (static_cast<double>(n) / n_lab);
+        total = total + l_im;
+        m.losses["imitation"] = l_im.item<double>();
+      }
+      if (pseudo && p1 > p0) {
+        const auto l_ps = imitationLoss(out.slice(0, n), target.slice(0, n), io.discrete) *
+                          (static_cast<double>(p1 - p0) / n_pse);
         total = total + L.pseudo_pair_weight * l_ps;
         m.losses["pseudo_imitation"] = l_ps.item<double>();
       }
@@ -276,30 +325,101 @@ struct Trainer::Impl {
       std::vector<int64_t> tasks;
       for (const auto& p : b.lab.pairs) tasks.push_back(p.task);
       const auto l_c = infoNce(z.slice(0, 0, static_cast<int64_t>(tasks.size())),
-                               torch::tensor(tasks, torch::kLong), L.temperature);
+                               torch::tensor(tasks, torch::kLong), L.temperature) /
+                       workers;
       total = total + L.contrastive_weight * l_c;
       m.losses["contrastive"] = l_c.item<double>();
     }
     if (ssl) {
       const auto p = model->project(z.slice(0, b.ssl_z0, b.ssl_z0 + 2 * b.ssl_n));
       const auto l_s = selfSupervisedInfoNce(p.slice(0, 0, b.ssl_n),
-                                             p.slice(0, b.ssl_n, 2 * b.ssl_n), L.temperature);
+                                             p.slice(0, b.ssl_n, 2 * b.ssl_n), L.temperature) /
+                       workers;
       total = total + L.self_supervised_weight * l_s;
       m.losses["self_supervised"] = l_s.item<double>();
     }
     return total;
   }
 
-  // Backward, clipping and the optimizer step; a non-finite loss or gradient skips the step
-  // (too many in a row are an error).
-  void applyGradients(const torch::Tensor& total, std::int64_t s, StepMetrics& m) {
-    const OptimConfig& O = cfg.optim;
+  // z of the step's demos (or of the oracle's task ids). With workers, each embeds its share
+  // of the demos and the rows are gathered: `z` is then a leaf whose gradient, summed over
+  // the workers, is sent back through this worker's own rows (`local`, from row `local_row`).
+  struct Embedding {
+    torch::Tensor z, local;
+    int64_t local_row = 0;
+  };
+  Embedding embedStep(const StepBatch& b, bool oracle) {
+    Embedding e;
+    if (oracle) {
+      std::vector<int64_t> tasks;
+      for (const auto& p : b.lab.pairs) tasks.push_back(p.task);
+      e.z = model->embedTasks(torch::tensor(tasks, torch::kLong).to(device));
+      return e;
+    }
+    const DemoInput demos = concatDemoInputs(b.parts);
+    if (!group) {
+      e.z = model->embed(demoInputTo(demos, device));
+      return e;
+    }
+    std::vector<int64_t> counts;
+    for (int r = 0; r < group->size(); ++r) {
+      const auto [r0, r1] = shardOf(demos.batchSize(), r, group->size());
+      counts.push_back(r1 - r0);
+    }
+    const auto [r0, r1] = shardOf(demos.batchSize(), group->rank(), group->size());
+    e.local = model->embed(demoInputTo(sliceDemoInput(demos, r0, r1), device));
+    e.local_row = r0;
+    e.z = group->allGatherRows(e.local, counts, "gathering z").requires_grad_(true);
+    return e;
+  }
+
+  // Backward of this worker's share; with workers, dL/dz and then every parameter gradient
+  // and the loss values are summed over them, so all take the same optimizer step.
+  void backward(const torch::Tensor& total, const Embedding& e, StepMetrics& m) {
     optimizer->zero_grad();
     total.backward();
+    if (!group) {
+      m.total_loss = total.item<double>();
+      return;
+    }
+    if (e.local.defined()) {
+      std::vector<torch::Tensor> dz = {e.z.grad().defined() ? e.z.grad() : torch::zeros_like(e.z)};
+      group->allReduceSum(dz, "summing dL/dz");
+      e.local.backward(dz[0].slice(0, e.local_row, e.local_row + e.local.size(0)));
+    }
+    // A parameter without a gradient on any worker keeps none (Adam then leaves it alone, as
+    // in one process): the flags are summed with the gradients.
+    std::vector<torch::Tensor> params = model->parameters(), sums;
+    torch::Tensor flags = torch::zeros({static_cast<int64_t>(params.size())});
+    for (std::size_t i = 0; i < params.size(); ++i) {
+      if (params[i].grad().defined()) {
+        flags[static_cast<int64_t>(i)] = 1.0;
+      } else {
+        params[i].mutable_grad() = torch::zeros_like(params[i]);
+      }
+      sums.push_back(params[i].mutable_grad());
+    }
+    std::vector<double> values = {total.item<double>()};
+    for (const auto& [name, v] : m.losses) values.push_back(v);
+    torch::Tensor losses = torch::tensor(values, torch::kDouble);
+    sums.push_back(flags);
+    sums.push_back(losses);
+    group->allReduceSum(sums, "summing gradients");
+    for (std::size_t i = 0; i < params.size(); ++i)
+      if (flags[static_cast<int64_t>(i)].item<double>() == 0.0)
+        params[i].mutable_grad() = torch::Tensor();
+    m.total_loss = losses[0].item<double>();
+    int64_t k = 1;
+    for (auto& [name, v] : m.losses) v = losses[k++].item<double>();
+  }
+
+  // Clipping and the optimizer step; a non-finite loss or gradient skips the step (too many
+  // in a row are an error).
+  void applyGradients(std::int64_t s, StepMetrics& m) {
+    const OptimConfig& O = cfg.optim;
     const double max_norm =
         O.grad_clip_norm > 0 ? O.grad_clip_norm : std::numeric_limits<double>::infinity();
     m.grad_norm = torch::nn::utils::clip_grad_norm_(model->parameters(), max_norm);
-    m.total_loss = total.item<double>();
     if (std::isfinite(m.total_loss) && std::isfinite(m.grad_norm)) {
       optimizer->step();
       skipped_in_a_row = 0;
@@ -329,16 +449,10 @@ struct Trainer::Impl {
     const bool oracle = cfg.model.conditioning == "task";
 
     const StepBatch b = sampleBatch(s, pseudo, ssl, oracle);
-    torch::Tensor z;
-    if (oracle) {
-      std::vector<int64_t> tasks;
-      for (const auto& p : b.lab.pairs) tasks.push_back(p.task);
-      z = model->embedTasks(torch::tensor(tasks, torch::kLong).to(device));
-    } else {
-      z = model->embed(demoInputTo(concatDemoInputs(b.parts), device));
-    }
+    const Embedding e = embedStep(b, oracle);
     StepMetrics m;
-    applyGradients(lossOf(b, z, pseudo, contrastive, ssl, m), s, m);
+    backward(lossOf(b, e.z, pseudo, contrastive, ssl, m), e, m);
+    applyGradients(s, m);
     ++step;
 
     const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -488,7 +602,7 @@ StepMetrics Trainer::step() { return impl_->doStep(); }
 
 void Trainer::run(const std::function<bool(const StepMetrics&)>& keep_going) {
   Impl& im = *impl_;
-  const bool files = !im.cfg.run_dir.empty();
+  const bool files = !im.cfg.run_dir.empty() && im.writer();
   std::ofstream csv;
   if (files) csv = im.openCsv();
   while (im.step < im.cfg.steps) {
@@ -497,13 +611,19 @@ void Trainer::run(const std::function<bool(const StepMetrics&)>& keep_going) {
       im.writeCsvRow(csv, m);
     if (files && im.cfg.checkpoint_every > 0 && m.step % im.cfg.checkpoint_every == 0)
       m.checkpoint = im.save("");
-    if (keep_going && !keep_going(m)) {
+    bool stop = keep_going && !keep_going(m);
+    if (im.group) {  // one worker stopping stops all, after the same step
+      std::vector<torch::Tensor> flag = {torch::full({1}, stop ? 1.0 : 0.0)};
+      im.group->allReduceSum(flag, "agreeing to go on");
+      stop = flag[0].item<double>() > 0;
+    }
+    if (stop) {
       im.log(im.cfg.phase + ": stopped at step " + std::to_string(m.step));
       break;
     }
   }
   if (files && im.saved_step != im.step) im.save("");
-  im.plot();
+  if (im.writer()) im.plot();
 }
 
 std::string Trainer::saveCheckpoint(const std::string& run_dir) const {

@@ -55,6 +55,8 @@ class TensorBuilder {
 // Concatenation along the batch (segment by segment) and device moves of demo inputs.
 DemoInput concatDemoInputs(const std::vector<DemoInput>& inputs);
 DemoInput demoInputTo(const DemoInput& input, const torch::Device& device);
+// Demos [begin, end) of `input`.
+DemoInput sliceDemoInput(const DemoInput& input, int64_t begin, int64_t end);
 
 // z of dataset episodes in chunks, row-major [N x E], under eval() and NoGradGuard; the
 // model's train/eval mode is restored afterwards.

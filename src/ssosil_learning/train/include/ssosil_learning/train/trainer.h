@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "ssosil_learning/config/experiment_config.h"
+#include "ssosil_learning/train/distributed.h"
 
 namespace ssosil_learning {
 
@@ -44,13 +45,15 @@ std::string formatMetrics(const StepMetrics& m);
 struct TrainerHooks {
   std::function<void(const std::string&)> log;  // progress notes, warnings; may be empty
   std::string git_commit = "unknown";           // recorded in every checkpoint
+  DistributedOptions distributed;               // this process' place in a data-parallel run
 };
 
 // Teacher / student training (torch behind a pimpl). Sets torch's thread count and seed
 // from the config, writes run_dir/config.yaml, and when config.resume is set and run_dir
 // holds a complete checkpoint, continues from it (same step, model and optimizer state;
 // batches are a function of (seed, step), so the next step is the one the killed run would
-// have taken).
+// have taken). As one of several data-parallel workers (hooks.distributed) it joins them in
+// the constructor and every step sums their gradients; only worker 0 writes files.
 class Trainer {
  public:
   // Loads config.dataset_dir and config.labels_file. Throws ConfigError, DataError,

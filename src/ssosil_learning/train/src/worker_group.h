@@ -1,0 +1,48 @@
+#pragma once
+// The c10d process group of a data-parallel training run (private to the train layer).
+
+#include <torch/torch.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ssosil_learning/train/distributed.h"
+
+namespace ssosil_learning {
+
+class WorkerGroup {
+ public:
+  // Rendezvous through the store, then checks that every worker trains the same thing:
+  // `identity` (the config's lines that must agree, the dataset fingerprint, the labels) is
+  // compared with worker 0's, and any difference refuses the run on every worker, naming the
+  // first differing line. Throws LearningError when the store does not answer in time.
+  WorkerGroup(const DistributedOptions& options, const std::string& identity);
+  ~WorkerGroup();
+
+  int rank() const { return options_.rank; }
+  int size() const { return options_.workers; }
+
+  // In place, summed over the workers.
+  void allReduceSum(std::vector<torch::Tensor>& tensors, const std::string& what);
+  // The rows of every worker's `local`, in rank order ([sum of rows, ...]); each worker's row
+  // count is `counts[rank]`.
+  torch::Tensor allGatherRows(const torch::Tensor& local, const std::vector<std::int64_t>& counts,
+                              const std::string& what);
+  // Worker 0's `value` on every worker.
+  std::string agree(const std::string& key, const std::string& value);
+
+ private:
+  [[noreturn]] void lost(const std::string& what, const std::exception& e) const;
+
+  DistributedOptions options_;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  int agreements_ = 0;
+};
+
+// Rows [begin, end) of `rows` that worker `rank` of `workers` takes (contiguous, sizes differ
+// by at most one).
+std::pair<std::int64_t, std::int64_t> shardOf(std::int64_t rows, int rank, int workers);
+
+}  // namespace ssosil_learning
