@@ -53,7 +53,11 @@ int main(int argc, char** argv) {
                   << std::endl;
 
         auto last_print = std::chrono::steady_clock::now();
+        const std::int64_t first_step = trainer.currentStep();
+        double step_seconds = 0.0, communication_seconds = 0.0;
         trainer.run([&](const StepMetrics& m) {
+          step_seconds += m.step_seconds;
+          communication_seconds += m.communication_seconds;
           const auto now = std::chrono::steady_clock::now();
           const bool due =
               std::chrono::duration<double>(now - last_print).count() >= config.log_every_seconds;
@@ -67,8 +71,11 @@ int main(int argc, char** argv) {
           return !cli::g_stop.load();
         });
         if (others) others->wait();
+        const std::int64_t steps = trainer.currentStep() - first_step;
         std::cerr << who << "done at step " << trainer.currentStep() << "; latest checkpoint in "
-                  << config.run_dir << "/latest" << std::endl;
+                  << config.run_dir << "/latest; " << steps << " steps in " << step_seconds
+                  << " s (" << (step_seconds > 0 ? steps / step_seconds : 0.0) << " it/s), "
+                  << communication_seconds << " s of it in collectives" << std::endl;
         return 0;
       },
       2);

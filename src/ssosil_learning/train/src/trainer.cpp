@@ -102,6 +102,7 @@ struct Trainer::Impl {
   std::int64_t saved_step = -1;  // step of the last checkpoint written or resumed from
   bool resumed = false;
   double compute_seconds = 0.0;
+  double collective_seconds = 0.0;  // the group's, at the end of the last step
   double ema_step_seconds = 0.0;
   int skipped_in_a_row = 0;
 
@@ -466,6 +467,10 @@ struct Trainer::Impl {
     m.it_per_s = 1.0 / ema_step_seconds;
     m.eta_seconds = std::max<std::int64_t>(0, cfg.steps - step) * ema_step_seconds;
     m.compute_seconds = compute_seconds;
+    if (group) {  // includes the last step's agreement to go on
+      m.communication_seconds = group->collectiveSeconds() - collective_seconds;
+      collective_seconds = group->collectiveSeconds();
+    }
     return m;
   }
 

@@ -174,11 +174,14 @@ void WorkerGroup::allReduceSum(std::vector<torch::Tensor>& tensors, const std::s
   std::vector<torch::Tensor> flat;
   for (const auto& t : tensors) flat.push_back(t.detach().reshape({-1}).to(torch::kFloat));
   std::vector<torch::Tensor> buffer = {torch::cat(flat)};
+  const auto t0 = std::chrono::steady_clock::now();
   try {
     impl_->group->allreduce(buffer)->wait();
   } catch (const std::exception& e) {
     lost(what, e);
   }
+  collective_seconds_ +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::int64_t offset = 0;
   for (auto& t : tensors) {
     const std::int64_t n = t.numel();
@@ -199,11 +202,14 @@ torch::Tensor WorkerGroup::allGatherRows(const torch::Tensor& local,
   std::vector<std::vector<torch::Tensor>> out(1);
   for (int r = 0; r < options_.workers; ++r) out[0].push_back(torch::empty_like(padded));
   std::vector<torch::Tensor> in = {padded};
+  const auto t0 = std::chrono::steady_clock::now();
   try {
     impl_->group->allgather(out, in)->wait();
   } catch (const std::exception& e) {
     lost(what, e);
   }
+  collective_seconds_ +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::vector<torch::Tensor> rows;
   for (int r = 0; r < options_.workers; ++r) rows.push_back(out[0][r].slice(0, 0, counts[r]));
   return torch::cat(rows, 0);

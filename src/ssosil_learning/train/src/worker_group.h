@@ -29,6 +29,8 @@ class WorkerGroup {
   // count is `counts[rank]`.
   torch::Tensor allGatherRows(const torch::Tensor& local, const std::vector<std::int64_t>& counts,
                               const std::string& what);
+  // Time spent in allReduceSum and allGatherRows so far.
+  double collectiveSeconds() const { return collective_seconds_; }
   // Worker 0's `value` on every worker.
   std::string agree(const std::string& key, const std::string& value);
 
@@ -39,6 +41,7 @@ class WorkerGroup {
   struct Impl;
   std::unique_ptr<Impl> impl_;
   int agreements_ = 0;
+  double collective_seconds_ = 0.0;
 };
 
 // Rows [begin, end) of `rows` that worker `rank` of `workers` takes (contiguous, sizes differ

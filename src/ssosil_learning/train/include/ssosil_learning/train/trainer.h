@@ -32,8 +32,9 @@ struct StepMetrics {
   double step_seconds = 0.0;
   double it_per_s = 0.0;  // smoothed
   double eta_seconds = 0.0;
-  double compute_seconds = 0.0;  // training time so far, over all resumes
-  std::string checkpoint;        // directory written after this step, if any
+  double compute_seconds = 0.0;        // training time so far, over all resumes
+  double communication_seconds = 0.0;  // of step_seconds, in collectives with the other workers
+  std::string checkpoint;              // directory written after this step, if any
 
   double loss(const std::string& name) const;  // NaN if that loss is off
 };
