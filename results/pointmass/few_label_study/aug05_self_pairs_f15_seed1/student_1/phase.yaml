@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_aug05self_s1/student_1/ckpt_008000
+config: /work/main/data/exp/pm15_aug05self_s1/student_1/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed1.yaml
+pseudo_pairs: /work/main/data/exp/pm15_aug05self_s1/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 5508
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.8215
+  10: 0.7941374999999931
+  50: 0.7756599999999892
+  100: 0.7680449999999864
+  200: 0.7596493749999913
+validation_tr1: 0.7944444444444444
+embeddings: embeddings.csv
+compute_seconds: 3121.25068563
+seconds_this_run: 2329.790761399
+git_commit: 5c814f2a4bdb002bdb9fc805af1badad468ff0c8
+created: 2026-12-17T19:34:40Z

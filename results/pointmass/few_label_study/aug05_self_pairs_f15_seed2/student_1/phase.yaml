@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_aug05self_s2/student_1/ckpt_008000
+config: /work/main/data/exp/pm15_aug05self_s2/student_1/config.yaml
+seed: 3
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed2.yaml
+pseudo_pairs: /work/main/data/exp/pm15_aug05self_s2/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 5508
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.781
+  10: 0.7530499999999941
+  50: 0.730552499999993
+  100: 0.7186149999999942
+  200: 0.7050750000000023
+validation_tr1: 0.775
+embeddings: embeddings.csv
+compute_seconds: 3143.9960288749967
+seconds_this_run: 2360.465131765
+git_commit: 5c814f2a4bdb002bdb9fc805af1badad468ff0c8
+created: 2026-12-17T19:35:10Z
