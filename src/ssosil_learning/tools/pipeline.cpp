@@ -1,10 +1,12 @@
 // pipeline: teacher -> relabel -> student rounds without ROS (pipeline --help).
 #include <chrono>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "config_options.h"
+#include "local_workers.h"
 #include "ssosil_learning/config/experiment_config.h"
 #include "ssosil_learning/data/ground_truth.h"
 #include "ssosil_learning/pipeline/pipeline.h"
@@ -19,7 +21,9 @@ int main(int argc, char** argv) {
       "Runs teacher/, relabel_round_1/, student_1/, ... under --out. Ctrl-C stops after the\n"
       "current step (the trainer checkpoints); the same command resumes, skipping finished\n"
       "phases. At the end, unless --no-report, <out>/report/ holds the TR table of every\n"
-      "trained encoder and a t-SNE picture (ground truth from the bags, evaluation only).",
+      "trained encoder and a t-SNE picture (ground truth from the bags, evaluation only).\n"
+      "With --workers N the training phases are shared by N data-parallel processes; worker 0\n"
+      "relabels, evaluates and writes every file.",
       "pipeline");
   cli::ConfigOptions config_options(app);
   config_options.addNamed("--dataset", "dataset_dir", "demo bags directory");
@@ -53,21 +57,29 @@ int main(int argc, char** argv) {
   config_options.addOverrides()->description(
       "config override for every phase, repeatable: dotted key=value, e.g. --set "
       "optim.lr=3e-4 (applied after the named options, in the order given)");
+  cli::DistributedCliOptions distributed(app);
   return cli::runTool(
       app, argc, argv,
       [&] {
         const ExperimentConfig config = config_options.load();
-        const bool report = !no_report;
-
         PipelineHooks hooks;
-        hooks.log = [](const std::string& msg) { std::cerr << "[pipeline] " << msg << std::endl; };
+        hooks.distributed = distributed.get();
+        const bool lead = hooks.distributed.rank == 0;
+        const bool report = !no_report && lead;
+        const std::string who = hooks.distributed.enabled()
+                                    ? "[pipeline " + std::to_string(hooks.distributed.rank) + "] "
+                                    : "[pipeline] ";
+        hooks.log = [who](const std::string& msg) { std::cerr << who << msg << std::endl; };
         hooks.git_commit = currentGitCommit(".");
         cli::stopOnSignals();
 
+        std::unique_ptr<cli::LocalWorkers> others;
+        if (distributed.startsTheOthers())
+          others = std::make_unique<cli::LocalWorkers>(argc, argv, hooks.distributed.workers);
         Pipeline pipeline(config, options, hooks);
         auto last_print = std::chrono::steady_clock::now();
         const PipelineResult result = pipeline.run([&](const PipelineProgress& p) {
-          if (p.event == "step" && p.metrics) {
+          if (lead && p.event == "step" && p.metrics) {
             const StepMetrics& m = *p.metrics;
             const auto now = std::chrono::steady_clock::now();
             if (std::chrono::duration<double>(now - last_print).count() >=
@@ -81,7 +93,9 @@ int main(int argc, char** argv) {
           }
           return !cli::g_stop.load();
         });
-        std::cerr << "[pipeline] " << (result.complete ? "complete" : "stopped") << " after "
+        if (others) others->wait();
+        if (!lead) return 0;
+        std::cerr << who << (result.complete ? "complete" : "stopped") << " after "
                   << result.seconds << " s; summary " << result.summary_file << std::endl;
         if (!result.complete) return 0;
 

@@ -91,6 +91,14 @@ struct Pipeline::Impl {
   std::shared_ptr<const DemoDataset> dataset;
   LabelSet labels;
   std::optional<std::vector<int>> true_tasks;  // evaluation only, read once when needed
+  std::shared_ptr<WorkerGroup> group;          // data-parallel workers, if any
+
+  // This process runs the pipeline: the only one, or worker 0.
+  bool lead() const { return !group || workerRank(*group) == 0; }
+  // Worker 0 tells the others what comes next: a training phase, "done" or "failed: ...".
+  void announce(const std::string& next) {
+    if (group) followWorker0(*group, "next", next, next == "done" || next.rfind("failed", 0) == 0);
+  }
 
   void log(const std::string& m) const {
     if (hooks.log) hooks.log(m);
@@ -114,6 +122,45 @@ struct Pipeline::Impl {
           " relabel round(s) are skipped");
       opts.rounds = 0;
     }
+    // The workers must agree on everything that shapes the results: the dir's signature.
+    if (hooks.distributed.enabled()) group = joinWorkers(hooks.distributed, signature());
+  }
+
+  // A worker but worker 0: trains each phase worker 0 announces, writes nothing itself.
+  PipelineResult follow(const std::function<bool(const PipelineProgress&)>& progress) {
+    const auto t0 = Clock::now();
+    PipelineResult result;
+    for (;;) {
+      // The same `last` as worker 0's announce(): read, it may end.
+      const std::string phase = followWorker0(*group, "next", "", true);
+      if (phase == "done") break;
+      if (phase.rfind("failed", 0) == 0) throw LearningError("pipeline: worker 0 " + phase);
+      const ExperimentConfig cfg = phaseConfig(phase);
+      const int round = phase == "teacher" ? 0 : std::stoi(phase.substr(8));
+      TrainerHooks th;
+      th.log = hooks.log;
+      th.git_commit = hooks.git_commit;
+      th.group = group;
+      Trainer trainer(cfg, dataset, labels, th);
+      // Worker 0 wrote this round's pseudo-pairs before it announced the student.
+      if (round > 0)
+        trainer.setPseudoPairs(loadRelabelResult(relabelDir(opts.dir, round), *dataset).pairs);
+      log(phase + ": worker " + std::to_string(workerRank(*group)) + " from step " +
+          std::to_string(trainer.currentStep()));
+      trainer.run([&](const StepMetrics& m) {
+        PipelineProgress p{phase, round, "step", &m, nullptr, ""};
+        return !progress || progress(p);
+      });
+      PhaseResult r;
+      r.phase = phase;
+      r.dir = absolute(cfg.run_dir);
+      r.step = trainer.currentStep();
+      r.complete = r.step == cfg.steps;
+      result.phases.push_back(r);
+    }
+    result.complete = true;
+    result.seconds = secondsSince(t0);
+    return result;
   }
 
   ExperimentConfig phaseConfig(const std::string& phase) const {
@@ -340,10 +387,12 @@ struct Pipeline::Impl {
     result.phase = phase;
     result.dir = absolute(cfg.run_dir);
     bool stopped = false;
+    announce(phase);
     {
       TrainerHooks th;
       th.log = hooks.log;
       th.git_commit = hooks.git_commit;
+      th.group = group;
       Trainer trainer(cfg, dataset, labels, th);
       // Pseudo-pairs are not in checkpoints: set them on every (re)start.
       if (pseudo_pairs) trainer.setPseudoPairs(*pseudo_pairs);
@@ -514,8 +563,17 @@ Pipeline::~Pipeline() = default;
 
 PipelineResult Pipeline::run(const std::function<bool(const PipelineProgress&)>& progress) {
   Impl& im = *impl_;
+  if (!im.lead()) return im.follow(progress);
   const auto t0 = Clock::now();
-  im.checkDir();
+  try {
+    im.checkDir();
+  } catch (const std::exception& e) {
+    try {
+      im.announce(std::string("failed: ") + e.what());
+    } catch (const std::exception&) {  // the original error matters more
+    }
+    throw;
+  }
   PipelineResult result;
   result.summary_file = absolute((fs::path(im.opts.dir) / SUMMARY_FILE).string());
   bool keep_going = true;
@@ -528,6 +586,7 @@ PipelineResult Pipeline::run(const std::function<bool(const PipelineProgress&)>&
     result.complete = complete;
     result.seconds = secondsSince(t0);
     im.writeSummary(result, complete ? "complete" : "stopped", result.seconds);
+    im.announce("done");
     return result;
   };
   im.writeSummary(result, "running", 0.0);
@@ -570,6 +629,7 @@ PipelineResult Pipeline::run(const std::function<bool(const PipelineProgress&)>&
     // Recorded where a script looks (roslaunch does not pass on the node's exit status).
     try {
       im.writeSummary(result, "failed", secondsSince(t0), e.what());
+      im.announce(std::string("failed: ") + e.what());
     } catch (const std::exception&) {  // the original error matters more
     }
     throw;

@@ -13,6 +13,7 @@
 
 #include "ssosil_learning/model/checkpoint.h"
 #include "ssosil_learning/model/one_shot_model.h"
+#include "ssosil_learning/pipeline/pipeline.h"
 #include "ssosil_learning/train/trainer.h"
 #include "ssosil_learning/util/errors.h"
 #include "ssosil_learning/util/run_files.h"
@@ -85,6 +86,30 @@ void train(const WorkerRun& run, const DistributedOptions& options, const std::s
   if (!out.empty()) trainer.saveCheckpoint(out);
 }
 
+// teacher -> relabel (each unlabelled demo paired with itself, so the pairs do not hang on
+// near-ties of a barely trained encoder) -> student, in `dir`.
+PipelineResult runPipeline(const std::string& dir, const DistributedOptions& options) {
+  WorkerRun run;
+  const auto data = dataOf(run);
+  ExperimentConfig cfg = configOf(run);
+  cfg.run_dir.clear();
+  PipelineOptions o;
+  o.dir = dir;
+  o.rounds = 1;
+  o.k = 2;
+  o.selection = "self";
+  o.teacher_steps = 4;
+  o.student_steps = 3;
+  o.report_ks = {1};
+  PipelineHooks hooks;
+  hooks.distributed = options;
+  hooks.log = [&](const std::string& m) {
+    std::cerr << "[worker " << options.rank << "] " << m << "\n";
+  };
+  hooks.true_tasks = [&](const DemoDataset&) { return data.tasks; };
+  return Pipeline(cfg, o, data.dataset, data.labels, hooks).run();
+}
+
 // Worker mode: the options come from the environment.
 int workerMain() {
   auto env = [](const char* name) {
@@ -102,7 +127,10 @@ int workerMain() {
   o.store = env("SSOSIL_TEST_STORE");
   o.timeout_s = 20;
   try {
-    train(run, o, env("SSOSIL_TEST_OUT"), std::stoi(env("SSOSIL_TEST_DIE_AT")));
+    if (run.variant == "pipeline")
+      runPipeline(run.run_dir, o);
+    else
+      train(run, o, env("SSOSIL_TEST_OUT"), std::stoi(env("SSOSIL_TEST_DIE_AT")));
   } catch (const std::exception& e) {
     std::cerr << "worker " << o.rank << " error: " << e.what() << std::endl;
     return 3;
@@ -278,6 +306,34 @@ TEST_F(DistributedTrainer, AKilledWorkerStopsTheOtherAndARelaunchResumes) {
   const double diff =
       (paramsOf(run.run_dir) - paramsOf(straight.run_dir)).abs().max().item<double>();
   EXPECT_LT(diff, 1e-5);
+}
+
+TEST_F(DistributedTrainer, TwoWorkersRunThePipelineOfOneProcess) {
+  WorkerRun run;
+  run.variant = "pipeline";
+  run.run_dir = (dir_ / "two").string();
+  const WorkerRun runs[2] = {run, run};
+  const Workers w = startTwo(dir_, runs, "127.0.0.1:" + std::to_string(freePort(5)));
+  ASSERT_EQ(w.status[0], 0) << w.log[0];
+  ASSERT_EQ(w.status[1], 0) << w.log[1];
+  // Worker 1 trained both phases; worker 0 relabelled and wrote the files.
+  EXPECT_NE(w.log[1].find("teacher: worker 1 from step 0"), std::string::npos) << w.log[1];
+  EXPECT_NE(w.log[1].find("student_1: worker 1 from step 0"), std::string::npos) << w.log[1];
+  EXPECT_EQ(w.log[1].find("relabel round 1"), std::string::npos) << w.log[1];
+  const PipelineResult one = runPipeline((dir_ / "one").string(), DistributedOptions{});
+  ASSERT_TRUE(one.complete);
+  std::ifstream summary(dir_ / "two" / "pipeline.yaml");
+  const std::string text((std::istreambuf_iterator<char>(summary)),
+                         std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("status: complete"), std::string::npos) << text;
+  for (const char* phase : {"teacher", "student_1"})
+    EXPECT_LT(
+        (paramsOf((dir_ / "two" / phase).string()) - paramsOf((dir_ / "one" / phase).string()))
+            .abs()
+            .max()
+            .item<double>(),
+        1e-5)
+        << phase;
 }
 
 }  // namespace

@@ -57,6 +57,25 @@ std::string formatDuration(double seconds) {
 
 }  // namespace
 
+std::string trainingIdentity(const ExperimentConfig& config, const DemoDataset& dataset,
+                             const LabelSet& labels) {
+  ExperimentConfig c = config;
+  const ExperimentConfig defaults;
+  c.threads = defaults.threads;
+  c.device = defaults.device;
+  c.dataset_dir = c.labels_file = c.run_dir = c.plot_script = "";
+  c.log_every_seconds = defaults.log_every_seconds;
+  std::string label_text;
+  for (const auto& l : labels.labelled)
+    label_text += l.file + "=" + std::to_string(l.task_id) + ";";
+  for (const auto& f : labels.unlabelled) label_text += f + ";";
+  std::ostringstream os;
+  os << experimentConfigToYaml(c) << "\ndataset_fingerprint: " << dataset.fingerprint()
+     << "\nlabels: " << labels.labelled.size() << " labelled, " << labels.unlabelled.size()
+     << " unlabelled, digest " << std::hex << std::hash<std::string>{}(label_text) << "\n";
+  return os.str();
+}
+
 double StepMetrics::loss(const std::string& name) const {
   const auto it = losses.find(name);
   return it == losses.end() ? std::numeric_limits<double>::quiet_NaN() : it->second;
@@ -96,7 +115,7 @@ struct Trainer::Impl {
   ModelIo io;
   OneShotModel model{nullptr};
   std::unique_ptr<torch::optim::Adam> optimizer;
-  std::unique_ptr<WorkerGroup> group;  // data-parallel workers, if any
+  std::shared_ptr<WorkerGroup> group;  // data-parallel workers, if any
 
   std::int64_t step = 0;
   std::int64_t saved_step = -1;  // step of the last checkpoint written or resumed from
@@ -112,26 +131,6 @@ struct Trainer::Impl {
 
   // This process writes the run files: the only one, or worker 0.
   bool writer() const { return !group || group->rank() == 0; }
-
-  // What every worker of a data-parallel run must share: the config but for where and how
-  // each process runs, the dataset's fingerprint and the labels.
-  std::string identity(const LabelSet& labels) const {
-    ExperimentConfig c = cfg;
-    const ExperimentConfig defaults;
-    c.threads = defaults.threads;
-    c.device = defaults.device;
-    c.dataset_dir = c.labels_file = c.run_dir = c.plot_script = "";
-    c.log_every_seconds = defaults.log_every_seconds;
-    std::string label_text;
-    for (const auto& l : labels.labelled)
-      label_text += l.file + "=" + std::to_string(l.task_id) + ";";
-    for (const auto& f : labels.unlabelled) label_text += f + ";";
-    std::ostringstream os;
-    os << experimentConfigToYaml(c) << "\ndataset_fingerprint: " << dataset->fingerprint()
-       << "\nlabels: " << labels.labelled.size() << " labelled, " << labels.unlabelled.size()
-       << " unlabelled, digest " << std::hex << std::hash<std::string>{}(label_text) << "\n";
-    return os.str();
-  }
 
   void setUp(const ExperimentConfig& config, const TrainerHooks& trainer_hooks) {
     config.validate();
@@ -196,8 +195,10 @@ struct Trainer::Impl {
         model->parameters(),
         torch::optim::AdamOptions(cfg.optim.lr).weight_decay(cfg.optim.weight_decay));
 
-    if (hooks.distributed.enabled()) {
-      group = std::make_unique<WorkerGroup>(hooks.distributed, identity(labels));
+    if (hooks.group) {
+      group = hooks.group;
+    } else if (hooks.distributed.enabled()) {
+      group = joinWorkers(hooks.distributed, trainingIdentity(cfg, *dataset, labels));
       log(cfg.phase + ": worker " + std::to_string(group->rank()) + " of " +
           std::to_string(group->size()) + " joined at " + hooks.distributed.store);
     }

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <sstream>
+#include <thread>
 
 #include "ssosil_learning/util/errors.h"
 
@@ -215,17 +216,40 @@ torch::Tensor WorkerGroup::allGatherRows(const torch::Tensor& local,
   return torch::cat(rows, 0);
 }
 
-std::string WorkerGroup::agree(const std::string& key, const std::string& value) {
+std::string WorkerGroup::agree(const std::string& key, const std::string& value, bool patient,
+                               bool last) {
   const std::string k = "agree/" + std::to_string(agreements_++) + "/" + key;
   try {
     if (options_.rank == 0) {
       impl_->store->set(k, bytesOf(value));
+      if (last) {  // worker 0 serves the store: it stays until every worker has read this
+        std::vector<std::string> seen;
+        for (int r = 1; r < options_.workers; ++r) seen.push_back(k + "/seen/" + std::to_string(r));
+        impl_->store->wait(seen);
+      }
       return value;
     }
-    return stringOf(impl_->store->get(k));
+    // check() does not wait: it fails only when the store is gone.
+    while (patient && !impl_->store->check({k}))
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    const std::string got = stringOf(impl_->store->get(k));
+    if (last) impl_->store->set(k + "/seen/" + std::to_string(options_.rank), bytesOf("1"));
+    return got;
   } catch (const std::exception& e) {
-    lost("agreeing on " + key, e);
+    lost("waiting for worker 0 (" + key + ")", e);
   }
+}
+
+std::shared_ptr<WorkerGroup> joinWorkers(const DistributedOptions& options,
+                                         const std::string& identity) {
+  return std::make_shared<WorkerGroup>(options, identity);
+}
+
+int workerRank(const WorkerGroup& group) { return group.rank(); }
+
+std::string followWorker0(WorkerGroup& group, const std::string& key, const std::string& value,
+                          bool last) {
+  return group.agree(key, value, true, last);
 }
 
 }  // namespace ssosil_learning

@@ -31,8 +31,11 @@ class WorkerGroup {
                               const std::string& what);
   // Time spent in allReduceSum and allGatherRows so far.
   double collectiveSeconds() const { return collective_seconds_; }
-  // Worker 0's `value` on every worker.
-  std::string agree(const std::string& key, const std::string& value);
+  // Worker 0's `value` on every worker; the others wait up to the store timeout, or with
+  // `patient` as long as the store answers. `last`: worker 0 returns only once every worker
+  // has read it (it is about to end, and its store with it).
+  std::string agree(const std::string& key, const std::string& value, bool patient = false,
+                    bool last = false);
 
  private:
   [[noreturn]] void lost(const std::string& what, const std::exception& e) const;

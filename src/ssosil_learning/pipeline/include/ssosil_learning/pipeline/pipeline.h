@@ -95,6 +95,10 @@ struct PipelineHooks {
   std::string git_commit = "unknown";
   // Evaluation only (TR scores): see RelabelHooks::true_tasks.
   std::function<std::vector<int>(const DemoDataset&)> true_tasks;
+  // Data-parallel training phases: worker 0 runs the pipeline (relabels, evaluates, writes
+  // every file); the other workers join it in each training phase it trains and return when
+  // it is done. `dir` must be one directory all of them read.
+  DistributedOptions distributed;
 };
 
 class Pipeline {

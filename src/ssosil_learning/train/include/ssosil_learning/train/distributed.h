@@ -1,5 +1,6 @@
 #pragma once
 
+#include <memory>
 #include <string>
 
 namespace ssosil_learning {
@@ -23,5 +24,20 @@ struct DistributedOptions {
   // is neither HOST:PORT nor file:PATH.
   void validate() const;
 };
+
+// The joined workers of a run (defined in the train layer's sources, with torch).
+class WorkerGroup;
+
+// Rendezvous and identity check as the Trainer does it, for a caller that runs several
+// trainings over one group (the pipeline hands it to each Trainer through TrainerHooks).
+// `identity`: what every worker must share, compared with worker 0's.
+std::shared_ptr<WorkerGroup> joinWorkers(const DistributedOptions& options,
+                                         const std::string& identity);
+int workerRank(const WorkerGroup& group);
+// Worker 0 publishes `value` under `key`; every other worker returns it, waiting as long as
+// it takes while worker 0's store is reachable (a worker 0 that stopped is an error). With
+// `last` (worker 0 is about to end) worker 0 returns once every worker has read it.
+std::string followWorker0(WorkerGroup& group, const std::string& key, const std::string& value,
+                          bool last = false);
 
 }  // namespace ssosil_learning

@@ -47,7 +47,13 @@ struct TrainerHooks {
   std::function<void(const std::string&)> log;  // progress notes, warnings; may be empty
   std::string git_commit = "unknown";           // recorded in every checkpoint
   DistributedOptions distributed;               // this process' place in a data-parallel run
+  std::shared_ptr<WorkerGroup> group;  // workers already joined (then `distributed` is unused)
 };
+
+// What the workers of a data-parallel run must share: `config` but for where and how each
+// process runs, the dataset's fingerprint and the labels (Trainer checks it when it joins).
+std::string trainingIdentity(const ExperimentConfig& config, const DemoDataset& dataset,
+                             const LabelSet& labels);
 
 // Teacher / student training (torch behind a pimpl). Sets torch's thread count and seed
 // from the config, writes run_dir/config.yaml, and when config.resume is set and run_dir
