@@ -44,6 +44,7 @@ if(CATKIN_ENABLE_TESTING)
 
   # train.launch end to end (teacher -> relabel -> student) and the /relabel service.
   add_rostest_gtest(${PROJECT_NAME}_test_learner test/learner.test test/test_learner.cpp)
+  add_rostest(test/learner_workers.test DEPENDENCIES ${PROJECT_NAME}_test_learner)
   target_include_directories(${PROJECT_NAME}_test_learner SYSTEM PRIVATE ${catkin_INCLUDE_DIRS}
                              ${ssosil_testing_INCLUDE_DIRS})
   target_link_libraries(${PROJECT_NAME}_test_learner ${catkin_LIBRARIES})

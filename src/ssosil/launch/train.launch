@@ -21,6 +21,8 @@
   <arg name="steps" default="0" doc="steps of every training phase; 0 = the config's"/>
   <arg name="seed" default="-1" doc="training seed; -1 = the config's"/>
   <arg name="threads" default="0" doc="torch threads of training; 0 = the config's (2). 1 is slower on an idle machine but does not stall when another process takes a core"/>
+  <arg name="workers" default="1" doc="data-parallel training processes (learner_worker_1 ... beside the learner); each phase's steps are shared, with the parameters one process would reach. Give each threads:=1 on a 2-core machine"/>
+  <arg name="store" default="127.0.0.1:29500" doc="rendezvous of the workers: HOST:PORT of the learner (worker 0), or file:PATH"/>
   <arg name="exit_when_done" default="true" doc="end the launch when training finishes"/>
   <arg name="launch_prefix" default="" doc="debug prefix for the node"/>
 
@@ -43,5 +45,13 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="threads" value="$(arg threads)"/>
     <param name="exit_when_done" value="$(arg exit_when_done)"/>
+    <param name="workers" value="$(arg workers)"/>
+    <param name="store" value="$(arg store)"/>
   </node>
+  <include if="$(eval int(arg('workers')) > 1)" file="$(find ssosil)/launch/train_workers.launch">
+    <arg name="worker" value="1"/>
+    <arg name="workers" value="$(arg workers)"/>
+    <arg name="learner" value="/learner"/>
+    <arg name="launch_prefix" value="$(arg launch_prefix)"/>
+  </include>
 </launch>

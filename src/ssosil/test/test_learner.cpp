@@ -3,6 +3,7 @@
 // /relabel is refused while it trains and for bad requests (nothing written), and makes the
 // next round's pseudo-pairs once the pipeline is done.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -68,6 +69,8 @@ TEST(TrainLaunch, RunsThePipelineAndServesRelabel) {
   ASSERT_TRUE(pnh.getParam("work_dir", work));
   ASSERT_TRUE(pnh.getParam("expected_bags", expected));
   ASSERT_TRUE(pnh.getParam("config", config));
+  int workers = 1;  // > 1: data-parallel training (learner_worker_1 ... beside the learner)
+  pnh.param("workers", workers, workers);
   const std::string demos = work + "/demos";
   const std::string runs = work + "/runs";
 
@@ -83,10 +86,13 @@ TEST(TrainLaunch, RunsThePipelineAndServesRelabel) {
     if (t != 7 && t != 12) held_out += (held_out.empty() ? "" : ",") + std::to_string(t);
   const std::string log = work + "/train.log";
   const std::string pid_file = work + "/train.pid";
-  const std::string launch = "roslaunch ssosil train.launch env:=pinpad dataset:=" + demos +
-                             " config:=" + config + " run_dir:=" + runs +
-                             " labelled_fraction:=0.5 held_out_tasks:=[" + held_out +
-                             "] rounds:=1 k:=3 steps:=300 exit_when_done:=false";
+  const std::string launch =
+      "roslaunch ssosil train.launch env:=pinpad dataset:=" + demos + " config:=" + config +
+      " run_dir:=" + runs + " labelled_fraction:=0.5 held_out_tasks:=[" + held_out +
+      "] rounds:=1 k:=3 steps:=300 exit_when_done:=false" +
+      (workers > 1 ? " workers:=" + std::to_string(workers) +
+                         " threads:=1 store:=127.0.0.1:" + std::to_string(29000 + ::getpid() % 1000)
+                   : std::string());
   ASSERT_EQ(std::system(("(" + launch + " >" + log + " 2>&1 & echo $! >" + pid_file + ")").c_str()),
             0);
   ASSERT_TRUE(ros::service::waitForService("/relabel", ros::Duration(60.0))) << tail(log);
@@ -109,6 +115,15 @@ TEST(TrainLaunch, RunsThePipelineAndServesRelabel) {
     EXPECT_TRUE(fs::exists(runs + "/" + f)) << f;
   const std::string pairs1 = readFile(runs + "/relabel_round_1/pseudo_pairs.csv");
   ASSERT_FALSE(pairs1.empty());
+  if (workers > 1) {  // the other workers trained both phases with the learner
+    const std::string out = readFile(log);
+    for (int w = 1; w < workers; ++w)
+      for (const char* phase : {"teacher", "student_1"})
+        EXPECT_NE(out.find(std::string(phase) + ": worker " + std::to_string(w) + " from step 0"),
+                  std::string::npos)
+            << phase << ", worker " << w << ":\n"
+            << tail(log);
+  }
 
   // Bad requests: refused with a reason, no round written or overwritten.
   for (const auto& [k, round] :

@@ -51,8 +51,12 @@ class LearnerNode {
     pipeline_options_.stop_on_validation_tr = options_.stop_on_validation_tr;
     pipeline_options_.validate();
     git_commit_ = currentGitCommit(options_.dataset);
-    progress_pub_ = nh.advertise<ssosil_msgs::TrainingProgress>("progress", 10, true);
-    relabel_srv_ = nh.advertiseService("relabel", &LearnerNode::onRelabel, this);
+    // A data-parallel learner's other workers report on their own ~progress.
+    progress_pub_ = (options_.distributed.rank == 0 ? nh : pnh)
+                        .advertise<ssosil_msgs::TrainingProgress>("progress", 10, true);
+    // Only worker 0 relabels (the other workers of a data-parallel learner only train).
+    if (options_.distributed.rank == 0)
+      relabel_srv_ = nh.advertiseService("relabel", &LearnerNode::onRelabel, this);
     publishPhase("loading");
     worker_ = std::thread([this] { work(); });
   }
@@ -105,6 +109,7 @@ class LearnerNode {
       PipelineHooks hooks;
       hooks.log = [](const std::string& line) { ROS_INFO("learner: %s", line.c_str()); };
       hooks.git_commit = git_commit_;
+      hooks.distributed = options_.distributed;
       Pipeline pipeline(config_, pipeline_options_, dataset, labels, hooks);
       ros::WallTime last(0);
       const PipelineResult result = pipeline.run([&](const PipelineProgress& p) {
@@ -130,7 +135,7 @@ class LearnerNode {
         ROS_INFO("learner: pipeline complete in %.1f s; summary %s", result.seconds,
                  result.summary_file.c_str());
         phase_ = "report";
-        if (options_.report) writeReport(pipeline.dataset());
+        if (options_.report && options_.distributed.rank == 0) writeReport(pipeline.dataset());
         phase_ = "done";
       }
       publishPhase(phase_);

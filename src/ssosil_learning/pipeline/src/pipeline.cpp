@@ -160,6 +160,7 @@ struct Pipeline::Impl {
     }
     result.complete = true;
     result.seconds = secondsSince(t0);
+    result.summary_file = absolute((fs::path(opts.dir) / SUMMARY_FILE).string());  // worker 0's
     return result;
   }
 

@@ -27,9 +27,17 @@ void LearnerNodeOptions::validate() const {
   if (!(min_confidence >= 0.0 && min_confidence <= 1.0))
     throw ConfigError("~min_confidence must be in [0, 1], got " + std::to_string(min_confidence));
   if (!(progress_period > 0.0)) throw ConfigError("~progress_period must be > 0");
+  try {
+    distributed.validate();
+  } catch (const ConfigError& e) {
+    throw ConfigError(std::string("~workers, ~rank, ~store: ") + e.what());
+  }
 }
 
-LearnerNodeOptions loadLearnerNodeOptions(const ros::NodeHandle& pnh) {
+LearnerNodeOptions loadLearnerNodeOptions(const ros::NodeHandle& own) {
+  std::string options_from;
+  own.param("options_from", options_from, options_from);
+  const ros::NodeHandle pnh = options_from.empty() ? own : ros::NodeHandle(options_from);
   LearnerNodeOptions o;
   pnh.param("config", o.config, o.config);
   pnh.param("dataset", o.dataset, o.dataset);
@@ -52,6 +60,10 @@ LearnerNodeOptions loadLearnerNodeOptions(const ros::NodeHandle& pnh) {
   pnh.param("report", o.report, o.report);
   pnh.param("progress_period", o.progress_period, o.progress_period);
   pnh.param("exit_when_done", o.exit_when_done, o.exit_when_done);
+  pnh.param("workers", o.distributed.workers, o.distributed.workers);
+  pnh.param("store", o.distributed.store, o.distributed.store);
+  pnh.param("store_timeout", o.distributed.timeout_s, o.distributed.timeout_s);
+  own.param("rank", o.distributed.rank, o.distributed.rank);
   o.validate();
   return o;
 }

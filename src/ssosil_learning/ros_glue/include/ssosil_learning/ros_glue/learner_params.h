@@ -5,6 +5,8 @@
 
 #include <ros/node_handle.h>
 
+#include "ssosil_learning/train/distributed.h"
+
 namespace ssosil_learning {
 
 // Parameters of learner_node (private namespace).
@@ -30,10 +32,14 @@ struct LearnerNodeOptions {
   bool report = true;                  // retrieval report + t-SNE into run_dir/report
   double progress_period = 2.0;        // s between progress messages and log lines
   bool exit_when_done = true;          // false: stay up (e.g. for /relabel) after training
+  // ~workers, ~rank, ~store, ~store_timeout: data-parallel training phases (pipeline.h).
+  DistributedOptions distributed;
 
   void validate() const;  // throws ConfigError naming the parameter
 };
 
+// A worker node of a data-parallel learner (~options_from names the learner whose
+// parameters it shares; its own ~rank says which worker it is) reads them from there.
 LearnerNodeOptions loadLearnerNodeOptions(const ros::NodeHandle& pnh);
 
 }  // namespace ssosil_learning
