@@ -202,6 +202,10 @@ struct Trainer::Impl {
       log(cfg.phase + ": worker " + std::to_string(group->rank()) + " of " +
           std::to_string(group->size()) + " joined at " + hooks.distributed.store);
     }
+    if (group && cfg.optim.batch_size < group->size())
+      throw ConfigError("config key 'optim.batch_size' (" + std::to_string(cfg.optim.batch_size) +
+                        ") must be at least the number of workers (" +
+                        std::to_string(group->size()) + "): each embeds a share of the batch");
 
     std::size_t verified = 0;  // bags without a content digest load too, unverified
     for (std::size_t i = 0; i < dataset->numEpisodes(); ++i)
