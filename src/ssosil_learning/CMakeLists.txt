@@ -16,7 +16,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(faiss REQUIRED)
 
-set(layers util data config model train relabel policy pipeline)
+set(layers util data config model distributed train relabel policy pipeline)
 set(layer_libraries)
 foreach(layer ${layers})
   list(APPEND layer_libraries ssosil_learning_${layer})
@@ -31,6 +31,7 @@ catkin_package(INCLUDE_DIRS ${layer_include_dirs} LIBRARIES ${layer_libraries}
 # The ROS-free core, one library per layer (<layer>/include, <layer>/src), each linking only
 # the layers before it, so a header of a later layer does not even resolve in an earlier one:
 #   util <- data <- config <- model <- {train, relabel, policy} <- pipeline
+#   util <- distributed (c10d worker groups) <- {train, relabel}
 # (config needs only util; data reads bags with rosbag_storage, needing no ROS master, and
 # links neither torch nor FAISS, so the tools that only read bags stay light.)
 foreach(layer ${layers})
@@ -46,14 +47,17 @@ target_link_libraries(ssosil_learning_data PUBLIC ssosil_learning_util
 target_link_libraries(ssosil_learning_config PUBLIC ssosil_learning_util PRIVATE yaml-cpp)
 target_link_libraries(ssosil_learning_model PUBLIC ssosil_learning_data ssosil_learning_config
   PRIVATE ${TORCH_LIBRARIES} ${OpenCV_LIBS} yaml-cpp)
-target_link_libraries(ssosil_learning_train PUBLIC ssosil_learning_model PRIVATE ${TORCH_LIBRARIES})
+target_link_libraries(ssosil_learning_distributed PUBLIC ssosil_learning_util
+  PRIVATE ${TORCH_LIBRARIES})
+target_link_libraries(ssosil_learning_train PUBLIC ssosil_learning_model ssosil_learning_distributed
+  PRIVATE ${TORCH_LIBRARIES})
 target_link_libraries(ssosil_learning_relabel PUBLIC ssosil_learning_model
-  PRIVATE ${TORCH_LIBRARIES} faiss OpenMP::OpenMP_CXX yaml-cpp)
+  ssosil_learning_distributed PRIVATE ${TORCH_LIBRARIES} faiss OpenMP::OpenMP_CXX yaml-cpp)
 target_link_libraries(ssosil_learning_policy PUBLIC ssosil_learning_model
   PRIVATE ${TORCH_LIBRARIES} ${OpenCV_LIBS})
 target_link_libraries(ssosil_learning_pipeline PUBLIC ssosil_learning_train ssosil_learning_relabel
   PRIVATE yaml-cpp)
-foreach(layer model train relabel policy pipeline)
+foreach(layer model distributed train relabel policy pipeline)
   target_compile_options(ssosil_learning_${layer} PRIVATE ${TORCH_CXX_FLAGS})
 endforeach()
 # Data-parallel training uses libtorch's c10d Gloo process group, whose headers need Gloo's
@@ -62,8 +66,8 @@ find_path(GLOO_INCLUDE_DIR gloo/config.h)
 if(NOT GLOO_INCLUDE_DIR)
   message(FATAL_ERROR "gloo/config.h not found: install libgloo-dev (scripts/install_deps.sh)")
 endif()
-target_include_directories(ssosil_learning_train SYSTEM PRIVATE ${GLOO_INCLUDE_DIR})
-target_compile_definitions(ssosil_learning_train PRIVATE USE_C10D_GLOO)
+target_include_directories(ssosil_learning_distributed SYSTEM PRIVATE ${GLOO_INCLUDE_DIR})
+target_compile_definitions(ssosil_learning_distributed PRIVATE USE_C10D_GLOO)
 
 # ROS-free command-line tools: tools/<name>.cpp -> <name> (target ssosil_learning_tool_<name>),
 # each linking the highest layers it uses; the benchmarks also time torch and FAISS directly

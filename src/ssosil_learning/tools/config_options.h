@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "ssosil_learning/config/experiment_config.h"
-#include "ssosil_learning/train/distributed.h"
+#include "ssosil_learning/distributed/workers.h"
 #include "ssosil_learning/util/errors.h"
 #include "tool_cli.h"
 

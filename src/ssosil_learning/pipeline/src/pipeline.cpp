@@ -135,6 +135,16 @@ struct Pipeline::Impl {
       const std::string phase = followWorker0(*group, "next", "", true);
       if (phase == "done") break;
       if (phase.rfind("failed", 0) == 0) throw LearningError("pipeline: worker 0 " + phase);
+      if (phase.rfind("relabel_round_", 0) == 0) {
+        RelabelHooks rh;
+        rh.log = hooks.log;
+        rh.group = group;
+        const RelabelResult r =
+            relabel(relabelRequest(std::stoi(phase.substr(14))), *dataset, labels, rh);
+        log(phase + ": worker " + std::to_string(workerRank(*group)) + " embedded and searched " +
+            "its share (" + std::to_string(r.num_pairs) + " pseudo-pairs)");
+        continue;
+      }
       const ExperimentConfig cfg = phaseConfig(phase);
       const int round = phase == "teacher" ? 0 : std::stoi(phase.substr(8));
       TrainerHooks th;
@@ -522,6 +532,8 @@ struct Pipeline::Impl {
     rh.git_commit = hooks.git_commit;
     // Ground truth (evaluation only) is read once per pipeline and handed over.
     rh.true_tasks = [this](const DemoDataset&) { return evaluationTasks(); };
+    announce(phase);  // the other workers embed and search their shares
+    rh.group = group;
     RelabelResult r = relabel(request, *dataset, labels, rh);
     std::ostringstream msg;
     msg << phase << ": " << r.num_pairs << " pseudo-pairs, TR@" << r.k << " "

@@ -10,6 +10,8 @@
 #include <faiss/IndexFlat.h>
 #include <faiss/IndexHNSW.h>
 #include <faiss/IndexIVFFlat.h>
+#include <faiss/impl/io.h>
+#include <faiss/index_io.h>
 
 #include "ssosil_learning/util/errors.h"
 #include "ssosil_learning/util/run_files.h"
@@ -61,6 +63,8 @@ KnnResult search(const std::vector<float>& embeddings, int dim,
   }
   const float* query_data = queries ? query_rows.data() : embeddings.data();
   omp_set_num_threads(options.threads);
+  const KnnSharing* sharing =
+      options.sharing && options.sharing->workers > 1 ? options.sharing.get() : nullptr;
 
   const auto t_build = Clock::now();
   faiss::IndexFlatL2 flat(dim);
@@ -75,7 +79,8 @@ KnnResult search(const std::vector<float>& embeddings, int dim,
     ivf->cp.max_points_per_centroid = options.ivf_train_per_list;
     ivf->cp.niter = options.ivf_iterations;
     ivf->verbose = false;
-    ivf->train(static_cast<faiss::Index::idx_t>(n), embeddings.data());
+    if (!sharing || sharing->rank == 0)  // the others get worker 0's index below
+      ivf->train(static_cast<faiss::Index::idx_t>(n), embeddings.data());
     ivf->nprobe = static_cast<std::size_t>(options.ivf_probe);
     index = ivf.get();
   } else if (options.index == "hnsw") {
@@ -86,24 +91,53 @@ KnnResult search(const std::vector<float>& embeddings, int dim,
         options.hnsw_ef_search > 0 ? options.hnsw_ef_search : 2 * (options.k + 1), options.k + 1);
     index = hnsw.get();
   }
-  index->add(static_cast<faiss::Index::idx_t>(n), embeddings.data());
+  std::unique_ptr<faiss::Index> shared;  // the index worker 0 built, on the other workers
+  if (!sharing || sharing->rank == 0)
+    index->add(static_cast<faiss::Index::idx_t>(n), embeddings.data());
+  if (sharing) {  // built once: worker 0's index, serialised, on every worker
+    faiss::VectorIOWriter writer;
+    if (sharing->rank == 0) faiss::write_index(index, &writer);
+    const std::string bytes = sharing->share(std::string(writer.data.begin(), writer.data.end()));
+    if (sharing->rank != 0) {
+      faiss::VectorIOReader reader;
+      reader.data.assign(bytes.begin(), bytes.end());
+      shared.reset(faiss::read_index(&reader));
+      index = shared.get();
+      if (auto* read_ivf = dynamic_cast<faiss::IndexIVF*>(index))
+        read_ivf->nprobe = static_cast<std::size_t>(options.ivf_probe);
+      if (auto* read_hnsw = dynamic_cast<faiss::IndexHNSW*>(index))
+        read_hnsw->hnsw.efSearch = hnsw ? hnsw->hnsw.efSearch : read_hnsw->hnsw.efSearch;
+    }
+  }
   KnnResult result;
   result.build_seconds = secondsSince(t_build);
+
+  // This worker's queries [q0, q1): all of them without sharing.
+  std::size_t q0 = 0, q1 = nq;
+  std::vector<std::size_t> rows_of(sharing ? sharing->workers : 1, nq);
+  if (sharing) {
+    for (int r = 0; r < sharing->workers; ++r)
+      rows_of[r] = nq / sharing->workers + (static_cast<std::size_t>(r) < nq % sharing->workers);
+    for (int r = 0; r < sharing->rank; ++r) q0 += rows_of[r];
+    q1 = q0 + rows_of[sharing->rank];
+  }
 
   // One extra neighbour, because an item is (almost always) its own nearest.
   const auto t_search = Clock::now();
   const int kk = options.k + 1;
-  std::vector<faiss::Index::idx_t> raw_ids(nq * kk);
-  std::vector<float> raw_dist(nq * kk);
-  index->search(static_cast<faiss::Index::idx_t>(nq), query_data, kk, raw_dist.data(),
-                raw_ids.data());
+  const std::size_t mine = q1 - q0;
+  std::vector<faiss::Index::idx_t> raw_ids(mine * kk);
+  std::vector<float> raw_dist(mine * kk);
+  if (mine > 0)
+    index->search(static_cast<faiss::Index::idx_t>(mine), query_data + q0 * dim, kk,
+                  raw_dist.data(), raw_ids.data());
 
   result.num_items = nq;
   result.k = options.k;
-  result.ids.resize(nq * options.k);
-  result.distances.resize(nq * options.k);
-  for (std::size_t i = 0; i < nq; ++i) {
-    const std::size_t self = queries ? (*queries)[i] : i;
+  result.ids.resize(mine * options.k);
+  result.distances.resize(mine * options.k);
+  for (std::size_t i = 0; i < mine; ++i) {
+    const std::size_t self = queries ? (*queries)[q0 + i] : q0 + i;
     int out = 0;
     for (int j = 0; j < kk && out < options.k; ++j) {
       const faiss::Index::idx_t id = raw_ids[i * kk + j];
@@ -118,6 +152,7 @@ KnnResult search(const std::vector<float>& embeddings, int dim,
       result.distances[i * options.k + out] = INFINITY;
     }
   }
+  if (sharing) sharing->gather(result.ids, result.distances, options.k, rows_of);
   result.search_seconds = secondsSince(t_search);
   return result;
 }

@@ -14,6 +14,7 @@
 #include "ssosil_learning/data/demo_dataset.h"
 #include "ssosil_learning/data/ground_truth.h"
 #include "ssosil_learning/data/labels.h"
+#include "ssosil_learning/distributed/worker_group.h"
 #include "ssosil_learning/relabel/embedder.h"
 #include "ssosil_learning/relabel/encoder_view.h"
 #include "ssosil_learning/relabel/knn.h"
@@ -68,6 +69,50 @@ std::vector<int> evaluationTasks(const DemoDataset& dataset, const RelabelHooks&
     note(std::string("relabel: no ground truth (") + e.what() + "): TR scores are -1");
     return {};
   }
+}
+
+// The embeddings of `rows`, each worker embedding its share and the rows gathered.
+std::vector<float> embedShared(WorkerGroup& group, const Embedder& embedder,
+                               const DemoDataset& dataset, const std::vector<std::size_t>& rows) {
+  const auto n = static_cast<std::int64_t>(rows.size());
+  std::vector<std::int64_t> counts;
+  for (int w = 0; w < group.size(); ++w) {
+    const auto [b, e] = shardOf(n, w, group.size());
+    counts.push_back(e - b);
+  }
+  const auto [b, e] = shardOf(n, group.rank(), group.size());
+  std::vector<float> local;
+  if (e > b)
+    local = detail::embedEpisodesOf(embedder, dataset,
+                                    std::vector<std::size_t>(rows.begin() + b, rows.begin() + e));
+  const torch::Tensor mine =
+      torch::from_blob(local.data(), {e - b, embedder.dim()}, torch::kFloat).clone();
+  const torch::Tensor all = group.allGatherRows(mine, counts, "gathering the embeddings");
+  return std::vector<float>(all.data_ptr<float>(), all.data_ptr<float>() + all.numel());
+}
+
+// kNN searches split over the group (knn.h).
+std::shared_ptr<const KnnSharing> knnSharing(const std::shared_ptr<WorkerGroup>& group) {
+  auto s = std::make_shared<KnnSharing>();
+  s->rank = group->rank();
+  s->workers = group->size();
+  s->share = [group](const std::string& bytes) {
+    return group->broadcastBytes(bytes, "sharing the kNN index");
+  };
+  s->gather = [group](std::vector<std::int64_t>& ids, std::vector<float>& distances, int k,
+                      const std::vector<std::size_t>& rows) {
+    std::vector<std::int64_t> counts(rows.begin(), rows.end());
+    const auto mine = static_cast<std::int64_t>(ids.size() / std::max(1, k));
+    const torch::Tensor i =
+        group->allGatherRows(torch::from_blob(ids.data(), {mine, k}, torch::kLong).clone(), counts,
+                             "gathering neighbours");
+    const torch::Tensor d =
+        group->allGatherRows(torch::from_blob(distances.data(), {mine, k}, torch::kFloat).clone(),
+                             counts, "gathering distances");
+    ids.assign(i.data_ptr<std::int64_t>(), i.data_ptr<std::int64_t>() + i.numel());
+    distances.assign(d.data_ptr<float>(), d.data_ptr<float>() + d.numel());
+  };
+  return s;
 }
 
 std::string teacherFingerprint(const std::string& checkpoint_dir) {
@@ -201,7 +246,8 @@ std::string teacherRunDir(const std::string& pipeline_dir, int round) {
 PseudoPairs makePseudoPairs(const std::vector<float>& embeddings, int dim,
                             const std::vector<std::size_t>& episodes,
                             const std::vector<bool>& unlabelled, const RelabelRequest& request,
-                            const std::vector<int>& row_tasks) {
+                            const std::vector<int>& row_tasks,
+                            std::shared_ptr<const KnnSharing> sharing) {
   if (dim <= 0 || embeddings.size() != episodes.size() * static_cast<std::size_t>(dim))
     throw ConfigError("relabel: embeddings are not episodes.size() x dim");
   if (unlabelled.size() != episodes.size())
@@ -236,6 +282,7 @@ PseudoPairs makePseudoPairs(const std::vector<float>& embeddings, int dim,
   knn_options.ivf_lists = request.ivf_lists;
   knn_options.ivf_probe = request.ivf_probe;
   knn_options.threads = request.threads;
+  knn_options.sharing = std::move(sharing);
 
   PseudoPairs out;
   out.pool_size = pool;
@@ -457,13 +504,15 @@ RelabelResult relabel(const RelabelRequest& request, const DemoDataset& dataset,
 
   // Step 2 of the method: embed with the teacher, k nearest neighbours, pseudo-pairs.
   const auto t_embed = Clock::now();
-  const std::vector<float> z = detail::embedEpisodesOf(*embedder, dataset, rows);
-  r.embed_seconds = secondsSince(t_embed);
   const int dim = embedder->dim();
+  const std::vector<float> z = hooks.group ? embedShared(*hooks.group, *embedder, dataset, rows)
+                                           : detail::embedEpisodesOf(*embedder, dataset, rows);
+  r.embed_seconds = secondsSince(t_embed);
   std::vector<int> row_tasks(rows.size(), -1);
   for (std::size_t i = 0; i < rows.size(); ++i)
     if (!is_unlabelled[i]) row_tasks[i] = labelled_task.at(rows[i]);
-  PseudoPairs pp = makePseudoPairs(z, dim, rows, is_unlabelled, request, row_tasks);
+  PseudoPairs pp = makePseudoPairs(z, dim, rows, is_unlabelled, request, row_tasks,
+                                   hooks.group ? knnSharing(hooks.group) : nullptr);
   r.knn_seconds = pp.seconds;
   r.num_pairs = pp.pairs.size();
   r.num_covered = pp.covered_queries;
@@ -479,6 +528,12 @@ RelabelResult relabel(const RelabelRequest& request, const DemoDataset& dataset,
                     formatDouble(request.min_confidence) +
                     " leaves no pseudo-pair for any of the " + std::to_string(r.num_unlabelled) +
                     " unlabelled demos; lower min_confidence or use another selection");
+
+  if (hooks.group && hooks.group->rank() != 0) {  // worker 0 scores and writes
+    r.pairs = std::move(pp.pairs);
+    r.seconds = secondsSince(t0);
+    return r;
+  }
 
   // Evaluation only, after the pairs are fixed.
   const std::vector<int> true_tasks = evaluationTasks(dataset, hooks);

@@ -14,6 +14,7 @@
 #include "ssosil_learning/model/checkpoint.h"
 #include "ssosil_learning/model/one_shot_model.h"
 #include "ssosil_learning/pipeline/pipeline.h"
+#include "ssosil_learning/relabel/relabeler.h"
 #include "ssosil_learning/train/trainer.h"
 #include "ssosil_learning/util/errors.h"
 #include "ssosil_learning/util/run_files.h"
@@ -110,6 +111,31 @@ PipelineResult runPipeline(const std::string& dir, const DistributedOptions& opt
   return Pipeline(cfg, o, data.dataset, data.labels, hooks).run();
 }
 
+// One relabel (kNN, k 3, `index`) of the synthetic set with the teacher in `teacher_dir`,
+// written under `out_dir`; shared by the workers of `group` when set.
+RelabelResult relabelWith(const std::string& teacher_dir, const std::string& out_dir,
+                          const std::string& index, std::shared_ptr<WorkerGroup> group) {
+  const auto data = dataOf(WorkerRun{});
+  RelabelRequest request;
+  request.k = 3;
+  request.index = index;
+  request.ivf_lists = 4;
+  request.ivf_probe = 4;
+  request.threads = 1;
+  request.pipeline_dir = out_dir;
+  request.teacher_checkpoint = teacher_dir;
+  RelabelHooks hooks;
+  hooks.true_tasks = [&](const DemoDataset&) { return data.tasks; };
+  hooks.group = std::move(group);
+  return relabel(request, *data.dataset, data.labels, hooks);
+}
+
+std::string pairsText(const RelabelResult& r) {
+  std::ostringstream os;
+  for (const auto& [a, b] : r.pairs) os << a << "," << b << "\n";
+  return os.str();
+}
+
 // Worker mode: the options come from the environment.
 int workerMain() {
   auto env = [](const char* name) {
@@ -127,10 +153,15 @@ int workerMain() {
   o.store = env("SSOSIL_TEST_STORE");
   o.timeout_s = 20;
   try {
-    if (run.variant == "pipeline")
+    if (run.variant == "pipeline") {
       runPipeline(run.run_dir, o);
-    else
+    } else if (run.variant.rfind("relabel_", 0) == 0) {  // relabel_<index>, teacher in run_dir
+      const RelabelResult r = relabelWith(run.run_dir, env("SSOSIL_TEST_OUT"),
+                                          run.variant.substr(8), joinWorkers(o, "relabel"));
+      std::ofstream(env("SSOSIL_TEST_OUT") + ".pairs") << pairsText(r);
+    } else {
       train(run, o, env("SSOSIL_TEST_OUT"), std::stoi(env("SSOSIL_TEST_DIE_AT")));
+    }
   } catch (const std::exception& e) {
     std::cerr << "worker " << o.rank << " error: " << e.what() << std::endl;
     return 3;
@@ -308,6 +339,44 @@ TEST_F(DistributedTrainer, AKilledWorkerStopsTheOtherAndARelaunchResumes) {
   EXPECT_LT(diff, 1e-5);
 }
 
+class ShardedRelabel : public DistributedTrainer,
+                       public ::testing::WithParamInterface<std::string> {};
+
+TEST_P(ShardedRelabel, TwoWorkersMakeThePairsOfOneProcess) {
+  // A teacher that tells the tasks apart, so the neighbours are not near-ties.
+  WorkerRun teacher;
+  teacher.steps = 60;
+  teacher.run_dir = (dir_ / "teacher").string();
+  train(teacher, DistributedOptions{}, "");
+  const RelabelResult one =
+      relabelWith(teacher.run_dir, (dir_ / "one").string(), GetParam(), nullptr);
+  ASSERT_FALSE(one.pairs.empty());
+
+  WorkerRun run;
+  run.variant = "relabel_" + GetParam();
+  run.run_dir = teacher.run_dir;
+  const WorkerRun runs[2] = {run, run};
+  const Workers w =
+      startTwo(dir_, runs, "127.0.0.1:" + std::to_string(freePort(GetParam() == "ivf")));
+  ASSERT_EQ(w.status[0], 0) << w.log[0];
+  ASSERT_EQ(w.status[1], 0) << w.log[1];
+  for (int r = 0; r < 2; ++r) {
+    std::ifstream in(dir_ / ("worker" + std::to_string(r) + ".pairs"));
+    const std::string pairs((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(pairs, pairsText(one)) << "worker " << r;
+  }
+  // Worker 0 wrote the round, the same file a single process writes.
+  auto read = [](const fs::path& p) {
+    std::ifstream in(p);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  EXPECT_EQ(read(dir_ / "worker0" / "relabel_round_1" / "pseudo_pairs.csv"),
+            read(dir_ / "one" / "relabel_round_1" / "pseudo_pairs.csv"));
+  EXPECT_FALSE(fs::exists(dir_ / "worker1" / "relabel_round_1")) << "worker 1 wrote files";
+}
+
+INSTANTIATE_TEST_SUITE_P(Indexes, ShardedRelabel, ::testing::Values("flat", "ivf"));
+
 TEST_F(DistributedTrainer, TwoWorkersRunThePipelineOfOneProcess) {
   WorkerRun run;
   run.variant = "pipeline";
@@ -316,10 +385,16 @@ TEST_F(DistributedTrainer, TwoWorkersRunThePipelineOfOneProcess) {
   const Workers w = startTwo(dir_, runs, "127.0.0.1:" + std::to_string(freePort(5)));
   ASSERT_EQ(w.status[0], 0) << w.log[0];
   ASSERT_EQ(w.status[1], 0) << w.log[1];
-  // Worker 1 trained both phases; worker 0 relabelled and wrote the files.
+  // Worker 1 trained both phases and took its share of the relabel; worker 0 wrote the files.
   EXPECT_NE(w.log[1].find("teacher: worker 1 from step 0"), std::string::npos) << w.log[1];
+  EXPECT_NE(w.log[1].find("relabel_round_1: worker 1 embedded and searched its share"),
+            std::string::npos)
+      << w.log[1];
   EXPECT_NE(w.log[1].find("student_1: worker 1 from step 0"), std::string::npos) << w.log[1];
-  EXPECT_EQ(w.log[1].find("relabel round 1"), std::string::npos) << w.log[1];
+  EXPECT_EQ(w.log[1].find(" -> " + (dir_ / "two" / "relabel_round_1").string()), std::string::npos)
+      << w.log[1];
+  EXPECT_NE(w.log[0].find(" -> " + (dir_ / "two" / "relabel_round_1").string()), std::string::npos)
+      << w.log[0];
   const PipelineResult one = runPipeline((dir_ / "one").string(), DistributedOptions{});
   ASSERT_TRUE(one.complete);
   std::ifstream summary(dir_ / "two" / "pipeline.yaml");

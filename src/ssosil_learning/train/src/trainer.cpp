@@ -18,6 +18,7 @@
 #include "ssosil_learning/data/demo_dataset.h"
 #include "ssosil_learning/data/frame_store.h"
 #include "ssosil_learning/data/labels.h"
+#include "ssosil_learning/distributed/worker_group.h"
 #include "ssosil_learning/model/augment.h"
 #include "ssosil_learning/model/batch_tensors.h"
 #include "ssosil_learning/model/checkpoint.h"
@@ -28,7 +29,6 @@
 #include "ssosil_learning/util/errors.h"
 #include "ssosil_learning/util/process_heap.h"
 #include "ssosil_learning/util/run_files.h"
-#include "worker_group.h"
 
 namespace ssosil_learning {
 

@@ -2,11 +2,27 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace ssosil_learning {
+
+// One kNN shared by cooperating processes (data-parallel workers): worker 0 builds the index
+// and hands it to the others, each searches its share of the queries, and the rows are
+// gathered, so every worker gets the result one process would.
+struct KnnSharing {
+  int rank = 0;
+  int workers = 1;
+  // Worker 0's bytes on every worker.
+  std::function<std::string(const std::string& bytes)> share;
+  // Every worker's result rows, in rank order, on every worker; `rows[r]` rows of k each.
+  std::function<void(std::vector<std::int64_t>& ids, std::vector<float>& distances, int k,
+                     const std::vector<std::size_t>& rows)>
+      gather;
+};
 
 struct KnnOptions {
   int k = 10;  // neighbours per item, itself excluded; 0 < k < N
@@ -24,6 +40,7 @@ struct KnnOptions {
   int hnsw_ef_construction = 64;  // hnsw: candidate list while building
   int hnsw_ef_search = 0;         // hnsw: candidate list per query; 0 = 2 * (k + 1)
   int threads = 2;                // OpenMP threads FAISS may use
+  std::shared_ptr<const KnnSharing> sharing;  // set: split over workers (results unchanged)
 
   void validate(std::size_t num_items) const;  // throws ConfigError naming the option
 };

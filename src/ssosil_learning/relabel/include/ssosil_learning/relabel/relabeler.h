@@ -3,9 +3,12 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "ssosil_learning/distributed/workers.h"
 
 namespace ssosil_learning {
 
@@ -96,6 +99,11 @@ struct RelabelHooks {
   // Test seam: called with the staging directory once every file is in it, before it replaces
   // relabel_round_<r>/. Throwing here is what a kill or a full disk looks like.
   std::function<void(const std::string& staging_dir)> before_commit;
+  // Data-parallel workers sharing the relabel: each embeds its share of the demos and
+  // searches its share of the queries (the index is built once, by worker 0); the pairs are
+  // those of one process. Worker 0 then scores and writes the files; the others return the
+  // pairs and write nothing.
+  std::shared_ptr<WorkerGroup> group;
 };
 
 // Runs one relabel. Throws, with nothing written or overwritten:
@@ -133,10 +141,13 @@ struct PseudoPairs {
   std::vector<float> confidence;
   double seconds = 0.0;  // the kNN search and the selection
 };
+struct KnnSharing;  // knn.h
+// `sharing`: the kNN searches split over workers (knn.h).
 PseudoPairs makePseudoPairs(const std::vector<float>& embeddings, int dim,
                             const std::vector<std::size_t>& episodes,
                             const std::vector<bool>& unlabelled, const RelabelRequest& request,
-                            const std::vector<int>& row_tasks = {});
+                            const std::vector<int>& row_tasks = {},
+                            std::shared_ptr<const KnnSharing> sharing = nullptr);
 
 // Evaluation only (true_tasks[episode], -1 = unknown). The share of pairs whose two episodes
 // share a known task (-1 for no pairs).

@@ -5,7 +5,7 @@
 
 #include <ros/node_handle.h>
 
-#include "ssosil_learning/train/distributed.h"
+#include "ssosil_learning/distributed/workers.h"
 
 namespace ssosil_learning {
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "ssosil_learning/config/experiment_config.h"
-#include "ssosil_learning/train/distributed.h"
+#include "ssosil_learning/distributed/workers.h"
 
 namespace ssosil_learning {
 

@@ -1,4 +1,4 @@
-#include "worker_group.h"
+#include "ssosil_learning/distributed/worker_group.h"
 
 #include <torch/csrc/distributed/c10d/FileStore.hpp>
 #include <torch/csrc/distributed/c10d/ProcessGroupGloo.hpp>
@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <cstring>
 #include <sstream>
 #include <thread>
 
@@ -214,6 +215,24 @@ torch::Tensor WorkerGroup::allGatherRows(const torch::Tensor& local,
   std::vector<torch::Tensor> rows;
   for (int r = 0; r < options_.workers; ++r) rows.push_back(out[0][r].slice(0, 0, counts[r]));
   return torch::cat(rows, 0);
+}
+
+std::string WorkerGroup::broadcastBytes(const std::string& bytes, const std::string& what) {
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    std::vector<torch::Tensor> size = {
+        torch::full({1}, static_cast<std::int64_t>(bytes.size()), torch::kLong)};
+    impl_->group->broadcast(size)->wait();
+    const std::int64_t n = size[0].item<std::int64_t>();
+    std::vector<torch::Tensor> data = {torch::empty({n}, torch::kUInt8)};
+    if (options_.rank == 0) std::memcpy(data[0].data_ptr(), bytes.data(), bytes.size());
+    impl_->group->broadcast(data)->wait();
+    collective_seconds_ +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return std::string(static_cast<const char*>(data[0].data_ptr()), static_cast<std::size_t>(n));
+  } catch (const std::exception& e) {
+    lost(what, e);
+  }
 }
 
 std::string WorkerGroup::agree(const std::string& key, const std::string& value, bool patient,

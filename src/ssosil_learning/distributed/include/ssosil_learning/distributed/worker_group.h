@@ -1,5 +1,5 @@
 #pragma once
-// The c10d process group of a data-parallel training run (private to the train layer).
+// The c10d process group of data-parallel workers (Gloo), for the training and relabel code.
 
 #include <torch/torch.h>
 
@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "ssosil_learning/train/distributed.h"
+#include "ssosil_learning/distributed/workers.h"
 
 namespace ssosil_learning {
 
@@ -29,7 +29,9 @@ class WorkerGroup {
   // count is `counts[rank]`.
   torch::Tensor allGatherRows(const torch::Tensor& local, const std::vector<std::int64_t>& counts,
                               const std::string& what);
-  // Time spent in allReduceSum and allGatherRows so far.
+  // Worker 0's `bytes` on every worker.
+  std::string broadcastBytes(const std::string& bytes, const std::string& what);
+  // Time spent in allReduceSum, allGatherRows and broadcastBytes so far.
   double collectiveSeconds() const { return collective_seconds_; }
   // Worker 0's `value` on every worker; the others wait up to the store timeout, or with
   // `patient` as long as the store answers. `last`: worker 0 returns only once every worker
