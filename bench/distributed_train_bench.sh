@@ -60,17 +60,25 @@ def parse(name):
     last = rows[-1]
     per_step = (float(last["compute_seconds"]) - float(first["compute_seconds"])) / (
         int(last["step"]) - int(first["step"]))
-    return dict(n=n, per_step=per_step, comm=comm / n, loss=float(last["total_loss"]))
+    return dict(n=n, per_step=per_step, comm=comm / n, loss=float(last["total_loss"]),
+                losses=[float(r["total_loss"]) for r in rows])
 one2, two1, one1 = parse("one2"), parse("two1"), parse("one1")
 print(f"{'run':24s} {'s/step':>8s} {'samples/s':>10s} {'collectives s/step':>19s} {'last loss':>10s}")
 for name, r in (("1 process x 2 threads", one2), ("2 workers x 1 thread", two1),
                 ("1 process x 1 thread", one1)):
     print(f"{name:24s} {r['per_step']:8.3f} {batch / r['per_step']:10.1f} {r['comm']:19.4f} "
           f"{r['loss']:10.5f}")
+# The workers take one process's steps up to float rounding, which training amplifies.
+agree = 0
+for a, b in zip(one2["losses"], two1["losses"]):
+    if abs(a - b) > 1e-5 * max(1.0, abs(a)):
+        break
+    agree += 1
+rel = abs(one2["loss"] - two1["loss"]) / max(1e-12, abs(one2["loss"]))
 print(f"distributed_train_bench ratio 2 workers x 1 thread / 1 process x 2 threads = "
       f"{one2['per_step'] / two1['per_step']:.2f} (samples/s); collectives "
-      f"{100 * two1['comm'] / two1['per_step']:.1f} % of a step; last losses "
-      f"{'equal' if abs(one2['loss'] - two1['loss']) <= 1e-4 * max(1, abs(one2['loss'])) else 'DIFFER'}")
+      f"{100 * two1['comm'] / two1['per_step']:.1f} % of a step; losses equal to 1e-5 for the "
+      f"first {agree} steps, last loss {100 * rel:.3f} % apart")
 # Strong scaling, fixed global batch: T(N) = T_serial + T_parallel / N + C(N). From the
 # 1-thread process, T1 = T_serial + T_parallel; from 2 workers, T2 - C2 = T_serial +
 # T_parallel / 2. Ring all-reduce and all-gather move 2 (N-1)/N of the buffer per worker:

@@ -4,11 +4,14 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <memory>
 #include <string>
 
 #include "ssosil_learning/data/demo_dataset.h"
 #include "ssosil_learning/data/labels.h"
 #include "ssosil_learning/relabel/relabeler.h"
+#include "config_options.h"
+#include "local_workers.h"
 #include "tool_cli.h"
 
 int main(int argc, char** argv) {
@@ -43,13 +46,30 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--index", request.index, "kNN index: flat, ivf or hnsw")->capture_default_str();
   app.add_option("--threads", request.threads, "torch and FAISS threads")->capture_default_str();
+  cli::DistributedCliOptions distributed(app);
   return cli::runTool(app, argc, argv, [&] {
     request.validate();  // before the (long) load
+    const DistributedOptions workers = distributed.get();
+    std::unique_ptr<cli::LocalWorkers> others;
+    if (distributed.startsTheOthers())
+      others = std::make_unique<cli::LocalWorkers>(argc, argv, workers.workers);
     const DemoDataset dataset = DemoDataset::load(dataset_dir);
     const LabelSet labels = LabelSet::load(labels_file);
     RelabelHooks hooks;
     hooks.log = [](const std::string& m) { std::cerr << m << "\n"; };
+    if (workers.enabled())  // every worker must relabel the same thing
+      hooks.group = joinWorkers(
+          workers, "k " + std::to_string(request.k) + " index " + request.index + " selection " +
+                       request.selection + " neighbours " + request.neighbours + " teacher " +
+                       request.teacher_checkpoint + " round " + std::to_string(request.round) +
+                       " dataset " + dataset.fingerprint() + " labels " +
+                       std::to_string(labels.labelled.size()) + "/" +
+                       std::to_string(labels.unlabelled.size()));
     const RelabelResult r = relabel(request, dataset, labels, hooks);
+    if (others) others->wait();
+    std::printf("embedding %.3f s, kNN %.3f s%s\n", r.embed_seconds, r.knn_seconds,
+                workers.enabled() ? " (this worker)" : "");
+    if (workers.rank != 0) return 0;
     std::printf(
         "selection %s k %d min_confidence %g: %zu pairs, %zu of %zu unlabelled demos "
         "covered (%.3f)\n",
