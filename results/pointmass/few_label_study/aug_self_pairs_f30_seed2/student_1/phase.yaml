@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm30_augself_s2/student_1/ckpt_008000
+config: /work/main/data/exp/pm30_augself_s2/student_1/config.yaml
+seed: 3
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f30_seed2.yaml
+pseudo_pairs: /work/main/data/exp/pm30_augself_s2/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 4536
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.880625
+  10: 0.8714874999999876
+  50: 0.8609399999999664
+  100: 0.8560974999999678
+  200: 0.8496143749999906
+validation_tr1: 0.8722222222222222
+embeddings: embeddings.csv
+compute_seconds: 2178.408573898001
+seconds_this_run: 2184.494435578
+git_commit: 5c814f2a4bdb002bdb9fc805af1badad468ff0c8
+created: 2026-12-17T19:56:46Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm30_augself_s2/teacher/ckpt_008000
+config: /work/main/data/exp/pm30_augself_s2/teacher/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f30_seed2.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.8835
+  10: 0.8730624999999858
+  50: 0.8595874999999629
+  100: 0.8531924999999614
+  200: 0.8457724999999756
+validation_tr1: 0.8763888888888889
+embeddings: embeddings.csv
+compute_seconds: 2373.4710267739965
+seconds_this_run: 1467.675349862
+git_commit: 5c814f2a4bdb002bdb9fc805af1badad468ff0c8
+created: 2026-12-17T19:20:18Z
