@@ -6,7 +6,9 @@
 # build and search at 1,000,000 embeddings shaped like the teacher's, and a table
 # extrapolates a 1M-demo relabel to N workers (the model is printed) and names the worker
 # count at which it takes <= 60 s.
-# Usage: bench/sharded_relabel_bench.sh TEACHER_RUN_DIR DATASET_DIR LABELS_FILE
+# Usage: [IVF_LISTS=N] bench/sharded_relabel_bench.sh TEACHER_RUN_DIR DATASET_DIR LABELS_FILE
+#   IVF_LISTS: inverted lists of the 1M index (default 0: 4 sqrt(n) = 4000); fewer lists
+#   build faster and search slower.
 #   e.g. a pointmass teacher of `pipeline`, its dataset and labels file; the teacher's
 #   embeddings.csv shapes the 1M synthetic embeddings.
 set -euo pipefail
@@ -23,12 +25,14 @@ port=$((29500 + $$ % 1000))
 "$bin/relabel" "${common[@]}" --out "$work/two1" --threads 1 --workers 2 \
   --store 127.0.0.1:$port >"$work/two1.log" 2>&1
 "$bin/relabel" "${common[@]}" --out "$work/one1" --threads 1 >"$work/one1.log" 2>&1
-"$bin/bench_ivf" --n 1000000 --dim "$(head -1 "$teacher/embeddings.csv" | tr ',' '\n' | grep -c '^z')" \
-  --k 10 --queries 1000 --like "$teacher/embeddings.csv" --probes 32 --hnsw-ef '' --threads 1 \
+dim=$(head -1 "$teacher/embeddings.csv" | tr ',' '\n' | grep -c '^z')
+"$bin/bench_ivf" --n 1000000 --dim "$dim" \
+  --k 10 --queries 1000 --like "$teacher/embeddings.csv" --lists "${IVF_LISTS:-0}" --probes 32 \
+  --hnsw-ef '' --threads 1 \
   >"$work/ivf.log" 2>&1
-/usr/bin/python3 - "$work" <<'PY'
+/usr/bin/python3 - "$work" "$dim" <<'PY'
 import csv, os, re, sys
-work = sys.argv[1]
+work, dim = sys.argv[1], int(sys.argv[2])
 def run(name):
     log = open(os.path.join(work, name + ".log")).read()
     emb, knn = [float(x) for x in re.findall(r"embedding ([\d.]+) s, kNN ([\d.]+) s", log)[0]]
@@ -55,7 +59,7 @@ build, search_s, queries = float(m.group(1)), float(m.group(2)), int(m.group(3))
 n = 1_000_000
 embed_rate = two1["demos"] / 2 / two1["emb"]  # demos/s of one 1-thread worker
 search_rate = queries / search_s                # queries/s, one thread
-index_bytes = n * 64 * 4                        # flat codes of a 64-d IVF index
+index_bytes = n * dim * 4                       # the IVF index's flat codes
 print(f"model (1M demos, 1-thread workers): T(N) = 1e6 / (N x {embed_rate:.0f} demos/s) "
       f"+ {build:.1f} s IVF build on worker 0 + {index_bytes / 1e9:.2f} GB broadcast at an assumed 1 GB/s "
       f"+ 1e6 / (N x {search_rate:.0f} queries/s)")

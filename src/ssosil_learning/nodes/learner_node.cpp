@@ -74,6 +74,17 @@ class LearnerNode {
   std::string labelsFile(const DemoDataset& dataset) {
     if (!options_.labels.empty()) return options_.labels;
     const std::string path = options_.run_dir + "/labels.yaml";
+    if (options_.distributed.rank > 0) {  // worker 0 makes the split; the others read it
+      const ros::WallTime deadline =
+          ros::WallTime::now() + ros::WallDuration(options_.distributed.timeout_s);
+      while (!fs::exists(path) && ros::WallTime::now() < deadline && !stop_)
+        ros::WallDuration(0.2).sleep();
+      if (!fs::exists(path))
+        throw ConfigError("worker " + std::to_string(options_.distributed.rank) + ": no " + path +
+                          " from worker 0 within " +
+                          std::to_string(options_.distributed.timeout_s) + " s");
+      return path;
+    }
     if (fs::exists(path)) return path;  // made by an earlier, resumed run
     SplitOptions split;
     split.seed = static_cast<std::uint32_t>(options_.split_seed);

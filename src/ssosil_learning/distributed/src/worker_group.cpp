@@ -116,7 +116,7 @@ WorkerGroup::WorkerGroup(const DistributedOptions& options, const std::string& i
     }
     impl_->store->setTimeout(timeout);
   } catch (const std::exception& e) {
-    throw LearningError("distributed training: " + me + ": no rendezvous at store " +
+    throw LearningError("data-parallel workers: " + me + ": no rendezvous at store " +
                         options_.store + " within " + std::to_string(options_.timeout_s) +
                         " s (is worker 0 running there, and all workers started?): " + e.what());
   }
@@ -140,11 +140,11 @@ WorkerGroup::WorkerGroup(const DistributedOptions& options, const std::string& i
       if (verdict == "ok") verdict.clear();
     }
   } catch (const std::exception& e) {
-    throw LearningError("distributed training: " + me + ": the workers did not all check in at " +
+    throw LearningError("data-parallel workers: " + me + ": the workers did not all check in at " +
                         options_.store + " within " + std::to_string(options_.timeout_s) +
                         " s: " + e.what());
   }
-  if (!verdict.empty()) throw ConfigError("distributed training refused: " + verdict);
+  if (!verdict.empty()) throw ConfigError("data-parallel run refused: " + verdict);
 
   try {
     auto opts = c10d::ProcessGroupGloo::Options::create();
@@ -165,7 +165,7 @@ WorkerGroup::WorkerGroup(const DistributedOptions& options, const std::string& i
 WorkerGroup::~WorkerGroup() = default;
 
 void WorkerGroup::lost(const std::string& what, const std::exception& e) const {
-  throw LearningError("distributed training: " + what + " failed on worker " +
+  throw LearningError("data-parallel workers: " + what + " failed on worker " +
                       std::to_string(options_.rank) + " of " + std::to_string(options_.workers) +
                       " (another worker stopped or the network failed; the last checkpoint is "
                       "intact, relaunch all workers to resume): " +
