@@ -31,7 +31,7 @@ dim=$(head -1 "$teacher/embeddings.csv" | tr ',' '\n' | grep -c '^z')
   --hnsw-ef '' --threads 1 \
   >"$work/ivf.log" 2>&1
 /usr/bin/python3 - "$work" "$dim" <<'PY'
-import csv, os, re, sys
+import csv, math, os, re, sys
 work, dim = sys.argv[1], int(sys.argv[2])
 def run(name):
     log = open(os.path.join(work, name + ".log")).read()
@@ -64,14 +64,14 @@ print(f"model (1M demos, 1-thread workers): T(N) = 1e6 / (N x {embed_rate:.0f} d
       f"+ {build:.1f} s IVF build on worker 0 + {index_bytes / 1e9:.2f} GB broadcast at an assumed 1 GB/s "
       f"+ 1e6 / (N x {search_rate:.0f} queries/s)")
 print(f"{'workers':>8s} {'T (s)':>8s}")
-best = None
 for w in (1, 2, 8, 32, 64, 128, 256):
     t = n / (w * embed_rate) + build + index_bytes / 1e9 + n / (w * search_rate)
     print(f"{w:8d} {t:8.1f}")
-    if best is None and t <= 60:
-        best = w
 floor = build + index_bytes / 1e9
-print(f"relabel of 1M <= 60 s from {best} workers" if best else
-      f"never <= 60 s: the IVF build on one worker alone is {floor:.1f} s (build it with "
-      f"more threads, or a sampled index)")
+if floor < 60:
+    best = math.ceil((n / embed_rate + n / search_rate) / (60 - floor))
+    print(f"relabel of 1M <= 60 s from {best} workers")
+else:
+    print(f"never <= 60 s: the IVF build on worker 0 alone is {floor:.1f} s (fewer lists "
+          f"(IVF_LISTS) or more threads for the build)")
 PY
