@@ -33,13 +33,15 @@ struct WorkerRun {
   std::string variant = "demo";
   int steps = 4;
   double lr = 3e-3;
-  std::string run_dir;  // with checkpoints every 2 steps when set
+  std::string run_dir;     // with checkpoints every 2 steps when set
+  unsigned data_seed = 1;  // of the synthetic demos
 };
 
 testing_data::Synthetic dataOf(const WorkerRun& run) {
   SyntheticSpec spec;
   spec.discrete = run.variant == "oracle";
   spec.labelled_fraction = 0.5;
+  spec.seed = run.data_seed;
   return makeSynthetic(spec);
 }
 
@@ -147,6 +149,7 @@ int workerMain() {
   run.steps = std::stoi(env("SSOSIL_TEST_STEPS"));
   run.lr = std::stod(env("SSOSIL_TEST_LR"));
   run.run_dir = env("SSOSIL_TEST_RUN_DIR");
+  run.data_seed = static_cast<unsigned>(std::stoul(env("SSOSIL_TEST_DATA_SEED")));
   DistributedOptions o;
   o.rank = std::stoi(env("SSOSIL_TEST_WORKER"));
   o.workers = std::stoi(env("SSOSIL_TEST_WORKERS"));
@@ -171,8 +174,8 @@ int workerMain() {
 
 std::string selfPath() { return fs::read_symlink("/proc/self/exe").string(); }
 
-// Ports of this test process (k < 6), apart from those of another one running beside it.
-int freePort(int k) { return 30000 + static_cast<int>(::getpid() % 5000) * 6 + k; }
+// Ports of this test process (k < 8), apart from those of another one running beside it.
+int freePort(int k) { return 30000 + static_cast<int>(::getpid() % 4000) * 8 + k; }
 
 struct Workers {
   int status[2] = {-1, -1};
@@ -187,6 +190,7 @@ Workers startTwo(const fs::path& dir, const WorkerRun runs[2], const std::string
     cmd << "SSOSIL_TEST_WORKER=" << r << " SSOSIL_TEST_WORKERS=2 SSOSIL_TEST_STORE=" << store
         << " SSOSIL_TEST_VARIANT=" << runs[r].variant << " SSOSIL_TEST_STEPS=" << runs[r].steps
         << " SSOSIL_TEST_LR=" << runs[r].lr << " SSOSIL_TEST_RUN_DIR=" << runs[r].run_dir
+        << " SSOSIL_TEST_DATA_SEED=" << runs[r].data_seed
         << " SSOSIL_TEST_OUT=" << (dir / ("worker" + std::to_string(r))).string()
         << " SSOSIL_TEST_DIE_AT=" << (die_at ? die_at[r] : 0) << " " << shellQuote(selfPath())
         << " > " << (dir / ("log" + std::to_string(r))).string() << " 2>&1";
@@ -309,6 +313,18 @@ TEST_F(DistributedTrainer, WorkersWithDifferentConfigsAreRefusedNamingTheDiffere
     EXPECT_NE(w.log[r].find("optim.lr: 0.001"), std::string::npos) << w.log[r];
   }
   EXPECT_FALSE(fs::exists(dir_ / "worker0"));
+}
+
+TEST_F(DistributedTrainer, WorkersWithDifferentDatasetsAreRefusedNamingTheDifference) {
+  WorkerRun a, b;
+  b.data_seed = 2;  // other demos: another fingerprint
+  const WorkerRun runs[2] = {a, b};
+  const Workers w = startTwo(dir_, runs, "127.0.0.1:" + std::to_string(freePort(6)));
+  for (int r = 0; r < 2; ++r) {
+    EXPECT_NE(w.status[r], 0) << w.log[r];
+    EXPECT_NE(w.log[r].find("refused"), std::string::npos) << w.log[r];
+    EXPECT_NE(w.log[r].find("dataset_fingerprint"), std::string::npos) << w.log[r];
+  }
 }
 
 TEST_F(DistributedTrainer, AKilledWorkerStopsTheOtherAndARelaunchResumes) {
