@@ -7,11 +7,11 @@
 #include <memory>
 #include <string>
 
+#include "config_options.h"
+#include "local_workers.h"
 #include "ssosil_learning/data/demo_dataset.h"
 #include "ssosil_learning/data/labels.h"
 #include "ssosil_learning/relabel/relabeler.h"
-#include "config_options.h"
-#include "local_workers.h"
 #include "tool_cli.h"
 
 int main(int argc, char** argv) {
@@ -62,9 +62,7 @@ int main(int argc, char** argv) {
           workers, "k " + std::to_string(request.k) + " index " + request.index + " selection " +
                        request.selection + " neighbours " + request.neighbours + " teacher " +
                        request.teacher_checkpoint + " round " + std::to_string(request.round) +
-                       " dataset " + dataset.fingerprint() + " labels " +
-                       std::to_string(labels.labelled.size()) + "/" +
-                       std::to_string(labels.unlabelled.size()));
+                       " dataset " + dataset.fingerprint() + " labels " + labels.trainingDigest());
     const RelabelResult r = relabel(request, dataset, labels, hooks);
     if (others) others->wait();
     std::printf("embedding %.3f s, kNN %.3f s%s\n", r.embed_seconds, r.knn_seconds,

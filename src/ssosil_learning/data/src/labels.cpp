@@ -11,6 +11,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "ssosil_learning/util/fnv_hash.h"
+
 #include "ssosil_learning/data/demo_dataset.h"
 #include "ssosil_learning/util/errors.h"
 
@@ -148,6 +150,18 @@ LabelSet LabelSet::load(const std::string& path) {
     throw DataError(path + ": bad value for key '" + key + "': " + e.what());
   }
   return ls;
+}
+
+std::string LabelSet::trainingDigest() const {
+  detail::Fnv1a64 h;
+  h.addString("ssosil_labels_v1");
+  for (const auto& l : labelled) {
+    h.addString(l.file);
+    h.addValue(static_cast<std::int32_t>(l.task_id));
+  }
+  h.addString("unlabelled");
+  for (const auto& f : unlabelled) h.addString(f);
+  return h.hex();
 }
 
 void LabelSet::save(const std::string& path) const {

@@ -13,7 +13,6 @@
 #include "ssosil_learning/relabel/embedder.h"
 #include "ssosil_learning/relabel/retrieval_report.h"
 #include "ssosil_learning/util/errors.h"
-#include "ssosil_learning/util/fnv_hash.h"
 #include "ssosil_learning/util/run_files.h"
 
 namespace ssosil_learning {
@@ -44,19 +43,6 @@ std::vector<std::pair<int, double>> readScores(const YAML::Node& n) {
   if (n && n.IsMap())
     for (const auto& kv : n) out.emplace_back(kv.first.as<int>(), kv.second.as<double>());
   return out;
-}
-
-// Labels as training sees them (files and labelled tasks): part of what shapes a pipeline.
-std::string labelsHash(const LabelSet& labels) {
-  detail::Fnv1a64 h;
-  h.addString("ssosil_labels_v1");
-  for (const auto& l : labels.labelled) {
-    h.addString(l.file);
-    h.addValue(static_cast<std::int32_t>(l.task_id));
-  }
-  h.addString("unlabelled");
-  for (const auto& f : labels.unlabelled) h.addString(f);
-  return h.hex();
 }
 
 }  // namespace
@@ -239,7 +225,7 @@ struct Pipeline::Impl {
     y << YAML::Key << "teacher_steps" << YAML::Value << phaseConfig("teacher").steps;
     y << YAML::Key << "student_steps" << YAML::Value << phaseConfig("student_1").steps;
     y << YAML::Key << "dataset_fingerprint" << YAML::Value << dataset->fingerprint();
-    y << YAML::Key << "labels_hash" << YAML::Value << labelsHash(labels);
+    y << YAML::Key << "labels_hash" << YAML::Value << labels.trainingDigest();
     y << YAML::Key << "config" << YAML::Value << YAML::Load(experimentConfigToYaml(c));
     y << YAML::EndMap;
     return y.c_str();

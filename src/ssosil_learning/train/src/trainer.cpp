@@ -65,14 +65,10 @@ std::string trainingIdentity(const ExperimentConfig& config, const DemoDataset& 
   c.device = defaults.device;
   c.dataset_dir = c.labels_file = c.run_dir = c.plot_script = "";
   c.log_every_seconds = defaults.log_every_seconds;
-  std::string label_text;
-  for (const auto& l : labels.labelled)
-    label_text += l.file + "=" + std::to_string(l.task_id) + ";";
-  for (const auto& f : labels.unlabelled) label_text += f + ";";
   std::ostringstream os;
   os << experimentConfigToYaml(c) << "\ndataset_fingerprint: " << dataset.fingerprint()
      << "\nlabels: " << labels.labelled.size() << " labelled, " << labels.unlabelled.size()
-     << " unlabelled, digest " << std::hex << std::hash<std::string>{}(label_text) << "\n";
+     << " unlabelled, digest " << labels.trainingDigest() << "\n";
   return os.str();
 }
 

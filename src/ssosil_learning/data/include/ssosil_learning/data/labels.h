@@ -38,6 +38,8 @@ struct LabelSet {
 
   // Throws DataError naming the file and problem (an unknown key is named too).
   static LabelSet load(const std::string& path);
+  // Hash of the labels as training sees them (labelled files and tasks, unlabelled files).
+  std::string trainingDigest() const;
   // Atomic write (`path`.tmp, then rename). Throws DataError.
   void save(const std::string& path) const;
   // Every named file exists in the dataset and is named once, in one section; tasks in
