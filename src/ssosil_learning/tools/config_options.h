@@ -81,6 +81,11 @@ class DistributedCliOptions {
   }
   // True when this process is to start the other workers (--workers > 1 without --rank).
   bool startsTheOthers() const { return options_.workers > 1 && rank_ < 0; }
+  // What the tool's messages start with: "[train] ", or "[train 1] " in a data-parallel run.
+  std::string logPrefix(const std::string& tool) const {
+    const DistributedOptions o = get();
+    return o.enabled() ? "[" + tool + " " + std::to_string(o.rank) + "] " : "[" + tool + "] ";
+  }
 
  private:
   DistributedOptions options_;

@@ -10,6 +10,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -74,6 +75,14 @@ class LocalWorkers {
 
   std::vector<pid_t> pids_;
 };
+
+// The other workers when this process is to start them (DistributedCliOptions::startsTheOthers),
+// else none.
+inline std::unique_ptr<LocalWorkers> startLocalWorkers(bool starts_the_others, int argc,
+                                                       char** argv, int workers) {
+  if (!starts_the_others) return nullptr;
+  return std::make_unique<LocalWorkers>(argc, argv, workers);
+}
 
 }  // namespace cli
 }  // namespace ssosil_learning

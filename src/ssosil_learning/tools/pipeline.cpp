@@ -66,16 +66,13 @@ int main(int argc, char** argv) {
         hooks.distributed = distributed.get();
         const bool lead = hooks.distributed.rank == 0;
         const bool report = !no_report && lead;
-        const std::string who = hooks.distributed.enabled()
-                                    ? "[pipeline " + std::to_string(hooks.distributed.rank) + "] "
-                                    : "[pipeline] ";
+        const std::string who = distributed.logPrefix("pipeline");
         hooks.log = [who](const std::string& msg) { std::cerr << who << msg << std::endl; };
         hooks.git_commit = currentGitCommit(".");
         cli::stopOnSignals();
 
-        std::unique_ptr<cli::LocalWorkers> others;
-        if (distributed.startsTheOthers())
-          others = std::make_unique<cli::LocalWorkers>(argc, argv, hooks.distributed.workers);
+        const auto others = cli::startLocalWorkers(distributed.startsTheOthers(), argc, argv,
+                                                   hooks.distributed.workers);
         Pipeline pipeline(config, options, hooks);
         auto last_print = std::chrono::steady_clock::now();
         const PipelineResult result = pipeline.run([&](const PipelineProgress& p) {

@@ -50,9 +50,8 @@ int main(int argc, char** argv) {
   return cli::runTool(app, argc, argv, [&] {
     request.validate();  // before the (long) load
     const DistributedOptions workers = distributed.get();
-    std::unique_ptr<cli::LocalWorkers> others;
-    if (distributed.startsTheOthers())
-      others = std::make_unique<cli::LocalWorkers>(argc, argv, workers.workers);
+    const auto others =
+        cli::startLocalWorkers(distributed.startsTheOthers(), argc, argv, workers.workers);
     const DemoDataset dataset = DemoDataset::load(dataset_dir);
     const LabelSet labels = LabelSet::load(labels_file);
     RelabelHooks hooks;

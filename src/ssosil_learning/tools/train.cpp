@@ -37,16 +37,13 @@ int main(int argc, char** argv) {
         TrainerHooks hooks;
         hooks.distributed = distributed.get();
         const bool lead = hooks.distributed.rank == 0;
-        const std::string who = hooks.distributed.enabled()
-                                    ? "[train " + std::to_string(hooks.distributed.rank) + "] "
-                                    : "[train] ";
+        const std::string who = distributed.logPrefix("train");
         hooks.log = [who](const std::string& msg) { std::cerr << who << msg << std::endl; };
         hooks.git_commit = currentGitCommit(".");
 
         cli::stopOnSignals();
-        std::unique_ptr<cli::LocalWorkers> others;
-        if (distributed.startsTheOthers())
-          others = std::make_unique<cli::LocalWorkers>(argc, argv, hooks.distributed.workers);
+        const auto others = cli::startLocalWorkers(distributed.startsTheOthers(), argc, argv,
+                                                   hooks.distributed.workers);
         Trainer trainer(config, hooks);
         std::cerr << who << config.phase << ": run dir " << config.run_dir << ", step "
                   << trainer.currentStep() << "/" << config.steps << ", commit " << hooks.git_commit

@@ -126,14 +126,13 @@ std::string teacherFingerprint(const std::string& checkpoint_dir) {
 
 void writePairs(const std::string& path, const DemoDataset& dataset, const PseudoPairs& pp,
                 const std::vector<int>& true_tasks) {
-  // k * N lines (1.6 M for 8000 demos at k = 200): built in a buffer, written in large
-  // blocks; file names quoted once per episode.
+  // k * N lines (1.6 M for 8000 demos at k = 200); file names quoted once per episode.
   std::vector<std::string> names(dataset.numEpisodes());
   for (std::size_t e = 0; e < names.size(); ++e) names[e] = csvField(dataset.episode(e).file);
   const auto name = [&](std::size_t e) -> const std::string& { return names[e]; };
-  std::ofstream out(path, std::ios::binary);
-  std::string buf =
-      "query_file,neighbour_file,query_episode,neighbour_episode,rank,distance,same_task\n";
+  BlockWriter out(path);
+  std::string& buf = out.buffer();
+  buf = "query_file,neighbour_file,query_episode,neighbour_episode,rank,distance,same_task\n";
   for (std::size_t i = 0; i < pp.pairs.size(); ++i) {
     const auto [a, b] = pp.pairs[i];
     buf += name(a);
@@ -151,14 +150,9 @@ void writePairs(const std::string& path, const DemoDataset& dataset, const Pseud
     if (!true_tasks.empty() && true_tasks[a] >= 0 && true_tasks[b] >= 0)
       buf += true_tasks[a] == true_tasks[b] ? '1' : '0';
     buf += '\n';
-    if (buf.size() > (1u << 20)) {
-      out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
-      buf.clear();
-    }
+    out.flushIfFull();
   }
-  out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
-  out.flush();
-  if (!out) throw LearningError("cannot write " + path);
+  out.close();
 }
 
 std::string summaryYaml(const RelabelRequest& req, const RelabelResult& r,

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <map>
 #include <set>
@@ -175,8 +174,9 @@ void writeEmbeddingsCsv(const std::string& path, const DemoDataset& dataset,
     for (const auto& l : labels->validation) split[l.file] = {"validation", -1};
     for (const auto& l : labels->held_out) split[l.file] = {"held_out", -1};
   }
-  std::ofstream out(path, std::ios::binary);
-  std::string buf = "row,episode,file,split,label,true_task";
+  BlockWriter out(path);
+  std::string& buf = out.buffer();
+  buf = "row,episode,file,split,label,true_task";
   for (int c = 0; c < dim; ++c) buf += ",z_" + std::to_string(c);
   buf += '\n';
   for (std::size_t i = 0; i < episodes.size(); ++i) {
@@ -199,14 +199,9 @@ void writeEmbeddingsCsv(const std::string& path, const DemoDataset& dataset,
       appendFloat(buf, z[i * dim + c]);
     }
     buf += '\n';
-    if (buf.size() > (1u << 20)) {
-      out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
-      buf.clear();
-    }
+    out.flushIfFull();
   }
-  out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
-  out.flush();
-  if (!out) throw LearningError("cannot write " + path);
+  out.close();
 }
 
 std::string describeMethod(const ExperimentConfig& config) {

@@ -1,11 +1,15 @@
 // The run-files helpers every layer writes its files with (util/run_files.h).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
+#include "ssosil_learning/util/errors.h"
 #include "ssosil_learning/util/run_files.h"
 
 namespace ssosil_learning {
@@ -50,6 +54,39 @@ TEST(RunFiles, UtcNowIsIso8601AndSecondsSinceCounts) {
   EXPECT_EQ(now.back(), 'Z');
   const auto t0 = std::chrono::steady_clock::now() - std::chrono::seconds(2);
   EXPECT_GE(secondsSince(t0), 2.0);
+}
+
+TEST(RunFiles, BlockWriterWritesEveryBlockInOrder) {
+  const fs::path path = fs::temp_directory_path() / ("block_writer_" + std::to_string(::getpid()));
+  std::string expected;
+  {
+    BlockWriter out(path.string());
+    for (int i = 0; i < 300000; ++i) {  // ~2.5 MiB: several full blocks and a rest
+      out.buffer() += "line,";
+      appendInt(out.buffer(), i);
+      out.buffer() += '\n';
+      expected += "line," + std::to_string(i) + "\n";
+      out.flushIfFull();
+      EXPECT_LE(out.buffer().size(), (1u << 20) + 32u);
+    }
+    out.close();
+  }
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream read;
+  read << in.rdbuf();
+  EXPECT_EQ(read.str(), expected);
+  fs::remove(path);
+}
+
+TEST(RunFiles, BlockWriterNamesTheFileItCannotWrite) {
+  BlockWriter out("/nonexistent_dir/pairs.csv");
+  out.buffer() = "x\n";
+  try {
+    out.close();
+    FAIL() << "no error";
+  } catch (const LearningError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent_dir/pairs.csv"), std::string::npos);
+  }
 }
 
 }  // namespace

@@ -204,6 +204,21 @@ void appendInt(std::string& out, long long v) {
   out.append(buf, r.ptr);
 }
 
+BlockWriter::BlockWriter(const std::string& path) : path_(path), out_(path, std::ios::binary) {}
+
+void BlockWriter::flushIfFull() {
+  if (buf_.size() < (1u << 20)) return;
+  out_.write(buf_.data(), static_cast<std::streamsize>(buf_.size()));
+  buf_.clear();
+}
+
+void BlockWriter::close() {
+  out_.write(buf_.data(), static_cast<std::streamsize>(buf_.size()));
+  buf_.clear();
+  out_.flush();
+  if (!out_) throw LearningError("cannot write " + path_);
+}
+
 std::string csvField(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
   std::string out = "\"";

@@ -5,6 +5,7 @@
 // stamps, number formatting, and the helper scripts the writers run for their plots.
 
 #include <chrono>
+#include <fstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -56,6 +57,23 @@ std::string formatDouble(double v);
 // The same, appended to a buffer (large CSV files are built in memory, then written once).
 void appendFloat(std::string& out, float v);
 void appendInt(std::string& out, long long v);
+
+// A large text file (pseudo-pairs, embeddings: millions of lines) written in 1 MiB blocks
+// that the caller builds in buffer() with the append* functions.
+class BlockWriter {
+ public:
+  explicit BlockWriter(const std::string& path);
+  std::string& buffer() { return buf_; }
+  // Writes the buffer once it holds a block; call after each line.
+  void flushIfFull();
+  // Writes the rest; throws LearningError naming the file when any write failed.
+  void close();
+
+ private:
+  std::string path_;
+  std::ofstream out_;
+  std::string buf_;
+};
 
 // CSV: a field quoted only when it must be; one line split into fields (quotes honoured).
 std::string csvField(const std::string& s);
