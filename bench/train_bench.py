@@ -296,6 +296,8 @@ def self_supervised_info_nce(v1, v2, temperature):
 # ---------------------------------------------------------------- synthetic data + batches
 
 def evenly_spaced(count, mx):
+    if mx == 1:  # the segment's end: where the agent got to (as batch_tensors.cpp)
+        return [count - 1]
     if mx <= 0 or count <= mx:
         return list(range(count))
     return [int(round(i * (count - 1) / (mx - 1))) for i in range(mx)]

@@ -256,6 +256,108 @@ void reportCore(const std::string& setting, const std::vector<float>& x, int dim
             << "x (goal recall >= 0.95: " << (r >= 0.95 ? "met" : "NOT met") << ")" << std::endl;
 }
 
+// A seeded sample of distinct query items and their exact neighbours (FAISS IndexFlatL2).
+struct QuerySample {
+  std::vector<std::size_t> queries;
+  std::vector<float> qx;                         // their embeddings, [queries x dim]
+  std::vector<std::vector<std::int64_t>> exact;  // their k nearest other items
+  double exact_s = 0.0;                          // the exact search's time
+};
+
+QuerySample exactSample(const std::vector<float>& x, int dim, std::size_t nq, int k,
+                        unsigned seed) {
+  using ssosil_learning::secondsSince;
+  const std::size_t n = x.size() / dim;
+  QuerySample s;
+  s.queries.resize(n);
+  for (std::size_t i = 0; i < n; ++i) s.queries[i] = i;
+  std::shuffle(s.queries.begin(), s.queries.end(), std::mt19937(seed + 1));
+  s.queries.resize(std::min(nq, n));
+  s.qx.resize(s.queries.size() * dim);
+  for (std::size_t q = 0; q < s.queries.size(); ++q)
+    std::copy_n(x.data() + s.queries[q] * dim, dim, s.qx.data() + q * dim);
+  const int kk = k + 1;
+  const auto t = Clock::now();
+  faiss::IndexFlatL2 flat(dim);
+  flat.add(static_cast<faiss::Index::idx_t>(n), x.data());
+  std::vector<faiss::Index::idx_t> ids(s.queries.size() * kk);
+  std::vector<float> dist(s.queries.size() * kk);
+  flat.search(static_cast<faiss::Index::idx_t>(s.queries.size()), s.qx.data(), kk, dist.data(),
+              ids.data());
+  s.exact_s = secondsSince(t);
+  s.exact.resize(s.queries.size());
+  for (std::size_t q = 0; q < s.queries.size(); ++q)
+    s.exact[q] = dropSelf(ids.data() + q * kk, kk, static_cast<std::int64_t>(s.queries[q]), k);
+  std::cout << "exact (FAISS IndexFlatL2): " << s.queries.size() << " queries in " << s.exact_s
+            << " s = " << std::setprecision(0) << s.queries.size() / s.exact_s
+            << " queries/s; all-vs-all extrapolated " << std::setprecision(1)
+            << s.exact_s * n / s.queries.size() << " s" << std::endl;
+  return s;
+}
+
+// One IVF index searched with each probe count; returns the first that reaches recall 0.95
+// (else the last); every one is reported.
+int benchIvf(const std::vector<float>& x, int dim, const QuerySample& s, int k, int lists,
+             int train_per_list, int iterations, const std::vector<int>& probes) {
+  using ssosil_learning::secondsSince;
+  const std::size_t n = x.size() / dim;
+  auto t = Clock::now();
+  faiss::IndexFlatL2 coarse(dim);
+  faiss::IndexIVFFlat ivf(&coarse, dim, lists, faiss::METRIC_L2);
+  ivf.cp.max_points_per_centroid = train_per_list;
+  ivf.cp.niter = iterations;
+  ivf.train(static_cast<faiss::Index::idx_t>(n), x.data());
+  const double train_s = secondsSince(t);
+  t = Clock::now();
+  ivf.add(static_cast<faiss::Index::idx_t>(n), x.data());
+  const double add_s = secondsSince(t);
+  std::cout << std::setprecision(2) << "IVF build: train " << train_s << " s (k-means on "
+            << std::min<std::size_t>(n, static_cast<std::size_t>(lists) * train_per_list)
+            << " points) + add " << add_s << " s = " << train_s + add_s << " s" << std::endl;
+  int chosen = -1;
+  for (int p : probes) {
+    ivf.nprobe = static_cast<std::size_t>(p);
+    const SampleSearch r = searchSample(ivf, s.qx, s.queries, s.exact, k);
+    std::cout << "  probe " << std::setw(4) << p << ": recall@" << k << " " << std::setprecision(4)
+              << r.recall << ", " << std::setprecision(3) << r.seconds << " s ("
+              << std::setprecision(0) << s.queries.size() / r.seconds
+              << " queries/s), speed-up over exact " << std::setprecision(1)
+              << s.exact_s / r.seconds << "x; all-vs-all extrapolated "
+              << r.seconds * n / s.queries.size() << " s" << std::endl;
+    if (chosen < 0 && r.recall >= 0.95) chosen = p;
+  }
+  if (chosen >= 0) return chosen;
+  std::cout << "no probe count reached recall 0.95: try larger --probes" << std::endl;
+  return probes.back();
+}
+
+// One HNSW graph searched with each efSearch; returns the first that reaches recall 0.95
+// (else the last); every one is reported.
+int benchHnsw(const std::vector<float>& x, int dim, const QuerySample& s, int k, int m, int efc,
+              const std::vector<int>& efs) {
+  const int kk = k + 1;
+  const auto t = Clock::now();
+  faiss::IndexHNSWFlat hnsw(dim, m, faiss::METRIC_L2);
+  hnsw.hnsw.efConstruction = efc;
+  hnsw.add(static_cast<faiss::Index::idx_t>(x.size() / dim), x.data());
+  std::cout << std::setprecision(2) << "HNSW build (M " << m << ", efConstruction " << efc
+            << "): " << ssosil_learning::secondsSince(t) << " s" << std::endl;
+  int chosen = -1;
+  for (int ef : efs) {
+    hnsw.hnsw.efSearch = std::max(ef, kk);
+    const SampleSearch r = searchSample(hnsw, s.qx, s.queries, s.exact, k);
+    std::cout << "  efSearch " << std::setw(4) << hnsw.hnsw.efSearch << ": recall@" << k << " "
+              << std::setprecision(4) << r.recall << ", " << std::setprecision(3) << r.seconds
+              << " s (" << std::setprecision(0) << s.queries.size() / r.seconds
+              << " queries/s), speed-up over exact " << std::setprecision(1)
+              << s.exact_s / r.seconds << "x" << std::endl;
+    if (chosen < 0 && r.recall >= 0.95) chosen = hnsw.hnsw.efSearch;
+  }
+  if (chosen >= 0) return chosen;
+  std::cout << "no efSearch reached recall 0.95: try larger --hnsw-ef" << std::endl;
+  return std::max(efs.back(), kk);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -333,65 +435,11 @@ int main(int argc, char** argv) {
     std::cout << "synthesised " << n << "x" << dim << " in " << std::fixed << std::setprecision(2)
               << secondsSince(t) << " s" << std::endl;
 
-    // A seeded query sample (distinct items).
-    std::vector<std::size_t> queries(n);
-    for (std::size_t i = 0; i < n; ++i) queries[i] = i;
-    std::shuffle(queries.begin(), queries.end(), std::mt19937(seed + 1));
-    queries.resize(std::min(nq, n));
-    std::vector<float> qx(queries.size() * dim);
-    for (std::size_t q = 0; q < queries.size(); ++q)
-      std::copy_n(x.data() + queries[q] * dim, dim, qx.data() + q * dim);
-    const int kk = k + 1;
-    const auto nqi = static_cast<faiss::Index::idx_t>(queries.size());
+    const QuerySample sample = exactSample(x, dim, nq, k, seed);
 
-    // 1. Exact ground truth.
-    t = Clock::now();
-    faiss::IndexFlatL2 flat(dim);
-    flat.add(static_cast<faiss::Index::idx_t>(n), x.data());
-    std::vector<faiss::Index::idx_t> ids(queries.size() * kk);
-    std::vector<float> dist(queries.size() * kk);
-    flat.search(nqi, qx.data(), kk, dist.data(), ids.data());
-    const double exact_s = secondsSince(t);
-    std::vector<std::vector<std::int64_t>> exact(queries.size());
-    for (std::size_t q = 0; q < queries.size(); ++q)
-      exact[q] = dropSelf(ids.data() + q * kk, kk, static_cast<std::int64_t>(queries[q]), k);
-    std::cout << "exact (FAISS IndexFlatL2): " << queries.size() << " queries in " << exact_s
-              << " s = " << std::setprecision(0) << queries.size() / exact_s
-              << " queries/s; all-vs-all extrapolated " << std::setprecision(1)
-              << exact_s * n / queries.size() << " s" << std::endl;
+    const int chosen = benchIvf(x, dim, sample, k, lists, train_per_list, iterations, probes);
 
-    // 2. One IVF index, several probe counts.
-    t = Clock::now();
-    faiss::IndexFlatL2 coarse(dim);
-    faiss::IndexIVFFlat ivf(&coarse, dim, lists, faiss::METRIC_L2);
-    ivf.cp.max_points_per_centroid = train_per_list;
-    ivf.cp.niter = iterations;
-    ivf.train(static_cast<faiss::Index::idx_t>(n), x.data());
-    const double train_s = secondsSince(t);
-    t = Clock::now();
-    ivf.add(static_cast<faiss::Index::idx_t>(n), x.data());
-    const double add_s = secondsSince(t);
-    std::cout << std::setprecision(2) << "IVF build: train " << train_s << " s (k-means on "
-              << std::min<std::size_t>(n, static_cast<std::size_t>(lists) * train_per_list)
-              << " points) + add " << add_s << " s = " << train_s + add_s << " s" << std::endl;
-    int chosen = -1;
-    for (int p : probes) {
-      ivf.nprobe = static_cast<std::size_t>(p);
-      const SampleSearch r = searchSample(ivf, qx, queries, exact, k);
-      std::cout << "  probe " << std::setw(4) << p << ": recall@" << k << " "
-                << std::setprecision(4) << r.recall << ", " << std::setprecision(3) << r.seconds
-                << " s (" << std::setprecision(0) << queries.size() / r.seconds
-                << " queries/s), speed-up over exact " << std::setprecision(1)
-                << exact_s / r.seconds << "x; all-vs-all extrapolated "
-                << r.seconds * n / queries.size() << " s" << std::endl;
-      if (chosen < 0 && r.recall >= 0.95) chosen = p;
-    }
-    if (chosen < 0) {
-      std::cout << "no probe count reached recall 0.95: try larger --probes" << std::endl;
-      chosen = probes.back();
-    }
-
-    // 3. The core's own path with that probe count.
+    // The core's own path with the chosen probe count, then with the chosen efSearch.
     KnnOptions options;
     options.k = k;
     options.index = "ivf";
@@ -400,31 +448,11 @@ int main(int argc, char** argv) {
     options.ivf_train_per_list = train_per_list;
     options.ivf_iterations = iterations;
     options.threads = threads;
-    reportCore("probe " + std::to_string(chosen), x, dim, queries, exact, exact_s, options);
+    reportCore("probe " + std::to_string(chosen), x, dim, sample.queries, sample.exact,
+               sample.exact_s, options);
     if (hnsw_efs.empty()) return 0;
 
-    // 4. One HNSW graph, several efSearch values, then the core with the chosen one.
-    t = Clock::now();
-    faiss::IndexHNSWFlat hnsw(dim, hnsw_m, faiss::METRIC_L2);
-    hnsw.hnsw.efConstruction = hnsw_efc;
-    hnsw.add(static_cast<faiss::Index::idx_t>(n), x.data());
-    std::cout << std::setprecision(2) << "HNSW build (M " << hnsw_m << ", efConstruction "
-              << hnsw_efc << "): " << secondsSince(t) << " s" << std::endl;
-    int chosen_ef = -1;
-    for (int ef : hnsw_efs) {
-      hnsw.hnsw.efSearch = std::max(ef, kk);
-      const SampleSearch r = searchSample(hnsw, qx, queries, exact, k);
-      std::cout << "  efSearch " << std::setw(4) << hnsw.hnsw.efSearch << ": recall@" << k << " "
-                << std::setprecision(4) << r.recall << ", " << std::setprecision(3) << r.seconds
-                << " s (" << std::setprecision(0) << queries.size() / r.seconds
-                << " queries/s), speed-up over exact " << std::setprecision(1)
-                << exact_s / r.seconds << "x" << std::endl;
-      if (chosen_ef < 0 && r.recall >= 0.95) chosen_ef = hnsw.hnsw.efSearch;
-    }
-    if (chosen_ef < 0) {
-      std::cout << "no efSearch reached recall 0.95: try larger --hnsw-ef" << std::endl;
-      chosen_ef = std::max(hnsw_efs.back(), kk);
-    }
+    const int chosen_ef = benchHnsw(x, dim, sample, k, hnsw_m, hnsw_efc, hnsw_efs);
     KnnOptions hopt;
     hopt.k = k;
     hopt.index = "hnsw";
@@ -432,7 +460,8 @@ int main(int argc, char** argv) {
     hopt.hnsw_ef_construction = hnsw_efc;
     hopt.hnsw_ef_search = chosen_ef;
     hopt.threads = threads;
-    reportCore("efSearch " + std::to_string(chosen_ef), x, dim, queries, exact, exact_s, hopt);
+    reportCore("efSearch " + std::to_string(chosen_ef), x, dim, sample.queries, sample.exact,
+               sample.exact_s, hopt);
     return 0;
   });
 }

@@ -105,6 +105,156 @@ double agreement(const std::vector<std::int64_t>& a, const std::vector<std::int6
   return total / n;
 }
 
+// The demos: a dataset's bags (15 % labelled, no validation: every demo is a training demo) or
+// synthetic ones (2 labelled per task).
+struct Demos {
+  std::shared_ptr<DemoDataset> dataset;
+  std::vector<int> tasks;
+  LabelSet labels;
+  std::string source;
+};
+
+Demos loadDemos(const std::string& dataset_dir, int episodes, int frames, int size) {
+  const auto t = Clock::now();
+  Demos d;
+  if (!dataset_dir.empty()) {
+    d.dataset = std::make_shared<DemoDataset>(DemoDataset::load(dataset_dir));
+    d.tasks = readTrueTasks(*d.dataset);
+    SplitOptions split;
+    split.labelled_fraction = 0.15;
+    split.validation_fraction = 0.0;
+    d.labels = makeSplit(*d.dataset, d.tasks, numTasksForEnv(d.dataset->env()), split);
+    d.source = "dataset " + dataset_dir + " (loaded in " + std::to_string(secondsSince(t)) + " s)";
+    return d;
+  }
+  d.dataset = std::make_shared<DemoDataset>(synthesise(episodes, frames, size, d.tasks));
+  d.labels.env = "pointmass";
+  d.labels.labelled_fraction = 20.0 / episodes;
+  for (int e = 0; e < episodes; ++e)
+    if (e < 20)
+      d.labels.labelled.push_back({d.dataset->episode(e).file, d.tasks[e]});
+    else
+      d.labels.unlabelled.push_back(d.dataset->episode(e).file);
+  d.source = "synthetic fromMemory " + std::to_string(episodes) + " x " + std::to_string(frames) +
+             " frames " + std::to_string(size) + "x" + std::to_string(size) + " (made in " +
+             std::to_string(secondsSince(t)) + " s)";
+  return d;
+}
+
+// The teacher's checkpoint in <work>/teacher: the given one (linked) or, without one, the
+// config's model at its seeded initialisation.
+std::string prepareTeacher(const std::string& checkpoint, const std::string& config_path,
+                           const Demos& demos, int threads, const std::string& work) {
+  fs::remove_all(work);
+  fs::create_directories(work);
+  if (!checkpoint.empty()) {
+    fs::create_directory_symlink(fs::absolute(checkpoint), work + "/teacher");
+    return checkpoint;
+  }
+  ExperimentConfig cfg = loadExperimentConfig(config_path);
+  cfg.env = demos.dataset->env();
+  cfg.threads = threads;
+  cfg.run_dir = "";
+  cfg.plot_script = "none";
+  Trainer trainer(cfg, demos.dataset, demos.labels);
+  return trainer.saveCheckpoint(work + "/teacher");
+}
+
+// FAISS's exact all-vs-all search: each row's k nearest other rows ([n x k]).
+std::vector<std::int64_t> faissNeighbours(const std::vector<float>& z, std::size_t n, int dim,
+                                          int k) {
+  const int kk = k + 1;  // the row itself comes back too
+  faiss::IndexFlatL2 flat(dim);
+  flat.add(static_cast<faiss::Index::idx_t>(n), z.data());
+  std::vector<faiss::Index::idx_t> ids(n * kk);
+  std::vector<float> dist(n * kk);
+  flat.search(static_cast<faiss::Index::idx_t>(n), z.data(), kk, dist.data(), ids.data());
+  std::vector<std::int64_t> out(n * k);
+  for (std::size_t i = 0; i < n; ++i) {
+    int found = 0;
+    for (int j = 0; j < kk && found < k; ++j)
+      if (ids[i * kk + j] >= 0 && static_cast<std::size_t>(ids[i * kk + j]) != i)
+        out[i * k + found++] = ids[i * kk + j];
+  }
+  return out;
+}
+
+constexpr long TORCH_CHUNK = 1024;
+
+// The same by brute force in torch: distances by addmm, chunks of rows, topk.
+std::vector<std::int64_t> torchNeighbours(const std::vector<float>& z, std::size_t n, int dim,
+                                          int k) {
+  torch::NoGradGuard no_grad;
+  const torch::Tensor x =
+      torch::from_blob(const_cast<float*>(z.data()), {static_cast<long>(n), dim}).clone();
+  const torch::Tensor norms = (x * x).sum(1);
+  const torch::Tensor xt = x.t().contiguous();
+  std::vector<std::int64_t> out(n * k);
+  for (long s = 0; s < static_cast<long>(n); s += TORCH_CHUNK) {
+    const long e = std::min<long>(n, s + TORCH_CHUNK);
+    const torch::Tensor q = x.slice(0, s, e);
+    // |q - x|^2 = |q|^2 + |x|^2 - 2 q.x, the last two in one addmm.
+    torch::Tensor d = torch::addmm(norms.unsqueeze(0), q, xt, 1.0, -2.0);
+    d.add_(norms.slice(0, s, e).unsqueeze(1));
+    // Self: +inf on the diagonal, so k (not k+1) suffices.
+    d.diagonal(s, 0, 1).fill_(INFINITY);
+    const auto top = std::get<1>(d.topk(k, 1, /*largest=*/false, /*sorted=*/true));
+    const auto acc = top.accessor<std::int64_t, 2>();
+    for (long i = 0; i < e - s; ++i)
+      for (int j = 0; j < k; ++j) out[(s + i) * k + j] = acc[i][j];
+  }
+  return out;
+}
+
+// The training demos' embeddings searched three ways, all-vs-all: the core's kNN, FAISS's
+// exact search and brute-force torch; their times and agreement.
+void compareSearches(const Embedder& probe, const Demos& demos, int k, int threads) {
+  const DemoDataset& dataset = *demos.dataset;
+  const LabelSet& labels = demos.labels;
+  const std::size_t n = labels.labelled.size() + labels.unlabelled.size();
+  std::vector<std::size_t> rows;
+  for (const auto& l : labels.labelled) rows.push_back(dataset.findEpisode(l.file));
+  for (const auto& f : labels.unlabelled) rows.push_back(dataset.findEpisode(f));
+  std::sort(rows.begin(), rows.end());
+  auto t = Clock::now();
+  const std::vector<float> z = ssosil_learning::detail::embedEpisodesOf(probe, dataset, rows);
+  const double embed2_s = secondsSince(t);
+  t = Clock::now();
+  const std::vector<float> z_full = probe.embed(dataset, rows);
+  const double embed_full_s = secondsSince(t);
+  if (z_full != z) throw std::runtime_error("trimmed and full embeddings differ");
+  const int dim = probe.dim();
+
+  KnnOptions options;
+  options.k = k;
+  options.threads = threads;
+  const KnnResult core = nearestNeighbours(z, dim, options);
+  const double core_s = core.build_seconds + core.search_seconds;
+
+  t = Clock::now();
+  const std::vector<std::int64_t> faiss_ids = faissNeighbours(z, n, dim, k);
+  const double faiss_s = secondsSince(t);
+
+  t = Clock::now();
+  const std::vector<std::int64_t> torch_ids = torchNeighbours(z, n, dim, k);
+  const double torch_s = secondsSince(t);
+
+  std::cout << std::setprecision(3) << "same embeddings (" << n << "x" << dim
+            << "), all-vs-all k=" << k << ":\n"
+            << "  embedding again (warm): " << embed2_s << " s (" << std::setprecision(0)
+            << n / embed2_s << " demos/s); through Embedder::embed on the whole dataset "
+            << std::setprecision(3) << embed_full_s << " s (" << std::setprecision(0)
+            << n / embed_full_s << " demos/s, bit-identical z)\n"
+            << std::setprecision(3) << "  core nearestNeighbours (flat): " << core_s << " s (build "
+            << core.build_seconds << ", search " << core.search_seconds << ")\n"
+            << "  FAISS IndexFlatL2 add+search: " << faiss_s << " s\n"
+            << "  torch addmm+topk (chunks of " << TORCH_CHUNK << "): " << torch_s << " s\n"
+            << std::setprecision(2) << "  ratios: core/FAISS " << core_s / faiss_s
+            << ", torch/FAISS " << torch_s / faiss_s << "; neighbour agreement core~FAISS "
+            << std::setprecision(4) << agreement(faiss_ids, core.ids, n, k) << ", torch~FAISS "
+            << agreement(faiss_ids, torch_ids, n, k) << std::endl;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -136,51 +286,15 @@ int main(int argc, char** argv) {
     torch::set_num_threads(threads);
     omp_set_num_threads(threads);
 
-    // Dataset and labels.
-    auto t = Clock::now();
-    std::shared_ptr<DemoDataset> dataset;
-    std::vector<int> tasks;
-    LabelSet labels;
-    std::string source;
-    if (dataset_opt->count()) {
-      dataset = std::make_shared<DemoDataset>(DemoDataset::load(dataset_dir));
-      tasks = readTrueTasks(*dataset);
-      SplitOptions split;
-      split.labelled_fraction = 0.15;
-      split.validation_fraction = 0.0;  // every demo is a training demo: N = the dataset
-      labels = makeSplit(*dataset, tasks, numTasksForEnv(dataset->env()), split);
-      source = "dataset " + dataset_dir + " (loaded in " + std::to_string(secondsSince(t)) + " s)";
-    } else {
-      dataset = std::make_shared<DemoDataset>(synthesise(episodes, frames, size, tasks));
-      labels.env = "pointmass";
-      labels.labelled_fraction = 20.0 / episodes;
-      for (int e = 0; e < episodes; ++e)
-        if (e < 20)
-          labels.labelled.push_back({dataset->episode(e).file, tasks[e]});
-        else
-          labels.unlabelled.push_back(dataset->episode(e).file);
-      source = "synthetic fromMemory " + std::to_string(episodes) + " x " + std::to_string(frames) +
-               " frames " + std::to_string(size) + "x" + std::to_string(size) + " (made in " +
-               std::to_string(secondsSince(t)) + " s)";
-    }
+    const Demos demos = loadDemos(dataset_opt->count() ? dataset_dir : "", episodes, frames, size);
+    const std::shared_ptr<DemoDataset>& dataset = demos.dataset;
+    const std::vector<int>& tasks = demos.tasks;
+    const LabelSet& labels = demos.labels;
     const std::size_t n = labels.labelled.size() + labels.unlabelled.size();
 
-    // The teacher.
-    fs::remove_all(work);
-    fs::create_directories(work);
-    if (checkpoint.empty()) {
-      ExperimentConfig cfg = loadExperimentConfig(config_path);
-      cfg.env = dataset->env();
-      cfg.threads = threads;
-      cfg.run_dir = "";
-      cfg.plot_script = "none";
-      Trainer trainer(cfg, dataset, labels);
-      checkpoint = trainer.saveCheckpoint(work + "/teacher");
-    } else {
-      fs::create_directory_symlink(fs::absolute(checkpoint), work + "/teacher");
-    }
+    checkpoint = prepareTeacher(checkpoint, config_path, demos, threads, work);
     const Embedder probe(checkpoint, threads);
-    std::cout << "bench_relabel: " << source << "; " << n << " training demos ("
+    std::cout << "bench_relabel: " << demos.source << "; " << n << " training demos ("
               << labels.unlabelled.size() << " unlabelled), k " << k << ", threads " << threads
               << ", teacher " << checkpoint << " (image " << probe.config().model.image_size
               << ", demo encoder " << probe.config().model.demo_encoder << ", z " << probe.dim()
@@ -203,86 +317,14 @@ int main(int argc, char** argv) {
               << " s -> " << r.num_pairs
               << " pairs (goal < 10 s: " << (r.seconds < 10 ? "met" : "NOT met") << ")"
               << std::endl;
-    t = Clock::now();
+    const auto t = Clock::now();
     const FrameStore store(*dataset, probe.config().model.image_size);
     const double resize_s = secondsSince(t);
     std::cout << "  of the embedding: frame store (resize of all " << dataset->totalFrames()
               << " frames to " << store.size() << "x" << store.size() << ") " << resize_s << " s"
               << std::endl;
 
-    // 2. The same embeddings, searched three ways (all-vs-all over every training demo).
-    std::vector<std::size_t> rows;
-    for (const auto& l : labels.labelled) rows.push_back(dataset->findEpisode(l.file));
-    for (const auto& f : labels.unlabelled) rows.push_back(dataset->findEpisode(f));
-    std::sort(rows.begin(), rows.end());
-    t = Clock::now();
-    const std::vector<float> z = ssosil_learning::detail::embedEpisodesOf(probe, *dataset, rows);
-    const double embed2_s = secondsSince(t);
-    t = Clock::now();
-    const std::vector<float> z_full = probe.embed(*dataset, rows);
-    const double embed_full_s = secondsSince(t);
-    if (z_full != z) throw std::runtime_error("trimmed and full embeddings differ");
-    const int dim = probe.dim();
-    const int kk = k + 1;
-
-    KnnOptions options;
-    options.k = k;
-    options.threads = threads;
-    const KnnResult core = nearestNeighbours(z, dim, options);
-    const double core_s = core.build_seconds + core.search_seconds;
-
-    t = Clock::now();
-    faiss::IndexFlatL2 flat(dim);
-    flat.add(static_cast<faiss::Index::idx_t>(n), z.data());
-    std::vector<faiss::Index::idx_t> ids(n * kk);
-    std::vector<float> dist(n * kk);
-    flat.search(static_cast<faiss::Index::idx_t>(n), z.data(), kk, dist.data(), ids.data());
-    const double faiss_s = secondsSince(t);
-
-    torch::NoGradGuard no_grad;
-    t = Clock::now();
-    const torch::Tensor x =
-        torch::from_blob(const_cast<float*>(z.data()), {static_cast<long>(n), dim}).clone();
-    const torch::Tensor norms = (x * x).sum(1);
-    const torch::Tensor xt = x.t().contiguous();
-    std::vector<std::int64_t> torch_ids(n * k);
-    const long chunk = 1024;
-    for (long s = 0; s < static_cast<long>(n); s += chunk) {
-      const long e = std::min<long>(n, s + chunk);
-      const torch::Tensor q = x.slice(0, s, e);
-      // |q - x|^2 = |q|^2 + |x|^2 - 2 q.x, the last two in one addmm.
-      torch::Tensor d = torch::addmm(norms.unsqueeze(0), q, xt, 1.0, -2.0);
-      d.add_(norms.slice(0, s, e).unsqueeze(1));
-      // Self: +inf on the diagonal, so k (not k+1) suffices.
-      d.diagonal(s, 0, 1).fill_(INFINITY);
-      const auto top = std::get<1>(d.topk(k, 1, /*largest=*/false, /*sorted=*/true));
-      const auto acc = top.accessor<std::int64_t, 2>();
-      for (long i = 0; i < e - s; ++i)
-        for (int j = 0; j < k; ++j) torch_ids[(s + i) * k + j] = acc[i][j];
-    }
-    const double torch_s = secondsSince(t);
-
-    std::vector<std::int64_t> faiss_ids(n * k);
-    for (std::size_t i = 0; i < n; ++i) {
-      int out = 0;
-      for (int j = 0; j < kk && out < k; ++j)
-        if (ids[i * kk + j] >= 0 && static_cast<std::size_t>(ids[i * kk + j]) != i)
-          faiss_ids[i * k + out++] = ids[i * kk + j];
-    }
-    std::cout << std::setprecision(3) << "same embeddings (" << n << "x" << dim
-              << "), all-vs-all k=" << k << ":\n"
-              << "  embedding again (warm): " << embed2_s << " s (" << std::setprecision(0)
-              << n / embed2_s << " demos/s); through Embedder::embed on the whole dataset "
-              << std::setprecision(3) << embed_full_s << " s (" << std::setprecision(0)
-              << n / embed_full_s << " demos/s, bit-identical z)\n"
-              << std::setprecision(3) << "  core nearestNeighbours (flat): " << core_s
-              << " s (build " << core.build_seconds << ", search " << core.search_seconds << ")\n"
-              << "  FAISS IndexFlatL2 add+search: " << faiss_s << " s\n"
-              << "  torch addmm+topk (chunks of " << chunk << "): " << torch_s << " s\n"
-              << std::setprecision(2) << "  ratios: core/FAISS " << core_s / faiss_s
-              << ", torch/FAISS " << torch_s / faiss_s << "; neighbour agreement core~FAISS "
-              << std::setprecision(4) << agreement(faiss_ids, core.ids, n, k) << ", torch~FAISS "
-              << agreement(faiss_ids, torch_ids, n, k) << std::endl;
+    compareSearches(probe, demos, k, threads);
     std::cout << std::setprecision(2) << "summary: relabel " << r.seconds << " s = embed "
               << r.embed_seconds << " (" << std::setprecision(0) << rate << " demos/s) + kNN "
               << std::setprecision(2) << r.knn_seconds << " + files "

@@ -201,6 +201,57 @@ double median(std::vector<double> v) {
   return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
+// Parameters of the Trainer's own model, from a checkpoint of it (step 0); with `dump_path`
+// also written as "name shape..." lines.
+struct ParamCount {
+  std::int64_t total = 0;
+  std::map<std::string, std::int64_t> per_module;
+};
+
+ParamCount countParams(Trainer& trainer, const std::string& dump_path) {
+  const fs::path tmp =
+      fs::temp_directory_path() / ("ssosil_bench_train_" + std::to_string(::getpid()));
+  ParamCount count;
+  const std::string dir = trainer.saveCheckpoint(tmp.string());
+  auto module = torch::jit::load((fs::path(dir) / "model.pt").string());
+  std::ofstream dump;
+  if (!dump_path.empty()) dump.open(dump_path);
+  for (const auto& p : module.named_parameters(/*recurse=*/true)) {
+    count.total += p.value.numel();
+    count.per_module[p.name.substr(0, p.name.find('.'))] += p.value.numel();
+    if (dump.is_open()) {
+      dump << p.name;
+      for (auto s : p.value.sizes()) dump << " " << s;
+      dump << "\n";
+    }
+  }
+  std::error_code ec;
+  fs::remove_all(tmp, ec);
+  return count;
+}
+
+// `warmup` untimed steps, then `steps` timed ones.
+struct TimedSteps {
+  double seconds = 0.0;
+  std::vector<double> step_seconds;
+  double last_loss = 0.0;
+};
+
+TimedSteps timeSteps(Trainer& trainer, int warmup, int steps) {
+  for (int i = 0; i < warmup; ++i) trainer.step();
+  TimedSteps out;
+  out.step_seconds.reserve(steps);
+  const auto t0 = Clock::now();
+  for (int i = 0; i < steps; ++i) {
+    const auto s0 = Clock::now();
+    const StepMetrics m = trainer.step();
+    out.step_seconds.push_back(std::chrono::duration<double>(Clock::now() - s0).count());
+    out.last_loss = m.total_loss;
+  }
+  out.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -254,28 +305,7 @@ int main(int argc, char** argv) {
         hooks.log = [](const std::string& msg) { std::cerr << msg << "\n"; };
         Trainer trainer(cfg, data.dataset, data.labels, hooks);
 
-        // Parameters of the Trainer's own model, from a checkpoint of it (step 0).
-        const fs::path tmp =
-            fs::temp_directory_path() / ("ssosil_bench_train_" + std::to_string(::getpid()));
-        std::int64_t num_params = 0;
-        std::map<std::string, std::int64_t> per_module;
-        {
-          const std::string dir = trainer.saveCheckpoint(tmp.string());
-          auto module = torch::jit::load((fs::path(dir) / "model.pt").string());
-          std::ofstream dump;
-          if (!dump_params.empty()) dump.open(dump_params);
-          for (const auto& p : module.named_parameters(/*recurse=*/true)) {
-            num_params += p.value.numel();
-            per_module[p.name.substr(0, p.name.find('.'))] += p.value.numel();
-            if (dump.is_open()) {
-              dump << p.name;
-              for (auto s : p.value.sizes()) dump << " " << s;
-              dump << "\n";
-            }
-          }
-          std::error_code ec;
-          fs::remove_all(tmp, ec);
-        }
+        const ParamCount params = countParams(trainer, dump_params);
 
         const std::vector<int> tokens = tokensPerDemo(cfg.model, *data.dataset);
         const std::int64_t batch = cfg.optim.batch_size;
@@ -288,18 +318,9 @@ int main(int argc, char** argv) {
         const double flops_fwd = 2.0 * macs.total();
         const double flops_step = 3.0 * flops_fwd;  // forward + backward (~2x forward)
 
-        for (int i = 0; i < warmup; ++i) trainer.step();
-        std::vector<double> step_s;
-        step_s.reserve(steps);
-        double last_loss = 0.0;
-        const auto t0 = Clock::now();
-        for (int i = 0; i < steps; ++i) {
-          const auto s0 = Clock::now();
-          const StepMetrics m = trainer.step();
-          step_s.push_back(std::chrono::duration<double>(Clock::now() - s0).count());
-          last_loss = m.total_loss;
-        }
-        const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+        const TimedSteps timed = timeSteps(trainer, warmup, steps);
+        const double seconds = timed.seconds;
+        const std::vector<double>& step_s = timed.step_seconds;
         const double it_per_s = steps / seconds;
         const double samples_per_s = it_per_s * batch;
 
@@ -322,8 +343,9 @@ int main(int argc, char** argv) {
                   << "embed_images=" << embed_images << "\n"
                   << "policy_images=" << batch * cfg.optim.samples_per_pair << "\n"
                   << "ssl_demos=" << ssl_n << "\n"
-                  << "params=" << num_params << "\n";
-        for (const auto& [name, n] : per_module) std::cout << "params_" << name << "=" << n << "\n";
+                  << "params=" << params.total << "\n";
+        for (const auto& [name, n] : params.per_module)
+          std::cout << "params_" << name << "=" << n << "\n";
         std::cout << "macs_fwd_conv=" << macs.conv << "\n"
                   << "macs_fwd_linear=" << macs.linear << "\n"
                   << "macs_fwd_attention=" << macs.attention << "\n"
@@ -337,7 +359,7 @@ int main(int argc, char** argv) {
                   << "it_per_s=" << it_per_s << "\n"
                   << "samples_per_s=" << samples_per_s << "\n"
                   << "gflops=" << flops_step * it_per_s / 1e9 << "\n"
-                  << "last_loss=" << last_loss << "\n";
+                  << "last_loss=" << timed.last_loss << "\n";
         return 0;
       },
       2);
