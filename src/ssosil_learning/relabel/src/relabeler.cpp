@@ -413,31 +413,33 @@ std::vector<std::pair<int, double>> queryRetrievalScores(const PseudoPairs& pp,
   return out;
 }
 
-RelabelResult relabel(const RelabelRequest& request, const DemoDataset& dataset,
-                      const LabelSet& labels, const RelabelHooks& hooks) {
-  const auto t0 = Clock::now();
-  const auto log = [&](const std::string& m) {
-    if (hooks.log) hooks.log(m);
-  };
-  request.validate();
-  const std::string round_name = "relabel round " + std::to_string(request.round);
+namespace {
 
-  // Cheap checks first: nothing is loaded or written before the request is known to be good.
-  std::map<std::size_t, int> labelled_task;
+// The round's training demos, checked against the dataset before anything is loaded.
+struct RoundDemos {
+  std::map<std::size_t, int> labelled_task;  // episode -> task
+  std::size_t num_unlabelled = 0;
+  std::vector<std::size_t> rows;  // every training demo, in episode order
+  std::vector<bool> is_unlabelled;
+};
+
+RoundDemos roundDemos(const RelabelRequest& request, const DemoDataset& dataset,
+                      const LabelSet& labels, const std::string& round_name) {
+  RoundDemos d;
   std::set<std::size_t> unlabelled_set;
   for (const LabelledDemo& l : labels.labelled) {
     const long e = dataset.findEpisode(l.file);
     if (e < 0)
       throw DataError(round_name + ": labelled demo " + l.file + " is not in the dataset " +
                       dataset.dir());
-    labelled_task[static_cast<std::size_t>(e)] = l.task_id;
+    d.labelled_task[static_cast<std::size_t>(e)] = l.task_id;
   }
   for (const std::string& f : labels.unlabelled) {
     const long e = dataset.findEpisode(f);
     if (e < 0)
       throw DataError(round_name + ": unlabelled demo " + f + " is not in the dataset " +
                       dataset.dir());
-    if (labelled_task.count(static_cast<std::size_t>(e)))
+    if (d.labelled_task.count(static_cast<std::size_t>(e)))
       throw DataError(round_name + ": " + f + " is both labelled and unlabelled");
     unlabelled_set.insert(static_cast<std::size_t>(e));
   }
@@ -445,18 +447,25 @@ RelabelResult relabel(const RelabelRequest& request, const DemoDataset& dataset,
     throw DataError(round_name + ": the labels have no unlabelled demos (" +
                     std::to_string(labels.labelled.size()) +
                     " labelled): there is nothing to relabel");
-  std::vector<std::size_t> rows;  // every training demo, in episode order
-  for (const auto& [e, task] : labelled_task) rows.push_back(e);
-  rows.insert(rows.end(), unlabelled_set.begin(), unlabelled_set.end());
-  std::sort(rows.begin(), rows.end());
-  std::vector<bool> is_unlabelled(rows.size());
-  for (std::size_t i = 0; i < rows.size(); ++i) is_unlabelled[i] = unlabelled_set.count(rows[i]);
-  const std::size_t pool = request.neighbours == "unlabelled" ? unlabelled_set.size() : rows.size();
+  for (const auto& [e, task] : d.labelled_task) d.rows.push_back(e);
+  d.rows.insert(d.rows.end(), unlabelled_set.begin(), unlabelled_set.end());
+  std::sort(d.rows.begin(), d.rows.end());
+  d.is_unlabelled.resize(d.rows.size());
+  for (std::size_t i = 0; i < d.rows.size(); ++i)
+    d.is_unlabelled[i] = unlabelled_set.count(d.rows[i]);
+  d.num_unlabelled = unlabelled_set.size();
+  const std::size_t pool = request.neighbours == "unlabelled" ? d.num_unlabelled : d.rows.size();
   if (static_cast<std::size_t>(request.k) >= pool)
     throw ConfigError(round_name + ": k = " + std::to_string(request.k) + " must be below the " +
                       std::to_string(pool) + " demos of the neighbour pool ('" +
                       request.neighbours + "'; each demo is excluded from its own neighbours)");
+  return d;
+}
 
+// The round's teacher (round 1: the teacher, round r: student r-1, or the request's
+// checkpoint), refused when it was trained on another dataset or env.
+std::unique_ptr<Embedder> roundTeacher(const RelabelRequest& request, const DemoDataset& dataset,
+                                       const std::string& round_name) {
   const std::string teacher_dir = request.teacher_checkpoint.empty()
                                       ? teacherRunDir(request.pipeline_dir, request.round)
                                       : request.teacher_checkpoint;
@@ -483,13 +492,48 @@ RelabelResult relabel(const RelabelRequest& request, const DemoDataset& dataset,
   if (embedder->config().env != dataset.env())
     throw DataError(round_name + ": the teacher was trained on env '" + embedder->config().env +
                     "', the dataset is '" + dataset.env() + "'");
+  return embedder;
+}
+
+// Evaluation only, after the pairs are fixed: pair precision, retrieval per k and the
+// pseudo-tasks' accuracy over the covered unlabelled demos.
+void scoreAgainstTruth(RelabelResult& r, const PseudoPairs& pp, const RoundDemos& d,
+                       const std::vector<int>& true_tasks, const std::vector<int>& report_ks) {
+  if (true_tasks.empty()) return;
+  r.tr_score = pseudoPairPrecision(pp.pairs, true_tasks);
+  r.tr_scores = queryRetrievalScores(pp, true_tasks, report_ks);
+  if (pp.pseudo_tasks.empty()) return;
+  std::set<std::size_t> covered;
+  for (const auto& pair : pp.pairs) covered.insert(pair.first);
+  std::size_t right = 0;
+  for (std::size_t i = 0; i < d.rows.size(); ++i)
+    if (d.is_unlabelled[i] && covered.count(d.rows[i]))
+      right += pp.pseudo_tasks[i] == true_tasks[d.rows[i]] ? 1 : 0;
+  if (!covered.empty()) r.pseudo_task_accuracy = static_cast<double>(right) / covered.size();
+}
+
+}  // namespace
+
+RelabelResult relabel(const RelabelRequest& request, const DemoDataset& dataset,
+                      const LabelSet& labels, const RelabelHooks& hooks) {
+  const auto t0 = Clock::now();
+  const auto log = [&](const std::string& m) {
+    if (hooks.log) hooks.log(m);
+  };
+  request.validate();
+  const std::string round_name = "relabel round " + std::to_string(request.round);
+
+  // Cheap checks first: nothing is loaded or written before the request is known to be good.
+  const RoundDemos d = roundDemos(request, dataset, labels, round_name);
+  const std::vector<std::size_t>& rows = d.rows;
+  const std::unique_ptr<Embedder> embedder = roundTeacher(request, dataset, round_name);
 
   RelabelResult r;
   r.round = request.round;
   r.k = request.k;
   r.num_demos = rows.size();
-  r.num_labelled = labelled_task.size();
-  r.num_unlabelled = unlabelled_set.size();
+  r.num_labelled = d.labelled_task.size();
+  r.num_unlabelled = d.num_unlabelled;
   r.dir = absolute(relabelDir(request.pipeline_dir, request.round));
   r.teacher_checkpoint = absolute(embedder->checkpointDir());
   r.teacher_step = embedder->step();
@@ -504,8 +548,8 @@ RelabelResult relabel(const RelabelRequest& request, const DemoDataset& dataset,
   r.embed_seconds = secondsSince(t_embed);
   std::vector<int> row_tasks(rows.size(), -1);
   for (std::size_t i = 0; i < rows.size(); ++i)
-    if (!is_unlabelled[i]) row_tasks[i] = labelled_task.at(rows[i]);
-  PseudoPairs pp = makePseudoPairs(z, dim, rows, is_unlabelled, request, row_tasks,
+    if (!d.is_unlabelled[i]) row_tasks[i] = d.labelled_task.at(rows[i]);
+  PseudoPairs pp = makePseudoPairs(z, dim, rows, d.is_unlabelled, request, row_tasks,
                                    hooks.group ? knnSharing(hooks.group) : nullptr);
   r.knn_seconds = pp.seconds;
   r.num_pairs = pp.pairs.size();
@@ -528,22 +572,8 @@ RelabelResult relabel(const RelabelRequest& request, const DemoDataset& dataset,
     r.seconds = secondsSince(t0);
     return r;
   }
-
-  // Evaluation only, after the pairs are fixed.
   const std::vector<int> true_tasks = evaluationTasks(dataset, hooks);
-  if (!true_tasks.empty()) {
-    r.tr_score = pseudoPairPrecision(pp.pairs, true_tasks);
-    r.tr_scores = queryRetrievalScores(pp, true_tasks, request.report_ks);
-    if (!pp.pseudo_tasks.empty()) {
-      std::set<std::size_t> covered;
-      for (const auto& pair : pp.pairs) covered.insert(pair.first);
-      std::size_t right = 0;
-      for (std::size_t i = 0; i < rows.size(); ++i)
-        if (is_unlabelled[i] && covered.count(rows[i]))
-          right += pp.pseudo_tasks[i] == true_tasks[rows[i]] ? 1 : 0;
-      if (!covered.empty()) r.pseudo_task_accuracy = static_cast<double>(right) / covered.size();
-    }
-  }
+  scoreAgainstTruth(r, pp, d, true_tasks, request.report_ks);
 
   // Files: staged, then swapped in whole.
   const std::string staging = makeStagingDir(r.dir);

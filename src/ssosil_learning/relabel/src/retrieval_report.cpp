@@ -240,67 +240,54 @@ void RetrievalReportOptions::validate() const {
   if (tsne_max_points < 10) throw ConfigError("report: tsne_max_points must be >= 10");
 }
 
-RetrievalReport writeRetrievalReport(const std::vector<ReportEntry>& entries,
-                                     const DemoDataset& dataset, const std::vector<int>& true_tasks,
-                                     const RetrievalReportOptions& options) {
-  const auto t0 = Clock::now();
-  options.validate();
-  if (entries.empty()) throw ConfigError("report: no encoders to score");
-  const fs::path out(options.out_dir);
-  std::error_code ec;
-  fs::create_directories(out / "embeddings", ec);
-  if (!fs::is_directory(out / "embeddings"))
-    throw LearningError("cannot create " + (out / "embeddings").string());
+namespace {
 
-  RetrievalReport report;
-  for (std::size_t i = 0; i < entries.size(); ++i) {
-    RetrievalReportRow row;
-    row.entry = entries[i];
-    // The labels file: the report's, else the one the encoder was trained with.
-    const Embedder probe(entries[i].checkpoint, options.threads);
-    const ExperimentConfig& cfg = probe.config();
-    row.labels_file = options.labels_file.empty() ? cfg.labels_file : options.labels_file;
-    row.seed = cfg.seed;
-    LabelSet labels;
-    bool have_labels = false;
-    try {
-      if (!row.labels_file.empty()) {
-        labels = LabelSet::load(row.labels_file);
-        have_labels = true;
-      }
-    } catch (const DataError&) {
-      if (options.subset != "all") throw;
+// One encoder's row: its labels, method, scores and embeddings file (the i-th of the report).
+RetrievalReportRow scoreEntry(const ReportEntry& entry, std::size_t i, const DemoDataset& dataset,
+                              const std::vector<int>& true_tasks,
+                              const RetrievalReportOptions& options, const fs::path& out) {
+  RetrievalReportRow row;
+  row.entry = entry;
+  // The labels file: the report's, else the one the encoder was trained with.
+  const Embedder probe(entry.checkpoint, options.threads);
+  const ExperimentConfig& cfg = probe.config();
+  row.labels_file = options.labels_file.empty() ? cfg.labels_file : options.labels_file;
+  row.seed = cfg.seed;
+  LabelSet labels;
+  bool have_labels = false;
+  try {
+    if (!row.labels_file.empty()) {
+      labels = LabelSet::load(row.labels_file);
+      have_labels = true;
     }
-    if (row.entry.method.empty()) row.entry.method = describeMethod(cfg);
-    if (row.entry.fraction.empty())
-      row.entry.fraction = have_labels ? percent(labels.labelled_fraction) : "?";
-    const std::vector<std::size_t> episodes = options.subset == "all"
-                                                  ? std::vector<std::size_t>{}
-                                                  : subsetEpisodes(options.subset, labels, dataset);
-    row.scores = evaluateEncoder(entries[i].checkpoint, dataset, true_tasks, options.ks, episodes,
-                                 options.threads);
-    std::ostringstream name;
-    name << std::setw(2) << std::setfill('0') << i + 1 << "_" << slug(row.entry.fraction) << "_"
-         << slug(row.entry.method) << ".csv";
-    row.embeddings_file = (out / "embeddings" / name.str()).string();
-    writeEmbeddingsCsv(row.embeddings_file, dataset, row.scores.episodes, row.scores.embeddings,
-                       row.scores.dim, have_labels ? &labels : nullptr, true_tasks);
-    report.rows.push_back(std::move(row));
+  } catch (const DataError&) {
+    if (options.subset != "all") throw;
   }
+  if (row.entry.method.empty()) row.entry.method = describeMethod(cfg);
+  if (row.entry.fraction.empty())
+    row.entry.fraction = have_labels ? percent(labels.labelled_fraction) : "?";
+  const std::vector<std::size_t> episodes = options.subset == "all"
+                                                ? std::vector<std::size_t>{}
+                                                : subsetEpisodes(options.subset, labels, dataset);
+  row.scores =
+      evaluateEncoder(entry.checkpoint, dataset, true_tasks, options.ks, episodes, options.threads);
+  std::ostringstream name;
+  name << std::setw(2) << std::setfill('0') << i + 1 << "_" << slug(row.entry.fraction) << "_"
+       << slug(row.entry.method) << ".csv";
+  row.embeddings_file = (out / "embeddings" / name.str()).string();
+  writeEmbeddingsCsv(row.embeddings_file, dataset, row.scores.episodes, row.scores.embeddings,
+                     row.scores.dim, have_labels ? &labels : nullptr, true_tasks);
+  return row;
+}
 
-  // Columns: the union of the capped ks (one dataset: the same for every row).
-  std::vector<int> ks;
-  for (const auto& row : report.rows)
-    for (const auto& [k, s] : row.scores.tr_scores)
-      if (std::find(ks.begin(), ks.end(), k) == ks.end()) ks.push_back(k);
-  std::sort(ks.begin(), ks.end());
-  const auto scoreAt = [](const EncoderScores& s, int k) {
-    for (const auto& [kk, v] : s.tr_scores)
-      if (kk == k) return v;
-    return std::nan("");
-  };
+double scoreAt(const EncoderScores& s, int k) {
+  for (const auto& [kk, v] : s.tr_scores)
+    if (kk == k) return v;
+  return std::nan("");
+}
 
-  // t-SNE first, so the Markdown can say whether the picture exists.
+// t-SNE of every row's embeddings into <out>/tsne.png (or the reason it is not there).
+void drawTsne(RetrievalReport& report, const RetrievalReportOptions& options, const fs::path& out) {
   const std::string script = findScript(options.tsne_script, "plot_tsne.py");
   if (!script.empty()) {
     const std::string png = (out / "tsne.png").string();
@@ -319,7 +306,11 @@ RetrievalReport writeRetrievalReport(const std::vector<ReportEntry>& entries,
   } else if (options.tsne_script != "none") {
     report.tsne_error = "t-SNE plot skipped: scripts/plot_tsne.py not found";
   }
+}
 
+std::string reportMarkdown(const RetrievalReport& report, const std::vector<int>& ks,
+                           const DemoDataset& dataset, const RetrievalReportOptions& options,
+                           double seconds_so_far) {
   // Groups of (fraction, method): several seeds give mean ± std.
   std::vector<std::pair<std::string, std::string>> groups;
   for (const auto& row : report.rows) {
@@ -344,7 +335,6 @@ RetrievalReport writeRetrievalReport(const std::vector<ReportEntry>& entries,
      << (report.rows.empty() ? 0 : report.rows.front().scores.episodes.size()) << ")\n"
      << "- git commit: " << options.git_commit << "\n"
      << "- created: " << utcNow() << "\n";
-  const double seconds_so_far = secondsSince(t0);
   md << "- compute: " << std::fixed << std::setprecision(1) << seconds_so_far << " s\n\n";
   md << "| Labelled | Method | n |";
   for (int k : ks) md << " TR@" << k << " |";
@@ -394,6 +384,11 @@ RetrievalReport writeRetrievalReport(const std::vector<ReportEntry>& entries,
   else
     md << "Not drawn: " << report.tsne_error << "\n";
 
+  return md.str();
+}
+
+std::string reportCsv(const RetrievalReport& report, const std::vector<int>& ks,
+                      const DemoDataset& dataset, const RetrievalReportOptions& options) {
   std::ostringstream csv;
   csv << "labelled,method,seed,step,checkpoint,subset,num_demos";
   for (int k : ks) csv << ",tr_at_" << k;
@@ -410,10 +405,41 @@ RetrievalReport writeRetrievalReport(const std::vector<ReportEntry>& entries,
         << csvField(row.embeddings_file) << "," << options.git_commit << ","
         << formatDouble(row.scores.seconds) << "\n";
   }
+  return csv.str();
+}
+
+}  // namespace
+
+RetrievalReport writeRetrievalReport(const std::vector<ReportEntry>& entries,
+                                     const DemoDataset& dataset, const std::vector<int>& true_tasks,
+                                     const RetrievalReportOptions& options) {
+  const auto t0 = Clock::now();
+  options.validate();
+  if (entries.empty()) throw ConfigError("report: no encoders to score");
+  const fs::path out(options.out_dir);
+  std::error_code ec;
+  fs::create_directories(out / "embeddings", ec);
+  if (!fs::is_directory(out / "embeddings"))
+    throw LearningError("cannot create " + (out / "embeddings").string());
+
+  RetrievalReport report;
+  for (std::size_t i = 0; i < entries.size(); ++i)
+    report.rows.push_back(scoreEntry(entries[i], i, dataset, true_tasks, options, out));
+
+  // Columns: the union of the capped ks (one dataset: the same for every row).
+  std::vector<int> ks;
+  for (const auto& row : report.rows)
+    for (const auto& [k, s] : row.scores.tr_scores)
+      if (std::find(ks.begin(), ks.end(), k) == ks.end()) ks.push_back(k);
+  std::sort(ks.begin(), ks.end());
+
+  // t-SNE first, so the Markdown can say whether the picture exists.
+  drawTsne(report, options, out);
   report.markdown_file = (out / "report.md").string();
   report.csv_file = (out / "report.csv").string();
-  writeFileAtomically(report.markdown_file, md.str());
-  writeFileAtomically(report.csv_file, csv.str());
+  writeFileAtomically(report.markdown_file,
+                      reportMarkdown(report, ks, dataset, options, secondsSince(t0)));
+  writeFileAtomically(report.csv_file, reportCsv(report, ks, dataset, options));
   report.seconds = secondsSince(t0);
   return report;
 }
