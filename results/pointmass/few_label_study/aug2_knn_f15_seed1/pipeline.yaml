@@ -1,0 +1,115 @@
+status: complete
+rounds: 1
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed1.yaml
+labelled_fraction: 0.15
+seed: 1
+git_commit: 02fbe99e5a53574fb3a020e53d68ca8ab4d302e5
+updated: 2026-12-17T23:40:21Z
+seconds_this_run: 5038.778340008
+phases:
+  - phase: teacher
+    dir: /work/main/data/exp/pm15_aug2knn_s1/teacher
+    complete: true
+    checkpoint: /work/main/data/exp/pm15_aug2knn_s1/teacher/ckpt_008000
+    step: 8000
+    compute_seconds: 1891.7977844880088
+    tr_scores:
+      1: 0.771375
+      10: 0.7409624999999942
+      50: 0.7157975000000022
+      100: 0.7013262499999934
+      200: 0.6834293749999986
+    validation_tr1: 0.7638888888888888
+  - phase: relabel_round_1
+    dir: /work/main/data/exp/pm15_aug2knn_s1/relabel_round_1
+    complete: true
+    step: 0
+    compute_seconds: 2.576008796
+    tr_scores:
+      10: 0.7523057371096586
+  - phase: student_1
+    dir: /work/main/data/exp/pm15_aug2knn_s1/student_1
+    complete: true
+    checkpoint: /work/main/data/exp/pm15_aug2knn_s1/student_1/ckpt_008000
+    step: 8000
+    compute_seconds: 3130.7364409010042
+    tr_scores:
+      1: 0.8115
+      10: 0.7833999999999953
+      50: 0.7617999999999963
+      100: 0.751709999999985
+      200: 0.7396662499999946
+    validation_tr1: 0.8055555555555556
+settings:
+  k: 10
+  index: flat
+  ivf_lists: 0
+  ivf_probe: 16
+  neighbours: unlabelled
+  teacher_steps: 8000
+  student_steps: 8000
+  dataset_fingerprint: a9ad4a38e0fb0313
+  labels_hash: fee14827a763bfa9
+  config:
+    env: pointmass
+    phase: teacher
+    seed: 1
+    threads: 2
+    device: cpu
+    dataset_dir: ""
+    labels_file: ""
+    run_dir: ""
+    steps: 8000
+    checkpoint_every: 500
+    keep_checkpoints: 0
+    log_every_seconds: 5
+    metrics_every: 10
+    resume: true
+    plot_script: ""
+    model:
+      frame_stack: 2
+      image_size: 64
+      conv_channels: [32, 32, 32, 32, 32]
+      conv_strides: [2, 2, 2, 2, 1]
+      feature_dim: 128
+      embedding_dim: 64
+      hidden: 128
+      film_blocks: 3
+      conv_film: true
+      shared_frame_encoder: true
+      input_scale: 4
+      film_zero_init: true
+      conditioning: demo
+      demo_encoder: final_frame
+      transformer_layers: 2
+      transformer_heads: 2
+      d_model: 64
+      max_demo_frames: 0
+      status_rows: 2
+    loss:
+      contrastive_weight: 1
+      temperature: 0.1
+      self_supervised_weight: 2
+      pseudo_pair_weight: 0.5
+      augment:
+        crop_scale_min: 0.6
+        crop_scale_max: 1
+        crop_ratio_min: 0.75
+        crop_ratio_max: 1.3333333333333333
+        hflip_prob: 0.5
+        vflip_prob: 0.5
+        noise_std: 0
+    optim:
+      batch_size: 64
+      pairs_per_task: 2
+      samples_per_pair: 1
+      ssl_batch_size: 32
+      pseudo_batch_size: 32
+      lr: 0.001
+      warmup_steps: 200
+      cosine_decay: true
+      min_lr_ratio: 0
+      grad_clip_norm: 1
+      weight_decay: 0

@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_aug2knn_s1/student_1/ckpt_008000
+config: /work/main/data/exp/pm15_aug2knn_s1/student_1/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed1.yaml
+pseudo_pairs: /work/main/data/exp/pm15_aug2knn_s1/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 55080
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.8115
+  10: 0.7833999999999953
+  50: 0.7617999999999963
+  100: 0.751709999999985
+  200: 0.7396662499999946
+validation_tr1: 0.8055555555555556
+embeddings: embeddings.csv
+compute_seconds: 3130.7364409010042
+seconds_this_run: 3136.589171918
+git_commit: 02fbe99e5a53574fb3a020e53d68ca8ab4d302e5
+created: 2026-12-17T23:40:21Z

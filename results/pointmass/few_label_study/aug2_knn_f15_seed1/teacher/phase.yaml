@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_aug2knn_s1/teacher/ckpt_008000
+config: /work/main/data/exp/pm15_aug2knn_s1/teacher/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.771375
+  10: 0.7409624999999942
+  50: 0.7157975000000022
+  100: 0.7013262499999934
+  200: 0.6834293749999986
+validation_tr1: 0.7638888888888888
+embeddings: embeddings.csv
+compute_seconds: 1891.7977844880088
+seconds_this_run: 1899.596592991
+git_commit: 02fbe99e5a53574fb3a020e53d68ca8ab4d302e5
+created: 2026-12-17T22:48:02Z
