@@ -237,11 +237,14 @@ std::string teacherRunDir(const std::string& pipeline_dir, int round) {
       .string();
 }
 
-PseudoPairs makePseudoPairs(const std::vector<float>& embeddings, int dim,
-                            const std::vector<std::size_t>& episodes,
-                            const std::vector<bool>& unlabelled, const RelabelRequest& request,
-                            const std::vector<int>& row_tasks,
-                            std::shared_ptr<const KnnSharing> sharing) {
+namespace {
+
+// The inputs of makePseudoPairs, checked; returns the query rows (the unlabelled ones).
+std::vector<std::size_t> checkPairInputs(const std::vector<float>& embeddings, int dim,
+                                         const std::vector<std::size_t>& episodes,
+                                         const std::vector<bool>& unlabelled,
+                                         const RelabelRequest& request,
+                                         const std::vector<int>& row_tasks) {
   if (dim <= 0 || embeddings.size() != episodes.size() * static_cast<std::size_t>(dim))
     throw ConfigError("relabel: embeddings are not episodes.size() x dim");
   if (unlabelled.size() != episodes.size())
@@ -249,20 +252,46 @@ PseudoPairs makePseudoPairs(const std::vector<float>& embeddings, int dim,
   if (!isPairSelection(request.selection))
     throw ConfigError(std::string("relabel: selection must be ") + PAIR_SELECTION_NAMES +
                       ", got '" + request.selection + "'");
-  const bool uses_labels = selectionUsesLabels(request.selection);
-  if (uses_labels && row_tasks.size() != episodes.size())
+  if (selectionUsesLabels(request.selection) && row_tasks.size() != episodes.size())
     throw ConfigError("relabel: selection '" + request.selection +
                       "' needs the labelled demos' tasks (one per row)");
   std::vector<std::size_t> query_rows;
   for (std::size_t i = 0; i < episodes.size(); ++i)
     if (unlabelled[i]) query_rows.push_back(i);
   if (query_rows.empty()) throw DataError("relabel: no unlabelled demos to relabel");
-  const bool pool_is_queries = request.neighbours == "unlabelled";
-  const std::size_t pool = pool_is_queries ? query_rows.size() : episodes.size();
+  const std::size_t pool = request.neighbours == "unlabelled" ? query_rows.size() : episodes.size();
   if (request.k <= 0 || static_cast<std::size_t>(request.k) >= pool)
     throw ConfigError("relabel: k must be in [1, " + std::to_string(pool) + ") for a pool of " +
                       std::to_string(pool) + " " + request.neighbours + " demos, got " +
                       std::to_string(request.k));
+  return query_rows;
+}
+
+// "propagation" / "kmeans": the pseudo-task of every row, from the labelled rows' tasks.
+PseudoTasks pseudoTasksOf(const std::vector<float>& embeddings, int dim,
+                          const std::vector<bool>& unlabelled, const RelabelRequest& request,
+                          const std::vector<int>& row_tasks, const KnnOptions& knn_options) {
+  std::vector<int> tasks(unlabelled.size(), -1);
+  for (std::size_t i = 0; i < unlabelled.size(); ++i)
+    if (!unlabelled[i]) tasks[i] = row_tasks[i];
+  if (request.selection != "propagation") return seededKMeans(embeddings, dim, tasks);
+  KnnOptions o = knn_options;
+  o.k = static_cast<int>(std::min<std::size_t>(PROPAGATION_GRAPH_K, unlabelled.size() - 1));
+  return propagateTasks(nearestNeighbours(embeddings, dim, o), tasks);
+}
+
+}  // namespace
+
+PseudoPairs makePseudoPairs(const std::vector<float>& embeddings, int dim,
+                            const std::vector<std::size_t>& episodes,
+                            const std::vector<bool>& unlabelled, const RelabelRequest& request,
+                            const std::vector<int>& row_tasks,
+                            std::shared_ptr<const KnnSharing> sharing) {
+  const std::vector<std::size_t> query_rows =
+      checkPairInputs(embeddings, dim, episodes, unlabelled, request, row_tasks);
+  const bool uses_labels = selectionUsesLabels(request.selection);
+  const bool pool_is_queries = request.neighbours == "unlabelled";
+  const std::size_t pool = pool_is_queries ? query_rows.size() : episodes.size();
   int report_k = 0;
   for (int rk : request.report_ks) report_k = std::max(report_k, rk);
   // Mutual pairs are a subset of the kNN pairs; pseudo-task selections look further for k
@@ -315,19 +344,8 @@ PseudoPairs makePseudoPairs(const std::vector<float>& embeddings, int dim,
            nb + std::min(request.k, pool_knn.k);
   };
 
-  // "propagation" / "kmeans": pseudo-tasks of every row.
   if (uses_labels) {
-    std::vector<int> tasks(episodes.size(), -1);
-    for (std::size_t i = 0; i < episodes.size(); ++i)
-      if (!unlabelled[i]) tasks[i] = row_tasks[i];
-    PseudoTasks pt;
-    if (request.selection == "propagation") {
-      KnnOptions o = knn_options;
-      o.k = static_cast<int>(std::min<std::size_t>(PROPAGATION_GRAPH_K, episodes.size() - 1));
-      pt = propagateTasks(nearestNeighbours(embeddings, dim, o), tasks);
-    } else {
-      pt = seededKMeans(embeddings, dim, tasks);
-    }
+    PseudoTasks pt = pseudoTasksOf(embeddings, dim, unlabelled, request, row_tasks, knn_options);
     out.pseudo_tasks = std::move(pt.task);
     out.confidence = std::move(pt.confidence);
   }
