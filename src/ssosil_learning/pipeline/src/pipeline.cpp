@@ -589,10 +589,15 @@ PipelineResult Pipeline::run(const std::function<bool(const PipelineProgress&)>&
     return result;
   };
   im.writeSummary(result, "running", 0.0);
+  // pipeline.yaml lists each phase once it ends, so a long run shows how far it got.
+  const auto record = [&](const PhaseResult& phase) {
+    result.phases.push_back(phase);
+    im.writeSummary(result, "running", secondsSince(t0));
+  };
   // The phases in turn; any throw is recorded in pipeline.yaml before it propagates.
   const auto phases = [&]() -> PipelineResult {
     PhaseResult teacher = im.trainPhase("teacher", 0, nullptr, "", emit);
-    result.phases.push_back(teacher);
+    record(teacher);
     if (!teacher.complete || !keep_going) return finish(false);
     for (int round = 1; round <= im.opts.rounds; ++round) {
       RelabelResult rel = im.relabelPhase(round, teacher, emit);
@@ -602,13 +607,13 @@ PipelineResult Pipeline::run(const std::function<bool(const PipelineProgress&)>&
       rel_phase.complete = true;
       rel_phase.compute_seconds = rel.seconds;
       if (rel.tr_score >= 0) rel_phase.tr_scores.emplace_back(rel.k, rel.tr_score);
-      result.phases.push_back(rel_phase);
       result.relabels.push_back(rel);
+      record(rel_phase);
       if (!keep_going) return finish(false);
       const std::string student_phase = "student_" + std::to_string(round);
       PhaseResult student = im.trainPhase(student_phase, round, &result.relabels.back().pairs,
                                           (fs::path(rel.dir) / "pseudo_pairs.csv").string(), emit);
-      result.phases.push_back(student);
+      record(student);
       if (!student.complete || !keep_going) return finish(false);
       if (im.opts.stop_on_validation_tr && round < im.opts.rounds &&
           !(student.validation_tr > teacher.validation_tr)) {

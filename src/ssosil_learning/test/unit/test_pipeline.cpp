@@ -33,6 +33,11 @@ double mean(const std::vector<double>& v, std::size_t begin, std::size_t end) {
   return std::accumulate(v.begin() + begin, v.begin() + end, 0.0) / (end - begin);
 }
 
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
 // What a pipeline run reported, phase by phase.
 struct Recorder {
   std::vector<std::string> events;  // "phase:event" except steps
@@ -162,9 +167,18 @@ TEST(Pipeline, ResumesAnInterruptedStudentThenRunsMoreRounds) {
   {
     Pipeline pipeline(cfg, opts, data.dataset, data.labels, syntheticHooks(data));
     Recorder rec;
-    const auto result = pipeline.run(rec.callback([](const PipelineProgress& p) {
-      return p.phase == "student_1" && p.event == "step" && p.metrics->step == 30;
+    std::string summary_while_running;
+    const auto result = pipeline.run(rec.callback([&](const PipelineProgress& p) {
+      const bool stop = p.phase == "student_1" && p.event == "step" && p.metrics->step == 30;
+      if (stop) summary_while_running = readFile(dir.file("pipeline.yaml"));
+      return stop;
     }));
+    // While the student trains, pipeline.yaml already lists the phases that ended.
+    const YAML::Node running = YAML::Load(summary_while_running);
+    EXPECT_EQ(running["status"].as<std::string>(), "running");
+    ASSERT_EQ(running["phases"].size(), 2u);
+    EXPECT_EQ(running["phases"][0]["phase"].as<std::string>(), "teacher");
+    EXPECT_EQ(running["phases"][1]["phase"].as<std::string>(), "relabel_round_1");
     EXPECT_FALSE(result.complete);
     EXPECT_EQ(rec.events.back(), "student_1:stopped");
     EXPECT_FALSE(fs::exists(dir.file("student_1/phase.yaml")));
