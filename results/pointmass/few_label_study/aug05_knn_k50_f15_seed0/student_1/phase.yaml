@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_w05_k50_s0/student_1/ckpt_008000
+config: /work/main/data/exp/pm15_w05_k50_s0/student_1/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed0.yaml
+pseudo_pairs: /work/main/data/exp/pm15_w05_k50_s0/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 275400
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.830875
+  10: 0.8047374999999876
+  50: 0.7884474999999768
+  100: 0.7798999999999836
+  200: 0.7715381249999852
+validation_tr1: 0.8069444444444445
+embeddings: embeddings.csv
+compute_seconds: 2324.218090561002
+seconds_this_run: 2330.170190511
+git_commit: e458d38395471b36ade82629c1ca26ab9f2496d8
+created: 2026-12-18T00:21:07Z

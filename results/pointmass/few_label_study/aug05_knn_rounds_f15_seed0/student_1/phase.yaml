@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_aug05knn_s0/student_1/ckpt_008000
+config: /work/main/data/exp/pm15_aug05knn_s0/student_1/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed0.yaml
+pseudo_pairs: /work/main/data/exp/pm15_aug05knn_s0/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 55080
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.840125
+  10: 0.8234624999999857
+  50: 0.812037499999963
+  100: 0.807219999999972
+  200: 0.8030262499999834
+validation_tr1: 0.8708333333333333
+embeddings: embeddings.csv
+compute_seconds: 2569.998252828001
+seconds_this_run: 2575.865923905
+git_commit: a2b9d67d105af2ec4c8bd45f9a277a768eeb3bbd
+created: 2026-12-17T21:19:26Z

@@ -1,0 +1,24 @@
+phase: student_2
+round: 2
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_aug05knn_s0/student_2/ckpt_008000
+config: /work/main/data/exp/pm15_aug05knn_s0/student_2/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed0.yaml
+pseudo_pairs: /work/main/data/exp/pm15_aug05knn_s0/relabel_round_2/pseudo_pairs.csv
+num_pseudo_pairs: 55080
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.8635
+  10: 0.8473499999999858
+  50: 0.8346899999999707
+  100: 0.8289237499999755
+  200: 0.822688749999978
+validation_tr1: 0.8611111111111112
+embeddings: embeddings.csv
+compute_seconds: 2361.0884650759963
+seconds_this_run: 2366.924615675
+git_commit: 511d5676eab95de01c3db6ffb0b8ceda27cb51dd-dirty
+created: 2026-12-17T23:45:19Z

@@ -1,0 +1,24 @@
+phase: student_3
+round: 3
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_aug05knn_s0/student_3/ckpt_008000
+config: /work/main/data/exp/pm15_aug05knn_s0/student_3/config.yaml
+seed: 3
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed0.yaml
+pseudo_pairs: /work/main/data/exp/pm15_aug05knn_s0/relabel_round_3/pseudo_pairs.csv
+num_pseudo_pairs: 55080
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.782125
+  10: 0.7626749999999981
+  50: 0.7397474999999966
+  100: 0.7278912499999876
+  200: 0.7144518749999956
+validation_tr1: 0.75
+embeddings: embeddings.csv
+compute_seconds: 2303.815793754001
+seconds_this_run: 2309.876524514
+git_commit: 511d5676eab95de01c3db6ffb0b8ceda27cb51dd-dirty
+created: 2026-12-18T00:23:52Z
