@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_w05_k100_s0/student_1/ckpt_008000
+config: /work/main/data/exp/pm15_w05_k100_s0/student_1/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed0.yaml
+pseudo_pairs: /work/main/data/exp/pm15_w05_k100_s0/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 550800
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.807
+  10: 0.785599999999986
+  50: 0.7705024999999837
+  100: 0.7635112499999867
+  200: 0.75555
+validation_tr1: 0.8069444444444445
+embeddings: embeddings.csv
+compute_seconds: 1358.1277068490058
+seconds_this_run: 1363.142954061
+git_commit: 7438b29414b06b34514219937938f4dc91c7996e
+created: 2026-12-18T00:44:58Z
