@@ -81,16 +81,16 @@ class DistributedCliOptions {
   }
   // True when this process is to start the other workers (--workers > 1 without --rank).
   bool startsTheOthers() const { return options_.workers > 1 && rank_ < 0; }
-  // What the tool's messages start with: "[train] ", or "[train 1] " in a data-parallel run.
-  std::string logPrefix(const std::string& tool) const {
-    const DistributedOptions o = get();
-    return o.enabled() ? "[" + tool + " " + std::to_string(o.rank) + "] " : "[" + tool + "] ";
-  }
 
  private:
   DistributedOptions options_;
   int rank_ = -1;
 };
+
+// What a tool's messages start with: "[train] ", or "[train 1] " in a data-parallel run.
+inline std::string logPrefix(const std::string& tool, const DistributedOptions& o) {
+  return o.enabled() ? "[" + tool + " " + std::to_string(o.rank) + "] " : "[" + tool + "] ";
+}
 
 // Set by SIGINT / SIGTERM once stopOnSignals() ran.
 inline std::atomic<bool> g_stop{false};

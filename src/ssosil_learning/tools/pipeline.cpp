@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
         hooks.distributed = distributed.get();
         const bool lead = hooks.distributed.rank == 0;
         const bool report = !no_report && lead;
-        const std::string who = distributed.logPrefix("pipeline");
+        const std::string who = cli::logPrefix("pipeline", hooks.distributed);
         hooks.log = [who](const std::string& msg) { std::cerr << who << msg << std::endl; };
         hooks.git_commit = currentGitCommit(".");
         cli::stopOnSignals();

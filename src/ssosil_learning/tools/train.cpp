@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
         TrainerHooks hooks;
         hooks.distributed = distributed.get();
         const bool lead = hooks.distributed.rank == 0;
-        const std::string who = distributed.logPrefix("train");
+        const std::string who = cli::logPrefix("train", hooks.distributed);
         hooks.log = [who](const std::string& msg) { std::cerr << who << msg << std::endl; };
         hooks.git_commit = currentGitCommit(".");
 

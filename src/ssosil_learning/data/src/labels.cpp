@@ -11,10 +11,9 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "ssosil_learning/util/fnv_hash.h"
-
 #include "ssosil_learning/data/demo_dataset.h"
 #include "ssosil_learning/util/errors.h"
+#include "ssosil_learning/util/fnv_hash.h"
 
 namespace ssosil_learning {
 namespace {
