@@ -1,38 +1,18 @@
 """results/summary.md and summary.csv, regenerated from the files under results/<env>/<run>/:
-success, retrieval, iterative relabelling and provenance tables per (env, scale, steps)."""
+success, retrieval, iterative relabelling and provenance tables per (env, scale, steps), then
+the few-label studies (study.py)."""
 
 import csv
 import io
-import math
 import os
 
 from .files import load_json, load_yaml, utc_now, write_atomically
+from .numbers import mean_std, ms_text
 from .protocol import fraction_label, round_of
+from .study import collect_studies, write_study
 
 CSV_HEADER = ["table", "env", "scale", "steps", "labelled_fraction", "method", "k", "phase",
               "metric", "mean", "std", "n", "runs"]
-
-
-# ----------------------------------------------------------------------------- numbers
-
-def mean_std(values):
-    """(mean, sample std, n) over the values that are not None."""
-    values = [v for v in values if v is not None]
-    n = len(values)
-    if n == 0:
-        return None, None, 0
-    m = sum(values) / n
-    s = math.sqrt(sum((v - m) ** 2 for v in values) / (n - 1)) if n > 1 else 0.0
-    return m, s, n
-
-
-def ms_text(values, scale=1.0, digits=1):
-    m, s, n = mean_std(values)
-    if n == 0:
-        return "–"
-    if n == 1:
-        return "%.*f" % (digits, m * scale)
-    return "%.*f ± %.*f" % (digits, m * scale, digits, s * scale)
 
 
 def scores_of(node):
@@ -342,8 +322,10 @@ def group_order(protocol):
     return key
 
 
-def render(runs, protocol):
-    """(summary.md text, summary.csv rows without the header) of the runs."""
+def render(runs, protocol, studies=None):
+    """(summary.md text, summary.csv rows without the header) of the runs and of the
+    few-label studies ({env: [study run, ...]}, after the runs)."""
+    studies = studies or {}
     groups = {}
     for rec in runs:
         groups.setdefault((rec.get("env"), rec.get("scale"), rec.get("steps")), []).append(rec)
@@ -354,10 +336,12 @@ def render(runs, protocol):
              "sample std over seeds (one value: one seed). TR@k: trajectory retrieval over "
              "every dataset demo (k capped at N - 1). Protocol: README, \"Reproducing the "
              "results\".\n" % utc_now())
-    if not runs:
+    if not runs and not studies:
         md.write("\nNo results yet.\n")
     for key in sorted(groups, key=group_order(protocol)):
         _Group(key, groups[key], protocol, md, rows_csv).write()
+    for env in sorted(studies, key=lambda e: group_order(protocol)((e, None, None))):
+        write_study(md, lambda *row: rows_csv.append(list(row)), env, studies[env])
     return md.getvalue(), rows_csv
 
 
@@ -373,7 +357,7 @@ def csv_text(rows):
 
 def write_summary(results, protocol):
     """Rewrites <results>/summary.md and summary.csv from whatever runs exist."""
-    md, rows = render(collect_runs(results), protocol)
+    md, rows = render(collect_runs(results), protocol, collect_studies(results))
     os.makedirs(results, exist_ok=True)
     write_atomically(os.path.join(results, "summary.md"), md)
     write_atomically(os.path.join(results, "summary.csv"), csv_text(rows))

@@ -1,0 +1,156 @@
+"""The few-label study section of results/summary.md: pipeline directories run by hand
+(results/<env>/few_label_study/<option>_seed<S>/, each a `pipeline --out` directory with
+its eval_<phase> evaluations), one row per option and phase, mean ± std over seeds.
+
+An option is its directory name without the seed; what it trained with is read from the
+files (the view-loss weight from the phases' config.yaml, selection and k from
+relabel.yaml), so the row shows what ran, not what the name says."""
+
+import os
+import re
+
+from .files import load_json, load_yaml
+from .numbers import mean_std, ms_text
+from .protocol import fraction_label
+
+STUDY_DIR = "few_label_study"
+_SEEDED = re.compile(r"^(?P<option>.+)_seed(?P<seed>\d+)$")
+
+
+def phase_order(phase):
+    """teacher, student_1, student_2, ... (relabel rounds belong to their student)."""
+    if phase == "teacher":
+        return 0
+    return int(phase.rsplit("_", 1)[1])
+
+
+def largest_eval(sdir, phase):
+    """results.json of eval_<phase> or eval_<phase>_* with the most trials; None without."""
+    best = None
+    for entry in sorted(os.listdir(sdir)):
+        if entry != "eval_" + phase and not entry.startswith("eval_%s_" % phase):
+            continue
+        res = load_json(os.path.join(sdir, entry, "results.json"))
+        if not res:
+            continue
+        trials = (res.get("config") or {}).get("trials_per_group", 0)
+        if best is None or trials > best[0]:
+            best = (trials, res)
+    return best[1] if best else None
+
+
+def success_of(res, group):
+    """Mean success over the evaluation's seeds in group (train or held_out), or None."""
+    vals = [s[group]["success"] for s in (res or {}).get("per_seed", [])
+            if s.get(group, {}).get("trials")]
+    return sum(vals) / len(vals) if vals else None
+
+
+def read_study_phase(sdir, phase):
+    """One phase of one study run: the numbers its row needs, or None without phase.yaml."""
+    y = load_yaml(os.path.join(sdir, phase, "phase.yaml"))
+    if not isinstance(y, dict):
+        return None
+    cfg = load_yaml(os.path.join(sdir, phase, "config.yaml")) or {}
+    out = {"tr1": (y.get("tr_scores") or {}).get(1),
+           "validation_tr1": y.get("validation_tr1"),
+           "weight": (cfg.get("loss") or {}).get("self_supervised_weight"),
+           "fingerprint": y.get("dataset_fingerprint")}
+    if phase != "teacher":
+        rl = load_yaml(os.path.join(sdir, "relabel_round_%d" % phase_order(phase),
+                                    "relabel.yaml")) or {}
+        out.update({"pairs": rl.get("num_pairs"), "precision": rl.get("tr_score"),
+                    "selection": (rl.get("request") or {}).get("selection"),
+                    "k": rl.get("k")})
+    res = largest_eval(sdir, phase)
+    out["train"] = success_of(res, "train")
+    out["held_out"] = success_of(res, "held_out")
+    out["trials"] = (res or {}).get("config", {}).get("trials_per_group")
+    return out
+
+
+def read_study_run(sdir):
+    """{'option', 'seed', 'fraction', 'phases': {phase: numbers}}, or None when sdir is not
+    <option>_seed<S> with a pipeline.yaml."""
+    m = _SEEDED.match(os.path.basename(sdir))
+    p = load_yaml(os.path.join(sdir, "pipeline.yaml"))
+    if not m or not isinstance(p, dict):
+        return None
+    phases = {}
+    for entry in os.listdir(sdir):
+        if entry == "teacher" or re.match(r"^student_\d+$", entry):
+            ph = read_study_phase(sdir, entry)
+            if ph:
+                phases[entry] = ph
+    return {"option": m.group("option"), "seed": int(m.group("seed")),
+            "fraction": p.get("labelled_fraction"), "phases": phases,
+            "name": os.path.basename(sdir)}
+
+
+def collect_studies(results):
+    """{env: [study run, ...]} over results/<env>/few_label_study/*/."""
+    out = {}
+    for env in sorted(os.listdir(results)) if os.path.isdir(results) else []:
+        sroot = os.path.join(results, env, STUDY_DIR)
+        if not os.path.isdir(sroot):
+            continue
+        runs = [read_study_run(os.path.join(sroot, n)) for n in sorted(os.listdir(sroot))]
+        runs = [r for r in runs if r]
+        if runs:
+            out[env] = runs
+    return out
+
+
+def _same(vals):
+    vals = sorted({v for v in vals if v is not None}, key=str)
+    return ", ".join(str(v) for v in vals) if vals else "–"
+
+
+def study_rows(runs):
+    """[(option, phase, [(seed, numbers), ...]), ...] in option then round order."""
+    rows = {}
+    for run in runs:
+        for phase, ph in run["phases"].items():
+            rows.setdefault((run["option"], phase), []).append((run, ph))
+    return [(o, ph, sorted(members, key=lambda m: m[0]["seed"]))
+            for (o, ph), members in sorted(rows.items(),
+                                           key=lambda kv: (kv[0][0], phase_order(kv[0][1])))]
+
+
+def write_study(md, csv_row, env, runs):
+    """The section of one env: md is a text stream, csv_row(table, env, ...) adds a CSV row."""
+    md.write("\n## %s, few-label study\n\nHand runs of `pipeline` under `results/%s/%s/` "
+             "(one directory per option and seed, files as the pipeline and eval.launch "
+             "wrote them; README, \"Reproducing the results\"). Pairs: pseudo-pairs the "
+             "student trained on, with the share whose two demos have the same true task. "
+             "View-loss weight: `loss.self_supervised_weight` of the phase. Success: the "
+             "phase's largest evaluation, mean ± sample std over seeds.\n\n" % (
+                 env, env, STUDY_DIR))
+    md.write("| Option | Labelled | Phase | View-loss weight | Selection | k | Pairs | "
+             "Pair precision | TR@1 | Validation TR@1 | Train tasks (%) | Held-out tasks (%) "
+             "| seeds | Dataset |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n")
+    for option, phase, members in study_rows(runs):
+        phs = [ph for _, ph in members]
+        names = " ".join(run["name"] for run, _ in members)
+        student = phase != "teacher"
+
+        def col(key, scale=1.0, digits=3, metric=None):
+            vals = [None if ph.get(key) is None else float(ph[key]) for ph in phs]
+            if metric:
+                m, s, n = mean_std(vals)
+                csv_row("study", env, "", "", members[0][0]["fraction"], option, "", phase,
+                        metric, m, s, n, names)
+            return ms_text(vals, scale, digits)
+
+        md.write("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n" % (
+            option, fraction_label(members[0][0]["fraction"] or 0), phase,
+            _same(ph.get("weight") for ph in phs),
+            _same(ph.get("selection") for ph in phs) if student else "–",
+            _same(ph.get("k") for ph in phs) if student else "–",
+            _same(ph.get("pairs") for ph in phs) if student else "–",
+            col("precision", 1.0, 3, "pair_precision") if student else "–",
+            col("tr1", 1.0, 3, "tr_at_1"), col("validation_tr1", 1.0, 3, "validation_tr_at_1"),
+            col("train", 100.0, 1, "train_success"),
+            col("held_out", 100.0, 1, "held_out_success"),
+            "/".join(str(run["seed"]) for run, _ in members),
+            _same(ph.get("fingerprint") for ph in phs)))
