@@ -95,6 +95,9 @@ int main(int argc, char** argv) {
         std::cerr << who << (result.complete ? "complete" : "stopped") << " after "
                   << result.seconds << " s; summary " << result.summary_file << std::endl;
         if (!result.complete) return 0;
+        if (!result.selected.empty())
+          std::cerr << who << "selected " << result.selected
+                    << " (the highest validation TR@1; pipeline.yaml: selected)" << std::endl;
 
         if (report) {
           std::vector<int> tasks;

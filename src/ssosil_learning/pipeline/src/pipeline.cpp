@@ -300,6 +300,14 @@ struct Pipeline::Impl {
     y << YAML::EndSeq;
     if (opts.stop_on_validation_tr)
       y << YAML::Key << "stopped_by_rule" << YAML::Value << result.stopped_by_rule;
+    for (const auto& p : result.phases) {
+      if (p.phase != result.selected) continue;
+      y << YAML::Key << "selected" << YAML::Value << YAML::BeginMap;
+      y << YAML::Key << "phase" << YAML::Value << p.phase;
+      y << YAML::Key << "checkpoint" << YAML::Value << p.checkpoint;
+      y << YAML::Key << "validation_tr1" << YAML::Value << formatDouble(p.validation_tr);
+      y << YAML::EndMap;
+    }
     y << YAML::Key << "settings" << YAML::Value << YAML::Load(signature());
     y << YAML::EndMap;
     writeFileAtomically((fs::path(opts.dir) / SUMMARY_FILE).string(),
@@ -594,9 +602,17 @@ PipelineResult Pipeline::run(const std::function<bool(const PipelineProgress&)>&
     result.phases.push_back(phase);
     im.writeSummary(result, "running", secondsSince(t0));
   };
+  double selected_tr = -1.0;
+  const auto consider = [&](const PhaseResult& phase) {
+    if (phase.validation_tr > selected_tr) {
+      selected_tr = phase.validation_tr;
+      result.selected = phase.phase;
+    }
+  };
   // The phases in turn; any throw is recorded in pipeline.yaml before it propagates.
   const auto phases = [&]() -> PipelineResult {
     PhaseResult teacher = im.trainPhase("teacher", 0, nullptr, "", emit);
+    if (im.opts.rounds == 0 && teacher.complete) consider(teacher);
     record(teacher);
     if (!teacher.complete || !keep_going) return finish(false);
     for (int round = 1; round <= im.opts.rounds; ++round) {
@@ -613,6 +629,7 @@ PipelineResult Pipeline::run(const std::function<bool(const PipelineProgress&)>&
       const std::string student_phase = "student_" + std::to_string(round);
       PhaseResult student = im.trainPhase(student_phase, round, &result.relabels.back().pairs,
                                           (fs::path(rel.dir) / "pseudo_pairs.csv").string(), emit);
+      if (student.complete) consider(student);
       record(student);
       if (!student.complete || !keep_going) return finish(false);
       if (im.opts.stop_on_validation_tr && round < im.opts.rounds &&

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -338,6 +339,14 @@ TEST(Pipeline, StoppingRuleEndsTheRoundsWhenValidationRetrievalStalls) {
   const YAML::Node summary = YAML::LoadFile(result.summary_file);
   EXPECT_EQ(summary["stopped_by_rule"].as<std::string>(), result.stopped_by_rule);
   EXPECT_TRUE(summary["phases"][0]["validation_tr1"]);
+  // The selected policy: the first student with the highest validation TR@1, never the
+  // teacher.
+  const std::size_t best = std::max_element(tr.begin() + 1, tr.end()) - tr.begin();
+  EXPECT_EQ(result.selected, "student_" + std::to_string(best));
+  EXPECT_EQ(summary["selected"]["phase"].as<std::string>(), result.selected);
+  EXPECT_NEAR(summary["selected"]["validation_tr1"].as<double>(), tr[best], 1e-6);
+  EXPECT_NE(summary["selected"]["checkpoint"].as<std::string>().find(result.selected),
+            std::string::npos);
   // The same command again retrains nothing and stops at the same round.
   Recorder rec;
   const auto again =
@@ -346,6 +355,15 @@ TEST(Pipeline, StoppingRuleEndsTheRoundsWhenValidationRetrievalStalls) {
   EXPECT_TRUE(rec.steps.empty());
   EXPECT_EQ(again.phases.size(), result.phases.size());
   EXPECT_EQ(again.stopped_by_rule, result.stopped_by_rule);
+  EXPECT_EQ(again.selected, result.selected);
+
+  // Without rounds the teacher is the policy.
+  PipelineOptions teacher_only = opts;
+  teacher_only.dir = dir.file("teacher_only");
+  teacher_only.rounds = 0;
+  teacher_only.stop_on_validation_tr = false;
+  EXPECT_EQ(Pipeline(testing_data::tinyConfig(), teacher_only, data.dataset, labels).run().selected,
+            "teacher");
 
   // The rule needs validation demos and a number of rounds.
   opts.dir = dir.file("other");

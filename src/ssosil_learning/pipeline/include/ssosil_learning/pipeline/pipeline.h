@@ -86,8 +86,12 @@ struct PipelineResult {
   std::vector<PhaseResult> phases;
   std::vector<RelabelResult> relabels;  // pairs included
   std::string stopped_by_rule;          // why the stopping rule ended the rounds, else empty
-  std::string summary_file;             // <dir>/pipeline.yaml
-  double seconds = 0.0;                 // this call
+  // The policy to use: the student with the highest validation TR@1 (the earlier on a tie;
+  // the teacher without rounds). Students only, since the teacher imitates only the
+  // labelled demos however well it retrieves. Empty without validation demos.
+  std::string selected;
+  std::string summary_file;  // <dir>/pipeline.yaml
+  double seconds = 0.0;      // this call
 };
 
 struct PipelineHooks {
