@@ -17,11 +17,27 @@ STUDY_DIR = "few_label_study"
 _SEEDED = re.compile(r"^(?P<option>.+)_seed(?P<seed>\d+)$")
 
 
+SELECTED = "selected"
+
+
 def phase_order(phase):
-    """teacher, student_1, student_2, ... (relabel rounds belong to their student)."""
+    """teacher, student_1, student_2, ..., selected (relabel rounds belong to their
+    student)."""
     if phase == "teacher":
         return 0
+    if phase == SELECTED:
+        return 1000
     return int(phase.rsplit("_", 1)[1])
+
+
+def selected_student(phases):
+    """The pipeline's rule: the student with the highest validation TR@1, the earlier on a
+    tie; None where there are fewer than two students to choose from."""
+    students = sorted((p for p in phases if p.startswith("student_")), key=phase_order)
+    scored = [p for p in students if phases[p].get("validation_tr1") is not None]
+    if len(scored) < 2:
+        return None
+    return max(scored, key=lambda p: (phases[p]["validation_tr1"], -phase_order(p)))
 
 
 def largest_eval(sdir, phase):
@@ -82,6 +98,9 @@ def read_study_run(sdir):
             ph = read_study_phase(sdir, entry)
             if ph:
                 phases[entry] = ph
+    best = selected_student(phases)
+    if best:
+        phases[SELECTED] = dict(phases[best], selected=best)
     return {"option": m.group("option"), "seed": int(m.group("seed")),
             "fraction": p.get("labelled_fraction"), "phases": phases,
             "name": os.path.basename(sdir)}
@@ -123,8 +142,10 @@ def write_study(md, csv_row, env, runs):
              "(one directory per option and seed, files as the pipeline and eval.launch "
              "wrote them; README, \"Reproducing the results\"). Pairs: pseudo-pairs the "
              "student trained on, with the share whose two demos have the same true task. "
-             "View-loss weight: `loss.self_supervised_weight` of the phase. Success: the "
-             "phase's largest evaluation, mean ± sample std over seeds.\n\n" % (
+             "View-loss weight: `loss.self_supervised_weight` of the phase. Selected: per seed "
+             "the student with the highest validation TR@1 (as `pipeline.yaml` names it), "
+             "where a run has two or more. Success: the phase's largest evaluation, mean ± "
+             "sample std over seeds.\n\n" % (
                  env, env, STUDY_DIR))
     md.write("| Option | Labelled | Phase | View-loss weight | Selection | k | Pairs | "
              "Pair precision | TR@1 | Validation TR@1 | Train tasks (%) | Held-out tasks (%) "
@@ -133,6 +154,9 @@ def write_study(md, csv_row, env, runs):
         phs = [ph for _, ph in members]
         names = " ".join(run["name"] for run, _ in members)
         student = phase != "teacher"
+        label = phase
+        if phase == SELECTED:
+            label = "selected (%s)" % "/".join(ph["selected"] for ph in phs)
 
         def col(key, scale=1.0, digits=3, metric=None):
             vals = [None if ph.get(key) is None else float(ph[key]) for ph in phs]
@@ -143,7 +167,7 @@ def write_study(md, csv_row, env, runs):
             return ms_text(vals, scale, digits)
 
         md.write("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n" % (
-            option, fraction_label(members[0][0]["fraction"] or 0), phase,
+            option, fraction_label(members[0][0]["fraction"] or 0), label,
             _same(ph.get("weight") for ph in phs),
             _same(ph.get("selection") for ph in phs) if student else "–",
             _same(ph.get("k") for ph in phs) if student else "–",

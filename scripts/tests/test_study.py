@@ -9,6 +9,7 @@ import unittest
 import yaml
 
 from repro import protocol
+from repro.study import selected_student
 from repro.summary import write_summary
 
 PROTOCOL = protocol.load()
@@ -88,7 +89,10 @@ class StudyTest(unittest.TestCase):
             "| w05_knn_f15 | 15 % | student_1 | 0.5 | knn | 10 | 100 | 0.600 ± 0.141 | "
             "0.800 ± 0.141 | 0.750 ± 0.141 | 80.0 ± 14.1 | 50.0 ± 0.0 | 0/1 | fp1 |",
             "| w05_knn_f15 | 15 % | student_2 | 0.5 | knn | 50 | 500 | 0.900 | 0.950 | "
-            "0.900 | – | – | 0 | fp1 |"])
+            "0.900 | – | – | 0 | fp1 |",
+            # Seed 0's better validation student; seed 1 has one student, nothing to choose.
+            "| w05_knn_f15 | 15 % | selected (student_2) | 0.5 | knn | 50 | 500 | 0.900 | "
+            "0.950 | 0.900 | – | – | 0 | fp1 |"])
         self.assertNotIn("orphan", md)
         self.assertNotIn("| notes", md)
 
@@ -106,6 +110,14 @@ class StudyTest(unittest.TestCase):
             self.assertIn(row, rows)
         # The teacher has no pairs: no pair_precision row for it.
         self.assertFalse([r for r in rows if ",teacher,pair_precision," in r])
+
+    def test_selected_student(self):
+        phases = {"teacher": {"validation_tr1": 0.99}, "student_1": {"validation_tr1": 0.8},
+                  "student_2": {"validation_tr1": 0.9}, "student_10": {"validation_tr1": 0.9},
+                  "student_3": {"validation_tr1": None}}
+        # Never the teacher; the earlier of equal students (10 sorts after 2 by round).
+        self.assertEqual(selected_student(phases), "student_2")
+        self.assertIsNone(selected_student({"teacher": {}, "student_1": {"validation_tr1": 1}}))
 
 
 if __name__ == "__main__":

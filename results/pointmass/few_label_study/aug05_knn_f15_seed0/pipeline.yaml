@@ -1,13 +1,13 @@
 status: complete
-rounds: 1
+rounds: 3
 dataset_dir: /work/main/data/pm800
 dataset_fingerprint: a9ad4a38e0fb0313
 labels_file: /work/main/data/exp/labels/pm800_f15_seed0.yaml
 labelled_fraction: 0.15
 seed: 0
-git_commit: a2b9d67d105af2ec4c8bd45f9a277a768eeb3bbd
-updated: 2026-12-17T21:19:26Z
-seconds_this_run: 2580.656594437
+git_commit: 511d5676eab95de01c3db6ffb0b8ceda27cb51dd-dirty
+updated: 2026-12-18T00:23:52Z
+seconds_this_run: 4691.232328675
 phases:
   - phase: teacher
     dir: /work/main/data/exp/pm15_aug05knn_s0/teacher
@@ -26,7 +26,7 @@ phases:
     dir: /work/main/data/exp/pm15_aug05knn_s0/relabel_round_1
     complete: true
     step: 0
-    compute_seconds: 4.78599721
+    compute_seconds: 7.655095764
     tr_scores:
       10: 0.8378721859114016
   - phase: student_1
@@ -42,6 +42,46 @@ phases:
       100: 0.807219999999972
       200: 0.8030262499999834
     validation_tr1: 0.8708333333333333
+  - phase: relabel_round_2
+    dir: /work/main/data/exp/pm15_aug05knn_s0/relabel_round_2
+    complete: true
+    step: 0
+    compute_seconds: 3.99676584
+    tr_scores:
+      10: 0.8750181554103122
+  - phase: student_2
+    dir: /work/main/data/exp/pm15_aug05knn_s0/student_2
+    complete: true
+    checkpoint: /work/main/data/exp/pm15_aug05knn_s0/student_2/ckpt_008000
+    step: 8000
+    compute_seconds: 2361.0884650759963
+    tr_scores:
+      1: 0.8635
+      10: 0.8473499999999858
+      50: 0.8346899999999707
+      100: 0.8289237499999755
+      200: 0.822688749999978
+    validation_tr1: 0.8611111111111112
+  - phase: relabel_round_3
+    dir: /work/main/data/exp/pm15_aug05knn_s0/relabel_round_3
+    complete: true
+    step: 0
+    compute_seconds: 2.683331415
+    tr_scores:
+      10: 0.8826252723311547
+  - phase: student_3
+    dir: /work/main/data/exp/pm15_aug05knn_s0/student_3
+    complete: true
+    checkpoint: /work/main/data/exp/pm15_aug05knn_s0/student_3/ckpt_008000
+    step: 8000
+    compute_seconds: 2303.815793754001
+    tr_scores:
+      1: 0.782125
+      10: 0.7626749999999981
+      50: 0.7397474999999966
+      100: 0.7278912499999876
+      200: 0.7144518749999956
+    validation_tr1: 0.75
 settings:
   k: 10
   index: flat

@@ -1,13 +1,13 @@
 status: complete
-rounds: 1
+rounds: 2
 dataset_dir: /work/main/data/pm800
 dataset_fingerprint: a9ad4a38e0fb0313
 labels_file: /work/main/data/exp/labels/pm800_f15_seed1.yaml
 labelled_fraction: 0.15
 seed: 1
-git_commit: 02fbe99e5a53574fb3a020e53d68ca8ab4d302e5
-updated: 2026-12-17T22:50:09Z
-seconds_this_run: 2363.642393192
+git_commit: 04941b5b932f0bd93032c6582d918542d0fd658d
+updated: 2026-12-18T01:37:31Z
+seconds_this_run: 2094.466704849
 phases:
   - phase: teacher
     dir: /work/main/data/exp/pm15_aug05knn_s1/teacher
@@ -26,7 +26,7 @@ phases:
     dir: /work/main/data/exp/pm15_aug05knn_s1/relabel_round_1
     complete: true
     step: 0
-    compute_seconds: 5.152889595
+    compute_seconds: 4.843413201
     tr_scores:
       10: 0.726924473493101
   - phase: student_1
@@ -42,6 +42,26 @@ phases:
       100: 0.7612074999999936
       200: 0.746426249999993
     validation_tr1: 0.8208333333333333
+  - phase: relabel_round_2
+    dir: /work/main/data/exp/pm15_aug05knn_s1/relabel_round_2
+    complete: true
+    step: 0
+    compute_seconds: 2.531402374
+    tr_scores:
+      10: 0.8089324618736383
+  - phase: student_2
+    dir: /work/main/data/exp/pm15_aug05knn_s1/student_2
+    complete: true
+    checkpoint: /work/main/data/exp/pm15_aug05knn_s1/student_2/ckpt_008000
+    step: 8000
+    compute_seconds: 2081.6615906740017
+    tr_scores:
+      1: 0.77325
+      10: 0.7515250000000009
+      50: 0.7309150000000015
+      100: 0.719316249999994
+      200: 0.7060774999999985
+    validation_tr1: 0.7597222222222222
 settings:
   k: 10
   index: flat

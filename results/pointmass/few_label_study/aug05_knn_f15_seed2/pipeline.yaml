@@ -1,13 +1,13 @@
 status: complete
-rounds: 1
+rounds: 2
 dataset_dir: /work/main/data/pm800
 dataset_fingerprint: a9ad4a38e0fb0313
 labels_file: /work/main/data/exp/labels/pm800_f15_seed2.yaml
 labelled_fraction: 0.15
 seed: 2
-git_commit: a2b9d67d105af2ec4c8bd45f9a277a768eeb3bbd
-updated: 2026-12-17T21:19:28Z
-seconds_this_run: 2582.473781359
+git_commit: 04941b5b932f0bd93032c6582d918542d0fd658d
+updated: 2026-12-18T01:37:29Z
+seconds_this_run: 2091.389987497
 phases:
   - phase: teacher
     dir: /work/main/data/exp/pm15_aug05knn_s2/teacher
@@ -26,7 +26,7 @@ phases:
     dir: /work/main/data/exp/pm15_aug05knn_s2/relabel_round_1
     complete: true
     step: 0
-    compute_seconds: 6.759991749
+    compute_seconds: 4.387266424
     tr_scores:
       10: 0.9012890341321714
   - phase: student_1
@@ -42,6 +42,26 @@ phases:
       100: 0.6467024999999956
       200: 0.6295737499999977
     validation_tr1: 0.6875
+  - phase: relabel_round_2
+    dir: /work/main/data/exp/pm15_aug05knn_s2/relabel_round_2
+    complete: true
+    step: 0
+    compute_seconds: 2.406765922
+    tr_scores:
+      10: 0.710239651416122
+  - phase: student_2
+    dir: /work/main/data/exp/pm15_aug05knn_s2/student_2
+    complete: true
+    checkpoint: /work/main/data/exp/pm15_aug05knn_s2/student_2/ckpt_008000
+    step: 8000
+    compute_seconds: 2079.2020848470056
+    tr_scores:
+      1: 0.865
+      10: 0.8435624999999894
+      50: 0.8280024999999716
+      100: 0.8189687499999769
+      200: 0.8091043749999814
+    validation_tr1: 0.8611111111111112
 settings:
   k: 10
   index: flat

@@ -30,9 +30,9 @@ tr_scores:
   50: 0.828177196804653
   100: 0.8235185185185093
   200: 0.8190777051561254
-embed_seconds: 2.180257329
-knn_seconds: 0.451558415
-seconds: 4.785582033
-git_commit: a2b9d67d105af2ec4c8bd45f9a277a768eeb3bbd
-created: 2026-12-17T20:36:30Z
+embed_seconds: 3.442928791
+knn_seconds: 0.674407234
+seconds: 7.647263116
+git_commit: 511d5676eab95de01c3db6ffb0b8ceda27cb51dd-dirty
+created: 2026-12-17T23:05:48Z
 files: [embeddings.csv, pseudo_pairs.csv, relabel.yaml]

@@ -30,9 +30,9 @@ tr_scores:
   50: 0.7015649963689332
   100: 0.6893028322440125
   200: 0.6732688816267239
-embed_seconds: 2.523145051
-knn_seconds: 0.473185775
-seconds: 5.152393626
-git_commit: 02fbe99e5a53574fb3a020e53d68ca8ab4d302e5
-created: 2026-12-17T22:10:51Z
+embed_seconds: 2.492592666
+knn_seconds: 0.415539884
+seconds: 4.837355337
+git_commit: 04941b5b932f0bd93032c6582d918542d0fd658d
+created: 2026-12-18T01:02:41Z
 files: [embeddings.csv, pseudo_pairs.csv, relabel.yaml]

@@ -30,9 +30,9 @@ tr_scores:
   50: 0.8908387799564196
   100: 0.8859386347131187
   200: 0.8805855119825499
-embed_seconds: 3.304923665
-knn_seconds: 0.580167246
-seconds: 6.75934652
-git_commit: a2b9d67d105af2ec4c8bd45f9a277a768eeb3bbd
-created: 2026-12-17T20:36:33Z
+embed_seconds: 2.071519009
+knn_seconds: 0.421421369
+seconds: 4.380654292
+git_commit: 04941b5b932f0bd93032c6582d918542d0fd658d
+created: 2026-12-18T01:02:42Z
 files: [embeddings.csv, pseudo_pairs.csv, relabel.yaml]

@@ -1,11 +1,11 @@
 env: pointmass
-phase: student_1
-seed: 1
+phase: student_2
+seed: 3
 threads: 1
 device: cpu
 dataset_dir: /work/main/data/pm800
-labels_file: /work/main/data/exp/labels/pm800_f15_seed0.yaml
-run_dir: /work/main/data/exp/pm15_aug05knn_s0/student_1
+labels_file: /work/main/data/exp/labels/pm800_f15_seed1.yaml
+run_dir: /work/main/data/exp/pm15_aug05knn_s1/student_2
 steps: 8000
 checkpoint_every: 1000
 keep_checkpoints: 0

@@ -1,11 +1,11 @@
 env: pointmass
-phase: teacher
-seed: 0
+phase: student_2
+seed: 4
 threads: 1
 device: cpu
 dataset_dir: /work/main/data/pm800
-labels_file: /work/main/data/exp/labels/pm800_f15_seed0.yaml
-run_dir: /work/main/data/exp/pm15_aug05self_s0/teacher
+labels_file: /work/main/data/exp/labels/pm800_f15_seed2.yaml
+run_dir: /work/main/data/exp/pm15_aug05knn_s2/student_2
 steps: 8000
 checkpoint_every: 1000
 keep_checkpoints: 0
@@ -34,7 +34,6 @@ model:
   max_demo_frames: 0
   status_rows: 2
 loss:
-  imitation: true
   contrastive_weight: 1
   temperature: 0.1
   self_supervised_weight: 0.5

@@ -1,0 +1,24 @@
+phase: student_2
+round: 2
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_aug05knn_s1/student_2/ckpt_008000
+config: /work/main/data/exp/pm15_aug05knn_s1/student_2/config.yaml
+seed: 3
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed1.yaml
+pseudo_pairs: /work/main/data/exp/pm15_aug05knn_s1/relabel_round_2/pseudo_pairs.csv
+num_pseudo_pairs: 55080
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.77325
+  10: 0.7515250000000009
+  50: 0.7309150000000015
+  100: 0.719316249999994
+  200: 0.7060774999999985
+validation_tr1: 0.7597222222222222
+embeddings: embeddings.csv
+compute_seconds: 2081.6615906740017
+seconds_this_run: 2086.986835594
+git_commit: 04941b5b932f0bd93032c6582d918542d0fd658d
+created: 2026-12-18T01:37:31Z

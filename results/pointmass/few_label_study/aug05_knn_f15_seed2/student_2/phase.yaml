@@ -1,0 +1,24 @@
+phase: student_2
+round: 2
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_aug05knn_s2/student_2/ckpt_008000
+config: /work/main/data/exp/pm15_aug05knn_s2/student_2/config.yaml
+seed: 4
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed2.yaml
+pseudo_pairs: /work/main/data/exp/pm15_aug05knn_s2/relabel_round_2/pseudo_pairs.csv
+num_pseudo_pairs: 55080
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.865
+  10: 0.8435624999999894
+  50: 0.8280024999999716
+  100: 0.8189687499999769
+  200: 0.8091043749999814
+validation_tr1: 0.8611111111111112
+embeddings: embeddings.csv
+compute_seconds: 2079.2020848470056
+seconds_this_run: 2084.541630289
+git_commit: 04941b5b932f0bd93032c6582d918542d0fd658d
+created: 2026-12-18T01:37:29Z
