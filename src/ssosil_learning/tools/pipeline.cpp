@@ -53,6 +53,9 @@ int main(int argc, char** argv) {
   app.add_flag("--stop-on-validation-tr", options.stop_on_validation_tr,
                "end the rounds (at most --rounds) once a student's TR@1 on the labels file's "
                "validation demos is no better than its teacher's");
+  app.add_flag("--warm-start", options.warm_start,
+               "each student starts from the weights of the encoder that relabelled its round "
+               "(default: from scratch)");
   app.add_flag("--no-report", no_report, "no retrieval report at the end");
   config_options.addOverrides()->description(
       "config override for every phase, repeatable: dotted key=value, e.g. --set "

@@ -98,6 +98,7 @@ void visitFields(ExperimentConfig& c, V& v) {
   v.field("log_every_seconds", c.log_every_seconds);
   v.field("metrics_every", c.metrics_every);
   v.field("resume", c.resume);
+  v.field("init_checkpoint", c.init_checkpoint);
   v.field("plot_script", c.plot_script);
   v.section("model", [&](V& sub) { visitFields(c.model, sub); });
   v.section("loss", [&](V& sub) { visitFields(c.loss, sub); });

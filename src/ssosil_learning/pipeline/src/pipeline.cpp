@@ -173,8 +173,12 @@ struct Pipeline::Impl {
     const int round = std::stoi(phase.substr(8));
     if (round < 1) throw ConfigError("pipeline: no trainer phase " + phase);
     if (opts.student_steps > 0) c.steps = opts.student_steps;
-    // A fresh model: its own initialisation and batch order, not the teacher's.
+    // Its own initialisation (unless warm-started) and batch order, not the teacher's.
     c.seed = base.seed + static_cast<unsigned>(round);
+    if (opts.warm_start)
+      c.init_checkpoint =
+          (fs::path(opts.dir) / (round == 1 ? "teacher" : "student_" + std::to_string(round - 1)))
+              .string();
     return c;
   }
 
@@ -222,6 +226,7 @@ struct Pipeline::Impl {
       y << YAML::Key << "selection" << YAML::Value << opts.selection;
       y << YAML::Key << "min_confidence" << YAML::Value << opts.min_confidence;
     }
+    if (opts.warm_start) y << YAML::Key << "warm_start" << YAML::Value << true;
     y << YAML::Key << "teacher_steps" << YAML::Value << phaseConfig("teacher").steps;
     y << YAML::Key << "student_steps" << YAML::Value << phaseConfig("student_1").steps;
     y << YAML::Key << "dataset_fingerprint" << YAML::Value << dataset->fingerprint();

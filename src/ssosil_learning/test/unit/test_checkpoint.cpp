@@ -137,3 +137,51 @@ TEST(Checkpoint, ResumeGivesTheSameNextStep) {
   EXPECT_THROW(Trainer(other, data.dataset, data.labels), CheckpointError);
   fs::remove_all(run);
 }
+
+TEST(Checkpoint, InitCheckpointGivesTheWeightsNotTheStep) {
+  const fs::path teacher = freshDir("init_teacher"), student = freshDir("init_student");
+  const auto data = testing_data::makeSynthetic({});
+  ExperimentConfig cfg = testing_data::tinyConfig();
+  cfg.run_dir = teacher.string();
+  cfg.steps = 20;
+  std::vector<float> z_teacher;
+  {
+    Trainer trainer(cfg, data.dataset, data.labels);
+    for (int i = 0; i < 6; ++i) trainer.step();
+    trainer.saveCheckpoint();
+    z_teacher = trainer.embed({0, 1, 2});
+  }
+  ExperimentConfig scfg = cfg;
+  scfg.run_dir = student.string();
+  scfg.seed = cfg.seed + 1;  // its own batch order
+  scfg.init_checkpoint = teacher.string();
+  std::vector<float> z_after;
+  {
+    Trainer warm(scfg, data.dataset, data.labels);
+    EXPECT_EQ(warm.currentStep(), 0);
+    EXPECT_EQ(warm.embed({0, 1, 2}), z_teacher);
+    EXPECT_EQ(warm.step().step, 1);
+    warm.saveCheckpoint();
+    z_after = warm.embed({0, 1, 2});
+  }
+  // Without it the same seed starts elsewhere.
+  ExperimentConfig cold = scfg;
+  cold.init_checkpoint.clear();
+  cold.run_dir.clear();
+  EXPECT_NE(Trainer(cold, data.dataset, data.labels).embed({0, 1, 2}), z_teacher);
+  // A run dir with its own checkpoint resumes from it, not from init_checkpoint.
+  Trainer again(scfg, data.dataset, data.labels);
+  EXPECT_EQ(again.currentStep(), 1);
+  EXPECT_EQ(again.embed({0, 1, 2}), z_after);
+  // Another model, or no checkpoint at all, is refused.
+  ExperimentConfig other = scfg;
+  other.run_dir.clear();
+  other.model.hidden = 48;
+  EXPECT_THROW(Trainer(other, data.dataset, data.labels), CheckpointError);
+  other = scfg;
+  other.run_dir.clear();
+  other.init_checkpoint = (student / "missing").string();
+  EXPECT_THROW(Trainer(other, data.dataset, data.labels), CheckpointError);
+  fs::remove_all(teacher);
+  fs::remove_all(student);
+}

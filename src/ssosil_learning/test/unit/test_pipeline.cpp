@@ -299,6 +299,39 @@ TEST(Pipeline, SelfPairsPairEveryUnlabelledDemoWithItself) {
   EXPECT_TRUE(std::isfinite(rec.steps["student_1"].back().loss("pseudo_imitation")));
 }
 
+// Warm start: each student's trainer starts from the encoder that relabelled its round.
+TEST(Pipeline, WarmStartedStudentsStartFromTheirTeacher) {
+  const auto data = fewLabels();
+  test::TempDir dir;
+  PipelineOptions opts;
+  opts.dir = dir.path();
+  opts.rounds = 2;
+  opts.k = 3;
+  opts.teacher_steps = 20;
+  opts.student_steps = 10;
+  opts.warm_start = true;
+  Pipeline pipeline(testing_data::tinyConfig(), opts, data.dataset, data.labels,
+                    syntheticHooks(data));
+  EXPECT_EQ(pipeline.trainerConfig("teacher").init_checkpoint, "");
+  EXPECT_EQ(pipeline.trainerConfig("student_1").init_checkpoint, dir.file("teacher"));
+  EXPECT_EQ(pipeline.trainerConfig("student_2").init_checkpoint, dir.file("student_1"));
+  std::vector<std::string> logs;
+  PipelineHooks hooks = syntheticHooks(data);
+  hooks.log = [&](const std::string& m) { logs.push_back(m); };
+  ASSERT_TRUE(
+      Pipeline(testing_data::tinyConfig(), opts, data.dataset, data.labels, hooks).run().complete);
+  for (const std::string& prev : {"teacher", "student_1"})
+    EXPECT_TRUE(std::any_of(logs.begin(), logs.end(), [&](const std::string& m) {
+      return m.find("weights from " + dir.file(prev)) != std::string::npos;
+    })) << prev;
+  EXPECT_EQ(YAML::LoadFile(dir.file("student_2/config.yaml"))["init_checkpoint"].as<std::string>(),
+            dir.file("student_1"));
+  // A from-scratch run is another experiment: not continued in this directory.
+  opts.warm_start = false;
+  EXPECT_THROW(Pipeline(testing_data::tinyConfig(), opts, data.dataset, data.labels).run(),
+               ConfigError);
+}
+
 TEST(Pipeline, StoppingRuleEndsTheRoundsWhenValidationRetrievalStalls) {
   const auto data = fewLabels();
   // Every other unlabelled demo becomes a validation demo, with its task.

@@ -227,6 +227,7 @@ struct Trainer::Impl {
       }
       if (writer()) saveExperimentConfig(cfg, (fs::path(cfg.run_dir) / "config.yaml").string());
     }
+    if (!resumed && !cfg.init_checkpoint.empty()) initFrom(cfg.init_checkpoint);
   }
 
   double lrAt(std::int64_t s) const {
@@ -497,8 +498,8 @@ struct Trainer::Impl {
     return written;
   }
 
-  void resumeFrom(const std::string& path) {
-    const std::string dir = resolveCheckpoint(path);
+  // The checkpoint's meta, after checking that its model can continue in this run.
+  CheckpointMeta compatibleMeta(const std::string& dir) const {
     const CheckpointMeta m = readCheckpointMeta(dir);
     if (m.config.model != cfg.model)
       throw CheckpointError("checkpoint " + dir +
@@ -510,6 +511,21 @@ struct Trainer::Impl {
     if (!m.dataset_fingerprint.empty() && m.dataset_fingerprint != dataset->fingerprint())
       throw CheckpointError("checkpoint " + dir + " was trained on dataset " +
                             m.dataset_fingerprint + ", this run's is " + dataset->fingerprint());
+    return m;
+  }
+
+  // Weights only: the optimizer, the step and the compute time start afresh.
+  void initFrom(const std::string& path) {
+    const std::string dir = resolveCheckpoint(path);
+    compatibleMeta(dir);
+    loadModelState(dir, model);
+    model->to(device);
+    log(cfg.phase + ": weights from " + dir);
+  }
+
+  void resumeFrom(const std::string& path) {
+    const std::string dir = resolveCheckpoint(path);
+    const CheckpointMeta m = compatibleMeta(dir);
     loadModelState(dir, model);
     model->to(device);
     if (fs::exists(fs::path(dir) / "optim.pt")) {

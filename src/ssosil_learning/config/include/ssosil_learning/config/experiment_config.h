@@ -105,6 +105,9 @@ struct ExperimentConfig {
   double log_every_seconds = 5.0;
   int metrics_every = 10;   // metrics.csv row every N steps
   bool resume = true;       // continue from run_dir/latest when it exists
+  // Weights to start from (a checkpoint or run dir; not its optimizer state or step) when
+  // there is nothing to resume; empty: a random initialisation.
+  std::string init_checkpoint;
   std::string plot_script;  // empty = find scripts/plot_losses.py; "none" = no plot
   ModelConfig model;
   LossConfig loss;

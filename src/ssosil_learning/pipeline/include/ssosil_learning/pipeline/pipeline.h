@@ -50,6 +50,9 @@ struct PipelineOptions {
   // (the labels file's validation section) is no better than its teacher's; `rounds` is then
   // the most rounds. Needs 2 or more validation demos.
   bool stop_on_validation_tr = false;
+  // Each student starts from the weights of the encoder that relabelled its round (the
+  // teacher, then the previous student) instead of from scratch.
+  bool warm_start = false;
   std::vector<int> report_ks = {1, 10, 50, 100, 200};  // TR@k after every phase
 
   void validate() const;  // throws ConfigError naming the field
