@@ -103,8 +103,8 @@ struct ExperimentConfig {
   int checkpoint_every = 500;  // 0 = only at the end
   int keep_checkpoints = 0;    // newest N checkpoints kept; 0 = all
   double log_every_seconds = 5.0;
-  int metrics_every = 10;   // metrics.csv row every N steps
-  bool resume = true;       // continue from run_dir/latest when it exists
+  int metrics_every = 10;  // metrics.csv row every N steps
+  bool resume = true;      // continue from run_dir/latest when it exists
   // Weights to start from (a checkpoint or run dir; not its optimizer state or step) when
   // there is nothing to resume; empty: a random initialisation.
   std::string init_checkpoint;

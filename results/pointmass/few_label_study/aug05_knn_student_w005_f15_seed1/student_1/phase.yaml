@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_t05s005_s1/student_1/ckpt_008000
+config: /work/main/data/exp/pm15_t05s005_s1/student_1/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed1.yaml
+pseudo_pairs: /work/main/data/exp/pm15_t05s005_s1/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 55080
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.629
+  10: 0.6062750000000033
+  50: 0.5889900000000068
+  100: 0.5800862499999998
+  200: 0.5654456249999964
+validation_tr1: 0.5916666666666667
+embeddings: embeddings.csv
+compute_seconds: 1870.5452533970006
+seconds_this_run: 1877.520114145
+git_commit: 47ac9b55af278cf26ca49d6c88c89ab1f53de576
+created: 2026-12-18T02:13:03Z

@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_t05s005_s2/student_1/ckpt_008000
+config: /work/main/data/exp/pm15_t05s005_s2/student_1/config.yaml
+seed: 3
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed2.yaml
+pseudo_pairs: /work/main/data/exp/pm15_t05s005_s2/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 55080
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.66275
+  10: 0.6494125000000031
+  50: 0.6295425000000111
+  100: 0.6178537500000026
+  200: 0.6021362500000028
+validation_tr1: 0.6458333333333334
+embeddings: embeddings.csv
+compute_seconds: 1940.0857006609938
+seconds_this_run: 1948.91396959
+git_commit: 47ac9b55af278cf26ca49d6c88c89ab1f53de576
+created: 2026-12-18T02:14:13Z
