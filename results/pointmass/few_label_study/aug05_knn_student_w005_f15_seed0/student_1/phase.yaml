@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_t05s005_s0/student_1/ckpt_008000
+config: /work/main/data/exp/pm15_t05s005_s0/student_1/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed0.yaml
+pseudo_pairs: /work/main/data/exp/pm15_t05s005_s0/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 55080
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.70125
+  10: 0.6725750000000026
+  50: 0.6507450000000053
+  100: 0.6393362500000032
+  200: 0.6245299999999985
+validation_tr1: 0.6652777777777777
+embeddings: embeddings.csv
+compute_seconds: 1373.408391988002
+seconds_this_run: 1378.958321922
+git_commit: 4a93be24e6462e3c9362c0ab77e84bdd53cd6e79-dirty
+created: 2026-12-18T02:39:51Z

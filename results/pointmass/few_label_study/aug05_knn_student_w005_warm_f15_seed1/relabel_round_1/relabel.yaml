@@ -1,0 +1,38 @@
+round: 1
+k: 10
+request:
+  index: flat
+  ivf_lists: 0
+  ivf_probe: 16
+  neighbours: unlabelled
+  selection: knn
+  min_confidence: 0
+  threads: 1
+  report_ks: [1, 10, 50, 100, 200]
+teacher_checkpoint: /work/main/data/exp/pm15_t05s005warm_s1/teacher/ckpt_008000
+teacher_step: 8000
+seed: 1
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_fingerprint: a9ad4a38e0fb0313
+labelled_fraction: 0.15
+num_demos: 6480
+num_labelled: 972
+num_unlabelled: 5508
+pool_size: 5508
+num_pairs: 55080
+num_covered: 5508
+tr_score: 0.726924473493101
+pseudo_task_accuracy: -1
+tr_scores:
+  1: 0.7601670297748729
+  10: 0.7269244734931112
+  50: 0.7015649963689332
+  100: 0.6893028322440125
+  200: 0.6732688816267239
+embed_seconds: 2.046439774
+knn_seconds: 0.409301011
+seconds: 4.369789015
+git_commit: 4a93be24e6462e3c9362c0ab77e84bdd53cd6e79-dirty
+created: 2026-12-18T02:16:53Z
+files: [embeddings.csv, pseudo_pairs.csv, relabel.yaml]
