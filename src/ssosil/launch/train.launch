@@ -17,6 +17,9 @@
   <arg name="selection" default="knn" doc="which neighbours become pseudo-pairs: knn (all k), mutual, propagation, kmeans or self (each unlabelled demo with itself)"/>
   <arg name="min_confidence" default="0.0" doc="propagation / kmeans: unlabelled demos whose pseudo-task is less certain get no pair"/>
   <arg name="stop_on_validation_tr" default="false" doc="end the rounds (at most `rounds`) once a student's TR@1 on the labels' validation demos is no better than its teacher's"/>
+  <arg name="warm_start" default="false" doc="each student starts from the weights of the encoder that relabelled its round (default: from scratch)"/>
+  <arg name="overrides" default="[]" doc="YAML list of trainer config overrides for every phase, e.g. ['loss.self_supervised_weight=0.5']"/>
+  <arg name="student_overrides" default="[]" doc="YAML list of config overrides for the students only, after overrides, e.g. ['loss.self_supervised_weight=0.05']"/>
   <arg name="index" default="flat" doc="kNN index: flat (exact), ivf or hnsw (approximate, for large sets)"/>
   <arg name="steps" default="0" doc="steps of every training phase; 0 = the config's"/>
   <arg name="seed" default="-1" doc="training seed; -1 = the config's"/>
@@ -41,6 +44,9 @@
     <param name="selection" value="$(arg selection)"/>
     <param name="min_confidence" value="$(arg min_confidence)"/>
     <param name="stop_on_validation_tr" value="$(arg stop_on_validation_tr)"/>
+    <param name="warm_start" value="$(arg warm_start)"/>
+    <rosparam param="overrides" subst_value="true">$(arg overrides)</rosparam>
+    <rosparam param="student_overrides" subst_value="true">$(arg student_overrides)</rosparam>
     <param name="steps" value="$(arg steps)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="threads" value="$(arg threads)"/>

@@ -89,7 +89,8 @@ TEST(TrainLaunch, RunsThePipelineAndServesRelabel) {
   const std::string launch =
       "roslaunch ssosil train.launch env:=pinpad dataset:=" + demos + " config:=" + config +
       " run_dir:=" + runs + " labelled_fraction:=0.5 held_out_tasks:=[" + held_out +
-      "] rounds:=1 k:=3 steps:=300 exit_when_done:=false" +
+      "] rounds:=1 k:=3 steps:=300 exit_when_done:=false warm_start:=true"
+      " student_overrides:=\"['optim.grad_clip_norm=3']\"" +
       (workers > 1 ? " workers:=" + std::to_string(workers) +
                          " threads:=1 store:=127.0.0.1:" + std::to_string(29000 + ::getpid() % 1000)
                    : std::string());
@@ -115,6 +116,15 @@ TEST(TrainLaunch, RunsThePipelineAndServesRelabel) {
     EXPECT_TRUE(fs::exists(runs + "/" + f)) << f;
   const std::string pairs1 = readFile(runs + "/relabel_round_1/pseudo_pairs.csv");
   ASSERT_FALSE(pairs1.empty());
+  // warm_start and student_overrides reach the student's config, not the teacher's.
+  const std::string student_cfg = readFile(runs + "/student_1/config.yaml");
+  EXPECT_NE(student_cfg.find("init_checkpoint: " + runs + "/teacher"), std::string::npos)
+      << student_cfg;
+  EXPECT_NE(student_cfg.find("grad_clip_norm: 3\n"), std::string::npos) << student_cfg;
+  const std::string teacher_cfg = readFile(runs + "/teacher/config.yaml");
+  EXPECT_EQ(teacher_cfg.find("grad_clip_norm: 3\n"), std::string::npos) << teacher_cfg;
+  EXPECT_NE(readFile(log).find("student_1: weights from " + runs + "/teacher"), std::string::npos)
+      << tail(log);
   if (workers > 1) {  // the other workers trained both phases with the learner
     const std::string out = readFile(log);
     for (int w = 1; w < workers; ++w)

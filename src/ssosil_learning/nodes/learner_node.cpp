@@ -49,6 +49,8 @@ class LearnerNode {
     pipeline_options_.selection = options_.selection;
     pipeline_options_.min_confidence = options_.min_confidence;
     pipeline_options_.stop_on_validation_tr = options_.stop_on_validation_tr;
+    pipeline_options_.warm_start = options_.warm_start;
+    pipeline_options_.student_overrides = options_.student_overrides;
     pipeline_options_.validate();
     git_commit_ = currentGitCommit(options_.dataset);
     // A data-parallel learner's other workers report on their own ~progress.

@@ -56,6 +56,11 @@ int main(int argc, char** argv) {
   app.add_flag("--warm-start", options.warm_start,
                "each student starts from the weights of the encoder that relabelled its round "
                "(default: from scratch)");
+  app.add_option("--student-set", options.student_overrides,
+                 "config override for the students only, repeatable, after --set: e.g. "
+                 "--set loss.self_supervised_weight=0.5 --student-set "
+                 "loss.self_supervised_weight=0.05")
+      ->allow_extra_args(false);
   app.add_flag("--no-report", no_report, "no retrieval report at the end");
   config_options.addOverrides()->description(
       "config override for every phase, repeatable: dotted key=value, e.g. --set "

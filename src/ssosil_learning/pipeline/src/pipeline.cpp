@@ -93,6 +93,8 @@ struct Pipeline::Impl {
   void init() {
     opts.validate();
     base.validate();
+    // A bad student override is refused now, not after the teacher's hours of training.
+    if (opts.rounds > 0) phaseConfig("student_1").validate();
     if (opts.rounds > 0 && base.loss.pseudo_pair_weight <= 0)
       throw ConfigError(
           "pipeline: students learn from pseudo-pairs through the imitation loss: "
@@ -175,6 +177,7 @@ struct Pipeline::Impl {
     if (opts.student_steps > 0) c.steps = opts.student_steps;
     // Its own initialisation (unless warm-started) and batch order, not the teacher's.
     c.seed = base.seed + static_cast<unsigned>(round);
+    for (const auto& o : opts.student_overrides) applyOverride(c, o);
     if (opts.warm_start)
       c.init_checkpoint =
           (fs::path(opts.dir) / (round == 1 ? "teacher" : "student_" + std::to_string(round - 1)))
@@ -227,6 +230,8 @@ struct Pipeline::Impl {
       y << YAML::Key << "min_confidence" << YAML::Value << opts.min_confidence;
     }
     if (opts.warm_start) y << YAML::Key << "warm_start" << YAML::Value << true;
+    if (!opts.student_overrides.empty())
+      y << YAML::Key << "student_overrides" << YAML::Value << YAML::Flow << opts.student_overrides;
     y << YAML::Key << "teacher_steps" << YAML::Value << phaseConfig("teacher").steps;
     y << YAML::Key << "student_steps" << YAML::Value << phaseConfig("student_1").steps;
     y << YAML::Key << "dataset_fingerprint" << YAML::Value << dataset->fingerprint();

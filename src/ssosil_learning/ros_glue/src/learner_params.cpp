@@ -56,7 +56,9 @@ LearnerNodeOptions loadLearnerNodeOptions(const ros::NodeHandle& own) {
   pnh.param("selection", o.selection, o.selection);
   pnh.param("min_confidence", o.min_confidence, o.min_confidence);
   pnh.param("stop_on_validation_tr", o.stop_on_validation_tr, o.stop_on_validation_tr);
+  pnh.param("warm_start", o.warm_start, o.warm_start);
   pnh.param("overrides", o.overrides, o.overrides);
+  pnh.param("student_overrides", o.student_overrides, o.student_overrides);
   pnh.param("report", o.report, o.report);
   pnh.param("progress_period", o.progress_period, o.progress_period);
   pnh.param("exit_when_done", o.exit_when_done, o.exit_when_done);

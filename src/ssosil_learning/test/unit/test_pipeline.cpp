@@ -299,7 +299,8 @@ TEST(Pipeline, SelfPairsPairEveryUnlabelledDemoWithItself) {
   EXPECT_TRUE(std::isfinite(rec.steps["student_1"].back().loss("pseudo_imitation")));
 }
 
-// Warm start: each student's trainer starts from the encoder that relabelled its round.
+// Warm start: each student's trainer starts from the encoder that relabelled its round;
+// student overrides change the students' config only.
 TEST(Pipeline, WarmStartedStudentsStartFromTheirTeacher) {
   const auto data = fewLabels();
   test::TempDir dir;
@@ -310,8 +311,11 @@ TEST(Pipeline, WarmStartedStudentsStartFromTheirTeacher) {
   opts.teacher_steps = 20;
   opts.student_steps = 10;
   opts.warm_start = true;
+  opts.student_overrides = {"optim.lr=0.0005"};
   Pipeline pipeline(testing_data::tinyConfig(), opts, data.dataset, data.labels,
                     syntheticHooks(data));
+  EXPECT_DOUBLE_EQ(pipeline.trainerConfig("student_2").optim.lr, 0.0005);
+  EXPECT_DOUBLE_EQ(pipeline.trainerConfig("teacher").optim.lr, testing_data::tinyConfig().optim.lr);
   EXPECT_EQ(pipeline.trainerConfig("teacher").init_checkpoint, "");
   EXPECT_EQ(pipeline.trainerConfig("student_1").init_checkpoint, dir.file("teacher"));
   EXPECT_EQ(pipeline.trainerConfig("student_2").init_checkpoint, dir.file("student_1"));
@@ -320,16 +324,27 @@ TEST(Pipeline, WarmStartedStudentsStartFromTheirTeacher) {
   hooks.log = [&](const std::string& m) { logs.push_back(m); };
   ASSERT_TRUE(
       Pipeline(testing_data::tinyConfig(), opts, data.dataset, data.labels, hooks).run().complete);
-  for (const std::string& prev : {"teacher", "student_1"})
+  for (const char* prev : {"teacher", "student_1"})
     EXPECT_TRUE(std::any_of(logs.begin(), logs.end(), [&](const std::string& m) {
       return m.find("weights from " + dir.file(prev)) != std::string::npos;
     })) << prev;
   EXPECT_EQ(YAML::LoadFile(dir.file("student_2/config.yaml"))["init_checkpoint"].as<std::string>(),
             dir.file("student_1"));
-  // A from-scratch run is another experiment: not continued in this directory.
-  opts.warm_start = false;
-  EXPECT_THROW(Pipeline(testing_data::tinyConfig(), opts, data.dataset, data.labels).run(),
+  // A from-scratch run, or other student overrides, is another experiment: not continued
+  // in this directory.
+  PipelineOptions other = opts;
+  other.warm_start = false;
+  EXPECT_THROW(Pipeline(testing_data::tinyConfig(), other, data.dataset, data.labels).run(),
                ConfigError);
+  other = opts;
+  other.student_overrides = {"optim.lr=0.001"};
+  EXPECT_THROW(Pipeline(testing_data::tinyConfig(), other, data.dataset, data.labels).run(),
+               ConfigError);
+  // A bad student override is refused before anything trains.
+  other.dir = dir.file("bad");
+  other.student_overrides = {"loss.no_such_weight=1"};
+  EXPECT_THROW(Pipeline(testing_data::tinyConfig(), other, data.dataset, data.labels), ConfigError);
+  EXPECT_FALSE(fs::exists(dir.file("bad/teacher")));
 }
 
 TEST(Pipeline, StoppingRuleEndsTheRoundsWhenValidationRetrievalStalls) {

@@ -53,6 +53,10 @@ struct PipelineOptions {
   // Each student starts from the weights of the encoder that relabelled its round (the
   // teacher, then the previous student) instead of from scratch.
   bool warm_start = false;
+  // "key=value" config overrides of the students only, applied after the config (the
+  // teacher trains on the config as given), e.g. a weaker view loss once pseudo-pairs cover
+  // every demo.
+  std::vector<std::string> student_overrides;
   std::vector<int> report_ks = {1, 10, 50, 100, 200};  // TR@k after every phase
 
   void validate() const;  // throws ConfigError naming the field
