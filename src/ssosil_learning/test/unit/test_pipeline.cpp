@@ -274,15 +274,26 @@ TEST(Pipeline, ResumesAnInterruptedStudentThenRunsMoreRounds) {
   }
 }
 
+namespace {
+
+// A pipeline in dir with 20 teacher and 10 student steps.
+PipelineOptions shortRun(const std::string& dir, int rounds, int k) {
+  PipelineOptions opts;
+  opts.dir = dir;
+  opts.rounds = rounds;
+  opts.k = k;
+  opts.teacher_steps = 20;
+  opts.student_steps = 10;
+  return opts;
+}
+
+}  // namespace
+
 // Self pairs: every unlabelled demo conditions the imitation of its own actions.
 TEST(Pipeline, SelfPairsPairEveryUnlabelledDemoWithItself) {
   const auto data = fewLabels();
   test::TempDir dir;
-  PipelineOptions opts;
-  opts.dir = dir.path();
-  opts.k = 3;
-  opts.teacher_steps = 20;
-  opts.student_steps = 10;
+  PipelineOptions opts = shortRun(dir.path(), 1, 3);
   opts.selection = "self";
   Pipeline pipeline(testing_data::tinyConfig(), opts, data.dataset, data.labels,
                     syntheticHooks(data));
@@ -304,12 +315,7 @@ TEST(Pipeline, SelfPairsPairEveryUnlabelledDemoWithItself) {
 TEST(Pipeline, WarmStartedStudentsStartFromTheirTeacher) {
   const auto data = fewLabels();
   test::TempDir dir;
-  PipelineOptions opts;
-  opts.dir = dir.path();
-  opts.rounds = 2;
-  opts.k = 3;
-  opts.teacher_steps = 20;
-  opts.student_steps = 10;
+  PipelineOptions opts = shortRun(dir.path(), 2, 3);
   opts.warm_start = true;
   opts.student_overrides = {"optim.lr=0.0005"};
   Pipeline pipeline(testing_data::tinyConfig(), opts, data.dataset, data.labels,
@@ -360,12 +366,7 @@ TEST(Pipeline, StoppingRuleEndsTheRoundsWhenValidationRetrievalStalls) {
       labels.unlabelled.push_back(f);
   }
   test::TempDir dir;
-  PipelineOptions opts;
-  opts.dir = dir.path();
-  opts.rounds = 3;
-  opts.k = 2;
-  opts.teacher_steps = 20;
-  opts.student_steps = 10;
+  PipelineOptions opts = shortRun(dir.path(), 3, 2);
   opts.stop_on_validation_tr = true;
   Pipeline pipeline(testing_data::tinyConfig(), opts, data.dataset, labels, syntheticHooks(data));
   const auto result = pipeline.run();
