@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_t05s005warm_s2/student_1/ckpt_008000
+config: /work/main/data/exp/pm15_t05s005warm_s2/student_1/config.yaml
+seed: 3
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed2.yaml
+pseudo_pairs: /work/main/data/exp/pm15_t05s005warm_s2/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 55080
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.891
+  10: 0.8772249999999869
+  50: 0.8646999999999635
+  100: 0.8588774999999619
+  200: 0.8530006249999598
+validation_tr1: 0.9180555555555555
+embeddings: embeddings.csv
+compute_seconds: 2489.265358052991
+seconds_this_run: 2499.505958579
+git_commit: 51402323566dd48bc519fc45185b62d8ba976649
+created: 2026-12-18T03:26:18Z

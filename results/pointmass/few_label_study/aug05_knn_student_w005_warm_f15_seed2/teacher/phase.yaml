@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_aug05self_s2/teacher/ckpt_008000
+config: /work/main/data/exp/pm15_aug05self_s2/teacher/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed2.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.86825
+  10: 0.85044999999999
+  50: 0.8367349999999699
+  100: 0.8295849999999688
+  200: 0.8227437499999726
+validation_tr1: 0.9041666666666667
+embeddings: embeddings.csv
+compute_seconds: 2426.7429696460176
+seconds_this_run: 2435.4911382
+git_commit: d1ce01ff852eeb2fc6951b6186c7af95f4e6c989
+created: 2026-12-17T18:22:32Z
