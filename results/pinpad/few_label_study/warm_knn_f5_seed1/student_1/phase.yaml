@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 3000
+checkpoint: /work/main/data/exp/pp5_warm_s1/student_1/ckpt_003000
+config: /work/main/data/exp/pp5_warm_s1/student_1/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: d60c6936aadc0163
+labels_file: /work/main/data/exp/labels/pp100_f5_seed1.yaml
+pseudo_pairs: /work/main/data/exp/pp5_warm_s1/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 22100
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.7843333333333333
+  10: 0.7254666666666701
+  50: 0.6447000000000016
+  100: 0.5237633333333283
+  200: 0.34546333333333307
+validation_tr1: 0.7346153846153847
+embeddings: embeddings.csv
+compute_seconds: 262.2181462580001
+seconds_this_run: 265.95686735
+git_commit: 9c5710f02a5f25d51bbe0dfba85877c916e94918
+created: 2026-12-18T03:34:36Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 3000
+checkpoint: /work/main/data/exp/pp5_rounds_s1/teacher/ckpt_003000
+config: /work/main/data/exp/pp5_rounds_s1/teacher/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: d60c6936aadc0163
+labels_file: /work/main/data/exp/labels/pp100_f5_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.7226666666666667
+  10: 0.6386000000000018
+  50: 0.529373333333334
+  100: 0.4187566666666666
+  200: 0.276756666666665
+validation_tr1: 0.6192307692307693
+embeddings: embeddings.csv
+compute_seconds: 931.8054459909981
+seconds_this_run: 946.52820797
+git_commit: 8811966d235349c7cd643797a41bf900cabe6315-dirty
+created: 2026-12-17T13:52:01Z

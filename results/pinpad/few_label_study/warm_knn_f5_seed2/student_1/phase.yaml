@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 3000
+checkpoint: /work/main/data/exp/pp5_warm_s2/student_1/ckpt_003000
+config: /work/main/data/exp/pp5_warm_s2/student_1/config.yaml
+seed: 3
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: d60c6936aadc0163
+labels_file: /work/main/data/exp/labels/pp100_f5_seed2.yaml
+pseudo_pairs: /work/main/data/exp/pp5_warm_s2/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 22100
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.666
+  10: 0.5737666666666668
+  50: 0.4775533333333329
+  100: 0.3856033333333318
+  200: 0.2719933333333326
+validation_tr1: 0.573076923076923
+embeddings: embeddings.csv
+compute_seconds: 256.6764728730001
+seconds_this_run: 259.536470646
+git_commit: 9c5710f02a5f25d51bbe0dfba85877c916e94918
+created: 2026-12-18T03:34:30Z

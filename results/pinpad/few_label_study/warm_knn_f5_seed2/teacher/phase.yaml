@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 3000
+checkpoint: /work/main/data/exp/pp5_rounds_s2/teacher/ckpt_003000
+config: /work/main/data/exp/pp5_rounds_s2/teacher/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: d60c6936aadc0163
+labels_file: /work/main/data/exp/labels/pp100_f5_seed2.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.5626666666666666
+  10: 0.46979999999999883
+  50: 0.36206666666666326
+  100: 0.2839199999999995
+  200: 0.20125666666666717
+validation_tr1: 0.4807692307692308
+embeddings: embeddings.csv
+compute_seconds: 569.3246458539994
+seconds_this_run: 580.037866587
+git_commit: 5df9370956d5687e61cbe37472c4cb18711137db-dirty
+created: 2026-12-17T14:46:49Z
