@@ -9,9 +9,10 @@ relabel.yaml), so the row shows what ran, not what the name says."""
 import os
 import re
 
-from .files import load_json, load_yaml
+from .files import load_yaml
 from .numbers import mean_std, ms_text
 from .protocol import fraction_label
+from .run_files import largest_eval, read_evals, read_phase, round_of_any
 
 STUDY_DIR = "few_label_study"
 _SEEDED = re.compile(r"^(?P<option>.+)_seed(?P<seed>\d+)$")
@@ -21,13 +22,9 @@ SELECTED = "selected"
 
 
 def phase_order(phase):
-    """teacher, student_1, student_2, ..., selected (relabel rounds belong to their
-    student)."""
-    if phase == "teacher":
-        return 0
-    if phase == SELECTED:
-        return 1000
-    return int(phase.rsplit("_", 1)[1])
+    """teacher, student_1, student_2, ..., selected: the round (relabel rounds belong to
+    their student)."""
+    return 1000 if phase == SELECTED else round_of_any(phase)[0]
 
 
 def selected_student(phases):
@@ -40,21 +37,6 @@ def selected_student(phases):
     return max(scored, key=lambda p: (phases[p]["validation_tr1"], -phase_order(p)))
 
 
-def largest_eval(sdir, phase):
-    """results.json of eval_<phase> or eval_<phase>_* with the most trials; None without."""
-    best = None
-    for entry in sorted(os.listdir(sdir)):
-        if entry != "eval_" + phase and not entry.startswith("eval_%s_" % phase):
-            continue
-        res = load_json(os.path.join(sdir, entry, "results.json"))
-        if not res:
-            continue
-        trials = (res.get("config") or {}).get("trials_per_group", 0)
-        if best is None or trials > best[0]:
-            best = (trials, res)
-    return best[1] if best else None
-
-
 def success_of(res, group):
     """Mean success over the evaluation's seeds in group (train or held_out), or None."""
     vals = [s[group]["success"] for s in (res or {}).get("per_seed", [])
@@ -62,26 +44,25 @@ def success_of(res, group):
     return sum(vals) / len(vals) if vals else None
 
 
-def read_study_phase(sdir, phase):
+def read_study_phase(sdir, phase, evals):
     """One phase of one study run: the numbers its row needs, or None without phase.yaml."""
-    y = load_yaml(os.path.join(sdir, phase, "phase.yaml"))
-    if not isinstance(y, dict):
+    ph = read_phase(os.path.join(sdir, phase), phase)
+    if not ph:
         return None
     cfg = load_yaml(os.path.join(sdir, phase, "config.yaml")) or {}
-    out = {"tr1": (y.get("tr_scores") or {}).get(1),
-           "validation_tr1": y.get("validation_tr1"),
+    out = {"tr1": ph["tr"].get(1), "validation_tr1": ph["validation_tr1"],
            "weight": (cfg.get("loss") or {}).get("self_supervised_weight"),
-           "fingerprint": y.get("dataset_fingerprint")}
+           "fingerprint": ph["fingerprint"]}
     if phase != "teacher":
-        rl = load_yaml(os.path.join(sdir, "relabel_round_%d" % phase_order(phase),
-                                    "relabel.yaml")) or {}
-        out.update({"pairs": rl.get("num_pairs"), "precision": rl.get("tr_score"),
-                    "selection": (rl.get("request") or {}).get("selection"),
-                    "k": rl.get("k")})
-    res = largest_eval(sdir, phase)
+        rel = "relabel_round_%d" % phase_order(phase)
+        rl = read_phase(os.path.join(sdir, rel), rel) or {}
+        out.update({"pairs": rl.get("pairs"), "precision": rl.get("tr_k"),
+                    "selection": rl.get("selection"), "k": rl.get("k")})
+    best = largest_eval(evals, phase)
+    res = best[2] if best else None
     out["train"] = success_of(res, "train")
     out["held_out"] = success_of(res, "held_out")
-    out["trials"] = (res or {}).get("config", {}).get("trials_per_group")
+    out["trials"] = best[0] if best else None
     return out
 
 
@@ -93,9 +74,10 @@ def read_study_run(sdir):
     if not m or not isinstance(p, dict):
         return None
     phases = {}
+    evals = read_evals(sdir)
     for entry in os.listdir(sdir):
         if entry == "teacher" or re.match(r"^student_\d+$", entry):
-            ph = read_study_phase(sdir, entry)
+            ph = read_study_phase(sdir, entry, evals)
             if ph:
                 phases[entry] = ph
     best = selected_student(phases)

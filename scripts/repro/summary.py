@@ -6,53 +6,14 @@ import csv
 import io
 import os
 
-from .files import load_json, load_yaml, utc_now, write_atomically
+from .files import load_yaml, utc_now, write_atomically
 from .numbers import mean_std, ms_text
 from .protocol import fraction_label, round_of
+from .run_files import largest_eval, read_evals, read_phase, round_of_any
 from .study import collect_studies, write_study
 
 CSV_HEADER = ["table", "env", "scale", "steps", "labelled_fraction", "method", "k", "phase",
               "metric", "mean", "std", "n", "runs"]
-
-
-def scores_of(node):
-    out = {}
-    for k, v in (node or {}).items():
-        try:
-            out[int(k)] = float(v)
-        except (TypeError, ValueError):
-            pass
-    return out
-
-
-def round_of_any(phase):
-    """Sort key of a phase or relabel round: teacher, relabel 1, student 1, relabel 2, ..."""
-    parts = phase.rsplit("_", 1)
-    if phase == "teacher" or len(parts) < 2 or not parts[1].isdigit():
-        return (0, 0)
-    return (int(parts[1]), 0 if phase.startswith("relabel") else 1)
-
-
-# ------------------------------------------------------------------------ reading runs
-
-def read_phase(sub, entry):
-    """What the summary uses of a phase.yaml or relabel.yaml; None where there is none."""
-    if entry == "teacher" or entry.startswith("student_"):
-        y = load_yaml(os.path.join(sub, "phase.yaml"))
-        if y:
-            return {"tr": scores_of(y.get("tr_scores")),
-                    "seconds": float(y.get("compute_seconds") or 0.0),
-                    "step": y.get("step"), "git": y.get("git_commit"),
-                    "fingerprint": y.get("dataset_fingerprint")}
-    elif entry.startswith("relabel_round_"):
-        y = load_yaml(os.path.join(sub, "relabel.yaml"))
-        if y:
-            return {"tr": scores_of(y.get("tr_scores")),
-                    "tr_k": float(y["tr_score"]) if y.get("tr_score") is not None else None,
-                    "k": y.get("k"),
-                    "seconds": float(y.get("seconds") or 0.0),
-                    "pairs": y.get("num_pairs")}
-    return None
 
 
 def read_run(rdir):
@@ -69,13 +30,7 @@ def read_run(rdir):
         if ph:
             phases[entry] = ph
     rec["_phases"] = phases
-    evals = {}
-    for entry in entries:
-        if entry.startswith("eval_"):
-            res = load_json(os.path.join(rdir, entry, "results.json"))
-            if res:
-                evals[entry] = res
-    rec["_evals"] = evals
+    rec["_evals"] = read_evals(rdir)
     return rec
 
 
@@ -94,15 +49,8 @@ def collect_runs(results):
 
 
 def best_eval(rec, phase):
-    """The results.json of `phase` with the most trials (several trial counts may exist)."""
-    best = None
-    for name, res in rec["_evals"].items():
-        if not name.startswith("eval_%s_" % phase):
-            continue
-        trials = (res.get("config") or {}).get("trials_per_group", 0)
-        if best is None or trials > best[0]:
-            best = (trials, name, res)
-    return best
+    """(trials, name, results.json) of `phase`'s evaluation with the most trials."""
+    return largest_eval(rec["_evals"], phase)
 
 
 def method_rows(runs, protocol):

@@ -1,0 +1,70 @@
+"""What the summaries read of a pipeline directory's files: phase.yaml, relabel.yaml and the
+eval_<phase>[_<T>trials]/results.json beside them."""
+
+import os
+
+from .files import load_json, load_yaml
+
+
+def scores_of(node):
+    out = {}
+    for k, v in (node or {}).items():
+        try:
+            out[int(k)] = float(v)
+        except (TypeError, ValueError):
+            pass
+    return out
+
+
+def round_of_any(phase):
+    """Sort key of a phase or relabel round: teacher, relabel 1, student 1, relabel 2, ..."""
+    parts = phase.rsplit("_", 1)
+    if phase == "teacher" or len(parts) < 2 or not parts[1].isdigit():
+        return (0, 0)
+    return (int(parts[1]), 0 if phase.startswith("relabel") else 1)
+
+
+def read_phase(sub, entry):
+    """What the summaries use of a phase.yaml or relabel.yaml; None where there is none."""
+    if entry == "teacher" or entry.startswith("student_"):
+        y = load_yaml(os.path.join(sub, "phase.yaml"))
+        if y:
+            return {"tr": scores_of(y.get("tr_scores")),
+                    "seconds": float(y.get("compute_seconds") or 0.0),
+                    "step": y.get("step"), "git": y.get("git_commit"),
+                    "fingerprint": y.get("dataset_fingerprint"),
+                    "validation_tr1": y.get("validation_tr1")}
+    elif entry.startswith("relabel_round_"):
+        y = load_yaml(os.path.join(sub, "relabel.yaml"))
+        if y:
+            return {"tr": scores_of(y.get("tr_scores")),
+                    "tr_k": float(y["tr_score"]) if y.get("tr_score") is not None else None,
+                    "k": y.get("k"),
+                    "selection": (y.get("request") or {}).get("selection"),
+                    "seconds": float(y.get("seconds") or 0.0),
+                    "pairs": y.get("num_pairs")}
+    return None
+
+
+def read_evals(rdir):
+    """{eval_... entry: its results.json} of the evaluations in rdir."""
+    evals = {}
+    for entry in sorted(os.listdir(rdir)):
+        if entry.startswith("eval_"):
+            res = load_json(os.path.join(rdir, entry, "results.json"))
+            if res:
+                evals[entry] = res
+    return evals
+
+
+def largest_eval(evals, phase):
+    """(trials, name, results.json) of eval_<phase> or eval_<phase>_* with the most trials
+    (several trial counts may exist); None without one."""
+    best = None
+    for name, res in sorted(evals.items()):
+        if name != "eval_" + phase and not name.startswith("eval_%s_" % phase):
+            continue
+        trials = (res.get("config") or {}).get("trials_per_group", 0)
+        if best is None or trials > best[0]:
+            best = (trials, name, res)
+    return best
