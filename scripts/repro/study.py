@@ -16,8 +16,6 @@ from .run_files import largest_eval, read_evals, read_phase, round_of_any
 
 STUDY_DIR = "few_label_study"
 _SEEDED = re.compile(r"^(?P<option>.+)_seed(?P<seed>\d+)$")
-
-
 SELECTED = "selected"
 
 
@@ -62,7 +60,6 @@ def read_study_phase(sdir, phase, evals):
     res = best[2] if best else None
     out["train"] = success_of(res, "train")
     out["held_out"] = success_of(res, "held_out")
-    out["trials"] = best[0] if best else None
     return out
 
 
