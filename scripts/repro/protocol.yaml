@@ -30,7 +30,8 @@ default_k: 10
 
 # Variants are config overrides (config file header). relabels: false: the variant is never
 # relabelled, so its runs have no k. fully_labelled_only: below 100 % its methods are n/a,
-# for this reason. pipeline_args: how the pipeline relabels, not what a phase trains.
+# for this reason. pipeline_args: further pipeline arguments: how it relabels, what its
+# students train on top of the variant's overrides.
 variants:
   imitation:
     overrides: [loss.contrastive_weight=0]
@@ -38,7 +39,11 @@ variants:
   contrastive:
     overrides: []
   aug:
-    overrides: [loss.self_supervised_weight=0.05]
+    # Tuned at pointmass 15 %: the teacher needs the strong view loss to stop memorising its
+    # few labelled demos; its students, with a pair for every demo, need imitation more and
+    # start from the encoder that relabelled them (README, "Students' settings").
+    overrides: [loss.self_supervised_weight=0.5]
+    pipeline_args: [--student-set, loss.self_supervised_weight=0.05, --warm-start]
   oracle:
     overrides: [loss.contrastive_weight=0, model.conditioning=task]
     relabels: false

@@ -40,7 +40,9 @@ class LoadTest(unittest.TestCase):
         self.assertEqual(p.method("+Contrastive+Aug+Relabel"), ("aug", "student_1"))
         self.assertEqual(p.variants["oracle"],
                          ["loss.contrastive_weight=0", "model.conditioning=task"])
-        self.assertEqual(p.variant_pipeline_args, {"self": ["--selection", "self"]})
+        self.assertEqual(p.variant_pipeline_args, {
+            "aug": ["--student-set", "loss.self_supervised_weight=0.05", "--warm-start"],
+            "self": ["--selection", "self"]})
         self.assertEqual(p.relabelled, {"imitation": False, "contrastive": True, "aug": True,
                                         "oracle": False, "self": True})
         self.assertEqual((p.collection_seed, p.collect_chunks, p.default_k), (0, 10, 10))

@@ -109,6 +109,16 @@ class ResumeTest(unittest.TestCase):
         with open(os.path.join(self.results, "summary.md")) as f:
             self.assertIn("| 50 % | +Contrastive+Relabel | 3 | 75.0 | 50.0 | 1 | 4 |", f.read())
 
+    def test_variant_pipeline_args_reach_the_pipeline(self):
+        rc, fake, _ = self.invoke(["--subset", "full", "--scale", "tiny", "--env", "pointmass",
+                                   "--fractions", "15", "--seeds", "0",
+                                   "--methods", "+Contrastive+Aug+Relabel"])
+        self.assertEqual(rc, 0)
+        cmd = fake.of_kind("pipeline")[0]
+        self.assertEqual(option(cmd, "--set"), "loss.self_supervised_weight=0.5")
+        self.assertEqual(option(cmd, "--student-set"), "loss.self_supervised_weight=0.05")
+        self.assertIn("--warm-start", cmd)
+
     def test_stopped_pipeline_resumes(self):
         rc, fake, out = self.invoke(stop=for_run("tiny_f50_imitation_seed0", "pipeline"))
         self.assertEqual(rc, 130)
