@@ -11,23 +11,18 @@ steps: null
 rounds: 0
 methods:
   +Contrastive: teacher
-not_applicable:
-  +Contrastive+Relabel: no unlabelled demos at 100 %
+not_applicable: {}
 iterative: false
 held_out_tasks:
 - 9
 dataset_dir: /work/main/data/pm800
-labels_file: /work/main/data/repro_pm100/pointmass/labels/144b72366a5c_f100_seed0.yaml
-work_dir: /work/main/data/repro_pm100/pointmass/cpu_f100_contrastive_seed0
+labels_file: /work/main/data/repro_pmF0/pointmass/labels/6c3a39193f27_f100_seed0.yaml
+work_dir: /work/main/data/repro_pmF0/pointmass/cpu_f100_contrastive_seed0
 commands:
   pipeline: /work/main/devel/lib/ssosil_learning/pipeline --config src/ssosil_learning/config/pointmass.yaml
-    --dataset /work/main/data/pm800 --labels /work/main/data/repro_pm100/pointmass/labels/144b72366a5c_f100_seed0.yaml
-    --out /work/main/data/repro_pm100/pointmass/cpu_f100_contrastive_seed0/pipeline
+    --dataset /work/main/data/pm800 --labels /work/main/data/repro_pmF0/pointmass/labels/6c3a39193f27_f100_seed0.yaml
+    --out /work/main/data/repro_pmF0/pointmass/cpu_f100_contrastive_seed0/pipeline
     --rounds 0 --k 10 --seed 0 --set threads=1
-  eval_teacher_100trials: roslaunch ssosil eval.launch env:=pointmass checkpoint:=/work/main/data/repro_pm100/pointmass/cpu_f100_contrastive_seed0/pipeline/teacher
-    dataset:=/work/main/data/pm800 labels:=/work/main/data/repro_pm100/pointmass/labels/144b72366a5c_f100_seed0.yaml
-    trials:=100 seeds:=0 out:=/work/main/data/repro_pm100/pointmass/cpu_f100_contrastive_seed0/eval_teacher_100trials
-    ns:=repro_32119_1
-runner_git_commit: 2b33927fb556
-updated: '2026-12-17T02:58:47Z'
-dataset_key: 144b72366a5c
+runner_git_commit: 202b3684ebf1
+updated: '2026-12-18T04:22:44Z'
+dataset_key: 6c3a39193f27

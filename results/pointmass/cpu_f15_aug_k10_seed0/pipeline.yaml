@@ -1,54 +1,62 @@
 status: complete
 rounds: 1
 dataset_dir: /work/main/data/pm800
-dataset_fingerprint: 9ba608f1d94189dc
-labels_file: /work/main/data/repro_pmD/pointmass/labels/144b72366a5c_f15_seed0.yaml
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/repro_pmW0/pointmass/labels/6c3a39193f27_f15_seed0.yaml
 labelled_fraction: 0.15
 seed: 0
-git_commit: 4b4de2580053f5be603c72bc1dc828ce6fd4daa8-dirty
-updated: 2026-12-17T07:54:01Z
-seconds_this_run: 3307.28144926
+git_commit: 202b3684ebf1025c8f3d571b67305c8fa5615df5
+updated: 2026-12-18T04:07:44Z
+seconds_this_run: 4.575625807
 phases:
   - phase: teacher
-    dir: /work/main/data/repro_pmD/pointmass/cpu_f15_aug_k10_seed0/pipeline/teacher
+    dir: /work/main/data/repro_pmW0/pointmass/cpu_f15_aug_k10_seed0/pipeline/teacher
     complete: true
-    checkpoint: /work/main/data/repro_pmD/pointmass/cpu_f15_aug_k10_seed0/pipeline/teacher/ckpt_008000
+    checkpoint: /work/main/data/repro_pmW0/pointmass/cpu_f15_aug_k10_seed0/pipeline/teacher/ckpt_008000
     step: 8000
-    compute_seconds: 1226.5393330270022
+    compute_seconds: 2434.949045620994
     tr_scores:
-      1: 0.591
-      10: 0.5591625000000052
-      50: 0.5384975000000081
-      100: 0.5267587500000023
-      200: 0.5090137499999995
+      1: 0.814625
+      10: 0.7965249999999876
+      50: 0.7825974999999724
+      100: 0.7773624999999783
+      200: 0.7718062499999927
+    validation_tr1: 0.8361111111111111
   - phase: relabel_round_1
-    dir: /work/main/data/repro_pmD/pointmass/cpu_f15_aug_k10_seed0/pipeline/relabel_round_1
+    dir: /work/main/data/repro_pmW0/pointmass/cpu_f15_aug_k10_seed0/pipeline/relabel_round_1
     complete: true
     step: 0
-    compute_seconds: 3.152083423
+    compute_seconds: 4.56148169
     tr_scores:
-      10: 0.5477487291212781
+      10: 0.8378721859114016
   - phase: student_1
-    dir: /work/main/data/repro_pmD/pointmass/cpu_f15_aug_k10_seed0/pipeline/student_1
+    dir: /work/main/data/repro_pmW0/pointmass/cpu_f15_aug_k10_seed0/pipeline/student_1
     complete: true
-    checkpoint: /work/main/data/repro_pmD/pointmass/cpu_f15_aug_k10_seed0/pipeline/student_1/ckpt_008000
+    checkpoint: /work/main/data/repro_pmW0/pointmass/cpu_f15_aug_k10_seed0/pipeline/student_1/ckpt_008000
     step: 8000
-    compute_seconds: 2057.521921884995
+    compute_seconds: 2477.8175141639904
     tr_scores:
-      1: 0.680625
-      10: 0.648337500000002
-      50: 0.630810000000004
-      100: 0.6217062500000061
-      200: 0.6067712500000015
+      1: 0.844625
+      10: 0.8272749999999816
+      50: 0.8174324999999661
+      100: 0.8131449999999779
+      200: 0.8091575000000021
+    validation_tr1: 0.8777777777777778
+selected:
+  phase: student_1
+  checkpoint: /work/main/data/repro_pmW0/pointmass/cpu_f15_aug_k10_seed0/pipeline/student_1/ckpt_008000
+  validation_tr1: 0.8777777777777778
 settings:
   k: 10
   index: flat
   ivf_lists: 0
   ivf_probe: 16
   neighbours: unlabelled
+  warm_start: true
+  student_overrides: [loss.self_supervised_weight=0.05]
   teacher_steps: 8000
   student_steps: 8000
-  dataset_fingerprint: 9ba608f1d94189dc
+  dataset_fingerprint: a9ad4a38e0fb0313
   labels_hash: a33c0942f947f6c9
   config:
     env: pointmass
@@ -65,6 +73,7 @@ settings:
     log_every_seconds: 5
     metrics_every: 10
     resume: true
+    init_checkpoint: ""
     plot_script: ""
     model:
       frame_stack: 2
@@ -87,10 +96,9 @@ settings:
       max_demo_frames: 0
       status_rows: 2
     loss:
-      imitation: true
       contrastive_weight: 1
       temperature: 0.1
-      self_supervised_weight: 0.05
+      self_supervised_weight: 0.5
       pseudo_pair_weight: 0.5
       augment:
         crop_scale_min: 0.6
@@ -99,6 +107,7 @@ settings:
         crop_ratio_max: 1.3333333333333333
         hflip_prob: 0.5
         vflip_prob: 0.5
+        noise_std: 0
     optim:
       batch_size: 64
       pairs_per_task: 2

@@ -1,54 +1,62 @@
 status: complete
 rounds: 1
 dataset_dir: /work/main/data/pm800
-dataset_fingerprint: 9ba608f1d94189dc
-labels_file: /work/main/data/repro_pmE/pointmass/labels/144b72366a5c_f15_seed1.yaml
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/repro_pmW1/pointmass/labels/6c3a39193f27_f15_seed1.yaml
 labelled_fraction: 0.15
 seed: 1
-git_commit: 7ad2b31c87287c377ba05f72f1889eb0a616225f-dirty
-updated: 2026-12-17T09:03:06Z
-seconds_this_run: 3917.080737129
+git_commit: 202b3684ebf1025c8f3d571b67305c8fa5615df5
+updated: 2026-12-18T04:17:07Z
+seconds_this_run: 4.550660155
 phases:
   - phase: teacher
-    dir: /work/main/data/repro_pmE/pointmass/cpu_f15_aug_k10_seed1/pipeline/teacher
+    dir: /work/main/data/repro_pmW1/pointmass/cpu_f15_aug_k10_seed1/pipeline/teacher
     complete: true
-    checkpoint: /work/main/data/repro_pmE/pointmass/cpu_f15_aug_k10_seed1/pipeline/teacher/ckpt_008000
+    checkpoint: /work/main/data/repro_pmW1/pointmass/cpu_f15_aug_k10_seed1/pipeline/teacher/ckpt_008000
     step: 8000
-    compute_seconds: 2191.116414607997
+    compute_seconds: 2462.010286383001
     tr_scores:
-      1: 0.557
-      10: 0.5255500000000016
-      50: 0.5039150000000121
-      100: 0.4926025000000031
-      200: 0.4760543750000007
+      1: 0.75525
+      10: 0.7204249999999962
+      50: 0.6942949999999956
+      100: 0.6803512499999981
+      200: 0.6636837499999971
+    validation_tr1: 0.7361111111111112
   - phase: relabel_round_1
-    dir: /work/main/data/repro_pmE/pointmass/cpu_f15_aug_k10_seed1/pipeline/relabel_round_1
+    dir: /work/main/data/repro_pmW1/pointmass/cpu_f15_aug_k10_seed1/pipeline/relabel_round_1
     complete: true
     step: 0
-    compute_seconds: 5.069436243
+    compute_seconds: 4.535204942
     tr_scores:
-      10: 0.5134531590413943
+      10: 0.726924473493101
   - phase: student_1
-    dir: /work/main/data/repro_pmE/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_1
+    dir: /work/main/data/repro_pmW1/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_1
     complete: true
-    checkpoint: /work/main/data/repro_pmE/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_1/ckpt_008000
+    checkpoint: /work/main/data/repro_pmW1/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_1/ckpt_008000
     step: 8000
-    compute_seconds: 1698.1286610949994
+    compute_seconds: 1364.6249217410068
     tr_scores:
-      1: 0.6165
-      10: 0.5859750000000027
-      50: 0.5649200000000106
-      100: 0.552673750000003
-      200: 0.532893124999999
+      1: 0.7975
+      10: 0.7713999999999944
+      50: 0.7495574999999928
+      100: 0.7388512499999884
+      200: 0.7278975000000004
+    validation_tr1: 0.7652777777777777
+selected:
+  phase: student_1
+  checkpoint: /work/main/data/repro_pmW1/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_1/ckpt_008000
+  validation_tr1: 0.7652777777777777
 settings:
   k: 10
   index: flat
   ivf_lists: 0
   ivf_probe: 16
   neighbours: unlabelled
+  warm_start: true
+  student_overrides: [loss.self_supervised_weight=0.05]
   teacher_steps: 8000
   student_steps: 8000
-  dataset_fingerprint: 9ba608f1d94189dc
+  dataset_fingerprint: a9ad4a38e0fb0313
   labels_hash: fee14827a763bfa9
   config:
     env: pointmass
@@ -65,6 +73,7 @@ settings:
     log_every_seconds: 5
     metrics_every: 10
     resume: true
+    init_checkpoint: ""
     plot_script: ""
     model:
       frame_stack: 2
@@ -87,10 +96,9 @@ settings:
       max_demo_frames: 0
       status_rows: 2
     loss:
-      imitation: true
       contrastive_weight: 1
       temperature: 0.1
-      self_supervised_weight: 0.05
+      self_supervised_weight: 0.5
       pseudo_pair_weight: 0.5
       augment:
         crop_scale_min: 0.6
@@ -99,6 +107,7 @@ settings:
         crop_ratio_max: 1.3333333333333333
         hflip_prob: 0.5
         vflip_prob: 0.5
+        noise_std: 0
     optim:
       batch_size: 64
       pairs_per_task: 2

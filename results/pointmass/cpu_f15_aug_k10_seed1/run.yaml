@@ -5,7 +5,7 @@ labelled_fraction: 0.15
 variant: aug
 config: src/ssosil_learning/config/pointmass.yaml
 overrides:
-- loss.self_supervised_weight=0.05
+- loss.self_supervised_weight=0.5
 seed: 1
 k: 10
 steps: null
@@ -18,21 +18,22 @@ iterative: false
 held_out_tasks:
 - 9
 dataset_dir: /work/main/data/pm800
-labels_file: /work/main/data/repro_pmE/pointmass/labels/144b72366a5c_f15_seed1.yaml
-work_dir: /work/main/data/repro_pmE/pointmass/cpu_f15_aug_k10_seed1
+labels_file: /work/main/data/repro_pmW1/pointmass/labels/6c3a39193f27_f15_seed1.yaml
+work_dir: /work/main/data/repro_pmW1/pointmass/cpu_f15_aug_k10_seed1
 commands:
   pipeline: /work/main/devel/lib/ssosil_learning/pipeline --config src/ssosil_learning/config/pointmass.yaml
-    --dataset /work/main/data/pm800 --labels /work/main/data/repro_pmE/pointmass/labels/144b72366a5c_f15_seed1.yaml
-    --out /work/main/data/repro_pmE/pointmass/cpu_f15_aug_k10_seed1/pipeline --rounds
-    1 --k 10 --seed 1 --set loss.self_supervised_weight=0.05 --set threads=1
-  eval_teacher_100trials: roslaunch ssosil eval.launch env:=pointmass checkpoint:=/work/main/data/repro_pmE/pointmass/cpu_f15_aug_k10_seed1/pipeline/teacher
-    dataset:=/work/main/data/pm800 labels:=/work/main/data/repro_pmE/pointmass/labels/144b72366a5c_f15_seed1.yaml
-    trials:=100 seeds:=1 out:=/work/main/data/repro_pmE/pointmass/cpu_f15_aug_k10_seed1/eval_teacher_100trials
-    ns:=repro_15119_1
-  eval_student_1_100trials: roslaunch ssosil eval.launch env:=pointmass checkpoint:=/work/main/data/repro_pmE/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_1
-    dataset:=/work/main/data/pm800 labels:=/work/main/data/repro_pmE/pointmass/labels/144b72366a5c_f15_seed1.yaml
-    trials:=100 seeds:=1 out:=/work/main/data/repro_pmE/pointmass/cpu_f15_aug_k10_seed1/eval_student_1_100trials
-    ns:=repro_15119_2
-runner_git_commit: 7ad2b31c8728-dirty
-updated: '2026-12-17T09:05:34Z'
-dataset_key: 144b72366a5c
+    --dataset /work/main/data/pm800 --labels /work/main/data/repro_pmW1/pointmass/labels/6c3a39193f27_f15_seed1.yaml
+    --out /work/main/data/repro_pmW1/pointmass/cpu_f15_aug_k10_seed1/pipeline --rounds
+    1 --k 10 --seed 1 --set loss.self_supervised_weight=0.5 --student-set loss.self_supervised_weight=0.05
+    --warm-start --set threads=1
+  eval_teacher_100trials: roslaunch ssosil eval.launch env:=pointmass checkpoint:=/work/main/data/repro_pmW1/pointmass/cpu_f15_aug_k10_seed1/pipeline/teacher
+    dataset:=/work/main/data/pm800 labels:=/work/main/data/repro_pmW1/pointmass/labels/6c3a39193f27_f15_seed1.yaml
+    trials:=100 seeds:=1 out:=/work/main/data/repro_pmW1/pointmass/cpu_f15_aug_k10_seed1/eval_teacher_100trials
+    ns:=repro_6902_1
+  eval_student_1_100trials: roslaunch ssosil eval.launch env:=pointmass checkpoint:=/work/main/data/repro_pmW1/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_1
+    dataset:=/work/main/data/pm800 labels:=/work/main/data/repro_pmW1/pointmass/labels/6c3a39193f27_f15_seed1.yaml
+    trials:=100 seeds:=1 out:=/work/main/data/repro_pmW1/pointmass/cpu_f15_aug_k10_seed1/eval_student_1_100trials
+    ns:=repro_6902_2
+runner_git_commit: 202b3684ebf1
+updated: '2026-12-18T04:18:29Z'
+dataset_key: 6c3a39193f27

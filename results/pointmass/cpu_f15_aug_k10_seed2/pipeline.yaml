@@ -1,54 +1,62 @@
 status: complete
 rounds: 1
 dataset_dir: /work/main/data/pm800
-dataset_fingerprint: 9ba608f1d94189dc
-labels_file: /work/main/data/repro_pmF/pointmass/labels/144b72366a5c_f15_seed2.yaml
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/repro_pmW2/pointmass/labels/6c3a39193f27_f15_seed2.yaml
 labelled_fraction: 0.15
 seed: 2
-git_commit: 7ad2b31c87287c377ba05f72f1889eb0a616225f-dirty
-updated: 2026-12-17T09:02:43Z
-seconds_this_run: 3893.060825228
+git_commit: 202b3684ebf1025c8f3d571b67305c8fa5615df5
+updated: 2026-12-18T04:18:48Z
+seconds_this_run: 4.603437759
 phases:
   - phase: teacher
-    dir: /work/main/data/repro_pmF/pointmass/cpu_f15_aug_k10_seed2/pipeline/teacher
+    dir: /work/main/data/repro_pmW2/pointmass/cpu_f15_aug_k10_seed2/pipeline/teacher
     complete: true
-    checkpoint: /work/main/data/repro_pmF/pointmass/cpu_f15_aug_k10_seed2/pipeline/teacher/ckpt_008000
+    checkpoint: /work/main/data/repro_pmW2/pointmass/cpu_f15_aug_k10_seed2/pipeline/teacher/ckpt_008000
     step: 8000
-    compute_seconds: 2196.8110863120023
+    compute_seconds: 2426.7429696460176
     tr_scores:
-      1: 0.519125
-      10: 0.47677499999999806
-      50: 0.4473150000000048
-      100: 0.43211875000000427
-      200: 0.4032031250000028
+      1: 0.86825
+      10: 0.85044999999999
+      50: 0.8367349999999699
+      100: 0.8295849999999688
+      200: 0.8227437499999726
+    validation_tr1: 0.9041666666666667
   - phase: relabel_round_1
-    dir: /work/main/data/repro_pmF/pointmass/cpu_f15_aug_k10_seed2/pipeline/relabel_round_1
+    dir: /work/main/data/repro_pmW2/pointmass/cpu_f15_aug_k10_seed2/pipeline/relabel_round_1
     complete: true
     step: 0
-    compute_seconds: 4.366921014
+    compute_seconds: 4.582503627
     tr_scores:
-      10: 0.44389978213507625
+      10: 0.9012890341321714
   - phase: student_1
-    dir: /work/main/data/repro_pmF/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_1
+    dir: /work/main/data/repro_pmW2/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_1
     complete: true
-    checkpoint: /work/main/data/repro_pmF/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_1/ckpt_008000
+    checkpoint: /work/main/data/repro_pmW2/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_1/ckpt_008000
     step: 8000
-    compute_seconds: 1670.0011889479933
+    compute_seconds: 2489.265358052991
     tr_scores:
-      1: 0.660625
-      10: 0.6324875000000018
-      50: 0.6046850000000087
-      100: 0.5911900000000034
-      200: 0.572173750000001
+      1: 0.891
+      10: 0.8772249999999869
+      50: 0.8646999999999635
+      100: 0.8588774999999619
+      200: 0.8530006249999598
+    validation_tr1: 0.9180555555555555
+selected:
+  phase: student_1
+  checkpoint: /work/main/data/repro_pmW2/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_1/ckpt_008000
+  validation_tr1: 0.9180555555555555
 settings:
   k: 10
   index: flat
   ivf_lists: 0
   ivf_probe: 16
   neighbours: unlabelled
+  warm_start: true
+  student_overrides: [loss.self_supervised_weight=0.05]
   teacher_steps: 8000
   student_steps: 8000
-  dataset_fingerprint: 9ba608f1d94189dc
+  dataset_fingerprint: a9ad4a38e0fb0313
   labels_hash: 5b9a3d12e785eb16
   config:
     env: pointmass
@@ -65,6 +73,7 @@ settings:
     log_every_seconds: 5
     metrics_every: 10
     resume: true
+    init_checkpoint: ""
     plot_script: ""
     model:
       frame_stack: 2
@@ -87,10 +96,9 @@ settings:
       max_demo_frames: 0
       status_rows: 2
     loss:
-      imitation: true
       contrastive_weight: 1
       temperature: 0.1
-      self_supervised_weight: 0.05
+      self_supervised_weight: 0.5
       pseudo_pair_weight: 0.5
       augment:
         crop_scale_min: 0.6
@@ -99,6 +107,7 @@ settings:
         crop_ratio_max: 1.3333333333333333
         hflip_prob: 0.5
         vflip_prob: 0.5
+        noise_std: 0
     optim:
       batch_size: 64
       pairs_per_task: 2

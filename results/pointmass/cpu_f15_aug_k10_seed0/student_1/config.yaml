@@ -4,14 +4,15 @@ seed: 1
 threads: 1
 device: cpu
 dataset_dir: /work/main/data/pm800
-labels_file: /work/main/data/repro_pmD/pointmass/labels/144b72366a5c_f15_seed0.yaml
-run_dir: /work/main/data/repro_pmD/pointmass/cpu_f15_aug_k10_seed0/pipeline/student_1
+labels_file: /work/main/data/exp/labels/pm800_f15_seed0.yaml
+run_dir: /work/main/data/exp/pm15_t05s005warm_s0/student_1
 steps: 8000
 checkpoint_every: 1000
 keep_checkpoints: 0
 log_every_seconds: 5
 metrics_every: 10
 resume: true
+init_checkpoint: /work/main/data/exp/pm15_t05s005warm_s0/teacher
 plot_script: ""
 model:
   frame_stack: 2
@@ -34,7 +35,6 @@ model:
   max_demo_frames: 0
   status_rows: 2
 loss:
-  imitation: true
   contrastive_weight: 1
   temperature: 0.1
   self_supervised_weight: 0.05
@@ -46,6 +46,7 @@ loss:
     crop_ratio_max: 1.3333333333333333
     hflip_prob: 0.5
     vflip_prob: 0.5
+    noise_std: 0
 optim:
   batch_size: 64
   pairs_per_task: 2

@@ -2,22 +2,23 @@ phase: student_1
 round: 1
 complete: true
 step: 8000
-checkpoint: /work/main/data/repro_pmD/pointmass/cpu_f15_aug_k10_seed0/pipeline/student_1/ckpt_008000
-config: /work/main/data/repro_pmD/pointmass/cpu_f15_aug_k10_seed0/pipeline/student_1/config.yaml
+checkpoint: /work/main/data/repro_pmW0/pointmass/cpu_f15_aug_k10_seed0/pipeline/student_1/ckpt_008000
+config: /work/main/data/exp/pm15_t05s005warm_s0/student_1/config.yaml
 seed: 1
 dataset_dir: /work/main/data/pm800
-dataset_fingerprint: 9ba608f1d94189dc
-labels_file: /work/main/data/repro_pmD/pointmass/labels/144b72366a5c_f15_seed0.yaml
-pseudo_pairs: /work/main/data/repro_pmD/pointmass/cpu_f15_aug_k10_seed0/pipeline/relabel_round_1/pseudo_pairs.csv
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed0.yaml
+pseudo_pairs: /work/main/data/exp/pm15_t05s005warm_s0/relabel_round_1/pseudo_pairs.csv
 num_pseudo_pairs: 55080
 tr_scores:  # every dataset demo; evaluation only
-  1: 0.680625
-  10: 0.648337500000002
-  50: 0.630810000000004
-  100: 0.6217062500000061
-  200: 0.6067712500000015
+  1: 0.844625
+  10: 0.8272749999999816
+  50: 0.8174324999999661
+  100: 0.8131449999999779
+  200: 0.8091575000000021
+validation_tr1: 0.8777777777777778
 embeddings: embeddings.csv
-compute_seconds: 2057.521921884995
-seconds_this_run: 2068.397914504
-git_commit: 4b4de2580053f5be603c72bc1dc828ce6fd4daa8-dirty
-created: 2026-12-17T07:54:01Z
+compute_seconds: 2477.8175141639904
+seconds_this_run: 2488.263101302
+git_commit: 51402323566dd48bc519fc45185b62d8ba976649
+created: 2026-12-18T03:26:07Z

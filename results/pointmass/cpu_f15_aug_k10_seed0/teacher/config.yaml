@@ -4,8 +4,8 @@ seed: 0
 threads: 1
 device: cpu
 dataset_dir: /work/main/data/pm800
-labels_file: /work/main/data/repro_pmD/pointmass/labels/144b72366a5c_f15_seed0.yaml
-run_dir: /work/main/data/repro_pmD/pointmass/cpu_f15_aug_k10_seed0/pipeline/teacher
+labels_file: /work/main/data/exp/labels/pm800_f15_seed0.yaml
+run_dir: /work/main/data/exp/pm15_aug05self_s0/teacher
 steps: 8000
 checkpoint_every: 1000
 keep_checkpoints: 0
@@ -37,7 +37,7 @@ loss:
   imitation: true
   contrastive_weight: 1
   temperature: 0.1
-  self_supervised_weight: 0.05
+  self_supervised_weight: 0.5
   pseudo_pair_weight: 0.5
   augment:
     crop_scale_min: 0.6
@@ -46,6 +46,7 @@ loss:
     crop_ratio_max: 1.3333333333333333
     hflip_prob: 0.5
     vflip_prob: 0.5
+    noise_std: 0
 optim:
   batch_size: 64
   pairs_per_task: 2

@@ -2,20 +2,21 @@ phase: teacher
 round: 0
 complete: true
 step: 8000
-checkpoint: /work/main/data/repro_pmD/pointmass/cpu_f15_aug_k10_seed0/pipeline/teacher/ckpt_008000
-config: /work/main/data/repro_pmD/pointmass/cpu_f15_aug_k10_seed0/pipeline/teacher/config.yaml
+checkpoint: /work/main/data/repro_pmW0/pointmass/cpu_f15_aug_k10_seed0/pipeline/teacher/ckpt_008000
+config: /work/main/data/exp/pm15_aug05self_s0/teacher/config.yaml
 seed: 0
 dataset_dir: /work/main/data/pm800
-dataset_fingerprint: 9ba608f1d94189dc
-labels_file: /work/main/data/repro_pmD/pointmass/labels/144b72366a5c_f15_seed0.yaml
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed0.yaml
 tr_scores:  # every dataset demo; evaluation only
-  1: 0.591
-  10: 0.5591625000000052
-  50: 0.5384975000000081
-  100: 0.5267587500000023
-  200: 0.5090137499999995
+  1: 0.814625
+  10: 0.7965249999999876
+  50: 0.7825974999999724
+  100: 0.7773624999999783
+  200: 0.7718062499999927
+validation_tr1: 0.8361111111111111
 embeddings: embeddings.csv
-compute_seconds: 1226.5393330270022
-seconds_this_run: 1235.72700753
-git_commit: 4b4de2580053f5be603c72bc1dc828ce6fd4daa8-dirty
-created: 2026-12-17T07:19:30Z
+compute_seconds: 2434.949045620994
+seconds_this_run: 2448.155366712
+git_commit: 7f482dad11a35eeb0eecb035cfb019c9011a17df
+created: 2026-12-17T16:44:37Z

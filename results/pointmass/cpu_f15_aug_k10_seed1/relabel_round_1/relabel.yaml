@@ -9,12 +9,12 @@ request:
   min_confidence: 0
   threads: 1
   report_ks: [1, 10, 50, 100, 200]
-teacher_checkpoint: /work/main/data/repro_pmE/pointmass/cpu_f15_aug_k10_seed1/pipeline/teacher/ckpt_008000
+teacher_checkpoint: /work/main/data/repro_pmW1/pointmass/cpu_f15_aug_k10_seed1/pipeline/teacher/ckpt_008000
 teacher_step: 8000
 seed: 1
 dataset_dir: /work/main/data/pm800
-dataset_fingerprint: 9ba608f1d94189dc
-labels_fingerprint: 9ba608f1d94189dc
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_fingerprint: a9ad4a38e0fb0313
 labelled_fraction: 0.15
 num_demos: 6480
 num_labelled: 972
@@ -22,17 +22,17 @@ num_unlabelled: 5508
 pool_size: 5508
 num_pairs: 55080
 num_covered: 5508
-tr_score: 0.5134531590413943
+tr_score: 0.726924473493101
 pseudo_task_accuracy: -1
 tr_scores:
-  1: 0.5513798111837328
-  10: 0.5134531590413931
-  50: 0.4885657225853387
-  100: 0.4754375453885294
-  200: 0.4597975671750189
-embed_seconds: 4.300298889
-knn_seconds: 0.681341686
-seconds: 5.0690081
-git_commit: 7ad2b31c87287c377ba05f72f1889eb0a616225f-dirty
-created: 2026-12-17T08:34:42Z
+  1: 0.7601670297748729
+  10: 0.7269244734931112
+  50: 0.7015649963689332
+  100: 0.6893028322440125
+  200: 0.6732688816267239
+embed_seconds: 2.029672965
+knn_seconds: 0.407353905
+seconds: 4.534779967
+git_commit: 202b3684ebf1025c8f3d571b67305c8fa5615df5
+created: 2026-12-18T04:17:07Z
 files: [embeddings.csv, pseudo_pairs.csv, relabel.yaml]

@@ -9,12 +9,12 @@ request:
   min_confidence: 0
   threads: 1
   report_ks: [1, 10, 50, 100, 200]
-teacher_checkpoint: /work/main/data/repro_pmF/pointmass/cpu_f15_aug_k10_seed2/pipeline/teacher/ckpt_008000
+teacher_checkpoint: /work/main/data/repro_pmW2/pointmass/cpu_f15_aug_k10_seed2/pipeline/teacher/ckpt_008000
 teacher_step: 8000
 seed: 2
 dataset_dir: /work/main/data/pm800
-dataset_fingerprint: 9ba608f1d94189dc
-labels_fingerprint: 9ba608f1d94189dc
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_fingerprint: a9ad4a38e0fb0313
 labelled_fraction: 0.15
 num_demos: 6480
 num_labelled: 972
@@ -22,17 +22,17 @@ num_unlabelled: 5508
 pool_size: 5508
 num_pairs: 55080
 num_covered: 5508
-tr_score: 0.44389978213507625
+tr_score: 0.9012890341321714
 pseudo_task_accuracy: -1
 tr_scores:
-  1: 0.49092229484386346
-  10: 0.44389978213507475
-  50: 0.40727305737109487
-  100: 0.38818990559186517
-  200: 0.3678558460421192
-embed_seconds: 3.656050488
-knn_seconds: 0.657284405
-seconds: 4.366507859
-git_commit: 7ad2b31c87287c377ba05f72f1889eb0a616225f-dirty
-created: 2026-12-17T08:34:45Z
+  1: 0.9139433551198257
+  10: 0.9012890341321691
+  50: 0.8908387799564196
+  100: 0.8859386347131187
+  200: 0.8805855119825499
+embed_seconds: 2.15048233
+knn_seconds: 0.435056472
+seconds: 4.582130468
+git_commit: 202b3684ebf1025c8f3d571b67305c8fa5615df5
+created: 2026-12-18T04:18:48Z
 files: [embeddings.csv, pseudo_pairs.csv, relabel.yaml]

@@ -2,22 +2,23 @@ phase: student_1
 round: 1
 complete: true
 step: 8000
-checkpoint: /work/main/data/repro_pmF/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_1/ckpt_008000
-config: /work/main/data/repro_pmF/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_1/config.yaml
+checkpoint: /work/main/data/repro_pmW2/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_1/ckpt_008000
+config: /work/main/data/exp/pm15_t05s005warm_s2/student_1/config.yaml
 seed: 3
 dataset_dir: /work/main/data/pm800
-dataset_fingerprint: 9ba608f1d94189dc
-labels_file: /work/main/data/repro_pmF/pointmass/labels/144b72366a5c_f15_seed2.yaml
-pseudo_pairs: /work/main/data/repro_pmF/pointmass/cpu_f15_aug_k10_seed2/pipeline/relabel_round_1/pseudo_pairs.csv
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed2.yaml
+pseudo_pairs: /work/main/data/exp/pm15_t05s005warm_s2/relabel_round_1/pseudo_pairs.csv
 num_pseudo_pairs: 55080
 tr_scores:  # every dataset demo; evaluation only
-  1: 0.660625
-  10: 0.6324875000000018
-  50: 0.6046850000000087
-  100: 0.5911900000000034
-  200: 0.572173750000001
+  1: 0.891
+  10: 0.8772249999999869
+  50: 0.8646999999999635
+  100: 0.8588774999999619
+  200: 0.8530006249999598
+validation_tr1: 0.9180555555555555
 embeddings: embeddings.csv
-compute_seconds: 1670.0011889479933
-seconds_this_run: 1677.867739738
-git_commit: 7ad2b31c87287c377ba05f72f1889eb0a616225f-dirty
-created: 2026-12-17T09:02:43Z
+compute_seconds: 2489.265358052991
+seconds_this_run: 2499.505958579
+git_commit: 51402323566dd48bc519fc45185b62d8ba976649
+created: 2026-12-18T03:26:18Z

@@ -1,13 +1,13 @@
 status: complete
-rounds: 1
+rounds: 2
 dataset_dir: /work/main/data/pm800
 dataset_fingerprint: a9ad4a38e0fb0313
 labels_file: /work/main/data/exp/labels/pm800_f15_seed0.yaml
 labelled_fraction: 0.15
 seed: 0
-git_commit: 51402323566dd48bc519fc45185b62d8ba976649
-updated: 2026-12-18T03:26:07Z
-seconds_this_run: 2492.581845597
+git_commit: ccf6626a1c661c25a1384543d4f2257b63bfd774
+updated: 2026-12-18T04:20:15Z
+seconds_this_run: 1591.847905895
 phases:
   - phase: teacher
     dir: /work/main/data/exp/pm15_t05s005warm_s0/teacher
@@ -26,7 +26,7 @@ phases:
     dir: /work/main/data/exp/pm15_t05s005warm_s0/relabel_round_1
     complete: true
     step: 0
-    compute_seconds: 4.30669987
+    compute_seconds: 4.819659569
     tr_scores:
       10: 0.8378721859114016
   - phase: student_1
@@ -42,10 +42,30 @@ phases:
       100: 0.8131449999999779
       200: 0.8091575000000021
     validation_tr1: 0.8777777777777778
+  - phase: relabel_round_2
+    dir: /work/main/data/exp/pm15_t05s005warm_s0/relabel_round_2
+    complete: true
+    step: 0
+    compute_seconds: 2.648974987
+    tr_scores:
+      10: 0.8748910675381264
+  - phase: student_2
+    dir: /work/main/data/exp/pm15_t05s005warm_s0/student_2
+    complete: true
+    checkpoint: /work/main/data/exp/pm15_t05s005warm_s0/student_2/ckpt_008000
+    step: 8000
+    compute_seconds: 1573.348697416997
+    tr_scores:
+      1: 0.86
+      10: 0.8483124999999838
+      50: 0.8383049999999677
+      100: 0.8348362499999739
+      200: 0.8315974999999804
+    validation_tr1: 0.8833333333333333
 selected:
-  phase: student_1
-  checkpoint: /work/main/data/exp/pm15_t05s005warm_s0/student_1/ckpt_008000
-  validation_tr1: 0.8777777777777778
+  phase: student_2
+  checkpoint: /work/main/data/exp/pm15_t05s005warm_s0/student_2/ckpt_008000
+  validation_tr1: 0.8833333333333333
 settings:
   k: 10
   index: flat

@@ -1,13 +1,13 @@
 status: complete
-rounds: 1
+rounds: 2
 dataset_dir: /work/main/data/pm800
 dataset_fingerprint: a9ad4a38e0fb0313
 labels_file: /work/main/data/exp/labels/pm800_f15_seed1.yaml
 labelled_fraction: 0.15
 seed: 1
-git_commit: 4a93be24e6462e3c9362c0ab77e84bdd53cd6e79-dirty
-updated: 2026-12-18T02:39:43Z
-seconds_this_run: 1374.649463789
+git_commit: ccf6626a1c661c25a1384543d4f2257b63bfd774
+updated: 2026-12-18T04:21:22Z
+seconds_this_run: 1611.270489281
 phases:
   - phase: teacher
     dir: /work/main/data/exp/pm15_t05s005warm_s1/teacher
@@ -26,7 +26,7 @@ phases:
     dir: /work/main/data/exp/pm15_t05s005warm_s1/relabel_round_1
     complete: true
     step: 0
-    compute_seconds: 4.370180838
+    compute_seconds: 4.615092184
     tr_scores:
       10: 0.726924473493101
   - phase: student_1
@@ -42,10 +42,30 @@ phases:
       100: 0.7388512499999884
       200: 0.7278975000000004
     validation_tr1: 0.7652777777777777
+  - phase: relabel_round_2
+    dir: /work/main/data/exp/pm15_t05s005warm_s1/relabel_round_2
+    complete: true
+    step: 0
+    compute_seconds: 2.638888929
+    tr_scores:
+      10: 0.7852759622367466
+  - phase: student_2
+    dir: /work/main/data/exp/pm15_t05s005warm_s1/student_2
+    complete: true
+    checkpoint: /work/main/data/exp/pm15_t05s005warm_s1/student_2/ckpt_008000
+    step: 8000
+    compute_seconds: 1596.8461151689946
+    tr_scores:
+      1: 0.828625
+      10: 0.8155374999999925
+      50: 0.7956574999999764
+      100: 0.7862374999999778
+      200: 0.7740812499999934
+    validation_tr1: 0.8333333333333334
 selected:
-  phase: student_1
-  checkpoint: /work/main/data/exp/pm15_t05s005warm_s1/student_1/ckpt_008000
-  validation_tr1: 0.7652777777777777
+  phase: student_2
+  checkpoint: /work/main/data/exp/pm15_t05s005warm_s1/student_2/ckpt_008000
+  validation_tr1: 0.8333333333333334
 settings:
   k: 10
   index: flat

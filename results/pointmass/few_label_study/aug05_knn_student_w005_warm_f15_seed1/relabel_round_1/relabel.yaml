@@ -30,9 +30,9 @@ tr_scores:
   50: 0.7015649963689332
   100: 0.6893028322440125
   200: 0.6732688816267239
-embed_seconds: 2.046439774
-knn_seconds: 0.409301011
-seconds: 4.369789015
-git_commit: 4a93be24e6462e3c9362c0ab77e84bdd53cd6e79-dirty
-created: 2026-12-18T02:16:53Z
+embed_seconds: 2.202922994
+knn_seconds: 0.428213509
+seconds: 4.607728545
+git_commit: ccf6626a1c661c25a1384543d4f2257b63bfd774
+created: 2026-12-18T03:54:36Z
 files: [embeddings.csv, pseudo_pairs.csv, relabel.yaml]

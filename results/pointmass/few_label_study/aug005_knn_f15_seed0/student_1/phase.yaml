@@ -1,0 +1,23 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_pmD/pointmass/cpu_f15_aug_k10_seed0/pipeline/student_1/ckpt_008000
+config: /work/main/data/repro_pmD/pointmass/cpu_f15_aug_k10_seed0/pipeline/student_1/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 9ba608f1d94189dc
+labels_file: /work/main/data/repro_pmD/pointmass/labels/144b72366a5c_f15_seed0.yaml
+pseudo_pairs: /work/main/data/repro_pmD/pointmass/cpu_f15_aug_k10_seed0/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 55080
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.680625
+  10: 0.648337500000002
+  50: 0.630810000000004
+  100: 0.6217062500000061
+  200: 0.6067712500000015
+embeddings: embeddings.csv
+compute_seconds: 2057.521921884995
+seconds_this_run: 2068.397914504
+git_commit: 4b4de2580053f5be603c72bc1dc828ce6fd4daa8-dirty
+created: 2026-12-17T07:54:01Z

@@ -1,0 +1,21 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_pmD/pointmass/cpu_f15_aug_k10_seed0/pipeline/teacher/ckpt_008000
+config: /work/main/data/repro_pmD/pointmass/cpu_f15_aug_k10_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 9ba608f1d94189dc
+labels_file: /work/main/data/repro_pmD/pointmass/labels/144b72366a5c_f15_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.591
+  10: 0.5591625000000052
+  50: 0.5384975000000081
+  100: 0.5267587500000023
+  200: 0.5090137499999995
+embeddings: embeddings.csv
+compute_seconds: 1226.5393330270022
+seconds_this_run: 1235.72700753
+git_commit: 4b4de2580053f5be603c72bc1dc828ce6fd4daa8-dirty
+created: 2026-12-17T07:19:30Z

@@ -1,0 +1,23 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_pmE/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_1/ckpt_008000
+config: /work/main/data/repro_pmE/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_1/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 9ba608f1d94189dc
+labels_file: /work/main/data/repro_pmE/pointmass/labels/144b72366a5c_f15_seed1.yaml
+pseudo_pairs: /work/main/data/repro_pmE/pointmass/cpu_f15_aug_k10_seed1/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 55080
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.6165
+  10: 0.5859750000000027
+  50: 0.5649200000000106
+  100: 0.552673750000003
+  200: 0.532893124999999
+embeddings: embeddings.csv
+compute_seconds: 1698.1286610949994
+seconds_this_run: 1704.788585422
+git_commit: 7ad2b31c87287c377ba05f72f1889eb0a616225f-dirty
+created: 2026-12-17T09:03:06Z

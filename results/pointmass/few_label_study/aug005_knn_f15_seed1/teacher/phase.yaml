@@ -1,0 +1,21 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_pmE/pointmass/cpu_f15_aug_k10_seed1/pipeline/teacher/ckpt_008000
+config: /work/main/data/repro_pmE/pointmass/cpu_f15_aug_k10_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 9ba608f1d94189dc
+labels_file: /work/main/data/repro_pmE/pointmass/labels/144b72366a5c_f15_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.557
+  10: 0.5255500000000016
+  50: 0.5039150000000121
+  100: 0.4926025000000031
+  200: 0.4760543750000007
+embeddings: embeddings.csv
+compute_seconds: 2191.116414607997
+seconds_this_run: 2207.204416169
+git_commit: 7ad2b31c87287c377ba05f72f1889eb0a616225f-dirty
+created: 2026-12-17T08:34:36Z

@@ -1,0 +1,23 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_pmF/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_1/ckpt_008000
+config: /work/main/data/repro_pmF/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_1/config.yaml
+seed: 3
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 9ba608f1d94189dc
+labels_file: /work/main/data/repro_pmF/pointmass/labels/144b72366a5c_f15_seed2.yaml
+pseudo_pairs: /work/main/data/repro_pmF/pointmass/cpu_f15_aug_k10_seed2/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 55080
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.660625
+  10: 0.6324875000000018
+  50: 0.6046850000000087
+  100: 0.5911900000000034
+  200: 0.572173750000001
+embeddings: embeddings.csv
+compute_seconds: 1670.0011889479933
+seconds_this_run: 1677.867739738
+git_commit: 7ad2b31c87287c377ba05f72f1889eb0a616225f-dirty
+created: 2026-12-17T09:02:43Z

@@ -1,0 +1,21 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_pmF/pointmass/cpu_f15_aug_k10_seed2/pipeline/teacher/ckpt_008000
+config: /work/main/data/repro_pmF/pointmass/cpu_f15_aug_k10_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 9ba608f1d94189dc
+labels_file: /work/main/data/repro_pmF/pointmass/labels/144b72366a5c_f15_seed2.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.519125
+  10: 0.47677499999999806
+  50: 0.4473150000000048
+  100: 0.43211875000000427
+  200: 0.4032031250000028
+embeddings: embeddings.csv
+compute_seconds: 2196.8110863120023
+seconds_this_run: 2210.819138673
+git_commit: 7ad2b31c87287c377ba05f72f1889eb0a616225f-dirty
+created: 2026-12-17T08:34:41Z

@@ -1,0 +1,24 @@
+phase: student_2
+round: 2
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_t05s005warm_s0/student_2/ckpt_008000
+config: /work/main/data/exp/pm15_t05s005warm_s0/student_2/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed0.yaml
+pseudo_pairs: /work/main/data/exp/pm15_t05s005warm_s0/relabel_round_2/pseudo_pairs.csv
+num_pseudo_pairs: 55080
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.86
+  10: 0.8483124999999838
+  50: 0.8383049999999677
+  100: 0.8348362499999739
+  200: 0.8315974999999804
+validation_tr1: 0.8833333333333333
+embeddings: embeddings.csv
+compute_seconds: 1573.348697416997
+seconds_this_run: 1584.316007528
+git_commit: ccf6626a1c661c25a1384543d4f2257b63bfd774
+created: 2026-12-18T04:20:15Z

@@ -1,0 +1,24 @@
+phase: student_2
+round: 2
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_t05s005warm_s1/student_2/ckpt_008000
+config: /work/main/data/exp/pm15_t05s005warm_s1/student_2/config.yaml
+seed: 3
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed1.yaml
+pseudo_pairs: /work/main/data/exp/pm15_t05s005warm_s1/relabel_round_2/pseudo_pairs.csv
+num_pseudo_pairs: 55080
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.828625
+  10: 0.8155374999999925
+  50: 0.7956574999999764
+  100: 0.7862374999999778
+  200: 0.7740812499999934
+validation_tr1: 0.8333333333333334
+embeddings: embeddings.csv
+compute_seconds: 1596.8461151689946
+seconds_this_run: 1603.959104701
+git_commit: ccf6626a1c661c25a1384543d4f2257b63bfd774
+created: 2026-12-18T04:21:22Z
