@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <memory>
 
 #include <faiss/IndexFlat.h>
@@ -200,6 +201,44 @@ double trScore(const KnnResult& knn, const std::vector<int>& tasks, int k) {
     total += static_cast<double>(same) / k;
   }
   return knn.num_items ? total / knn.num_items : 0.0;
+}
+
+std::vector<TaskRetrieval> retrievalByTask(const KnnResult& knn, const std::vector<int>& tasks) {
+  if (tasks.size() != knn.num_items)
+    throw ConfigError("retrievalByTask: " + std::to_string(tasks.size()) + " tasks for a kNN of " +
+                      std::to_string(knn.num_items));
+  if (knn.k < 1) throw ConfigError("retrievalByTask: the kNN has no neighbours");
+  // task -> (items, hits, wrong neighbours' task -> count); std::map keeps task order.
+  struct Tally {
+    std::size_t items = 0, hits = 0;
+    std::map<int, std::size_t> wrong;
+  };
+  std::map<int, Tally> by_task;
+  for (std::size_t i = 0; i < knn.num_items; ++i) {
+    if (tasks[i] < 0) continue;
+    Tally& t = by_task[tasks[i]];
+    ++t.items;
+    const std::int64_t id = knn.neighbours(i)[0];
+    const int other = id >= 0 ? tasks[static_cast<std::size_t>(id)] : -1;
+    if (other == tasks[i])
+      ++t.hits;
+    else
+      ++t.wrong[other];
+  }
+  std::vector<TaskRetrieval> out;
+  for (const auto& [task, t] : by_task) {
+    TaskRetrieval r;
+    r.task = task;
+    r.items = t.items;
+    r.tr1 = static_cast<double>(t.hits) / t.items;
+    for (const auto& [other, count] : t.wrong)
+      if (other >= 0 && count > r.confused) {
+        r.confused_with = other;
+        r.confused = count;
+      }
+    out.push_back(r);
+  }
+  return out;
 }
 
 }  // namespace ssosil_learning

@@ -157,6 +157,7 @@ EncoderScores evaluateEncoder(const std::string& checkpoint, const DemoDataset& 
     std::vector<int> tasks;
     for (std::size_t e : s.episodes) tasks.push_back(true_tasks[e]);
     for (int k : capped) s.tr_scores.emplace_back(k, trScore(knn, tasks, k));
+    s.by_task = retrievalByTask(knn, tasks);
   }
   s.seconds = secondsSince(t0);
   return s;
@@ -308,6 +309,39 @@ void drawTsne(RetrievalReport& report, const RetrievalReportOptions& options, co
   }
 }
 
+// Where retrieval fails: a row per true task, a column per encoder (the table above's #).
+std::string byTaskMarkdown(const RetrievalReport& report) {
+  std::map<int, std::size_t> items;  // the scored demos, the same for every encoder
+  for (const auto& row : report.rows)
+    for (const TaskRetrieval& t : row.scores.by_task) items[t.task] = t.items;
+  if (items.empty()) return "";
+  std::ostringstream md;
+  md << "\n## TR@1 by true task\n\nPer encoder: the share of the task's demos whose nearest "
+        "neighbour has their task, and in brackets the task that most of the others' nearest "
+        "neighbours have, with how many.\n\n| Task | Demos |";
+  for (std::size_t i = 0; i < report.rows.size(); ++i) md << " #" << i + 1 << " |";
+  md << "\n|---|---|";
+  for (std::size_t i = 0; i < report.rows.size(); ++i) md << "---|";
+  md << "\n" << std::fixed << std::setprecision(3);
+  for (const auto& [task, n] : items) {
+    md << "| " << task << " | " << n << " |";
+    for (const auto& row : report.rows) {
+      const auto& bt = row.scores.by_task;
+      const auto it = std::find_if(
+          bt.begin(), bt.end(), [task = task](const TaskRetrieval& t) { return t.task == task; });
+      if (it == bt.end()) {
+        md << " – |";
+        continue;
+      }
+      md << " " << it->tr1;
+      if (it->confused_with >= 0) md << " (" << it->confused_with << ": " << it->confused << ")";
+      md << " |";
+    }
+    md << "\n";
+  }
+  return md.str();
+}
+
 std::string reportMarkdown(const RetrievalReport& report, const std::vector<int>& ks,
                            const DemoDataset& dataset, const RetrievalReportOptions& options,
                            double seconds_so_far) {
@@ -377,6 +411,7 @@ std::string reportMarkdown(const RetrievalReport& report, const std::vector<int>
        << fs::path(row.embeddings_file).filename().string() << ") | " << std::setprecision(1)
        << row.scores.seconds << " |\n";
   }
+  md << byTaskMarkdown(report);
   md << "\n## t-SNE of the embeddings, coloured by true task\n\n";
   if (!report.tsne_file.empty())
     md << "![t-SNE](tsne.png)\n\n(scripts/plot_tsne.py, at most " << options.tsne_max_points

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <random>
+#include <tuple>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -75,6 +76,30 @@ TEST(Knn, TrScoreOfKnownClustersIsHandComputed) {
   EXPECT_DOUBLE_EQ(trScore(knn, tasks, 1), 0.8);
   // k=2: 0->{1,2}: 1/2; 1->{0,2}: 1/2; 2->{1,0}: 0; 3->{4,2}: 2/2; 4->{3,2}: 2/2.
   EXPECT_DOUBLE_EQ(trScore(knn, tasks, 2), (0.5 + 0.5 + 0.0 + 1.0 + 1.0) / 5.0);
+}
+
+TEST(Knn, RetrievalByTaskNamesTheConfusedTask) {
+  // On a line: task 0 apart; tasks 1 and 2 interleaved; task 3's one item nearest task 2;
+  // the last item has no task (a neighbour, never scored).
+  const std::vector<float> x = {0.f, 0.1f, 10.f, 10.4f, 10.5f, 10.9f, 20.f, -1.f};
+  const std::vector<int> tasks = {0, 0, 1, 1, 2, 2, 3, -1};
+  KnnOptions options;
+  options.k = 1;
+  const KnnResult knn = nearestNeighbours(x, 1, options);
+  // Nearest: 0->1, 1->0, 2->3, 3->4 (task 2), 4->3 (task 1), 5->4, 6->5 (task 2).
+  const auto by_task = retrievalByTask(knn, tasks);
+  ASSERT_EQ(by_task.size(), 4u);
+  const std::vector<std::tuple<int, std::size_t, double, int, std::size_t>> expected = {
+      {0, 2, 1.0, -1, 0}, {1, 2, 0.5, 2, 1}, {2, 2, 0.5, 1, 1}, {3, 1, 0.0, 2, 1}};
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    const auto& [task, items, tr1, confused_with, confused] = expected[i];
+    EXPECT_EQ(by_task[i].task, task);
+    EXPECT_EQ(by_task[i].items, items) << task;
+    EXPECT_DOUBLE_EQ(by_task[i].tr1, tr1) << task;
+    EXPECT_EQ(by_task[i].confused_with, confused_with) << task;
+    EXPECT_EQ(by_task[i].confused, confused) << task;
+  }
+  EXPECT_THROW(retrievalByTask(knn, {0, 1}), ConfigError);
 }
 
 TEST(Knn, PseudoPairsMapRowsToEpisodes) {

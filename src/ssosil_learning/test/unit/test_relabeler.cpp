@@ -400,6 +400,22 @@ TEST_F(RelabelerTest, RetrievalReportTablesEveryEncoder) {
   EXPECT_NE(md.find(" ± 0.000"), std::string::npos) << md;
   EXPECT_NE(md.find("feedbeef"), std::string::npos);
   EXPECT_NE(md.find(data_->dataset->fingerprint()), std::string::npos);
+  // TR@1 by true task: a row per task, its demos counted, one column per encoder; the
+  // tasks' TR@1 weighted by their demos is the TR@1 above.
+  EXPECT_NE(md.find("| Task | Demos | #1 | #2 | #3 |"), std::string::npos) << md;
+  const auto& by_task = report.rows[0].scores.by_task;
+  ASSERT_FALSE(by_task.empty());
+  double weighted = 0;
+  std::size_t demos = 0;
+  for (const TaskRetrieval& t : by_task) {
+    weighted += t.tr1 * t.items;
+    demos += t.items;
+    EXPECT_NE(md.find("| " + std::to_string(t.task) + " | " + std::to_string(t.items) + " |"),
+              std::string::npos)
+        << md;
+  }
+  EXPECT_EQ(demos, report.rows[0].scores.episodes.size());
+  EXPECT_NEAR(weighted / demos, scores[0].second, 1e-12);
   const std::string csv = readFile(report.csv_file);
   EXPECT_EQ(csv.rfind("labelled,method,seed,step,checkpoint,subset,num_demos,tr_at_1,tr_at_10,"
                       "tr_at_23,dataset_fingerprint",

@@ -82,4 +82,19 @@ std::vector<std::pair<std::size_t, std::size_t>> pseudoPairs(const KnnResult& kn
 // over items; `tasks[i]` is row i's true task (evaluation only).
 double trScore(const KnnResult& knn, const std::vector<int>& tasks, int k);
 
+// TR@1 split by true task, to see which tasks an embedding confuses: per task, its items'
+// share whose nearest neighbour has their task, and the other task that most of the wrong
+// nearest neighbours have (`confused_with` -1 when none is wrong; the lower task on a tie).
+struct TaskRetrieval {
+  int task = -1;
+  std::size_t items = 0;
+  double tr1 = 0.0;
+  int confused_with = -1;
+  std::size_t confused = 0;  // items whose nearest neighbour has task `confused_with`
+};
+
+// One entry per task present in `tasks` (row i's true task; rows with task < 0 are left
+// out), in task order. Throws ConfigError when `tasks` does not match the kNN.
+std::vector<TaskRetrieval> retrievalByTask(const KnnResult& knn, const std::vector<int>& tasks);
+
 }  // namespace ssosil_learning

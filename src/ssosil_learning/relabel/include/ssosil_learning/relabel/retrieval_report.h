@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "ssosil_learning/config/experiment_config.h"
+#include "ssosil_learning/relabel/knn.h"
 
 namespace ssosil_learning {
 
@@ -27,6 +28,7 @@ struct EncoderScores {
   // (k, TR@k) for every requested k, each capped at N - 1 (the capped k is reported; a
   // repeated capped k appears once). Empty when fewer than 2 episodes have a task.
   std::vector<std::pair<int, double>> tr_scores;
+  std::vector<TaskRetrieval> by_task;  // TR@1 per true task (empty with tr_scores)
   double seconds = 0.0;
 };
 
@@ -93,9 +95,10 @@ struct RetrievalReport {
 };
 
 // Scores every entry, then writes report.md (rows: labelled fraction x method, mean ± std
-// where several entries (seeds) share one; a per-entry table; provenance; the t-SNE
-// picture), report.csv (one line per entry) and embeddings/<n>_<name>.csv. A failed t-SNE
-// plot is reported in tsne_error, not thrown.
+// where several entries (seeds) share one; a per-entry table; TR@1 per true task with the
+// task each encoder most often confuses it with; provenance; the t-SNE picture), report.csv (one
+// line per entry) and embeddings/<n>_<name>.csv. A failed t-SNE plot is reported in tsne_error, not
+// thrown.
 RetrievalReport writeRetrievalReport(const std::vector<ReportEntry>& entries,
                                      const DemoDataset& dataset, const std::vector<int>& true_tasks,
                                      const RetrievalReportOptions& options);
