@@ -23,6 +23,10 @@ commands:
     --dataset /work/main/data/pm800 --labels /work/main/data/repro_pmF0/pointmass/labels/6c3a39193f27_f100_seed0.yaml
     --out /work/main/data/repro_pmF0/pointmass/cpu_f100_contrastive_seed0/pipeline
     --rounds 0 --k 10 --seed 0 --set threads=1
+  eval_teacher_100trials: roslaunch ssosil eval.launch env:=pointmass checkpoint:=/work/main/data/repro_pmF0/pointmass/cpu_f100_contrastive_seed0/pipeline/teacher
+    dataset:=/work/main/data/pm800 labels:=/work/main/data/repro_pmF0/pointmass/labels/6c3a39193f27_f100_seed0.yaml
+    trials:=100 seeds:=0 out:=/work/main/data/repro_pmF0/pointmass/cpu_f100_contrastive_seed0/eval_teacher_100trials
+    ns:=repro_7567_1
 runner_git_commit: 202b3684ebf1
-updated: '2026-12-18T04:22:44Z'
+updated: '2026-12-18T04:36:16Z'
 dataset_key: 6c3a39193f27
