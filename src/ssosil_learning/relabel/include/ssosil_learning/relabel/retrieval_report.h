@@ -96,9 +96,9 @@ struct RetrievalReport {
 
 // Scores every entry, then writes report.md (rows: labelled fraction x method, mean ± std
 // where several entries (seeds) share one; a per-entry table; TR@1 per true task with the
-// task each encoder most often confuses it with; provenance; the t-SNE picture), report.csv (one
-// line per entry) and embeddings/<n>_<name>.csv. A failed t-SNE plot is reported in tsne_error, not
-// thrown.
+// task each encoder most often confuses it with; provenance; the t-SNE picture),
+// report.csv (one line per entry) and embeddings/<n>_<name>.csv. A failed t-SNE plot is
+// reported in tsne_error, not thrown.
 RetrievalReport writeRetrievalReport(const std::vector<ReportEntry>& entries,
                                      const DemoDataset& dataset, const std::vector<int>& true_tasks,
                                      const RetrievalReportOptions& options);
