@@ -1,13 +1,13 @@
 status: complete
-rounds: 1
+rounds: 2
 dataset_dir: /work/main/data/pm800
 dataset_fingerprint: a9ad4a38e0fb0313
 labels_file: /work/main/data/exp/labels/pm800_f15_seed2.yaml
 labelled_fraction: 0.15
 seed: 2
-git_commit: 51402323566dd48bc519fc45185b62d8ba976649
-updated: 2026-12-18T03:26:18Z
-seconds_this_run: 2503.935733607
+git_commit: 202b3684ebf1025c8f3d571b67305c8fa5615df5
+updated: 2026-12-18T04:57:09Z
+seconds_this_run: 2102.927590463
 phases:
   - phase: teacher
     dir: /work/main/data/exp/pm15_t05s005warm_s2/teacher
@@ -26,7 +26,7 @@ phases:
     dir: /work/main/data/exp/pm15_t05s005warm_s2/relabel_round_1
     complete: true
     step: 0
-    compute_seconds: 4.414788193
+    compute_seconds: 6.468872943
     tr_scores:
       10: 0.9012890341321714
   - phase: student_1
@@ -42,10 +42,30 @@ phases:
       100: 0.8588774999999619
       200: 0.8530006249999598
     validation_tr1: 0.9180555555555555
+  - phase: relabel_round_2
+    dir: /work/main/data/exp/pm15_t05s005warm_s2/relabel_round_2
+    complete: true
+    step: 0
+    compute_seconds: 3.043108735
+    tr_scores:
+      10: 0.9252541757443719
+  - phase: student_2
+    dir: /work/main/data/exp/pm15_t05s005warm_s2/student_2
+    complete: true
+    checkpoint: /work/main/data/exp/pm15_t05s005warm_s2/student_2/ckpt_008000
+    step: 8000
+    compute_seconds: 2087.2048864289986
+    tr_scores:
+      1: 0.916875
+      10: 0.8943624999999874
+      50: 0.8811274999999675
+      100: 0.874986249999969
+      200: 0.8690462499999677
+    validation_tr1: 0.9472222222222222
 selected:
-  phase: student_1
-  checkpoint: /work/main/data/exp/pm15_t05s005warm_s2/student_1/ckpt_008000
-  validation_tr1: 0.9180555555555555
+  phase: student_2
+  checkpoint: /work/main/data/exp/pm15_t05s005warm_s2/student_2/ckpt_008000
+  validation_tr1: 0.9472222222222222
 settings:
   k: 10
   index: flat

@@ -30,9 +30,9 @@ tr_scores:
   50: 0.8908387799564196
   100: 0.8859386347131187
   200: 0.8805855119825499
-embed_seconds: 2.054209955
-knn_seconds: 0.428649595
-seconds: 4.414389376
-git_commit: 51402323566dd48bc519fc45185b62d8ba976649
-created: 2026-12-18T02:44:38Z
+embed_seconds: 2.738436779
+knn_seconds: 0.601612215
+seconds: 6.461648133
+git_commit: 202b3684ebf1025c8f3d571b67305c8fa5615df5
+created: 2026-12-18T04:22:13Z
 files: [embeddings.csv, pseudo_pairs.csv, relabel.yaml]

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_pmF0/pointmass/cpu_f100_contrastive_seed0/pipeline/teacher/ckpt_008000
+config: /work/main/data/repro_pmF0/pointmass/cpu_f100_contrastive_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/repro_pmF0/pointmass/labels/6c3a39193f27_f100_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.972
+  10: 0.967737500000001
+  50: 0.9607450000000002
+  100: 0.9564612499999943
+  200: 0.950772499999996
+validation_tr1: 0.9833333333333333
+embeddings: embeddings.csv
+compute_seconds: 718.3699897030011
+seconds_this_run: 726.259497409
+git_commit: 202b3684ebf1025c8f3d571b67305c8fa5615df5
+created: 2026-12-18T04:34:59Z

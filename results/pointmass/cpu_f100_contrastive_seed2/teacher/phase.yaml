@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_pmF2/pointmass/cpu_f100_contrastive_seed2/pipeline/teacher/ckpt_008000
+config: /work/main/data/repro_pmF2/pointmass/cpu_f100_contrastive_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/repro_pmF2/pointmass/labels/6c3a39193f27_f100_seed2.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9635
+  10: 0.9593124999999976
+  50: 0.9579624999999891
+  100: 0.9562512499999825
+  200: 0.9544731249999805
+validation_tr1: 0.9472222222222222
+embeddings: embeddings.csv
+compute_seconds: 740.7558617040004
+seconds_this_run: 749.738179644
+git_commit: 9f2a1c2566ff3b5eb1153a28b89bc93cd9cace38
+created: 2026-12-18T04:49:03Z

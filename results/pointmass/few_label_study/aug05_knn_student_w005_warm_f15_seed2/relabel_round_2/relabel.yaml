@@ -1,0 +1,38 @@
+round: 2
+k: 10
+request:
+  index: flat
+  ivf_lists: 0
+  ivf_probe: 16
+  neighbours: unlabelled
+  selection: knn
+  min_confidence: 0
+  threads: 1
+  report_ks: [1, 10, 50, 100, 200]
+teacher_checkpoint: /work/main/data/exp/pm15_t05s005warm_s2/student_1/ckpt_008000
+teacher_step: 8000
+seed: 3
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_fingerprint: a9ad4a38e0fb0313
+labelled_fraction: 0.15
+num_demos: 6480
+num_labelled: 972
+num_unlabelled: 5508
+pool_size: 5508
+num_pairs: 55080
+num_covered: 5508
+tr_score: 0.9252541757443719
+pseudo_task_accuracy: -1
+tr_scores:
+  1: 0.9315541031227306
+  10: 0.9252541757443677
+  50: 0.9180029048656355
+  100: 0.915866013071857
+  200: 0.9141884531590058
+embed_seconds: 2.074320024
+knn_seconds: 0.845083703
+seconds: 3.042768999
+git_commit: 202b3684ebf1025c8f3d571b67305c8fa5615df5
+created: 2026-12-18T04:22:16Z
+files: [embeddings.csv, pseudo_pairs.csv, relabel.yaml]

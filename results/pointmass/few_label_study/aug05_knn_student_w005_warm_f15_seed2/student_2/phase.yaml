@@ -1,0 +1,24 @@
+phase: student_2
+round: 2
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_t05s005warm_s2/student_2/ckpt_008000
+config: /work/main/data/exp/pm15_t05s005warm_s2/student_2/config.yaml
+seed: 4
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed2.yaml
+pseudo_pairs: /work/main/data/exp/pm15_t05s005warm_s2/relabel_round_2/pseudo_pairs.csv
+num_pseudo_pairs: 55080
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.916875
+  10: 0.8943624999999874
+  50: 0.8811274999999675
+  100: 0.874986249999969
+  200: 0.8690462499999677
+validation_tr1: 0.9472222222222222
+embeddings: embeddings.csv
+compute_seconds: 2087.2048864289986
+seconds_this_run: 2093.31297193
+git_commit: 202b3684ebf1025c8f3d571b67305c8fa5615df5
+created: 2026-12-18T04:57:09Z
