@@ -417,7 +417,8 @@ std::string reportMarkdown(const RetrievalReport& report, const std::vector<int>
     md << "![t-SNE](tsne.png)\n\n(scripts/plot_tsne.py, at most " << options.tsne_max_points
        << " demos per encoder.)\n";
   else
-    md << "Not drawn: " << report.tsne_error << "\n";
+    md << "Not drawn: " << (report.tsne_error.empty() ? "none asked for" : report.tsne_error)
+       << "\n";
 
   return md.str();
 }

@@ -416,6 +416,7 @@ TEST_F(RelabelerTest, RetrievalReportTablesEveryEncoder) {
   }
   EXPECT_EQ(demos, report.rows[0].scores.episodes.size());
   EXPECT_NEAR(weighted / demos, scores[0].second, 1e-12);
+  EXPECT_NE(md.find("Not drawn: none asked for"), std::string::npos) << md;
   const std::string csv = readFile(report.csv_file);
   EXPECT_EQ(csv.rfind("labelled,method,seed,step,checkpoint,subset,num_demos,tr_at_1,tr_at_10,"
                       "tr_at_23,dataset_fingerprint",

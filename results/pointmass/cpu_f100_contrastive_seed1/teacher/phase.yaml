@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_pmF1/pointmass/cpu_f100_contrastive_seed1/pipeline/teacher/ckpt_008000
+config: /work/main/data/repro_pmF1/pointmass/cpu_f100_contrastive_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/repro_pmF1/pointmass/labels/6c3a39193f27_f100_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.933875
+  10: 0.9231749999999974
+  50: 0.9204299999999905
+  100: 0.9197174999999972
+  200: 0.9177968749999931
+validation_tr1: 0.9472222222222222
+embeddings: embeddings.csv
+compute_seconds: 725.608104814002
+seconds_this_run: 733.868153276
+git_commit: ddeabbb92225bd0d2e727539b50bbbcff27987bb
+created: 2026-12-18T05:10:52Z
