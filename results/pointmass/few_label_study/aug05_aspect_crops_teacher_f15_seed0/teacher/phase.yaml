@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_w05_ar1_s0/teacher/ckpt_008000
+config: /work/main/data/exp/pm15_w05_ar1_s0/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.81925
+  10: 0.8036249999999902
+  50: 0.7911949999999786
+  100: 0.7861012499999801
+  200: 0.7797225000000011
+validation_tr1: 0.8652777777777778
+embeddings: embeddings.csv
+compute_seconds: 1534.5026654919934
+seconds_this_run: 1541.749611264
+git_commit: 9f2a1c2566ff3b5eb1153a28b89bc93cd9cace38
+created: 2026-12-18T05:01:53Z
