@@ -1,13 +1,13 @@
 status: complete
-rounds: 2
+rounds: 3
 dataset_dir: /work/main/data/pm800
 dataset_fingerprint: a9ad4a38e0fb0313
 labels_file: /work/main/data/exp/labels/pm800_f15_seed0.yaml
 labelled_fraction: 0.15
 seed: 0
-git_commit: ccf6626a1c661c25a1384543d4f2257b63bfd774
-updated: 2026-12-18T04:20:15Z
-seconds_this_run: 1591.847905895
+git_commit: bb9da307abf27e5af4ad5dfef2800a63956bd885
+updated: 2026-12-18T06:03:20Z
+seconds_this_run: 3593.542091692
 phases:
   - phase: teacher
     dir: /work/main/data/exp/pm15_t05s005warm_s0/teacher
@@ -26,7 +26,7 @@ phases:
     dir: /work/main/data/exp/pm15_t05s005warm_s0/relabel_round_1
     complete: true
     step: 0
-    compute_seconds: 4.819659569
+    compute_seconds: 4.780099787
     tr_scores:
       10: 0.8378721859114016
   - phase: student_1
@@ -46,7 +46,7 @@ phases:
     dir: /work/main/data/exp/pm15_t05s005warm_s0/relabel_round_2
     complete: true
     step: 0
-    compute_seconds: 2.648974987
+    compute_seconds: 2.648612438
     tr_scores:
       10: 0.8748910675381264
   - phase: student_2
@@ -62,10 +62,30 @@ phases:
       100: 0.8348362499999739
       200: 0.8315974999999804
     validation_tr1: 0.8833333333333333
+  - phase: relabel_round_3
+    dir: /work/main/data/exp/pm15_t05s005warm_s0/relabel_round_3
+    complete: true
+    step: 0
+    compute_seconds: 2.712452218
+    tr_scores:
+      10: 0.8959513435003631
+  - phase: student_3
+    dir: /work/main/data/exp/pm15_t05s005warm_s0/student_3
+    complete: true
+    checkpoint: /work/main/data/exp/pm15_t05s005warm_s0/student_3/ckpt_008000
+    step: 8000
+    compute_seconds: 3574.2738475300093
+    tr_scores:
+      1: 0.866875
+      10: 0.8569749999999858
+      50: 0.8500699999999688
+      100: 0.8470474999999741
+      200: 0.8441543749999731
+    validation_tr1: 0.9166666666666666
 selected:
-  phase: student_2
-  checkpoint: /work/main/data/exp/pm15_t05s005warm_s0/student_2/ckpt_008000
-  validation_tr1: 0.8833333333333333
+  phase: student_3
+  checkpoint: /work/main/data/exp/pm15_t05s005warm_s0/student_3/ckpt_008000
+  validation_tr1: 0.9166666666666666
 settings:
   k: 10
   index: flat

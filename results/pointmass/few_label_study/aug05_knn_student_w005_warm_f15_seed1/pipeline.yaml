@@ -1,13 +1,13 @@
 status: complete
-rounds: 2
+rounds: 3
 dataset_dir: /work/main/data/pm800
 dataset_fingerprint: a9ad4a38e0fb0313
 labels_file: /work/main/data/exp/labels/pm800_f15_seed1.yaml
 labelled_fraction: 0.15
 seed: 1
-git_commit: ccf6626a1c661c25a1384543d4f2257b63bfd774
-updated: 2026-12-18T04:21:22Z
-seconds_this_run: 1611.270489281
+git_commit: 763193260893d6584b45f5055aee1be801fbb50e
+updated: 2026-12-18T06:12:44Z
+seconds_this_run: 3039.774363426
 phases:
   - phase: teacher
     dir: /work/main/data/exp/pm15_t05s005warm_s1/teacher
@@ -26,7 +26,7 @@ phases:
     dir: /work/main/data/exp/pm15_t05s005warm_s1/relabel_round_1
     complete: true
     step: 0
-    compute_seconds: 4.615092184
+    compute_seconds: 14.292584737
     tr_scores:
       10: 0.726924473493101
   - phase: student_1
@@ -46,7 +46,7 @@ phases:
     dir: /work/main/data/exp/pm15_t05s005warm_s1/relabel_round_2
     complete: true
     step: 0
-    compute_seconds: 2.638888929
+    compute_seconds: 2.638539364
     tr_scores:
       10: 0.7852759622367466
   - phase: student_2
@@ -62,10 +62,30 @@ phases:
       100: 0.7862374999999778
       200: 0.7740812499999934
     validation_tr1: 0.8333333333333334
+  - phase: relabel_round_3
+    dir: /work/main/data/exp/pm15_t05s005warm_s1/relabel_round_3
+    complete: true
+    step: 0
+    compute_seconds: 8.187366495
+    tr_scores:
+      10: 0.8270152505446623
+  - phase: student_3
+    dir: /work/main/data/exp/pm15_t05s005warm_s1/student_3
+    complete: true
+    checkpoint: /work/main/data/exp/pm15_t05s005warm_s1/student_3/ckpt_008000
+    step: 8000
+    compute_seconds: 3010.7372757930143
+    tr_scores:
+      1: 0.869375
+      10: 0.8440249999999917
+      50: 0.8268049999999822
+      100: 0.8158974999999716
+      200: 0.802800624999983
+    validation_tr1: 0.8736111111111111
 selected:
-  phase: student_2
-  checkpoint: /work/main/data/exp/pm15_t05s005warm_s1/student_2/ckpt_008000
-  validation_tr1: 0.8333333333333334
+  phase: student_3
+  checkpoint: /work/main/data/exp/pm15_t05s005warm_s1/student_3/ckpt_008000
+  validation_tr1: 0.8736111111111111
 settings:
   k: 10
   index: flat

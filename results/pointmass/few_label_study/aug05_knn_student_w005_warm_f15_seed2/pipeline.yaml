@@ -1,13 +1,13 @@
 status: complete
-rounds: 2
+rounds: 3
 dataset_dir: /work/main/data/pm800
 dataset_fingerprint: a9ad4a38e0fb0313
 labels_file: /work/main/data/exp/labels/pm800_f15_seed2.yaml
 labelled_fraction: 0.15
 seed: 2
-git_commit: 202b3684ebf1025c8f3d571b67305c8fa5615df5
-updated: 2026-12-18T04:57:09Z
-seconds_this_run: 2102.927590463
+git_commit: bb9da307abf27e5af4ad5dfef2800a63956bd885
+updated: 2026-12-18T06:08:59Z
+seconds_this_run: 3368.920186001
 phases:
   - phase: teacher
     dir: /work/main/data/exp/pm15_t05s005warm_s2/teacher
@@ -26,7 +26,7 @@ phases:
     dir: /work/main/data/exp/pm15_t05s005warm_s2/relabel_round_1
     complete: true
     step: 0
-    compute_seconds: 6.468872943
+    compute_seconds: 49.941238399
     tr_scores:
       10: 0.9012890341321714
   - phase: student_1
@@ -46,7 +46,7 @@ phases:
     dir: /work/main/data/exp/pm15_t05s005warm_s2/relabel_round_2
     complete: true
     step: 0
-    compute_seconds: 3.043108735
+    compute_seconds: 3.042768999
     tr_scores:
       10: 0.9252541757443719
   - phase: student_2
@@ -61,6 +61,26 @@ phases:
       50: 0.8811274999999675
       100: 0.874986249999969
       200: 0.8690462499999677
+    validation_tr1: 0.9472222222222222
+  - phase: relabel_round_3
+    dir: /work/main/data/exp/pm15_t05s005warm_s2/relabel_round_3
+    complete: true
+    step: 0
+    compute_seconds: 28.535434818
+    tr_scores:
+      10: 0.9403413217138707
+  - phase: student_3
+    dir: /work/main/data/exp/pm15_t05s005warm_s2/student_3
+    complete: true
+    checkpoint: /work/main/data/exp/pm15_t05s005warm_s2/student_3/ckpt_008000
+    step: 8000
+    compute_seconds: 3278.3815362079986
+    tr_scores:
+      1: 0.912375
+      10: 0.8964624999999892
+      50: 0.8852149999999652
+      100: 0.87955624999996
+      200: 0.8745093749999685
     validation_tr1: 0.9472222222222222
 selected:
   phase: student_2

@@ -30,9 +30,9 @@ tr_scores:
   50: 0.828177196804653
   100: 0.8235185185185093
   200: 0.8190777051561254
-embed_seconds: 2.43320309
-knn_seconds: 0.435025395
-seconds: 4.811693111
-git_commit: ccf6626a1c661c25a1384543d4f2257b63bfd774
-created: 2026-12-18T03:53:48Z
+embed_seconds: 2.31592081
+knn_seconds: 0.453925538
+seconds: 4.77226185
+git_commit: bb9da307abf27e5af4ad5dfef2800a63956bd885
+created: 2026-12-18T05:03:31Z
 files: [embeddings.csv, pseudo_pairs.csv, relabel.yaml]

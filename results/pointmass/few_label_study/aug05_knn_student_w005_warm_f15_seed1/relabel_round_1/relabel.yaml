@@ -30,9 +30,9 @@ tr_scores:
   50: 0.7015649963689332
   100: 0.6893028322440125
   200: 0.6732688816267239
-embed_seconds: 2.202922994
-knn_seconds: 0.428213509
-seconds: 4.607728545
-git_commit: ccf6626a1c661c25a1384543d4f2257b63bfd774
-created: 2026-12-18T03:54:36Z
+embed_seconds: 7.150432722
+knn_seconds: 1.299476667
+seconds: 14.278704475
+git_commit: 763193260893d6584b45f5055aee1be801fbb50e
+created: 2026-12-18T05:22:19Z
 files: [embeddings.csv, pseudo_pairs.csv, relabel.yaml]

@@ -30,9 +30,9 @@ tr_scores:
   50: 0.8908387799564196
   100: 0.8859386347131187
   200: 0.8805855119825499
-embed_seconds: 2.738436779
-knn_seconds: 0.601612215
-seconds: 6.461648133
-git_commit: 202b3684ebf1025c8f3d571b67305c8fa5615df5
-created: 2026-12-18T04:22:13Z
+embed_seconds: 23.63917854
+knn_seconds: 4.379152951
+seconds: 49.88365244
+git_commit: bb9da307abf27e5af4ad5dfef2800a63956bd885
+created: 2026-12-18T05:13:41Z
 files: [embeddings.csv, pseudo_pairs.csv, relabel.yaml]

@@ -1,0 +1,24 @@
+phase: student_3
+round: 3
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_t05s005warm_s0/student_3/ckpt_008000
+config: /work/main/data/exp/pm15_t05s005warm_s0/student_3/config.yaml
+seed: 3
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed0.yaml
+pseudo_pairs: /work/main/data/exp/pm15_t05s005warm_s0/relabel_round_3/pseudo_pairs.csv
+num_pseudo_pairs: 55080
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.866875
+  10: 0.8569749999999858
+  50: 0.8500699999999688
+  100: 0.8470474999999741
+  200: 0.8441543749999731
+validation_tr1: 0.9166666666666666
+embeddings: embeddings.csv
+compute_seconds: 3574.2738475300093
+seconds_this_run: 3585.914764138
+git_commit: bb9da307abf27e5af4ad5dfef2800a63956bd885
+created: 2026-12-18T06:03:20Z

@@ -1,0 +1,24 @@
+phase: student_3
+round: 3
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_t05s005warm_s1/student_3/ckpt_008000
+config: /work/main/data/exp/pm15_t05s005warm_s1/student_3/config.yaml
+seed: 4
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed1.yaml
+pseudo_pairs: /work/main/data/exp/pm15_t05s005warm_s1/relabel_round_3/pseudo_pairs.csv
+num_pseudo_pairs: 55080
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.869375
+  10: 0.8440249999999917
+  50: 0.8268049999999822
+  100: 0.8158974999999716
+  200: 0.802800624999983
+validation_tr1: 0.8736111111111111
+embeddings: embeddings.csv
+compute_seconds: 3010.7372757930143
+seconds_this_run: 3016.746306398
+git_commit: 763193260893d6584b45f5055aee1be801fbb50e
+created: 2026-12-18T06:12:44Z

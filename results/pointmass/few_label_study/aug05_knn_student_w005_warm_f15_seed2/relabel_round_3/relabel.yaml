@@ -1,0 +1,38 @@
+round: 3
+k: 10
+request:
+  index: flat
+  ivf_lists: 0
+  ivf_probe: 16
+  neighbours: unlabelled
+  selection: knn
+  min_confidence: 0
+  threads: 1
+  report_ks: [1, 10, 50, 100, 200]
+teacher_checkpoint: /work/main/data/exp/pm15_t05s005warm_s2/student_2/ckpt_008000
+teacher_step: 8000
+seed: 4
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_fingerprint: a9ad4a38e0fb0313
+labelled_fraction: 0.15
+num_demos: 6480
+num_labelled: 972
+num_unlabelled: 5508
+pool_size: 5508
+num_pairs: 55080
+num_covered: 5508
+tr_score: 0.9403413217138707
+pseudo_task_accuracy: -1
+tr_scores:
+  1: 0.9531590413943355
+  10: 0.9403413217138685
+  50: 0.9360856935366607
+  100: 0.9345315904139041
+  200: 0.9343754538852171
+embed_seconds: 23.360960052
+knn_seconds: 4.675112832
+seconds: 28.535101364
+git_commit: bb9da307abf27e5af4ad5dfef2800a63956bd885
+created: 2026-12-18T05:14:10Z
+files: [embeddings.csv, pseudo_pairs.csv, relabel.yaml]

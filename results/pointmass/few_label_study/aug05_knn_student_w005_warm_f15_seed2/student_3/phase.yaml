@@ -1,0 +1,24 @@
+phase: student_3
+round: 3
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_t05s005warm_s2/student_3/ckpt_008000
+config: /work/main/data/exp/pm15_t05s005warm_s2/student_3/config.yaml
+seed: 5
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed2.yaml
+pseudo_pairs: /work/main/data/exp/pm15_t05s005warm_s2/relabel_round_3/pseudo_pairs.csv
+num_pseudo_pairs: 55080
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.912375
+  10: 0.8964624999999892
+  50: 0.8852149999999652
+  100: 0.87955624999996
+  200: 0.8745093749999685
+validation_tr1: 0.9472222222222222
+embeddings: embeddings.csv
+compute_seconds: 3278.3815362079986
+seconds_this_run: 3289.314054212
+git_commit: bb9da307abf27e5af4ad5dfef2800a63956bd885
+created: 2026-12-18T06:08:59Z
