@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 16000
+checkpoint: /work/main/data/exp/pm100_16k_s0/teacher/ckpt_016000
+config: /work/main/data/exp/pm100_16k_s0/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/repro_pmF0/pointmass/labels/6c3a39193f27_f100_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9865
+  10: 0.9810749999999996
+  50: 0.974434999999999
+  100: 0.9689012499999884
+  200: 0.9609324999999959
+validation_tr1: 0.9805555555555555
+embeddings: embeddings.csv
+compute_seconds: 2485.745307650014
+seconds_this_run: 2493.898859374
+git_commit: 12078a91d70cb1477e3fa69eef30789be32d10ea
+created: 2026-12-18T06:20:34Z
