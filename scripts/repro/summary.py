@@ -48,11 +48,6 @@ def collect_runs(results):
     return runs
 
 
-def best_eval(rec, phase):
-    """(trials, name, results.json) of `phase`'s evaluation with the most trials."""
-    return largest_eval(rec["_evals"], phase)
-
-
 def method_rows(runs, protocol):
     """[((fraction, method, k or None), [run, ...]), ...] over runs claiming the method; a
     teacher method keeps one run per seed (the default-k one first). n/a rows: no runs."""
@@ -142,7 +137,7 @@ class _Group:
         counts, from each run's largest evaluation of phase."""
         train, held, trials = [], [], set()
         for rec in recs:
-            be = best_eval(rec, phase)
+            be = largest_eval(rec["_evals"], phase)
             if not be:
                 continue
             trials.add(be[0])
