@@ -63,6 +63,7 @@ void visitFields(LossConfig& c, V& v) {
   v.field("temperature", c.temperature);
   v.field("self_supervised_weight", c.self_supervised_weight);
   v.field("pseudo_pair_weight", c.pseudo_pair_weight);
+  v.field("augment_labelled", c.augment_labelled);
   v.retired("augment_pseudo_demos");  // removed (no measured gain); recorded off, it loads
   v.section("augment", [&](V& sub) { visitFields(c.augment, sub); });
 }

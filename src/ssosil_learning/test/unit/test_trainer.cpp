@@ -185,6 +185,25 @@ TEST(Trainer, PseudoPairsAddAnImitationLoss) {
   EXPECT_TRUE(std::isfinite(m.loss("imitation")));
 }
 
+TEST(Trainer, AugmentedLabelledViewsAreSeededAndChangeTheLabelledLosses) {
+  const auto data = makeSynthetic({});
+  ExperimentConfig cfg = testing_data::tinyConfig();
+  cfg.loss.augment.hflip_prob = 1.0;                // every augmented view differs from its demo
+  ASSERT_EQ(cfg.loss.self_supervised_weight, 0.0);  // the views come without the view loss
+  auto firstStep = [&](bool augment_labelled) {
+    cfg.loss.augment_labelled = augment_labelled;
+    Trainer trainer(cfg, data.dataset, data.labels);
+    return trainer.step();
+  };
+  const StepMetrics plain = firstStep(false), plain_again = firstStep(false);
+  const StepMetrics views = firstStep(true), views_again = firstStep(true);
+  EXPECT_EQ(plain.loss("contrastive"), plain_again.loss("contrastive"));
+  EXPECT_EQ(views.loss("contrastive"), views_again.loss("contrastive"));  // seeded draws
+  EXPECT_EQ(views.loss("imitation"), views_again.loss("imitation"));
+  EXPECT_NE(views.loss("contrastive"), plain.loss("contrastive"));  // z of the views
+  EXPECT_NE(views.loss("imitation"), plain.loss("imitation"));      // conditions imitation
+}
+
 TEST(Trainer, PlotFailureIsLoggedNotFatal) {
   const auto data = makeSynthetic({});
   ExperimentConfig cfg = testing_data::tinyConfig();

@@ -184,6 +184,8 @@ struct Trainer::Impl {
       if (training.size() < 2) throw DataError("self-supervised loss needs two training demos");
       augmenter = std::make_unique<Augmenter>(cfg.loss.augment);
     }
+    if (cfg.loss.augment_labelled && !augmenter)
+      augmenter = std::make_unique<Augmenter>(cfg.loss.augment);
 
     model = OneShotModel(cfg.model, io);
     model->to(device);
@@ -258,7 +260,12 @@ struct Trainer::Impl {
                                    s, BatchSampler::LABELLED);
       std::vector<std::size_t> eps;
       for (const auto& p : b.lab.pairs) eps.push_back(p.a);
-      if (!oracle) b.parts.push_back(builder->demos(eps));
+      if (!oracle && cfg.loss.augment_labelled) {
+        auto rng = sampler->generator(s, BatchSampler::LABELLED_AUGMENT);
+        b.parts.push_back(builder->demos(eps, augmenter.get(), &rng));
+      } else if (!oracle) {
+        b.parts.push_back(builder->demos(eps));
+      }
       z_rows += static_cast<std::int64_t>(eps.size());
     }
     if (pseudo) {

@@ -67,6 +67,9 @@ struct LossConfig {
   double temperature = 0.1;
   double self_supervised_weight = 0.0;  // InfoNCE on two augmented views; 0 = off
   double pseudo_pair_weight = 0.5;      // student: imitation on kNN pseudo-pairs
+  // Each labelled pair's conditioning demo as an augmented view (the augment draws), so a
+  // few labelled demos are harder to memorise.
+  bool augment_labelled = false;
   AugmentConfig augment;
 
   void validate() const;

@@ -74,7 +74,13 @@ struct PairBatch {
 // a resumed run draws exactly the batches the uninterrupted run would have drawn.
 class BatchSampler {
  public:
-  enum Stream : std::uint32_t { LABELLED = 0, SELF_SUPERVISED = 1, PSEUDO = 2, AUGMENT = 3 };
+  enum Stream : std::uint32_t {
+    LABELLED = 0,
+    SELF_SUPERVISED = 1,
+    PSEUDO = 2,
+    AUGMENT = 3,
+    LABELLED_AUGMENT = 4
+  };
 
   BatchSampler(const DemoDataset& dataset, std::uint32_t seed);
 
