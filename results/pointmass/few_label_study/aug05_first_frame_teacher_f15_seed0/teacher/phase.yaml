@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_w05_ff_s0/teacher/ckpt_008000
+config: /work/main/data/exp/pm15_w05_ff_s0/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.730375
+  10: 0.7068749999999958
+  50: 0.6876199999999909
+  100: 0.6783512500000002
+  200: 0.6676124999999985
+validation_tr1: 0.7111111111111111
+embeddings: embeddings.csv
+compute_seconds: 1068.251034313001
+seconds_this_run: 1075.117259073
+git_commit: eb134d107b70f758eb5e11e87171bc773d47bc69-dirty
+created: 2026-12-18T06:58:39Z

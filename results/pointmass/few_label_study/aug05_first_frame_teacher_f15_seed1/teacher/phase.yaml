@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_w05_ff_s1/teacher/ckpt_008000
+config: /work/main/data/exp/pm15_w05_ff_s1/teacher/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.817125
+  10: 0.7946749999999879
+  50: 0.7773424999999814
+  100: 0.7697024999999906
+  200: 0.7620887500000036
+validation_tr1: 0.8111111111111111
+embeddings: embeddings.csv
+compute_seconds: 1074.390283787003
+seconds_this_run: 1081.334360043
+git_commit: eb134d107b70f758eb5e11e87171bc773d47bc69-dirty
+created: 2026-12-18T06:58:46Z

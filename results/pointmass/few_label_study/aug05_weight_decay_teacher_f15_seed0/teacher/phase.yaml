@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_w05_wd1e4_s0/teacher/ckpt_008000
+config: /work/main/data/exp/pm15_w05_wd1e4_s0/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.844125
+  10: 0.820949999999987
+  50: 0.8018799999999642
+  100: 0.7931399999999839
+  200: 0.7847593749999925
+validation_tr1: 0.8388888888888889
+embeddings: embeddings.csv
+compute_seconds: 1183.6930978500015
+seconds_this_run: 1191.959282679
+git_commit: eb134d107b70f758eb5e11e87171bc773d47bc69-dirty
+created: 2026-12-18T07:21:22Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_w05_wd1e4_s1/teacher/ckpt_008000
+config: /work/main/data/exp/pm15_w05_wd1e4_s1/teacher/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.7955
+  10: 0.7694874999999954
+  50: 0.7430174999999931
+  100: 0.7284712499999902
+  200: 0.713589374999998
+validation_tr1: 0.7930555555555555
+embeddings: embeddings.csv
+compute_seconds: 1167.398578005995
+seconds_this_run: 1175.854469205
+git_commit: eb134d107b70f758eb5e11e87171bc773d47bc69-dirty
+created: 2026-12-18T07:42:29Z
