@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_auglab_warm_plain_s0/student_1/ckpt_008000
+config: /work/main/data/exp/pm15_auglab_warm_plain_s0/student_1/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed0.yaml
+pseudo_pairs: /work/main/data/exp/pm15_auglab_warm_plain_s0/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 55080
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.967
+  10: 0.951324999999995
+  50: 0.9405349999999882
+  100: 0.9350362499999814
+  200: 0.9285049999999827
+validation_tr1: 0.9833333333333333
+embeddings: embeddings.csv
+compute_seconds: 1968.857883509997
+seconds_this_run: 1975.867330144
+git_commit: 7958a72ab4907e09e308a2429b5b8351f31a4fba
+created: 2026-12-18T08:55:34Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_w05_auglab_s0/teacher/ckpt_008000
+config: /work/main/data/exp/pm15_w05_auglab_s0/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.927875
+  10: 0.9173124999999951
+  50: 0.9052449999999801
+  100: 0.8984612499999827
+  200: 0.8907324999999778
+validation_tr1: 0.9625
+embeddings: embeddings.csv
+compute_seconds: 1224.8896227800044
+seconds_this_run: 1232.291135256
+git_commit: eb134d107b70f758eb5e11e87171bc773d47bc69-dirty
+created: 2026-12-18T07:26:24Z

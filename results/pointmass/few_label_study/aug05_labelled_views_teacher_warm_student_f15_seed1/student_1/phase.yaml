@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_auglab_warm_plain_s1/student_1/ckpt_008000
+config: /work/main/data/exp/pm15_auglab_warm_plain_s1/student_1/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed1.yaml
+pseudo_pairs: /work/main/data/exp/pm15_auglab_warm_plain_s1/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 55080
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.940625
+  10: 0.9278124999999906
+  50: 0.9129824999999658
+  100: 0.9053924999999599
+  200: 0.8976037499999627
+validation_tr1: 0.9819444444444444
+embeddings: embeddings.csv
+compute_seconds: 1946.4405727079932
+seconds_this_run: 1951.676456276
+git_commit: 7958a72ab4907e09e308a2429b5b8351f31a4fba
+created: 2026-12-18T08:55:12Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_w05_auglab_s1/teacher/ckpt_008000
+config: /work/main/data/exp/pm15_w05_auglab_s1/teacher/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.911125
+  10: 0.89701249999999
+  50: 0.8812549999999644
+  100: 0.8731562499999593
+  200: 0.8631606249999638
+validation_tr1: 0.9486111111111111
+embeddings: embeddings.csv
+compute_seconds: 1183.3771266400051
+seconds_this_run: 1190.976149445
+git_commit: eb134d107b70f758eb5e11e87171bc773d47bc69-dirty
+created: 2026-12-18T07:49:58Z
