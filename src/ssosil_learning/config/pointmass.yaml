@@ -56,6 +56,7 @@ loss:
   temperature: 0.1
   self_supervised_weight: 0.0     # 0.05 for +Aug (paper weight)
   pseudo_pair_weight: 0.5         # student only
+  augment_labelled: false         # labelled conditioning demos as augmented views (README)
   augment:
     crop_scale_min: 0.6
     crop_scale_max: 1.0
