@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_w05_auglabwd_s0/teacher/ckpt_008000
+config: /work/main/data/exp/pm15_w05_auglabwd_s0/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.959125
+  10: 0.9519749999999934
+  50: 0.9410099999999786
+  100: 0.9355224999999711
+  200: 0.9281412499999745
+validation_tr1: 0.9736111111111111
+embeddings: embeddings.csv
+compute_seconds: 1051.756697031002
+seconds_this_run: 1058.964800476
+git_commit: d0ec565d19d33aec6691484b1998836f444c5807
+created: 2026-12-18T09:16:28Z
