@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_auglab_warm_plain_s2/student_1/ckpt_008000
+config: /work/main/data/exp/pm15_auglab_warm_plain_s2/student_1/config.yaml
+seed: 3
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed2.yaml
+pseudo_pairs: /work/main/data/exp/pm15_auglab_warm_plain_s2/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 55080
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.93025
+  10: 0.9214624999999936
+  50: 0.9104174999999757
+  100: 0.9063324999999597
+  200: 0.9024043749999598
+validation_tr1: 0.9722222222222222
+embeddings: embeddings.csv
+compute_seconds: 1432.3619447160047
+seconds_this_run: 1440.093190502
+git_commit: 9e196c731fccc6c7e7879919813060c98c4cb47b
+created: 2026-12-18T09:22:19Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_w05_auglab_s2/teacher/ckpt_008000
+config: /work/main/data/exp/pm15_w05_auglab_s2/teacher/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed2.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.915875
+  10: 0.9016249999999957
+  50: 0.889544999999979
+  100: 0.8842787499999648
+  200: 0.8801843749999617
+validation_tr1: 0.9625
+embeddings: embeddings.csv
+compute_seconds: 1275.6169454930014
+seconds_this_run: 1284.47539047
+git_commit: 7958a72ab4907e09e308a2429b5b8351f31a4fba
+created: 2026-12-18T08:05:17Z
