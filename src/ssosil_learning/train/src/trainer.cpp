@@ -180,11 +180,9 @@ struct Trainer::Impl {
     if (task_pairs->empty())
       throw DataError("labels file " + cfg.labels_file +
                       ": no task has two labelled training demos, so no pair can be drawn");
-    if (cfg.loss.self_supervised_weight > 0) {
-      if (training.size() < 2) throw DataError("self-supervised loss needs two training demos");
-      augmenter = std::make_unique<Augmenter>(cfg.loss.augment);
-    }
-    if (cfg.loss.augment_labelled && !augmenter)
+    if (cfg.loss.self_supervised_weight > 0 && training.size() < 2)
+      throw DataError("self-supervised loss needs two training demos");
+    if (cfg.loss.self_supervised_weight > 0 || cfg.loss.augment_labelled)
       augmenter = std::make_unique<Augmenter>(cfg.loss.augment);
 
     model = OneShotModel(cfg.model, io);
@@ -260,11 +258,13 @@ struct Trainer::Impl {
                                    s, BatchSampler::LABELLED);
       std::vector<std::size_t> eps;
       for (const auto& p : b.lab.pairs) eps.push_back(p.a);
-      if (!oracle && cfg.loss.augment_labelled) {
-        auto rng = sampler->generator(s, BatchSampler::LABELLED_AUGMENT);
-        b.parts.push_back(builder->demos(eps, augmenter.get(), &rng));
-      } else if (!oracle) {
-        b.parts.push_back(builder->demos(eps));
+      if (!oracle) {
+        if (cfg.loss.augment_labelled) {
+          auto rng = sampler->generator(s, BatchSampler::LABELLED_AUGMENT);
+          b.parts.push_back(builder->demos(eps, augmenter.get(), &rng));
+        } else {
+          b.parts.push_back(builder->demos(eps));
+        }
       }
       z_rows += static_cast<std::int64_t>(eps.size());
     }
