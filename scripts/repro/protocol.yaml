@@ -39,11 +39,13 @@ variants:
   contrastive:
     overrides: []
   aug:
-    # Tuned at pointmass 15 %: the teacher needs the strong view loss to stop memorising its
-    # few labelled demos; its students, with a pair for every demo, need imitation more and
-    # start from the encoder that relabelled them (README, "Students' settings").
-    overrides: [loss.self_supervised_weight=0.5]
-    pipeline_args: [--student-set, loss.self_supervised_weight=0.05, --warm-start]
+    # Tuned at pointmass 15 %: the teacher needs the strong view loss and augmented views of
+    # its labelled demos to stop memorising them; its students, with a pair for every demo,
+    # need imitation more, unaugmented demos, and start from the encoder that relabelled
+    # them (README, "Students' settings").
+    overrides: [loss.self_supervised_weight=0.5, loss.augment_labelled=true]
+    pipeline_args: [--student-set, loss.self_supervised_weight=0.05,
+                    --student-set, loss.augment_labelled=false, --warm-start]
   oracle:
     overrides: [loss.contrastive_weight=0, model.conditioning=task]
     relabels: false
@@ -137,14 +139,14 @@ subsets:
     doc: >-
       the whole protocol: pointmass {100, 30, 15} % x 5 methods (and the oracle at 100 %),
       pinpad {100, 10, 5} % x {+Contrastive, +Contrastive+Relabel, +Contrastive+Self-pairs},
-      iterative relabelling (pointmass 15 %, k {10, 50, 100, 200} x rounds {1, 2}), seeds 0-2,
-      100 trials
+      iterative relabelling (pointmass 15 %, +Aug, k {10, 50, 100, 200} x rounds {1, 2, 3}),
+      seeds 0-2, 100 trials
     envs:
       pointmass:
         fractions: [1.0, 0.3, 0.15]
         methods: [Imitation, +Contrastive, +Contrastive+Aug, +Contrastive+Relabel,
                   +Contrastive+Aug+Relabel, +Contrastive+Self-pairs, Oracle]
-        iterative: {fraction: 0.15, variant: contrastive, ks: [10, 50, 100, 200], rounds: 2}
+        iterative: {fraction: 0.15, variant: aug, ks: [10, 50, 100, 200], rounds: 3}
       pinpad:
         fractions: [1.0, 0.1, 0.05]
         methods: [+Contrastive, +Contrastive+Relabel, +Contrastive+Self-pairs]
@@ -152,13 +154,13 @@ subsets:
     trials: 100
   iterative:
     doc: >-
-      iterative relabelling only (pointmass 15 %, k {10, 50, 100, 200} x rounds {1, 2};
-      retrieval, no evaluation), seed 0
+      iterative relabelling only (pointmass 15 %, +Aug, k {10, 50, 100, 200} x rounds {1, 2,
+      3}; retrieval, no evaluation), seed 0
     envs:
       pointmass:
         fractions: []
         methods: []
-        iterative: {fraction: 0.15, variant: contrastive, ks: [10, 50, 100, 200], rounds: 2}
+        iterative: {fraction: 0.15, variant: aug, ks: [10, 50, 100, 200], rounds: 3}
     seeds: [0]
     trials: 100
   tiny:

@@ -185,13 +185,17 @@ class _Group:
             return
         max_round = max([int(p.split("_")[1]) for recs in it.values() for rec in recs
                          for p in rec["_phases"] if p.startswith("student_")] + [1])
-        cols = ["Teacher TR@k"]
+        cols = ["Teacher TR@k", "Teacher val. TR@1"]
         for r in range(1, max_round + 1):
-            cols += ["Round %d pseudo-pairs TR@k" % r, "Student %d TR@k" % r]
+            cols += ["Round %d pseudo-pairs TR@k" % r, "Student %d TR@k" % r,
+                     "Student %d val. TR@1" % r]
         self.md.write("\n### Iterative relabelling\n\nPseudo-pairs TR@k: share of the k "
                       "pseudo-pairs of each unlabelled demo with its true task (relabel round "
                       "r, made by the previous round's encoder). Teacher / Student TR@k: the "
-                      "encoder's TR@k over every demo (– where k is not a reported k).\n\n")
+                      "encoder's TR@k over every demo (– where k is not a reported k). Val. "
+                      "TR@1: TR@1 among the labels file's validation demos, the quantity the "
+                      "stopping rule watches (the rounds stop after the first student no "
+                      "better than its teacher).\n\n")
         self.md.write("| Labelled | Variant | k | %s | seeds |\n|---|---|---|%s---|\n" % (
             " | ".join(cols), "---|" * len(cols)))
         for (fraction, variant, k), recs in sorted(it.items(), key=lambda kv: (
@@ -201,20 +205,22 @@ class _Group:
     def iterative_row(self, fraction, variant, k, recs, max_round):
         cells = []
 
-        def add(name, vals):
+        def add(name, metric, vals):
             cells.append(ms_text(vals, 1.0, 3))
             m, s, nn = mean_std(vals)
-            self.csv_row("iterative", fraction, variant, k, name, "tr_at_k", m, s, nn,
+            self.csv_row("iterative", fraction, variant, k, name, metric, m, s, nn,
                          run_names(recs))
 
-        add("teacher", [rec["_phases"].get("teacher", {}).get("tr", {}).get(k)
-                        for rec in recs])
+        def trained(name):
+            phases = [rec["_phases"].get(name, {}) for rec in recs]
+            add(name, "tr_at_k", [ph.get("tr", {}).get(k) for ph in phases])
+            add(name, "validation_tr1", [ph.get("validation_tr1") for ph in phases])
+
+        trained("teacher")
         for r in range(1, max_round + 1):
-            add("relabel_round_%d" % r,
+            add("relabel_round_%d" % r, "tr_at_k",
                 [rec["_phases"].get("relabel_round_%d" % r, {}).get("tr_k") for rec in recs])
-            add("student_%d" % r,
-                [rec["_phases"].get("student_%d" % r, {}).get("tr", {}).get(k)
-                 for rec in recs])
+            trained("student_%d" % r)
         self.md.write("| %s | %s | %s | %s | %d |\n" % (
             fraction_label(fraction), variant, k, " | ".join(cells), len(recs)))
 

@@ -59,11 +59,13 @@ class PlanTest(unittest.TestCase):
         it = [r for r in plan["pointmass"].values() if r.iterative]
         self.assertEqual(sorted((r.seed, r.k) for r in it),
                          [(s, k) for s in (0, 1, 2) for k in (10, 50, 100, 200)])
-        self.assertTrue(all(r.fraction == 0.15 and r.rounds == 2 for r in it))
-        # The iterative k 10 run is the +Relabel run of 15 %: one pipeline, two rounds.
-        r = plan["pointmass"]["cpu_f15_contrastive_k10_seed1"]
-        self.assertEqual((r.iterative, r.rounds), (True, 2))
-        self.assertIn("+Contrastive+Relabel", r.methods)
+        self.assertTrue(all(r.fraction == 0.15 and r.rounds == 3 and r.variant == "aug"
+                            for r in it))
+        # The iterative k 10 run is the +Aug+Relabel run of 15 %: one pipeline, three rounds.
+        r = plan["pointmass"]["cpu_f15_aug_k10_seed1"]
+        self.assertEqual((r.iterative, r.rounds), (True, 3))
+        self.assertIn("+Contrastive+Aug+Relabel", r.methods)
+        self.assertEqual(plan["pointmass"]["cpu_f15_contrastive_k10_seed1"].rounds, 1)
         # Runs go by seed, then labelled fraction (largest first), variant and k.
         names = list(plan["pinpad"])
         self.assertEqual(names[:3], ["cpu_f100_contrastive_seed0", "cpu_f100_self_seed0",
@@ -77,7 +79,7 @@ class PlanTest(unittest.TestCase):
         self.assertEqual(pm["cpu_f30_imitation_seed0"].k, 10)  # the pipeline's default
         self.assertIn("cpu_f30_aug_k5_seed0", pm)
         self.assertEqual(pm["cpu_f30_aug_k5_seed0"].overrides,
-                         ["loss.self_supervised_weight=0.5"])
+                         ["loss.self_supervised_weight=0.5", "loss.augment_labelled=true"])
 
     def test_scale_tiny(self):
         plan, _, trials = plan_of("--subset", "tiny", "--scale", "tiny")
@@ -112,8 +114,8 @@ class PlanTest(unittest.TestCase):
 
     def test_iterative_k(self):
         plan, _, _ = plan_of("--subset", "iterative", "--iter-k", "7,9")
-        self.assertEqual(list(plan["pointmass"]), ["cpu_f15_contrastive_k7_seed0",
-                                                   "cpu_f15_contrastive_k9_seed0"])
+        self.assertEqual(list(plan["pointmass"]), ["cpu_f15_aug_k7_seed0",
+                                                   "cpu_f15_aug_k9_seed0"])
         self.assertEqual(counts(plan), (2, 0))
 
     def test_unknown_fraction_is_refused(self):

@@ -41,7 +41,8 @@ class LoadTest(unittest.TestCase):
         self.assertEqual(p.variants["oracle"],
                          ["loss.contrastive_weight=0", "model.conditioning=task"])
         self.assertEqual(p.variant_pipeline_args, {
-            "aug": ["--student-set", "loss.self_supervised_weight=0.05", "--warm-start"],
+            "aug": ["--student-set", "loss.self_supervised_weight=0.05",
+                    "--student-set", "loss.augment_labelled=false", "--warm-start"],
             "self": ["--selection", "self"]})
         self.assertEqual(p.relabelled, {"imitation": False, "contrastive": True, "aug": True,
                                         "oracle": False, "self": True})

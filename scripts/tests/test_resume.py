@@ -115,8 +115,12 @@ class ResumeTest(unittest.TestCase):
                                    "--methods", "+Contrastive+Aug+Relabel"])
         self.assertEqual(rc, 0)
         cmd = fake.of_kind("pipeline")[0]
-        self.assertEqual(option(cmd, "--set"), "loss.self_supervised_weight=0.5")
-        self.assertEqual(option(cmd, "--student-set"), "loss.self_supervised_weight=0.05")
+        def values(name):
+            return [cmd[i + 1] for i, a in enumerate(cmd) if a == name]
+        self.assertEqual(values("--set"),
+                         ["loss.self_supervised_weight=0.5", "loss.augment_labelled=true"])
+        self.assertEqual(values("--student-set"),
+                         ["loss.self_supervised_weight=0.05", "loss.augment_labelled=false"])
         self.assertIn("--warm-start", cmd)
 
     def test_stopped_pipeline_resumes(self):

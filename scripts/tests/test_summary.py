@@ -32,7 +32,7 @@ def add_run(results, env, name, scale="cpu", fraction=1.0, variant="contrastive"
     return rdir
 
 
-def add_pipeline(rdir, seconds_by_phase, tr_by_phase, commit="abc"):
+def add_pipeline(rdir, seconds_by_phase, tr_by_phase, commit="abc", validation=None):
     write(os.path.join(rdir, "pipeline.yaml"), yaml.safe_dump({
         "status": "complete", "dataset_dir": "/data/ds", "dataset_fingerprint": "fp1",
         "git_commit": commit}))
@@ -43,7 +43,8 @@ def add_pipeline(rdir, seconds_by_phase, tr_by_phase, commit="abc"):
                 {"tr_score": tr, "k": 10, "seconds": seconds, "num_pairs": 5}))
         else:
             write(os.path.join(rdir, phase, "phase.yaml"), yaml.safe_dump(
-                {"tr_scores": tr, "compute_seconds": seconds, "step": 100}))
+                {"tr_scores": tr, "compute_seconds": seconds, "step": 100,
+                 "validation_tr1": (validation or {}).get(phase)}))
 
 
 def add_eval(rdir, phase, trials, train, held, seconds=10.0, commit="abc"):
@@ -69,7 +70,8 @@ def make_tree(results):
                 iterative=True)
     add_pipeline(r, {"teacher": 30.0, "relabel_round_1": 2.0, "student_1": 40.0},
                  {"teacher": {1: 0.5, 10: 0.4}, "relabel_round_1": 0.45,
-                  "student_1": {1: 0.6, 10: 0.55}}, commit="def")
+                  "student_1": {1: 0.6, 10: 0.55}}, commit="def",
+                 validation={"teacher": 0.52, "student_1": 0.63})
     add_eval(r, "teacher", 100, 0.2, 0.1)
     add_eval(r, "student_1", 100, 0.6, None)
     add_run(results, "pointmass", "cpu_f15_oracle_seed0", fraction=0.15, variant="oracle",
@@ -106,7 +108,7 @@ RETRIEVAL = """
 | 15 % | +Contrastive+Relabel | 10 | 0.600 | 0.550 | 1 |
 """
 
-ITERATIVE_ROW = ("| 15 % | contrastive | 10 | 0.400 | 0.450 | 0.550 | 1 |\n")
+ITERATIVE_ROW = ("| 15 % | contrastive | 10 | 0.400 | 0.520 | 0.450 | 0.550 | 0.630 | 1 |\n")
 
 PROVENANCE_ROW = ("| cpu_f15_contrastive_k10_seed0 | `config/pointmass.yaml` | 0 | `/data/ds` | "
                   "fp1 | abc, def | 72 (teacher 30, relabel_round_1 2, student_1 40) | "
@@ -142,8 +144,9 @@ class SummaryTest(unittest.TestCase):
         pointmass, pinpad = md.split("\n## ")[1:]
         self.assertIn(SUCCESS, pointmass)
         self.assertIn(RETRIEVAL, pointmass)
-        self.assertIn("| Labelled | Variant | k | Teacher TR@k | Round 1 pseudo-pairs TR@k | "
-                      "Student 1 TR@k | seeds |\n|---|---|---|---|---|---|---|\n" +
+        self.assertIn("| Labelled | Variant | k | Teacher TR@k | Teacher val. TR@1 | Round 1 "
+                      "pseudo-pairs TR@k | Student 1 TR@k | Student 1 val. TR@1 | seeds |\n"
+                      "|---|---|---|---|---|---|---|---|---|\n" +
                       ITERATIVE_ROW, pointmass)
         self.assertIn(PROVENANCE_ROW, pointmass)
         self.assertIn("| cpu_f15_oracle_seed0 | `config/pointmass.yaml` `--set a=1` | 0 | "
@@ -168,6 +171,8 @@ class SummaryTest(unittest.TestCase):
                 "retrieval,pointmass,cpu,,1,+Contrastive,,,tr_at_10,0.7,0.141421,2," + runs,
                 "iterative,pointmass,cpu,,0.15,contrastive,10,relabel_round_1,tr_at_k,0.45,0,"
                 "1,cpu_f15_contrastive_k10_seed0",
+                "iterative,pointmass,cpu,,0.15,contrastive,10,student_1,validation_tr1,0.63,0,"
+                "1,cpu_f15_contrastive_k10_seed0",
                 "provenance,pointmass,cpu,,0.15,contrastive,10,,training_compute_seconds,72,,,"
                 "cpu_f15_contrastive_k10_seed0",
                 "provenance,pinpad,tiny,20,0.5,contrastive,3,,eval_compute_seconds,0,,,"
@@ -175,7 +180,7 @@ class SummaryTest(unittest.TestCase):
             self.assertIn(row, rows)
         # n/a rows are in summary.md only; pinpad has no retrieval (no phase.yaml).
         self.assertEqual([r.split(",")[0] for r in rows[1:]],
-                         ["success"] * 6 + ["retrieval"] * 6 + ["iterative"] * 3 +
+                         ["success"] * 6 + ["retrieval"] * 6 + ["iterative"] * 5 +
                          ["provenance"] * 8 + ["success"] * 2 + ["provenance"] * 2)
         self.assertEqual(rows[1].split(",")[4:8], ["1", "+Contrastive", "", ""])
 
