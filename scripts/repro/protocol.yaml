@@ -39,11 +39,12 @@ variants:
   contrastive:
     overrides: []
   aug:
-    # Tuned at pointmass 15 %: the teacher needs the strong view loss and augmented views of
-    # its labelled demos to stop memorising them; its students, with a pair for every demo,
-    # need imitation more, unaugmented demos, and start from the encoder that relabelled
-    # them (README, "Students' settings").
-    overrides: [loss.self_supervised_weight=0.5, loss.augment_labelled=true]
+    # Tuned at pointmass 15 %: the teacher needs the strong view loss, augmented views of
+    # its labelled demos and weight decay to stop memorising them; its students, with a pair
+    # for every demo, need imitation more, unaugmented demos, and start from the encoder that
+    # relabelled them (README, "Students' settings").
+    overrides: [loss.self_supervised_weight=0.5, loss.augment_labelled=true,
+                optim.weight_decay=1e-4]
     pipeline_args: [--student-set, loss.self_supervised_weight=0.05,
                     --student-set, loss.augment_labelled=false, --warm-start]
   oracle:

@@ -79,7 +79,8 @@ class PlanTest(unittest.TestCase):
         self.assertEqual(pm["cpu_f30_imitation_seed0"].k, 10)  # the pipeline's default
         self.assertIn("cpu_f30_aug_k5_seed0", pm)
         self.assertEqual(pm["cpu_f30_aug_k5_seed0"].overrides,
-                         ["loss.self_supervised_weight=0.5", "loss.augment_labelled=true"])
+                         ["loss.self_supervised_weight=0.5", "loss.augment_labelled=true",
+                          "optim.weight_decay=1e-4"])
 
     def test_scale_tiny(self):
         plan, _, trials = plan_of("--subset", "tiny", "--scale", "tiny")

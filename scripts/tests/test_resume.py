@@ -118,7 +118,8 @@ class ResumeTest(unittest.TestCase):
         def values(name):
             return [cmd[i + 1] for i, a in enumerate(cmd) if a == name]
         self.assertEqual(values("--set"),
-                         ["loss.self_supervised_weight=0.5", "loss.augment_labelled=true"])
+                         ["loss.self_supervised_weight=0.5", "loss.augment_labelled=true",
+                          "optim.weight_decay=1e-4"])
         self.assertEqual(values("--student-set"),
                          ["loss.self_supervised_weight=0.05", "loss.augment_labelled=false"])
         self.assertIn("--warm-start", cmd)
