@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_w05_auglabwd_s1/teacher/ckpt_008000
+config: /work/main/data/exp/pm15_w05_auglabwd_s1/teacher/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.927
+  10: 0.9089374999999965
+  50: 0.8951124999999703
+  100: 0.8877274999999671
+  200: 0.879258749999968
+validation_tr1: 0.9680555555555556
+embeddings: embeddings.csv
+compute_seconds: 1304.3777613150016
+seconds_this_run: 1313.62777224
+git_commit: b3f1b6c34488e5523ed47d2b260facb55f678e67
+created: 2026-12-18T10:05:06Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/main/data/exp/pm15_w05_auglabwd_s2/teacher/ckpt_008000
+config: /work/main/data/exp/pm15_w05_auglabwd_s2/teacher/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: a9ad4a38e0fb0313
+labels_file: /work/main/data/exp/labels/pm800_f15_seed2.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.946375
+  10: 0.9390999999999988
+  50: 0.9297774999999896
+  100: 0.9245362499999751
+  200: 0.9171424999999745
+validation_tr1: 0.9888888888888889
+embeddings: embeddings.csv
+compute_seconds: 1262.8200816209978
+seconds_this_run: 1271.952314289
+git_commit: b3f1b6c34488e5523ed47d2b260facb55f678e67
+created: 2026-12-18T10:04:24Z
