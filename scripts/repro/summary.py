@@ -6,12 +6,14 @@ import csv
 import io
 import os
 
+from .curve import write_curve
 from .files import load_yaml, utc_now, write_atomically
 from .numbers import mean_std, ms_text
 from .protocol import fraction_label, round_of
 from .run_files import largest_eval, read_evals, read_phase, round_of_any
 from .study import collect_studies, write_study
 
+CURVE = "success_vs_labels.png"
 CSV_HEADER = ["table", "env", "scale", "steps", "labelled_fraction", "method", "k", "phase",
               "metric", "mean", "std", "n", "runs"]
 
@@ -310,3 +312,4 @@ def write_summary(results, protocol):
     os.makedirs(results, exist_ok=True)
     write_atomically(os.path.join(results, "summary.md"), md)
     write_atomically(os.path.join(results, "summary.csv"), csv_text(rows))
+    write_curve(results, rows, protocol, os.path.join(results, CURVE))
