@@ -114,12 +114,47 @@ class Reproducer:
                     os.path.isfile(os.path.join(pdir, "report", "report.md")))
         return complete, rounds
 
-    def ensure_pipeline(self, run, dataset, labels):
+    def teacher_dir(self, run):
+        return os.path.join(self.run_dir(run), "pipeline", "teacher")
+
+    def teacher_complete(self, run):
+        y = load_yaml(os.path.join(self.teacher_dir(run), "phase.yaml")) or {}
+        return bool(y.get("complete")) and os.path.isdir(str(y.get("checkpoint")))
+
+    def share_teacher(self, run, runs):
+        """Runs that differ only in k and rounds train the same teacher: the first one
+        trained is linked into the others' pipeline dirs (the pipeline skips a trained
+        phase), its phase.yaml pointing at the copy. Returns the donor run, or None."""
+        if os.path.exists(os.path.join(self.teacher_dir(run), "phase.yaml")):
+            return None
+        for other in runs:
+            if other is run or teacher_key(other) != teacher_key(run):
+                continue
+            if not self.teacher_complete(other):
+                continue
+            src, dst = self.teacher_dir(other), self.teacher_dir(run)
+            if os.path.exists(dst):
+                shutil.rmtree(dst)  # a teacher stopped midway: the shared one replaces it
+            shutil.copytree(src, dst, copy_function=link_or_copy,
+                            ignore=shutil.ignore_patterns("phase.yaml", "*.tmp"))
+            with open(os.path.join(src, "phase.yaml")) as f:
+                text = f.read()
+            # phase.yaml last: without it the pipeline would retrain the teacher.
+            write_atomically(os.path.join(dst, "phase.yaml"), text.replace(src, dst))
+            return other
+        return None
+
+    def ensure_pipeline(self, run, dataset, labels, runs=()):
         complete, recorded = self.pipeline_state(run)
         label = "%-9s pipeline  %s" % (run.env, run.name)
         if complete:
             say("%s skipped (complete, rounds %d)" % (label, recorded))
             return True
+        donor = self.share_teacher(run, runs)
+        if donor is not None:
+            say("%s teacher shared from %s (the same config, overrides, seed and labels)" % (
+                label, donor.name))
+            self.write_run_record(run, dataset, labels, teacher_from=donor.name)
         rounds = max(run.rounds, recorded)  # never lower what an earlier run asked for
         cmd = self.pipeline_command(run, dataset, labels, rounds)
         log = os.path.join(self.run_dir(run), "logs", "pipeline.log")
@@ -183,10 +218,12 @@ class Reproducer:
 
     # --- results -------------------------------------------------------------------------
 
-    def write_run_record(self, run, dataset, labels, commands=None):
+    def write_run_record(self, run, dataset, labels, commands=None, teacher_from=None):
         """results/<env>/<run>/run.yaml: what the run is and how it was made (merged)."""
         path = os.path.join(self.results_dir(run), "run.yaml")
         rec = load_yaml(path) or {}
+        if teacher_from:
+            rec["teacher_from"] = teacher_from
         methods = dict(rec.get("methods") or {})
         methods.update(run.methods)
         na = dict(rec.get("not_applicable") or {})
@@ -288,7 +325,7 @@ class Reproducer:
                 if lab is not None and run.na:
                     self.write_run_record(run, dataset, lab)
                 continue
-            ok[run.name] = self.ensure_pipeline(run, dataset, lab)
+            ok[run.name] = self.ensure_pipeline(run, dataset, lab, runs)
             self.sync_results(run, dataset, lab)
         return ok
 
@@ -313,6 +350,19 @@ class Reproducer:
         for env, runs in plan.items():
             self.run_env(env, runs, seeds, trials)
             write_summary(self.results, self.protocol)
+
+
+def teacher_key(run):
+    """What a run's teacher depends on (k and the rounds only shape its students)."""
+    return (run.env, run.variant, run.config, tuple(run.overrides), run.seed, run.steps,
+            run.fraction)
+
+
+def link_or_copy(src, dst):
+    try:
+        os.link(src, dst)
+    except OSError:
+        shutil.copy2(src, dst)
 
 
 def copy_files(src_dir, dst_dir, names):

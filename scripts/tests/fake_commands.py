@@ -48,6 +48,7 @@ class FakeCommands:
         self.stopping = False
         self.started = False
         self.launches = 0
+        self.teachers_trained = []  # the --out of each pipeline that trained its teacher
 
     # --- the command layer's interface ----------------------------------------------------
 
@@ -132,12 +133,17 @@ class FakeCommands:
         k = int(option(cmd, "--k"))
 
         def phase(name, seconds):
-            write(os.path.join(out, name, "phase.yaml"),
-                  "step: 20\ncompute_seconds: %g\ntr_scores:\n  1: 0.5\n  %d: 0.25\n" % (
-                      seconds, k))
+            ckpt = os.path.join(out, name, "ckpt_000020")
+            write(os.path.join(ckpt, "model.pt"), "weights of %s\n" % out)
             write(os.path.join(out, name, "metrics.csv"), "step,loss\n")
+            write(os.path.join(out, name, "phase.yaml"),
+                  "step: 20\ncomplete: true\ncheckpoint: %s\ncompute_seconds: %g\n"
+                  "tr_scores:\n  1: 0.5\n  %d: 0.25\n" % (ckpt, seconds, k))
 
-        phase("teacher", 10)
+        # As the pipeline: a trained phase (its phase.yaml) is not trained again.
+        if not os.path.isfile(os.path.join(out, "teacher", "phase.yaml")):
+            phase("teacher", 10)
+            self.teachers_trained.append(out)
         if cut:  # stopped after its teacher: no report, not complete
             write(os.path.join(out, "pipeline.yaml"), "status: running\nrounds: %d\n" % rounds)
             return

@@ -124,6 +124,42 @@ class ResumeTest(unittest.TestCase):
                          ["loss.self_supervised_weight=0.05", "loss.augment_labelled=false"])
         self.assertIn("--warm-start", cmd)
 
+    def test_runs_differing_in_k_share_their_teacher(self):
+        rc, fake, out = self.invoke()
+        self.assertEqual(rc, 0)
+        pdir = os.path.join(self.work, "pointmass", "%s", "pipeline")
+        # Every pipeline ran, but the k-5 run of the iterative study (the k-3 run's config,
+        # seed and labels) trained only its students.
+        self.assertEqual(pipelines(fake), PIPELINES)
+        self.assertEqual(fake.teachers_trained,
+                         [pdir % r for r in PIPELINES if r != "tiny_f50_contrastive_k5_seed0"])
+        self.assertIn("tiny_f50_contrastive_k5_seed0 teacher shared from "
+                      "tiny_f50_contrastive_k3_seed0", out)
+        self.assertEqual(self.run_record("tiny_f50_contrastive_k5_seed0")["teacher_from"],
+                         "tiny_f50_contrastive_k3_seed0")
+        self.assertNotIn("teacher_from", self.run_record("tiny_f50_contrastive_k3_seed0"))
+        # The copy is the donor's checkpoint, and its phase.yaml points at the copy.
+        teacher = os.path.join(pdir % "tiny_f50_contrastive_k5_seed0", "teacher")
+        phase = load_yaml(os.path.join(teacher, "phase.yaml"))
+        self.assertEqual(phase["checkpoint"], os.path.join(teacher, "ckpt_000020"))
+        with open(os.path.join(phase["checkpoint"], "model.pt")) as f:
+            self.assertIn("tiny_f50_contrastive_k3_seed0", f.read())
+
+    def test_stopped_teacher_is_replaced_by_a_trained_one(self):
+        k5 = "tiny_f50_contrastive_k5_seed0"
+        rc, _, _ = self.invoke(stop=for_run(k5, "pipeline"))
+        self.assertEqual(rc, 130)
+        # As if killed while its own teacher trained: a checkpoint but no phase.yaml.
+        teacher = os.path.join(self.work, "pointmass", k5, "pipeline", "teacher")
+        shutil.rmtree(teacher)
+        os.makedirs(os.path.join(teacher, "ckpt_000010"))
+        rc, fake, out = self.invoke()
+        self.assertEqual(rc, 0)
+        self.assertEqual(fake.teachers_trained, [])
+        self.assertIn(k5 + " teacher shared from", out)
+        self.assertEqual(sorted(os.listdir(teacher)), ["ckpt_000020", "metrics.csv",
+                                                       "phase.yaml"])
+
     def test_stopped_pipeline_resumes(self):
         rc, fake, out = self.invoke(stop=for_run("tiny_f50_imitation_seed0", "pipeline"))
         self.assertEqual(rc, 130)
