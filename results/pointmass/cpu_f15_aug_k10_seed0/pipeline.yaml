@@ -1,51 +1,51 @@
 status: complete
 rounds: 1
 dataset_dir: /work/main/data/pm800
-dataset_fingerprint: a9ad4a38e0fb0313
-labels_file: /work/main/data/repro_pmW0/pointmass/labels/6c3a39193f27_f15_seed0.yaml
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_pmA0/pointmass/labels/2ba483694c10_f15_seed0.yaml
 labelled_fraction: 0.15
 seed: 0
-git_commit: 202b3684ebf1025c8f3d571b67305c8fa5615df5
-updated: 2026-12-18T04:07:44Z
-seconds_this_run: 4.575625807
+git_commit: 8c23fa1d2b54923eee5f7f07c9cf48902b38bd73
+updated: 2026-12-22T01:35:42Z
+seconds_this_run: 3826.943573988
 phases:
   - phase: teacher
-    dir: /work/main/data/repro_pmW0/pointmass/cpu_f15_aug_k10_seed0/pipeline/teacher
+    dir: /work/main/data/repro_pmA0/pointmass/cpu_f15_aug_k10_seed0/pipeline/teacher
     complete: true
-    checkpoint: /work/main/data/repro_pmW0/pointmass/cpu_f15_aug_k10_seed0/pipeline/teacher/ckpt_008000
+    checkpoint: /work/main/data/repro_pmA0/pointmass/cpu_f15_aug_k10_seed0/pipeline/teacher/ckpt_008000
     step: 8000
-    compute_seconds: 2434.949045620994
+    compute_seconds: 1362.207367611995
     tr_scores:
-      1: 0.814625
-      10: 0.7965249999999876
-      50: 0.7825974999999724
-      100: 0.7773624999999783
-      200: 0.7718062499999927
-    validation_tr1: 0.8361111111111111
+      1: 0.952
+      10: 0.9366249999999974
+      50: 0.9233024999999885
+      100: 0.9160674999999842
+      200: 0.9072349999999824
+    validation_tr1: 0.9791666666666666
   - phase: relabel_round_1
-    dir: /work/main/data/repro_pmW0/pointmass/cpu_f15_aug_k10_seed0/pipeline/relabel_round_1
+    dir: /work/main/data/repro_pmA0/pointmass/cpu_f15_aug_k10_seed0/pipeline/relabel_round_1
     complete: true
     step: 0
-    compute_seconds: 4.56148169
+    compute_seconds: 5.838680716
     tr_scores:
-      10: 0.8378721859114016
+      10: 0.9780864197530864
   - phase: student_1
-    dir: /work/main/data/repro_pmW0/pointmass/cpu_f15_aug_k10_seed0/pipeline/student_1
+    dir: /work/main/data/repro_pmA0/pointmass/cpu_f15_aug_k10_seed0/pipeline/student_1
     complete: true
-    checkpoint: /work/main/data/repro_pmW0/pointmass/cpu_f15_aug_k10_seed0/pipeline/student_1/ckpt_008000
+    checkpoint: /work/main/data/repro_pmA0/pointmass/cpu_f15_aug_k10_seed0/pipeline/student_1/ckpt_008000
     step: 8000
-    compute_seconds: 2477.8175141639904
+    compute_seconds: 2422.0233417380023
     tr_scores:
-      1: 0.844625
-      10: 0.8272749999999816
-      50: 0.8174324999999661
-      100: 0.8131449999999779
-      200: 0.8091575000000021
-    validation_tr1: 0.8777777777777778
+      1: 0.986125
+      10: 0.9837124999999967
+      50: 0.9814649999999893
+      100: 0.9799524999999868
+      200: 0.9774318749999863
+    validation_tr1: 0.9791666666666666
 selected:
   phase: student_1
-  checkpoint: /work/main/data/repro_pmW0/pointmass/cpu_f15_aug_k10_seed0/pipeline/student_1/ckpt_008000
-  validation_tr1: 0.8777777777777778
+  checkpoint: /work/main/data/repro_pmA0/pointmass/cpu_f15_aug_k10_seed0/pipeline/student_1/ckpt_008000
+  validation_tr1: 0.9791666666666666
 settings:
   k: 10
   index: flat
@@ -53,10 +53,10 @@ settings:
   ivf_probe: 16
   neighbours: unlabelled
   warm_start: true
-  student_overrides: [loss.self_supervised_weight=0.05]
+  student_overrides: [loss.self_supervised_weight=0.05, loss.augment_labelled=false]
   teacher_steps: 8000
   student_steps: 8000
-  dataset_fingerprint: a9ad4a38e0fb0313
+  dataset_fingerprint: 368751acdbe76340
   labels_hash: a33c0942f947f6c9
   config:
     env: pointmass
@@ -100,6 +100,7 @@ settings:
       temperature: 0.1
       self_supervised_weight: 0.5
       pseudo_pair_weight: 0.5
+      augment_labelled: true
       augment:
         crop_scale_min: 0.6
         crop_scale_max: 1
@@ -119,4 +120,4 @@ settings:
       cosine_decay: true
       min_lr_ratio: 0
       grad_clip_norm: 1
-      weight_decay: 0
+      weight_decay: 1e-04

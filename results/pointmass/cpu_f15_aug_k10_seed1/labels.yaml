@@ -1,5 +1,5 @@
 env: pointmass
-dataset_fingerprint: "a9ad4a38e0fb0313"
+dataset_fingerprint: "368751acdbe76340"
 seed: 1
 labelled_fraction: 0.15
 held_out_tasks: [9]

@@ -1,51 +1,51 @@
 status: complete
 rounds: 1
 dataset_dir: /work/main/data/pm800
-dataset_fingerprint: a9ad4a38e0fb0313
-labels_file: /work/main/data/repro_pmW1/pointmass/labels/6c3a39193f27_f15_seed1.yaml
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_pmA1/pointmass/labels/2ba483694c10_f15_seed1.yaml
 labelled_fraction: 0.15
 seed: 1
-git_commit: 202b3684ebf1025c8f3d571b67305c8fa5615df5
-updated: 2026-12-18T04:17:07Z
-seconds_this_run: 4.550660155
+git_commit: 8c23fa1d2b54923eee5f7f07c9cf48902b38bd73
+updated: 2026-12-22T01:33:30Z
+seconds_this_run: 3694.775219124
 phases:
   - phase: teacher
-    dir: /work/main/data/repro_pmW1/pointmass/cpu_f15_aug_k10_seed1/pipeline/teacher
+    dir: /work/main/data/repro_pmA1/pointmass/cpu_f15_aug_k10_seed1/pipeline/teacher
     complete: true
-    checkpoint: /work/main/data/repro_pmW1/pointmass/cpu_f15_aug_k10_seed1/pipeline/teacher/ckpt_008000
+    checkpoint: /work/main/data/repro_pmA1/pointmass/cpu_f15_aug_k10_seed1/pipeline/teacher/ckpt_008000
     step: 8000
-    compute_seconds: 2462.010286383001
+    compute_seconds: 1344.9429278229998
     tr_scores:
-      1: 0.75525
-      10: 0.7204249999999962
-      50: 0.6942949999999956
-      100: 0.6803512499999981
-      200: 0.6636837499999971
-    validation_tr1: 0.7361111111111112
+      1: 0.93375
+      10: 0.9268749999999942
+      50: 0.914339999999978
+      100: 0.9053987499999776
+      200: 0.8948831249999741
+    validation_tr1: 0.9722222222222222
   - phase: relabel_round_1
-    dir: /work/main/data/repro_pmW1/pointmass/cpu_f15_aug_k10_seed1/pipeline/relabel_round_1
+    dir: /work/main/data/repro_pmA1/pointmass/cpu_f15_aug_k10_seed1/pipeline/relabel_round_1
     complete: true
     step: 0
-    compute_seconds: 4.535204942
+    compute_seconds: 5.747316684
     tr_scores:
-      10: 0.726924473493101
+      10: 0.9714233841684822
   - phase: student_1
-    dir: /work/main/data/repro_pmW1/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_1
+    dir: /work/main/data/repro_pmA1/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_1
     complete: true
-    checkpoint: /work/main/data/repro_pmW1/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_1/ckpt_008000
+    checkpoint: /work/main/data/repro_pmA1/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_1/ckpt_008000
     step: 8000
-    compute_seconds: 1364.6249217410068
+    compute_seconds: 2307.7479367280143
     tr_scores:
-      1: 0.7975
-      10: 0.7713999999999944
-      50: 0.7495574999999928
-      100: 0.7388512499999884
-      200: 0.7278975000000004
-    validation_tr1: 0.7652777777777777
+      1: 0.953625
+      10: 0.9408124999999918
+      50: 0.9255399999999728
+      100: 0.9177662499999635
+      200: 0.9096756249999618
+    validation_tr1: 0.9722222222222222
 selected:
   phase: student_1
-  checkpoint: /work/main/data/repro_pmW1/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_1/ckpt_008000
-  validation_tr1: 0.7652777777777777
+  checkpoint: /work/main/data/repro_pmA1/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_1/ckpt_008000
+  validation_tr1: 0.9722222222222222
 settings:
   k: 10
   index: flat
@@ -53,10 +53,10 @@ settings:
   ivf_probe: 16
   neighbours: unlabelled
   warm_start: true
-  student_overrides: [loss.self_supervised_weight=0.05]
+  student_overrides: [loss.self_supervised_weight=0.05, loss.augment_labelled=false]
   teacher_steps: 8000
   student_steps: 8000
-  dataset_fingerprint: a9ad4a38e0fb0313
+  dataset_fingerprint: 368751acdbe76340
   labels_hash: fee14827a763bfa9
   config:
     env: pointmass
@@ -100,6 +100,7 @@ settings:
       temperature: 0.1
       self_supervised_weight: 0.5
       pseudo_pair_weight: 0.5
+      augment_labelled: true
       augment:
         crop_scale_min: 0.6
         crop_scale_max: 1
@@ -119,4 +120,4 @@ settings:
       cosine_decay: true
       min_lr_ratio: 0
       grad_clip_norm: 1
-      weight_decay: 0
+      weight_decay: 1e-04

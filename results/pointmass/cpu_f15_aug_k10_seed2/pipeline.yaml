@@ -1,51 +1,51 @@
 status: complete
 rounds: 1
 dataset_dir: /work/main/data/pm800
-dataset_fingerprint: a9ad4a38e0fb0313
-labels_file: /work/main/data/repro_pmW2/pointmass/labels/6c3a39193f27_f15_seed2.yaml
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_pmA2/pointmass/labels/2ba483694c10_f15_seed2.yaml
 labelled_fraction: 0.15
 seed: 2
-git_commit: 202b3684ebf1025c8f3d571b67305c8fa5615df5
-updated: 2026-12-18T04:18:48Z
-seconds_this_run: 4.603437759
+git_commit: 8c23fa1d2b54923eee5f7f07c9cf48902b38bd73
+updated: 2026-12-22T01:33:43Z
+seconds_this_run: 3707.453981077
 phases:
   - phase: teacher
-    dir: /work/main/data/repro_pmW2/pointmass/cpu_f15_aug_k10_seed2/pipeline/teacher
+    dir: /work/main/data/repro_pmA2/pointmass/cpu_f15_aug_k10_seed2/pipeline/teacher
     complete: true
-    checkpoint: /work/main/data/repro_pmW2/pointmass/cpu_f15_aug_k10_seed2/pipeline/teacher/ckpt_008000
+    checkpoint: /work/main/data/repro_pmA2/pointmass/cpu_f15_aug_k10_seed2/pipeline/teacher/ckpt_008000
     step: 8000
-    compute_seconds: 2426.7429696460176
+    compute_seconds: 1309.646973212
     tr_scores:
-      1: 0.86825
-      10: 0.85044999999999
-      50: 0.8367349999999699
-      100: 0.8295849999999688
-      200: 0.8227437499999726
-    validation_tr1: 0.9041666666666667
+      1: 0.97175
+      10: 0.9653749999999949
+      50: 0.9581099999999847
+      100: 0.953759999999976
+      200: 0.9477674999999806
+    validation_tr1: 0.9722222222222222
   - phase: relabel_round_1
-    dir: /work/main/data/repro_pmW2/pointmass/cpu_f15_aug_k10_seed2/pipeline/relabel_round_1
+    dir: /work/main/data/repro_pmA2/pointmass/cpu_f15_aug_k10_seed2/pipeline/relabel_round_1
     complete: true
     step: 0
-    compute_seconds: 4.582503627
+    compute_seconds: 6.574352775
     tr_scores:
-      10: 0.9012890341321714
+      10: 0.9788671023965142
   - phase: student_1
-    dir: /work/main/data/repro_pmW2/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_1
+    dir: /work/main/data/repro_pmA2/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_1
     complete: true
-    checkpoint: /work/main/data/repro_pmW2/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_1/ckpt_008000
+    checkpoint: /work/main/data/repro_pmA2/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_1/ckpt_008000
     step: 8000
-    compute_seconds: 2489.265358052991
+    compute_seconds: 2353.7854261710117
     tr_scores:
-      1: 0.891
-      10: 0.8772249999999869
-      50: 0.8646999999999635
-      100: 0.8588774999999619
-      200: 0.8530006249999598
-    validation_tr1: 0.9180555555555555
+      1: 0.97875
+      10: 0.9744374999999934
+      50: 0.9701349999999739
+      100: 0.9676662499999706
+      200: 0.9644224999999709
+    validation_tr1: 0.9791666666666666
 selected:
   phase: student_1
-  checkpoint: /work/main/data/repro_pmW2/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_1/ckpt_008000
-  validation_tr1: 0.9180555555555555
+  checkpoint: /work/main/data/repro_pmA2/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_1/ckpt_008000
+  validation_tr1: 0.9791666666666666
 settings:
   k: 10
   index: flat
@@ -53,10 +53,10 @@ settings:
   ivf_probe: 16
   neighbours: unlabelled
   warm_start: true
-  student_overrides: [loss.self_supervised_weight=0.05]
+  student_overrides: [loss.self_supervised_weight=0.05, loss.augment_labelled=false]
   teacher_steps: 8000
   student_steps: 8000
-  dataset_fingerprint: a9ad4a38e0fb0313
+  dataset_fingerprint: 368751acdbe76340
   labels_hash: 5b9a3d12e785eb16
   config:
     env: pointmass
@@ -100,6 +100,7 @@ settings:
       temperature: 0.1
       self_supervised_weight: 0.5
       pseudo_pair_weight: 0.5
+      augment_labelled: true
       augment:
         crop_scale_min: 0.6
         crop_scale_max: 1
@@ -119,4 +120,4 @@ settings:
       cosine_decay: true
       min_lr_ratio: 0
       grad_clip_norm: 1
-      weight_decay: 0
+      weight_decay: 1e-04

@@ -9,12 +9,12 @@ request:
   min_confidence: 0
   threads: 1
   report_ks: [1, 10, 50, 100, 200]
-teacher_checkpoint: /work/main/data/repro_pmW0/pointmass/cpu_f15_aug_k10_seed0/pipeline/teacher/ckpt_008000
+teacher_checkpoint: /work/main/data/repro_pmA0/pointmass/cpu_f15_aug_k10_seed0/pipeline/teacher/ckpt_008000
 teacher_step: 8000
 seed: 0
 dataset_dir: /work/main/data/pm800
-dataset_fingerprint: a9ad4a38e0fb0313
-labels_fingerprint: a9ad4a38e0fb0313
+dataset_fingerprint: 368751acdbe76340
+labels_fingerprint: 368751acdbe76340
 labelled_fraction: 0.15
 num_demos: 6480
 num_labelled: 972
@@ -22,17 +22,17 @@ num_unlabelled: 5508
 pool_size: 5508
 num_pairs: 55080
 num_covered: 5508
-tr_score: 0.8378721859114016
+tr_score: 0.9780864197530864
 pseudo_task_accuracy: -1
 tr_scores:
-  1: 0.8543936092955701
-  10: 0.8378721859114012
-  50: 0.828177196804653
-  100: 0.8235185185185093
-  200: 0.8190777051561254
-embed_seconds: 2.100147891
-knn_seconds: 0.428023242
-seconds: 4.561079967
-git_commit: 202b3684ebf1025c8f3d571b67305c8fa5615df5
-created: 2026-12-18T04:07:44Z
+  1: 0.9831154684095861
+  10: 0.9780864197530856
+  50: 0.974618736383438
+  100: 0.9729103122730471
+  200: 0.9709295570079716
+embed_seconds: 4.83621028
+knn_seconds: 0.8649759
+seconds: 5.838202722
+git_commit: 8c23fa1d2b54923eee5f7f07c9cf48902b38bd73
+created: 2026-12-22T00:55:03Z
 files: [embeddings.csv, pseudo_pairs.csv, relabel.yaml]

@@ -2,23 +2,23 @@ phase: student_1
 round: 1
 complete: true
 step: 8000
-checkpoint: /work/main/data/repro_pmW0/pointmass/cpu_f15_aug_k10_seed0/pipeline/student_1/ckpt_008000
-config: /work/main/data/exp/pm15_t05s005warm_s0/student_1/config.yaml
+checkpoint: /work/main/data/repro_pmA0/pointmass/cpu_f15_aug_k10_seed0/pipeline/student_1/ckpt_008000
+config: /work/main/data/repro_pmA0/pointmass/cpu_f15_aug_k10_seed0/pipeline/student_1/config.yaml
 seed: 1
 dataset_dir: /work/main/data/pm800
-dataset_fingerprint: a9ad4a38e0fb0313
-labels_file: /work/main/data/exp/labels/pm800_f15_seed0.yaml
-pseudo_pairs: /work/main/data/exp/pm15_t05s005warm_s0/relabel_round_1/pseudo_pairs.csv
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_pmA0/pointmass/labels/2ba483694c10_f15_seed0.yaml
+pseudo_pairs: /work/main/data/repro_pmA0/pointmass/cpu_f15_aug_k10_seed0/pipeline/relabel_round_1/pseudo_pairs.csv
 num_pseudo_pairs: 55080
 tr_scores:  # every dataset demo; evaluation only
-  1: 0.844625
-  10: 0.8272749999999816
-  50: 0.8174324999999661
-  100: 0.8131449999999779
-  200: 0.8091575000000021
-validation_tr1: 0.8777777777777778
+  1: 0.986125
+  10: 0.9837124999999967
+  50: 0.9814649999999893
+  100: 0.9799524999999868
+  200: 0.9774318749999863
+validation_tr1: 0.9791666666666666
 embeddings: embeddings.csv
-compute_seconds: 2477.8175141639904
-seconds_this_run: 2488.263101302
-git_commit: 51402323566dd48bc519fc45185b62d8ba976649
-created: 2026-12-18T03:26:07Z
+compute_seconds: 2422.0233417380023
+seconds_this_run: 2438.691042744
+git_commit: 8c23fa1d2b54923eee5f7f07c9cf48902b38bd73
+created: 2026-12-22T01:35:42Z

@@ -2,21 +2,21 @@ phase: teacher
 round: 0
 complete: true
 step: 8000
-checkpoint: /work/main/data/repro_pmW0/pointmass/cpu_f15_aug_k10_seed0/pipeline/teacher/ckpt_008000
-config: /work/main/data/exp/pm15_aug05self_s0/teacher/config.yaml
+checkpoint: /work/main/data/repro_pmA0/pointmass/cpu_f15_aug_k10_seed0/pipeline/teacher/ckpt_008000
+config: /work/main/data/repro_pmA0/pointmass/cpu_f15_aug_k10_seed0/pipeline/teacher/config.yaml
 seed: 0
 dataset_dir: /work/main/data/pm800
-dataset_fingerprint: a9ad4a38e0fb0313
-labels_file: /work/main/data/exp/labels/pm800_f15_seed0.yaml
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_pmA0/pointmass/labels/2ba483694c10_f15_seed0.yaml
 tr_scores:  # every dataset demo; evaluation only
-  1: 0.814625
-  10: 0.7965249999999876
-  50: 0.7825974999999724
-  100: 0.7773624999999783
-  200: 0.7718062499999927
-validation_tr1: 0.8361111111111111
+  1: 0.952
+  10: 0.9366249999999974
+  50: 0.9233024999999885
+  100: 0.9160674999999842
+  200: 0.9072349999999824
+validation_tr1: 0.9791666666666666
 embeddings: embeddings.csv
-compute_seconds: 2434.949045620994
-seconds_this_run: 2448.155366712
-git_commit: 7f482dad11a35eeb0eecb035cfb019c9011a17df
-created: 2026-12-17T16:44:37Z
+compute_seconds: 1362.207367611995
+seconds_this_run: 1382.366006349
+git_commit: 8c23fa1d2b54923eee5f7f07c9cf48902b38bd73
+created: 2026-12-22T00:54:57Z

@@ -9,12 +9,12 @@ request:
   min_confidence: 0
   threads: 1
   report_ks: [1, 10, 50, 100, 200]
-teacher_checkpoint: /work/main/data/repro_pmW1/pointmass/cpu_f15_aug_k10_seed1/pipeline/teacher/ckpt_008000
+teacher_checkpoint: /work/main/data/repro_pmA1/pointmass/cpu_f15_aug_k10_seed1/pipeline/teacher/ckpt_008000
 teacher_step: 8000
 seed: 1
 dataset_dir: /work/main/data/pm800
-dataset_fingerprint: a9ad4a38e0fb0313
-labels_fingerprint: a9ad4a38e0fb0313
+dataset_fingerprint: 368751acdbe76340
+labels_fingerprint: 368751acdbe76340
 labelled_fraction: 0.15
 num_demos: 6480
 num_labelled: 972
@@ -22,17 +22,17 @@ num_unlabelled: 5508
 pool_size: 5508
 num_pairs: 55080
 num_covered: 5508
-tr_score: 0.726924473493101
+tr_score: 0.9714233841684822
 pseudo_task_accuracy: -1
 tr_scores:
-  1: 0.7601670297748729
-  10: 0.7269244734931112
-  50: 0.7015649963689332
-  100: 0.6893028322440125
-  200: 0.6732688816267239
-embed_seconds: 2.029672965
-knn_seconds: 0.407353905
-seconds: 4.534779967
-git_commit: 202b3684ebf1025c8f3d571b67305c8fa5615df5
-created: 2026-12-18T04:17:07Z
+  1: 0.9725853304284677
+  10: 0.9714233841684808
+  50: 0.9674836601307114
+  100: 0.9661092955700581
+  200: 0.965183369644126
+embed_seconds: 4.817736112
+knn_seconds: 0.850119216
+seconds: 5.746867706
+git_commit: 8c23fa1d2b54923eee5f7f07c9cf48902b38bd73
+created: 2026-12-22T00:54:46Z
 files: [embeddings.csv, pseudo_pairs.csv, relabel.yaml]

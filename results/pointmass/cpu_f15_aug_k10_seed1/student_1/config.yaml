@@ -4,15 +4,15 @@ seed: 2
 threads: 1
 device: cpu
 dataset_dir: /work/main/data/pm800
-labels_file: /work/main/data/exp/labels/pm800_f15_seed1.yaml
-run_dir: /work/main/data/exp/pm15_t05s005warm_s1/student_1
+labels_file: /work/main/data/repro_pmA1/pointmass/labels/2ba483694c10_f15_seed1.yaml
+run_dir: /work/main/data/repro_pmA1/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_1
 steps: 8000
 checkpoint_every: 1000
 keep_checkpoints: 0
 log_every_seconds: 5
 metrics_every: 10
 resume: true
-init_checkpoint: /work/main/data/exp/pm15_t05s005warm_s1/teacher
+init_checkpoint: /work/main/data/repro_pmA1/pointmass/cpu_f15_aug_k10_seed1/pipeline/teacher
 plot_script: ""
 model:
   frame_stack: 2
@@ -39,6 +39,7 @@ loss:
   temperature: 0.1
   self_supervised_weight: 0.05
   pseudo_pair_weight: 0.5
+  augment_labelled: false
   augment:
     crop_scale_min: 0.6
     crop_scale_max: 1
@@ -58,4 +59,4 @@ optim:
   cosine_decay: true
   min_lr_ratio: 0
   grad_clip_norm: 1
-  weight_decay: 0
+  weight_decay: 1e-04

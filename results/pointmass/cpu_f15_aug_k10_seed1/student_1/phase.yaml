@@ -2,23 +2,23 @@ phase: student_1
 round: 1
 complete: true
 step: 8000
-checkpoint: /work/main/data/repro_pmW1/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_1/ckpt_008000
-config: /work/main/data/exp/pm15_t05s005warm_s1/student_1/config.yaml
+checkpoint: /work/main/data/repro_pmA1/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_1/ckpt_008000
+config: /work/main/data/repro_pmA1/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_1/config.yaml
 seed: 2
 dataset_dir: /work/main/data/pm800
-dataset_fingerprint: a9ad4a38e0fb0313
-labels_file: /work/main/data/exp/labels/pm800_f15_seed1.yaml
-pseudo_pairs: /work/main/data/exp/pm15_t05s005warm_s1/relabel_round_1/pseudo_pairs.csv
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_pmA1/pointmass/labels/2ba483694c10_f15_seed1.yaml
+pseudo_pairs: /work/main/data/repro_pmA1/pointmass/cpu_f15_aug_k10_seed1/pipeline/relabel_round_1/pseudo_pairs.csv
 num_pseudo_pairs: 55080
 tr_scores:  # every dataset demo; evaluation only
-  1: 0.7975
-  10: 0.7713999999999944
-  50: 0.7495574999999928
-  100: 0.7388512499999884
-  200: 0.7278975000000004
-validation_tr1: 0.7652777777777777
+  1: 0.953625
+  10: 0.9408124999999918
+  50: 0.9255399999999728
+  100: 0.9177662499999635
+  200: 0.9096756249999618
+validation_tr1: 0.9722222222222222
 embeddings: embeddings.csv
-compute_seconds: 1364.6249217410068
-seconds_this_run: 1370.268261452
-git_commit: 4a93be24e6462e3c9362c0ab77e84bdd53cd6e79-dirty
-created: 2026-12-18T02:39:43Z
+compute_seconds: 2307.7479367280143
+seconds_this_run: 2324.174962042
+git_commit: 8c23fa1d2b54923eee5f7f07c9cf48902b38bd73
+created: 2026-12-22T01:33:30Z

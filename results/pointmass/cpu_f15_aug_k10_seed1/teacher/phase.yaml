@@ -2,21 +2,21 @@ phase: teacher
 round: 0
 complete: true
 step: 8000
-checkpoint: /work/main/data/repro_pmW1/pointmass/cpu_f15_aug_k10_seed1/pipeline/teacher/ckpt_008000
-config: /work/main/data/exp/pm15_aug05self_s1/teacher/config.yaml
+checkpoint: /work/main/data/repro_pmA1/pointmass/cpu_f15_aug_k10_seed1/pipeline/teacher/ckpt_008000
+config: /work/main/data/repro_pmA1/pointmass/cpu_f15_aug_k10_seed1/pipeline/teacher/config.yaml
 seed: 1
 dataset_dir: /work/main/data/pm800
-dataset_fingerprint: a9ad4a38e0fb0313
-labels_file: /work/main/data/exp/labels/pm800_f15_seed1.yaml
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_pmA1/pointmass/labels/2ba483694c10_f15_seed1.yaml
 tr_scores:  # every dataset demo; evaluation only
-  1: 0.75525
-  10: 0.7204249999999962
-  50: 0.6942949999999956
-  100: 0.6803512499999981
-  200: 0.6636837499999971
-validation_tr1: 0.7361111111111112
+  1: 0.93375
+  10: 0.9268749999999942
+  50: 0.914339999999978
+  100: 0.9053987499999776
+  200: 0.8948831249999741
+validation_tr1: 0.9722222222222222
 embeddings: embeddings.csv
-compute_seconds: 2462.010286383001
-seconds_this_run: 2475.564735733
-git_commit: d1ce01ff852eeb2fc6951b6186c7af95f4e6c989
-created: 2026-12-17T18:23:10Z
+compute_seconds: 1344.9429278229998
+seconds_this_run: 1364.809403474
+git_commit: 8c23fa1d2b54923eee5f7f07c9cf48902b38bd73
+created: 2026-12-22T00:54:40Z

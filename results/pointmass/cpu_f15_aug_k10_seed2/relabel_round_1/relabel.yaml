@@ -9,12 +9,12 @@ request:
   min_confidence: 0
   threads: 1
   report_ks: [1, 10, 50, 100, 200]
-teacher_checkpoint: /work/main/data/repro_pmW2/pointmass/cpu_f15_aug_k10_seed2/pipeline/teacher/ckpt_008000
+teacher_checkpoint: /work/main/data/repro_pmA2/pointmass/cpu_f15_aug_k10_seed2/pipeline/teacher/ckpt_008000
 teacher_step: 8000
 seed: 2
 dataset_dir: /work/main/data/pm800
-dataset_fingerprint: a9ad4a38e0fb0313
-labels_fingerprint: a9ad4a38e0fb0313
+dataset_fingerprint: 368751acdbe76340
+labels_fingerprint: 368751acdbe76340
 labelled_fraction: 0.15
 num_demos: 6480
 num_labelled: 972
@@ -22,17 +22,17 @@ num_unlabelled: 5508
 pool_size: 5508
 num_pairs: 55080
 num_covered: 5508
-tr_score: 0.9012890341321714
+tr_score: 0.9788671023965142
 pseudo_task_accuracy: -1
 tr_scores:
-  1: 0.9139433551198257
-  10: 0.9012890341321691
-  50: 0.8908387799564196
-  100: 0.8859386347131187
-  200: 0.8805855119825499
-embed_seconds: 2.15048233
-knn_seconds: 0.435056472
-seconds: 4.582130468
-git_commit: 202b3684ebf1025c8f3d571b67305c8fa5615df5
-created: 2026-12-18T04:18:48Z
+  1: 0.9812999273783588
+  10: 0.9788671023965134
+  50: 0.9778721859113955
+  100: 0.9772458242556158
+  200: 0.9766476034858235
+embed_seconds: 5.403577955
+knn_seconds: 0.947231766
+seconds: 6.57391607
+git_commit: 8c23fa1d2b54923eee5f7f07c9cf48902b38bd73
+created: 2026-12-22T00:54:14Z
 files: [embeddings.csv, pseudo_pairs.csv, relabel.yaml]

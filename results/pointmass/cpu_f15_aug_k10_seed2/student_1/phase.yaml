@@ -2,23 +2,23 @@ phase: student_1
 round: 1
 complete: true
 step: 8000
-checkpoint: /work/main/data/repro_pmW2/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_1/ckpt_008000
-config: /work/main/data/exp/pm15_t05s005warm_s2/student_1/config.yaml
+checkpoint: /work/main/data/repro_pmA2/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_1/ckpt_008000
+config: /work/main/data/repro_pmA2/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_1/config.yaml
 seed: 3
 dataset_dir: /work/main/data/pm800
-dataset_fingerprint: a9ad4a38e0fb0313
-labels_file: /work/main/data/exp/labels/pm800_f15_seed2.yaml
-pseudo_pairs: /work/main/data/exp/pm15_t05s005warm_s2/relabel_round_1/pseudo_pairs.csv
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_pmA2/pointmass/labels/2ba483694c10_f15_seed2.yaml
+pseudo_pairs: /work/main/data/repro_pmA2/pointmass/cpu_f15_aug_k10_seed2/pipeline/relabel_round_1/pseudo_pairs.csv
 num_pseudo_pairs: 55080
 tr_scores:  # every dataset demo; evaluation only
-  1: 0.891
-  10: 0.8772249999999869
-  50: 0.8646999999999635
-  100: 0.8588774999999619
-  200: 0.8530006249999598
-validation_tr1: 0.9180555555555555
+  1: 0.97875
+  10: 0.9744374999999934
+  50: 0.9701349999999739
+  100: 0.9676662499999706
+  200: 0.9644224999999709
+validation_tr1: 0.9791666666666666
 embeddings: embeddings.csv
-compute_seconds: 2489.265358052991
-seconds_this_run: 2499.505958579
-git_commit: 51402323566dd48bc519fc45185b62d8ba976649
-created: 2026-12-18T03:26:18Z
+compute_seconds: 2353.7854261710117
+seconds_this_run: 2369.42249554
+git_commit: 8c23fa1d2b54923eee5f7f07c9cf48902b38bd73
+created: 2026-12-22T01:33:43Z

@@ -4,14 +4,15 @@ seed: 2
 threads: 1
 device: cpu
 dataset_dir: /work/main/data/pm800
-labels_file: /work/main/data/exp/labels/pm800_f15_seed2.yaml
-run_dir: /work/main/data/exp/pm15_aug05self_s2/teacher
+labels_file: /work/main/data/repro_pmA2/pointmass/labels/2ba483694c10_f15_seed2.yaml
+run_dir: /work/main/data/repro_pmA2/pointmass/cpu_f15_aug_k10_seed2/pipeline/teacher
 steps: 8000
 checkpoint_every: 1000
 keep_checkpoints: 0
 log_every_seconds: 5
 metrics_every: 10
 resume: true
+init_checkpoint: ""
 plot_script: ""
 model:
   frame_stack: 2
@@ -38,6 +39,7 @@ loss:
   temperature: 0.1
   self_supervised_weight: 0.5
   pseudo_pair_weight: 0.5
+  augment_labelled: true
   augment:
     crop_scale_min: 0.6
     crop_scale_max: 1
@@ -57,4 +59,4 @@ optim:
   cosine_decay: true
   min_lr_ratio: 0
   grad_clip_norm: 1
-  weight_decay: 0
+  weight_decay: 1e-04

@@ -2,21 +2,21 @@ phase: teacher
 round: 0
 complete: true
 step: 8000
-checkpoint: /work/main/data/repro_pmW2/pointmass/cpu_f15_aug_k10_seed2/pipeline/teacher/ckpt_008000
-config: /work/main/data/exp/pm15_aug05self_s2/teacher/config.yaml
+checkpoint: /work/main/data/repro_pmA2/pointmass/cpu_f15_aug_k10_seed2/pipeline/teacher/ckpt_008000
+config: /work/main/data/repro_pmA2/pointmass/cpu_f15_aug_k10_seed2/pipeline/teacher/config.yaml
 seed: 2
 dataset_dir: /work/main/data/pm800
-dataset_fingerprint: a9ad4a38e0fb0313
-labels_file: /work/main/data/exp/labels/pm800_f15_seed2.yaml
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_pmA2/pointmass/labels/2ba483694c10_f15_seed2.yaml
 tr_scores:  # every dataset demo; evaluation only
-  1: 0.86825
-  10: 0.85044999999999
-  50: 0.8367349999999699
-  100: 0.8295849999999688
-  200: 0.8227437499999726
-validation_tr1: 0.9041666666666667
+  1: 0.97175
+  10: 0.9653749999999949
+  50: 0.9581099999999847
+  100: 0.953759999999976
+  200: 0.9477674999999806
+validation_tr1: 0.9722222222222222
 embeddings: embeddings.csv
-compute_seconds: 2426.7429696460176
-seconds_this_run: 2435.4911382
-git_commit: d1ce01ff852eeb2fc6951b6186c7af95f4e6c989
-created: 2026-12-17T18:22:32Z
+compute_seconds: 1309.646973212
+seconds_this_run: 1331.400592043
+git_commit: 8c23fa1d2b54923eee5f7f07c9cf48902b38bd73
+created: 2026-12-22T00:54:07Z
