@@ -135,7 +135,7 @@ class Reproducer:
             src, dst = self.teacher_dir(other), self.teacher_dir(run)
             if os.path.exists(dst):
                 shutil.rmtree(dst)  # a teacher stopped midway: the shared one replaces it
-            shutil.copytree(src, dst, copy_function=link_or_copy,
+            shutil.copytree(src, dst, symlinks=True, copy_function=link_or_copy,
                             ignore=shutil.ignore_patterns("phase.yaml", "*.tmp"))
             with open(os.path.join(src, "phase.yaml")) as f:
                 text = f.read()

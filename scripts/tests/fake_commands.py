@@ -135,6 +135,8 @@ class FakeCommands:
         def phase(name, seconds):
             ckpt = os.path.join(out, name, "ckpt_000020")
             write(os.path.join(ckpt, "model.pt"), "weights of %s\n" % out)
+            if not os.path.islink(os.path.join(out, name, "latest")):
+                os.symlink("ckpt_000020", os.path.join(out, name, "latest"))
             write(os.path.join(out, name, "metrics.csv"), "step,loss\n")
             write(os.path.join(out, name, "phase.yaml"),
                   "step: 20\ncomplete: true\ncheckpoint: %s\ncompute_seconds: %g\n"

@@ -144,6 +144,8 @@ class ResumeTest(unittest.TestCase):
         self.assertEqual(phase["checkpoint"], os.path.join(teacher, "ckpt_000020"))
         with open(os.path.join(phase["checkpoint"], "model.pt")) as f:
             self.assertIn("tiny_f50_contrastive_k3_seed0", f.read())
+        # The relative link to the latest checkpoint stays a link, into the copy.
+        self.assertEqual(os.readlink(os.path.join(teacher, "latest")), "ckpt_000020")
 
     def test_stopped_teacher_is_replaced_by_a_trained_one(self):
         k5 = "tiny_f50_contrastive_k5_seed0"
@@ -157,7 +159,7 @@ class ResumeTest(unittest.TestCase):
         self.assertEqual(rc, 0)
         self.assertEqual(fake.teachers_trained, [])
         self.assertIn(k5 + " teacher shared from", out)
-        self.assertEqual(sorted(os.listdir(teacher)), ["ckpt_000020", "metrics.csv",
+        self.assertEqual(sorted(os.listdir(teacher)), ["ckpt_000020", "latest", "metrics.csv",
                                                        "phase.yaml"])
 
     def test_stopped_pipeline_resumes(self):
