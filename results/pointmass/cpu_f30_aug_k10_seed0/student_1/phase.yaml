@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_pm30_0/pointmass/cpu_f30_aug_k10_seed0/pipeline/student_1/ckpt_008000
+config: /work/main/data/repro_pm30_0/pointmass/cpu_f30_aug_k10_seed0/pipeline/student_1/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_pm30_0/pointmass/labels/2ba483694c10_f30_seed0.yaml
+pseudo_pairs: /work/main/data/repro_pm30_0/pointmass/cpu_f30_aug_k10_seed0/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 45360
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9865
+  10: 0.9835499999999988
+  50: 0.9812499999999903
+  100: 0.9798999999999835
+  200: 0.9781162499999878
+validation_tr1: 0.9833333333333333
+embeddings: embeddings.csv
+compute_seconds: 2145.0458171779896
+seconds_this_run: 2156.712462884
+git_commit: 637d3cf9e5a9423fa2f05970897757bc04fdae18
+created: 2026-12-22T01:42:26Z

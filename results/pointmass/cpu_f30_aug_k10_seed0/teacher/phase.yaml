@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_pm30_0/pointmass/cpu_f30_aug_k10_seed0/pipeline/teacher/ckpt_008000
+config: /work/main/data/repro_pm30_0/pointmass/cpu_f30_aug_k10_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_pm30_0/pointmass/labels/2ba483694c10_f30_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.964125
+  10: 0.949699999999995
+  50: 0.9360324999999812
+  100: 0.9271762499999727
+  200: 0.915641249999968
+validation_tr1: 0.9722222222222222
+embeddings: embeddings.csv
+compute_seconds: 1610.6548460859992
+seconds_this_run: 1635.497523469
+git_commit: 637d3cf9e5a9423fa2f05970897757bc04fdae18
+created: 2026-12-22T01:06:23Z

@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_pm30_1/pointmass/cpu_f30_aug_k10_seed1/pipeline/student_1/ckpt_008000
+config: /work/main/data/repro_pm30_1/pointmass/cpu_f30_aug_k10_seed1/pipeline/student_1/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_pm30_1/pointmass/labels/2ba483694c10_f30_seed1.yaml
+pseudo_pairs: /work/main/data/repro_pm30_1/pointmass/cpu_f30_aug_k10_seed1/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 45360
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.980875
+  10: 0.9752499999999962
+  50: 0.9685599999999867
+  100: 0.9634199999999823
+  200: 0.9550612499999904
+validation_tr1: 0.9861111111111112
+embeddings: embeddings.csv
+compute_seconds: 2158.893969822999
+seconds_this_run: 2169.381085003
+git_commit: 637d3cf9e5a9423fa2f05970897757bc04fdae18
+created: 2026-12-22T01:42:21Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_pm30_1/pointmass/cpu_f30_aug_k10_seed1/pipeline/teacher/ckpt_008000
+config: /work/main/data/repro_pm30_1/pointmass/cpu_f30_aug_k10_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_pm30_1/pointmass/labels/2ba483694c10_f30_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.947625
+  10: 0.9343749999999968
+  50: 0.9199524999999761
+  100: 0.9119799999999713
+  200: 0.9023362499999658
+validation_tr1: 0.9708333333333333
+embeddings: embeddings.csv
+compute_seconds: 1588.8377638800046
+seconds_this_run: 1616.443520753
+git_commit: 637d3cf9e5a9423fa2f05970897757bc04fdae18
+created: 2026-12-22T01:06:05Z

@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_pm30_2/pointmass/cpu_f30_aug_k10_seed2/pipeline/student_1/ckpt_008000
+config: /work/main/data/repro_pm30_2/pointmass/cpu_f30_aug_k10_seed2/pipeline/student_1/config.yaml
+seed: 3
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_pm30_2/pointmass/labels/2ba483694c10_f30_seed2.yaml
+pseudo_pairs: /work/main/data/repro_pm30_2/pointmass/cpu_f30_aug_k10_seed2/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 45360
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.990375
+  10: 0.9891499999999985
+  50: 0.98730749999999
+  100: 0.9862049999999825
+  200: 0.9846006249999795
+validation_tr1: 0.9902777777777778
+embeddings: embeddings.csv
+compute_seconds: 1701.6109021870004
+seconds_this_run: 1711.905825327
+git_commit: 637d3cf9e5a9423fa2f05970897757bc04fdae18
+created: 2026-12-22T01:56:16Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_pm30_2/pointmass/cpu_f30_aug_k10_seed2/pipeline/teacher/ckpt_008000
+config: /work/main/data/repro_pm30_2/pointmass/cpu_f30_aug_k10_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_pm30_2/pointmass/labels/2ba483694c10_f30_seed2.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.96775
+  10: 0.9585499999999965
+  50: 0.9483599999999802
+  100: 0.9417799999999716
+  200: 0.9329006249999683
+validation_tr1: 0.9736111111111111
+embeddings: embeddings.csv
+compute_seconds: 1773.6443050739952
+seconds_this_run: 1797.743422281
+git_commit: 637d3cf9e5a9423fa2f05970897757bc04fdae18
+created: 2026-12-22T01:27:37Z
