@@ -100,14 +100,14 @@ subsets:
   cpu:
     doc: >-
       pointmass {100, 15} % and pinpad {100, 5} % x {+Contrastive, +Contrastive+Relabel,
-      +Contrastive+Self-pairs} (pointmass also the oracle), seed 0, 100 trials
+      +Contrastive+Self-pairs} and the oracle, seed 0, 100 trials
     envs:
       pointmass:
         fractions: [1.0, 0.15]
         methods: [+Contrastive, +Contrastive+Relabel, +Contrastive+Self-pairs, Oracle]
       pinpad:
         fractions: [1.0, 0.05]
-        methods: [+Contrastive, +Contrastive+Relabel, +Contrastive+Self-pairs]
+        methods: [+Contrastive, +Contrastive+Relabel, +Contrastive+Self-pairs, Oracle]
     seeds: [0]
     trials: 100
   pointmass-cpu:
@@ -119,11 +119,11 @@ subsets:
     seeds: [0]
     trials: 100
   pinpad-cpu:
-    doc: the pinpad half of cpu
+    doc: the pinpad half of cpu, with the oracle beside it
     envs:
       pinpad:
         fractions: [1.0, 0.05]
-        methods: [+Contrastive, +Contrastive+Relabel, +Contrastive+Self-pairs]
+        methods: [+Contrastive, +Contrastive+Relabel, +Contrastive+Self-pairs, Oracle]
     seeds: [0]
     trials: 100
   imitation-cpu:
@@ -139,9 +139,9 @@ subsets:
   full:
     doc: >-
       the whole protocol: pointmass {100, 30, 15} % x 5 methods (and the oracle at 100 %),
-      pinpad {100, 10, 5} % x {+Contrastive, +Contrastive+Relabel, +Contrastive+Self-pairs},
-      iterative relabelling (pointmass 15 %, +Aug, k {10, 50, 100, 200} x rounds {1, 2, 3}),
-      seeds 0-2, 100 trials
+      pinpad {100, 10, 5} % x {+Contrastive, +Contrastive+Relabel, +Contrastive+Self-pairs}
+      and the oracle, iterative relabelling (pointmass 15 %, +Aug, k {10, 50, 100, 200} x
+      rounds {1, 2, 3}), seeds 0-2, 100 trials
     envs:
       pointmass:
         fractions: [1.0, 0.3, 0.15]
@@ -150,7 +150,7 @@ subsets:
         iterative: {fraction: 0.15, variant: aug, ks: [10, 50, 100, 200], rounds: 3}
       pinpad:
         fractions: [1.0, 0.1, 0.05]
-        methods: [+Contrastive, +Contrastive+Relabel, +Contrastive+Self-pairs]
+        methods: [+Contrastive, +Contrastive+Relabel, +Contrastive+Self-pairs, Oracle]
     seeds: [0, 1, 2]
     trials: 100
   iterative:

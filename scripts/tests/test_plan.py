@@ -30,15 +30,18 @@ class PlanTest(unittest.TestCase):
             "cpu_f100_contrastive_seed0", "cpu_f100_oracle_seed0", "cpu_f100_self_seed0",
             "cpu_f15_contrastive_k10_seed0", "cpu_f15_oracle_seed0", "cpu_f15_self_k10_seed0"])
         self.assertEqual(list(plan["pinpad"]), [
-            "cpu_f100_contrastive_seed0", "cpu_f100_self_seed0",
-            "cpu_f5_contrastive_k10_seed0", "cpu_f5_self_k10_seed0"])
+            "cpu_f100_contrastive_seed0", "cpu_f100_oracle_seed0", "cpu_f100_self_seed0",
+            "cpu_f5_contrastive_k10_seed0", "cpu_f5_oracle_seed0", "cpu_f5_self_k10_seed0"])
+        # The bound beside pinpad's one-shot methods too: trained at 100 % only.
+        self.assertEqual(plan["pinpad"]["cpu_f100_oracle_seed0"].methods, {"Oracle": "teacher"})
+        self.assertEqual(plan["pinpad"]["cpu_f5_oracle_seed0"].methods, {})
         f15 = plan["pointmass"]["cpu_f15_contrastive_k10_seed0"]
         # One pipeline serves the teacher method and the relabelled student.
         self.assertEqual(f15.methods, {"+Contrastive": "teacher",
                                        "+Contrastive+Relabel": "student_1"})
         self.assertEqual((f15.rounds, f15.k, f15.eval_phases()), (1, 10, ["teacher", "student_1"]))
         self.assertEqual(f15.config, "src/ssosil_learning/config/pointmass.yaml")
-        self.assertEqual(counts(plan), (7, 9))
+        self.assertEqual(counts(plan), (8, 10))
 
     def test_not_applicable_methods(self):
         plan, _, _ = plan_of("--subset", "cpu", "--env", "pointmass")
@@ -55,7 +58,7 @@ class PlanTest(unittest.TestCase):
     def test_full_subset(self):
         plan, seeds, _ = plan_of("--subset", "full")
         self.assertEqual(seeds, [0, 1, 2])
-        self.assertEqual(counts(plan), (60, 69))
+        self.assertEqual(counts(plan), (63, 72))
         it = [r for r in plan["pointmass"].values() if r.iterative]
         self.assertEqual(sorted((r.seed, r.k) for r in it),
                          [(s, k) for s in (0, 1, 2) for k in (10, 50, 100, 200)])
@@ -68,8 +71,8 @@ class PlanTest(unittest.TestCase):
         self.assertEqual(plan["pointmass"]["cpu_f15_contrastive_k10_seed1"].rounds, 1)
         # Runs go by seed, then labelled fraction (largest first), variant and k.
         names = list(plan["pinpad"])
-        self.assertEqual(names[:3], ["cpu_f100_contrastive_seed0", "cpu_f100_self_seed0",
-                                     "cpu_f10_contrastive_k10_seed0"])
+        self.assertEqual(names[:4], ["cpu_f100_contrastive_seed0", "cpu_f100_oracle_seed0",
+                                     "cpu_f100_self_seed0", "cpu_f10_contrastive_k10_seed0"])
         self.assertTrue(names[-1].endswith("_seed2"))
 
     def test_variants_without_relabelling_have_no_k(self):
@@ -111,7 +114,7 @@ class PlanTest(unittest.TestCase):
         self.assertFalse(any(r.iterative for r in runs))
         self.assertEqual({m for r in runs for m in list(r.methods) + list(r.na)},
                          {"+Contrastive+Self-pairs", "Oracle"})
-        self.assertEqual(counts(plan), (5, 5))
+        self.assertEqual(counts(plan), (6, 6))
 
     def test_iterative_k(self):
         plan, _, _ = plan_of("--subset", "iterative", "--iter-k", "7,9")
