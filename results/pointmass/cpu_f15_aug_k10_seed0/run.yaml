@@ -11,12 +11,12 @@ overrides:
 seed: 0
 k: 10
 steps: null
-rounds: 3
+rounds: 1
 methods:
   +Contrastive+Aug: teacher
   +Contrastive+Aug+Relabel: student_1
 not_applicable: {}
-iterative: true
+iterative: false
 held_out_tasks:
 - 9
 dataset_dir: /work/main/data/pm800
@@ -26,7 +26,7 @@ commands:
   pipeline: /work/main/devel/lib/ssosil_learning/pipeline --config src/ssosil_learning/config/pointmass.yaml
     --dataset /work/main/data/pm800 --labels /work/main/data/repro_pmA0/pointmass/labels/2ba483694c10_f15_seed0.yaml
     --out /work/main/data/repro_pmA0/pointmass/cpu_f15_aug_k10_seed0/pipeline --rounds
-    3 --k 10 --seed 0 --set loss.self_supervised_weight=0.5 --set loss.augment_labelled=true
+    1 --k 10 --seed 0 --set loss.self_supervised_weight=0.5 --set loss.augment_labelled=true
     --set optim.weight_decay=1e-4 --student-set loss.self_supervised_weight=0.05 --student-set
     loss.augment_labelled=false --warm-start --set threads=1
   eval_teacher_100trials: roslaunch ssosil eval.launch env:=pointmass checkpoint:=/work/main/data/repro_pmA0/pointmass/cpu_f15_aug_k10_seed0/pipeline/teacher
