@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 3000
+checkpoint: /work/main/data/repro_ppO/pinpad/cpu_f100_oracle_seed0/pipeline/teacher/ckpt_003000
+config: /work/main/data/repro_ppO/pinpad/cpu_f100_oracle_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/main/data/repro_ppO/pinpad/labels/149df7a479a4_f100_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.43433333333333335
+  10: 0.2760333333333351
+  50: 0.1825733333333348
+  100: 0.1465633333333333
+  200: 0.11380666666666672
+validation_tr1: 0.3346153846153846
+embeddings: embeddings.csv
+compute_seconds: 27.242443834000078
+seconds_this_run: 28.945805205
+git_commit: e21e850f6c21c85159d29866ca41b9332c744118
+created: 2026-12-22T07:48:06Z

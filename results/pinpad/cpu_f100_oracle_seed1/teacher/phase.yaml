@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 3000
+checkpoint: /work/main/data/repro_ppO/pinpad/cpu_f100_oracle_seed1/pipeline/teacher/ckpt_003000
+config: /work/main/data/repro_ppO/pinpad/cpu_f100_oracle_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/main/data/repro_ppO/pinpad/labels/149df7a479a4_f100_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.3506666666666667
+  10: 0.20823333333333502
+  50: 0.13300666666666758
+  100: 0.10670000000000018
+  200: 0.08402333333333341
+validation_tr1: 0.3076923076923077
+embeddings: embeddings.csv
+compute_seconds: 27.413733796999967
+seconds_this_run: 29.028373134
+git_commit: e21e850f6c21c85159d29866ca41b9332c744118
+created: 2026-12-22T07:49:22Z

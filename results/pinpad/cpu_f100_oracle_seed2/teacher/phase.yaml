@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 3000
+checkpoint: /work/main/data/repro_ppO/pinpad/cpu_f100_oracle_seed2/pipeline/teacher/ckpt_003000
+config: /work/main/data/repro_ppO/pinpad/cpu_f100_oracle_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/main/data/repro_ppO/pinpad/labels/149df7a479a4_f100_seed2.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.376
+  10: 0.22060000000000188
+  50: 0.14244666666666794
+  100: 0.116136666666667
+  200: 0.09218166666666673
+validation_tr1: 0.21153846153846154
+embeddings: embeddings.csv
+compute_seconds: 26.626532214999898
+seconds_this_run: 28.190907864
+git_commit: e21e850f6c21c85159d29866ca41b9332c744118
+created: 2026-12-22T07:50:36Z
