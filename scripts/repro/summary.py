@@ -83,6 +83,23 @@ def run_names(recs):
     return " ".join(r["run"] for r in recs)
 
 
+def rule_stop_round(phases):
+    """The round after which the stopping rule would end a run's rounds: the first student
+    whose validation TR@1 is not above the previous encoder's, else the last trained
+    round; None where a validation TR@1 it needs is missing."""
+    prev = phases.get("teacher", {}).get("validation_tr1")
+    r = 0
+    while "student_%d" % (r + 1) in phases:
+        r += 1
+        val = phases["student_%d" % r].get("validation_tr1")
+        if prev is None or val is None:
+            return None
+        if not val > prev:
+            return r
+        prev = val
+    return r or None
+
+
 # ------------------------------------------------------------------------------ tables
 
 class _Group:
@@ -196,8 +213,11 @@ class _Group:
                       "r, made by the previous round's encoder). Teacher / Student TR@k: the "
                       "encoder's TR@k over every demo (– where k is not a reported k). Val. "
                       "TR@1: TR@1 among the labels file's validation demos, the quantity the "
-                      "stopping rule watches (the rounds stop after the first student no "
-                      "better than its teacher).\n\n")
+                      "stopping rule watches. Rule stops after: per seed, the round after "
+                      "which `--stop-on-validation-tr` would end the rounds (the first "
+                      "student whose val. TR@1 is not above its teacher's; the study trains "
+                      "every round).\n\n")
+        cols.append("Rule stops after")
         self.md.write("| Labelled | Variant | k | %s | seeds |\n|---|---|---|%s---|\n" % (
             " | ".join(cols), "---|" * len(cols)))
         for (fraction, variant, k), recs in sorted(it.items(), key=lambda kv: (
@@ -223,6 +243,11 @@ class _Group:
             add("relabel_round_%d" % r, "tr_at_k",
                 [rec["_phases"].get("relabel_round_%d" % r, {}).get("tr_k") for rec in recs])
             trained("student_%d" % r)
+        stops = [rule_stop_round(rec["_phases"]) for rec in recs]
+        cells.append(" / ".join("–" if r is None else str(r) for r in stops))
+        m, s, nn = mean_std(stops)
+        self.csv_row("iterative", fraction, variant, k, "stopping_rule", "last_round", m, s, nn,
+                     run_names(recs))
         self.md.write("| %s | %s | %s | %s | %d |\n" % (
             fraction_label(fraction), variant, k, " | ".join(cells), len(recs)))
 

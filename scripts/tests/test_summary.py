@@ -10,7 +10,7 @@ import yaml
 
 from repro import protocol
 from repro.curve import curves, random_floor
-from repro.summary import CURVE, write_summary
+from repro.summary import CURVE, rule_stop_round, write_summary
 
 PROTOCOL = protocol.load()
 
@@ -109,7 +109,7 @@ RETRIEVAL = """
 | 15 % | +Contrastive+Relabel | 10 | 0.600 | 0.550 | 1 |
 """
 
-ITERATIVE_ROW = ("| 15 % | contrastive | 10 | 0.400 | 0.520 | 0.450 | 0.550 | 0.630 | 1 |\n")
+ITERATIVE_ROW = ("| 15 % | contrastive | 10 | 0.400 | 0.520 | 0.450 | 0.550 | 0.630 | 1 | 1 |\n")
 
 PROVENANCE_ROW = ("| cpu_f15_contrastive_k10_seed0 | `config/pointmass.yaml` | 0 | `/data/ds` | "
                   "fp1 | abc, def | 72 (teacher 30, relabel_round_1 2, student_1 40) | "
@@ -147,8 +147,8 @@ class SummaryTest(unittest.TestCase):
         self.assertIn(SUCCESS, pointmass)
         self.assertIn(RETRIEVAL, pointmass)
         self.assertIn("| Labelled | Variant | k | Teacher TR@k | Teacher val. TR@1 | Round 1 "
-                      "pseudo-pairs TR@k | Student 1 TR@k | Student 1 val. TR@1 | seeds |\n"
-                      "|---|---|---|---|---|---|---|---|---|\n" +
+                      "pseudo-pairs TR@k | Student 1 TR@k | Student 1 val. TR@1 | Rule stops "
+                      "after | seeds |\n|---|---|---|---|---|---|---|---|---|---|\n" +
                       ITERATIVE_ROW, pointmass)
         self.assertIn(PROVENANCE_ROW, pointmass)
         self.assertIn("| cpu_f15_oracle_seed0 | `config/pointmass.yaml` `--set a=1` | 0 | "
@@ -157,6 +157,18 @@ class SummaryTest(unittest.TestCase):
         self.assertIn("| tiny_f50_contrastive_k3_steps20_seed0 | `config/pinpad.yaml` "
                       "(20 steps) | 0 | `/data/pinpad` | – | – | – | – | not run |\n", pinpad)
         self.assertNotIn("Iterative relabelling", pinpad)
+
+    def test_stopping_rule_round(self):
+        def phases(*vals):
+            out = {"teacher": {"validation_tr1": vals[0]}}
+            out.update({"student_%d" % r: {"validation_tr1": v}
+                        for r, v in enumerate(vals[1:], 1)})
+            return out
+        self.assertEqual(rule_stop_round(phases(0.5, 0.6, 0.7, 0.8)), 3)  # rose every round
+        self.assertEqual(rule_stop_round(phases(0.5, 0.6, 0.6, 0.9)), 2)  # a tie stops
+        self.assertEqual(rule_stop_round(phases(0.5, 0.4, 0.9)), 1)  # below its teacher
+        self.assertIsNone(rule_stop_round(phases(0.5, None, 0.9)))  # not measured
+        self.assertIsNone(rule_stop_round(phases(0.5)))  # no student
 
     def test_curve(self):
         make_tree(self.results)
@@ -201,6 +213,8 @@ class SummaryTest(unittest.TestCase):
                 "1,cpu_f15_contrastive_k10_seed0",
                 "iterative,pointmass,cpu,,0.15,contrastive,10,student_1,validation_tr1,0.63,0,"
                 "1,cpu_f15_contrastive_k10_seed0",
+                "iterative,pointmass,cpu,,0.15,contrastive,10,stopping_rule,last_round,1,0,1,"
+                "cpu_f15_contrastive_k10_seed0",
                 "provenance,pointmass,cpu,,0.15,contrastive,10,,training_compute_seconds,72,,,"
                 "cpu_f15_contrastive_k10_seed0",
                 "provenance,pinpad,tiny,20,0.5,contrastive,3,,eval_compute_seconds,0,,,"
@@ -208,7 +222,7 @@ class SummaryTest(unittest.TestCase):
             self.assertIn(row, rows)
         # n/a rows are in summary.md only; pinpad has no retrieval (no phase.yaml).
         self.assertEqual([r.split(",")[0] for r in rows[1:]],
-                         ["success"] * 6 + ["retrieval"] * 6 + ["iterative"] * 5 +
+                         ["success"] * 6 + ["retrieval"] * 6 + ["iterative"] * 6 +
                          ["provenance"] * 8 + ["success"] * 2 + ["provenance"] * 2)
         self.assertEqual(rows[1].split(",")[4:8], ["1", "+Contrastive", "", ""])
 
