@@ -58,7 +58,7 @@ class PlanTest(unittest.TestCase):
     def test_full_subset(self):
         plan, seeds, _ = plan_of("--subset", "full")
         self.assertEqual(seeds, [0, 1, 2])
-        self.assertEqual(counts(plan), (63, 72))
+        self.assertEqual(counts(plan), (81, 99))
         it = [r for r in plan["pointmass"].values() if r.iterative]
         self.assertEqual(sorted((r.seed, r.k) for r in it),
                          [(s, k) for s in (0, 1, 2) for k in (10, 50, 100, 200)])
@@ -72,7 +72,7 @@ class PlanTest(unittest.TestCase):
         # Runs go by seed, then labelled fraction (largest first), variant and k.
         names = list(plan["pinpad"])
         self.assertEqual(names[:4], ["cpu_f100_contrastive_seed0", "cpu_f100_oracle_seed0",
-                                     "cpu_f100_self_seed0", "cpu_f10_contrastive_k10_seed0"])
+                                     "cpu_f100_self_seed0", "cpu_f30_contrastive_k10_seed0"])
         self.assertTrue(names[-1].endswith("_seed2"))
 
     def test_variants_without_relabelling_have_no_k(self):
@@ -114,7 +114,7 @@ class PlanTest(unittest.TestCase):
         self.assertFalse(any(r.iterative for r in runs))
         self.assertEqual({m for r in runs for m in list(r.methods) + list(r.na)},
                          {"+Contrastive+Self-pairs", "Oracle"})
-        self.assertEqual(counts(plan), (6, 6))
+        self.assertEqual(counts(plan), (8, 8))
 
     def test_iterative_k(self):
         plan, _, _ = plan_of("--subset", "iterative", "--iter-k", "7,9")
