@@ -1,20 +1,20 @@
 status: complete
-rounds: 1
+rounds: 3
 dataset_dir: /work/main/data/pm800
 dataset_fingerprint: 368751acdbe76340
-labels_file: /work/main/data/repro_pmA0/pointmass/labels/2ba483694c10_f15_seed0.yaml
+labels_file: /work/main/data/repro_it0/pointmass/labels/0e6dac772f18_f15_seed0.yaml
 labelled_fraction: 0.15
 seed: 0
-git_commit: 8c23fa1d2b54923eee5f7f07c9cf48902b38bd73
-updated: 2026-12-22T01:35:42Z
-seconds_this_run: 3826.943573988
+git_commit: 11aa1f6de69e207aef3afadb74c5f89381339ae7
+updated: 2026-12-22T08:34:06Z
+seconds_this_run: 1423.831314333
 phases:
   - phase: teacher
-    dir: /work/main/data/repro_pmA0/pointmass/cpu_f15_aug_k10_seed0/pipeline/teacher
+    dir: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k10_seed0/pipeline/teacher
     complete: true
-    checkpoint: /work/main/data/repro_pmA0/pointmass/cpu_f15_aug_k10_seed0/pipeline/teacher/ckpt_008000
+    checkpoint: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k10_seed0/pipeline/teacher/ckpt_008000
     step: 8000
-    compute_seconds: 1362.207367611995
+    compute_seconds: 502.6202832100026
     tr_scores:
       1: 0.952
       10: 0.9366249999999974
@@ -23,18 +23,18 @@ phases:
       200: 0.9072349999999824
     validation_tr1: 0.9791666666666666
   - phase: relabel_round_1
-    dir: /work/main/data/repro_pmA0/pointmass/cpu_f15_aug_k10_seed0/pipeline/relabel_round_1
+    dir: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k10_seed0/pipeline/relabel_round_1
     complete: true
     step: 0
-    compute_seconds: 5.838680716
+    compute_seconds: 1.992937714
     tr_scores:
       10: 0.9780864197530864
   - phase: student_1
-    dir: /work/main/data/repro_pmA0/pointmass/cpu_f15_aug_k10_seed0/pipeline/student_1
+    dir: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k10_seed0/pipeline/student_1
     complete: true
-    checkpoint: /work/main/data/repro_pmA0/pointmass/cpu_f15_aug_k10_seed0/pipeline/student_1/ckpt_008000
+    checkpoint: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k10_seed0/pipeline/student_1/ckpt_008000
     step: 8000
-    compute_seconds: 2422.0233417380023
+    compute_seconds: 686.763310805997
     tr_scores:
       1: 0.986125
       10: 0.9837124999999967
@@ -42,10 +42,50 @@ phases:
       100: 0.9799524999999868
       200: 0.9774318749999863
     validation_tr1: 0.9791666666666666
+  - phase: relabel_round_2
+    dir: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k10_seed0/pipeline/relabel_round_2
+    complete: true
+    step: 0
+    compute_seconds: 4.722444901
+    tr_scores:
+      10: 0.9890522875816994
+  - phase: student_2
+    dir: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k10_seed0/pipeline/student_2
+    complete: true
+    checkpoint: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k10_seed0/pipeline/student_2/ckpt_008000
+    step: 8000
+    compute_seconds: 690.4477315330015
+    tr_scores:
+      1: 0.987625
+      10: 0.986299999999998
+      50: 0.9838074999999883
+      100: 0.9826837499999839
+      200: 0.9808674999999824
+    validation_tr1: 0.9930555555555556
+  - phase: relabel_round_3
+    dir: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k10_seed0/pipeline/relabel_round_3
+    complete: true
+    step: 0
+    compute_seconds: 2.149430752
+    tr_scores:
+      10: 0.9902142338416848
+  - phase: student_3
+    dir: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k10_seed0/pipeline/student_3
+    complete: true
+    checkpoint: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k10_seed0/pipeline/student_3/ckpt_008000
+    step: 8000
+    compute_seconds: 716.9709817560007
+    tr_scores:
+      1: 0.98875
+      10: 0.9880624999999982
+      50: 0.9867124999999893
+      100: 0.9860112499999885
+      200: 0.9846481249999892
+    validation_tr1: 0.9847222222222223
 selected:
-  phase: student_1
-  checkpoint: /work/main/data/repro_pmA0/pointmass/cpu_f15_aug_k10_seed0/pipeline/student_1/ckpt_008000
-  validation_tr1: 0.9791666666666666
+  phase: student_2
+  checkpoint: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k10_seed0/pipeline/student_2/ckpt_008000
+  validation_tr1: 0.9930555555555556
 settings:
   k: 10
   index: flat

@@ -9,7 +9,7 @@ request:
   min_confidence: 0
   threads: 1
   report_ks: [1, 10, 50, 100, 200]
-teacher_checkpoint: /work/main/data/repro_pmA0/pointmass/cpu_f15_aug_k10_seed0/pipeline/teacher/ckpt_008000
+teacher_checkpoint: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k10_seed0/pipeline/teacher/ckpt_008000
 teacher_step: 8000
 seed: 0
 dataset_dir: /work/main/data/pm800
@@ -30,9 +30,9 @@ tr_scores:
   50: 0.974618736383438
   100: 0.9729103122730471
   200: 0.9709295570079716
-embed_seconds: 4.83621028
-knn_seconds: 0.8649759
-seconds: 5.838202722
-git_commit: 8c23fa1d2b54923eee5f7f07c9cf48902b38bd73
-created: 2026-12-22T00:55:03Z
+embed_seconds: 1.632413399
+knn_seconds: 0.327056302
+seconds: 1.992937714
+git_commit: e21e850f6c21c85159d29866ca41b9332c744118
+created: 2026-12-22T07:56:17Z
 files: [embeddings.csv, pseudo_pairs.csv, relabel.yaml]

@@ -2,13 +2,13 @@ phase: student_1
 round: 1
 complete: true
 step: 8000
-checkpoint: /work/main/data/repro_pmA0/pointmass/cpu_f15_aug_k10_seed0/pipeline/student_1/ckpt_008000
-config: /work/main/data/repro_pmA0/pointmass/cpu_f15_aug_k10_seed0/pipeline/student_1/config.yaml
+checkpoint: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k10_seed0/pipeline/student_1/ckpt_008000
+config: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k10_seed0/pipeline/student_1/config.yaml
 seed: 1
 dataset_dir: /work/main/data/pm800
 dataset_fingerprint: 368751acdbe76340
-labels_file: /work/main/data/repro_pmA0/pointmass/labels/2ba483694c10_f15_seed0.yaml
-pseudo_pairs: /work/main/data/repro_pmA0/pointmass/cpu_f15_aug_k10_seed0/pipeline/relabel_round_1/pseudo_pairs.csv
+labels_file: /work/main/data/repro_it0/pointmass/labels/0e6dac772f18_f15_seed0.yaml
+pseudo_pairs: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k10_seed0/pipeline/relabel_round_1/pseudo_pairs.csv
 num_pseudo_pairs: 55080
 tr_scores:  # every dataset demo; evaluation only
   1: 0.986125
@@ -18,7 +18,7 @@ tr_scores:  # every dataset demo; evaluation only
   200: 0.9774318749999863
 validation_tr1: 0.9791666666666666
 embeddings: embeddings.csv
-compute_seconds: 2422.0233417380023
-seconds_this_run: 2438.691042744
-git_commit: 8c23fa1d2b54923eee5f7f07c9cf48902b38bd73
-created: 2026-12-22T01:35:42Z
+compute_seconds: 686.763310805997
+seconds_this_run: 691.196473228
+git_commit: e21e850f6c21c85159d29866ca41b9332c744118
+created: 2026-12-22T08:07:48Z

@@ -1,0 +1,24 @@
+phase: student_2
+round: 2
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k10_seed0/pipeline/student_2/ckpt_008000
+config: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k10_seed0/pipeline/student_2/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_it0/pointmass/labels/0e6dac772f18_f15_seed0.yaml
+pseudo_pairs: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k10_seed0/pipeline/relabel_round_2/pseudo_pairs.csv
+num_pseudo_pairs: 55080
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.987625
+  10: 0.986299999999998
+  50: 0.9838074999999883
+  100: 0.9826837499999839
+  200: 0.9808674999999824
+validation_tr1: 0.9930555555555556
+embeddings: embeddings.csv
+compute_seconds: 690.4477315330015
+seconds_this_run: 695.103934504
+git_commit: 11aa1f6de69e207aef3afadb74c5f89381339ae7
+created: 2026-12-22T08:22:02Z

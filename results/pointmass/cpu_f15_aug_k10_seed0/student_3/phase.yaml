@@ -1,0 +1,24 @@
+phase: student_3
+round: 3
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k10_seed0/pipeline/student_3/ckpt_008000
+config: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k10_seed0/pipeline/student_3/config.yaml
+seed: 3
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_it0/pointmass/labels/0e6dac772f18_f15_seed0.yaml
+pseudo_pairs: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k10_seed0/pipeline/relabel_round_3/pseudo_pairs.csv
+num_pseudo_pairs: 55080
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.98875
+  10: 0.9880624999999982
+  50: 0.9867124999999893
+  100: 0.9860112499999885
+  200: 0.9846481249999892
+validation_tr1: 0.9847222222222223
+embeddings: embeddings.csv
+compute_seconds: 716.9709817560007
+seconds_this_run: 721.798433767
+git_commit: 11aa1f6de69e207aef3afadb74c5f89381339ae7
+created: 2026-12-22T08:34:06Z
