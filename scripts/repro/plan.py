@@ -36,11 +36,15 @@ class Run:
         return bool(self.methods) or self.iterative
 
     def eval_phases(self):
-        """The phases to evaluate, each once, in the protocol's method order."""
+        """The phases to evaluate, each once: the methods' in the protocol's method order,
+        then every student of the iterative study (its rounds are judged in closed loop)."""
         out = []
         for m in self._method_order:
             if m in self.methods and self.methods[m] not in out:
                 out.append(self.methods[m])
+        if self.iterative:
+            out += [p for p in ("student_%d" % r for r in range(1, self.iterative_rounds + 1))
+                    if p not in out]
         return out
 
     def sort_key(self):

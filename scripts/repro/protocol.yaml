@@ -95,7 +95,8 @@ scales:
     k: 3
 
 # Per env: the labelled fractions, the methods run at each, and optionally the iterative
-# relabelling study (one fraction and variant, every k, that many rounds; retrieval only).
+# relabelling study (one fraction and variant, every k, that many rounds; every student is
+# evaluated in closed loop).
 subsets:
   cpu:
     doc: >-
@@ -156,7 +157,7 @@ subsets:
   iterative:
     doc: >-
       iterative relabelling only (pointmass 15 %, +Aug, k {10, 50, 100, 200} x rounds {1, 2,
-      3}; retrieval, no evaluation), seed 0
+      3}; every student evaluated), seed 0
     envs:
       pointmass:
         fractions: []

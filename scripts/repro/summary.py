@@ -202,54 +202,60 @@ class _Group:
                               []).append(rec)
         if not it:
             return
-        max_round = max([int(p.split("_")[1]) for recs in it.values() for rec in recs
-                         for p in rec["_phases"] if p.startswith("student_")] + [1])
-        cols = ["Teacher TR@k", "Teacher val. TR@1"]
-        for r in range(1, max_round + 1):
-            cols += ["Round %d pseudo-pairs TR@k" % r, "Student %d TR@k" % r,
-                     "Student %d val. TR@1" % r]
-        self.md.write("\n### Iterative relabelling\n\nPseudo-pairs TR@k: share of the k "
-                      "pseudo-pairs of each unlabelled demo with its true task (relabel round "
-                      "r, made by the previous round's encoder). Teacher / Student TR@k: the "
-                      "encoder's TR@k over every demo (– where k is not a reported k). Val. "
-                      "TR@1: TR@1 among the labels file's validation demos, the quantity the "
-                      "stopping rule watches. Rule stops after: per seed, the round after "
-                      "which `--stop-on-validation-tr` would end the rounds (the first "
-                      "student whose val. TR@1 is not above its teacher's; the study trains "
-                      "every round).\n\n")
-        cols.append("Rule stops after")
-        self.md.write("| Labelled | Variant | k | %s | seeds |\n|---|---|---|%s---|\n" % (
-            " | ".join(cols), "---|" * len(cols)))
+        self.md.write("\n### Iterative relabelling\n\nOne row per k and phase (round r: "
+                      "relabelled by the previous phase's encoder, then student r trained). "
+                      "Pseudo-pairs TR@k: share of the k pseudo-pairs of each unlabelled demo "
+                      "with its true task. TR@k: the phase's encoder over every demo (– where "
+                      "k is not a reported k). Val. TR@1: TR@1 among the labels file's "
+                      "validation demos, the quantity the stopping rule watches. Success: "
+                      "closed loop, mean ± std over seeds. Rule stops here: the seeds whose "
+                      "rounds `--stop-on-validation-tr` would end after this student (the "
+                      "first whose val. TR@1 is not above its teacher's; the study trains "
+                      "every round).\n\n"
+                      "| Labelled | Variant | k | Phase | Pseudo-pairs TR@k | TR@k | Val. TR@1 "
+                      "| Train tasks (%) | Held-out tasks (%) | Rule stops here | seeds |\n"
+                      "|---|---|---|---|---|---|---|---|---|---|---|\n")
         for (fraction, variant, k), recs in sorted(it.items(), key=lambda kv: (
                 -kv[0][0], str(kv[0][1]), kv[0][2] or 0)):
-            self.iterative_row(fraction, variant, k, recs, max_round)
+            self.iterative_rows(fraction, variant, k, recs)
 
-    def iterative_row(self, fraction, variant, k, recs, max_round):
-        cells = []
-
-        def add(name, metric, vals):
-            cells.append(ms_text(vals, 1.0, 3))
-            m, s, nn = mean_std(vals)
-            self.csv_row("iterative", fraction, variant, k, name, metric, m, s, nn,
-                         run_names(recs))
-
-        def trained(name):
-            phases = [rec["_phases"].get(name, {}) for rec in recs]
-            add(name, "tr_at_k", [ph.get("tr", {}).get(k) for ph in phases])
-            add(name, "validation_tr1", [ph.get("validation_tr1") for ph in phases])
-
-        trained("teacher")
-        for r in range(1, max_round + 1):
-            add("relabel_round_%d" % r, "tr_at_k",
-                [rec["_phases"].get("relabel_round_%d" % r, {}).get("tr_k") for rec in recs])
-            trained("student_%d" % r)
+    def iterative_rows(self, fraction, variant, k, recs):
+        rounds = max([int(p.split("_")[1]) for rec in recs for p in rec["_phases"]
+                      if p.startswith("student_")] + [0])
         stops = [rule_stop_round(rec["_phases"]) for rec in recs]
-        cells.append(" / ".join("–" if r is None else str(r) for r in stops))
         m, s, nn = mean_std(stops)
         self.csv_row("iterative", fraction, variant, k, "stopping_rule", "last_round", m, s, nn,
                      run_names(recs))
-        self.md.write("| %s | %s | %s | %s | %d |\n" % (
-            fraction_label(fraction), variant, k, " | ".join(cells), len(recs)))
+        for r in range(rounds + 1):
+            phase = "student_%d" % r if r else "teacher"
+            present = [rec for rec in recs if phase in rec["_phases"]]
+            if not present:
+                continue
+            cells = []
+
+            def add(name, metric, vals, scale=1.0, digits=3):
+                cells.append(ms_text(vals, scale, digits))
+                m, s, nn = mean_std(vals)
+                self.csv_row("iterative", fraction, variant, k, name, metric, m, s, nn,
+                             run_names(present))
+
+            if r:
+                add("relabel_round_%d" % r, "tr_at_k", [
+                    rec["_phases"].get("relabel_round_%d" % r, {}).get("tr_k")
+                    for rec in present])
+            else:
+                cells.append("–")
+            add(phase, "tr_at_k", [rec["_phases"][phase]["tr"].get(k) for rec in present])
+            add(phase, "validation_tr1",
+                [rec["_phases"][phase].get("validation_tr1") for rec in present])
+            train, held, _ = self.successes(present, phase)
+            add(phase, "train_success", train, 100.0, 1)
+            add(phase, "held_out_success", held, 100.0, 1)
+            known = [x for x in stops if x is not None]
+            cells.append("%d of %d" % (known.count(r), len(known)) if r and known else "–")
+            self.md.write("| %s | %s | %s | %s | %s | %d |\n" % (
+                fraction_label(fraction), variant, k, phase.replace("_", " "),
+                " | ".join(cells), len(present)))
 
     def provenance(self):
         self.md.write("\n### Provenance\n\n| Run | Config | Seed | Dataset | Fingerprint | Git "

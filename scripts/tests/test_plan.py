@@ -58,7 +58,7 @@ class PlanTest(unittest.TestCase):
     def test_full_subset(self):
         plan, seeds, _ = plan_of("--subset", "full")
         self.assertEqual(seeds, [0, 1, 2])
-        self.assertEqual(counts(plan), (81, 99))
+        self.assertEqual(counts(plan), (81, 132))
         it = [r for r in plan["pointmass"].values() if r.iterative]
         self.assertEqual(sorted((r.seed, r.k) for r in it),
                          [(s, k) for s in (0, 1, 2) for k in (10, 50, 100, 200)])
@@ -68,6 +68,10 @@ class PlanTest(unittest.TestCase):
         r = plan["pointmass"]["cpu_f15_aug_k10_seed1"]
         self.assertEqual((r.iterative, r.rounds), (True, 3))
         self.assertIn("+Contrastive+Aug+Relabel", r.methods)
+        # Every round's student is judged in closed loop; the teacher for its method.
+        self.assertEqual(r.eval_phases(), ["teacher", "student_1", "student_2", "student_3"])
+        self.assertEqual(plan["pointmass"]["cpu_f15_aug_k50_seed1"].eval_phases(),
+                         ["student_1", "student_2", "student_3"])
         self.assertEqual(plan["pointmass"]["cpu_f15_contrastive_k10_seed1"].rounds, 1)
         # Runs go by seed, then labelled fraction (largest first), variant and k.
         names = list(plan["pinpad"])
@@ -91,7 +95,7 @@ class PlanTest(unittest.TestCase):
         r = plan["pointmass"]["tiny_f50_contrastive_k3_seed0"]
         self.assertEqual((r.k, r.steps, r.rounds, r.iterative), (3, 20, 2, True))
         self.assertEqual(list(plan["pinpad"]), ["tiny_f50_contrastive_k3_seed0"])
-        self.assertEqual(counts(plan), (6, 7))
+        self.assertEqual(counts(plan), (6, 10))
 
     def test_overrides(self):
         plan, seeds, trials = plan_of("--subset", "full", "--env", "pinpad", "--seeds", "3,4",
@@ -120,7 +124,7 @@ class PlanTest(unittest.TestCase):
         plan, _, _ = plan_of("--subset", "iterative", "--iter-k", "7,9")
         self.assertEqual(list(plan["pointmass"]), ["cpu_f15_aug_k7_seed0",
                                                    "cpu_f15_aug_k9_seed0"])
-        self.assertEqual(counts(plan), (2, 0))
+        self.assertEqual(counts(plan), (2, 6))
 
     def test_unknown_fraction_is_refused(self):
         with self.assertRaises(SystemExit):

@@ -20,7 +20,11 @@ PIPELINES = ["tiny_f100_imitation_seed0", "tiny_f100_contrastive_seed0",
 # (run, phase) of each evaluation, in the order they run.
 EVALS = [("tiny_f100_imitation_seed0", "teacher"), ("tiny_f100_contrastive_seed0", "teacher"),
          ("tiny_f50_imitation_seed0", "teacher"), ("tiny_f50_contrastive_k3_seed0", "teacher"),
-         ("tiny_f50_contrastive_k3_seed0", "student_1")]
+         ("tiny_f50_contrastive_k3_seed0", "student_1"),
+         # The iterative study's students, every round.
+         ("tiny_f50_contrastive_k3_seed0", "student_2"),
+         ("tiny_f50_contrastive_k5_seed0", "student_1"),
+         ("tiny_f50_contrastive_k5_seed0", "student_2")]
 
 
 def run_of(cmd):
@@ -96,6 +100,7 @@ class ResumeTest(unittest.TestCase):
         self.assertEqual(rec["held_out_tasks"], [9])
         self.assertEqual(rec["runner_git_commit"], "fakecommit")
         self.assertEqual(sorted(rec["commands"]), ["eval_student_1_4trials",
+                                                   "eval_student_2_4trials",
                                                    "eval_teacher_4trials", "pipeline"])
         self.assertIn("--rounds 2 --k 3 --seed 0 --teacher-steps 20 --student-steps 20",
                       rec["commands"]["pipeline"])
@@ -202,7 +207,7 @@ class ResumeTest(unittest.TestCase):
         rc, fake, _ = self.invoke(
             stop=lambda cmd: kind(cmd) == "eval" and "student_1" in launch_arg(cmd, "out"))
         self.assertEqual(rc, 130)
-        self.assertEqual(evals(fake), EVALS)
+        self.assertEqual(evals(fake), EVALS[:5])  # stopped in the fifth
         partial = os.path.join(self.work, "pointmass", "tiny_f50_contrastive_k3_seed0",
                                "eval_student_1_4trials")
         self.assertTrue(os.path.isfile(os.path.join(partial, "results.md")))
@@ -213,7 +218,7 @@ class ResumeTest(unittest.TestCase):
         rc, fake, _ = self.invoke()
         self.assertEqual(rc, 0)
         self.assertEqual(pipelines(fake), [])
-        self.assertEqual(evals(fake), EVALS[-1:])
+        self.assertEqual(evals(fake), EVALS[4:])
         self.assertTrue(os.path.isfile(os.path.join(partial, "results.json")))
 
     def test_failed_pipeline_is_reported_and_run_again(self):
@@ -281,7 +286,7 @@ class ResumeTest(unittest.TestCase):
     def test_dry_run_runs_nothing(self):
         rc, fake, out = self.invoke(TINY + ["--dry-run"])
         self.assertEqual((rc, fake.commands, fake.started), (0, [], False))
-        self.assertIn("plan: 5 pipelines, 5 evaluations (4 trials per group)", out)
+        self.assertIn("plan: 5 pipelines, 8 evaluations (4 trials per group)", out)
         self.assertFalse(os.path.exists(self.work))
 
 

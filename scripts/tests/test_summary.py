@@ -109,7 +109,12 @@ RETRIEVAL = """
 | 15 % | +Contrastive+Relabel | 10 | 0.600 | 0.550 | 1 |
 """
 
-ITERATIVE_ROW = ("| 15 % | contrastive | 10 | 0.400 | 0.520 | 0.450 | 0.550 | 0.630 | 1 | 1 |\n")
+ITERATIVE = ("| Labelled | Variant | k | Phase | Pseudo-pairs TR@k | TR@k | Val. TR@1 | Train "
+             "tasks (%) | Held-out tasks (%) | Rule stops here | seeds |\n"
+             "|---|---|---|---|---|---|---|---|---|---|---|\n"
+             "| 15 % | contrastive | 10 | teacher | – | 0.400 | 0.520 | 20.0 | 10.0 | – | 1 |\n"
+             "| 15 % | contrastive | 10 | student 1 | 0.450 | 0.550 | 0.630 | 60.0 | – | 1 of 1 "
+             "| 1 |\n")
 
 PROVENANCE_ROW = ("| cpu_f15_contrastive_k10_seed0 | `config/pointmass.yaml` | 0 | `/data/ds` | "
                   "fp1 | abc, def | 72 (teacher 30, relabel_round_1 2, student_1 40) | "
@@ -146,10 +151,7 @@ class SummaryTest(unittest.TestCase):
         pointmass, pinpad = md.split("\n## ")[1:]
         self.assertIn(SUCCESS, pointmass)
         self.assertIn(RETRIEVAL, pointmass)
-        self.assertIn("| Labelled | Variant | k | Teacher TR@k | Teacher val. TR@1 | Round 1 "
-                      "pseudo-pairs TR@k | Student 1 TR@k | Student 1 val. TR@1 | Rule stops "
-                      "after | seeds |\n|---|---|---|---|---|---|---|---|---|---|\n" +
-                      ITERATIVE_ROW, pointmass)
+        self.assertIn(ITERATIVE, pointmass)
         self.assertIn(PROVENANCE_ROW, pointmass)
         self.assertIn("| cpu_f15_oracle_seed0 | `config/pointmass.yaml` `--set a=1` | 0 | "
                       "`/data/pointmass` | – | – | – | – | n/a |\n", pointmass)
@@ -215,6 +217,8 @@ class SummaryTest(unittest.TestCase):
                 "1,cpu_f15_contrastive_k10_seed0",
                 "iterative,pointmass,cpu,,0.15,contrastive,10,stopping_rule,last_round,1,0,1,"
                 "cpu_f15_contrastive_k10_seed0",
+                "iterative,pointmass,cpu,,0.15,contrastive,10,student_1,train_success,0.6,0,1,"
+                "cpu_f15_contrastive_k10_seed0",
                 "provenance,pointmass,cpu,,0.15,contrastive,10,,training_compute_seconds,72,,,"
                 "cpu_f15_contrastive_k10_seed0",
                 "provenance,pinpad,tiny,20,0.5,contrastive,3,,eval_compute_seconds,0,,,"
@@ -222,7 +226,7 @@ class SummaryTest(unittest.TestCase):
             self.assertIn(row, rows)
         # n/a rows are in summary.md only; pinpad has no retrieval (no phase.yaml).
         self.assertEqual([r.split(",")[0] for r in rows[1:]],
-                         ["success"] * 6 + ["retrieval"] * 6 + ["iterative"] * 6 +
+                         ["success"] * 6 + ["retrieval"] * 6 + ["iterative"] * 10 +
                          ["provenance"] * 8 + ["success"] * 2 + ["provenance"] * 2)
         self.assertEqual(rows[1].split(",")[4:8], ["1", "+Contrastive", "", ""])
 
