@@ -139,10 +139,10 @@ subsets:
     trials: 100
   full:
     doc: >-
-      the whole protocol: pointmass {100, 30, 15, 5} % x 6 methods (and the oracle at 100
-      %), pinpad {100, 30, 10, 5} % x {+Contrastive, +Contrastive+Relabel,
-      +Contrastive+Self-pairs} and the oracle, iterative relabelling (pointmass 15 %, +Aug, k {10, 50, 100, 200} x
-      rounds {1, 2, 3}), seeds 0-2, 100 trials
+      the whole protocol: pointmass {100, 30, 15, 5} % x 6 methods (and the oracle at
+      100 %), pinpad {100, 30, 10, 5} % x {+Contrastive, +Contrastive+Relabel,
+      +Contrastive+Self-pairs} and the oracle, iterative relabelling (pointmass 15 %, +Aug,
+      k {10, 50, 100, 200} x rounds {1, 2, 3}), seeds 0-2, 100 trials
     envs:
       pointmass:
         fractions: [1.0, 0.3, 0.15, 0.05]
