@@ -1,20 +1,20 @@
 status: complete
-rounds: 1
+rounds: 3
 dataset_dir: /work/main/data/pm800
 dataset_fingerprint: 368751acdbe76340
-labels_file: /work/main/data/repro_pmA1/pointmass/labels/2ba483694c10_f15_seed1.yaml
+labels_file: /work/main/data/repro_it1/pointmass/labels/0e6dac772f18_f15_seed1.yaml
 labelled_fraction: 0.15
 seed: 1
-git_commit: 8c23fa1d2b54923eee5f7f07c9cf48902b38bd73
-updated: 2026-12-22T01:33:30Z
-seconds_this_run: 3694.775219124
+git_commit: c5d1e9b1d42a83fd29b4608f66aa1ae6ff234950
+updated: 2026-12-22T08:41:09Z
+seconds_this_run: 1477.19818548
 phases:
   - phase: teacher
-    dir: /work/main/data/repro_pmA1/pointmass/cpu_f15_aug_k10_seed1/pipeline/teacher
+    dir: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k10_seed1/pipeline/teacher
     complete: true
-    checkpoint: /work/main/data/repro_pmA1/pointmass/cpu_f15_aug_k10_seed1/pipeline/teacher/ckpt_008000
+    checkpoint: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k10_seed1/pipeline/teacher/ckpt_008000
     step: 8000
-    compute_seconds: 1344.9429278229998
+    compute_seconds: 516.5532849880008
     tr_scores:
       1: 0.93375
       10: 0.9268749999999942
@@ -23,18 +23,18 @@ phases:
       200: 0.8948831249999741
     validation_tr1: 0.9722222222222222
   - phase: relabel_round_1
-    dir: /work/main/data/repro_pmA1/pointmass/cpu_f15_aug_k10_seed1/pipeline/relabel_round_1
+    dir: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k10_seed1/pipeline/relabel_round_1
     complete: true
     step: 0
-    compute_seconds: 5.747316684
+    compute_seconds: 2.058362907
     tr_scores:
       10: 0.9714233841684822
   - phase: student_1
-    dir: /work/main/data/repro_pmA1/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_1
+    dir: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_1
     complete: true
-    checkpoint: /work/main/data/repro_pmA1/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_1/ckpt_008000
+    checkpoint: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_1/ckpt_008000
     step: 8000
-    compute_seconds: 2307.7479367280143
+    compute_seconds: 712.1967873150011
     tr_scores:
       1: 0.953625
       10: 0.9408124999999918
@@ -42,10 +42,50 @@ phases:
       100: 0.9177662499999635
       200: 0.9096756249999618
     validation_tr1: 0.9722222222222222
+  - phase: relabel_round_2
+    dir: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k10_seed1/pipeline/relabel_round_2
+    complete: true
+    step: 0
+    compute_seconds: 4.832003182
+    tr_scores:
+      10: 0.9731844589687727
+  - phase: student_2
+    dir: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_2
+    complete: true
+    checkpoint: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_2/ckpt_008000
+    step: 8000
+    compute_seconds: 723.7997964009988
+    tr_scores:
+      1: 0.9625
+      10: 0.95014999999999
+      50: 0.9358149999999762
+      100: 0.9282824999999674
+      200: 0.9207149999999648
+    validation_tr1: 0.9736111111111111
+  - phase: relabel_round_3
+    dir: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k10_seed1/pipeline/relabel_round_3
+    complete: true
+    step: 0
+    compute_seconds: 1.780112334
+    tr_scores:
+      10: 0.9751815541031227
+  - phase: student_3
+    dir: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_3
+    complete: true
+    checkpoint: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_3/ckpt_008000
+    step: 8000
+    compute_seconds: 736.4728002679983
+    tr_scores:
+      1: 0.966625
+      10: 0.9606874999999914
+      50: 0.9497749999999735
+      100: 0.9431899999999647
+      200: 0.9358949999999686
+    validation_tr1: 0.9875
 selected:
-  phase: student_1
-  checkpoint: /work/main/data/repro_pmA1/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_1/ckpt_008000
-  validation_tr1: 0.9722222222222222
+  phase: student_3
+  checkpoint: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_3/ckpt_008000
+  validation_tr1: 0.9875
 settings:
   k: 10
   index: flat

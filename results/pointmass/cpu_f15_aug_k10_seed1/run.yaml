@@ -11,32 +11,32 @@ overrides:
 seed: 1
 k: 10
 steps: null
-rounds: 1
+rounds: 3
 methods:
   +Contrastive+Aug: teacher
   +Contrastive+Aug+Relabel: student_1
 not_applicable: {}
-iterative: false
+iterative: true
 held_out_tasks:
 - 9
 dataset_dir: /work/main/data/pm800
-labels_file: /work/main/data/repro_pmA1/pointmass/labels/2ba483694c10_f15_seed1.yaml
-work_dir: /work/main/data/repro_pmA1/pointmass/cpu_f15_aug_k10_seed1
+labels_file: /work/main/data/repro_it1/pointmass/labels/0e6dac772f18_f15_seed1.yaml
+work_dir: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k10_seed1
 commands:
   pipeline: /work/main/devel/lib/ssosil_learning/pipeline --config src/ssosil_learning/config/pointmass.yaml
-    --dataset /work/main/data/pm800 --labels /work/main/data/repro_pmA1/pointmass/labels/2ba483694c10_f15_seed1.yaml
-    --out /work/main/data/repro_pmA1/pointmass/cpu_f15_aug_k10_seed1/pipeline --rounds
-    1 --k 10 --seed 1 --set loss.self_supervised_weight=0.5 --set loss.augment_labelled=true
+    --dataset /work/main/data/pm800 --labels /work/main/data/repro_it1/pointmass/labels/0e6dac772f18_f15_seed1.yaml
+    --out /work/main/data/repro_it1/pointmass/cpu_f15_aug_k10_seed1/pipeline --rounds
+    3 --k 10 --seed 1 --set loss.self_supervised_weight=0.5 --set loss.augment_labelled=true
     --set optim.weight_decay=1e-4 --student-set loss.self_supervised_weight=0.05 --student-set
     loss.augment_labelled=false --warm-start --set threads=1
-  eval_teacher_100trials: roslaunch ssosil eval.launch env:=pointmass checkpoint:=/work/main/data/repro_pmA1/pointmass/cpu_f15_aug_k10_seed1/pipeline/teacher
-    dataset:=/work/main/data/pm800 labels:=/work/main/data/repro_pmA1/pointmass/labels/2ba483694c10_f15_seed1.yaml
-    trials:=100 seeds:=1 out:=/work/main/data/repro_pmA1/pointmass/cpu_f15_aug_k10_seed1/eval_teacher_100trials
-    ns:=repro_16218_1
-  eval_student_1_100trials: roslaunch ssosil eval.launch env:=pointmass checkpoint:=/work/main/data/repro_pmA1/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_1
-    dataset:=/work/main/data/pm800 labels:=/work/main/data/repro_pmA1/pointmass/labels/2ba483694c10_f15_seed1.yaml
-    trials:=100 seeds:=1 out:=/work/main/data/repro_pmA1/pointmass/cpu_f15_aug_k10_seed1/eval_student_1_100trials
-    ns:=repro_16218_2
-runner_git_commit: 8c23fa1d2b54
-updated: '2026-12-22T01:39:32Z'
-dataset_key: 2ba483694c10
+  eval_teacher_100trials: roslaunch ssosil eval.launch env:=pointmass checkpoint:=/work/main/data/repro_it1/pointmass/cpu_f15_aug_k10_seed1/pipeline/teacher
+    dataset:=/work/main/data/pm800 labels:=/work/main/data/repro_it1/pointmass/labels/0e6dac772f18_f15_seed1.yaml
+    trials:=100 seeds:=1 out:=/work/main/data/repro_it1/pointmass/cpu_f15_aug_k10_seed1/eval_teacher_100trials
+    ns:=repro_12624_1
+  eval_student_1_100trials: roslaunch ssosil eval.launch env:=pointmass checkpoint:=/work/main/data/repro_it1/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_1
+    dataset:=/work/main/data/pm800 labels:=/work/main/data/repro_it1/pointmass/labels/0e6dac772f18_f15_seed1.yaml
+    trials:=100 seeds:=1 out:=/work/main/data/repro_it1/pointmass/cpu_f15_aug_k10_seed1/eval_student_1_100trials
+    ns:=repro_12624_2
+runner_git_commit: c5d1e9b1d42a
+updated: '2026-12-22T08:44:01Z'
+dataset_key: 0e6dac772f18

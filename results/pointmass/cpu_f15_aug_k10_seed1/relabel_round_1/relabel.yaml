@@ -9,7 +9,7 @@ request:
   min_confidence: 0
   threads: 1
   report_ks: [1, 10, 50, 100, 200]
-teacher_checkpoint: /work/main/data/repro_pmA1/pointmass/cpu_f15_aug_k10_seed1/pipeline/teacher/ckpt_008000
+teacher_checkpoint: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k10_seed1/pipeline/teacher/ckpt_008000
 teacher_step: 8000
 seed: 1
 dataset_dir: /work/main/data/pm800
@@ -30,9 +30,9 @@ tr_scores:
   50: 0.9674836601307114
   100: 0.9661092955700581
   200: 0.965183369644126
-embed_seconds: 4.817736112
-knn_seconds: 0.850119216
-seconds: 5.746867706
-git_commit: 8c23fa1d2b54923eee5f7f07c9cf48902b38bd73
-created: 2026-12-22T00:54:46Z
+embed_seconds: 1.693049042
+knn_seconds: 0.325755819
+seconds: 2.058362907
+git_commit: e21e850f6c21c85159d29866ca41b9332c744118
+created: 2026-12-22T08:02:12Z
 files: [embeddings.csv, pseudo_pairs.csv, relabel.yaml]

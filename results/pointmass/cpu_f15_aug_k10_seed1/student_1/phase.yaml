@@ -2,13 +2,13 @@ phase: student_1
 round: 1
 complete: true
 step: 8000
-checkpoint: /work/main/data/repro_pmA1/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_1/ckpt_008000
-config: /work/main/data/repro_pmA1/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_1/config.yaml
+checkpoint: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_1/ckpt_008000
+config: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_1/config.yaml
 seed: 2
 dataset_dir: /work/main/data/pm800
 dataset_fingerprint: 368751acdbe76340
-labels_file: /work/main/data/repro_pmA1/pointmass/labels/2ba483694c10_f15_seed1.yaml
-pseudo_pairs: /work/main/data/repro_pmA1/pointmass/cpu_f15_aug_k10_seed1/pipeline/relabel_round_1/pseudo_pairs.csv
+labels_file: /work/main/data/repro_it1/pointmass/labels/0e6dac772f18_f15_seed1.yaml
+pseudo_pairs: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k10_seed1/pipeline/relabel_round_1/pseudo_pairs.csv
 num_pseudo_pairs: 55080
 tr_scores:  # every dataset demo; evaluation only
   1: 0.953625
@@ -18,7 +18,7 @@ tr_scores:  # every dataset demo; evaluation only
   200: 0.9096756249999618
 validation_tr1: 0.9722222222222222
 embeddings: embeddings.csv
-compute_seconds: 2307.7479367280143
-seconds_this_run: 2324.174962042
-git_commit: 8c23fa1d2b54923eee5f7f07c9cf48902b38bd73
-created: 2026-12-22T01:33:30Z
+compute_seconds: 712.1967873150011
+seconds_this_run: 717.557893352
+git_commit: e21e850f6c21c85159d29866ca41b9332c744118
+created: 2026-12-22T08:14:09Z

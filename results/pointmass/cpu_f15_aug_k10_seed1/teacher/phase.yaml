@@ -2,12 +2,12 @@ phase: teacher
 round: 0
 complete: true
 step: 8000
-checkpoint: /work/main/data/repro_pmA1/pointmass/cpu_f15_aug_k10_seed1/pipeline/teacher/ckpt_008000
-config: /work/main/data/repro_pmA1/pointmass/cpu_f15_aug_k10_seed1/pipeline/teacher/config.yaml
+checkpoint: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k10_seed1/pipeline/teacher/ckpt_008000
+config: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k10_seed1/pipeline/teacher/config.yaml
 seed: 1
 dataset_dir: /work/main/data/pm800
 dataset_fingerprint: 368751acdbe76340
-labels_file: /work/main/data/repro_pmA1/pointmass/labels/2ba483694c10_f15_seed1.yaml
+labels_file: /work/main/data/repro_it1/pointmass/labels/0e6dac772f18_f15_seed1.yaml
 tr_scores:  # every dataset demo; evaluation only
   1: 0.93375
   10: 0.9268749999999942
@@ -16,7 +16,7 @@ tr_scores:  # every dataset demo; evaluation only
   200: 0.8948831249999741
 validation_tr1: 0.9722222222222222
 embeddings: embeddings.csv
-compute_seconds: 1344.9429278229998
-seconds_this_run: 1364.809403474
-git_commit: 8c23fa1d2b54923eee5f7f07c9cf48902b38bd73
-created: 2026-12-22T00:54:40Z
+compute_seconds: 516.5532849880008
+seconds_this_run: 523.758138971
+git_commit: e21e850f6c21c85159d29866ca41b9332c744118
+created: 2026-12-22T08:02:10Z

@@ -1,0 +1,24 @@
+phase: student_2
+round: 2
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_2/ckpt_008000
+config: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_2/config.yaml
+seed: 3
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_it1/pointmass/labels/0e6dac772f18_f15_seed1.yaml
+pseudo_pairs: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k10_seed1/pipeline/relabel_round_2/pseudo_pairs.csv
+num_pseudo_pairs: 55080
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9625
+  10: 0.95014999999999
+  50: 0.9358149999999762
+  100: 0.9282824999999674
+  200: 0.9207149999999648
+validation_tr1: 0.9736111111111111
+embeddings: embeddings.csv
+compute_seconds: 723.7997964009988
+seconds_this_run: 728.654052681
+git_commit: c5d1e9b1d42a83fd29b4608f66aa1ae6ff234950
+created: 2026-12-22T08:28:46Z

@@ -1,0 +1,24 @@
+phase: student_3
+round: 3
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_3/ckpt_008000
+config: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_3/config.yaml
+seed: 4
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_it1/pointmass/labels/0e6dac772f18_f15_seed1.yaml
+pseudo_pairs: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k10_seed1/pipeline/relabel_round_3/pseudo_pairs.csv
+num_pseudo_pairs: 55080
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.966625
+  10: 0.9606874999999914
+  50: 0.9497749999999735
+  100: 0.9431899999999647
+  200: 0.9358949999999686
+validation_tr1: 0.9875
+embeddings: embeddings.csv
+compute_seconds: 736.4728002679983
+seconds_this_run: 741.8755203
+git_commit: c5d1e9b1d42a83fd29b4608f66aa1ae6ff234950
+created: 2026-12-22T08:41:09Z
