@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k50_seed0/pipeline/student_1/ckpt_008000
+config: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k50_seed0/pipeline/student_1/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_it0/pointmass/labels/0e6dac772f18_f15_seed0.yaml
+pseudo_pairs: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k50_seed0/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 275400
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.98425
+  10: 0.9836124999999966
+  50: 0.9806849999999885
+  100: 0.9792812499999832
+  200: 0.9766374999999818
+validation_tr1: 0.9791666666666666
+embeddings: embeddings.csv
+compute_seconds: 736.0000723019962
+seconds_this_run: 741.512126791
+git_commit: c5d1e9b1d42a83fd29b4608f66aa1ae6ff234950
+created: 2026-12-22T08:49:44Z

@@ -1,0 +1,24 @@
+phase: student_2
+round: 2
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k50_seed0/pipeline/student_2/ckpt_008000
+config: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k50_seed0/pipeline/student_2/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_it0/pointmass/labels/0e6dac772f18_f15_seed0.yaml
+pseudo_pairs: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k50_seed0/pipeline/relabel_round_2/pseudo_pairs.csv
+num_pseudo_pairs: 275400
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9855
+  10: 0.9857124999999965
+  50: 0.9832724999999892
+  100: 0.9821787499999849
+  200: 0.9804749999999843
+validation_tr1: 0.9888888888888889
+embeddings: embeddings.csv
+compute_seconds: 700.4603378950003
+seconds_this_run: 704.949511911
+git_commit: c5d1e9b1d42a83fd29b4608f66aa1ae6ff234950
+created: 2026-12-22T09:01:32Z

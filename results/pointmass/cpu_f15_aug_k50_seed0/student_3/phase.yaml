@@ -1,0 +1,24 @@
+phase: student_3
+round: 3
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k50_seed0/pipeline/student_3/ckpt_008000
+config: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k50_seed0/pipeline/student_3/config.yaml
+seed: 3
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_it0/pointmass/labels/0e6dac772f18_f15_seed0.yaml
+pseudo_pairs: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k50_seed0/pipeline/relabel_round_3/pseudo_pairs.csv
+num_pseudo_pairs: 275400
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.989375
+  10: 0.9865499999999968
+  50: 0.9845299999999887
+  100: 0.9836874999999824
+  200: 0.9820662499999805
+validation_tr1: 0.9875
+embeddings: embeddings.csv
+compute_seconds: 695.7107026200011
+seconds_this_run: 700.233988979
+git_commit: c5d1e9b1d42a83fd29b4608f66aa1ae6ff234950
+created: 2026-12-22T09:13:14Z
