@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k50_seed1/pipeline/student_1/ckpt_008000
+config: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k50_seed1/pipeline/student_1/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_it1/pointmass/labels/0e6dac772f18_f15_seed1.yaml
+pseudo_pairs: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k50_seed1/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 275400
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.951
+  10: 0.9398374999999927
+  50: 0.9259099999999714
+  100: 0.9178174999999617
+  200: 0.9093087499999605
+validation_tr1: 0.9777777777777777
+embeddings: embeddings.csv
+compute_seconds: 695.167226111999
+seconds_this_run: 699.595161262
+git_commit: 466177e3f84777968052d8b81779e987680273be
+created: 2026-12-22T08:55:52Z

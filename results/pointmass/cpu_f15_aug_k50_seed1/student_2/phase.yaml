@@ -1,0 +1,24 @@
+phase: student_2
+round: 2
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k50_seed1/pipeline/student_2/ckpt_008000
+config: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k50_seed1/pipeline/student_2/config.yaml
+seed: 3
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_it1/pointmass/labels/0e6dac772f18_f15_seed1.yaml
+pseudo_pairs: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k50_seed1/pipeline/relabel_round_2/pseudo_pairs.csv
+num_pseudo_pairs: 275400
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.960875
+  10: 0.951649999999991
+  50: 0.9399824999999712
+  100: 0.9326924999999657
+  200: 0.9247281249999684
+validation_tr1: 0.975
+embeddings: embeddings.csv
+compute_seconds: 661.9595292480019
+seconds_this_run: 666.157822378
+git_commit: 466177e3f84777968052d8b81779e987680273be
+created: 2026-12-22T09:07:00Z

@@ -1,0 +1,24 @@
+phase: student_3
+round: 3
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k50_seed1/pipeline/student_3/ckpt_008000
+config: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k50_seed1/pipeline/student_3/config.yaml
+seed: 4
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_it1/pointmass/labels/0e6dac772f18_f15_seed1.yaml
+pseudo_pairs: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k50_seed1/pipeline/relabel_round_3/pseudo_pairs.csv
+num_pseudo_pairs: 275400
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.96925
+  10: 0.9613499999999904
+  50: 0.9504149999999701
+  100: 0.9443737499999649
+  200: 0.938014374999967
+validation_tr1: 0.9791666666666666
+embeddings: embeddings.csv
+compute_seconds: 689.1253572759983
+seconds_this_run: 693.324719952
+git_commit: 466177e3f84777968052d8b81779e987680273be
+created: 2026-12-22T09:18:35Z
