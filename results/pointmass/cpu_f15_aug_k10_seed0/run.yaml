@@ -37,6 +37,14 @@ commands:
     dataset:=/work/main/data/pm800 labels:=/work/main/data/repro_it0/pointmass/labels/0e6dac772f18_f15_seed0.yaml
     trials:=100 seeds:=0 out:=/work/main/data/repro_it0/pointmass/cpu_f15_aug_k10_seed0/eval_student_1_100trials
     ns:=repro_12154_2
-runner_git_commit: 11aa1f6de69e
-updated: '2026-12-22T08:37:11Z'
+  eval_student_2_100trials: roslaunch ssosil eval.launch env:=pointmass checkpoint:=/work/main/data/repro_it0/pointmass/cpu_f15_aug_k10_seed0/pipeline/student_2
+    dataset:=/work/main/data/pm800 labels:=/work/main/data/repro_it0/pointmass/labels/0e6dac772f18_f15_seed0.yaml
+    trials:=100 seeds:=0 out:=/work/main/data/repro_it0/pointmass/cpu_f15_aug_k10_seed0/eval_student_2_100trials
+    ns:=repro_16330_1
+  eval_student_3_100trials: roslaunch ssosil eval.launch env:=pointmass checkpoint:=/work/main/data/repro_it0/pointmass/cpu_f15_aug_k10_seed0/pipeline/student_3
+    dataset:=/work/main/data/pm800 labels:=/work/main/data/repro_it0/pointmass/labels/0e6dac772f18_f15_seed0.yaml
+    trials:=100 seeds:=0 out:=/work/main/data/repro_it0/pointmass/cpu_f15_aug_k10_seed0/eval_student_3_100trials
+    ns:=repro_16330_2
+runner_git_commit: 0014ec595f41
+updated: '2026-12-22T09:55:37Z'
 dataset_key: 0e6dac772f18

@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k100_seed0/pipeline/student_1/ckpt_008000
+config: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k100_seed0/pipeline/student_1/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_it0/pointmass/labels/0e6dac772f18_f15_seed0.yaml
+pseudo_pairs: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k100_seed0/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 550800
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.98625
+  10: 0.9826624999999981
+  50: 0.9804374999999887
+  100: 0.9789512499999853
+  200: 0.9763087499999832
+validation_tr1: 0.9819444444444444
+embeddings: embeddings.csv
+compute_seconds: 694.8370500850042
+seconds_this_run: 699.288214213
+git_commit: e12b5b1f474a3b494f24684110b49f1ad512c999
+created: 2026-12-22T09:28:08Z

@@ -1,0 +1,24 @@
+phase: student_2
+round: 2
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k100_seed0/pipeline/student_2/ckpt_008000
+config: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k100_seed0/pipeline/student_2/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_it0/pointmass/labels/0e6dac772f18_f15_seed0.yaml
+pseudo_pairs: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k100_seed0/pipeline/relabel_round_2/pseudo_pairs.csv
+num_pseudo_pairs: 550800
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9855
+  10: 0.9854249999999968
+  50: 0.9835399999999893
+  100: 0.9824499999999828
+  200: 0.9804206249999822
+validation_tr1: 0.9847222222222223
+embeddings: embeddings.csv
+compute_seconds: 690.4122870769968
+seconds_this_run: 695.118261157
+git_commit: e12b5b1f474a3b494f24684110b49f1ad512c999
+created: 2026-12-22T09:39:45Z

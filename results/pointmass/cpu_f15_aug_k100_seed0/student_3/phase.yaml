@@ -1,0 +1,24 @@
+phase: student_3
+round: 3
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k100_seed0/pipeline/student_3/ckpt_008000
+config: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k100_seed0/pipeline/student_3/config.yaml
+seed: 3
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_it0/pointmass/labels/0e6dac772f18_f15_seed0.yaml
+pseudo_pairs: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k100_seed0/pipeline/relabel_round_3/pseudo_pairs.csv
+num_pseudo_pairs: 550800
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.988375
+  10: 0.9866749999999967
+  50: 0.985767499999989
+  100: 0.9849124999999856
+  200: 0.983486874999984
+validation_tr1: 0.9861111111111112
+embeddings: embeddings.csv
+compute_seconds: 712.3609866639971
+seconds_this_run: 717.065766386
+git_commit: e12b5b1f474a3b494f24684110b49f1ad512c999
+created: 2026-12-22T09:51:44Z
