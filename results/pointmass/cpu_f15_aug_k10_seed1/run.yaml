@@ -37,6 +37,14 @@ commands:
     dataset:=/work/main/data/pm800 labels:=/work/main/data/repro_it1/pointmass/labels/0e6dac772f18_f15_seed1.yaml
     trials:=100 seeds:=1 out:=/work/main/data/repro_it1/pointmass/cpu_f15_aug_k10_seed1/eval_student_1_100trials
     ns:=repro_12624_2
-runner_git_commit: c5d1e9b1d42a
-updated: '2026-12-22T08:44:01Z'
+  eval_student_2_100trials: roslaunch ssosil eval.launch env:=pointmass checkpoint:=/work/main/data/repro_it1/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_2
+    dataset:=/work/main/data/pm800 labels:=/work/main/data/repro_it1/pointmass/labels/0e6dac772f18_f15_seed1.yaml
+    trials:=100 seeds:=1 out:=/work/main/data/repro_it1/pointmass/cpu_f15_aug_k10_seed1/eval_student_2_100trials
+    ns:=repro_17045_1
+  eval_student_3_100trials: roslaunch ssosil eval.launch env:=pointmass checkpoint:=/work/main/data/repro_it1/pointmass/cpu_f15_aug_k10_seed1/pipeline/student_3
+    dataset:=/work/main/data/pm800 labels:=/work/main/data/repro_it1/pointmass/labels/0e6dac772f18_f15_seed1.yaml
+    trials:=100 seeds:=1 out:=/work/main/data/repro_it1/pointmass/cpu_f15_aug_k10_seed1/eval_student_3_100trials
+    ns:=repro_17045_2
+runner_git_commit: 0014ec595f41
+updated: '2026-12-22T09:58:45Z'
 dataset_key: 0e6dac772f18

@@ -28,6 +28,18 @@ commands:
     3 --k 50 --seed 1 --set loss.self_supervised_weight=0.5 --set loss.augment_labelled=true
     --set optim.weight_decay=1e-4 --student-set loss.self_supervised_weight=0.05 --student-set
     loss.augment_labelled=false --warm-start --set threads=1
-runner_git_commit: c5d1e9b1d42a
-updated: '2026-12-22T09:21:45Z'
+  eval_student_1_100trials: roslaunch ssosil eval.launch env:=pointmass checkpoint:=/work/main/data/repro_it1/pointmass/cpu_f15_aug_k50_seed1/pipeline/student_1
+    dataset:=/work/main/data/pm800 labels:=/work/main/data/repro_it1/pointmass/labels/0e6dac772f18_f15_seed1.yaml
+    trials:=100 seeds:=1 out:=/work/main/data/repro_it1/pointmass/cpu_f15_aug_k50_seed1/eval_student_1_100trials
+    ns:=repro_17045_3
+  eval_student_2_100trials: roslaunch ssosil eval.launch env:=pointmass checkpoint:=/work/main/data/repro_it1/pointmass/cpu_f15_aug_k50_seed1/pipeline/student_2
+    dataset:=/work/main/data/pm800 labels:=/work/main/data/repro_it1/pointmass/labels/0e6dac772f18_f15_seed1.yaml
+    trials:=100 seeds:=1 out:=/work/main/data/repro_it1/pointmass/cpu_f15_aug_k50_seed1/eval_student_2_100trials
+    ns:=repro_17045_4
+  eval_student_3_100trials: roslaunch ssosil eval.launch env:=pointmass checkpoint:=/work/main/data/repro_it1/pointmass/cpu_f15_aug_k50_seed1/pipeline/student_3
+    dataset:=/work/main/data/pm800 labels:=/work/main/data/repro_it1/pointmass/labels/0e6dac772f18_f15_seed1.yaml
+    trials:=100 seeds:=1 out:=/work/main/data/repro_it1/pointmass/cpu_f15_aug_k50_seed1/eval_student_3_100trials
+    ns:=repro_17045_5
+runner_git_commit: 0014ec595f41
+updated: '2026-12-22T09:59:42Z'
 dataset_key: 0e6dac772f18

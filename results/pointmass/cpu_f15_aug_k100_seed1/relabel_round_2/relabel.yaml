@@ -1,0 +1,38 @@
+round: 2
+k: 100
+request:
+  index: flat
+  ivf_lists: 0
+  ivf_probe: 16
+  neighbours: unlabelled
+  selection: knn
+  min_confidence: 0
+  threads: 1
+  report_ks: [1, 10, 50, 100, 200]
+teacher_checkpoint: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k100_seed1/pipeline/student_1/ckpt_008000
+teacher_step: 8000
+seed: 2
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_fingerprint: 368751acdbe76340
+labelled_fraction: 0.15
+num_demos: 6480
+num_labelled: 972
+num_unlabelled: 5508
+pool_size: 5508
+num_pairs: 550800
+num_covered: 5508
+tr_score: 0.9698674655047204
+pseudo_task_accuracy: -1
+tr_scores:
+  1: 0.9773057371096586
+  10: 0.9729302832243978
+  50: 0.9701053013797942
+  100: 0.9698674655046767
+  200: 0.970164306463284
+embed_seconds: 1.723239908
+knn_seconds: 0.345937771
+seconds: 2.152889132
+git_commit: 96b380409e3ba9e1f59b920628b7918b0023cdd6
+created: 2026-12-22T09:33:25Z
+files: [embeddings.csv, pseudo_pairs.csv, relabel.yaml]

@@ -1,0 +1,38 @@
+round: 3
+k: 100
+request:
+  index: flat
+  ivf_lists: 0
+  ivf_probe: 16
+  neighbours: unlabelled
+  selection: knn
+  min_confidence: 0
+  threads: 1
+  report_ks: [1, 10, 50, 100, 200]
+teacher_checkpoint: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k100_seed1/pipeline/student_2/ckpt_008000
+teacher_step: 8000
+seed: 3
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_fingerprint: 368751acdbe76340
+labelled_fraction: 0.15
+num_demos: 6480
+num_labelled: 972
+num_unlabelled: 5508
+pool_size: 5508
+num_pairs: 550800
+num_covered: 5508
+tr_score: 0.9727832244008715
+pseudo_task_accuracy: -1
+tr_scores:
+  1: 0.9767610748002905
+  10: 0.9748366013071873
+  50: 0.9729956427015096
+  100: 0.9727832244008339
+  200: 0.9728631082062049
+embed_seconds: 1.654180532
+knn_seconds: 0.349908751
+seconds: 2.075991723
+git_commit: 96b380409e3ba9e1f59b920628b7918b0023cdd6
+created: 2026-12-22T09:45:29Z
+files: [embeddings.csv, pseudo_pairs.csv, relabel.yaml]

@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k100_seed1/pipeline/student_1/ckpt_008000
+config: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k100_seed1/pipeline/student_1/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_it1/pointmass/labels/0e6dac772f18_f15_seed1.yaml
+pseudo_pairs: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k100_seed1/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 550800
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.951875
+  10: 0.939712499999994
+  50: 0.9242549999999723
+  100: 0.9163162499999644
+  200: 0.9077987499999621
+validation_tr1: 0.9819444444444444
+embeddings: embeddings.csv
+compute_seconds: 682.9888444669956
+seconds_this_run: 687.472682168
+git_commit: 96b380409e3ba9e1f59b920628b7918b0023cdd6
+created: 2026-12-22T09:33:23Z

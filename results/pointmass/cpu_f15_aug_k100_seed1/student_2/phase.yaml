@@ -1,0 +1,24 @@
+phase: student_2
+round: 2
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k100_seed1/pipeline/student_2/ckpt_008000
+config: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k100_seed1/pipeline/student_2/config.yaml
+seed: 3
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_it1/pointmass/labels/0e6dac772f18_f15_seed1.yaml
+pseudo_pairs: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k100_seed1/pipeline/relabel_round_2/pseudo_pairs.csv
+num_pseudo_pairs: 550800
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.96225
+  10: 0.9515624999999924
+  50: 0.9394299999999711
+  100: 0.9321637499999651
+  200: 0.9239868749999631
+validation_tr1: 0.9722222222222222
+embeddings: embeddings.csv
+compute_seconds: 717.0236800449998
+seconds_this_run: 721.37411673
+git_commit: 96b380409e3ba9e1f59b920628b7918b0023cdd6
+created: 2026-12-22T09:45:27Z

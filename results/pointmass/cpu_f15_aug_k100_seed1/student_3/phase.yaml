@@ -1,0 +1,24 @@
+phase: student_3
+round: 3
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k100_seed1/pipeline/student_3/ckpt_008000
+config: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k100_seed1/pipeline/student_3/config.yaml
+seed: 4
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_it1/pointmass/labels/0e6dac772f18_f15_seed1.yaml
+pseudo_pairs: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k100_seed1/pipeline/relabel_round_3/pseudo_pairs.csv
+num_pseudo_pairs: 550800
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9675
+  10: 0.9566499999999911
+  50: 0.9437674999999696
+  100: 0.9365499999999577
+  200: 0.9291862499999607
+validation_tr1: 0.9805555555555555
+embeddings: embeddings.csv
+compute_seconds: 692.6865438559965
+seconds_this_run: 697.341919782
+git_commit: 96b380409e3ba9e1f59b920628b7918b0023cdd6
+created: 2026-12-22T09:57:06Z
