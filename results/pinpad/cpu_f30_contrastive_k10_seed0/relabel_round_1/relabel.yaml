@@ -1,0 +1,38 @@
+round: 1
+k: 10
+request:
+  index: flat
+  ivf_lists: 0
+  ivf_probe: 16
+  neighbours: unlabelled
+  selection: knn
+  min_confidence: 0
+  threads: 1
+  report_ks: [1, 10, 50, 100, 200]
+teacher_checkpoint: /work/main/data/repro_pp30_0/pinpad/cpu_f30_contrastive_k10_seed0/pipeline/teacher/ckpt_003000
+teacher_step: 3000
+seed: 0
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_fingerprint: 32f48e5901dea707
+labelled_fraction: 0.3
+num_demos: 2340
+num_labelled: 702
+num_unlabelled: 1638
+pool_size: 1638
+num_pairs: 16380
+num_covered: 1638
+tr_score: 0.978998778998779
+pseudo_task_accuracy: -1
+tr_scores:
+  1: 0.9822954822954822
+  10: 0.9789987789987789
+  50: 0.9797313797313809
+  100: 0.6038522588522682
+  200: 0.30444749694750134
+embed_seconds: 0.181507821
+knn_seconds: 0.050888673
+seconds: 0.250955963
+git_commit: 0014ec595f4118a9d0455deb42de98a80a23f750
+created: 2026-12-22T09:59:23Z
+files: [embeddings.csv, pseudo_pairs.csv, relabel.yaml]

@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 3000
+checkpoint: /work/main/data/repro_pp30_0/pinpad/cpu_f30_contrastive_k10_seed0/pipeline/student_1/ckpt_003000
+config: /work/main/data/repro_pp30_0/pinpad/cpu_f30_contrastive_k10_seed0/pipeline/student_1/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/main/data/repro_pp30_0/pinpad/labels/149df7a479a4_f30_seed0.yaml
+pseudo_pairs: /work/main/data/repro_pp30_0/pinpad/cpu_f30_contrastive_k10_seed0/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 16380
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.99
+  10: 0.9873999999999999
+  50: 0.9872533333333332
+  100: 0.9672233333332941
+  200: 0.486859999999974
+validation_tr1: 0.9884615384615385
+embeddings: embeddings.csv
+compute_seconds: 131.088418527
+seconds_this_run: 133.031453737
+git_commit: 0014ec595f4118a9d0455deb42de98a80a23f750
+created: 2026-12-22T10:01:36Z

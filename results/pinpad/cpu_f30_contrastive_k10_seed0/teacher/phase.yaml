@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 3000
+checkpoint: /work/main/data/repro_pp30_0/pinpad/cpu_f30_contrastive_k10_seed0/pipeline/teacher/ckpt_003000
+config: /work/main/data/repro_pp30_0/pinpad/cpu_f30_contrastive_k10_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/main/data/repro_pp30_0/pinpad/labels/149df7a479a4_f30_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9826666666666667
+  10: 0.9810666666666673
+  50: 0.9812266666666675
+  100: 0.9567266666666484
+  200: 0.48474999999997787
+validation_tr1: 0.9730769230769231
+embeddings: embeddings.csv
+compute_seconds: 97.1420089709998
+seconds_this_run: 99.283021911
+git_commit: 0014ec595f4118a9d0455deb42de98a80a23f750
+created: 2026-12-22T09:59:23Z

@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 3000
+checkpoint: /work/main/data/repro_pp30_0/pinpad/cpu_f30_self_k10_seed0/pipeline/student_1/ckpt_003000
+config: /work/main/data/repro_pp30_0/pinpad/cpu_f30_self_k10_seed0/pipeline/student_1/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/main/data/repro_pp30_0/pinpad/labels/149df7a479a4_f30_seed0.yaml
+pseudo_pairs: /work/main/data/repro_pp30_0/pinpad/cpu_f30_self_k10_seed0/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 1638
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.996
+  10: 0.9955
+  50: 0.9956600000000002
+  100: 0.9832799999999415
+  200: 0.49314499999997014
+validation_tr1: 0.9923076923076923
+embeddings: embeddings.csv
+compute_seconds: 125.07514753300012
+seconds_this_run: 127.07677464
+git_commit: 419e3af99e800ef472cdcfd7403515b47cc40c52
+created: 2026-12-22T10:05:55Z
