@@ -1,0 +1,121 @@
+status: complete
+rounds: 1
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/main/data/repro_pp30_1/pinpad/labels/149df7a479a4_f30_seed1.yaml
+labelled_fraction: 0.3
+seed: 1
+git_commit: 6fae5c258119ac8e47e5d174d8ba6f274bd2bbf4
+updated: 2026-12-22T10:05:18Z
+seconds_this_run: 214.613807167
+phases:
+  - phase: teacher
+    dir: /work/main/data/repro_pp30_1/pinpad/cpu_f30_contrastive_k10_seed1/pipeline/teacher
+    complete: true
+    checkpoint: /work/main/data/repro_pp30_1/pinpad/cpu_f30_contrastive_k10_seed1/pipeline/teacher/ckpt_003000
+    step: 3000
+    compute_seconds: 88.81154867599994
+    tr_scores:
+      1: 0.9836666666666667
+      10: 0.9844666666666672
+      50: 0.9846333333333337
+      100: 0.961736666666658
+      200: 0.4853433333333142
+    validation_tr1: 0.9846153846153847
+  - phase: relabel_round_1
+    dir: /work/main/data/repro_pp30_1/pinpad/cpu_f30_contrastive_k10_seed1/pipeline/relabel_round_1
+    complete: true
+    step: 0
+    compute_seconds: 0.251638385
+    tr_scores:
+      10: 0.9804639804639804
+  - phase: student_1
+    dir: /work/main/data/repro_pp30_1/pinpad/cpu_f30_contrastive_k10_seed1/pipeline/student_1
+    complete: true
+    checkpoint: /work/main/data/repro_pp30_1/pinpad/cpu_f30_contrastive_k10_seed1/pipeline/student_1/ckpt_003000
+    step: 3000
+    compute_seconds: 121.581742514
+    tr_scores:
+      1: 0.99
+      10: 0.9889333333333332
+      50: 0.9885133333333335
+      100: 0.9686766666666301
+      200: 0.48668666666664406
+    validation_tr1: 0.9923076923076923
+selected:
+  phase: student_1
+  checkpoint: /work/main/data/repro_pp30_1/pinpad/cpu_f30_contrastive_k10_seed1/pipeline/student_1/ckpt_003000
+  validation_tr1: 0.9923076923076923
+settings:
+  k: 10
+  index: flat
+  ivf_lists: 0
+  ivf_probe: 16
+  neighbours: unlabelled
+  teacher_steps: 3000
+  student_steps: 3000
+  dataset_fingerprint: 32f48e5901dea707
+  labels_hash: 6d302e5456f46c44
+  config:
+    env: pinpad
+    phase: teacher
+    seed: 1
+    threads: 2
+    device: cpu
+    dataset_dir: ""
+    labels_file: ""
+    run_dir: ""
+    steps: 3000
+    checkpoint_every: 500
+    keep_checkpoints: 0
+    log_every_seconds: 5
+    metrics_every: 10
+    resume: true
+    init_checkpoint: ""
+    plot_script: ""
+    model:
+      frame_stack: 1
+      image_size: 16
+      conv_channels: [32, 32, 32, 32, 32]
+      conv_strides: [2, 1, 1, 1, 1]
+      feature_dim: 128
+      embedding_dim: 64
+      hidden: 128
+      film_blocks: 3
+      conv_film: false
+      shared_frame_encoder: true
+      input_scale: 1
+      film_zero_init: false
+      conditioning: demo
+      demo_encoder: compositional
+      transformer_layers: 2
+      transformer_heads: 2
+      d_model: 64
+      max_demo_frames: 1
+      status_rows: 2
+    loss:
+      contrastive_weight: 1
+      temperature: 0.1
+      self_supervised_weight: 0
+      pseudo_pair_weight: 0.5
+      augment_labelled: false
+      augment:
+        crop_scale_min: 0.6
+        crop_scale_max: 1
+        crop_ratio_min: 0.75
+        crop_ratio_max: 1.3333333333333333
+        hflip_prob: 0.5
+        vflip_prob: 0.5
+        noise_std: 0
+    optim:
+      batch_size: 64
+      pairs_per_task: 2
+      samples_per_pair: 1
+      ssl_batch_size: 32
+      pseudo_batch_size: 32
+      lr: 0.001
+      warmup_steps: 100
+      cosine_decay: true
+      min_lr_ratio: 0
+      grad_clip_norm: 1
+      weight_decay: 0

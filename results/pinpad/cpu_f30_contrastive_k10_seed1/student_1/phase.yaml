@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 3000
+checkpoint: /work/main/data/repro_pp30_1/pinpad/cpu_f30_contrastive_k10_seed1/pipeline/student_1/ckpt_003000
+config: /work/main/data/repro_pp30_1/pinpad/cpu_f30_contrastive_k10_seed1/pipeline/student_1/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/main/data/repro_pp30_1/pinpad/labels/149df7a479a4_f30_seed1.yaml
+pseudo_pairs: /work/main/data/repro_pp30_1/pinpad/cpu_f30_contrastive_k10_seed1/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 16380
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.99
+  10: 0.9889333333333332
+  50: 0.9885133333333335
+  100: 0.9686766666666301
+  200: 0.48668666666664406
+validation_tr1: 0.9923076923076923
+embeddings: embeddings.csv
+compute_seconds: 121.581742514
+seconds_this_run: 123.518958625
+git_commit: 6fae5c258119ac8e47e5d174d8ba6f274bd2bbf4
+created: 2026-12-22T10:05:18Z

@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 3000
+checkpoint: /work/main/data/repro_pp30_1/pinpad/cpu_f30_self_k10_seed1/pipeline/student_1/ckpt_003000
+config: /work/main/data/repro_pp30_1/pinpad/cpu_f30_self_k10_seed1/pipeline/student_1/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/main/data/repro_pp30_1/pinpad/labels/149df7a479a4_f30_seed1.yaml
+pseudo_pairs: /work/main/data/repro_pp30_1/pinpad/cpu_f30_self_k10_seed1/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 1638
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9953333333333333
+  10: 0.9953666666666667
+  50: 0.9952466666666667
+  100: 0.9811699999999438
+  200: 0.49186499999997113
+validation_tr1: 0.9923076923076923
+embeddings: embeddings.csv
+compute_seconds: 131.86522833600006
+seconds_this_run: 133.936750946
+git_commit: 419e3af99e800ef472cdcfd7403515b47cc40c52
+created: 2026-12-22T10:10:47Z

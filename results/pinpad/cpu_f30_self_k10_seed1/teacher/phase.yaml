@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 3000
+checkpoint: /work/main/data/repro_pp30_1/pinpad/cpu_f30_self_k10_seed1/pipeline/teacher/ckpt_003000
+config: /work/main/data/repro_pp30_1/pinpad/cpu_f30_self_k10_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/main/data/repro_pp30_1/pinpad/labels/149df7a479a4_f30_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9836666666666667
+  10: 0.9844666666666672
+  50: 0.9846333333333337
+  100: 0.961736666666658
+  200: 0.4853433333333142
+validation_tr1: 0.9846153846153847
+embeddings: embeddings.csv
+compute_seconds: 109.3997584879999
+seconds_this_run: 112.232647602
+git_commit: 419e3af99e800ef472cdcfd7403515b47cc40c52
+created: 2026-12-22T10:08:33Z
