@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 3000
+checkpoint: /work/main/data/repro_pp30_2/pinpad/cpu_f30_contrastive_k10_seed2/pipeline/student_1/ckpt_003000
+config: /work/main/data/repro_pp30_2/pinpad/cpu_f30_contrastive_k10_seed2/pipeline/student_1/config.yaml
+seed: 3
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/main/data/repro_pp30_2/pinpad/labels/149df7a479a4_f30_seed2.yaml
+pseudo_pairs: /work/main/data/repro_pp30_2/pinpad/cpu_f30_contrastive_k10_seed2/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 16380
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9933333333333333
+  10: 0.9931333333333333
+  50: 0.9927266666666669
+  100: 0.9767133333332868
+  200: 0.4908383333333046
+validation_tr1: 0.9884615384615385
+embeddings: embeddings.csv
+compute_seconds: 125.79763829199986
+seconds_this_run: 127.804796654
+git_commit: 419e3af99e800ef472cdcfd7403515b47cc40c52
+created: 2026-12-22T10:11:30Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 3000
+checkpoint: /work/main/data/repro_pp30_2/pinpad/cpu_f30_contrastive_k10_seed2/pipeline/teacher/ckpt_003000
+config: /work/main/data/repro_pp30_2/pinpad/cpu_f30_contrastive_k10_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/main/data/repro_pp30_2/pinpad/labels/149df7a479a4_f30_seed2.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9836666666666667
+  10: 0.9833000000000008
+  50: 0.9826933333333344
+  100: 0.9596233333332881
+  200: 0.48774666666663963
+validation_tr1: 0.9884615384615385
+embeddings: embeddings.csv
+compute_seconds: 82.86550041000002
+seconds_this_run: 84.818865567
+git_commit: 419e3af99e800ef472cdcfd7403515b47cc40c52
+created: 2026-12-22T10:09:22Z

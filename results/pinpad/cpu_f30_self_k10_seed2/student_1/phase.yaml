@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 3000
+checkpoint: /work/main/data/repro_pp30_2/pinpad/cpu_f30_self_k10_seed2/pipeline/student_1/ckpt_003000
+config: /work/main/data/repro_pp30_2/pinpad/cpu_f30_self_k10_seed2/pipeline/student_1/config.yaml
+seed: 3
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/main/data/repro_pp30_2/pinpad/labels/149df7a479a4_f30_seed2.yaml
+pseudo_pairs: /work/main/data/repro_pp30_2/pinpad/cpu_f30_self_k10_seed2/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 1638
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9976666666666667
+  10: 0.9970333333333334
+  50: 0.9970066666666667
+  100: 0.9853766666666078
+  200: 0.4940016666666363
+validation_tr1: 0.9923076923076923
+embeddings: embeddings.csv
+compute_seconds: 128.63189511100032
+seconds_this_run: 130.635003215
+git_commit: 4e296a7c59d71fd5c794aba2ea3b2e2e87a3a2d7
+created: 2026-12-22T10:16:06Z
