@@ -220,9 +220,10 @@ class _Group:
             self.iterative_rows(fraction, variant, k, recs)
 
     def iterative_rows(self, fraction, variant, k, recs):
-        rounds = max([int(p.split("_")[1]) for rec in recs for p in rec["_phases"]
+        rounds = max([round_of(p) for rec in recs for p in rec["_phases"]
                       if p.startswith("student_")] + [0])
         stops = [rule_stop_round(rec["_phases"]) for rec in recs]
+        known = [x for x in stops if x is not None]
         m, s, nn = mean_std(stops)
         self.csv_row("iterative", fraction, variant, k, "stopping_rule", "last_round", m, s, nn,
                      run_names(recs))
@@ -251,7 +252,6 @@ class _Group:
             train, held, _ = self.successes(present, phase)
             add(phase, "train_success", train, 100.0, 1)
             add(phase, "held_out_success", held, 100.0, 1)
-            known = [x for x in stops if x is not None]
             cells.append("%d of %d" % (known.count(r), len(known)) if r and known else "–")
             self.md.write("| %s | %s | %s | %s | %s | %d |\n" % (
                 fraction_label(fraction), variant, k, phase.replace("_", " "),
