@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k200_seed0/pipeline/student_1/ckpt_008000
+config: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k200_seed0/pipeline/student_1/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_it0/pointmass/labels/0e6dac772f18_f15_seed0.yaml
+pseudo_pairs: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k200_seed0/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 1101600
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.984125
+  10: 0.9828499999999973
+  50: 0.9799024999999891
+  100: 0.9781249999999811
+  200: 0.975603124999982
+validation_tr1: 0.9791666666666666
+embeddings: embeddings.csv
+compute_seconds: 665.9105055950012
+seconds_this_run: 669.836137636
+git_commit: ac323b10012b26b2e979660fc4dd5c820195636e
+created: 2026-12-22T10:42:15Z

@@ -1,0 +1,24 @@
+phase: student_2
+round: 2
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k200_seed0/pipeline/student_2/ckpt_008000
+config: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k200_seed0/pipeline/student_2/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_it0/pointmass/labels/0e6dac772f18_f15_seed0.yaml
+pseudo_pairs: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k200_seed0/pipeline/relabel_round_2/pseudo_pairs.csv
+num_pseudo_pairs: 1101600
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.986875
+  10: 0.9853624999999975
+  50: 0.983359999999989
+  100: 0.9819087499999848
+  200: 0.9800268749999823
+validation_tr1: 0.9861111111111112
+embeddings: embeddings.csv
+compute_seconds: 670.3791481099996
+seconds_this_run: 674.662411126
+git_commit: ac323b10012b26b2e979660fc4dd5c820195636e
+created: 2026-12-22T10:53:31Z

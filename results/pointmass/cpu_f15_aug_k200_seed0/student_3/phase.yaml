@@ -1,0 +1,24 @@
+phase: student_3
+round: 3
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k200_seed0/pipeline/student_3/ckpt_008000
+config: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k200_seed0/pipeline/student_3/config.yaml
+seed: 3
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_it0/pointmass/labels/0e6dac772f18_f15_seed0.yaml
+pseudo_pairs: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k200_seed0/pipeline/relabel_round_3/pseudo_pairs.csv
+num_pseudo_pairs: 1101600
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.987375
+  10: 0.9876874999999973
+  50: 0.9859974999999902
+  100: 0.9854612499999857
+  200: 0.9843218749999836
+validation_tr1: 0.9875
+embeddings: embeddings.csv
+compute_seconds: 673.3332870649974
+seconds_this_run: 677.735877147
+git_commit: ac323b10012b26b2e979660fc4dd5c820195636e
+created: 2026-12-22T11:04:51Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k200_seed0/pipeline/teacher/ckpt_008000
+config: /work/main/data/repro_it0/pointmass/cpu_f15_aug_k200_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_it0/pointmass/labels/0e6dac772f18_f15_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.952
+  10: 0.9366249999999974
+  50: 0.9233024999999885
+  100: 0.9160674999999842
+  200: 0.9072349999999824
+validation_tr1: 0.9791666666666666
+embeddings: embeddings.csv
+compute_seconds: 502.6202832100026
+seconds_this_run: 509.559520635
+git_commit: e21e850f6c21c85159d29866ca41b9332c744118
+created: 2026-12-22T07:56:15Z
