@@ -1,20 +1,20 @@
 status: complete
-rounds: 1
+rounds: 3
 dataset_dir: /work/main/data/pm800
 dataset_fingerprint: 368751acdbe76340
-labels_file: /work/main/data/repro_pmA2/pointmass/labels/2ba483694c10_f15_seed2.yaml
+labels_file: /work/main/data/repro_it2/pointmass/labels/0e6dac772f18_f15_seed2.yaml
 labelled_fraction: 0.15
 seed: 2
-git_commit: 8c23fa1d2b54923eee5f7f07c9cf48902b38bd73
-updated: 2026-12-22T01:33:43Z
-seconds_this_run: 3707.453981077
+git_commit: ac323b10012b26b2e979660fc4dd5c820195636e
+updated: 2026-12-22T11:16:11Z
+seconds_this_run: 1370.12924304
 phases:
   - phase: teacher
-    dir: /work/main/data/repro_pmA2/pointmass/cpu_f15_aug_k10_seed2/pipeline/teacher
+    dir: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k10_seed2/pipeline/teacher
     complete: true
-    checkpoint: /work/main/data/repro_pmA2/pointmass/cpu_f15_aug_k10_seed2/pipeline/teacher/ckpt_008000
+    checkpoint: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k10_seed2/pipeline/teacher/ckpt_008000
     step: 8000
-    compute_seconds: 1309.646973212
+    compute_seconds: 518.9090972949998
     tr_scores:
       1: 0.97175
       10: 0.9653749999999949
@@ -23,18 +23,18 @@ phases:
       200: 0.9477674999999806
     validation_tr1: 0.9722222222222222
   - phase: relabel_round_1
-    dir: /work/main/data/repro_pmA2/pointmass/cpu_f15_aug_k10_seed2/pipeline/relabel_round_1
+    dir: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k10_seed2/pipeline/relabel_round_1
     complete: true
     step: 0
-    compute_seconds: 6.574352775
+    compute_seconds: 1.950521957
     tr_scores:
       10: 0.9788671023965142
   - phase: student_1
-    dir: /work/main/data/repro_pmA2/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_1
+    dir: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_1
     complete: true
-    checkpoint: /work/main/data/repro_pmA2/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_1/ckpt_008000
+    checkpoint: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_1/ckpt_008000
     step: 8000
-    compute_seconds: 2353.7854261710117
+    compute_seconds: 658.2254305360008
     tr_scores:
       1: 0.97875
       10: 0.9744374999999934
@@ -42,10 +42,50 @@ phases:
       100: 0.9676662499999706
       200: 0.9644224999999709
     validation_tr1: 0.9791666666666666
+  - phase: relabel_round_2
+    dir: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k10_seed2/pipeline/relabel_round_2
+    complete: true
+    step: 0
+    compute_seconds: 4.878103107
+    tr_scores:
+      10: 0.9805374001452433
+  - phase: student_2
+    dir: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_2
+    complete: true
+    checkpoint: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_2/ckpt_008000
+    step: 8000
+    compute_seconds: 675.927349617001
+    tr_scores:
+      1: 0.983625
+      10: 0.979937499999994
+      50: 0.9757649999999738
+      100: 0.9738237499999677
+      200: 0.9714781249999693
+    validation_tr1: 0.9819444444444444
+  - phase: relabel_round_3
+    dir: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k10_seed2/pipeline/relabel_round_3
+    complete: true
+    step: 0
+    compute_seconds: 2.002430652
+    tr_scores:
+      10: 0.9817175018155411
+  - phase: student_3
+    dir: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_3
+    complete: true
+    checkpoint: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_3/ckpt_008000
+    step: 8000
+    compute_seconds: 678.7605607829997
+    tr_scores:
+      1: 0.984375
+      10: 0.9807749999999937
+      50: 0.9770674999999756
+      100: 0.9752474999999736
+      200: 0.973676249999971
+    validation_tr1: 0.9861111111111112
 selected:
-  phase: student_1
-  checkpoint: /work/main/data/repro_pmA2/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_1/ckpt_008000
-  validation_tr1: 0.9791666666666666
+  phase: student_3
+  checkpoint: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_3/ckpt_008000
+  validation_tr1: 0.9861111111111112
 settings:
   k: 10
   index: flat

@@ -11,32 +11,40 @@ overrides:
 seed: 2
 k: 10
 steps: null
-rounds: 1
+rounds: 3
 methods:
   +Contrastive+Aug: teacher
   +Contrastive+Aug+Relabel: student_1
 not_applicable: {}
-iterative: false
+iterative: true
 held_out_tasks:
 - 9
 dataset_dir: /work/main/data/pm800
-labels_file: /work/main/data/repro_pmA2/pointmass/labels/2ba483694c10_f15_seed2.yaml
-work_dir: /work/main/data/repro_pmA2/pointmass/cpu_f15_aug_k10_seed2
+labels_file: /work/main/data/repro_it2/pointmass/labels/0e6dac772f18_f15_seed2.yaml
+work_dir: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k10_seed2
 commands:
   pipeline: /work/main/devel/lib/ssosil_learning/pipeline --config src/ssosil_learning/config/pointmass.yaml
-    --dataset /work/main/data/pm800 --labels /work/main/data/repro_pmA2/pointmass/labels/2ba483694c10_f15_seed2.yaml
-    --out /work/main/data/repro_pmA2/pointmass/cpu_f15_aug_k10_seed2/pipeline --rounds
-    1 --k 10 --seed 2 --set loss.self_supervised_weight=0.5 --set loss.augment_labelled=true
+    --dataset /work/main/data/pm800 --labels /work/main/data/repro_it2/pointmass/labels/0e6dac772f18_f15_seed2.yaml
+    --out /work/main/data/repro_it2/pointmass/cpu_f15_aug_k10_seed2/pipeline --rounds
+    3 --k 10 --seed 2 --set loss.self_supervised_weight=0.5 --set loss.augment_labelled=true
     --set optim.weight_decay=1e-4 --student-set loss.self_supervised_weight=0.05 --student-set
     loss.augment_labelled=false --warm-start --set threads=1
-  eval_teacher_100trials: roslaunch ssosil eval.launch env:=pointmass checkpoint:=/work/main/data/repro_pmA2/pointmass/cpu_f15_aug_k10_seed2/pipeline/teacher
-    dataset:=/work/main/data/pm800 labels:=/work/main/data/repro_pmA2/pointmass/labels/2ba483694c10_f15_seed2.yaml
-    trials:=100 seeds:=2 out:=/work/main/data/repro_pmA2/pointmass/cpu_f15_aug_k10_seed2/eval_teacher_100trials
-    ns:=repro_16219_1
-  eval_student_1_100trials: roslaunch ssosil eval.launch env:=pointmass checkpoint:=/work/main/data/repro_pmA2/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_1
-    dataset:=/work/main/data/pm800 labels:=/work/main/data/repro_pmA2/pointmass/labels/2ba483694c10_f15_seed2.yaml
-    trials:=100 seeds:=2 out:=/work/main/data/repro_pmA2/pointmass/cpu_f15_aug_k10_seed2/eval_student_1_100trials
-    ns:=repro_16219_2
-runner_git_commit: 8c23fa1d2b54
-updated: '2026-12-22T01:39:43Z'
-dataset_key: 2ba483694c10
+  eval_teacher_100trials: roslaunch ssosil eval.launch env:=pointmass checkpoint:=/work/main/data/repro_it2/pointmass/cpu_f15_aug_k10_seed2/pipeline/teacher
+    dataset:=/work/main/data/pm800 labels:=/work/main/data/repro_it2/pointmass/labels/0e6dac772f18_f15_seed2.yaml
+    trials:=100 seeds:=2 out:=/work/main/data/repro_it2/pointmass/cpu_f15_aug_k10_seed2/eval_teacher_100trials
+    ns:=repro_30624_1
+  eval_student_1_100trials: roslaunch ssosil eval.launch env:=pointmass checkpoint:=/work/main/data/repro_it2/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_1
+    dataset:=/work/main/data/pm800 labels:=/work/main/data/repro_it2/pointmass/labels/0e6dac772f18_f15_seed2.yaml
+    trials:=100 seeds:=2 out:=/work/main/data/repro_it2/pointmass/cpu_f15_aug_k10_seed2/eval_student_1_100trials
+    ns:=repro_30624_2
+  eval_student_2_100trials: roslaunch ssosil eval.launch env:=pointmass checkpoint:=/work/main/data/repro_it2/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_2
+    dataset:=/work/main/data/pm800 labels:=/work/main/data/repro_it2/pointmass/labels/0e6dac772f18_f15_seed2.yaml
+    trials:=100 seeds:=2 out:=/work/main/data/repro_it2/pointmass/cpu_f15_aug_k10_seed2/eval_student_2_100trials
+    ns:=repro_30939_1
+  eval_student_3_100trials: roslaunch ssosil eval.launch env:=pointmass checkpoint:=/work/main/data/repro_it2/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_3
+    dataset:=/work/main/data/pm800 labels:=/work/main/data/repro_it2/pointmass/labels/0e6dac772f18_f15_seed2.yaml
+    trials:=100 seeds:=2 out:=/work/main/data/repro_it2/pointmass/cpu_f15_aug_k10_seed2/eval_student_3_100trials
+    ns:=repro_30939_2
+runner_git_commit: ac323b10012b
+updated: '2026-12-22T11:19:54Z'
+dataset_key: 0e6dac772f18

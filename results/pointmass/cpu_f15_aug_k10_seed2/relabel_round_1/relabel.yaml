@@ -9,7 +9,7 @@ request:
   min_confidence: 0
   threads: 1
   report_ks: [1, 10, 50, 100, 200]
-teacher_checkpoint: /work/main/data/repro_pmA2/pointmass/cpu_f15_aug_k10_seed2/pipeline/teacher/ckpt_008000
+teacher_checkpoint: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k10_seed2/pipeline/teacher/ckpt_008000
 teacher_step: 8000
 seed: 2
 dataset_dir: /work/main/data/pm800
@@ -30,9 +30,9 @@ tr_scores:
   50: 0.9778721859113955
   100: 0.9772458242556158
   200: 0.9766476034858235
-embed_seconds: 5.403577955
-knn_seconds: 0.947231766
-seconds: 6.57391607
-git_commit: 8c23fa1d2b54923eee5f7f07c9cf48902b38bd73
-created: 2026-12-22T00:54:14Z
+embed_seconds: 1.554207513
+knn_seconds: 0.361691314
+seconds: 1.950521957
+git_commit: ac323b10012b26b2e979660fc4dd5c820195636e
+created: 2026-12-22T10:39:52Z
 files: [embeddings.csv, pseudo_pairs.csv, relabel.yaml]

@@ -4,15 +4,15 @@ seed: 3
 threads: 1
 device: cpu
 dataset_dir: /work/main/data/pm800
-labels_file: /work/main/data/repro_pmA2/pointmass/labels/2ba483694c10_f15_seed2.yaml
-run_dir: /work/main/data/repro_pmA2/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_1
+labels_file: /work/main/data/repro_it2/pointmass/labels/0e6dac772f18_f15_seed2.yaml
+run_dir: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_1
 steps: 8000
 checkpoint_every: 1000
 keep_checkpoints: 0
 log_every_seconds: 5
 metrics_every: 10
 resume: true
-init_checkpoint: /work/main/data/repro_pmA2/pointmass/cpu_f15_aug_k10_seed2/pipeline/teacher
+init_checkpoint: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k10_seed2/pipeline/teacher
 plot_script: ""
 model:
   frame_stack: 2

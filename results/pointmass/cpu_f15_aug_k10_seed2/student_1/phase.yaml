@@ -2,13 +2,13 @@ phase: student_1
 round: 1
 complete: true
 step: 8000
-checkpoint: /work/main/data/repro_pmA2/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_1/ckpt_008000
-config: /work/main/data/repro_pmA2/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_1/config.yaml
+checkpoint: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_1/ckpt_008000
+config: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_1/config.yaml
 seed: 3
 dataset_dir: /work/main/data/pm800
 dataset_fingerprint: 368751acdbe76340
-labels_file: /work/main/data/repro_pmA2/pointmass/labels/2ba483694c10_f15_seed2.yaml
-pseudo_pairs: /work/main/data/repro_pmA2/pointmass/cpu_f15_aug_k10_seed2/pipeline/relabel_round_1/pseudo_pairs.csv
+labels_file: /work/main/data/repro_it2/pointmass/labels/0e6dac772f18_f15_seed2.yaml
+pseudo_pairs: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k10_seed2/pipeline/relabel_round_1/pseudo_pairs.csv
 num_pseudo_pairs: 55080
 tr_scores:  # every dataset demo; evaluation only
   1: 0.97875
@@ -18,7 +18,7 @@ tr_scores:  # every dataset demo; evaluation only
   200: 0.9644224999999709
 validation_tr1: 0.9791666666666666
 embeddings: embeddings.csv
-compute_seconds: 2353.7854261710117
-seconds_this_run: 2369.42249554
-git_commit: 8c23fa1d2b54923eee5f7f07c9cf48902b38bd73
-created: 2026-12-22T01:33:43Z
+compute_seconds: 658.2254305360008
+seconds_this_run: 662.690520368
+git_commit: ac323b10012b26b2e979660fc4dd5c820195636e
+created: 2026-12-22T10:50:55Z

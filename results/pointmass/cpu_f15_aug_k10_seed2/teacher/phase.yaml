@@ -2,12 +2,12 @@ phase: teacher
 round: 0
 complete: true
 step: 8000
-checkpoint: /work/main/data/repro_pmA2/pointmass/cpu_f15_aug_k10_seed2/pipeline/teacher/ckpt_008000
-config: /work/main/data/repro_pmA2/pointmass/cpu_f15_aug_k10_seed2/pipeline/teacher/config.yaml
+checkpoint: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k10_seed2/pipeline/teacher/ckpt_008000
+config: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k10_seed2/pipeline/teacher/config.yaml
 seed: 2
 dataset_dir: /work/main/data/pm800
 dataset_fingerprint: 368751acdbe76340
-labels_file: /work/main/data/repro_pmA2/pointmass/labels/2ba483694c10_f15_seed2.yaml
+labels_file: /work/main/data/repro_it2/pointmass/labels/0e6dac772f18_f15_seed2.yaml
 tr_scores:  # every dataset demo; evaluation only
   1: 0.97175
   10: 0.9653749999999949
@@ -16,7 +16,7 @@ tr_scores:  # every dataset demo; evaluation only
   200: 0.9477674999999806
 validation_tr1: 0.9722222222222222
 embeddings: embeddings.csv
-compute_seconds: 1309.646973212
-seconds_this_run: 1331.400592043
-git_commit: 8c23fa1d2b54923eee5f7f07c9cf48902b38bd73
-created: 2026-12-22T00:54:07Z
+compute_seconds: 518.9090972949998
+seconds_this_run: 526.299597149
+git_commit: ac323b10012b26b2e979660fc4dd5c820195636e
+created: 2026-12-22T10:39:50Z

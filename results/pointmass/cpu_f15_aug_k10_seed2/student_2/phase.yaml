@@ -1,0 +1,24 @@
+phase: student_2
+round: 2
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_2/ckpt_008000
+config: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_2/config.yaml
+seed: 4
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_it2/pointmass/labels/0e6dac772f18_f15_seed2.yaml
+pseudo_pairs: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k10_seed2/pipeline/relabel_round_2/pseudo_pairs.csv
+num_pseudo_pairs: 55080
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.983625
+  10: 0.979937499999994
+  50: 0.9757649999999738
+  100: 0.9738237499999677
+  200: 0.9714781249999693
+validation_tr1: 0.9819444444444444
+embeddings: embeddings.csv
+compute_seconds: 675.927349617001
+seconds_this_run: 680.1192084
+git_commit: ac323b10012b26b2e979660fc4dd5c820195636e
+created: 2026-12-22T11:04:46Z

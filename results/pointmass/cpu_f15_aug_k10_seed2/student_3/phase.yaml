@@ -1,0 +1,24 @@
+phase: student_3
+round: 3
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_3/ckpt_008000
+config: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k10_seed2/pipeline/student_3/config.yaml
+seed: 5
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_it2/pointmass/labels/0e6dac772f18_f15_seed2.yaml
+pseudo_pairs: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k10_seed2/pipeline/relabel_round_3/pseudo_pairs.csv
+num_pseudo_pairs: 55080
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.984375
+  10: 0.9807749999999937
+  50: 0.9770674999999756
+  100: 0.9752474999999736
+  200: 0.973676249999971
+validation_tr1: 0.9861111111111112
+embeddings: embeddings.csv
+compute_seconds: 678.7605607829997
+seconds_this_run: 683.072033418
+git_commit: ac323b10012b26b2e979660fc4dd5c820195636e
+created: 2026-12-22T11:16:11Z
