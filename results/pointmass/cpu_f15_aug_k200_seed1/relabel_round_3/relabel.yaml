@@ -1,0 +1,38 @@
+round: 3
+k: 200
+request:
+  index: flat
+  ivf_lists: 0
+  ivf_probe: 16
+  neighbours: unlabelled
+  selection: knn
+  min_confidence: 0
+  threads: 1
+  report_ks: [1, 10, 50, 100, 200]
+teacher_checkpoint: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k200_seed1/pipeline/student_2/ckpt_008000
+teacher_step: 8000
+seed: 3
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_fingerprint: 368751acdbe76340
+labelled_fraction: 0.15
+num_demos: 6480
+num_labelled: 972
+num_unlabelled: 5508
+pool_size: 5508
+num_pairs: 1101600
+num_covered: 5508
+tr_score: 0.9737808641975308
+pseudo_task_accuracy: -1
+tr_scores:
+  1: 0.9762164124909223
+  10: 0.9749092229484365
+  50: 0.9739433551198092
+  100: 0.9736928104574772
+  200: 0.9737808641974882
+embed_seconds: 1.774326626
+knn_seconds: 0.35055778
+seconds: 2.243236251
+git_commit: ac323b10012b26b2e979660fc4dd5c820195636e
+created: 2026-12-22T11:33:03Z
+files: [embeddings.csv, pseudo_pairs.csv, relabel.yaml]

@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k200_seed1/pipeline/student_1/ckpt_008000
+config: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k200_seed1/pipeline/student_1/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_it1/pointmass/labels/0e6dac772f18_f15_seed1.yaml
+pseudo_pairs: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k200_seed1/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 1101600
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.954125
+  10: 0.9422499999999914
+  50: 0.9273374999999723
+  100: 0.9195412499999656
+  200: 0.9108524999999602
+validation_tr1: 0.9763888888888889
+embeddings: embeddings.csv
+compute_seconds: 689.0379010239976
+seconds_this_run: 693.808116381
+git_commit: ac323b10012b26b2e979660fc4dd5c820195636e
+created: 2026-12-22T11:20:51Z

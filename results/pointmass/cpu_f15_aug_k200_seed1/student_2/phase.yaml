@@ -1,0 +1,24 @@
+phase: student_2
+round: 2
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k200_seed1/pipeline/student_2/ckpt_008000
+config: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k200_seed1/pipeline/student_2/config.yaml
+seed: 3
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_it1/pointmass/labels/0e6dac772f18_f15_seed1.yaml
+pseudo_pairs: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k200_seed1/pipeline/relabel_round_2/pseudo_pairs.csv
+num_pseudo_pairs: 1101600
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9615
+  10: 0.9506124999999925
+  50: 0.9387649999999754
+  100: 0.9313674999999637
+  200: 0.9226137499999666
+validation_tr1: 0.9805555555555555
+embeddings: embeddings.csv
+compute_seconds: 721.9892141270014
+seconds_this_run: 726.724577724
+git_commit: ac323b10012b26b2e979660fc4dd5c820195636e
+created: 2026-12-22T11:33:00Z

@@ -1,0 +1,24 @@
+phase: student_3
+round: 3
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k200_seed1/pipeline/student_3/ckpt_008000
+config: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k200_seed1/pipeline/student_3/config.yaml
+seed: 4
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_it1/pointmass/labels/0e6dac772f18_f15_seed1.yaml
+pseudo_pairs: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k200_seed1/pipeline/relabel_round_3/pseudo_pairs.csv
+num_pseudo_pairs: 1101600
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.972875
+  10: 0.9607999999999927
+  50: 0.9466974999999739
+  100: 0.9396762499999634
+  200: 0.9322956249999649
+validation_tr1: 0.9763888888888889
+embeddings: embeddings.csv
+compute_seconds: 712.0347405849997
+seconds_this_run: 716.422867799
+git_commit: ac323b10012b26b2e979660fc4dd5c820195636e
+created: 2026-12-22T11:44:59Z

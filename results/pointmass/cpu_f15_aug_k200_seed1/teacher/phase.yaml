@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k200_seed1/pipeline/teacher/ckpt_008000
+config: /work/main/data/repro_it1/pointmass/cpu_f15_aug_k200_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_it1/pointmass/labels/0e6dac772f18_f15_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.93375
+  10: 0.9268749999999942
+  50: 0.914339999999978
+  100: 0.9053987499999776
+  200: 0.8948831249999741
+validation_tr1: 0.9722222222222222
+embeddings: embeddings.csv
+compute_seconds: 516.5532849880008
+seconds_this_run: 523.758138971
+git_commit: e21e850f6c21c85159d29866ca41b9332c744118
+created: 2026-12-22T08:02:10Z
