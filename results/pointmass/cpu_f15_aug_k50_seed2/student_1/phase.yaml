@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k50_seed2/pipeline/student_1/ckpt_008000
+config: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k50_seed2/pipeline/student_1/config.yaml
+seed: 3
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_it2/pointmass/labels/0e6dac772f18_f15_seed2.yaml
+pseudo_pairs: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k50_seed2/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 275400
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.978
+  10: 0.9735249999999911
+  50: 0.9696949999999741
+  100: 0.9670887499999714
+  200: 0.9638756249999757
+validation_tr1: 0.9833333333333333
+embeddings: embeddings.csv
+compute_seconds: 703.9070755759991
+seconds_this_run: 708.401606179
+git_commit: 781622cea86698df19e8fe88f1a30b668b3912ef
+created: 2026-12-22T11:41:06Z

@@ -1,0 +1,24 @@
+phase: student_2
+round: 2
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k50_seed2/pipeline/student_2/ckpt_008000
+config: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k50_seed2/pipeline/student_2/config.yaml
+seed: 4
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_it2/pointmass/labels/0e6dac772f18_f15_seed2.yaml
+pseudo_pairs: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k50_seed2/pipeline/relabel_round_2/pseudo_pairs.csv
+num_pseudo_pairs: 275400
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.98325
+  10: 0.9791124999999938
+  50: 0.974764999999972
+  100: 0.97241374999997
+  200: 0.9698418749999687
+validation_tr1: 0.9833333333333333
+embeddings: embeddings.csv
+compute_seconds: 699.0266002080018
+seconds_this_run: 703.845000166
+git_commit: 781622cea86698df19e8fe88f1a30b668b3912ef
+created: 2026-12-22T11:52:52Z

@@ -1,0 +1,24 @@
+phase: student_3
+round: 3
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k50_seed2/pipeline/student_3/ckpt_008000
+config: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k50_seed2/pipeline/student_3/config.yaml
+seed: 5
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_it2/pointmass/labels/0e6dac772f18_f15_seed2.yaml
+pseudo_pairs: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k50_seed2/pipeline/relabel_round_3/pseudo_pairs.csv
+num_pseudo_pairs: 275400
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.985625
+  10: 0.9819624999999935
+  50: 0.978652499999977
+  100: 0.9777487499999753
+  200: 0.9769412499999731
+validation_tr1: 0.9930555555555556
+embeddings: embeddings.csv
+compute_seconds: 679.5620630719983
+seconds_this_run: 684.031109626
+git_commit: 781622cea86698df19e8fe88f1a30b668b3912ef
+created: 2026-12-22T12:04:18Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k50_seed2/pipeline/teacher/ckpt_008000
+config: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k50_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_it2/pointmass/labels/0e6dac772f18_f15_seed2.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.97175
+  10: 0.9653749999999949
+  50: 0.9581099999999847
+  100: 0.953759999999976
+  200: 0.9477674999999806
+validation_tr1: 0.9722222222222222
+embeddings: embeddings.csv
+compute_seconds: 542.7920534220023
+seconds_this_run: 550.261799119
+git_commit: 781622cea86698df19e8fe88f1a30b668b3912ef
+created: 2026-12-22T11:29:15Z
