@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_pm5_0/pointmass/cpu_f5_aug_k10_seed0/pipeline/student_1/ckpt_008000
+config: /work/main/data/repro_pm5_0/pointmass/cpu_f5_aug_k10_seed0/pipeline/student_1/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_pm5_0/pointmass/labels/0e6dac772f18_f5_seed0.yaml
+pseudo_pairs: /work/main/data/repro_pm5_0/pointmass/cpu_f5_aug_k10_seed0/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 61560
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.943625
+  10: 0.9291374999999851
+  50: 0.9120899999999617
+  100: 0.9022999999999604
+  200: 0.8910718749999633
+validation_tr1: 0.9402777777777778
+embeddings: embeddings.csv
+compute_seconds: 690.6979664049989
+seconds_this_run: 695.092852587
+git_commit: 08e5bb79cf0108fe72b2b43f5d1d1089e61339fc
+created: 2026-12-22T12:10:24Z

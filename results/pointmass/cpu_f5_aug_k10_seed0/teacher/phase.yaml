@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_pm5_0/pointmass/cpu_f5_aug_k10_seed0/pipeline/teacher/ckpt_008000
+config: /work/main/data/repro_pm5_0/pointmass/cpu_f5_aug_k10_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_pm5_0/pointmass/labels/0e6dac772f18_f5_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.926
+  10: 0.9098874999999913
+  50: 0.8907874999999716
+  100: 0.8803987499999697
+  200: 0.870598749999975
+validation_tr1: 0.9527777777777777
+embeddings: embeddings.csv
+compute_seconds: 535.0843318619985
+seconds_this_run: 542.337151108
+git_commit: 08e5bb79cf0108fe72b2b43f5d1d1089e61339fc
+created: 2026-12-22T11:58:46Z
