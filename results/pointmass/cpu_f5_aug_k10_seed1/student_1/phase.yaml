@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_pm5_1/pointmass/cpu_f5_aug_k10_seed1/pipeline/student_1/ckpt_008000
+config: /work/main/data/repro_pm5_1/pointmass/cpu_f5_aug_k10_seed1/pipeline/student_1/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_pm5_1/pointmass/labels/0e6dac772f18_f5_seed1.yaml
+pseudo_pairs: /work/main/data/repro_pm5_1/pointmass/cpu_f5_aug_k10_seed1/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 61560
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.953375
+  10: 0.9435249999999873
+  50: 0.9295174999999665
+  100: 0.9218099999999643
+  200: 0.9129906249999672
+validation_tr1: 0.975
+embeddings: embeddings.csv
+compute_seconds: 695.1261293259994
+seconds_this_run: 699.638564529
+git_commit: 4fcd71daf04e3602b6cab62168b5f561a331ac00
+created: 2026-12-22T12:33:05Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_pm5_1/pointmass/cpu_f5_aug_k10_seed1/pipeline/teacher/ckpt_008000
+config: /work/main/data/repro_pm5_1/pointmass/cpu_f5_aug_k10_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_pm5_1/pointmass/labels/0e6dac772f18_f5_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.946625
+  10: 0.9300624999999898
+  50: 0.9105024999999727
+  100: 0.8977687499999649
+  200: 0.8825587499999654
+validation_tr1: 0.9694444444444444
+embeddings: embeddings.csv
+compute_seconds: 501.2366627950021
+seconds_this_run: 508.088376971
+git_commit: 4fcd71daf04e3602b6cab62168b5f561a331ac00
+created: 2026-12-22T12:21:23Z
