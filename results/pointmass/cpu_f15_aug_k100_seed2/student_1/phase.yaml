@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k100_seed2/pipeline/student_1/ckpt_008000
+config: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k100_seed2/pipeline/student_1/config.yaml
+seed: 3
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_it2/pointmass/labels/0e6dac772f18_f15_seed2.yaml
+pseudo_pairs: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k100_seed2/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 550800
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.97825
+  10: 0.9750124999999918
+  50: 0.9704624999999732
+  100: 0.9676749999999744
+  200: 0.9642856249999769
+validation_tr1: 0.9819444444444444
+embeddings: embeddings.csv
+compute_seconds: 701.7793401139994
+seconds_this_run: 706.287853615
+git_commit: ea2f97a8a5e9a9c266b91448662e6c08bc7f35ad
+created: 2026-12-22T12:20:39Z

@@ -1,0 +1,24 @@
+phase: student_2
+round: 2
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k100_seed2/pipeline/student_2/ckpt_008000
+config: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k100_seed2/pipeline/student_2/config.yaml
+seed: 4
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_it2/pointmass/labels/0e6dac772f18_f15_seed2.yaml
+pseudo_pairs: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k100_seed2/pipeline/relabel_round_2/pseudo_pairs.csv
+num_pseudo_pairs: 550800
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.982875
+  10: 0.9786374999999937
+  50: 0.9742124999999761
+  100: 0.9717387499999719
+  200: 0.9691087499999725
+validation_tr1: 0.9847222222222223
+embeddings: embeddings.csv
+compute_seconds: 663.8917278520031
+seconds_this_run: 668.158249536
+git_commit: ea2f97a8a5e9a9c266b91448662e6c08bc7f35ad
+created: 2026-12-22T12:31:49Z

@@ -1,0 +1,24 @@
+phase: student_3
+round: 3
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k100_seed2/pipeline/student_3/ckpt_008000
+config: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k100_seed2/pipeline/student_3/config.yaml
+seed: 5
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_it2/pointmass/labels/0e6dac772f18_f15_seed2.yaml
+pseudo_pairs: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k100_seed2/pipeline/relabel_round_3/pseudo_pairs.csv
+num_pseudo_pairs: 550800
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.984625
+  10: 0.9810124999999954
+  50: 0.9776474999999799
+  100: 0.9765462499999766
+  200: 0.9756699999999741
+validation_tr1: 0.9861111111111112
+embeddings: embeddings.csv
+compute_seconds: 701.2723244570033
+seconds_this_run: 706.021199723
+git_commit: ea2f97a8a5e9a9c266b91448662e6c08bc7f35ad
+created: 2026-12-22T12:43:37Z
