@@ -1,0 +1,42 @@
+run: cpu_f5_aug_k10_seed2
+env: pointmass
+scale: cpu
+labelled_fraction: 0.05
+variant: aug
+config: src/ssosil_learning/config/pointmass.yaml
+overrides:
+- loss.self_supervised_weight=0.5
+- loss.augment_labelled=true
+- optim.weight_decay=1e-4
+seed: 2
+k: 10
+steps: null
+rounds: 1
+methods:
+  +Contrastive+Aug: teacher
+  +Contrastive+Aug+Relabel: student_1
+not_applicable: {}
+iterative: false
+held_out_tasks:
+- 9
+dataset_dir: /work/main/data/pm800
+labels_file: /work/main/data/repro_pm5_2/pointmass/labels/0e6dac772f18_f5_seed2.yaml
+work_dir: /work/main/data/repro_pm5_2/pointmass/cpu_f5_aug_k10_seed2
+commands:
+  pipeline: /work/main/devel/lib/ssosil_learning/pipeline --config src/ssosil_learning/config/pointmass.yaml
+    --dataset /work/main/data/pm800 --labels /work/main/data/repro_pm5_2/pointmass/labels/0e6dac772f18_f5_seed2.yaml
+    --out /work/main/data/repro_pm5_2/pointmass/cpu_f5_aug_k10_seed2/pipeline --rounds
+    1 --k 10 --seed 2 --set loss.self_supervised_weight=0.5 --set loss.augment_labelled=true
+    --set optim.weight_decay=1e-4 --student-set loss.self_supervised_weight=0.05 --student-set
+    loss.augment_labelled=false --warm-start --set threads=1
+  eval_teacher_100trials: roslaunch ssosil eval.launch env:=pointmass checkpoint:=/work/main/data/repro_pm5_2/pointmass/cpu_f5_aug_k10_seed2/pipeline/teacher
+    dataset:=/work/main/data/pm800 labels:=/work/main/data/repro_pm5_2/pointmass/labels/0e6dac772f18_f5_seed2.yaml
+    trials:=100 seeds:=2 out:=/work/main/data/repro_pm5_2/pointmass/cpu_f5_aug_k10_seed2/eval_teacher_100trials
+    ns:=repro_1103_1
+  eval_student_1_100trials: roslaunch ssosil eval.launch env:=pointmass checkpoint:=/work/main/data/repro_pm5_2/pointmass/cpu_f5_aug_k10_seed2/pipeline/student_1
+    dataset:=/work/main/data/pm800 labels:=/work/main/data/repro_pm5_2/pointmass/labels/0e6dac772f18_f5_seed2.yaml
+    trials:=100 seeds:=2 out:=/work/main/data/repro_pm5_2/pointmass/cpu_f5_aug_k10_seed2/eval_student_1_100trials
+    ns:=repro_1103_2
+runner_git_commit: b322812c3b8c
+updated: '2026-12-22T13:11:39Z'
+dataset_key: 0e6dac772f18

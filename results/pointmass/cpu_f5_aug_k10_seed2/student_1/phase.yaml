@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_pm5_2/pointmass/cpu_f5_aug_k10_seed2/pipeline/student_1/ckpt_008000
+config: /work/main/data/repro_pm5_2/pointmass/cpu_f5_aug_k10_seed2/pipeline/student_1/config.yaml
+seed: 3
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_pm5_2/pointmass/labels/0e6dac772f18_f5_seed2.yaml
+pseudo_pairs: /work/main/data/repro_pm5_2/pointmass/cpu_f5_aug_k10_seed2/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 61560
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.921875
+  10: 0.9055374999999912
+  50: 0.893214999999971
+  100: 0.8868824999999622
+  200: 0.8806468749999614
+validation_tr1: 0.9638888888888889
+embeddings: embeddings.csv
+compute_seconds: 720.517231112998
+seconds_this_run: 725.352984005
+git_commit: b322812c3b8c68ac919bc36b285479dcedde75b4
+created: 2026-12-22T13:09:17Z

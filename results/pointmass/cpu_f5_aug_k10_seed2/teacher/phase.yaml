@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_pm5_2/pointmass/cpu_f5_aug_k10_seed2/pipeline/teacher/ckpt_008000
+config: /work/main/data/repro_pm5_2/pointmass/cpu_f5_aug_k10_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_pm5_2/pointmass/labels/0e6dac772f18_f5_seed2.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.916
+  10: 0.902199999999996
+  50: 0.8871824999999811
+  100: 0.8790649999999703
+  200: 0.8702581249999647
+validation_tr1: 0.9625
+embeddings: embeddings.csv
+compute_seconds: 543.5481633030015
+seconds_this_run: 550.778498129
+git_commit: b322812c3b8c68ac919bc36b285479dcedde75b4
+created: 2026-12-22T12:57:10Z
