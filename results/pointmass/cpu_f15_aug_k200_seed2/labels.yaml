@@ -1,0 +1,8009 @@
+env: pointmass
+dataset_fingerprint: "368751acdbe76340"
+seed: 2
+labelled_fraction: 0.15
+held_out_tasks: [9]
+labelled:
+  - {file: pointmass_task00_seed000009.bag, task: 0}
+  - {file: pointmass_task00_seed000011.bag, task: 0}
+  - {file: pointmass_task00_seed000020.bag, task: 0}
+  - {file: pointmass_task00_seed000033.bag, task: 0}
+  - {file: pointmass_task00_seed000037.bag, task: 0}
+  - {file: pointmass_task00_seed000039.bag, task: 0}
+  - {file: pointmass_task00_seed000045.bag, task: 0}
+  - {file: pointmass_task00_seed000046.bag, task: 0}
+  - {file: pointmass_task00_seed000056.bag, task: 0}
+  - {file: pointmass_task00_seed000061.bag, task: 0}
+  - {file: pointmass_task00_seed000077.bag, task: 0}
+  - {file: pointmass_task00_seed000080.bag, task: 0}
+  - {file: pointmass_task00_seed000081.bag, task: 0}
+  - {file: pointmass_task00_seed000083.bag, task: 0}
+  - {file: pointmass_task00_seed000089.bag, task: 0}
+  - {file: pointmass_task00_seed000101.bag, task: 0}
+  - {file: pointmass_task00_seed000118.bag, task: 0}
+  - {file: pointmass_task00_seed000154.bag, task: 0}
+  - {file: pointmass_task00_seed000181.bag, task: 0}
+  - {file: pointmass_task00_seed000189.bag, task: 0}
+  - {file: pointmass_task00_seed000191.bag, task: 0}
+  - {file: pointmass_task00_seed000201.bag, task: 0}
+  - {file: pointmass_task00_seed000203.bag, task: 0}
+  - {file: pointmass_task00_seed000214.bag, task: 0}
+  - {file: pointmass_task00_seed000218.bag, task: 0}
+  - {file: pointmass_task00_seed000219.bag, task: 0}
+  - {file: pointmass_task00_seed000222.bag, task: 0}
+  - {file: pointmass_task00_seed000230.bag, task: 0}
+  - {file: pointmass_task00_seed000232.bag, task: 0}
+  - {file: pointmass_task00_seed000233.bag, task: 0}
+  - {file: pointmass_task00_seed000234.bag, task: 0}
+  - {file: pointmass_task00_seed000249.bag, task: 0}
+  - {file: pointmass_task00_seed000250.bag, task: 0}
+  - {file: pointmass_task00_seed000251.bag, task: 0}
+  - {file: pointmass_task00_seed000253.bag, task: 0}
+  - {file: pointmass_task00_seed000263.bag, task: 0}
+  - {file: pointmass_task00_seed000264.bag, task: 0}
+  - {file: pointmass_task00_seed000273.bag, task: 0}
+  - {file: pointmass_task00_seed000278.bag, task: 0}
+  - {file: pointmass_task00_seed000284.bag, task: 0}
+  - {file: pointmass_task00_seed000293.bag, task: 0}
+  - {file: pointmass_task00_seed000300.bag, task: 0}
+  - {file: pointmass_task00_seed000308.bag, task: 0}
+  - {file: pointmass_task00_seed000309.bag, task: 0}
+  - {file: pointmass_task00_seed000311.bag, task: 0}
+  - {file: pointmass_task00_seed000312.bag, task: 0}
+  - {file: pointmass_task00_seed000319.bag, task: 0}
+  - {file: pointmass_task00_seed000323.bag, task: 0}
+  - {file: pointmass_task00_seed000324.bag, task: 0}
+  - {file: pointmass_task00_seed000329.bag, task: 0}
+  - {file: pointmass_task00_seed000332.bag, task: 0}
+  - {file: pointmass_task00_seed000343.bag, task: 0}
+  - {file: pointmass_task00_seed000356.bag, task: 0}
+  - {file: pointmass_task00_seed000359.bag, task: 0}
+  - {file: pointmass_task00_seed000363.bag, task: 0}
+  - {file: pointmass_task00_seed000369.bag, task: 0}
+  - {file: pointmass_task00_seed000372.bag, task: 0}
+  - {file: pointmass_task00_seed000376.bag, task: 0}
+  - {file: pointmass_task00_seed000382.bag, task: 0}
+  - {file: pointmass_task00_seed000384.bag, task: 0}
+  - {file: pointmass_task00_seed000407.bag, task: 0}
+  - {file: pointmass_task00_seed000411.bag, task: 0}
+  - {file: pointmass_task00_seed000417.bag, task: 0}
+  - {file: pointmass_task00_seed000428.bag, task: 0}
+  - {file: pointmass_task00_seed000436.bag, task: 0}
+  - {file: pointmass_task00_seed000450.bag, task: 0}
+  - {file: pointmass_task00_seed000451.bag, task: 0}
+  - {file: pointmass_task00_seed000456.bag, task: 0}
+  - {file: pointmass_task00_seed000465.bag, task: 0}
+  - {file: pointmass_task00_seed000466.bag, task: 0}
+  - {file: pointmass_task00_seed000468.bag, task: 0}
+  - {file: pointmass_task00_seed000474.bag, task: 0}
+  - {file: pointmass_task00_seed000475.bag, task: 0}
+  - {file: pointmass_task00_seed000502.bag, task: 0}
+  - {file: pointmass_task00_seed000521.bag, task: 0}
+  - {file: pointmass_task00_seed000522.bag, task: 0}
+  - {file: pointmass_task00_seed000540.bag, task: 0}
+  - {file: pointmass_task00_seed000545.bag, task: 0}
+  - {file: pointmass_task00_seed000553.bag, task: 0}
+  - {file: pointmass_task00_seed000558.bag, task: 0}
+  - {file: pointmass_task00_seed000562.bag, task: 0}
+  - {file: pointmass_task00_seed000572.bag, task: 0}
+  - {file: pointmass_task00_seed000578.bag, task: 0}
+  - {file: pointmass_task00_seed000591.bag, task: 0}
+  - {file: pointmass_task00_seed000603.bag, task: 0}
+  - {file: pointmass_task00_seed000611.bag, task: 0}
+  - {file: pointmass_task00_seed000613.bag, task: 0}
+  - {file: pointmass_task00_seed000614.bag, task: 0}
+  - {file: pointmass_task00_seed000626.bag, task: 0}
+  - {file: pointmass_task00_seed000631.bag, task: 0}
+  - {file: pointmass_task00_seed000640.bag, task: 0}
+  - {file: pointmass_task00_seed000650.bag, task: 0}
+  - {file: pointmass_task00_seed000665.bag, task: 0}
+  - {file: pointmass_task00_seed000670.bag, task: 0}
+  - {file: pointmass_task00_seed000674.bag, task: 0}
+  - {file: pointmass_task00_seed000679.bag, task: 0}
+  - {file: pointmass_task00_seed000688.bag, task: 0}
+  - {file: pointmass_task00_seed000689.bag, task: 0}
+  - {file: pointmass_task00_seed000705.bag, task: 0}
+  - {file: pointmass_task00_seed000722.bag, task: 0}
+  - {file: pointmass_task00_seed000725.bag, task: 0}
+  - {file: pointmass_task00_seed000735.bag, task: 0}
+  - {file: pointmass_task00_seed000751.bag, task: 0}
+  - {file: pointmass_task00_seed000756.bag, task: 0}
+  - {file: pointmass_task00_seed000763.bag, task: 0}
+  - {file: pointmass_task00_seed000781.bag, task: 0}
+  - {file: pointmass_task00_seed000785.bag, task: 0}
+  - {file: pointmass_task00_seed000789.bag, task: 0}
+  - {file: pointmass_task01_seed000802.bag, task: 1}
+  - {file: pointmass_task01_seed000807.bag, task: 1}
+  - {file: pointmass_task01_seed000810.bag, task: 1}
+  - {file: pointmass_task01_seed000812.bag, task: 1}
+  - {file: pointmass_task01_seed000820.bag, task: 1}
+  - {file: pointmass_task01_seed000823.bag, task: 1}
+  - {file: pointmass_task01_seed000825.bag, task: 1}
+  - {file: pointmass_task01_seed000830.bag, task: 1}
+  - {file: pointmass_task01_seed000833.bag, task: 1}
+  - {file: pointmass_task01_seed000842.bag, task: 1}
+  - {file: pointmass_task01_seed000845.bag, task: 1}
+  - {file: pointmass_task01_seed000849.bag, task: 1}
+  - {file: pointmass_task01_seed000850.bag, task: 1}
+  - {file: pointmass_task01_seed000853.bag, task: 1}
+  - {file: pointmass_task01_seed000864.bag, task: 1}
+  - {file: pointmass_task01_seed000886.bag, task: 1}
+  - {file: pointmass_task01_seed000887.bag, task: 1}
+  - {file: pointmass_task01_seed000902.bag, task: 1}
+  - {file: pointmass_task01_seed000906.bag, task: 1}
+  - {file: pointmass_task01_seed000910.bag, task: 1}
+  - {file: pointmass_task01_seed000911.bag, task: 1}
+  - {file: pointmass_task01_seed000913.bag, task: 1}
+  - {file: pointmass_task01_seed000915.bag, task: 1}
+  - {file: pointmass_task01_seed000919.bag, task: 1}
+  - {file: pointmass_task01_seed000921.bag, task: 1}
+  - {file: pointmass_task01_seed000933.bag, task: 1}
+  - {file: pointmass_task01_seed000941.bag, task: 1}
+  - {file: pointmass_task01_seed000945.bag, task: 1}
+  - {file: pointmass_task01_seed000952.bag, task: 1}
+  - {file: pointmass_task01_seed000955.bag, task: 1}
+  - {file: pointmass_task01_seed000973.bag, task: 1}
+  - {file: pointmass_task01_seed000978.bag, task: 1}
+  - {file: pointmass_task01_seed000979.bag, task: 1}
+  - {file: pointmass_task01_seed000987.bag, task: 1}
+  - {file: pointmass_task01_seed000990.bag, task: 1}
+  - {file: pointmass_task01_seed001007.bag, task: 1}
+  - {file: pointmass_task01_seed001008.bag, task: 1}
+  - {file: pointmass_task01_seed001012.bag, task: 1}
+  - {file: pointmass_task01_seed001014.bag, task: 1}
+  - {file: pointmass_task01_seed001023.bag, task: 1}
+  - {file: pointmass_task01_seed001035.bag, task: 1}
+  - {file: pointmass_task01_seed001038.bag, task: 1}
+  - {file: pointmass_task01_seed001043.bag, task: 1}
+  - {file: pointmass_task01_seed001047.bag, task: 1}
+  - {file: pointmass_task01_seed001057.bag, task: 1}
+  - {file: pointmass_task01_seed001070.bag, task: 1}
+  - {file: pointmass_task01_seed001072.bag, task: 1}
+  - {file: pointmass_task01_seed001078.bag, task: 1}
+  - {file: pointmass_task01_seed001081.bag, task: 1}
+  - {file: pointmass_task01_seed001098.bag, task: 1}
+  - {file: pointmass_task01_seed001099.bag, task: 1}
+  - {file: pointmass_task01_seed001119.bag, task: 1}
+  - {file: pointmass_task01_seed001124.bag, task: 1}
+  - {file: pointmass_task01_seed001152.bag, task: 1}
+  - {file: pointmass_task01_seed001155.bag, task: 1}
+  - {file: pointmass_task01_seed001181.bag, task: 1}
+  - {file: pointmass_task01_seed001196.bag, task: 1}
+  - {file: pointmass_task01_seed001213.bag, task: 1}
+  - {file: pointmass_task01_seed001220.bag, task: 1}
+  - {file: pointmass_task01_seed001227.bag, task: 1}
+  - {file: pointmass_task01_seed001231.bag, task: 1}
+  - {file: pointmass_task01_seed001242.bag, task: 1}
+  - {file: pointmass_task01_seed001249.bag, task: 1}
+  - {file: pointmass_task01_seed001250.bag, task: 1}
+  - {file: pointmass_task01_seed001267.bag, task: 1}
+  - {file: pointmass_task01_seed001280.bag, task: 1}
+  - {file: pointmass_task01_seed001292.bag, task: 1}
+  - {file: pointmass_task01_seed001297.bag, task: 1}
+  - {file: pointmass_task01_seed001306.bag, task: 1}
+  - {file: pointmass_task01_seed001308.bag, task: 1}
+  - {file: pointmass_task01_seed001315.bag, task: 1}
+  - {file: pointmass_task01_seed001319.bag, task: 1}
+  - {file: pointmass_task01_seed001321.bag, task: 1}
+  - {file: pointmass_task01_seed001334.bag, task: 1}
+  - {file: pointmass_task01_seed001337.bag, task: 1}
+  - {file: pointmass_task01_seed001338.bag, task: 1}
+  - {file: pointmass_task01_seed001343.bag, task: 1}
+  - {file: pointmass_task01_seed001355.bag, task: 1}
+  - {file: pointmass_task01_seed001358.bag, task: 1}
+  - {file: pointmass_task01_seed001359.bag, task: 1}
+  - {file: pointmass_task01_seed001371.bag, task: 1}
+  - {file: pointmass_task01_seed001383.bag, task: 1}
+  - {file: pointmass_task01_seed001394.bag, task: 1}
+  - {file: pointmass_task01_seed001408.bag, task: 1}
+  - {file: pointmass_task01_seed001413.bag, task: 1}
+  - {file: pointmass_task01_seed001422.bag, task: 1}
+  - {file: pointmass_task01_seed001428.bag, task: 1}
+  - {file: pointmass_task01_seed001449.bag, task: 1}
+  - {file: pointmass_task01_seed001471.bag, task: 1}
+  - {file: pointmass_task01_seed001472.bag, task: 1}
+  - {file: pointmass_task01_seed001473.bag, task: 1}
+  - {file: pointmass_task01_seed001475.bag, task: 1}
+  - {file: pointmass_task01_seed001480.bag, task: 1}
+  - {file: pointmass_task01_seed001481.bag, task: 1}
+  - {file: pointmass_task01_seed001488.bag, task: 1}
+  - {file: pointmass_task01_seed001493.bag, task: 1}
+  - {file: pointmass_task01_seed001500.bag, task: 1}
+  - {file: pointmass_task01_seed001515.bag, task: 1}
+  - {file: pointmass_task01_seed001537.bag, task: 1}
+  - {file: pointmass_task01_seed001541.bag, task: 1}
+  - {file: pointmass_task01_seed001543.bag, task: 1}
+  - {file: pointmass_task01_seed001554.bag, task: 1}
+  - {file: pointmass_task01_seed001566.bag, task: 1}
+  - {file: pointmass_task01_seed001573.bag, task: 1}
+  - {file: pointmass_task01_seed001580.bag, task: 1}
+  - {file: pointmass_task01_seed001587.bag, task: 1}
+  - {file: pointmass_task01_seed001589.bag, task: 1}
+  - {file: pointmass_task01_seed001598.bag, task: 1}
+  - {file: pointmass_task02_seed001628.bag, task: 2}
+  - {file: pointmass_task02_seed001642.bag, task: 2}
+  - {file: pointmass_task02_seed001647.bag, task: 2}
+  - {file: pointmass_task02_seed001650.bag, task: 2}
+  - {file: pointmass_task02_seed001652.bag, task: 2}
+  - {file: pointmass_task02_seed001653.bag, task: 2}
+  - {file: pointmass_task02_seed001681.bag, task: 2}
+  - {file: pointmass_task02_seed001697.bag, task: 2}
+  - {file: pointmass_task02_seed001700.bag, task: 2}
+  - {file: pointmass_task02_seed001706.bag, task: 2}
+  - {file: pointmass_task02_seed001711.bag, task: 2}
+  - {file: pointmass_task02_seed001715.bag, task: 2}
+  - {file: pointmass_task02_seed001716.bag, task: 2}
+  - {file: pointmass_task02_seed001717.bag, task: 2}
+  - {file: pointmass_task02_seed001720.bag, task: 2}
+  - {file: pointmass_task02_seed001724.bag, task: 2}
+  - {file: pointmass_task02_seed001728.bag, task: 2}
+  - {file: pointmass_task02_seed001763.bag, task: 2}
+  - {file: pointmass_task02_seed001774.bag, task: 2}
+  - {file: pointmass_task02_seed001779.bag, task: 2}
+  - {file: pointmass_task02_seed001782.bag, task: 2}
+  - {file: pointmass_task02_seed001786.bag, task: 2}
+  - {file: pointmass_task02_seed001801.bag, task: 2}
+  - {file: pointmass_task02_seed001808.bag, task: 2}
+  - {file: pointmass_task02_seed001811.bag, task: 2}
+  - {file: pointmass_task02_seed001837.bag, task: 2}
+  - {file: pointmass_task02_seed001842.bag, task: 2}
+  - {file: pointmass_task02_seed001849.bag, task: 2}
+  - {file: pointmass_task02_seed001854.bag, task: 2}
+  - {file: pointmass_task02_seed001859.bag, task: 2}
+  - {file: pointmass_task02_seed001867.bag, task: 2}
+  - {file: pointmass_task02_seed001876.bag, task: 2}
+  - {file: pointmass_task02_seed001877.bag, task: 2}
+  - {file: pointmass_task02_seed001879.bag, task: 2}
+  - {file: pointmass_task02_seed001886.bag, task: 2}
+  - {file: pointmass_task02_seed001889.bag, task: 2}
+  - {file: pointmass_task02_seed001901.bag, task: 2}
+  - {file: pointmass_task02_seed001905.bag, task: 2}
+  - {file: pointmass_task02_seed001908.bag, task: 2}
+  - {file: pointmass_task02_seed001910.bag, task: 2}
+  - {file: pointmass_task02_seed001914.bag, task: 2}
+  - {file: pointmass_task02_seed001917.bag, task: 2}
+  - {file: pointmass_task02_seed001923.bag, task: 2}
+  - {file: pointmass_task02_seed001950.bag, task: 2}
+  - {file: pointmass_task02_seed001956.bag, task: 2}
+  - {file: pointmass_task02_seed001961.bag, task: 2}
+  - {file: pointmass_task02_seed001964.bag, task: 2}
+  - {file: pointmass_task02_seed001968.bag, task: 2}
+  - {file: pointmass_task02_seed001972.bag, task: 2}
+  - {file: pointmass_task02_seed001994.bag, task: 2}
+  - {file: pointmass_task02_seed001997.bag, task: 2}
+  - {file: pointmass_task02_seed002005.bag, task: 2}
+  - {file: pointmass_task02_seed002010.bag, task: 2}
+  - {file: pointmass_task02_seed002012.bag, task: 2}
+  - {file: pointmass_task02_seed002022.bag, task: 2}
+  - {file: pointmass_task02_seed002024.bag, task: 2}
+  - {file: pointmass_task02_seed002025.bag, task: 2}
+  - {file: pointmass_task02_seed002031.bag, task: 2}
+  - {file: pointmass_task02_seed002032.bag, task: 2}
+  - {file: pointmass_task02_seed002035.bag, task: 2}
+  - {file: pointmass_task02_seed002062.bag, task: 2}
+  - {file: pointmass_task02_seed002086.bag, task: 2}
+  - {file: pointmass_task02_seed002088.bag, task: 2}
+  - {file: pointmass_task02_seed002097.bag, task: 2}
+  - {file: pointmass_task02_seed002100.bag, task: 2}
+  - {file: pointmass_task02_seed002108.bag, task: 2}
+  - {file: pointmass_task02_seed002109.bag, task: 2}
+  - {file: pointmass_task02_seed002116.bag, task: 2}
+  - {file: pointmass_task02_seed002121.bag, task: 2}
+  - {file: pointmass_task02_seed002126.bag, task: 2}
+  - {file: pointmass_task02_seed002129.bag, task: 2}
+  - {file: pointmass_task02_seed002132.bag, task: 2}
+  - {file: pointmass_task02_seed002153.bag, task: 2}
+  - {file: pointmass_task02_seed002160.bag, task: 2}
+  - {file: pointmass_task02_seed002172.bag, task: 2}
+  - {file: pointmass_task02_seed002178.bag, task: 2}
+  - {file: pointmass_task02_seed002189.bag, task: 2}
+  - {file: pointmass_task02_seed002190.bag, task: 2}
+  - {file: pointmass_task02_seed002192.bag, task: 2}
+  - {file: pointmass_task02_seed002199.bag, task: 2}
+  - {file: pointmass_task02_seed002201.bag, task: 2}
+  - {file: pointmass_task02_seed002205.bag, task: 2}
+  - {file: pointmass_task02_seed002206.bag, task: 2}
+  - {file: pointmass_task02_seed002214.bag, task: 2}
+  - {file: pointmass_task02_seed002217.bag, task: 2}
+  - {file: pointmass_task02_seed002218.bag, task: 2}
+  - {file: pointmass_task02_seed002228.bag, task: 2}
+  - {file: pointmass_task02_seed002230.bag, task: 2}
+  - {file: pointmass_task02_seed002234.bag, task: 2}
+  - {file: pointmass_task02_seed002244.bag, task: 2}
+  - {file: pointmass_task02_seed002249.bag, task: 2}
+  - {file: pointmass_task02_seed002252.bag, task: 2}
+  - {file: pointmass_task02_seed002257.bag, task: 2}
+  - {file: pointmass_task02_seed002262.bag, task: 2}
+  - {file: pointmass_task02_seed002264.bag, task: 2}
+  - {file: pointmass_task02_seed002287.bag, task: 2}
+  - {file: pointmass_task02_seed002289.bag, task: 2}
+  - {file: pointmass_task02_seed002297.bag, task: 2}
+  - {file: pointmass_task02_seed002298.bag, task: 2}
+  - {file: pointmass_task02_seed002311.bag, task: 2}
+  - {file: pointmass_task02_seed002315.bag, task: 2}
+  - {file: pointmass_task02_seed002322.bag, task: 2}
+  - {file: pointmass_task02_seed002336.bag, task: 2}
+  - {file: pointmass_task02_seed002348.bag, task: 2}
+  - {file: pointmass_task02_seed002371.bag, task: 2}
+  - {file: pointmass_task02_seed002377.bag, task: 2}
+  - {file: pointmass_task02_seed002381.bag, task: 2}
+  - {file: pointmass_task02_seed002393.bag, task: 2}
+  - {file: pointmass_task03_seed002400.bag, task: 3}
+  - {file: pointmass_task03_seed002409.bag, task: 3}
+  - {file: pointmass_task03_seed002414.bag, task: 3}
+  - {file: pointmass_task03_seed002415.bag, task: 3}
+  - {file: pointmass_task03_seed002426.bag, task: 3}
+  - {file: pointmass_task03_seed002432.bag, task: 3}
+  - {file: pointmass_task03_seed002434.bag, task: 3}
+  - {file: pointmass_task03_seed002439.bag, task: 3}
+  - {file: pointmass_task03_seed002441.bag, task: 3}
+  - {file: pointmass_task03_seed002447.bag, task: 3}
+  - {file: pointmass_task03_seed002454.bag, task: 3}
+  - {file: pointmass_task03_seed002455.bag, task: 3}
+  - {file: pointmass_task03_seed002458.bag, task: 3}
+  - {file: pointmass_task03_seed002461.bag, task: 3}
+  - {file: pointmass_task03_seed002462.bag, task: 3}
+  - {file: pointmass_task03_seed002464.bag, task: 3}
+  - {file: pointmass_task03_seed002468.bag, task: 3}
+  - {file: pointmass_task03_seed002475.bag, task: 3}
+  - {file: pointmass_task03_seed002476.bag, task: 3}
+  - {file: pointmass_task03_seed002479.bag, task: 3}
+  - {file: pointmass_task03_seed002495.bag, task: 3}
+  - {file: pointmass_task03_seed002506.bag, task: 3}
+  - {file: pointmass_task03_seed002512.bag, task: 3}
+  - {file: pointmass_task03_seed002516.bag, task: 3}
+  - {file: pointmass_task03_seed002520.bag, task: 3}
+  - {file: pointmass_task03_seed002535.bag, task: 3}
+  - {file: pointmass_task03_seed002545.bag, task: 3}
+  - {file: pointmass_task03_seed002550.bag, task: 3}
+  - {file: pointmass_task03_seed002560.bag, task: 3}
+  - {file: pointmass_task03_seed002571.bag, task: 3}
+  - {file: pointmass_task03_seed002577.bag, task: 3}
+  - {file: pointmass_task03_seed002579.bag, task: 3}
+  - {file: pointmass_task03_seed002601.bag, task: 3}
+  - {file: pointmass_task03_seed002603.bag, task: 3}
+  - {file: pointmass_task03_seed002611.bag, task: 3}
+  - {file: pointmass_task03_seed002618.bag, task: 3}
+  - {file: pointmass_task03_seed002619.bag, task: 3}
+  - {file: pointmass_task03_seed002627.bag, task: 3}
+  - {file: pointmass_task03_seed002633.bag, task: 3}
+  - {file: pointmass_task03_seed002640.bag, task: 3}
+  - {file: pointmass_task03_seed002651.bag, task: 3}
+  - {file: pointmass_task03_seed002652.bag, task: 3}
+  - {file: pointmass_task03_seed002669.bag, task: 3}
+  - {file: pointmass_task03_seed002670.bag, task: 3}
+  - {file: pointmass_task03_seed002673.bag, task: 3}
+  - {file: pointmass_task03_seed002682.bag, task: 3}
+  - {file: pointmass_task03_seed002687.bag, task: 3}
+  - {file: pointmass_task03_seed002696.bag, task: 3}
+  - {file: pointmass_task03_seed002700.bag, task: 3}
+  - {file: pointmass_task03_seed002711.bag, task: 3}
+  - {file: pointmass_task03_seed002720.bag, task: 3}
+  - {file: pointmass_task03_seed002721.bag, task: 3}
+  - {file: pointmass_task03_seed002761.bag, task: 3}
+  - {file: pointmass_task03_seed002778.bag, task: 3}
+  - {file: pointmass_task03_seed002787.bag, task: 3}
+  - {file: pointmass_task03_seed002790.bag, task: 3}
+  - {file: pointmass_task03_seed002795.bag, task: 3}
+  - {file: pointmass_task03_seed002798.bag, task: 3}
+  - {file: pointmass_task03_seed002810.bag, task: 3}
+  - {file: pointmass_task03_seed002820.bag, task: 3}
+  - {file: pointmass_task03_seed002822.bag, task: 3}
+  - {file: pointmass_task03_seed002826.bag, task: 3}
+  - {file: pointmass_task03_seed002828.bag, task: 3}
+  - {file: pointmass_task03_seed002832.bag, task: 3}
+  - {file: pointmass_task03_seed002843.bag, task: 3}
+  - {file: pointmass_task03_seed002847.bag, task: 3}
+  - {file: pointmass_task03_seed002866.bag, task: 3}
+  - {file: pointmass_task03_seed002868.bag, task: 3}
+  - {file: pointmass_task03_seed002884.bag, task: 3}
+  - {file: pointmass_task03_seed002889.bag, task: 3}
+  - {file: pointmass_task03_seed002891.bag, task: 3}
+  - {file: pointmass_task03_seed002894.bag, task: 3}
+  - {file: pointmass_task03_seed002901.bag, task: 3}
+  - {file: pointmass_task03_seed002907.bag, task: 3}
+  - {file: pointmass_task03_seed002934.bag, task: 3}
+  - {file: pointmass_task03_seed002941.bag, task: 3}
+  - {file: pointmass_task03_seed002949.bag, task: 3}
+  - {file: pointmass_task03_seed002952.bag, task: 3}
+  - {file: pointmass_task03_seed002957.bag, task: 3}
+  - {file: pointmass_task03_seed002960.bag, task: 3}
+  - {file: pointmass_task03_seed002969.bag, task: 3}
+  - {file: pointmass_task03_seed002976.bag, task: 3}
+  - {file: pointmass_task03_seed002988.bag, task: 3}
+  - {file: pointmass_task03_seed003007.bag, task: 3}
+  - {file: pointmass_task03_seed003011.bag, task: 3}
+  - {file: pointmass_task03_seed003014.bag, task: 3}
+  - {file: pointmass_task03_seed003023.bag, task: 3}
+  - {file: pointmass_task03_seed003024.bag, task: 3}
+  - {file: pointmass_task03_seed003033.bag, task: 3}
+  - {file: pointmass_task03_seed003038.bag, task: 3}
+  - {file: pointmass_task03_seed003039.bag, task: 3}
+  - {file: pointmass_task03_seed003041.bag, task: 3}
+  - {file: pointmass_task03_seed003048.bag, task: 3}
+  - {file: pointmass_task03_seed003050.bag, task: 3}
+  - {file: pointmass_task03_seed003081.bag, task: 3}
+  - {file: pointmass_task03_seed003083.bag, task: 3}
+  - {file: pointmass_task03_seed003086.bag, task: 3}
+  - {file: pointmass_task03_seed003091.bag, task: 3}
+  - {file: pointmass_task03_seed003092.bag, task: 3}
+  - {file: pointmass_task03_seed003094.bag, task: 3}
+  - {file: pointmass_task03_seed003113.bag, task: 3}
+  - {file: pointmass_task03_seed003121.bag, task: 3}
+  - {file: pointmass_task03_seed003127.bag, task: 3}
+  - {file: pointmass_task03_seed003138.bag, task: 3}
+  - {file: pointmass_task03_seed003151.bag, task: 3}
+  - {file: pointmass_task03_seed003162.bag, task: 3}
+  - {file: pointmass_task03_seed003164.bag, task: 3}
+  - {file: pointmass_task03_seed003179.bag, task: 3}
+  - {file: pointmass_task04_seed003202.bag, task: 4}
+  - {file: pointmass_task04_seed003206.bag, task: 4}
+  - {file: pointmass_task04_seed003222.bag, task: 4}
+  - {file: pointmass_task04_seed003223.bag, task: 4}
+  - {file: pointmass_task04_seed003239.bag, task: 4}
+  - {file: pointmass_task04_seed003241.bag, task: 4}
+  - {file: pointmass_task04_seed003247.bag, task: 4}
+  - {file: pointmass_task04_seed003252.bag, task: 4}
+  - {file: pointmass_task04_seed003256.bag, task: 4}
+  - {file: pointmass_task04_seed003261.bag, task: 4}
+  - {file: pointmass_task04_seed003265.bag, task: 4}
+  - {file: pointmass_task04_seed003266.bag, task: 4}
+  - {file: pointmass_task04_seed003271.bag, task: 4}
+  - {file: pointmass_task04_seed003274.bag, task: 4}
+  - {file: pointmass_task04_seed003294.bag, task: 4}
+  - {file: pointmass_task04_seed003295.bag, task: 4}
+  - {file: pointmass_task04_seed003298.bag, task: 4}
+  - {file: pointmass_task04_seed003300.bag, task: 4}
+  - {file: pointmass_task04_seed003303.bag, task: 4}
+  - {file: pointmass_task04_seed003309.bag, task: 4}
+  - {file: pointmass_task04_seed003319.bag, task: 4}
+  - {file: pointmass_task04_seed003320.bag, task: 4}
+  - {file: pointmass_task04_seed003322.bag, task: 4}
+  - {file: pointmass_task04_seed003324.bag, task: 4}
+  - {file: pointmass_task04_seed003333.bag, task: 4}
+  - {file: pointmass_task04_seed003337.bag, task: 4}
+  - {file: pointmass_task04_seed003343.bag, task: 4}
+  - {file: pointmass_task04_seed003344.bag, task: 4}
+  - {file: pointmass_task04_seed003345.bag, task: 4}
+  - {file: pointmass_task04_seed003351.bag, task: 4}
+  - {file: pointmass_task04_seed003356.bag, task: 4}
+  - {file: pointmass_task04_seed003357.bag, task: 4}
+  - {file: pointmass_task04_seed003363.bag, task: 4}
+  - {file: pointmass_task04_seed003369.bag, task: 4}
+  - {file: pointmass_task04_seed003379.bag, task: 4}
+  - {file: pointmass_task04_seed003384.bag, task: 4}
+  - {file: pointmass_task04_seed003386.bag, task: 4}
+  - {file: pointmass_task04_seed003415.bag, task: 4}
+  - {file: pointmass_task04_seed003427.bag, task: 4}
+  - {file: pointmass_task04_seed003428.bag, task: 4}
+  - {file: pointmass_task04_seed003434.bag, task: 4}
+  - {file: pointmass_task04_seed003450.bag, task: 4}
+  - {file: pointmass_task04_seed003454.bag, task: 4}
+  - {file: pointmass_task04_seed003455.bag, task: 4}
+  - {file: pointmass_task04_seed003467.bag, task: 4}
+  - {file: pointmass_task04_seed003469.bag, task: 4}
+  - {file: pointmass_task04_seed003470.bag, task: 4}
+  - {file: pointmass_task04_seed003489.bag, task: 4}
+  - {file: pointmass_task04_seed003502.bag, task: 4}
+  - {file: pointmass_task04_seed003507.bag, task: 4}
+  - {file: pointmass_task04_seed003508.bag, task: 4}
+  - {file: pointmass_task04_seed003510.bag, task: 4}
+  - {file: pointmass_task04_seed003513.bag, task: 4}
+  - {file: pointmass_task04_seed003517.bag, task: 4}
+  - {file: pointmass_task04_seed003531.bag, task: 4}
+  - {file: pointmass_task04_seed003534.bag, task: 4}
+  - {file: pointmass_task04_seed003542.bag, task: 4}
+  - {file: pointmass_task04_seed003560.bag, task: 4}
+  - {file: pointmass_task04_seed003564.bag, task: 4}
+  - {file: pointmass_task04_seed003567.bag, task: 4}
+  - {file: pointmass_task04_seed003574.bag, task: 4}
+  - {file: pointmass_task04_seed003575.bag, task: 4}
+  - {file: pointmass_task04_seed003577.bag, task: 4}
+  - {file: pointmass_task04_seed003587.bag, task: 4}
+  - {file: pointmass_task04_seed003592.bag, task: 4}
+  - {file: pointmass_task04_seed003609.bag, task: 4}
+  - {file: pointmass_task04_seed003629.bag, task: 4}
+  - {file: pointmass_task04_seed003656.bag, task: 4}
+  - {file: pointmass_task04_seed003657.bag, task: 4}
+  - {file: pointmass_task04_seed003673.bag, task: 4}
+  - {file: pointmass_task04_seed003675.bag, task: 4}
+  - {file: pointmass_task04_seed003687.bag, task: 4}
+  - {file: pointmass_task04_seed003696.bag, task: 4}
+  - {file: pointmass_task04_seed003699.bag, task: 4}
+  - {file: pointmass_task04_seed003731.bag, task: 4}
+  - {file: pointmass_task04_seed003744.bag, task: 4}
+  - {file: pointmass_task04_seed003747.bag, task: 4}
+  - {file: pointmass_task04_seed003749.bag, task: 4}
+  - {file: pointmass_task04_seed003758.bag, task: 4}
+  - {file: pointmass_task04_seed003764.bag, task: 4}
+  - {file: pointmass_task04_seed003767.bag, task: 4}
+  - {file: pointmass_task04_seed003778.bag, task: 4}
+  - {file: pointmass_task04_seed003784.bag, task: 4}
+  - {file: pointmass_task04_seed003786.bag, task: 4}
+  - {file: pointmass_task04_seed003806.bag, task: 4}
+  - {file: pointmass_task04_seed003814.bag, task: 4}
+  - {file: pointmass_task04_seed003819.bag, task: 4}
+  - {file: pointmass_task04_seed003821.bag, task: 4}
+  - {file: pointmass_task04_seed003822.bag, task: 4}
+  - {file: pointmass_task04_seed003833.bag, task: 4}
+  - {file: pointmass_task04_seed003841.bag, task: 4}
+  - {file: pointmass_task04_seed003843.bag, task: 4}
+  - {file: pointmass_task04_seed003845.bag, task: 4}
+  - {file: pointmass_task04_seed003847.bag, task: 4}
+  - {file: pointmass_task04_seed003864.bag, task: 4}
+  - {file: pointmass_task04_seed003885.bag, task: 4}
+  - {file: pointmass_task04_seed003888.bag, task: 4}
+  - {file: pointmass_task04_seed003896.bag, task: 4}
+  - {file: pointmass_task04_seed003913.bag, task: 4}
+  - {file: pointmass_task04_seed003927.bag, task: 4}
+  - {file: pointmass_task04_seed003944.bag, task: 4}
+  - {file: pointmass_task04_seed003945.bag, task: 4}
+  - {file: pointmass_task04_seed003962.bag, task: 4}
+  - {file: pointmass_task04_seed003967.bag, task: 4}
+  - {file: pointmass_task04_seed003990.bag, task: 4}
+  - {file: pointmass_task04_seed003997.bag, task: 4}
+  - {file: pointmass_task04_seed003998.bag, task: 4}
+  - {file: pointmass_task04_seed003999.bag, task: 4}
+  - {file: pointmass_task05_seed004000.bag, task: 5}
+  - {file: pointmass_task05_seed004002.bag, task: 5}
+  - {file: pointmass_task05_seed004004.bag, task: 5}
+  - {file: pointmass_task05_seed004010.bag, task: 5}
+  - {file: pointmass_task05_seed004013.bag, task: 5}
+  - {file: pointmass_task05_seed004020.bag, task: 5}
+  - {file: pointmass_task05_seed004032.bag, task: 5}
+  - {file: pointmass_task05_seed004051.bag, task: 5}
+  - {file: pointmass_task05_seed004067.bag, task: 5}
+  - {file: pointmass_task05_seed004070.bag, task: 5}
+  - {file: pointmass_task05_seed004094.bag, task: 5}
+  - {file: pointmass_task05_seed004106.bag, task: 5}
+  - {file: pointmass_task05_seed004120.bag, task: 5}
+  - {file: pointmass_task05_seed004122.bag, task: 5}
+  - {file: pointmass_task05_seed004125.bag, task: 5}
+  - {file: pointmass_task05_seed004126.bag, task: 5}
+  - {file: pointmass_task05_seed004130.bag, task: 5}
+  - {file: pointmass_task05_seed004144.bag, task: 5}
+  - {file: pointmass_task05_seed004149.bag, task: 5}
+  - {file: pointmass_task05_seed004163.bag, task: 5}
+  - {file: pointmass_task05_seed004165.bag, task: 5}
+  - {file: pointmass_task05_seed004175.bag, task: 5}
+  - {file: pointmass_task05_seed004181.bag, task: 5}
+  - {file: pointmass_task05_seed004198.bag, task: 5}
+  - {file: pointmass_task05_seed004218.bag, task: 5}
+  - {file: pointmass_task05_seed004220.bag, task: 5}
+  - {file: pointmass_task05_seed004222.bag, task: 5}
+  - {file: pointmass_task05_seed004224.bag, task: 5}
+  - {file: pointmass_task05_seed004229.bag, task: 5}
+  - {file: pointmass_task05_seed004231.bag, task: 5}
+  - {file: pointmass_task05_seed004238.bag, task: 5}
+  - {file: pointmass_task05_seed004239.bag, task: 5}
+  - {file: pointmass_task05_seed004246.bag, task: 5}
+  - {file: pointmass_task05_seed004247.bag, task: 5}
+  - {file: pointmass_task05_seed004253.bag, task: 5}
+  - {file: pointmass_task05_seed004259.bag, task: 5}
+  - {file: pointmass_task05_seed004263.bag, task: 5}
+  - {file: pointmass_task05_seed004266.bag, task: 5}
+  - {file: pointmass_task05_seed004268.bag, task: 5}
+  - {file: pointmass_task05_seed004290.bag, task: 5}
+  - {file: pointmass_task05_seed004315.bag, task: 5}
+  - {file: pointmass_task05_seed004319.bag, task: 5}
+  - {file: pointmass_task05_seed004324.bag, task: 5}
+  - {file: pointmass_task05_seed004327.bag, task: 5}
+  - {file: pointmass_task05_seed004332.bag, task: 5}
+  - {file: pointmass_task05_seed004345.bag, task: 5}
+  - {file: pointmass_task05_seed004360.bag, task: 5}
+  - {file: pointmass_task05_seed004366.bag, task: 5}
+  - {file: pointmass_task05_seed004387.bag, task: 5}
+  - {file: pointmass_task05_seed004398.bag, task: 5}
+  - {file: pointmass_task05_seed004409.bag, task: 5}
+  - {file: pointmass_task05_seed004418.bag, task: 5}
+  - {file: pointmass_task05_seed004426.bag, task: 5}
+  - {file: pointmass_task05_seed004444.bag, task: 5}
+  - {file: pointmass_task05_seed004454.bag, task: 5}
+  - {file: pointmass_task05_seed004457.bag, task: 5}
+  - {file: pointmass_task05_seed004472.bag, task: 5}
+  - {file: pointmass_task05_seed004475.bag, task: 5}
+  - {file: pointmass_task05_seed004476.bag, task: 5}
+  - {file: pointmass_task05_seed004479.bag, task: 5}
+  - {file: pointmass_task05_seed004480.bag, task: 5}
+  - {file: pointmass_task05_seed004486.bag, task: 5}
+  - {file: pointmass_task05_seed004493.bag, task: 5}
+  - {file: pointmass_task05_seed004500.bag, task: 5}
+  - {file: pointmass_task05_seed004514.bag, task: 5}
+  - {file: pointmass_task05_seed004534.bag, task: 5}
+  - {file: pointmass_task05_seed004536.bag, task: 5}
+  - {file: pointmass_task05_seed004550.bag, task: 5}
+  - {file: pointmass_task05_seed004553.bag, task: 5}
+  - {file: pointmass_task05_seed004556.bag, task: 5}
+  - {file: pointmass_task05_seed004557.bag, task: 5}
+  - {file: pointmass_task05_seed004558.bag, task: 5}
+  - {file: pointmass_task05_seed004566.bag, task: 5}
+  - {file: pointmass_task05_seed004572.bag, task: 5}
+  - {file: pointmass_task05_seed004574.bag, task: 5}
+  - {file: pointmass_task05_seed004594.bag, task: 5}
+  - {file: pointmass_task05_seed004596.bag, task: 5}
+  - {file: pointmass_task05_seed004618.bag, task: 5}
+  - {file: pointmass_task05_seed004630.bag, task: 5}
+  - {file: pointmass_task05_seed004632.bag, task: 5}
+  - {file: pointmass_task05_seed004635.bag, task: 5}
+  - {file: pointmass_task05_seed004636.bag, task: 5}
+  - {file: pointmass_task05_seed004638.bag, task: 5}
+  - {file: pointmass_task05_seed004641.bag, task: 5}
+  - {file: pointmass_task05_seed004642.bag, task: 5}
+  - {file: pointmass_task05_seed004652.bag, task: 5}
+  - {file: pointmass_task05_seed004657.bag, task: 5}
+  - {file: pointmass_task05_seed004668.bag, task: 5}
+  - {file: pointmass_task05_seed004689.bag, task: 5}
+  - {file: pointmass_task05_seed004690.bag, task: 5}
+  - {file: pointmass_task05_seed004692.bag, task: 5}
+  - {file: pointmass_task05_seed004695.bag, task: 5}
+  - {file: pointmass_task05_seed004698.bag, task: 5}
+  - {file: pointmass_task05_seed004702.bag, task: 5}
+  - {file: pointmass_task05_seed004722.bag, task: 5}
+  - {file: pointmass_task05_seed004728.bag, task: 5}
+  - {file: pointmass_task05_seed004729.bag, task: 5}
+  - {file: pointmass_task05_seed004733.bag, task: 5}
+  - {file: pointmass_task05_seed004735.bag, task: 5}
+  - {file: pointmass_task05_seed004737.bag, task: 5}
+  - {file: pointmass_task05_seed004741.bag, task: 5}
+  - {file: pointmass_task05_seed004747.bag, task: 5}
+  - {file: pointmass_task05_seed004755.bag, task: 5}
+  - {file: pointmass_task05_seed004765.bag, task: 5}
+  - {file: pointmass_task05_seed004766.bag, task: 5}
+  - {file: pointmass_task05_seed004772.bag, task: 5}
+  - {file: pointmass_task05_seed004786.bag, task: 5}
+  - {file: pointmass_task05_seed004789.bag, task: 5}
+  - {file: pointmass_task06_seed004806.bag, task: 6}
+  - {file: pointmass_task06_seed004809.bag, task: 6}
+  - {file: pointmass_task06_seed004816.bag, task: 6}
+  - {file: pointmass_task06_seed004823.bag, task: 6}
+  - {file: pointmass_task06_seed004824.bag, task: 6}
+  - {file: pointmass_task06_seed004837.bag, task: 6}
+  - {file: pointmass_task06_seed004844.bag, task: 6}
+  - {file: pointmass_task06_seed004845.bag, task: 6}
+  - {file: pointmass_task06_seed004859.bag, task: 6}
+  - {file: pointmass_task06_seed004873.bag, task: 6}
+  - {file: pointmass_task06_seed004875.bag, task: 6}
+  - {file: pointmass_task06_seed004891.bag, task: 6}
+  - {file: pointmass_task06_seed004894.bag, task: 6}
+  - {file: pointmass_task06_seed004903.bag, task: 6}
+  - {file: pointmass_task06_seed004908.bag, task: 6}
+  - {file: pointmass_task06_seed004915.bag, task: 6}
+  - {file: pointmass_task06_seed004916.bag, task: 6}
+  - {file: pointmass_task06_seed004924.bag, task: 6}
+  - {file: pointmass_task06_seed004927.bag, task: 6}
+  - {file: pointmass_task06_seed004928.bag, task: 6}
+  - {file: pointmass_task06_seed004934.bag, task: 6}
+  - {file: pointmass_task06_seed004938.bag, task: 6}
+  - {file: pointmass_task06_seed004941.bag, task: 6}
+  - {file: pointmass_task06_seed004947.bag, task: 6}
+  - {file: pointmass_task06_seed004951.bag, task: 6}
+  - {file: pointmass_task06_seed004960.bag, task: 6}
+  - {file: pointmass_task06_seed004966.bag, task: 6}
+  - {file: pointmass_task06_seed004970.bag, task: 6}
+  - {file: pointmass_task06_seed004975.bag, task: 6}
+  - {file: pointmass_task06_seed004990.bag, task: 6}
+  - {file: pointmass_task06_seed004999.bag, task: 6}
+  - {file: pointmass_task06_seed005009.bag, task: 6}
+  - {file: pointmass_task06_seed005014.bag, task: 6}
+  - {file: pointmass_task06_seed005039.bag, task: 6}
+  - {file: pointmass_task06_seed005040.bag, task: 6}
+  - {file: pointmass_task06_seed005041.bag, task: 6}
+  - {file: pointmass_task06_seed005046.bag, task: 6}
+  - {file: pointmass_task06_seed005050.bag, task: 6}
+  - {file: pointmass_task06_seed005051.bag, task: 6}
+  - {file: pointmass_task06_seed005057.bag, task: 6}
+  - {file: pointmass_task06_seed005062.bag, task: 6}
+  - {file: pointmass_task06_seed005067.bag, task: 6}
+  - {file: pointmass_task06_seed005072.bag, task: 6}
+  - {file: pointmass_task06_seed005080.bag, task: 6}
+  - {file: pointmass_task06_seed005081.bag, task: 6}
+  - {file: pointmass_task06_seed005085.bag, task: 6}
+  - {file: pointmass_task06_seed005088.bag, task: 6}
+  - {file: pointmass_task06_seed005090.bag, task: 6}
+  - {file: pointmass_task06_seed005094.bag, task: 6}
+  - {file: pointmass_task06_seed005098.bag, task: 6}
+  - {file: pointmass_task06_seed005099.bag, task: 6}
+  - {file: pointmass_task06_seed005109.bag, task: 6}
+  - {file: pointmass_task06_seed005110.bag, task: 6}
+  - {file: pointmass_task06_seed005115.bag, task: 6}
+  - {file: pointmass_task06_seed005117.bag, task: 6}
+  - {file: pointmass_task06_seed005119.bag, task: 6}
+  - {file: pointmass_task06_seed005120.bag, task: 6}
+  - {file: pointmass_task06_seed005129.bag, task: 6}
+  - {file: pointmass_task06_seed005170.bag, task: 6}
+  - {file: pointmass_task06_seed005171.bag, task: 6}
+  - {file: pointmass_task06_seed005189.bag, task: 6}
+  - {file: pointmass_task06_seed005191.bag, task: 6}
+  - {file: pointmass_task06_seed005208.bag, task: 6}
+  - {file: pointmass_task06_seed005215.bag, task: 6}
+  - {file: pointmass_task06_seed005218.bag, task: 6}
+  - {file: pointmass_task06_seed005250.bag, task: 6}
+  - {file: pointmass_task06_seed005265.bag, task: 6}
+  - {file: pointmass_task06_seed005284.bag, task: 6}
+  - {file: pointmass_task06_seed005297.bag, task: 6}
+  - {file: pointmass_task06_seed005299.bag, task: 6}
+  - {file: pointmass_task06_seed005302.bag, task: 6}
+  - {file: pointmass_task06_seed005306.bag, task: 6}
+  - {file: pointmass_task06_seed005332.bag, task: 6}
+  - {file: pointmass_task06_seed005339.bag, task: 6}
+  - {file: pointmass_task06_seed005349.bag, task: 6}
+  - {file: pointmass_task06_seed005355.bag, task: 6}
+  - {file: pointmass_task06_seed005356.bag, task: 6}
+  - {file: pointmass_task06_seed005364.bag, task: 6}
+  - {file: pointmass_task06_seed005368.bag, task: 6}
+  - {file: pointmass_task06_seed005370.bag, task: 6}
+  - {file: pointmass_task06_seed005371.bag, task: 6}
+  - {file: pointmass_task06_seed005394.bag, task: 6}
+  - {file: pointmass_task06_seed005397.bag, task: 6}
+  - {file: pointmass_task06_seed005418.bag, task: 6}
+  - {file: pointmass_task06_seed005420.bag, task: 6}
+  - {file: pointmass_task06_seed005424.bag, task: 6}
+  - {file: pointmass_task06_seed005425.bag, task: 6}
+  - {file: pointmass_task06_seed005440.bag, task: 6}
+  - {file: pointmass_task06_seed005443.bag, task: 6}
+  - {file: pointmass_task06_seed005454.bag, task: 6}
+  - {file: pointmass_task06_seed005456.bag, task: 6}
+  - {file: pointmass_task06_seed005487.bag, task: 6}
+  - {file: pointmass_task06_seed005488.bag, task: 6}
+  - {file: pointmass_task06_seed005497.bag, task: 6}
+  - {file: pointmass_task06_seed005513.bag, task: 6}
+  - {file: pointmass_task06_seed005517.bag, task: 6}
+  - {file: pointmass_task06_seed005530.bag, task: 6}
+  - {file: pointmass_task06_seed005540.bag, task: 6}
+  - {file: pointmass_task06_seed005555.bag, task: 6}
+  - {file: pointmass_task06_seed005556.bag, task: 6}
+  - {file: pointmass_task06_seed005559.bag, task: 6}
+  - {file: pointmass_task06_seed005565.bag, task: 6}
+  - {file: pointmass_task06_seed005566.bag, task: 6}
+  - {file: pointmass_task06_seed005572.bag, task: 6}
+  - {file: pointmass_task06_seed005573.bag, task: 6}
+  - {file: pointmass_task06_seed005578.bag, task: 6}
+  - {file: pointmass_task06_seed005587.bag, task: 6}
+  - {file: pointmass_task06_seed005595.bag, task: 6}
+  - {file: pointmass_task07_seed005601.bag, task: 7}
+  - {file: pointmass_task07_seed005608.bag, task: 7}
+  - {file: pointmass_task07_seed005612.bag, task: 7}
+  - {file: pointmass_task07_seed005619.bag, task: 7}
+  - {file: pointmass_task07_seed005621.bag, task: 7}
+  - {file: pointmass_task07_seed005623.bag, task: 7}
+  - {file: pointmass_task07_seed005625.bag, task: 7}
+  - {file: pointmass_task07_seed005638.bag, task: 7}
+  - {file: pointmass_task07_seed005641.bag, task: 7}
+  - {file: pointmass_task07_seed005655.bag, task: 7}
+  - {file: pointmass_task07_seed005673.bag, task: 7}
+  - {file: pointmass_task07_seed005680.bag, task: 7}
+  - {file: pointmass_task07_seed005705.bag, task: 7}
+  - {file: pointmass_task07_seed005707.bag, task: 7}
+  - {file: pointmass_task07_seed005710.bag, task: 7}
+  - {file: pointmass_task07_seed005712.bag, task: 7}
+  - {file: pointmass_task07_seed005717.bag, task: 7}
+  - {file: pointmass_task07_seed005718.bag, task: 7}
+  - {file: pointmass_task07_seed005723.bag, task: 7}
+  - {file: pointmass_task07_seed005725.bag, task: 7}
+  - {file: pointmass_task07_seed005728.bag, task: 7}
+  - {file: pointmass_task07_seed005733.bag, task: 7}
+  - {file: pointmass_task07_seed005735.bag, task: 7}
+  - {file: pointmass_task07_seed005738.bag, task: 7}
+  - {file: pointmass_task07_seed005754.bag, task: 7}
+  - {file: pointmass_task07_seed005757.bag, task: 7}
+  - {file: pointmass_task07_seed005770.bag, task: 7}
+  - {file: pointmass_task07_seed005773.bag, task: 7}
+  - {file: pointmass_task07_seed005777.bag, task: 7}
+  - {file: pointmass_task07_seed005778.bag, task: 7}
+  - {file: pointmass_task07_seed005781.bag, task: 7}
+  - {file: pointmass_task07_seed005783.bag, task: 7}
+  - {file: pointmass_task07_seed005787.bag, task: 7}
+  - {file: pointmass_task07_seed005793.bag, task: 7}
+  - {file: pointmass_task07_seed005801.bag, task: 7}
+  - {file: pointmass_task07_seed005814.bag, task: 7}
+  - {file: pointmass_task07_seed005816.bag, task: 7}
+  - {file: pointmass_task07_seed005817.bag, task: 7}
+  - {file: pointmass_task07_seed005821.bag, task: 7}
+  - {file: pointmass_task07_seed005845.bag, task: 7}
+  - {file: pointmass_task07_seed005847.bag, task: 7}
+  - {file: pointmass_task07_seed005850.bag, task: 7}
+  - {file: pointmass_task07_seed005851.bag, task: 7}
+  - {file: pointmass_task07_seed005879.bag, task: 7}
+  - {file: pointmass_task07_seed005898.bag, task: 7}
+  - {file: pointmass_task07_seed005914.bag, task: 7}
+  - {file: pointmass_task07_seed005920.bag, task: 7}
+  - {file: pointmass_task07_seed005930.bag, task: 7}
+  - {file: pointmass_task07_seed005972.bag, task: 7}
+  - {file: pointmass_task07_seed005981.bag, task: 7}
+  - {file: pointmass_task07_seed005983.bag, task: 7}
+  - {file: pointmass_task07_seed005985.bag, task: 7}
+  - {file: pointmass_task07_seed005992.bag, task: 7}
+  - {file: pointmass_task07_seed005999.bag, task: 7}
+  - {file: pointmass_task07_seed006001.bag, task: 7}
+  - {file: pointmass_task07_seed006009.bag, task: 7}
+  - {file: pointmass_task07_seed006015.bag, task: 7}
+  - {file: pointmass_task07_seed006021.bag, task: 7}
+  - {file: pointmass_task07_seed006030.bag, task: 7}
+  - {file: pointmass_task07_seed006033.bag, task: 7}
+  - {file: pointmass_task07_seed006038.bag, task: 7}
+  - {file: pointmass_task07_seed006043.bag, task: 7}
+  - {file: pointmass_task07_seed006047.bag, task: 7}
+  - {file: pointmass_task07_seed006052.bag, task: 7}
+  - {file: pointmass_task07_seed006062.bag, task: 7}
+  - {file: pointmass_task07_seed006073.bag, task: 7}
+  - {file: pointmass_task07_seed006078.bag, task: 7}
+  - {file: pointmass_task07_seed006085.bag, task: 7}
+  - {file: pointmass_task07_seed006103.bag, task: 7}
+  - {file: pointmass_task07_seed006104.bag, task: 7}
+  - {file: pointmass_task07_seed006144.bag, task: 7}
+  - {file: pointmass_task07_seed006148.bag, task: 7}
+  - {file: pointmass_task07_seed006154.bag, task: 7}
+  - {file: pointmass_task07_seed006174.bag, task: 7}
+  - {file: pointmass_task07_seed006182.bag, task: 7}
+  - {file: pointmass_task07_seed006185.bag, task: 7}
+  - {file: pointmass_task07_seed006188.bag, task: 7}
+  - {file: pointmass_task07_seed006191.bag, task: 7}
+  - {file: pointmass_task07_seed006198.bag, task: 7}
+  - {file: pointmass_task07_seed006215.bag, task: 7}
+  - {file: pointmass_task07_seed006224.bag, task: 7}
+  - {file: pointmass_task07_seed006236.bag, task: 7}
+  - {file: pointmass_task07_seed006243.bag, task: 7}
+  - {file: pointmass_task07_seed006249.bag, task: 7}
+  - {file: pointmass_task07_seed006250.bag, task: 7}
+  - {file: pointmass_task07_seed006255.bag, task: 7}
+  - {file: pointmass_task07_seed006257.bag, task: 7}
+  - {file: pointmass_task07_seed006258.bag, task: 7}
+  - {file: pointmass_task07_seed006260.bag, task: 7}
+  - {file: pointmass_task07_seed006266.bag, task: 7}
+  - {file: pointmass_task07_seed006272.bag, task: 7}
+  - {file: pointmass_task07_seed006274.bag, task: 7}
+  - {file: pointmass_task07_seed006277.bag, task: 7}
+  - {file: pointmass_task07_seed006283.bag, task: 7}
+  - {file: pointmass_task07_seed006294.bag, task: 7}
+  - {file: pointmass_task07_seed006302.bag, task: 7}
+  - {file: pointmass_task07_seed006308.bag, task: 7}
+  - {file: pointmass_task07_seed006318.bag, task: 7}
+  - {file: pointmass_task07_seed006335.bag, task: 7}
+  - {file: pointmass_task07_seed006337.bag, task: 7}
+  - {file: pointmass_task07_seed006344.bag, task: 7}
+  - {file: pointmass_task07_seed006352.bag, task: 7}
+  - {file: pointmass_task07_seed006373.bag, task: 7}
+  - {file: pointmass_task07_seed006377.bag, task: 7}
+  - {file: pointmass_task07_seed006379.bag, task: 7}
+  - {file: pointmass_task07_seed006386.bag, task: 7}
+  - {file: pointmass_task07_seed006390.bag, task: 7}
+  - {file: pointmass_task07_seed006396.bag, task: 7}
+  - {file: pointmass_task08_seed006405.bag, task: 8}
+  - {file: pointmass_task08_seed006407.bag, task: 8}
+  - {file: pointmass_task08_seed006408.bag, task: 8}
+  - {file: pointmass_task08_seed006409.bag, task: 8}
+  - {file: pointmass_task08_seed006414.bag, task: 8}
+  - {file: pointmass_task08_seed006435.bag, task: 8}
+  - {file: pointmass_task08_seed006444.bag, task: 8}
+  - {file: pointmass_task08_seed006468.bag, task: 8}
+  - {file: pointmass_task08_seed006471.bag, task: 8}
+  - {file: pointmass_task08_seed006479.bag, task: 8}
+  - {file: pointmass_task08_seed006488.bag, task: 8}
+  - {file: pointmass_task08_seed006493.bag, task: 8}
+  - {file: pointmass_task08_seed006505.bag, task: 8}
+  - {file: pointmass_task08_seed006506.bag, task: 8}
+  - {file: pointmass_task08_seed006509.bag, task: 8}
+  - {file: pointmass_task08_seed006511.bag, task: 8}
+  - {file: pointmass_task08_seed006514.bag, task: 8}
+  - {file: pointmass_task08_seed006517.bag, task: 8}
+  - {file: pointmass_task08_seed006520.bag, task: 8}
+  - {file: pointmass_task08_seed006524.bag, task: 8}
+  - {file: pointmass_task08_seed006558.bag, task: 8}
+  - {file: pointmass_task08_seed006578.bag, task: 8}
+  - {file: pointmass_task08_seed006587.bag, task: 8}
+  - {file: pointmass_task08_seed006594.bag, task: 8}
+  - {file: pointmass_task08_seed006608.bag, task: 8}
+  - {file: pointmass_task08_seed006618.bag, task: 8}
+  - {file: pointmass_task08_seed006621.bag, task: 8}
+  - {file: pointmass_task08_seed006624.bag, task: 8}
+  - {file: pointmass_task08_seed006635.bag, task: 8}
+  - {file: pointmass_task08_seed006657.bag, task: 8}
+  - {file: pointmass_task08_seed006660.bag, task: 8}
+  - {file: pointmass_task08_seed006670.bag, task: 8}
+  - {file: pointmass_task08_seed006683.bag, task: 8}
+  - {file: pointmass_task08_seed006696.bag, task: 8}
+  - {file: pointmass_task08_seed006702.bag, task: 8}
+  - {file: pointmass_task08_seed006707.bag, task: 8}
+  - {file: pointmass_task08_seed006714.bag, task: 8}
+  - {file: pointmass_task08_seed006724.bag, task: 8}
+  - {file: pointmass_task08_seed006734.bag, task: 8}
+  - {file: pointmass_task08_seed006738.bag, task: 8}
+  - {file: pointmass_task08_seed006745.bag, task: 8}
+  - {file: pointmass_task08_seed006763.bag, task: 8}
+  - {file: pointmass_task08_seed006764.bag, task: 8}
+  - {file: pointmass_task08_seed006766.bag, task: 8}
+  - {file: pointmass_task08_seed006786.bag, task: 8}
+  - {file: pointmass_task08_seed006790.bag, task: 8}
+  - {file: pointmass_task08_seed006795.bag, task: 8}
+  - {file: pointmass_task08_seed006811.bag, task: 8}
+  - {file: pointmass_task08_seed006813.bag, task: 8}
+  - {file: pointmass_task08_seed006832.bag, task: 8}
+  - {file: pointmass_task08_seed006847.bag, task: 8}
+  - {file: pointmass_task08_seed006854.bag, task: 8}
+  - {file: pointmass_task08_seed006859.bag, task: 8}
+  - {file: pointmass_task08_seed006860.bag, task: 8}
+  - {file: pointmass_task08_seed006864.bag, task: 8}
+  - {file: pointmass_task08_seed006868.bag, task: 8}
+  - {file: pointmass_task08_seed006872.bag, task: 8}
+  - {file: pointmass_task08_seed006886.bag, task: 8}
+  - {file: pointmass_task08_seed006892.bag, task: 8}
+  - {file: pointmass_task08_seed006894.bag, task: 8}
+  - {file: pointmass_task08_seed006895.bag, task: 8}
+  - {file: pointmass_task08_seed006912.bag, task: 8}
+  - {file: pointmass_task08_seed006913.bag, task: 8}
+  - {file: pointmass_task08_seed006919.bag, task: 8}
+  - {file: pointmass_task08_seed006923.bag, task: 8}
+  - {file: pointmass_task08_seed006931.bag, task: 8}
+  - {file: pointmass_task08_seed006940.bag, task: 8}
+  - {file: pointmass_task08_seed006952.bag, task: 8}
+  - {file: pointmass_task08_seed006961.bag, task: 8}
+  - {file: pointmass_task08_seed006967.bag, task: 8}
+  - {file: pointmass_task08_seed006972.bag, task: 8}
+  - {file: pointmass_task08_seed006980.bag, task: 8}
+  - {file: pointmass_task08_seed006982.bag, task: 8}
+  - {file: pointmass_task08_seed006995.bag, task: 8}
+  - {file: pointmass_task08_seed007003.bag, task: 8}
+  - {file: pointmass_task08_seed007004.bag, task: 8}
+  - {file: pointmass_task08_seed007011.bag, task: 8}
+  - {file: pointmass_task08_seed007018.bag, task: 8}
+  - {file: pointmass_task08_seed007020.bag, task: 8}
+  - {file: pointmass_task08_seed007041.bag, task: 8}
+  - {file: pointmass_task08_seed007054.bag, task: 8}
+  - {file: pointmass_task08_seed007065.bag, task: 8}
+  - {file: pointmass_task08_seed007074.bag, task: 8}
+  - {file: pointmass_task08_seed007082.bag, task: 8}
+  - {file: pointmass_task08_seed007086.bag, task: 8}
+  - {file: pointmass_task08_seed007090.bag, task: 8}
+  - {file: pointmass_task08_seed007093.bag, task: 8}
+  - {file: pointmass_task08_seed007094.bag, task: 8}
+  - {file: pointmass_task08_seed007097.bag, task: 8}
+  - {file: pointmass_task08_seed007102.bag, task: 8}
+  - {file: pointmass_task08_seed007111.bag, task: 8}
+  - {file: pointmass_task08_seed007112.bag, task: 8}
+  - {file: pointmass_task08_seed007118.bag, task: 8}
+  - {file: pointmass_task08_seed007122.bag, task: 8}
+  - {file: pointmass_task08_seed007123.bag, task: 8}
+  - {file: pointmass_task08_seed007127.bag, task: 8}
+  - {file: pointmass_task08_seed007130.bag, task: 8}
+  - {file: pointmass_task08_seed007131.bag, task: 8}
+  - {file: pointmass_task08_seed007139.bag, task: 8}
+  - {file: pointmass_task08_seed007149.bag, task: 8}
+  - {file: pointmass_task08_seed007155.bag, task: 8}
+  - {file: pointmass_task08_seed007158.bag, task: 8}
+  - {file: pointmass_task08_seed007162.bag, task: 8}
+  - {file: pointmass_task08_seed007166.bag, task: 8}
+  - {file: pointmass_task08_seed007173.bag, task: 8}
+  - {file: pointmass_task08_seed007177.bag, task: 8}
+  - {file: pointmass_task08_seed007185.bag, task: 8}
+  - {file: pointmass_task08_seed007196.bag, task: 8}
+unlabelled:
+  - pointmass_task00_seed000000.bag
+  - pointmass_task00_seed000001.bag
+  - pointmass_task00_seed000002.bag
+  - pointmass_task00_seed000003.bag
+  - pointmass_task00_seed000005.bag
+  - pointmass_task00_seed000006.bag
+  - pointmass_task00_seed000007.bag
+  - pointmass_task00_seed000008.bag
+  - pointmass_task00_seed000010.bag
+  - pointmass_task00_seed000012.bag
+  - pointmass_task00_seed000013.bag
+  - pointmass_task00_seed000014.bag
+  - pointmass_task00_seed000015.bag
+  - pointmass_task00_seed000016.bag
+  - pointmass_task00_seed000017.bag
+  - pointmass_task00_seed000018.bag
+  - pointmass_task00_seed000019.bag
+  - pointmass_task00_seed000021.bag
+  - pointmass_task00_seed000022.bag
+  - pointmass_task00_seed000023.bag
+  - pointmass_task00_seed000024.bag
+  - pointmass_task00_seed000025.bag
+  - pointmass_task00_seed000026.bag
+  - pointmass_task00_seed000027.bag
+  - pointmass_task00_seed000028.bag
+  - pointmass_task00_seed000029.bag
+  - pointmass_task00_seed000030.bag
+  - pointmass_task00_seed000031.bag
+  - pointmass_task00_seed000032.bag
+  - pointmass_task00_seed000034.bag
+  - pointmass_task00_seed000035.bag
+  - pointmass_task00_seed000036.bag
+  - pointmass_task00_seed000038.bag
+  - pointmass_task00_seed000040.bag
+  - pointmass_task00_seed000041.bag
+  - pointmass_task00_seed000042.bag
+  - pointmass_task00_seed000043.bag
+  - pointmass_task00_seed000044.bag
+  - pointmass_task00_seed000047.bag
+  - pointmass_task00_seed000048.bag
+  - pointmass_task00_seed000049.bag
+  - pointmass_task00_seed000050.bag
+  - pointmass_task00_seed000051.bag
+  - pointmass_task00_seed000052.bag
+  - pointmass_task00_seed000053.bag
+  - pointmass_task00_seed000054.bag
+  - pointmass_task00_seed000055.bag
+  - pointmass_task00_seed000057.bag
+  - pointmass_task00_seed000058.bag
+  - pointmass_task00_seed000059.bag
+  - pointmass_task00_seed000060.bag
+  - pointmass_task00_seed000062.bag
+  - pointmass_task00_seed000063.bag
+  - pointmass_task00_seed000064.bag
+  - pointmass_task00_seed000065.bag
+  - pointmass_task00_seed000066.bag
+  - pointmass_task00_seed000067.bag
+  - pointmass_task00_seed000068.bag
+  - pointmass_task00_seed000069.bag
+  - pointmass_task00_seed000070.bag
+  - pointmass_task00_seed000071.bag
+  - pointmass_task00_seed000072.bag
+  - pointmass_task00_seed000073.bag
+  - pointmass_task00_seed000075.bag
+  - pointmass_task00_seed000076.bag
+  - pointmass_task00_seed000078.bag
+  - pointmass_task00_seed000079.bag
+  - pointmass_task00_seed000082.bag
+  - pointmass_task00_seed000084.bag
+  - pointmass_task00_seed000085.bag
+  - pointmass_task00_seed000086.bag
+  - pointmass_task00_seed000087.bag
+  - pointmass_task00_seed000088.bag
+  - pointmass_task00_seed000090.bag
+  - pointmass_task00_seed000091.bag
+  - pointmass_task00_seed000092.bag
+  - pointmass_task00_seed000093.bag
+  - pointmass_task00_seed000094.bag
+  - pointmass_task00_seed000096.bag
+  - pointmass_task00_seed000097.bag
+  - pointmass_task00_seed000098.bag
+  - pointmass_task00_seed000100.bag
+  - pointmass_task00_seed000102.bag
+  - pointmass_task00_seed000103.bag
+  - pointmass_task00_seed000105.bag
+  - pointmass_task00_seed000107.bag
+  - pointmass_task00_seed000108.bag
+  - pointmass_task00_seed000110.bag
+  - pointmass_task00_seed000113.bag
+  - pointmass_task00_seed000114.bag
+  - pointmass_task00_seed000116.bag
+  - pointmass_task00_seed000117.bag
+  - pointmass_task00_seed000120.bag
+  - pointmass_task00_seed000121.bag
+  - pointmass_task00_seed000122.bag
+  - pointmass_task00_seed000123.bag
+  - pointmass_task00_seed000124.bag
+  - pointmass_task00_seed000125.bag
+  - pointmass_task00_seed000126.bag
+  - pointmass_task00_seed000127.bag
+  - pointmass_task00_seed000128.bag
+  - pointmass_task00_seed000129.bag
+  - pointmass_task00_seed000130.bag
+  - pointmass_task00_seed000131.bag
+  - pointmass_task00_seed000132.bag
+  - pointmass_task00_seed000133.bag
+  - pointmass_task00_seed000135.bag
+  - pointmass_task00_seed000136.bag
+  - pointmass_task00_seed000137.bag
+  - pointmass_task00_seed000138.bag
+  - pointmass_task00_seed000141.bag
+  - pointmass_task00_seed000142.bag
+  - pointmass_task00_seed000143.bag
+  - pointmass_task00_seed000144.bag
+  - pointmass_task00_seed000145.bag
+  - pointmass_task00_seed000146.bag
+  - pointmass_task00_seed000147.bag
+  - pointmass_task00_seed000148.bag
+  - pointmass_task00_seed000149.bag
+  - pointmass_task00_seed000150.bag
+  - pointmass_task00_seed000151.bag
+  - pointmass_task00_seed000156.bag
+  - pointmass_task00_seed000157.bag
+  - pointmass_task00_seed000158.bag
+  - pointmass_task00_seed000159.bag
+  - pointmass_task00_seed000160.bag
+  - pointmass_task00_seed000161.bag
+  - pointmass_task00_seed000163.bag
+  - pointmass_task00_seed000164.bag
+  - pointmass_task00_seed000165.bag
+  - pointmass_task00_seed000166.bag
+  - pointmass_task00_seed000167.bag
+  - pointmass_task00_seed000168.bag
+  - pointmass_task00_seed000170.bag
+  - pointmass_task00_seed000171.bag
+  - pointmass_task00_seed000172.bag
+  - pointmass_task00_seed000173.bag
+  - pointmass_task00_seed000174.bag
+  - pointmass_task00_seed000175.bag
+  - pointmass_task00_seed000176.bag
+  - pointmass_task00_seed000177.bag
+  - pointmass_task00_seed000178.bag
+  - pointmass_task00_seed000179.bag
+  - pointmass_task00_seed000180.bag
+  - pointmass_task00_seed000182.bag
+  - pointmass_task00_seed000184.bag
+  - pointmass_task00_seed000185.bag
+  - pointmass_task00_seed000186.bag
+  - pointmass_task00_seed000188.bag
+  - pointmass_task00_seed000190.bag
+  - pointmass_task00_seed000193.bag
+  - pointmass_task00_seed000195.bag
+  - pointmass_task00_seed000196.bag
+  - pointmass_task00_seed000197.bag
+  - pointmass_task00_seed000198.bag
+  - pointmass_task00_seed000199.bag
+  - pointmass_task00_seed000200.bag
+  - pointmass_task00_seed000202.bag
+  - pointmass_task00_seed000204.bag
+  - pointmass_task00_seed000205.bag
+  - pointmass_task00_seed000206.bag
+  - pointmass_task00_seed000207.bag
+  - pointmass_task00_seed000208.bag
+  - pointmass_task00_seed000209.bag
+  - pointmass_task00_seed000211.bag
+  - pointmass_task00_seed000212.bag
+  - pointmass_task00_seed000213.bag
+  - pointmass_task00_seed000215.bag
+  - pointmass_task00_seed000216.bag
+  - pointmass_task00_seed000217.bag
+  - pointmass_task00_seed000220.bag
+  - pointmass_task00_seed000221.bag
+  - pointmass_task00_seed000224.bag
+  - pointmass_task00_seed000225.bag
+  - pointmass_task00_seed000226.bag
+  - pointmass_task00_seed000227.bag
+  - pointmass_task00_seed000228.bag
+  - pointmass_task00_seed000229.bag
+  - pointmass_task00_seed000235.bag
+  - pointmass_task00_seed000236.bag
+  - pointmass_task00_seed000237.bag
+  - pointmass_task00_seed000238.bag
+  - pointmass_task00_seed000239.bag
+  - pointmass_task00_seed000240.bag
+  - pointmass_task00_seed000241.bag
+  - pointmass_task00_seed000243.bag
+  - pointmass_task00_seed000244.bag
+  - pointmass_task00_seed000245.bag
+  - pointmass_task00_seed000246.bag
+  - pointmass_task00_seed000247.bag
+  - pointmass_task00_seed000248.bag
+  - pointmass_task00_seed000252.bag
+  - pointmass_task00_seed000254.bag
+  - pointmass_task00_seed000255.bag
+  - pointmass_task00_seed000256.bag
+  - pointmass_task00_seed000257.bag
+  - pointmass_task00_seed000258.bag
+  - pointmass_task00_seed000259.bag
+  - pointmass_task00_seed000260.bag
+  - pointmass_task00_seed000261.bag
+  - pointmass_task00_seed000262.bag
+  - pointmass_task00_seed000265.bag
+  - pointmass_task00_seed000266.bag
+  - pointmass_task00_seed000267.bag
+  - pointmass_task00_seed000268.bag
+  - pointmass_task00_seed000269.bag
+  - pointmass_task00_seed000270.bag
+  - pointmass_task00_seed000271.bag
+  - pointmass_task00_seed000272.bag
+  - pointmass_task00_seed000274.bag
+  - pointmass_task00_seed000275.bag
+  - pointmass_task00_seed000276.bag
+  - pointmass_task00_seed000277.bag
+  - pointmass_task00_seed000279.bag
+  - pointmass_task00_seed000280.bag
+  - pointmass_task00_seed000281.bag
+  - pointmass_task00_seed000282.bag
+  - pointmass_task00_seed000283.bag
+  - pointmass_task00_seed000285.bag
+  - pointmass_task00_seed000286.bag
+  - pointmass_task00_seed000287.bag
+  - pointmass_task00_seed000288.bag
+  - pointmass_task00_seed000289.bag
+  - pointmass_task00_seed000290.bag
+  - pointmass_task00_seed000291.bag
+  - pointmass_task00_seed000292.bag
+  - pointmass_task00_seed000294.bag
+  - pointmass_task00_seed000295.bag
+  - pointmass_task00_seed000297.bag
+  - pointmass_task00_seed000298.bag
+  - pointmass_task00_seed000301.bag
+  - pointmass_task00_seed000302.bag
+  - pointmass_task00_seed000303.bag
+  - pointmass_task00_seed000305.bag
+  - pointmass_task00_seed000306.bag
+  - pointmass_task00_seed000307.bag
+  - pointmass_task00_seed000310.bag
+  - pointmass_task00_seed000313.bag
+  - pointmass_task00_seed000314.bag
+  - pointmass_task00_seed000315.bag
+  - pointmass_task00_seed000316.bag
+  - pointmass_task00_seed000318.bag
+  - pointmass_task00_seed000320.bag
+  - pointmass_task00_seed000321.bag
+  - pointmass_task00_seed000322.bag
+  - pointmass_task00_seed000325.bag
+  - pointmass_task00_seed000327.bag
+  - pointmass_task00_seed000330.bag
+  - pointmass_task00_seed000331.bag
+  - pointmass_task00_seed000334.bag
+  - pointmass_task00_seed000335.bag
+  - pointmass_task00_seed000336.bag
+  - pointmass_task00_seed000337.bag
+  - pointmass_task00_seed000339.bag
+  - pointmass_task00_seed000340.bag
+  - pointmass_task00_seed000341.bag
+  - pointmass_task00_seed000342.bag
+  - pointmass_task00_seed000344.bag
+  - pointmass_task00_seed000345.bag
+  - pointmass_task00_seed000346.bag
+  - pointmass_task00_seed000347.bag
+  - pointmass_task00_seed000348.bag
+  - pointmass_task00_seed000349.bag
+  - pointmass_task00_seed000350.bag
+  - pointmass_task00_seed000351.bag
+  - pointmass_task00_seed000352.bag
+  - pointmass_task00_seed000353.bag
+  - pointmass_task00_seed000354.bag
+  - pointmass_task00_seed000355.bag
+  - pointmass_task00_seed000357.bag
+  - pointmass_task00_seed000360.bag
+  - pointmass_task00_seed000361.bag
+  - pointmass_task00_seed000362.bag
+  - pointmass_task00_seed000364.bag
+  - pointmass_task00_seed000365.bag
+  - pointmass_task00_seed000366.bag
+  - pointmass_task00_seed000367.bag
+  - pointmass_task00_seed000368.bag
+  - pointmass_task00_seed000371.bag
+  - pointmass_task00_seed000375.bag
+  - pointmass_task00_seed000377.bag
+  - pointmass_task00_seed000383.bag
+  - pointmass_task00_seed000385.bag
+  - pointmass_task00_seed000386.bag
+  - pointmass_task00_seed000387.bag
+  - pointmass_task00_seed000388.bag
+  - pointmass_task00_seed000389.bag
+  - pointmass_task00_seed000390.bag
+  - pointmass_task00_seed000391.bag
+  - pointmass_task00_seed000392.bag
+  - pointmass_task00_seed000393.bag
+  - pointmass_task00_seed000394.bag
+  - pointmass_task00_seed000395.bag
+  - pointmass_task00_seed000396.bag
+  - pointmass_task00_seed000397.bag
+  - pointmass_task00_seed000398.bag
+  - pointmass_task00_seed000399.bag
+  - pointmass_task00_seed000400.bag
+  - pointmass_task00_seed000402.bag
+  - pointmass_task00_seed000403.bag
+  - pointmass_task00_seed000404.bag
+  - pointmass_task00_seed000405.bag
+  - pointmass_task00_seed000406.bag
+  - pointmass_task00_seed000408.bag
+  - pointmass_task00_seed000409.bag
+  - pointmass_task00_seed000410.bag
+  - pointmass_task00_seed000413.bag
+  - pointmass_task00_seed000414.bag
+  - pointmass_task00_seed000415.bag
+  - pointmass_task00_seed000416.bag
+  - pointmass_task00_seed000418.bag
+  - pointmass_task00_seed000419.bag
+  - pointmass_task00_seed000420.bag
+  - pointmass_task00_seed000421.bag
+  - pointmass_task00_seed000422.bag
+  - pointmass_task00_seed000423.bag
+  - pointmass_task00_seed000424.bag
+  - pointmass_task00_seed000425.bag
+  - pointmass_task00_seed000426.bag
+  - pointmass_task00_seed000427.bag
+  - pointmass_task00_seed000432.bag
+  - pointmass_task00_seed000433.bag
+  - pointmass_task00_seed000434.bag
+  - pointmass_task00_seed000435.bag
+  - pointmass_task00_seed000437.bag
+  - pointmass_task00_seed000438.bag
+  - pointmass_task00_seed000439.bag
+  - pointmass_task00_seed000440.bag
+  - pointmass_task00_seed000441.bag
+  - pointmass_task00_seed000442.bag
+  - pointmass_task00_seed000443.bag
+  - pointmass_task00_seed000444.bag
+  - pointmass_task00_seed000445.bag
+  - pointmass_task00_seed000446.bag
+  - pointmass_task00_seed000447.bag
+  - pointmass_task00_seed000448.bag
+  - pointmass_task00_seed000449.bag
+  - pointmass_task00_seed000452.bag
+  - pointmass_task00_seed000453.bag
+  - pointmass_task00_seed000454.bag
+  - pointmass_task00_seed000455.bag
+  - pointmass_task00_seed000457.bag
+  - pointmass_task00_seed000458.bag
+  - pointmass_task00_seed000459.bag
+  - pointmass_task00_seed000461.bag
+  - pointmass_task00_seed000462.bag
+  - pointmass_task00_seed000463.bag
+  - pointmass_task00_seed000464.bag
+  - pointmass_task00_seed000467.bag
+  - pointmass_task00_seed000469.bag
+  - pointmass_task00_seed000470.bag
+  - pointmass_task00_seed000471.bag
+  - pointmass_task00_seed000472.bag
+  - pointmass_task00_seed000473.bag
+  - pointmass_task00_seed000476.bag
+  - pointmass_task00_seed000477.bag
+  - pointmass_task00_seed000478.bag
+  - pointmass_task00_seed000479.bag
+  - pointmass_task00_seed000480.bag
+  - pointmass_task00_seed000481.bag
+  - pointmass_task00_seed000482.bag
+  - pointmass_task00_seed000483.bag
+  - pointmass_task00_seed000484.bag
+  - pointmass_task00_seed000485.bag
+  - pointmass_task00_seed000486.bag
+  - pointmass_task00_seed000488.bag
+  - pointmass_task00_seed000489.bag
+  - pointmass_task00_seed000491.bag
+  - pointmass_task00_seed000492.bag
+  - pointmass_task00_seed000493.bag
+  - pointmass_task00_seed000494.bag
+  - pointmass_task00_seed000495.bag
+  - pointmass_task00_seed000496.bag
+  - pointmass_task00_seed000497.bag
+  - pointmass_task00_seed000498.bag
+  - pointmass_task00_seed000499.bag
+  - pointmass_task00_seed000500.bag
+  - pointmass_task00_seed000503.bag
+  - pointmass_task00_seed000504.bag
+  - pointmass_task00_seed000505.bag
+  - pointmass_task00_seed000506.bag
+  - pointmass_task00_seed000507.bag
+  - pointmass_task00_seed000509.bag
+  - pointmass_task00_seed000510.bag
+  - pointmass_task00_seed000511.bag
+  - pointmass_task00_seed000512.bag
+  - pointmass_task00_seed000513.bag
+  - pointmass_task00_seed000514.bag
+  - pointmass_task00_seed000515.bag
+  - pointmass_task00_seed000516.bag
+  - pointmass_task00_seed000517.bag
+  - pointmass_task00_seed000518.bag
+  - pointmass_task00_seed000519.bag
+  - pointmass_task00_seed000523.bag
+  - pointmass_task00_seed000524.bag
+  - pointmass_task00_seed000525.bag
+  - pointmass_task00_seed000526.bag
+  - pointmass_task00_seed000528.bag
+  - pointmass_task00_seed000529.bag
+  - pointmass_task00_seed000530.bag
+  - pointmass_task00_seed000531.bag
+  - pointmass_task00_seed000532.bag
+  - pointmass_task00_seed000533.bag
+  - pointmass_task00_seed000534.bag
+  - pointmass_task00_seed000535.bag
+  - pointmass_task00_seed000536.bag
+  - pointmass_task00_seed000537.bag
+  - pointmass_task00_seed000538.bag
+  - pointmass_task00_seed000539.bag
+  - pointmass_task00_seed000541.bag
+  - pointmass_task00_seed000542.bag
+  - pointmass_task00_seed000543.bag
+  - pointmass_task00_seed000544.bag
+  - pointmass_task00_seed000547.bag
+  - pointmass_task00_seed000548.bag
+  - pointmass_task00_seed000549.bag
+  - pointmass_task00_seed000550.bag
+  - pointmass_task00_seed000551.bag
+  - pointmass_task00_seed000554.bag
+  - pointmass_task00_seed000556.bag
+  - pointmass_task00_seed000557.bag
+  - pointmass_task00_seed000559.bag
+  - pointmass_task00_seed000560.bag
+  - pointmass_task00_seed000561.bag
+  - pointmass_task00_seed000563.bag
+  - pointmass_task00_seed000564.bag
+  - pointmass_task00_seed000565.bag
+  - pointmass_task00_seed000566.bag
+  - pointmass_task00_seed000567.bag
+  - pointmass_task00_seed000568.bag
+  - pointmass_task00_seed000569.bag
+  - pointmass_task00_seed000570.bag
+  - pointmass_task00_seed000571.bag
+  - pointmass_task00_seed000573.bag
+  - pointmass_task00_seed000574.bag
+  - pointmass_task00_seed000576.bag
+  - pointmass_task00_seed000577.bag
+  - pointmass_task00_seed000579.bag
+  - pointmass_task00_seed000580.bag
+  - pointmass_task00_seed000581.bag
+  - pointmass_task00_seed000582.bag
+  - pointmass_task00_seed000583.bag
+  - pointmass_task00_seed000584.bag
+  - pointmass_task00_seed000585.bag
+  - pointmass_task00_seed000586.bag
+  - pointmass_task00_seed000587.bag
+  - pointmass_task00_seed000588.bag
+  - pointmass_task00_seed000589.bag
+  - pointmass_task00_seed000592.bag
+  - pointmass_task00_seed000594.bag
+  - pointmass_task00_seed000595.bag
+  - pointmass_task00_seed000596.bag
+  - pointmass_task00_seed000597.bag
+  - pointmass_task00_seed000598.bag
+  - pointmass_task00_seed000599.bag
+  - pointmass_task00_seed000600.bag
+  - pointmass_task00_seed000601.bag
+  - pointmass_task00_seed000602.bag
+  - pointmass_task00_seed000604.bag
+  - pointmass_task00_seed000605.bag
+  - pointmass_task00_seed000606.bag
+  - pointmass_task00_seed000607.bag
+  - pointmass_task00_seed000608.bag
+  - pointmass_task00_seed000609.bag
+  - pointmass_task00_seed000610.bag
+  - pointmass_task00_seed000615.bag
+  - pointmass_task00_seed000616.bag
+  - pointmass_task00_seed000617.bag
+  - pointmass_task00_seed000618.bag
+  - pointmass_task00_seed000619.bag
+  - pointmass_task00_seed000620.bag
+  - pointmass_task00_seed000622.bag
+  - pointmass_task00_seed000623.bag
+  - pointmass_task00_seed000624.bag
+  - pointmass_task00_seed000625.bag
+  - pointmass_task00_seed000628.bag
+  - pointmass_task00_seed000629.bag
+  - pointmass_task00_seed000630.bag
+  - pointmass_task00_seed000632.bag
+  - pointmass_task00_seed000633.bag
+  - pointmass_task00_seed000634.bag
+  - pointmass_task00_seed000635.bag
+  - pointmass_task00_seed000636.bag
+  - pointmass_task00_seed000637.bag
+  - pointmass_task00_seed000638.bag
+  - pointmass_task00_seed000639.bag
+  - pointmass_task00_seed000641.bag
+  - pointmass_task00_seed000642.bag
+  - pointmass_task00_seed000643.bag
+  - pointmass_task00_seed000646.bag
+  - pointmass_task00_seed000647.bag
+  - pointmass_task00_seed000648.bag
+  - pointmass_task00_seed000649.bag
+  - pointmass_task00_seed000651.bag
+  - pointmass_task00_seed000652.bag
+  - pointmass_task00_seed000653.bag
+  - pointmass_task00_seed000654.bag
+  - pointmass_task00_seed000655.bag
+  - pointmass_task00_seed000656.bag
+  - pointmass_task00_seed000657.bag
+  - pointmass_task00_seed000658.bag
+  - pointmass_task00_seed000659.bag
+  - pointmass_task00_seed000660.bag
+  - pointmass_task00_seed000661.bag
+  - pointmass_task00_seed000662.bag
+  - pointmass_task00_seed000663.bag
+  - pointmass_task00_seed000664.bag
+  - pointmass_task00_seed000666.bag
+  - pointmass_task00_seed000667.bag
+  - pointmass_task00_seed000668.bag
+  - pointmass_task00_seed000671.bag
+  - pointmass_task00_seed000673.bag
+  - pointmass_task00_seed000675.bag
+  - pointmass_task00_seed000676.bag
+  - pointmass_task00_seed000677.bag
+  - pointmass_task00_seed000678.bag
+  - pointmass_task00_seed000680.bag
+  - pointmass_task00_seed000681.bag
+  - pointmass_task00_seed000682.bag
+  - pointmass_task00_seed000684.bag
+  - pointmass_task00_seed000685.bag
+  - pointmass_task00_seed000686.bag
+  - pointmass_task00_seed000687.bag
+  - pointmass_task00_seed000690.bag
+  - pointmass_task00_seed000691.bag
+  - pointmass_task00_seed000692.bag
+  - pointmass_task00_seed000693.bag
+  - pointmass_task00_seed000694.bag
+  - pointmass_task00_seed000695.bag
+  - pointmass_task00_seed000696.bag
+  - pointmass_task00_seed000699.bag
+  - pointmass_task00_seed000700.bag
+  - pointmass_task00_seed000701.bag
+  - pointmass_task00_seed000702.bag
+  - pointmass_task00_seed000703.bag
+  - pointmass_task00_seed000704.bag
+  - pointmass_task00_seed000706.bag
+  - pointmass_task00_seed000707.bag
+  - pointmass_task00_seed000709.bag
+  - pointmass_task00_seed000710.bag
+  - pointmass_task00_seed000711.bag
+  - pointmass_task00_seed000712.bag
+  - pointmass_task00_seed000713.bag
+  - pointmass_task00_seed000714.bag
+  - pointmass_task00_seed000715.bag
+  - pointmass_task00_seed000716.bag
+  - pointmass_task00_seed000717.bag
+  - pointmass_task00_seed000718.bag
+  - pointmass_task00_seed000719.bag
+  - pointmass_task00_seed000720.bag
+  - pointmass_task00_seed000721.bag
+  - pointmass_task00_seed000723.bag
+  - pointmass_task00_seed000724.bag
+  - pointmass_task00_seed000726.bag
+  - pointmass_task00_seed000729.bag
+  - pointmass_task00_seed000730.bag
+  - pointmass_task00_seed000731.bag
+  - pointmass_task00_seed000732.bag
+  - pointmass_task00_seed000734.bag
+  - pointmass_task00_seed000736.bag
+  - pointmass_task00_seed000737.bag
+  - pointmass_task00_seed000738.bag
+  - pointmass_task00_seed000739.bag
+  - pointmass_task00_seed000740.bag
+  - pointmass_task00_seed000741.bag
+  - pointmass_task00_seed000742.bag
+  - pointmass_task00_seed000743.bag
+  - pointmass_task00_seed000744.bag
+  - pointmass_task00_seed000745.bag
+  - pointmass_task00_seed000746.bag
+  - pointmass_task00_seed000747.bag
+  - pointmass_task00_seed000748.bag
+  - pointmass_task00_seed000749.bag
+  - pointmass_task00_seed000750.bag
+  - pointmass_task00_seed000752.bag
+  - pointmass_task00_seed000753.bag
+  - pointmass_task00_seed000754.bag
+  - pointmass_task00_seed000755.bag
+  - pointmass_task00_seed000757.bag
+  - pointmass_task00_seed000758.bag
+  - pointmass_task00_seed000759.bag
+  - pointmass_task00_seed000760.bag
+  - pointmass_task00_seed000761.bag
+  - pointmass_task00_seed000762.bag
+  - pointmass_task00_seed000764.bag
+  - pointmass_task00_seed000765.bag
+  - pointmass_task00_seed000767.bag
+  - pointmass_task00_seed000768.bag
+  - pointmass_task00_seed000769.bag
+  - pointmass_task00_seed000770.bag
+  - pointmass_task00_seed000771.bag
+  - pointmass_task00_seed000772.bag
+  - pointmass_task00_seed000773.bag
+  - pointmass_task00_seed000774.bag
+  - pointmass_task00_seed000776.bag
+  - pointmass_task00_seed000777.bag
+  - pointmass_task00_seed000778.bag
+  - pointmass_task00_seed000779.bag
+  - pointmass_task00_seed000780.bag
+  - pointmass_task00_seed000783.bag
+  - pointmass_task00_seed000784.bag
+  - pointmass_task00_seed000786.bag
+  - pointmass_task00_seed000787.bag
+  - pointmass_task00_seed000788.bag
+  - pointmass_task00_seed000790.bag
+  - pointmass_task00_seed000791.bag
+  - pointmass_task00_seed000792.bag
+  - pointmass_task00_seed000793.bag
+  - pointmass_task00_seed000794.bag
+  - pointmass_task00_seed000795.bag
+  - pointmass_task00_seed000797.bag
+  - pointmass_task00_seed000798.bag
+  - pointmass_task01_seed000800.bag
+  - pointmass_task01_seed000801.bag
+  - pointmass_task01_seed000803.bag
+  - pointmass_task01_seed000804.bag
+  - pointmass_task01_seed000805.bag
+  - pointmass_task01_seed000806.bag
+  - pointmass_task01_seed000808.bag
+  - pointmass_task01_seed000809.bag
+  - pointmass_task01_seed000811.bag
+  - pointmass_task01_seed000815.bag
+  - pointmass_task01_seed000816.bag
+  - pointmass_task01_seed000817.bag
+  - pointmass_task01_seed000818.bag
+  - pointmass_task01_seed000819.bag
+  - pointmass_task01_seed000821.bag
+  - pointmass_task01_seed000822.bag
+  - pointmass_task01_seed000826.bag
+  - pointmass_task01_seed000827.bag
+  - pointmass_task01_seed000828.bag
+  - pointmass_task01_seed000829.bag
+  - pointmass_task01_seed000831.bag
+  - pointmass_task01_seed000832.bag
+  - pointmass_task01_seed000834.bag
+  - pointmass_task01_seed000835.bag
+  - pointmass_task01_seed000837.bag
+  - pointmass_task01_seed000838.bag
+  - pointmass_task01_seed000839.bag
+  - pointmass_task01_seed000840.bag
+  - pointmass_task01_seed000841.bag
+  - pointmass_task01_seed000843.bag
+  - pointmass_task01_seed000846.bag
+  - pointmass_task01_seed000851.bag
+  - pointmass_task01_seed000852.bag
+  - pointmass_task01_seed000854.bag
+  - pointmass_task01_seed000855.bag
+  - pointmass_task01_seed000856.bag
+  - pointmass_task01_seed000857.bag
+  - pointmass_task01_seed000858.bag
+  - pointmass_task01_seed000859.bag
+  - pointmass_task01_seed000860.bag
+  - pointmass_task01_seed000861.bag
+  - pointmass_task01_seed000863.bag
+  - pointmass_task01_seed000865.bag
+  - pointmass_task01_seed000866.bag
+  - pointmass_task01_seed000868.bag
+  - pointmass_task01_seed000869.bag
+  - pointmass_task01_seed000870.bag
+  - pointmass_task01_seed000871.bag
+  - pointmass_task01_seed000872.bag
+  - pointmass_task01_seed000873.bag
+  - pointmass_task01_seed000875.bag
+  - pointmass_task01_seed000876.bag
+  - pointmass_task01_seed000877.bag
+  - pointmass_task01_seed000878.bag
+  - pointmass_task01_seed000880.bag
+  - pointmass_task01_seed000881.bag
+  - pointmass_task01_seed000883.bag
+  - pointmass_task01_seed000884.bag
+  - pointmass_task01_seed000885.bag
+  - pointmass_task01_seed000888.bag
+  - pointmass_task01_seed000889.bag
+  - pointmass_task01_seed000890.bag
+  - pointmass_task01_seed000891.bag
+  - pointmass_task01_seed000892.bag
+  - pointmass_task01_seed000893.bag
+  - pointmass_task01_seed000894.bag
+  - pointmass_task01_seed000896.bag
+  - pointmass_task01_seed000897.bag
+  - pointmass_task01_seed000898.bag
+  - pointmass_task01_seed000899.bag
+  - pointmass_task01_seed000900.bag
+  - pointmass_task01_seed000901.bag
+  - pointmass_task01_seed000903.bag
+  - pointmass_task01_seed000904.bag
+  - pointmass_task01_seed000905.bag
+  - pointmass_task01_seed000907.bag
+  - pointmass_task01_seed000908.bag
+  - pointmass_task01_seed000909.bag
+  - pointmass_task01_seed000912.bag
+  - pointmass_task01_seed000914.bag
+  - pointmass_task01_seed000916.bag
+  - pointmass_task01_seed000917.bag
+  - pointmass_task01_seed000920.bag
+  - pointmass_task01_seed000922.bag
+  - pointmass_task01_seed000923.bag
+  - pointmass_task01_seed000924.bag
+  - pointmass_task01_seed000926.bag
+  - pointmass_task01_seed000927.bag
+  - pointmass_task01_seed000928.bag
+  - pointmass_task01_seed000930.bag
+  - pointmass_task01_seed000931.bag
+  - pointmass_task01_seed000932.bag
+  - pointmass_task01_seed000934.bag
+  - pointmass_task01_seed000935.bag
+  - pointmass_task01_seed000936.bag
+  - pointmass_task01_seed000937.bag
+  - pointmass_task01_seed000938.bag
+  - pointmass_task01_seed000939.bag
+  - pointmass_task01_seed000940.bag
+  - pointmass_task01_seed000942.bag
+  - pointmass_task01_seed000944.bag
+  - pointmass_task01_seed000946.bag
+  - pointmass_task01_seed000948.bag
+  - pointmass_task01_seed000949.bag
+  - pointmass_task01_seed000950.bag
+  - pointmass_task01_seed000951.bag
+  - pointmass_task01_seed000953.bag
+  - pointmass_task01_seed000954.bag
+  - pointmass_task01_seed000956.bag
+  - pointmass_task01_seed000957.bag
+  - pointmass_task01_seed000958.bag
+  - pointmass_task01_seed000959.bag
+  - pointmass_task01_seed000961.bag
+  - pointmass_task01_seed000963.bag
+  - pointmass_task01_seed000964.bag
+  - pointmass_task01_seed000965.bag
+  - pointmass_task01_seed000968.bag
+  - pointmass_task01_seed000969.bag
+  - pointmass_task01_seed000970.bag
+  - pointmass_task01_seed000971.bag
+  - pointmass_task01_seed000972.bag
+  - pointmass_task01_seed000974.bag
+  - pointmass_task01_seed000976.bag
+  - pointmass_task01_seed000977.bag
+  - pointmass_task01_seed000980.bag
+  - pointmass_task01_seed000981.bag
+  - pointmass_task01_seed000982.bag
+  - pointmass_task01_seed000983.bag
+  - pointmass_task01_seed000985.bag
+  - pointmass_task01_seed000986.bag
+  - pointmass_task01_seed000988.bag
+  - pointmass_task01_seed000989.bag
+  - pointmass_task01_seed000991.bag
+  - pointmass_task01_seed000992.bag
+  - pointmass_task01_seed000993.bag
+  - pointmass_task01_seed000994.bag
+  - pointmass_task01_seed000995.bag
+  - pointmass_task01_seed000998.bag
+  - pointmass_task01_seed000999.bag
+  - pointmass_task01_seed001000.bag
+  - pointmass_task01_seed001001.bag
+  - pointmass_task01_seed001002.bag
+  - pointmass_task01_seed001003.bag
+  - pointmass_task01_seed001005.bag
+  - pointmass_task01_seed001006.bag
+  - pointmass_task01_seed001009.bag
+  - pointmass_task01_seed001010.bag
+  - pointmass_task01_seed001011.bag
+  - pointmass_task01_seed001013.bag
+  - pointmass_task01_seed001015.bag
+  - pointmass_task01_seed001016.bag
+  - pointmass_task01_seed001017.bag
+  - pointmass_task01_seed001019.bag
+  - pointmass_task01_seed001020.bag
+  - pointmass_task01_seed001021.bag
+  - pointmass_task01_seed001022.bag
+  - pointmass_task01_seed001025.bag
+  - pointmass_task01_seed001026.bag
+  - pointmass_task01_seed001027.bag
+  - pointmass_task01_seed001028.bag
+  - pointmass_task01_seed001030.bag
+  - pointmass_task01_seed001031.bag
+  - pointmass_task01_seed001032.bag
+  - pointmass_task01_seed001033.bag
+  - pointmass_task01_seed001036.bag
+  - pointmass_task01_seed001037.bag
+  - pointmass_task01_seed001039.bag
+  - pointmass_task01_seed001040.bag
+  - pointmass_task01_seed001041.bag
+  - pointmass_task01_seed001042.bag
+  - pointmass_task01_seed001044.bag
+  - pointmass_task01_seed001045.bag
+  - pointmass_task01_seed001046.bag
+  - pointmass_task01_seed001048.bag
+  - pointmass_task01_seed001050.bag
+  - pointmass_task01_seed001051.bag
+  - pointmass_task01_seed001052.bag
+  - pointmass_task01_seed001053.bag
+  - pointmass_task01_seed001054.bag
+  - pointmass_task01_seed001055.bag
+  - pointmass_task01_seed001056.bag
+  - pointmass_task01_seed001058.bag
+  - pointmass_task01_seed001059.bag
+  - pointmass_task01_seed001060.bag
+  - pointmass_task01_seed001061.bag
+  - pointmass_task01_seed001062.bag
+  - pointmass_task01_seed001063.bag
+  - pointmass_task01_seed001064.bag
+  - pointmass_task01_seed001065.bag
+  - pointmass_task01_seed001066.bag
+  - pointmass_task01_seed001067.bag
+  - pointmass_task01_seed001068.bag
+  - pointmass_task01_seed001069.bag
+  - pointmass_task01_seed001071.bag
+  - pointmass_task01_seed001073.bag
+  - pointmass_task01_seed001075.bag
+  - pointmass_task01_seed001076.bag
+  - pointmass_task01_seed001077.bag
+  - pointmass_task01_seed001079.bag
+  - pointmass_task01_seed001080.bag
+  - pointmass_task01_seed001082.bag
+  - pointmass_task01_seed001084.bag
+  - pointmass_task01_seed001085.bag
+  - pointmass_task01_seed001087.bag
+  - pointmass_task01_seed001088.bag
+  - pointmass_task01_seed001089.bag
+  - pointmass_task01_seed001090.bag
+  - pointmass_task01_seed001091.bag
+  - pointmass_task01_seed001092.bag
+  - pointmass_task01_seed001093.bag
+  - pointmass_task01_seed001094.bag
+  - pointmass_task01_seed001095.bag
+  - pointmass_task01_seed001096.bag
+  - pointmass_task01_seed001097.bag
+  - pointmass_task01_seed001100.bag
+  - pointmass_task01_seed001101.bag
+  - pointmass_task01_seed001102.bag
+  - pointmass_task01_seed001103.bag
+  - pointmass_task01_seed001104.bag
+  - pointmass_task01_seed001105.bag
+  - pointmass_task01_seed001106.bag
+  - pointmass_task01_seed001107.bag
+  - pointmass_task01_seed001109.bag
+  - pointmass_task01_seed001110.bag
+  - pointmass_task01_seed001111.bag
+  - pointmass_task01_seed001112.bag
+  - pointmass_task01_seed001113.bag
+  - pointmass_task01_seed001114.bag
+  - pointmass_task01_seed001115.bag
+  - pointmass_task01_seed001116.bag
+  - pointmass_task01_seed001117.bag
+  - pointmass_task01_seed001118.bag
+  - pointmass_task01_seed001120.bag
+  - pointmass_task01_seed001121.bag
+  - pointmass_task01_seed001122.bag
+  - pointmass_task01_seed001123.bag
+  - pointmass_task01_seed001126.bag
+  - pointmass_task01_seed001127.bag
+  - pointmass_task01_seed001128.bag
+  - pointmass_task01_seed001129.bag
+  - pointmass_task01_seed001130.bag
+  - pointmass_task01_seed001131.bag
+  - pointmass_task01_seed001132.bag
+  - pointmass_task01_seed001133.bag
+  - pointmass_task01_seed001134.bag
+  - pointmass_task01_seed001135.bag
+  - pointmass_task01_seed001136.bag
+  - pointmass_task01_seed001137.bag
+  - pointmass_task01_seed001138.bag
+  - pointmass_task01_seed001139.bag
+  - pointmass_task01_seed001140.bag
+  - pointmass_task01_seed001141.bag
+  - pointmass_task01_seed001143.bag
+  - pointmass_task01_seed001144.bag
+  - pointmass_task01_seed001145.bag
+  - pointmass_task01_seed001146.bag
+  - pointmass_task01_seed001147.bag
+  - pointmass_task01_seed001148.bag
+  - pointmass_task01_seed001150.bag
+  - pointmass_task01_seed001151.bag
+  - pointmass_task01_seed001153.bag
+  - pointmass_task01_seed001154.bag
+  - pointmass_task01_seed001156.bag
+  - pointmass_task01_seed001157.bag
+  - pointmass_task01_seed001158.bag
+  - pointmass_task01_seed001159.bag
+  - pointmass_task01_seed001160.bag
+  - pointmass_task01_seed001161.bag
+  - pointmass_task01_seed001162.bag
+  - pointmass_task01_seed001163.bag
+  - pointmass_task01_seed001164.bag
+  - pointmass_task01_seed001165.bag
+  - pointmass_task01_seed001166.bag
+  - pointmass_task01_seed001167.bag
+  - pointmass_task01_seed001168.bag
+  - pointmass_task01_seed001169.bag
+  - pointmass_task01_seed001171.bag
+  - pointmass_task01_seed001172.bag
+  - pointmass_task01_seed001173.bag
+  - pointmass_task01_seed001174.bag
+  - pointmass_task01_seed001175.bag
+  - pointmass_task01_seed001177.bag
+  - pointmass_task01_seed001178.bag
+  - pointmass_task01_seed001179.bag
+  - pointmass_task01_seed001180.bag
+  - pointmass_task01_seed001182.bag
+  - pointmass_task01_seed001183.bag
+  - pointmass_task01_seed001184.bag
+  - pointmass_task01_seed001185.bag
+  - pointmass_task01_seed001186.bag
+  - pointmass_task01_seed001187.bag
+  - pointmass_task01_seed001188.bag
+  - pointmass_task01_seed001189.bag
+  - pointmass_task01_seed001190.bag
+  - pointmass_task01_seed001191.bag
+  - pointmass_task01_seed001193.bag
+  - pointmass_task01_seed001194.bag
+  - pointmass_task01_seed001195.bag
+  - pointmass_task01_seed001197.bag
+  - pointmass_task01_seed001198.bag
+  - pointmass_task01_seed001199.bag
+  - pointmass_task01_seed001200.bag
+  - pointmass_task01_seed001201.bag
+  - pointmass_task01_seed001202.bag
+  - pointmass_task01_seed001203.bag
+  - pointmass_task01_seed001204.bag
+  - pointmass_task01_seed001205.bag
+  - pointmass_task01_seed001206.bag
+  - pointmass_task01_seed001207.bag
+  - pointmass_task01_seed001208.bag
+  - pointmass_task01_seed001209.bag
+  - pointmass_task01_seed001210.bag
+  - pointmass_task01_seed001211.bag
+  - pointmass_task01_seed001212.bag
+  - pointmass_task01_seed001214.bag
+  - pointmass_task01_seed001215.bag
+  - pointmass_task01_seed001217.bag
+  - pointmass_task01_seed001218.bag
+  - pointmass_task01_seed001219.bag
+  - pointmass_task01_seed001221.bag
+  - pointmass_task01_seed001222.bag
+  - pointmass_task01_seed001223.bag
+  - pointmass_task01_seed001224.bag
+  - pointmass_task01_seed001225.bag
+  - pointmass_task01_seed001226.bag
+  - pointmass_task01_seed001228.bag
+  - pointmass_task01_seed001229.bag
+  - pointmass_task01_seed001232.bag
+  - pointmass_task01_seed001233.bag
+  - pointmass_task01_seed001234.bag
+  - pointmass_task01_seed001235.bag
+  - pointmass_task01_seed001236.bag
+  - pointmass_task01_seed001237.bag
+  - pointmass_task01_seed001238.bag
+  - pointmass_task01_seed001239.bag
+  - pointmass_task01_seed001241.bag
+  - pointmass_task01_seed001243.bag
+  - pointmass_task01_seed001244.bag
+  - pointmass_task01_seed001245.bag
+  - pointmass_task01_seed001246.bag
+  - pointmass_task01_seed001247.bag
+  - pointmass_task01_seed001248.bag
+  - pointmass_task01_seed001251.bag
+  - pointmass_task01_seed001252.bag
+  - pointmass_task01_seed001254.bag
+  - pointmass_task01_seed001255.bag
+  - pointmass_task01_seed001256.bag
+  - pointmass_task01_seed001257.bag
+  - pointmass_task01_seed001258.bag
+  - pointmass_task01_seed001261.bag
+  - pointmass_task01_seed001262.bag
+  - pointmass_task01_seed001265.bag
+  - pointmass_task01_seed001266.bag
+  - pointmass_task01_seed001268.bag
+  - pointmass_task01_seed001269.bag
+  - pointmass_task01_seed001270.bag
+  - pointmass_task01_seed001272.bag
+  - pointmass_task01_seed001273.bag
+  - pointmass_task01_seed001274.bag
+  - pointmass_task01_seed001275.bag
+  - pointmass_task01_seed001276.bag
+  - pointmass_task01_seed001277.bag
+  - pointmass_task01_seed001278.bag
+  - pointmass_task01_seed001279.bag
+  - pointmass_task01_seed001281.bag
+  - pointmass_task01_seed001282.bag
+  - pointmass_task01_seed001283.bag
+  - pointmass_task01_seed001284.bag
+  - pointmass_task01_seed001286.bag
+  - pointmass_task01_seed001287.bag
+  - pointmass_task01_seed001288.bag
+  - pointmass_task01_seed001289.bag
+  - pointmass_task01_seed001290.bag
+  - pointmass_task01_seed001291.bag
+  - pointmass_task01_seed001293.bag
+  - pointmass_task01_seed001294.bag
+  - pointmass_task01_seed001295.bag
+  - pointmass_task01_seed001296.bag
+  - pointmass_task01_seed001298.bag
+  - pointmass_task01_seed001299.bag
+  - pointmass_task01_seed001300.bag
+  - pointmass_task01_seed001301.bag
+  - pointmass_task01_seed001302.bag
+  - pointmass_task01_seed001303.bag
+  - pointmass_task01_seed001304.bag
+  - pointmass_task01_seed001305.bag
+  - pointmass_task01_seed001307.bag
+  - pointmass_task01_seed001309.bag
+  - pointmass_task01_seed001311.bag
+  - pointmass_task01_seed001313.bag
+  - pointmass_task01_seed001314.bag
+  - pointmass_task01_seed001316.bag
+  - pointmass_task01_seed001317.bag
+  - pointmass_task01_seed001318.bag
+  - pointmass_task01_seed001320.bag
+  - pointmass_task01_seed001322.bag
+  - pointmass_task01_seed001323.bag
+  - pointmass_task01_seed001324.bag
+  - pointmass_task01_seed001325.bag
+  - pointmass_task01_seed001326.bag
+  - pointmass_task01_seed001327.bag
+  - pointmass_task01_seed001328.bag
+  - pointmass_task01_seed001329.bag
+  - pointmass_task01_seed001330.bag
+  - pointmass_task01_seed001331.bag
+  - pointmass_task01_seed001333.bag
+  - pointmass_task01_seed001335.bag
+  - pointmass_task01_seed001336.bag
+  - pointmass_task01_seed001339.bag
+  - pointmass_task01_seed001340.bag
+  - pointmass_task01_seed001341.bag
+  - pointmass_task01_seed001342.bag
+  - pointmass_task01_seed001344.bag
+  - pointmass_task01_seed001345.bag
+  - pointmass_task01_seed001346.bag
+  - pointmass_task01_seed001347.bag
+  - pointmass_task01_seed001348.bag
+  - pointmass_task01_seed001349.bag
+  - pointmass_task01_seed001350.bag
+  - pointmass_task01_seed001351.bag
+  - pointmass_task01_seed001352.bag
+  - pointmass_task01_seed001353.bag
+  - pointmass_task01_seed001354.bag
+  - pointmass_task01_seed001357.bag
+  - pointmass_task01_seed001360.bag
+  - pointmass_task01_seed001361.bag
+  - pointmass_task01_seed001362.bag
+  - pointmass_task01_seed001364.bag
+  - pointmass_task01_seed001365.bag
+  - pointmass_task01_seed001366.bag
+  - pointmass_task01_seed001367.bag
+  - pointmass_task01_seed001368.bag
+  - pointmass_task01_seed001369.bag
+  - pointmass_task01_seed001370.bag
+  - pointmass_task01_seed001372.bag
+  - pointmass_task01_seed001373.bag
+  - pointmass_task01_seed001374.bag
+  - pointmass_task01_seed001376.bag
+  - pointmass_task01_seed001377.bag
+  - pointmass_task01_seed001378.bag
+  - pointmass_task01_seed001379.bag
+  - pointmass_task01_seed001380.bag
+  - pointmass_task01_seed001382.bag
+  - pointmass_task01_seed001384.bag
+  - pointmass_task01_seed001385.bag
+  - pointmass_task01_seed001386.bag
+  - pointmass_task01_seed001387.bag
+  - pointmass_task01_seed001388.bag
+  - pointmass_task01_seed001390.bag
+  - pointmass_task01_seed001391.bag
+  - pointmass_task01_seed001393.bag
+  - pointmass_task01_seed001395.bag
+  - pointmass_task01_seed001396.bag
+  - pointmass_task01_seed001397.bag
+  - pointmass_task01_seed001398.bag
+  - pointmass_task01_seed001399.bag
+  - pointmass_task01_seed001400.bag
+  - pointmass_task01_seed001401.bag
+  - pointmass_task01_seed001402.bag
+  - pointmass_task01_seed001403.bag
+  - pointmass_task01_seed001404.bag
+  - pointmass_task01_seed001405.bag
+  - pointmass_task01_seed001406.bag
+  - pointmass_task01_seed001407.bag
+  - pointmass_task01_seed001409.bag
+  - pointmass_task01_seed001410.bag
+  - pointmass_task01_seed001411.bag
+  - pointmass_task01_seed001412.bag
+  - pointmass_task01_seed001414.bag
+  - pointmass_task01_seed001415.bag
+  - pointmass_task01_seed001416.bag
+  - pointmass_task01_seed001417.bag
+  - pointmass_task01_seed001418.bag
+  - pointmass_task01_seed001419.bag
+  - pointmass_task01_seed001420.bag
+  - pointmass_task01_seed001423.bag
+  - pointmass_task01_seed001424.bag
+  - pointmass_task01_seed001425.bag
+  - pointmass_task01_seed001426.bag
+  - pointmass_task01_seed001427.bag
+  - pointmass_task01_seed001429.bag
+  - pointmass_task01_seed001430.bag
+  - pointmass_task01_seed001431.bag
+  - pointmass_task01_seed001432.bag
+  - pointmass_task01_seed001433.bag
+  - pointmass_task01_seed001434.bag
+  - pointmass_task01_seed001435.bag
+  - pointmass_task01_seed001436.bag
+  - pointmass_task01_seed001437.bag
+  - pointmass_task01_seed001438.bag
+  - pointmass_task01_seed001439.bag
+  - pointmass_task01_seed001440.bag
+  - pointmass_task01_seed001441.bag
+  - pointmass_task01_seed001442.bag
+  - pointmass_task01_seed001443.bag
+  - pointmass_task01_seed001444.bag
+  - pointmass_task01_seed001445.bag
+  - pointmass_task01_seed001446.bag
+  - pointmass_task01_seed001447.bag
+  - pointmass_task01_seed001448.bag
+  - pointmass_task01_seed001450.bag
+  - pointmass_task01_seed001451.bag
+  - pointmass_task01_seed001452.bag
+  - pointmass_task01_seed001453.bag
+  - pointmass_task01_seed001454.bag
+  - pointmass_task01_seed001455.bag
+  - pointmass_task01_seed001456.bag
+  - pointmass_task01_seed001457.bag
+  - pointmass_task01_seed001458.bag
+  - pointmass_task01_seed001459.bag
+  - pointmass_task01_seed001460.bag
+  - pointmass_task01_seed001461.bag
+  - pointmass_task01_seed001462.bag
+  - pointmass_task01_seed001463.bag
+  - pointmass_task01_seed001465.bag
+  - pointmass_task01_seed001466.bag
+  - pointmass_task01_seed001467.bag
+  - pointmass_task01_seed001468.bag
+  - pointmass_task01_seed001469.bag
+  - pointmass_task01_seed001474.bag
+  - pointmass_task01_seed001476.bag
+  - pointmass_task01_seed001477.bag
+  - pointmass_task01_seed001478.bag
+  - pointmass_task01_seed001479.bag
+  - pointmass_task01_seed001482.bag
+  - pointmass_task01_seed001483.bag
+  - pointmass_task01_seed001484.bag
+  - pointmass_task01_seed001485.bag
+  - pointmass_task01_seed001486.bag
+  - pointmass_task01_seed001487.bag
+  - pointmass_task01_seed001489.bag
+  - pointmass_task01_seed001490.bag
+  - pointmass_task01_seed001491.bag
+  - pointmass_task01_seed001492.bag
+  - pointmass_task01_seed001494.bag
+  - pointmass_task01_seed001495.bag
+  - pointmass_task01_seed001496.bag
+  - pointmass_task01_seed001499.bag
+  - pointmass_task01_seed001501.bag
+  - pointmass_task01_seed001502.bag
+  - pointmass_task01_seed001503.bag
+  - pointmass_task01_seed001504.bag
+  - pointmass_task01_seed001507.bag
+  - pointmass_task01_seed001509.bag
+  - pointmass_task01_seed001511.bag
+  - pointmass_task01_seed001512.bag
+  - pointmass_task01_seed001513.bag
+  - pointmass_task01_seed001514.bag
+  - pointmass_task01_seed001516.bag
+  - pointmass_task01_seed001517.bag
+  - pointmass_task01_seed001518.bag
+  - pointmass_task01_seed001519.bag
+  - pointmass_task01_seed001520.bag
+  - pointmass_task01_seed001521.bag
+  - pointmass_task01_seed001522.bag
+  - pointmass_task01_seed001523.bag
+  - pointmass_task01_seed001524.bag
+  - pointmass_task01_seed001525.bag
+  - pointmass_task01_seed001526.bag
+  - pointmass_task01_seed001527.bag
+  - pointmass_task01_seed001528.bag
+  - pointmass_task01_seed001529.bag
+  - pointmass_task01_seed001531.bag
+  - pointmass_task01_seed001532.bag
+  - pointmass_task01_seed001533.bag
+  - pointmass_task01_seed001534.bag
+  - pointmass_task01_seed001535.bag
+  - pointmass_task01_seed001536.bag
+  - pointmass_task01_seed001539.bag
+  - pointmass_task01_seed001540.bag
+  - pointmass_task01_seed001542.bag
+  - pointmass_task01_seed001544.bag
+  - pointmass_task01_seed001545.bag
+  - pointmass_task01_seed001546.bag
+  - pointmass_task01_seed001547.bag
+  - pointmass_task01_seed001548.bag
+  - pointmass_task01_seed001549.bag
+  - pointmass_task01_seed001551.bag
+  - pointmass_task01_seed001552.bag
+  - pointmass_task01_seed001553.bag
+  - pointmass_task01_seed001555.bag
+  - pointmass_task01_seed001556.bag
+  - pointmass_task01_seed001557.bag
+  - pointmass_task01_seed001558.bag
+  - pointmass_task01_seed001559.bag
+  - pointmass_task01_seed001560.bag
+  - pointmass_task01_seed001562.bag
+  - pointmass_task01_seed001564.bag
+  - pointmass_task01_seed001565.bag
+  - pointmass_task01_seed001567.bag
+  - pointmass_task01_seed001568.bag
+  - pointmass_task01_seed001569.bag
+  - pointmass_task01_seed001570.bag
+  - pointmass_task01_seed001572.bag
+  - pointmass_task01_seed001574.bag
+  - pointmass_task01_seed001576.bag
+  - pointmass_task01_seed001577.bag
+  - pointmass_task01_seed001578.bag
+  - pointmass_task01_seed001582.bag
+  - pointmass_task01_seed001583.bag
+  - pointmass_task01_seed001584.bag
+  - pointmass_task01_seed001585.bag
+  - pointmass_task01_seed001586.bag
+  - pointmass_task01_seed001588.bag
+  - pointmass_task01_seed001590.bag
+  - pointmass_task01_seed001591.bag
+  - pointmass_task01_seed001592.bag
+  - pointmass_task01_seed001593.bag
+  - pointmass_task01_seed001594.bag
+  - pointmass_task01_seed001595.bag
+  - pointmass_task01_seed001597.bag
+  - pointmass_task01_seed001599.bag
+  - pointmass_task02_seed001600.bag
+  - pointmass_task02_seed001602.bag
+  - pointmass_task02_seed001604.bag
+  - pointmass_task02_seed001605.bag
+  - pointmass_task02_seed001606.bag
+  - pointmass_task02_seed001607.bag
+  - pointmass_task02_seed001608.bag
+  - pointmass_task02_seed001609.bag
+  - pointmass_task02_seed001610.bag
+  - pointmass_task02_seed001611.bag
+  - pointmass_task02_seed001612.bag
+  - pointmass_task02_seed001613.bag
+  - pointmass_task02_seed001614.bag
+  - pointmass_task02_seed001615.bag
+  - pointmass_task02_seed001616.bag
+  - pointmass_task02_seed001617.bag
+  - pointmass_task02_seed001619.bag
+  - pointmass_task02_seed001620.bag
+  - pointmass_task02_seed001621.bag
+  - pointmass_task02_seed001622.bag
+  - pointmass_task02_seed001623.bag
+  - pointmass_task02_seed001624.bag
+  - pointmass_task02_seed001625.bag
+  - pointmass_task02_seed001626.bag
+  - pointmass_task02_seed001627.bag
+  - pointmass_task02_seed001629.bag
+  - pointmass_task02_seed001630.bag
+  - pointmass_task02_seed001631.bag
+  - pointmass_task02_seed001632.bag
+  - pointmass_task02_seed001633.bag
+  - pointmass_task02_seed001634.bag
+  - pointmass_task02_seed001635.bag
+  - pointmass_task02_seed001637.bag
+  - pointmass_task02_seed001638.bag
+  - pointmass_task02_seed001639.bag
+  - pointmass_task02_seed001640.bag
+  - pointmass_task02_seed001641.bag
+  - pointmass_task02_seed001643.bag
+  - pointmass_task02_seed001644.bag
+  - pointmass_task02_seed001645.bag
+  - pointmass_task02_seed001646.bag
+  - pointmass_task02_seed001649.bag
+  - pointmass_task02_seed001651.bag
+  - pointmass_task02_seed001655.bag
+  - pointmass_task02_seed001656.bag
+  - pointmass_task02_seed001658.bag
+  - pointmass_task02_seed001659.bag
+  - pointmass_task02_seed001660.bag
+  - pointmass_task02_seed001661.bag
+  - pointmass_task02_seed001662.bag
+  - pointmass_task02_seed001663.bag
+  - pointmass_task02_seed001664.bag
+  - pointmass_task02_seed001665.bag
+  - pointmass_task02_seed001666.bag
+  - pointmass_task02_seed001667.bag
+  - pointmass_task02_seed001668.bag
+  - pointmass_task02_seed001669.bag
+  - pointmass_task02_seed001670.bag
+  - pointmass_task02_seed001671.bag
+  - pointmass_task02_seed001673.bag
+  - pointmass_task02_seed001674.bag
+  - pointmass_task02_seed001675.bag
+  - pointmass_task02_seed001676.bag
+  - pointmass_task02_seed001677.bag
+  - pointmass_task02_seed001678.bag
+  - pointmass_task02_seed001679.bag
+  - pointmass_task02_seed001680.bag
+  - pointmass_task02_seed001682.bag
+  - pointmass_task02_seed001684.bag
+  - pointmass_task02_seed001685.bag
+  - pointmass_task02_seed001686.bag
+  - pointmass_task02_seed001687.bag
+  - pointmass_task02_seed001688.bag
+  - pointmass_task02_seed001689.bag
+  - pointmass_task02_seed001690.bag
+  - pointmass_task02_seed001692.bag
+  - pointmass_task02_seed001694.bag
+  - pointmass_task02_seed001695.bag
+  - pointmass_task02_seed001696.bag
+  - pointmass_task02_seed001698.bag
+  - pointmass_task02_seed001699.bag
+  - pointmass_task02_seed001701.bag
+  - pointmass_task02_seed001702.bag
+  - pointmass_task02_seed001703.bag
+  - pointmass_task02_seed001705.bag
+  - pointmass_task02_seed001707.bag
+  - pointmass_task02_seed001708.bag
+  - pointmass_task02_seed001709.bag
+  - pointmass_task02_seed001710.bag
+  - pointmass_task02_seed001712.bag
+  - pointmass_task02_seed001713.bag
+  - pointmass_task02_seed001714.bag
+  - pointmass_task02_seed001718.bag
+  - pointmass_task02_seed001719.bag
+  - pointmass_task02_seed001721.bag
+  - pointmass_task02_seed001722.bag
+  - pointmass_task02_seed001723.bag
+  - pointmass_task02_seed001725.bag
+  - pointmass_task02_seed001726.bag
+  - pointmass_task02_seed001729.bag
+  - pointmass_task02_seed001731.bag
+  - pointmass_task02_seed001733.bag
+  - pointmass_task02_seed001734.bag
+  - pointmass_task02_seed001735.bag
+  - pointmass_task02_seed001736.bag
+  - pointmass_task02_seed001737.bag
+  - pointmass_task02_seed001739.bag
+  - pointmass_task02_seed001740.bag
+  - pointmass_task02_seed001741.bag
+  - pointmass_task02_seed001742.bag
+  - pointmass_task02_seed001744.bag
+  - pointmass_task02_seed001745.bag
+  - pointmass_task02_seed001747.bag
+  - pointmass_task02_seed001749.bag
+  - pointmass_task02_seed001750.bag
+  - pointmass_task02_seed001751.bag
+  - pointmass_task02_seed001752.bag
+  - pointmass_task02_seed001753.bag
+  - pointmass_task02_seed001754.bag
+  - pointmass_task02_seed001755.bag
+  - pointmass_task02_seed001756.bag
+  - pointmass_task02_seed001757.bag
+  - pointmass_task02_seed001759.bag
+  - pointmass_task02_seed001760.bag
+  - pointmass_task02_seed001761.bag
+  - pointmass_task02_seed001762.bag
+  - pointmass_task02_seed001764.bag
+  - pointmass_task02_seed001765.bag
+  - pointmass_task02_seed001766.bag
+  - pointmass_task02_seed001767.bag
+  - pointmass_task02_seed001768.bag
+  - pointmass_task02_seed001769.bag
+  - pointmass_task02_seed001770.bag
+  - pointmass_task02_seed001771.bag
+  - pointmass_task02_seed001772.bag
+  - pointmass_task02_seed001773.bag
+  - pointmass_task02_seed001775.bag
+  - pointmass_task02_seed001776.bag
+  - pointmass_task02_seed001777.bag
+  - pointmass_task02_seed001778.bag
+  - pointmass_task02_seed001781.bag
+  - pointmass_task02_seed001783.bag
+  - pointmass_task02_seed001784.bag
+  - pointmass_task02_seed001785.bag
+  - pointmass_task02_seed001787.bag
+  - pointmass_task02_seed001788.bag
+  - pointmass_task02_seed001789.bag
+  - pointmass_task02_seed001790.bag
+  - pointmass_task02_seed001792.bag
+  - pointmass_task02_seed001793.bag
+  - pointmass_task02_seed001794.bag
+  - pointmass_task02_seed001795.bag
+  - pointmass_task02_seed001796.bag
+  - pointmass_task02_seed001797.bag
+  - pointmass_task02_seed001798.bag
+  - pointmass_task02_seed001799.bag
+  - pointmass_task02_seed001800.bag
+  - pointmass_task02_seed001802.bag
+  - pointmass_task02_seed001803.bag
+  - pointmass_task02_seed001804.bag
+  - pointmass_task02_seed001805.bag
+  - pointmass_task02_seed001806.bag
+  - pointmass_task02_seed001807.bag
+  - pointmass_task02_seed001809.bag
+  - pointmass_task02_seed001810.bag
+  - pointmass_task02_seed001812.bag
+  - pointmass_task02_seed001813.bag
+  - pointmass_task02_seed001814.bag
+  - pointmass_task02_seed001815.bag
+  - pointmass_task02_seed001816.bag
+  - pointmass_task02_seed001817.bag
+  - pointmass_task02_seed001818.bag
+  - pointmass_task02_seed001819.bag
+  - pointmass_task02_seed001820.bag
+  - pointmass_task02_seed001821.bag
+  - pointmass_task02_seed001822.bag
+  - pointmass_task02_seed001823.bag
+  - pointmass_task02_seed001825.bag
+  - pointmass_task02_seed001826.bag
+  - pointmass_task02_seed001827.bag
+  - pointmass_task02_seed001828.bag
+  - pointmass_task02_seed001829.bag
+  - pointmass_task02_seed001830.bag
+  - pointmass_task02_seed001831.bag
+  - pointmass_task02_seed001832.bag
+  - pointmass_task02_seed001833.bag
+  - pointmass_task02_seed001835.bag
+  - pointmass_task02_seed001836.bag
+  - pointmass_task02_seed001838.bag
+  - pointmass_task02_seed001839.bag
+  - pointmass_task02_seed001840.bag
+  - pointmass_task02_seed001841.bag
+  - pointmass_task02_seed001843.bag
+  - pointmass_task02_seed001844.bag
+  - pointmass_task02_seed001845.bag
+  - pointmass_task02_seed001846.bag
+  - pointmass_task02_seed001847.bag
+  - pointmass_task02_seed001848.bag
+  - pointmass_task02_seed001850.bag
+  - pointmass_task02_seed001852.bag
+  - pointmass_task02_seed001853.bag
+  - pointmass_task02_seed001855.bag
+  - pointmass_task02_seed001856.bag
+  - pointmass_task02_seed001858.bag
+  - pointmass_task02_seed001860.bag
+  - pointmass_task02_seed001861.bag
+  - pointmass_task02_seed001862.bag
+  - pointmass_task02_seed001864.bag
+  - pointmass_task02_seed001865.bag
+  - pointmass_task02_seed001868.bag
+  - pointmass_task02_seed001870.bag
+  - pointmass_task02_seed001871.bag
+  - pointmass_task02_seed001872.bag
+  - pointmass_task02_seed001873.bag
+  - pointmass_task02_seed001874.bag
+  - pointmass_task02_seed001875.bag
+  - pointmass_task02_seed001878.bag
+  - pointmass_task02_seed001880.bag
+  - pointmass_task02_seed001881.bag
+  - pointmass_task02_seed001883.bag
+  - pointmass_task02_seed001884.bag
+  - pointmass_task02_seed001885.bag
+  - pointmass_task02_seed001887.bag
+  - pointmass_task02_seed001888.bag
+  - pointmass_task02_seed001890.bag
+  - pointmass_task02_seed001891.bag
+  - pointmass_task02_seed001892.bag
+  - pointmass_task02_seed001893.bag
+  - pointmass_task02_seed001894.bag
+  - pointmass_task02_seed001895.bag
+  - pointmass_task02_seed001896.bag
+  - pointmass_task02_seed001897.bag
+  - pointmass_task02_seed001898.bag
+  - pointmass_task02_seed001899.bag
+  - pointmass_task02_seed001900.bag
+  - pointmass_task02_seed001902.bag
+  - pointmass_task02_seed001903.bag
+  - pointmass_task02_seed001904.bag
+  - pointmass_task02_seed001906.bag
+  - pointmass_task02_seed001907.bag
+  - pointmass_task02_seed001909.bag
+  - pointmass_task02_seed001911.bag
+  - pointmass_task02_seed001912.bag
+  - pointmass_task02_seed001913.bag
+  - pointmass_task02_seed001915.bag
+  - pointmass_task02_seed001916.bag
+  - pointmass_task02_seed001918.bag
+  - pointmass_task02_seed001919.bag
+  - pointmass_task02_seed001920.bag
+  - pointmass_task02_seed001921.bag
+  - pointmass_task02_seed001924.bag
+  - pointmass_task02_seed001926.bag
+  - pointmass_task02_seed001927.bag
+  - pointmass_task02_seed001928.bag
+  - pointmass_task02_seed001929.bag
+  - pointmass_task02_seed001930.bag
+  - pointmass_task02_seed001931.bag
+  - pointmass_task02_seed001932.bag
+  - pointmass_task02_seed001933.bag
+  - pointmass_task02_seed001934.bag
+  - pointmass_task02_seed001935.bag
+  - pointmass_task02_seed001936.bag
+  - pointmass_task02_seed001937.bag
+  - pointmass_task02_seed001938.bag
+  - pointmass_task02_seed001939.bag
+  - pointmass_task02_seed001940.bag
+  - pointmass_task02_seed001941.bag
+  - pointmass_task02_seed001942.bag
+  - pointmass_task02_seed001944.bag
+  - pointmass_task02_seed001946.bag
+  - pointmass_task02_seed001947.bag
+  - pointmass_task02_seed001948.bag
+  - pointmass_task02_seed001949.bag
+  - pointmass_task02_seed001951.bag
+  - pointmass_task02_seed001952.bag
+  - pointmass_task02_seed001953.bag
+  - pointmass_task02_seed001954.bag
+  - pointmass_task02_seed001955.bag
+  - pointmass_task02_seed001960.bag
+  - pointmass_task02_seed001962.bag
+  - pointmass_task02_seed001963.bag
+  - pointmass_task02_seed001965.bag
+  - pointmass_task02_seed001966.bag
+  - pointmass_task02_seed001967.bag
+  - pointmass_task02_seed001969.bag
+  - pointmass_task02_seed001971.bag
+  - pointmass_task02_seed001973.bag
+  - pointmass_task02_seed001974.bag
+  - pointmass_task02_seed001975.bag
+  - pointmass_task02_seed001976.bag
+  - pointmass_task02_seed001977.bag
+  - pointmass_task02_seed001978.bag
+  - pointmass_task02_seed001979.bag
+  - pointmass_task02_seed001980.bag
+  - pointmass_task02_seed001981.bag
+  - pointmass_task02_seed001982.bag
+  - pointmass_task02_seed001983.bag
+  - pointmass_task02_seed001985.bag
+  - pointmass_task02_seed001986.bag
+  - pointmass_task02_seed001987.bag
+  - pointmass_task02_seed001988.bag
+  - pointmass_task02_seed001989.bag
+  - pointmass_task02_seed001991.bag
+  - pointmass_task02_seed001992.bag
+  - pointmass_task02_seed001993.bag
+  - pointmass_task02_seed001995.bag
+  - pointmass_task02_seed001999.bag
+  - pointmass_task02_seed002000.bag
+  - pointmass_task02_seed002001.bag
+  - pointmass_task02_seed002002.bag
+  - pointmass_task02_seed002003.bag
+  - pointmass_task02_seed002004.bag
+  - pointmass_task02_seed002006.bag
+  - pointmass_task02_seed002007.bag
+  - pointmass_task02_seed002008.bag
+  - pointmass_task02_seed002009.bag
+  - pointmass_task02_seed002011.bag
+  - pointmass_task02_seed002013.bag
+  - pointmass_task02_seed002014.bag
+  - pointmass_task02_seed002015.bag
+  - pointmass_task02_seed002016.bag
+  - pointmass_task02_seed002017.bag
+  - pointmass_task02_seed002018.bag
+  - pointmass_task02_seed002019.bag
+  - pointmass_task02_seed002020.bag
+  - pointmass_task02_seed002021.bag
+  - pointmass_task02_seed002023.bag
+  - pointmass_task02_seed002026.bag
+  - pointmass_task02_seed002027.bag
+  - pointmass_task02_seed002028.bag
+  - pointmass_task02_seed002029.bag
+  - pointmass_task02_seed002030.bag
+  - pointmass_task02_seed002033.bag
+  - pointmass_task02_seed002034.bag
+  - pointmass_task02_seed002037.bag
+  - pointmass_task02_seed002038.bag
+  - pointmass_task02_seed002039.bag
+  - pointmass_task02_seed002040.bag
+  - pointmass_task02_seed002041.bag
+  - pointmass_task02_seed002042.bag
+  - pointmass_task02_seed002043.bag
+  - pointmass_task02_seed002044.bag
+  - pointmass_task02_seed002045.bag
+  - pointmass_task02_seed002046.bag
+  - pointmass_task02_seed002047.bag
+  - pointmass_task02_seed002048.bag
+  - pointmass_task02_seed002049.bag
+  - pointmass_task02_seed002050.bag
+  - pointmass_task02_seed002052.bag
+  - pointmass_task02_seed002053.bag
+  - pointmass_task02_seed002054.bag
+  - pointmass_task02_seed002055.bag
+  - pointmass_task02_seed002056.bag
+  - pointmass_task02_seed002057.bag
+  - pointmass_task02_seed002058.bag
+  - pointmass_task02_seed002059.bag
+  - pointmass_task02_seed002061.bag
+  - pointmass_task02_seed002063.bag
+  - pointmass_task02_seed002064.bag
+  - pointmass_task02_seed002065.bag
+  - pointmass_task02_seed002066.bag
+  - pointmass_task02_seed002067.bag
+  - pointmass_task02_seed002069.bag
+  - pointmass_task02_seed002070.bag
+  - pointmass_task02_seed002071.bag
+  - pointmass_task02_seed002073.bag
+  - pointmass_task02_seed002075.bag
+  - pointmass_task02_seed002076.bag
+  - pointmass_task02_seed002077.bag
+  - pointmass_task02_seed002078.bag
+  - pointmass_task02_seed002079.bag
+  - pointmass_task02_seed002080.bag
+  - pointmass_task02_seed002082.bag
+  - pointmass_task02_seed002083.bag
+  - pointmass_task02_seed002084.bag
+  - pointmass_task02_seed002085.bag
+  - pointmass_task02_seed002087.bag
+  - pointmass_task02_seed002089.bag
+  - pointmass_task02_seed002090.bag
+  - pointmass_task02_seed002091.bag
+  - pointmass_task02_seed002092.bag
+  - pointmass_task02_seed002093.bag
+  - pointmass_task02_seed002094.bag
+  - pointmass_task02_seed002096.bag
+  - pointmass_task02_seed002098.bag
+  - pointmass_task02_seed002099.bag
+  - pointmass_task02_seed002101.bag
+  - pointmass_task02_seed002102.bag
+  - pointmass_task02_seed002103.bag
+  - pointmass_task02_seed002104.bag
+  - pointmass_task02_seed002105.bag
+  - pointmass_task02_seed002106.bag
+  - pointmass_task02_seed002107.bag
+  - pointmass_task02_seed002110.bag
+  - pointmass_task02_seed002111.bag
+  - pointmass_task02_seed002113.bag
+  - pointmass_task02_seed002114.bag
+  - pointmass_task02_seed002115.bag
+  - pointmass_task02_seed002117.bag
+  - pointmass_task02_seed002118.bag
+  - pointmass_task02_seed002119.bag
+  - pointmass_task02_seed002120.bag
+  - pointmass_task02_seed002122.bag
+  - pointmass_task02_seed002123.bag
+  - pointmass_task02_seed002124.bag
+  - pointmass_task02_seed002125.bag
+  - pointmass_task02_seed002127.bag
+  - pointmass_task02_seed002128.bag
+  - pointmass_task02_seed002131.bag
+  - pointmass_task02_seed002133.bag
+  - pointmass_task02_seed002134.bag
+  - pointmass_task02_seed002135.bag
+  - pointmass_task02_seed002136.bag
+  - pointmass_task02_seed002139.bag
+  - pointmass_task02_seed002140.bag
+  - pointmass_task02_seed002141.bag
+  - pointmass_task02_seed002142.bag
+  - pointmass_task02_seed002143.bag
+  - pointmass_task02_seed002144.bag
+  - pointmass_task02_seed002145.bag
+  - pointmass_task02_seed002146.bag
+  - pointmass_task02_seed002147.bag
+  - pointmass_task02_seed002149.bag
+  - pointmass_task02_seed002150.bag
+  - pointmass_task02_seed002151.bag
+  - pointmass_task02_seed002152.bag
+  - pointmass_task02_seed002154.bag
+  - pointmass_task02_seed002155.bag
+  - pointmass_task02_seed002156.bag
+  - pointmass_task02_seed002157.bag
+  - pointmass_task02_seed002159.bag
+  - pointmass_task02_seed002161.bag
+  - pointmass_task02_seed002163.bag
+  - pointmass_task02_seed002164.bag
+  - pointmass_task02_seed002165.bag
+  - pointmass_task02_seed002166.bag
+  - pointmass_task02_seed002167.bag
+  - pointmass_task02_seed002168.bag
+  - pointmass_task02_seed002169.bag
+  - pointmass_task02_seed002170.bag
+  - pointmass_task02_seed002171.bag
+  - pointmass_task02_seed002173.bag
+  - pointmass_task02_seed002175.bag
+  - pointmass_task02_seed002176.bag
+  - pointmass_task02_seed002179.bag
+  - pointmass_task02_seed002180.bag
+  - pointmass_task02_seed002181.bag
+  - pointmass_task02_seed002182.bag
+  - pointmass_task02_seed002183.bag
+  - pointmass_task02_seed002184.bag
+  - pointmass_task02_seed002185.bag
+  - pointmass_task02_seed002186.bag
+  - pointmass_task02_seed002187.bag
+  - pointmass_task02_seed002188.bag
+  - pointmass_task02_seed002193.bag
+  - pointmass_task02_seed002194.bag
+  - pointmass_task02_seed002195.bag
+  - pointmass_task02_seed002196.bag
+  - pointmass_task02_seed002197.bag
+  - pointmass_task02_seed002198.bag
+  - pointmass_task02_seed002200.bag
+  - pointmass_task02_seed002203.bag
+  - pointmass_task02_seed002204.bag
+  - pointmass_task02_seed002207.bag
+  - pointmass_task02_seed002208.bag
+  - pointmass_task02_seed002209.bag
+  - pointmass_task02_seed002211.bag
+  - pointmass_task02_seed002212.bag
+  - pointmass_task02_seed002213.bag
+  - pointmass_task02_seed002215.bag
+  - pointmass_task02_seed002216.bag
+  - pointmass_task02_seed002219.bag
+  - pointmass_task02_seed002221.bag
+  - pointmass_task02_seed002222.bag
+  - pointmass_task02_seed002223.bag
+  - pointmass_task02_seed002224.bag
+  - pointmass_task02_seed002225.bag
+  - pointmass_task02_seed002226.bag
+  - pointmass_task02_seed002227.bag
+  - pointmass_task02_seed002229.bag
+  - pointmass_task02_seed002232.bag
+  - pointmass_task02_seed002233.bag
+  - pointmass_task02_seed002235.bag
+  - pointmass_task02_seed002238.bag
+  - pointmass_task02_seed002240.bag
+  - pointmass_task02_seed002241.bag
+  - pointmass_task02_seed002242.bag
+  - pointmass_task02_seed002243.bag
+  - pointmass_task02_seed002245.bag
+  - pointmass_task02_seed002246.bag
+  - pointmass_task02_seed002247.bag
+  - pointmass_task02_seed002248.bag
+  - pointmass_task02_seed002250.bag
+  - pointmass_task02_seed002251.bag
+  - pointmass_task02_seed002253.bag
+  - pointmass_task02_seed002254.bag
+  - pointmass_task02_seed002255.bag
+  - pointmass_task02_seed002256.bag
+  - pointmass_task02_seed002258.bag
+  - pointmass_task02_seed002260.bag
+  - pointmass_task02_seed002261.bag
+  - pointmass_task02_seed002263.bag
+  - pointmass_task02_seed002265.bag
+  - pointmass_task02_seed002266.bag
+  - pointmass_task02_seed002267.bag
+  - pointmass_task02_seed002268.bag
+  - pointmass_task02_seed002269.bag
+  - pointmass_task02_seed002271.bag
+  - pointmass_task02_seed002272.bag
+  - pointmass_task02_seed002273.bag
+  - pointmass_task02_seed002274.bag
+  - pointmass_task02_seed002275.bag
+  - pointmass_task02_seed002276.bag
+  - pointmass_task02_seed002278.bag
+  - pointmass_task02_seed002280.bag
+  - pointmass_task02_seed002282.bag
+  - pointmass_task02_seed002283.bag
+  - pointmass_task02_seed002284.bag
+  - pointmass_task02_seed002285.bag
+  - pointmass_task02_seed002286.bag
+  - pointmass_task02_seed002288.bag
+  - pointmass_task02_seed002290.bag
+  - pointmass_task02_seed002291.bag
+  - pointmass_task02_seed002292.bag
+  - pointmass_task02_seed002293.bag
+  - pointmass_task02_seed002294.bag
+  - pointmass_task02_seed002295.bag
+  - pointmass_task02_seed002296.bag
+  - pointmass_task02_seed002299.bag
+  - pointmass_task02_seed002300.bag
+  - pointmass_task02_seed002301.bag
+  - pointmass_task02_seed002302.bag
+  - pointmass_task02_seed002303.bag
+  - pointmass_task02_seed002304.bag
+  - pointmass_task02_seed002305.bag
+  - pointmass_task02_seed002306.bag
+  - pointmass_task02_seed002307.bag
+  - pointmass_task02_seed002308.bag
+  - pointmass_task02_seed002312.bag
+  - pointmass_task02_seed002313.bag
+  - pointmass_task02_seed002314.bag
+  - pointmass_task02_seed002316.bag
+  - pointmass_task02_seed002317.bag
+  - pointmass_task02_seed002318.bag
+  - pointmass_task02_seed002319.bag
+  - pointmass_task02_seed002320.bag
+  - pointmass_task02_seed002321.bag
+  - pointmass_task02_seed002325.bag
+  - pointmass_task02_seed002326.bag
+  - pointmass_task02_seed002327.bag
+  - pointmass_task02_seed002329.bag
+  - pointmass_task02_seed002330.bag
+  - pointmass_task02_seed002331.bag
+  - pointmass_task02_seed002332.bag
+  - pointmass_task02_seed002333.bag
+  - pointmass_task02_seed002334.bag
+  - pointmass_task02_seed002335.bag
+  - pointmass_task02_seed002337.bag
+  - pointmass_task02_seed002340.bag
+  - pointmass_task02_seed002341.bag
+  - pointmass_task02_seed002342.bag
+  - pointmass_task02_seed002343.bag
+  - pointmass_task02_seed002344.bag
+  - pointmass_task02_seed002345.bag
+  - pointmass_task02_seed002346.bag
+  - pointmass_task02_seed002347.bag
+  - pointmass_task02_seed002349.bag
+  - pointmass_task02_seed002350.bag
+  - pointmass_task02_seed002351.bag
+  - pointmass_task02_seed002352.bag
+  - pointmass_task02_seed002353.bag
+  - pointmass_task02_seed002355.bag
+  - pointmass_task02_seed002356.bag
+  - pointmass_task02_seed002357.bag
+  - pointmass_task02_seed002358.bag
+  - pointmass_task02_seed002359.bag
+  - pointmass_task02_seed002360.bag
+  - pointmass_task02_seed002361.bag
+  - pointmass_task02_seed002362.bag
+  - pointmass_task02_seed002363.bag
+  - pointmass_task02_seed002364.bag
+  - pointmass_task02_seed002365.bag
+  - pointmass_task02_seed002366.bag
+  - pointmass_task02_seed002367.bag
+  - pointmass_task02_seed002368.bag
+  - pointmass_task02_seed002369.bag
+  - pointmass_task02_seed002370.bag
+  - pointmass_task02_seed002372.bag
+  - pointmass_task02_seed002373.bag
+  - pointmass_task02_seed002374.bag
+  - pointmass_task02_seed002375.bag
+  - pointmass_task02_seed002376.bag
+  - pointmass_task02_seed002378.bag
+  - pointmass_task02_seed002379.bag
+  - pointmass_task02_seed002380.bag
+  - pointmass_task02_seed002382.bag
+  - pointmass_task02_seed002383.bag
+  - pointmass_task02_seed002384.bag
+  - pointmass_task02_seed002385.bag
+  - pointmass_task02_seed002386.bag
+  - pointmass_task02_seed002387.bag
+  - pointmass_task02_seed002388.bag
+  - pointmass_task02_seed002389.bag
+  - pointmass_task02_seed002390.bag
+  - pointmass_task02_seed002391.bag
+  - pointmass_task02_seed002392.bag
+  - pointmass_task02_seed002394.bag
+  - pointmass_task02_seed002395.bag
+  - pointmass_task02_seed002396.bag
+  - pointmass_task02_seed002397.bag
+  - pointmass_task02_seed002398.bag
+  - pointmass_task02_seed002399.bag
+  - pointmass_task03_seed002401.bag
+  - pointmass_task03_seed002402.bag
+  - pointmass_task03_seed002403.bag
+  - pointmass_task03_seed002404.bag
+  - pointmass_task03_seed002405.bag
+  - pointmass_task03_seed002406.bag
+  - pointmass_task03_seed002407.bag
+  - pointmass_task03_seed002410.bag
+  - pointmass_task03_seed002411.bag
+  - pointmass_task03_seed002412.bag
+  - pointmass_task03_seed002413.bag
+  - pointmass_task03_seed002416.bag
+  - pointmass_task03_seed002418.bag
+  - pointmass_task03_seed002419.bag
+  - pointmass_task03_seed002420.bag
+  - pointmass_task03_seed002421.bag
+  - pointmass_task03_seed002423.bag
+  - pointmass_task03_seed002424.bag
+  - pointmass_task03_seed002427.bag
+  - pointmass_task03_seed002428.bag
+  - pointmass_task03_seed002429.bag
+  - pointmass_task03_seed002430.bag
+  - pointmass_task03_seed002431.bag
+  - pointmass_task03_seed002433.bag
+  - pointmass_task03_seed002435.bag
+  - pointmass_task03_seed002436.bag
+  - pointmass_task03_seed002437.bag
+  - pointmass_task03_seed002438.bag
+  - pointmass_task03_seed002440.bag
+  - pointmass_task03_seed002442.bag
+  - pointmass_task03_seed002443.bag
+  - pointmass_task03_seed002444.bag
+  - pointmass_task03_seed002445.bag
+  - pointmass_task03_seed002448.bag
+  - pointmass_task03_seed002449.bag
+  - pointmass_task03_seed002450.bag
+  - pointmass_task03_seed002452.bag
+  - pointmass_task03_seed002453.bag
+  - pointmass_task03_seed002456.bag
+  - pointmass_task03_seed002457.bag
+  - pointmass_task03_seed002459.bag
+  - pointmass_task03_seed002460.bag
+  - pointmass_task03_seed002463.bag
+  - pointmass_task03_seed002465.bag
+  - pointmass_task03_seed002466.bag
+  - pointmass_task03_seed002467.bag
+  - pointmass_task03_seed002469.bag
+  - pointmass_task03_seed002470.bag
+  - pointmass_task03_seed002471.bag
+  - pointmass_task03_seed002473.bag
+  - pointmass_task03_seed002474.bag
+  - pointmass_task03_seed002477.bag
+  - pointmass_task03_seed002478.bag
+  - pointmass_task03_seed002480.bag
+  - pointmass_task03_seed002481.bag
+  - pointmass_task03_seed002482.bag
+  - pointmass_task03_seed002483.bag
+  - pointmass_task03_seed002484.bag
+  - pointmass_task03_seed002485.bag
+  - pointmass_task03_seed002486.bag
+  - pointmass_task03_seed002488.bag
+  - pointmass_task03_seed002489.bag
+  - pointmass_task03_seed002490.bag
+  - pointmass_task03_seed002491.bag
+  - pointmass_task03_seed002492.bag
+  - pointmass_task03_seed002493.bag
+  - pointmass_task03_seed002494.bag
+  - pointmass_task03_seed002496.bag
+  - pointmass_task03_seed002497.bag
+  - pointmass_task03_seed002498.bag
+  - pointmass_task03_seed002499.bag
+  - pointmass_task03_seed002500.bag
+  - pointmass_task03_seed002501.bag
+  - pointmass_task03_seed002503.bag
+  - pointmass_task03_seed002504.bag
+  - pointmass_task03_seed002505.bag
+  - pointmass_task03_seed002507.bag
+  - pointmass_task03_seed002508.bag
+  - pointmass_task03_seed002509.bag
+  - pointmass_task03_seed002510.bag
+  - pointmass_task03_seed002511.bag
+  - pointmass_task03_seed002513.bag
+  - pointmass_task03_seed002515.bag
+  - pointmass_task03_seed002517.bag
+  - pointmass_task03_seed002518.bag
+  - pointmass_task03_seed002519.bag
+  - pointmass_task03_seed002521.bag
+  - pointmass_task03_seed002522.bag
+  - pointmass_task03_seed002523.bag
+  - pointmass_task03_seed002524.bag
+  - pointmass_task03_seed002525.bag
+  - pointmass_task03_seed002526.bag
+  - pointmass_task03_seed002527.bag
+  - pointmass_task03_seed002528.bag
+  - pointmass_task03_seed002529.bag
+  - pointmass_task03_seed002530.bag
+  - pointmass_task03_seed002531.bag
+  - pointmass_task03_seed002532.bag
+  - pointmass_task03_seed002534.bag
+  - pointmass_task03_seed002536.bag
+  - pointmass_task03_seed002537.bag
+  - pointmass_task03_seed002538.bag
+  - pointmass_task03_seed002539.bag
+  - pointmass_task03_seed002540.bag
+  - pointmass_task03_seed002541.bag
+  - pointmass_task03_seed002542.bag
+  - pointmass_task03_seed002543.bag
+  - pointmass_task03_seed002544.bag
+  - pointmass_task03_seed002547.bag
+  - pointmass_task03_seed002548.bag
+  - pointmass_task03_seed002549.bag
+  - pointmass_task03_seed002551.bag
+  - pointmass_task03_seed002552.bag
+  - pointmass_task03_seed002553.bag
+  - pointmass_task03_seed002554.bag
+  - pointmass_task03_seed002555.bag
+  - pointmass_task03_seed002556.bag
+  - pointmass_task03_seed002557.bag
+  - pointmass_task03_seed002558.bag
+  - pointmass_task03_seed002559.bag
+  - pointmass_task03_seed002561.bag
+  - pointmass_task03_seed002563.bag
+  - pointmass_task03_seed002564.bag
+  - pointmass_task03_seed002566.bag
+  - pointmass_task03_seed002568.bag
+  - pointmass_task03_seed002569.bag
+  - pointmass_task03_seed002570.bag
+  - pointmass_task03_seed002572.bag
+  - pointmass_task03_seed002573.bag
+  - pointmass_task03_seed002575.bag
+  - pointmass_task03_seed002576.bag
+  - pointmass_task03_seed002580.bag
+  - pointmass_task03_seed002581.bag
+  - pointmass_task03_seed002582.bag
+  - pointmass_task03_seed002584.bag
+  - pointmass_task03_seed002585.bag
+  - pointmass_task03_seed002586.bag
+  - pointmass_task03_seed002587.bag
+  - pointmass_task03_seed002588.bag
+  - pointmass_task03_seed002590.bag
+  - pointmass_task03_seed002591.bag
+  - pointmass_task03_seed002592.bag
+  - pointmass_task03_seed002594.bag
+  - pointmass_task03_seed002595.bag
+  - pointmass_task03_seed002596.bag
+  - pointmass_task03_seed002597.bag
+  - pointmass_task03_seed002598.bag
+  - pointmass_task03_seed002599.bag
+  - pointmass_task03_seed002600.bag
+  - pointmass_task03_seed002604.bag
+  - pointmass_task03_seed002605.bag
+  - pointmass_task03_seed002607.bag
+  - pointmass_task03_seed002608.bag
+  - pointmass_task03_seed002609.bag
+  - pointmass_task03_seed002610.bag
+  - pointmass_task03_seed002612.bag
+  - pointmass_task03_seed002613.bag
+  - pointmass_task03_seed002615.bag
+  - pointmass_task03_seed002616.bag
+  - pointmass_task03_seed002617.bag
+  - pointmass_task03_seed002620.bag
+  - pointmass_task03_seed002621.bag
+  - pointmass_task03_seed002622.bag
+  - pointmass_task03_seed002623.bag
+  - pointmass_task03_seed002624.bag
+  - pointmass_task03_seed002625.bag
+  - pointmass_task03_seed002626.bag
+  - pointmass_task03_seed002628.bag
+  - pointmass_task03_seed002629.bag
+  - pointmass_task03_seed002630.bag
+  - pointmass_task03_seed002631.bag
+  - pointmass_task03_seed002632.bag
+  - pointmass_task03_seed002636.bag
+  - pointmass_task03_seed002637.bag
+  - pointmass_task03_seed002638.bag
+  - pointmass_task03_seed002639.bag
+  - pointmass_task03_seed002641.bag
+  - pointmass_task03_seed002642.bag
+  - pointmass_task03_seed002644.bag
+  - pointmass_task03_seed002645.bag
+  - pointmass_task03_seed002646.bag
+  - pointmass_task03_seed002647.bag
+  - pointmass_task03_seed002648.bag
+  - pointmass_task03_seed002649.bag
+  - pointmass_task03_seed002650.bag
+  - pointmass_task03_seed002653.bag
+  - pointmass_task03_seed002655.bag
+  - pointmass_task03_seed002656.bag
+  - pointmass_task03_seed002657.bag
+  - pointmass_task03_seed002658.bag
+  - pointmass_task03_seed002659.bag
+  - pointmass_task03_seed002660.bag
+  - pointmass_task03_seed002663.bag
+  - pointmass_task03_seed002664.bag
+  - pointmass_task03_seed002665.bag
+  - pointmass_task03_seed002666.bag
+  - pointmass_task03_seed002667.bag
+  - pointmass_task03_seed002668.bag
+  - pointmass_task03_seed002671.bag
+  - pointmass_task03_seed002672.bag
+  - pointmass_task03_seed002674.bag
+  - pointmass_task03_seed002675.bag
+  - pointmass_task03_seed002677.bag
+  - pointmass_task03_seed002678.bag
+  - pointmass_task03_seed002679.bag
+  - pointmass_task03_seed002680.bag
+  - pointmass_task03_seed002683.bag
+  - pointmass_task03_seed002684.bag
+  - pointmass_task03_seed002685.bag
+  - pointmass_task03_seed002686.bag
+  - pointmass_task03_seed002688.bag
+  - pointmass_task03_seed002689.bag
+  - pointmass_task03_seed002690.bag
+  - pointmass_task03_seed002691.bag
+  - pointmass_task03_seed002692.bag
+  - pointmass_task03_seed002693.bag
+  - pointmass_task03_seed002694.bag
+  - pointmass_task03_seed002695.bag
+  - pointmass_task03_seed002697.bag
+  - pointmass_task03_seed002698.bag
+  - pointmass_task03_seed002699.bag
+  - pointmass_task03_seed002701.bag
+  - pointmass_task03_seed002702.bag
+  - pointmass_task03_seed002703.bag
+  - pointmass_task03_seed002704.bag
+  - pointmass_task03_seed002705.bag
+  - pointmass_task03_seed002706.bag
+  - pointmass_task03_seed002707.bag
+  - pointmass_task03_seed002708.bag
+  - pointmass_task03_seed002709.bag
+  - pointmass_task03_seed002710.bag
+  - pointmass_task03_seed002712.bag
+  - pointmass_task03_seed002713.bag
+  - pointmass_task03_seed002714.bag
+  - pointmass_task03_seed002715.bag
+  - pointmass_task03_seed002716.bag
+  - pointmass_task03_seed002717.bag
+  - pointmass_task03_seed002718.bag
+  - pointmass_task03_seed002719.bag
+  - pointmass_task03_seed002722.bag
+  - pointmass_task03_seed002725.bag
+  - pointmass_task03_seed002727.bag
+  - pointmass_task03_seed002729.bag
+  - pointmass_task03_seed002730.bag
+  - pointmass_task03_seed002731.bag
+  - pointmass_task03_seed002732.bag
+  - pointmass_task03_seed002735.bag
+  - pointmass_task03_seed002736.bag
+  - pointmass_task03_seed002739.bag
+  - pointmass_task03_seed002740.bag
+  - pointmass_task03_seed002741.bag
+  - pointmass_task03_seed002742.bag
+  - pointmass_task03_seed002743.bag
+  - pointmass_task03_seed002744.bag
+  - pointmass_task03_seed002745.bag
+  - pointmass_task03_seed002746.bag
+  - pointmass_task03_seed002747.bag
+  - pointmass_task03_seed002749.bag
+  - pointmass_task03_seed002750.bag
+  - pointmass_task03_seed002751.bag
+  - pointmass_task03_seed002752.bag
+  - pointmass_task03_seed002753.bag
+  - pointmass_task03_seed002754.bag
+  - pointmass_task03_seed002755.bag
+  - pointmass_task03_seed002756.bag
+  - pointmass_task03_seed002757.bag
+  - pointmass_task03_seed002760.bag
+  - pointmass_task03_seed002762.bag
+  - pointmass_task03_seed002763.bag
+  - pointmass_task03_seed002764.bag
+  - pointmass_task03_seed002766.bag
+  - pointmass_task03_seed002767.bag
+  - pointmass_task03_seed002768.bag
+  - pointmass_task03_seed002769.bag
+  - pointmass_task03_seed002770.bag
+  - pointmass_task03_seed002771.bag
+  - pointmass_task03_seed002772.bag
+  - pointmass_task03_seed002773.bag
+  - pointmass_task03_seed002774.bag
+  - pointmass_task03_seed002775.bag
+  - pointmass_task03_seed002776.bag
+  - pointmass_task03_seed002777.bag
+  - pointmass_task03_seed002779.bag
+  - pointmass_task03_seed002780.bag
+  - pointmass_task03_seed002781.bag
+  - pointmass_task03_seed002782.bag
+  - pointmass_task03_seed002783.bag
+  - pointmass_task03_seed002784.bag
+  - pointmass_task03_seed002785.bag
+  - pointmass_task03_seed002786.bag
+  - pointmass_task03_seed002788.bag
+  - pointmass_task03_seed002789.bag
+  - pointmass_task03_seed002791.bag
+  - pointmass_task03_seed002792.bag
+  - pointmass_task03_seed002793.bag
+  - pointmass_task03_seed002794.bag
+  - pointmass_task03_seed002796.bag
+  - pointmass_task03_seed002797.bag
+  - pointmass_task03_seed002799.bag
+  - pointmass_task03_seed002800.bag
+  - pointmass_task03_seed002801.bag
+  - pointmass_task03_seed002802.bag
+  - pointmass_task03_seed002803.bag
+  - pointmass_task03_seed002804.bag
+  - pointmass_task03_seed002805.bag
+  - pointmass_task03_seed002806.bag
+  - pointmass_task03_seed002807.bag
+  - pointmass_task03_seed002808.bag
+  - pointmass_task03_seed002809.bag
+  - pointmass_task03_seed002812.bag
+  - pointmass_task03_seed002813.bag
+  - pointmass_task03_seed002814.bag
+  - pointmass_task03_seed002815.bag
+  - pointmass_task03_seed002816.bag
+  - pointmass_task03_seed002817.bag
+  - pointmass_task03_seed002819.bag
+  - pointmass_task03_seed002821.bag
+  - pointmass_task03_seed002823.bag
+  - pointmass_task03_seed002824.bag
+  - pointmass_task03_seed002825.bag
+  - pointmass_task03_seed002827.bag
+  - pointmass_task03_seed002829.bag
+  - pointmass_task03_seed002830.bag
+  - pointmass_task03_seed002831.bag
+  - pointmass_task03_seed002833.bag
+  - pointmass_task03_seed002834.bag
+  - pointmass_task03_seed002836.bag
+  - pointmass_task03_seed002837.bag
+  - pointmass_task03_seed002839.bag
+  - pointmass_task03_seed002840.bag
+  - pointmass_task03_seed002841.bag
+  - pointmass_task03_seed002842.bag
+  - pointmass_task03_seed002845.bag
+  - pointmass_task03_seed002846.bag
+  - pointmass_task03_seed002848.bag
+  - pointmass_task03_seed002849.bag
+  - pointmass_task03_seed002850.bag
+  - pointmass_task03_seed002851.bag
+  - pointmass_task03_seed002852.bag
+  - pointmass_task03_seed002853.bag
+  - pointmass_task03_seed002854.bag
+  - pointmass_task03_seed002855.bag
+  - pointmass_task03_seed002856.bag
+  - pointmass_task03_seed002857.bag
+  - pointmass_task03_seed002858.bag
+  - pointmass_task03_seed002859.bag
+  - pointmass_task03_seed002860.bag
+  - pointmass_task03_seed002861.bag
+  - pointmass_task03_seed002862.bag
+  - pointmass_task03_seed002865.bag
+  - pointmass_task03_seed002867.bag
+  - pointmass_task03_seed002869.bag
+  - pointmass_task03_seed002870.bag
+  - pointmass_task03_seed002872.bag
+  - pointmass_task03_seed002875.bag
+  - pointmass_task03_seed002876.bag
+  - pointmass_task03_seed002877.bag
+  - pointmass_task03_seed002878.bag
+  - pointmass_task03_seed002879.bag
+  - pointmass_task03_seed002880.bag
+  - pointmass_task03_seed002881.bag
+  - pointmass_task03_seed002882.bag
+  - pointmass_task03_seed002883.bag
+  - pointmass_task03_seed002885.bag
+  - pointmass_task03_seed002886.bag
+  - pointmass_task03_seed002887.bag
+  - pointmass_task03_seed002888.bag
+  - pointmass_task03_seed002892.bag
+  - pointmass_task03_seed002893.bag
+  - pointmass_task03_seed002895.bag
+  - pointmass_task03_seed002896.bag
+  - pointmass_task03_seed002897.bag
+  - pointmass_task03_seed002898.bag
+  - pointmass_task03_seed002899.bag
+  - pointmass_task03_seed002900.bag
+  - pointmass_task03_seed002902.bag
+  - pointmass_task03_seed002903.bag
+  - pointmass_task03_seed002904.bag
+  - pointmass_task03_seed002905.bag
+  - pointmass_task03_seed002906.bag
+  - pointmass_task03_seed002908.bag
+  - pointmass_task03_seed002909.bag
+  - pointmass_task03_seed002911.bag
+  - pointmass_task03_seed002912.bag
+  - pointmass_task03_seed002915.bag
+  - pointmass_task03_seed002916.bag
+  - pointmass_task03_seed002917.bag
+  - pointmass_task03_seed002918.bag
+  - pointmass_task03_seed002919.bag
+  - pointmass_task03_seed002920.bag
+  - pointmass_task03_seed002921.bag
+  - pointmass_task03_seed002922.bag
+  - pointmass_task03_seed002923.bag
+  - pointmass_task03_seed002924.bag
+  - pointmass_task03_seed002925.bag
+  - pointmass_task03_seed002926.bag
+  - pointmass_task03_seed002927.bag
+  - pointmass_task03_seed002928.bag
+  - pointmass_task03_seed002929.bag
+  - pointmass_task03_seed002930.bag
+  - pointmass_task03_seed002931.bag
+  - pointmass_task03_seed002932.bag
+  - pointmass_task03_seed002933.bag
+  - pointmass_task03_seed002935.bag
+  - pointmass_task03_seed002936.bag
+  - pointmass_task03_seed002937.bag
+  - pointmass_task03_seed002938.bag
+  - pointmass_task03_seed002939.bag
+  - pointmass_task03_seed002940.bag
+  - pointmass_task03_seed002942.bag
+  - pointmass_task03_seed002943.bag
+  - pointmass_task03_seed002944.bag
+  - pointmass_task03_seed002945.bag
+  - pointmass_task03_seed002946.bag
+  - pointmass_task03_seed002947.bag
+  - pointmass_task03_seed002948.bag
+  - pointmass_task03_seed002950.bag
+  - pointmass_task03_seed002951.bag
+  - pointmass_task03_seed002953.bag
+  - pointmass_task03_seed002954.bag
+  - pointmass_task03_seed002955.bag
+  - pointmass_task03_seed002956.bag
+  - pointmass_task03_seed002958.bag
+  - pointmass_task03_seed002959.bag
+  - pointmass_task03_seed002961.bag
+  - pointmass_task03_seed002962.bag
+  - pointmass_task03_seed002963.bag
+  - pointmass_task03_seed002964.bag
+  - pointmass_task03_seed002965.bag
+  - pointmass_task03_seed002966.bag
+  - pointmass_task03_seed002968.bag
+  - pointmass_task03_seed002971.bag
+  - pointmass_task03_seed002972.bag
+  - pointmass_task03_seed002973.bag
+  - pointmass_task03_seed002974.bag
+  - pointmass_task03_seed002977.bag
+  - pointmass_task03_seed002978.bag
+  - pointmass_task03_seed002979.bag
+  - pointmass_task03_seed002980.bag
+  - pointmass_task03_seed002981.bag
+  - pointmass_task03_seed002982.bag
+  - pointmass_task03_seed002983.bag
+  - pointmass_task03_seed002984.bag
+  - pointmass_task03_seed002985.bag
+  - pointmass_task03_seed002986.bag
+  - pointmass_task03_seed002987.bag
+  - pointmass_task03_seed002989.bag
+  - pointmass_task03_seed002990.bag
+  - pointmass_task03_seed002991.bag
+  - pointmass_task03_seed002992.bag
+  - pointmass_task03_seed002993.bag
+  - pointmass_task03_seed002994.bag
+  - pointmass_task03_seed002995.bag
+  - pointmass_task03_seed002996.bag
+  - pointmass_task03_seed002997.bag
+  - pointmass_task03_seed002998.bag
+  - pointmass_task03_seed003000.bag
+  - pointmass_task03_seed003001.bag
+  - pointmass_task03_seed003002.bag
+  - pointmass_task03_seed003003.bag
+  - pointmass_task03_seed003004.bag
+  - pointmass_task03_seed003005.bag
+  - pointmass_task03_seed003006.bag
+  - pointmass_task03_seed003009.bag
+  - pointmass_task03_seed003010.bag
+  - pointmass_task03_seed003013.bag
+  - pointmass_task03_seed003015.bag
+  - pointmass_task03_seed003016.bag
+  - pointmass_task03_seed003017.bag
+  - pointmass_task03_seed003018.bag
+  - pointmass_task03_seed003019.bag
+  - pointmass_task03_seed003020.bag
+  - pointmass_task03_seed003021.bag
+  - pointmass_task03_seed003022.bag
+  - pointmass_task03_seed003025.bag
+  - pointmass_task03_seed003026.bag
+  - pointmass_task03_seed003027.bag
+  - pointmass_task03_seed003028.bag
+  - pointmass_task03_seed003029.bag
+  - pointmass_task03_seed003030.bag
+  - pointmass_task03_seed003031.bag
+  - pointmass_task03_seed003032.bag
+  - pointmass_task03_seed003034.bag
+  - pointmass_task03_seed003036.bag
+  - pointmass_task03_seed003037.bag
+  - pointmass_task03_seed003040.bag
+  - pointmass_task03_seed003042.bag
+  - pointmass_task03_seed003043.bag
+  - pointmass_task03_seed003044.bag
+  - pointmass_task03_seed003045.bag
+  - pointmass_task03_seed003046.bag
+  - pointmass_task03_seed003047.bag
+  - pointmass_task03_seed003049.bag
+  - pointmass_task03_seed003051.bag
+  - pointmass_task03_seed003052.bag
+  - pointmass_task03_seed003053.bag
+  - pointmass_task03_seed003054.bag
+  - pointmass_task03_seed003055.bag
+  - pointmass_task03_seed003056.bag
+  - pointmass_task03_seed003057.bag
+  - pointmass_task03_seed003058.bag
+  - pointmass_task03_seed003059.bag
+  - pointmass_task03_seed003060.bag
+  - pointmass_task03_seed003061.bag
+  - pointmass_task03_seed003062.bag
+  - pointmass_task03_seed003063.bag
+  - pointmass_task03_seed003064.bag
+  - pointmass_task03_seed003065.bag
+  - pointmass_task03_seed003066.bag
+  - pointmass_task03_seed003067.bag
+  - pointmass_task03_seed003068.bag
+  - pointmass_task03_seed003069.bag
+  - pointmass_task03_seed003071.bag
+  - pointmass_task03_seed003072.bag
+  - pointmass_task03_seed003073.bag
+  - pointmass_task03_seed003074.bag
+  - pointmass_task03_seed003075.bag
+  - pointmass_task03_seed003076.bag
+  - pointmass_task03_seed003077.bag
+  - pointmass_task03_seed003078.bag
+  - pointmass_task03_seed003079.bag
+  - pointmass_task03_seed003080.bag
+  - pointmass_task03_seed003082.bag
+  - pointmass_task03_seed003084.bag
+  - pointmass_task03_seed003085.bag
+  - pointmass_task03_seed003088.bag
+  - pointmass_task03_seed003089.bag
+  - pointmass_task03_seed003090.bag
+  - pointmass_task03_seed003093.bag
+  - pointmass_task03_seed003095.bag
+  - pointmass_task03_seed003097.bag
+  - pointmass_task03_seed003098.bag
+  - pointmass_task03_seed003099.bag
+  - pointmass_task03_seed003100.bag
+  - pointmass_task03_seed003101.bag
+  - pointmass_task03_seed003102.bag
+  - pointmass_task03_seed003103.bag
+  - pointmass_task03_seed003105.bag
+  - pointmass_task03_seed003106.bag
+  - pointmass_task03_seed003108.bag
+  - pointmass_task03_seed003109.bag
+  - pointmass_task03_seed003110.bag
+  - pointmass_task03_seed003111.bag
+  - pointmass_task03_seed003112.bag
+  - pointmass_task03_seed003114.bag
+  - pointmass_task03_seed003115.bag
+  - pointmass_task03_seed003116.bag
+  - pointmass_task03_seed003117.bag
+  - pointmass_task03_seed003118.bag
+  - pointmass_task03_seed003119.bag
+  - pointmass_task03_seed003120.bag
+  - pointmass_task03_seed003122.bag
+  - pointmass_task03_seed003123.bag
+  - pointmass_task03_seed003124.bag
+  - pointmass_task03_seed003125.bag
+  - pointmass_task03_seed003126.bag
+  - pointmass_task03_seed003128.bag
+  - pointmass_task03_seed003130.bag
+  - pointmass_task03_seed003131.bag
+  - pointmass_task03_seed003132.bag
+  - pointmass_task03_seed003133.bag
+  - pointmass_task03_seed003134.bag
+  - pointmass_task03_seed003135.bag
+  - pointmass_task03_seed003137.bag
+  - pointmass_task03_seed003139.bag
+  - pointmass_task03_seed003140.bag
+  - pointmass_task03_seed003141.bag
+  - pointmass_task03_seed003142.bag
+  - pointmass_task03_seed003143.bag
+  - pointmass_task03_seed003144.bag
+  - pointmass_task03_seed003145.bag
+  - pointmass_task03_seed003146.bag
+  - pointmass_task03_seed003147.bag
+  - pointmass_task03_seed003148.bag
+  - pointmass_task03_seed003149.bag
+  - pointmass_task03_seed003153.bag
+  - pointmass_task03_seed003156.bag
+  - pointmass_task03_seed003157.bag
+  - pointmass_task03_seed003158.bag
+  - pointmass_task03_seed003159.bag
+  - pointmass_task03_seed003160.bag
+  - pointmass_task03_seed003161.bag
+  - pointmass_task03_seed003163.bag
+  - pointmass_task03_seed003165.bag
+  - pointmass_task03_seed003166.bag
+  - pointmass_task03_seed003167.bag
+  - pointmass_task03_seed003168.bag
+  - pointmass_task03_seed003169.bag
+  - pointmass_task03_seed003170.bag
+  - pointmass_task03_seed003171.bag
+  - pointmass_task03_seed003172.bag
+  - pointmass_task03_seed003173.bag
+  - pointmass_task03_seed003174.bag
+  - pointmass_task03_seed003175.bag
+  - pointmass_task03_seed003177.bag
+  - pointmass_task03_seed003178.bag
+  - pointmass_task03_seed003181.bag
+  - pointmass_task03_seed003182.bag
+  - pointmass_task03_seed003183.bag
+  - pointmass_task03_seed003184.bag
+  - pointmass_task03_seed003185.bag
+  - pointmass_task03_seed003186.bag
+  - pointmass_task03_seed003187.bag
+  - pointmass_task03_seed003188.bag
+  - pointmass_task03_seed003190.bag
+  - pointmass_task03_seed003191.bag
+  - pointmass_task03_seed003193.bag
+  - pointmass_task03_seed003194.bag
+  - pointmass_task03_seed003195.bag
+  - pointmass_task03_seed003196.bag
+  - pointmass_task03_seed003197.bag
+  - pointmass_task03_seed003199.bag
+  - pointmass_task04_seed003200.bag
+  - pointmass_task04_seed003201.bag
+  - pointmass_task04_seed003203.bag
+  - pointmass_task04_seed003204.bag
+  - pointmass_task04_seed003205.bag
+  - pointmass_task04_seed003207.bag
+  - pointmass_task04_seed003208.bag
+  - pointmass_task04_seed003210.bag
+  - pointmass_task04_seed003211.bag
+  - pointmass_task04_seed003212.bag
+  - pointmass_task04_seed003213.bag
+  - pointmass_task04_seed003214.bag
+  - pointmass_task04_seed003215.bag
+  - pointmass_task04_seed003216.bag
+  - pointmass_task04_seed003217.bag
+  - pointmass_task04_seed003219.bag
+  - pointmass_task04_seed003221.bag
+  - pointmass_task04_seed003224.bag
+  - pointmass_task04_seed003225.bag
+  - pointmass_task04_seed003226.bag
+  - pointmass_task04_seed003227.bag
+  - pointmass_task04_seed003228.bag
+  - pointmass_task04_seed003230.bag
+  - pointmass_task04_seed003231.bag
+  - pointmass_task04_seed003233.bag
+  - pointmass_task04_seed003234.bag
+  - pointmass_task04_seed003235.bag
+  - pointmass_task04_seed003236.bag
+  - pointmass_task04_seed003237.bag
+  - pointmass_task04_seed003238.bag
+  - pointmass_task04_seed003240.bag
+  - pointmass_task04_seed003242.bag
+  - pointmass_task04_seed003243.bag
+  - pointmass_task04_seed003245.bag
+  - pointmass_task04_seed003246.bag
+  - pointmass_task04_seed003248.bag
+  - pointmass_task04_seed003249.bag
+  - pointmass_task04_seed003250.bag
+  - pointmass_task04_seed003251.bag
+  - pointmass_task04_seed003253.bag
+  - pointmass_task04_seed003254.bag
+  - pointmass_task04_seed003255.bag
+  - pointmass_task04_seed003257.bag
+  - pointmass_task04_seed003258.bag
+  - pointmass_task04_seed003259.bag
+  - pointmass_task04_seed003260.bag
+  - pointmass_task04_seed003262.bag
+  - pointmass_task04_seed003263.bag
+  - pointmass_task04_seed003264.bag
+  - pointmass_task04_seed003267.bag
+  - pointmass_task04_seed003268.bag
+  - pointmass_task04_seed003270.bag
+  - pointmass_task04_seed003272.bag
+  - pointmass_task04_seed003273.bag
+  - pointmass_task04_seed003275.bag
+  - pointmass_task04_seed003276.bag
+  - pointmass_task04_seed003277.bag
+  - pointmass_task04_seed003278.bag
+  - pointmass_task04_seed003279.bag
+  - pointmass_task04_seed003280.bag
+  - pointmass_task04_seed003281.bag
+  - pointmass_task04_seed003282.bag
+  - pointmass_task04_seed003283.bag
+  - pointmass_task04_seed003284.bag
+  - pointmass_task04_seed003286.bag
+  - pointmass_task04_seed003288.bag
+  - pointmass_task04_seed003289.bag
+  - pointmass_task04_seed003291.bag
+  - pointmass_task04_seed003293.bag
+  - pointmass_task04_seed003297.bag
+  - pointmass_task04_seed003299.bag
+  - pointmass_task04_seed003301.bag
+  - pointmass_task04_seed003302.bag
+  - pointmass_task04_seed003304.bag
+  - pointmass_task04_seed003305.bag
+  - pointmass_task04_seed003306.bag
+  - pointmass_task04_seed003307.bag
+  - pointmass_task04_seed003310.bag
+  - pointmass_task04_seed003311.bag
+  - pointmass_task04_seed003312.bag
+  - pointmass_task04_seed003313.bag
+  - pointmass_task04_seed003314.bag
+  - pointmass_task04_seed003315.bag
+  - pointmass_task04_seed003318.bag
+  - pointmass_task04_seed003321.bag
+  - pointmass_task04_seed003323.bag
+  - pointmass_task04_seed003325.bag
+  - pointmass_task04_seed003326.bag
+  - pointmass_task04_seed003327.bag
+  - pointmass_task04_seed003328.bag
+  - pointmass_task04_seed003329.bag
+  - pointmass_task04_seed003330.bag
+  - pointmass_task04_seed003331.bag
+  - pointmass_task04_seed003332.bag
+  - pointmass_task04_seed003334.bag
+  - pointmass_task04_seed003335.bag
+  - pointmass_task04_seed003336.bag
+  - pointmass_task04_seed003338.bag
+  - pointmass_task04_seed003339.bag
+  - pointmass_task04_seed003340.bag
+  - pointmass_task04_seed003341.bag
+  - pointmass_task04_seed003342.bag
+  - pointmass_task04_seed003346.bag
+  - pointmass_task04_seed003349.bag
+  - pointmass_task04_seed003350.bag
+  - pointmass_task04_seed003352.bag
+  - pointmass_task04_seed003353.bag
+  - pointmass_task04_seed003354.bag
+  - pointmass_task04_seed003355.bag
+  - pointmass_task04_seed003359.bag
+  - pointmass_task04_seed003360.bag
+  - pointmass_task04_seed003361.bag
+  - pointmass_task04_seed003362.bag
+  - pointmass_task04_seed003364.bag
+  - pointmass_task04_seed003365.bag
+  - pointmass_task04_seed003367.bag
+  - pointmass_task04_seed003368.bag
+  - pointmass_task04_seed003370.bag
+  - pointmass_task04_seed003371.bag
+  - pointmass_task04_seed003372.bag
+  - pointmass_task04_seed003373.bag
+  - pointmass_task04_seed003374.bag
+  - pointmass_task04_seed003375.bag
+  - pointmass_task04_seed003376.bag
+  - pointmass_task04_seed003377.bag
+  - pointmass_task04_seed003378.bag
+  - pointmass_task04_seed003381.bag
+  - pointmass_task04_seed003382.bag
+  - pointmass_task04_seed003385.bag
+  - pointmass_task04_seed003387.bag
+  - pointmass_task04_seed003388.bag
+  - pointmass_task04_seed003389.bag
+  - pointmass_task04_seed003390.bag
+  - pointmass_task04_seed003391.bag
+  - pointmass_task04_seed003392.bag
+  - pointmass_task04_seed003393.bag
+  - pointmass_task04_seed003394.bag
+  - pointmass_task04_seed003395.bag
+  - pointmass_task04_seed003397.bag
+  - pointmass_task04_seed003398.bag
+  - pointmass_task04_seed003399.bag
+  - pointmass_task04_seed003400.bag
+  - pointmass_task04_seed003401.bag
+  - pointmass_task04_seed003402.bag
+  - pointmass_task04_seed003404.bag
+  - pointmass_task04_seed003405.bag
+  - pointmass_task04_seed003406.bag
+  - pointmass_task04_seed003407.bag
+  - pointmass_task04_seed003408.bag
+  - pointmass_task04_seed003409.bag
+  - pointmass_task04_seed003410.bag
+  - pointmass_task04_seed003411.bag
+  - pointmass_task04_seed003412.bag
+  - pointmass_task04_seed003413.bag
+  - pointmass_task04_seed003416.bag
+  - pointmass_task04_seed003417.bag
+  - pointmass_task04_seed003418.bag
+  - pointmass_task04_seed003419.bag
+  - pointmass_task04_seed003420.bag
+  - pointmass_task04_seed003421.bag
+  - pointmass_task04_seed003422.bag
+  - pointmass_task04_seed003423.bag
+  - pointmass_task04_seed003425.bag
+  - pointmass_task04_seed003426.bag
+  - pointmass_task04_seed003429.bag
+  - pointmass_task04_seed003430.bag
+  - pointmass_task04_seed003431.bag
+  - pointmass_task04_seed003432.bag
+  - pointmass_task04_seed003435.bag
+  - pointmass_task04_seed003436.bag
+  - pointmass_task04_seed003437.bag
+  - pointmass_task04_seed003438.bag
+  - pointmass_task04_seed003439.bag
+  - pointmass_task04_seed003440.bag
+  - pointmass_task04_seed003441.bag
+  - pointmass_task04_seed003443.bag
+  - pointmass_task04_seed003445.bag
+  - pointmass_task04_seed003446.bag
+  - pointmass_task04_seed003447.bag
+  - pointmass_task04_seed003448.bag
+  - pointmass_task04_seed003449.bag
+  - pointmass_task04_seed003452.bag
+  - pointmass_task04_seed003453.bag
+  - pointmass_task04_seed003456.bag
+  - pointmass_task04_seed003458.bag
+  - pointmass_task04_seed003459.bag
+  - pointmass_task04_seed003460.bag
+  - pointmass_task04_seed003461.bag
+  - pointmass_task04_seed003463.bag
+  - pointmass_task04_seed003464.bag
+  - pointmass_task04_seed003466.bag
+  - pointmass_task04_seed003468.bag
+  - pointmass_task04_seed003473.bag
+  - pointmass_task04_seed003474.bag
+  - pointmass_task04_seed003475.bag
+  - pointmass_task04_seed003476.bag
+  - pointmass_task04_seed003477.bag
+  - pointmass_task04_seed003479.bag
+  - pointmass_task04_seed003480.bag
+  - pointmass_task04_seed003481.bag
+  - pointmass_task04_seed003482.bag
+  - pointmass_task04_seed003483.bag
+  - pointmass_task04_seed003484.bag
+  - pointmass_task04_seed003485.bag
+  - pointmass_task04_seed003486.bag
+  - pointmass_task04_seed003487.bag
+  - pointmass_task04_seed003488.bag
+  - pointmass_task04_seed003490.bag
+  - pointmass_task04_seed003491.bag
+  - pointmass_task04_seed003492.bag
+  - pointmass_task04_seed003493.bag
+  - pointmass_task04_seed003494.bag
+  - pointmass_task04_seed003495.bag
+  - pointmass_task04_seed003496.bag
+  - pointmass_task04_seed003497.bag
+  - pointmass_task04_seed003498.bag
+  - pointmass_task04_seed003499.bag
+  - pointmass_task04_seed003500.bag
+  - pointmass_task04_seed003501.bag
+  - pointmass_task04_seed003503.bag
+  - pointmass_task04_seed003504.bag
+  - pointmass_task04_seed003505.bag
+  - pointmass_task04_seed003506.bag
+  - pointmass_task04_seed003509.bag
+  - pointmass_task04_seed003511.bag
+  - pointmass_task04_seed003512.bag
+  - pointmass_task04_seed003514.bag
+  - pointmass_task04_seed003515.bag
+  - pointmass_task04_seed003516.bag
+  - pointmass_task04_seed003518.bag
+  - pointmass_task04_seed003519.bag
+  - pointmass_task04_seed003520.bag
+  - pointmass_task04_seed003521.bag
+  - pointmass_task04_seed003522.bag
+  - pointmass_task04_seed003523.bag
+  - pointmass_task04_seed003524.bag
+  - pointmass_task04_seed003526.bag
+  - pointmass_task04_seed003527.bag
+  - pointmass_task04_seed003528.bag
+  - pointmass_task04_seed003529.bag
+  - pointmass_task04_seed003530.bag
+  - pointmass_task04_seed003532.bag
+  - pointmass_task04_seed003533.bag
+  - pointmass_task04_seed003535.bag
+  - pointmass_task04_seed003536.bag
+  - pointmass_task04_seed003538.bag
+  - pointmass_task04_seed003539.bag
+  - pointmass_task04_seed003540.bag
+  - pointmass_task04_seed003541.bag
+  - pointmass_task04_seed003544.bag
+  - pointmass_task04_seed003545.bag
+  - pointmass_task04_seed003546.bag
+  - pointmass_task04_seed003547.bag
+  - pointmass_task04_seed003548.bag
+  - pointmass_task04_seed003549.bag
+  - pointmass_task04_seed003550.bag
+  - pointmass_task04_seed003551.bag
+  - pointmass_task04_seed003552.bag
+  - pointmass_task04_seed003553.bag
+  - pointmass_task04_seed003554.bag
+  - pointmass_task04_seed003555.bag
+  - pointmass_task04_seed003556.bag
+  - pointmass_task04_seed003558.bag
+  - pointmass_task04_seed003561.bag
+  - pointmass_task04_seed003562.bag
+  - pointmass_task04_seed003563.bag
+  - pointmass_task04_seed003565.bag
+  - pointmass_task04_seed003566.bag
+  - pointmass_task04_seed003568.bag
+  - pointmass_task04_seed003569.bag
+  - pointmass_task04_seed003570.bag
+  - pointmass_task04_seed003573.bag
+  - pointmass_task04_seed003576.bag
+  - pointmass_task04_seed003578.bag
+  - pointmass_task04_seed003581.bag
+  - pointmass_task04_seed003582.bag
+  - pointmass_task04_seed003583.bag
+  - pointmass_task04_seed003584.bag
+  - pointmass_task04_seed003585.bag
+  - pointmass_task04_seed003586.bag
+  - pointmass_task04_seed003588.bag
+  - pointmass_task04_seed003589.bag
+  - pointmass_task04_seed003590.bag
+  - pointmass_task04_seed003591.bag
+  - pointmass_task04_seed003593.bag
+  - pointmass_task04_seed003594.bag
+  - pointmass_task04_seed003595.bag
+  - pointmass_task04_seed003596.bag
+  - pointmass_task04_seed003598.bag
+  - pointmass_task04_seed003599.bag
+  - pointmass_task04_seed003600.bag
+  - pointmass_task04_seed003601.bag
+  - pointmass_task04_seed003602.bag
+  - pointmass_task04_seed003603.bag
+  - pointmass_task04_seed003604.bag
+  - pointmass_task04_seed003605.bag
+  - pointmass_task04_seed003606.bag
+  - pointmass_task04_seed003607.bag
+  - pointmass_task04_seed003608.bag
+  - pointmass_task04_seed003610.bag
+  - pointmass_task04_seed003612.bag
+  - pointmass_task04_seed003613.bag
+  - pointmass_task04_seed003614.bag
+  - pointmass_task04_seed003615.bag
+  - pointmass_task04_seed003616.bag
+  - pointmass_task04_seed003617.bag
+  - pointmass_task04_seed003618.bag
+  - pointmass_task04_seed003619.bag
+  - pointmass_task04_seed003620.bag
+  - pointmass_task04_seed003621.bag
+  - pointmass_task04_seed003622.bag
+  - pointmass_task04_seed003624.bag
+  - pointmass_task04_seed003625.bag
+  - pointmass_task04_seed003626.bag
+  - pointmass_task04_seed003627.bag
+  - pointmass_task04_seed003628.bag
+  - pointmass_task04_seed003630.bag
+  - pointmass_task04_seed003631.bag
+  - pointmass_task04_seed003632.bag
+  - pointmass_task04_seed003633.bag
+  - pointmass_task04_seed003634.bag
+  - pointmass_task04_seed003635.bag
+  - pointmass_task04_seed003638.bag
+  - pointmass_task04_seed003639.bag
+  - pointmass_task04_seed003640.bag
+  - pointmass_task04_seed003641.bag
+  - pointmass_task04_seed003642.bag
+  - pointmass_task04_seed003643.bag
+  - pointmass_task04_seed003644.bag
+  - pointmass_task04_seed003645.bag
+  - pointmass_task04_seed003647.bag
+  - pointmass_task04_seed003649.bag
+  - pointmass_task04_seed003650.bag
+  - pointmass_task04_seed003651.bag
+  - pointmass_task04_seed003652.bag
+  - pointmass_task04_seed003653.bag
+  - pointmass_task04_seed003654.bag
+  - pointmass_task04_seed003655.bag
+  - pointmass_task04_seed003658.bag
+  - pointmass_task04_seed003659.bag
+  - pointmass_task04_seed003660.bag
+  - pointmass_task04_seed003661.bag
+  - pointmass_task04_seed003662.bag
+  - pointmass_task04_seed003664.bag
+  - pointmass_task04_seed003665.bag
+  - pointmass_task04_seed003667.bag
+  - pointmass_task04_seed003669.bag
+  - pointmass_task04_seed003670.bag
+  - pointmass_task04_seed003672.bag
+  - pointmass_task04_seed003674.bag
+  - pointmass_task04_seed003676.bag
+  - pointmass_task04_seed003677.bag
+  - pointmass_task04_seed003678.bag
+  - pointmass_task04_seed003679.bag
+  - pointmass_task04_seed003680.bag
+  - pointmass_task04_seed003681.bag
+  - pointmass_task04_seed003682.bag
+  - pointmass_task04_seed003683.bag
+  - pointmass_task04_seed003684.bag
+  - pointmass_task04_seed003685.bag
+  - pointmass_task04_seed003689.bag
+  - pointmass_task04_seed003690.bag
+  - pointmass_task04_seed003691.bag
+  - pointmass_task04_seed003692.bag
+  - pointmass_task04_seed003693.bag
+  - pointmass_task04_seed003694.bag
+  - pointmass_task04_seed003695.bag
+  - pointmass_task04_seed003697.bag
+  - pointmass_task04_seed003698.bag
+  - pointmass_task04_seed003700.bag
+  - pointmass_task04_seed003701.bag
+  - pointmass_task04_seed003702.bag
+  - pointmass_task04_seed003703.bag
+  - pointmass_task04_seed003704.bag
+  - pointmass_task04_seed003707.bag
+  - pointmass_task04_seed003708.bag
+  - pointmass_task04_seed003709.bag
+  - pointmass_task04_seed003710.bag
+  - pointmass_task04_seed003711.bag
+  - pointmass_task04_seed003712.bag
+  - pointmass_task04_seed003713.bag
+  - pointmass_task04_seed003714.bag
+  - pointmass_task04_seed003715.bag
+  - pointmass_task04_seed003716.bag
+  - pointmass_task04_seed003717.bag
+  - pointmass_task04_seed003718.bag
+  - pointmass_task04_seed003719.bag
+  - pointmass_task04_seed003720.bag
+  - pointmass_task04_seed003721.bag
+  - pointmass_task04_seed003722.bag
+  - pointmass_task04_seed003723.bag
+  - pointmass_task04_seed003724.bag
+  - pointmass_task04_seed003725.bag
+  - pointmass_task04_seed003726.bag
+  - pointmass_task04_seed003727.bag
+  - pointmass_task04_seed003728.bag
+  - pointmass_task04_seed003729.bag
+  - pointmass_task04_seed003732.bag
+  - pointmass_task04_seed003733.bag
+  - pointmass_task04_seed003734.bag
+  - pointmass_task04_seed003735.bag
+  - pointmass_task04_seed003736.bag
+  - pointmass_task04_seed003737.bag
+  - pointmass_task04_seed003738.bag
+  - pointmass_task04_seed003739.bag
+  - pointmass_task04_seed003740.bag
+  - pointmass_task04_seed003741.bag
+  - pointmass_task04_seed003742.bag
+  - pointmass_task04_seed003743.bag
+  - pointmass_task04_seed003745.bag
+  - pointmass_task04_seed003746.bag
+  - pointmass_task04_seed003750.bag
+  - pointmass_task04_seed003751.bag
+  - pointmass_task04_seed003752.bag
+  - pointmass_task04_seed003753.bag
+  - pointmass_task04_seed003754.bag
+  - pointmass_task04_seed003755.bag
+  - pointmass_task04_seed003756.bag
+  - pointmass_task04_seed003757.bag
+  - pointmass_task04_seed003759.bag
+  - pointmass_task04_seed003760.bag
+  - pointmass_task04_seed003761.bag
+  - pointmass_task04_seed003762.bag
+  - pointmass_task04_seed003763.bag
+  - pointmass_task04_seed003765.bag
+  - pointmass_task04_seed003766.bag
+  - pointmass_task04_seed003768.bag
+  - pointmass_task04_seed003769.bag
+  - pointmass_task04_seed003771.bag
+  - pointmass_task04_seed003772.bag
+  - pointmass_task04_seed003773.bag
+  - pointmass_task04_seed003774.bag
+  - pointmass_task04_seed003775.bag
+  - pointmass_task04_seed003776.bag
+  - pointmass_task04_seed003777.bag
+  - pointmass_task04_seed003779.bag
+  - pointmass_task04_seed003781.bag
+  - pointmass_task04_seed003782.bag
+  - pointmass_task04_seed003783.bag
+  - pointmass_task04_seed003785.bag
+  - pointmass_task04_seed003787.bag
+  - pointmass_task04_seed003788.bag
+  - pointmass_task04_seed003789.bag
+  - pointmass_task04_seed003790.bag
+  - pointmass_task04_seed003791.bag
+  - pointmass_task04_seed003793.bag
+  - pointmass_task04_seed003794.bag
+  - pointmass_task04_seed003796.bag
+  - pointmass_task04_seed003798.bag
+  - pointmass_task04_seed003799.bag
+  - pointmass_task04_seed003800.bag
+  - pointmass_task04_seed003802.bag
+  - pointmass_task04_seed003803.bag
+  - pointmass_task04_seed003804.bag
+  - pointmass_task04_seed003805.bag
+  - pointmass_task04_seed003807.bag
+  - pointmass_task04_seed003808.bag
+  - pointmass_task04_seed003809.bag
+  - pointmass_task04_seed003810.bag
+  - pointmass_task04_seed003811.bag
+  - pointmass_task04_seed003812.bag
+  - pointmass_task04_seed003813.bag
+  - pointmass_task04_seed003815.bag
+  - pointmass_task04_seed003816.bag
+  - pointmass_task04_seed003817.bag
+  - pointmass_task04_seed003818.bag
+  - pointmass_task04_seed003820.bag
+  - pointmass_task04_seed003823.bag
+  - pointmass_task04_seed003824.bag
+  - pointmass_task04_seed003825.bag
+  - pointmass_task04_seed003826.bag
+  - pointmass_task04_seed003827.bag
+  - pointmass_task04_seed003828.bag
+  - pointmass_task04_seed003829.bag
+  - pointmass_task04_seed003830.bag
+  - pointmass_task04_seed003831.bag
+  - pointmass_task04_seed003834.bag
+  - pointmass_task04_seed003835.bag
+  - pointmass_task04_seed003836.bag
+  - pointmass_task04_seed003837.bag
+  - pointmass_task04_seed003838.bag
+  - pointmass_task04_seed003839.bag
+  - pointmass_task04_seed003840.bag
+  - pointmass_task04_seed003842.bag
+  - pointmass_task04_seed003844.bag
+  - pointmass_task04_seed003846.bag
+  - pointmass_task04_seed003848.bag
+  - pointmass_task04_seed003849.bag
+  - pointmass_task04_seed003850.bag
+  - pointmass_task04_seed003851.bag
+  - pointmass_task04_seed003852.bag
+  - pointmass_task04_seed003853.bag
+  - pointmass_task04_seed003855.bag
+  - pointmass_task04_seed003856.bag
+  - pointmass_task04_seed003857.bag
+  - pointmass_task04_seed003858.bag
+  - pointmass_task04_seed003859.bag
+  - pointmass_task04_seed003860.bag
+  - pointmass_task04_seed003861.bag
+  - pointmass_task04_seed003862.bag
+  - pointmass_task04_seed003863.bag
+  - pointmass_task04_seed003865.bag
+  - pointmass_task04_seed003866.bag
+  - pointmass_task04_seed003868.bag
+  - pointmass_task04_seed003870.bag
+  - pointmass_task04_seed003871.bag
+  - pointmass_task04_seed003872.bag
+  - pointmass_task04_seed003873.bag
+  - pointmass_task04_seed003874.bag
+  - pointmass_task04_seed003875.bag
+  - pointmass_task04_seed003876.bag
+  - pointmass_task04_seed003877.bag
+  - pointmass_task04_seed003878.bag
+  - pointmass_task04_seed003879.bag
+  - pointmass_task04_seed003880.bag
+  - pointmass_task04_seed003881.bag
+  - pointmass_task04_seed003882.bag
+  - pointmass_task04_seed003884.bag
+  - pointmass_task04_seed003886.bag
+  - pointmass_task04_seed003889.bag
+  - pointmass_task04_seed003890.bag
+  - pointmass_task04_seed003891.bag
+  - pointmass_task04_seed003892.bag
+  - pointmass_task04_seed003893.bag
+  - pointmass_task04_seed003894.bag
+  - pointmass_task04_seed003895.bag
+  - pointmass_task04_seed003897.bag
+  - pointmass_task04_seed003899.bag
+  - pointmass_task04_seed003900.bag
+  - pointmass_task04_seed003901.bag
+  - pointmass_task04_seed003902.bag
+  - pointmass_task04_seed003903.bag
+  - pointmass_task04_seed003904.bag
+  - pointmass_task04_seed003905.bag
+  - pointmass_task04_seed003906.bag
+  - pointmass_task04_seed003907.bag
+  - pointmass_task04_seed003908.bag
+  - pointmass_task04_seed003909.bag
+  - pointmass_task04_seed003910.bag
+  - pointmass_task04_seed003912.bag
+  - pointmass_task04_seed003914.bag
+  - pointmass_task04_seed003915.bag
+  - pointmass_task04_seed003916.bag
+  - pointmass_task04_seed003917.bag
+  - pointmass_task04_seed003918.bag
+  - pointmass_task04_seed003919.bag
+  - pointmass_task04_seed003920.bag
+  - pointmass_task04_seed003921.bag
+  - pointmass_task04_seed003922.bag
+  - pointmass_task04_seed003923.bag
+  - pointmass_task04_seed003924.bag
+  - pointmass_task04_seed003925.bag
+  - pointmass_task04_seed003926.bag
+  - pointmass_task04_seed003928.bag
+  - pointmass_task04_seed003930.bag
+  - pointmass_task04_seed003931.bag
+  - pointmass_task04_seed003932.bag
+  - pointmass_task04_seed003933.bag
+  - pointmass_task04_seed003934.bag
+  - pointmass_task04_seed003935.bag
+  - pointmass_task04_seed003936.bag
+  - pointmass_task04_seed003937.bag
+  - pointmass_task04_seed003938.bag
+  - pointmass_task04_seed003939.bag
+  - pointmass_task04_seed003940.bag
+  - pointmass_task04_seed003941.bag
+  - pointmass_task04_seed003942.bag
+  - pointmass_task04_seed003943.bag
+  - pointmass_task04_seed003946.bag
+  - pointmass_task04_seed003947.bag
+  - pointmass_task04_seed003948.bag
+  - pointmass_task04_seed003949.bag
+  - pointmass_task04_seed003950.bag
+  - pointmass_task04_seed003951.bag
+  - pointmass_task04_seed003952.bag
+  - pointmass_task04_seed003953.bag
+  - pointmass_task04_seed003954.bag
+  - pointmass_task04_seed003955.bag
+  - pointmass_task04_seed003956.bag
+  - pointmass_task04_seed003957.bag
+  - pointmass_task04_seed003958.bag
+  - pointmass_task04_seed003959.bag
+  - pointmass_task04_seed003960.bag
+  - pointmass_task04_seed003961.bag
+  - pointmass_task04_seed003964.bag
+  - pointmass_task04_seed003965.bag
+  - pointmass_task04_seed003966.bag
+  - pointmass_task04_seed003968.bag
+  - pointmass_task04_seed003969.bag
+  - pointmass_task04_seed003970.bag
+  - pointmass_task04_seed003971.bag
+  - pointmass_task04_seed003972.bag
+  - pointmass_task04_seed003973.bag
+  - pointmass_task04_seed003974.bag
+  - pointmass_task04_seed003975.bag
+  - pointmass_task04_seed003977.bag
+  - pointmass_task04_seed003978.bag
+  - pointmass_task04_seed003979.bag
+  - pointmass_task04_seed003981.bag
+  - pointmass_task04_seed003982.bag
+  - pointmass_task04_seed003983.bag
+  - pointmass_task04_seed003984.bag
+  - pointmass_task04_seed003985.bag
+  - pointmass_task04_seed003987.bag
+  - pointmass_task04_seed003988.bag
+  - pointmass_task04_seed003989.bag
+  - pointmass_task04_seed003991.bag
+  - pointmass_task04_seed003992.bag
+  - pointmass_task04_seed003993.bag
+  - pointmass_task04_seed003994.bag
+  - pointmass_task04_seed003995.bag
+  - pointmass_task04_seed003996.bag
+  - pointmass_task05_seed004001.bag
+  - pointmass_task05_seed004003.bag
+  - pointmass_task05_seed004005.bag
+  - pointmass_task05_seed004006.bag
+  - pointmass_task05_seed004008.bag
+  - pointmass_task05_seed004009.bag
+  - pointmass_task05_seed004011.bag
+  - pointmass_task05_seed004012.bag
+  - pointmass_task05_seed004014.bag
+  - pointmass_task05_seed004015.bag
+  - pointmass_task05_seed004016.bag
+  - pointmass_task05_seed004017.bag
+  - pointmass_task05_seed004018.bag
+  - pointmass_task05_seed004021.bag
+  - pointmass_task05_seed004022.bag
+  - pointmass_task05_seed004023.bag
+  - pointmass_task05_seed004024.bag
+  - pointmass_task05_seed004025.bag
+  - pointmass_task05_seed004026.bag
+  - pointmass_task05_seed004027.bag
+  - pointmass_task05_seed004028.bag
+  - pointmass_task05_seed004029.bag
+  - pointmass_task05_seed004030.bag
+  - pointmass_task05_seed004031.bag
+  - pointmass_task05_seed004033.bag
+  - pointmass_task05_seed004034.bag
+  - pointmass_task05_seed004035.bag
+  - pointmass_task05_seed004036.bag
+  - pointmass_task05_seed004038.bag
+  - pointmass_task05_seed004039.bag
+  - pointmass_task05_seed004040.bag
+  - pointmass_task05_seed004041.bag
+  - pointmass_task05_seed004042.bag
+  - pointmass_task05_seed004043.bag
+  - pointmass_task05_seed004044.bag
+  - pointmass_task05_seed004045.bag
+  - pointmass_task05_seed004046.bag
+  - pointmass_task05_seed004047.bag
+  - pointmass_task05_seed004048.bag
+  - pointmass_task05_seed004049.bag
+  - pointmass_task05_seed004050.bag
+  - pointmass_task05_seed004053.bag
+  - pointmass_task05_seed004054.bag
+  - pointmass_task05_seed004055.bag
+  - pointmass_task05_seed004056.bag
+  - pointmass_task05_seed004058.bag
+  - pointmass_task05_seed004059.bag
+  - pointmass_task05_seed004060.bag
+  - pointmass_task05_seed004061.bag
+  - pointmass_task05_seed004062.bag
+  - pointmass_task05_seed004063.bag
+  - pointmass_task05_seed004064.bag
+  - pointmass_task05_seed004066.bag
+  - pointmass_task05_seed004068.bag
+  - pointmass_task05_seed004069.bag
+  - pointmass_task05_seed004071.bag
+  - pointmass_task05_seed004072.bag
+  - pointmass_task05_seed004073.bag
+  - pointmass_task05_seed004075.bag
+  - pointmass_task05_seed004077.bag
+  - pointmass_task05_seed004078.bag
+  - pointmass_task05_seed004079.bag
+  - pointmass_task05_seed004080.bag
+  - pointmass_task05_seed004081.bag
+  - pointmass_task05_seed004082.bag
+  - pointmass_task05_seed004083.bag
+  - pointmass_task05_seed004084.bag
+  - pointmass_task05_seed004085.bag
+  - pointmass_task05_seed004086.bag
+  - pointmass_task05_seed004087.bag
+  - pointmass_task05_seed004088.bag
+  - pointmass_task05_seed004091.bag
+  - pointmass_task05_seed004092.bag
+  - pointmass_task05_seed004093.bag
+  - pointmass_task05_seed004095.bag
+  - pointmass_task05_seed004096.bag
+  - pointmass_task05_seed004097.bag
+  - pointmass_task05_seed004098.bag
+  - pointmass_task05_seed004099.bag
+  - pointmass_task05_seed004100.bag
+  - pointmass_task05_seed004101.bag
+  - pointmass_task05_seed004103.bag
+  - pointmass_task05_seed004104.bag
+  - pointmass_task05_seed004107.bag
+  - pointmass_task05_seed004108.bag
+  - pointmass_task05_seed004109.bag
+  - pointmass_task05_seed004110.bag
+  - pointmass_task05_seed004111.bag
+  - pointmass_task05_seed004112.bag
+  - pointmass_task05_seed004113.bag
+  - pointmass_task05_seed004114.bag
+  - pointmass_task05_seed004115.bag
+  - pointmass_task05_seed004116.bag
+  - pointmass_task05_seed004117.bag
+  - pointmass_task05_seed004118.bag
+  - pointmass_task05_seed004119.bag
+  - pointmass_task05_seed004121.bag
+  - pointmass_task05_seed004123.bag
+  - pointmass_task05_seed004124.bag
+  - pointmass_task05_seed004128.bag
+  - pointmass_task05_seed004131.bag
+  - pointmass_task05_seed004132.bag
+  - pointmass_task05_seed004133.bag
+  - pointmass_task05_seed004134.bag
+  - pointmass_task05_seed004135.bag
+  - pointmass_task05_seed004137.bag
+  - pointmass_task05_seed004138.bag
+  - pointmass_task05_seed004139.bag
+  - pointmass_task05_seed004140.bag
+  - pointmass_task05_seed004141.bag
+  - pointmass_task05_seed004142.bag
+  - pointmass_task05_seed004143.bag
+  - pointmass_task05_seed004145.bag
+  - pointmass_task05_seed004146.bag
+  - pointmass_task05_seed004147.bag
+  - pointmass_task05_seed004148.bag
+  - pointmass_task05_seed004150.bag
+  - pointmass_task05_seed004151.bag
+  - pointmass_task05_seed004153.bag
+  - pointmass_task05_seed004154.bag
+  - pointmass_task05_seed004155.bag
+  - pointmass_task05_seed004156.bag
+  - pointmass_task05_seed004157.bag
+  - pointmass_task05_seed004158.bag
+  - pointmass_task05_seed004159.bag
+  - pointmass_task05_seed004160.bag
+  - pointmass_task05_seed004161.bag
+  - pointmass_task05_seed004162.bag
+  - pointmass_task05_seed004164.bag
+  - pointmass_task05_seed004166.bag
+  - pointmass_task05_seed004167.bag
+  - pointmass_task05_seed004168.bag
+  - pointmass_task05_seed004169.bag
+  - pointmass_task05_seed004170.bag
+  - pointmass_task05_seed004171.bag
+  - pointmass_task05_seed004172.bag
+  - pointmass_task05_seed004173.bag
+  - pointmass_task05_seed004174.bag
+  - pointmass_task05_seed004176.bag
+  - pointmass_task05_seed004177.bag
+  - pointmass_task05_seed004178.bag
+  - pointmass_task05_seed004179.bag
+  - pointmass_task05_seed004180.bag
+  - pointmass_task05_seed004182.bag
+  - pointmass_task05_seed004183.bag
+  - pointmass_task05_seed004184.bag
+  - pointmass_task05_seed004185.bag
+  - pointmass_task05_seed004186.bag
+  - pointmass_task05_seed004187.bag
+  - pointmass_task05_seed004188.bag
+  - pointmass_task05_seed004189.bag
+  - pointmass_task05_seed004190.bag
+  - pointmass_task05_seed004191.bag
+  - pointmass_task05_seed004194.bag
+  - pointmass_task05_seed004195.bag
+  - pointmass_task05_seed004196.bag
+  - pointmass_task05_seed004197.bag
+  - pointmass_task05_seed004199.bag
+  - pointmass_task05_seed004201.bag
+  - pointmass_task05_seed004202.bag
+  - pointmass_task05_seed004205.bag
+  - pointmass_task05_seed004206.bag
+  - pointmass_task05_seed004207.bag
+  - pointmass_task05_seed004208.bag
+  - pointmass_task05_seed004209.bag
+  - pointmass_task05_seed004210.bag
+  - pointmass_task05_seed004211.bag
+  - pointmass_task05_seed004212.bag
+  - pointmass_task05_seed004213.bag
+  - pointmass_task05_seed004214.bag
+  - pointmass_task05_seed004215.bag
+  - pointmass_task05_seed004216.bag
+  - pointmass_task05_seed004217.bag
+  - pointmass_task05_seed004219.bag
+  - pointmass_task05_seed004221.bag
+  - pointmass_task05_seed004223.bag
+  - pointmass_task05_seed004225.bag
+  - pointmass_task05_seed004226.bag
+  - pointmass_task05_seed004227.bag
+  - pointmass_task05_seed004228.bag
+  - pointmass_task05_seed004230.bag
+  - pointmass_task05_seed004232.bag
+  - pointmass_task05_seed004233.bag
+  - pointmass_task05_seed004234.bag
+  - pointmass_task05_seed004236.bag
+  - pointmass_task05_seed004237.bag
+  - pointmass_task05_seed004240.bag
+  - pointmass_task05_seed004241.bag
+  - pointmass_task05_seed004242.bag
+  - pointmass_task05_seed004243.bag
+  - pointmass_task05_seed004244.bag
+  - pointmass_task05_seed004245.bag
+  - pointmass_task05_seed004248.bag
+  - pointmass_task05_seed004249.bag
+  - pointmass_task05_seed004250.bag
+  - pointmass_task05_seed004252.bag
+  - pointmass_task05_seed004256.bag
+  - pointmass_task05_seed004257.bag
+  - pointmass_task05_seed004258.bag
+  - pointmass_task05_seed004260.bag
+  - pointmass_task05_seed004262.bag
+  - pointmass_task05_seed004264.bag
+  - pointmass_task05_seed004265.bag
+  - pointmass_task05_seed004267.bag
+  - pointmass_task05_seed004269.bag
+  - pointmass_task05_seed004270.bag
+  - pointmass_task05_seed004271.bag
+  - pointmass_task05_seed004273.bag
+  - pointmass_task05_seed004274.bag
+  - pointmass_task05_seed004275.bag
+  - pointmass_task05_seed004276.bag
+  - pointmass_task05_seed004277.bag
+  - pointmass_task05_seed004278.bag
+  - pointmass_task05_seed004279.bag
+  - pointmass_task05_seed004280.bag
+  - pointmass_task05_seed004281.bag
+  - pointmass_task05_seed004283.bag
+  - pointmass_task05_seed004284.bag
+  - pointmass_task05_seed004286.bag
+  - pointmass_task05_seed004287.bag
+  - pointmass_task05_seed004288.bag
+  - pointmass_task05_seed004289.bag
+  - pointmass_task05_seed004291.bag
+  - pointmass_task05_seed004292.bag
+  - pointmass_task05_seed004293.bag
+  - pointmass_task05_seed004294.bag
+  - pointmass_task05_seed004295.bag
+  - pointmass_task05_seed004296.bag
+  - pointmass_task05_seed004297.bag
+  - pointmass_task05_seed004299.bag
+  - pointmass_task05_seed004301.bag
+  - pointmass_task05_seed004303.bag
+  - pointmass_task05_seed004304.bag
+  - pointmass_task05_seed004305.bag
+  - pointmass_task05_seed004306.bag
+  - pointmass_task05_seed004307.bag
+  - pointmass_task05_seed004308.bag
+  - pointmass_task05_seed004309.bag
+  - pointmass_task05_seed004310.bag
+  - pointmass_task05_seed004311.bag
+  - pointmass_task05_seed004312.bag
+  - pointmass_task05_seed004313.bag
+  - pointmass_task05_seed004314.bag
+  - pointmass_task05_seed004316.bag
+  - pointmass_task05_seed004317.bag
+  - pointmass_task05_seed004318.bag
+  - pointmass_task05_seed004320.bag
+  - pointmass_task05_seed004321.bag
+  - pointmass_task05_seed004322.bag
+  - pointmass_task05_seed004323.bag
+  - pointmass_task05_seed004325.bag
+  - pointmass_task05_seed004326.bag
+  - pointmass_task05_seed004328.bag
+  - pointmass_task05_seed004330.bag
+  - pointmass_task05_seed004331.bag
+  - pointmass_task05_seed004334.bag
+  - pointmass_task05_seed004335.bag
+  - pointmass_task05_seed004336.bag
+  - pointmass_task05_seed004337.bag
+  - pointmass_task05_seed004339.bag
+  - pointmass_task05_seed004340.bag
+  - pointmass_task05_seed004341.bag
+  - pointmass_task05_seed004342.bag
+  - pointmass_task05_seed004343.bag
+  - pointmass_task05_seed004346.bag
+  - pointmass_task05_seed004347.bag
+  - pointmass_task05_seed004348.bag
+  - pointmass_task05_seed004349.bag
+  - pointmass_task05_seed004350.bag
+  - pointmass_task05_seed004351.bag
+  - pointmass_task05_seed004352.bag
+  - pointmass_task05_seed004353.bag
+  - pointmass_task05_seed004354.bag
+  - pointmass_task05_seed004355.bag
+  - pointmass_task05_seed004356.bag
+  - pointmass_task05_seed004357.bag
+  - pointmass_task05_seed004359.bag
+  - pointmass_task05_seed004362.bag
+  - pointmass_task05_seed004363.bag
+  - pointmass_task05_seed004364.bag
+  - pointmass_task05_seed004365.bag
+  - pointmass_task05_seed004367.bag
+  - pointmass_task05_seed004368.bag
+  - pointmass_task05_seed004369.bag
+  - pointmass_task05_seed004370.bag
+  - pointmass_task05_seed004371.bag
+  - pointmass_task05_seed004372.bag
+  - pointmass_task05_seed004373.bag
+  - pointmass_task05_seed004374.bag
+  - pointmass_task05_seed004375.bag
+  - pointmass_task05_seed004376.bag
+  - pointmass_task05_seed004377.bag
+  - pointmass_task05_seed004379.bag
+  - pointmass_task05_seed004380.bag
+  - pointmass_task05_seed004381.bag
+  - pointmass_task05_seed004382.bag
+  - pointmass_task05_seed004383.bag
+  - pointmass_task05_seed004384.bag
+  - pointmass_task05_seed004385.bag
+  - pointmass_task05_seed004386.bag
+  - pointmass_task05_seed004388.bag
+  - pointmass_task05_seed004389.bag
+  - pointmass_task05_seed004390.bag
+  - pointmass_task05_seed004391.bag
+  - pointmass_task05_seed004392.bag
+  - pointmass_task05_seed004393.bag
+  - pointmass_task05_seed004394.bag
+  - pointmass_task05_seed004395.bag
+  - pointmass_task05_seed004397.bag
+  - pointmass_task05_seed004399.bag
+  - pointmass_task05_seed004400.bag
+  - pointmass_task05_seed004401.bag
+  - pointmass_task05_seed004402.bag
+  - pointmass_task05_seed004403.bag
+  - pointmass_task05_seed004404.bag
+  - pointmass_task05_seed004405.bag
+  - pointmass_task05_seed004406.bag
+  - pointmass_task05_seed004410.bag
+  - pointmass_task05_seed004411.bag
+  - pointmass_task05_seed004412.bag
+  - pointmass_task05_seed004413.bag
+  - pointmass_task05_seed004414.bag
+  - pointmass_task05_seed004415.bag
+  - pointmass_task05_seed004416.bag
+  - pointmass_task05_seed004419.bag
+  - pointmass_task05_seed004420.bag
+  - pointmass_task05_seed004421.bag
+  - pointmass_task05_seed004422.bag
+  - pointmass_task05_seed004424.bag
+  - pointmass_task05_seed004425.bag
+  - pointmass_task05_seed004427.bag
+  - pointmass_task05_seed004428.bag
+  - pointmass_task05_seed004429.bag
+  - pointmass_task05_seed004430.bag
+  - pointmass_task05_seed004431.bag
+  - pointmass_task05_seed004432.bag
+  - pointmass_task05_seed004434.bag
+  - pointmass_task05_seed004435.bag
+  - pointmass_task05_seed004436.bag
+  - pointmass_task05_seed004437.bag
+  - pointmass_task05_seed004438.bag
+  - pointmass_task05_seed004439.bag
+  - pointmass_task05_seed004440.bag
+  - pointmass_task05_seed004441.bag
+  - pointmass_task05_seed004442.bag
+  - pointmass_task05_seed004443.bag
+  - pointmass_task05_seed004445.bag
+  - pointmass_task05_seed004446.bag
+  - pointmass_task05_seed004447.bag
+  - pointmass_task05_seed004448.bag
+  - pointmass_task05_seed004449.bag
+  - pointmass_task05_seed004450.bag
+  - pointmass_task05_seed004451.bag
+  - pointmass_task05_seed004452.bag
+  - pointmass_task05_seed004453.bag
+  - pointmass_task05_seed004456.bag
+  - pointmass_task05_seed004458.bag
+  - pointmass_task05_seed004459.bag
+  - pointmass_task05_seed004460.bag
+  - pointmass_task05_seed004461.bag
+  - pointmass_task05_seed004462.bag
+  - pointmass_task05_seed004463.bag
+  - pointmass_task05_seed004464.bag
+  - pointmass_task05_seed004465.bag
+  - pointmass_task05_seed004466.bag
+  - pointmass_task05_seed004467.bag
+  - pointmass_task05_seed004468.bag
+  - pointmass_task05_seed004469.bag
+  - pointmass_task05_seed004471.bag
+  - pointmass_task05_seed004473.bag
+  - pointmass_task05_seed004474.bag
+  - pointmass_task05_seed004477.bag
+  - pointmass_task05_seed004478.bag
+  - pointmass_task05_seed004481.bag
+  - pointmass_task05_seed004483.bag
+  - pointmass_task05_seed004484.bag
+  - pointmass_task05_seed004485.bag
+  - pointmass_task05_seed004487.bag
+  - pointmass_task05_seed004490.bag
+  - pointmass_task05_seed004491.bag
+  - pointmass_task05_seed004492.bag
+  - pointmass_task05_seed004494.bag
+  - pointmass_task05_seed004495.bag
+  - pointmass_task05_seed004496.bag
+  - pointmass_task05_seed004497.bag
+  - pointmass_task05_seed004499.bag
+  - pointmass_task05_seed004501.bag
+  - pointmass_task05_seed004502.bag
+  - pointmass_task05_seed004503.bag
+  - pointmass_task05_seed004504.bag
+  - pointmass_task05_seed004505.bag
+  - pointmass_task05_seed004506.bag
+  - pointmass_task05_seed004507.bag
+  - pointmass_task05_seed004508.bag
+  - pointmass_task05_seed004509.bag
+  - pointmass_task05_seed004510.bag
+  - pointmass_task05_seed004511.bag
+  - pointmass_task05_seed004512.bag
+  - pointmass_task05_seed004515.bag
+  - pointmass_task05_seed004516.bag
+  - pointmass_task05_seed004517.bag
+  - pointmass_task05_seed004518.bag
+  - pointmass_task05_seed004519.bag
+  - pointmass_task05_seed004521.bag
+  - pointmass_task05_seed004522.bag
+  - pointmass_task05_seed004524.bag
+  - pointmass_task05_seed004525.bag
+  - pointmass_task05_seed004527.bag
+  - pointmass_task05_seed004528.bag
+  - pointmass_task05_seed004529.bag
+  - pointmass_task05_seed004530.bag
+  - pointmass_task05_seed004531.bag
+  - pointmass_task05_seed004532.bag
+  - pointmass_task05_seed004533.bag
+  - pointmass_task05_seed004535.bag
+  - pointmass_task05_seed004537.bag
+  - pointmass_task05_seed004538.bag
+  - pointmass_task05_seed004539.bag
+  - pointmass_task05_seed004541.bag
+  - pointmass_task05_seed004542.bag
+  - pointmass_task05_seed004543.bag
+  - pointmass_task05_seed004545.bag
+  - pointmass_task05_seed004546.bag
+  - pointmass_task05_seed004547.bag
+  - pointmass_task05_seed004548.bag
+  - pointmass_task05_seed004549.bag
+  - pointmass_task05_seed004551.bag
+  - pointmass_task05_seed004554.bag
+  - pointmass_task05_seed004555.bag
+  - pointmass_task05_seed004559.bag
+  - pointmass_task05_seed004560.bag
+  - pointmass_task05_seed004561.bag
+  - pointmass_task05_seed004562.bag
+  - pointmass_task05_seed004565.bag
+  - pointmass_task05_seed004567.bag
+  - pointmass_task05_seed004569.bag
+  - pointmass_task05_seed004570.bag
+  - pointmass_task05_seed004571.bag
+  - pointmass_task05_seed004573.bag
+  - pointmass_task05_seed004576.bag
+  - pointmass_task05_seed004577.bag
+  - pointmass_task05_seed004578.bag
+  - pointmass_task05_seed004579.bag
+  - pointmass_task05_seed004580.bag
+  - pointmass_task05_seed004581.bag
+  - pointmass_task05_seed004582.bag
+  - pointmass_task05_seed004583.bag
+  - pointmass_task05_seed004584.bag
+  - pointmass_task05_seed004585.bag
+  - pointmass_task05_seed004586.bag
+  - pointmass_task05_seed004587.bag
+  - pointmass_task05_seed004588.bag
+  - pointmass_task05_seed004589.bag
+  - pointmass_task05_seed004592.bag
+  - pointmass_task05_seed004593.bag
+  - pointmass_task05_seed004595.bag
+  - pointmass_task05_seed004597.bag
+  - pointmass_task05_seed004598.bag
+  - pointmass_task05_seed004599.bag
+  - pointmass_task05_seed004600.bag
+  - pointmass_task05_seed004601.bag
+  - pointmass_task05_seed004602.bag
+  - pointmass_task05_seed004603.bag
+  - pointmass_task05_seed004604.bag
+  - pointmass_task05_seed004605.bag
+  - pointmass_task05_seed004606.bag
+  - pointmass_task05_seed004607.bag
+  - pointmass_task05_seed004608.bag
+  - pointmass_task05_seed004609.bag
+  - pointmass_task05_seed004610.bag
+  - pointmass_task05_seed004611.bag
+  - pointmass_task05_seed004614.bag
+  - pointmass_task05_seed004615.bag
+  - pointmass_task05_seed004616.bag
+  - pointmass_task05_seed004617.bag
+  - pointmass_task05_seed004620.bag
+  - pointmass_task05_seed004621.bag
+  - pointmass_task05_seed004622.bag
+  - pointmass_task05_seed004624.bag
+  - pointmass_task05_seed004625.bag
+  - pointmass_task05_seed004626.bag
+  - pointmass_task05_seed004627.bag
+  - pointmass_task05_seed004628.bag
+  - pointmass_task05_seed004629.bag
+  - pointmass_task05_seed004631.bag
+  - pointmass_task05_seed004633.bag
+  - pointmass_task05_seed004634.bag
+  - pointmass_task05_seed004637.bag
+  - pointmass_task05_seed004639.bag
+  - pointmass_task05_seed004640.bag
+  - pointmass_task05_seed004643.bag
+  - pointmass_task05_seed004644.bag
+  - pointmass_task05_seed004645.bag
+  - pointmass_task05_seed004646.bag
+  - pointmass_task05_seed004647.bag
+  - pointmass_task05_seed004648.bag
+  - pointmass_task05_seed004649.bag
+  - pointmass_task05_seed004650.bag
+  - pointmass_task05_seed004651.bag
+  - pointmass_task05_seed004653.bag
+  - pointmass_task05_seed004654.bag
+  - pointmass_task05_seed004655.bag
+  - pointmass_task05_seed004656.bag
+  - pointmass_task05_seed004658.bag
+  - pointmass_task05_seed004659.bag
+  - pointmass_task05_seed004660.bag
+  - pointmass_task05_seed004661.bag
+  - pointmass_task05_seed004662.bag
+  - pointmass_task05_seed004663.bag
+  - pointmass_task05_seed004665.bag
+  - pointmass_task05_seed004666.bag
+  - pointmass_task05_seed004667.bag
+  - pointmass_task05_seed004669.bag
+  - pointmass_task05_seed004670.bag
+  - pointmass_task05_seed004671.bag
+  - pointmass_task05_seed004672.bag
+  - pointmass_task05_seed004673.bag
+  - pointmass_task05_seed004674.bag
+  - pointmass_task05_seed004675.bag
+  - pointmass_task05_seed004676.bag
+  - pointmass_task05_seed004677.bag
+  - pointmass_task05_seed004678.bag
+  - pointmass_task05_seed004679.bag
+  - pointmass_task05_seed004680.bag
+  - pointmass_task05_seed004681.bag
+  - pointmass_task05_seed004682.bag
+  - pointmass_task05_seed004683.bag
+  - pointmass_task05_seed004684.bag
+  - pointmass_task05_seed004685.bag
+  - pointmass_task05_seed004686.bag
+  - pointmass_task05_seed004687.bag
+  - pointmass_task05_seed004688.bag
+  - pointmass_task05_seed004691.bag
+  - pointmass_task05_seed004694.bag
+  - pointmass_task05_seed004696.bag
+  - pointmass_task05_seed004699.bag
+  - pointmass_task05_seed004700.bag
+  - pointmass_task05_seed004701.bag
+  - pointmass_task05_seed004703.bag
+  - pointmass_task05_seed004704.bag
+  - pointmass_task05_seed004706.bag
+  - pointmass_task05_seed004707.bag
+  - pointmass_task05_seed004708.bag
+  - pointmass_task05_seed004709.bag
+  - pointmass_task05_seed004710.bag
+  - pointmass_task05_seed004711.bag
+  - pointmass_task05_seed004712.bag
+  - pointmass_task05_seed004713.bag
+  - pointmass_task05_seed004714.bag
+  - pointmass_task05_seed004715.bag
+  - pointmass_task05_seed004716.bag
+  - pointmass_task05_seed004717.bag
+  - pointmass_task05_seed004718.bag
+  - pointmass_task05_seed004719.bag
+  - pointmass_task05_seed004720.bag
+  - pointmass_task05_seed004721.bag
+  - pointmass_task05_seed004723.bag
+  - pointmass_task05_seed004724.bag
+  - pointmass_task05_seed004725.bag
+  - pointmass_task05_seed004726.bag
+  - pointmass_task05_seed004727.bag
+  - pointmass_task05_seed004730.bag
+  - pointmass_task05_seed004731.bag
+  - pointmass_task05_seed004732.bag
+  - pointmass_task05_seed004734.bag
+  - pointmass_task05_seed004736.bag
+  - pointmass_task05_seed004738.bag
+  - pointmass_task05_seed004739.bag
+  - pointmass_task05_seed004740.bag
+  - pointmass_task05_seed004743.bag
+  - pointmass_task05_seed004744.bag
+  - pointmass_task05_seed004745.bag
+  - pointmass_task05_seed004746.bag
+  - pointmass_task05_seed004748.bag
+  - pointmass_task05_seed004750.bag
+  - pointmass_task05_seed004751.bag
+  - pointmass_task05_seed004753.bag
+  - pointmass_task05_seed004754.bag
+  - pointmass_task05_seed004756.bag
+  - pointmass_task05_seed004757.bag
+  - pointmass_task05_seed004758.bag
+  - pointmass_task05_seed004759.bag
+  - pointmass_task05_seed004760.bag
+  - pointmass_task05_seed004761.bag
+  - pointmass_task05_seed004763.bag
+  - pointmass_task05_seed004764.bag
+  - pointmass_task05_seed004767.bag
+  - pointmass_task05_seed004768.bag
+  - pointmass_task05_seed004769.bag
+  - pointmass_task05_seed004770.bag
+  - pointmass_task05_seed004773.bag
+  - pointmass_task05_seed004774.bag
+  - pointmass_task05_seed004775.bag
+  - pointmass_task05_seed004776.bag
+  - pointmass_task05_seed004777.bag
+  - pointmass_task05_seed004778.bag
+  - pointmass_task05_seed004779.bag
+  - pointmass_task05_seed004781.bag
+  - pointmass_task05_seed004782.bag
+  - pointmass_task05_seed004783.bag
+  - pointmass_task05_seed004784.bag
+  - pointmass_task05_seed004785.bag
+  - pointmass_task05_seed004787.bag
+  - pointmass_task05_seed004790.bag
+  - pointmass_task05_seed004791.bag
+  - pointmass_task05_seed004792.bag
+  - pointmass_task05_seed004794.bag
+  - pointmass_task05_seed004795.bag
+  - pointmass_task05_seed004796.bag
+  - pointmass_task05_seed004797.bag
+  - pointmass_task05_seed004798.bag
+  - pointmass_task05_seed004799.bag
+  - pointmass_task06_seed004800.bag
+  - pointmass_task06_seed004801.bag
+  - pointmass_task06_seed004802.bag
+  - pointmass_task06_seed004804.bag
+  - pointmass_task06_seed004805.bag
+  - pointmass_task06_seed004807.bag
+  - pointmass_task06_seed004808.bag
+  - pointmass_task06_seed004810.bag
+  - pointmass_task06_seed004811.bag
+  - pointmass_task06_seed004812.bag
+  - pointmass_task06_seed004813.bag
+  - pointmass_task06_seed004814.bag
+  - pointmass_task06_seed004815.bag
+  - pointmass_task06_seed004817.bag
+  - pointmass_task06_seed004818.bag
+  - pointmass_task06_seed004820.bag
+  - pointmass_task06_seed004821.bag
+  - pointmass_task06_seed004825.bag
+  - pointmass_task06_seed004826.bag
+  - pointmass_task06_seed004827.bag
+  - pointmass_task06_seed004828.bag
+  - pointmass_task06_seed004830.bag
+  - pointmass_task06_seed004831.bag
+  - pointmass_task06_seed004832.bag
+  - pointmass_task06_seed004833.bag
+  - pointmass_task06_seed004834.bag
+  - pointmass_task06_seed004835.bag
+  - pointmass_task06_seed004836.bag
+  - pointmass_task06_seed004838.bag
+  - pointmass_task06_seed004839.bag
+  - pointmass_task06_seed004840.bag
+  - pointmass_task06_seed004841.bag
+  - pointmass_task06_seed004842.bag
+  - pointmass_task06_seed004843.bag
+  - pointmass_task06_seed004846.bag
+  - pointmass_task06_seed004847.bag
+  - pointmass_task06_seed004848.bag
+  - pointmass_task06_seed004849.bag
+  - pointmass_task06_seed004850.bag
+  - pointmass_task06_seed004851.bag
+  - pointmass_task06_seed004852.bag
+  - pointmass_task06_seed004853.bag
+  - pointmass_task06_seed004854.bag
+  - pointmass_task06_seed004855.bag
+  - pointmass_task06_seed004856.bag
+  - pointmass_task06_seed004857.bag
+  - pointmass_task06_seed004858.bag
+  - pointmass_task06_seed004860.bag
+  - pointmass_task06_seed004861.bag
+  - pointmass_task06_seed004864.bag
+  - pointmass_task06_seed004865.bag
+  - pointmass_task06_seed004866.bag
+  - pointmass_task06_seed004867.bag
+  - pointmass_task06_seed004868.bag
+  - pointmass_task06_seed004869.bag
+  - pointmass_task06_seed004870.bag
+  - pointmass_task06_seed004871.bag
+  - pointmass_task06_seed004872.bag
+  - pointmass_task06_seed004874.bag
+  - pointmass_task06_seed004876.bag
+  - pointmass_task06_seed004877.bag
+  - pointmass_task06_seed004878.bag
+  - pointmass_task06_seed004879.bag
+  - pointmass_task06_seed004880.bag
+  - pointmass_task06_seed004881.bag
+  - pointmass_task06_seed004883.bag
+  - pointmass_task06_seed004884.bag
+  - pointmass_task06_seed004885.bag
+  - pointmass_task06_seed004886.bag
+  - pointmass_task06_seed004887.bag
+  - pointmass_task06_seed004888.bag
+  - pointmass_task06_seed004889.bag
+  - pointmass_task06_seed004890.bag
+  - pointmass_task06_seed004892.bag
+  - pointmass_task06_seed004895.bag
+  - pointmass_task06_seed004896.bag
+  - pointmass_task06_seed004897.bag
+  - pointmass_task06_seed004898.bag
+  - pointmass_task06_seed004899.bag
+  - pointmass_task06_seed004900.bag
+  - pointmass_task06_seed004901.bag
+  - pointmass_task06_seed004902.bag
+  - pointmass_task06_seed004904.bag
+  - pointmass_task06_seed004905.bag
+  - pointmass_task06_seed004906.bag
+  - pointmass_task06_seed004907.bag
+  - pointmass_task06_seed004909.bag
+  - pointmass_task06_seed004910.bag
+  - pointmass_task06_seed004911.bag
+  - pointmass_task06_seed004912.bag
+  - pointmass_task06_seed004914.bag
+  - pointmass_task06_seed004917.bag
+  - pointmass_task06_seed004918.bag
+  - pointmass_task06_seed004919.bag
+  - pointmass_task06_seed004921.bag
+  - pointmass_task06_seed004922.bag
+  - pointmass_task06_seed004923.bag
+  - pointmass_task06_seed004925.bag
+  - pointmass_task06_seed004926.bag
+  - pointmass_task06_seed004929.bag
+  - pointmass_task06_seed004930.bag
+  - pointmass_task06_seed004931.bag
+  - pointmass_task06_seed004932.bag
+  - pointmass_task06_seed004933.bag
+  - pointmass_task06_seed004935.bag
+  - pointmass_task06_seed004936.bag
+  - pointmass_task06_seed004937.bag
+  - pointmass_task06_seed004939.bag
+  - pointmass_task06_seed004940.bag
+  - pointmass_task06_seed004942.bag
+  - pointmass_task06_seed004943.bag
+  - pointmass_task06_seed004944.bag
+  - pointmass_task06_seed004945.bag
+  - pointmass_task06_seed004946.bag
+  - pointmass_task06_seed004948.bag
+  - pointmass_task06_seed004949.bag
+  - pointmass_task06_seed004950.bag
+  - pointmass_task06_seed004952.bag
+  - pointmass_task06_seed004953.bag
+  - pointmass_task06_seed004954.bag
+  - pointmass_task06_seed004955.bag
+  - pointmass_task06_seed004957.bag
+  - pointmass_task06_seed004958.bag
+  - pointmass_task06_seed004959.bag
+  - pointmass_task06_seed004961.bag
+  - pointmass_task06_seed004962.bag
+  - pointmass_task06_seed004963.bag
+  - pointmass_task06_seed004964.bag
+  - pointmass_task06_seed004965.bag
+  - pointmass_task06_seed004967.bag
+  - pointmass_task06_seed004968.bag
+  - pointmass_task06_seed004969.bag
+  - pointmass_task06_seed004971.bag
+  - pointmass_task06_seed004972.bag
+  - pointmass_task06_seed004973.bag
+  - pointmass_task06_seed004974.bag
+  - pointmass_task06_seed004976.bag
+  - pointmass_task06_seed004978.bag
+  - pointmass_task06_seed004979.bag
+  - pointmass_task06_seed004980.bag
+  - pointmass_task06_seed004981.bag
+  - pointmass_task06_seed004982.bag
+  - pointmass_task06_seed004984.bag
+  - pointmass_task06_seed004985.bag
+  - pointmass_task06_seed004986.bag
+  - pointmass_task06_seed004987.bag
+  - pointmass_task06_seed004988.bag
+  - pointmass_task06_seed004989.bag
+  - pointmass_task06_seed004991.bag
+  - pointmass_task06_seed004992.bag
+  - pointmass_task06_seed004993.bag
+  - pointmass_task06_seed004994.bag
+  - pointmass_task06_seed004996.bag
+  - pointmass_task06_seed004997.bag
+  - pointmass_task06_seed004998.bag
+  - pointmass_task06_seed005000.bag
+  - pointmass_task06_seed005003.bag
+  - pointmass_task06_seed005004.bag
+  - pointmass_task06_seed005005.bag
+  - pointmass_task06_seed005006.bag
+  - pointmass_task06_seed005007.bag
+  - pointmass_task06_seed005008.bag
+  - pointmass_task06_seed005010.bag
+  - pointmass_task06_seed005011.bag
+  - pointmass_task06_seed005012.bag
+  - pointmass_task06_seed005013.bag
+  - pointmass_task06_seed005015.bag
+  - pointmass_task06_seed005016.bag
+  - pointmass_task06_seed005017.bag
+  - pointmass_task06_seed005018.bag
+  - pointmass_task06_seed005019.bag
+  - pointmass_task06_seed005020.bag
+  - pointmass_task06_seed005021.bag
+  - pointmass_task06_seed005022.bag
+  - pointmass_task06_seed005023.bag
+  - pointmass_task06_seed005024.bag
+  - pointmass_task06_seed005025.bag
+  - pointmass_task06_seed005028.bag
+  - pointmass_task06_seed005029.bag
+  - pointmass_task06_seed005030.bag
+  - pointmass_task06_seed005031.bag
+  - pointmass_task06_seed005032.bag
+  - pointmass_task06_seed005033.bag
+  - pointmass_task06_seed005034.bag
+  - pointmass_task06_seed005035.bag
+  - pointmass_task06_seed005036.bag
+  - pointmass_task06_seed005037.bag
+  - pointmass_task06_seed005038.bag
+  - pointmass_task06_seed005042.bag
+  - pointmass_task06_seed005047.bag
+  - pointmass_task06_seed005049.bag
+  - pointmass_task06_seed005052.bag
+  - pointmass_task06_seed005053.bag
+  - pointmass_task06_seed005054.bag
+  - pointmass_task06_seed005055.bag
+  - pointmass_task06_seed005056.bag
+  - pointmass_task06_seed005059.bag
+  - pointmass_task06_seed005060.bag
+  - pointmass_task06_seed005061.bag
+  - pointmass_task06_seed005063.bag
+  - pointmass_task06_seed005064.bag
+  - pointmass_task06_seed005065.bag
+  - pointmass_task06_seed005066.bag
+  - pointmass_task06_seed005068.bag
+  - pointmass_task06_seed005069.bag
+  - pointmass_task06_seed005070.bag
+  - pointmass_task06_seed005071.bag
+  - pointmass_task06_seed005073.bag
+  - pointmass_task06_seed005074.bag
+  - pointmass_task06_seed005075.bag
+  - pointmass_task06_seed005076.bag
+  - pointmass_task06_seed005082.bag
+  - pointmass_task06_seed005083.bag
+  - pointmass_task06_seed005084.bag
+  - pointmass_task06_seed005086.bag
+  - pointmass_task06_seed005087.bag
+  - pointmass_task06_seed005089.bag
+  - pointmass_task06_seed005092.bag
+  - pointmass_task06_seed005093.bag
+  - pointmass_task06_seed005095.bag
+  - pointmass_task06_seed005097.bag
+  - pointmass_task06_seed005100.bag
+  - pointmass_task06_seed005103.bag
+  - pointmass_task06_seed005104.bag
+  - pointmass_task06_seed005105.bag
+  - pointmass_task06_seed005106.bag
+  - pointmass_task06_seed005107.bag
+  - pointmass_task06_seed005108.bag
+  - pointmass_task06_seed005112.bag
+  - pointmass_task06_seed005113.bag
+  - pointmass_task06_seed005114.bag
+  - pointmass_task06_seed005116.bag
+  - pointmass_task06_seed005118.bag
+  - pointmass_task06_seed005121.bag
+  - pointmass_task06_seed005122.bag
+  - pointmass_task06_seed005123.bag
+  - pointmass_task06_seed005124.bag
+  - pointmass_task06_seed005125.bag
+  - pointmass_task06_seed005126.bag
+  - pointmass_task06_seed005127.bag
+  - pointmass_task06_seed005128.bag
+  - pointmass_task06_seed005130.bag
+  - pointmass_task06_seed005131.bag
+  - pointmass_task06_seed005132.bag
+  - pointmass_task06_seed005133.bag
+  - pointmass_task06_seed005134.bag
+  - pointmass_task06_seed005135.bag
+  - pointmass_task06_seed005136.bag
+  - pointmass_task06_seed005137.bag
+  - pointmass_task06_seed005138.bag
+  - pointmass_task06_seed005139.bag
+  - pointmass_task06_seed005140.bag
+  - pointmass_task06_seed005141.bag
+  - pointmass_task06_seed005142.bag
+  - pointmass_task06_seed005143.bag
+  - pointmass_task06_seed005144.bag
+  - pointmass_task06_seed005145.bag
+  - pointmass_task06_seed005146.bag
+  - pointmass_task06_seed005149.bag
+  - pointmass_task06_seed005150.bag
+  - pointmass_task06_seed005151.bag
+  - pointmass_task06_seed005152.bag
+  - pointmass_task06_seed005153.bag
+  - pointmass_task06_seed005154.bag
+  - pointmass_task06_seed005155.bag
+  - pointmass_task06_seed005156.bag
+  - pointmass_task06_seed005157.bag
+  - pointmass_task06_seed005158.bag
+  - pointmass_task06_seed005159.bag
+  - pointmass_task06_seed005160.bag
+  - pointmass_task06_seed005161.bag
+  - pointmass_task06_seed005162.bag
+  - pointmass_task06_seed005164.bag
+  - pointmass_task06_seed005165.bag
+  - pointmass_task06_seed005167.bag
+  - pointmass_task06_seed005168.bag
+  - pointmass_task06_seed005169.bag
+  - pointmass_task06_seed005172.bag
+  - pointmass_task06_seed005173.bag
+  - pointmass_task06_seed005175.bag
+  - pointmass_task06_seed005176.bag
+  - pointmass_task06_seed005177.bag
+  - pointmass_task06_seed005178.bag
+  - pointmass_task06_seed005179.bag
+  - pointmass_task06_seed005180.bag
+  - pointmass_task06_seed005183.bag
+  - pointmass_task06_seed005184.bag
+  - pointmass_task06_seed005185.bag
+  - pointmass_task06_seed005186.bag
+  - pointmass_task06_seed005187.bag
+  - pointmass_task06_seed005190.bag
+  - pointmass_task06_seed005192.bag
+  - pointmass_task06_seed005193.bag
+  - pointmass_task06_seed005194.bag
+  - pointmass_task06_seed005195.bag
+  - pointmass_task06_seed005196.bag
+  - pointmass_task06_seed005197.bag
+  - pointmass_task06_seed005198.bag
+  - pointmass_task06_seed005200.bag
+  - pointmass_task06_seed005201.bag
+  - pointmass_task06_seed005202.bag
+  - pointmass_task06_seed005203.bag
+  - pointmass_task06_seed005204.bag
+  - pointmass_task06_seed005205.bag
+  - pointmass_task06_seed005206.bag
+  - pointmass_task06_seed005207.bag
+  - pointmass_task06_seed005209.bag
+  - pointmass_task06_seed005210.bag
+  - pointmass_task06_seed005211.bag
+  - pointmass_task06_seed005212.bag
+  - pointmass_task06_seed005213.bag
+  - pointmass_task06_seed005214.bag
+  - pointmass_task06_seed005216.bag
+  - pointmass_task06_seed005217.bag
+  - pointmass_task06_seed005219.bag
+  - pointmass_task06_seed005220.bag
+  - pointmass_task06_seed005221.bag
+  - pointmass_task06_seed005222.bag
+  - pointmass_task06_seed005223.bag
+  - pointmass_task06_seed005225.bag
+  - pointmass_task06_seed005226.bag
+  - pointmass_task06_seed005227.bag
+  - pointmass_task06_seed005228.bag
+  - pointmass_task06_seed005230.bag
+  - pointmass_task06_seed005231.bag
+  - pointmass_task06_seed005233.bag
+  - pointmass_task06_seed005234.bag
+  - pointmass_task06_seed005235.bag
+  - pointmass_task06_seed005236.bag
+  - pointmass_task06_seed005237.bag
+  - pointmass_task06_seed005238.bag
+  - pointmass_task06_seed005239.bag
+  - pointmass_task06_seed005240.bag
+  - pointmass_task06_seed005244.bag
+  - pointmass_task06_seed005248.bag
+  - pointmass_task06_seed005249.bag
+  - pointmass_task06_seed005251.bag
+  - pointmass_task06_seed005252.bag
+  - pointmass_task06_seed005253.bag
+  - pointmass_task06_seed005254.bag
+  - pointmass_task06_seed005258.bag
+  - pointmass_task06_seed005259.bag
+  - pointmass_task06_seed005260.bag
+  - pointmass_task06_seed005261.bag
+  - pointmass_task06_seed005262.bag
+  - pointmass_task06_seed005263.bag
+  - pointmass_task06_seed005264.bag
+  - pointmass_task06_seed005266.bag
+  - pointmass_task06_seed005267.bag
+  - pointmass_task06_seed005268.bag
+  - pointmass_task06_seed005270.bag
+  - pointmass_task06_seed005271.bag
+  - pointmass_task06_seed005272.bag
+  - pointmass_task06_seed005274.bag
+  - pointmass_task06_seed005275.bag
+  - pointmass_task06_seed005276.bag
+  - pointmass_task06_seed005277.bag
+  - pointmass_task06_seed005278.bag
+  - pointmass_task06_seed005279.bag
+  - pointmass_task06_seed005280.bag
+  - pointmass_task06_seed005281.bag
+  - pointmass_task06_seed005283.bag
+  - pointmass_task06_seed005285.bag
+  - pointmass_task06_seed005286.bag
+  - pointmass_task06_seed005287.bag
+  - pointmass_task06_seed005288.bag
+  - pointmass_task06_seed005289.bag
+  - pointmass_task06_seed005290.bag
+  - pointmass_task06_seed005291.bag
+  - pointmass_task06_seed005293.bag
+  - pointmass_task06_seed005294.bag
+  - pointmass_task06_seed005295.bag
+  - pointmass_task06_seed005296.bag
+  - pointmass_task06_seed005300.bag
+  - pointmass_task06_seed005301.bag
+  - pointmass_task06_seed005303.bag
+  - pointmass_task06_seed005304.bag
+  - pointmass_task06_seed005305.bag
+  - pointmass_task06_seed005307.bag
+  - pointmass_task06_seed005308.bag
+  - pointmass_task06_seed005309.bag
+  - pointmass_task06_seed005310.bag
+  - pointmass_task06_seed005311.bag
+  - pointmass_task06_seed005312.bag
+  - pointmass_task06_seed005313.bag
+  - pointmass_task06_seed005314.bag
+  - pointmass_task06_seed005315.bag
+  - pointmass_task06_seed005316.bag
+  - pointmass_task06_seed005317.bag
+  - pointmass_task06_seed005318.bag
+  - pointmass_task06_seed005319.bag
+  - pointmass_task06_seed005320.bag
+  - pointmass_task06_seed005321.bag
+  - pointmass_task06_seed005322.bag
+  - pointmass_task06_seed005323.bag
+  - pointmass_task06_seed005324.bag
+  - pointmass_task06_seed005325.bag
+  - pointmass_task06_seed005326.bag
+  - pointmass_task06_seed005327.bag
+  - pointmass_task06_seed005328.bag
+  - pointmass_task06_seed005329.bag
+  - pointmass_task06_seed005330.bag
+  - pointmass_task06_seed005331.bag
+  - pointmass_task06_seed005333.bag
+  - pointmass_task06_seed005334.bag
+  - pointmass_task06_seed005335.bag
+  - pointmass_task06_seed005336.bag
+  - pointmass_task06_seed005337.bag
+  - pointmass_task06_seed005338.bag
+  - pointmass_task06_seed005340.bag
+  - pointmass_task06_seed005341.bag
+  - pointmass_task06_seed005342.bag
+  - pointmass_task06_seed005343.bag
+  - pointmass_task06_seed005344.bag
+  - pointmass_task06_seed005345.bag
+  - pointmass_task06_seed005346.bag
+  - pointmass_task06_seed005347.bag
+  - pointmass_task06_seed005348.bag
+  - pointmass_task06_seed005350.bag
+  - pointmass_task06_seed005351.bag
+  - pointmass_task06_seed005352.bag
+  - pointmass_task06_seed005353.bag
+  - pointmass_task06_seed005354.bag
+  - pointmass_task06_seed005359.bag
+  - pointmass_task06_seed005360.bag
+  - pointmass_task06_seed005361.bag
+  - pointmass_task06_seed005362.bag
+  - pointmass_task06_seed005363.bag
+  - pointmass_task06_seed005365.bag
+  - pointmass_task06_seed005366.bag
+  - pointmass_task06_seed005367.bag
+  - pointmass_task06_seed005369.bag
+  - pointmass_task06_seed005373.bag
+  - pointmass_task06_seed005374.bag
+  - pointmass_task06_seed005375.bag
+  - pointmass_task06_seed005377.bag
+  - pointmass_task06_seed005378.bag
+  - pointmass_task06_seed005379.bag
+  - pointmass_task06_seed005380.bag
+  - pointmass_task06_seed005381.bag
+  - pointmass_task06_seed005382.bag
+  - pointmass_task06_seed005383.bag
+  - pointmass_task06_seed005384.bag
+  - pointmass_task06_seed005385.bag
+  - pointmass_task06_seed005386.bag
+  - pointmass_task06_seed005387.bag
+  - pointmass_task06_seed005388.bag
+  - pointmass_task06_seed005390.bag
+  - pointmass_task06_seed005393.bag
+  - pointmass_task06_seed005395.bag
+  - pointmass_task06_seed005396.bag
+  - pointmass_task06_seed005398.bag
+  - pointmass_task06_seed005399.bag
+  - pointmass_task06_seed005400.bag
+  - pointmass_task06_seed005401.bag
+  - pointmass_task06_seed005402.bag
+  - pointmass_task06_seed005403.bag
+  - pointmass_task06_seed005404.bag
+  - pointmass_task06_seed005405.bag
+  - pointmass_task06_seed005406.bag
+  - pointmass_task06_seed005407.bag
+  - pointmass_task06_seed005408.bag
+  - pointmass_task06_seed005409.bag
+  - pointmass_task06_seed005410.bag
+  - pointmass_task06_seed005411.bag
+  - pointmass_task06_seed005412.bag
+  - pointmass_task06_seed005413.bag
+  - pointmass_task06_seed005415.bag
+  - pointmass_task06_seed005416.bag
+  - pointmass_task06_seed005417.bag
+  - pointmass_task06_seed005419.bag
+  - pointmass_task06_seed005421.bag
+  - pointmass_task06_seed005422.bag
+  - pointmass_task06_seed005423.bag
+  - pointmass_task06_seed005426.bag
+  - pointmass_task06_seed005427.bag
+  - pointmass_task06_seed005428.bag
+  - pointmass_task06_seed005429.bag
+  - pointmass_task06_seed005430.bag
+  - pointmass_task06_seed005431.bag
+  - pointmass_task06_seed005433.bag
+  - pointmass_task06_seed005434.bag
+  - pointmass_task06_seed005435.bag
+  - pointmass_task06_seed005436.bag
+  - pointmass_task06_seed005437.bag
+  - pointmass_task06_seed005439.bag
+  - pointmass_task06_seed005442.bag
+  - pointmass_task06_seed005444.bag
+  - pointmass_task06_seed005445.bag
+  - pointmass_task06_seed005446.bag
+  - pointmass_task06_seed005447.bag
+  - pointmass_task06_seed005448.bag
+  - pointmass_task06_seed005449.bag
+  - pointmass_task06_seed005450.bag
+  - pointmass_task06_seed005451.bag
+  - pointmass_task06_seed005452.bag
+  - pointmass_task06_seed005453.bag
+  - pointmass_task06_seed005457.bag
+  - pointmass_task06_seed005458.bag
+  - pointmass_task06_seed005459.bag
+  - pointmass_task06_seed005460.bag
+  - pointmass_task06_seed005461.bag
+  - pointmass_task06_seed005462.bag
+  - pointmass_task06_seed005463.bag
+  - pointmass_task06_seed005464.bag
+  - pointmass_task06_seed005465.bag
+  - pointmass_task06_seed005466.bag
+  - pointmass_task06_seed005467.bag
+  - pointmass_task06_seed005468.bag
+  - pointmass_task06_seed005469.bag
+  - pointmass_task06_seed005470.bag
+  - pointmass_task06_seed005471.bag
+  - pointmass_task06_seed005472.bag
+  - pointmass_task06_seed005473.bag
+  - pointmass_task06_seed005474.bag
+  - pointmass_task06_seed005475.bag
+  - pointmass_task06_seed005476.bag
+  - pointmass_task06_seed005477.bag
+  - pointmass_task06_seed005480.bag
+  - pointmass_task06_seed005481.bag
+  - pointmass_task06_seed005482.bag
+  - pointmass_task06_seed005483.bag
+  - pointmass_task06_seed005484.bag
+  - pointmass_task06_seed005485.bag
+  - pointmass_task06_seed005486.bag
+  - pointmass_task06_seed005489.bag
+  - pointmass_task06_seed005490.bag
+  - pointmass_task06_seed005491.bag
+  - pointmass_task06_seed005492.bag
+  - pointmass_task06_seed005493.bag
+  - pointmass_task06_seed005495.bag
+  - pointmass_task06_seed005496.bag
+  - pointmass_task06_seed005498.bag
+  - pointmass_task06_seed005499.bag
+  - pointmass_task06_seed005500.bag
+  - pointmass_task06_seed005501.bag
+  - pointmass_task06_seed005502.bag
+  - pointmass_task06_seed005503.bag
+  - pointmass_task06_seed005504.bag
+  - pointmass_task06_seed005505.bag
+  - pointmass_task06_seed005506.bag
+  - pointmass_task06_seed005507.bag
+  - pointmass_task06_seed005508.bag
+  - pointmass_task06_seed005509.bag
+  - pointmass_task06_seed005510.bag
+  - pointmass_task06_seed005512.bag
+  - pointmass_task06_seed005514.bag
+  - pointmass_task06_seed005515.bag
+  - pointmass_task06_seed005516.bag
+  - pointmass_task06_seed005518.bag
+  - pointmass_task06_seed005519.bag
+  - pointmass_task06_seed005520.bag
+  - pointmass_task06_seed005521.bag
+  - pointmass_task06_seed005522.bag
+  - pointmass_task06_seed005524.bag
+  - pointmass_task06_seed005525.bag
+  - pointmass_task06_seed005526.bag
+  - pointmass_task06_seed005527.bag
+  - pointmass_task06_seed005528.bag
+  - pointmass_task06_seed005529.bag
+  - pointmass_task06_seed005531.bag
+  - pointmass_task06_seed005532.bag
+  - pointmass_task06_seed005533.bag
+  - pointmass_task06_seed005534.bag
+  - pointmass_task06_seed005535.bag
+  - pointmass_task06_seed005536.bag
+  - pointmass_task06_seed005537.bag
+  - pointmass_task06_seed005538.bag
+  - pointmass_task06_seed005539.bag
+  - pointmass_task06_seed005541.bag
+  - pointmass_task06_seed005542.bag
+  - pointmass_task06_seed005543.bag
+  - pointmass_task06_seed005544.bag
+  - pointmass_task06_seed005545.bag
+  - pointmass_task06_seed005546.bag
+  - pointmass_task06_seed005547.bag
+  - pointmass_task06_seed005548.bag
+  - pointmass_task06_seed005549.bag
+  - pointmass_task06_seed005550.bag
+  - pointmass_task06_seed005551.bag
+  - pointmass_task06_seed005552.bag
+  - pointmass_task06_seed005557.bag
+  - pointmass_task06_seed005558.bag
+  - pointmass_task06_seed005560.bag
+  - pointmass_task06_seed005562.bag
+  - pointmass_task06_seed005563.bag
+  - pointmass_task06_seed005564.bag
+  - pointmass_task06_seed005567.bag
+  - pointmass_task06_seed005568.bag
+  - pointmass_task06_seed005569.bag
+  - pointmass_task06_seed005570.bag
+  - pointmass_task06_seed005571.bag
+  - pointmass_task06_seed005574.bag
+  - pointmass_task06_seed005575.bag
+  - pointmass_task06_seed005576.bag
+  - pointmass_task06_seed005577.bag
+  - pointmass_task06_seed005579.bag
+  - pointmass_task06_seed005580.bag
+  - pointmass_task06_seed005581.bag
+  - pointmass_task06_seed005582.bag
+  - pointmass_task06_seed005584.bag
+  - pointmass_task06_seed005585.bag
+  - pointmass_task06_seed005586.bag
+  - pointmass_task06_seed005588.bag
+  - pointmass_task06_seed005589.bag
+  - pointmass_task06_seed005590.bag
+  - pointmass_task06_seed005592.bag
+  - pointmass_task06_seed005593.bag
+  - pointmass_task06_seed005596.bag
+  - pointmass_task06_seed005597.bag
+  - pointmass_task06_seed005598.bag
+  - pointmass_task06_seed005599.bag
+  - pointmass_task07_seed005600.bag
+  - pointmass_task07_seed005602.bag
+  - pointmass_task07_seed005603.bag
+  - pointmass_task07_seed005604.bag
+  - pointmass_task07_seed005605.bag
+  - pointmass_task07_seed005606.bag
+  - pointmass_task07_seed005607.bag
+  - pointmass_task07_seed005609.bag
+  - pointmass_task07_seed005610.bag
+  - pointmass_task07_seed005611.bag
+  - pointmass_task07_seed005613.bag
+  - pointmass_task07_seed005614.bag
+  - pointmass_task07_seed005615.bag
+  - pointmass_task07_seed005616.bag
+  - pointmass_task07_seed005617.bag
+  - pointmass_task07_seed005620.bag
+  - pointmass_task07_seed005626.bag
+  - pointmass_task07_seed005628.bag
+  - pointmass_task07_seed005629.bag
+  - pointmass_task07_seed005630.bag
+  - pointmass_task07_seed005631.bag
+  - pointmass_task07_seed005632.bag
+  - pointmass_task07_seed005635.bag
+  - pointmass_task07_seed005636.bag
+  - pointmass_task07_seed005637.bag
+  - pointmass_task07_seed005639.bag
+  - pointmass_task07_seed005640.bag
+  - pointmass_task07_seed005642.bag
+  - pointmass_task07_seed005643.bag
+  - pointmass_task07_seed005644.bag
+  - pointmass_task07_seed005646.bag
+  - pointmass_task07_seed005647.bag
+  - pointmass_task07_seed005649.bag
+  - pointmass_task07_seed005650.bag
+  - pointmass_task07_seed005651.bag
+  - pointmass_task07_seed005652.bag
+  - pointmass_task07_seed005653.bag
+  - pointmass_task07_seed005654.bag
+  - pointmass_task07_seed005656.bag
+  - pointmass_task07_seed005657.bag
+  - pointmass_task07_seed005659.bag
+  - pointmass_task07_seed005660.bag
+  - pointmass_task07_seed005661.bag
+  - pointmass_task07_seed005662.bag
+  - pointmass_task07_seed005663.bag
+  - pointmass_task07_seed005664.bag
+  - pointmass_task07_seed005665.bag
+  - pointmass_task07_seed005666.bag
+  - pointmass_task07_seed005667.bag
+  - pointmass_task07_seed005668.bag
+  - pointmass_task07_seed005669.bag
+  - pointmass_task07_seed005670.bag
+  - pointmass_task07_seed005671.bag
+  - pointmass_task07_seed005672.bag
+  - pointmass_task07_seed005674.bag
+  - pointmass_task07_seed005675.bag
+  - pointmass_task07_seed005676.bag
+  - pointmass_task07_seed005677.bag
+  - pointmass_task07_seed005678.bag
+  - pointmass_task07_seed005679.bag
+  - pointmass_task07_seed005682.bag
+  - pointmass_task07_seed005683.bag
+  - pointmass_task07_seed005684.bag
+  - pointmass_task07_seed005685.bag
+  - pointmass_task07_seed005686.bag
+  - pointmass_task07_seed005687.bag
+  - pointmass_task07_seed005688.bag
+  - pointmass_task07_seed005689.bag
+  - pointmass_task07_seed005690.bag
+  - pointmass_task07_seed005691.bag
+  - pointmass_task07_seed005692.bag
+  - pointmass_task07_seed005693.bag
+  - pointmass_task07_seed005694.bag
+  - pointmass_task07_seed005695.bag
+  - pointmass_task07_seed005696.bag
+  - pointmass_task07_seed005697.bag
+  - pointmass_task07_seed005698.bag
+  - pointmass_task07_seed005699.bag
+  - pointmass_task07_seed005700.bag
+  - pointmass_task07_seed005701.bag
+  - pointmass_task07_seed005702.bag
+  - pointmass_task07_seed005703.bag
+  - pointmass_task07_seed005704.bag
+  - pointmass_task07_seed005706.bag
+  - pointmass_task07_seed005708.bag
+  - pointmass_task07_seed005709.bag
+  - pointmass_task07_seed005711.bag
+  - pointmass_task07_seed005713.bag
+  - pointmass_task07_seed005714.bag
+  - pointmass_task07_seed005715.bag
+  - pointmass_task07_seed005716.bag
+  - pointmass_task07_seed005719.bag
+  - pointmass_task07_seed005720.bag
+  - pointmass_task07_seed005721.bag
+  - pointmass_task07_seed005722.bag
+  - pointmass_task07_seed005724.bag
+  - pointmass_task07_seed005727.bag
+  - pointmass_task07_seed005729.bag
+  - pointmass_task07_seed005730.bag
+  - pointmass_task07_seed005732.bag
+  - pointmass_task07_seed005734.bag
+  - pointmass_task07_seed005736.bag
+  - pointmass_task07_seed005737.bag
+  - pointmass_task07_seed005740.bag
+  - pointmass_task07_seed005741.bag
+  - pointmass_task07_seed005742.bag
+  - pointmass_task07_seed005743.bag
+  - pointmass_task07_seed005744.bag
+  - pointmass_task07_seed005745.bag
+  - pointmass_task07_seed005746.bag
+  - pointmass_task07_seed005747.bag
+  - pointmass_task07_seed005748.bag
+  - pointmass_task07_seed005749.bag
+  - pointmass_task07_seed005750.bag
+  - pointmass_task07_seed005751.bag
+  - pointmass_task07_seed005752.bag
+  - pointmass_task07_seed005753.bag
+  - pointmass_task07_seed005756.bag
+  - pointmass_task07_seed005758.bag
+  - pointmass_task07_seed005759.bag
+  - pointmass_task07_seed005760.bag
+  - pointmass_task07_seed005761.bag
+  - pointmass_task07_seed005762.bag
+  - pointmass_task07_seed005763.bag
+  - pointmass_task07_seed005765.bag
+  - pointmass_task07_seed005766.bag
+  - pointmass_task07_seed005767.bag
+  - pointmass_task07_seed005768.bag
+  - pointmass_task07_seed005771.bag
+  - pointmass_task07_seed005772.bag
+  - pointmass_task07_seed005774.bag
+  - pointmass_task07_seed005775.bag
+  - pointmass_task07_seed005776.bag
+  - pointmass_task07_seed005779.bag
+  - pointmass_task07_seed005780.bag
+  - pointmass_task07_seed005782.bag
+  - pointmass_task07_seed005784.bag
+  - pointmass_task07_seed005786.bag
+  - pointmass_task07_seed005788.bag
+  - pointmass_task07_seed005789.bag
+  - pointmass_task07_seed005790.bag
+  - pointmass_task07_seed005791.bag
+  - pointmass_task07_seed005794.bag
+  - pointmass_task07_seed005795.bag
+  - pointmass_task07_seed005796.bag
+  - pointmass_task07_seed005797.bag
+  - pointmass_task07_seed005798.bag
+  - pointmass_task07_seed005799.bag
+  - pointmass_task07_seed005800.bag
+  - pointmass_task07_seed005802.bag
+  - pointmass_task07_seed005803.bag
+  - pointmass_task07_seed005804.bag
+  - pointmass_task07_seed005806.bag
+  - pointmass_task07_seed005807.bag
+  - pointmass_task07_seed005808.bag
+  - pointmass_task07_seed005809.bag
+  - pointmass_task07_seed005810.bag
+  - pointmass_task07_seed005811.bag
+  - pointmass_task07_seed005812.bag
+  - pointmass_task07_seed005813.bag
+  - pointmass_task07_seed005815.bag
+  - pointmass_task07_seed005818.bag
+  - pointmass_task07_seed005820.bag
+  - pointmass_task07_seed005822.bag
+  - pointmass_task07_seed005823.bag
+  - pointmass_task07_seed005824.bag
+  - pointmass_task07_seed005825.bag
+  - pointmass_task07_seed005826.bag
+  - pointmass_task07_seed005827.bag
+  - pointmass_task07_seed005828.bag
+  - pointmass_task07_seed005829.bag
+  - pointmass_task07_seed005830.bag
+  - pointmass_task07_seed005831.bag
+  - pointmass_task07_seed005832.bag
+  - pointmass_task07_seed005833.bag
+  - pointmass_task07_seed005834.bag
+  - pointmass_task07_seed005835.bag
+  - pointmass_task07_seed005837.bag
+  - pointmass_task07_seed005838.bag
+  - pointmass_task07_seed005839.bag
+  - pointmass_task07_seed005840.bag
+  - pointmass_task07_seed005841.bag
+  - pointmass_task07_seed005842.bag
+  - pointmass_task07_seed005843.bag
+  - pointmass_task07_seed005844.bag
+  - pointmass_task07_seed005846.bag
+  - pointmass_task07_seed005848.bag
+  - pointmass_task07_seed005849.bag
+  - pointmass_task07_seed005853.bag
+  - pointmass_task07_seed005854.bag
+  - pointmass_task07_seed005855.bag
+  - pointmass_task07_seed005856.bag
+  - pointmass_task07_seed005857.bag
+  - pointmass_task07_seed005858.bag
+  - pointmass_task07_seed005861.bag
+  - pointmass_task07_seed005862.bag
+  - pointmass_task07_seed005863.bag
+  - pointmass_task07_seed005864.bag
+  - pointmass_task07_seed005865.bag
+  - pointmass_task07_seed005866.bag
+  - pointmass_task07_seed005867.bag
+  - pointmass_task07_seed005868.bag
+  - pointmass_task07_seed005870.bag
+  - pointmass_task07_seed005871.bag
+  - pointmass_task07_seed005872.bag
+  - pointmass_task07_seed005873.bag
+  - pointmass_task07_seed005874.bag
+  - pointmass_task07_seed005875.bag
+  - pointmass_task07_seed005876.bag
+  - pointmass_task07_seed005877.bag
+  - pointmass_task07_seed005878.bag
+  - pointmass_task07_seed005880.bag
+  - pointmass_task07_seed005881.bag
+  - pointmass_task07_seed005882.bag
+  - pointmass_task07_seed005883.bag
+  - pointmass_task07_seed005884.bag
+  - pointmass_task07_seed005885.bag
+  - pointmass_task07_seed005887.bag
+  - pointmass_task07_seed005888.bag
+  - pointmass_task07_seed005890.bag
+  - pointmass_task07_seed005891.bag
+  - pointmass_task07_seed005892.bag
+  - pointmass_task07_seed005894.bag
+  - pointmass_task07_seed005895.bag
+  - pointmass_task07_seed005896.bag
+  - pointmass_task07_seed005897.bag
+  - pointmass_task07_seed005899.bag
+  - pointmass_task07_seed005900.bag
+  - pointmass_task07_seed005901.bag
+  - pointmass_task07_seed005902.bag
+  - pointmass_task07_seed005903.bag
+  - pointmass_task07_seed005904.bag
+  - pointmass_task07_seed005905.bag
+  - pointmass_task07_seed005906.bag
+  - pointmass_task07_seed005907.bag
+  - pointmass_task07_seed005908.bag
+  - pointmass_task07_seed005910.bag
+  - pointmass_task07_seed005912.bag
+  - pointmass_task07_seed005913.bag
+  - pointmass_task07_seed005915.bag
+  - pointmass_task07_seed005916.bag
+  - pointmass_task07_seed005917.bag
+  - pointmass_task07_seed005918.bag
+  - pointmass_task07_seed005919.bag
+  - pointmass_task07_seed005921.bag
+  - pointmass_task07_seed005922.bag
+  - pointmass_task07_seed005923.bag
+  - pointmass_task07_seed005924.bag
+  - pointmass_task07_seed005925.bag
+  - pointmass_task07_seed005926.bag
+  - pointmass_task07_seed005927.bag
+  - pointmass_task07_seed005928.bag
+  - pointmass_task07_seed005929.bag
+  - pointmass_task07_seed005931.bag
+  - pointmass_task07_seed005932.bag
+  - pointmass_task07_seed005933.bag
+  - pointmass_task07_seed005935.bag
+  - pointmass_task07_seed005936.bag
+  - pointmass_task07_seed005937.bag
+  - pointmass_task07_seed005938.bag
+  - pointmass_task07_seed005939.bag
+  - pointmass_task07_seed005941.bag
+  - pointmass_task07_seed005942.bag
+  - pointmass_task07_seed005944.bag
+  - pointmass_task07_seed005945.bag
+  - pointmass_task07_seed005946.bag
+  - pointmass_task07_seed005947.bag
+  - pointmass_task07_seed005949.bag
+  - pointmass_task07_seed005950.bag
+  - pointmass_task07_seed005951.bag
+  - pointmass_task07_seed005952.bag
+  - pointmass_task07_seed005953.bag
+  - pointmass_task07_seed005955.bag
+  - pointmass_task07_seed005956.bag
+  - pointmass_task07_seed005958.bag
+  - pointmass_task07_seed005959.bag
+  - pointmass_task07_seed005960.bag
+  - pointmass_task07_seed005961.bag
+  - pointmass_task07_seed005963.bag
+  - pointmass_task07_seed005964.bag
+  - pointmass_task07_seed005965.bag
+  - pointmass_task07_seed005967.bag
+  - pointmass_task07_seed005968.bag
+  - pointmass_task07_seed005970.bag
+  - pointmass_task07_seed005971.bag
+  - pointmass_task07_seed005973.bag
+  - pointmass_task07_seed005974.bag
+  - pointmass_task07_seed005975.bag
+  - pointmass_task07_seed005976.bag
+  - pointmass_task07_seed005977.bag
+  - pointmass_task07_seed005978.bag
+  - pointmass_task07_seed005980.bag
+  - pointmass_task07_seed005982.bag
+  - pointmass_task07_seed005984.bag
+  - pointmass_task07_seed005986.bag
+  - pointmass_task07_seed005987.bag
+  - pointmass_task07_seed005988.bag
+  - pointmass_task07_seed005990.bag
+  - pointmass_task07_seed005991.bag
+  - pointmass_task07_seed005993.bag
+  - pointmass_task07_seed005994.bag
+  - pointmass_task07_seed005995.bag
+  - pointmass_task07_seed005996.bag
+  - pointmass_task07_seed005997.bag
+  - pointmass_task07_seed005998.bag
+  - pointmass_task07_seed006000.bag
+  - pointmass_task07_seed006002.bag
+  - pointmass_task07_seed006003.bag
+  - pointmass_task07_seed006004.bag
+  - pointmass_task07_seed006005.bag
+  - pointmass_task07_seed006006.bag
+  - pointmass_task07_seed006007.bag
+  - pointmass_task07_seed006008.bag
+  - pointmass_task07_seed006010.bag
+  - pointmass_task07_seed006011.bag
+  - pointmass_task07_seed006012.bag
+  - pointmass_task07_seed006013.bag
+  - pointmass_task07_seed006014.bag
+  - pointmass_task07_seed006016.bag
+  - pointmass_task07_seed006017.bag
+  - pointmass_task07_seed006018.bag
+  - pointmass_task07_seed006019.bag
+  - pointmass_task07_seed006020.bag
+  - pointmass_task07_seed006022.bag
+  - pointmass_task07_seed006023.bag
+  - pointmass_task07_seed006024.bag
+  - pointmass_task07_seed006025.bag
+  - pointmass_task07_seed006026.bag
+  - pointmass_task07_seed006027.bag
+  - pointmass_task07_seed006028.bag
+  - pointmass_task07_seed006032.bag
+  - pointmass_task07_seed006034.bag
+  - pointmass_task07_seed006036.bag
+  - pointmass_task07_seed006037.bag
+  - pointmass_task07_seed006039.bag
+  - pointmass_task07_seed006040.bag
+  - pointmass_task07_seed006041.bag
+  - pointmass_task07_seed006042.bag
+  - pointmass_task07_seed006045.bag
+  - pointmass_task07_seed006046.bag
+  - pointmass_task07_seed006048.bag
+  - pointmass_task07_seed006049.bag
+  - pointmass_task07_seed006050.bag
+  - pointmass_task07_seed006051.bag
+  - pointmass_task07_seed006053.bag
+  - pointmass_task07_seed006054.bag
+  - pointmass_task07_seed006055.bag
+  - pointmass_task07_seed006056.bag
+  - pointmass_task07_seed006057.bag
+  - pointmass_task07_seed006058.bag
+  - pointmass_task07_seed006059.bag
+  - pointmass_task07_seed006060.bag
+  - pointmass_task07_seed006061.bag
+  - pointmass_task07_seed006063.bag
+  - pointmass_task07_seed006064.bag
+  - pointmass_task07_seed006065.bag
+  - pointmass_task07_seed006067.bag
+  - pointmass_task07_seed006068.bag
+  - pointmass_task07_seed006070.bag
+  - pointmass_task07_seed006071.bag
+  - pointmass_task07_seed006072.bag
+  - pointmass_task07_seed006074.bag
+  - pointmass_task07_seed006075.bag
+  - pointmass_task07_seed006076.bag
+  - pointmass_task07_seed006077.bag
+  - pointmass_task07_seed006079.bag
+  - pointmass_task07_seed006081.bag
+  - pointmass_task07_seed006082.bag
+  - pointmass_task07_seed006084.bag
+  - pointmass_task07_seed006086.bag
+  - pointmass_task07_seed006087.bag
+  - pointmass_task07_seed006088.bag
+  - pointmass_task07_seed006089.bag
+  - pointmass_task07_seed006090.bag
+  - pointmass_task07_seed006091.bag
+  - pointmass_task07_seed006092.bag
+  - pointmass_task07_seed006093.bag
+  - pointmass_task07_seed006096.bag
+  - pointmass_task07_seed006097.bag
+  - pointmass_task07_seed006098.bag
+  - pointmass_task07_seed006099.bag
+  - pointmass_task07_seed006100.bag
+  - pointmass_task07_seed006101.bag
+  - pointmass_task07_seed006102.bag
+  - pointmass_task07_seed006105.bag
+  - pointmass_task07_seed006106.bag
+  - pointmass_task07_seed006107.bag
+  - pointmass_task07_seed006108.bag
+  - pointmass_task07_seed006109.bag
+  - pointmass_task07_seed006110.bag
+  - pointmass_task07_seed006111.bag
+  - pointmass_task07_seed006112.bag
+  - pointmass_task07_seed006113.bag
+  - pointmass_task07_seed006114.bag
+  - pointmass_task07_seed006115.bag
+  - pointmass_task07_seed006117.bag
+  - pointmass_task07_seed006118.bag
+  - pointmass_task07_seed006119.bag
+  - pointmass_task07_seed006120.bag
+  - pointmass_task07_seed006121.bag
+  - pointmass_task07_seed006122.bag
+  - pointmass_task07_seed006123.bag
+  - pointmass_task07_seed006124.bag
+  - pointmass_task07_seed006125.bag
+  - pointmass_task07_seed006126.bag
+  - pointmass_task07_seed006127.bag
+  - pointmass_task07_seed006128.bag
+  - pointmass_task07_seed006130.bag
+  - pointmass_task07_seed006131.bag
+  - pointmass_task07_seed006132.bag
+  - pointmass_task07_seed006133.bag
+  - pointmass_task07_seed006135.bag
+  - pointmass_task07_seed006136.bag
+  - pointmass_task07_seed006137.bag
+  - pointmass_task07_seed006139.bag
+  - pointmass_task07_seed006140.bag
+  - pointmass_task07_seed006141.bag
+  - pointmass_task07_seed006142.bag
+  - pointmass_task07_seed006143.bag
+  - pointmass_task07_seed006145.bag
+  - pointmass_task07_seed006146.bag
+  - pointmass_task07_seed006147.bag
+  - pointmass_task07_seed006149.bag
+  - pointmass_task07_seed006150.bag
+  - pointmass_task07_seed006151.bag
+  - pointmass_task07_seed006152.bag
+  - pointmass_task07_seed006153.bag
+  - pointmass_task07_seed006156.bag
+  - pointmass_task07_seed006157.bag
+  - pointmass_task07_seed006158.bag
+  - pointmass_task07_seed006159.bag
+  - pointmass_task07_seed006160.bag
+  - pointmass_task07_seed006161.bag
+  - pointmass_task07_seed006162.bag
+  - pointmass_task07_seed006163.bag
+  - pointmass_task07_seed006164.bag
+  - pointmass_task07_seed006165.bag
+  - pointmass_task07_seed006166.bag
+  - pointmass_task07_seed006167.bag
+  - pointmass_task07_seed006169.bag
+  - pointmass_task07_seed006171.bag
+  - pointmass_task07_seed006172.bag
+  - pointmass_task07_seed006173.bag
+  - pointmass_task07_seed006175.bag
+  - pointmass_task07_seed006176.bag
+  - pointmass_task07_seed006177.bag
+  - pointmass_task07_seed006178.bag
+  - pointmass_task07_seed006179.bag
+  - pointmass_task07_seed006180.bag
+  - pointmass_task07_seed006181.bag
+  - pointmass_task07_seed006183.bag
+  - pointmass_task07_seed006184.bag
+  - pointmass_task07_seed006187.bag
+  - pointmass_task07_seed006189.bag
+  - pointmass_task07_seed006194.bag
+  - pointmass_task07_seed006195.bag
+  - pointmass_task07_seed006196.bag
+  - pointmass_task07_seed006197.bag
+  - pointmass_task07_seed006199.bag
+  - pointmass_task07_seed006200.bag
+  - pointmass_task07_seed006201.bag
+  - pointmass_task07_seed006202.bag
+  - pointmass_task07_seed006203.bag
+  - pointmass_task07_seed006204.bag
+  - pointmass_task07_seed006205.bag
+  - pointmass_task07_seed006206.bag
+  - pointmass_task07_seed006207.bag
+  - pointmass_task07_seed006208.bag
+  - pointmass_task07_seed006209.bag
+  - pointmass_task07_seed006210.bag
+  - pointmass_task07_seed006211.bag
+  - pointmass_task07_seed006212.bag
+  - pointmass_task07_seed006213.bag
+  - pointmass_task07_seed006214.bag
+  - pointmass_task07_seed006217.bag
+  - pointmass_task07_seed006219.bag
+  - pointmass_task07_seed006220.bag
+  - pointmass_task07_seed006221.bag
+  - pointmass_task07_seed006222.bag
+  - pointmass_task07_seed006225.bag
+  - pointmass_task07_seed006227.bag
+  - pointmass_task07_seed006228.bag
+  - pointmass_task07_seed006229.bag
+  - pointmass_task07_seed006230.bag
+  - pointmass_task07_seed006231.bag
+  - pointmass_task07_seed006232.bag
+  - pointmass_task07_seed006233.bag
+  - pointmass_task07_seed006234.bag
+  - pointmass_task07_seed006235.bag
+  - pointmass_task07_seed006238.bag
+  - pointmass_task07_seed006239.bag
+  - pointmass_task07_seed006240.bag
+  - pointmass_task07_seed006242.bag
+  - pointmass_task07_seed006244.bag
+  - pointmass_task07_seed006245.bag
+  - pointmass_task07_seed006246.bag
+  - pointmass_task07_seed006247.bag
+  - pointmass_task07_seed006248.bag
+  - pointmass_task07_seed006251.bag
+  - pointmass_task07_seed006252.bag
+  - pointmass_task07_seed006253.bag
+  - pointmass_task07_seed006254.bag
+  - pointmass_task07_seed006256.bag
+  - pointmass_task07_seed006259.bag
+  - pointmass_task07_seed006261.bag
+  - pointmass_task07_seed006262.bag
+  - pointmass_task07_seed006263.bag
+  - pointmass_task07_seed006264.bag
+  - pointmass_task07_seed006265.bag
+  - pointmass_task07_seed006267.bag
+  - pointmass_task07_seed006268.bag
+  - pointmass_task07_seed006269.bag
+  - pointmass_task07_seed006270.bag
+  - pointmass_task07_seed006271.bag
+  - pointmass_task07_seed006273.bag
+  - pointmass_task07_seed006275.bag
+  - pointmass_task07_seed006276.bag
+  - pointmass_task07_seed006278.bag
+  - pointmass_task07_seed006279.bag
+  - pointmass_task07_seed006280.bag
+  - pointmass_task07_seed006281.bag
+  - pointmass_task07_seed006282.bag
+  - pointmass_task07_seed006284.bag
+  - pointmass_task07_seed006285.bag
+  - pointmass_task07_seed006286.bag
+  - pointmass_task07_seed006287.bag
+  - pointmass_task07_seed006288.bag
+  - pointmass_task07_seed006289.bag
+  - pointmass_task07_seed006290.bag
+  - pointmass_task07_seed006291.bag
+  - pointmass_task07_seed006292.bag
+  - pointmass_task07_seed006295.bag
+  - pointmass_task07_seed006296.bag
+  - pointmass_task07_seed006297.bag
+  - pointmass_task07_seed006298.bag
+  - pointmass_task07_seed006299.bag
+  - pointmass_task07_seed006300.bag
+  - pointmass_task07_seed006301.bag
+  - pointmass_task07_seed006303.bag
+  - pointmass_task07_seed006304.bag
+  - pointmass_task07_seed006305.bag
+  - pointmass_task07_seed006306.bag
+  - pointmass_task07_seed006307.bag
+  - pointmass_task07_seed006309.bag
+  - pointmass_task07_seed006310.bag
+  - pointmass_task07_seed006311.bag
+  - pointmass_task07_seed006312.bag
+  - pointmass_task07_seed006313.bag
+  - pointmass_task07_seed006314.bag
+  - pointmass_task07_seed006315.bag
+  - pointmass_task07_seed006317.bag
+  - pointmass_task07_seed006319.bag
+  - pointmass_task07_seed006320.bag
+  - pointmass_task07_seed006321.bag
+  - pointmass_task07_seed006322.bag
+  - pointmass_task07_seed006323.bag
+  - pointmass_task07_seed006325.bag
+  - pointmass_task07_seed006326.bag
+  - pointmass_task07_seed006327.bag
+  - pointmass_task07_seed006328.bag
+  - pointmass_task07_seed006329.bag
+  - pointmass_task07_seed006330.bag
+  - pointmass_task07_seed006331.bag
+  - pointmass_task07_seed006332.bag
+  - pointmass_task07_seed006333.bag
+  - pointmass_task07_seed006334.bag
+  - pointmass_task07_seed006338.bag
+  - pointmass_task07_seed006339.bag
+  - pointmass_task07_seed006340.bag
+  - pointmass_task07_seed006342.bag
+  - pointmass_task07_seed006343.bag
+  - pointmass_task07_seed006345.bag
+  - pointmass_task07_seed006346.bag
+  - pointmass_task07_seed006347.bag
+  - pointmass_task07_seed006348.bag
+  - pointmass_task07_seed006349.bag
+  - pointmass_task07_seed006350.bag
+  - pointmass_task07_seed006353.bag
+  - pointmass_task07_seed006354.bag
+  - pointmass_task07_seed006355.bag
+  - pointmass_task07_seed006356.bag
+  - pointmass_task07_seed006358.bag
+  - pointmass_task07_seed006359.bag
+  - pointmass_task07_seed006360.bag
+  - pointmass_task07_seed006362.bag
+  - pointmass_task07_seed006363.bag
+  - pointmass_task07_seed006364.bag
+  - pointmass_task07_seed006365.bag
+  - pointmass_task07_seed006366.bag
+  - pointmass_task07_seed006367.bag
+  - pointmass_task07_seed006368.bag
+  - pointmass_task07_seed006369.bag
+  - pointmass_task07_seed006370.bag
+  - pointmass_task07_seed006371.bag
+  - pointmass_task07_seed006372.bag
+  - pointmass_task07_seed006375.bag
+  - pointmass_task07_seed006378.bag
+  - pointmass_task07_seed006380.bag
+  - pointmass_task07_seed006381.bag
+  - pointmass_task07_seed006382.bag
+  - pointmass_task07_seed006383.bag
+  - pointmass_task07_seed006384.bag
+  - pointmass_task07_seed006385.bag
+  - pointmass_task07_seed006387.bag
+  - pointmass_task07_seed006388.bag
+  - pointmass_task07_seed006389.bag
+  - pointmass_task07_seed006391.bag
+  - pointmass_task07_seed006392.bag
+  - pointmass_task07_seed006393.bag
+  - pointmass_task07_seed006395.bag
+  - pointmass_task07_seed006397.bag
+  - pointmass_task07_seed006399.bag
+  - pointmass_task08_seed006400.bag
+  - pointmass_task08_seed006401.bag
+  - pointmass_task08_seed006402.bag
+  - pointmass_task08_seed006403.bag
+  - pointmass_task08_seed006404.bag
+  - pointmass_task08_seed006406.bag
+  - pointmass_task08_seed006410.bag
+  - pointmass_task08_seed006411.bag
+  - pointmass_task08_seed006412.bag
+  - pointmass_task08_seed006413.bag
+  - pointmass_task08_seed006415.bag
+  - pointmass_task08_seed006416.bag
+  - pointmass_task08_seed006417.bag
+  - pointmass_task08_seed006418.bag
+  - pointmass_task08_seed006419.bag
+  - pointmass_task08_seed006421.bag
+  - pointmass_task08_seed006422.bag
+  - pointmass_task08_seed006423.bag
+  - pointmass_task08_seed006424.bag
+  - pointmass_task08_seed006425.bag
+  - pointmass_task08_seed006426.bag
+  - pointmass_task08_seed006427.bag
+  - pointmass_task08_seed006429.bag
+  - pointmass_task08_seed006430.bag
+  - pointmass_task08_seed006431.bag
+  - pointmass_task08_seed006432.bag
+  - pointmass_task08_seed006433.bag
+  - pointmass_task08_seed006434.bag
+  - pointmass_task08_seed006436.bag
+  - pointmass_task08_seed006437.bag
+  - pointmass_task08_seed006439.bag
+  - pointmass_task08_seed006440.bag
+  - pointmass_task08_seed006441.bag
+  - pointmass_task08_seed006442.bag
+  - pointmass_task08_seed006443.bag
+  - pointmass_task08_seed006445.bag
+  - pointmass_task08_seed006446.bag
+  - pointmass_task08_seed006447.bag
+  - pointmass_task08_seed006448.bag
+  - pointmass_task08_seed006449.bag
+  - pointmass_task08_seed006450.bag
+  - pointmass_task08_seed006451.bag
+  - pointmass_task08_seed006452.bag
+  - pointmass_task08_seed006453.bag
+  - pointmass_task08_seed006454.bag
+  - pointmass_task08_seed006455.bag
+  - pointmass_task08_seed006456.bag
+  - pointmass_task08_seed006458.bag
+  - pointmass_task08_seed006459.bag
+  - pointmass_task08_seed006460.bag
+  - pointmass_task08_seed006461.bag
+  - pointmass_task08_seed006462.bag
+  - pointmass_task08_seed006463.bag
+  - pointmass_task08_seed006464.bag
+  - pointmass_task08_seed006465.bag
+  - pointmass_task08_seed006466.bag
+  - pointmass_task08_seed006467.bag
+  - pointmass_task08_seed006469.bag
+  - pointmass_task08_seed006470.bag
+  - pointmass_task08_seed006472.bag
+  - pointmass_task08_seed006473.bag
+  - pointmass_task08_seed006474.bag
+  - pointmass_task08_seed006475.bag
+  - pointmass_task08_seed006477.bag
+  - pointmass_task08_seed006478.bag
+  - pointmass_task08_seed006480.bag
+  - pointmass_task08_seed006481.bag
+  - pointmass_task08_seed006482.bag
+  - pointmass_task08_seed006483.bag
+  - pointmass_task08_seed006484.bag
+  - pointmass_task08_seed006485.bag
+  - pointmass_task08_seed006486.bag
+  - pointmass_task08_seed006487.bag
+  - pointmass_task08_seed006490.bag
+  - pointmass_task08_seed006491.bag
+  - pointmass_task08_seed006492.bag
+  - pointmass_task08_seed006494.bag
+  - pointmass_task08_seed006495.bag
+  - pointmass_task08_seed006496.bag
+  - pointmass_task08_seed006498.bag
+  - pointmass_task08_seed006499.bag
+  - pointmass_task08_seed006500.bag
+  - pointmass_task08_seed006501.bag
+  - pointmass_task08_seed006503.bag
+  - pointmass_task08_seed006504.bag
+  - pointmass_task08_seed006507.bag
+  - pointmass_task08_seed006508.bag
+  - pointmass_task08_seed006510.bag
+  - pointmass_task08_seed006512.bag
+  - pointmass_task08_seed006513.bag
+  - pointmass_task08_seed006515.bag
+  - pointmass_task08_seed006516.bag
+  - pointmass_task08_seed006519.bag
+  - pointmass_task08_seed006521.bag
+  - pointmass_task08_seed006522.bag
+  - pointmass_task08_seed006523.bag
+  - pointmass_task08_seed006525.bag
+  - pointmass_task08_seed006526.bag
+  - pointmass_task08_seed006527.bag
+  - pointmass_task08_seed006528.bag
+  - pointmass_task08_seed006529.bag
+  - pointmass_task08_seed006530.bag
+  - pointmass_task08_seed006531.bag
+  - pointmass_task08_seed006532.bag
+  - pointmass_task08_seed006533.bag
+  - pointmass_task08_seed006535.bag
+  - pointmass_task08_seed006536.bag
+  - pointmass_task08_seed006537.bag
+  - pointmass_task08_seed006538.bag
+  - pointmass_task08_seed006540.bag
+  - pointmass_task08_seed006541.bag
+  - pointmass_task08_seed006542.bag
+  - pointmass_task08_seed006543.bag
+  - pointmass_task08_seed006545.bag
+  - pointmass_task08_seed006546.bag
+  - pointmass_task08_seed006547.bag
+  - pointmass_task08_seed006548.bag
+  - pointmass_task08_seed006549.bag
+  - pointmass_task08_seed006550.bag
+  - pointmass_task08_seed006551.bag
+  - pointmass_task08_seed006552.bag
+  - pointmass_task08_seed006553.bag
+  - pointmass_task08_seed006554.bag
+  - pointmass_task08_seed006555.bag
+  - pointmass_task08_seed006556.bag
+  - pointmass_task08_seed006557.bag
+  - pointmass_task08_seed006559.bag
+  - pointmass_task08_seed006560.bag
+  - pointmass_task08_seed006561.bag
+  - pointmass_task08_seed006562.bag
+  - pointmass_task08_seed006563.bag
+  - pointmass_task08_seed006565.bag
+  - pointmass_task08_seed006566.bag
+  - pointmass_task08_seed006567.bag
+  - pointmass_task08_seed006568.bag
+  - pointmass_task08_seed006569.bag
+  - pointmass_task08_seed006570.bag
+  - pointmass_task08_seed006571.bag
+  - pointmass_task08_seed006572.bag
+  - pointmass_task08_seed006573.bag
+  - pointmass_task08_seed006574.bag
+  - pointmass_task08_seed006575.bag
+  - pointmass_task08_seed006576.bag
+  - pointmass_task08_seed006577.bag
+  - pointmass_task08_seed006579.bag
+  - pointmass_task08_seed006580.bag
+  - pointmass_task08_seed006581.bag
+  - pointmass_task08_seed006582.bag
+  - pointmass_task08_seed006583.bag
+  - pointmass_task08_seed006585.bag
+  - pointmass_task08_seed006588.bag
+  - pointmass_task08_seed006589.bag
+  - pointmass_task08_seed006590.bag
+  - pointmass_task08_seed006591.bag
+  - pointmass_task08_seed006592.bag
+  - pointmass_task08_seed006593.bag
+  - pointmass_task08_seed006595.bag
+  - pointmass_task08_seed006596.bag
+  - pointmass_task08_seed006597.bag
+  - pointmass_task08_seed006598.bag
+  - pointmass_task08_seed006599.bag
+  - pointmass_task08_seed006600.bag
+  - pointmass_task08_seed006601.bag
+  - pointmass_task08_seed006602.bag
+  - pointmass_task08_seed006603.bag
+  - pointmass_task08_seed006604.bag
+  - pointmass_task08_seed006605.bag
+  - pointmass_task08_seed006606.bag
+  - pointmass_task08_seed006607.bag
+  - pointmass_task08_seed006609.bag
+  - pointmass_task08_seed006612.bag
+  - pointmass_task08_seed006613.bag
+  - pointmass_task08_seed006615.bag
+  - pointmass_task08_seed006616.bag
+  - pointmass_task08_seed006617.bag
+  - pointmass_task08_seed006619.bag
+  - pointmass_task08_seed006620.bag
+  - pointmass_task08_seed006622.bag
+  - pointmass_task08_seed006623.bag
+  - pointmass_task08_seed006625.bag
+  - pointmass_task08_seed006626.bag
+  - pointmass_task08_seed006627.bag
+  - pointmass_task08_seed006628.bag
+  - pointmass_task08_seed006629.bag
+  - pointmass_task08_seed006631.bag
+  - pointmass_task08_seed006633.bag
+  - pointmass_task08_seed006634.bag
+  - pointmass_task08_seed006636.bag
+  - pointmass_task08_seed006637.bag
+  - pointmass_task08_seed006638.bag
+  - pointmass_task08_seed006639.bag
+  - pointmass_task08_seed006640.bag
+  - pointmass_task08_seed006641.bag
+  - pointmass_task08_seed006642.bag
+  - pointmass_task08_seed006645.bag
+  - pointmass_task08_seed006646.bag
+  - pointmass_task08_seed006647.bag
+  - pointmass_task08_seed006648.bag
+  - pointmass_task08_seed006650.bag
+  - pointmass_task08_seed006651.bag
+  - pointmass_task08_seed006652.bag
+  - pointmass_task08_seed006653.bag
+  - pointmass_task08_seed006654.bag
+  - pointmass_task08_seed006655.bag
+  - pointmass_task08_seed006656.bag
+  - pointmass_task08_seed006659.bag
+  - pointmass_task08_seed006661.bag
+  - pointmass_task08_seed006662.bag
+  - pointmass_task08_seed006663.bag
+  - pointmass_task08_seed006664.bag
+  - pointmass_task08_seed006665.bag
+  - pointmass_task08_seed006666.bag
+  - pointmass_task08_seed006667.bag
+  - pointmass_task08_seed006668.bag
+  - pointmass_task08_seed006669.bag
+  - pointmass_task08_seed006671.bag
+  - pointmass_task08_seed006672.bag
+  - pointmass_task08_seed006673.bag
+  - pointmass_task08_seed006675.bag
+  - pointmass_task08_seed006676.bag
+  - pointmass_task08_seed006677.bag
+  - pointmass_task08_seed006678.bag
+  - pointmass_task08_seed006679.bag
+  - pointmass_task08_seed006680.bag
+  - pointmass_task08_seed006681.bag
+  - pointmass_task08_seed006682.bag
+  - pointmass_task08_seed006685.bag
+  - pointmass_task08_seed006686.bag
+  - pointmass_task08_seed006687.bag
+  - pointmass_task08_seed006688.bag
+  - pointmass_task08_seed006689.bag
+  - pointmass_task08_seed006691.bag
+  - pointmass_task08_seed006692.bag
+  - pointmass_task08_seed006693.bag
+  - pointmass_task08_seed006694.bag
+  - pointmass_task08_seed006695.bag
+  - pointmass_task08_seed006697.bag
+  - pointmass_task08_seed006698.bag
+  - pointmass_task08_seed006699.bag
+  - pointmass_task08_seed006700.bag
+  - pointmass_task08_seed006701.bag
+  - pointmass_task08_seed006703.bag
+  - pointmass_task08_seed006704.bag
+  - pointmass_task08_seed006705.bag
+  - pointmass_task08_seed006708.bag
+  - pointmass_task08_seed006709.bag
+  - pointmass_task08_seed006710.bag
+  - pointmass_task08_seed006711.bag
+  - pointmass_task08_seed006712.bag
+  - pointmass_task08_seed006713.bag
+  - pointmass_task08_seed006715.bag
+  - pointmass_task08_seed006716.bag
+  - pointmass_task08_seed006718.bag
+  - pointmass_task08_seed006719.bag
+  - pointmass_task08_seed006720.bag
+  - pointmass_task08_seed006721.bag
+  - pointmass_task08_seed006722.bag
+  - pointmass_task08_seed006723.bag
+  - pointmass_task08_seed006727.bag
+  - pointmass_task08_seed006728.bag
+  - pointmass_task08_seed006729.bag
+  - pointmass_task08_seed006730.bag
+  - pointmass_task08_seed006731.bag
+  - pointmass_task08_seed006732.bag
+  - pointmass_task08_seed006733.bag
+  - pointmass_task08_seed006735.bag
+  - pointmass_task08_seed006736.bag
+  - pointmass_task08_seed006737.bag
+  - pointmass_task08_seed006739.bag
+  - pointmass_task08_seed006740.bag
+  - pointmass_task08_seed006741.bag
+  - pointmass_task08_seed006742.bag
+  - pointmass_task08_seed006743.bag
+  - pointmass_task08_seed006744.bag
+  - pointmass_task08_seed006746.bag
+  - pointmass_task08_seed006747.bag
+  - pointmass_task08_seed006748.bag
+  - pointmass_task08_seed006749.bag
+  - pointmass_task08_seed006750.bag
+  - pointmass_task08_seed006751.bag
+  - pointmass_task08_seed006752.bag
+  - pointmass_task08_seed006753.bag
+  - pointmass_task08_seed006755.bag
+  - pointmass_task08_seed006757.bag
+  - pointmass_task08_seed006759.bag
+  - pointmass_task08_seed006760.bag
+  - pointmass_task08_seed006761.bag
+  - pointmass_task08_seed006762.bag
+  - pointmass_task08_seed006765.bag
+  - pointmass_task08_seed006767.bag
+  - pointmass_task08_seed006768.bag
+  - pointmass_task08_seed006770.bag
+  - pointmass_task08_seed006771.bag
+  - pointmass_task08_seed006772.bag
+  - pointmass_task08_seed006773.bag
+  - pointmass_task08_seed006774.bag
+  - pointmass_task08_seed006775.bag
+  - pointmass_task08_seed006776.bag
+  - pointmass_task08_seed006777.bag
+  - pointmass_task08_seed006778.bag
+  - pointmass_task08_seed006779.bag
+  - pointmass_task08_seed006780.bag
+  - pointmass_task08_seed006781.bag
+  - pointmass_task08_seed006782.bag
+  - pointmass_task08_seed006783.bag
+  - pointmass_task08_seed006784.bag
+  - pointmass_task08_seed006785.bag
+  - pointmass_task08_seed006787.bag
+  - pointmass_task08_seed006791.bag
+  - pointmass_task08_seed006792.bag
+  - pointmass_task08_seed006793.bag
+  - pointmass_task08_seed006794.bag
+  - pointmass_task08_seed006796.bag
+  - pointmass_task08_seed006797.bag
+  - pointmass_task08_seed006798.bag
+  - pointmass_task08_seed006799.bag
+  - pointmass_task08_seed006800.bag
+  - pointmass_task08_seed006801.bag
+  - pointmass_task08_seed006802.bag
+  - pointmass_task08_seed006803.bag
+  - pointmass_task08_seed006805.bag
+  - pointmass_task08_seed006806.bag
+  - pointmass_task08_seed006807.bag
+  - pointmass_task08_seed006808.bag
+  - pointmass_task08_seed006809.bag
+  - pointmass_task08_seed006810.bag
+  - pointmass_task08_seed006812.bag
+  - pointmass_task08_seed006814.bag
+  - pointmass_task08_seed006815.bag
+  - pointmass_task08_seed006816.bag
+  - pointmass_task08_seed006817.bag
+  - pointmass_task08_seed006818.bag
+  - pointmass_task08_seed006819.bag
+  - pointmass_task08_seed006820.bag
+  - pointmass_task08_seed006821.bag
+  - pointmass_task08_seed006822.bag
+  - pointmass_task08_seed006823.bag
+  - pointmass_task08_seed006824.bag
+  - pointmass_task08_seed006826.bag
+  - pointmass_task08_seed006827.bag
+  - pointmass_task08_seed006828.bag
+  - pointmass_task08_seed006829.bag
+  - pointmass_task08_seed006830.bag
+  - pointmass_task08_seed006831.bag
+  - pointmass_task08_seed006833.bag
+  - pointmass_task08_seed006834.bag
+  - pointmass_task08_seed006835.bag
+  - pointmass_task08_seed006837.bag
+  - pointmass_task08_seed006838.bag
+  - pointmass_task08_seed006839.bag
+  - pointmass_task08_seed006840.bag
+  - pointmass_task08_seed006842.bag
+  - pointmass_task08_seed006843.bag
+  - pointmass_task08_seed006844.bag
+  - pointmass_task08_seed006845.bag
+  - pointmass_task08_seed006846.bag
+  - pointmass_task08_seed006848.bag
+  - pointmass_task08_seed006849.bag
+  - pointmass_task08_seed006850.bag
+  - pointmass_task08_seed006851.bag
+  - pointmass_task08_seed006852.bag
+  - pointmass_task08_seed006855.bag
+  - pointmass_task08_seed006857.bag
+  - pointmass_task08_seed006858.bag
+  - pointmass_task08_seed006861.bag
+  - pointmass_task08_seed006862.bag
+  - pointmass_task08_seed006863.bag
+  - pointmass_task08_seed006865.bag
+  - pointmass_task08_seed006866.bag
+  - pointmass_task08_seed006867.bag
+  - pointmass_task08_seed006869.bag
+  - pointmass_task08_seed006870.bag
+  - pointmass_task08_seed006871.bag
+  - pointmass_task08_seed006873.bag
+  - pointmass_task08_seed006875.bag
+  - pointmass_task08_seed006876.bag
+  - pointmass_task08_seed006877.bag
+  - pointmass_task08_seed006878.bag
+  - pointmass_task08_seed006879.bag
+  - pointmass_task08_seed006880.bag
+  - pointmass_task08_seed006881.bag
+  - pointmass_task08_seed006882.bag
+  - pointmass_task08_seed006883.bag
+  - pointmass_task08_seed006884.bag
+  - pointmass_task08_seed006885.bag
+  - pointmass_task08_seed006887.bag
+  - pointmass_task08_seed006888.bag
+  - pointmass_task08_seed006889.bag
+  - pointmass_task08_seed006890.bag
+  - pointmass_task08_seed006891.bag
+  - pointmass_task08_seed006893.bag
+  - pointmass_task08_seed006897.bag
+  - pointmass_task08_seed006898.bag
+  - pointmass_task08_seed006900.bag
+  - pointmass_task08_seed006901.bag
+  - pointmass_task08_seed006902.bag
+  - pointmass_task08_seed006903.bag
+  - pointmass_task08_seed006904.bag
+  - pointmass_task08_seed006905.bag
+  - pointmass_task08_seed006906.bag
+  - pointmass_task08_seed006907.bag
+  - pointmass_task08_seed006908.bag
+  - pointmass_task08_seed006910.bag
+  - pointmass_task08_seed006911.bag
+  - pointmass_task08_seed006914.bag
+  - pointmass_task08_seed006915.bag
+  - pointmass_task08_seed006916.bag
+  - pointmass_task08_seed006917.bag
+  - pointmass_task08_seed006918.bag
+  - pointmass_task08_seed006920.bag
+  - pointmass_task08_seed006921.bag
+  - pointmass_task08_seed006922.bag
+  - pointmass_task08_seed006924.bag
+  - pointmass_task08_seed006925.bag
+  - pointmass_task08_seed006926.bag
+  - pointmass_task08_seed006927.bag
+  - pointmass_task08_seed006928.bag
+  - pointmass_task08_seed006929.bag
+  - pointmass_task08_seed006930.bag
+  - pointmass_task08_seed006933.bag
+  - pointmass_task08_seed006935.bag
+  - pointmass_task08_seed006936.bag
+  - pointmass_task08_seed006937.bag
+  - pointmass_task08_seed006938.bag
+  - pointmass_task08_seed006939.bag
+  - pointmass_task08_seed006942.bag
+  - pointmass_task08_seed006943.bag
+  - pointmass_task08_seed006944.bag
+  - pointmass_task08_seed006945.bag
+  - pointmass_task08_seed006946.bag
+  - pointmass_task08_seed006947.bag
+  - pointmass_task08_seed006948.bag
+  - pointmass_task08_seed006949.bag
+  - pointmass_task08_seed006950.bag
+  - pointmass_task08_seed006951.bag
+  - pointmass_task08_seed006953.bag
+  - pointmass_task08_seed006956.bag
+  - pointmass_task08_seed006957.bag
+  - pointmass_task08_seed006958.bag
+  - pointmass_task08_seed006959.bag
+  - pointmass_task08_seed006960.bag
+  - pointmass_task08_seed006964.bag
+  - pointmass_task08_seed006965.bag
+  - pointmass_task08_seed006966.bag
+  - pointmass_task08_seed006968.bag
+  - pointmass_task08_seed006969.bag
+  - pointmass_task08_seed006970.bag
+  - pointmass_task08_seed006971.bag
+  - pointmass_task08_seed006973.bag
+  - pointmass_task08_seed006974.bag
+  - pointmass_task08_seed006975.bag
+  - pointmass_task08_seed006976.bag
+  - pointmass_task08_seed006977.bag
+  - pointmass_task08_seed006978.bag
+  - pointmass_task08_seed006979.bag
+  - pointmass_task08_seed006981.bag
+  - pointmass_task08_seed006984.bag
+  - pointmass_task08_seed006985.bag
+  - pointmass_task08_seed006986.bag
+  - pointmass_task08_seed006987.bag
+  - pointmass_task08_seed006988.bag
+  - pointmass_task08_seed006989.bag
+  - pointmass_task08_seed006991.bag
+  - pointmass_task08_seed006992.bag
+  - pointmass_task08_seed006993.bag
+  - pointmass_task08_seed006994.bag
+  - pointmass_task08_seed006997.bag
+  - pointmass_task08_seed006998.bag
+  - pointmass_task08_seed007001.bag
+  - pointmass_task08_seed007002.bag
+  - pointmass_task08_seed007005.bag
+  - pointmass_task08_seed007007.bag
+  - pointmass_task08_seed007008.bag
+  - pointmass_task08_seed007010.bag
+  - pointmass_task08_seed007012.bag
+  - pointmass_task08_seed007013.bag
+  - pointmass_task08_seed007015.bag
+  - pointmass_task08_seed007016.bag
+  - pointmass_task08_seed007017.bag
+  - pointmass_task08_seed007021.bag
+  - pointmass_task08_seed007022.bag
+  - pointmass_task08_seed007023.bag
+  - pointmass_task08_seed007024.bag
+  - pointmass_task08_seed007025.bag
+  - pointmass_task08_seed007027.bag
+  - pointmass_task08_seed007029.bag
+  - pointmass_task08_seed007030.bag
+  - pointmass_task08_seed007032.bag
+  - pointmass_task08_seed007033.bag
+  - pointmass_task08_seed007034.bag
+  - pointmass_task08_seed007035.bag
+  - pointmass_task08_seed007036.bag
+  - pointmass_task08_seed007037.bag
+  - pointmass_task08_seed007038.bag
+  - pointmass_task08_seed007039.bag
+  - pointmass_task08_seed007040.bag
+  - pointmass_task08_seed007043.bag
+  - pointmass_task08_seed007044.bag
+  - pointmass_task08_seed007045.bag
+  - pointmass_task08_seed007047.bag
+  - pointmass_task08_seed007048.bag
+  - pointmass_task08_seed007049.bag
+  - pointmass_task08_seed007050.bag
+  - pointmass_task08_seed007051.bag
+  - pointmass_task08_seed007053.bag
+  - pointmass_task08_seed007055.bag
+  - pointmass_task08_seed007056.bag
+  - pointmass_task08_seed007057.bag
+  - pointmass_task08_seed007058.bag
+  - pointmass_task08_seed007059.bag
+  - pointmass_task08_seed007060.bag
+  - pointmass_task08_seed007061.bag
+  - pointmass_task08_seed007063.bag
+  - pointmass_task08_seed007064.bag
+  - pointmass_task08_seed007066.bag
+  - pointmass_task08_seed007067.bag
+  - pointmass_task08_seed007068.bag
+  - pointmass_task08_seed007069.bag
+  - pointmass_task08_seed007070.bag
+  - pointmass_task08_seed007071.bag
+  - pointmass_task08_seed007072.bag
+  - pointmass_task08_seed007073.bag
+  - pointmass_task08_seed007075.bag
+  - pointmass_task08_seed007076.bag
+  - pointmass_task08_seed007077.bag
+  - pointmass_task08_seed007078.bag
+  - pointmass_task08_seed007079.bag
+  - pointmass_task08_seed007080.bag
+  - pointmass_task08_seed007081.bag
+  - pointmass_task08_seed007083.bag
+  - pointmass_task08_seed007084.bag
+  - pointmass_task08_seed007085.bag
+  - pointmass_task08_seed007087.bag
+  - pointmass_task08_seed007088.bag
+  - pointmass_task08_seed007089.bag
+  - pointmass_task08_seed007092.bag
+  - pointmass_task08_seed007095.bag
+  - pointmass_task08_seed007096.bag
+  - pointmass_task08_seed007098.bag
+  - pointmass_task08_seed007099.bag
+  - pointmass_task08_seed007100.bag
+  - pointmass_task08_seed007103.bag
+  - pointmass_task08_seed007105.bag
+  - pointmass_task08_seed007106.bag
+  - pointmass_task08_seed007108.bag
+  - pointmass_task08_seed007109.bag
+  - pointmass_task08_seed007110.bag
+  - pointmass_task08_seed007114.bag
+  - pointmass_task08_seed007115.bag
+  - pointmass_task08_seed007116.bag
+  - pointmass_task08_seed007117.bag
+  - pointmass_task08_seed007119.bag
+  - pointmass_task08_seed007120.bag
+  - pointmass_task08_seed007124.bag
+  - pointmass_task08_seed007125.bag
+  - pointmass_task08_seed007126.bag
+  - pointmass_task08_seed007128.bag
+  - pointmass_task08_seed007129.bag
+  - pointmass_task08_seed007132.bag
+  - pointmass_task08_seed007133.bag
+  - pointmass_task08_seed007134.bag
+  - pointmass_task08_seed007135.bag
+  - pointmass_task08_seed007136.bag
+  - pointmass_task08_seed007137.bag
+  - pointmass_task08_seed007138.bag
+  - pointmass_task08_seed007140.bag
+  - pointmass_task08_seed007141.bag
+  - pointmass_task08_seed007142.bag
+  - pointmass_task08_seed007143.bag
+  - pointmass_task08_seed007144.bag
+  - pointmass_task08_seed007145.bag
+  - pointmass_task08_seed007146.bag
+  - pointmass_task08_seed007147.bag
+  - pointmass_task08_seed007148.bag
+  - pointmass_task08_seed007150.bag
+  - pointmass_task08_seed007151.bag
+  - pointmass_task08_seed007152.bag
+  - pointmass_task08_seed007153.bag
+  - pointmass_task08_seed007154.bag
+  - pointmass_task08_seed007157.bag
+  - pointmass_task08_seed007159.bag
+  - pointmass_task08_seed007160.bag
+  - pointmass_task08_seed007161.bag
+  - pointmass_task08_seed007163.bag
+  - pointmass_task08_seed007164.bag
+  - pointmass_task08_seed007167.bag
+  - pointmass_task08_seed007168.bag
+  - pointmass_task08_seed007169.bag
+  - pointmass_task08_seed007170.bag
+  - pointmass_task08_seed007171.bag
+  - pointmass_task08_seed007172.bag
+  - pointmass_task08_seed007174.bag
+  - pointmass_task08_seed007175.bag
+  - pointmass_task08_seed007176.bag
+  - pointmass_task08_seed007178.bag
+  - pointmass_task08_seed007179.bag
+  - pointmass_task08_seed007180.bag
+  - pointmass_task08_seed007181.bag
+  - pointmass_task08_seed007182.bag
+  - pointmass_task08_seed007183.bag
+  - pointmass_task08_seed007184.bag
+  - pointmass_task08_seed007186.bag
+  - pointmass_task08_seed007187.bag
+  - pointmass_task08_seed007188.bag
+  - pointmass_task08_seed007189.bag
+  - pointmass_task08_seed007190.bag
+  - pointmass_task08_seed007191.bag
+  - pointmass_task08_seed007192.bag
+  - pointmass_task08_seed007194.bag
+  - pointmass_task08_seed007197.bag
+  - pointmass_task08_seed007198.bag
+  - pointmass_task08_seed007199.bag
+validation:
+  - {file: pointmass_task00_seed000004.bag, task: 0}
+  - {file: pointmass_task00_seed000074.bag, task: 0}
+  - {file: pointmass_task00_seed000095.bag, task: 0}
+  - {file: pointmass_task00_seed000099.bag, task: 0}
+  - {file: pointmass_task00_seed000104.bag, task: 0}
+  - {file: pointmass_task00_seed000106.bag, task: 0}
+  - {file: pointmass_task00_seed000109.bag, task: 0}
+  - {file: pointmass_task00_seed000111.bag, task: 0}
+  - {file: pointmass_task00_seed000112.bag, task: 0}
+  - {file: pointmass_task00_seed000115.bag, task: 0}
+  - {file: pointmass_task00_seed000119.bag, task: 0}
+  - {file: pointmass_task00_seed000134.bag, task: 0}
+  - {file: pointmass_task00_seed000139.bag, task: 0}
+  - {file: pointmass_task00_seed000140.bag, task: 0}
+  - {file: pointmass_task00_seed000152.bag, task: 0}
+  - {file: pointmass_task00_seed000153.bag, task: 0}
+  - {file: pointmass_task00_seed000155.bag, task: 0}
+  - {file: pointmass_task00_seed000162.bag, task: 0}
+  - {file: pointmass_task00_seed000169.bag, task: 0}
+  - {file: pointmass_task00_seed000183.bag, task: 0}
+  - {file: pointmass_task00_seed000187.bag, task: 0}
+  - {file: pointmass_task00_seed000192.bag, task: 0}
+  - {file: pointmass_task00_seed000194.bag, task: 0}
+  - {file: pointmass_task00_seed000210.bag, task: 0}
+  - {file: pointmass_task00_seed000223.bag, task: 0}
+  - {file: pointmass_task00_seed000231.bag, task: 0}
+  - {file: pointmass_task00_seed000242.bag, task: 0}
+  - {file: pointmass_task00_seed000296.bag, task: 0}
+  - {file: pointmass_task00_seed000299.bag, task: 0}
+  - {file: pointmass_task00_seed000304.bag, task: 0}
+  - {file: pointmass_task00_seed000317.bag, task: 0}
+  - {file: pointmass_task00_seed000326.bag, task: 0}
+  - {file: pointmass_task00_seed000328.bag, task: 0}
+  - {file: pointmass_task00_seed000333.bag, task: 0}
+  - {file: pointmass_task00_seed000338.bag, task: 0}
+  - {file: pointmass_task00_seed000358.bag, task: 0}
+  - {file: pointmass_task00_seed000370.bag, task: 0}
+  - {file: pointmass_task00_seed000373.bag, task: 0}
+  - {file: pointmass_task00_seed000374.bag, task: 0}
+  - {file: pointmass_task00_seed000378.bag, task: 0}
+  - {file: pointmass_task00_seed000379.bag, task: 0}
+  - {file: pointmass_task00_seed000380.bag, task: 0}
+  - {file: pointmass_task00_seed000381.bag, task: 0}
+  - {file: pointmass_task00_seed000401.bag, task: 0}
+  - {file: pointmass_task00_seed000412.bag, task: 0}
+  - {file: pointmass_task00_seed000429.bag, task: 0}
+  - {file: pointmass_task00_seed000430.bag, task: 0}
+  - {file: pointmass_task00_seed000431.bag, task: 0}
+  - {file: pointmass_task00_seed000460.bag, task: 0}
+  - {file: pointmass_task00_seed000487.bag, task: 0}
+  - {file: pointmass_task00_seed000490.bag, task: 0}
+  - {file: pointmass_task00_seed000501.bag, task: 0}
+  - {file: pointmass_task00_seed000508.bag, task: 0}
+  - {file: pointmass_task00_seed000520.bag, task: 0}
+  - {file: pointmass_task00_seed000527.bag, task: 0}
+  - {file: pointmass_task00_seed000546.bag, task: 0}
+  - {file: pointmass_task00_seed000552.bag, task: 0}
+  - {file: pointmass_task00_seed000555.bag, task: 0}
+  - {file: pointmass_task00_seed000575.bag, task: 0}
+  - {file: pointmass_task00_seed000590.bag, task: 0}
+  - {file: pointmass_task00_seed000593.bag, task: 0}
+  - {file: pointmass_task00_seed000612.bag, task: 0}
+  - {file: pointmass_task00_seed000621.bag, task: 0}
+  - {file: pointmass_task00_seed000627.bag, task: 0}
+  - {file: pointmass_task00_seed000644.bag, task: 0}
+  - {file: pointmass_task00_seed000645.bag, task: 0}
+  - {file: pointmass_task00_seed000669.bag, task: 0}
+  - {file: pointmass_task00_seed000672.bag, task: 0}
+  - {file: pointmass_task00_seed000683.bag, task: 0}
+  - {file: pointmass_task00_seed000697.bag, task: 0}
+  - {file: pointmass_task00_seed000698.bag, task: 0}
+  - {file: pointmass_task00_seed000708.bag, task: 0}
+  - {file: pointmass_task00_seed000727.bag, task: 0}
+  - {file: pointmass_task00_seed000728.bag, task: 0}
+  - {file: pointmass_task00_seed000733.bag, task: 0}
+  - {file: pointmass_task00_seed000766.bag, task: 0}
+  - {file: pointmass_task00_seed000775.bag, task: 0}
+  - {file: pointmass_task00_seed000782.bag, task: 0}
+  - {file: pointmass_task00_seed000796.bag, task: 0}
+  - {file: pointmass_task00_seed000799.bag, task: 0}
+  - {file: pointmass_task01_seed000813.bag, task: 1}
+  - {file: pointmass_task01_seed000814.bag, task: 1}
+  - {file: pointmass_task01_seed000824.bag, task: 1}
+  - {file: pointmass_task01_seed000836.bag, task: 1}
+  - {file: pointmass_task01_seed000844.bag, task: 1}
+  - {file: pointmass_task01_seed000847.bag, task: 1}
+  - {file: pointmass_task01_seed000848.bag, task: 1}
+  - {file: pointmass_task01_seed000862.bag, task: 1}
+  - {file: pointmass_task01_seed000867.bag, task: 1}
+  - {file: pointmass_task01_seed000874.bag, task: 1}
+  - {file: pointmass_task01_seed000879.bag, task: 1}
+  - {file: pointmass_task01_seed000882.bag, task: 1}
+  - {file: pointmass_task01_seed000895.bag, task: 1}
+  - {file: pointmass_task01_seed000918.bag, task: 1}
+  - {file: pointmass_task01_seed000925.bag, task: 1}
+  - {file: pointmass_task01_seed000929.bag, task: 1}
+  - {file: pointmass_task01_seed000943.bag, task: 1}
+  - {file: pointmass_task01_seed000947.bag, task: 1}
+  - {file: pointmass_task01_seed000960.bag, task: 1}
+  - {file: pointmass_task01_seed000962.bag, task: 1}
+  - {file: pointmass_task01_seed000966.bag, task: 1}
+  - {file: pointmass_task01_seed000967.bag, task: 1}
+  - {file: pointmass_task01_seed000975.bag, task: 1}
+  - {file: pointmass_task01_seed000984.bag, task: 1}
+  - {file: pointmass_task01_seed000996.bag, task: 1}
+  - {file: pointmass_task01_seed000997.bag, task: 1}
+  - {file: pointmass_task01_seed001004.bag, task: 1}
+  - {file: pointmass_task01_seed001018.bag, task: 1}
+  - {file: pointmass_task01_seed001024.bag, task: 1}
+  - {file: pointmass_task01_seed001029.bag, task: 1}
+  - {file: pointmass_task01_seed001034.bag, task: 1}
+  - {file: pointmass_task01_seed001049.bag, task: 1}
+  - {file: pointmass_task01_seed001074.bag, task: 1}
+  - {file: pointmass_task01_seed001083.bag, task: 1}
+  - {file: pointmass_task01_seed001086.bag, task: 1}
+  - {file: pointmass_task01_seed001108.bag, task: 1}
+  - {file: pointmass_task01_seed001125.bag, task: 1}
+  - {file: pointmass_task01_seed001142.bag, task: 1}
+  - {file: pointmass_task01_seed001149.bag, task: 1}
+  - {file: pointmass_task01_seed001170.bag, task: 1}
+  - {file: pointmass_task01_seed001176.bag, task: 1}
+  - {file: pointmass_task01_seed001192.bag, task: 1}
+  - {file: pointmass_task01_seed001216.bag, task: 1}
+  - {file: pointmass_task01_seed001230.bag, task: 1}
+  - {file: pointmass_task01_seed001240.bag, task: 1}
+  - {file: pointmass_task01_seed001253.bag, task: 1}
+  - {file: pointmass_task01_seed001259.bag, task: 1}
+  - {file: pointmass_task01_seed001260.bag, task: 1}
+  - {file: pointmass_task01_seed001263.bag, task: 1}
+  - {file: pointmass_task01_seed001264.bag, task: 1}
+  - {file: pointmass_task01_seed001271.bag, task: 1}
+  - {file: pointmass_task01_seed001285.bag, task: 1}
+  - {file: pointmass_task01_seed001310.bag, task: 1}
+  - {file: pointmass_task01_seed001312.bag, task: 1}
+  - {file: pointmass_task01_seed001332.bag, task: 1}
+  - {file: pointmass_task01_seed001356.bag, task: 1}
+  - {file: pointmass_task01_seed001363.bag, task: 1}
+  - {file: pointmass_task01_seed001375.bag, task: 1}
+  - {file: pointmass_task01_seed001381.bag, task: 1}
+  - {file: pointmass_task01_seed001389.bag, task: 1}
+  - {file: pointmass_task01_seed001392.bag, task: 1}
+  - {file: pointmass_task01_seed001421.bag, task: 1}
+  - {file: pointmass_task01_seed001464.bag, task: 1}
+  - {file: pointmass_task01_seed001470.bag, task: 1}
+  - {file: pointmass_task01_seed001497.bag, task: 1}
+  - {file: pointmass_task01_seed001498.bag, task: 1}
+  - {file: pointmass_task01_seed001505.bag, task: 1}
+  - {file: pointmass_task01_seed001506.bag, task: 1}
+  - {file: pointmass_task01_seed001508.bag, task: 1}
+  - {file: pointmass_task01_seed001510.bag, task: 1}
+  - {file: pointmass_task01_seed001530.bag, task: 1}
+  - {file: pointmass_task01_seed001538.bag, task: 1}
+  - {file: pointmass_task01_seed001550.bag, task: 1}
+  - {file: pointmass_task01_seed001561.bag, task: 1}
+  - {file: pointmass_task01_seed001563.bag, task: 1}
+  - {file: pointmass_task01_seed001571.bag, task: 1}
+  - {file: pointmass_task01_seed001575.bag, task: 1}
+  - {file: pointmass_task01_seed001579.bag, task: 1}
+  - {file: pointmass_task01_seed001581.bag, task: 1}
+  - {file: pointmass_task01_seed001596.bag, task: 1}
+  - {file: pointmass_task02_seed001601.bag, task: 2}
+  - {file: pointmass_task02_seed001603.bag, task: 2}
+  - {file: pointmass_task02_seed001618.bag, task: 2}
+  - {file: pointmass_task02_seed001636.bag, task: 2}
+  - {file: pointmass_task02_seed001648.bag, task: 2}
+  - {file: pointmass_task02_seed001654.bag, task: 2}
+  - {file: pointmass_task02_seed001657.bag, task: 2}
+  - {file: pointmass_task02_seed001672.bag, task: 2}
+  - {file: pointmass_task02_seed001683.bag, task: 2}
+  - {file: pointmass_task02_seed001691.bag, task: 2}
+  - {file: pointmass_task02_seed001693.bag, task: 2}
+  - {file: pointmass_task02_seed001704.bag, task: 2}
+  - {file: pointmass_task02_seed001727.bag, task: 2}
+  - {file: pointmass_task02_seed001730.bag, task: 2}
+  - {file: pointmass_task02_seed001732.bag, task: 2}
+  - {file: pointmass_task02_seed001738.bag, task: 2}
+  - {file: pointmass_task02_seed001743.bag, task: 2}
+  - {file: pointmass_task02_seed001746.bag, task: 2}
+  - {file: pointmass_task02_seed001748.bag, task: 2}
+  - {file: pointmass_task02_seed001758.bag, task: 2}
+  - {file: pointmass_task02_seed001780.bag, task: 2}
+  - {file: pointmass_task02_seed001791.bag, task: 2}
+  - {file: pointmass_task02_seed001824.bag, task: 2}
+  - {file: pointmass_task02_seed001834.bag, task: 2}
+  - {file: pointmass_task02_seed001851.bag, task: 2}
+  - {file: pointmass_task02_seed001857.bag, task: 2}
+  - {file: pointmass_task02_seed001863.bag, task: 2}
+  - {file: pointmass_task02_seed001866.bag, task: 2}
+  - {file: pointmass_task02_seed001869.bag, task: 2}
+  - {file: pointmass_task02_seed001882.bag, task: 2}
+  - {file: pointmass_task02_seed001922.bag, task: 2}
+  - {file: pointmass_task02_seed001925.bag, task: 2}
+  - {file: pointmass_task02_seed001943.bag, task: 2}
+  - {file: pointmass_task02_seed001945.bag, task: 2}
+  - {file: pointmass_task02_seed001957.bag, task: 2}
+  - {file: pointmass_task02_seed001958.bag, task: 2}
+  - {file: pointmass_task02_seed001959.bag, task: 2}
+  - {file: pointmass_task02_seed001970.bag, task: 2}
+  - {file: pointmass_task02_seed001984.bag, task: 2}
+  - {file: pointmass_task02_seed001990.bag, task: 2}
+  - {file: pointmass_task02_seed001996.bag, task: 2}
+  - {file: pointmass_task02_seed001998.bag, task: 2}
+  - {file: pointmass_task02_seed002036.bag, task: 2}
+  - {file: pointmass_task02_seed002051.bag, task: 2}
+  - {file: pointmass_task02_seed002060.bag, task: 2}
+  - {file: pointmass_task02_seed002068.bag, task: 2}
+  - {file: pointmass_task02_seed002072.bag, task: 2}
+  - {file: pointmass_task02_seed002074.bag, task: 2}
+  - {file: pointmass_task02_seed002081.bag, task: 2}
+  - {file: pointmass_task02_seed002095.bag, task: 2}
+  - {file: pointmass_task02_seed002112.bag, task: 2}
+  - {file: pointmass_task02_seed002130.bag, task: 2}
+  - {file: pointmass_task02_seed002137.bag, task: 2}
+  - {file: pointmass_task02_seed002138.bag, task: 2}
+  - {file: pointmass_task02_seed002148.bag, task: 2}
+  - {file: pointmass_task02_seed002158.bag, task: 2}
+  - {file: pointmass_task02_seed002162.bag, task: 2}
+  - {file: pointmass_task02_seed002174.bag, task: 2}
+  - {file: pointmass_task02_seed002177.bag, task: 2}
+  - {file: pointmass_task02_seed002191.bag, task: 2}
+  - {file: pointmass_task02_seed002202.bag, task: 2}
+  - {file: pointmass_task02_seed002210.bag, task: 2}
+  - {file: pointmass_task02_seed002220.bag, task: 2}
+  - {file: pointmass_task02_seed002231.bag, task: 2}
+  - {file: pointmass_task02_seed002236.bag, task: 2}
+  - {file: pointmass_task02_seed002237.bag, task: 2}
+  - {file: pointmass_task02_seed002239.bag, task: 2}
+  - {file: pointmass_task02_seed002259.bag, task: 2}
+  - {file: pointmass_task02_seed002270.bag, task: 2}
+  - {file: pointmass_task02_seed002277.bag, task: 2}
+  - {file: pointmass_task02_seed002279.bag, task: 2}
+  - {file: pointmass_task02_seed002281.bag, task: 2}
+  - {file: pointmass_task02_seed002309.bag, task: 2}
+  - {file: pointmass_task02_seed002310.bag, task: 2}
+  - {file: pointmass_task02_seed002323.bag, task: 2}
+  - {file: pointmass_task02_seed002324.bag, task: 2}
+  - {file: pointmass_task02_seed002328.bag, task: 2}
+  - {file: pointmass_task02_seed002338.bag, task: 2}
+  - {file: pointmass_task02_seed002339.bag, task: 2}
+  - {file: pointmass_task02_seed002354.bag, task: 2}
+  - {file: pointmass_task03_seed002408.bag, task: 3}
+  - {file: pointmass_task03_seed002417.bag, task: 3}
+  - {file: pointmass_task03_seed002422.bag, task: 3}
+  - {file: pointmass_task03_seed002425.bag, task: 3}
+  - {file: pointmass_task03_seed002446.bag, task: 3}
+  - {file: pointmass_task03_seed002451.bag, task: 3}
+  - {file: pointmass_task03_seed002472.bag, task: 3}
+  - {file: pointmass_task03_seed002487.bag, task: 3}
+  - {file: pointmass_task03_seed002502.bag, task: 3}
+  - {file: pointmass_task03_seed002514.bag, task: 3}
+  - {file: pointmass_task03_seed002533.bag, task: 3}
+  - {file: pointmass_task03_seed002546.bag, task: 3}
+  - {file: pointmass_task03_seed002562.bag, task: 3}
+  - {file: pointmass_task03_seed002565.bag, task: 3}
+  - {file: pointmass_task03_seed002567.bag, task: 3}
+  - {file: pointmass_task03_seed002574.bag, task: 3}
+  - {file: pointmass_task03_seed002578.bag, task: 3}
+  - {file: pointmass_task03_seed002583.bag, task: 3}
+  - {file: pointmass_task03_seed002589.bag, task: 3}
+  - {file: pointmass_task03_seed002593.bag, task: 3}
+  - {file: pointmass_task03_seed002602.bag, task: 3}
+  - {file: pointmass_task03_seed002606.bag, task: 3}
+  - {file: pointmass_task03_seed002614.bag, task: 3}
+  - {file: pointmass_task03_seed002634.bag, task: 3}
+  - {file: pointmass_task03_seed002635.bag, task: 3}
+  - {file: pointmass_task03_seed002643.bag, task: 3}
+  - {file: pointmass_task03_seed002654.bag, task: 3}
+  - {file: pointmass_task03_seed002661.bag, task: 3}
+  - {file: pointmass_task03_seed002662.bag, task: 3}
+  - {file: pointmass_task03_seed002676.bag, task: 3}
+  - {file: pointmass_task03_seed002681.bag, task: 3}
+  - {file: pointmass_task03_seed002723.bag, task: 3}
+  - {file: pointmass_task03_seed002724.bag, task: 3}
+  - {file: pointmass_task03_seed002726.bag, task: 3}
+  - {file: pointmass_task03_seed002728.bag, task: 3}
+  - {file: pointmass_task03_seed002733.bag, task: 3}
+  - {file: pointmass_task03_seed002734.bag, task: 3}
+  - {file: pointmass_task03_seed002737.bag, task: 3}
+  - {file: pointmass_task03_seed002738.bag, task: 3}
+  - {file: pointmass_task03_seed002748.bag, task: 3}
+  - {file: pointmass_task03_seed002758.bag, task: 3}
+  - {file: pointmass_task03_seed002759.bag, task: 3}
+  - {file: pointmass_task03_seed002765.bag, task: 3}
+  - {file: pointmass_task03_seed002811.bag, task: 3}
+  - {file: pointmass_task03_seed002818.bag, task: 3}
+  - {file: pointmass_task03_seed002835.bag, task: 3}
+  - {file: pointmass_task03_seed002838.bag, task: 3}
+  - {file: pointmass_task03_seed002844.bag, task: 3}
+  - {file: pointmass_task03_seed002863.bag, task: 3}
+  - {file: pointmass_task03_seed002864.bag, task: 3}
+  - {file: pointmass_task03_seed002871.bag, task: 3}
+  - {file: pointmass_task03_seed002873.bag, task: 3}
+  - {file: pointmass_task03_seed002874.bag, task: 3}
+  - {file: pointmass_task03_seed002890.bag, task: 3}
+  - {file: pointmass_task03_seed002910.bag, task: 3}
+  - {file: pointmass_task03_seed002913.bag, task: 3}
+  - {file: pointmass_task03_seed002914.bag, task: 3}
+  - {file: pointmass_task03_seed002967.bag, task: 3}
+  - {file: pointmass_task03_seed002970.bag, task: 3}
+  - {file: pointmass_task03_seed002975.bag, task: 3}
+  - {file: pointmass_task03_seed002999.bag, task: 3}
+  - {file: pointmass_task03_seed003008.bag, task: 3}
+  - {file: pointmass_task03_seed003012.bag, task: 3}
+  - {file: pointmass_task03_seed003035.bag, task: 3}
+  - {file: pointmass_task03_seed003070.bag, task: 3}
+  - {file: pointmass_task03_seed003087.bag, task: 3}
+  - {file: pointmass_task03_seed003096.bag, task: 3}
+  - {file: pointmass_task03_seed003104.bag, task: 3}
+  - {file: pointmass_task03_seed003107.bag, task: 3}
+  - {file: pointmass_task03_seed003129.bag, task: 3}
+  - {file: pointmass_task03_seed003136.bag, task: 3}
+  - {file: pointmass_task03_seed003150.bag, task: 3}
+  - {file: pointmass_task03_seed003152.bag, task: 3}
+  - {file: pointmass_task03_seed003154.bag, task: 3}
+  - {file: pointmass_task03_seed003155.bag, task: 3}
+  - {file: pointmass_task03_seed003176.bag, task: 3}
+  - {file: pointmass_task03_seed003180.bag, task: 3}
+  - {file: pointmass_task03_seed003189.bag, task: 3}
+  - {file: pointmass_task03_seed003192.bag, task: 3}
+  - {file: pointmass_task03_seed003198.bag, task: 3}
+  - {file: pointmass_task04_seed003209.bag, task: 4}
+  - {file: pointmass_task04_seed003218.bag, task: 4}
+  - {file: pointmass_task04_seed003220.bag, task: 4}
+  - {file: pointmass_task04_seed003229.bag, task: 4}
+  - {file: pointmass_task04_seed003232.bag, task: 4}
+  - {file: pointmass_task04_seed003244.bag, task: 4}
+  - {file: pointmass_task04_seed003269.bag, task: 4}
+  - {file: pointmass_task04_seed003285.bag, task: 4}
+  - {file: pointmass_task04_seed003287.bag, task: 4}
+  - {file: pointmass_task04_seed003290.bag, task: 4}
+  - {file: pointmass_task04_seed003292.bag, task: 4}
+  - {file: pointmass_task04_seed003296.bag, task: 4}
+  - {file: pointmass_task04_seed003308.bag, task: 4}
+  - {file: pointmass_task04_seed003316.bag, task: 4}
+  - {file: pointmass_task04_seed003317.bag, task: 4}
+  - {file: pointmass_task04_seed003347.bag, task: 4}
+  - {file: pointmass_task04_seed003348.bag, task: 4}
+  - {file: pointmass_task04_seed003358.bag, task: 4}
+  - {file: pointmass_task04_seed003366.bag, task: 4}
+  - {file: pointmass_task04_seed003380.bag, task: 4}
+  - {file: pointmass_task04_seed003383.bag, task: 4}
+  - {file: pointmass_task04_seed003396.bag, task: 4}
+  - {file: pointmass_task04_seed003403.bag, task: 4}
+  - {file: pointmass_task04_seed003414.bag, task: 4}
+  - {file: pointmass_task04_seed003424.bag, task: 4}
+  - {file: pointmass_task04_seed003433.bag, task: 4}
+  - {file: pointmass_task04_seed003442.bag, task: 4}
+  - {file: pointmass_task04_seed003444.bag, task: 4}
+  - {file: pointmass_task04_seed003451.bag, task: 4}
+  - {file: pointmass_task04_seed003457.bag, task: 4}
+  - {file: pointmass_task04_seed003462.bag, task: 4}
+  - {file: pointmass_task04_seed003465.bag, task: 4}
+  - {file: pointmass_task04_seed003471.bag, task: 4}
+  - {file: pointmass_task04_seed003472.bag, task: 4}
+  - {file: pointmass_task04_seed003478.bag, task: 4}
+  - {file: pointmass_task04_seed003525.bag, task: 4}
+  - {file: pointmass_task04_seed003537.bag, task: 4}
+  - {file: pointmass_task04_seed003543.bag, task: 4}
+  - {file: pointmass_task04_seed003557.bag, task: 4}
+  - {file: pointmass_task04_seed003559.bag, task: 4}
+  - {file: pointmass_task04_seed003571.bag, task: 4}
+  - {file: pointmass_task04_seed003572.bag, task: 4}
+  - {file: pointmass_task04_seed003579.bag, task: 4}
+  - {file: pointmass_task04_seed003580.bag, task: 4}
+  - {file: pointmass_task04_seed003597.bag, task: 4}
+  - {file: pointmass_task04_seed003611.bag, task: 4}
+  - {file: pointmass_task04_seed003623.bag, task: 4}
+  - {file: pointmass_task04_seed003636.bag, task: 4}
+  - {file: pointmass_task04_seed003637.bag, task: 4}
+  - {file: pointmass_task04_seed003646.bag, task: 4}
+  - {file: pointmass_task04_seed003648.bag, task: 4}
+  - {file: pointmass_task04_seed003663.bag, task: 4}
+  - {file: pointmass_task04_seed003666.bag, task: 4}
+  - {file: pointmass_task04_seed003668.bag, task: 4}
+  - {file: pointmass_task04_seed003671.bag, task: 4}
+  - {file: pointmass_task04_seed003686.bag, task: 4}
+  - {file: pointmass_task04_seed003688.bag, task: 4}
+  - {file: pointmass_task04_seed003705.bag, task: 4}
+  - {file: pointmass_task04_seed003706.bag, task: 4}
+  - {file: pointmass_task04_seed003730.bag, task: 4}
+  - {file: pointmass_task04_seed003748.bag, task: 4}
+  - {file: pointmass_task04_seed003770.bag, task: 4}
+  - {file: pointmass_task04_seed003780.bag, task: 4}
+  - {file: pointmass_task04_seed003792.bag, task: 4}
+  - {file: pointmass_task04_seed003795.bag, task: 4}
+  - {file: pointmass_task04_seed003797.bag, task: 4}
+  - {file: pointmass_task04_seed003801.bag, task: 4}
+  - {file: pointmass_task04_seed003832.bag, task: 4}
+  - {file: pointmass_task04_seed003854.bag, task: 4}
+  - {file: pointmass_task04_seed003867.bag, task: 4}
+  - {file: pointmass_task04_seed003869.bag, task: 4}
+  - {file: pointmass_task04_seed003883.bag, task: 4}
+  - {file: pointmass_task04_seed003887.bag, task: 4}
+  - {file: pointmass_task04_seed003898.bag, task: 4}
+  - {file: pointmass_task04_seed003911.bag, task: 4}
+  - {file: pointmass_task04_seed003929.bag, task: 4}
+  - {file: pointmass_task04_seed003963.bag, task: 4}
+  - {file: pointmass_task04_seed003976.bag, task: 4}
+  - {file: pointmass_task04_seed003980.bag, task: 4}
+  - {file: pointmass_task04_seed003986.bag, task: 4}
+  - {file: pointmass_task05_seed004007.bag, task: 5}
+  - {file: pointmass_task05_seed004019.bag, task: 5}
+  - {file: pointmass_task05_seed004037.bag, task: 5}
+  - {file: pointmass_task05_seed004052.bag, task: 5}
+  - {file: pointmass_task05_seed004057.bag, task: 5}
+  - {file: pointmass_task05_seed004065.bag, task: 5}
+  - {file: pointmass_task05_seed004074.bag, task: 5}
+  - {file: pointmass_task05_seed004076.bag, task: 5}
+  - {file: pointmass_task05_seed004089.bag, task: 5}
+  - {file: pointmass_task05_seed004090.bag, task: 5}
+  - {file: pointmass_task05_seed004102.bag, task: 5}
+  - {file: pointmass_task05_seed004105.bag, task: 5}
+  - {file: pointmass_task05_seed004127.bag, task: 5}
+  - {file: pointmass_task05_seed004129.bag, task: 5}
+  - {file: pointmass_task05_seed004136.bag, task: 5}
+  - {file: pointmass_task05_seed004152.bag, task: 5}
+  - {file: pointmass_task05_seed004192.bag, task: 5}
+  - {file: pointmass_task05_seed004193.bag, task: 5}
+  - {file: pointmass_task05_seed004200.bag, task: 5}
+  - {file: pointmass_task05_seed004203.bag, task: 5}
+  - {file: pointmass_task05_seed004204.bag, task: 5}
+  - {file: pointmass_task05_seed004235.bag, task: 5}
+  - {file: pointmass_task05_seed004251.bag, task: 5}
+  - {file: pointmass_task05_seed004254.bag, task: 5}
+  - {file: pointmass_task05_seed004255.bag, task: 5}
+  - {file: pointmass_task05_seed004261.bag, task: 5}
+  - {file: pointmass_task05_seed004272.bag, task: 5}
+  - {file: pointmass_task05_seed004282.bag, task: 5}
+  - {file: pointmass_task05_seed004285.bag, task: 5}
+  - {file: pointmass_task05_seed004298.bag, task: 5}
+  - {file: pointmass_task05_seed004300.bag, task: 5}
+  - {file: pointmass_task05_seed004302.bag, task: 5}
+  - {file: pointmass_task05_seed004329.bag, task: 5}
+  - {file: pointmass_task05_seed004333.bag, task: 5}
+  - {file: pointmass_task05_seed004338.bag, task: 5}
+  - {file: pointmass_task05_seed004344.bag, task: 5}
+  - {file: pointmass_task05_seed004358.bag, task: 5}
+  - {file: pointmass_task05_seed004361.bag, task: 5}
+  - {file: pointmass_task05_seed004378.bag, task: 5}
+  - {file: pointmass_task05_seed004396.bag, task: 5}
+  - {file: pointmass_task05_seed004407.bag, task: 5}
+  - {file: pointmass_task05_seed004408.bag, task: 5}
+  - {file: pointmass_task05_seed004417.bag, task: 5}
+  - {file: pointmass_task05_seed004423.bag, task: 5}
+  - {file: pointmass_task05_seed004433.bag, task: 5}
+  - {file: pointmass_task05_seed004455.bag, task: 5}
+  - {file: pointmass_task05_seed004470.bag, task: 5}
+  - {file: pointmass_task05_seed004482.bag, task: 5}
+  - {file: pointmass_task05_seed004488.bag, task: 5}
+  - {file: pointmass_task05_seed004489.bag, task: 5}
+  - {file: pointmass_task05_seed004498.bag, task: 5}
+  - {file: pointmass_task05_seed004513.bag, task: 5}
+  - {file: pointmass_task05_seed004520.bag, task: 5}
+  - {file: pointmass_task05_seed004523.bag, task: 5}
+  - {file: pointmass_task05_seed004526.bag, task: 5}
+  - {file: pointmass_task05_seed004540.bag, task: 5}
+  - {file: pointmass_task05_seed004544.bag, task: 5}
+  - {file: pointmass_task05_seed004552.bag, task: 5}
+  - {file: pointmass_task05_seed004563.bag, task: 5}
+  - {file: pointmass_task05_seed004564.bag, task: 5}
+  - {file: pointmass_task05_seed004568.bag, task: 5}
+  - {file: pointmass_task05_seed004575.bag, task: 5}
+  - {file: pointmass_task05_seed004590.bag, task: 5}
+  - {file: pointmass_task05_seed004591.bag, task: 5}
+  - {file: pointmass_task05_seed004612.bag, task: 5}
+  - {file: pointmass_task05_seed004613.bag, task: 5}
+  - {file: pointmass_task05_seed004619.bag, task: 5}
+  - {file: pointmass_task05_seed004623.bag, task: 5}
+  - {file: pointmass_task05_seed004664.bag, task: 5}
+  - {file: pointmass_task05_seed004693.bag, task: 5}
+  - {file: pointmass_task05_seed004697.bag, task: 5}
+  - {file: pointmass_task05_seed004705.bag, task: 5}
+  - {file: pointmass_task05_seed004742.bag, task: 5}
+  - {file: pointmass_task05_seed004749.bag, task: 5}
+  - {file: pointmass_task05_seed004752.bag, task: 5}
+  - {file: pointmass_task05_seed004762.bag, task: 5}
+  - {file: pointmass_task05_seed004771.bag, task: 5}
+  - {file: pointmass_task05_seed004780.bag, task: 5}
+  - {file: pointmass_task05_seed004788.bag, task: 5}
+  - {file: pointmass_task05_seed004793.bag, task: 5}
+  - {file: pointmass_task06_seed004803.bag, task: 6}
+  - {file: pointmass_task06_seed004819.bag, task: 6}
+  - {file: pointmass_task06_seed004822.bag, task: 6}
+  - {file: pointmass_task06_seed004829.bag, task: 6}
+  - {file: pointmass_task06_seed004862.bag, task: 6}
+  - {file: pointmass_task06_seed004863.bag, task: 6}
+  - {file: pointmass_task06_seed004882.bag, task: 6}
+  - {file: pointmass_task06_seed004893.bag, task: 6}
+  - {file: pointmass_task06_seed004913.bag, task: 6}
+  - {file: pointmass_task06_seed004920.bag, task: 6}
+  - {file: pointmass_task06_seed004956.bag, task: 6}
+  - {file: pointmass_task06_seed004977.bag, task: 6}
+  - {file: pointmass_task06_seed004983.bag, task: 6}
+  - {file: pointmass_task06_seed004995.bag, task: 6}
+  - {file: pointmass_task06_seed005001.bag, task: 6}
+  - {file: pointmass_task06_seed005002.bag, task: 6}
+  - {file: pointmass_task06_seed005026.bag, task: 6}
+  - {file: pointmass_task06_seed005027.bag, task: 6}
+  - {file: pointmass_task06_seed005043.bag, task: 6}
+  - {file: pointmass_task06_seed005044.bag, task: 6}
+  - {file: pointmass_task06_seed005045.bag, task: 6}
+  - {file: pointmass_task06_seed005048.bag, task: 6}
+  - {file: pointmass_task06_seed005058.bag, task: 6}
+  - {file: pointmass_task06_seed005077.bag, task: 6}
+  - {file: pointmass_task06_seed005078.bag, task: 6}
+  - {file: pointmass_task06_seed005079.bag, task: 6}
+  - {file: pointmass_task06_seed005091.bag, task: 6}
+  - {file: pointmass_task06_seed005096.bag, task: 6}
+  - {file: pointmass_task06_seed005101.bag, task: 6}
+  - {file: pointmass_task06_seed005102.bag, task: 6}
+  - {file: pointmass_task06_seed005111.bag, task: 6}
+  - {file: pointmass_task06_seed005147.bag, task: 6}
+  - {file: pointmass_task06_seed005148.bag, task: 6}
+  - {file: pointmass_task06_seed005163.bag, task: 6}
+  - {file: pointmass_task06_seed005166.bag, task: 6}
+  - {file: pointmass_task06_seed005174.bag, task: 6}
+  - {file: pointmass_task06_seed005181.bag, task: 6}
+  - {file: pointmass_task06_seed005182.bag, task: 6}
+  - {file: pointmass_task06_seed005188.bag, task: 6}
+  - {file: pointmass_task06_seed005199.bag, task: 6}
+  - {file: pointmass_task06_seed005224.bag, task: 6}
+  - {file: pointmass_task06_seed005229.bag, task: 6}
+  - {file: pointmass_task06_seed005232.bag, task: 6}
+  - {file: pointmass_task06_seed005241.bag, task: 6}
+  - {file: pointmass_task06_seed005242.bag, task: 6}
+  - {file: pointmass_task06_seed005243.bag, task: 6}
+  - {file: pointmass_task06_seed005245.bag, task: 6}
+  - {file: pointmass_task06_seed005246.bag, task: 6}
+  - {file: pointmass_task06_seed005247.bag, task: 6}
+  - {file: pointmass_task06_seed005255.bag, task: 6}
+  - {file: pointmass_task06_seed005256.bag, task: 6}
+  - {file: pointmass_task06_seed005257.bag, task: 6}
+  - {file: pointmass_task06_seed005269.bag, task: 6}
+  - {file: pointmass_task06_seed005273.bag, task: 6}
+  - {file: pointmass_task06_seed005282.bag, task: 6}
+  - {file: pointmass_task06_seed005292.bag, task: 6}
+  - {file: pointmass_task06_seed005298.bag, task: 6}
+  - {file: pointmass_task06_seed005357.bag, task: 6}
+  - {file: pointmass_task06_seed005358.bag, task: 6}
+  - {file: pointmass_task06_seed005372.bag, task: 6}
+  - {file: pointmass_task06_seed005376.bag, task: 6}
+  - {file: pointmass_task06_seed005389.bag, task: 6}
+  - {file: pointmass_task06_seed005391.bag, task: 6}
+  - {file: pointmass_task06_seed005392.bag, task: 6}
+  - {file: pointmass_task06_seed005414.bag, task: 6}
+  - {file: pointmass_task06_seed005432.bag, task: 6}
+  - {file: pointmass_task06_seed005438.bag, task: 6}
+  - {file: pointmass_task06_seed005441.bag, task: 6}
+  - {file: pointmass_task06_seed005455.bag, task: 6}
+  - {file: pointmass_task06_seed005478.bag, task: 6}
+  - {file: pointmass_task06_seed005479.bag, task: 6}
+  - {file: pointmass_task06_seed005494.bag, task: 6}
+  - {file: pointmass_task06_seed005511.bag, task: 6}
+  - {file: pointmass_task06_seed005523.bag, task: 6}
+  - {file: pointmass_task06_seed005553.bag, task: 6}
+  - {file: pointmass_task06_seed005554.bag, task: 6}
+  - {file: pointmass_task06_seed005561.bag, task: 6}
+  - {file: pointmass_task06_seed005583.bag, task: 6}
+  - {file: pointmass_task06_seed005591.bag, task: 6}
+  - {file: pointmass_task06_seed005594.bag, task: 6}
+  - {file: pointmass_task07_seed005618.bag, task: 7}
+  - {file: pointmass_task07_seed005622.bag, task: 7}
+  - {file: pointmass_task07_seed005624.bag, task: 7}
+  - {file: pointmass_task07_seed005627.bag, task: 7}
+  - {file: pointmass_task07_seed005633.bag, task: 7}
+  - {file: pointmass_task07_seed005634.bag, task: 7}
+  - {file: pointmass_task07_seed005645.bag, task: 7}
+  - {file: pointmass_task07_seed005648.bag, task: 7}
+  - {file: pointmass_task07_seed005658.bag, task: 7}
+  - {file: pointmass_task07_seed005681.bag, task: 7}
+  - {file: pointmass_task07_seed005726.bag, task: 7}
+  - {file: pointmass_task07_seed005731.bag, task: 7}
+  - {file: pointmass_task07_seed005739.bag, task: 7}
+  - {file: pointmass_task07_seed005755.bag, task: 7}
+  - {file: pointmass_task07_seed005764.bag, task: 7}
+  - {file: pointmass_task07_seed005769.bag, task: 7}
+  - {file: pointmass_task07_seed005785.bag, task: 7}
+  - {file: pointmass_task07_seed005792.bag, task: 7}
+  - {file: pointmass_task07_seed005805.bag, task: 7}
+  - {file: pointmass_task07_seed005819.bag, task: 7}
+  - {file: pointmass_task07_seed005836.bag, task: 7}
+  - {file: pointmass_task07_seed005852.bag, task: 7}
+  - {file: pointmass_task07_seed005859.bag, task: 7}
+  - {file: pointmass_task07_seed005860.bag, task: 7}
+  - {file: pointmass_task07_seed005869.bag, task: 7}
+  - {file: pointmass_task07_seed005886.bag, task: 7}
+  - {file: pointmass_task07_seed005889.bag, task: 7}
+  - {file: pointmass_task07_seed005893.bag, task: 7}
+  - {file: pointmass_task07_seed005909.bag, task: 7}
+  - {file: pointmass_task07_seed005911.bag, task: 7}
+  - {file: pointmass_task07_seed005934.bag, task: 7}
+  - {file: pointmass_task07_seed005940.bag, task: 7}
+  - {file: pointmass_task07_seed005943.bag, task: 7}
+  - {file: pointmass_task07_seed005948.bag, task: 7}
+  - {file: pointmass_task07_seed005954.bag, task: 7}
+  - {file: pointmass_task07_seed005957.bag, task: 7}
+  - {file: pointmass_task07_seed005962.bag, task: 7}
+  - {file: pointmass_task07_seed005966.bag, task: 7}
+  - {file: pointmass_task07_seed005969.bag, task: 7}
+  - {file: pointmass_task07_seed005979.bag, task: 7}
+  - {file: pointmass_task07_seed005989.bag, task: 7}
+  - {file: pointmass_task07_seed006029.bag, task: 7}
+  - {file: pointmass_task07_seed006031.bag, task: 7}
+  - {file: pointmass_task07_seed006035.bag, task: 7}
+  - {file: pointmass_task07_seed006044.bag, task: 7}
+  - {file: pointmass_task07_seed006066.bag, task: 7}
+  - {file: pointmass_task07_seed006069.bag, task: 7}
+  - {file: pointmass_task07_seed006080.bag, task: 7}
+  - {file: pointmass_task07_seed006083.bag, task: 7}
+  - {file: pointmass_task07_seed006094.bag, task: 7}
+  - {file: pointmass_task07_seed006095.bag, task: 7}
+  - {file: pointmass_task07_seed006116.bag, task: 7}
+  - {file: pointmass_task07_seed006129.bag, task: 7}
+  - {file: pointmass_task07_seed006134.bag, task: 7}
+  - {file: pointmass_task07_seed006138.bag, task: 7}
+  - {file: pointmass_task07_seed006155.bag, task: 7}
+  - {file: pointmass_task07_seed006168.bag, task: 7}
+  - {file: pointmass_task07_seed006170.bag, task: 7}
+  - {file: pointmass_task07_seed006186.bag, task: 7}
+  - {file: pointmass_task07_seed006190.bag, task: 7}
+  - {file: pointmass_task07_seed006192.bag, task: 7}
+  - {file: pointmass_task07_seed006193.bag, task: 7}
+  - {file: pointmass_task07_seed006216.bag, task: 7}
+  - {file: pointmass_task07_seed006218.bag, task: 7}
+  - {file: pointmass_task07_seed006223.bag, task: 7}
+  - {file: pointmass_task07_seed006226.bag, task: 7}
+  - {file: pointmass_task07_seed006237.bag, task: 7}
+  - {file: pointmass_task07_seed006241.bag, task: 7}
+  - {file: pointmass_task07_seed006293.bag, task: 7}
+  - {file: pointmass_task07_seed006316.bag, task: 7}
+  - {file: pointmass_task07_seed006324.bag, task: 7}
+  - {file: pointmass_task07_seed006336.bag, task: 7}
+  - {file: pointmass_task07_seed006341.bag, task: 7}
+  - {file: pointmass_task07_seed006351.bag, task: 7}
+  - {file: pointmass_task07_seed006357.bag, task: 7}
+  - {file: pointmass_task07_seed006361.bag, task: 7}
+  - {file: pointmass_task07_seed006374.bag, task: 7}
+  - {file: pointmass_task07_seed006376.bag, task: 7}
+  - {file: pointmass_task07_seed006394.bag, task: 7}
+  - {file: pointmass_task07_seed006398.bag, task: 7}
+  - {file: pointmass_task08_seed006420.bag, task: 8}
+  - {file: pointmass_task08_seed006428.bag, task: 8}
+  - {file: pointmass_task08_seed006438.bag, task: 8}
+  - {file: pointmass_task08_seed006457.bag, task: 8}
+  - {file: pointmass_task08_seed006476.bag, task: 8}
+  - {file: pointmass_task08_seed006489.bag, task: 8}
+  - {file: pointmass_task08_seed006497.bag, task: 8}
+  - {file: pointmass_task08_seed006502.bag, task: 8}
+  - {file: pointmass_task08_seed006518.bag, task: 8}
+  - {file: pointmass_task08_seed006534.bag, task: 8}
+  - {file: pointmass_task08_seed006539.bag, task: 8}
+  - {file: pointmass_task08_seed006544.bag, task: 8}
+  - {file: pointmass_task08_seed006564.bag, task: 8}
+  - {file: pointmass_task08_seed006584.bag, task: 8}
+  - {file: pointmass_task08_seed006586.bag, task: 8}
+  - {file: pointmass_task08_seed006610.bag, task: 8}
+  - {file: pointmass_task08_seed006611.bag, task: 8}
+  - {file: pointmass_task08_seed006614.bag, task: 8}
+  - {file: pointmass_task08_seed006630.bag, task: 8}
+  - {file: pointmass_task08_seed006632.bag, task: 8}
+  - {file: pointmass_task08_seed006643.bag, task: 8}
+  - {file: pointmass_task08_seed006644.bag, task: 8}
+  - {file: pointmass_task08_seed006649.bag, task: 8}
+  - {file: pointmass_task08_seed006658.bag, task: 8}
+  - {file: pointmass_task08_seed006674.bag, task: 8}
+  - {file: pointmass_task08_seed006684.bag, task: 8}
+  - {file: pointmass_task08_seed006690.bag, task: 8}
+  - {file: pointmass_task08_seed006706.bag, task: 8}
+  - {file: pointmass_task08_seed006717.bag, task: 8}
+  - {file: pointmass_task08_seed006725.bag, task: 8}
+  - {file: pointmass_task08_seed006726.bag, task: 8}
+  - {file: pointmass_task08_seed006754.bag, task: 8}
+  - {file: pointmass_task08_seed006756.bag, task: 8}
+  - {file: pointmass_task08_seed006758.bag, task: 8}
+  - {file: pointmass_task08_seed006769.bag, task: 8}
+  - {file: pointmass_task08_seed006788.bag, task: 8}
+  - {file: pointmass_task08_seed006789.bag, task: 8}
+  - {file: pointmass_task08_seed006804.bag, task: 8}
+  - {file: pointmass_task08_seed006825.bag, task: 8}
+  - {file: pointmass_task08_seed006836.bag, task: 8}
+  - {file: pointmass_task08_seed006841.bag, task: 8}
+  - {file: pointmass_task08_seed006853.bag, task: 8}
+  - {file: pointmass_task08_seed006856.bag, task: 8}
+  - {file: pointmass_task08_seed006874.bag, task: 8}
+  - {file: pointmass_task08_seed006896.bag, task: 8}
+  - {file: pointmass_task08_seed006899.bag, task: 8}
+  - {file: pointmass_task08_seed006909.bag, task: 8}
+  - {file: pointmass_task08_seed006932.bag, task: 8}
+  - {file: pointmass_task08_seed006934.bag, task: 8}
+  - {file: pointmass_task08_seed006941.bag, task: 8}
+  - {file: pointmass_task08_seed006954.bag, task: 8}
+  - {file: pointmass_task08_seed006955.bag, task: 8}
+  - {file: pointmass_task08_seed006962.bag, task: 8}
+  - {file: pointmass_task08_seed006963.bag, task: 8}
+  - {file: pointmass_task08_seed006983.bag, task: 8}
+  - {file: pointmass_task08_seed006990.bag, task: 8}
+  - {file: pointmass_task08_seed006996.bag, task: 8}
+  - {file: pointmass_task08_seed006999.bag, task: 8}
+  - {file: pointmass_task08_seed007000.bag, task: 8}
+  - {file: pointmass_task08_seed007006.bag, task: 8}
+  - {file: pointmass_task08_seed007009.bag, task: 8}
+  - {file: pointmass_task08_seed007014.bag, task: 8}
+  - {file: pointmass_task08_seed007019.bag, task: 8}
+  - {file: pointmass_task08_seed007026.bag, task: 8}
+  - {file: pointmass_task08_seed007028.bag, task: 8}
+  - {file: pointmass_task08_seed007031.bag, task: 8}
+  - {file: pointmass_task08_seed007042.bag, task: 8}
+  - {file: pointmass_task08_seed007046.bag, task: 8}
+  - {file: pointmass_task08_seed007052.bag, task: 8}
+  - {file: pointmass_task08_seed007062.bag, task: 8}
+  - {file: pointmass_task08_seed007091.bag, task: 8}
+  - {file: pointmass_task08_seed007101.bag, task: 8}
+  - {file: pointmass_task08_seed007104.bag, task: 8}
+  - {file: pointmass_task08_seed007107.bag, task: 8}
+  - {file: pointmass_task08_seed007113.bag, task: 8}
+  - {file: pointmass_task08_seed007121.bag, task: 8}
+  - {file: pointmass_task08_seed007156.bag, task: 8}
+  - {file: pointmass_task08_seed007165.bag, task: 8}
+  - {file: pointmass_task08_seed007193.bag, task: 8}
+  - {file: pointmass_task08_seed007195.bag, task: 8}
+held_out:
+  - {file: pointmass_task09_seed007200.bag, task: 9}
+  - {file: pointmass_task09_seed007201.bag, task: 9}
+  - {file: pointmass_task09_seed007202.bag, task: 9}
+  - {file: pointmass_task09_seed007203.bag, task: 9}
+  - {file: pointmass_task09_seed007204.bag, task: 9}
+  - {file: pointmass_task09_seed007205.bag, task: 9}
+  - {file: pointmass_task09_seed007206.bag, task: 9}
+  - {file: pointmass_task09_seed007207.bag, task: 9}
+  - {file: pointmass_task09_seed007208.bag, task: 9}
+  - {file: pointmass_task09_seed007209.bag, task: 9}
+  - {file: pointmass_task09_seed007210.bag, task: 9}
+  - {file: pointmass_task09_seed007211.bag, task: 9}
+  - {file: pointmass_task09_seed007212.bag, task: 9}
+  - {file: pointmass_task09_seed007213.bag, task: 9}
+  - {file: pointmass_task09_seed007214.bag, task: 9}
+  - {file: pointmass_task09_seed007215.bag, task: 9}
+  - {file: pointmass_task09_seed007216.bag, task: 9}
+  - {file: pointmass_task09_seed007217.bag, task: 9}
+  - {file: pointmass_task09_seed007218.bag, task: 9}
+  - {file: pointmass_task09_seed007219.bag, task: 9}
+  - {file: pointmass_task09_seed007220.bag, task: 9}
+  - {file: pointmass_task09_seed007221.bag, task: 9}
+  - {file: pointmass_task09_seed007222.bag, task: 9}
+  - {file: pointmass_task09_seed007223.bag, task: 9}
+  - {file: pointmass_task09_seed007224.bag, task: 9}
+  - {file: pointmass_task09_seed007225.bag, task: 9}
+  - {file: pointmass_task09_seed007226.bag, task: 9}
+  - {file: pointmass_task09_seed007227.bag, task: 9}
+  - {file: pointmass_task09_seed007228.bag, task: 9}
+  - {file: pointmass_task09_seed007229.bag, task: 9}
+  - {file: pointmass_task09_seed007230.bag, task: 9}
+  - {file: pointmass_task09_seed007231.bag, task: 9}
+  - {file: pointmass_task09_seed007232.bag, task: 9}
+  - {file: pointmass_task09_seed007233.bag, task: 9}
+  - {file: pointmass_task09_seed007234.bag, task: 9}
+  - {file: pointmass_task09_seed007235.bag, task: 9}
+  - {file: pointmass_task09_seed007236.bag, task: 9}
+  - {file: pointmass_task09_seed007237.bag, task: 9}
+  - {file: pointmass_task09_seed007238.bag, task: 9}
+  - {file: pointmass_task09_seed007239.bag, task: 9}
+  - {file: pointmass_task09_seed007240.bag, task: 9}
+  - {file: pointmass_task09_seed007241.bag, task: 9}
+  - {file: pointmass_task09_seed007242.bag, task: 9}
+  - {file: pointmass_task09_seed007243.bag, task: 9}
+  - {file: pointmass_task09_seed007244.bag, task: 9}
+  - {file: pointmass_task09_seed007245.bag, task: 9}
+  - {file: pointmass_task09_seed007246.bag, task: 9}
+  - {file: pointmass_task09_seed007247.bag, task: 9}
+  - {file: pointmass_task09_seed007248.bag, task: 9}
+  - {file: pointmass_task09_seed007249.bag, task: 9}
+  - {file: pointmass_task09_seed007250.bag, task: 9}
+  - {file: pointmass_task09_seed007251.bag, task: 9}
+  - {file: pointmass_task09_seed007252.bag, task: 9}
+  - {file: pointmass_task09_seed007253.bag, task: 9}
+  - {file: pointmass_task09_seed007254.bag, task: 9}
+  - {file: pointmass_task09_seed007255.bag, task: 9}
+  - {file: pointmass_task09_seed007256.bag, task: 9}
+  - {file: pointmass_task09_seed007257.bag, task: 9}
+  - {file: pointmass_task09_seed007258.bag, task: 9}
+  - {file: pointmass_task09_seed007259.bag, task: 9}
+  - {file: pointmass_task09_seed007260.bag, task: 9}
+  - {file: pointmass_task09_seed007261.bag, task: 9}
+  - {file: pointmass_task09_seed007262.bag, task: 9}
+  - {file: pointmass_task09_seed007263.bag, task: 9}
+  - {file: pointmass_task09_seed007264.bag, task: 9}
+  - {file: pointmass_task09_seed007265.bag, task: 9}
+  - {file: pointmass_task09_seed007266.bag, task: 9}
+  - {file: pointmass_task09_seed007267.bag, task: 9}
+  - {file: pointmass_task09_seed007268.bag, task: 9}
+  - {file: pointmass_task09_seed007269.bag, task: 9}
+  - {file: pointmass_task09_seed007270.bag, task: 9}
+  - {file: pointmass_task09_seed007271.bag, task: 9}
+  - {file: pointmass_task09_seed007272.bag, task: 9}
+  - {file: pointmass_task09_seed007273.bag, task: 9}
+  - {file: pointmass_task09_seed007274.bag, task: 9}
+  - {file: pointmass_task09_seed007275.bag, task: 9}
+  - {file: pointmass_task09_seed007276.bag, task: 9}
+  - {file: pointmass_task09_seed007277.bag, task: 9}
+  - {file: pointmass_task09_seed007278.bag, task: 9}
+  - {file: pointmass_task09_seed007279.bag, task: 9}
+  - {file: pointmass_task09_seed007280.bag, task: 9}
+  - {file: pointmass_task09_seed007281.bag, task: 9}
+  - {file: pointmass_task09_seed007282.bag, task: 9}
+  - {file: pointmass_task09_seed007283.bag, task: 9}
+  - {file: pointmass_task09_seed007284.bag, task: 9}
+  - {file: pointmass_task09_seed007285.bag, task: 9}
+  - {file: pointmass_task09_seed007286.bag, task: 9}
+  - {file: pointmass_task09_seed007287.bag, task: 9}
+  - {file: pointmass_task09_seed007288.bag, task: 9}
+  - {file: pointmass_task09_seed007289.bag, task: 9}
+  - {file: pointmass_task09_seed007290.bag, task: 9}
+  - {file: pointmass_task09_seed007291.bag, task: 9}
+  - {file: pointmass_task09_seed007292.bag, task: 9}
+  - {file: pointmass_task09_seed007293.bag, task: 9}
+  - {file: pointmass_task09_seed007294.bag, task: 9}
+  - {file: pointmass_task09_seed007295.bag, task: 9}
+  - {file: pointmass_task09_seed007296.bag, task: 9}
+  - {file: pointmass_task09_seed007297.bag, task: 9}
+  - {file: pointmass_task09_seed007298.bag, task: 9}
+  - {file: pointmass_task09_seed007299.bag, task: 9}
+  - {file: pointmass_task09_seed007300.bag, task: 9}
+  - {file: pointmass_task09_seed007301.bag, task: 9}
+  - {file: pointmass_task09_seed007302.bag, task: 9}
+  - {file: pointmass_task09_seed007303.bag, task: 9}
+  - {file: pointmass_task09_seed007304.bag, task: 9}
+  - {file: pointmass_task09_seed007305.bag, task: 9}
+  - {file: pointmass_task09_seed007306.bag, task: 9}
+  - {file: pointmass_task09_seed007307.bag, task: 9}
+  - {file: pointmass_task09_seed007308.bag, task: 9}
+  - {file: pointmass_task09_seed007309.bag, task: 9}
+  - {file: pointmass_task09_seed007310.bag, task: 9}
+  - {file: pointmass_task09_seed007311.bag, task: 9}
+  - {file: pointmass_task09_seed007312.bag, task: 9}
+  - {file: pointmass_task09_seed007313.bag, task: 9}
+  - {file: pointmass_task09_seed007314.bag, task: 9}
+  - {file: pointmass_task09_seed007315.bag, task: 9}
+  - {file: pointmass_task09_seed007316.bag, task: 9}
+  - {file: pointmass_task09_seed007317.bag, task: 9}
+  - {file: pointmass_task09_seed007318.bag, task: 9}
+  - {file: pointmass_task09_seed007319.bag, task: 9}
+  - {file: pointmass_task09_seed007320.bag, task: 9}
+  - {file: pointmass_task09_seed007321.bag, task: 9}
+  - {file: pointmass_task09_seed007322.bag, task: 9}
+  - {file: pointmass_task09_seed007323.bag, task: 9}
+  - {file: pointmass_task09_seed007324.bag, task: 9}
+  - {file: pointmass_task09_seed007325.bag, task: 9}
+  - {file: pointmass_task09_seed007326.bag, task: 9}
+  - {file: pointmass_task09_seed007327.bag, task: 9}
+  - {file: pointmass_task09_seed007328.bag, task: 9}
+  - {file: pointmass_task09_seed007329.bag, task: 9}
+  - {file: pointmass_task09_seed007330.bag, task: 9}
+  - {file: pointmass_task09_seed007331.bag, task: 9}
+  - {file: pointmass_task09_seed007332.bag, task: 9}
+  - {file: pointmass_task09_seed007333.bag, task: 9}
+  - {file: pointmass_task09_seed007334.bag, task: 9}
+  - {file: pointmass_task09_seed007335.bag, task: 9}
+  - {file: pointmass_task09_seed007336.bag, task: 9}
+  - {file: pointmass_task09_seed007337.bag, task: 9}
+  - {file: pointmass_task09_seed007338.bag, task: 9}
+  - {file: pointmass_task09_seed007339.bag, task: 9}
+  - {file: pointmass_task09_seed007340.bag, task: 9}
+  - {file: pointmass_task09_seed007341.bag, task: 9}
+  - {file: pointmass_task09_seed007342.bag, task: 9}
+  - {file: pointmass_task09_seed007343.bag, task: 9}
+  - {file: pointmass_task09_seed007344.bag, task: 9}
+  - {file: pointmass_task09_seed007345.bag, task: 9}
+  - {file: pointmass_task09_seed007346.bag, task: 9}
+  - {file: pointmass_task09_seed007347.bag, task: 9}
+  - {file: pointmass_task09_seed007348.bag, task: 9}
+  - {file: pointmass_task09_seed007349.bag, task: 9}
+  - {file: pointmass_task09_seed007350.bag, task: 9}
+  - {file: pointmass_task09_seed007351.bag, task: 9}
+  - {file: pointmass_task09_seed007352.bag, task: 9}
+  - {file: pointmass_task09_seed007353.bag, task: 9}
+  - {file: pointmass_task09_seed007354.bag, task: 9}
+  - {file: pointmass_task09_seed007355.bag, task: 9}
+  - {file: pointmass_task09_seed007356.bag, task: 9}
+  - {file: pointmass_task09_seed007357.bag, task: 9}
+  - {file: pointmass_task09_seed007358.bag, task: 9}
+  - {file: pointmass_task09_seed007359.bag, task: 9}
+  - {file: pointmass_task09_seed007360.bag, task: 9}
+  - {file: pointmass_task09_seed007361.bag, task: 9}
+  - {file: pointmass_task09_seed007362.bag, task: 9}
+  - {file: pointmass_task09_seed007363.bag, task: 9}
+  - {file: pointmass_task09_seed007364.bag, task: 9}
+  - {file: pointmass_task09_seed007365.bag, task: 9}
+  - {file: pointmass_task09_seed007366.bag, task: 9}
+  - {file: pointmass_task09_seed007367.bag, task: 9}
+  - {file: pointmass_task09_seed007368.bag, task: 9}
+  - {file: pointmass_task09_seed007369.bag, task: 9}
+  - {file: pointmass_task09_seed007370.bag, task: 9}
+  - {file: pointmass_task09_seed007371.bag, task: 9}
+  - {file: pointmass_task09_seed007372.bag, task: 9}
+  - {file: pointmass_task09_seed007373.bag, task: 9}
+  - {file: pointmass_task09_seed007374.bag, task: 9}
+  - {file: pointmass_task09_seed007375.bag, task: 9}
+  - {file: pointmass_task09_seed007376.bag, task: 9}
+  - {file: pointmass_task09_seed007377.bag, task: 9}
+  - {file: pointmass_task09_seed007378.bag, task: 9}
+  - {file: pointmass_task09_seed007379.bag, task: 9}
+  - {file: pointmass_task09_seed007380.bag, task: 9}
+  - {file: pointmass_task09_seed007381.bag, task: 9}
+  - {file: pointmass_task09_seed007382.bag, task: 9}
+  - {file: pointmass_task09_seed007383.bag, task: 9}
+  - {file: pointmass_task09_seed007384.bag, task: 9}
+  - {file: pointmass_task09_seed007385.bag, task: 9}
+  - {file: pointmass_task09_seed007386.bag, task: 9}
+  - {file: pointmass_task09_seed007387.bag, task: 9}
+  - {file: pointmass_task09_seed007388.bag, task: 9}
+  - {file: pointmass_task09_seed007389.bag, task: 9}
+  - {file: pointmass_task09_seed007390.bag, task: 9}
+  - {file: pointmass_task09_seed007391.bag, task: 9}
+  - {file: pointmass_task09_seed007392.bag, task: 9}
+  - {file: pointmass_task09_seed007393.bag, task: 9}
+  - {file: pointmass_task09_seed007394.bag, task: 9}
+  - {file: pointmass_task09_seed007395.bag, task: 9}
+  - {file: pointmass_task09_seed007396.bag, task: 9}
+  - {file: pointmass_task09_seed007397.bag, task: 9}
+  - {file: pointmass_task09_seed007398.bag, task: 9}
+  - {file: pointmass_task09_seed007399.bag, task: 9}
+  - {file: pointmass_task09_seed007400.bag, task: 9}
+  - {file: pointmass_task09_seed007401.bag, task: 9}
+  - {file: pointmass_task09_seed007402.bag, task: 9}
+  - {file: pointmass_task09_seed007403.bag, task: 9}
+  - {file: pointmass_task09_seed007404.bag, task: 9}
+  - {file: pointmass_task09_seed007405.bag, task: 9}
+  - {file: pointmass_task09_seed007406.bag, task: 9}
+  - {file: pointmass_task09_seed007407.bag, task: 9}
+  - {file: pointmass_task09_seed007408.bag, task: 9}
+  - {file: pointmass_task09_seed007409.bag, task: 9}
+  - {file: pointmass_task09_seed007410.bag, task: 9}
+  - {file: pointmass_task09_seed007411.bag, task: 9}
+  - {file: pointmass_task09_seed007412.bag, task: 9}
+  - {file: pointmass_task09_seed007413.bag, task: 9}
+  - {file: pointmass_task09_seed007414.bag, task: 9}
+  - {file: pointmass_task09_seed007415.bag, task: 9}
+  - {file: pointmass_task09_seed007416.bag, task: 9}
+  - {file: pointmass_task09_seed007417.bag, task: 9}
+  - {file: pointmass_task09_seed007418.bag, task: 9}
+  - {file: pointmass_task09_seed007419.bag, task: 9}
+  - {file: pointmass_task09_seed007420.bag, task: 9}
+  - {file: pointmass_task09_seed007421.bag, task: 9}
+  - {file: pointmass_task09_seed007422.bag, task: 9}
+  - {file: pointmass_task09_seed007423.bag, task: 9}
+  - {file: pointmass_task09_seed007424.bag, task: 9}
+  - {file: pointmass_task09_seed007425.bag, task: 9}
+  - {file: pointmass_task09_seed007426.bag, task: 9}
+  - {file: pointmass_task09_seed007427.bag, task: 9}
+  - {file: pointmass_task09_seed007428.bag, task: 9}
+  - {file: pointmass_task09_seed007429.bag, task: 9}
+  - {file: pointmass_task09_seed007430.bag, task: 9}
+  - {file: pointmass_task09_seed007431.bag, task: 9}
+  - {file: pointmass_task09_seed007432.bag, task: 9}
+  - {file: pointmass_task09_seed007433.bag, task: 9}
+  - {file: pointmass_task09_seed007434.bag, task: 9}
+  - {file: pointmass_task09_seed007435.bag, task: 9}
+  - {file: pointmass_task09_seed007436.bag, task: 9}
+  - {file: pointmass_task09_seed007437.bag, task: 9}
+  - {file: pointmass_task09_seed007438.bag, task: 9}
+  - {file: pointmass_task09_seed007439.bag, task: 9}
+  - {file: pointmass_task09_seed007440.bag, task: 9}
+  - {file: pointmass_task09_seed007441.bag, task: 9}
+  - {file: pointmass_task09_seed007442.bag, task: 9}
+  - {file: pointmass_task09_seed007443.bag, task: 9}
+  - {file: pointmass_task09_seed007444.bag, task: 9}
+  - {file: pointmass_task09_seed007445.bag, task: 9}
+  - {file: pointmass_task09_seed007446.bag, task: 9}
+  - {file: pointmass_task09_seed007447.bag, task: 9}
+  - {file: pointmass_task09_seed007448.bag, task: 9}
+  - {file: pointmass_task09_seed007449.bag, task: 9}
+  - {file: pointmass_task09_seed007450.bag, task: 9}
+  - {file: pointmass_task09_seed007451.bag, task: 9}
+  - {file: pointmass_task09_seed007452.bag, task: 9}
+  - {file: pointmass_task09_seed007453.bag, task: 9}
+  - {file: pointmass_task09_seed007454.bag, task: 9}
+  - {file: pointmass_task09_seed007455.bag, task: 9}
+  - {file: pointmass_task09_seed007456.bag, task: 9}
+  - {file: pointmass_task09_seed007457.bag, task: 9}
+  - {file: pointmass_task09_seed007458.bag, task: 9}
+  - {file: pointmass_task09_seed007459.bag, task: 9}
+  - {file: pointmass_task09_seed007460.bag, task: 9}
+  - {file: pointmass_task09_seed007461.bag, task: 9}
+  - {file: pointmass_task09_seed007462.bag, task: 9}
+  - {file: pointmass_task09_seed007463.bag, task: 9}
+  - {file: pointmass_task09_seed007464.bag, task: 9}
+  - {file: pointmass_task09_seed007465.bag, task: 9}
+  - {file: pointmass_task09_seed007466.bag, task: 9}
+  - {file: pointmass_task09_seed007467.bag, task: 9}
+  - {file: pointmass_task09_seed007468.bag, task: 9}
+  - {file: pointmass_task09_seed007469.bag, task: 9}
+  - {file: pointmass_task09_seed007470.bag, task: 9}
+  - {file: pointmass_task09_seed007471.bag, task: 9}
+  - {file: pointmass_task09_seed007472.bag, task: 9}
+  - {file: pointmass_task09_seed007473.bag, task: 9}
+  - {file: pointmass_task09_seed007474.bag, task: 9}
+  - {file: pointmass_task09_seed007475.bag, task: 9}
+  - {file: pointmass_task09_seed007476.bag, task: 9}
+  - {file: pointmass_task09_seed007477.bag, task: 9}
+  - {file: pointmass_task09_seed007478.bag, task: 9}
+  - {file: pointmass_task09_seed007479.bag, task: 9}
+  - {file: pointmass_task09_seed007480.bag, task: 9}
+  - {file: pointmass_task09_seed007481.bag, task: 9}
+  - {file: pointmass_task09_seed007482.bag, task: 9}
+  - {file: pointmass_task09_seed007483.bag, task: 9}
+  - {file: pointmass_task09_seed007484.bag, task: 9}
+  - {file: pointmass_task09_seed007485.bag, task: 9}
+  - {file: pointmass_task09_seed007486.bag, task: 9}
+  - {file: pointmass_task09_seed007487.bag, task: 9}
+  - {file: pointmass_task09_seed007488.bag, task: 9}
+  - {file: pointmass_task09_seed007489.bag, task: 9}
+  - {file: pointmass_task09_seed007490.bag, task: 9}
+  - {file: pointmass_task09_seed007491.bag, task: 9}
+  - {file: pointmass_task09_seed007492.bag, task: 9}
+  - {file: pointmass_task09_seed007493.bag, task: 9}
+  - {file: pointmass_task09_seed007494.bag, task: 9}
+  - {file: pointmass_task09_seed007495.bag, task: 9}
+  - {file: pointmass_task09_seed007496.bag, task: 9}
+  - {file: pointmass_task09_seed007497.bag, task: 9}
+  - {file: pointmass_task09_seed007498.bag, task: 9}
+  - {file: pointmass_task09_seed007499.bag, task: 9}
+  - {file: pointmass_task09_seed007500.bag, task: 9}
+  - {file: pointmass_task09_seed007501.bag, task: 9}
+  - {file: pointmass_task09_seed007502.bag, task: 9}
+  - {file: pointmass_task09_seed007503.bag, task: 9}
+  - {file: pointmass_task09_seed007504.bag, task: 9}
+  - {file: pointmass_task09_seed007505.bag, task: 9}
+  - {file: pointmass_task09_seed007506.bag, task: 9}
+  - {file: pointmass_task09_seed007507.bag, task: 9}
+  - {file: pointmass_task09_seed007508.bag, task: 9}
+  - {file: pointmass_task09_seed007509.bag, task: 9}
+  - {file: pointmass_task09_seed007510.bag, task: 9}
+  - {file: pointmass_task09_seed007511.bag, task: 9}
+  - {file: pointmass_task09_seed007512.bag, task: 9}
+  - {file: pointmass_task09_seed007513.bag, task: 9}
+  - {file: pointmass_task09_seed007514.bag, task: 9}
+  - {file: pointmass_task09_seed007515.bag, task: 9}
+  - {file: pointmass_task09_seed007516.bag, task: 9}
+  - {file: pointmass_task09_seed007517.bag, task: 9}
+  - {file: pointmass_task09_seed007518.bag, task: 9}
+  - {file: pointmass_task09_seed007519.bag, task: 9}
+  - {file: pointmass_task09_seed007520.bag, task: 9}
+  - {file: pointmass_task09_seed007521.bag, task: 9}
+  - {file: pointmass_task09_seed007522.bag, task: 9}
+  - {file: pointmass_task09_seed007523.bag, task: 9}
+  - {file: pointmass_task09_seed007524.bag, task: 9}
+  - {file: pointmass_task09_seed007525.bag, task: 9}
+  - {file: pointmass_task09_seed007526.bag, task: 9}
+  - {file: pointmass_task09_seed007527.bag, task: 9}
+  - {file: pointmass_task09_seed007528.bag, task: 9}
+  - {file: pointmass_task09_seed007529.bag, task: 9}
+  - {file: pointmass_task09_seed007530.bag, task: 9}
+  - {file: pointmass_task09_seed007531.bag, task: 9}
+  - {file: pointmass_task09_seed007532.bag, task: 9}
+  - {file: pointmass_task09_seed007533.bag, task: 9}
+  - {file: pointmass_task09_seed007534.bag, task: 9}
+  - {file: pointmass_task09_seed007535.bag, task: 9}
+  - {file: pointmass_task09_seed007536.bag, task: 9}
+  - {file: pointmass_task09_seed007537.bag, task: 9}
+  - {file: pointmass_task09_seed007538.bag, task: 9}
+  - {file: pointmass_task09_seed007539.bag, task: 9}
+  - {file: pointmass_task09_seed007540.bag, task: 9}
+  - {file: pointmass_task09_seed007541.bag, task: 9}
+  - {file: pointmass_task09_seed007542.bag, task: 9}
+  - {file: pointmass_task09_seed007543.bag, task: 9}
+  - {file: pointmass_task09_seed007544.bag, task: 9}
+  - {file: pointmass_task09_seed007545.bag, task: 9}
+  - {file: pointmass_task09_seed007546.bag, task: 9}
+  - {file: pointmass_task09_seed007547.bag, task: 9}
+  - {file: pointmass_task09_seed007548.bag, task: 9}
+  - {file: pointmass_task09_seed007549.bag, task: 9}
+  - {file: pointmass_task09_seed007550.bag, task: 9}
+  - {file: pointmass_task09_seed007551.bag, task: 9}
+  - {file: pointmass_task09_seed007552.bag, task: 9}
+  - {file: pointmass_task09_seed007553.bag, task: 9}
+  - {file: pointmass_task09_seed007554.bag, task: 9}
+  - {file: pointmass_task09_seed007555.bag, task: 9}
+  - {file: pointmass_task09_seed007556.bag, task: 9}
+  - {file: pointmass_task09_seed007557.bag, task: 9}
+  - {file: pointmass_task09_seed007558.bag, task: 9}
+  - {file: pointmass_task09_seed007559.bag, task: 9}
+  - {file: pointmass_task09_seed007560.bag, task: 9}
+  - {file: pointmass_task09_seed007561.bag, task: 9}
+  - {file: pointmass_task09_seed007562.bag, task: 9}
+  - {file: pointmass_task09_seed007563.bag, task: 9}
+  - {file: pointmass_task09_seed007564.bag, task: 9}
+  - {file: pointmass_task09_seed007565.bag, task: 9}
+  - {file: pointmass_task09_seed007566.bag, task: 9}
+  - {file: pointmass_task09_seed007567.bag, task: 9}
+  - {file: pointmass_task09_seed007568.bag, task: 9}
+  - {file: pointmass_task09_seed007569.bag, task: 9}
+  - {file: pointmass_task09_seed007570.bag, task: 9}
+  - {file: pointmass_task09_seed007571.bag, task: 9}
+  - {file: pointmass_task09_seed007572.bag, task: 9}
+  - {file: pointmass_task09_seed007573.bag, task: 9}
+  - {file: pointmass_task09_seed007574.bag, task: 9}
+  - {file: pointmass_task09_seed007575.bag, task: 9}
+  - {file: pointmass_task09_seed007576.bag, task: 9}
+  - {file: pointmass_task09_seed007577.bag, task: 9}
+  - {file: pointmass_task09_seed007578.bag, task: 9}
+  - {file: pointmass_task09_seed007579.bag, task: 9}
+  - {file: pointmass_task09_seed007580.bag, task: 9}
+  - {file: pointmass_task09_seed007581.bag, task: 9}
+  - {file: pointmass_task09_seed007582.bag, task: 9}
+  - {file: pointmass_task09_seed007583.bag, task: 9}
+  - {file: pointmass_task09_seed007584.bag, task: 9}
+  - {file: pointmass_task09_seed007585.bag, task: 9}
+  - {file: pointmass_task09_seed007586.bag, task: 9}
+  - {file: pointmass_task09_seed007587.bag, task: 9}
+  - {file: pointmass_task09_seed007588.bag, task: 9}
+  - {file: pointmass_task09_seed007589.bag, task: 9}
+  - {file: pointmass_task09_seed007590.bag, task: 9}
+  - {file: pointmass_task09_seed007591.bag, task: 9}
+  - {file: pointmass_task09_seed007592.bag, task: 9}
+  - {file: pointmass_task09_seed007593.bag, task: 9}
+  - {file: pointmass_task09_seed007594.bag, task: 9}
+  - {file: pointmass_task09_seed007595.bag, task: 9}
+  - {file: pointmass_task09_seed007596.bag, task: 9}
+  - {file: pointmass_task09_seed007597.bag, task: 9}
+  - {file: pointmass_task09_seed007598.bag, task: 9}
+  - {file: pointmass_task09_seed007599.bag, task: 9}
+  - {file: pointmass_task09_seed007600.bag, task: 9}
+  - {file: pointmass_task09_seed007601.bag, task: 9}
+  - {file: pointmass_task09_seed007602.bag, task: 9}
+  - {file: pointmass_task09_seed007603.bag, task: 9}
+  - {file: pointmass_task09_seed007604.bag, task: 9}
+  - {file: pointmass_task09_seed007605.bag, task: 9}
+  - {file: pointmass_task09_seed007606.bag, task: 9}
+  - {file: pointmass_task09_seed007607.bag, task: 9}
+  - {file: pointmass_task09_seed007608.bag, task: 9}
+  - {file: pointmass_task09_seed007609.bag, task: 9}
+  - {file: pointmass_task09_seed007610.bag, task: 9}
+  - {file: pointmass_task09_seed007611.bag, task: 9}
+  - {file: pointmass_task09_seed007612.bag, task: 9}
+  - {file: pointmass_task09_seed007613.bag, task: 9}
+  - {file: pointmass_task09_seed007614.bag, task: 9}
+  - {file: pointmass_task09_seed007615.bag, task: 9}
+  - {file: pointmass_task09_seed007616.bag, task: 9}
+  - {file: pointmass_task09_seed007617.bag, task: 9}
+  - {file: pointmass_task09_seed007618.bag, task: 9}
+  - {file: pointmass_task09_seed007619.bag, task: 9}
+  - {file: pointmass_task09_seed007620.bag, task: 9}
+  - {file: pointmass_task09_seed007621.bag, task: 9}
+  - {file: pointmass_task09_seed007622.bag, task: 9}
+  - {file: pointmass_task09_seed007623.bag, task: 9}
+  - {file: pointmass_task09_seed007624.bag, task: 9}
+  - {file: pointmass_task09_seed007625.bag, task: 9}
+  - {file: pointmass_task09_seed007626.bag, task: 9}
+  - {file: pointmass_task09_seed007627.bag, task: 9}
+  - {file: pointmass_task09_seed007628.bag, task: 9}
+  - {file: pointmass_task09_seed007629.bag, task: 9}
+  - {file: pointmass_task09_seed007630.bag, task: 9}
+  - {file: pointmass_task09_seed007631.bag, task: 9}
+  - {file: pointmass_task09_seed007632.bag, task: 9}
+  - {file: pointmass_task09_seed007633.bag, task: 9}
+  - {file: pointmass_task09_seed007634.bag, task: 9}
+  - {file: pointmass_task09_seed007635.bag, task: 9}
+  - {file: pointmass_task09_seed007636.bag, task: 9}
+  - {file: pointmass_task09_seed007637.bag, task: 9}
+  - {file: pointmass_task09_seed007638.bag, task: 9}
+  - {file: pointmass_task09_seed007639.bag, task: 9}
+  - {file: pointmass_task09_seed007640.bag, task: 9}
+  - {file: pointmass_task09_seed007641.bag, task: 9}
+  - {file: pointmass_task09_seed007642.bag, task: 9}
+  - {file: pointmass_task09_seed007643.bag, task: 9}
+  - {file: pointmass_task09_seed007644.bag, task: 9}
+  - {file: pointmass_task09_seed007645.bag, task: 9}
+  - {file: pointmass_task09_seed007646.bag, task: 9}
+  - {file: pointmass_task09_seed007647.bag, task: 9}
+  - {file: pointmass_task09_seed007648.bag, task: 9}
+  - {file: pointmass_task09_seed007649.bag, task: 9}
+  - {file: pointmass_task09_seed007650.bag, task: 9}
+  - {file: pointmass_task09_seed007651.bag, task: 9}
+  - {file: pointmass_task09_seed007652.bag, task: 9}
+  - {file: pointmass_task09_seed007653.bag, task: 9}
+  - {file: pointmass_task09_seed007654.bag, task: 9}
+  - {file: pointmass_task09_seed007655.bag, task: 9}
+  - {file: pointmass_task09_seed007656.bag, task: 9}
+  - {file: pointmass_task09_seed007657.bag, task: 9}
+  - {file: pointmass_task09_seed007658.bag, task: 9}
+  - {file: pointmass_task09_seed007659.bag, task: 9}
+  - {file: pointmass_task09_seed007660.bag, task: 9}
+  - {file: pointmass_task09_seed007661.bag, task: 9}
+  - {file: pointmass_task09_seed007662.bag, task: 9}
+  - {file: pointmass_task09_seed007663.bag, task: 9}
+  - {file: pointmass_task09_seed007664.bag, task: 9}
+  - {file: pointmass_task09_seed007665.bag, task: 9}
+  - {file: pointmass_task09_seed007666.bag, task: 9}
+  - {file: pointmass_task09_seed007667.bag, task: 9}
+  - {file: pointmass_task09_seed007668.bag, task: 9}
+  - {file: pointmass_task09_seed007669.bag, task: 9}
+  - {file: pointmass_task09_seed007670.bag, task: 9}
+  - {file: pointmass_task09_seed007671.bag, task: 9}
+  - {file: pointmass_task09_seed007672.bag, task: 9}
+  - {file: pointmass_task09_seed007673.bag, task: 9}
+  - {file: pointmass_task09_seed007674.bag, task: 9}
+  - {file: pointmass_task09_seed007675.bag, task: 9}
+  - {file: pointmass_task09_seed007676.bag, task: 9}
+  - {file: pointmass_task09_seed007677.bag, task: 9}
+  - {file: pointmass_task09_seed007678.bag, task: 9}
+  - {file: pointmass_task09_seed007679.bag, task: 9}
+  - {file: pointmass_task09_seed007680.bag, task: 9}
+  - {file: pointmass_task09_seed007681.bag, task: 9}
+  - {file: pointmass_task09_seed007682.bag, task: 9}
+  - {file: pointmass_task09_seed007683.bag, task: 9}
+  - {file: pointmass_task09_seed007684.bag, task: 9}
+  - {file: pointmass_task09_seed007685.bag, task: 9}
+  - {file: pointmass_task09_seed007686.bag, task: 9}
+  - {file: pointmass_task09_seed007687.bag, task: 9}
+  - {file: pointmass_task09_seed007688.bag, task: 9}
+  - {file: pointmass_task09_seed007689.bag, task: 9}
+  - {file: pointmass_task09_seed007690.bag, task: 9}
+  - {file: pointmass_task09_seed007691.bag, task: 9}
+  - {file: pointmass_task09_seed007692.bag, task: 9}
+  - {file: pointmass_task09_seed007693.bag, task: 9}
+  - {file: pointmass_task09_seed007694.bag, task: 9}
+  - {file: pointmass_task09_seed007695.bag, task: 9}
+  - {file: pointmass_task09_seed007696.bag, task: 9}
+  - {file: pointmass_task09_seed007697.bag, task: 9}
+  - {file: pointmass_task09_seed007698.bag, task: 9}
+  - {file: pointmass_task09_seed007699.bag, task: 9}
+  - {file: pointmass_task09_seed007700.bag, task: 9}
+  - {file: pointmass_task09_seed007701.bag, task: 9}
+  - {file: pointmass_task09_seed007702.bag, task: 9}
+  - {file: pointmass_task09_seed007703.bag, task: 9}
+  - {file: pointmass_task09_seed007704.bag, task: 9}
+  - {file: pointmass_task09_seed007705.bag, task: 9}
+  - {file: pointmass_task09_seed007706.bag, task: 9}
+  - {file: pointmass_task09_seed007707.bag, task: 9}
+  - {file: pointmass_task09_seed007708.bag, task: 9}
+  - {file: pointmass_task09_seed007709.bag, task: 9}
+  - {file: pointmass_task09_seed007710.bag, task: 9}
+  - {file: pointmass_task09_seed007711.bag, task: 9}
+  - {file: pointmass_task09_seed007712.bag, task: 9}
+  - {file: pointmass_task09_seed007713.bag, task: 9}
+  - {file: pointmass_task09_seed007714.bag, task: 9}
+  - {file: pointmass_task09_seed007715.bag, task: 9}
+  - {file: pointmass_task09_seed007716.bag, task: 9}
+  - {file: pointmass_task09_seed007717.bag, task: 9}
+  - {file: pointmass_task09_seed007718.bag, task: 9}
+  - {file: pointmass_task09_seed007719.bag, task: 9}
+  - {file: pointmass_task09_seed007720.bag, task: 9}
+  - {file: pointmass_task09_seed007721.bag, task: 9}
+  - {file: pointmass_task09_seed007722.bag, task: 9}
+  - {file: pointmass_task09_seed007723.bag, task: 9}
+  - {file: pointmass_task09_seed007724.bag, task: 9}
+  - {file: pointmass_task09_seed007725.bag, task: 9}
+  - {file: pointmass_task09_seed007726.bag, task: 9}
+  - {file: pointmass_task09_seed007727.bag, task: 9}
+  - {file: pointmass_task09_seed007728.bag, task: 9}
+  - {file: pointmass_task09_seed007729.bag, task: 9}
+  - {file: pointmass_task09_seed007730.bag, task: 9}
+  - {file: pointmass_task09_seed007731.bag, task: 9}
+  - {file: pointmass_task09_seed007732.bag, task: 9}
+  - {file: pointmass_task09_seed007733.bag, task: 9}
+  - {file: pointmass_task09_seed007734.bag, task: 9}
+  - {file: pointmass_task09_seed007735.bag, task: 9}
+  - {file: pointmass_task09_seed007736.bag, task: 9}
+  - {file: pointmass_task09_seed007737.bag, task: 9}
+  - {file: pointmass_task09_seed007738.bag, task: 9}
+  - {file: pointmass_task09_seed007739.bag, task: 9}
+  - {file: pointmass_task09_seed007740.bag, task: 9}
+  - {file: pointmass_task09_seed007741.bag, task: 9}
+  - {file: pointmass_task09_seed007742.bag, task: 9}
+  - {file: pointmass_task09_seed007743.bag, task: 9}
+  - {file: pointmass_task09_seed007744.bag, task: 9}
+  - {file: pointmass_task09_seed007745.bag, task: 9}
+  - {file: pointmass_task09_seed007746.bag, task: 9}
+  - {file: pointmass_task09_seed007747.bag, task: 9}
+  - {file: pointmass_task09_seed007748.bag, task: 9}
+  - {file: pointmass_task09_seed007749.bag, task: 9}
+  - {file: pointmass_task09_seed007750.bag, task: 9}
+  - {file: pointmass_task09_seed007751.bag, task: 9}
+  - {file: pointmass_task09_seed007752.bag, task: 9}
+  - {file: pointmass_task09_seed007753.bag, task: 9}
+  - {file: pointmass_task09_seed007754.bag, task: 9}
+  - {file: pointmass_task09_seed007755.bag, task: 9}
+  - {file: pointmass_task09_seed007756.bag, task: 9}
+  - {file: pointmass_task09_seed007757.bag, task: 9}
+  - {file: pointmass_task09_seed007758.bag, task: 9}
+  - {file: pointmass_task09_seed007759.bag, task: 9}
+  - {file: pointmass_task09_seed007760.bag, task: 9}
+  - {file: pointmass_task09_seed007761.bag, task: 9}
+  - {file: pointmass_task09_seed007762.bag, task: 9}
+  - {file: pointmass_task09_seed007763.bag, task: 9}
+  - {file: pointmass_task09_seed007764.bag, task: 9}
+  - {file: pointmass_task09_seed007765.bag, task: 9}
+  - {file: pointmass_task09_seed007766.bag, task: 9}
+  - {file: pointmass_task09_seed007767.bag, task: 9}
+  - {file: pointmass_task09_seed007768.bag, task: 9}
+  - {file: pointmass_task09_seed007769.bag, task: 9}
+  - {file: pointmass_task09_seed007770.bag, task: 9}
+  - {file: pointmass_task09_seed007771.bag, task: 9}
+  - {file: pointmass_task09_seed007772.bag, task: 9}
+  - {file: pointmass_task09_seed007773.bag, task: 9}
+  - {file: pointmass_task09_seed007774.bag, task: 9}
+  - {file: pointmass_task09_seed007775.bag, task: 9}
+  - {file: pointmass_task09_seed007776.bag, task: 9}
+  - {file: pointmass_task09_seed007777.bag, task: 9}
+  - {file: pointmass_task09_seed007778.bag, task: 9}
+  - {file: pointmass_task09_seed007779.bag, task: 9}
+  - {file: pointmass_task09_seed007780.bag, task: 9}
+  - {file: pointmass_task09_seed007781.bag, task: 9}
+  - {file: pointmass_task09_seed007782.bag, task: 9}
+  - {file: pointmass_task09_seed007783.bag, task: 9}
+  - {file: pointmass_task09_seed007784.bag, task: 9}
+  - {file: pointmass_task09_seed007785.bag, task: 9}
+  - {file: pointmass_task09_seed007786.bag, task: 9}
+  - {file: pointmass_task09_seed007787.bag, task: 9}
+  - {file: pointmass_task09_seed007788.bag, task: 9}
+  - {file: pointmass_task09_seed007789.bag, task: 9}
+  - {file: pointmass_task09_seed007790.bag, task: 9}
+  - {file: pointmass_task09_seed007791.bag, task: 9}
+  - {file: pointmass_task09_seed007792.bag, task: 9}
+  - {file: pointmass_task09_seed007793.bag, task: 9}
+  - {file: pointmass_task09_seed007794.bag, task: 9}
+  - {file: pointmass_task09_seed007795.bag, task: 9}
+  - {file: pointmass_task09_seed007796.bag, task: 9}
+  - {file: pointmass_task09_seed007797.bag, task: 9}
+  - {file: pointmass_task09_seed007798.bag, task: 9}
+  - {file: pointmass_task09_seed007799.bag, task: 9}
+  - {file: pointmass_task09_seed007800.bag, task: 9}
+  - {file: pointmass_task09_seed007801.bag, task: 9}
+  - {file: pointmass_task09_seed007802.bag, task: 9}
+  - {file: pointmass_task09_seed007803.bag, task: 9}
+  - {file: pointmass_task09_seed007804.bag, task: 9}
+  - {file: pointmass_task09_seed007805.bag, task: 9}
+  - {file: pointmass_task09_seed007806.bag, task: 9}
+  - {file: pointmass_task09_seed007807.bag, task: 9}
+  - {file: pointmass_task09_seed007808.bag, task: 9}
+  - {file: pointmass_task09_seed007809.bag, task: 9}
+  - {file: pointmass_task09_seed007810.bag, task: 9}
+  - {file: pointmass_task09_seed007811.bag, task: 9}
+  - {file: pointmass_task09_seed007812.bag, task: 9}
+  - {file: pointmass_task09_seed007813.bag, task: 9}
+  - {file: pointmass_task09_seed007814.bag, task: 9}
+  - {file: pointmass_task09_seed007815.bag, task: 9}
+  - {file: pointmass_task09_seed007816.bag, task: 9}
+  - {file: pointmass_task09_seed007817.bag, task: 9}
+  - {file: pointmass_task09_seed007818.bag, task: 9}
+  - {file: pointmass_task09_seed007819.bag, task: 9}
+  - {file: pointmass_task09_seed007820.bag, task: 9}
+  - {file: pointmass_task09_seed007821.bag, task: 9}
+  - {file: pointmass_task09_seed007822.bag, task: 9}
+  - {file: pointmass_task09_seed007823.bag, task: 9}
+  - {file: pointmass_task09_seed007824.bag, task: 9}
+  - {file: pointmass_task09_seed007825.bag, task: 9}
+  - {file: pointmass_task09_seed007826.bag, task: 9}
+  - {file: pointmass_task09_seed007827.bag, task: 9}
+  - {file: pointmass_task09_seed007828.bag, task: 9}
+  - {file: pointmass_task09_seed007829.bag, task: 9}
+  - {file: pointmass_task09_seed007830.bag, task: 9}
+  - {file: pointmass_task09_seed007831.bag, task: 9}
+  - {file: pointmass_task09_seed007832.bag, task: 9}
+  - {file: pointmass_task09_seed007833.bag, task: 9}
+  - {file: pointmass_task09_seed007834.bag, task: 9}
+  - {file: pointmass_task09_seed007835.bag, task: 9}
+  - {file: pointmass_task09_seed007836.bag, task: 9}
+  - {file: pointmass_task09_seed007837.bag, task: 9}
+  - {file: pointmass_task09_seed007838.bag, task: 9}
+  - {file: pointmass_task09_seed007839.bag, task: 9}
+  - {file: pointmass_task09_seed007840.bag, task: 9}
+  - {file: pointmass_task09_seed007841.bag, task: 9}
+  - {file: pointmass_task09_seed007842.bag, task: 9}
+  - {file: pointmass_task09_seed007843.bag, task: 9}
+  - {file: pointmass_task09_seed007844.bag, task: 9}
+  - {file: pointmass_task09_seed007845.bag, task: 9}
+  - {file: pointmass_task09_seed007846.bag, task: 9}
+  - {file: pointmass_task09_seed007847.bag, task: 9}
+  - {file: pointmass_task09_seed007848.bag, task: 9}
+  - {file: pointmass_task09_seed007849.bag, task: 9}
+  - {file: pointmass_task09_seed007850.bag, task: 9}
+  - {file: pointmass_task09_seed007851.bag, task: 9}
+  - {file: pointmass_task09_seed007852.bag, task: 9}
+  - {file: pointmass_task09_seed007853.bag, task: 9}
+  - {file: pointmass_task09_seed007854.bag, task: 9}
+  - {file: pointmass_task09_seed007855.bag, task: 9}
+  - {file: pointmass_task09_seed007856.bag, task: 9}
+  - {file: pointmass_task09_seed007857.bag, task: 9}
+  - {file: pointmass_task09_seed007858.bag, task: 9}
+  - {file: pointmass_task09_seed007859.bag, task: 9}
+  - {file: pointmass_task09_seed007860.bag, task: 9}
+  - {file: pointmass_task09_seed007861.bag, task: 9}
+  - {file: pointmass_task09_seed007862.bag, task: 9}
+  - {file: pointmass_task09_seed007863.bag, task: 9}
+  - {file: pointmass_task09_seed007864.bag, task: 9}
+  - {file: pointmass_task09_seed007865.bag, task: 9}
+  - {file: pointmass_task09_seed007866.bag, task: 9}
+  - {file: pointmass_task09_seed007867.bag, task: 9}
+  - {file: pointmass_task09_seed007868.bag, task: 9}
+  - {file: pointmass_task09_seed007869.bag, task: 9}
+  - {file: pointmass_task09_seed007870.bag, task: 9}
+  - {file: pointmass_task09_seed007871.bag, task: 9}
+  - {file: pointmass_task09_seed007872.bag, task: 9}
+  - {file: pointmass_task09_seed007873.bag, task: 9}
+  - {file: pointmass_task09_seed007874.bag, task: 9}
+  - {file: pointmass_task09_seed007875.bag, task: 9}
+  - {file: pointmass_task09_seed007876.bag, task: 9}
+  - {file: pointmass_task09_seed007877.bag, task: 9}
+  - {file: pointmass_task09_seed007878.bag, task: 9}
+  - {file: pointmass_task09_seed007879.bag, task: 9}
+  - {file: pointmass_task09_seed007880.bag, task: 9}
+  - {file: pointmass_task09_seed007881.bag, task: 9}
+  - {file: pointmass_task09_seed007882.bag, task: 9}
+  - {file: pointmass_task09_seed007883.bag, task: 9}
+  - {file: pointmass_task09_seed007884.bag, task: 9}
+  - {file: pointmass_task09_seed007885.bag, task: 9}
+  - {file: pointmass_task09_seed007886.bag, task: 9}
+  - {file: pointmass_task09_seed007887.bag, task: 9}
+  - {file: pointmass_task09_seed007888.bag, task: 9}
+  - {file: pointmass_task09_seed007889.bag, task: 9}
+  - {file: pointmass_task09_seed007890.bag, task: 9}
+  - {file: pointmass_task09_seed007891.bag, task: 9}
+  - {file: pointmass_task09_seed007892.bag, task: 9}
+  - {file: pointmass_task09_seed007893.bag, task: 9}
+  - {file: pointmass_task09_seed007894.bag, task: 9}
+  - {file: pointmass_task09_seed007895.bag, task: 9}
+  - {file: pointmass_task09_seed007896.bag, task: 9}
+  - {file: pointmass_task09_seed007897.bag, task: 9}
+  - {file: pointmass_task09_seed007898.bag, task: 9}
+  - {file: pointmass_task09_seed007899.bag, task: 9}
+  - {file: pointmass_task09_seed007900.bag, task: 9}
+  - {file: pointmass_task09_seed007901.bag, task: 9}
+  - {file: pointmass_task09_seed007902.bag, task: 9}
+  - {file: pointmass_task09_seed007903.bag, task: 9}
+  - {file: pointmass_task09_seed007904.bag, task: 9}
+  - {file: pointmass_task09_seed007905.bag, task: 9}
+  - {file: pointmass_task09_seed007906.bag, task: 9}
+  - {file: pointmass_task09_seed007907.bag, task: 9}
+  - {file: pointmass_task09_seed007908.bag, task: 9}
+  - {file: pointmass_task09_seed007909.bag, task: 9}
+  - {file: pointmass_task09_seed007910.bag, task: 9}
+  - {file: pointmass_task09_seed007911.bag, task: 9}
+  - {file: pointmass_task09_seed007912.bag, task: 9}
+  - {file: pointmass_task09_seed007913.bag, task: 9}
+  - {file: pointmass_task09_seed007914.bag, task: 9}
+  - {file: pointmass_task09_seed007915.bag, task: 9}
+  - {file: pointmass_task09_seed007916.bag, task: 9}
+  - {file: pointmass_task09_seed007917.bag, task: 9}
+  - {file: pointmass_task09_seed007918.bag, task: 9}
+  - {file: pointmass_task09_seed007919.bag, task: 9}
+  - {file: pointmass_task09_seed007920.bag, task: 9}
+  - {file: pointmass_task09_seed007921.bag, task: 9}
+  - {file: pointmass_task09_seed007922.bag, task: 9}
+  - {file: pointmass_task09_seed007923.bag, task: 9}
+  - {file: pointmass_task09_seed007924.bag, task: 9}
+  - {file: pointmass_task09_seed007925.bag, task: 9}
+  - {file: pointmass_task09_seed007926.bag, task: 9}
+  - {file: pointmass_task09_seed007927.bag, task: 9}
+  - {file: pointmass_task09_seed007928.bag, task: 9}
+  - {file: pointmass_task09_seed007929.bag, task: 9}
+  - {file: pointmass_task09_seed007930.bag, task: 9}
+  - {file: pointmass_task09_seed007931.bag, task: 9}
+  - {file: pointmass_task09_seed007932.bag, task: 9}
+  - {file: pointmass_task09_seed007933.bag, task: 9}
+  - {file: pointmass_task09_seed007934.bag, task: 9}
+  - {file: pointmass_task09_seed007935.bag, task: 9}
+  - {file: pointmass_task09_seed007936.bag, task: 9}
+  - {file: pointmass_task09_seed007937.bag, task: 9}
+  - {file: pointmass_task09_seed007938.bag, task: 9}
+  - {file: pointmass_task09_seed007939.bag, task: 9}
+  - {file: pointmass_task09_seed007940.bag, task: 9}
+  - {file: pointmass_task09_seed007941.bag, task: 9}
+  - {file: pointmass_task09_seed007942.bag, task: 9}
+  - {file: pointmass_task09_seed007943.bag, task: 9}
+  - {file: pointmass_task09_seed007944.bag, task: 9}
+  - {file: pointmass_task09_seed007945.bag, task: 9}
+  - {file: pointmass_task09_seed007946.bag, task: 9}
+  - {file: pointmass_task09_seed007947.bag, task: 9}
+  - {file: pointmass_task09_seed007948.bag, task: 9}
+  - {file: pointmass_task09_seed007949.bag, task: 9}
+  - {file: pointmass_task09_seed007950.bag, task: 9}
+  - {file: pointmass_task09_seed007951.bag, task: 9}
+  - {file: pointmass_task09_seed007952.bag, task: 9}
+  - {file: pointmass_task09_seed007953.bag, task: 9}
+  - {file: pointmass_task09_seed007954.bag, task: 9}
+  - {file: pointmass_task09_seed007955.bag, task: 9}
+  - {file: pointmass_task09_seed007956.bag, task: 9}
+  - {file: pointmass_task09_seed007957.bag, task: 9}
+  - {file: pointmass_task09_seed007958.bag, task: 9}
+  - {file: pointmass_task09_seed007959.bag, task: 9}
+  - {file: pointmass_task09_seed007960.bag, task: 9}
+  - {file: pointmass_task09_seed007961.bag, task: 9}
+  - {file: pointmass_task09_seed007962.bag, task: 9}
+  - {file: pointmass_task09_seed007963.bag, task: 9}
+  - {file: pointmass_task09_seed007964.bag, task: 9}
+  - {file: pointmass_task09_seed007965.bag, task: 9}
+  - {file: pointmass_task09_seed007966.bag, task: 9}
+  - {file: pointmass_task09_seed007967.bag, task: 9}
+  - {file: pointmass_task09_seed007968.bag, task: 9}
+  - {file: pointmass_task09_seed007969.bag, task: 9}
+  - {file: pointmass_task09_seed007970.bag, task: 9}
+  - {file: pointmass_task09_seed007971.bag, task: 9}
+  - {file: pointmass_task09_seed007972.bag, task: 9}
+  - {file: pointmass_task09_seed007973.bag, task: 9}
+  - {file: pointmass_task09_seed007974.bag, task: 9}
+  - {file: pointmass_task09_seed007975.bag, task: 9}
+  - {file: pointmass_task09_seed007976.bag, task: 9}
+  - {file: pointmass_task09_seed007977.bag, task: 9}
+  - {file: pointmass_task09_seed007978.bag, task: 9}
+  - {file: pointmass_task09_seed007979.bag, task: 9}
+  - {file: pointmass_task09_seed007980.bag, task: 9}
+  - {file: pointmass_task09_seed007981.bag, task: 9}
+  - {file: pointmass_task09_seed007982.bag, task: 9}
+  - {file: pointmass_task09_seed007983.bag, task: 9}
+  - {file: pointmass_task09_seed007984.bag, task: 9}
+  - {file: pointmass_task09_seed007985.bag, task: 9}
+  - {file: pointmass_task09_seed007986.bag, task: 9}
+  - {file: pointmass_task09_seed007987.bag, task: 9}
+  - {file: pointmass_task09_seed007988.bag, task: 9}
+  - {file: pointmass_task09_seed007989.bag, task: 9}
+  - {file: pointmass_task09_seed007990.bag, task: 9}
+  - {file: pointmass_task09_seed007991.bag, task: 9}
+  - {file: pointmass_task09_seed007992.bag, task: 9}
+  - {file: pointmass_task09_seed007993.bag, task: 9}
+  - {file: pointmass_task09_seed007994.bag, task: 9}
+  - {file: pointmass_task09_seed007995.bag, task: 9}
+  - {file: pointmass_task09_seed007996.bag, task: 9}
+  - {file: pointmass_task09_seed007997.bag, task: 9}
+  - {file: pointmass_task09_seed007998.bag, task: 9}
+  - {file: pointmass_task09_seed007999.bag, task: 9}

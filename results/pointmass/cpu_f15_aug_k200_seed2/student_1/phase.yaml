@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_it2b/pointmass/cpu_f15_aug_k200_seed2/pipeline/student_1/ckpt_008000
+config: /work/main/data/repro_it2b/pointmass/cpu_f15_aug_k200_seed2/pipeline/student_1/config.yaml
+seed: 3
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_it2b/pointmass/labels/0e6dac772f18_f15_seed2.yaml
+pseudo_pairs: /work/main/data/repro_it2b/pointmass/cpu_f15_aug_k200_seed2/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 1101600
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.97725
+  10: 0.9733749999999912
+  50: 0.9691824999999722
+  100: 0.9661049999999695
+  200: 0.9629568749999717
+validation_tr1: 0.9833333333333333
+embeddings: embeddings.csv
+compute_seconds: 701.5549777220011
+seconds_this_run: 706.22410673
+git_commit: 6b9b2060cd133500c1703ae0e1b0b3f91b69d23c
+created: 2026-12-22T12:47:23Z

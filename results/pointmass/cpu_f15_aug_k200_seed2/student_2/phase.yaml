@@ -1,0 +1,24 @@
+phase: student_2
+round: 2
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_it2b/pointmass/cpu_f15_aug_k200_seed2/pipeline/student_2/ckpt_008000
+config: /work/main/data/repro_it2b/pointmass/cpu_f15_aug_k200_seed2/pipeline/student_2/config.yaml
+seed: 4
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_it2b/pointmass/labels/0e6dac772f18_f15_seed2.yaml
+pseudo_pairs: /work/main/data/repro_it2b/pointmass/cpu_f15_aug_k200_seed2/pipeline/relabel_round_2/pseudo_pairs.csv
+num_pseudo_pairs: 1101600
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.982125
+  10: 0.9784874999999945
+  50: 0.9735324999999784
+  100: 0.9708099999999753
+  200: 0.967658124999976
+validation_tr1: 0.9847222222222223
+embeddings: embeddings.csv
+compute_seconds: 693.8050398529975
+seconds_this_run: 698.330108112
+git_commit: 6b9b2060cd133500c1703ae0e1b0b3f91b69d23c
+created: 2026-12-22T12:59:03Z

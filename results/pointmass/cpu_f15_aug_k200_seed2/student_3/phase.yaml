@@ -1,0 +1,24 @@
+phase: student_3
+round: 3
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_it2b/pointmass/cpu_f15_aug_k200_seed2/pipeline/student_3/ckpt_008000
+config: /work/main/data/repro_it2b/pointmass/cpu_f15_aug_k200_seed2/pipeline/student_3/config.yaml
+seed: 5
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_it2b/pointmass/labels/0e6dac772f18_f15_seed2.yaml
+pseudo_pairs: /work/main/data/repro_it2b/pointmass/cpu_f15_aug_k200_seed2/pipeline/relabel_round_3/pseudo_pairs.csv
+num_pseudo_pairs: 1101600
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.98425
+  10: 0.9802124999999943
+  50: 0.976377499999976
+  100: 0.9751187499999706
+  200: 0.9735899999999689
+validation_tr1: 0.9833333333333333
+embeddings: embeddings.csv
+compute_seconds: 799.2248761090005
+seconds_this_run: 804.057360437
+git_commit: 6b9b2060cd133500c1703ae0e1b0b3f91b69d23c
+created: 2026-12-22T13:12:29Z

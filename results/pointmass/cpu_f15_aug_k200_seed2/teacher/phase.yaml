@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k10_seed2/pipeline/teacher/ckpt_008000
+config: /work/main/data/repro_it2/pointmass/cpu_f15_aug_k10_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pm800
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro_it2/pointmass/labels/0e6dac772f18_f15_seed2.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.97175
+  10: 0.9653749999999949
+  50: 0.9581099999999847
+  100: 0.953759999999976
+  200: 0.9477674999999806
+validation_tr1: 0.9722222222222222
+embeddings: embeddings.csv
+compute_seconds: 518.9090972949998
+seconds_this_run: 526.299597149
+git_commit: ac323b10012b26b2e979660fc4dd5c820195636e
+created: 2026-12-22T10:39:50Z
