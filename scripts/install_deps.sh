@@ -29,6 +29,8 @@ PACKAGES=(
   python3-matplotlib python3-sklearn python3-torch python3-yaml python3-numpy
   # tests of the experiment runner (scripts/tests, run by catkin's run_tests)
   python3-pytest
+  # CPU load for the collection stress test (scripts/stress_collect.sh)
+  stress-ng
 )
 
 missing=()

@@ -47,6 +47,7 @@ add_library(ssosil_sim_ros
   src/ros_glue/conversions.cpp
   src/ros_glue/episode_bag_writer.cpp
   src/ros_glue/episode_recorder.cpp
+  src/ros_glue/expert_responder.cpp
   src/ros_glue/state_markers.cpp)
 target_include_directories(ssosil_sim_ros PUBLIC src)
 # The glue's headers include ROS message headers, and only this package's nodes and tests
@@ -87,9 +88,11 @@ if(CATKIN_ENABLE_TESTING)
     target_include_directories(${PROJECT_NAME}_test_${t} PRIVATE src)
   endforeach()
 
-  # ROS glue without a master: EpisodeRecorder and EpisodeBagWriter.
+  # ROS glue without a master: EpisodeRecorder, EpisodeBagWriter, ExpertResponder.
   catkin_add_gtest(${PROJECT_NAME}_test_episode_recorder test/unit/test_episode_recorder.cpp)
   target_link_libraries(${PROJECT_NAME}_test_episode_recorder ssosil_sim_ros)
+  catkin_add_gtest(${PROJECT_NAME}_test_expert_responder test/unit/test_expert_responder.cpp)
+  target_link_libraries(${PROJECT_NAME}_test_expert_responder ssosil_sim_ros)
   catkin_add_gtest(${PROJECT_NAME}_test_state_markers test/unit/test_state_markers.cpp)
   target_link_libraries(${PROJECT_NAME}_test_state_markers ssosil_sim_ros)
 

@@ -49,6 +49,7 @@
       <param name="worker" value="$(arg worker)"/>
       <param name="workers" value="$(arg workers)"/>
       <param name="barrier" value="/$(arg ns)/collection_done"/>
+      <param name="stay_up" value="$(eval not arg('exit_when_done'))"/>
     </node>
   </group>
 

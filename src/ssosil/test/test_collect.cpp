@@ -4,8 +4,10 @@
 
 #include <cstdio>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,6 +20,7 @@
 #include <rosbag/view.h>
 #include <sensor_msgs/Image.h>
 #include <ssosil_msgs/Action.h>
+#include <ssosil_msgs/CollectionSummary.h>
 #include <ssosil_msgs/EpisodeInfo.h>
 #include <ssosil_msgs/EpisodeStatus.h>
 #include <ssosil_msgs/demo_bag.h>
@@ -92,17 +95,34 @@ class CollectTest : public ::testing::Test {
     ASSERT_TRUE(pnh.getParam("env", env_));
     pnh.param("dart_noise", dart_noise_, 0.0);
     image_size_ = env_ == "pinpad" ? 16u : 64u;
-    // Collection runs on its own; wait (bounded) until the index lists every episode.
-    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(90.0);
-    while (ros::WallTime::now() < deadline && lineCount(out_dir_ + "/index.csv") < expected_ + 1)
-      ros::WallDuration(0.2).sleep();
+    // Collection runs on its own; the collector announces (latched) when its episodes are
+    // recorded, well within rostest's limit even for a collection that must retry.
+    static std::optional<ssosil_msgs::CollectionSummary> summary;
+    if (!summary) {
+      ssosil_msgs::CollectionSummary s;
+      const std::string why = ssosil_test::waitForCollection("sim", 90.0, &s);
+      ASSERT_EQ(why.find("hangs"), std::string::npos) << why;
+      summary = s;
+    }
+    summary_ = *summary;
   }
+  ssosil_msgs::CollectionSummary summary_;
   std::string out_dir_;
   std::string env_;
   unsigned image_size_ = 0;
   int expected_ = 0;
   double dart_noise_ = 0.0;
 };
+
+TEST_F(CollectTest, CollectorLosesNoEpisode) {
+  std::string lost;
+  for (const std::string& f : summary_.failed_episodes) lost += "\n  " + f;
+  EXPECT_EQ(summary_.failed, 0u) << "episodes lost:" << lost;
+  EXPECT_EQ(static_cast<int>(summary_.recorded), expected_);
+  EXPECT_EQ(summary_.failed_episodes.size(), summary_.failed);
+  EXPECT_EQ(summary_.retried_episodes.size(), summary_.retried);
+  for (const std::string& r : summary_.retried_episodes) std::cout << "retried " << r << "\n";
+}
 
 TEST_F(CollectTest, WritesOneCompleteBagPerEpisode) {
   const std::vector<std::string> bags = bagsIn(out_dir_);

@@ -66,10 +66,9 @@ TEST(EvalLaunch, TrainedPolicySucceedsWellAboveRandom) {
   ASSERT_TRUE(pnh.getParam("config", config));
   const std::string demos = work + "/demos";
 
-  // Collection runs on its own; wait (bounded) until the index lists every episode.
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(120.0);
-  while (ros::WallTime::now() < deadline && lineCount(demos + "/index.csv") < expected + 1)
-    ros::WallDuration(0.2).sleep();
+  // Collection runs on its own; its collector says when every episode is recorded.
+  const std::string collection = ssosil_test::waitForCollection("collect", 120.0);
+  ASSERT_EQ(collection, "");
   ASSERT_EQ(lineCount(demos + "/index.csv"), expected + 1) << "collection did not finish";
 
   // Every other task is held out (it has no demos); 10 % of task `task` is kept for

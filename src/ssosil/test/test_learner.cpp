@@ -74,9 +74,8 @@ TEST(TrainLaunch, RunsThePipelineAndServesRelabel) {
   const std::string demos = work + "/demos";
   const std::string runs = work + "/runs";
 
-  const ros::WallTime collect_deadline = ros::WallTime::now() + ros::WallDuration(120.0);
-  while (ros::WallTime::now() < collect_deadline && lineCount(demos + "/index.csv") < expected + 1)
-    ros::WallDuration(0.2).sleep();
+  const std::string collection = ssosil_test::waitForCollection("collect", 120.0);
+  ASSERT_EQ(collection, "");
   ASSERT_EQ(lineCount(demos + "/index.csv"), expected + 1) << "collection did not finish";
 
   ProgressWatcher progress(nh);
@@ -103,10 +102,8 @@ TEST(TrainLaunch, RunsThePipelineAndServesRelabel) {
   EXPECT_FALSE(busy.success);
   EXPECT_NE(busy.message.find("busy"), std::string::npos) << busy.message;
 
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(300.0);
-  while (ros::WallTime::now() < deadline && progress.phase() != "done" &&
-         progress.phase() != "failed")
-    ros::WallDuration(0.2).sleep();
+  ssosil_testing::waitUntil(
+      [&] { return progress.phase() == "done" || progress.phase() == "failed"; }, 300.0);
   ASSERT_EQ(progress.phase(), "done") << tail(log);
   EXPECT_TRUE(progress.sawTraining()) << "no step progress was published";
 
@@ -159,7 +156,10 @@ TEST(TrainLaunch, RunsThePipelineAndServesRelabel) {
   for (const std::string& f : ok.files) EXPECT_TRUE(fs::exists(f)) << f;
   EXPECT_EQ(readFile(runs + "/relabel_round_1/pseudo_pairs.csv"), pairs1);
 
-  std::system(("kill -INT $(cat " + pid_file + ") 2>/dev/null; sleep 3").c_str());
+  // Stopped like Ctrl-C, and waited for (bounded), so the next test starts on a quiet graph.
+  std::system(("pid=$(cat " + pid_file + "); kill -INT $pid 2>/dev/null; " +
+               "timeout 30 tail --pid=$pid -f /dev/null")
+                  .c_str());
 }
 
 }  // namespace

@@ -1,6 +1,9 @@
 // collector_node: runs the episodes of a demo dataset: for every task and episode it
-// resets the sim with a fresh seed and waits until the recorder has written the bag. As one
-// of several parallel workers it runs its share of the episodes and then waits for the rest.
+// resets the sim with a fresh seed and waits until the recorder has written the bag, running
+// an episode the recorder dropped again (bounded), and publishes what it did on
+// `collection_summary`. As one of several parallel workers it runs its share of the episodes
+// and then waits for the rest.
+#include <cstdio>
 #include <set>
 #include <sstream>
 #include <vector>
@@ -8,6 +11,7 @@
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <ros/topic.h>
+#include <ssosil_msgs/CollectionSummary.h>
 #include <ssosil_msgs/EpisodeInfo.h>
 #include <ssosil_msgs/EpisodeStatus.h>
 #include <ssosil_msgs/Reset.h>
@@ -23,10 +27,13 @@ class CollectorNode {
  public:
   CollectorNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
       : nh_(nh), options_(loadCollectorOptions(pnh)) {
-    if (options_.wait_for_recorder)
+    if (options_.wait_for_recorder) {
       recorded_sub_ = nh.subscribe("episode_recorded", 100, &CollectorNode::onRecorded, this);
-    else
+      dropped_sub_ = nh.subscribe("episode_dropped", 100, &CollectorNode::onDropped, this);
+    } else {
       status_sub_ = nh.subscribe("status", 100, &CollectorNode::onStatus, this);
+    }
+    summary_pub_ = nh.advertise<ssosil_msgs::CollectionSummary>("collection_summary", 1, true);
     reset_client_ = nh.serviceClient<ssosil_msgs::Reset>("reset", true);
   }
 
@@ -39,53 +46,89 @@ class CollectorNode {
         !ros::topic::waitForMessage<std_msgs::Bool>("recorder_ready", nh_, ros::Duration(30.0)))
       throw ConfigError("no recorder on " + nh_.resolveName("recorder_ready") + " after 30 s");
     const std::vector<int> tasks = parseTasks();
+    summary_.worker = static_cast<std::uint32_t>(options_.worker);
+    summary_.workers = static_cast<std::uint32_t>(options_.workers);
     int seed = options_.seed;
-    int written = 0, failed = 0, successes = 0;
-    long steps = 0;
     const ros::WallTime start = ros::WallTime::now();
     for (int task : tasks) {
       for (int e = 0; e < options_.episodes_per_task && ros::ok(); ++e, ++seed) {
         // The serial run's episode index is seed - options_.seed.
         if ((seed - options_.seed) % options_.workers != options_.worker) continue;
-        ssosil_msgs::Reset srv;
-        srv.request.task_id = task;
-        srv.request.seed = static_cast<std::uint32_t>(seed);
-        recorded_ = false;
-        expected_task_ = task;
-        expected_seed_ = static_cast<std::uint32_t>(seed);
-        if (!reset_client_.call(srv)) {
-          // A persistent connection can break; reconnect once before giving up.
-          reset_client_ = nh_.serviceClient<ssosil_msgs::Reset>("reset", true);
-          if (!reset_client_.call(srv)) throw ConfigError("reset service call failed");
-        }
-        if (!srv.response.success) throw ConfigError("reset refused: " + srv.response.message);
-        const ros::WallTime deadline =
-            ros::WallTime::now() + ros::WallDuration(options_.episode_timeout);
-        while (ros::ok() && !recorded_ && ros::WallTime::now() < deadline)
-          ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.01));
-        if (!recorded_) {
-          ++failed;
-          ROS_ERROR("collector: task %d seed %d was not recorded within %.0f s", task, seed,
-                    options_.episode_timeout);
-          continue;
-        }
-        ++written;
-        successes += last_.success ? 1 : 0;
-        steps += last_.steps;
+        runEpisode(task, static_cast<std::uint32_t>(seed));
       }
-      ROS_INFO("collector: task %d done (%d bags so far)", task, written);
+      ROS_INFO("collector: task %d done (%u bags so far)", task, summary_.recorded);
     }
-    const double seconds = (ros::WallTime::now() - start).toSec();
+    summary_.seconds = (ros::WallTime::now() - start).toSec();
     ROS_INFO(
-        "collector: %s%d episodes %s (%d expert successes), %d failed, %ld steps, %.2f s, "
-        "%.1f episodes/s, %.0f steps/s",
-        workerLabel().c_str(), written, options_.wait_for_recorder ? "recorded" : "run", successes,
-        failed, steps, seconds, written / seconds, steps / seconds);
+        "collector: %s%u episodes %s (%u expert successes), %u retried, %u failed, %lu steps, "
+        "%.2f s, %.1f episodes/s, %.0f steps/s",
+        workerLabel().c_str(), summary_.recorded, options_.wait_for_recorder ? "recorded" : "run",
+        summary_.expert_successes, summary_.retried, summary_.failed,
+        static_cast<unsigned long>(summary_.steps), summary_.seconds,
+        summary_.recorded / summary_.seconds, summary_.steps / summary_.seconds);
+    for (const std::string& r : summary_.retried_episodes)
+      ROS_WARN("collector: retried %s", r.c_str());
+    for (const std::string& f : summary_.failed_episodes)
+      ROS_ERROR("collector: lost %s", f.c_str());
+    summary_pub_.publish(summary_);
     if (options_.workers > 1) waitForAllWorkers();
-    return failed == 0 && ros::ok() ? 0 : 1;
+    const bool ok = summary_.failed == 0 && ros::ok();
+    if (options_.stay_up) ros::spin();
+    return ok ? 0 : 1;
   }
 
  private:
+  // Runs one episode until its bag is written, at most options_.max_attempts times: an
+  // attempt the recorder dropped or that timed out is reset again with the same task and
+  // seed, which gives the same demo.
+  void runEpisode(int task, std::uint32_t seed) {
+    std::string why;
+    for (int attempt = 1; attempt <= options_.max_attempts && ros::ok(); ++attempt) {
+      ssosil_msgs::Reset srv;
+      srv.request.task_id = task;
+      srv.request.seed = seed;
+      recorded_ = dropped_ = false;
+      expected_task_ = task;
+      expected_seed_ = seed;
+      if (!reset_client_.call(srv)) {
+        // A persistent connection can break; reconnect once before giving up.
+        reset_client_ = nh_.serviceClient<ssosil_msgs::Reset>("reset", true);
+        if (!reset_client_.call(srv)) throw ConfigError("reset service call failed");
+      }
+      if (!srv.response.success) throw ConfigError("reset refused: " + srv.response.message);
+      const ros::WallTime deadline =
+          ros::WallTime::now() + ros::WallDuration(options_.episode_timeout);
+      while (ros::ok() && !recorded_ && !dropped_ && ros::WallTime::now() < deadline)
+        ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.01));
+      if (recorded_) {
+        ++summary_.recorded;
+        summary_.expert_successes += last_.success ? 1 : 0;
+        summary_.steps += last_.steps;
+        if (attempt > 1) {
+          ++summary_.retried;
+          summary_.retried_episodes.push_back(episodeLabel(task, seed) + ": " +
+                                              std::to_string(attempt) + " attempts (" + why + ")");
+        }
+        return;
+      }
+      if (!ros::ok()) return;
+      char timeout[64];
+      std::snprintf(timeout, sizeof(timeout), "not recorded within %.0f s",
+                    options_.episode_timeout);
+      why = dropped_ ? "the recorder dropped it incomplete" : timeout;
+      ROS_WARN("collector: %s attempt %d of %d: %s", episodeLabel(task, seed).c_str(), attempt,
+               options_.max_attempts, why.c_str());
+    }
+    if (!ros::ok()) return;
+    ++summary_.failed;
+    summary_.failed_episodes.push_back(episodeLabel(task, seed) + ": " + why + ", " +
+                                       std::to_string(options_.max_attempts) + " attempts");
+  }
+
+  static std::string episodeLabel(int task, std::uint32_t seed) {
+    return "task " + std::to_string(task) + " seed " + std::to_string(seed);
+  }
+
   std::vector<int> parseTasks() const {
     std::vector<int> tasks;
     if (options_.tasks == "all") {
@@ -144,6 +187,10 @@ class CollectorNode {
     recorded_ = true;
   }
 
+  void onDropped(const ssosil_msgs::EpisodeInfo::ConstPtr& msg) {
+    if (msg->task_id == expected_task_ && msg->seed == expected_seed_) dropped_ = true;
+  }
+
   void onStatus(const ssosil_msgs::EpisodeStatus::ConstPtr& msg) {
     if (!msg->done || msg->task_id != expected_task_ || msg->seed != expected_seed_) return;
     last_.success = msg->success;
@@ -153,11 +200,14 @@ class CollectorNode {
 
   ros::NodeHandle nh_;
   CollectorOptions options_;
-  ros::Subscriber recorded_sub_, status_sub_;
+  ros::Subscriber recorded_sub_, dropped_sub_, status_sub_;
+  ros::Publisher summary_pub_;
+  ssosil_msgs::CollectionSummary summary_;
   int expected_task_ = -1;
   std::uint32_t expected_seed_ = 0;
   ros::ServiceClient reset_client_;
   bool recorded_ = false;
+  bool dropped_ = false;
   ssosil_msgs::EpisodeInfo last_;
 };
 

@@ -2,67 +2,69 @@
 // policy uses, acting on the privileged `state`. It also publishes its clean action on
 // `expert_action`: with ~dart_noise > 0 the executed `action` is perturbed (DART) and a
 // recorder that records `expert_action` keeps the clean action as the demo's label.
-#include <memory>
+#include <optional>
 
 #include <ros/ros.h>
 #include <ssosil_msgs/Action.h>
 #include <ssosil_msgs/SimState.h>
 
-#include "ros_glue/conversions.h"
+#include "ros_glue/expert_responder.h"
 #include "ros_glue/params.h"
 #include "ssosil_sim/dart_noise.h"
-#include "ssosil_sim/expert.h"
 
 namespace ssosil_sim {
 
 class ExpertNode {
  public:
-  ExpertNode(ros::NodeHandle& nh, const DartNoise& noise) : noise_(noise) {
-    action_pub_ = nh.advertise<ssosil_msgs::Action>("action", 100);
+  ExpertNode(ros::NodeHandle& nh, const DartNoise& noise) : responder_(noise) {
+    // An action published before the sim's subscription is connected would be lost and the
+    // lockstep episode would stall: it waits and goes out when the sim connects.
+    action_pub_ = nh.advertise<ssosil_msgs::Action>(
+        "action", 100, [this](const ros::SingleSubscriberPublisher& pub) { onConnect(pub); });
     expert_action_pub_ = nh.advertise<ssosil_msgs::Action>("expert_action", 100);
     state_sub_ =
         nh.subscribe("state", 100, &ExpertNode::onState, this, ros::TransportHints().tcpNoDelay());
   }
 
+  ~ExpertNode() {
+    ROS_INFO("expert_node: %lu repeated states not answered again",
+             static_cast<unsigned long>(responder_.repeatedStates()));
+  }
+
  private:
   void onState(const ssosil_msgs::SimState::ConstPtr& msg) {
-    if (msg->done) return;
     try {
-      if (!expert_ || msg->env != env_) {
-        expert_ = makeExpert(msg->env);
-        env_ = msg->env;
+      std::optional<ExpertResponder::Answer> answer = responder_.answer(*msg);
+      if (!answer) {
+        ROS_DEBUG("expert_node: state of step %u delivered again, not answered", msg->step);
+        return;
       }
-      if (msg->episode != episode_) {
-        // Seeding by the episode seed makes a whole demo a function of (task, seed).
-        expert_->reset(msg->seed);
-        noise_.reset(msg->seed);
-        episode_ = msg->episode;
-      }
-      const Action clean = expert_->act(toEnvState(*msg));
-      auto label = boost::make_shared<ssosil_msgs::Action>(toActionMsg(clean, msg->step));
-      label->header.stamp = msg->header.stamp;
-      auto action =
-          boost::make_shared<ssosil_msgs::Action>(toActionMsg(noise_.perturb(clean), msg->step));
-      action->header.stamp = msg->header.stamp;
       // The label goes out first: a recorder then has it before the sim steps.
-      expert_action_pub_.publish(label);
-      // An action published before the sim's subscription connects is lost, and in
-      // lockstep the episode would stall; connections are made off the callback thread.
-      for (int i = 0; i < 500 && action_pub_.getNumSubscribers() == 0 && ros::ok(); ++i)
-        ros::WallDuration(0.01).sleep();
-      action_pub_.publish(action);
+      expert_action_pub_.publish(answer->label);
+      // Connect callbacks run on this same (single) spinner thread, so a subscriber counted
+      // here was either sent this action or gets it from onConnect, never both.
+      if (action_pub_.getNumSubscribers() == 0) {
+        unsent_ = answer->executed;
+        return;
+      }
+      unsent_.reset();
+      action_pub_.publish(answer->executed);
     } catch (const std::exception& e) {
       ROS_ERROR_THROTTLE(1.0, "expert_node: %s", e.what());
     }
   }
 
+  void onConnect(const ros::SingleSubscriberPublisher& pub) {
+    if (!unsent_) return;
+    pub.publish(*unsent_);
+    unsent_.reset();
+  }
+
+  ExpertResponder responder_;
+  std::optional<ssosil_msgs::Action> unsent_;  // the newest action no subscriber was there for
   ros::Publisher action_pub_;
   ros::Publisher expert_action_pub_;
   ros::Subscriber state_sub_;
-  DartNoise noise_;
-  std::unique_ptr<Expert> expert_;
-  std::string env_;
-  std::uint64_t episode_ = 0;
 };
 
 }  // namespace ssosil_sim

@@ -1,5 +1,6 @@
 // recorder_node: writes one demo bag per episode of the sim (image, applied action,
-// status, latched episode info) plus the dataset's index.csv.
+// status, latched episode info) plus the dataset's index.csv. It announces each bag on
+// `episode_recorded` and each episode it had to drop (incomplete) on `episode_dropped`.
 #include <ros/ros.h>
 #include <sensor_msgs/Image.h>
 #include <ssosil_msgs/Action.h>
@@ -24,6 +25,8 @@ class RecorderNode {
     recorder_ =
         std::make_unique<EpisodeRecorder>(options_.out_dir, options_.compression, options_.source);
     recorded_pub_ = nh.advertise<ssosil_msgs::EpisodeInfo>("episode_recorded", 100);
+    // A collector records a dropped episode again at once instead of waiting it out.
+    dropped_pub_ = nh.advertise<ssosil_msgs::EpisodeInfo>("episode_dropped", 100);
     ready_pub_ = nh.advertise<std_msgs::Bool>("recorder_ready", 1, true);
     const auto hints = ros::TransportHints().tcpNoDelay();
     image_sub_ = nh.subscribe("image", 1000, &RecorderNode::onImage, this, hints);
@@ -37,7 +40,11 @@ class RecorderNode {
   ~RecorderNode() {
     if (recorder_ && recorder_->recording())
       ROS_WARN("recorder_node: shutting down mid-episode, partial bag removed");
-    if (recorder_) recorder_->abortOpenEpisode();
+    if (recorder_) {
+      recorder_->abortOpenEpisode();
+      ROS_INFO("recorder_node: %zu bags written, %zu repeated messages not recorded again",
+               recorder_->episodesWritten(), recorder_->repeatsDropped());
+    }
   }
 
  private:
@@ -71,13 +78,15 @@ class RecorderNode {
       ready_pub_.publish(ready);
       ready_ = true;
     }
-    const std::string dropped = recorder_->dropStale(options_.finalize_timeout);
-    if (!dropped.empty()) ROS_ERROR("recorder_node: %s", dropped.c_str());
+    if (const auto dropped = recorder_->dropStale(options_.finalize_timeout)) {
+      ROS_ERROR("recorder_node: %s", dropped->reason.c_str());
+      dropped_pub_.publish(dropped->info);
+    }
   }
 
   RecorderOptions options_;
   std::unique_ptr<EpisodeRecorder> recorder_;
-  ros::Publisher recorded_pub_, ready_pub_;
+  ros::Publisher recorded_pub_, dropped_pub_, ready_pub_;
   bool ready_ = false;
   ros::Subscriber image_sub_, action_sub_, status_sub_;
   ros::WallTimer timer_;

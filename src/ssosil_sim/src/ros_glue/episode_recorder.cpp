@@ -44,7 +44,8 @@ std::optional<EpisodeRecorder::Result> EpisodeRecorder::addImage(const sensor_ms
     pending_.push_back({msg.header.stamp, std::make_shared<sensor_msgs::Image>(msg), nullptr});
     return std::nullopt;
   }
-  keep({msg.header.stamp, 0, nullptr, std::make_shared<sensor_msgs::Image>(msg), nullptr});
+  if (!keep({msg.header.stamp, 0, nullptr, std::make_shared<sensor_msgs::Image>(msg), nullptr}))
+    return std::nullopt;
   if (msg.width != info_.image_width || msg.height != info_.image_height) {
     info_.image_width = msg.width;
     info_.image_height = msg.height;
@@ -60,7 +61,8 @@ std::optional<EpisodeRecorder::Result> EpisodeRecorder::addAction(const ssosil_m
     pending_.push_back({msg.header.stamp, nullptr, std::make_shared<ssosil_msgs::Action>(msg)});
     return std::nullopt;
   }
-  keep({msg.header.stamp, 0, nullptr, nullptr, std::make_shared<ssosil_msgs::Action>(msg)});
+  if (!keep({msg.header.stamp, 0, nullptr, nullptr, std::make_shared<ssosil_msgs::Action>(msg)}))
+    return std::nullopt;
   ++actions_;
   return tryFinalize();
 }
@@ -71,7 +73,9 @@ std::optional<EpisodeRecorder::Result> EpisodeRecorder::addStatus(
   if (!writer_.isOpen() || msg.episode != episode_ || msg.header.stamp < start_stamp_ ||
       (done_ && msg.header.stamp > end_stamp_))
     return std::nullopt;
-  keep({msg.header.stamp, 0, std::make_shared<ssosil_msgs::EpisodeStatus>(msg), nullptr, nullptr});
+  if (!keep({msg.header.stamp, 0, std::make_shared<ssosil_msgs::EpisodeStatus>(msg), nullptr,
+             nullptr}))
+    return std::nullopt;
   last_stamp_ = std::max(last_stamp_, msg.header.stamp);
   status_stamp_ = std::max(status_stamp_, msg.header.stamp);
   if (msg.done && !done_) {
@@ -96,6 +100,7 @@ void EpisodeRecorder::open(const ssosil_msgs::EpisodeStatus& status) {
   status_stamp_ = status.header.stamp;
   images_ = actions_ = 0;
   kept_.clear();
+  kept_keys_.clear();
   rejected_at_start_ = status.rejected_actions;
   clamped_at_start_ = status.clamped_actions;
   done_ = false;
@@ -140,9 +145,14 @@ std::optional<EpisodeRecorder::Result> EpisodeRecorder::tryFinalize() {
   return result;
 }
 
-void EpisodeRecorder::keep(Kept kept) {
+bool EpisodeRecorder::keep(Kept kept) {
+  if (!kept_keys_.insert({kept.stamp, kept.rank()}).second) {
+    ++repeats_dropped_;
+    return false;
+  }
   kept.arrival = kept_.size();
   kept_.push_back(std::move(kept));
+  return true;
 }
 
 void EpisodeRecorder::writeEpisode() {
@@ -177,13 +187,14 @@ void EpisodeRecorder::writeEpisode() {
     }
   }
   kept_.clear();
+  kept_keys_.clear();
   info_.content_digest = digest.text();
   writer_.writeLatched(demo_bag::EPISODE_INFO_TOPIC, EPISODE_START + (last_stamp_ - start_stamp_),
                        info_);
 }
 
-std::string EpisodeRecorder::dropStale(double timeout) {
-  if (!writer_.isOpen() || !done_ || wallNow() - done_wall_ < timeout) return "";
+std::optional<EpisodeRecorder::Dropped> EpisodeRecorder::dropStale(double timeout) {
+  if (!writer_.isOpen() || !done_ || wallNow() - done_wall_ < timeout) return std::nullopt;
   char buf[256];
   std::snprintf(buf, sizeof(buf),
                 "episode %lu incomplete after %.1f s (%u/%u images, %u/%u "
@@ -192,13 +203,15 @@ std::string EpisodeRecorder::dropStale(double timeout) {
                 info_.steps);
   writer_.abort();
   kept_.clear();
+  kept_keys_.clear();
   done_ = false;
-  return buf;
+  return Dropped{info_, buf};
 }
 
 void EpisodeRecorder::abortOpenEpisode() {
   writer_.abort();
   kept_.clear();
+  kept_keys_.clear();
 }
 
 }  // namespace ssosil_sim

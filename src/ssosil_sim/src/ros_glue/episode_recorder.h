@@ -3,7 +3,9 @@
 #include <deque>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <sensor_msgs/Image.h>
@@ -25,7 +27,10 @@ namespace demo_bag = ssosil_msgs::demo_bag;
 // step 0 and is complete when, after the `done` status, it holds steps + 1 images and
 // `steps` actions. Images and actions belong to the episode once a status of it with the
 // same or a later stamp has arrived; until then (topics are not ordered against each other)
-// they wait in a bounded queue.
+// they wait in a bounded queue. An episode holds one message per topic and observation: a
+// message repeating the stamp of one already kept (a latched message delivered twice, a
+// status re-published when the sim rejects an action) is not recorded again, so a bag never
+// depends on how often a message reached the recorder.
 //
 // A bag depends only on the episode (env, task, seed, actor), not on what the sim ran before
 // or how the topics interleaved: the complete episode is written at once, ordered by stamp
@@ -52,13 +57,18 @@ class EpisodeRecorder {
   std::optional<Result> addAction(const ssosil_msgs::Action& msg);
   std::optional<Result> addStatus(const ssosil_msgs::EpisodeStatus& msg);
 
-  // Drops an episode that ended but stayed incomplete for `timeout` seconds (steady clock);
-  // returns a description of what was dropped, empty when nothing was.
-  std::string dropStale(double timeout);
+  struct Dropped {
+    ssosil_msgs::EpisodeInfo info;  // env, task and seed of the dropped episode
+    std::string reason;
+  };
+  // Drops an episode that ended but stayed incomplete for `timeout` seconds (steady clock).
+  std::optional<Dropped> dropStale(double timeout);
   // Removes the partial bag of an episode in progress (shutdown, SIGINT).
   void abortOpenEpisode();
   bool recording() const { return writer_.isOpen(); }
   std::size_t episodesWritten() const { return episodes_written_; }
+  // Messages not recorded because they repeated one of their observation.
+  std::size_t repeatsDropped() const { return repeats_dropped_; }
 
  private:
   struct Pending {
@@ -75,8 +85,8 @@ class EpisodeRecorder {
     std::shared_ptr<ssosil_msgs::Action> action;
     int rank() const { return status ? 0 : image ? 1 : 2; }
   };
-  void keep(Kept kept);
-  void writeEpisode();  // the kept messages, canonical, into the open bag
+  bool keep(Kept kept);  // false, keeping nothing, for a repeat of a kept observation
+  void writeEpisode();   // the kept messages, canonical, into the open bag
   void open(const ssosil_msgs::EpisodeStatus& status);
   std::optional<Result> flushPending();  // writes what now belongs, keeps the rest
   std::optional<Result> tryFinalize();
@@ -88,7 +98,8 @@ class EpisodeRecorder {
   std::deque<Pending> pending_;
   ssosil_msgs::EpisodeInfo info_;
   std::vector<Kept> kept_;
-  std::uint32_t rejected_at_start_ = 0;  // the sim's counts at step 0 of this episode
+  std::set<std::pair<ros::Time, int>> kept_keys_;  // (stamp, rank) of every kept message
+  std::uint32_t rejected_at_start_ = 0;            // the sim's counts at step 0 of this episode
   std::uint32_t clamped_at_start_ = 0;
   std::uint64_t episode_ = 0;
   ros::Time start_stamp_;
@@ -100,6 +111,7 @@ class EpisodeRecorder {
   bool done_ = false;
   double done_wall_ = 0.0;
   std::size_t episodes_written_ = 0;
+  std::size_t repeats_dropped_ = 0;
 };
 
 }  // namespace ssosil_sim

@@ -40,6 +40,8 @@ void CollectorOptions::validate() const {
   if (tasks.empty()) throw ConfigError("~tasks must be 'all' or a comma list of task ids");
   if (seed < 0) throw ConfigError("~seed must be >= 0");
   if (!(episode_timeout > 0.0)) throw ConfigError("~episode_timeout must be > 0");
+  if (max_attempts < 1)
+    throw ConfigError("~max_attempts must be >= 1, got " + std::to_string(max_attempts));
   if (workers < 1) throw ConfigError("~workers must be >= 1, got " + std::to_string(workers));
   if (worker < 0 || worker >= workers)
     throw ConfigError("~worker must be in [0, " + std::to_string(workers - 1) + "], got " +
@@ -118,6 +120,8 @@ CollectorOptions loadCollectorOptions(const ros::NodeHandle& pnh) {
   }
   pnh.param("seed", o.seed, o.seed);
   pnh.param("episode_timeout", o.episode_timeout, o.episode_timeout);
+  strictParam(pnh, "max_attempts", o.max_attempts, "an integer");
+  strictParam(pnh, "stay_up", o.stay_up, "true or false");
   pnh.param("wait_for_recorder", o.wait_for_recorder, o.wait_for_recorder);
   strictParam(pnh, "worker", o.worker, "an integer");
   strictParam(pnh, "workers", o.workers, "an integer");

@@ -38,7 +38,11 @@ struct CollectorOptions {
   int episodes_per_task = 1;
   std::string tasks = "all";      // "all" or a comma list of task ids
   int seed = 0;                   // episode seeds are seed, seed + 1, ...
-  double episode_timeout = 30.0;  // s (wall) per episode before giving up
+  double episode_timeout = 30.0;  // s (wall) per attempt at an episode
+  int max_attempts = 3;           // attempts at an episode the recorder did not write
+  // After its episodes, stay up until shutdown, so that the latched `collection_summary`
+  // stays readable (a launch that does not end with the collection).
+  bool stay_up = false;
   bool wait_for_recorder = true;  // false: only run the episodes (benchmarks), no bags
   // Parallel collection: this collector runs the episodes whose index (in task-major order,
   // the serial collector's) is `worker` modulo `workers`, with the serial run's seeds; when

@@ -415,20 +415,70 @@ TEST_F(EpisodeRecorderTest, DropStaleDropsIncompleteFinishedEpisode) {
   EXPECT_FALSE(recorder.addStatus(makeStatus(1, 0, 0)));
   EXPECT_FALSE(recorder.addImage(makeImage(0)));
   EXPECT_FALSE(recorder.addAction(makeAction(0, 0)));
-  EXPECT_EQ(recorder.dropStale(0.0), "") << "an episode still running is never stale";
+  EXPECT_FALSE(recorder.dropStale(0.0)) << "an episode still running is never stale";
   EXPECT_FALSE(recorder.addStatus(makeStatus(1, 1, 1, true)));  // done; image 1 never comes
-  EXPECT_EQ(recorder.dropStale(3600.0), "") << "dropped before its timeout";
+  EXPECT_FALSE(recorder.dropStale(3600.0)) << "dropped before its timeout";
   EXPECT_TRUE(recorder.recording());
 
-  const std::string dropped = recorder.dropStale(0.0);
-  EXPECT_NE(dropped.find("incomplete"), std::string::npos) << dropped;
+  const std::optional<EpisodeRecorder::Dropped> dropped = recorder.dropStale(0.0);
+  ASSERT_TRUE(dropped);
+  EXPECT_NE(dropped->reason.find("incomplete"), std::string::npos) << dropped->reason;
+  EXPECT_NE(dropped->reason.find("1/2 images"), std::string::npos) << dropped->reason;
+  // It names the episode, so a collector can record it again.
+  EXPECT_EQ(dropped->info.task_id, TASK);
+  EXPECT_EQ(dropped->info.seed, SEED);
   EXPECT_FALSE(recorder.recording());
   EXPECT_TRUE(files().empty()) << "left: " << files().front();
-  EXPECT_EQ(recorder.dropStale(0.0), "");  // nothing left to drop
+  EXPECT_FALSE(recorder.dropStale(0.0));  // nothing left to drop
   // The missing image arriving late starts nothing.
   EXPECT_FALSE(recorder.addImage(makeImage(1)));
   EXPECT_TRUE(files().empty());
   EXPECT_EQ(recorder.episodesWritten(), 0u);
+}
+
+// Under load a subscriber can be handed a latched message twice, and the sim re-publishes an
+// observation's status when it rejects an action: the bag is the one of the clean stream,
+// byte for byte, and the episode completes (an extra action used to keep it from ever
+// matching `steps` actions, and it was dropped).
+TEST_F(EpisodeRecorderTest, RepeatedMessagesOfAnObservationAreRecordedOnce) {
+  const fs::path clean_dir = fs::path(out_dir_) / "clean";
+  const fs::path repeated_dir = fs::path(out_dir_) / "repeated";
+  fs::create_directories(clean_dir);
+  fs::create_directories(repeated_dir);
+  EpisodeRecorder clean(clean_dir.string(), "lz4");
+  const std::optional<Result> clean_result = recordEpisode(clean, 1, 3, 0);
+  ASSERT_TRUE(clean_result);
+
+  EpisodeRecorder repeated(repeated_dir.string(), "lz4");
+  std::optional<Result> result;
+  auto keep = [&](std::optional<Result> r) {
+    if (r) {
+      EXPECT_FALSE(result) << "two results for one episode";
+      result = r;
+    }
+  };
+  for (std::uint32_t i = 0; i <= 3; ++i) {
+    const int k = static_cast<int>(i);
+    if (i > 0) {
+      keep(repeated.addAction(makeAction(i - 1, k - 1)));
+      if (i == 1) keep(repeated.addAction(makeAction(i - 1, k - 1)));  // the label sent twice
+    }
+    keep(repeated.addImage(makeImage(k)));
+    if (i == 2) keep(repeated.addImage(makeImage(k)));  // a latched image delivered twice
+    keep(repeated.addStatus(makeStatus(1, i, k, i == 3)));
+    ssosil_msgs::EpisodeStatus republished = makeStatus(1, i, k, i == 3);
+    republished.rejected_actions = 1;  // the sim rejected a stale action at this observation
+    if (i == 1) keep(repeated.addStatus(republished));
+  }
+  ASSERT_TRUE(result) << "the episode completes";
+  EXPECT_EQ(repeated.repeatsDropped(), 3u);
+  EXPECT_EQ(countMessages(result->path, demo_bag::ACTION_TOPIC), 3u);
+  EXPECT_EQ(countMessages(result->path, demo_bag::IMAGE_TOPIC), 4u);
+  EXPECT_EQ(countMessages(result->path, demo_bag::STATUS_TOPIC), 4u);
+  const std::string clean_bytes = fileBytes(clean_result->path);
+  EXPECT_FALSE(clean_bytes.empty());
+  EXPECT_TRUE(clean_bytes == fileBytes(result->path)) << "the bag differs from the clean stream's";
+  EXPECT_EQ(result->info.content_digest, clean_result->info.content_digest);
 }
 
 }  // namespace
