@@ -47,7 +47,8 @@ MODEL_DEFAULTS = dict(frame_stack=2, image_size=0, conv_channels=[32, 64, 64, 12
                       demo_encoder="final_frame", transformer_layers=2,
                       transformer_heads=2, d_model=64, max_demo_frames=0, status_rows=2)
 LOSS_DEFAULTS = dict(imitation=True, contrastive_weight=10.0, temperature=0.1,
-                     self_supervised_weight=0.0, pseudo_pair_weight=0.5)
+                     self_supervised_weight=0.0, pseudo_pair_weight=0.5,
+                     augment_labelled=False)
 OPTIM_DEFAULTS = dict(batch_size=64, pairs_per_task=2, samples_per_pair=1, ssl_batch_size=32,
                       pseudo_batch_size=32, lr=1e-3, warmup_steps=4000, cosine_decay=False,
                       min_lr_ratio=0.0, grad_clip_norm=0.0, weight_decay=0.0)
@@ -77,6 +78,12 @@ def load_config(path, overrides):
         if section not in ("model", "loss", "optim") or name not in cfg[section]:
             sys.exit(f"train_bench.py: cannot override '{key}'")
         cfg[section][name] = yaml.safe_load(value)
+    # The twin draws no crops or flips (loss.augment is ignored above, as it only changes the
+    # views' pixels); augmenting the labelled demos too would make the C++ side do work this
+    # side does not, so such a config is refused rather than compared unevenly.
+    if cfg["loss"]["augment_labelled"]:
+        sys.exit("train_bench.py: loss.augment_labelled=true is not modelled here; "
+                 "benchmark with --set loss.augment_labelled=false")
     return cfg
 
 

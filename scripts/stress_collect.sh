@@ -71,6 +71,8 @@ def bags(d):
 def count(log, pattern):
     text = open(os.path.join(work, log)).read()
     return sum(int(m) for m in re.findall(pattern, text))
+def lines(needle):
+    return open(os.path.join(work, "loaded.log")).read().count(needle)
 ref, loaded = bags(os.path.join(work, "reference")), bags(os.path.join(work, "loaded"))
 rows = list(csv.DictReader(open(os.path.join(work, "loaded", "index.csv"))))
 same = sum(1 for f, b in loaded.items() if ref.get(f) == b)
@@ -83,14 +85,10 @@ figures = {
     "lost (missing bags)": len(missing),
     "collector: failed": count("loaded.log", r"\d+ retried, (\d+) failed"),
     "collector: retried": count("loaded.log", r"(\d+) retried, \d+ failed"),
-    "expert: repeated states not answered again": count(
-        "loaded.log", r"expert_node: (\d+) repeated states"),
-    "recorder: repeated messages not recorded again": count(
-        "loaded.log", r"(\d+) repeated messages not recorded"),
-    "recorder: episodes dropped incomplete": len(re.findall(
-        "incomplete after", open(os.path.join(work, "loaded.log")).read())),
-    "sim: 'action rejected' warnings": len(re.findall(
-        "action rejected", open(os.path.join(work, "loaded.log")).read())),
+    "expert: states delivered twice, answered once": lines("delivered again, not answered"),
+    "recorder: repeated messages not recorded again": lines("not recorded again"),
+    "recorder: episodes dropped incomplete": lines("incomplete after"),
+    "sim: 'action rejected' warnings (throttled)": lines("action rejected"),
     "bags byte-identical to the reference": same,
 }
 for k, v in figures.items():

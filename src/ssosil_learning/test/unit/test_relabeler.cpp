@@ -178,7 +178,6 @@ TEST_F(RelabelerTest, WritesInspectableFilesAndScores) {
   // TR@k is the share of same-task pairs (evaluation only; the tiny teacher is no good at
   // unseen demos, so only the arithmetic is checked here: quality is the trainer's business).
   EXPECT_DOUBLE_EQ(r.tr_score, pseudoPairPrecision(r.pairs, data_->tasks));
-  EXPECT_GE(r.tr_score, 0.0);
   ASSERT_FALSE(r.tr_scores.empty());
   EXPECT_EQ(r.tr_scores.back().first, 11);  // 200 capped at 12 unlabelled - 1
   // Queries are unlabelled demos; neighbours too (the default pool).

@@ -26,17 +26,19 @@ class ExpertNode {
         nh.subscribe("state", 100, &ExpertNode::onState, this, ros::TransportHints().tcpNoDelay());
   }
 
-  ~ExpertNode() {
-    ROS_INFO("expert_node: %lu repeated states not answered again",
-             static_cast<unsigned long>(responder_.repeatedStates()));
-  }
-
  private:
   void onState(const ssosil_msgs::SimState::ConstPtr& msg) {
     try {
+      const std::uint64_t repeats = responder_.repeatedStates();
       std::optional<ExpertResponder::Answer> answer = responder_.answer(*msg);
       if (!answer) {
-        ROS_DEBUG("expert_node: state of step %u delivered again, not answered", msg->step);
+        // Rare (a latched state handed over twice while a connection comes up) and harmless.
+        if (responder_.repeatedStates() != repeats)
+          ROS_INFO(
+              "expert_node: state of episode %lu step %u delivered again, not answered (%lu "
+              "repeated states so far)",
+              static_cast<unsigned long>(msg->episode), msg->step,
+              static_cast<unsigned long>(responder_.repeatedStates()));
         return;
       }
       // The label goes out first: a recorder then has it before the sim steps.

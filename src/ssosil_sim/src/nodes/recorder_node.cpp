@@ -40,16 +40,13 @@ class RecorderNode {
   ~RecorderNode() {
     if (recorder_ && recorder_->recording())
       ROS_WARN("recorder_node: shutting down mid-episode, partial bag removed");
-    if (recorder_) {
-      recorder_->abortOpenEpisode();
-      ROS_INFO("recorder_node: %zu bags written, %zu repeated messages not recorded again",
-               recorder_->episodesWritten(), recorder_->repeatsDropped());
-    }
+    if (recorder_) recorder_->abortOpenEpisode();
   }
 
  private:
   template <class Msg>
   void handle(const Msg& msg) {
+    const std::size_t repeats = recorder_->repeatsDropped();
     try {
       std::optional<EpisodeRecorder::Result> done;
       if constexpr (std::is_same_v<Msg, sensor_msgs::Image>) done = recorder_->addImage(msg);
@@ -63,6 +60,11 @@ class RecorderNode {
     } catch (const std::exception& e) {
       ROS_ERROR_THROTTLE(1.0, "recorder_node: %s", e.what());
     }
+    if (recorder_->repeatsDropped() != repeats)
+      ROS_INFO(
+          "recorder_node: a repeated message of stamp %.3f not recorded again (%zu repeated "
+          "messages so far)",
+          msg.header.stamp.toSec(), recorder_->repeatsDropped());
   }
 
   void onImage(const sensor_msgs::Image::ConstPtr& msg) { handle(*msg); }
