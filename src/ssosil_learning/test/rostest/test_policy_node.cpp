@@ -180,7 +180,13 @@ TEST_F(PolicyNodeTest, RunsAFullEpisodeAgainstTheSim) {
   applied.subscribe(nh, "/sim/action_applied");
   ros::ServiceClient reset = nh.serviceClient<ssosil_msgs::Reset>("/sim/reset");
   ASSERT_TRUE(reset.waitForExistence(ros::Duration(WAIT_S)));
-  ros::WallDuration(0.5).sleep();  // subscriptions connect
+  // Both logs connected to the sim before the episode: `status` is latched (a status of the
+  // episode published while the link completes still arrives), and the action this test
+  // waits for is the last of 50 steps.
+  ASSERT_TRUE(waitUntil([&] {
+    return sim_status.subscriber().getNumPublishers() > 0 &&
+           applied.subscriber().getNumPublishers() > 0;
+  })) << "not connected to /sim/status and /sim/action_applied";
   ssosil_msgs::Reset srv;
   srv.request.task_id = 3;
   srv.request.seed = 4242;
