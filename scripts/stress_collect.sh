@@ -68,11 +68,9 @@ import csv, os, re, sys
 work, expected, t0, t1, t2 = sys.argv[1], int(sys.argv[2]), *map(float, sys.argv[3:])
 def bags(d):
     return {f: open(os.path.join(d, f), "rb").read() for f in os.listdir(d) if f.endswith(".bag")}
-def count(log, pattern):
-    text = open(os.path.join(work, log)).read()
-    return sum(int(m) for m in re.findall(pattern, text))
-def lines(needle):
-    return open(os.path.join(work, "loaded.log")).read().count(needle)
+log = open(os.path.join(work, "loaded.log")).read()
+def count(pattern):  # summed over the collectors' summary lines
+    return sum(int(m) for m in re.findall(pattern, log))
 ref, loaded = bags(os.path.join(work, "reference")), bags(os.path.join(work, "loaded"))
 rows = list(csv.DictReader(open(os.path.join(work, "loaded", "index.csv"))))
 same = sum(1 for f, b in loaded.items() if ref.get(f) == b)
@@ -83,12 +81,12 @@ figures = {
     "loaded bags": len(loaded),
     "loaded index rows": len(rows),
     "lost (missing bags)": len(missing),
-    "collector: failed": count("loaded.log", r"\d+ retried, (\d+) failed"),
-    "collector: retried": count("loaded.log", r"(\d+) retried, \d+ failed"),
-    "expert: states delivered twice, answered once": lines("delivered again, not answered"),
-    "recorder: repeated messages not recorded again": lines("not recorded again"),
-    "recorder: episodes dropped incomplete": lines("incomplete after"),
-    "sim: 'action rejected' warnings (throttled)": lines("action rejected"),
+    "collector: failed": count(r"\d+ retried, (\d+) failed"),
+    "collector: retried": count(r"(\d+) retried, \d+ failed"),
+    "expert: states delivered twice, answered once": log.count("delivered again, not answered"),
+    "recorder: repeated messages not recorded again": log.count("not recorded again"),
+    "recorder: episodes dropped incomplete": log.count("incomplete after"),
+    "sim: 'action rejected' warnings (throttled)": log.count("action rejected"),
     "bags byte-identical to the reference": same,
 }
 for k, v in figures.items():

@@ -98,15 +98,18 @@ class CollectTest : public ::testing::Test {
     // Collection runs on its own; the collector announces (latched) when its episodes are
     // recorded, well within rostest's limit even for a collection that must retry.
     static std::optional<ssosil_msgs::CollectionSummary> summary;
+    static std::string why;
     if (!summary) {
       ssosil_msgs::CollectionSummary s;
-      const std::string why = ssosil_test::waitForCollection("sim", 90.0, &s);
+      why = ssosil_test::waitForCollection("sim", 90.0, &s);
       ASSERT_EQ(why.find("hangs"), std::string::npos) << why;
       summary = s;
     }
     summary_ = *summary;
+    collection_error_ = why;
   }
   ssosil_msgs::CollectionSummary summary_;
+  std::string collection_error_;  // waitForCollection's verdict: the lost episodes, if any
   std::string out_dir_;
   std::string env_;
   unsigned image_size_ = 0;
@@ -115,9 +118,7 @@ class CollectTest : public ::testing::Test {
 };
 
 TEST_F(CollectTest, CollectorLosesNoEpisode) {
-  std::string lost;
-  for (const std::string& f : summary_.failed_episodes) lost += "\n  " + f;
-  EXPECT_EQ(summary_.failed, 0u) << "episodes lost:" << lost;
+  EXPECT_EQ(summary_.failed, 0u) << collection_error_;
   EXPECT_EQ(static_cast<int>(summary_.recorded), expected_);
   EXPECT_EQ(summary_.failed_episodes.size(), summary_.failed);
   EXPECT_EQ(summary_.retried_episodes.size(), summary_.retried);

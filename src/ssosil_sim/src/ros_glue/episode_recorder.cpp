@@ -99,8 +99,7 @@ void EpisodeRecorder::open(const ssosil_msgs::EpisodeStatus& status) {
   last_stamp_ = status.header.stamp;
   status_stamp_ = status.header.stamp;
   images_ = actions_ = 0;
-  kept_.clear();
-  kept_keys_.clear();
+  clearKept();
   rejected_at_start_ = status.rejected_actions;
   clamped_at_start_ = status.clamped_actions;
   done_ = false;
@@ -155,6 +154,11 @@ bool EpisodeRecorder::keep(Kept kept) {
   return true;
 }
 
+void EpisodeRecorder::clearKept() {
+  kept_.clear();
+  kept_keys_.clear();
+}
+
 void EpisodeRecorder::writeEpisode() {
   std::stable_sort(kept_.begin(), kept_.end(), [](const Kept& a, const Kept& b) {
     return std::make_tuple(a.stamp, a.rank(), a.arrival) <
@@ -186,8 +190,7 @@ void EpisodeRecorder::writeEpisode() {
       digest.addAction(t.toNSec(), a);
     }
   }
-  kept_.clear();
-  kept_keys_.clear();
+  clearKept();
   info_.content_digest = digest.text();
   writer_.writeLatched(demo_bag::EPISODE_INFO_TOPIC, EPISODE_START + (last_stamp_ - start_stamp_),
                        info_);
@@ -202,16 +205,14 @@ std::optional<EpisodeRecorder::Dropped> EpisodeRecorder::dropStale(double timeou
                 static_cast<unsigned long>(episode_), timeout, images_, info_.steps + 1, actions_,
                 info_.steps);
   writer_.abort();
-  kept_.clear();
-  kept_keys_.clear();
+  clearKept();
   done_ = false;
   return Dropped{info_, buf};
 }
 
 void EpisodeRecorder::abortOpenEpisode() {
   writer_.abort();
-  kept_.clear();
-  kept_keys_.clear();
+  clearKept();
 }
 
 }  // namespace ssosil_sim

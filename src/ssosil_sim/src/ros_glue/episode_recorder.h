@@ -86,7 +86,8 @@ class EpisodeRecorder {
     int rank() const { return status ? 0 : image ? 1 : 2; }
   };
   bool keep(Kept kept);  // false, keeping nothing, for a repeat of a kept observation
-  void writeEpisode();   // the kept messages, canonical, into the open bag
+  void clearKept();
+  void writeEpisode();  // the kept messages, canonical, into the open bag
   void open(const ssosil_msgs::EpisodeStatus& status);
   std::optional<Result> flushPending();  // writes what now belongs, keeps the rest
   std::optional<Result> tryFinalize();
