@@ -8,7 +8,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS cv_bridge message_filters roscpp rosbag_storage
+find_package(catkin REQUIRED COMPONENTS cv_bridge geometry_msgs message_filters roscpp rosbag_storage
              roscpp_serialization rostime sensor_msgs std_msgs std_srvs ssosil_msgs)
 find_package(Torch REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
@@ -26,7 +26,7 @@ foreach(layer ${layers})
   list(APPEND layer_include_dirs ${layer}/include)
 endforeach()
 catkin_package(INCLUDE_DIRS ${layer_include_dirs} LIBRARIES ${layer_libraries}
-  CATKIN_DEPENDS cv_bridge message_filters roscpp sensor_msgs ssosil_msgs std_msgs std_srvs)
+  CATKIN_DEPENDS cv_bridge geometry_msgs message_filters roscpp sensor_msgs ssosil_msgs std_msgs std_srvs)
 
 # The ROS-free core, one library per layer (<layer>/include, <layer>/src), each linking only
 # the layers before it, so a header of a later layer does not even resolve in an earlier one:

@@ -7,6 +7,7 @@
   <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
   <depend>cv_bridge</depend>
+  <depend>geometry_msgs</depend>
   <depend>message_filters</depend>
   <depend>roscpp</depend>
   <exec_depend>rosbag</exec_depend>

@@ -51,10 +51,13 @@ int main(int argc, char** argv) {
   std::string dir;
   bool skip_invalid = false, verify = false;
   app.add_option("DIR", dir, "directory of demo bags")->required();
+  std::string robot_file;
+  app.add_option("--robot", robot_file,
+                 "robot file of bags recorded from a robot's topics (its camera and commands)");
   app.add_flag("--skip-invalid", skip_invalid, "list broken bags and why instead of failing");
   app.add_flag("--verify", verify, "bags without a content digest are an error too");
   return cli::runTool(app, argc, argv, [&] {
-    DatasetLoadOptions load;
+    DatasetLoadOptions load = robotLoadOptions(robot_file);
     load.skip_invalid = skip_invalid;
     load.keep_frames = false;  // validate every frame, keep none: summaries of big datasets
     const DemoDataset ds = DemoDataset::load(dir, load);

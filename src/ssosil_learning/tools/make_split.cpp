@@ -45,6 +45,9 @@ int main(int argc, char** argv) {
                  "fraction of each training task's demos kept for validation, [0, 1)")
       ->capture_default_str();
   app.add_option("--out", out, "output (default DIR/labels_<100F>_seed<S>.yaml)");
+  std::string robot_file;
+  app.add_option("--robot", robot_file,
+                 "robot file of bags recorded from a robot's topics (its camera and commands)");
   app.add_flag("--skip-invalid", skip_invalid,
                "skip broken bags (listed with why) instead of failing; a directory mixing envs "
                "or image sizes fails either way");
@@ -55,7 +58,7 @@ int main(int argc, char** argv) {
             std::to_string(split.seed) + ".yaml";
     split.validate();  // before the (long) load
 
-    DatasetLoadOptions load;
+    DatasetLoadOptions load = robotLoadOptions(robot_file);
     load.skip_invalid = skip_invalid;
     load.keep_frames = false;  // the split needs names and tasks, not pixels
     const DemoDataset dataset = DemoDataset::load(dir, load);

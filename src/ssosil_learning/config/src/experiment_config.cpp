@@ -92,6 +92,7 @@ void visitFields(ExperimentConfig& c, V& v) {
   v.field("device", c.device);
   v.field("dataset_dir", c.dataset_dir);
   v.field("labels_file", c.labels_file);
+  v.field("robot_file", c.robot_file);
   v.field("run_dir", c.run_dir);
   v.field("steps", c.steps);
   v.field("checkpoint_every", c.checkpoint_every);

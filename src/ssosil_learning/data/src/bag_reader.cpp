@@ -1,5 +1,6 @@
 #include "ssosil_learning/data/bag_reader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -11,6 +12,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <geometry_msgs/Twist.h>
+#include <geometry_msgs/TwistStamped.h>
 #include <ros/message_traits.h>
 #include <ros/serialization.h>
 #include <rosbag/bag.h>
@@ -23,6 +26,7 @@
 #include <ssosil_msgs/EpisodeInfoV2.h>
 #include <ssosil_msgs/EpisodeStatus.h>
 #include <ssosil_msgs/episode_digest.h>
+#include <std_msgs/Float64MultiArray.h>
 #include <boost/shared_ptr.hpp>
 
 #include "ssosil_learning/util/errors.h"
@@ -358,7 +362,17 @@ BagTopics findTopics(rosbag::Bag& bag, const TopicChoice& choice) {
 
   const std::vector<std::string> actions =
       ofType([](const std::string& type) { return type == "ssosil_msgs/Action"; });
-  if (!choice.action.empty()) {
+  if (choice.command) {
+    const CommandMapping& c = *choice.command;
+    const auto it = types.find(c.topic);
+    if (it == types.end())
+      throw DataError("no command topic " + c.topic + " (the robot file's; topics: " +
+                      (all_topics.empty() ? std::string("none") : joinTopics(all_topics)) + ")");
+    if (it->second != c.type_name)
+      throw DataError(c.topic + " is " + it->second + ", the robot file says " + c.type_name);
+    t.action = c.topic;
+    t.command = true;
+  } else if (!choice.action.empty()) {
     const auto it = types.find(choice.action);
     if (it == types.end() || it->second != "ssosil_msgs/Action")
       throw DataError("no ssosil_msgs/Action topic " + choice.action + " (action topics: " +
@@ -429,7 +443,7 @@ namespace {
 
 EpisodeContents readForeignEpisode(rosbag::Bag& bag, const BagTopics& topics,
                                    const EpisodeExpectation& expect, const FrameDest& dest,
-                                   bool require_actions);
+                                   bool require_actions, const TopicChoice& choice);
 
 }  // namespace
 
@@ -438,7 +452,7 @@ EpisodeInfoFields BagReader::readEpisodeInfo(const std::string& path, const Topi
     const BagTopics topics = findTopics(*bag_, choice);
     if (!topics.recorder) {
       const FrameDest none = [](std::size_t, std::size_t) -> std::uint8_t* { return nullptr; };
-      return readForeignEpisode(*bag_, topics, {}, none, false).info;
+      return readForeignEpisode(*bag_, topics, {}, none, false, choice).info;
     }
     rosbag::View view(*bag_, rosbag::TopicQuery(demo_bag::EPISODE_INFO_TOPIC));
     for (const rosbag::MessageInstance& m : view) return infoFields(m);
@@ -524,9 +538,14 @@ EpisodeContents readRecorderEpisode(rosbag::Bag& bag, const EpisodeExpectation& 
 // error (lost actions or a second episode). Without actions every frame is the demo's.
 // The EpisodeStatus topic, where there is one, gives env, task, seed and success, and
 // frames of a second episode are refused.
+EpisodeContents readCommandEpisode(rosbag::Bag& bag, const BagTopics& topics,
+                                   const CommandMapping& mapping, const EpisodeExpectation& expect,
+                                   const FrameDest& dest);
+
 EpisodeContents readForeignEpisode(rosbag::Bag& bag, const BagTopics& topics,
                                    const EpisodeExpectation& expect, const FrameDest& dest,
-                                   bool require_actions) {
+                                   bool require_actions, const TopicChoice& choice) {
+  if (topics.command) return readCommandEpisode(bag, topics, *choice.command, expect, dest);
   if (topics.action.empty() && require_actions)
     throw DataError("no ssosil_msgs/Action topic (topics read: " + topics.text() +
                     "): a bag without actions can condition a policy but is no training demo");
@@ -633,6 +652,130 @@ EpisodeContents readForeignEpisode(rosbag::Bag& bag, const BagTopics& topics,
   return out;
 }
 
+// The slot values of one recorded command of the robot file's type.
+std::vector<double> commandSlots(const rosbag::MessageInstance& m, const CommandMapping& c,
+                                 int index) {
+  auto twist = [](const geometry_msgs::Twist& t) {
+    return std::vector<double>{t.linear.x,  t.linear.y,  t.linear.z,
+                               t.angular.x, t.angular.y, t.angular.z};
+  };
+  auto refuse = [&] { return DataError(m.getTopic() + " is " + m.getDataType()); };
+  if (c.type == CommandType::Twist) {
+    auto t = m.instantiate<geometry_msgs::Twist>();
+    if (!t) throw refuse();
+    return twist(*t);
+  }
+  if (c.type == CommandType::TwistStamped) {
+    auto t = m.instantiate<geometry_msgs::TwistStamped>();
+    if (!t) throw refuse();
+    return twist(t->twist);
+  }
+  auto a = m.instantiate<std_msgs::Float64MultiArray>();
+  if (!a) throw refuse();
+  if (static_cast<int>(a->data.size()) != c.slots)
+    throw DataError(m.getTopic() + " command " + std::to_string(index) + " has " +
+                    std::to_string(a->data.size()) + " values, the robot file says size " +
+                    std::to_string(c.slots));
+  return a->data;
+}
+
+// One episode whose actions are a robot's commands (see TopicChoice::command). Commands
+// carry no observation stamp, so they are paired by the time the bag received them: each
+// command with the latest frame received before it; of several, the last counts (what the
+// robot executed when the next frame came); a frame with none keeps the one before (a robot
+// executes its last command until told otherwise). The episode runs from the first frame
+// with a command to the frame after the last one; frames before and after are left out.
+EpisodeContents readCommandEpisode(rosbag::Bag& bag, const BagTopics& topics,
+                                   const CommandMapping& mapping, const EpisodeExpectation& expect,
+                                   const FrameDest& dest) {
+  EpisodeContents out;
+  out.info.source = FOREIGN_SOURCE;
+  out.info.topics = topics.text();
+  std::vector<ros::Time> frame_times;  // from the index: no frame is read here
+  for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery(topics.image)))
+    frame_times.push_back(m.getTime());
+  if (frame_times.empty()) throw DataError("no frames on " + topics.image);
+  std::vector<std::optional<std::vector<float>>> command_of(frame_times.size());
+  int index = 0;
+  for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery(topics.action))) {
+    std::string error;
+    const auto action = mapping.toAction(commandSlots(m, mapping, index), &error);
+    if (!action)
+      throw DataError(topics.action + " command " + std::to_string(index) + ": " + error);
+    ++index;
+    const auto after = std::upper_bound(frame_times.begin(), frame_times.end(), m.getTime());
+    if (after != frame_times.begin()) command_of[after - frame_times.begin() - 1] = *action;
+  }
+  std::size_t first = 0;
+  while (first < command_of.size() && !command_of[first]) ++first;
+  if (first == command_of.size())
+    throw DataError(index == 0 ? "no commands on " + topics.action
+                               : "no command on " + topics.action + " after a frame on " +
+                                     topics.image + " (paired by the time the bag received them)");
+  std::size_t last = command_of.size() - 1;
+  while (!command_of[last]) --last;
+  // The frame the last command led to; a bag that ends first loses that command.
+  const std::size_t end = std::min(last + 1, frame_times.size() - 1);
+
+  std::map<std::uint64_t, ssosil_msgs::EpisodeStatus::ConstPtr> statuses;
+  if (!topics.status.empty())
+    for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery(topics.status)))
+      if (auto st = m.instantiate<ssosil_msgs::EpisodeStatus>())
+        statuses[st->header.stamp.toNSec()] = st;
+  ssosil_msgs::EpisodeStatus::ConstPtr status;
+  const std::vector<float>* held = nullptr;
+  std::size_t i = 0;
+  for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery(topics.image))) {
+    if (i < first || i > end) {
+      ++i;
+      continue;
+    }
+    const FrameRead f = readFrame(m, topics.compressed, static_cast<int>(i));
+    const auto st = statuses.find(f.stamp.toNSec());
+    if (st != statuses.end()) {
+      if (status && st->second->episode != status->episode)
+        throw DataError("frames of episodes " + std::to_string(status->episode) + " and " +
+                        std::to_string(st->second->episode) + " (by " + topics.status +
+                        "): record one episode per bag");
+      status = st->second;
+    }
+    checkFrameSize(out, f, expect);
+    const std::size_t frame_bytes = static_cast<std::size_t>(f.width) * f.height * 3;
+    if (std::uint8_t* to = dest(static_cast<std::size_t>(out.num_images), frame_bytes))
+      copyRgb(f, to);
+    ++out.num_images;
+    if (i < end) {
+      if (command_of[i]) held = &*command_of[i];
+      ActionRead a;
+      a.discrete = mapping.discrete();
+      a.dim = mapping.actionDim();
+      a.values = *held;
+      appendAction(out, a);
+    }
+    ++i;
+  }
+  if (out.num_actions == 0)
+    throw DataError("empty episode (" + std::to_string(out.num_images) +
+                    " frame(s): the only command came after the last frame)");
+  EpisodeInfoFields& info = out.info;
+  info.steps = static_cast<std::uint32_t>(out.num_actions);
+  info.image_width = static_cast<std::uint32_t>(out.width);
+  info.image_height = static_cast<std::uint32_t>(out.height);
+  if (status) {
+    info.env = status->env;
+    info.task_id = status->task_id;
+    info.task_name = status->task_name;
+    info.seed = status->seed;
+    info.success = status->success;
+    info.max_steps = status->max_steps;
+    info.success_hold_steps = static_cast<std::int32_t>(status->success_hold_steps);
+  } else {
+    info.env = out.discrete ? "pinpad" : "pointmass";
+  }
+  checkEpisode(out, expect);
+  return out;
+}
+
 }  // namespace
 
 EpisodeContents BagReader::readEpisode(const std::string& path, const EpisodeExpectation& expect,
@@ -641,7 +784,7 @@ EpisodeContents BagReader::readEpisode(const std::string& path, const EpisodeExp
   return withBag(path, [&] {
     const BagTopics topics = findTopics(*bag_, choice);
     if (topics.recorder) return readRecorderEpisode(*bag_, expect, dest);
-    return readForeignEpisode(*bag_, topics, expect, dest, require_actions);
+    return readForeignEpisode(*bag_, topics, expect, dest, require_actions, choice);
   });
 }
 

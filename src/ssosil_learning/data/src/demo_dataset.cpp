@@ -195,7 +195,7 @@ class DemoDataset::Loader {
       : ds_(ds),
         dir_(dir),
         options_(options),
-        choice_{options.topics.image, options.topics.action},
+        choice_{options.topics.image, options.topics.action, options.topics.command},
         stop_(!options.skip_invalid) {}
 
   void listBagsToRead() {

@@ -19,7 +19,8 @@ std::vector<EpisodeTruth> readEpisodeTruth(const DemoDataset& dataset) {
     const std::string path = (std::filesystem::path(dataset.dir()) / ep.file).string();
     detail::EpisodeInfoFields info;
     try {
-      info = reader.readEpisodeInfo(path, {dataset.topics().image, dataset.topics().action});
+      info = reader.readEpisodeInfo(
+          path, {dataset.topics().image, dataset.topics().action, dataset.topics().command});
     } catch (const std::exception& e) {
       throw DataError(path + ": cannot read episode info: " + e.what());
     }

@@ -558,7 +558,8 @@ Pipeline::Pipeline(const ExperimentConfig& config, const PipelineOptions& option
   impl_->opts = options;
   impl_->hooks = hooks;
   impl_->opts.validate();
-  impl_->dataset = std::make_shared<DemoDataset>(DemoDataset::load(config.dataset_dir));
+  impl_->dataset = std::make_shared<DemoDataset>(
+      DemoDataset::load(config.dataset_dir, robotLoadOptions(config.robot_file)));
   impl_->labels = LabelSet::load(config.labels_file);
   impl_->init();
 }

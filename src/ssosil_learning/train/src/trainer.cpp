@@ -613,7 +613,8 @@ Trainer::Trainer(const ExperimentConfig& config, const TrainerHooks& hooks)
   impl_->setUp(config, hooks);
   if (config.dataset_dir.empty()) throw ConfigError("config key 'dataset_dir' is unset");
   if (config.labels_file.empty()) throw ConfigError("config key 'labels_file' is unset");
-  impl_->dataset = std::make_shared<DemoDataset>(DemoDataset::load(config.dataset_dir));
+  impl_->dataset = std::make_shared<DemoDataset>(
+      DemoDataset::load(config.dataset_dir, robotLoadOptions(config.robot_file)));
   impl_->init(LabelSet::load(config.labels_file));
 }
 

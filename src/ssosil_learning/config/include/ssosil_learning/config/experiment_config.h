@@ -101,6 +101,9 @@ struct ExperimentConfig {
   std::string device = "cpu";  // "cpu" or "cuda[:N]"
   std::string dataset_dir;
   std::string labels_file;
+  // The robot file of a dataset recorded from a robot's own topics (its camera, its
+  // geometry_msgs/Twist or std_msgs/Float64MultiArray commands); empty: ssosil_msgs/Action.
+  std::string robot_file;
   std::string run_dir;
   int steps = 200000;
   int checkpoint_every = 500;  // 0 = only at the end

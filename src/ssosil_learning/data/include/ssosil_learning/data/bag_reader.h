@@ -8,11 +8,13 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <ssosil_msgs/demo_bag.h>
 
+#include "ssosil_learning/data/robot_config.h"
 #include "ssosil_learning/util/errors.h"
 
 namespace rosbag {
@@ -30,6 +32,9 @@ namespace demo_bag = ssosil_msgs::demo_bag;
 struct TopicChoice {
   std::string image;   // sensor_msgs/Image or sensor_msgs/CompressedImage
   std::string action;  // ssosil_msgs/Action
+  // A robot's commands instead of ssosil_msgs/Action: read from command->topic, of its
+  // type, and turned into actions by the robot file's mapping (action is then ignored).
+  std::optional<CommandMapping> command;
 };
 
 // Where a bag holds its episode. Our recorder's bags (an /episode_info topic) use the fixed
@@ -42,6 +47,7 @@ struct BagTopics {
   std::string image;
   bool compressed = false;
   std::string action;        // "": none
+  bool command = false;      // action holds a robot's commands (TopicChoice::command)
   std::string status;        // "": none
   std::string text() const;  // "/sim/image, /sim/action, /sim/status"
 };

@@ -3,9 +3,12 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
+
+#include "ssosil_learning/data/robot_config.h"
 
 namespace ssosil_learning {
 
@@ -34,6 +37,9 @@ struct DemoEpisode {
 struct BagTopicNames {
   std::string image;
   std::string action;
+  // A robot's commands (geometry_msgs/Twist, std_msgs/Float64MultiArray) as actions, by the
+  // robot file's mapping; each command pairs with the latest frame before it (bag time).
+  std::optional<CommandMapping> command;
 };
 
 struct DatasetLoadOptions {
@@ -56,6 +62,10 @@ struct DatasetLoadOptions {
 
 // All demos of one dataset directory in memory: frames as uint8 HWC rgb in one contiguous
 // buffer, actions as float (continuous: action_dim values; discrete: the index as a float).
+// Options reading a dataset recorded from the topics of a robot file (loadRobotConfig;
+// throws ConfigError); "": the defaults (ssosil_msgs/Action topics).
+DatasetLoadOptions robotLoadOptions(const std::string& robot_file);
+
 class DemoDataset {
  public:
   DemoDataset();  // empty
