@@ -8,8 +8,9 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS cv_bridge geometry_msgs message_filters roscpp rosbag_storage
-             roscpp_serialization rostime sensor_msgs std_msgs std_srvs ssosil_msgs)
+find_package(catkin REQUIRED COMPONENTS cv_bridge geometry_msgs image_transport message_filters
+             roscpp rosbag_storage roscpp_serialization rostime sensor_msgs std_msgs std_srvs
+             ssosil_msgs)
 find_package(Torch REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(yaml-cpp REQUIRED)
@@ -26,7 +27,8 @@ foreach(layer ${layers})
   list(APPEND layer_include_dirs ${layer}/include)
 endforeach()
 catkin_package(INCLUDE_DIRS ${layer_include_dirs} LIBRARIES ${layer_libraries}
-  CATKIN_DEPENDS cv_bridge geometry_msgs message_filters roscpp sensor_msgs ssosil_msgs std_msgs std_srvs)
+  CATKIN_DEPENDS cv_bridge geometry_msgs image_transport message_filters roscpp sensor_msgs
+                 ssosil_msgs std_msgs std_srvs)
 
 # The ROS-free core, one library per layer (<layer>/include, <layer>/src), each linking only
 # the layers before it, so a header of a later layer does not even resolve in an earlier one:
@@ -156,7 +158,7 @@ if(CATKIN_ENABLE_TESTING)
   # Node tests: each gtest runs under its .test launch file (test main: ros::init, spinner).
   find_package(rostest REQUIRED)
   find_package(ssosil_testing REQUIRED)
-  foreach(t policy_node own_demo)
+  foreach(t policy_node own_demo robot_policy)
     add_rostest_gtest(${PROJECT_NAME}_test_${t} test/rostest/${t}.test
                       test/rostest/test_${t}.cpp)
     target_link_libraries(${PROJECT_NAME}_test_${t} ssosil_learning_ros ${catkin_LIBRARIES}

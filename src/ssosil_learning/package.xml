@@ -8,6 +8,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>cv_bridge</depend>
   <depend>geometry_msgs</depend>
+  <depend>image_transport</depend>
   <depend>message_filters</depend>
   <depend>roscpp</depend>
   <exec_depend>rosbag</exec_depend>

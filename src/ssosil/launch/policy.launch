@@ -5,7 +5,11 @@
          roslaunch ssosil policy.launch checkpoint:=runs/pointmass_teacher demo:=bags/pointmass/pointmass_task03_seed900003.bag
        With demo:="" the policy waits for a demo: `rosservice call /policy/set_demo "bag_path: ..."`
        or `rosbag play -p /demo BAG` (then give task:=N, or episodes:=0 and reset the sim
-       yourself: `rosservice call /sim/reset "{task_id: 3, seed: 7}"`). -->
+       yourself: `rosservice call /sim/reset "{task_id: 3, seed: 7}"`).
+       On a robot (no sim): robot:=FILE (a robot file: its camera topic, its command type and
+       topic, the mapping) runs the policy on the camera, free-running, and publishes the
+       robot's commands between `rosservice call /policy/start` and `/policy/stop`:
+         roslaunch ssosil policy.launch robot:=robot.yaml checkpoint:=runs/robot demo:=demo.bag -->
   <arg name="env" default="pointmass" doc="environment: pointmass or pinpad (must match the checkpoint and the demo)"/>
   <arg name="checkpoint" doc="checkpoint directory or run directory (its latest checkpoint)"/>
   <arg name="demo" default="" doc="demo bag to condition on; empty: wait for policy/set_demo or a bag played on demo_topic_prefix"/>
@@ -23,9 +27,14 @@
   <arg name="ns" default="sim" doc="namespace of the sim's topics and services"/>
   <arg name="base_dir" default="$(optenv PWD)" doc="relative checkpoint and demo paths (also in set_demo / load_checkpoint calls) are relative to this directory; default: where roslaunch was started"/>
   <arg name="launch_prefix" default="" doc="debug prefix for the policy node, e.g. 'gdb -ex run --args'"/>
+  <arg name="robot" default="" doc="robot file: drive a robot (its camera, its commands) instead of the sim; then episodes, mode, rate and ns do not apply"/>
+  <arg name="camera_topic" default="" doc="with robot: the camera topic; empty: the robot file's image_topic"/>
+  <arg name="image_transport" default="raw" doc="with robot: raw or compressed"/>
+  <arg name="act_rate" default="0" doc="with robot: act at most this often (Hz); 0: on every frame"/>
+  <arg name="frame_timeout" default="0.5" doc="with robot: seconds without a frame while driving that send a zero command"/>
   <arg name="rviz" default="false" doc="watch the sim and the policy's status in rviz (see sim.launch)"/>
 
-  <include file="$(find ssosil)/launch/sim.launch">
+  <include unless="$(eval robot != '')" file="$(find ssosil)/launch/sim.launch">
     <arg name="env" value="$(arg env)"/>
     <arg name="mode" value="$(arg mode)"/>
     <arg name="rate" value="$(arg rate)"/>
@@ -34,7 +43,7 @@
     <arg name="rviz" value="$(arg rviz)"/>
   </include>
   <node pkg="ssosil_learning" type="policy_node" name="policy_node" output="screen"
-        required="$(arg exit_when_done)" launch-prefix="$(arg launch_prefix)">
+        required="$(eval arg('exit_when_done') and not arg('robot'))" launch-prefix="$(arg launch_prefix)">
     <rosparam file="$(find ssosil_learning)/config/policy.yaml" command="load"/>
     <param name="env" value="$(arg env)"/>
     <param name="base_dir" value="$(arg base_dir)"/>
@@ -43,11 +52,16 @@
     <param name="demo_image_topic" value="$(arg demo_image_topic)"/>
     <param name="task" value="$(arg task)"/>
     <param name="seed" value="$(arg seed)" type="str"/>
-    <param name="episodes" value="$(arg episodes)"/>
-    <param name="exit_when_done" value="$(arg exit_when_done)"/>
+    <param name="episodes" value="$(eval 0 if arg('robot') else arg('episodes'))"/>
+    <param name="exit_when_done" value="$(eval arg('exit_when_done') and not arg('robot'))"/>
     <param name="demo_topic_prefix" value="$(arg demo_topic_prefix)"/>
     <param name="threads" value="$(arg threads)"/>
     <param name="stuck_timeout" value="$(arg stuck_timeout)"/>
     <param name="sim_ns" value="$(arg ns)"/>
+    <param name="robot" value="$(arg robot)"/>
+    <param name="camera_topic" value="$(arg camera_topic)"/>
+    <param name="image_transport" value="$(arg image_transport)"/>
+    <param name="rate" value="$(arg act_rate)"/>
+    <param name="frame_timeout" value="$(arg frame_timeout)"/>
   </node>
 </launch>

@@ -11,6 +11,7 @@
   <arg name="end_on_success" default="true" doc="end an episode when it succeeds; false runs every episode to the step limit (evaluation)"/>
   <arg name="ns" default="sim" doc="namespace of the sim's topics and services"/>
   <arg name="launch_prefix" default="" doc="debug prefix for the node, e.g. 'gdb -ex run --args'"/>
+  <arg name="image_topic" default="image" doc="the camera's topic (relative: in ns); a robot stand-in publishes /camera/image_raw"/>
   <arg name="rviz" default="false" doc="watch the sim in rviz: starts state_markers_node (the scene on ns/markers) and rviz with ssosil.rviz"/>
 
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
@@ -19,6 +20,7 @@
           launch-prefix="$(arg launch_prefix)">
       <!-- Single-threaded llvmpipe renders 64x64 faster than its thread pool here. -->
       <env name="LP_NUM_THREADS" value="0"/>
+      <remap from="image" to="$(arg image_topic)"/>
       <rosparam file="$(find ssosil_sim)/config/sim.yaml" command="load"/>
       <param name="env" value="$(arg env)"/>
       <param name="mode" value="$(arg mode)"/>

@@ -16,11 +16,20 @@
 //   policy/load_checkpoint (srv, ssosil_msgs/LoadCheckpoint)
 //   policy/status (pub, ssosil_msgs/PolicyStatus, latched)
 //
+// Camera mode (~robot or ~camera_topic: a robot, no sim), instead of the sim's topics:
+//   <camera_topic> (sub, sensor_msgs/Image via image_transport ~image_transport)
+//   the robot file's command topic (pub, its type), or ~action_topic (ssosil_msgs/Action)
+//   policy/start, policy/stop (srv, std_srvs/Trigger)  an episode runs from start to stop:
+//       the policy acts on the latest frame (on each, or at most ~rate Hz), never before
+//       start. A zero command goes out on stop, when frames stop for ~frame_timeout, for an
+//       action without a command (NaN), and on shutdown.
+//
 // Documented behaviour: set_demo and load_checkpoint are refused (success false, everything
 // kept) while an episode runs, i.e. after this node acted in the sim's current episode and
-// before its status says done. A demo played on topics during an episode waits and takes
-// effect when the episode ends.
+// before its status says done (camera mode: between start and stop). A demo played on
+// topics during an episode waits and takes effect when the episode ends.
 #include <chrono>
+#include <csignal>
 #include <memory>
 #include <optional>
 #include <random>
@@ -38,7 +47,11 @@
 #include <ssosil_msgs/SetDemo.h>
 #include <std_srvs/Trigger.h>
 
+#include "ssosil_learning/data/robot_config.h"
+#include "ssosil_learning/policy/camera_pacer.h"
 #include "ssosil_learning/policy/policy_runner.h"
+#include "ssosil_learning/ros_glue/camera_input.h"
+#include "ssosil_learning/ros_glue/command_publisher.h"
 #include "ssosil_learning/ros_glue/demo_gatherer.h"
 #include "ssosil_learning/ros_glue/policy_params.h"
 #include "ssosil_learning/ros_glue/sim_client.h"
@@ -64,7 +77,8 @@ class PolicyNode {
   PolicyNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
       : options_(loadPolicyNodeOptions(pnh)),
         gatherer_("topic " + options_.demo_topic_prefix, options_.demo_gap, options_.demo_timeout) {
-    // A bad ~checkpoint or ~demo is a startup error (main logs it and exits 1).
+    // A bad ~checkpoint, ~demo or ~robot is a startup error (main logs it and exits 1).
+    if (!options_.robot.empty()) robot_ = loadRobotConfig(options_.robot);
     if (!options_.checkpoint.empty()) runner_ = makeRunner(options_.checkpoint);
     if (!options_.demo.empty()) {
       if (!runner_) throw ConfigError("~demo needs ~checkpoint");
@@ -78,12 +92,16 @@ class PolicyNode {
     ros::NodeHandle sim(nh, options_.sim_ns);
     ros::NodeHandle policy(nh, "policy");
     status_pub_ = policy.advertise<ssosil_msgs::PolicyStatus>("status", 10, true);
-    sim_ = std::make_unique<SimClient>(
-        sim, [this](const SimClient::Status::ConstPtr& s) { onStatus(s); },
-        [this](const SimClient::Image::ConstPtr& image, const SimClient::Status::ConstPtr&) {
-          image_ = image;
-          maybeAct();
-        });
+    if (options_.cameraMode()) {
+      setUpCamera(nh, policy);
+    } else {
+      sim_ = std::make_unique<SimClient>(
+          sim, [this](const SimClient::Status::ConstPtr& s) { onStatus(s); },
+          [this](const SimClient::Image::ConstPtr& image, const SimClient::Status::ConstPtr&) {
+            image_ = image;
+            maybeAct();
+          });
+    }
     // Large queues: rosbag play may publish a whole demo faster than it is handled.
     demo_image_sub_ = nh.subscribe(joinNs(options_.demo_topic_prefix, "image"), 2000,
                                    &PolicyNode::onDemoImage, this);
@@ -97,15 +115,30 @@ class PolicyNode {
     if (options_.episodes > 0) reset_client_ = sim.serviceClient<ssosil_msgs::Reset>("reset");
     timer_ = nh.createWallTimer(ros::WallDuration(0.05), &PolicyNode::onTimer, this);
     publishStatus();
-    ROS_INFO("policy: %s; sim topics under '%s', demos played on %s/{image,episode_info}",
+    const std::string acting = camera_ ? "camera " + camera_->topic() + ", commands " +
+                                             commandText() + " between policy/start and policy/stop"
+                                       : "sim topics under '" + sim.getNamespace() + "'";
+    ROS_INFO("policy: %s; %s, demos played on %s/{image,episode_info}",
              runner_ ? ("checkpoint " + runner_->checkpointDir() + " (" + runner_->env() +
                         ", step " + std::to_string(runner_->step()) + ")")
                            .c_str()
                      : "no checkpoint yet (call policy/load_checkpoint)",
-             sim.getNamespace().c_str(), options_.demo_topic_prefix.c_str());
+             acting.c_str(), options_.demo_topic_prefix.c_str());
   }
 
   bool finished() const { return finished_; }
+
+  // After each round of callbacks: camera mode acts on the latest frame here, so frames that
+  // came together are acted on once (the others dropped and counted).
+  void afterCallbacks() {
+    if (camera_) driveCamera(wallNow());
+  }
+
+  // Shutdown: a robot driven by this node is told to stop.
+  void stopRobot() {
+    if (!commands_ || !camera_used_) return;
+    sendZero("shutdown");
+  }
 
  private:
   std::unique_ptr<PolicyRunner> makeRunner(const std::string& checkpoint) const {
@@ -115,10 +148,152 @@ class PolicyNode {
     c.threads = options_.threads;
     c.image_width = options_.image_width;
     c.image_height = options_.image_height;
-    return std::make_unique<PolicyRunner>(c);
+    auto runner = std::make_unique<PolicyRunner>(c);
+    if (robot_)
+      robot_->command.checkModel(runner->actionDim(), runner->discrete(),
+                                 runner->discrete() ? 5 : 0,
+                                 "checkpoint " + runner->checkpointDir());
+    return runner;
   }
 
-  bool episodeRunning() const { return acted_in_episode_ && !episode_done_; }
+  bool episodeRunning() const {
+    return camera_ ? pacer_->running() : acted_in_episode_ && !episode_done_;
+  }
+
+  // --- camera mode ---------------------------------------------------------------------------
+
+  void setUpCamera(ros::NodeHandle& nh, ros::NodeHandle& policy) {
+    const std::string topic = !options_.camera_topic.empty() ? options_.camera_topic
+                              : robot_                       ? robot_->image_topic
+                                                             : "";
+    if (topic.empty())
+      throw ConfigError("camera mode needs ~camera_topic or an image_topic in the robot file " +
+                        options_.robot);
+    pacer_ = std::make_unique<CameraPacer>(options_.rate, options_.frame_timeout);
+    nh_ = nh;
+    makeCommands();
+    camera_ = std::make_unique<CameraInput>(nh, topic, options_.image_transport, [this](bool ok) {
+      if (ok) {
+        pacer_->onFrame(wallNow());
+        camera_error_.clear();
+        return;
+      }
+      // Not a frame: refused, and counted by the pacer as no frame (lost frames stop the
+      // robot after ~frame_timeout).
+      if (camera_error_ != camera_->lastError()) {
+        camera_error_ = camera_->lastError();
+        last_error_ = camera_error_;
+        ROS_ERROR("policy: frame refused: %s", camera_error_.c_str());
+        publishStatus();
+      }
+    });
+    start_srv_ = policy.advertiseService("start", &PolicyNode::onStart, this);
+    stop_srv_ = policy.advertiseService("stop", &PolicyNode::onStop, this);
+  }
+
+  // The command publisher fits the checkpoint's action space (ssosil_msgs/Action without a
+  // robot file), so it is made again when another checkpoint is loaded.
+  void makeCommands() {
+    if (!runner_) return;
+    const bool discrete = runner_->discrete();
+    const int dim = runner_->actionDim();
+    if (commands_ && discrete == commands_discrete_ && dim == commands_dim_) return;
+    commands_ = std::make_unique<CommandPublisher>(
+        nh_, robot_ ? std::optional<CommandMapping>(robot_->command) : std::nullopt,
+        options_.action_topic, discrete, dim);
+    commands_discrete_ = discrete;
+    commands_dim_ = dim;
+  }
+
+  std::string commandText() const {
+    if (!commands_) return "(after a checkpoint is loaded)";
+    return commands_->typeName() + " on " + commands_->topic();
+  }
+
+  bool onStart(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+    if (!runner_ || !runner_->conditioned()) {
+      res.success = false;
+      res.message = !runner_ ? "no checkpoint loaded (call policy/load_checkpoint first)"
+                             : "not conditioned on a demo (call policy/set_demo first)";
+      ROS_WARN("policy: start refused: %s", res.message.c_str());
+      return true;
+    }
+    if (pacer_->running()) {
+      res.success = true;
+      res.message = "already driving (episode " + std::to_string(episode_) + ")";
+      return true;
+    }
+    runner_->resetEpisode();
+    pacer_->start(wallNow());
+    ++episode_;
+    answered_step_ = -1;
+    camera_used_ = true;
+    res.success = true;
+    res.message = "episode " + std::to_string(episode_) + ": acting on " + camera_->topic() +
+                  ", commands " + commandText();
+    ROS_INFO("policy: %s", res.message.c_str());
+    publishStatus();
+    return true;
+  }
+
+  bool onStop(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+    const bool was = pacer_->running();
+    pacer_->stop();
+    if (commands_) sendZero("stop");
+    res.success = true;
+    res.message = was ? "episode " + std::to_string(episode_) + " stopped after " +
+                            std::to_string(answered_step_ + 1) + " actions; zero command sent"
+                      : "not driving; zero command sent";
+    ROS_INFO("policy: %s", res.message.c_str());
+    applyPendingDemo();
+    publishStatus();
+    return true;
+  }
+
+  std_msgs::Header commandHeader() const {
+    std_msgs::Header h = camera_->latest().header;
+    h.seq = static_cast<std::uint32_t>(std::max(0L, answered_step_));
+    return h;
+  }
+
+  void sendZero(const char* why) {
+    commands_->publishZero(commandHeader());
+    ++zero_commands_;
+    ROS_DEBUG("policy: zero command (%s)", why);
+  }
+
+  void driveCamera(double now) {
+    if (pacer_->framesLost(now)) {
+      sendZero("frames lost");
+      ROS_WARN(
+          "policy: no frame on %s for %.2f s while driving: zero command sent; acting "
+          "again when frames come",
+          camera_->topic().c_str(), options_.frame_timeout);
+      publishStatus();
+    }
+    if (!pacer_->shouldAct(now)) return;
+    const CameraFrame& f = camera_->latest();
+    ++answered_step_;
+    const PolicyAction a = runner_->act(f.rgb.data(), f.width, f.height);
+    ++actions_;
+    if (!a) {
+      last_error_ = a.error;
+      ROS_ERROR_THROTTLE(5.0, "policy: cannot act on %s: %s; zero command sent",
+                         camera_->topic().c_str(), a.error.c_str());
+      sendZero("act failed");
+      return;
+    }
+    if (!commands_->publish(a, commandHeader())) {
+      ++zero_commands_;
+      last_error_ = "action without a command (NaN, inf or an index without a move) for frame " +
+                    std::to_string(answered_step_) + ": zero command sent instead";
+      ROS_ERROR_THROTTLE(1.0, "policy: %s", last_error_.c_str());
+    }
+    if (!acted_in_episode_) {
+      acted_in_episode_ = true;
+      publishStatus();
+    }
+  }
 
   std::string runningText() const {
     return "an episode is running (episode " + std::to_string(episode_) + ", step " +
@@ -337,6 +512,7 @@ class PolicyNode {
       }
       runner_ = std::move(next);
       runner_->resetEpisode();
+      if (camera_) makeCommands();
       res.success = true;
       res.message = "loaded " + runner_->checkpointDir() + note;
       res.env = runner_->env();
@@ -442,12 +618,24 @@ class PolicyNode {
     s.step = answered_step_ >= 0 ? static_cast<std::uint32_t>(answered_step_) : 0;
     s.actions = actions_;
     s.sim_stuck = sim_stuck_;
+    s.mode = camera_ ? "camera" : "lockstep";
+    if (camera_) {
+      s.frames = static_cast<std::uint32_t>(pacer_->received());
+      s.frames_dropped = static_cast<std::uint32_t>(pacer_->dropped());
+      s.frames_lost = pacer_->lost();
+      s.zero_commands = zero_commands_;
+      if (commands_) {
+        s.command_topic = commands_->topic();
+        s.command_type = commands_->typeName();
+      }
+    }
     s.last_error = last_error_;
     status_pub_.publish(s);
     last_status_wall_ = wallNow();
   }
 
   PolicyNodeOptions options_;
+  std::optional<RobotConfig> robot_;
   std::unique_ptr<PolicyRunner> runner_;
   DemoGatherer gatherer_;
   std::optional<RecordedDemo> pending_demo_;
@@ -458,6 +646,17 @@ class PolicyNode {
   ros::ServiceServer set_demo_srv_, finish_demo_srv_, load_srv_;
   ros::ServiceClient reset_client_;
   ros::WallTimer timer_;
+
+  ros::NodeHandle nh_;
+  std::unique_ptr<CameraPacer> pacer_;
+  std::unique_ptr<CameraInput> camera_;
+  std::unique_ptr<CommandPublisher> commands_;
+  bool commands_discrete_ = false;
+  int commands_dim_ = 0;
+  bool camera_used_ = false;  // started once: the robot may be moving
+  std::string camera_error_;
+  std::uint32_t zero_commands_ = 0;
+  ros::ServiceServer start_srv_, stop_srv_;
 
   sensor_msgs::Image::ConstPtr image_;
   ssosil_msgs::EpisodeStatus::ConstPtr sim_status_;
@@ -485,17 +684,32 @@ class PolicyNode {
 
 }  // namespace ssosil_learning
 
+namespace {
+
+volatile std::sig_atomic_t g_stop_requested = 0;
+
+void onSigint(int) { g_stop_requested = 1; }
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "policy_node");
+  // Our own SIGINT handler: on Ctrl-C (and roslaunch's shutdown) the node still has its
+  // connections and tells a robot it drives to stop before it goes.
+  ros::init(argc, argv, "policy_node", ros::init_options::NoSigintHandler);
+  std::signal(SIGINT, onSigint);
   ros::NodeHandle nh;
   ros::NodeHandle pnh("~");
   try {
     ssosil_learning::PolicyNode node(nh, pnh);
     // One callback thread: observations, demos, services and the timer never overlap, and
     // torch's threads plus this one stay within the two cores.
-    while (ros::ok() && !node.finished()) {
+    while (ros::ok() && !node.finished() && !g_stop_requested) {
       ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.05));
+      node.afterCallbacks();
     }
+    node.stopRobot();
+    ros::WallDuration(0.2).sleep();  // the zero command leaves before the connections close
+    ros::shutdown();
     return 0;
   } catch (const std::exception& e) {
     ROS_FATAL("policy_node: %s", e.what());

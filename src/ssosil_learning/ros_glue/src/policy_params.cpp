@@ -23,6 +23,13 @@ void PolicyNodeOptions::validate() const {
   if (episodes > 0 && demo.empty() && task < 0)
     throw ConfigError("~episodes > 0 without ~demo needs ~task (or play a demo and set ~task)");
   if (seed < -1 || seed > 4294967295L) throw ConfigError("~seed must be -1 or in [0, 2^32)");
+  if (cameraMode() && episodes > 0)
+    throw ConfigError(
+        "~episodes > 0 needs the sim's resets; in camera mode (~robot or ~camera_topic) an "
+        "episode runs from policy/start to policy/stop");
+  if (!(rate >= 0)) throw ConfigError("~rate must be >= 0 (0: act on every frame)");
+  if (!(frame_timeout > 0)) throw ConfigError("~frame_timeout must be > 0");
+  if (image_transport.empty()) throw ConfigError("~image_transport must not be empty (raw)");
   if (exit_when_done && episodes == 0)
     throw ConfigError("~exit_when_done needs ~episodes > 0 (otherwise the node never finishes)");
 }
@@ -67,6 +74,13 @@ PolicyNodeOptions loadPolicyNodeOptions(const ros::NodeHandle& pnh) {
   }
   o.seed = static_cast<long>(seed);
   pnh.param("exit_when_done", o.exit_when_done, o.exit_when_done);
+  pnh.param("robot", o.robot, o.robot);
+  o.robot = resolvePath(o.base_dir, o.robot);
+  pnh.param("camera_topic", o.camera_topic, o.camera_topic);
+  pnh.param("image_transport", o.image_transport, o.image_transport);
+  pnh.param("action_topic", o.action_topic, o.action_topic);
+  pnh.param("rate", o.rate, o.rate);
+  pnh.param("frame_timeout", o.frame_timeout, o.frame_timeout);
   o.validate();
   return o;
 }

@@ -27,13 +27,13 @@ struct LearnerNodeOptions {
   std::string neighbours = "unlabelled";  // relabel neighbour pool (relabeler.h)
   std::string selection = "knn";          // which neighbours become pairs (pair_selection.h)
   double min_confidence = 0.0;
-  bool stop_on_validation_tr = false;  // the pipeline's stopping rule (pipeline.h)
-  bool warm_start = false;             // students start from their teacher (pipeline.h)
-  std::vector<std::string> overrides;  // "key=value" trainer config overrides
+  bool stop_on_validation_tr = false;          // the pipeline's stopping rule (pipeline.h)
+  bool warm_start = false;                     // students start from their teacher (pipeline.h)
+  std::vector<std::string> overrides;          // "key=value" trainer config overrides
   std::vector<std::string> student_overrides;  // the same, students only, after overrides
-  bool report = true;                  // retrieval report + t-SNE into run_dir/report
-  double progress_period = 2.0;        // s between progress messages and log lines
-  bool exit_when_done = true;          // false: stay up (e.g. for /relabel) after training
+  bool report = true;                          // retrieval report + t-SNE into run_dir/report
+  double progress_period = 2.0;                // s between progress messages and log lines
+  bool exit_when_done = true;                  // false: stay up (e.g. for /relabel) after training
   // ~workers, ~rank, ~store, ~store_timeout: data-parallel training phases (pipeline.h).
   DistributedOptions distributed;
 

@@ -40,6 +40,17 @@ struct PolicyNodeOptions {
   long seed = -1;
   bool exit_when_done = false;  // shut down after `episodes` episodes
 
+  // Camera mode (a robot, no sim): between policy/start and policy/stop the policy acts on
+  // the frames of `camera_topic` (empty: the robot file's image_topic) and publishes the
+  // robot file's commands (no robot file: ssosil_msgs/Action on `action_topic`).
+  std::string robot;  // robot file
+  std::string camera_topic;
+  std::string image_transport = "raw";  // or "compressed" (image_transport's plugins)
+  std::string action_topic = "sim/action";
+  double rate = 0.0;           // Hz: act at most this often; 0: on every frame
+  double frame_timeout = 0.5;  // s (wall) without a frame while driving: zero command
+  bool cameraMode() const { return !robot.empty() || !camera_topic.empty(); }
+
   void validate() const;  // throws ConfigError naming the parameter
 };
 
