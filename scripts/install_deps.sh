@@ -13,6 +13,8 @@ PACKAGES=(
   libstd-srvs-dev python3-std-srvs libgeometry-msgs-dev libros-rosgraph-msgs-dev python3-rosgraph-msgs python3-std-msgs
   python3-rostest python3-rosbag python3-rosservice python3-roslaunch python3-rostopic
   python3-sensor-msgs python3-catkin-pkg rosbash rosout
+  # the robot stand-in's driver (src/ssosil/scripts/robot_standin.py)
+  python3-rospy python3-rosgraph python3-geometry-msgs
   libgtest-dev googletest
   # teleoperation and viewing: rviz markers, rviz itself, the camera viewer
   libvisualization-msgs-dev python3-visualization-msgs rviz ros-image-view

@@ -7,6 +7,8 @@ find_package(catkin REQUIRED COMPONENTS roscpp rosbag ssosil_msgs)
 catkin_package(CATKIN_DEPENDS roscpp ssosil_msgs)
 
 install(DIRECTORY launch bags rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+catkin_install_python(PROGRAMS scripts/robot_standin.py
+                      DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
@@ -18,6 +20,8 @@ if(CATKIN_ENABLE_TESTING)
   roslaunch_add_file_check(launch/eval.launch dataset:=/tmp/ssosil_check)
   roslaunch_add_file_check(launch/train.launch dataset:=/tmp/ssosil_check)
   roslaunch_add_file_check(launch/teleop.launch)
+  roslaunch_add_file_check(launch/robot_standin.launch teleop:=expert)
+  roslaunch_add_file_check(launch/policy.launch checkpoint:=/tmp/ssosil_check robot:=robot.yaml)
   roslaunch_add_file_check(launch/teleop.launch record:=true out:=/tmp/ssosil_check rviz:=true)
 
   # The rviz config parses and shows what the sim publishes (rviz itself is not started).
@@ -57,6 +61,14 @@ if(CATKIN_ENABLE_TESTING)
                              ${catkin_INCLUDE_DIRS} ${ssosil_testing_INCLUDE_DIRS})
   target_link_libraries(${PROJECT_NAME}_test_parallel_collect ${catkin_LIBRARIES})
   add_dependencies(${PROJECT_NAME}_test_parallel_collect ${catkin_EXPORTED_TARGETS})
+
+  # The robot walk-through with the sim standing in for the robot: stock rosbag record of
+  # Twist demos -> a tiny model -> the policy driving the stand-in through Twist.
+  add_rostest_gtest(${PROJECT_NAME}_test_robot test/robot.test test/test_robot.cpp)
+  target_include_directories(${PROJECT_NAME}_test_robot SYSTEM PRIVATE ${catkin_INCLUDE_DIRS}
+                             ${ssosil_testing_INCLUDE_DIRS})
+  target_link_libraries(${PROJECT_NAME}_test_robot ${catkin_LIBRARIES})
+  add_dependencies(${PROJECT_NAME}_test_robot ${catkin_EXPORTED_TARGETS})
 
   # Refused launches end by themselves and leave no directory behind.
   add_rostest_gtest(${PROJECT_NAME}_test_bad_args test/bad_args.test test/test_bad_args.cpp)

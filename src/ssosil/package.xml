@@ -12,6 +12,10 @@
   <depend>roscpp</depend>
   <depend>rosbag</depend>
   <depend>ssosil_msgs</depend>
+  <exec_depend>rospy</exec_depend>
+  <exec_depend>std_srvs</exec_depend>
+  <test_depend>geometry_msgs</test_depend>
+  <test_depend>std_srvs</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>roslaunch</test_depend>
   <test_depend>gtest</test_depend>

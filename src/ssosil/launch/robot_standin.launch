@@ -7,7 +7,7 @@
          rosbag record /camera/image_raw /cmd_vel
        records what a teleoperated robot would give. Episodes start with
          rosservice call /sim/reset "{task_id: 3, seed: 7}"
-       (scripts/robot_standin.py records demos and runs trials this way). -->
+       (`rosrun ssosil robot_standin.py` records demos and runs trials this way). -->
   <arg name="robot" default="$(find ssosil_learning)/config/robot_pointmass_twist.yaml" doc="robot file: the commands the stand-in takes"/>
   <arg name="rate" default="10" doc="camera frames (sim steps) per second"/>
   <arg name="teleop" default="none" doc="none, or expert: the scripted expert sends the commands"/>
@@ -30,12 +30,13 @@
     <param name="action_topic" value="/sim/action"/>
   </node>
   <group if="$(eval teleop == 'expert')">
-    <node ns="sim" pkg="ssosil_sim" type="expert_node" name="expert_node" output="screen"
-          required="true">
+    <!-- Not required: `rosnode kill /sim/expert_node` ends the teleoperation, and the
+         stand-in goes on for a policy to drive. -->
+    <node ns="sim" pkg="ssosil_sim" type="expert_node" name="expert_node" output="screen">
       <remap from="action" to="/teleop/action"/>
     </node>
     <node pkg="ssosil_learning" type="command_adapter_node" name="teleop_commands"
-          output="screen" required="true">
+          output="screen">
       <param name="robot" value="$(arg robot)"/>
       <param name="base_dir" value="$(arg base_dir)"/>
       <param name="direction" value="to_command"/>
