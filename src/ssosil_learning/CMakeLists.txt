@@ -150,6 +150,7 @@ if(CATKIN_ENABLE_TESTING)
   # ROS glue without a master (message types, no node).
   target_link_libraries(${PROJECT_NAME}_test_demo_gatherer ssosil_learning_ros)
   target_link_libraries(${PROJECT_NAME}_test_sim_client ssosil_learning_ros)
+  target_link_libraries(${PROJECT_NAME}_test_policy_node_options ssosil_learning_ros)
   # Runs the built tool.
   target_compile_definitions(${PROJECT_NAME}_test_dataset_summary PRIVATE
     DATASET_SUMMARY="$<TARGET_FILE:${PROJECT_NAME}_tool_dataset_summary>")

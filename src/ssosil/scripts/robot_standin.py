@@ -25,7 +25,7 @@ import time
 
 import rosgraph
 import rospy
-from ssosil_msgs.msg import EpisodeStatus
+from ssosil_msgs.msg import EpisodeStatus, PolicyStatus
 from ssosil_msgs.srv import Reset, SetDemo
 from std_srvs.srv import Trigger
 
@@ -145,6 +145,8 @@ def trials(args):
     set_demo = rospy.ServiceProxy("/policy/set_demo", SetDemo, persistent=True)
     start = rospy.ServiceProxy("/policy/start", Trigger, persistent=True)
     stop = rospy.ServiceProxy("/policy/stop", Trigger, persistent=True)
+    # What drove the trials, for the result file.
+    policy = rospy.wait_for_message("/policy/status", PolicyStatus, timeout=30)
     demos = demos_by_task(args.demos)
     missing = [t for t in args.tasks if t not in demos]
     if missing:
@@ -173,7 +175,9 @@ def trials(args):
     k = sum(r["success"] for r in rows)
     lo, hi = wilson(k, len(rows))
     result = {
-        "label": args.label, "trials": len(rows), "successes": k, "success_rate": k / len(rows),
+        "label": args.label, "checkpoint": policy.checkpoint, "env": policy.env,
+        "command_topic": policy.command_topic, "command_type": policy.command_type,
+        "trials": len(rows), "successes": k, "success_rate": k / len(rows),
         "wilson95": [lo, hi], "tasks": args.tasks, "seed": args.seed, "demos": args.demos,
         "git_commit": subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True,
                                      text=True, cwd=os.path.dirname(__file__)).stdout.strip(),

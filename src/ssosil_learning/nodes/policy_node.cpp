@@ -17,7 +17,8 @@
 //   policy/status (pub, ssosil_msgs/PolicyStatus, latched)
 //
 // Camera mode (~robot or ~camera_topic: a robot, no sim), instead of the sim's topics:
-//   <camera_topic> (sub, sensor_msgs/Image via image_transport ~image_transport)
+//   <camera_topic> (sub, sensor_msgs/Image; with ~image_transport compressed,
+//                   <camera_topic>/compressed, sensor_msgs/CompressedImage)
 //   the robot file's command topic (pub, its type), or ~action_topic (ssosil_msgs/Action)
 //   policy/start, policy/stop (srv, std_srvs/Trigger)  an episode runs from start to stop:
 //       the policy acts on the latest frame (on each, or at most ~rate Hz), never before
@@ -283,7 +284,9 @@ class PolicyNode {
       sendZero("act failed");
       return;
     }
-    if (!commands_->publish(a, commandHeader())) {
+    const bool sent = commands_->publish(a, commandHeader());
+    pacer_->recordLatency(wallNow() - f.arrival);
+    if (!sent) {
       ++zero_commands_;
       last_error_ = "action without a command (NaN, inf or an index without a move) for frame " +
                     std::to_string(answered_step_) + ": zero command sent instead";
@@ -624,6 +627,8 @@ class PolicyNode {
       s.frames_dropped = static_cast<std::uint32_t>(pacer_->dropped());
       s.frames_lost = pacer_->lost();
       s.zero_commands = zero_commands_;
+      s.latency_ms_p50 = static_cast<float>(1e3 * pacer_->latencyPercentile(0.5));
+      s.latency_ms_p99 = static_cast<float>(1e3 * pacer_->latencyPercentile(0.99));
       if (commands_) {
         s.command_topic = commands_->topic();
         s.command_type = commands_->typeName();

@@ -23,6 +23,8 @@ uint32 frames_dropped     # camera: frames replaced before the policy acted on t
 bool frames_lost          # camera: driving, and no frame within ~frame_timeout
 uint32 zero_commands      # camera: zero commands sent (stop, lost frames, an action without
                           # a command, shutdown)
+float32 latency_ms_p50    # camera: from a frame's arrival to its command, over the last 1000
+float32 latency_ms_p99
 string command_topic      # camera: where the commands go, and their type in command_type
 string command_type
 string last_error         # the last refused demo, checkpoint or failed act (empty if none)

@@ -57,4 +57,22 @@ bool CameraPacer::framesLost(double now) {
   return true;
 }
 
+void CameraPacer::recordLatency(double seconds) {
+  if (latencies_.size() < LATENCY_WINDOW) {
+    latencies_.push_back(seconds);
+  } else {
+    latencies_[next_latency_] = seconds;
+    next_latency_ = (next_latency_ + 1) % LATENCY_WINDOW;
+  }
+}
+
+double CameraPacer::latencyPercentile(double q) const {
+  if (latencies_.empty()) return 0.0;
+  std::vector<double> sorted = latencies_;
+  const auto k = static_cast<std::size_t>(std::ceil(q * static_cast<double>(sorted.size())));
+  const std::size_t index = k == 0 ? 0 : std::min(k, sorted.size()) - 1;
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(index), sorted.end());
+  return sorted[index];
+}
+
 }  // namespace ssosil_learning

@@ -1,54 +1,100 @@
 #include "ssosil_learning/ros_glue/camera_input.h"
 
+#include <chrono>
 #include <cstring>
+#include <stdexcept>
 
 #include <cv_bridge/cv_bridge.h>
 #include <sensor_msgs/image_encodings.h>
 
 namespace ssosil_learning {
 
+namespace {
+
+double steadyNow() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace
+
 CameraInput::CameraInput(ros::NodeHandle& nh, const std::string& topic,
                          const std::string& transport, std::function<void(bool ok)> on_frame)
     : it_(nh), on_frame_(std::move(on_frame)) {
   // A short queue: the node acts on the latest frame, the rest are dropped and counted.
-  sub_ = it_.subscribe(topic, 5, &CameraInput::onImage, this,
-                       image_transport::TransportHints(transport));
+  if (transport == "raw") {
+    raw_sub_ = it_.subscribe(topic, 5, &CameraInput::onImage, this,
+                             image_transport::TransportHints("raw"));
+  } else if (transport == "compressed") {
+    compressed_sub_ = nh.subscribe(topic + "/compressed", 5, &CameraInput::onCompressed, this);
+  } else {
+    throw std::invalid_argument("image_transport '" + transport +
+                                "' is not known: raw or compressed");
+  }
+}
+
+std::string CameraInput::topic() const {
+  return compressed_sub_ ? compressed_sub_.getTopic() : raw_sub_.getTopic();
+}
+
+void CameraInput::refuse(const std::string& reason) {
+  last_error_ = topic() + ": " + reason;
+  on_frame_(false);
 }
 
 void CameraInput::onImage(const sensor_msgs::ImageConstPtr& msg) {
   namespace enc = sensor_msgs::image_encodings;
-  const std::string where = sub_.getTopic() + ": ";
+  const double arrival = steadyNow();
   // The model learnt from colour frames: a mono or depth image is refused, not converted.
   if (!enc::isColor(msg->encoding)) {
-    last_error_ = where + "encoding '" + msg->encoding +
-                  "' is no colour image (rgb8, bgr8, rgba8, bgra8; or a compressed transport)";
-    on_frame_(false);
-    return;
-  }
-  if (msg->width != msg->height || msg->width == 0) {
-    last_error_ = where + std::to_string(msg->width) + "x" + std::to_string(msg->height) +
-                  " frames: the model takes square frames (any size, resized as in "
-                  "training); crop or resize the camera to a square";
-    on_frame_(false);
+    refuse("encoding '" + msg->encoding +
+           "' is no colour image (rgb8, bgr8, rgba8, bgra8; or the compressed transport)");
     return;
   }
   cv_bridge::CvImageConstPtr cv;
   try {
     cv = cv_bridge::toCvShare(msg, enc::RGB8);
   } catch (const cv_bridge::Exception& e) {
-    last_error_ = where + "cannot convert '" + msg->encoding + "' to rgb8: " + e.what();
-    on_frame_(false);
+    refuse("cannot convert '" + msg->encoding + "' to rgb8: " + e.what());
     return;
   }
-  latest_.header = msg->header;
-  latest_.width = cv->image.cols;
-  latest_.height = cv->image.rows;
-  const std::size_t row = static_cast<std::size_t>(latest_.width) * 3;
-  latest_.rgb.resize(row * latest_.height);
-  for (int y = 0; y < latest_.height; ++y)
-    std::memcpy(latest_.rgb.data() + row * y, cv->image.ptr(y), row);
+  if (keep(*cv, msg->header, arrival)) on_frame_(true);
+}
+
+void CameraInput::onCompressed(const sensor_msgs::CompressedImageConstPtr& msg) {
+  const double arrival = steadyNow();
+  cv_bridge::CvImagePtr cv;
+  try {
+    cv = cv_bridge::toCvCopy(msg, sensor_msgs::image_encodings::RGB8);
+  } catch (const std::exception& e) {  // cv_bridge::Exception or cv::Exception
+    refuse("cannot decode a '" + msg->format + "' compressed frame to rgb8: " + e.what());
+    return;
+  }
+  if (!cv || cv->image.empty()) {
+    refuse("cannot decode a '" + msg->format + "' compressed frame (" +
+           std::to_string(msg->data.size()) + " bytes)");
+    return;
+  }
+  if (keep(*cv, msg->header, arrival)) on_frame_(true);
+}
+
+bool CameraInput::keep(const cv_bridge::CvImage& cv, const std_msgs::Header& header,
+                       double arrival) {
+  const int w = cv.image.cols, h = cv.image.rows;
+  if (w != h || w == 0) {
+    refuse(std::to_string(w) + "x" + std::to_string(h) +
+           " frames: the model takes square frames (any size, resized as in training); crop "
+           "or resize the camera to a square");
+    return false;
+  }
+  latest_.header = header;
+  latest_.arrival = arrival;
+  latest_.width = w;
+  latest_.height = h;
+  const std::size_t row = static_cast<std::size_t>(w) * 3;
+  latest_.rgb.resize(row * h);
+  for (int y = 0; y < h; ++y) std::memcpy(latest_.rgb.data() + row * y, cv.image.ptr(y), row);
   last_error_.clear();
-  on_frame_(true);
+  return true;
 }
 
 }  // namespace ssosil_learning

@@ -29,7 +29,8 @@ void PolicyNodeOptions::validate() const {
         "episode runs from policy/start to policy/stop");
   if (!(rate >= 0)) throw ConfigError("~rate must be >= 0 (0: act on every frame)");
   if (!(frame_timeout > 0)) throw ConfigError("~frame_timeout must be > 0");
-  if (image_transport.empty()) throw ConfigError("~image_transport must not be empty (raw)");
+  if (image_transport != "raw" && image_transport != "compressed")
+    throw ConfigError("~image_transport is '" + image_transport + "': raw or compressed");
   if (exit_when_done && episodes == 0)
     throw ConfigError("~exit_when_done needs ~episodes > 0 (otherwise the node never finishes)");
 }

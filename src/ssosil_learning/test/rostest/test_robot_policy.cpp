@@ -12,9 +12,12 @@
 #include <vector>
 
 #include <geometry_msgs/Twist.h>
+#include <sensor_msgs/CompressedImage.h>
 #include <sensor_msgs/Image.h>
 #include <std_msgs/Float64MultiArray.h>
 #include <std_srvs/Trigger.h>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "bag_fixtures.h"
 #include "policy_test_support.h"
@@ -38,6 +41,7 @@ struct Fixture {
   std::string demo;
   RobotConfig twist;
   RobotConfig array;
+  RobotConfig compressed;
 };
 Fixture* fixture = nullptr;
 
@@ -47,9 +51,11 @@ class RobotPolicyTest : public ::testing::Test {
     fixture = new Fixture();
     ros::NodeHandle pnh("~");
     ASSERT_TRUE(pnh.getParam("sample_bags", fixture->samples));
-    std::string twist, array;
+    std::string twist, array, compressed;
     ASSERT_TRUE(pnh.getParam("twist_robot", twist));
     ASSERT_TRUE(pnh.getParam("array_robot", array));
+    ASSERT_TRUE(pnh.getParam("compressed_robot", compressed));
+    fixture->compressed = loadRobotConfig(compressed);
     fixture->twist = loadRobotConfig(twist);
     fixture->array = loadRobotConfig(array);
     fixture->run = test::trainTinyCheckpoint("pointmass", fixture->samples, fixture->tmp.path());
@@ -75,6 +81,19 @@ sensor_msgs::Image frame(int k, int side = 32, const std::string& encoding = "rg
   for (std::size_t i = 0; i < img.data.size(); ++i)
     img.data[i] = static_cast<std::uint8_t>((i * 7 + static_cast<std::size_t>(k) * 31) % 251);
   return img;
+}
+
+// `img` (rgb8) compressed as a camera driver's compressed transport sends it.
+sensor_msgs::CompressedImage compress(const sensor_msgs::Image& img, const std::string& ext) {
+  cv::Mat rgb(static_cast<int>(img.height), static_cast<int>(img.width), CV_8UC3,
+              const_cast<std::uint8_t*>(img.data.data()), img.step);
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  sensor_msgs::CompressedImage c;
+  c.header = img.header;
+  c.format = "rgb8; " + ext.substr(1) + " compressed bgr8";
+  EXPECT_TRUE(cv::imencode(ext, bgr, c.data));
+  return c;
 }
 
 // The same policy in this process: what the node must have computed for each frame.
@@ -272,6 +291,62 @@ TEST_F(RobotPolicyTest, Float64MultiArrayCommandsFollowTheIndicesAndScales) {
   const auto zero = commands.waitForNext(before_stop);
   ASSERT_TRUE(zero);
   EXPECT_EQ(zero->data, std::vector<double>(3, 0.0));
+}
+
+TEST_F(RobotPolicyTest, CompressedFramesAreDecodedAndBadOnesRefused) {
+  ros::NodeHandle nh;
+  PolicyClient policy("/compressed");
+  loadAndCondition(policy);
+  test::MessageLog<std_msgs::Float64MultiArray> commands;
+  commands.subscribe(nh, fixture->compressed.command.topic);
+  ros::Publisher camera = nh.advertise<sensor_msgs::CompressedImage>(
+      fixture->compressed.image_topic + "/compressed", 10);
+  ASSERT_TRUE(waitUntil([&] {
+    return camera.getNumSubscribers() > 0 && commands.subscriber().getNumPublishers() > 0;
+  }));
+  std::string message;
+  ASSERT_TRUE(call(nh, "/compressed/policy/start", &message)) << message;
+  EXPECT_EQ(test::contains(message, "/compressed_cam/image/compressed"), "");
+  // PNG is lossless: the command is the reference policy's action on the same pixels.
+  auto reference = referenceRunner();
+  const sensor_msgs::Image f = frame(9);
+  camera.publish(compress(f, ".png"));
+  const auto got = commands.waitFor(0, [](const std_msgs::Float64MultiArray& m) {
+    return m.data != std::vector<double>(2, 0.0);
+  });
+  ASSERT_TRUE(got) << "no command for a PNG frame";
+  const PolicyAction a = reference->act(f.data.data(), 32, 32);
+  ASSERT_TRUE(a) << a.error;
+  ASSERT_EQ(got->data.size(), 2u);
+  EXPECT_NEAR(got->data[0], a.continuous[0], 1e-5);
+  EXPECT_NEAR(got->data[1], a.continuous[1], 1e-5);
+  // JPEG (lossy) is taken too.
+  const std::size_t before_jpeg = commands.size();
+  camera.publish(compress(frame(10), ".jpg"));
+  ASSERT_TRUE(commands.waitForNext(before_jpeg)) << "no command for a JPEG frame";
+
+  // Undecodable bytes and a non-square picture are named; they move nothing.
+  const std::size_t n0 = commands.size();
+  sensor_msgs::CompressedImage junk = compress(frame(11), ".png");
+  junk.data.assign(64, 0x5a);
+  camera.publish(junk);
+  auto s = policy.status.waitFor([](const ssosil_msgs::PolicyStatus& st) {
+    return st.last_error.find("cannot decode") != std::string::npos;
+  });
+  ASSERT_TRUE(s) << "undecodable bytes were not refused";
+  EXPECT_EQ(test::contains(s->last_error, "/compressed_cam/image/compressed"), "");
+  sensor_msgs::Image wide = frame(12);
+  wide.width = 48;
+  wide.step = 48 * 3;
+  wide.data.resize(static_cast<std::size_t>(wide.step) * wide.height);
+  camera.publish(compress(wide, ".jpg"));
+  s = policy.status.waitFor([](const ssosil_msgs::PolicyStatus& st) {
+    return st.last_error.find("48x32") != std::string::npos;
+  });
+  ASSERT_TRUE(s) << "a 48x32 compressed frame was not refused";
+  for (std::size_t i = n0; i < commands.size(); ++i)
+    EXPECT_EQ(commands.all()[i].data, std::vector<double>(2, 0.0));
+  ASSERT_TRUE(call(nh, "/compressed/policy/stop", &message)) << message;
 }
 
 TEST_F(RobotPolicyTest, AnActionWithoutACommandSendsZeroInstead) {

@@ -72,6 +72,17 @@ TEST(CameraPacer, AStoppedCameraIsReportedOncePerOutage) {
   EXPECT_FALSE(p.framesLost(5.0));  // not driving: nothing to stop
 }
 
+TEST(CameraPacer, LatencyPercentilesCoverTheLastThousandActions) {
+  CameraPacer p(0.0, 0.5);
+  EXPECT_EQ(p.latencyPercentile(0.99), 0.0);
+  for (int i = 1; i <= 100; ++i) p.recordLatency(0.001 * i);
+  EXPECT_DOUBLE_EQ(p.latencyPercentile(0.5), 0.050);
+  EXPECT_DOUBLE_EQ(p.latencyPercentile(0.99), 0.099);
+  EXPECT_DOUBLE_EQ(p.latencyPercentile(1.0), 0.100);
+  for (int i = 0; i < 1000; ++i) p.recordLatency(0.002);  // the old ones leave the window
+  EXPECT_DOUBLE_EQ(p.latencyPercentile(1.0), 0.002);
+}
+
 TEST(CameraPacer, BadSettingsAreRefused) {
   EXPECT_THROW(CameraPacer(-1.0, 0.5), ConfigError);
   EXPECT_THROW(CameraPacer(10.0, 0.0), ConfigError);

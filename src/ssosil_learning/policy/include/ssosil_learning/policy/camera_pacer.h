@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 namespace ssosil_learning {
 
@@ -33,6 +34,12 @@ class CameraPacer {
   std::uint64_t dropped() const { return dropped_; }
   std::uint64_t acted() const { return acted_; }
 
+  // Seconds from a frame's arrival to its command's publication, over the last
+  // LATENCY_WINDOW actions; percentile(q) for q in [0, 1], 0 before the first.
+  static constexpr std::size_t LATENCY_WINDOW = 1000;
+  void recordLatency(double seconds);
+  double latencyPercentile(double q) const;
+
  private:
   double period_;  // 0: every frame
   double frame_timeout_;
@@ -45,6 +52,8 @@ class CameraPacer {
   std::uint64_t received_ = 0;
   std::uint64_t dropped_ = 0;
   std::uint64_t acted_ = 0;
+  std::vector<double> latencies_;  // ring buffer
+  std::size_t next_latency_ = 0;
 };
 
 }  // namespace ssosil_learning

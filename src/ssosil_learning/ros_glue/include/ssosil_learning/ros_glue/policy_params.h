@@ -45,7 +45,7 @@ struct PolicyNodeOptions {
   // robot file's commands (no robot file: ssosil_msgs/Action on `action_topic`).
   std::string robot;  // robot file
   std::string camera_topic;
-  std::string image_transport = "raw";  // or "compressed" (image_transport's plugins)
+  std::string image_transport = "raw";  // or "compressed" (<camera_topic>/compressed)
   std::string action_topic = "sim/action";
   double rate = 0.0;           // Hz: act at most this often; 0: on every frame
   double frame_timeout = 0.5;  // s (wall) without a frame while driving: zero command
