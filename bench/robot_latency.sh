@@ -39,7 +39,7 @@ until rostopic list >/dev/null 2>&1; do sleep 0.2; done
 rosrun ssosil_learning policy_node _robot:="$(pwd)/$robot" _checkpoint:="$checkpoint" \
   _demo:="$(pwd)/$demo" _threads:=1 >"$work/policy.log" 2>&1 &
 node_pid=$!
-/usr/bin/python3 - "$frames" "$demo" <<'PY'
+/usr/bin/python3 - "$frames" "$demo" "$work/node_latency" <<'PY'
 import sys, time
 import rosbag, rospy
 from sensor_msgs.msg import Image
@@ -67,6 +67,15 @@ rospy.ServiceProxy("/policy/stop", Trigger)()
 s = status[-1]
 print("policy node, camera mode, Twist: %d frames, %d dropped, %d actions: latency p50 %.3f ms, "
       "p99 %.3f ms" % (s.frames, s.frames_dropped, s.actions, s.latency_ms_p50, s.latency_ms_p99))
+with open(sys.argv[3], "w") as f:
+    f.write("%f %f\n" % (s.latency_ms_p50, s.latency_ms_p99))
 PY
-devel/lib/ssosil_learning/policy_bench --checkpoint "$checkpoint" --demo "$demo" \
-  --steps "$frames" --threads 1
+bench=$(devel/lib/ssosil_learning/policy_bench --checkpoint "$checkpoint" --demo "$demo" \
+  --steps "$frames" --threads 1)
+echo "$bench"
+read -r node50 node99 <"$work/node_latency"
+act=$(echo "$bench" | sed -n 's/.*act (image->action): p50 \([0-9.]*\) ms  p99 \([0-9.]*\) ms.*/\1 \2/p')
+read -r act50 act99 <<<"$act"
+awk -v n50="$node50" -v n99="$node99" -v a50="$act50" -v a99="$act99" 'BEGIN {
+  printf "node (arrival -> command) / act alone: p50 %.2fx  p99 %.2fx   (goal: node p99 <= 2 ms)\n",
+         n50 / a50, n99 / a99 }'

@@ -97,7 +97,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(${PROJECT_NAME}_test_state_markers ssosil_sim_ros)
 
   # Node tests: each gtest runs under its .test launch file and needs the node binaries.
-  foreach(t sim_node bad_params recorder_sigint)
+  foreach(t sim_node bad_params recorder_sigint collector_retry)
     add_rostest_gtest(${PROJECT_NAME}_test_${t} test/rostest/${t}.test test/rostest/test_${t}.cpp)
     target_link_libraries(${PROJECT_NAME}_test_${t} ssosil_sim_ros)
     target_include_directories(${PROJECT_NAME}_test_${t} SYSTEM PRIVATE ${ssosil_testing_INCLUDE_DIRS})

@@ -3,7 +3,8 @@
 
   record  one stock `rosbag record` per demo of the teleoperator (teleop:=expert), of the
           camera, the commands and the sim's status (which only the stand-in has: it gives
-          the bags their task for make_split)
+          the bags their task for make_split); a bag that missed part of its episode
+          (a frame, a command, a status) is removed and the episode recorded again
   trials  closed-loop trials of a policy node in camera mode (policy.launch robot:=...):
           per trial set_demo, /sim/reset, policy/start, wait for the episode's end,
           policy/stop; prints the success rate with its 95 % Wilson interval and writes
@@ -22,7 +23,9 @@ import subprocess
 import sys
 import threading
 import time
+import xmlrpc.client
 
+import rosbag
 import rosgraph
 import rospy
 from ssosil_msgs.msg import EpisodeStatus, PolicyStatus
@@ -63,18 +66,96 @@ class Sim:
             return self._latest
 
 
-def subscribed(node_prefix, topics):
-    """Whether a node whose name starts with node_prefix subscribes to every topic."""
-    _, subs, _ = rosgraph.Master("/robot_standin").getSystemState()
-    nodes = {t: n for t, n in subs}
-    return all(any(n.startswith(node_prefix) for n in nodes.get(t, [])) for t in topics)
+def connected(subscriber, topics):
+    """Whether every publisher of every topic has its connection to `subscriber` made.
+
+    The master lists a subscription before the publishers have connected to it, and what is
+    published meanwhile never reaches the subscriber: only the publisher's own bus info
+    (its outbound connections, by destination node) says that messages will arrive.
+    """
+    master = rosgraph.Master("/robot_standin")
+    pubs, _, _ = master.getSystemState()
+    publishers = {t: n for t, n in pubs}
+    for topic in topics:
+        if not publishers.get(topic):
+            return False
+        for node in publishers[topic]:
+            try:
+                _, _, info = xmlrpc.client.ServerProxy(master.lookupNode(node)).getBusInfo(
+                    "/robot_standin")
+            except (OSError, rosgraph.MasterError):
+                continue  # a publisher that is gone sends nothing either way
+            if not any(c[2] == "o" and c[1] == subscriber and c[4] == topic and c[5]
+                       for c in info):
+                return False
+    return True
+
+
+def whole(path, episode, image_topic, command_topic):
+    """Why the bag lacks part of the episode (None if it is whole): every status from step 0
+    to the final, done one, a frame for each and a command for each but the last."""
+    steps, images, commands = [], 0, 0
+    with rosbag.Bag(path) as bag:
+        for topic, msg, _ in bag.read_messages(topics=["/sim/status", image_topic,
+                                                       command_topic]):
+            if topic == "/sim/status":
+                if msg.episode == episode:
+                    steps.append((msg.step, msg.done))
+            elif topic == image_topic:
+                images += 1
+            else:
+                commands += 1
+    if not steps or not steps[-1][1]:
+        return "no final status of episode %d" % episode
+    last = steps[-1][0]
+    if [s for s, _ in steps] != list(range(last + 1)):
+        return "statuses of steps 0-%d incomplete (%d)" % (last, len(steps))
+    if images < last + 1 or commands < last:
+        return "%d frames and %d commands for %d steps" % (images, commands, last)
+    return None
+
+
+def record_one(sim, args, topics, out, task, seed, attempt):
+    """One stock `rosbag record` of one episode; the status of its end, or the reason the
+    bag was not whole (the bag is then removed)."""
+    # A name of its own: a publisher's link to the previous recorder may linger a moment.
+    recorder = "robot_standin_record_%d_%d" % (seed, attempt)
+    # rosbag writes OUT.active and renames it when closed: a killed run leaves no bag the
+    # dataset would read. SIGINT as the default: a shell's background job has it ignored,
+    # and rosbag's wrapper then fails to forward Ctrl-C to its recorder.
+    rec = subprocess.Popen(["rosbag", "record", "-q", "--lz4", "-O", out] + topics +
+                           ["__name:=" + recorder],
+                           stdout=subprocess.DEVNULL,
+                           preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    deadline = time.monotonic() + 20
+    while not connected("/" + recorder, topics):
+        if time.monotonic() > deadline or rec.poll() is not None:
+            rec.kill()
+            raise RuntimeError("rosbag record did not connect to %s" % topics)
+        time.sleep(0.05)
+    episode = sim.reset(task, seed)
+    status = sim.wait_done(episode, args.episode_timeout)
+    time.sleep(0.3)  # the last frame reaches the bag (checked below)
+    rec.send_signal(signal.SIGINT)
+    rec.wait(timeout=20)
+    # rosbag's wrapper may exit before its recorder has closed OUT.active as OUT.
+    deadline = time.monotonic() + 20
+    while not os.path.exists(out) or os.path.exists(out + ".active"):
+        if time.monotonic() > deadline:
+            raise RuntimeError("rosbag record did not close %s" % out)
+        time.sleep(0.05)
+    why = whole(out, episode, args.image_topic, args.command_topic)
+    if why:
+        os.remove(out)
+        return None, why
+    return status, None
 
 
 def record(args):
     sim = Sim()
     os.makedirs(args.out, exist_ok=True)
     topics = [args.image_topic, args.command_topic, "/sim/status"]
-    made = skipped = failures = 0
+    made = skipped = failures = retried = 0
     index = 0
     for task in args.tasks:
         for _ in range(args.per_task):
@@ -84,39 +165,20 @@ def record(args):
             if os.path.exists(out):
                 skipped += 1
                 continue
-            # rosbag writes OUT.active and renames it when closed: a killed run leaves no bag
-            # the dataset would read.
-            # SIGINT as the default: a shell's background job has it ignored, and rosbag's
-            # wrapper then fails to forward Ctrl-C to its recorder.
-            rec = subprocess.Popen(["rosbag", "record", "-q", "--lz4", "-O", out] + topics,
-                                   stdout=subprocess.DEVNULL,
-                                   preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
-            deadline = time.monotonic() + 20
-            while not subscribed("/record_", topics):
-                if time.monotonic() > deadline or rec.poll() is not None:
-                    rec.kill()
-                    raise RuntimeError("rosbag record did not subscribe to %s" % topics)
-                time.sleep(0.05)
-            # The master knows the subscriptions before the connections to the publishers
-            # are made: frames published meanwhile would not reach the bag.
-            time.sleep(args.connect_wait)
-            episode = sim.reset(task, seed)
-            status = sim.wait_done(episode, args.episode_timeout)
-            time.sleep(0.3)  # the last frame reaches the bag
-            rec.send_signal(signal.SIGINT)
-            rec.wait(timeout=20)
-            # rosbag's wrapper may exit before its recorder has closed OUT.active as OUT.
-            deadline = time.monotonic() + 20
-            while not os.path.exists(out) or os.path.exists(out + ".active"):
-                if time.monotonic() > deadline:
-                    raise RuntimeError("rosbag record did not close %s" % out)
-                time.sleep(0.05)
+            for attempt in range(args.attempts):
+                status, why = record_one(sim, args, topics, out, task, seed, attempt)
+                if status:
+                    break
+                retried += 1
+                print("%s: not whole (%s), recording it again" % (out, why), flush=True)
+            else:
+                raise RuntimeError("%s: not whole after %d attempts" % (out, args.attempts))
             made += 1
             failures += 0 if status.success else 1
             print("%s: %s after %d steps" % (out, "success" if status.success else "failure",
                                              status.step), flush=True)
-    print("recorded %d demo(s) (%d teleoperator failures), %d already there" %
-          (made, failures, skipped))
+    print("recorded %d demo(s) (%d teleoperator failures, %d recorded again), %d already there"
+          % (made, failures, retried, skipped))
 
 
 def wilson(k, n, z=1.96):
@@ -211,8 +273,8 @@ def main():
     r.add_argument("--per-task", type=int, default=5)
     r.add_argument("--image-topic", default="/camera/image_raw")
     r.add_argument("--command-topic", default="/cmd_vel")
-    r.add_argument("--connect-wait", type=float, default=1.0,
-                   help="s between rosbag record subscribing and the episode's reset")
+    r.add_argument("--attempts", type=int, default=3,
+                   help="recordings of an episode whose bag is not whole before giving up")
     t = sub.add_parser("trials", help="closed-loop trials of the policy node (camera mode)")
     t.add_argument("--demos", required=True, help="directory of demo bags to condition on")
     t.add_argument("--trials", type=int, default=100)

@@ -679,11 +679,40 @@ std::vector<double> commandSlots(const rosbag::MessageInstance& m, const Command
   return a->data;
 }
 
+// The times commands are paired by, one per frame: when it was taken (its header stamp),
+// so that a command the bag received before the frame it answers (two connections to the
+// recorder, no order between them) still pairs with that frame. Stamps count only where
+// they agree with the bag's clock: set, in order, none after its frame's receipt, and the
+// median frame received within 0.5 s of its stamp (a latched frame may be older);
+// otherwise (unset stamps, another host's clock) the bag's receive times.
+std::vector<ros::Time> framePairingTimes(rosbag::Bag& bag, const BagTopics& topics) {
+  std::vector<ros::Time> received, stamps;
+  for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery(topics.image))) {
+    received.push_back(m.getTime());
+    if (topics.compressed) {
+      if (auto img = m.instantiate<sensor_msgs::CompressedImage>())
+        stamps.push_back(img->header.stamp);
+    } else if (auto img = m.instantiate<ImageView>()) {
+      stamps.push_back(img->stamp);
+    }
+  }
+  if (received.empty()) throw DataError("no frames on " + topics.image);
+  if (stamps.size() != received.size()) return received;  // unreadable: readFrame says why
+  std::vector<double> lags;
+  for (std::size_t i = 0; i < stamps.size(); ++i) {
+    lags.push_back((received[i] - stamps[i]).toSec());
+    if (stamps[i].isZero() || lags.back() < -0.01 || (i > 0 && stamps[i] < stamps[i - 1]))
+      return received;
+  }
+  std::nth_element(lags.begin(), lags.begin() + lags.size() / 2, lags.end());
+  return lags[lags.size() / 2] <= 0.5 ? stamps : received;
+}
+
 // One episode whose actions are a robot's commands (see TopicChoice::command). Commands
-// carry no observation stamp, so they are paired by the time the bag received them: each
-// command with the latest frame received before it; of several, the last counts (what the
-// robot executed when the next frame came); a frame with none keeps the one before (a robot
-// executes its last command until told otherwise). The episode runs from the first frame
+// carry no observation stamp, so they are paired by time: each command with the latest
+// frame taken before the bag received it (framePairingTimes); of several, the last counts
+// (what the robot executed when the next frame came); a frame with none keeps the one before
+// (a robot executes its last command until told otherwise). The episode runs from the first frame
 // with a command to the frame after the last one; frames before and after are left out.
 EpisodeContents readCommandEpisode(rosbag::Bag& bag, const BagTopics& topics,
                                    const CommandMapping& mapping, const EpisodeExpectation& expect,
@@ -691,10 +720,7 @@ EpisodeContents readCommandEpisode(rosbag::Bag& bag, const BagTopics& topics,
   EpisodeContents out;
   out.info.source = FOREIGN_SOURCE;
   out.info.topics = topics.text();
-  std::vector<ros::Time> frame_times;  // from the index: no frame is read here
-  for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery(topics.image)))
-    frame_times.push_back(m.getTime());
-  if (frame_times.empty()) throw DataError("no frames on " + topics.image);
+  const std::vector<ros::Time> frame_times = framePairingTimes(bag, topics);
   std::vector<std::optional<std::vector<float>>> command_of(frame_times.size());
   int index = 0;
   for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery(topics.action))) {
@@ -709,9 +735,11 @@ EpisodeContents readCommandEpisode(rosbag::Bag& bag, const BagTopics& topics,
   std::size_t first = 0;
   while (first < command_of.size() && !command_of[first]) ++first;
   if (first == command_of.size())
-    throw DataError(index == 0 ? "no commands on " + topics.action
-                               : "no command on " + topics.action + " after a frame on " +
-                                     topics.image + " (paired by the time the bag received them)");
+    throw DataError(index == 0
+                        ? "no commands on " + topics.action
+                        : "no command on " + topics.action + " after a frame on " + topics.image +
+                              " (paired by the frames' stamps or the time "
+                              "the bag received them)");
   std::size_t last = command_of.size() - 1;
   while (!command_of[last]) --last;
   // The frame the last command led to; a bag that ends first loses that command.

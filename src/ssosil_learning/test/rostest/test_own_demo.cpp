@@ -31,25 +31,6 @@ using test::waitUntil;
 
 namespace {
 
-// Nodes subscribed to `topic`, from the master.
-std::vector<std::string> subscribersOf(const std::string& topic) {
-  XmlRpc::XmlRpcValue request, response, payload;
-  request[0] = ros::this_node::getName();
-  std::vector<std::string> out;
-  if (!ros::master::execute("getSystemState", request, response, payload, false)) return out;
-  XmlRpc::XmlRpcValue& subs = payload[1];
-  for (int i = 0; i < subs.size(); ++i)
-    if (static_cast<std::string>(subs[i][0]) == topic)
-      for (int j = 0; j < subs[i][1].size(); ++j) out.push_back(subs[i][1][j]);
-  return out;
-}
-
-bool subscribed(const std::string& topic, const std::string& node) {
-  for (const std::string& n : subscribersOf(topic))
-    if (n == node) return true;
-  return false;
-}
-
 // Starts a command (argv) in its own process group; stop() sends SIGINT to the group (the
 // `rosbag` script and the recorder it starts) and waits for the command to exit.
 class Child {
@@ -108,9 +89,11 @@ TEST(OwnDemo, StockRosbagRecordConditionsLikeOurRecorder) {
   const std::string stock = out + "/stock.bag";
   Child record({"rosbag", "record", "-q", "-O", stock, "/sim/image", "/sim/action", "/sim/status",
                 "__name:=stock_record"});
+  // Connected, not only subscribed: frames published before that never reach the bags.
   ASSERT_TRUE(waitUntil([&] {
-    return subscribed("/sim/image", "/stock_record") &&
-           subscribed("/sim/status", "/stock_record") && subscribed("/sim/image", "/sim/recorder");
+    return ssosil_testing::publishersConnected("/sim/image", "/stock_record") &&
+           ssosil_testing::publishersConnected("/sim/status", "/stock_record") &&
+           ssosil_testing::publishersConnected("/sim/image", "/sim/recorder");
   }));
 
   // The test controller: a constant push answering each observation, until done.
@@ -119,8 +102,10 @@ TEST(OwnDemo, StockRosbagRecordConditionsLikeOurRecorder) {
   ros::Publisher actions = nh.advertise<ssosil_msgs::Action>("/sim/action", 10);
   ros::ServiceClient reset = nh.serviceClient<ssosil_msgs::Reset>("/sim/reset");
   ASSERT_TRUE(reset.waitForExistence(ros::Duration(test::WAIT_S)));
-  ASSERT_TRUE(waitUntil([&] { return actions.getNumSubscribers() > 0; }));
-  ros::WallDuration(0.5).sleep();  // rosbag's subscriptions connect
+  ASSERT_TRUE(waitUntil([&] {
+    return ssosil_testing::publishersConnected("/sim/action", "/stock_record") &&
+           ssosil_testing::publishersConnected("/sim/action", "/sim/sim_node");
+  }));
   ssosil_msgs::Reset srv;
   srv.request.task_id = 3;
   srv.request.seed = 777;
@@ -184,9 +169,11 @@ TEST(OwnDemo, StockRosbagRecordConditionsLikeOurRecorder) {
   images.publish(one);
   ros::ServiceClient finish = nh.serviceClient<std_srvs::Trigger>("/policy/finish_demo");
   ASSERT_TRUE(finish.waitForExistence(ros::Duration(test::WAIT_S)));
-  ros::WallDuration(0.3).sleep();  // the frame arrives
+  // Until the frame has arrived, finish_demo finds nothing gathered (and changes nothing).
   std_srvs::Trigger fin;
-  ASSERT_TRUE(finish.call(fin));
+  ASSERT_TRUE(waitUntil([&] {
+    return finish.call(fin) && fin.response.message.find("no demo frames") == std::string::npos;
+  })) << fin.response.message;
   EXPECT_FALSE(fin.response.success);
   EXPECT_EQ(contains(fin.response.message, "single frame"), "");
   const auto after = policy.current();

@@ -268,7 +268,7 @@ TEST_F(PolicyNodeTest, PlayedDemoMissingFramesIsRefused) {
     img.data.assign(ds.frame(0, t), ds.frame(0, t) + ds.frameBytes());
     images.publish(img);
   }
-  ros::WallDuration(0.2).sleep();
+  // No pause: frames that arrive after the info within ~demo_timeout still count.
   ssosil_msgs::EpisodeInfo info;
   info.env = "pointmass";
   info.task_id = 2;

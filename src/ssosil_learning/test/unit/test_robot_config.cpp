@@ -249,6 +249,53 @@ TEST(RobotCommandBag, TwistCommandsPairWithTheLatestFrameBeforeThem) {
   EXPECT_FALSE(e.verified);
 }
 
+// Frame `value` (2x2 rgb8) taken at `stamp`, received by the bag at `received`.
+void writeFrameAt(rosbag::Bag& bag, int value, double stamp, double received) {
+  sensor_msgs::Image img;
+  img.header.stamp = ros::Time(stamp);
+  img.width = img.height = 2;
+  img.encoding = "rgb8";
+  img.step = 6;
+  img.data.assign(12, static_cast<std::uint8_t>(value));
+  bag.write("/camera/image_raw", ros::Time(received), img);
+}
+
+// The stand-in's case: the recorder gets a latched frame of before the episode, and the
+// first command (an answer to frame 0) before frame 0 itself: paired by the frames' stamps,
+// the command still belongs to frame 0 and the latched frame stays out.
+TEST(RobotCommandBag, ACommandReceivedBeforeItsFrameStillPairsWithIt) {
+  TempDir dir;
+  {
+    rosbag::Bag bag(dir.file("teleop.bag"), rosbag::bagmode::Write);
+    writeFrameAt(bag, 9, 0.2, 0.99);  // latched: taken long before
+    for (int k = 0; k < 4; ++k) writeFrameAt(bag, k, 1.0 + 0.1 * k, 1.01 + 0.1 * k);
+    bag.write("/cmd_vel", ros::Time(1.005), twist(0.1, 0.0));  // before frame 0 arrives
+    bag.write("/cmd_vel", ros::Time(1.12), twist(0.2, 0.0));
+    bag.write("/cmd_vel", ros::Time(1.22), twist(0.3, 0.0));
+  }
+  const DemoDataset ds = DemoDataset::load(dir.path(), withRobot(TWIST_FILE));
+  const DemoEpisode& e = ds.episode(0);
+  ASSERT_EQ(e.num_frames, 4);  // frames 0..3, not the latched one
+  for (int t = 0; t < 4; ++t) EXPECT_EQ(ds.frame(0, t)[0], t) << t;
+  for (int t = 0; t < 3; ++t) EXPECT_FLOAT_EQ(ds.action(0, t)[0], 0.2f * (t + 1)) << t;
+}
+
+// Stamps of another clock (a camera host 100 s ahead) cannot be compared with the bag's
+// receive times: commands pair by when the bag received the frames.
+TEST(RobotCommandBag, StampsOfAnotherClockFallBackToReceiveTimes) {
+  TempDir dir;
+  {
+    rosbag::Bag bag(dir.file("teleop.bag"), rosbag::bagmode::Write);
+    for (int k = 0; k < 3; ++k) writeFrameAt(bag, k, 101.0 + 0.1 * k, 1.01 + 0.1 * k);
+    bag.write("/cmd_vel", ros::Time(1.02), twist(0.1, 0.0));
+    bag.write("/cmd_vel", ros::Time(1.12), twist(0.2, 0.0));
+  }
+  const DemoDataset ds = DemoDataset::load(dir.path(), withRobot(TWIST_FILE));
+  ASSERT_EQ(ds.episode(0).num_frames, 3);
+  EXPECT_FLOAT_EQ(ds.action(0, 0)[0], 0.2f);
+  EXPECT_FLOAT_EQ(ds.action(0, 1)[0], 0.4f);
+}
+
 TEST(RobotCommandBag, Float64MultiArrayAndTwistStampedCommandsAreRead) {
   TempDir dir;
   {

@@ -1,12 +1,14 @@
 #pragma once
-// What the node tests (rostest gtests) of every ssosil package share: bounded waits, a log
-// of every message of a topic, a shell-command runner, and the test main().
+// What the node tests (rostest gtests) of every ssosil package share: bounded waits, made
+// connections, a log of every message of a topic, a shell-command runner, and the test
+// main().
 
 #include <sys/wait.h>
 
 #include <array>
 #include <chrono>
 #include <condition_variable>
+#include <cstdint>
 #include <cstdio>
 #include <functional>
 #include <mutex>
@@ -15,7 +17,10 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <ros/master.h>
+#include <ros/network.h>
 #include <ros/ros.h>
+#include <xmlrpcpp/XmlRpcClient.h>
 
 namespace ssosil_testing {
 
@@ -31,6 +36,51 @@ inline bool waitUntil(const std::function<bool()>& done, double timeout_s = WAIT
     ros::WallDuration(0.01).sleep();
   }
   return true;
+}
+
+// Whether the node `publisher` has its connection for `topic` to the node `subscriber` (by
+// the publisher's own bus info, as `rosnode info` shows it).
+inline bool sendsTo(const std::string& publisher, const std::string& topic,
+                    const std::string& subscriber) {
+  XmlRpc::XmlRpcValue args, result, payload;
+  args[0] = ros::this_node::getName();
+  args[1] = publisher;
+  if (!ros::master::execute("lookupNode", args, result, payload, false)) return false;
+  std::string host;
+  std::uint32_t port = 0;
+  if (!ros::network::splitURI(static_cast<std::string>(payload), host, port)) return false;
+  XmlRpc::XmlRpcClient client(host.c_str(), static_cast<int>(port), "/");
+  XmlRpc::XmlRpcValue bus_args, bus;
+  bus_args[0] = ros::this_node::getName();
+  if (!client.execute("getBusInfo", bus_args, bus) ||
+      bus.getType() != XmlRpc::XmlRpcValue::TypeArray || bus.size() < 3)
+    return false;
+  XmlRpc::XmlRpcValue& links = bus[2];  // [id, destination, direction, transport, topic, ...]
+  for (int i = 0; i < links.size(); ++i)
+    if (links[i].size() >= 5 && static_cast<std::string>(links[i][2]) == "o" &&
+        static_cast<std::string>(links[i][1]) == subscriber &&
+        static_cast<std::string>(links[i][4]) == topic)
+      return true;
+  return false;
+}
+
+// Whether every publisher of `topic` (at least one) is connected to the node `subscriber`.
+// The master lists a subscription before its connections are made, and what is published
+// meanwhile never reaches the subscriber: wait for this instead of sleeping.
+inline bool publishersConnected(const std::string& topic, const std::string& subscriber) {
+  XmlRpc::XmlRpcValue args, result, payload;
+  args[0] = ros::this_node::getName();
+  if (!ros::master::execute("getSystemState", args, result, payload, false)) return false;
+  XmlRpc::XmlRpcValue& pubs = payload[0];  // [[topic, [node, ...]], ...]
+  for (int i = 0; i < pubs.size(); ++i) {
+    if (static_cast<std::string>(pubs[i][0]) != topic) continue;
+    XmlRpc::XmlRpcValue& nodes = pubs[i][1];
+    if (nodes.size() == 0) return false;
+    for (int j = 0; j < nodes.size(); ++j)
+      if (!sendsTo(static_cast<std::string>(nodes[j]), topic, subscriber)) return false;
+    return true;
+  }
+  return false;
 }
 
 // Every message of one topic, in arrival order, with bounded waits.
