@@ -24,7 +24,11 @@ trap cleanup EXIT
 echo "machine: $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
 if [ -z "$checkpoint" ]; then
   mkdir -p "$work/data"
-  cp bags/pointmass/*.bag "$work/data/"
+  # Each sample bag twice: a split needs two demos of every task.
+  for b in bags/pointmass/*.bag; do
+    cp "$b" "$work/data/"
+    cp "$b" "$work/data/copy_$(basename "$b")"
+  done
   make_split_out=$(rosrun ssosil_learning make_split --dataset "$work/data" --fraction 1 \
     --validation 0 --out "$work/data/labels.yaml" 2>&1) || { echo "$make_split_out"; exit 1; }
   rosrun ssosil_learning train --config src/ssosil_learning/config/pointmass.yaml \

@@ -276,6 +276,17 @@ void appendAction(EpisodeContents& out, const ActionRead& a) {
 }
 
 // Size of the first frame against the dataset, or a later frame against the first.
+// What a recorded sim status says of its episode (a stand-in's or a rollout's bag).
+void takeStatus(EpisodeInfoFields& info, const ssosil_msgs::EpisodeStatus& status) {
+  info.env = status.env;
+  info.task_id = status.task_id;
+  info.task_name = status.task_name;
+  info.seed = status.seed;
+  info.success = status.success;
+  info.max_steps = status.max_steps;
+  info.success_hold_steps = static_cast<std::int32_t>(status.success_hold_steps);
+}
+
 void checkFrameSize(EpisodeContents& out, const FrameRead& f, const EpisodeExpectation& expect) {
   auto at = [&] { return "image " + std::to_string(out.num_images); };
   if (out.num_images == 0) {
@@ -637,13 +648,7 @@ EpisodeContents readForeignEpisode(rosbag::Bag& bag, const BagTopics& topics,
   info.image_width = static_cast<std::uint32_t>(out.width);
   info.image_height = static_cast<std::uint32_t>(out.height);
   if (status) {
-    info.env = status->env;
-    info.task_id = status->task_id;
-    info.task_name = status->task_name;
-    info.seed = status->seed;
-    info.success = status->success;
-    info.max_steps = status->max_steps;
-    info.success_hold_steps = static_cast<std::int32_t>(status->success_hold_steps);
+    takeStatus(info, *status);
   } else if (out.num_actions > 0) {
     // Only the benchmark envs are known, one by each action type.
     info.env = out.discrete ? "pinpad" : "pointmass";
@@ -790,13 +795,7 @@ EpisodeContents readCommandEpisode(rosbag::Bag& bag, const BagTopics& topics,
   info.image_width = static_cast<std::uint32_t>(out.width);
   info.image_height = static_cast<std::uint32_t>(out.height);
   if (status) {
-    info.env = status->env;
-    info.task_id = status->task_id;
-    info.task_name = status->task_name;
-    info.seed = status->seed;
-    info.success = status->success;
-    info.max_steps = status->max_steps;
-    info.success_hold_steps = static_cast<std::int32_t>(status->success_hold_steps);
+    takeStatus(info, *status);
   } else {
     info.env = out.discrete ? "pinpad" : "pointmass";
   }

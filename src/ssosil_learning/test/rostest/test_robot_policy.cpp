@@ -121,6 +121,23 @@ bool isZero(const geometry_msgs::Twist& t) {
          t.angular.y == 0 && t.angular.z == 0;
 }
 
+// The test's side of a node under test: the camera it publishes and the commands it logs,
+// connected both ways before the test goes on.
+template <class Command, class Image = sensor_msgs::Image>
+struct Rig {
+  test::MessageLog<Command> commands;
+  ros::Publisher camera;
+
+  bool connect(ros::NodeHandle& nh, const std::string& command_topic,
+               const std::string& camera_topic) {
+    commands.subscribe(nh, command_topic);
+    camera = nh.advertise<Image>(camera_topic, 10);
+    return waitUntil([&] {
+      return camera.getNumSubscribers() > 0 && commands.subscriber().getNumPublishers() > 0;
+    });
+  }
+};
+
 // Conditions the node at `ns` on the sample demo, loading the tiny checkpoint first.
 void loadAndCondition(PolicyClient& policy) {
   ASSERT_TRUE(policy.connect());
@@ -149,12 +166,10 @@ TEST_F(RobotPolicyTest, TwistCommandsFollowTheMappingOnlyBetweenStartAndStop) {
   ros::NodeHandle nh;
   PolicyClient policy("/twist");
   loadAndCondition(policy);
-  test::MessageLog<geometry_msgs::Twist> commands;
-  commands.subscribe(nh, fixture->twist.command.topic);
-  ros::Publisher camera = nh.advertise<sensor_msgs::Image>(fixture->twist.image_topic, 10);
-  ASSERT_TRUE(waitUntil([&] {
-    return camera.getNumSubscribers() > 0 && commands.subscriber().getNumPublishers() > 0;
-  }));
+  Rig<geometry_msgs::Twist> rig;
+  ASSERT_TRUE(rig.connect(nh, fixture->twist.command.topic, fixture->twist.image_topic));
+  auto& commands = rig.commands;
+  ros::Publisher& camera = rig.camera;
 
   // Before start: frames arrive (the status counts them), no command goes out.
   for (int k = 0; k < 3; ++k) camera.publish(frame(100 + k));
@@ -230,12 +245,10 @@ TEST_F(RobotPolicyTest, RefusedFramesAreNamedAndMoveNothing) {
   ros::NodeHandle nh;
   PolicyClient policy("/twist");
   loadAndCondition(policy);
-  test::MessageLog<geometry_msgs::Twist> commands;
-  commands.subscribe(nh, fixture->twist.command.topic);
-  ros::Publisher camera = nh.advertise<sensor_msgs::Image>(fixture->twist.image_topic, 10);
-  ASSERT_TRUE(waitUntil([&] {
-    return camera.getNumSubscribers() > 0 && commands.subscriber().getNumPublishers() > 0;
-  }));
+  Rig<geometry_msgs::Twist> rig;
+  ASSERT_TRUE(rig.connect(nh, fixture->twist.command.topic, fixture->twist.image_topic));
+  auto& commands = rig.commands;
+  ros::Publisher& camera = rig.camera;
   std::string message;
   ASSERT_TRUE(call(nh, "/twist/policy/start", &message)) << message;
   const std::size_t n0 = commands.size();  // the start may act on a current frame
@@ -266,12 +279,10 @@ TEST_F(RobotPolicyTest, Float64MultiArrayCommandsFollowTheIndicesAndScales) {
   ros::NodeHandle nh;
   PolicyClient policy("/array");
   loadAndCondition(policy);
-  test::MessageLog<std_msgs::Float64MultiArray> commands;
-  commands.subscribe(nh, fixture->array.command.topic);
-  ros::Publisher camera = nh.advertise<sensor_msgs::Image>("/array_cam/image", 10);
-  ASSERT_TRUE(waitUntil([&] {
-    return camera.getNumSubscribers() > 0 && commands.subscriber().getNumPublishers() > 0;
-  }));
+  Rig<std_msgs::Float64MultiArray> rig;
+  ASSERT_TRUE(rig.connect(nh, fixture->array.command.topic, "/array_cam/image"));
+  auto& commands = rig.commands;
+  ros::Publisher& camera = rig.camera;
   std::string message;
   ASSERT_TRUE(call(nh, "/array/policy/start", &message)) << message;
   auto reference = referenceRunner();
@@ -297,13 +308,11 @@ TEST_F(RobotPolicyTest, CompressedFramesAreDecodedAndBadOnesRefused) {
   ros::NodeHandle nh;
   PolicyClient policy("/compressed");
   loadAndCondition(policy);
-  test::MessageLog<std_msgs::Float64MultiArray> commands;
-  commands.subscribe(nh, fixture->compressed.command.topic);
-  ros::Publisher camera = nh.advertise<sensor_msgs::CompressedImage>(
-      fixture->compressed.image_topic + "/compressed", 10);
-  ASSERT_TRUE(waitUntil([&] {
-    return camera.getNumSubscribers() > 0 && commands.subscriber().getNumPublishers() > 0;
-  }));
+  Rig<std_msgs::Float64MultiArray, sensor_msgs::CompressedImage> rig;
+  ASSERT_TRUE(rig.connect(nh, fixture->compressed.command.topic,
+                          fixture->compressed.image_topic + "/compressed"));
+  auto& commands = rig.commands;
+  ros::Publisher& camera = rig.camera;
   std::string message;
   ASSERT_TRUE(call(nh, "/compressed/policy/start", &message)) << message;
   EXPECT_EQ(test::contains(message, "/compressed_cam/image/compressed"), "");
