@@ -1,9 +1,11 @@
 // policy_node in camera mode, as on a robot: no command before policy/start, one command per
 // frame by the robot file's mapping (checked against the same policy run here), a zero
 // command on stop and when frames stop, refused frames named, and the command publisher's
-// zero for an action that has no command.
+// zero for an action that has no command, and a zero command at shutdown (SIGINT).
 #include <gtest/gtest.h>
 #include <ros/ros.h>
+
+#include <signal.h>
 
 #include <cmath>
 #include <filesystem>
@@ -381,6 +383,37 @@ TEST_F(RobotPolicyTest, AnActionWithoutACommandSendsZeroInstead) {
   ASSERT_TRUE(second);
   EXPECT_DOUBLE_EQ(second->linear.x, 0.3);
   EXPECT_DOUBLE_EQ(second->angular.z, -0.5);
+}
+
+// Last: it ends the /compressed node. SIGINT (roslaunch's shutdown, Ctrl-C) while driving
+// sends a zero command before the node goes.
+TEST_F(RobotPolicyTest, ShutdownWhileDrivingSendsAZeroCommand) {
+  ros::NodeHandle nh;
+  PolicyClient policy("/compressed");
+  loadAndCondition(policy);
+  Rig<std_msgs::Float64MultiArray, sensor_msgs::CompressedImage> rig;
+  ASSERT_TRUE(rig.connect(nh, fixture->compressed.command.topic,
+                          fixture->compressed.image_topic + "/compressed"));
+  std::string message;
+  ASSERT_TRUE(call(nh, "/compressed/policy/start", &message)) << message;
+  const std::size_t before = rig.commands.size();
+  rig.camera.publish(compress(frame(13), ".png"));
+  ASSERT_TRUE(rig.commands.waitFor(before, [](const std_msgs::Float64MultiArray& m) {
+    return m.data != std::vector<double>(2, 0.0);
+  })) << "no command to interrupt";
+  const int pid = ssosil_testing::pidOf("/compressed/policy_node");
+  ASSERT_GT(pid, 0);
+  const std::size_t before_kill = rig.commands.size();
+  ASSERT_EQ(::kill(pid, SIGINT), 0);
+  // (A command of the start's current frame may still come first.)
+  const auto zero = rig.commands.waitFor(before_kill, [](const std_msgs::Float64MultiArray& m) {
+    return m.data == std::vector<double>(2, 0.0);
+  });
+  ASSERT_TRUE(zero) << "no zero command at shutdown";
+  ASSERT_TRUE(waitUntil([] { return ssosil_testing::pidOf("/compressed/policy_node") < 0; }))
+      << "the node did not end on SIGINT";
+  EXPECT_EQ(rig.commands.all().back().data, std::vector<double>(2, 0.0))
+      << "the last command the robot got was not a stop";
 }
 
 }  // namespace

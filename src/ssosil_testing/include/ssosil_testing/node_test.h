@@ -38,23 +38,37 @@ inline bool waitUntil(const std::function<bool()>& done, double timeout_s = WAIT
   return true;
 }
 
-// Whether the node `publisher` has its connection for `topic` to the node `subscriber` (by
-// the publisher's own bus info, as `rosnode info` shows it).
-inline bool sendsTo(const std::string& publisher, const std::string& topic,
-                    const std::string& subscriber) {
-  XmlRpc::XmlRpcValue args, result, payload;
+// Calls `method` of the node `node`'s own XML-RPC API (getBusInfo, getPid, ...) with this
+// node as the caller; false when the node is unknown or does not answer.
+inline bool callNode(const std::string& node, const std::string& method,
+                     XmlRpc::XmlRpcValue& result) {
+  XmlRpc::XmlRpcValue args, reply, payload;
   args[0] = ros::this_node::getName();
-  args[1] = publisher;
-  if (!ros::master::execute("lookupNode", args, result, payload, false)) return false;
+  args[1] = node;
+  if (!ros::master::execute("lookupNode", args, reply, payload, false)) return false;
   std::string host;
   std::uint32_t port = 0;
   if (!ros::network::splitURI(static_cast<std::string>(payload), host, port)) return false;
   XmlRpc::XmlRpcClient client(host.c_str(), static_cast<int>(port), "/");
-  XmlRpc::XmlRpcValue bus_args, bus;
-  bus_args[0] = ros::this_node::getName();
-  if (!client.execute("getBusInfo", bus_args, bus) ||
-      bus.getType() != XmlRpc::XmlRpcValue::TypeArray || bus.size() < 3)
-    return false;
+  XmlRpc::XmlRpcValue call_args;
+  call_args[0] = ros::this_node::getName();
+  return client.execute(method.c_str(), call_args, result) &&
+         result.getType() == XmlRpc::XmlRpcValue::TypeArray && result.size() >= 3;
+}
+
+// The process id of the node `node` (to signal it as roslaunch does); -1 if unknown.
+inline int pidOf(const std::string& node) {
+  XmlRpc::XmlRpcValue result;
+  if (!callNode(node, "getPid", result)) return -1;
+  return static_cast<int>(result[2]);
+}
+
+// Whether the node `publisher` has its connection for `topic` to the node `subscriber` (by
+// the publisher's own bus info, as `rosnode info` shows it).
+inline bool sendsTo(const std::string& publisher, const std::string& topic,
+                    const std::string& subscriber) {
+  XmlRpc::XmlRpcValue bus;
+  if (!callNode(publisher, "getBusInfo", bus)) return false;
   XmlRpc::XmlRpcValue& links = bus[2];  // [id, destination, direction, transport, topic, ...]
   for (int i = 0; i < links.size(); ++i)
     if (links[i].size() >= 5 && static_cast<std::string>(links[i][2]) == "o" &&
