@@ -299,11 +299,21 @@ TEST_F(RobotPolicyTest, Float64MultiArrayCommandsFollowTheIndicesAndScales) {
   EXPECT_NEAR(got->data[0], 0.2 * a.continuous[0], 1e-5);
   EXPECT_NEAR(got->data[1], 0.2 * a.continuous[1], 1e-5);
   EXPECT_EQ(got->data[2], 0.0);
+  // Frames stop: a zero command after ~frame_timeout; frames again: commands again.
+  const std::vector<double> stop_command(3, 0.0);
+  const auto lost = commands.waitFor(
+      0, [&](const std_msgs::Float64MultiArray& m) { return m.data == stop_command; }, 5.0);
+  ASSERT_TRUE(lost) << "no zero command after the frames stopped";
+  const std::size_t before_resume = commands.size();
+  camera.publish(frame(8));
+  const auto resumed = commands.waitFor(
+      before_resume, [&](const std_msgs::Float64MultiArray& m) { return m.data != stop_command; });
+  ASSERT_TRUE(resumed) << "no command once frames came back";
   const std::size_t before_stop = commands.size();
   ASSERT_TRUE(call(nh, "/array/policy/stop", &message)) << message;
   const auto zero = commands.waitForNext(before_stop);
   ASSERT_TRUE(zero);
-  EXPECT_EQ(zero->data, std::vector<double>(3, 0.0));
+  EXPECT_EQ(zero->data, stop_command);
 }
 
 TEST_F(RobotPolicyTest, CompressedFramesAreDecodedAndBadOnesRefused) {
