@@ -151,8 +151,7 @@ class PolicyNode {
     c.image_height = options_.image_height;
     auto runner = std::make_unique<PolicyRunner>(c);
     if (robot_)
-      robot_->command.checkModel(runner->actionDim(), runner->discrete(),
-                                 runner->discrete() ? 5 : 0,
+      robot_->command.checkModel(runner->actionDim(), runner->discrete(), runner->actionClasses(),
                                  "checkpoint " + runner->checkpointDir());
     return runner;
   }

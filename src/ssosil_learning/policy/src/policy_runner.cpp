@@ -515,6 +515,9 @@ bool PolicyRunner::discrete() const { return impl_->meta.io.discrete; }
 int PolicyRunner::actionDim() const {
   return impl_->meta.io.discrete ? 1 : impl_->meta.io.action_dim;
 }
+int PolicyRunner::actionClasses() const {
+  return impl_->meta.io.discrete ? impl_->meta.io.num_classes : 0;
+}
 int PolicyRunner::embeddingDim() const { return impl_->model_config.embedding_dim; }
 int PolicyRunner::numThreads() const { return torch::get_num_threads(); }
 

@@ -150,7 +150,8 @@ class PolicyRunner {
   int modelImageSize() const;
   int frameStack() const;
   bool discrete() const;
-  int actionDim() const;  // continuous values per action (discrete: 1)
+  int actionDim() const;      // continuous values per action (discrete: 1)
+  int actionClasses() const;  // discrete: the number of actions (pinpad 5); continuous: 0
   int embeddingDim() const;
   int numThreads() const;  // torch's intra-op threads as set
 
