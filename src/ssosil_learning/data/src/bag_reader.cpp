@@ -275,7 +275,6 @@ void appendAction(EpisodeContents& out, const ActionRead& a) {
   ++out.num_actions;
 }
 
-// Size of the first frame against the dataset, or a later frame against the first.
 // What a recorded sim status says of its episode (a stand-in's or a rollout's bag).
 void takeStatus(EpisodeInfoFields& info, const ssosil_msgs::EpisodeStatus& status) {
   info.env = status.env;
@@ -287,6 +286,7 @@ void takeStatus(EpisodeInfoFields& info, const ssosil_msgs::EpisodeStatus& statu
   info.success_hold_steps = static_cast<std::int32_t>(status.success_hold_steps);
 }
 
+// Size of the first frame against the dataset, or a later frame against the first.
 void checkFrameSize(EpisodeContents& out, const FrameRead& f, const EpisodeExpectation& expect) {
   auto at = [&] { return "image " + std::to_string(out.num_images); };
   if (out.num_images == 0) {

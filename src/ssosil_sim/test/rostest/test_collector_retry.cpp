@@ -4,6 +4,7 @@
 // (seed 42) gets no answer at its first attempt (the collector's timeout).
 #include <map>
 #include <mutex>
+#include <set>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -51,7 +52,7 @@ class FakeRecorder {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       // One answer per episode: the sim may publish its final status more than once.
-      if (!answered_.emplace(s->episode, true).second) return;
+      if (!answered_.insert(s->episode).second) return;
       attempt = ++attempts_[s->task_id];
     }
     ssosil_msgs::EpisodeInfo info;
@@ -68,7 +69,7 @@ class FakeRecorder {
 
   std::mutex mutex_;
   std::map<int, int> attempts_;
-  std::map<std::uint64_t, bool> answered_;
+  std::set<std::uint64_t> answered_;  // episodes
   ros::Publisher recorded_, dropped_, ready_;
   ros::Subscriber status_;
 };
