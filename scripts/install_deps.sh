@@ -25,14 +25,16 @@ PACKAGES=(
   libtorch-dev libopenblas0-openmp libfaiss-dev libopencv-dev libyaml-cpp-dev libcli11-dev
   # data-parallel training: the headers of the Gloo backend libtorch carries
   libgloo-dev
-  # content digests of demo bags
-  libxxhash-dev
+  # content digests of demo bags; unpacking their chunks to check them (bz2; lz4 is roslz4's)
+  libxxhash-dev libbz2-dev
   # plots, t-SNE and the PyTorch baseline of the training benchmark
   python3-matplotlib python3-sklearn python3-torch python3-yaml python3-numpy
   # tests of the experiment runner (scripts/tests, run by catkin's run_tests)
   python3-pytest
   # CPU load for the collection stress test (scripts/stress_collect.sh)
   stress-ng
+  # libFuzzer and the sanitizers' runtime for clang (scripts/fuzz.sh)
+  clang libclang-rt-14-dev
 )
 
 missing=()

@@ -9,11 +9,12 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS cv_bridge geometry_msgs image_transport message_filters
-             roscpp rosbag_storage roscpp_serialization rostime sensor_msgs std_msgs std_srvs
-             ssosil_msgs)
+             roscpp rosbag_storage roscpp_serialization roslz4 rostime sensor_msgs std_msgs
+             std_srvs ssosil_msgs)
 find_package(Torch REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(yaml-cpp REQUIRED)
+find_package(BZip2 REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(faiss REQUIRED)
 
@@ -44,8 +45,8 @@ foreach(layer ${layers})
   add_dependencies(ssosil_learning_${layer} ${catkin_EXPORTED_TARGETS})
 endforeach()
 target_link_libraries(ssosil_learning_data PUBLIC ssosil_learning_util
-  PRIVATE ${rosbag_storage_LIBRARIES} ${roscpp_serialization_LIBRARIES} ${rostime_LIBRARIES}
-          ${OpenCV_LIBS} yaml-cpp)
+  PRIVATE ${rosbag_storage_LIBRARIES} ${roscpp_serialization_LIBRARIES} ${roslz4_LIBRARIES}
+          ${rostime_LIBRARIES} BZip2::BZip2 ${OpenCV_LIBS} yaml-cpp)
 target_link_libraries(ssosil_learning_config PUBLIC ssosil_learning_util PRIVATE yaml-cpp)
 target_link_libraries(ssosil_learning_model PUBLIC ssosil_learning_data ssosil_learning_config
   PRIVATE ${TORCH_LIBRARIES} ${OpenCV_LIBS} yaml-cpp)
@@ -136,7 +137,9 @@ install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 catkin_install_python(PROGRAMS scripts/plot_losses.py scripts/plot_tsne.py
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
 
+option(SSOSIL_FUZZ "Build the libFuzzer targets (clang; scripts/fuzz.sh)" OFF)
 if(CATKIN_ENABLE_TESTING)
+  find_package(ssosil_testing REQUIRED)
   file(GLOB unit_tests CONFIGURE_DEPENDS test/unit/test_*.cpp)
   foreach(src ${unit_tests})
     get_filename_component(name ${src} NAME_WE)
@@ -147,6 +150,31 @@ if(CATKIN_ENABLE_TESTING)
     target_include_directories(${PROJECT_NAME}_${name} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
     target_compile_options(${PROJECT_NAME}_${name} PRIVATE ${TORCH_CXX_FLAGS})
   endforeach()
+
+  # Fuzz targets (test/fuzz/<target>_target.cpp): libFuzzer binaries when scripts/fuzz.sh
+  # builds the workspace with clang and SSOSIL_FUZZ; test_fuzz_inputs replays their inputs
+  # through the same functions in every build.
+  set(fuzz_targets bag_reader labels_file experiment_config robot_config)
+  set(fuzz_sources)
+  foreach(target ${fuzz_targets})
+    list(APPEND fuzz_sources test/fuzz/${target}_target.cpp)
+    if(SSOSIL_FUZZ)
+      # Developer tools in their own build space (build_fuzz/), never installed; the rest of
+      # this file is test targets.
+      #catkin_lint: ignore uninstalled_target
+      add_executable(${PROJECT_NAME}_fuzz_${target} test/fuzz/${target}_target.cpp)
+      set_target_properties(${PROJECT_NAME}_fuzz_${target} PROPERTIES OUTPUT_NAME fuzz_${target})
+      target_compile_definitions(${PROJECT_NAME}_fuzz_${target} PRIVATE SSOSIL_LIBFUZZER)
+      target_include_directories(${PROJECT_NAME}_fuzz_${target} SYSTEM PRIVATE
+                                 ${catkin_INCLUDE_DIRS} ${ssosil_testing_INCLUDE_DIRS})
+      target_link_libraries(${PROJECT_NAME}_fuzz_${target} ssosil_learning_data
+                            ssosil_learning_config -fsanitize=fuzzer)
+    endif()
+  endforeach()
+  target_sources(${PROJECT_NAME}_test_fuzz_inputs PRIVATE ${fuzz_sources})
+  target_include_directories(${PROJECT_NAME}_test_fuzz_inputs SYSTEM PRIVATE
+                             ${ssosil_testing_INCLUDE_DIRS})
+
   # ROS glue without a master (message types, no node).
   target_link_libraries(${PROJECT_NAME}_test_demo_gatherer ssosil_learning_ros)
   target_link_libraries(${PROJECT_NAME}_test_sim_client ssosil_learning_ros)
@@ -158,7 +186,6 @@ if(CATKIN_ENABLE_TESTING)
 
   # Node tests: each gtest runs under its .test launch file (test main: ros::init, spinner).
   find_package(rostest REQUIRED)
-  find_package(ssosil_testing REQUIRED)
   foreach(t policy_node own_demo robot_policy)
     add_rostest_gtest(${PROJECT_NAME}_test_${t} test/rostest/${t}.test
                       test/rostest/test_${t}.cpp)

@@ -14,12 +14,14 @@
   <exec_depend>rosbag</exec_depend>
   <depend>rosbag_storage</depend>
   <depend>roscpp_serialization</depend>
+  <depend>roslz4</depend>
   <depend>rostime</depend>
   <depend>sensor_msgs</depend>
   <depend>std_msgs</depend>
   <depend>std_srvs</depend>
   <depend>ssosil_msgs</depend>
   <depend>yaml-cpp</depend>
+  <depend>bzip2</depend>
   <test_depend>rostest</test_depend>
   <test_depend>ssosil_sim</test_depend>
   <test_depend>gtest</test_depend>

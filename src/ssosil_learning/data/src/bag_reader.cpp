@@ -29,6 +29,7 @@
 #include <std_msgs/Float64MultiArray.h>
 #include <boost/shared_ptr.hpp>
 
+#include "bag_records.h"
 #include "ssosil_learning/util/errors.h"
 
 namespace ssosil_learning {
@@ -421,7 +422,8 @@ BagReader::BagReader() : bag_(std::make_unique<rosbag::Bag>()) {}
 BagReader::~BagReader() = default;
 
 template <typename F>
-auto BagReader::withBag(const std::string& path, F&& body) -> decltype(body()) {
+auto BagReader::withBag(const std::string& path, bool messages, F&& body) -> decltype(body()) {
+  checkBagRecords(path, messages);
   try {
     bag_->open(path, rosbag::bagmode::Read);
     auto result = body();
@@ -437,7 +439,7 @@ auto BagReader::withBag(const std::string& path, F&& body) -> decltype(body()) {
 }
 
 BagCounts BagReader::countMessages(const std::string& path, const TopicChoice& choice) {
-  return withBag(path, [&] {
+  return withBag(path, false, [&] {
     BagCounts c;
     c.topics = findTopics(*bag_, choice);
     // View::size() sums the index entries of the matching connections: no chunk is read.
@@ -459,7 +461,7 @@ EpisodeContents readForeignEpisode(rosbag::Bag& bag, const BagTopics& topics,
 }  // namespace
 
 EpisodeInfoFields BagReader::readEpisodeInfo(const std::string& path, const TopicChoice& choice) {
-  return withBag(path, [&] {
+  return withBag(path, true, [&] {
     const BagTopics topics = findTopics(*bag_, choice);
     if (!topics.recorder) {
       const FrameDest none = [](std::size_t, std::size_t) -> std::uint8_t* { return nullptr; };
@@ -808,7 +810,7 @@ EpisodeContents readCommandEpisode(rosbag::Bag& bag, const BagTopics& topics,
 EpisodeContents BagReader::readEpisode(const std::string& path, const EpisodeExpectation& expect,
                                        const FrameDest& dest, const TopicChoice& choice,
                                        bool require_actions) {
-  return withBag(path, [&] {
+  return withBag(path, true, [&] {
     const BagTopics topics = findTopics(*bag_, choice);
     if (topics.recorder) return readRecorderEpisode(*bag_, expect, dest);
     return readForeignEpisode(*bag_, topics, expect, dest, require_actions, choice);

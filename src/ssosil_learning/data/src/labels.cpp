@@ -14,6 +14,7 @@
 #include "ssosil_learning/data/demo_dataset.h"
 #include "ssosil_learning/util/errors.h"
 #include "ssosil_learning/util/fnv_hash.h"
+#include "ssosil_learning/util/utf8.h"
 
 namespace ssosil_learning {
 namespace {
@@ -148,6 +149,15 @@ LabelSet LabelSet::load(const std::string& path) {
   } catch (const YAML::Exception& e) {
     throw DataError(path + ": bad value for key '" + key + "': " + e.what());
   }
+  // Saved again (make_split, the labelling tools), other bytes would change.
+  auto requireUtf8 = [&](const std::string& text, const std::string& where) {
+    if (!isUtf8(text)) throw DataError(path + ": " + where + " is not UTF-8 text");
+  };
+  requireUtf8(ls.env, "env");
+  requireUtf8(ls.dataset_fingerprint, "dataset_fingerprint");
+  for (const auto* section : {&ls.labelled, &ls.validation, &ls.held_out})
+    for (const LabelledDemo& d : *section) requireUtf8(d.file, "file '" + d.file + "'");
+  for (const std::string& f : ls.unlabelled) requireUtf8(f, "file '" + f + "'");
   return ls;
 }
 

@@ -124,6 +124,24 @@ TEST(LabelSet, BadFilesAreDataErrors) {
   EXPECT_THROW(sampleLabels().save(dir.file("no/such/dir/labels.yaml")), DataError);
 }
 
+// yaml-cpp reads other bytes as they are and writes them back as U+FFFD: a file that is not
+// UTF-8 would change when saved again.
+TEST(LabelSet, TextThatIsNotUtf8IsRefusedByKey) {
+  TempDir dir;
+  const std::string path = dir.file("labels.yaml");
+  {
+    std::ofstream(path) << "dataset_fingerprint: 1\xb7\xb7"
+                           "f2\nlabelled: []\n";
+  }
+  EXPECT_NE(errorOf([&] { LabelSet::load(path); }).find("dataset_fingerprint is not UTF-8 text"),
+            std::string::npos);
+  { std::ofstream(path) << "unlabelled: [caf\xc3.bag]\n"; }
+  EXPECT_NE(errorOf([&] { LabelSet::load(path); }).find("is not UTF-8 text"), std::string::npos);
+  // Well-formed UTF-8, four-byte forms included, is kept as written.
+  { std::ofstream(path) << "unlabelled: [caf\xc3\xa9_\xf0\x9f\xa4\x96.bag]\n"; }
+  EXPECT_EQ(LabelSet::load(path).unlabelled.at(0), "caf\xc3\xa9_\xf0\x9f\xa4\x96.bag");
+}
+
 TEST(LabelSet, ValidateAcceptsAGoodSet) {
   std::vector<int> tasks;
   const DemoDataset ds = makeDataset({3, 3}, &tasks);

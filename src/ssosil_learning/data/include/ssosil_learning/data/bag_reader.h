@@ -155,10 +155,11 @@ class BagReader {
                               bool require_actions = true);
 
  private:
-  // Opens `path` on bag_ and runs `body`; closes afterwards. After a failure bag_ is
+  // Checks the file's records (and, when `body` reads messages, its chunks and index),
+  // opens `path` on bag_ and runs `body`; closes afterwards. After a failure bag_ is
   // replaced, since a Bag that threw mid-open is not known to be reusable.
   template <typename F>
-  auto withBag(const std::string& path, F&& body) -> decltype(body());
+  auto withBag(const std::string& path, bool messages, F&& body) -> decltype(body());
 
   std::unique_ptr<rosbag::Bag> bag_;
 };
