@@ -1,13 +1,29 @@
 #!/usr/bin/env bash
 # Installs the Debian packages ssosil needs, builds the workspace and runs every gtest,
-# rostest and the experiment runner's Python tests (scripts/tests). Exits non-zero when
-# anything fails; the verdict comes from catkin_test_results.
+# rostest and the experiment runner's Python tests (scripts/tests), then the install-space
+# check and a short run of every fuzz target. Exits non-zero when anything fails; the
+# tests' verdict comes from catkin_test_results.
+#
+#   scripts/test.sh                            # the tests, as CI runs them
+#   scripts/test.sh --sanitize address,undefined
+#       the whole workspace built with these sanitizers (gcc's -fsanitize=...; `thread` alone)
+#       in build_sanitize/ and devel_sanitize/, and every test run on that build; any
+#       sanitizer report fails the run and is printed (reports: build_sanitize/sanitizer/)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+sanitize=""
+case "${1:-}" in
+  --sanitize) sanitize="${2:?--sanitize needs a list, e.g. address,undefined}" ;;
+  "") ;;
+  *) echo "test.sh: unknown argument $1 (see the comment at the top)" >&2; exit 2 ;;
+esac
 scripts/install_deps.sh
 export PATH="/usr/bin:$PATH"
 # Package manifests and CMakeLists: errors and warnings fail the run (notices do not).
 catkin_lint -W1 --strict src
+if [ -n "$sanitize" ]; then
+  exec scripts/sanitize.sh "$sanitize"
+fi
 scripts/build.sh
 scripts/build.sh tests
 rm -rf build/test_results
@@ -22,5 +38,9 @@ catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/p
 # the whole workspace installed).
 install_rc=0
 scripts/check_install.sh || install_rc=$?
+# Every fuzz target for a few seconds from its seeds (scripts/fuzz.sh --smoke; seed 1).
+fuzz_rc=0
+scripts/fuzz.sh --smoke || fuzz_rc=$?
 catkin_test_results build/test_results
-exit "$install_rc"
+[ "$install_rc" -eq 0 ] || exit "$install_rc"
+exit "$fuzz_rc"

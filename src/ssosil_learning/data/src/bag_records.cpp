@@ -3,6 +3,7 @@
 #include <bzlib.h>
 #include <roslz4/lz4s.h>
 
+#include <cctype>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -25,6 +26,7 @@ constexpr std::uint8_t OP_BAG_HEADER = 0x03;
 constexpr std::uint8_t OP_INDEX = 0x04;
 constexpr std::uint8_t OP_CHUNK = 0x05;
 constexpr std::uint8_t OP_CHUNK_INFO = 0x06;
+constexpr std::uint8_t OP_CONNECTION = 0x07;   // its data is a header too: topic, type, ...
 constexpr std::size_t INDEX_ENTRY_BYTES = 12;  // time (8), offset in the chunk (4)
 // The most a compressed byte can expand to (LZ4's format limit; bzip2's worst case is
 // ~46000), plus room for a format's own headers.
@@ -97,8 +99,9 @@ std::set<std::uint32_t> chunkMessages(const std::vector<std::uint8_t>& bytes,
       fail(where, "runs past the end of its chunk");
     const std::uint64_t data_len = u32(&bytes[at + 4 + header_len]);
     if (data_len > n - at - 8 - header_len) fail(where, "runs past the end of its chunk");
-    if (Fields(&bytes[at + 4], header_len, where).get<std::uint8_t>("op") == OP_MESSAGE)
-      messages.insert(static_cast<std::uint32_t>(at));
+    const std::uint8_t op = Fields(&bytes[at + 4], header_len, where).get<std::uint8_t>("op");
+    if (op == OP_MESSAGE) messages.insert(static_cast<std::uint32_t>(at));
+    if (op == OP_CONNECTION) Fields(&bytes[at + 8 + header_len], data_len, where);
     at += 8 + header_len + data_len;
   }
   return messages;
@@ -128,8 +131,19 @@ std::vector<std::uint8_t> unpack(std::vector<std::uint8_t>& packed, const std::s
 
 void checkBagRecords(const std::string& path, bool messages) {
   std::ifstream in(path, std::ios::binary);
-  char magic[MAGIC_BYTES];
-  if (!in.read(magic, MAGIC_BYTES) || std::memcmp(magic, MAGIC, MAGIC_BYTES) != 0) return;
+  if (!in) return;  // rosbag names the problem (missing, unreadable)
+  // rosbag takes any first line "#ROS<name> V<major>.<minor>" (<name> into a 100-byte
+  // buffer, unchecked) as that version and reads records after it; this project's bags, and
+  // every bag since ROS Box Turtle, begin with exactly MAGIC.
+  char magic[MAGIC_BYTES] = {};
+  in.read(magic, MAGIC_BYTES);
+  if (std::memcmp(magic, MAGIC, MAGIC_BYTES) != 0) {
+    std::string begins;
+    for (std::streamsize i = 0; i < in.gcount(); ++i)
+      begins += std::isprint(static_cast<unsigned char>(magic[i])) ? magic[i] : '?';
+    throw rosbag::BagFormatException("not a rosbag 2.0 file (it begins '" + begins +
+                                     "'; `rosbag fix` converts older bags)");
+  }
   in.seekg(0, std::ios::end);
   const std::uint64_t size = static_cast<std::uint64_t>(in.tellg());
 
@@ -190,6 +204,8 @@ void checkBagRecords(const std::string& path, bool messages) {
                           " of the chunk at " + atByte(last_chunk) + ", where none starts");
     } else if (op == OP_CHUNK_INFO) {
       chunk_positions.push_back(fields.get<std::uint64_t>("chunk_pos"));
+    } else if (op == OP_CONNECTION) {
+      Fields(read(data_at, data_len).data(), data_len, where);
     }
     records.insert(at);
     at = data_at + data_len;

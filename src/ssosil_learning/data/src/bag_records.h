@@ -14,8 +14,8 @@ namespace detail {
 // uncompressed size is one its compression can produce; with `messages` also what rosbag
 // reads when it reads messages: each chunk decompresses to its size and holds whole records,
 // and every index entry points at a message record of its chunk. Throws
-// rosbag::BagFormatException, as rosbag does for an unreadable bag, naming the byte offset;
-// files that are not rosbag 2.0 are left to rosbag's own error.
+// rosbag::BagFormatException, as rosbag does for an unreadable bag, naming the byte offset,
+// also for a file that does not begin as a rosbag 2.0 file does.
 void checkBagRecords(const std::string& path, bool messages);
 
 }  // namespace detail

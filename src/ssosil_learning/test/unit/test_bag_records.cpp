@@ -152,6 +152,16 @@ TEST_F(BagRecords, AChunkThatDoesNotUnpackToItsSizeIsRefusedWhenMessagesAreRead)
             std::string::npos);
 }
 
+// rosbag reads any "#ROS<name> V2.0" line as version 2.0, <name> into a 100-byte buffer.
+TEST_F(BagRecords, AFileThatDoesNotBeginAsARosbag2FileIsRefused) {
+  std::string bytes = write("none");
+  bytes[4] = 'C';
+  EXPECT_NE(refusal(bytes).find("not a rosbag 2.0 file (it begins '#ROSCAG V2.0?'"),
+            std::string::npos);
+  EXPECT_NE(refusal("#ROS" + std::string(300, 'x') + " V2.0\n").find("not a rosbag 2.0 file"),
+            std::string::npos);
+}
+
 TEST_F(BagRecords, ACutBagIsRefusedAtItsLastRecord) {
   std::string bytes = write("lz4");
   bytes.resize(bytes.size() - 3);
