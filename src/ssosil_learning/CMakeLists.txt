@@ -44,7 +44,7 @@ foreach(layer ${layers})
   target_include_directories(ssosil_learning_${layer} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   add_dependencies(ssosil_learning_${layer} ${catkin_EXPORTED_TARGETS})
 endforeach()
-target_link_libraries(ssosil_learning_data PUBLIC ssosil_learning_util
+target_link_libraries(ssosil_learning_data PUBLIC ssosil_learning_util opencv_core
   PRIVATE ${rosbag_storage_LIBRARIES} ${roscpp_serialization_LIBRARIES} ${roslz4_LIBRARIES}
           ${rostime_LIBRARIES} BZip2::BZip2 ${OpenCV_LIBS} yaml-cpp)
 target_link_libraries(ssosil_learning_config PUBLIC ssosil_learning_util PRIVATE yaml-cpp)

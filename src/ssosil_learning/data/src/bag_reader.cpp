@@ -30,6 +30,7 @@
 #include <boost/shared_ptr.hpp>
 
 #include "bag_records.h"
+#include "ssosil_learning/data/compressed_frame.h"
 #include "ssosil_learning/util/errors.h"
 
 namespace ssosil_learning {
@@ -190,11 +191,11 @@ FrameRead readFrame(const rosbag::MessageInstance& m, bool compressed, int index
     if (!img)
       throw DataError(m.getTopic() + " is " + m.getDataType() + ", expected sensor_msgs/Image");
     f.stamp = img->header.stamp;
-    const cv::Mat bytes(1, static_cast<int>(img->data.size()), CV_8UC1,
-                        const_cast<std::uint8_t*>(img->data.data()));
-    f.pixels = img->data.empty() ? cv::Mat() : cv::imdecode(bytes, cv::IMREAD_COLOR);
-    if (f.pixels.empty())
-      throw DataError(at() + " (" + img->format + ") cannot be decoded as a colour image");
+    try {
+      f.pixels = decodeCompressedFrame(img->data.data(), img->data.size());
+    } catch (const DataError& e) {
+      throw DataError(at() + " (" + img->format + ") " + e.what());
+    }
     f.width = f.pixels.cols;
     f.height = f.pixels.rows;
     f.to_rgb = cv::COLOR_BGR2RGB;

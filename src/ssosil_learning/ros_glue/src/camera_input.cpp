@@ -6,6 +6,10 @@
 
 #include <cv_bridge/cv_bridge.h>
 #include <sensor_msgs/image_encodings.h>
+#include <opencv2/imgproc.hpp>
+
+#include "ssosil_learning/data/compressed_frame.h"
+#include "ssosil_learning/util/errors.h"
 
 namespace ssosil_learning {
 
@@ -62,19 +66,16 @@ void CameraInput::onImage(const sensor_msgs::ImageConstPtr& msg) {
 
 void CameraInput::onCompressed(const sensor_msgs::CompressedImageConstPtr& msg) {
   const double arrival = steadyNow();
-  cv_bridge::CvImagePtr cv;
+  cv_bridge::CvImage cv(msg->header, sensor_msgs::image_encodings::RGB8);
   try {
-    cv = cv_bridge::toCvCopy(msg, sensor_msgs::image_encodings::RGB8);
-  } catch (const std::exception& e) {  // cv_bridge::Exception or cv::Exception
-    refuse("cannot decode a '" + msg->format + "' compressed frame to rgb8: " + e.what());
+    cv::cvtColor(decodeCompressedFrame(msg->data.data(), msg->data.size()), cv.image,
+                 cv::COLOR_BGR2RGB);
+  } catch (const DataError& e) {
+    refuse("cannot decode a '" + msg->format + "' compressed frame of " +
+           std::to_string(msg->data.size()) + " bytes: it " + e.what());
     return;
   }
-  if (!cv || cv->image.empty()) {
-    refuse("cannot decode a '" + msg->format + "' compressed frame (" +
-           std::to_string(msg->data.size()) + " bytes)");
-    return;
-  }
-  if (keep(*cv, msg->header, arrival)) on_frame_(true);
+  if (keep(cv, msg->header, arrival)) on_frame_(true);
 }
 
 bool CameraInput::keep(const cv_bridge::CvImage& cv, const std_msgs::Header& header,

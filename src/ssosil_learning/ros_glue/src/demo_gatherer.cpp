@@ -4,8 +4,10 @@
 
 #include <cv_bridge/cv_bridge.h>
 #include <sensor_msgs/image_encodings.h>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+
+#include "ssosil_learning/data/compressed_frame.h"
+#include "ssosil_learning/util/errors.h"
 
 namespace ssosil_learning {
 
@@ -69,15 +71,14 @@ std::optional<DemoGatherer::Outcome> DemoGatherer::addImage(const sensor_msgs::I
 std::optional<DemoGatherer::Outcome> DemoGatherer::addCompressedImage(
     const sensor_msgs::CompressedImage& msg, double wall_now) {
   cv::Mat bgr;
-  if (!msg.data.empty())
-    bgr = cv::imdecode(cv::Mat(1, static_cast<int>(msg.data.size()), CV_8UC1,
-                               const_cast<std::uint8_t*>(msg.data.data())),
-                       cv::IMREAD_COLOR);
-  if (bgr.empty())
+  try {
+    bgr = decodeCompressedFrame(msg.data.data(), msg.data.size());
+  } catch (const DataError& e) {
     return addFrame(nullptr, 0, 0, msg.header.stamp,
                     "frame " + std::to_string(demo_.num_frames) + " of " + source_ + " (" +
-                        msg.format + ") cannot be decoded as a colour image",
+                        msg.format + ") " + e.what(),
                     wall_now);
+  }
   cv::Mat rgb;
   cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
   return addFrame(rgb.data, rgb.cols, rgb.rows, msg.header.stamp, "", wall_now);

@@ -160,5 +160,5 @@ TEST(DemoGatherer, ConvertsColourEncodingsAndDecodesCompressedFrames) {
   g.addCompressedImage(junk, 10.2);
   const auto bad = g.finish();
   ASSERT_TRUE(bad);
-  EXPECT_NE(bad->error.find("cannot be decoded"), std::string::npos) << bad->error;
+  EXPECT_NE(bad->error.find("is neither a PNG nor a JPEG image"), std::string::npos) << bad->error;
 }
