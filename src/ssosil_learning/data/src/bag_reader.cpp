@@ -30,6 +30,7 @@
 #include <boost/shared_ptr.hpp>
 
 #include "bag_records.h"
+#include "bounded_message.h"
 #include "ssosil_learning/data/compressed_frame.h"
 #include "ssosil_learning/util/errors.h"
 
@@ -132,13 +133,13 @@ EpisodeInfoFields toFields(const Info& m) {
 // The episode info of a bag, of the current definition or of an earlier one (before the
 // content digest, before the success rule); throws for anything else.
 EpisodeInfoFields infoFields(const rosbag::MessageInstance& m) {
-  if (auto info = m.instantiate<ssosil_msgs::EpisodeInfo>()) {
+  if (auto info = instantiateBounded<ssosil_msgs::EpisodeInfo>(m)) {
     EpisodeInfoFields f = toFields(*info);
     f.content_digest = info->content_digest;
     return f;
   }
-  if (auto v2 = m.instantiate<ssosil_msgs::EpisodeInfoV2>()) return toFields(*v2);
-  if (auto old = m.instantiate<ssosil_msgs::EpisodeInfoV1>()) {
+  if (auto v2 = instantiateBounded<ssosil_msgs::EpisodeInfoV2>(m)) return toFields(*v2);
+  if (auto old = instantiateBounded<ssosil_msgs::EpisodeInfoV1>(m)) {
     EpisodeInfoFields f;
     f.env = old->env;
     f.task_id = old->task_id;
@@ -187,7 +188,7 @@ FrameRead readFrame(const rosbag::MessageInstance& m, bool compressed, int index
   auto at = [&] { return "image " + std::to_string(index); };
   FrameRead f;
   if (compressed) {
-    auto img = m.instantiate<sensor_msgs::CompressedImage>();
+    auto img = instantiateBounded<sensor_msgs::CompressedImage>(m);
     if (!img)
       throw DataError(m.getTopic() + " is " + m.getDataType() + ", expected sensor_msgs/Image");
     f.stamp = img->header.stamp;
@@ -501,7 +502,7 @@ EpisodeContents readRecorderEpisode(rosbag::Bag& bag, const EpisodeExpectation& 
                       f.pixels.step[0] * static_cast<std::size_t>(f.height));
       ++out.num_images;
     } else if (topic == demo_bag::ACTION_TOPIC) {
-      auto act = m.instantiate<ssosil_msgs::Action>();
+      auto act = instantiateBounded<ssosil_msgs::Action>(m);
       if (!act) throw DataError("/action is " + m.getDataType() + ", expected ssosil_msgs/Action");
       // The type is compared with the dataset's after the loop, once env mismatches (the
       // likelier cause) can be named first.
@@ -571,7 +572,7 @@ EpisodeContents readForeignEpisode(rosbag::Bag& bag, const BagTopics& topics,
   if (!topics.action.empty()) {
     int index = 0;
     for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery(topics.action))) {
-      auto act = m.instantiate<ssosil_msgs::Action>();
+      auto act = instantiateBounded<ssosil_msgs::Action>(m);
       if (!act) throw DataError(topics.action + " is " + m.getDataType());
       ActionRead a = readAction(*act, index++);
       // The first answer counts: a repeated one (an action sent again) was not applied.
@@ -581,7 +582,7 @@ EpisodeContents readForeignEpisode(rosbag::Bag& bag, const BagTopics& topics,
   std::map<std::uint64_t, ssosil_msgs::EpisodeStatus::ConstPtr> statuses;
   if (!topics.status.empty())
     for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery(topics.status)))
-      if (auto st = m.instantiate<ssosil_msgs::EpisodeStatus>())
+      if (auto st = instantiateBounded<ssosil_msgs::EpisodeStatus>(m))
         statuses[st->header.stamp.toNSec()] = st;  // the latest status of an observation
   auto statusOf = [&](const ros::Time& stamp) -> ssosil_msgs::EpisodeStatus::ConstPtr {
     const auto it = statuses.find(stamp.toNSec());
@@ -669,16 +670,16 @@ std::vector<double> commandSlots(const rosbag::MessageInstance& m, const Command
   };
   auto refuse = [&] { return DataError(m.getTopic() + " is " + m.getDataType()); };
   if (c.type == CommandType::Twist) {
-    auto t = m.instantiate<geometry_msgs::Twist>();
+    auto t = instantiateBounded<geometry_msgs::Twist>(m);
     if (!t) throw refuse();
     return twist(*t);
   }
   if (c.type == CommandType::TwistStamped) {
-    auto t = m.instantiate<geometry_msgs::TwistStamped>();
+    auto t = instantiateBounded<geometry_msgs::TwistStamped>(m);
     if (!t) throw refuse();
     return twist(t->twist);
   }
-  auto a = m.instantiate<std_msgs::Float64MultiArray>();
+  auto a = instantiateBounded<std_msgs::Float64MultiArray>(m);
   if (!a) throw refuse();
   if (static_cast<int>(a->data.size()) != c.slots)
     throw DataError(m.getTopic() + " command " + std::to_string(index) + " has " +
@@ -698,7 +699,7 @@ std::vector<ros::Time> framePairingTimes(rosbag::Bag& bag, const BagTopics& topi
   for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery(topics.image))) {
     received.push_back(m.getTime());
     if (topics.compressed) {
-      if (auto img = m.instantiate<sensor_msgs::CompressedImage>())
+      if (auto img = instantiateBounded<sensor_msgs::CompressedImage>(m))
         stamps.push_back(img->header.stamp);
     } else if (auto img = m.instantiate<ImageView>()) {
       stamps.push_back(img->stamp);
@@ -756,7 +757,7 @@ EpisodeContents readCommandEpisode(rosbag::Bag& bag, const BagTopics& topics,
   std::map<std::uint64_t, ssosil_msgs::EpisodeStatus::ConstPtr> statuses;
   if (!topics.status.empty())
     for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery(topics.status)))
-      if (auto st = m.instantiate<ssosil_msgs::EpisodeStatus>())
+      if (auto st = instantiateBounded<ssosil_msgs::EpisodeStatus>(m))
         statuses[st->header.stamp.toNSec()] = st;
   ssosil_msgs::EpisodeStatus::ConstPtr status;
   const std::vector<float>* held = nullptr;

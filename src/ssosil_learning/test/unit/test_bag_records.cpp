@@ -152,6 +152,32 @@ TEST_F(BagRecords, AChunkThatDoesNotUnpackToItsSizeIsRefusedWhenMessagesAreRead)
             std::string::npos);
 }
 
+// roscpp's deserializer resizes an array to its length prefix before it finds the message
+// too short: 1.3 G elements for a frame of a 16 KB bag.
+TEST_F(BagRecords, AnArrayLongerThanItsMessageIsRefusedBeforeItIsAllocated) {
+  FixtureEpisode e;
+  e.compression = "none";
+  e.compressed = true;  // PNG frames, as sensor_msgs/CompressedImage
+  e.write_info = false;
+  e.image_topic = "/camera/image_raw/compressed";
+  test::writeDemoBag(dir_.file("demo.bag"), e);
+  std::string bytes = test::readBinary(dir_.file("demo.bag"));
+  const std::size_t png = bytes.find("\x89PNG");
+  ASSERT_NE(png, std::string::npos);
+  const std::uint32_t claimed = 0x50000000u;
+  putAt(bytes, png - 4, &claimed, sizeof(claimed));  // the data array's length prefix
+  test::writeBinary(dir_.file("demo.bag"), bytes);
+  detail::BagReader reader;
+  try {
+    reader.readEpisodeInfo(dir_.file("demo.bag"));
+    ADD_FAILURE() << "read";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("an array of 1342177280 elements in the"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 // rosbag reads any "#ROS<name> V2.0" line as version 2.0, <name> into a 100-byte buffer.
 TEST_F(BagRecords, AFileThatDoesNotBeginAsARosbag2FileIsRefused) {
   std::string bytes = write("none");
