@@ -25,8 +25,8 @@ PACKAGES=(
   libtorch-dev libopenblas0-openmp libfaiss-dev libopencv-dev libyaml-cpp-dev libcli11-dev
   # data-parallel training: the headers of the Gloo backend libtorch carries
   libgloo-dev
-  # content digests of demo bags; unpacking their chunks to check them (bz2; lz4 is roslz4's)
-  libxxhash-dev libbz2-dev
+  # content digests of demo bags; unpacking their chunks to check their layout
+  libxxhash-dev liblz4-dev libbz2-dev
   # plots, t-SNE and the PyTorch baseline of the training benchmark
   python3-matplotlib python3-sklearn python3-torch python3-yaml python3-numpy
   # tests of the experiment runner (scripts/tests, run by catkin's run_tests)

@@ -14,7 +14,6 @@
   <exec_depend>rosbag</exec_depend>
   <depend>rosbag_storage</depend>
   <depend>roscpp_serialization</depend>
-  <depend>roslz4</depend>
   <depend>rostime</depend>
   <depend>sensor_msgs</depend>
   <depend>std_msgs</depend>
@@ -22,6 +21,7 @@
   <depend>ssosil_msgs</depend>
   <depend>yaml-cpp</depend>
   <depend>bzip2</depend>
+  <depend>liblz4-dev</depend>
   <test_depend>rostest</test_depend>
   <test_depend>ssosil_sim</test_depend>
   <test_depend>gtest</test_depend>

@@ -1,13 +1,18 @@
 #include "bag_records.h"
 
 #include <bzlib.h>
-#include <roslz4/lz4s.h>
+#include <fcntl.h>
+#include <lz4frame.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
 #include <map>
+#include <memory>
 #include <set>
 #include <string>
 #include <vector>
@@ -34,12 +39,23 @@ constexpr std::uint64_t LZ4_RATIO = 255;
 constexpr std::uint64_t BZ2_RATIO = 46000;
 constexpr std::uint64_t SLACK_BYTES = 4096;
 
-[[noreturn]] void fail(const std::string& where, const std::string& what) {
-  throw rosbag::BagFormatException("not a whole bag: the record at " + where + " " + what +
+// Where a record is: a byte of the file, or an offset in the chunk at a byte of the file.
+// Formatted only for an error, since a bag holds thousands of records.
+struct Where {
+  std::uint64_t at = 0;
+  std::uint64_t chunk_at = NO_CHUNK;
+  static constexpr std::uint64_t NO_CHUNK = ~std::uint64_t{0};
+  std::string text() const {
+    return chunk_at == NO_CHUNK ? "byte " + std::to_string(at)
+                                : "offset " + std::to_string(at) + " of the chunk at byte " +
+                                      std::to_string(chunk_at);
+  }
+};
+
+[[noreturn]] void fail(const Where& where, const std::string& what) {
+  throw rosbag::BagFormatException("not a whole bag: the record at " + where.text() + " " + what +
                                    " (truncated or corrupt)");
 }
-
-std::string atByte(std::uint64_t at) { return "byte " + std::to_string(at); }
 
 std::uint32_t u32(const std::uint8_t* p) {
   std::uint32_t v;
@@ -50,7 +66,7 @@ std::uint32_t u32(const std::uint8_t* p) {
 // A record header: <len><name>=<value>..., every field within the header.
 class Fields {
  public:
-  Fields(const std::uint8_t* p, std::uint64_t n, const std::string& where) : where_(where) {
+  Fields(const std::uint8_t* p, std::uint64_t n, const Where& where) : where_(where) {
     for (std::uint64_t i = 0; i < n;) {
       if (n - i < 4) fail(where, "has a header field cut short");
       const std::uint64_t len = u32(p + i);
@@ -81,98 +97,154 @@ class Fields {
   }
 
  private:
-  std::string where_;
+  Where where_;
   std::map<std::string, std::string> values_;
 };
 
 // The message records' offsets in a chunk's uncompressed bytes, every record whole.
-std::set<std::uint32_t> chunkMessages(const std::vector<std::uint8_t>& bytes,
+std::set<std::uint32_t> chunkMessages(const std::uint8_t* bytes, std::uint64_t n,
                                       std::uint64_t chunk_at) {
   std::set<std::uint32_t> messages;
-  const std::uint64_t n = bytes.size();
   for (std::uint64_t at = 0; at < n;) {
-    const std::string where =
-        "offset " + std::to_string(at) + " of the chunk at " + atByte(chunk_at);
+    const Where where{at, chunk_at};
     if (n - at < 4) fail(where, "is cut short");
-    const std::uint64_t header_len = u32(&bytes[at]);
+    const std::uint64_t header_len = u32(bytes + at);
     if (header_len > n - at - 4 || n - at - 4 - header_len < 4)
       fail(where, "runs past the end of its chunk");
-    const std::uint64_t data_len = u32(&bytes[at + 4 + header_len]);
+    const std::uint64_t data_len = u32(bytes + at + 4 + header_len);
     if (data_len > n - at - 8 - header_len) fail(where, "runs past the end of its chunk");
-    const std::uint8_t op = Fields(&bytes[at + 4], header_len, where).get<std::uint8_t>("op");
+    const std::uint8_t op = Fields(bytes + at + 4, header_len, where).get<std::uint8_t>("op");
     if (op == OP_MESSAGE) messages.insert(static_cast<std::uint32_t>(at));
-    if (op == OP_CONNECTION) Fields(&bytes[at + 8 + header_len], data_len, where);
+    if (op == OP_CONNECTION) Fields(bytes + at + 8 + header_len, data_len, where);
     at += 8 + header_len + data_len;
   }
   return messages;
 }
 
-std::vector<std::uint8_t> unpack(std::vector<std::uint8_t>& packed, const std::string& compression,
-                                 std::uint64_t size, std::uint64_t at) {
-  if (compression == "none") return packed;
-  std::vector<std::uint8_t> out(size);
+// A chunk's uncompressed bytes: `packed` itself, or unpacked into `out` (kept by the caller's
+// thread: a fresh buffer per bag costs page faults).
+std::pair<const std::uint8_t*, std::uint64_t> unpack(const std::uint8_t* packed,
+                                                     std::uint64_t packed_size,
+                                                     std::vector<std::uint8_t>& out,
+                                                     const std::string& compression,
+                                                     std::uint64_t size, std::uint64_t at) {
+  if (compression == "none") return {packed, packed_size};
+  out.resize(size);
   unsigned int out_size = static_cast<unsigned int>(size);
-  const bool ok =
-      compression == "lz4"
-          ? roslz4_buffToBuffDecompress(reinterpret_cast<char*>(packed.data()),
-                                        static_cast<unsigned int>(packed.size()),
-                                        reinterpret_cast<char*>(out.data()), &out_size) == ROSLZ4_OK
-          : compression == "bz2" &&
-                BZ2_bzBuffToBuffDecompress(reinterpret_cast<char*>(out.data()), &out_size,
-                                           reinterpret_cast<char*>(packed.data()),
-                                           static_cast<unsigned int>(packed.size()), 0, 0) == BZ_OK;
+  // Neither library writes to its input.
+  char* in = const_cast<char*>(reinterpret_cast<const char*>(packed));
+  bool ok = false;
+  if (compression == "lz4") {
+    // rosbag's lz4 chunks are LZ4 frames. Their checksums are rosbag's to verify when it reads
+    // the chunk; the layout is what needs checking first.
+    thread_local const std::unique_ptr<LZ4F_dctx, decltype(&LZ4F_freeDecompressionContext)> dctx(
+        [] {
+          LZ4F_dctx* ctx = nullptr;
+          LZ4F_createDecompressionContext(&ctx, LZ4F_VERSION);
+          return ctx;
+        }(),
+        &LZ4F_freeDecompressionContext);
+    LZ4F_resetDecompressionContext(dctx.get());
+    LZ4F_decompressOptions_t options = {};
+    options.skipChecksums = 1;
+    std::size_t written = size, consumed = packed_size;
+    const std::size_t rest =
+        LZ4F_decompress(dctx.get(), out.data(), &written, in, &consumed, &options);
+    ok = !LZ4F_isError(rest) && rest == 0 && consumed == packed_size;
+    out_size = static_cast<unsigned int>(written);
+  } else if (compression == "bz2") {
+    ok = BZ2_bzBuffToBuffDecompress(reinterpret_cast<char*>(out.data()), &out_size, in,
+                                    static_cast<unsigned int>(packed_size), 0, 0) == BZ_OK;
+  }
   if (!ok || out_size != size)
-    fail(atByte(at), "is a chunk (" + compression + ") that does not unpack to its " +
-                         std::to_string(size) + " bytes");
-  return out;
+    fail(Where{at}, "is a chunk (" + compression + ") that does not unpack to its " +
+                        std::to_string(size) + " bytes");
+  return {out.data(), size};
 }
+
+// The file's bytes for the walk, read where they lie without a system call per record: a
+// small file read whole into a buffer the thread keeps, a large one mapped read-only.
+class FileBytes {
+ public:
+  explicit FileBytes(const std::string& path) {
+    fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    struct stat st;
+    if (fd_ < 0 || ::fstat(fd_, &st) != 0) return;
+    size_ = static_cast<std::uint64_t>(st.st_size);
+    if (size_ <= READ_WHOLE_BYTES) {
+      thread_local std::vector<std::uint8_t> buffer;
+      buffer.resize(size_);
+      std::uint64_t got = 0;
+      while (got < size_) {
+        const ssize_t n = ::pread(fd_, buffer.data() + got, size_ - got, static_cast<off_t>(got));
+        if (n <= 0) break;
+        got += static_cast<std::uint64_t>(n);
+      }
+      size_ = got;
+      data_ = buffer.data();
+    } else {
+      void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd_, 0);
+      if (p != MAP_FAILED) mapped_ = data_ = static_cast<const std::uint8_t*>(p);
+    }
+  }
+  ~FileBytes() {
+    if (mapped_) ::munmap(const_cast<std::uint8_t*>(mapped_), size_);
+    if (fd_ >= 0) ::close(fd_);
+  }
+  FileBytes(const FileBytes&) = delete;
+  FileBytes& operator=(const FileBytes&) = delete;
+
+  bool opened() const { return fd_ >= 0; }
+  const std::uint8_t* data() const { return data_; }
+  std::uint64_t size() const { return data_ ? size_ : 0; }
+
+ private:
+  static constexpr std::uint64_t READ_WHOLE_BYTES = 16u << 20;
+  int fd_ = -1;
+  const std::uint8_t* data_ = nullptr;
+  const std::uint8_t* mapped_ = nullptr;
+  std::uint64_t size_ = 0;
+};
 
 }  // namespace
 
 void checkBagRecords(const std::string& path, bool messages) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return;  // rosbag names the problem (missing, unreadable)
+  const FileBytes file(path);
+  if (!file.opened()) return;  // rosbag names the problem (missing, unreadable)
+  const std::uint8_t* bag = file.data();
+  const std::uint64_t size = file.size();
   // rosbag takes any first line "#ROS<name> V<major>.<minor>" (<name> into a 100-byte
   // buffer, unchecked) as that version and reads records after it; this project's bags, and
   // every bag since ROS Box Turtle, begin with exactly MAGIC.
-  char magic[MAGIC_BYTES] = {};
-  in.read(magic, MAGIC_BYTES);
-  if (std::memcmp(magic, MAGIC, MAGIC_BYTES) != 0) {
+  if (size < MAGIC_BYTES || std::memcmp(bag, MAGIC, MAGIC_BYTES) != 0) {
     std::string begins;
-    for (std::streamsize i = 0; i < in.gcount(); ++i)
-      begins += std::isprint(static_cast<unsigned char>(magic[i])) ? magic[i] : '?';
+    for (std::uint64_t i = 0; i < std::min<std::uint64_t>(size, MAGIC_BYTES); ++i)
+      begins += std::isprint(bag[i]) ? static_cast<char>(bag[i]) : '?';
     throw rosbag::BagFormatException("not a rosbag 2.0 file (it begins '" + begins +
                                      "'; `rosbag fix` converts older bags)");
   }
-  in.seekg(0, std::ios::end);
-  const std::uint64_t size = static_cast<std::uint64_t>(in.tellg());
 
-  auto read = [&](std::uint64_t at, std::uint64_t n) {
-    std::vector<std::uint8_t> bytes(n);
-    in.seekg(static_cast<std::streamoff>(at));
-    in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(n));
-    return bytes;
-  };
+  thread_local std::vector<std::uint8_t> unpacked_bytes;
   std::set<std::uint64_t> records, chunks;
   std::vector<std::uint64_t> chunk_positions;
   std::uint64_t index_pos = 0;
   std::uint64_t last_chunk = 0;
   std::set<std::uint32_t> last_messages;  // of the chunk before, which index records follow
   for (std::uint64_t at = MAGIC_BYTES; at < size;) {
-    const std::string where = atByte(at);
+    const Where where{at};
     if (size - at < 4) fail(where, "is cut short");
-    const std::uint64_t header_len = u32(read(at, 4).data());
+    const std::uint64_t header_len = u32(bag + at);
     if (header_len > size - at - 4)
       fail(where, "claims a header of " + std::to_string(header_len) + " bytes, the file ends " +
                       std::to_string(size - at - 4) + " bytes later");
-    const std::vector<std::uint8_t> header = read(at + 4, header_len);
     if (size - at - 4 - header_len < 4) fail(where, "is cut short");
     const std::uint64_t data_at = at + 8 + header_len;
-    const std::uint64_t data_len = u32(read(data_at - 4, 4).data());
+    const std::uint64_t data_len = u32(bag + data_at - 4);
     if (data_len > size - data_at)
       fail(where, "claims " + std::to_string(data_len) + " bytes of data, the file ends " +
                       std::to_string(size - data_at) + " bytes later");
-    const Fields fields(header.data(), header_len, where);
+    const std::uint8_t* data = bag + data_at;
+    const Fields fields(bag + at + 4, header_len, where);
     const std::uint8_t op = fields.get<std::uint8_t>("op");
     if (op == OP_BAG_HEADER) {
       index_pos = fields.get<std::uint64_t>("index_pos");
@@ -188,35 +260,36 @@ void checkBagRecords(const std::string& path, bool messages) {
       chunks.insert(at);
       last_chunk = at;
       if (messages) {
-        std::vector<std::uint8_t> packed = read(data_at, data_len);
-        last_messages = chunkMessages(unpack(packed, compression, unpacked, at), at);
+        const auto bytes = unpack(data, data_len, unpacked_bytes, compression, unpacked, at);
+        last_messages = chunkMessages(bytes.first, bytes.second, at);
       }
     } else if (op == OP_INDEX && messages) {
       const std::uint64_t count = fields.get<std::uint32_t>("count");
       if (fields.get<std::uint32_t>("ver") != 1 || data_len != count * INDEX_ENTRY_BYTES)
         fail(where, "is an index of " + std::to_string(count) + " entries in " +
                         std::to_string(data_len) + " bytes");
-      const std::vector<std::uint8_t> entries = read(data_at, data_len);
-      for (std::uint64_t e = 0; e < count; ++e)
-        if (!last_messages.count(u32(&entries[e * INDEX_ENTRY_BYTES + 8])))
-          fail(where, "indexes a message at offset " +
-                          std::to_string(u32(&entries[e * INDEX_ENTRY_BYTES + 8])) +
-                          " of the chunk at " + atByte(last_chunk) + ", where none starts");
+      for (std::uint64_t e = 0; e < count; ++e) {
+        const std::uint32_t offset = u32(data + e * INDEX_ENTRY_BYTES + 8);
+        if (!last_messages.count(offset))
+          fail(where, "indexes a message at offset " + std::to_string(offset) +
+                          " of the chunk at byte " + std::to_string(last_chunk) +
+                          ", where none starts");
+      }
     } else if (op == OP_CHUNK_INFO) {
       chunk_positions.push_back(fields.get<std::uint64_t>("chunk_pos"));
     } else if (op == OP_CONNECTION) {
-      Fields(read(data_at, data_len).data(), data_len, where);
+      Fields(data, data_len, where);
     }
     records.insert(at);
     at = data_at + data_len;
   }
   // 0: an unindexed bag, which rosbag refuses itself; the file's end: an empty index.
   if (index_pos != 0 && index_pos != size && !records.count(index_pos))
-    fail(atByte(MAGIC_BYTES),
+    fail(Where{MAGIC_BYTES},
          "puts the index at byte " + std::to_string(index_pos) + ", where no record starts");
   for (const std::uint64_t pos : chunk_positions)
     if (!chunks.count(pos))
-      fail(atByte(pos), "is named as a chunk by the index, but no chunk starts there");
+      fail(Where{pos}, "is named as a chunk by the index, but no chunk starts there");
 }
 
 }  // namespace detail
