@@ -34,6 +34,7 @@
 #include <memory>
 #include <optional>
 #include <random>
+#include <utility>
 
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
@@ -346,10 +347,19 @@ class PolicyNode {
   }
 
   void maybeAct() {
-    if (!image_ || !sim_status_ || !runner_ || !runner_->conditioned()) return;
+    if (!image_ || !sim_status_) return;
     const ssosil_msgs::EpisodeStatus& st = *sim_status_;
     // The image paired with the latest status (the step comes from the status).
     if (image_->header.stamp != st.header.stamp || st.done || st.episode == 0) return;
+    if (!runner_ || !runner_->conditioned()) {
+      // Counted once per observation, so that a caller can tell it came and was not answered.
+      if (unanswered_ != std::make_pair(st.episode, st.step)) {
+        unanswered_ = {st.episode, st.step};
+        ++observations_unanswered_;
+        publishStatus();
+      }
+      return;
+    }
     if (static_cast<long>(st.step) == answered_step_) return;
     if (st.env != runner_->env()) {
       ROS_ERROR_THROTTLE(5.0, "policy: the sim runs '%s', the checkpoint is for '%s': not acting",
@@ -463,6 +473,7 @@ class PolicyNode {
                static_cast<unsigned long>(episode_));
       pending_demo_ = std::move(outcome->demo);
       last_error_.clear();
+      publishStatus();
       return "demo of " + std::to_string(pending_demo_->num_frames) +
              " frames takes effect when episode " + std::to_string(episode_) + " ends";
     }
@@ -614,6 +625,8 @@ class PolicyNode {
       }
     }
     if (!s.conditioned) s.demo_task_id = -1;
+    if (pending_demo_) s.demo_pending = pending_demo_->source;
+    s.observations_unanswered = observations_unanswered_;
     s.conditionings = conditionings_;
     s.episode_running = episodeRunning();
     s.episode = episode_;
@@ -643,6 +656,8 @@ class PolicyNode {
   std::unique_ptr<PolicyRunner> runner_;
   DemoGatherer gatherer_;
   std::optional<RecordedDemo> pending_demo_;
+  std::pair<std::uint64_t, std::uint32_t> unanswered_{0, 0};  // the last observation counted
+  std::uint32_t observations_unanswered_ = 0;
 
   ros::Publisher status_pub_;
   std::unique_ptr<SimClient> sim_;

@@ -8,6 +8,8 @@ string env                # the checkpoint's environment
 bool conditioned          # a demo is set: the node answers the sim's observations
 uint32 conditionings      # demos accepted since start (tests wait for it to grow)
 string demo_source        # bag path, or "topic <prefix>" for a demo played with rosbag play
+string demo_pending       # a demo played during an episode, applied when it ends: its source
+                          # ("" none)
 int32 demo_task_id        # task in the demo's episode info (informational; -1 unknown)
 uint32 demo_frames
 float32[] embedding       # z of the demo (unit length), as the policy is conditioned on it
@@ -17,6 +19,7 @@ bool episode_running      # lockstep: the node acted in the sim's current episod
 uint64 episode            # the sim's episode counter (EpisodeStatus.episode)
 uint32 step               # the sim's step of the last observation answered
 uint32 actions            # actions published since start
+uint32 observations_unanswered  # lockstep: observations that came while no demo was set
 bool sim_stuck            # no new observation within ~stuck_timeout after an action
 uint32 frames             # camera: frames received
 uint32 frames_dropped     # camera: frames replaced before the policy acted on them

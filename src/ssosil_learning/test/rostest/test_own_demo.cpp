@@ -96,15 +96,22 @@ TEST(OwnDemo, StockRosbagRecordConditionsLikeOurRecorder) {
            ssosil_testing::publishersConnected("/sim/image", "/sim/recorder");
   }));
 
-  // The test controller: a constant push answering each observation, until done.
+  // The test controller: a constant push answering each observation, until done. It logs
+  // what rosbag record must get (the sim's frames and status, its own actions) to know when
+  // the recorder has it all.
   MessageLog<ssosil_msgs::EpisodeStatus> status;
   status.subscribe(nh, "/sim/status");
+  MessageLog<sensor_msgs::Image> frames;
+  frames.subscribe(nh, "/sim/image");
+  std::vector<ssosil_msgs::Action> sent;
   ros::Publisher actions = nh.advertise<ssosil_msgs::Action>("/sim/action", 10);
   ros::ServiceClient reset = nh.serviceClient<ssosil_msgs::Reset>("/sim/reset");
   ASSERT_TRUE(reset.waitForExistence(ros::Duration(test::WAIT_S)));
   ASSERT_TRUE(waitUntil([&] {
     return ssosil_testing::publishersConnected("/sim/action", "/stock_record") &&
-           ssosil_testing::publishersConnected("/sim/action", "/sim/sim_node");
+           ssosil_testing::publishersConnected("/sim/action", "/sim/sim_node") &&
+           ssosil_testing::publishersConnected("/sim/image", ros::this_node::getName()) &&
+           ssosil_testing::publishersConnected("/sim/status", ros::this_node::getName());
   }));
   ssosil_msgs::Reset srv;
   srv.request.task_id = 3;
@@ -123,12 +130,27 @@ TEST(OwnDemo, StockRosbagRecordConditionsLikeOurRecorder) {
     a.type = ssosil_msgs::Action::TYPE_CONTINUOUS;
     a.continuous = {0.6f, -0.4f};
     actions.publish(a);
+    sent.push_back(a);
     answered = st->step + 1;
   }
   ASSERT_TRUE(waitUntil([&] { return bagsIn(out + "/ours").size() == 1; }))
       << "our recorder wrote no bag";
   const std::string ours = bagsIn(out + "/ours")[0];
-  ros::WallDuration(0.5).sleep();  // the last frames reach rosbag
+  // rosbag record subscribed before this test did: it has at least what the test has.
+  const auto bytes = [](const auto& msgs) {
+    long n = 0;
+    for (const auto& m : msgs) n += ros::serialization::serializationLength(m);
+    return n;
+  };
+  const long image_bytes = bytes(frames.all()), status_bytes = bytes(status.all()),
+             action_bytes = bytes(sent);
+  ASSERT_TRUE(waitUntil([&] {
+    return ssosil_testing::bytesReceived("/stock_record", "/sim/image") >= image_bytes &&
+           ssosil_testing::bytesReceived("/stock_record", "/sim/status") >= status_bytes &&
+           ssosil_testing::bytesReceived("/stock_record", "/sim/action") >= action_bytes;
+  })) << "rosbag record did not receive the episode: "
+      << ssosil_testing::bytesReceived("/stock_record", "/sim/image") << " of " << image_bytes
+      << " image bytes";
   record.stop();
   // The recorder may still be closing the bag (stock.bag.active) when the script exits.
   ASSERT_TRUE(waitUntil([&] { return fs::exists(stock) && !fs::exists(stock + ".active"); }, 30.0))

@@ -332,9 +332,11 @@ TEST_F(PolicyNodeTest, AnswersEachObservationAndHandlesAStuckSim) {
   ASSERT_TRUE(policy.load(fixture->pm_run).success);
   FakeSim sim;
   ASSERT_TRUE(sim.connected());
-  // Unconditioned: an observation gets no answer.
+  // Unconditioned: an observation gets no answer (the node says it came).
   sim.observe(1, 0);
-  ros::WallDuration(0.3).sleep();
+  ASSERT_TRUE(policy.status.waitLatest([](const auto& s) {
+    return s.observations_unanswered == 1;
+  })) << "the observation did not reach the node";
   EXPECT_EQ(sim.actions.size(), 0u);
   // Conditioning while the episode waits at its first observation starts it.
   ASSERT_TRUE(policy.setDemo(fixture->bag("pointmass", 3)).success);
@@ -382,8 +384,11 @@ TEST_F(PolicyNodeTest, AnswersEachObservationAndHandlesAStuckSim) {
                             fixture->bag("pointmass", 8) +
                             " --wait-for-subscribers --topics /image /episode_info 2>&1";
     EXPECT_EQ(std::system(cmd.c_str()), 0);
-    ros::WallDuration(0.5).sleep();
-    EXPECT_EQ(policy.current().demo_task_id, 3) << "applied during the episode";
+    const auto waiting =
+        policy.status.waitLatest([](const auto& s) { return !s.demo_pending.empty(); });
+    ASSERT_TRUE(waiting) << "the played demo did not reach the node";
+    EXPECT_EQ(waiting->demo_task_id, 3) << "applied during the episode";
+    EXPECT_EQ(waiting->conditionings, n);
     // The sim answers again and ends the episode.
     sim.observe(1, 2, true);
     const auto after = policy.waitConditionings(n + 1);
@@ -391,6 +396,7 @@ TEST_F(PolicyNodeTest, AnswersEachObservationAndHandlesAStuckSim) {
     EXPECT_FALSE(after->sim_stuck);
     EXPECT_FALSE(after->episode_running);
     EXPECT_EQ(after->demo_task_id, 8) << "the played demo takes effect when the episode ends";
+    EXPECT_EQ(after->demo_pending, "");
   }
   // Between episodes set_demo works again.
   EXPECT_TRUE(policy.setDemo(fixture->bag("pointmass", 6)).success);

@@ -52,14 +52,16 @@ inline bool callNode(const std::string& node, const std::string& method,
   XmlRpc::XmlRpcClient client(host.c_str(), static_cast<int>(port), "/");
   XmlRpc::XmlRpcValue call_args;
   call_args[0] = ros::this_node::getName();
+  // [code, status, value] as the slave API says; roscpp's getBusStats answers with the value
+  // alone ([publish stats, subscribe stats]).
   return client.execute(method.c_str(), call_args, result) &&
-         result.getType() == XmlRpc::XmlRpcValue::TypeArray && result.size() >= 3;
+         result.getType() == XmlRpc::XmlRpcValue::TypeArray && result.size() >= 2;
 }
 
 // The process id of the node `node` (to signal it as roslaunch does); -1 if unknown.
 inline int pidOf(const std::string& node) {
   XmlRpc::XmlRpcValue result;
-  if (!callNode(node, "getPid", result)) return -1;
+  if (!callNode(node, "getPid", result) || result.size() < 3) return -1;
   return static_cast<int>(result[2]);
 }
 
@@ -68,7 +70,7 @@ inline int pidOf(const std::string& node) {
 inline bool sendsTo(const std::string& publisher, const std::string& topic,
                     const std::string& subscriber) {
   XmlRpc::XmlRpcValue bus;
-  if (!callNode(publisher, "getBusInfo", bus)) return false;
+  if (!callNode(publisher, "getBusInfo", bus) || bus.size() < 3) return false;
   XmlRpc::XmlRpcValue& links = bus[2];  // [id, destination, direction, transport, topic, ...]
   for (int i = 0; i < links.size(); ++i)
     if (links[i].size() >= 5 && static_cast<std::string>(links[i][2]) == "o" &&
@@ -95,6 +97,25 @@ inline bool publishersConnected(const std::string& topic, const std::string& sub
     return true;
   }
   return false;
+}
+
+// The message bytes a roscpp node `subscriber` has received on `topic` from all its
+// publishers (getBusStats: the serializationLength of each message); -1 if the node does not
+// answer or does not subscribe. Compare with the messages sent to know that a recorder has
+// them all, instead of sleeping.
+inline long bytesReceived(const std::string& subscriber, const std::string& topic) {
+  XmlRpc::XmlRpcValue stats;
+  if (!callNode(subscriber, "getBusStats", stats) || stats.size() != 2) return -1;
+  // [[topic, [[connection, bytes, messages, drops, connected], ...]], ...]
+  XmlRpc::XmlRpcValue& subscriptions = stats[1];
+  for (int i = 0; i < subscriptions.size(); ++i) {
+    if (static_cast<std::string>(subscriptions[i][0]) != topic) continue;
+    long bytes = 0;
+    XmlRpc::XmlRpcValue& links = subscriptions[i][1];
+    for (int j = 0; j < links.size(); ++j) bytes += static_cast<int>(links[j][1]);
+    return bytes;
+  }
+  return -1;
 }
 
 // Every message of one topic, in arrival order, with bounded waits.
