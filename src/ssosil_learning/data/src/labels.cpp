@@ -23,6 +23,23 @@ const char* const KNOWN_KEYS[] = {
     "env",      "dataset_fingerprint", "seed",       "labelled_fraction", "held_out_tasks",
     "labelled", "unlabelled",          "validation", "held_out"};
 
+// Text saved again as it was read: UTF-8 (yaml-cpp writes other bytes back as U+FFFD) and
+// no control characters (YAML folds line breaks, so a CR in a name does not survive).
+void checkText(const std::string& text, const std::string& where) {
+  if (!isUtf8(text)) throw DataError(where + " is not UTF-8 text");
+  for (const char c : text)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      throw DataError(where + " holds a control character");
+}
+
+// A demo's file: a non-empty text (an empty list entry reads as null, which yaml-cpp turns
+// into the name "null").
+std::string fileName(const YAML::Node& node, const std::string& where) {
+  if (!node.IsScalar() || node.Scalar().empty()) throw DataError(where + " must be a file name");
+  checkText(node.Scalar(), where);
+  return node.Scalar();
+}
+
 std::vector<LabelledDemo> parseLabelled(const YAML::Node& node, const std::string& where) {
   std::vector<LabelledDemo> out;
   if (!node || node.IsNull()) return out;
@@ -38,7 +55,7 @@ std::vector<LabelledDemo> parseLabelled(const YAML::Node& node, const std::strin
     if (!item["file"]) throw DataError(at + ": missing 'file'");
     if (!item["task"]) throw DataError(at + ": missing 'task'");
     LabelledDemo d;
-    d.file = item["file"].as<std::string>();
+    d.file = fileName(item["file"], at + ".file");
     d.task_id = item["task"].as<int>();
     out.push_back(std::move(d));
   }
@@ -143,21 +160,17 @@ LabelSet LabelSet::load(const std::string& path) {
       } else if (key == "held_out") {
         ls.held_out = parseLabelled(v, path + ": held_out");
       } else if (key == "unlabelled") {
-        if (!v.IsNull()) ls.unlabelled = v.as<std::vector<std::string>>();
+        if (!v.IsNull() && !v.IsSequence())
+          throw DataError(path + ": unlabelled must be a list of file names");
+        for (std::size_t i = 0; i < v.size(); ++i)
+          ls.unlabelled.push_back(fileName(v[i], path + ": unlabelled[" + std::to_string(i) + "]"));
       }
     }
   } catch (const YAML::Exception& e) {
     throw DataError(path + ": bad value for key '" + key + "': " + e.what());
   }
-  // Saved again (make_split, the labelling tools), other bytes would change.
-  auto requireUtf8 = [&](const std::string& text, const std::string& where) {
-    if (!isUtf8(text)) throw DataError(path + ": " + where + " is not UTF-8 text");
-  };
-  requireUtf8(ls.env, "env");
-  requireUtf8(ls.dataset_fingerprint, "dataset_fingerprint");
-  for (const auto* section : {&ls.labelled, &ls.validation, &ls.held_out})
-    for (const LabelledDemo& d : *section) requireUtf8(d.file, "file '" + d.file + "'");
-  for (const std::string& f : ls.unlabelled) requireUtf8(f, "file '" + f + "'");
+  checkText(ls.env, path + ": env");
+  checkText(ls.dataset_fingerprint, path + ": dataset_fingerprint");
   return ls;
 }
 

@@ -126,7 +126,7 @@ TEST(LabelSet, BadFilesAreDataErrors) {
 
 // yaml-cpp reads other bytes as they are and writes them back as U+FFFD: a file that is not
 // UTF-8 would change when saved again.
-TEST(LabelSet, TextThatIsNotUtf8IsRefusedByKey) {
+TEST(LabelSet, TextThatWouldChangeWhenSavedIsRefusedByKey) {
   TempDir dir;
   const std::string path = dir.file("labels.yaml");
   {
@@ -137,6 +137,17 @@ TEST(LabelSet, TextThatIsNotUtf8IsRefusedByKey) {
             std::string::npos);
   { std::ofstream(path) << "unlabelled: [caf\xc3.bag]\n"; }
   EXPECT_NE(errorOf([&] { LabelSet::load(path); }).find("is not UTF-8 text"), std::string::npos);
+  // An empty list entry, which yaml-cpp reads as the name "null", and a control character,
+  // which YAML's line folding does not keep.
+  { std::ofstream(path) << "unlabelled: [a.bag,, b.bag]\n"; }
+  EXPECT_NE(errorOf([&] { LabelSet::load(path); }).find("unlabelled[1] must be a file name"),
+            std::string::npos);
+  { std::ofstream(path) << "labelled: [{file: , task: 1}]\n"; }
+  EXPECT_NE(errorOf([&] { LabelSet::load(path); }).find("labelled[0].file must be a file name"),
+            std::string::npos);
+  { std::ofstream(path) << "unlabelled: [\"a\\rb.bag\"]\n"; }
+  EXPECT_NE(errorOf([&] { LabelSet::load(path); }).find("unlabelled[0] holds a control character"),
+            std::string::npos);
   // Well-formed UTF-8, four-byte forms included, is kept as written.
   { std::ofstream(path) << "unlabelled: [caf\xc3\xa9_\xf0\x9f\xa4\x96.bag]\n"; }
   EXPECT_EQ(LabelSet::load(path).unlabelled.at(0), "caf\xc3\xa9_\xf0\x9f\xa4\x96.bag");

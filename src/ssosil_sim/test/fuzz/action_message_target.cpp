@@ -74,6 +74,11 @@ bool finite(const EnvState& s) {
 
 }  // namespace
 
+void makeEnvs() {
+  env(false);
+  env(true);
+}
+
 int actionMessages(const std::uint8_t* data, std::size_t size) {
   Bytes in(data, size);
   Env& e = env(in.take<std::uint8_t>() & 1);
@@ -114,3 +119,4 @@ int actionMessages(const std::uint8_t* data, std::size_t size) {
 }  // namespace ssosil_sim
 
 SSOSIL_FUZZ_ENTRY(ssosil_sim::fuzz::actionMessages)
+SSOSIL_FUZZ_INIT(ssosil_sim::fuzz::makeEnvs)

@@ -12,6 +12,8 @@ namespace fuzz {
 // read says why; a rejected action leaves the episode where it was, an applied or clamped one
 // advances it by one step, and the state stays finite.
 int actionMessages(const std::uint8_t* data, std::size_t size);
+// Makes both envs (once; the target reuses them).
+void makeEnvs();
 
 }  // namespace fuzz
 }  // namespace ssosil_sim

@@ -77,6 +77,16 @@ inline std::vector<std::string> replayFuzzInputs(const std::vector<std::string>&
   extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) { \
     return target(data, size);                                                        \
   }
+// Work done once before the first input (libFuzzer's LLVMFuzzerInitialize): what it keeps
+// for good (an env and its GL context) is then not taken for a leak of the first input.
+#define SSOSIL_FUZZ_INIT(init)                                   \
+  extern "C" int LLVMFuzzerInitialize(int* argc, char*** argv) { \
+    (void)argc;                                                  \
+    (void)argv;                                                  \
+    init();                                                      \
+    return 0;                                                    \
+  }
 #else
 #define SSOSIL_FUZZ_ENTRY(target)
+#define SSOSIL_FUZZ_INIT(init)
 #endif
