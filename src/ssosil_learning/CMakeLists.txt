@@ -143,7 +143,6 @@ install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 catkin_install_python(PROGRAMS scripts/plot_losses.py scripts/plot_tsne.py
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
 
-option(SSOSIL_FUZZ "Build the libFuzzer targets (clang; scripts/fuzz.sh)" OFF)
 if(CATKIN_ENABLE_TESTING)
   find_package(ssosil_testing REQUIRED)
   file(GLOB unit_tests CONFIGURE_DEPENDS test/unit/test_*.cpp)
@@ -157,26 +156,9 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_options(${PROJECT_NAME}_${name} PRIVATE ${TORCH_CXX_FLAGS})
   endforeach()
 
-  # Fuzz targets (test/fuzz/<target>_target.cpp): libFuzzer binaries when scripts/fuzz.sh
-  # builds the workspace with clang and SSOSIL_FUZZ; test_fuzz_inputs replays their inputs
-  # through the same functions in every build.
-  set(fuzz_targets bag_reader labels_file experiment_config robot_config)
-  set(fuzz_sources)
-  foreach(target ${fuzz_targets})
-    list(APPEND fuzz_sources test/fuzz/${target}_target.cpp)
-    if(SSOSIL_FUZZ)
-      # Developer tools in their own build space (build_fuzz/), never installed; the rest of
-      # this file is test targets.
-      #catkin_lint: ignore uninstalled_target
-      add_executable(${PROJECT_NAME}_fuzz_${target} test/fuzz/${target}_target.cpp)
-      set_target_properties(${PROJECT_NAME}_fuzz_${target} PROPERTIES OUTPUT_NAME fuzz_${target})
-      target_compile_definitions(${PROJECT_NAME}_fuzz_${target} PRIVATE SSOSIL_LIBFUZZER)
-      target_include_directories(${PROJECT_NAME}_fuzz_${target} SYSTEM PRIVATE
-                                 ${catkin_INCLUDE_DIRS} ${ssosil_testing_INCLUDE_DIRS})
-      target_link_libraries(${PROJECT_NAME}_fuzz_${target} ssosil_learning_data
-                            ssosil_learning_config -fsanitize=fuzzer)
-    endif()
-  endforeach()
+  # Fuzz targets (ssosil_testing's ssosil_fuzz_targets): replayed by test_fuzz_inputs.
+  ssosil_fuzz_targets(fuzz_sources TARGETS bag_reader labels_file experiment_config robot_config
+                      LIBRARIES ssosil_learning_data ssosil_learning_config)
   target_sources(${PROJECT_NAME}_test_fuzz_inputs PRIVATE ${fuzz_sources})
   target_include_directories(${PROJECT_NAME}_test_fuzz_inputs SYSTEM PRIVATE
                              ${ssosil_testing_INCLUDE_DIRS})

@@ -79,29 +79,11 @@ install(TARGETS ssosil_sim ssosil_sim_ros
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
-option(SSOSIL_FUZZ "Build the libFuzzer targets (clang; scripts/fuzz.sh)" OFF)
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   find_package(ssosil_testing REQUIRED)
-  # Fuzz targets (test/fuzz/<target>_target.cpp): libFuzzer binaries when scripts/fuzz.sh
-  # builds the workspace with clang and SSOSIL_FUZZ; test_fuzz_inputs replays their inputs
-  # through the same functions in every build.
-  set(fuzz_targets action_message)
-  set(fuzz_sources)
-  foreach(target ${fuzz_targets})
-    list(APPEND fuzz_sources test/fuzz/${target}_target.cpp)
-    if(SSOSIL_FUZZ)
-      # Developer tools in their own build space (build_fuzz/), never installed; the rest of
-      # this file is test targets.
-      #catkin_lint: ignore uninstalled_target
-      add_executable(${PROJECT_NAME}_fuzz_${target} test/fuzz/${target}_target.cpp)
-      set_target_properties(${PROJECT_NAME}_fuzz_${target} PROPERTIES OUTPUT_NAME fuzz_${target})
-      target_compile_definitions(${PROJECT_NAME}_fuzz_${target} PRIVATE SSOSIL_LIBFUZZER)
-      target_include_directories(${PROJECT_NAME}_fuzz_${target} SYSTEM PRIVATE
-                                 ${ssosil_testing_INCLUDE_DIRS})
-      target_link_libraries(${PROJECT_NAME}_fuzz_${target} ssosil_sim_ros -fsanitize=fuzzer)
-    endif()
-  endforeach()
+  # Fuzz targets (ssosil_testing's ssosil_fuzz_targets): replayed by test_fuzz_inputs.
+  ssosil_fuzz_targets(fuzz_sources TARGETS action_message LIBRARIES ssosil_sim_ros)
   catkin_add_gtest(${PROJECT_NAME}_test_fuzz_inputs test/unit/test_fuzz_inputs.cpp ${fuzz_sources}
                    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${PROJECT_NAME}_test_fuzz_inputs ssosil_sim_ros)
