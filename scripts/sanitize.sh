@@ -19,12 +19,14 @@ reports="$root/$build/sanitizer"
 
 flags="-fsanitize=$list -fno-omit-frame-pointer -g1"
 case ",$list," in *,undefined,*) flags+=" -fno-sanitize-recover=undefined" ;; esac
+echo "[sanitize] building the workspace with -fsanitize=$list in $build/"
+mkdir -p "$build"
+keep="$root/$build/keep_modules.o"
+gcc -c -fPIC -o "$keep" scripts/sanitizers/keep_modules.c
 catkin_args=(--build "$build" -DCATKIN_DEVEL_PREFIX="$devel"
   -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3
   -DCMAKE_BUILD_TYPE=Release "-DCMAKE_C_FLAGS=$flags" "-DCMAKE_CXX_FLAGS=$flags"
-  "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=$list" "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=$list")
-echo "[sanitize] building the workspace with -fsanitize=$list in $build/"
-mkdir -p "$build"
+  "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=$list $keep -Wl,--export-dynamic-symbol=dlclose" "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=$list")
 catkin_make "${catkin_args[@]}" -j2 > "$build/build.log" 2>&1 ||
   { tail -n 40 "$build/build.log"; echo "[sanitize] build failed ($build/build.log)" >&2; exit 1; }
 catkin_make "${catkin_args[@]}" -j2 tests >> "$build/build.log" 2>&1 ||
