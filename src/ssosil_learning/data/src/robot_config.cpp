@@ -29,13 +29,19 @@ class Reader {
                  const std::set<std::string>& known) const {
     if (!node.IsMap()) fail(where.empty() ? "(top level)" : where, "expected a mapping");
     for (const auto& kv : node) {
-      const std::string key = kv.first.as<std::string>();
+      const std::string key = keyOf(kv.first, where);
       if (!known.count(key)) {
         std::string list;
         for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
         fail(where.empty() ? key : where + "." + key, "unknown key (known: " + list + ")");
       }
     }
+  }
+
+  // A mapping's key as text; YAML also allows lists and mappings as keys.
+  std::string keyOf(const YAML::Node& key, const std::string& where) const {
+    if (!key.IsScalar()) fail(where.empty() ? "(top level)" : where, "a key that is not a name");
+    return key.Scalar();
   }
 
   template <typename T>
@@ -246,7 +252,7 @@ RobotConfig robotConfigFromYaml(const std::string& yaml_text, const std::string&
       } else {
         if (!moves[i].IsMap()) r.fail(where, "a mapping of Twist fields to values");
         for (const auto& kv : moves[i]) {
-          const std::string field = kv.first.as<std::string>();
+          const std::string field = r.keyOf(kv.first, where);
           const int slot = twistSlot(field);
           if (slot < 0) r.fail(where + "." + field, "no Twist field (" + twistFieldList() + ")");
           values[slot] = r.get<double>(moves[i], field, where);

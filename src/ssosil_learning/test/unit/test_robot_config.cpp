@@ -170,6 +170,9 @@ TEST(RobotConfig, BadFilesNameTheKey) {
       {"camera: /x\n" + base + "  dimensions: [{field: linear.x}]", "camera: unknown key"},
       {"command:\n  type: geometry_msgs/Twist\n  dimensions: [{field: linear.x}]",
        "command.topic: missing"},
+      // YAML allows a list as a key (found by the fuzzer: yaml-cpp's conversion escaped).
+      {base + "  ? [a, b]\n  : 1\n", "command: a key that is not a name"},
+      {base + "  moves: [{}, {[linear.x]: 1}]", "moves[1]: a key that is not a name"},
   };
   for (const Case& c : cases) {
     const std::string error = errorOf(c.yaml);
