@@ -159,7 +159,11 @@ class Reader {
   void finish() const {
     if (!node_.IsMap()) return;
     for (const auto& kv : node_) {
-      const std::string key = kv.first.as<std::string>();
+      // YAML also allows lists and mappings as keys.
+      if (!kv.first.IsScalar())
+        throw ConfigError("a config key that is not a name" +
+                          (prefix_.empty() ? std::string() : " under '" + prefix_ + "'"));
+      const std::string key = kv.first.Scalar();
       if (!known_.count(key)) throw ConfigError("unknown config key '" + prefix_ + key + "'");
     }
   }

@@ -78,6 +78,11 @@ TEST(ExperimentConfig, UnknownKeysAreRefusedByName) {
   ExperimentConfig c;
   EXPECT_NE(configError([&] { applyOverride(c, "model.hiden=3"); }).find("'model.hiden'"),
             std::string::npos);
+  // A list as a key (YAML allows it) is a ConfigError too, not yaml-cpp's conversion error.
+  EXPECT_NE(configError([] {
+              experimentConfigFromYaml("optim:\n  ? [lr]\n  : 1\n");
+            }).find("a config key that is not a name under 'optim.'"),
+            std::string::npos);
 }
 
 TEST(ExperimentConfig, OutOfRangeValuesAreRefusedByName) {
