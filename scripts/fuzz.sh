@@ -69,6 +69,7 @@ mv build_fuzz.log build_fuzz/build.log
 # Leaks are reported per input (libFuzzer's -detect_leaks); Debian's libraries leak a little
 # at exit, which says nothing about an input.
 export ASAN_OPTIONS="detect_leaks=1:leak_check_at_exit=0:allocator_may_return_null=0"
+export LSAN_OPTIONS="suppressions=$PWD/scripts/sanitizers/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 status=0
 printf '%-18s %12s %8s %9s %7s %s\n' target executions seconds "exec/s" corpus result
