@@ -57,14 +57,14 @@ done
 
 # clang instruments only what it compiles: the workspace's code under test, not rosbag,
 # yaml-cpp or MuJoCo (Debian's builds).
+mkdir -p build_fuzz
 flags="-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 catkin_make --build build_fuzz -DCATKIN_DEVEL_PREFIX="$PWD/devel_fuzz" \
   -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3 \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCATKIN_ENABLE_TESTING=ON -DSSOSIL_FUZZ=ON "-DCMAKE_C_FLAGS=$flags" "-DCMAKE_CXX_FLAGS=$flags" \
-  -j2 "${make_targets[@]}" > build_fuzz.log 2>&1 ||
-  { tail -n 40 build_fuzz.log; echo "fuzz.sh: build failed (build_fuzz.log)" >&2; exit 1; }
-mv build_fuzz.log build_fuzz/build.log
+  -j2 "${make_targets[@]}" > build_fuzz/build.log 2>&1 ||
+  { tail -n 40 build_fuzz/build.log; echo "fuzz.sh: build failed (build_fuzz/build.log)" >&2; exit 1; }
 
 # Leaks are reported per input (libFuzzer's -detect_leaks); Debian's libraries leak a little
 # at exit, which says nothing about an input.

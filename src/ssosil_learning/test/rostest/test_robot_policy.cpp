@@ -140,6 +140,13 @@ struct Rig {
   }
 };
 
+// The /compressed node's commands and its camera on the compressed transport.
+using CompressedRig = Rig<std_msgs::Float64MultiArray, sensor_msgs::CompressedImage>;
+bool connectCompressed(ros::NodeHandle& nh, CompressedRig& rig) {
+  return rig.connect(nh, fixture->compressed.command.topic,
+                     fixture->compressed.image_topic + "/compressed");
+}
+
 // Conditions the node at `ns` on the sample demo, loading the tiny checkpoint first.
 void loadAndCondition(PolicyClient& policy) {
   ASSERT_TRUE(policy.connect());
@@ -320,9 +327,8 @@ TEST_F(RobotPolicyTest, CompressedFramesAreDecodedAndBadOnesRefused) {
   ros::NodeHandle nh;
   PolicyClient policy("/compressed");
   loadAndCondition(policy);
-  Rig<std_msgs::Float64MultiArray, sensor_msgs::CompressedImage> rig;
-  ASSERT_TRUE(rig.connect(nh, fixture->compressed.command.topic,
-                          fixture->compressed.image_topic + "/compressed"));
+  CompressedRig rig;
+  ASSERT_TRUE(connectCompressed(nh, rig));
   auto& commands = rig.commands;
   ros::Publisher& camera = rig.camera;
   std::string message;
@@ -401,9 +407,8 @@ TEST_F(RobotPolicyTest, ShutdownWhileDrivingSendsAZeroCommand) {
   ros::NodeHandle nh;
   PolicyClient policy("/compressed");
   loadAndCondition(policy);
-  Rig<std_msgs::Float64MultiArray, sensor_msgs::CompressedImage> rig;
-  ASSERT_TRUE(rig.connect(nh, fixture->compressed.command.topic,
-                          fixture->compressed.image_topic + "/compressed"));
+  CompressedRig rig;
+  ASSERT_TRUE(connectCompressed(nh, rig));
   std::string message;
   ASSERT_TRUE(call(nh, "/compressed/policy/start", &message)) << message;
   const std::size_t before = rig.commands.size();
