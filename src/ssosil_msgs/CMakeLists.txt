@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.10)
 project(ssosil_msgs)
 find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs)
 add_message_files(FILES Action.msg SimState.msg EpisodeStatus.msg EpisodeInfo.msg EpisodeInfoV1.msg EpisodeInfoV2.msg TrainingProgress.msg
-  PolicyStatus.msg CollectionSummary.msg)
+  PolicyStatus.msg CollectionSummary.msg RecorderReady.msg)
 add_service_files(FILES Reset.srv Relabel.srv SetDemo.srv LoadCheckpoint.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 # include/: the episode content digest (header only, xxHash inlined), shared by the recorder,

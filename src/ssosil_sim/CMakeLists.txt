@@ -45,6 +45,7 @@ target_compile_definitions(ssosil_sim PRIVATE
 add_library(ssosil_sim_ros
   src/ros_glue/params.cpp
   src/ros_glue/conversions.cpp
+  src/ros_glue/dataset_dir.cpp
   src/ros_glue/episode_bag_writer.cpp
   src/ros_glue/episode_recorder.cpp
   src/ros_glue/expert_responder.cpp
@@ -99,6 +100,8 @@ if(CATKIN_ENABLE_TESTING)
   # ROS glue without a master: EpisodeRecorder, EpisodeBagWriter, ExpertResponder.
   catkin_add_gtest(${PROJECT_NAME}_test_episode_recorder test/unit/test_episode_recorder.cpp)
   target_link_libraries(${PROJECT_NAME}_test_episode_recorder ssosil_sim_ros)
+  target_include_directories(${PROJECT_NAME}_test_episode_recorder SYSTEM PRIVATE
+                             ${ssosil_testing_INCLUDE_DIRS})
   catkin_add_gtest(${PROJECT_NAME}_test_expert_responder test/unit/test_expert_responder.cpp)
   target_link_libraries(${PROJECT_NAME}_test_expert_responder ssosil_sim_ros)
   catkin_add_gtest(${PROJECT_NAME}_test_state_markers test/unit/test_state_markers.cpp)

@@ -1,7 +1,9 @@
 // collector_node: runs the episodes of a demo dataset: for every task and episode it
 // resets the sim with a fresh seed and waits until the recorder has written the bag, running
 // an episode the recorder dropped again (bounded), and publishes what it did on
-// `collection_summary`. As one of several parallel workers it runs its share of the episodes
+// `collection_summary`. Episodes whose bag the recorder's directory already holds (a
+// relaunch after a kill or a full disk) are skipped, so a relaunch records only the missing
+// ones. As one of several parallel workers it runs its share of the episodes
 // and then waits for the rest.
 #include <cstdio>
 #include <set>
@@ -14,8 +16,8 @@
 #include <ssosil_msgs/CollectionSummary.h>
 #include <ssosil_msgs/EpisodeInfo.h>
 #include <ssosil_msgs/EpisodeStatus.h>
+#include <ssosil_msgs/RecorderReady.h>
 #include <ssosil_msgs/Reset.h>
-#include <std_msgs/Bool.h>
 #include <std_msgs/UInt32.h>
 
 #include "ros_glue/params.h"
@@ -42,9 +44,13 @@ class CollectorNode {
     if (!ros::service::waitForService(nh_.resolveName("reset"), ros::Duration(30.0)))
       throw ConfigError("no reset service at " + nh_.resolveName("reset") + " after 30 s");
     reset_client_ = nh_.serviceClient<ssosil_msgs::Reset>("reset", true);
-    if (options_.wait_for_recorder &&
-        !ros::topic::waitForMessage<std_msgs::Bool>("recorder_ready", nh_, ros::Duration(30.0)))
-      throw ConfigError("no recorder on " + nh_.resolveName("recorder_ready") + " after 30 s");
+    if (options_.wait_for_recorder) {
+      const auto ready = ros::topic::waitForMessage<ssosil_msgs::RecorderReady>(
+          "recorder_ready", nh_, ros::Duration(30.0));
+      if (!ready)
+        throw ConfigError("no recorder on " + nh_.resolveName("recorder_ready") + " after 30 s");
+      noteRecorded(*ready);
+    }
     const std::vector<int> tasks = parseTasks();
     summary_.worker = static_cast<std::uint32_t>(options_.worker);
     summary_.workers = static_cast<std::uint32_t>(options_.workers);
@@ -54,16 +60,20 @@ class CollectorNode {
       for (int e = 0; e < options_.episodes_per_task && ros::ok(); ++e, ++seed) {
         // The serial run's episode index is seed - options_.seed.
         if ((seed - options_.seed) % options_.workers != options_.worker) continue;
+        if (recorded_before_.count({task, static_cast<std::uint32_t>(seed)})) {
+          ++summary_.already_recorded;
+          continue;
+        }
         runEpisode(task, static_cast<std::uint32_t>(seed));
       }
       ROS_INFO("collector: task %d done (%u bags so far)", task, summary_.recorded);
     }
     summary_.seconds = (ros::WallTime::now() - start).toSec();
     ROS_INFO(
-        "collector: %s%u episodes %s (%u expert successes), %u retried, %u failed, %lu steps, "
-        "%.2f s, %.1f episodes/s, %.0f steps/s",
+        "collector: %s%u episodes %s (%u expert successes), %u already recorded, %u retried, "
+        "%u failed, %lu steps, %.2f s, %.1f episodes/s, %.0f steps/s",
         workerLabel().c_str(), summary_.recorded, options_.wait_for_recorder ? "recorded" : "run",
-        summary_.expert_successes, summary_.retried, summary_.failed,
+        summary_.expert_successes, summary_.already_recorded, summary_.retried, summary_.failed,
         static_cast<unsigned long>(summary_.steps), summary_.seconds,
         summary_.recorded / summary_.seconds, summary_.steps / summary_.seconds);
     for (const std::string& r : summary_.retried_episodes)
@@ -123,6 +133,17 @@ class CollectorNode {
     ++summary_.failed;
     summary_.failed_episodes.push_back(episodeLabel(task, seed) + ": " + why + ", " +
                                        std::to_string(options_.max_attempts) + " attempts");
+  }
+
+  // The episodes of this env whose bags the recorder found in its directory at start.
+  void noteRecorded(const ssosil_msgs::RecorderReady& ready) {
+    std::string env;
+    nh_.getParam("env", env);  // set by sim_node before it offers `reset`
+    for (const ssosil_msgs::EpisodeInfo& e : ready.recorded)
+      if (e.env == env) recorded_before_.insert({e.task_id, e.seed});
+    if (!recorded_before_.empty())
+      ROS_INFO("collector: %s already holds %zu %s episodes; recording the missing ones",
+               ready.out_dir.c_str(), recorded_before_.size(), env.c_str());
   }
 
   static std::string episodeLabel(int task, std::uint32_t seed) {
@@ -206,6 +227,7 @@ class CollectorNode {
   int expected_task_ = -1;
   std::uint32_t expected_seed_ = 0;
   ros::ServiceClient reset_client_;
+  std::set<std::pair<int, std::uint32_t>> recorded_before_;  // (task, seed)
   bool recorded_ = false;
   bool dropped_ = false;
   ssosil_msgs::EpisodeInfo last_;

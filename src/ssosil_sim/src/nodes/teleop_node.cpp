@@ -11,8 +11,8 @@
 #include <ros/topic.h>
 #include <ssosil_msgs/Action.h>
 #include <ssosil_msgs/EpisodeStatus.h>
+#include <ssosil_msgs/RecorderReady.h>
 #include <ssosil_msgs/Reset.h>
-#include <std_msgs/Bool.h>
 #include <std_msgs/String.h>
 
 #include "ros_glue/conversions.h"
@@ -59,7 +59,7 @@ class TeleopNode {
       throw ConfigError("~env is " + options_.env + " but the sim in " + sim_.getNamespace() +
                         " runs " + sim_env);
     if (options_.wait_for_recorder &&
-        !ros::topic::waitForMessage<std_msgs::Bool>("recorder_ready", sim_, ros::Duration(30.0)))
+        !ros::topic::waitForMessage<ssosil_msgs::RecorderReady>("recorder_ready", sim_, ros::Duration(30.0)))
       throw ConfigError("no recorder on " + sim_.resolveName("recorder_ready") + " after 30 s");
     std::string error;
     if (!startEpisode(&error))

@@ -1,21 +1,50 @@
 #include "ros_glue/episode_bag_writer.h"
 
+#include "ros_glue/dataset_dir.h"
+
+#include <dirent.h>
 #include <fcntl.h>
 #include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <climits>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <stdexcept>
 
 namespace ssosil_sim {
 namespace {
 
+namespace fs = std::filesystem;
+
 bool fileExists(const std::string& path) {
   struct stat st;
   return ::stat(path.c_str(), &st) == 0;
+}
+
+// rosbag::Bag has no way to drop a bag: its close (also in its destructor) writes the last
+// chunk and the index, and throws again while the disk is full. Pointing its file at
+// /dev/null lets that close succeed without writing; the partial file is deleted anyway.
+void detachFromDisk(const std::string& path, int keep_fd) {
+  const int null_fd = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+  if (null_fd < 0) return;
+  DIR* fds = ::opendir("/proc/self/fd");
+  if (fds) {
+    char target[PATH_MAX];
+    while (const dirent* e = ::readdir(fds)) {
+      const int fd = std::atoi(e->d_name);
+      if (fd <= 2 || fd == keep_fd || fd == null_fd || fd == ::dirfd(fds)) continue;
+      const std::string link = std::string("/proc/self/fd/") + e->d_name;
+      const ssize_t n = ::readlink(link.c_str(), target, sizeof(target) - 1);
+      if (n > 0 && std::string(target, static_cast<std::size_t>(n)) == path) ::dup2(null_fd, fd);
+    }
+    ::closedir(fds);
+  }
+  ::close(null_fd);
 }
 
 rosbag::CompressionType parseCompression(const std::string& name) {
@@ -27,53 +56,61 @@ rosbag::CompressionType parseCompression(const std::string& name) {
 
 }  // namespace
 
-void makeDirs(const std::string& dir) {
-  for (std::size_t i = 1; i <= dir.size(); ++i) {
-    if (i < dir.size() && dir[i] != '/') continue;
-    const std::string path = dir.substr(0, i);
-    if (::mkdir(path.c_str(), 0755) != 0 && errno != EEXIST)
-      throw std::runtime_error("cannot create " + path + ": " + std::strerror(errno));
-  }
-}
-
-std::string uncreatableDirReason(const std::string& dir) {
-  std::string path = dir;
-  while (!path.empty() && !fileExists(path)) {
-    const std::size_t slash = path.find_last_of('/');
-    path = slash == std::string::npos ? std::string() : path.substr(0, slash);
-  }
-  if (path.empty()) path = (!dir.empty() && dir[0] == '/') ? "/" : ".";
-  struct stat st;
-  if (::stat(path.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) return path + " is not a directory";
-  if (::access(path.c_str(), W_OK | X_OK) != 0) return path + " is not writable";
-  return std::string();
-}
-
 EpisodeBagWriter::EpisodeBagWriter(std::string out_dir, const std::string& compression)
     : out_dir_(std::move(out_dir)), compression_(parseCompression(compression)) {}
 
-EpisodeBagWriter::~EpisodeBagWriter() {
-  try {
-    abort();
-  } catch (...) {
-    // Destructors must not throw; the partial file keeps its `.active` name at worst.
-  }
-}
+EpisodeBagWriter::~EpisodeBagWriter() { abort(); }
 
 void EpisodeBagWriter::open(const std::string& base_name) {
   abort();
   makeDirs(out_dir_);  // here, not at construction: a refused launch leaves no directory
   base_name_ = base_name;
   active_path_ = out_dir_ + "/" + base_name + ".bag.active";
-  auto bag = std::make_unique<rosbag::Bag>();
-  bag->setCompression(compression_);
-  bag->open(active_path_, rosbag::bagmode::Write);
-  bag_ = std::move(bag);
+  // Created and locked before rosbag writes into it, so no recovering recorder takes it for
+  // a killed one's.
+  lock_fd_ = ::open(active_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (lock_fd_ < 0)
+    throw std::runtime_error("cannot create " + active_path_ + ": " + std::strerror(errno));
+  ::flock(lock_fd_, LOCK_EX);
+  bag_ = std::make_unique<rosbag::Bag>();
+  bag_->setCompression(compression_);
+  try {
+    bag_->open(active_path_, rosbag::bagmode::Write);  // writes the file header
+  } catch (const rosbag::BagIOException& e) {
+    abortAndThrow(e);
+  } catch (...) {
+    abort();
+    throw;
+  }
+}
+
+void EpisodeBagWriter::throwWithCause(const rosbag::BagIOException& e, int err) {
+  throw std::runtime_error(std::string(e.what()) + (err ? std::string(": ") + std::strerror(err) : ""));
+}
+
+void EpisodeBagWriter::abortAndThrow(const rosbag::BagIOException& e) {
+  const int err = errno;
+  abort();
+  throwWithCause(e, err);
+}
+
+void EpisodeBagWriter::removeActive() {
+  std::remove(active_path_.c_str());
+  active_path_.clear();
+  if (lock_fd_ >= 0) ::close(lock_fd_);
+  lock_fd_ = -1;
 }
 
 std::string EpisodeBagWriter::finalize() {
   if (!bag_) throw std::logic_error("EpisodeBagWriter::finalize without an open bag");
-  bag_->close();
+  try {
+    bag_->close();  // writes the last chunk and the index: fails on a full disk
+  } catch (const rosbag::BagIOException& e) {
+    abortAndThrow(e);
+  } catch (...) {
+    abort();
+    throw;
+  }
   bag_.reset();
   std::string final_path = out_dir_ + "/" + base_name_ + ".bag";
   for (int n = 1; fileExists(final_path); ++n)
@@ -82,35 +119,25 @@ std::string EpisodeBagWriter::finalize() {
     throw std::runtime_error("cannot rename " + active_path_ + " to " + final_path + ": " +
                              std::strerror(errno));
   active_path_.clear();
+  ::close(lock_fd_);
+  lock_fd_ = -1;
   return final_path;
 }
 
 void EpisodeBagWriter::abort() {
-  if (!bag_) return;
-  bag_->close();
-  bag_.reset();
-  std::remove(active_path_.c_str());
-  active_path_.clear();
-}
-
-void appendIndexLine(const std::string& out_dir, const std::string& csv_header,
-                     const std::string& line) {
-  const std::string path = out_dir + "/index.csv";
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-  if (fd < 0) throw std::runtime_error("cannot open " + path + ": " + std::strerror(errno));
-  // Recorders of parallel collection workers share the index: the lock makes "empty, so
-  // write the header first" one step.
-  if (::flock(fd, LOCK_EX) != 0) {
-    const int err = errno;
-    ::close(fd);
-    throw std::runtime_error("cannot lock " + path + ": " + std::strerror(err));
+  if (bag_) {
+    try {
+      bag_->close();
+    } catch (const std::exception&) {
+      detachFromDisk(fs::weakly_canonical(active_path_).string(), lock_fd_);
+      try {
+        bag_->close();
+      } catch (const std::exception&) {
+      }
+    }
+    bag_.reset();
   }
-  struct stat st {};
-  const bool is_new = ::fstat(fd, &st) == 0 && st.st_size == 0;
-  const std::string text = (is_new ? csv_header + "\n" : std::string()) + line + "\n";
-  const ssize_t n = ::write(fd, text.data(), text.size());
-  ::close(fd);  // releases the lock
-  if (n != static_cast<ssize_t>(text.size())) throw std::runtime_error("short write to " + path);
+  if (lock_fd_ >= 0) removeActive();  // also after a failed rename
 }
 
 }  // namespace ssosil_sim

@@ -8,8 +8,9 @@
 
 namespace ssosil_sim {
 
-// Writes one episode bag under a temporary name (`<name>.bag.active`) and renames it to
-// `<name>.bag` only once it is complete, so nothing half-written ever carries a final name.
+// Writes one episode bag under a temporary name (`<name>.bag.active`, locked while open so
+// that recoverDatasetDir leaves it alone) and renames it to `<name>.bag` only once it is
+// complete, so nothing half-written ever carries a final name.
 class EpisodeBagWriter {
  public:
   EpisodeBagWriter(std::string out_dir, const std::string& compression);
@@ -24,7 +25,11 @@ class EpisodeBagWriter {
 
   template <class T>
   void write(const std::string& topic, const ros::Time& stamp, const T& msg) {
-    bag_->write(topic, stamp, msg);
+    try {
+      bag_->write(topic, stamp, msg);
+    } catch (const rosbag::BagIOException& e) {
+      throwWithCause(e, errno);
+    }
   }
 
   // Writes `msg` with a latched connection header, so `rosbag play` latches it.
@@ -36,32 +41,31 @@ class EpisodeBagWriter {
     (*header)["message_definition"] = ros::message_traits::definition(msg);
     (*header)["callerid"] = "/ssosil_recorder";
     (*header)["latching"] = "1";
-    bag_->write(topic, stamp, msg, header);
+    try {
+      bag_->write(topic, stamp, msg, header);
+    } catch (const rosbag::BagIOException& e) {
+      throwWithCause(e, errno);
+    }
   }
 
   // Closes and renames the bag; returns the final path. A name already taken gets a
-  // `_dup<N>` suffix rather than overwriting an earlier bag.
+  // `_dup<N>` suffix rather than overwriting an earlier bag. If closing fails (a full
+  // disk), the partial bag is deleted and the error thrown.
   std::string finalize();
-  // Closes and deletes the partial bag.
+  // Closes and deletes the partial bag; never throws.
   void abort();
 
  private:
+  // rosbag's I/O errors do not say why; errno, still that of the failed write, does.
+  [[noreturn]] static void throwWithCause(const rosbag::BagIOException& e, int err);
+  [[noreturn]] void abortAndThrow(const rosbag::BagIOException& e);
+  void removeActive();
   std::string out_dir_;
   rosbag::CompressionType compression_;
   std::unique_ptr<rosbag::Bag> bag_;
   std::string base_name_;
   std::string active_path_;
+  int lock_fd_ = -1;  // holds the `.active` file's flock
 };
-
-// Creates `dir` and its missing parents; throws std::runtime_error naming the one that fails.
-void makeDirs(const std::string& dir);
-// Why `dir` could not be created (its nearest existing ancestor is not a writable
-// directory), or "" when it exists or could be; creates nothing.
-std::string uncreatableDirReason(const std::string& dir);
-
-// Appends one line to `<out_dir>/index.csv` (header written when the file is new) with a
-// single write, so a kill never leaves a half line in the middle of the file.
-void appendIndexLine(const std::string& out_dir, const std::string& csv_header,
-                     const std::string& line);
 
 }  // namespace ssosil_sim

@@ -9,17 +9,14 @@ namespace ssosil_sim {
 namespace {
 
 constexpr std::size_t MAX_PENDING = 4096;
-const char* INDEX_HEADER = "file,env,task_id,task_name,seed,success,steps,image_width,image_height";
+
+std::string episodeLabel(const ssosil_msgs::EpisodeInfo& info) {
+  return info.env + " task " + std::to_string(info.task_id) + " seed " + std::to_string(info.seed);
+}
 
 double wallNow() {
   using namespace std::chrono;
   return duration<double>(steady_clock::now().time_since_epoch()).count();
-}
-
-std::string baseName(const ssosil_msgs::EpisodeStatus& s) {
-  char buf[128];
-  std::snprintf(buf, sizeof(buf), "%s_task%02d_seed%06u", s.env.c_str(), s.task_id, s.seed);
-  return buf;
 }
 
 }  // namespace
@@ -93,7 +90,12 @@ std::optional<EpisodeRecorder::Result> EpisodeRecorder::addStatus(
 void EpisodeRecorder::open(const ssosil_msgs::EpisodeStatus& status) {
   // A reset in the middle of an episode leaves it incomplete: it is not a demo.
   writer_.abort();
-  writer_.open(baseName(status));
+  const std::string name = episodeBaseName(status.env, status.task_id, status.seed);
+  try {
+    writer_.open(name);
+  } catch (const std::exception& e) {
+    throw WriteError("cannot start " + name + ".bag: " + e.what());
+  }
   episode_ = status.episode;
   start_stamp_ = status.header.stamp;
   last_stamp_ = status.header.stamp;
@@ -129,17 +131,25 @@ std::optional<EpisodeRecorder::Result> EpisodeRecorder::flushPending() {
 
 std::optional<EpisodeRecorder::Result> EpisodeRecorder::tryFinalize() {
   if (!done_ || images_ != info_.steps + 1 || actions_ != info_.steps) return std::nullopt;
-  writeEpisode();
-  Result result;
-  result.info = info_;
-  result.path = writer_.finalize();
-  const std::string file = result.path.substr(result.path.find_last_of('/') + 1);
-  char line[512];
-  std::snprintf(line, sizeof(line), "%s,%s,%d,\"%s\",%u,%d,%u,%u,%u", file.c_str(),
-                info_.env.c_str(), info_.task_id, info_.task_name.c_str(), info_.seed,
-                info_.success ? 1 : 0, info_.steps, info_.image_width, info_.image_height);
-  appendIndexLine(out_dir_, INDEX_HEADER, line);
   done_ = false;
+  Result result;
+  try {
+    writeEpisode();  // sets the info's content digest
+    result.info = info_;
+    result.path = writer_.finalize();
+  } catch (const std::exception& e) {
+    writer_.abort();
+    clearKept();
+    throw WriteError("cannot write the bag of " + episodeLabel(info_) + ": " + e.what() +
+                     " (its partial bag was removed)");
+  }
+  const std::string file = result.path.substr(result.path.find_last_of('/') + 1);
+  try {
+    appendIndexLine(out_dir_, file, info_);
+  } catch (const std::exception& e) {
+    // The bag is complete; a recorder started on this directory again indexes it.
+    throw WriteError(std::string(e.what()) + " (" + file + " is complete but not yet indexed)");
+  }
   ++episodes_written_;
   return result;
 }

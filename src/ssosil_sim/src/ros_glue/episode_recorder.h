@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -15,6 +16,7 @@
 #include <ssosil_msgs/demo_bag.h>
 #include <ssosil_msgs/episode_digest.h>
 
+#include "ros_glue/dataset_dir.h"
 #include "ros_glue/episode_bag_writer.h"
 
 namespace ssosil_sim {
@@ -40,6 +42,12 @@ namespace demo_bag = ssosil_msgs::demo_bag;
 // same seeds give byte-identical bags.
 class EpisodeRecorder {
  public:
+  // Writing a bag or the index failed (a full disk): what was being written is removed,
+  // earlier bags are untouched.
+  struct WriteError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+  };
+
   struct Result {
     ssosil_msgs::EpisodeInfo info;
     std::string path;
@@ -52,7 +60,7 @@ class EpisodeRecorder {
   EpisodeRecorder(const std::string& out_dir, const std::string& compression,
                   const std::string& source = "expert");
 
-  // Each returns a finished episode when that message completed one.
+  // Each returns a finished episode when that message completed one; throws WriteError.
   std::optional<Result> addImage(const sensor_msgs::Image& msg);
   std::optional<Result> addAction(const ssosil_msgs::Action& msg);
   std::optional<Result> addStatus(const ssosil_msgs::EpisodeStatus& msg);

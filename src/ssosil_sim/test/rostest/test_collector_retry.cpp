@@ -12,8 +12,8 @@
 #include <ssosil_msgs/CollectionSummary.h>
 #include <ssosil_msgs/EpisodeInfo.h>
 #include <ssosil_msgs/EpisodeStatus.h>
+#include <ssosil_msgs/RecorderReady.h>
 #include <ssosil_testing/node_test.h>
-#include <std_msgs/Bool.h>
 
 namespace {
 
@@ -24,7 +24,7 @@ class FakeRecorder {
   explicit FakeRecorder(ros::NodeHandle& nh) {
     recorded_ = nh.advertise<ssosil_msgs::EpisodeInfo>("/sim/episode_recorded", 10);
     dropped_ = nh.advertise<ssosil_msgs::EpisodeInfo>("/sim/episode_dropped", 10);
-    ready_ = nh.advertise<std_msgs::Bool>("/sim/recorder_ready", 1, true);
+    ready_ = nh.advertise<ssosil_msgs::RecorderReady>("/sim/recorder_ready", 1, true);
     status_ = nh.subscribe("/sim/status", 100, &FakeRecorder::onStatus, this);
   }
 
@@ -34,9 +34,7 @@ class FakeRecorder {
     if (!ssosil_testing::waitUntil(
             [&] { return recorded_.getNumSubscribers() > 0 && dropped_.getNumSubscribers() > 0; }))
       return false;
-    std_msgs::Bool yes;
-    yes.data = true;
-    ready_.publish(yes);
+    ready_.publish(ssosil_msgs::RecorderReady());
     return true;
   }
 

@@ -1,13 +1,15 @@
 // Node test of recorder_node (run by recorder_sigint.test): the gtest starts recorder_node in
 // /sim as a child process, drives one complete pointmass episode and the start of a second
 // one through sim_node, then stops the recorder with SIGINT. The first episode must be one
-// complete bag; the second must leave nothing behind.
+// complete bag; the second must leave nothing behind. Then the same with SIGKILL, after
+// which the next recorder cleans up.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <cstdlib>
@@ -26,10 +28,10 @@
 #include <ssosil_msgs/Action.h>
 #include <ssosil_msgs/EpisodeInfo.h>
 #include <ssosil_msgs/EpisodeStatus.h>
+#include <ssosil_msgs/RecorderReady.h>
 #include <ssosil_msgs/Reset.h>
 #include <ssosil_msgs/demo_bag.h>
 #include <ssosil_testing/node_test.h>
-#include <std_msgs/Bool.h>
 
 namespace ssosil_sim {
 namespace {
@@ -163,7 +165,7 @@ class RecorderSigintTest : public ::testing::Test {
   std::string out_dir_;
   pid_t recorder_pid_ = -1;
   MessageLog<ssosil_msgs::EpisodeStatus> status_;
-  MessageLog<std_msgs::Bool> ready_;
+  MessageLog<ssosil_msgs::RecorderReady> ready_;
   MessageLog<ssosil_msgs::EpisodeInfo> recorded_;
   ros::Publisher action_pub_;
   ros::ServiceClient reset_client_;
@@ -171,7 +173,7 @@ class RecorderSigintTest : public ::testing::Test {
 
 TEST_F(RecorderSigintTest, CompleteEpisodeKeptPartialEpisodeRemoved) {
   ASSERT_NO_FATAL_FAILURE(startRecorder());
-  ASSERT_TRUE(ready_.waitFor(0, [](const std_msgs::Bool& b) { return b.data; }))
+  ASSERT_TRUE(ready_.waitFor(0, [](const ssosil_msgs::RecorderReady&) { return true; }))
       << "recorder_ready never came";
   ASSERT_TRUE(waitUntil([this] { return recorded_.subscriber().getNumPublishers() > 0; }));
 
@@ -238,6 +240,44 @@ TEST_F(RecorderSigintTest, CompleteEpisodeKeptPartialEpisodeRemoved) {
     if (!line.empty()) lines.push_back(line);
   ASSERT_EQ(lines.size(), 1u);
   EXPECT_EQ(lines[0].rfind("pointmass_task00_seed000001.bag,", 0), 0u) << lines[0];
+}
+
+// SIGKILL leaves no chance to clean up: the partial bag stays under its `.active` name, and
+// the next recorder started on the directory removes it and lists the complete bag as
+// recorded, so a relaunched collection skips that episode.
+TEST_F(RecorderSigintTest, KilledRecorderPartialBagRemovedByTheNext) {
+  ASSERT_NO_FATAL_FAILURE(startRecorder());
+  ASSERT_TRUE(ready_.waitFor(0, [](const ssosil_msgs::RecorderReady&) { return true; }))
+      << "recorder_ready never came";
+  ASSERT_TRUE(waitUntil([this] { return recorded_.subscriber().getNumPublishers() > 0; }));
+  auto s = reset(0, 1);
+  ASSERT_TRUE(s);
+  ASSERT_TRUE(step(*s, EPISODE_STEPS));
+  ASSERT_TRUE(recorded_.waitFor(0, [](const ssosil_msgs::EpisodeInfo&) { return true; }));
+  s = reset(1, 2);
+  ASSERT_TRUE(s);
+  ASSERT_TRUE(step(*s, PARTIAL_STEPS));
+  const std::string partial_active = out_dir_ + "/pointmass_task01_seed000002.bag.active";
+  ASSERT_TRUE(waitUntil([&] { return fs::exists(partial_active); }));
+
+  ASSERT_EQ(::kill(recorder_pid_, SIGKILL), 0);
+  const auto exit_status = waitRecorderExit(WAIT_S);
+  ASSERT_TRUE(exit_status && WIFSIGNALED(*exit_status));
+  ASSERT_TRUE(fs::exists(partial_active)) << "precondition: SIGKILL leaves the partial bag";
+
+  const std::size_t readies = ready_.size();
+  ASSERT_NO_FATAL_FAILURE(startRecorder());
+  const auto ready = ready_.waitFor(readies, [](const ssosil_msgs::RecorderReady&) { return true; });
+  ASSERT_TRUE(ready) << "the second recorder never became ready";
+  EXPECT_FALSE(fs::exists(partial_active));
+  EXPECT_EQ(ready->out_dir, out_dir_);
+  ASSERT_EQ(ready->recorded.size(), 1u);
+  EXPECT_EQ(ready->recorded[0].env, "pointmass");
+  EXPECT_EQ(ready->recorded[0].task_id, 0);
+  EXPECT_EQ(ready->recorded[0].seed, 1u);
+  std::vector<std::string> names = listDir(out_dir_);
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"index.csv", "pointmass_task00_seed000001.bag"}));
 }
 
 }  // namespace

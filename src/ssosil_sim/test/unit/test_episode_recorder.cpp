@@ -1,7 +1,9 @@
-// Unit tests of EpisodeRecorder and EpisodeBagWriter (no master, no ros::init): messages are
-// fed by hand in the orders the sim's separate topics can deliver them.
+// Unit tests of EpisodeRecorder, EpisodeBagWriter and the dataset directory's recovery (no
+// master, no ros::init): messages are fed by hand in the orders the sim's separate topics can
+// deliver them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +15,9 @@
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 
+#include <ssosil_testing/small_disk.h>
+
+#include "ros_glue/dataset_dir.h"
 #include "ros_glue/episode_bag_writer.h"
 #include "ros_glue/episode_recorder.h"
 
@@ -85,6 +90,29 @@ std::vector<ros::Time> imageStamps(const std::string& path) {
   return stamps;
 }
 
+std::vector<std::string> namesIn(const std::string& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// The data lines of `dir`/index.csv (without the header).
+std::vector<std::string> indexLinesIn(const std::string& dir) {
+  std::ifstream in(dir + "/index.csv");
+  std::vector<std::string> lines;
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line))
+    if (!line.empty()) lines.push_back(line);
+  return lines;
+}
+
 class EpisodeRecorderTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -97,28 +125,13 @@ class EpisodeRecorderTest : public ::testing::Test {
     fs::remove_all(out_dir_, ec);
   }
 
-  std::vector<std::string> files() const {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(out_dir_)) names.push_back(e.path().filename());
-    return names;
-  }
+  std::vector<std::string> files() const { return namesIn(out_dir_); }
   std::size_t countFilesEndingWith(const std::string& suffix) const {
     std::size_t n = 0;
-    for (const std::string& name : files())
-      if (name.size() >= suffix.size() &&
-          name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
-        ++n;
+    for (const std::string& name : files()) n += endsWith(name, suffix) ? 1 : 0;
     return n;
   }
-  std::vector<std::string> indexDataLines() const {
-    std::ifstream in(out_dir_ + "/index.csv");
-    std::vector<std::string> lines;
-    std::string line;
-    std::getline(in, line);  // header
-    while (std::getline(in, line))
-      if (!line.empty()) lines.push_back(line);
-    return lines;
-  }
+  std::vector<std::string> indexDataLines() const { return indexLinesIn(out_dir_); }
 
   // Feeds a whole episode of `steps` steps whose first observation is `k0`, in sim order.
   std::optional<Result> recordEpisode(EpisodeRecorder& recorder, std::uint64_t episode,
@@ -479,6 +492,129 @@ TEST_F(EpisodeRecorderTest, RepeatedMessagesOfAnObservationAreRecordedOnce) {
   EXPECT_FALSE(clean_bytes.empty());
   EXPECT_TRUE(clean_bytes == fileBytes(result->path)) << "the bag differs from the clean stream's";
   EXPECT_EQ(result->info.content_digest, clean_result->info.content_digest);
+}
+
+
+// A recorder killed mid-episode leaves `<name>.bag.active`; recovery removes it, but not the
+// partial bag a running recorder holds (parallel workers share the directory).
+TEST_F(EpisodeRecorderTest, RecoveryRemovesOnlyAbandonedPartialBags) {
+  EpisodeRecorder recorder(out_dir_, "lz4");
+  EXPECT_FALSE(recorder.addStatus(makeStatus(1, 0, 0)));
+  ASSERT_TRUE(recorder.recording());
+  const std::string abandoned = "pointmass_task01_seed000007.bag.active";
+  { std::ofstream(out_dir_ + "/" + abandoned) << "#ROSBAG V2.0\n"; }
+
+  const DirRecovery r = recoverDatasetDir(out_dir_);
+  EXPECT_EQ(r.removed, std::vector<std::string>{abandoned});
+  EXPECT_TRUE(r.indexed.empty());
+  EXPECT_TRUE(r.recorded.empty());
+  EXPECT_TRUE(fs::exists(out_dir_ + "/" + BASE_NAME + ".bag.active")) << "a live writer's bag";
+
+  // The live episode still completes.
+  std::optional<Result> result;
+  for (std::uint32_t i = 1; i <= 2 && !result; ++i) {
+    EXPECT_FALSE(recorder.addImage(makeImage(static_cast<int>(i) - 1)));
+    EXPECT_FALSE(recorder.addAction(makeAction(i - 1, static_cast<int>(i) - 1)));
+    result = recorder.addStatus(makeStatus(1, i, static_cast<int>(i), i == 2));
+  }
+  if (!result) result = recorder.addImage(makeImage(2));
+  ASSERT_TRUE(result);
+  EXPECT_EQ(namesIn(out_dir_), (std::vector<std::string>{"index.csv", std::string(BASE_NAME) + ".bag"}));
+}
+
+// Killed between the rename and the index line: the bag is complete, recovery indexes it
+// with the line the recorder would have written.
+TEST_F(EpisodeRecorderTest, RecoveryIndexesACompleteBagTheIndexLacks) {
+  {
+    EpisodeRecorder recorder(out_dir_, "lz4");
+    ASSERT_TRUE(recordEpisode(recorder, 1, 3, 0));
+  }
+  const std::vector<std::string> lines = indexDataLines();
+  ASSERT_EQ(lines.size(), 1u);
+  std::string header;
+  std::getline(std::ifstream(out_dir_ + "/index.csv"), header);
+  { std::ofstream(out_dir_ + "/index.csv", std::ios::trunc) << header << "\n"; }
+
+  const DirRecovery r = recoverDatasetDir(out_dir_);
+  EXPECT_EQ(r.indexed, std::vector<std::string>{std::string(BASE_NAME) + ".bag"});
+  EXPECT_EQ(indexDataLines(), lines);
+  ASSERT_EQ(r.recorded.size(), 1u);
+  EXPECT_EQ(r.recorded[0].env, "pointmass");
+  EXPECT_EQ(r.recorded[0].task_id, TASK);
+  EXPECT_EQ(r.recorded[0].seed, SEED);
+
+  const DirRecovery again = recoverDatasetDir(out_dir_);  // nothing left to do
+  EXPECT_TRUE(again.indexed.empty() && again.removed.empty());
+  EXPECT_EQ(indexDataLines(), lines);
+}
+
+// Only bags named for an episode count as recorded: a `_dup` and a stock bag without an
+// episode info are neither listed nor indexed.
+TEST_F(EpisodeRecorderTest, RecoveryListsOnlyEpisodeBags) {
+  {
+    EpisodeRecorder recorder(out_dir_, "none");
+    ASSERT_TRUE(recordEpisode(recorder, 1, 2, 0));
+    ASSERT_TRUE(recordEpisode(recorder, 2, 2, 3));  // the same seed again: `_dup1`
+  }
+  {
+    rosbag::Bag stock(out_dir_ + "/pointmass_task05_seed000009.bag", rosbag::bagmode::Write);
+    stock.write(demo_bag::IMAGE_TOPIC, ros::Time(1.0), makeImage(0));
+  }
+  const DirRecovery r = recoverDatasetDir(out_dir_);
+  EXPECT_TRUE(r.indexed.empty());
+  ASSERT_EQ(r.recorded.size(), 1u);
+  EXPECT_EQ(r.recorded[0].seed, SEED);
+  EXPECT_EQ(indexDataLines().size(), 2u);
+  EXPECT_TRUE(recoverDatasetDir(out_dir_ + "/missing").recorded.empty());
+}
+
+// A full disk: the episode being written fails with a WriteError, its partial bag is gone,
+// every earlier bag stays complete and indexed, the index holds no half line, and after
+// space is freed recovery leaves a consistent directory.
+TEST_F(EpisodeRecorderTest, FullDiskFailsTheEpisodeAndKeepsEarlierBags) {
+  ssosil_testing::SmallDisk disk(256 * 1024);
+  if (!disk.mounted()) GTEST_SKIP() << disk.why();
+  const std::string dir = disk.path() + "/demos";
+  EpisodeRecorder recorder(dir, "lz4");
+  ASSERT_TRUE(recordEpisode(recorder, 1, 5, 0));
+  const std::string first = dir + "/" + BASE_NAME + ".bag";
+  const std::string first_bytes = fileBytes(first);
+  {  // Fill the rest, leaving a few pages.
+    std::ofstream filler(disk.path() + "/filler", std::ios::binary);
+    const std::string block(4096, 'x');
+    const std::uintmax_t keep = 3 * 4096;
+    while (fs::space(disk.path()).available > keep) filler << block << std::flush;
+  }
+  std::string error;
+  std::size_t written = 1;
+  for (std::uint64_t e = 2; e < 200 && error.empty(); ++e) {
+    try {
+      if (recordEpisode(recorder, e, 20, static_cast<int>(e) * 100)) ++written;
+    } catch (const EpisodeRecorder::WriteError& err) {
+      error = err.what();
+    }
+  }
+  ASSERT_FALSE(error.empty()) << "the disk never filled up";
+  EXPECT_NE(error.find("No space left on device"), std::string::npos) << error;
+  EXPECT_FALSE(recorder.recording());
+  for (const std::string& name : namesIn(dir)) EXPECT_FALSE(endsWith(name, ".active")) << name;
+  EXPECT_EQ(fileBytes(first), first_bytes);
+  std::string index_text = fileBytes(dir + "/index.csv");
+  ASSERT_FALSE(index_text.empty());
+  EXPECT_EQ(index_text.back(), '\n') << "half a line in index.csv";
+
+  fs::remove(disk.path() + "/filler");
+  recoverDatasetDir(dir);
+  std::size_t bags = 0;
+  for (const std::string& name : namesIn(dir)) {
+    if (!endsWith(name, ".bag")) continue;
+    ++bags;
+    EXPECT_EQ(countMessages(dir + "/" + name, demo_bag::EPISODE_INFO_TOPIC), 1u) << name;
+  }
+  // When the index line was what failed, that episode's bag is complete and now indexed.
+  const bool bag_complete = error.find("complete but not yet indexed") != std::string::npos;
+  EXPECT_EQ(bags, written + (bag_complete ? 1 : 0));
+  EXPECT_EQ(indexLinesIn(dir).size(), bags);
 }
 
 }  // namespace
