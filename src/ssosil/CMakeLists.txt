@@ -93,4 +93,12 @@ if(CATKIN_ENABLE_TESTING)
     COMMAND "\"${CMAKE_COMMAND}\" -E make_directory ${_repro_results}"
             "${_repro_pytest} ${_repro_scripts}/tests --junitxml=${_repro_xml}"
     WORKING_DIRECTORY "${_repro_scripts}")
+
+  # Faults during collection: collect.launch with a node killed, or on a full disk (a small
+  # tmpfs; skipped without root), then relaunched (test/faults).
+  set(_faults_xml "${_repro_results}/pytest-collect_faults.xml")
+  catkin_run_tests_target("pytest" "collect_faults" "pytest-collect_faults.xml"
+    COMMAND "\"${CMAKE_COMMAND}\" -E make_directory ${_repro_results}"
+            "${_repro_pytest} ${CMAKE_CURRENT_SOURCE_DIR}/test/faults --junitxml=${_faults_xml}"
+    WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/test/faults")
 endif()

@@ -82,8 +82,9 @@ class RecorderNode {
     } catch (const EpisodeRecorder::WriteError& e) {
       // Not retried: every later bag would fail the same way while the collector moves on.
       ROS_FATAL(
-          "recorder_node: %s. The %zu bags written before are complete and in %s/index.csv. "
-          "Free space and relaunch the same command: it records only the missing episodes.",
+          "recorder_node: %s. The bags written before (%zu by this recorder) are complete and "
+          "in %s/index.csv. Free space and relaunch the same command: it records only the "
+          "missing episodes.",
           e.what(), recorder_->episodesWritten(), options_.out_dir.c_str());
       failed_ = true;
       ros::shutdown();

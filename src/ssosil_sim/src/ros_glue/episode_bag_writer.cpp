@@ -4,6 +4,7 @@
 
 #include <dirent.h>
 #include <fcntl.h>
+#include <linux/falloc.h>
 #include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -26,9 +27,8 @@ bool fileExists(const std::string& path) {
   return ::stat(path.c_str(), &st) == 0;
 }
 
-// rosbag::Bag has no way to drop a bag: its close (also in its destructor) writes the last
-// chunk and the index, and throws again while the disk is full. Pointing its file at
-// /dev/null lets that close succeed without writing; the partial file is deleted anyway.
+// Points the descriptors open on `path` (but `keep_fd`) at /dev/null, so that a deleted
+// file's space is freed although a rosbag::Bag that could not be closed still holds it.
 void detachFromDisk(const std::string& path, int keep_fd) {
   const int null_fd = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
   if (null_fd < 0) return;
@@ -69,13 +69,35 @@ void EpisodeBagWriter::open(const std::string& base_name) {
   // Created and locked before rosbag writes into it, so no recovering recorder takes it for
   // a killed one's.
   lock_fd_ = ::open(active_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (lock_fd_ < 0)
-    throw std::runtime_error("cannot create " + active_path_ + ": " + std::strerror(errno));
+  if (lock_fd_ < 0) {
+    const int err = errno;
+    active_path_.clear();
+    throw std::runtime_error("cannot create " + out_dir_ + "/" + base_name +
+                             ".bag.active: " + std::strerror(err));
+  }
   ::flock(lock_fd_, LOCK_EX);
+}
+
+std::uintmax_t EpisodeBagWriter::sizeBound(std::uintmax_t message_bytes, std::size_t messages) {
+  // Messages twice over (an LZ4 or BZ2 chunk never doubles its input), a record header and
+  // index entry per message, and the file header, connection and chunk records.
+  return 2 * message_bytes + 128 * static_cast<std::uintmax_t>(messages) + 64 * 1024;
+}
+
+void EpisodeBagWriter::start(std::uintmax_t bytes) {
+  if (lock_fd_ < 0) throw std::logic_error("EpisodeBagWriter::start without open");
+  // KEEP_SIZE: rosbag truncates the file when it opens it; the blocks stay reserved.
+  const int err = ::fallocate(lock_fd_, FALLOC_FL_KEEP_SIZE, 0, static_cast<off_t>(bytes));
+  if (err != 0 && errno != EOPNOTSUPP) {
+    const std::string why = std::strerror(errno);
+    abort();
+    throw std::runtime_error("cannot reserve " + std::to_string(bytes / 1024) + " KiB for " +
+                             base_name_ + ".bag in " + out_dir_ + ": " + why);
+  }
   bag_ = std::make_unique<rosbag::Bag>();
   bag_->setCompression(compression_);
   try {
-    bag_->open(active_path_, rosbag::bagmode::Write);  // writes the file header
+    bag_->open(active_path_, rosbag::bagmode::Write);
   } catch (const rosbag::BagIOException& e) {
     abortAndThrow(e);
   } catch (...) {
@@ -112,6 +134,9 @@ std::string EpisodeBagWriter::finalize() {
     throw;
   }
   bag_.reset();
+  // Give back what the reservation held beyond the bag's end.
+  struct stat st {};
+  if (::fstat(lock_fd_, &st) == 0) ::ftruncate(lock_fd_, st.st_size);
   std::string final_path = out_dir_ + "/" + base_name_ + ".bag";
   for (int n = 1; fileExists(final_path); ++n)
     final_path = out_dir_ + "/" + base_name_ + "_dup" + std::to_string(n) + ".bag";
@@ -128,14 +153,14 @@ void EpisodeBagWriter::abort() {
   if (bag_) {
     try {
       bag_->close();
+      bag_.reset();
     } catch (const std::exception&) {
+      // An I/O error inside the reserved space (not a full disk): rosbag's file cannot be
+      // closed, and destroying the Bag would throw from its destructor. Its file is pointed
+      // at /dev/null and the Bag left allocated, so the process goes on.
       detachFromDisk(fs::weakly_canonical(active_path_).string(), lock_fd_);
-      try {
-        bag_->close();
-      } catch (const std::exception&) {
-      }
+      bag_.release();
     }
-    bag_.reset();
   }
   if (lock_fd_ >= 0) removeActive();  // also after a failed rename
 }

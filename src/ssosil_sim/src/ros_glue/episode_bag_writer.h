@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -10,18 +11,25 @@ namespace ssosil_sim {
 
 // Writes one episode bag under a temporary name (`<name>.bag.active`, locked while open so
 // that recoverDatasetDir leaves it alone) and renames it to `<name>.bag` only once it is
-// complete, so nothing half-written ever carries a final name.
+// complete, so nothing half-written ever carries a final name. The whole bag is written at
+// once, into disk space reserved first: rosbag cannot take back a chunk it failed to write
+// (its close, also in its destructor, would throw again), so a full disk must fail before.
 class EpisodeBagWriter {
  public:
   EpisodeBagWriter(std::string out_dir, const std::string& compression);
   ~EpisodeBagWriter();  // an episode still open is aborted
 
-  // Starts a bag, creating the output directory first if needed; throws
-  // rosbag::BagException or std::runtime_error if that fails. A bag already open is
-  // aborted first.
+  // Creates the bag's `.active` file (and the output directory if needed); throws
+  // std::runtime_error if that fails. A bag already open is aborted first.
   void open(const std::string& base_name);
-  bool isOpen() const { return bag_ != nullptr; }
+  bool isOpen() const { return lock_fd_ >= 0; }
   const std::string& activePath() const { return active_path_; }
+
+  // Reserves `bytes` for the bag (an upper bound of what the writes below take) and starts
+  // rosbag's file; throws std::runtime_error (e.g. "No space left on device").
+  void start(std::uintmax_t bytes);
+  // What a bag of these message sizes (serialized, in bytes) takes at most on disk.
+  static std::uintmax_t sizeBound(std::uintmax_t message_bytes, std::size_t messages);
 
   template <class T>
   void write(const std::string& topic, const ros::Time& stamp, const T& msg) {
@@ -49,8 +57,8 @@ class EpisodeBagWriter {
   }
 
   // Closes and renames the bag; returns the final path. A name already taken gets a
-  // `_dup<N>` suffix rather than overwriting an earlier bag. If closing fails (a full
-  // disk), the partial bag is deleted and the error thrown.
+  // `_dup<N>` suffix rather than overwriting an earlier bag. If closing fails, the partial
+  // bag is deleted and the error thrown.
   std::string finalize();
   // Closes and deletes the partial bag; never throws.
   void abort();

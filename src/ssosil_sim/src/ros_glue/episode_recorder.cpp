@@ -174,6 +174,13 @@ void EpisodeRecorder::writeEpisode() {
     return std::make_tuple(a.stamp, a.rank(), a.arrival) <
            std::make_tuple(b.stamp, b.rank(), b.arrival);
   });
+  std::uintmax_t bytes = ros::serialization::serializationLength(info_) + 64;  // + digest
+  for (const Kept& k : kept_) {
+    if (k.status) bytes += ros::serialization::serializationLength(*k.status);
+    if (k.image) bytes += ros::serialization::serializationLength(*k.image);
+    if (k.action) bytes += ros::serialization::serializationLength(*k.action);
+  }
+  writer_.start(EpisodeBagWriter::sizeBound(bytes, kept_.size() + 1));
   ssosil_msgs::EpisodeDigest digest;
   std::uint32_t seq[3] = {0, 0, 0};
   for (Kept& k : kept_) {

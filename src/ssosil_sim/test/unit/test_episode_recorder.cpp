@@ -376,6 +376,7 @@ TEST_F(EpisodeRecorderTest, BagWriterNumbersDuplicates) {
   std::vector<std::string> paths;
   for (int i = 0; i < 3; ++i) {
     writer.open("demo");
+    writer.start(1 << 20);
     ASSERT_TRUE(writer.isOpen());
     EXPECT_EQ(writer.activePath(), out_dir_ + "/demo.bag.active");
     writer.write(demo_bag::IMAGE_TOPIC, stampOf(i), makeImage(i));
@@ -572,7 +573,7 @@ TEST_F(EpisodeRecorderTest, RecoveryListsOnlyEpisodeBags) {
 // every earlier bag stays complete and indexed, the index holds no half line, and after
 // space is freed recovery leaves a consistent directory.
 TEST_F(EpisodeRecorderTest, FullDiskFailsTheEpisodeAndKeepsEarlierBags) {
-  ssosil_testing::SmallDisk disk(256 * 1024);
+  ssosil_testing::SmallDisk disk(1024 * 1024);
   if (!disk.mounted()) GTEST_SKIP() << disk.why();
   const std::string dir = disk.path() + "/demos";
   EpisodeRecorder recorder(dir, "lz4");
