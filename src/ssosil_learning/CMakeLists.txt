@@ -152,7 +152,8 @@ if(CATKIN_ENABLE_TESTING)
     # These tests define no main(): gtest_main provides it.
     target_link_libraries(${PROJECT_NAME}_${name} GTest::gtest_main ${layer_libraries}
                           ${TORCH_LIBRARIES} ${catkin_LIBRARIES} ${OpenCV_LIBS} yaml-cpp)
-    target_include_directories(${PROJECT_NAME}_${name} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+    target_include_directories(${PROJECT_NAME}_${name} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS}
+                               ${ssosil_testing_INCLUDE_DIRS})
     target_compile_options(${PROJECT_NAME}_${name} PRIVATE ${TORCH_CXX_FLAGS})
   endforeach()
 

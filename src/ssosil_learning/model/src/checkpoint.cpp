@@ -99,9 +99,11 @@ void writeCheckpointMeta(const CheckpointMeta& meta, const std::string& path) {
   out << YAML::EndMap;
   out << YAML::Key << "config" << YAML::Value << YAML::Load(experimentConfigToYaml(meta.config));
   out << YAML::EndMap;
-  std::ofstream file(path);
-  file << out.c_str() << "\n";
-  checkWrite(static_cast<bool>(file), path);
+  try {
+    writeFileChecked(path, std::string(out.c_str()) + "\n");
+  } catch (const LearningError& e) {
+    throw CheckpointError(e.what());
+  }
 }
 
 CheckpointMeta readCheckpointMeta(const std::string& checkpoint_dir) {
@@ -142,13 +144,26 @@ std::string writeCheckpoint(const std::string& run_dir, const CheckpointMeta& me
   fs::create_directories(run, ec);
   fs::remove_all(tmp_dir, ec);
   checkWrite(fs::create_directories(tmp_dir, ec), tmp_dir.string());
+  // Serialized in memory, then written by checked writes: libtorch's file writer throws
+  // from its destructor when the disk is full, which ends the process.
   try {
-    torch::save(model, (tmp_dir / "model.pt").string());
-    if (optimizer) torch::save(*optimizer, (tmp_dir / "optim.pt").string());
+    std::ostringstream model_bytes;
+    torch::save(model, model_bytes);
+    writeFileChecked((tmp_dir / "model.pt").string(), model_bytes.str());
+    if (optimizer) {
+      std::ostringstream optim_bytes;
+      torch::save(*optimizer, optim_bytes);
+      writeFileChecked((tmp_dir / "optim.pt").string(), optim_bytes.str());
+    }
+    writeCheckpointMeta(meta, (tmp_dir / "meta.yaml").string());
   } catch (const c10::Error& e) {
-    throw CheckpointError("cannot write checkpoint " + tmp_dir.string() + ": " + e.what());
+    fs::remove_all(tmp_dir, ec);
+    throw CheckpointError("cannot write checkpoint " + tmp_dir.string() + ": " +
+                          e.what_without_backtrace());
+  } catch (const LearningError& e) {
+    fs::remove_all(tmp_dir, ec);  // nothing half-written stays; the previous one is intact
+    throw CheckpointError(std::string("cannot write checkpoint: ") + e.what());
   }
-  writeCheckpointMeta(meta, (tmp_dir / "meta.yaml").string());
 
   // Same step saved twice (e.g. a stop right after a periodic save): replace it.
   if (fs::exists(final_dir, ec)) {
@@ -158,13 +173,23 @@ std::string writeCheckpoint(const std::string& run_dir, const CheckpointMeta& me
     fs::remove_all(old, ec);
   }
   fs::rename(tmp_dir, final_dir, ec);
-  if (ec) throw CheckpointError("cannot rename " + tmp_dir.string() + ": " + ec.message());
+  if (ec) {
+    const std::string why = ec.message();
+    fs::remove_all(tmp_dir, ec);
+    throw CheckpointError("cannot rename " + tmp_dir.string() + ": " + why);
+  }
 
   const fs::path latest_tmp = run / "latest.tmp";
   fs::remove(latest_tmp, ec);
   fs::create_directory_symlink(final_dir.filename(), latest_tmp, ec);
   if (ec) {  // no symlinks here: a pointer file, replaced by rename as well
-    std::ofstream(latest_tmp) << final_dir.filename().string() << "\n";
+    try {
+      writeFileChecked(latest_tmp.string(), final_dir.filename().string() + "\n");
+    } catch (const LearningError& e) {
+      // The checkpoint is complete; latestCheckpoint finds it without `latest`.
+      throw CheckpointError(std::string(e.what()) + " (" + final_dir.string() +
+                            " is complete)");
+    }
   }
   fs::rename(latest_tmp, run / "latest", ec);
   if (ec) throw CheckpointError("cannot update " + (run / "latest").string() + ": " + ec.message());

@@ -1,8 +1,11 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+
+#include <ssosil_testing/small_disk.h>
 
 #include "ssosil_learning/model/checkpoint.h"
 #include "ssosil_learning/model/one_shot_model.h"
@@ -93,6 +96,57 @@ TEST(Checkpoint, LatestIgnoresPartialWrites) {
   EXPECT_EQ(fs::path(latestCheckpoint(run.string())).filename(), "ckpt_000100");
   EXPECT_THROW(resolveCheckpoint((run / "nothing").string()), CheckpointError);
   fs::remove_all(run);
+}
+
+// The disk fills up during a checkpoint: a CheckpointError that says so, the previous
+// checkpoint untouched and still `latest`, and nothing of the failed one left behind.
+TEST(Checkpoint, FullDiskKeepsThePreviousCheckpoint) {
+  ssosil_testing::SmallDisk disk(4 * 1024 * 1024);
+  if (!disk.mounted()) GTEST_SKIP() << disk.why();
+  const fs::path run = fs::path(disk.path()) / "run";
+  ExperimentConfig cfg = testing_data::tinyConfig();
+  ModelIo io;
+  io.image_size = 16;
+  OneShotModel model(cfg.model, io);
+  torch::optim::Adam opt(model->parameters(), torch::optim::AdamOptions(1e-3));
+  CheckpointMeta meta;
+  meta.config = cfg;
+  meta.io = io;
+  meta.step = 100;
+  const std::string first = writeCheckpoint(run.string(), meta, model, &opt);
+  std::uintmax_t first_bytes = 0;
+  for (const auto& f : fs::recursive_directory_iterator(first)) first_bytes += f.file_size();
+  ASSERT_LT(2 * first_bytes, 4u * 1024 * 1024) << "precondition: two checkpoints fit the disk";
+
+  // Leave room for about half a checkpoint, at each of several offsets into the write.
+  for (const double fraction : {0.05, 0.5, 0.95}) {
+    SCOPED_TRACE(fraction);
+    const fs::path filler = fs::path(disk.path()) / "filler";
+    {
+      std::ofstream out(filler, std::ios::binary);
+      const std::string block(4096, 'x');
+      const auto keep = static_cast<std::uintmax_t>(fraction * static_cast<double>(first_bytes));
+      while (fs::space(disk.path()).available > keep) out << block << std::flush;
+    }
+    meta.step = 200;
+    try {
+      writeCheckpoint(run.string(), meta, model, &opt);
+      ADD_FAILURE() << "a checkpoint was written into " << fs::space(disk.path()).available
+                    << " free bytes";
+    } catch (const CheckpointError& e) {
+      EXPECT_NE(std::string(e.what()).find("No space left on device"), std::string::npos)
+          << e.what();
+    }
+    std::vector<std::string> names;
+    for (const auto& f : fs::directory_iterator(run)) names.push_back(f.path().filename());
+    std::sort(names.begin(), names.end());
+    EXPECT_EQ(names, (std::vector<std::string>{"ckpt_000100", "latest"}));
+    EXPECT_EQ(latestCheckpoint(run.string()), first);
+    OneShotModel back(cfg.model, io);
+    EXPECT_NO_THROW(loadModelState(first, back));
+    EXPECT_EQ(readCheckpointMeta(first).step, 100);
+    fs::remove(filler);
+  }
 }
 
 TEST(Checkpoint, ResumeGivesTheSameNextStep) {

@@ -99,18 +99,26 @@ std::string findScript(const std::string& configured, const std::string& name) {
   return "";
 }
 
+void writeFileChecked(const std::string& path, const std::string& bytes) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw LearningError("cannot create " + path + ": " + std::strerror(errno));
+  std::size_t done = 0;
+  int err = 0;
+  while (done < bytes.size() && err == 0) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n > 0) done += static_cast<std::size_t>(n);
+    else if (n < 0 && errno != EINTR) err = errno;
+  }
+  if (::close(fd) != 0 && err == 0) err = errno;
+  if (err != 0) {
+    ::unlink(path.c_str());
+    throw LearningError("cannot write " + path + ": " + std::strerror(err));
+  }
+}
+
 void writeFileAtomically(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw LearningError("cannot write " + tmp);
-    }
-  }
+  writeFileChecked(tmp, text);
   std::error_code ec;
   fs::rename(tmp, path, ec);
   if (ec) {

@@ -32,6 +32,11 @@ std::string shellQuote(const std::string& s);
 // share/ssosil_learning/scripts/<name>; "" if none exists.
 std::string findScript(const std::string& configured, const std::string& name);
 
+// Writes `bytes` to `path` (created or truncated) with every write checked; on failure
+// removes the file and throws LearningError with the system's reason ("No space left on
+// device").
+void writeFileChecked(const std::string& path, const std::string& bytes);
+
 // Writes `text` to `path` through `path`.tmp.<pid> and a rename. Throws LearningError.
 void writeFileAtomically(const std::string& path, const std::string& text);
 
