@@ -175,7 +175,7 @@ if(CATKIN_ENABLE_TESTING)
 
   # Node tests: each gtest runs under its .test launch file (test main: ros::init, spinner).
   find_package(rostest REQUIRED)
-  foreach(t policy_node own_demo robot_policy)
+  foreach(t policy_node own_demo robot_policy policy_soak)
     add_rostest_gtest(${PROJECT_NAME}_test_${t} test/rostest/${t}.test
                       test/rostest/test_${t}.cpp)
     target_link_libraries(${PROJECT_NAME}_test_${t} ssosil_learning_ros ${catkin_LIBRARIES}

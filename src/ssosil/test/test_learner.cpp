@@ -1,7 +1,8 @@
 // System test of train.launch and the learner's /relabel service (learner.test): the launch
 // runs teacher -> relabel -> student on a tiny pinpad dataset collected by the expert;
-// /relabel is refused while it trains and for bad requests (nothing written), and makes the
-// next round's pseudo-pairs once the pipeline is done.
+// /relabel is refused while it trains and for bad requests (nothing written), makes the
+// next round's pseudo-pairs once the pipeline is done, and answers concurrent callers one at
+// a time.
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -11,6 +12,8 @@
 #include <iterator>
 #include <mutex>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <ros/ros.h>
@@ -155,6 +158,28 @@ TEST(TrainLaunch, RunsThePipelineAndServesRelabel) {
             static_cast<int>(ok.num_pairs) + 1);
   for (const std::string& f : ok.files) EXPECT_TRUE(fs::exists(f)) << f;
   EXPECT_EQ(readFile(runs + "/relabel_round_1/pseudo_pairs.csv"), pairs1);
+
+  // Called from several clients at once: each call is answered whole (the node serves one at
+  // a time), every answer is round 2's, and round 2 is one consistent directory: the same
+  // pairs as the single call's, no staging or parked copy beside it.
+  const std::string pairs2 = readFile(runs + "/relabel_round_2/pseudo_pairs.csv");
+  std::vector<ssosil_msgs::Relabel::Response> answers(3);
+  {
+    std::vector<std::thread> clients;
+    for (auto& a : answers) clients.emplace_back([&a] { a = callRelabel(3, 0); });
+    for (std::thread& c : clients) c.join();
+  }
+  for (const auto& a : answers) {
+    EXPECT_TRUE(a.success) << a.message;
+    EXPECT_EQ(a.round, 2);
+    EXPECT_EQ(a.num_pairs, ok.num_pairs);
+  }
+  EXPECT_EQ(readFile(runs + "/relabel_round_2/pseudo_pairs.csv"), pairs2);
+  for (const auto& e : fs::directory_iterator(runs)) {
+    const std::string name = e.path().filename();
+    EXPECT_TRUE(name.find(".tmp") == std::string::npos && name.find(".old") == std::string::npos)
+        << "left beside the rounds: " << name;
+  }
 
   // Stopped like Ctrl-C, and waited for (bounded), so the next test starts on a quiet graph.
   std::system(("pid=$(cat " + pid_file + "); kill -INT $pid 2>/dev/null; " +
