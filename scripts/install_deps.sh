@@ -35,6 +35,8 @@ PACKAGES=(
   stress-ng
   # libFuzzer and the sanitizers' runtime for clang (scripts/fuzz.sh)
   clang libclang-rt-14-dev
+  # network namespaces and veth pairs for the two-host test (scripts/two_hosts.sh)
+  iproute2
 )
 
 missing=()

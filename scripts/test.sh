@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs the Debian packages ssosil needs, builds the workspace and runs every gtest,
-# rostest and the experiment runner's Python tests (scripts/tests), then the install-space
-# check and a short run of every fuzz target. Exits non-zero when anything fails; the
+# rostest and the Python tests (the experiment runner's, scripts/tests; the collection
+# faults, src/ssosil/test/faults), then the install-space check, a short run of every fuzz
+# target and the two-host test (scripts/two_hosts.sh; it says so where `ip netns` does not
+# work). Exits non-zero when anything fails; the
 # tests' verdict comes from catkin_test_results.
 #
 #   scripts/test.sh                            # the tests, as CI runs them
@@ -41,6 +43,10 @@ scripts/check_install.sh || install_rc=$?
 # Every fuzz target for a few seconds from its seeds (scripts/fuzz.sh --smoke; seed 1).
 fuzz_rc=0
 scripts/fuzz.sh --smoke || fuzz_rc=$?
+# Collection and data-parallel training across two network namespaces, one cut off.
+hosts_rc=0
+scripts/two_hosts.sh || hosts_rc=$?
 catkin_test_results build/test_results
 [ "$install_rc" -eq 0 ] || exit "$install_rc"
+[ "$hosts_rc" -eq 0 ] || exit "$hosts_rc"
 exit "$fuzz_rc"
