@@ -31,7 +31,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using test::PolicyClient;
-using test::WAIT_S;
 using test::waitUntil;
 
 constexpr int WARM_UP_CALLS = 50;

@@ -162,6 +162,31 @@ class RecorderSigintTest : public ::testing::Test {
     return true;
   }
 
+  // Starts the recorder, records episode 1 (task 0, seed 1) whole and the first steps of
+  // episode 2 (task 1, seed 2), until the recorder holds episode 2's partial bag. Returns
+  // episode 1's announced info; nullopt (with a failure) when a step did not happen.
+  std::optional<ssosil_msgs::EpisodeInfo> recordOneAndStartAnother() {
+    startRecorder();
+    if (!ready_.waitFor(0, [](const ssosil_msgs::RecorderReady&) { return true; })) {
+      ADD_FAILURE() << "recorder_ready never came";
+      return std::nullopt;
+    }
+    if (!waitUntil([this] { return recorded_.subscriber().getNumPublishers() > 0; }))
+      return std::nullopt;
+    auto s = reset(0, 1);
+    if (!s || !step(*s, EPISODE_STEPS)) return std::nullopt;
+    const auto info = recorded_.waitFor(0, [](const ssosil_msgs::EpisodeInfo&) { return true; });
+    if (!info) return std::nullopt;
+    s = reset(1, 2);
+    if (!s || !step(*s, PARTIAL_STEPS)) return std::nullopt;
+    const std::string active = out_dir_ + "/pointmass_task01_seed000002.bag.active";
+    if (!waitUntil([&] { return fs::exists(active); })) {
+      ADD_FAILURE() << "the recorder never opened " << active;
+      return std::nullopt;
+    }
+    return info;
+  }
+
   std::string out_dir_;
   pid_t recorder_pid_ = -1;
   MessageLog<ssosil_msgs::EpisodeStatus> status_;
@@ -172,30 +197,13 @@ class RecorderSigintTest : public ::testing::Test {
 };
 
 TEST_F(RecorderSigintTest, CompleteEpisodeKeptPartialEpisodeRemoved) {
-  ASSERT_NO_FATAL_FAILURE(startRecorder());
-  ASSERT_TRUE(ready_.waitFor(0, [](const ssosil_msgs::RecorderReady&) { return true; }))
-      << "recorder_ready never came";
-  ASSERT_TRUE(waitUntil([this] { return recorded_.subscriber().getNumPublishers() > 0; }));
-
-  // Episode 1: complete.
-  auto s = reset(0, 1);
-  ASSERT_TRUE(s);
-  ASSERT_TRUE(step(*s, EPISODE_STEPS));
-  const auto info = recorded_.waitFor(0, [](const ssosil_msgs::EpisodeInfo&) { return true; });
+  const auto info = recordOneAndStartAnother();
   ASSERT_TRUE(info) << "episode_recorded never came";
   EXPECT_EQ(info->env, "pointmass");
   EXPECT_EQ(info->task_id, 0);
   EXPECT_EQ(info->seed, 1u);
   EXPECT_EQ(info->steps, EPISODE_STEPS);
-
-  // Episode 2: interrupted after a few steps, once the recorder has its partial bag open.
-  s = reset(1, 2);
-  ASSERT_TRUE(s);
-  ASSERT_TRUE(step(*s, PARTIAL_STEPS));
   const std::string partial_base = "pointmass_task01_seed000002";
-  const std::string partial_active = out_dir_ + "/" + partial_base + ".bag.active";
-  ASSERT_TRUE(waitUntil([&] { return fs::exists(partial_active); }))
-      << "the recorder never opened " << partial_active;
 
   ASSERT_EQ(::kill(recorder_pid_, SIGINT), 0);
   const auto exit_status = waitRecorderExit(WAIT_S);
@@ -246,19 +254,8 @@ TEST_F(RecorderSigintTest, CompleteEpisodeKeptPartialEpisodeRemoved) {
 // the next recorder started on the directory removes it and lists the complete bag as
 // recorded, so a relaunched collection skips that episode.
 TEST_F(RecorderSigintTest, KilledRecorderPartialBagRemovedByTheNext) {
-  ASSERT_NO_FATAL_FAILURE(startRecorder());
-  ASSERT_TRUE(ready_.waitFor(0, [](const ssosil_msgs::RecorderReady&) { return true; }))
-      << "recorder_ready never came";
-  ASSERT_TRUE(waitUntil([this] { return recorded_.subscriber().getNumPublishers() > 0; }));
-  auto s = reset(0, 1);
-  ASSERT_TRUE(s);
-  ASSERT_TRUE(step(*s, EPISODE_STEPS));
-  ASSERT_TRUE(recorded_.waitFor(0, [](const ssosil_msgs::EpisodeInfo&) { return true; }));
-  s = reset(1, 2);
-  ASSERT_TRUE(s);
-  ASSERT_TRUE(step(*s, PARTIAL_STEPS));
+  ASSERT_TRUE(recordOneAndStartAnother());
   const std::string partial_active = out_dir_ + "/pointmass_task01_seed000002.bag.active";
-  ASSERT_TRUE(waitUntil([&] { return fs::exists(partial_active); }));
 
   ASSERT_EQ(::kill(recorder_pid_, SIGKILL), 0);
   const auto exit_status = waitRecorderExit(WAIT_S);
