@@ -187,8 +187,7 @@ std::string writeCheckpoint(const std::string& run_dir, const CheckpointMeta& me
       writeFileChecked(latest_tmp.string(), final_dir.filename().string() + "\n");
     } catch (const LearningError& e) {
       // The checkpoint is complete; latestCheckpoint finds it without `latest`.
-      throw CheckpointError(std::string(e.what()) + " (" + final_dir.string() +
-                            " is complete)");
+      throw CheckpointError(std::string(e.what()) + " (" + final_dir.string() + " is complete)");
     }
   }
   fs::rename(latest_tmp, run / "latest", ec);

@@ -158,8 +158,7 @@ TEST(PolicySoak, CameraAt100HzAnd1000SetDemoRoundsKeepMemoryFlat) {
       "(%u replaced before acted on); RSS %ld kB -> %ld kB (%+ld kB, %.1f kB per call), peak "
       "%ld kB\n",
       CALLS, seconds, CAMERA_HZ, commands_during, last->frames, last->frames_dropped, rss_before,
-      rss_after, rss_after - rss_before,
-      static_cast<double>(rss_after - rss_before) / CALLS, hwm);
+      rss_after, rss_after - rss_before, static_cast<double>(rss_after - rss_before) / CALLS, hwm);
   ::testing::Test::RecordProperty("rss_before_kb", std::to_string(rss_before));
   ::testing::Test::RecordProperty("rss_after_kb", std::to_string(rss_after));
   ::testing::Test::RecordProperty("rounds_seconds", std::to_string(seconds));

@@ -106,8 +106,12 @@ void writeFileChecked(const std::string& path, const std::string& bytes) {
   int err = 0;
   while (done < bytes.size() && err == 0) {
     const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n > 0) done += static_cast<std::size_t>(n);
-    else if (n < 0 && errno != EINTR) err = errno;
+    if (n > 0)
+      done += static_cast<std::size_t>(n);
+    else if (n == 0)
+      err = ENOSPC;  // no progress: a full device that does not say so
+    else if (errno != EINTR)
+      err = errno;
   }
   if (::close(fd) != 0 && err == 0) err = errno;
   if (err != 0) {

@@ -104,8 +104,8 @@ class RecorderNode {
 
   void onTimer(const ros::WallTimerEvent&) {
     // Collectors wait for this before the first reset, so no episode starts unrecorded.
-    if (!ready_sent_ && image_sub_.getNumPublishers() > 0 &&
-        action_sub_.getNumPublishers() > 0 && status_sub_.getNumPublishers() > 0) {
+    if (!ready_sent_ && image_sub_.getNumPublishers() > 0 && action_sub_.getNumPublishers() > 0 &&
+        status_sub_.getNumPublishers() > 0) {
       ready_pub_.publish(ready_);
       ready_sent_ = true;
     }

@@ -58,8 +58,8 @@ class TeleopNode {
     if (sim_.getParam("env", sim_env) && sim_env != options_.env)
       throw ConfigError("~env is " + options_.env + " but the sim in " + sim_.getNamespace() +
                         " runs " + sim_env);
-    if (options_.wait_for_recorder &&
-        !ros::topic::waitForMessage<ssosil_msgs::RecorderReady>("recorder_ready", sim_, ros::Duration(30.0)))
+    if (options_.wait_for_recorder && !ros::topic::waitForMessage<ssosil_msgs::RecorderReady>(
+                                          "recorder_ready", sim_, ros::Duration(30.0)))
       throw ConfigError("no recorder on " + sim_.resolveName("recorder_ready") + " after 30 s");
     std::string error;
     if (!startEpisode(&error))

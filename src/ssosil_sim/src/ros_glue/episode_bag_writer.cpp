@@ -9,8 +9,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <climits>
 #include <cerrno>
+#include <climits>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -107,7 +107,8 @@ void EpisodeBagWriter::start(std::uintmax_t bytes) {
 }
 
 void EpisodeBagWriter::throwWithCause(const rosbag::BagIOException& e, int err) {
-  throw std::runtime_error(std::string(e.what()) + (err ? std::string(": ") + std::strerror(err) : ""));
+  throw std::runtime_error(std::string(e.what()) +
+                           (err ? std::string(": ") + std::strerror(err) : ""));
 }
 
 void EpisodeBagWriter::abortAndThrow(const rosbag::BagIOException& e) {

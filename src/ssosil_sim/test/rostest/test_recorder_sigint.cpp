@@ -264,7 +264,8 @@ TEST_F(RecorderSigintTest, KilledRecorderPartialBagRemovedByTheNext) {
 
   const std::size_t readies = ready_.size();
   ASSERT_NO_FATAL_FAILURE(startRecorder());
-  const auto ready = ready_.waitFor(readies, [](const ssosil_msgs::RecorderReady&) { return true; });
+  const auto ready =
+      ready_.waitFor(readies, [](const ssosil_msgs::RecorderReady&) { return true; });
   ASSERT_TRUE(ready) << "the second recorder never became ready";
   EXPECT_FALSE(fs::exists(partial_active));
   EXPECT_EQ(ready->out_dir, out_dir_);

@@ -495,7 +495,6 @@ TEST_F(EpisodeRecorderTest, RepeatedMessagesOfAnObservationAreRecordedOnce) {
   EXPECT_EQ(result->info.content_digest, clean_result->info.content_digest);
 }
 
-
 // A recorder killed mid-episode leaves `<name>.bag.active`; recovery removes it, but not the
 // partial bag a running recorder holds (parallel workers share the directory).
 TEST_F(EpisodeRecorderTest, RecoveryRemovesOnlyAbandonedPartialBags) {
@@ -520,7 +519,8 @@ TEST_F(EpisodeRecorderTest, RecoveryRemovesOnlyAbandonedPartialBags) {
   }
   if (!result) result = recorder.addImage(makeImage(2));
   ASSERT_TRUE(result);
-  EXPECT_EQ(namesIn(out_dir_), (std::vector<std::string>{"index.csv", std::string(BASE_NAME) + ".bag"}));
+  EXPECT_EQ(namesIn(out_dir_),
+            (std::vector<std::string>{"index.csv", std::string(BASE_NAME) + ".bag"}));
 }
 
 // Killed between the rename and the index line: the bag is complete, recovery indexes it
