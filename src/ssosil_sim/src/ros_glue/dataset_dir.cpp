@@ -42,63 +42,6 @@ std::string indexLine(const std::string& file, const ssosil_msgs::EpisodeInfo& i
   return line;
 }
 
-// An open, exclusively locked index.csv; recorders of parallel workers share it.
-class LockedIndex {
- public:
-  explicit LockedIndex(const std::string& out_dir) : path_(out_dir + "/index.csv") {
-    fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-    if (fd_ < 0) throw std::runtime_error("cannot open " + path_ + ": " + std::strerror(errno));
-    if (::flock(fd_, LOCK_EX) != 0) {
-      const int err = errno;
-      ::close(fd_);
-      throw std::runtime_error("cannot lock " + path_ + ": " + std::strerror(err));
-    }
-  }
-  ~LockedIndex() { ::close(fd_); }  // releases the lock
-
-  // The file names of the index's lines.
-  std::set<std::string> files() const {
-    std::set<std::string> names;
-    std::string text;
-    char buf[65536];
-    for (off_t at = 0;;) {
-      const ssize_t n = ::pread(fd_, buf, sizeof(buf), at);
-      if (n <= 0) break;
-      text.append(buf, static_cast<std::size_t>(n));
-      at += n;
-    }
-    std::size_t start = text.find('\n');  // after the header
-    while (start != std::string::npos && start + 1 < text.size()) {
-      const std::size_t end = text.find('\n', start + 1);
-      const std::string line = text.substr(start + 1, end - start - 1);
-      names.insert(line.substr(0, line.find(',')));
-      start = end;
-    }
-    return names;
-  }
-
-  void append(const std::string& line) {
-    struct stat st {};
-    if (::fstat(fd_, &st) != 0)
-      throw std::runtime_error("cannot stat " + path_ + ": " + std::strerror(errno));
-    const std::string text =
-        (st.st_size == 0 ? std::string(INDEX_HEADER) + "\n" : std::string()) + line + "\n";
-    const ssize_t n = ::write(fd_, text.data(), text.size());
-    if (n == static_cast<ssize_t>(text.size())) return;
-    const int err = n < 0 ? errno : ENOSPC;
-    // A short write (the disk filled up) is taken back: the index ends with a whole line.
-    if (n > 0 && ::ftruncate(fd_, st.st_size) != 0) {
-      throw std::runtime_error("cannot write " + path_ + " (" + std::strerror(err) +
-                               ") nor cut its half line: " + std::strerror(errno));
-    }
-    throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(err));
-  }
-
- private:
-  std::string path_;
-  int fd_ = -1;
-};
-
 std::vector<std::string> listDir(const std::string& dir) {
   std::vector<std::string> names;
   DIR* d = ::opendir(dir.c_str());
@@ -156,16 +99,60 @@ std::string episodeBaseName(const std::string& env, int task_id, std::uint32_t s
   return buf;
 }
 
-void appendIndexLine(const std::string& out_dir, const std::string& file,
-                     const ssosil_msgs::EpisodeInfo& info) {
-  LockedIndex(out_dir).append(indexLine(file, info));
+DatasetIndex::DatasetIndex(const std::string& out_dir) : path_(out_dir + "/index.csv") {
+  fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw std::runtime_error("cannot open " + path_ + ": " + std::strerror(errno));
+  if (::flock(fd_, LOCK_EX) != 0) {
+    const int err = errno;
+    ::close(fd_);
+    throw std::runtime_error("cannot lock " + path_ + ": " + std::strerror(err));
+  }
+}
+
+DatasetIndex::~DatasetIndex() { ::close(fd_); }  // releases the lock
+
+std::set<std::string> DatasetIndex::files() const {
+  std::string text;
+  char buf[65536];
+  for (off_t at = 0;;) {
+    const ssize_t n = ::pread(fd_, buf, sizeof(buf), at);
+    if (n <= 0) break;
+    text.append(buf, static_cast<std::size_t>(n));
+    at += n;
+  }
+  std::set<std::string> names;
+  std::size_t start = text.find('\n');  // after the header
+  while (start != std::string::npos && start + 1 < text.size()) {
+    const std::size_t end = text.find('\n', start + 1);
+    const std::string line = text.substr(start + 1, end - start - 1);
+    names.insert(line.substr(0, line.find(',')));
+    start = end;
+  }
+  return names;
+}
+
+void DatasetIndex::append(const std::string& file, const ssosil_msgs::EpisodeInfo& info) {
+  struct stat st {};
+  if (::fstat(fd_, &st) != 0)
+    throw std::runtime_error("cannot stat " + path_ + ": " + std::strerror(errno));
+  const std::string text = (st.st_size == 0 ? std::string(INDEX_HEADER) + "\n" : std::string()) +
+                           indexLine(file, info) + "\n";
+  const ssize_t n = ::write(fd_, text.data(), text.size());
+  if (n == static_cast<ssize_t>(text.size())) return;
+  const int err = n < 0 ? errno : ENOSPC;
+  // A short write (the disk filled up) is taken back: the index ends with a whole line.
+  if (n > 0 && ::ftruncate(fd_, st.st_size) != 0) {
+    throw std::runtime_error("cannot write " + path_ + " (" + std::strerror(err) +
+                             ") nor cut its half line: " + std::strerror(errno));
+  }
+  throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(err));
 }
 
 DirRecovery recoverDatasetDir(const std::string& out_dir) {
   DirRecovery recovery;
   struct stat st;
   if (::stat(out_dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) return recovery;
-  LockedIndex index(out_dir);
+  DatasetIndex index(out_dir);
   const std::set<std::string> indexed = index.files();
   static const std::regex EPISODE_BAG(R"((.+)_task(\d{2,9})_seed(\d{6,10})\.bag)");
   for (const std::string& name : listDir(out_dir)) {
@@ -183,7 +170,7 @@ DirRecovery recoverDatasetDir(const std::string& out_dir) {
       } catch (const rosbag::BagException&) {
       }
       if (!info) continue;  // not a bag of ours: not part of the dataset's index
-      index.append(indexLine(name, *info));
+      index.append(name, *info);
       recovery.indexed.push_back(name);
     }
     std::smatch m;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -20,11 +21,28 @@ std::string uncreatableDirReason(const std::string& dir);
 // `<env>_task<TT>_seed<SSSSSS>`, the name of an episode's bag without `.bag`.
 std::string episodeBaseName(const std::string& env, int task_id, std::uint32_t seed);
 
-// Appends the index line of the bag `file` (a name in `out_dir`) holding `info`, with the
-// header when the index is new. One locked write, cut back if it fell short (a full disk),
-// so the index never holds half a line.
-void appendIndexLine(const std::string& out_dir, const std::string& file,
-                     const ssosil_msgs::EpisodeInfo& info);
+// `<out_dir>/index.csv`, open and exclusively locked (flock) for the object's lifetime:
+// recorders of parallel workers share it. A recorder holds it from before it renames a bag
+// until the bag's line is written, so recoverDatasetDir never finds a live recorder's bag
+// renamed but not indexed.
+class DatasetIndex {
+ public:
+  explicit DatasetIndex(const std::string& out_dir);  // throws std::runtime_error
+  ~DatasetIndex();
+  DatasetIndex(const DatasetIndex&) = delete;
+  DatasetIndex& operator=(const DatasetIndex&) = delete;
+
+  // The file names of the index's lines.
+  std::set<std::string> files() const;
+  // Appends the line of the bag `file` (a name in the directory) holding `info`, with the
+  // header when the index is new; one write, cut back if it fell short (a full disk), so the
+  // index never holds half a line. Throws std::runtime_error.
+  void append(const std::string& file, const ssosil_msgs::EpisodeInfo& info);
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+};
 
 struct DirRecovery {
   std::vector<std::string> removed;  // partial bags (`.bag.active`) no live writer held

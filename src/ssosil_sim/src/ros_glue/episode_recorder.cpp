@@ -133,9 +133,11 @@ std::optional<EpisodeRecorder::Result> EpisodeRecorder::tryFinalize() {
   if (!done_ || images_ != info_.steps + 1 || actions_ != info_.steps) return std::nullopt;
   done_ = false;
   Result result;
+  std::optional<DatasetIndex> index;
   try {
     writeEpisode();  // sets the info's content digest
     result.info = info_;
+    index.emplace(out_dir_);  // locked from before the rename until the line is written
     result.path = writer_.finalize();
   } catch (const std::exception& e) {
     writer_.abort();
@@ -145,7 +147,7 @@ std::optional<EpisodeRecorder::Result> EpisodeRecorder::tryFinalize() {
   }
   const std::string file = result.path.substr(result.path.find_last_of('/') + 1);
   try {
-    appendIndexLine(out_dir_, file, info_);
+    index->append(file, info_);
   } catch (const std::exception& e) {
     // The bag is complete; a recorder started on this directory again indexes it.
     throw WriteError(std::string(e.what()) + " (" + file + " is complete but not yet indexed)");

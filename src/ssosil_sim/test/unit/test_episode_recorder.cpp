@@ -3,12 +3,16 @@
 // deliver them.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <ros/time.h>
@@ -547,6 +551,53 @@ TEST_F(EpisodeRecorderTest, RecoveryIndexesACompleteBagTheIndexLacks) {
   const DirRecovery again = recoverDatasetDir(out_dir_);  // nothing left to do
   EXPECT_TRUE(again.indexed.empty() && again.removed.empty());
   EXPECT_EQ(indexDataLines(), lines);
+}
+
+// Whether a process or thread is blocked waiting for a flock on `path` (/proc/locks lists
+// waiters with "->"), within 10 s.
+bool waitForLockWaiter(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return false;
+  const std::string inode = ":" + std::to_string(st.st_ino) + " ";
+  for (int i = 0; i < 1000; ++i) {
+    std::ifstream locks("/proc/locks");
+    for (std::string line; std::getline(locks, line);)
+      if (line.find("->") != std::string::npos && line.find("FLOCK") != std::string::npos &&
+          line.find(inode) != std::string::npos)
+        return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return false;
+}
+
+// A recorder holds the index from before its rename until its line is written: a recovery
+// started meanwhile (another worker's recorder starting up) waits, and then finds the bag
+// indexed, instead of indexing it a second time.
+TEST_F(EpisodeRecorderTest, RecoveryWaitsForARecorderFinalizingABag) {
+  std::optional<Result> result;
+  {
+    EpisodeRecorder recorder(out_dir_, "lz4");
+    result = recordEpisode(recorder, 1, 2, 0);
+  }
+  ASSERT_TRUE(result);
+  const std::string file = std::string(BASE_NAME) + ".bag";
+  const std::string line = indexDataLines().at(0);
+  std::string header;
+  std::getline(std::ifstream(out_dir_ + "/index.csv"), header);
+  { std::ofstream(out_dir_ + "/index.csv", std::ios::trunc) << header << "\n"; }
+
+  DirRecovery r;
+  std::thread recovery;
+  {
+    DatasetIndex held(out_dir_);  // the recorder, between its rename and its line
+    recovery = std::thread([&] { r = recoverDatasetDir(out_dir_); });
+    const bool waited = waitForLockWaiter(out_dir_ + "/index.csv");
+    held.append(file, result->info);
+    EXPECT_TRUE(waited) << "the recovery never waited for the index lock";
+  }
+  recovery.join();
+  EXPECT_TRUE(r.indexed.empty());
+  EXPECT_EQ(indexDataLines(), std::vector<std::string>{line});
 }
 
 // Only bags named for an episode count as recorded: a `_dup` and a stock bag without an
