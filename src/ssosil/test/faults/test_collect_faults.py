@@ -1,7 +1,8 @@
-"""Faults during collection: a node of collect.launch killed mid-collection, or the disk
-filling up, loses no complete demo, leaves no partial bag under a bag's name and keeps
-index.csv consistent; relaunching the same command records exactly the missing episodes,
-byte-identical to an uninterrupted run.
+"""Faults during collection and training: a node of collect.launch killed mid-collection,
+or the disk filling up, loses no complete demo, leaves no partial bag under a bag's name
+and keeps index.csv consistent; relaunching the same command records exactly the missing
+episodes, byte-identical to an uninterrupted run. A training whose disk fills up stops with
+the reason, its last checkpoint intact, and the same command resumes from it.
 
 Each launch gets its own master port and ROS_HOME. Run by `catkin_make run_tests` (the
 `pytest_faults` target) in the built workspace's environment.
@@ -190,5 +191,55 @@ def test_full_disk_stops_the_recorder_and_keeps_every_bag(work_dir, reference):
         assert again.wait() == 0, again.output()
         assert "%d already recorded" % len(recorded) in again.output()
         assert_same_dataset(out, reference)
+    finally:
+        subprocess.run(["umount", "-l", disk])
+
+
+def test_full_disk_stops_training_and_the_same_command_resumes(work_dir, reference):
+    if os.geteuid() != 0:
+        pytest.skip("mounting a small tmpfs needs root")
+    labels = os.path.join(work_dir, "labels.yaml")
+    held_out = ",".join(str(t) for t in range(3, 30))
+    subprocess.run(["rosrun", "ssosil_learning", "make_split", "--dataset", reference,
+                    "--fraction", "1", "--validation", "0", "--held-out", held_out,
+                    "--out", labels], check=True, stdout=subprocess.DEVNULL)
+    config = os.path.join(os.path.dirname(__file__), "..", "tiny_pinpad.yaml")
+    disk = os.path.join(work_dir, "small_run_disk")
+    os.makedirs(disk)
+    run = os.path.join(disk, "run")
+
+    def train(run_dir, steps):
+        return ["rosrun", "ssosil_learning", "train", "--config", config, "--dataset", reference,
+                "--labels", labels, "--run-dir", run_dir, "--steps", str(steps),
+                "--set", "checkpoint_every=20", "--set", "keep_checkpoints=1",
+                "--set", "resume=true"]
+
+    command = train(run, 60)
+    # Measure one checkpoint, then give the run room for its files and one checkpoint only.
+    probe = os.path.join(work_dir, "probe_run")
+    subprocess.run(train(probe, 20), check=True, stdout=subprocess.DEVNULL,
+                   stderr=subprocess.DEVNULL)
+    ckpt_bytes = sum(os.path.getsize(os.path.join(probe, "ckpt_000020", f))
+                     for f in os.listdir(os.path.join(probe, "ckpt_000020")))
+    other_bytes = sum(os.path.getsize(os.path.join(probe, f)) for f in os.listdir(probe)
+                      if os.path.isfile(os.path.join(probe, f)))
+    size_kb = (other_bytes + ckpt_bytes * 3 // 2) // 1024 + 64
+    subprocess.run(["mount", "-t", "tmpfs", "-o", "size=%dk" % size_kb, "tmpfs", disk], check=True)
+    try:
+        first = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                               text=True, timeout=LAUNCH_TIMEOUT_S)
+        assert first.returncode != 0, first.stdout
+        assert "No space left on device" in first.stdout, first.stdout
+        names = sorted(os.listdir(run))
+        assert "ckpt_000020" in names and "latest" in names, names
+        assert not [n for n in names if ".tmp" in n or ".old" in n], names
+        assert os.path.basename(os.path.realpath(os.path.join(run, "latest"))) == "ckpt_000020"
+
+        subprocess.run(["mount", "-o", "remount,size=16m", disk], check=True)
+        again = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                               text=True, timeout=LAUNCH_TIMEOUT_S)
+        assert again.returncode == 0, again.stdout
+        assert "resumed from %s/ckpt_000020 at step 20" % run in again.stdout, again.stdout
+        assert os.path.isdir(os.path.join(run, "ckpt_000060"))
     finally:
         subprocess.run(["umount", "-l", disk])
