@@ -9,6 +9,7 @@ Each launch gets its own master port and ROS_HOME. Run by `catkin_make run_tests
 """
 import os
 import re
+import shutil
 import signal
 import socket
 import subprocess
@@ -125,9 +126,14 @@ def assert_same_dataset(out_dir, reference):
 
 
 @pytest.fixture(scope="module")
-def work_dir():
-    with tempfile.TemporaryDirectory(prefix="ssosil_faults_") as d:
-        yield d
+def work_dir(request):
+    """The tests' directory; kept, with every launch's log, when a test failed."""
+    d = tempfile.mkdtemp(prefix="ssosil_faults_")
+    yield d
+    if request.session.testsfailed:
+        print("\ncollection fault tests: files and launch logs kept in " + d)
+    else:
+        shutil.rmtree(d, ignore_errors=True)
 
 
 @pytest.fixture(scope="module")

@@ -50,6 +50,13 @@ class CollectorNode {
       if (!ready)
         throw ConfigError("no recorder on " + nh_.resolveName("recorder_ready") + " after 30 s");
       noteRecorded(*ready);
+      // The recorder is ready once it hears the sim; its answers reach this node only once
+      // these links are up (under load they can come after recorder_ready, and a lost
+      // episode_recorded means a retry that writes the episode twice).
+      const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(30.0);
+      while (ros::ok() && ros::WallTime::now() < deadline &&
+             (recorded_sub_.getNumPublishers() == 0 || dropped_sub_.getNumPublishers() == 0))
+        ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.01));
     }
     const std::vector<int> tasks = parseTasks();
     summary_.worker = static_cast<std::uint32_t>(options_.worker);
