@@ -6,7 +6,6 @@
 #include <sys/stat.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -19,6 +18,7 @@
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 
+#include <ssosil_testing/node_test.h>
 #include <ssosil_testing/small_disk.h>
 
 #include "ros_glue/dataset_dir.h"
@@ -559,15 +559,16 @@ bool waitForLockWaiter(const std::string& path) {
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) return false;
   const std::string inode = ":" + std::to_string(st.st_ino) + " ";
-  for (int i = 0; i < 1000; ++i) {
-    std::ifstream locks("/proc/locks");
-    for (std::string line; std::getline(locks, line);)
-      if (line.find("->") != std::string::npos && line.find("FLOCK") != std::string::npos &&
-          line.find(inode) != std::string::npos)
-        return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  return false;
+  return ssosil_testing::waitUntil(
+      [&] {
+        std::ifstream locks("/proc/locks");
+        for (std::string line; std::getline(locks, line);)
+          if (line.find("->") != std::string::npos && line.find("FLOCK") != std::string::npos &&
+              line.find(inode) != std::string::npos)
+            return true;
+        return false;
+      },
+      10.0);
 }
 
 // A recorder holds the index from before its rename until its line is written: a recovery

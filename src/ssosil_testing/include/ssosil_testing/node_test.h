@@ -28,11 +28,12 @@ namespace ssosil_testing {
 inline constexpr double WAIT_S = 30.0;
 
 // Polls until `done()` holds (so it also works for connection counts); false on timeout or
-// shutdown.
+// shutdown (also usable without ros::init, by unit tests).
 inline bool waitUntil(const std::function<bool()>& done, double timeout_s = WAIT_S) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   while (!done()) {
-    if (std::chrono::steady_clock::now() > deadline || !ros::ok()) return false;
+    if (std::chrono::steady_clock::now() > deadline || (ros::isInitialized() && !ros::ok()))
+      return false;
     ros::WallDuration(0.01).sleep();
   }
   return true;
