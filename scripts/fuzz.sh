@@ -22,13 +22,14 @@ export PATH="/usr/bin:$PATH"
 runs=10000000
 seconds=3600
 seed=0
+smoke=0
 targets=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --runs) runs="$2"; shift 2 ;;
     --seconds) seconds="$2"; shift 2 ;;
     --seed) seed="$2"; shift 2 ;;
-    --smoke) runs=10000; seconds=30; seed=1; shift ;;
+    --smoke) runs=10000; seconds=30; seed=1; smoke=1; shift ;;
     -h|--help) sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     -*) echo "fuzz.sh: unknown option $1" >&2; exit 2 ;;
     *) targets+=("$1"); shift ;;
@@ -71,16 +72,23 @@ catkin_make --build build_fuzz -DCATKIN_DEVEL_PREFIX="$PWD/devel_fuzz" \
 export ASAN_OPTIONS="detect_leaks=1:leak_check_at_exit=0:allocator_may_return_null=0"
 export LSAN_OPTIONS="suppressions=$PWD/scripts/sanitizers/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+# A smoke run starts from the seeds alone, in its own folder: repeatable, and it leaves a
+# long run's corpus and log alone (the two may run at once).
+out=build_fuzz
+if [ "$smoke" -eq 1 ]; then
+  out=build_fuzz/smoke
+  rm -rf "$out"
+fi
 status=0
 printf '%-18s %12s %8s %9s %7s %s\n' target executions seconds "exec/s" corpus result
 for t in "${targets[@]}"; do
   inputs="src/${package[$t]}/test/fuzz/inputs/$t"
-  corpus="build_fuzz/corpus/$t"
-  artifacts="build_fuzz/artifacts/$t"
+  corpus="$out/corpus/$t"
+  artifacts="$out/artifacts/$t"
   mkdir -p "$corpus" "$artifacts"
   seeds=("$inputs")
   for d in ${extra_seeds[$t]:-}; do seeds+=("$d"); done
-  log="build_fuzz/$t.log"
+  log="$out/$t.log"
   start=$(date +%s)
   rc=0
   "devel_fuzz/lib/${package[$t]}/fuzz_$t" -runs="$runs" -max_total_time="$seconds" -seed="$seed" -timeout=20 \
