@@ -23,6 +23,7 @@ PACKAGES=(
   libegl-mesa0 libgl1-mesa-dri
   # learning
   libtorch-dev libopenblas0-openmp libfaiss-dev libopencv-dev libyaml-cpp-dev libcli11-dev
+  nlohmann-json3-dev
   # data-parallel training: the headers of the Gloo backend libtorch carries
   libgloo-dev
   # content digests of demo bags; unpacking their chunks to check their layout
@@ -37,6 +38,8 @@ PACKAGES=(
   clang libclang-rt-14-dev
   # network namespaces and veth pairs for the two-host test (scripts/two_hosts.sh)
   iproute2
+  # the browser test of the run report pages (scripts/tests/test_report_page.py)
+  chromium chromium-driver python3-selenium
 )
 
 missing=()

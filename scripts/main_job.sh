@@ -100,11 +100,17 @@ import csv, os, sys
 import yaml
 out, labels, selection, k = sys.argv[1:]
 def rates(phase):
+    """Per group (train, held_out): "80 % (95 % CI 71-87 %)" over the pooled trials."""
     path = os.path.join(out, "eval_" + phase, "summary.csv")
     if not os.path.exists(path):
         return None
-    row = next(r for r in csv.DictReader(open(path)) if r["row"] == "seed")
-    return [100 * float(row[g + "_success"] or "nan") for g in ("train", "held_out")]
+    row = next(r for r in csv.DictReader(open(path)) if r["row"] == "pooled")
+    def text(g):
+        if not row[g + "_success"]:
+            return "n/a"
+        return "%.0f %% (95 %% CI %.0f-%.0f %%)" % tuple(
+            100 * float(row[g + key]) for key in ("_success", "_ci_low", "_ci_high"))
+    return [text(g) for g in ("train", "held_out")]
 def labelled_share():
     split = yaml.safe_load(open(labels))
     n = {key: len(split.get(key) or []) for key in ("labelled", "unlabelled")}
@@ -115,8 +121,9 @@ share, n = labelled_share()
 pairs = "each unlabelled demo with itself" if selection == "self" else "%s, k %s" % (selection, k)
 if teacher and student:
     print("[main_job] %.0f %% of the training demos labelled (%d labelled, %d unlabelled), "
-          "pseudo-pairs %s: training-task success teacher %.0f %% -> student %.0f %% "
-          "(held-out task %.0f %% -> %.0f %%)"
+          "pseudo-pairs %s: training-task success teacher %s -> student %s "
+          "(held-out task %s -> %s)"
           % (share, n["labelled"], n["unlabelled"], pairs, teacher[0], student[0], teacher[1],
              student[1]))
 PY
+echo "[main_job] report page: $(/usr/bin/python3 scripts/report_page.py "$out")"

@@ -15,7 +15,8 @@ def curves(rows, default_k):
     """{(env, scale): {method: [(fraction, train mean, train std, held mean, held std)]}},
     points in ascending fraction, from summary.csv rows (CSV_HEADER order)."""
     points = {}
-    for table, env, scale, steps, fraction, method, k, _, metric, mean, std, n, _ in rows:
+    for row in rows:
+        table, env, scale, steps, fraction, method, k, _, metric, mean, std, n, _ = row[:13]
         if table != "success" or steps not in (None, "") or not n or mean is None:
             continue
         if k not in (None, "") and int(k) != default_k:

@@ -10,7 +10,7 @@ import os
 import re
 
 from .files import load_yaml
-from .numbers import mean_std, ms_text
+from .numbers import interval_cells, mean_std, ms_text, pooled_counts, rate_text
 from .protocol import fraction_label
 from .run_files import largest_eval, read_evals, read_phase, round_of_any
 
@@ -58,8 +58,9 @@ def read_study_phase(sdir, phase, evals):
                     "selection": rl.get("selection"), "k": rl.get("k")})
     best = largest_eval(evals, phase)
     res = best[2] if best else None
-    out["train"] = success_of(res, "train")
-    out["held_out"] = success_of(res, "held_out")
+    for group in ("train", "held_out"):
+        out[group] = success_of(res, group)
+        out[group + "_counts"] = pooled_counts([res], group)
     return out
 
 
@@ -124,7 +125,8 @@ def write_study(md, csv_row, env, runs):
              "View-loss weight: `loss.self_supervised_weight` of the phase. Selected: per seed "
              "the student with the highest validation TR@1 (as `pipeline.yaml` names it), "
              "where a run has two or more. Success: the phase's largest evaluation, mean ± "
-             "sample std over seeds.\n\n" % (
+             "sample std over seeds, in brackets the 95 %% interval (Wilson score) of the "
+             "seeds' trials pooled.\n\n" % (
                  env, env, STUDY_DIR))
     md.write("| Option | Labelled | Phase | View-loss weight | Selection | k | Pairs | "
              "Pair precision | TR@1 | Validation TR@1 | Train tasks (%) | Held-out tasks (%) "
@@ -145,6 +147,15 @@ def write_study(md, csv_row, env, runs):
                         metric, m, s, n, names)
             return ms_text(vals, scale, digits)
 
+        def success_col(group):
+            vals = [ph.get(group) for ph in phs]
+            k = sum(ph.get(group + "_counts", (0, 0))[0] for ph in phs)
+            n = sum(ph.get(group + "_counts", (0, 0))[1] for ph in phs)
+            m, s, nn = mean_std(vals)
+            csv_row("study", env, "", "", members[0][0]["fraction"], option, "", phase,
+                    group + "_success", m, s, nn, names, *interval_cells((k, n)))
+            return rate_text(vals, (k, n))
+
         md.write("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n" % (
             option, fraction_label(members[0][0]["fraction"] or 0), label,
             _same(ph.get("weight") for ph in phs),
@@ -153,7 +164,6 @@ def write_study(md, csv_row, env, runs):
             _same(ph.get("pairs") for ph in phs) if student else "–",
             col("precision", 1.0, 3, "pair_precision") if student else "–",
             col("tr1", 1.0, 3, "tr_at_1"), col("validation_tr1", 1.0, 3, "validation_tr_at_1"),
-            col("train", 100.0, 1, "train_success"),
-            col("held_out", 100.0, 1, "held_out_success"),
+            success_col("train"), success_col("held_out"),
             "/".join(str(run["seed"]) for run, _ in members),
             _same(ph.get("fingerprint") for ph in phs)))

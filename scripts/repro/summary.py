@@ -8,14 +8,16 @@ import os
 
 from .curve import write_curve
 from .files import load_yaml, utc_now, write_atomically
-from .numbers import mean_std, ms_text
+from .page import write_index
+from .numbers import interval_cells, mean_std, ms_text, pooled_counts, rate_text
 from .protocol import fraction_label, round_of
 from .run_files import largest_eval, read_evals, read_phase, round_of_any
 from .study import collect_studies, write_study
 
 CURVE = "success_vs_labels.png"
 CSV_HEADER = ["table", "env", "scale", "steps", "labelled_fraction", "method", "k", "phase",
-              "metric", "mean", "std", "n", "runs"]
+              "metric", "mean", "std", "n", "runs", "successes", "trials", "ci_low", "ci_high"]
+
 
 
 def read_run(rdir):
@@ -120,6 +122,10 @@ class _Group:
     def phase_of(self, method):
         return self.protocol.methods[method][1]
 
+    def conditions_on_task(self, method):
+        variant = self.protocol.methods[method][0] if method in self.protocol.methods else None
+        return "model.conditioning=task" in self.protocol.variants.get(variant, [])
+
     def write(self):
         title = "%s, scale %s%s" % (self.env, self.scale,
                                     "" if self.steps is None else ", %s steps" % self.steps)
@@ -133,6 +139,8 @@ class _Group:
     def success(self):
         md = self.md
         md.write("\n### Closed-loop success\n\n")
+        md.write("Mean ± std over seeds; in brackets the 95 % interval (Wilson score) of all "
+                 "seeds' trials pooled.\n\n")
         md.write("| Labelled | Method | k | Train tasks (%) | Held-out tasks (%) | seeds | "
                  "trials per seed |\n|---|---|---|---|---|---|---|\n")
         for (fraction, method, k), recs in self.rows:
@@ -140,30 +148,33 @@ class _Group:
                 md.write("| %s | %s | – | n/a | n/a | – | – |\n" % (
                     fraction_label(fraction), method))
                 continue
-            train, held, trials = self.successes(recs, self.phase_of(method))
+            train, held, trials, counts = self.successes(recs, self.phase_of(method))
             md.write("| %s | %s | %s | %s | %s | %d | %s |\n" % (
                 fraction_label(fraction), method, k if k is not None else "–",
-                ms_text(train, 100.0), ms_text(held, 100.0), mean_std(train)[2],
-                ", ".join(str(t) for t in sorted(trials)) or "–"))
-            for metric, vals in (("train_success", train), ("held_out_success", held)):
+                rate_text(train, counts["train"]), rate_text(held, counts["held_out"]),
+                mean_std(train)[2], ", ".join(str(t) for t in sorted(trials)) or "–"))
+            for group, vals in (("train", train), ("held_out", held)):
                 m, s, nn = mean_std(vals)
-                self.csv_row("success", fraction, method, k, "", metric, m, s, nn,
-                             run_names(recs))
+                self.csv_row("success", fraction, method, k, "", group + "_success", m, s, nn,
+                             run_names(recs), *interval_cells(counts[group]))
 
     @staticmethod
     def successes(recs, phase):
-        """Per-seed success on train and held-out tasks (None: no trials), and the trial
-        counts, from each run's largest evaluation of phase."""
-        train, held, trials = [], [], set()
+        """Per-seed success on train and held-out tasks (None: no trials), the trials per
+        seed, and {group: (successes, trials)} pooled, from each run's largest evaluation of
+        phase."""
+        train, held, trials, results = [], [], set(), []
         for rec in recs:
             be = largest_eval(rec["_evals"], phase)
             if not be:
                 continue
             trials.add(be[0])
+            results.append(be[2])
             for s in be[2].get("per_seed", []):
                 train.append(s["train"]["success"] if s["train"]["trials"] else None)
                 held.append(s["held_out"]["success"] if s["held_out"]["trials"] else None)
-        return train, held, trials
+        counts = {g: pooled_counts(results, g) for g in ("train", "held_out")}
+        return train, held, trials, counts
 
     def na_notes(self):
         na = sorted({(f, m) for (f, m, _), recs in self.rows if not recs})
@@ -178,8 +189,12 @@ class _Group:
         md.write("\n### Trajectory retrieval (encoder of the method's model)\n\n")
         md.write("| Labelled | Method | k | %s | seeds |\n|---|---|---|%s---|\n" % (
             " | ".join("TR@%d" % kk for kk in ks), "---|" * len(ks)))
+        task_conditioned = []
         for (fraction, method, k), recs in self.rows:
             if not recs:
+                continue
+            if self.conditions_on_task(method):
+                task_conditioned.append(method)
                 continue
             phase = self.phase_of(method)
             cells = []
@@ -193,6 +208,9 @@ class _Group:
             md.write("| %s | %s | %s | %s | %d |\n" % (
                 fraction_label(fraction), method, k if k is not None else "–",
                 " | ".join(cells), len(present)))
+        for method in sorted(set(task_conditioned)):
+            md.write("\n%s has no row: it is conditioned on the task id, so its demo encoder "
+                     "is neither trained by a loss nor used.\n" % method)
 
     def iterative(self):
         it = {}
@@ -208,7 +226,8 @@ class _Group:
                       "with its true task. TR@k: the phase's encoder over every demo (– where "
                       "k is not a reported k). Val. TR@1: TR@1 among the labels file's "
                       "validation demos, the quantity the stopping rule watches. Success: "
-                      "closed loop, mean ± std over seeds. Rule stops here: the seeds whose "
+                      "closed loop, mean ± std over seeds (the pooled trials' 95 % "
+                      "interval). Rule stops here: the seeds whose "
                       "rounds `--stop-on-validation-tr` would end after this student (the "
                       "first whose val. TR@1 is not above its teacher's; the study trains "
                       "every round).\n\n"
@@ -234,11 +253,12 @@ class _Group:
                 continue
             cells = []
 
-            def add(name, metric, vals, scale=1.0, digits=3):
-                cells.append(ms_text(vals, scale, digits))
+            def add(name, metric, vals, scale=1.0, digits=3, counts=None):
+                cells.append(rate_text(vals, counts, scale, digits) if counts
+                             else ms_text(vals, scale, digits))
                 m, s, nn = mean_std(vals)
                 self.csv_row("iterative", fraction, variant, k, name, metric, m, s, nn,
-                             run_names(present))
+                             run_names(present), *interval_cells(counts or (0, 0)))
 
             if r:
                 add("relabel_round_%d" % r, "tr_at_k", [
@@ -249,9 +269,9 @@ class _Group:
             add(phase, "tr_at_k", [rec["_phases"][phase]["tr"].get(k) for rec in present])
             add(phase, "validation_tr1",
                 [rec["_phases"][phase].get("validation_tr1") for rec in present])
-            train, held, _ = self.successes(present, phase)
-            add(phase, "train_success", train, 100.0, 1)
-            add(phase, "held_out_success", held, 100.0, 1)
+            train, held, _, counts = self.successes(present, phase)
+            add(phase, "train_success", train, 100.0, 1, counts["train"])
+            add(phase, "held_out_success", held, 100.0, 1, counts["held_out"])
             cells.append("%d of %d" % (known.count(r), len(known)) if r and known else "–")
             self.md.write("| %s | %s | %s | %s | %s | %d |\n" % (
                 fraction_label(fraction), variant, k, phase.replace("_", " "),
@@ -315,7 +335,10 @@ def render(runs, protocol, studies=None):
     rows_csv = []
     md.write("# Results\n\nRegenerated by `scripts/reproduce.py` from the files under "
              "`results/<env>/<run>/` (%s). Success: closed-loop success rate in %%, mean ± "
-             "sample std over seeds (one value: one seed). TR@k: trajectory retrieval over "
+             "sample std over seeds (one value: one seed), and in brackets the 95 %% interval "
+             "(Wilson score) of the trials of all seeds pooled: it covers the chance in which "
+             "trials succeed, not how much another training seed would differ (the ± std "
+             "says that). TR@k: trajectory retrieval over "
              "every dataset demo (k capped at N - 1). Protocol: README, \"Reproducing the "
              "results\".\n" % utc_now())
     if not runs and not studies:
@@ -332,15 +355,18 @@ def csv_text(rows):
     w = csv.writer(out, lineterminator="\n")
     w.writerow(CSV_HEADER)
     for row in rows:
+        row = list(row) + [None] * (len(CSV_HEADER) - len(row))
         w.writerow(["" if v is None else ("%.6g" % v if isinstance(v, float) else v)
                     for v in row])
     return out.getvalue()
 
 
 def write_summary(results, protocol):
-    """Rewrites <results>/summary.md and summary.csv from whatever runs exist."""
+    """Rewrites <results>/summary.md and summary.csv from whatever runs exist, each run's
+    report page and the index page of them all."""
     md, rows = render(collect_runs(results), protocol, collect_studies(results))
     os.makedirs(results, exist_ok=True)
     write_atomically(os.path.join(results, "summary.md"), md)
     write_atomically(os.path.join(results, "summary.csv"), csv_text(rows))
     write_curve(results, rows, protocol, os.path.join(results, CURVE))
+    write_index(results)

@@ -166,7 +166,9 @@ class FakeCommands:
         res = {"config": {"trials_per_group": trials}, "compute_seconds": 2.0,
                "summary": {"train": {"mean": 0.75}, "held_out": {"mean": 0.5}},
                "per_seed": [{"seed": int(launch_arg(cmd, "seeds")),
-                             "train": {"trials": trials, "success": 0.75},
-                             "held_out": {"trials": trials, "success": 0.5}}],
+                             "train": {"trials": trials, "success": 0.75,
+                                       "successes": round(0.75 * trials)},
+                             "held_out": {"trials": trials, "success": 0.5,
+                                          "successes": round(0.5 * trials)}}],
                "trials": []}
         write(os.path.join(out, "results.json"), json.dumps(res))

@@ -112,7 +112,8 @@ class ResumeTest(unittest.TestCase):
                   "eval_student_1_4trials/results.json", "eval_teacher_4trials/results.md"]:
             self.assertTrue(os.path.isfile(os.path.join(rdir, f)), f)
         with open(os.path.join(self.results, "summary.md")) as f:
-            self.assertIn("| 50 % | +Contrastive+Relabel | 3 | 75.0 | 50.0 | 1 | 4 |", f.read())
+            self.assertIn("| 50 % | +Contrastive+Relabel | 3 | 75.0 (30.1–95.4) | "
+                          "50.0 (15.0–85.0) | 1 | 4 |", f.read())
 
     def test_variant_pipeline_args_reach_the_pipeline(self):
         rc, fake, _ = self.invoke(["--subset", "full", "--scale", "tiny", "--env", "pointmass",

@@ -38,8 +38,10 @@ def add_relabel(sdir, rnd, pairs, precision, selection="knn", k=10):
 def add_eval(sdir, name, trials, train, held):
     write(os.path.join(sdir, name, "results.json"), json.dumps({
         "config": {"trials_per_group": trials},
-        "per_seed": [{"train": {"trials": trials, "success": train},
-                      "held_out": {"trials": trials, "success": held}}]}))
+        "per_seed": [{"train": {"trials": trials, "success": train,
+                                "successes": round(train * trials)},
+                      "held_out": {"trials": trials, "success": held,
+                                   "successes": round(held * trials)}}]}))
 
 
 def make_study(results):
@@ -85,9 +87,10 @@ class StudyTest(unittest.TestCase):
         rows = [line for line in md.splitlines() if line.startswith("| w05")]
         self.assertEqual(rows, [
             "| w05_knn_f15 | 15 % | teacher | 0.5 | – | – | – | – | 0.700 ± 0.141 | "
-            "0.700 ± 0.141 | 20.0 ± 0.0 | 10.0 ± 0.0 | 0/1 | fp1 |",
+            "0.700 ± 0.141 | 20.0 ± 0.0 (15.0–26.1) | 10.0 ± 0.0 (6.6–14.9) | 0/1 | fp1 |",
             "| w05_knn_f15 | 15 % | student_1 | 0.5 | knn | 10 | 100 | 0.600 ± 0.141 | "
-            "0.800 ± 0.141 | 0.750 ± 0.141 | 80.0 ± 14.1 | 50.0 ± 0.0 | 0/1 | fp1 |",
+            "0.800 ± 0.141 | 0.750 ± 0.141 | 80.0 ± 14.1 (73.9–85.0) | 50.0 ± 0.0 (43.1–56.9) | "
+            "0/1 | fp1 |",
             "| w05_knn_f15 | 15 % | student_2 | 0.5 | knn | 50 | 500 | 0.900 | 0.950 | "
             "0.900 | – | – | 0 | fp1 |",
             # Seed 0's better validation student; seed 1 has one student, nothing to choose.
@@ -101,12 +104,13 @@ class StudyTest(unittest.TestCase):
         write_summary(self.results, PROTOCOL)
         rows = self.read("summary.csv").splitlines()
         runs = "w05_knn_f15_seed0 w05_knn_f15_seed1"
+        # Success rows carry the pooled trials (2 seeds x 100) and their 95 % interval.
         for row in ["study,pointmass,,,0.15,w05_knn_f15,,student_1,pair_precision,0.6,"
-                    "0.141421,2," + runs,
+                    "0.141421,2," + runs + ",,,,",
                     "study,pointmass,,,0.15,w05_knn_f15,,student_1,train_success,0.8,"
-                    "0.141421,2," + runs,
+                    "0.141421,2," + runs + ",160,200,0.739145,0.849548",
                     "study,pointmass,,,0.15,w05_knn_f15,,student_2,held_out_success,,,0,"
-                    "w05_knn_f15_seed0"]:
+                    "w05_knn_f15_seed0,,,,"]:
             self.assertIn(row, rows)
         # The teacher has no pairs: no pair_precision row for it.
         self.assertFalse([r for r in rows if ",teacher,pair_precision," in r])

@@ -14,6 +14,7 @@ find_package(catkin REQUIRED COMPONENTS cv_bridge geometry_msgs image_transport 
 find_package(Torch REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 # The bag layout check unpacks chunks itself (lz4 frames, bz2).
 find_package(BZip2 REQUIRED)
 find_library(LZ4_LIBRARY lz4)
@@ -63,7 +64,7 @@ target_link_libraries(ssosil_learning_train PUBLIC ssosil_learning_model ssosil_
 target_link_libraries(ssosil_learning_relabel PUBLIC ssosil_learning_model
   ssosil_learning_distributed PRIVATE ${TORCH_LIBRARIES} faiss OpenMP::OpenMP_CXX yaml-cpp)
 target_link_libraries(ssosil_learning_policy PUBLIC ssosil_learning_model
-  PRIVATE ${TORCH_LIBRARIES} ${OpenCV_LIBS})
+  PRIVATE ${TORCH_LIBRARIES} ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
 target_link_libraries(ssosil_learning_pipeline PUBLIC ssosil_learning_train ssosil_learning_relabel
   PRIVATE yaml-cpp)
 foreach(layer model distributed train relabel policy pipeline)
@@ -151,7 +152,8 @@ if(CATKIN_ENABLE_TESTING)
     catkin_add_gtest(${PROJECT_NAME}_${name} ${src} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
     # These tests define no main(): gtest_main provides it.
     target_link_libraries(${PROJECT_NAME}_${name} GTest::gtest_main ${layer_libraries}
-                          ${TORCH_LIBRARIES} ${catkin_LIBRARIES} ${OpenCV_LIBS} yaml-cpp)
+                          ${TORCH_LIBRARIES} ${catkin_LIBRARIES} ${OpenCV_LIBS} yaml-cpp
+                          nlohmann_json::nlohmann_json)
     target_include_directories(${PROJECT_NAME}_${name} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS}
                                ${ssosil_testing_INCLUDE_DIRS})
     target_compile_options(${PROJECT_NAME}_${name} PRIVATE ${TORCH_CXX_FLAGS})

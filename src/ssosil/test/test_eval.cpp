@@ -114,11 +114,12 @@ TEST(EvalLaunch, TrainedPolicySucceedsWellAboveRandom) {
 
   // The result files record config, checkpoint, seeds, dataset fingerprint, commit, time.
   const std::string json = readFile(work + "/eval_policy/results.json");
-  for (const char* key : {"\"config\"", "\"checkpoints\"", "\"seeds\": [0, 1]",
-                          "\"dataset_fingerprint\"", "\"git_commit\"", "\"compute_seconds\""})
+  for (const char* key : {"\"config\"", "\"checkpoints\"", "\"seeds\"", "\"dataset_fingerprint\"",
+                          "\"git_commit\"", "\"compute_seconds\"", "\"ci95\""})
     EXPECT_NE(json.find(key), std::string::npos) << key;
   const std::string md = readFile(work + "/eval_policy/results.md");
   EXPECT_NE(md.find("| one-shot (checkpoint) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("/60, 95 % CI "), std::string::npos) << "2 seeds x 30 trials pooled: " << md;
   EXPECT_NE(md.find("/run"), std::string::npos);
   EXPECT_EQ(lineCount(work + "/eval_policy/trials.csv"), 1 + 2 * 30);
 }

@@ -108,6 +108,9 @@ class EvaluatorNode {
     report.compute_seconds = secondsSince(t0);
     for (const std::string& path : writeEvalReport(report))
       ROS_INFO("evaluator: wrote %s", path.c_str());
+    ROS_INFO("evaluator: all seeds: train %s, held_out %s",
+             successText(report.pooledTrain()).c_str(),
+             successText(report.pooledHeldOut()).c_str());
     std::cout << formatMarkdown(report) << std::flush;
     int failed = 0;
     for (const auto& t : report.trials) failed += t.error.empty() ? 0 : 1;
@@ -177,15 +180,15 @@ class EvaluatorNode {
                const DemoDataset& demos, EvalReport& report) {
     const auto seed_t0 = Clock::now();
     auto last_log = Clock::now();
-    std::map<std::string, std::pair<int, int>> so_far;  // group -> (successes, trials)
+    std::map<std::string, GroupRate> so_far;
     std::size_t done = 0;
     for (const EvalTrial& trial : plan) {
       if (!ros::ok()) throw LearningError("interrupted");
       TrialResult r = runTrial(trial, runner, demos);
       report.total_steps += r.steps;
-      auto& g = so_far[trial.group];
-      g.first += r.success ? 1 : 0;
-      g.second += 1;
+      GroupRate& g = so_far[trial.group];
+      g.successes += r.success ? 1 : 0;
+      g.trials += 1;
       if (!r.error.empty())
         ROS_WARN("evaluator: seed %d %s trial %d (task %d): %s", seed, trial.group.c_str(),
                  trial.index, trial.task_id, r.error.c_str());
@@ -201,14 +204,10 @@ class EvaluatorNode {
              progressText(so_far).c_str());
   }
 
-  static std::string progressText(const std::map<std::string, std::pair<int, int>>& so_far) {
+  static std::string progressText(const std::map<std::string, GroupRate>& so_far) {
     std::string out;
-    for (const auto& [group, g] : so_far) {
-      char buf[96];
-      std::snprintf(buf, sizeof(buf), "%s%s %d/%d (%.0f %%)", out.empty() ? "" : ", ",
-                    group.c_str(), g.first, g.second, g.second ? 100.0 * g.first / g.second : 0.0);
-      out += buf;
-    }
+    for (const auto& [group, g] : so_far)
+      out += (out.empty() ? "" : ", ") + group + " " + successText(g);
     return out;
   }
 

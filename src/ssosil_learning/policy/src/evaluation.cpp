@@ -3,23 +3,13 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
-#include <ctime>
-#include <filesystem>
-#include <fstream>
-#include <iomanip>
-#include <limits>
 #include <map>
-#include <sstream>
 
 #include "ssosil_learning/data/labels.h"
 #include "ssosil_learning/util/errors.h"
-#include "ssosil_learning/util/run_files.h"
 
 namespace ssosil_learning {
-
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -31,159 +21,6 @@ std::string trim(const std::string& s) {
   if (b == std::string::npos) return "";
   const auto e = s.find_last_not_of(" \t\n\r[]\"'");
   return s.substr(b, e - b + 1);
-}
-
-std::string jsonEscape(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      case '\r':
-        out += "\\r";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof(buf), "\\u%04x", c);
-          out += buf;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
-}
-
-std::string jsonNumber(double v) {
-  if (!std::isfinite(v)) return "null";
-  std::ostringstream os;
-  os << std::setprecision(10) << v;
-  return os.str();
-}
-
-std::string percent(double rate) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.1f", 100.0 * rate);
-  return buf;
-}
-
-std::string meanStdText(const MeanStd& m) {
-  if (m.n == 0) return "n/a";
-  return percent(m.mean) + " ± " + percent(m.std) + " %";
-}
-
-std::string joined(const std::vector<std::string>& v, const std::string& sep) {
-  std::string out;
-  for (std::size_t i = 0; i < v.size(); ++i) out += (i ? sep : "") + v[i];
-  return out;
-}
-
-std::string joinedInts(const std::vector<int>& v, const std::string& sep) {
-  std::vector<std::string> s;
-  for (int x : v) s.push_back(std::to_string(x));
-  return joined(s, sep);
-}
-
-// Empty for NaN (a CSV cell with no value).
-std::string csvNumber(double v) { return std::isfinite(v) ? jsonNumber(v) : std::string(); }
-
-double median(std::vector<double> v) {
-  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
-  std::sort(v.begin(), v.end());
-  const std::size_t h = v.size() / 2;
-  return v.size() % 2 ? v[h] : 0.5 * (v[h - 1] + v[h]);
-}
-
-// results.md section: where the failed pointmass episodes of each group ended. Empty when
-// no trial has positions (pinpad, or a sim without the state topic).
-std::string failedEpisodesText(const EvalReport& r) {
-  std::ostringstream os;
-  bool any = false;
-  for (const char* group : {"train", "held_out"}) {
-    int failed = 0, at_distractor = 0;
-    std::vector<double> final_target, closest;
-    for (const TrialResult& t : r.trials) {
-      if (t.trial.group != group || t.success || !std::isfinite(t.final_target_distance)) continue;
-      ++failed;
-      if (t.final_distractor_distance < t.final_target_distance) ++at_distractor;
-      final_target.push_back(t.final_target_distance);
-      closest.push_back(t.min_target_distance);
-    }
-    if (failed == 0) continue;
-    if (!any)
-      os << "\nWhere failed episodes ended (pointmass; distances in m from the sim's state):\n\n"
-            "| group | failed | ended nearer the distractor | median final distance to target | "
-            "median closest approach to target |\n|---|---|---|---|---|\n";
-    any = true;
-    char buf[160];
-    std::snprintf(buf, sizeof(buf), "| %s | %d | %d (%.1f %%) | %.3f | %.3f |\n", group, failed,
-                  at_distractor, 100.0 * at_distractor / failed, median(final_target),
-                  median(closest));
-    os << buf;
-  }
-  return os.str();
-}
-
-std::string ruleText(const SuccessRule& rule) {
-  std::ostringstream os;
-  if (rule.hold_steps > 0)
-    os << rule.hold_steps << " consecutive steps within " << rule.radius
-       << " m of the target, step limit " << rule.max_steps;
-  else if (rule.max_steps > 0)
-    os << "the env's own, step limit " << rule.max_steps;
-  else
-    os << "-";
-  return os.str();
-}
-
-// Pointmass: the success rate beside the rates under earlier rules, pooled over seeds.
-std::string ruleComparisonText(const EvalReport& r) {
-  if (!(r.rule.radius > 0)) return "";
-  std::ostringstream os;
-  os << "\nSuccess beside earlier rules (pointmass, all seeds pooled; every trial runs to the "
-        "step limit):\n\n| group | success ("
-     << r.rule.hold_steps << " steps on the target) | ends on the target at step "
-     << r.rule.max_steps << " | ever within " << r.rule.radius
-     << " m | median step of success |\n|---|---|---|---|---|\n";
-  for (const char* group : {"train", "held_out"}) {
-    GroupRate g;
-    std::vector<double> success_steps;
-    for (const auto& s : r.seeds) {
-      const GroupRate& x = std::string(group) == "held_out" ? s.held_out : s.train;
-      g.trials += x.trials;
-      g.successes += x.successes;
-      g.ends_on_target += x.ends_on_target;
-      g.ever_within += x.ever_within;
-    }
-    for (const TrialResult& t : r.trials)
-      if (t.trial.group == group && t.success_step > 0) success_steps.push_back(t.success_step);
-    if (g.trials == 0) continue;
-    auto pct = [&](int n) { return percent(static_cast<double>(n) / g.trials); };
-    os << "| " << group << " | " << pct(g.successes) << " % | " << pct(g.ends_on_target) << " % | "
-       << pct(g.ever_within) << " % | ";
-    if (success_steps.empty())
-      os << "-";
-    else
-      os << median(success_steps);
-    os << " |\n";
-  }
-  const int other = trialsWithOtherDemoRule(r);
-  if (other > 0)
-    os << "\nWarning: " << other << " trials were conditioned on demos recorded under another "
-       << "success hold than " << r.rule.hold_steps << " steps (their final frames may not show "
-       << "the agent on the target).\n";
-  return os.str();
 }
 
 }  // namespace
@@ -337,6 +174,26 @@ MeanStd EvalReport::heldOut() const {
   return meanStd(v);
 }
 
+GroupRate& GroupRate::operator+=(const GroupRate& o) {
+  trials += o.trials;
+  successes += o.successes;
+  ends_on_target += o.ends_on_target;
+  ever_within += o.ever_within;
+  return *this;
+}
+
+GroupRate EvalReport::pooledTrain() const {
+  GroupRate g;
+  for (const auto& s : seeds) g += s.train;
+  return g;
+}
+
+GroupRate EvalReport::pooledHeldOut() const {
+  GroupRate g;
+  for (const auto& s : seeds) g += s.held_out;
+  return g;
+}
+
 std::vector<SeedResult> aggregate(const EvalConfig& config, const std::vector<TrialResult>& trials,
                                   const SuccessRule& rule) {
   std::vector<SeedResult> out;
@@ -368,187 +225,6 @@ int trialsWithOtherDemoRule(const EvalReport& r) {
              ? 1
              : 0;
   return n;
-}
-
-std::string formatMarkdown(const EvalReport& r) {
-  const EvalConfig& c = r.config;
-  std::ostringstream os;
-  os << "# Closed-loop evaluation: " << c.env << ", policy " << c.policy << "\n\n";
-  os << "| policy | train tasks success | held-out tasks success | seeds | trials per seed |\n";
-  os << "|---|---|---|---|---|\n";
-  os << "| "
-     << (c.policy == "random" ? "random"
-         : r.oracle           ? "oracle (true task)"
-                              : "one-shot (checkpoint)")
-     << " | " << meanStdText(r.train()) << " | " << meanStdText(r.heldOut()) << " | "
-     << joinedInts(c.seeds, ", ") << " | " << c.trials << " per group |\n\n";
-  os << "Mean ± sample standard deviation over seeds. Each trial conditions the policy on one "
-        "demo never used in training (labels' validation / held_out sections) and runs a fresh "
-        "episode of that demo's task.\n\n";
-  os << "| seed | checkpoint | train | held-out | seconds |\n|---|---|---|---|---|\n";
-  for (const auto& s : r.seeds) {
-    os << "| " << s.seed << " | " << (s.checkpoint.empty() ? "-" : s.checkpoint) << " | "
-       << s.train.successes << "/" << s.train.trials << " (" << percent(s.train.rate()) << " %) | ";
-    if (s.held_out.trials > 0)
-      os << s.held_out.successes << "/" << s.held_out.trials << " (" << percent(s.held_out.rate())
-         << " %)";
-    else
-      os << "n/a";
-    os << " | " << std::fixed << std::setprecision(1) << s.seconds << std::defaultfloat << " |\n";
-  }
-  os << ruleComparisonText(r);
-  os << failedEpisodesText(r);
-  os << "\n- env: " << c.env << "\n- policy: " << c.policy
-     << "\n- checkpoints: " << (r.checkpoint_step.empty() ? "-" : r.checkpoint_step)
-     << "\n- dataset: " << c.dataset_dir << "\n- labels: " << c.labels_file
-     << "\n- dataset fingerprint (labels): " << r.dataset_fingerprint
-     << "\n- dataset fingerprint (checkpoint): "
-     << (r.checkpoint_fingerprint.empty() ? "-" : r.checkpoint_fingerprint)
-     << "\n- success rule: " << ruleText(r.rule) << "\n- seeds: " << joinedInts(c.seeds, ",")
-     << "\n- trials: " << c.trials << " per seed and group\n- git commit: " << r.git_commit
-     << "\n- started: " << r.started << "\n- compute time: " << std::fixed << std::setprecision(1)
-     << r.compute_seconds << " s (" << std::setprecision(0) << r.total_steps << " steps)\n";
-  return os.str();
-}
-
-namespace {
-
-// summary.csv: per seed, then mean and std; metadata on every row.
-std::string formatSummaryCsv(const EvalReport& r) {
-  const EvalConfig& c = r.config;
-  std::ostringstream os;
-  os << "row,seed,checkpoint,train_trials,train_successes,train_success,held_out_trials,"
-        "held_out_successes,held_out_success,seconds,train_ends_on_target,train_ever_within,"
-        "held_out_ends_on_target,held_out_ever_within,env,policy,trials_per_group,seeds,"
-        "dataset,labels,dataset_fingerprint,checkpoint_fingerprint,git_commit,"
-        "compute_seconds,started,max_steps,success_hold_steps,success_radius\n";
-  auto meta = [&] {
-    std::ostringstream m;
-    m << csvField(c.env) << "," << c.policy << "," << c.trials << ","
-      << csvField(joinedInts(c.seeds, " ")) << "," << csvField(c.dataset_dir) << ","
-      << csvField(c.labels_file) << "," << r.dataset_fingerprint << "," << r.checkpoint_fingerprint
-      << "," << r.git_commit << "," << jsonNumber(r.compute_seconds) << "," << r.started << ","
-      << r.rule.max_steps << "," << r.rule.hold_steps << "," << jsonNumber(r.rule.radius);
-    return m.str();
-  };
-  for (const auto& s : r.seeds) {
-    os << "seed," << s.seed << "," << csvField(s.checkpoint) << "," << s.train.trials << ","
-       << s.train.successes << "," << jsonNumber(s.train.rate()) << "," << s.held_out.trials << ","
-       << s.held_out.successes << "," << (s.held_out.trials ? jsonNumber(s.held_out.rate()) : "")
-       << "," << jsonNumber(s.seconds) << "," << s.train.ends_on_target << ","
-       << s.train.ever_within << "," << s.held_out.ends_on_target << "," << s.held_out.ever_within
-       << "," << meta() << "\n";
-  }
-  const MeanStd tr = r.train(), ho = r.heldOut();
-  os << "mean,,,,," << jsonNumber(tr.mean) << ",,," << (ho.n ? jsonNumber(ho.mean) : "") << ",,,,,,"
-     << meta() << "\n";
-  os << "std,,,,," << jsonNumber(tr.std) << ",,," << (ho.n ? jsonNumber(ho.std) : "") << ",,,,,,"
-     << meta() << "\n";
-  return os.str();
-}
-
-// trials.csv: one row per trial.
-std::string formatTrialsCsv(const EvalReport& r) {
-  std::ostringstream os;
-  os << "seed,group,trial,task_id,demo,reset_seed,success,steps,seconds,error,"
-        "final_target_distance,final_distractor_distance,min_target_distance,success_step,"
-        "demo_success_hold_steps\n";
-  for (const auto& t : r.trials)
-    os << t.trial.seed << "," << t.trial.group << "," << t.trial.index << "," << t.trial.task_id
-       << "," << csvField(t.trial.demo_file) << "," << t.trial.reset_seed << ","
-       << (t.success ? 1 : 0) << "," << t.steps << "," << jsonNumber(t.seconds) << ","
-       << csvField(t.error) << "," << csvNumber(t.final_target_distance) << ","
-       << csvNumber(t.final_distractor_distance) << "," << csvNumber(t.min_target_distance) << ","
-       << t.success_step << "," << t.demo_success_hold_steps << "\n";
-  return os.str();
-}
-
-// results.json: config, rule, provenance, summary, per seed and per trial.
-std::string formatResultsJson(const EvalReport& r) {
-  const EvalConfig& c = r.config;
-  std::ostringstream os;
-  const MeanStd tr = r.train(), ho = r.heldOut();
-  os << "{\n  \"config\": {\"env\": " << jsonEscape(c.env)
-     << ", \"policy\": " << jsonEscape(c.policy) << ", \"dataset\": " << jsonEscape(c.dataset_dir)
-     << ", \"labels\": " << jsonEscape(c.labels_file) << ", \"trials_per_group\": " << c.trials
-     << ", \"threads\": " << c.threads << ", \"episode_timeout\": " << jsonNumber(c.episode_timeout)
-     << ", \"oracle\": " << (r.oracle ? "true" : "false") << "},\n";
-  os << "  \"success_rule\": {\"max_steps\": " << r.rule.max_steps
-     << ", \"success_hold_steps\": " << r.rule.hold_steps
-     << ", \"success_radius\": " << jsonNumber(r.rule.radius)
-     << ", \"trials_with_demos_of_another_rule\": " << trialsWithOtherDemoRule(r) << "},\n";
-  os << "  \"checkpoints\": [";
-  for (std::size_t i = 0; i < c.checkpoints.size(); ++i)
-    os << (i ? ", " : "") << jsonEscape(c.checkpoints[i]);
-  os << "],\n  \"checkpoint_steps\": " << jsonEscape(r.checkpoint_step) << ",\n";
-  os << "  \"seeds\": [" << joinedInts(c.seeds, ", ") << "],\n";
-  os << "  \"dataset_fingerprint\": " << jsonEscape(r.dataset_fingerprint) << ",\n";
-  os << "  \"checkpoint_dataset_fingerprint\": " << jsonEscape(r.checkpoint_fingerprint) << ",\n";
-  os << "  \"git_commit\": " << jsonEscape(r.git_commit) << ",\n";
-  os << "  \"started\": " << jsonEscape(r.started) << ",\n";
-  os << "  \"compute_seconds\": " << jsonNumber(r.compute_seconds) << ",\n";
-  os << "  \"steps\": " << jsonNumber(r.total_steps) << ",\n";
-  os << "  \"summary\": {\"train\": {\"mean\": " << jsonNumber(tr.mean)
-     << ", \"std\": " << jsonNumber(tr.std) << ", \"seeds\": " << tr.n << "}, \"held_out\": ";
-  if (ho.n)
-    os << "{\"mean\": " << jsonNumber(ho.mean) << ", \"std\": " << jsonNumber(ho.std)
-       << ", \"seeds\": " << ho.n << "}";
-  else
-    os << "null";
-  os << "},\n  \"per_seed\": [\n";
-  for (std::size_t i = 0; i < r.seeds.size(); ++i) {
-    const auto& s = r.seeds[i];
-    os << "    {\"seed\": " << s.seed << ", \"checkpoint\": " << jsonEscape(s.checkpoint)
-       << ", \"train\": {\"trials\": " << s.train.trials << ", \"successes\": " << s.train.successes
-       << ", \"success\": " << jsonNumber(s.train.rate())
-       << ", \"ends_on_target\": " << s.train.ends_on_target
-       << ", \"ever_within\": " << s.train.ever_within
-       << "}, \"held_out\": {\"trials\": " << s.held_out.trials
-       << ", \"successes\": " << s.held_out.successes
-       << ", \"ends_on_target\": " << s.held_out.ends_on_target
-       << ", \"ever_within\": " << s.held_out.ever_within
-       << ", \"success\": " << (s.held_out.trials ? jsonNumber(s.held_out.rate()) : "null")
-       << "}, \"seconds\": " << jsonNumber(s.seconds) << "}" << (i + 1 < r.seeds.size() ? "," : "")
-       << "\n";
-  }
-  os << "  ],\n  \"trials\": [\n";
-  for (std::size_t i = 0; i < r.trials.size(); ++i) {
-    const auto& t = r.trials[i];
-    os << "    {\"seed\": " << t.trial.seed << ", \"group\": " << jsonEscape(t.trial.group)
-       << ", \"trial\": " << t.trial.index << ", \"task_id\": " << t.trial.task_id
-       << ", \"demo\": " << jsonEscape(t.trial.demo_file)
-       << ", \"reset_seed\": " << t.trial.reset_seed
-       << ", \"success\": " << (t.success ? "true" : "false") << ", \"steps\": " << t.steps
-       << ", \"seconds\": " << jsonNumber(t.seconds) << ", \"error\": " << jsonEscape(t.error)
-       << ", \"final_target_distance\": " << jsonNumber(t.final_target_distance)
-       << ", \"final_distractor_distance\": " << jsonNumber(t.final_distractor_distance)
-       << ", \"min_target_distance\": " << jsonNumber(t.min_target_distance)
-       << ", \"success_step\": " << t.success_step
-       << ", \"demo_success_hold_steps\": " << t.demo_success_hold_steps << "}"
-       << (i + 1 < r.trials.size() ? "," : "") << "\n";
-  }
-  os << "  ]\n}\n";
-  return os.str();
-}
-
-}  // namespace
-
-std::vector<std::string> writeEvalReport(const EvalReport& r) {
-  const EvalConfig& c = r.config;
-  std::error_code ec;
-  fs::create_directories(c.out_dir, ec);
-  if (!fs::is_directory(c.out_dir, ec)) throw DataError("cannot create " + c.out_dir);
-  const fs::path out(c.out_dir);
-  std::vector<std::string> written;
-  for (const auto& [name, text] :
-       {std::pair<const char*, std::string>{"results.md", formatMarkdown(r)},
-        {"summary.csv", formatSummaryCsv(r)},
-        {"trials.csv", formatTrialsCsv(r)},
-        {"results.json", formatResultsJson(r)}}) {
-    writeFileAtomically((out / name).string(), text);
-    written.push_back((out / name).string());
-  }
-  return written;
 }
 
 void notePositions(TrialResult& r, const PointmassPositions& p) {

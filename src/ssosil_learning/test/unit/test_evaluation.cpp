@@ -7,6 +7,9 @@
 #include <iterator>
 #include <map>
 #include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "bag_fixtures.h"
 #include "ssosil_learning/data/labels.h"
@@ -42,6 +45,26 @@ LabelSet exampleLabels() {
 std::string readFile(const fs::path& p) {
   std::ifstream in(p);
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// The row of summary.csv whose first cell is `row`, as column -> cell (no quoted commas in
+// the rows these tests read).
+std::map<std::string, std::string> summaryRow(const std::string& csv, const std::string& row) {
+  std::istringstream in(csv);
+  std::string header, line;
+  std::getline(in, header);
+  std::vector<std::string> names;
+  std::istringstream hs(header);
+  for (std::string f; std::getline(hs, f, ',');) names.push_back(f);
+  while (std::getline(in, line)) {
+    if (line.rfind(row + ",", 0) != 0) continue;
+    std::map<std::string, std::string> cells;
+    std::istringstream ls(line);
+    std::size_t i = 0;
+    for (std::string f; i < names.size() && std::getline(ls, f, ','); ++i) cells[names[i]] = f;
+    return cells;
+  }
+  return {};
 }
 
 }  // namespace
@@ -199,14 +222,37 @@ TEST(Evaluation, WritesMarkdownCsvAndJsonWithTheirProvenance) {
     for (const char* needle : {"feedface", "0123abcd", "12.5", "/runs/pm", "/data/pm"})
       EXPECT_NE(text.find(needle), std::string::npos) << f << " lacks " << needle;
   }
-  const std::string json = readFile(tmp.file("out/results.json"));
-  EXPECT_NE(json.find("\"seeds\": [0, 1, 2]"), std::string::npos);
-  EXPECT_NE(json.find("\"held_out\": null"), std::string::npos);
-  EXPECT_NE(json.find("a,\\\"b\\\".bag"), std::string::npos) << "JSON strings are escaped";
+  const auto json = nlohmann::json::parse(readFile(tmp.file("out/results.json")));
+  EXPECT_EQ(json["seeds"], nlohmann::json({0, 1, 2}));
+  EXPECT_TRUE(json["summary"]["held_out"].is_null());
+  EXPECT_EQ(json["trials"][0]["demo"], "a,\"b\".bag") << "JSON strings round-trip";
+  // Pooled over seeds: 4 of 6 train trials, with their interval.
+  const auto& pooled = json["summary"]["train"]["pooled"];
+  EXPECT_EQ(pooled["trials"], 6);
+  EXPECT_EQ(pooled["successes"], 4);
+  const RateInterval ci = wilsonInterval(4, 6);
+  EXPECT_DOUBLE_EQ(pooled["ci95"][0].get<double>(), ci.low);
+  EXPECT_DOUBLE_EQ(pooled["ci95"][1].get<double>(), ci.high);
+  EXPECT_NE(md.find("66.7 ± 28.9 % (4/6, 95 % CI 30.0-90.3 %)"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 2/2 (100.0 %; 34.2-100.0 %) |"), std::string::npos) << md;
   const std::string trials = readFile(tmp.file("out/trials.csv"));
   EXPECT_NE(trials.find("\"a,\"\"b\"\".bag\""), std::string::npos) << "CSV fields are quoted";
   const std::string summary = readFile(tmp.file("out/summary.csv"));
-  EXPECT_EQ(std::count(summary.begin(), summary.end(), '\n'), 1 + 3 + 2);
+  EXPECT_EQ(std::count(summary.begin(), summary.end(), '\n'), 1 + 3 + 3);
+  auto row = summaryRow(summary, "pooled");
+  EXPECT_EQ(row["train_trials"], "6");
+  EXPECT_EQ(row["train_successes"], "4");
+  EXPECT_NEAR(std::stod(row["train_ci_low"]), ci.low, 1e-9);
+  EXPECT_NEAR(std::stod(row["train_ci_high"]), ci.high, 1e-9);
+  EXPECT_EQ(row["held_out_trials"], "0");
+  EXPECT_EQ(row["held_out_ci_low"], "");
+  EXPECT_EQ(row["env"], "pointmass") << "the metadata columns line up";
+  row = summaryRow(summary, "mean");
+  EXPECT_NEAR(std::stod(row["train_success"]), 2.0 / 3, 1e-9);
+  EXPECT_EQ(row["env"], "pointmass");
+  row = summaryRow(summary, "seed");
+  EXPECT_EQ(row["train_success"], "0.5");
+  EXPECT_EQ(row["interval"], "wilson 95 %");
 }
 
 TEST(Evaluation, RecordsWhereEpisodesEnd) {
@@ -310,9 +356,10 @@ TEST(Evaluation, ReportsSuccessBesideEarlierRules) {
   EXPECT_NE(md.find("10 consecutive steps within 0.1 m of the target, step limit 50"),
             std::string::npos)
       << md;
-  const std::string json = readFile(tmp.file("out/results.json"));
-  EXPECT_NE(json.find("\"success_hold_steps\": 10"), std::string::npos) << json;
-  EXPECT_NE(json.find("\"ends_on_target\": 2"), std::string::npos) << json;
+  const auto json = nlohmann::json::parse(readFile(tmp.file("out/results.json")));
+  EXPECT_EQ(json["success_rule"]["success_hold_steps"], 10);
+  EXPECT_EQ(json["per_seed"][0]["train"]["ends_on_target"], 2);
+  EXPECT_EQ(json["summary"]["train"]["pooled"]["ever_within"], 3);
   const std::string summary = readFile(tmp.file("out/summary.csv"));
   EXPECT_NE(summary.find("max_steps,success_hold_steps,success_radius"), std::string::npos);
 }

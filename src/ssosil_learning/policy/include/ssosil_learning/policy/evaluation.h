@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "ssosil_learning/policy/success_interval.h"
+
 namespace ssosil_learning {
 
 struct LabelSet;
@@ -109,7 +111,12 @@ struct GroupRate {
   int ends_on_target = 0;
   int ever_within = 0;
   double rate() const { return trials > 0 ? static_cast<double>(successes) / trials : 0.0; }
+  RateInterval interval() const { return wilsonInterval(successes, trials); }
+  GroupRate& operator+=(const GroupRate& other);
 };
+
+// "87.0 % (87/100, 95 % CI 79.0-92.2 %)"; "n/a" without trials.
+std::string successText(const GroupRate& g);
 
 struct SeedResult {
   int seed = 0;
@@ -144,6 +151,9 @@ struct EvalReport {
 
   MeanStd train() const;
   MeanStd heldOut() const;  // n = 0 when no held-out trials ran
+  // The trials of all seeds together (their interval is the one the results report).
+  GroupRate pooledTrain() const;
+  GroupRate pooledHeldOut() const;
 };
 
 // Aggregates trial results per seed (in config.seeds order); `rule.radius` > 0 also counts
@@ -153,10 +163,11 @@ std::vector<SeedResult> aggregate(const EvalConfig& config, const std::vector<Tr
 // Trials conditioned on a demo recorded under another hold than `rule`'s (pointmass).
 int trialsWithOtherDemoRule(const EvalReport& report);
 
-// results.md (table: train / held-out success, mean ± std over seeds, then the per-seed
-// rows and the run's metadata), summary.csv (one row per seed plus a "mean" and a "std"
-// row, each carrying the metadata columns), trials.csv (one row per episode) and
-// results.json (everything). Returns the paths written. Throws DataError.
+// results.md (table: train / held-out success, mean ± std over seeds and the pooled trials
+// with their 95 % interval, then the per-seed rows and the run's metadata), summary.csv
+// (one row per seed plus a "pooled", a "mean" and a "std" row, each carrying the metadata
+// columns), trials.csv (one row per episode) and results.json (everything). Returns the
+// paths written (results.json last). Throws DataError. In eval_report.cpp.
 std::vector<std::string> writeEvalReport(const EvalReport& report);
 std::string formatMarkdown(const EvalReport& report);
 
