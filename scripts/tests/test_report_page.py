@@ -15,9 +15,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from selenium import webdriver  # noqa: E402
-from selenium.webdriver.chrome.service import Service  # noqa: E402
 from selenium.webdriver.common.by import By  # noqa: E402
+
+from tests.browser import chromium, media_state  # noqa: E402
 
 
 def write(path, text):
@@ -100,25 +100,18 @@ class ReportPageTest(unittest.TestCase):
         make_pipeline_run(os.path.join(self.root, "pinpad", "second_seed4"), evaluated=False)
         index = write_index(self.root)
         self.assertEqual(os.path.basename(index), INDEX)
-        options = webdriver.ChromeOptions()
-        for arg in ("--headless=new", "--no-sandbox", "--disable-gpu",
-                    "--disable-dev-shm-usage"):
-            options.add_argument(arg)
-        driver = webdriver.Chrome(service=Service("/usr/bin/chromedriver"), options=options)
+        driver = chromium()
         try:
-            driver.set_page_load_timeout(60)
             driver.get("file://" + index)
             links = driver.find_elements(By.TAG_NAME, "a")
             self.assertEqual(sorted(a.text for a in links),
                              ["pinpad/second_seed4", "pinpad/tiny_seed3"])
             next(a for a in links if a.text == "pinpad/tiny_seed3").click()
             self.assertTrue(driver.current_url.endswith("/tiny_seed3/" + PAGE))
-            images = driver.find_elements(By.TAG_NAME, "img")
-            self.assertEqual(len(images), 3)  # two loss curves and the t-SNE picture
-            for img in images:
-                self.assertTrue(driver.execute_script(
-                    "return arguments[0].complete && arguments[0].naturalWidth > 0", img),
-                    img.get_attribute("src"))
+            media = media_state(driver)
+            self.assertEqual(len(media["images"]), 3)  # two loss curves and the t-SNE picture
+            for img in media["images"]:
+                self.assertTrue(img["loaded"], img["src"])
             phases = [r.find_elements(By.TAG_NAME, "td")[0].text
                       for r in driver.find_elements(By.CSS_SELECTOR, "table tr")[1:]
                       if r.find_elements(By.TAG_NAME, "td")]
@@ -128,9 +121,8 @@ class ReportPageTest(unittest.TestCase):
             os.remove(os.path.join(self.run, "report", "tsne.png"))
             driver.refresh()
             self.assertEqual(len(driver.find_elements(By.TAG_NAME, "img")), 2)
-            missing = driver.find_elements(By.CLASS_NAME, "missing")
-            self.assertTrue(any("tsne.png" in m.text for m in missing),
-                            [m.text for m in missing])
+            missing = media_state(driver)["missing"]
+            self.assertTrue(any("tsne.png" in m for m in missing), missing)
         finally:
             driver.quit()
 

@@ -43,7 +43,9 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(${PROJECT_NAME}_test_eval test/eval.test test/test_eval.cpp)
   target_include_directories(${PROJECT_NAME}_test_eval SYSTEM PRIVATE ${catkin_INCLUDE_DIRS}
                              ${ssosil_testing_INCLUDE_DIRS})
-  target_link_libraries(${PROJECT_NAME}_test_eval ${catkin_LIBRARIES})
+  # Reads the browser check's JSON.
+  find_package(nlohmann_json 3 REQUIRED)
+  target_link_libraries(${PROJECT_NAME}_test_eval ${catkin_LIBRARIES} nlohmann_json::nlohmann_json)
   add_dependencies(${PROJECT_NAME}_test_eval ${catkin_EXPORTED_TARGETS})
 
   # train.launch end to end (teacher -> relabel -> student) and the /relabel service.

@@ -12,7 +12,7 @@ find_package(catkin REQUIRED COMPONENTS cv_bridge geometry_msgs image_transport 
              roscpp rosbag_storage roscpp_serialization rostime sensor_msgs std_msgs std_srvs
              ssosil_msgs)
 find_package(Torch REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 # The bag layout check unpacks chunks itself (lz4 frames, bz2).

@@ -3,7 +3,8 @@
        policy. Per seed, `trials` episodes on training tasks and `trials` on held-out tasks,
        each conditioned on a demo never used in training (the labels file's validation and
        held_out sections) and reset with a fresh seed. Writes results.md, summary.csv,
-       trials.csv and results.json to `out`; the launch ends when the evaluation does.
+       trials.csv and results.json to `out` (videos:=N: rollout videos in out/videos/); the
+       launch ends when the evaluation does.
          roslaunch ssosil eval.launch checkpoint:=runs/pointmass_teacher dataset:=data/pointmass
        Random baseline: policy:=random (no checkpoint needed). -->
   <arg name="env" default="pointmass" doc="environment: pointmass or pinpad"/>
@@ -17,6 +18,7 @@
   <arg name="threads" default="1" doc="torch threads of the policy (the sim uses the other core)"/>
   <arg name="episode_timeout" default="30.0" doc="wall seconds one episode may take before it counts as failed"/>
   <arg name="success_hold_steps" default="10" doc="pointmass success: consecutive steps the agent stays on the target"/>
+  <arg name="videos" default="0" doc="rollout videos (the demo beside the rollout, WebM) of the first N successful and N failed trials per group of the first seed, in out/videos/"/>
   <arg name="ns" default="sim" doc="namespace of the sim's topics and services"/>
   <arg name="base_dir" default="$(optenv PWD)" doc="relative checkpoint, dataset, labels and out paths are relative to this directory; default: where roslaunch was started"/>
   <arg name="launch_prefix" default="" doc="debug prefix for the evaluator node"/>
@@ -45,5 +47,6 @@
     <param name="threads" value="$(arg threads)"/>
     <param name="episode_timeout" value="$(arg episode_timeout)"/>
     <param name="sim_ns" value="$(arg ns)"/>
+    <param name="videos" value="$(arg videos)"/>
   </node>
 </launch>

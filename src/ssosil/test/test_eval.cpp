@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -16,6 +17,7 @@
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <ssosil_testing/node_test.h>
+#include <nlohmann/json.hpp>
 
 #include "system_test_files.h"
 
@@ -95,7 +97,7 @@ TEST(EvalLaunch, TrainedPolicySucceedsWellAboveRandom) {
   // eval.launch with its own sim (namespace eval_sim, beside the collection's).
   const std::string common = "roslaunch ssosil eval.launch env:=pinpad dataset:=" + demos +
                              " trials:=30 seeds:=0,1 ns:=eval_sim episode_timeout:=20";
-  ASSERT_EQ(run(common + " checkpoint:=" + work + "/run out:=" + work + "/eval_policy",
+  ASSERT_EQ(run(common + " checkpoint:=" + work + "/run out:=" + work + "/eval_policy videos:=1",
                 work + "/eval_policy.log"),
             0)
       << tail(work + "/eval_policy.log");
@@ -122,6 +124,40 @@ TEST(EvalLaunch, TrainedPolicySucceedsWellAboveRandom) {
   EXPECT_NE(md.find("/60, 95 % CI "), std::string::npos) << "2 seeds x 30 trials pooled: " << md;
   EXPECT_NE(md.find("/run"), std::string::npos);
   EXPECT_EQ(lineCount(work + "/eval_policy/trials.csv"), 1 + 2 * 30);
+
+  // videos:=1: the first seed's first success and first failure of the training tasks
+  // (every other task is held out here and has no demo), named for their outcome.
+  std::vector<std::string> videos;
+  for (const auto& e : std::filesystem::directory_iterator(work + "/eval_policy/videos"))
+    videos.push_back(e.path().filename().string());
+  std::sort(videos.begin(), videos.end());
+  ASSERT_GE(videos.size(), 1u) << md;
+  ASSERT_LE(videos.size(), 2u);
+  for (const std::string& v : videos) {
+    EXPECT_EQ(v.rfind("train_seed0_trial", 0), 0u) << v;
+    EXPECT_TRUE(v.find("_success.webm") != std::string::npos ||
+                v.find("_failure.webm") != std::string::npos)
+        << v;
+    EXPECT_NE(json.find("videos/" + v), std::string::npos) << "results.json lists " << v;
+  }
+
+  // The run's report page, in a real browser: every picture loads, every video plays.
+  std::string scripts;
+  ASSERT_TRUE(pnh.getParam("scripts", scripts));
+  ASSERT_EQ(run("/usr/bin/python3 " + scripts + "/report_page.py " + work, work + "/page.log"), 0)
+      << tail(work + "/page.log");
+  ASSERT_EQ(run("/usr/bin/python3 " + scripts + "/tests/browser.py " + work + "/report.html",
+                work + "/browser.json"),
+            0)
+      << tail(work + "/browser.json");
+  const std::string out = readFile(work + "/browser.json");
+  const auto media = nlohmann::json::parse(out.substr(out.rfind("{\"images\"")));
+  EXPECT_EQ(media["videos"].size(), videos.size()) << out;
+  for (const auto& v : media["videos"]) {
+    EXPECT_TRUE(v["error"].is_null()) << v.dump();
+    EXPECT_GT(v["duration"].get<double>(), 0.0) << v.dump();
+  }
+  for (const auto& i : media["images"]) EXPECT_TRUE(i["loaded"].get<bool>()) << i.dump();
 }
 
 // Pointmass trials record where each episode ended (from the sim's state): the random policy

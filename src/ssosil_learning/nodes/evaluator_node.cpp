@@ -29,6 +29,7 @@
 #include "ssosil_learning/data/labels.h"
 #include "ssosil_learning/policy/evaluation.h"
 #include "ssosil_learning/policy/policy_runner.h"
+#include "ssosil_learning/policy/rollout_video.h"
 #include "ssosil_learning/ros_glue/policy_params.h"
 #include "ssosil_learning/ros_glue/sim_client.h"
 #include "ssosil_learning/util/errors.h"
@@ -93,8 +94,10 @@ class EvaluatorNode {
       const int seed = config_.seeds[si];
       if (config_.policy == "checkpoint")
         checkpoints.use(config_.checkpointFor(si), seed, labels, config_, report);
+      // Videos of the first seed's trials only: one seed shows what the rollouts look like.
+      VideoQuota videos(si == 0 ? config_.videos : 0);
       runSeed(seed, planTrials(labels, config_.trials, seed, avoid), checkpoints.runner.get(),
-              demos, report);
+              demos, videos, report);
     }
     report.checkpoint_step = joined(checkpoints.steps);
     report.checkpoint_fingerprint = joined(checkpoints.fingerprints);
@@ -177,14 +180,18 @@ class EvaluatorNode {
   }
 
   void runSeed(int seed, const std::vector<EvalTrial>& plan, PolicyRunner* runner,
-               const DemoDataset& demos, EvalReport& report) {
+               const DemoDataset& demos, VideoQuota& videos, EvalReport& report) {
     const auto seed_t0 = Clock::now();
     auto last_log = Clock::now();
     std::map<std::string, GroupRate> so_far;
     std::size_t done = 0;
     for (const EvalTrial& trial : plan) {
       if (!ros::ok()) throw LearningError("interrupted");
-      TrialResult r = runTrial(trial, runner, demos);
+      std::unique_ptr<RolloutVideo> video;
+      if (videos.open(trial.group)) video = videoFor(trial, runner, demos);
+      TrialResult r = runTrial(trial, runner, demos, video.get());
+      if (video && r.error.empty() && videos.take(trial.group, r.success))
+        writeVideo(*video, trial, r, report);
       report.total_steps += r.steps;
       GroupRate& g = so_far[trial.group];
       g.successes += r.success ? 1 : 0;
@@ -202,6 +209,32 @@ class EvaluatorNode {
     }
     ROS_INFO("evaluator: seed %d done in %.1f s: %s", seed, secondsSince(seed_t0),
              progressText(so_far).c_str());
+  }
+
+  // A video of the trial, with its conditioning demo's frames (none for the random policy).
+  static std::unique_ptr<RolloutVideo> videoFor(const EvalTrial& trial, PolicyRunner* runner,
+                                                const DemoDataset& demos) {
+    auto video = std::make_unique<RolloutVideo>(demos.imageWidth(), demos.imageHeight());
+    const long e = demos.findEpisode(trial.demo_file);
+    if (runner && e >= 0)
+      for (int t = 0; t < demos.episode(static_cast<std::size_t>(e)).num_frames; ++t)
+        video->addDemoFrame(demos.frame(static_cast<std::size_t>(e), t));
+    return video;
+  }
+
+  // A video that cannot be written is a warning: the evaluation's results matter more.
+  void writeVideo(const RolloutVideo& video, const EvalTrial& trial, const TrialResult& r,
+                  EvalReport& report) {
+    const std::string name = "videos/" + videoFileName(trial, r.success);
+    const std::string caption = "task " + std::to_string(trial.task_id) + ": " +
+                                (r.success ? "success at step " + std::to_string(r.success_step)
+                                           : "failure (" + std::to_string(r.steps) + " steps)");
+    try {
+      video.write(config_.out_dir + "/" + name, caption, 10.0);
+      report.videos.push_back(name);
+    } catch (const std::exception& e) {
+      ROS_WARN("evaluator: %s", e.what());
+    }
   }
 
   static std::string progressText(const std::map<std::string, GroupRate>& so_far) {
@@ -264,7 +297,8 @@ class EvaluatorNode {
     return true;
   }
 
-  TrialResult runTrial(const EvalTrial& trial, PolicyRunner* runner, const DemoDataset& demos) {
+  TrialResult runTrial(const EvalTrial& trial, PolicyRunner* runner, const DemoDataset& demos,
+                       RolloutVideo* video) {
     TrialResult r;
     r.trial = trial;
     const auto t0 = Clock::now();
@@ -318,6 +352,11 @@ class EvaluatorNode {
         if (state_ && state_->header.stamp == status->header.stamp) state = state_;
       }
       if (state) notePointmassState(r, *state);
+      if (video && image && image->header.stamp == status->header.stamp &&
+          static_cast<int>(image->width) == video->width() &&
+          static_cast<int>(image->height) == video->height() && image->encoding == "rgb8" &&
+          image->data.size() >= static_cast<std::size_t>(video->width()) * video->height() * 3)
+        video->addFrame(image->data.data());
       if (status->success && r.success_step == 0) r.success_step = static_cast<int>(status->step);
       if (status->done) {
         noteRule(*status);  // once per trial: every status carries the rule

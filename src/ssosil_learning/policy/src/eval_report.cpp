@@ -232,6 +232,7 @@ std::string formatResultsJson(const EvalReport& r) {
   const EvalConfig& c = r.config;
   Json j;
   j["config"] = {{"env", c.env},
+                 {"videos", c.videos},
                  {"policy", c.policy},
                  {"dataset", c.dataset_dir},
                  {"labels", c.labels_file},
@@ -252,6 +253,7 @@ std::string formatResultsJson(const EvalReport& r) {
   j["started"] = r.started;
   j["compute_seconds"] = r.compute_seconds;
   j["steps"] = r.total_steps;
+  j["videos"] = r.videos;
   j["summary"] = {{"interval", "wilson score, 95 %, over the pooled trials of all seeds"},
                   {"train", meanStdJson(r.train(), r.pooledTrain())},
                   {"held_out", meanStdJson(r.heldOut(), r.pooledHeldOut())}};
@@ -315,6 +317,10 @@ std::string formatMarkdown(const EvalReport& r) {
        << std::setprecision(1) << s.seconds << std::defaultfloat << " |\n";
   os << ruleComparisonText(r);
   os << failedEpisodesText(r);
+  if (!r.videos.empty()) {
+    os << "\nRollout videos (demo beside rollout):\n\n";
+    for (const std::string& v : r.videos) os << "- [" << v << "](" << v << ")\n";
+  }
   os << "\n- env: " << c.env << "\n- policy: " << c.policy
      << "\n- checkpoints: " << (r.checkpoint_step.empty() ? "-" : r.checkpoint_step)
      << "\n- dataset: " << c.dataset_dir << "\n- labels: " << c.labels_file

@@ -45,6 +45,12 @@ void EvalConfig::validate() const {
   if (trials <= 0) throw ConfigError("eval: trials must be > 0, got " + std::to_string(trials));
   if (out_dir.empty()) throw ConfigError("eval: out is unset");
   if (threads < 0) throw ConfigError("eval: threads must be >= 0");
+  if (videos < 0)
+    throw ConfigError("eval: videos must be >= 0 (trials per group and outcome), got " +
+                      std::to_string(videos));
+  if (videos > trials)
+    throw ConfigError("eval: videos " + std::to_string(videos) +
+                      " is more than the trials per group (" + std::to_string(trials) + ")");
   if (!(episode_timeout > 0)) throw ConfigError("eval: episode_timeout must be > 0");
 }
 

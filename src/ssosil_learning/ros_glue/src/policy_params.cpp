@@ -131,6 +131,7 @@ EvalConfig loadEvalConfig(const ros::NodeHandle& pnh) {
   pnh.param("threads", c.threads, c.threads);
   pnh.param("episode_timeout", c.episode_timeout, c.episode_timeout);
   pnh.param("sim_ns", c.sim_ns, c.sim_ns);
+  pnh.param("videos", c.videos, c.videos);
   std::string base_dir;
   pnh.param("base_dir", base_dir, base_dir);
   for (std::string& ck : c.checkpoints) ck = resolvePath(base_dir, ck);

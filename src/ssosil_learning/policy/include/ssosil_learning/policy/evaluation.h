@@ -30,6 +30,9 @@ struct EvalConfig {
   int threads = 1;                // torch threads of the policy
   double episode_timeout = 30.0;  // wall seconds one episode may take
   std::string sim_ns = "sim";
+  // Rollout videos per group: the first `videos` successful and failed trials of the first
+  // seed, written to out_dir/videos/ (0: none). At most `trials`.
+  int videos = 0;
 
   void validate() const;  // throws ConfigError naming the key
   // The checkpoint used with seeds[seed_index] ("" for the random policy).
@@ -146,6 +149,7 @@ struct EvalReport {
   // The checkpoints are oracles (conditioned on the true task, model.conditioning: task).
   bool oracle = false;
   SuccessRule rule;
+  std::vector<std::string> videos;  // written, relative to config.out_dir
   std::vector<SeedResult> seeds;
   std::vector<TrialResult> trials;
 
