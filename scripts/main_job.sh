@@ -82,7 +82,7 @@ for phase in teacher student_1; do
   echo "[main_job] closed-loop evaluation of the $phase ($trials trials per task group)"
   roslaunch ssosil eval.launch env:="$env_name" checkpoint:="$out/pipeline/$phase" \
     dataset:="$dataset" labels:="$labels" trials:="$trials" seeds:="$seed" \
-    out:="$out/eval_$phase" >"$out/eval_$phase.log" 2>&1 || true
+    out:="$out/eval_$phase" videos:=2 >"$out/eval_$phase.log" 2>&1 || true
 done
 
 echo
