@@ -8,9 +8,8 @@ is said on the page, not a reason to fail."""
 import csv
 import html
 import os
-import time
 
-from .files import load_json, load_yaml, utc_now, write_atomically
+from .files import load_json, load_yaml, write_atomically
 from .numbers import group_counts, pooled_counts, wilson
 from .run_files import round_of_any
 
@@ -197,15 +196,13 @@ def write_page(run_dir, out=None):
         raise FileNotFoundError("no run directory %s" % run_dir)
     out = os.path.abspath(out or os.path.join(run_dir, PAGE))
     page_dir = os.path.dirname(out)
-    t0 = time.time()
     parts = find_parts(run_dir)
     title = os.path.basename(run_dir)
-    body = ("<h1>%s</h1><p>%s, generated %s</p>" % (esc(title), esc(run_dir), utc_now())
+    body = ("<h1>%s</h1><p>%s</p>" % (esc(title), esc(run_dir))
             + "<h2>Provenance</h2>" + provenance_section(parts)
             + "<h2>Training</h2>" + phases_section(parts, page_dir)
             + "<h2>Trajectory retrieval</h2>" + retrieval_section(parts, page_dir)
             + "<h2>Closed-loop success</h2>" + success_section(parts, page_dir))
-    body += "<p>Page made in %.2f s.</p>" % (time.time() - t0)
     write_atomically(out, '<!DOCTYPE html><html><head><meta charset="utf-8"><title>%s'
                           "</title><style>%s</style></head><body>%s</body></html>\n" % (
                               esc(title), STYLE, body))
@@ -247,9 +244,8 @@ def write_index(results, pages=True):
                         esc(best[0] if best else None),
                         esc(rate_cell(pooled_counts([best[2]], "train")) if best else None),
                         esc(rate_cell(pooled_counts([best[2]], "held_out")) if best else None)))
-    body = ("<h1>Runs under %s</h1><p>generated %s; success: the largest evaluation's "
-            "pooled trials, 95 %% interval (Wilson score) in brackets.</p>" % (
-                esc(results), utc_now()))
+    body = ("<h1>Runs under %s</h1><p>Success: the largest evaluation's pooled trials, "
+            "95 %% interval (Wilson score) in brackets.</p>" % esc(results))
     if rows:
         body += ("<table><tr><th>run</th><th>variant</th><th>evaluation</th><th>training "
                  "tasks</th><th>held-out tasks</th></tr>%s</table>" % "".join(rows))

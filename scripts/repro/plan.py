@@ -4,22 +4,26 @@ evaluated on."""
 import os
 
 from .files import say
-from .protocol import pct_text, round_of, same_fraction
+from .protocol import fold_tasks, pct_text, round_of, same_fraction
 
 
 class Run:
     """One training pipeline (env, fraction, variant, seed, k) and what is asked of it."""
 
     def __init__(self, protocol, env, scale, fraction, variant, seed, k, steps,
-                 steps_override):
+                 steps_override, fold=None):
         self.env, self.scale, self.fraction = env, scale, fraction
         self.variant, self.seed, self.k = variant, seed, k
         self.steps = steps  # None: the config's steps
+        # None: the env's held_out tasks; else the index of one of its folds.
+        self.fold = fold
+        self.train_tasks, self.held_out = fold_tasks(protocol, env, fold)
         # A variant that is never relabelled has no k in its name.
         with_k = fraction < 1.0 and protocol.relabelled[variant]
-        self.name = "%s_f%s_%s%s%s_seed%d" % (
+        self.name = "%s_f%s_%s%s%s%s_seed%d" % (
             scale, pct_text(fraction), variant, "_k%d" % k if with_k else "",
-            "_steps%d" % steps if steps_override else "", seed)
+            "_steps%d" % steps if steps_override else "",
+            "" if fold is None else "_fold%d" % fold, seed)
         self.rounds = 0
         self.methods = {}  # method -> phase evaluated
         self.na = {}  # method -> why it does not apply
@@ -48,7 +52,8 @@ class Run:
         return out
 
     def sort_key(self):
-        return (self.seed, -self.fraction, self._variant_rank, self.k)
+        return (self.seed, -1 if self.fold is None else self.fold, -self.fraction,
+                self._variant_rank, self.k)
 
 
 class _Planner:
@@ -61,12 +66,12 @@ class _Planner:
         self.steps = args.steps if args.steps is not None else scale["steps"]
         self.runs = {}
 
-    def get(self, env, fraction, variant, seed, k):
+    def get(self, env, fraction, variant, seed, k, fold=None):
         # k only shapes relabelling: none at 100 %, and some variants are never relabelled.
         if fraction >= 1.0 or not self.protocol.relabelled[variant]:
             k = self.protocol.default_k
         r = Run(self.protocol, env, self.args.scale, fraction, variant, seed, k, self.steps,
-                self.args.steps is not None)
+                self.args.steps is not None, fold)
         return self.runs.setdefault((env, r.name), r)
 
     def wanted_fraction(self, fraction):
@@ -74,6 +79,11 @@ class _Planner:
                                               for f in self.args.fractions)
 
     def add_methods(self, env, spec, seed):
+        folds = range(len(self.protocol.folds[env])) if spec.get("folds") else [None]
+        for fold in folds:
+            self.add_fold_methods(env, spec, seed, fold)
+
+    def add_fold_methods(self, env, spec, seed, fold):
         for fraction in spec["fractions"]:
             if not self.wanted_fraction(fraction):
                 continue
@@ -81,7 +91,7 @@ class _Planner:
                 if self.args.methods and method not in self.args.methods:
                     continue
                 variant, phase = self.protocol.methods[method]
-                r = self.get(env, fraction, variant, seed, self.k_main)
+                r = self.get(env, fraction, variant, seed, self.k_main, fold)
                 if variant in self.protocol.fully_labelled_only and fraction < 1.0:
                     r.na[method] = self.protocol.fully_labelled_only[variant]
                     continue

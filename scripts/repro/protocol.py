@@ -38,6 +38,37 @@ def _known(what, name, known):
         raise ProtocolError("unknown %s '%s' (known: %s)" % (what, name, ", ".join(known)))
 
 
+def check_folds(env, num_tasks, folds):
+    """The held-out task lists of env's folds, checked: every task in range, none twice in a
+    fold or in two folds (a task held out in one fold is trained on in the others, but one
+    fold never holds it out and trains on it), and every fold leaves tasks to train on."""
+    out, seen = [], {}
+    for i, fold in enumerate(folds):
+        tasks = [int(t) for t in fold]
+        bad = [t for t in tasks if not 0 <= t < num_tasks]
+        if bad:
+            raise ProtocolError("%s fold %d: tasks %s are not in 0-%d" % (
+                env, i, bad, num_tasks - 1))
+        if not tasks or len(set(tasks)) == num_tasks:
+            raise ProtocolError("%s fold %d holds out %s: it must leave tasks to train on "
+                                "and hold at least one out" % (env, i, tasks or "nothing"))
+        twice = sorted({t for t in tasks if tasks.count(t) > 1 or t in seen})
+        if twice:
+            raise ProtocolError("%s fold %d: tasks %s are held out twice (%s)" % (
+                env, i, twice, ", ".join("task %d in fold %d" % (t, seen.get(t, i))
+                                         for t in twice)))
+        seen.update({t: i for t in tasks})
+        out.append(sorted(tasks))
+    return out
+
+
+def fold_tasks(protocol, env, fold):
+    """(training tasks, held-out tasks) of env's fold (None: the env's held_out). The two
+    never share a task: the training tasks are every task the fold does not hold out."""
+    held = protocol.held_out[env] if fold is None else protocol.folds[env][fold]
+    return [t for t in range(protocol.num_tasks[env]) if t not in held], list(held)
+
+
 class Protocol:
     """The protocol file's contents, checked; lookups name the known entries on a miss."""
 
@@ -60,6 +91,8 @@ class Protocol:
             if any(not 0 <= t < self.num_tasks[env] for t in tasks):
                 raise ProtocolError("%s: held-out tasks %s are not all in 0-%d" % (
                     env, tasks, self.num_tasks[env] - 1))
+        self.folds = {e: check_folds(e, self.num_tasks[e], v.get("folds") or [])
+                      for e, v in d["envs"].items()}
         coll = d["collection"]
         self.collection_seed = int(coll["seed"])
         self.collect_chunks = int(coll["chunks"])
@@ -99,7 +132,10 @@ class Protocol:
         for env, spec in s["envs"].items():
             _known("env", env, self.envs)
             out = {"fractions": [float(f) for f in spec.get("fractions") or []],
-                   "methods": list(spec.get("methods") or [])}
+                   "methods": list(spec.get("methods") or []),
+                   "folds": bool(spec.get("folds"))}
+            if out["folds"] and not self.folds[env]:
+                raise ProtocolError("a subset asks for %s's folds, but %s has none" % (env, env))
             for f in out["fractions"]:
                 if not 0.0 < f <= 1.0:
                     raise ProtocolError("labelled fraction %g is not in (0, 1]" % f)

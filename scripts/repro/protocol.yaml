@@ -10,10 +10,15 @@ envs:
     tasks: 10
     # Held out of training entirely: one target object.
     held_out: [9]
+    # Held-out tasks in rotation (subsets with `folds: true`): each fold trains on the tasks
+    # it does not hold out; over the five every object is held out once.
+    folds: [[4, 9], [0, 5], [1, 6], [2, 7], [3, 8]]
   pinpad:
     tasks: 30
     # Held out of training entirely: 4 of the 30 pairs.
     held_out: [5, 11, 18, 24]
+    # Disjoint held-out sets of 4 pairs; the first is held_out.
+    folds: [[5, 11, 18, 24], [2, 9, 16, 27], [0, 13, 21, 28]]
 
 collection:
   # Episode seeds are seed, seed + 1, ... over the tasks in order.
@@ -152,6 +157,37 @@ subsets:
       pinpad:
         fractions: [1.0, 0.3, 0.1, 0.05]
         methods: [+Contrastive, +Contrastive+Relabel, +Contrastive+Self-pairs, Oracle]
+    seeds: [0, 1, 2]
+    trials: 100
+  folds:
+    doc: >-
+      held-out tasks in rotation, fully labelled: 100 % +Contrastive, pointmass 5 folds,
+      pinpad 3 folds, seeds 0-2, 100 trials
+    envs:
+      pointmass:
+        fractions: [1.0]
+        methods: [+Contrastive]
+        folds: true
+      pinpad:
+        fractions: [1.0]
+        methods: [+Contrastive]
+        folds: true
+    seeds: [0, 1, 2]
+    trials: 100
+  folds-few:
+    doc: >-
+      held-out tasks in rotation, few labels: the few-label recipes (pointmass 15 %
+      +Contrastive+Aug and its kNN student, pinpad 5 % +Contrastive+Self-pairs), pointmass 5
+      folds, pinpad 3 folds, seeds 0-2, 100 trials
+    envs:
+      pointmass:
+        fractions: [0.15]
+        methods: [+Contrastive+Aug, +Contrastive+Aug+Relabel]
+        folds: true
+      pinpad:
+        fractions: [0.05]
+        methods: [+Contrastive+Self-pairs]
+        folds: true
     seeds: [0, 1, 2]
     trials: 100
   iterative:

@@ -13,7 +13,7 @@ from .datasets import Datasets, dataset_key
 from .errors import StepFailed, need_ros
 from .files import copy_atomically, load_json, load_yaml, log_tail, say, utc_now, \
     write_atomically
-from .protocol import fraction_label, pct_text, round_of
+from .protocol import fold_tasks, fraction_label, pct_text, round_of
 from .summary import write_summary
 
 EVAL_FILES = ["results.md", "results.json", "summary.csv", "trials.csv"]
@@ -67,16 +67,19 @@ class Reproducer:
 
     # --- labels --------------------------------------------------------------------------
 
-    def ensure_labels(self, env, dataset, fraction, seed):
+    def ensure_labels(self, env, dataset, fraction, seed, fold=None):
+        """The labels file of (fraction, seed) holding out the fold's tasks (None: the
+        env's held_out), made by make_split where it does not exist yet."""
         key = dataset_key(dataset)
-        out = os.path.join(self.work, env, "labels",
-                           "%s_f%s_seed%d.yaml" % (key, pct_text(fraction), seed))
+        held_out = fold_tasks(self.protocol, env, fold)[1]
+        out = os.path.join(self.work, env, "labels", "%s_f%s%s_seed%d.yaml" % (
+            key, pct_text(fraction), "" if fold is None else "_fold%d" % fold, seed))
         if os.path.isfile(out):
             return out
         log = os.path.join(self.work, env, "labels", "make_split.log")
         cmd = [self.commands.tool("make_split"), "--dataset", dataset,
                "--fraction", "%g" % fraction, "--seed", str(seed),
-               "--held-out", ",".join(map(str, self.protocol.held_out[env])),
+               "--held-out", ",".join(map(str, held_out)),
                "--out", out + ".part"]
         t0 = time.monotonic()
         rc = self.commands.run(cmd, log)
@@ -240,7 +243,7 @@ class Reproducer:
             "steps": run.steps, "rounds": max(run.rounds, int(rec.get("rounds") or 0)),
             "methods": methods, "not_applicable": na,
             "iterative": bool(run.iterative or rec.get("iterative")),
-            "held_out_tasks": self.protocol.held_out[run.env], "dataset_dir": dataset,
+            "fold": run.fold, "held_out_tasks": run.held_out, "dataset_dir": dataset,
             "labels_file": labels, "work_dir": self.run_dir(run), "commands": cmds,
             "runner_git_commit": self.commit, "updated": utc_now()})
         if dataset and os.path.isfile(os.path.join(dataset, "index.csv")):
@@ -289,10 +292,11 @@ class Reproducer:
         relabelling a run cannot have (k not below its unlabelled demos)."""
         labels = {}
         for run in runs:
-            key = (run.fraction, run.seed)
+            key = labels_key(run)
             if key not in labels:
                 try:
-                    labels[key] = self.ensure_labels(env, dataset, run.fraction, run.seed)
+                    labels[key] = self.ensure_labels(env, dataset, run.fraction, run.seed,
+                                                     run.fold)
                 except StepFailed as e:
                     self.report(env, "labels", e)
                     labels[key] = None
@@ -320,7 +324,7 @@ class Reproducer:
         """{run name: pipeline complete} over the runs that train."""
         ok = {}
         for run in runs:
-            lab = labels.get((run.fraction, run.seed))
+            lab = labels.get(labels_key(run))
             if not run.active or lab is None:
                 if lab is not None and run.na:
                     self.write_run_record(run, dataset, lab)
@@ -337,7 +341,7 @@ class Reproducer:
                         say("%-9s eval      %s/%s skipped (its pipeline failed)" % (
                             env, run.name, eval_name(phase, trials)))
                 continue
-            lab = labels[(run.fraction, run.seed)]
+            lab = labels[labels_key(run)]
             for phase in run.eval_phases():
                 try:
                     self.ensure_eval(run, phase, dataset, lab, trials)
@@ -352,10 +356,15 @@ class Reproducer:
             write_summary(self.results, self.protocol)
 
 
+def labels_key(run):
+    """What a run's labels file depends on."""
+    return (run.fraction, run.seed, run.fold)
+
+
 def teacher_key(run):
     """What a run's teacher depends on (k and the rounds only shape its students)."""
     return (run.env, run.variant, run.config, tuple(run.overrides), run.seed, run.steps,
-            run.fraction)
+            run.fraction, run.fold)
 
 
 def link_or_copy(src, dst):

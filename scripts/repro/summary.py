@@ -9,7 +9,7 @@ import os
 from .curve import write_curve
 from .files import load_yaml, utc_now, write_atomically
 from .page import write_index
-from .numbers import interval_cells, mean_std, ms_text, pooled_counts, rate_text
+from .numbers import interval_cells, mean_std, ms_text, pooled_counts, rate_text, wilson
 from .protocol import fraction_label, round_of
 from .run_files import largest_eval, read_evals, read_phase, round_of_any
 from .study import collect_studies, write_study
@@ -57,21 +57,36 @@ def method_rows(runs, protocol):
     teacher method keeps one run per seed (the default-k one first). n/a rows: no runs."""
     rows = {}
     for rec in runs:
+        folded = rec.get("fold") is not None
         for method, phase in (rec.get("methods") or {}).items():
             k = rec.get("k") if round_of(phase) > 0 else None
-            rows.setdefault((rec["labelled_fraction"], method, k), []).append(rec)
+            rows.setdefault((rec["labelled_fraction"], folds_name(method, folded), k),
+                            []).append(rec)
         for method in (rec.get("not_applicable") or {}):
-            rows.setdefault((rec["labelled_fraction"], method, None), [])
+            rows.setdefault((rec["labelled_fraction"], folds_name(method, folded), None), [])
     for key, members in rows.items():
         if key[2] is None:
             by_seed = {}
             for rec in sorted(members, key=lambda r: (r.get("k") != protocol.default_k,
                                                       r.get("k") or 0)):
-                by_seed.setdefault(rec.get("seed"), rec)
+                by_seed.setdefault((rec.get("seed"), rec.get("fold")), rec)
             rows[key] = list(by_seed.values())
     order = protocol.method_order
     return sorted(rows.items(), key=lambda kv: (
-        -kv[0][0], order.index(kv[0][1]) if kv[0][1] in order else 99, kv[0][2] or 0))
+        -kv[0][0], order.index(base_method(kv[0][1])) if base_method(kv[0][1]) in order
+        else 99, kv[0][1] != base_method(kv[0][1]), kv[0][2] or 0))
+
+
+FOLDS = " (folds)"
+
+
+def folds_name(method, folded):
+    """A method's row name: runs with held-out tasks in rotation get their own row."""
+    return method + FOLDS if folded else method
+
+
+def base_method(name):
+    return name[:-len(FOLDS)] if name.endswith(FOLDS) else name
 
 
 def na_reason(runs, fraction, method):
@@ -120,9 +135,10 @@ class _Group:
         self.rows_csv.append([table, self.env, self.scale, self.steps] + list(rest))
 
     def phase_of(self, method):
-        return self.protocol.methods[method][1]
+        return self.protocol.methods[base_method(method)][1]
 
     def conditions_on_task(self, method):
+        method = base_method(method)
         variant = self.protocol.methods[method][0] if method in self.protocol.methods else None
         return "model.conditioning=task" in self.protocol.variants.get(variant, [])
 
@@ -131,6 +147,7 @@ class _Group:
                                     "" if self.steps is None else ", %s steps" % self.steps)
         self.md.write("\n## %s\n" % title)
         self.success()
+        self.folds()
         self.na_notes()
         self.retrieval()
         self.iterative()
@@ -157,6 +174,42 @@ class _Group:
                 m, s, nn = mean_std(vals)
                 self.csv_row("success", fraction, method, k, "", group + "_success", m, s, nn,
                              run_names(recs), *interval_cells(counts[group]))
+
+    def folds(self):
+        """Held-out success per task of the rows whose runs rotate the held-out tasks: each
+        task's trials pooled over the runs (folds x seeds) that held it out."""
+        folded = [(key, recs) for key, recs in self.rows if recs and key[1].endswith(FOLDS)]
+        if not folded:
+            return
+        md = self.md
+        md.write("\n### Held-out tasks in rotation\n\nRows \"(folds)\": each fold trains on "
+                 "every task but its held-out ones; the held-out success above is the mean "
+                 "over folds and seeds (its seeds column counts both). Per held-out task: its trials pooled over the seeds, "
+                 "in %, with the 95 % interval (Wilson score).\n\n| Labelled | Method | k | "
+                 "folds | per held-out task |\n|---|---|---|---|---|\n")
+        for (fraction, method, k), recs in folded:
+            per_task = {}  # task -> [successes, trials, runs]
+            for rec in recs:
+                be = largest_eval(rec["_evals"], self.phase_of(method))
+                for t in (be[2].get("trials") or []) if be else []:
+                    if t.get("group") == "held_out":
+                        c = per_task.setdefault(int(t["task_id"]), [0, 0, []])
+                        c[0] += 1 if t.get("success") else 0
+                        c[1] += 1
+                        if rec not in c[2]:
+                            c[2].append(rec)
+            cells = []
+            for task in sorted(per_task):
+                kk, n, task_recs = per_task[task]
+                low, high = wilson(kk, n)
+                cells.append("%d: %.0f (%.0f–%.0f)" % (task, 100.0 * kk / n, 100 * low,
+                                                         100 * high))
+                self.csv_row("held_out_task", fraction, method, k, "task_%d" % task,
+                             "held_out_success", kk / n, "", "", run_names(task_recs), kk, n,
+                             low, high)
+            md.write("| %s | %s | %s | %d | %s |\n" % (
+                fraction_label(fraction), method, k if k is not None else "–",
+                len({rec.get("fold") for rec in recs}), "; ".join(cells) or "–"))
 
     @staticmethod
     def successes(recs, phase):

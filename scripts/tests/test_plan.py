@@ -43,6 +43,32 @@ class PlanTest(unittest.TestCase):
         self.assertEqual(f15.config, "src/ssosil_learning/config/pointmass.yaml")
         self.assertEqual(counts(plan), (8, 10))
 
+    def test_folds_subset(self):
+        plan, seeds, _ = plan_of("--subset", "folds", "--seeds", "0")
+        pm = plan["pointmass"]
+        self.assertEqual(list(pm), ["cpu_f100_contrastive_fold%d_seed0" % f for f in range(5)])
+        self.assertEqual(pm["cpu_f100_contrastive_fold2_seed0"].held_out, [1, 6])
+        few, _, _ = plan_of("--subset", "folds-few", "--seeds", "0")
+        self.assertEqual(list(few["pointmass"]), ["cpu_f15_aug_k10_fold%d_seed0" % f
+                                                  for f in range(5)])
+        self.assertEqual(few["pointmass"]["cpu_f15_aug_k10_fold0_seed0"].eval_phases(),
+                         ["teacher", "student_1"])
+        held = set()
+        for runs in list(plan.values()) + list(few.values()):
+            for r in runs.values():
+                # The planner never trains on a task the run holds out.
+                self.assertFalse(set(r.train_tasks) & set(r.held_out), r.name)
+                self.assertEqual(sorted(r.train_tasks + r.held_out),
+                                 list(range(PROTOCOL.num_tasks[r.env])))
+                if r.env == "pointmass":
+                    held.update(r.held_out)
+        self.assertEqual(held, set(range(10)), "every object is held out in some fold")
+        self.assertEqual(len(plan["pinpad"]), 3)
+        # A run without folds keeps the env's held-out tasks and its name.
+        cpu, _, _ = plan_of("--subset", "cpu")
+        r = cpu["pointmass"]["cpu_f100_contrastive_seed0"]
+        self.assertEqual((r.fold, r.held_out), (None, [9]))
+
     def test_not_applicable_methods(self):
         plan, _, _ = plan_of("--subset", "cpu", "--env", "pointmass")
         f100 = plan["pointmass"]["cpu_f100_contrastive_seed0"]

@@ -14,7 +14,8 @@ from repro import protocol
 from repro.cli import parse_args
 from repro.protocol import ProtocolError
 
-SUBSETS = ["cpu", "pointmass-cpu", "pinpad-cpu", "imitation-cpu", "full", "iterative", "tiny"]
+SUBSETS = ["cpu", "pointmass-cpu", "pinpad-cpu", "imitation-cpu", "full", "folds", "folds-few",
+           "iterative", "tiny"]
 METHODS = ["Imitation", "+Contrastive", "+Contrastive+Aug", "+Contrastive+Relabel",
            "+Contrastive+Aug+Relabel", "+Contrastive+Self-pairs", "Oracle"]
 
@@ -129,6 +130,29 @@ class BadFileTest(unittest.TestCase):
         def held_out(d):
             d["envs"]["pointmass"]["held_out"] = [10]
         self.assertIn("held-out tasks [10] are not all in 0-9", self.load_changed(held_out))
+
+    def test_bad_folds(self):
+        def twice(d):
+            d["envs"]["pointmass"]["folds"] = [[4, 9], [0, 9]]
+        self.assertIn("pointmass fold 1: tasks [9] are held out twice (task 9 in fold 0)",
+                      self.load_changed(twice))
+
+        def twice_in_one(d):
+            d["envs"]["pinpad"]["folds"] = [[3, 3]]
+        self.assertIn("pinpad fold 0: tasks [3] are held out twice", self.load_changed(twice_in_one))
+
+        def out_of_range(d):
+            d["envs"]["pointmass"]["folds"] = [[4, 12]]
+        self.assertIn("pointmass fold 0: tasks [12] are not in 0-9", self.load_changed(out_of_range))
+
+        def everything(d):
+            d["envs"]["pointmass"]["folds"] = [list(range(10))]
+        self.assertIn("it must leave tasks to train on", self.load_changed(everything))
+
+        def no_folds(d):
+            d["envs"]["pinpad"]["folds"] = []
+        self.assertIn("a subset asks for pinpad's folds, but pinpad has none",
+                      self.load_changed(no_folds))
 
     def test_missing_entry(self):
         def change(d):

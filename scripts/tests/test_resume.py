@@ -71,6 +71,18 @@ class ResumeTest(unittest.TestCase):
     def run_record(self, name):
         return load_yaml(os.path.join(self.results, "pointmass", name, "run.yaml"))
 
+    def test_folds_split_and_record_their_own_held_out_tasks(self):
+        rc, fake, _ = self.invoke(["--subset", "folds", "--scale", "tiny", "--env", "pinpad",
+                                   "--seeds", "0"])
+        self.assertEqual(rc, 0)
+        held = sorted(option(c, "--held-out") for c in fake.of_kind("make_split"))
+        self.assertEqual(held, ["0,13,21,28", "2,9,16,27", "5,11,18,24"])
+        for fold, tasks in enumerate([[5, 11, 18, 24], [2, 9, 16, 27], [0, 13, 21, 28]]):
+            rec = load_yaml(os.path.join(self.results, "pinpad",
+                                         "tiny_f100_contrastive_fold%d_seed0" % fold,
+                                         "run.yaml"))
+            self.assertEqual((rec["fold"], rec["held_out_tasks"]), (fold, tasks))
+
     def test_finished_steps_are_skipped(self):
         rc, fake, _ = self.invoke()
         self.assertEqual(rc, 0)

@@ -223,6 +223,44 @@ class SummaryTest(unittest.TestCase):
         self.assertNotIn("| Oracle |", retrieval)
         self.assertIn("Oracle has no row: it is conditioned on the task id", retrieval)
 
+    def test_folds_get_their_own_rows_and_per_task_rates(self):
+        # Two folds of one seed, each holding out two tasks; plus a run without folds.
+        for fold, held in ((0, [4, 9]), (1, [0, 5])):
+            name = "cpu_f100_contrastive_fold%d_seed0" % fold
+            r = add_run(self.results, "pointmass", name, methods={"+Contrastive": "teacher"})
+            with open(os.path.join(r, "run.yaml")) as f:
+                rec = yaml.safe_load(f)
+            rec.update({"fold": fold, "held_out_tasks": held})
+            write(os.path.join(r, "run.yaml"), yaml.safe_dump(rec))
+            add_pipeline(r, {"teacher": 10.0}, {"teacher": {1: 0.5}})
+            # 10 held-out trials per task: held[0] succeeds 8 times, held[1] 2 + fold times.
+            trials = [{"group": "held_out", "task_id": t, "success": i < (8 if t == held[0]
+                                                                           else 2 + fold)}
+                      for t in held for i in range(10)]
+            k = sum(t["success"] for t in trials)
+            write(os.path.join(r, "eval_teacher_100trials", "results.json"), json.dumps({
+                "config": {"trials_per_group": 100}, "trials": trials,
+                "per_seed": [{"train": {"trials": 100, "successes": 90, "success": 0.9},
+                              "held_out": {"trials": 20, "successes": k,
+                                           "success": k / 20.0}}]}))
+        r = add_run(self.results, "pointmass", "cpu_f100_contrastive_seed0",
+                    methods={"+Contrastive": "teacher"})
+        add_eval(r, "teacher", 100, 0.5, 0.5)
+        write_summary(self.results, PROTOCOL)
+        md = self.read("summary.md")
+        # Held-out: (10 + 11) of 40 pooled; fold means 0.5 and 0.55.
+        self.assertIn("| 100 % | +Contrastive | – | 50.0 (40.4–59.6) | 50.0 (40.4–59.6) | 1 "
+                      "| 100 |", md)
+        self.assertIn("| 100 % | +Contrastive (folds) | – | 90.0 ± 0.0 (85.1–93.4) | "
+                      "52.5 ± 3.5 (37.5–67.1) | 2 | 100 |", md)
+        self.assertIn("### Held-out tasks in rotation", md)
+        self.assertIn("| 100 % | +Contrastive (folds) | – | 2 | 0: 80 (49–94); 4: 80 (49–94); "
+                      "5: 30 (11–60); 9: 20 (6–51) |", md)
+        rows = self.read("summary.csv").splitlines()
+        self.assertIn("held_out_task,pointmass,cpu,,1,+Contrastive (folds),,task_9,"
+                      "held_out_success,0.2,,,cpu_f100_contrastive_fold0_seed0,2,10,0.0566822,"
+                      "0.509838", rows)
+
     def test_csv(self):
         make_tree(self.results)
         write_summary(self.results, PROTOCOL)
