@@ -116,6 +116,7 @@ if(CATKIN_ENABLE_TESTING)
                      ${PROJECT_NAME}_collector_node ${PROJECT_NAME}_expert_node
                      ${PROJECT_NAME}_teleop_node ${PROJECT_NAME}_state_markers_node)
   endforeach()
+  add_rostest(test/rostest/collector_late_links.test DEPENDENCIES ${PROJECT_NAME}_test_collector_retry)
 
   # teleop_node drives the sim from scripted keys while the recorder records (both envs).
   add_rostest_gtest(${PROJECT_NAME}_test_teleop test/rostest/teleop_pointmass.test
