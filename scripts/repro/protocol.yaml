@@ -134,13 +134,16 @@ subsets:
     trials: 100
   imitation-cpu:
     doc: >-
-      the Imitation baseline of the cpu subset: pointmass 100 % Imitation (retrieval beside
-      +Contrastive), seed 0, 100 trials
+      the Imitation baseline (no contrastive loss) beside the cpu subset's +Contrastive:
+      pointmass {100, 15} % and pinpad {100, 5} %, seeds 0-2, 100 trials
     envs:
       pointmass:
-        fractions: [1.0]
+        fractions: [1.0, 0.15]
         methods: [Imitation]
-    seeds: [0]
+      pinpad:
+        fractions: [1.0, 0.05]
+        methods: [Imitation]
+    seeds: [0, 1, 2]
     trials: 100
   full:
     doc: >-
