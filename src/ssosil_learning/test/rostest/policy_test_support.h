@@ -52,6 +52,16 @@ class PolicyClient {
     return status.waitLatest(
         [&](const ssosil_msgs::PolicyStatus& s) { return s.conditionings >= n; }, timeout_s);
   }
+  // The status once its last_error names `needle`: the refusal of a call just made. A
+  // status that merely came after the call may have been published before it (under load).
+  std::optional<ssosil_msgs::PolicyStatus> waitError(const std::string& needle,
+                                                     double timeout_s = WAIT_S) {
+    return status.waitLatest(
+        [&](const ssosil_msgs::PolicyStatus& s) {
+          return s.last_error.find(needle) != std::string::npos;
+        },
+        timeout_s);
+  }
   ssosil_msgs::PolicyStatus current() {
     // A fresh message (published on every change and every second).
     const std::size_t n = status.size();

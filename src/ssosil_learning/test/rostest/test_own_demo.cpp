@@ -198,10 +198,10 @@ TEST(OwnDemo, StockRosbagRecordConditionsLikeOurRecorder) {
   })) << fin.response.message;
   EXPECT_FALSE(fin.response.success);
   EXPECT_EQ(contains(fin.response.message, "single frame"), "");
-  const auto after = policy.current();
-  EXPECT_EQ(after.conditionings, z_play->conditionings);
-  EXPECT_EQ(after.embedding, z_ours->embedding);
-  EXPECT_EQ(contains(after.last_error, "single frame"), "");
+  const auto after = policy.waitError("single frame");
+  ASSERT_TRUE(after) << "the status never named the refusal: " << policy.current().last_error;
+  EXPECT_EQ(after->conditionings, z_play->conditionings);
+  EXPECT_EQ(after->embedding, z_ours->embedding);
   // Nothing gathered since: finish_demo says so.
   ASSERT_TRUE(finish.call(fin));
   EXPECT_FALSE(fin.response.success);

@@ -160,12 +160,12 @@ TEST_F(PolicyNodeTest, RefusesBadDemoBagsAndKeepsTheConditioning) {
     EXPECT_FALSE(r.success) << bag;
     EXPECT_EQ(contains(r.message, needle), "");
   }
-  const auto after = policy.current();
-  EXPECT_TRUE(after.conditioned);
-  EXPECT_EQ(after.demo_source, good) << "the previous conditioning must be kept";
-  EXPECT_EQ(after.conditionings, before->conditionings);
-  EXPECT_EQ(after.embedding, before->embedding);
-  EXPECT_EQ(contains(after.last_error, "does not exist"), "");
+  const auto after = policy.waitError("does not exist");
+  ASSERT_TRUE(after) << "the status never named the last refusal: " << policy.current().last_error;
+  EXPECT_TRUE(after->conditioned);
+  EXPECT_EQ(after->demo_source, good) << "the previous conditioning must be kept";
+  EXPECT_EQ(after->conditionings, before->conditionings);
+  EXPECT_EQ(after->embedding, before->embedding);
 }
 
 TEST_F(PolicyNodeTest, RunsAFullEpisodeAgainstTheSim) {

@@ -1,6 +1,9 @@
 // Data-parallel training (c10d, Gloo): workers are this test binary started again in worker
 // mode (SSOSIL_TEST_WORKER set), each training the tiny synthetic set with its rank.
+#include <arpa/inet.h>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <torch/torch.h>
 #include <unistd.h>
 
@@ -9,6 +12,7 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "ssosil_learning/model/checkpoint.h"
@@ -174,8 +178,21 @@ int workerMain() {
 
 std::string selfPath() { return fs::read_symlink("/proc/self/exe").string(); }
 
-// Ports of this test process (k < 8), apart from those of another one running beside it.
-int freePort(int k) { return 30000 + static_cast<int>(::getpid() % 4000) * 8 + k; }
+// A TCP port no one listens on now, chosen by the kernel (a socket bound to port 0). Fixed
+// ports (30000 + pid-derived) lay in the ephemeral range, where under load another
+// process's outgoing connection held one and the store could not bind it.
+int freePort() {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t len = sizeof(a);
+  const bool ok = fd >= 0 && ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof(a)) == 0 &&
+                  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len) == 0;
+  if (fd >= 0) ::close(fd);
+  if (!ok) throw std::runtime_error("no free TCP port on 127.0.0.1");
+  return ntohs(a.sin_port);
+}
 
 struct Workers {
   int status[2] = {-1, -1};
@@ -234,8 +251,7 @@ TEST_P(DistributedVariant, TwoWorkersTakeTheStepsOfOneProcess) {
   WorkerRun run;
   run.variant = GetParam();
   const WorkerRun runs[2] = {run, run};
-  const Workers w =
-      startTwo(dir_, runs, "127.0.0.1:" + std::to_string(freePort(run.variant == "oracle")));
+  const Workers w = startTwo(dir_, runs, "127.0.0.1:" + std::to_string(freePort()));
   ASSERT_EQ(w.status[0], 0) << w.log[0];
   ASSERT_EQ(w.status[1], 0) << w.log[1];
   train(run, DistributedOptions{}, (dir_ / "single").string());
@@ -287,7 +303,7 @@ TEST(DistributedOptions, AStoreThatDoesNotAnswerIsAClearErrorNotAHang) {
   DistributedOptions o;
   o.workers = 2;
   o.rank = 1;  // a client: worker 0 never comes
-  o.store = "127.0.0.1:" + std::to_string(freePort(2));
+  o.store = "127.0.0.1:" + std::to_string(freePort());
   o.timeout_s = 1;
   const auto data = makeSynthetic(SyntheticSpec{});
   TrainerHooks hooks;
@@ -319,7 +335,7 @@ TEST_F(DistributedTrainer, WorkersWithDifferentDatasetsAreRefusedNamingTheDiffer
   WorkerRun a, b;
   b.data_seed = 2;  // other demos: another fingerprint
   const WorkerRun runs[2] = {a, b};
-  const Workers w = startTwo(dir_, runs, "127.0.0.1:" + std::to_string(freePort(6)));
+  const Workers w = startTwo(dir_, runs, "127.0.0.1:" + std::to_string(freePort()));
   for (int r = 0; r < 2; ++r) {
     EXPECT_NE(w.status[r], 0) << w.log[r];
     EXPECT_NE(w.log[r].find("refused"), std::string::npos) << w.log[r];
@@ -333,14 +349,14 @@ TEST_F(DistributedTrainer, AKilledWorkerStopsTheOtherAndARelaunchResumes) {
   run.run_dir = (dir_ / "run").string();
   const WorkerRun runs[2] = {run, run};
   const int die_at[2] = {0, 3};  // worker 1 dies after step 3; the checkpoint of step 2 stays
-  const Workers killed = startTwo(dir_, runs, "127.0.0.1:" + std::to_string(freePort(3)), die_at);
+  const Workers killed = startTwo(dir_, runs, "127.0.0.1:" + std::to_string(freePort()), die_at);
   EXPECT_EQ(killed.status[1], 9);
   EXPECT_NE(killed.status[0], 0) << killed.log[0];
   EXPECT_NE(killed.log[0].find("relaunch all workers to resume"), std::string::npos)
       << killed.log[0];
   EXPECT_EQ(readCheckpointMeta(resolveCheckpoint(run.run_dir)).step, 2);
 
-  const Workers again = startTwo(dir_, runs, "127.0.0.1:" + std::to_string(freePort(4)));
+  const Workers again = startTwo(dir_, runs, "127.0.0.1:" + std::to_string(freePort()));
   ASSERT_EQ(again.status[0], 0) << again.log[0];
   ASSERT_EQ(again.status[1], 0) << again.log[1];
   for (int r = 0; r < 2; ++r)
@@ -372,8 +388,7 @@ TEST_P(ShardedRelabel, TwoWorkersMakeThePairsOfOneProcess) {
   run.variant = "relabel_" + GetParam();
   run.run_dir = teacher.run_dir;
   const WorkerRun runs[2] = {run, run};
-  const Workers w =
-      startTwo(dir_, runs, "127.0.0.1:" + std::to_string(freePort(GetParam() == "ivf")));
+  const Workers w = startTwo(dir_, runs, "127.0.0.1:" + std::to_string(freePort()));
   ASSERT_EQ(w.status[0], 0) << w.log[0];
   ASSERT_EQ(w.status[1], 0) << w.log[1];
   for (int r = 0; r < 2; ++r) {
@@ -398,7 +413,7 @@ TEST_F(DistributedTrainer, TwoWorkersRunThePipelineOfOneProcess) {
   run.variant = "pipeline";
   run.run_dir = (dir_ / "two").string();
   const WorkerRun runs[2] = {run, run};
-  const Workers w = startTwo(dir_, runs, "127.0.0.1:" + std::to_string(freePort(5)));
+  const Workers w = startTwo(dir_, runs, "127.0.0.1:" + std::to_string(freePort()));
   ASSERT_EQ(w.status[0], 0) << w.log[0];
   ASSERT_EQ(w.status[1], 0) << w.log[1];
   // Worker 1 trained both phases and took its share of the relabel; worker 0 wrote the files.
