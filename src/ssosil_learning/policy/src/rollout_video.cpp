@@ -29,8 +29,15 @@ void drawPanel(const std::vector<std::uint8_t>* frame, int w, int h, int scale,
     cv::resize(bgr, out(cv::Rect(0, 0, w * scale, h * scale)), cv::Size(w * scale, h * scale), 0, 0,
                cv::INTER_NEAREST);
   }
+  // The caption shrinks to fit the panel (a 16-pixel frame makes a 192-pixel panel).
+  double font = 0.45;
+  int baseline = 0;
+  while (font > 0.25 &&
+         cv::getTextSize(caption, cv::FONT_HERSHEY_SIMPLEX, font, 1, &baseline).width >
+             w * scale - 8)
+    font -= 0.05;
   cv::putText(out, caption, cv::Point(4, h * scale + CAPTION_HEIGHT - 6), cv::FONT_HERSHEY_SIMPLEX,
-              0.45, cv::Scalar(235, 235, 235), 1, cv::LINE_AA);
+              font, cv::Scalar(235, 235, 235), 1, cv::LINE_AA);
 }
 
 }  // namespace
