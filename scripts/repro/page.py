@@ -35,9 +35,9 @@ def table(header, rows):
 
 def picture(path, page_dir, alt):
     """An <img> of path, linked relative to the page; a missing file shows as a message."""
-    return ('<img alt="%s" src="%s" onerror="this.outerHTML=\'<p class=missing>missing: \' + '
-            'this.getAttribute(\'src\') + \'</p>\'">' % (
-                esc(alt), esc(os.path.relpath(path, page_dir))))
+    return ('<img alt="%s" src="%s" onerror="var p = document.createElement(\'p\'); '
+            "p.className = 'missing'; p.textContent = 'missing: ' + this.getAttribute('src'); "
+            'this.replaceWith(p)">' % (esc(alt), esc(os.path.relpath(path, page_dir))))
 
 
 def rate_cell(counts):
