@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 3000
+checkpoint: /work/main/data/repro/pinpad/cpu_f100_imitation_seed0/pipeline/teacher/ckpt_003000
+config: /work/main/data/repro/pinpad/cpu_f100_imitation_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/main/data/repro/pinpad/labels/149df7a479a4_f100_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.999
+  10: 0.9988666666666668
+  50: 0.99898
+  100: 0.9880066666666061
+  200: 0.4944666666666361
+validation_tr1: 1
+embeddings: embeddings.csv
+compute_seconds: 121.91716854100012
+seconds_this_run: 124.790643912
+git_commit: 27f27fc5507fb2b358093de70c948be783068cfb
+created: 2026-12-23T23:49:44Z

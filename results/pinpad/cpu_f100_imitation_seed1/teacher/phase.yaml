@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 3000
+checkpoint: /work/main/data/repro/pinpad/cpu_f100_imitation_seed1/pipeline/teacher/ckpt_003000
+config: /work/main/data/repro/pinpad/cpu_f100_imitation_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/main/data/repro/pinpad/labels/149df7a479a4_f100_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9983333333333333
+  10: 0.9985666666666667
+  50: 0.9986066666666668
+  100: 0.9879599999999391
+  200: 0.4946133333333026
+validation_tr1: 0.9961538461538462
+embeddings: embeddings.csv
+compute_seconds: 96.57361831200022
+seconds_this_run: 98.888596602
+git_commit: 27f27fc5507fb2b358093de70c948be783068cfb
+created: 2026-12-23T23:53:56Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 3000
+checkpoint: /work/main/data/repro/pinpad/cpu_f100_imitation_seed2/pipeline/teacher/ckpt_003000
+config: /work/main/data/repro/pinpad/cpu_f100_imitation_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/main/data/repro/pinpad/labels/149df7a479a4_f100_seed2.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9986666666666667
+  10: 0.9979000000000001
+  50: 0.9979866666666667
+  100: 0.9870833333332742
+  200: 0.4943583333333027
+validation_tr1: 0.9961538461538462
+embeddings: embeddings.csv
+compute_seconds: 98.34607665399982
+seconds_this_run: 101.765683717
+git_commit: 27f27fc5507fb2b358093de70c948be783068cfb
+created: 2026-12-23T23:58:28Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 3000
+checkpoint: /work/main/data/repro/pinpad/cpu_f5_imitation_seed0/pipeline/teacher/ckpt_003000
+config: /work/main/data/repro/pinpad/cpu_f5_imitation_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/main/data/repro/pinpad/labels/149df7a479a4_f5_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.18833333333333332
+  10: 0.09316666666666587
+  50: 0.07296666666666714
+  100: 0.06734666666666711
+  200: 0.06136166666666672
+validation_tr1: 0.11923076923076924
+embeddings: embeddings.csv
+compute_seconds: 101.65093465700015
+seconds_this_run: 104.504028989
+git_commit: 27f27fc5507fb2b358093de70c948be783068cfb
+created: 2026-12-23T23:52:00Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 3000
+checkpoint: /work/main/data/repro/pinpad/cpu_f5_imitation_seed1/pipeline/teacher/ckpt_003000
+config: /work/main/data/repro/pinpad/cpu_f5_imitation_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/main/data/repro/pinpad/labels/149df7a479a4_f5_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.25566666666666665
+  10: 0.1485000000000009
+  50: 0.11714000000000094
+  100: 0.10516999999999971
+  200: 0.09127333333333307
+validation_tr1: 0.1576923076923077
+embeddings: embeddings.csv
+compute_seconds: 109.4080593779998
+seconds_this_run: 112.176361769
+git_commit: 27f27fc5507fb2b358093de70c948be783068cfb
+created: 2026-12-23T23:56:09Z

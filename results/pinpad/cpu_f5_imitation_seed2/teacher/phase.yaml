@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 3000
+checkpoint: /work/main/data/repro/pinpad/cpu_f5_imitation_seed2/pipeline/teacher/ckpt_003000
+config: /work/main/data/repro/pinpad/cpu_f5_imitation_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/main/data/repro/pinpad/labels/149df7a479a4_f5_seed2.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.17233333333333334
+  10: 0.09053333333333236
+  50: 0.07462666666666731
+  100: 0.06891000000000035
+  200: 0.06313833333333355
+validation_tr1: 0.06538461538461539
+embeddings: embeddings.csv
+compute_seconds: 109.9731840579999
+seconds_this_run: 113.029482641
+git_commit: 27f27fc5507fb2b358093de70c948be783068cfb
+created: 2026-12-24T00:00:49Z
