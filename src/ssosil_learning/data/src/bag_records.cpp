@@ -230,6 +230,10 @@ void checkBagRecords(const std::string& path, bool messages) {
   std::uint64_t index_pos = 0;
   std::uint64_t last_chunk = 0;
   std::set<std::uint32_t> last_messages;  // of the chunk before, which index records follow
+  // rosbag reads the index records after the connections of the index section and looks
+  // each one's connection up unchecked (a null dereference for an unknown one).
+  std::set<std::uint32_t> index_connections;
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> index_records;  // (at, conn)
   for (std::uint64_t at = MAGIC_BYTES; at < size;) {
     const Where where{at};
     if (size - at < 4) fail(where, "is cut short");
@@ -263,7 +267,10 @@ void checkBagRecords(const std::string& path, bool messages) {
         const auto bytes = unpack(data, data_len, unpacked_bytes, compression, unpacked, at);
         last_messages = chunkMessages(bytes.first, bytes.second, at);
       }
-    } else if (op == OP_INDEX && messages) {
+    } else if (op == OP_INDEX) {
+      index_records.emplace_back(at, fields.get<std::uint32_t>("conn"));
+    }
+    if (op == OP_INDEX && messages) {
       const std::uint64_t count = fields.get<std::uint32_t>("count");
       if (fields.get<std::uint32_t>("ver") != 1 || data_len != count * INDEX_ENTRY_BYTES)
         fail(where, "is an index of " + std::to_string(count) + " entries in " +
@@ -279,6 +286,8 @@ void checkBagRecords(const std::string& path, bool messages) {
       chunk_positions.push_back(fields.get<std::uint64_t>("chunk_pos"));
     } else if (op == OP_CONNECTION) {
       Fields(data, data_len, where);
+      if (index_pos != 0 && at >= index_pos)
+        index_connections.insert(fields.get<std::uint32_t>("conn"));
     }
     records.insert(at);
     at = data_at + data_len;
@@ -290,6 +299,10 @@ void checkBagRecords(const std::string& path, bool messages) {
   for (const std::uint64_t pos : chunk_positions)
     if (!chunks.count(pos))
       fail(Where{pos}, "is named as a chunk by the index, but no chunk starts there");
+  for (const auto& [at, conn] : index_records)
+    if (index_pos != 0 && !index_connections.count(conn))
+      fail(Where{at}, "indexes messages of connection " + std::to_string(conn) +
+                          ", which the bag's index does not define");
 }
 
 }  // namespace detail
