@@ -14,7 +14,8 @@
 #     targets       bag_reader labels_file experiment_config robot_config action_message
 #                   (default: all)
 #   scripts/fuzz.sh --smoke   # what scripts/test.sh runs: 10000 executions or 30 s each,
-#                             # seed 1, so that a CI run is repeatable
+#                             # seed 1 (which inputs it reaches still varies a little
+#                             # with the machine's speed; a find is a real find)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="/usr/bin:$PATH"
@@ -72,7 +73,7 @@ catkin_make --build build_fuzz -DCATKIN_DEVEL_PREFIX="$PWD/devel_fuzz" \
 export ASAN_OPTIONS="detect_leaks=1:leak_check_at_exit=0:allocator_may_return_null=0"
 export LSAN_OPTIONS="suppressions=$PWD/scripts/sanitizers/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-# A smoke run starts from the seeds alone, in its own folder: repeatable, and it leaves a
+# A smoke run starts from the seeds alone, in its own folder: the same start each time, and it leaves a
 # long run's corpus and log alone (the two may run at once).
 out=build_fuzz
 if [ "$smoke" -eq 1 ]; then
