@@ -189,14 +189,15 @@ def provenance_section(parts):
     return text
 
 
-def write_page(run_dir, out=None):
-    """Writes run_dir's report page (default run_dir/report.html); returns its path."""
+def write_page(run_dir, out=None, parts=None):
+    """Writes run_dir's report page (default run_dir/report.html) from its parts (found
+    here unless given); returns its path."""
     run_dir = os.path.abspath(run_dir)
     if not os.path.isdir(run_dir):
         raise FileNotFoundError("no run directory %s" % run_dir)
     out = os.path.abspath(out or os.path.join(run_dir, PAGE))
     page_dir = os.path.dirname(out)
-    parts = find_parts(run_dir)
+    parts = parts or find_parts(run_dir)
     title = os.path.basename(run_dir)
     body = ("<h1>%s</h1><p>%s</p>" % (esc(title), esc(run_dir))
             + "<h2>Provenance</h2>" + provenance_section(parts)
@@ -226,14 +227,14 @@ def run_dirs(results):
     return found
 
 
-def write_index(results, pages=True):
-    """Writes results/index.html, a row per run linking its page (made first when pages);
-    returns its path."""
+def write_index(results):
+    """Writes every run's page under results and results/index.html, a row per run linking
+    its page; returns the index's path."""
     results = os.path.abspath(results)
     rows = []
     for rdir in run_dirs(results):
-        page = write_page(rdir) if pages else os.path.join(rdir, PAGE)
         parts = find_parts(rdir)
+        page = write_page(rdir, parts=parts)
         best = max(parts["evals"], key=lambda e: (e[2].get("config") or {}).get(
             "trials_per_group", 0), default=None)
         rel = os.path.relpath(page, results)
