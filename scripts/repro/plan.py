@@ -3,8 +3,16 @@ evaluated on."""
 
 import os
 
-from .files import say
-from .protocol import fold_tasks, pct_text, round_of, same_fraction
+from .files import REPO, load_yaml, say
+from .protocol import ProtocolError, fold_tasks, pct_text, round_of, same_fraction
+
+
+def config_steps(path):
+    """The training steps a config file sets."""
+    steps = (load_yaml(os.path.join(REPO, path)) or {}).get("steps")
+    if not isinstance(steps, int) or steps < 1:
+        raise ProtocolError("%s: no positive 'steps' to scale (found %r)" % (path, steps))
+    return steps
 
 
 class Run:
@@ -14,10 +22,17 @@ class Run:
                  steps_override, fold=None):
         self.env, self.scale, self.fraction = env, scale, fraction
         self.variant, self.seed, self.k = variant, seed, k
-        self.steps = steps  # None: the config's steps
         # None: the env's held_out tasks; else the index of one of its folds.
         self.fold = fold
         self.train_tasks, self.held_out = fold_tasks(protocol, env, fold)
+        self.config = os.path.join(protocol.config_dir,
+                                   protocol.scales[scale]["config"].format(env=env))
+        # None: the config's steps. A variant with a steps factor trains that many times the
+        # scale's (or --steps') steps; its name gives the steps asked for.
+        self.steps = steps
+        factor = protocol.steps_factor.get(variant)
+        if factor:
+            self.steps = factor * (steps if steps is not None else config_steps(self.config))
         # A variant that is never relabelled has no k in its name.
         with_k = fraction < 1.0 and protocol.relabelled[variant]
         self.name = "%s_f%s_%s%s%s%s_seed%d" % (
@@ -29,8 +44,6 @@ class Run:
         self.na = {}  # method -> why it does not apply
         self.iterative = False
         self.iterative_rounds = 0
-        self.config = os.path.join(protocol.config_dir,
-                                   protocol.scales[scale]["config"].format(env=env))
         self.overrides = list(protocol.variants[variant])
         self._method_order = protocol.method_order
         self._variant_rank = protocol.variant_order.index(variant)

@@ -108,6 +108,11 @@ class Protocol:
         self.fully_labelled_only = {v: s["fully_labelled_only"]
                                     for v, s in d["variants"].items()
                                     if s.get("fully_labelled_only")}
+        self.steps_factor = {v: int(s["steps_factor"]) for v, s in d["variants"].items()
+                             if s.get("steps_factor")}
+        for v, f in self.steps_factor.items():
+            if f < 1:
+                raise ProtocolError("variant %s: steps_factor %d is not >= 1" % (v, f))
         self.variant_pipeline_args = {v: list(s["pipeline_args"])
                                       for v, s in d["variants"].items() if s.get("pipeline_args")}
         self.methods = collections.OrderedDict()

@@ -43,15 +43,27 @@ variants:
     relabels: false
   contrastive:
     overrides: []
+  # The paper's +Aug: the contrastive teacher plus the view loss at the paper's weight; its
+  # students train on the same settings.
+  aug_paper:
+    overrides: [loss.self_supervised_weight=0.05]
   aug:
-    # Tuned at pointmass 15 %: the teacher needs the strong view loss, augmented views of
-    # its labelled demos and weight decay to stop memorising them; its students, with a pair
-    # for every demo, need imitation more, unaugmented demos, and start from the encoder that
-    # relabelled them (README, "Students' settings").
+    # This project's recipe, "(tuned)" in the method names; tuned at pointmass 15 %: the
+    # teacher needs the strong view loss, augmented views of its labelled demos and weight
+    # decay to stop memorising them; its students, with a pair for every demo, need
+    # imitation more, unaugmented demos, and start from the encoder that relabelled them
+    # (README, "Students' settings").
     overrides: [loss.self_supervised_weight=0.5, loss.augment_labelled=true,
                 optim.weight_decay=1e-4]
     pipeline_args: [--student-set, loss.self_supervised_weight=0.05,
                     --student-set, loss.augment_labelled=false, --warm-start]
+  # The fully labelled agent trained as long as a warm-started student has been in all
+  # (its teacher's steps and its own): steps_factor multiplies the scale's steps.
+  contrastive_2x:
+    overrides: []
+    relabels: false
+    steps_factor: 2
+    fully_labelled_only: the fully labelled agent at the students' steps (see 100 %)
   oracle:
     overrides: [loss.contrastive_weight=0, model.conditioning=task]
     relabels: false
@@ -64,9 +76,13 @@ variants:
 methods:
   Imitation: {variant: imitation, phase: teacher}
   +Contrastive: {variant: contrastive, phase: teacher}
-  +Contrastive+Aug: {variant: aug, phase: teacher}
+  # +Contrastive trained for as many steps as a (tuned) student has had in all.
+  +Contrastive (2x steps): {variant: contrastive_2x, phase: teacher}
+  +Contrastive+Aug: {variant: aug_paper, phase: teacher}
+  +Contrastive+Aug (tuned): {variant: aug, phase: teacher}
   +Contrastive+Relabel: {variant: contrastive, phase: student_1}
-  +Contrastive+Aug+Relabel: {variant: aug, phase: student_1}
+  +Contrastive+Aug+Relabel: {variant: aug_paper, phase: student_1}
+  +Contrastive+Aug+Relabel (tuned): {variant: aug, phase: student_1}
   # The student on hindsight pairs: every unlabelled demo paired with itself (relabel
   # selection "self") instead of with its nearest neighbours.
   +Contrastive+Self-pairs: {variant: self, phase: student_1}
@@ -145,17 +161,39 @@ subsets:
         methods: [Imitation]
     seeds: [0, 1, 2]
     trials: 100
+  paper-aug-cpu:
+    doc: >-
+      the paper's +Aug recipe beside the tuned one: pointmass 15 % +Contrastive+Aug and its
+      kNN student, seeds 0-2, 100 trials
+    envs:
+      pointmass:
+        fractions: [0.15]
+        methods: [+Contrastive+Aug, +Contrastive+Aug+Relabel]
+    seeds: [0, 1, 2]
+    trials: 100
+  same-steps-cpu:
+    doc: >-
+      the fully labelled agent at the tuned students' steps: pointmass 100 % +Contrastive
+      (2x steps), seeds 0-2, 100 trials
+    envs:
+      pointmass:
+        fractions: [1.0]
+        methods: [+Contrastive (2x steps)]
+    seeds: [0, 1, 2]
+    trials: 100
   full:
     doc: >-
-      the whole protocol: pointmass {100, 30, 15, 5} % x 6 methods (and the oracle at
-      100 %), pinpad {100, 30, 10, 5} % x {+Contrastive, +Contrastive+Relabel,
-      +Contrastive+Self-pairs} and the oracle, iterative relabelling (pointmass 15 %, +Aug,
-      k {10, 50, 100, 200} x rounds {1, 2, 3}), seeds 0-2, 100 trials
+      the whole protocol: pointmass {100, 30, 15, 5} % x 8 methods (the paper's and the
+      tuned +Aug recipe; at 100 % also the oracle and +Contrastive at twice the steps),
+      pinpad {100, 30, 10, 5} % x {+Contrastive, +Contrastive+Relabel,
+      +Contrastive+Self-pairs} and the oracle, iterative relabelling (pointmass 15 %, +Aug
+      (tuned), k {10, 50, 100, 200} x rounds {1, 2, 3}), seeds 0-2, 100 trials
     envs:
       pointmass:
         fractions: [1.0, 0.3, 0.15, 0.05]
-        methods: [Imitation, +Contrastive, +Contrastive+Aug, +Contrastive+Relabel,
-                  +Contrastive+Aug+Relabel, +Contrastive+Self-pairs, Oracle]
+        methods: [Imitation, +Contrastive, +Contrastive (2x steps), +Contrastive+Aug,
+                  +Contrastive+Aug (tuned), +Contrastive+Relabel, +Contrastive+Aug+Relabel,
+                  +Contrastive+Aug+Relabel (tuned), +Contrastive+Self-pairs, Oracle]
         iterative: {fraction: 0.15, variant: aug, ks: [10, 50, 100, 200], rounds: 3}
       pinpad:
         fractions: [1.0, 0.3, 0.1, 0.05]
@@ -180,12 +218,12 @@ subsets:
   folds-few:
     doc: >-
       held-out tasks in rotation, few labels: the few-label recipes (pointmass 15 %
-      +Contrastive+Aug and its kNN student, pinpad 5 % +Contrastive+Self-pairs), pointmass 5
-      folds, pinpad 3 folds, seeds 0-2, 100 trials
+      +Contrastive+Aug (tuned) and its kNN student, pinpad 5 % +Contrastive+Self-pairs),
+      pointmass 5 folds, pinpad 3 folds, seeds 0-2, 100 trials
     envs:
       pointmass:
         fractions: [0.15]
-        methods: [+Contrastive+Aug, +Contrastive+Aug+Relabel]
+        methods: [+Contrastive+Aug (tuned), +Contrastive+Aug+Relabel (tuned)]
         folds: true
       pinpad:
         fractions: [0.05]
@@ -195,8 +233,8 @@ subsets:
     trials: 100
   iterative:
     doc: >-
-      iterative relabelling only (pointmass 15 %, +Aug, k {10, 50, 100, 200} x rounds {1, 2,
-      3}; every student evaluated), seed 0
+      iterative relabelling only (pointmass 15 %, +Aug (tuned), k {10, 50, 100, 200} x
+      rounds {1, 2, 3}; every student evaluated), seed 0
     envs:
       pointmass:
         fractions: []

@@ -84,7 +84,9 @@ class PlanTest(unittest.TestCase):
     def test_full_subset(self):
         plan, seeds, _ = plan_of("--subset", "full")
         self.assertEqual(seeds, [0, 1, 2])
-        self.assertEqual(counts(plan), (81, 132))
+        # 27 pipelines per seed: pointmass 100 % x 6 variants + 3 fractions x 5 (the oracle and
+        # the 2x-steps agent are fully labelled only), pinpad 4 fractions x 3 + its oracle.
+        self.assertEqual(counts(plan), (96, 156))
         it = [r for r in plan["pointmass"].values() if r.iterative]
         self.assertEqual(sorted((r.seed, r.k) for r in it),
                          [(s, k) for s in (0, 1, 2) for k in (10, 50, 100, 200)])
@@ -93,7 +95,7 @@ class PlanTest(unittest.TestCase):
         # The iterative k 10 run is the +Aug+Relabel run of 15 %: one pipeline, three rounds.
         r = plan["pointmass"]["cpu_f15_aug_k10_seed1"]
         self.assertEqual((r.iterative, r.rounds), (True, 3))
-        self.assertIn("+Contrastive+Aug+Relabel", r.methods)
+        self.assertIn("+Contrastive+Aug+Relabel (tuned)", r.methods)
         # Every round's student is judged in closed loop; the teacher for its method.
         self.assertEqual(r.eval_phases(), ["teacher", "student_1", "student_2", "student_3"])
         self.assertEqual(plan["pointmass"]["cpu_f15_aug_k50_seed1"].eval_phases(),
@@ -104,6 +106,29 @@ class PlanTest(unittest.TestCase):
         self.assertEqual(names[:4], ["cpu_f100_contrastive_seed0", "cpu_f100_oracle_seed0",
                                      "cpu_f100_self_seed0", "cpu_f30_contrastive_k10_seed0"])
         self.assertTrue(names[-1].endswith("_seed2"))
+
+    def test_steps_factor_scales_the_config_steps(self):
+        # The config's 8000 steps at the cpu scale, twice that for the 2x-steps agent.
+        plan, _, _ = plan_of("--subset", "same-steps-cpu", "--seeds", "0")
+        r = plan["pointmass"]["cpu_f100_contrastive_2x_seed0"]
+        self.assertEqual((r.steps, r.methods), (16000, {"+Contrastive (2x steps)": "teacher"}))
+        # A scale's (or --steps') steps are scaled the same way.
+        plan, _, _ = plan_of("--subset", "full", "--scale", "tiny", "--seeds", "0")
+        self.assertEqual(plan["pointmass"]["tiny_f100_contrastive_2x_seed0"].steps, 40)
+        self.assertEqual(plan["pointmass"]["tiny_f100_contrastive_seed0"].steps, 20)
+        plan, _, _ = plan_of("--subset", "same-steps-cpu", "--seeds", "0", "--steps", "300")
+        self.assertEqual(plan["pointmass"]["cpu_f100_contrastive_2x_steps300_seed0"].steps, 600)
+
+    def test_paper_and_tuned_aug_are_separate_runs(self):
+        plan, _, _ = plan_of("--subset", "full", "--seeds", "0", "--fractions", "15")
+        pm = plan["pointmass"]
+        self.assertEqual(pm["cpu_f15_aug_paper_k10_seed0"].methods, {
+            "+Contrastive+Aug": "teacher", "+Contrastive+Aug+Relabel": "student_1"})
+        self.assertEqual(pm["cpu_f15_aug_paper_k10_seed0"].overrides,
+                         ["loss.self_supervised_weight=0.05"])
+        self.assertEqual(pm["cpu_f15_aug_k10_seed0"].methods, {
+            "+Contrastive+Aug (tuned)": "teacher",
+            "+Contrastive+Aug+Relabel (tuned)": "student_1"})
 
     def test_variants_without_relabelling_have_no_k(self):
         plan, _, _ = plan_of("--subset", "full", "--seeds", "0", "--k", "5")

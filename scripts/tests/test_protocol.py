@@ -14,10 +14,11 @@ from repro import protocol
 from repro.cli import parse_args
 from repro.protocol import ProtocolError
 
-SUBSETS = ["cpu", "pointmass-cpu", "pinpad-cpu", "imitation-cpu", "full", "folds", "folds-few",
-           "iterative", "tiny"]
-METHODS = ["Imitation", "+Contrastive", "+Contrastive+Aug", "+Contrastive+Relabel",
-           "+Contrastive+Aug+Relabel", "+Contrastive+Self-pairs", "Oracle"]
+SUBSETS = ["cpu", "pointmass-cpu", "pinpad-cpu", "imitation-cpu", "paper-aug-cpu",
+           "same-steps-cpu", "full", "folds", "folds-few", "iterative", "tiny"]
+METHODS = ["Imitation", "+Contrastive", "+Contrastive (2x steps)", "+Contrastive+Aug",
+           "+Contrastive+Aug (tuned)", "+Contrastive+Relabel", "+Contrastive+Aug+Relabel",
+           "+Contrastive+Aug+Relabel (tuned)", "+Contrastive+Self-pairs", "Oracle"]
 
 
 def raw():
@@ -37,15 +38,20 @@ class LoadTest(unittest.TestCase):
         self.assertEqual(list(p.subsets), SUBSETS)
         self.assertEqual(p.method_order, METHODS)
         self.assertEqual(list(p.scales), ["cpu", "paper", "tiny"])
-        self.assertEqual(p.variant_order, ["imitation", "contrastive", "aug", "oracle", "self"])
-        self.assertEqual(p.method("+Contrastive+Aug+Relabel"), ("aug", "student_1"))
+        self.assertEqual(p.variant_order, ["imitation", "contrastive", "aug_paper", "aug",
+                                           "contrastive_2x", "oracle", "self"])
+        self.assertEqual(p.method("+Contrastive+Aug+Relabel (tuned)"), ("aug", "student_1"))
+        self.assertEqual(p.method("+Contrastive+Aug+Relabel"), ("aug_paper", "student_1"))
+        self.assertEqual(p.variants["aug_paper"], ["loss.self_supervised_weight=0.05"])
+        self.assertEqual(p.steps_factor, {"contrastive_2x": 2})
         self.assertEqual(p.variants["oracle"],
                          ["loss.contrastive_weight=0", "model.conditioning=task"])
         self.assertEqual(p.variant_pipeline_args, {
             "aug": ["--student-set", "loss.self_supervised_weight=0.05",
                     "--student-set", "loss.augment_labelled=false", "--warm-start"],
             "self": ["--selection", "self"]})
-        self.assertEqual(p.relabelled, {"imitation": False, "contrastive": True, "aug": True,
+        self.assertEqual(p.relabelled, {"imitation": False, "contrastive": True,
+                                        "aug_paper": True, "aug": True, "contrastive_2x": False,
                                         "oracle": False, "self": True})
         self.assertEqual((p.collection_seed, p.collect_chunks, p.default_k), (0, 10, 10))
         self.assertEqual(p.known_datasets,
@@ -109,8 +115,8 @@ class BadFileTest(unittest.TestCase):
     def test_method_with_unknown_variant(self):
         def change(d):
             d["methods"]["Oracle"]["variant"] = "cheat"
-        self.assertIn("unknown variant 'cheat' (known: imitation, contrastive, aug, oracle, "
-                      "self)", self.load_changed(change))
+        self.assertIn("unknown variant 'cheat' (known: imitation, contrastive, aug_paper, aug, "
+                      "contrastive_2x, oracle, self)", self.load_changed(change))
 
     def test_iterative_study_with_unknown_variant(self):
         def change(d):

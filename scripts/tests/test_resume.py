@@ -130,7 +130,7 @@ class ResumeTest(unittest.TestCase):
     def test_variant_pipeline_args_reach_the_pipeline(self):
         rc, fake, _ = self.invoke(["--subset", "full", "--scale", "tiny", "--env", "pointmass",
                                    "--fractions", "15", "--seeds", "0",
-                                   "--methods", "+Contrastive+Aug+Relabel"])
+                                   "--methods", "+Contrastive+Aug+Relabel (tuned)"])
         self.assertEqual(rc, 0)
         cmd = fake.of_kind("pipeline")[0]
         def values(name):

@@ -13,8 +13,8 @@ k: 10
 steps: null
 rounds: 3
 methods:
-  +Contrastive+Aug: teacher
-  +Contrastive+Aug+Relabel: student_1
+  +Contrastive+Aug (tuned): teacher
+  +Contrastive+Aug+Relabel (tuned): student_1
 not_applicable: {}
 iterative: true
 held_out_tasks:
