@@ -7,7 +7,7 @@ import io
 import os
 
 from .curve import write_curve
-from .files import load_yaml, utc_now, write_atomically
+from .files import load_json, load_yaml, utc_now, write_atomically
 from .page import write_index
 from .numbers import interval_cells, mean_std, ms_text, pooled_counts, rate_text, wilson
 from .protocol import fraction_label, round_of
@@ -50,6 +50,19 @@ def collect_runs(results):
             if rec is not None:
                 runs.append(rec)
     return runs
+
+
+def collect_random(results):
+    """{env: [results.json of every results/<env>/random_*/ evaluation]}: the random policy,
+    the floor beside the tables."""
+    out = {}
+    for env in sorted(os.listdir(results)) if os.path.isdir(results) else []:
+        edir = os.path.join(results, env)
+        for name in sorted(os.listdir(edir)) if os.path.isdir(edir) else []:
+            res = load_json(os.path.join(edir, name, "results.json"))
+            if name.startswith("random_") and isinstance(res, dict):
+                out.setdefault(env, []).append(res)
+    return out
 
 
 def method_rows(runs, protocol):
@@ -123,9 +136,10 @@ class _Group:
     """The runs of one (env, scale, steps) and where its tables go: md (text) and csv
     (rows, each starting with its table and this group's key)."""
 
-    def __init__(self, key, members, protocol, md, rows_csv):
+    def __init__(self, key, members, protocol, md, rows_csv, random=None):
         self.env, self.scale, self.steps = key
         self.members = members
+        self.random = random or []  # the random policy's evaluations, a row of their own
         self.protocol = protocol
         self.md = md
         self.rows_csv = rows_csv
@@ -174,6 +188,28 @@ class _Group:
                 m, s, nn = mean_std(vals)
                 self.csv_row("success", fraction, method, k, "", group + "_success", m, s, nn,
                              run_names(recs), *interval_cells(counts[group]))
+        self.random_row()
+
+    def random_row(self):
+        """The floor: a policy that ignores what it sees (results/<env>/random_*/)."""
+        if not self.random:
+            return
+        vals = {"train": [], "held_out": []}
+        trials = set()
+        for res in self.random:
+            trials.add(int((res.get("config") or {}).get("trials_per_group") or 0))
+            for s in res.get("per_seed", []):
+                for g in vals:
+                    vals[g].append(s[g]["success"] if s[g]["trials"] else None)
+        counts = {g: pooled_counts(self.random, g) for g in vals}
+        self.md.write("| – | Random | – | %s | %s | %d | %s |\n" % (
+            rate_text(vals["train"], counts["train"]),
+            rate_text(vals["held_out"], counts["held_out"]), mean_std(vals["train"])[2],
+            ", ".join(str(t) for t in sorted(trials) if t) or "–"))
+        for g in vals:
+            m, s, nn = mean_std(vals[g])
+            self.csv_row("random", "", "Random", "", "", g + "_success", m, s, nn, "random",
+                         *interval_cells(counts[g]))
 
     def folds(self):
         """Held-out success per task of the rows whose runs rotate the held-out tasks: each
@@ -377,10 +413,12 @@ def group_order(protocol):
     return key
 
 
-def render(runs, protocol, studies=None):
+def render(runs, protocol, studies=None, random=None):
     """(summary.md text, summary.csv rows without the header) of the runs and of the
-    few-label studies ({env: [study run, ...]}, after the runs)."""
+    few-label studies ({env: [study run, ...]}, after the runs); random: {env: [the random
+    policy's results.json, ...]}, a row in the env's first success table."""
     studies = studies or {}
+    random = dict(random or {})
     groups = {}
     for rec in runs:
         groups.setdefault((rec.get("env"), rec.get("scale"), rec.get("steps")), []).append(rec)
@@ -397,7 +435,7 @@ def render(runs, protocol, studies=None):
     if not runs and not studies:
         md.write("\nNo results yet.\n")
     for key in sorted(groups, key=group_order(protocol)):
-        _Group(key, groups[key], protocol, md, rows_csv).write()
+        _Group(key, groups[key], protocol, md, rows_csv, random.pop(key[0], None)).write()
     for env in sorted(studies, key=lambda e: group_order(protocol)((e, None, None))):
         write_study(md, lambda *row: rows_csv.append(list(row)), env, studies[env])
     return md.getvalue(), rows_csv
@@ -417,7 +455,8 @@ def csv_text(rows):
 def write_summary(results, protocol):
     """Rewrites <results>/summary.md and summary.csv from whatever runs exist, each run's
     report page and the index page of them all."""
-    md, rows = render(collect_runs(results), protocol, collect_studies(results))
+    md, rows = render(collect_runs(results), protocol, collect_studies(results),
+                      collect_random(results))
     os.makedirs(results, exist_ok=True)
     write_atomically(os.path.join(results, "summary.md"), md)
     write_atomically(os.path.join(results, "summary.csv"), csv_text(rows))

@@ -188,6 +188,25 @@ class SummaryTest(unittest.TestCase):
         self.assertEqual(random_floor(self.results, "pointmass"), 0.02)
         self.assertIsNone(random_floor(self.results, "pinpad"))
 
+    def test_random_policy_row(self):
+        # The floor beside the methods: its own row in the env's success table.
+        r = add_run(self.results, "pinpad", "cpu_f100_contrastive_seed0",
+                    methods={"+Contrastive": "teacher"})
+        add_pipeline(r, {"teacher": 10.0}, {})
+        add_eval(r, "teacher", 100, 0.9, 0.5)
+        per_seed = [{"train": {"trials": 100, "successes": s, "success": s / 100.0},
+                     "held_out": {"trials": 100, "successes": 0, "success": 0.0}}
+                    for s in (1, 0)]
+        write(os.path.join(self.results, "pinpad", "random_f100", "results.json"),
+              json.dumps({"config": {"trials_per_group": 100}, "per_seed": per_seed}))
+        write_summary(self.results, PROTOCOL)
+        success = self.read("summary.md").split("### Trajectory retrieval")[0]
+        self.assertIn("| 100 % | +Contrastive | – | 90.0 (82.6–94.5) |", success)
+        self.assertIn("| – | Random | – | 0.5 ± 0.7 (0.1–2.8) | 0.0 ± 0.0 (0.0–1.9) | 2 | 100 |",
+                      success)
+        self.assertIn("random,pinpad,cpu,,,Random,,,train_success,0.005,0.00707107,2,random,"
+                      "1,200,", self.read("summary.csv"))
+
     def test_curve_points(self):
         def row(fraction, method, k, metric, mean, n=2, steps="", table="success"):
             return [table, "pointmass", "cpu", steps, fraction, method, k, "", metric, mean,
