@@ -60,6 +60,46 @@ TEST(CompressedFrame, AFrameClaimingTooManyPixelsIsRefusedBeforeDecoding) {
   EXPECT_NE(refusal(jpeg).find("claims 5000x60000 pixels"), std::string::npos);
 }
 
+TEST(CompressedFrame, AHeaderClaimingMorePixelsThanItsBytesHoldIsRefused) {
+  // Within the side limit, but 12x8 pixels' bytes cannot encode 4000x4000.
+  std::vector<std::uint8_t> png = encoded(".png", 12, 8);
+  putBigEndian(png, 16, 4000, 4);
+  putBigEndian(png, 20, 4000, 4);
+  EXPECT_NE(refusal(png).find("claims 4000x4000 pixels in " + std::to_string(png.size()) +
+                              " bytes, which cannot hold them"),
+            std::string::npos)
+      << refusal(png);
+  std::vector<std::uint8_t> jpeg = encoded(".jpg", 12, 8);
+  std::size_t sof = 2;
+  while (!(jpeg[sof] == 0xff && jpeg[sof + 1] == 0xc0))
+    sof += 2 + (jpeg[sof + 2] << 8 | jpeg[sof + 3]);
+  putBigEndian(jpeg, sof + 5, 4000, 2);
+  putBigEndian(jpeg, sof + 7, 4000, 2);
+  EXPECT_NE(refusal(jpeg).find("claims 4000x4000 pixels in"), std::string::npos) << refusal(jpeg);
+}
+
+TEST(CompressedFrame, APngChunkClaimingMoreBytesThanTheFrameHasIsRefused) {
+  // libpng would allocate and clear the chunk's claimed length before finding it short.
+  std::vector<std::uint8_t> png = encoded(".png", 12, 8);
+  const std::size_t second = 8 + 12 + 13;  // after the signature and IHDR
+  putBigEndian(png, second, 1157627961, 4);
+  const std::string why = refusal(png);
+  EXPECT_NE(why.find("is a PNG image of " + std::to_string(png.size()) + " bytes, but its"),
+            std::string::npos)
+      << why;
+  EXPECT_NE(why.find("chunk at byte 33 claims 1157627961 bytes"), std::string::npos) << why;
+}
+
+TEST(CompressedFrame, TheBestCompressedRealFramesAreStillRead) {
+  // One colour over a large frame is what compresses best: the encoders' own output must pass.
+  for (const std::string ext : {".png", ".jpg"}) {
+    const std::vector<std::uint8_t> bytes = encoded(ext, 4096, 4096);
+    const cv::Mat bgr = decodeCompressedFrame(bytes.data(), bytes.size());
+    EXPECT_EQ(bgr.cols, 4096) << ext << " of " << bytes.size() << " bytes";
+    EXPECT_EQ(bgr.rows, 4096) << ext;
+  }
+}
+
 TEST(CompressedFrame, OtherFormatsAndJunkAreRefused) {
   EXPECT_NE(refusal(encoded(".bmp", 4, 4)).find("is neither a PNG nor a JPEG image"),
             std::string::npos);
