@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 16000
+checkpoint: /work/main/data/repro/pointmass/cpu_f100_contrastive_2x_seed0/pipeline/teacher/ckpt_016000
+config: /work/main/data/repro/pointmass/cpu_f100_contrastive_2x_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/repro/pointmass/demos_800pt_seed0
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro/pointmass/labels/58eb93128d47_f100_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.981
+  10: 0.9752500000000005
+  50: 0.9690299999999975
+  100: 0.9642187499999912
+  200: 0.957024999999994
+validation_tr1: 0.9708333333333333
+embeddings: embeddings.csv
+compute_seconds: 696.2069746740001
+seconds_this_run: 709.150553697
+git_commit: 1c7367e5b52f8cf87a744fb995c6531f7462fe0f
+created: 2026-12-24T01:35:20Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 16000
+checkpoint: /work/main/data/repro/pointmass/cpu_f100_contrastive_2x_seed1/pipeline/teacher/ckpt_016000
+config: /work/main/data/repro/pointmass/cpu_f100_contrastive_2x_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/main/data/repro/pointmass/demos_800pt_seed0
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro/pointmass/labels/58eb93128d47_f100_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9585
+  10: 0.9556125000000009
+  50: 0.9526724999999991
+  100: 0.9517237499999914
+  200: 0.949566249999989
+validation_tr1: 0.9805555555555555
+embeddings: embeddings.csv
+compute_seconds: 845.0950695420006
+seconds_this_run: 854.835141014
+git_commit: 1c7367e5b52f8cf87a744fb995c6531f7462fe0f
+created: 2026-12-24T01:50:15Z

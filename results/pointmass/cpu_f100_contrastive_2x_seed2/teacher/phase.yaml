@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 16000
+checkpoint: /work/main/data/repro/pointmass/cpu_f100_contrastive_2x_seed2/pipeline/teacher/ckpt_016000
+config: /work/main/data/repro/pointmass/cpu_f100_contrastive_2x_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/main/data/repro/pointmass/demos_800pt_seed0
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/data/repro/pointmass/labels/58eb93128d47_f100_seed2.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.992125
+  10: 0.9903750000000011
+  50: 0.9883349999999986
+  100: 0.9863224999999931
+  200: 0.9824799999999942
+validation_tr1: 0.9916666666666667
+embeddings: embeddings.csv
+compute_seconds: 870.9776974739979
+seconds_this_run: 884.240254661
+git_commit: 1c7367e5b52f8cf87a744fb995c6531f7462fe0f-dirty
+created: 2026-12-24T02:05:37Z
