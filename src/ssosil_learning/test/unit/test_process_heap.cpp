@@ -17,11 +17,12 @@ void touch(void* p, std::size_t bytes) {
   asm volatile("" : : "r"(p) : "memory");
 }
 
-// AddressSanitizer replaces malloc, so glibc's heap, the subject of this test, is not in use.
-#if defined(__SANITIZE_ADDRESS__)
+// AddressSanitizer and ThreadSanitizer replace malloc, so glibc's heap, the subject of this
+// test, is not in use.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
 constexpr bool GLIBC_MALLOC = false;
 #elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
 constexpr bool GLIBC_MALLOC = false;
 #else
 constexpr bool GLIBC_MALLOC = true;
@@ -33,7 +34,7 @@ constexpr bool GLIBC_MALLOC = true;
 }  // namespace
 
 TEST(ProcessHeap, KeepsFreedStepBuffersInTheProcess) {
-  if (!GLIBC_MALLOC) GTEST_SKIP() << "AddressSanitizer's allocator replaces glibc's heap";
+  if (!GLIBC_MALLOC) GTEST_SKIP() << "the sanitizer's allocator replaces glibc's heap";
   ssosil_learning::keepFreedHeapMemory();
   constexpr std::size_t BYTES = std::size_t(16) << 20;  // below the 32 MiB threshold
   const struct mallinfo2 before = mallinfo2();
