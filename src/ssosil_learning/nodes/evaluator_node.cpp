@@ -77,7 +77,7 @@ class EvaluatorNode {
     EvalReport report;
     report.config = config_;
     report.started = utcNow();
-    report.git_commit = currentGitCommit(std::filesystem::path(__FILE__).parent_path().string());
+    report.git_commit = sourceGitCommit();
 
     const LabelSet labels = LabelSet::load(config_.labels_file);
     if (!labels.env.empty() && labels.env != config_.env)

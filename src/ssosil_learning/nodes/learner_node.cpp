@@ -52,7 +52,7 @@ class LearnerNode {
     pipeline_options_.warm_start = options_.warm_start;
     pipeline_options_.student_overrides = options_.student_overrides;
     pipeline_options_.validate();
-    git_commit_ = currentGitCommit(options_.dataset);
+    git_commit_ = sourceGitCommit();
     // A data-parallel learner's other workers report on their own ~progress.
     progress_pub_ = (options_.distributed.rank == 0 ? nh : pnh)
                         .advertise<ssosil_msgs::TrainingProgress>("progress", 10, true);

@@ -298,7 +298,7 @@ int main(int argc, char** argv) {
               << labels.unlabelled.size() << " unlabelled), k " << k << ", threads " << threads
               << ", teacher " << checkpoint << " (image " << probe.config().model.image_size
               << ", demo encoder " << probe.config().model.demo_encoder << ", z " << probe.dim()
-              << "), commit " << currentGitCommit(".") << std::endl;
+              << "), commit " << sourceGitCommit() << std::endl;
 
     // 1. The whole relabel, as the pipeline and /relabel run it.
     RelabelRequest request;

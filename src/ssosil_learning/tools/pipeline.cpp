@@ -76,7 +76,7 @@ int main(int argc, char** argv) {
         const bool report = !no_report && lead;
         const std::string who = cli::logPrefix("pipeline", hooks.distributed);
         hooks.log = [who](const std::string& msg) { std::cerr << who << msg << std::endl; };
-        hooks.git_commit = currentGitCommit(".");
+        hooks.git_commit = sourceGitCommit();
         cli::stopOnSignals();
 
         const auto others = cli::startLocalWorkers(distributed.startsTheOthers(), argc, argv,

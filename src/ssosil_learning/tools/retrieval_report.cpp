@@ -79,7 +79,7 @@ int main(int argc, char** argv) {
       [&] {
         if (entries.empty()) throw cli::UsageError("give at least one --entry or --pipeline");
         if (no_tsne) options.tsne_script = "none";
-        options.git_commit = currentGitCommit(".");
+        options.git_commit = sourceGitCommit();
 
         const DemoDataset dataset = DemoDataset::load(dataset_dir);
         const std::vector<int> tasks = readTrueTasks(dataset);  // evaluation only

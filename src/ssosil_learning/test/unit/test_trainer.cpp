@@ -246,4 +246,11 @@ TEST(GitCommit, MarksUncommittedCodeChangesOnly) {
   EXPECT_EQ(currentGitCommit(repo.string()), clean + "-dirty");
   EXPECT_EQ(currentGitCommit((repo / "missing").string()), "unknown");
   fs::remove_all(repo);
+  // The built tree's commit, whatever the working directory (here one outside any repository).
+  const std::string built = currentGitCommit(fs::path(__FILE__).parent_path().string());
+  const fs::path cwd = fs::current_path();
+  fs::current_path(fs::temp_directory_path());
+  EXPECT_EQ(currentGitCommit("."), "unknown");
+  EXPECT_EQ(sourceGitCommit(), built);
+  fs::current_path(cwd);
 }

@@ -69,6 +69,10 @@ std::string shellQuote(const std::string& s) {
   return out + "'";
 }
 
+std::string sourceGitCommit() {
+  return currentGitCommit(std::filesystem::path(__FILE__).parent_path().string());
+}
+
 std::string currentGitCommit(const std::string& dir) {
   const auto [status, out] =
       runCommand("git -C " + shellQuote(dir) + " rev-parse HEAD 2>/dev/null");

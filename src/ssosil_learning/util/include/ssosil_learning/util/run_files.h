@@ -21,6 +21,9 @@ double secondsSince(std::chrono::steady_clock::time_point t0);
 // `git -C dir rev-parse HEAD` (+ "-dirty" when src/ or scripts/ have uncommitted changes),
 // or "unknown".
 std::string currentGitCommit(const std::string& dir = ".");
+// currentGitCommit of the source tree these libraries were built from, wherever the process
+// runs (roslaunch starts nodes in ~/.ros; a dataset may live outside any repository).
+std::string sourceGitCommit();
 
 // (exit status as pclose returns it, stdout) of a shell command.
 std::pair<int, std::string> runCommand(const std::string& command);
