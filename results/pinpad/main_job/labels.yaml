@@ -1,0 +1,1209 @@
+env: pinpad
+dataset_fingerprint: "c5933088102b4df9"
+seed: 0
+labelled_fraction: 0.15
+held_out_tasks: [29]
+labelled:
+  - {file: pinpad_task00_seed000000.bag, task: 0}
+  - {file: pinpad_task00_seed000023.bag, task: 0}
+  - {file: pinpad_task00_seed000027.bag, task: 0}
+  - {file: pinpad_task00_seed000037.bag, task: 0}
+  - {file: pinpad_task00_seed000039.bag, task: 0}
+  - {file: pinpad_task01_seed000040.bag, task: 1}
+  - {file: pinpad_task01_seed000043.bag, task: 1}
+  - {file: pinpad_task01_seed000052.bag, task: 1}
+  - {file: pinpad_task01_seed000067.bag, task: 1}
+  - {file: pinpad_task01_seed000074.bag, task: 1}
+  - {file: pinpad_task02_seed000090.bag, task: 2}
+  - {file: pinpad_task02_seed000093.bag, task: 2}
+  - {file: pinpad_task02_seed000103.bag, task: 2}
+  - {file: pinpad_task02_seed000110.bag, task: 2}
+  - {file: pinpad_task02_seed000118.bag, task: 2}
+  - {file: pinpad_task03_seed000122.bag, task: 3}
+  - {file: pinpad_task03_seed000125.bag, task: 3}
+  - {file: pinpad_task03_seed000126.bag, task: 3}
+  - {file: pinpad_task03_seed000142.bag, task: 3}
+  - {file: pinpad_task03_seed000158.bag, task: 3}
+  - {file: pinpad_task04_seed000168.bag, task: 4}
+  - {file: pinpad_task04_seed000169.bag, task: 4}
+  - {file: pinpad_task04_seed000182.bag, task: 4}
+  - {file: pinpad_task04_seed000192.bag, task: 4}
+  - {file: pinpad_task04_seed000196.bag, task: 4}
+  - {file: pinpad_task05_seed000206.bag, task: 5}
+  - {file: pinpad_task05_seed000217.bag, task: 5}
+  - {file: pinpad_task05_seed000219.bag, task: 5}
+  - {file: pinpad_task05_seed000220.bag, task: 5}
+  - {file: pinpad_task05_seed000229.bag, task: 5}
+  - {file: pinpad_task06_seed000240.bag, task: 6}
+  - {file: pinpad_task06_seed000241.bag, task: 6}
+  - {file: pinpad_task06_seed000270.bag, task: 6}
+  - {file: pinpad_task06_seed000272.bag, task: 6}
+  - {file: pinpad_task06_seed000279.bag, task: 6}
+  - {file: pinpad_task07_seed000283.bag, task: 7}
+  - {file: pinpad_task07_seed000302.bag, task: 7}
+  - {file: pinpad_task07_seed000309.bag, task: 7}
+  - {file: pinpad_task07_seed000315.bag, task: 7}
+  - {file: pinpad_task07_seed000319.bag, task: 7}
+  - {file: pinpad_task08_seed000325.bag, task: 8}
+  - {file: pinpad_task08_seed000332.bag, task: 8}
+  - {file: pinpad_task08_seed000336.bag, task: 8}
+  - {file: pinpad_task08_seed000344.bag, task: 8}
+  - {file: pinpad_task08_seed000357.bag, task: 8}
+  - {file: pinpad_task09_seed000375.bag, task: 9}
+  - {file: pinpad_task09_seed000381.bag, task: 9}
+  - {file: pinpad_task09_seed000385.bag, task: 9}
+  - {file: pinpad_task09_seed000390.bag, task: 9}
+  - {file: pinpad_task09_seed000398.bag, task: 9}
+  - {file: pinpad_task10_seed000407.bag, task: 10}
+  - {file: pinpad_task10_seed000409.bag, task: 10}
+  - {file: pinpad_task10_seed000412.bag, task: 10}
+  - {file: pinpad_task10_seed000415.bag, task: 10}
+  - {file: pinpad_task10_seed000436.bag, task: 10}
+  - {file: pinpad_task11_seed000444.bag, task: 11}
+  - {file: pinpad_task11_seed000448.bag, task: 11}
+  - {file: pinpad_task11_seed000454.bag, task: 11}
+  - {file: pinpad_task11_seed000462.bag, task: 11}
+  - {file: pinpad_task11_seed000471.bag, task: 11}
+  - {file: pinpad_task12_seed000481.bag, task: 12}
+  - {file: pinpad_task12_seed000489.bag, task: 12}
+  - {file: pinpad_task12_seed000500.bag, task: 12}
+  - {file: pinpad_task12_seed000508.bag, task: 12}
+  - {file: pinpad_task12_seed000512.bag, task: 12}
+  - {file: pinpad_task13_seed000527.bag, task: 13}
+  - {file: pinpad_task13_seed000531.bag, task: 13}
+  - {file: pinpad_task13_seed000534.bag, task: 13}
+  - {file: pinpad_task13_seed000541.bag, task: 13}
+  - {file: pinpad_task13_seed000542.bag, task: 13}
+  - {file: pinpad_task14_seed000569.bag, task: 14}
+  - {file: pinpad_task14_seed000574.bag, task: 14}
+  - {file: pinpad_task14_seed000578.bag, task: 14}
+  - {file: pinpad_task14_seed000587.bag, task: 14}
+  - {file: pinpad_task14_seed000590.bag, task: 14}
+  - {file: pinpad_task15_seed000606.bag, task: 15}
+  - {file: pinpad_task15_seed000612.bag, task: 15}
+  - {file: pinpad_task15_seed000616.bag, task: 15}
+  - {file: pinpad_task15_seed000619.bag, task: 15}
+  - {file: pinpad_task15_seed000638.bag, task: 15}
+  - {file: pinpad_task16_seed000646.bag, task: 16}
+  - {file: pinpad_task16_seed000654.bag, task: 16}
+  - {file: pinpad_task16_seed000662.bag, task: 16}
+  - {file: pinpad_task16_seed000668.bag, task: 16}
+  - {file: pinpad_task16_seed000670.bag, task: 16}
+  - {file: pinpad_task17_seed000682.bag, task: 17}
+  - {file: pinpad_task17_seed000688.bag, task: 17}
+  - {file: pinpad_task17_seed000695.bag, task: 17}
+  - {file: pinpad_task17_seed000696.bag, task: 17}
+  - {file: pinpad_task17_seed000700.bag, task: 17}
+  - {file: pinpad_task18_seed000725.bag, task: 18}
+  - {file: pinpad_task18_seed000737.bag, task: 18}
+  - {file: pinpad_task18_seed000743.bag, task: 18}
+  - {file: pinpad_task18_seed000750.bag, task: 18}
+  - {file: pinpad_task18_seed000753.bag, task: 18}
+  - {file: pinpad_task19_seed000761.bag, task: 19}
+  - {file: pinpad_task19_seed000764.bag, task: 19}
+  - {file: pinpad_task19_seed000766.bag, task: 19}
+  - {file: pinpad_task19_seed000773.bag, task: 19}
+  - {file: pinpad_task19_seed000793.bag, task: 19}
+  - {file: pinpad_task20_seed000802.bag, task: 20}
+  - {file: pinpad_task20_seed000810.bag, task: 20}
+  - {file: pinpad_task20_seed000821.bag, task: 20}
+  - {file: pinpad_task20_seed000826.bag, task: 20}
+  - {file: pinpad_task20_seed000830.bag, task: 20}
+  - {file: pinpad_task21_seed000842.bag, task: 21}
+  - {file: pinpad_task21_seed000855.bag, task: 21}
+  - {file: pinpad_task21_seed000859.bag, task: 21}
+  - {file: pinpad_task21_seed000867.bag, task: 21}
+  - {file: pinpad_task21_seed000878.bag, task: 21}
+  - {file: pinpad_task22_seed000885.bag, task: 22}
+  - {file: pinpad_task22_seed000893.bag, task: 22}
+  - {file: pinpad_task22_seed000908.bag, task: 22}
+  - {file: pinpad_task22_seed000913.bag, task: 22}
+  - {file: pinpad_task22_seed000914.bag, task: 22}
+  - {file: pinpad_task23_seed000925.bag, task: 23}
+  - {file: pinpad_task23_seed000927.bag, task: 23}
+  - {file: pinpad_task23_seed000929.bag, task: 23}
+  - {file: pinpad_task23_seed000943.bag, task: 23}
+  - {file: pinpad_task23_seed000959.bag, task: 23}
+  - {file: pinpad_task24_seed000963.bag, task: 24}
+  - {file: pinpad_task24_seed000973.bag, task: 24}
+  - {file: pinpad_task24_seed000974.bag, task: 24}
+  - {file: pinpad_task24_seed000986.bag, task: 24}
+  - {file: pinpad_task24_seed000998.bag, task: 24}
+  - {file: pinpad_task25_seed001004.bag, task: 25}
+  - {file: pinpad_task25_seed001014.bag, task: 25}
+  - {file: pinpad_task25_seed001024.bag, task: 25}
+  - {file: pinpad_task25_seed001026.bag, task: 25}
+  - {file: pinpad_task25_seed001029.bag, task: 25}
+  - {file: pinpad_task26_seed001044.bag, task: 26}
+  - {file: pinpad_task26_seed001048.bag, task: 26}
+  - {file: pinpad_task26_seed001059.bag, task: 26}
+  - {file: pinpad_task26_seed001073.bag, task: 26}
+  - {file: pinpad_task26_seed001076.bag, task: 26}
+  - {file: pinpad_task27_seed001080.bag, task: 27}
+  - {file: pinpad_task27_seed001089.bag, task: 27}
+  - {file: pinpad_task27_seed001101.bag, task: 27}
+  - {file: pinpad_task27_seed001102.bag, task: 27}
+  - {file: pinpad_task27_seed001118.bag, task: 27}
+  - {file: pinpad_task28_seed001122.bag, task: 28}
+  - {file: pinpad_task28_seed001131.bag, task: 28}
+  - {file: pinpad_task28_seed001140.bag, task: 28}
+  - {file: pinpad_task28_seed001150.bag, task: 28}
+  - {file: pinpad_task28_seed001155.bag, task: 28}
+unlabelled:
+  - pinpad_task00_seed000001.bag
+  - pinpad_task00_seed000002.bag
+  - pinpad_task00_seed000003.bag
+  - pinpad_task00_seed000004.bag
+  - pinpad_task00_seed000005.bag
+  - pinpad_task00_seed000006.bag
+  - pinpad_task00_seed000007.bag
+  - pinpad_task00_seed000008.bag
+  - pinpad_task00_seed000009.bag
+  - pinpad_task00_seed000010.bag
+  - pinpad_task00_seed000011.bag
+  - pinpad_task00_seed000012.bag
+  - pinpad_task00_seed000013.bag
+  - pinpad_task00_seed000015.bag
+  - pinpad_task00_seed000016.bag
+  - pinpad_task00_seed000017.bag
+  - pinpad_task00_seed000018.bag
+  - pinpad_task00_seed000019.bag
+  - pinpad_task00_seed000020.bag
+  - pinpad_task00_seed000022.bag
+  - pinpad_task00_seed000024.bag
+  - pinpad_task00_seed000028.bag
+  - pinpad_task00_seed000029.bag
+  - pinpad_task00_seed000030.bag
+  - pinpad_task00_seed000031.bag
+  - pinpad_task00_seed000032.bag
+  - pinpad_task00_seed000033.bag
+  - pinpad_task00_seed000034.bag
+  - pinpad_task00_seed000035.bag
+  - pinpad_task00_seed000036.bag
+  - pinpad_task00_seed000038.bag
+  - pinpad_task01_seed000041.bag
+  - pinpad_task01_seed000042.bag
+  - pinpad_task01_seed000044.bag
+  - pinpad_task01_seed000045.bag
+  - pinpad_task01_seed000046.bag
+  - pinpad_task01_seed000047.bag
+  - pinpad_task01_seed000048.bag
+  - pinpad_task01_seed000049.bag
+  - pinpad_task01_seed000051.bag
+  - pinpad_task01_seed000053.bag
+  - pinpad_task01_seed000054.bag
+  - pinpad_task01_seed000055.bag
+  - pinpad_task01_seed000056.bag
+  - pinpad_task01_seed000057.bag
+  - pinpad_task01_seed000058.bag
+  - pinpad_task01_seed000059.bag
+  - pinpad_task01_seed000060.bag
+  - pinpad_task01_seed000061.bag
+  - pinpad_task01_seed000063.bag
+  - pinpad_task01_seed000064.bag
+  - pinpad_task01_seed000066.bag
+  - pinpad_task01_seed000068.bag
+  - pinpad_task01_seed000069.bag
+  - pinpad_task01_seed000070.bag
+  - pinpad_task01_seed000071.bag
+  - pinpad_task01_seed000072.bag
+  - pinpad_task01_seed000073.bag
+  - pinpad_task01_seed000075.bag
+  - pinpad_task01_seed000076.bag
+  - pinpad_task01_seed000077.bag
+  - pinpad_task01_seed000078.bag
+  - pinpad_task02_seed000080.bag
+  - pinpad_task02_seed000081.bag
+  - pinpad_task02_seed000082.bag
+  - pinpad_task02_seed000083.bag
+  - pinpad_task02_seed000084.bag
+  - pinpad_task02_seed000086.bag
+  - pinpad_task02_seed000087.bag
+  - pinpad_task02_seed000088.bag
+  - pinpad_task02_seed000089.bag
+  - pinpad_task02_seed000091.bag
+  - pinpad_task02_seed000092.bag
+  - pinpad_task02_seed000094.bag
+  - pinpad_task02_seed000095.bag
+  - pinpad_task02_seed000096.bag
+  - pinpad_task02_seed000097.bag
+  - pinpad_task02_seed000098.bag
+  - pinpad_task02_seed000100.bag
+  - pinpad_task02_seed000101.bag
+  - pinpad_task02_seed000105.bag
+  - pinpad_task02_seed000106.bag
+  - pinpad_task02_seed000107.bag
+  - pinpad_task02_seed000108.bag
+  - pinpad_task02_seed000109.bag
+  - pinpad_task02_seed000111.bag
+  - pinpad_task02_seed000112.bag
+  - pinpad_task02_seed000113.bag
+  - pinpad_task02_seed000114.bag
+  - pinpad_task02_seed000115.bag
+  - pinpad_task02_seed000116.bag
+  - pinpad_task02_seed000117.bag
+  - pinpad_task02_seed000119.bag
+  - pinpad_task03_seed000120.bag
+  - pinpad_task03_seed000121.bag
+  - pinpad_task03_seed000124.bag
+  - pinpad_task03_seed000127.bag
+  - pinpad_task03_seed000128.bag
+  - pinpad_task03_seed000129.bag
+  - pinpad_task03_seed000130.bag
+  - pinpad_task03_seed000131.bag
+  - pinpad_task03_seed000133.bag
+  - pinpad_task03_seed000134.bag
+  - pinpad_task03_seed000135.bag
+  - pinpad_task03_seed000136.bag
+  - pinpad_task03_seed000137.bag
+  - pinpad_task03_seed000138.bag
+  - pinpad_task03_seed000139.bag
+  - pinpad_task03_seed000140.bag
+  - pinpad_task03_seed000141.bag
+  - pinpad_task03_seed000143.bag
+  - pinpad_task03_seed000144.bag
+  - pinpad_task03_seed000145.bag
+  - pinpad_task03_seed000146.bag
+  - pinpad_task03_seed000147.bag
+  - pinpad_task03_seed000150.bag
+  - pinpad_task03_seed000151.bag
+  - pinpad_task03_seed000152.bag
+  - pinpad_task03_seed000153.bag
+  - pinpad_task03_seed000154.bag
+  - pinpad_task03_seed000155.bag
+  - pinpad_task03_seed000156.bag
+  - pinpad_task03_seed000157.bag
+  - pinpad_task03_seed000159.bag
+  - pinpad_task04_seed000160.bag
+  - pinpad_task04_seed000161.bag
+  - pinpad_task04_seed000162.bag
+  - pinpad_task04_seed000163.bag
+  - pinpad_task04_seed000164.bag
+  - pinpad_task04_seed000165.bag
+  - pinpad_task04_seed000166.bag
+  - pinpad_task04_seed000167.bag
+  - pinpad_task04_seed000170.bag
+  - pinpad_task04_seed000172.bag
+  - pinpad_task04_seed000173.bag
+  - pinpad_task04_seed000174.bag
+  - pinpad_task04_seed000175.bag
+  - pinpad_task04_seed000177.bag
+  - pinpad_task04_seed000178.bag
+  - pinpad_task04_seed000179.bag
+  - pinpad_task04_seed000180.bag
+  - pinpad_task04_seed000181.bag
+  - pinpad_task04_seed000183.bag
+  - pinpad_task04_seed000184.bag
+  - pinpad_task04_seed000186.bag
+  - pinpad_task04_seed000187.bag
+  - pinpad_task04_seed000188.bag
+  - pinpad_task04_seed000189.bag
+  - pinpad_task04_seed000190.bag
+  - pinpad_task04_seed000191.bag
+  - pinpad_task04_seed000194.bag
+  - pinpad_task04_seed000195.bag
+  - pinpad_task04_seed000197.bag
+  - pinpad_task04_seed000198.bag
+  - pinpad_task04_seed000199.bag
+  - pinpad_task05_seed000200.bag
+  - pinpad_task05_seed000201.bag
+  - pinpad_task05_seed000202.bag
+  - pinpad_task05_seed000203.bag
+  - pinpad_task05_seed000204.bag
+  - pinpad_task05_seed000205.bag
+  - pinpad_task05_seed000208.bag
+  - pinpad_task05_seed000209.bag
+  - pinpad_task05_seed000210.bag
+  - pinpad_task05_seed000212.bag
+  - pinpad_task05_seed000213.bag
+  - pinpad_task05_seed000214.bag
+  - pinpad_task05_seed000215.bag
+  - pinpad_task05_seed000216.bag
+  - pinpad_task05_seed000221.bag
+  - pinpad_task05_seed000222.bag
+  - pinpad_task05_seed000223.bag
+  - pinpad_task05_seed000224.bag
+  - pinpad_task05_seed000225.bag
+  - pinpad_task05_seed000226.bag
+  - pinpad_task05_seed000227.bag
+  - pinpad_task05_seed000230.bag
+  - pinpad_task05_seed000231.bag
+  - pinpad_task05_seed000232.bag
+  - pinpad_task05_seed000233.bag
+  - pinpad_task05_seed000234.bag
+  - pinpad_task05_seed000235.bag
+  - pinpad_task05_seed000236.bag
+  - pinpad_task05_seed000237.bag
+  - pinpad_task05_seed000238.bag
+  - pinpad_task05_seed000239.bag
+  - pinpad_task06_seed000242.bag
+  - pinpad_task06_seed000243.bag
+  - pinpad_task06_seed000244.bag
+  - pinpad_task06_seed000245.bag
+  - pinpad_task06_seed000246.bag
+  - pinpad_task06_seed000247.bag
+  - pinpad_task06_seed000248.bag
+  - pinpad_task06_seed000249.bag
+  - pinpad_task06_seed000250.bag
+  - pinpad_task06_seed000251.bag
+  - pinpad_task06_seed000252.bag
+  - pinpad_task06_seed000254.bag
+  - pinpad_task06_seed000255.bag
+  - pinpad_task06_seed000256.bag
+  - pinpad_task06_seed000257.bag
+  - pinpad_task06_seed000258.bag
+  - pinpad_task06_seed000259.bag
+  - pinpad_task06_seed000260.bag
+  - pinpad_task06_seed000263.bag
+  - pinpad_task06_seed000264.bag
+  - pinpad_task06_seed000265.bag
+  - pinpad_task06_seed000266.bag
+  - pinpad_task06_seed000267.bag
+  - pinpad_task06_seed000268.bag
+  - pinpad_task06_seed000269.bag
+  - pinpad_task06_seed000271.bag
+  - pinpad_task06_seed000273.bag
+  - pinpad_task06_seed000274.bag
+  - pinpad_task06_seed000276.bag
+  - pinpad_task06_seed000277.bag
+  - pinpad_task06_seed000278.bag
+  - pinpad_task07_seed000280.bag
+  - pinpad_task07_seed000281.bag
+  - pinpad_task07_seed000282.bag
+  - pinpad_task07_seed000284.bag
+  - pinpad_task07_seed000285.bag
+  - pinpad_task07_seed000287.bag
+  - pinpad_task07_seed000288.bag
+  - pinpad_task07_seed000289.bag
+  - pinpad_task07_seed000290.bag
+  - pinpad_task07_seed000292.bag
+  - pinpad_task07_seed000293.bag
+  - pinpad_task07_seed000294.bag
+  - pinpad_task07_seed000295.bag
+  - pinpad_task07_seed000296.bag
+  - pinpad_task07_seed000297.bag
+  - pinpad_task07_seed000298.bag
+  - pinpad_task07_seed000299.bag
+  - pinpad_task07_seed000300.bag
+  - pinpad_task07_seed000301.bag
+  - pinpad_task07_seed000303.bag
+  - pinpad_task07_seed000304.bag
+  - pinpad_task07_seed000306.bag
+  - pinpad_task07_seed000307.bag
+  - pinpad_task07_seed000308.bag
+  - pinpad_task07_seed000310.bag
+  - pinpad_task07_seed000311.bag
+  - pinpad_task07_seed000313.bag
+  - pinpad_task07_seed000314.bag
+  - pinpad_task07_seed000316.bag
+  - pinpad_task07_seed000317.bag
+  - pinpad_task07_seed000318.bag
+  - pinpad_task08_seed000320.bag
+  - pinpad_task08_seed000321.bag
+  - pinpad_task08_seed000322.bag
+  - pinpad_task08_seed000323.bag
+  - pinpad_task08_seed000324.bag
+  - pinpad_task08_seed000326.bag
+  - pinpad_task08_seed000327.bag
+  - pinpad_task08_seed000328.bag
+  - pinpad_task08_seed000331.bag
+  - pinpad_task08_seed000333.bag
+  - pinpad_task08_seed000334.bag
+  - pinpad_task08_seed000335.bag
+  - pinpad_task08_seed000337.bag
+  - pinpad_task08_seed000338.bag
+  - pinpad_task08_seed000339.bag
+  - pinpad_task08_seed000341.bag
+  - pinpad_task08_seed000342.bag
+  - pinpad_task08_seed000343.bag
+  - pinpad_task08_seed000345.bag
+  - pinpad_task08_seed000346.bag
+  - pinpad_task08_seed000347.bag
+  - pinpad_task08_seed000348.bag
+  - pinpad_task08_seed000349.bag
+  - pinpad_task08_seed000350.bag
+  - pinpad_task08_seed000351.bag
+  - pinpad_task08_seed000352.bag
+  - pinpad_task08_seed000353.bag
+  - pinpad_task08_seed000354.bag
+  - pinpad_task08_seed000355.bag
+  - pinpad_task08_seed000356.bag
+  - pinpad_task08_seed000359.bag
+  - pinpad_task09_seed000360.bag
+  - pinpad_task09_seed000361.bag
+  - pinpad_task09_seed000362.bag
+  - pinpad_task09_seed000363.bag
+  - pinpad_task09_seed000364.bag
+  - pinpad_task09_seed000365.bag
+  - pinpad_task09_seed000366.bag
+  - pinpad_task09_seed000367.bag
+  - pinpad_task09_seed000368.bag
+  - pinpad_task09_seed000370.bag
+  - pinpad_task09_seed000371.bag
+  - pinpad_task09_seed000372.bag
+  - pinpad_task09_seed000373.bag
+  - pinpad_task09_seed000376.bag
+  - pinpad_task09_seed000377.bag
+  - pinpad_task09_seed000378.bag
+  - pinpad_task09_seed000379.bag
+  - pinpad_task09_seed000380.bag
+  - pinpad_task09_seed000382.bag
+  - pinpad_task09_seed000383.bag
+  - pinpad_task09_seed000384.bag
+  - pinpad_task09_seed000386.bag
+  - pinpad_task09_seed000387.bag
+  - pinpad_task09_seed000388.bag
+  - pinpad_task09_seed000389.bag
+  - pinpad_task09_seed000391.bag
+  - pinpad_task09_seed000392.bag
+  - pinpad_task09_seed000393.bag
+  - pinpad_task09_seed000394.bag
+  - pinpad_task09_seed000395.bag
+  - pinpad_task09_seed000396.bag
+  - pinpad_task10_seed000400.bag
+  - pinpad_task10_seed000401.bag
+  - pinpad_task10_seed000402.bag
+  - pinpad_task10_seed000404.bag
+  - pinpad_task10_seed000405.bag
+  - pinpad_task10_seed000406.bag
+  - pinpad_task10_seed000408.bag
+  - pinpad_task10_seed000411.bag
+  - pinpad_task10_seed000413.bag
+  - pinpad_task10_seed000414.bag
+  - pinpad_task10_seed000416.bag
+  - pinpad_task10_seed000417.bag
+  - pinpad_task10_seed000418.bag
+  - pinpad_task10_seed000419.bag
+  - pinpad_task10_seed000420.bag
+  - pinpad_task10_seed000421.bag
+  - pinpad_task10_seed000422.bag
+  - pinpad_task10_seed000423.bag
+  - pinpad_task10_seed000424.bag
+  - pinpad_task10_seed000425.bag
+  - pinpad_task10_seed000426.bag
+  - pinpad_task10_seed000427.bag
+  - pinpad_task10_seed000428.bag
+  - pinpad_task10_seed000429.bag
+  - pinpad_task10_seed000431.bag
+  - pinpad_task10_seed000432.bag
+  - pinpad_task10_seed000433.bag
+  - pinpad_task10_seed000435.bag
+  - pinpad_task10_seed000437.bag
+  - pinpad_task10_seed000438.bag
+  - pinpad_task10_seed000439.bag
+  - pinpad_task11_seed000440.bag
+  - pinpad_task11_seed000441.bag
+  - pinpad_task11_seed000442.bag
+  - pinpad_task11_seed000443.bag
+  - pinpad_task11_seed000445.bag
+  - pinpad_task11_seed000446.bag
+  - pinpad_task11_seed000447.bag
+  - pinpad_task11_seed000449.bag
+  - pinpad_task11_seed000450.bag
+  - pinpad_task11_seed000451.bag
+  - pinpad_task11_seed000455.bag
+  - pinpad_task11_seed000456.bag
+  - pinpad_task11_seed000457.bag
+  - pinpad_task11_seed000458.bag
+  - pinpad_task11_seed000459.bag
+  - pinpad_task11_seed000460.bag
+  - pinpad_task11_seed000463.bag
+  - pinpad_task11_seed000464.bag
+  - pinpad_task11_seed000465.bag
+  - pinpad_task11_seed000466.bag
+  - pinpad_task11_seed000467.bag
+  - pinpad_task11_seed000468.bag
+  - pinpad_task11_seed000469.bag
+  - pinpad_task11_seed000470.bag
+  - pinpad_task11_seed000472.bag
+  - pinpad_task11_seed000473.bag
+  - pinpad_task11_seed000474.bag
+  - pinpad_task11_seed000476.bag
+  - pinpad_task11_seed000477.bag
+  - pinpad_task11_seed000478.bag
+  - pinpad_task11_seed000479.bag
+  - pinpad_task12_seed000480.bag
+  - pinpad_task12_seed000482.bag
+  - pinpad_task12_seed000484.bag
+  - pinpad_task12_seed000485.bag
+  - pinpad_task12_seed000486.bag
+  - pinpad_task12_seed000487.bag
+  - pinpad_task12_seed000490.bag
+  - pinpad_task12_seed000491.bag
+  - pinpad_task12_seed000492.bag
+  - pinpad_task12_seed000493.bag
+  - pinpad_task12_seed000494.bag
+  - pinpad_task12_seed000495.bag
+  - pinpad_task12_seed000496.bag
+  - pinpad_task12_seed000497.bag
+  - pinpad_task12_seed000499.bag
+  - pinpad_task12_seed000501.bag
+  - pinpad_task12_seed000503.bag
+  - pinpad_task12_seed000504.bag
+  - pinpad_task12_seed000505.bag
+  - pinpad_task12_seed000506.bag
+  - pinpad_task12_seed000507.bag
+  - pinpad_task12_seed000509.bag
+  - pinpad_task12_seed000510.bag
+  - pinpad_task12_seed000511.bag
+  - pinpad_task12_seed000513.bag
+  - pinpad_task12_seed000514.bag
+  - pinpad_task12_seed000515.bag
+  - pinpad_task12_seed000516.bag
+  - pinpad_task12_seed000517.bag
+  - pinpad_task12_seed000518.bag
+  - pinpad_task12_seed000519.bag
+  - pinpad_task13_seed000520.bag
+  - pinpad_task13_seed000521.bag
+  - pinpad_task13_seed000522.bag
+  - pinpad_task13_seed000523.bag
+  - pinpad_task13_seed000525.bag
+  - pinpad_task13_seed000526.bag
+  - pinpad_task13_seed000528.bag
+  - pinpad_task13_seed000529.bag
+  - pinpad_task13_seed000530.bag
+  - pinpad_task13_seed000532.bag
+  - pinpad_task13_seed000533.bag
+  - pinpad_task13_seed000535.bag
+  - pinpad_task13_seed000536.bag
+  - pinpad_task13_seed000537.bag
+  - pinpad_task13_seed000538.bag
+  - pinpad_task13_seed000539.bag
+  - pinpad_task13_seed000540.bag
+  - pinpad_task13_seed000543.bag
+  - pinpad_task13_seed000544.bag
+  - pinpad_task13_seed000545.bag
+  - pinpad_task13_seed000546.bag
+  - pinpad_task13_seed000547.bag
+  - pinpad_task13_seed000548.bag
+  - pinpad_task13_seed000549.bag
+  - pinpad_task13_seed000550.bag
+  - pinpad_task13_seed000551.bag
+  - pinpad_task13_seed000552.bag
+  - pinpad_task13_seed000553.bag
+  - pinpad_task13_seed000556.bag
+  - pinpad_task13_seed000558.bag
+  - pinpad_task13_seed000559.bag
+  - pinpad_task14_seed000560.bag
+  - pinpad_task14_seed000561.bag
+  - pinpad_task14_seed000563.bag
+  - pinpad_task14_seed000564.bag
+  - pinpad_task14_seed000565.bag
+  - pinpad_task14_seed000567.bag
+  - pinpad_task14_seed000568.bag
+  - pinpad_task14_seed000570.bag
+  - pinpad_task14_seed000572.bag
+  - pinpad_task14_seed000573.bag
+  - pinpad_task14_seed000575.bag
+  - pinpad_task14_seed000576.bag
+  - pinpad_task14_seed000577.bag
+  - pinpad_task14_seed000579.bag
+  - pinpad_task14_seed000580.bag
+  - pinpad_task14_seed000581.bag
+  - pinpad_task14_seed000582.bag
+  - pinpad_task14_seed000583.bag
+  - pinpad_task14_seed000584.bag
+  - pinpad_task14_seed000585.bag
+  - pinpad_task14_seed000586.bag
+  - pinpad_task14_seed000588.bag
+  - pinpad_task14_seed000589.bag
+  - pinpad_task14_seed000591.bag
+  - pinpad_task14_seed000592.bag
+  - pinpad_task14_seed000593.bag
+  - pinpad_task14_seed000594.bag
+  - pinpad_task14_seed000595.bag
+  - pinpad_task14_seed000596.bag
+  - pinpad_task14_seed000598.bag
+  - pinpad_task14_seed000599.bag
+  - pinpad_task15_seed000600.bag
+  - pinpad_task15_seed000602.bag
+  - pinpad_task15_seed000604.bag
+  - pinpad_task15_seed000605.bag
+  - pinpad_task15_seed000607.bag
+  - pinpad_task15_seed000608.bag
+  - pinpad_task15_seed000610.bag
+  - pinpad_task15_seed000611.bag
+  - pinpad_task15_seed000613.bag
+  - pinpad_task15_seed000615.bag
+  - pinpad_task15_seed000617.bag
+  - pinpad_task15_seed000618.bag
+  - pinpad_task15_seed000620.bag
+  - pinpad_task15_seed000621.bag
+  - pinpad_task15_seed000622.bag
+  - pinpad_task15_seed000623.bag
+  - pinpad_task15_seed000624.bag
+  - pinpad_task15_seed000625.bag
+  - pinpad_task15_seed000626.bag
+  - pinpad_task15_seed000627.bag
+  - pinpad_task15_seed000628.bag
+  - pinpad_task15_seed000629.bag
+  - pinpad_task15_seed000630.bag
+  - pinpad_task15_seed000631.bag
+  - pinpad_task15_seed000632.bag
+  - pinpad_task15_seed000633.bag
+  - pinpad_task15_seed000634.bag
+  - pinpad_task15_seed000635.bag
+  - pinpad_task15_seed000636.bag
+  - pinpad_task15_seed000637.bag
+  - pinpad_task15_seed000639.bag
+  - pinpad_task16_seed000640.bag
+  - pinpad_task16_seed000642.bag
+  - pinpad_task16_seed000643.bag
+  - pinpad_task16_seed000645.bag
+  - pinpad_task16_seed000647.bag
+  - pinpad_task16_seed000648.bag
+  - pinpad_task16_seed000649.bag
+  - pinpad_task16_seed000650.bag
+  - pinpad_task16_seed000651.bag
+  - pinpad_task16_seed000652.bag
+  - pinpad_task16_seed000653.bag
+  - pinpad_task16_seed000655.bag
+  - pinpad_task16_seed000656.bag
+  - pinpad_task16_seed000657.bag
+  - pinpad_task16_seed000658.bag
+  - pinpad_task16_seed000659.bag
+  - pinpad_task16_seed000660.bag
+  - pinpad_task16_seed000661.bag
+  - pinpad_task16_seed000663.bag
+  - pinpad_task16_seed000664.bag
+  - pinpad_task16_seed000665.bag
+  - pinpad_task16_seed000666.bag
+  - pinpad_task16_seed000667.bag
+  - pinpad_task16_seed000669.bag
+  - pinpad_task16_seed000671.bag
+  - pinpad_task16_seed000672.bag
+  - pinpad_task16_seed000674.bag
+  - pinpad_task16_seed000675.bag
+  - pinpad_task16_seed000676.bag
+  - pinpad_task16_seed000677.bag
+  - pinpad_task16_seed000679.bag
+  - pinpad_task17_seed000680.bag
+  - pinpad_task17_seed000681.bag
+  - pinpad_task17_seed000683.bag
+  - pinpad_task17_seed000684.bag
+  - pinpad_task17_seed000685.bag
+  - pinpad_task17_seed000686.bag
+  - pinpad_task17_seed000689.bag
+  - pinpad_task17_seed000690.bag
+  - pinpad_task17_seed000691.bag
+  - pinpad_task17_seed000693.bag
+  - pinpad_task17_seed000694.bag
+  - pinpad_task17_seed000697.bag
+  - pinpad_task17_seed000699.bag
+  - pinpad_task17_seed000701.bag
+  - pinpad_task17_seed000702.bag
+  - pinpad_task17_seed000703.bag
+  - pinpad_task17_seed000704.bag
+  - pinpad_task17_seed000706.bag
+  - pinpad_task17_seed000707.bag
+  - pinpad_task17_seed000708.bag
+  - pinpad_task17_seed000709.bag
+  - pinpad_task17_seed000710.bag
+  - pinpad_task17_seed000711.bag
+  - pinpad_task17_seed000712.bag
+  - pinpad_task17_seed000713.bag
+  - pinpad_task17_seed000714.bag
+  - pinpad_task17_seed000715.bag
+  - pinpad_task17_seed000716.bag
+  - pinpad_task17_seed000717.bag
+  - pinpad_task17_seed000718.bag
+  - pinpad_task17_seed000719.bag
+  - pinpad_task18_seed000720.bag
+  - pinpad_task18_seed000721.bag
+  - pinpad_task18_seed000722.bag
+  - pinpad_task18_seed000723.bag
+  - pinpad_task18_seed000724.bag
+  - pinpad_task18_seed000726.bag
+  - pinpad_task18_seed000727.bag
+  - pinpad_task18_seed000728.bag
+  - pinpad_task18_seed000729.bag
+  - pinpad_task18_seed000730.bag
+  - pinpad_task18_seed000731.bag
+  - pinpad_task18_seed000733.bag
+  - pinpad_task18_seed000735.bag
+  - pinpad_task18_seed000736.bag
+  - pinpad_task18_seed000738.bag
+  - pinpad_task18_seed000739.bag
+  - pinpad_task18_seed000740.bag
+  - pinpad_task18_seed000741.bag
+  - pinpad_task18_seed000742.bag
+  - pinpad_task18_seed000745.bag
+  - pinpad_task18_seed000746.bag
+  - pinpad_task18_seed000747.bag
+  - pinpad_task18_seed000748.bag
+  - pinpad_task18_seed000749.bag
+  - pinpad_task18_seed000751.bag
+  - pinpad_task18_seed000752.bag
+  - pinpad_task18_seed000754.bag
+  - pinpad_task18_seed000755.bag
+  - pinpad_task18_seed000757.bag
+  - pinpad_task18_seed000758.bag
+  - pinpad_task18_seed000759.bag
+  - pinpad_task19_seed000762.bag
+  - pinpad_task19_seed000763.bag
+  - pinpad_task19_seed000765.bag
+  - pinpad_task19_seed000767.bag
+  - pinpad_task19_seed000768.bag
+  - pinpad_task19_seed000769.bag
+  - pinpad_task19_seed000770.bag
+  - pinpad_task19_seed000771.bag
+  - pinpad_task19_seed000772.bag
+  - pinpad_task19_seed000774.bag
+  - pinpad_task19_seed000775.bag
+  - pinpad_task19_seed000776.bag
+  - pinpad_task19_seed000777.bag
+  - pinpad_task19_seed000779.bag
+  - pinpad_task19_seed000780.bag
+  - pinpad_task19_seed000781.bag
+  - pinpad_task19_seed000782.bag
+  - pinpad_task19_seed000784.bag
+  - pinpad_task19_seed000785.bag
+  - pinpad_task19_seed000786.bag
+  - pinpad_task19_seed000787.bag
+  - pinpad_task19_seed000788.bag
+  - pinpad_task19_seed000789.bag
+  - pinpad_task19_seed000790.bag
+  - pinpad_task19_seed000791.bag
+  - pinpad_task19_seed000792.bag
+  - pinpad_task19_seed000794.bag
+  - pinpad_task19_seed000795.bag
+  - pinpad_task19_seed000796.bag
+  - pinpad_task19_seed000797.bag
+  - pinpad_task19_seed000799.bag
+  - pinpad_task20_seed000800.bag
+  - pinpad_task20_seed000801.bag
+  - pinpad_task20_seed000803.bag
+  - pinpad_task20_seed000805.bag
+  - pinpad_task20_seed000806.bag
+  - pinpad_task20_seed000807.bag
+  - pinpad_task20_seed000808.bag
+  - pinpad_task20_seed000809.bag
+  - pinpad_task20_seed000811.bag
+  - pinpad_task20_seed000812.bag
+  - pinpad_task20_seed000813.bag
+  - pinpad_task20_seed000814.bag
+  - pinpad_task20_seed000815.bag
+  - pinpad_task20_seed000816.bag
+  - pinpad_task20_seed000817.bag
+  - pinpad_task20_seed000818.bag
+  - pinpad_task20_seed000820.bag
+  - pinpad_task20_seed000822.bag
+  - pinpad_task20_seed000823.bag
+  - pinpad_task20_seed000825.bag
+  - pinpad_task20_seed000827.bag
+  - pinpad_task20_seed000828.bag
+  - pinpad_task20_seed000829.bag
+  - pinpad_task20_seed000831.bag
+  - pinpad_task20_seed000832.bag
+  - pinpad_task20_seed000833.bag
+  - pinpad_task20_seed000834.bag
+  - pinpad_task20_seed000835.bag
+  - pinpad_task20_seed000836.bag
+  - pinpad_task20_seed000837.bag
+  - pinpad_task20_seed000838.bag
+  - pinpad_task21_seed000840.bag
+  - pinpad_task21_seed000841.bag
+  - pinpad_task21_seed000843.bag
+  - pinpad_task21_seed000844.bag
+  - pinpad_task21_seed000845.bag
+  - pinpad_task21_seed000846.bag
+  - pinpad_task21_seed000847.bag
+  - pinpad_task21_seed000848.bag
+  - pinpad_task21_seed000849.bag
+  - pinpad_task21_seed000850.bag
+  - pinpad_task21_seed000851.bag
+  - pinpad_task21_seed000852.bag
+  - pinpad_task21_seed000853.bag
+  - pinpad_task21_seed000854.bag
+  - pinpad_task21_seed000856.bag
+  - pinpad_task21_seed000857.bag
+  - pinpad_task21_seed000858.bag
+  - pinpad_task21_seed000860.bag
+  - pinpad_task21_seed000861.bag
+  - pinpad_task21_seed000862.bag
+  - pinpad_task21_seed000864.bag
+  - pinpad_task21_seed000865.bag
+  - pinpad_task21_seed000866.bag
+  - pinpad_task21_seed000869.bag
+  - pinpad_task21_seed000870.bag
+  - pinpad_task21_seed000871.bag
+  - pinpad_task21_seed000873.bag
+  - pinpad_task21_seed000875.bag
+  - pinpad_task21_seed000876.bag
+  - pinpad_task21_seed000877.bag
+  - pinpad_task21_seed000879.bag
+  - pinpad_task22_seed000880.bag
+  - pinpad_task22_seed000881.bag
+  - pinpad_task22_seed000882.bag
+  - pinpad_task22_seed000883.bag
+  - pinpad_task22_seed000884.bag
+  - pinpad_task22_seed000886.bag
+  - pinpad_task22_seed000888.bag
+  - pinpad_task22_seed000889.bag
+  - pinpad_task22_seed000890.bag
+  - pinpad_task22_seed000891.bag
+  - pinpad_task22_seed000894.bag
+  - pinpad_task22_seed000895.bag
+  - pinpad_task22_seed000896.bag
+  - pinpad_task22_seed000897.bag
+  - pinpad_task22_seed000898.bag
+  - pinpad_task22_seed000899.bag
+  - pinpad_task22_seed000900.bag
+  - pinpad_task22_seed000901.bag
+  - pinpad_task22_seed000902.bag
+  - pinpad_task22_seed000903.bag
+  - pinpad_task22_seed000904.bag
+  - pinpad_task22_seed000905.bag
+  - pinpad_task22_seed000907.bag
+  - pinpad_task22_seed000909.bag
+  - pinpad_task22_seed000910.bag
+  - pinpad_task22_seed000911.bag
+  - pinpad_task22_seed000912.bag
+  - pinpad_task22_seed000916.bag
+  - pinpad_task22_seed000917.bag
+  - pinpad_task22_seed000918.bag
+  - pinpad_task22_seed000919.bag
+  - pinpad_task23_seed000920.bag
+  - pinpad_task23_seed000921.bag
+  - pinpad_task23_seed000922.bag
+  - pinpad_task23_seed000923.bag
+  - pinpad_task23_seed000924.bag
+  - pinpad_task23_seed000928.bag
+  - pinpad_task23_seed000930.bag
+  - pinpad_task23_seed000931.bag
+  - pinpad_task23_seed000932.bag
+  - pinpad_task23_seed000933.bag
+  - pinpad_task23_seed000934.bag
+  - pinpad_task23_seed000936.bag
+  - pinpad_task23_seed000937.bag
+  - pinpad_task23_seed000938.bag
+  - pinpad_task23_seed000939.bag
+  - pinpad_task23_seed000940.bag
+  - pinpad_task23_seed000941.bag
+  - pinpad_task23_seed000942.bag
+  - pinpad_task23_seed000944.bag
+  - pinpad_task23_seed000946.bag
+  - pinpad_task23_seed000947.bag
+  - pinpad_task23_seed000948.bag
+  - pinpad_task23_seed000949.bag
+  - pinpad_task23_seed000951.bag
+  - pinpad_task23_seed000952.bag
+  - pinpad_task23_seed000953.bag
+  - pinpad_task23_seed000954.bag
+  - pinpad_task23_seed000955.bag
+  - pinpad_task23_seed000956.bag
+  - pinpad_task23_seed000957.bag
+  - pinpad_task23_seed000958.bag
+  - pinpad_task24_seed000961.bag
+  - pinpad_task24_seed000962.bag
+  - pinpad_task24_seed000964.bag
+  - pinpad_task24_seed000966.bag
+  - pinpad_task24_seed000967.bag
+  - pinpad_task24_seed000968.bag
+  - pinpad_task24_seed000969.bag
+  - pinpad_task24_seed000970.bag
+  - pinpad_task24_seed000971.bag
+  - pinpad_task24_seed000972.bag
+  - pinpad_task24_seed000975.bag
+  - pinpad_task24_seed000976.bag
+  - pinpad_task24_seed000977.bag
+  - pinpad_task24_seed000978.bag
+  - pinpad_task24_seed000979.bag
+  - pinpad_task24_seed000981.bag
+  - pinpad_task24_seed000982.bag
+  - pinpad_task24_seed000983.bag
+  - pinpad_task24_seed000984.bag
+  - pinpad_task24_seed000985.bag
+  - pinpad_task24_seed000987.bag
+  - pinpad_task24_seed000988.bag
+  - pinpad_task24_seed000989.bag
+  - pinpad_task24_seed000990.bag
+  - pinpad_task24_seed000991.bag
+  - pinpad_task24_seed000992.bag
+  - pinpad_task24_seed000993.bag
+  - pinpad_task24_seed000995.bag
+  - pinpad_task24_seed000996.bag
+  - pinpad_task24_seed000997.bag
+  - pinpad_task24_seed000999.bag
+  - pinpad_task25_seed001000.bag
+  - pinpad_task25_seed001001.bag
+  - pinpad_task25_seed001002.bag
+  - pinpad_task25_seed001003.bag
+  - pinpad_task25_seed001006.bag
+  - pinpad_task25_seed001007.bag
+  - pinpad_task25_seed001008.bag
+  - pinpad_task25_seed001009.bag
+  - pinpad_task25_seed001010.bag
+  - pinpad_task25_seed001011.bag
+  - pinpad_task25_seed001013.bag
+  - pinpad_task25_seed001015.bag
+  - pinpad_task25_seed001016.bag
+  - pinpad_task25_seed001017.bag
+  - pinpad_task25_seed001018.bag
+  - pinpad_task25_seed001020.bag
+  - pinpad_task25_seed001021.bag
+  - pinpad_task25_seed001022.bag
+  - pinpad_task25_seed001023.bag
+  - pinpad_task25_seed001025.bag
+  - pinpad_task25_seed001027.bag
+  - pinpad_task25_seed001028.bag
+  - pinpad_task25_seed001031.bag
+  - pinpad_task25_seed001032.bag
+  - pinpad_task25_seed001033.bag
+  - pinpad_task25_seed001034.bag
+  - pinpad_task25_seed001035.bag
+  - pinpad_task25_seed001036.bag
+  - pinpad_task25_seed001037.bag
+  - pinpad_task25_seed001038.bag
+  - pinpad_task25_seed001039.bag
+  - pinpad_task26_seed001040.bag
+  - pinpad_task26_seed001041.bag
+  - pinpad_task26_seed001042.bag
+  - pinpad_task26_seed001043.bag
+  - pinpad_task26_seed001045.bag
+  - pinpad_task26_seed001046.bag
+  - pinpad_task26_seed001047.bag
+  - pinpad_task26_seed001049.bag
+  - pinpad_task26_seed001050.bag
+  - pinpad_task26_seed001052.bag
+  - pinpad_task26_seed001053.bag
+  - pinpad_task26_seed001054.bag
+  - pinpad_task26_seed001055.bag
+  - pinpad_task26_seed001056.bag
+  - pinpad_task26_seed001057.bag
+  - pinpad_task26_seed001058.bag
+  - pinpad_task26_seed001060.bag
+  - pinpad_task26_seed001061.bag
+  - pinpad_task26_seed001062.bag
+  - pinpad_task26_seed001064.bag
+  - pinpad_task26_seed001065.bag
+  - pinpad_task26_seed001066.bag
+  - pinpad_task26_seed001068.bag
+  - pinpad_task26_seed001069.bag
+  - pinpad_task26_seed001070.bag
+  - pinpad_task26_seed001071.bag
+  - pinpad_task26_seed001072.bag
+  - pinpad_task26_seed001074.bag
+  - pinpad_task26_seed001075.bag
+  - pinpad_task26_seed001077.bag
+  - pinpad_task26_seed001079.bag
+  - pinpad_task27_seed001081.bag
+  - pinpad_task27_seed001083.bag
+  - pinpad_task27_seed001084.bag
+  - pinpad_task27_seed001085.bag
+  - pinpad_task27_seed001086.bag
+  - pinpad_task27_seed001088.bag
+  - pinpad_task27_seed001090.bag
+  - pinpad_task27_seed001091.bag
+  - pinpad_task27_seed001092.bag
+  - pinpad_task27_seed001093.bag
+  - pinpad_task27_seed001095.bag
+  - pinpad_task27_seed001096.bag
+  - pinpad_task27_seed001097.bag
+  - pinpad_task27_seed001098.bag
+  - pinpad_task27_seed001099.bag
+  - pinpad_task27_seed001100.bag
+  - pinpad_task27_seed001103.bag
+  - pinpad_task27_seed001104.bag
+  - pinpad_task27_seed001105.bag
+  - pinpad_task27_seed001106.bag
+  - pinpad_task27_seed001107.bag
+  - pinpad_task27_seed001108.bag
+  - pinpad_task27_seed001109.bag
+  - pinpad_task27_seed001110.bag
+  - pinpad_task27_seed001112.bag
+  - pinpad_task27_seed001113.bag
+  - pinpad_task27_seed001114.bag
+  - pinpad_task27_seed001115.bag
+  - pinpad_task27_seed001116.bag
+  - pinpad_task27_seed001117.bag
+  - pinpad_task27_seed001119.bag
+  - pinpad_task28_seed001121.bag
+  - pinpad_task28_seed001123.bag
+  - pinpad_task28_seed001124.bag
+  - pinpad_task28_seed001125.bag
+  - pinpad_task28_seed001126.bag
+  - pinpad_task28_seed001127.bag
+  - pinpad_task28_seed001128.bag
+  - pinpad_task28_seed001129.bag
+  - pinpad_task28_seed001130.bag
+  - pinpad_task28_seed001133.bag
+  - pinpad_task28_seed001134.bag
+  - pinpad_task28_seed001135.bag
+  - pinpad_task28_seed001136.bag
+  - pinpad_task28_seed001137.bag
+  - pinpad_task28_seed001139.bag
+  - pinpad_task28_seed001141.bag
+  - pinpad_task28_seed001142.bag
+  - pinpad_task28_seed001143.bag
+  - pinpad_task28_seed001144.bag
+  - pinpad_task28_seed001145.bag
+  - pinpad_task28_seed001146.bag
+  - pinpad_task28_seed001148.bag
+  - pinpad_task28_seed001149.bag
+  - pinpad_task28_seed001151.bag
+  - pinpad_task28_seed001152.bag
+  - pinpad_task28_seed001153.bag
+  - pinpad_task28_seed001154.bag
+  - pinpad_task28_seed001156.bag
+  - pinpad_task28_seed001157.bag
+  - pinpad_task28_seed001158.bag
+  - pinpad_task28_seed001159.bag
+validation:
+  - {file: pinpad_task00_seed000014.bag, task: 0}
+  - {file: pinpad_task00_seed000021.bag, task: 0}
+  - {file: pinpad_task00_seed000025.bag, task: 0}
+  - {file: pinpad_task00_seed000026.bag, task: 0}
+  - {file: pinpad_task01_seed000050.bag, task: 1}
+  - {file: pinpad_task01_seed000062.bag, task: 1}
+  - {file: pinpad_task01_seed000065.bag, task: 1}
+  - {file: pinpad_task01_seed000079.bag, task: 1}
+  - {file: pinpad_task02_seed000085.bag, task: 2}
+  - {file: pinpad_task02_seed000099.bag, task: 2}
+  - {file: pinpad_task02_seed000102.bag, task: 2}
+  - {file: pinpad_task02_seed000104.bag, task: 2}
+  - {file: pinpad_task03_seed000123.bag, task: 3}
+  - {file: pinpad_task03_seed000132.bag, task: 3}
+  - {file: pinpad_task03_seed000148.bag, task: 3}
+  - {file: pinpad_task03_seed000149.bag, task: 3}
+  - {file: pinpad_task04_seed000171.bag, task: 4}
+  - {file: pinpad_task04_seed000176.bag, task: 4}
+  - {file: pinpad_task04_seed000185.bag, task: 4}
+  - {file: pinpad_task04_seed000193.bag, task: 4}
+  - {file: pinpad_task05_seed000207.bag, task: 5}
+  - {file: pinpad_task05_seed000211.bag, task: 5}
+  - {file: pinpad_task05_seed000218.bag, task: 5}
+  - {file: pinpad_task05_seed000228.bag, task: 5}
+  - {file: pinpad_task06_seed000253.bag, task: 6}
+  - {file: pinpad_task06_seed000261.bag, task: 6}
+  - {file: pinpad_task06_seed000262.bag, task: 6}
+  - {file: pinpad_task06_seed000275.bag, task: 6}
+  - {file: pinpad_task07_seed000286.bag, task: 7}
+  - {file: pinpad_task07_seed000291.bag, task: 7}
+  - {file: pinpad_task07_seed000305.bag, task: 7}
+  - {file: pinpad_task07_seed000312.bag, task: 7}
+  - {file: pinpad_task08_seed000329.bag, task: 8}
+  - {file: pinpad_task08_seed000330.bag, task: 8}
+  - {file: pinpad_task08_seed000340.bag, task: 8}
+  - {file: pinpad_task08_seed000358.bag, task: 8}
+  - {file: pinpad_task09_seed000369.bag, task: 9}
+  - {file: pinpad_task09_seed000374.bag, task: 9}
+  - {file: pinpad_task09_seed000397.bag, task: 9}
+  - {file: pinpad_task09_seed000399.bag, task: 9}
+  - {file: pinpad_task10_seed000403.bag, task: 10}
+  - {file: pinpad_task10_seed000410.bag, task: 10}
+  - {file: pinpad_task10_seed000430.bag, task: 10}
+  - {file: pinpad_task10_seed000434.bag, task: 10}
+  - {file: pinpad_task11_seed000452.bag, task: 11}
+  - {file: pinpad_task11_seed000453.bag, task: 11}
+  - {file: pinpad_task11_seed000461.bag, task: 11}
+  - {file: pinpad_task11_seed000475.bag, task: 11}
+  - {file: pinpad_task12_seed000483.bag, task: 12}
+  - {file: pinpad_task12_seed000488.bag, task: 12}
+  - {file: pinpad_task12_seed000498.bag, task: 12}
+  - {file: pinpad_task12_seed000502.bag, task: 12}
+  - {file: pinpad_task13_seed000524.bag, task: 13}
+  - {file: pinpad_task13_seed000554.bag, task: 13}
+  - {file: pinpad_task13_seed000555.bag, task: 13}
+  - {file: pinpad_task13_seed000557.bag, task: 13}
+  - {file: pinpad_task14_seed000562.bag, task: 14}
+  - {file: pinpad_task14_seed000566.bag, task: 14}
+  - {file: pinpad_task14_seed000571.bag, task: 14}
+  - {file: pinpad_task14_seed000597.bag, task: 14}
+  - {file: pinpad_task15_seed000601.bag, task: 15}
+  - {file: pinpad_task15_seed000603.bag, task: 15}
+  - {file: pinpad_task15_seed000609.bag, task: 15}
+  - {file: pinpad_task15_seed000614.bag, task: 15}
+  - {file: pinpad_task16_seed000641.bag, task: 16}
+  - {file: pinpad_task16_seed000644.bag, task: 16}
+  - {file: pinpad_task16_seed000673.bag, task: 16}
+  - {file: pinpad_task16_seed000678.bag, task: 16}
+  - {file: pinpad_task17_seed000687.bag, task: 17}
+  - {file: pinpad_task17_seed000692.bag, task: 17}
+  - {file: pinpad_task17_seed000698.bag, task: 17}
+  - {file: pinpad_task17_seed000705.bag, task: 17}
+  - {file: pinpad_task18_seed000732.bag, task: 18}
+  - {file: pinpad_task18_seed000734.bag, task: 18}
+  - {file: pinpad_task18_seed000744.bag, task: 18}
+  - {file: pinpad_task18_seed000756.bag, task: 18}
+  - {file: pinpad_task19_seed000760.bag, task: 19}
+  - {file: pinpad_task19_seed000778.bag, task: 19}
+  - {file: pinpad_task19_seed000783.bag, task: 19}
+  - {file: pinpad_task19_seed000798.bag, task: 19}
+  - {file: pinpad_task20_seed000804.bag, task: 20}
+  - {file: pinpad_task20_seed000819.bag, task: 20}
+  - {file: pinpad_task20_seed000824.bag, task: 20}
+  - {file: pinpad_task20_seed000839.bag, task: 20}
+  - {file: pinpad_task21_seed000863.bag, task: 21}
+  - {file: pinpad_task21_seed000868.bag, task: 21}
+  - {file: pinpad_task21_seed000872.bag, task: 21}
+  - {file: pinpad_task21_seed000874.bag, task: 21}
+  - {file: pinpad_task22_seed000887.bag, task: 22}
+  - {file: pinpad_task22_seed000892.bag, task: 22}
+  - {file: pinpad_task22_seed000906.bag, task: 22}
+  - {file: pinpad_task22_seed000915.bag, task: 22}
+  - {file: pinpad_task23_seed000926.bag, task: 23}
+  - {file: pinpad_task23_seed000935.bag, task: 23}
+  - {file: pinpad_task23_seed000945.bag, task: 23}
+  - {file: pinpad_task23_seed000950.bag, task: 23}
+  - {file: pinpad_task24_seed000960.bag, task: 24}
+  - {file: pinpad_task24_seed000965.bag, task: 24}
+  - {file: pinpad_task24_seed000980.bag, task: 24}
+  - {file: pinpad_task24_seed000994.bag, task: 24}
+  - {file: pinpad_task25_seed001005.bag, task: 25}
+  - {file: pinpad_task25_seed001012.bag, task: 25}
+  - {file: pinpad_task25_seed001019.bag, task: 25}
+  - {file: pinpad_task25_seed001030.bag, task: 25}
+  - {file: pinpad_task26_seed001051.bag, task: 26}
+  - {file: pinpad_task26_seed001063.bag, task: 26}
+  - {file: pinpad_task26_seed001067.bag, task: 26}
+  - {file: pinpad_task26_seed001078.bag, task: 26}
+  - {file: pinpad_task27_seed001082.bag, task: 27}
+  - {file: pinpad_task27_seed001087.bag, task: 27}
+  - {file: pinpad_task27_seed001094.bag, task: 27}
+  - {file: pinpad_task27_seed001111.bag, task: 27}
+  - {file: pinpad_task28_seed001120.bag, task: 28}
+  - {file: pinpad_task28_seed001132.bag, task: 28}
+  - {file: pinpad_task28_seed001138.bag, task: 28}
+  - {file: pinpad_task28_seed001147.bag, task: 28}
+held_out:
+  - {file: pinpad_task29_seed001160.bag, task: 29}
+  - {file: pinpad_task29_seed001161.bag, task: 29}
+  - {file: pinpad_task29_seed001162.bag, task: 29}
+  - {file: pinpad_task29_seed001163.bag, task: 29}
+  - {file: pinpad_task29_seed001164.bag, task: 29}
+  - {file: pinpad_task29_seed001165.bag, task: 29}
+  - {file: pinpad_task29_seed001166.bag, task: 29}
+  - {file: pinpad_task29_seed001167.bag, task: 29}
+  - {file: pinpad_task29_seed001168.bag, task: 29}
+  - {file: pinpad_task29_seed001169.bag, task: 29}
+  - {file: pinpad_task29_seed001170.bag, task: 29}
+  - {file: pinpad_task29_seed001171.bag, task: 29}
+  - {file: pinpad_task29_seed001172.bag, task: 29}
+  - {file: pinpad_task29_seed001173.bag, task: 29}
+  - {file: pinpad_task29_seed001174.bag, task: 29}
+  - {file: pinpad_task29_seed001175.bag, task: 29}
+  - {file: pinpad_task29_seed001176.bag, task: 29}
+  - {file: pinpad_task29_seed001177.bag, task: 29}
+  - {file: pinpad_task29_seed001178.bag, task: 29}
+  - {file: pinpad_task29_seed001179.bag, task: 29}
+  - {file: pinpad_task29_seed001180.bag, task: 29}
+  - {file: pinpad_task29_seed001181.bag, task: 29}
+  - {file: pinpad_task29_seed001182.bag, task: 29}
+  - {file: pinpad_task29_seed001183.bag, task: 29}
+  - {file: pinpad_task29_seed001184.bag, task: 29}
+  - {file: pinpad_task29_seed001185.bag, task: 29}
+  - {file: pinpad_task29_seed001186.bag, task: 29}
+  - {file: pinpad_task29_seed001187.bag, task: 29}
+  - {file: pinpad_task29_seed001188.bag, task: 29}
+  - {file: pinpad_task29_seed001189.bag, task: 29}
+  - {file: pinpad_task29_seed001190.bag, task: 29}
+  - {file: pinpad_task29_seed001191.bag, task: 29}
+  - {file: pinpad_task29_seed001192.bag, task: 29}
+  - {file: pinpad_task29_seed001193.bag, task: 29}
+  - {file: pinpad_task29_seed001194.bag, task: 29}
+  - {file: pinpad_task29_seed001195.bag, task: 29}
+  - {file: pinpad_task29_seed001196.bag, task: 29}
+  - {file: pinpad_task29_seed001197.bag, task: 29}
+  - {file: pinpad_task29_seed001198.bag, task: 29}
+  - {file: pinpad_task29_seed001199.bag, task: 29}

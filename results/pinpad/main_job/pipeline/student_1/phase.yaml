@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 3000
+checkpoint: /tmp/mj_fresh/pinpad/pipeline/student_1/ckpt_003000
+config: /tmp/mj_fresh/pinpad/pipeline/student_1/config.yaml
+seed: 1
+dataset_dir: /tmp/mj_fresh/pinpad/demos
+dataset_fingerprint: c5933088102b4df9
+labels_file: /tmp/mj_fresh/pinpad/labels.yaml
+pseudo_pairs: /tmp/mj_fresh/pinpad/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 899
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9741666666666666
+  10: 0.9609999999999996
+  50: 0.7057333333333287
+  100: 0.37034999999999535
+  200: 0.18975416666666362
+validation_tr1: 0.9224137931034483
+embeddings: embeddings.csv
+compute_seconds: 98.23675280300003
+seconds_this_run: 100.166140004
+git_commit: b81ed23d9e400027295f1cc784b9bcad17fd5fde
+created: 2026-12-24T03:33:40Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 3000
+checkpoint: /tmp/mj_fresh/pinpad/pipeline/teacher/ckpt_003000
+config: /tmp/mj_fresh/pinpad/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /tmp/mj_fresh/pinpad/demos
+dataset_fingerprint: c5933088102b4df9
+labels_file: /tmp/mj_fresh/pinpad/labels.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.7233333333333334
+  10: 0.6564166666666641
+  50: 0.38000000000000056
+  100: 0.23845000000000052
+  200: 0.14480416666666718
+validation_tr1: 0.5431034482758621
+embeddings: embeddings.csv
+compute_seconds: 70.50498124800013
+seconds_this_run: 72.194327924
+git_commit: b81ed23d9e400027295f1cc784b9bcad17fd5fde
+created: 2026-12-24T03:32:00Z
