@@ -73,8 +73,8 @@ catkin_make --build build_fuzz -DCATKIN_DEVEL_PREFIX="$PWD/devel_fuzz" \
 export ASAN_OPTIONS="detect_leaks=1:leak_check_at_exit=0:allocator_may_return_null=0"
 export LSAN_OPTIONS="suppressions=$PWD/scripts/sanitizers/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-# A smoke run starts from the seeds alone, in its own folder: the same start each time, and it leaves a
-# long run's corpus and log alone (the two may run at once).
+# A smoke run starts from the seeds alone, in its own folder: the same start each time, and
+# it leaves a long run's corpus and log alone (the two may run at once).
 out=build_fuzz
 if [ "$smoke" -eq 1 ]; then
   out=build_fuzz/smoke

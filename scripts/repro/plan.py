@@ -1,14 +1,17 @@
 """The plan: which training pipelines a subset at a scale asks for, and what each is
 evaluated on."""
 
+import functools
 import os
 
 from .files import REPO, load_yaml, say
 from .protocol import ProtocolError, fold_tasks, pct_text, round_of, same_fraction
 
 
+@functools.lru_cache(maxsize=None)
 def config_steps(path):
-    """The training steps a config file sets."""
+    """The training steps a config file sets (read once per file: every Run of a variant with a
+    steps factor asks)."""
     steps = (load_yaml(os.path.join(REPO, path)) or {}).get("steps")
     if not isinstance(steps, int) or steps < 1:
         raise ProtocolError("%s: no positive 'steps' to scale (found %r)" % (path, steps))

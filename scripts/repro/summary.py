@@ -59,10 +59,20 @@ def collect_random(results):
     for env in sorted(os.listdir(results)) if os.path.isdir(results) else []:
         edir = os.path.join(results, env)
         for name in sorted(os.listdir(edir)) if os.path.isdir(edir) else []:
+            if not name.startswith("random_"):
+                continue
             res = load_json(os.path.join(edir, name, "results.json"))
-            if name.startswith("random_") and isinstance(res, dict):
+            if isinstance(res, dict):
                 out.setdefault(env, []).append(res)
     return out
+
+
+def seed_rates(results):
+    """(train, held-out) success of every seed of the evaluations' results.json contents, in
+    order (None: the group had no trials)."""
+    seeds = [s for res in results for s in res.get("per_seed", [])]
+    return ([s["train"]["success"] if s["train"]["trials"] else None for s in seeds],
+            [s["held_out"]["success"] if s["held_out"]["trials"] else None for s in seeds])
 
 
 def method_rows(runs, protocol):
@@ -194,13 +204,10 @@ class _Group:
         """The floor: a policy that ignores what it sees (results/<env>/random_*/)."""
         if not self.random:
             return
-        vals = {"train": [], "held_out": []}
-        trials = set()
-        for res in self.random:
-            trials.add(int((res.get("config") or {}).get("trials_per_group") or 0))
-            for s in res.get("per_seed", []):
-                for g in vals:
-                    vals[g].append(s[g]["success"] if s[g]["trials"] else None)
+        train, held = seed_rates(self.random)
+        vals = {"train": train, "held_out": held}
+        trials = {int((res.get("config") or {}).get("trials_per_group") or 0)
+                  for res in self.random}
         counts = {g: pooled_counts(self.random, g) for g in vals}
         self.md.write("| – | Random | – | %s | %s | %d | %s |\n" % (
             rate_text(vals["train"], counts["train"]),
@@ -252,16 +259,14 @@ class _Group:
         """Per-seed success on train and held-out tasks (None: no trials), the trials per
         seed, and {group: (successes, trials)} pooled, from each run's largest evaluation of
         phase."""
-        train, held, trials, results = [], [], set(), []
+        trials, results = set(), []
         for rec in recs:
             be = largest_eval(rec["_evals"], phase)
             if not be:
                 continue
             trials.add(be[0])
             results.append(be[2])
-            for s in be[2].get("per_seed", []):
-                train.append(s["train"]["success"] if s["train"]["trials"] else None)
-                held.append(s["held_out"]["success"] if s["held_out"]["trials"] else None)
+        train, held = seed_rates(results)
         counts = {g: pooled_counts(results, g) for g in ("train", "held_out")}
         return train, held, trials, counts
 

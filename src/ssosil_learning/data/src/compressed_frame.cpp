@@ -17,7 +17,7 @@ struct ImageSize {
   std::uint32_t height = 0;
   // The fewest bytes a file of this format needs for that many pixels: a header that claims
   // more than its file can hold is forged or cut, and the decoder would still allocate and
-  // clear the whole image (a 263-byte PNG claiming 4096x4096, 7 frames: 22 s and 1.4 GB).
+  // clear the whole image.
   std::uint64_t min_bytes = 0;
 };
 
@@ -46,8 +46,9 @@ std::optional<ImageSize> pngSize(const std::uint8_t* d, std::size_t n) {
 }
 
 // A PNG chunk (length, type, data, CRC) whose length runs past the frame: libpng allocates
-// and clears a chunk's whole claimed length before reading it (a 263-byte frame whose tEXt
-// chunk claimed 1.1 GB: 1.4 GB resident, 3 s a frame). The chunk's type and offset, or none.
+// and clears a chunk's whole claimed length before reading it (263-byte frames whose tEXt
+// chunk claimed 1.1 GB: 1.4 GB resident, 24 s for one bag of them). The chunk's type and
+// offset, or none.
 std::optional<std::string> pngChunkPastEnd(const std::uint8_t* d, std::size_t n) {
   for (std::size_t at = 8; at + 12 <= n;) {
     const std::uint64_t length = be32(d + at);
