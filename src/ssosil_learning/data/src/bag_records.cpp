@@ -31,8 +31,9 @@ constexpr std::uint8_t OP_BAG_HEADER = 0x03;
 constexpr std::uint8_t OP_INDEX = 0x04;
 constexpr std::uint8_t OP_CHUNK = 0x05;
 constexpr std::uint8_t OP_CHUNK_INFO = 0x06;
-constexpr std::uint8_t OP_CONNECTION = 0x07;   // its data is a header too: topic, type, ...
-constexpr std::size_t INDEX_ENTRY_BYTES = 12;  // time (8), offset in the chunk (4)
+constexpr std::uint8_t OP_CONNECTION = 0x07;       // its data is a header too: topic, type, ...
+constexpr std::size_t INDEX_ENTRY_BYTES = 12;      // time (8), offset in the chunk (4)
+constexpr std::size_t CHUNK_INFO_ENTRY_BYTES = 8;  // connection (4), its messages (4)
 // The most a compressed byte can expand to (LZ4's format limit; bzip2's worst case is
 // ~46000), plus room for a format's own headers.
 constexpr std::uint64_t LZ4_RATIO = 255;
@@ -269,12 +270,15 @@ void checkBagRecords(const std::string& path, bool messages) {
       }
     } else if (op == OP_INDEX) {
       index_records.emplace_back(at, fields.get<std::uint32_t>("conn"));
-    }
-    if (op == OP_INDEX && messages) {
+      // rosbag reads `count` entries, not the record's data: any other count leaves it
+      // reading the next record's header from the middle of this one's data.
       const std::uint64_t count = fields.get<std::uint32_t>("count");
       if (fields.get<std::uint32_t>("ver") != 1 || data_len != count * INDEX_ENTRY_BYTES)
         fail(where, "is an index of " + std::to_string(count) + " entries in " +
                         std::to_string(data_len) + " bytes");
+    }
+    if (op == OP_INDEX && messages) {
+      const std::uint64_t count = data_len / INDEX_ENTRY_BYTES;
       for (std::uint64_t e = 0; e < count; ++e) {
         const std::uint32_t offset = u32(data + e * INDEX_ENTRY_BYTES + 8);
         if (!last_messages.count(offset))
@@ -284,6 +288,11 @@ void checkBagRecords(const std::string& path, bool messages) {
       }
     } else if (op == OP_CHUNK_INFO) {
       chunk_positions.push_back(fields.get<std::uint64_t>("chunk_pos"));
+      // As for an index: rosbag reads `count` (connection, messages) pairs.
+      const std::uint64_t count = fields.get<std::uint32_t>("count");
+      if (fields.get<std::uint32_t>("ver") != 1 || data_len != count * CHUNK_INFO_ENTRY_BYTES)
+        fail(where, "is a chunk info of " + std::to_string(count) + " connections in " +
+                        std::to_string(data_len) + " bytes");
     } else if (op == OP_CONNECTION) {
       Fields(data, data_len, where);
       if (index_pos != 0 && at >= index_pos)

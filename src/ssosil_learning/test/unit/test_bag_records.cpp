@@ -142,6 +142,31 @@ TEST_F(BagRecords, AnIndexEntryThatNamesNoMessageIsRefusedWhenMessagesAreRead) {
   }
 }
 
+// rosbag reads as many entries as an index record's or a chunk info's `count` says, not its
+// data, and then the next record's header from wherever that left it (an over-read in
+// ros::Header::parse), even when it only opens the bag to count its messages.
+TEST_F(BagRecords, ACountThatDisagreesWithItsRecordsDataIsRefused) {
+  const std::string bytes = write("none");
+  const std::size_t chunk = chunkRecord(bytes);
+  const std::size_t index =
+      chunk + 8 + u32At(bytes, chunk) + u32At(bytes, chunk + 4 + u32At(bytes, chunk));
+  const std::size_t index_count = fieldValue(bytes, "count", index);
+  const std::size_t info_count = fieldValue(bytes, "count", fieldValue(bytes, "chunk_pos", index));
+  ASSERT_GT(u32At(bytes, index_count), 1u);
+  ASSERT_GT(info_count, index_count);
+  for (const std::size_t at : {index_count, info_count}) {
+    for (const std::int64_t delta : {-1, 1}) {
+      std::string changed = bytes;
+      const std::uint32_t count = static_cast<std::uint32_t>(u32At(bytes, at) + delta);
+      putAt(changed, at, &count, sizeof(count));
+      const std::string why = refusal(changed);
+      const std::string what = at == index_count ? "is an index of " : "is a chunk info of ";
+      EXPECT_NE(why.find(what + std::to_string(count) + " "), std::string::npos)
+          << why << " (count " << count << ")";
+    }
+  }
+}
+
 TEST_F(BagRecords, AChunkThatDoesNotUnpackToItsSizeIsRefusedWhenMessagesAreRead) {
   std::string bytes = write("lz4");
   const std::size_t chunk = chunkRecord(bytes);
