@@ -25,7 +25,7 @@ endif()
 find_package(OpenMP REQUIRED)
 find_package(faiss REQUIRED)
 
-set(layers util data config model distributed train relabel policy pipeline)
+set(layers util data config model distributed train relabel policy pipeline label)
 set(layer_libraries)
 foreach(layer ${layers})
   list(APPEND layer_libraries ssosil_learning_${layer})
@@ -42,6 +42,7 @@ catkin_package(INCLUDE_DIRS ${layer_include_dirs} LIBRARIES ${layer_libraries}
 # the layers before it, so a header of a later layer does not even resolve in an earlier one:
 #   util <- data <- config <- model <- {train, relabel, policy} <- pipeline
 #   util <- distributed (c10d worker groups) <- {train, relabel}
+#   relabel <- label (the labelling page and which demos to label)
 # (config needs only util; data reads bags with rosbag_storage, needing no ROS master, and
 # links neither torch nor FAISS, so the tools that only read bags stay light.)
 foreach(layer ${layers})
@@ -67,6 +68,19 @@ target_link_libraries(ssosil_learning_policy PUBLIC ssosil_learning_model
   PRIVATE ${TORCH_LIBRARIES} ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
 target_link_libraries(ssosil_learning_pipeline PUBLIC ssosil_learning_train ssosil_learning_relabel
   PRIVATE yaml-cpp)
+target_link_libraries(ssosil_learning_label PUBLIC ssosil_learning_relabel
+  PRIVATE faiss OpenMP::OpenMP_CXX ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
+# The labelling page's template and script, compiled into the label layer.
+set(label_web ${CMAKE_CURRENT_SOURCE_DIR}/label/web)
+set(label_web_cpp ${CMAKE_CURRENT_BINARY_DIR}/label_page_assets.cpp)
+add_custom_command(OUTPUT ${label_web_cpp}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${label_web_cpp} -DNAMES=LABEL_PAGE_HTML,LABEL_PAGE_SCRIPT
+          -DFILES=${label_web}/label_demos.html,${label_web}/label_demos.js
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_text.cmake
+  DEPENDS ${label_web}/label_demos.html ${label_web}/label_demos.js
+          ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_text.cmake
+  COMMENT "Embedding the labelling page" VERBATIM)
+target_sources(ssosil_learning_label PRIVATE ${label_web_cpp})
 foreach(layer model distributed train relabel policy pipeline)
   target_compile_options(ssosil_learning_${layer} PRIVATE ${TORCH_CXX_FLAGS})
 endforeach()
@@ -89,6 +103,7 @@ set(tool_libraries_train ssosil_learning_train)
 set(tool_libraries_relabel ssosil_learning_relabel)
 set(tool_libraries_retrieval_report ssosil_learning_relabel)
 set(tool_libraries_pipeline ssosil_learning_pipeline)
+set(tool_libraries_label_demos ssosil_learning_label)
 set(tool_libraries_bench_dataset_load ssosil_learning_data ${rosbag_storage_LIBRARIES}
     ${roscpp_serialization_LIBRARIES})
 set(tool_libraries_bench_ivf ssosil_learning_relabel ${TORCH_LIBRARIES} faiss OpenMP::OpenMP_CXX)
@@ -97,7 +112,7 @@ set(tool_libraries_bench_relabel ssosil_learning_relabel ssosil_learning_train $
 set(tool_libraries_bench_train ssosil_learning_train ${TORCH_LIBRARIES})
 set(tool_libraries_policy_bench ssosil_learning_policy ssosil_learning_train ${TORCH_LIBRARIES})
 set(tools dataset_summary dump_episode make_split train relabel retrieval_report pipeline
-    bench_dataset_load bench_ivf bench_relabel bench_train policy_bench)
+    label_demos bench_dataset_load bench_ivf bench_relabel bench_train policy_bench)
 foreach(tool ${tools})
   add_executable(${PROJECT_NAME}_tool_${tool} tools/${tool}.cpp)
   set_target_properties(${PROJECT_NAME}_tool_${tool} PROPERTIES OUTPUT_NAME ${tool})

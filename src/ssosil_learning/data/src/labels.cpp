@@ -1,6 +1,7 @@
 #include "ssosil_learning/data/labels.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -19,9 +20,11 @@
 namespace ssosil_learning {
 namespace {
 
-const char* const KNOWN_KEYS[] = {
-    "env",      "dataset_fingerprint", "seed",       "labelled_fraction", "held_out_tasks",
-    "labelled", "unlabelled",          "validation", "held_out"};
+const char* const KNOWN_KEYS[] = {"env",      "dataset_fingerprint", "seed",
+                                  "tasks",    "labelled_fraction",   "held_out_tasks",
+                                  "labelled", "unlabelled",          "validation",
+                                  "held_out"};
+const char* const TASK_SECTIONS[] = {"labelled", "validation", "held_out"};
 
 // Text saved again as it was read: UTF-8 (yaml-cpp writes other bytes back as U+FFFD) and
 // no control characters (YAML folds line breaks, so a CR in a name does not survive).
@@ -40,7 +43,91 @@ std::string fileName(const YAML::Node& node, const std::string& where) {
   return node.Scalar();
 }
 
-std::vector<LabelledDemo> parseLabelled(const YAML::Node& node, const std::string& where) {
+// An id is all digits (a sign allowed); anything else is a task's name.
+bool isTaskName(const std::string& text) {
+  const std::size_t first = !text.empty() && text[0] == '-' ? 1 : 0;
+  if (text.size() == first) return !text.empty();
+  return !std::all_of(text.begin() + first, text.end(),
+                      [](char c) { return c >= '0' && c <= '9'; });
+}
+
+// One spelling per task: case, spaces and underscores do not tell tasks apart.
+std::string spellingKey(const std::string& name) {
+  std::string key;
+  for (const char c : name) {
+    const bool gap = c == ' ' || c == '_' || c == '\t';
+    if (gap) {
+      if (!key.empty() && key.back() != '_') key += '_';
+    } else {
+      key += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    }
+  }
+  if (!key.empty() && key.back() == '_') key.pop_back();
+  return key;
+}
+
+// The file's task names: its `tasks` list, else every name its entries use, sorted. Only
+// well-formed entries are looked at here; parsing the sections names the others.
+std::vector<std::string> taskNamesOf(const YAML::Node& root, const std::string& path) {
+  std::vector<std::string> names;
+  if (const YAML::Node listed = root["tasks"]) {
+    if (!listed.IsSequence()) throw DataError(path + ": tasks must be a list of task names");
+    for (std::size_t i = 0; i < listed.size(); ++i) {
+      const std::string where = path + ": tasks[" + std::to_string(i) + "]";
+      if (!listed[i].IsScalar() || !isTaskName(listed[i].Scalar()))
+        throw DataError(where + " must be a task name (not all digits)");
+      checkText(listed[i].Scalar(), where);
+      names.push_back(listed[i].Scalar());
+    }
+  } else {
+    auto take = [&](const YAML::Node& task) {
+      if (task && task.IsScalar() && isTaskName(task.Scalar())) names.push_back(task.Scalar());
+    };
+    for (const char* section : TASK_SECTIONS) {
+      const YAML::Node demos = root[section];
+      if (demos && demos.IsSequence())
+        for (const YAML::Node& item : demos)
+          if (item.IsMap()) take(item["task"]);
+    }
+    const YAML::Node held = root["held_out_tasks"];
+    if (held && held.IsSequence())
+      for (const YAML::Node& task : held) take(task);
+    std::sort(names.begin(), names.end());
+    names.erase(std::unique(names.begin(), names.end()), names.end());
+  }
+  std::map<std::string, std::string> spelt;  // spelling key -> name
+  for (const std::string& name : names) {
+    const std::string key = spellingKey(name);
+    if (key.empty()) throw DataError(path + ": task name '" + name + "' has no letter or digit");
+    const auto ins = spelt.emplace(key, name);
+    if (!ins.second)
+      throw DataError(path + ": tasks '" + ins.first->second + "' and '" + name +
+                      (ins.first->second == name ? "' are listed twice"
+                                                 : "' differ only by case, spaces or "
+                                                   "underscores: spell the task one way"));
+  }
+  return names;
+}
+
+// A task as written: an id, or one of `names` (its index).
+int taskOf(const YAML::Node& node, const std::vector<std::string>& names,
+           const std::string& where) {
+  if (!node.IsScalar()) throw DataError(where + " must be a task id or name");
+  const std::string& text = node.Scalar();
+  if (!isTaskName(text)) return node.as<int>();
+  checkText(text, where);
+  const auto it = std::find(names.begin(), names.end(), text);
+  if (it == names.end()) {
+    std::string known;
+    for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
+    throw DataError(where + ": unknown task '" + text + "' (the file's tasks: " + known + ")");
+  }
+  return static_cast<int>(it - names.begin());
+}
+
+std::vector<LabelledDemo> parseLabelled(const YAML::Node& node,
+                                        const std::vector<std::string>& names,
+                                        const std::string& where) {
   std::vector<LabelledDemo> out;
   if (!node || node.IsNull()) return out;
   if (!node.IsSequence()) throw DataError(where + " must be a list of {file, task}");
@@ -56,17 +143,29 @@ std::vector<LabelledDemo> parseLabelled(const YAML::Node& node, const std::strin
     if (!item["task"]) throw DataError(at + ": missing 'task'");
     LabelledDemo d;
     d.file = fileName(item["file"], at + ".file");
-    d.task_id = item["task"].as<int>();
+    d.task_id = taskOf(item["task"], names, at + ".task");
     out.push_back(std::move(d));
   }
   return out;
 }
 
-void emitLabelled(YAML::Emitter& out, const char* key, const std::vector<LabelledDemo>& demos) {
+// A task as saved: its name when it has one, else its id.
+void emitTask(YAML::Emitter& out, int task_id, const std::vector<std::string>& names) {
+  if (task_id >= 0 && task_id < static_cast<int>(names.size()))
+    out << names[task_id];
+  else
+    out << task_id;
+}
+
+void emitLabelled(YAML::Emitter& out, const char* key, const std::vector<LabelledDemo>& demos,
+                  const std::vector<std::string>& names) {
   out << YAML::Key << key << YAML::Value << YAML::BeginSeq;
-  for (const LabelledDemo& d : demos)
+  for (const LabelledDemo& d : demos) {
     out << YAML::Flow << YAML::BeginMap << YAML::Key << "file" << YAML::Value << d.file << YAML::Key
-        << "task" << YAML::Value << d.task_id << YAML::EndMap;
+        << "task" << YAML::Value;
+    emitTask(out, d.task_id, names);
+    out << YAML::EndMap;
+  }
   out << YAML::EndSeq;
 }
 
@@ -119,7 +218,7 @@ int numTasksForEnv(const std::string& env) {
 
 int numTasksForLabels(const std::string& env, const LabelSet& labels) {
   if (const int n = knownNumTasks(env)) return n;
-  int num_tasks = 0;
+  int num_tasks = static_cast<int>(labels.task_names.size());
   for (const auto& l : labels.labelled) num_tasks = std::max(num_tasks, l.task_id + 1);
   return num_tasks;
 }
@@ -138,6 +237,7 @@ LabelSet LabelSet::load(const std::string& path) {
   LabelSet ls;
   std::string key;
   try {
+    ls.task_names = taskNamesOf(root, path);
     for (const auto& kv : root) {
       key = kv.first.as<std::string>();
       if (std::find(std::begin(KNOWN_KEYS), std::end(KNOWN_KEYS), key) == std::end(KNOWN_KEYS))
@@ -152,13 +252,17 @@ LabelSet LabelSet::load(const std::string& path) {
       } else if (key == "labelled_fraction") {
         ls.labelled_fraction = v.as<double>();
       } else if (key == "held_out_tasks") {
-        if (!v.IsNull()) ls.held_out_tasks = v.as<std::vector<int>>();
+        if (!v.IsNull() && !v.IsSequence())
+          throw DataError(path + ": held_out_tasks must be a list of task ids or names");
+        for (std::size_t i = 0; i < v.size(); ++i)
+          ls.held_out_tasks.push_back(
+              taskOf(v[i], ls.task_names, path + ": held_out_tasks[" + std::to_string(i) + "]"));
       } else if (key == "labelled") {
-        ls.labelled = parseLabelled(v, path + ": labelled");
+        ls.labelled = parseLabelled(v, ls.task_names, path + ": labelled");
       } else if (key == "validation") {
-        ls.validation = parseLabelled(v, path + ": validation");
+        ls.validation = parseLabelled(v, ls.task_names, path + ": validation");
       } else if (key == "held_out") {
-        ls.held_out = parseLabelled(v, path + ": held_out");
+        ls.held_out = parseLabelled(v, ls.task_names, path + ": held_out");
       } else if (key == "unlabelled") {
         if (!v.IsNull() && !v.IsSequence())
           throw DataError(path + ": unlabelled must be a list of file names");
@@ -194,14 +298,17 @@ void LabelSet::save(const std::string& path) const {
   out << YAML::Key << "dataset_fingerprint" << YAML::Value << YAML::DoubleQuoted
       << dataset_fingerprint;
   out << YAML::Key << "seed" << YAML::Value << seed;
+  if (!task_names.empty()) out << YAML::Key << "tasks" << YAML::Value << YAML::Flow << task_names;
   out << YAML::Key << "labelled_fraction" << YAML::Value << doubleText(labelled_fraction);
-  out << YAML::Key << "held_out_tasks" << YAML::Value << YAML::Flow << held_out_tasks;
-  emitLabelled(out, "labelled", labelled);
+  out << YAML::Key << "held_out_tasks" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (const int t : held_out_tasks) emitTask(out, t, task_names);
+  out << YAML::EndSeq;
+  emitLabelled(out, "labelled", labelled, task_names);
   out << YAML::Key << "unlabelled" << YAML::Value << YAML::BeginSeq;
   for (const std::string& f : unlabelled) out << f;
   out << YAML::EndSeq;
-  emitLabelled(out, "validation", validation);
-  emitLabelled(out, "held_out", held_out);
+  emitLabelled(out, "validation", validation, task_names);
+  emitLabelled(out, "held_out", held_out, task_names);
   out << YAML::EndMap;
   if (!out.good()) throw DataError(path + ": cannot emit YAML: " + out.GetLastError());
 
@@ -222,8 +329,18 @@ void LabelSet::save(const std::string& path) const {
   }
 }
 
+std::string LabelSet::taskText(int task_id) const {
+  std::string text = "task " + std::to_string(task_id);
+  if (task_id >= 0 && task_id < static_cast<int>(task_names.size()))
+    text += " (" + task_names[task_id] + ")";
+  return text;
+}
+
 void LabelSet::validate(const DemoDataset& dataset, int num_tasks) const {
   if (num_tasks <= 0) throw DataError("labels: num_tasks must be positive");
+  if (static_cast<int>(task_names.size()) > num_tasks)
+    throw DataError("labels: " + std::to_string(task_names.size()) + " task names for an env of " +
+                    std::to_string(num_tasks) + " tasks");
   if (!env.empty() && env != dataset.env())
     throw DataError("labels: env '" + env + "' does not match the dataset's '" + dataset.env() +
                     "'");
@@ -250,11 +367,10 @@ void LabelSet::validate(const DemoDataset& dataset, int num_tasks) const {
                       "' outside [0, " + std::to_string(num_tasks) + ")");
     const bool held = contains(held_out_tasks, d.task_id);
     if (section == "held_out" && !held)
-      throw DataError(d.file + ": in 'held_out' with task " + std::to_string(d.task_id) +
+      throw DataError(d.file + ": in 'held_out' with " + taskText(d.task_id) +
                       ", which is not a held-out task");
     if (section != "held_out" && held)
-      throw DataError(d.file + ": in '" + section + "' with held-out task " +
-                      std::to_string(d.task_id));
+      throw DataError(d.file + ": in '" + section + "' with held-out " + taskText(d.task_id));
   };
 
   std::vector<int> labelled_per_task(num_tasks, 0);
@@ -274,7 +390,7 @@ void LabelSet::validate(const DemoDataset& dataset, int num_tasks) const {
   }
   for (int t = 0; t < num_tasks; ++t)
     if (!contains(held_out_tasks, t) && labelled_per_task[t] < 2)
-      throw DataError("labels: training task " + std::to_string(t) + " has " +
+      throw DataError("labels: training " + taskText(t) + " has " +
                       std::to_string(labelled_per_task[t]) +
                       " labelled demo(s), needs at least 2 (label more or hold it out)");
 }

@@ -34,7 +34,7 @@ int labelsFile(const std::uint8_t* data, std::size_t size) {
   const LabelSet again = LabelSet::load(saved);
   if (again.env != labels.env || again.dataset_fingerprint != labels.dataset_fingerprint ||
       again.seed != labels.seed || again.labelled_fraction != labels.labelled_fraction ||
-      again.held_out_tasks != labels.held_out_tasks ||
+      again.held_out_tasks != labels.held_out_tasks || again.task_names != labels.task_names ||
       !sameDemos(again.labelled, labels.labelled) || again.unlabelled != labels.unlabelled ||
       !sameDemos(again.validation, labels.validation) ||
       !sameDemos(again.held_out, labels.held_out) ||

@@ -78,6 +78,7 @@ void expectEqual(const LabelSet& a, const LabelSet& b) {
   EXPECT_EQ(a.seed, b.seed);
   EXPECT_EQ(a.labelled_fraction, b.labelled_fraction);
   EXPECT_EQ(a.held_out_tasks, b.held_out_tasks);
+  EXPECT_EQ(a.task_names, b.task_names);
   expectEqual(a.labelled, b.labelled);
   EXPECT_EQ(a.unlabelled, b.unlabelled);
   expectEqual(a.validation, b.validation);
@@ -116,7 +117,9 @@ TEST(LabelSet, BadFilesAreDataErrors) {
   const std::string path = dir.file("labels.yaml");
   EXPECT_NE(errorOf([&] { LabelSet::load(path); }).find(path), std::string::npos);
   { std::ofstream(path) << "labelled: [{file: a.bag, task: [1, 2]}]\n"; }
-  EXPECT_NE(errorOf([&] { LabelSet::load(path); }).find("'labelled'"), std::string::npos);
+  EXPECT_NE(
+      errorOf([&] { LabelSet::load(path); }).find("labelled[0].task must be a task id or name"),
+      std::string::npos);
   { std::ofstream(path) << "seed: {a: 1\n"; }
   EXPECT_NE(errorOf([&] { LabelSet::load(path); }).find("not valid YAML"), std::string::npos);
   { std::ofstream(path) << "- a\n- b\n"; }
@@ -373,6 +376,84 @@ TEST(MakeSplit, SavedSplitValidatesAfterReload) {
   const LabelSet back = LabelSet::load(dir.file("labels.yaml"));
   expectEqual(back, ls);
   EXPECT_NO_THROW(back.validate(ds, 10));
+}
+
+// A user's own demos are labelled with task names (the labelling page writes them).
+TEST(LabelSet, TaskNamesWithoutAListAreTheTasksSorted) {
+  TempDir dir;
+  const std::string path = dir.file("labels.yaml");
+  {
+    std::ofstream(path) << "env: scene\nheld_out_tasks: [reach_blue]\n"
+                           "labelled: [{file: a.bag, task: reach_red}, {file: b.bag, task: "
+                           "push_cube}, {file: c.bag, task: reach_red}]\n"
+                           "held_out: [{file: d.bag, task: reach_blue}]\n";
+  }
+  const LabelSet ls = LabelSet::load(path);
+  EXPECT_EQ(ls.task_names, (std::vector<std::string>{"push_cube", "reach_blue", "reach_red"}));
+  EXPECT_EQ(ls.held_out_tasks, std::vector<int>{1});
+  expectEqual(ls.labelled, {{"a.bag", 2}, {"b.bag", 0}, {"c.bag", 2}});
+  expectEqual(ls.held_out, {{"d.bag", 1}});
+  EXPECT_EQ(numTasksForLabels("scene", ls), 3);
+  EXPECT_EQ(ls.taskText(2), "task 2 (reach_red)");
+
+  // Saved by name, with the list, and read back as the same tasks.
+  ls.save(dir.file("again.yaml"));
+  const std::string saved = test::readBinary(dir.file("again.yaml"));
+  EXPECT_NE(saved.find("tasks: [push_cube, reach_blue, reach_red]"), std::string::npos) << saved;
+  EXPECT_NE(saved.find("task: reach_red"), std::string::npos) << saved;
+  expectEqual(LabelSet::load(dir.file("again.yaml")), ls);
+}
+
+TEST(LabelSet, ATasksListFixesTheIdsAndRefusesOtherNames) {
+  TempDir dir;
+  const std::string path = dir.file("labels.yaml");
+  {
+    std::ofstream(path) << "tasks: [reach_red, push_cube]\n"
+                           "labelled: [{file: a.bag, task: push_cube}, {file: b.bag, task: 0}]\n";
+  }
+  const LabelSet ls = LabelSet::load(path);
+  expectEqual(ls.labelled, {{"a.bag", 1}, {"b.bag", 0}});  // ids are still accepted
+
+  { std::ofstream(path) << "tasks: [reach_red]\nlabelled: [{file: a.bag, task: reach_rde}]\n"; }
+  const std::string msg = errorOf([&] { LabelSet::load(path); });
+  EXPECT_NE(msg.find("labelled[0].task: unknown task 'reach_rde' (the file's tasks: reach_red)"),
+            std::string::npos)
+      << msg;
+}
+
+TEST(LabelSet, OneTaskSpeltTwoWaysIsRefused) {
+  TempDir dir;
+  const std::string path = dir.file("labels.yaml");
+  for (const std::string other : {"red_cube", "Red  Cube", "red cube "}) {
+    {
+      std::ofstream(path) << "labelled: [{file: a.bag, task: Red cube}, {file: b.bag, task: '"
+                          << other << "'}]\n";
+    }
+    const std::string msg = errorOf([&] { LabelSet::load(path); });
+    EXPECT_NE(msg.find("differ only by case, spaces or underscores"), std::string::npos)
+        << other << ": " << msg;
+  }
+  { std::ofstream(path) << "tasks: [a, b, a]\n"; }
+  EXPECT_NE(errorOf([&] { LabelSet::load(path); }).find("'a' and 'a' are listed twice"),
+            std::string::npos);
+  { std::ofstream(path) << "labelled: [{file: a.bag, task: '__'}]\n"; }
+  EXPECT_NE(errorOf([&] { LabelSet::load(path); }).find("has no letter or digit"),
+            std::string::npos);
+}
+
+TEST(LabelSet, ValidateNamesATasksName) {
+  std::vector<int> tasks;
+  const DemoDataset ds = makeDataset({3, 3}, &tasks);
+  LabelSet ls;
+  ls.task_names = {"reach_red", "reach_blue"};
+  ls.labelled = {{"d00_000.bag", 0}, {"d00_001.bag", 0}, {"d01_000.bag", 1}};
+  EXPECT_NE(errorOf([&] {
+              ls.validate(ds, 2);
+            }).find("training task 1 (reach_blue) has 1 labelled demo(s)"),
+            std::string::npos);
+  ls.task_names.push_back("push");
+  EXPECT_NE(errorOf([&] { ls.validate(ds, 2); }).find("3 task names for an env of 2 tasks"),
+            std::string::npos);
 }
 
 TEST(Labels, NumTasksForEnv) {

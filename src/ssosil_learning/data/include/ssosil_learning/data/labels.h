@@ -25,12 +25,19 @@ struct LabelledDemo {
 //   unlabelled: [b.bag, ...]                    # training, no task
 //   validation: [{file: c.bag, task: 3}, ...]   # held-in tasks, never trained on
 //   held_out:   [{file: d.bag, task: 9}, ...]   # held-out tasks, never trained on
+//
+// Tasks may be named instead (`task: reach_red`, `held_out_tasks: [reach_blue]`): with a
+// `tasks: [reach_blue, reach_red]` list task i is its i-th name and any other name is
+// refused; without one the names, sorted, are the tasks. A name is any text with a
+// character other than a digit (all digits is an id). Two names that differ only by case,
+// spaces or underscores ("Red cube", "red_cube") are refused as one task spelt two ways.
 struct LabelSet {
   std::string env;
   std::string dataset_fingerprint;
   std::uint32_t seed = 0;
   double labelled_fraction = 1.0;
   std::vector<int> held_out_tasks;
+  std::vector<std::string> task_names;  // task i's name; empty: tasks are ids only
   std::vector<LabelledDemo> labelled;
   std::vector<std::string> unlabelled;
   std::vector<LabelledDemo> validation;
@@ -40,8 +47,11 @@ struct LabelSet {
   static LabelSet load(const std::string& path);
   // Hash of the labels as training sees them (labelled files and tasks, unlabelled files).
   std::string trainingDigest() const;
-  // Atomic write (`path`.tmp, then rename). Throws DataError.
+  // Atomic write (`path`.tmp, then rename); tasks by name when task_names is set. Throws
+  // DataError.
   void save(const std::string& path) const;
+  // "task 3", or "task 3 (reach_red)" when it has a name: for messages.
+  std::string taskText(int task_id) const;
   // Every named file exists in the dataset and is named once, in one section; tasks in
   // [0, num_tasks); env matches the dataset's when set; labelled and validation demos have
   // no held-out task and held_out demos only held-out ones; every training (not held-out)
@@ -56,8 +66,9 @@ struct LabelSet {
 // for any other env.
 int numTasksForEnv(const std::string& env);
 
-// numTasksForEnv for pointmass and pinpad; for any other env (the synthetic datasets of the
-// tests) one more than the largest labelled task id.
+// numTasksForEnv for pointmass and pinpad; for any other env (a user's own, the synthetic
+// datasets of the tests) the number of task names, or one more than the largest labelled
+// task id if that is more.
 int numTasksForLabels(const std::string& env, const LabelSet& labels);
 
 struct SplitOptions {

@@ -1,0 +1,22 @@
+# cmake -DOUT=file.cpp -DNAMES=A,B -DFILES=a.html,b.js -P embed_text.cmake
+# Writes file.cpp defining ssosil_learning::detail::<NAME> as each file's text, so a tool
+# carries its page template without looking for it at run time.
+set(text "// Generated from ${FILES} by embed_text.cmake; edit those.\n")
+string(APPEND text "namespace ssosil_learning {\nnamespace detail {\n")
+string(REPLACE "," ";" NAMES "${NAMES}")
+string(REPLACE "," ";" FILES "${FILES}")
+list(LENGTH NAMES count)
+math(EXPR last "${count} - 1")
+foreach(i RANGE ${last})
+  list(GET NAMES ${i} name)
+  list(GET FILES ${i} file)
+  file(READ "${file}" content)
+  string(FIND "${content}" ")ssosil_text\"" clash)
+  if(NOT clash EQUAL -1)
+    message(FATAL_ERROR "${file} holds the raw string's delimiter )ssosil_text\"")
+  endif()
+  string(APPEND text "extern const char* const ${name};\n")
+  string(APPEND text "const char* const ${name} = R\"ssosil_text(${content})ssosil_text\";\n")
+endforeach()
+string(APPEND text "}  // namespace detail\n}  // namespace ssosil_learning\n")
+file(WRITE "${OUT}" "${text}")
