@@ -189,6 +189,11 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(${PROJECT_NAME}_test_dataset_summary PRIVATE
     DATASET_SUMMARY="$<TARGET_FILE:${PROJECT_NAME}_tool_dataset_summary>")
   add_dependencies(${PROJECT_NAME}_test_dataset_summary ${PROJECT_NAME}_tool_dataset_summary)
+  get_filename_component(_scripts "${CMAKE_CURRENT_SOURCE_DIR}/../../scripts" ABSOLUTE)
+  target_compile_definitions(${PROJECT_NAME}_test_label_demos PRIVATE
+    LABEL_DEMOS="$<TARGET_FILE:${PROJECT_NAME}_tool_label_demos>"
+    LABEL_PAGE_BROWSER="${_scripts}/tests/label_page_browser.py")
+  add_dependencies(${PROJECT_NAME}_test_label_demos ${PROJECT_NAME}_tool_label_demos)
 
   # Node tests: each gtest runs under its .test launch file (test main: ros::init, spinner).
   find_package(rostest REQUIRED)

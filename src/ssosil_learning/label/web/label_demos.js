@@ -231,6 +231,7 @@
       const card = cards[i];
       const frame = (Number(card.dataset.frame) + 1) % demos[i].frames;
       card.dataset.frame = frame;
+      card.dataset.shown = Number(card.dataset.shown || 0) + 1;  // frames shown so far
       card.querySelector(".anim").style.backgroundPosition = -frame * thumb + "px 0px";
     }
   }, 150);
