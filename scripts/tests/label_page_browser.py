@@ -3,7 +3,7 @@
 chromium, headless, through python3-selenium. Opens PAGE with every demo in view, waits for
 each animation to load and show more frames, types the task names NAMES gives (JSON: {"demos":
 {file: task}, "clusters": {cluster: task}}), presses save and waits for the download in
-DOWNLOADS. Prints what it saw as JSON (the C++ test of the tool asserts it):
+DOWNLOADS ("accept_guesses": P first accepts every guessed task at least P % sure). Prints what it saw as JSON (the C++ test of the tool asserts it):
 
   label_page_browser.py PAGE.html DOWNLOADS NAMES.json
   -> {"demos": n, "proposed": [...], "loaded": n, "played": n, "missing": "...",
@@ -82,6 +82,11 @@ def main(argv):
                 By.CSS_SELECTOR, "input.cluster-task[data-cluster='%s']" % cluster).send_keys(task)
             driver.find_element(
                 By.CSS_SELECTOR, "button.cluster-apply[data-cluster='%s']" % cluster).click()
+        if "accept_guesses" in names:
+            sure = driver.find_element(By.ID, "sure")
+            sure.clear()
+            sure.send_keys(str(names["accept_guesses"]))
+            driver.find_element(By.ID, "accept").click()
         before = set(os.listdir(downloads))
         driver.find_element(By.ID, "save").click()
         out["status"] = driver.find_element(By.ID, "status").text

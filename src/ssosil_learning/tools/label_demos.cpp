@@ -1,6 +1,7 @@
 // label_demos: writes a page that shows every demo of a directory, grouped by cluster, with
 // the ones worth labelling first; the user names tasks there and saves labels.yaml.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -15,6 +16,7 @@
 #include "ssosil_learning/label/demo_proposal.h"
 #include "ssosil_learning/label/label_page.h"
 #include "ssosil_learning/relabel/embedder.h"
+#include "ssosil_learning/relabel/pair_selection.h"
 #include "ssosil_learning/util/errors.h"
 #include "tool_cli.h"
 
@@ -28,16 +30,10 @@ const char* DESCRIPTION =
     "labels.yaml, the labels file train.launch and the tools take. --check validates such a\n"
     "file against DIR instead.";
 
-// The task a labels file gives each demo, by name where it has one.
-std::map<std::string, std::string> tasksOf(const LabelSet& labels) {
-  std::map<std::string, std::string> out;
-  auto name = [&](int id) {
-    return id >= 0 && id < static_cast<int>(labels.task_names.size()) ? labels.task_names[id]
-                                                                      : std::to_string(id);
-  };
-  for (const LabelledDemo& d : labels.labelled) out[d.file] = name(d.task_id);
-  for (const LabelledDemo& d : labels.validation) out[d.file] = name(d.task_id);
-  return out;
+// A task as the page shows it: its name, or its id where it has none.
+std::string taskName(const LabelSet& labels, int id) {
+  return id >= 0 && id < static_cast<int>(labels.task_names.size()) ? labels.task_names[id]
+                                                                    : std::to_string(id);
 }
 
 int check(const std::string& dir, const std::string& labels_file, DatasetLoadOptions load) {
@@ -70,7 +66,8 @@ int main(int argc, char** argv) {
                  "a trained run or checkpoint: group and propose demos by its embedding "
                  "(default: by their last frames, a rough guide)");
   app.add_option("--labels", labels_file,
-                 "a labels file: its tasks fill the page, its labelled demos steer the proposal");
+                 "a labels file: its tasks fill the page, its labelled demos steer the proposal "
+                 "and give each unlabelled demo a guessed task");
   app.add_option("--propose", proposal.count, "demos to propose for labelling first (0: none)")
       ->capture_default_str();
   app.add_option("--strategy", proposal.strategy,
@@ -120,16 +117,28 @@ int main(int argc, char** argv) {
 
     page.demos.resize(n);
     std::vector<int> row_tasks(n, -1);
+    LabelSet labels;
     if (!labels_file.empty()) {
-      const LabelSet labels = LabelSet::load(labels_file);
+      labels = LabelSet::load(labels_file);
       page.task_names = labels.task_names;
-      for (const auto& [file, task] : tasksOf(labels)) {
-        const long e = dataset.findEpisode(file);
-        if (e < 0) throw DataError(labels_file + ": " + file + " is not a demo of " + dir);
-        page.demos[e].task = task;
-      }
       for (const auto* section : {&labels.labelled, &labels.validation})
-        for (const LabelledDemo& d : *section) row_tasks[dataset.findEpisode(d.file)] = d.task_id;
+        for (const LabelledDemo& d : *section) {
+          const long e = dataset.findEpisode(d.file);
+          if (e < 0) throw DataError(labels_file + ": " + d.file + " is not a demo of " + dir);
+          page.demos[e].task = taskName(labels, d.task_id);
+          row_tasks[e] = d.task_id;
+        }
+      // Each unlabelled demo's likeliest task by the labelled ones (a k-means seeded with
+      // them, as relabelling's "kmeans" selection), for the user to confirm or correct.
+      const long unlabelled = std::count(row_tasks.begin(), row_tasks.end(), -1);
+      if (unlabelled > 0 && unlabelled < static_cast<long>(n)) {
+        const PseudoTasks guess = seededKMeans(embeddings, dim, row_tasks);
+        for (std::size_t e = 0; e < n; ++e)
+          if (row_tasks[e] < 0) {
+            page.demos[e].pseudo_task = taskName(labels, guess.task[e]);
+            page.demos[e].confidence = guess.confidence[e];
+          }
+      }
     }
     try {
       const std::vector<EpisodeTruth> truth = readEpisodeTruth(dataset);

@@ -236,9 +236,21 @@
     }
   }, 150);
 
+  // The doubtful guesses stay for the user to name by hand.
+  function acceptGuesses() {
+    const sure = Number(document.getElementById("sure").value) / 100;
+    demos.forEach((d, i) => {
+      if (d.pseudo_task && d.confidence >= sure && !inputs[i].value)
+        inputs[i].value = normalise(d.pseudo_task);
+    });
+    update();
+  }
+
   build();
   update();
   document.getElementById("save").addEventListener("click", save);
+  document.getElementById("accept").addEventListener("click", acceptGuesses);
+  document.getElementById("guesses").hidden = !demos.some((d) => d.pseudo_task);
   document.getElementById("loading").remove();
   window.labelPage = { labelsFile: labelsFile, normalise: normalise };
 })();

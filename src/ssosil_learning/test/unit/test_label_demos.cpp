@@ -124,6 +124,25 @@ TEST(LabelDemos, APageOf300DemosPlaysAndSavesALabelsFileTheToolsAccept) {
     }
   }
 
+  // The page again, from those labels: the named demos filled in, every other one with a
+  // guessed task; accepting every guess labels the whole directory.
+  const ToolRun again = labelDemos("--dataset " + dir.file("demos") + " --out " +
+                                   dir.file("page2") + " --labels " + saved + " --thumb 16");
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  const nlohmann::json data2 = pageData(dir.file("page2/index.html"));
+  for (const auto& d : data2["demos"]) {
+    const bool named = got.count(d["file"].get<std::string>()) > 0;
+    EXPECT_EQ(d["task"] != "", named) << d.dump();
+    EXPECT_EQ(d.contains("pseudo_task"), !named) << d.dump();
+    if (!named) {
+      EXPECT_TRUE(tasks.count(d["pseudo_task"].get<std::string>())) << d.dump();
+    }
+  }
+  std::filesystem::remove_all(dir.file("downloads"));
+  const nlohmann::json all = browse(dir, dir.file("page2/index.html"), {{"accept_guesses", 0}});
+  ASSERT_TRUE(all["saved"].is_string()) << all.dump();
+  EXPECT_EQ(LabelSet::load(all["saved"]).labelled.size(), 300u);
+
   // The tool refuses what the page could not have offered.
   LabelSet foreign = labels;
   foreign.labelled.push_back({"demo_999.bag", 0});
