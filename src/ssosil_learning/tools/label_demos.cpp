@@ -74,8 +74,8 @@ int main(int argc, char** argv) {
                  std::string("how to propose: ") + PROPOSAL_STRATEGY_NAMES)
       ->capture_default_str();
   app.add_option("--clusters", clusters,
-                 "clusters to group the demos in (default: the env's task count, or "
-                 "sqrt(demos / 2))");
+                 "clusters to group the demos in (default: sqrt(demos / 2), at most a built-in "
+                 "env's task count)");
   app.add_option("--seed", proposal.seed, "seed of clustering, proposal and the labels file")
       ->capture_default_str();
   app.add_option("--thumb", page.thumb, "pixels per side of a frame on the page")
@@ -152,10 +152,11 @@ int main(int argc, char** argv) {
     }
 
     if (clusters <= 0) {
+      // The usual rule of thumb, at most the built-in env's task count.
+      clusters = std::max(2, static_cast<int>(std::lround(std::sqrt(n / 2.0))));
       try {
-        clusters = numTasksForEnv(dataset.env());
+        clusters = std::min(clusters, numTasksForEnv(dataset.env()));
       } catch (const DataError&) {
-        clusters = std::max(2, static_cast<int>(std::lround(std::sqrt(n / 2.0))));
       }
     }
     page.clusters = clusterDemos(embeddings, dim, clusters, proposal.seed);

@@ -217,7 +217,10 @@ int numTasksForEnv(const std::string& env) {
 }
 
 int numTasksForLabels(const std::string& env, const LabelSet& labels) {
-  if (const int n = knownNumTasks(env)) return n;
+  // Named tasks are the file's own (a user's demos, even of a built-in env, labelled on the
+  // labelling page); ids are the env's.
+  const int known = knownNumTasks(env);
+  if (labels.task_names.empty() && known > 0) return known;
   int num_tasks = static_cast<int>(labels.task_names.size());
   for (const auto& l : labels.labelled) num_tasks = std::max(num_tasks, l.task_id + 1);
   return num_tasks;

@@ -469,6 +469,9 @@ TEST(Labels, NumTasksForLabelsIsTheEnvsCountOrTheLabelsLargestIdPlusOne) {
   EXPECT_EQ(numTasksForLabels("pinpad", labels), 30);
   EXPECT_EQ(numTasksForLabels("synthetic", labels), 8);
   EXPECT_EQ(numTasksForLabels("synthetic", LabelSet()), 0);
+  // Named tasks are the file's own, even for a built-in env.
+  labels.task_names = {"a", "b", "c", "d", "e", "f", "g", "h"};
+  EXPECT_EQ(numTasksForLabels("pointmass", labels), 8);
 }
 
 }  // namespace

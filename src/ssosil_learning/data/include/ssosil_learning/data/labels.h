@@ -66,9 +66,9 @@ struct LabelSet {
 // for any other env.
 int numTasksForEnv(const std::string& env);
 
-// numTasksForEnv for pointmass and pinpad; for any other env (a user's own, the synthetic
-// datasets of the tests) the number of task names, or one more than the largest labelled
-// task id if that is more.
+// The tasks a labels file trains: with task names, the names (the file's own tasks, whatever
+// the env); else numTasksForEnv for pointmass and pinpad, and for any other env (the
+// synthetic datasets of the tests) one more than the largest labelled task id.
 int numTasksForLabels(const std::string& env, const LabelSet& labels);
 
 struct SplitOptions {
