@@ -11,8 +11,10 @@ envs:
     # Held out of training entirely: one target object.
     held_out: [9]
     # Held-out tasks in rotation (subsets with `folds: true`): each fold trains on the tasks
-    # it does not hold out; over the five every object is held out once.
-    folds: [[4, 9], [0, 5], [1, 6], [2, 7], [3, 8]]
+    # it does not hold out; over the ten every object is held out once, each fold training
+    # on nine as the headline split does. (Folds of two objects, five of them, held out
+    # 0-3 % at seed 0: an object never a target in training is avoided as a distractor.)
+    folds: [[0], [1], [2], [3], [4], [5], [6], [7], [8], [9]]
   pinpad:
     tasks: 30
     # Held out of training entirely: 4 of the 30 pairs.
@@ -202,7 +204,7 @@ subsets:
     trials: 100
   folds:
     doc: >-
-      held-out tasks in rotation, fully labelled: 100 % +Contrastive, pointmass 5 folds,
+      held-out tasks in rotation, fully labelled: 100 % +Contrastive, pointmass 10 folds,
       pinpad 3 folds, seeds 0-2, 100 trials
     envs:
       pointmass:
@@ -219,7 +221,7 @@ subsets:
     doc: >-
       held-out tasks in rotation, few labels: the few-label recipes (pointmass 15 %
       +Contrastive+Aug (tuned) and its kNN student, pinpad 5 % +Contrastive+Self-pairs),
-      pointmass 5 folds, pinpad 3 folds, seeds 0-2, 100 trials
+      pointmass 10 folds, pinpad 3 folds, seeds 0-2, 100 trials
     envs:
       pointmass:
         fractions: [0.15]

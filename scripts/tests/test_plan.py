@@ -46,11 +46,11 @@ class PlanTest(unittest.TestCase):
     def test_folds_subset(self):
         plan, seeds, _ = plan_of("--subset", "folds", "--seeds", "0")
         pm = plan["pointmass"]
-        self.assertEqual(list(pm), ["cpu_f100_contrastive_fold%d_seed0" % f for f in range(5)])
-        self.assertEqual(pm["cpu_f100_contrastive_fold2_seed0"].held_out, [1, 6])
+        self.assertEqual(list(pm), ["cpu_f100_contrastive_fold%d_seed0" % f for f in range(10)])
+        self.assertEqual(pm["cpu_f100_contrastive_fold2_seed0"].held_out, [2])
         few, _, _ = plan_of("--subset", "folds-few", "--seeds", "0")
         self.assertEqual(list(few["pointmass"]), ["cpu_f15_aug_k10_fold%d_seed0" % f
-                                                  for f in range(5)])
+                                                  for f in range(10)])
         self.assertEqual(few["pointmass"]["cpu_f15_aug_k10_fold0_seed0"].eval_phases(),
                          ["teacher", "student_1"])
         held = set()

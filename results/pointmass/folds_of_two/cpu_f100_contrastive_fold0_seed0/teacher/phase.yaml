@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/folds/pointmass/cpu_f100_contrastive_fold0_seed0/pipeline/teacher/ckpt_008000
+config: /work/folds/pointmass/cpu_f100_contrastive_fold0_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/repro/pointmass/demos_800pt_seed0
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/folds/pointmass/labels/58eb93128d47_f100_fold0_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.843875
+  10: 0.8373374999999984
+  50: 0.8305125000000059
+  100: 0.8251874999999952
+  200: 0.8152349999999954
+validation_tr1: 0.94375
+embeddings: embeddings.csv
+compute_seconds: 319.8694567980002
+seconds_this_run: 327.179725377
+git_commit: e5acdf80b56e49e2a9db31b3137b397b368ee80f
+created: 2026-12-24T04:13:20Z

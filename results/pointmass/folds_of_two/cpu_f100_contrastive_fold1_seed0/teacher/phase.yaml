@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/folds/pointmass/cpu_f100_contrastive_fold1_seed0/pipeline/teacher/ckpt_008000
+config: /work/folds/pointmass/cpu_f100_contrastive_fold1_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/repro/pointmass/demos_800pt_seed0
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/folds/pointmass/labels/58eb93128d47_f100_fold1_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.865875
+  10: 0.862812499999991
+  50: 0.8555649999999904
+  100: 0.8499162499999987
+  200: 0.8407131249999964
+validation_tr1: 0.9609375
+embeddings: embeddings.csv
+compute_seconds: 329.8150808410007
+seconds_this_run: 337.456780298
+git_commit: e5acdf80b56e49e2a9db31b3137b397b368ee80f-dirty
+created: 2026-12-24T04:19:52Z

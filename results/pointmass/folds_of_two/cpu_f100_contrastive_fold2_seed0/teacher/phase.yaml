@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/folds/pointmass/cpu_f100_contrastive_fold2_seed0/pipeline/teacher/ckpt_008000
+config: /work/folds/pointmass/cpu_f100_contrastive_fold2_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/repro/pointmass/demos_800pt_seed0
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/folds/pointmass/labels/58eb93128d47_f100_fold2_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.888
+  10: 0.8725999999999946
+  50: 0.8620749999999946
+  100: 0.8568174999999912
+  200: 0.8500306249999878
+validation_tr1: 0.9546875
+embeddings: embeddings.csv
+compute_seconds: 337.48524186699956
+seconds_this_run: 346.201405721
+git_commit: d288106322828998267406f491d73882825fb0a6
+created: 2026-12-24T04:26:35Z

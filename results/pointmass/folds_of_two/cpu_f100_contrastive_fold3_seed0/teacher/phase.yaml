@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/folds/pointmass/cpu_f100_contrastive_fold3_seed0/pipeline/teacher/ckpt_008000
+config: /work/folds/pointmass/cpu_f100_contrastive_fold3_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/repro/pointmass/demos_800pt_seed0
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/folds/pointmass/labels/58eb93128d47_f100_fold3_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.8865
+  10: 0.8752374999999941
+  50: 0.8682974999999932
+  100: 0.8643362499999916
+  200: 0.8580868749999914
+validation_tr1: 0.9421875
+embeddings: embeddings.csv
+compute_seconds: 348.6128319339991
+seconds_this_run: 356.840880253
+git_commit: d288106322828998267406f491d73882825fb0a6-dirty
+created: 2026-12-24T04:32:57Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/folds/pointmass/cpu_f100_contrastive_fold4_seed0/pipeline/teacher/ckpt_008000
+config: /work/folds/pointmass/cpu_f100_contrastive_fold4_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/repro/pointmass/demos_800pt_seed0
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/folds/pointmass/labels/58eb93128d47_f100_fold4_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.856
+  10: 0.8516499999999998
+  50: 0.8466049999999948
+  100: 0.8419849999999898
+  200: 0.8347324999999931
+validation_tr1: 0.9328125
+embeddings: embeddings.csv
+compute_seconds: 339.1084283800001
+seconds_this_run: 347.414587208
+git_commit: 35afcbe8b0ae2d4cf8298bdab99c2c6c83b2d78b-dirty
+created: 2026-12-24T04:39:35Z
