@@ -124,7 +124,11 @@ def write_study(md, csv_row, env, runs):
              "student trained on, with the share whose two demos have the same true task. "
              "View-loss weight: `loss.self_supervised_weight` of the phase. Selected: per seed "
              "the student with the highest validation TR@1 (as `pipeline.yaml` names it), "
-             "where a run has two or more. Success: the phase's largest evaluation, mean ± "
+             "where a run has two or more; choosing read the labels file's validation demos "
+             "too, so a selected row's labels are its labelled fraction plus those "
+             "(\"+ validation\"; the protocol's splits keep 10 %% of each training task's "
+             "demos for validation: at 5 %% that is twice the labelled demos). "
+             "Success: the phase's largest evaluation, mean ± "
              "sample std over seeds, in brackets the 95 %% interval (Wilson score) of the "
              "seeds' trials pooled.\n\n" % (
                  env, env, STUDY_DIR))
@@ -157,7 +161,8 @@ def write_study(md, csv_row, env, runs):
             return rate_text(vals, (k, n))
 
         md.write("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n" % (
-            option, fraction_label(members[0][0]["fraction"] or 0), label,
+            option, fraction_label(members[0][0]["fraction"] or 0)
+            + (" + validation" if phase == SELECTED else ""), label,
             _same(ph.get("weight") for ph in phs),
             _same(ph.get("selection") for ph in phs) if student else "–",
             _same(ph.get("k") for ph in phs) if student else "–",

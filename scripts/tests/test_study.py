@@ -94,7 +94,8 @@ class StudyTest(unittest.TestCase):
             "| w05_knn_f15 | 15 % | student_2 | 0.5 | knn | 50 | 500 | 0.900 | 0.950 | "
             "0.900 | – | – | 0 | fp1 |",
             # Seed 0's better validation student; seed 1 has one student, nothing to choose.
-            "| w05_knn_f15 | 15 % | selected (student_2) | 0.5 | knn | 50 | 500 | 0.900 | "
+            # Choosing read the validation labels: counted beside the fraction.
+            "| w05_knn_f15 | 15 % + validation | selected (student_2) | 0.5 | knn | 50 | 500 | 0.900 | "
             "0.950 | 0.900 | – | – | 0 | fp1 |"])
         self.assertNotIn("orphan", md)
         self.assertNotIn("| notes", md)
