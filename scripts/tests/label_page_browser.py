@@ -54,6 +54,9 @@ def main(argv):
     try:
         driver.get("file://" + os.path.abspath(page))
         out["script_ran"] = not driver.find_elements(By.ID, "loading")
+        # Cards are made a chunk at a time; the page says when all are there.
+        if out["script_ran"]:
+            wait(driver, "return document.body.dataset.ready === '1'", 60)
         out["demos"] = len(driver.find_elements(By.CLASS_NAME, "demo"))
         out["proposed"] = [int(e.get_attribute("data-index"))
                            for e in driver.find_elements(By.CSS_SELECTOR, "#proposed .demo")]

@@ -83,28 +83,53 @@
     return card;
   }
 
+  // Cards are made a chunk at a time: the first screen shows at once, the rest follow
+  // without blocking the page (8000 demos take seconds to make).
+  const pending = [];  // [box, demo index] of the cards still to make
+  const CHUNK = 400;
+
   function section(title, note, members) {
     const s = el("section", { class: "group" });
     s.appendChild(el("h2", {}, title));
     if (note) s.appendChild(note);
     const box = el("div", { class: "demos" });
-    for (const i of members) box.appendChild(makeCard(i));
+    for (const i of members) pending.push([box, i]);
     s.appendChild(box);
     return s;
   }
 
+  let seen = null;  // the IntersectionObserver that loads and plays cards in view
+
+  function fill() {
+    for (const [box, i] of pending.splice(0, CHUNK)) {
+      box.appendChild(makeCard(i));
+      if (proposedSet.has(i)) cards[i].classList.add("proposed");
+      seen.observe(cards[i]);
+    }
+    if (pending.length) {
+      document.getElementById("status").textContent =
+        "showing " + (demos.length - pending.length) + " of " + demos.length + " demos ...";
+      setTimeout(fill, 0);
+      return;
+    }
+    document.getElementById("status").textContent = "";
+    for (const b of document.querySelectorAll("button")) b.disabled = false;
+    update();
+    document.body.dataset.ready = "1";
+  }
+
+  const proposedSet = new Set(data.proposed);
+
   function build() {
     const groups = document.getElementById("groups");
-    const proposed = new Set(data.proposed);
     if (data.proposed.length) {
       const s = section("Label these first (" + data.proposed.length + ", proposed by '" +
                         data.proposal + "')", null, data.proposed);
       s.id = "proposed";
       groups.appendChild(s);
-      for (const i of data.proposed) cards[i].classList.add("proposed");
     }
     const members = data.clusters.map(() => []);
-    demos.forEach((d, i) => { if (!proposed.has(i)) members[d.cluster].push(i); });
+    demos.forEach((d, i) => { if (!proposedSet.has(i)) members[d.cluster].push(i); });
     members.forEach((m, c) => {
       const bar = el("div", { class: "note" });
       const name = el("input", { class: "cluster-task", list: "task-names",
@@ -127,7 +152,7 @@
     document.getElementById("about").textContent =
       demos.length + " demos of " + data.dataset + " (" + data.env + "), grouped by " +
       data.grouping + ". Name a demo by the task it shows; demos left empty stay unlabelled.";
-    const seen = new IntersectionObserver((entries) => {
+    seen = new IntersectionObserver((entries) => {
       for (const e of entries) {
         const i = Number(e.target.dataset.index);
         if (e.isIntersecting) {
@@ -140,7 +165,9 @@
         }
       }
     });
-    cards.forEach((c) => seen.observe(c));
+    // Until every card is made, the buttons that act on all demos wait.
+    for (const b of document.querySelectorAll("button")) b.disabled = true;
+    fill();
   }
 
   function tasksNamed() {
@@ -247,7 +274,6 @@
   }
 
   build();
-  update();
   document.getElementById("save").addEventListener("click", save);
   document.getElementById("accept").addEventListener("click", acceptGuesses);
   document.getElementById("guesses").hidden = !demos.some((d) => d.pseudo_task);
