@@ -107,6 +107,11 @@ std::vector<EvalTrial> planTrials(const LabelSet& labels, int trials, int seed,
   if (trials <= 0) throw ConfigError("eval: trials must be > 0");
   if (seed < 0 || seed > MAX_EVAL_SEED)
     throw ConfigError("eval: seed " + std::to_string(seed) + " out of [0, 3000]");
+  if (!labels.task_names.empty())
+    throw ConfigError(
+        "labels file names its tasks (" + labels.task_names.front() +
+        ", ...): a trial runs the simulator's task by its id, which a named task does not "
+        "have; evaluate with a labels file of make_split");
   if (labels.validation.empty() && labels.held_out.empty())
     throw DataError(
         "labels file has no validation and no held-out demos: nothing was kept out "

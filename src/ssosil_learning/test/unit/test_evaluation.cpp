@@ -69,6 +69,20 @@ std::map<std::string, std::string> summaryRow(const std::string& csv, const std:
 
 }  // namespace
 
+// A labelling page's file names its own tasks; the simulator knows only its ids.
+TEST(Evaluation, RefusesLabelsThatNameTheirTasks) {
+  LabelSet labels = exampleLabels();
+  labels.task_names = {"reach_red", "reach_blue"};
+  try {
+    planTrials(labels, 10, 0);
+    FAIL() << "planned trials for named tasks";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("labels file names its tasks (reach_red, ...)"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(Evaluation, PlansBalancedDeterministicTrialsOnUnseenDemos) {
   const LabelSet labels = exampleLabels();
   const auto avoid = demoSeedsOfLabels(labels);

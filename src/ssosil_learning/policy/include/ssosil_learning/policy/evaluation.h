@@ -56,7 +56,9 @@ struct EvalTrial {
 // seeds are 1e9 + seed * 1e6 + group * 1e5 + trial (group 0 train, 1 held-out), skipping
 // any in `avoid_seeds` (the seeds of the dataset's demos), so the policy never starts from
 // a situation it saw in a demo. Deterministic per seed. Throws DataError when the labels
-// have no validation demo (the split was made without --validation) and no held-out demo.
+// have no validation demo (the split was made without --validation) and no held-out demo,
+// ConfigError when they name their tasks (a labelling page's file: its tasks are not the
+// simulator's).
 std::vector<EvalTrial> planTrials(const LabelSet& labels, int trials, int seed,
                                   const std::set<std::uint32_t>& avoid_seeds = {});
 
