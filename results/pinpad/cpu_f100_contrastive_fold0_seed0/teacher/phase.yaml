@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 3000
+checkpoint: /work/folds/pinpad/cpu_f100_contrastive_fold0_seed0/pipeline/teacher/ckpt_003000
+config: /work/folds/pinpad/cpu_f100_contrastive_fold0_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/folds/pinpad/labels/149df7a479a4_f100_fold0_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.999
+  10: 0.9988666666666668
+  50: 0.9989333333333333
+  100: 0.9880199999999394
+  200: 0.4941266666666363
+validation_tr1: 0.9961538461538462
+embeddings: embeddings.csv
+compute_seconds: 86.29487302899996
+seconds_this_run: 88.501442859
+git_commit: 366e8f18c10838a9396a171ba7efeac38f34e787
+created: 2026-12-24T05:26:52Z

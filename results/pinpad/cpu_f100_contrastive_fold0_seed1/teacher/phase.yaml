@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 3000
+checkpoint: /work/folds/pinpad/cpu_f100_contrastive_fold0_seed1/pipeline/teacher/ckpt_003000
+config: /work/folds/pinpad/cpu_f100_contrastive_fold0_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/folds/pinpad/labels/149df7a479a4_f100_fold0_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9993333333333333
+  10: 0.9993333333333333
+  50: 0.9993333333333333
+  100: 0.9890099999999385
+  200: 0.49466999999996925
+validation_tr1: 1
+embeddings: embeddings.csv
+compute_seconds: 137.14350244300036
+seconds_this_run: 139.732833279
+git_commit: 07545a5647df0413b8684ba66bdb73d5a2cc1461-dirty
+created: 2026-12-24T05:34:58Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 3000
+checkpoint: /work/folds/pinpad/cpu_f100_contrastive_fold0_seed2/pipeline/teacher/ckpt_003000
+config: /work/folds/pinpad/cpu_f100_contrastive_fold0_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/folds/pinpad/labels/149df7a479a4_f100_fold0_seed2.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.997
+  10: 0.9976
+  50: 0.9974200000000002
+  100: 0.9867133333332728
+  200: 0.49401666666663624
+validation_tr1: 0.9846153846153847
+embeddings: embeddings.csv
+compute_seconds: 98.77959199200018
+seconds_this_run: 101.005308878
+git_commit: a90eea6e1e18a9db5631bd4eca5b91a52aa01481
+created: 2026-12-24T05:41:49Z

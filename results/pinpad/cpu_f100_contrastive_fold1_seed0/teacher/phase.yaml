@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 3000
+checkpoint: /work/folds/pinpad/cpu_f100_contrastive_fold1_seed0/pipeline/teacher/ckpt_003000
+config: /work/folds/pinpad/cpu_f100_contrastive_fold1_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/folds/pinpad/labels/149df7a479a4_f100_fold1_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9993333333333333
+  10: 0.9993000000000001
+  50: 0.99932
+  100: 0.9889966666666052
+  200: 0.49466999999996925
+validation_tr1: 0.9961538461538462
+embeddings: embeddings.csv
+compute_seconds: 124.132415066
+seconds_this_run: 127.841938144
+git_commit: 07545a5647df0413b8684ba66bdb73d5a2cc1461
+created: 2026-12-24T05:29:27Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 3000
+checkpoint: /work/folds/pinpad/cpu_f100_contrastive_fold1_seed1/pipeline/teacher/ckpt_003000
+config: /work/folds/pinpad/cpu_f100_contrastive_fold1_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/folds/pinpad/labels/149df7a479a4_f100_fold1_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9983333333333333
+  10: 0.9976999999999998
+  50: 0.99768
+  100: 0.9863699999999463
+  200: 0.49433999999996925
+validation_tr1: 0.9961538461538462
+embeddings: embeddings.csv
+compute_seconds: 88.01466135999979
+seconds_this_run: 90.200140781
+git_commit: a90eea6e1e18a9db5631bd4eca5b91a52aa01481
+created: 2026-12-24T05:37:13Z

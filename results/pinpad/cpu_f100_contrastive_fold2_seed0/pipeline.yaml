@@ -1,0 +1,102 @@
+status: complete
+rounds: 0
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/folds/pinpad/labels/149df7a479a4_f100_fold2_seed0.yaml
+labelled_fraction: 1
+seed: 0
+git_commit: 07545a5647df0413b8684ba66bdb73d5a2cc1461-dirty
+updated: 2026-12-24T05:32:06Z
+seconds_this_run: 129.545843665
+phases:
+  - phase: teacher
+    dir: /work/folds/pinpad/cpu_f100_contrastive_fold2_seed0/pipeline/teacher
+    complete: true
+    checkpoint: /work/folds/pinpad/cpu_f100_contrastive_fold2_seed0/pipeline/teacher/ckpt_003000
+    step: 3000
+    compute_seconds: 127.07990210400007
+    tr_scores:
+      1: 0.9996666666666667
+      10: 0.9997333333333333
+      50: 0.9999466666666668
+      100: 0.989959999999938
+      200: 0.494999999999969
+    validation_tr1: 1
+selected:
+  phase: teacher
+  checkpoint: /work/folds/pinpad/cpu_f100_contrastive_fold2_seed0/pipeline/teacher/ckpt_003000
+  validation_tr1: 1
+settings:
+  k: 10
+  index: flat
+  ivf_lists: 0
+  ivf_probe: 16
+  neighbours: unlabelled
+  teacher_steps: 3000
+  student_steps: 3000
+  dataset_fingerprint: 32f48e5901dea707
+  labels_hash: 7ef375b7263f7932
+  config:
+    env: pinpad
+    phase: teacher
+    seed: 0
+    threads: 2
+    device: cpu
+    dataset_dir: ""
+    labels_file: ""
+    robot_file: ""
+    run_dir: ""
+    steps: 3000
+    checkpoint_every: 500
+    keep_checkpoints: 0
+    log_every_seconds: 5
+    metrics_every: 10
+    resume: true
+    init_checkpoint: ""
+    plot_script: ""
+    model:
+      frame_stack: 1
+      image_size: 16
+      conv_channels: [32, 32, 32, 32, 32]
+      conv_strides: [2, 1, 1, 1, 1]
+      feature_dim: 128
+      embedding_dim: 64
+      hidden: 128
+      film_blocks: 3
+      conv_film: false
+      shared_frame_encoder: true
+      input_scale: 1
+      film_zero_init: false
+      conditioning: demo
+      demo_encoder: compositional
+      transformer_layers: 2
+      transformer_heads: 2
+      d_model: 64
+      max_demo_frames: 1
+      status_rows: 2
+    loss:
+      contrastive_weight: 1
+      temperature: 0.1
+      self_supervised_weight: 0
+      pseudo_pair_weight: 0.5
+      augment_labelled: false
+      augment:
+        crop_scale_min: 0.6
+        crop_scale_max: 1
+        crop_ratio_min: 0.75
+        crop_ratio_max: 1.3333333333333333
+        hflip_prob: 0.5
+        vflip_prob: 0.5
+        noise_std: 0
+    optim:
+      batch_size: 64
+      pairs_per_task: 2
+      samples_per_pair: 1
+      ssl_batch_size: 32
+      pseudo_batch_size: 32
+      lr: 0.001
+      warmup_steps: 100
+      cosine_decay: true
+      min_lr_ratio: 0
+      grad_clip_norm: 1
+      weight_decay: 0

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 3000
+checkpoint: /work/folds/pinpad/cpu_f100_contrastive_fold2_seed0/pipeline/teacher/ckpt_003000
+config: /work/folds/pinpad/cpu_f100_contrastive_fold2_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/folds/pinpad/labels/149df7a479a4_f100_fold2_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9996666666666667
+  10: 0.9997333333333333
+  50: 0.9999466666666668
+  100: 0.989959999999938
+  200: 0.494999999999969
+validation_tr1: 1
+embeddings: embeddings.csv
+compute_seconds: 127.07990210400007
+seconds_this_run: 129.537065211
+git_commit: 07545a5647df0413b8684ba66bdb73d5a2cc1461-dirty
+created: 2026-12-24T05:32:06Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 3000
+checkpoint: /work/folds/pinpad/cpu_f100_contrastive_fold2_seed1/pipeline/teacher/ckpt_003000
+config: /work/folds/pinpad/cpu_f100_contrastive_fold2_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/folds/pinpad/labels/149df7a479a4_f100_fold2_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9993333333333333
+  10: 0.9993333333333333
+  50: 0.9993333333333333
+  100: 0.9889999999999385
+  200: 0.49499333333330237
+validation_tr1: 0.9961538461538462
+embeddings: embeddings.csv
+compute_seconds: 95.87446515999957
+seconds_this_run: 98.174140778
+git_commit: a90eea6e1e18a9db5631bd4eca5b91a52aa01481
+created: 2026-12-24T05:39:37Z

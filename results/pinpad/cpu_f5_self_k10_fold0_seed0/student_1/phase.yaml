@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 3000
+checkpoint: /work/folds/pinpad/cpu_f5_self_k10_fold0_seed0/pipeline/student_1/ckpt_003000
+config: /work/folds/pinpad/cpu_f5_self_k10_fold0_seed0/pipeline/student_1/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/folds/pinpad/labels/149df7a479a4_f5_fold0_seed0.yaml
+pseudo_pairs: /work/folds/pinpad/cpu_f5_self_k10_fold0_seed0/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 2210
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.982
+  10: 0.9705333333333335
+  50: 0.9641533333333356
+  100: 0.9104833333333385
+  200: 0.4782849999999884
+validation_tr1: 0.9615384615384616
+embeddings: embeddings.csv
+compute_seconds: 122.95395064700014
+seconds_this_run: 125.002537415
+git_commit: a90eea6e1e18a9db5631bd4eca5b91a52aa01481
+created: 2026-12-24T05:55:27Z

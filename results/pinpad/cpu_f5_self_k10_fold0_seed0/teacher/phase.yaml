@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 3000
+checkpoint: /work/folds/pinpad/cpu_f5_self_k10_fold0_seed0/pipeline/teacher/ckpt_003000
+config: /work/folds/pinpad/cpu_f5_self_k10_fold0_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/folds/pinpad/labels/149df7a479a4_f5_fold0_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.6803333333333333
+  10: 0.5883333333333332
+  50: 0.4637999999999991
+  100: 0.35029999999999895
+  200: 0.23661333333333326
+validation_tr1: 0.5538461538461539
+embeddings: embeddings.csv
+compute_seconds: 94.86889206699993
+seconds_this_run: 97.244619173
+git_commit: a90eea6e1e18a9db5631bd4eca5b91a52aa01481
+created: 2026-12-24T05:53:22Z

@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 3000
+checkpoint: /work/folds/pinpad/cpu_f5_self_k10_fold0_seed1/pipeline/student_1/ckpt_003000
+config: /work/folds/pinpad/cpu_f5_self_k10_fold0_seed1/pipeline/student_1/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/folds/pinpad/labels/149df7a479a4_f5_fold0_seed1.yaml
+pseudo_pairs: /work/folds/pinpad/cpu_f5_self_k10_fold0_seed1/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 2210
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9846666666666667
+  10: 0.9808333333333341
+  50: 0.9708533333333365
+  100: 0.9173933333333303
+  200: 0.48071499999998674
+validation_tr1: 0.9730769230769231
+embeddings: embeddings.csv
+compute_seconds: 99.01777415999977
+seconds_this_run: 100.925344544
+git_commit: 3f6faa6c573fd442c1fb593822b40bf8cc58724d
+created: 2026-12-24T06:10:31Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 3000
+checkpoint: /work/folds/pinpad/cpu_f5_self_k10_fold0_seed1/pipeline/teacher/ckpt_003000
+config: /work/folds/pinpad/cpu_f5_self_k10_fold0_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/folds/pinpad/labels/149df7a479a4_f5_fold0_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.71
+  10: 0.6295000000000016
+  50: 0.5162733333333311
+  100: 0.4040133333333328
+  200: 0.26758166666666555
+validation_tr1: 0.6384615384615384
+embeddings: embeddings.csv
+compute_seconds: 72.10683960099996
+seconds_this_run: 74.150541411
+git_commit: 3f6faa6c573fd442c1fb593822b40bf8cc58724d
+created: 2026-12-24T06:08:49Z

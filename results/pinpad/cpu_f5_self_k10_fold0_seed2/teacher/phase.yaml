@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 3000
+checkpoint: /work/folds/pinpad/cpu_f5_self_k10_fold0_seed2/pipeline/teacher/ckpt_003000
+config: /work/folds/pinpad/cpu_f5_self_k10_fold0_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/folds/pinpad/labels/149df7a479a4_f5_fold0_seed2.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.5713333333333334
+  10: 0.4686999999999991
+  50: 0.3381866666666648
+  100: 0.2655033333333331
+  200: 0.19113166666666673
+validation_tr1: 0.38461538461538464
+embeddings: embeddings.csv
+compute_seconds: 70.11750112600006
+seconds_this_run: 72.237662857
+git_commit: 1083139635336205b025be8ea5c7acf9cb9ea69b
+created: 2026-12-24T06:18:09Z

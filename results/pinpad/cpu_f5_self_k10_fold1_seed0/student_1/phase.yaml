@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 3000
+checkpoint: /work/folds/pinpad/cpu_f5_self_k10_fold1_seed0/pipeline/student_1/ckpt_003000
+config: /work/folds/pinpad/cpu_f5_self_k10_fold1_seed0/pipeline/student_1/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/folds/pinpad/labels/149df7a479a4_f5_fold1_seed0.yaml
+pseudo_pairs: /work/folds/pinpad/cpu_f5_self_k10_fold1_seed0/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 2210
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9696666666666667
+  10: 0.9542666666666686
+  50: 0.9374066666666725
+  100: 0.8543566666666746
+  200: 0.4642733333333337
+validation_tr1: 0.9769230769230769
+embeddings: embeddings.csv
+compute_seconds: 125.93088057899965
+seconds_this_run: 128.220557118
+git_commit: a90eea6e1e18a9db5631bd4eca5b91a52aa01481
+created: 2026-12-24T06:01:02Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 3000
+checkpoint: /work/folds/pinpad/cpu_f5_self_k10_fold1_seed0/pipeline/teacher/ckpt_003000
+config: /work/folds/pinpad/cpu_f5_self_k10_fold1_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/folds/pinpad/labels/149df7a479a4_f5_fold1_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.7533333333333333
+  10: 0.6802333333333365
+  50: 0.5496133333333313
+  100: 0.4068833333333323
+  200: 0.2642733333333329
+validation_tr1: 0.6461538461538462
+embeddings: embeddings.csv
+compute_seconds: 112.61345603899996
+seconds_this_run: 115.655297358
+git_commit: a90eea6e1e18a9db5631bd4eca5b91a52aa01481
+created: 2026-12-24T05:58:53Z

@@ -1,0 +1,3009 @@
+env: pinpad
+dataset_fingerprint: "32f48e5901dea707"
+seed: 1
+labelled_fraction: 0.05
+held_out_tasks: [2, 9, 16, 27]
+labelled:
+  - {file: pinpad_task00_seed000056.bag, task: 0}
+  - {file: pinpad_task00_seed000067.bag, task: 0}
+  - {file: pinpad_task00_seed000077.bag, task: 0}
+  - {file: pinpad_task00_seed000084.bag, task: 0}
+  - {file: pinpad_task00_seed000094.bag, task: 0}
+  - {file: pinpad_task01_seed000116.bag, task: 1}
+  - {file: pinpad_task01_seed000140.bag, task: 1}
+  - {file: pinpad_task01_seed000144.bag, task: 1}
+  - {file: pinpad_task01_seed000162.bag, task: 1}
+  - {file: pinpad_task01_seed000185.bag, task: 1}
+  - {file: pinpad_task03_seed000300.bag, task: 3}
+  - {file: pinpad_task03_seed000311.bag, task: 3}
+  - {file: pinpad_task03_seed000353.bag, task: 3}
+  - {file: pinpad_task03_seed000367.bag, task: 3}
+  - {file: pinpad_task03_seed000378.bag, task: 3}
+  - {file: pinpad_task04_seed000409.bag, task: 4}
+  - {file: pinpad_task04_seed000417.bag, task: 4}
+  - {file: pinpad_task04_seed000421.bag, task: 4}
+  - {file: pinpad_task04_seed000463.bag, task: 4}
+  - {file: pinpad_task04_seed000489.bag, task: 4}
+  - {file: pinpad_task05_seed000543.bag, task: 5}
+  - {file: pinpad_task05_seed000555.bag, task: 5}
+  - {file: pinpad_task05_seed000571.bag, task: 5}
+  - {file: pinpad_task05_seed000580.bag, task: 5}
+  - {file: pinpad_task05_seed000592.bag, task: 5}
+  - {file: pinpad_task06_seed000606.bag, task: 6}
+  - {file: pinpad_task06_seed000648.bag, task: 6}
+  - {file: pinpad_task06_seed000658.bag, task: 6}
+  - {file: pinpad_task06_seed000662.bag, task: 6}
+  - {file: pinpad_task06_seed000692.bag, task: 6}
+  - {file: pinpad_task07_seed000701.bag, task: 7}
+  - {file: pinpad_task07_seed000761.bag, task: 7}
+  - {file: pinpad_task07_seed000763.bag, task: 7}
+  - {file: pinpad_task07_seed000785.bag, task: 7}
+  - {file: pinpad_task07_seed000797.bag, task: 7}
+  - {file: pinpad_task08_seed000833.bag, task: 8}
+  - {file: pinpad_task08_seed000850.bag, task: 8}
+  - {file: pinpad_task08_seed000886.bag, task: 8}
+  - {file: pinpad_task08_seed000889.bag, task: 8}
+  - {file: pinpad_task08_seed000895.bag, task: 8}
+  - {file: pinpad_task10_seed001010.bag, task: 10}
+  - {file: pinpad_task10_seed001023.bag, task: 10}
+  - {file: pinpad_task10_seed001062.bag, task: 10}
+  - {file: pinpad_task10_seed001082.bag, task: 10}
+  - {file: pinpad_task10_seed001084.bag, task: 10}
+  - {file: pinpad_task11_seed001112.bag, task: 11}
+  - {file: pinpad_task11_seed001115.bag, task: 11}
+  - {file: pinpad_task11_seed001119.bag, task: 11}
+  - {file: pinpad_task11_seed001131.bag, task: 11}
+  - {file: pinpad_task11_seed001195.bag, task: 11}
+  - {file: pinpad_task12_seed001205.bag, task: 12}
+  - {file: pinpad_task12_seed001207.bag, task: 12}
+  - {file: pinpad_task12_seed001225.bag, task: 12}
+  - {file: pinpad_task12_seed001235.bag, task: 12}
+  - {file: pinpad_task12_seed001261.bag, task: 12}
+  - {file: pinpad_task13_seed001307.bag, task: 13}
+  - {file: pinpad_task13_seed001328.bag, task: 13}
+  - {file: pinpad_task13_seed001337.bag, task: 13}
+  - {file: pinpad_task13_seed001383.bag, task: 13}
+  - {file: pinpad_task13_seed001388.bag, task: 13}
+  - {file: pinpad_task14_seed001420.bag, task: 14}
+  - {file: pinpad_task14_seed001421.bag, task: 14}
+  - {file: pinpad_task14_seed001424.bag, task: 14}
+  - {file: pinpad_task14_seed001440.bag, task: 14}
+  - {file: pinpad_task14_seed001457.bag, task: 14}
+  - {file: pinpad_task15_seed001506.bag, task: 15}
+  - {file: pinpad_task15_seed001545.bag, task: 15}
+  - {file: pinpad_task15_seed001546.bag, task: 15}
+  - {file: pinpad_task15_seed001589.bag, task: 15}
+  - {file: pinpad_task15_seed001591.bag, task: 15}
+  - {file: pinpad_task17_seed001713.bag, task: 17}
+  - {file: pinpad_task17_seed001721.bag, task: 17}
+  - {file: pinpad_task17_seed001761.bag, task: 17}
+  - {file: pinpad_task17_seed001774.bag, task: 17}
+  - {file: pinpad_task17_seed001786.bag, task: 17}
+  - {file: pinpad_task18_seed001835.bag, task: 18}
+  - {file: pinpad_task18_seed001856.bag, task: 18}
+  - {file: pinpad_task18_seed001883.bag, task: 18}
+  - {file: pinpad_task18_seed001887.bag, task: 18}
+  - {file: pinpad_task18_seed001888.bag, task: 18}
+  - {file: pinpad_task19_seed001903.bag, task: 19}
+  - {file: pinpad_task19_seed001912.bag, task: 19}
+  - {file: pinpad_task19_seed001938.bag, task: 19}
+  - {file: pinpad_task19_seed001959.bag, task: 19}
+  - {file: pinpad_task19_seed001988.bag, task: 19}
+  - {file: pinpad_task20_seed002022.bag, task: 20}
+  - {file: pinpad_task20_seed002041.bag, task: 20}
+  - {file: pinpad_task20_seed002053.bag, task: 20}
+  - {file: pinpad_task20_seed002081.bag, task: 20}
+  - {file: pinpad_task20_seed002096.bag, task: 20}
+  - {file: pinpad_task21_seed002124.bag, task: 21}
+  - {file: pinpad_task21_seed002133.bag, task: 21}
+  - {file: pinpad_task21_seed002143.bag, task: 21}
+  - {file: pinpad_task21_seed002163.bag, task: 21}
+  - {file: pinpad_task21_seed002187.bag, task: 21}
+  - {file: pinpad_task22_seed002208.bag, task: 22}
+  - {file: pinpad_task22_seed002224.bag, task: 22}
+  - {file: pinpad_task22_seed002234.bag, task: 22}
+  - {file: pinpad_task22_seed002253.bag, task: 22}
+  - {file: pinpad_task22_seed002256.bag, task: 22}
+  - {file: pinpad_task23_seed002327.bag, task: 23}
+  - {file: pinpad_task23_seed002373.bag, task: 23}
+  - {file: pinpad_task23_seed002378.bag, task: 23}
+  - {file: pinpad_task23_seed002379.bag, task: 23}
+  - {file: pinpad_task23_seed002380.bag, task: 23}
+  - {file: pinpad_task24_seed002427.bag, task: 24}
+  - {file: pinpad_task24_seed002435.bag, task: 24}
+  - {file: pinpad_task24_seed002463.bag, task: 24}
+  - {file: pinpad_task24_seed002475.bag, task: 24}
+  - {file: pinpad_task24_seed002496.bag, task: 24}
+  - {file: pinpad_task25_seed002532.bag, task: 25}
+  - {file: pinpad_task25_seed002533.bag, task: 25}
+  - {file: pinpad_task25_seed002569.bag, task: 25}
+  - {file: pinpad_task25_seed002594.bag, task: 25}
+  - {file: pinpad_task25_seed002599.bag, task: 25}
+  - {file: pinpad_task26_seed002614.bag, task: 26}
+  - {file: pinpad_task26_seed002632.bag, task: 26}
+  - {file: pinpad_task26_seed002643.bag, task: 26}
+  - {file: pinpad_task26_seed002682.bag, task: 26}
+  - {file: pinpad_task26_seed002692.bag, task: 26}
+  - {file: pinpad_task28_seed002819.bag, task: 28}
+  - {file: pinpad_task28_seed002827.bag, task: 28}
+  - {file: pinpad_task28_seed002836.bag, task: 28}
+  - {file: pinpad_task28_seed002867.bag, task: 28}
+  - {file: pinpad_task28_seed002892.bag, task: 28}
+  - {file: pinpad_task29_seed002907.bag, task: 29}
+  - {file: pinpad_task29_seed002910.bag, task: 29}
+  - {file: pinpad_task29_seed002918.bag, task: 29}
+  - {file: pinpad_task29_seed002971.bag, task: 29}
+  - {file: pinpad_task29_seed002984.bag, task: 29}
+unlabelled:
+  - pinpad_task00_seed000000.bag
+  - pinpad_task00_seed000003.bag
+  - pinpad_task00_seed000004.bag
+  - pinpad_task00_seed000005.bag
+  - pinpad_task00_seed000006.bag
+  - pinpad_task00_seed000007.bag
+  - pinpad_task00_seed000008.bag
+  - pinpad_task00_seed000009.bag
+  - pinpad_task00_seed000010.bag
+  - pinpad_task00_seed000011.bag
+  - pinpad_task00_seed000012.bag
+  - pinpad_task00_seed000014.bag
+  - pinpad_task00_seed000015.bag
+  - pinpad_task00_seed000016.bag
+  - pinpad_task00_seed000017.bag
+  - pinpad_task00_seed000018.bag
+  - pinpad_task00_seed000019.bag
+  - pinpad_task00_seed000020.bag
+  - pinpad_task00_seed000021.bag
+  - pinpad_task00_seed000022.bag
+  - pinpad_task00_seed000023.bag
+  - pinpad_task00_seed000024.bag
+  - pinpad_task00_seed000026.bag
+  - pinpad_task00_seed000027.bag
+  - pinpad_task00_seed000028.bag
+  - pinpad_task00_seed000029.bag
+  - pinpad_task00_seed000030.bag
+  - pinpad_task00_seed000032.bag
+  - pinpad_task00_seed000033.bag
+  - pinpad_task00_seed000034.bag
+  - pinpad_task00_seed000035.bag
+  - pinpad_task00_seed000036.bag
+  - pinpad_task00_seed000037.bag
+  - pinpad_task00_seed000038.bag
+  - pinpad_task00_seed000039.bag
+  - pinpad_task00_seed000040.bag
+  - pinpad_task00_seed000041.bag
+  - pinpad_task00_seed000042.bag
+  - pinpad_task00_seed000043.bag
+  - pinpad_task00_seed000044.bag
+  - pinpad_task00_seed000045.bag
+  - pinpad_task00_seed000046.bag
+  - pinpad_task00_seed000047.bag
+  - pinpad_task00_seed000048.bag
+  - pinpad_task00_seed000050.bag
+  - pinpad_task00_seed000051.bag
+  - pinpad_task00_seed000053.bag
+  - pinpad_task00_seed000054.bag
+  - pinpad_task00_seed000055.bag
+  - pinpad_task00_seed000057.bag
+  - pinpad_task00_seed000058.bag
+  - pinpad_task00_seed000060.bag
+  - pinpad_task00_seed000061.bag
+  - pinpad_task00_seed000062.bag
+  - pinpad_task00_seed000063.bag
+  - pinpad_task00_seed000064.bag
+  - pinpad_task00_seed000065.bag
+  - pinpad_task00_seed000066.bag
+  - pinpad_task00_seed000068.bag
+  - pinpad_task00_seed000069.bag
+  - pinpad_task00_seed000070.bag
+  - pinpad_task00_seed000071.bag
+  - pinpad_task00_seed000072.bag
+  - pinpad_task00_seed000073.bag
+  - pinpad_task00_seed000074.bag
+  - pinpad_task00_seed000075.bag
+  - pinpad_task00_seed000076.bag
+  - pinpad_task00_seed000078.bag
+  - pinpad_task00_seed000079.bag
+  - pinpad_task00_seed000080.bag
+  - pinpad_task00_seed000081.bag
+  - pinpad_task00_seed000082.bag
+  - pinpad_task00_seed000083.bag
+  - pinpad_task00_seed000085.bag
+  - pinpad_task00_seed000086.bag
+  - pinpad_task00_seed000087.bag
+  - pinpad_task00_seed000089.bag
+  - pinpad_task00_seed000090.bag
+  - pinpad_task00_seed000091.bag
+  - pinpad_task00_seed000093.bag
+  - pinpad_task00_seed000095.bag
+  - pinpad_task00_seed000096.bag
+  - pinpad_task00_seed000097.bag
+  - pinpad_task00_seed000098.bag
+  - pinpad_task00_seed000099.bag
+  - pinpad_task01_seed000100.bag
+  - pinpad_task01_seed000101.bag
+  - pinpad_task01_seed000102.bag
+  - pinpad_task01_seed000103.bag
+  - pinpad_task01_seed000104.bag
+  - pinpad_task01_seed000105.bag
+  - pinpad_task01_seed000106.bag
+  - pinpad_task01_seed000107.bag
+  - pinpad_task01_seed000108.bag
+  - pinpad_task01_seed000109.bag
+  - pinpad_task01_seed000110.bag
+  - pinpad_task01_seed000111.bag
+  - pinpad_task01_seed000112.bag
+  - pinpad_task01_seed000113.bag
+  - pinpad_task01_seed000114.bag
+  - pinpad_task01_seed000115.bag
+  - pinpad_task01_seed000117.bag
+  - pinpad_task01_seed000118.bag
+  - pinpad_task01_seed000119.bag
+  - pinpad_task01_seed000120.bag
+  - pinpad_task01_seed000121.bag
+  - pinpad_task01_seed000122.bag
+  - pinpad_task01_seed000123.bag
+  - pinpad_task01_seed000124.bag
+  - pinpad_task01_seed000125.bag
+  - pinpad_task01_seed000126.bag
+  - pinpad_task01_seed000127.bag
+  - pinpad_task01_seed000128.bag
+  - pinpad_task01_seed000129.bag
+  - pinpad_task01_seed000130.bag
+  - pinpad_task01_seed000131.bag
+  - pinpad_task01_seed000132.bag
+  - pinpad_task01_seed000133.bag
+  - pinpad_task01_seed000135.bag
+  - pinpad_task01_seed000136.bag
+  - pinpad_task01_seed000138.bag
+  - pinpad_task01_seed000139.bag
+  - pinpad_task01_seed000141.bag
+  - pinpad_task01_seed000142.bag
+  - pinpad_task01_seed000145.bag
+  - pinpad_task01_seed000146.bag
+  - pinpad_task01_seed000147.bag
+  - pinpad_task01_seed000148.bag
+  - pinpad_task01_seed000149.bag
+  - pinpad_task01_seed000150.bag
+  - pinpad_task01_seed000151.bag
+  - pinpad_task01_seed000152.bag
+  - pinpad_task01_seed000153.bag
+  - pinpad_task01_seed000154.bag
+  - pinpad_task01_seed000155.bag
+  - pinpad_task01_seed000156.bag
+  - pinpad_task01_seed000157.bag
+  - pinpad_task01_seed000158.bag
+  - pinpad_task01_seed000159.bag
+  - pinpad_task01_seed000160.bag
+  - pinpad_task01_seed000161.bag
+  - pinpad_task01_seed000164.bag
+  - pinpad_task01_seed000165.bag
+  - pinpad_task01_seed000166.bag
+  - pinpad_task01_seed000168.bag
+  - pinpad_task01_seed000171.bag
+  - pinpad_task01_seed000173.bag
+  - pinpad_task01_seed000174.bag
+  - pinpad_task01_seed000175.bag
+  - pinpad_task01_seed000176.bag
+  - pinpad_task01_seed000178.bag
+  - pinpad_task01_seed000179.bag
+  - pinpad_task01_seed000180.bag
+  - pinpad_task01_seed000181.bag
+  - pinpad_task01_seed000182.bag
+  - pinpad_task01_seed000183.bag
+  - pinpad_task01_seed000184.bag
+  - pinpad_task01_seed000186.bag
+  - pinpad_task01_seed000187.bag
+  - pinpad_task01_seed000188.bag
+  - pinpad_task01_seed000189.bag
+  - pinpad_task01_seed000190.bag
+  - pinpad_task01_seed000191.bag
+  - pinpad_task01_seed000192.bag
+  - pinpad_task01_seed000194.bag
+  - pinpad_task01_seed000195.bag
+  - pinpad_task01_seed000196.bag
+  - pinpad_task01_seed000197.bag
+  - pinpad_task01_seed000198.bag
+  - pinpad_task01_seed000199.bag
+  - pinpad_task03_seed000301.bag
+  - pinpad_task03_seed000302.bag
+  - pinpad_task03_seed000303.bag
+  - pinpad_task03_seed000304.bag
+  - pinpad_task03_seed000305.bag
+  - pinpad_task03_seed000306.bag
+  - pinpad_task03_seed000307.bag
+  - pinpad_task03_seed000309.bag
+  - pinpad_task03_seed000310.bag
+  - pinpad_task03_seed000312.bag
+  - pinpad_task03_seed000313.bag
+  - pinpad_task03_seed000314.bag
+  - pinpad_task03_seed000315.bag
+  - pinpad_task03_seed000316.bag
+  - pinpad_task03_seed000317.bag
+  - pinpad_task03_seed000318.bag
+  - pinpad_task03_seed000319.bag
+  - pinpad_task03_seed000320.bag
+  - pinpad_task03_seed000321.bag
+  - pinpad_task03_seed000323.bag
+  - pinpad_task03_seed000324.bag
+  - pinpad_task03_seed000325.bag
+  - pinpad_task03_seed000326.bag
+  - pinpad_task03_seed000327.bag
+  - pinpad_task03_seed000331.bag
+  - pinpad_task03_seed000332.bag
+  - pinpad_task03_seed000333.bag
+  - pinpad_task03_seed000334.bag
+  - pinpad_task03_seed000335.bag
+  - pinpad_task03_seed000336.bag
+  - pinpad_task03_seed000337.bag
+  - pinpad_task03_seed000338.bag
+  - pinpad_task03_seed000339.bag
+  - pinpad_task03_seed000340.bag
+  - pinpad_task03_seed000341.bag
+  - pinpad_task03_seed000342.bag
+  - pinpad_task03_seed000344.bag
+  - pinpad_task03_seed000345.bag
+  - pinpad_task03_seed000346.bag
+  - pinpad_task03_seed000347.bag
+  - pinpad_task03_seed000349.bag
+  - pinpad_task03_seed000350.bag
+  - pinpad_task03_seed000351.bag
+  - pinpad_task03_seed000352.bag
+  - pinpad_task03_seed000355.bag
+  - pinpad_task03_seed000356.bag
+  - pinpad_task03_seed000357.bag
+  - pinpad_task03_seed000358.bag
+  - pinpad_task03_seed000360.bag
+  - pinpad_task03_seed000361.bag
+  - pinpad_task03_seed000362.bag
+  - pinpad_task03_seed000363.bag
+  - pinpad_task03_seed000364.bag
+  - pinpad_task03_seed000365.bag
+  - pinpad_task03_seed000366.bag
+  - pinpad_task03_seed000368.bag
+  - pinpad_task03_seed000369.bag
+  - pinpad_task03_seed000370.bag
+  - pinpad_task03_seed000371.bag
+  - pinpad_task03_seed000372.bag
+  - pinpad_task03_seed000373.bag
+  - pinpad_task03_seed000374.bag
+  - pinpad_task03_seed000375.bag
+  - pinpad_task03_seed000376.bag
+  - pinpad_task03_seed000377.bag
+  - pinpad_task03_seed000379.bag
+  - pinpad_task03_seed000380.bag
+  - pinpad_task03_seed000381.bag
+  - pinpad_task03_seed000382.bag
+  - pinpad_task03_seed000383.bag
+  - pinpad_task03_seed000384.bag
+  - pinpad_task03_seed000385.bag
+  - pinpad_task03_seed000387.bag
+  - pinpad_task03_seed000388.bag
+  - pinpad_task03_seed000389.bag
+  - pinpad_task03_seed000390.bag
+  - pinpad_task03_seed000391.bag
+  - pinpad_task03_seed000392.bag
+  - pinpad_task03_seed000393.bag
+  - pinpad_task03_seed000394.bag
+  - pinpad_task03_seed000395.bag
+  - pinpad_task03_seed000396.bag
+  - pinpad_task03_seed000397.bag
+  - pinpad_task03_seed000398.bag
+  - pinpad_task03_seed000399.bag
+  - pinpad_task04_seed000400.bag
+  - pinpad_task04_seed000401.bag
+  - pinpad_task04_seed000402.bag
+  - pinpad_task04_seed000403.bag
+  - pinpad_task04_seed000404.bag
+  - pinpad_task04_seed000405.bag
+  - pinpad_task04_seed000406.bag
+  - pinpad_task04_seed000408.bag
+  - pinpad_task04_seed000410.bag
+  - pinpad_task04_seed000411.bag
+  - pinpad_task04_seed000412.bag
+  - pinpad_task04_seed000413.bag
+  - pinpad_task04_seed000414.bag
+  - pinpad_task04_seed000415.bag
+  - pinpad_task04_seed000418.bag
+  - pinpad_task04_seed000419.bag
+  - pinpad_task04_seed000420.bag
+  - pinpad_task04_seed000422.bag
+  - pinpad_task04_seed000423.bag
+  - pinpad_task04_seed000424.bag
+  - pinpad_task04_seed000425.bag
+  - pinpad_task04_seed000426.bag
+  - pinpad_task04_seed000427.bag
+  - pinpad_task04_seed000428.bag
+  - pinpad_task04_seed000429.bag
+  - pinpad_task04_seed000430.bag
+  - pinpad_task04_seed000431.bag
+  - pinpad_task04_seed000432.bag
+  - pinpad_task04_seed000434.bag
+  - pinpad_task04_seed000435.bag
+  - pinpad_task04_seed000436.bag
+  - pinpad_task04_seed000437.bag
+  - pinpad_task04_seed000438.bag
+  - pinpad_task04_seed000440.bag
+  - pinpad_task04_seed000441.bag
+  - pinpad_task04_seed000442.bag
+  - pinpad_task04_seed000444.bag
+  - pinpad_task04_seed000445.bag
+  - pinpad_task04_seed000446.bag
+  - pinpad_task04_seed000447.bag
+  - pinpad_task04_seed000448.bag
+  - pinpad_task04_seed000449.bag
+  - pinpad_task04_seed000450.bag
+  - pinpad_task04_seed000451.bag
+  - pinpad_task04_seed000452.bag
+  - pinpad_task04_seed000453.bag
+  - pinpad_task04_seed000454.bag
+  - pinpad_task04_seed000456.bag
+  - pinpad_task04_seed000457.bag
+  - pinpad_task04_seed000458.bag
+  - pinpad_task04_seed000459.bag
+  - pinpad_task04_seed000460.bag
+  - pinpad_task04_seed000461.bag
+  - pinpad_task04_seed000462.bag
+  - pinpad_task04_seed000464.bag
+  - pinpad_task04_seed000465.bag
+  - pinpad_task04_seed000466.bag
+  - pinpad_task04_seed000467.bag
+  - pinpad_task04_seed000468.bag
+  - pinpad_task04_seed000469.bag
+  - pinpad_task04_seed000470.bag
+  - pinpad_task04_seed000471.bag
+  - pinpad_task04_seed000472.bag
+  - pinpad_task04_seed000473.bag
+  - pinpad_task04_seed000474.bag
+  - pinpad_task04_seed000475.bag
+  - pinpad_task04_seed000476.bag
+  - pinpad_task04_seed000477.bag
+  - pinpad_task04_seed000478.bag
+  - pinpad_task04_seed000480.bag
+  - pinpad_task04_seed000484.bag
+  - pinpad_task04_seed000485.bag
+  - pinpad_task04_seed000486.bag
+  - pinpad_task04_seed000487.bag
+  - pinpad_task04_seed000488.bag
+  - pinpad_task04_seed000490.bag
+  - pinpad_task04_seed000491.bag
+  - pinpad_task04_seed000492.bag
+  - pinpad_task04_seed000493.bag
+  - pinpad_task04_seed000494.bag
+  - pinpad_task04_seed000495.bag
+  - pinpad_task04_seed000496.bag
+  - pinpad_task04_seed000497.bag
+  - pinpad_task04_seed000498.bag
+  - pinpad_task04_seed000499.bag
+  - pinpad_task05_seed000501.bag
+  - pinpad_task05_seed000502.bag
+  - pinpad_task05_seed000503.bag
+  - pinpad_task05_seed000504.bag
+  - pinpad_task05_seed000505.bag
+  - pinpad_task05_seed000507.bag
+  - pinpad_task05_seed000509.bag
+  - pinpad_task05_seed000510.bag
+  - pinpad_task05_seed000511.bag
+  - pinpad_task05_seed000512.bag
+  - pinpad_task05_seed000513.bag
+  - pinpad_task05_seed000514.bag
+  - pinpad_task05_seed000515.bag
+  - pinpad_task05_seed000516.bag
+  - pinpad_task05_seed000518.bag
+  - pinpad_task05_seed000520.bag
+  - pinpad_task05_seed000521.bag
+  - pinpad_task05_seed000522.bag
+  - pinpad_task05_seed000523.bag
+  - pinpad_task05_seed000524.bag
+  - pinpad_task05_seed000526.bag
+  - pinpad_task05_seed000527.bag
+  - pinpad_task05_seed000528.bag
+  - pinpad_task05_seed000529.bag
+  - pinpad_task05_seed000530.bag
+  - pinpad_task05_seed000531.bag
+  - pinpad_task05_seed000532.bag
+  - pinpad_task05_seed000533.bag
+  - pinpad_task05_seed000534.bag
+  - pinpad_task05_seed000535.bag
+  - pinpad_task05_seed000536.bag
+  - pinpad_task05_seed000537.bag
+  - pinpad_task05_seed000538.bag
+  - pinpad_task05_seed000539.bag
+  - pinpad_task05_seed000540.bag
+  - pinpad_task05_seed000541.bag
+  - pinpad_task05_seed000542.bag
+  - pinpad_task05_seed000544.bag
+  - pinpad_task05_seed000545.bag
+  - pinpad_task05_seed000546.bag
+  - pinpad_task05_seed000547.bag
+  - pinpad_task05_seed000548.bag
+  - pinpad_task05_seed000549.bag
+  - pinpad_task05_seed000551.bag
+  - pinpad_task05_seed000552.bag
+  - pinpad_task05_seed000553.bag
+  - pinpad_task05_seed000554.bag
+  - pinpad_task05_seed000556.bag
+  - pinpad_task05_seed000557.bag
+  - pinpad_task05_seed000558.bag
+  - pinpad_task05_seed000560.bag
+  - pinpad_task05_seed000561.bag
+  - pinpad_task05_seed000562.bag
+  - pinpad_task05_seed000563.bag
+  - pinpad_task05_seed000564.bag
+  - pinpad_task05_seed000565.bag
+  - pinpad_task05_seed000566.bag
+  - pinpad_task05_seed000567.bag
+  - pinpad_task05_seed000568.bag
+  - pinpad_task05_seed000569.bag
+  - pinpad_task05_seed000570.bag
+  - pinpad_task05_seed000572.bag
+  - pinpad_task05_seed000573.bag
+  - pinpad_task05_seed000574.bag
+  - pinpad_task05_seed000575.bag
+  - pinpad_task05_seed000576.bag
+  - pinpad_task05_seed000577.bag
+  - pinpad_task05_seed000578.bag
+  - pinpad_task05_seed000579.bag
+  - pinpad_task05_seed000581.bag
+  - pinpad_task05_seed000582.bag
+  - pinpad_task05_seed000583.bag
+  - pinpad_task05_seed000584.bag
+  - pinpad_task05_seed000585.bag
+  - pinpad_task05_seed000587.bag
+  - pinpad_task05_seed000588.bag
+  - pinpad_task05_seed000589.bag
+  - pinpad_task05_seed000590.bag
+  - pinpad_task05_seed000591.bag
+  - pinpad_task05_seed000593.bag
+  - pinpad_task05_seed000594.bag
+  - pinpad_task05_seed000595.bag
+  - pinpad_task05_seed000596.bag
+  - pinpad_task05_seed000597.bag
+  - pinpad_task05_seed000599.bag
+  - pinpad_task06_seed000600.bag
+  - pinpad_task06_seed000601.bag
+  - pinpad_task06_seed000602.bag
+  - pinpad_task06_seed000603.bag
+  - pinpad_task06_seed000604.bag
+  - pinpad_task06_seed000605.bag
+  - pinpad_task06_seed000607.bag
+  - pinpad_task06_seed000608.bag
+  - pinpad_task06_seed000609.bag
+  - pinpad_task06_seed000610.bag
+  - pinpad_task06_seed000611.bag
+  - pinpad_task06_seed000612.bag
+  - pinpad_task06_seed000613.bag
+  - pinpad_task06_seed000614.bag
+  - pinpad_task06_seed000615.bag
+  - pinpad_task06_seed000616.bag
+  - pinpad_task06_seed000618.bag
+  - pinpad_task06_seed000619.bag
+  - pinpad_task06_seed000620.bag
+  - pinpad_task06_seed000621.bag
+  - pinpad_task06_seed000622.bag
+  - pinpad_task06_seed000623.bag
+  - pinpad_task06_seed000624.bag
+  - pinpad_task06_seed000625.bag
+  - pinpad_task06_seed000627.bag
+  - pinpad_task06_seed000628.bag
+  - pinpad_task06_seed000629.bag
+  - pinpad_task06_seed000630.bag
+  - pinpad_task06_seed000631.bag
+  - pinpad_task06_seed000632.bag
+  - pinpad_task06_seed000633.bag
+  - pinpad_task06_seed000634.bag
+  - pinpad_task06_seed000635.bag
+  - pinpad_task06_seed000636.bag
+  - pinpad_task06_seed000638.bag
+  - pinpad_task06_seed000639.bag
+  - pinpad_task06_seed000640.bag
+  - pinpad_task06_seed000641.bag
+  - pinpad_task06_seed000642.bag
+  - pinpad_task06_seed000643.bag
+  - pinpad_task06_seed000644.bag
+  - pinpad_task06_seed000645.bag
+  - pinpad_task06_seed000647.bag
+  - pinpad_task06_seed000649.bag
+  - pinpad_task06_seed000650.bag
+  - pinpad_task06_seed000652.bag
+  - pinpad_task06_seed000653.bag
+  - pinpad_task06_seed000654.bag
+  - pinpad_task06_seed000655.bag
+  - pinpad_task06_seed000656.bag
+  - pinpad_task06_seed000657.bag
+  - pinpad_task06_seed000659.bag
+  - pinpad_task06_seed000660.bag
+  - pinpad_task06_seed000661.bag
+  - pinpad_task06_seed000663.bag
+  - pinpad_task06_seed000664.bag
+  - pinpad_task06_seed000665.bag
+  - pinpad_task06_seed000666.bag
+  - pinpad_task06_seed000667.bag
+  - pinpad_task06_seed000668.bag
+  - pinpad_task06_seed000669.bag
+  - pinpad_task06_seed000670.bag
+  - pinpad_task06_seed000671.bag
+  - pinpad_task06_seed000672.bag
+  - pinpad_task06_seed000673.bag
+  - pinpad_task06_seed000674.bag
+  - pinpad_task06_seed000675.bag
+  - pinpad_task06_seed000677.bag
+  - pinpad_task06_seed000678.bag
+  - pinpad_task06_seed000679.bag
+  - pinpad_task06_seed000680.bag
+  - pinpad_task06_seed000681.bag
+  - pinpad_task06_seed000682.bag
+  - pinpad_task06_seed000683.bag
+  - pinpad_task06_seed000685.bag
+  - pinpad_task06_seed000686.bag
+  - pinpad_task06_seed000687.bag
+  - pinpad_task06_seed000688.bag
+  - pinpad_task06_seed000689.bag
+  - pinpad_task06_seed000691.bag
+  - pinpad_task06_seed000694.bag
+  - pinpad_task06_seed000695.bag
+  - pinpad_task06_seed000696.bag
+  - pinpad_task06_seed000698.bag
+  - pinpad_task06_seed000699.bag
+  - pinpad_task07_seed000700.bag
+  - pinpad_task07_seed000702.bag
+  - pinpad_task07_seed000703.bag
+  - pinpad_task07_seed000704.bag
+  - pinpad_task07_seed000705.bag
+  - pinpad_task07_seed000706.bag
+  - pinpad_task07_seed000707.bag
+  - pinpad_task07_seed000708.bag
+  - pinpad_task07_seed000709.bag
+  - pinpad_task07_seed000710.bag
+  - pinpad_task07_seed000711.bag
+  - pinpad_task07_seed000712.bag
+  - pinpad_task07_seed000713.bag
+  - pinpad_task07_seed000714.bag
+  - pinpad_task07_seed000716.bag
+  - pinpad_task07_seed000717.bag
+  - pinpad_task07_seed000718.bag
+  - pinpad_task07_seed000720.bag
+  - pinpad_task07_seed000721.bag
+  - pinpad_task07_seed000722.bag
+  - pinpad_task07_seed000723.bag
+  - pinpad_task07_seed000724.bag
+  - pinpad_task07_seed000726.bag
+  - pinpad_task07_seed000727.bag
+  - pinpad_task07_seed000728.bag
+  - pinpad_task07_seed000729.bag
+  - pinpad_task07_seed000730.bag
+  - pinpad_task07_seed000731.bag
+  - pinpad_task07_seed000733.bag
+  - pinpad_task07_seed000734.bag
+  - pinpad_task07_seed000735.bag
+  - pinpad_task07_seed000736.bag
+  - pinpad_task07_seed000737.bag
+  - pinpad_task07_seed000738.bag
+  - pinpad_task07_seed000739.bag
+  - pinpad_task07_seed000740.bag
+  - pinpad_task07_seed000741.bag
+  - pinpad_task07_seed000742.bag
+  - pinpad_task07_seed000743.bag
+  - pinpad_task07_seed000744.bag
+  - pinpad_task07_seed000745.bag
+  - pinpad_task07_seed000746.bag
+  - pinpad_task07_seed000747.bag
+  - pinpad_task07_seed000748.bag
+  - pinpad_task07_seed000749.bag
+  - pinpad_task07_seed000750.bag
+  - pinpad_task07_seed000751.bag
+  - pinpad_task07_seed000752.bag
+  - pinpad_task07_seed000753.bag
+  - pinpad_task07_seed000754.bag
+  - pinpad_task07_seed000756.bag
+  - pinpad_task07_seed000757.bag
+  - pinpad_task07_seed000758.bag
+  - pinpad_task07_seed000759.bag
+  - pinpad_task07_seed000760.bag
+  - pinpad_task07_seed000762.bag
+  - pinpad_task07_seed000764.bag
+  - pinpad_task07_seed000765.bag
+  - pinpad_task07_seed000766.bag
+  - pinpad_task07_seed000767.bag
+  - pinpad_task07_seed000768.bag
+  - pinpad_task07_seed000769.bag
+  - pinpad_task07_seed000771.bag
+  - pinpad_task07_seed000772.bag
+  - pinpad_task07_seed000773.bag
+  - pinpad_task07_seed000774.bag
+  - pinpad_task07_seed000775.bag
+  - pinpad_task07_seed000776.bag
+  - pinpad_task07_seed000778.bag
+  - pinpad_task07_seed000779.bag
+  - pinpad_task07_seed000780.bag
+  - pinpad_task07_seed000781.bag
+  - pinpad_task07_seed000782.bag
+  - pinpad_task07_seed000783.bag
+  - pinpad_task07_seed000786.bag
+  - pinpad_task07_seed000787.bag
+  - pinpad_task07_seed000788.bag
+  - pinpad_task07_seed000789.bag
+  - pinpad_task07_seed000790.bag
+  - pinpad_task07_seed000792.bag
+  - pinpad_task07_seed000793.bag
+  - pinpad_task07_seed000795.bag
+  - pinpad_task07_seed000796.bag
+  - pinpad_task07_seed000798.bag
+  - pinpad_task07_seed000799.bag
+  - pinpad_task08_seed000800.bag
+  - pinpad_task08_seed000801.bag
+  - pinpad_task08_seed000802.bag
+  - pinpad_task08_seed000803.bag
+  - pinpad_task08_seed000804.bag
+  - pinpad_task08_seed000805.bag
+  - pinpad_task08_seed000807.bag
+  - pinpad_task08_seed000808.bag
+  - pinpad_task08_seed000809.bag
+  - pinpad_task08_seed000810.bag
+  - pinpad_task08_seed000811.bag
+  - pinpad_task08_seed000813.bag
+  - pinpad_task08_seed000814.bag
+  - pinpad_task08_seed000815.bag
+  - pinpad_task08_seed000816.bag
+  - pinpad_task08_seed000817.bag
+  - pinpad_task08_seed000818.bag
+  - pinpad_task08_seed000819.bag
+  - pinpad_task08_seed000820.bag
+  - pinpad_task08_seed000821.bag
+  - pinpad_task08_seed000822.bag
+  - pinpad_task08_seed000823.bag
+  - pinpad_task08_seed000824.bag
+  - pinpad_task08_seed000825.bag
+  - pinpad_task08_seed000826.bag
+  - pinpad_task08_seed000827.bag
+  - pinpad_task08_seed000829.bag
+  - pinpad_task08_seed000830.bag
+  - pinpad_task08_seed000831.bag
+  - pinpad_task08_seed000832.bag
+  - pinpad_task08_seed000834.bag
+  - pinpad_task08_seed000835.bag
+  - pinpad_task08_seed000836.bag
+  - pinpad_task08_seed000837.bag
+  - pinpad_task08_seed000838.bag
+  - pinpad_task08_seed000839.bag
+  - pinpad_task08_seed000840.bag
+  - pinpad_task08_seed000841.bag
+  - pinpad_task08_seed000842.bag
+  - pinpad_task08_seed000844.bag
+  - pinpad_task08_seed000846.bag
+  - pinpad_task08_seed000847.bag
+  - pinpad_task08_seed000851.bag
+  - pinpad_task08_seed000852.bag
+  - pinpad_task08_seed000853.bag
+  - pinpad_task08_seed000854.bag
+  - pinpad_task08_seed000855.bag
+  - pinpad_task08_seed000856.bag
+  - pinpad_task08_seed000857.bag
+  - pinpad_task08_seed000858.bag
+  - pinpad_task08_seed000860.bag
+  - pinpad_task08_seed000861.bag
+  - pinpad_task08_seed000862.bag
+  - pinpad_task08_seed000863.bag
+  - pinpad_task08_seed000864.bag
+  - pinpad_task08_seed000866.bag
+  - pinpad_task08_seed000867.bag
+  - pinpad_task08_seed000868.bag
+  - pinpad_task08_seed000869.bag
+  - pinpad_task08_seed000870.bag
+  - pinpad_task08_seed000871.bag
+  - pinpad_task08_seed000872.bag
+  - pinpad_task08_seed000873.bag
+  - pinpad_task08_seed000874.bag
+  - pinpad_task08_seed000875.bag
+  - pinpad_task08_seed000876.bag
+  - pinpad_task08_seed000877.bag
+  - pinpad_task08_seed000878.bag
+  - pinpad_task08_seed000879.bag
+  - pinpad_task08_seed000880.bag
+  - pinpad_task08_seed000881.bag
+  - pinpad_task08_seed000882.bag
+  - pinpad_task08_seed000883.bag
+  - pinpad_task08_seed000884.bag
+  - pinpad_task08_seed000887.bag
+  - pinpad_task08_seed000888.bag
+  - pinpad_task08_seed000890.bag
+  - pinpad_task08_seed000891.bag
+  - pinpad_task08_seed000892.bag
+  - pinpad_task08_seed000893.bag
+  - pinpad_task08_seed000894.bag
+  - pinpad_task08_seed000896.bag
+  - pinpad_task08_seed000897.bag
+  - pinpad_task08_seed000898.bag
+  - pinpad_task08_seed000899.bag
+  - pinpad_task10_seed001000.bag
+  - pinpad_task10_seed001002.bag
+  - pinpad_task10_seed001004.bag
+  - pinpad_task10_seed001005.bag
+  - pinpad_task10_seed001006.bag
+  - pinpad_task10_seed001008.bag
+  - pinpad_task10_seed001009.bag
+  - pinpad_task10_seed001011.bag
+  - pinpad_task10_seed001012.bag
+  - pinpad_task10_seed001013.bag
+  - pinpad_task10_seed001014.bag
+  - pinpad_task10_seed001015.bag
+  - pinpad_task10_seed001016.bag
+  - pinpad_task10_seed001017.bag
+  - pinpad_task10_seed001018.bag
+  - pinpad_task10_seed001020.bag
+  - pinpad_task10_seed001021.bag
+  - pinpad_task10_seed001022.bag
+  - pinpad_task10_seed001024.bag
+  - pinpad_task10_seed001025.bag
+  - pinpad_task10_seed001026.bag
+  - pinpad_task10_seed001027.bag
+  - pinpad_task10_seed001028.bag
+  - pinpad_task10_seed001029.bag
+  - pinpad_task10_seed001030.bag
+  - pinpad_task10_seed001031.bag
+  - pinpad_task10_seed001032.bag
+  - pinpad_task10_seed001033.bag
+  - pinpad_task10_seed001034.bag
+  - pinpad_task10_seed001036.bag
+  - pinpad_task10_seed001037.bag
+  - pinpad_task10_seed001038.bag
+  - pinpad_task10_seed001039.bag
+  - pinpad_task10_seed001040.bag
+  - pinpad_task10_seed001041.bag
+  - pinpad_task10_seed001042.bag
+  - pinpad_task10_seed001043.bag
+  - pinpad_task10_seed001044.bag
+  - pinpad_task10_seed001045.bag
+  - pinpad_task10_seed001046.bag
+  - pinpad_task10_seed001047.bag
+  - pinpad_task10_seed001048.bag
+  - pinpad_task10_seed001049.bag
+  - pinpad_task10_seed001050.bag
+  - pinpad_task10_seed001051.bag
+  - pinpad_task10_seed001052.bag
+  - pinpad_task10_seed001053.bag
+  - pinpad_task10_seed001054.bag
+  - pinpad_task10_seed001055.bag
+  - pinpad_task10_seed001056.bag
+  - pinpad_task10_seed001057.bag
+  - pinpad_task10_seed001058.bag
+  - pinpad_task10_seed001059.bag
+  - pinpad_task10_seed001060.bag
+  - pinpad_task10_seed001061.bag
+  - pinpad_task10_seed001063.bag
+  - pinpad_task10_seed001064.bag
+  - pinpad_task10_seed001065.bag
+  - pinpad_task10_seed001066.bag
+  - pinpad_task10_seed001067.bag
+  - pinpad_task10_seed001068.bag
+  - pinpad_task10_seed001071.bag
+  - pinpad_task10_seed001072.bag
+  - pinpad_task10_seed001073.bag
+  - pinpad_task10_seed001074.bag
+  - pinpad_task10_seed001076.bag
+  - pinpad_task10_seed001077.bag
+  - pinpad_task10_seed001078.bag
+  - pinpad_task10_seed001079.bag
+  - pinpad_task10_seed001080.bag
+  - pinpad_task10_seed001081.bag
+  - pinpad_task10_seed001083.bag
+  - pinpad_task10_seed001086.bag
+  - pinpad_task10_seed001087.bag
+  - pinpad_task10_seed001088.bag
+  - pinpad_task10_seed001089.bag
+  - pinpad_task10_seed001090.bag
+  - pinpad_task10_seed001091.bag
+  - pinpad_task10_seed001092.bag
+  - pinpad_task10_seed001093.bag
+  - pinpad_task10_seed001094.bag
+  - pinpad_task10_seed001095.bag
+  - pinpad_task10_seed001097.bag
+  - pinpad_task10_seed001098.bag
+  - pinpad_task10_seed001099.bag
+  - pinpad_task11_seed001101.bag
+  - pinpad_task11_seed001102.bag
+  - pinpad_task11_seed001103.bag
+  - pinpad_task11_seed001104.bag
+  - pinpad_task11_seed001105.bag
+  - pinpad_task11_seed001106.bag
+  - pinpad_task11_seed001107.bag
+  - pinpad_task11_seed001108.bag
+  - pinpad_task11_seed001111.bag
+  - pinpad_task11_seed001113.bag
+  - pinpad_task11_seed001114.bag
+  - pinpad_task11_seed001116.bag
+  - pinpad_task11_seed001117.bag
+  - pinpad_task11_seed001118.bag
+  - pinpad_task11_seed001121.bag
+  - pinpad_task11_seed001122.bag
+  - pinpad_task11_seed001123.bag
+  - pinpad_task11_seed001124.bag
+  - pinpad_task11_seed001125.bag
+  - pinpad_task11_seed001126.bag
+  - pinpad_task11_seed001127.bag
+  - pinpad_task11_seed001128.bag
+  - pinpad_task11_seed001129.bag
+  - pinpad_task11_seed001130.bag
+  - pinpad_task11_seed001132.bag
+  - pinpad_task11_seed001134.bag
+  - pinpad_task11_seed001135.bag
+  - pinpad_task11_seed001136.bag
+  - pinpad_task11_seed001137.bag
+  - pinpad_task11_seed001139.bag
+  - pinpad_task11_seed001140.bag
+  - pinpad_task11_seed001141.bag
+  - pinpad_task11_seed001142.bag
+  - pinpad_task11_seed001143.bag
+  - pinpad_task11_seed001144.bag
+  - pinpad_task11_seed001146.bag
+  - pinpad_task11_seed001147.bag
+  - pinpad_task11_seed001148.bag
+  - pinpad_task11_seed001149.bag
+  - pinpad_task11_seed001150.bag
+  - pinpad_task11_seed001151.bag
+  - pinpad_task11_seed001153.bag
+  - pinpad_task11_seed001154.bag
+  - pinpad_task11_seed001155.bag
+  - pinpad_task11_seed001156.bag
+  - pinpad_task11_seed001157.bag
+  - pinpad_task11_seed001158.bag
+  - pinpad_task11_seed001159.bag
+  - pinpad_task11_seed001160.bag
+  - pinpad_task11_seed001161.bag
+  - pinpad_task11_seed001162.bag
+  - pinpad_task11_seed001163.bag
+  - pinpad_task11_seed001164.bag
+  - pinpad_task11_seed001166.bag
+  - pinpad_task11_seed001167.bag
+  - pinpad_task11_seed001169.bag
+  - pinpad_task11_seed001170.bag
+  - pinpad_task11_seed001171.bag
+  - pinpad_task11_seed001172.bag
+  - pinpad_task11_seed001173.bag
+  - pinpad_task11_seed001174.bag
+  - pinpad_task11_seed001175.bag
+  - pinpad_task11_seed001176.bag
+  - pinpad_task11_seed001177.bag
+  - pinpad_task11_seed001178.bag
+  - pinpad_task11_seed001179.bag
+  - pinpad_task11_seed001180.bag
+  - pinpad_task11_seed001181.bag
+  - pinpad_task11_seed001182.bag
+  - pinpad_task11_seed001183.bag
+  - pinpad_task11_seed001184.bag
+  - pinpad_task11_seed001185.bag
+  - pinpad_task11_seed001186.bag
+  - pinpad_task11_seed001187.bag
+  - pinpad_task11_seed001188.bag
+  - pinpad_task11_seed001189.bag
+  - pinpad_task11_seed001190.bag
+  - pinpad_task11_seed001191.bag
+  - pinpad_task11_seed001192.bag
+  - pinpad_task11_seed001193.bag
+  - pinpad_task11_seed001194.bag
+  - pinpad_task11_seed001196.bag
+  - pinpad_task11_seed001197.bag
+  - pinpad_task11_seed001198.bag
+  - pinpad_task11_seed001199.bag
+  - pinpad_task12_seed001201.bag
+  - pinpad_task12_seed001202.bag
+  - pinpad_task12_seed001203.bag
+  - pinpad_task12_seed001204.bag
+  - pinpad_task12_seed001206.bag
+  - pinpad_task12_seed001208.bag
+  - pinpad_task12_seed001209.bag
+  - pinpad_task12_seed001210.bag
+  - pinpad_task12_seed001211.bag
+  - pinpad_task12_seed001212.bag
+  - pinpad_task12_seed001213.bag
+  - pinpad_task12_seed001214.bag
+  - pinpad_task12_seed001215.bag
+  - pinpad_task12_seed001216.bag
+  - pinpad_task12_seed001217.bag
+  - pinpad_task12_seed001219.bag
+  - pinpad_task12_seed001220.bag
+  - pinpad_task12_seed001221.bag
+  - pinpad_task12_seed001222.bag
+  - pinpad_task12_seed001223.bag
+  - pinpad_task12_seed001226.bag
+  - pinpad_task12_seed001227.bag
+  - pinpad_task12_seed001228.bag
+  - pinpad_task12_seed001229.bag
+  - pinpad_task12_seed001230.bag
+  - pinpad_task12_seed001231.bag
+  - pinpad_task12_seed001232.bag
+  - pinpad_task12_seed001234.bag
+  - pinpad_task12_seed001236.bag
+  - pinpad_task12_seed001237.bag
+  - pinpad_task12_seed001238.bag
+  - pinpad_task12_seed001239.bag
+  - pinpad_task12_seed001240.bag
+  - pinpad_task12_seed001241.bag
+  - pinpad_task12_seed001242.bag
+  - pinpad_task12_seed001244.bag
+  - pinpad_task12_seed001245.bag
+  - pinpad_task12_seed001247.bag
+  - pinpad_task12_seed001248.bag
+  - pinpad_task12_seed001249.bag
+  - pinpad_task12_seed001250.bag
+  - pinpad_task12_seed001251.bag
+  - pinpad_task12_seed001252.bag
+  - pinpad_task12_seed001253.bag
+  - pinpad_task12_seed001254.bag
+  - pinpad_task12_seed001255.bag
+  - pinpad_task12_seed001256.bag
+  - pinpad_task12_seed001257.bag
+  - pinpad_task12_seed001258.bag
+  - pinpad_task12_seed001259.bag
+  - pinpad_task12_seed001262.bag
+  - pinpad_task12_seed001263.bag
+  - pinpad_task12_seed001264.bag
+  - pinpad_task12_seed001265.bag
+  - pinpad_task12_seed001266.bag
+  - pinpad_task12_seed001267.bag
+  - pinpad_task12_seed001268.bag
+  - pinpad_task12_seed001269.bag
+  - pinpad_task12_seed001270.bag
+  - pinpad_task12_seed001271.bag
+  - pinpad_task12_seed001272.bag
+  - pinpad_task12_seed001273.bag
+  - pinpad_task12_seed001274.bag
+  - pinpad_task12_seed001275.bag
+  - pinpad_task12_seed001276.bag
+  - pinpad_task12_seed001277.bag
+  - pinpad_task12_seed001278.bag
+  - pinpad_task12_seed001279.bag
+  - pinpad_task12_seed001280.bag
+  - pinpad_task12_seed001281.bag
+  - pinpad_task12_seed001282.bag
+  - pinpad_task12_seed001283.bag
+  - pinpad_task12_seed001284.bag
+  - pinpad_task12_seed001285.bag
+  - pinpad_task12_seed001286.bag
+  - pinpad_task12_seed001288.bag
+  - pinpad_task12_seed001290.bag
+  - pinpad_task12_seed001291.bag
+  - pinpad_task12_seed001292.bag
+  - pinpad_task12_seed001293.bag
+  - pinpad_task12_seed001294.bag
+  - pinpad_task12_seed001295.bag
+  - pinpad_task12_seed001296.bag
+  - pinpad_task12_seed001297.bag
+  - pinpad_task12_seed001298.bag
+  - pinpad_task13_seed001300.bag
+  - pinpad_task13_seed001301.bag
+  - pinpad_task13_seed001302.bag
+  - pinpad_task13_seed001304.bag
+  - pinpad_task13_seed001305.bag
+  - pinpad_task13_seed001306.bag
+  - pinpad_task13_seed001308.bag
+  - pinpad_task13_seed001309.bag
+  - pinpad_task13_seed001310.bag
+  - pinpad_task13_seed001311.bag
+  - pinpad_task13_seed001312.bag
+  - pinpad_task13_seed001313.bag
+  - pinpad_task13_seed001314.bag
+  - pinpad_task13_seed001315.bag
+  - pinpad_task13_seed001316.bag
+  - pinpad_task13_seed001317.bag
+  - pinpad_task13_seed001318.bag
+  - pinpad_task13_seed001319.bag
+  - pinpad_task13_seed001320.bag
+  - pinpad_task13_seed001321.bag
+  - pinpad_task13_seed001322.bag
+  - pinpad_task13_seed001323.bag
+  - pinpad_task13_seed001324.bag
+  - pinpad_task13_seed001325.bag
+  - pinpad_task13_seed001326.bag
+  - pinpad_task13_seed001327.bag
+  - pinpad_task13_seed001329.bag
+  - pinpad_task13_seed001330.bag
+  - pinpad_task13_seed001331.bag
+  - pinpad_task13_seed001332.bag
+  - pinpad_task13_seed001333.bag
+  - pinpad_task13_seed001334.bag
+  - pinpad_task13_seed001335.bag
+  - pinpad_task13_seed001336.bag
+  - pinpad_task13_seed001339.bag
+  - pinpad_task13_seed001340.bag
+  - pinpad_task13_seed001341.bag
+  - pinpad_task13_seed001342.bag
+  - pinpad_task13_seed001344.bag
+  - pinpad_task13_seed001345.bag
+  - pinpad_task13_seed001346.bag
+  - pinpad_task13_seed001347.bag
+  - pinpad_task13_seed001348.bag
+  - pinpad_task13_seed001349.bag
+  - pinpad_task13_seed001350.bag
+  - pinpad_task13_seed001351.bag
+  - pinpad_task13_seed001352.bag
+  - pinpad_task13_seed001353.bag
+  - pinpad_task13_seed001354.bag
+  - pinpad_task13_seed001355.bag
+  - pinpad_task13_seed001356.bag
+  - pinpad_task13_seed001358.bag
+  - pinpad_task13_seed001359.bag
+  - pinpad_task13_seed001361.bag
+  - pinpad_task13_seed001362.bag
+  - pinpad_task13_seed001363.bag
+  - pinpad_task13_seed001365.bag
+  - pinpad_task13_seed001366.bag
+  - pinpad_task13_seed001367.bag
+  - pinpad_task13_seed001368.bag
+  - pinpad_task13_seed001369.bag
+  - pinpad_task13_seed001370.bag
+  - pinpad_task13_seed001371.bag
+  - pinpad_task13_seed001373.bag
+  - pinpad_task13_seed001374.bag
+  - pinpad_task13_seed001376.bag
+  - pinpad_task13_seed001377.bag
+  - pinpad_task13_seed001378.bag
+  - pinpad_task13_seed001379.bag
+  - pinpad_task13_seed001381.bag
+  - pinpad_task13_seed001382.bag
+  - pinpad_task13_seed001384.bag
+  - pinpad_task13_seed001385.bag
+  - pinpad_task13_seed001386.bag
+  - pinpad_task13_seed001389.bag
+  - pinpad_task13_seed001390.bag
+  - pinpad_task13_seed001391.bag
+  - pinpad_task13_seed001392.bag
+  - pinpad_task13_seed001393.bag
+  - pinpad_task13_seed001394.bag
+  - pinpad_task13_seed001395.bag
+  - pinpad_task13_seed001396.bag
+  - pinpad_task13_seed001397.bag
+  - pinpad_task13_seed001398.bag
+  - pinpad_task13_seed001399.bag
+  - pinpad_task14_seed001400.bag
+  - pinpad_task14_seed001401.bag
+  - pinpad_task14_seed001402.bag
+  - pinpad_task14_seed001403.bag
+  - pinpad_task14_seed001404.bag
+  - pinpad_task14_seed001405.bag
+  - pinpad_task14_seed001406.bag
+  - pinpad_task14_seed001407.bag
+  - pinpad_task14_seed001408.bag
+  - pinpad_task14_seed001409.bag
+  - pinpad_task14_seed001410.bag
+  - pinpad_task14_seed001411.bag
+  - pinpad_task14_seed001412.bag
+  - pinpad_task14_seed001416.bag
+  - pinpad_task14_seed001417.bag
+  - pinpad_task14_seed001418.bag
+  - pinpad_task14_seed001419.bag
+  - pinpad_task14_seed001422.bag
+  - pinpad_task14_seed001423.bag
+  - pinpad_task14_seed001425.bag
+  - pinpad_task14_seed001426.bag
+  - pinpad_task14_seed001428.bag
+  - pinpad_task14_seed001429.bag
+  - pinpad_task14_seed001430.bag
+  - pinpad_task14_seed001431.bag
+  - pinpad_task14_seed001432.bag
+  - pinpad_task14_seed001433.bag
+  - pinpad_task14_seed001434.bag
+  - pinpad_task14_seed001436.bag
+  - pinpad_task14_seed001437.bag
+  - pinpad_task14_seed001438.bag
+  - pinpad_task14_seed001439.bag
+  - pinpad_task14_seed001441.bag
+  - pinpad_task14_seed001442.bag
+  - pinpad_task14_seed001443.bag
+  - pinpad_task14_seed001444.bag
+  - pinpad_task14_seed001445.bag
+  - pinpad_task14_seed001446.bag
+  - pinpad_task14_seed001447.bag
+  - pinpad_task14_seed001449.bag
+  - pinpad_task14_seed001450.bag
+  - pinpad_task14_seed001451.bag
+  - pinpad_task14_seed001452.bag
+  - pinpad_task14_seed001453.bag
+  - pinpad_task14_seed001454.bag
+  - pinpad_task14_seed001455.bag
+  - pinpad_task14_seed001456.bag
+  - pinpad_task14_seed001458.bag
+  - pinpad_task14_seed001459.bag
+  - pinpad_task14_seed001460.bag
+  - pinpad_task14_seed001461.bag
+  - pinpad_task14_seed001464.bag
+  - pinpad_task14_seed001465.bag
+  - pinpad_task14_seed001466.bag
+  - pinpad_task14_seed001467.bag
+  - pinpad_task14_seed001468.bag
+  - pinpad_task14_seed001470.bag
+  - pinpad_task14_seed001471.bag
+  - pinpad_task14_seed001472.bag
+  - pinpad_task14_seed001474.bag
+  - pinpad_task14_seed001475.bag
+  - pinpad_task14_seed001476.bag
+  - pinpad_task14_seed001477.bag
+  - pinpad_task14_seed001478.bag
+  - pinpad_task14_seed001479.bag
+  - pinpad_task14_seed001480.bag
+  - pinpad_task14_seed001481.bag
+  - pinpad_task14_seed001482.bag
+  - pinpad_task14_seed001483.bag
+  - pinpad_task14_seed001484.bag
+  - pinpad_task14_seed001485.bag
+  - pinpad_task14_seed001486.bag
+  - pinpad_task14_seed001487.bag
+  - pinpad_task14_seed001488.bag
+  - pinpad_task14_seed001489.bag
+  - pinpad_task14_seed001490.bag
+  - pinpad_task14_seed001491.bag
+  - pinpad_task14_seed001492.bag
+  - pinpad_task14_seed001493.bag
+  - pinpad_task14_seed001494.bag
+  - pinpad_task14_seed001495.bag
+  - pinpad_task14_seed001496.bag
+  - pinpad_task14_seed001497.bag
+  - pinpad_task14_seed001498.bag
+  - pinpad_task14_seed001499.bag
+  - pinpad_task15_seed001500.bag
+  - pinpad_task15_seed001501.bag
+  - pinpad_task15_seed001502.bag
+  - pinpad_task15_seed001503.bag
+  - pinpad_task15_seed001504.bag
+  - pinpad_task15_seed001505.bag
+  - pinpad_task15_seed001507.bag
+  - pinpad_task15_seed001508.bag
+  - pinpad_task15_seed001510.bag
+  - pinpad_task15_seed001511.bag
+  - pinpad_task15_seed001512.bag
+  - pinpad_task15_seed001513.bag
+  - pinpad_task15_seed001514.bag
+  - pinpad_task15_seed001515.bag
+  - pinpad_task15_seed001516.bag
+  - pinpad_task15_seed001517.bag
+  - pinpad_task15_seed001518.bag
+  - pinpad_task15_seed001519.bag
+  - pinpad_task15_seed001520.bag
+  - pinpad_task15_seed001521.bag
+  - pinpad_task15_seed001523.bag
+  - pinpad_task15_seed001525.bag
+  - pinpad_task15_seed001526.bag
+  - pinpad_task15_seed001528.bag
+  - pinpad_task15_seed001529.bag
+  - pinpad_task15_seed001531.bag
+  - pinpad_task15_seed001533.bag
+  - pinpad_task15_seed001534.bag
+  - pinpad_task15_seed001535.bag
+  - pinpad_task15_seed001536.bag
+  - pinpad_task15_seed001537.bag
+  - pinpad_task15_seed001538.bag
+  - pinpad_task15_seed001539.bag
+  - pinpad_task15_seed001540.bag
+  - pinpad_task15_seed001541.bag
+  - pinpad_task15_seed001542.bag
+  - pinpad_task15_seed001544.bag
+  - pinpad_task15_seed001547.bag
+  - pinpad_task15_seed001548.bag
+  - pinpad_task15_seed001549.bag
+  - pinpad_task15_seed001550.bag
+  - pinpad_task15_seed001551.bag
+  - pinpad_task15_seed001552.bag
+  - pinpad_task15_seed001554.bag
+  - pinpad_task15_seed001555.bag
+  - pinpad_task15_seed001556.bag
+  - pinpad_task15_seed001557.bag
+  - pinpad_task15_seed001558.bag
+  - pinpad_task15_seed001559.bag
+  - pinpad_task15_seed001560.bag
+  - pinpad_task15_seed001561.bag
+  - pinpad_task15_seed001562.bag
+  - pinpad_task15_seed001563.bag
+  - pinpad_task15_seed001564.bag
+  - pinpad_task15_seed001565.bag
+  - pinpad_task15_seed001566.bag
+  - pinpad_task15_seed001567.bag
+  - pinpad_task15_seed001568.bag
+  - pinpad_task15_seed001569.bag
+  - pinpad_task15_seed001570.bag
+  - pinpad_task15_seed001571.bag
+  - pinpad_task15_seed001572.bag
+  - pinpad_task15_seed001573.bag
+  - pinpad_task15_seed001574.bag
+  - pinpad_task15_seed001575.bag
+  - pinpad_task15_seed001576.bag
+  - pinpad_task15_seed001577.bag
+  - pinpad_task15_seed001578.bag
+  - pinpad_task15_seed001579.bag
+  - pinpad_task15_seed001580.bag
+  - pinpad_task15_seed001582.bag
+  - pinpad_task15_seed001583.bag
+  - pinpad_task15_seed001584.bag
+  - pinpad_task15_seed001585.bag
+  - pinpad_task15_seed001586.bag
+  - pinpad_task15_seed001587.bag
+  - pinpad_task15_seed001588.bag
+  - pinpad_task15_seed001590.bag
+  - pinpad_task15_seed001592.bag
+  - pinpad_task15_seed001593.bag
+  - pinpad_task15_seed001594.bag
+  - pinpad_task15_seed001595.bag
+  - pinpad_task15_seed001596.bag
+  - pinpad_task15_seed001597.bag
+  - pinpad_task15_seed001598.bag
+  - pinpad_task17_seed001700.bag
+  - pinpad_task17_seed001702.bag
+  - pinpad_task17_seed001703.bag
+  - pinpad_task17_seed001704.bag
+  - pinpad_task17_seed001705.bag
+  - pinpad_task17_seed001707.bag
+  - pinpad_task17_seed001708.bag
+  - pinpad_task17_seed001709.bag
+  - pinpad_task17_seed001710.bag
+  - pinpad_task17_seed001711.bag
+  - pinpad_task17_seed001712.bag
+  - pinpad_task17_seed001714.bag
+  - pinpad_task17_seed001715.bag
+  - pinpad_task17_seed001716.bag
+  - pinpad_task17_seed001717.bag
+  - pinpad_task17_seed001718.bag
+  - pinpad_task17_seed001719.bag
+  - pinpad_task17_seed001720.bag
+  - pinpad_task17_seed001722.bag
+  - pinpad_task17_seed001723.bag
+  - pinpad_task17_seed001724.bag
+  - pinpad_task17_seed001725.bag
+  - pinpad_task17_seed001726.bag
+  - pinpad_task17_seed001727.bag
+  - pinpad_task17_seed001728.bag
+  - pinpad_task17_seed001729.bag
+  - pinpad_task17_seed001730.bag
+  - pinpad_task17_seed001731.bag
+  - pinpad_task17_seed001732.bag
+  - pinpad_task17_seed001733.bag
+  - pinpad_task17_seed001734.bag
+  - pinpad_task17_seed001735.bag
+  - pinpad_task17_seed001737.bag
+  - pinpad_task17_seed001738.bag
+  - pinpad_task17_seed001739.bag
+  - pinpad_task17_seed001741.bag
+  - pinpad_task17_seed001742.bag
+  - pinpad_task17_seed001743.bag
+  - pinpad_task17_seed001744.bag
+  - pinpad_task17_seed001745.bag
+  - pinpad_task17_seed001746.bag
+  - pinpad_task17_seed001748.bag
+  - pinpad_task17_seed001749.bag
+  - pinpad_task17_seed001750.bag
+  - pinpad_task17_seed001751.bag
+  - pinpad_task17_seed001752.bag
+  - pinpad_task17_seed001753.bag
+  - pinpad_task17_seed001754.bag
+  - pinpad_task17_seed001755.bag
+  - pinpad_task17_seed001756.bag
+  - pinpad_task17_seed001757.bag
+  - pinpad_task17_seed001758.bag
+  - pinpad_task17_seed001759.bag
+  - pinpad_task17_seed001762.bag
+  - pinpad_task17_seed001763.bag
+  - pinpad_task17_seed001764.bag
+  - pinpad_task17_seed001765.bag
+  - pinpad_task17_seed001766.bag
+  - pinpad_task17_seed001767.bag
+  - pinpad_task17_seed001768.bag
+  - pinpad_task17_seed001769.bag
+  - pinpad_task17_seed001770.bag
+  - pinpad_task17_seed001771.bag
+  - pinpad_task17_seed001772.bag
+  - pinpad_task17_seed001773.bag
+  - pinpad_task17_seed001776.bag
+  - pinpad_task17_seed001777.bag
+  - pinpad_task17_seed001778.bag
+  - pinpad_task17_seed001779.bag
+  - pinpad_task17_seed001780.bag
+  - pinpad_task17_seed001781.bag
+  - pinpad_task17_seed001782.bag
+  - pinpad_task17_seed001785.bag
+  - pinpad_task17_seed001787.bag
+  - pinpad_task17_seed001788.bag
+  - pinpad_task17_seed001789.bag
+  - pinpad_task17_seed001790.bag
+  - pinpad_task17_seed001791.bag
+  - pinpad_task17_seed001792.bag
+  - pinpad_task17_seed001793.bag
+  - pinpad_task17_seed001794.bag
+  - pinpad_task17_seed001795.bag
+  - pinpad_task17_seed001796.bag
+  - pinpad_task17_seed001797.bag
+  - pinpad_task17_seed001799.bag
+  - pinpad_task18_seed001800.bag
+  - pinpad_task18_seed001801.bag
+  - pinpad_task18_seed001802.bag
+  - pinpad_task18_seed001803.bag
+  - pinpad_task18_seed001804.bag
+  - pinpad_task18_seed001805.bag
+  - pinpad_task18_seed001806.bag
+  - pinpad_task18_seed001807.bag
+  - pinpad_task18_seed001808.bag
+  - pinpad_task18_seed001809.bag
+  - pinpad_task18_seed001810.bag
+  - pinpad_task18_seed001811.bag
+  - pinpad_task18_seed001812.bag
+  - pinpad_task18_seed001813.bag
+  - pinpad_task18_seed001815.bag
+  - pinpad_task18_seed001816.bag
+  - pinpad_task18_seed001817.bag
+  - pinpad_task18_seed001818.bag
+  - pinpad_task18_seed001819.bag
+  - pinpad_task18_seed001820.bag
+  - pinpad_task18_seed001821.bag
+  - pinpad_task18_seed001822.bag
+  - pinpad_task18_seed001823.bag
+  - pinpad_task18_seed001824.bag
+  - pinpad_task18_seed001825.bag
+  - pinpad_task18_seed001826.bag
+  - pinpad_task18_seed001828.bag
+  - pinpad_task18_seed001829.bag
+  - pinpad_task18_seed001831.bag
+  - pinpad_task18_seed001832.bag
+  - pinpad_task18_seed001833.bag
+  - pinpad_task18_seed001834.bag
+  - pinpad_task18_seed001836.bag
+  - pinpad_task18_seed001837.bag
+  - pinpad_task18_seed001838.bag
+  - pinpad_task18_seed001839.bag
+  - pinpad_task18_seed001840.bag
+  - pinpad_task18_seed001842.bag
+  - pinpad_task18_seed001843.bag
+  - pinpad_task18_seed001844.bag
+  - pinpad_task18_seed001845.bag
+  - pinpad_task18_seed001846.bag
+  - pinpad_task18_seed001847.bag
+  - pinpad_task18_seed001848.bag
+  - pinpad_task18_seed001849.bag
+  - pinpad_task18_seed001850.bag
+  - pinpad_task18_seed001851.bag
+  - pinpad_task18_seed001852.bag
+  - pinpad_task18_seed001853.bag
+  - pinpad_task18_seed001854.bag
+  - pinpad_task18_seed001855.bag
+  - pinpad_task18_seed001857.bag
+  - pinpad_task18_seed001858.bag
+  - pinpad_task18_seed001859.bag
+  - pinpad_task18_seed001860.bag
+  - pinpad_task18_seed001861.bag
+  - pinpad_task18_seed001862.bag
+  - pinpad_task18_seed001863.bag
+  - pinpad_task18_seed001864.bag
+  - pinpad_task18_seed001866.bag
+  - pinpad_task18_seed001869.bag
+  - pinpad_task18_seed001870.bag
+  - pinpad_task18_seed001871.bag
+  - pinpad_task18_seed001872.bag
+  - pinpad_task18_seed001873.bag
+  - pinpad_task18_seed001874.bag
+  - pinpad_task18_seed001876.bag
+  - pinpad_task18_seed001877.bag
+  - pinpad_task18_seed001878.bag
+  - pinpad_task18_seed001880.bag
+  - pinpad_task18_seed001881.bag
+  - pinpad_task18_seed001882.bag
+  - pinpad_task18_seed001884.bag
+  - pinpad_task18_seed001885.bag
+  - pinpad_task18_seed001886.bag
+  - pinpad_task18_seed001889.bag
+  - pinpad_task18_seed001890.bag
+  - pinpad_task18_seed001891.bag
+  - pinpad_task18_seed001892.bag
+  - pinpad_task18_seed001893.bag
+  - pinpad_task18_seed001894.bag
+  - pinpad_task18_seed001895.bag
+  - pinpad_task18_seed001896.bag
+  - pinpad_task18_seed001897.bag
+  - pinpad_task18_seed001899.bag
+  - pinpad_task19_seed001900.bag
+  - pinpad_task19_seed001901.bag
+  - pinpad_task19_seed001902.bag
+  - pinpad_task19_seed001904.bag
+  - pinpad_task19_seed001905.bag
+  - pinpad_task19_seed001906.bag
+  - pinpad_task19_seed001907.bag
+  - pinpad_task19_seed001908.bag
+  - pinpad_task19_seed001909.bag
+  - pinpad_task19_seed001910.bag
+  - pinpad_task19_seed001913.bag
+  - pinpad_task19_seed001914.bag
+  - pinpad_task19_seed001915.bag
+  - pinpad_task19_seed001916.bag
+  - pinpad_task19_seed001917.bag
+  - pinpad_task19_seed001919.bag
+  - pinpad_task19_seed001920.bag
+  - pinpad_task19_seed001921.bag
+  - pinpad_task19_seed001922.bag
+  - pinpad_task19_seed001923.bag
+  - pinpad_task19_seed001924.bag
+  - pinpad_task19_seed001926.bag
+  - pinpad_task19_seed001927.bag
+  - pinpad_task19_seed001928.bag
+  - pinpad_task19_seed001929.bag
+  - pinpad_task19_seed001930.bag
+  - pinpad_task19_seed001931.bag
+  - pinpad_task19_seed001934.bag
+  - pinpad_task19_seed001935.bag
+  - pinpad_task19_seed001936.bag
+  - pinpad_task19_seed001937.bag
+  - pinpad_task19_seed001939.bag
+  - pinpad_task19_seed001940.bag
+  - pinpad_task19_seed001941.bag
+  - pinpad_task19_seed001942.bag
+  - pinpad_task19_seed001943.bag
+  - pinpad_task19_seed001944.bag
+  - pinpad_task19_seed001947.bag
+  - pinpad_task19_seed001948.bag
+  - pinpad_task19_seed001949.bag
+  - pinpad_task19_seed001950.bag
+  - pinpad_task19_seed001951.bag
+  - pinpad_task19_seed001952.bag
+  - pinpad_task19_seed001953.bag
+  - pinpad_task19_seed001954.bag
+  - pinpad_task19_seed001955.bag
+  - pinpad_task19_seed001957.bag
+  - pinpad_task19_seed001958.bag
+  - pinpad_task19_seed001960.bag
+  - pinpad_task19_seed001961.bag
+  - pinpad_task19_seed001962.bag
+  - pinpad_task19_seed001963.bag
+  - pinpad_task19_seed001964.bag
+  - pinpad_task19_seed001965.bag
+  - pinpad_task19_seed001966.bag
+  - pinpad_task19_seed001967.bag
+  - pinpad_task19_seed001968.bag
+  - pinpad_task19_seed001969.bag
+  - pinpad_task19_seed001970.bag
+  - pinpad_task19_seed001971.bag
+  - pinpad_task19_seed001972.bag
+  - pinpad_task19_seed001973.bag
+  - pinpad_task19_seed001974.bag
+  - pinpad_task19_seed001975.bag
+  - pinpad_task19_seed001976.bag
+  - pinpad_task19_seed001977.bag
+  - pinpad_task19_seed001979.bag
+  - pinpad_task19_seed001980.bag
+  - pinpad_task19_seed001981.bag
+  - pinpad_task19_seed001982.bag
+  - pinpad_task19_seed001983.bag
+  - pinpad_task19_seed001984.bag
+  - pinpad_task19_seed001985.bag
+  - pinpad_task19_seed001986.bag
+  - pinpad_task19_seed001987.bag
+  - pinpad_task19_seed001989.bag
+  - pinpad_task19_seed001990.bag
+  - pinpad_task19_seed001991.bag
+  - pinpad_task19_seed001992.bag
+  - pinpad_task19_seed001994.bag
+  - pinpad_task19_seed001995.bag
+  - pinpad_task19_seed001996.bag
+  - pinpad_task19_seed001997.bag
+  - pinpad_task19_seed001998.bag
+  - pinpad_task19_seed001999.bag
+  - pinpad_task20_seed002000.bag
+  - pinpad_task20_seed002001.bag
+  - pinpad_task20_seed002002.bag
+  - pinpad_task20_seed002003.bag
+  - pinpad_task20_seed002004.bag
+  - pinpad_task20_seed002005.bag
+  - pinpad_task20_seed002006.bag
+  - pinpad_task20_seed002007.bag
+  - pinpad_task20_seed002008.bag
+  - pinpad_task20_seed002010.bag
+  - pinpad_task20_seed002012.bag
+  - pinpad_task20_seed002013.bag
+  - pinpad_task20_seed002014.bag
+  - pinpad_task20_seed002016.bag
+  - pinpad_task20_seed002017.bag
+  - pinpad_task20_seed002019.bag
+  - pinpad_task20_seed002020.bag
+  - pinpad_task20_seed002021.bag
+  - pinpad_task20_seed002023.bag
+  - pinpad_task20_seed002024.bag
+  - pinpad_task20_seed002025.bag
+  - pinpad_task20_seed002026.bag
+  - pinpad_task20_seed002027.bag
+  - pinpad_task20_seed002028.bag
+  - pinpad_task20_seed002029.bag
+  - pinpad_task20_seed002030.bag
+  - pinpad_task20_seed002031.bag
+  - pinpad_task20_seed002032.bag
+  - pinpad_task20_seed002033.bag
+  - pinpad_task20_seed002034.bag
+  - pinpad_task20_seed002035.bag
+  - pinpad_task20_seed002036.bag
+  - pinpad_task20_seed002037.bag
+  - pinpad_task20_seed002038.bag
+  - pinpad_task20_seed002039.bag
+  - pinpad_task20_seed002040.bag
+  - pinpad_task20_seed002042.bag
+  - pinpad_task20_seed002043.bag
+  - pinpad_task20_seed002044.bag
+  - pinpad_task20_seed002045.bag
+  - pinpad_task20_seed002047.bag
+  - pinpad_task20_seed002048.bag
+  - pinpad_task20_seed002049.bag
+  - pinpad_task20_seed002050.bag
+  - pinpad_task20_seed002051.bag
+  - pinpad_task20_seed002052.bag
+  - pinpad_task20_seed002054.bag
+  - pinpad_task20_seed002055.bag
+  - pinpad_task20_seed002057.bag
+  - pinpad_task20_seed002058.bag
+  - pinpad_task20_seed002059.bag
+  - pinpad_task20_seed002060.bag
+  - pinpad_task20_seed002061.bag
+  - pinpad_task20_seed002062.bag
+  - pinpad_task20_seed002063.bag
+  - pinpad_task20_seed002064.bag
+  - pinpad_task20_seed002065.bag
+  - pinpad_task20_seed002066.bag
+  - pinpad_task20_seed002067.bag
+  - pinpad_task20_seed002069.bag
+  - pinpad_task20_seed002070.bag
+  - pinpad_task20_seed002071.bag
+  - pinpad_task20_seed002072.bag
+  - pinpad_task20_seed002073.bag
+  - pinpad_task20_seed002074.bag
+  - pinpad_task20_seed002075.bag
+  - pinpad_task20_seed002076.bag
+  - pinpad_task20_seed002077.bag
+  - pinpad_task20_seed002078.bag
+  - pinpad_task20_seed002079.bag
+  - pinpad_task20_seed002080.bag
+  - pinpad_task20_seed002082.bag
+  - pinpad_task20_seed002083.bag
+  - pinpad_task20_seed002084.bag
+  - pinpad_task20_seed002086.bag
+  - pinpad_task20_seed002087.bag
+  - pinpad_task20_seed002088.bag
+  - pinpad_task20_seed002090.bag
+  - pinpad_task20_seed002091.bag
+  - pinpad_task20_seed002093.bag
+  - pinpad_task20_seed002094.bag
+  - pinpad_task20_seed002095.bag
+  - pinpad_task20_seed002097.bag
+  - pinpad_task20_seed002098.bag
+  - pinpad_task20_seed002099.bag
+  - pinpad_task21_seed002100.bag
+  - pinpad_task21_seed002101.bag
+  - pinpad_task21_seed002102.bag
+  - pinpad_task21_seed002103.bag
+  - pinpad_task21_seed002104.bag
+  - pinpad_task21_seed002105.bag
+  - pinpad_task21_seed002106.bag
+  - pinpad_task21_seed002107.bag
+  - pinpad_task21_seed002108.bag
+  - pinpad_task21_seed002109.bag
+  - pinpad_task21_seed002110.bag
+  - pinpad_task21_seed002111.bag
+  - pinpad_task21_seed002113.bag
+  - pinpad_task21_seed002114.bag
+  - pinpad_task21_seed002115.bag
+  - pinpad_task21_seed002116.bag
+  - pinpad_task21_seed002117.bag
+  - pinpad_task21_seed002118.bag
+  - pinpad_task21_seed002119.bag
+  - pinpad_task21_seed002120.bag
+  - pinpad_task21_seed002121.bag
+  - pinpad_task21_seed002122.bag
+  - pinpad_task21_seed002123.bag
+  - pinpad_task21_seed002127.bag
+  - pinpad_task21_seed002129.bag
+  - pinpad_task21_seed002130.bag
+  - pinpad_task21_seed002131.bag
+  - pinpad_task21_seed002134.bag
+  - pinpad_task21_seed002135.bag
+  - pinpad_task21_seed002136.bag
+  - pinpad_task21_seed002137.bag
+  - pinpad_task21_seed002138.bag
+  - pinpad_task21_seed002139.bag
+  - pinpad_task21_seed002140.bag
+  - pinpad_task21_seed002141.bag
+  - pinpad_task21_seed002142.bag
+  - pinpad_task21_seed002144.bag
+  - pinpad_task21_seed002146.bag
+  - pinpad_task21_seed002147.bag
+  - pinpad_task21_seed002148.bag
+  - pinpad_task21_seed002149.bag
+  - pinpad_task21_seed002150.bag
+  - pinpad_task21_seed002151.bag
+  - pinpad_task21_seed002152.bag
+  - pinpad_task21_seed002153.bag
+  - pinpad_task21_seed002154.bag
+  - pinpad_task21_seed002155.bag
+  - pinpad_task21_seed002156.bag
+  - pinpad_task21_seed002157.bag
+  - pinpad_task21_seed002159.bag
+  - pinpad_task21_seed002160.bag
+  - pinpad_task21_seed002161.bag
+  - pinpad_task21_seed002162.bag
+  - pinpad_task21_seed002164.bag
+  - pinpad_task21_seed002165.bag
+  - pinpad_task21_seed002166.bag
+  - pinpad_task21_seed002167.bag
+  - pinpad_task21_seed002168.bag
+  - pinpad_task21_seed002169.bag
+  - pinpad_task21_seed002170.bag
+  - pinpad_task21_seed002171.bag
+  - pinpad_task21_seed002172.bag
+  - pinpad_task21_seed002173.bag
+  - pinpad_task21_seed002174.bag
+  - pinpad_task21_seed002176.bag
+  - pinpad_task21_seed002177.bag
+  - pinpad_task21_seed002178.bag
+  - pinpad_task21_seed002179.bag
+  - pinpad_task21_seed002180.bag
+  - pinpad_task21_seed002182.bag
+  - pinpad_task21_seed002183.bag
+  - pinpad_task21_seed002184.bag
+  - pinpad_task21_seed002185.bag
+  - pinpad_task21_seed002186.bag
+  - pinpad_task21_seed002188.bag
+  - pinpad_task21_seed002189.bag
+  - pinpad_task21_seed002190.bag
+  - pinpad_task21_seed002191.bag
+  - pinpad_task21_seed002192.bag
+  - pinpad_task21_seed002193.bag
+  - pinpad_task21_seed002194.bag
+  - pinpad_task21_seed002195.bag
+  - pinpad_task21_seed002197.bag
+  - pinpad_task21_seed002198.bag
+  - pinpad_task21_seed002199.bag
+  - pinpad_task22_seed002201.bag
+  - pinpad_task22_seed002202.bag
+  - pinpad_task22_seed002203.bag
+  - pinpad_task22_seed002204.bag
+  - pinpad_task22_seed002205.bag
+  - pinpad_task22_seed002206.bag
+  - pinpad_task22_seed002209.bag
+  - pinpad_task22_seed002210.bag
+  - pinpad_task22_seed002211.bag
+  - pinpad_task22_seed002212.bag
+  - pinpad_task22_seed002213.bag
+  - pinpad_task22_seed002214.bag
+  - pinpad_task22_seed002215.bag
+  - pinpad_task22_seed002216.bag
+  - pinpad_task22_seed002217.bag
+  - pinpad_task22_seed002218.bag
+  - pinpad_task22_seed002219.bag
+  - pinpad_task22_seed002220.bag
+  - pinpad_task22_seed002221.bag
+  - pinpad_task22_seed002222.bag
+  - pinpad_task22_seed002223.bag
+  - pinpad_task22_seed002225.bag
+  - pinpad_task22_seed002226.bag
+  - pinpad_task22_seed002227.bag
+  - pinpad_task22_seed002228.bag
+  - pinpad_task22_seed002229.bag
+  - pinpad_task22_seed002230.bag
+  - pinpad_task22_seed002231.bag
+  - pinpad_task22_seed002232.bag
+  - pinpad_task22_seed002233.bag
+  - pinpad_task22_seed002235.bag
+  - pinpad_task22_seed002236.bag
+  - pinpad_task22_seed002238.bag
+  - pinpad_task22_seed002239.bag
+  - pinpad_task22_seed002240.bag
+  - pinpad_task22_seed002241.bag
+  - pinpad_task22_seed002242.bag
+  - pinpad_task22_seed002243.bag
+  - pinpad_task22_seed002244.bag
+  - pinpad_task22_seed002246.bag
+  - pinpad_task22_seed002247.bag
+  - pinpad_task22_seed002248.bag
+  - pinpad_task22_seed002249.bag
+  - pinpad_task22_seed002250.bag
+  - pinpad_task22_seed002251.bag
+  - pinpad_task22_seed002252.bag
+  - pinpad_task22_seed002254.bag
+  - pinpad_task22_seed002255.bag
+  - pinpad_task22_seed002257.bag
+  - pinpad_task22_seed002259.bag
+  - pinpad_task22_seed002260.bag
+  - pinpad_task22_seed002261.bag
+  - pinpad_task22_seed002262.bag
+  - pinpad_task22_seed002263.bag
+  - pinpad_task22_seed002264.bag
+  - pinpad_task22_seed002265.bag
+  - pinpad_task22_seed002266.bag
+  - pinpad_task22_seed002269.bag
+  - pinpad_task22_seed002270.bag
+  - pinpad_task22_seed002271.bag
+  - pinpad_task22_seed002272.bag
+  - pinpad_task22_seed002273.bag
+  - pinpad_task22_seed002275.bag
+  - pinpad_task22_seed002277.bag
+  - pinpad_task22_seed002278.bag
+  - pinpad_task22_seed002279.bag
+  - pinpad_task22_seed002280.bag
+  - pinpad_task22_seed002282.bag
+  - pinpad_task22_seed002283.bag
+  - pinpad_task22_seed002284.bag
+  - pinpad_task22_seed002285.bag
+  - pinpad_task22_seed002286.bag
+  - pinpad_task22_seed002287.bag
+  - pinpad_task22_seed002288.bag
+  - pinpad_task22_seed002289.bag
+  - pinpad_task22_seed002290.bag
+  - pinpad_task22_seed002291.bag
+  - pinpad_task22_seed002292.bag
+  - pinpad_task22_seed002293.bag
+  - pinpad_task22_seed002294.bag
+  - pinpad_task22_seed002295.bag
+  - pinpad_task22_seed002296.bag
+  - pinpad_task22_seed002297.bag
+  - pinpad_task22_seed002298.bag
+  - pinpad_task22_seed002299.bag
+  - pinpad_task23_seed002300.bag
+  - pinpad_task23_seed002301.bag
+  - pinpad_task23_seed002302.bag
+  - pinpad_task23_seed002303.bag
+  - pinpad_task23_seed002304.bag
+  - pinpad_task23_seed002305.bag
+  - pinpad_task23_seed002306.bag
+  - pinpad_task23_seed002307.bag
+  - pinpad_task23_seed002308.bag
+  - pinpad_task23_seed002309.bag
+  - pinpad_task23_seed002310.bag
+  - pinpad_task23_seed002311.bag
+  - pinpad_task23_seed002312.bag
+  - pinpad_task23_seed002313.bag
+  - pinpad_task23_seed002314.bag
+  - pinpad_task23_seed002315.bag
+  - pinpad_task23_seed002316.bag
+  - pinpad_task23_seed002317.bag
+  - pinpad_task23_seed002318.bag
+  - pinpad_task23_seed002319.bag
+  - pinpad_task23_seed002320.bag
+  - pinpad_task23_seed002321.bag
+  - pinpad_task23_seed002322.bag
+  - pinpad_task23_seed002323.bag
+  - pinpad_task23_seed002324.bag
+  - pinpad_task23_seed002325.bag
+  - pinpad_task23_seed002326.bag
+  - pinpad_task23_seed002328.bag
+  - pinpad_task23_seed002329.bag
+  - pinpad_task23_seed002331.bag
+  - pinpad_task23_seed002332.bag
+  - pinpad_task23_seed002333.bag
+  - pinpad_task23_seed002334.bag
+  - pinpad_task23_seed002335.bag
+  - pinpad_task23_seed002337.bag
+  - pinpad_task23_seed002338.bag
+  - pinpad_task23_seed002339.bag
+  - pinpad_task23_seed002340.bag
+  - pinpad_task23_seed002341.bag
+  - pinpad_task23_seed002342.bag
+  - pinpad_task23_seed002343.bag
+  - pinpad_task23_seed002345.bag
+  - pinpad_task23_seed002346.bag
+  - pinpad_task23_seed002348.bag
+  - pinpad_task23_seed002349.bag
+  - pinpad_task23_seed002350.bag
+  - pinpad_task23_seed002351.bag
+  - pinpad_task23_seed002352.bag
+  - pinpad_task23_seed002353.bag
+  - pinpad_task23_seed002355.bag
+  - pinpad_task23_seed002356.bag
+  - pinpad_task23_seed002357.bag
+  - pinpad_task23_seed002358.bag
+  - pinpad_task23_seed002359.bag
+  - pinpad_task23_seed002360.bag
+  - pinpad_task23_seed002361.bag
+  - pinpad_task23_seed002362.bag
+  - pinpad_task23_seed002363.bag
+  - pinpad_task23_seed002365.bag
+  - pinpad_task23_seed002366.bag
+  - pinpad_task23_seed002367.bag
+  - pinpad_task23_seed002368.bag
+  - pinpad_task23_seed002369.bag
+  - pinpad_task23_seed002370.bag
+  - pinpad_task23_seed002372.bag
+  - pinpad_task23_seed002374.bag
+  - pinpad_task23_seed002375.bag
+  - pinpad_task23_seed002376.bag
+  - pinpad_task23_seed002377.bag
+  - pinpad_task23_seed002381.bag
+  - pinpad_task23_seed002382.bag
+  - pinpad_task23_seed002383.bag
+  - pinpad_task23_seed002385.bag
+  - pinpad_task23_seed002386.bag
+  - pinpad_task23_seed002387.bag
+  - pinpad_task23_seed002388.bag
+  - pinpad_task23_seed002389.bag
+  - pinpad_task23_seed002390.bag
+  - pinpad_task23_seed002393.bag
+  - pinpad_task23_seed002394.bag
+  - pinpad_task23_seed002395.bag
+  - pinpad_task23_seed002396.bag
+  - pinpad_task23_seed002397.bag
+  - pinpad_task23_seed002398.bag
+  - pinpad_task23_seed002399.bag
+  - pinpad_task24_seed002400.bag
+  - pinpad_task24_seed002401.bag
+  - pinpad_task24_seed002402.bag
+  - pinpad_task24_seed002403.bag
+  - pinpad_task24_seed002404.bag
+  - pinpad_task24_seed002405.bag
+  - pinpad_task24_seed002406.bag
+  - pinpad_task24_seed002407.bag
+  - pinpad_task24_seed002408.bag
+  - pinpad_task24_seed002409.bag
+  - pinpad_task24_seed002410.bag
+  - pinpad_task24_seed002411.bag
+  - pinpad_task24_seed002412.bag
+  - pinpad_task24_seed002413.bag
+  - pinpad_task24_seed002414.bag
+  - pinpad_task24_seed002415.bag
+  - pinpad_task24_seed002416.bag
+  - pinpad_task24_seed002417.bag
+  - pinpad_task24_seed002418.bag
+  - pinpad_task24_seed002419.bag
+  - pinpad_task24_seed002421.bag
+  - pinpad_task24_seed002422.bag
+  - pinpad_task24_seed002423.bag
+  - pinpad_task24_seed002424.bag
+  - pinpad_task24_seed002425.bag
+  - pinpad_task24_seed002426.bag
+  - pinpad_task24_seed002429.bag
+  - pinpad_task24_seed002430.bag
+  - pinpad_task24_seed002431.bag
+  - pinpad_task24_seed002432.bag
+  - pinpad_task24_seed002434.bag
+  - pinpad_task24_seed002436.bag
+  - pinpad_task24_seed002437.bag
+  - pinpad_task24_seed002438.bag
+  - pinpad_task24_seed002439.bag
+  - pinpad_task24_seed002440.bag
+  - pinpad_task24_seed002441.bag
+  - pinpad_task24_seed002442.bag
+  - pinpad_task24_seed002443.bag
+  - pinpad_task24_seed002445.bag
+  - pinpad_task24_seed002446.bag
+  - pinpad_task24_seed002447.bag
+  - pinpad_task24_seed002448.bag
+  - pinpad_task24_seed002449.bag
+  - pinpad_task24_seed002450.bag
+  - pinpad_task24_seed002451.bag
+  - pinpad_task24_seed002452.bag
+  - pinpad_task24_seed002453.bag
+  - pinpad_task24_seed002454.bag
+  - pinpad_task24_seed002455.bag
+  - pinpad_task24_seed002456.bag
+  - pinpad_task24_seed002457.bag
+  - pinpad_task24_seed002459.bag
+  - pinpad_task24_seed002460.bag
+  - pinpad_task24_seed002461.bag
+  - pinpad_task24_seed002462.bag
+  - pinpad_task24_seed002464.bag
+  - pinpad_task24_seed002465.bag
+  - pinpad_task24_seed002466.bag
+  - pinpad_task24_seed002467.bag
+  - pinpad_task24_seed002470.bag
+  - pinpad_task24_seed002471.bag
+  - pinpad_task24_seed002472.bag
+  - pinpad_task24_seed002473.bag
+  - pinpad_task24_seed002474.bag
+  - pinpad_task24_seed002476.bag
+  - pinpad_task24_seed002477.bag
+  - pinpad_task24_seed002478.bag
+  - pinpad_task24_seed002480.bag
+  - pinpad_task24_seed002482.bag
+  - pinpad_task24_seed002483.bag
+  - pinpad_task24_seed002484.bag
+  - pinpad_task24_seed002485.bag
+  - pinpad_task24_seed002486.bag
+  - pinpad_task24_seed002488.bag
+  - pinpad_task24_seed002489.bag
+  - pinpad_task24_seed002490.bag
+  - pinpad_task24_seed002491.bag
+  - pinpad_task24_seed002492.bag
+  - pinpad_task24_seed002493.bag
+  - pinpad_task24_seed002494.bag
+  - pinpad_task24_seed002495.bag
+  - pinpad_task24_seed002497.bag
+  - pinpad_task24_seed002498.bag
+  - pinpad_task24_seed002499.bag
+  - pinpad_task25_seed002500.bag
+  - pinpad_task25_seed002501.bag
+  - pinpad_task25_seed002502.bag
+  - pinpad_task25_seed002503.bag
+  - pinpad_task25_seed002504.bag
+  - pinpad_task25_seed002505.bag
+  - pinpad_task25_seed002506.bag
+  - pinpad_task25_seed002507.bag
+  - pinpad_task25_seed002508.bag
+  - pinpad_task25_seed002509.bag
+  - pinpad_task25_seed002510.bag
+  - pinpad_task25_seed002512.bag
+  - pinpad_task25_seed002513.bag
+  - pinpad_task25_seed002514.bag
+  - pinpad_task25_seed002515.bag
+  - pinpad_task25_seed002516.bag
+  - pinpad_task25_seed002517.bag
+  - pinpad_task25_seed002518.bag
+  - pinpad_task25_seed002519.bag
+  - pinpad_task25_seed002520.bag
+  - pinpad_task25_seed002521.bag
+  - pinpad_task25_seed002522.bag
+  - pinpad_task25_seed002523.bag
+  - pinpad_task25_seed002524.bag
+  - pinpad_task25_seed002525.bag
+  - pinpad_task25_seed002526.bag
+  - pinpad_task25_seed002528.bag
+  - pinpad_task25_seed002529.bag
+  - pinpad_task25_seed002530.bag
+  - pinpad_task25_seed002531.bag
+  - pinpad_task25_seed002534.bag
+  - pinpad_task25_seed002535.bag
+  - pinpad_task25_seed002536.bag
+  - pinpad_task25_seed002537.bag
+  - pinpad_task25_seed002538.bag
+  - pinpad_task25_seed002539.bag
+  - pinpad_task25_seed002540.bag
+  - pinpad_task25_seed002541.bag
+  - pinpad_task25_seed002542.bag
+  - pinpad_task25_seed002543.bag
+  - pinpad_task25_seed002544.bag
+  - pinpad_task25_seed002545.bag
+  - pinpad_task25_seed002546.bag
+  - pinpad_task25_seed002547.bag
+  - pinpad_task25_seed002548.bag
+  - pinpad_task25_seed002551.bag
+  - pinpad_task25_seed002552.bag
+  - pinpad_task25_seed002553.bag
+  - pinpad_task25_seed002554.bag
+  - pinpad_task25_seed002555.bag
+  - pinpad_task25_seed002556.bag
+  - pinpad_task25_seed002557.bag
+  - pinpad_task25_seed002558.bag
+  - pinpad_task25_seed002559.bag
+  - pinpad_task25_seed002561.bag
+  - pinpad_task25_seed002563.bag
+  - pinpad_task25_seed002564.bag
+  - pinpad_task25_seed002565.bag
+  - pinpad_task25_seed002566.bag
+  - pinpad_task25_seed002567.bag
+  - pinpad_task25_seed002570.bag
+  - pinpad_task25_seed002571.bag
+  - pinpad_task25_seed002572.bag
+  - pinpad_task25_seed002573.bag
+  - pinpad_task25_seed002574.bag
+  - pinpad_task25_seed002576.bag
+  - pinpad_task25_seed002577.bag
+  - pinpad_task25_seed002578.bag
+  - pinpad_task25_seed002579.bag
+  - pinpad_task25_seed002580.bag
+  - pinpad_task25_seed002581.bag
+  - pinpad_task25_seed002582.bag
+  - pinpad_task25_seed002583.bag
+  - pinpad_task25_seed002585.bag
+  - pinpad_task25_seed002586.bag
+  - pinpad_task25_seed002587.bag
+  - pinpad_task25_seed002588.bag
+  - pinpad_task25_seed002589.bag
+  - pinpad_task25_seed002590.bag
+  - pinpad_task25_seed002591.bag
+  - pinpad_task25_seed002592.bag
+  - pinpad_task25_seed002593.bag
+  - pinpad_task25_seed002595.bag
+  - pinpad_task25_seed002597.bag
+  - pinpad_task25_seed002598.bag
+  - pinpad_task26_seed002600.bag
+  - pinpad_task26_seed002601.bag
+  - pinpad_task26_seed002602.bag
+  - pinpad_task26_seed002603.bag
+  - pinpad_task26_seed002604.bag
+  - pinpad_task26_seed002605.bag
+  - pinpad_task26_seed002606.bag
+  - pinpad_task26_seed002607.bag
+  - pinpad_task26_seed002608.bag
+  - pinpad_task26_seed002609.bag
+  - pinpad_task26_seed002610.bag
+  - pinpad_task26_seed002611.bag
+  - pinpad_task26_seed002612.bag
+  - pinpad_task26_seed002613.bag
+  - pinpad_task26_seed002615.bag
+  - pinpad_task26_seed002616.bag
+  - pinpad_task26_seed002617.bag
+  - pinpad_task26_seed002618.bag
+  - pinpad_task26_seed002619.bag
+  - pinpad_task26_seed002620.bag
+  - pinpad_task26_seed002621.bag
+  - pinpad_task26_seed002622.bag
+  - pinpad_task26_seed002623.bag
+  - pinpad_task26_seed002624.bag
+  - pinpad_task26_seed002626.bag
+  - pinpad_task26_seed002627.bag
+  - pinpad_task26_seed002628.bag
+  - pinpad_task26_seed002629.bag
+  - pinpad_task26_seed002630.bag
+  - pinpad_task26_seed002631.bag
+  - pinpad_task26_seed002633.bag
+  - pinpad_task26_seed002634.bag
+  - pinpad_task26_seed002635.bag
+  - pinpad_task26_seed002637.bag
+  - pinpad_task26_seed002638.bag
+  - pinpad_task26_seed002639.bag
+  - pinpad_task26_seed002640.bag
+  - pinpad_task26_seed002641.bag
+  - pinpad_task26_seed002642.bag
+  - pinpad_task26_seed002645.bag
+  - pinpad_task26_seed002646.bag
+  - pinpad_task26_seed002647.bag
+  - pinpad_task26_seed002648.bag
+  - pinpad_task26_seed002649.bag
+  - pinpad_task26_seed002650.bag
+  - pinpad_task26_seed002652.bag
+  - pinpad_task26_seed002653.bag
+  - pinpad_task26_seed002654.bag
+  - pinpad_task26_seed002655.bag
+  - pinpad_task26_seed002656.bag
+  - pinpad_task26_seed002658.bag
+  - pinpad_task26_seed002659.bag
+  - pinpad_task26_seed002660.bag
+  - pinpad_task26_seed002661.bag
+  - pinpad_task26_seed002662.bag
+  - pinpad_task26_seed002663.bag
+  - pinpad_task26_seed002664.bag
+  - pinpad_task26_seed002665.bag
+  - pinpad_task26_seed002667.bag
+  - pinpad_task26_seed002669.bag
+  - pinpad_task26_seed002670.bag
+  - pinpad_task26_seed002671.bag
+  - pinpad_task26_seed002672.bag
+  - pinpad_task26_seed002673.bag
+  - pinpad_task26_seed002674.bag
+  - pinpad_task26_seed002675.bag
+  - pinpad_task26_seed002677.bag
+  - pinpad_task26_seed002678.bag
+  - pinpad_task26_seed002679.bag
+  - pinpad_task26_seed002681.bag
+  - pinpad_task26_seed002684.bag
+  - pinpad_task26_seed002685.bag
+  - pinpad_task26_seed002686.bag
+  - pinpad_task26_seed002687.bag
+  - pinpad_task26_seed002688.bag
+  - pinpad_task26_seed002689.bag
+  - pinpad_task26_seed002690.bag
+  - pinpad_task26_seed002691.bag
+  - pinpad_task26_seed002693.bag
+  - pinpad_task26_seed002694.bag
+  - pinpad_task26_seed002695.bag
+  - pinpad_task26_seed002696.bag
+  - pinpad_task26_seed002697.bag
+  - pinpad_task26_seed002698.bag
+  - pinpad_task26_seed002699.bag
+  - pinpad_task28_seed002800.bag
+  - pinpad_task28_seed002801.bag
+  - pinpad_task28_seed002803.bag
+  - pinpad_task28_seed002804.bag
+  - pinpad_task28_seed002805.bag
+  - pinpad_task28_seed002806.bag
+  - pinpad_task28_seed002808.bag
+  - pinpad_task28_seed002809.bag
+  - pinpad_task28_seed002810.bag
+  - pinpad_task28_seed002811.bag
+  - pinpad_task28_seed002812.bag
+  - pinpad_task28_seed002813.bag
+  - pinpad_task28_seed002814.bag
+  - pinpad_task28_seed002816.bag
+  - pinpad_task28_seed002817.bag
+  - pinpad_task28_seed002818.bag
+  - pinpad_task28_seed002820.bag
+  - pinpad_task28_seed002821.bag
+  - pinpad_task28_seed002822.bag
+  - pinpad_task28_seed002823.bag
+  - pinpad_task28_seed002824.bag
+  - pinpad_task28_seed002825.bag
+  - pinpad_task28_seed002826.bag
+  - pinpad_task28_seed002828.bag
+  - pinpad_task28_seed002829.bag
+  - pinpad_task28_seed002830.bag
+  - pinpad_task28_seed002832.bag
+  - pinpad_task28_seed002833.bag
+  - pinpad_task28_seed002834.bag
+  - pinpad_task28_seed002835.bag
+  - pinpad_task28_seed002837.bag
+  - pinpad_task28_seed002838.bag
+  - pinpad_task28_seed002839.bag
+  - pinpad_task28_seed002840.bag
+  - pinpad_task28_seed002841.bag
+  - pinpad_task28_seed002842.bag
+  - pinpad_task28_seed002843.bag
+  - pinpad_task28_seed002844.bag
+  - pinpad_task28_seed002845.bag
+  - pinpad_task28_seed002846.bag
+  - pinpad_task28_seed002847.bag
+  - pinpad_task28_seed002848.bag
+  - pinpad_task28_seed002849.bag
+  - pinpad_task28_seed002850.bag
+  - pinpad_task28_seed002851.bag
+  - pinpad_task28_seed002852.bag
+  - pinpad_task28_seed002853.bag
+  - pinpad_task28_seed002854.bag
+  - pinpad_task28_seed002855.bag
+  - pinpad_task28_seed002856.bag
+  - pinpad_task28_seed002857.bag
+  - pinpad_task28_seed002858.bag
+  - pinpad_task28_seed002859.bag
+  - pinpad_task28_seed002860.bag
+  - pinpad_task28_seed002861.bag
+  - pinpad_task28_seed002863.bag
+  - pinpad_task28_seed002864.bag
+  - pinpad_task28_seed002869.bag
+  - pinpad_task28_seed002870.bag
+  - pinpad_task28_seed002871.bag
+  - pinpad_task28_seed002873.bag
+  - pinpad_task28_seed002874.bag
+  - pinpad_task28_seed002875.bag
+  - pinpad_task28_seed002876.bag
+  - pinpad_task28_seed002877.bag
+  - pinpad_task28_seed002878.bag
+  - pinpad_task28_seed002879.bag
+  - pinpad_task28_seed002880.bag
+  - pinpad_task28_seed002881.bag
+  - pinpad_task28_seed002882.bag
+  - pinpad_task28_seed002883.bag
+  - pinpad_task28_seed002884.bag
+  - pinpad_task28_seed002885.bag
+  - pinpad_task28_seed002886.bag
+  - pinpad_task28_seed002887.bag
+  - pinpad_task28_seed002889.bag
+  - pinpad_task28_seed002890.bag
+  - pinpad_task28_seed002891.bag
+  - pinpad_task28_seed002893.bag
+  - pinpad_task28_seed002894.bag
+  - pinpad_task28_seed002895.bag
+  - pinpad_task28_seed002896.bag
+  - pinpad_task28_seed002897.bag
+  - pinpad_task28_seed002898.bag
+  - pinpad_task28_seed002899.bag
+  - pinpad_task29_seed002900.bag
+  - pinpad_task29_seed002901.bag
+  - pinpad_task29_seed002902.bag
+  - pinpad_task29_seed002903.bag
+  - pinpad_task29_seed002904.bag
+  - pinpad_task29_seed002905.bag
+  - pinpad_task29_seed002906.bag
+  - pinpad_task29_seed002908.bag
+  - pinpad_task29_seed002909.bag
+  - pinpad_task29_seed002911.bag
+  - pinpad_task29_seed002912.bag
+  - pinpad_task29_seed002913.bag
+  - pinpad_task29_seed002914.bag
+  - pinpad_task29_seed002915.bag
+  - pinpad_task29_seed002916.bag
+  - pinpad_task29_seed002917.bag
+  - pinpad_task29_seed002919.bag
+  - pinpad_task29_seed002920.bag
+  - pinpad_task29_seed002921.bag
+  - pinpad_task29_seed002922.bag
+  - pinpad_task29_seed002923.bag
+  - pinpad_task29_seed002925.bag
+  - pinpad_task29_seed002926.bag
+  - pinpad_task29_seed002928.bag
+  - pinpad_task29_seed002929.bag
+  - pinpad_task29_seed002931.bag
+  - pinpad_task29_seed002932.bag
+  - pinpad_task29_seed002933.bag
+  - pinpad_task29_seed002934.bag
+  - pinpad_task29_seed002935.bag
+  - pinpad_task29_seed002936.bag
+  - pinpad_task29_seed002937.bag
+  - pinpad_task29_seed002938.bag
+  - pinpad_task29_seed002939.bag
+  - pinpad_task29_seed002940.bag
+  - pinpad_task29_seed002941.bag
+  - pinpad_task29_seed002942.bag
+  - pinpad_task29_seed002943.bag
+  - pinpad_task29_seed002944.bag
+  - pinpad_task29_seed002945.bag
+  - pinpad_task29_seed002947.bag
+  - pinpad_task29_seed002948.bag
+  - pinpad_task29_seed002950.bag
+  - pinpad_task29_seed002951.bag
+  - pinpad_task29_seed002954.bag
+  - pinpad_task29_seed002955.bag
+  - pinpad_task29_seed002956.bag
+  - pinpad_task29_seed002957.bag
+  - pinpad_task29_seed002958.bag
+  - pinpad_task29_seed002959.bag
+  - pinpad_task29_seed002960.bag
+  - pinpad_task29_seed002961.bag
+  - pinpad_task29_seed002962.bag
+  - pinpad_task29_seed002963.bag
+  - pinpad_task29_seed002964.bag
+  - pinpad_task29_seed002965.bag
+  - pinpad_task29_seed002966.bag
+  - pinpad_task29_seed002967.bag
+  - pinpad_task29_seed002969.bag
+  - pinpad_task29_seed002970.bag
+  - pinpad_task29_seed002972.bag
+  - pinpad_task29_seed002973.bag
+  - pinpad_task29_seed002974.bag
+  - pinpad_task29_seed002975.bag
+  - pinpad_task29_seed002976.bag
+  - pinpad_task29_seed002977.bag
+  - pinpad_task29_seed002978.bag
+  - pinpad_task29_seed002979.bag
+  - pinpad_task29_seed002980.bag
+  - pinpad_task29_seed002981.bag
+  - pinpad_task29_seed002982.bag
+  - pinpad_task29_seed002983.bag
+  - pinpad_task29_seed002985.bag
+  - pinpad_task29_seed002986.bag
+  - pinpad_task29_seed002988.bag
+  - pinpad_task29_seed002990.bag
+  - pinpad_task29_seed002991.bag
+  - pinpad_task29_seed002992.bag
+  - pinpad_task29_seed002993.bag
+  - pinpad_task29_seed002994.bag
+  - pinpad_task29_seed002995.bag
+  - pinpad_task29_seed002996.bag
+  - pinpad_task29_seed002997.bag
+  - pinpad_task29_seed002998.bag
+  - pinpad_task29_seed002999.bag
+validation:
+  - {file: pinpad_task00_seed000001.bag, task: 0}
+  - {file: pinpad_task00_seed000002.bag, task: 0}
+  - {file: pinpad_task00_seed000013.bag, task: 0}
+  - {file: pinpad_task00_seed000025.bag, task: 0}
+  - {file: pinpad_task00_seed000031.bag, task: 0}
+  - {file: pinpad_task00_seed000049.bag, task: 0}
+  - {file: pinpad_task00_seed000052.bag, task: 0}
+  - {file: pinpad_task00_seed000059.bag, task: 0}
+  - {file: pinpad_task00_seed000088.bag, task: 0}
+  - {file: pinpad_task00_seed000092.bag, task: 0}
+  - {file: pinpad_task01_seed000134.bag, task: 1}
+  - {file: pinpad_task01_seed000137.bag, task: 1}
+  - {file: pinpad_task01_seed000143.bag, task: 1}
+  - {file: pinpad_task01_seed000163.bag, task: 1}
+  - {file: pinpad_task01_seed000167.bag, task: 1}
+  - {file: pinpad_task01_seed000169.bag, task: 1}
+  - {file: pinpad_task01_seed000170.bag, task: 1}
+  - {file: pinpad_task01_seed000172.bag, task: 1}
+  - {file: pinpad_task01_seed000177.bag, task: 1}
+  - {file: pinpad_task01_seed000193.bag, task: 1}
+  - {file: pinpad_task03_seed000308.bag, task: 3}
+  - {file: pinpad_task03_seed000322.bag, task: 3}
+  - {file: pinpad_task03_seed000328.bag, task: 3}
+  - {file: pinpad_task03_seed000329.bag, task: 3}
+  - {file: pinpad_task03_seed000330.bag, task: 3}
+  - {file: pinpad_task03_seed000343.bag, task: 3}
+  - {file: pinpad_task03_seed000348.bag, task: 3}
+  - {file: pinpad_task03_seed000354.bag, task: 3}
+  - {file: pinpad_task03_seed000359.bag, task: 3}
+  - {file: pinpad_task03_seed000386.bag, task: 3}
+  - {file: pinpad_task04_seed000407.bag, task: 4}
+  - {file: pinpad_task04_seed000416.bag, task: 4}
+  - {file: pinpad_task04_seed000433.bag, task: 4}
+  - {file: pinpad_task04_seed000439.bag, task: 4}
+  - {file: pinpad_task04_seed000443.bag, task: 4}
+  - {file: pinpad_task04_seed000455.bag, task: 4}
+  - {file: pinpad_task04_seed000479.bag, task: 4}
+  - {file: pinpad_task04_seed000481.bag, task: 4}
+  - {file: pinpad_task04_seed000482.bag, task: 4}
+  - {file: pinpad_task04_seed000483.bag, task: 4}
+  - {file: pinpad_task05_seed000500.bag, task: 5}
+  - {file: pinpad_task05_seed000506.bag, task: 5}
+  - {file: pinpad_task05_seed000508.bag, task: 5}
+  - {file: pinpad_task05_seed000517.bag, task: 5}
+  - {file: pinpad_task05_seed000519.bag, task: 5}
+  - {file: pinpad_task05_seed000525.bag, task: 5}
+  - {file: pinpad_task05_seed000550.bag, task: 5}
+  - {file: pinpad_task05_seed000559.bag, task: 5}
+  - {file: pinpad_task05_seed000586.bag, task: 5}
+  - {file: pinpad_task05_seed000598.bag, task: 5}
+  - {file: pinpad_task06_seed000617.bag, task: 6}
+  - {file: pinpad_task06_seed000626.bag, task: 6}
+  - {file: pinpad_task06_seed000637.bag, task: 6}
+  - {file: pinpad_task06_seed000646.bag, task: 6}
+  - {file: pinpad_task06_seed000651.bag, task: 6}
+  - {file: pinpad_task06_seed000676.bag, task: 6}
+  - {file: pinpad_task06_seed000684.bag, task: 6}
+  - {file: pinpad_task06_seed000690.bag, task: 6}
+  - {file: pinpad_task06_seed000693.bag, task: 6}
+  - {file: pinpad_task06_seed000697.bag, task: 6}
+  - {file: pinpad_task07_seed000715.bag, task: 7}
+  - {file: pinpad_task07_seed000719.bag, task: 7}
+  - {file: pinpad_task07_seed000725.bag, task: 7}
+  - {file: pinpad_task07_seed000732.bag, task: 7}
+  - {file: pinpad_task07_seed000755.bag, task: 7}
+  - {file: pinpad_task07_seed000770.bag, task: 7}
+  - {file: pinpad_task07_seed000777.bag, task: 7}
+  - {file: pinpad_task07_seed000784.bag, task: 7}
+  - {file: pinpad_task07_seed000791.bag, task: 7}
+  - {file: pinpad_task07_seed000794.bag, task: 7}
+  - {file: pinpad_task08_seed000806.bag, task: 8}
+  - {file: pinpad_task08_seed000812.bag, task: 8}
+  - {file: pinpad_task08_seed000828.bag, task: 8}
+  - {file: pinpad_task08_seed000843.bag, task: 8}
+  - {file: pinpad_task08_seed000845.bag, task: 8}
+  - {file: pinpad_task08_seed000848.bag, task: 8}
+  - {file: pinpad_task08_seed000849.bag, task: 8}
+  - {file: pinpad_task08_seed000859.bag, task: 8}
+  - {file: pinpad_task08_seed000865.bag, task: 8}
+  - {file: pinpad_task08_seed000885.bag, task: 8}
+  - {file: pinpad_task10_seed001001.bag, task: 10}
+  - {file: pinpad_task10_seed001003.bag, task: 10}
+  - {file: pinpad_task10_seed001007.bag, task: 10}
+  - {file: pinpad_task10_seed001019.bag, task: 10}
+  - {file: pinpad_task10_seed001035.bag, task: 10}
+  - {file: pinpad_task10_seed001069.bag, task: 10}
+  - {file: pinpad_task10_seed001070.bag, task: 10}
+  - {file: pinpad_task10_seed001075.bag, task: 10}
+  - {file: pinpad_task10_seed001085.bag, task: 10}
+  - {file: pinpad_task10_seed001096.bag, task: 10}
+  - {file: pinpad_task11_seed001100.bag, task: 11}
+  - {file: pinpad_task11_seed001109.bag, task: 11}
+  - {file: pinpad_task11_seed001110.bag, task: 11}
+  - {file: pinpad_task11_seed001120.bag, task: 11}
+  - {file: pinpad_task11_seed001133.bag, task: 11}
+  - {file: pinpad_task11_seed001138.bag, task: 11}
+  - {file: pinpad_task11_seed001145.bag, task: 11}
+  - {file: pinpad_task11_seed001152.bag, task: 11}
+  - {file: pinpad_task11_seed001165.bag, task: 11}
+  - {file: pinpad_task11_seed001168.bag, task: 11}
+  - {file: pinpad_task12_seed001200.bag, task: 12}
+  - {file: pinpad_task12_seed001218.bag, task: 12}
+  - {file: pinpad_task12_seed001224.bag, task: 12}
+  - {file: pinpad_task12_seed001233.bag, task: 12}
+  - {file: pinpad_task12_seed001243.bag, task: 12}
+  - {file: pinpad_task12_seed001246.bag, task: 12}
+  - {file: pinpad_task12_seed001260.bag, task: 12}
+  - {file: pinpad_task12_seed001287.bag, task: 12}
+  - {file: pinpad_task12_seed001289.bag, task: 12}
+  - {file: pinpad_task12_seed001299.bag, task: 12}
+  - {file: pinpad_task13_seed001303.bag, task: 13}
+  - {file: pinpad_task13_seed001338.bag, task: 13}
+  - {file: pinpad_task13_seed001343.bag, task: 13}
+  - {file: pinpad_task13_seed001357.bag, task: 13}
+  - {file: pinpad_task13_seed001360.bag, task: 13}
+  - {file: pinpad_task13_seed001364.bag, task: 13}
+  - {file: pinpad_task13_seed001372.bag, task: 13}
+  - {file: pinpad_task13_seed001375.bag, task: 13}
+  - {file: pinpad_task13_seed001380.bag, task: 13}
+  - {file: pinpad_task13_seed001387.bag, task: 13}
+  - {file: pinpad_task14_seed001413.bag, task: 14}
+  - {file: pinpad_task14_seed001414.bag, task: 14}
+  - {file: pinpad_task14_seed001415.bag, task: 14}
+  - {file: pinpad_task14_seed001427.bag, task: 14}
+  - {file: pinpad_task14_seed001435.bag, task: 14}
+  - {file: pinpad_task14_seed001448.bag, task: 14}
+  - {file: pinpad_task14_seed001462.bag, task: 14}
+  - {file: pinpad_task14_seed001463.bag, task: 14}
+  - {file: pinpad_task14_seed001469.bag, task: 14}
+  - {file: pinpad_task14_seed001473.bag, task: 14}
+  - {file: pinpad_task15_seed001509.bag, task: 15}
+  - {file: pinpad_task15_seed001522.bag, task: 15}
+  - {file: pinpad_task15_seed001524.bag, task: 15}
+  - {file: pinpad_task15_seed001527.bag, task: 15}
+  - {file: pinpad_task15_seed001530.bag, task: 15}
+  - {file: pinpad_task15_seed001532.bag, task: 15}
+  - {file: pinpad_task15_seed001543.bag, task: 15}
+  - {file: pinpad_task15_seed001553.bag, task: 15}
+  - {file: pinpad_task15_seed001581.bag, task: 15}
+  - {file: pinpad_task15_seed001599.bag, task: 15}
+  - {file: pinpad_task17_seed001701.bag, task: 17}
+  - {file: pinpad_task17_seed001706.bag, task: 17}
+  - {file: pinpad_task17_seed001736.bag, task: 17}
+  - {file: pinpad_task17_seed001740.bag, task: 17}
+  - {file: pinpad_task17_seed001747.bag, task: 17}
+  - {file: pinpad_task17_seed001760.bag, task: 17}
+  - {file: pinpad_task17_seed001775.bag, task: 17}
+  - {file: pinpad_task17_seed001783.bag, task: 17}
+  - {file: pinpad_task17_seed001784.bag, task: 17}
+  - {file: pinpad_task17_seed001798.bag, task: 17}
+  - {file: pinpad_task18_seed001814.bag, task: 18}
+  - {file: pinpad_task18_seed001827.bag, task: 18}
+  - {file: pinpad_task18_seed001830.bag, task: 18}
+  - {file: pinpad_task18_seed001841.bag, task: 18}
+  - {file: pinpad_task18_seed001865.bag, task: 18}
+  - {file: pinpad_task18_seed001867.bag, task: 18}
+  - {file: pinpad_task18_seed001868.bag, task: 18}
+  - {file: pinpad_task18_seed001875.bag, task: 18}
+  - {file: pinpad_task18_seed001879.bag, task: 18}
+  - {file: pinpad_task18_seed001898.bag, task: 18}
+  - {file: pinpad_task19_seed001911.bag, task: 19}
+  - {file: pinpad_task19_seed001918.bag, task: 19}
+  - {file: pinpad_task19_seed001925.bag, task: 19}
+  - {file: pinpad_task19_seed001932.bag, task: 19}
+  - {file: pinpad_task19_seed001933.bag, task: 19}
+  - {file: pinpad_task19_seed001945.bag, task: 19}
+  - {file: pinpad_task19_seed001946.bag, task: 19}
+  - {file: pinpad_task19_seed001956.bag, task: 19}
+  - {file: pinpad_task19_seed001978.bag, task: 19}
+  - {file: pinpad_task19_seed001993.bag, task: 19}
+  - {file: pinpad_task20_seed002009.bag, task: 20}
+  - {file: pinpad_task20_seed002011.bag, task: 20}
+  - {file: pinpad_task20_seed002015.bag, task: 20}
+  - {file: pinpad_task20_seed002018.bag, task: 20}
+  - {file: pinpad_task20_seed002046.bag, task: 20}
+  - {file: pinpad_task20_seed002056.bag, task: 20}
+  - {file: pinpad_task20_seed002068.bag, task: 20}
+  - {file: pinpad_task20_seed002085.bag, task: 20}
+  - {file: pinpad_task20_seed002089.bag, task: 20}
+  - {file: pinpad_task20_seed002092.bag, task: 20}
+  - {file: pinpad_task21_seed002112.bag, task: 21}
+  - {file: pinpad_task21_seed002125.bag, task: 21}
+  - {file: pinpad_task21_seed002126.bag, task: 21}
+  - {file: pinpad_task21_seed002128.bag, task: 21}
+  - {file: pinpad_task21_seed002132.bag, task: 21}
+  - {file: pinpad_task21_seed002145.bag, task: 21}
+  - {file: pinpad_task21_seed002158.bag, task: 21}
+  - {file: pinpad_task21_seed002175.bag, task: 21}
+  - {file: pinpad_task21_seed002181.bag, task: 21}
+  - {file: pinpad_task21_seed002196.bag, task: 21}
+  - {file: pinpad_task22_seed002200.bag, task: 22}
+  - {file: pinpad_task22_seed002207.bag, task: 22}
+  - {file: pinpad_task22_seed002237.bag, task: 22}
+  - {file: pinpad_task22_seed002245.bag, task: 22}
+  - {file: pinpad_task22_seed002258.bag, task: 22}
+  - {file: pinpad_task22_seed002267.bag, task: 22}
+  - {file: pinpad_task22_seed002268.bag, task: 22}
+  - {file: pinpad_task22_seed002274.bag, task: 22}
+  - {file: pinpad_task22_seed002276.bag, task: 22}
+  - {file: pinpad_task22_seed002281.bag, task: 22}
+  - {file: pinpad_task23_seed002330.bag, task: 23}
+  - {file: pinpad_task23_seed002336.bag, task: 23}
+  - {file: pinpad_task23_seed002344.bag, task: 23}
+  - {file: pinpad_task23_seed002347.bag, task: 23}
+  - {file: pinpad_task23_seed002354.bag, task: 23}
+  - {file: pinpad_task23_seed002364.bag, task: 23}
+  - {file: pinpad_task23_seed002371.bag, task: 23}
+  - {file: pinpad_task23_seed002384.bag, task: 23}
+  - {file: pinpad_task23_seed002391.bag, task: 23}
+  - {file: pinpad_task23_seed002392.bag, task: 23}
+  - {file: pinpad_task24_seed002420.bag, task: 24}
+  - {file: pinpad_task24_seed002428.bag, task: 24}
+  - {file: pinpad_task24_seed002433.bag, task: 24}
+  - {file: pinpad_task24_seed002444.bag, task: 24}
+  - {file: pinpad_task24_seed002458.bag, task: 24}
+  - {file: pinpad_task24_seed002468.bag, task: 24}
+  - {file: pinpad_task24_seed002469.bag, task: 24}
+  - {file: pinpad_task24_seed002479.bag, task: 24}
+  - {file: pinpad_task24_seed002481.bag, task: 24}
+  - {file: pinpad_task24_seed002487.bag, task: 24}
+  - {file: pinpad_task25_seed002511.bag, task: 25}
+  - {file: pinpad_task25_seed002527.bag, task: 25}
+  - {file: pinpad_task25_seed002549.bag, task: 25}
+  - {file: pinpad_task25_seed002550.bag, task: 25}
+  - {file: pinpad_task25_seed002560.bag, task: 25}
+  - {file: pinpad_task25_seed002562.bag, task: 25}
+  - {file: pinpad_task25_seed002568.bag, task: 25}
+  - {file: pinpad_task25_seed002575.bag, task: 25}
+  - {file: pinpad_task25_seed002584.bag, task: 25}
+  - {file: pinpad_task25_seed002596.bag, task: 25}
+  - {file: pinpad_task26_seed002625.bag, task: 26}
+  - {file: pinpad_task26_seed002636.bag, task: 26}
+  - {file: pinpad_task26_seed002644.bag, task: 26}
+  - {file: pinpad_task26_seed002651.bag, task: 26}
+  - {file: pinpad_task26_seed002657.bag, task: 26}
+  - {file: pinpad_task26_seed002666.bag, task: 26}
+  - {file: pinpad_task26_seed002668.bag, task: 26}
+  - {file: pinpad_task26_seed002676.bag, task: 26}
+  - {file: pinpad_task26_seed002680.bag, task: 26}
+  - {file: pinpad_task26_seed002683.bag, task: 26}
+  - {file: pinpad_task28_seed002802.bag, task: 28}
+  - {file: pinpad_task28_seed002807.bag, task: 28}
+  - {file: pinpad_task28_seed002815.bag, task: 28}
+  - {file: pinpad_task28_seed002831.bag, task: 28}
+  - {file: pinpad_task28_seed002862.bag, task: 28}
+  - {file: pinpad_task28_seed002865.bag, task: 28}
+  - {file: pinpad_task28_seed002866.bag, task: 28}
+  - {file: pinpad_task28_seed002868.bag, task: 28}
+  - {file: pinpad_task28_seed002872.bag, task: 28}
+  - {file: pinpad_task28_seed002888.bag, task: 28}
+  - {file: pinpad_task29_seed002924.bag, task: 29}
+  - {file: pinpad_task29_seed002927.bag, task: 29}
+  - {file: pinpad_task29_seed002930.bag, task: 29}
+  - {file: pinpad_task29_seed002946.bag, task: 29}
+  - {file: pinpad_task29_seed002949.bag, task: 29}
+  - {file: pinpad_task29_seed002952.bag, task: 29}
+  - {file: pinpad_task29_seed002953.bag, task: 29}
+  - {file: pinpad_task29_seed002968.bag, task: 29}
+  - {file: pinpad_task29_seed002987.bag, task: 29}
+  - {file: pinpad_task29_seed002989.bag, task: 29}
+held_out:
+  - {file: pinpad_task02_seed000200.bag, task: 2}
+  - {file: pinpad_task02_seed000201.bag, task: 2}
+  - {file: pinpad_task02_seed000202.bag, task: 2}
+  - {file: pinpad_task02_seed000203.bag, task: 2}
+  - {file: pinpad_task02_seed000204.bag, task: 2}
+  - {file: pinpad_task02_seed000205.bag, task: 2}
+  - {file: pinpad_task02_seed000206.bag, task: 2}
+  - {file: pinpad_task02_seed000207.bag, task: 2}
+  - {file: pinpad_task02_seed000208.bag, task: 2}
+  - {file: pinpad_task02_seed000209.bag, task: 2}
+  - {file: pinpad_task02_seed000210.bag, task: 2}
+  - {file: pinpad_task02_seed000211.bag, task: 2}
+  - {file: pinpad_task02_seed000212.bag, task: 2}
+  - {file: pinpad_task02_seed000213.bag, task: 2}
+  - {file: pinpad_task02_seed000214.bag, task: 2}
+  - {file: pinpad_task02_seed000215.bag, task: 2}
+  - {file: pinpad_task02_seed000216.bag, task: 2}
+  - {file: pinpad_task02_seed000217.bag, task: 2}
+  - {file: pinpad_task02_seed000218.bag, task: 2}
+  - {file: pinpad_task02_seed000219.bag, task: 2}
+  - {file: pinpad_task02_seed000220.bag, task: 2}
+  - {file: pinpad_task02_seed000221.bag, task: 2}
+  - {file: pinpad_task02_seed000222.bag, task: 2}
+  - {file: pinpad_task02_seed000223.bag, task: 2}
+  - {file: pinpad_task02_seed000224.bag, task: 2}
+  - {file: pinpad_task02_seed000225.bag, task: 2}
+  - {file: pinpad_task02_seed000226.bag, task: 2}
+  - {file: pinpad_task02_seed000227.bag, task: 2}
+  - {file: pinpad_task02_seed000228.bag, task: 2}
+  - {file: pinpad_task02_seed000229.bag, task: 2}
+  - {file: pinpad_task02_seed000230.bag, task: 2}
+  - {file: pinpad_task02_seed000231.bag, task: 2}
+  - {file: pinpad_task02_seed000232.bag, task: 2}
+  - {file: pinpad_task02_seed000233.bag, task: 2}
+  - {file: pinpad_task02_seed000234.bag, task: 2}
+  - {file: pinpad_task02_seed000235.bag, task: 2}
+  - {file: pinpad_task02_seed000236.bag, task: 2}
+  - {file: pinpad_task02_seed000237.bag, task: 2}
+  - {file: pinpad_task02_seed000238.bag, task: 2}
+  - {file: pinpad_task02_seed000239.bag, task: 2}
+  - {file: pinpad_task02_seed000240.bag, task: 2}
+  - {file: pinpad_task02_seed000241.bag, task: 2}
+  - {file: pinpad_task02_seed000242.bag, task: 2}
+  - {file: pinpad_task02_seed000243.bag, task: 2}
+  - {file: pinpad_task02_seed000244.bag, task: 2}
+  - {file: pinpad_task02_seed000245.bag, task: 2}
+  - {file: pinpad_task02_seed000246.bag, task: 2}
+  - {file: pinpad_task02_seed000247.bag, task: 2}
+  - {file: pinpad_task02_seed000248.bag, task: 2}
+  - {file: pinpad_task02_seed000249.bag, task: 2}
+  - {file: pinpad_task02_seed000250.bag, task: 2}
+  - {file: pinpad_task02_seed000251.bag, task: 2}
+  - {file: pinpad_task02_seed000252.bag, task: 2}
+  - {file: pinpad_task02_seed000253.bag, task: 2}
+  - {file: pinpad_task02_seed000254.bag, task: 2}
+  - {file: pinpad_task02_seed000255.bag, task: 2}
+  - {file: pinpad_task02_seed000256.bag, task: 2}
+  - {file: pinpad_task02_seed000257.bag, task: 2}
+  - {file: pinpad_task02_seed000258.bag, task: 2}
+  - {file: pinpad_task02_seed000259.bag, task: 2}
+  - {file: pinpad_task02_seed000260.bag, task: 2}
+  - {file: pinpad_task02_seed000261.bag, task: 2}
+  - {file: pinpad_task02_seed000262.bag, task: 2}
+  - {file: pinpad_task02_seed000263.bag, task: 2}
+  - {file: pinpad_task02_seed000264.bag, task: 2}
+  - {file: pinpad_task02_seed000265.bag, task: 2}
+  - {file: pinpad_task02_seed000266.bag, task: 2}
+  - {file: pinpad_task02_seed000267.bag, task: 2}
+  - {file: pinpad_task02_seed000268.bag, task: 2}
+  - {file: pinpad_task02_seed000269.bag, task: 2}
+  - {file: pinpad_task02_seed000270.bag, task: 2}
+  - {file: pinpad_task02_seed000271.bag, task: 2}
+  - {file: pinpad_task02_seed000272.bag, task: 2}
+  - {file: pinpad_task02_seed000273.bag, task: 2}
+  - {file: pinpad_task02_seed000274.bag, task: 2}
+  - {file: pinpad_task02_seed000275.bag, task: 2}
+  - {file: pinpad_task02_seed000276.bag, task: 2}
+  - {file: pinpad_task02_seed000277.bag, task: 2}
+  - {file: pinpad_task02_seed000278.bag, task: 2}
+  - {file: pinpad_task02_seed000279.bag, task: 2}
+  - {file: pinpad_task02_seed000280.bag, task: 2}
+  - {file: pinpad_task02_seed000281.bag, task: 2}
+  - {file: pinpad_task02_seed000282.bag, task: 2}
+  - {file: pinpad_task02_seed000283.bag, task: 2}
+  - {file: pinpad_task02_seed000284.bag, task: 2}
+  - {file: pinpad_task02_seed000285.bag, task: 2}
+  - {file: pinpad_task02_seed000286.bag, task: 2}
+  - {file: pinpad_task02_seed000287.bag, task: 2}
+  - {file: pinpad_task02_seed000288.bag, task: 2}
+  - {file: pinpad_task02_seed000289.bag, task: 2}
+  - {file: pinpad_task02_seed000290.bag, task: 2}
+  - {file: pinpad_task02_seed000291.bag, task: 2}
+  - {file: pinpad_task02_seed000292.bag, task: 2}
+  - {file: pinpad_task02_seed000293.bag, task: 2}
+  - {file: pinpad_task02_seed000294.bag, task: 2}
+  - {file: pinpad_task02_seed000295.bag, task: 2}
+  - {file: pinpad_task02_seed000296.bag, task: 2}
+  - {file: pinpad_task02_seed000297.bag, task: 2}
+  - {file: pinpad_task02_seed000298.bag, task: 2}
+  - {file: pinpad_task02_seed000299.bag, task: 2}
+  - {file: pinpad_task09_seed000900.bag, task: 9}
+  - {file: pinpad_task09_seed000901.bag, task: 9}
+  - {file: pinpad_task09_seed000902.bag, task: 9}
+  - {file: pinpad_task09_seed000903.bag, task: 9}
+  - {file: pinpad_task09_seed000904.bag, task: 9}
+  - {file: pinpad_task09_seed000905.bag, task: 9}
+  - {file: pinpad_task09_seed000906.bag, task: 9}
+  - {file: pinpad_task09_seed000907.bag, task: 9}
+  - {file: pinpad_task09_seed000908.bag, task: 9}
+  - {file: pinpad_task09_seed000909.bag, task: 9}
+  - {file: pinpad_task09_seed000910.bag, task: 9}
+  - {file: pinpad_task09_seed000911.bag, task: 9}
+  - {file: pinpad_task09_seed000912.bag, task: 9}
+  - {file: pinpad_task09_seed000913.bag, task: 9}
+  - {file: pinpad_task09_seed000914.bag, task: 9}
+  - {file: pinpad_task09_seed000915.bag, task: 9}
+  - {file: pinpad_task09_seed000916.bag, task: 9}
+  - {file: pinpad_task09_seed000917.bag, task: 9}
+  - {file: pinpad_task09_seed000918.bag, task: 9}
+  - {file: pinpad_task09_seed000919.bag, task: 9}
+  - {file: pinpad_task09_seed000920.bag, task: 9}
+  - {file: pinpad_task09_seed000921.bag, task: 9}
+  - {file: pinpad_task09_seed000922.bag, task: 9}
+  - {file: pinpad_task09_seed000923.bag, task: 9}
+  - {file: pinpad_task09_seed000924.bag, task: 9}
+  - {file: pinpad_task09_seed000925.bag, task: 9}
+  - {file: pinpad_task09_seed000926.bag, task: 9}
+  - {file: pinpad_task09_seed000927.bag, task: 9}
+  - {file: pinpad_task09_seed000928.bag, task: 9}
+  - {file: pinpad_task09_seed000929.bag, task: 9}
+  - {file: pinpad_task09_seed000930.bag, task: 9}
+  - {file: pinpad_task09_seed000931.bag, task: 9}
+  - {file: pinpad_task09_seed000932.bag, task: 9}
+  - {file: pinpad_task09_seed000933.bag, task: 9}
+  - {file: pinpad_task09_seed000934.bag, task: 9}
+  - {file: pinpad_task09_seed000935.bag, task: 9}
+  - {file: pinpad_task09_seed000936.bag, task: 9}
+  - {file: pinpad_task09_seed000937.bag, task: 9}
+  - {file: pinpad_task09_seed000938.bag, task: 9}
+  - {file: pinpad_task09_seed000939.bag, task: 9}
+  - {file: pinpad_task09_seed000940.bag, task: 9}
+  - {file: pinpad_task09_seed000941.bag, task: 9}
+  - {file: pinpad_task09_seed000942.bag, task: 9}
+  - {file: pinpad_task09_seed000943.bag, task: 9}
+  - {file: pinpad_task09_seed000944.bag, task: 9}
+  - {file: pinpad_task09_seed000945.bag, task: 9}
+  - {file: pinpad_task09_seed000946.bag, task: 9}
+  - {file: pinpad_task09_seed000947.bag, task: 9}
+  - {file: pinpad_task09_seed000948.bag, task: 9}
+  - {file: pinpad_task09_seed000949.bag, task: 9}
+  - {file: pinpad_task09_seed000950.bag, task: 9}
+  - {file: pinpad_task09_seed000951.bag, task: 9}
+  - {file: pinpad_task09_seed000952.bag, task: 9}
+  - {file: pinpad_task09_seed000953.bag, task: 9}
+  - {file: pinpad_task09_seed000954.bag, task: 9}
+  - {file: pinpad_task09_seed000955.bag, task: 9}
+  - {file: pinpad_task09_seed000956.bag, task: 9}
+  - {file: pinpad_task09_seed000957.bag, task: 9}
+  - {file: pinpad_task09_seed000958.bag, task: 9}
+  - {file: pinpad_task09_seed000959.bag, task: 9}
+  - {file: pinpad_task09_seed000960.bag, task: 9}
+  - {file: pinpad_task09_seed000961.bag, task: 9}
+  - {file: pinpad_task09_seed000962.bag, task: 9}
+  - {file: pinpad_task09_seed000963.bag, task: 9}
+  - {file: pinpad_task09_seed000964.bag, task: 9}
+  - {file: pinpad_task09_seed000965.bag, task: 9}
+  - {file: pinpad_task09_seed000966.bag, task: 9}
+  - {file: pinpad_task09_seed000967.bag, task: 9}
+  - {file: pinpad_task09_seed000968.bag, task: 9}
+  - {file: pinpad_task09_seed000969.bag, task: 9}
+  - {file: pinpad_task09_seed000970.bag, task: 9}
+  - {file: pinpad_task09_seed000971.bag, task: 9}
+  - {file: pinpad_task09_seed000972.bag, task: 9}
+  - {file: pinpad_task09_seed000973.bag, task: 9}
+  - {file: pinpad_task09_seed000974.bag, task: 9}
+  - {file: pinpad_task09_seed000975.bag, task: 9}
+  - {file: pinpad_task09_seed000976.bag, task: 9}
+  - {file: pinpad_task09_seed000977.bag, task: 9}
+  - {file: pinpad_task09_seed000978.bag, task: 9}
+  - {file: pinpad_task09_seed000979.bag, task: 9}
+  - {file: pinpad_task09_seed000980.bag, task: 9}
+  - {file: pinpad_task09_seed000981.bag, task: 9}
+  - {file: pinpad_task09_seed000982.bag, task: 9}
+  - {file: pinpad_task09_seed000983.bag, task: 9}
+  - {file: pinpad_task09_seed000984.bag, task: 9}
+  - {file: pinpad_task09_seed000985.bag, task: 9}
+  - {file: pinpad_task09_seed000986.bag, task: 9}
+  - {file: pinpad_task09_seed000987.bag, task: 9}
+  - {file: pinpad_task09_seed000988.bag, task: 9}
+  - {file: pinpad_task09_seed000989.bag, task: 9}
+  - {file: pinpad_task09_seed000990.bag, task: 9}
+  - {file: pinpad_task09_seed000991.bag, task: 9}
+  - {file: pinpad_task09_seed000992.bag, task: 9}
+  - {file: pinpad_task09_seed000993.bag, task: 9}
+  - {file: pinpad_task09_seed000994.bag, task: 9}
+  - {file: pinpad_task09_seed000995.bag, task: 9}
+  - {file: pinpad_task09_seed000996.bag, task: 9}
+  - {file: pinpad_task09_seed000997.bag, task: 9}
+  - {file: pinpad_task09_seed000998.bag, task: 9}
+  - {file: pinpad_task09_seed000999.bag, task: 9}
+  - {file: pinpad_task16_seed001600.bag, task: 16}
+  - {file: pinpad_task16_seed001601.bag, task: 16}
+  - {file: pinpad_task16_seed001602.bag, task: 16}
+  - {file: pinpad_task16_seed001603.bag, task: 16}
+  - {file: pinpad_task16_seed001604.bag, task: 16}
+  - {file: pinpad_task16_seed001605.bag, task: 16}
+  - {file: pinpad_task16_seed001606.bag, task: 16}
+  - {file: pinpad_task16_seed001607.bag, task: 16}
+  - {file: pinpad_task16_seed001608.bag, task: 16}
+  - {file: pinpad_task16_seed001609.bag, task: 16}
+  - {file: pinpad_task16_seed001610.bag, task: 16}
+  - {file: pinpad_task16_seed001611.bag, task: 16}
+  - {file: pinpad_task16_seed001612.bag, task: 16}
+  - {file: pinpad_task16_seed001613.bag, task: 16}
+  - {file: pinpad_task16_seed001614.bag, task: 16}
+  - {file: pinpad_task16_seed001615.bag, task: 16}
+  - {file: pinpad_task16_seed001616.bag, task: 16}
+  - {file: pinpad_task16_seed001617.bag, task: 16}
+  - {file: pinpad_task16_seed001618.bag, task: 16}
+  - {file: pinpad_task16_seed001619.bag, task: 16}
+  - {file: pinpad_task16_seed001620.bag, task: 16}
+  - {file: pinpad_task16_seed001621.bag, task: 16}
+  - {file: pinpad_task16_seed001622.bag, task: 16}
+  - {file: pinpad_task16_seed001623.bag, task: 16}
+  - {file: pinpad_task16_seed001624.bag, task: 16}
+  - {file: pinpad_task16_seed001625.bag, task: 16}
+  - {file: pinpad_task16_seed001626.bag, task: 16}
+  - {file: pinpad_task16_seed001627.bag, task: 16}
+  - {file: pinpad_task16_seed001628.bag, task: 16}
+  - {file: pinpad_task16_seed001629.bag, task: 16}
+  - {file: pinpad_task16_seed001630.bag, task: 16}
+  - {file: pinpad_task16_seed001631.bag, task: 16}
+  - {file: pinpad_task16_seed001632.bag, task: 16}
+  - {file: pinpad_task16_seed001633.bag, task: 16}
+  - {file: pinpad_task16_seed001634.bag, task: 16}
+  - {file: pinpad_task16_seed001635.bag, task: 16}
+  - {file: pinpad_task16_seed001636.bag, task: 16}
+  - {file: pinpad_task16_seed001637.bag, task: 16}
+  - {file: pinpad_task16_seed001638.bag, task: 16}
+  - {file: pinpad_task16_seed001639.bag, task: 16}
+  - {file: pinpad_task16_seed001640.bag, task: 16}
+  - {file: pinpad_task16_seed001641.bag, task: 16}
+  - {file: pinpad_task16_seed001642.bag, task: 16}
+  - {file: pinpad_task16_seed001643.bag, task: 16}
+  - {file: pinpad_task16_seed001644.bag, task: 16}
+  - {file: pinpad_task16_seed001645.bag, task: 16}
+  - {file: pinpad_task16_seed001646.bag, task: 16}
+  - {file: pinpad_task16_seed001647.bag, task: 16}
+  - {file: pinpad_task16_seed001648.bag, task: 16}
+  - {file: pinpad_task16_seed001649.bag, task: 16}
+  - {file: pinpad_task16_seed001650.bag, task: 16}
+  - {file: pinpad_task16_seed001651.bag, task: 16}
+  - {file: pinpad_task16_seed001652.bag, task: 16}
+  - {file: pinpad_task16_seed001653.bag, task: 16}
+  - {file: pinpad_task16_seed001654.bag, task: 16}
+  - {file: pinpad_task16_seed001655.bag, task: 16}
+  - {file: pinpad_task16_seed001656.bag, task: 16}
+  - {file: pinpad_task16_seed001657.bag, task: 16}
+  - {file: pinpad_task16_seed001658.bag, task: 16}
+  - {file: pinpad_task16_seed001659.bag, task: 16}
+  - {file: pinpad_task16_seed001660.bag, task: 16}
+  - {file: pinpad_task16_seed001661.bag, task: 16}
+  - {file: pinpad_task16_seed001662.bag, task: 16}
+  - {file: pinpad_task16_seed001663.bag, task: 16}
+  - {file: pinpad_task16_seed001664.bag, task: 16}
+  - {file: pinpad_task16_seed001665.bag, task: 16}
+  - {file: pinpad_task16_seed001666.bag, task: 16}
+  - {file: pinpad_task16_seed001667.bag, task: 16}
+  - {file: pinpad_task16_seed001668.bag, task: 16}
+  - {file: pinpad_task16_seed001669.bag, task: 16}
+  - {file: pinpad_task16_seed001670.bag, task: 16}
+  - {file: pinpad_task16_seed001671.bag, task: 16}
+  - {file: pinpad_task16_seed001672.bag, task: 16}
+  - {file: pinpad_task16_seed001673.bag, task: 16}
+  - {file: pinpad_task16_seed001674.bag, task: 16}
+  - {file: pinpad_task16_seed001675.bag, task: 16}
+  - {file: pinpad_task16_seed001676.bag, task: 16}
+  - {file: pinpad_task16_seed001677.bag, task: 16}
+  - {file: pinpad_task16_seed001678.bag, task: 16}
+  - {file: pinpad_task16_seed001679.bag, task: 16}
+  - {file: pinpad_task16_seed001680.bag, task: 16}
+  - {file: pinpad_task16_seed001681.bag, task: 16}
+  - {file: pinpad_task16_seed001682.bag, task: 16}
+  - {file: pinpad_task16_seed001683.bag, task: 16}
+  - {file: pinpad_task16_seed001684.bag, task: 16}
+  - {file: pinpad_task16_seed001685.bag, task: 16}
+  - {file: pinpad_task16_seed001686.bag, task: 16}
+  - {file: pinpad_task16_seed001687.bag, task: 16}
+  - {file: pinpad_task16_seed001688.bag, task: 16}
+  - {file: pinpad_task16_seed001689.bag, task: 16}
+  - {file: pinpad_task16_seed001690.bag, task: 16}
+  - {file: pinpad_task16_seed001691.bag, task: 16}
+  - {file: pinpad_task16_seed001692.bag, task: 16}
+  - {file: pinpad_task16_seed001693.bag, task: 16}
+  - {file: pinpad_task16_seed001694.bag, task: 16}
+  - {file: pinpad_task16_seed001695.bag, task: 16}
+  - {file: pinpad_task16_seed001696.bag, task: 16}
+  - {file: pinpad_task16_seed001697.bag, task: 16}
+  - {file: pinpad_task16_seed001698.bag, task: 16}
+  - {file: pinpad_task16_seed001699.bag, task: 16}
+  - {file: pinpad_task27_seed002700.bag, task: 27}
+  - {file: pinpad_task27_seed002701.bag, task: 27}
+  - {file: pinpad_task27_seed002702.bag, task: 27}
+  - {file: pinpad_task27_seed002703.bag, task: 27}
+  - {file: pinpad_task27_seed002704.bag, task: 27}
+  - {file: pinpad_task27_seed002705.bag, task: 27}
+  - {file: pinpad_task27_seed002706.bag, task: 27}
+  - {file: pinpad_task27_seed002707.bag, task: 27}
+  - {file: pinpad_task27_seed002708.bag, task: 27}
+  - {file: pinpad_task27_seed002709.bag, task: 27}
+  - {file: pinpad_task27_seed002710.bag, task: 27}
+  - {file: pinpad_task27_seed002711.bag, task: 27}
+  - {file: pinpad_task27_seed002712.bag, task: 27}
+  - {file: pinpad_task27_seed002713.bag, task: 27}
+  - {file: pinpad_task27_seed002714.bag, task: 27}
+  - {file: pinpad_task27_seed002715.bag, task: 27}
+  - {file: pinpad_task27_seed002716.bag, task: 27}
+  - {file: pinpad_task27_seed002717.bag, task: 27}
+  - {file: pinpad_task27_seed002718.bag, task: 27}
+  - {file: pinpad_task27_seed002719.bag, task: 27}
+  - {file: pinpad_task27_seed002720.bag, task: 27}
+  - {file: pinpad_task27_seed002721.bag, task: 27}
+  - {file: pinpad_task27_seed002722.bag, task: 27}
+  - {file: pinpad_task27_seed002723.bag, task: 27}
+  - {file: pinpad_task27_seed002724.bag, task: 27}
+  - {file: pinpad_task27_seed002725.bag, task: 27}
+  - {file: pinpad_task27_seed002726.bag, task: 27}
+  - {file: pinpad_task27_seed002727.bag, task: 27}
+  - {file: pinpad_task27_seed002728.bag, task: 27}
+  - {file: pinpad_task27_seed002729.bag, task: 27}
+  - {file: pinpad_task27_seed002730.bag, task: 27}
+  - {file: pinpad_task27_seed002731.bag, task: 27}
+  - {file: pinpad_task27_seed002732.bag, task: 27}
+  - {file: pinpad_task27_seed002733.bag, task: 27}
+  - {file: pinpad_task27_seed002734.bag, task: 27}
+  - {file: pinpad_task27_seed002735.bag, task: 27}
+  - {file: pinpad_task27_seed002736.bag, task: 27}
+  - {file: pinpad_task27_seed002737.bag, task: 27}
+  - {file: pinpad_task27_seed002738.bag, task: 27}
+  - {file: pinpad_task27_seed002739.bag, task: 27}
+  - {file: pinpad_task27_seed002740.bag, task: 27}
+  - {file: pinpad_task27_seed002741.bag, task: 27}
+  - {file: pinpad_task27_seed002742.bag, task: 27}
+  - {file: pinpad_task27_seed002743.bag, task: 27}
+  - {file: pinpad_task27_seed002744.bag, task: 27}
+  - {file: pinpad_task27_seed002745.bag, task: 27}
+  - {file: pinpad_task27_seed002746.bag, task: 27}
+  - {file: pinpad_task27_seed002747.bag, task: 27}
+  - {file: pinpad_task27_seed002748.bag, task: 27}
+  - {file: pinpad_task27_seed002749.bag, task: 27}
+  - {file: pinpad_task27_seed002750.bag, task: 27}
+  - {file: pinpad_task27_seed002751.bag, task: 27}
+  - {file: pinpad_task27_seed002752.bag, task: 27}
+  - {file: pinpad_task27_seed002753.bag, task: 27}
+  - {file: pinpad_task27_seed002754.bag, task: 27}
+  - {file: pinpad_task27_seed002755.bag, task: 27}
+  - {file: pinpad_task27_seed002756.bag, task: 27}
+  - {file: pinpad_task27_seed002757.bag, task: 27}
+  - {file: pinpad_task27_seed002758.bag, task: 27}
+  - {file: pinpad_task27_seed002759.bag, task: 27}
+  - {file: pinpad_task27_seed002760.bag, task: 27}
+  - {file: pinpad_task27_seed002761.bag, task: 27}
+  - {file: pinpad_task27_seed002762.bag, task: 27}
+  - {file: pinpad_task27_seed002763.bag, task: 27}
+  - {file: pinpad_task27_seed002764.bag, task: 27}
+  - {file: pinpad_task27_seed002765.bag, task: 27}
+  - {file: pinpad_task27_seed002766.bag, task: 27}
+  - {file: pinpad_task27_seed002767.bag, task: 27}
+  - {file: pinpad_task27_seed002768.bag, task: 27}
+  - {file: pinpad_task27_seed002769.bag, task: 27}
+  - {file: pinpad_task27_seed002770.bag, task: 27}
+  - {file: pinpad_task27_seed002771.bag, task: 27}
+  - {file: pinpad_task27_seed002772.bag, task: 27}
+  - {file: pinpad_task27_seed002773.bag, task: 27}
+  - {file: pinpad_task27_seed002774.bag, task: 27}
+  - {file: pinpad_task27_seed002775.bag, task: 27}
+  - {file: pinpad_task27_seed002776.bag, task: 27}
+  - {file: pinpad_task27_seed002777.bag, task: 27}
+  - {file: pinpad_task27_seed002778.bag, task: 27}
+  - {file: pinpad_task27_seed002779.bag, task: 27}
+  - {file: pinpad_task27_seed002780.bag, task: 27}
+  - {file: pinpad_task27_seed002781.bag, task: 27}
+  - {file: pinpad_task27_seed002782.bag, task: 27}
+  - {file: pinpad_task27_seed002783.bag, task: 27}
+  - {file: pinpad_task27_seed002784.bag, task: 27}
+  - {file: pinpad_task27_seed002785.bag, task: 27}
+  - {file: pinpad_task27_seed002786.bag, task: 27}
+  - {file: pinpad_task27_seed002787.bag, task: 27}
+  - {file: pinpad_task27_seed002788.bag, task: 27}
+  - {file: pinpad_task27_seed002789.bag, task: 27}
+  - {file: pinpad_task27_seed002790.bag, task: 27}
+  - {file: pinpad_task27_seed002791.bag, task: 27}
+  - {file: pinpad_task27_seed002792.bag, task: 27}
+  - {file: pinpad_task27_seed002793.bag, task: 27}
+  - {file: pinpad_task27_seed002794.bag, task: 27}
+  - {file: pinpad_task27_seed002795.bag, task: 27}
+  - {file: pinpad_task27_seed002796.bag, task: 27}
+  - {file: pinpad_task27_seed002797.bag, task: 27}
+  - {file: pinpad_task27_seed002798.bag, task: 27}
+  - {file: pinpad_task27_seed002799.bag, task: 27}

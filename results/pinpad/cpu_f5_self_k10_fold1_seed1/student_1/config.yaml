@@ -1,0 +1,63 @@
+env: pinpad
+phase: student_1
+seed: 2
+threads: 2
+device: cpu
+dataset_dir: /work/main/data/pp100/demos
+labels_file: /work/folds/pinpad/labels/149df7a479a4_f5_fold1_seed1.yaml
+robot_file: ""
+run_dir: /work/folds/pinpad/cpu_f5_self_k10_fold1_seed1/pipeline/student_1
+steps: 3000
+checkpoint_every: 500
+keep_checkpoints: 0
+log_every_seconds: 5
+metrics_every: 10
+resume: true
+init_checkpoint: ""
+plot_script: ""
+model:
+  frame_stack: 1
+  image_size: 16
+  conv_channels: [32, 32, 32, 32, 32]
+  conv_strides: [2, 1, 1, 1, 1]
+  feature_dim: 128
+  embedding_dim: 64
+  hidden: 128
+  film_blocks: 3
+  conv_film: false
+  shared_frame_encoder: true
+  input_scale: 1
+  film_zero_init: false
+  conditioning: demo
+  demo_encoder: compositional
+  transformer_layers: 2
+  transformer_heads: 2
+  d_model: 64
+  max_demo_frames: 1
+  status_rows: 2
+loss:
+  contrastive_weight: 1
+  temperature: 0.1
+  self_supervised_weight: 0
+  pseudo_pair_weight: 0.5
+  augment_labelled: false
+  augment:
+    crop_scale_min: 0.6
+    crop_scale_max: 1
+    crop_ratio_min: 0.75
+    crop_ratio_max: 1.3333333333333333
+    hflip_prob: 0.5
+    vflip_prob: 0.5
+    noise_std: 0
+optim:
+  batch_size: 64
+  pairs_per_task: 2
+  samples_per_pair: 1
+  ssl_batch_size: 32
+  pseudo_batch_size: 32
+  lr: 0.001
+  warmup_steps: 100
+  cosine_decay: true
+  min_lr_ratio: 0
+  grad_clip_norm: 1
+  weight_decay: 0

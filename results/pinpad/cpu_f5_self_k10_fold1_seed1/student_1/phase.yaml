@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 3000
+checkpoint: /work/folds/pinpad/cpu_f5_self_k10_fold1_seed1/pipeline/student_1/ckpt_003000
+config: /work/folds/pinpad/cpu_f5_self_k10_fold1_seed1/pipeline/student_1/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/folds/pinpad/labels/149df7a479a4_f5_fold1_seed1.yaml
+pseudo_pairs: /work/folds/pinpad/cpu_f5_self_k10_fold1_seed1/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 2210
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9813333333333333
+  10: 0.9766666666666679
+  50: 0.9609000000000038
+  100: 0.8911966666666711
+  200: 0.47409499999998933
+validation_tr1: 0.9653846153846154
+embeddings: embeddings.csv
+compute_seconds: 94.56045517799997
+seconds_this_run: 96.479663532
+git_commit: 6e98ff3843f4dda36a4e17d24eea7327bc242d0a
+created: 2026-12-24T06:13:30Z

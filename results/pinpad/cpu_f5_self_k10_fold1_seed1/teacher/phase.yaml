@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 3000
+checkpoint: /work/folds/pinpad/cpu_f5_self_k10_fold1_seed1/pipeline/teacher/ckpt_003000
+config: /work/folds/pinpad/cpu_f5_self_k10_fold1_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/folds/pinpad/labels/149df7a479a4_f5_fold1_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.5563333333333333
+  10: 0.46076666666666627
+  50: 0.34246666666666525
+  100: 0.26369666666666564
+  200: 0.18984166666666646
+validation_tr1: 0.5038461538461538
+embeddings: embeddings.csv
+compute_seconds: 71.97012959499997
+seconds_this_run: 74.111515032
+git_commit: 6e98ff3843f4dda36a4e17d24eea7327bc242d0a
+created: 2026-12-24T06:11:54Z

@@ -1,0 +1,124 @@
+status: complete
+rounds: 1
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/folds/pinpad/labels/149df7a479a4_f5_fold1_seed2.yaml
+labelled_fraction: 0.05
+seed: 2
+git_commit: 1083139635336205b025be8ea5c7acf9cb9ea69b
+updated: 2026-12-24T06:22:45Z
+seconds_this_run: 167.88540699
+phases:
+  - phase: teacher
+    dir: /work/folds/pinpad/cpu_f5_self_k10_fold1_seed2/pipeline/teacher
+    complete: true
+    checkpoint: /work/folds/pinpad/cpu_f5_self_k10_fold1_seed2/pipeline/teacher/ckpt_003000
+    step: 3000
+    compute_seconds: 68.15224765499997
+    tr_scores:
+      1: 0.5486666666666666
+      10: 0.4569333333333324
+      50: 0.35239999999999855
+      100: 0.28090999999999916
+      200: 0.203441666666667
+    validation_tr1: 0.4115384615384615
+  - phase: relabel_round_1
+    dir: /work/folds/pinpad/cpu_f5_self_k10_fold1_seed2/pipeline/relabel_round_1
+    complete: true
+    step: 0
+    compute_seconds: 0.240286949
+    tr_scores:
+      10: 1
+  - phase: student_1
+    dir: /work/folds/pinpad/cpu_f5_self_k10_fold1_seed2/pipeline/student_1
+    complete: true
+    checkpoint: /work/folds/pinpad/cpu_f5_self_k10_fold1_seed2/pipeline/student_1/ckpt_003000
+    step: 3000
+    compute_seconds: 95.53247785499993
+    tr_scores:
+      1: 0.983
+      10: 0.9787333333333342
+      50: 0.9710000000000033
+      100: 0.9043400000000023
+      200: 0.4765416666666587
+    validation_tr1: 0.9653846153846154
+selected:
+  phase: student_1
+  checkpoint: /work/folds/pinpad/cpu_f5_self_k10_fold1_seed2/pipeline/student_1/ckpt_003000
+  validation_tr1: 0.9653846153846154
+settings:
+  k: 10
+  index: flat
+  ivf_lists: 0
+  ivf_probe: 16
+  neighbours: unlabelled
+  selection: self
+  min_confidence: 0
+  teacher_steps: 3000
+  student_steps: 3000
+  dataset_fingerprint: 32f48e5901dea707
+  labels_hash: 291e4be8adc7eadb
+  config:
+    env: pinpad
+    phase: teacher
+    seed: 2
+    threads: 2
+    device: cpu
+    dataset_dir: ""
+    labels_file: ""
+    robot_file: ""
+    run_dir: ""
+    steps: 3000
+    checkpoint_every: 500
+    keep_checkpoints: 0
+    log_every_seconds: 5
+    metrics_every: 10
+    resume: true
+    init_checkpoint: ""
+    plot_script: ""
+    model:
+      frame_stack: 1
+      image_size: 16
+      conv_channels: [32, 32, 32, 32, 32]
+      conv_strides: [2, 1, 1, 1, 1]
+      feature_dim: 128
+      embedding_dim: 64
+      hidden: 128
+      film_blocks: 3
+      conv_film: false
+      shared_frame_encoder: true
+      input_scale: 1
+      film_zero_init: false
+      conditioning: demo
+      demo_encoder: compositional
+      transformer_layers: 2
+      transformer_heads: 2
+      d_model: 64
+      max_demo_frames: 1
+      status_rows: 2
+    loss:
+      contrastive_weight: 1
+      temperature: 0.1
+      self_supervised_weight: 0
+      pseudo_pair_weight: 0.5
+      augment_labelled: false
+      augment:
+        crop_scale_min: 0.6
+        crop_scale_max: 1
+        crop_ratio_min: 0.75
+        crop_ratio_max: 1.3333333333333333
+        hflip_prob: 0.5
+        vflip_prob: 0.5
+        noise_std: 0
+    optim:
+      batch_size: 64
+      pairs_per_task: 2
+      samples_per_pair: 1
+      ssl_batch_size: 32
+      pseudo_batch_size: 32
+      lr: 0.001
+      warmup_steps: 100
+      cosine_decay: true
+      min_lr_ratio: 0
+      grad_clip_norm: 1
+      weight_decay: 0

@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 3000
+checkpoint: /work/folds/pinpad/cpu_f5_self_k10_fold1_seed2/pipeline/student_1/ckpt_003000
+config: /work/folds/pinpad/cpu_f5_self_k10_fold1_seed2/pipeline/student_1/config.yaml
+seed: 3
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/folds/pinpad/labels/149df7a479a4_f5_fold1_seed2.yaml
+pseudo_pairs: /work/folds/pinpad/cpu_f5_self_k10_fold1_seed2/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 2210
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.983
+  10: 0.9787333333333342
+  50: 0.9710000000000033
+  100: 0.9043400000000023
+  200: 0.4765416666666587
+validation_tr1: 0.9653846153846154
+embeddings: embeddings.csv
+compute_seconds: 95.53247785499993
+seconds_this_run: 97.443118585
+git_commit: 1083139635336205b025be8ea5c7acf9cb9ea69b
+created: 2026-12-24T06:22:45Z

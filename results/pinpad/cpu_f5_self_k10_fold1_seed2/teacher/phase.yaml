@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 3000
+checkpoint: /work/folds/pinpad/cpu_f5_self_k10_fold1_seed2/pipeline/teacher/ckpt_003000
+config: /work/folds/pinpad/cpu_f5_self_k10_fold1_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/folds/pinpad/labels/149df7a479a4_f5_fold1_seed2.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.5486666666666666
+  10: 0.4569333333333324
+  50: 0.35239999999999855
+  100: 0.28090999999999916
+  200: 0.203441666666667
+validation_tr1: 0.4115384615384615
+embeddings: embeddings.csv
+compute_seconds: 68.15224765499997
+seconds_this_run: 70.193809345
+git_commit: 1083139635336205b025be8ea5c7acf9cb9ea69b
+created: 2026-12-24T06:21:07Z

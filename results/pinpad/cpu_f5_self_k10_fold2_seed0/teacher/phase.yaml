@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 3000
+checkpoint: /work/folds/pinpad/cpu_f5_self_k10_fold2_seed0/pipeline/teacher/ckpt_003000
+config: /work/folds/pinpad/cpu_f5_self_k10_fold2_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/folds/pinpad/labels/149df7a479a4_f5_fold2_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.7693333333333333
+  10: 0.7097333333333342
+  50: 0.6116466666666689
+  100: 0.4765833333333303
+  200: 0.3032116666666651
+validation_tr1: 0.676923076923077
+embeddings: embeddings.csv
+compute_seconds: 90.75821715699968
+seconds_this_run: 93.152812071
+git_commit: a90eea6e1e18a9db5631bd4eca5b91a52aa01481
+created: 2026-12-24T06:02:52Z

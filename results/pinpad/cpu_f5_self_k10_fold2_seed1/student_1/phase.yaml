@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 3000
+checkpoint: /work/folds/pinpad/cpu_f5_self_k10_fold2_seed1/pipeline/student_1/ckpt_003000
+config: /work/folds/pinpad/cpu_f5_self_k10_fold2_seed1/pipeline/student_1/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/folds/pinpad/labels/149df7a479a4_f5_fold2_seed1.yaml
+pseudo_pairs: /work/folds/pinpad/cpu_f5_self_k10_fold2_seed1/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 2210
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9863333333333333
+  10: 0.9850333333333338
+  50: 0.9797266666666696
+  100: 0.9333133333333292
+  200: 0.48251833333331745
+validation_tr1: 0.9807692307692307
+embeddings: embeddings.csv
+compute_seconds: 89.23289138300004
+seconds_this_run: 90.972063959
+git_commit: 6e98ff3843f4dda36a4e17d24eea7327bc242d0a
+created: 2026-12-24T06:16:48Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 3000
+checkpoint: /work/folds/pinpad/cpu_f5_self_k10_fold2_seed1/pipeline/teacher/ckpt_003000
+config: /work/folds/pinpad/cpu_f5_self_k10_fold2_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/folds/pinpad/labels/149df7a479a4_f5_fold2_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.703
+  10: 0.6202333333333352
+  50: 0.5018666666666666
+  100: 0.3931299999999996
+  200: 0.262981666666667
+validation_tr1: 0.6038461538461538
+embeddings: embeddings.csv
+compute_seconds: 95.7166832160001
+seconds_this_run: 97.841124869
+git_commit: 6e98ff3843f4dda36a4e17d24eea7327bc242d0a
+created: 2026-12-24T06:15:17Z

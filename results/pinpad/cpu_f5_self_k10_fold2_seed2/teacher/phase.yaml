@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 3000
+checkpoint: /work/folds/pinpad/cpu_f5_self_k10_fold2_seed2/pipeline/teacher/ckpt_003000
+config: /work/folds/pinpad/cpu_f5_self_k10_fold2_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/main/data/pp100/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_file: /work/folds/pinpad/labels/149df7a479a4_f5_fold2_seed2.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.6673333333333333
+  10: 0.5791000000000007
+  50: 0.46963999999999967
+  100: 0.3652799999999977
+  200: 0.24930500000000083
+validation_tr1: 0.5192307692307693
+embeddings: embeddings.csv
+compute_seconds: 73.39282079600008
+seconds_this_run: 75.589562378
+git_commit: 1083139635336205b025be8ea5c7acf9cb9ea69b
+created: 2026-12-24T06:24:09Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/folds10/pointmass/cpu_f100_contrastive_fold0_seed0/pipeline/teacher/ckpt_008000
+config: /work/folds10/pointmass/cpu_f100_contrastive_fold0_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/repro/pointmass/demos_800pt_seed0
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/folds10/pointmass/labels/58eb93128d47_f100_fold0_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9125
+  10: 0.9076624999999999
+  50: 0.9049049999999974
+  100: 0.9034674999999902
+  200: 0.9014906249999876
+validation_tr1: 0.9305555555555556
+embeddings: embeddings.csv
+compute_seconds: 420.519787253
+seconds_this_run: 428.124369286
+git_commit: d56136c55c9725223b00d5393796501922fae11e
+created: 2026-12-24T04:59:40Z

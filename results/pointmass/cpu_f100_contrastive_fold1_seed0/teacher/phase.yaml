@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/folds10/pointmass/cpu_f100_contrastive_fold1_seed0/pipeline/teacher/ckpt_008000
+config: /work/folds10/pointmass/cpu_f100_contrastive_fold1_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/repro/pointmass/demos_800pt_seed0
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/folds10/pointmass/labels/58eb93128d47_f100_fold1_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.917875
+  10: 0.9148749999999994
+  50: 0.9119200000000052
+  100: 0.9113012500000003
+  200: 0.9092050000000016
+validation_tr1: 0.9444444444444444
+embeddings: embeddings.csv
+compute_seconds: 331.34281564299846
+seconds_this_run: 338.919568796
+git_commit: d56136c55c9725223b00d5393796501922fae11e
+created: 2026-12-24T05:06:04Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/folds10/pointmass/cpu_f100_contrastive_fold2_seed0/pipeline/teacher/ckpt_008000
+config: /work/folds10/pointmass/cpu_f100_contrastive_fold2_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/repro/pointmass/demos_800pt_seed0
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/folds10/pointmass/labels/58eb93128d47_f100_fold2_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.971625
+  10: 0.9683749999999945
+  50: 0.9659699999999872
+  100: 0.964471249999993
+  200: 0.9619456249999911
+validation_tr1: 0.9680555555555556
+embeddings: embeddings.csv
+compute_seconds: 333.0665717999996
+seconds_this_run: 342.778781844
+git_commit: d56136c55c9725223b00d5393796501922fae11e
+created: 2026-12-24T05:12:22Z

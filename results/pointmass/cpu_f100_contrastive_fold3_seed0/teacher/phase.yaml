@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/folds10/pointmass/cpu_f100_contrastive_fold3_seed0/pipeline/teacher/ckpt_008000
+config: /work/folds10/pointmass/cpu_f100_contrastive_fold3_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/repro/pointmass/demos_800pt_seed0
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/folds10/pointmass/labels/58eb93128d47_f100_fold3_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.967875
+  10: 0.9597999999999953
+  50: 0.955117499999991
+  100: 0.9527874999999948
+  200: 0.949576874999996
+validation_tr1: 0.975
+embeddings: embeddings.csv
+compute_seconds: 354.64069368400067
+seconds_this_run: 362.77568246
+git_commit: 366e8f18c10838a9396a171ba7efeac38f34e787
+created: 2026-12-24T05:18:49Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/folds10/pointmass/cpu_f100_contrastive_fold4_seed0/pipeline/teacher/ckpt_008000
+config: /work/folds10/pointmass/cpu_f100_contrastive_fold4_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/repro/pointmass/demos_800pt_seed0
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/folds10/pointmass/labels/58eb93128d47_f100_fold4_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.959
+  10: 0.9563624999999975
+  50: 0.9544549999999921
+  100: 0.9516949999999946
+  200: 0.9473743749999938
+validation_tr1: 0.9486111111111111
+embeddings: embeddings.csv
+compute_seconds: 346.49465742299947
+seconds_this_run: 354.060410234
+git_commit: 366e8f18c10838a9396a171ba7efeac38f34e787
+created: 2026-12-24T05:25:08Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/folds10/pointmass/cpu_f100_contrastive_fold5_seed0/pipeline/teacher/ckpt_008000
+config: /work/folds10/pointmass/cpu_f100_contrastive_fold5_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/repro/pointmass/demos_800pt_seed0
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/folds10/pointmass/labels/58eb93128d47_f100_fold5_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.988875
+  10: 0.987787499999999
+  50: 0.986804999999996
+  100: 0.985687499999994
+  200: 0.983418124999994
+validation_tr1: 0.9763888888888889
+embeddings: embeddings.csv
+compute_seconds: 421.7694770239989
+seconds_this_run: 432.128694772
+git_commit: 366e8f18c10838a9396a171ba7efeac38f34e787
+created: 2026-12-24T05:33:13Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/folds10/pointmass/cpu_f100_contrastive_fold6_seed0/pipeline/teacher/ckpt_008000
+config: /work/folds10/pointmass/cpu_f100_contrastive_fold6_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/repro/pointmass/demos_800pt_seed0
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/folds10/pointmass/labels/58eb93128d47_f100_fold6_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.96725
+  10: 0.9529999999999974
+  50: 0.9441649999999928
+  100: 0.9396887499999982
+  200: 0.9336668749999993
+validation_tr1: 0.9791666666666666
+embeddings: embeddings.csv
+compute_seconds: 339.1551453349982
+seconds_this_run: 346.491335308
+git_commit: 07545a5647df0413b8684ba66bdb73d5a2cc1461-dirty
+created: 2026-12-24T05:39:43Z

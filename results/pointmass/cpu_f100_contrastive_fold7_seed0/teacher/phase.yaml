@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/folds10/pointmass/cpu_f100_contrastive_fold7_seed0/pipeline/teacher/ckpt_008000
+config: /work/folds10/pointmass/cpu_f100_contrastive_fold7_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/repro/pointmass/demos_800pt_seed0
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/folds10/pointmass/labels/58eb93128d47_f100_fold7_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.936625
+  10: 0.9269624999999991
+  50: 0.9221124999999935
+  100: 0.9201962499999918
+  200: 0.9179149999999965
+validation_tr1: 0.9611111111111111
+embeddings: embeddings.csv
+compute_seconds: 313.76798472099944
+seconds_this_run: 320.81908801
+git_commit: a90eea6e1e18a9db5631bd4eca5b91a52aa01481
+created: 2026-12-24T05:45:45Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/folds10/pointmass/cpu_f100_contrastive_fold9_seed0/pipeline/teacher/ckpt_008000
+config: /work/folds10/pointmass/cpu_f100_contrastive_fold9_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/main/data/repro/pointmass/demos_800pt_seed0
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/folds10/pointmass/labels/58eb93128d47_f100_fold9_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.956125
+  10: 0.9492625000000039
+  50: 0.9423224999999982
+  100: 0.9391587499999854
+  200: 0.9348468749999848
+validation_tr1: 0.9569444444444445
+embeddings: embeddings.csv
+compute_seconds: 336.3580778719997
+seconds_this_run: 343.592528577
+git_commit: a90eea6e1e18a9db5631bd4eca5b91a52aa01481
+created: 2026-12-24T05:59:11Z
