@@ -30,12 +30,6 @@ const char* DESCRIPTION =
     "labels.yaml, the labels file train.launch and the tools take. --check validates such a\n"
     "file against DIR instead.";
 
-// A task as the page shows it: its name, or its id where it has none.
-std::string taskName(const LabelSet& labels, int id) {
-  return id >= 0 && id < static_cast<int>(labels.task_names.size()) ? labels.task_names[id]
-                                                                    : std::to_string(id);
-}
-
 int check(const std::string& dir, const std::string& labels_file, DatasetLoadOptions load) {
   load.keep_frames = false;
   const DemoDataset dataset = DemoDataset::load(dir, load);
@@ -125,7 +119,7 @@ int main(int argc, char** argv) {
         for (const LabelledDemo& d : *section) {
           const long e = dataset.findEpisode(d.file);
           if (e < 0) throw DataError(labels_file + ": " + d.file + " is not a demo of " + dir);
-          page.demos[e].task = taskName(labels, d.task_id);
+          page.demos[e].task = labels.taskName(d.task_id);
           row_tasks[e] = d.task_id;
         }
       // Each unlabelled demo's likeliest task by the labelled ones (a k-means seeded with
@@ -135,7 +129,7 @@ int main(int argc, char** argv) {
         const PseudoTasks guess = seededKMeans(embeddings, dim, row_tasks);
         for (std::size_t e = 0; e < n; ++e)
           if (row_tasks[e] < 0) {
-            page.demos[e].pseudo_task = taskName(labels, guess.task[e]);
+            page.demos[e].pseudo_task = labels.taskName(guess.task[e]);
             page.demos[e].confidence = guess.confidence[e];
           }
       }

@@ -45,10 +45,11 @@ std::string fileName(const YAML::Node& node, const std::string& where) {
 
 // An id is all digits (a sign allowed); anything else is a task's name.
 bool isTaskName(const std::string& text) {
-  const std::size_t first = !text.empty() && text[0] == '-' ? 1 : 0;
-  if (text.size() == first) return !text.empty();
-  return !std::all_of(text.begin() + first, text.end(),
-                      [](char c) { return c >= '0' && c <= '9'; });
+  const std::size_t digits_from = !text.empty() && text[0] == '-' ? 1 : 0;
+  const bool id =
+      text.size() > digits_from && std::all_of(text.begin() + digits_from, text.end(),
+                                               [](char c) { return c >= '0' && c <= '9'; });
+  return !text.empty() && !id;
 }
 
 // One spelling per task: case, spaces and underscores do not tell tasks apart.
@@ -330,6 +331,11 @@ void LabelSet::save(const std::string& path) const {
     std::remove(tmp.c_str());
     throw DataError(path + ": cannot rename " + tmp + " into place");
   }
+}
+
+std::string LabelSet::taskName(int task_id) const {
+  return task_id >= 0 && task_id < static_cast<int>(task_names.size()) ? task_names[task_id]
+                                                                       : std::to_string(task_id);
 }
 
 std::string LabelSet::taskText(int task_id) const {

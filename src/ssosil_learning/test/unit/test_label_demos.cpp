@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bag_fixtures.h"
+#include "label_page_data.h"
 #include "ssosil_learning/data/labels.h"
 #include "ssosil_learning/util/run_files.h"
 
@@ -64,13 +65,6 @@ nlohmann::json browse(const TempDir& dir, const std::string& page, const nlohman
   return nlohmann::json::parse(r.output.substr(at));
 }
 
-nlohmann::json pageData(const std::string& page) {
-  const std::string html = test::readBinary(page);
-  const std::string open = "<script id=\"page-data\" type=\"application/json\">";
-  const std::size_t from = html.find(open) + open.size();
-  return nlohmann::json::parse(html.substr(from, html.find("</script>", from) - from));
-}
-
 TEST(LabelDemos, APageOf300DemosPlaysAndSavesALabelsFileTheToolsAccept) {
   TempDir dir;
   writeDemos(dir, 300);
@@ -79,7 +73,7 @@ TEST(LabelDemos, APageOf300DemosPlaysAndSavesALabelsFileTheToolsAccept) {
   ASSERT_EQ(made.exit_code, 0) << made.output;
   EXPECT_NE(made.output.find("300 demos in 3 clusters"), std::string::npos) << made.output;
   const std::string page = dir.file("page/index.html");
-  const nlohmann::json data = pageData(page);
+  const nlohmann::json data = test::labelPageData(page);
 
   // Two demos typed per task (one spelt with capitals and a space), and the rest of the
   // largest cluster named at once.
@@ -129,7 +123,7 @@ TEST(LabelDemos, APageOf300DemosPlaysAndSavesALabelsFileTheToolsAccept) {
   const ToolRun again = labelDemos("--dataset " + dir.file("demos") + " --out " +
                                    dir.file("page2") + " --labels " + saved + " --thumb 16");
   ASSERT_EQ(again.exit_code, 0) << again.output;
-  const nlohmann::json data2 = pageData(dir.file("page2/index.html"));
+  const nlohmann::json data2 = test::labelPageData(dir.file("page2/index.html"));
   for (const auto& d : data2["demos"]) {
     const bool named = got.count(d["file"].get<std::string>()) > 0;
     EXPECT_EQ(d["task"] != "", named) << d.dump();

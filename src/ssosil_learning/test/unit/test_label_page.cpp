@@ -11,6 +11,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "bag_fixtures.h"
+#include "label_page_data.h"
 #include "ssosil_learning/data/demo_dataset.h"
 #include "ssosil_learning/label/label_page.h"
 #include "ssosil_learning/util/errors.h"
@@ -59,15 +60,6 @@ LabelPageRequest requestFor(const TempDir& dir) {
   return r;
 }
 
-nlohmann::json pageData(const std::string& page) {
-  const std::string html = test::readBinary(page);
-  const std::string open = "<script id=\"page-data\" type=\"application/json\">";
-  const std::size_t from = html.find(open);
-  EXPECT_NE(from, std::string::npos);
-  const std::size_t to = html.find("</script>", from);
-  return nlohmann::json::parse(html.substr(from + open.size(), to - from - open.size()));
-}
-
 TEST(LabelPage, WritesThePageItsScriptAndAStripPerDemo) {
   TempDir dir;
   const DemoDataset ds = tinyDataset();
@@ -78,7 +70,7 @@ TEST(LabelPage, WritesThePageItsScriptAndAStripPerDemo) {
   EXPECT_NE(test::readBinary(dir.file("page/label_demos.js")).find("function labelsFile"),
             std::string::npos);
 
-  const nlohmann::json data = pageData(s.page);
+  const nlohmann::json data = test::labelPageData(s.page);
   ASSERT_EQ(data["demos"].size(), 4u);
   EXPECT_EQ(data["env"], "scene");
   EXPECT_EQ(data["fingerprint"], ds.fingerprint());

@@ -50,6 +50,8 @@ struct LabelSet {
   // Atomic write (`path`.tmp, then rename); tasks by name when task_names is set. Throws
   // DataError.
   void save(const std::string& path) const;
+  // Its name, or its id as text when it has none ("3").
+  std::string taskName(int task_id) const;
   // "task 3", or "task 3 (reach_red)" when it has a name: for messages.
   std::string taskText(int task_id) const;
   // Every named file exists in the dataset and is named once, in one section; tasks in
