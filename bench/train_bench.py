@@ -61,7 +61,7 @@ def load_config(path, overrides):
     with open(path) as f:
         raw = yaml.safe_load(f)
     cfg = {"env": raw.get("env", "pointmass"), "seed": raw.get("seed", 0),
-           "steps": raw.get("steps", 200000)}
+           "steps": raw.get("steps", 200000), "precision": raw.get("precision", "fp32")}
     for section, defaults in (("model", MODEL_DEFAULTS), ("loss", LOSS_DEFAULTS),
                               ("optim", OPTIM_DEFAULTS)):
         merged = dict(defaults)
@@ -74,6 +74,9 @@ def load_config(path, overrides):
         cfg[section] = merged
     for o in overrides:
         key, _, value = o.partition("=")
+        if key == "precision":
+            cfg["precision"] = value
+            continue
         section, _, name = key.partition(".")
         if section not in ("model", "loss", "optim") or name not in cfg[section]:
             sys.exit(f"train_bench.py: cannot override '{key}'")
@@ -132,10 +135,10 @@ class FrameEncoder(nn.Module):
 
     def forward(self, x, z=None):
         modulate = z is not None and self.has_film
-        h = x - 0.5
-        if self.input_scale != 1.0:
-            h = h * self.input_scale
-        h = h.contiguous(memory_format=torch.channels_last)
+        s = self.input_scale
+        h = (x * s).sub_(0.5 * s) if s != 1.0 else x - 0.5
+        dtype = torch.get_autocast_cpu_dtype() if torch.is_autocast_cpu_enabled() else h.dtype
+        h = h.to(dtype=dtype, memory_format=torch.channels_last)  # one copy (as the C++ model)
         for i in range(self.num_layers):
             h = getattr(self, f"conv{i}")(h)
             if modulate and i >= self.first_film:
@@ -206,10 +209,10 @@ class DemoEncoder(nn.Module):
                 offset += n
                 last.append(offset - 1)
             idx = torch.tensor(last, dtype=torch.long)
-            return F.normalize(self.final_head(features.index_select(0, idx)), dim=1)
+            return F.normalize(self.final_head(features.index_select(0, idx)).float(), dim=1)
         if self.num_segments == 1:
-            return F.normalize(self.encode_sequence(*segments[0], 0), dim=1)
-        parts = [F.normalize(self.encode_sequence(f, l, s), dim=1)
+            return F.normalize(self.encode_sequence(*segments[0], 0).float(), dim=1)
+        parts = [F.normalize(self.encode_sequence(f, l, s).float(), dim=1)
                  for s, (f, l) in enumerate(segments)]
         return torch.cat(parts, 1) / math.sqrt(self.num_segments)
 
@@ -255,17 +258,26 @@ class OneShotModel(nn.Module):
         self.policy = FilmPolicy(m["feature_dim"], m["embedding_dim"], m["hidden"],
                                  m["film_blocks"], out_dim, discrete, m["film_zero_init"])
         self.projection = nn.Linear(m["embedding_dim"], m["embedding_dim"])
+        self.bf16 = False
 
+    # Every pass returns fp32; with bf16 its layers run under CPU autocast (as the C++ model).
     def embed(self, segments):  # [(frames, lengths)]; one CNN call for all segments
-        sizes = [f.size(0) for f, _ in segments]
-        cnn = self.demo_frame_encoder or self.frame_encoder
-        feats = torch.split(cnn(torch.cat([f for f, _ in segments], 0)), sizes, 0)
-        return self.demo_encoder([(feats[i], segments[i][1]) for i in range(len(segments))])
+        with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self.bf16):
+            sizes = [f.size(0) for f, _ in segments]
+            cnn = self.demo_frame_encoder or self.frame_encoder
+            feats = torch.split(cnn(torch.cat([f for f, _ in segments], 0)), sizes, 0)
+            return self.demo_encoder([(feats[i], segments[i][1])
+                                      for i in range(len(segments))]).float()
 
     def act(self, states, z):
-        zc = z * math.sqrt(self.m["embedding_dim"])
-        features = self.frame_encoder(states, zc if self.m["conv_film"] else None)
-        return self.policy(features, zc)
+        with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self.bf16):
+            zc = z * math.sqrt(self.m["embedding_dim"])
+            features = self.frame_encoder(states, zc if self.m["conv_film"] else None)
+            return self.policy(features, zc).float()
+
+    def project(self, z):
+        with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self.bf16):
+            return self.projection(z).float()
 
 
 # ----------------------------------------------------------- losses (mirrors model/src)
@@ -468,6 +480,9 @@ def main():
 
     out_dim = NUM_CLASSES if discrete else action_dim
     model = OneShotModel(m, size, out_dim, discrete)
+    if cfg["precision"] not in ("fp32", "bf16"):
+        sys.exit(f"train_bench.py: precision {cfg['precision']}: give fp32 or bf16")
+    model.bf16 = cfg["precision"] == "bf16"
     params = list(model.parameters())
     opt = torch.optim.Adam(params, lr=O["lr"], weight_decay=O["weight_decay"])
     data = Batches(cfg, size, frames, press, args.demos_per_task, cfg["seed"] + 12345)
@@ -516,7 +531,7 @@ def main():
             l_c.item()
             extra += batch * batch * m["embedding_dim"]
         if ssl_on:
-            p = model.projection(z[batch:batch + 2 * ssl_n])
+            p = model.project(z[batch:batch + 2 * ssl_n])
             l_s = self_supervised_info_nce(p[:ssl_n], p[ssl_n:], L["temperature"])
             total = total + L["self_supervised_weight"] * l_s
             l_s.item()
@@ -590,6 +605,7 @@ def main():
     embed_images = sum((batch + 2 * ssl_n) * t for t in tokens)
     kv = [("impl", "pytorch"), ("torch_version", torch.__version__), ("env", cfg["env"]),
           ("config", args.config), ("torch_threads", torch.get_num_threads()),
+          ("precision", cfg["precision"]),
           ("heap", "default" if args.default_heap else "kept"),
           ("batch", batch), ("image_size", size), ("frame_stack", m["frame_stack"]),
           ("demo_encoder", m["demo_encoder"]), ("conv_film", int(bool(m["conv_film"]))),

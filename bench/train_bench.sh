@@ -87,10 +87,10 @@ echo
 
 get() { awk -F= -v k="$2" '$1 == k { print $2; exit }' "$1"; }
 
-run_cxx() {  # config out
+run_cxx() {  # config out [extra args]
   "$bin" --config "src/ssosil_learning/config/$1.yaml" --steps "$steps" \
-    --warmup "$warmup" --threads "$threads" "${batch_args[@]}" --dump-params "$tmp/$1.params" >"$2" 2>"$2.log" ||
-    { cat "$2.log"; exit 1; }
+    --warmup "$warmup" --threads "$threads" "${batch_args[@]}" --dump-params "$tmp/$1.params" \
+    "${@:3}" >"$2" 2>"$2.log" || { cat "$2.log"; exit 1; }
 }
 run_py() {  # config out [extra args] (after run_cxx: uses its shapes and parameter list)
   local c="$tmp/$1.cxx.1"
@@ -109,16 +109,29 @@ best() {  # config impl -> file of the run with the most samples/s
   echo "$best_file"
 }
 
+# bf16 (precision: bf16, both sides under torch's CPU autocast) beside fp32, where the CPU
+# has the instructions.
+impls=(cxx py pydflt)
+bf16=0
+if has_flag avx512_bf16 || has_flag amx_bf16; then bf16=1; impls+=(cxxbf16 pybf16); fi
 for c in "${configs[@]}"; do
   for r in $(seq 1 "$repeats"); do
     if (( r % 2 == 1 )); then
       run_cxx "$c" "$tmp/$c.cxx.$r"; run_py "$c" "$tmp/$c.py.$r"
       run_py "$c" "$tmp/$c.pydflt.$r" --default-heap
+      if (( bf16 )); then
+        run_cxx "$c" "$tmp/$c.cxxbf16.$r" --set precision=bf16
+        run_py "$c" "$tmp/$c.pybf16.$r" --set precision=bf16
+      fi
     else
+      if (( bf16 )); then
+        run_py "$c" "$tmp/$c.pybf16.$r" --set precision=bf16
+        run_cxx "$c" "$tmp/$c.cxxbf16.$r" --set precision=bf16
+      fi
       run_py "$c" "$tmp/$c.pydflt.$r" --default-heap
       run_py "$c" "$tmp/$c.py.$r"; run_cxx "$c" "$tmp/$c.cxx.$r"
     fi
-    for impl in cxx py pydflt; do
+    for impl in "${impls[@]}"; do
       f="$tmp/$c.$impl.$r"
       printf '%-9s %-7s run %d: %7.1f samples/s %6.2f it/s  step median %7.1f ms, min %7.1f ms  %6.2f GFLOP/s  (load %s)\n' \
         "$c" "$impl" "$r" "$(get "$f" samples_per_s)" "$(get "$f" it_per_s)" \
@@ -171,4 +184,26 @@ for c in "${configs[@]}"; do
            r, mb / ma, nb / na, ga, gb, p, 100 * ga / p, 100 * gb / p, d, a / d,
            (r >= 1.2 ? "goal met (>= 1.2x)" : "goal not met (< 1.2x) against equal allocators")
   }'
+done
+
+echo
+if (( ! bf16 )); then
+  echo "bf16: not measured (no avx512_bf16 or amx_bf16 among this CPU's flags)"
+  exit 0
+fi
+# bf16/fp32: samples/s of precision: bf16 over fp32, same implementation (the goal is >= 1.6x
+# for the C++ trainer); both sides' losses after the same steps beside it.
+printf '%-10s %12s %12s %9s %7s %7s %12s %12s %9s\n' config "C++ fp32 s/s" "C++ bf16 s/s" \
+  "bf16/fp32" median min "Py fp32 s/s" "Py bf16 s/s" "bf16/fp32"
+for c in "${configs[@]}"; do
+  cx=$(best "$c" cxx); cb=$(best "$c" cxxbf16); pf=$(best "$c" py); pb=$(best "$c" pybf16)
+  awk -v c="$c" -v a="$(get "$cx" samples_per_s)" -v b="$(get "$cb" samples_per_s)" \
+      -v ma="$(get "$cx" median_step_ms)" -v mb="$(get "$cb" median_step_ms)" \
+      -v na="$(get "$cx" min_step_ms)" -v nb="$(get "$cb" min_step_ms)" \
+      -v p="$(get "$pf" samples_per_s)" -v q="$(get "$pb" samples_per_s)" 'BEGIN {
+    r = b / a
+    printf "%-10s %12.1f %12.1f %8.2fx %6.2fx %6.2fx %12.1f %12.1f %8.2fx  %s\n", c, a, b, r,
+           ma / mb, na / nb, p, q, q / p, (r >= 1.6 ? "goal met (>= 1.6x)" : "goal not met (< 1.6x)")
+  }'
+  echo "$c: last loss after $((warmup + steps)) steps: C++ fp32 $(get "$cx" last_loss), bf16 $(get "$cb" last_loss)"
 done

@@ -73,6 +73,9 @@ def make_parser(protocol):
     p.add_argument("--threads", type=int, help="torch threads of each training (default: the "
                    "config's, 2); --threads 1 lets a pointmass and a pinpad runner share 2 "
                    "cores without stalling each other")
+    p.add_argument("--precision", choices=["fp32", "bf16", "auto"],
+                   help="arithmetic of every training (default: the config's); bf16 needs a "
+                   "CPU with avx512_bf16 or amx_bf16")
     p.add_argument("--summary-only", action="store_true",
                    help="only regenerate <results>/summary.md and summary.csv")
     p.add_argument("--dry-run", action="store_true", help="print the plan and exit")

@@ -106,6 +106,8 @@ class Reproducer:
         cmd += self.protocol.variant_pipeline_args.get(run.variant, [])
         if self.args.threads:  # a speed knob: a resumed pipeline may change it
             cmd += ["--set", "threads=%d" % self.args.threads]
+        if self.args.precision:  # recorded in each phase's config.yaml as the one that ran
+            cmd += ["--set", "precision=%s" % self.args.precision]
         return cmd
 
     def pipeline_state(self, run):

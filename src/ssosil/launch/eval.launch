@@ -16,6 +16,7 @@
   <arg name="seeds" default="0,1,2" doc="evaluation seeds, comma separated (task order, demo choice, reset seeds)"/>
   <arg name="out" default="$(arg dataset)/../eval/$(arg env)_$(arg policy)" doc="output directory of the result files"/>
   <arg name="threads" default="1" doc="torch threads of the policy (the sim uses the other core)"/>
+  <arg name="precision" default="fp32" doc="arithmetic of the policy: fp32, bf16 or auto (bf16 where the CPU has avx512_bf16 or amx_bf16); any checkpoint runs in either"/>
   <arg name="episode_timeout" default="30.0" doc="wall seconds one episode may take before it counts as failed"/>
   <arg name="success_hold_steps" default="10" doc="pointmass success: consecutive steps the agent stays on the target"/>
   <arg name="videos" default="0" doc="rollout videos (the demo beside the rollout, WebM) of the first N successful and N failed trials per group of the first seed, in out/videos/"/>
@@ -45,6 +46,7 @@
     <param name="seeds" value="$(arg seeds)" type="str"/>
     <param name="out" value="$(arg out)"/>
     <param name="threads" value="$(arg threads)"/>
+    <param name="precision" value="$(arg precision)"/>
     <param name="episode_timeout" value="$(arg episode_timeout)"/>
     <param name="sim_ns" value="$(arg ns)"/>
     <param name="videos" value="$(arg videos)"/>

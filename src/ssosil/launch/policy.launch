@@ -22,6 +22,7 @@
   <arg name="demo_image_topic" default="" doc="image topic of a demo bag not recorded by our recorder (stock rosbag record, a camera bag); empty: the bag's only image topic"/>
   <arg name="demo_topic_prefix" default="/demo" doc="topics a demo is played on: rosbag play -p /demo BAG (our bags), or rosbag play BAG /camera/image:=/demo/image (any image bag; it takes effect when its frames stop, or on rosservice call /policy/finish_demo)"/>
   <arg name="threads" default="1" doc="torch threads of the policy (the sim uses the other core)"/>
+  <arg name="precision" default="fp32" doc="arithmetic of the policy: fp32, bf16 or auto (bf16 where the CPU has avx512_bf16 or amx_bf16); any checkpoint runs in either"/>
   <arg name="stuck_timeout" default="5.0" doc="warn when the sim gives no new observation this many seconds after an action"/>
   <arg name="use_sim_time" default="true" doc="sim publishes /clock and stamps with sim time"/>
   <arg name="ns" default="sim" doc="namespace of the sim's topics and services"/>
@@ -56,6 +57,7 @@
     <param name="exit_when_done" value="$(eval arg('exit_when_done') and not arg('robot'))"/>
     <param name="demo_topic_prefix" value="$(arg demo_topic_prefix)"/>
     <param name="threads" value="$(arg threads)"/>
+    <param name="precision" value="$(arg precision)"/>
     <param name="stuck_timeout" value="$(arg stuck_timeout)"/>
     <param name="sim_ns" value="$(arg ns)"/>
     <param name="robot" value="$(arg robot)"/>

@@ -136,6 +136,7 @@ class EvaluatorNode {
       rc.checkpoint = checkpoint;
       rc.env = config.env;
       rc.threads = config.threads;
+      rc.precision = config.precision;
       runner = std::make_unique<PolicyRunner>(rc);
       loaded = checkpoint;
       report.oracle = runner->isOracle();

@@ -148,6 +148,7 @@ class PolicyNode {
     c.checkpoint = checkpoint;
     c.env = options_.env;
     c.threads = options_.threads;
+    c.precision = options_.precision;
     c.image_width = options_.image_width;
     c.image_height = options_.image_height;
     auto runner = std::make_unique<PolicyRunner>(c);

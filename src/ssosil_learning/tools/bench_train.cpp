@@ -1,5 +1,6 @@
 // bench_train: training throughput of the C++ trainer on an in-memory synthetic dataset
 // (bench_train --help).
+#include <torch/csrc/autograd/profiler_legacy.h>
 #include <torch/script.h>
 #include <torch/torch.h>
 #include <unistd.h>
@@ -275,6 +276,9 @@ int main(int argc, char** argv) {
   app.add_option("--demos-per-task", demos_per_task, "labelled synthetic demos per task")
       ->capture_default_str();
   app.add_option("--dump-params", dump_params, "write 'name shape...' of every model parameter");
+  std::string profile;
+  app.add_option("--profile", profile,
+                 "write a Chrome trace of the timed steps' torch ops (chrome://tracing)");
   return cli::runTool(
       app, argc, argv,
       [&] {
@@ -318,7 +322,11 @@ int main(int argc, char** argv) {
         const double flops_fwd = 2.0 * macs.total();
         const double flops_step = 3.0 * flops_fwd;  // forward + backward (~2x forward)
 
+        std::unique_ptr<torch::autograd::profiler::RecordProfile> recording;
+        if (!profile.empty())
+          recording = std::make_unique<torch::autograd::profiler::RecordProfile>(profile);
         const TimedSteps timed = timeSteps(trainer, warmup, steps);
+        recording.reset();  // writes the trace
         const double seconds = timed.seconds;
         const std::vector<double>& step_s = timed.step_seconds;
         const double it_per_s = steps / seconds;

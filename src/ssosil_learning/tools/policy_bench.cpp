@@ -84,12 +84,13 @@ std::string makeCheckpoint(ExperimentConfig config, const DemoDataset& demo,
 // bare forward pass beside act(): a state of the runner's shape, the runner's z.
 class BareModel {
  public:
-  BareModel(const std::string& checkpoint, const std::vector<float>& z) {
+  BareModel(const std::string& checkpoint, const std::vector<float>& z, Precision precision) {
     const std::string dir = resolveCheckpoint(checkpoint);
     const CheckpointMeta meta = readCheckpointMeta(dir);
     model_ = OneShotModel(meta.config.model, meta.io);
     loadModelState(dir, model_);
     model_->eval();
+    model_->setPrecision(precision);
     const int s = meta.io.image_size;
     state_ = torch::rand({1, 3 * meta.config.model.frame_stack, s, s});
     z_ = torch::tensor(z).unsqueeze(0);
@@ -111,6 +112,7 @@ int main(int argc, char** argv) {
   std::string checkpoint, config_path, demo_bag;
   std::vector<std::string> overrides;
   int steps = 2000, threads = 1, warmup = 50;
+  std::string precision = "fp32";
   CLI::Option* checkpoint_opt =
       app.add_option("--checkpoint", checkpoint, "a trained checkpoint or run dir");
   CLI::Option* config_opt =
@@ -123,6 +125,8 @@ int main(int argc, char** argv) {
   app.add_option("--steps", steps, "timed steps")->capture_default_str();
   app.add_option("--threads", threads, "torch threads")->capture_default_str();
   app.add_option("--warmup", warmup, "untimed steps first")->capture_default_str();
+  app.add_option("--precision", precision, "policy arithmetic: fp32, bf16 or auto")
+      ->capture_default_str();
   return cli::runTool(
       app, argc, argv,
       [&] {
@@ -148,9 +152,10 @@ int main(int argc, char** argv) {
         PolicyRunnerConfig rc;
         rc.checkpoint = checkpoint;
         rc.threads = threads;
+        rc.precision = precision;
         PolicyRunner runner(rc);
         runner.setDemoFromBag(demo_path.string());
-        BareModel bare(checkpoint, runner.embedding());
+        BareModel bare(checkpoint, runner.embedding(), resolvePrecision(precision, "--precision"));
         const int w = demo.imageWidth(), h = demo.imageHeight();
         const int frames = demo.episode(0).num_frames;
 
@@ -179,7 +184,7 @@ int main(int argc, char** argv) {
         const ExperimentConfig& cfg = runner.trainerConfig();
         std::printf(
             "policy_bench env=%s input=%dx%d model_image=%d frame_stack=%d conv=%s conv_film=%d "
-            "threads=%d steps=%d\n"
+            "threads=%d precision=%s steps=%d\n"
             "  act (image->action): p50 %.3f ms  p99 %.3f ms\n"
             "  bare forward:        p50 %.3f ms  p99 %.3f ms\n"
             "  overhead act/forward: p50 %.2fx  p99 %.2fx   (goal: act p99 <= 2 ms, overhead <= "
@@ -192,8 +197,8 @@ int main(int argc, char** argv) {
               return s;
             }()
                 .c_str(),
-            cfg.model.conv_film ? 1 : 0, runner.numThreads(), steps, a50, a99, f50, f99, a50 / f50,
-            a99 / f99);
+            cfg.model.conv_film ? 1 : 0, runner.numThreads(), precision.c_str(), steps, a50, a99,
+            f50, f99, a50 / f50, a99 / f99);
         if (!tmp.empty()) fs::remove_all(tmp);
         return 0;
       },

@@ -90,6 +90,7 @@ void visitFields(ExperimentConfig& c, V& v) {
   v.field("seed", c.seed);
   v.field("threads", c.threads);
   v.field("device", c.device);
+  v.field("precision", c.precision);
   v.field("dataset_dir", c.dataset_dir);
   v.field("labels_file", c.labels_file);
   v.field("robot_file", c.robot_file);
@@ -320,6 +321,8 @@ void ExperimentConfig::validate() const {
   require(!phase.empty(), "phase", "non-empty");
   require(threads >= 1 && threads <= 256, "threads", "1..256");
   require(device == "cpu" || device.rfind("cuda", 0) == 0, "device", "cpu or cuda[:N]");
+  require(precision == "fp32" || precision == "bf16" || precision == "auto", "precision",
+          "fp32, bf16 or auto");
   require(steps >= 1, "steps", ">= 1");
   require(checkpoint_every >= 0, "checkpoint_every", ">= 0 (0 = only at the end)");
   require(keep_checkpoints >= 0, "keep_checkpoints", ">= 0 (0 = keep all)");

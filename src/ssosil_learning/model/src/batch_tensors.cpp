@@ -49,30 +49,43 @@ torch::Tensor TensorBuilder::gather(const std::vector<Token>& tokens,
   const int k = model_.frame_stack;
   const int s = store_.size();
   const std::size_t bytes = store_.frameBytes();
-  auto raw = torch::empty({static_cast<int64_t>(tokens.size()), k, s, s, 3}, torch::kUInt8);
-  std::uint8_t* out = raw.data_ptr<std::uint8_t>();
-  std::vector<std::uint8_t> tmp(bytes);
-  for (const Token& tok : tokens) {
-    for (int i = 0; i < k; ++i, out += bytes) {
+  const int64_t m = static_cast<int64_t>(tokens.size());
+  // Pixel-interleaved [M, S, S, k, 3]: the channels-last layout of [M, k * 3, S, S], the one
+  // the convolutions take, so no copy goes between this buffer and the first convolution
+  // but the conversion to floats.
+  auto raw = torch::empty({m, s, s, k, 3}, torch::kUInt8);
+  std::uint8_t* const base = raw.data_ptr<std::uint8_t>();
+  const std::size_t pixels = static_cast<std::size_t>(s) * s;
+  std::vector<std::uint8_t> blanked(bytes), augmented(bytes);
+  for (int64_t j = 0; j < m; ++j) {
+    const Token& tok = tokens[static_cast<std::size_t>(j)];
+    std::uint8_t* const out = base + static_cast<std::size_t>(j) * bytes * k;
+    for (int i = 0; i < k; ++i) {
       const std::uint8_t* src = store_.frame(tok.episode, stackedFrameIndex(tok.t, k, i));
       if (tok.blank) {
-        std::memcpy(tmp.data(), src, bytes);
-        std::memset(tmp.data() + (s - blank_rows_) * s * 3, 0,
+        std::memcpy(blanked.data(), src, bytes);
+        std::memset(blanked.data() + (s - blank_rows_) * s * 3, 0,
                     static_cast<std::size_t>(blank_rows_) * s * 3);
-        src = tmp.data();
+        src = blanked.data();
       }
       if (augmenter && params) {
-        augmenter->apply((*params)[tok.demo], src, out, s);
-      } else {
+        augmenter->apply((*params)[tok.demo], src, augmented.data(), s);
+        src = augmented.data();
+      }
+      if (k == 1) {
         std::memcpy(out, src, bytes);
+        continue;
+      }
+      std::uint8_t* dst = out + 3 * i;
+      for (std::size_t p = 0; p < pixels; ++p, src += 3, dst += 3 * k) {
+        dst[0] = src[0];
+        dst[1] = src[1];
+        dst[2] = src[2];
       }
     }
   }
-  // [M, k, S, S, 3] -> [M, k * 3, S, S], oldest frame first, rgb within a frame.
-  return raw.permute({0, 1, 4, 2, 3})
-      .reshape({static_cast<int64_t>(tokens.size()), 3 * k, s, s})
-      .to(torch::kFloat)
-      .div_(255.0);
+  // Channel c = 3 * frame + rgb, oldest frame first; the float tensor keeps these strides.
+  return raw.view({m, s, s, 3 * k}).permute({0, 3, 1, 2}).to(torch::kFloat).div_(255.0);
 }
 
 torch::Tensor TensorBuilder::states(const std::vector<std::size_t>& episodes,

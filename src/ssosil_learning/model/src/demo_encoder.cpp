@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "autocast_scope.h"
 #include "ssosil_learning/util/errors.h"
 
 namespace ssosil_learning {
@@ -56,7 +57,10 @@ torch::Tensor DemoEncoderImpl::encodeSequence(const TokenSequence& tokens, int s
   auto positions =
       torch::arange(t_max + 1, torch::TensorOptions().dtype(torch::kLong).device(device));
   auto pad_mask = positions.unsqueeze(0) > lengths.unsqueeze(1);  // [B, T+1]
-  auto out = transformer_->forward(seq, /*src_mask=*/torch::Tensor(), pad_mask);
+  // The attention in fp32: libtorch 1.13's masks it with masked_fill, which has no bf16
+  // kernel on the CPU (and its few tokens cost little next to the CNN).
+  const AutocastScope fp32(false);
+  auto out = transformer_->forward(seq.to(torch::kFloat), /*src_mask=*/torch::Tensor(), pad_mask);
   return heads_[segment]->forward(norm_->forward(out[0]));
 }
 
@@ -64,7 +68,12 @@ torch::Tensor DemoEncoderImpl::forward(const std::vector<TokenSequence>& segment
   if (static_cast<int>(segments.size()) != num_segments_)
     throw LearningError("demo encoder: expected " + std::to_string(num_segments_) +
                         " segment(s), got " + std::to_string(segments.size()));
+  // z is normalised in fp32 also when the layers ran in bf16 (8 bits of mantissa would put
+  // ~1e-2 of noise on InfoNCE's logits at temperature 0.1).
   const auto unit = F::NormalizeFuncOptions().dim(1);
+  const auto unitOf = [&unit](const torch::Tensor& x) {
+    return F::normalize(x.to(torch::kFloat), unit);
+  };
   if (!use_transformer_) {
     const auto& tokens = segments[0];
     std::vector<int64_t> last;
@@ -74,12 +83,11 @@ torch::Tensor DemoEncoderImpl::forward(const std::vector<TokenSequence>& segment
       last.push_back(offset - 1);
     }
     auto idx = torch::tensor(last, torch::kLong).to(tokens.features.device());
-    return F::normalize(final_head_->forward(tokens.features.index_select(0, idx)), unit);
+    return unitOf(final_head_->forward(tokens.features.index_select(0, idx)));
   }
-  if (num_segments_ == 1) return F::normalize(encodeSequence(segments[0], 0), unit);
+  if (num_segments_ == 1) return unitOf(encodeSequence(segments[0], 0));
   std::vector<torch::Tensor> parts;
-  for (int s = 0; s < num_segments_; ++s)
-    parts.push_back(F::normalize(encodeSequence(segments[s], s), unit));
+  for (int s = 0; s < num_segments_; ++s) parts.push_back(unitOf(encodeSequence(segments[s], s)));
   return torch::cat(parts, 1) / std::sqrt(static_cast<double>(num_segments_));
 }
 

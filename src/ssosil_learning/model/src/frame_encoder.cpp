@@ -1,5 +1,7 @@
 #include "ssosil_learning/model/frame_encoder.h"
 
+#include <ATen/autocast_mode.h>
+
 #include <string>
 
 #include "ssosil_learning/util/errors.h"
@@ -59,9 +61,14 @@ torch::Tensor FrameEncoderImpl::forward(const torch::Tensor& x, const torch::Ten
   const bool modulate = z.defined() && !films_.empty();
   const int first_film = static_cast<int>(convs_.size()) - NUM_FILM_LAYERS;
   // Centred pixels: a mid-grey floor would otherwise be a large constant in every feature.
-  torch::Tensor h = x - 0.5;
-  if (options_.input_scale != 1.0) h = h * options_.input_scale;
-  h = h.contiguous(torch::MemoryFormat::ChannelsLast);
+  const double scale = options_.input_scale;
+  torch::Tensor h = scale != 1.0 ? (x * scale).sub_(0.5 * scale) : x - 0.5;
+  // One copy to the first convolution's layout and, under bf16 autocast, its dtype: the
+  // convolution would otherwise cast a channels-last fp32 copy again (a third of a bf16
+  // pointmass step went to copies of the input).
+  const auto dtype =
+      at::autocast::is_cpu_enabled() ? at::autocast::get_autocast_cpu_dtype() : h.scalar_type();
+  h = h.to(dtype, /*non_blocking=*/false, /*copy=*/false, torch::MemoryFormat::ChannelsLast);
   for (std::size_t i = 0; i < convs_.size(); ++i) {
     h = convs_[i]->forward(h);
     if (modulate && static_cast<int>(i) >= first_film) {

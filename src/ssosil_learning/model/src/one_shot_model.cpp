@@ -2,9 +2,17 @@
 
 #include <cmath>
 
+#include "autocast_scope.h"
 #include "ssosil_learning/util/errors.h"
 
 namespace ssosil_learning {
+namespace {
+
+torch::Tensor toFloat(const torch::Tensor& t) {
+  return t.scalar_type() == torch::kFloat ? t : t.to(torch::kFloat);
+}
+
+}  // namespace
 
 OneShotModelImpl::OneShotModelImpl(const ModelConfig& config, const ModelIo& io)
     : config_(config), io_(io) {
@@ -48,6 +56,7 @@ OneShotModelImpl::OneShotModelImpl(const ModelConfig& config, const ModelIo& io)
 torch::Tensor OneShotModelImpl::embedTasks(const torch::Tensor& task_ids) {
   if (!task_embedding_)
     throw ConfigError("embedTasks: the model is not an oracle (model.conditioning task)");
+  // An embedding lookup and a normalisation: nothing for bf16 to speed up.
   return torch::nn::functional::normalize(
       task_embedding_->forward(task_ids),
       torch::nn::functional::NormalizeFuncOptions().dim(1).eps(1e-6));
@@ -61,24 +70,29 @@ torch::Tensor OneShotModelImpl::embed(const DemoInput& demos) {
     frames.push_back(s.frames);
     sizes.push_back(s.frames.size(0));
   }
+  const AutocastScope scope(precision_ == Precision::Bf16);
   FrameEncoder& cnn = demo_frames_ ? demo_frames_ : frames_;
   const auto features = torch::split_with_sizes(cnn->forward(torch::cat(frames, 0)), sizes, 0);
   std::vector<TokenSequence> tokens;
   for (std::size_t i = 0; i < demos.segments.size(); ++i)
     tokens.push_back({features[i], demos.segments[i].lengths});
-  return demo_->forward(tokens);
+  return toFloat(demo_->forward(tokens));
 }
 
 torch::Tensor OneShotModelImpl::act(const torch::Tensor& states, const torch::Tensor& z) {
   // z is unit length (components ~ 1/sqrt(E)); the FiLM layers see it rescaled to unit
   // variance components, so Adam's per-weight steps move gamma/beta sqrt(E) times faster
   // and the conditioning bites sooner.
+  const AutocastScope scope(precision_ == Precision::Bf16);
   const auto zc = z * std::sqrt(static_cast<double>(config_.embedding_dim));
   const auto features = frames_->forward(states, config_.conv_film ? zc : torch::Tensor());
-  return policy_->forward(features, zc);
+  return toFloat(policy_->forward(features, zc));
 }
 
-torch::Tensor OneShotModelImpl::project(const torch::Tensor& z) { return projection_->forward(z); }
+torch::Tensor OneShotModelImpl::project(const torch::Tensor& z) {
+  const AutocastScope scope(precision_ == Precision::Bf16);
+  return toFloat(projection_->forward(z));
+}
 
 torch::Tensor stackFrames(const torch::Tensor& episode_frames, int k) {
   const int64_t t_len = episode_frames.size(0);

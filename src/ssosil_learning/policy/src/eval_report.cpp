@@ -238,6 +238,7 @@ std::string formatResultsJson(const EvalReport& r) {
                  {"labels", c.labels_file},
                  {"trials_per_group", c.trials},
                  {"threads", c.threads},
+                 {"precision", c.precision},
                  {"episode_timeout", c.episode_timeout},
                  {"oracle", r.oracle}};
   j["success_rule"] = {{"max_steps", r.rule.max_steps},

@@ -82,6 +82,8 @@ void PolicyRunnerConfig::validate() const {
   if (checkpoint.empty()) throw ConfigError("policy: checkpoint is unset");
   if (threads < 0)
     throw ConfigError("policy: threads must be >= 0, got " + std::to_string(threads));
+  if (precision != "fp32" && precision != "bf16" && precision != "auto")
+    throw ConfigError("policy: precision must be fp32, bf16 or auto, got '" + precision + "'");
   if (image_width < 0 || image_height < 0 || (image_width == 0) != (image_height == 0))
     throw ConfigError("policy: image_width and image_height must both be > 0 or both 0");
 }
@@ -187,6 +189,7 @@ struct PolicyRunner::Impl {
     }
     model->to(torch::kCPU);
     model->eval();
+    model->setPrecision(resolvePrecision(config.precision, "policy: precision"));
     image_size = io.image_size;
     stack = model_config.frame_stack;
     frames.assign(static_cast<std::size_t>(stack) * image_size * image_size * 3, 0);
@@ -196,8 +199,8 @@ struct PolicyRunner::Impl {
 
   std::size_t slotBytes() const { return static_cast<std::size_t>(image_size) * image_size * 3; }
 
-  // [1, 3k, S, S] float in [0, 1] from the stack slots, laid out exactly as
-  // TensorBuilder::gather lays out training states.
+  // [1, 3k, S, S] float in [0, 1] from the stack slots: the channels TensorBuilder::gather
+  // gives training states (3 * frame + rgb, oldest frame first).
   torch::Tensor stateTensor() {
     auto raw =
         torch::from_blob(frames.data(), {1, stack, image_size, image_size, 3}, torch::kUInt8);

@@ -33,6 +33,10 @@ Embedder::Embedder(const std::string& checkpoint, int threads) : impl_(std::make
     impl_->device = torch::Device(torch::kCPU);
   }
   impl_->model = OneShotModel(impl_->meta.config.model, impl_->meta.io);
+  // The arithmetic the model was trained in, where this CPU has it: the two agree within
+  // bf16's rounding, so embedding a bf16 checkpoint in fp32 elsewhere is no error.
+  if (impl_->device.is_cpu() && impl_->meta.config.precision != "fp32")
+    impl_->model->setPrecision(resolvePrecision("auto"));
   loadModelState(impl_->dir, impl_->model);
   impl_->model->to(impl_->device);
   impl_->model->eval();

@@ -52,6 +52,7 @@ PolicyNodeOptions loadPolicyNodeOptions(const ros::NodeHandle& pnh) {
   pnh.param("sim_ns", o.sim_ns, o.sim_ns);
   pnh.param("env", o.env, o.env);
   pnh.param("threads", o.threads, o.threads);
+  pnh.param("precision", o.precision, o.precision);
   pnh.param("image_width", o.image_width, o.image_width);
   pnh.param("image_height", o.image_height, o.image_height);
   pnh.param("stuck_timeout", o.stuck_timeout, o.stuck_timeout);
@@ -129,6 +130,7 @@ EvalConfig loadEvalConfig(const ros::NodeHandle& pnh) {
   }
   pnh.param("out", c.out_dir, c.out_dir);
   pnh.param("threads", c.threads, c.threads);
+  pnh.param("precision", c.precision, c.precision);
   pnh.param("episode_timeout", c.episode_timeout, c.episode_timeout);
   pnh.param("sim_ns", c.sim_ns, c.sim_ns);
   pnh.param("videos", c.videos, c.videos);

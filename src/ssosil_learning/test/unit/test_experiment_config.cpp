@@ -106,6 +106,8 @@ TEST(ExperimentConfig, OutOfRangeValuesAreRefusedByName) {
               experimentConfigFromYaml("model:\n  input_scale: 0\n");
             }).find("'model.input_scale'"),
             std::string::npos);
+  EXPECT_NE(configError([] { experimentConfigFromYaml("precision: fp16\n"); }).find("'precision'"),
+            std::string::npos);
   EXPECT_NE(configError([] { experimentConfigFromYaml("seed: -1\n"); }).find("'seed'"),
             std::string::npos);
   EXPECT_NE(configError([] { experimentConfigFromYaml("steps: many\n"); }).find("'steps'"),

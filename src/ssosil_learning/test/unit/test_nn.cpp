@@ -1,3 +1,4 @@
+#include <ATen/autocast_mode.h>
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
@@ -9,6 +10,7 @@
 #include "ssosil_learning/model/demo_encoder.h"
 #include "ssosil_learning/model/frame_encoder.h"
 #include "ssosil_learning/model/one_shot_model.h"
+#include "ssosil_learning/model/precision.h"
 #include "ssosil_learning/util/errors.h"
 #include "synthetic_data.h"
 
@@ -158,6 +160,62 @@ TEST(OneShotModel, FrameStackingRepeatsFrameZero) {
       EXPECT_EQ(stacked[t][3 * slot][0][0].item<float>(), expect[t][slot]) << t << " " << slot;
   EXPECT_EQ(stackedFrameIndex(0, 2, 0), 0);
   EXPECT_EQ(stackedFrameIndex(4, 2, 0), 3);
+}
+
+TEST(Precision, Bf16NeedsTheCpuInstructionsAndAutoFallsBack) {
+  EXPECT_EQ(resolvePrecision("fp32", "precision", false), Precision::Fp32);
+  EXPECT_EQ(resolvePrecision("fp32", "precision", true), Precision::Fp32);
+  EXPECT_EQ(resolvePrecision("auto", "precision", false), Precision::Fp32);
+  EXPECT_EQ(resolvePrecision("auto", "precision", true), Precision::Bf16);
+  EXPECT_EQ(resolvePrecision("bf16", "precision", true), Precision::Bf16);
+  try {
+    resolvePrecision("bf16", "policy: precision", false);
+    FAIL() << "bf16 without the instructions must be refused";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("policy: precision"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("avx512_bf16"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(resolvePrecision("fp16", "precision", true), ConfigError);
+  EXPECT_STREQ(precisionName(Precision::Bf16), "bf16");
+}
+
+TEST(OneShotModel, Bf16PassesAgreeWithFp32WithinBf16Rounding) {
+  for (const std::string kind : {"final_frame", "compositional"}) {
+    torch::manual_seed(0);
+    ModelConfig m = smallModel(kind);
+    m.conv_film = kind == "final_frame";
+    ModelIo io;
+    io.image_size = 16;
+    io.action_dim = 2;
+    OneShotModel model(m, io);
+    model->eval();
+    torch::NoGradGuard no_grad;
+    const auto demos = randomDemos({3, 1, 4}, 6, 16, kind == "compositional" ? 2 : 1);
+    const auto states = torch::rand({3, 6, 16, 16});
+    const auto z32 = model->embed(demos);
+    const auto a32 = model->act(states, z32);
+    const auto p32 = model->project(z32);
+
+    model->setPrecision(Precision::Bf16);
+    const auto z16 = model->embed(demos);
+    const auto a16 = model->act(states, z32);
+    const auto p16 = model->project(z32);
+    EXPECT_FALSE(at::autocast::is_cpu_enabled()) << "a pass must restore the caller's state";
+    for (const auto& t : {z16, a16, p16}) EXPECT_EQ(t.scalar_type(), torch::kFloat) << kind;
+    EXPECT_FALSE(torch::equal(z16, z32)) << kind << ": the bf16 pass ran in fp32";
+    // bf16 keeps 8 bits of mantissa: each layer rounds by ~0.4 % (here ~0.003 in all).
+    const auto diff = [](const torch::Tensor& a, const torch::Tensor& b) {
+      return (a - b).abs().max().item<float>();
+    };
+    EXPECT_LT(diff(z16, z32), 0.02f) << kind;
+    EXPECT_LT(diff(a16, a32), 0.02f) << kind;
+    EXPECT_LT(diff(p16, p32), 0.02f) << kind;
+    EXPECT_TRUE(torch::allclose(z16.norm(2, 1), torch::ones({3}), 1e-4, 1e-5))
+        << kind << ": z is normalised in fp32";
+
+    model->setPrecision(Precision::Fp32);
+    EXPECT_TRUE(torch::equal(model->embed(demos), z32)) << kind;
+  }
 }
 
 TEST(TensorBuilder, StatesStackDatasetFrames) {

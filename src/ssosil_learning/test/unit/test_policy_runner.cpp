@@ -18,6 +18,7 @@
 #include "ssosil_learning/model/batch_tensors.h"
 #include "ssosil_learning/model/checkpoint.h"
 #include "ssosil_learning/model/one_shot_model.h"
+#include "ssosil_learning/model/precision.h"
 #include "ssosil_learning/policy/policy_runner.h"
 #include "ssosil_learning/relabel/embedder.h"
 #include "ssosil_learning/train/trainer.h"
@@ -220,6 +221,42 @@ TEST_F(PolicyRunnerTest, MatchesTheTrainerPathExactly) {
     EXPECT_FLOAT_EQ(a.continuous[0], ref.data_ptr<float>()[0]) << "t=" << t;
     EXPECT_FLOAT_EQ(a.continuous[1], ref.data_ptr<float>()[1]) << "t=" << t;
   }
+}
+
+TEST_F(PolicyRunnerTest, EitherPrecisionRunsACheckpointOfEither) {
+  PolicyRunnerConfig bf16 = config(pm_run_);
+  bf16.precision = "bf16";
+  if (!cpuHasBf16()) {
+    EXPECT_THROW(PolicyRunner r(bf16), ConfigError);
+    return;
+  }
+  // A bf16-trained checkpoint of the same bags beside the fixture's fp32 one.
+  ExperimentConfig c = tinyEnvConfig("pointmass", pm_, tmp_->file("run_pm_bf16"));
+  c.precision = "bf16";
+  {
+    Trainer t(c);
+    t.run({});
+  }
+  const DemoDataset ds = DemoDataset::load(pm_.dir);
+  for (const std::string& run : {pm_run_, c.run_dir}) {
+    PolicyRunnerConfig f = config(run), b = config(run);
+    b.precision = "bf16";
+    PolicyRunner r32(f), r16(b);
+    r32.setDemoFromBag(pmBag(2));
+    r16.setDemoFromBag(pmBag(2));
+    for (std::size_t i = 0; i < r32.embedding().size(); ++i)
+      EXPECT_NEAR(r16.embedding()[i], r32.embedding()[i], 0.05) << run << " z[" << i << "]";
+    for (int t = 0; t < ds.episode(7).num_frames; ++t) {
+      const PolicyAction a32 = r32.act(ds.frame(7, t), 16, 16);
+      const PolicyAction a16 = r16.act(ds.frame(7, t), 16, 16);
+      ASSERT_TRUE(a32 && a16) << a32.error << a16.error;
+      EXPECT_NEAR(a16.continuous[0], a32.continuous[0], 0.05) << run << " t=" << t;
+      EXPECT_NEAR(a16.continuous[1], a32.continuous[1], 0.05) << run << " t=" << t;
+    }
+  }
+  PolicyRunnerConfig bad = config(pm_run_);
+  bad.precision = "fp16";
+  EXPECT_THROW(PolicyRunner r(bad), ConfigError);
 }
 
 TEST_F(PolicyRunnerTest, BagAndMemoryDemosGiveTheSameEmbedding) {

@@ -9,6 +9,8 @@
 #include <iterator>
 #include <numeric>
 
+#include "ssosil_learning/model/checkpoint.h"
+#include "ssosil_learning/model/precision.h"
 #include "ssosil_learning/relabel/embedder.h"
 #include "ssosil_learning/train/trainer.h"
 #include "ssosil_learning/util/errors.h"
@@ -76,6 +78,41 @@ TEST(Trainer, OverfitsTinySyntheticDataset) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::cout << "imitation " << start << " -> " << end << ", TR@1 " << tr_before << " -> "
             << tr_after << ", " << seconds << " s\n";
+}
+
+TEST(Trainer, Bf16TrainingLearnsAndRecordsThePrecisionThatRan) {
+  const auto data = makeSynthetic({});
+  ExperimentConfig cfg = testing_data::tinyConfig();
+  cfg.precision = "bf16";
+  if (!cpuHasBf16()) {  // refused before any work, naming the flags
+    try {
+      Trainer trainer(cfg, data.dataset, data.labels);
+      FAIL() << "bf16 on a CPU without the instructions must be refused";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("avx512_bf16"), std::string::npos) << e.what();
+    }
+    cfg.precision = "auto";
+  }
+  char tmpl[] = "/tmp/ssosil_bf16_XXXXXX";
+  ASSERT_NE(::mkdtemp(tmpl), nullptr);
+  cfg.run_dir = std::string(tmpl) + "/run";
+  cfg.steps = 150;
+  cfg.checkpoint_every = 0;
+  Trainer trainer(cfg, data.dataset, data.labels);
+  const std::string ran = cpuHasBf16() ? "bf16" : "fp32";
+  EXPECT_EQ(trainer.config().precision, ran);
+  std::vector<double> imitation;
+  trainer.run([&](const StepMetrics& m) {
+    EXPECT_FALSE(m.skipped);
+    imitation.push_back(m.loss("imitation"));
+    return true;
+  });
+  ASSERT_EQ(imitation.size(), 150u);
+  EXPECT_LT(mean(imitation, 140, 150), 0.2 * mean(imitation, 0, 10));
+  EXPECT_NE(readFile(fs::path(cfg.run_dir) / "config.yaml").find("precision: " + ran),
+            std::string::npos);
+  EXPECT_EQ(readCheckpointMeta(resolveCheckpoint(cfg.run_dir)).config.precision, ran);
+  fs::remove_all(tmpl);
 }
 
 TEST(Trainer, DiscreteCompositionalWithSelfSupervisionAndFiles) {

@@ -108,6 +108,7 @@ struct Trainer::Impl {
   std::unique_ptr<Augmenter> augmenter;
 
   torch::Device device{torch::kCPU};
+  Precision precision = Precision::Fp32;
   ModelIo io;
   OneShotModel model{nullptr};
   std::unique_ptr<torch::optim::Adam> optimizer;
@@ -138,6 +139,12 @@ struct Trainer::Impl {
     torch::manual_seed(config.seed);
     keepFreedHeapMemory();
     device = parseDevice(config.device);
+    // Resolved here, so a bf16 asked for on a CPU without it stops before any work, and
+    // config.yaml and the checkpoints record the arithmetic that ran (not "auto").
+    if (!device.is_cpu() && cfg.precision == "bf16")
+      throw ConfigError("precision: bf16 is CPU arithmetic (oneDNN); device is " + cfg.device);
+    precision = device.is_cpu() ? resolvePrecision(cfg.precision) : Precision::Fp32;
+    cfg.precision = precisionName(precision);
   }
 
   void init(const LabelSet& labels) {
@@ -187,6 +194,7 @@ struct Trainer::Impl {
 
     model = OneShotModel(cfg.model, io);
     model->to(device);
+    model->setPrecision(precision);
     optimizer = std::make_unique<torch::optim::Adam>(
         model->parameters(),
         torch::optim::AdamOptions(cfg.optim.lr).weight_decay(cfg.optim.weight_decay));
@@ -212,7 +220,7 @@ struct Trainer::Impl {
         " of " + std::to_string(dataset->numEpisodes()) +
         " bags verified by their content digest), images " + std::to_string(io.image_size) + "x" +
         std::to_string(io.image_size) + ", " + std::to_string(torch::get_num_threads()) +
-        " threads");
+        " threads, " + precisionName(precision));
 
     if (!cfg.run_dir.empty()) {
       std::error_code ec;

@@ -99,6 +99,9 @@ struct ExperimentConfig {
   unsigned seed = 0;
   int threads = 2;             // torch::set_num_threads at start
   std::string device = "cpu";  // "cpu" or "cuda[:N]"
+  // Arithmetic of the convolutions and linear layers: "fp32", "bf16" (weights stay fp32;
+  // needs a CPU with avx512_bf16 or amx_bf16) or "auto" (bf16 where the CPU has it).
+  std::string precision = "fp32";
   std::string dataset_dir;
   std::string labels_file;
   // The robot file of a dataset recorded from a robot's own topics (its camera, its

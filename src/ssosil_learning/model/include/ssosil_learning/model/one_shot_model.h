@@ -9,6 +9,7 @@
 #include "ssosil_learning/model/demo_encoder.h"
 #include "ssosil_learning/model/film_policy.h"
 #include "ssosil_learning/model/frame_encoder.h"
+#include "ssosil_learning/model/precision.h"
 
 namespace ssosil_learning {
 
@@ -24,7 +25,7 @@ struct ModelIo {
 
 // One segment of a batch of demos: stacked frames of every token of every demo, packed.
 struct DemoFrames {
-  torch::Tensor frames;          // [sum(lengths), 3 * frame_stack, S, S], float in [0, 1]
+  torch::Tensor frames;  // [sum(lengths), 3 * frame_stack, S, S], float in [0, 1], any layout
   std::vector<int64_t> lengths;  // tokens per demo
 };
 struct DemoInput {
@@ -35,7 +36,8 @@ struct DemoInput {
 };
 
 // Frame encoder (shared by both passes) + demo encoder + FiLM policy + the one-layer
-// projection head of the self-supervised loss.
+// projection head of the self-supervised loss. Every pass returns fp32; with Precision::Bf16
+// its convolutions, linear layers and attention run in bf16 (torch's CPU autocast).
 class OneShotModelImpl : public torch::nn::Module {
  public:
   OneShotModelImpl(const ModelConfig& config, const ModelIo& io);
@@ -53,10 +55,14 @@ class OneShotModelImpl : public torch::nn::Module {
 
   const ModelConfig& config() const { return config_; }
   const ModelIo& io() const { return io_; }
+  // Not part of the architecture: a checkpoint trained in one precision runs in the other.
+  void setPrecision(Precision precision) { precision_ = precision; }
+  Precision precision() const { return precision_; }
 
  private:
   ModelConfig config_;
   ModelIo io_;
+  Precision precision_ = Precision::Fp32;
   FrameEncoder frames_{nullptr};
   FrameEncoder demo_frames_{nullptr};  // the demo encoder's own CNN, unless shared
   DemoEncoder demo_{nullptr};

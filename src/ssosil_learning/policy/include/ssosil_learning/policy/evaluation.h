@@ -26,9 +26,10 @@ struct EvalConfig {
   std::string labels_file;  // its validation + held_out demos condition the policy
   int trials = 100;         // per seed and per group (training tasks, held-out tasks)
   std::vector<int> seeds = {0, 1, 2};
-  std::string out_dir;            // results.md, summary.csv, trials.csv, results.json
-  int threads = 1;                // torch threads of the policy
-  double episode_timeout = 30.0;  // wall seconds one episode may take
+  std::string out_dir;             // results.md, summary.csv, trials.csv, results.json
+  int threads = 1;                 // torch threads of the policy
+  std::string precision = "fp32";  // of the policy's forward passes (PolicyRunnerConfig)
+  double episode_timeout = 30.0;   // wall seconds one episode may take
   std::string sim_ns = "sim";
   // Rollout videos per group: the first `videos` successful and failed trials of the first
   // seed, written to out_dir/videos/ (0: none). At most `trials`.

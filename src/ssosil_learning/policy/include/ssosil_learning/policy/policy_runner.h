@@ -28,6 +28,9 @@ struct PolicyRunnerConfig {
   // One is fastest for one observation at a time on 2 cores (bench/policy_bench.sh) and
   // leaves a core to the sim; 0 leaves the count as the entry point set it.
   int threads = 1;
+  // Arithmetic of the forward passes: "fp32", "bf16" or "auto" (bf16 where the CPU has
+  // avx512_bf16 or amx_bf16); any checkpoint runs in either, whatever it was trained in.
+  std::string precision = "fp32";
   // Size of the observations the policy gets, before resizing to the model's image size
   // (0: any square size). Demos may have any square size; both are resized to the model's.
   int image_width = 0;

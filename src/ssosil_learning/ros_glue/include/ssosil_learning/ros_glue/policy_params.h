@@ -22,9 +22,10 @@ struct PolicyNodeOptions {
   std::string base_dir;
   std::string demo_topic_prefix = "/demo";  // gathers <prefix>/image + <prefix>/episode_info
   std::string sim_ns = "sim";               // the sim's topics and reset service
-  std::string env;      // expected env of checkpoint and sim; empty: the checkpoint's
-  int threads = 1;      // torch intra-op threads
-  int image_width = 0;  // observation size; 0: any square size
+  std::string env;                 // expected env of checkpoint and sim; empty: the checkpoint's
+  int threads = 1;                 // torch intra-op threads
+  std::string precision = "fp32";  // fp32, bf16 or auto (PolicyRunnerConfig)
+  int image_width = 0;             // observation size; 0: any square size
   int image_height = 0;
   double stuck_timeout = 5.0;  // s (wall) without a new observation after an action
   // s (wall) without played frames that ends a demo without episode info (any image bag);
