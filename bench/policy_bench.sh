@@ -5,6 +5,8 @@
 # Models: config/pointmass.yaml (64x64 frames) and the same on frames downscaled to 32x32
 # (model.image_size=32), each with 1 and 2 torch threads. An untrained checkpoint of each
 # config is made first (speed does not depend on the weights); pass a checkpoint to time it.
+# Where the CPU has avx512_bf16 or amx_bf16, the 64x64 model on one thread runs again with
+# precision bf16 (PolicyRunnerConfig::precision) beside it.
 # Usage: bench/policy_bench.sh [steps] [checkpoint]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -28,3 +30,7 @@ for size in 64 32; do
       --demo "$demo" --steps "$steps" --threads "$threads"
   done
 done
+if grep -qwE 'avx512_bf16|amx_bf16' /proc/cpuinfo; then
+  "$bin" --config src/ssosil_learning/config/pointmass.yaml --demo "$demo" --steps "$steps" \
+    --threads 1 --precision bf16
+fi

@@ -11,6 +11,8 @@
 # tensor buffers of every step); train_bench.py does the same by default, so the ratio
 # compares equal allocators. A third run, "py-dflt", is PyTorch with glibc's default
 # settings, as a plain PyTorch script runs; its ratio is printed beside.
+# Where the CPU has avx512_bf16 or amx_bf16, both sides also run with precision: bf16 (CPU
+# autocast) and a second table gives bf16/fp32 per side (goal for the C++ trainer >= 1.6x).
 # Usage: bench/train_bench.sh [pointmass|pinpad|all] [steps] [warmup]
 #   env: THREADS (default 2), REPEATS (default 1; alternating order, best run of each kept),
 #        BATCH (optim.batch_size override for both), DEVEL (default devel)

@@ -100,6 +100,16 @@ class ResumeTest(unittest.TestCase):
         self.assertIn("eval_student_1_4trials skipped (results.json exists)", out)
         self.assertIn("demos_4pt_seed0 skipped (complete, 40 episodes)", out)
 
+    def test_precision_and_threads_reach_every_pipeline(self):
+        rc, fake, _ = self.invoke(TINY + ["--precision", "bf16", "--threads", "1"])
+        self.assertEqual(rc, 0)
+        for c in fake.of_kind("pipeline"):
+            sets = [c[i + 1] for i, a in enumerate(c) if a == "--set"]
+            self.assertIn("precision=bf16", sets)
+            self.assertIn("threads=1", sets)
+        rc, fake, _ = self.invoke(["--subset", "tiny", "--scale", "tiny", "--env", "pinpad"])
+        self.assertTrue(all("precision=bf16" not in c for c in fake.of_kind("pipeline")))
+
     def test_run_records_and_copies(self):
         rc, _, _ = self.invoke()
         self.assertEqual(rc, 0)
