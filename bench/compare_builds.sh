@@ -7,7 +7,8 @@
 #   git worktree add /tmp/base <commit> && (cd /tmp/base && catkin_make -DCMAKE_BUILD_TYPE=Release \
 #     ssosil_learning_bench_train ssosil_learning_bench_relabel ssosil_learning_policy_bench)
 # Usage: bench/compare_builds.sh BASE_DEVEL [DEVEL]   (env: STEPS, train steps, default 30;
-#        POLICY_STEPS, default 2000; THREADS, train threads, default 2)
+#        POLICY_STEPS, default 2000; THREADS, train threads, default 2; relabel_bench.sh's
+#        EPISODES and K pass through; ROUNDS=1 runs A B once, for a smoke run)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 [ $# -ge 1 ] || { echo "usage: $0 BASE_DEVEL [DEVEL]"; exit 2; }
@@ -33,21 +34,27 @@ run_all() {  # $1 devel, $2 log prefix
 }
 run_all "$base" "$logs/base1"
 run_all "$this" "$logs/this1"
-run_all "$this" "$logs/this2"
-run_all "$base" "$logs/base2"
+if [ "${ROUNDS:-2}" = 1 ]; then
+  for f in base this; do
+    for g in "$logs/${f}1".*; do cp "$g" "$logs/${f}2.${g##*.}"; done
+  done
+else
+  run_all "$this" "$logs/this2"
+  run_all "$base" "$logs/base2"
+fi
 echo "load average after: $(cut -d' ' -f1-3 /proc/loadavg)"
 
 # Figures as "name value" lines; higher_is_better decides which run is the best of two.
 figures() {  # $1 log prefix
   for c in pointmass pinpad; do
-    awk -v c="$c" '$1 == c && $3 ~ /^[0-9.]+$/ && NF > 10 { print "train_" c "_cxx_samples_per_s", $2 }' \
+    awk -v c="$c" '$1 == c && $3 ~ /^[0-9.]+$/ && NF > 10 { print "train_" c "_cxx_samples_per_s", $2; exit }' \
       "$1.train"
   done
   sed -n 's/^summary: relabel \([0-9.]*\) s = embed .* (\([0-9]*\) demos\/s).*/relabel_seconds \1\nrelabel_embed_demos_per_s \2/p' \
     "$1.relabel"
-  awk '/^policy_bench/ { for (i = 1; i <= NF; ++i) { split($i, kv, "="); if (kv[1] == "model_image") m = kv[2]; if (kv[1] == "threads") t = kv[2] } }
-       /act \(image->action\)/ { print "policy_" m "px_" t "t_act_p50_ms", $4; print "policy_" m "px_" t "t_act_p99_ms", $7 }
-       /overhead act\/forward/ { print "policy_" m "px_" t "t_overhead_p99", $6 }' "$1.policy" |
+  awk '/^policy_bench/ { p = ""; for (i = 1; i <= NF; ++i) { split($i, kv, "="); if (kv[1] == "model_image") m = kv[2]; if (kv[1] == "threads") t = kv[2]; if (kv[1] == "precision" && kv[2] != "fp32") p = "_" kv[2] } }
+       /act \(image->action\)/ { print "policy_" m "px_" t "t" p "_act_p50_ms", $4; print "policy_" m "px_" t "t" p "_act_p99_ms", $7 }
+       /overhead act\/forward/ { print "policy_" m "px_" t "t" p "_overhead_p99", $6 }' "$1.policy" |
     sed 's/x$//'
 }
 best() {  # $1 name, files...: the better of the runs

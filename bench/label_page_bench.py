@@ -36,8 +36,9 @@ def opened(driver, page, cards):
 def main(dataset, out):
     os.makedirs(out, exist_ok=True)
     read_s = timed(["rosrun", "ssosil_learning", "dataset_summary", dataset])
+    bags = len([f for f in os.listdir(dataset) if f.endswith(".bag")])
     write_s = timed(["rosrun", "ssosil_learning", "label_demos", "--dataset", dataset,
-                     "--out", os.path.join(out, "page"), "--propose", "20"])
+                     "--out", os.path.join(out, "page"), "--propose", str(min(20, bags // 2))])
     page = os.path.join(out, "page", "index.html")
     with open(page) as f:
         demos = f.read().count('"strip":')

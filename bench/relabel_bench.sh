@@ -14,6 +14,8 @@
 #      (b2) the hard case: clusters of 100 isotropic points, half the k = 200 neighbours of
 #      an item in other clusters at nearly equal distances.
 # Usage: [DEVEL=devel] [LIKE=file] bench/relabel_bench.sh [a|b|b1|b2|all] (default all).
+#   Smaller runs (scripts/bench_smoke.sh): EPISODES (a, default 8000), N (b, default
+#   1000000), K (default 200), QUERIES (b, default 1000).
 # Timings are noisy on shared cores: the load average is printed beside them.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -21,6 +23,7 @@ export PATH="/usr/bin:$PATH"
 devel=$(realpath "${DEVEL:-devel}")
 set +u; source "$devel/setup.bash"; set -u
 which=${1:-all}
+episodes=${EPISODES:-8000} n=${N:-1000000} k=${K:-200} queries=${QUERIES:-1000}
 dir=$devel/lib/ssosil_learning
 like=${LIKE:-$(ls -S data/*/pointmass/*/pipeline/teacher/embeddings.csv 2>/dev/null | head -1 ||
                true)}
@@ -29,17 +32,17 @@ cd src/ssosil_learning  # config/pointmass.yaml
 echo "load average: $(cut -d' ' -f1-3 /proc/loadavg)"
 if [[ $which == a || $which == all ]]; then
   dataset=/tmp/ssosil_collection_bench
-  if [[ -f $dataset/index.csv ]] && (( $(ls "$dataset"/*.bag | wc -l) >= 8000 )); then
-    "$dir/bench_relabel" --dataset "$dataset" --k 200
+  if [[ -f $dataset/index.csv ]] && (( $(ls "$dataset"/*.bag | wc -l) >= episodes )); then
+    "$dir/bench_relabel" --dataset "$dataset" --k "$k"
   else
-    "$dir/bench_relabel" --episodes 8000 --frames 51 --size 64 --k 200
+    "$dir/bench_relabel" --episodes "$episodes" --frames 51 --size 64 --k "$k"
   fi
   echo "load average: $(cut -d' ' -f1-3 /proc/loadavg)"
 fi
 if [[ $which == b || $which == b1 || $which == all ]]; then
   if [[ -n $like && -f $like ]]; then
     echo "(b1) teacher-shaped embeddings like $like (sha256 $(sha256sum "$like" | cut -c1-16))"
-    "$dir/bench_ivf" --n 1000000 --dim 128 --k 200 --queries 1000 --like "$like" \
+    "$dir/bench_ivf" --n "$n" --dim 128 --k "$k" --queries "$queries" --like "$like" \
       --probes 8,16,32,64 --hnsw-ef 256,512
     echo "load average: $(cut -d' ' -f1-3 /proc/loadavg)"
   else
@@ -48,7 +51,7 @@ if [[ $which == b || $which == b1 || $which == all ]]; then
 fi
 if [[ $which == b || $which == b2 || $which == all ]]; then
   echo "(b2) hard case: clusters of 100 isotropic points"
-  "$dir/bench_ivf" --n 1000000 --dim 128 --k 200 --queries 1000 --per-cluster 100 \
+  "$dir/bench_ivf" --n "$n" --dim 128 --k "$k" --queries "$queries" --per-cluster 100 \
     --probes 32,128,512 --hnsw-ef 256,512,1024
   echo "load average: $(cut -d' ' -f1-3 /proc/loadavg)"
 fi

@@ -6,9 +6,10 @@
 # build and search at 1,000,000 embeddings shaped like the teacher's, and a table
 # extrapolates a 1M-demo relabel to N workers (the model is printed) and names the worker
 # count at which it takes <= 60 s.
-# Usage: [IVF_LISTS=N] bench/sharded_relabel_bench.sh TEACHER_RUN_DIR DATASET_DIR LABELS_FILE
+# Usage: [IVF_LISTS=N] [N=n] bench/sharded_relabel_bench.sh TEACHER_RUN_DIR DATASET_DIR LABELS_FILE
 #   IVF_LISTS: inverted lists of the 1M index (default 0: 4 sqrt(n) = 4000); fewer lists
-#   build faster and search slower.
+#   build faster and search slower. N: synthetic embeddings of the bench_ivf run (default
+#   1000000; fewer for a smoke run).
 #   e.g. a pointmass teacher of `pipeline`, its dataset and labels file; the teacher's
 #   embeddings.csv shapes the 1M synthetic embeddings.
 set -euo pipefail
@@ -26,7 +27,7 @@ port=$((29500 + $$ % 1000))
   --store 127.0.0.1:$port >"$work/two1.log" 2>&1
 "$bin/relabel" "${common[@]}" --out "$work/one1" --threads 1 >"$work/one1.log" 2>&1
 dim=$(head -1 "$teacher/embeddings.csv" | tr ',' '\n' | grep -c '^z')
-"$bin/bench_ivf" --n 1000000 --dim "$dim" \
+"$bin/bench_ivf" --n "${N:-1000000}" --dim "$dim" \
   --k 10 --queries 1000 --like "$teacher/embeddings.csv" --lists "${IVF_LISTS:-0}" --probes 32 \
   --hnsw-ef '' --threads 1 \
   >"$work/ivf.log" 2>&1

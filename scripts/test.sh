@@ -2,8 +2,9 @@
 # Installs the Debian packages ssosil needs, builds the workspace and runs every gtest,
 # rostest and the Python tests (the experiment runner's, scripts/tests; the collection
 # faults, src/ssosil/test/faults), then the install-space check, a short run of every fuzz
-# target and the two-host test (scripts/two_hosts.sh; it says so where `ip netns` does not
-# work). Exits non-zero when anything fails; the
+# target, the two-host test (scripts/two_hosts.sh; it says so where `ip netns` does not
+# work) and every benchmark of bench/ at a few steps (scripts/bench_smoke.sh: they run, their
+# figures are not checked). Exits non-zero when anything fails; the
 # tests' verdict comes from catkin_test_results.
 #
 #   scripts/test.sh                            # the tests, as CI runs them
@@ -46,7 +47,10 @@ scripts/fuzz.sh --smoke || fuzz_rc=$?
 # Collection and data-parallel training across two network namespaces, one cut off.
 hosts_rc=0
 scripts/two_hosts.sh || hosts_rc=$?
+bench_rc=0
+scripts/bench_smoke.sh || bench_rc=$?
 catkin_test_results build/test_results
 [ "$install_rc" -eq 0 ] || exit "$install_rc"
 [ "$hosts_rc" -eq 0 ] || exit "$hosts_rc"
+[ "$bench_rc" -eq 0 ] || exit "$bench_rc"
 exit "$fuzz_rc"
