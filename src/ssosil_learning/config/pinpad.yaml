@@ -24,6 +24,7 @@ phase: teacher
 seed: 0
 threads: 2
 device: cpu
+precision: fp32   # bf16 / auto: 1.25x faster on one thread, 1.14x on two (README, "bf16")
 dataset_dir: data/pinpad
 labels_file: data/pinpad/labels.yaml
 run_dir: runs/pinpad_teacher

@@ -27,6 +27,7 @@ phase: teacher
 seed: 0
 threads: 1
 device: cpu
+precision: fp32   # bf16 / auto: 1.45x faster on one thread, 1.14x on two (README, "bf16")
 dataset_dir: data/pointmass
 labels_file: data/pointmass/labels.yaml
 run_dir: runs/pointmass_teacher
