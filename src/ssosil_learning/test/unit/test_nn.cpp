@@ -26,6 +26,17 @@ ModelConfig smallModel(const std::string& encoder) {
   return m;
 }
 
+// The continuous-action model of `smallModel(kind)` on 16x16 frames (conv FiLM with the
+// final-frame encoder).
+OneShotModel smallContinuousModel(const std::string& kind) {
+  ModelConfig m = smallModel(kind);
+  m.conv_film = kind == "final_frame";
+  ModelIo io;
+  io.image_size = 16;
+  io.action_dim = 2;
+  return OneShotModel(m, io);
+}
+
 DemoInput randomDemos(const std::vector<int64_t>& lengths, int channels, int size,
                       int segments = 1) {
   DemoInput in;
@@ -98,12 +109,7 @@ TEST(OneShotModel, FilmZeroInitStartsIndependentOfZ) {
 TEST(OneShotModel, OutputShapes) {
   torch::manual_seed(0);
   for (const std::string kind : {"final_frame", "transformer", "compositional"}) {
-    ModelConfig m = smallModel(kind);
-    m.conv_film = kind == "final_frame";
-    ModelIo io;
-    io.image_size = 16;
-    io.action_dim = 2;
-    OneShotModel model(m, io);
+    OneShotModel model = smallContinuousModel(kind);
     const int segments = kind == "compositional" ? 2 : 1;
     const auto z = model->embed(randomDemos({3, 1, 4}, 6, 16, segments));
     EXPECT_EQ(z.sizes(), (std::vector<int64_t>{3, 16})) << kind;
@@ -182,12 +188,7 @@ TEST(Precision, Bf16NeedsTheCpuInstructionsAndAutoFallsBack) {
 TEST(OneShotModel, Bf16PassesAgreeWithFp32WithinBf16Rounding) {
   for (const std::string kind : {"final_frame", "compositional"}) {
     torch::manual_seed(0);
-    ModelConfig m = smallModel(kind);
-    m.conv_film = kind == "final_frame";
-    ModelIo io;
-    io.image_size = 16;
-    io.action_dim = 2;
-    OneShotModel model(m, io);
+    OneShotModel model = smallContinuousModel(kind);
     model->eval();
     torch::NoGradGuard no_grad;
     const auto demos = randomDemos({3, 1, 4}, 6, 16, kind == "compositional" ? 2 : 1);

@@ -33,6 +33,17 @@ double mean(const std::vector<double>& v, std::size_t begin, std::size_t end) {
   return std::accumulate(v.begin() + begin, v.begin() + end, 0.0) / (end - begin);
 }
 
+// Runs the trainer to its end: the imitation loss of every step (none may be skipped).
+std::vector<double> imitationLosses(Trainer& trainer) {
+  std::vector<double> imitation;
+  trainer.run([&](const StepMetrics& m) {
+    EXPECT_FALSE(m.skipped);
+    imitation.push_back(m.loss("imitation"));
+    return true;
+  });
+  return imitation;
+}
+
 }  // namespace
 
 TEST(Retrieval, ScoresByHand) {
@@ -58,12 +69,7 @@ TEST(Trainer, OverfitsTinySyntheticDataset) {
   const auto before = trainer.embed();
   const double tr_before = retrievalScore(before, trainer.embeddingDim(), data.tasks, 1);
 
-  std::vector<double> imitation;
-  trainer.run([&](const StepMetrics& m) {
-    EXPECT_FALSE(m.skipped);
-    imitation.push_back(m.loss("imitation"));
-    return true;
-  });
+  const std::vector<double> imitation = imitationLosses(trainer);
   ASSERT_EQ(imitation.size(), 150u);
   const double start = mean(imitation, 0, 10);
   const double end = mean(imitation, 140, 150);
@@ -101,12 +107,7 @@ TEST(Trainer, Bf16TrainingLearnsAndRecordsThePrecisionThatRan) {
   Trainer trainer(cfg, data.dataset, data.labels);
   const std::string ran = cpuHasBf16() ? "bf16" : "fp32";
   EXPECT_EQ(trainer.config().precision, ran);
-  std::vector<double> imitation;
-  trainer.run([&](const StepMetrics& m) {
-    EXPECT_FALSE(m.skipped);
-    imitation.push_back(m.loss("imitation"));
-    return true;
-  });
+  const std::vector<double> imitation = imitationLosses(trainer);
   ASSERT_EQ(imitation.size(), 150u);
   EXPECT_LT(mean(imitation, 140, 150), 0.2 * mean(imitation, 0, 10));
   EXPECT_NE(readFile(fs::path(cfg.run_dir) / "config.yaml").find("precision: " + ran),
