@@ -37,7 +37,8 @@ struct DemoInput {
 
 // Frame encoder (shared by both passes) + demo encoder + FiLM policy + the one-layer
 // projection head of the self-supervised loss. Every pass returns fp32; with Precision::Bf16
-// its convolutions, linear layers and attention run in bf16 (torch's CPU autocast).
+// its convolutions and linear layers run in bf16 (torch's CPU autocast), the demo encoder's
+// attention in fp32.
 class OneShotModelImpl : public torch::nn::Module {
  public:
   OneShotModelImpl(const ModelConfig& config, const ModelIo& io);

@@ -4,8 +4,8 @@
 
 namespace ssosil_learning {
 
-// Arithmetic of the model's convolutions, linear layers and attention. Weights, optimizer
-// state and losses stay fp32 in both: bf16 has fp32's exponent range, so no loss scaling.
+// Arithmetic of the model's convolutions and linear layers. Weights, optimizer state and
+// losses stay fp32 in both: bf16 has fp32's exponent range, so no loss scaling.
 enum class Precision { Fp32, Bf16 };
 
 // Whether this CPU has bf16 dot-product instructions (avx512_bf16 or amx_bf16 among the
