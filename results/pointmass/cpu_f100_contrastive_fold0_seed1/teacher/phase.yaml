@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/folds10b/pointmass/cpu_f100_contrastive_fold0_seed1/pipeline/teacher/ckpt_008000
+config: /work/folds10b/pointmass/cpu_f100_contrastive_fold0_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/main/data/repro/pointmass/demos_800pt_seed0
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/folds10b/pointmass/labels/58eb93128d47_f100_fold0_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.95775
+  10: 0.9487499999999972
+  50: 0.9406199999999935
+  100: 0.9360737499999913
+  200: 0.9304424999999912
+validation_tr1: 0.9652777777777778
+embeddings: embeddings.csv
+compute_seconds: 313.39808215800196
+seconds_this_run: 320.784467371
+git_commit: 0a27680a763e4d5907adb4972f35e53c89152ca5
+created: 2026-12-24T07:16:56Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/folds10b/pointmass/cpu_f100_contrastive_fold0_seed2/pipeline/teacher/ckpt_008000
+config: /work/folds10b/pointmass/cpu_f100_contrastive_fold0_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/main/data/repro/pointmass/demos_800pt_seed0
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/folds10b/pointmass/labels/58eb93128d47_f100_fold0_seed2.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9575
+  10: 0.9492999999999975
+  50: 0.9414774999999901
+  100: 0.9373087499999885
+  200: 0.9321068749999892
+validation_tr1: 0.9555555555555556
+embeddings: embeddings.csv
+compute_seconds: 453.6978249169979
+seconds_this_run: 467.245669646
+git_commit: 0a27680a763e4d5907adb4972f35e53c89152ca5
+created: 2026-12-24T08:24:35Z

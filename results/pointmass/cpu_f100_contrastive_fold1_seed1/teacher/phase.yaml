@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/folds10b/pointmass/cpu_f100_contrastive_fold1_seed1/pipeline/teacher/ckpt_008000
+config: /work/folds10b/pointmass/cpu_f100_contrastive_fold1_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/main/data/repro/pointmass/demos_800pt_seed0
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/folds10b/pointmass/labels/58eb93128d47_f100_fold1_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.95275
+  10: 0.9430499999999973
+  50: 0.932834999999993
+  100: 0.927327499999991
+  200: 0.9202681249999907
+validation_tr1: 0.9638888888888889
+embeddings: embeddings.csv
+compute_seconds: 321.92443077999957
+seconds_this_run: 329.612293346
+git_commit: 0a27680a763e4d5907adb4972f35e53c89152ca5
+created: 2026-12-24T07:22:39Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/folds10b/pointmass/cpu_f100_contrastive_fold1_seed2/pipeline/teacher/ckpt_008000
+config: /work/folds10b/pointmass/cpu_f100_contrastive_fold1_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/main/data/repro/pointmass/demos_800pt_seed0
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/folds10b/pointmass/labels/58eb93128d47_f100_fold1_seed2.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.946875
+  10: 0.9337875000000001
+  50: 0.9261300000000044
+  100: 0.9238925000000004
+  200: 0.9203212500000008
+validation_tr1: 0.9638888888888889
+embeddings: embeddings.csv
+compute_seconds: 482.35402835999906
+seconds_this_run: 494.676978253
+git_commit: 0a27680a763e4d5907adb4972f35e53c89152ca5
+created: 2026-12-24T08:33:40Z

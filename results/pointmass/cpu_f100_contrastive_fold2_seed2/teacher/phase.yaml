@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/folds10b/pointmass/cpu_f100_contrastive_fold2_seed2/pipeline/teacher/ckpt_008000
+config: /work/folds10b/pointmass/cpu_f100_contrastive_fold2_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/main/data/repro/pointmass/demos_800pt_seed0
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/folds10b/pointmass/labels/58eb93128d47_f100_fold2_seed2.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.910625
+  10: 0.9097125000000004
+  50: 0.9071199999999979
+  100: 0.905212499999993
+  200: 0.9025712499999932
+validation_tr1: 0.9708333333333333
+embeddings: embeddings.csv
+compute_seconds: 631.5667417570023
+seconds_this_run: 643.717466913
+git_commit: 0a27680a763e4d5907adb4972f35e53c89152ca5
+created: 2026-12-24T08:45:07Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/folds10b/pointmass/cpu_f100_contrastive_fold3_seed1/pipeline/teacher/ckpt_008000
+config: /work/folds10b/pointmass/cpu_f100_contrastive_fold3_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/main/data/repro/pointmass/demos_800pt_seed0
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/folds10b/pointmass/labels/58eb93128d47_f100_fold3_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9265
+  10: 0.9210499999999996
+  50: 0.9167774999999974
+  100: 0.9137849999999881
+  200: 0.9101156249999875
+validation_tr1: 0.9416666666666667
+embeddings: embeddings.csv
+compute_seconds: 352.0022929769997
+seconds_this_run: 359.206055087
+git_commit: 0a27680a763e4d5907adb4972f35e53c89152ca5
+created: 2026-12-24T07:35:42Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/folds10b/pointmass/cpu_f100_contrastive_fold3_seed2/pipeline/teacher/ckpt_008000
+config: /work/folds10b/pointmass/cpu_f100_contrastive_fold3_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/main/data/repro/pointmass/demos_800pt_seed0
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/folds10b/pointmass/labels/58eb93128d47_f100_fold3_seed2.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.918125
+  10: 0.9143750000000005
+  50: 0.9139650000000008
+  100: 0.9128887499999919
+  200: 0.9109493749999953
+validation_tr1: 0.9444444444444444
+embeddings: embeddings.csv
+compute_seconds: 367.33737134200106
+seconds_this_run: 375.698118826
+git_commit: 0a27680a763e4d5907adb4972f35e53c89152ca5
+created: 2026-12-24T08:52:02Z

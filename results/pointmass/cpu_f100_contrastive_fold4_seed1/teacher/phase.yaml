@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/folds10b/pointmass/cpu_f100_contrastive_fold4_seed1/pipeline/teacher/ckpt_008000
+config: /work/folds10b/pointmass/cpu_f100_contrastive_fold4_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/main/data/repro/pointmass/demos_800pt_seed0
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/folds10b/pointmass/labels/58eb93128d47_f100_fold4_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.920625
+  10: 0.9126999999999991
+  50: 0.9079399999999901
+  100: 0.9063712499999899
+  200: 0.903560624999988
+validation_tr1: 0.9319444444444445
+embeddings: embeddings.csv
+compute_seconds: 315.23228759499915
+seconds_this_run: 323.171354366
+git_commit: 0a27680a763e4d5907adb4972f35e53c89152ca5
+created: 2026-12-24T07:41:19Z

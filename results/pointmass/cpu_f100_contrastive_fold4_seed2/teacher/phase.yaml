@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/folds10b/pointmass/cpu_f100_contrastive_fold4_seed2/pipeline/teacher/ckpt_008000
+config: /work/folds10b/pointmass/cpu_f100_contrastive_fold4_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/main/data/repro/pointmass/demos_800pt_seed0
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/folds10b/pointmass/labels/58eb93128d47_f100_fold4_seed2.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.916125
+  10: 0.9140375000000007
+  50: 0.9126625000000058
+  100: 0.91144749999999
+  200: 0.9091956249999896
+validation_tr1: 0.9513888888888888
+embeddings: embeddings.csv
+compute_seconds: 327.81378096199717
+seconds_this_run: 336.75258584
+git_commit: 0a27680a763e4d5907adb4972f35e53c89152ca5
+created: 2026-12-24T08:57:54Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/folds10b/pointmass/cpu_f100_contrastive_fold5_seed1/pipeline/teacher/ckpt_008000
+config: /work/folds10b/pointmass/cpu_f100_contrastive_fold5_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/main/data/repro/pointmass/demos_800pt_seed0
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/folds10b/pointmass/labels/58eb93128d47_f100_fold5_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.97175
+  10: 0.9648624999999952
+  50: 0.959122499999993
+  100: 0.9556187499999923
+  200: 0.950578124999991
+validation_tr1: 0.9611111111111111
+embeddings: embeddings.csv
+compute_seconds: 330.7290515840011
+seconds_this_run: 338.599238123
+git_commit: 0a27680a763e4d5907adb4972f35e53c89152ca5
+created: 2026-12-24T07:47:11Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/folds10b/pointmass/cpu_f100_contrastive_fold5_seed2/pipeline/teacher/ckpt_008000
+config: /work/folds10b/pointmass/cpu_f100_contrastive_fold5_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/main/data/repro/pointmass/demos_800pt_seed0
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/folds10b/pointmass/labels/58eb93128d47_f100_fold5_seed2.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.977375
+  10: 0.9724874999999966
+  50: 0.9705249999999902
+  100: 0.9686549999999922
+  200: 0.9651818749999933
+validation_tr1: 0.975
+embeddings: embeddings.csv
+compute_seconds: 329.8368447070007
+seconds_this_run: 337.375681923
+git_commit: 0a27680a763e4d5907adb4972f35e53c89152ca5
+created: 2026-12-24T09:04:29Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/folds10b/pointmass/cpu_f100_contrastive_fold6_seed1/pipeline/teacher/ckpt_008000
+config: /work/folds10b/pointmass/cpu_f100_contrastive_fold6_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/main/data/repro/pointmass/demos_800pt_seed0
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/folds10b/pointmass/labels/58eb93128d47_f100_fold6_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.94625
+  10: 0.9355374999999974
+  50: 0.9267374999999959
+  100: 0.9234437499999957
+  200: 0.9190181249999951
+validation_tr1: 0.9486111111111111
+embeddings: embeddings.csv
+compute_seconds: 340.1598648909999
+seconds_this_run: 348.685165737
+git_commit: 0a27680a763e4d5907adb4972f35e53c89152ca5
+created: 2026-12-24T07:53:13Z

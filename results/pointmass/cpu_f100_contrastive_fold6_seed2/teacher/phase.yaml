@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/folds10b/pointmass/cpu_f100_contrastive_fold6_seed2/pipeline/teacher/ckpt_008000
+config: /work/folds10b/pointmass/cpu_f100_contrastive_fold6_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/main/data/repro/pointmass/demos_800pt_seed0
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/folds10b/pointmass/labels/58eb93128d47_f100_fold6_seed2.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.956375
+  10: 0.9386624999999972
+  50: 0.9307049999999946
+  100: 0.9276262499999985
+  200: 0.9257468749999985
+validation_tr1: 0.9791666666666666
+embeddings: embeddings.csv
+compute_seconds: 312.31363497199993
+seconds_this_run: 319.659536837
+git_commit: 0a27680a763e4d5907adb4972f35e53c89152ca5
+created: 2026-12-24T09:10:27Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/folds10b/pointmass/cpu_f100_contrastive_fold7_seed1/pipeline/teacher/ckpt_008000
+config: /work/folds10b/pointmass/cpu_f100_contrastive_fold7_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/main/data/repro/pointmass/demos_800pt_seed0
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/folds10b/pointmass/labels/58eb93128d47_f100_fold7_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.962625
+  10: 0.9532000000000012
+  50: 0.9420649999999959
+  100: 0.936007499999994
+  200: 0.9293199999999951
+validation_tr1: 0.9625
+embeddings: embeddings.csv
+compute_seconds: 354.27849231099947
+seconds_this_run: 362.183694082
+git_commit: 0a27680a763e4d5907adb4972f35e53c89152ca5
+created: 2026-12-24T07:59:47Z

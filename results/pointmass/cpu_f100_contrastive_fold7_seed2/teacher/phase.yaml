@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/folds10b/pointmass/cpu_f100_contrastive_fold7_seed2/pipeline/teacher/ckpt_008000
+config: /work/folds10b/pointmass/cpu_f100_contrastive_fold7_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/main/data/repro/pointmass/demos_800pt_seed0
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/folds10b/pointmass/labels/58eb93128d47_f100_fold7_seed2.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9655
+  10: 0.9589124999999994
+  50: 0.9528724999999989
+  100: 0.9504062499999957
+  200: 0.9471543749999964
+validation_tr1: 0.9916666666666667
+embeddings: embeddings.csv
+compute_seconds: 340.82967586099977
+seconds_this_run: 348.538414519
+git_commit: 0a27680a763e4d5907adb4972f35e53c89152ca5
+created: 2026-12-24T09:17:12Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/folds10b/pointmass/cpu_f100_contrastive_fold8_seed2/pipeline/teacher/ckpt_008000
+config: /work/folds10b/pointmass/cpu_f100_contrastive_fold8_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/main/data/repro/pointmass/demos_800pt_seed0
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/folds10b/pointmass/labels/58eb93128d47_f100_fold8_seed2.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.98525
+  10: 0.9820874999999992
+  50: 0.9803599999999978
+  100: 0.979134999999991
+  200: 0.9772368749999928
+validation_tr1: 0.9847222222222223
+embeddings: embeddings.csv
+compute_seconds: 313.15421329599997
+seconds_this_run: 320.686931932
+git_commit: 0a27680a763e4d5907adb4972f35e53c89152ca5
+created: 2026-12-24T09:23:30Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/folds10b/pointmass/cpu_f100_contrastive_fold9_seed1/pipeline/teacher/ckpt_008000
+config: /work/folds10b/pointmass/cpu_f100_contrastive_fold9_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/main/data/repro/pointmass/demos_800pt_seed0
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/folds10b/pointmass/labels/58eb93128d47_f100_fold9_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.944
+  10: 0.9379874999999965
+  50: 0.9339074999999925
+  100: 0.9324299999999915
+  200: 0.9303643749999924
+validation_tr1: 0.9527777777777777
+embeddings: embeddings.csv
+compute_seconds: 480.8844074359988
+seconds_this_run: 493.7645941
+git_commit: 0a27680a763e4d5907adb4972f35e53c89152ca5
+created: 2026-12-24T08:15:51Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/folds10b/pointmass/cpu_f100_contrastive_fold9_seed2/pipeline/teacher/ckpt_008000
+config: /work/folds10b/pointmass/cpu_f100_contrastive_fold9_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/main/data/repro/pointmass/demos_800pt_seed0
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/folds10b/pointmass/labels/58eb93128d47_f100_fold9_seed2.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.94175
+  10: 0.9359249999999983
+  50: 0.9320549999999972
+  100: 0.9305312499999933
+  200: 0.9282631249999921
+validation_tr1: 0.95
+embeddings: embeddings.csv
+compute_seconds: 342.4566675930012
+seconds_this_run: 349.835569448
+git_commit: 0a27680a763e4d5907adb4972f35e53c89152ca5
+created: 2026-12-24T09:29:42Z
