@@ -14,6 +14,7 @@ set(OpenGL_GL_PREFERENCE GLVND)
 find_package(mujoco REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS EGL OpenGL)
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
 catkin_package(INCLUDE_DIRS include LIBRARIES ssosil_sim
   CATKIN_DEPENDS geometry_msgs rosgraph_msgs roscpp sensor_msgs ssosil_msgs std_msgs
@@ -24,6 +25,10 @@ add_library(ssosil_sim
   src/env_config.cpp
   src/make_env.cpp
   src/point_mass_env.cpp
+  src/scene_spec.cpp
+  src/scene_env.cpp
+  src/detail/camera_renderer.cpp
+  src/detail/scene_model.cpp
   src/success_hold.cpp
   src/dart_noise.cpp
   src/pin_pad_env.cpp
@@ -32,12 +37,13 @@ add_library(ssosil_sim
   src/experts/make_expert.cpp
   src/experts/point_mass_expert.cpp
   src/experts/pin_pad_expert.cpp
+  src/experts/scene_expert.cpp
   src/teleop/teleop_keys.cpp
   src/teleop/teleop_mapping.cpp)
 target_include_directories(ssosil_sim PUBLIC include PRIVATE src)
 # libEGL and libOSMesa are dlopen()ed at run time: MuJoCo binds its GL entry points once per
 # process and prefers eglGetProcAddress when libEGL is linked, which breaks OSMesa.
-target_link_libraries(ssosil_sim PRIVATE mujoco::mujoco ${CMAKE_DL_LIBS})
+target_link_libraries(ssosil_sim PRIVATE mujoco::mujoco yaml-cpp ${CMAKE_DL_LIBS})
 target_compile_definitions(ssosil_sim PRIVATE
   SSOSIL_SIM_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
 
@@ -78,7 +84,7 @@ install(TARGETS ssosil_sim ssosil_sim_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-install(DIRECTORY config models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config models scenes DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
@@ -91,10 +97,13 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(${PROJECT_NAME}_test_fuzz_inputs SYSTEM PRIVATE
                              ${ssosil_testing_INCLUDE_DIRS})
 
-  foreach(t point_mass_env pin_pad_env experts success_hold teleop_keys teleop_mapping)
+  foreach(t point_mass_env pin_pad_env scene_spec scene_env experts success_hold teleop_keys
+          teleop_mapping)
     catkin_add_gtest(${PROJECT_NAME}_test_${t} test/unit/test_${t}.cpp)
     target_link_libraries(${PROJECT_NAME}_test_${t} ssosil_sim)
     target_include_directories(${PROJECT_NAME}_test_${t} PRIVATE src)
+    target_compile_definitions(${PROJECT_NAME}_test_${t} PRIVATE
+      SSOSIL_SIM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   endforeach()
 
   # ROS glue without a master: EpisodeRecorder, EpisodeBagWriter, ExpertResponder.

@@ -18,6 +18,7 @@
   <depend>cv_bridge</depend>
   <depend>image_transport</depend>
   <depend>visualization_msgs</depend>
+  <depend>yaml-cpp</depend>
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>ssosil_testing</test_depend>

@@ -7,8 +7,11 @@
 namespace ssosil_sim {
 
 void EnvConfig::validate() const {
-  if (env != "pointmass" && env != "pinpad") {
-    throw ConfigError("unknown env '" + env + "': expected pointmass or pinpad");
+  if (env != "pointmass" && env != "pinpad" && env != "scene") {
+    throw ConfigError("unknown env '" + env + "': expected pointmass, pinpad or scene");
+  }
+  if (env == "scene" && scene.empty()) {
+    throw ConfigError("env scene needs a scene file (scene:=PATH/task.yaml)");
   }
   if (image_size < 16 || image_size > 512) {
     throw ConfigError("image_size must be in [16, 512], got " + std::to_string(image_size));

@@ -12,7 +12,8 @@
 #include <random>
 #include <vector>
 
-#include "detail/offscreen_context.h"
+#include "detail/camera_renderer.h"
+#include "detail/mj_model.h"
 #include "detail/seeded_random.h"
 #include "ssosil_sim/errors.h"
 #include "ssosil_sim/success_hold.h"
@@ -86,25 +87,6 @@ constexpr const char* SHAPE_SUFFIX[NUM_SHAPES] = {"_cube", "_cylinder"};
 
 double dist(const Vec2& a, const Vec2& b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
-struct ModelDeleter {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
-};
-struct DataDeleter {
-  void operator()(mjData* d) const { mj_deleteData(d); }
-};
-
-// MuJoCo's default error handler calls exit(). During setup, turn its fatal errors into
-// RenderError instead; restored on scope exit. (Setup only: not used on the hot path.)
-class ScopedMujocoErrorsThrow {
- public:
-  ScopedMujocoErrorsThrow() : previous_(mju_user_error) { mju_user_error = &throwError; }
-  ~ScopedMujocoErrorsThrow() { mju_user_error = previous_; }
-
- private:
-  static void throwError(const char* msg) { throw RenderError(std::string("MuJoCo: ") + msg); }
-  void (*previous_)(const char*);
-};
-
 int requireId(const mjModel* m, int type, const std::string& name, const std::string& path) {
   const int id = mj_name2id(m, type, name.c_str());
   if (id < 0) {
@@ -118,8 +100,8 @@ int requireId(const mjModel* m, int type, const std::string& name, const std::st
 struct PointMassEnv::Impl {
   EnvConfig config;
   std::string model_path;
-  std::unique_ptr<mjModel, ModelDeleter> model;
-  std::unique_ptr<mjData, DataDeleter> data;
+  detail::ModelPtr model;
+  detail::DataPtr data;
 
   // Model indices.
   int goal_body[2] = {-1, -1};  // target, distractor
@@ -127,14 +109,7 @@ struct PointMassEnv::Impl {
   int qpos_x = -1, qpos_y = -1, qvel_x = -1, qvel_y = -1;
   int camera = -1;
 
-  // Rendering. The GL context is created first and destroyed last.
-  std::unique_ptr<detail::OffscreenContext> gl;
-  mjvScene scene;
-  mjvCamera cam;
-  mjvOption option;
-  mjrContext render_context;
-  bool render_ready = false;
-  std::vector<std::uint8_t> raw_pixels;  // bottom row first, as mjr_readPixels gives it
+  std::unique_ptr<detail::CameraRenderer> renderer;
   Image frame;
   bool frame_dirty = false;  // black until the first reset()
 
@@ -148,21 +123,8 @@ struct PointMassEnv::Impl {
   int object_ids[2] = {0, 0};
   Vec2 object_pos[2];
 
-  ~Impl() {
-    if (render_ready) {
-      gl->makeCurrent();
-      mjr_freeContext(&render_context);
-      gl->release();
-      mjv_freeScene(&scene);
-    }
-  }
-
   void load() {
-    char error[1024] = "";
-    model.reset(mj_loadXML(model_path.c_str(), nullptr, error, sizeof(error)));
-    if (!model) {
-      throw RenderError("cannot load pointmass model '" + model_path + "': " + error);
-    }
+    model = detail::loadModel(model_path, "pointmass");
     mjModel* m = model.get();
     if (m->nu != 2) {
       throw RenderError("pointmass model '" + model_path + "' must have 2 actuators");
@@ -182,50 +144,22 @@ struct PointMassEnv::Impl {
     qvel_y = m->jnt_dofadr[joint_y];
     camera = requireId(m, mjOBJ_CAMERA, "top", model_path);
 
-    // The offscreen buffer only needs to hold one image; a larger one costs resolve time.
-    m->vis.global.offwidth = config.image_size;
-    m->vis.global.offheight = config.image_size;
-    for (int i = 0; i < m->nlight; ++i) m->light_castshadow[i] = config.shadows ? 1 : 0;
-
     data.reset(mj_makeData(m));
     if (!data) throw RenderError("pointmass: mj_makeData failed");
   }
 
   void initRenderer() {
-    gl.reset(
-        new detail::OffscreenContext(config.render_backend, config.image_size, config.image_size));
-    mjv_defaultScene(&scene);
-    mjv_defaultCamera(&cam);
-    mjv_defaultOption(&option);
-    mjr_defaultContext(&render_context);
-    {
-      ScopedMujocoErrorsThrow guard;
-      mjv_makeScene(model.get(), &scene, 64);
-      try {
-        mjr_makeContext(model.get(), &render_context, mjFONTSCALE_50);
-      } catch (...) {
-        mjv_freeScene(&scene);
-        throw;
-      }
-    }
-    render_ready = true;
-    gl->release();
-    if (render_context.offWidth < config.image_size ||
-        render_context.offHeight < config.image_size) {
-      throw RenderError("pointmass: offscreen buffer smaller than the image");
-    }
-    cam.type = mjCAMERA_FIXED;
-    cam.fixedcamid = camera;
-    for (int g = 0; g < mjNGROUP; ++g) option.geomgroup[g] = g == HIDDEN_GROUP ? 0 : 1;
-    scene.flags[mjRND_SHADOW] = config.shadows ? 1 : 0;
-    scene.flags[mjRND_REFLECTION] = config.shadows ? 1 : 0;
-    scene.flags[mjRND_SKYBOX] = 0;
-
-    const std::size_t n = static_cast<std::size_t>(config.image_size) * config.image_size * 3;
-    raw_pixels.assign(n, 0);
+    detail::CameraOptions options;
+    options.camera = camera;
+    options.width = config.image_size;
+    options.height = config.image_size;
+    options.backend = config.render_backend;
+    options.shadows = config.shadows;
+    options.hidden_group = HIDDEN_GROUP;
+    renderer.reset(new detail::CameraRenderer(model.get(), options));
     frame.width = config.image_size;
     frame.height = config.image_size;
-    frame.rgb.assign(n, 0);
+    frame.rgb.assign(static_cast<std::size_t>(config.image_size) * config.image_size * 3, 0);
   }
 
   // Samples the episode layout from the seed alone, then writes it into the model and data.
@@ -291,26 +225,7 @@ struct PointMassEnv::Impl {
 
   void render() {
     frame_dirty = false;
-    if (!render_ready || !gl->makeCurrent()) return;  // keeps the previous frame
-    mjModel* m = model.get();
-    mjData* d = data.get();
-    // mj_step leaves poses of the pre-step configuration; recompute them for the picture.
-    mj_kinematics(m, d);
-    mj_camlight(m, d);
-    mjv_updateScene(m, d, &option, nullptr, &cam, mjCAT_ALL, &scene);
-    mjr_setBuffer(mjFB_OFFSCREEN, &render_context);
-    const mjrRect viewport = {0, 0, frame.width, frame.height};
-    mjr_render(viewport, &scene, &render_context);
-    mjr_readPixels(raw_pixels.data(), nullptr, viewport, &render_context);
-    // OpenGL rows run bottom-up; Image is top row first.
-    const std::size_t row = static_cast<std::size_t>(frame.width) * 3;
-    for (int y = 0; y < frame.height; ++y) {
-      std::memcpy(frame.rgb.data() + row * y, raw_pixels.data() + row * (frame.height - 1 - y),
-                  row);
-    }
-    // Leave no context current, so the next call may come from another thread (EGL lets a
-    // context be current on one thread only); measured free at this frame rate.
-    gl->release();
+    renderer->render(model.get(), data.get(), frame);
   }
 };
 
@@ -415,6 +330,6 @@ EnvState PointMassEnv::state() const {
   return st;
 }
 
-const std::string& PointMassEnv::renderBackend() const { return impl_->gl->backend(); }
+const std::string& PointMassEnv::renderBackend() const { return impl_->renderer->backend(); }
 
 }  // namespace ssosil_sim

@@ -15,7 +15,7 @@ class Env {
  public:
   virtual ~Env() = default;
 
-  virtual std::string name() const = 0;  // "pointmass" or "pinpad"
+  virtual std::string name() const = 0;  // "pointmass", "pinpad" or a scene file's name
   virtual int numTasks() const = 0;
   virtual std::string taskName(int task_id) const = 0;  // throws UnknownTaskError
   virtual ActionType actionType() const = 0;
@@ -46,8 +46,8 @@ class Env {
   bool success() const { return state().success; }
 };
 
-// Creates "pointmass" or "pinpad". Throws ConfigError for an unknown name, RenderError if
-// the pointmass renderer cannot be set up.
+// Creates "pointmass", "pinpad" or a scene env from config.scene. Throws ConfigError for an
+// unknown name or a bad scene file, RenderError if the renderer cannot be set up.
 std::unique_ptr<Env> makeEnv(const EnvConfig& config);
 
 }  // namespace ssosil_sim

@@ -5,7 +5,10 @@
 namespace ssosil_sim {
 
 struct EnvConfig {
-  std::string env = "pointmass";  // "pointmass" or "pinpad"
+  std::string env = "pointmass";  // "pointmass", "pinpad" or "scene"
+  // env "scene": the task file (SceneSpec). The file decides the image size, step limit,
+  // success rule and frame skip; render_backend, shadows and end_on_success apply.
+  std::string scene;
 
   // pointmass
   std::string model_path;  // MJCF; empty = the installed models/point_mass.xml

@@ -19,7 +19,8 @@ class Expert {
 
 // "pointmass": PD controller toward the target with small Gaussian noise.
 // "pinpad": shortest path to the next pad of the task avoiding other pads, random tie-breaks.
-// Throws ConfigError for an unknown env name.
-std::unique_ptr<Expert> makeExpert(const std::string& env);
+// A scene env (any other name): the generic Jacobian expert of the scene file `scene`, which
+// must name that env. Throws ConfigError for an unknown env name, a missing or bad scene file.
+std::unique_ptr<Expert> makeExpert(const std::string& env, const std::string& scene = "");
 
 }  // namespace ssosil_sim

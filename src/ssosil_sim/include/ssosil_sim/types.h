@@ -47,6 +47,12 @@ struct Vec2 {
   double y = 0.0;
 };
 
+struct Vec3 {
+  double x = 0.0;
+  double y = 0.0;
+  double z = 0.0;
+};
+
 // Privileged state (experts, tf, tests). Units and frames as in ssosil_msgs/SimState.
 struct EnvState {
   int task_id = -1;
@@ -54,9 +60,17 @@ struct EnvState {
   int step = 0;
   Vec2 agent_position;
   Vec2 agent_velocity;
-  std::vector<Vec2> object_positions;  // pointmass: [target, distractor]; pinpad: 6 pads
-  std::vector<int> object_ids;         // pointmass: object ids; pinpad: colour of each pad
+  std::vector<Vec2> object_positions;  // pointmass: [target, distractor]; pinpad: 6 pads;
+                                       // scene: the objects, in the file's body order
+  std::vector<int> object_ids;         // pointmass: object ids; pinpad: colour of each pad;
+                                       // scene: the kind each object shows
   std::vector<int> pads_pressed;       // pinpad only
+  // Scene envs: the goal the task is at (world frame, m), how many of the task's goals were
+  // reached, and the joint state (the model's qpos and qvel) an expert reads the arm from.
+  Vec3 goal_position;
+  int goals_reached = 0;
+  std::vector<double> joint_positions;
+  std::vector<double> joint_velocities;
   bool done = false;
   bool success = false;
 };

@@ -161,8 +161,10 @@ TEST(Factories, UnknownEnvNamesThrowConfigError) {
     makeEnv(c);
     FAIL() << "makeEnv accepted an unknown env";
   } catch (const ConfigError& e) {
-    EXPECT_EQ(std::string(e.what()), "unknown env 'cartpole': expected pointmass or pinpad");
+    EXPECT_EQ(std::string(e.what()), "unknown env 'cartpole': expected pointmass, pinpad or scene");
   }
+  c.env = "scene";  // a scene env needs its file
+  EXPECT_THROW(makeEnv(c), ConfigError);
   EXPECT_THROW(makeExpert("cartpole"), ConfigError);
   EXPECT_NE(makeExpert("pointmass"), nullptr);
   EXPECT_NE(makeExpert("pinpad"), nullptr);

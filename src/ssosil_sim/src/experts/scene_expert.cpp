@@ -1,0 +1,128 @@
+#include "experts/scene_expert.h"
+
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "detail/scene_model.h"
+#include "detail/seeded_random.h"
+
+namespace ssosil_sim {
+
+namespace {
+
+// Regularises J J^T where the arm is near a singularity (m^2).
+constexpr double DLS_DAMPING = 1e-4;
+
+class SceneExpert : public Expert {
+ public:
+  explicit SceneExpert(const SceneSpec& spec) : spec_(spec), scene_(spec), rng_(0) {
+    data_.reset(mj_makeData(scene_.model.get()));
+    jacobian_.assign(3 * scene_.model->nv, 0.0);
+  }
+
+  void reset(std::uint32_t seed) override { rng_.seed(seed); }
+
+  Action act(const EnvState& state) override {
+    const std::vector<double> command = continuousCommand(state);
+    if (!spec_.discrete()) {
+      std::vector<float> a(command.begin(), command.end());
+      Action out;
+      out.type = ActionType::Continuous;
+      out.continuous = a;
+      return out;
+    }
+    int best = 0;
+    double best_distance = INFINITY;
+    for (std::size_t k = 0; k < spec_.moves.size(); ++k) {
+      double d = 0.0;
+      for (std::size_t i = 0; i < command.size(); ++i)
+        d += (spec_.moves[k][i] - command[i]) * (spec_.moves[k][i] - command[i]);
+      if (d < best_distance) {
+        best_distance = d;
+        best = static_cast<int>(k);
+      }
+    }
+    return Action::makeDiscrete(best);
+  }
+
+ private:
+  std::vector<double> continuousCommand(const EnvState& state) {
+    const mjModel* m = scene_.model.get();
+    mjData* d = data_.get();
+    const std::size_t dims = spec_.actuators.size();
+    // Noise is drawn for every dimension on every call: the sequence depends only on the seed
+    // and the number of calls.
+    std::vector<double> noise(dims);
+    for (double& n : noise) n = spec_.expert_noise * detail::gaussian(rng_);
+    std::vector<double> out(dims, 0.0);
+    if (static_cast<int>(state.joint_positions.size()) != m->nq ||
+        static_cast<int>(state.joint_velocities.size()) != m->nv)
+      return out;  // not a state of this scene
+    std::copy(state.joint_positions.begin(), state.joint_positions.end(), d->qpos);
+    std::copy(state.joint_velocities.begin(), state.joint_velocities.end(), d->qvel);
+    mj_kinematics(m, d);
+    mj_comPos(m, d);
+    mj_transmission(m, d);
+    mj_jacSite(m, d, jacobian_.data(), nullptr, scene_.effector);
+
+    const Vec3 p = scene_.effectorPosition(d);
+    const double err[3] = {state.goal_position.x - p.x, state.goal_position.y - p.y,
+                           state.goal_position.z - p.z};
+    const int nv = m->nv;
+    // Force in the axes the success rule measures; the others are left free.
+    double force[3];
+    for (int r = 0; r < 3; ++r) {
+      double v = 0.0;
+      for (int c = 0; c < nv; ++c) v += jacobian_[r * nv + c] * d->qvel[c];
+      force[r] = spec_.success_axes[r] ? spec_.expert_kp * err[r] - spec_.expert_kd * v : 0.0;
+      if (!spec_.success_axes[r])
+        for (int c = 0; c < nv; ++c) jacobian_[r * nv + c] = 0.0;
+    }
+    // tau = J^T (J J^T + lambda I)^-1 F, the 3x3 system solved by Cholesky.
+    mjtNum jjt[9];
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) {
+        double s = r == c ? DLS_DAMPING : 0.0;
+        for (int k = 0; k < nv; ++k) s += jacobian_[r * nv + k] * jacobian_[c * nv + k];
+        jjt[3 * r + c] = s;
+      }
+    mjtNum rhs[3] = {force[0], force[1], force[2]};
+    mju_cholFactor(jjt, 3, 0);
+    mju_cholSolve(rhs, jjt, rhs, 3);
+    std::vector<double> tau(nv, 0.0);
+    for (int c = 0; c < nv; ++c)
+      for (int r = 0; r < 3; ++r) tau[c] += jacobian_[r * nv + c] * rhs[r];
+
+    // Along each actuator's transmission, in normalised units (the gear's size left out, so
+    // the gains read as action per metre).
+    for (std::size_t i = 0; i < dims; ++i) {
+      const mjtNum* moment = d->actuator_moment + scene_.actuators[i] * nv;
+      double dot = 0.0, norm2 = 0.0;
+      for (int c = 0; c < nv; ++c) {
+        dot += moment[c] * tau[c];
+        norm2 += moment[c] * moment[c];
+      }
+      const double a = (norm2 > 0.0 ? dot / std::sqrt(norm2) : 0.0) + noise[i];
+      out[i] = std::clamp(a, -1.0, 1.0);
+    }
+    return out;
+  }
+
+  SceneSpec spec_;
+  detail::SceneModel scene_;
+  detail::DataPtr data_;
+  std::vector<mjtNum> jacobian_;
+  std::mt19937 rng_;
+};
+
+}  // namespace
+
+std::unique_ptr<Expert> makeSceneExpert(const SceneSpec& spec) {
+  return std::make_unique<SceneExpert>(spec);
+}
+
+}  // namespace ssosil_sim
