@@ -37,6 +37,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(${PROJECT_NAME}_test_collect ${catkin_LIBRARIES})
   add_dependencies(${PROJECT_NAME}_test_collect ${catkin_EXPORTED_TARGETS})
   add_rostest(test/collect_pinpad.test DEPENDENCIES ${PROJECT_NAME}_test_collect)
+  add_rostest(test/collect_reacher.test DEPENDENCIES ${PROJECT_NAME}_test_collect)
   add_rostest(test/collect_dart.test DEPENDENCIES ${PROJECT_NAME}_test_collect)
 
   # eval.launch end to end: collect, split, train (the ssosil_learning tools) and evaluate.

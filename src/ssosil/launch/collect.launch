@@ -5,7 +5,8 @@
        With workers:=N, N sim/expert/recorder groups (namespaces ns/worker_0 ... ns/worker_N-1)
        share the episodes and write into the one `out` and its index.csv; the bags are
        byte-identical to those of one worker (a bag depends only on its task and seed). -->
-  <arg name="env" default="pointmass" doc="environment: pointmass or pinpad"/>
+  <arg name="env" default="pointmass" doc="environment: pointmass, pinpad or scene"/>
+  <arg name="scene" default="" doc="env scene: the task file; the generic expert drives its effector to each task's goal"/>
   <arg name="episodes_per_task" default="2" doc="demos recorded per task (>= 1)"/>
   <arg name="tasks" default="all" doc="'all' or a comma list of task ids"/>
   <arg name="seed" default="0" doc="seed of the first episode; later episodes use seed+1, ..."/>
@@ -22,6 +23,7 @@
     <arg name="worker" value="0"/>
     <arg name="workers" value="$(arg workers)"/>
     <arg name="env" value="$(arg env)"/>
+    <arg name="scene" value="$(arg scene)"/>
     <arg name="episodes_per_task" value="$(arg episodes_per_task)"/>
     <arg name="tasks" value="$(arg tasks)"/>
     <arg name="seed" value="$(arg seed)"/>

@@ -7,6 +7,7 @@
   <arg name="last" default="$(eval int(arg('worker')) + 1 >= int(arg('workers')))"
        doc="true: do not start the groups after this one"/>
   <arg name="env"/>
+  <arg name="scene" default=""/>
   <arg name="episodes_per_task"/>
   <arg name="tasks"/>
   <arg name="seed"/>
@@ -24,6 +25,7 @@
 
   <include file="$(find ssosil)/launch/sim.launch">
     <arg name="env" value="$(arg env)"/>
+    <arg name="scene" value="$(arg scene)"/>
     <arg name="mode" value="lockstep"/>
     <arg name="use_sim_time" value="$(arg single)"/>
     <arg name="ns" value="$(arg group_ns)"/>
@@ -33,6 +35,7 @@
   <group ns="$(arg group_ns)">
     <node pkg="ssosil_sim" type="expert_node" name="expert_node" output="screen" required="true">
       <param name="dart_noise" value="$(arg dart_noise)"/>
+      <param name="scene" value="$(arg scene)"/>
     </node>
     <!-- The demo's actions are the expert's clean actions, also when DART perturbs the
          executed ones. -->
@@ -57,6 +60,7 @@
     <arg name="worker" value="$(eval int(arg('worker')) + 1)"/>
     <arg name="workers" value="$(arg workers)"/>
     <arg name="env" value="$(arg env)"/>
+    <arg name="scene" value="$(arg scene)"/>
     <arg name="episodes_per_task" value="$(arg episodes_per_task)"/>
     <arg name="tasks" value="$(arg tasks)"/>
     <arg name="seed" value="$(arg seed)"/>

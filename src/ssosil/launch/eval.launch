@@ -7,7 +7,8 @@
        launch ends when the evaluation does.
          roslaunch ssosil eval.launch checkpoint:=runs/pointmass_teacher dataset:=data/pointmass
        Random baseline: policy:=random (no checkpoint needed). -->
-  <arg name="env" default="pointmass" doc="environment: pointmass or pinpad"/>
+  <arg name="env" default="pointmass" doc="environment: pointmass, pinpad or a scene's name (then give scene)"/>
+  <arg name="scene" default="" doc="a scene env: its task file (the sim runs env scene with it)"/>
   <arg name="policy" default="checkpoint" doc="checkpoint (the one-shot policy) or random (uniform random actions, the baseline)"/>
   <arg name="checkpoint" default="" doc="checkpoint or run dir; a comma list gives one per seed"/>
   <arg name="dataset" doc="directory of demo bags the labels file describes"/>
@@ -25,7 +26,8 @@
   <arg name="launch_prefix" default="" doc="debug prefix for the evaluator node"/>
 
   <include file="$(find ssosil)/launch/sim.launch">
-    <arg name="env" value="$(arg env)"/>
+    <arg name="env" value="$(eval 'scene' if arg('scene') else arg('env'))"/>
+    <arg name="scene" value="$(arg scene)"/>
     <arg name="mode" value="lockstep"/>
     <arg name="use_sim_time" value="true"/>
     <arg name="ns" value="$(arg ns)"/>

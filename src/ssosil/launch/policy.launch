@@ -10,7 +10,8 @@
        topic, the mapping) runs the policy on the camera, free-running, and publishes the
        robot's commands between `rosservice call /policy/start` and `/policy/stop`:
          roslaunch ssosil policy.launch robot:=robot.yaml checkpoint:=runs/robot demo:=demo.bag -->
-  <arg name="env" default="pointmass" doc="environment: pointmass or pinpad (must match the checkpoint and the demo)"/>
+  <arg name="env" default="pointmass" doc="environment: pointmass, pinpad or a scene's name (must match the checkpoint and the demo)"/>
+  <arg name="scene" default="" doc="a scene env: its task file (the sim runs env scene with it)"/>
   <arg name="checkpoint" doc="checkpoint directory or run directory (its latest checkpoint)"/>
   <arg name="demo" default="" doc="demo bag to condition on; empty: wait for policy/set_demo or a bag played on demo_topic_prefix"/>
   <arg name="task" default="-1" doc="task of the episodes the policy runs; -1: the demo's task"/>
@@ -36,7 +37,8 @@
   <arg name="rviz" default="false" doc="watch the sim and the policy's status in rviz (see sim.launch)"/>
 
   <include unless="$(eval robot != '')" file="$(find ssosil)/launch/sim.launch">
-    <arg name="env" value="$(arg env)"/>
+    <arg name="env" value="$(eval 'scene' if arg('scene') else arg('env'))"/>
+    <arg name="scene" value="$(arg scene)"/>
     <arg name="mode" value="$(arg mode)"/>
     <arg name="rate" value="$(arg rate)"/>
     <arg name="use_sim_time" value="$(arg use_sim_time)"/>

@@ -4,7 +4,8 @@
        Pointmass: arrows or WASD push (the sim waits for the first key), space lets go;
        pinpad: one cell per key press, space waits a step. r starts a new episode (the next
        seed), q quits. With record:=true every finished episode becomes a demo bag in `out`. -->
-  <arg name="env" default="pointmass" doc="environment: pointmass or pinpad"/>
+  <arg name="env" default="pointmass" doc="environment: pointmass, pinpad or scene"/>
+  <arg name="scene" default="" doc="env scene: the task file (its teleop entry maps the keys)"/>
   <arg name="task" default="0" doc="task of every episode"/>
   <arg name="seed" default="0" doc="seed of the first episode; r starts the next with seed+1, ..."/>
   <arg name="record" default="false" doc="record one demo bag per finished episode into `out`"/>
@@ -20,6 +21,7 @@
 
   <include file="$(find ssosil)/launch/sim.launch">
     <arg name="env" value="$(arg env)"/>
+    <arg name="scene" value="$(arg scene)"/>
     <arg name="mode" value="lockstep"/>
     <arg name="use_sim_time" value="true"/>
     <arg name="ns" value="$(arg ns)"/>
@@ -28,6 +30,7 @@
   </include>
   <node pkg="ssosil_sim" type="teleop_node" name="teleop_node" output="screen" required="true">
     <param name="env" value="$(arg env)"/>
+    <param name="scene" value="$(arg scene)"/>
     <param name="sim_ns" value="$(arg ns)"/>
     <param name="key_source" value="$(arg key_source)"/>
     <param name="task" value="$(arg task)"/>

@@ -93,6 +93,7 @@ class CollectTest : public ::testing::Test {
     ASSERT_TRUE(pnh.getParam("out_dir", out_dir_));
     ASSERT_TRUE(pnh.getParam("expected_bags", expected_));
     ASSERT_TRUE(pnh.getParam("env", env_));
+    pnh.param("env_name", env_name_, env_);
     pnh.param("dart_noise", dart_noise_, 0.0);
     image_size_ = env_ == "pinpad" ? 16u : 64u;
     // Collection runs on its own; the collector announces (latched) when its episodes are
@@ -112,6 +113,7 @@ class CollectTest : public ::testing::Test {
   std::string collection_error_;  // waitForCollection's verdict: the lost episodes, if any
   std::string out_dir_;
   std::string env_;
+  std::string env_name_;  // what the bags record: env_, or a scene file's name
   unsigned image_size_ = 0;
   int expected_ = 0;
   double dart_noise_ = 0.0;
@@ -140,15 +142,16 @@ TEST_F(CollectTest, WritesOneCompleteBagPerEpisode) {
     ASSERT_EQ(infos.size(), 1u) << name;
     const auto info = infos.begin()->instantiate<ssosil_msgs::EpisodeInfo>();
     ASSERT_TRUE(info) << name;
-    EXPECT_EQ(info->env, env_);
+    EXPECT_EQ(info->env, env_name_);
     EXPECT_EQ(images.size(), info->steps + 1) << name;
     EXPECT_EQ(actions.size(), info->steps) << name;
     EXPECT_EQ(info->image_width, image_size_);
     // The success rule the episode ran under (config/sim.yaml defaults).
     EXPECT_EQ(info->max_steps, env_ == "pinpad" ? 60u : 50u);
     EXPECT_EQ(info->success_hold_steps, env_ == "pinpad" ? 0u : 10u);
-    if (env_ == "pointmass") EXPECT_LT(info->steps, info->max_steps) << "ends on success";
+    if (env_ != "pinpad") EXPECT_LT(info->steps, info->max_steps) << "ends on success";
     EXPECT_NE(name.find("task0" + std::to_string(info->task_id)), std::string::npos) << name;
+    if (env_ == "scene") EXPECT_EQ(info->task_name.rfind("reach_", 0), 0u) << info->task_name;
     successes += info->success ? 1 : 0;
     for (const rosbag::MessageInstance& m : images) {
       const auto image = m.instantiate<sensor_msgs::Image>();

@@ -276,6 +276,15 @@ class EvaluatorNode {
       throw LearningError("the sim's reset service " + reset_name_ + " did not appear in 30 s");
     if (!sim_->waitForSubscriber(10.0))
       throw LearningError("the sim does not subscribe to " + sim_->actionPublisher().getTopic());
+    // The random baseline acts in the sim's own action space (a scene file's may be anything).
+    const ros::NodeHandle sim(config_.sim_ns);
+    std::string action_type;
+    if (sim.getParam("action_type", action_type) && sim.getParam("action_dim", action_dim_)) {
+      discrete_actions_ = action_type == "discrete";
+    } else {  // a sim that does not say: the built-ins' spaces
+      discrete_actions_ = config_.env == "pinpad";
+      action_dim_ = discrete_actions_ ? 5 : 2;
+    }
   }
 
   bool reset(int task, std::uint32_t seed, std::uint64_t* episode, std::string* error) {
@@ -312,8 +321,7 @@ class EvaluatorNode {
         r.demo_success_hold_steps = demos.episode(static_cast<std::size_t>(e)).success_hold_steps;
         runner->resetEpisode();
       } else {
-        const bool discrete = config_.env == "pinpad";
-        random = std::make_unique<RandomPolicy>(discrete, discrete ? 1 : 2,
+        random = std::make_unique<RandomPolicy>(discrete_actions_, action_dim_,
                                                 trial.reset_seed ^ 0x9e3779b9u);
       }
     } catch (const std::exception& e) {
@@ -418,6 +426,8 @@ class EvaluatorNode {
   sensor_msgs::Image::ConstPtr image_;
   ssosil_msgs::EpisodeStatus::ConstPtr status_;
   ssosil_msgs::SimState::ConstPtr state_;
+  bool discrete_actions_ = false;  // the sim's action space (waitForSim)
+  int action_dim_ = 2;             // continuous: values per action; discrete: moves
 };
 
 }  // namespace ssosil_learning

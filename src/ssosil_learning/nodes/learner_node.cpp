@@ -92,8 +92,12 @@ class LearnerNode {
     split.seed = static_cast<std::uint32_t>(options_.split_seed);
     split.labelled_fraction = options_.labelled_fraction;
     split.held_out_tasks = options_.held_out_tasks;
-    const LabelSet labels =
-        makeSplit(dataset, readTrueTasks(dataset), numTasksForEnv(dataset.env()), split);
+    const std::vector<EpisodeTruth> truth = readEpisodeTruth(dataset);
+    std::vector<int> true_tasks;
+    for (const EpisodeTruth& t : truth) true_tasks.push_back(t.task_id);
+    const DatasetTasks env_tasks = datasetTasks(dataset, truth);
+    LabelSet labels = makeSplit(dataset, true_tasks, env_tasks.num_tasks, split);
+    labels.task_names = env_tasks.names;  // a scene env's tasks go by name
     fs::create_directories(options_.run_dir);
     labels.save(path);
     ROS_INFO(

@@ -63,16 +63,17 @@ int main(int argc, char** argv) {
     load.keep_frames = false;  // the split needs names and tasks, not pixels
     const DemoDataset dataset = DemoDataset::load(dir, load);
     for (const std::string& s : dataset.skipped()) std::cerr << "skipped " << s << "\n";
-    const int num_tasks = numTasksForEnv(dataset.env());
-
     const std::vector<EpisodeTruth> truth = readEpisodeTruth(dataset);
+    const DatasetTasks env_tasks = datasetTasks(dataset, truth);
+    const int num_tasks = env_tasks.num_tasks;
     std::vector<int> tasks;
     std::map<int, std::string> names;
     for (const EpisodeTruth& t : truth) {
       tasks.push_back(t.task_id);
       names.emplace(t.task_id, t.task_name);
     }
-    const LabelSet labels = makeSplit(dataset, tasks, num_tasks, split);
+    LabelSet labels = makeSplit(dataset, tasks, num_tasks, split);
+    labels.task_names = env_tasks.names;  // a scene env's tasks go by name
     labels.validate(dataset, num_tasks);
     labels.save(out);
 

@@ -74,6 +74,8 @@
       <joint name="agent_y" type="slide" axis="0 1 0" damping="5" limited="false"/>
       <geom name="agent" type="sphere" size="0.06" mass="1" contype="1" conaffinity="1"
             rgba="0.95 0.95 0.95 1"/>
+      <!-- The agent's centre, the effector of scenes/pointmass_scene.yaml (not rendered). -->
+      <site name="agent"/>
     </body>
   </worldbody>
 

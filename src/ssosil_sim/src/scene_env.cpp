@@ -96,12 +96,11 @@ struct SceneEnv::Impl {
     }
   }
 
+  // Over the success axes; hypot, as the built-in pointmass measures its 2-D distance.
   double distance(const Vec3& a, const Vec3& b) const {
-    const double d[3] = {a.x - b.x, a.y - b.y, a.z - b.z};
-    double sum = 0.0;
-    for (int i = 0; i < 3; ++i)
-      if (spec.success_axes[i]) sum += d[i] * d[i];
-    return std::sqrt(sum);
+    const auto& axes = spec.success_axes;
+    return std::hypot(std::hypot(axes[0] ? a.x - b.x : 0.0, axes[1] ? a.y - b.y : 0.0),
+                      axes[2] ? a.z - b.z : 0.0);
   }
 
   Vec3 objectPosition(int body) const {
@@ -283,6 +282,7 @@ int SceneEnv::imageHeight() const { return impl_->spec.image_height; }
 double SceneEnv::stepSeconds() const {
   return impl_->scene.model->opt.timestep * impl_->spec.frame_skip;
 }
+double SceneEnv::cameraFovyDeg() const { return impl_->scene.model->cam_fovy[impl_->scene.camera]; }
 const SceneSpec& SceneEnv::spec() const { return impl_->spec; }
 
 void SceneEnv::reset(int task_id, std::uint32_t seed) {

@@ -331,13 +331,56 @@ void readTasks(const SpecReader& r, const YAML::Node& node, SceneSpec& s) {
   }
 }
 
+// Keys: up, down, left, right (and space, discrete). Without a `teleop` entry: a 2-D
+// continuous action takes right/left on action 0 and up/down on action 1, as the
+// built-in pointmass does; discrete moves named like the keys (and "noop" for space) take them.
+void readTeleop(const SpecReader& r, const YAML::Node& node, SceneSpec& s) {
+  static const char* const KEYS[5] = {"up", "down", "left", "right", "space"};
+  if (!node) {
+    if (!s.discrete() && s.actuators.size() == 2) {
+      s.teleop_push = {std::vector<double>{0, 1}, {0, -1}, {-1, 0}, {1, 0}};
+    } else if (s.discrete()) {
+      for (int k = 0; k < 5; ++k)
+        for (std::size_t m = 0; m < s.move_names.size(); ++m)
+          if (s.move_names[m] == (k == 4 ? "noop" : KEYS[k])) s.teleop_moves[k] = static_cast<int>(m);
+    }
+    return;
+  }
+  if (s.discrete()) {
+    r.requireMap(node, "teleop", {"up", "down", "left", "right", "space"});
+  } else {
+    r.requireMap(node, "teleop", {"up", "down", "left", "right"});
+  }
+  for (int k = 0; k < 5; ++k) {
+    const YAML::Node v = node[KEYS[k]];
+    if (!v) continue;
+    const std::string item = std::string("teleop.") + KEYS[k];
+    if (s.discrete()) {
+      const std::string move = r.name(v, item);
+      const auto it = std::find(s.move_names.begin(), s.move_names.end(), move);
+      if (it == s.move_names.end()) r.fail(item, "no move '" + move + "' in action.moves");
+      s.teleop_moves[k] = static_cast<int>(it - s.move_names.begin());
+    } else {
+      const std::vector<double> push = r.numbers(v, item);
+      if (push.size() != s.actuators.size())
+        r.fail(item, "has " + std::to_string(push.size()) + " values for " +
+                         std::to_string(s.actuators.size()) + " actuators");
+      for (double p : push)
+        if (p < -1.0 || p > 1.0) r.fail(item, "values must be in [-1, 1]");
+      s.teleop_push[k] = push;
+    }
+  }
+}
+
 void readExpert(const SpecReader& r, const YAML::Node& node, SceneSpec& s) {
-  r.requireMap(node, "expert", {"kp", "kd", "noise"});
+  r.requireMap(node, "expert", {"kp", "kd", "noise", "damping"});
   if (node["kp"]) s.expert_kp = r.number(node["kp"], "expert.kp");
   if (node["kd"]) s.expert_kd = r.number(node["kd"], "expert.kd");
   if (node["noise"]) s.expert_noise = r.number(node["noise"], "expert.noise");
-  if (s.expert_kp <= 0.0 || s.expert_kd < 0.0 || s.expert_noise < 0.0 || s.expert_noise > 1.0)
-    r.fail("expert", "needs kp > 0, kd >= 0 and noise in [0, 1]");
+  if (node["damping"]) s.expert_damping = r.number(node["damping"], "expert.damping");
+  if (s.expert_kp <= 0.0 || s.expert_kd < 0.0 || s.expert_noise < 0.0 || s.expert_noise > 1.0 ||
+      s.expert_damping < 0.0)
+    r.fail("expert", "needs kp > 0, kd >= 0, noise in [0, 1] and damping >= 0");
 }
 
 }  // namespace
@@ -347,8 +390,8 @@ SceneSpec loadSceneSpec(const std::string& path) {
   const YAML::Node root = r.load();
   if (!root.IsMap()) throw ConfigError(path + ": a scene file must be a YAML map");
   r.requireMap(root, "",
-               {"name", "model", "camera", "action", "effector", "step_limit", "frame_skip",
-                "success", "reset", "objects", "tasks", "expert"});
+               {"name", "model", "camera", "action", "teleop", "effector", "step_limit",
+                "frame_skip", "success", "reset", "objects", "tasks", "expert"});
   SceneSpec s;
   s.path = path;
   s.name = r.name(root["name"], "name");
@@ -358,6 +401,7 @@ SceneSpec loadSceneSpec(const std::string& path) {
   s.model_path = model[0] == '/' ? model : folderOf(path) + "/" + model;
   readCamera(r, root["camera"], s);
   readAction(r, root["action"], s);
+  readTeleop(r, root["teleop"], s);
   s.effector = r.name(root["effector"], "effector");
   s.step_limit = r.integer(root["step_limit"], "step_limit", 1, 100000);
   if (root["frame_skip"]) s.frame_skip = r.integer(root["frame_skip"], "frame_skip", 1, 10000);

@@ -1,10 +1,12 @@
 #include "ssosil_learning/data/ground_truth.h"
 
+#include <algorithm>
 #include <exception>
 #include <filesystem>
 
 #include "ssosil_learning/data/bag_reader.h"
 #include "ssosil_learning/data/demo_dataset.h"
+#include "ssosil_learning/data/labels.h"
 #include "ssosil_learning/util/errors.h"
 
 namespace ssosil_learning {
@@ -40,6 +42,27 @@ std::vector<int> readTrueTasks(const DemoDataset& dataset) {
   tasks.reserve(dataset.numEpisodes());
   for (const EpisodeTruth& t : readEpisodeTruth(dataset)) tasks.push_back(t.task_id);
   return tasks;
+}
+
+DatasetTasks datasetTasks(const DemoDataset& dataset, const std::vector<EpisodeTruth>& truth) {
+  DatasetTasks out;
+  if (dataset.env() == "pointmass" || dataset.env() == "pinpad") {
+    out.num_tasks = numTasksForEnv(dataset.env());
+    return out;
+  }
+  for (const EpisodeTruth& t : truth) out.num_tasks = std::max(out.num_tasks, t.task_id + 1);
+  out.names.assign(static_cast<std::size_t>(out.num_tasks), "");
+  for (const EpisodeTruth& t : truth) {
+    if (!t.taskKnown()) continue;
+    std::string& name = out.names[static_cast<std::size_t>(t.task_id)];
+    if (name.empty()) name = t.task_name;
+    if (name != t.task_name)
+      throw DataError(dataset.dir() + ": task " + std::to_string(t.task_id) + " is named '" +
+                      name + "' and '" + t.task_name + "' by different bags");
+  }
+  for (std::size_t i = 0; i < out.names.size(); ++i)
+    if (out.names[i].empty()) out.names[i] = "task_" + std::to_string(i);  // no demo of it
+  return out;
 }
 
 }  // namespace ssosil_learning

@@ -255,6 +255,8 @@ std::vector<float> RandomPolicy::continuous() {
   return a;
 }
 
-int RandomPolicy::discrete() { return std::uniform_int_distribution<int>(0, 4)(rng_); }
+int RandomPolicy::discrete() {
+  return std::uniform_int_distribution<int>(0, action_dim_ - 1)(rng_);
+}
 
 }  // namespace ssosil_learning

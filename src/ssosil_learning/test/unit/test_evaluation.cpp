@@ -386,8 +386,12 @@ TEST(Evaluation, RandomPolicyIsSeededAndInRange) {
     ASSERT_EQ(x.size(), 2u);
     for (float v : x) EXPECT_TRUE(v >= -1.0f && v <= 1.0f);
   }
-  RandomPolicy d(true, 1, 3);
+  RandomPolicy d(true, 5, 3);  // pinpad's five moves
   std::set<int> seen;
   for (int i = 0; i < 200; ++i) seen.insert(d.discrete());
   EXPECT_EQ(seen, (std::set<int>{0, 1, 2, 3, 4}));
+  RandomPolicy e(true, 3, 3);  // a scene's table of three moves
+  seen.clear();
+  for (int i = 0; i < 200; ++i) seen.insert(e.discrete());
+  EXPECT_EQ(seen, (std::set<int>{0, 1, 2}));
 }

@@ -27,6 +27,8 @@ class Env {
   virtual double successRadius() const { return 0.0; }
   virtual int imageWidth() const = 0;
   virtual int imageHeight() const = 0;
+  // Vertical field of view of the camera (degrees), for camera_info.
+  virtual double cameraFovyDeg() const { return 45.0; }
   // Simulated seconds one step advances (sim-time stamps and /clock).
   virtual double stepSeconds() const { return 0.1; }
 

@@ -40,6 +40,7 @@ class SceneEnv : public Env {
   int imageWidth() const override;
   int imageHeight() const override;
   double stepSeconds() const override;
+  double cameraFovyDeg() const override;
 
   void reset(int task_id, std::uint32_t seed) override;
   ActionCheck step(const Action& action) override;

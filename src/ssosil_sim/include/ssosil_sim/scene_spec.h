@@ -61,6 +61,11 @@ struct SceneSpec {
   std::vector<std::vector<double>> moves;
   std::vector<std::string> move_names;  // one per move, for teleop and messages
 
+  // Teleop keys (up, down, left, right): continuous, the action a held key adds; discrete,
+  // the move a press makes (and space's, index 4). Empty / -1: the key does nothing.
+  std::array<std::vector<double>, 4> teleop_push;
+  std::array<int, 5> teleop_moves = {-1, -1, -1, -1, -1};
+
   std::string effector;  // a site
   int step_limit = 50;
   int frame_skip = 1;
@@ -78,7 +83,8 @@ struct SceneSpec {
   // Generic expert: operational-space PD on the effector, torque through the Jacobian.
   double expert_kp = 10.0;
   double expert_kd = 1.0;
-  double expert_noise = 0.0;  // Gaussian stddev on each action dimension
+  double expert_noise = 0.0;     // Gaussian stddev on each action dimension
+  double expert_damping = 1e-4;  // regularises J J^T near singular poses (m^2)
 
   bool discrete() const { return !moves.empty(); }
   int numKinds() const;

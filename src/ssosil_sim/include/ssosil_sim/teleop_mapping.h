@@ -4,12 +4,31 @@
 #include <cstddef>
 #include <deque>
 #include <optional>
+#include <vector>
 
 #include "ssosil_sim/teleop_keys.h"
 #include "ssosil_sim/types.h"
 
 namespace ssosil_sim {
+
+struct SceneSpec;
+
 namespace teleop {
+
+// What each key does in one environment.
+struct KeyBindings {
+  ActionType type = ActionType::Continuous;
+  // Continuous: the action a held key adds (up, down, left, right), times the force; the sum
+  // over held keys is clamped to [-1, 1].
+  std::array<std::vector<float>, 4> push;
+  // Discrete: the move of up, down, left, right and space; -1 where the key makes none.
+  std::array<int, 5> moves = {-1, -1, -1, -1, -1};
+
+  static KeyBindings pointMass();  // right +x, up +y (as the image shows them)
+  static KeyBindings pinPad();     // one cell per press, space waits
+  static KeyBindings scene(const SceneSpec& spec);  // the scene file's `teleop`
+  bool any() const;  // whether a key does anything
+};
 
 // Turns key presses into actions of one environment.
 //
@@ -25,6 +44,7 @@ class TeleopMapping {
 
   // Throws ConfigError unless hold_seconds > 0 and force is in (0, 1].
   TeleopMapping(ActionType type, double hold_seconds = 0.25, double force = 1.0);
+  TeleopMapping(const KeyBindings& bindings, double hold_seconds, double force);
 
   // Records a key pressed at `now` (seconds on any steady clock). Reset and quit are not
   // movement and are ignored here. Returns false when a pinpad move did not fit the queue.
@@ -34,8 +54,6 @@ class TeleopMapping {
   // held); pinpad, the oldest queued move, if any.
   std::optional<Action> next(double now);
 
-  // Per axis -1, 0 or +1: the direction the held keys push (pointmass).
-  Vec2 direction(double now) const;
   bool held(Key key, double now) const;
   std::size_t queuedMoves() const { return moves_.size(); }
 
@@ -44,13 +62,12 @@ class TeleopMapping {
 
   ActionType actionType() const { return type_; }
 
-  // The pinpad move of a key (0 no-op, 1 up, 2 down, 3 left, 4 right); none for r and q.
-  static std::optional<int> pinPadMove(Key key);
 
  private:
   static int index(Key key);  // into last_press_: up, down, left, right
 
   ActionType type_;
+  KeyBindings bindings_;
   double hold_seconds_;
   double force_;
   std::array<std::optional<double>, 4> last_press_;

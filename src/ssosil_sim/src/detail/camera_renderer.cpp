@@ -34,7 +34,10 @@ CameraRenderer::CameraRenderer(mjModel* model, const CameraOptions& options) : o
     throw RenderError("offscreen buffer smaller than the image");
   cam_.type = mjCAMERA_FIXED;
   cam_.fixedcamid = options.camera;
-  for (int g = 0; g < mjNGROUP; ++g) option_.geomgroup[g] = g == options.hidden_group ? 0 : 1;
+  for (int g = 0; g < mjNGROUP; ++g) {
+    option_.geomgroup[g] = g == options.hidden_group ? 0 : 1;
+    option_.sitegroup[g] = 0;  // sites mark frames (an effector, a goal); the camera sees geoms
+  }
   scene_.flags[mjRND_SHADOW] = options.shadows ? 1 : 0;
   scene_.flags[mjRND_REFLECTION] = options.shadows ? 1 : 0;
   scene_.flags[mjRND_SKYBOX] = 0;

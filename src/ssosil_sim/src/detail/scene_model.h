@@ -32,9 +32,10 @@ struct SceneModel {
   // Per task and goal: the body or site id of a fixed goal; -1 for an object goal.
   std::vector<std::vector<int>> goal_ids;
 
-  // Control value of an actuator for a normalised value in [-1, 1].
+  // Control value of an actuator for a normalised value in [-1, 1] (centre + a * half range:
+  // exactly `a` for a ctrlrange of [-1, 1]).
   double ctrl(int dim, double normalised) const {
-    return ctrl_lo[dim] + 0.5 * (normalised + 1.0) * (ctrl_hi[dim] - ctrl_lo[dim]);
+    return 0.5 * (ctrl_lo[dim] + ctrl_hi[dim]) + normalised * 0.5 * (ctrl_hi[dim] - ctrl_lo[dim]);
   }
   // Effector position; needs the data's kinematics to be current.
   Vec3 effectorPosition(const mjData* d) const {

@@ -14,9 +14,6 @@ namespace ssosil_sim {
 
 namespace {
 
-// Regularises J J^T where the arm is near a singularity (m^2).
-constexpr double DLS_DAMPING = 1e-4;
-
 class SceneExpert : public Expert {
  public:
   explicit SceneExpert(const SceneSpec& spec) : spec_(spec), scene_(spec), rng_(0) {
@@ -73,41 +70,45 @@ class SceneExpert : public Expert {
     const double err[3] = {state.goal_position.x - p.x, state.goal_position.y - p.y,
                            state.goal_position.z - p.z};
     const int nv = m->nv;
-    // Force in the axes the success rule measures; the others are left free.
-    double force[3];
-    for (int r = 0; r < 3; ++r) {
-      double v = 0.0;
-      for (int c = 0; c < nv; ++c) v += jacobian_[r * nv + c] * d->qvel[c];
-      force[r] = spec_.success_axes[r] ? spec_.expert_kp * err[r] - spec_.expert_kd * v : 0.0;
-      if (!spec_.success_axes[r])
-        for (int c = 0; c < nv; ++c) jacobian_[r * nv + c] = 0.0;
-    }
-    // tau = J^T (J J^T + lambda I)^-1 F, the 3x3 system solved by Cholesky.
-    mjtNum jjt[9];
+    // Only the axes the success rule measures: the others are left free.
+    std::vector<int> axes;
     for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) {
-        double s = r == c ? DLS_DAMPING : 0.0;
-        for (int k = 0; k < nv; ++k) s += jacobian_[r * nv + k] * jacobian_[c * nv + k];
-        jjt[3 * r + c] = s;
+      if (spec_.success_axes[r]) axes.push_back(r);
+    const int k = static_cast<int>(axes.size());
+    mjtNum force[3] = {0, 0, 0};
+    for (int i = 0; i < k; ++i) {
+      const mjtNum* row = jacobian_.data() + axes[i] * nv;
+      double v = 0.0;
+      for (int c = 0; c < nv; ++c) v += row[c] * d->qvel[c];
+      force[i] = spec_.expert_kp * err[axes[i]] - spec_.expert_kd * v;
+    }
+    // tau = J^T (J J^T + damping I)^-1 F over those axes, solved by Cholesky.
+    mjtNum jjt[9];
+    for (int r = 0; r < k; ++r)
+      for (int c = 0; c < k; ++c) {
+        double sum = r == c ? spec_.expert_damping : 0.0;
+        for (int j = 0; j < nv; ++j)
+          sum += jacobian_[axes[r] * nv + j] * jacobian_[axes[c] * nv + j];
+        jjt[k * r + c] = sum;
       }
-    mjtNum rhs[3] = {force[0], force[1], force[2]};
-    mju_cholFactor(jjt, 3, 0);
-    mju_cholSolve(rhs, jjt, rhs, 3);
+    mjtNum solved[3];
+    mju_cholFactor(jjt, k, 0);
+    mju_cholSolve(solved, jjt, force, k);
     std::vector<double> tau(nv, 0.0);
     for (int c = 0; c < nv; ++c)
-      for (int r = 0; r < 3; ++r) tau[c] += jacobian_[r * nv + c] * rhs[r];
+      for (int r = 0; r < k; ++r) tau[c] += jacobian_[axes[r] * nv + c] * solved[r];
 
-    // Along each actuator's transmission, in normalised units (the gear's size left out, so
-    // the gains read as action per metre).
+    // Along each actuator's transmission direction (its gear's size left out, so the gains
+    // read as action per metre).
     for (std::size_t i = 0; i < dims; ++i) {
       const mjtNum* moment = d->actuator_moment + scene_.actuators[i] * nv;
-      double dot = 0.0, norm2 = 0.0;
-      for (int c = 0; c < nv; ++c) {
-        dot += moment[c] * tau[c];
-        norm2 += moment[c] * moment[c];
-      }
-      const double a = (norm2 > 0.0 ? dot / std::sqrt(norm2) : 0.0) + noise[i];
-      out[i] = std::clamp(a, -1.0, 1.0);
+      double norm2 = 0.0;
+      for (int c = 0; c < nv; ++c) norm2 += moment[c] * moment[c];
+      const double norm = std::sqrt(norm2);
+      double a = 0.0;
+      if (norm > 0.0)
+        for (int c = 0; c < nv; ++c) a += (moment[c] / norm) * tau[c];
+      out[i] = std::clamp(a + noise[i], -1.0, 1.0);
     }
     return out;
   }

@@ -3,6 +3,7 @@
 // `expert_action`: with ~dart_noise > 0 the executed `action` is perturbed (DART) and a
 // recorder that records `expert_action` keeps the clean action as the demo's label.
 #include <optional>
+#include <string>
 
 #include <ros/ros.h>
 #include <ssosil_msgs/Action.h>
@@ -16,7 +17,8 @@ namespace ssosil_sim {
 
 class ExpertNode {
  public:
-  ExpertNode(ros::NodeHandle& nh, const DartNoise& noise) : responder_(noise) {
+  ExpertNode(ros::NodeHandle& nh, const DartNoise& noise, const std::string& scene)
+      : responder_(noise, scene) {
     // An action published before the sim's subscription is connected would be lost and the
     // lockstep episode would stall: it waits and goes out when the sim connects.
     action_pub_ = nh.advertise<ssosil_msgs::Action>(
@@ -79,7 +81,9 @@ int main(int argc, char** argv) {
     const ssosil_sim::DartNoise noise = ssosil_sim::loadDartNoise(pnh);
     if (noise.enabled())
       ROS_INFO("expert_node: DART noise %.3f on the executed action", noise.level());
-    ssosil_sim::ExpertNode node(nh, noise);
+    std::string scene;  // a scene env's task file; empty for the built-ins
+    pnh.param("scene", scene, scene);
+    ssosil_sim::ExpertNode node(nh, noise, scene);
     ros::spin();
   } catch (const std::exception& e) {
     ROS_FATAL("expert_node: %s", e.what());

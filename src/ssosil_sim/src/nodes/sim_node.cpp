@@ -2,6 +2,8 @@
 #include <algorithm>
 #include <memory>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include <image_transport/image_transport.h>
 #include <ros/ros.h>
@@ -28,7 +30,7 @@ class SimNode {
     env_ = makeEnv(env_config_);
     nh.param("/use_sim_time", use_sim_time_, false);
     sim_time_ = ros::Time(1.0);  // rosbag needs stamps >= ros::TIME_MIN
-    camera_info_ = makeCameraInfo(env_->imageWidth(), env_->imageHeight(), 45.0);
+    camera_info_ = makeCameraInfo(env_->imageWidth(), env_->imageHeight(), env_->cameraFovyDeg());
     camera_info_.header.frame_id = options_.camera_frame;
 
     // image_transport offers `image` in every transport whose plugin is installed, beside
@@ -52,6 +54,12 @@ class SimNode {
     action_sub_ =
         nh.subscribe("action", 100, &SimNode::onAction, this, ros::TransportHints().tcpNoDelay());
     nh.setParam("num_tasks", env_->numTasks());
+    std::vector<std::string> task_names;
+    for (int t = 0; t < env_->numTasks(); ++t) task_names.push_back(env_->taskName(t));
+    nh.setParam("task_names", task_names);
+    nh.setParam("action_type",
+                env_->actionType() == ActionType::Discrete ? "discrete" : "continuous");
+    nh.setParam("action_dim", env_->actionDim());
     nh.setParam("env", env_->name());  // clients check it before they reset
     reset_srv_ = nh.advertiseService("reset", &SimNode::onReset, this);
     if (options_.mode == "free_running")
@@ -88,7 +96,19 @@ class SimNode {
   bool onReset(ssosil_msgs::Reset::Request& req, ssosil_msgs::Reset::Response& res) {
     try {
       std::string error;
-      res.success = reset(req.task_id, req.seed, &error);
+      int task_id = req.task_id;
+      if (!req.task_name.empty()) {
+        task_id = -1;
+        for (int t = 0; t < env_->numTasks() && task_id < 0; ++t)
+          if (env_->taskName(t) == req.task_name) task_id = t;
+        if (task_id < 0) {
+          res.success = false;
+          res.message = "unknown task '" + req.task_name + "' (the names are in ~task_names)";
+          ROS_WARN("reset refused: %s", res.message.c_str());
+          return true;
+        }
+      }
+      res.success = reset(task_id, req.seed, &error);
       res.message = res.success ? "episode " + std::to_string(episode_) + ": " + task_name_ : error;
       res.episode = episode_;
       res.task_name = res.success ? task_name_ : "";

@@ -18,6 +18,7 @@
 #include "ros_glue/conversions.h"
 #include "ros_glue/params.h"
 #include "ssosil_sim/errors.h"
+#include "ssosil_sim/scene_spec.h"
 #include "ssosil_sim/teleop_keys.h"
 #include "ssosil_sim/teleop_mapping.h"
 #include "teleop/terminal_input.h"
@@ -31,8 +32,8 @@ class TeleopNode {
   TeleopNode(ros::NodeHandle& nh, const TeleopOptions& options)
       : options_(options),
         sim_(nh, options.sim_ns),
-        mapping_(options.env == "pinpad" ? ActionType::Discrete : ActionType::Continuous,
-                 options.hold_seconds, options.force),
+        env_name_(options.env == "scene" ? loadSceneSpec(options.scene).name : options.env),
+        mapping_(keyBindings(options), options.hold_seconds, options.force),
         next_seed_(static_cast<std::uint32_t>(options.seed)) {
     if (options_.key_source == "topic") {
       keys_sub_ = nh.subscribe("teleop/keys", 100, &TeleopNode::onKeyText, this);
@@ -55,8 +56,8 @@ class TeleopNode {
       throw ConfigError("no reset service at " + reset_name + " after 30 s (is the sim up?)");
     // sim_node sets `env` in its namespace before it offers `reset`.
     std::string sim_env;
-    if (sim_.getParam("env", sim_env) && sim_env != options_.env)
-      throw ConfigError("~env is " + options_.env + " but the sim in " + sim_.getNamespace() +
+    if (sim_.getParam("env", sim_env) && sim_env != env_name_)
+      throw ConfigError("~env is " + env_name_ + " but the sim in " + sim_.getNamespace() +
                         " runs " + sim_env);
     if (options_.wait_for_recorder && !ros::topic::waitForMessage<ssosil_msgs::RecorderReady>(
                                           "recorder_ready", sim_, ros::Duration(30.0)))
@@ -72,6 +73,16 @@ class TeleopNode {
 
  private:
   static double now() { return ros::SteadyTime::now().toSec(); }
+
+  static teleop::KeyBindings keyBindings(const TeleopOptions& options) {
+    if (options.env == "pinpad") return teleop::KeyBindings::pinPad();
+    if (options.env == "pointmass") return teleop::KeyBindings::pointMass();
+    const teleop::KeyBindings b = teleop::KeyBindings::scene(loadSceneSpec(options.scene));
+    if (!b.any())
+      throw ConfigError(options.scene +
+                        ": no teleop keys (add teleop: {up: ..., down: ..., left: ..., right: ...})");
+    return b;
+  }
 
   bool startEpisode(std::string* error) {
     ssosil_msgs::Reset srv;
@@ -91,7 +102,7 @@ class TeleopNode {
     latest_.reset();
     reported_done_ = false;
     episode_ = srv.response.episode;
-    ROS_INFO("teleop: %s episode %lu, task %d '%s', seed %u. %s", options_.env.c_str(),
+    ROS_INFO("teleop: %s episode %lu, task %d '%s', seed %u. %s", env_name_.c_str(),
              static_cast<unsigned long>(episode_), options_.task, srv.response.task_name.c_str(),
              next_seed_, helpLine().c_str());
     ++next_seed_;
@@ -101,6 +112,9 @@ class TeleopNode {
   std::string helpLine() const {
     if (options_.env == "pinpad")
       return "Keys: arrows/WASD move one cell, space waits a step, r new episode, q quit.";
+    if (mapping_.actionType() == ActionType::Discrete)
+      return "Keys: arrows/WASD make the scene file's moves, space its no-op, r new episode, q "
+             "quit.";
     return "Keys: arrows/WASD push (the sim waits for the first one), space lets go, "
            "r new episode, q quit.";
   }
@@ -190,6 +204,7 @@ class TeleopNode {
 
   TeleopOptions options_;
   ros::NodeHandle sim_;
+  std::string env_name_;  // what the sim must run: pointmass, pinpad or the scene's name
   teleop::TeleopMapping mapping_;
   teleop::KeyDecoder decoder_;
   std::unique_ptr<teleop::TerminalInput> input_;

@@ -86,6 +86,12 @@ void toSimStateMsg(const EnvState& state, const std::string& env, std::uint64_t 
   }
   msg.object_ids.assign(state.object_ids.begin(), state.object_ids.end());
   msg.pads_pressed.assign(state.pads_pressed.begin(), state.pads_pressed.end());
+  msg.goal_position.x = state.goal_position.x;
+  msg.goal_position.y = state.goal_position.y;
+  msg.goal_position.z = state.goal_position.z;
+  msg.goals_reached = state.goals_reached;
+  msg.joint_positions = state.joint_positions;
+  msg.joint_velocities = state.joint_velocities;
 }
 
 EnvState toEnvState(const ssosil_msgs::SimState& msg) {
@@ -99,6 +105,10 @@ EnvState toEnvState(const ssosil_msgs::SimState& msg) {
   for (const auto& p : msg.object_positions) state.object_positions.push_back({p.x, p.y});
   state.object_ids.assign(msg.object_ids.begin(), msg.object_ids.end());
   state.pads_pressed.assign(msg.pads_pressed.begin(), msg.pads_pressed.end());
+  state.goal_position = {msg.goal_position.x, msg.goal_position.y, msg.goal_position.z};
+  state.goals_reached = msg.goals_reached;
+  state.joint_positions = msg.joint_positions;
+  state.joint_velocities = msg.joint_velocities;
   return state;
 }
 

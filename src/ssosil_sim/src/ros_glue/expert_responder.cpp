@@ -7,7 +7,7 @@ namespace ssosil_sim {
 std::optional<ExpertResponder::Answer> ExpertResponder::answer(const ssosil_msgs::SimState& state) {
   if (state.done) return std::nullopt;
   if (!expert_ || state.env != env_) {
-    expert_ = makeExpert(state.env);
+    expert_ = makeExpert(state.env, scene_);
     env_ = state.env;
     answered_step_.reset();
   }

@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include <ssosil_msgs/Action.h>
 #include <ssosil_msgs/SimState.h>
@@ -25,7 +26,9 @@ class ExpertResponder {
     ssosil_msgs::Action executed;  // what the sim is sent (the label perturbed by DART)
   };
 
-  explicit ExpertResponder(const DartNoise& noise) : noise_(noise) {}
+  // scene: the task file of a scene env (makeExpert's), empty for the built-ins.
+  explicit ExpertResponder(const DartNoise& noise, std::string scene = "")
+      : noise_(noise), scene_(std::move(scene)) {}
 
   // The answer to a new observation; nothing for one already answered (same episode and step)
   // or one of a finished episode. Throws what makeExpert throws for an unknown env.
@@ -35,6 +38,7 @@ class ExpertResponder {
 
  private:
   DartNoise noise_;
+  std::string scene_;
   std::unique_ptr<Expert> expert_;
   std::string env_;
   std::uint64_t episode_ = 0;

@@ -50,8 +50,9 @@ void CollectorOptions::validate() const {
 }
 
 void TeleopOptions::validate() const {
-  if (env != "pointmass" && env != "pinpad")
-    throw ConfigError("~env must be pointmass or pinpad, got '" + env + "'");
+  if (env != "pointmass" && env != "pinpad" && env != "scene")
+    throw ConfigError("~env must be pointmass, pinpad or scene, got '" + env + "'");
+  if (env == "scene" && scene.empty()) throw ConfigError("~env scene needs ~scene (its task file)");
   if (sim_ns.empty()) throw ConfigError("~sim_ns must not be empty");
   if (key_source != "tty" && key_source != "stdin" && key_source != "topic")
     throw ConfigError("~key_source must be tty, stdin or topic, got '" + key_source + "'");
@@ -72,6 +73,7 @@ void StateMarkersOptions::validate() const {
 EnvConfig loadEnvConfig(const ros::NodeHandle& pnh) {
   EnvConfig c;
   pnh.param("env", c.env, c.env);
+  pnh.param("scene", c.scene, c.scene);
   pnh.param("model_path", c.model_path, c.model_path);
   pnh.param("image_size", c.image_size, c.image_size);
   pnh.param("max_steps", c.max_steps, c.max_steps);
@@ -133,6 +135,7 @@ CollectorOptions loadCollectorOptions(const ros::NodeHandle& pnh) {
 TeleopOptions loadTeleopOptions(const ros::NodeHandle& pnh) {
   TeleopOptions o;
   strictParam(pnh, "env", o.env, "a string");
+  strictParam(pnh, "scene", o.scene, "a string");
   strictParam(pnh, "sim_ns", o.sim_ns, "a string");
   strictParam(pnh, "key_source", o.key_source, "a string");
   strictParam(pnh, "task", o.task, "an integer");

@@ -56,7 +56,8 @@ struct CollectorOptions {
 
 // Options of teleop_node.
 struct TeleopOptions {
-  std::string env = "pointmass";   // must be the sim's env
+  std::string env = "pointmass";   // pointmass, pinpad or scene; must be what the sim runs
+  std::string scene;               // env scene: the task file (its name, keys and moves)
   std::string sim_ns = "sim";      // namespace of the sim's topics and services
   std::string key_source = "tty";  // "tty", "stdin" or "topic" (teleop/keys, std_msgs/String)
   int task = 0;                    // task of every episode

@@ -140,6 +140,32 @@ void addPinPad(const ssosil_msgs::SimState& state, visualization_msgs::MarkerArr
   out.markers.push_back(agent);
 }
 
+// A scene env, whatever its model: each object (grey: the palette is the scene file's), the
+// goal with the success radius, and the effector.
+void addScene(const ssosil_msgs::SimState& state, double success_radius,
+              visualization_msgs::MarkerArray& out) {
+  using visualization_msgs::Marker;
+  const double radius = success_radius > 0.0 ? success_radius : 0.02;
+  for (std::size_t i = 0; i < state.object_positions.size(); ++i) {
+    Marker object = makeMarker(state, MARKERS_NS_OBJECTS, static_cast<int>(i), Marker::CYLINDER);
+    setScale(object, 2.0 * radius, 2.0 * radius, 0.004);
+    const auto& p = state.object_positions[i];
+    setPosition(object, p.x, p.y, 0.002);
+    object.color = rgba(0.5f, 0.5f, 0.5f);
+    out.markers.push_back(object);
+  }
+  Marker goal = makeMarker(state, MARKERS_NS_SUCCESS_RADIUS, 0, Marker::CYLINDER);
+  setScale(goal, 2.0 * radius, 2.0 * radius, 0.002);
+  setPosition(goal, state.goal_position.x, state.goal_position.y, state.goal_position.z + 0.006);
+  goal.color = rgba(1.f, 1.f, 1.f, 0.35f);
+  out.markers.push_back(goal);
+  Marker effector = makeMarker(state, MARKERS_NS_AGENT, 0, Marker::SPHERE);
+  setScale(effector, radius, radius, radius);
+  setPosition(effector, state.agent_position.x, state.agent_position.y, 0.5 * radius);
+  effector.color = rgba(0.95f, 0.95f, 0.95f);
+  out.markers.push_back(effector);
+}
+
 std::string baseName(const std::string& path) {
   const std::size_t slash = path.find_last_of('/');
   return slash == std::string::npos ? path : path.substr(slash + 1);
@@ -151,7 +177,8 @@ visualization_msgs::MarkerArray toStateMarkers(const ssosil_msgs::SimState& stat
                                                double success_radius) {
   visualization_msgs::MarkerArray out;
   if (state.env == "pointmass") addPointMass(state, success_radius, out);
-  if (state.env == "pinpad") addPinPad(state, out);
+  else if (state.env == "pinpad") addPinPad(state, out);
+  else if (!state.env.empty()) addScene(state, success_radius, out);
   return out;
 }
 

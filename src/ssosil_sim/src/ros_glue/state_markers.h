@@ -27,7 +27,8 @@ constexpr const char* MARKERS_NS_INFO = "info";
 // ids 0-5 in pad order, their colour; a pad entered in this episode is opaque and taller) and
 // the agent's cell (CUBE). Every pinpad marker is centred on z = 0, so the grid looks the
 // same from above and from below (rviz's "pinpad" view looks from below, as the image does).
-// An unknown env gives no markers.
+// Any other env is a scene: its objects (CYLINDER, grey), the current goal's success radius
+// (translucent disc) and the effector (SPHERE). A state without an env gives no markers.
 visualization_msgs::MarkerArray toStateMarkers(const ssosil_msgs::SimState& state,
                                                double success_radius);
 

@@ -1,15 +1,52 @@
 #include "ssosil_sim/teleop_mapping.h"
 
+#include <algorithm>
 #include <string>
 
 #include "ssosil_sim/errors.h"
 #include "ssosil_sim/pin_pad_layout.h"
+#include "ssosil_sim/scene_spec.h"
 
 namespace ssosil_sim {
 namespace teleop {
 
+KeyBindings KeyBindings::pointMass() {
+  KeyBindings b;
+  b.type = ActionType::Continuous;
+  b.push = {std::vector<float>{0, 1}, {0, -1}, {-1, 0}, {1, 0}};
+  return b;
+}
+
+KeyBindings KeyBindings::pinPad() {
+  KeyBindings b;
+  b.type = ActionType::Discrete;
+  b.moves = {pin_pad::UP, pin_pad::DOWN, pin_pad::LEFT, pin_pad::RIGHT, pin_pad::NOOP};
+  return b;
+}
+
+KeyBindings KeyBindings::scene(const SceneSpec& spec) {
+  KeyBindings b;
+  b.type = spec.discrete() ? ActionType::Discrete : ActionType::Continuous;
+  for (int k = 0; k < 4; ++k)
+    b.push[k].assign(spec.teleop_push[k].begin(), spec.teleop_push[k].end());
+  b.moves = spec.teleop_moves;
+  return b;
+}
+
+bool KeyBindings::any() const {
+  for (const auto& p : push)
+    if (!p.empty()) return true;
+  for (int m : moves)
+    if (m >= 0) return true;
+  return false;
+}
+
 TeleopMapping::TeleopMapping(ActionType type, double hold_seconds, double force)
-    : type_(type), hold_seconds_(hold_seconds), force_(force) {
+    : TeleopMapping(type == ActionType::Discrete ? KeyBindings::pinPad() : KeyBindings::pointMass(),
+                    hold_seconds, force) {}
+
+TeleopMapping::TeleopMapping(const KeyBindings& bindings, double hold_seconds, double force)
+    : type_(bindings.type), bindings_(bindings), hold_seconds_(hold_seconds), force_(force) {
   if (!(hold_seconds > 0.0))
     throw ConfigError("hold_seconds must be > 0, got " + std::to_string(hold_seconds));
   if (!(force > 0.0 && force <= 1.0))
@@ -31,28 +68,13 @@ int TeleopMapping::index(Key key) {
   }
 }
 
-std::optional<int> TeleopMapping::pinPadMove(Key key) {
-  switch (key) {
-    case Key::Space:
-      return pin_pad::NOOP;
-    case Key::Up:
-      return pin_pad::UP;
-    case Key::Down:
-      return pin_pad::DOWN;
-    case Key::Left:
-      return pin_pad::LEFT;
-    case Key::Right:
-      return pin_pad::RIGHT;
-    default:
-      return std::nullopt;
-  }
-}
-
 bool TeleopMapping::press(Key key, double now) {
   if (!isMove(key)) return true;
   if (type_ == ActionType::Discrete) {
+    const int move = bindings_.moves[key == Key::Space ? 4 : index(key)];
+    if (move < 0) return true;  // a key this env gives no move
     if (moves_.size() >= MAX_QUEUED_MOVES) return false;
-    moves_.push_back(*pinPadMove(key));
+    moves_.push_back(move);
     return true;
   }
   if (key == Key::Space) {
@@ -70,18 +92,21 @@ bool TeleopMapping::held(Key key, double now) const {
   return age >= 0.0 && age < hold_seconds_;
 }
 
-Vec2 TeleopMapping::direction(double now) const {
-  Vec2 d;
-  d.x = (held(Key::Right, now) ? 1.0 : 0.0) - (held(Key::Left, now) ? 1.0 : 0.0);
-  d.y = (held(Key::Up, now) ? 1.0 : 0.0) - (held(Key::Down, now) ? 1.0 : 0.0);
-  return d;
-}
-
 std::optional<Action> TeleopMapping::next(double now) {
   if (type_ == ActionType::Continuous) {
-    const Vec2 d = direction(now);
-    return Action::makeContinuous(static_cast<float>(force_ * d.x),
-                                  static_cast<float>(force_ * d.y));
+    std::size_t dims = 0;
+    for (const auto& p : bindings_.push) dims = std::max(dims, p.size());
+    Action a;
+    a.type = ActionType::Continuous;
+    a.continuous.assign(dims, 0.0f);
+    for (Key key : {Key::Up, Key::Down, Key::Left, Key::Right}) {
+      const auto& push = bindings_.push[index(key)];
+      if (!held(key, now)) continue;
+      for (std::size_t i = 0; i < push.size(); ++i)
+        a.continuous[i] += static_cast<float>(force_) * push[i];
+    }
+    for (float& v : a.continuous) v = std::clamp(v, -1.0f, 1.0f);
+    return a;
   }
   if (moves_.empty()) return std::nullopt;
   const int move = moves_.front();

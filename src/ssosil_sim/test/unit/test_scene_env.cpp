@@ -246,6 +246,42 @@ TEST(SceneEnv, GoalsInOrder) {
   EXPECT_GE(successes, 19);
 }
 
+// The built-in pointmass as a scene file: the same episodes, image for image and action for
+// action, with the generic expert in place of the built-in one.
+TEST(SceneEnv, ThePointmassSceneFileReplaysTheBuiltInPointmass) {
+  const std::string file = std::string(SSOSIL_SIM_SOURCE_DIR) + "/scenes/pointmass_scene.yaml";
+  EnvConfig builtin_config;
+  builtin_config.env = "pointmass";
+  MAKE_ENV_OR_SKIP(builtin, builtin_config);
+  MAKE_ENV_OR_SKIP(scene, sceneConfig(file));
+  std::unique_ptr<Expert> builtin_expert = makeExpert("pointmass");
+  std::unique_ptr<Expert> scene_expert = makeExpert("pointmass_scene", file);
+  int steps = 0, successes = 0;
+  for (std::uint32_t seed = 0; seed < 30; ++seed) {
+    const int task = static_cast<int>(seed % 10);
+    EXPECT_EQ(scene->taskName(task), builtin->taskName(task));
+    builtin->reset(task, seed);
+    scene->reset(task, seed);
+    builtin_expert->reset(seed);
+    scene_expert->reset(seed);
+    while (!builtin->done()) {
+      ASSERT_FALSE(scene->done()) << "seed " << seed << " step " << steps;
+      ASSERT_EQ(builtin->image().rgb, scene->image().rgb) << "seed " << seed;
+      const Action a = builtin_expert->act(builtin->state());
+      const Action b = scene_expert->act(scene->state());
+      ASSERT_EQ(a.continuous, b.continuous) << "seed " << seed;
+      builtin->step(a);
+      scene->step(b);
+      ++steps;
+    }
+    EXPECT_TRUE(scene->done());
+    EXPECT_EQ(builtin->success(), scene->success());
+    successes += scene->success();
+  }
+  EXPECT_GT(steps, 300);
+  EXPECT_GE(successes, 29);
+}
+
 TEST(SceneEnv, ModelProblemsNameTheFileAndTheItem) {
   std::string path;
   std::string e = errorOf(replaced(reacherText(), "name: top,", "name: overhead,"), &path);

@@ -179,9 +179,20 @@ TEST(StateMarkers, PinPadScene) {
   EXPECT_GT(agent.scale.z, pressed.scale.z);
 }
 
-TEST(StateMarkers, UnknownEnvGivesNoMarkers) {
+TEST(StateMarkers, ASceneShowsItsObjectsGoalAndEffector) {
   ssosil_msgs::SimState s = pointMassState();
-  s.env = "gridworld";
+  s.env = "reacher";
+  s.goal_position.x = s.object_positions[1].x;
+  s.goal_position.y = s.object_positions[1].y;
+  const visualization_msgs::MarkerArray m = toStateMarkers(s, 0.04);
+  ASSERT_EQ(m.markers.size(), s.object_positions.size() + 2);
+  const auto& goal = m.markers[s.object_positions.size()];
+  EXPECT_EQ(goal.ns, MARKERS_NS_SUCCESS_RADIUS);
+  EXPECT_DOUBLE_EQ(goal.pose.position.x, s.object_positions[1].x);
+  EXPECT_DOUBLE_EQ(goal.scale.x, 0.08);
+  EXPECT_EQ(m.markers.back().ns, MARKERS_NS_AGENT);
+  EXPECT_DOUBLE_EQ(m.markers.back().pose.position.x, s.agent_position.x);
+  s.env = "";
   EXPECT_TRUE(toStateMarkers(s, 0.1).markers.empty());
 }
 

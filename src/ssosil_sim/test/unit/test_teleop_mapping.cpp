@@ -2,15 +2,20 @@
 // repeats, not releases), opposite keys, and one pinpad move per key press.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <optional>
+#include <vector>
 
 #include "ssosil_sim/errors.h"
 #include "ssosil_sim/pin_pad_layout.h"
+#include "ssosil_sim/scene_spec.h"
 #include "ssosil_sim/teleop_mapping.h"
 
 using ssosil_sim::Action;
 using ssosil_sim::ActionType;
 using ssosil_sim::ConfigError;
+using ssosil_sim::SceneSpec;
+using ssosil_sim::teleop::KeyBindings;
 using ssosil_sim::teleop::Key;
 using ssosil_sim::teleop::TeleopMapping;
 namespace pin_pad = ssosil_sim::pin_pad;
@@ -117,13 +122,37 @@ TEST(TeleopMapping, PinPadOneActionPerKeyPress) {
 
 TEST(TeleopMapping, PinPadMoveIndices) {
   // The Action message's convention: 0 no-op, 1 up (row-1), 2 down, 3 left (col-1), 4 right.
-  EXPECT_EQ(TeleopMapping::pinPadMove(Key::Space), 0);
-  EXPECT_EQ(TeleopMapping::pinPadMove(Key::Up), 1);
-  EXPECT_EQ(TeleopMapping::pinPadMove(Key::Down), 2);
-  EXPECT_EQ(TeleopMapping::pinPadMove(Key::Left), 3);
-  EXPECT_EQ(TeleopMapping::pinPadMove(Key::Right), 4);
-  EXPECT_FALSE(TeleopMapping::pinPadMove(Key::Reset));
-  EXPECT_FALSE(TeleopMapping::pinPadMove(Key::Quit));
+  // Bindings order: up, down, left, right, space.
+  EXPECT_EQ(KeyBindings::pinPad().moves, (std::array<int, 5>{1, 2, 3, 4, 0}));
+}
+
+// The reacher's default keys: right/left turn the shoulder (action 0), up/down the elbow.
+TEST(TeleopMapping, SceneKeysDriveTheActionsTheFileNames) {
+  SceneSpec spec;
+  spec.actuators = {"shoulder", "elbow", "wrist"};
+  spec.teleop_push = {std::vector<double>{0, 0, 1}, {0, 0, -1}, {-1, 0, 0}, {1, 0, 0}};
+  TeleopMapping m(KeyBindings::scene(spec), 0.25, 0.5);
+  m.press(Key::Up, 10.0);
+  m.press(Key::Right, 10.0);
+  auto a = m.next(10.1);
+  ASSERT_TRUE(a);
+  EXPECT_EQ(a->continuous, (std::vector<float>{0.5f, 0.0f, 0.5f}));
+  a = m.next(10.5);  // both released
+  EXPECT_EQ(a->continuous, (std::vector<float>{0.0f, 0.0f, 0.0f}));
+
+  SceneSpec discrete;
+  discrete.actuators = {"a"};
+  discrete.moves = {{0.0}, {1.0}};
+  discrete.move_names = {"stay", "go"};
+  discrete.teleop_moves = {1, -1, -1, -1, 0};
+  TeleopMapping d(KeyBindings::scene(discrete), 0.25, 1.0);
+  d.press(Key::Down, 1.0);  // unbound: no move
+  d.press(Key::Up, 1.0);
+  d.press(Key::Space, 1.0);
+  EXPECT_EQ(d.next(1.0)->discrete, 1);
+  EXPECT_EQ(d.next(1.0)->discrete, 0);
+  EXPECT_FALSE(d.next(1.0));
+  EXPECT_FALSE(KeyBindings::scene(SceneSpec()).any());
 }
 
 TEST(TeleopMapping, ResetAndQuitAreNoMoves) {

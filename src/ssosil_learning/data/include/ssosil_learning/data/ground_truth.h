@@ -28,4 +28,13 @@ struct EpisodeTruth {
 // cannot be read (or the dataset was built in memory and has no bags).
 std::vector<EpisodeTruth> readEpisodeTruth(const DemoDataset& dataset);
 
+// The tasks of a dataset's env. The built-ins have their fixed counts (unnamed: labels keep
+// ids); any other env, a scene file's, has one more than the largest task id its bags record,
+// named as the bags name them.
+struct DatasetTasks {
+  int num_tasks = 0;
+  std::vector<std::string> names;  // a scene env's: task i's name; empty for the built-ins
+};
+DatasetTasks datasetTasks(const DemoDataset& dataset, const std::vector<EpisodeTruth>& truth);
+
 }  // namespace ssosil_learning

@@ -182,6 +182,8 @@ std::string formatMarkdown(const EvalReport& report);
 // in [0, 5) (pinpad).
 class RandomPolicy {
  public:
+  // action_dim: continuous, values per action (each uniform in [-1, 1]); discrete, the
+  // number of moves (each equally likely).
   RandomPolicy(bool discrete, int action_dim, std::uint32_t seed);
   std::vector<float> continuous();
   int discrete();
