@@ -4,13 +4,13 @@
        report. Re-launching resumes. rounds:=0 exit_when_done:=false trains the teacher and
        keeps the node up for `rosservice call /relabel "{k: 10, round: 1}"`.
        roslaunch ssosil train.launch env:=pointmass dataset:=$PWD/data/pm labelled_fraction:=0.15 -->
-  <arg name="env" default="pointmass" doc="environment of the dataset: pointmass or pinpad"/>
+  <arg name="env" default="pointmass" doc="environment of the dataset: pointmass, pinpad or a scene file's name (e.g. reacher)"/>
   <arg name="dataset" doc="directory of demo bags"/>
   <arg name="labels" default="" doc="labels file; empty: make a split with labelled_fraction into run_dir"/>
   <arg name="labelled_fraction" default="1.0" doc="share of each training task's demos that keep their label"/>
   <arg name="split_seed" default="0" doc="seed of the split"/>
   <arg name="held_out_tasks" default="[]" doc="YAML list of task ids excluded from training, e.g. [9]"/>
-  <arg name="config" default="$(find ssosil_learning)/config/$(arg env).yaml" doc="trainer YAML"/>
+  <arg name="config" default="$(find ssosil_learning)/config/$(eval arg('env') if arg('env') in ('pointmass', 'pinpad') else 'scene').yaml" doc="trainer YAML (the built-ins' own; config/scene.yaml for any scene env)"/>
   <arg name="run_dir" default="$(arg dataset)/../runs/$(arg env)" doc="pipeline dir: teacher/, relabel_round_1/, student_1/, report/"/>
   <arg name="rounds" default="1" doc="students trained in turn after the teacher; 0 = the teacher only"/>
   <arg name="k" default="10" doc="neighbours per unlabelled demo in each relabel"/>
@@ -32,6 +32,7 @@
   <node pkg="ssosil_learning" type="learner_node" name="learner" output="screen"
         required="$(arg exit_when_done)" launch-prefix="$(arg launch_prefix)">
     <param name="config" value="$(arg config)"/>
+    <param name="env" value="$(arg env)"/>
     <param name="dataset" value="$(arg dataset)"/>
     <param name="labels" value="$(arg labels)"/>
     <param name="labelled_fraction" value="$(arg labelled_fraction)"/>

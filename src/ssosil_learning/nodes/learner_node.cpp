@@ -36,6 +36,7 @@ class LearnerNode {
     config_ = loadExperimentConfig(options_.config);
     config_.dataset_dir = options_.dataset;
     if (options_.seed >= 0) config_.seed = static_cast<unsigned>(options_.seed);
+    if (!options_.env.empty()) config_.env = options_.env;
     if (options_.threads > 0) config_.threads = options_.threads;
     for (const std::string& o : options_.overrides) applyOverride(config_, o);
     config_.plot_script = "";  // the trainer finds scripts/plot_losses.py

@@ -10,18 +10,34 @@
 #include "ssosil_learning/data/demo_dataset.h"
 #include "ssosil_learning/data/ground_truth.h"
 #include "ssosil_learning/data/labels.h"
+#include "ssosil_learning/util/errors.h"
 #include "tool_cli.h"
 
 namespace {
 
 const char* DESCRIPTION =
     "Makes a seeded, per-task stratified, episode-level split of the demo bags in DIR and\n"
-    "writes it as a labels file (YAML). Tasks: 10 for pointmass, 30 for pinpad.";
+    "writes it as a labels file (YAML). Tasks: 10 for pointmass, 30 for pinpad; a scene env has\n"
+    "the tasks its bags record, and the labels file names them.";
 
 std::string percentText(double fraction) {
   char buf[32];
   std::snprintf(buf, sizeof(buf), "%g", fraction * 100.0);
   return buf;
+}
+
+// A task id, or a name of the dataset's tasks. Throws ConfigError listing the names.
+int taskOf(const std::string& text, const ssosil_learning::DatasetTasks& tasks) {
+  if (!text.empty() && text.find_first_not_of("0123456789") == std::string::npos)
+    return std::stoi(text);
+  std::string names;
+  for (std::size_t i = 0; i < tasks.names.size(); ++i) {
+    if (tasks.names[i] == text) return static_cast<int>(i);
+    names += (i ? ", " : "") + tasks.names[i];
+  }
+  throw ssosil_learning::ConfigError("--held-out: no task '" + text + "'" +
+                                     (names.empty() ? " (this env's tasks are ids)"
+                                                    : " (the tasks: " + names + ")"));
 }
 
 }  // namespace
@@ -38,8 +54,10 @@ int main(int argc, char** argv) {
                  "labelled fraction of each training task's training demos, (0, 1]")
       ->required();
   app.add_option("--seed", seed, "split seed")->capture_default_str();
-  app.add_option("--held-out", split.held_out_tasks,
-                 "task ids held out of training entirely, comma-separated (default none)")
+  std::vector<std::string> held_out;
+  app.add_option("--held-out", held_out,
+                 "tasks held out of training entirely, comma-separated ids or (a scene env's) "
+                 "names (default none)")
       ->delimiter(',');
   app.add_option("--validation", split.validation_fraction,
                  "fraction of each training task's demos kept for validation, [0, 1)")
@@ -66,6 +84,7 @@ int main(int argc, char** argv) {
     const std::vector<EpisodeTruth> truth = readEpisodeTruth(dataset);
     const DatasetTasks env_tasks = datasetTasks(dataset, truth);
     const int num_tasks = env_tasks.num_tasks;
+    for (const std::string& t : held_out) split.held_out_tasks.push_back(taskOf(t, env_tasks));
     std::vector<int> tasks;
     std::map<int, std::string> names;
     for (const EpisodeTruth& t : truth) {

@@ -50,6 +50,7 @@ LearnerNodeOptions loadLearnerNodeOptions(const ros::NodeHandle& own) {
   pnh.param("k", o.k, o.k);
   pnh.param("steps", o.steps, o.steps);
   pnh.param("seed", o.seed, o.seed);
+  pnh.param("env", o.env, o.env);
   pnh.param("threads", o.threads, o.threads);
   pnh.param("index", o.index, o.index);
   pnh.param("neighbours", o.neighbours, o.neighbours);

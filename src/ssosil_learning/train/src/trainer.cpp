@@ -152,7 +152,7 @@ struct Trainer::Impl {
       throw DataError("training needs a non-empty dataset");
     if (dataset->env() != cfg.env)
       throw ConfigError("config key 'env': '" + cfg.env + "' but the dataset is '" +
-                        dataset->env() + "'");
+                        dataset->env() + "' (set env=" + dataset->env() + ")");
     if (!labels.env.empty() && labels.env != dataset->env())
       throw DataError("labels file " + cfg.labels_file + " is for env '" + labels.env +
                       "', the dataset for '" + dataset->env() + "'");

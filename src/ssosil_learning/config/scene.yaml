@@ -1,17 +1,17 @@
-# Reacher teacher (the scene of ssosil_sim/scenes/reacher.yaml): the pointmass recipe
-# (config/pointmass.yaml says why each setting is what it is) on the reacher's 64x64 frames
-# and 2-D joint actions.
+# Teacher of a scene env (a task file of ssosil_sim, e.g. scenes/reacher.yaml): the pointmass
+# recipe (config/pointmass.yaml says why each setting is what it is). `env` is the scene
+# file's name: train.launch env:=NAME sets it, the train tool takes --set env=NAME.
 #
 # Variants: as for the pointmass (Imitation, +Contrastive+Aug, Oracle).
-env: reacher
+env: scene
 phase: teacher
 seed: 0
 threads: 1
 device: cpu
 precision: fp32
-dataset_dir: data/reacher
-labels_file: data/reacher/labels.yaml
-run_dir: runs/reacher_teacher
+dataset_dir: data/scene
+labels_file: data/scene/labels.yaml
+run_dir: runs/scene_teacher
 steps: 8000
 checkpoint_every: 1000
 keep_checkpoints: 0
