@@ -35,9 +35,9 @@ int taskOf(const std::string& text, const ssosil_learning::DatasetTasks& tasks) 
     if (tasks.names[i] == text) return static_cast<int>(i);
     names += (i ? ", " : "") + tasks.names[i];
   }
-  throw ssosil_learning::ConfigError("--held-out: no task '" + text + "'" +
-                                     (names.empty() ? " (this env's tasks are ids)"
-                                                    : " (the tasks: " + names + ")"));
+  throw ssosil_learning::ConfigError(
+      "--held-out: no task '" + text + "'" +
+      (names.empty() ? " (this env's tasks are ids)" : " (the tasks: " + names + ")"));
 }
 
 }  // namespace

@@ -41,9 +41,9 @@ struct SceneEnv::Impl {
   bool success = false;
   SuccessHold hold{1};
   int goals_reached = 0;
-  std::vector<int> object_kinds;     // per object body
-  std::vector<Vec2> object_xy;       // per object body
-  std::vector<int> goal_object;      // per goal of the task: its object body index, or -1
+  std::vector<int> object_kinds;  // per object body
+  std::vector<Vec2> object_xy;    // per object body
+  std::vector<int> goal_object;   // per goal of the task: its object body index, or -1
   Vec2 effector_velocity;
 
   Impl(const SceneSpec& s, const EnvConfig& c) : spec(s), config(c), scene(s) {
@@ -90,8 +90,8 @@ struct SceneEnv::Impl {
       const int first = used.empty() ? -1 : used.front();
       const std::size_t free_slots = spec.objects.bodies.size() - used.size();
       if (distractorKinds(first, used).size() < free_slots)
-        throw ConfigError(spec.path + ": tasks[" + std::to_string(t) + "] (" +
-                          spec.tasks[t].name + "): too few object kinds left for the other " +
+        throw ConfigError(spec.path + ": tasks[" + std::to_string(t) + "] (" + spec.tasks[t].name +
+                          "): too few object kinds left for the other " +
                           std::to_string(free_slots) + " objects");
     }
   }
@@ -151,8 +151,8 @@ struct SceneEnv::Impl {
       for (Vec2& p : xy) {
         if (o.polar) {
           // Uniform over the annulus' area, not its radius.
-          const double r2 = detail::uniform(rng, o.radius.lo * o.radius.lo,
-                                            o.radius.hi * o.radius.hi);
+          const double r2 =
+              detail::uniform(rng, o.radius.lo * o.radius.lo, o.radius.hi * o.radius.hi);
           const double a = detail::uniform(rng, o.angle.lo, o.angle.hi);
           p.x = std::sqrt(r2) * std::cos(a);
           p.y = std::sqrt(r2) * std::sin(a);
@@ -263,8 +263,8 @@ int SceneEnv::taskId(const std::string& task_name) const {
     if (impl_->spec.tasks[t].name == task_name) return t;
     names += (t ? ", " : "") + impl_->spec.tasks[t].name;
   }
-  throw UnknownTaskError(impl_->spec.name + ": unknown task '" + task_name + "' (tasks: " +
-                         names + ")");
+  throw UnknownTaskError(impl_->spec.name + ": unknown task '" + task_name + "' (tasks: " + names +
+                         ")");
 }
 
 ActionType SceneEnv::actionType() const {
@@ -305,7 +305,8 @@ ActionCheck SceneEnv::step(const Action& action) {
     if (action.discrete < 0 || action.discrete >= static_cast<int>(s.spec.moves.size()))
       return ActionCheck::Rejected;
     for (std::size_t i = 0; i < dims; ++i)
-      d->ctrl[s.scene.actuators[i]] = s.scene.ctrl(static_cast<int>(i), s.spec.moves[action.discrete][i]);
+      d->ctrl[s.scene.actuators[i]] =
+          s.scene.ctrl(static_cast<int>(i), s.spec.moves[action.discrete][i]);
   } else {
     if (action.continuous.size() != dims) return ActionCheck::Rejected;
     for (float a : action.continuous)

@@ -294,7 +294,8 @@ SceneGoal readGoal(const SpecReader& r, const YAML::Node& node, const std::strin
       if (s.kindName(k) == kind) g.kind = k;
     if (g.kind < 0) {
       std::string known;
-      for (int k = 0; k < s.numKinds() && k < 4; ++k) known += (k ? ", '" : "'") + s.kindName(k) + "'";
+      for (int k = 0; k < s.numKinds() && k < 4; ++k)
+        known += (k ? ", '" : "'") + s.kindName(k) + "'";
       r.fail(item + ".object", "no object kind '" + kind + "'" +
                                    (known.empty() ? " (the file has no objects)"
                                                   : " (kinds are named like " + known + ")"));
@@ -342,7 +343,8 @@ void readTeleop(const SpecReader& r, const YAML::Node& node, SceneSpec& s) {
     } else if (s.discrete()) {
       for (int k = 0; k < 5; ++k)
         for (std::size_t m = 0; m < s.move_names.size(); ++m)
-          if (s.move_names[m] == (k == 4 ? "noop" : KEYS[k])) s.teleop_moves[k] = static_cast<int>(m);
+          if (s.move_names[m] == (k == 4 ? "noop" : KEYS[k]))
+            s.teleop_moves[k] = static_cast<int>(m);
     }
     return;
   }

@@ -57,8 +57,8 @@ DatasetTasks datasetTasks(const DemoDataset& dataset, const std::vector<EpisodeT
     std::string& name = out.names[static_cast<std::size_t>(t.task_id)];
     if (name.empty()) name = t.task_name;
     if (name != t.task_name)
-      throw DataError(dataset.dir() + ": task " + std::to_string(t.task_id) + " is named '" +
-                      name + "' and '" + t.task_name + "' by different bags");
+      throw DataError(dataset.dir() + ": task " + std::to_string(t.task_id) + " is named '" + name +
+                      "' and '" + t.task_name + "' by different bags");
   }
   for (std::size_t i = 0; i < out.names.size(); ++i)
     if (out.names[i].empty()) out.names[i] = "task_" + std::to_string(i);  // no demo of it

@@ -37,7 +37,7 @@ struct SceneObjects {
   Range radius, angle;
   double gap = 0.0;  // minimal distance between object centres (m)
   std::vector<std::string> shape_names;
-  std::vector<std::string> shape_suffixes;    // one per shape
+  std::vector<std::string> shape_suffixes;  // one per shape
   std::vector<std::string> colour_names;
   std::vector<std::array<float, 4>> colours;  // rgba in [0, 1], one per colour
   // Other objects differ from the first goal's object in these ("colour", "shape"); they

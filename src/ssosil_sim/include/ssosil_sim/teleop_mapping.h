@@ -24,10 +24,10 @@ struct KeyBindings {
   // Discrete: the move of up, down, left, right and space; -1 where the key makes none.
   std::array<int, 5> moves = {-1, -1, -1, -1, -1};
 
-  static KeyBindings pointMass();  // right +x, up +y (as the image shows them)
-  static KeyBindings pinPad();     // one cell per press, space waits
+  static KeyBindings pointMass();                   // right +x, up +y (as the image shows them)
+  static KeyBindings pinPad();                      // one cell per press, space waits
   static KeyBindings scene(const SceneSpec& spec);  // the scene file's `teleop`
-  bool any() const;  // whether a key does anything
+  bool any() const;                                 // whether a key does anything
 };
 
 // Turns key presses into actions of one environment.
@@ -61,7 +61,6 @@ class TeleopMapping {
   void clear();
 
   ActionType actionType() const { return type_; }
-
 
  private:
   static int index(Key key);  // into last_press_: up, down, left, right

@@ -12,7 +12,7 @@ enum class ActionType { Continuous, Discrete };
 struct Action {
   ActionType type = ActionType::Continuous;
   std::vector<float> continuous;  // pointmass: [fx, fy] in [-1, 1]
-  int discrete = 0;               // pinpad: a pin_pad::Move (0 no-op, 1 up, 2 down, 3 left, 4 right)
+  int discrete = 0;  // pinpad: a pin_pad::Move (0 no-op, 1 up, 2 down, 3 left, 4 right)
 
   static Action makeContinuous(float fx, float fy) {
     Action a;

@@ -11,13 +11,20 @@ namespace {
 
 const char* typeWord(int type) {
   switch (type) {
-    case mjOBJ_CAMERA: return "camera";
-    case mjOBJ_SITE: return "site";
-    case mjOBJ_BODY: return "body";
-    case mjOBJ_GEOM: return "geom";
-    case mjOBJ_JOINT: return "joint";
-    case mjOBJ_ACTUATOR: return "actuator";
-    default: return "element";
+    case mjOBJ_CAMERA:
+      return "camera";
+    case mjOBJ_SITE:
+      return "site";
+    case mjOBJ_BODY:
+      return "body";
+    case mjOBJ_GEOM:
+      return "geom";
+    case mjOBJ_JOINT:
+      return "joint";
+    case mjOBJ_ACTUATOR:
+      return "actuator";
+    default:
+      return "element";
   }
 }
 

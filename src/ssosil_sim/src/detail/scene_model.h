@@ -20,10 +20,10 @@ struct SceneModel {
 
   ModelPtr model;
   int camera = -1;
-  int effector = -1;                   // site
-  std::vector<int> actuators;          // per action dimension
+  int effector = -1;                     // site
+  std::vector<int> actuators;            // per action dimension
   std::vector<double> ctrl_lo, ctrl_hi;  // their ctrlrange
-  std::vector<int> reset_qpos;         // qpos address of each reset joint
+  std::vector<int> reset_qpos;           // qpos address of each reset joint
   std::vector<int> object_bodies;
   // object_geoms[b][s]: the geom of shape s in object body b; with no shapes, every geom of
   // the body (one entry).

@@ -79,8 +79,9 @@ class TeleopNode {
     if (options.env == "pointmass") return teleop::KeyBindings::pointMass();
     const teleop::KeyBindings b = teleop::KeyBindings::scene(loadSceneSpec(options.scene));
     if (!b.any())
-      throw ConfigError(options.scene +
-                        ": no teleop keys (add teleop: {up: ..., down: ..., left: ..., right: ...})");
+      throw ConfigError(
+          options.scene +
+          ": no teleop keys (add teleop: {up: ..., down: ..., left: ..., right: ...})");
     return b;
   }
 

@@ -176,9 +176,12 @@ std::string baseName(const std::string& path) {
 visualization_msgs::MarkerArray toStateMarkers(const ssosil_msgs::SimState& state,
                                                double success_radius) {
   visualization_msgs::MarkerArray out;
-  if (state.env == "pointmass") addPointMass(state, success_radius, out);
-  else if (state.env == "pinpad") addPinPad(state, out);
-  else if (!state.env.empty()) addScene(state, success_radius, out);
+  if (state.env == "pointmass")
+    addPointMass(state, success_radius, out);
+  else if (state.env == "pinpad")
+    addPinPad(state, out);
+  else if (!state.env.empty())
+    addScene(state, success_radius, out);
   return out;
 }
 

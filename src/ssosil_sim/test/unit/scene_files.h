@@ -16,8 +16,12 @@
 namespace ssosil_sim {
 namespace test {
 
-inline std::string reacherScene() { return std::string(SSOSIL_SIM_SOURCE_DIR) + "/scenes/reacher.yaml"; }
-inline std::string reacherModel() { return std::string(SSOSIL_SIM_SOURCE_DIR) + "/models/reacher.xml"; }
+inline std::string reacherScene() {
+  return std::string(SSOSIL_SIM_SOURCE_DIR) + "/scenes/reacher.yaml";
+}
+inline std::string reacherModel() {
+  return std::string(SSOSIL_SIM_SOURCE_DIR) + "/models/reacher.xml";
+}
 
 // A temporary folder removed with its files at scope exit.
 class TempDir {

@@ -176,7 +176,8 @@ TEST(SceneEnv, RendersEachObjectInItsPaletteColourAtItsPlace) {
           const int r = row + dr, c = col + dc;
           if (r < 0 || r >= 64 || c < 0 || c >= 64) continue;
           Image px;
-          px.rgb.assign(image.rgb.begin() + 3 * (r * 64 + c), image.rgb.begin() + 3 * (r * 64 + c) + 3);
+          px.rgb.assign(image.rgb.begin() + 3 * (r * 64 + c),
+                        image.rgb.begin() + 3 * (r * 64 + c) + 3);
           near += pixelsOfColour(px, spec.objects.colours[colour]);
         }
       EXPECT_GE(near, 10) << "seed " << seed << " object " << i;
@@ -290,7 +291,8 @@ TEST(SceneEnv, ModelProblemsNameTheFileAndTheItem) {
   e = errorOf(replaced(reacherText(), "effector: fingertip", "effector: thumb"));
   EXPECT_NE(e.find("effector: the model"), std::string::npos) << e;
   EXPECT_NE(e.find("no site 'thumb'"), std::string::npos) << e;
-  e = errorOf(replaced(reacherText(), "actuators: [shoulder, elbow]", "actuators: [shoulder, wrist]"));
+  e = errorOf(
+      replaced(reacherText(), "actuators: [shoulder, elbow]", "actuators: [shoulder, wrist]"));
   EXPECT_NE(e.find("action.actuators[1]"), std::string::npos) << e;
   EXPECT_NE(e.find("no actuator 'wrist'"), std::string::npos) << e;
   e = errorOf(replaced(reacherText(), "bodies: [object_0, object_1, object_2]",
@@ -309,12 +311,14 @@ TEST(SceneEnv, AModelMuJoCoRefusesGivesItsMessageAndTheFile) {
   std::string path;
   const std::string e =
       errorOf(replaced(reacherText(), "model: " + test::reacherModel(), "model: " + model), &path);
-  EXPECT_NE(e.find(path + ": model: cannot load scene model '" + model + "'"), std::string::npos) << e;
+  EXPECT_NE(e.find(path + ": model: cannot load scene model '" + model + "'"), std::string::npos)
+      << e;
   EXPECT_NE(e.find("XML parse error"), std::string::npos) << e;  // MuJoCo's own message
 }
 
 TEST(SceneEnv, TooFewKindsForTheOtherObjects) {
-  const std::string e = errorOf(replaced(reacherText(), "gap: 0.11", "gap: 0.11\n  distractors_differ_in: [colour, shape]\n  "));
+  const std::string e = errorOf(replaced(
+      reacherText(), "gap: 0.11", "gap: 0.11\n  distractors_differ_in: [colour, shape]\n  "));
   // Red box: the objects that differ in colour and shape are 3 colours x 2 shapes: enough.
   EXPECT_EQ(e, "");
   const std::string few = replaced(
@@ -326,8 +330,7 @@ TEST(SceneEnv, TooFewKindsForTheOtherObjects) {
   // Tasks of removed kinds would be refused first; keep only red and green boxes.
   std::string tasks_only;
   const std::size_t at = text.find("tasks:");
-  text = text.substr(0, at) +
-         "tasks:\n  - {name: reach_red_box, goal: [{object: red box}]}\n";
+  text = text.substr(0, at) + "tasks:\n  - {name: reach_red_box, goal: [{object: red box}]}\n";
   const std::string e2 = errorOf(text);
   EXPECT_NE(e2.find("tasks[0] (reach_red_box): too few object kinds"), std::string::npos) << e2;
 }

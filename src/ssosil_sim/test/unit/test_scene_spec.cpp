@@ -69,14 +69,15 @@ TEST(SceneSpec, UnknownKeysAreNamedWithTheFile) {
 }
 
 TEST(SceneSpec, ATaskWithoutAGoalIsNamed) {
-  const std::string e = errorOf(
-      replaced(reacherText(), "{name: reach_blue_box, goal: [{object: blue box}]}",
-               "{name: reach_blue_box}"));
+  const std::string e =
+      errorOf(replaced(reacherText(), "{name: reach_blue_box, goal: [{object: blue box}]}",
+                       "{name: reach_blue_box}"));
   EXPECT_NE(e.find("tasks[2] (reach_blue_box): has no goal"), std::string::npos) << e;
 }
 
 TEST(SceneSpec, TwoTasksOfOneNameAreRefused) {
-  const std::string e = errorOf(replaced(reacherText(), "name: reach_green_box", "name: reach_red_box"));
+  const std::string e =
+      errorOf(replaced(reacherText(), "name: reach_green_box", "name: reach_red_box"));
   EXPECT_NE(e.find("tasks[1]: task 'reach_red_box' is named twice"), std::string::npos) << e;
 }
 
@@ -91,7 +92,8 @@ TEST(SceneSpec, BadValuesAreNamed) {
   EXPECT_NE(errorOf(replaced(reacherText(), "elbow: [-2.5, 2.5]", "elbow: [2.5, -2.5]"))
                 .find("reset.joints.elbow: must be [lo, hi]"),
             std::string::npos);
-  EXPECT_NE(errorOf(replaced(reacherText(), "hold_steps: 10", "hold_steps: 80")).find("success.hold_steps"),
+  EXPECT_NE(errorOf(replaced(reacherText(), "hold_steps: 10", "hold_steps: 80"))
+                .find("success.hold_steps"),
             std::string::npos);
   EXPECT_NE(errorOf(replaced(reacherText(), "red: [0.90, 0.10, 0.10, 1]", "red: [0.9, 0.1]"))
                 .find("objects.colours.red: must be [r, g, b, a]"),
@@ -108,7 +110,8 @@ TEST(SceneSpec, DiscreteMovesMatchTheActuators) {
       "actuators: [shoulder, elbow]\n  moves:\n    - {name: stop, ctrl: [0, 0]}\n"
       "    - {name: open, ctrl: [1, 0]}";
   TempDir dir;
-  const SceneSpec s = loadSceneSpec(dir.write("t.yaml", replaced(reacherText(), "actuators: [shoulder, elbow]", moves)));
+  const SceneSpec s = loadSceneSpec(
+      dir.write("t.yaml", replaced(reacherText(), "actuators: [shoulder, elbow]", moves)));
   EXPECT_TRUE(s.discrete());
   EXPECT_EQ(s.move_names, (std::vector<std::string>{"stop", "open"}));
   const std::string e = errorOf(replaced(reacherText(), "actuators: [shoulder, elbow]",

@@ -15,8 +15,8 @@ using ssosil_sim::Action;
 using ssosil_sim::ActionType;
 using ssosil_sim::ConfigError;
 using ssosil_sim::SceneSpec;
-using ssosil_sim::teleop::KeyBindings;
 using ssosil_sim::teleop::Key;
+using ssosil_sim::teleop::KeyBindings;
 using ssosil_sim::teleop::TeleopMapping;
 namespace pin_pad = ssosil_sim::pin_pad;
 

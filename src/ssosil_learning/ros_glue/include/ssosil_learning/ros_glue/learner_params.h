@@ -22,8 +22,8 @@ struct LearnerNodeOptions {
   int k = 10;           // neighbours per unlabelled demo in the pipeline's relabels
   int steps = 0;        // steps of every training phase; 0 = the config's
   int seed = -1;        // -1 = the config's
-  std::string env;      // the dataset's env, over the config's (a scene recipe); empty = the config's
-  int threads = 0;      // torch threads of training; 0 = the config's
+  std::string env;  // the dataset's env, over the config's (a scene recipe); empty = the config's
+  int threads = 0;  // torch threads of training; 0 = the config's
   std::string index = "flat";             // kNN index of the pipeline's relabels
   std::string neighbours = "unlabelled";  // relabel neighbour pool (relabeler.h)
   std::string selection = "knn";          // which neighbours become pairs (pair_selection.h)
