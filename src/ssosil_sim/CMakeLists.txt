@@ -135,4 +135,5 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(${PROJECT_NAME}_test_teleop ${PROJECT_NAME}_sim_node ${PROJECT_NAME}_recorder_node
                    ${PROJECT_NAME}_teleop_node)
   add_rostest(test/rostest/teleop_pinpad.test DEPENDENCIES ${PROJECT_NAME}_test_teleop)
+  add_rostest(test/rostest/teleop_reacher.test DEPENDENCIES ${PROJECT_NAME}_test_teleop)
 endif()

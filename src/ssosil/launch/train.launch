@@ -10,7 +10,9 @@
   <arg name="labelled_fraction" default="1.0" doc="share of each training task's demos that keep their label"/>
   <arg name="split_seed" default="0" doc="seed of the split"/>
   <arg name="held_out_tasks" default="[]" doc="YAML list of task ids excluded from training, e.g. [9]"/>
-  <arg name="config" default="$(find ssosil_learning)/config/$(eval arg('env') if arg('env') in ('pointmass', 'pinpad') else 'scene').yaml" doc="trainer YAML (the built-ins' own; config/scene.yaml for any scene env)"/>
+  <!-- The built-ins have their own recipes; any scene env trains with config/scene.yaml. -->
+  <arg name="recipe" value="$(eval arg('env') if arg('env') in ['pointmass', 'pinpad'] else 'scene')"/>
+  <arg name="config" default="$(find ssosil_learning)/config/$(arg recipe).yaml" doc="trainer YAML (the built-ins' own; config/scene.yaml for any scene env)"/>
   <arg name="run_dir" default="$(arg dataset)/../runs/$(arg env)" doc="pipeline dir: teacher/, relabel_round_1/, student_1/, report/"/>
   <arg name="rounds" default="1" doc="students trained in turn after the teacher; 0 = the teacher only"/>
   <arg name="k" default="10" doc="neighbours per unlabelled demo in each relabel"/>

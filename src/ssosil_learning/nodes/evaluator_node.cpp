@@ -42,13 +42,16 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 // Pointmass states carry [target, distractor]; others are left out.
-void notePointmassState(TrialResult& r, const ssosil_msgs::SimState& s) {
-  if (s.env != "pointmass" || s.object_positions.size() < 2) return;
+// Pointmass: agent, target and distractor. A scene: the effector, the current goal and the
+// object after the first (a single-goal task's first object is its goal). Pinpad: none.
+void notePositions(TrialResult& r, const ssosil_msgs::SimState& s) {
+  if (s.env == "pinpad" || s.object_positions.size() < 2) return;
+  const bool scene = s.env != "pointmass";
   PointmassPositions p;
   p.agent_x = s.agent_position.x;
   p.agent_y = s.agent_position.y;
-  p.target_x = s.object_positions[0].x;
-  p.target_y = s.object_positions[0].y;
+  p.target_x = scene ? s.goal_position.x : s.object_positions[0].x;
+  p.target_y = scene ? s.goal_position.y : s.object_positions[0].y;
   p.distractor_x = s.object_positions[1].x;
   p.distractor_y = s.object_positions[1].y;
   notePositions(r, p);
@@ -287,9 +290,12 @@ class EvaluatorNode {
     }
   }
 
-  bool reset(int task, std::uint32_t seed, std::uint64_t* episode, std::string* error) {
+  // By name where the labels name their tasks (the sim finds the id), else by id.
+  bool reset(int task, const std::string& task_name, std::uint32_t seed, std::uint64_t* episode,
+             std::string* error) {
     ssosil_msgs::Reset srv;
     srv.request.task_id = task;
+    srv.request.task_name = task_name;
     srv.request.seed = seed;
     if (!reset_client_.isValid())  // a persistent connection breaks if the sim restarts
       reset_client_ =
@@ -329,7 +335,7 @@ class EvaluatorNode {
       return r;
     }
     std::uint64_t episode = 0;
-    if (!reset(trial.task_id, trial.reset_seed, &episode, &r.error)) return r;
+    if (!reset(trial.task_id, trial.task_name, trial.reset_seed, &episode, &r.error)) return r;
 
     const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(
                                    std::chrono::duration<double>(config_.episode_timeout));
@@ -360,7 +366,7 @@ class EvaluatorNode {
         status = status_;
         if (state_ && state_->header.stamp == status->header.stamp) state = state_;
       }
-      if (state) notePointmassState(r, *state);
+      if (state) notePositions(r, *state);
       if (video && image && image->header.stamp == status->header.stamp &&
           static_cast<int>(image->width) == video->width() &&
           static_cast<int>(image->height) == video->height() && image->encoding == "rgb8" &&

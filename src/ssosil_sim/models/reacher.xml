@@ -44,11 +44,11 @@
     <geom name="base" type="cylinder" pos="0 0 0.02" size="0.02 0.02" rgba="0.2 0.2 0.2 1"/>
     <body name="upper_arm" pos="0 0 0.03">
       <joint name="shoulder"/>
-      <geom name="upper_arm" type="capsule" fromto="0 0 0 0.12 0 0" size="0.008" mass="0.1"
+      <geom name="upper_arm" type="capsule" fromto="0 0 0 0.12 0 0" size="0.012" mass="0.1"
             rgba="0.95 0.95 0.95 1"/>
       <body name="forearm" pos="0.12 0 0">
         <joint name="elbow" range="-2.6 2.6" limited="true"/>
-        <geom name="forearm" type="capsule" fromto="0 0 0 0.11 0 0" size="0.008" mass="0.05"
+        <geom name="forearm" type="capsule" fromto="0 0 0 0.11 0 0" size="0.012" mass="0.05"
               rgba="0.95 0.95 0.95 1"/>
         <geom name="hand" type="sphere" pos="0.11 0 0" size="0.013" mass="0.01"
               rgba="0.2 0.2 0.2 1"/>

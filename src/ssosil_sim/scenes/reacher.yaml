@@ -22,7 +22,9 @@ objects:
     green: [0.10, 0.80, 0.15, 1]
     blue: [0.15, 0.25, 0.95, 1]
     yellow: [0.95, 0.90, 0.10, 1]
-expert: {kp: 4.0, kd: 0.3, noise: 0.05}
+# No velocity term: the joints' damping settles the arm, and the action stays a function of
+# the pose the image shows. Damping 1e-3 keeps the action bounded near the straight arm.
+expert: {kp: 1.0, kd: 0, noise: 0.05, damping: 1.0e-3}
 tasks:
   - {name: reach_red_box, goal: [{object: red box}]}
   - {name: reach_green_box, goal: [{object: green box}]}

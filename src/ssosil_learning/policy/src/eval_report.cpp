@@ -117,12 +117,13 @@ std::string ruleText(const SuccessRule& rule) {
   return os.str();
 }
 
-// Pointmass: the success rate beside the rates under earlier rules, pooled over seeds.
+// Envs with a hold rule (pointmass, scenes): the success rate beside the rates under earlier
+// rules, pooled over seeds.
 std::string ruleComparisonText(const EvalReport& r) {
   if (!(r.rule.radius > 0)) return "";
   std::ostringstream os;
-  os << "\nSuccess beside earlier rules (pointmass, all seeds pooled; every trial runs to the "
-        "step limit):\n\n| group | success ("
+  os << "\nSuccess beside earlier rules (all seeds pooled; every trial runs to the step "
+        "limit):\n\n| group | success ("
      << r.rule.hold_steps << " steps on the target) | ends on the target at step "
      << r.rule.max_steps << " | ever within " << r.rule.radius
      << " m | median step of success |\n|---|---|---|---|---|\n";

@@ -107,11 +107,6 @@ std::vector<EvalTrial> planTrials(const LabelSet& labels, int trials, int seed,
   if (trials <= 0) throw ConfigError("eval: trials must be > 0");
   if (seed < 0 || seed > MAX_EVAL_SEED)
     throw ConfigError("eval: seed " + std::to_string(seed) + " out of [0, 3000]");
-  if (!labels.task_names.empty())
-    throw ConfigError(
-        "labels file names its tasks (" + labels.task_names.front() +
-        ", ...): a trial runs the simulator's task by its id, which a named task does not "
-        "have; evaluate with a labels file of make_split");
   if (labels.validation.empty() && labels.held_out.empty())
     throw DataError(
         "labels file has no validation and no held-out demos: nothing was kept out "
@@ -143,6 +138,7 @@ std::vector<EvalTrial> planTrials(const LabelSet& labels, int trials, int seed,
       t.index = i;
       t.group = groups[g].first;
       t.task_id = cycle[pos];
+      if (!labels.task_names.empty()) t.task_name = labels.taskName(t.task_id);
       const auto& files = by_task[t.task_id];
       t.demo_file = files[std::uniform_int_distribution<std::size_t>(0, files.size() - 1)(rng)];
       std::uint32_t rs = RESET_SEED_BASE + static_cast<std::uint32_t>(seed) * 1000000u +

@@ -508,6 +508,48 @@ TEST(DemoDataset, AByteChangedAfterRecordingIsRefused) {
   EXPECT_NE(msg.find("a.bag: content digest mismatch"), std::string::npos) << msg;
 }
 
+// A scene env's tasks are the ones its bags record, by their names; the built-ins keep ids.
+TEST(GroundTruth, ASceneDatasetsTasksAreNamedByItsBags) {
+  TempDir dir;
+  const char* const names[] = {"reach_red_box", "reach_blue_disc", "reach_green_bar"};
+  int n = 0;
+  for (int task : {2, 0, 2, 1}) {
+    FixtureEpisode e;
+    e.env = "reacher";
+    e.task_id = task;
+    e.task_name = names[task];
+    e.seed = static_cast<std::uint32_t>(n);
+    writeDemoBag(dir.file("e" + std::to_string(n++) + ".bag"), e);
+  }
+  const DemoDataset ds = DemoDataset::load(dir.path());
+  const DatasetTasks tasks = datasetTasks(ds, readEpisodeTruth(ds));
+  EXPECT_EQ(tasks.num_tasks, 3);
+  EXPECT_EQ(tasks.names, (std::vector<std::string>{"reach_red_box", "reach_blue_disc",
+                                                    "reach_green_bar"}));
+
+  // One task, two names: the bags disagree, which is refused naming the task.
+  FixtureEpisode odd;
+  odd.env = "reacher";
+  odd.task_id = 1;
+  odd.task_name = "reach_blue_box";
+  odd.seed = 99;
+  writeDemoBag(dir.file("odd.bag"), odd);
+  const DemoDataset with_odd = DemoDataset::load(dir.path());
+  try {
+    datasetTasks(with_odd, readEpisodeTruth(with_odd));
+    FAIL() << "two names for task 1 accepted";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("task 1 is named"), std::string::npos) << e.what();
+  }
+
+  TempDir builtin;
+  writeGoodDataset(builtin);
+  const DemoDataset pm = DemoDataset::load(builtin.path());
+  const DatasetTasks pm_tasks = datasetTasks(pm, readEpisodeTruth(pm));
+  EXPECT_EQ(pm_tasks.num_tasks, 10);
+  EXPECT_TRUE(pm_tasks.names.empty());
+}
+
 TEST(GroundTruth, ReadsTasksFromEpisodeInfo) {
   TempDir dir;
   writeGoodDataset(dir);  // a: task 0, b: task 2, c: task 1

@@ -69,18 +69,15 @@ std::map<std::string, std::string> summaryRow(const std::string& csv, const std:
 
 }  // namespace
 
-// A labelling page's file names its own tasks; the simulator knows only its ids.
-TEST(Evaluation, RefusesLabelsThatNameTheirTasks) {
+// A labels file that names its tasks (a scene env's, a labelling page's): each trial carries
+// the name, by which the sim resets (its own ids may be ordered otherwise).
+TEST(Evaluation, TrialsOfNamedTasksCarryTheirNames) {
   LabelSet labels = exampleLabels();
-  labels.task_names = {"reach_red", "reach_blue"};
-  try {
-    planTrials(labels, 10, 0);
-    FAIL() << "planned trials for named tasks";
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("labels file names its tasks (reach_red, ...)"),
-              std::string::npos)
-        << e.what();
-  }
+  for (int t = 0; t < 10; ++t) labels.task_names.push_back("task_named_" + std::to_string(t));
+  const auto plan = planTrials(labels, 10, 0);
+  ASSERT_FALSE(plan.empty());
+  for (const EvalTrial& t : plan) EXPECT_EQ(t.task_name, labels.task_names[t.task_id]);
+  EXPECT_TRUE(planTrials(exampleLabels(), 10, 0).front().task_name.empty());
 }
 
 TEST(Evaluation, PlansBalancedDeterministicTrialsOnUnseenDemos) {

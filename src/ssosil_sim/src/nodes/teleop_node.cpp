@@ -165,8 +165,8 @@ class TeleopNode {
   }
 
   void onStatus(const ssosil_msgs::EpisodeStatus::ConstPtr& msg) {
-    if (msg->env != options_.env) {
-      ROS_FATAL("teleop_node: ~env is %s but the sim in %s runs %s", options_.env.c_str(),
+    if (msg->env != env_name_) {
+      ROS_FATAL("teleop_node: ~env is %s but the sim in %s runs %s", env_name_.c_str(),
                 sim_.getNamespace().c_str(), msg->env.c_str());
       exit_code_ = 1;
       ros::shutdown();

@@ -59,6 +59,8 @@ class TeleopTest : public ::testing::Test {
   void SetUp() override {
     ros::NodeHandle pnh("~");
     ASSERT_TRUE(pnh.getParam("env", env_));
+    pnh.param("scene", scene_, scene_);
+    pnh.param("env_name", env_name_, env_);
     ASSERT_TRUE(pnh.getParam("out_dir", out_dir_));
     ASSERT_TRUE(pnh.getParam("task", task_));
     ASSERT_TRUE(pnh.getParam("seed", seed_));
@@ -125,6 +127,8 @@ class TeleopTest : public ::testing::Test {
   }
 
   std::string env_, out_dir_;
+  std::string scene_;     // env scene: the task file
+  std::string env_name_;  // what the sim runs: env_, or the scene file's name
   int task_ = 0, seed_ = 0, max_steps_ = 0;
   double force_ = 0.0;
   MessageLog<ssosil_msgs::EpisodeStatus> status_;
@@ -137,7 +141,7 @@ TEST_F(TeleopTest, KeysDriveTheSimAndTheRecorderWritesTheDemo) {
   // teleop_node starts episode 1 (~task, ~seed) once the recorder is ready.
   const auto start = states_.waitFor([](const ssosil_msgs::SimState& s) { return s.step == 0; });
   ASSERT_TRUE(start) << "no step-0 state: teleop_node did not start an episode";
-  EXPECT_EQ(start->env, env_);
+  EXPECT_EQ(start->env, env_name_);
   EXPECT_EQ(start->task_id, task_);
   EXPECT_EQ(start->seed, static_cast<std::uint32_t>(seed_));
   const std::uint64_t episode = start->episode;
@@ -146,7 +150,14 @@ TEST_F(TeleopTest, KeysDriveTheSimAndTheRecorderWritesTheDemo) {
 
   // The keys, chosen toward the middle of the world so that no wall stops the agent.
   std::vector<ssosil_msgs::Action> expected;
-  if (env_ == "pointmass") {
+  if (env_ == "scene") {
+    // The reacher's default keys: right/left on action 0 (the shoulder).
+    sendKeys("right");
+    ssosil_msgs::Action a;
+    a.type = ssosil_msgs::Action::TYPE_CONTINUOUS;
+    a.continuous = {static_cast<float>(force_), 0.f};
+    expected.assign(max_steps_, a);
+  } else if (env_ == "pointmass") {
     // Hold one direction (the hold window is longer than the episode).
     const bool right = start->agent_position.x < 0.0;
     sendKeys(right ? "right" : "a");
@@ -189,7 +200,12 @@ TEST_F(TeleopTest, KeysDriveTheSimAndTheRecorderWritesTheDemo) {
   ASSERT_TRUE(end);
   const double dx = end->agent_position.x - start->agent_position.x;
   const double dy = end->agent_position.y - start->agent_position.y;
-  if (env_ == "pointmass") {
+  if (env_ == "scene") {
+    ASSERT_FALSE(start->joint_positions.empty());
+    EXPECT_GT(end->joint_positions[0] - start->joint_positions[0], 0.3)
+        << "the shoulder did not turn counter-clockwise";
+    EXPECT_GT(std::hypot(dx, dy), 0.05) << "the fingertip did not move";
+  } else if (env_ == "pointmass") {
     const double sign = expected[0].continuous[0] > 0 ? 1.0 : -1.0;
     EXPECT_GT(sign * dx, 0.2) << "the agent did not go " << (sign > 0 ? "right" : "left");
     EXPECT_LT(std::abs(dy), 0.05) << "no key pushed along y";
@@ -215,12 +231,12 @@ TEST_F(TeleopTest, KeysDriveTheSimAndTheRecorderWritesTheDemo) {
   });
   ASSERT_TRUE(info) << "the recorder reported no bag";
   char name[128];
-  std::snprintf(name, sizeof(name), "%s_task%02d_seed%06d.bag", env_.c_str(), task_, seed_);
+  std::snprintf(name, sizeof(name), "%s_task%02d_seed%06d.bag", env_name_.c_str(), task_, seed_);
   const std::string path = out_dir_ + "/" + name;
   ASSERT_TRUE(fs::exists(path)) << path;
   const Bag bag = readBag(path);
   ASSERT_EQ(bag.infos, 1u);
-  EXPECT_EQ(bag.info.env, env_);
+  EXPECT_EQ(bag.info.env, env_name_);
   EXPECT_EQ(bag.info.task_id, task_);
   EXPECT_EQ(bag.info.seed, static_cast<std::uint32_t>(seed_));
   EXPECT_EQ(bag.info.steps, steps);
@@ -250,7 +266,8 @@ TEST_F(TeleopTest, KeysDriveTheSimAndTheRecorderWritesTheDemo) {
 // After the recorded episode; neither changes the sim (a refused reset changes nothing).
 TEST_F(TeleopTest, UnknownTaskEndsTheNodeWithTheSimsReason) {
   const CommandRun run =
-      runTeleop("__name:=teleop_bad_task _env:=" + env_ + " _key_source:=topic _task:=99");
+      runTeleop("__name:=teleop_bad_task _env:=" + env_ + " _scene:=" + scene_ +
+                " _key_source:=topic _task:=99");
   ASSERT_TRUE(run.exited()) << run.output;
   EXPECT_EQ(run.exitCode(), 1) << run.output;
   EXPECT_NE(run.output.find("~task 99"), std::string::npos) << run.output;
@@ -258,12 +275,12 @@ TEST_F(TeleopTest, UnknownTaskEndsTheNodeWithTheSimsReason) {
 }
 
 TEST_F(TeleopTest, WrongEnvEndsTheNode) {
-  const std::string other = env_ == "pinpad" ? "pointmass" : "pinpad";
+  const std::string other = env_name_ == "pinpad" ? "pointmass" : "pinpad";
   const CommandRun run =
       runTeleop("__name:=teleop_wrong_env _env:=" + other + " _key_source:=topic _task:=1");
   ASSERT_TRUE(run.exited()) << run.output;
   EXPECT_EQ(run.exitCode(), 1) << run.output;
-  EXPECT_NE(run.output.find("~env is " + other + " but the sim in /sim runs " + env_),
+  EXPECT_NE(run.output.find("~env is " + other + " but the sim in /sim runs " + env_name_),
             std::string::npos)
       << run.output;
 }
