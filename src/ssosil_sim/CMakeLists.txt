@@ -120,6 +120,8 @@ if(CATKIN_ENABLE_TESTING)
   foreach(t sim_node bad_params recorder_sigint collector_retry)
     add_rostest_gtest(${PROJECT_NAME}_test_${t} test/rostest/${t}.test test/rostest/test_${t}.cpp)
     target_link_libraries(${PROJECT_NAME}_test_${t} ssosil_sim_ros)
+    target_compile_definitions(${PROJECT_NAME}_test_${t} PRIVATE
+      SSOSIL_SIM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
     target_include_directories(${PROJECT_NAME}_test_${t} SYSTEM PRIVATE ${ssosil_testing_INCLUDE_DIRS})
     add_dependencies(${PROJECT_NAME}_test_${t} ${PROJECT_NAME}_sim_node ${PROJECT_NAME}_recorder_node
                      ${PROJECT_NAME}_collector_node ${PROJECT_NAME}_expert_node

@@ -5,6 +5,8 @@
 
 #include <array>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include <ros/ros.h>
@@ -36,6 +38,27 @@ void expectRefused(const CommandRun& run, const std::string& expected) {
 TEST(BadParams, SimNodeUnknownEnv) {
   const CommandRun run = runNode("sim_node __name:=bad_sim_env _env:=foo");
   expectRefused(run, "unknown env 'foo'");
+}
+
+TEST(BadParams, SimNodeSceneWithoutItsFile) {
+  const CommandRun run = runNode("sim_node __name:=bad_sim_scene _env:=scene");
+  expectRefused(run, "env scene needs a scene file");
+}
+
+// The task file's own error, naming the file and the item, ends the node before it offers
+// anything.
+TEST(BadParams, SimNodeSceneFileNamingACameraTheModelLacks) {
+  const std::string dir = ::testing::TempDir();
+  std::ifstream in(std::string(SSOSIL_SIM_SOURCE_DIR) + "/scenes/reacher.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text.replace(text.find("model: ../models/reacher.xml"), 28,
+               "model: " + std::string(SSOSIL_SIM_SOURCE_DIR) + "/models/reacher.xml");
+  text.replace(text.find("name: top,"), 10, "name: side,");
+  const std::string file = dir + "/bad_camera_task.yaml";
+  std::ofstream(file) << text;
+  const CommandRun run = runNode("sim_node __name:=bad_sim_scene_camera _env:=scene _scene:=" + file);
+  expectRefused(run, file + ": camera.name: the model");
+  EXPECT_NE(run.output.find("has no camera 'side'"), std::string::npos) << run.output;
 }
 
 TEST(BadParams, SimNodeUnknownMode) {
@@ -97,7 +120,12 @@ TEST(BadParams, TeleopTaskNotAnInteger) {
 
 TEST(BadParams, TeleopUnknownEnv) {
   const CommandRun run = runNode("teleop_node __name:=bad_teleop_env _env:=gridworld");
-  expectRefused(run, "~env must be pointmass or pinpad, got 'gridworld'");
+  expectRefused(run, "~env must be pointmass, pinpad or scene, got 'gridworld'");
+}
+
+TEST(BadParams, TeleopSceneWithoutItsFile) {
+  const CommandRun run = runNode("teleop_node __name:=bad_teleop_scene _env:=scene");
+  expectRefused(run, "~env scene needs ~scene");
 }
 
 TEST(BadParams, TeleopForceOutOfRange) {

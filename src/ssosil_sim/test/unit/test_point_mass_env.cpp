@@ -13,6 +13,7 @@
 #include <thread>
 #include <vector>
 
+#include "make_env_or_skip.h"
 #include "ssosil_sim/env.h"
 #include "ssosil_sim/env_config.h"
 #include "ssosil_sim/errors.h"
@@ -37,14 +38,6 @@ EnvConfig pointMassConfig() {
   return config;
 }
 
-// Creates `var` through makeEnv(), or skips the test when no GL context is available.
-#define MAKE_ENV_OR_SKIP(var, config)                       \
-  std::unique_ptr<Env> var;                                 \
-  try {                                                     \
-    var = makeEnv(config);                                  \
-  } catch (const RenderError& e) {                          \
-    GTEST_SKIP() << "no headless GL context: " << e.what(); \
-  }
 
 void expectSameState(const EnvState& a, const EnvState& b) {
   EXPECT_EQ(a.task_id, b.task_id);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "scene_files.h"
+#include "make_env_or_skip.h"
 #include "ssosil_sim/env.h"
 #include "ssosil_sim/errors.h"
 #include "ssosil_sim/expert.h"
@@ -36,13 +37,6 @@ EnvConfig sceneConfig(const std::string& scene) {
   return config;
 }
 
-#define MAKE_ENV_OR_SKIP(var, config)                       \
-  std::unique_ptr<Env> var;                                 \
-  try {                                                     \
-    var = makeEnv(config);                                  \
-  } catch (const RenderError& e) {                          \
-    GTEST_SKIP() << "no headless GL context: " << e.what(); \
-  }
 
 // Runs one episode with the scene's expert; returns whether it succeeded.
 bool runExpertEpisode(Env& env, Expert& expert, int task, std::uint32_t seed) {
