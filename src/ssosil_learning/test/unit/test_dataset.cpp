@@ -524,8 +524,8 @@ TEST(GroundTruth, ASceneDatasetsTasksAreNamedByItsBags) {
   const DemoDataset ds = DemoDataset::load(dir.path());
   const DatasetTasks tasks = datasetTasks(ds, readEpisodeTruth(ds));
   EXPECT_EQ(tasks.num_tasks, 3);
-  EXPECT_EQ(tasks.names, (std::vector<std::string>{"reach_red_box", "reach_blue_disc",
-                                                    "reach_green_bar"}));
+  EXPECT_EQ(tasks.names,
+            (std::vector<std::string>{"reach_red_box", "reach_blue_disc", "reach_green_bar"}));
 
   // One task, two names: the bags disagree, which is refused naming the task.
   FixtureEpisode odd;

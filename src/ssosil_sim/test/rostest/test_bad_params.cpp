@@ -56,7 +56,8 @@ TEST(BadParams, SimNodeSceneFileNamingACameraTheModelLacks) {
   text.replace(text.find("name: top,"), 10, "name: side,");
   const std::string file = dir + "/bad_camera_task.yaml";
   std::ofstream(file) << text;
-  const CommandRun run = runNode("sim_node __name:=bad_sim_scene_camera _env:=scene _scene:=" + file);
+  const CommandRun run =
+      runNode("sim_node __name:=bad_sim_scene_camera _env:=scene _scene:=" + file);
   expectRefused(run, file + ": camera.name: the model");
   EXPECT_NE(run.output.find("has no camera 'side'"), std::string::npos) << run.output;
 }

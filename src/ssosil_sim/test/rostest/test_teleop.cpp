@@ -265,9 +265,8 @@ TEST_F(TeleopTest, KeysDriveTheSimAndTheRecorderWritesTheDemo) {
 
 // After the recorded episode; neither changes the sim (a refused reset changes nothing).
 TEST_F(TeleopTest, UnknownTaskEndsTheNodeWithTheSimsReason) {
-  const CommandRun run =
-      runTeleop("__name:=teleop_bad_task _env:=" + env_ + " _scene:=" + scene_ +
-                " _key_source:=topic _task:=99");
+  const CommandRun run = runTeleop("__name:=teleop_bad_task _env:=" + env_ + " _scene:=" + scene_ +
+                                   " _key_source:=topic _task:=99");
   ASSERT_TRUE(run.exited()) << run.output;
   EXPECT_EQ(run.exitCode(), 1) << run.output;
   EXPECT_NE(run.output.find("~task 99"), std::string::npos) << run.output;

@@ -38,7 +38,6 @@ EnvConfig pointMassConfig() {
   return config;
 }
 
-
 void expectSameState(const EnvState& a, const EnvState& b) {
   EXPECT_EQ(a.task_id, b.task_id);
   EXPECT_EQ(a.seed, b.seed);

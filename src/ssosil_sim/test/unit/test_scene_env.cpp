@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "scene_files.h"
 #include "make_env_or_skip.h"
+#include "scene_files.h"
 #include "ssosil_sim/env.h"
 #include "ssosil_sim/errors.h"
 #include "ssosil_sim/expert.h"
@@ -36,7 +36,6 @@ EnvConfig sceneConfig(const std::string& scene) {
   config.scene = scene;
   return config;
 }
-
 
 // Runs one episode with the scene's expert; returns whether it succeeded.
 bool runExpertEpisode(Env& env, Expert& expert, int task, std::uint32_t seed) {

@@ -42,9 +42,9 @@ struct EvalConfig {
 
 // One episode to run.
 struct EvalTrial {
-  int seed = 0;       // evaluation seed
-  int index = 0;      // trial index within (seed, group)
-  std::string group;  // "train" or "held_out"
+  int seed = 0;           // evaluation seed
+  int index = 0;          // trial index within (seed, group)
+  std::string group;      // "train" or "held_out"
   int task_id = -1;       // the labels file's
   std::string task_name;  // where the labels file names its tasks: the sim resets by this name
   std::string demo_file;  // conditioning demo, relative to the dataset directory
