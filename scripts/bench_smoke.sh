@@ -48,6 +48,7 @@ run train_bench "bf16/fp32\|bf16: not measured" bench/train_bench.sh all 2 1
 run policy_bench "bare forward" bench/policy_bench.sh 20
 run robot_latency "node (arrival -> command)" bench/robot_latency.sh 20
 run sim_bench "ratio node/raw" bench/sim_bench.sh pointmass 1
+run sim_bench_scene "ratio node/raw" bench/sim_bench.sh src/ssosil_sim/scenes/reacher.yaml 1
 run dataset_bench "speed ratio" bench/dataset_bench.sh "$data" 2
 run relabel_bench "(b2)" env EPISODES=200 N=5000 K=20 QUERIES=50 LIKE="$teacher/embeddings.csv" \
   bench/relabel_bench.sh all

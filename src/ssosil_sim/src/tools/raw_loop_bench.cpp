@@ -1,7 +1,8 @@
 // ROS-free throughput check of the core loop: reset, expert act, step and image, as the
 // sim node does them but without any messaging. bench/sim_bench.sh runs it beside the node.
 //
-//   raw_loop_bench --env pointmass|pinpad --steps N --seed S [--render-backend auto|egl|osmesa]
+//   raw_loop_bench --env pointmass|pinpad|scene [--scene TASK_FILE] --steps N --seed S
+//                  [--render-backend auto|egl|osmesa]
 //
 // Prints: raw_loop env=<env> steps=<N> seconds=<t> steps_per_s=<r>
 
@@ -19,8 +20,8 @@ namespace {
 
 void usage() {
   std::fprintf(stderr,
-               "usage: raw_loop_bench --env pointmass|pinpad --steps N --seed S "
-               "[--render-backend auto|egl|osmesa]\n");
+               "usage: raw_loop_bench --env pointmass|pinpad|scene [--scene TASK_FILE] --steps N "
+               "--seed S [--render-backend auto|egl|osmesa]\n");
 }
 
 }  // namespace
@@ -39,6 +40,8 @@ int main(int argc, char** argv) {
       const std::string value = argv[++i];
       if (arg == "--env") {
         config.env = value;
+      } else if (arg == "--scene") {
+        config.scene = value;
       } else if (arg == "--steps") {
         steps = std::stol(value);
       } else if (arg == "--seed") {
@@ -56,7 +59,7 @@ int main(int argc, char** argv) {
     }
 
     auto env = ssosil_sim::makeEnv(config);
-    auto expert = ssosil_sim::makeExpert(config.env);
+    auto expert = ssosil_sim::makeExpert(env->name(), config.scene);
     std::uint64_t checksum = 0;  // keeps the image reads from being optimised away
     std::uint32_t episode = 0;
     auto startEpisode = [&]() {
@@ -75,7 +78,7 @@ int main(int argc, char** argv) {
     }
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf("raw_loop env=%s steps=%ld seconds=%.3f steps_per_s=%.1f\n", config.env.c_str(),
+    std::printf("raw_loop env=%s steps=%ld seconds=%.3f steps_per_s=%.1f\n", env->name().c_str(),
                 steps, seconds, steps / seconds);
     return checksum == 0xFFFFFFFFFFFFFFFFull ? 1 : 0;
   } catch (const std::exception& e) {
