@@ -4,6 +4,7 @@
 #include <exception>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,14 +28,10 @@ std::string percentText(double fraction) {
 }
 
 // A task id, or a name of the dataset's tasks. Throws ConfigError listing the names.
-int taskOf(const std::string& text, const ssosil_learning::DatasetTasks& tasks) {
-  if (!text.empty() && text.find_first_not_of("0123456789") == std::string::npos)
-    return std::stoi(text);
+int heldOutTask(const std::string& text, const ssosil_learning::DatasetTasks& tasks) {
+  if (const std::optional<int> id = ssosil_learning::taskIdOf(text, tasks.names)) return *id;
   std::string names;
-  for (std::size_t i = 0; i < tasks.names.size(); ++i) {
-    if (tasks.names[i] == text) return static_cast<int>(i);
-    names += (i ? ", " : "") + tasks.names[i];
-  }
+  for (const std::string& n : tasks.names) names += (names.empty() ? "" : ", ") + n;
   throw ssosil_learning::ConfigError(
       "--held-out: no task '" + text + "'" +
       (names.empty() ? " (this env's tasks are ids)" : " (the tasks: " + names + ")"));
@@ -84,7 +81,7 @@ int main(int argc, char** argv) {
     const std::vector<EpisodeTruth> truth = readEpisodeTruth(dataset);
     const DatasetTasks env_tasks = datasetTasks(dataset, truth);
     const int num_tasks = env_tasks.num_tasks;
-    for (const std::string& t : held_out) split.held_out_tasks.push_back(taskOf(t, env_tasks));
+    for (const std::string& t : held_out) split.held_out_tasks.push_back(heldOutTask(t, env_tasks));
     std::vector<int> tasks;
     std::map<int, std::string> names;
     for (const EpisodeTruth& t : truth) {

@@ -157,9 +157,7 @@ struct PointMassEnv::Impl {
     options.shadows = config.shadows;
     options.hidden_group = HIDDEN_GROUP;
     renderer.reset(new detail::CameraRenderer(model.get(), options));
-    frame.width = config.image_size;
-    frame.height = config.image_size;
-    frame.rgb.assign(static_cast<std::size_t>(config.image_size) * config.image_size * 3, 0);
+    frame = renderer->blank();
   }
 
   // Samples the episode layout from the seed alone, then writes it into the model and data.
@@ -225,6 +223,8 @@ struct PointMassEnv::Impl {
 
   void render() {
     frame_dirty = false;
+    // mj_step leaves poses of the pre-step configuration; recompute them for the picture.
+    mj_kinematics(model.get(), data.get());
     renderer->render(model.get(), data.get(), frame);
   }
 };

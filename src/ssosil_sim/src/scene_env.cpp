@@ -39,14 +39,15 @@ struct SceneEnv::Impl {
   int step_count = 0;
   bool done = true;
   bool success = false;
-  SuccessHold hold{1};
+  SuccessHold hold;
   int goals_reached = 0;
   std::vector<int> object_kinds;  // per object body
   std::vector<Vec2> object_xy;    // per object body
   std::vector<int> goal_object;   // per goal of the task: its object body index, or -1
   Vec2 effector_velocity;
 
-  Impl(const SceneSpec& s, const EnvConfig& c) : spec(s), config(c), scene(s) {
+  Impl(const SceneSpec& s, const EnvConfig& c)
+      : spec(s), config(c), scene(s), hold(s.success_hold_steps) {
     data.reset(mj_makeData(scene.model.get()));
     if (!data) throw RenderError(spec.path + ": mj_makeData failed");
     jacobian.assign(3 * scene.model->nv, 0.0);
@@ -59,9 +60,7 @@ struct SceneEnv::Impl {
     options.shadows = config.shadows;
     options.hidden_group = HIDDEN_GROUP;
     renderer.reset(new detail::CameraRenderer(scene.model.get(), options));
-    frame.width = spec.image_width;
-    frame.height = spec.image_height;
-    frame.rgb.assign(static_cast<std::size_t>(frame.width) * frame.height * 3, 0);
+    frame = renderer->blank();
   }
 
   // Kinds an object other than the goals' may show, given the first goal kind.
@@ -215,7 +214,8 @@ struct SceneEnv::Impl {
     return true;
   }
 
-  // After the physics steps: current kinematics, the effector's velocity and the goals.
+  // After the physics steps: current kinematics (the image is rendered from them), the
+  // effector's velocity and the goals.
   void updateAfterStep() {
     const mjModel* m = scene.model.get();
     mjData* d = data.get();
@@ -240,10 +240,8 @@ struct SceneEnv::Impl {
   }
 };
 
-SceneEnv::SceneEnv(const SceneSpec& spec, const EnvConfig& config) {
-  impl_.reset(new Impl(spec, config));
-  impl_->hold = SuccessHold(spec.success_hold_steps);
-}
+SceneEnv::SceneEnv(const SceneSpec& spec, const EnvConfig& config)
+    : impl_(new Impl(spec, config)) {}
 
 SceneEnv::~SceneEnv() = default;
 
@@ -288,11 +286,6 @@ const SceneSpec& SceneEnv::spec() const { return impl_->spec; }
 void SceneEnv::reset(int task_id, std::uint32_t seed) {
   taskName(task_id);  // throws for an unknown id before anything changes
   impl_->resetEpisode(task_id, seed);
-  impl_->updateAfterStep();
-  impl_->hold.reset();
-  impl_->success = false;
-  impl_->goals_reached = 0;
-  impl_->effector_velocity = Vec2{};
 }
 
 ActionCheck SceneEnv::step(const Action& action) {

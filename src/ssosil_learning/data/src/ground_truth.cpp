@@ -46,10 +46,7 @@ std::vector<int> readTrueTasks(const DemoDataset& dataset) {
 
 DatasetTasks datasetTasks(const DemoDataset& dataset, const std::vector<EpisodeTruth>& truth) {
   DatasetTasks out;
-  if (dataset.env() == "pointmass" || dataset.env() == "pinpad") {
-    out.num_tasks = numTasksForEnv(dataset.env());
-    return out;
-  }
+  if ((out.num_tasks = builtInNumTasks(dataset.env())) > 0) return out;
   for (const EpisodeTruth& t : truth) out.num_tasks = std::max(out.num_tasks, t.task_id + 1);
   out.names.assign(static_cast<std::size_t>(out.num_tasks), "");
   for (const EpisodeTruth& t : truth) {

@@ -117,13 +117,10 @@ int taskOf(const YAML::Node& node, const std::vector<std::string>& names,
   const std::string& text = node.Scalar();
   if (!isTaskName(text)) return node.as<int>();
   checkText(text, where);
-  const auto it = std::find(names.begin(), names.end(), text);
-  if (it == names.end()) {
-    std::string known;
-    for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
-    throw DataError(where + ": unknown task '" + text + "' (the file's tasks: " + known + ")");
-  }
-  return static_cast<int>(it - names.begin());
+  if (const std::optional<int> id = taskIdOf(text, names)) return *id;
+  std::string known;
+  for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
+  throw DataError(where + ": unknown task '" + text + "' (the file's tasks: " + known + ")");
 }
 
 std::vector<LabelledDemo> parseLabelled(const YAML::Node& node,
@@ -203,24 +200,30 @@ bool contains(const std::vector<int>& v, int x) {
   return std::find(v.begin(), v.end(), x) != v.end();
 }
 
-// The task counts of the known envs; 0 for any other.
-int knownNumTasks(const std::string& env) {
+}  // namespace
+
+int builtInNumTasks(const std::string& env) {
   if (env == "pointmass") return 10;
   if (env == "pinpad") return 30;
   return 0;
 }
 
-}  // namespace
+std::optional<int> taskIdOf(const std::string& text, const std::vector<std::string>& names) {
+  if (!isTaskName(text)) return std::stoi(text);
+  const auto it = std::find(names.begin(), names.end(), text);
+  if (it == names.end()) return std::nullopt;
+  return static_cast<int>(it - names.begin());
+}
 
 int numTasksForEnv(const std::string& env) {
-  if (const int n = knownNumTasks(env)) return n;
+  if (const int n = builtInNumTasks(env)) return n;
   throw DataError("unknown env '" + env + "' (expected pointmass or pinpad)");
 }
 
 int numTasksForLabels(const std::string& env, const LabelSet& labels) {
   // Named tasks are the file's own (a user's demos, even of a built-in env, labelled on the
   // labelling page); ids are the env's.
-  const int known = knownNumTasks(env);
+  const int known = builtInNumTasks(env);
   if (labels.task_names.empty() && known > 0) return known;
   int num_tasks = static_cast<int>(labels.task_names.size());
   for (const auto& l : labels.labelled) num_tasks = std::max(num_tasks, l.task_id + 1);

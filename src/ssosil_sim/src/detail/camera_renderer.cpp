@@ -53,12 +53,18 @@ CameraRenderer::~CameraRenderer() {
   }
 }
 
+Image CameraRenderer::blank() const {
+  Image image;
+  image.width = options_.width;
+  image.height = options_.height;
+  image.rgb.assign(static_cast<std::size_t>(options_.width) * options_.height * 3, 0);
+  return image;
+}
+
 void CameraRenderer::render(const mjModel* model, mjData* data, Image& out) {
   if (!ready_ || !gl_->makeCurrent()) return;  // keeps the previous frame
   const int width = options_.width;
   const int height = options_.height;
-  // mj_step leaves poses of the pre-step configuration; recompute them for the picture.
-  mj_kinematics(model, data);
   mj_camlight(model, data);
   mjv_updateScene(model, data, &option_, nullptr, &cam_, mjCAT_ALL, &scene_);
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);

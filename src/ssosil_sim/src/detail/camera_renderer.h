@@ -33,9 +33,13 @@ class CameraRenderer {
   CameraRenderer(const CameraRenderer&) = delete;
   CameraRenderer& operator=(const CameraRenderer&) = delete;
 
-  // Renders the data's current configuration into `out` (top row first). Hot path: keeps
+  // Renders the data's configuration into `out` (top row first); the caller keeps the
+  // kinematics current (mj_step leaves those of the pre-step configuration). Hot path: keeps
   // `out` as it was where the context cannot be made current.
   void render(const mjModel* model, mjData* data, Image& out);
+
+  // A black image of the camera's size: the frame before the first episode.
+  Image blank() const;
 
   const std::string& backend() const { return gl_->backend(); }
 

@@ -19,6 +19,9 @@ class SceneExpert : public Expert {
   explicit SceneExpert(const SceneSpec& spec) : spec_(spec), scene_(spec), rng_(0) {
     data_.reset(mj_makeData(scene_.model.get()));
     jacobian_.assign(3 * scene_.model->nv, 0.0);
+    // Only the axes the success rule measures: the others are left free.
+    for (int r = 0; r < 3; ++r)
+      if (spec_.success_axes[r]) axes_.push_back(r);
   }
 
   void reset(std::uint32_t seed) override { rng_.seed(seed); }
@@ -26,10 +29,9 @@ class SceneExpert : public Expert {
   Action act(const EnvState& state) override {
     const std::vector<double> command = continuousCommand(state);
     if (!spec_.discrete()) {
-      std::vector<float> a(command.begin(), command.end());
       Action out;
       out.type = ActionType::Continuous;
-      out.continuous = a;
+      out.continuous.assign(command.begin(), command.end());
       return out;
     }
     int best = 0;
@@ -70,17 +72,13 @@ class SceneExpert : public Expert {
     const double err[3] = {state.goal_position.x - p.x, state.goal_position.y - p.y,
                            state.goal_position.z - p.z};
     const int nv = m->nv;
-    // Only the axes the success rule measures: the others are left free.
-    std::vector<int> axes;
-    for (int r = 0; r < 3; ++r)
-      if (spec_.success_axes[r]) axes.push_back(r);
-    const int k = static_cast<int>(axes.size());
+    const int k = static_cast<int>(axes_.size());
     mjtNum force[3] = {0, 0, 0};
     for (int i = 0; i < k; ++i) {
-      const mjtNum* row = jacobian_.data() + axes[i] * nv;
+      const mjtNum* row = jacobian_.data() + axes_[i] * nv;
       double v = 0.0;
       for (int c = 0; c < nv; ++c) v += row[c] * d->qvel[c];
-      force[i] = spec_.expert_kp * err[axes[i]] - spec_.expert_kd * v;
+      force[i] = spec_.expert_kp * err[axes_[i]] - spec_.expert_kd * v;
     }
     // tau = J^T (J J^T + damping I)^-1 F over those axes, solved by Cholesky.
     mjtNum jjt[9];
@@ -88,7 +86,7 @@ class SceneExpert : public Expert {
       for (int c = 0; c < k; ++c) {
         double sum = r == c ? spec_.expert_damping : 0.0;
         for (int j = 0; j < nv; ++j)
-          sum += jacobian_[axes[r] * nv + j] * jacobian_[axes[c] * nv + j];
+          sum += jacobian_[axes_[r] * nv + j] * jacobian_[axes_[c] * nv + j];
         jjt[k * r + c] = sum;
       }
     mjtNum solved[3];
@@ -96,7 +94,7 @@ class SceneExpert : public Expert {
     mju_cholSolve(solved, jjt, force, k);
     std::vector<double> tau(nv, 0.0);
     for (int c = 0; c < nv; ++c)
-      for (int r = 0; r < k; ++r) tau[c] += jacobian_[axes[r] * nv + c] * solved[r];
+      for (int r = 0; r < k; ++r) tau[c] += jacobian_[axes_[r] * nv + c] * solved[r];
 
     // Along each actuator's transmission direction (its gear's size left out, so the gains
     // read as action per metre).
@@ -117,6 +115,7 @@ class SceneExpert : public Expert {
   detail::SceneModel scene_;
   detail::DataPtr data_;
   std::vector<mjtNum> jacobian_;
+  std::vector<int> axes_;  // the success rule's axes (0 x, 1 y, 2 z)
   std::mt19937 rng_;
 };
 

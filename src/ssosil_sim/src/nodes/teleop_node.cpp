@@ -32,8 +32,9 @@ class TeleopNode {
   TeleopNode(ros::NodeHandle& nh, const TeleopOptions& options)
       : options_(options),
         sim_(nh, options.sim_ns),
-        env_name_(options.env == "scene" ? loadSceneSpec(options.scene).name : options.env),
-        mapping_(keyBindings(options), options.hold_seconds, options.force),
+        scene_(options.env == "scene" ? loadSceneSpec(options.scene) : SceneSpec()),
+        env_name_(options.env == "scene" ? scene_.name : options.env),
+        mapping_(keyBindings(options, scene_), options.hold_seconds, options.force),
         next_seed_(static_cast<std::uint32_t>(options.seed)) {
     if (options_.key_source == "topic") {
       keys_sub_ = nh.subscribe("teleop/keys", 100, &TeleopNode::onKeyText, this);
@@ -74,10 +75,10 @@ class TeleopNode {
  private:
   static double now() { return ros::SteadyTime::now().toSec(); }
 
-  static teleop::KeyBindings keyBindings(const TeleopOptions& options) {
+  static teleop::KeyBindings keyBindings(const TeleopOptions& options, const SceneSpec& scene) {
     if (options.env == "pinpad") return teleop::KeyBindings::pinPad();
     if (options.env == "pointmass") return teleop::KeyBindings::pointMass();
-    const teleop::KeyBindings b = teleop::KeyBindings::scene(loadSceneSpec(options.scene));
+    const teleop::KeyBindings b = teleop::KeyBindings::scene(scene);
     if (!b.any())
       throw ConfigError(
           options.scene +
@@ -205,6 +206,7 @@ class TeleopNode {
 
   TeleopOptions options_;
   ros::NodeHandle sim_;
+  SceneSpec scene_;       // env scene: its task file; empty for the built-ins
   std::string env_name_;  // what the sim must run: pointmass, pinpad or the scene's name
   teleop::TeleopMapping mapping_;
   teleop::KeyDecoder decoder_;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -67,6 +68,12 @@ struct LabelSet {
 // Number of tasks of an environment: 10 for "pointmass", 30 for "pinpad". Throws DataError
 // for any other env.
 int numTasksForEnv(const std::string& env);
+// The same, 0 for any other env (a scene file's, a test's).
+int builtInNumTasks(const std::string& env);
+
+// A task as written: all digits (a sign allowed) is its id, anything else one of `names`
+// (its index); nothing for a name not in `names`.
+std::optional<int> taskIdOf(const std::string& text, const std::vector<std::string>& names);
 
 // The tasks a labels file trains: with task names, the names (the file's own tasks, whatever
 // the env); else numTasksForEnv for pointmass and pinpad, and for any other env (the
