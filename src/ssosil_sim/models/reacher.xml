@@ -17,7 +17,6 @@
     <geom contype="0" conaffinity="0"/>
     <!-- High damping: joint speed follows the torque, so an action reads as a velocity. -->
     <joint type="hinge" axis="0 0 1" damping="0.12" armature="0.002"/>
-    <motor gear="0.5" ctrlrange="-1 1" ctrllimited="true"/>
   </default>
   <worldbody>
     <light directional="true" castshadow="false" pos="0 0 1" dir="0 0 -1" diffuse="0.2 0.2 0.2"
@@ -47,7 +46,7 @@
       <geom name="upper_arm" type="capsule" fromto="0 0 0 0.12 0 0" size="0.012" mass="0.1"
             rgba="0.95 0.95 0.95 1"/>
       <body name="forearm" pos="0.12 0 0">
-        <joint name="elbow" range="-2.6 2.6" limited="true"/>
+        <joint name="elbow" range="0.1 2.6" limited="true"/>
         <geom name="forearm" type="capsule" fromto="0 0 0 0.11 0 0" size="0.012" mass="0.05"
               rgba="0.95 0.95 0.95 1"/>
         <geom name="hand" type="sphere" pos="0.11 0 0" size="0.013" mass="0.01"
@@ -56,8 +55,4 @@
       </body>
     </body>
   </worldbody>
-  <actuator>
-    <motor name="shoulder" joint="shoulder"/>
-    <motor name="elbow" joint="elbow"/>
-  </actuator>
 </mujoco>

@@ -3,14 +3,18 @@
 name: reacher
 model: ../models/reacher.xml  # relative to this file
 camera: {name: top, width: 64, height: 64}
+# Action i in [-1, 1]: the fingertip's velocity along x, y in units of `max` m/s (a
+# velocity-controlled arm). In the image plane, the action is a function of where the
+# fingertip and the object are in the image; joint torques would ask the policy to invert
+# the arm's kinematics from pixels.
 action:
-  actuators: [shoulder, elbow]  # action i in [-1, 1] -> actuator i's ctrlrange
+  effector_velocity: {axes: [x, y], max: 0.4}
 effector: fingertip             # a site
 step_limit: 50
 frame_skip: 5                   # physics steps per action: 0.05 s
 success: {radius: 0.04, hold_steps: 10, axes: [x, y]}
 reset:
-  joints: {shoulder: [-3.14159, 3.14159], elbow: [-2.5, 2.5]}
+  joints: {shoulder: [-3.14159, 3.14159], elbow: [0.3, 2.5]}
   effector_gap: 0.1             # the fingertip starts this far from every object
 objects:
   bodies: [object_0, object_1, object_2]
@@ -23,8 +27,8 @@ objects:
     blue: [0.15, 0.25, 0.95, 1]
     yellow: [0.95, 0.90, 0.10, 1]
 # No velocity term: the joints' damping settles the arm, and the action stays a function of
-# the pose the image shows. Damping 1e-3 keeps the action bounded near the straight arm.
-expert: {kp: 1.0, kd: 0, noise: 0.05, damping: 1.0e-3}
+# what the image shows.
+expert: {kp: 10.0, kd: 0, noise: 0.05}
 tasks:
   - {name: reach_red_box, goal: [{object: red box}]}
   - {name: reach_green_box, goal: [{object: green box}]}

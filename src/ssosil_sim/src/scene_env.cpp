@@ -20,6 +20,8 @@ namespace {
 
 constexpr int HIDDEN_GROUP = 5;  // a shape not shown goes here; the renderer skips the group
 constexpr int MAX_SAMPLING_TRIES = 10000;
+// m^2: keeps a velocity-controlled effector's joint speeds bounded near singular poses.
+constexpr double VELOCITY_DAMPING = 1e-4;
 
 }  // namespace
 
@@ -214,6 +216,44 @@ struct SceneEnv::Impl {
     return true;
   }
 
+  // One physics step of a velocity-controlled effector: joint velocities J^T (J J^T +
+  // damping I)^-1 v for the commanded site velocity v, integrated, joints kept in their
+  // ranges. Kinematic: no forces act on the joints.
+  void moveEffector(const std::vector<double>& command) {
+    const mjModel* m = scene.model.get();
+    mjData* d = data.get();
+    const int nv = m->nv;
+    const int k = static_cast<int>(command.size());
+    mj_kinematics(m, d);
+    mj_comPos(m, d);
+    mj_jacSite(m, d, jacobian.data(), nullptr, scene.effector);
+    const std::vector<int>& axes = spec.effector_velocity_axes;
+    mjtNum jjt[9];
+    mjtNum v[3];
+    for (int r = 0; r < k; ++r) {
+      v[r] = command[r] * spec.effector_velocity_max;
+      for (int c = 0; c < k; ++c) {
+        double sum = r == c ? VELOCITY_DAMPING : 0.0;
+        for (int j = 0; j < nv; ++j) sum += jacobian[axes[r] * nv + j] * jacobian[axes[c] * nv + j];
+        jjt[k * r + c] = sum;
+      }
+    }
+    mjtNum solved[3];
+    mju_cholFactor(jjt, k, 0);
+    mju_cholSolve(solved, jjt, v, k);
+    for (int c = 0; c < nv; ++c) {
+      d->qvel[c] = 0.0;
+      for (int r = 0; r < k; ++r) d->qvel[c] += jacobian[axes[r] * nv + c] * solved[r];
+    }
+    mj_integratePos(m, d->qpos, d->qvel, m->opt.timestep);
+    for (int j = 0; j < m->njnt; ++j)
+      if (m->jnt_limited[j]) {
+        const int a = m->jnt_qposadr[j];
+        d->qpos[a] = std::clamp(d->qpos[a], m->jnt_range[2 * j], m->jnt_range[2 * j + 1]);
+      }
+    d->time += m->opt.timestep;
+  }
+
   // After the physics steps: current kinematics (the image is rendered from them), the
   // effector's velocity and the goals.
   void updateAfterStep() {
@@ -270,7 +310,7 @@ ActionType SceneEnv::actionType() const {
 }
 int SceneEnv::actionDim() const {
   const SceneSpec& s = impl_->spec;
-  return static_cast<int>(s.discrete() ? s.moves.size() : s.actuators.size());
+  return s.discrete() ? static_cast<int>(s.moves.size()) : s.commandDim();
 }
 int SceneEnv::maxSteps() const { return impl_->spec.step_limit; }
 int SceneEnv::successHoldSteps() const { return impl_->spec.success_hold_steps; }
@@ -291,28 +331,32 @@ void SceneEnv::reset(int task_id, std::uint32_t seed) {
 ActionCheck SceneEnv::step(const Action& action) {
   Impl& s = *impl_;
   if (s.done || action.type != actionType()) return ActionCheck::Rejected;
-  mjData* d = s.data.get();
-  const std::size_t dims = s.spec.actuators.size();
+  const std::size_t dims = static_cast<std::size_t>(s.spec.commandDim());
+  std::vector<double> command(dims);
   bool clamped = false;
   if (s.spec.discrete()) {
     if (action.discrete < 0 || action.discrete >= static_cast<int>(s.spec.moves.size()))
       return ActionCheck::Rejected;
-    for (std::size_t i = 0; i < dims; ++i)
-      d->ctrl[s.scene.actuators[i]] =
-          s.scene.ctrl(static_cast<int>(i), s.spec.moves[action.discrete][i]);
+    command = s.spec.moves[action.discrete];
   } else {
     if (action.continuous.size() != dims) return ActionCheck::Rejected;
     for (float a : action.continuous)
       if (!std::isfinite(a)) return ActionCheck::Rejected;
     for (std::size_t i = 0; i < dims; ++i) {
       const double a = static_cast<double>(action.continuous[i]);
-      const double c = std::min(1.0, std::max(-1.0, a));
-      clamped = clamped || c != a;
-      d->ctrl[s.scene.actuators[i]] = s.scene.ctrl(static_cast<int>(i), c);
+      command[i] = std::min(1.0, std::max(-1.0, a));
+      clamped = clamped || command[i] != a;
     }
   }
   const mjModel* m = s.scene.model.get();
-  for (int i = 0; i < s.spec.frame_skip; ++i) mj_step(m, d);
+  mjData* d = s.data.get();
+  if (s.spec.effectorVelocity()) {
+    for (int i = 0; i < s.spec.frame_skip; ++i) s.moveEffector(command);
+  } else {
+    for (std::size_t i = 0; i < dims; ++i)
+      d->ctrl[s.scene.actuators[i]] = s.scene.ctrl(static_cast<int>(i), command[i]);
+    for (int i = 0; i < s.spec.frame_skip; ++i) mj_step(m, d);
+  }
   ++s.step_count;
   s.frame_dirty = true;
   s.updateAfterStep();

@@ -159,9 +159,28 @@ void readCamera(const SpecReader& r, const YAML::Node& node, SceneSpec& s) {
   s.image_height = r.integer(node["height"], "camera.height", 16, 512);
 }
 
+void readEffectorVelocity(const SpecReader& r, const YAML::Node& node, SceneSpec& s) {
+  r.requireMap(node, "action.effector_velocity", {"axes", "max"});
+  const std::vector<std::string> axes = r.names(node["axes"], "action.effector_velocity.axes");
+  for (const std::string& a : axes) {
+    const int axis = a == "x" ? 0 : a == "y" ? 1 : a == "z" ? 2 : -1;
+    if (axis < 0) r.fail("action.effector_velocity.axes", "'" + a + "' is not x, y or z");
+    if (std::find(s.effector_velocity_axes.begin(), s.effector_velocity_axes.end(), axis) !=
+        s.effector_velocity_axes.end())
+      r.fail("action.effector_velocity.axes", "'" + a + "' is named twice");
+    s.effector_velocity_axes.push_back(axis);
+  }
+  s.effector_velocity_max = r.number(node["max"], "action.effector_velocity.max");
+  if (s.effector_velocity_max <= 0.0) r.fail("action.effector_velocity.max", "must be > 0 (m/s)");
+}
+
 void readAction(const SpecReader& r, const YAML::Node& node, SceneSpec& s) {
-  r.requireMap(node, "action", {"actuators", "moves"});
-  s.actuators = r.names(node["actuators"], "action.actuators");
+  r.requireMap(node, "action", {"actuators", "effector_velocity", "moves"});
+  if (static_cast<bool>(node["actuators"]) == static_cast<bool>(node["effector_velocity"]))
+    r.fail("action", "needs exactly one of actuators and effector_velocity");
+  if (node["actuators"]) s.actuators = r.names(node["actuators"], "action.actuators");
+  if (node["effector_velocity"]) readEffectorVelocity(r, node["effector_velocity"], s);
+  const std::string unit = s.effectorVelocity() ? " velocity axes" : " actuators";
   if (!node["moves"]) return;
   const YAML::Node moves = node["moves"];
   if (!moves.IsSequence() || moves.size() < 2) r.fail("action.moves", "must list >= 2 moves");
@@ -172,9 +191,9 @@ void readAction(const SpecReader& r, const YAML::Node& node, SceneSpec& s) {
     const std::string move_name = r.name(moves[i]["name"], item + ".name");
     if (!seen.insert(move_name).second) r.fail(item, "move '" + move_name + "' is named twice");
     const std::vector<double> ctrl = r.numbers(moves[i]["ctrl"], item + ".ctrl");
-    if (ctrl.size() != s.actuators.size())
+    if (static_cast<int>(ctrl.size()) != s.commandDim())
       r.fail(item + ".ctrl", "has " + std::to_string(ctrl.size()) + " values for " +
-                                 std::to_string(s.actuators.size()) + " actuators");
+                                 std::to_string(s.commandDim()) + unit);
     for (double c : ctrl)
       if (c < -1.0 || c > 1.0) r.fail(item + ".ctrl", "values must be in [-1, 1]");
     s.move_names.push_back(move_name);
@@ -338,7 +357,7 @@ void readTasks(const SpecReader& r, const YAML::Node& node, SceneSpec& s) {
 void readTeleop(const SpecReader& r, const YAML::Node& node, SceneSpec& s) {
   static const char* const KEYS[5] = {"up", "down", "left", "right", "space"};
   if (!node) {
-    if (!s.discrete() && s.actuators.size() == 2) {
+    if (!s.discrete() && s.commandDim() == 2) {
       s.teleop_push = {std::vector<double>{0, 1}, {0, -1}, {-1, 0}, {1, 0}};
     } else if (s.discrete()) {
       for (int k = 0; k < 5; ++k)
@@ -364,9 +383,9 @@ void readTeleop(const SpecReader& r, const YAML::Node& node, SceneSpec& s) {
       s.teleop_moves[k] = static_cast<int>(it - s.move_names.begin());
     } else {
       const std::vector<double> push = r.numbers(v, item);
-      if (push.size() != s.actuators.size())
+      if (static_cast<int>(push.size()) != s.commandDim())
         r.fail(item, "has " + std::to_string(push.size()) + " values for " +
-                         std::to_string(s.actuators.size()) + " actuators");
+                         std::to_string(s.commandDim()) + " action dimensions");
       for (double p : push)
         if (p < -1.0 || p > 1.0) r.fail(item, "values must be in [-1, 1]");
       s.teleop_push[k] = push;

@@ -12,7 +12,8 @@
 namespace ssosil_sim {
 
 // An environment described by a task file (SceneSpec) over a MuJoCo model of the user's
-// own: a fixed camera rendered offscreen, actions mapped onto named actuators, objects placed
+// own: a fixed camera rendered offscreen, actions mapped onto named actuators or the
+// effector's velocity, objects placed
 // and dressed from the file's palette at every reset, tasks reaching one goal or several in
 // order. Success: the effector has stayed within success.radius of the last goal for
 // success.hold_steps consecutive steps (earlier goals of a sequence count when the effector

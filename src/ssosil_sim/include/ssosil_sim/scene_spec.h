@@ -55,9 +55,14 @@ struct SceneSpec {
   int image_width = 64;
   int image_height = 64;
 
-  // Continuous: action i in [-1, 1] is mapped onto actuator i's ctrlrange. Discrete: move k
-  // sets the actuators to moves[k] (each in [-1, 1], mapped the same way).
+  // Continuous: action i in [-1, 1] is mapped onto actuator i's ctrlrange, or, with
+  // effector_velocity_axes, is the effector site's velocity along world axis i (0 x, 1 y, 2 z)
+  // in units of effector_velocity_max (m/s): the joints follow it kinematically through the
+  // site's Jacobian, as a velocity-controlled arm does. Discrete: move k sets the action to
+  // moves[k] (each in [-1, 1], mapped the same way).
   std::vector<std::string> actuators;
+  std::vector<int> effector_velocity_axes;
+  double effector_velocity_max = 0.0;
   std::vector<std::vector<double>> moves;
   std::vector<std::string> move_names;  // one per move, for teleop and messages
 
@@ -80,13 +85,19 @@ struct SceneSpec {
   SceneObjects objects;
   std::vector<SceneTask> tasks;
 
-  // Generic expert: operational-space PD on the effector, torque through the Jacobian.
+  // Generic expert: PD on the effector (its velocity, for effector_velocity actions; else
+  // torques through the Jacobian onto the actuators).
   double expert_kp = 10.0;
   double expert_kd = 1.0;
   double expert_noise = 0.0;     // Gaussian stddev on each action dimension
   double expert_damping = 1e-4;  // regularises J J^T near singular poses (m^2)
 
   bool discrete() const { return !moves.empty(); }
+  bool effectorVelocity() const { return !effector_velocity_axes.empty(); }
+  // Values per action (or per move): one per actuator or force axis.
+  int commandDim() const {
+    return static_cast<int>(effectorVelocity() ? effector_velocity_axes.size() : actuators.size());
+  }
   int numKinds() const;
   // "red box", "red", "box": the object kind k (shape-major: shape * colours + colour).
   std::string kindName(int kind) const;

@@ -151,7 +151,7 @@ TEST_F(TeleopTest, KeysDriveTheSimAndTheRecorderWritesTheDemo) {
   // The keys, chosen toward the middle of the world so that no wall stops the agent.
   std::vector<ssosil_msgs::Action> expected;
   if (env_ == "scene") {
-    // The reacher's default keys: right/left on action 0 (the shoulder).
+    // The reacher's default keys: right/left on action 0 (the fingertip's x velocity).
     sendKeys("right");
     ssosil_msgs::Action a;
     a.type = ssosil_msgs::Action::TYPE_CONTINUOUS;
@@ -202,9 +202,7 @@ TEST_F(TeleopTest, KeysDriveTheSimAndTheRecorderWritesTheDemo) {
   const double dy = end->agent_position.y - start->agent_position.y;
   if (env_ == "scene") {
     ASSERT_FALSE(start->joint_positions.empty());
-    EXPECT_GT(end->joint_positions[0] - start->joint_positions[0], 0.3)
-        << "the shoulder did not turn counter-clockwise";
-    EXPECT_GT(std::hypot(dx, dy), 0.05) << "the fingertip did not move";
+    EXPECT_GT(dx, 0.05) << "the fingertip did not go right";
   } else if (env_ == "pointmass") {
     const double sign = expected[0].continuous[0] > 0 ? 1.0 : -1.0;
     EXPECT_GT(sign * dx, 0.2) << "the agent did not go " << (sign > 0 ? "right" : "left");

@@ -47,15 +47,20 @@ class TempDir {
   std::string path_;
 };
 
-// The reacher's task file with its model given by absolute path, ready for edits.
-inline std::string reacherText() {
-  std::ifstream in(reacherScene());
+// A shipped task file (scenes/<stem>.yaml) with its model given by absolute path, ready for
+// edits.
+inline std::string sceneText(const std::string& stem, const std::string& model_file) {
+  std::ifstream in(std::string(SSOSIL_SIM_SOURCE_DIR) + "/scenes/" + stem + ".yaml");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string key = "model: ../models/reacher.xml";
+  const std::string key = "model: ../models/" + model_file;
   const std::size_t at = text.find(key);
-  if (at == std::string::npos) throw std::runtime_error("reacher.yaml has no model line");
-  return text.replace(at, key.size(), "model: " + reacherModel());
+  if (at == std::string::npos) throw std::runtime_error(stem + ".yaml has no model line");
+  return text.replace(at, key.size(),
+                      "model: " + std::string(SSOSIL_SIM_SOURCE_DIR) + "/models/" + model_file);
 }
+inline std::string reacherText() { return sceneText("reacher", "reacher.xml"); }
+// The pointmass as a scene file: its action maps onto actuators.
+inline std::string pointmassSceneText() { return sceneText("pointmass_scene", "point_mass.xml"); }
 
 // `text` with the first occurrence of `from` replaced by `to`; throws if absent.
 inline std::string replaced(std::string text, const std::string& from, const std::string& to) {

@@ -181,7 +181,7 @@ TEST(SceneEnv, RendersEachObjectInItsPaletteColourAtItsPlace) {
   }
 }
 
-TEST(SceneEnv, MapsActionsOntoTheActuatorsAndRejectsBadOnes) {
+TEST(SceneEnv, MovesTheEffectorAtTheCommandedVelocityAndRejectsBadActions) {
   MAKE_ENV_OR_SKIP(env, sceneConfig(test::reacherScene()));
   env->reset(0, 5);
   EXPECT_EQ(env->step(Action::makeContinuous(0.2f, -0.2f)), ActionCheck::Applied);
@@ -192,11 +192,30 @@ TEST(SceneEnv, MapsActionsOntoTheActuatorsAndRejectsBadOnes) {
   three.continuous = {0.0f, 0.0f, 0.0f};
   EXPECT_EQ(env->step(three), ActionCheck::Rejected);
   EXPECT_EQ(env->state().step, 2);
-  // +1 on the shoulder turns the arm counter-clockwise (seen from above).
+  // Away from singular poses the fingertip moves as commanded: 0.5 x 0.4 m/s for 0.05 s
+  // along -y, x and the joints' ranges kept.
   env->reset(0, 5);
-  const double before = env->state().joint_positions[0];
-  for (int i = 0; i < 3; ++i) env->step(Action::makeContinuous(1.0f, 0.0f));
-  EXPECT_GT(env->state().joint_positions[0], before + 0.05);
+  const Vec2 before = env->state().agent_position;
+  env->step(Action::makeContinuous(0.0f, -0.5f));
+  const Vec2 after = env->state().agent_position;
+  EXPECT_NEAR(after.x - before.x, 0.0, 1e-3);
+  EXPECT_NEAR(after.y - before.y, -0.01, 1e-3);
+  for (int i = 0; i < 50 && !env->done(); ++i) env->step(Action::makeContinuous(1.0f, 1.0f));
+  const double elbow = env->state().joint_positions[1];
+  EXPECT_GE(elbow, 0.1);
+  EXPECT_LE(elbow, 2.6);
+}
+
+TEST(SceneEnv, MapsActionsOntoTheActuators) {
+  TempDir dir;
+  const std::string file = dir.write("pm.yaml", test::pointmassSceneText());
+  MAKE_ENV_OR_SKIP(env, sceneConfig(file));
+  env->reset(0, 5);
+  const Vec2 before = env->state().agent_position;
+  for (int i = 0; i < 3; ++i)
+    EXPECT_EQ(env->step(Action::makeContinuous(1.0f, 0.0f)), ActionCheck::Applied);
+  EXPECT_GT(env->state().agent_position.x, before.x + 0.01);
+  EXPECT_EQ(env->step(Action::makeContinuous(0.0f, 2.0f)), ActionCheck::Clamped);
 }
 
 TEST(SceneEnv, GenericExpertSucceedsOnAtLeast99PercentOf200Episodes) {
@@ -284,10 +303,10 @@ TEST(SceneEnv, ModelProblemsNameTheFileAndTheItem) {
   e = errorOf(replaced(reacherText(), "effector: fingertip", "effector: thumb"));
   EXPECT_NE(e.find("effector: the model"), std::string::npos) << e;
   EXPECT_NE(e.find("no site 'thumb'"), std::string::npos) << e;
-  e = errorOf(
-      replaced(reacherText(), "actuators: [shoulder, elbow]", "actuators: [shoulder, wrist]"));
+  e = errorOf(replaced(test::pointmassSceneText(), "actuators: [force_x, force_y]",
+                       "actuators: [force_x, force_w]"));
   EXPECT_NE(e.find("action.actuators[1]"), std::string::npos) << e;
-  EXPECT_NE(e.find("no actuator 'wrist'"), std::string::npos) << e;
+  EXPECT_NE(e.find("no actuator 'force_w'"), std::string::npos) << e;
   e = errorOf(replaced(reacherText(), "bodies: [object_0, object_1, object_2]",
                        "bodies: [object_0, object_1, object_9]"));
   EXPECT_NE(e.find("objects.bodies[2]"), std::string::npos) << e;

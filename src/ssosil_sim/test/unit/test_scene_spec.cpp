@@ -39,7 +39,11 @@ TEST(SceneSpec, ReacherSaysWhatItsFileSays) {
   EXPECT_EQ(s.model_path, std::string(SSOSIL_SIM_SOURCE_DIR) + "/scenes/../models/reacher.xml");
   EXPECT_EQ(s.camera, "top");
   EXPECT_EQ(s.image_width, 64);
-  EXPECT_EQ(s.actuators, (std::vector<std::string>{"shoulder", "elbow"}));
+  EXPECT_TRUE(s.actuators.empty());
+  EXPECT_TRUE(s.effectorVelocity());
+  EXPECT_EQ(s.effector_velocity_axes, (std::vector<int>{0, 1}));
+  EXPECT_DOUBLE_EQ(s.effector_velocity_max, 0.4);
+  EXPECT_EQ(s.commandDim(), 2);
   EXPECT_FALSE(s.discrete());
   EXPECT_EQ(s.step_limit, 50);
   EXPECT_EQ(s.success_hold_steps, 10);
@@ -89,7 +93,7 @@ TEST(SceneSpec, AnObjectKindOutsideThePaletteIsNamed) {
 TEST(SceneSpec, BadValuesAreNamed) {
   EXPECT_NE(errorOf(replaced(reacherText(), "width: 64", "width: 8")).find("camera.width"),
             std::string::npos);
-  EXPECT_NE(errorOf(replaced(reacherText(), "elbow: [-2.5, 2.5]", "elbow: [2.5, -2.5]"))
+  EXPECT_NE(errorOf(replaced(reacherText(), "elbow: [0.3, 2.5]", "elbow: [2.5, 0.3]"))
                 .find("reset.joints.elbow: must be [lo, hi]"),
             std::string::npos);
   EXPECT_NE(errorOf(replaced(reacherText(), "hold_steps: 10", "hold_steps: 80"))
@@ -105,18 +109,41 @@ TEST(SceneSpec, BadValuesAreNamed) {
             std::string::npos);
 }
 
-TEST(SceneSpec, DiscreteMovesMatchTheActuators) {
-  const std::string moves =
-      "actuators: [shoulder, elbow]\n  moves:\n    - {name: stop, ctrl: [0, 0]}\n"
-      "    - {name: open, ctrl: [1, 0]}";
+TEST(SceneSpec, DiscreteMovesMatchTheActionDimensions) {
+  const std::string velocity = "effector_velocity: {axes: [x, y], max: 0.4}";
+  const std::string moves = velocity +
+                            "\n  moves:\n    - {name: stop, ctrl: [0, 0]}\n"
+                            "    - {name: right, ctrl: [1, 0]}";
   TempDir dir;
-  const SceneSpec s = loadSceneSpec(
-      dir.write("t.yaml", replaced(reacherText(), "actuators: [shoulder, elbow]", moves)));
+  const SceneSpec s = loadSceneSpec(dir.write("t.yaml", replaced(reacherText(), velocity, moves)));
   EXPECT_TRUE(s.discrete());
-  EXPECT_EQ(s.move_names, (std::vector<std::string>{"stop", "open"}));
-  const std::string e = errorOf(replaced(reacherText(), "actuators: [shoulder, elbow]",
-                                         replaced(moves, "ctrl: [1, 0]", "ctrl: [1]")));
+  EXPECT_EQ(s.move_names, (std::vector<std::string>{"stop", "right"}));
+  std::string e =
+      errorOf(replaced(reacherText(), velocity, replaced(moves, "ctrl: [1, 0]", "ctrl: [1]")));
+  EXPECT_NE(e.find("action.moves[1].ctrl: has 1 values for 2 velocity axes"), std::string::npos)
+      << e;
+  const std::string actuators = "actuators: [force_x, force_y]";
+  e = errorOf(replaced(test::pointmassSceneText(), actuators,
+                       actuators + "\n  moves:\n    - {name: stop, ctrl: [0, 0]}\n"
+                                   "    - {name: right, ctrl: [1]}"));
   EXPECT_NE(e.find("action.moves[1].ctrl: has 1 values for 2 actuators"), std::string::npos) << e;
+}
+
+TEST(SceneSpec, AnActionIsActuatorsOrAnEffectorVelocity) {
+  const std::string velocity = "effector_velocity: {axes: [x, y], max: 0.4}";
+  std::string e =
+      errorOf(replaced(reacherText(), velocity, velocity + "\n  actuators: [shoulder, elbow]"));
+  EXPECT_NE(e.find("action: needs exactly one of actuators and effector_velocity"),
+            std::string::npos)
+      << e;
+  e = errorOf(replaced(reacherText(), "axes: [x, y], max", "axes: [x, w], max"));
+  EXPECT_NE(e.find("action.effector_velocity.axes: 'w' is not x, y or z"), std::string::npos) << e;
+  e = errorOf(replaced(reacherText(), "axes: [x, y], max", "axes: [x, x], max"));
+  EXPECT_NE(e.find("'x' is named twice"), std::string::npos) << e;
+  e = errorOf(replaced(reacherText(), "max: 0.4}", "max: 0}"));
+  EXPECT_NE(e.find("action.effector_velocity.max: must be > 0"), std::string::npos) << e;
+  e = errorOf(replaced(reacherText(), "max: 0.4}", "max: 0.4, gain: 2}"));
+  EXPECT_NE(e.find("gain"), std::string::npos) << e;
 }
 
 TEST(SceneSpec, MissingOrBrokenFilesAreNamed) {
