@@ -136,8 +136,8 @@ def dataset_dirs(p, items, protocol):
     for item in items:
         env, sep, d = item.partition("=")
         if not sep or env not in protocol.envs or not d:
-            p.error("--dataset-dir takes ENV=DIR with ENV %s, got '%s'" % (
-                " or ".join(protocol.envs), item))
+            p.error("--dataset-dir takes ENV=DIR with ENV one of %s, got '%s'" % (
+                ", ".join(protocol.envs), item))
         out[env] = d
     return out
 

@@ -152,10 +152,10 @@ class Datasets:
         log_dir = parts + ".logs"
         log = os.path.join(log_dir, "tasks_%02d-%02d.log" % (a, b))
         ns, ros = self.commands.ros_env(log_dir)
-        cmd = ["roslaunch", "ssosil", "collect.launch", "env:=" + env,
-               "episodes_per_task:=%d" % n, "tasks:=" + ",".join(map(str, range(a, b + 1))),
-               "seed:=%d" % (self.protocol.collection_seed + a * n), "out:=" + cdir,
-               "ns:=" + ns]
+        cmd = (["roslaunch", "ssosil", "collect.launch"] + self.protocol.launch_env(env) +
+               ["episodes_per_task:=%d" % n, "tasks:=" + ",".join(map(str, range(a, b + 1))),
+                "seed:=%d" % (self.protocol.collection_seed + a * n), "out:=" + cdir,
+                "ns:=" + ns])
         say("%-9s collect   tasks %d-%d of %d (%d demos each) running -> %s" % (
             env, a, b, self.protocol.num_tasks[env], n, log))
         t0 = time.monotonic()

@@ -28,8 +28,10 @@ class Run:
         # None: the env's held_out tasks; else the index of one of its folds.
         self.fold = fold
         self.train_tasks, self.held_out = fold_tasks(protocol, env, fold)
-        self.config = os.path.join(protocol.config_dir,
-                                   protocol.scales[scale]["config"].format(env=env))
+        # A scene env trains with the scene config, told the env's name.
+        scene = env in protocol.scenes
+        self.config = os.path.join(protocol.config_dir, protocol.scales[scale]["config"].format(
+            env="scene" if scene else env))
         # None: the config's steps. A variant with a steps factor trains that many times the
         # scale's (or --steps') steps; its name gives the steps asked for.
         self.steps = steps
@@ -47,7 +49,7 @@ class Run:
         self.na = {}  # method -> why it does not apply
         self.iterative = False
         self.iterative_rounds = 0
-        self.overrides = list(protocol.variants[variant])
+        self.overrides = (["env=" + env] if scene else []) + list(protocol.variants[variant])
         self._method_order = protocol.method_order
         self._variant_rank = protocol.variant_order.index(variant)
 

@@ -4,7 +4,7 @@ scales, subsets. Every name a subset or a method uses is checked when the file i
 import collections
 import os
 
-from .files import load_yaml
+from .files import REPO, load_yaml
 
 DEFAULT_PATH = os.path.join(os.path.dirname(os.path.abspath(__file__)), "protocol.yaml")
 
@@ -31,6 +31,29 @@ def same_fraction(a, b):
 def round_of(phase):
     """teacher -> 0, student_<r> -> r."""
     return 0 if phase == "teacher" else int(phase.split("_")[1])
+
+
+def scene_task_names(path):
+    """The task names of a scene's task file (repository-relative), in the file's order: the
+    sim's task ids."""
+    full = os.path.join(REPO, path)
+    if not os.path.isfile(full):
+        raise ProtocolError("scene task file %s does not exist" % path)
+    spec = load_yaml(full) or {}
+    names = [t.get("name") for t in spec.get("tasks") or [] if isinstance(t, dict)]
+    if not names or not all(isinstance(n, str) for n in names):
+        raise ProtocolError("%s: no named tasks" % path)
+    return names
+
+
+def task_id(env, task, names):
+    """A task given by id or, for a scene env, by name."""
+    if isinstance(task, int):
+        return task
+    if task in names:
+        return names.index(task)
+    raise ProtocolError("%s has no task '%s'%s" % (
+        env, task, " (tasks: %s)" % ", ".join(names) if names else ""))
 
 
 def _known(what, name, known):
@@ -81,17 +104,32 @@ class Protocol:
         except ProtocolError as e:
             raise ProtocolError("%s: %s" % (path, e))
 
+    def launch_env(self, env):
+        """The launch arguments that name env: a scene env's also give its task file."""
+        if env not in self.scenes:
+            return ["env:=" + env]
+        return ["env:=" + env, "scene:=" + os.path.join(REPO, self.scenes[env])]
+
     def _read(self, d):
         self.config_dir = d["config_dir"]
         self.envs = list(d["envs"])
-        self.num_tasks = {e: int(v["tasks"]) for e, v in d["envs"].items()}
-        self.held_out = {e: [int(t) for t in v.get("held_out") or []]
-                         for e, v in d["envs"].items()}
+        # Scene envs: the task file the sim runs (repository-relative); their tasks are the
+        # file's, in its order, and may be named in held_out and folds.
+        self.scenes = {e: v["scene"] for e, v in d["envs"].items() if v.get("scene")}
+        task_names = {e: scene_task_names(path) for e, path in self.scenes.items()}
+        self.num_tasks = {e: len(task_names[e]) if e in task_names else int(v["tasks"])
+                          for e, v in d["envs"].items()}
+
+        def ids(env, tasks):
+            return [task_id(env, t, task_names.get(env, [])) for t in tasks or []]
+
+        self.held_out = {e: ids(e, v.get("held_out")) for e, v in d["envs"].items()}
         for env, tasks in self.held_out.items():
             if any(not 0 <= t < self.num_tasks[env] for t in tasks):
                 raise ProtocolError("%s: held-out tasks %s are not all in 0-%d" % (
                     env, tasks, self.num_tasks[env] - 1))
-        self.folds = {e: check_folds(e, self.num_tasks[e], v.get("folds") or [])
+        self.folds = {e: check_folds(e, self.num_tasks[e],
+                                     [ids(e, f) for f in v.get("folds") or []])
                       for e, v in d["envs"].items()}
         coll = d["collection"]
         self.collection_seed = int(coll["seed"])

@@ -21,6 +21,11 @@ envs:
     held_out: [5, 11, 18, 24]
     # Disjoint held-out sets of 4 pairs; the first is held_out.
     folds: [[5, 11, 18, 24], [2, 9, 16, 27], [0, 13, 21, 28]]
+  reacher:
+    # A scene env: the sim runs this task file, whose tasks (12 objects to reach) are the
+    # env's, named here by their names.
+    scene: src/ssosil_sim/scenes/reacher.yaml
+    held_out: [reach_blue_disc, reach_yellow_bar]
 
 collection:
   # Episode seeds are seed, seed + 1, ... over the tasks in order.
@@ -100,19 +105,19 @@ scales:
     doc: >-
       CPU-scaled configs (config/<env>.yaml, their steps); pointmass 800 demos per task (the
       paper's 8000), pinpad 100 per task; k 10
-    episodes: {pointmass: 800, pinpad: 100}
+    episodes: {pointmass: 800, pinpad: 100, reacher: 800}
     config: "{env}.yaml"
     steps: null
     k: 10
   paper:
     doc: the paper's hyper-parameters (config/<env>_paper.yaml); datasets as cpu
-    episodes: {pointmass: 800, pinpad: 100}
+    episodes: {pointmass: 800, pinpad: 100, reacher: 800}
     config: "{env}_paper.yaml"
     steps: null
     k: 10
   tiny:
     doc: "smoke test: 4 demos per task, 20 training steps, k 3"
-    episodes: {pointmass: 4, pinpad: 4}
+    episodes: {pointmass: 4, pinpad: 4, reacher: 4}
     config: "{env}.yaml"
     steps: 20
     k: 3
@@ -200,6 +205,16 @@ subsets:
       pinpad:
         fractions: [1.0, 0.3, 0.1, 0.05]
         methods: [+Contrastive, +Contrastive+Relabel, +Contrastive+Self-pairs, Oracle]
+    seeds: [0, 1, 2]
+    trials: 100
+  reacher-cpu:
+    doc: >-
+      the reacher scene: 100 % +Contrastive and the oracle, 15 % +Contrastive and the
+      few-label recipe (+Contrastive+Aug+Relabel (tuned)), seeds 0-2, 100 trials
+    envs:
+      reacher:
+        fractions: [1.0, 0.15]
+        methods: [+Contrastive, +Contrastive+Aug+Relabel (tuned), Oracle]
     seeds: [0, 1, 2]
     trials: 100
   folds:

@@ -179,10 +179,10 @@ class Reproducer:
     # --- evaluations ---------------------------------------------------------------------
 
     def eval_command(self, run, phase, dataset, labels, trials, edir, ns):
-        cmd = ["roslaunch", "ssosil", "eval.launch", "env:=" + run.env,
-               "checkpoint:=" + os.path.join(self.run_dir(run), "pipeline", phase),
-               "dataset:=" + dataset, "labels:=" + labels, "trials:=%d" % trials,
-               "seeds:=%d" % run.seed, "out:=" + edir, "ns:=" + ns]
+        cmd = (["roslaunch", "ssosil", "eval.launch"] + self.protocol.launch_env(run.env) +
+               ["checkpoint:=" + os.path.join(self.run_dir(run), "pipeline", phase),
+                "dataset:=" + dataset, "labels:=" + labels, "trials:=%d" % trials,
+                "seeds:=%d" % run.seed, "out:=" + edir, "ns:=" + ns])
         if self.args.episode_timeout:
             cmd.append("episode_timeout:=%g" % self.args.episode_timeout)
         return cmd

@@ -43,6 +43,23 @@ class PlanTest(unittest.TestCase):
         self.assertEqual(f15.config, "src/ssosil_learning/config/pointmass.yaml")
         self.assertEqual(counts(plan), (8, 10))
 
+    def test_reacher_subset(self):
+        plan, seeds, trials = plan_of("--subset", "reacher-cpu", "--seeds", "0")
+        self.assertEqual(list(plan), ["reacher"])
+        runs = plan["reacher"]
+        self.assertEqual(list(runs), ["cpu_f100_contrastive_seed0", "cpu_f100_aug_seed0",
+                                      "cpu_f100_oracle_seed0", "cpu_f15_contrastive_k10_seed0",
+                                      "cpu_f15_aug_k10_seed0", "cpu_f15_oracle_seed0"])
+        # The scene config, told the env's name; the held-out tasks are the file's ids.
+        f15 = runs["cpu_f15_aug_k10_seed0"]
+        self.assertEqual(f15.config, "src/ssosil_learning/config/scene.yaml")
+        self.assertEqual(f15.overrides[0], "env=reacher")
+        self.assertEqual(f15.held_out, [6, 11])
+        self.assertEqual(f15.methods, {"+Contrastive+Aug+Relabel (tuned)": "student_1"})
+        self.assertEqual(runs["cpu_f100_oracle_seed0"].methods, {"Oracle": "teacher"})
+        # No method of the aug variant is fully labelled: its 100 % run trains nothing.
+        self.assertFalse(runs["cpu_f100_aug_seed0"].active)
+
     def test_folds_subset(self):
         plan, seeds, _ = plan_of("--subset", "folds", "--seeds", "0")
         pm = plan["pointmass"]

@@ -15,7 +15,7 @@ from repro.cli import parse_args
 from repro.protocol import ProtocolError
 
 SUBSETS = ["cpu", "pointmass-cpu", "pinpad-cpu", "imitation-cpu", "paper-aug-cpu",
-           "same-steps-cpu", "full", "folds", "folds-few", "iterative", "tiny"]
+           "same-steps-cpu", "full", "reacher-cpu", "folds", "folds-few", "iterative", "tiny"]
 METHODS = ["Imitation", "+Contrastive", "+Contrastive (2x steps)", "+Contrastive+Aug",
            "+Contrastive+Aug (tuned)", "+Contrastive+Relabel", "+Contrastive+Aug+Relabel",
            "+Contrastive+Aug+Relabel (tuned)", "+Contrastive+Self-pairs", "Oracle"]
@@ -32,9 +32,12 @@ class LoadTest(unittest.TestCase):
 
     def test_contents(self):
         p = self.p
-        self.assertEqual(p.envs, ["pointmass", "pinpad"])
-        self.assertEqual(p.num_tasks, {"pointmass": 10, "pinpad": 30})
-        self.assertEqual(p.held_out, {"pointmass": [9], "pinpad": [5, 11, 18, 24]})
+        self.assertEqual(p.envs, ["pointmass", "pinpad", "reacher"])
+        # The reacher's tasks are its scene file's; its held-out tasks are named there.
+        self.assertEqual(p.num_tasks, {"pointmass": 10, "pinpad": 30, "reacher": 12})
+        self.assertEqual(p.held_out, {"pointmass": [9], "pinpad": [5, 11, 18, 24],
+                                      "reacher": [6, 11]})
+        self.assertEqual(p.scenes, {"reacher": "src/ssosil_sim/scenes/reacher.yaml"})
         self.assertEqual(list(p.subsets), SUBSETS)
         self.assertEqual(p.method_order, METHODS)
         self.assertEqual(list(p.scales), ["cpu", "paper", "tiny"])
@@ -56,7 +59,7 @@ class LoadTest(unittest.TestCase):
         self.assertEqual((p.collection_seed, p.collect_chunks, p.default_k), (0, 10, 10))
         self.assertEqual(p.known_datasets,
                          {("pointmass", 800, 0): ["/tmp/ssosil_collection_bench"]})
-        self.assertEqual(p.scale("tiny")["episodes"], {"pointmass": 4, "pinpad": 4})
+        self.assertEqual(p.scale("tiny")["episodes"], {"pointmass": 4, "pinpad": 4, "reacher": 4})
         self.assertEqual(p.scale("paper")["config"], "{env}_paper.yaml")
         self.assertIsNone(p.scale("cpu")["steps"])
 
@@ -110,7 +113,7 @@ class BadFileTest(unittest.TestCase):
     def test_subset_with_unknown_env(self):
         def change(d):
             d["subsets"]["tiny"]["envs"]["maze"] = {"fractions": [1.0], "methods": []}
-        self.assertIn("unknown env 'maze' (known: pointmass, pinpad)", self.load_changed(change))
+        self.assertIn("unknown env 'maze' (known: pointmass, pinpad, reacher)", self.load_changed(change))
 
     def test_method_with_unknown_variant(self):
         def change(d):
@@ -160,6 +163,25 @@ class BadFileTest(unittest.TestCase):
         self.assertIn("a subset asks for pinpad's folds, but pinpad has none",
                       self.load_changed(no_folds))
 
+    def test_scene_task_names(self):
+        def unknown_name(d):
+            d["envs"]["reacher"]["held_out"] = ["reach_purple_box"]
+        msg = self.load_changed(unknown_name)
+        self.assertIn("reacher has no task 'reach_purple_box' (tasks: reach_red_box,", msg)
+
+        def missing_file(d):
+            d["envs"]["reacher"]["scene"] = "src/ssosil_sim/scenes/nowhere.yaml"
+        self.assertIn("scene task file src/ssosil_sim/scenes/nowhere.yaml does not exist",
+                      self.load_changed(missing_file))
+
+    def test_scene_launch_arguments(self):
+        p = protocol.load()
+        self.assertEqual(p.launch_env("pointmass"), ["env:=pointmass"])
+        env, scene = p.launch_env("reacher")
+        self.assertEqual(env, "env:=reacher")
+        self.assertTrue(scene.startswith("scene:=/"))
+        self.assertTrue(os.path.isfile(scene[len("scene:="):]))
+
     def test_missing_entry(self):
         def change(d):
             del d["default_k"]
@@ -195,9 +217,9 @@ class CommandLineTest(unittest.TestCase):
                       self.refused("--methods", "+Contrastive,+Magic"))
 
     def test_unknown_env_and_dataset_dir(self):
-        self.assertIn("--env: unknown env 'maze' (pointmass, pinpad)",
+        self.assertIn("--env: unknown env 'maze' (pointmass, pinpad, reacher)",
                       self.refused("--env", "maze"))
-        self.assertIn("ENV pointmass or pinpad, got 'maze=/x'",
+        self.assertIn("ENV one of pointmass, pinpad, reacher, got 'maze=/x'",
                       self.refused("--dataset-dir", "maze=/x"))
 
     def test_fraction_not_in_subset(self):

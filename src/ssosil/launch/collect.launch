@@ -5,7 +5,7 @@
        With workers:=N, N sim/expert/recorder groups (namespaces ns/worker_0 ... ns/worker_N-1)
        share the episodes and write into the one `out` and its index.csv; the bags are
        byte-identical to those of one worker (a bag depends only on its task and seed). -->
-  <arg name="env" default="pointmass" doc="environment: pointmass, pinpad or scene"/>
+  <arg name="env" default="pointmass" doc="environment: pointmass, pinpad or scene (scene:=FILE alone is enough)"/>
   <arg name="scene" default="" doc="env scene: the task file; the generic expert drives its effector to each task's goal"/>
   <arg name="episodes_per_task" default="2" doc="demos recorded per task (>= 1)"/>
   <arg name="tasks" default="all" doc="'all' or a comma list of task ids"/>

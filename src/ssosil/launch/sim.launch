@@ -1,7 +1,7 @@
 <launch>
   <!-- One benchmark environment. Interactive use: mode:=free_running; evaluation and
        collection use lockstep (the sim steps when the action for its observation arrives). -->
-  <arg name="env" default="pointmass" doc="environment: pointmass, pinpad or scene (a scene file of your own, see scene)"/>
+  <arg name="env" default="pointmass" doc="environment: pointmass, pinpad or scene (a scene file of your own: scene:=FILE alone is enough)"/>
   <arg name="scene" default="" doc="env scene: the task file (YAML naming an MJCF model, camera, actions, objects and tasks); it sets the image size, step limit and success rule"/>
   <arg name="mode" default="lockstep" doc="lockstep or free_running"/>
   <arg name="rate" default="10" doc="steps per second in free_running mode"/>
@@ -23,7 +23,7 @@
       <env name="LP_NUM_THREADS" value="0"/>
       <remap from="image" to="$(arg image_topic)"/>
       <rosparam file="$(find ssosil_sim)/config/sim.yaml" command="load"/>
-      <param name="env" value="$(arg env)"/>
+      <param name="env" value="$(eval 'scene' if arg('scene') else arg('env'))"/>
       <param name="scene" value="$(arg scene)"/>
       <param name="mode" value="$(arg mode)"/>
       <param name="rate" value="$(arg rate)"/>

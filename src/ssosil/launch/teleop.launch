@@ -4,7 +4,7 @@
        Pointmass: arrows or WASD push (the sim waits for the first key), space lets go;
        pinpad: one cell per key press, space waits a step. r starts a new episode (the next
        seed), q quits. With record:=true every finished episode becomes a demo bag in `out`. -->
-  <arg name="env" default="pointmass" doc="environment: pointmass, pinpad or scene"/>
+  <arg name="env" default="pointmass" doc="environment: pointmass, pinpad or scene (scene:=FILE alone is enough)"/>
   <arg name="scene" default="" doc="env scene: the task file (its teleop entry maps the keys)"/>
   <arg name="task" default="0" doc="task of every episode"/>
   <arg name="seed" default="0" doc="seed of the first episode; r starts the next with seed+1, ..."/>
@@ -29,7 +29,7 @@
     <arg name="success_hold_steps" value="$(arg success_hold_steps)"/>
   </include>
   <node pkg="ssosil_sim" type="teleop_node" name="teleop_node" output="screen" required="true">
-    <param name="env" value="$(arg env)"/>
+    <param name="env" value="$(eval 'scene' if arg('scene') else arg('env'))"/>
     <param name="scene" value="$(arg scene)"/>
     <param name="sim_ns" value="$(arg ns)"/>
     <param name="key_source" value="$(arg key_source)"/>

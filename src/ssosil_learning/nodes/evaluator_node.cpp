@@ -10,6 +10,7 @@
 // answering observation_seq = status.step with the observation's stamp).
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <filesystem>
 #include <iostream>
@@ -41,19 +42,32 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Pointmass states carry [target, distractor]; others are left out.
 // Pointmass: agent, target and distractor. A scene: the effector, the current goal and the
-// object after the first (a single-goal task's first object is its goal). Pinpad: none.
+// nearest other object. Pinpad: none.
 void notePositions(TrialResult& r, const ssosil_msgs::SimState& s) {
   if (s.env == "pinpad" || s.object_positions.size() < 2) return;
-  const bool scene = s.env != "pointmass";
   PointmassPositions p;
   p.agent_x = s.agent_position.x;
   p.agent_y = s.agent_position.y;
-  p.target_x = scene ? s.goal_position.x : s.object_positions[0].x;
-  p.target_y = scene ? s.goal_position.y : s.object_positions[0].y;
-  p.distractor_x = s.object_positions[1].x;
-  p.distractor_y = s.object_positions[1].y;
+  if (s.env == "pointmass") {
+    p.target_x = s.object_positions[0].x;
+    p.target_y = s.object_positions[0].y;
+    p.distractor_x = s.object_positions[1].x;
+    p.distractor_y = s.object_positions[1].y;
+  } else {
+    p.target_x = s.goal_position.x;
+    p.target_y = s.goal_position.y;
+    double nearest = INFINITY;
+    for (const auto& o : s.object_positions) {
+      if (std::hypot(o.x - p.target_x, o.y - p.target_y) < 1e-6) continue;  // the goal
+      const double d = std::hypot(o.x - p.agent_x, o.y - p.agent_y);
+      if (d >= nearest) continue;
+      nearest = d;
+      p.distractor_x = o.x;
+      p.distractor_y = o.y;
+    }
+    if (!std::isfinite(nearest)) return;
+  }
   notePositions(r, p);
 }
 

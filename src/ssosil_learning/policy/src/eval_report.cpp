@@ -92,7 +92,8 @@ std::string failedEpisodesText(const EvalReport& r) {
     }
     if (failed == 0) continue;
     if (!any)
-      os << "\nWhere failed episodes ended (pointmass; distances in m from the sim's state):\n\n"
+      os << "\nWhere failed episodes ended (distances in m from the sim's state; nearer the "
+            "distractor: nearer another object than the target):\n\n"
             "| group | failed | ended nearer the distractor | median final distance to target | "
             "median closest approach to target |\n|---|---|---|---|---|\n";
     any = true;
