@@ -29,7 +29,6 @@ add_library(ssosil_sim
   src/scene_env.cpp
   src/detail/camera_renderer.cpp
   src/detail/scene_model.cpp
-  src/detail/scene_ik.cpp
   src/success_hold.cpp
   src/dart_noise.cpp
   src/pin_pad_env.cpp

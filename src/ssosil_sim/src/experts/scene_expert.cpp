@@ -7,7 +7,6 @@
 #include <random>
 #include <vector>
 
-#include "detail/scene_ik.h"
 #include "detail/scene_model.h"
 #include "detail/seeded_random.h"
 
@@ -17,11 +16,7 @@ namespace {
 
 class SceneExpert : public Expert {
  public:
-  explicit SceneExpert(const SceneSpec& spec)
-      : spec_(spec),
-        scene_(spec),
-        ik_(scene_.model.get(), scene_.effector, spec.success_axes),
-        rng_(0) {
+  explicit SceneExpert(const SceneSpec& spec) : spec_(spec), scene_(spec), rng_(0) {
     data_.reset(mj_makeData(scene_.model.get()));
     jacobian_.assign(3 * scene_.model->nv, 0.0);
     // Only the axes the success rule measures: the others are left free.
@@ -29,10 +24,7 @@ class SceneExpert : public Expert {
       if (spec_.success_axes[r]) axes_.push_back(r);
   }
 
-  void reset(std::uint32_t seed) override {
-    rng_.seed(seed);
-    has_pose_ = false;
-  }
+  void reset(std::uint32_t seed) override { rng_.seed(seed); }
 
   Action act(const EnvState& state) override {
     const std::vector<double> command = continuousCommand(state);
@@ -81,25 +73,17 @@ class SceneExpert : public Expert {
                            state.goal_position.z - p.z};
     const int nv = m->nv;
     if (spec_.effectorVelocity()) {
-      // The action is the effector's velocity: J (q* - q) towards the goal's pose q*, so the
-      // joints move straight to it (round what a straight line of the effector would hit, an
-      // arm's own base); near the goal it is the error itself.
-      const std::vector<double> step = jointStep(state);
+      // The action is the effector's velocity: PD on the error along each velocity axis,
+      // scaled as a whole into [-1, 1] so that the effector keeps its straight line.
       double largest = 1.0;
       for (std::size_t i = 0; i < dims; ++i) {
         const int axis = spec_.effector_velocity_axes[i];
         const mjtNum* row = jacobian_.data() + axis * nv;
         double v = 0.0;
-        double e = err[axis];
-        if (!step.empty()) {
-          e = 0.0;
-          for (int c = 0; c < nv; ++c) e += row[c] * step[c];
-        }
         for (int c = 0; c < nv; ++c) v += row[c] * d->qvel[c];
-        out[i] = spec_.expert_kp * e - spec_.expert_kd * v;
+        out[i] = spec_.expert_kp * err[axis] - spec_.expert_kd * v;
         largest = std::max(largest, std::fabs(out[i]));
       }
-      // Scaled as a whole into [-1, 1], so the joints keep their direction.
       for (std::size_t i = 0; i < dims; ++i)
         out[i] = std::clamp(out[i] / largest + noise[i], -1.0, 1.0);
       return out;
@@ -143,25 +127,8 @@ class SceneExpert : public Expert {
     return out;
   }
 
-  // q* - q towards the goal's pose, found once per goal and episode; empty where the
-  // inverse kinematics has no answer.
-  std::vector<double> jointStep(const EnvState& state) {
-    const Vec3 goal = state.goal_position;
-    if (!has_pose_ || goal.x != pose_goal_.x || goal.y != pose_goal_.y || goal.z != pose_goal_.z) {
-      has_pose_ = true;
-      pose_goal_ = goal;
-      if (!ik_.solve(state.joint_positions, goal, pose_)) pose_.clear();
-    }
-    if (pose_.empty()) return {};
-    return ik_.difference(pose_, state.joint_positions);
-  }
-
   SceneSpec spec_;
   detail::SceneModel scene_;
-  detail::SiteIk ik_;
-  bool has_pose_ = false;
-  Vec3 pose_goal_;
-  std::vector<double> pose_;
   detail::DataPtr data_;
   std::vector<mjtNum> jacobian_;
   std::vector<int> axes_;  // the success rule's axes (0 x, 1 y, 2 z)
