@@ -104,14 +104,15 @@ scales:
   cpu:
     doc: >-
       CPU-scaled configs (config/<env>.yaml, their steps); pointmass 800 demos per task (the
-      paper's 8000), pinpad 100 per task; k 10
-    episodes: {pointmass: 800, pinpad: 100, reacher: 800}
+      paper's 8000), pinpad 100 per task, reacher 400 per task (800 did no better at seed
+      0); k 10
+    episodes: {pointmass: 800, pinpad: 100, reacher: 400}
     config: "{env}.yaml"
     steps: null
     k: 10
   paper:
     doc: the paper's hyper-parameters (config/<env>_paper.yaml); datasets as cpu
-    episodes: {pointmass: 800, pinpad: 100, reacher: 800}
+    episodes: {pointmass: 800, pinpad: 100, reacher: 400}
     config: "{env}_paper.yaml"
     steps: null
     k: 10
@@ -210,7 +211,8 @@ subsets:
   reacher-cpu:
     doc: >-
       the reacher scene: 100 % +Contrastive and the oracle, 15 % +Contrastive and the
-      few-label recipe (+Contrastive+Aug+Relabel (tuned)), seeds 0-2, 100 trials
+      few-label recipe (+Contrastive+Aug+Relabel (tuned)), 400 demos per task, seeds 0-2,
+      100 trials
     envs:
       reacher:
         fractions: [1.0, 0.15]

@@ -1,6 +1,13 @@
 # Teacher of a scene env (a task file of ssosil_sim, e.g. scenes/reacher.yaml): the pointmass
-# recipe (config/pointmass.yaml says why each setting is what it is). `env` is the scene
-# file's name: train.launch env:=NAME sets it, the train tool takes --set env=NAME.
+# recipe (config/pointmass.yaml says why each setting is what it is), except:
+# - The demo encoder has a CNN of its own (model.shared_frame_encoder: false). On the reacher
+#   (400 demos per task, 100 % labels, 8000 steps, seed 0, 100 closed-loop trials) a shared
+#   CNN imitated its demos 2-3x worse (action MSE 0.029 vs 0.011: the InfoNCE phase pulls
+#   the shared features away from the policy's) and succeeded in 54 % of training-task
+#   trials vs 76 % (the oracle, told the task: 77 %). Watch its InfoNCE loss: on the
+#   pointmass one seed in three never left chance with a CNN of its own.
+# `env` is the scene file's name: train.launch env:=NAME sets it, the train tool takes
+# --set env=NAME.
 #
 # Variants: as for the pointmass (Imitation, +Contrastive+Aug, Oracle).
 env: scene
@@ -28,7 +35,7 @@ model:
   hidden: 128
   film_blocks: 3
   conv_film: true
-  shared_frame_encoder: true      # see the list above
+  shared_frame_encoder: false     # see the list above
   input_scale: 4.0                # centred pixels x 4 (see the list above)
   film_zero_init: true            # FiLM starts at the identity (see the list above)
   conditioning: demo

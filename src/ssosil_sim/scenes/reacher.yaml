@@ -18,8 +18,8 @@ reset:
   effector_gap: 0.1             # the fingertip starts this far from every object
 objects:
   bodies: [object_0, object_1, object_2]
-  position: {radius: [0.09, 0.2], angle: [-3.14159, 3.14159]}
-  gap: 0.11                     # centre to centre
+  position: {radius: [0.1, 0.18], angle: [-3.14159, 3.14159]}
+  gap: 0.14                     # centre to centre
   shapes: {box: _box, disc: _disc, bar: _bar}  # geom <body><suffix>
   colours:
     red: [0.90, 0.10, 0.10, 1]

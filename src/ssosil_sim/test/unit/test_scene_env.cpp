@@ -120,15 +120,15 @@ TEST(SceneEnv, ObjectsLieWhereTheFileSaysAndShowDistinctKinds) {
     EXPECT_EQ(std::set<int>(s.object_ids.begin(), s.object_ids.end()).size(), 3u);
     for (std::size_t i = 0; i < 3; ++i) {
       const double r = std::hypot(s.object_positions[i].x, s.object_positions[i].y);
-      EXPECT_GE(r, 0.09 - 1e-12);
-      EXPECT_LE(r, 0.2 + 1e-12);
+      EXPECT_GE(r, spec.objects.radius.lo - 1e-12);
+      EXPECT_LE(r, spec.objects.radius.hi + 1e-12);
       for (std::size_t j = i + 1; j < 3; ++j)
         EXPECT_GE(std::hypot(s.object_positions[i].x - s.object_positions[j].x,
                              s.object_positions[i].y - s.object_positions[j].y),
-                  0.11);
+                  spec.objects.gap);
       EXPECT_GE(std::hypot(s.agent_position.x - s.object_positions[i].x,
                            s.agent_position.y - s.object_positions[i].y),
-                0.1);
+                spec.effector_gap);
     }
     EXPECT_EQ(s.goal_position.x, s.object_positions[0].x);
     EXPECT_EQ(s.goal_position.y, s.object_positions[0].y);
@@ -158,8 +158,8 @@ TEST(SceneEnv, RendersEachObjectInItsPaletteColourAtItsPlace) {
     for (std::size_t i = 0; i < 3; ++i) {
       const int colour = spec.kindColour(s.object_ids[i]);
       shown.insert(colour);
-      // Camera: at 0.78 m, 45 degrees: the top faces (z 0.008) span +-0.3198 m.
-      const double half = (0.78 - 0.008) * std::tan(22.5 * M_PI / 180.0);
+      // Camera: at 0.6 m, 45 degrees: the top faces (z 0.008) span +-0.2452 m.
+      const double half = (0.6 - 0.008) * std::tan(22.5 * M_PI / 180.0);
       const int col = static_cast<int>((s.object_positions[i].x / half + 1.0) * 0.5 * 64);
       const int row = static_cast<int>((1.0 - s.object_positions[i].y / half) * 0.5 * 64);
       // The object's colour is found next to its centre (the arm may cross the centre).
@@ -330,12 +330,12 @@ TEST(SceneEnv, AModelMuJoCoRefusesGivesItsMessageAndTheFile) {
 
 TEST(SceneEnv, TooFewKindsForTheOtherObjects) {
   const std::string e = errorOf(replaced(
-      reacherText(), "gap: 0.11", "gap: 0.11\n  distractors_differ_in: [colour, shape]\n  "));
+      reacherText(), "gap: 0.14", "gap: 0.14\n  distractors_differ_in: [colour, shape]\n  "));
   // Red box: the objects that differ in colour and shape are 3 colours x 2 shapes: enough.
   EXPECT_EQ(e, "");
   const std::string few = replaced(
       replaced(reacherText(), "shapes: {box: _box, disc: _disc, bar: _bar}", "shapes: {box: _box}"),
-      "gap: 0.11", "gap: 0.11\n  distractors_differ_in: [colour]");
+      "gap: 0.14", "gap: 0.14\n  distractors_differ_in: [colour]");
   // One shape, four colours, three objects: fine; two more objects than kinds is not.
   std::string text = replaced(few, "    yellow: [0.95, 0.90, 0.10, 1]\n", "");
   text = replaced(text, "    blue: [0.15, 0.25, 0.95, 1]\n", "");

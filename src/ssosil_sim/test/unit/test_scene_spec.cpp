@@ -49,6 +49,10 @@ TEST(SceneSpec, ReacherSaysWhatItsFileSays) {
   EXPECT_EQ(s.success_hold_steps, 10);
   EXPECT_TRUE(s.success_axes[0] && s.success_axes[1] && !s.success_axes[2]);
   EXPECT_TRUE(s.objects.polar);
+  EXPECT_DOUBLE_EQ(s.objects.radius.lo, 0.1);
+  EXPECT_DOUBLE_EQ(s.objects.radius.hi, 0.18);
+  EXPECT_DOUBLE_EQ(s.objects.gap, 0.14);
+  EXPECT_DOUBLE_EQ(s.effector_gap, 0.1);
   EXPECT_EQ(s.objects.bodies.size(), 3u);
   ASSERT_EQ(s.numKinds(), 12);
   EXPECT_EQ(s.kindName(0), "red box");
