@@ -62,7 +62,8 @@ std::string makeCheckpoint(ExperimentConfig config, const DemoDataset& demo,
       actions.insert(actions.end(), demo.action(0, t), demo.action(0, t) + demo.actionDim());
     labels.labelled.push_back({ep.file, 0});
   }
-  for (int t = 1; t < numTasksForEnv(demo.env()); ++t) labels.held_out_tasks.push_back(t);
+  // A built-in env's other tasks are held out; a scene's demo is its dataset's only task.
+  for (int t = 1; t < builtInNumTasks(demo.env()); ++t) labels.held_out_tasks.push_back(t);
   auto ds = std::make_shared<DemoDataset>(
       DemoDataset::fromMemory(demo.env(), demo.imageWidth(), demo.imageHeight(), demo.actionDim(),
                               demo.discreteActions(), eps, frames, actions));
