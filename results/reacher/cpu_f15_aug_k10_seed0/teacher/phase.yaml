@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/reacherproto2/reacher/cpu_f15_aug_k10_seed0/pipeline/teacher/ckpt_008000
+config: /work/reacherproto2/reacher/cpu_f15_aug_k10_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/reacherproto2/reacher/demos_400pt_seed0
+dataset_fingerprint: 91de05c854d0a643
+labels_file: /work/reacherproto2/reacher/labels/79cb48ca87a4_f15_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9191666666666667
+  10: 0.897812500000008
+  50: 0.879125000000011
+  100: 0.869122916666664
+  200: 0.8576906249999943
+validation_tr1: 0.9925
+embeddings: embeddings.csv
+compute_seconds: 495.870430738001
+seconds_this_run: 500.619134882
+git_commit: dab7175e398768eb1c2f30797b40e41e171c0872
+created: 2026-12-24T15:03:40Z

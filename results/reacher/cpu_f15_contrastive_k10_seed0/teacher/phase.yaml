@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/reacherproto2/reacher/cpu_f15_contrastive_k10_seed0/pipeline/teacher/ckpt_008000
+config: /work/reacherproto2/reacher/cpu_f15_contrastive_k10_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/reacherproto2/reacher/demos_400pt_seed0
+dataset_fingerprint: 91de05c854d0a643
+labels_file: /work/reacherproto2/reacher/labels/79cb48ca87a4_f15_seed0.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.19375
+  10: 0.2015833333333412
+  50: 0.20715833333332961
+  100: 0.1635458333333315
+  200: 0.13375937500000346
+validation_tr1: 0.13
+embeddings: embeddings.csv
+compute_seconds: 375.45411980100056
+seconds_this_run: 380.158706918
+git_commit: 2d1bda1b1fade72a024dd62d5501a2fbf63afd37
+created: 2026-12-24T14:54:28Z
