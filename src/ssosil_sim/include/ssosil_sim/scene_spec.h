@@ -94,7 +94,7 @@ struct SceneSpec {
 
   bool discrete() const { return !moves.empty(); }
   bool effectorVelocity() const { return !effector_velocity_axes.empty(); }
-  // Values per action (or per move): one per actuator or force axis.
+  // Values per action (or per move): one per actuator or velocity axis.
   int commandDim() const {
     return static_cast<int>(effectorVelocity() ? effector_velocity_axes.size() : actuators.size());
   }
