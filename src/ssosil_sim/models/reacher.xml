@@ -15,7 +15,8 @@
   </visual>
   <default>
     <geom contype="0" conaffinity="0"/>
-    <!-- High damping: joint speed follows the torque, so an action reads as a velocity. -->
+    <!-- The scene file drives the joints kinematically (the fingertip's velocity): no
+         actuators, and damping and armature play no part. -->
     <joint type="hinge" axis="0 0 1" damping="0.12" armature="0.002"/>
   </default>
   <worldbody>

@@ -26,8 +26,8 @@ objects:
     green: [0.10, 0.80, 0.15, 1]
     blue: [0.15, 0.25, 0.95, 1]
     yellow: [0.95, 0.90, 0.10, 1]
-# No velocity term: the joints' damping settles the arm, and the action stays a function of
-# what the image shows.
+# No velocity term: a velocity-controlled arm stops when told to, and the action stays a
+# function of what the image shows (full speed beyond 0.1 m from the goal).
 expert: {kp: 10.0, kd: 0, noise: 0.05}
 tasks:
   - {name: reach_red_box, goal: [{object: red box}]}
