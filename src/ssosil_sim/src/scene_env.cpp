@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "detail/camera_renderer.h"
+#include "detail/damped_least_squares.h"
 #include "detail/scene_model.h"
 #include "detail/seeded_random.h"
 #include "ssosil_sim/errors.h"
@@ -223,28 +224,14 @@ struct SceneEnv::Impl {
     const mjModel* m = scene.model.get();
     mjData* d = data.get();
     const int nv = m->nv;
-    const int k = static_cast<int>(command.size());
     mj_kinematics(m, d);
     mj_comPos(m, d);
     mj_jacSite(m, d, jacobian.data(), nullptr, scene.effector);
-    const std::vector<int>& axes = spec.effector_velocity_axes;
-    mjtNum jjt[9];
     mjtNum v[3];
-    for (int r = 0; r < k; ++r) {
-      v[r] = command[r] * spec.effector_velocity_max;
-      for (int c = 0; c < k; ++c) {
-        double sum = r == c ? VELOCITY_DAMPING : 0.0;
-        for (int j = 0; j < nv; ++j) sum += jacobian[axes[r] * nv + j] * jacobian[axes[c] * nv + j];
-        jjt[k * r + c] = sum;
-      }
-    }
-    mjtNum solved[3];
-    mju_cholFactor(jjt, k, 0);
-    mju_cholSolve(solved, jjt, v, k);
-    for (int c = 0; c < nv; ++c) {
-      d->qvel[c] = 0.0;
-      for (int r = 0; r < k; ++r) d->qvel[c] += jacobian[axes[r] * nv + c] * solved[r];
-    }
+    for (std::size_t r = 0; r < command.size(); ++r) v[r] = command[r] * spec.effector_velocity_max;
+    const std::vector<double> qvel =
+        detail::dampedLeastSquares(jacobian, nv, spec.effector_velocity_axes, VELOCITY_DAMPING, v);
+    std::copy(qvel.begin(), qvel.end(), d->qvel);
     mj_integratePos(m, d->qpos, d->qvel, m->opt.timestep);
     for (int j = 0; j < m->njnt; ++j)
       if (m->jnt_limited[j]) {

@@ -7,6 +7,7 @@
 #include <random>
 #include <vector>
 
+#include "detail/damped_least_squares.h"
 #include "detail/scene_model.h"
 #include "detail/seeded_random.h"
 
@@ -96,21 +97,9 @@ class SceneExpert : public Expert {
       for (int c = 0; c < nv; ++c) v += row[c] * d->qvel[c];
       force[i] = spec_.expert_kp * err[axes_[i]] - spec_.expert_kd * v;
     }
-    // tau = J^T (J J^T + damping I)^-1 F over those axes, solved by Cholesky.
-    mjtNum jjt[9];
-    for (int r = 0; r < k; ++r)
-      for (int c = 0; c < k; ++c) {
-        double sum = r == c ? spec_.expert_damping : 0.0;
-        for (int j = 0; j < nv; ++j)
-          sum += jacobian_[axes_[r] * nv + j] * jacobian_[axes_[c] * nv + j];
-        jjt[k * r + c] = sum;
-      }
-    mjtNum solved[3];
-    mju_cholFactor(jjt, k, 0);
-    mju_cholSolve(solved, jjt, force, k);
-    std::vector<double> tau(nv, 0.0);
-    for (int c = 0; c < nv; ++c)
-      for (int r = 0; r < k; ++r) tau[c] += jacobian_[axes_[r] * nv + c] * solved[r];
+    // tau = J^T (J J^T + damping I)^-1 F over those axes.
+    const std::vector<double> tau =
+        detail::dampedLeastSquares(jacobian_, nv, axes_, spec_.expert_damping, force);
 
     // Along each actuator's transmission direction (its gear's size left out, so the gains
     // read as action per metre).
