@@ -218,27 +218,57 @@ struct SceneEnv::Impl {
   }
 
   // One physics step of a velocity-controlled effector: joint velocities J^T (J J^T +
-  // damping I)^-1 v for the commanded site velocity v, integrated, joints kept in their
-  // ranges. Kinematic: no forces act on the joints.
+  // damping I)^-1 v for the commanded site velocity v, integrated. Kinematic: no forces act
+  // on the joints. A hinge or slide joint the step would carry past its range moves to its
+  // bound and the others are solved again for what is left of v: clamping the solution
+  // instead would keep the other joints' share of a motion that no longer happens (at full
+  // reach, "right" then moved the fingertip left).
   void moveEffector(const std::vector<double>& command) {
     const mjModel* m = scene.model.get();
     mjData* d = data.get();
     const int nv = m->nv;
+    const double dt = m->opt.timestep;
     mj_kinematics(m, d);
     mj_comPos(m, d);
     mj_jacSite(m, d, jacobian.data(), nullptr, scene.effector);
-    mjtNum v[3];
-    for (std::size_t r = 0; r < command.size(); ++r) v[r] = command[r] * spec.effector_velocity_max;
-    const std::vector<double> qvel =
-        detail::dampedLeastSquares(jacobian, nv, spec.effector_velocity_axes, VELOCITY_DAMPING, v);
-    std::copy(qvel.begin(), qvel.end(), d->qvel);
-    mj_integratePos(m, d->qpos, d->qvel, m->opt.timestep);
+    std::vector<mjtNum> free_columns = jacobian;
+    std::vector<double> locked_qvel(nv, 0.0);
+    std::vector<char> locked(nv, 0);
+    std::vector<double> qvel(nv, 0.0);
+    for (int pass = 0; pass <= nv; ++pass) {
+      mjtNum v[3];
+      for (std::size_t r = 0; r < command.size(); ++r) {
+        const int row = spec.effector_velocity_axes[r];
+        v[r] = command[r] * spec.effector_velocity_max;
+        for (int c = 0; c < nv; ++c) v[r] -= jacobian[row * nv + c] * locked_qvel[c];
+      }
+      qvel = detail::dampedLeastSquares(free_columns, nv, spec.effector_velocity_axes,
+                                        VELOCITY_DAMPING, v);
+      bool locked_one = false;
+      for (int j = 0; j < m->njnt; ++j) {
+        if (!m->jnt_limited[j] || (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE))
+          continue;
+        const int dof = m->jnt_dofadr[j];
+        if (locked[dof]) continue;
+        const double q = d->qpos[m->jnt_qposadr[j]];
+        const double next = q + qvel[dof] * dt;
+        const double bound = std::clamp(next, m->jnt_range[2 * j], m->jnt_range[2 * j + 1]);
+        if (bound == next) continue;
+        locked_qvel[dof] = (bound - q) / dt;
+        locked[dof] = 1;
+        for (int r = 0; r < 3; ++r) free_columns[r * nv + dof] = 0.0;
+        locked_one = true;
+      }
+      if (!locked_one) break;
+    }
+    for (int c = 0; c < nv; ++c) d->qvel[c] = qvel[c] + locked_qvel[c];
+    mj_integratePos(m, d->qpos, d->qvel, dt);
     for (int j = 0; j < m->njnt; ++j)
-      if (m->jnt_limited[j]) {
+      if (m->jnt_limited[j] && (m->jnt_type[j] == mjJNT_HINGE || m->jnt_type[j] == mjJNT_SLIDE)) {
         const int a = m->jnt_qposadr[j];
         d->qpos[a] = std::clamp(d->qpos[a], m->jnt_range[2 * j], m->jnt_range[2 * j + 1]);
       }
-    d->time += m->opt.timestep;
+    d->time += dt;
   }
 
   // After the physics steps: current kinematics (the image is rendered from them), the

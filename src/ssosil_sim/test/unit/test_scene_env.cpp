@@ -206,6 +206,31 @@ TEST(SceneEnv, MovesTheEffectorAtTheCommandedVelocityAndRejectsBadActions) {
   EXPECT_LE(elbow, 2.6);
 }
 
+// Held in one direction from many poses, the fingertip runs into the reach and elbow limits;
+// a joint at its bound must not leave the others moving the fingertip against the command
+// (a clamped solution did: at full reach "right" carried it 8 cm left).
+TEST(SceneEnv, AtAJointLimitTheFingertipNeverMovesAgainstTheCommand) {
+  MAKE_ENV_OR_SKIP(env, sceneConfig(test::reacherScene()));
+  const std::vector<std::pair<float, float>> commands = {
+      {1.f, 0.f}, {-1.f, 0.f}, {0.f, 1.f}, {0.f, -1.f}, {0.7f, 0.7f}};
+  int at_limit = 0;
+  for (std::uint32_t seed = 0; seed < 20; ++seed)
+    for (const auto& [cx, cy] : commands) {
+      env->reset(0, seed);
+      for (int i = 0; i < 30 && !env->done(); ++i) {
+        const Vec2 before = env->state().agent_position;
+        env->step(Action::makeContinuous(cx, cy));
+        const Vec2 after = env->state().agent_position;
+        const double along = (after.x - before.x) * cx + (after.y - before.y) * cy;
+        ASSERT_GE(along, -1e-6) << "seed " << seed << " command " << cx << "," << cy
+                                << " step " << i;
+        const double elbow = env->state().joint_positions[1];
+        at_limit += elbow <= 0.1 + 1e-9 || elbow >= 2.6 - 1e-9;
+      }
+    }
+  EXPECT_GT(at_limit, 0) << "no pose reached the elbow's limits: the test tried nothing";
+}
+
 TEST(SceneEnv, MapsActionsOntoTheActuators) {
   TempDir dir;
   const std::string file = dir.write("pm.yaml", test::pointmassSceneText());
