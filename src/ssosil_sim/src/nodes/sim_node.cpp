@@ -221,6 +221,15 @@ class SimNode {
     stamp_ = use_sim_time_ || options_.mode == "lockstep" ? sim_time_ : ros::Time::now();
     const EnvState state = env_->state();
 
+    // The state goes out before the frame renders: a client that acts on the state (the
+    // expert) answers meanwhile (bench/sim_bench.sh: reacher 0.52 -> 0.68 of the raw loop).
+    // A render thread of the env's own, to step while the frame renders, measured no faster.
+    auto sim_state = boost::make_shared<ssosil_msgs::SimState>();
+    toSimStateMsg(state, env_->name(), episode_, *sim_state);
+    sim_state->header.stamp = stamp_;
+    sim_state->header.frame_id = options_.world_frame;
+    state_pub_.publish(sim_state);
+
     auto image = boost::make_shared<sensor_msgs::Image>();
     toImageMsg(env_->image(), *image);
     image->header.stamp = stamp_;
@@ -231,12 +240,6 @@ class SimNode {
     last_image_ = image;
     last_camera_info_ = camera_info;
     camera_pub_.publish(image, camera_info);
-
-    auto sim_state = boost::make_shared<ssosil_msgs::SimState>();
-    toSimStateMsg(state, env_->name(), episode_, *sim_state);
-    sim_state->header.stamp = stamp_;
-    sim_state->header.frame_id = options_.world_frame;
-    state_pub_.publish(sim_state);
 
     geometry_msgs::TransformStamped tf =
         toAgentTransform(state, options_.world_frame, options_.agent_frame);
