@@ -222,7 +222,7 @@ class SimNode {
     const EnvState state = env_->state();
 
     // The state goes out before the frame renders: a client that acts on the state (the
-    // expert) answers meanwhile (bench/sim_bench.sh: reacher 0.52 -> 0.68 of the raw loop).
+    // expert) answers meanwhile (bench/sim_bench.sh: reacher 0.52 -> 0.71 of the raw loop).
     // A render thread of the env's own, to step while the frame renders, measured no faster.
     auto sim_state = boost::make_shared<ssosil_msgs::SimState>();
     toSimStateMsg(state, env_->name(), episode_, *sim_state);
