@@ -2,11 +2,17 @@
 scales, subsets. Every name a subset or a method uses is checked when the file is loaded."""
 
 import collections
+import functools
 import os
+import subprocess
+
+import yaml
 
 from .files import REPO, load_yaml
 
 DEFAULT_PATH = os.path.join(os.path.dirname(os.path.abspath(__file__)), "protocol.yaml")
+# The sim's description of an env (its tasks in id order), built with the workspace.
+ENV_INFO = os.path.join(REPO, "devel", "lib", "ssosil_sim", "env_info")
 
 Method = collections.namedtuple("Method", ["variant", "phase"])
 
@@ -33,21 +39,32 @@ def round_of(phase):
     return 0 if phase == "teacher" else int(phase.split("_")[1])
 
 
-def scene_task_names(path):
-    """The task names of a scene's task file (repository-relative), in the file's order: the
-    sim's task ids."""
-    full = os.path.join(REPO, path)
-    if not os.path.isfile(full):
-        raise ProtocolError("scene task file %s does not exist" % path)
-    spec = load_yaml(full) or {}
-    names = [t.get("name") for t in spec.get("tasks") or [] if isinstance(t, dict)]
-    if not names or not all(isinstance(n, str) for n in names):
-        raise ProtocolError("%s: no named tasks" % path)
-    return names
+@functools.lru_cache(maxsize=None)
+def env_task_names(env, scene=None):
+    """The task names of an env in id order, as the sim describes it (ssosil_sim's env_info):
+    a built-in env's, or a scene's task file's (repository-relative)."""
+    if scene:
+        full = os.path.join(REPO, scene)
+        if not os.path.isfile(full):
+            raise ProtocolError("scene task file %s does not exist" % scene)
+        args = ["--scene", full]
+    else:
+        args = ["--env", env]
+    try:
+        run = subprocess.run([ENV_INFO] + args, capture_output=True, text=True, check=False)
+    except FileNotFoundError:
+        raise ProtocolError("%s is not built (scripts/build.sh): it names %s's tasks" % (
+            ENV_INFO, env))
+    if run.returncode != 0:
+        raise ProtocolError("%s: %s" % (env, run.stderr.strip()))
+    names = (yaml.safe_load(run.stdout) or {}).get("tasks") or []
+    if not names:
+        raise ProtocolError("%s: the sim names no tasks" % env)
+    return tuple(names)
 
 
 def task_id(env, task, names):
-    """A task given by id or, for a scene env, by name."""
+    """A task given by id or by name."""
     if isinstance(task, int):
         return task
     if task in names:
@@ -113,15 +130,14 @@ class Protocol:
     def _read(self, d):
         self.config_dir = d["config_dir"]
         self.envs = list(d["envs"])
-        # Scene envs: the task file the sim runs (repository-relative); their tasks are the
-        # file's, in its order, and may be named in held_out and folds.
+        # Scene envs: the task file the sim runs (repository-relative). Every env's tasks are
+        # the sim's (a scene's: its file's, in order) and may be named in held_out and folds.
         self.scenes = {e: v["scene"] for e, v in d["envs"].items() if v.get("scene")}
-        task_names = {e: scene_task_names(path) for e, path in self.scenes.items()}
-        self.num_tasks = {e: len(task_names[e]) if e in task_names else int(v["tasks"])
-                          for e, v in d["envs"].items()}
+        task_names = {e: env_task_names(e, self.scenes.get(e)) for e in d["envs"]}
+        self.num_tasks = {e: len(names) for e, names in task_names.items()}
 
         def ids(env, tasks):
-            return [task_id(env, t, task_names.get(env, [])) for t in tasks or []]
+            return [task_id(env, t, task_names[env]) for t in tasks or []]
 
         self.held_out = {e: ids(e, v.get("held_out")) for e, v in d["envs"].items()}
         for env, tasks in self.held_out.items():

@@ -5,9 +5,10 @@
 # Training configs (scales name files in it), relative to the repository root.
 config_dir: src/ssosil_learning/config
 
+# Each env's tasks are the sim's (`rosrun ssosil_sim env_info --env NAME` lists them in id
+# order); held_out and folds give them by id or by name.
 envs:
   pointmass:
-    tasks: 10
     # Held out of training entirely: one target object.
     held_out: [9]
     # Held-out tasks in rotation (subsets with `folds: true`): each fold trains on the tasks
@@ -16,7 +17,6 @@ envs:
     # 0-3 % at seed 0: an object never a target in training is avoided as a distractor.)
     folds: [[0], [1], [2], [3], [4], [5], [6], [7], [8], [9]]
   pinpad:
-    tasks: 30
     # Held out of training entirely: 4 of the 30 pairs.
     held_out: [5, 11, 18, 24]
     # Disjoint held-out sets of 4 pairs; the first is held_out.

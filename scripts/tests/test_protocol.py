@@ -91,13 +91,16 @@ class LoadTest(unittest.TestCase):
 class BadFileTest(unittest.TestCase):
     """Protocol files with a name that is not defined, or a value out of range."""
 
-    def load_changed(self, change):
+    def load_changed(self, change, error=True):
+        """The error of loading the changed protocol, or with error=False the protocol."""
         data = copy.deepcopy(raw())
         change(data)
         with tempfile.TemporaryDirectory() as d:
             path = os.path.join(d, "protocol.yaml")
             with open(path, "w") as f:
                 yaml.safe_dump(data, f, sort_keys=False)
+            if not error:
+                return protocol.load(path)
             with self.assertRaises(ProtocolError) as e:
                 protocol.load(path)
         self.assertIn(path, str(e.exception))
@@ -162,6 +165,16 @@ class BadFileTest(unittest.TestCase):
             d["envs"]["pinpad"]["folds"] = []
         self.assertIn("a subset asks for pinpad's folds, but pinpad has none",
                       self.load_changed(no_folds))
+
+    def test_tasks_are_the_sims(self):
+        # A built-in env's tasks are named as the sim names them, as a scene's are.
+        def by_name(d):
+            d["envs"]["pointmass"]["held_out"] = ["go to the magenta cylinder"]
+        self.assertEqual(self.load_changed(by_name, error=False).held_out["pointmass"], [9])
+
+        def unknown_env(d):
+            d["envs"]["cartpole"] = {"held_out": [0]}
+        self.assertIn("cartpole: env_info: unknown env 'cartpole'", self.load_changed(unknown_env))
 
     def test_scene_task_names(self):
         def unknown_name(d):

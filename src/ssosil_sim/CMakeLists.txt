@@ -74,6 +74,12 @@ endforeach()
 # Reading keys from a terminal is the teleop node's alone.
 target_sources(${PROJECT_NAME}_teleop_node PRIVATE src/teleop/terminal_input.cpp)
 
+# ROS-free description of an env (its tasks, action, image), for scripts.
+add_executable(${PROJECT_NAME}_env_info src/tools/env_info.cpp)
+set_target_properties(${PROJECT_NAME}_env_info PROPERTIES OUTPUT_NAME env_info)
+target_link_libraries(${PROJECT_NAME}_env_info ssosil_sim yaml-cpp)
+install(TARGETS ${PROJECT_NAME}_env_info RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
 # ROS-free benchmark of the raw core loop (bench/sim_bench.sh runs it beside the node).
 add_executable(${PROJECT_NAME}_raw_loop_bench src/tools/raw_loop_bench.cpp)
 set_target_properties(${PROJECT_NAME}_raw_loop_bench PROPERTIES OUTPUT_NAME raw_loop_bench)
