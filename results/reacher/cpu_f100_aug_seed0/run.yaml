@@ -21,10 +21,10 @@ fold: null
 held_out_tasks:
 - 6
 - 11
-dataset_dir: /work/reacherproto2/reacher/demos_400pt_seed0
-labels_file: /work/reacherproto2/reacher/labels/79cb48ca87a4_f100_seed0.yaml
-work_dir: /work/reacherproto2/reacher/cpu_f100_aug_seed0
+dataset_dir: /work/rp3/reacher/demos_400pt_seed0
+labels_file: /work/rp3/reacher/labels/d58853919bcb_f100_seed0.yaml
+work_dir: /work/rp3/reacher/cpu_f100_aug_seed0
 commands: {}
-runner_git_commit: 9ecd64e67de8
-updated: '2026-12-24T14:45:04Z'
-dataset_key: 79cb48ca87a4
+runner_git_commit: 5513b3b77055
+updated: '2026-12-24T16:18:09Z'
+dataset_key: d58853919bcb

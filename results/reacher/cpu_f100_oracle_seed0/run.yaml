@@ -20,20 +20,19 @@ fold: null
 held_out_tasks:
 - 6
 - 11
-dataset_dir: /work/reacherproto2/reacher/demos_400pt_seed0
-labels_file: /work/reacherproto2/reacher/labels/79cb48ca87a4_f100_seed0.yaml
-work_dir: /work/reacherproto2/reacher/cpu_f100_oracle_seed0
+dataset_dir: /work/rp3/reacher/demos_400pt_seed0
+labels_file: /work/rp3/reacher/labels/d58853919bcb_f100_seed0.yaml
+work_dir: /work/rp3/reacher/cpu_f100_oracle_seed0
 commands:
   pipeline: /work/main/devel/lib/ssosil_learning/pipeline --config src/ssosil_learning/config/scene.yaml
-    --dataset /work/reacherproto2/reacher/demos_400pt_seed0 --labels /work/reacherproto2/reacher/labels/79cb48ca87a4_f100_seed0.yaml
-    --out /work/reacherproto2/reacher/cpu_f100_oracle_seed0/pipeline --rounds 0 --k
-    10 --seed 0 --set env=reacher --set loss.contrastive_weight=0 --set model.conditioning=task
+    --dataset /work/rp3/reacher/demos_400pt_seed0 --labels /work/rp3/reacher/labels/d58853919bcb_f100_seed0.yaml
+    --out /work/rp3/reacher/cpu_f100_oracle_seed0/pipeline --rounds 0 --k 10 --seed
+    0 --set env=reacher --set loss.contrastive_weight=0 --set model.conditioning=task
     --set threads=1
   eval_teacher_100trials: roslaunch ssosil eval.launch env:=reacher scene:=/work/main/src/ssosil_sim/scenes/reacher.yaml
-    checkpoint:=/work/reacherproto2/reacher/cpu_f100_oracle_seed0/pipeline/teacher
-    dataset:=/work/reacherproto2/reacher/demos_400pt_seed0 labels:=/work/reacherproto2/reacher/labels/79cb48ca87a4_f100_seed0.yaml
-    trials:=100 seeds:=0 out:=/work/reacherproto2/reacher/cpu_f100_oracle_seed0/eval_teacher_100trials
-    ns:=repro_29025_8
-runner_git_commit: 9ecd64e67de8
-updated: '2026-12-24T15:17:02Z'
-dataset_key: 79cb48ca87a4
+    checkpoint:=/work/rp3/reacher/cpu_f100_oracle_seed0/pipeline/teacher dataset:=/work/rp3/reacher/demos_400pt_seed0
+    labels:=/work/rp3/reacher/labels/d58853919bcb_f100_seed0.yaml trials:=100 seeds:=0
+    out:=/work/rp3/reacher/cpu_f100_oracle_seed0/eval_teacher_100trials ns:=repro_17434_8
+runner_git_commit: 5513b3b77055
+updated: '2026-12-24T17:07:26Z'
+dataset_key: d58853919bcb

@@ -1,51 +1,51 @@
 status: complete
 rounds: 1
-dataset_dir: /work/reacherproto2/reacher/demos_400pt_seed0
-dataset_fingerprint: 91de05c854d0a643
-labels_file: /work/reacherproto2/reacher/labels/79cb48ca87a4_f15_seed0.yaml
+dataset_dir: /work/rp3/reacher/demos_400pt_seed0
+dataset_fingerprint: 96b9d69f46cd10d5
+labels_file: /work/rp3/reacher/labels/d58853919bcb_f15_seed0.yaml
 labelled_fraction: 0.15
 seed: 0
-git_commit: dab7175e398768eb1c2f30797b40e41e171c0872
-updated: 2026-12-24T15:14:36Z
-seconds_this_run: 1156.730770041
+git_commit: 5513b3b77055621a3da5e5331a83ad1d418151f1
+updated: 2026-12-24T17:05:18Z
+seconds_this_run: 2075.799429333
 phases:
   - phase: teacher
-    dir: /work/reacherproto2/reacher/cpu_f15_aug_k10_seed0/pipeline/teacher
+    dir: /work/rp3/reacher/cpu_f15_aug_k10_seed0/pipeline/teacher
     complete: true
-    checkpoint: /work/reacherproto2/reacher/cpu_f15_aug_k10_seed0/pipeline/teacher/ckpt_008000
+    checkpoint: /work/rp3/reacher/cpu_f15_aug_k10_seed0/pipeline/teacher/ckpt_008000
     step: 8000
-    compute_seconds: 495.870430738001
+    compute_seconds: 1041.257793905005
     tr_scores:
-      1: 0.9191666666666667
-      10: 0.897812500000008
-      50: 0.879125000000011
-      100: 0.869122916666664
-      200: 0.8576906249999943
-    validation_tr1: 0.9925
+      1: 0.900625
+      10: 0.8827291666666762
+      50: 0.864345833333349
+      100: 0.8560479166666681
+      200: 0.844370833333326
+    validation_tr1: 0.9875
   - phase: relabel_round_1
-    dir: /work/reacherproto2/reacher/cpu_f15_aug_k10_seed0/pipeline/relabel_round_1
+    dir: /work/rp3/reacher/cpu_f15_aug_k10_seed0/pipeline/relabel_round_1
     complete: true
     step: 0
-    compute_seconds: 0.825693759
+    compute_seconds: 2.234489502
     tr_scores:
-      10: 0.9932679738562091
+      10: 0.9899673202614379
   - phase: student_1
-    dir: /work/reacherproto2/reacher/cpu_f15_aug_k10_seed0/pipeline/student_1
+    dir: /work/rp3/reacher/cpu_f15_aug_k10_seed0/pipeline/student_1
     complete: true
-    checkpoint: /work/reacherproto2/reacher/cpu_f15_aug_k10_seed0/pipeline/student_1/ckpt_008000
+    checkpoint: /work/rp3/reacher/cpu_f15_aug_k10_seed0/pipeline/student_1/ckpt_008000
     step: 8000
-    compute_seconds: 652.1869090440007
+    compute_seconds: 1016.506193931997
     tr_scores:
-      1: 0.94375
-      10: 0.9211041666666697
-      50: 0.9016416666666709
-      100: 0.8921937499999982
-      200: 0.8805437499999911
-    validation_tr1: 1
+      1: 0.9395833333333333
+      10: 0.9278125000000041
+      50: 0.9151250000000054
+      100: 0.9086874999999903
+      200: 0.898346874999991
+    validation_tr1: 0.9975
 selected:
   phase: student_1
-  checkpoint: /work/reacherproto2/reacher/cpu_f15_aug_k10_seed0/pipeline/student_1/ckpt_008000
-  validation_tr1: 1
+  checkpoint: /work/rp3/reacher/cpu_f15_aug_k10_seed0/pipeline/student_1/ckpt_008000
+  validation_tr1: 0.9975
 settings:
   k: 10
   index: flat
@@ -56,7 +56,7 @@ settings:
   student_overrides: [loss.self_supervised_weight=0.05, loss.augment_labelled=false]
   teacher_steps: 8000
   student_steps: 8000
-  dataset_fingerprint: 91de05c854d0a643
+  dataset_fingerprint: 96b9d69f46cd10d5
   labels_hash: 1d88313c0a69d3a8
   config:
     env: reacher

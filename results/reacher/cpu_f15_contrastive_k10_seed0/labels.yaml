@@ -1,5 +1,5 @@
 env: reacher
-dataset_fingerprint: "91de05c854d0a643"
+dataset_fingerprint: "96b9d69f46cd10d5"
 seed: 0
 tasks: [reach_red_box, reach_green_box, reach_blue_box, reach_yellow_box, reach_red_disc, reach_green_disc, reach_blue_disc, reach_yellow_disc, reach_red_bar, reach_green_bar, reach_blue_bar, reach_yellow_bar]
 labelled_fraction: 0.15

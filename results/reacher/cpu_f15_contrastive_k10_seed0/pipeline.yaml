@@ -1,31 +1,31 @@
 status: complete
 rounds: 0
-dataset_dir: /work/reacherproto2/reacher/demos_400pt_seed0
-dataset_fingerprint: 91de05c854d0a643
-labels_file: /work/reacherproto2/reacher/labels/79cb48ca87a4_f15_seed0.yaml
+dataset_dir: /work/rp3/reacher/demos_400pt_seed0
+dataset_fingerprint: 96b9d69f46cd10d5
+labels_file: /work/rp3/reacher/labels/d58853919bcb_f15_seed0.yaml
 labelled_fraction: 0.15
 seed: 0
-git_commit: 2d1bda1b1fade72a024dd62d5501a2fbf63afd37
-updated: 2026-12-24T14:54:28Z
-seconds_this_run: 380.163280885
+git_commit: 5513b3b77055621a3da5e5331a83ad1d418151f1
+updated: 2026-12-24T16:29:56Z
+seconds_this_run: 385.192220969
 phases:
   - phase: teacher
-    dir: /work/reacherproto2/reacher/cpu_f15_contrastive_k10_seed0/pipeline/teacher
+    dir: /work/rp3/reacher/cpu_f15_contrastive_k10_seed0/pipeline/teacher
     complete: true
-    checkpoint: /work/reacherproto2/reacher/cpu_f15_contrastive_k10_seed0/pipeline/teacher/ckpt_008000
+    checkpoint: /work/rp3/reacher/cpu_f15_contrastive_k10_seed0/pipeline/teacher/ckpt_008000
     step: 8000
-    compute_seconds: 375.45411980100056
+    compute_seconds: 379.78338437399935
     tr_scores:
-      1: 0.19375
-      10: 0.2015833333333412
-      50: 0.20715833333332961
-      100: 0.1635458333333315
-      200: 0.13375937500000346
-    validation_tr1: 0.13
+      1: 0.19541666666666666
+      10: 0.2024791666666742
+      50: 0.2060124999999962
+      100: 0.1616125
+      200: 0.13077083333333567
+    validation_tr1: 0.125
 selected:
   phase: teacher
-  checkpoint: /work/reacherproto2/reacher/cpu_f15_contrastive_k10_seed0/pipeline/teacher/ckpt_008000
-  validation_tr1: 0.13
+  checkpoint: /work/rp3/reacher/cpu_f15_contrastive_k10_seed0/pipeline/teacher/ckpt_008000
+  validation_tr1: 0.125
 settings:
   k: 10
   index: flat
@@ -34,7 +34,7 @@ settings:
   neighbours: unlabelled
   teacher_steps: 8000
   student_steps: 8000
-  dataset_fingerprint: 91de05c854d0a643
+  dataset_fingerprint: 96b9d69f46cd10d5
   labels_hash: 1d88313c0a69d3a8
   config:
     env: reacher

@@ -2,21 +2,21 @@ phase: teacher
 round: 0
 complete: true
 step: 8000
-checkpoint: /work/reacherproto2/reacher/cpu_f100_contrastive_seed0/pipeline/teacher/ckpt_008000
-config: /work/reacherproto2/reacher/cpu_f100_contrastive_seed0/pipeline/teacher/config.yaml
+checkpoint: /work/rp3/reacher/cpu_f100_contrastive_seed0/pipeline/teacher/ckpt_008000
+config: /work/rp3/reacher/cpu_f100_contrastive_seed0/pipeline/teacher/config.yaml
 seed: 0
-dataset_dir: /work/reacherproto2/reacher/demos_400pt_seed0
-dataset_fingerprint: 91de05c854d0a643
-labels_file: /work/reacherproto2/reacher/labels/79cb48ca87a4_f100_seed0.yaml
+dataset_dir: /work/rp3/reacher/demos_400pt_seed0
+dataset_fingerprint: 96b9d69f46cd10d5
+labels_file: /work/rp3/reacher/labels/d58853919bcb_f100_seed0.yaml
 tr_scores:  # every dataset demo; evaluation only
-  1: 0.9329166666666666
-  10: 0.9204791666666713
-  50: 0.9099458333333418
-  100: 0.8982499999999957
-  200: 0.8745052083333275
-validation_tr1: 0.9525
+  1: 0.91
+  10: 0.9066458333333397
+  50: 0.8953958333333484
+  100: 0.8841791666666652
+  200: 0.8631697916666642
+validation_tr1: 0.92
 embeddings: embeddings.csv
-compute_seconds: 455.0140187830005
-seconds_this_run: 462.89872976
-git_commit: 9ecd64e67de89978d246502e2430084686b0ed29
-created: 2026-12-24T14:44:15Z
+compute_seconds: 639.5322381940024
+seconds_this_run: 680.45516308
+git_commit: 5513b3b77055621a3da5e5331a83ad1d418151f1
+created: 2026-12-24T16:17:29Z

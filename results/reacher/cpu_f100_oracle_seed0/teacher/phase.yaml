@@ -2,21 +2,21 @@ phase: teacher
 round: 0
 complete: true
 step: 8000
-checkpoint: /work/reacherproto2/reacher/cpu_f100_oracle_seed0/pipeline/teacher/ckpt_008000
-config: /work/reacherproto2/reacher/cpu_f100_oracle_seed0/pipeline/teacher/config.yaml
+checkpoint: /work/rp3/reacher/cpu_f100_oracle_seed0/pipeline/teacher/ckpt_008000
+config: /work/rp3/reacher/cpu_f100_oracle_seed0/pipeline/teacher/config.yaml
 seed: 0
-dataset_dir: /work/reacherproto2/reacher/demos_400pt_seed0
-dataset_fingerprint: 91de05c854d0a643
-labels_file: /work/reacherproto2/reacher/labels/79cb48ca87a4_f100_seed0.yaml
+dataset_dir: /work/rp3/reacher/demos_400pt_seed0
+dataset_fingerprint: 96b9d69f46cd10d5
+labels_file: /work/rp3/reacher/labels/d58853919bcb_f100_seed0.yaml
 tr_scores:  # every dataset demo; evaluation only
-  1: 0.12020833333333333
-  10: 0.10229166666666911
-  50: 0.09360000000000167
-  100: 0.09030625000000013
-  200: 0.08790625000000042
+  1: 0.11895833333333333
+  10: 0.10322916666666923
+  50: 0.09340416666666843
+  100: 0.0904708333333336
+  200: 0.08794687500000013
 validation_tr1: 0.1075
 embeddings: embeddings.csv
-compute_seconds: 165.23668971500072
-seconds_this_run: 170.054428052
-git_commit: 2d1bda1b1fade72a024dd62d5501a2fbf63afd37
-created: 2026-12-24T14:47:57Z
+compute_seconds: 253.954362083
+seconds_this_run: 262.770231111
+git_commit: 5513b3b77055621a3da5e5331a83ad1d418151f1
+created: 2026-12-24T16:22:39Z

@@ -4,17 +4,17 @@ seed: 1
 threads: 1
 device: cpu
 precision: fp32
-dataset_dir: /work/reacherproto2/reacher/demos_400pt_seed0
-labels_file: /work/reacherproto2/reacher/labels/79cb48ca87a4_f15_seed0.yaml
+dataset_dir: /work/rp3/reacher/demos_400pt_seed0
+labels_file: /work/rp3/reacher/labels/d58853919bcb_f15_seed0.yaml
 robot_file: ""
-run_dir: /work/reacherproto2/reacher/cpu_f15_aug_k10_seed0/pipeline/student_1
+run_dir: /work/rp3/reacher/cpu_f15_aug_k10_seed0/pipeline/student_1
 steps: 8000
 checkpoint_every: 1000
 keep_checkpoints: 0
 log_every_seconds: 5
 metrics_every: 10
 resume: true
-init_checkpoint: /work/reacherproto2/reacher/cpu_f15_aug_k10_seed0/pipeline/teacher
+init_checkpoint: /work/rp3/reacher/cpu_f15_aug_k10_seed0/pipeline/teacher
 plot_script: ""
 model:
   frame_stack: 2

@@ -2,23 +2,23 @@ phase: student_1
 round: 1
 complete: true
 step: 8000
-checkpoint: /work/reacherproto2/reacher/cpu_f15_aug_k10_seed0/pipeline/student_1/ckpt_008000
-config: /work/reacherproto2/reacher/cpu_f15_aug_k10_seed0/pipeline/student_1/config.yaml
+checkpoint: /work/rp3/reacher/cpu_f15_aug_k10_seed0/pipeline/student_1/ckpt_008000
+config: /work/rp3/reacher/cpu_f15_aug_k10_seed0/pipeline/student_1/config.yaml
 seed: 1
-dataset_dir: /work/reacherproto2/reacher/demos_400pt_seed0
-dataset_fingerprint: 91de05c854d0a643
-labels_file: /work/reacherproto2/reacher/labels/79cb48ca87a4_f15_seed0.yaml
-pseudo_pairs: /work/reacherproto2/reacher/cpu_f15_aug_k10_seed0/pipeline/relabel_round_1/pseudo_pairs.csv
+dataset_dir: /work/rp3/reacher/demos_400pt_seed0
+dataset_fingerprint: 96b9d69f46cd10d5
+labels_file: /work/rp3/reacher/labels/d58853919bcb_f15_seed0.yaml
+pseudo_pairs: /work/rp3/reacher/cpu_f15_aug_k10_seed0/pipeline/relabel_round_1/pseudo_pairs.csv
 num_pseudo_pairs: 30600
 tr_scores:  # every dataset demo; evaluation only
-  1: 0.94375
-  10: 0.9211041666666697
-  50: 0.9016416666666709
-  100: 0.8921937499999982
-  200: 0.8805437499999911
-validation_tr1: 1
+  1: 0.9395833333333333
+  10: 0.9278125000000041
+  50: 0.9151250000000054
+  100: 0.9086874999999903
+  200: 0.898346874999991
+validation_tr1: 0.9975
 embeddings: embeddings.csv
-compute_seconds: 652.1869090440007
-seconds_this_run: 655.272704167
-git_commit: dab7175e398768eb1c2f30797b40e41e171c0872
-created: 2026-12-24T15:14:36Z
+compute_seconds: 1016.506193931997
+seconds_this_run: 1021.653492575
+git_commit: 5513b3b77055621a3da5e5331a83ad1d418151f1
+created: 2026-12-24T17:05:18Z

@@ -2,21 +2,21 @@ phase: teacher
 round: 0
 complete: true
 step: 8000
-checkpoint: /work/reacherproto2/reacher/cpu_f15_aug_k10_seed0/pipeline/teacher/ckpt_008000
-config: /work/reacherproto2/reacher/cpu_f15_aug_k10_seed0/pipeline/teacher/config.yaml
+checkpoint: /work/rp3/reacher/cpu_f15_aug_k10_seed0/pipeline/teacher/ckpt_008000
+config: /work/rp3/reacher/cpu_f15_aug_k10_seed0/pipeline/teacher/config.yaml
 seed: 0
-dataset_dir: /work/reacherproto2/reacher/demos_400pt_seed0
-dataset_fingerprint: 91de05c854d0a643
-labels_file: /work/reacherproto2/reacher/labels/79cb48ca87a4_f15_seed0.yaml
+dataset_dir: /work/rp3/reacher/demos_400pt_seed0
+dataset_fingerprint: 96b9d69f46cd10d5
+labels_file: /work/rp3/reacher/labels/d58853919bcb_f15_seed0.yaml
 tr_scores:  # every dataset demo; evaluation only
-  1: 0.9191666666666667
-  10: 0.897812500000008
-  50: 0.879125000000011
-  100: 0.869122916666664
-  200: 0.8576906249999943
-validation_tr1: 0.9925
+  1: 0.900625
+  10: 0.8827291666666762
+  50: 0.864345833333349
+  100: 0.8560479166666681
+  200: 0.844370833333326
+validation_tr1: 0.9875
 embeddings: embeddings.csv
-compute_seconds: 495.870430738001
-seconds_this_run: 500.619134882
-git_commit: dab7175e398768eb1c2f30797b40e41e171c0872
-created: 2026-12-24T15:03:40Z
+compute_seconds: 1041.257793905005
+seconds_this_run: 1051.884896128
+git_commit: 5513b3b77055621a3da5e5331a83ad1d418151f1
+created: 2026-12-24T16:48:14Z

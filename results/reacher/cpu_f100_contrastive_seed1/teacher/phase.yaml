@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/rp3s1/reacher/cpu_f100_contrastive_seed1/pipeline/teacher/ckpt_008000
+config: /work/rp3s1/reacher/cpu_f100_contrastive_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/rp3/reacher/demos_400pt_seed0
+dataset_fingerprint: 96b9d69f46cd10d5
+labels_file: /work/rp3s1/reacher/labels/d58853919bcb_f100_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9354166666666667
+  10: 0.9283541666666701
+  50: 0.9232583333333398
+  100: 0.9171416666666575
+  200: 0.9024197916666666
+validation_tr1: 0.955
+embeddings: embeddings.csv
+compute_seconds: 649.5147847730009
+seconds_this_run: 654.344958919
+git_commit: 5513b3b77055621a3da5e5331a83ad1d418151f1
+created: 2026-12-24T16:17:50Z

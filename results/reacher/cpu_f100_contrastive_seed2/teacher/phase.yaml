@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/rp3s2/reacher/cpu_f100_contrastive_seed2/pipeline/teacher/ckpt_008000
+config: /work/rp3s2/reacher/cpu_f100_contrastive_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/rp3/reacher/demos_400pt_seed0
+dataset_fingerprint: 96b9d69f46cd10d5
+labels_file: /work/rp3s2/reacher/labels/d58853919bcb_f100_seed2.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9360416666666667
+  10: 0.9318333333333347
+  50: 0.9262916666666664
+  100: 0.9192687499999957
+  200: 0.9025968749999873
+validation_tr1: 0.935
+embeddings: embeddings.csv
+compute_seconds: 806.3158839990008
+seconds_this_run: 814.552714898
+git_commit: 5513b3b77055621a3da5e5331a83ad1d418151f1
+created: 2026-12-24T16:50:48Z

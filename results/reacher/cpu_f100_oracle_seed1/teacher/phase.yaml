@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/rp3s1/reacher/cpu_f100_oracle_seed1/pipeline/teacher/ckpt_008000
+config: /work/rp3s1/reacher/cpu_f100_oracle_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/rp3/reacher/demos_400pt_seed0
+dataset_fingerprint: 96b9d69f46cd10d5
+labels_file: /work/rp3s1/reacher/labels/d58853919bcb_f100_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.12020833333333333
+  10: 0.09956250000000241
+  50: 0.09197500000000192
+  100: 0.08924999999999991
+  200: 0.08758333333333336
+validation_tr1: 0.15
+embeddings: embeddings.csv
+compute_seconds: 265.56620528500014
+seconds_this_run: 271.77505558
+git_commit: 5513b3b77055621a3da5e5331a83ad1d418151f1
+created: 2026-12-24T16:23:05Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/rp3s2/reacher/cpu_f100_oracle_seed2/pipeline/teacher/ckpt_008000
+config: /work/rp3s2/reacher/cpu_f100_oracle_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/rp3/reacher/demos_400pt_seed0
+dataset_fingerprint: 96b9d69f46cd10d5
+labels_file: /work/rp3s2/reacher/labels/d58853919bcb_f100_seed2.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.13020833333333334
+  10: 0.1071458333333364
+  50: 0.09377500000000184
+  100: 0.09076458333333308
+  200: 0.08843541666666684
+validation_tr1: 0.12
+embeddings: embeddings.csv
+compute_seconds: 255.11347618000073
+seconds_this_run: 264.131330011
+git_commit: 655ed0dadb233a97ec71472a52177efd6cdb86c4
+created: 2026-12-24T16:55:50Z

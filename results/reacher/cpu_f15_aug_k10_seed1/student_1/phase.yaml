@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/rp3s1/reacher/cpu_f15_aug_k10_seed1/pipeline/student_1/ckpt_008000
+config: /work/rp3s1/reacher/cpu_f15_aug_k10_seed1/pipeline/student_1/config.yaml
+seed: 2
+dataset_dir: /work/rp3/reacher/demos_400pt_seed0
+dataset_fingerprint: 96b9d69f46cd10d5
+labels_file: /work/rp3s1/reacher/labels/d58853919bcb_f15_seed1.yaml
+pseudo_pairs: /work/rp3s1/reacher/cpu_f15_aug_k10_seed1/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 30600
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.945
+  10: 0.931166666666668
+  50: 0.9240500000000018
+  100: 0.9188145833333201
+  200: 0.9092406249999933
+validation_tr1: 0.9925
+embeddings: embeddings.csv
+compute_seconds: 1046.0712089450014
+seconds_this_run: 1050.196717806
+git_commit: 5513b3b77055621a3da5e5331a83ad1d418151f1
+created: 2026-12-24T17:06:28Z

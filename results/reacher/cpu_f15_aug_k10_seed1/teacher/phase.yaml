@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/rp3s1/reacher/cpu_f15_aug_k10_seed1/pipeline/teacher/ckpt_008000
+config: /work/rp3s1/reacher/cpu_f15_aug_k10_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/rp3/reacher/demos_400pt_seed0
+dataset_fingerprint: 96b9d69f46cd10d5
+labels_file: /work/rp3s1/reacher/labels/d58853919bcb_f15_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.8972916666666667
+  10: 0.8871458333333431
+  50: 0.876445833333344
+  100: 0.8701708333333353
+  200: 0.8607864583333292
+validation_tr1: 0.9925
+embeddings: embeddings.csv
+compute_seconds: 1077.6479357899966
+seconds_this_run: 1086.151281257
+git_commit: 5513b3b77055621a3da5e5331a83ad1d418151f1
+created: 2026-12-24T16:48:57Z

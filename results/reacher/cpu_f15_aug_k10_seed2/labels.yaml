@@ -1,0 +1,4810 @@
+env: reacher
+dataset_fingerprint: "96b9d69f46cd10d5"
+seed: 2
+tasks: [reach_red_box, reach_green_box, reach_blue_box, reach_yellow_box, reach_red_disc, reach_green_disc, reach_blue_disc, reach_yellow_disc, reach_red_bar, reach_green_bar, reach_blue_bar, reach_yellow_bar]
+labelled_fraction: 0.15
+held_out_tasks: [reach_blue_disc, reach_yellow_bar]
+labelled:
+  - {file: reacher_task00_seed000003.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000024.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000033.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000035.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000036.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000053.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000057.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000060.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000064.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000070.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000071.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000082.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000092.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000100.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000110.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000127.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000135.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000137.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000138.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000143.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000150.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000173.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000185.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000186.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000188.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000198.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000199.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000202.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000207.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000220.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000242.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000250.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000252.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000253.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000258.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000260.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000263.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000266.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000269.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000271.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000279.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000280.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000292.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000309.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000311.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000322.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000328.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000352.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000360.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000363.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000383.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000386.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000395.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000399.bag, task: reach_red_box}
+  - {file: reacher_task01_seed000400.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000402.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000403.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000408.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000409.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000412.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000420.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000424.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000433.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000438.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000448.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000453.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000455.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000459.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000460.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000461.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000462.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000467.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000471.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000472.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000475.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000476.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000478.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000479.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000492.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000499.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000503.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000514.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000518.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000533.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000559.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000570.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000573.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000574.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000584.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000599.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000604.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000615.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000621.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000634.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000645.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000655.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000672.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000674.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000676.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000690.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000707.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000723.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000740.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000741.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000744.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000745.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000748.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000761.bag, task: reach_green_box}
+  - {file: reacher_task02_seed000819.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000828.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000841.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000853.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000855.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000857.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000865.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000876.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000896.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000905.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000907.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000915.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000916.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000918.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000938.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000944.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000945.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000960.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000964.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000968.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000973.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000975.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000976.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000978.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000987.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000989.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001019.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001031.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001037.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001043.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001045.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001046.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001049.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001053.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001057.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001075.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001086.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001091.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001099.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001109.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001113.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001119.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001121.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001128.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001130.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001131.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001159.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001162.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001163.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001169.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001176.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001188.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001189.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001196.bag, task: reach_blue_box}
+  - {file: reacher_task03_seed001201.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001211.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001220.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001221.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001230.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001231.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001233.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001238.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001241.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001250.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001253.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001259.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001269.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001270.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001271.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001287.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001293.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001296.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001302.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001305.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001336.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001339.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001365.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001377.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001381.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001389.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001431.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001433.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001440.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001441.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001445.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001447.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001453.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001462.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001463.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001469.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001486.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001488.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001514.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001515.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001529.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001530.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001532.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001534.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001551.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001560.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001568.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001581.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001584.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001585.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001589.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001595.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001596.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001597.bag, task: reach_yellow_box}
+  - {file: reacher_task04_seed001604.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001608.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001614.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001617.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001622.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001625.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001630.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001640.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001644.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001645.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001650.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001653.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001666.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001685.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001686.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001687.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001699.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001702.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001704.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001723.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001727.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001731.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001745.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001747.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001749.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001755.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001776.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001777.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001781.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001788.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001794.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001815.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001818.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001820.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001823.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001857.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001874.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001877.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001882.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001885.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001891.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001895.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001902.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001919.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001926.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001927.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001928.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001932.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001940.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001943.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001958.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001983.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001993.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001997.bag, task: reach_red_disc}
+  - {file: reacher_task05_seed002001.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002019.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002024.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002026.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002029.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002042.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002050.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002056.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002060.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002069.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002070.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002088.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002096.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002098.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002112.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002121.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002131.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002134.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002136.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002143.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002146.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002156.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002163.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002170.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002173.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002176.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002195.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002201.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002202.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002204.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002209.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002213.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002225.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002226.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002228.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002244.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002247.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002252.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002256.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002262.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002269.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002290.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002292.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002297.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002299.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002307.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002313.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002320.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002323.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002341.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002362.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002383.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002389.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002395.bag, task: reach_green_disc}
+  - {file: reacher_task07_seed002806.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002811.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002812.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002825.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002830.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002833.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002847.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002848.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002861.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002865.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002869.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002874.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002881.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002898.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002900.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002903.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002921.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002931.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002933.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002939.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002948.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002949.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002952.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002956.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002957.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002960.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002978.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002979.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002993.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002996.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003018.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003022.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003027.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003040.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003042.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003060.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003068.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003101.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003104.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003107.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003108.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003111.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003114.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003119.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003131.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003136.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003137.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003138.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003141.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003151.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003188.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003190.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003193.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003196.bag, task: reach_yellow_disc}
+  - {file: reacher_task08_seed003216.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003226.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003234.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003253.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003265.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003269.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003276.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003289.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003292.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003298.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003300.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003312.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003313.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003318.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003322.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003328.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003330.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003333.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003350.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003356.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003357.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003359.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003362.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003366.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003369.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003383.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003389.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003415.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003417.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003419.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003420.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003435.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003451.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003453.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003469.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003476.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003478.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003485.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003496.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003508.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003521.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003523.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003524.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003527.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003535.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003541.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003545.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003551.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003553.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003555.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003557.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003573.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003574.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003578.bag, task: reach_red_bar}
+  - {file: reacher_task09_seed003603.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003606.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003621.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003623.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003627.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003647.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003650.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003654.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003665.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003670.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003690.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003693.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003699.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003703.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003705.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003708.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003710.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003723.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003729.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003733.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003749.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003751.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003756.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003762.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003771.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003773.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003779.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003785.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003792.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003799.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003803.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003816.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003819.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003820.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003824.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003828.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003832.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003833.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003836.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003847.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003848.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003852.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003860.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003865.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003882.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003901.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003904.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003907.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003918.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003928.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003937.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003950.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003972.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003979.bag, task: reach_green_bar}
+  - {file: reacher_task10_seed004000.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004011.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004013.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004022.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004023.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004028.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004041.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004050.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004078.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004080.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004081.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004085.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004097.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004109.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004119.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004120.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004139.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004141.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004145.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004163.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004164.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004165.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004167.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004175.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004178.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004196.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004200.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004205.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004225.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004228.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004229.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004235.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004236.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004243.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004252.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004271.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004278.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004280.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004286.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004295.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004303.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004310.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004314.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004321.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004327.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004341.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004345.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004366.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004370.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004371.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004372.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004375.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004378.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004392.bag, task: reach_blue_bar}
+unlabelled:
+  - reacher_task00_seed000000.bag
+  - reacher_task00_seed000001.bag
+  - reacher_task00_seed000002.bag
+  - reacher_task00_seed000004.bag
+  - reacher_task00_seed000005.bag
+  - reacher_task00_seed000006.bag
+  - reacher_task00_seed000007.bag
+  - reacher_task00_seed000009.bag
+  - reacher_task00_seed000010.bag
+  - reacher_task00_seed000011.bag
+  - reacher_task00_seed000012.bag
+  - reacher_task00_seed000013.bag
+  - reacher_task00_seed000014.bag
+  - reacher_task00_seed000015.bag
+  - reacher_task00_seed000016.bag
+  - reacher_task00_seed000018.bag
+  - reacher_task00_seed000019.bag
+  - reacher_task00_seed000020.bag
+  - reacher_task00_seed000021.bag
+  - reacher_task00_seed000022.bag
+  - reacher_task00_seed000023.bag
+  - reacher_task00_seed000025.bag
+  - reacher_task00_seed000026.bag
+  - reacher_task00_seed000027.bag
+  - reacher_task00_seed000030.bag
+  - reacher_task00_seed000031.bag
+  - reacher_task00_seed000032.bag
+  - reacher_task00_seed000037.bag
+  - reacher_task00_seed000038.bag
+  - reacher_task00_seed000040.bag
+  - reacher_task00_seed000041.bag
+  - reacher_task00_seed000044.bag
+  - reacher_task00_seed000045.bag
+  - reacher_task00_seed000046.bag
+  - reacher_task00_seed000047.bag
+  - reacher_task00_seed000048.bag
+  - reacher_task00_seed000049.bag
+  - reacher_task00_seed000050.bag
+  - reacher_task00_seed000051.bag
+  - reacher_task00_seed000054.bag
+  - reacher_task00_seed000055.bag
+  - reacher_task00_seed000056.bag
+  - reacher_task00_seed000058.bag
+  - reacher_task00_seed000059.bag
+  - reacher_task00_seed000061.bag
+  - reacher_task00_seed000063.bag
+  - reacher_task00_seed000065.bag
+  - reacher_task00_seed000066.bag
+  - reacher_task00_seed000067.bag
+  - reacher_task00_seed000068.bag
+  - reacher_task00_seed000069.bag
+  - reacher_task00_seed000072.bag
+  - reacher_task00_seed000073.bag
+  - reacher_task00_seed000074.bag
+  - reacher_task00_seed000075.bag
+  - reacher_task00_seed000076.bag
+  - reacher_task00_seed000077.bag
+  - reacher_task00_seed000078.bag
+  - reacher_task00_seed000079.bag
+  - reacher_task00_seed000080.bag
+  - reacher_task00_seed000081.bag
+  - reacher_task00_seed000083.bag
+  - reacher_task00_seed000084.bag
+  - reacher_task00_seed000085.bag
+  - reacher_task00_seed000086.bag
+  - reacher_task00_seed000087.bag
+  - reacher_task00_seed000088.bag
+  - reacher_task00_seed000089.bag
+  - reacher_task00_seed000090.bag
+  - reacher_task00_seed000091.bag
+  - reacher_task00_seed000093.bag
+  - reacher_task00_seed000094.bag
+  - reacher_task00_seed000095.bag
+  - reacher_task00_seed000096.bag
+  - reacher_task00_seed000097.bag
+  - reacher_task00_seed000098.bag
+  - reacher_task00_seed000099.bag
+  - reacher_task00_seed000101.bag
+  - reacher_task00_seed000102.bag
+  - reacher_task00_seed000103.bag
+  - reacher_task00_seed000104.bag
+  - reacher_task00_seed000107.bag
+  - reacher_task00_seed000108.bag
+  - reacher_task00_seed000109.bag
+  - reacher_task00_seed000111.bag
+  - reacher_task00_seed000112.bag
+  - reacher_task00_seed000114.bag
+  - reacher_task00_seed000115.bag
+  - reacher_task00_seed000116.bag
+  - reacher_task00_seed000117.bag
+  - reacher_task00_seed000118.bag
+  - reacher_task00_seed000119.bag
+  - reacher_task00_seed000120.bag
+  - reacher_task00_seed000121.bag
+  - reacher_task00_seed000122.bag
+  - reacher_task00_seed000123.bag
+  - reacher_task00_seed000125.bag
+  - reacher_task00_seed000128.bag
+  - reacher_task00_seed000129.bag
+  - reacher_task00_seed000130.bag
+  - reacher_task00_seed000131.bag
+  - reacher_task00_seed000132.bag
+  - reacher_task00_seed000133.bag
+  - reacher_task00_seed000134.bag
+  - reacher_task00_seed000136.bag
+  - reacher_task00_seed000139.bag
+  - reacher_task00_seed000140.bag
+  - reacher_task00_seed000141.bag
+  - reacher_task00_seed000142.bag
+  - reacher_task00_seed000144.bag
+  - reacher_task00_seed000145.bag
+  - reacher_task00_seed000146.bag
+  - reacher_task00_seed000147.bag
+  - reacher_task00_seed000148.bag
+  - reacher_task00_seed000149.bag
+  - reacher_task00_seed000151.bag
+  - reacher_task00_seed000152.bag
+  - reacher_task00_seed000153.bag
+  - reacher_task00_seed000154.bag
+  - reacher_task00_seed000155.bag
+  - reacher_task00_seed000156.bag
+  - reacher_task00_seed000157.bag
+  - reacher_task00_seed000158.bag
+  - reacher_task00_seed000159.bag
+  - reacher_task00_seed000160.bag
+  - reacher_task00_seed000161.bag
+  - reacher_task00_seed000162.bag
+  - reacher_task00_seed000163.bag
+  - reacher_task00_seed000164.bag
+  - reacher_task00_seed000165.bag
+  - reacher_task00_seed000166.bag
+  - reacher_task00_seed000167.bag
+  - reacher_task00_seed000168.bag
+  - reacher_task00_seed000169.bag
+  - reacher_task00_seed000170.bag
+  - reacher_task00_seed000171.bag
+  - reacher_task00_seed000172.bag
+  - reacher_task00_seed000174.bag
+  - reacher_task00_seed000175.bag
+  - reacher_task00_seed000176.bag
+  - reacher_task00_seed000177.bag
+  - reacher_task00_seed000178.bag
+  - reacher_task00_seed000181.bag
+  - reacher_task00_seed000182.bag
+  - reacher_task00_seed000187.bag
+  - reacher_task00_seed000189.bag
+  - reacher_task00_seed000190.bag
+  - reacher_task00_seed000191.bag
+  - reacher_task00_seed000192.bag
+  - reacher_task00_seed000194.bag
+  - reacher_task00_seed000195.bag
+  - reacher_task00_seed000197.bag
+  - reacher_task00_seed000200.bag
+  - reacher_task00_seed000201.bag
+  - reacher_task00_seed000204.bag
+  - reacher_task00_seed000205.bag
+  - reacher_task00_seed000209.bag
+  - reacher_task00_seed000210.bag
+  - reacher_task00_seed000211.bag
+  - reacher_task00_seed000212.bag
+  - reacher_task00_seed000213.bag
+  - reacher_task00_seed000214.bag
+  - reacher_task00_seed000215.bag
+  - reacher_task00_seed000216.bag
+  - reacher_task00_seed000217.bag
+  - reacher_task00_seed000218.bag
+  - reacher_task00_seed000219.bag
+  - reacher_task00_seed000221.bag
+  - reacher_task00_seed000222.bag
+  - reacher_task00_seed000223.bag
+  - reacher_task00_seed000224.bag
+  - reacher_task00_seed000225.bag
+  - reacher_task00_seed000226.bag
+  - reacher_task00_seed000227.bag
+  - reacher_task00_seed000229.bag
+  - reacher_task00_seed000230.bag
+  - reacher_task00_seed000231.bag
+  - reacher_task00_seed000232.bag
+  - reacher_task00_seed000233.bag
+  - reacher_task00_seed000234.bag
+  - reacher_task00_seed000235.bag
+  - reacher_task00_seed000236.bag
+  - reacher_task00_seed000237.bag
+  - reacher_task00_seed000239.bag
+  - reacher_task00_seed000240.bag
+  - reacher_task00_seed000241.bag
+  - reacher_task00_seed000243.bag
+  - reacher_task00_seed000244.bag
+  - reacher_task00_seed000245.bag
+  - reacher_task00_seed000247.bag
+  - reacher_task00_seed000248.bag
+  - reacher_task00_seed000249.bag
+  - reacher_task00_seed000251.bag
+  - reacher_task00_seed000254.bag
+  - reacher_task00_seed000255.bag
+  - reacher_task00_seed000256.bag
+  - reacher_task00_seed000259.bag
+  - reacher_task00_seed000261.bag
+  - reacher_task00_seed000262.bag
+  - reacher_task00_seed000264.bag
+  - reacher_task00_seed000265.bag
+  - reacher_task00_seed000267.bag
+  - reacher_task00_seed000268.bag
+  - reacher_task00_seed000270.bag
+  - reacher_task00_seed000272.bag
+  - reacher_task00_seed000273.bag
+  - reacher_task00_seed000276.bag
+  - reacher_task00_seed000277.bag
+  - reacher_task00_seed000278.bag
+  - reacher_task00_seed000281.bag
+  - reacher_task00_seed000282.bag
+  - reacher_task00_seed000283.bag
+  - reacher_task00_seed000284.bag
+  - reacher_task00_seed000286.bag
+  - reacher_task00_seed000287.bag
+  - reacher_task00_seed000288.bag
+  - reacher_task00_seed000289.bag
+  - reacher_task00_seed000290.bag
+  - reacher_task00_seed000291.bag
+  - reacher_task00_seed000293.bag
+  - reacher_task00_seed000294.bag
+  - reacher_task00_seed000295.bag
+  - reacher_task00_seed000296.bag
+  - reacher_task00_seed000297.bag
+  - reacher_task00_seed000298.bag
+  - reacher_task00_seed000299.bag
+  - reacher_task00_seed000300.bag
+  - reacher_task00_seed000301.bag
+  - reacher_task00_seed000303.bag
+  - reacher_task00_seed000304.bag
+  - reacher_task00_seed000305.bag
+  - reacher_task00_seed000306.bag
+  - reacher_task00_seed000307.bag
+  - reacher_task00_seed000308.bag
+  - reacher_task00_seed000310.bag
+  - reacher_task00_seed000312.bag
+  - reacher_task00_seed000313.bag
+  - reacher_task00_seed000314.bag
+  - reacher_task00_seed000315.bag
+  - reacher_task00_seed000317.bag
+  - reacher_task00_seed000319.bag
+  - reacher_task00_seed000320.bag
+  - reacher_task00_seed000321.bag
+  - reacher_task00_seed000323.bag
+  - reacher_task00_seed000324.bag
+  - reacher_task00_seed000325.bag
+  - reacher_task00_seed000326.bag
+  - reacher_task00_seed000327.bag
+  - reacher_task00_seed000329.bag
+  - reacher_task00_seed000330.bag
+  - reacher_task00_seed000332.bag
+  - reacher_task00_seed000333.bag
+  - reacher_task00_seed000334.bag
+  - reacher_task00_seed000335.bag
+  - reacher_task00_seed000336.bag
+  - reacher_task00_seed000337.bag
+  - reacher_task00_seed000338.bag
+  - reacher_task00_seed000339.bag
+  - reacher_task00_seed000340.bag
+  - reacher_task00_seed000341.bag
+  - reacher_task00_seed000344.bag
+  - reacher_task00_seed000345.bag
+  - reacher_task00_seed000346.bag
+  - reacher_task00_seed000347.bag
+  - reacher_task00_seed000348.bag
+  - reacher_task00_seed000349.bag
+  - reacher_task00_seed000350.bag
+  - reacher_task00_seed000351.bag
+  - reacher_task00_seed000353.bag
+  - reacher_task00_seed000354.bag
+  - reacher_task00_seed000355.bag
+  - reacher_task00_seed000356.bag
+  - reacher_task00_seed000357.bag
+  - reacher_task00_seed000358.bag
+  - reacher_task00_seed000359.bag
+  - reacher_task00_seed000361.bag
+  - reacher_task00_seed000364.bag
+  - reacher_task00_seed000365.bag
+  - reacher_task00_seed000366.bag
+  - reacher_task00_seed000367.bag
+  - reacher_task00_seed000368.bag
+  - reacher_task00_seed000369.bag
+  - reacher_task00_seed000370.bag
+  - reacher_task00_seed000371.bag
+  - reacher_task00_seed000372.bag
+  - reacher_task00_seed000373.bag
+  - reacher_task00_seed000374.bag
+  - reacher_task00_seed000375.bag
+  - reacher_task00_seed000376.bag
+  - reacher_task00_seed000377.bag
+  - reacher_task00_seed000378.bag
+  - reacher_task00_seed000380.bag
+  - reacher_task00_seed000381.bag
+  - reacher_task00_seed000382.bag
+  - reacher_task00_seed000384.bag
+  - reacher_task00_seed000385.bag
+  - reacher_task00_seed000387.bag
+  - reacher_task00_seed000388.bag
+  - reacher_task00_seed000389.bag
+  - reacher_task00_seed000390.bag
+  - reacher_task00_seed000392.bag
+  - reacher_task00_seed000393.bag
+  - reacher_task00_seed000394.bag
+  - reacher_task00_seed000396.bag
+  - reacher_task00_seed000397.bag
+  - reacher_task00_seed000398.bag
+  - reacher_task01_seed000401.bag
+  - reacher_task01_seed000405.bag
+  - reacher_task01_seed000406.bag
+  - reacher_task01_seed000407.bag
+  - reacher_task01_seed000410.bag
+  - reacher_task01_seed000411.bag
+  - reacher_task01_seed000413.bag
+  - reacher_task01_seed000414.bag
+  - reacher_task01_seed000415.bag
+  - reacher_task01_seed000416.bag
+  - reacher_task01_seed000417.bag
+  - reacher_task01_seed000418.bag
+  - reacher_task01_seed000419.bag
+  - reacher_task01_seed000421.bag
+  - reacher_task01_seed000422.bag
+  - reacher_task01_seed000423.bag
+  - reacher_task01_seed000425.bag
+  - reacher_task01_seed000427.bag
+  - reacher_task01_seed000428.bag
+  - reacher_task01_seed000429.bag
+  - reacher_task01_seed000430.bag
+  - reacher_task01_seed000431.bag
+  - reacher_task01_seed000432.bag
+  - reacher_task01_seed000434.bag
+  - reacher_task01_seed000435.bag
+  - reacher_task01_seed000436.bag
+  - reacher_task01_seed000437.bag
+  - reacher_task01_seed000440.bag
+  - reacher_task01_seed000441.bag
+  - reacher_task01_seed000442.bag
+  - reacher_task01_seed000443.bag
+  - reacher_task01_seed000444.bag
+  - reacher_task01_seed000445.bag
+  - reacher_task01_seed000446.bag
+  - reacher_task01_seed000447.bag
+  - reacher_task01_seed000449.bag
+  - reacher_task01_seed000450.bag
+  - reacher_task01_seed000451.bag
+  - reacher_task01_seed000452.bag
+  - reacher_task01_seed000454.bag
+  - reacher_task01_seed000456.bag
+  - reacher_task01_seed000457.bag
+  - reacher_task01_seed000463.bag
+  - reacher_task01_seed000465.bag
+  - reacher_task01_seed000466.bag
+  - reacher_task01_seed000468.bag
+  - reacher_task01_seed000469.bag
+  - reacher_task01_seed000470.bag
+  - reacher_task01_seed000474.bag
+  - reacher_task01_seed000477.bag
+  - reacher_task01_seed000480.bag
+  - reacher_task01_seed000481.bag
+  - reacher_task01_seed000482.bag
+  - reacher_task01_seed000483.bag
+  - reacher_task01_seed000484.bag
+  - reacher_task01_seed000485.bag
+  - reacher_task01_seed000486.bag
+  - reacher_task01_seed000487.bag
+  - reacher_task01_seed000488.bag
+  - reacher_task01_seed000489.bag
+  - reacher_task01_seed000490.bag
+  - reacher_task01_seed000491.bag
+  - reacher_task01_seed000493.bag
+  - reacher_task01_seed000494.bag
+  - reacher_task01_seed000495.bag
+  - reacher_task01_seed000496.bag
+  - reacher_task01_seed000497.bag
+  - reacher_task01_seed000498.bag
+  - reacher_task01_seed000502.bag
+  - reacher_task01_seed000504.bag
+  - reacher_task01_seed000505.bag
+  - reacher_task01_seed000507.bag
+  - reacher_task01_seed000508.bag
+  - reacher_task01_seed000509.bag
+  - reacher_task01_seed000510.bag
+  - reacher_task01_seed000511.bag
+  - reacher_task01_seed000512.bag
+  - reacher_task01_seed000513.bag
+  - reacher_task01_seed000515.bag
+  - reacher_task01_seed000516.bag
+  - reacher_task01_seed000517.bag
+  - reacher_task01_seed000519.bag
+  - reacher_task01_seed000521.bag
+  - reacher_task01_seed000522.bag
+  - reacher_task01_seed000523.bag
+  - reacher_task01_seed000524.bag
+  - reacher_task01_seed000525.bag
+  - reacher_task01_seed000526.bag
+  - reacher_task01_seed000527.bag
+  - reacher_task01_seed000528.bag
+  - reacher_task01_seed000530.bag
+  - reacher_task01_seed000531.bag
+  - reacher_task01_seed000534.bag
+  - reacher_task01_seed000535.bag
+  - reacher_task01_seed000536.bag
+  - reacher_task01_seed000537.bag
+  - reacher_task01_seed000538.bag
+  - reacher_task01_seed000539.bag
+  - reacher_task01_seed000540.bag
+  - reacher_task01_seed000541.bag
+  - reacher_task01_seed000543.bag
+  - reacher_task01_seed000544.bag
+  - reacher_task01_seed000545.bag
+  - reacher_task01_seed000546.bag
+  - reacher_task01_seed000547.bag
+  - reacher_task01_seed000548.bag
+  - reacher_task01_seed000549.bag
+  - reacher_task01_seed000551.bag
+  - reacher_task01_seed000552.bag
+  - reacher_task01_seed000553.bag
+  - reacher_task01_seed000554.bag
+  - reacher_task01_seed000555.bag
+  - reacher_task01_seed000556.bag
+  - reacher_task01_seed000557.bag
+  - reacher_task01_seed000560.bag
+  - reacher_task01_seed000563.bag
+  - reacher_task01_seed000564.bag
+  - reacher_task01_seed000566.bag
+  - reacher_task01_seed000567.bag
+  - reacher_task01_seed000568.bag
+  - reacher_task01_seed000569.bag
+  - reacher_task01_seed000571.bag
+  - reacher_task01_seed000572.bag
+  - reacher_task01_seed000575.bag
+  - reacher_task01_seed000578.bag
+  - reacher_task01_seed000579.bag
+  - reacher_task01_seed000580.bag
+  - reacher_task01_seed000581.bag
+  - reacher_task01_seed000582.bag
+  - reacher_task01_seed000586.bag
+  - reacher_task01_seed000587.bag
+  - reacher_task01_seed000588.bag
+  - reacher_task01_seed000589.bag
+  - reacher_task01_seed000590.bag
+  - reacher_task01_seed000591.bag
+  - reacher_task01_seed000592.bag
+  - reacher_task01_seed000593.bag
+  - reacher_task01_seed000595.bag
+  - reacher_task01_seed000597.bag
+  - reacher_task01_seed000600.bag
+  - reacher_task01_seed000601.bag
+  - reacher_task01_seed000602.bag
+  - reacher_task01_seed000603.bag
+  - reacher_task01_seed000605.bag
+  - reacher_task01_seed000606.bag
+  - reacher_task01_seed000607.bag
+  - reacher_task01_seed000608.bag
+  - reacher_task01_seed000609.bag
+  - reacher_task01_seed000611.bag
+  - reacher_task01_seed000612.bag
+  - reacher_task01_seed000613.bag
+  - reacher_task01_seed000614.bag
+  - reacher_task01_seed000616.bag
+  - reacher_task01_seed000617.bag
+  - reacher_task01_seed000618.bag
+  - reacher_task01_seed000619.bag
+  - reacher_task01_seed000620.bag
+  - reacher_task01_seed000622.bag
+  - reacher_task01_seed000624.bag
+  - reacher_task01_seed000625.bag
+  - reacher_task01_seed000626.bag
+  - reacher_task01_seed000627.bag
+  - reacher_task01_seed000628.bag
+  - reacher_task01_seed000629.bag
+  - reacher_task01_seed000630.bag
+  - reacher_task01_seed000631.bag
+  - reacher_task01_seed000632.bag
+  - reacher_task01_seed000633.bag
+  - reacher_task01_seed000635.bag
+  - reacher_task01_seed000636.bag
+  - reacher_task01_seed000637.bag
+  - reacher_task01_seed000638.bag
+  - reacher_task01_seed000639.bag
+  - reacher_task01_seed000640.bag
+  - reacher_task01_seed000641.bag
+  - reacher_task01_seed000642.bag
+  - reacher_task01_seed000643.bag
+  - reacher_task01_seed000644.bag
+  - reacher_task01_seed000646.bag
+  - reacher_task01_seed000647.bag
+  - reacher_task01_seed000648.bag
+  - reacher_task01_seed000650.bag
+  - reacher_task01_seed000651.bag
+  - reacher_task01_seed000653.bag
+  - reacher_task01_seed000654.bag
+  - reacher_task01_seed000656.bag
+  - reacher_task01_seed000657.bag
+  - reacher_task01_seed000658.bag
+  - reacher_task01_seed000659.bag
+  - reacher_task01_seed000660.bag
+  - reacher_task01_seed000661.bag
+  - reacher_task01_seed000662.bag
+  - reacher_task01_seed000663.bag
+  - reacher_task01_seed000664.bag
+  - reacher_task01_seed000665.bag
+  - reacher_task01_seed000666.bag
+  - reacher_task01_seed000667.bag
+  - reacher_task01_seed000668.bag
+  - reacher_task01_seed000669.bag
+  - reacher_task01_seed000670.bag
+  - reacher_task01_seed000671.bag
+  - reacher_task01_seed000673.bag
+  - reacher_task01_seed000675.bag
+  - reacher_task01_seed000677.bag
+  - reacher_task01_seed000678.bag
+  - reacher_task01_seed000679.bag
+  - reacher_task01_seed000680.bag
+  - reacher_task01_seed000681.bag
+  - reacher_task01_seed000682.bag
+  - reacher_task01_seed000683.bag
+  - reacher_task01_seed000685.bag
+  - reacher_task01_seed000686.bag
+  - reacher_task01_seed000687.bag
+  - reacher_task01_seed000688.bag
+  - reacher_task01_seed000689.bag
+  - reacher_task01_seed000691.bag
+  - reacher_task01_seed000692.bag
+  - reacher_task01_seed000693.bag
+  - reacher_task01_seed000694.bag
+  - reacher_task01_seed000695.bag
+  - reacher_task01_seed000696.bag
+  - reacher_task01_seed000697.bag
+  - reacher_task01_seed000699.bag
+  - reacher_task01_seed000700.bag
+  - reacher_task01_seed000702.bag
+  - reacher_task01_seed000704.bag
+  - reacher_task01_seed000705.bag
+  - reacher_task01_seed000706.bag
+  - reacher_task01_seed000708.bag
+  - reacher_task01_seed000709.bag
+  - reacher_task01_seed000710.bag
+  - reacher_task01_seed000711.bag
+  - reacher_task01_seed000712.bag
+  - reacher_task01_seed000713.bag
+  - reacher_task01_seed000714.bag
+  - reacher_task01_seed000715.bag
+  - reacher_task01_seed000716.bag
+  - reacher_task01_seed000717.bag
+  - reacher_task01_seed000718.bag
+  - reacher_task01_seed000720.bag
+  - reacher_task01_seed000721.bag
+  - reacher_task01_seed000724.bag
+  - reacher_task01_seed000725.bag
+  - reacher_task01_seed000726.bag
+  - reacher_task01_seed000727.bag
+  - reacher_task01_seed000728.bag
+  - reacher_task01_seed000729.bag
+  - reacher_task01_seed000730.bag
+  - reacher_task01_seed000731.bag
+  - reacher_task01_seed000732.bag
+  - reacher_task01_seed000733.bag
+  - reacher_task01_seed000735.bag
+  - reacher_task01_seed000736.bag
+  - reacher_task01_seed000737.bag
+  - reacher_task01_seed000738.bag
+  - reacher_task01_seed000739.bag
+  - reacher_task01_seed000742.bag
+  - reacher_task01_seed000743.bag
+  - reacher_task01_seed000746.bag
+  - reacher_task01_seed000747.bag
+  - reacher_task01_seed000749.bag
+  - reacher_task01_seed000750.bag
+  - reacher_task01_seed000751.bag
+  - reacher_task01_seed000753.bag
+  - reacher_task01_seed000754.bag
+  - reacher_task01_seed000755.bag
+  - reacher_task01_seed000756.bag
+  - reacher_task01_seed000757.bag
+  - reacher_task01_seed000758.bag
+  - reacher_task01_seed000759.bag
+  - reacher_task01_seed000760.bag
+  - reacher_task01_seed000763.bag
+  - reacher_task01_seed000764.bag
+  - reacher_task01_seed000765.bag
+  - reacher_task01_seed000766.bag
+  - reacher_task01_seed000767.bag
+  - reacher_task01_seed000768.bag
+  - reacher_task01_seed000769.bag
+  - reacher_task01_seed000770.bag
+  - reacher_task01_seed000771.bag
+  - reacher_task01_seed000772.bag
+  - reacher_task01_seed000773.bag
+  - reacher_task01_seed000774.bag
+  - reacher_task01_seed000776.bag
+  - reacher_task01_seed000777.bag
+  - reacher_task01_seed000778.bag
+  - reacher_task01_seed000779.bag
+  - reacher_task01_seed000780.bag
+  - reacher_task01_seed000781.bag
+  - reacher_task01_seed000782.bag
+  - reacher_task01_seed000783.bag
+  - reacher_task01_seed000785.bag
+  - reacher_task01_seed000786.bag
+  - reacher_task01_seed000787.bag
+  - reacher_task01_seed000788.bag
+  - reacher_task01_seed000789.bag
+  - reacher_task01_seed000790.bag
+  - reacher_task01_seed000791.bag
+  - reacher_task01_seed000792.bag
+  - reacher_task01_seed000793.bag
+  - reacher_task01_seed000794.bag
+  - reacher_task01_seed000795.bag
+  - reacher_task01_seed000796.bag
+  - reacher_task01_seed000797.bag
+  - reacher_task01_seed000798.bag
+  - reacher_task01_seed000799.bag
+  - reacher_task02_seed000801.bag
+  - reacher_task02_seed000802.bag
+  - reacher_task02_seed000803.bag
+  - reacher_task02_seed000804.bag
+  - reacher_task02_seed000805.bag
+  - reacher_task02_seed000806.bag
+  - reacher_task02_seed000808.bag
+  - reacher_task02_seed000809.bag
+  - reacher_task02_seed000811.bag
+  - reacher_task02_seed000812.bag
+  - reacher_task02_seed000813.bag
+  - reacher_task02_seed000814.bag
+  - reacher_task02_seed000815.bag
+  - reacher_task02_seed000816.bag
+  - reacher_task02_seed000817.bag
+  - reacher_task02_seed000818.bag
+  - reacher_task02_seed000820.bag
+  - reacher_task02_seed000821.bag
+  - reacher_task02_seed000822.bag
+  - reacher_task02_seed000824.bag
+  - reacher_task02_seed000825.bag
+  - reacher_task02_seed000826.bag
+  - reacher_task02_seed000827.bag
+  - reacher_task02_seed000829.bag
+  - reacher_task02_seed000831.bag
+  - reacher_task02_seed000832.bag
+  - reacher_task02_seed000834.bag
+  - reacher_task02_seed000835.bag
+  - reacher_task02_seed000836.bag
+  - reacher_task02_seed000837.bag
+  - reacher_task02_seed000838.bag
+  - reacher_task02_seed000839.bag
+  - reacher_task02_seed000840.bag
+  - reacher_task02_seed000842.bag
+  - reacher_task02_seed000843.bag
+  - reacher_task02_seed000844.bag
+  - reacher_task02_seed000845.bag
+  - reacher_task02_seed000846.bag
+  - reacher_task02_seed000847.bag
+  - reacher_task02_seed000848.bag
+  - reacher_task02_seed000849.bag
+  - reacher_task02_seed000850.bag
+  - reacher_task02_seed000851.bag
+  - reacher_task02_seed000852.bag
+  - reacher_task02_seed000854.bag
+  - reacher_task02_seed000858.bag
+  - reacher_task02_seed000859.bag
+  - reacher_task02_seed000860.bag
+  - reacher_task02_seed000861.bag
+  - reacher_task02_seed000862.bag
+  - reacher_task02_seed000863.bag
+  - reacher_task02_seed000864.bag
+  - reacher_task02_seed000866.bag
+  - reacher_task02_seed000867.bag
+  - reacher_task02_seed000868.bag
+  - reacher_task02_seed000869.bag
+  - reacher_task02_seed000870.bag
+  - reacher_task02_seed000871.bag
+  - reacher_task02_seed000872.bag
+  - reacher_task02_seed000873.bag
+  - reacher_task02_seed000874.bag
+  - reacher_task02_seed000875.bag
+  - reacher_task02_seed000877.bag
+  - reacher_task02_seed000878.bag
+  - reacher_task02_seed000879.bag
+  - reacher_task02_seed000880.bag
+  - reacher_task02_seed000881.bag
+  - reacher_task02_seed000882.bag
+  - reacher_task02_seed000883.bag
+  - reacher_task02_seed000884.bag
+  - reacher_task02_seed000885.bag
+  - reacher_task02_seed000886.bag
+  - reacher_task02_seed000887.bag
+  - reacher_task02_seed000888.bag
+  - reacher_task02_seed000889.bag
+  - reacher_task02_seed000890.bag
+  - reacher_task02_seed000891.bag
+  - reacher_task02_seed000892.bag
+  - reacher_task02_seed000893.bag
+  - reacher_task02_seed000894.bag
+  - reacher_task02_seed000895.bag
+  - reacher_task02_seed000897.bag
+  - reacher_task02_seed000898.bag
+  - reacher_task02_seed000899.bag
+  - reacher_task02_seed000900.bag
+  - reacher_task02_seed000901.bag
+  - reacher_task02_seed000902.bag
+  - reacher_task02_seed000904.bag
+  - reacher_task02_seed000908.bag
+  - reacher_task02_seed000909.bag
+  - reacher_task02_seed000910.bag
+  - reacher_task02_seed000912.bag
+  - reacher_task02_seed000913.bag
+  - reacher_task02_seed000914.bag
+  - reacher_task02_seed000917.bag
+  - reacher_task02_seed000919.bag
+  - reacher_task02_seed000920.bag
+  - reacher_task02_seed000921.bag
+  - reacher_task02_seed000922.bag
+  - reacher_task02_seed000923.bag
+  - reacher_task02_seed000925.bag
+  - reacher_task02_seed000926.bag
+  - reacher_task02_seed000927.bag
+  - reacher_task02_seed000928.bag
+  - reacher_task02_seed000929.bag
+  - reacher_task02_seed000930.bag
+  - reacher_task02_seed000931.bag
+  - reacher_task02_seed000932.bag
+  - reacher_task02_seed000933.bag
+  - reacher_task02_seed000934.bag
+  - reacher_task02_seed000935.bag
+  - reacher_task02_seed000936.bag
+  - reacher_task02_seed000937.bag
+  - reacher_task02_seed000939.bag
+  - reacher_task02_seed000940.bag
+  - reacher_task02_seed000941.bag
+  - reacher_task02_seed000942.bag
+  - reacher_task02_seed000943.bag
+  - reacher_task02_seed000946.bag
+  - reacher_task02_seed000947.bag
+  - reacher_task02_seed000949.bag
+  - reacher_task02_seed000950.bag
+  - reacher_task02_seed000952.bag
+  - reacher_task02_seed000953.bag
+  - reacher_task02_seed000955.bag
+  - reacher_task02_seed000957.bag
+  - reacher_task02_seed000958.bag
+  - reacher_task02_seed000959.bag
+  - reacher_task02_seed000961.bag
+  - reacher_task02_seed000962.bag
+  - reacher_task02_seed000965.bag
+  - reacher_task02_seed000966.bag
+  - reacher_task02_seed000967.bag
+  - reacher_task02_seed000969.bag
+  - reacher_task02_seed000970.bag
+  - reacher_task02_seed000971.bag
+  - reacher_task02_seed000972.bag
+  - reacher_task02_seed000974.bag
+  - reacher_task02_seed000977.bag
+  - reacher_task02_seed000980.bag
+  - reacher_task02_seed000981.bag
+  - reacher_task02_seed000982.bag
+  - reacher_task02_seed000983.bag
+  - reacher_task02_seed000984.bag
+  - reacher_task02_seed000985.bag
+  - reacher_task02_seed000986.bag
+  - reacher_task02_seed000988.bag
+  - reacher_task02_seed000990.bag
+  - reacher_task02_seed000991.bag
+  - reacher_task02_seed000993.bag
+  - reacher_task02_seed000994.bag
+  - reacher_task02_seed000995.bag
+  - reacher_task02_seed000996.bag
+  - reacher_task02_seed000997.bag
+  - reacher_task02_seed001000.bag
+  - reacher_task02_seed001001.bag
+  - reacher_task02_seed001002.bag
+  - reacher_task02_seed001003.bag
+  - reacher_task02_seed001004.bag
+  - reacher_task02_seed001006.bag
+  - reacher_task02_seed001007.bag
+  - reacher_task02_seed001008.bag
+  - reacher_task02_seed001009.bag
+  - reacher_task02_seed001010.bag
+  - reacher_task02_seed001011.bag
+  - reacher_task02_seed001012.bag
+  - reacher_task02_seed001013.bag
+  - reacher_task02_seed001014.bag
+  - reacher_task02_seed001015.bag
+  - reacher_task02_seed001016.bag
+  - reacher_task02_seed001017.bag
+  - reacher_task02_seed001020.bag
+  - reacher_task02_seed001021.bag
+  - reacher_task02_seed001022.bag
+  - reacher_task02_seed001023.bag
+  - reacher_task02_seed001024.bag
+  - reacher_task02_seed001026.bag
+  - reacher_task02_seed001027.bag
+  - reacher_task02_seed001028.bag
+  - reacher_task02_seed001029.bag
+  - reacher_task02_seed001030.bag
+  - reacher_task02_seed001032.bag
+  - reacher_task02_seed001033.bag
+  - reacher_task02_seed001034.bag
+  - reacher_task02_seed001038.bag
+  - reacher_task02_seed001039.bag
+  - reacher_task02_seed001040.bag
+  - reacher_task02_seed001041.bag
+  - reacher_task02_seed001042.bag
+  - reacher_task02_seed001044.bag
+  - reacher_task02_seed001047.bag
+  - reacher_task02_seed001048.bag
+  - reacher_task02_seed001050.bag
+  - reacher_task02_seed001051.bag
+  - reacher_task02_seed001052.bag
+  - reacher_task02_seed001054.bag
+  - reacher_task02_seed001055.bag
+  - reacher_task02_seed001056.bag
+  - reacher_task02_seed001058.bag
+  - reacher_task02_seed001060.bag
+  - reacher_task02_seed001061.bag
+  - reacher_task02_seed001062.bag
+  - reacher_task02_seed001063.bag
+  - reacher_task02_seed001064.bag
+  - reacher_task02_seed001065.bag
+  - reacher_task02_seed001066.bag
+  - reacher_task02_seed001067.bag
+  - reacher_task02_seed001068.bag
+  - reacher_task02_seed001069.bag
+  - reacher_task02_seed001071.bag
+  - reacher_task02_seed001072.bag
+  - reacher_task02_seed001073.bag
+  - reacher_task02_seed001074.bag
+  - reacher_task02_seed001076.bag
+  - reacher_task02_seed001077.bag
+  - reacher_task02_seed001078.bag
+  - reacher_task02_seed001079.bag
+  - reacher_task02_seed001080.bag
+  - reacher_task02_seed001081.bag
+  - reacher_task02_seed001082.bag
+  - reacher_task02_seed001084.bag
+  - reacher_task02_seed001085.bag
+  - reacher_task02_seed001087.bag
+  - reacher_task02_seed001088.bag
+  - reacher_task02_seed001089.bag
+  - reacher_task02_seed001090.bag
+  - reacher_task02_seed001092.bag
+  - reacher_task02_seed001093.bag
+  - reacher_task02_seed001094.bag
+  - reacher_task02_seed001095.bag
+  - reacher_task02_seed001096.bag
+  - reacher_task02_seed001097.bag
+  - reacher_task02_seed001098.bag
+  - reacher_task02_seed001100.bag
+  - reacher_task02_seed001101.bag
+  - reacher_task02_seed001102.bag
+  - reacher_task02_seed001103.bag
+  - reacher_task02_seed001104.bag
+  - reacher_task02_seed001105.bag
+  - reacher_task02_seed001107.bag
+  - reacher_task02_seed001108.bag
+  - reacher_task02_seed001111.bag
+  - reacher_task02_seed001112.bag
+  - reacher_task02_seed001114.bag
+  - reacher_task02_seed001116.bag
+  - reacher_task02_seed001117.bag
+  - reacher_task02_seed001118.bag
+  - reacher_task02_seed001120.bag
+  - reacher_task02_seed001122.bag
+  - reacher_task02_seed001123.bag
+  - reacher_task02_seed001124.bag
+  - reacher_task02_seed001125.bag
+  - reacher_task02_seed001127.bag
+  - reacher_task02_seed001129.bag
+  - reacher_task02_seed001132.bag
+  - reacher_task02_seed001133.bag
+  - reacher_task02_seed001134.bag
+  - reacher_task02_seed001135.bag
+  - reacher_task02_seed001136.bag
+  - reacher_task02_seed001137.bag
+  - reacher_task02_seed001139.bag
+  - reacher_task02_seed001140.bag
+  - reacher_task02_seed001141.bag
+  - reacher_task02_seed001142.bag
+  - reacher_task02_seed001143.bag
+  - reacher_task02_seed001144.bag
+  - reacher_task02_seed001145.bag
+  - reacher_task02_seed001146.bag
+  - reacher_task02_seed001147.bag
+  - reacher_task02_seed001148.bag
+  - reacher_task02_seed001149.bag
+  - reacher_task02_seed001151.bag
+  - reacher_task02_seed001152.bag
+  - reacher_task02_seed001153.bag
+  - reacher_task02_seed001154.bag
+  - reacher_task02_seed001155.bag
+  - reacher_task02_seed001156.bag
+  - reacher_task02_seed001157.bag
+  - reacher_task02_seed001158.bag
+  - reacher_task02_seed001160.bag
+  - reacher_task02_seed001161.bag
+  - reacher_task02_seed001164.bag
+  - reacher_task02_seed001165.bag
+  - reacher_task02_seed001166.bag
+  - reacher_task02_seed001167.bag
+  - reacher_task02_seed001170.bag
+  - reacher_task02_seed001171.bag
+  - reacher_task02_seed001172.bag
+  - reacher_task02_seed001173.bag
+  - reacher_task02_seed001174.bag
+  - reacher_task02_seed001175.bag
+  - reacher_task02_seed001177.bag
+  - reacher_task02_seed001178.bag
+  - reacher_task02_seed001179.bag
+  - reacher_task02_seed001180.bag
+  - reacher_task02_seed001182.bag
+  - reacher_task02_seed001184.bag
+  - reacher_task02_seed001185.bag
+  - reacher_task02_seed001186.bag
+  - reacher_task02_seed001187.bag
+  - reacher_task02_seed001190.bag
+  - reacher_task02_seed001191.bag
+  - reacher_task02_seed001193.bag
+  - reacher_task02_seed001194.bag
+  - reacher_task02_seed001195.bag
+  - reacher_task02_seed001198.bag
+  - reacher_task03_seed001202.bag
+  - reacher_task03_seed001203.bag
+  - reacher_task03_seed001204.bag
+  - reacher_task03_seed001206.bag
+  - reacher_task03_seed001207.bag
+  - reacher_task03_seed001208.bag
+  - reacher_task03_seed001209.bag
+  - reacher_task03_seed001210.bag
+  - reacher_task03_seed001212.bag
+  - reacher_task03_seed001213.bag
+  - reacher_task03_seed001214.bag
+  - reacher_task03_seed001215.bag
+  - reacher_task03_seed001216.bag
+  - reacher_task03_seed001217.bag
+  - reacher_task03_seed001218.bag
+  - reacher_task03_seed001219.bag
+  - reacher_task03_seed001223.bag
+  - reacher_task03_seed001224.bag
+  - reacher_task03_seed001225.bag
+  - reacher_task03_seed001226.bag
+  - reacher_task03_seed001227.bag
+  - reacher_task03_seed001228.bag
+  - reacher_task03_seed001232.bag
+  - reacher_task03_seed001234.bag
+  - reacher_task03_seed001235.bag
+  - reacher_task03_seed001236.bag
+  - reacher_task03_seed001237.bag
+  - reacher_task03_seed001239.bag
+  - reacher_task03_seed001240.bag
+  - reacher_task03_seed001243.bag
+  - reacher_task03_seed001244.bag
+  - reacher_task03_seed001245.bag
+  - reacher_task03_seed001246.bag
+  - reacher_task03_seed001247.bag
+  - reacher_task03_seed001248.bag
+  - reacher_task03_seed001249.bag
+  - reacher_task03_seed001251.bag
+  - reacher_task03_seed001252.bag
+  - reacher_task03_seed001254.bag
+  - reacher_task03_seed001255.bag
+  - reacher_task03_seed001256.bag
+  - reacher_task03_seed001257.bag
+  - reacher_task03_seed001258.bag
+  - reacher_task03_seed001260.bag
+  - reacher_task03_seed001262.bag
+  - reacher_task03_seed001263.bag
+  - reacher_task03_seed001264.bag
+  - reacher_task03_seed001265.bag
+  - reacher_task03_seed001266.bag
+  - reacher_task03_seed001267.bag
+  - reacher_task03_seed001268.bag
+  - reacher_task03_seed001272.bag
+  - reacher_task03_seed001273.bag
+  - reacher_task03_seed001274.bag
+  - reacher_task03_seed001275.bag
+  - reacher_task03_seed001276.bag
+  - reacher_task03_seed001277.bag
+  - reacher_task03_seed001279.bag
+  - reacher_task03_seed001280.bag
+  - reacher_task03_seed001281.bag
+  - reacher_task03_seed001282.bag
+  - reacher_task03_seed001283.bag
+  - reacher_task03_seed001284.bag
+  - reacher_task03_seed001285.bag
+  - reacher_task03_seed001286.bag
+  - reacher_task03_seed001288.bag
+  - reacher_task03_seed001289.bag
+  - reacher_task03_seed001290.bag
+  - reacher_task03_seed001291.bag
+  - reacher_task03_seed001292.bag
+  - reacher_task03_seed001294.bag
+  - reacher_task03_seed001295.bag
+  - reacher_task03_seed001297.bag
+  - reacher_task03_seed001298.bag
+  - reacher_task03_seed001299.bag
+  - reacher_task03_seed001300.bag
+  - reacher_task03_seed001301.bag
+  - reacher_task03_seed001303.bag
+  - reacher_task03_seed001304.bag
+  - reacher_task03_seed001306.bag
+  - reacher_task03_seed001307.bag
+  - reacher_task03_seed001308.bag
+  - reacher_task03_seed001309.bag
+  - reacher_task03_seed001310.bag
+  - reacher_task03_seed001311.bag
+  - reacher_task03_seed001312.bag
+  - reacher_task03_seed001313.bag
+  - reacher_task03_seed001314.bag
+  - reacher_task03_seed001315.bag
+  - reacher_task03_seed001316.bag
+  - reacher_task03_seed001317.bag
+  - reacher_task03_seed001318.bag
+  - reacher_task03_seed001319.bag
+  - reacher_task03_seed001320.bag
+  - reacher_task03_seed001321.bag
+  - reacher_task03_seed001322.bag
+  - reacher_task03_seed001323.bag
+  - reacher_task03_seed001324.bag
+  - reacher_task03_seed001325.bag
+  - reacher_task03_seed001326.bag
+  - reacher_task03_seed001327.bag
+  - reacher_task03_seed001328.bag
+  - reacher_task03_seed001329.bag
+  - reacher_task03_seed001330.bag
+  - reacher_task03_seed001331.bag
+  - reacher_task03_seed001332.bag
+  - reacher_task03_seed001333.bag
+  - reacher_task03_seed001334.bag
+  - reacher_task03_seed001335.bag
+  - reacher_task03_seed001337.bag
+  - reacher_task03_seed001338.bag
+  - reacher_task03_seed001340.bag
+  - reacher_task03_seed001341.bag
+  - reacher_task03_seed001342.bag
+  - reacher_task03_seed001343.bag
+  - reacher_task03_seed001344.bag
+  - reacher_task03_seed001346.bag
+  - reacher_task03_seed001347.bag
+  - reacher_task03_seed001348.bag
+  - reacher_task03_seed001349.bag
+  - reacher_task03_seed001350.bag
+  - reacher_task03_seed001351.bag
+  - reacher_task03_seed001352.bag
+  - reacher_task03_seed001353.bag
+  - reacher_task03_seed001354.bag
+  - reacher_task03_seed001355.bag
+  - reacher_task03_seed001356.bag
+  - reacher_task03_seed001357.bag
+  - reacher_task03_seed001358.bag
+  - reacher_task03_seed001359.bag
+  - reacher_task03_seed001360.bag
+  - reacher_task03_seed001361.bag
+  - reacher_task03_seed001362.bag
+  - reacher_task03_seed001363.bag
+  - reacher_task03_seed001364.bag
+  - reacher_task03_seed001366.bag
+  - reacher_task03_seed001367.bag
+  - reacher_task03_seed001368.bag
+  - reacher_task03_seed001369.bag
+  - reacher_task03_seed001370.bag
+  - reacher_task03_seed001371.bag
+  - reacher_task03_seed001372.bag
+  - reacher_task03_seed001373.bag
+  - reacher_task03_seed001374.bag
+  - reacher_task03_seed001376.bag
+  - reacher_task03_seed001379.bag
+  - reacher_task03_seed001383.bag
+  - reacher_task03_seed001384.bag
+  - reacher_task03_seed001385.bag
+  - reacher_task03_seed001386.bag
+  - reacher_task03_seed001387.bag
+  - reacher_task03_seed001391.bag
+  - reacher_task03_seed001392.bag
+  - reacher_task03_seed001393.bag
+  - reacher_task03_seed001395.bag
+  - reacher_task03_seed001396.bag
+  - reacher_task03_seed001397.bag
+  - reacher_task03_seed001398.bag
+  - reacher_task03_seed001400.bag
+  - reacher_task03_seed001402.bag
+  - reacher_task03_seed001403.bag
+  - reacher_task03_seed001404.bag
+  - reacher_task03_seed001405.bag
+  - reacher_task03_seed001409.bag
+  - reacher_task03_seed001410.bag
+  - reacher_task03_seed001412.bag
+  - reacher_task03_seed001413.bag
+  - reacher_task03_seed001414.bag
+  - reacher_task03_seed001415.bag
+  - reacher_task03_seed001416.bag
+  - reacher_task03_seed001417.bag
+  - reacher_task03_seed001418.bag
+  - reacher_task03_seed001419.bag
+  - reacher_task03_seed001420.bag
+  - reacher_task03_seed001421.bag
+  - reacher_task03_seed001422.bag
+  - reacher_task03_seed001423.bag
+  - reacher_task03_seed001424.bag
+  - reacher_task03_seed001425.bag
+  - reacher_task03_seed001426.bag
+  - reacher_task03_seed001427.bag
+  - reacher_task03_seed001428.bag
+  - reacher_task03_seed001429.bag
+  - reacher_task03_seed001430.bag
+  - reacher_task03_seed001432.bag
+  - reacher_task03_seed001435.bag
+  - reacher_task03_seed001436.bag
+  - reacher_task03_seed001438.bag
+  - reacher_task03_seed001439.bag
+  - reacher_task03_seed001442.bag
+  - reacher_task03_seed001443.bag
+  - reacher_task03_seed001444.bag
+  - reacher_task03_seed001449.bag
+  - reacher_task03_seed001450.bag
+  - reacher_task03_seed001451.bag
+  - reacher_task03_seed001452.bag
+  - reacher_task03_seed001454.bag
+  - reacher_task03_seed001455.bag
+  - reacher_task03_seed001457.bag
+  - reacher_task03_seed001458.bag
+  - reacher_task03_seed001459.bag
+  - reacher_task03_seed001460.bag
+  - reacher_task03_seed001461.bag
+  - reacher_task03_seed001464.bag
+  - reacher_task03_seed001465.bag
+  - reacher_task03_seed001466.bag
+  - reacher_task03_seed001467.bag
+  - reacher_task03_seed001470.bag
+  - reacher_task03_seed001471.bag
+  - reacher_task03_seed001472.bag
+  - reacher_task03_seed001473.bag
+  - reacher_task03_seed001474.bag
+  - reacher_task03_seed001475.bag
+  - reacher_task03_seed001477.bag
+  - reacher_task03_seed001478.bag
+  - reacher_task03_seed001479.bag
+  - reacher_task03_seed001481.bag
+  - reacher_task03_seed001482.bag
+  - reacher_task03_seed001483.bag
+  - reacher_task03_seed001484.bag
+  - reacher_task03_seed001485.bag
+  - reacher_task03_seed001489.bag
+  - reacher_task03_seed001490.bag
+  - reacher_task03_seed001491.bag
+  - reacher_task03_seed001492.bag
+  - reacher_task03_seed001493.bag
+  - reacher_task03_seed001494.bag
+  - reacher_task03_seed001495.bag
+  - reacher_task03_seed001496.bag
+  - reacher_task03_seed001498.bag
+  - reacher_task03_seed001500.bag
+  - reacher_task03_seed001501.bag
+  - reacher_task03_seed001502.bag
+  - reacher_task03_seed001503.bag
+  - reacher_task03_seed001504.bag
+  - reacher_task03_seed001505.bag
+  - reacher_task03_seed001506.bag
+  - reacher_task03_seed001507.bag
+  - reacher_task03_seed001508.bag
+  - reacher_task03_seed001509.bag
+  - reacher_task03_seed001510.bag
+  - reacher_task03_seed001511.bag
+  - reacher_task03_seed001512.bag
+  - reacher_task03_seed001513.bag
+  - reacher_task03_seed001516.bag
+  - reacher_task03_seed001517.bag
+  - reacher_task03_seed001519.bag
+  - reacher_task03_seed001520.bag
+  - reacher_task03_seed001521.bag
+  - reacher_task03_seed001522.bag
+  - reacher_task03_seed001523.bag
+  - reacher_task03_seed001524.bag
+  - reacher_task03_seed001525.bag
+  - reacher_task03_seed001526.bag
+  - reacher_task03_seed001527.bag
+  - reacher_task03_seed001528.bag
+  - reacher_task03_seed001531.bag
+  - reacher_task03_seed001533.bag
+  - reacher_task03_seed001535.bag
+  - reacher_task03_seed001537.bag
+  - reacher_task03_seed001539.bag
+  - reacher_task03_seed001540.bag
+  - reacher_task03_seed001541.bag
+  - reacher_task03_seed001542.bag
+  - reacher_task03_seed001543.bag
+  - reacher_task03_seed001545.bag
+  - reacher_task03_seed001546.bag
+  - reacher_task03_seed001547.bag
+  - reacher_task03_seed001548.bag
+  - reacher_task03_seed001549.bag
+  - reacher_task03_seed001550.bag
+  - reacher_task03_seed001552.bag
+  - reacher_task03_seed001553.bag
+  - reacher_task03_seed001554.bag
+  - reacher_task03_seed001558.bag
+  - reacher_task03_seed001559.bag
+  - reacher_task03_seed001561.bag
+  - reacher_task03_seed001562.bag
+  - reacher_task03_seed001563.bag
+  - reacher_task03_seed001564.bag
+  - reacher_task03_seed001565.bag
+  - reacher_task03_seed001566.bag
+  - reacher_task03_seed001567.bag
+  - reacher_task03_seed001569.bag
+  - reacher_task03_seed001570.bag
+  - reacher_task03_seed001571.bag
+  - reacher_task03_seed001572.bag
+  - reacher_task03_seed001573.bag
+  - reacher_task03_seed001574.bag
+  - reacher_task03_seed001575.bag
+  - reacher_task03_seed001576.bag
+  - reacher_task03_seed001577.bag
+  - reacher_task03_seed001578.bag
+  - reacher_task03_seed001579.bag
+  - reacher_task03_seed001580.bag
+  - reacher_task03_seed001582.bag
+  - reacher_task03_seed001583.bag
+  - reacher_task03_seed001586.bag
+  - reacher_task03_seed001588.bag
+  - reacher_task03_seed001590.bag
+  - reacher_task03_seed001591.bag
+  - reacher_task03_seed001592.bag
+  - reacher_task03_seed001593.bag
+  - reacher_task03_seed001594.bag
+  - reacher_task03_seed001598.bag
+  - reacher_task03_seed001599.bag
+  - reacher_task04_seed001600.bag
+  - reacher_task04_seed001602.bag
+  - reacher_task04_seed001603.bag
+  - reacher_task04_seed001605.bag
+  - reacher_task04_seed001606.bag
+  - reacher_task04_seed001607.bag
+  - reacher_task04_seed001609.bag
+  - reacher_task04_seed001610.bag
+  - reacher_task04_seed001611.bag
+  - reacher_task04_seed001612.bag
+  - reacher_task04_seed001613.bag
+  - reacher_task04_seed001615.bag
+  - reacher_task04_seed001616.bag
+  - reacher_task04_seed001618.bag
+  - reacher_task04_seed001619.bag
+  - reacher_task04_seed001620.bag
+  - reacher_task04_seed001621.bag
+  - reacher_task04_seed001623.bag
+  - reacher_task04_seed001624.bag
+  - reacher_task04_seed001626.bag
+  - reacher_task04_seed001628.bag
+  - reacher_task04_seed001629.bag
+  - reacher_task04_seed001632.bag
+  - reacher_task04_seed001633.bag
+  - reacher_task04_seed001634.bag
+  - reacher_task04_seed001635.bag
+  - reacher_task04_seed001636.bag
+  - reacher_task04_seed001637.bag
+  - reacher_task04_seed001641.bag
+  - reacher_task04_seed001642.bag
+  - reacher_task04_seed001646.bag
+  - reacher_task04_seed001647.bag
+  - reacher_task04_seed001648.bag
+  - reacher_task04_seed001649.bag
+  - reacher_task04_seed001652.bag
+  - reacher_task04_seed001654.bag
+  - reacher_task04_seed001655.bag
+  - reacher_task04_seed001656.bag
+  - reacher_task04_seed001657.bag
+  - reacher_task04_seed001658.bag
+  - reacher_task04_seed001659.bag
+  - reacher_task04_seed001660.bag
+  - reacher_task04_seed001661.bag
+  - reacher_task04_seed001662.bag
+  - reacher_task04_seed001663.bag
+  - reacher_task04_seed001664.bag
+  - reacher_task04_seed001665.bag
+  - reacher_task04_seed001667.bag
+  - reacher_task04_seed001669.bag
+  - reacher_task04_seed001670.bag
+  - reacher_task04_seed001671.bag
+  - reacher_task04_seed001673.bag
+  - reacher_task04_seed001674.bag
+  - reacher_task04_seed001675.bag
+  - reacher_task04_seed001676.bag
+  - reacher_task04_seed001677.bag
+  - reacher_task04_seed001678.bag
+  - reacher_task04_seed001679.bag
+  - reacher_task04_seed001680.bag
+  - reacher_task04_seed001681.bag
+  - reacher_task04_seed001682.bag
+  - reacher_task04_seed001683.bag
+  - reacher_task04_seed001684.bag
+  - reacher_task04_seed001688.bag
+  - reacher_task04_seed001689.bag
+  - reacher_task04_seed001690.bag
+  - reacher_task04_seed001691.bag
+  - reacher_task04_seed001692.bag
+  - reacher_task04_seed001693.bag
+  - reacher_task04_seed001694.bag
+  - reacher_task04_seed001695.bag
+  - reacher_task04_seed001696.bag
+  - reacher_task04_seed001697.bag
+  - reacher_task04_seed001698.bag
+  - reacher_task04_seed001701.bag
+  - reacher_task04_seed001705.bag
+  - reacher_task04_seed001706.bag
+  - reacher_task04_seed001707.bag
+  - reacher_task04_seed001708.bag
+  - reacher_task04_seed001709.bag
+  - reacher_task04_seed001710.bag
+  - reacher_task04_seed001712.bag
+  - reacher_task04_seed001713.bag
+  - reacher_task04_seed001715.bag
+  - reacher_task04_seed001716.bag
+  - reacher_task04_seed001717.bag
+  - reacher_task04_seed001718.bag
+  - reacher_task04_seed001719.bag
+  - reacher_task04_seed001720.bag
+  - reacher_task04_seed001721.bag
+  - reacher_task04_seed001722.bag
+  - reacher_task04_seed001725.bag
+  - reacher_task04_seed001726.bag
+  - reacher_task04_seed001728.bag
+  - reacher_task04_seed001729.bag
+  - reacher_task04_seed001730.bag
+  - reacher_task04_seed001732.bag
+  - reacher_task04_seed001733.bag
+  - reacher_task04_seed001734.bag
+  - reacher_task04_seed001735.bag
+  - reacher_task04_seed001736.bag
+  - reacher_task04_seed001738.bag
+  - reacher_task04_seed001739.bag
+  - reacher_task04_seed001740.bag
+  - reacher_task04_seed001741.bag
+  - reacher_task04_seed001742.bag
+  - reacher_task04_seed001743.bag
+  - reacher_task04_seed001744.bag
+  - reacher_task04_seed001746.bag
+  - reacher_task04_seed001750.bag
+  - reacher_task04_seed001751.bag
+  - reacher_task04_seed001754.bag
+  - reacher_task04_seed001756.bag
+  - reacher_task04_seed001757.bag
+  - reacher_task04_seed001758.bag
+  - reacher_task04_seed001760.bag
+  - reacher_task04_seed001761.bag
+  - reacher_task04_seed001762.bag
+  - reacher_task04_seed001763.bag
+  - reacher_task04_seed001764.bag
+  - reacher_task04_seed001765.bag
+  - reacher_task04_seed001767.bag
+  - reacher_task04_seed001768.bag
+  - reacher_task04_seed001769.bag
+  - reacher_task04_seed001770.bag
+  - reacher_task04_seed001772.bag
+  - reacher_task04_seed001773.bag
+  - reacher_task04_seed001774.bag
+  - reacher_task04_seed001775.bag
+  - reacher_task04_seed001779.bag
+  - reacher_task04_seed001780.bag
+  - reacher_task04_seed001782.bag
+  - reacher_task04_seed001783.bag
+  - reacher_task04_seed001784.bag
+  - reacher_task04_seed001785.bag
+  - reacher_task04_seed001786.bag
+  - reacher_task04_seed001787.bag
+  - reacher_task04_seed001789.bag
+  - reacher_task04_seed001791.bag
+  - reacher_task04_seed001792.bag
+  - reacher_task04_seed001793.bag
+  - reacher_task04_seed001795.bag
+  - reacher_task04_seed001796.bag
+  - reacher_task04_seed001797.bag
+  - reacher_task04_seed001798.bag
+  - reacher_task04_seed001799.bag
+  - reacher_task04_seed001800.bag
+  - reacher_task04_seed001802.bag
+  - reacher_task04_seed001803.bag
+  - reacher_task04_seed001804.bag
+  - reacher_task04_seed001806.bag
+  - reacher_task04_seed001807.bag
+  - reacher_task04_seed001808.bag
+  - reacher_task04_seed001809.bag
+  - reacher_task04_seed001810.bag
+  - reacher_task04_seed001811.bag
+  - reacher_task04_seed001812.bag
+  - reacher_task04_seed001813.bag
+  - reacher_task04_seed001814.bag
+  - reacher_task04_seed001817.bag
+  - reacher_task04_seed001819.bag
+  - reacher_task04_seed001821.bag
+  - reacher_task04_seed001822.bag
+  - reacher_task04_seed001824.bag
+  - reacher_task04_seed001825.bag
+  - reacher_task04_seed001826.bag
+  - reacher_task04_seed001827.bag
+  - reacher_task04_seed001828.bag
+  - reacher_task04_seed001829.bag
+  - reacher_task04_seed001830.bag
+  - reacher_task04_seed001831.bag
+  - reacher_task04_seed001832.bag
+  - reacher_task04_seed001833.bag
+  - reacher_task04_seed001835.bag
+  - reacher_task04_seed001836.bag
+  - reacher_task04_seed001837.bag
+  - reacher_task04_seed001838.bag
+  - reacher_task04_seed001840.bag
+  - reacher_task04_seed001841.bag
+  - reacher_task04_seed001842.bag
+  - reacher_task04_seed001843.bag
+  - reacher_task04_seed001844.bag
+  - reacher_task04_seed001845.bag
+  - reacher_task04_seed001846.bag
+  - reacher_task04_seed001847.bag
+  - reacher_task04_seed001848.bag
+  - reacher_task04_seed001849.bag
+  - reacher_task04_seed001850.bag
+  - reacher_task04_seed001851.bag
+  - reacher_task04_seed001852.bag
+  - reacher_task04_seed001853.bag
+  - reacher_task04_seed001854.bag
+  - reacher_task04_seed001855.bag
+  - reacher_task04_seed001856.bag
+  - reacher_task04_seed001858.bag
+  - reacher_task04_seed001859.bag
+  - reacher_task04_seed001860.bag
+  - reacher_task04_seed001861.bag
+  - reacher_task04_seed001862.bag
+  - reacher_task04_seed001863.bag
+  - reacher_task04_seed001864.bag
+  - reacher_task04_seed001865.bag
+  - reacher_task04_seed001866.bag
+  - reacher_task04_seed001867.bag
+  - reacher_task04_seed001868.bag
+  - reacher_task04_seed001869.bag
+  - reacher_task04_seed001870.bag
+  - reacher_task04_seed001871.bag
+  - reacher_task04_seed001872.bag
+  - reacher_task04_seed001873.bag
+  - reacher_task04_seed001875.bag
+  - reacher_task04_seed001878.bag
+  - reacher_task04_seed001879.bag
+  - reacher_task04_seed001880.bag
+  - reacher_task04_seed001881.bag
+  - reacher_task04_seed001883.bag
+  - reacher_task04_seed001884.bag
+  - reacher_task04_seed001886.bag
+  - reacher_task04_seed001887.bag
+  - reacher_task04_seed001888.bag
+  - reacher_task04_seed001889.bag
+  - reacher_task04_seed001890.bag
+  - reacher_task04_seed001892.bag
+  - reacher_task04_seed001893.bag
+  - reacher_task04_seed001894.bag
+  - reacher_task04_seed001896.bag
+  - reacher_task04_seed001897.bag
+  - reacher_task04_seed001898.bag
+  - reacher_task04_seed001899.bag
+  - reacher_task04_seed001900.bag
+  - reacher_task04_seed001901.bag
+  - reacher_task04_seed001903.bag
+  - reacher_task04_seed001904.bag
+  - reacher_task04_seed001905.bag
+  - reacher_task04_seed001906.bag
+  - reacher_task04_seed001907.bag
+  - reacher_task04_seed001908.bag
+  - reacher_task04_seed001909.bag
+  - reacher_task04_seed001911.bag
+  - reacher_task04_seed001912.bag
+  - reacher_task04_seed001913.bag
+  - reacher_task04_seed001915.bag
+  - reacher_task04_seed001916.bag
+  - reacher_task04_seed001917.bag
+  - reacher_task04_seed001920.bag
+  - reacher_task04_seed001921.bag
+  - reacher_task04_seed001922.bag
+  - reacher_task04_seed001923.bag
+  - reacher_task04_seed001924.bag
+  - reacher_task04_seed001925.bag
+  - reacher_task04_seed001929.bag
+  - reacher_task04_seed001930.bag
+  - reacher_task04_seed001931.bag
+  - reacher_task04_seed001933.bag
+  - reacher_task04_seed001934.bag
+  - reacher_task04_seed001935.bag
+  - reacher_task04_seed001936.bag
+  - reacher_task04_seed001937.bag
+  - reacher_task04_seed001938.bag
+  - reacher_task04_seed001939.bag
+  - reacher_task04_seed001941.bag
+  - reacher_task04_seed001942.bag
+  - reacher_task04_seed001944.bag
+  - reacher_task04_seed001945.bag
+  - reacher_task04_seed001946.bag
+  - reacher_task04_seed001948.bag
+  - reacher_task04_seed001949.bag
+  - reacher_task04_seed001950.bag
+  - reacher_task04_seed001951.bag
+  - reacher_task04_seed001952.bag
+  - reacher_task04_seed001953.bag
+  - reacher_task04_seed001954.bag
+  - reacher_task04_seed001955.bag
+  - reacher_task04_seed001957.bag
+  - reacher_task04_seed001959.bag
+  - reacher_task04_seed001960.bag
+  - reacher_task04_seed001961.bag
+  - reacher_task04_seed001962.bag
+  - reacher_task04_seed001963.bag
+  - reacher_task04_seed001964.bag
+  - reacher_task04_seed001965.bag
+  - reacher_task04_seed001966.bag
+  - reacher_task04_seed001967.bag
+  - reacher_task04_seed001968.bag
+  - reacher_task04_seed001969.bag
+  - reacher_task04_seed001970.bag
+  - reacher_task04_seed001971.bag
+  - reacher_task04_seed001972.bag
+  - reacher_task04_seed001973.bag
+  - reacher_task04_seed001974.bag
+  - reacher_task04_seed001976.bag
+  - reacher_task04_seed001978.bag
+  - reacher_task04_seed001979.bag
+  - reacher_task04_seed001980.bag
+  - reacher_task04_seed001982.bag
+  - reacher_task04_seed001984.bag
+  - reacher_task04_seed001985.bag
+  - reacher_task04_seed001986.bag
+  - reacher_task04_seed001989.bag
+  - reacher_task04_seed001990.bag
+  - reacher_task04_seed001991.bag
+  - reacher_task04_seed001992.bag
+  - reacher_task04_seed001994.bag
+  - reacher_task04_seed001995.bag
+  - reacher_task04_seed001998.bag
+  - reacher_task04_seed001999.bag
+  - reacher_task05_seed002000.bag
+  - reacher_task05_seed002005.bag
+  - reacher_task05_seed002006.bag
+  - reacher_task05_seed002007.bag
+  - reacher_task05_seed002008.bag
+  - reacher_task05_seed002009.bag
+  - reacher_task05_seed002010.bag
+  - reacher_task05_seed002012.bag
+  - reacher_task05_seed002013.bag
+  - reacher_task05_seed002015.bag
+  - reacher_task05_seed002016.bag
+  - reacher_task05_seed002017.bag
+  - reacher_task05_seed002018.bag
+  - reacher_task05_seed002020.bag
+  - reacher_task05_seed002021.bag
+  - reacher_task05_seed002022.bag
+  - reacher_task05_seed002023.bag
+  - reacher_task05_seed002025.bag
+  - reacher_task05_seed002028.bag
+  - reacher_task05_seed002031.bag
+  - reacher_task05_seed002032.bag
+  - reacher_task05_seed002033.bag
+  - reacher_task05_seed002034.bag
+  - reacher_task05_seed002035.bag
+  - reacher_task05_seed002036.bag
+  - reacher_task05_seed002037.bag
+  - reacher_task05_seed002038.bag
+  - reacher_task05_seed002039.bag
+  - reacher_task05_seed002040.bag
+  - reacher_task05_seed002041.bag
+  - reacher_task05_seed002044.bag
+  - reacher_task05_seed002045.bag
+  - reacher_task05_seed002046.bag
+  - reacher_task05_seed002047.bag
+  - reacher_task05_seed002048.bag
+  - reacher_task05_seed002049.bag
+  - reacher_task05_seed002051.bag
+  - reacher_task05_seed002052.bag
+  - reacher_task05_seed002053.bag
+  - reacher_task05_seed002054.bag
+  - reacher_task05_seed002055.bag
+  - reacher_task05_seed002057.bag
+  - reacher_task05_seed002058.bag
+  - reacher_task05_seed002059.bag
+  - reacher_task05_seed002061.bag
+  - reacher_task05_seed002062.bag
+  - reacher_task05_seed002063.bag
+  - reacher_task05_seed002064.bag
+  - reacher_task05_seed002066.bag
+  - reacher_task05_seed002068.bag
+  - reacher_task05_seed002071.bag
+  - reacher_task05_seed002072.bag
+  - reacher_task05_seed002073.bag
+  - reacher_task05_seed002074.bag
+  - reacher_task05_seed002075.bag
+  - reacher_task05_seed002076.bag
+  - reacher_task05_seed002077.bag
+  - reacher_task05_seed002078.bag
+  - reacher_task05_seed002079.bag
+  - reacher_task05_seed002080.bag
+  - reacher_task05_seed002081.bag
+  - reacher_task05_seed002082.bag
+  - reacher_task05_seed002085.bag
+  - reacher_task05_seed002086.bag
+  - reacher_task05_seed002087.bag
+  - reacher_task05_seed002089.bag
+  - reacher_task05_seed002090.bag
+  - reacher_task05_seed002091.bag
+  - reacher_task05_seed002092.bag
+  - reacher_task05_seed002093.bag
+  - reacher_task05_seed002094.bag
+  - reacher_task05_seed002095.bag
+  - reacher_task05_seed002097.bag
+  - reacher_task05_seed002099.bag
+  - reacher_task05_seed002100.bag
+  - reacher_task05_seed002101.bag
+  - reacher_task05_seed002102.bag
+  - reacher_task05_seed002103.bag
+  - reacher_task05_seed002104.bag
+  - reacher_task05_seed002105.bag
+  - reacher_task05_seed002106.bag
+  - reacher_task05_seed002107.bag
+  - reacher_task05_seed002108.bag
+  - reacher_task05_seed002110.bag
+  - reacher_task05_seed002111.bag
+  - reacher_task05_seed002113.bag
+  - reacher_task05_seed002115.bag
+  - reacher_task05_seed002116.bag
+  - reacher_task05_seed002117.bag
+  - reacher_task05_seed002118.bag
+  - reacher_task05_seed002119.bag
+  - reacher_task05_seed002120.bag
+  - reacher_task05_seed002122.bag
+  - reacher_task05_seed002123.bag
+  - reacher_task05_seed002124.bag
+  - reacher_task05_seed002125.bag
+  - reacher_task05_seed002126.bag
+  - reacher_task05_seed002127.bag
+  - reacher_task05_seed002128.bag
+  - reacher_task05_seed002129.bag
+  - reacher_task05_seed002130.bag
+  - reacher_task05_seed002132.bag
+  - reacher_task05_seed002133.bag
+  - reacher_task05_seed002135.bag
+  - reacher_task05_seed002137.bag
+  - reacher_task05_seed002138.bag
+  - reacher_task05_seed002139.bag
+  - reacher_task05_seed002140.bag
+  - reacher_task05_seed002141.bag
+  - reacher_task05_seed002142.bag
+  - reacher_task05_seed002144.bag
+  - reacher_task05_seed002145.bag
+  - reacher_task05_seed002147.bag
+  - reacher_task05_seed002148.bag
+  - reacher_task05_seed002149.bag
+  - reacher_task05_seed002150.bag
+  - reacher_task05_seed002151.bag
+  - reacher_task05_seed002152.bag
+  - reacher_task05_seed002153.bag
+  - reacher_task05_seed002154.bag
+  - reacher_task05_seed002157.bag
+  - reacher_task05_seed002158.bag
+  - reacher_task05_seed002159.bag
+  - reacher_task05_seed002161.bag
+  - reacher_task05_seed002162.bag
+  - reacher_task05_seed002164.bag
+  - reacher_task05_seed002165.bag
+  - reacher_task05_seed002167.bag
+  - reacher_task05_seed002168.bag
+  - reacher_task05_seed002169.bag
+  - reacher_task05_seed002171.bag
+  - reacher_task05_seed002172.bag
+  - reacher_task05_seed002174.bag
+  - reacher_task05_seed002175.bag
+  - reacher_task05_seed002177.bag
+  - reacher_task05_seed002178.bag
+  - reacher_task05_seed002180.bag
+  - reacher_task05_seed002183.bag
+  - reacher_task05_seed002184.bag
+  - reacher_task05_seed002185.bag
+  - reacher_task05_seed002186.bag
+  - reacher_task05_seed002187.bag
+  - reacher_task05_seed002188.bag
+  - reacher_task05_seed002189.bag
+  - reacher_task05_seed002191.bag
+  - reacher_task05_seed002192.bag
+  - reacher_task05_seed002193.bag
+  - reacher_task05_seed002194.bag
+  - reacher_task05_seed002196.bag
+  - reacher_task05_seed002197.bag
+  - reacher_task05_seed002199.bag
+  - reacher_task05_seed002203.bag
+  - reacher_task05_seed002205.bag
+  - reacher_task05_seed002206.bag
+  - reacher_task05_seed002207.bag
+  - reacher_task05_seed002208.bag
+  - reacher_task05_seed002210.bag
+  - reacher_task05_seed002211.bag
+  - reacher_task05_seed002214.bag
+  - reacher_task05_seed002215.bag
+  - reacher_task05_seed002216.bag
+  - reacher_task05_seed002217.bag
+  - reacher_task05_seed002219.bag
+  - reacher_task05_seed002220.bag
+  - reacher_task05_seed002221.bag
+  - reacher_task05_seed002222.bag
+  - reacher_task05_seed002223.bag
+  - reacher_task05_seed002224.bag
+  - reacher_task05_seed002227.bag
+  - reacher_task05_seed002229.bag
+  - reacher_task05_seed002230.bag
+  - reacher_task05_seed002231.bag
+  - reacher_task05_seed002232.bag
+  - reacher_task05_seed002233.bag
+  - reacher_task05_seed002234.bag
+  - reacher_task05_seed002235.bag
+  - reacher_task05_seed002236.bag
+  - reacher_task05_seed002237.bag
+  - reacher_task05_seed002238.bag
+  - reacher_task05_seed002240.bag
+  - reacher_task05_seed002242.bag
+  - reacher_task05_seed002243.bag
+  - reacher_task05_seed002245.bag
+  - reacher_task05_seed002246.bag
+  - reacher_task05_seed002248.bag
+  - reacher_task05_seed002249.bag
+  - reacher_task05_seed002250.bag
+  - reacher_task05_seed002251.bag
+  - reacher_task05_seed002253.bag
+  - reacher_task05_seed002254.bag
+  - reacher_task05_seed002255.bag
+  - reacher_task05_seed002257.bag
+  - reacher_task05_seed002258.bag
+  - reacher_task05_seed002259.bag
+  - reacher_task05_seed002260.bag
+  - reacher_task05_seed002261.bag
+  - reacher_task05_seed002263.bag
+  - reacher_task05_seed002264.bag
+  - reacher_task05_seed002265.bag
+  - reacher_task05_seed002266.bag
+  - reacher_task05_seed002267.bag
+  - reacher_task05_seed002268.bag
+  - reacher_task05_seed002271.bag
+  - reacher_task05_seed002272.bag
+  - reacher_task05_seed002273.bag
+  - reacher_task05_seed002274.bag
+  - reacher_task05_seed002276.bag
+  - reacher_task05_seed002277.bag
+  - reacher_task05_seed002278.bag
+  - reacher_task05_seed002279.bag
+  - reacher_task05_seed002281.bag
+  - reacher_task05_seed002282.bag
+  - reacher_task05_seed002283.bag
+  - reacher_task05_seed002284.bag
+  - reacher_task05_seed002286.bag
+  - reacher_task05_seed002287.bag
+  - reacher_task05_seed002288.bag
+  - reacher_task05_seed002289.bag
+  - reacher_task05_seed002291.bag
+  - reacher_task05_seed002293.bag
+  - reacher_task05_seed002294.bag
+  - reacher_task05_seed002295.bag
+  - reacher_task05_seed002296.bag
+  - reacher_task05_seed002298.bag
+  - reacher_task05_seed002300.bag
+  - reacher_task05_seed002301.bag
+  - reacher_task05_seed002302.bag
+  - reacher_task05_seed002303.bag
+  - reacher_task05_seed002304.bag
+  - reacher_task05_seed002305.bag
+  - reacher_task05_seed002306.bag
+  - reacher_task05_seed002308.bag
+  - reacher_task05_seed002309.bag
+  - reacher_task05_seed002310.bag
+  - reacher_task05_seed002311.bag
+  - reacher_task05_seed002312.bag
+  - reacher_task05_seed002314.bag
+  - reacher_task05_seed002315.bag
+  - reacher_task05_seed002316.bag
+  - reacher_task05_seed002317.bag
+  - reacher_task05_seed002318.bag
+  - reacher_task05_seed002319.bag
+  - reacher_task05_seed002322.bag
+  - reacher_task05_seed002324.bag
+  - reacher_task05_seed002325.bag
+  - reacher_task05_seed002326.bag
+  - reacher_task05_seed002327.bag
+  - reacher_task05_seed002328.bag
+  - reacher_task05_seed002329.bag
+  - reacher_task05_seed002330.bag
+  - reacher_task05_seed002331.bag
+  - reacher_task05_seed002332.bag
+  - reacher_task05_seed002333.bag
+  - reacher_task05_seed002335.bag
+  - reacher_task05_seed002336.bag
+  - reacher_task05_seed002337.bag
+  - reacher_task05_seed002338.bag
+  - reacher_task05_seed002339.bag
+  - reacher_task05_seed002340.bag
+  - reacher_task05_seed002342.bag
+  - reacher_task05_seed002343.bag
+  - reacher_task05_seed002344.bag
+  - reacher_task05_seed002345.bag
+  - reacher_task05_seed002346.bag
+  - reacher_task05_seed002347.bag
+  - reacher_task05_seed002348.bag
+  - reacher_task05_seed002349.bag
+  - reacher_task05_seed002350.bag
+  - reacher_task05_seed002351.bag
+  - reacher_task05_seed002353.bag
+  - reacher_task05_seed002354.bag
+  - reacher_task05_seed002356.bag
+  - reacher_task05_seed002358.bag
+  - reacher_task05_seed002359.bag
+  - reacher_task05_seed002360.bag
+  - reacher_task05_seed002361.bag
+  - reacher_task05_seed002364.bag
+  - reacher_task05_seed002365.bag
+  - reacher_task05_seed002366.bag
+  - reacher_task05_seed002367.bag
+  - reacher_task05_seed002368.bag
+  - reacher_task05_seed002369.bag
+  - reacher_task05_seed002370.bag
+  - reacher_task05_seed002371.bag
+  - reacher_task05_seed002372.bag
+  - reacher_task05_seed002373.bag
+  - reacher_task05_seed002374.bag
+  - reacher_task05_seed002375.bag
+  - reacher_task05_seed002376.bag
+  - reacher_task05_seed002377.bag
+  - reacher_task05_seed002378.bag
+  - reacher_task05_seed002379.bag
+  - reacher_task05_seed002382.bag
+  - reacher_task05_seed002384.bag
+  - reacher_task05_seed002385.bag
+  - reacher_task05_seed002387.bag
+  - reacher_task05_seed002388.bag
+  - reacher_task05_seed002390.bag
+  - reacher_task05_seed002391.bag
+  - reacher_task05_seed002392.bag
+  - reacher_task05_seed002393.bag
+  - reacher_task05_seed002394.bag
+  - reacher_task05_seed002396.bag
+  - reacher_task05_seed002397.bag
+  - reacher_task05_seed002398.bag
+  - reacher_task05_seed002399.bag
+  - reacher_task07_seed002800.bag
+  - reacher_task07_seed002802.bag
+  - reacher_task07_seed002804.bag
+  - reacher_task07_seed002805.bag
+  - reacher_task07_seed002807.bag
+  - reacher_task07_seed002808.bag
+  - reacher_task07_seed002809.bag
+  - reacher_task07_seed002810.bag
+  - reacher_task07_seed002814.bag
+  - reacher_task07_seed002815.bag
+  - reacher_task07_seed002816.bag
+  - reacher_task07_seed002817.bag
+  - reacher_task07_seed002818.bag
+  - reacher_task07_seed002819.bag
+  - reacher_task07_seed002820.bag
+  - reacher_task07_seed002822.bag
+  - reacher_task07_seed002823.bag
+  - reacher_task07_seed002824.bag
+  - reacher_task07_seed002826.bag
+  - reacher_task07_seed002827.bag
+  - reacher_task07_seed002829.bag
+  - reacher_task07_seed002831.bag
+  - reacher_task07_seed002832.bag
+  - reacher_task07_seed002834.bag
+  - reacher_task07_seed002835.bag
+  - reacher_task07_seed002836.bag
+  - reacher_task07_seed002837.bag
+  - reacher_task07_seed002838.bag
+  - reacher_task07_seed002839.bag
+  - reacher_task07_seed002840.bag
+  - reacher_task07_seed002841.bag
+  - reacher_task07_seed002842.bag
+  - reacher_task07_seed002843.bag
+  - reacher_task07_seed002845.bag
+  - reacher_task07_seed002846.bag
+  - reacher_task07_seed002850.bag
+  - reacher_task07_seed002851.bag
+  - reacher_task07_seed002852.bag
+  - reacher_task07_seed002853.bag
+  - reacher_task07_seed002854.bag
+  - reacher_task07_seed002855.bag
+  - reacher_task07_seed002856.bag
+  - reacher_task07_seed002857.bag
+  - reacher_task07_seed002858.bag
+  - reacher_task07_seed002859.bag
+  - reacher_task07_seed002860.bag
+  - reacher_task07_seed002863.bag
+  - reacher_task07_seed002864.bag
+  - reacher_task07_seed002866.bag
+  - reacher_task07_seed002867.bag
+  - reacher_task07_seed002868.bag
+  - reacher_task07_seed002870.bag
+  - reacher_task07_seed002871.bag
+  - reacher_task07_seed002873.bag
+  - reacher_task07_seed002875.bag
+  - reacher_task07_seed002877.bag
+  - reacher_task07_seed002879.bag
+  - reacher_task07_seed002880.bag
+  - reacher_task07_seed002882.bag
+  - reacher_task07_seed002884.bag
+  - reacher_task07_seed002885.bag
+  - reacher_task07_seed002886.bag
+  - reacher_task07_seed002887.bag
+  - reacher_task07_seed002888.bag
+  - reacher_task07_seed002889.bag
+  - reacher_task07_seed002890.bag
+  - reacher_task07_seed002891.bag
+  - reacher_task07_seed002892.bag
+  - reacher_task07_seed002893.bag
+  - reacher_task07_seed002894.bag
+  - reacher_task07_seed002895.bag
+  - reacher_task07_seed002896.bag
+  - reacher_task07_seed002897.bag
+  - reacher_task07_seed002899.bag
+  - reacher_task07_seed002901.bag
+  - reacher_task07_seed002902.bag
+  - reacher_task07_seed002904.bag
+  - reacher_task07_seed002905.bag
+  - reacher_task07_seed002906.bag
+  - reacher_task07_seed002907.bag
+  - reacher_task07_seed002908.bag
+  - reacher_task07_seed002909.bag
+  - reacher_task07_seed002910.bag
+  - reacher_task07_seed002911.bag
+  - reacher_task07_seed002912.bag
+  - reacher_task07_seed002913.bag
+  - reacher_task07_seed002914.bag
+  - reacher_task07_seed002915.bag
+  - reacher_task07_seed002916.bag
+  - reacher_task07_seed002917.bag
+  - reacher_task07_seed002918.bag
+  - reacher_task07_seed002919.bag
+  - reacher_task07_seed002920.bag
+  - reacher_task07_seed002922.bag
+  - reacher_task07_seed002923.bag
+  - reacher_task07_seed002924.bag
+  - reacher_task07_seed002925.bag
+  - reacher_task07_seed002926.bag
+  - reacher_task07_seed002927.bag
+  - reacher_task07_seed002928.bag
+  - reacher_task07_seed002929.bag
+  - reacher_task07_seed002930.bag
+  - reacher_task07_seed002932.bag
+  - reacher_task07_seed002934.bag
+  - reacher_task07_seed002936.bag
+  - reacher_task07_seed002937.bag
+  - reacher_task07_seed002938.bag
+  - reacher_task07_seed002940.bag
+  - reacher_task07_seed002941.bag
+  - reacher_task07_seed002942.bag
+  - reacher_task07_seed002943.bag
+  - reacher_task07_seed002944.bag
+  - reacher_task07_seed002946.bag
+  - reacher_task07_seed002947.bag
+  - reacher_task07_seed002951.bag
+  - reacher_task07_seed002953.bag
+  - reacher_task07_seed002954.bag
+  - reacher_task07_seed002955.bag
+  - reacher_task07_seed002958.bag
+  - reacher_task07_seed002959.bag
+  - reacher_task07_seed002961.bag
+  - reacher_task07_seed002962.bag
+  - reacher_task07_seed002963.bag
+  - reacher_task07_seed002965.bag
+  - reacher_task07_seed002966.bag
+  - reacher_task07_seed002967.bag
+  - reacher_task07_seed002968.bag
+  - reacher_task07_seed002969.bag
+  - reacher_task07_seed002971.bag
+  - reacher_task07_seed002972.bag
+  - reacher_task07_seed002973.bag
+  - reacher_task07_seed002974.bag
+  - reacher_task07_seed002975.bag
+  - reacher_task07_seed002976.bag
+  - reacher_task07_seed002977.bag
+  - reacher_task07_seed002980.bag
+  - reacher_task07_seed002981.bag
+  - reacher_task07_seed002982.bag
+  - reacher_task07_seed002983.bag
+  - reacher_task07_seed002984.bag
+  - reacher_task07_seed002985.bag
+  - reacher_task07_seed002986.bag
+  - reacher_task07_seed002987.bag
+  - reacher_task07_seed002988.bag
+  - reacher_task07_seed002989.bag
+  - reacher_task07_seed002990.bag
+  - reacher_task07_seed002991.bag
+  - reacher_task07_seed002992.bag
+  - reacher_task07_seed002995.bag
+  - reacher_task07_seed002997.bag
+  - reacher_task07_seed002998.bag
+  - reacher_task07_seed002999.bag
+  - reacher_task07_seed003000.bag
+  - reacher_task07_seed003001.bag
+  - reacher_task07_seed003002.bag
+  - reacher_task07_seed003004.bag
+  - reacher_task07_seed003005.bag
+  - reacher_task07_seed003006.bag
+  - reacher_task07_seed003007.bag
+  - reacher_task07_seed003009.bag
+  - reacher_task07_seed003010.bag
+  - reacher_task07_seed003011.bag
+  - reacher_task07_seed003012.bag
+  - reacher_task07_seed003013.bag
+  - reacher_task07_seed003014.bag
+  - reacher_task07_seed003015.bag
+  - reacher_task07_seed003016.bag
+  - reacher_task07_seed003017.bag
+  - reacher_task07_seed003019.bag
+  - reacher_task07_seed003020.bag
+  - reacher_task07_seed003021.bag
+  - reacher_task07_seed003023.bag
+  - reacher_task07_seed003024.bag
+  - reacher_task07_seed003025.bag
+  - reacher_task07_seed003026.bag
+  - reacher_task07_seed003028.bag
+  - reacher_task07_seed003029.bag
+  - reacher_task07_seed003030.bag
+  - reacher_task07_seed003031.bag
+  - reacher_task07_seed003032.bag
+  - reacher_task07_seed003033.bag
+  - reacher_task07_seed003034.bag
+  - reacher_task07_seed003035.bag
+  - reacher_task07_seed003038.bag
+  - reacher_task07_seed003039.bag
+  - reacher_task07_seed003041.bag
+  - reacher_task07_seed003044.bag
+  - reacher_task07_seed003045.bag
+  - reacher_task07_seed003046.bag
+  - reacher_task07_seed003047.bag
+  - reacher_task07_seed003048.bag
+  - reacher_task07_seed003049.bag
+  - reacher_task07_seed003050.bag
+  - reacher_task07_seed003051.bag
+  - reacher_task07_seed003052.bag
+  - reacher_task07_seed003053.bag
+  - reacher_task07_seed003055.bag
+  - reacher_task07_seed003056.bag
+  - reacher_task07_seed003057.bag
+  - reacher_task07_seed003058.bag
+  - reacher_task07_seed003059.bag
+  - reacher_task07_seed003062.bag
+  - reacher_task07_seed003063.bag
+  - reacher_task07_seed003064.bag
+  - reacher_task07_seed003065.bag
+  - reacher_task07_seed003066.bag
+  - reacher_task07_seed003067.bag
+  - reacher_task07_seed003069.bag
+  - reacher_task07_seed003070.bag
+  - reacher_task07_seed003071.bag
+  - reacher_task07_seed003072.bag
+  - reacher_task07_seed003073.bag
+  - reacher_task07_seed003074.bag
+  - reacher_task07_seed003075.bag
+  - reacher_task07_seed003076.bag
+  - reacher_task07_seed003077.bag
+  - reacher_task07_seed003078.bag
+  - reacher_task07_seed003079.bag
+  - reacher_task07_seed003080.bag
+  - reacher_task07_seed003081.bag
+  - reacher_task07_seed003082.bag
+  - reacher_task07_seed003083.bag
+  - reacher_task07_seed003084.bag
+  - reacher_task07_seed003085.bag
+  - reacher_task07_seed003086.bag
+  - reacher_task07_seed003087.bag
+  - reacher_task07_seed003088.bag
+  - reacher_task07_seed003089.bag
+  - reacher_task07_seed003090.bag
+  - reacher_task07_seed003092.bag
+  - reacher_task07_seed003093.bag
+  - reacher_task07_seed003094.bag
+  - reacher_task07_seed003095.bag
+  - reacher_task07_seed003096.bag
+  - reacher_task07_seed003097.bag
+  - reacher_task07_seed003098.bag
+  - reacher_task07_seed003099.bag
+  - reacher_task07_seed003102.bag
+  - reacher_task07_seed003103.bag
+  - reacher_task07_seed003106.bag
+  - reacher_task07_seed003109.bag
+  - reacher_task07_seed003110.bag
+  - reacher_task07_seed003112.bag
+  - reacher_task07_seed003113.bag
+  - reacher_task07_seed003115.bag
+  - reacher_task07_seed003117.bag
+  - reacher_task07_seed003118.bag
+  - reacher_task07_seed003120.bag
+  - reacher_task07_seed003122.bag
+  - reacher_task07_seed003123.bag
+  - reacher_task07_seed003124.bag
+  - reacher_task07_seed003125.bag
+  - reacher_task07_seed003126.bag
+  - reacher_task07_seed003127.bag
+  - reacher_task07_seed003128.bag
+  - reacher_task07_seed003129.bag
+  - reacher_task07_seed003130.bag
+  - reacher_task07_seed003132.bag
+  - reacher_task07_seed003133.bag
+  - reacher_task07_seed003134.bag
+  - reacher_task07_seed003135.bag
+  - reacher_task07_seed003139.bag
+  - reacher_task07_seed003140.bag
+  - reacher_task07_seed003143.bag
+  - reacher_task07_seed003144.bag
+  - reacher_task07_seed003146.bag
+  - reacher_task07_seed003147.bag
+  - reacher_task07_seed003148.bag
+  - reacher_task07_seed003149.bag
+  - reacher_task07_seed003152.bag
+  - reacher_task07_seed003153.bag
+  - reacher_task07_seed003154.bag
+  - reacher_task07_seed003155.bag
+  - reacher_task07_seed003157.bag
+  - reacher_task07_seed003158.bag
+  - reacher_task07_seed003159.bag
+  - reacher_task07_seed003160.bag
+  - reacher_task07_seed003161.bag
+  - reacher_task07_seed003162.bag
+  - reacher_task07_seed003163.bag
+  - reacher_task07_seed003164.bag
+  - reacher_task07_seed003165.bag
+  - reacher_task07_seed003166.bag
+  - reacher_task07_seed003167.bag
+  - reacher_task07_seed003168.bag
+  - reacher_task07_seed003170.bag
+  - reacher_task07_seed003173.bag
+  - reacher_task07_seed003174.bag
+  - reacher_task07_seed003175.bag
+  - reacher_task07_seed003176.bag
+  - reacher_task07_seed003177.bag
+  - reacher_task07_seed003178.bag
+  - reacher_task07_seed003179.bag
+  - reacher_task07_seed003181.bag
+  - reacher_task07_seed003183.bag
+  - reacher_task07_seed003184.bag
+  - reacher_task07_seed003185.bag
+  - reacher_task07_seed003186.bag
+  - reacher_task07_seed003187.bag
+  - reacher_task07_seed003191.bag
+  - reacher_task07_seed003192.bag
+  - reacher_task07_seed003194.bag
+  - reacher_task07_seed003195.bag
+  - reacher_task07_seed003197.bag
+  - reacher_task07_seed003198.bag
+  - reacher_task07_seed003199.bag
+  - reacher_task08_seed003201.bag
+  - reacher_task08_seed003202.bag
+  - reacher_task08_seed003204.bag
+  - reacher_task08_seed003205.bag
+  - reacher_task08_seed003206.bag
+  - reacher_task08_seed003207.bag
+  - reacher_task08_seed003208.bag
+  - reacher_task08_seed003209.bag
+  - reacher_task08_seed003210.bag
+  - reacher_task08_seed003211.bag
+  - reacher_task08_seed003212.bag
+  - reacher_task08_seed003213.bag
+  - reacher_task08_seed003214.bag
+  - reacher_task08_seed003215.bag
+  - reacher_task08_seed003217.bag
+  - reacher_task08_seed003218.bag
+  - reacher_task08_seed003219.bag
+  - reacher_task08_seed003220.bag
+  - reacher_task08_seed003221.bag
+  - reacher_task08_seed003222.bag
+  - reacher_task08_seed003223.bag
+  - reacher_task08_seed003224.bag
+  - reacher_task08_seed003225.bag
+  - reacher_task08_seed003227.bag
+  - reacher_task08_seed003228.bag
+  - reacher_task08_seed003230.bag
+  - reacher_task08_seed003231.bag
+  - reacher_task08_seed003232.bag
+  - reacher_task08_seed003233.bag
+  - reacher_task08_seed003235.bag
+  - reacher_task08_seed003237.bag
+  - reacher_task08_seed003238.bag
+  - reacher_task08_seed003240.bag
+  - reacher_task08_seed003241.bag
+  - reacher_task08_seed003242.bag
+  - reacher_task08_seed003243.bag
+  - reacher_task08_seed003244.bag
+  - reacher_task08_seed003246.bag
+  - reacher_task08_seed003247.bag
+  - reacher_task08_seed003248.bag
+  - reacher_task08_seed003249.bag
+  - reacher_task08_seed003250.bag
+  - reacher_task08_seed003251.bag
+  - reacher_task08_seed003252.bag
+  - reacher_task08_seed003254.bag
+  - reacher_task08_seed003256.bag
+  - reacher_task08_seed003257.bag
+  - reacher_task08_seed003258.bag
+  - reacher_task08_seed003260.bag
+  - reacher_task08_seed003261.bag
+  - reacher_task08_seed003262.bag
+  - reacher_task08_seed003263.bag
+  - reacher_task08_seed003264.bag
+  - reacher_task08_seed003268.bag
+  - reacher_task08_seed003270.bag
+  - reacher_task08_seed003271.bag
+  - reacher_task08_seed003273.bag
+  - reacher_task08_seed003274.bag
+  - reacher_task08_seed003275.bag
+  - reacher_task08_seed003277.bag
+  - reacher_task08_seed003278.bag
+  - reacher_task08_seed003279.bag
+  - reacher_task08_seed003280.bag
+  - reacher_task08_seed003281.bag
+  - reacher_task08_seed003282.bag
+  - reacher_task08_seed003283.bag
+  - reacher_task08_seed003284.bag
+  - reacher_task08_seed003285.bag
+  - reacher_task08_seed003286.bag
+  - reacher_task08_seed003287.bag
+  - reacher_task08_seed003288.bag
+  - reacher_task08_seed003290.bag
+  - reacher_task08_seed003291.bag
+  - reacher_task08_seed003293.bag
+  - reacher_task08_seed003294.bag
+  - reacher_task08_seed003295.bag
+  - reacher_task08_seed003296.bag
+  - reacher_task08_seed003297.bag
+  - reacher_task08_seed003299.bag
+  - reacher_task08_seed003302.bag
+  - reacher_task08_seed003303.bag
+  - reacher_task08_seed003304.bag
+  - reacher_task08_seed003305.bag
+  - reacher_task08_seed003306.bag
+  - reacher_task08_seed003307.bag
+  - reacher_task08_seed003308.bag
+  - reacher_task08_seed003309.bag
+  - reacher_task08_seed003310.bag
+  - reacher_task08_seed003311.bag
+  - reacher_task08_seed003314.bag
+  - reacher_task08_seed003317.bag
+  - reacher_task08_seed003319.bag
+  - reacher_task08_seed003320.bag
+  - reacher_task08_seed003321.bag
+  - reacher_task08_seed003323.bag
+  - reacher_task08_seed003324.bag
+  - reacher_task08_seed003325.bag
+  - reacher_task08_seed003326.bag
+  - reacher_task08_seed003327.bag
+  - reacher_task08_seed003329.bag
+  - reacher_task08_seed003331.bag
+  - reacher_task08_seed003332.bag
+  - reacher_task08_seed003334.bag
+  - reacher_task08_seed003335.bag
+  - reacher_task08_seed003336.bag
+  - reacher_task08_seed003337.bag
+  - reacher_task08_seed003338.bag
+  - reacher_task08_seed003339.bag
+  - reacher_task08_seed003340.bag
+  - reacher_task08_seed003341.bag
+  - reacher_task08_seed003342.bag
+  - reacher_task08_seed003343.bag
+  - reacher_task08_seed003344.bag
+  - reacher_task08_seed003345.bag
+  - reacher_task08_seed003347.bag
+  - reacher_task08_seed003348.bag
+  - reacher_task08_seed003349.bag
+  - reacher_task08_seed003352.bag
+  - reacher_task08_seed003353.bag
+  - reacher_task08_seed003354.bag
+  - reacher_task08_seed003355.bag
+  - reacher_task08_seed003358.bag
+  - reacher_task08_seed003360.bag
+  - reacher_task08_seed003361.bag
+  - reacher_task08_seed003363.bag
+  - reacher_task08_seed003364.bag
+  - reacher_task08_seed003365.bag
+  - reacher_task08_seed003370.bag
+  - reacher_task08_seed003371.bag
+  - reacher_task08_seed003372.bag
+  - reacher_task08_seed003373.bag
+  - reacher_task08_seed003374.bag
+  - reacher_task08_seed003375.bag
+  - reacher_task08_seed003376.bag
+  - reacher_task08_seed003377.bag
+  - reacher_task08_seed003378.bag
+  - reacher_task08_seed003379.bag
+  - reacher_task08_seed003380.bag
+  - reacher_task08_seed003381.bag
+  - reacher_task08_seed003382.bag
+  - reacher_task08_seed003384.bag
+  - reacher_task08_seed003385.bag
+  - reacher_task08_seed003386.bag
+  - reacher_task08_seed003387.bag
+  - reacher_task08_seed003388.bag
+  - reacher_task08_seed003390.bag
+  - reacher_task08_seed003391.bag
+  - reacher_task08_seed003392.bag
+  - reacher_task08_seed003393.bag
+  - reacher_task08_seed003394.bag
+  - reacher_task08_seed003395.bag
+  - reacher_task08_seed003396.bag
+  - reacher_task08_seed003399.bag
+  - reacher_task08_seed003400.bag
+  - reacher_task08_seed003401.bag
+  - reacher_task08_seed003402.bag
+  - reacher_task08_seed003403.bag
+  - reacher_task08_seed003404.bag
+  - reacher_task08_seed003405.bag
+  - reacher_task08_seed003406.bag
+  - reacher_task08_seed003407.bag
+  - reacher_task08_seed003409.bag
+  - reacher_task08_seed003410.bag
+  - reacher_task08_seed003411.bag
+  - reacher_task08_seed003412.bag
+  - reacher_task08_seed003414.bag
+  - reacher_task08_seed003416.bag
+  - reacher_task08_seed003421.bag
+  - reacher_task08_seed003422.bag
+  - reacher_task08_seed003423.bag
+  - reacher_task08_seed003424.bag
+  - reacher_task08_seed003425.bag
+  - reacher_task08_seed003426.bag
+  - reacher_task08_seed003427.bag
+  - reacher_task08_seed003428.bag
+  - reacher_task08_seed003429.bag
+  - reacher_task08_seed003430.bag
+  - reacher_task08_seed003431.bag
+  - reacher_task08_seed003432.bag
+  - reacher_task08_seed003433.bag
+  - reacher_task08_seed003434.bag
+  - reacher_task08_seed003436.bag
+  - reacher_task08_seed003438.bag
+  - reacher_task08_seed003439.bag
+  - reacher_task08_seed003440.bag
+  - reacher_task08_seed003442.bag
+  - reacher_task08_seed003443.bag
+  - reacher_task08_seed003444.bag
+  - reacher_task08_seed003446.bag
+  - reacher_task08_seed003447.bag
+  - reacher_task08_seed003448.bag
+  - reacher_task08_seed003449.bag
+  - reacher_task08_seed003450.bag
+  - reacher_task08_seed003452.bag
+  - reacher_task08_seed003455.bag
+  - reacher_task08_seed003456.bag
+  - reacher_task08_seed003458.bag
+  - reacher_task08_seed003459.bag
+  - reacher_task08_seed003460.bag
+  - reacher_task08_seed003461.bag
+  - reacher_task08_seed003462.bag
+  - reacher_task08_seed003463.bag
+  - reacher_task08_seed003464.bag
+  - reacher_task08_seed003465.bag
+  - reacher_task08_seed003466.bag
+  - reacher_task08_seed003467.bag
+  - reacher_task08_seed003468.bag
+  - reacher_task08_seed003470.bag
+  - reacher_task08_seed003471.bag
+  - reacher_task08_seed003472.bag
+  - reacher_task08_seed003473.bag
+  - reacher_task08_seed003475.bag
+  - reacher_task08_seed003477.bag
+  - reacher_task08_seed003479.bag
+  - reacher_task08_seed003480.bag
+  - reacher_task08_seed003481.bag
+  - reacher_task08_seed003482.bag
+  - reacher_task08_seed003483.bag
+  - reacher_task08_seed003484.bag
+  - reacher_task08_seed003486.bag
+  - reacher_task08_seed003488.bag
+  - reacher_task08_seed003490.bag
+  - reacher_task08_seed003492.bag
+  - reacher_task08_seed003493.bag
+  - reacher_task08_seed003494.bag
+  - reacher_task08_seed003495.bag
+  - reacher_task08_seed003497.bag
+  - reacher_task08_seed003498.bag
+  - reacher_task08_seed003500.bag
+  - reacher_task08_seed003501.bag
+  - reacher_task08_seed003503.bag
+  - reacher_task08_seed003504.bag
+  - reacher_task08_seed003505.bag
+  - reacher_task08_seed003506.bag
+  - reacher_task08_seed003507.bag
+  - reacher_task08_seed003509.bag
+  - reacher_task08_seed003510.bag
+  - reacher_task08_seed003511.bag
+  - reacher_task08_seed003512.bag
+  - reacher_task08_seed003513.bag
+  - reacher_task08_seed003514.bag
+  - reacher_task08_seed003515.bag
+  - reacher_task08_seed003516.bag
+  - reacher_task08_seed003517.bag
+  - reacher_task08_seed003518.bag
+  - reacher_task08_seed003520.bag
+  - reacher_task08_seed003522.bag
+  - reacher_task08_seed003525.bag
+  - reacher_task08_seed003526.bag
+  - reacher_task08_seed003528.bag
+  - reacher_task08_seed003529.bag
+  - reacher_task08_seed003530.bag
+  - reacher_task08_seed003532.bag
+  - reacher_task08_seed003533.bag
+  - reacher_task08_seed003534.bag
+  - reacher_task08_seed003536.bag
+  - reacher_task08_seed003537.bag
+  - reacher_task08_seed003538.bag
+  - reacher_task08_seed003539.bag
+  - reacher_task08_seed003540.bag
+  - reacher_task08_seed003542.bag
+  - reacher_task08_seed003543.bag
+  - reacher_task08_seed003544.bag
+  - reacher_task08_seed003546.bag
+  - reacher_task08_seed003547.bag
+  - reacher_task08_seed003548.bag
+  - reacher_task08_seed003549.bag
+  - reacher_task08_seed003550.bag
+  - reacher_task08_seed003552.bag
+  - reacher_task08_seed003554.bag
+  - reacher_task08_seed003556.bag
+  - reacher_task08_seed003558.bag
+  - reacher_task08_seed003559.bag
+  - reacher_task08_seed003560.bag
+  - reacher_task08_seed003561.bag
+  - reacher_task08_seed003562.bag
+  - reacher_task08_seed003563.bag
+  - reacher_task08_seed003564.bag
+  - reacher_task08_seed003565.bag
+  - reacher_task08_seed003566.bag
+  - reacher_task08_seed003567.bag
+  - reacher_task08_seed003568.bag
+  - reacher_task08_seed003569.bag
+  - reacher_task08_seed003570.bag
+  - reacher_task08_seed003571.bag
+  - reacher_task08_seed003572.bag
+  - reacher_task08_seed003575.bag
+  - reacher_task08_seed003576.bag
+  - reacher_task08_seed003580.bag
+  - reacher_task08_seed003581.bag
+  - reacher_task08_seed003583.bag
+  - reacher_task08_seed003584.bag
+  - reacher_task08_seed003585.bag
+  - reacher_task08_seed003586.bag
+  - reacher_task08_seed003587.bag
+  - reacher_task08_seed003588.bag
+  - reacher_task08_seed003589.bag
+  - reacher_task08_seed003590.bag
+  - reacher_task08_seed003591.bag
+  - reacher_task08_seed003592.bag
+  - reacher_task08_seed003593.bag
+  - reacher_task08_seed003594.bag
+  - reacher_task08_seed003596.bag
+  - reacher_task08_seed003597.bag
+  - reacher_task08_seed003598.bag
+  - reacher_task08_seed003599.bag
+  - reacher_task09_seed003600.bag
+  - reacher_task09_seed003601.bag
+  - reacher_task09_seed003602.bag
+  - reacher_task09_seed003604.bag
+  - reacher_task09_seed003605.bag
+  - reacher_task09_seed003608.bag
+  - reacher_task09_seed003609.bag
+  - reacher_task09_seed003610.bag
+  - reacher_task09_seed003611.bag
+  - reacher_task09_seed003612.bag
+  - reacher_task09_seed003613.bag
+  - reacher_task09_seed003614.bag
+  - reacher_task09_seed003615.bag
+  - reacher_task09_seed003616.bag
+  - reacher_task09_seed003618.bag
+  - reacher_task09_seed003620.bag
+  - reacher_task09_seed003622.bag
+  - reacher_task09_seed003624.bag
+  - reacher_task09_seed003625.bag
+  - reacher_task09_seed003626.bag
+  - reacher_task09_seed003628.bag
+  - reacher_task09_seed003629.bag
+  - reacher_task09_seed003630.bag
+  - reacher_task09_seed003631.bag
+  - reacher_task09_seed003632.bag
+  - reacher_task09_seed003633.bag
+  - reacher_task09_seed003634.bag
+  - reacher_task09_seed003635.bag
+  - reacher_task09_seed003636.bag
+  - reacher_task09_seed003638.bag
+  - reacher_task09_seed003639.bag
+  - reacher_task09_seed003640.bag
+  - reacher_task09_seed003641.bag
+  - reacher_task09_seed003642.bag
+  - reacher_task09_seed003643.bag
+  - reacher_task09_seed003644.bag
+  - reacher_task09_seed003645.bag
+  - reacher_task09_seed003646.bag
+  - reacher_task09_seed003648.bag
+  - reacher_task09_seed003649.bag
+  - reacher_task09_seed003651.bag
+  - reacher_task09_seed003653.bag
+  - reacher_task09_seed003655.bag
+  - reacher_task09_seed003656.bag
+  - reacher_task09_seed003657.bag
+  - reacher_task09_seed003658.bag
+  - reacher_task09_seed003659.bag
+  - reacher_task09_seed003661.bag
+  - reacher_task09_seed003662.bag
+  - reacher_task09_seed003663.bag
+  - reacher_task09_seed003664.bag
+  - reacher_task09_seed003666.bag
+  - reacher_task09_seed003667.bag
+  - reacher_task09_seed003668.bag
+  - reacher_task09_seed003669.bag
+  - reacher_task09_seed003671.bag
+  - reacher_task09_seed003672.bag
+  - reacher_task09_seed003673.bag
+  - reacher_task09_seed003674.bag
+  - reacher_task09_seed003675.bag
+  - reacher_task09_seed003676.bag
+  - reacher_task09_seed003677.bag
+  - reacher_task09_seed003678.bag
+  - reacher_task09_seed003680.bag
+  - reacher_task09_seed003681.bag
+  - reacher_task09_seed003682.bag
+  - reacher_task09_seed003683.bag
+  - reacher_task09_seed003684.bag
+  - reacher_task09_seed003685.bag
+  - reacher_task09_seed003686.bag
+  - reacher_task09_seed003687.bag
+  - reacher_task09_seed003688.bag
+  - reacher_task09_seed003689.bag
+  - reacher_task09_seed003691.bag
+  - reacher_task09_seed003692.bag
+  - reacher_task09_seed003694.bag
+  - reacher_task09_seed003695.bag
+  - reacher_task09_seed003696.bag
+  - reacher_task09_seed003697.bag
+  - reacher_task09_seed003698.bag
+  - reacher_task09_seed003700.bag
+  - reacher_task09_seed003701.bag
+  - reacher_task09_seed003702.bag
+  - reacher_task09_seed003704.bag
+  - reacher_task09_seed003706.bag
+  - reacher_task09_seed003707.bag
+  - reacher_task09_seed003709.bag
+  - reacher_task09_seed003711.bag
+  - reacher_task09_seed003712.bag
+  - reacher_task09_seed003713.bag
+  - reacher_task09_seed003714.bag
+  - reacher_task09_seed003715.bag
+  - reacher_task09_seed003716.bag
+  - reacher_task09_seed003717.bag
+  - reacher_task09_seed003718.bag
+  - reacher_task09_seed003719.bag
+  - reacher_task09_seed003720.bag
+  - reacher_task09_seed003721.bag
+  - reacher_task09_seed003722.bag
+  - reacher_task09_seed003724.bag
+  - reacher_task09_seed003725.bag
+  - reacher_task09_seed003726.bag
+  - reacher_task09_seed003727.bag
+  - reacher_task09_seed003728.bag
+  - reacher_task09_seed003730.bag
+  - reacher_task09_seed003731.bag
+  - reacher_task09_seed003732.bag
+  - reacher_task09_seed003734.bag
+  - reacher_task09_seed003735.bag
+  - reacher_task09_seed003736.bag
+  - reacher_task09_seed003737.bag
+  - reacher_task09_seed003738.bag
+  - reacher_task09_seed003742.bag
+  - reacher_task09_seed003743.bag
+  - reacher_task09_seed003744.bag
+  - reacher_task09_seed003745.bag
+  - reacher_task09_seed003746.bag
+  - reacher_task09_seed003747.bag
+  - reacher_task09_seed003748.bag
+  - reacher_task09_seed003750.bag
+  - reacher_task09_seed003752.bag
+  - reacher_task09_seed003753.bag
+  - reacher_task09_seed003754.bag
+  - reacher_task09_seed003755.bag
+  - reacher_task09_seed003758.bag
+  - reacher_task09_seed003759.bag
+  - reacher_task09_seed003760.bag
+  - reacher_task09_seed003761.bag
+  - reacher_task09_seed003763.bag
+  - reacher_task09_seed003764.bag
+  - reacher_task09_seed003765.bag
+  - reacher_task09_seed003766.bag
+  - reacher_task09_seed003767.bag
+  - reacher_task09_seed003768.bag
+  - reacher_task09_seed003769.bag
+  - reacher_task09_seed003770.bag
+  - reacher_task09_seed003772.bag
+  - reacher_task09_seed003774.bag
+  - reacher_task09_seed003775.bag
+  - reacher_task09_seed003778.bag
+  - reacher_task09_seed003780.bag
+  - reacher_task09_seed003781.bag
+  - reacher_task09_seed003782.bag
+  - reacher_task09_seed003783.bag
+  - reacher_task09_seed003784.bag
+  - reacher_task09_seed003786.bag
+  - reacher_task09_seed003787.bag
+  - reacher_task09_seed003788.bag
+  - reacher_task09_seed003789.bag
+  - reacher_task09_seed003790.bag
+  - reacher_task09_seed003791.bag
+  - reacher_task09_seed003796.bag
+  - reacher_task09_seed003798.bag
+  - reacher_task09_seed003800.bag
+  - reacher_task09_seed003801.bag
+  - reacher_task09_seed003802.bag
+  - reacher_task09_seed003804.bag
+  - reacher_task09_seed003805.bag
+  - reacher_task09_seed003807.bag
+  - reacher_task09_seed003808.bag
+  - reacher_task09_seed003809.bag
+  - reacher_task09_seed003810.bag
+  - reacher_task09_seed003812.bag
+  - reacher_task09_seed003813.bag
+  - reacher_task09_seed003814.bag
+  - reacher_task09_seed003815.bag
+  - reacher_task09_seed003818.bag
+  - reacher_task09_seed003821.bag
+  - reacher_task09_seed003822.bag
+  - reacher_task09_seed003823.bag
+  - reacher_task09_seed003825.bag
+  - reacher_task09_seed003826.bag
+  - reacher_task09_seed003827.bag
+  - reacher_task09_seed003830.bag
+  - reacher_task09_seed003831.bag
+  - reacher_task09_seed003834.bag
+  - reacher_task09_seed003835.bag
+  - reacher_task09_seed003837.bag
+  - reacher_task09_seed003839.bag
+  - reacher_task09_seed003840.bag
+  - reacher_task09_seed003841.bag
+  - reacher_task09_seed003842.bag
+  - reacher_task09_seed003843.bag
+  - reacher_task09_seed003844.bag
+  - reacher_task09_seed003845.bag
+  - reacher_task09_seed003849.bag
+  - reacher_task09_seed003850.bag
+  - reacher_task09_seed003851.bag
+  - reacher_task09_seed003853.bag
+  - reacher_task09_seed003854.bag
+  - reacher_task09_seed003855.bag
+  - reacher_task09_seed003856.bag
+  - reacher_task09_seed003857.bag
+  - reacher_task09_seed003858.bag
+  - reacher_task09_seed003859.bag
+  - reacher_task09_seed003861.bag
+  - reacher_task09_seed003862.bag
+  - reacher_task09_seed003863.bag
+  - reacher_task09_seed003864.bag
+  - reacher_task09_seed003866.bag
+  - reacher_task09_seed003867.bag
+  - reacher_task09_seed003868.bag
+  - reacher_task09_seed003869.bag
+  - reacher_task09_seed003870.bag
+  - reacher_task09_seed003872.bag
+  - reacher_task09_seed003873.bag
+  - reacher_task09_seed003874.bag
+  - reacher_task09_seed003875.bag
+  - reacher_task09_seed003876.bag
+  - reacher_task09_seed003877.bag
+  - reacher_task09_seed003878.bag
+  - reacher_task09_seed003880.bag
+  - reacher_task09_seed003881.bag
+  - reacher_task09_seed003883.bag
+  - reacher_task09_seed003884.bag
+  - reacher_task09_seed003885.bag
+  - reacher_task09_seed003887.bag
+  - reacher_task09_seed003888.bag
+  - reacher_task09_seed003889.bag
+  - reacher_task09_seed003891.bag
+  - reacher_task09_seed003892.bag
+  - reacher_task09_seed003893.bag
+  - reacher_task09_seed003894.bag
+  - reacher_task09_seed003895.bag
+  - reacher_task09_seed003896.bag
+  - reacher_task09_seed003897.bag
+  - reacher_task09_seed003898.bag
+  - reacher_task09_seed003902.bag
+  - reacher_task09_seed003903.bag
+  - reacher_task09_seed003905.bag
+  - reacher_task09_seed003906.bag
+  - reacher_task09_seed003908.bag
+  - reacher_task09_seed003909.bag
+  - reacher_task09_seed003910.bag
+  - reacher_task09_seed003911.bag
+  - reacher_task09_seed003912.bag
+  - reacher_task09_seed003913.bag
+  - reacher_task09_seed003914.bag
+  - reacher_task09_seed003915.bag
+  - reacher_task09_seed003916.bag
+  - reacher_task09_seed003917.bag
+  - reacher_task09_seed003919.bag
+  - reacher_task09_seed003921.bag
+  - reacher_task09_seed003922.bag
+  - reacher_task09_seed003923.bag
+  - reacher_task09_seed003924.bag
+  - reacher_task09_seed003925.bag
+  - reacher_task09_seed003926.bag
+  - reacher_task09_seed003927.bag
+  - reacher_task09_seed003929.bag
+  - reacher_task09_seed003930.bag
+  - reacher_task09_seed003931.bag
+  - reacher_task09_seed003932.bag
+  - reacher_task09_seed003934.bag
+  - reacher_task09_seed003935.bag
+  - reacher_task09_seed003936.bag
+  - reacher_task09_seed003938.bag
+  - reacher_task09_seed003939.bag
+  - reacher_task09_seed003940.bag
+  - reacher_task09_seed003941.bag
+  - reacher_task09_seed003942.bag
+  - reacher_task09_seed003943.bag
+  - reacher_task09_seed003944.bag
+  - reacher_task09_seed003946.bag
+  - reacher_task09_seed003947.bag
+  - reacher_task09_seed003949.bag
+  - reacher_task09_seed003951.bag
+  - reacher_task09_seed003952.bag
+  - reacher_task09_seed003953.bag
+  - reacher_task09_seed003954.bag
+  - reacher_task09_seed003955.bag
+  - reacher_task09_seed003956.bag
+  - reacher_task09_seed003957.bag
+  - reacher_task09_seed003958.bag
+  - reacher_task09_seed003959.bag
+  - reacher_task09_seed003961.bag
+  - reacher_task09_seed003962.bag
+  - reacher_task09_seed003963.bag
+  - reacher_task09_seed003965.bag
+  - reacher_task09_seed003966.bag
+  - reacher_task09_seed003967.bag
+  - reacher_task09_seed003968.bag
+  - reacher_task09_seed003969.bag
+  - reacher_task09_seed003970.bag
+  - reacher_task09_seed003971.bag
+  - reacher_task09_seed003973.bag
+  - reacher_task09_seed003974.bag
+  - reacher_task09_seed003975.bag
+  - reacher_task09_seed003976.bag
+  - reacher_task09_seed003977.bag
+  - reacher_task09_seed003980.bag
+  - reacher_task09_seed003981.bag
+  - reacher_task09_seed003982.bag
+  - reacher_task09_seed003983.bag
+  - reacher_task09_seed003984.bag
+  - reacher_task09_seed003986.bag
+  - reacher_task09_seed003987.bag
+  - reacher_task09_seed003988.bag
+  - reacher_task09_seed003989.bag
+  - reacher_task09_seed003992.bag
+  - reacher_task09_seed003993.bag
+  - reacher_task09_seed003994.bag
+  - reacher_task09_seed003996.bag
+  - reacher_task09_seed003997.bag
+  - reacher_task09_seed003998.bag
+  - reacher_task09_seed003999.bag
+  - reacher_task10_seed004001.bag
+  - reacher_task10_seed004002.bag
+  - reacher_task10_seed004003.bag
+  - reacher_task10_seed004005.bag
+  - reacher_task10_seed004006.bag
+  - reacher_task10_seed004008.bag
+  - reacher_task10_seed004009.bag
+  - reacher_task10_seed004010.bag
+  - reacher_task10_seed004012.bag
+  - reacher_task10_seed004014.bag
+  - reacher_task10_seed004016.bag
+  - reacher_task10_seed004017.bag
+  - reacher_task10_seed004018.bag
+  - reacher_task10_seed004019.bag
+  - reacher_task10_seed004020.bag
+  - reacher_task10_seed004021.bag
+  - reacher_task10_seed004024.bag
+  - reacher_task10_seed004025.bag
+  - reacher_task10_seed004026.bag
+  - reacher_task10_seed004027.bag
+  - reacher_task10_seed004029.bag
+  - reacher_task10_seed004030.bag
+  - reacher_task10_seed004031.bag
+  - reacher_task10_seed004032.bag
+  - reacher_task10_seed004034.bag
+  - reacher_task10_seed004036.bag
+  - reacher_task10_seed004037.bag
+  - reacher_task10_seed004038.bag
+  - reacher_task10_seed004039.bag
+  - reacher_task10_seed004040.bag
+  - reacher_task10_seed004042.bag
+  - reacher_task10_seed004043.bag
+  - reacher_task10_seed004044.bag
+  - reacher_task10_seed004045.bag
+  - reacher_task10_seed004046.bag
+  - reacher_task10_seed004047.bag
+  - reacher_task10_seed004048.bag
+  - reacher_task10_seed004049.bag
+  - reacher_task10_seed004051.bag
+  - reacher_task10_seed004052.bag
+  - reacher_task10_seed004053.bag
+  - reacher_task10_seed004054.bag
+  - reacher_task10_seed004055.bag
+  - reacher_task10_seed004056.bag
+  - reacher_task10_seed004057.bag
+  - reacher_task10_seed004059.bag
+  - reacher_task10_seed004060.bag
+  - reacher_task10_seed004061.bag
+  - reacher_task10_seed004062.bag
+  - reacher_task10_seed004063.bag
+  - reacher_task10_seed004064.bag
+  - reacher_task10_seed004067.bag
+  - reacher_task10_seed004069.bag
+  - reacher_task10_seed004072.bag
+  - reacher_task10_seed004073.bag
+  - reacher_task10_seed004074.bag
+  - reacher_task10_seed004075.bag
+  - reacher_task10_seed004077.bag
+  - reacher_task10_seed004079.bag
+  - reacher_task10_seed004082.bag
+  - reacher_task10_seed004083.bag
+  - reacher_task10_seed004084.bag
+  - reacher_task10_seed004086.bag
+  - reacher_task10_seed004087.bag
+  - reacher_task10_seed004089.bag
+  - reacher_task10_seed004090.bag
+  - reacher_task10_seed004091.bag
+  - reacher_task10_seed004093.bag
+  - reacher_task10_seed004094.bag
+  - reacher_task10_seed004095.bag
+  - reacher_task10_seed004096.bag
+  - reacher_task10_seed004099.bag
+  - reacher_task10_seed004100.bag
+  - reacher_task10_seed004101.bag
+  - reacher_task10_seed004102.bag
+  - reacher_task10_seed004103.bag
+  - reacher_task10_seed004104.bag
+  - reacher_task10_seed004105.bag
+  - reacher_task10_seed004106.bag
+  - reacher_task10_seed004107.bag
+  - reacher_task10_seed004110.bag
+  - reacher_task10_seed004112.bag
+  - reacher_task10_seed004113.bag
+  - reacher_task10_seed004114.bag
+  - reacher_task10_seed004115.bag
+  - reacher_task10_seed004116.bag
+  - reacher_task10_seed004117.bag
+  - reacher_task10_seed004118.bag
+  - reacher_task10_seed004121.bag
+  - reacher_task10_seed004122.bag
+  - reacher_task10_seed004123.bag
+  - reacher_task10_seed004124.bag
+  - reacher_task10_seed004125.bag
+  - reacher_task10_seed004126.bag
+  - reacher_task10_seed004127.bag
+  - reacher_task10_seed004128.bag
+  - reacher_task10_seed004129.bag
+  - reacher_task10_seed004130.bag
+  - reacher_task10_seed004131.bag
+  - reacher_task10_seed004132.bag
+  - reacher_task10_seed004134.bag
+  - reacher_task10_seed004135.bag
+  - reacher_task10_seed004136.bag
+  - reacher_task10_seed004137.bag
+  - reacher_task10_seed004140.bag
+  - reacher_task10_seed004142.bag
+  - reacher_task10_seed004143.bag
+  - reacher_task10_seed004146.bag
+  - reacher_task10_seed004147.bag
+  - reacher_task10_seed004149.bag
+  - reacher_task10_seed004150.bag
+  - reacher_task10_seed004151.bag
+  - reacher_task10_seed004152.bag
+  - reacher_task10_seed004153.bag
+  - reacher_task10_seed004154.bag
+  - reacher_task10_seed004155.bag
+  - reacher_task10_seed004156.bag
+  - reacher_task10_seed004157.bag
+  - reacher_task10_seed004158.bag
+  - reacher_task10_seed004160.bag
+  - reacher_task10_seed004161.bag
+  - reacher_task10_seed004162.bag
+  - reacher_task10_seed004166.bag
+  - reacher_task10_seed004168.bag
+  - reacher_task10_seed004169.bag
+  - reacher_task10_seed004170.bag
+  - reacher_task10_seed004172.bag
+  - reacher_task10_seed004173.bag
+  - reacher_task10_seed004174.bag
+  - reacher_task10_seed004176.bag
+  - reacher_task10_seed004177.bag
+  - reacher_task10_seed004179.bag
+  - reacher_task10_seed004180.bag
+  - reacher_task10_seed004182.bag
+  - reacher_task10_seed004183.bag
+  - reacher_task10_seed004184.bag
+  - reacher_task10_seed004185.bag
+  - reacher_task10_seed004186.bag
+  - reacher_task10_seed004187.bag
+  - reacher_task10_seed004188.bag
+  - reacher_task10_seed004189.bag
+  - reacher_task10_seed004190.bag
+  - reacher_task10_seed004192.bag
+  - reacher_task10_seed004193.bag
+  - reacher_task10_seed004194.bag
+  - reacher_task10_seed004195.bag
+  - reacher_task10_seed004197.bag
+  - reacher_task10_seed004198.bag
+  - reacher_task10_seed004199.bag
+  - reacher_task10_seed004201.bag
+  - reacher_task10_seed004202.bag
+  - reacher_task10_seed004203.bag
+  - reacher_task10_seed004204.bag
+  - reacher_task10_seed004207.bag
+  - reacher_task10_seed004208.bag
+  - reacher_task10_seed004209.bag
+  - reacher_task10_seed004210.bag
+  - reacher_task10_seed004211.bag
+  - reacher_task10_seed004212.bag
+  - reacher_task10_seed004213.bag
+  - reacher_task10_seed004214.bag
+  - reacher_task10_seed004215.bag
+  - reacher_task10_seed004216.bag
+  - reacher_task10_seed004217.bag
+  - reacher_task10_seed004218.bag
+  - reacher_task10_seed004220.bag
+  - reacher_task10_seed004222.bag
+  - reacher_task10_seed004223.bag
+  - reacher_task10_seed004224.bag
+  - reacher_task10_seed004226.bag
+  - reacher_task10_seed004227.bag
+  - reacher_task10_seed004230.bag
+  - reacher_task10_seed004231.bag
+  - reacher_task10_seed004232.bag
+  - reacher_task10_seed004233.bag
+  - reacher_task10_seed004234.bag
+  - reacher_task10_seed004237.bag
+  - reacher_task10_seed004238.bag
+  - reacher_task10_seed004239.bag
+  - reacher_task10_seed004240.bag
+  - reacher_task10_seed004241.bag
+  - reacher_task10_seed004242.bag
+  - reacher_task10_seed004244.bag
+  - reacher_task10_seed004245.bag
+  - reacher_task10_seed004246.bag
+  - reacher_task10_seed004249.bag
+  - reacher_task10_seed004250.bag
+  - reacher_task10_seed004251.bag
+  - reacher_task10_seed004253.bag
+  - reacher_task10_seed004254.bag
+  - reacher_task10_seed004255.bag
+  - reacher_task10_seed004257.bag
+  - reacher_task10_seed004258.bag
+  - reacher_task10_seed004259.bag
+  - reacher_task10_seed004260.bag
+  - reacher_task10_seed004261.bag
+  - reacher_task10_seed004262.bag
+  - reacher_task10_seed004263.bag
+  - reacher_task10_seed004264.bag
+  - reacher_task10_seed004265.bag
+  - reacher_task10_seed004266.bag
+  - reacher_task10_seed004267.bag
+  - reacher_task10_seed004268.bag
+  - reacher_task10_seed004269.bag
+  - reacher_task10_seed004270.bag
+  - reacher_task10_seed004272.bag
+  - reacher_task10_seed004273.bag
+  - reacher_task10_seed004274.bag
+  - reacher_task10_seed004275.bag
+  - reacher_task10_seed004276.bag
+  - reacher_task10_seed004277.bag
+  - reacher_task10_seed004279.bag
+  - reacher_task10_seed004281.bag
+  - reacher_task10_seed004282.bag
+  - reacher_task10_seed004283.bag
+  - reacher_task10_seed004284.bag
+  - reacher_task10_seed004285.bag
+  - reacher_task10_seed004287.bag
+  - reacher_task10_seed004288.bag
+  - reacher_task10_seed004289.bag
+  - reacher_task10_seed004290.bag
+  - reacher_task10_seed004291.bag
+  - reacher_task10_seed004292.bag
+  - reacher_task10_seed004293.bag
+  - reacher_task10_seed004294.bag
+  - reacher_task10_seed004297.bag
+  - reacher_task10_seed004298.bag
+  - reacher_task10_seed004299.bag
+  - reacher_task10_seed004300.bag
+  - reacher_task10_seed004301.bag
+  - reacher_task10_seed004302.bag
+  - reacher_task10_seed004304.bag
+  - reacher_task10_seed004305.bag
+  - reacher_task10_seed004306.bag
+  - reacher_task10_seed004307.bag
+  - reacher_task10_seed004308.bag
+  - reacher_task10_seed004309.bag
+  - reacher_task10_seed004311.bag
+  - reacher_task10_seed004313.bag
+  - reacher_task10_seed004315.bag
+  - reacher_task10_seed004317.bag
+  - reacher_task10_seed004318.bag
+  - reacher_task10_seed004319.bag
+  - reacher_task10_seed004320.bag
+  - reacher_task10_seed004322.bag
+  - reacher_task10_seed004323.bag
+  - reacher_task10_seed004324.bag
+  - reacher_task10_seed004326.bag
+  - reacher_task10_seed004328.bag
+  - reacher_task10_seed004329.bag
+  - reacher_task10_seed004330.bag
+  - reacher_task10_seed004331.bag
+  - reacher_task10_seed004332.bag
+  - reacher_task10_seed004333.bag
+  - reacher_task10_seed004335.bag
+  - reacher_task10_seed004336.bag
+  - reacher_task10_seed004337.bag
+  - reacher_task10_seed004338.bag
+  - reacher_task10_seed004339.bag
+  - reacher_task10_seed004340.bag
+  - reacher_task10_seed004342.bag
+  - reacher_task10_seed004344.bag
+  - reacher_task10_seed004346.bag
+  - reacher_task10_seed004347.bag
+  - reacher_task10_seed004348.bag
+  - reacher_task10_seed004349.bag
+  - reacher_task10_seed004350.bag
+  - reacher_task10_seed004351.bag
+  - reacher_task10_seed004352.bag
+  - reacher_task10_seed004353.bag
+  - reacher_task10_seed004354.bag
+  - reacher_task10_seed004355.bag
+  - reacher_task10_seed004356.bag
+  - reacher_task10_seed004357.bag
+  - reacher_task10_seed004358.bag
+  - reacher_task10_seed004360.bag
+  - reacher_task10_seed004361.bag
+  - reacher_task10_seed004362.bag
+  - reacher_task10_seed004363.bag
+  - reacher_task10_seed004364.bag
+  - reacher_task10_seed004365.bag
+  - reacher_task10_seed004367.bag
+  - reacher_task10_seed004368.bag
+  - reacher_task10_seed004369.bag
+  - reacher_task10_seed004373.bag
+  - reacher_task10_seed004374.bag
+  - reacher_task10_seed004376.bag
+  - reacher_task10_seed004377.bag
+  - reacher_task10_seed004379.bag
+  - reacher_task10_seed004380.bag
+  - reacher_task10_seed004381.bag
+  - reacher_task10_seed004382.bag
+  - reacher_task10_seed004384.bag
+  - reacher_task10_seed004385.bag
+  - reacher_task10_seed004386.bag
+  - reacher_task10_seed004387.bag
+  - reacher_task10_seed004388.bag
+  - reacher_task10_seed004389.bag
+  - reacher_task10_seed004390.bag
+  - reacher_task10_seed004391.bag
+  - reacher_task10_seed004393.bag
+  - reacher_task10_seed004395.bag
+  - reacher_task10_seed004396.bag
+  - reacher_task10_seed004397.bag
+  - reacher_task10_seed004398.bag
+  - reacher_task10_seed004399.bag
+validation:
+  - {file: reacher_task00_seed000008.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000017.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000028.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000029.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000034.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000039.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000042.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000043.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000052.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000062.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000105.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000106.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000113.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000124.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000126.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000179.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000180.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000183.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000184.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000193.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000196.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000203.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000206.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000208.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000228.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000238.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000246.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000257.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000274.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000275.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000285.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000302.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000316.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000318.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000331.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000342.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000343.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000362.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000379.bag, task: reach_red_box}
+  - {file: reacher_task00_seed000391.bag, task: reach_red_box}
+  - {file: reacher_task01_seed000404.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000426.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000439.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000458.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000464.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000473.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000500.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000501.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000506.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000520.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000529.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000532.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000542.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000550.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000558.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000561.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000562.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000565.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000576.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000577.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000583.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000585.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000594.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000596.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000598.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000610.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000623.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000649.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000652.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000684.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000698.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000701.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000703.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000719.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000722.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000734.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000752.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000762.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000775.bag, task: reach_green_box}
+  - {file: reacher_task01_seed000784.bag, task: reach_green_box}
+  - {file: reacher_task02_seed000800.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000807.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000810.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000823.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000830.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000833.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000856.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000903.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000906.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000911.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000924.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000948.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000951.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000954.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000956.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000963.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000979.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000992.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000998.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed000999.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001005.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001018.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001025.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001035.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001036.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001059.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001070.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001083.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001106.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001110.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001115.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001126.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001138.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001150.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001168.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001181.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001183.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001192.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001197.bag, task: reach_blue_box}
+  - {file: reacher_task02_seed001199.bag, task: reach_blue_box}
+  - {file: reacher_task03_seed001200.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001205.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001222.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001229.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001242.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001261.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001278.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001345.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001375.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001378.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001380.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001382.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001388.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001390.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001394.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001399.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001401.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001406.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001407.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001408.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001411.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001434.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001437.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001446.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001448.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001456.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001468.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001476.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001480.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001487.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001497.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001499.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001518.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001536.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001538.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001544.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001555.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001556.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001557.bag, task: reach_yellow_box}
+  - {file: reacher_task03_seed001587.bag, task: reach_yellow_box}
+  - {file: reacher_task04_seed001601.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001627.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001631.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001638.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001639.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001643.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001651.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001668.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001672.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001700.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001703.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001711.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001714.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001724.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001737.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001748.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001752.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001753.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001759.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001766.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001771.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001778.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001790.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001801.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001805.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001816.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001834.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001839.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001876.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001910.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001914.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001918.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001947.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001956.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001975.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001977.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001981.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001987.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001988.bag, task: reach_red_disc}
+  - {file: reacher_task04_seed001996.bag, task: reach_red_disc}
+  - {file: reacher_task05_seed002002.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002003.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002004.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002011.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002014.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002027.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002030.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002043.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002065.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002067.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002083.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002084.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002109.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002114.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002155.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002160.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002166.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002179.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002181.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002182.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002190.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002198.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002200.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002212.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002218.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002239.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002241.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002270.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002275.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002280.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002285.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002321.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002334.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002352.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002355.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002357.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002363.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002380.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002381.bag, task: reach_green_disc}
+  - {file: reacher_task05_seed002386.bag, task: reach_green_disc}
+  - {file: reacher_task07_seed002801.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002803.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002813.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002821.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002828.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002844.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002849.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002862.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002872.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002876.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002878.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002883.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002935.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002945.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002950.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002964.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002970.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed002994.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003003.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003008.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003036.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003037.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003043.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003054.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003061.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003091.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003100.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003105.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003116.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003121.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003142.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003145.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003150.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003156.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003169.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003171.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003172.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003180.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003182.bag, task: reach_yellow_disc}
+  - {file: reacher_task07_seed003189.bag, task: reach_yellow_disc}
+  - {file: reacher_task08_seed003200.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003203.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003229.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003236.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003239.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003245.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003255.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003259.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003266.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003267.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003272.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003301.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003315.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003316.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003346.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003351.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003367.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003368.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003397.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003398.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003408.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003413.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003418.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003437.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003441.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003445.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003454.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003457.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003474.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003487.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003489.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003491.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003499.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003502.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003519.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003531.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003577.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003579.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003582.bag, task: reach_red_bar}
+  - {file: reacher_task08_seed003595.bag, task: reach_red_bar}
+  - {file: reacher_task09_seed003607.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003617.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003619.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003637.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003652.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003660.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003679.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003739.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003740.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003741.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003757.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003776.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003777.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003793.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003794.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003795.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003797.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003806.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003811.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003817.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003829.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003838.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003846.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003871.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003879.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003886.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003890.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003899.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003900.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003920.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003933.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003945.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003948.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003960.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003964.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003978.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003985.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003990.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003991.bag, task: reach_green_bar}
+  - {file: reacher_task09_seed003995.bag, task: reach_green_bar}
+  - {file: reacher_task10_seed004004.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004007.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004015.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004033.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004035.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004058.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004065.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004066.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004068.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004070.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004071.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004076.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004088.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004092.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004098.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004108.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004111.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004133.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004138.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004144.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004148.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004159.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004171.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004181.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004191.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004206.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004219.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004221.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004247.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004248.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004256.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004296.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004312.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004316.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004325.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004334.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004343.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004359.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004383.bag, task: reach_blue_bar}
+  - {file: reacher_task10_seed004394.bag, task: reach_blue_bar}
+held_out:
+  - {file: reacher_task06_seed002400.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002401.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002402.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002403.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002404.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002405.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002406.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002407.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002408.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002409.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002410.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002411.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002412.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002413.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002414.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002415.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002416.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002417.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002418.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002419.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002420.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002421.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002422.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002423.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002424.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002425.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002426.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002427.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002428.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002429.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002430.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002431.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002432.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002433.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002434.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002435.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002436.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002437.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002438.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002439.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002440.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002441.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002442.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002443.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002444.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002445.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002446.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002447.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002448.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002449.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002450.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002451.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002452.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002453.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002454.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002455.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002456.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002457.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002458.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002459.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002460.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002461.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002462.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002463.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002464.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002465.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002466.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002467.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002468.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002469.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002470.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002471.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002472.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002473.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002474.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002475.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002476.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002477.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002478.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002479.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002480.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002481.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002482.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002483.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002484.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002485.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002486.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002487.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002488.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002489.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002490.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002491.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002492.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002493.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002494.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002495.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002496.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002497.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002498.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002499.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002500.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002501.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002502.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002503.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002504.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002505.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002506.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002507.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002508.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002509.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002510.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002511.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002512.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002513.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002514.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002515.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002516.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002517.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002518.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002519.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002520.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002521.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002522.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002523.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002524.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002525.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002526.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002527.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002528.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002529.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002530.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002531.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002532.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002533.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002534.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002535.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002536.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002537.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002538.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002539.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002540.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002541.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002542.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002543.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002544.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002545.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002546.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002547.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002548.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002549.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002550.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002551.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002552.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002553.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002554.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002555.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002556.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002557.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002558.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002559.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002560.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002561.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002562.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002563.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002564.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002565.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002566.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002567.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002568.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002569.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002570.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002571.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002572.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002573.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002574.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002575.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002576.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002577.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002578.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002579.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002580.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002581.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002582.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002583.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002584.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002585.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002586.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002587.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002588.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002589.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002590.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002591.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002592.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002593.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002594.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002595.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002596.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002597.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002598.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002599.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002600.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002601.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002602.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002603.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002604.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002605.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002606.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002607.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002608.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002609.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002610.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002611.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002612.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002613.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002614.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002615.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002616.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002617.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002618.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002619.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002620.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002621.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002622.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002623.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002624.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002625.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002626.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002627.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002628.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002629.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002630.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002631.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002632.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002633.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002634.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002635.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002636.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002637.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002638.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002639.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002640.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002641.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002642.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002643.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002644.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002645.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002646.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002647.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002648.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002649.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002650.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002651.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002652.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002653.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002654.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002655.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002656.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002657.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002658.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002659.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002660.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002661.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002662.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002663.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002664.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002665.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002666.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002667.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002668.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002669.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002670.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002671.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002672.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002673.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002674.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002675.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002676.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002677.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002678.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002679.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002680.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002681.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002682.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002683.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002684.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002685.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002686.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002687.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002688.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002689.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002690.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002691.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002692.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002693.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002694.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002695.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002696.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002697.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002698.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002699.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002700.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002701.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002702.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002703.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002704.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002705.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002706.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002707.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002708.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002709.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002710.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002711.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002712.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002713.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002714.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002715.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002716.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002717.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002718.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002719.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002720.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002721.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002722.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002723.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002724.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002725.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002726.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002727.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002728.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002729.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002730.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002731.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002732.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002733.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002734.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002735.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002736.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002737.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002738.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002739.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002740.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002741.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002742.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002743.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002744.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002745.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002746.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002747.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002748.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002749.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002750.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002751.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002752.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002753.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002754.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002755.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002756.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002757.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002758.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002759.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002760.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002761.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002762.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002763.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002764.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002765.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002766.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002767.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002768.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002769.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002770.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002771.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002772.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002773.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002774.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002775.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002776.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002777.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002778.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002779.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002780.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002781.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002782.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002783.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002784.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002785.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002786.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002787.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002788.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002789.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002790.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002791.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002792.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002793.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002794.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002795.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002796.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002797.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002798.bag, task: reach_blue_disc}
+  - {file: reacher_task06_seed002799.bag, task: reach_blue_disc}
+  - {file: reacher_task11_seed004400.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004401.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004402.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004403.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004404.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004405.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004406.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004407.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004408.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004409.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004410.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004411.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004412.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004413.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004414.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004415.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004416.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004417.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004418.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004419.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004420.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004421.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004422.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004423.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004424.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004425.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004426.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004427.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004428.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004429.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004430.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004431.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004432.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004433.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004434.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004435.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004436.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004437.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004438.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004439.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004440.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004441.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004442.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004443.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004444.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004445.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004446.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004447.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004448.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004449.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004450.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004451.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004452.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004453.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004454.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004455.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004456.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004457.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004458.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004459.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004460.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004461.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004462.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004463.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004464.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004465.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004466.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004467.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004468.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004469.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004470.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004471.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004472.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004473.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004474.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004475.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004476.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004477.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004478.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004479.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004480.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004481.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004482.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004483.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004484.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004485.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004486.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004487.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004488.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004489.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004490.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004491.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004492.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004493.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004494.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004495.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004496.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004497.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004498.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004499.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004500.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004501.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004502.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004503.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004504.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004505.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004506.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004507.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004508.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004509.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004510.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004511.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004512.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004513.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004514.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004515.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004516.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004517.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004518.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004519.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004520.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004521.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004522.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004523.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004524.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004525.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004526.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004527.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004528.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004529.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004530.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004531.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004532.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004533.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004534.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004535.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004536.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004537.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004538.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004539.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004540.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004541.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004542.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004543.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004544.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004545.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004546.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004547.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004548.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004549.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004550.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004551.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004552.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004553.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004554.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004555.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004556.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004557.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004558.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004559.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004560.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004561.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004562.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004563.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004564.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004565.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004566.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004567.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004568.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004569.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004570.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004571.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004572.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004573.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004574.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004575.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004576.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004577.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004578.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004579.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004580.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004581.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004582.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004583.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004584.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004585.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004586.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004587.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004588.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004589.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004590.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004591.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004592.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004593.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004594.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004595.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004596.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004597.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004598.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004599.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004600.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004601.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004602.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004603.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004604.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004605.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004606.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004607.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004608.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004609.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004610.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004611.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004612.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004613.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004614.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004615.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004616.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004617.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004618.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004619.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004620.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004621.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004622.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004623.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004624.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004625.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004626.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004627.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004628.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004629.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004630.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004631.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004632.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004633.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004634.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004635.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004636.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004637.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004638.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004639.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004640.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004641.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004642.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004643.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004644.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004645.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004646.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004647.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004648.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004649.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004650.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004651.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004652.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004653.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004654.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004655.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004656.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004657.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004658.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004659.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004660.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004661.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004662.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004663.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004664.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004665.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004666.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004667.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004668.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004669.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004670.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004671.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004672.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004673.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004674.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004675.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004676.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004677.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004678.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004679.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004680.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004681.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004682.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004683.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004684.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004685.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004686.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004687.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004688.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004689.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004690.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004691.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004692.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004693.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004694.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004695.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004696.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004697.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004698.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004699.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004700.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004701.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004702.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004703.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004704.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004705.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004706.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004707.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004708.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004709.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004710.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004711.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004712.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004713.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004714.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004715.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004716.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004717.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004718.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004719.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004720.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004721.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004722.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004723.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004724.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004725.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004726.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004727.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004728.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004729.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004730.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004731.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004732.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004733.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004734.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004735.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004736.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004737.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004738.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004739.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004740.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004741.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004742.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004743.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004744.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004745.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004746.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004747.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004748.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004749.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004750.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004751.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004752.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004753.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004754.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004755.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004756.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004757.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004758.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004759.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004760.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004761.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004762.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004763.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004764.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004765.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004766.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004767.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004768.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004769.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004770.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004771.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004772.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004773.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004774.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004775.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004776.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004777.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004778.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004779.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004780.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004781.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004782.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004783.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004784.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004785.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004786.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004787.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004788.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004789.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004790.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004791.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004792.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004793.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004794.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004795.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004796.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004797.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004798.bag, task: reach_yellow_bar}
+  - {file: reacher_task11_seed004799.bag, task: reach_yellow_bar}

@@ -1,0 +1,125 @@
+status: complete
+rounds: 1
+dataset_dir: /work/rp3/reacher/demos_400pt_seed0
+dataset_fingerprint: 96b9d69f46cd10d5
+labels_file: /work/rp3s2/reacher/labels/d58853919bcb_f15_seed2.yaml
+labelled_fraction: 0.15
+seed: 2
+git_commit: 655ed0dadb233a97ec71472a52177efd6cdb86c4
+updated: 2026-12-24T17:26:09Z
+seconds_this_run: 1254.975195547
+phases:
+  - phase: teacher
+    dir: /work/rp3s2/reacher/cpu_f15_aug_k10_seed2/pipeline/teacher
+    complete: true
+    checkpoint: /work/rp3s2/reacher/cpu_f15_aug_k10_seed2/pipeline/teacher/ckpt_008000
+    step: 8000
+    compute_seconds: 555.7242202470005
+    tr_scores:
+      1: 0.908125
+      10: 0.8989166666666664
+      50: 0.8929499999999905
+      100: 0.8883854166666582
+      200: 0.8803885416666566
+    validation_tr1: 0.9975
+  - phase: relabel_round_1
+    dir: /work/rp3s2/reacher/cpu_f15_aug_k10_seed2/pipeline/relabel_round_1
+    complete: true
+    step: 0
+    compute_seconds: 1.108720553
+    tr_scores:
+      10: 0.9933660130718954
+  - phase: student_1
+    dir: /work/rp3s2/reacher/cpu_f15_aug_k10_seed2/pipeline/student_1
+    complete: true
+    checkpoint: /work/rp3s2/reacher/cpu_f15_aug_k10_seed2/pipeline/student_1/ckpt_008000
+    step: 8000
+    compute_seconds: 688.5091838259942
+    tr_scores:
+      1: 0.93625
+      10: 0.922854166666667
+      50: 0.9154916666666687
+      100: 0.9109708333333271
+      200: 0.9044697916666564
+    validation_tr1: 0.9975
+selected:
+  phase: student_1
+  checkpoint: /work/rp3s2/reacher/cpu_f15_aug_k10_seed2/pipeline/student_1/ckpt_008000
+  validation_tr1: 0.9975
+settings:
+  k: 10
+  index: flat
+  ivf_lists: 0
+  ivf_probe: 16
+  neighbours: unlabelled
+  warm_start: true
+  student_overrides: [loss.self_supervised_weight=0.05, loss.augment_labelled=false]
+  teacher_steps: 8000
+  student_steps: 8000
+  dataset_fingerprint: 96b9d69f46cd10d5
+  labels_hash: 71792780fa469192
+  config:
+    env: reacher
+    phase: teacher
+    seed: 2
+    threads: 2
+    device: cpu
+    precision: fp32
+    dataset_dir: ""
+    labels_file: ""
+    robot_file: ""
+    run_dir: ""
+    steps: 8000
+    checkpoint_every: 500
+    keep_checkpoints: 0
+    log_every_seconds: 5
+    metrics_every: 10
+    resume: true
+    init_checkpoint: ""
+    plot_script: ""
+    model:
+      frame_stack: 2
+      image_size: 64
+      conv_channels: [32, 32, 32, 32, 32]
+      conv_strides: [2, 2, 2, 2, 1]
+      feature_dim: 128
+      embedding_dim: 64
+      hidden: 128
+      film_blocks: 3
+      conv_film: true
+      shared_frame_encoder: false
+      input_scale: 4
+      film_zero_init: true
+      conditioning: demo
+      demo_encoder: final_frame
+      transformer_layers: 2
+      transformer_heads: 2
+      d_model: 64
+      max_demo_frames: 0
+      status_rows: 2
+    loss:
+      contrastive_weight: 1
+      temperature: 0.1
+      self_supervised_weight: 0.5
+      pseudo_pair_weight: 0.5
+      augment_labelled: true
+      augment:
+        crop_scale_min: 0.6
+        crop_scale_max: 1
+        crop_ratio_min: 0.75
+        crop_ratio_max: 1.3333333333333333
+        hflip_prob: 0.5
+        vflip_prob: 0.5
+        noise_std: 0
+    optim:
+      batch_size: 64
+      pairs_per_task: 2
+      samples_per_pair: 1
+      ssl_batch_size: 32
+      pseudo_batch_size: 32
+      lr: 0.001
+      warmup_steps: 200
+      cosine_decay: true
+      min_lr_ratio: 0
+      grad_clip_norm: 1
+      weight_decay: 1e-04

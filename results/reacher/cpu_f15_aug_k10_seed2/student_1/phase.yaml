@@ -1,0 +1,24 @@
+phase: student_1
+round: 1
+complete: true
+step: 8000
+checkpoint: /work/rp3s2/reacher/cpu_f15_aug_k10_seed2/pipeline/student_1/ckpt_008000
+config: /work/rp3s2/reacher/cpu_f15_aug_k10_seed2/pipeline/student_1/config.yaml
+seed: 3
+dataset_dir: /work/rp3/reacher/demos_400pt_seed0
+dataset_fingerprint: 96b9d69f46cd10d5
+labels_file: /work/rp3s2/reacher/labels/d58853919bcb_f15_seed2.yaml
+pseudo_pairs: /work/rp3s2/reacher/cpu_f15_aug_k10_seed2/pipeline/relabel_round_1/pseudo_pairs.csv
+num_pseudo_pairs: 30600
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.93625
+  10: 0.922854166666667
+  50: 0.9154916666666687
+  100: 0.9109708333333271
+  200: 0.9044697916666564
+validation_tr1: 0.9975
+embeddings: embeddings.csv
+compute_seconds: 688.5091838259942
+seconds_this_run: 691.613663595
+git_commit: 655ed0dadb233a97ec71472a52177efd6cdb86c4
+created: 2026-12-24T17:26:08Z

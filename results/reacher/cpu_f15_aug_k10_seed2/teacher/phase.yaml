@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/rp3s2/reacher/cpu_f15_aug_k10_seed2/pipeline/teacher/ckpt_008000
+config: /work/rp3s2/reacher/cpu_f15_aug_k10_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/rp3/reacher/demos_400pt_seed0
+dataset_fingerprint: 96b9d69f46cd10d5
+labels_file: /work/rp3s2/reacher/labels/d58853919bcb_f15_seed2.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.908125
+  10: 0.8989166666666664
+  50: 0.8929499999999905
+  100: 0.8883854166666582
+  200: 0.8803885416666566
+validation_tr1: 0.9975
+embeddings: embeddings.csv
+compute_seconds: 555.7242202470005
+seconds_this_run: 562.233576736
+git_commit: 655ed0dadb233a97ec71472a52177efd6cdb86c4
+created: 2026-12-24T17:14:36Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/rp3s1/reacher/cpu_f15_contrastive_k10_seed1/pipeline/teacher/ckpt_008000
+config: /work/rp3s1/reacher/cpu_f15_contrastive_k10_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/rp3/reacher/demos_400pt_seed0
+dataset_fingerprint: 96b9d69f46cd10d5
+labels_file: /work/rp3s1/reacher/labels/d58853919bcb_f15_seed1.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.20291666666666666
+  10: 0.20733333333334059
+  50: 0.2146416666666624
+  100: 0.17446666666666477
+  200: 0.1439395833333344
+validation_tr1: 0.1175
+embeddings: embeddings.csv
+compute_seconds: 376.1583191140002
+seconds_this_run: 381.126357823
+git_commit: 5513b3b77055621a3da5e5331a83ad1d418151f1
+created: 2026-12-24T16:30:11Z

@@ -1,0 +1,36 @@
+run: cpu_f15_contrastive_k10_seed2
+env: reacher
+scale: cpu
+labelled_fraction: 0.15
+variant: contrastive
+config: src/ssosil_learning/config/scene.yaml
+overrides:
+- env=reacher
+seed: 2
+k: 10
+steps: null
+rounds: 0
+methods:
+  +Contrastive: teacher
+not_applicable: {}
+iterative: false
+fold: null
+held_out_tasks:
+- 6
+- 11
+dataset_dir: /work/rp3/reacher/demos_400pt_seed0
+labels_file: /work/rp3s2/reacher/labels/d58853919bcb_f15_seed2.yaml
+work_dir: /work/rp3s2/reacher/cpu_f15_contrastive_k10_seed2
+commands:
+  pipeline: /work/main/devel/lib/ssosil_learning/pipeline --config src/ssosil_learning/config/scene.yaml
+    --dataset /work/rp3/reacher/demos_400pt_seed0 --labels /work/rp3s2/reacher/labels/d58853919bcb_f15_seed2.yaml
+    --out /work/rp3s2/reacher/cpu_f15_contrastive_k10_seed2/pipeline --rounds 0 --k
+    10 --seed 2 --set env=reacher --set threads=1
+  eval_teacher_100trials: roslaunch ssosil eval.launch env:=reacher scene:=/work/main/src/ssosil_sim/scenes/reacher.yaml
+    checkpoint:=/work/rp3s2/reacher/cpu_f15_contrastive_k10_seed2/pipeline/teacher
+    dataset:=/work/rp3/reacher/demos_400pt_seed0 labels:=/work/rp3s2/reacher/labels/d58853919bcb_f15_seed2.yaml
+    trials:=100 seeds:=2 out:=/work/rp3s2/reacher/cpu_f15_contrastive_k10_seed2/eval_teacher_100trials
+    ns:=repro_27650_3
+runner_git_commit: 5513b3b77055
+updated: '2026-12-24T17:27:35Z'
+dataset_key: d58853919bcb

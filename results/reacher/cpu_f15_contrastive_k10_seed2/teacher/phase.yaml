@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/rp3s2/reacher/cpu_f15_contrastive_k10_seed2/pipeline/teacher/ckpt_008000
+config: /work/rp3s2/reacher/cpu_f15_contrastive_k10_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/rp3/reacher/demos_400pt_seed0
+dataset_fingerprint: 96b9d69f46cd10d5
+labels_file: /work/rp3s2/reacher/labels/d58853919bcb_f15_seed2.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.20708333333333334
+  10: 0.2041458333333405
+  50: 0.21175833333333
+  100: 0.1697208333333317
+  200: 0.13961145833333366
+validation_tr1: 0.09
+embeddings: embeddings.csv
+compute_seconds: 473.01485120899895
+seconds_this_run: 480.715222055
+git_commit: 655ed0dadb233a97ec71472a52177efd6cdb86c4
+created: 2026-12-24T17:04:33Z
