@@ -222,8 +222,8 @@ TEST(SceneEnv, AtAJointLimitTheFingertipNeverMovesAgainstTheCommand) {
         env->step(Action::makeContinuous(cx, cy));
         const Vec2 after = env->state().agent_position;
         const double along = (after.x - before.x) * cx + (after.y - before.y) * cy;
-        ASSERT_GE(along, -1e-6) << "seed " << seed << " command " << cx << "," << cy
-                                << " step " << i;
+        ASSERT_GE(along, -1e-6) << "seed " << seed << " command " << cx << "," << cy << " step "
+                                << i;
         const double elbow = env->state().joint_positions[1];
         at_limit += elbow <= 0.1 + 1e-9 || elbow >= 2.6 - 1e-9;
       }
