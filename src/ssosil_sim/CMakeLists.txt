@@ -38,6 +38,7 @@ add_library(ssosil_sim
   src/experts/point_mass_expert.cpp
   src/experts/pin_pad_expert.cpp
   src/experts/scene_expert.cpp
+  src/experts/demonstrators.cpp
   src/teleop/teleop_keys.cpp
   src/teleop/teleop_mapping.cpp)
 target_include_directories(ssosil_sim PUBLIC include PRIVATE src)
@@ -103,7 +104,7 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(${PROJECT_NAME}_test_fuzz_inputs SYSTEM PRIVATE
                              ${ssosil_testing_INCLUDE_DIRS})
 
-  foreach(t point_mass_env pin_pad_env scene_spec scene_env experts success_hold teleop_keys
+  foreach(t point_mass_env pin_pad_env scene_spec scene_env experts demonstrators success_hold teleop_keys
           teleop_mapping)
     catkin_add_gtest(${PROJECT_NAME}_test_${t} test/unit/test_${t}.cpp)
     target_link_libraries(${PROJECT_NAME}_test_${t} ssosil_sim)

@@ -16,6 +16,7 @@
   <arg name="ns"/>
   <arg name="launch_prefix" default=""/>
   <arg name="dart_noise" default="0"/>
+  <arg name="demonstrator" default="expert"/>
   <arg name="success_hold_steps" default="10"/>
   <arg name="exit_when_done" default="true"/>
   <!-- One worker keeps the plain namespace and /clock; several have no shared clock (the
@@ -36,6 +37,7 @@
     <node pkg="ssosil_sim" type="expert_node" name="expert_node" output="screen" required="true">
       <param name="dart_noise" value="$(arg dart_noise)"/>
       <param name="scene" value="$(arg scene)"/>
+      <param name="demonstrator" value="$(arg demonstrator)"/>
     </node>
     <!-- The demo's actions are the expert's clean actions, also when DART perturbs the
          executed ones. -->
@@ -43,6 +45,7 @@
       <remap from="action_applied" to="expert_action"/>
       <param name="out_dir" value="$(arg out)"/>
       <param name="compression" value="$(arg compression)"/>
+      <param name="source" value="$(arg demonstrator)"/>
     </node>
     <node pkg="ssosil_sim" type="collector_node" name="collector_node" output="screen"
           required="$(arg exit_when_done)">
@@ -69,6 +72,7 @@
     <arg name="ns" value="$(arg ns)"/>
     <arg name="launch_prefix" value="$(arg launch_prefix)"/>
     <arg name="dart_noise" value="$(arg dart_noise)"/>
+    <arg name="demonstrator" value="$(arg demonstrator)"/>
     <arg name="success_hold_steps" value="$(arg success_hold_steps)"/>
     <arg name="exit_when_done" value="$(arg exit_when_done)"/>
   </include>

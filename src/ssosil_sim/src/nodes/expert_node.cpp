@@ -1,7 +1,8 @@
 // expert_node: drives the sim with a scripted expert through the same `action` topic a
 // policy uses, acting on the privileged `state`. It also publishes its clean action on
 // `expert_action`: with ~dart_noise > 0 the executed `action` is perturbed (DART) and a
-// recorder that records `expert_action` keeps the clean action as the demo's label.
+// recorder that records `expert_action` keeps the clean action as the demo's label. With
+// ~demonstrator another demonstrator acts instead of the expert (ssosil_sim/demonstrator.h).
 #include <optional>
 #include <string>
 
@@ -12,13 +13,15 @@
 #include "ros_glue/expert_responder.h"
 #include "ros_glue/params.h"
 #include "ssosil_sim/dart_noise.h"
+#include "ssosil_sim/errors.h"
 
 namespace ssosil_sim {
 
 class ExpertNode {
  public:
-  ExpertNode(ros::NodeHandle& nh, const DartNoise& noise, const std::string& scene)
-      : responder_(noise, scene) {
+  ExpertNode(ros::NodeHandle& nh, const DartNoise& noise, const std::string& scene,
+             const std::string& demonstrator)
+      : responder_(noise, scene, demonstrator) {
     // An action published before the sim's subscription is connected would be lost and the
     // lockstep episode would stall: it waits and goes out when the sim connects.
     action_pub_ = nh.advertise<ssosil_msgs::Action>(
@@ -53,6 +56,10 @@ class ExpertNode {
       }
       unsent_.reset();
       action_pub_.publish(answer->executed);
+    } catch (const ConfigError& e) {
+      // A demonstrator the env does not have: no episode can be answered.
+      ROS_FATAL("expert_node: %s", e.what());
+      ros::shutdown();
     } catch (const std::exception& e) {
       ROS_ERROR_THROTTLE(1.0, "expert_node: %s", e.what());
     }
@@ -83,7 +90,10 @@ int main(int argc, char** argv) {
       ROS_INFO("expert_node: DART noise %.3f on the executed action", noise.level());
     std::string scene;  // a scene env's task file; empty for the built-ins
     pnh.param("scene", scene, scene);
-    ssosil_sim::ExpertNode node(nh, noise, scene);
+    std::string demonstrator = "expert";
+    pnh.param("demonstrator", demonstrator, demonstrator);
+    if (demonstrator != "expert") ROS_INFO("expert_node: demonstrator %s", demonstrator.c_str());
+    ssosil_sim::ExpertNode node(nh, noise, scene, demonstrator);
     ros::spin();
   } catch (const std::exception& e) {
     ROS_FATAL("expert_node: %s", e.what());

@@ -1,13 +1,14 @@
 #include "ros_glue/expert_responder.h"
 
 #include "ros_glue/conversions.h"
+#include "ssosil_sim/demonstrator.h"
 
 namespace ssosil_sim {
 
 std::optional<ExpertResponder::Answer> ExpertResponder::answer(const ssosil_msgs::SimState& state) {
   if (state.done) return std::nullopt;
   if (!expert_ || state.env != env_) {
-    expert_ = makeExpert(state.env, scene_);
+    expert_ = makeDemonstrator(state.env, demonstrator_, scene_);
     env_ = state.env;
     answered_step_.reset();
   }

@@ -26,12 +26,15 @@ class ExpertResponder {
     ssosil_msgs::Action executed;  // what the sim is sent (the label perturbed by DART)
   };
 
-  // scene: the task file of a scene env (makeExpert's), empty for the built-ins.
-  explicit ExpertResponder(const DartNoise& noise, std::string scene = "")
-      : noise_(noise), scene_(std::move(scene)) {}
+  // scene: the task file of a scene env (makeExpert's), empty for the built-ins;
+  // demonstrator: who acts (makeDemonstrator's names), the env's expert by default.
+  explicit ExpertResponder(const DartNoise& noise, std::string scene = "",
+                           std::string demonstrator = "expert")
+      : noise_(noise), scene_(std::move(scene)), demonstrator_(std::move(demonstrator)) {}
 
   // The answer to a new observation; nothing for one already answered (same episode and step)
-  // or one of a finished episode. Throws what makeExpert throws for an unknown env.
+  // or one of a finished episode. Throws what makeDemonstrator throws for an unknown env or
+  // a demonstrator the env does not have (ConfigError).
   std::optional<Answer> answer(const ssosil_msgs::SimState& state);
   // States seen again after they were answered.
   std::uint64_t repeatedStates() const { return repeated_; }
@@ -39,6 +42,7 @@ class ExpertResponder {
  private:
   DartNoise noise_;
   std::string scene_;
+  std::string demonstrator_;
   std::unique_ptr<Expert> expert_;
   std::string env_;
   std::uint64_t episode_ = 0;
