@@ -13,6 +13,7 @@
   <arg name="checkpoint" default="" doc="checkpoint or run dir; a comma list gives one per seed"/>
   <arg name="dataset" doc="directory of demo bags the labels file describes"/>
   <arg name="labels" default="$(arg dataset)/labels.yaml" doc="labels file: its validation + held_out demos condition the policy"/>
+  <arg name="demos" default="" doc="a directory of demos to condition on instead of the labels file's (another demonstrator's, your own): each successful demo of a held-out task conditions held-out trials, of any other task training-task trials"/>
   <arg name="trials" default="100" doc="episodes per seed on training tasks, and as many on held-out tasks"/>
   <arg name="seeds" default="0,1,2" doc="evaluation seeds, comma separated (task order, demo choice, reset seeds)"/>
   <arg name="out" default="$(arg dataset)/../eval/$(arg env)_$(arg policy)" doc="output directory of the result files"/>
@@ -44,6 +45,7 @@
     <param name="checkpoint" value="$(arg checkpoint)" type="str"/>
     <param name="dataset" value="$(arg dataset)"/>
     <param name="labels" value="$(arg labels)"/>
+    <param name="demos" value="$(arg demos)"/>
     <param name="trials" value="$(arg trials)"/>
     <param name="seeds" value="$(arg seeds)" type="str"/>
     <param name="out" value="$(arg out)"/>

@@ -27,6 +27,7 @@
 #include <ssosil_msgs/SimState.h>
 
 #include "ssosil_learning/data/demo_dataset.h"
+#include "ssosil_learning/data/ground_truth.h"
 #include "ssosil_learning/data/labels.h"
 #include "ssosil_learning/policy/evaluation.h"
 #include "ssosil_learning/policy/policy_runner.h"
@@ -101,8 +102,11 @@ class EvaluatorNode {
       throw ConfigError("~env is '" + config_.env + "' but labels file " + config_.labels_file +
                         " is for '" + labels.env + "'");
     report.dataset_fingerprint = labels.dataset_fingerprint;
-    const std::set<std::uint32_t> avoid = demoSeedsOfLabels(labels);
-    const DemoDataset demos = loadConditioningDemos(labels);
+    DemoDataset demos;
+    const LabelSet conditioning = conditioningLabels(labels, demos);
+    // Trials start from no situation of a training demo nor of a conditioning demo.
+    std::set<std::uint32_t> avoid = demoSeedsOfLabels(labels);
+    for (std::uint32_t s : demoSeedsOfLabels(conditioning)) avoid.insert(s);
 
     waitForSim();
 
@@ -113,7 +117,7 @@ class EvaluatorNode {
         checkpoints.use(config_.checkpointFor(si), seed, labels, config_, report);
       // Videos of the first seed's trials only: one seed shows what the rollouts look like.
       VideoQuota videos(si == 0 ? config_.videos : 0);
-      runSeed(seed, planTrials(labels, config_.trials, seed, avoid), checkpoints.runner.get(),
+      runSeed(seed, planTrials(conditioning, config_.trials, seed, avoid), checkpoints.runner.get(),
               demos, videos, report);
     }
     report.checkpoint_step = joined(checkpoints.steps);
@@ -177,6 +181,32 @@ class EvaluatorNode {
     std::string out;
     for (std::size_t i = 0; i < items.size(); ++i) out += (i ? "," : "") + items[i];
     return out;
+  }
+
+  // The labels whose validation and held_out demos condition the trials, with those demos
+  // loaded into `demos`: the labels' own, or with ~demos every demo of that directory that
+  // shows its task.
+  LabelSet conditioningLabels(const LabelSet& labels, DemoDataset& demos) const {
+    if (config_.demos_dir.empty()) {
+      demos = loadConditioningDemos(labels);
+      return labels;
+    }
+    demos = DemoDataset::load(config_.demos_dir);
+    if (demos.env() != config_.env)
+      throw DataError("demos " + config_.demos_dir + " are '" + demos.env() + "', ~env is '" +
+                      config_.env + "'");
+    std::vector<std::string> files;
+    for (std::size_t i = 0; i < demos.numEpisodes(); ++i) files.push_back(demos.episode(i).file);
+    std::vector<std::string> left_out;
+    LabelSet conditioning = conditioningFrom(labels, files, readEpisodeTruth(demos), &left_out);
+    for (std::size_t i = 0; i < left_out.size() && i < 5; ++i)
+      ROS_WARN("evaluator: not conditioning on %s", left_out[i].c_str());
+    ROS_INFO(
+        "evaluator: %zu training-task and %zu held-out conditioning demos from %s (%zu left "
+        "out)",
+        conditioning.validation.size(), conditioning.held_out.size(), config_.demos_dir.c_str(),
+        left_out.size());
+    return conditioning;
   }
 
   // Only the demos kept out of training are read (and only for the one-shot policy).

@@ -238,6 +238,7 @@ std::string formatResultsJson(const EvalReport& r) {
                  {"policy", c.policy},
                  {"dataset", c.dataset_dir},
                  {"labels", c.labels_file},
+                 {"conditioning_demos", c.demos_dir.empty() ? "labels" : c.demos_dir},
                  {"trials_per_group", c.trials},
                  {"threads", c.threads},
                  {"precision", c.precision},
@@ -327,6 +328,8 @@ std::string formatMarkdown(const EvalReport& r) {
   os << "\n- env: " << c.env << "\n- policy: " << c.policy
      << "\n- checkpoints: " << (r.checkpoint_step.empty() ? "-" : r.checkpoint_step)
      << "\n- dataset: " << c.dataset_dir << "\n- labels: " << c.labels_file
+     << "\n- conditioning demos: "
+     << (c.demos_dir.empty() ? "the labels' validation and held-out demos" : c.demos_dir)
      << "\n- dataset fingerprint (labels): " << r.dataset_fingerprint
      << "\n- dataset fingerprint (checkpoint): "
      << (r.checkpoint_fingerprint.empty() ? "-" : r.checkpoint_fingerprint)

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <map>
+#include <optional>
 
+#include "ssosil_learning/data/ground_truth.h"
 #include "ssosil_learning/data/labels.h"
 #include "ssosil_learning/util/errors.h"
 
@@ -42,6 +44,8 @@ void EvalConfig::validate() const {
   }
   if (dataset_dir.empty()) throw ConfigError("eval: dataset is unset");
   if (labels_file.empty()) throw ConfigError("eval: labels is unset");
+  if (!demos_dir.empty() && policy != "checkpoint")
+    throw ConfigError("eval: demos is for the one-shot policy (policy checkpoint), not random");
   if (trials <= 0) throw ConfigError("eval: trials must be > 0, got " + std::to_string(trials));
   if (out_dir.empty()) throw ConfigError("eval: out is unset");
   if (threads < 0) throw ConfigError("eval: threads must be >= 0");
@@ -83,6 +87,42 @@ std::vector<std::string> parseStringList(const std::string& text) {
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
+  return out;
+}
+
+LabelSet conditioningFrom(const LabelSet& labels, const std::vector<std::string>& files,
+                          const std::vector<EpisodeTruth>& truth,
+                          std::vector<std::string>* left_out) {
+  if (files.size() != truth.size())
+    throw DataError("conditioningFrom: " + std::to_string(truth.size()) + " episode infos for " +
+                    std::to_string(files.size()) + " demos");
+  LabelSet out = labels;
+  out.validation.clear();
+  out.held_out.clear();
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    const EpisodeTruth& t = truth[i];
+    int task = t.task_id;
+    std::string why;
+    if (!labels.task_names.empty()) {
+      const std::optional<int> id =
+          t.task_name.empty() ? std::nullopt : taskIdOf(t.task_name, labels.task_names);
+      task = id ? *id : -1;
+      if (!id) why = "task '" + t.task_name + "' is not one of the labels file's";
+    } else if (task < 0) {
+      why = "its task is unknown (no episode info)";
+    }
+    if (why.empty() && !t.success) why = "it failed (it does not show its task)";
+    if (!why.empty()) {
+      if (left_out) left_out->push_back(files[i] + ": " + why);
+      continue;
+    }
+    const bool held = std::find(labels.held_out_tasks.begin(), labels.held_out_tasks.end(), task) !=
+                      labels.held_out_tasks.end();
+    (held ? out.held_out : out.validation).push_back(LabelledDemo{files[i], task});
+  }
+  if (out.validation.empty() && out.held_out.empty())
+    throw DataError("none of the " + std::to_string(files.size()) +
+                    " demos can condition a trial (each failed or has no known task)");
   return out;
 }
 

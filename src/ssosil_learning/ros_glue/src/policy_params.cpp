@@ -122,6 +122,7 @@ EvalConfig loadEvalConfig(const ros::NodeHandle& pnh) {
   pnh.param("labels", c.labels_file, c.labels_file);
   if (c.labels_file.empty() && !c.dataset_dir.empty())
     c.labels_file = c.dataset_dir + "/labels.yaml";
+  pnh.param("demos", c.demos_dir, c.demos_dir);
   pnh.param("trials", c.trials, c.trials);
   if (pnh.hasParam("seeds")) {
     c.seeds.clear();
@@ -139,6 +140,7 @@ EvalConfig loadEvalConfig(const ros::NodeHandle& pnh) {
   for (std::string& ck : c.checkpoints) ck = resolvePath(base_dir, ck);
   c.dataset_dir = resolvePath(base_dir, c.dataset_dir);
   c.labels_file = resolvePath(base_dir, c.labels_file);
+  if (!c.demos_dir.empty()) c.demos_dir = resolvePath(base_dir, c.demos_dir);
   c.out_dir = resolvePath(base_dir, c.out_dir);
   c.validate();
   return c;

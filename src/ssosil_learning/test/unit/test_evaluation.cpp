@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bag_fixtures.h"
+#include "ssosil_learning/data/ground_truth.h"
 #include "ssosil_learning/data/labels.h"
 #include "ssosil_learning/policy/evaluation.h"
 #include "ssosil_learning/util/errors.h"
@@ -122,6 +123,65 @@ TEST(Evaluation, PlansBalancedDeterministicTrialsOnUnseenDemos) {
   // Reset seeds avoid the demos' own seeds even when they would collide.
   std::set<std::uint32_t> clash = {1000000000u};
   EXPECT_NE(planTrials(labels, 1, 0, clash)[0].reset_seed, 1000000000u);
+}
+
+// Another directory's demos (another demonstrator's) condition the trials: each successful
+// demo of a known task, by the labels' held-out tasks; the trials keep their tasks and
+// reset seeds, only the demos change.
+TEST(Evaluation, ConditionsOnAnotherDirectorysDemos) {
+  const LabelSet labels = exampleLabels();
+  std::vector<std::string> files;
+  std::vector<EpisodeTruth> truth;
+  auto add = [&](const std::string& file, int task, bool success) {
+    files.push_back(file);
+    EpisodeTruth t;
+    t.task_id = task;
+    t.success = success;
+    truth.push_back(t);
+  };
+  for (int t = 0; t < 10; ++t)
+    for (int d = 0; d < 3; ++d)
+      add("pointmass_task0" + std::to_string(t) + "_seed70" + std::to_string(t) +
+              std::to_string(d) + ".bag",
+          t, true);
+  add("pointmass_task03_seed709.bag", 3, false);  // failed: not a demo of its task
+  add("rosbag_record_1.bag", -1, true);           // no episode info
+  std::vector<std::string> left_out;
+  const LabelSet c = conditioningFrom(labels, files, truth, &left_out);
+  EXPECT_EQ(c.validation.size(), 27u);
+  EXPECT_EQ(c.held_out.size(), 3u);
+  for (const LabelledDemo& d : c.held_out) EXPECT_EQ(d.task_id, 9);
+  ASSERT_EQ(left_out.size(), 2u);
+  EXPECT_NE(left_out[0].find("seed709.bag: it failed"), std::string::npos) << left_out[0];
+  EXPECT_NE(left_out[1].find("unknown"), std::string::npos) << left_out[1];
+  // The training demos and held-out tasks stay the labels'.
+  EXPECT_EQ(c.labelled.size(), labels.labelled.size());
+  EXPECT_EQ(c.held_out_tasks, labels.held_out_tasks);
+
+  const auto own = planTrials(labels, 50, 0);
+  const auto other = planTrials(c, 50, 0);
+  ASSERT_EQ(own.size(), other.size());
+  for (std::size_t i = 0; i < own.size(); ++i) {
+    EXPECT_EQ(own[i].task_id, other[i].task_id);
+    EXPECT_EQ(own[i].reset_seed, other[i].reset_seed);
+    EXPECT_NE(other[i].demo_file.find("_seed70"), std::string::npos);
+  }
+
+  // Named tasks are matched by name; a name the labels lack is left out.
+  LabelSet named = exampleLabels();
+  for (int t = 0; t < 10; ++t) named.task_names.push_back("task_" + std::to_string(t));
+  for (std::size_t i = 0; i < truth.size(); ++i)
+    truth[i].task_name = truth[i].task_id >= 0 ? "task_" + std::to_string(truth[i].task_id) : "";
+  truth[0].task_name = "task_nine_of_another_file";
+  left_out.clear();
+  const LabelSet cn = conditioningFrom(named, files, truth, &left_out);
+  EXPECT_EQ(cn.validation.size(), 26u);
+  EXPECT_EQ(left_out.size(), 3u);
+
+  for (EpisodeTruth& t : truth) t.success = false;
+  EXPECT_THROW(conditioningFrom(labels, files, truth), DataError);
+  truth.pop_back();
+  EXPECT_THROW(conditioningFrom(labels, files, truth), DataError);
 }
 
 TEST(Evaluation, RefusesLabelsWithoutUnseenDemos) {

@@ -11,6 +11,7 @@
 
 namespace ssosil_learning {
 
+struct EpisodeTruth;
 struct LabelSet;
 
 // Closed-loop evaluation: which episodes to run, and what to write afterwards. The episodes
@@ -24,7 +25,11 @@ struct EvalConfig {
   std::vector<std::string> checkpoints;
   std::string dataset_dir;
   std::string labels_file;  // its validation + held_out demos condition the policy
-  int trials = 100;         // per seed and per group (training tasks, held-out tasks)
+  // Non-empty: the demos of this directory condition the policy instead (another
+  // demonstrator's, a user's own: conditioningFrom); the labels still say which tasks are
+  // held out and which demos the checkpoint trained on.
+  std::string demos_dir;
+  int trials = 100;  // per seed and per group (training tasks, held-out tasks)
   std::vector<int> seeds = {0, 1, 2};
   std::string out_dir;             // results.md, summary.csv, trials.csv, results.json
   int threads = 1;                 // torch threads of the policy
@@ -63,6 +68,16 @@ struct EvalTrial {
 // simulator's).
 std::vector<EvalTrial> planTrials(const LabelSet& labels, int trials, int seed,
                                   const std::set<std::uint32_t>& avoid_seeds = {});
+
+// `labels` with its conditioning demos replaced by `files` (a directory's bags, with `truth`
+// read from their episode info): a demo of one of the labels' held-out tasks goes to
+// held_out, one of any other task to validation. Left out, each named with why in
+// `left_out`: a demo whose task is unknown or not one of the labels' (where they name their
+// tasks, matched by name) and a demo that failed (it does not show its task). Throws
+// DataError when `files` and `truth` differ in size or no demo is left.
+LabelSet conditioningFrom(const LabelSet& labels, const std::vector<std::string>& files,
+                          const std::vector<EpisodeTruth>& truth,
+                          std::vector<std::string>* left_out = nullptr);
 
 // Seeds in the names of the labels' bags ("<env>_task<TT>_seed<SSSSSS>.bag"), all sections.
 std::set<std::uint32_t> demoSeedsOfLabels(const LabelSet& labels);
