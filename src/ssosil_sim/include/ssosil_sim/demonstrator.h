@@ -17,7 +17,9 @@ namespace ssosil_sim {
 //   expert's force limited to 0.6 per axis); "hesitant" (the expert, pausing with zero force
 //   for 2-4 steps with probability 0.1 per step); "detour" (first to a waypoint 0.3 m to the
 //   side of the straight line, then the expert); "teleop" (arrow keys: full force along each
-//   axis whose expert force exceeds 0.5, a key pressed or released at most every 2 steps).
+//   axis whose expert force exceeds 0.5, a key pressed or released at most every 2 steps);
+//   "edge" (stops on the target's near edge, 0.08 m short of its centre: on the target by
+//   the success rule, the agent covering another part of it).
 // pinpad: "expert"; "slow" (a no-op after every move); "hesitant" (no-op pauses of 2-4
 //   steps, starting with probability 0.2 per step);
 //   "detour" (2-5 random moves onto plain floor first, then the expert's path).

@@ -117,6 +117,31 @@ class PointMassDetour : public Wrapper {
   bool on_detour_ = false;
 };
 
+// Stops on the target's near edge (0.08 m short of its centre, along the line from the
+// start), as a person does who stops once the agent is on the object.
+class PointMassEdge : public Wrapper {
+ public:
+  using Wrapper::Wrapper;
+  Action act(const EnvState& state) override {
+    const Action expert_action = expert_->act(state);
+    if (state.object_positions.empty()) return expert_action;
+    const Vec2& p = state.agent_position;
+    const Vec2& target = state.object_positions[0];
+    if (!started_) {
+      started_ = true;
+      const double length = std::max(std::hypot(target.x - p.x, target.y - p.y), 1e-9);
+      offset_.x = -0.08 * (target.x - p.x) / length;
+      offset_.y = -0.08 * (target.y - p.y) / length;
+    }
+    const Vec2& v = state.agent_velocity;
+    return clampedContinuous(6.0 * (target.x + offset_.x - p.x) - 2.5 * v.x,
+                             6.0 * (target.y + offset_.y - p.y) - 2.5 * v.y, 1.0);
+  }
+
+ private:
+  Vec2 offset_;
+};
+
 // Arrow keys: each axis is pushed with full force or not at all (released once the expert
 // would push less than half), and a key changes at most every 2 steps (a person's
 // reaction, not a controller's).
@@ -157,6 +182,7 @@ std::unique_ptr<Expert> makePointMass(const std::string& name) {
     return std::make_unique<Hesitant>(std::move(expert), Action::makeContinuous(0.0f, 0.0f), 0.1);
   if (name == "detour") return std::make_unique<PointMassDetour>(std::move(expert));
   if (name == "teleop") return std::make_unique<PointMassKeys>(std::move(expert));
+  if (name == "edge") return std::make_unique<PointMassEdge>(std::move(expert));
   return expert;
 }
 
@@ -218,7 +244,7 @@ std::unique_ptr<Expert> makePinPad(const std::string& name) {
 }  // namespace
 
 std::vector<std::string> demonstratorNames(const std::string& env) {
-  if (env == "pointmass") return {"expert", "other_gains", "slow", "hesitant", "detour", "teleop"};
+  if (env == "pointmass") return {"expert", "other_gains", "slow", "hesitant", "detour", "teleop", "edge"};
   if (env == "pinpad") return {"expert", "slow", "hesitant", "detour"};
   return {"expert"};
 }

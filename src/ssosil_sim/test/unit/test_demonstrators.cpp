@@ -115,6 +115,7 @@ TEST(Demonstrators, PointMassStylesMoveAsNamed) {
   auto keys = makeDemonstrator("pointmass", "teleop");
   auto hesitant = makeDemonstrator("pointmass", "hesitant");
   auto detour = makeDemonstrator("pointmass", "detour");
+  auto edge = makeDemonstrator("pointmass", "edge");
   int pauses = 0;
   int wide = 0;
   for (int i = 0; i < 20; ++i) {
@@ -154,6 +155,13 @@ TEST(Demonstrators, PointMassStylesMoveAsNamed) {
                           std::abs((g.x - s.x) * (p.y - s.y) - (g.y - s.y) * (p.x - s.x)) / length);
     }
     wide += farthest > 0.15 ? 1 : 0;
+
+    // Edge: ends on the target, off its centre.
+    const EnvState end = runEpisode(*env, *edge, i % 10, seed).final_state;
+    const double off = std::hypot(end.agent_position.x - end.object_positions[0].x,
+                                  end.agent_position.y - end.object_positions[0].y);
+    EXPECT_TRUE(end.success) << "seed " << seed;
+    EXPECT_GT(off, 0.06) << "seed " << seed;
   }
   EXPECT_GE(pauses, 15);
   EXPECT_GE(wide, 18);
