@@ -19,7 +19,8 @@ namespace ssosil_sim {
 //   side of the straight line, then the expert); "teleop" (arrow keys: full force along each
 //   axis whose expert force exceeds 0.5, a key pressed or released at most every 2 steps);
 //   "edge" (stops on the target's near edge, 0.08 m short of its centre: on the target by
-//   the success rule, the agent covering another part of it).
+//   the success rule, the agent covering another part of it); "varied_end" (the expert aiming
+//   at a point drawn within 0.07 m of the target's centre: demos ending anywhere on it).
 // pinpad: "expert"; "slow" (a no-op after every move); "hesitant" (no-op pauses of 2-4
 //   steps, starting with probability 0.2 per step);
 //   "detour" (2-5 random moves onto plain floor first, then the expert's path).

@@ -142,6 +142,30 @@ class PointMassEdge : public Wrapper {
   Vec2 offset_;
 };
 
+// The expert aiming at a point drawn uniformly within 0.07 m of the target's centre (still
+// on it by the success rule, with room for the expert's noise): demos that end anywhere on
+// the object, not only at its centre.
+class PointMassVariedEnd : public Wrapper {
+ public:
+  using Wrapper::Wrapper;
+  Action act(const EnvState& state) override {
+    if (state.object_positions.empty()) return expert_->act(state);
+    if (!started_) {
+      started_ = true;
+      const double r = 0.07 * std::sqrt(detail::uniform01(rng_));
+      const double a = 6.283185307179586 * detail::uniform01(rng_);
+      offset_ = {r * std::cos(a), r * std::sin(a)};
+    }
+    EnvState aimed = state;
+    aimed.object_positions[0].x += offset_.x;
+    aimed.object_positions[0].y += offset_.y;
+    return expert_->act(aimed);
+  }
+
+ private:
+  Vec2 offset_;
+};
+
 // Arrow keys: each axis is pushed with full force or not at all (released once the expert
 // would push less than half), and a key changes at most every 2 steps (a person's
 // reaction, not a controller's).
@@ -183,6 +207,7 @@ std::unique_ptr<Expert> makePointMass(const std::string& name) {
   if (name == "detour") return std::make_unique<PointMassDetour>(std::move(expert));
   if (name == "teleop") return std::make_unique<PointMassKeys>(std::move(expert));
   if (name == "edge") return std::make_unique<PointMassEdge>(std::move(expert));
+  if (name == "varied_end") return std::make_unique<PointMassVariedEnd>(std::move(expert));
   return expert;
 }
 
@@ -244,7 +269,8 @@ std::unique_ptr<Expert> makePinPad(const std::string& name) {
 }  // namespace
 
 std::vector<std::string> demonstratorNames(const std::string& env) {
-  if (env == "pointmass") return {"expert", "other_gains", "slow", "hesitant", "detour", "teleop", "edge"};
+  if (env == "pointmass") return {"expert",   "other_gains", "slow",      "hesitant",
+            "detour",   "teleop",      "edge",      "varied_end"};
   if (env == "pinpad") return {"expert", "slow", "hesitant", "detour"};
   return {"expert"};
 }

@@ -116,6 +116,8 @@ TEST(Demonstrators, PointMassStylesMoveAsNamed) {
   auto hesitant = makeDemonstrator("pointmass", "hesitant");
   auto detour = makeDemonstrator("pointmass", "detour");
   auto edge = makeDemonstrator("pointmass", "edge");
+  auto varied = makeDemonstrator("pointmass", "varied_end");
+  std::vector<double> varied_ends;
   int pauses = 0;
   int wide = 0;
   for (int i = 0; i < 20; ++i) {
@@ -162,7 +164,14 @@ TEST(Demonstrators, PointMassStylesMoveAsNamed) {
                                   end.agent_position.y - end.object_positions[0].y);
     EXPECT_TRUE(end.success) << "seed " << seed;
     EXPECT_GT(off, 0.06) << "seed " << seed;
+
+    // Varied end: on the target, at offsets from its centre that vary between episodes.
+    const EnvState v = runEpisode(*env, *varied, i % 10, seed).final_state;
+    EXPECT_TRUE(v.success) << "seed " << seed;
+    varied_ends.push_back(v.agent_position.x - v.object_positions[0].x);
   }
+  const auto [lo, hi] = std::minmax_element(varied_ends.begin(), varied_ends.end());
+  EXPECT_GT(*hi - *lo, 0.06);
   EXPECT_GE(pauses, 15);
   EXPECT_GE(wide, 18);
 }
