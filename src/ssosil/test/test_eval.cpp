@@ -1,6 +1,7 @@
 // System test of eval.launch (eval.test): on a tiny one-task pinpad dataset collected by the
-// expert, a teacher trained here succeeds well above the random policy, both measured by
-// eval.launch in this test, and the result files carry their provenance.
+// expert, a teacher trained here succeeds well above the random policy (also conditioned on
+// another demonstrator's demos), all measured by eval.launch in this test, and the result
+// files carry their provenance.
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -113,6 +114,32 @@ TEST(EvalLaunch, TrainedPolicySucceedsWellAboveRandom) {
   ASSERT_GE(random, 0.0) << readFile(work + "/eval_random/summary.csv");
   EXPECT_LE(random, 0.15) << "random actions should rarely press the two pads in order";
   EXPECT_GE(policy, random + 0.3) << "the trained policy should be well above random";
+
+  // Demos of another demonstrator (collect.launch demonstrator:=hesitant, recorded as the
+  // bags' source) condition the same policy through eval.launch demos:=.
+  const std::string other = work + "/hesitant";
+  ASSERT_EQ(run("roslaunch ssosil collect.launch env:=pinpad tasks:=" + std::to_string(task) +
+                    " episodes_per_task:=5 seed:=9100 demonstrator:=hesitant ns:=hesitant_sim "
+                    "out:=" +
+                    other,
+                work + "/collect_hesitant.log"),
+            0)
+      << tail(work + "/collect_hesitant.log");
+  ASSERT_EQ(run("rosrun ssosil_learning dataset_summary " + other, work + "/hesitant.txt"), 0);
+  EXPECT_NE(readFile(work + "/hesitant.txt").find("hesitant"), std::string::npos)
+      << readFile(work + "/hesitant.txt");
+  ASSERT_EQ(run(common + " checkpoint:=" + work + "/run demos:=" + other + " out:=" + work +
+                    "/eval_hesitant",
+                work + "/eval_hesitant.log"),
+            0)
+      << tail(work + "/eval_hesitant.log");
+  const double hesitant = successOf(work + "/eval_hesitant");
+  std::printf("success with the hesitant demonstrator's demos: %.2f\n", hesitant);
+  EXPECT_GE(hesitant, random + 0.3) << readFile(work + "/eval_hesitant/summary.csv");
+  const auto hj = nlohmann::json::parse(readFile(work + "/eval_hesitant/results.json"));
+  EXPECT_EQ(hj["config"]["conditioning_demos"], other);
+  for (const auto& t : hj["trials"])
+    EXPECT_NE(t["demo"].get<std::string>().find("_seed91"), std::string::npos) << t.dump();
 
   // The result files record config, checkpoint, seeds, dataset fingerprint, commit, time.
   const std::string json = readFile(work + "/eval_policy/results.json");
