@@ -1,5 +1,6 @@
 // What an environment is, as the sim runs it: its name, its tasks in id order, its action,
-// image, step limit and success rule, printed as YAML. Lets scripts (the experiment runner)
+// image, step limit, success rule and demonstrators (collect.launch demonstrator:=), printed
+// as YAML. Lets scripts (the experiment runner)
 // ask the env instead of writing down its task count.
 //
 //   env_info --env pointmass|pinpad | --scene TASK_FILE
@@ -15,6 +16,7 @@
 #include <yaml-cpp/yaml.h>
 #include <CLI/CLI.hpp>
 
+#include "ssosil_sim/demonstrator.h"
 #include "ssosil_sim/env.h"
 #include "ssosil_sim/env_config.h"
 
@@ -53,6 +55,8 @@ int main(int argc, char** argv) {
     out << YAML::Key << "success" << YAML::Value << YAML::Flow << YAML::BeginMap;
     out << YAML::Key << "radius" << YAML::Value << env->successRadius();
     out << YAML::Key << "hold_steps" << YAML::Value << env->successHoldSteps() << YAML::EndMap;
+    out << YAML::Key << "demonstrators" << YAML::Value << YAML::Flow
+        << ssosil_sim::demonstratorNames(env->name());
     out << YAML::EndMap;
     std::cout << out.c_str() << "\n";
   } catch (const std::exception& e) {
