@@ -38,6 +38,7 @@
       <param name="dart_noise" value="$(arg dart_noise)"/>
       <param name="scene" value="$(arg scene)"/>
       <param name="demonstrator" value="$(arg demonstrator)"/>
+      <param name="env" value="$(arg env)"/>
     </node>
     <!-- The demo's actions are the expert's clean actions, also when DART perturbs the
          executed ones. -->

@@ -74,6 +74,17 @@ TEST_F(BadArgs, CollectLaunchWithZeroWorkersCreatesNothing) {
   EXPECT_FALSE(fs::exists(work_ / "noworkers")) << "the output directory was created";
 }
 
+TEST_F(BadArgs, CollectLaunchWithADemonstratorTheEnvLacksRecordsNothing) {
+  const fs::path out = work_ / "demonstrator" / "demos";
+  const CommandRun run =
+      runLaunch("collect.launch env:=pinpad demonstrator:=teleop out:=" + out.string());
+  expectEndedSaying(run, "no demonstrator 'teleop' for env 'pinpad' (its demonstrators: expert");
+  // The recorder may have made the directory before the expert node stopped: no bag in it.
+  if (fs::exists(out))
+    for (const auto& e : fs::directory_iterator(out))
+      EXPECT_NE(e.path().extension(), ".bag") << e.path();
+}
+
 TEST_F(BadArgs, CollectLaunchIntoAFileIsRefused) {
   const fs::path file = work_ / "a_file";
   {

@@ -13,6 +13,7 @@
 #include "ros_glue/expert_responder.h"
 #include "ros_glue/params.h"
 #include "ssosil_sim/dart_noise.h"
+#include "ssosil_sim/demonstrator.h"
 #include "ssosil_sim/errors.h"
 
 namespace ssosil_sim {
@@ -92,6 +93,14 @@ int main(int argc, char** argv) {
     pnh.param("scene", scene, scene);
     std::string demonstrator = "expert";
     pnh.param("demonstrator", demonstrator, demonstrator);
+    // With ~env known (collect.launch gives it) a demonstrator the env lacks fails at once,
+    // not at the first episode.
+    std::string env;
+    pnh.param("env", env, env);
+    if (!scene.empty() && demonstrator != "expert")
+      ssosil_sim::makeDemonstrator("scene", demonstrator);  // a scene env has only the expert
+    else if (!env.empty() && scene.empty())
+      ssosil_sim::makeDemonstrator(env, demonstrator);
     if (demonstrator != "expert") ROS_INFO("expert_node: demonstrator %s", demonstrator.c_str());
     ssosil_sim::ExpertNode node(nh, noise, scene, demonstrator);
     ros::spin();
