@@ -77,6 +77,18 @@ Action clampedContinuous(double fx, double fy, double limit) {
                                 static_cast<float>(std::clamp(fy, -limit, limit)));
 }
 
+// From the agent to the target.
+struct Heading {
+  double dx, dy, length;
+};
+Heading headingToTarget(const EnvState& state) {
+  const Vec2& p = state.agent_position;
+  const Vec2& target = state.object_positions[0];
+  const double dx = target.x - p.x;
+  const double dy = target.y - p.y;
+  return {dx, dy, std::max(std::hypot(dx, dy), 1e-9)};
+}
+
 class PointMassSlow : public Wrapper {
  public:
   using Wrapper::Wrapper;
@@ -97,13 +109,10 @@ class PointMassDetour : public Wrapper {
     const Vec2& p = state.agent_position;
     if (!started_) {
       started_ = true;
-      const Vec2& target = state.object_positions[0];
-      const double dx = target.x - p.x;
-      const double dy = target.y - p.y;
-      const double length = std::max(std::hypot(dx, dy), 1e-9);
+      const Heading h = headingToTarget(state);
       const double side = detail::uniform01(rng_) < 0.5 ? -1.0 : 1.0;
-      waypoint_.x = std::clamp(p.x + 0.5 * dx - side * 0.3 * dy / length, -0.8, 0.8);
-      waypoint_.y = std::clamp(p.y + 0.5 * dy + side * 0.3 * dx / length, -0.8, 0.8);
+      waypoint_.x = std::clamp(p.x + 0.5 * h.dx - side * 0.3 * h.dy / h.length, -0.8, 0.8);
+      waypoint_.y = std::clamp(p.y + 0.5 * h.dy + side * 0.3 * h.dx / h.length, -0.8, 0.8);
       on_detour_ = true;
     }
     if (on_detour_ && std::hypot(waypoint_.x - p.x, waypoint_.y - p.y) < 0.1) on_detour_ = false;
@@ -129,9 +138,8 @@ class PointMassEdge : public Wrapper {
     const Vec2& target = state.object_positions[0];
     if (!started_) {
       started_ = true;
-      const double length = std::max(std::hypot(target.x - p.x, target.y - p.y), 1e-9);
-      offset_.x = -0.08 * (target.x - p.x) / length;
-      offset_.y = -0.08 * (target.y - p.y) / length;
+      const Heading h = headingToTarget(state);
+      offset_ = {-0.08 * h.dx / h.length, -0.08 * h.dy / h.length};
     }
     const Vec2& v = state.agent_velocity;
     return clampedContinuous(6.0 * (target.x + offset_.x - p.x) - 2.5 * v.x,
@@ -269,8 +277,8 @@ std::unique_ptr<Expert> makePinPad(const std::string& name) {
 }  // namespace
 
 std::vector<std::string> demonstratorNames(const std::string& env) {
-  if (env == "pointmass") return {"expert",   "other_gains", "slow",      "hesitant",
-            "detour",   "teleop",      "edge",      "varied_end"};
+  if (env == "pointmass")
+    return {"expert", "other_gains", "slow", "hesitant", "detour", "teleop", "edge", "varied_end"};
   if (env == "pinpad") return {"expert", "slow", "hesitant", "detour"};
   return {"expert"};
 }
