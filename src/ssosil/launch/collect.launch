@@ -16,7 +16,7 @@
   <arg name="workers" default="1" doc="parallel collection groups (>= 1); worker i records the episodes whose index is i modulo workers"/>
   <arg name="launch_prefix" default="" doc="debug prefix for the sim node"/>
   <arg name="dart_noise" default="0" doc="DART: noise on the executed action (pointmass: stddev in action units; pinpad: probability of a random move), in [0, 1]; the bags record the expert's clean action"/>
-  <arg name="demonstrator" default="expert" doc="who acts: expert, or another demonstrator (pointmass: other_gains, slow, hesitant, detour, teleop, edge; pinpad: slow, hesitant, detour); recorded as each bag's source"/>
+  <arg name="demonstrator" default="expert" doc="who acts: expert, or another demonstrator (pointmass: other_gains, slow, hesitant, detour, teleop, edge, varied_end; pinpad: slow, hesitant, detour; env_info lists them); recorded as each bag's source"/>
   <arg name="success_hold_steps" default="10" doc="pointmass success: consecutive steps on the target that end an episode"/>
   <arg name="exit_when_done" default="true" doc="end the whole launch when collection finishes"/>
 

@@ -139,7 +139,7 @@ TEST(EvalLaunch, TrainedPolicySucceedsWellAboveRandom) {
   const auto hj = nlohmann::json::parse(readFile(work + "/eval_hesitant/results.json"));
   EXPECT_EQ(hj["config"]["conditioning_demos"], other);
   for (const auto& t : hj["trials"])
-    EXPECT_NE(t["demo"].get<std::string>().find("_seed91"), std::string::npos) << t.dump();
+    EXPECT_NE(t["demo"].get<std::string>().find("_seed00910"), std::string::npos) << t.dump();
 
   // The result files record config, checkpoint, seeds, dataset fingerprint, commit, time.
   const std::string json = readFile(work + "/eval_policy/results.json");
