@@ -2,7 +2,10 @@
 // expert, a teacher trained here succeeds well above the random policy (also conditioned on
 // another demonstrator's demos), all measured by eval.launch in this test, and the result
 // files carry their provenance.
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -33,6 +36,21 @@ int run(const std::string& command, const std::string& log) {
   const std::string full = command + " >" + log + " 2>&1";
   const int status = std::system(full.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// A TCP port nothing listens on now (the kernel's pick).
+int freePort() {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t len = sizeof(addr);
+  int port = 0;
+  if (fd >= 0 && ::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) == 0 &&
+      ::getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len) == 0)
+    port = ntohs(addr.sin_port);
+  if (fd >= 0) ::close(fd);
+  return port;
 }
 
 // The "mean" row of summary.csv as column -> value.
@@ -117,11 +135,14 @@ TEST(EvalLaunch, TrainedPolicySucceedsWellAboveRandom) {
 
   // Demos of another demonstrator (collect.launch demonstrator:=hesitant, recorded as the
   // bags' source) condition the same policy through eval.launch demos:=.
+  // Under a master of its own: this test's master has other sims' /clock, which would run
+  // the collector's sim-time waits out at once.
   const std::string other = work + "/hesitant";
-  ASSERT_EQ(run("roslaunch ssosil collect.launch env:=pinpad tasks:=" + std::to_string(task) +
-                    " episodes_per_task:=5 seed:=9100 demonstrator:=hesitant ns:=hesitant_sim "
-                    "out:=" +
-                    other,
+  const std::string port = std::to_string(freePort());
+  ASSERT_NE(port, "0") << "no free port";
+  ASSERT_EQ(run("ROS_MASTER_URI=http://localhost:" + port + " roslaunch -p " + port +
+                    " ssosil collect.launch env:=pinpad tasks:=" + std::to_string(task) +
+                    " episodes_per_task:=5 seed:=9100 demonstrator:=hesitant out:=" + other,
                 work + "/collect_hesitant.log"),
             0)
       << tail(work + "/collect_hesitant.log");
