@@ -2,10 +2,7 @@
 // expert, a teacher trained here succeeds well above the random policy (also conditioned on
 // another demonstrator's demos), all measured by eval.launch in this test, and the result
 // files carry their provenance.
-#include <netinet/in.h>
-#include <sys/socket.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -20,6 +17,7 @@
 
 #include <gtest/gtest.h>
 #include <ros/ros.h>
+#include <ssosil_testing/free_port.h>
 #include <ssosil_testing/node_test.h>
 #include <nlohmann/json.hpp>
 
@@ -36,21 +34,6 @@ int run(const std::string& command, const std::string& log) {
   const std::string full = command + " >" + log + " 2>&1";
   const int status = std::system(full.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-// A TCP port nothing listens on now (the kernel's pick).
-int freePort() {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in addr{};
-  addr.sin_family = AF_INET;
-  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  socklen_t len = sizeof(addr);
-  int port = 0;
-  if (fd >= 0 && ::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) == 0 &&
-      ::getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len) == 0)
-    port = ntohs(addr.sin_port);
-  if (fd >= 0) ::close(fd);
-  return port;
 }
 
 // The "mean" row of summary.csv as column -> value.
@@ -138,8 +121,7 @@ TEST(EvalLaunch, TrainedPolicySucceedsWellAboveRandom) {
   // Under a master of its own: this test's master has other sims' /clock, which would run
   // the collector's sim-time waits out at once.
   const std::string other = work + "/hesitant";
-  const std::string port = std::to_string(freePort());
-  ASSERT_NE(port, "0") << "no free port";
+  const std::string port = std::to_string(ssosil_testing::freePort());
   ASSERT_EQ(run("ROS_MASTER_URI=http://localhost:" + port + " roslaunch -p " + port +
                     " ssosil collect.launch env:=pinpad tasks:=" + std::to_string(task) +
                     " episodes_per_task:=5 seed:=9100 demonstrator:=hesitant out:=" + other,

@@ -1,9 +1,7 @@
 // Data-parallel training (c10d, Gloo): workers are this test binary started again in worker
 // mode (SSOSIL_TEST_WORKER set), each training the tiny synthetic set with its rank.
-#include <arpa/inet.h>
 #include <gtest/gtest.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
+#include <ssosil_testing/free_port.h>
 #include <torch/torch.h>
 #include <unistd.h>
 
@@ -178,21 +176,7 @@ int workerMain() {
 
 std::string selfPath() { return fs::read_symlink("/proc/self/exe").string(); }
 
-// A TCP port no one listens on now, chosen by the kernel (a socket bound to port 0). Fixed
-// ports (30000 + pid-derived) lay in the ephemeral range, where under load another
-// process's outgoing connection held one and the store could not bind it.
-int freePort() {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  socklen_t len = sizeof(a);
-  const bool ok = fd >= 0 && ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof(a)) == 0 &&
-                  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len) == 0;
-  if (fd >= 0) ::close(fd);
-  if (!ok) throw std::runtime_error("no free TCP port on 127.0.0.1");
-  return ntohs(a.sin_port);
-}
+using ssosil_testing::freePort;
 
 struct Workers {
   int status[2] = {-1, -1};
