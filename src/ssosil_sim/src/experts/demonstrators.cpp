@@ -89,6 +89,21 @@ Heading headingToTarget(const EnvState& state) {
   return {dx, dy, std::max(std::hypot(dx, dy), 1e-9)};
 }
 
+// A wrapper that steers where the state has a target (a pointmass episode); the expert acts
+// every step either way, so its noise sequence is the same.
+class Steering : public Wrapper {
+ public:
+  using Wrapper::Wrapper;
+  Action act(const EnvState& state) final {
+    const Action expert_action = expert_->act(state);
+    if (state.object_positions.empty()) return expert_action;
+    return steer(state, expert_action);
+  }
+
+ private:
+  virtual Action steer(const EnvState& state, const Action& expert_action) = 0;
+};
+
 class PointMassSlow : public Wrapper {
  public:
   using Wrapper::Wrapper;
@@ -100,12 +115,12 @@ class PointMassSlow : public Wrapper {
 
 // First to a waypoint beside the straight line from the start to the target (0.3 m to a
 // random side of its middle, inside the objects' range), then the expert.
-class PointMassDetour : public Wrapper {
+class PointMassDetour : public Steering {
  public:
-  using Wrapper::Wrapper;
-  Action act(const EnvState& state) override {
-    const Action expert_action = expert_->act(state);
-    if (state.object_positions.empty()) return expert_action;
+  using Steering::Steering;
+
+ private:
+  Action steer(const EnvState& state, const Action& expert_action) override {
     const Vec2& p = state.agent_position;
     if (!started_) {
       started_ = true;
@@ -128,12 +143,12 @@ class PointMassDetour : public Wrapper {
 
 // Stops on the target's near edge (0.08 m short of its centre, along the line from the
 // start), as a person does who stops once the agent is on the object.
-class PointMassEdge : public Wrapper {
+class PointMassEdge : public Steering {
  public:
-  using Wrapper::Wrapper;
-  Action act(const EnvState& state) override {
-    const Action expert_action = expert_->act(state);
-    if (state.object_positions.empty()) return expert_action;
+  using Steering::Steering;
+
+ private:
+  Action steer(const EnvState& state, const Action&) override {
     const Vec2& p = state.agent_position;
     const Vec2& target = state.object_positions[0];
     if (!started_) {
