@@ -24,14 +24,11 @@ import os
 import subprocess
 import sys
 
-import yaml
-
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from repro.commands import free_port  # noqa: E402
 from repro.numbers import mean_std, wilson  # noqa: E402
+from repro.protocol import ProtocolError, env_description  # noqa: E402
 
-ENV_INFO = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "devel",
-                        "lib", "ssosil_sim", "env_info")
 LABELS_SET = "labels"  # the labels file's own validation demos
 # Demonstrators made for training data, not to be measured against (env_info lists them).
 TRAINING_ONLY = {"varied_end"}
@@ -49,19 +46,12 @@ def roslaunch(args, log_path):
                                stderr=subprocess.STDOUT, env=env)
 
 
-def env_demonstrators(env):
-    """The env's demonstrators as the sim names them (env_info), "expert" first."""
-    try:
-        run = subprocess.run([ENV_INFO, "--env", env], capture_output=True, text=True)
-    except FileNotFoundError:
-        raise Refused("%s is not built (scripts/build.sh)" % ENV_INFO)
-    if run.returncode != 0:
-        raise Refused(run.stderr.strip() or "env_info --env %s failed" % env)
-    return list(yaml.safe_load(run.stdout).get("demonstrators") or [])
-
-
 def names_for(env, names):
-    known = [n for n in env_demonstrators(env) if n not in TRAINING_ONLY]
+    try:
+        known = env_description(env).get("demonstrators") or []
+    except ProtocolError as err:
+        raise Refused(str(err))
+    known = [n for n in known if n not in TRAINING_ONLY]
     for n in names or []:
         if n not in known:
             raise Refused("no demonstrator '%s' for %s (its: %s)" % (n, env, ", ".join(known)))

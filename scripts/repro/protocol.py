@@ -40,9 +40,10 @@ def round_of(phase):
 
 
 @functools.lru_cache(maxsize=None)
-def env_task_names(env, scene=None):
-    """The task names of an env in id order, as the sim describes it (ssosil_sim's env_info):
-    a built-in env's, or a scene's task file's (repository-relative)."""
+def env_description(env, scene=None):
+    """The env as the sim describes it (ssosil_sim's env_info, parsed): its tasks in id order,
+    action, image, step limit, success rule and demonstrators; a built-in env's, or a scene
+    task file's (repository-relative)."""
     if scene:
         full = os.path.join(REPO, scene)
         if not os.path.isfile(full):
@@ -53,11 +54,16 @@ def env_task_names(env, scene=None):
     try:
         run = subprocess.run([ENV_INFO] + args, capture_output=True, text=True, check=False)
     except FileNotFoundError:
-        raise ProtocolError("%s is not built (scripts/build.sh): it names %s's tasks" % (
+        raise ProtocolError("%s is not built (scripts/build.sh): it describes %s" % (
             ENV_INFO, env))
     if run.returncode != 0:
         raise ProtocolError("%s: %s" % (env, run.stderr.strip()))
-    names = (yaml.safe_load(run.stdout) or {}).get("tasks") or []
+    return yaml.safe_load(run.stdout) or {}
+
+
+def env_task_names(env, scene=None):
+    """The task names of an env in id order, as the sim describes it."""
+    names = env_description(env, scene).get("tasks") or []
     if not names:
         raise ProtocolError("%s: the sim names no tasks" % env)
     return tuple(names)

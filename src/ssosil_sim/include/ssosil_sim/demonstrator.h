@@ -28,7 +28,10 @@ namespace ssosil_sim {
 // Every demonstrator is a function of the episode seed given to reset(), like the expert.
 std::vector<std::string> demonstratorNames(const std::string& env);
 
-// Throws ConfigError naming the env's demonstrators for another name; what makeExpert throws
+// Throws ConfigError naming the env's demonstrators unless `name` is one of them.
+void requireDemonstrator(const std::string& env, const std::string& name);
+
+// Throws what requireDemonstrator throws; what makeExpert throws
 // for an unknown env or a bad scene file.
 std::unique_ptr<Expert> makeDemonstrator(const std::string& env, const std::string& name,
                                          const std::string& scene = "");

@@ -210,7 +210,6 @@ class PointMassKeys : public Wrapper {
   }
 
  private:
-  void onReset() override { steps_held_ = 0; }
   float keys_[2] = {0.0f, 0.0f};
   int steps_held_ = 0;
 };
@@ -276,7 +275,6 @@ class PinPadDetour : public Wrapper {
   }
 
  private:
-  void onReset() override { wander_left_ = 0; }
   int wander_left_ = 0;
 };
 
@@ -298,15 +296,18 @@ std::vector<std::string> demonstratorNames(const std::string& env) {
   return {"expert"};
 }
 
+void requireDemonstrator(const std::string& env, const std::string& name) {
+  const std::vector<std::string> names = demonstratorNames(env);
+  if (std::find(names.begin(), names.end(), name) != names.end()) return;
+  std::string list;
+  for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+  throw ConfigError("no demonstrator '" + name + "' for env '" + env +
+                    "' (its demonstrators: " + list + ")");
+}
+
 std::unique_ptr<Expert> makeDemonstrator(const std::string& env, const std::string& name,
                                          const std::string& scene) {
-  const std::vector<std::string> names = demonstratorNames(env);
-  if (std::find(names.begin(), names.end(), name) == names.end()) {
-    std::string list;
-    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
-    throw ConfigError("no demonstrator '" + name + "' for env '" + env +
-                      "' (its demonstrators: " + list + ")");
-  }
+  requireDemonstrator(env, name);
   if (name == "expert") return makeExpert(env, scene);
   if (env == "pointmass") return makePointMass(name);
   return makePinPad(name);

@@ -97,10 +97,8 @@ int main(int argc, char** argv) {
     // not at the first episode.
     std::string env;
     pnh.param("env", env, env);
-    if (!scene.empty() && demonstrator != "expert")
-      ssosil_sim::makeDemonstrator("scene", demonstrator);  // a scene env has only the expert
-    else if (!env.empty() && scene.empty())
-      ssosil_sim::makeDemonstrator(env, demonstrator);
+    if (!env.empty() || !scene.empty())
+      ssosil_sim::requireDemonstrator(scene.empty() ? env : "scene", demonstrator);
     if (demonstrator != "expert") ROS_INFO("expert_node: demonstrator %s", demonstrator.c_str());
     ssosil_sim::ExpertNode node(nh, noise, scene, demonstrator);
     ros::spin();

@@ -1,7 +1,7 @@
 // What an environment is, as the sim runs it: its name, its tasks in id order, its action,
 // image, step limit, success rule and demonstrators (collect.launch demonstrator:=), printed
-// as YAML. Lets scripts (the experiment runner)
-// ask the env instead of writing down its task count.
+// as YAML. Lets scripts (the experiment runner) ask the env instead of writing down its task
+// count.
 //
 //   env_info --env pointmass|pinpad | --scene TASK_FILE
 //
