@@ -21,11 +21,10 @@ import argparse
 import collections
 import csv
 import os
-import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from repro.commands import free_port  # noqa: E402
+from repro.commands import roslaunch_alone as roslaunch  # noqa: E402
 from repro.numbers import mean_std, wilson  # noqa: E402
 from repro.protocol import ProtocolError, env_description  # noqa: E402
 
@@ -36,14 +35,6 @@ TRAINING_ONLY = {"varied_end"}
 
 class Refused(Exception):
     pass
-
-
-def roslaunch(args, log_path):
-    port = free_port()
-    env = dict(os.environ, ROS_MASTER_URI="http://localhost:%d" % port)
-    with open(log_path, "w") as log:
-        return subprocess.call(["roslaunch", "-p", str(port)] + args, stdout=log,
-                               stderr=subprocess.STDOUT, env=env)
 
 
 def names_for(env, names):

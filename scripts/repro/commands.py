@@ -4,6 +4,7 @@ goes through one Commands object, so that tests can give the runner a fake one."
 import os
 import shutil
 import socket
+import subprocess
 
 from . import files
 from .supervision import Children
@@ -15,6 +16,16 @@ def free_port():
     with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
         s.bind(("127.0.0.1", 0))
         return s.getsockname()[1]
+
+
+def roslaunch_alone(args, log_path):
+    """roslaunch ARGS under a master of its own on a free port (beside other launches), its
+    output in log_path; the exit status."""
+    port = free_port()
+    env = dict(os.environ, ROS_MASTER_URI="http://localhost:%d" % port)
+    with open(log_path, "w") as log:
+        return subprocess.call(["roslaunch", "-p", str(port)] + args, stdout=log,
+                               stderr=subprocess.STDOUT, env=env)
 
 
 class Commands:

@@ -103,7 +103,7 @@ set(tool_libraries_train ssosil_learning_train)
 set(tool_libraries_relabel ssosil_learning_relabel)
 set(tool_libraries_retrieval_report ssosil_learning_relabel)
 set(tool_libraries_pipeline ssosil_learning_pipeline)
-set(tool_libraries_label_demos ssosil_learning_label)
+set(tool_libraries_label_demos ssosil_learning_label yaml-cpp)
 set(tool_libraries_bench_dataset_load ssosil_learning_data ${rosbag_storage_LIBRARIES}
     ${roscpp_serialization_LIBRARIES})
 set(tool_libraries_bench_ivf ssosil_learning_relabel ${TORCH_LIBRARIES} faiss OpenMP::OpenMP_CXX)

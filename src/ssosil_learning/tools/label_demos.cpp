@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <yaml-cpp/yaml.h>
+
 #include "ssosil_learning/data/demo_dataset.h"
 #include "ssosil_learning/data/ground_truth.h"
 #include "ssosil_learning/data/labels.h"
@@ -18,6 +20,7 @@
 #include "ssosil_learning/relabel/embedder.h"
 #include "ssosil_learning/relabel/pair_selection.h"
 #include "ssosil_learning/util/errors.h"
+#include "ssosil_learning/util/run_files.h"
 #include "tool_cli.h"
 
 namespace {
@@ -42,7 +45,28 @@ int check(const std::string& dir, const std::string& labels_file, DatasetLoadOpt
               dir.c_str(), dataset.numEpisodes(), labels.labelled.size(), labels.unlabelled.size());
   for (const auto& [task, n] : per_task)
     std::printf("  %-32s %d labelled\n", labels.taskText(task).c_str(), n);
+  const std::string unpaired = labels.unpairedText(num_tasks);
+  if (!unpaired.empty())
+    std::printf("warning: no labelled pair for %s: those tasks are learnt from their unlabelled "
+                "demos only\n",
+                unpaired.c_str());
   return 0;
+}
+
+// OUT/proposed.yaml: the proposed demos' files, best first, for scripts that label them.
+void writeProposals(const DemoDataset& dataset, const LabelPageRequest& page,
+                    const std::string& out) {
+  YAML::Emitter y;
+  y << YAML::BeginMap;
+  y << YAML::Key << "dataset" << YAML::Value << dataset.dir();
+  y << YAML::Key << "fingerprint" << YAML::Value << dataset.fingerprint();
+  y << YAML::Key << "strategy" << YAML::Value << page.proposal;
+  y << YAML::Key << "seed" << YAML::Value << page.seed;
+  y << YAML::Key << "grouping" << YAML::Value << page.grouping;
+  y << YAML::Key << "proposed" << YAML::Value << YAML::BeginSeq;
+  for (const std::size_t e : page.proposed) y << dataset.episode(e).file;
+  y << YAML::EndSeq << YAML::EndMap;
+  writeFileAtomically(out + "/proposed.yaml", std::string(y.c_str()) + "\n");
 }
 
 }  // namespace
@@ -161,6 +185,7 @@ int main(int argc, char** argv) {
     page.out_dir = out;
     page.seed = proposal.seed;
     const LabelPageSummary summary = writeLabelPage(dataset, page);
+    if (!page.proposed.empty()) writeProposals(dataset, page, out);
     const std::string by = page.proposed.empty() ? "" : " by '" + proposal.strategy + "'";
     std::printf("wrote %s: %zu demos in %d clusters by %s, %zu proposed%s, %.1f MB of frames\n",
                 summary.page.c_str(), summary.demos, page.clusters.count, page.grouping.c_str(),

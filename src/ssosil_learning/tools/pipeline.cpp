@@ -105,7 +105,8 @@ int main(int argc, char** argv) {
         if (!result.complete) return 0;
         if (!result.selected.empty())
           std::cerr << who << "selected " << result.selected
-                    << " (the highest validation TR@1; pipeline.yaml: selected)" << std::endl;
+                    << (options.stop_on_validation_tr ? " (the highest validation TR@1" : " (the last phase")
+                    << "; pipeline.yaml: selected, labels_used)" << std::endl;
 
         if (report) {
           std::vector<int> tasks;

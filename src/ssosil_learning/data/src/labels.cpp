@@ -400,11 +400,33 @@ void LabelSet::validate(const DemoDataset& dataset, int num_tasks) const {
     claim(d.file, "held_out");
     checkTask(d, "held_out");
   }
+  bool paired = false;
   for (int t = 0; t < num_tasks; ++t)
-    if (!contains(held_out_tasks, t) && labelled_per_task[t] < 2)
-      throw DataError("labels: training " + taskText(t) + " has " +
-                      std::to_string(labelled_per_task[t]) +
-                      " labelled demo(s), needs at least 2 (label more or hold it out)");
+    paired = paired || (!contains(held_out_tasks, t) && labelled_per_task[t] >= 2);
+  if (!paired)
+    throw DataError("labels: no training task has 2 labelled demos, so there is no labelled "
+                    "pair to train on (" +
+                    unpairedText(num_tasks) + "; label a second demo of a task)");
+}
+
+std::vector<int> LabelSet::unpairedTasks(int num_tasks) const {
+  std::vector<int> per_task(std::max(num_tasks, 0), 0);
+  for (const LabelledDemo& d : labelled)
+    if (d.task_id >= 0 && d.task_id < num_tasks) ++per_task[d.task_id];
+  std::vector<int> out;
+  for (int t = 0; t < num_tasks; ++t)
+    if (!contains(held_out_tasks, t) && per_task[t] < 2) out.push_back(t);
+  return out;
+}
+
+std::string LabelSet::unpairedText(int num_tasks) const {
+  std::map<int, int> per_task;
+  for (const LabelledDemo& d : labelled) ++per_task[d.task_id];
+  std::string text;
+  for (int t : unpairedTasks(num_tasks))
+    text += (text.empty() ? "" : ", ") + taskText(t) + " (" + std::to_string(per_task[t]) +
+            " labelled)";
+  return text;
 }
 
 void SplitOptions::validate() const {

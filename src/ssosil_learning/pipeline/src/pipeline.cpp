@@ -288,6 +288,7 @@ struct Pipeline::Impl {
     y << YAML::Key << "dataset_fingerprint" << YAML::Value << dataset->fingerprint();
     y << YAML::Key << "labels_file" << YAML::Value << base.labels_file;
     y << YAML::Key << "labelled_fraction" << YAML::Value << formatDouble(labels.labelled_fraction);
+    emitLabelsUsed(y);
     y << YAML::Key << "seed" << YAML::Value << base.seed;
     y << YAML::Key << "git_commit" << YAML::Value << hooks.git_commit;
     y << YAML::Key << "updated" << YAML::Value << utcNow();
@@ -315,13 +316,40 @@ struct Pipeline::Impl {
       y << YAML::Key << "selected" << YAML::Value << YAML::BeginMap;
       y << YAML::Key << "phase" << YAML::Value << p.phase;
       y << YAML::Key << "checkpoint" << YAML::Value << p.checkpoint;
-      y << YAML::Key << "validation_tr1" << YAML::Value << formatDouble(p.validation_tr);
+      y << YAML::Key << "by" << YAML::Value
+        << (opts.stop_on_validation_tr ? "validation TR@1" : "last phase");
+      if (p.validation_tr >= 0)
+        y << YAML::Key << "validation_tr1" << YAML::Value << formatDouble(p.validation_tr);
       y << YAML::EndMap;
     }
     y << YAML::Key << "settings" << YAML::Value << YAML::Load(signature());
     y << YAML::EndMap;
     writeFileAtomically((fs::path(opts.dir) / SUMMARY_FILE).string(),
                         std::string(y.c_str()) + "\n");
+  }
+
+  // Every label the run's decisions read: the labelled demos it trains on, and the
+  // validation demos when the stopping rule (and with it the selection) reads them; the
+  // fraction is of the training tasks' demos the file names (labelled, unlabelled,
+  // validation). validation_tr1 in the phases is a report, like tr_scores: it decides nothing
+  // without the rule.
+  void emitLabelsUsed(YAML::Emitter& y) const {
+    const std::size_t trained = labels.labelled.size();
+    const std::size_t read = opts.stop_on_validation_tr ? labels.validation.size() : 0;
+    const std::size_t demos =
+        labels.labelled.size() + labels.unlabelled.size() + labels.validation.size();
+    y << YAML::Key << "labels_used" << YAML::Value << YAML::BeginMap;
+    y << YAML::Key << "labelled" << YAML::Value << trained;
+    y << YAML::Key << "validation" << YAML::Value << read;
+    y << YAML::Key << "validation_read_by" << YAML::Value
+      << (read > 0 ? "the stopping rule and the selection" : "none");
+    y << YAML::Key << "total" << YAML::Value << trained + read;
+    y << YAML::Key << "training_demos" << YAML::Value << demos;
+    y << YAML::Key << "fraction" << YAML::Value
+      << formatDouble(demos ? static_cast<double>(trained + read) / demos : 0.0);
+    const std::vector<int> unpaired = labels.unpairedTasks(numTasksForLabels(dataset->env(), labels));
+    y << YAML::Key << "unpaired_tasks" << YAML::Value << YAML::Flow << unpaired;
+    y << YAML::EndMap;
   }
 
   // The validation demos' tasks by episode (-1 elsewhere): labels the user gave, not the
@@ -615,7 +643,9 @@ PipelineResult Pipeline::run(const std::function<bool(const PipelineProgress&)>&
   };
   double selected_tr = -1.0;
   const auto consider = [&](const PhaseResult& phase) {
-    if (phase.validation_tr > selected_tr) {
+    if (!im.opts.stop_on_validation_tr) {
+      result.selected = phase.phase;  // the last one trained
+    } else if (phase.validation_tr > selected_tr) {
       selected_tr = phase.validation_tr;
       result.selected = phase.phase;
     }

@@ -158,6 +158,10 @@ struct Trainer::Impl {
                       "', the dataset for '" + dataset->env() + "'");
     const int num_tasks = numTasksForLabels(cfg.env, labels);
     labels.validate(*dataset, num_tasks);
+    const std::string unpaired = labels.unpairedText(num_tasks);
+    if (!unpaired.empty())
+      log("warning: no labelled pair for " + unpaired +
+          ": those tasks are learnt from their unlabelled demos only");
 
     std::vector<std::pair<std::size_t, int>> with_tasks;
     for (const auto& l : labels.labelled) {

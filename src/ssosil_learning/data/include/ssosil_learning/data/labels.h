@@ -57,12 +57,18 @@ struct LabelSet {
   std::string taskText(int task_id) const;
   // Every named file exists in the dataset and is named once, in one section; tasks in
   // [0, num_tasks); env matches the dataset's when set; labelled and validation demos have
-  // no held-out task and held_out demos only held-out ones; every training (not held-out)
-  // task has at least two labelled demos, so a pair exists. Demos of the dataset that the
-  // file does not name are allowed (they are simply not used). The fingerprint is not
-  // compared: the caller decides whether a changed dataset is an error. Throws DataError
-  // naming the file or task.
+  // no held-out task and held_out demos only held-out ones; at least one training (not
+  // held-out) task has two labelled demos, so a labelled pair exists. A training task with
+  // fewer (unpairedTasks) is allowed: a few labels chosen without knowing the tasks miss
+  // some; such a task trains no labelled pair, its demos are learnt as unlabelled ones
+  // (relabelling pairs them). Demos of the dataset that the file does not name are allowed
+  // (they are simply not used). The fingerprint is not compared: the caller decides whether
+  // a changed dataset is an error. Throws DataError naming the file or task.
   void validate(const DemoDataset& dataset, int num_tasks) const;
+  // The training tasks with fewer than two labelled demos (no labelled pair), in id order.
+  std::vector<int> unpairedTasks(int num_tasks) const;
+  // "task 3 (1 labelled), task 7 (0 labelled)": unpairedTasks for a warning; empty if none.
+  std::string unpairedText(int num_tasks) const;
 };
 
 // Number of tasks of an environment: 10 for "pointmass", 30 for "pinpad". Throws DataError

@@ -93,9 +93,11 @@ struct PipelineResult {
   std::vector<PhaseResult> phases;
   std::vector<RelabelResult> relabels;  // pairs included
   std::string stopped_by_rule;          // why the stopping rule ended the rounds, else empty
-  // The policy to use: the student with the highest validation TR@1 (the earlier on a tie;
-  // the teacher without rounds). Students only, since the teacher imitates only the
-  // labelled demos however well it retrieves. Empty without validation demos.
+  // The policy to use. With the stopping rule (which reads the validation labels anyway):
+  // the student with the highest validation TR@1 (the earlier on a tie; students only,
+  // since the teacher imitates only the labelled demos however well it retrieves).
+  // Without it, the last phase trained (the teacher without rounds): no label beyond the
+  // labelled ones decides anything, so the labelled fraction is the run's whole budget.
   std::string selected;
   std::string summary_file;  // <dir>/pipeline.yaml
   double seconds = 0.0;      // this call

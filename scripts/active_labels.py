@@ -1,0 +1,264 @@
+#!/usr/bin/env python3
+"""Which demos to label: a budget of labels chosen by a proposal strategy, in rounds, with
+the labeller simulated by the true tasks (an experiment, the evaluation path).
+
+  scripts/active_labels.py truth --dataset DIR --held-out 5,11,18,24 --seed S --out FILE
+      make_split --fraction 1: every training demo labelled by its recorded task. Its
+      labelled section stands in for the person who names the proposed demos; its
+      validation and held_out sections go to the evaluation only (never to a proposal,
+      training, stopping or selection).
+  scripts/active_labels.py run --dataset DIR --truth FILE --strategies clusters,farthest \\
+      --budget 52 --seed S --config CFG --out OUT [--pipeline-arg=--selection ...]
+      round r of R (R = the strategies given): label_demos proposes budget * r / R minus the
+      demos labelled so far among the pool (the truth's labelled demos: training tasks, no
+      validation demo) by the round's strategy, on the previous round's teacher's embedding
+      (the first round: the demos' last frames); the proposed demos get their true task;
+      a teacher trains on them before every later round; the last labels train the
+      pipeline (PIPELINE_ARGs), whose last phase eval.launch evaluates. OUT/result.yaml
+      records the labels each round added, the tasks they cover, and the evaluation.
+  scripts/active_labels.py table OUT [OUT ...]
+      one row per strategy sequence: training-task and held-out success, mean ± std over
+      the runs and the 95 % Wilson interval of their pooled trials, labels and tasks with
+      a labelled pair
+
+Needs a built workspace (scripts/build.sh) and its devel/setup.bash sourced. Every labels
+file a run trains on holds only the proposed demos' labels: the budget is all the labels it
+used (pipeline.yaml, labels_used)."""
+
+import argparse
+import collections
+import os
+import subprocess
+import sys
+
+import yaml
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from repro.commands import LEARNING_BIN, roslaunch_alone  # noqa: E402
+from repro.files import git_commit, load_yaml, utc_now, write_atomically  # noqa: E402
+from repro.numbers import mean_std, wilson  # noqa: E402
+
+
+class Refused(Exception):
+    pass
+
+
+def tool(name, args, log_path):
+    with open(log_path, "w") as log:
+        rc = subprocess.call([os.path.join(LEARNING_BIN, name)] + args, stdout=log,
+                             stderr=subprocess.STDOUT)
+    if rc != 0:
+        raise Refused("%s failed (exit %d), see %s" % (name, rc, log_path))
+
+
+def truth(args):
+    tool("make_split", ["--dataset", args.dataset, "--fraction", "1", "--validation",
+                        str(args.validation), "--held-out", args.held_out, "--seed",
+                        str(args.seed), "--out", args.out], args.out + ".log")
+    print("wrote %s" % args.out)
+
+
+def pool_dir(out, dataset, labelled):
+    """OUT/pool: links to the demos a proposal may choose (the truth's labelled ones)."""
+    pool = os.path.join(out, "pool")
+    os.makedirs(pool, exist_ok=True)
+    for d in labelled:
+        link = os.path.join(pool, d["file"])
+        if not os.path.lexists(link):
+            os.symlink(os.path.abspath(os.path.join(dataset, d["file"])), link)
+    return pool
+
+
+def labels_file(truth_labels, chosen, path):
+    """The labels a run trains on: the chosen demos with their true tasks, every other pool
+    demo unlabelled; the truth's validation and held-out demos for the evaluation."""
+    chosen = set(chosen)
+    out = {k: truth_labels[k] for k in ("env", "dataset_fingerprint", "seed", "held_out_tasks")
+           if k in truth_labels}
+    if truth_labels.get("tasks"):
+        out["tasks"] = truth_labels["tasks"]
+    pool = truth_labels["labelled"]
+    out["labelled_fraction"] = len(chosen) / float(len(pool) + len(truth_labels["validation"]))
+    out["labelled"] = [d for d in pool if d["file"] in chosen]
+    out["unlabelled"] = [d["file"] for d in pool if d["file"] not in chosen]
+    out["validation"] = truth_labels["validation"]
+    out["held_out"] = truth_labels.get("held_out") or []
+    write_atomically(path, yaml.safe_dump(out, sort_keys=False))
+
+
+def human_labels(truth_labels, chosen, path):
+    """What the person has said so far: the chosen demos only (no validation section), the
+    file label_demos reads to steer the next proposal."""
+    chosen = set(chosen)
+    out = {"labelled": [d for d in truth_labels["labelled"] if d["file"] in chosen],
+           "unlabelled": [d["file"] for d in truth_labels["labelled"] if d["file"] not in chosen]}
+    if truth_labels.get("tasks"):
+        out["tasks"] = truth_labels["tasks"]
+    write_atomically(path, yaml.safe_dump(out, sort_keys=False))
+
+
+def paired_tasks(truth_labels, chosen):
+    per_task = collections.Counter(d["task"] for d in truth_labels["labelled"]
+                                   if d["file"] in set(chosen))
+    return len(per_task), sum(1 for n in per_task.values() if n >= 2)
+
+
+def run(args):
+    out = os.path.abspath(args.out)
+    os.makedirs(out, exist_ok=True)
+    truth_labels = load_yaml(args.truth)
+    if not truth_labels or not truth_labels.get("labelled"):
+        raise Refused("%s: no labelled demos (make it with `truth`)" % args.truth)
+    strategies = args.strategies.split(",")
+    if args.budget < 2 or args.budget > len(truth_labels["labelled"]):
+        raise Refused("--budget must be in [2, %d]" % len(truth_labels["labelled"]))
+    pool = pool_dir(out, args.dataset, truth_labels["labelled"])
+    chosen, rounds, teacher = [], [], ""
+    for r, strategy in enumerate(strategies, 1):
+        want = args.budget * r // len(strategies) - len(chosen)
+        rdir = os.path.join(out, "round_%d" % r)
+        os.makedirs(rdir, exist_ok=True)
+        said = os.path.join(rdir, "said_before.yaml")
+        page_args = ["--dataset", pool, "--out", os.path.join(rdir, "page"), "--propose",
+                     str(want), "--strategy", strategy, "--seed", str(args.seed), "--thumb", "16",
+                     "--frames", "4", "--threads", "1"]
+        if chosen:
+            human_labels(truth_labels, chosen, said)
+            page_args += ["--labels", said]
+        if teacher:
+            page_args += ["--teacher", teacher]
+        tool("label_demos", page_args, os.path.join(rdir, "label_demos.log"))
+        proposed = load_yaml(os.path.join(rdir, "page", "proposed.yaml"))["proposed"]
+        chosen += proposed
+        tasks, paired = paired_tasks(truth_labels, chosen)
+        rounds.append({"round": r, "strategy": strategy, "embedding": teacher or "last frames",
+                       "proposed": len(proposed), "labelled": len(chosen), "tasks": tasks,
+                       "tasks_with_pair": paired})
+        print("round %d (%s): %d proposed, %d labelled, %d tasks, %d with a pair"
+              % (r, strategy, len(proposed), len(chosen), tasks, paired))
+        labels = os.path.join(rdir, "labels.yaml")
+        labels_file(truth_labels, chosen, labels)
+        later = strategies[r:]
+        if later and any(s != "random" for s in later):
+            tdir = os.path.join(rdir, "pipeline")
+            tool("pipeline", ["--config", args.config, "--dataset", args.dataset, "--labels",
+                              labels, "--out", tdir, "--rounds", "0", "--seed", str(args.seed),
+                              "--set", "threads=%d" % args.threads],
+                 os.path.join(rdir, "pipeline.log"))
+            teacher = os.path.join(tdir, "teacher")
+    final = os.path.join(out, "pipeline")
+    tool("pipeline", ["--config", args.config, "--dataset", args.dataset, "--labels", labels,
+                      "--out", final, "--seed", str(args.seed), "--set",
+                      "threads=%d" % args.threads] + args.pipeline_arg,
+         os.path.join(out, "pipeline.log"))
+    summary = load_yaml(os.path.join(final, "pipeline.yaml"))
+    phase = summary["selected"]["phase"]
+    evaluation = os.path.join(out, "eval_" + phase)
+    env = truth_labels.get("env") or "pinpad"
+    rc = roslaunch_alone(["ssosil", "eval.launch", "env:=" + env,
+                          "checkpoint:=" + os.path.join(final, phase),
+                          "dataset:=" + os.path.abspath(args.dataset), "labels:=" + labels,
+                          "trials:=%d" % args.trials, "seeds:=0", "out:=" + evaluation],
+                         evaluation + ".log")
+    res = load_yaml(os.path.join(evaluation, "results.json"))
+    if rc != 0 or not res:
+        raise Refused("evaluation failed, see %s.log" % evaluation)
+    write_atomically(os.path.join(out, "result.yaml"), yaml.safe_dump({
+        "strategies": strategies, "budget": args.budget, "seed": args.seed,
+        "dataset": os.path.abspath(args.dataset), "truth": os.path.abspath(args.truth),
+        "config": args.config, "pipeline_args": args.pipeline_arg, "rounds": rounds,
+        "labels_used": summary.get("labels_used"), "phase": phase, "evaluation": evaluation,
+        "git_commit": git_commit(), "finished": utc_now()}, sort_keys=False))
+    print("wrote %s" % os.path.join(out, "result.yaml"))
+
+
+def read_counts(evaluation, group):
+    res = load_yaml(os.path.join(evaluation, "results.json")) or {}
+    k = n = 0
+    for s in res.get("per_seed", []):
+        g = s.get(group) or {}
+        k, n = k + int(g.get("successes", 0)), n + int(g.get("trials", 0))
+    return k, n
+
+
+def table_rows(dirs):
+    by = collections.OrderedDict()
+    for d in dirs:
+        r = load_yaml(os.path.join(d, "result.yaml"))
+        if not r:
+            continue
+        by.setdefault((",".join(r["strategies"]), r["budget"]), []).append(r)
+    rows = []
+    for (strategies, budget), runs in by.items():
+        row = {"strategies": strategies, "budget": budget, "seeds": [r["seed"] for r in runs],
+               "paired": [r["rounds"][-1]["tasks_with_pair"] for r in runs],
+               "fraction": [r["labels_used"]["fraction"] for r in runs]}
+        for group in ("train", "held_out"):
+            counts = [read_counts(r["evaluation"], group) for r in runs]
+            row[group] = ([k / float(n) for k, n in counts if n],
+                          sum(k for k, _ in counts), sum(n for _, n in counts))
+        rows.append(row)
+    return rows
+
+
+def cell(rates, k, n):
+    m, s, count = mean_std(rates)
+    if not n:
+        return "–"
+    low, high = wilson(k, n)
+    ms = "%.1f" % (100 * m) if count == 1 else "%.1f ± %.1f" % (100 * m, 100 * s)
+    return "%s (%.1f–%.1f)" % (ms, 100 * low, 100 * high)
+
+
+def table_text(rows):
+    out = ["| strategy per round | labels (fraction used) | tasks with a labelled pair | "
+           "train tasks (%) | held-out tasks (%) | seeds |", "|---|---|---|---|---|---|"]
+    for r in rows:
+        out.append("| %s | %d (%.1f %%) | %s | %s | %s | %s |" % (
+            r["strategies"].replace(",", " → "), r["budget"],
+            100 * sum(r["fraction"]) / len(r["fraction"]), "/".join(map(str, r["paired"])),
+            cell(*r["train"]), cell(*r["held_out"]), "/".join(map(str, r["seeds"]))))
+    return "\n".join(out)
+
+
+def main(argv):
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = p.add_subparsers(dest="command", required=True)
+    t = sub.add_parser("truth", help="every training demo labelled by its recorded task")
+    t.add_argument("--dataset", required=True)
+    t.add_argument("--held-out", required=True)
+    t.add_argument("--validation", type=float, default=0.1)
+    t.add_argument("--seed", type=int, default=0)
+    t.add_argument("--out", required=True)
+    r = sub.add_parser("run", help="propose, label, train, evaluate")
+    r.add_argument("--dataset", required=True)
+    r.add_argument("--truth", required=True)
+    r.add_argument("--strategies", required=True,
+                   help="a label_demos --strategy per round, comma-separated")
+    r.add_argument("--budget", type=int, required=True, help="labels in all")
+    r.add_argument("--seed", type=int, default=0)
+    r.add_argument("--config", required=True)
+    r.add_argument("--threads", type=int, default=1)
+    r.add_argument("--trials", type=int, default=100)
+    r.add_argument("--out", required=True)
+    r.add_argument("--pipeline-arg", action="append", default=[],
+                   help="an argument of the last pipeline (repeat; e.g. --pipeline-arg=--rounds)")
+    b = sub.add_parser("table", help="the markdown table of run's OUT directories")
+    b.add_argument("dirs", nargs="+")
+    args = p.parse_args(argv)
+    try:
+        if args.command == "truth":
+            truth(args)
+        elif args.command == "run":
+            run(args)
+        else:
+            print(table_text(table_rows(args.dirs)))
+    except Refused as err:
+        print("active_labels: %s" % err, file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
