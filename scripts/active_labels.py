@@ -8,7 +8,7 @@ the labeller simulated by the true tasks (an experiment, the evaluation path).
       validation and held_out sections go to the evaluation only (never to a proposal,
       training, stopping or selection).
   scripts/active_labels.py run --dataset DIR --truth FILE --strategies clusters,farthest \\
-      --budget 52 --seed S --config CFG --out OUT [--pipeline-arg=--selection ...]
+      --budget 52 --seed S --config CFG --out OUT [--set K=V ...] [--pipeline-arg=--k ...]
       round r of R (R = the strategies given): label_demos proposes budget * r / R minus the
       demos labelled so far among the pool (the truth's labelled demos: training tasks, no
       validation demo) by the round's strategy, on the previous round's teacher's embedding
@@ -113,6 +113,7 @@ def run(args):
     if args.budget < 2 or args.budget > len(truth_labels["labelled"]):
         raise Refused("--budget must be in [2, %d]" % len(truth_labels["labelled"]))
     pool = pool_dir(out, args.dataset, truth_labels["labelled"])
+    sets = [a for kv in ["threads=%d" % args.threads] + args.set for a in ("--set", kv)]
     chosen, rounds, teacher = [], [], ""
     for r, strategy in enumerate(strategies, 1):
         want = args.budget * r // len(strategies) - len(chosen)
@@ -142,14 +143,12 @@ def run(args):
         if later and any(s != "random" for s in later):
             tdir = os.path.join(rdir, "pipeline")
             tool("pipeline", ["--config", args.config, "--dataset", args.dataset, "--labels",
-                              labels, "--out", tdir, "--rounds", "0", "--seed", str(args.seed),
-                              "--set", "threads=%d" % args.threads],
-                 os.path.join(rdir, "pipeline.log"))
+                              labels, "--out", tdir, "--rounds", "0", "--seed", str(args.seed)]
+                 + sets, os.path.join(rdir, "pipeline.log"))
             teacher = os.path.join(tdir, "teacher")
     final = os.path.join(out, "pipeline")
     tool("pipeline", ["--config", args.config, "--dataset", args.dataset, "--labels", labels,
-                      "--out", final, "--seed", str(args.seed), "--set",
-                      "threads=%d" % args.threads] + args.pipeline_arg,
+                      "--out", final, "--seed", str(args.seed)] + sets + args.pipeline_arg,
          os.path.join(out, "pipeline.log"))
     summary = load_yaml(os.path.join(final, "pipeline.yaml"))
     phase = summary["selected"]["phase"]
@@ -166,7 +165,8 @@ def run(args):
     write_atomically(os.path.join(out, "result.yaml"), yaml.safe_dump({
         "strategies": strategies, "budget": args.budget, "seed": args.seed,
         "dataset": os.path.abspath(args.dataset), "truth": os.path.abspath(args.truth),
-        "config": args.config, "pipeline_args": args.pipeline_arg, "rounds": rounds,
+        "config": args.config, "overrides": args.set, "pipeline_args": args.pipeline_arg,
+        "rounds": rounds,
         "labels_used": summary.get("labels_used"), "phase": phase, "evaluation": evaluation,
         "git_commit": git_commit(), "finished": utc_now()}, sort_keys=False))
     print("wrote %s" % os.path.join(out, "result.yaml"))
@@ -242,6 +242,8 @@ def main(argv):
     r.add_argument("--threads", type=int, default=1)
     r.add_argument("--trials", type=int, default=100)
     r.add_argument("--out", required=True)
+    r.add_argument("--set", action="append", default=[],
+                   help="a config override of every phase, KEY=VALUE (repeat)")
     r.add_argument("--pipeline-arg", action="append", default=[],
                    help="an argument of the last pipeline (repeat; e.g. --pipeline-arg=--rounds)")
     b = sub.add_parser("table", help="the markdown table of run's OUT directories")

@@ -119,6 +119,18 @@ def na_reason(runs, fraction, method):
     return ""
 
 
+def labels_label(fraction, recs):
+    """The Labelled cell: every label the rows' runs used. pipeline.yaml's labels_used counts
+    validation labels only where a stopping rule read them; such a row says so, with the
+    fraction of all labels used (mean over its runs)."""
+    used = [(r.get("_pipeline") or {}).get("labels_used") or {} for r in recs]
+    read = [u for u in used if u.get("validation")]
+    if not read:
+        return fraction_label(fraction)
+    total = sum(float(u["fraction"]) for u in read) / len(read)
+    return "%s + validation (%g %% in all)" % (fraction_label(fraction), round(100 * total, 1))
+
+
 def run_names(recs):
     return " ".join(r["run"] for r in recs)
 
@@ -191,7 +203,7 @@ class _Group:
                 continue
             train, held, trials, counts = self.successes(recs, self.phase_of(method))
             md.write("| %s | %s | %s | %s | %s | %d | %s |\n" % (
-                fraction_label(fraction), method, k if k is not None else "–",
+                labels_label(fraction, recs), method, k if k is not None else "–",
                 rate_text(train, counts["train"]), rate_text(held, counts["held_out"]),
                 mean_std(train)[2], ", ".join(str(t) for t in sorted(trials)) or "–"))
             for group, vals in (("train", train), ("held_out", held)):
@@ -435,8 +447,11 @@ def render(runs, protocol, studies=None, random=None):
              "(Wilson score) of the trials of all seeds pooled: it covers the chance in which "
              "trials succeed, not how much another training seed would differ (the ± std "
              "says that). TR@k: trajectory retrieval over "
-             "every dataset demo (k capped at N - 1). Protocol: README, \"Reproducing the "
-             "results\".\n" % utc_now())
+             "every dataset demo (k capped at N - 1). Labelled: every label a run used "
+             "(its pipeline.yaml, labels_used): the labelled fraction of each training task's "
+             "demos, and \"+ validation\" where a stopping rule also read the validation "
+             "labels; the validation demos that condition the evaluation's trials decide "
+             "nothing in training. Protocol: README, \"Reproducing the results\".\n" % utc_now())
     if not runs and not studies:
         md.write("\nNo results yet.\n")
     for key in sorted(groups, key=group_order(protocol)):

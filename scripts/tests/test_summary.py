@@ -10,7 +10,7 @@ import yaml
 
 from repro import protocol
 from repro.curve import curves, random_floor
-from repro.summary import CURVE, rule_stop_round, write_summary
+from repro.summary import CURVE, labels_label, rule_stop_round, write_summary
 
 PROTOCOL = protocol.load()
 
@@ -177,6 +177,17 @@ class SummaryTest(unittest.TestCase):
         self.assertEqual(rule_stop_round(phases(0.5, 0.4, 0.9)), 1)  # below its teacher
         self.assertIsNone(rule_stop_round(phases(0.5, None, 0.9)))  # not measured
         self.assertIsNone(rule_stop_round(phases(0.5)))  # no student
+
+    def test_labelled_cell_counts_the_validation_labels_a_rule_read(self):
+        def rec(used):
+            return {"_pipeline": {"labels_used": used} if used else {}}
+        # Runs from before labels_used, and runs whose decisions read no validation label.
+        self.assertEqual(labels_label(0.05, [rec(None)]), "5 %")
+        self.assertEqual(labels_label(0.05, [rec({"labelled": 5, "validation": 0,
+                                                  "fraction": 0.05})]), "5 %")
+        used = {"labelled": 5, "validation": 10, "fraction": 0.15}
+        self.assertEqual(labels_label(0.05, [rec(used), rec(used)]),
+                         "5 % + validation (15 % in all)")
 
     def test_curve(self):
         make_tree(self.results)

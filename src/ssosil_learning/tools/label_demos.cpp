@@ -47,9 +47,10 @@ int check(const std::string& dir, const std::string& labels_file, DatasetLoadOpt
     std::printf("  %-32s %d labelled\n", labels.taskText(task).c_str(), n);
   const std::string unpaired = labels.unpairedText(num_tasks);
   if (!unpaired.empty())
-    std::printf("warning: no labelled pair for %s: those tasks are learnt from their unlabelled "
-                "demos only\n",
-                unpaired.c_str());
+    std::printf(
+        "warning: no labelled pair for %s: those tasks are learnt from their unlabelled "
+        "demos only\n",
+        unpaired.c_str());
   return 0;
 }
 

@@ -105,7 +105,8 @@ int main(int argc, char** argv) {
         if (!result.complete) return 0;
         if (!result.selected.empty())
           std::cerr << who << "selected " << result.selected
-                    << (options.stop_on_validation_tr ? " (the highest validation TR@1" : " (the last phase")
+                    << (options.stop_on_validation_tr ? " (the highest validation TR@1"
+                                                      : " (the last phase")
                     << "; pipeline.yaml: selected, labels_used)" << std::endl;
 
         if (report) {

@@ -404,9 +404,10 @@ void LabelSet::validate(const DemoDataset& dataset, int num_tasks) const {
   for (int t = 0; t < num_tasks; ++t)
     paired = paired || (!contains(held_out_tasks, t) && labelled_per_task[t] >= 2);
   if (!paired)
-    throw DataError("labels: no training task has 2 labelled demos, so there is no labelled "
-                    "pair to train on (" +
-                    unpairedText(num_tasks) + "; label a second demo of a task)");
+    throw DataError(
+        "labels: no training task has 2 labelled demos, so there is no labelled "
+        "pair to train on (" +
+        unpairedText(num_tasks) + "; label a second demo of a task)");
 }
 
 std::vector<int> LabelSet::unpairedTasks(int num_tasks) const {

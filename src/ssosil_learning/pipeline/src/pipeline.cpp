@@ -347,7 +347,8 @@ struct Pipeline::Impl {
     y << YAML::Key << "training_demos" << YAML::Value << demos;
     y << YAML::Key << "fraction" << YAML::Value
       << formatDouble(demos ? static_cast<double>(trained + read) / demos : 0.0);
-    const std::vector<int> unpaired = labels.unpairedTasks(numTasksForLabels(dataset->env(), labels));
+    const std::vector<int> unpaired =
+        labels.unpairedTasks(numTasksForLabels(dataset->env(), labels));
     y << YAML::Key << "unpaired_tasks" << YAML::Value << YAML::Flow << unpaired;
     y << YAML::EndMap;
   }

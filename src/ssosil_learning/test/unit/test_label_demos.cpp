@@ -4,11 +4,13 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <string>
 
+#include <yaml-cpp/yaml.h>
 #include <nlohmann/json.hpp>
 
 #include "bag_fixtures.h"
@@ -88,6 +90,13 @@ TEST(LabelDemos, APageOf300DemosPlaysAndSavesALabelsFileTheToolsAccept) {
   EXPECT_EQ(seen["demos"], 300);
   EXPECT_EQ(seen["proposed"], data["proposed"]);
   EXPECT_EQ(seen["proposed"].size(), 6u);
+  // The same proposal for scripts, by file, best first.
+  const YAML::Node proposals = YAML::LoadFile(dir.file("page/proposed.yaml"));
+  EXPECT_EQ(proposals["strategy"].as<std::string>(), "farthest");
+  ASSERT_EQ(proposals["proposed"].size(), 6u);
+  for (std::size_t i = 0; i < 6; ++i)
+    EXPECT_EQ(proposals["proposed"][i].as<std::string>(),
+              data["demos"][data["proposed"][i].get<std::size_t>()]["file"].get<std::string>());
   EXPECT_EQ(seen["loaded"], 300) << seen.dump();
   EXPECT_EQ(seen["played"], 300) << seen.dump();
   EXPECT_EQ(seen["missing"], "");
@@ -147,6 +156,23 @@ TEST(LabelDemos, APageOf300DemosPlaysAndSavesALabelsFileTheToolsAccept) {
   EXPECT_NE(refused.output.find("demo_999.bag: listed in 'labelled' but not in the dataset"),
             std::string::npos)
       << refused.output;
+  // A task left with one labelled demo (written by hand, not by the page) is valid and named.
+  LabelSet lonely = labels;
+  const auto second_push =
+      std::find_if(lonely.labelled.begin(), lonely.labelled.end(),
+                   [](const LabelledDemo& d) { return d.file == "demo_004.bag"; });
+  ASSERT_NE(second_push, lonely.labelled.end());
+  const int push = second_push->task_id;
+  lonely.unlabelled.push_back(second_push->file);
+  lonely.labelled.erase(second_push);
+  lonely.save(dir.file("lonely.yaml"));
+  const ToolRun warned =
+      labelDemos("--dataset " + dir.file("demos") + " --check " + dir.file("lonely.yaml"));
+  EXPECT_EQ(warned.exit_code, 0) << warned.output;
+  EXPECT_NE(warned.output.find("warning: no labelled pair for " + lonely.taskText(push) +
+                               " (1 labelled)"),
+            std::string::npos)
+      << warned.output;
 }
 
 TEST(LabelDemos, APageSaysWhatIsMissingAndRefusesATaskWithoutAPair) {

@@ -167,6 +167,23 @@ TEST(LabelSet, ValidateAcceptsAGoodSet) {
   EXPECT_NO_THROW(ls.validate(ds, 2));
 }
 
+TEST(LabelSet, TasksWithoutALabelledPairAreAllowedAndNamed) {
+  std::vector<int> tasks;
+  const DemoDataset ds = makeDataset({3, 3, 3, 3}, &tasks);
+  LabelSet ls;
+  ls.labelled = {{"d00_000.bag", 0}, {"d00_001.bag", 0}, {"d01_000.bag", 1}};
+  ls.unlabelled = {"d01_001.bag", "d02_000.bag"};
+  ls.held_out_tasks = {3};
+  ls.held_out = {{"d03_000.bag", 3}};
+  EXPECT_NO_THROW(ls.validate(ds, 4));
+  // Task 1 has one labelled demo, task 2 none; held-out task 3 is no training task.
+  EXPECT_EQ(ls.unpairedTasks(4), (std::vector<int>{1, 2}));
+  EXPECT_EQ(ls.unpairedText(4), "task 1 (1 labelled), task 2 (0 labelled)");
+  ls.labelled.push_back({"d01_001.bag", 1});
+  ls.unlabelled = {"d02_000.bag"};
+  EXPECT_EQ(ls.unpairedTasks(4), (std::vector<int>{2}));
+}
+
 TEST(LabelSet, ValidateErrorsNameFileOrTask) {
   std::vector<int> tasks;
   const DemoDataset ds = makeDataset({3, 3}, &tasks);
@@ -188,18 +205,10 @@ TEST(LabelSet, ValidateErrorsNameFileOrTask) {
     ls.validation = {{"d00_002.bag", 12}};
     fails(ls, 2, "task 12");
   }
-  {  // a training task with no labelled demo
+  {  // no training task with a labelled pair
     LabelSet ls = good;
-    ls.labelled.resize(2);
-    fails(ls, 2, "training task 1 has 0 labelled");
-  }
-  {  // one labelled demo is not a pair
-    LabelSet ls = good;
-    ls.labelled.pop_back();
-    fails(ls, 2, "training task 1 has 1 labelled");
-  }
-  {  // a third task without demos
-    fails(good, 3, "training task 2");
+    ls.labelled = {good.labelled.front(), good.labelled.back()};
+    fails(ls, 2, "no training task has 2 labelled demos");
   }
   {  // duplicate in one section
     LabelSet ls = good;
@@ -446,10 +455,10 @@ TEST(LabelSet, ValidateNamesATasksName) {
   const DemoDataset ds = makeDataset({3, 3}, &tasks);
   LabelSet ls;
   ls.task_names = {"reach_red", "reach_blue"};
-  ls.labelled = {{"d00_000.bag", 0}, {"d00_001.bag", 0}, {"d01_000.bag", 1}};
-  EXPECT_NE(errorOf([&] {
-              ls.validate(ds, 2);
-            }).find("training task 1 (reach_blue) has 1 labelled demo(s)"),
+  ls.labelled = {{"d00_000.bag", 0}, {"d01_000.bag", 1}};
+  EXPECT_NE(errorOf([&] { ls.validate(ds, 2); })
+                .find("no labelled pair to train on (task 0 (reach_red) (1 labelled), task 1 "
+                      "(reach_blue) (1 labelled)"),
             std::string::npos);
   ls.task_names.push_back("push");
   EXPECT_NE(errorOf([&] { ls.validate(ds, 2); }).find("3 task names for an env of 2 tasks"),

@@ -396,6 +396,18 @@ TEST(Pipeline, StoppingRuleEndsTheRoundsWhenValidationRetrievalStalls) {
   EXPECT_NEAR(summary["selected"]["validation_tr1"].as<double>(), tr[best], 1e-6);
   EXPECT_NE(summary["selected"]["checkpoint"].as<std::string>().find(result.selected),
             std::string::npos);
+  EXPECT_EQ(summary["selected"]["by"].as<std::string>(), "validation TR@1");
+  // Every label the run read: the labelled demos and, as the rule read them, the validation
+  // demos; the fraction is of the training tasks' demos.
+  const std::size_t n_lab = labels.labelled.size(), n_val = labels.validation.size();
+  const std::size_t n_all = n_lab + n_val + labels.unlabelled.size();
+  const YAML::Node used = summary["labels_used"];
+  EXPECT_EQ(used["labelled"].as<std::size_t>(), n_lab);
+  EXPECT_EQ(used["validation"].as<std::size_t>(), n_val);
+  EXPECT_EQ(used["total"].as<std::size_t>(), n_lab + n_val);
+  EXPECT_EQ(used["training_demos"].as<std::size_t>(), n_all);
+  EXPECT_NEAR(used["fraction"].as<double>(), double(n_lab + n_val) / n_all, 1e-9);
+  EXPECT_EQ(used["unpaired_tasks"].size(), 0u);
   // The same command again retrains nothing and stops at the same round.
   Recorder rec;
   const auto again =
@@ -411,8 +423,15 @@ TEST(Pipeline, StoppingRuleEndsTheRoundsWhenValidationRetrievalStalls) {
   teacher_only.dir = dir.file("teacher_only");
   teacher_only.rounds = 0;
   teacher_only.stop_on_validation_tr = false;
-  EXPECT_EQ(Pipeline(testing_data::tinyConfig(), teacher_only, data.dataset, labels).run().selected,
-            "teacher");
+  const PipelineResult alone =
+      Pipeline(testing_data::tinyConfig(), teacher_only, data.dataset, labels).run();
+  EXPECT_EQ(alone.selected, "teacher");
+  // Without the rule no validation label decides anything: the labelled ones are the budget.
+  const YAML::Node alone_summary = YAML::LoadFile(alone.summary_file);
+  EXPECT_EQ(alone_summary["selected"]["by"].as<std::string>(), "last phase");
+  EXPECT_EQ(alone_summary["labels_used"]["validation"].as<std::size_t>(), 0u);
+  EXPECT_EQ(alone_summary["labels_used"]["validation_read_by"].as<std::string>(), "none");
+  EXPECT_NEAR(alone_summary["labels_used"]["fraction"].as<double>(), double(n_lab) / n_all, 1e-9);
 
   // The rule needs validation demos and a number of rounds.
   opts.dir = dir.file("other");
@@ -470,6 +489,38 @@ TEST(Pipeline, EveryDemoLabelledTrainsTheTeacherAndSkipsTheRounds) {
                        "round(s) are skipped") != std::string::npos;
   EXPECT_TRUE(said);
   EXPECT_EQ(YAML::LoadFile(result.summary_file)["status"].as<std::string>(), "complete");
+}
+
+// Labels chosen without knowing the tasks may miss one: it trains from its unlabelled demos,
+// named in the log and pipeline.yaml.
+TEST(Pipeline, ATaskWithoutALabelledPairTrainsOnAndIsNamed) {
+  const auto data = fewLabels();
+  LabelSet labels = data.labels;
+  const int lonely = labels.labelled.front().task_id;
+  for (auto it = labels.labelled.begin(); it != labels.labelled.end();)
+    if (it->task_id == lonely && it != labels.labelled.begin()) {
+      labels.unlabelled.push_back(it->file);
+      it = labels.labelled.erase(it);
+    } else {
+      ++it;
+    }
+  test::TempDir dir;
+  std::vector<std::string> lines;
+  PipelineHooks hooks = syntheticHooks(data);
+  hooks.log = [&](const std::string& l) { lines.push_back(l); };
+  const auto result =
+      Pipeline(testing_data::tinyConfig(), shortRun(dir.path(), 1, 2), data.dataset, labels, hooks)
+          .run();
+  ASSERT_TRUE(result.complete);
+  EXPECT_EQ(result.selected, "student_1");  // the last phase: no rule
+  const YAML::Node used = YAML::LoadFile(result.summary_file)["labels_used"];
+  ASSERT_EQ(used["unpaired_tasks"].size(), 1u);
+  EXPECT_EQ(used["unpaired_tasks"][0].as<int>(), lonely);
+  const std::string warning =
+      "warning: no labelled pair for task " + std::to_string(lonely) + " (1 labelled)";
+  EXPECT_TRUE(std::any_of(lines.begin(), lines.end(), [&](const std::string& l) {
+    return l.find(warning) != std::string::npos;
+  }));
 }
 
 TEST(Pipeline, AFailedRunSaysSoInItsSummary) {
