@@ -14,10 +14,14 @@ namespace ssosil_learning {
 //   "farthest":  k-center greedy: each time the demo farthest from every labelled or
 //                already proposed one (without labels, the first is the demo nearest the
 //                mean);
+//   "pairs":     one-shot training needs two demos of a task: first, for each task with one
+//                labelled demo, the unlabelled demo nearest it; then in turns a demo
+//                farthest from every chosen one (as "farthest") and the demo nearest it;
 //   "uncertain": the demos whose task the labelled demos' seeded k-means is least sure of
 //                (1 - d1 / d2 of the two nearest task centres); needs labelled demos;
 //   "random":    a seeded uniform choice, the baseline the others are measured against.
-constexpr const char* PROPOSAL_STRATEGY_NAMES = "'clusters', 'farthest', 'uncertain' or 'random'";
+constexpr const char* PROPOSAL_STRATEGY_NAMES =
+    "'clusters', 'farthest', 'pairs', 'uncertain' or 'random'";
 bool isProposalStrategy(const std::string& strategy);
 
 struct ProposalRequest {
