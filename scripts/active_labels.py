@@ -187,10 +187,12 @@ def table_rows(dirs):
         r = load_yaml(os.path.join(d, "result.yaml"))
         if not r:
             continue
-        by.setdefault((",".join(r["strategies"]), r["budget"]), []).append(r)
+        training = " ".join(a for a in r.get("pipeline_args") or [] if a != "--k" and a != "10")
+        by.setdefault((",".join(r["strategies"]), r["budget"], training), []).append(r)
     rows = []
-    for (strategies, budget), runs in by.items():
-        row = {"strategies": strategies, "budget": budget, "seeds": [r["seed"] for r in runs],
+    for (strategies, budget, training), runs in by.items():
+        row = {"strategies": strategies, "budget": budget, "training": training,
+               "seeds": [r["seed"] for r in runs],
                "paired": [r["rounds"][-1]["tasks_with_pair"] for r in runs],
                "fraction": [r["labels_used"]["fraction"] for r in runs]}
         for group in ("train", "held_out"):
@@ -211,11 +213,11 @@ def cell(rates, k, n):
 
 
 def table_text(rows):
-    out = ["| strategy per round | labels (fraction used) | tasks with a labelled pair | "
-           "train tasks (%) | held-out tasks (%) | seeds |", "|---|---|---|---|---|---|"]
+    out = ["| strategy per round | training | labels (fraction used) | tasks with a labelled "
+           "pair | train tasks (%) | held-out tasks (%) | seeds |", "|---|---|---|---|---|---|---|"]
     for r in rows:
-        out.append("| %s | %d (%.1f %%) | %s | %s | %s | %s |" % (
-            r["strategies"].replace(",", " → "), r["budget"],
+        out.append("| %s | %s | %d (%.1f %%) | %s | %s | %s | %s |" % (
+            r["strategies"].replace(",", " → "), r["training"] or "–", r["budget"],
             100 * sum(r["fraction"]) / len(r["fraction"]), "/".join(map(str, r["paired"])),
             cell(*r["train"]), cell(*r["held_out"]), "/".join(map(str, r["seeds"]))))
     return "\n".join(out)

@@ -77,7 +77,7 @@ class CollectorNode {
     }
     summary_.seconds = (ros::WallTime::now() - start).toSec();
     ROS_INFO(
-        "collector: %s%u episodes %s (%u expert successes), %u already recorded, %u retried, "
+        "collector: %s%u episodes %s (%u successful demos), %u already recorded, %u retried, "
         "%u failed, %lu steps, %.2f s, %.1f episodes/s, %.0f steps/s",
         workerLabel().c_str(), summary_.recorded, options_.wait_for_recorder ? "recorded" : "run",
         summary_.expert_successes, summary_.already_recorded, summary_.retried, summary_.failed,
