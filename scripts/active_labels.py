@@ -187,6 +187,7 @@ def table_rows(dirs):
         r = load_yaml(os.path.join(d, "result.yaml"))
         if not r:
             continue
+        r["_dir"] = d  # an evaluation's path may be relative to its run
         training = " ".join(a for a in r.get("pipeline_args") or [] if a != "--k" and a != "10")
         by.setdefault((",".join(r["strategies"]), r["budget"], training), []).append(r)
     rows = []
@@ -196,7 +197,7 @@ def table_rows(dirs):
                "paired": [r["rounds"][-1]["tasks_with_pair"] for r in runs],
                "fraction": [r["labels_used"]["fraction"] for r in runs]}
         for group in ("train", "held_out"):
-            counts = [read_counts(r["evaluation"], group) for r in runs]
+            counts = [read_counts(os.path.join(r["_dir"], r["evaluation"]), group) for r in runs]
             row[group] = ([k / float(n) for k, n in counts if n],
                           sum(k for k, _ in counts), sum(n for _, n in counts))
         rows.append(row)
