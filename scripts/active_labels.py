@@ -36,7 +36,7 @@ import yaml
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from repro.commands import LEARNING_BIN, roslaunch_alone  # noqa: E402
 from repro.files import git_commit, load_yaml, utc_now, write_atomically  # noqa: E402
-from repro.numbers import mean_std, wilson  # noqa: E402
+from repro.numbers import rate_text  # noqa: E402
 
 
 class Refused(Exception):
@@ -204,15 +204,6 @@ def table_rows(dirs):
     return rows
 
 
-def cell(rates, k, n):
-    m, s, count = mean_std(rates)
-    if not n:
-        return "–"
-    low, high = wilson(k, n)
-    ms = "%.1f" % (100 * m) if count == 1 else "%.1f ± %.1f" % (100 * m, 100 * s)
-    return "%s (%.1f–%.1f)" % (ms, 100 * low, 100 * high)
-
-
 def table_text(rows):
     out = ["| strategy per round | training | labels (fraction used) | tasks with a labelled "
            "pair | train tasks (%) | held-out tasks (%) | seeds |", "|---|---|---|---|---|---|---|"]
@@ -220,7 +211,7 @@ def table_text(rows):
         out.append("| %s | %s | %d (%.1f %%) | %s | %s | %s | %s |" % (
             r["strategies"].replace(",", " → "), r["training"] or "–", r["budget"],
             100 * sum(r["fraction"]) / len(r["fraction"]), "/".join(map(str, r["paired"])),
-            cell(*r["train"]), cell(*r["held_out"]), "/".join(map(str, r["seeds"]))))
+            rate_text(r["train"][0], r["train"][1:]), rate_text(r["held_out"][0], r["held_out"][1:]), "/".join(map(str, r["seeds"]))))
     return "\n".join(out)
 
 
