@@ -107,8 +107,8 @@ def run(args):
     out = os.path.abspath(args.out)
     os.makedirs(out, exist_ok=True)
     truth_labels = load_yaml(args.truth)
-    if not truth_labels or not truth_labels.get("labelled"):
-        raise Refused("%s: no labelled demos (make it with `truth`)" % args.truth)
+    if not truth_labels or not truth_labels.get("labelled") or not truth_labels.get("env"):
+        raise Refused("%s: no env or no labelled demos (make it with `truth`)" % args.truth)
     strategies = args.strategies.split(",")
     if args.budget < 2 or args.budget > len(truth_labels["labelled"]):
         raise Refused("--budget must be in [2, %d]" % len(truth_labels["labelled"]))
@@ -153,7 +153,7 @@ def run(args):
     summary = load_yaml(os.path.join(final, "pipeline.yaml"))
     phase = summary["selected"]["phase"]
     evaluation = os.path.join(out, "eval_" + phase)
-    env = truth_labels.get("env") or "pinpad"
+    env = truth_labels["env"]
     rc = roslaunch_alone(["ssosil", "eval.launch", "env:=" + env,
                           "checkpoint:=" + os.path.join(final, phase),
                           "dataset:=" + os.path.abspath(args.dataset), "labels:=" + labels,
@@ -163,7 +163,7 @@ def run(args):
     if rc != 0 or not res:
         raise Refused("evaluation failed, see %s.log" % evaluation)
     write_atomically(os.path.join(out, "result.yaml"), yaml.safe_dump({
-        "strategies": strategies, "budget": args.budget, "seed": args.seed,
+        "env": env, "strategies": strategies, "budget": args.budget, "seed": args.seed,
         "dataset": os.path.abspath(args.dataset), "truth": os.path.abspath(args.truth),
         "config": args.config, "overrides": args.set, "pipeline_args": args.pipeline_arg,
         "rounds": rounds,
@@ -189,10 +189,11 @@ def table_rows(dirs):
             continue
         r["_dir"] = d  # an evaluation's path may be relative to its run
         training = " ".join(a for a in r.get("pipeline_args") or [] if a != "--k" and a != "10")
-        by.setdefault((",".join(r["strategies"]), r["budget"], training), []).append(r)
+        by.setdefault((r.get("env", ""), ",".join(r["strategies"]), r["budget"], training),
+                      []).append(r)
     rows = []
-    for (strategies, budget, training), runs in by.items():
-        row = {"strategies": strategies, "budget": budget, "training": training,
+    for (env, strategies, budget, training), runs in by.items():
+        row = {"env": env, "strategies": strategies, "budget": budget, "training": training,
                "seeds": [r["seed"] for r in runs],
                "paired": [r["rounds"][-1]["tasks_with_pair"] for r in runs],
                "fraction": [r["labels_used"]["fraction"] for r in runs]}
@@ -205,11 +206,12 @@ def table_rows(dirs):
 
 
 def table_text(rows):
-    out = ["| strategy per round | training | labels (fraction used) | tasks with a labelled "
-           "pair | train tasks (%) | held-out tasks (%) | seeds |", "|---|---|---|---|---|---|---|"]
+    out = ["| env | strategy per round | training | labels (fraction used) | tasks with a "
+           "labelled pair | train tasks (%) | held-out tasks (%) | seeds |",
+           "|---|---|---|---|---|---|---|---|"]
     for r in rows:
-        out.append("| %s | %s | %d (%.1f %%) | %s | %s | %s | %s |" % (
-            r["strategies"].replace(",", " → "), r["training"] or "–", r["budget"],
+        out.append("| %s | %s | %s | %d (%.1f %%) | %s | %s | %s | %s |" % (
+            r["env"] or "–", r["strategies"].replace(",", " → "), r["training"] or "–", r["budget"],
             100 * sum(r["fraction"]) / len(r["fraction"]), "/".join(map(str, r["paired"])),
             rate_text(r["train"][0], r["train"][1:]), rate_text(r["held_out"][0], r["held_out"][1:]), "/".join(map(str, r["seeds"]))))
     return "\n".join(out)

@@ -62,7 +62,7 @@ class ActiveLabelsTest(unittest.TestCase):
             json.dump({"per_seed": [{"train": {"trials": 100, "successes": train},
                                      "held_out": {"trials": 100, "successes": held}}]}, f)
         with open(os.path.join(run, "result.yaml"), "w") as f:
-            yaml.safe_dump({"strategies": strategies, "budget": 52, "seed": seed,
+            yaml.safe_dump({"env": "pinpad", "strategies": strategies, "budget": 52, "seed": seed,
                             "pipeline_args": ["--rounds", "1", "--k", "10"],
                             "rounds": [{"tasks_with_pair": 10 + seed}],
                             "labels_used": {"fraction": 0.02}, "evaluation": "eval_student_1"},
@@ -78,8 +78,9 @@ class ActiveLabelsTest(unittest.TestCase):
         self.assertEqual(rows[0]["held_out"], ([0.4, 0.5], 90, 200))
         self.assertEqual(rows[0]["paired"], [10, 11])
         text = active_labels.table_text(rows)
-        self.assertIn("| clusters → farthest | --rounds 1 | 52 (2.0 %) | 10 | 90.0 (", text)
-        self.assertIn("| random | --rounds 1 | 52 (2.0 %) | 10/11 | 75.0 ± 7.1 (", text)
+        self.assertIn("| pinpad | clusters → farthest | --rounds 1 | 52 (2.0 %) | 10 | 90.0 (",
+                      text)
+        self.assertIn("| pinpad | random | --rounds 1 | 52 (2.0 %) | 10/11 | 75.0 ± 7.1 (", text)
 
 
 if __name__ == "__main__":
