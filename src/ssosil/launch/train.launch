@@ -16,7 +16,7 @@
   <arg name="run_dir" default="$(arg dataset)/../runs/$(arg env)" doc="pipeline dir: teacher/, relabel_round_1/, student_1/, report/"/>
   <arg name="rounds" default="1" doc="students trained in turn after the teacher; 0 = the teacher only"/>
   <arg name="k" default="10" doc="neighbours per unlabelled demo in each relabel"/>
-  <arg name="selection" default="knn" doc="which neighbours become pseudo-pairs: knn (all k), mutual, propagation, kmeans or self (each unlabelled demo with itself); or one per round, comma-separated, the last for later rounds (self,knn)"/>
+  <arg name="selection" default="knn" doc="which neighbours become pseudo-pairs: knn (all k), mutual, propagation, kmeans or self (each unlabelled demo with itself)"/>
   <arg name="min_confidence" default="0.0" doc="propagation / kmeans: unlabelled demos whose pseudo-task is less certain get no pair"/>
   <arg name="stop_on_validation_tr" default="false" doc="end the rounds (at most `rounds`) once a student's TR@1 on the labels' validation demos is no better than its teacher's"/>
   <arg name="warm_start" default="false" doc="each student starts from the weights of the encoder that relabelled its round (default: from scratch)"/>

@@ -219,7 +219,7 @@ class LearnerNode {
       request.round = req.round == 0 ? nextRound() : req.round;
       request.index = options_.index;
       request.neighbours = options_.neighbours;
-      request.selection = pipeline_options_.selectionOf(request.round);
+      request.selection = options_.selection;
       request.min_confidence = options_.min_confidence;
       request.threads = config_.threads;
       request.pipeline_dir = options_.run_dir;

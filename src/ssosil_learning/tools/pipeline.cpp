@@ -45,8 +45,7 @@ int main(int argc, char** argv) {
   app.add_option("--neighbours", options.neighbours, "neighbour pool: unlabelled or training")
       ->capture_default_str();
   app.add_option("--selection", options.selection,
-                 "which neighbours become pairs: knn, mutual, propagation, kmeans or self; or "
-                 "one per round, comma-separated, the last for later rounds (self,knn)")
+                 "which neighbours become pairs: knn, mutual, propagation, kmeans or self")
       ->capture_default_str();
   app.add_option("--min-confidence", options.min_confidence,
                  "propagation / kmeans: pseudo-task confidence cut")

@@ -2,12 +2,10 @@
 
 #include <algorithm>
 #include <limits>
-#include <map>
 #include <numeric>
 #include <random>
 
 #include "ssosil_learning/label/demo_clusters.h"
-#include "ssosil_learning/relabel/pair_selection.h"
 #include "ssosil_learning/util/errors.h"
 
 namespace ssosil_learning {
@@ -80,55 +78,6 @@ std::vector<std::size_t> byFarthest(const std::vector<float>& x, int dim, std::s
   return out;
 }
 
-std::vector<std::size_t> byUncertainty(const std::vector<float>& x, int dim,
-                                       const std::vector<std::size_t>& unlabelled,
-                                       const std::vector<int>& row_tasks, std::size_t count) {
-  const PseudoTasks pseudo = seededKMeans(x, dim, row_tasks);
-  std::vector<std::size_t> out = unlabelled;
-  std::stable_sort(out.begin(), out.end(), [&](std::size_t a, std::size_t b) {
-    return pseudo.confidence[a] < pseudo.confidence[b];
-  });
-  out.resize(count);
-  return out;
-}
-
-std::vector<std::size_t> byPairs(const std::vector<float>& x, int dim, std::size_t n,
-                                 const std::vector<int>& row_tasks, std::size_t count) {
-  std::vector<float> nearest(n, std::numeric_limits<float>::infinity());
-  std::vector<char> taken(n, 0);
-  std::vector<std::size_t> out;
-  auto choose = [&](std::size_t c, bool proposed) {
-    taken[c] = 1;
-    if (proposed) out.push_back(c);
-    for (std::size_t i = 0; i < n; ++i)
-      nearest[i] = std::min(nearest[i], squaredDistance(&x[i * dim], &x[c * dim], dim));
-  };
-  // The free demo nearest row r: the likeliest second demo of r's task.
-  auto partner = [&](std::size_t r) {
-    std::size_t best = n;
-    float best_d = std::numeric_limits<float>::infinity();
-    for (std::size_t i = 0; i < n; ++i) {
-      if (taken[i]) continue;
-      const float d = squaredDistance(&x[i * dim], &x[r * dim], dim);
-      if (d < best_d) best_d = d, best = i;
-    }
-    return best;
-  };
-  std::map<int, std::vector<std::size_t>> by_task;
-  for (std::size_t i = 0; i < n; ++i)
-    if (row_tasks[i] >= 0) by_task[row_tasks[i]].push_back(i), choose(i, false);
-  for (const auto& [task, rows] : by_task)
-    if (rows.size() == 1 && out.size() < count) choose(partner(rows.front()), true);
-  while (out.size() < count) {
-    std::size_t pick = n;
-    for (std::size_t i = 0; i < n; ++i)
-      if (!taken[i] && (pick == n || nearest[i] > nearest[pick])) pick = i;
-    choose(pick, true);
-    if (out.size() < count) choose(partner(pick), true);
-  }
-  return out;
-}
-
 std::vector<std::size_t> byRandom(std::vector<std::size_t> unlabelled, std::size_t count,
                                   std::uint32_t seed) {
   // A partial Fisher-Yates from mt19937's raw output: the same choice on every standard
@@ -145,7 +94,7 @@ std::vector<std::size_t> byRandom(std::vector<std::size_t> unlabelled, std::size
 }  // namespace
 
 bool isProposalStrategy(const std::string& s) {
-  return s == "clusters" || s == "farthest" || s == "pairs" || s == "uncertain" || s == "random";
+  return s == "clusters" || s == "farthest" || s == "random";
 }
 
 std::vector<std::size_t> proposeDemos(const std::vector<float>& embeddings, int dim,
@@ -180,12 +129,6 @@ std::vector<std::size_t> proposeDemos(const std::vector<float>& embeddings, int 
   }
   if (request.strategy == "farthest")
     return byFarthest(embeddings, dim, n, row_tasks, request.count);
-  if (request.strategy == "pairs") return byPairs(embeddings, dim, n, row_tasks, request.count);
-  if (request.strategy == "uncertain") {
-    if (unlabelled.size() == n)
-      throw ConfigError("propose: 'uncertain' needs labelled demos (give a labels file)");
-    return byUncertainty(embeddings, dim, unlabelled, row_tasks, request.count);
-  }
   return byRandom(unlabelled, request.count, request.seed);
 }
 

@@ -59,30 +59,16 @@ void PipelineOptions::validate() const {
   probe.ivf_lists = ivf_lists;
   probe.ivf_probe = ivf_probe;
   probe.neighbours = neighbours;
+  probe.selection = selection;
   probe.min_confidence = min_confidence;
   probe.pipeline_dir = dir;
   probe.report_ks = report_ks;
-  for (const std::string& s : roundSelections(selection)) {
-    probe.selection = s;
-    probe.validate();
-  }
+  probe.validate();
   if (stop_on_validation_tr && rounds < 1)
     throw ConfigError("pipeline: the stopping rule needs rounds >= 1 (the most rounds)");
 }
 
-std::string PipelineOptions::selectionOf(int round) const {
-  const std::vector<std::string> per_round = roundSelections(selection);
-  return per_round[std::min<std::size_t>(std::max(round, 1) - 1, per_round.size() - 1)];
-}
-
-std::vector<std::string> roundSelections(const std::string& selection) {
-  std::vector<std::string> out;
-  std::string item;
-  std::istringstream in(selection);
-  while (std::getline(in, item, ',')) out.push_back(item);
-  if (out.empty() || selection.back() == ',') out.push_back("");
-  return out;
-}
+namespace {}  // namespace
 
 struct Pipeline::Impl {
   ExperimentConfig base;
@@ -207,7 +193,7 @@ struct Pipeline::Impl {
     r.ivf_lists = opts.ivf_lists;
     r.ivf_probe = opts.ivf_probe;
     r.neighbours = opts.neighbours;
-    r.selection = opts.selectionOf(round);
+    r.selection = opts.selection;
     r.min_confidence = opts.min_confidence;
     r.threads = base.threads;
     r.pipeline_dir = opts.dir;

@@ -1,6 +1,5 @@
 #include "ssosil_learning/ros_glue/learner_params.h"
 
-#include "ssosil_learning/pipeline/pipeline.h"
 #include "ssosil_learning/relabel/knn.h"
 #include "ssosil_learning/relabel/pair_selection.h"
 #include "ssosil_learning/util/errors.h"
@@ -22,10 +21,9 @@ void LearnerNodeOptions::validate() const {
     throw ConfigError(std::string("~index must be ") + KNN_INDEX_NAMES + ", got '" + index + "'");
   if (neighbours != "unlabelled" && neighbours != "training")
     throw ConfigError("~neighbours must be 'unlabelled' or 'training', got '" + neighbours + "'");
-  for (const std::string& s : roundSelections(selection))
-    if (!isPairSelection(s))
-      throw ConfigError(std::string("~selection must be ") + PAIR_SELECTION_NAMES +
-                        " or one per round, comma-separated; got '" + selection + "'");
+  if (!isPairSelection(selection))
+    throw ConfigError(std::string("~selection must be ") + PAIR_SELECTION_NAMES + ", got '" +
+                      selection + "'");
   if (!(min_confidence >= 0.0 && min_confidence <= 1.0))
     throw ConfigError("~min_confidence must be in [0, 1], got " + std::to_string(min_confidence));
   if (!(progress_period > 0.0)) throw ConfigError("~progress_period must be > 0");

@@ -95,43 +95,6 @@ TEST(DemoProposal, FarthestCoversTheClustersNoLabelReaches) {
   EXPECT_EQ(propose(b, std::vector<int>(b.n(), -1), "farthest", 1).size(), 1u);
 }
 
-TEST(DemoProposal, UncertainProposesTheDemoBetweenTwoTasks) {
-  Blobs b = blobs();
-  b.x.insert(b.x.end(), {5.0f, 0.2f});  // between clusters 0 and 1
-  std::vector<int> tasks(b.n(), -1);
-  tasks[Blobs::centre(0)] = 0;
-  tasks[Blobs::centre(1)] = 1;
-  tasks[Blobs::centre(2)] = 2;
-  tasks[Blobs::centre(3)] = 3;
-  const std::vector<std::size_t> got = propose(b, tasks, "uncertain", 2);
-  EXPECT_EQ(got[0], b.n() - 1);
-  EXPECT_NE(errorOf([&] {
-              propose(b, std::vector<int>(b.n(), -1), "uncertain", 2);
-            }).find("needs labelled demos"),
-            std::string::npos);
-}
-
-TEST(DemoProposal, PairsGiveALonelyTaskItsSecondDemoThenNewClustersInTwos) {
-  const Blobs b = blobs();
-  std::vector<int> tasks(b.n(), -1);
-  tasks[Blobs::centre(0)] = 0;  // task 0: one labelled demo, at cluster 0's centre
-  tasks[9 * 1 + 0] = 1;         // task 1: two, in cluster 1
-  tasks[9 * 1 + 1] = 1;
-  const std::vector<std::size_t> got = propose(b, tasks, "pairs", 5);
-  ASSERT_EQ(got.size(), 5u);
-  // First task 0's partner (a ring point of cluster 0, all at distance 1); task 1 has a pair.
-  EXPECT_EQ(Blobs::clusterOf(got[0]), 0);
-  // Then a far demo and its nearest: two of one cluster no label reaches, then the other.
-  EXPECT_EQ(Blobs::clusterOf(got[1]), Blobs::clusterOf(got[2]));
-  const std::set<int> far{Blobs::clusterOf(got[1]), Blobs::clusterOf(got[3])};
-  EXPECT_EQ(far, (std::set<int>{2, 3}));
-  // Without labels: pairs of one cluster each.
-  const std::vector<std::size_t> fresh = propose(b, std::vector<int>(b.n(), -1), "pairs", 4);
-  EXPECT_EQ(Blobs::clusterOf(fresh[0]), Blobs::clusterOf(fresh[1]));
-  EXPECT_EQ(Blobs::clusterOf(fresh[2]), Blobs::clusterOf(fresh[3]));
-  EXPECT_NE(Blobs::clusterOf(fresh[0]), Blobs::clusterOf(fresh[2]));
-}
-
 TEST(DemoProposal, RandomIsSeededAndNeverALabelledDemo) {
   const Blobs b = blobs();
   std::vector<int> tasks(b.n(), -1);
@@ -148,7 +111,7 @@ TEST(DemoProposal, EveryStrategyProposesDistinctUnlabelledDemos) {
   std::vector<int> tasks(b.n(), -1);
   tasks[0] = 0;
   tasks[20] = 1;
-  for (const std::string s : {"clusters", "farthest", "pairs", "uncertain", "random"}) {
+  for (const std::string s : {"clusters", "farthest", "random"}) {
     const std::vector<std::size_t> got = propose(b, tasks, s, 10);
     EXPECT_EQ(got.size(), 10u) << s;
     EXPECT_EQ(std::set<std::size_t>(got.begin(), got.end()).size(), 10u) << s;

@@ -310,34 +310,6 @@ TEST(Pipeline, SelfPairsPairEveryUnlabelledDemoWithItself) {
   EXPECT_TRUE(std::isfinite(rec.steps["student_1"].back().loss("pseudo_imitation")));
 }
 
-// One selection per round: self pairs first, then the first student's nearest neighbours;
-// the last selection goes on for later rounds.
-TEST(Pipeline, EachRoundMayPairByItsOwnSelection) {
-  const auto data = fewLabels();
-  test::TempDir dir;
-  PipelineOptions opts = shortRun(dir.path(), 3, 3);
-  opts.selection = "self,knn";
-  EXPECT_EQ(opts.selectionOf(1), "self");
-  EXPECT_EQ(opts.selectionOf(2), "knn");
-  EXPECT_EQ(opts.selectionOf(3), "knn");
-  const auto result =
-      Pipeline(testing_data::tinyConfig(), opts, data.dataset, data.labels, syntheticHooks(data))
-          .run();
-  ASSERT_TRUE(result.complete);
-  ASSERT_EQ(result.relabels.size(), 3u);
-  for (const auto& [a, b] : result.relabels[0].pairs) EXPECT_EQ(a, b);
-  for (int r = 1; r < 3; ++r) {
-    // k neighbours of every unlabelled demo, none the demo itself.
-    EXPECT_EQ(result.relabels[r].num_pairs, 3 * data.labels.unlabelled.size()) << r;
-    for (const auto& [a, b] : result.relabels[r].pairs) EXPECT_NE(a, b) << r;
-  }
-  EXPECT_EQ(roundSelections("self,"), (std::vector<std::string>{"self", ""}));
-  opts.selection = "self,nearest";
-  EXPECT_THROW(opts.validate(), ConfigError);
-  opts.selection = "knn,";
-  EXPECT_THROW(opts.validate(), ConfigError);
-}
-
 // Warm start: each student's trainer starts from the encoder that relabelled its round;
 // student overrides change the students' config only.
 TEST(Pipeline, WarmStartedStudentsStartFromTheirTeacher) {

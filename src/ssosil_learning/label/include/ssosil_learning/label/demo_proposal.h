@@ -7,21 +7,16 @@
 
 namespace ssosil_learning {
 
-// Which unlabelled demos a user should label next. With a budget of a few labels per task,
-// labels that cover the demos' variety teach more than a random few.
+// Which unlabelled demos a user should label next: demos that cover the embedding's variety,
+// so that a few labels reach many tasks; "random" is the baseline they are measured against
+// (docs/active_labels.md).
 //   "clusters":  k-means of the unlabelled demos into as many clusters as demos wanted; from
 //                each, the demo nearest its centre (largest cluster first);
 //   "farthest":  k-center greedy: each time the demo farthest from every labelled or
 //                already proposed one (without labels, the first is the demo nearest the
 //                mean);
-//   "pairs":     one-shot training needs two demos of a task: first, for each task with one
-//                labelled demo, the unlabelled demo nearest it; then in turns a demo
-//                farthest from every chosen one (as "farthest") and the demo nearest it;
-//   "uncertain": the demos whose task the labelled demos' seeded k-means is least sure of
-//                (1 - d1 / d2 of the two nearest task centres); needs labelled demos;
 //   "random":    a seeded uniform choice, the baseline the others are measured against.
-constexpr const char* PROPOSAL_STRATEGY_NAMES =
-    "'clusters', 'farthest', 'pairs', 'uncertain' or 'random'";
+constexpr const char* PROPOSAL_STRATEGY_NAMES = "'clusters', 'farthest' or 'random'";
 bool isProposalStrategy(const std::string& strategy);
 
 struct ProposalRequest {
@@ -33,7 +28,7 @@ struct ProposalRequest {
 // Rows of `embeddings` ([N x dim], row-major) to label next, best first. `row_tasks[i]` is
 // row i's task when it is labelled, -1 when not; only unlabelled rows are proposed.
 // Throws ConfigError for an unknown strategy, a count of 0 or more than the unlabelled rows,
-// "uncertain" without labelled rows, or sizes that do not match.
+// or sizes that do not match.
 std::vector<std::size_t> proposeDemos(const std::vector<float>& embeddings, int dim,
                                       const std::vector<int>& row_tasks,
                                       const ProposalRequest& request);

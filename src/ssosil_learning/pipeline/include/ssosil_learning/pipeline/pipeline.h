@@ -44,11 +44,8 @@ struct PipelineOptions {
   int ivf_lists = 0;
   int ivf_probe = 16;
   std::string neighbours = "unlabelled";  // or "training" (relabeler.h)
-  // "knn", "mutual", "propagation", "kmeans" or "self" (pair_selection.h), or one per round,
-  // comma-separated, the last for every later round: "self,knn" pairs every unlabelled demo
-  // with itself in round 1, then by the nearest neighbours under the first student's encoder.
-  std::string selection = "knn";
-  double min_confidence = 0.0;  // propagation / kmeans: queries less certain get no pair
+  std::string selection = "knn";  // or "mutual", "propagation", "kmeans", "self" (pair_selection.h)
+  double min_confidence = 0.0;    // propagation / kmeans: queries less certain get no pair
   // Stopping rule: end the rounds once a student's TR@1 on the labelled validation demos
   // (the labels file's validation section) is no better than its teacher's; `rounds` is then
   // the most rounds. Needs 2 or more validation demos.
@@ -63,13 +60,7 @@ struct PipelineOptions {
   std::vector<int> report_ks = {1, 10, 50, 100, 200};  // TR@k after every phase
 
   void validate() const;  // throws ConfigError naming the field
-  // Round `round`'s (1, 2, ...) selection.
-  std::string selectionOf(int round) const;
 };
-
-// The selections of a comma-separated `selection` in round order (empty items included, for
-// the validation to name).
-std::vector<std::string> roundSelections(const std::string& selection);
 
 struct PipelineProgress {
   std::string phase;  // "teacher", "relabel_round_1", "student_1", ...
