@@ -30,6 +30,7 @@ import collections
 import os
 import subprocess
 import sys
+import time
 
 import yaml
 
@@ -104,6 +105,7 @@ def paired_tasks(truth_labels, chosen):
 
 
 def run(args):
+    t0 = time.monotonic()
     out = os.path.abspath(args.out)
     os.makedirs(out, exist_ok=True)
     truth_labels = load_yaml(args.truth)
@@ -168,7 +170,8 @@ def run(args):
         "config": args.config, "overrides": args.set, "pipeline_args": args.pipeline_arg,
         "rounds": rounds,
         "labels_used": summary.get("labels_used"), "phase": phase, "evaluation": evaluation,
-        "git_commit": git_commit(), "finished": utc_now()}, sort_keys=False))
+        "git_commit": git_commit(), "finished": utc_now(),
+        "seconds": round(time.monotonic() - t0, 1)}, sort_keys=False))
     print("wrote %s" % os.path.join(out, "result.yaml"))
 
 
@@ -192,7 +195,9 @@ def table_rows(dirs):
         by.setdefault((r.get("env", ""), ",".join(r["strategies"]), r["budget"], training),
                       []).append(r)
     rows = []
-    for (env, strategies, budget, training), runs in by.items():
+    # By env, random first (the baseline), then the strategies by name.
+    for (env, strategies, budget, training), runs in sorted(
+            by.items(), key=lambda kv: (kv[0][0], kv[0][1] != "random", kv[0][1], kv[0][3])):
         row = {"env": env, "strategies": strategies, "budget": budget, "training": training,
                "seeds": [r["seed"] for r in runs],
                "paired": [r["rounds"][-1]["tasks_with_pair"] for r in runs],

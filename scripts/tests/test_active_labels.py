@@ -74,6 +74,7 @@ class ActiveLabelsTest(unittest.TestCase):
                 self.add_run("c0", ["clusters", "farthest"], 0, 90, 60)]
         rows = active_labels.table_rows(runs)
         self.assertEqual([r["strategies"] for r in rows], ["random", "clusters,farthest"])
+        self.assertEqual(rows[0]["seeds"], [0, 1])
         self.assertEqual(rows[0]["train"], ([0.8, 0.7], 150, 200))
         self.assertEqual(rows[0]["held_out"], ([0.4, 0.5], 90, 200))
         self.assertEqual(rows[0]["paired"], [10, 11])

@@ -1,0 +1,32 @@
+dataset: /work/al/runs/clusters_uncertain_s0/pool
+fingerprint: 17b98a72ee64776d
+strategy: uncertain
+seed: 0
+grouping: the embedding of /work/al/runs/clusters_uncertain_s0/round_1/pipeline/teacher/ckpt_003000
+proposed:
+  - pinpad_task00_seed000067.bag
+  - pinpad_task19_seed001929.bag
+  - pinpad_task20_seed002013.bag
+  - pinpad_task21_seed002178.bag
+  - pinpad_task21_seed002190.bag
+  - pinpad_task04_seed000471.bag
+  - pinpad_task13_seed001396.bag
+  - pinpad_task07_seed000727.bag
+  - pinpad_task28_seed002852.bag
+  - pinpad_task16_seed001615.bag
+  - pinpad_task04_seed000414.bag
+  - pinpad_task27_seed002797.bag
+  - pinpad_task22_seed002257.bag
+  - pinpad_task07_seed000718.bag
+  - pinpad_task07_seed000796.bag
+  - pinpad_task29_seed002992.bag
+  - pinpad_task04_seed000405.bag
+  - pinpad_task03_seed000362.bag
+  - pinpad_task08_seed000874.bag
+  - pinpad_task01_seed000136.bag
+  - pinpad_task10_seed001053.bag
+  - pinpad_task26_seed002632.bag
+  - pinpad_task22_seed002255.bag
+  - pinpad_task06_seed000623.bag
+  - pinpad_task04_seed000465.bag
+  - pinpad_task00_seed000044.bag

@@ -1,0 +1,32 @@
+dataset: /work/al/runs/clusters_uncertain_s1/pool
+fingerprint: 08ae4a646d48a674
+strategy: uncertain
+seed: 1
+grouping: the embedding of /work/al/runs/clusters_uncertain_s1/round_1/pipeline/teacher/ckpt_003000
+proposed:
+  - pinpad_task29_seed002974.bag
+  - pinpad_task16_seed001627.bag
+  - pinpad_task09_seed000929.bag
+  - pinpad_task09_seed000946.bag
+  - pinpad_task22_seed002261.bag
+  - pinpad_task27_seed002752.bag
+  - pinpad_task10_seed001098.bag
+  - pinpad_task09_seed000956.bag
+  - pinpad_task21_seed002186.bag
+  - pinpad_task03_seed000324.bag
+  - pinpad_task29_seed002954.bag
+  - pinpad_task29_seed002925.bag
+  - pinpad_task23_seed002317.bag
+  - pinpad_task23_seed002306.bag
+  - pinpad_task15_seed001574.bag
+  - pinpad_task26_seed002670.bag
+  - pinpad_task28_seed002857.bag
+  - pinpad_task10_seed001027.bag
+  - pinpad_task14_seed001491.bag
+  - pinpad_task25_seed002558.bag
+  - pinpad_task06_seed000695.bag
+  - pinpad_task14_seed001460.bag
+  - pinpad_task20_seed002064.bag
+  - pinpad_task21_seed002147.bag
+  - pinpad_task15_seed001582.bag
+  - pinpad_task10_seed001042.bag

@@ -1,0 +1,32 @@
+dataset: /work/al/runs/pairs_pairs_s0/pool
+fingerprint: 17b98a72ee64776d
+strategy: pairs
+seed: 0
+grouping: "their last frames (no --teacher: a rough guide)"
+proposed:
+  - pinpad_task00_seed000000.bag
+  - pinpad_task01_seed000137.bag
+  - pinpad_task02_seed000236.bag
+  - pinpad_task03_seed000348.bag
+  - pinpad_task23_seed002320.bag
+  - pinpad_task23_seed002363.bag
+  - pinpad_task23_seed002371.bag
+  - pinpad_task23_seed002302.bag
+  - pinpad_task08_seed000890.bag
+  - pinpad_task13_seed001382.bag
+  - pinpad_task29_seed002996.bag
+  - pinpad_task04_seed000416.bag
+  - pinpad_task26_seed002699.bag
+  - pinpad_task16_seed001622.bag
+  - pinpad_task25_seed002522.bag
+  - pinpad_task25_seed002582.bag
+  - pinpad_task21_seed002131.bag
+  - pinpad_task21_seed002139.bag
+  - pinpad_task19_seed001982.bag
+  - pinpad_task15_seed001536.bag
+  - pinpad_task15_seed001508.bag
+  - pinpad_task15_seed001573.bag
+  - pinpad_task14_seed001488.bag
+  - pinpad_task21_seed002155.bag
+  - pinpad_task27_seed002724.bag
+  - pinpad_task27_seed002775.bag

@@ -1,0 +1,32 @@
+dataset: /work/al/runs/pairs_pairs_s0/pool
+fingerprint: 17b98a72ee64776d
+strategy: pairs
+seed: 0
+grouping: the embedding of /work/al/runs/pairs_pairs_s0/round_1/pipeline/teacher/ckpt_003000
+proposed:
+  - pinpad_task07_seed000704.bag
+  - pinpad_task01_seed000143.bag
+  - pinpad_task14_seed001478.bag
+  - pinpad_task01_seed000101.bag
+  - pinpad_task28_seed002841.bag
+  - pinpad_task26_seed002693.bag
+  - pinpad_task23_seed002335.bag
+  - pinpad_task03_seed000308.bag
+  - pinpad_task16_seed001699.bag
+  - pinpad_task14_seed001424.bag
+  - pinpad_task26_seed002604.bag
+  - pinpad_task29_seed002961.bag
+  - pinpad_task29_seed002919.bag
+  - pinpad_task13_seed001398.bag
+  - pinpad_task04_seed000432.bag
+  - pinpad_task28_seed002813.bag
+  - pinpad_task22_seed002212.bag
+  - pinpad_task10_seed001009.bag
+  - pinpad_task02_seed000221.bag
+  - pinpad_task26_seed002606.bag
+  - pinpad_task17_seed001724.bag
+  - pinpad_task02_seed000254.bag
+  - pinpad_task09_seed000968.bag
+  - pinpad_task15_seed001575.bag
+  - pinpad_task20_seed002027.bag
+  - pinpad_task12_seed001282.bag

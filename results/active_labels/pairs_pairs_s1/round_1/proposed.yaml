@@ -1,0 +1,32 @@
+dataset: /work/al/runs/pairs_pairs_s1/pool
+fingerprint: 08ae4a646d48a674
+strategy: pairs
+seed: 1
+grouping: "their last frames (no --teacher: a rough guide)"
+proposed:
+  - pinpad_task00_seed000000.bag
+  - pinpad_task21_seed002116.bag
+  - pinpad_task27_seed002744.bag
+  - pinpad_task26_seed002662.bag
+  - pinpad_task08_seed000844.bag
+  - pinpad_task08_seed000899.bag
+  - pinpad_task08_seed000868.bag
+  - pinpad_task26_seed002694.bag
+  - pinpad_task02_seed000243.bag
+  - pinpad_task28_seed002832.bag
+  - pinpad_task13_seed001352.bag
+  - pinpad_task08_seed000841.bag
+  - pinpad_task17_seed001705.bag
+  - pinpad_task01_seed000188.bag
+  - pinpad_task21_seed002134.bag
+  - pinpad_task10_seed001030.bag
+  - pinpad_task03_seed000390.bag
+  - pinpad_task13_seed001330.bag
+  - pinpad_task08_seed000872.bag
+  - pinpad_task13_seed001301.bag
+  - pinpad_task22_seed002233.bag
+  - pinpad_task13_seed001389.bag
+  - pinpad_task00_seed000061.bag
+  - pinpad_task00_seed000067.bag
+  - pinpad_task22_seed002212.bag
+  - pinpad_task04_seed000408.bag

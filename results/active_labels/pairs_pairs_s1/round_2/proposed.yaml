@@ -1,0 +1,32 @@
+dataset: /work/al/runs/pairs_pairs_s1/pool
+fingerprint: 08ae4a646d48a674
+strategy: pairs
+seed: 1
+grouping: the embedding of /work/al/runs/pairs_pairs_s1/round_1/pipeline/teacher/ckpt_003000
+proposed:
+  - pinpad_task13_seed001381.bag
+  - pinpad_task04_seed000422.bag
+  - pinpad_task27_seed002767.bag
+  - pinpad_task29_seed002903.bag
+  - pinpad_task22_seed002226.bag
+  - pinpad_task10_seed001074.bag
+  - pinpad_task29_seed002920.bag
+  - pinpad_task23_seed002342.bag
+  - pinpad_task06_seed000612.bag
+  - pinpad_task08_seed000870.bag
+  - pinpad_task06_seed000659.bag
+  - pinpad_task00_seed000011.bag
+  - pinpad_task23_seed002303.bag
+  - pinpad_task20_seed002098.bag
+  - pinpad_task04_seed000494.bag
+  - pinpad_task00_seed000076.bag
+  - pinpad_task16_seed001613.bag
+  - pinpad_task13_seed001353.bag
+  - pinpad_task23_seed002358.bag
+  - pinpad_task12_seed001227.bag
+  - pinpad_task26_seed002637.bag
+  - pinpad_task26_seed002641.bag
+  - pinpad_task19_seed001996.bag
+  - pinpad_task26_seed002670.bag
+  - pinpad_task03_seed000339.bag
+  - pinpad_task03_seed000395.bag

@@ -1,0 +1,32 @@
+dataset: /work/al/runs/pairs_pairs_s2/pool
+fingerprint: 61288a65b45e9bd5
+strategy: pairs
+seed: 2
+grouping: "their last frames (no --teacher: a rough guide)"
+proposed:
+  - pinpad_task00_seed000000.bag
+  - pinpad_task01_seed000137.bag
+  - pinpad_task17_seed001758.bag
+  - pinpad_task27_seed002787.bag
+  - pinpad_task16_seed001672.bag
+  - pinpad_task16_seed001623.bag
+  - pinpad_task17_seed001783.bag
+  - pinpad_task17_seed001732.bag
+  - pinpad_task27_seed002741.bag
+  - pinpad_task27_seed002792.bag
+  - pinpad_task13_seed001382.bag
+  - pinpad_task08_seed000823.bag
+  - pinpad_task01_seed000193.bag
+  - pinpad_task22_seed002264.bag
+  - pinpad_task29_seed002956.bag
+  - pinpad_task13_seed001360.bag
+  - pinpad_task26_seed002619.bag
+  - pinpad_task26_seed002628.bag
+  - pinpad_task25_seed002507.bag
+  - pinpad_task28_seed002873.bag
+  - pinpad_task06_seed000690.bag
+  - pinpad_task01_seed000186.bag
+  - pinpad_task07_seed000731.bag
+  - pinpad_task23_seed002334.bag
+  - pinpad_task20_seed002094.bag
+  - pinpad_task20_seed002045.bag

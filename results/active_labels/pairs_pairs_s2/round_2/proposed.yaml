@@ -1,0 +1,32 @@
+dataset: /work/al/runs/pairs_pairs_s2/pool
+fingerprint: 61288a65b45e9bd5
+strategy: pairs
+seed: 2
+grouping: the embedding of /work/al/runs/pairs_pairs_s2/round_1/pipeline/teacher/ckpt_003000
+proposed:
+  - pinpad_task08_seed000810.bag
+  - pinpad_task17_seed001743.bag
+  - pinpad_task08_seed000855.bag
+  - pinpad_task14_seed001449.bag
+  - pinpad_task23_seed002384.bag
+  - pinpad_task21_seed002117.bag
+  - pinpad_task25_seed002566.bag
+  - pinpad_task25_seed002531.bag
+  - pinpad_task16_seed001637.bag
+  - pinpad_task06_seed000669.bag
+  - pinpad_task23_seed002310.bag
+  - pinpad_task20_seed002086.bag
+  - pinpad_task08_seed000879.bag
+  - pinpad_task21_seed002180.bag
+  - pinpad_task03_seed000346.bag
+  - pinpad_task03_seed000394.bag
+  - pinpad_task08_seed000818.bag
+  - pinpad_task17_seed001728.bag
+  - pinpad_task02_seed000254.bag
+  - pinpad_task01_seed000159.bag
+  - pinpad_task25_seed002526.bag
+  - pinpad_task15_seed001503.bag
+  - pinpad_task29_seed002989.bag
+  - pinpad_task08_seed000805.bag
+  - pinpad_task12_seed001279.bag
+  - pinpad_task10_seed001030.bag

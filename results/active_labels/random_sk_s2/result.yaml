@@ -1,0 +1,48 @@
+env: pinpad
+strategies:
+- random
+budget: 52
+seed: 2
+dataset: /work/dm/pp/demos
+truth: /work/al/truth_s2.yaml
+config: src/ssosil_learning/config/pinpad.yaml
+overrides: []
+pipeline_args:
+- --rounds
+- '2'
+- --k
+- '10'
+- --selection
+- self,knn
+rounds:
+- round: 1
+  strategy: random
+  embedding: last frames
+  proposed: 52
+  labelled: 52
+  tasks: 25
+  tasks_with_pair: 14
+labels_used:
+  labelled: 52
+  validation: 0
+  validation_read_by: none
+  total: 52
+  training_demos: 2600
+  fraction: 0.02
+  unpaired_tasks:
+  - 1
+  - 6
+  - 7
+  - 12
+  - 14
+  - 17
+  - 20
+  - 21
+  - 22
+  - 23
+  - 25
+  - 28
+phase: student_2
+evaluation: eval_student_2
+git_commit: bd8dbd7123a5-dirty
+finished: '2026-12-24T22:39:10Z'
