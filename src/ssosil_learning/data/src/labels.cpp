@@ -400,10 +400,14 @@ void LabelSet::validate(const DemoDataset& dataset, int num_tasks) const {
     claim(d.file, "held_out");
     checkTask(d, "held_out");
   }
-  bool paired = false;
-  for (int t = 0; t < num_tasks; ++t)
-    paired = paired || (!contains(held_out_tasks, t) && labelled_per_task[t] >= 2);
-  if (!paired)
+  // A file that holds every task out (for evaluation only) has no training task to pair.
+  bool paired = false, training = false;
+  for (int t = 0; t < num_tasks; ++t) {
+    const bool held = contains(held_out_tasks, t);
+    training = training || !held;
+    paired = paired || (!held && labelled_per_task[t] >= 2);
+  }
+  if (training && !paired)
     throw DataError(
         "labels: no training task has 2 labelled demos, so there is no labelled "
         "pair to train on (" +

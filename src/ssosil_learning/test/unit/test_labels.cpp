@@ -182,6 +182,11 @@ TEST(LabelSet, TasksWithoutALabelledPairAreAllowedAndNamed) {
   ls.labelled.push_back({"d01_001.bag", 1});
   ls.unlabelled = {"d02_000.bag"};
   EXPECT_EQ(ls.unpairedTasks(4), (std::vector<int>{2}));
+  // Every task held out (a file for evaluation only): nothing to pair, nothing refused.
+  LabelSet eval_only;
+  eval_only.held_out_tasks = {0, 1, 2, 3};
+  eval_only.held_out = {{"d00_000.bag", 0}, {"d03_000.bag", 3}};
+  EXPECT_NO_THROW(eval_only.validate(ds, 4));
 }
 
 TEST(LabelSet, ValidateErrorsNameFileOrTask) {
