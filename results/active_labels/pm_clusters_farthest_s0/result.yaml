@@ -1,0 +1,50 @@
+env: pointmass
+strategies:
+- clusters
+- farthest
+budget: 144
+seed: 0
+dataset: /work/dm/pm/demos
+truth: /work/al/pm_truth_s0.yaml
+config: src/ssosil_learning/config/pointmass.yaml
+overrides:
+- loss.self_supervised_weight=0.5
+- loss.augment_labelled=true
+- optim.weight_decay=1e-4
+pipeline_args:
+- --rounds
+- '1'
+- --k
+- '10'
+- --student-set
+- loss.self_supervised_weight=0.05
+- --student-set
+- loss.augment_labelled=false
+- --warm-start
+rounds:
+- round: 1
+  strategy: clusters
+  embedding: last frames
+  proposed: 72
+  labelled: 72
+  tasks: 7
+  tasks_with_pair: 6
+- round: 2
+  strategy: farthest
+  embedding: /work/al/runs/pm_clusters_farthest_s0/round_1/pipeline/teacher
+  proposed: 72
+  labelled: 144
+  tasks: 9
+  tasks_with_pair: 9
+labels_used:
+  labelled: 144
+  validation: 0
+  validation_read_by: none
+  total: 144
+  training_demos: 7200
+  fraction: 0.02
+  unpaired_tasks: []
+phase: student_1
+evaluation: eval_student_1
+git_commit: cbe1ac77ac8f
+finished: '2026-12-24T23:00:33Z'
