@@ -36,8 +36,8 @@ import yaml
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from repro.commands import LEARNING_BIN, roslaunch_alone  # noqa: E402
-from repro.files import git_commit, load_yaml, utc_now, write_atomically  # noqa: E402
-from repro.numbers import rate_text  # noqa: E402
+from repro.files import git_commit, load_json, load_yaml, utc_now, write_atomically  # noqa: E402
+from repro.numbers import pooled_counts, rate_text  # noqa: E402
 
 
 class Refused(Exception):
@@ -70,18 +70,26 @@ def pool_dir(out, dataset, labelled):
     return pool
 
 
+def split_pool(truth_labels, chosen):
+    """(labelled, unlabelled) of the pool: the chosen demos with their true tasks, the rest's
+    files."""
+    chosen = set(chosen)
+    pool = truth_labels["labelled"]
+    return ([d for d in pool if d["file"] in chosen],
+            [d["file"] for d in pool if d["file"] not in chosen])
+
+
 def labels_file(truth_labels, chosen, path):
     """The labels a run trains on: the chosen demos with their true tasks, every other pool
     demo unlabelled; the truth's validation and held-out demos for the evaluation."""
-    chosen = set(chosen)
     out = {k: truth_labels[k] for k in ("env", "dataset_fingerprint", "seed", "held_out_tasks")
            if k in truth_labels}
     if truth_labels.get("tasks"):
         out["tasks"] = truth_labels["tasks"]
-    pool = truth_labels["labelled"]
-    out["labelled_fraction"] = len(chosen) / float(len(pool) + len(truth_labels["validation"]))
-    out["labelled"] = [d for d in pool if d["file"] in chosen]
-    out["unlabelled"] = [d["file"] for d in pool if d["file"] not in chosen]
+    labelled, unlabelled = split_pool(truth_labels, chosen)
+    out["labelled_fraction"] = len(labelled) / float(len(truth_labels["labelled"]) +
+                                                     len(truth_labels["validation"]))
+    out["labelled"], out["unlabelled"] = labelled, unlabelled
     out["validation"] = truth_labels["validation"]
     out["held_out"] = truth_labels.get("held_out") or []
     write_atomically(path, yaml.safe_dump(out, sort_keys=False))
@@ -90,17 +98,16 @@ def labels_file(truth_labels, chosen, path):
 def human_labels(truth_labels, chosen, path):
     """What the person has said so far: the chosen demos only (no validation section), the
     file label_demos reads to steer the next proposal."""
-    chosen = set(chosen)
-    out = {"labelled": [d for d in truth_labels["labelled"] if d["file"] in chosen],
-           "unlabelled": [d["file"] for d in truth_labels["labelled"] if d["file"] not in chosen]}
+    labelled, unlabelled = split_pool(truth_labels, chosen)
+    out = {"labelled": labelled, "unlabelled": unlabelled}
     if truth_labels.get("tasks"):
         out["tasks"] = truth_labels["tasks"]
     write_atomically(path, yaml.safe_dump(out, sort_keys=False))
 
 
 def paired_tasks(truth_labels, chosen):
-    per_task = collections.Counter(d["task"] for d in truth_labels["labelled"]
-                                   if d["file"] in set(chosen))
+    """(tasks the chosen demos reach, tasks with two or more of them)."""
+    per_task = collections.Counter(d["task"] for d in split_pool(truth_labels, chosen)[0])
     return len(per_task), sum(1 for n in per_task.values() if n >= 2)
 
 
@@ -175,15 +182,6 @@ def run(args):
     print("wrote %s" % os.path.join(out, "result.yaml"))
 
 
-def read_counts(evaluation, group):
-    res = load_yaml(os.path.join(evaluation, "results.json")) or {}
-    k = n = 0
-    for s in res.get("per_seed", []):
-        g = s.get(group) or {}
-        k, n = k + int(g.get("successes", 0)), n + int(g.get("trials", 0))
-    return k, n
-
-
 def table_rows(dirs):
     by = collections.OrderedDict()
     for d in dirs:
@@ -191,7 +189,10 @@ def table_rows(dirs):
         if not r:
             continue
         r["_dir"] = d  # an evaluation's path may be relative to its run
-        training = " ".join(a for a in r.get("pipeline_args") or [] if a != "--k" and a != "10")
+        args = list(r.get("pipeline_args") or [])
+        if "--k" in args:  # every run's k is the pipeline's default: not worth a column
+            del args[args.index("--k"):args.index("--k") + 2]
+        training = " ".join(args)
         by.setdefault((r.get("env", ""), ",".join(r["strategies"]), r["budget"], training),
                       []).append(r)
     rows = []
@@ -203,7 +204,9 @@ def table_rows(dirs):
                "paired": [r["rounds"][-1]["tasks_with_pair"] for r in runs],
                "fraction": [r["labels_used"]["fraction"] for r in runs]}
         for group in ("train", "held_out"):
-            counts = [read_counts(os.path.join(r["_dir"], r["evaluation"]), group) for r in runs]
+            counts = [pooled_counts([load_json(os.path.join(r["_dir"], r["evaluation"],
+                                                            "results.json"))], group)
+                      for r in runs]
             row[group] = ([k / float(n) for k, n in counts if n],
                           sum(k for k, _ in counts), sum(n for _, n in counts))
         rows.append(row)
