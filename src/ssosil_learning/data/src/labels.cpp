@@ -385,11 +385,9 @@ void LabelSet::validate(const DemoDataset& dataset, int num_tasks) const {
       throw DataError(d.file + ": in '" + section + "' with held-out " + taskText(d.task_id));
   };
 
-  std::vector<int> labelled_per_task(num_tasks, 0);
   for (const LabelledDemo& d : labelled) {
     claim(d.file, "labelled");
     checkTask(d, "labelled");
-    ++labelled_per_task[d.task_id];
   }
   for (const std::string& f : unlabelled) claim(f, "unlabelled");
   for (const LabelledDemo& d : validation) {
@@ -401,13 +399,9 @@ void LabelSet::validate(const DemoDataset& dataset, int num_tasks) const {
     checkTask(d, "held_out");
   }
   // A file that holds every task out (for evaluation only) has no training task to pair.
-  bool paired = false, training = false;
-  for (int t = 0; t < num_tasks; ++t) {
-    const bool held = contains(held_out_tasks, t);
-    training = training || !held;
-    paired = paired || (!held && labelled_per_task[t] >= 2);
-  }
-  if (training && !paired)
+  std::size_t training = 0;
+  for (int t = 0; t < num_tasks; ++t) training += !contains(held_out_tasks, t);
+  if (training > 0 && unpairedTasks(num_tasks).size() == training)
     throw DataError(
         "labels: no training task has 2 labelled demos, so there is no labelled "
         "pair to train on (" +
