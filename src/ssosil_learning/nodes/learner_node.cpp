@@ -16,6 +16,7 @@
 #include "ssosil_learning/data/demo_dataset.h"
 #include "ssosil_learning/data/ground_truth.h"
 #include "ssosil_learning/data/labels.h"
+#include "ssosil_learning/model/checkpoint_files.h"
 #include "ssosil_learning/pipeline/pipeline.h"
 #include "ssosil_learning/relabel/relabeler.h"
 #include "ssosil_learning/relabel/retrieval_report.h"
@@ -253,7 +254,7 @@ class LearnerNode {
   // The round after the latest trained encoder: 1 + the number of finished students.
   int nextRound() const {
     int r = 1;
-    while (fs::exists(fs::path(teacherRunDir(options_.run_dir, r + 1)) / "latest")) ++r;
+    while (hasCheckpoint(teacherRunDir(options_.run_dir, r + 1))) ++r;
     return r;
   }
 

@@ -1,15 +1,7 @@
 #include "ssosil_learning/model/checkpoint.h"
 
-#include <yaml-cpp/yaml.h>
-
-#include <algorithm>
-#include <cstdio>
-#include <ctime>
 #include <filesystem>
-#include <fstream>
-#include <iomanip>
 #include <sstream>
-#include <vector>
 
 #include "ssosil_learning/util/errors.h"
 #include "ssosil_learning/util/run_files.h"
@@ -20,120 +12,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr const char* PREFIX = "ckpt_";
-
-bool isComplete(const fs::path& dir) {
-  std::error_code ec;
-  return fs::is_directory(dir, ec) && fs::exists(dir / "meta.yaml", ec) &&
-         fs::exists(dir / "model.pt", ec);
-}
-
-// Step of a "ckpt_000500" name, or -1 (".tmp" directories and other names).
-std::int64_t stepOfName(const std::string& name) {
-  if (name.rfind(PREFIX, 0) != 0) return -1;
-  const std::string digits = name.substr(std::string(PREFIX).size());
-  if (digits.empty() || !std::all_of(digits.begin(), digits.end(), ::isdigit)) return -1;
-  return std::stoll(digits);
-}
-
-std::vector<std::pair<std::int64_t, fs::path>> completeCheckpoints(const fs::path& run_dir) {
-  std::vector<std::pair<std::int64_t, fs::path>> out;
-  std::error_code ec;
-  if (!fs::is_directory(run_dir, ec)) return out;
-  for (const auto& entry : fs::directory_iterator(run_dir, ec)) {
-    const std::int64_t step = stepOfName(entry.path().filename().string());
-    if (step >= 0 && isComplete(entry.path())) out.emplace_back(step, entry.path());
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
-// Target of run_dir/latest: a symlink, or a file holding the directory name (file systems
-// without symlinks).
-fs::path latestTarget(const fs::path& run_dir) {
-  const fs::path latest = run_dir / "latest";
-  std::error_code ec;
-  if (fs::is_symlink(latest, ec)) {
-    const fs::path target = fs::read_symlink(latest, ec);
-    if (ec) return {};
-    return target.is_absolute() ? target : run_dir / target;
-  }
-  if (fs::is_regular_file(latest, ec)) {
-    std::ifstream in(latest);
-    std::string name;
-    std::getline(in, name);
-    if (!name.empty()) return run_dir / name;
-  }
-  return {};
-}
-
 void checkWrite(bool ok, const std::string& what) {
   if (!ok) throw CheckpointError("cannot write " + what);
 }
 
 }  // namespace
-
-std::string checkpointName(std::int64_t step) {
-  std::ostringstream os;
-  os << PREFIX << std::setw(6) << std::setfill('0') << step;
-  return os.str();
-}
-
-void writeCheckpointMeta(const CheckpointMeta& meta, const std::string& path) {
-  YAML::Emitter out;
-  out << YAML::BeginMap;
-  out << YAML::Key << "step" << YAML::Value << meta.step;
-  out << YAML::Key << "seed" << YAML::Value << meta.seed;
-  out << YAML::Key << "dataset_fingerprint" << YAML::Value << meta.dataset_fingerprint;
-  out << YAML::Key << "labels_file" << YAML::Value << meta.labels_file;
-  out << YAML::Key << "git_commit" << YAML::Value << meta.git_commit;
-  out << YAML::Key << "compute_seconds" << YAML::Value << meta.compute_seconds;
-  out << YAML::Key << "created" << YAML::Value << (meta.created.empty() ? utcNow() : meta.created);
-  out << YAML::Key << "torch_version" << YAML::Value << TORCH_VERSION;
-  out << YAML::Key << "io" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "image_size" << YAML::Value << meta.io.image_size;
-  out << YAML::Key << "action_dim" << YAML::Value << meta.io.action_dim;
-  out << YAML::Key << "discrete" << YAML::Value << meta.io.discrete;
-  out << YAML::Key << "num_classes" << YAML::Value << meta.io.num_classes;
-  out << YAML::Key << "num_tasks" << YAML::Value << meta.io.num_tasks;
-  out << YAML::EndMap;
-  out << YAML::Key << "config" << YAML::Value << YAML::Load(experimentConfigToYaml(meta.config));
-  out << YAML::EndMap;
-  try {
-    writeFileChecked(path, std::string(out.c_str()) + "\n");
-  } catch (const LearningError& e) {
-    throw CheckpointError(e.what());
-  }
-}
-
-CheckpointMeta readCheckpointMeta(const std::string& checkpoint_dir) {
-  const std::string path = (fs::path(checkpoint_dir) / "meta.yaml").string();
-  CheckpointMeta meta;
-  try {
-    const YAML::Node n = YAML::LoadFile(path);
-    meta.step = n["step"].as<std::int64_t>();
-    meta.seed = n["seed"].as<unsigned>(0);
-    meta.dataset_fingerprint = n["dataset_fingerprint"].as<std::string>("");
-    meta.labels_file = n["labels_file"].as<std::string>("");
-    meta.git_commit = n["git_commit"].as<std::string>("unknown");
-    meta.compute_seconds = n["compute_seconds"].as<double>(0.0);
-    meta.created = n["created"].as<std::string>("");
-    const YAML::Node io = n["io"];
-    meta.io.image_size = io["image_size"].as<int>();
-    meta.io.action_dim = io["action_dim"].as<int>();
-    meta.io.discrete = io["discrete"].as<bool>();
-    meta.io.num_classes = io["num_classes"].as<int>();
-    meta.io.num_tasks = io["num_tasks"].as<int>(0);
-    std::ostringstream config;
-    config << n["config"];
-    meta.config = experimentConfigFromYaml(config.str());
-  } catch (const YAML::Exception& e) {
-    throw CheckpointError("checkpoint meta " + path + ": " + e.what());
-  } catch (const ConfigError& e) {
-    throw CheckpointError("checkpoint meta " + path + ": " + e.what());
-  }
-  return meta;
-}
 
 std::string writeCheckpoint(const std::string& run_dir, const CheckpointMeta& meta,
                             OneShotModel& model, torch::optim::Optimizer* optimizer) {
@@ -149,13 +32,13 @@ std::string writeCheckpoint(const std::string& run_dir, const CheckpointMeta& me
   try {
     std::ostringstream model_bytes;
     torch::save(model, model_bytes);
-    writeFileChecked((tmp_dir / "model.pt").string(), model_bytes.str());
+    writeFileChecked((tmp_dir / CHECKPOINT_MODEL_FILE).string(), model_bytes.str());
     if (optimizer) {
       std::ostringstream optim_bytes;
       torch::save(*optimizer, optim_bytes);
-      writeFileChecked((tmp_dir / "optim.pt").string(), optim_bytes.str());
+      writeFileChecked((tmp_dir / CHECKPOINT_OPTIMIZER_FILE).string(), optim_bytes.str());
     }
-    writeCheckpointMeta(meta, (tmp_dir / "meta.yaml").string());
+    writeCheckpointMeta(meta, (tmp_dir / CHECKPOINT_META_FILE).string());
   } catch (const c10::Error& e) {
     fs::remove_all(tmp_dir, ec);
     throw CheckpointError("cannot write checkpoint " + tmp_dir.string() + ": " +
@@ -179,7 +62,7 @@ std::string writeCheckpoint(const std::string& run_dir, const CheckpointMeta& me
     throw CheckpointError("cannot rename " + tmp_dir.string() + ": " + why);
   }
 
-  const fs::path latest_tmp = run / "latest.tmp";
+  const fs::path latest_tmp = run / (std::string(LATEST_CHECKPOINT_LINK) + ".tmp");
   fs::remove(latest_tmp, ec);
   fs::create_directory_symlink(final_dir.filename(), latest_tmp, ec);
   if (ec) {  // no symlinks here: a pointer file, replaced by rename as well
@@ -190,27 +73,15 @@ std::string writeCheckpoint(const std::string& run_dir, const CheckpointMeta& me
       throw CheckpointError(std::string(e.what()) + " (" + final_dir.string() + " is complete)");
     }
   }
-  fs::rename(latest_tmp, run / "latest", ec);
-  if (ec) throw CheckpointError("cannot update " + (run / "latest").string() + ": " + ec.message());
+  fs::rename(latest_tmp, run / LATEST_CHECKPOINT_LINK, ec);
+  if (ec)
+    throw CheckpointError("cannot update " + (run / LATEST_CHECKPOINT_LINK).string() + ": " +
+                          ec.message());
   return final_dir.string();
 }
 
-std::string latestCheckpoint(const std::string& run_dir) {
-  const fs::path target = latestTarget(run_dir);
-  if (!target.empty() && isComplete(target)) return target.string();
-  const auto all = completeCheckpoints(run_dir);
-  return all.empty() ? std::string() : all.back().second.string();
-}
-
-std::string resolveCheckpoint(const std::string& path) {
-  if (isComplete(path)) return path;
-  const std::string latest = latestCheckpoint(path);
-  if (latest.empty()) throw CheckpointError("no complete checkpoint at " + path);
-  return latest;
-}
-
 void loadModelState(const std::string& checkpoint_dir, OneShotModel& model) {
-  const std::string path = (fs::path(checkpoint_dir) / "model.pt").string();
+  const std::string path = (fs::path(checkpoint_dir) / CHECKPOINT_MODEL_FILE).string();
   try {
     torch::load(model, path);
   } catch (const c10::Error& e) {
@@ -219,7 +90,7 @@ void loadModelState(const std::string& checkpoint_dir, OneShotModel& model) {
 }
 
 void loadOptimizerState(const std::string& checkpoint_dir, torch::optim::Optimizer& optimizer) {
-  const std::string path = (fs::path(checkpoint_dir) / "optim.pt").string();
+  const std::string path = (fs::path(checkpoint_dir) / CHECKPOINT_OPTIMIZER_FILE).string();
   if (!fs::exists(path)) throw CheckpointError("no optimizer state " + path);
   try {
     torch::load(optimizer, path);
@@ -239,17 +110,6 @@ torch::Device parseDevice(const std::string& device) {
     }
   }
   throw ConfigError("config key 'device': unknown device '" + device + "'");
-}
-
-void pruneCheckpoints(const std::string& run_dir, int keep) {
-  if (keep <= 0) return;
-  const auto all = completeCheckpoints(run_dir);
-  const fs::path latest = latestTarget(run_dir);
-  std::error_code ec;
-  for (std::size_t i = 0; i + keep < all.size(); ++i) {
-    if (fs::equivalent(all[i].second, latest, ec)) continue;
-    fs::remove_all(all[i].second, ec);
-  }
 }
 
 }  // namespace ssosil_learning

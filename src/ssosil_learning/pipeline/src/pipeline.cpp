@@ -10,6 +10,7 @@
 #include "ssosil_learning/data/demo_dataset.h"
 #include "ssosil_learning/data/ground_truth.h"
 #include "ssosil_learning/data/labels.h"
+#include "ssosil_learning/model/checkpoint_files.h"
 #include "ssosil_learning/relabel/embedder.h"
 #include "ssosil_learning/relabel/retrieval_report.h"
 #include "ssosil_learning/util/errors.h"
@@ -402,7 +403,7 @@ struct Pipeline::Impl {
       p.checkpoint = n["checkpoint"].as<std::string>();
       p.compute_seconds = n["compute_seconds"].as<double>(0.0);
       p.tr_scores = readScores(n["tr_scores"]);
-      if (p.step != steps || !fs::exists(fs::path(p.checkpoint) / "model.pt")) return std::nullopt;
+      if (p.step != steps || !isCheckpointDir(p.checkpoint)) return std::nullopt;
       p.complete = true;
       p.skipped = true;
       // Not recorded (phase files from before the stopping rule): measured here, once.
@@ -488,8 +489,7 @@ struct Pipeline::Impl {
       writeEmbeddingsCsv((fs::path(cfg.run_dir) / "embeddings.csv").string(), *dataset, s.episodes,
                          s.embeddings, s.dim, &labels, tasks);
     }
-    YAML::Node meta = YAML::LoadFile((fs::path(result.checkpoint) / "meta.yaml").string());
-    result.compute_seconds = meta["compute_seconds"].as<double>(0.0);
+    result.compute_seconds = readCheckpointMeta(result.checkpoint).compute_seconds;
     result.complete = true;
     result.validation_tr = validationTr(result);
 
@@ -501,7 +501,7 @@ struct Pipeline::Impl {
     y << YAML::Key << "step" << YAML::Value << result.step;
     y << YAML::Key << "checkpoint" << YAML::Value << result.checkpoint;
     y << YAML::Key << "config" << YAML::Value
-      << absolute((fs::path(cfg.run_dir) / "config.yaml").string());
+      << absolute((fs::path(cfg.run_dir) / RUN_CONFIG_FILE).string());
     y << YAML::Key << "seed" << YAML::Value << cfg.seed;
     y << YAML::Key << "dataset_dir" << YAML::Value << absolute(dataset->dir());
     y << YAML::Key << "dataset_fingerprint" << YAML::Value << dataset->fingerprint();

@@ -114,21 +114,7 @@ struct PolicyRunner::Impl {
 
   void load() {
     std::error_code ec;
-    if (!fs::exists(config.checkpoint, ec))
-      throw CheckpointError("checkpoint " + config.checkpoint + " does not exist");
-    const fs::path given(config.checkpoint);
-    if (fs::is_directory(given, ec) && !fs::exists(given / "meta.yaml", ec) &&
-        !fs::exists(given / "latest", ec) && fs::exists(given / "model.pt", ec))
-      throw CheckpointError("checkpoint " + config.checkpoint + " has no meta.yaml");
-    if (fs::is_directory(given, ec) && fs::exists(given / "meta.yaml", ec) &&
-        !fs::exists(given / "model.pt", ec))
-      throw CheckpointError("checkpoint " + config.checkpoint + " has no model.pt");
-    try {
-      dir = resolveCheckpoint(config.checkpoint);
-    } catch (const CheckpointError&) {
-      throw CheckpointError("no complete checkpoint (meta.yaml + model.pt) at " +
-                            config.checkpoint + " (nor in its 'latest')");
-    }
+    dir = resolveCheckpoint(config.checkpoint);
     meta = readCheckpointMeta(dir);
     if (!config.env.empty() && meta.config.env != config.env)
       throw CheckpointError("checkpoint " + dir + " was trained for env '" + meta.config.env +
@@ -136,7 +122,7 @@ struct PolicyRunner::Impl {
     model_config = meta.config.model;
     // The run's config.yaml, when the checkpoint sits in a run dir: its architecture must
     // be the checkpoint's (a run dir reused with another model would mean another model).
-    const fs::path run_config = fs::path(dir).parent_path() / "config.yaml";
+    const fs::path run_config = fs::path(dir).parent_path() / RUN_CONFIG_FILE;
     if (fs::exists(run_config, ec)) {
       ExperimentConfig run;
       try {

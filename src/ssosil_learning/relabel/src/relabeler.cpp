@@ -15,6 +15,7 @@
 #include "ssosil_learning/data/ground_truth.h"
 #include "ssosil_learning/data/labels.h"
 #include "ssosil_learning/distributed/worker_group.h"
+#include "ssosil_learning/model/checkpoint_files.h"
 #include "ssosil_learning/relabel/embedder.h"
 #include "ssosil_learning/relabel/encoder_view.h"
 #include "ssosil_learning/relabel/knn.h"
@@ -113,15 +114,6 @@ std::shared_ptr<const KnnSharing> knnSharing(const std::shared_ptr<WorkerGroup>&
     distances.assign(d.data_ptr<float>(), d.data_ptr<float>() + d.numel());
   };
   return s;
-}
-
-std::string teacherFingerprint(const std::string& checkpoint_dir) {
-  const std::string path = (fs::path(checkpoint_dir) / "meta.yaml").string();
-  try {
-    return YAML::LoadFile(path)["dataset_fingerprint"].as<std::string>("");
-  } catch (const YAML::Exception& e) {
-    throw ConfigError("teacher checkpoint meta " + path + ": " + e.what());
-  }
 }
 
 void writePairs(const std::string& path, const DemoDataset& dataset, const PseudoPairs& pp,
@@ -501,7 +493,7 @@ std::unique_ptr<Embedder> roundTeacher(const RelabelRequest& request, const Demo
     throw ConfigError(round_name + ": no usable teacher checkpoint in " + teacher_dir + ": " +
                       e.what() + why_teacher);
   }
-  const std::string fingerprint = teacherFingerprint(embedder->checkpointDir());
+  const std::string fingerprint = readCheckpointMeta(embedder->checkpointDir()).dataset_fingerprint;
   if (!fingerprint.empty() && fingerprint != dataset.fingerprint())
     throw DataError(round_name + ": the dataset changed since the teacher was trained: " +
                     embedder->checkpointDir() + " was trained on dataset " + fingerprint + ", " +

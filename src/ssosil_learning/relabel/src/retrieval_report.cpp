@@ -14,6 +14,7 @@
 
 #include "ssosil_learning/data/demo_dataset.h"
 #include "ssosil_learning/data/labels.h"
+#include "ssosil_learning/model/checkpoint_files.h"
 #include "ssosil_learning/relabel/embedder.h"
 #include "ssosil_learning/relabel/encoder_view.h"
 #include "ssosil_learning/relabel/knn.h"
@@ -68,19 +69,6 @@ std::string slug(const std::string& s) {
   }
   while (!out.empty() && out.back() == '_') out.pop_back();
   return out.empty() ? "encoder" : out;
-}
-
-bool hasCheckpoint(const fs::path& run_dir) {
-  std::error_code ec;
-  if (!fs::is_directory(run_dir, ec)) return false;
-  if (fs::exists(run_dir / "meta.yaml", ec)) return true;  // a checkpoint dir itself
-  for (const auto& entry : fs::directory_iterator(run_dir, ec)) {
-    const std::string name = entry.path().filename().string();
-    if (name.rfind("ckpt_", 0) == 0 && name.find('.') == std::string::npos &&
-        fs::exists(entry.path() / "meta.yaml", ec) && fs::exists(entry.path() / "model.pt", ec))
-      return true;
-  }
-  return false;
 }
 
 std::vector<std::size_t> subsetEpisodes(const std::string& subset, const LabelSet& labels,
@@ -219,8 +207,9 @@ std::string describeMethod(const ExperimentConfig& config) {
 std::vector<ReportEntry> pipelineEntries(const std::string& pipeline_dir) {
   std::vector<ReportEntry> out;
   const fs::path dir(pipeline_dir);
-  if (hasCheckpoint(dir / "teacher")) out.push_back({(dir / "teacher").string(), "", ""});
-  for (int r = 1; hasCheckpoint(dir / ("student_" + std::to_string(r))); ++r)
+  if (hasCheckpoint((dir / "teacher").string()))
+    out.push_back({(dir / "teacher").string(), "", ""});
+  for (int r = 1; hasCheckpoint((dir / ("student_" + std::to_string(r))).string()); ++r)
     out.push_back({(dir / ("student_" + std::to_string(r))).string(), "", ""});
   if (out.empty()) throw ConfigError("report: no trained phase in pipeline dir " + pipeline_dir);
   return out;

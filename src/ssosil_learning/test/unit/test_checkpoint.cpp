@@ -98,6 +98,48 @@ TEST(Checkpoint, LatestIgnoresPartialWrites) {
   fs::remove_all(run);
 }
 
+// What a path lacks to be a checkpoint is named: callers (the policy, the relabeler, the
+// report) pass any user path straight to resolveCheckpoint.
+TEST(Checkpoint, ResolveNamesWhatAPathLacks) {
+  const fs::path run = freshDir("lacks");
+  auto refusal = [](const fs::path& p) {
+    try {
+      resolveCheckpoint(p.string());
+    } catch (const CheckpointError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(refusal(run / "nothing").find("does not exist"), std::string::npos);
+  fs::create_directories(run / "meta_only");
+  std::ofstream(run / "meta_only" / CHECKPOINT_META_FILE) << "step: 1\n";
+  EXPECT_NE(refusal(run / "meta_only").find("has no model.pt"), std::string::npos);
+  fs::create_directories(run / "model_only");
+  std::ofstream(run / "model_only" / CHECKPOINT_MODEL_FILE) << "weights";
+  EXPECT_NE(refusal(run / "model_only").find("has no meta.yaml"), std::string::npos);
+  fs::create_directories(run / "empty");
+  EXPECT_NE(refusal(run / "empty").find("no complete checkpoint"), std::string::npos);
+  EXPECT_FALSE(hasCheckpoint((run / "empty").string()));
+
+  ExperimentConfig cfg = testing_data::tinyConfig();
+  ModelIo io;
+  io.image_size = 16;
+  OneShotModel model(cfg.model, io);
+  CheckpointMeta meta;
+  meta.config = cfg;
+  meta.io = io;
+  meta.step = 7;
+  meta.compute_seconds = 1.5;
+  const std::string written = writeCheckpoint((run / "run").string(), meta, model, nullptr);
+  EXPECT_TRUE(isCheckpointDir(written));
+  EXPECT_FALSE(isCheckpointDir((run / "run").string()));
+  EXPECT_TRUE(hasCheckpoint((run / "run").string()));
+  EXPECT_TRUE(hasCheckpoint(written));
+  EXPECT_EQ(resolveCheckpoint((run / "run").string()), written);
+  EXPECT_EQ(readCheckpointMeta(written).compute_seconds, 1.5);
+  fs::remove_all(run);
+}
+
 // The disk fills up during a checkpoint: a CheckpointError that says so, the previous
 // checkpoint untouched and still `latest`, and nothing of the failed one left behind.
 TEST(Checkpoint, FullDiskKeepsThePreviousCheckpoint) {

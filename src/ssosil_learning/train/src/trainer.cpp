@@ -237,7 +237,7 @@ struct Trainer::Impl {
         if (group) latest = group->agree("resume", latest);
         if (!latest.empty()) resumeFrom(latest);
       }
-      if (writer()) saveExperimentConfig(cfg, (fs::path(cfg.run_dir) / "config.yaml").string());
+      if (writer()) saveExperimentConfig(cfg, (fs::path(cfg.run_dir) / RUN_CONFIG_FILE).string());
     }
     if (!resumed && !cfg.init_checkpoint.empty()) initFrom(cfg.init_checkpoint);
   }
