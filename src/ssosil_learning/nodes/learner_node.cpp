@@ -18,6 +18,7 @@
 #include "ssosil_learning/data/labels.h"
 #include "ssosil_learning/model/checkpoint_files.h"
 #include "ssosil_learning/pipeline/pipeline.h"
+#include "ssosil_learning/pipeline/run_layout.h"
 #include "ssosil_learning/relabel/relabeler.h"
 #include "ssosil_learning/relabel/retrieval_report.h"
 #include "ssosil_learning/ros_glue/learner_params.h"
@@ -175,12 +176,12 @@ class LearnerNode {
     try {
       const std::vector<int> tasks = readTrueTasks(dataset);
       RetrievalReportOptions ro;
-      ro.out_dir = options_.run_dir + "/report";
+      ro.out_dir = reportDir(options_.run_dir);
       ro.ks = pipeline_options_.report_ks;
       ro.threads = config_.threads;
       ro.git_commit = git_commit_;
       const RetrievalReport r =
-          writeRetrievalReport(pipelineEntries(options_.run_dir), dataset, tasks, ro);
+          writeRetrievalReport(pipelineReportEntries(options_.run_dir), dataset, tasks, ro);
       ROS_INFO("learner: retrieval report %s%s", r.markdown_file.c_str(),
                r.tsne_error.empty() ? "" : (" (" + r.tsne_error + ")").c_str());
     } catch (const std::exception& e) {
@@ -223,7 +224,8 @@ class LearnerNode {
       request.selection = options_.selection;
       request.min_confidence = options_.min_confidence;
       request.threads = config_.threads;
-      request.pipeline_dir = options_.run_dir;
+      request.out_dir = relabelDir(options_.run_dir, request.round);
+      request.teacher_checkpoint = relabellingRunDir(options_.run_dir, request.round);
       request.report_ks = pipeline_options_.report_ks;
       if (req.round < 0) throw ConfigError("round must be >= 0, got " + std::to_string(req.round));
       RelabelHooks hooks;
@@ -254,7 +256,7 @@ class LearnerNode {
   // The round after the latest trained encoder: 1 + the number of finished students.
   int nextRound() const {
     int r = 1;
-    while (hasCheckpoint(teacherRunDir(options_.run_dir, r + 1))) ++r;
+    while (hasCheckpoint(relabellingRunDir(options_.run_dir, r + 1))) ++r;
     return r;
   }
 

@@ -303,7 +303,8 @@ int main(int argc, char** argv) {
     // 1. The whole relabel, as the pipeline and /relabel run it.
     RelabelRequest request;
     request.k = k;
-    request.pipeline_dir = work;
+    request.out_dir = work + "/relabel_round_1";
+    request.teacher_checkpoint = work + "/teacher";
     request.threads = threads;
     request.neighbours = neighbours;
     RelabelHooks hooks;

@@ -10,6 +10,7 @@
 #include "ssosil_learning/config/experiment_config.h"
 #include "ssosil_learning/data/ground_truth.h"
 #include "ssosil_learning/pipeline/pipeline.h"
+#include "ssosil_learning/pipeline/run_layout.h"
 #include "ssosil_learning/relabel/retrieval_report.h"
 #include "ssosil_learning/train/trainer.h"
 #include "ssosil_learning/util/errors.h"
@@ -118,12 +119,12 @@ int main(int argc, char** argv) {
           }
           if (!tasks.empty()) {
             RetrievalReportOptions ro;
-            ro.out_dir = options.dir + "/report";
+            ro.out_dir = reportDir(options.dir);
             ro.ks = options.report_ks;
             ro.threads = config.threads;
             ro.git_commit = hooks.git_commit;
-            const RetrievalReport r =
-                writeRetrievalReport(pipelineEntries(options.dir), pipeline.dataset(), tasks, ro);
+            const RetrievalReport r = writeRetrievalReport(pipelineReportEntries(options.dir),
+                                                           pipeline.dataset(), tasks, ro);
             std::cerr << "[pipeline] report " << r.markdown_file;
             if (!r.tsne_error.empty()) std::cerr << " (" << r.tsne_error << ")";
             std::cerr << std::endl;

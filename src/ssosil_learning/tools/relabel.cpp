@@ -11,6 +11,7 @@
 #include "local_workers.h"
 #include "ssosil_learning/data/demo_dataset.h"
 #include "ssosil_learning/data/labels.h"
+#include "ssosil_learning/pipeline/run_layout.h"
 #include "ssosil_learning/relabel/relabeler.h"
 #include "tool_cli.h"
 
@@ -24,15 +25,14 @@ int main(int argc, char** argv) {
       "their precision.",
       "relabel");
   RelabelRequest request;
-  std::string dataset_dir, labels_file;
+  std::string dataset_dir, labels_file, pipeline_dir;
   app.add_option("--teacher", request.teacher_checkpoint,
                  "checkpoint or run directory (its latest checkpoint)")
       ->required();
   app.add_option("--dataset", dataset_dir, "the demo bags the teacher was trained on")->required();
   app.add_option("--labels", labels_file, "labels file (its unlabelled demos are the queries)")
       ->required();
-  app.add_option("--out", request.pipeline_dir, "pipeline directory the round is written into")
-      ->required();
+  app.add_option("--out", pipeline_dir, "pipeline directory the round is written into")->required();
   app.add_option("--round", request.round, "round number of the output directory")
       ->capture_default_str();
   app.add_option("--k", request.k, "pairs per unlabelled demo, at most")->capture_default_str();
@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
   app.add_option("--threads", request.threads, "torch and FAISS threads")->capture_default_str();
   cli::DistributedCliOptions distributed(app);
   return cli::runTool(app, argc, argv, [&] {
+    request.out_dir = relabelDir(pipeline_dir, request.round);
     request.validate();  // before the (long) load
     const DistributedOptions workers = distributed.get();
     const auto others =

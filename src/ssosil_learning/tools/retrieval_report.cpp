@@ -5,6 +5,7 @@
 
 #include "ssosil_learning/data/demo_dataset.h"
 #include "ssosil_learning/data/ground_truth.h"
+#include "ssosil_learning/pipeline/run_layout.h"
 #include "ssosil_learning/relabel/retrieval_report.h"
 #include "ssosil_learning/util/errors.h"
 #include "ssosil_learning/util/run_files.h"
@@ -58,7 +59,7 @@ int main(int argc, char** argv) {
   app.add_option_function<std::string>(
          "--pipeline",
          [&](const std::string& v) {
-           for (const auto& e : pipelineEntries(v)) entries.push_back(e);
+           for (const auto& e : pipelineReportEntries(v)) entries.push_back(e);
          },
          "a pipeline directory: its teacher/ and every student_<r>/, repeatable")
       ->trigger_on_parse()

@@ -11,6 +11,7 @@
 #include "ssosil_learning/data/ground_truth.h"
 #include "ssosil_learning/data/labels.h"
 #include "ssosil_learning/model/checkpoint_files.h"
+#include "ssosil_learning/pipeline/run_layout.h"
 #include "ssosil_learning/relabel/embedder.h"
 #include "ssosil_learning/relabel/retrieval_report.h"
 #include "ssosil_learning/util/errors.h"
@@ -23,9 +24,6 @@ namespace fs = std::filesystem;
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-constexpr const char* PHASE_FILE = "phase.yaml";
-constexpr const char* SUMMARY_FILE = "pipeline.yaml";
 
 std::string absolute(const std::string& path) {
   std::error_code ec;
@@ -62,7 +60,8 @@ void PipelineOptions::validate() const {
   probe.neighbours = neighbours;
   probe.selection = selection;
   probe.min_confidence = min_confidence;
-  probe.pipeline_dir = dir;
+  probe.out_dir = dir;
+  probe.teacher_checkpoint = dir;  // set per round
   probe.report_ks = report_ks;
   probe.validate();
   if (stop_on_validation_tr && rounds < 1)
@@ -95,7 +94,7 @@ struct Pipeline::Impl {
     opts.validate();
     base.validate();
     // A bad student override is refused now, not after the teacher's hours of training.
-    if (opts.rounds > 0) phaseConfig("student_1").validate();
+    if (opts.rounds > 0) phaseConfig(studentPhase(1)).validate();
     if (opts.rounds > 0 && base.loss.pseudo_pair_weight <= 0)
       throw ConfigError(
           "pipeline: students learn from pseudo-pairs through the imitation loss: "
@@ -124,18 +123,17 @@ struct Pipeline::Impl {
       const std::string phase = followWorker0(*group, "next", "", true);
       if (phase == "done") break;
       if (phase.rfind("failed", 0) == 0) throw LearningError("pipeline: worker 0 " + phase);
-      if (phase.rfind("relabel_round_", 0) == 0) {
+      if (relabelRound(phase) > 0) {
         RelabelHooks rh;
         rh.log = hooks.log;
         rh.group = group;
-        const RelabelResult r =
-            relabel(relabelRequest(std::stoi(phase.substr(14))), *dataset, labels, rh);
+        const RelabelResult r = relabel(relabelRequest(relabelRound(phase)), *dataset, labels, rh);
         log(phase + ": worker " + std::to_string(workerRank(*group)) + " embedded and searched " +
             "its share (" + std::to_string(r.num_pairs) + " pseudo-pairs)");
         continue;
       }
       const ExperimentConfig cfg = phaseConfig(phase);
-      const int round = phase == "teacher" ? 0 : std::stoi(phase.substr(8));
+      const int round = trainerRound(phase);
       TrainerHooks th;
       th.log = hooks.log;
       th.git_commit = hooks.git_commit;
@@ -159,30 +157,27 @@ struct Pipeline::Impl {
     }
     result.complete = true;
     result.seconds = secondsSince(t0);
-    result.summary_file = absolute((fs::path(opts.dir) / SUMMARY_FILE).string());  // worker 0's
+    result.summary_file =
+        absolute((fs::path(opts.dir) / PIPELINE_SUMMARY_FILE).string());  // worker 0's
     return result;
   }
 
   ExperimentConfig phaseConfig(const std::string& phase) const {
     ExperimentConfig c = base;
     c.phase = phase;
-    c.run_dir = (fs::path(opts.dir) / phase).string();
+    c.run_dir = phaseDir(opts.dir, phase);
     c.resume = true;
-    if (phase == "teacher") {
+    const int round = trainerRound(phase);
+    if (round == 0) {
       if (opts.teacher_steps > 0) c.steps = opts.teacher_steps;
       return c;
     }
-    if (phase.rfind("student_", 0) != 0) throw ConfigError("pipeline: no trainer phase " + phase);
-    const int round = std::stoi(phase.substr(8));
     if (round < 1) throw ConfigError("pipeline: no trainer phase " + phase);
     if (opts.student_steps > 0) c.steps = opts.student_steps;
     // Its own initialisation (unless warm-started) and batch order, not the teacher's.
     c.seed = base.seed + static_cast<unsigned>(round);
     for (const auto& o : opts.student_overrides) applyOverride(c, o);
-    if (opts.warm_start)
-      c.init_checkpoint =
-          (fs::path(opts.dir) / (round == 1 ? "teacher" : "student_" + std::to_string(round - 1)))
-              .string();
+    if (opts.warm_start) c.init_checkpoint = relabellingRunDir(opts.dir, round);
     return c;
   }
 
@@ -197,14 +192,15 @@ struct Pipeline::Impl {
     r.selection = opts.selection;
     r.min_confidence = opts.min_confidence;
     r.threads = base.threads;
-    r.pipeline_dir = opts.dir;
+    r.out_dir = relabelDir(opts.dir, round);
+    r.teacher_checkpoint = relabellingRunDir(opts.dir, round);
     r.report_ks = opts.report_ks;
     return r;
   }
 
   // Everything that shapes the results, except `rounds` (raising it continues the pipeline).
   std::string signature() const {
-    ExperimentConfig c = phaseConfig("teacher");
+    ExperimentConfig c = phaseConfig(TEACHER_PHASE);
     const ExperimentConfig defaults;
     // Paths, bookkeeping and speed knobs do not change what is learnt.
     c.dataset_dir = defaults.dataset_dir;
@@ -233,8 +229,8 @@ struct Pipeline::Impl {
     if (opts.warm_start) y << YAML::Key << "warm_start" << YAML::Value << true;
     if (!opts.student_overrides.empty())
       y << YAML::Key << "student_overrides" << YAML::Value << YAML::Flow << opts.student_overrides;
-    y << YAML::Key << "teacher_steps" << YAML::Value << phaseConfig("teacher").steps;
-    y << YAML::Key << "student_steps" << YAML::Value << phaseConfig("student_1").steps;
+    y << YAML::Key << "teacher_steps" << YAML::Value << phaseConfig(TEACHER_PHASE).steps;
+    y << YAML::Key << "student_steps" << YAML::Value << phaseConfig(studentPhase(1)).steps;
     y << YAML::Key << "dataset_fingerprint" << YAML::Value << dataset->fingerprint();
     y << YAML::Key << "labels_hash" << YAML::Value << labels.trainingDigest();
     y << YAML::Key << "config" << YAML::Value << YAML::Load(experimentConfigToYaml(c));
@@ -246,7 +242,7 @@ struct Pipeline::Impl {
     std::error_code ec;
     fs::create_directories(opts.dir, ec);
     if (!fs::is_directory(opts.dir)) throw ConfigError("pipeline: cannot create " + opts.dir);
-    const fs::path summary = fs::path(opts.dir) / SUMMARY_FILE;
+    const fs::path summary = fs::path(opts.dir) / PIPELINE_SUMMARY_FILE;
     if (!fs::exists(summary)) return;
     YAML::Node stored;
     try {
@@ -325,7 +321,7 @@ struct Pipeline::Impl {
     }
     y << YAML::Key << "settings" << YAML::Value << YAML::Load(signature());
     y << YAML::EndMap;
-    writeFileAtomically((fs::path(opts.dir) / SUMMARY_FILE).string(),
+    writeFileAtomically((fs::path(opts.dir) / PIPELINE_SUMMARY_FILE).string(),
                         std::string(y.c_str()) + "\n");
   }
 
@@ -392,13 +388,13 @@ struct Pipeline::Impl {
   }
 
   std::optional<PhaseResult> finishedPhase(const std::string& phase, std::int64_t steps) const {
-    const fs::path file = fs::path(opts.dir) / phase / PHASE_FILE;
+    const fs::path file = fs::path(phaseDir(opts.dir, phase)) / PHASE_FILE;
     if (!fs::exists(file)) return std::nullopt;
     try {
       const YAML::Node n = YAML::LoadFile(file.string());
       PhaseResult p;
       p.phase = phase;
-      p.dir = absolute((fs::path(opts.dir) / phase).string());
+      p.dir = absolute(phaseDir(opts.dir, phase));
       p.step = n["step"].as<std::int64_t>();
       p.checkpoint = n["checkpoint"].as<std::string>();
       p.compute_seconds = n["compute_seconds"].as<double>(0.0);
@@ -537,9 +533,9 @@ struct Pipeline::Impl {
     return result;
   }
 
-  RelabelResult relabelPhase(int round, const PhaseResult& teacher,
-                             const std::function<bool(const PipelineProgress&)>& emit) {
-    const std::string phase = "relabel_round_" + std::to_string(round);
+  RelabelResult runRelabel(int round, const PhaseResult& teacher,
+                           const std::function<bool(const PipelineProgress&)>& emit) {
+    const std::string phase = relabelPhase(round);
     const std::string dir = relabelDir(opts.dir, round);
     const RelabelRequest request = relabelRequest(round);
     if (relabelComplete(dir)) {
@@ -622,7 +618,7 @@ PipelineResult Pipeline::run(const std::function<bool(const PipelineProgress&)>&
     throw;
   }
   PipelineResult result;
-  result.summary_file = absolute((fs::path(im.opts.dir) / SUMMARY_FILE).string());
+  result.summary_file = absolute((fs::path(im.opts.dir) / PIPELINE_SUMMARY_FILE).string());
   bool keep_going = true;
   const auto emit = [&](const PipelineProgress& p) {
     if (!p.message.empty()) im.log(p.message);
@@ -653,14 +649,14 @@ PipelineResult Pipeline::run(const std::function<bool(const PipelineProgress&)>&
   };
   // The phases in turn; any throw is recorded in pipeline.yaml before it propagates.
   const auto phases = [&]() -> PipelineResult {
-    PhaseResult teacher = im.trainPhase("teacher", 0, nullptr, "", emit);
+    PhaseResult teacher = im.trainPhase(TEACHER_PHASE, 0, nullptr, "", emit);
     if (im.opts.rounds == 0 && teacher.complete) consider(teacher);
     record(teacher);
     if (!teacher.complete || !keep_going) return finish(false);
     for (int round = 1; round <= im.opts.rounds; ++round) {
-      RelabelResult rel = im.relabelPhase(round, teacher, emit);
+      RelabelResult rel = im.runRelabel(round, teacher, emit);
       PhaseResult rel_phase;
-      rel_phase.phase = "relabel_round_" + std::to_string(round);
+      rel_phase.phase = relabelPhase(round);
       rel_phase.dir = rel.dir;
       rel_phase.complete = true;
       rel_phase.compute_seconds = rel.seconds;
@@ -668,7 +664,7 @@ PipelineResult Pipeline::run(const std::function<bool(const PipelineProgress&)>&
       result.relabels.push_back(rel);
       record(rel_phase);
       if (!keep_going) return finish(false);
-      const std::string student_phase = "student_" + std::to_string(round);
+      const std::string student_phase = studentPhase(round);
       PhaseResult student = im.trainPhase(student_phase, round, &result.relabels.back().pairs,
                                           (fs::path(rel.dir) / "pseudo_pairs.csv").string(), emit);
       if (student.complete) consider(student);
@@ -700,10 +696,10 @@ PipelineResult Pipeline::run(const std::function<bool(const PipelineProgress&)>&
 }
 
 std::vector<std::string> Pipeline::phaseNames() const {
-  std::vector<std::string> out = {"teacher"};
+  std::vector<std::string> out = {TEACHER_PHASE};
   for (int r = 1; r <= impl_->opts.rounds; ++r) {
-    out.push_back("relabel_round_" + std::to_string(r));
-    out.push_back("student_" + std::to_string(r));
+    out.push_back(relabelPhase(r));
+    out.push_back(studentPhase(r));
   }
   return out;
 }

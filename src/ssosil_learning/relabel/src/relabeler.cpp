@@ -214,19 +214,10 @@ void RelabelRequest::validate() const {
     throw ConfigError("relabel: min_confidence must be in [0, 1], got " +
                       formatDouble(min_confidence));
   if (threads <= 0) throw ConfigError("relabel: threads must be > 0");
-  if (pipeline_dir.empty()) throw ConfigError("relabel: pipeline_dir is unset");
+  if (out_dir.empty()) throw ConfigError("relabel: out_dir is unset");
+  if (teacher_checkpoint.empty()) throw ConfigError("relabel: teacher_checkpoint is unset");
   for (int rk : report_ks)
     if (rk < 1) throw ConfigError("relabel: report_ks must be >= 1, got " + std::to_string(rk));
-}
-
-std::string relabelDir(const std::string& pipeline_dir, int round) {
-  return (fs::path(pipeline_dir) / ("relabel_round_" + std::to_string(round))).string();
-}
-
-std::string teacherRunDir(const std::string& pipeline_dir, int round) {
-  return (fs::path(pipeline_dir) /
-          (round <= 1 ? std::string("teacher") : "student_" + std::to_string(round - 1)))
-      .string();
 }
 
 namespace {
@@ -472,26 +463,19 @@ RoundDemos roundDemos(const RelabelRequest& request, const DemoDataset& dataset,
   return d;
 }
 
-// The round's teacher (round 1: the teacher, round r: student r-1, or the request's
-// checkpoint), refused when it was trained on another dataset or env.
+// The round's teacher, refused when it was trained on another dataset or env.
 std::unique_ptr<Embedder> roundTeacher(const RelabelRequest& request, const DemoDataset& dataset,
                                        const std::string& round_name) {
-  const std::string teacher_dir = request.teacher_checkpoint.empty()
-                                      ? teacherRunDir(request.pipeline_dir, request.round)
-                                      : request.teacher_checkpoint;
-  const std::string why_teacher =
-      request.teacher_checkpoint.empty()
-          ? " (round 1 relabels with the teacher, round r with student r-1: train it first)"
-          : "";
+  const std::string& teacher_dir = request.teacher_checkpoint;
   if (!fs::exists(teacher_dir))
     throw ConfigError(round_name + ": no teacher for this round: " + teacher_dir +
-                      " does not exist" + why_teacher);
+                      " does not exist");
   std::unique_ptr<Embedder> embedder;
   try {
     embedder = std::make_unique<Embedder>(teacher_dir, request.threads);
   } catch (const CheckpointError& e) {
     throw ConfigError(round_name + ": no usable teacher checkpoint in " + teacher_dir + ": " +
-                      e.what() + why_teacher);
+                      e.what());
   }
   const std::string fingerprint = readCheckpointMeta(embedder->checkpointDir()).dataset_fingerprint;
   if (!fingerprint.empty() && fingerprint != dataset.fingerprint())
@@ -544,7 +528,7 @@ RelabelResult relabel(const RelabelRequest& request, const DemoDataset& dataset,
   r.num_demos = rows.size();
   r.num_labelled = d.labelled_task.size();
   r.num_unlabelled = d.num_unlabelled;
-  r.dir = absolute(relabelDir(request.pipeline_dir, request.round));
+  r.dir = absolute(request.out_dir);
   r.teacher_checkpoint = absolute(embedder->checkpointDir());
   r.teacher_step = embedder->step();
   r.dataset_fingerprint = dataset.fingerprint();

@@ -14,7 +14,6 @@
 
 #include "ssosil_learning/data/demo_dataset.h"
 #include "ssosil_learning/data/labels.h"
-#include "ssosil_learning/model/checkpoint_files.h"
 #include "ssosil_learning/relabel/embedder.h"
 #include "ssosil_learning/relabel/encoder_view.h"
 #include "ssosil_learning/relabel/knn.h"
@@ -202,17 +201,6 @@ std::string describeMethod(const ExperimentConfig& config) {
     if (!round.empty() && round != "1") m += " x" + round;
   }
   return m;
-}
-
-std::vector<ReportEntry> pipelineEntries(const std::string& pipeline_dir) {
-  std::vector<ReportEntry> out;
-  const fs::path dir(pipeline_dir);
-  if (hasCheckpoint((dir / "teacher").string()))
-    out.push_back({(dir / "teacher").string(), "", ""});
-  for (int r = 1; hasCheckpoint((dir / ("student_" + std::to_string(r))).string()); ++r)
-    out.push_back({(dir / ("student_" + std::to_string(r))).string(), "", ""});
-  if (out.empty()) throw ConfigError("report: no trained phase in pipeline dir " + pipeline_dir);
-  return out;
 }
 
 void RetrievalReportOptions::validate() const {

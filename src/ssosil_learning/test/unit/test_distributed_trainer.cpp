@@ -126,7 +126,7 @@ RelabelResult relabelWith(const std::string& teacher_dir, const std::string& out
   request.ivf_lists = 4;
   request.ivf_probe = 4;
   request.threads = 1;
-  request.pipeline_dir = out_dir;
+  request.out_dir = out_dir + "/relabel_round_1";
   request.teacher_checkpoint = teacher_dir;
   RelabelHooks hooks;
   hooks.true_tasks = [&](const DemoDataset&) { return data.tasks; };

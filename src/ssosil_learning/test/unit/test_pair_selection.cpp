@@ -93,7 +93,7 @@ TEST(PairSelection, SelectionsFilterTheKnnPairs) {
   const std::vector<bool> unlabelled = {false, true, true, false, true, true};
   const std::vector<int> row_tasks = {0, -1, -1, 1, -1, -1};
   RelabelRequest req;
-  req.pipeline_dir = "unused";
+  req.out_dir = req.teacher_checkpoint = "unused";
   req.report_ks = {1};
   req.k = 1;
 

@@ -77,10 +77,14 @@ class RelabelerTest : public ::testing::Test {
              fs::copy_options::recursive | fs::copy_options::copy_symlinks);
   }
 
-  RelabelRequest request(int k) const {
+  // Round r's files in this pipeline dir, relabelled with the encoder trained before it.
+  RelabelRequest request(int k, int round = 1) const {
     RelabelRequest r;
     r.k = k;
-    r.pipeline_dir = dir_.path();
+    r.round = round;
+    r.out_dir = dir_.file("relabel_round_" + std::to_string(round));
+    r.teacher_checkpoint =
+        dir_.file(round == 1 ? std::string("teacher") : "student_" + std::to_string(round - 1));
     return r;
   }
 
@@ -113,7 +117,7 @@ TEST(PseudoPairs, HandMadeEmbeddingGivesHandComputedPairsAndTr) {
   tasks[13] = tasks[14] = tasks[15] = 1;
 
   RelabelRequest req;
-  req.pipeline_dir = "unused";
+  req.out_dir = req.teacher_checkpoint = "unused";
   req.report_ks = {1, 2, 50};
   // Pool = unlabelled {0.1, 0.25, 5.2, 0.45}. k = 1: 11->12, 12->11, 14->15, 15->12.
   req.k = 1;
@@ -269,20 +273,26 @@ TEST_F(RelabelerTest, BadRequestsGiveClearErrorsAndTouchNothing) {
   // 12 unlabelled demos: k = 12 leaves no neighbour for the last.
   expectError([&] { relabel(request(12), *data_->dataset, data_->labels, hooks()); }, "ConfigError",
               "must be below the 12 demos");
+  RelabelRequest no_out = request(2);
+  no_out.out_dir.clear();
+  expectError([&] { relabel(no_out, *data_->dataset, data_->labels, hooks()); }, "ConfigError",
+              "out_dir is unset");
+  RelabelRequest no_teacher = request(2);
+  no_teacher.teacher_checkpoint.clear();
+  expectError([&] { relabel(no_teacher, *data_->dataset, data_->labels, hooks()); }, "ConfigError",
+              "teacher_checkpoint is unset");
   RelabelRequest training_pool = request(24);
   training_pool.neighbours = "training";
   expectError([&] { relabel(training_pool, *data_->dataset, data_->labels, hooks()); },
               "ConfigError", "must be below the 24 demos");
   // Round 3 relabels with student_2, which was never trained.
-  RelabelRequest round3 = request(2);
-  round3.round = 3;
+  const RelabelRequest round3 = request(2, 3);
   expectError([&] { relabel(round3, *data_->dataset, data_->labels, hooks()); }, "ConfigError",
               "relabel round 3: no teacher");
   EXPECT_FALSE(fs::exists(dir_.file("relabel_round_3")));
   // A run dir without a complete checkpoint.
   fs::create_directories(dir_.file("student_1"));
-  RelabelRequest round2 = request(2);
-  round2.round = 2;
+  const RelabelRequest round2 = request(2, 2);
   expectError([&] { relabel(round2, *data_->dataset, data_->labels, hooks()); }, "ConfigError",
               "no usable teacher checkpoint");
   fs::remove(dir_.file("student_1"));

@@ -17,6 +17,7 @@ class DemoDataset;
 struct LabelSet;
 
 // Teacher -> relabel -> student rounds (teacher, relabel, student, iterate), torch-free to callers.
+// Its directory (names in run_layout.h):
 //
 //   <dir>/pipeline.yaml        settings, resolved teacher config, dataset, phases and TR, time
 //   <dir>/teacher/             Trainer run dir (phase "teacher"): checkpoints, metrics.csv,

@@ -25,18 +25,18 @@ struct LabelSet;
 // pseudo-pair batches re-weight the labelled set. `"training"` draws them from unlabelled ∪
 // labelled demos (queries are still the unlabelled demos only).
 //
-// Round r's teacher is the encoder trained just before it: `<pipeline_dir>/teacher` for
-// round 1, `<pipeline_dir>/student_<r-1>` for round r > 1 (its latest checkpoint). Output:
-//   <pipeline_dir>/relabel_round_<r>/embeddings.csv   row,episode,file,split,label,true_task,z_0..
-//   <pipeline_dir>/relabel_round_<r>/pseudo_pairs.csv query_file,neighbour_file,query_episode,
-//                                                     neighbour_episode,rank,distance,same_task
-//   <pipeline_dir>/relabel_round_<r>/relabel.yaml     request, teacher, dataset, counts, TR, time
+// The request names the teacher (the encoder trained just before the round: a pipeline
+// relabels round 1 with its teacher, round r with student r-1) and the round's directory:
+//   <out_dir>/embeddings.csv   row,episode,file,split,label,true_task,z_0..
+//   <out_dir>/pseudo_pairs.csv query_file,neighbour_file,query_episode,neighbour_episode,rank,
+//                              distance,same_task
+//   <out_dir>/relabel.yaml     request, teacher, dataset, counts, TR, time
 // written into a staging directory and swapped in only when complete, so a killed or failed
 // relabel leaves the previous round's files as they were. `true_task` / `same_task` are
 // evaluation-only columns (-1 / empty when unknown): nothing that trains reads them.
 struct RelabelRequest {
   int k = 10;                  // neighbours per unlabelled demo; 0 < k < pool size
-  int round = 1;               // >= 1; picks the teacher (see above) and the output directory
+  int round = 1;               // >= 1; recorded, and names the round in messages
   std::string index = "flat";  // "flat": exact (FAISS IndexFlatL2); "ivf", "hnsw": approximate
   int ivf_lists = 0;           // ivf: inverted lists; 0 = about 4 * sqrt(N)
   int ivf_probe = 16;          // ivf: lists visited per query
@@ -46,12 +46,10 @@ struct RelabelRequest {
   // min_confidence, so some unlabelled demos may get no pair) or "self" (each unlabelled demo
   // with itself).
   std::string selection = "knn";
-  double min_confidence = 0.0;  // [0, 1]
-  int threads = 2;              // torch and FAISS threads
-  std::string pipeline_dir;     // required: teachers are found and output goes here
-  // A checkpoint or run directory to use instead of the round's teacher (output still goes
-  // to relabel_round_<round>/).
-  std::string teacher_checkpoint;
+  double min_confidence = 0.0;     // [0, 1]
+  int threads = 2;                 // torch and FAISS threads
+  std::string out_dir;             // required: the round's directory
+  std::string teacher_checkpoint;  // required: a checkpoint or run directory (its latest)
   // TR@k reported for the unlabelled demos (each capped at pool size - 1).
   std::vector<int> report_ks = {1, 10, 50, 100, 200};
 
@@ -75,7 +73,7 @@ struct RelabelResult {
   // (k, TR@k) of the unlabelled demos, neighbours from the same pool, for each report k
   // (capped at pool size - 1); empty without ground truth.
   std::vector<std::pair<int, double>> tr_scores;
-  std::string dir;                 // <pipeline_dir>/relabel_round_<r>
+  std::string dir;                 // the request's out_dir, absolute
   std::vector<std::string> files;  // absolute paths of the files written
   std::string teacher_checkpoint;  // the checkpoint directory used
   std::int64_t teacher_step = 0;
@@ -97,7 +95,7 @@ struct RelabelHooks {
   // fails the scores are -1. Called after the pseudo-pairs are made.
   std::function<std::vector<int>(const DemoDataset&)> true_tasks;
   // Test seam: called with the staging directory once every file is in it, before it replaces
-  // relabel_round_<r>/. Throwing here is what a kill or a full disk looks like.
+  // out_dir. Throwing here is what a kill or a full disk looks like.
   std::function<void(const std::string& staging_dir)> before_commit;
   // Data-parallel workers sharing the relabel: each embeds its share of the demos and
   // searches its share of the queries (the index is built once, by worker 0); the pairs are
@@ -107,8 +105,8 @@ struct RelabelHooks {
 };
 
 // Runs one relabel. Throws, with nothing written or overwritten:
-//   ConfigError: bad request fields, k <= 0 or k >= pool size, a round without a teacher
-//                checkpoint;
+//   ConfigError: bad request fields, k <= 0 or k >= pool size, a teacher that does not exist or
+//                has no checkpoint;
 //   DataError:   no unlabelled demos in `labels`, a labels file naming demos not in the
 //                dataset, or a dataset that changed since the teacher was trained (its
 //                fingerprint differs from the checkpoint's);
@@ -158,11 +156,6 @@ double pseudoPairPrecision(const std::vector<std::pair<std::size_t, std::size_t>
 std::vector<std::pair<int, double>> queryRetrievalScores(const PseudoPairs& pseudo_pairs,
                                                          const std::vector<int>& true_tasks,
                                                          const std::vector<int>& ks);
-
-// Where round r lives and which encoder relabels it.
-std::string relabelDir(const std::string& pipeline_dir, int round);  // .../relabel_round_<r>
-std::string teacherRunDir(const std::string& pipeline_dir,
-                          int round);  // teacher/ or student_<r-1>/
 
 // The summary of a completed relabel directory (its relabel.yaml) and its pseudo-pairs mapped
 // onto `dataset` by file name. Throws DataError if the directory is incomplete or names a

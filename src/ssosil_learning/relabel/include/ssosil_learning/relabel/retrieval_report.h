@@ -58,9 +58,6 @@ struct ReportEntry {
   std::string fraction;    // labelled fraction as shown ("15%"); empty: from its labels file
 };
 
-// teacher/ and every student_<r>/ with a checkpoint in a pipeline dir, in order.
-std::vector<ReportEntry> pipelineEntries(const std::string& pipeline_dir);
-
 struct RetrievalReportOptions {
   std::string out_dir;  // required: report.md, report.csv, embeddings/, tsne.png
   std::vector<int> ks = {1, 10, 50, 100, 200};
