@@ -26,6 +26,24 @@ fs::path freshDir(const std::string& name) {
   return dir;
 }
 
+// The suite's tiny model (16 px frames) and the meta of its checkpoint at `step`.
+struct TinyRun {
+  ExperimentConfig cfg = testing_data::tinyConfig();
+  ModelIo io = [] {
+    ModelIo io;
+    io.image_size = 16;
+    return io;
+  }();
+  OneShotModel model{cfg.model, io};
+  CheckpointMeta meta(std::int64_t step) const {
+    CheckpointMeta m;
+    m.config = cfg;
+    m.io = io;
+    m.step = step;
+    return m;
+  }
+};
+
 }  // namespace
 
 TEST(Checkpoint, RoundTripGivesIdenticalOutputs) {
@@ -76,14 +94,9 @@ TEST(Checkpoint, RoundTripGivesIdenticalOutputs) {
 
 TEST(Checkpoint, LatestIgnoresPartialWrites) {
   const fs::path run = freshDir("partial");
-  ExperimentConfig cfg = testing_data::tinyConfig();
-  ModelIo io;
-  io.image_size = 16;
-  OneShotModel model(cfg.model, io);
-  CheckpointMeta meta;
-  meta.config = cfg;
-  meta.io = io;
-  meta.step = 100;
+  TinyRun tiny;
+  CheckpointMeta meta = tiny.meta(100);
+  OneShotModel& model = tiny.model;
   writeCheckpoint(run.string(), meta, model, nullptr);
   // A kill during the next write leaves a .tmp directory and an untouched `latest`.
   fs::create_directories(run / "ckpt_000200.tmp");
@@ -121,16 +134,10 @@ TEST(Checkpoint, ResolveNamesWhatAPathLacks) {
   EXPECT_NE(refusal(run / "empty").find("no complete checkpoint"), std::string::npos);
   EXPECT_FALSE(hasCheckpoint((run / "empty").string()));
 
-  ExperimentConfig cfg = testing_data::tinyConfig();
-  ModelIo io;
-  io.image_size = 16;
-  OneShotModel model(cfg.model, io);
-  CheckpointMeta meta;
-  meta.config = cfg;
-  meta.io = io;
-  meta.step = 7;
+  TinyRun tiny;
+  CheckpointMeta meta = tiny.meta(7);
   meta.compute_seconds = 1.5;
-  const std::string written = writeCheckpoint((run / "run").string(), meta, model, nullptr);
+  const std::string written = writeCheckpoint((run / "run").string(), meta, tiny.model, nullptr);
   EXPECT_TRUE(isCheckpointDir(written));
   EXPECT_FALSE(isCheckpointDir((run / "run").string()));
   EXPECT_TRUE(hasCheckpoint((run / "run").string()));
