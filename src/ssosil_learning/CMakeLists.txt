@@ -69,7 +69,7 @@ target_link_libraries(ssosil_learning_policy PUBLIC ssosil_learning_model
 target_link_libraries(ssosil_learning_pipeline PUBLIC ssosil_learning_train ssosil_learning_relabel
   PRIVATE yaml-cpp)
 target_link_libraries(ssosil_learning_label PUBLIC ssosil_learning_relabel
-  PRIVATE faiss OpenMP::OpenMP_CXX ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
+  PRIVATE ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
 # The labelling page's template and script, compiled into the label layer.
 set(label_web ${CMAKE_CURRENT_SOURCE_DIR}/label/web)
 set(label_web_cpp ${CMAKE_CURRENT_BINARY_DIR}/label_page_assets.cpp)

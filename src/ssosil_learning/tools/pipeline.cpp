@@ -51,6 +51,10 @@ int main(int argc, char** argv) {
   app.add_option("--min-confidence", options.min_confidence,
                  "propagation / kmeans: pseudo-task confidence cut")
       ->capture_default_str();
+  app.add_option("--label-clusters", options.label_clusters,
+                 "from round 2: pseudo-label the unlabelled demos by this many clusters of the "
+                 "previous student's embedding (0: off)")
+      ->capture_default_str();
   app.add_flag("--stop-on-validation-tr", options.stop_on_validation_tr,
                "end the rounds (at most --rounds) once a student's TR@1 on the labels file's "
                "validation demos is no better than its teacher's");

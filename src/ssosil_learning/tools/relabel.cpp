@@ -42,6 +42,10 @@ int main(int argc, char** argv) {
   app.add_option("--min-confidence", request.min_confidence,
                  "propagation / kmeans: pseudo-task confidence cut")
       ->capture_default_str();
+  app.add_option("--label-clusters", request.label_clusters,
+                 "pseudo-label the unlabelled demos by this many clusters first (0: off)")
+      ->capture_default_str();
+  app.add_option("--seed", request.seed, "seed of the clusters' k-means")->capture_default_str();
   app.add_option("--neighbours", request.neighbours, "neighbour pool: unlabelled or training")
       ->capture_default_str();
   app.add_option("--index", request.index, "kNN index: flat, ivf or hnsw")->capture_default_str();
@@ -75,6 +79,12 @@ int main(int argc, char** argv) {
         r.num_unlabelled,
         r.num_unlabelled ? static_cast<double>(r.num_covered) / r.num_unlabelled : 0.0);
     if (r.tr_score >= 0) std::printf("pair precision %.3f\n", r.tr_score);
+    if (request.label_clusters > 0)
+      std::printf("%zu unlabelled demos pseudo-labelled (%s)%s\n", r.num_pseudo_labelled,
+                  r.labels_file.c_str(),
+                  r.pseudo_label_accuracy >= 0
+                      ? (", accuracy " + std::to_string(r.pseudo_label_accuracy)).c_str()
+                      : "");
     if (r.pseudo_task_accuracy >= 0)
       std::printf("pseudo-task accuracy of the covered demos %.3f\n", r.pseudo_task_accuracy);
     std::printf("wrote %s\n", r.dir.c_str());

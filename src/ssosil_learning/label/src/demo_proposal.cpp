@@ -5,7 +5,7 @@
 #include <numeric>
 #include <random>
 
-#include "ssosil_learning/label/demo_clusters.h"
+#include "ssosil_learning/relabel/demo_clusters.h"
 #include "ssosil_learning/util/errors.h"
 
 namespace ssosil_learning {

@@ -60,10 +60,16 @@ void PipelineOptions::validate() const {
   probe.neighbours = neighbours;
   probe.selection = selection;
   probe.min_confidence = min_confidence;
+  probe.label_clusters = label_clusters;
   probe.out_dir = dir;
   probe.teacher_checkpoint = dir;  // set per round
   probe.report_ks = report_ks;
   probe.validate();
+  if (label_clusters > 0 && rounds < 2)
+    throw ConfigError(
+        "pipeline: label_clusters pseudo-labels from round 2 on (round 1's teacher "
+        "knows too few labels to cluster by): rounds must be >= 2, got " +
+        std::to_string(rounds));
   if (stop_on_validation_tr && rounds < 1)
     throw ConfigError("pipeline: the stopping rule needs rounds >= 1 (the most rounds)");
 }
@@ -191,6 +197,9 @@ struct Pipeline::Impl {
     r.neighbours = opts.neighbours;
     r.selection = opts.selection;
     r.min_confidence = opts.min_confidence;
+    // The teacher's embedding of a few labels clusters too poorly to label (round 1 pairs).
+    r.label_clusters = round >= 2 ? opts.label_clusters : 0;
+    r.seed = base.seed + static_cast<unsigned>(round);
     r.threads = base.threads;
     r.out_dir = relabelDir(opts.dir, round);
     r.teacher_checkpoint = relabellingRunDir(opts.dir, round);
@@ -226,6 +235,8 @@ struct Pipeline::Impl {
       y << YAML::Key << "selection" << YAML::Value << opts.selection;
       y << YAML::Key << "min_confidence" << YAML::Value << opts.min_confidence;
     }
+    if (opts.label_clusters > 0)
+      y << YAML::Key << "label_clusters" << YAML::Value << opts.label_clusters;
     if (opts.warm_start) y << YAML::Key << "warm_start" << YAML::Value << true;
     if (!opts.student_overrides.empty())
       y << YAML::Key << "student_overrides" << YAML::Value << YAML::Flow << opts.student_overrides;
@@ -413,9 +424,10 @@ struct Pipeline::Impl {
   // Trains "teacher" or "student_<r>"; returns an incomplete result when stopped.
   PhaseResult trainPhase(const std::string& phase, int round,
                          const std::vector<std::pair<std::size_t, std::size_t>>* pseudo_pairs,
-                         const std::string& pairs_file,
+                         const std::string& pairs_file, const std::string& labels_file,
                          const std::function<bool(const PipelineProgress&)>& emit) {
-    const ExperimentConfig cfg = phaseConfig(phase);
+    ExperimentConfig cfg = phaseConfig(phase);
+    if (!labels_file.empty()) cfg.labels_file = labels_file;  // a pseudo-labelled round's
     if (auto done = finishedPhase(phase, cfg.steps)) {
       PipelineProgress p{
           phase,   round,   "skipped",
@@ -434,7 +446,7 @@ struct Pipeline::Impl {
       th.log = hooks.log;
       th.git_commit = hooks.git_commit;
       th.group = group;
-      Trainer trainer(cfg, dataset, labels, th);
+      Trainer trainer(cfg, dataset, labels_file.empty() ? labels : LabelSet::load(labels_file), th);
       // Pseudo-pairs are not in checkpoints: set them on every (re)start.
       if (pseudo_pairs) trainer.setPseudoPairs(*pseudo_pairs);
       PipelineProgress start{
@@ -649,7 +661,7 @@ PipelineResult Pipeline::run(const std::function<bool(const PipelineProgress&)>&
   };
   // The phases in turn; any throw is recorded in pipeline.yaml before it propagates.
   const auto phases = [&]() -> PipelineResult {
-    PhaseResult teacher = im.trainPhase(TEACHER_PHASE, 0, nullptr, "", emit);
+    PhaseResult teacher = im.trainPhase(TEACHER_PHASE, 0, nullptr, "", "", emit);
     if (im.opts.rounds == 0 && teacher.complete) consider(teacher);
     record(teacher);
     if (!teacher.complete || !keep_going) return finish(false);
@@ -665,8 +677,9 @@ PipelineResult Pipeline::run(const std::function<bool(const PipelineProgress&)>&
       record(rel_phase);
       if (!keep_going) return finish(false);
       const std::string student_phase = studentPhase(round);
-      PhaseResult student = im.trainPhase(student_phase, round, &result.relabels.back().pairs,
-                                          (fs::path(rel.dir) / "pseudo_pairs.csv").string(), emit);
+      PhaseResult student =
+          im.trainPhase(student_phase, round, &result.relabels.back().pairs,
+                        (fs::path(rel.dir) / "pseudo_pairs.csv").string(), rel.labels_file, emit);
       if (student.complete) consider(student);
       record(student);
       if (!student.complete || !keep_going) return finish(false);

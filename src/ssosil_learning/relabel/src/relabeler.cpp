@@ -16,10 +16,12 @@
 #include "ssosil_learning/data/labels.h"
 #include "ssosil_learning/distributed/worker_group.h"
 #include "ssosil_learning/model/checkpoint_files.h"
+#include "ssosil_learning/relabel/demo_clusters.h"
 #include "ssosil_learning/relabel/embedder.h"
 #include "ssosil_learning/relabel/encoder_view.h"
 #include "ssosil_learning/relabel/knn.h"
 #include "ssosil_learning/relabel/pair_selection.h"
+#include "ssosil_learning/relabel/pseudo_labels.h"
 #include "ssosil_learning/relabel/retrieval_report.h"
 #include "ssosil_learning/util/errors.h"
 #include "ssosil_learning/util/run_files.h"
@@ -34,6 +36,7 @@ using Clock = std::chrono::steady_clock;
 
 constexpr const char* EMBEDDINGS_FILE = "embeddings.csv";
 constexpr const char* PAIRS_FILE = "pseudo_pairs.csv";
+constexpr const char* PSEUDO_LABELS_FILE = "pseudo_labels.yaml";
 constexpr const char* SUMMARY_FILE = "relabel.yaml";
 // Neighbours per demo in label propagation's graph: the usual setting of kNN-graph methods;
 // a wide graph (the relabel's own k may be 200) would blur the tasks together.
@@ -161,6 +164,10 @@ std::string summaryYaml(const RelabelRequest& req, const RelabelResult& r,
   y << YAML::Key << "neighbours" << YAML::Value << req.neighbours;
   y << YAML::Key << "selection" << YAML::Value << req.selection;
   y << YAML::Key << "min_confidence" << YAML::Value << formatDouble(req.min_confidence);
+  if (req.label_clusters > 0) {
+    y << YAML::Key << "label_clusters" << YAML::Value << req.label_clusters;
+    y << YAML::Key << "seed" << YAML::Value << req.seed;
+  }
   y << YAML::Key << "threads" << YAML::Value << req.threads;
   y << YAML::Key << "report_ks" << YAML::Value << YAML::Flow << req.report_ks;
   y << YAML::EndMap;
@@ -177,6 +184,13 @@ std::string summaryYaml(const RelabelRequest& req, const RelabelResult& r,
   y << YAML::Key << "pool_size" << YAML::Value << pool_size;
   y << YAML::Key << "num_pairs" << YAML::Value << r.num_pairs;
   y << YAML::Key << "num_covered" << YAML::Value << r.num_covered;
+  if (req.label_clusters > 0) {
+    y << YAML::Key << "num_pseudo_labelled" << YAML::Value << r.num_pseudo_labelled;
+    y << YAML::Key << "pseudo_labels" << YAML::Value << PSEUDO_LABELS_FILE;
+    // Evaluation only, like tr_score.
+    y << YAML::Key << "pseudo_label_accuracy" << YAML::Value
+      << formatDouble(r.pseudo_label_accuracy);
+  }
   // Evaluation only: share of same-task pairs (-1: no ground truth) and TR@k of the queries.
   y << YAML::Key << "tr_score" << YAML::Value << formatDouble(r.tr_score);
   y << YAML::Key << "pseudo_task_accuracy" << YAML::Value << formatDouble(r.pseudo_task_accuracy);
@@ -214,6 +228,7 @@ void RelabelRequest::validate() const {
     throw ConfigError("relabel: min_confidence must be in [0, 1], got " +
                       formatDouble(min_confidence));
   if (threads <= 0) throw ConfigError("relabel: threads must be > 0");
+  if (label_clusters < 0) throw ConfigError("relabel: label_clusters must be >= 0");
   if (out_dir.empty()) throw ConfigError("relabel: out_dir is unset");
   if (teacher_checkpoint.empty()) throw ConfigError("relabel: teacher_checkpoint is unset");
   for (int rk : report_ks)
@@ -520,6 +535,8 @@ RelabelResult relabel(const RelabelRequest& request, const DemoDataset& dataset,
   // Cheap checks first: nothing is loaded or written before the request is known to be good.
   const RoundDemos d = roundDemos(request, dataset, labels, round_name);
   const std::vector<std::size_t>& rows = d.rows;
+  if (request.label_clusters > 0 && hooks.group)
+    throw ConfigError(round_name + ": label_clusters runs in one process, not in a worker group");
   const std::unique_ptr<Embedder> embedder = roundTeacher(request, dataset, round_name);
 
   RelabelResult r;
@@ -543,8 +560,31 @@ RelabelResult relabel(const RelabelRequest& request, const DemoDataset& dataset,
   std::vector<int> row_tasks(rows.size(), -1);
   for (std::size_t i = 0; i < rows.size(); ++i)
     if (!d.is_unlabelled[i]) row_tasks[i] = d.labelled_task.at(rows[i]);
-  PseudoPairs pp = makePseudoPairs(z, dim, rows, d.is_unlabelled, request, row_tasks,
-                                   hooks.group ? knnSharing(hooks.group) : nullptr);
+  // Pseudo-labels first: the demos they label are no longer queries.
+  std::vector<bool> queries = d.is_unlabelled;
+  std::vector<int> pseudo_tasks;
+  if (request.label_clusters > 0) {
+    pseudo_tasks =
+        clusterTasks(clusterDemos(z, dim, request.label_clusters, request.seed).cluster, row_tasks);
+    for (std::size_t i = 0; i < rows.size(); ++i)
+      if (queries[i] && pseudo_tasks[i] >= 0) {
+        queries[i] = false;
+        ++r.num_pseudo_labelled;
+      }
+    log(round_name + ": " + std::to_string(r.num_pseudo_labelled) + " of " +
+        std::to_string(r.num_unlabelled) + " unlabelled demos pseudo-labelled by " +
+        std::to_string(request.label_clusters) + " clusters");
+  }
+  const std::size_t left = r.num_unlabelled - r.num_pseudo_labelled;
+  const std::size_t pool = request.neighbours == "unlabelled" ? left : rows.size();
+  if (left > 0 && static_cast<std::size_t>(request.k) >= pool)
+    throw ConfigError(round_name + ": the clusters left " + std::to_string(left) +
+                      " demos unlabelled, too few to pair with k = " + std::to_string(request.k) +
+                      " (fewer label_clusters or a smaller k)");
+  PseudoPairs pp;  // none when the clusters labelled every demo
+  if (left > 0)
+    pp = makePseudoPairs(z, dim, rows, queries, request, row_tasks,
+                         hooks.group ? knnSharing(hooks.group) : nullptr);
   r.knn_seconds = pp.seconds;
   r.num_pairs = pp.pairs.size();
   r.num_covered = pp.covered_queries;
@@ -555,7 +595,7 @@ RelabelResult relabel(const RelabelRequest& request, const DemoDataset& dataset,
       request.index + ") in " + formatDouble(r.knn_seconds) + " s");
 
   // A student cannot train on an empty round; refuse before anything is written.
-  if (pp.pairs.empty())
+  if (pp.pairs.empty() && r.num_pseudo_labelled == 0)
     throw DataError(round_name + ": selection '" + request.selection + "' with min_confidence " +
                     formatDouble(request.min_confidence) +
                     " leaves no pseudo-pair for any of the " + std::to_string(r.num_unlabelled) +
@@ -568,6 +608,13 @@ RelabelResult relabel(const RelabelRequest& request, const DemoDataset& dataset,
   }
   const std::vector<int> true_tasks = evaluationTasks(dataset, hooks);
   scoreAgainstTruth(r, pp, d, true_tasks, request.report_ks);
+  if (!true_tasks.empty() && r.num_pseudo_labelled > 0) {
+    std::size_t right = 0;
+    for (std::size_t i = 0; i < rows.size(); ++i)
+      if (d.is_unlabelled[i] && pseudo_tasks[i] >= 0 && pseudo_tasks[i] == true_tasks[rows[i]])
+        ++right;
+    r.pseudo_label_accuracy = static_cast<double>(right) / r.num_pseudo_labelled;
+  }
 
   // Files: staged, then swapped in whole.
   const std::string staging = makeStagingDir(r.dir);
@@ -575,6 +622,8 @@ RelabelResult relabel(const RelabelRequest& request, const DemoDataset& dataset,
     const fs::path s(staging);
     writeEmbeddingsCsv((s / EMBEDDINGS_FILE).string(), dataset, rows, z, dim, &labels, true_tasks);
     writePairs((s / PAIRS_FILE).string(), dataset, pp, true_tasks);
+    if (request.label_clusters > 0)
+      withPseudoLabels(labels, dataset, rows, pseudo_tasks).save((s / PSEUDO_LABELS_FILE).string());
     r.seconds = secondsSince(t0);
     const std::string summary =
         summaryYaml(request, r, dataset, labels, embedder->config().seed, pp.pool_size);
@@ -590,6 +639,10 @@ RelabelResult relabel(const RelabelRequest& request, const DemoDataset& dataset,
   }
   for (const char* f : {EMBEDDINGS_FILE, PAIRS_FILE, SUMMARY_FILE})
     r.files.push_back((fs::path(r.dir) / f).string());
+  if (request.label_clusters > 0) {
+    r.labels_file = (fs::path(r.dir) / PSEUDO_LABELS_FILE).string();
+    r.files.push_back(r.labels_file);
+  }
   r.pairs = std::move(pp.pairs);
   r.seconds = secondsSince(t0);
   log(round_name + ": TR@" + std::to_string(request.k) + " " +
@@ -625,6 +678,10 @@ RelabelResult loadRelabelResult(const std::string& dir, const DemoDataset& datas
     r.num_covered = n["num_covered"].as<std::size_t>(r.num_unlabelled);  // knn: every query
     r.tr_score = n["tr_score"].as<double>(-1.0);
     r.pseudo_task_accuracy = n["pseudo_task_accuracy"].as<double>(-1.0);
+    r.num_pseudo_labelled = n["num_pseudo_labelled"].as<std::size_t>(0);
+    r.pseudo_label_accuracy = n["pseudo_label_accuracy"].as<double>(-1.0);
+    if (n["pseudo_labels"])
+      r.labels_file = (fs::path(r.dir) / n["pseudo_labels"].as<std::string>()).string();
     if (const YAML::Node scores = n["tr_scores"])
       for (const auto& kv : scores)
         r.tr_scores.emplace_back(kv.first.as<int>(), kv.second.as<double>());
@@ -666,6 +723,12 @@ RelabelResult loadRelabelResult(const std::string& dir, const DemoDataset& datas
                     " says " + std::to_string(r.num_pairs));
   for (const char* f : {EMBEDDINGS_FILE, PAIRS_FILE, SUMMARY_FILE})
     r.files.push_back((fs::path(r.dir) / f).string());
+  if (!r.labels_file.empty()) {
+    if (!fs::is_regular_file(r.labels_file))
+      throw DataError("relabel result " + dir + ": " + summary + " names " + r.labels_file +
+                      ", which is missing");
+    r.files.push_back(r.labels_file);
+  }
   return r;
 }
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "ssosil_learning/label/demo_clusters.h"
 #include "ssosil_learning/label/demo_proposal.h"
+#include "ssosil_learning/relabel/demo_clusters.h"
 #include "ssosil_learning/util/errors.h"
 
 namespace ssosil_learning {

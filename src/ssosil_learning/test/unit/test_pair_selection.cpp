@@ -4,6 +4,7 @@
 
 #include "ssosil_learning/relabel/knn.h"
 #include "ssosil_learning/relabel/pair_selection.h"
+#include "ssosil_learning/relabel/pseudo_labels.h"
 #include "ssosil_learning/relabel/relabeler.h"
 #include "ssosil_learning/util/errors.h"
 
@@ -87,6 +88,16 @@ TEST(PairSelection, SeededKMeansKeepsLabelledDemosInTheirTasksCluster) {
 
 // The hand-made set of test_relabeler: 0 (L, task 0), 0.1 (0), 0.25 (0), 5.0 (L, task 1),
 // 5.2 (1), 0.45 (1, an outlier near task 0).
+// A cluster's labelled demos vote; the smallest task wins a tie; a cluster nobody labelled
+// labels nothing; labelled rows keep their own task whatever their cluster votes.
+TEST(PairSelection, ClusterTasksAreTheLabelledMajority) {
+  //                                 c0: 2 x task 5, 1 x task 1   c1: tie 4/2  c2: none
+  const std::vector<int> cluster = {0, 0, 0, 0, 0, 1, 1, 1, 2, 2};
+  const std::vector<int> tasks = {5, 5, 1, -1, -1, 4, 2, -1, -1, -1};
+  EXPECT_EQ(clusterTasks(cluster, tasks), (std::vector<int>{5, 5, 1, 5, 5, 4, 2, 2, -1, -1}));
+  EXPECT_THROW(clusterTasks({0, 1}, {0}), ConfigError);
+}
+
 TEST(PairSelection, SelectionsFilterTheKnnPairs) {
   const std::vector<float> z = {0.0f, 0.1f, 0.25f, 5.0f, 5.2f, 0.45f};
   const std::vector<std::size_t> episodes = {10, 11, 12, 13, 14, 15};

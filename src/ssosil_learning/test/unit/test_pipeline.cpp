@@ -310,6 +310,47 @@ TEST(Pipeline, SelfPairsPairEveryUnlabelledDemoWithItself) {
   EXPECT_TRUE(std::isfinite(rec.steps["student_1"].back().loss("pseudo_imitation")));
 }
 
+// Pseudo-labels from round 2: student_2 trains on the round's pseudo_labels.yaml (with one
+// cluster every unlabelled demo takes the labelled demos' majority task), round 1 as before.
+TEST(Pipeline, PseudoLabelledRoundTrainsItsStudentOnThePseudoLabels) {
+  const auto data = fewLabels();
+  test::TempDir dir;
+  PipelineOptions opts = shortRun(dir.path(), 2, 3);
+  opts.selection = "self";
+  opts.label_clusters = 1;
+  Pipeline pipeline(testing_data::tinyConfig(), opts, data.dataset, data.labels,
+                    syntheticHooks(data));
+  const auto result = pipeline.run({});
+  ASSERT_TRUE(result.complete);
+  ASSERT_EQ(result.relabels.size(), 2u);
+  EXPECT_TRUE(result.relabels[0].labels_file.empty());  // round 1: pairs only
+  EXPECT_EQ(result.relabels[0].num_pairs, data.labels.unlabelled.size());
+  const RelabelResult& r2 = result.relabels[1];
+  EXPECT_EQ(r2.num_pseudo_labelled, data.labels.unlabelled.size());
+  EXPECT_TRUE(r2.pairs.empty());
+  const LabelSet pseudo = LabelSet::load(r2.labels_file);
+  EXPECT_TRUE(pseudo.unlabelled.empty());
+  EXPECT_EQ(pseudo.labelled.size(), data.labels.labelled.size() + data.labels.unlabelled.size());
+  EXPECT_EQ(pseudo.validation.size(), data.labels.validation.size());
+  const YAML::Node phase = YAML::LoadFile(dir.file("student_2/phase.yaml"));
+  EXPECT_EQ(phase["labels_file"].as<std::string>(), r2.labels_file);
+  EXPECT_NE(YAML::LoadFile(dir.file("student_1/phase.yaml"))["labels_file"].as<std::string>(),
+            r2.labels_file);
+  // Resumed, the round is read back with its labels file.
+  Pipeline again(testing_data::tinyConfig(), opts, data.dataset, data.labels,
+                 syntheticHooks(data));
+  EXPECT_EQ(again.run({}).relabels[1].labels_file, r2.labels_file);
+
+  PipelineOptions one_round = shortRun(dir.file("one"), 1, 3);
+  one_round.label_clusters = 4;
+  try {
+    Pipeline p(testing_data::tinyConfig(), one_round, data.dataset, data.labels);
+    ADD_FAILURE() << "label_clusters with one round not refused";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("rounds must be >= 2"), std::string::npos) << e.what();
+  }
+}
+
 // Warm start: each student's trainer starts from the encoder that relabelled its round;
 // student overrides change the students' config only.
 TEST(Pipeline, WarmStartedStudentsStartFromTheirTeacher) {

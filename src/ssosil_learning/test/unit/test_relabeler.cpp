@@ -169,6 +169,46 @@ TEST(PseudoPairs, HandMadeEmbeddingGivesHandComputedPairsAndTr) {
   EXPECT_THROW(makePseudoPairs(z, 1, episodes, unlabelled, req), ConfigError);
 }
 
+// Pseudo-labels first: the demos a cluster labels leave the queries and enter the labels
+// file the student trains on. One cluster: every unlabelled demo takes the labelled demos'
+// majority task (3 of each of 4 tasks: the tie goes to task 0).
+TEST_F(RelabelerTest, LabelClustersPseudoLabelAndPairTheRest) {
+  RelabelRequest req = request(2);
+  req.label_clusters = 1;
+  const RelabelResult one = relabel(req, *data_->dataset, data_->labels, hooks());
+  EXPECT_EQ(one.num_pseudo_labelled, 12u);
+  EXPECT_TRUE(one.pairs.empty());
+  EXPECT_DOUBLE_EQ(one.pseudo_label_accuracy, 3.0 / 12);  // the 3 unlabelled demos of task 0
+  const LabelSet all = LabelSet::load(one.labels_file);
+  EXPECT_TRUE(all.unlabelled.empty());
+  ASSERT_EQ(all.labelled.size(), 24u);
+  std::set<std::string> was_labelled;
+  for (const auto& l : data_->labels.labelled) was_labelled.insert(l.file);
+  for (const auto& l : all.labelled)
+    if (!was_labelled.count(l.file)) EXPECT_EQ(l.task_id, 0) << l.file;
+  EXPECT_NO_THROW(all.validate(*data_->dataset, 4));
+
+  // Four clusters: whatever they label, the rest are the queries, each paired k times (from
+  // every training demo, so a few left still have k neighbours).
+  req.label_clusters = 4;
+  req.neighbours = "training";
+  const RelabelResult four = relabel(req, *data_->dataset, data_->labels, hooks());
+  const LabelSet some = LabelSet::load(four.labels_file);
+  EXPECT_EQ(some.unlabelled.size() + four.num_pseudo_labelled, 12u);
+  EXPECT_EQ(some.labelled.size(), 12u + four.num_pseudo_labelled);
+  const std::set<std::string> left(some.unlabelled.begin(), some.unlabelled.end());
+  for (const auto& [a, b] : four.pairs) EXPECT_TRUE(left.count(data_->dataset->episode(a).file));
+  EXPECT_EQ(four.pairs.size(), 2 * some.unlabelled.size());
+  const RelabelResult back = loadRelabelResult(four.dir, *data_->dataset);
+  EXPECT_EQ(back.labels_file, four.labels_file);
+  EXPECT_EQ(back.num_pseudo_labelled, four.num_pseudo_labelled);
+  EXPECT_NE(readFile(fs::path(four.dir) / "relabel.yaml").find("label_clusters: 4"),
+            std::string::npos);
+  // The file it names must be there.
+  fs::remove(four.labels_file);
+  EXPECT_THROW(loadRelabelResult(four.dir, *data_->dataset), DataError);
+}
+
 TEST_F(RelabelerTest, WritesInspectableFilesAndScores) {
   const RelabelResult r = relabel(request(2), *data_->dataset, data_->labels, hooks());
   EXPECT_EQ(r.round, 1);

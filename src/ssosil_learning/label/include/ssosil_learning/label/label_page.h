@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "ssosil_learning/label/demo_clusters.h"
+#include "ssosil_learning/relabel/demo_clusters.h"
 
 namespace ssosil_learning {
 

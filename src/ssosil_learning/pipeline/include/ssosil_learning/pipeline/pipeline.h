@@ -47,6 +47,11 @@ struct PipelineOptions {
   std::string neighbours = "unlabelled";  // or "training" (relabeler.h)
   std::string selection = "knn";  // or "mutual", "propagation", "kmeans", "self" (pair_selection.h)
   double min_confidence = 0.0;    // propagation / kmeans: queries less certain get no pair
+  // > 0: from round 2 on, each relabel first pseudo-labels the unlabelled demos by this many
+  // clusters of the previous student's embedding (relabeler.h), and the round's student
+  // trains on those labels, `selection` pairing the demos left unlabelled. About twice the
+  // number of tasks.
+  int label_clusters = 0;
   // Stopping rule: end the rounds once a student's TR@1 on the labelled validation demos
   // (the labels file's validation section) is no better than its teacher's; `rounds` is then
   // the most rounds. Needs 2 or more validation demos.

@@ -31,6 +31,7 @@ struct LabelSet;
 //   <out_dir>/pseudo_pairs.csv query_file,neighbour_file,query_episode,neighbour_episode,rank,
 //                              distance,same_task
 //   <out_dir>/relabel.yaml     request, teacher, dataset, counts, TR, time
+//   <out_dir>/pseudo_labels.yaml  with label_clusters: the labels file the student trains on
 // written into a staging directory and swapped in only when complete, so a killed or failed
 // relabel leaves the previous round's files as they were. `true_task` / `same_task` are
 // evaluation-only columns (-1 / empty when unknown): nothing that trains reads them.
@@ -46,7 +47,14 @@ struct RelabelRequest {
   // min_confidence, so some unlabelled demos may get no pair) or "self" (each unlabelled demo
   // with itself).
   std::string selection = "knn";
-  double min_confidence = 0.0;     // [0, 1]
+  double min_confidence = 0.0;  // [0, 1]
+  // > 0: pseudo-labels first (self-training's hard labels, pseudo_labels.h): the training
+  // demos are clustered into this many k-means clusters of the teacher's embedding, each
+  // unlabelled demo of a cluster with labelled demos takes their task, and only the demos
+  // left unlabelled are queries for pairs. The round's pseudo_labels.yaml is the labels file
+  // its student trains on. One process only (no worker group).
+  int label_clusters = 0;
+  unsigned seed = 0;               // the k-means of label_clusters
   int threads = 2;                 // torch and FAISS threads
   std::string out_dir;             // required: the round's directory
   std::string teacher_checkpoint;  // required: a checkpoint or run directory (its latest)
@@ -64,6 +72,11 @@ struct RelabelResult {
   std::size_t num_unlabelled = 0;  // the queries
   std::size_t num_pairs = 0;
   std::size_t num_covered = 0;  // unlabelled demos with at least one pair
+  // label_clusters: the unlabelled demos given a pseudo-label, and the labels file holding
+  // them ("" without); evaluation only: the share whose pseudo-label is their true task.
+  std::size_t num_pseudo_labelled = 0;
+  std::string labels_file;
+  double pseudo_label_accuracy = -1.0;
   // Share of the pseudo-pairs whose two demos have the same true task, i.e. TR@k of the
   // unlabelled demos searched in the neighbour pool; -1 when no ground truth is available.
   double tr_score = -1.0;
