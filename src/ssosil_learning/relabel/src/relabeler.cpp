@@ -202,8 +202,9 @@ std::string summaryYaml(const RelabelRequest& req, const RelabelResult& r,
   y << YAML::Key << "seconds" << YAML::Value << formatDouble(r.seconds);
   y << YAML::Key << "git_commit" << YAML::Value << r.git_commit;
   y << YAML::Key << "created" << YAML::Value << utcNow();
-  y << YAML::Key << "files" << YAML::Value << YAML::Flow
-    << std::vector<std::string>{EMBEDDINGS_FILE, PAIRS_FILE, SUMMARY_FILE};
+  std::vector<std::string> files = {EMBEDDINGS_FILE, PAIRS_FILE, SUMMARY_FILE};
+  if (req.label_clusters > 0) files.push_back(PSEUDO_LABELS_FILE);
+  y << YAML::Key << "files" << YAML::Value << YAML::Flow << files;
   y << YAML::EndMap;
   return std::string(y.c_str()) + "\n";
 }

@@ -337,8 +337,7 @@ TEST(Pipeline, PseudoLabelledRoundTrainsItsStudentOnThePseudoLabels) {
   EXPECT_NE(YAML::LoadFile(dir.file("student_1/phase.yaml"))["labels_file"].as<std::string>(),
             r2.labels_file);
   // Resumed, the round is read back with its labels file.
-  Pipeline again(testing_data::tinyConfig(), opts, data.dataset, data.labels,
-                 syntheticHooks(data));
+  Pipeline again(testing_data::tinyConfig(), opts, data.dataset, data.labels, syntheticHooks(data));
   EXPECT_EQ(again.run({}).relabels[1].labels_file, r2.labels_file);
 
   PipelineOptions one_round = shortRun(dir.file("one"), 1, 3);
