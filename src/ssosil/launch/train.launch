@@ -18,6 +18,7 @@
   <arg name="k" default="10" doc="neighbours per unlabelled demo in each relabel"/>
   <arg name="selection" default="knn" doc="which neighbours become pseudo-pairs: knn (all k), mutual, propagation, kmeans or self (each unlabelled demo with itself)"/>
   <arg name="min_confidence" default="0.0" doc="propagation / kmeans: unlabelled demos whose pseudo-task is less certain get no pair"/>
+  <arg name="label_clusters" default="0" doc="from round 2 (rounds:=2 or more): pseudo-label the unlabelled demos by this many clusters of the previous student's embedding, the student trains on those labels; 0 = off"/>
   <arg name="stop_on_validation_tr" default="false" doc="end the rounds (at most `rounds`) once a student's TR@1 on the labels' validation demos is no better than its teacher's"/>
   <arg name="warm_start" default="false" doc="each student starts from the weights of the encoder that relabelled its round (default: from scratch)"/>
   <arg name="overrides" default="[]" doc="YAML list of trainer config overrides for every phase, e.g. ['loss.self_supervised_weight=0.5']"/>
@@ -46,6 +47,7 @@
     <param name="index" value="$(arg index)"/>
     <param name="selection" value="$(arg selection)"/>
     <param name="min_confidence" value="$(arg min_confidence)"/>
+    <param name="label_clusters" value="$(arg label_clusters)"/>
     <param name="stop_on_validation_tr" value="$(arg stop_on_validation_tr)"/>
     <param name="warm_start" value="$(arg warm_start)"/>
     <rosparam param="overrides" subst_value="true">$(arg overrides)</rosparam>

@@ -52,6 +52,17 @@ TEST_F(BadArgs, TrainLaunchWithoutBagsCreatesNothing) {
   EXPECT_FALSE(fs::exists(work_ / "runs")) << "the default run dir was created";
 }
 
+// Pseudo-labels start in round 2: asked for with one round, the learner says so and trains
+// nothing.
+TEST_F(BadArgs, TrainLaunchWithLabelClustersAndOneRoundIsRefused) {
+  const CommandRun run = runLaunch(
+      "train.launch env:=pinpad dataset:=$(rospack find ssosil)/bags/pinpad rounds:=1 "
+      "label_clusters:=4 run_dir:=" +
+      (work_ / "run").string());
+  expectEndedSaying(run, "rounds must be >= 2");
+  EXPECT_FALSE(fs::exists(work_ / "run" / "teacher")) << "a teacher was trained";
+}
+
 TEST_F(BadArgs, CollectLaunchRefusedByTheCollectorCreatesNothing) {
   const fs::path out = work_ / "zero" / "demos";
   const CommandRun run =

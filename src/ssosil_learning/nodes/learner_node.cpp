@@ -51,6 +51,7 @@ class LearnerNode {
     pipeline_options_.neighbours = options_.neighbours;
     pipeline_options_.selection = options_.selection;
     pipeline_options_.min_confidence = options_.min_confidence;
+    pipeline_options_.label_clusters = options_.label_clusters;
     pipeline_options_.stop_on_validation_tr = options_.stop_on_validation_tr;
     pipeline_options_.warm_start = options_.warm_start;
     pipeline_options_.student_overrides = options_.student_overrides;

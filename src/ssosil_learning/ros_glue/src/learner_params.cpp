@@ -26,6 +26,8 @@ void LearnerNodeOptions::validate() const {
                       selection + "'");
   if (!(min_confidence >= 0.0 && min_confidence <= 1.0))
     throw ConfigError("~min_confidence must be in [0, 1], got " + std::to_string(min_confidence));
+  if (label_clusters < 0)
+    throw ConfigError("~label_clusters must be >= 0, got " + std::to_string(label_clusters));
   if (!(progress_period > 0.0)) throw ConfigError("~progress_period must be > 0");
   try {
     distributed.validate();
@@ -56,6 +58,7 @@ LearnerNodeOptions loadLearnerNodeOptions(const ros::NodeHandle& own) {
   pnh.param("neighbours", o.neighbours, o.neighbours);
   pnh.param("selection", o.selection, o.selection);
   pnh.param("min_confidence", o.min_confidence, o.min_confidence);
+  pnh.param("label_clusters", o.label_clusters, o.label_clusters);
   pnh.param("stop_on_validation_tr", o.stop_on_validation_tr, o.stop_on_validation_tr);
   pnh.param("warm_start", o.warm_start, o.warm_start);
   pnh.param("overrides", o.overrides, o.overrides);

@@ -28,6 +28,7 @@ struct LearnerNodeOptions {
   std::string neighbours = "unlabelled";  // relabel neighbour pool (relabeler.h)
   std::string selection = "knn";          // which neighbours become pairs (pair_selection.h)
   double min_confidence = 0.0;
+  int label_clusters = 0;  // pseudo-labels from round 2 (pipeline.h); the /relabel service: off
   bool stop_on_validation_tr = false;          // the pipeline's stopping rule (pipeline.h)
   bool warm_start = false;                     // students start from their teacher (pipeline.h)
   std::vector<std::string> overrides;          // "key=value" trainer config overrides
