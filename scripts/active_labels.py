@@ -35,6 +35,7 @@ import time
 import yaml
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from repro import layout  # noqa: E402
 from repro.commands import LEARNING_BIN, roslaunch_alone  # noqa: E402
 from repro.files import git_commit, load_json, load_yaml, utc_now, write_atomically  # noqa: E402
 from repro.numbers import pooled_counts, rate_text  # noqa: E402
@@ -154,12 +155,12 @@ def run(args):
             tool("pipeline", ["--config", args.config, "--dataset", args.dataset, "--labels",
                               labels, "--out", tdir, "--rounds", "0", "--seed", str(args.seed)]
                  + sets, os.path.join(rdir, "pipeline.log"))
-            teacher = os.path.join(tdir, "teacher")
+            teacher = os.path.join(tdir, layout.TEACHER)
     final = os.path.join(out, "pipeline")
     tool("pipeline", ["--config", args.config, "--dataset", args.dataset, "--labels", labels,
                       "--out", final, "--seed", str(args.seed)] + sets + args.pipeline_arg,
          os.path.join(out, "pipeline.log"))
-    summary = load_yaml(os.path.join(final, "pipeline.yaml"))
+    summary = load_yaml(os.path.join(final, layout.PIPELINE_FILE))
     phase = summary["selected"]["phase"]
     evaluation = os.path.join(out, "eval_" + phase)
     env = truth_labels["env"]
@@ -168,7 +169,7 @@ def run(args):
                           "dataset:=" + os.path.abspath(args.dataset), "labels:=" + labels,
                           "trials:=%d" % args.trials, "seeds:=0", "out:=" + evaluation],
                          evaluation + ".log")
-    res = load_yaml(os.path.join(evaluation, "results.json"))
+    res = load_yaml(os.path.join(evaluation, layout.RESULTS_FILE))
     if rc != 0 or not res:
         raise Refused("evaluation failed, see %s.log" % evaluation)
     write_atomically(os.path.join(out, "result.yaml"), yaml.safe_dump({
@@ -205,7 +206,7 @@ def table_rows(dirs):
                "fraction": [r["labels_used"]["fraction"] for r in runs]}
         for group in ("train", "held_out"):
             counts = [pooled_counts([load_json(os.path.join(r["_dir"], r["evaluation"],
-                                                            "results.json"))], group)
+                                                            layout.RESULTS_FILE))], group)
                       for r in runs]
             row[group] = ([k / float(n) for k, n in counts if n],
                           sum(k for k, _ in counts), sum(n for _, n in counts))

@@ -24,6 +24,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from repro import layout  # noqa: E402
 from repro.commands import roslaunch_alone as roslaunch  # noqa: E402
 from repro.numbers import mean_std, wilson  # noqa: E402
 from repro.protocol import ProtocolError, env_description  # noqa: E402
@@ -69,7 +70,7 @@ def evaluate(args):
     sets = [LABELS_SET] + names_for(args.env, args.names)
     for name in sets:
         out = os.path.abspath(os.path.join(args.out, name))
-        if os.path.exists(os.path.join(out, "results.json")):
+        if os.path.exists(os.path.join(out, layout.RESULTS_FILE)):
             print("%s: there" % out)
             continue
         os.makedirs(os.path.dirname(out), exist_ok=True)

@@ -6,6 +6,7 @@ where a results/<env>/random_*/results.json holds one."""
 import glob
 import os
 
+from . import layout
 from .files import load_json
 
 MARKERS = "osD^v<>ph*"
@@ -39,7 +40,7 @@ def curves(rows, default_k):
 
 def random_floor(results, env):
     """The random policy's mean training-task success in results/<env>/random_*/, or None."""
-    for path in sorted(glob.glob(os.path.join(results, env, "random_*", "results.json"))):
+    for path in sorted(glob.glob(os.path.join(results, env, "random_*", layout.RESULTS_FILE))):
         summary = (load_json(path) or {}).get("summary") or {}
         if "mean" in (summary.get("train") or {}):
             return float(summary["train"]["mean"])

@@ -12,6 +12,7 @@ import os
 from .files import load_json, load_yaml, write_atomically
 from .numbers import group_counts, pooled_counts, wilson
 from .run_files import round_of_any
+from . import layout
 
 PAGE = "report.html"
 INDEX = "index.html"
@@ -65,18 +66,18 @@ def find_parts(run_dir):
             dirs[:] = []
         dirs.sort()
         name = os.path.basename(top)
-        for f in ("phase.yaml", "relabel.yaml"):
+        for f in (layout.PHASE_FILE, layout.RELABEL_FILE):
             ph = load_yaml(os.path.join(top, f)) if f in files else None
             if isinstance(ph, dict):
                 parts["phases"].append((ph.get("phase") or name, top, ph))
         if "report.csv" in files:
             parts["reports"].append(top)
-        if "results.json" in files:
-            res = load_json(os.path.join(top, "results.json"))
+        if layout.RESULTS_FILE in files:
+            res = load_json(os.path.join(top, layout.RESULTS_FILE))
             if isinstance(res, dict):
                 parts["evals"].append((name, top, res))
-        if "pipeline.yaml" in files and parts["pipeline"] is None:
-            parts["pipeline"] = load_yaml(os.path.join(top, "pipeline.yaml"))
+        if layout.PIPELINE_FILE in files and parts["pipeline"] is None:
+            parts["pipeline"] = load_yaml(os.path.join(top, layout.PIPELINE_FILE))
     parts["phases"].sort(key=lambda p: round_of_any(p[0]))
     return parts
 
@@ -219,7 +220,7 @@ def run_dirs(results):
     found = []
     for top, dirs, files in os.walk(results):
         dirs.sort()
-        if "run.yaml" in files or "pipeline.yaml" in files:
+        if "run.yaml" in files or layout.PIPELINE_FILE in files:
             found.append(top)
             dirs[:] = []
         elif os.path.relpath(top, results).count(os.sep) >= 2:

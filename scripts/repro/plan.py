@@ -6,6 +6,7 @@ import os
 
 from .files import REPO, load_yaml, say
 from .protocol import ProtocolError, fold_tasks, pct_text, round_of, same_fraction
+from . import layout
 
 
 @functools.lru_cache(maxsize=None)
@@ -65,7 +66,7 @@ class Run:
             if m in self.methods and self.methods[m] not in out:
                 out.append(self.methods[m])
         if self.iterative:
-            out += [p for p in ("student_%d" % r for r in range(1, self.iterative_rounds + 1))
+            out += [p for p in (layout.student(r) for r in range(1, self.iterative_rounds + 1))
                     if p not in out]
         return out
 

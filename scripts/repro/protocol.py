@@ -9,6 +9,7 @@ import subprocess
 import yaml
 
 from .files import REPO, load_yaml
+from . import layout
 
 DEFAULT_PATH = os.path.join(os.path.dirname(os.path.abspath(__file__)), "protocol.yaml")
 # The sim's description of an env (its tasks in id order), built with the workspace.
@@ -36,7 +37,7 @@ def same_fraction(a, b):
 
 def round_of(phase):
     """teacher -> 0, student_<r> -> r."""
-    return 0 if phase == "teacher" else int(phase.split("_")[1])
+    return layout.trainer_round(phase)
 
 
 @functools.lru_cache(maxsize=None)

@@ -4,6 +4,7 @@ eval_<phase>[_<T>trials]/results.json beside them."""
 import os
 
 from .files import load_json, load_yaml
+from . import layout
 
 
 def scores_of(node):
@@ -19,23 +20,23 @@ def scores_of(node):
 def round_of_any(phase):
     """Sort key of a phase or relabel round: teacher, relabel 1, student 1, relabel 2, ..."""
     parts = phase.rsplit("_", 1)
-    if phase == "teacher" or len(parts) < 2 or not parts[1].isdigit():
+    if phase == layout.TEACHER or len(parts) < 2 or not parts[1].isdigit():
         return (0, 0)
     return (int(parts[1]), 0 if phase.startswith("relabel") else 1)
 
 
 def read_phase(sub, entry):
     """What the summaries use of a phase.yaml or relabel.yaml; None where there is none."""
-    if entry == "teacher" or entry.startswith("student_"):
-        y = load_yaml(os.path.join(sub, "phase.yaml"))
+    if layout.is_trainer(entry):
+        y = load_yaml(os.path.join(sub, layout.PHASE_FILE))
         if y:
             return {"tr": scores_of(y.get("tr_scores")),
                     "seconds": float(y.get("compute_seconds") or 0.0),
                     "step": y.get("step"), "git": y.get("git_commit"),
                     "fingerprint": y.get("dataset_fingerprint"),
                     "validation_tr1": y.get("validation_tr1")}
-    elif entry.startswith("relabel_round_"):
-        y = load_yaml(os.path.join(sub, "relabel.yaml"))
+    elif layout.relabel_round_of(entry):
+        y = load_yaml(os.path.join(sub, layout.RELABEL_FILE))
         if y:
             return {"tr": scores_of(y.get("tr_scores")),
                     "tr_k": float(y["tr_score"]) if y.get("tr_score") is not None else None,
@@ -51,7 +52,7 @@ def read_evals(rdir):
     evals = {}
     for entry in sorted(os.listdir(rdir)):
         if entry.startswith("eval_"):
-            res = load_json(os.path.join(rdir, entry, "results.json"))
+            res = load_json(os.path.join(rdir, entry, layout.RESULTS_FILE))
             if res:
                 evals[entry] = res
     return evals

@@ -15,9 +15,10 @@ from .files import copy_atomically, load_json, load_yaml, log_tail, say, utc_now
     write_atomically
 from .protocol import fold_tasks, fraction_label, pct_text, round_of
 from .summary import write_summary
+from . import layout
 
-EVAL_FILES = ["results.md", "results.json", "summary.csv", "trials.csv"]
-PHASE_FILES = ["phase.yaml", "config.yaml", "metrics.csv", "loss_curves.png"]
+EVAL_FILES = ["results.md", layout.RESULTS_FILE, "summary.csv", "trials.csv"]
+PHASE_FILES = [layout.PHASE_FILE, "config.yaml", "metrics.csv", "loss_curves.png"]
 
 
 def eval_name(phase, trials):
@@ -113,24 +114,24 @@ class Reproducer:
     def pipeline_state(self, run):
         """(complete, rounds recorded) from pipeline.yaml (written by the pipeline tool)."""
         pdir = os.path.join(self.run_dir(run), "pipeline")
-        y = load_yaml(os.path.join(pdir, "pipeline.yaml")) or {}
+        y = load_yaml(os.path.join(pdir, layout.PIPELINE_FILE)) or {}
         rounds = int(y.get("rounds") or 0)
         complete = (y.get("status") == "complete" and rounds >= run.rounds and
                     os.path.isfile(os.path.join(pdir, "report", "report.md")))
         return complete, rounds
 
     def teacher_dir(self, run):
-        return os.path.join(self.run_dir(run), "pipeline", "teacher")
+        return os.path.join(self.run_dir(run), "pipeline", layout.TEACHER)
 
     def teacher_complete(self, run):
-        y = load_yaml(os.path.join(self.teacher_dir(run), "phase.yaml")) or {}
+        y = load_yaml(os.path.join(self.teacher_dir(run), layout.PHASE_FILE)) or {}
         return bool(y.get("complete")) and os.path.isdir(str(y.get("checkpoint")))
 
     def share_teacher(self, run, runs):
         """Runs that differ only in k and rounds train the same teacher: the first one
         trained is linked into the others' pipeline dirs (the pipeline skips a trained
         phase), its phase.yaml pointing at the copy. Returns the donor run, or None."""
-        if os.path.exists(os.path.join(self.teacher_dir(run), "phase.yaml")):
+        if os.path.exists(os.path.join(self.teacher_dir(run), layout.PHASE_FILE)):
             return None
         for other in runs:
             if other is run or teacher_key(other) != teacher_key(run):
@@ -141,11 +142,11 @@ class Reproducer:
             if os.path.exists(dst):
                 shutil.rmtree(dst)  # a teacher stopped midway: the shared one replaces it
             shutil.copytree(src, dst, symlinks=True, copy_function=link_or_copy,
-                            ignore=shutil.ignore_patterns("phase.yaml", "*.tmp"))
-            with open(os.path.join(src, "phase.yaml")) as f:
+                            ignore=shutil.ignore_patterns(layout.PHASE_FILE, "*.tmp"))
+            with open(os.path.join(src, layout.PHASE_FILE)) as f:
                 text = f.read()
             # phase.yaml last: without it the pipeline would retrain the teacher.
-            write_atomically(os.path.join(dst, "phase.yaml"), text.replace(src, dst))
+            write_atomically(os.path.join(dst, layout.PHASE_FILE), text.replace(src, dst))
             return other
         return None
 
@@ -191,7 +192,7 @@ class Reproducer:
         name = eval_name(phase, trials)
         edir = os.path.join(self.run_dir(run), name)
         label = "%-9s eval      %s/%s" % (run.env, run.name, name)
-        if os.path.isfile(os.path.join(edir, "results.json")):
+        if os.path.isfile(os.path.join(edir, layout.RESULTS_FILE)):
             say("%s skipped (results.json exists)" % label)
             return True
         if os.path.exists(edir):
@@ -206,7 +207,7 @@ class Reproducer:
         t0 = time.monotonic()
         rc = self.commands.run(cmd, log, ros)
         self.commands.check()
-        res = load_json(os.path.join(edir, "results.json"))
+        res = load_json(os.path.join(edir, layout.RESULTS_FILE))
         if res is None:
             self.fail("eval %s/%s/%s (rc %d, no results.json)" % (run.env, run.name, name, rc),
                       log)
@@ -258,14 +259,14 @@ class Reproducer:
         pdir = os.path.join(src, "pipeline")
         self.write_run_record(run, dataset, labels)
         # The labels file the pipeline trained with, else the one it is about to use.
-        trained = (load_yaml(os.path.join(pdir, "pipeline.yaml")) or {}).get("labels_file")
+        trained = (load_yaml(os.path.join(pdir, layout.PIPELINE_FILE)) or {}).get("labels_file")
         for lab in (trained, labels):
             if lab and os.path.isfile(lab):
                 copy_atomically(lab, os.path.join(dst, "labels.yaml"))
                 break
         if self.pipeline_state(run)[0]:
-            copy_atomically(os.path.join(pdir, "pipeline.yaml"),
-                            os.path.join(dst, "pipeline.yaml"))
+            copy_atomically(os.path.join(pdir, layout.PIPELINE_FILE),
+                            os.path.join(dst, layout.PIPELINE_FILE))
             for entry in sorted(os.listdir(pdir)):
                 copy_pipeline_entry(os.path.join(pdir, entry), os.path.join(dst, entry), entry)
         if os.path.isdir(src):
@@ -273,7 +274,7 @@ class Reproducer:
                 edir = os.path.join(src, entry)
                 # results.json is written last: without it the evaluation is partial.
                 if entry.startswith("eval_") and os.path.isfile(
-                        os.path.join(edir, "results.json")):
+                        os.path.join(edir, layout.RESULTS_FILE)):
                     copy_files(edir, os.path.join(dst, entry), EVAL_FILES)
 
     # --- the whole thing -----------------------------------------------------------------
@@ -384,10 +385,10 @@ def copy_files(src_dir, dst_dir, names):
 
 def copy_pipeline_entry(sub, dst, entry):
     """The small files of one entry of a pipeline dir: a phase, a relabel round, the report."""
-    if entry == "teacher" or entry.startswith("student_"):
+    if layout.is_trainer(entry):
         copy_files(sub, dst, PHASE_FILES)
-    elif entry.startswith("relabel_round_") and not entry.endswith(".tmp"):
-        copy_files(sub, dst, ["relabel.yaml"])
-    elif entry == "report":
+    elif layout.relabel_round_of(entry):
+        copy_files(sub, dst, [layout.RELABEL_FILE])
+    elif entry == layout.REPORT_DIR:
         copy_files(sub, dst, [f for f in sorted(os.listdir(sub))
                               if f in ("report.md", "report.csv") or f.endswith(".png")])

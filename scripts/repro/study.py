@@ -13,6 +13,7 @@ from .files import load_yaml
 from .numbers import interval_cells, mean_std, ms_text, pooled_counts, rate_text
 from .protocol import fraction_label
 from .run_files import largest_eval, read_evals, read_phase, round_of_any
+from . import layout
 
 STUDY_DIR = "few_label_study"
 _SEEDED = re.compile(r"^(?P<option>.+)_seed(?P<seed>\d+)$")
@@ -28,7 +29,7 @@ def phase_order(phase):
 def selected_student(phases):
     """The pipeline's rule: the student with the highest validation TR@1, the earlier on a
     tie; None where there are fewer than two students to choose from."""
-    students = sorted((p for p in phases if p.startswith("student_")), key=phase_order)
+    students = sorted((p for p in phases if layout.is_student(p)), key=phase_order)
     scored = [p for p in students if phases[p].get("validation_tr1") is not None]
     if len(scored) < 2:
         return None
@@ -51,8 +52,8 @@ def read_study_phase(sdir, phase, evals):
     out = {"tr1": ph["tr"].get(1), "validation_tr1": ph["validation_tr1"],
            "weight": (cfg.get("loss") or {}).get("self_supervised_weight"),
            "fingerprint": ph["fingerprint"]}
-    if phase != "teacher":
-        rel = "relabel_round_%d" % phase_order(phase)
+    if phase != layout.TEACHER:
+        rel = layout.relabel_round(phase_order(phase))
         rl = read_phase(os.path.join(sdir, rel), rel) or {}
         out.update({"pairs": rl.get("pairs"), "precision": rl.get("tr_k"),
                     "selection": rl.get("selection"), "k": rl.get("k")})
@@ -68,13 +69,13 @@ def read_study_run(sdir):
     """{'option', 'seed', 'fraction', 'phases': {phase: numbers}}, or None when sdir is not
     <option>_seed<S> with a pipeline.yaml."""
     m = _SEEDED.match(os.path.basename(sdir))
-    p = load_yaml(os.path.join(sdir, "pipeline.yaml"))
+    p = load_yaml(os.path.join(sdir, layout.PIPELINE_FILE))
     if not m or not isinstance(p, dict):
         return None
     phases = {}
     evals = read_evals(sdir)
     for entry in os.listdir(sdir):
-        if entry == "teacher" or re.match(r"^student_\d+$", entry):
+        if layout.is_trainer(entry):
             ph = read_study_phase(sdir, entry, evals)
             if ph:
                 phases[entry] = ph
@@ -138,7 +139,7 @@ def write_study(md, csv_row, env, runs):
     for option, phase, members in study_rows(runs):
         phs = [ph for _, ph in members]
         names = " ".join(run["name"] for run, _ in members)
-        student = phase != "teacher"
+        student = phase != layout.TEACHER
         label = phase
         if phase == SELECTED:
             label = "selected (%s)" % "/".join(ph["selected"] for ph in phs)

@@ -13,6 +13,7 @@ from .numbers import interval_cells, mean_std, ms_text, pooled_counts, rate_text
 from .protocol import fraction_label, round_of
 from .run_files import largest_eval, read_evals, read_phase, round_of_any
 from .study import collect_studies, write_study
+from . import layout
 
 CURVE = "success_vs_labels.png"
 CSV_HEADER = ["table", "env", "scale", "steps", "labelled_fraction", "method", "k", "phase",
@@ -26,7 +27,7 @@ def read_run(rdir):
     if not isinstance(rec, dict):
         return None
     rec["_dir"] = rdir
-    rec["_pipeline"] = load_yaml(os.path.join(rdir, "pipeline.yaml")) or {}
+    rec["_pipeline"] = load_yaml(os.path.join(rdir, layout.PIPELINE_FILE)) or {}
     entries = sorted(os.listdir(rdir))
     phases = {}
     for entry in entries:
@@ -61,7 +62,7 @@ def collect_random(results):
         for name in sorted(os.listdir(edir)) if os.path.isdir(edir) else []:
             if not name.startswith("random_"):
                 continue
-            res = load_json(os.path.join(edir, name, "results.json"))
+            res = load_json(os.path.join(edir, name, layout.RESULTS_FILE))
             if isinstance(res, dict):
                 out.setdefault(env, []).append(res)
     return out
@@ -139,11 +140,11 @@ def rule_stop_round(phases):
     """The round after which the stopping rule would end a run's rounds: the first student
     whose validation TR@1 is not above the previous encoder's, else the last trained
     round; None where a validation TR@1 it needs is missing."""
-    prev = phases.get("teacher", {}).get("validation_tr1")
+    prev = phases.get(layout.TEACHER, {}).get("validation_tr1")
     r = 0
-    while "student_%d" % (r + 1) in phases:
+    while layout.student(r + 1) in phases:
         r += 1
-        val = phases["student_%d" % r].get("validation_tr1")
+        val = phases[layout.student(r)].get("validation_tr1")
         if prev is None or val is None:
             return None
         if not val > prev:
@@ -346,14 +347,14 @@ class _Group:
 
     def iterative_rows(self, fraction, variant, k, recs):
         rounds = max([round_of(p) for rec in recs for p in rec["_phases"]
-                      if p.startswith("student_")] + [0])
+                      if layout.is_student(p)] + [0])
         stops = [rule_stop_round(rec["_phases"]) for rec in recs]
         known = [x for x in stops if x is not None]
         m, s, nn = mean_std(stops)
         self.csv_row("iterative", fraction, variant, k, "stopping_rule", "last_round", m, s, nn,
                      run_names(recs))
         for r in range(rounds + 1):
-            phase = "student_%d" % r if r else "teacher"
+            phase = layout.student(r) if r else layout.TEACHER
             present = [rec for rec in recs if phase in rec["_phases"]]
             if not present:
                 continue
@@ -367,8 +368,8 @@ class _Group:
                              run_names(present), *interval_cells(counts or (0, 0)))
 
             if r:
-                add("relabel_round_%d" % r, "tr_at_k", [
-                    rec["_phases"].get("relabel_round_%d" % r, {}).get("tr_k")
+                add(layout.relabel_round(r), "tr_at_k", [
+                    rec["_phases"].get(layout.relabel_round(r), {}).get("tr_k")
                     for rec in present])
             else:
                 cells.append("–")
