@@ -6,7 +6,7 @@ The model mirrors src/ssosil_learning/model/src/*.cpp layer by layer, with the s
 names, so the parameter list of the C++ model (bench_train --dump-params) can be compared
 name by name (--cxx-params):
   FrameEncoder  5 3x3 convs (padding 1, the config's strides), x - 0.5 input centring,
-                channels-last, optional GroupNorm / CoordConv, FiLM h*(1+g)+b on the last 3
+                channels-last, FiLM h*(1+g)+b on the last 3
                 convs in the policy pass only (conv_film), flatten, linear, ReLU
   DemoEncoder   final_frame: linear of the last token's feature; transformer /
                 compositional: in_proj, sinusoidal positions, class token per segment,

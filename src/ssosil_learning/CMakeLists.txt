@@ -40,7 +40,7 @@ catkin_package(INCLUDE_DIRS ${layer_include_dirs} LIBRARIES ${layer_libraries}
 
 # The ROS-free core, one library per layer (<layer>/include, <layer>/src), each linking only
 # the layers before it, so a header of a later layer does not even resolve in an earlier one:
-#   util <- data <- config <- model <- {train, relabel, policy} <- pipeline
+#   util <- {data, config} <- model <- {train, relabel, policy}; {train, relabel} <- pipeline
 #   util <- distributed (c10d worker groups) <- {train, relabel}
 #   relabel <- label (the labelling page and which demos to label)
 # (config needs only util; data reads bags with rosbag_storage, needing no ROS master, and
@@ -94,8 +94,7 @@ target_include_directories(ssosil_learning_distributed SYSTEM PRIVATE ${GLOO_INC
 target_compile_definitions(ssosil_learning_distributed PRIVATE USE_C10D_GLOO)
 
 # ROS-free command-line tools: tools/<name>.cpp -> <name> (target ssosil_learning_tool_<name>),
-# each linking the highest layers it uses; the benchmarks also time torch and FAISS directly
-# beside the core, in the same process.
+# each linking the highest layers it uses.
 set(tool_libraries_dataset_summary ssosil_learning_data)
 set(tool_libraries_dump_episode ssosil_learning_data)
 set(tool_libraries_make_split ssosil_learning_data)
@@ -104,15 +103,8 @@ set(tool_libraries_relabel ssosil_learning_pipeline)
 set(tool_libraries_retrieval_report ssosil_learning_pipeline)
 set(tool_libraries_pipeline ssosil_learning_pipeline)
 set(tool_libraries_label_demos ssosil_learning_label yaml-cpp)
-set(tool_libraries_bench_dataset_load ssosil_learning_data ${rosbag_storage_LIBRARIES}
-    ${roscpp_serialization_LIBRARIES})
-set(tool_libraries_bench_ivf ssosil_learning_relabel ${TORCH_LIBRARIES} faiss OpenMP::OpenMP_CXX)
-set(tool_libraries_bench_relabel ssosil_learning_relabel ssosil_learning_train ${TORCH_LIBRARIES}
-    faiss OpenMP::OpenMP_CXX)
-set(tool_libraries_bench_train ssosil_learning_train ${TORCH_LIBRARIES})
-set(tool_libraries_policy_bench ssosil_learning_policy ssosil_learning_train ${TORCH_LIBRARIES})
 set(tools dataset_summary dump_episode make_split train relabel retrieval_report pipeline
-    label_demos bench_dataset_load bench_ivf bench_relabel bench_train policy_bench)
+    label_demos)
 foreach(tool ${tools})
   add_executable(${PROJECT_NAME}_tool_${tool} tools/${tool}.cpp)
   set_target_properties(${PROJECT_NAME}_tool_${tool} PROPERTIES OUTPUT_NAME ${tool})
@@ -121,8 +113,27 @@ foreach(tool ${tools})
   add_dependencies(${PROJECT_NAME}_tool_${tool} ${catkin_EXPORTED_TARGETS})
   install(TARGETS ${PROJECT_NAME}_tool_${tool} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endforeach()
-foreach(tool bench_ivf bench_relabel bench_train policy_bench)
-  target_compile_options(${PROJECT_NAME}_tool_${tool} PRIVATE ${TORCH_CXX_FLAGS})
+
+# Benchmarks (bench/<name>.cpp -> <name>, target ssosil_learning_<name>), run by the
+# repository's bench/*.sh: built, not installed. Each also times torch and FAISS directly
+# beside the core, in the same process.
+set(bench_libraries_bench_dataset_load ssosil_learning_data ${rosbag_storage_LIBRARIES}
+    ${roscpp_serialization_LIBRARIES})
+set(bench_libraries_bench_ivf ssosil_learning_relabel ${TORCH_LIBRARIES} faiss OpenMP::OpenMP_CXX)
+set(bench_libraries_bench_relabel ssosil_learning_relabel ssosil_learning_train ${TORCH_LIBRARIES}
+    faiss OpenMP::OpenMP_CXX)
+set(bench_libraries_bench_train ssosil_learning_train ${TORCH_LIBRARIES})
+set(bench_libraries_policy_bench ssosil_learning_policy ssosil_learning_train ${TORCH_LIBRARIES})
+foreach(bench bench_dataset_load bench_ivf bench_relabel bench_train policy_bench)
+  add_executable(${PROJECT_NAME}_${bench} bench/${bench}.cpp)
+  set_target_properties(${PROJECT_NAME}_${bench} PROPERTIES OUTPUT_NAME ${bench})
+  target_include_directories(${PROJECT_NAME}_${bench} PRIVATE tools)  # tool_cli.h
+  target_include_directories(${PROJECT_NAME}_${bench} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(${PROJECT_NAME}_${bench} ${bench_libraries_${bench}})
+  add_dependencies(${PROJECT_NAME}_${bench} ${catkin_EXPORTED_TARGETS})
+  if(NOT bench STREQUAL bench_dataset_load)
+    target_compile_options(${PROJECT_NAME}_${bench} PRIVATE ${TORCH_CXX_FLAGS})
+  endif()
 endforeach()
 
 # ROS glue shared by the nodes, and the nodes.

@@ -1,4 +1,5 @@
-# sim_node defaults (private parameters). Launch arguments override env and mode.
+# sim_node defaults (private parameters). sim.launch sets env, scene, mode, rate, initial_task,
+# initial_seed, success_hold_steps and end_on_success from its arguments, over these.
 image_size: 64          # pointmass image side, pixels
 max_steps: 50           # pointmass step limit
 success_hold_steps: 10  # pointmass success: this many consecutive steps on the target (1 s)

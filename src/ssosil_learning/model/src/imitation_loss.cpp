@@ -8,11 +8,4 @@ torch::Tensor imitationLoss(const torch::Tensor& output, const torch::Tensor& ta
   return torch::mse_loss(output, target.clamp(-1.0, 1.0));
 }
 
-double imitationAccuracy(const torch::Tensor& output, const torch::Tensor& target, bool discrete) {
-  torch::NoGradGuard no_grad;
-  if (discrete)
-    return (output.argmax(1) == target.view({-1})).to(torch::kFloat).mean().item<double>();
-  return (output - target.clamp(-1.0, 1.0)).abs().mean().item<double>();
-}
-
 }  // namespace ssosil_learning

@@ -382,15 +382,6 @@ bool PolicyRunner::isOracle() const { return impl_->model_config.conditioning ==
 
 DemoSummary PolicyRunner::setDemo(const RecordedDemo& demo) { return impl_->condition(demo); }
 
-void PolicyRunner::clearDemo() {
-  std::lock_guard<std::mutex> lock(impl_->mutex);
-  impl_->conditioned = false;
-  impl_->z = torch::Tensor();
-  impl_->z_values.clear();
-  impl_->summary = DemoSummary();
-  impl_->recording = RecordedDemo();
-}
-
 void PolicyRunner::resetEpisode() {
   std::lock_guard<std::mutex> lock(impl_->mutex);
   impl_->seen = 0;

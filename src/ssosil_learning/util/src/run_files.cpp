@@ -191,12 +191,6 @@ void removeStaleSiblings(const std::string& final_dir) {
   for (const fs::path& p : siblings(final_dir, ".old.")) fs::remove_all(p, ec);
 }
 
-std::string formatFloat(float v) {
-  std::string out;
-  appendFloat(out, v);
-  return out;
-}
-
 std::string formatDouble(double v) {
   if (!std::isfinite(v)) return std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
   char buf[32];

@@ -60,7 +60,6 @@ class EpisodeDigest {
   }
 
   std::size_t numImages() const { return images_.size(); }
-  std::size_t numActions() const { return actions_.size(); }
 
   // "xxh3-128:" and 32 lowercase hex digits.
   std::string text() const {

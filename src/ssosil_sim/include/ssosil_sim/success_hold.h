@@ -14,7 +14,6 @@ class SuccessHold {
   bool update(bool within_radius);
   bool met() const { return met_; }
   int consecutiveSteps() const { return run_; }
-  int holdSteps() const { return hold_steps_; }
 
  private:
   int hold_steps_;

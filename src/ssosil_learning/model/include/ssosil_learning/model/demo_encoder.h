@@ -28,7 +28,6 @@ class DemoEncoderImpl : public torch::nn::Module {
 
   torch::Tensor forward(const std::vector<TokenSequence>& segments);
 
-  int numSegments() const { return num_segments_; }
   int embeddingDim() const { return embedding_dim_; }
 
  private:

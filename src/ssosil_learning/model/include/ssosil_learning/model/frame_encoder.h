@@ -29,8 +29,6 @@ class FrameEncoderImpl : public torch::nn::Module {
   // x: [N, in_channels, S, S] in [0, 1]; z: [N, film_dim] or undefined. Returns [N, feature].
   torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& z = torch::Tensor());
 
-  int featureDim() const { return options_.feature_dim; }
-  bool hasFilm() const { return options_.film_dim > 0; }
   static constexpr int NUM_FILM_LAYERS = 3;
 
  private:

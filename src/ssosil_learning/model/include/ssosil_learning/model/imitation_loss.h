@@ -10,7 +10,4 @@ namespace ssosil_learning {
 torch::Tensor imitationLoss(const torch::Tensor& output, const torch::Tensor& target,
                             bool discrete);
 
-// Share of correct argmax classes (discrete) or mean absolute error (continuous), for logs.
-double imitationAccuracy(const torch::Tensor& output, const torch::Tensor& target, bool discrete);
-
 }  // namespace ssosil_learning

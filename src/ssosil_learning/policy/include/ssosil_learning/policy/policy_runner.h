@@ -130,8 +130,6 @@ class PolicyRunner {
   // policy) is conditioned on the demo's true task (its episode info) instead of its frames;
   // a demo without a known task is refused.
   bool isOracle() const;
-  // Forgets the conditioning (act() then fails until the next setDemo).
-  void clearDemo();
 
   // Starts a new episode: the frame stack empties.
   void resetEpisode();

@@ -59,8 +59,7 @@ void recoverDir(const std::string& final_dir);
 // Removes `<final_dir>.tmp.*` and `<final_dir>.old.*` siblings (after recoverDir).
 void removeStaleSiblings(const std::string& final_dir);
 
-// Shortest text that reads back as the same float / double.
-std::string formatFloat(float v);
+// Shortest text that reads back as the same double.
 std::string formatDouble(double v);
 // The same, appended to a buffer (large CSV files are built in memory, then written once).
 void appendFloat(std::string& out, float v);
