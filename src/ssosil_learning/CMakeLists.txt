@@ -114,28 +114,6 @@ foreach(tool ${tools})
   install(TARGETS ${PROJECT_NAME}_tool_${tool} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endforeach()
 
-# Benchmarks (bench/<name>.cpp -> <name>, target ssosil_learning_<name>), run by the
-# repository's bench/*.sh: built, not installed. Each also times torch and FAISS directly
-# beside the core, in the same process.
-set(bench_libraries_bench_dataset_load ssosil_learning_data ${rosbag_storage_LIBRARIES}
-    ${roscpp_serialization_LIBRARIES})
-set(bench_libraries_bench_ivf ssosil_learning_relabel ${TORCH_LIBRARIES} faiss OpenMP::OpenMP_CXX)
-set(bench_libraries_bench_relabel ssosil_learning_relabel ssosil_learning_train ${TORCH_LIBRARIES}
-    faiss OpenMP::OpenMP_CXX)
-set(bench_libraries_bench_train ssosil_learning_train ${TORCH_LIBRARIES})
-set(bench_libraries_policy_bench ssosil_learning_policy ssosil_learning_train ${TORCH_LIBRARIES})
-foreach(bench bench_dataset_load bench_ivf bench_relabel bench_train policy_bench)
-  add_executable(${PROJECT_NAME}_${bench} bench/${bench}.cpp)
-  set_target_properties(${PROJECT_NAME}_${bench} PROPERTIES OUTPUT_NAME ${bench})
-  target_include_directories(${PROJECT_NAME}_${bench} PRIVATE tools)  # tool_cli.h
-  target_include_directories(${PROJECT_NAME}_${bench} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-  target_link_libraries(${PROJECT_NAME}_${bench} ${bench_libraries_${bench}})
-  add_dependencies(${PROJECT_NAME}_${bench} ${catkin_EXPORTED_TARGETS})
-  if(NOT bench STREQUAL bench_dataset_load)
-    target_compile_options(${PROJECT_NAME}_${bench} PRIVATE ${TORCH_CXX_FLAGS})
-  endif()
-endforeach()
-
 # ROS glue shared by the nodes, and the nodes.
 file(GLOB ros_glue_sources CONFIGURE_DEPENDS ros_glue/src/*.cpp)
 add_library(ssosil_learning_ros ${ros_glue_sources})
@@ -169,6 +147,30 @@ install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 #catkin_lint: ignore_once wrong_bin_install_destination
 catkin_install_python(PROGRAMS scripts/plot_losses.py scripts/plot_tsne.py
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
+
+# Benchmarks (bench/<name>.cpp -> <name>, target ssosil_learning_<name>), run by the
+# repository's bench/*.sh: built, not installed. Each also times torch and FAISS directly
+# beside the core, in the same process. Not installed on purpose: catkin_lint's
+# uninstalled_target is silenced from here on, where only these and the tests follow.
+set(bench_libraries_bench_dataset_load ssosil_learning_data ${rosbag_storage_LIBRARIES}
+    ${roscpp_serialization_LIBRARIES})
+set(bench_libraries_bench_ivf ssosil_learning_relabel ${TORCH_LIBRARIES} faiss OpenMP::OpenMP_CXX)
+set(bench_libraries_bench_relabel ssosil_learning_relabel ssosil_learning_train ${TORCH_LIBRARIES}
+    faiss OpenMP::OpenMP_CXX)
+set(bench_libraries_bench_train ssosil_learning_train ${TORCH_LIBRARIES})
+set(bench_libraries_policy_bench ssosil_learning_policy ssosil_learning_train ${TORCH_LIBRARIES})
+#catkin_lint: ignore uninstalled_target
+foreach(bench bench_dataset_load bench_ivf bench_relabel bench_train policy_bench)
+  add_executable(${PROJECT_NAME}_${bench} bench/${bench}.cpp)
+  set_target_properties(${PROJECT_NAME}_${bench} PROPERTIES OUTPUT_NAME ${bench})
+  target_include_directories(${PROJECT_NAME}_${bench} PRIVATE tools)  # tool_cli.h
+  target_include_directories(${PROJECT_NAME}_${bench} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(${PROJECT_NAME}_${bench} ${bench_libraries_${bench}})
+  add_dependencies(${PROJECT_NAME}_${bench} ${catkin_EXPORTED_TARGETS})
+  if(NOT bench STREQUAL bench_dataset_load)
+    target_compile_options(${PROJECT_NAME}_${bench} PRIVATE ${TORCH_CXX_FLAGS})
+  endif()
+endforeach()
 
 if(CATKIN_ENABLE_TESTING)
   find_package(ssosil_testing REQUIRED)
