@@ -10,6 +10,7 @@
   <depend>std_msgs</depend>
   <depend>geometry_msgs</depend>
   <build_export_depend>libxxhash-dev</build_export_depend>
+  <build_export_depend>roscpp</build_export_depend>
   <build_export_depend>message_runtime</build_export_depend>
   <exec_depend>message_runtime</exec_depend>
 </package>

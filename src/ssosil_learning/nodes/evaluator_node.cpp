@@ -25,6 +25,7 @@
 #include <ssosil_msgs/EpisodeStatus.h>
 #include <ssosil_msgs/Reset.h>
 #include <ssosil_msgs/SimState.h>
+#include <ssosil_msgs/reset_client.h>
 
 #include "ssosil_learning/data/demo_dataset.h"
 #include "ssosil_learning/data/ground_truth.h"
@@ -85,8 +86,7 @@ class EvaluatorNode {
         });
     state_sub_ = sim.subscribe("state", 20, &EvaluatorNode::onState, this,
                                ros::TransportHints().tcpNoDelay());
-    reset_client_ = sim.serviceClient<ssosil_msgs::Reset>("reset", true);
-    reset_name_ = sim.resolveName("reset");
+    reset_ = ssosil_msgs::ResetClient(sim);
   }
 
   // Runs the whole evaluation; throws on set-up errors (labels, dataset, checkpoint, sim).
@@ -319,8 +319,8 @@ class EvaluatorNode {
   }
 
   void waitForSim() {
-    if (!ros::service::waitForService(reset_name_, ros::Duration(30.0)))
-      throw LearningError("the sim's reset service " + reset_name_ + " did not appear in 30 s");
+    if (!reset_.waitForService(30.0))
+      throw LearningError("the sim's reset service " + reset_.name() + " did not appear in 30 s");
     if (!sim_->waitForSubscriber(10.0))
       throw LearningError("the sim does not subscribe to " + sim_->actionPublisher().getTopic());
     // The random baseline acts in the sim's own action space (a scene file's may be anything).
@@ -341,18 +341,7 @@ class EvaluatorNode {
     srv.request.task_id = task;
     srv.request.task_name = task_name;
     srv.request.seed = seed;
-    if (!reset_client_.isValid())  // a persistent connection breaks if the sim restarts
-      reset_client_ =
-          ros::NodeHandle(config_.sim_ns).serviceClient<ssosil_msgs::Reset>("reset", true);
-    if (!reset_client_.call(srv)) {
-      *error = "reset call failed";
-      reset_client_ = ros::ServiceClient();
-      return false;
-    }
-    if (!srv.response.success) {
-      *error = "reset refused: " + srv.response.message;
-      return false;
-    }
+    if (!reset_.call(srv, error)) return false;
     *episode = srv.response.episode;
     return true;
   }
@@ -468,8 +457,7 @@ class EvaluatorNode {
   SuccessRule rule_;
   std::unique_ptr<SimClient> sim_;
   ros::Subscriber state_sub_;
-  ros::ServiceClient reset_client_;
-  std::string reset_name_;
+  ssosil_msgs::ResetClient reset_;
 
   std::mutex mutex_;
   std::condition_variable cv_;

@@ -47,6 +47,7 @@
 #include <ssosil_msgs/PolicyStatus.h>
 #include <ssosil_msgs/Reset.h>
 #include <ssosil_msgs/SetDemo.h>
+#include <ssosil_msgs/reset_client.h>
 #include <std_srvs/Trigger.h>
 
 #include "ssosil_learning/data/robot_config.h"
@@ -114,7 +115,7 @@ class PolicyNode {
     set_demo_srv_ = policy.advertiseService("set_demo", &PolicyNode::onSetDemo, this);
     finish_demo_srv_ = policy.advertiseService("finish_demo", &PolicyNode::onFinishDemo, this);
     load_srv_ = policy.advertiseService("load_checkpoint", &PolicyNode::onLoadCheckpoint, this);
-    if (options_.episodes > 0) reset_client_ = sim.serviceClient<ssosil_msgs::Reset>("reset");
+    if (options_.episodes > 0) reset_ = ssosil_msgs::ResetClient(sim);
     timer_ = nh.createWallTimer(ros::WallDuration(0.05), &PolicyNode::onTimer, this);
     publishStatus();
     const std::string acting = camera_ ? "camera " + camera_->topic() + ", commands " +
@@ -556,8 +557,8 @@ class PolicyNode {
     // The previous own episode must have been seen to end (its status may still be on the
     // way after the reset call returned).
     if (own_episode_ != 0 && !(episode_ >= own_episode_ && episode_done_)) return;
-    if (!reset_client_.exists()) {
-      ROS_INFO_THROTTLE(5.0, "policy: waiting for %s", reset_client_.getService().c_str());
+    if (!reset_.exists()) {
+      ROS_INFO_THROTTLE(5.0, "policy: waiting for %s", reset_.name().c_str());
       return;
     }
     const int task = options_.task >= 0 ? options_.task : runner_->demo().task_id;
@@ -568,9 +569,10 @@ class PolicyNode {
     ssosil_msgs::Reset srv;
     srv.request.task_id = task;
     srv.request.seed = next_seed_;
-    if (!reset_client_.call(srv) || !srv.response.success) {
+    std::string error;
+    if (!reset_.call(srv, &error)) {
       ROS_ERROR_THROTTLE(5.0, "policy: reset (task %d, seed %u) failed: %s", task, next_seed_,
-                         srv.response.message.c_str());
+                         error.c_str());
       return;
     }
     ++started_;
@@ -664,7 +666,7 @@ class PolicyNode {
   std::unique_ptr<SimClient> sim_;
   ros::Subscriber demo_image_sub_, demo_compressed_sub_, demo_info_sub_;
   ros::ServiceServer set_demo_srv_, finish_demo_srv_, load_srv_;
-  ros::ServiceClient reset_client_;
+  ssosil_msgs::ResetClient reset_;
   ros::WallTimer timer_;
 
   ros::NodeHandle nh_;

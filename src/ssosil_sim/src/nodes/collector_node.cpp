@@ -18,6 +18,7 @@
 #include <ssosil_msgs/EpisodeStatus.h>
 #include <ssosil_msgs/RecorderReady.h>
 #include <ssosil_msgs/Reset.h>
+#include <ssosil_msgs/reset_client.h>
 #include <std_msgs/UInt32.h>
 
 #include "ros_glue/params.h"
@@ -36,14 +37,13 @@ class CollectorNode {
       status_sub_ = nh.subscribe("status", 100, &CollectorNode::onStatus, this);
     }
     summary_pub_ = nh.advertise<ssosil_msgs::CollectionSummary>("collection_summary", 1, true);
-    reset_client_ = nh.serviceClient<ssosil_msgs::Reset>("reset", true);
+    reset_ = ssosil_msgs::ResetClient(nh);
   }
 
   // Returns the process exit code.
   int run() {
-    if (!ros::service::waitForService(nh_.resolveName("reset"), ros::Duration(30.0)))
-      throw ConfigError("no reset service at " + nh_.resolveName("reset") + " after 30 s");
-    reset_client_ = nh_.serviceClient<ssosil_msgs::Reset>("reset", true);
+    if (!reset_.waitForService(30.0))
+      throw ConfigError("no reset service at " + reset_.name() + " after 30 s");
     if (options_.wait_for_recorder) {
       const auto ready = ros::topic::waitForMessage<ssosil_msgs::RecorderReady>(
           "recorder_ready", nh_, ros::Duration(30.0));
@@ -107,12 +107,8 @@ class CollectorNode {
       recorded_ = dropped_ = false;
       expected_task_ = task;
       expected_seed_ = seed;
-      if (!reset_client_.call(srv)) {
-        // A persistent connection can break; reconnect once before giving up.
-        reset_client_ = nh_.serviceClient<ssosil_msgs::Reset>("reset", true);
-        if (!reset_client_.call(srv)) throw ConfigError("reset service call failed");
-      }
-      if (!srv.response.success) throw ConfigError("reset refused: " + srv.response.message);
+      std::string reset_error;
+      if (!reset_.call(srv, &reset_error)) throw ConfigError(reset_error);
       const ros::WallTime deadline =
           ros::WallTime::now() + ros::WallDuration(options_.episode_timeout);
       while (ros::ok() && !recorded_ && !dropped_ && ros::WallTime::now() < deadline)
@@ -233,7 +229,7 @@ class CollectorNode {
   ssosil_msgs::CollectionSummary summary_;
   int expected_task_ = -1;
   std::uint32_t expected_seed_ = 0;
-  ros::ServiceClient reset_client_;
+  ssosil_msgs::ResetClient reset_;
   std::set<std::pair<int, std::uint32_t>> recorded_before_;  // (task, seed)
   bool recorded_ = false;
   bool dropped_ = false;

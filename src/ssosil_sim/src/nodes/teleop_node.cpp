@@ -13,6 +13,7 @@
 #include <ssosil_msgs/EpisodeStatus.h>
 #include <ssosil_msgs/RecorderReady.h>
 #include <ssosil_msgs/Reset.h>
+#include <ssosil_msgs/reset_client.h>
 #include <std_msgs/String.h>
 
 #include "ros_glue/conversions.h"
@@ -46,15 +47,14 @@ class TeleopNode {
     action_pub_ = sim_.advertise<ssosil_msgs::Action>("action", 100);
     status_sub_ = sim_.subscribe("status", 100, &TeleopNode::onStatus, this,
                                  ros::TransportHints().tcpNoDelay());
-    reset_client_ = sim_.serviceClient<ssosil_msgs::Reset>("reset");
+    reset_ = ssosil_msgs::ResetClient(sim_);
   }
 
   // Waits for the sim (and the recorder) and starts the first episode; throws ConfigError
   // when that cannot be done (no sim, a task the sim does not know).
   void start() {
-    const std::string reset_name = sim_.resolveName("reset");
-    if (!ros::service::waitForService(reset_name, ros::Duration(30.0)))
-      throw ConfigError("no reset service at " + reset_name + " after 30 s (is the sim up?)");
+    if (!reset_.waitForService(30.0))
+      throw ConfigError("no reset service at " + reset_.name() + " after 30 s (is the sim up?)");
     // sim_node sets `env` in its namespace before it offers `reset`.
     std::string sim_env;
     if (sim_.getParam("env", sim_env) && sim_env != env_name_)
@@ -90,14 +90,7 @@ class TeleopNode {
     ssosil_msgs::Reset srv;
     srv.request.task_id = options_.task;
     srv.request.seed = next_seed_;
-    if (!reset_client_.call(srv)) {
-      *error = "the reset service call failed";
-      return false;
-    }
-    if (!srv.response.success) {
-      *error = srv.response.message;
-      return false;
-    }
+    if (!reset_.call(srv, error)) return false;
     mapping_.clear();
     engaged_ = false;
     answered_.reset();
@@ -221,7 +214,7 @@ class TeleopNode {
 
   ros::Publisher action_pub_;
   ros::Subscriber status_sub_, keys_sub_;
-  ros::ServiceClient reset_client_;
+  ssosil_msgs::ResetClient reset_;
   ros::WallTimer key_timer_, act_timer_;
 };
 
