@@ -14,16 +14,24 @@
   <arg name="recipe" value="$(eval arg('env') if arg('env') in ['pointmass', 'pinpad'] else 'scene')"/>
   <arg name="config" default="$(find ssosil_learning)/config/$(arg recipe).yaml" doc="trainer YAML (the built-ins' own; config/scene.yaml for any scene env)"/>
   <arg name="run_dir" default="$(arg dataset)/../runs/$(arg env)" doc="pipeline dir: teacher/, relabel_round_1/, student_1/, report/"/>
-  <arg name="rounds" default="1" doc="students trained in turn after the teacher; 0 = the teacher only"/>
-  <arg name="k" default="10" doc="neighbours per unlabelled demo in each relabel"/>
-  <arg name="selection" default="knn" doc="which neighbours become pseudo-pairs: knn (all k), mutual, propagation, kmeans or self (each unlabelled demo with itself)"/>
-  <arg name="min_confidence" default="0.0" doc="propagation / kmeans: unlabelled demos whose pseudo-task is less certain get no pair"/>
-  <arg name="label_clusters" default="0" doc="from round 2 (rounds:=2 or more): pseudo-label the unlabelled demos by this many clusters of the previous student's embedding, the student trains on those labels; 0 = off"/>
-  <arg name="stop_on_validation_tr" default="false" doc="end the rounds (at most `rounds`) once a student's TR@1 on the labels' validation demos is no better than its teacher's"/>
-  <arg name="warm_start" default="false" doc="each student starts from the weights of the encoder that relabelled its round (default: from scratch)"/>
+  <!-- The pipeline's settings (`rosrun ssosil_learning pipeline -h` lists each with its
+       default); each given one becomes the learner's parameter of that name, an empty one
+       leaves the pipeline's default. -->
+  <arg name="rounds" default="" doc="students trained in turn after the teacher; 0 = the teacher only"/>
+  <arg name="k" default="" doc="neighbours per unlabelled demo in each relabel"/>
+  <arg name="selection" default="" doc="which neighbours become pseudo-pairs: knn (all k), mutual, propagation, kmeans or self (each unlabelled demo with itself)"/>
+  <arg name="min_confidence" default="" doc="propagation / kmeans: unlabelled demos whose pseudo-task is less certain get no pair"/>
+  <arg name="label_clusters" default="" doc="from round 2 (rounds:=2 or more): pseudo-label the unlabelled demos by this many clusters of the previous student's embedding, the student trains on those labels; 0 = off"/>
+  <arg name="stop_on_validation_tr" default="" doc="true: end the rounds (at most `rounds`) once a student's TR@1 on the labels' validation demos is no better than its teacher's"/>
+  <arg name="warm_start" default="" doc="true: each student starts from the weights of the encoder that relabelled its round instead of from scratch"/>
+  <arg name="index" default="" doc="kNN index: flat (exact), ivf or hnsw (approximate, for large sets)"/>
+  <arg name="ivf_lists" default="" doc="ivf: inverted lists; 0 = about 4 * sqrt(demos)"/>
+  <arg name="ivf_probe" default="" doc="ivf: lists visited per query"/>
+  <arg name="neighbours" default="" doc="relabel neighbour pool: unlabelled or training (unlabelled and labelled)"/>
+  <arg name="teacher_steps" default="" doc="steps of the teacher, over steps:="/>
+  <arg name="student_steps" default="" doc="steps of each student, over steps:="/>
   <arg name="overrides" default="[]" doc="YAML list of trainer config overrides for every phase, e.g. ['loss.self_supervised_weight=0.5']"/>
   <arg name="student_overrides" default="[]" doc="YAML list of config overrides for the students only, after overrides, e.g. ['loss.self_supervised_weight=0.05']"/>
-  <arg name="index" default="flat" doc="kNN index: flat (exact), ivf or hnsw (approximate, for large sets)"/>
   <arg name="steps" default="0" doc="steps of every training phase; 0 = the config's"/>
   <arg name="seed" default="-1" doc="training seed; -1 = the config's"/>
   <arg name="threads" default="0" doc="torch threads of training; 0 = the config's (2). 1 is slower on an idle machine but does not stall when another process takes a core"/>
@@ -32,7 +40,8 @@
   <arg name="exit_when_done" default="true" doc="end the launch when training finishes"/>
   <arg name="launch_prefix" default="" doc="debug prefix for the node"/>
 
-  <node pkg="ssosil_learning" type="learner_node" name="learner" output="screen"
+  <!-- clear_params: a setting left out of this launch is not one an earlier launch set. -->
+  <node pkg="ssosil_learning" type="learner_node" name="learner" output="screen" clear_params="true"
         required="$(arg exit_when_done)" launch-prefix="$(arg launch_prefix)">
     <param name="config" value="$(arg config)"/>
     <param name="env" value="$(arg env)"/>
@@ -42,14 +51,19 @@
     <param name="split_seed" value="$(arg split_seed)"/>
     <rosparam param="held_out_tasks" subst_value="true">$(arg held_out_tasks)</rosparam>
     <param name="run_dir" value="$(arg run_dir)"/>
-    <param name="rounds" value="$(arg rounds)"/>
-    <param name="k" value="$(arg k)"/>
-    <param name="index" value="$(arg index)"/>
-    <param name="selection" value="$(arg selection)"/>
-    <param name="min_confidence" value="$(arg min_confidence)"/>
-    <param name="label_clusters" value="$(arg label_clusters)"/>
-    <param name="stop_on_validation_tr" value="$(arg stop_on_validation_tr)"/>
-    <param name="warm_start" value="$(arg warm_start)"/>
+    <param if="$(eval arg('rounds') != '')" name="rounds" value="$(arg rounds)"/>
+    <param if="$(eval arg('k') != '')" name="k" value="$(arg k)"/>
+    <param if="$(eval arg('selection') != '')" name="selection" value="$(arg selection)"/>
+    <param if="$(eval arg('min_confidence') != '')" name="min_confidence" value="$(arg min_confidence)"/>
+    <param if="$(eval arg('label_clusters') != '')" name="label_clusters" value="$(arg label_clusters)"/>
+    <param if="$(eval arg('stop_on_validation_tr') != '')" name="stop_on_validation_tr" value="$(arg stop_on_validation_tr)"/>
+    <param if="$(eval arg('warm_start') != '')" name="warm_start" value="$(arg warm_start)"/>
+    <param if="$(eval arg('index') != '')" name="index" value="$(arg index)"/>
+    <param if="$(eval arg('ivf_lists') != '')" name="ivf_lists" value="$(arg ivf_lists)"/>
+    <param if="$(eval arg('ivf_probe') != '')" name="ivf_probe" value="$(arg ivf_probe)"/>
+    <param if="$(eval arg('neighbours') != '')" name="neighbours" value="$(arg neighbours)"/>
+    <param if="$(eval arg('teacher_steps') != '')" name="teacher_steps" value="$(arg teacher_steps)"/>
+    <param if="$(eval arg('student_steps') != '')" name="student_steps" value="$(arg student_steps)"/>
     <rosparam param="overrides" subst_value="true">$(arg overrides)</rosparam>
     <rosparam param="student_overrides" subst_value="true">$(arg student_overrides)</rosparam>
     <param name="steps" value="$(arg steps)"/>

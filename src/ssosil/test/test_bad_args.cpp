@@ -63,6 +63,17 @@ TEST_F(BadArgs, TrainLaunchWithLabelClustersAndOneRoundIsRefused) {
   EXPECT_FALSE(fs::exists(work_ / "run" / "teacher")) << "a teacher was trained";
 }
 
+// Every pipeline setting reaches the learner by its name (ivf_lists here), and a value of
+// the wrong type is refused, not replaced by the default.
+TEST_F(BadArgs, TrainLaunchSettingsReachTheLearnerAndAreChecked) {
+  const std::string base =
+      "train.launch env:=pinpad dataset:=$(rospack find ssosil)/bags/pinpad run_dir:=" +
+      (work_ / "run").string();
+  expectEndedSaying(runLaunch(base + " index:=ivf ivf_lists:=-1"), "~ivf_lists must be >= 0");
+  expectEndedSaying(runLaunch(base + " k:=many"), "~k has a value of the wrong type");
+  EXPECT_FALSE(fs::exists(work_ / "run" / "teacher")) << "a teacher was trained";
+}
+
 TEST_F(BadArgs, CollectLaunchRefusedByTheCollectorCreatesNothing) {
   const fs::path out = work_ / "zero" / "demos";
   const CommandRun run =

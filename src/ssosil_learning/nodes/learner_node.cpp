@@ -42,19 +42,8 @@ class LearnerNode {
     if (options_.threads > 0) config_.threads = options_.threads;
     for (const std::string& o : options_.overrides) applyOverride(config_, o);
     config_.plot_script = "";  // the trainer finds scripts/plot_losses.py
+    pipeline_options_ = options_.pipeline;
     pipeline_options_.dir = options_.run_dir;
-    pipeline_options_.rounds = options_.rounds;
-    pipeline_options_.k = options_.k;
-    pipeline_options_.teacher_steps = options_.steps;
-    pipeline_options_.student_steps = options_.steps;
-    pipeline_options_.index = options_.index;
-    pipeline_options_.neighbours = options_.neighbours;
-    pipeline_options_.selection = options_.selection;
-    pipeline_options_.min_confidence = options_.min_confidence;
-    pipeline_options_.label_clusters = options_.label_clusters;
-    pipeline_options_.stop_on_validation_tr = options_.stop_on_validation_tr;
-    pipeline_options_.warm_start = options_.warm_start;
-    pipeline_options_.student_overrides = options_.student_overrides;
     pipeline_options_.validate();
     git_commit_ = sourceGitCommit();
     // A data-parallel learner's other workers report on their own ~progress.
@@ -132,16 +121,13 @@ class LearnerNode {
       hooks.git_commit = git_commit_;
       hooks.distributed = options_.distributed;
       Pipeline pipeline(config_, pipeline_options_, dataset, labels, hooks);
-      ros::WallTime last(0);
+      ProgressThrottle throttle(options_.progress_period);
       const PipelineResult result = pipeline.run([&](const PipelineProgress& p) {
         phase_ = p.phase;
         if (p.event == "step" && p.metrics) {
-          const StepMetrics& m = *p.metrics;
-          const ros::WallTime now = ros::WallTime::now();
-          if ((now - last).toSec() >= options_.progress_period || m.step == m.total_steps) {
-            publish(m, p.phase);
-            ROS_INFO("learner: %s", formatMetrics(m).c_str());
-            last = now;
+          if (throttle.due(*p.metrics)) {
+            publish(*p.metrics, p.phase);
+            ROS_INFO("learner: %s", formatMetrics(*p.metrics).c_str());
           }
         } else {
           if (!p.message.empty()) ROS_INFO("learner: %s", p.message.c_str());
@@ -218,12 +204,10 @@ class LearnerNode {
     }
     try {
       RelabelRequest request;
+      static_cast<RelabelSettings&>(request) = pipeline_options_;
       request.k = req.k;
+      request.label_clusters = 0;  // the service pairs only
       request.round = req.round == 0 ? nextRound() : req.round;
-      request.index = options_.index;
-      request.neighbours = options_.neighbours;
-      request.selection = options_.selection;
-      request.min_confidence = options_.min_confidence;
       request.threads = config_.threads;
       request.out_dir = relabelDir(options_.run_dir, request.round);
       request.teacher_checkpoint = relabellingRunDir(options_.run_dir, request.round);

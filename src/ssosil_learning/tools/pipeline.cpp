@@ -1,5 +1,4 @@
 // pipeline: teacher -> relabel -> student rounds without ROS (pipeline --help).
-#include <chrono>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -33,34 +32,7 @@ int main(int argc, char** argv) {
   PipelineOptions options;
   bool no_report = false;
   app.add_option("--out", options.dir, "pipeline directory")->required();
-  app.add_option("--rounds", options.rounds, "students trained in turn; 0: the teacher only")
-      ->capture_default_str();
-  app.add_option("--k", options.k, "neighbours per unlabelled demo")->capture_default_str();
-  app.add_option("--teacher-steps", options.teacher_steps, "0: the config's steps")
-      ->capture_default_str();
-  app.add_option("--student-steps", options.student_steps, "0: the config's steps")
-      ->capture_default_str();
-  app.add_option("--index", options.index, "kNN index: flat, ivf or hnsw")->capture_default_str();
-  app.add_option("--ivf-probe", options.ivf_probe, "ivf: lists visited per query")
-      ->capture_default_str();
-  app.add_option("--neighbours", options.neighbours, "neighbour pool: unlabelled or training")
-      ->capture_default_str();
-  app.add_option("--selection", options.selection,
-                 "which neighbours become pairs: knn, mutual, propagation, kmeans or self")
-      ->capture_default_str();
-  app.add_option("--min-confidence", options.min_confidence,
-                 "propagation / kmeans: pseudo-task confidence cut")
-      ->capture_default_str();
-  app.add_option("--label-clusters", options.label_clusters,
-                 "from round 2: pseudo-label the unlabelled demos by this many clusters of the "
-                 "previous student's embedding (0: off)")
-      ->capture_default_str();
-  app.add_flag("--stop-on-validation-tr", options.stop_on_validation_tr,
-               "end the rounds (at most --rounds) once a student's TR@1 on the labels file's "
-               "validation demos is no better than its teacher's");
-  app.add_flag("--warm-start", options.warm_start,
-               "each student starts from the weights of the encoder that relabelled its round "
-               "(default: from scratch)");
+  visitPipelineSettings(options, cli::settingFlags(app));
   app.add_option("--student-set", options.student_overrides,
                  "config override for the students only, repeatable, after --set: e.g. "
                  "--set loss.self_supervised_weight=0.5 --student-set "
@@ -87,20 +59,10 @@ int main(int argc, char** argv) {
         const auto others = cli::startLocalWorkers(distributed.startsTheOthers(), argc, argv,
                                                    hooks.distributed.workers);
         Pipeline pipeline(config, options, hooks);
-        auto last_print = std::chrono::steady_clock::now();
+        ProgressThrottle throttle(config.log_every_seconds);
         const PipelineResult result = pipeline.run([&](const PipelineProgress& p) {
-          if (lead && p.event == "step" && p.metrics) {
-            const StepMetrics& m = *p.metrics;
-            const auto now = std::chrono::steady_clock::now();
-            if (std::chrono::duration<double>(now - last_print).count() >=
-                    config.log_every_seconds ||
-                m.step == m.total_steps || m.step == 1 || !m.checkpoint.empty()) {
-              std::cout << formatMetrics(m);
-              if (!m.checkpoint.empty()) std::cout << " | saved " << m.checkpoint;
-              std::cout << std::endl;
-              last_print = now;
-            }
-          }
+          if (lead && p.event == "step" && p.metrics && throttle.due(*p.metrics))
+            std::cout << formatMetrics(*p.metrics) << std::endl;
           return !cli::g_stop.load();
         });
         if (others) others->wait();

@@ -35,20 +35,8 @@ int main(int argc, char** argv) {
   app.add_option("--out", pipeline_dir, "pipeline directory the round is written into")->required();
   app.add_option("--round", request.round, "round number of the output directory")
       ->capture_default_str();
-  app.add_option("--k", request.k, "pairs per unlabelled demo, at most")->capture_default_str();
-  app.add_option("--selection", request.selection,
-                 "which neighbours become pairs: knn, mutual, propagation, kmeans or self")
-      ->capture_default_str();
-  app.add_option("--min-confidence", request.min_confidence,
-                 "propagation / kmeans: pseudo-task confidence cut")
-      ->capture_default_str();
-  app.add_option("--label-clusters", request.label_clusters,
-                 "pseudo-label the unlabelled demos by this many clusters first (0: off)")
-      ->capture_default_str();
+  visitRelabelSettings(request, cli::settingFlags(app));
   app.add_option("--seed", request.seed, "seed of the clusters' k-means")->capture_default_str();
-  app.add_option("--neighbours", request.neighbours, "neighbour pool: unlabelled or training")
-      ->capture_default_str();
-  app.add_option("--index", request.index, "kNN index: flat, ivf or hnsw")->capture_default_str();
   app.add_option("--threads", request.threads, "torch and FAISS threads")->capture_default_str();
   cli::DistributedCliOptions distributed(app);
   return cli::runTool(app, argc, argv, [&] {

@@ -45,6 +45,29 @@ int runTool(CLI::App& app, int argc, char** argv, Body&& body, int usage_exit = 
   }
 }
 
+// A setting named `key` (snake_case) as the flag --key-with-dashes: a bool as a flag, any
+// other type as an option showing its default.
+inline std::string flagName(const std::string& key) {
+  std::string flag = "--" + key;
+  for (char& c : flag)
+    if (c == '_') c = '-';
+  return flag;
+}
+inline CLI::Option* addSetting(CLI::App& app, const char* key, bool& field, const char* help) {
+  return app.add_flag(flagName(key), field, help);
+}
+template <class T>
+CLI::Option* addSetting(CLI::App& app, const char* key, T& field, const char* help) {
+  return app.add_option(flagName(key), field, help)->capture_default_str();
+}
+
+// The visitor's callback that adds every setting it lists as a flag, e.g.
+//   visitPipelineSettings(options, cli::settingFlags(app));
+inline auto settingFlags(CLI::App& app) {
+  return
+      [&app](const char* key, auto& field, const char* help) { addSetting(app, key, field, help); };
+}
+
 // `--set key=value`, repeatable; each occurrence takes one value.
 inline CLI::Option* addOverrides(CLI::App& app, std::vector<std::string>& overrides) {
   return app

@@ -1,5 +1,4 @@
 // train: teacher/student training without ROS (train --help).
-#include <chrono>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -49,22 +48,13 @@ int main(int argc, char** argv) {
                   << trainer.currentStep() << "/" << config.steps << ", commit " << hooks.git_commit
                   << std::endl;
 
-        auto last_print = std::chrono::steady_clock::now();
+        ProgressThrottle throttle(config.log_every_seconds);
         const std::int64_t first_step = trainer.currentStep();
         double step_seconds = 0.0, communication_seconds = 0.0;
         trainer.run([&](const StepMetrics& m) {
           step_seconds += m.step_seconds;
           communication_seconds += m.communication_seconds;
-          const auto now = std::chrono::steady_clock::now();
-          const bool due =
-              std::chrono::duration<double>(now - last_print).count() >= config.log_every_seconds;
-          if (lead && (due || m.step == m.total_steps || m.step == 1 || !m.checkpoint.empty() ||
-                       m.skipped)) {
-            std::cout << formatMetrics(m);
-            if (!m.checkpoint.empty()) std::cout << " | saved " << m.checkpoint;
-            std::cout << std::endl;
-            last_print = now;
-          }
+          if (lead && throttle.due(m)) std::cout << formatMetrics(m) << std::endl;
           return !cli::g_stop.load();
         });
         if (others) others->wait();

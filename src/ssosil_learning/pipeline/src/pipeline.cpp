@@ -13,6 +13,7 @@
 #include "ssosil_learning/model/checkpoint_files.h"
 #include "ssosil_learning/pipeline/run_layout.h"
 #include "ssosil_learning/relabel/embedder.h"
+#include "ssosil_learning/relabel/relabel_settings.h"
 #include "ssosil_learning/relabel/retrieval_report.h"
 #include "ssosil_learning/util/errors.h"
 #include "ssosil_learning/util/run_files.h"
@@ -24,12 +25,6 @@ namespace fs = std::filesystem;
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-std::string absolute(const std::string& path) {
-  std::error_code ec;
-  const fs::path p = fs::absolute(path, ec);
-  return ec ? path : p.lexically_normal().string();
-}
 
 void emitScores(YAML::Emitter& y, const std::vector<std::pair<int, double>>& scores) {
   y << YAML::BeginMap;
@@ -49,22 +44,15 @@ std::vector<std::pair<int, double>> readScores(const YAML::Node& n) {
 void PipelineOptions::validate() const {
   if (dir.empty()) throw ConfigError("pipeline: dir is unset (--out)");
   if (rounds < 0) throw ConfigError("pipeline: rounds must be >= 0, got " + std::to_string(rounds));
-  if (k <= 0) throw ConfigError("pipeline: k must be > 0, got " + std::to_string(k));
+  try {
+    RelabelSettings::validate();
+  } catch (const ConfigError& e) {
+    throw ConfigError(std::string("pipeline: ") + e.what());
+  }
   if (teacher_steps < 0) throw ConfigError("pipeline: teacher_steps must be >= 0");
   if (student_steps < 0) throw ConfigError("pipeline: student_steps must be >= 0");
-  RelabelRequest probe;  // the kNN fields are checked where they are defined
-  probe.k = k;
-  probe.index = index;
-  probe.ivf_lists = ivf_lists;
-  probe.ivf_probe = ivf_probe;
-  probe.neighbours = neighbours;
-  probe.selection = selection;
-  probe.min_confidence = min_confidence;
-  probe.label_clusters = label_clusters;
-  probe.out_dir = dir;
-  probe.teacher_checkpoint = dir;  // set per round
-  probe.report_ks = report_ks;
-  probe.validate();
+  for (int rk : report_ks)
+    if (rk < 1) throw ConfigError("pipeline: report_ks must be >= 1, got " + std::to_string(rk));
   if (label_clusters > 0 && rounds < 2)
     throw ConfigError(
         "pipeline: label_clusters pseudo-labels from round 2 on (round 1's teacher "
@@ -73,8 +61,6 @@ void PipelineOptions::validate() const {
   if (stop_on_validation_tr && rounds < 1)
     throw ConfigError("pipeline: the stopping rule needs rounds >= 1 (the most rounds)");
 }
-
-namespace {}  // namespace
 
 struct Pipeline::Impl {
   ExperimentConfig base;
@@ -156,7 +142,7 @@ struct Pipeline::Impl {
       });
       PhaseResult r;
       r.phase = phase;
-      r.dir = absolute(cfg.run_dir);
+      r.dir = absolutePath(cfg.run_dir);
       r.step = trainer.currentStep();
       r.complete = r.step == cfg.steps;
       result.phases.push_back(r);
@@ -164,7 +150,7 @@ struct Pipeline::Impl {
     result.complete = true;
     result.seconds = secondsSince(t0);
     result.summary_file =
-        absolute((fs::path(opts.dir) / PIPELINE_SUMMARY_FILE).string());  // worker 0's
+        absolutePath((fs::path(opts.dir) / PIPELINE_SUMMARY_FILE).string());  // worker 0's
     return result;
   }
 
@@ -189,14 +175,8 @@ struct Pipeline::Impl {
 
   RelabelRequest relabelRequest(int round) const {
     RelabelRequest r;
-    r.k = opts.k;
+    static_cast<RelabelSettings&>(r) = opts;
     r.round = round;
-    r.index = opts.index;
-    r.ivf_lists = opts.ivf_lists;
-    r.ivf_probe = opts.ivf_probe;
-    r.neighbours = opts.neighbours;
-    r.selection = opts.selection;
-    r.min_confidence = opts.min_confidence;
     // The teacher's embedding of a few labels clusters too poorly to label (round 1 pairs).
     r.label_clusters = round >= 2 ? opts.label_clusters : 0;
     r.seed = base.seed + static_cast<unsigned>(round);
@@ -225,18 +205,7 @@ struct Pipeline::Impl {
     c.metrics_every = defaults.metrics_every;
     YAML::Emitter y;
     y << YAML::BeginMap;
-    y << YAML::Key << "k" << YAML::Value << opts.k;
-    y << YAML::Key << "index" << YAML::Value << opts.index;
-    y << YAML::Key << "ivf_lists" << YAML::Value << opts.ivf_lists;
-    y << YAML::Key << "ivf_probe" << YAML::Value << opts.ivf_probe;
-    y << YAML::Key << "neighbours" << YAML::Value << opts.neighbours;
-    // Written only when not the plain kNN, so pipelines made before these options resume.
-    if (opts.selection != "knn" || opts.min_confidence != 0) {
-      y << YAML::Key << "selection" << YAML::Value << opts.selection;
-      y << YAML::Key << "min_confidence" << YAML::Value << opts.min_confidence;
-    }
-    if (opts.label_clusters > 0)
-      y << YAML::Key << "label_clusters" << YAML::Value << opts.label_clusters;
+    emitRelabelSettings(y, opts);
     if (opts.warm_start) y << YAML::Key << "warm_start" << YAML::Value << true;
     if (!opts.student_overrides.empty())
       y << YAML::Key << "student_overrides" << YAML::Value << YAML::Flow << opts.student_overrides;
@@ -263,6 +232,18 @@ struct Pipeline::Impl {
     }
     const YAML::Node now = YAML::Load(signature());
     if (!stored) return;
+    // The stored settings through their readers: settings added since the dir was made
+    // compare equal at their defaults.
+    try {
+      YAML::Emitter relabel;
+      relabel << YAML::BeginMap;
+      emitRelabelSettings(relabel, readRelabelSettings(stored));
+      relabel << YAML::EndMap;
+      for (const auto& kv : YAML::Load(relabel.c_str()))
+        stored[kv.first.as<std::string>()] = kv.second;
+    } catch (const YAML::Exception& e) {
+      throw ConfigError("pipeline: " + summary.string() + ": " + e.what());
+    }
     // The stored config through the loader: keys added since the dir was made compare equal
     // at their defaults, keys removed since (retired at the value the code now always has)
     // drop out.
@@ -274,7 +255,18 @@ struct Pipeline::Impl {
         throw ConfigError("pipeline: " + summary.string() + ": " + e.what());
       }
     }
-    const std::string a = YAML::Dump(stored), b = YAML::Dump(now);
+    // In the order of today's keys, so only values can differ.
+    YAML::Node ordered(YAML::NodeType::Map);
+    const YAML::Node& was = stored;  // const: a lookup adds no key
+    for (const auto& kv : now) {
+      const std::string key = kv.first.as<std::string>();
+      if (was[key]) ordered[key] = was[key];
+    }
+    for (const auto& kv : was) {
+      const std::string key = kv.first.as<std::string>();
+      if (!now[key]) ordered[key] = kv.second;
+    }
+    const std::string a = YAML::Dump(ordered), b = YAML::Dump(now);
     if (a == b) return;
     // Name the first setting that differs.
     std::istringstream sa(a), sb(b);
@@ -292,7 +284,7 @@ struct Pipeline::Impl {
     y << YAML::Key << "status" << YAML::Value << status;
     if (!error.empty()) y << YAML::Key << "error" << YAML::Value << error;
     y << YAML::Key << "rounds" << YAML::Value << opts.rounds;
-    y << YAML::Key << "dataset_dir" << YAML::Value << absolute(dataset->dir());
+    y << YAML::Key << "dataset_dir" << YAML::Value << absolutePath(dataset->dir());
     y << YAML::Key << "dataset_fingerprint" << YAML::Value << dataset->fingerprint();
     y << YAML::Key << "labels_file" << YAML::Value << base.labels_file;
     y << YAML::Key << "labelled_fraction" << YAML::Value << formatDouble(labels.labelled_fraction);
@@ -405,7 +397,7 @@ struct Pipeline::Impl {
       const YAML::Node n = YAML::LoadFile(file.string());
       PhaseResult p;
       p.phase = phase;
-      p.dir = absolute(phaseDir(opts.dir, phase));
+      p.dir = absolutePath(phaseDir(opts.dir, phase));
       p.step = n["step"].as<std::int64_t>();
       p.checkpoint = n["checkpoint"].as<std::string>();
       p.compute_seconds = n["compute_seconds"].as<double>(0.0);
@@ -438,7 +430,7 @@ struct Pipeline::Impl {
     const auto t0 = Clock::now();
     PhaseResult result;
     result.phase = phase;
-    result.dir = absolute(cfg.run_dir);
+    result.dir = absolutePath(cfg.run_dir);
     bool stopped = false;
     announce(phase);
     {
@@ -472,7 +464,7 @@ struct Pipeline::Impl {
     }  // the trainer (and its frames) go before the evaluation
     try {
       const Embedder latest(cfg.run_dir, cfg.threads);
-      result.checkpoint = absolute(latest.checkpointDir());
+      result.checkpoint = absolutePath(latest.checkpointDir());
     } catch (const CheckpointError&) {
       if (!stopped) throw;  // stopped before the first step: no checkpoint yet
     }
@@ -509,9 +501,9 @@ struct Pipeline::Impl {
     y << YAML::Key << "step" << YAML::Value << result.step;
     y << YAML::Key << "checkpoint" << YAML::Value << result.checkpoint;
     y << YAML::Key << "config" << YAML::Value
-      << absolute((fs::path(cfg.run_dir) / RUN_CONFIG_FILE).string());
+      << absolutePath((fs::path(cfg.run_dir) / RUN_CONFIG_FILE).string());
     y << YAML::Key << "seed" << YAML::Value << cfg.seed;
-    y << YAML::Key << "dataset_dir" << YAML::Value << absolute(dataset->dir());
+    y << YAML::Key << "dataset_dir" << YAML::Value << absolutePath(dataset->dir());
     y << YAML::Key << "dataset_fingerprint" << YAML::Value << dataset->fingerprint();
     y << YAML::Key << "labels_file" << YAML::Value << cfg.labels_file;
     if (pseudo_pairs) {
@@ -552,7 +544,7 @@ struct Pipeline::Impl {
     const RelabelRequest request = relabelRequest(round);
     if (relabelComplete(dir)) {
       RelabelResult done = loadRelabelResult(dir, *dataset);
-      if (done.k == request.k && done.teacher_checkpoint == absolute(teacher.checkpoint)) {
+      if (done.k == request.k && done.teacher_checkpoint == absolutePath(teacher.checkpoint)) {
         PipelineProgress p{
             phase,
             round,
@@ -630,7 +622,7 @@ PipelineResult Pipeline::run(const std::function<bool(const PipelineProgress&)>&
     throw;
   }
   PipelineResult result;
-  result.summary_file = absolute((fs::path(im.opts.dir) / PIPELINE_SUMMARY_FILE).string());
+  result.summary_file = absolutePath((fs::path(im.opts.dir) / PIPELINE_SUMMARY_FILE).string());
   bool keep_going = true;
   const auto emit = [&](const PipelineProgress& p) {
     if (!p.message.empty()) im.log(p.message);

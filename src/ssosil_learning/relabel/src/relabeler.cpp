@@ -42,12 +42,6 @@ constexpr const char* SUMMARY_FILE = "relabel.yaml";
 // a wide graph (the relabel's own k may be 200) would blur the tasks together.
 constexpr std::size_t PROPAGATION_GRAPH_K = 10;
 
-std::string absolute(const std::string& path) {
-  std::error_code ec;
-  const fs::path p = fs::absolute(path, ec);
-  return ec ? path : p.lexically_normal().string();
-}
-
 // Ground truth for the scores: evaluation only, read after the pairs exist.
 std::vector<int> evaluationTasks(const DemoDataset& dataset, const RelabelHooks& hooks) {
   const auto note = [&](const std::string& m) {
@@ -158,23 +152,15 @@ std::string summaryYaml(const RelabelRequest& req, const RelabelResult& r,
   y << YAML::Key << "round" << YAML::Value << r.round;
   y << YAML::Key << "k" << YAML::Value << r.k;
   y << YAML::Key << "request" << YAML::Value << YAML::BeginMap;
-  y << YAML::Key << "index" << YAML::Value << req.index;
-  y << YAML::Key << "ivf_lists" << YAML::Value << req.ivf_lists;
-  y << YAML::Key << "ivf_probe" << YAML::Value << req.ivf_probe;
-  y << YAML::Key << "neighbours" << YAML::Value << req.neighbours;
-  y << YAML::Key << "selection" << YAML::Value << req.selection;
-  y << YAML::Key << "min_confidence" << YAML::Value << formatDouble(req.min_confidence);
-  if (req.label_clusters > 0) {
-    y << YAML::Key << "label_clusters" << YAML::Value << req.label_clusters;
-    y << YAML::Key << "seed" << YAML::Value << req.seed;
-  }
+  emitRelabelSettings(y, req);
+  if (req.label_clusters > 0) y << YAML::Key << "seed" << YAML::Value << req.seed;
   y << YAML::Key << "threads" << YAML::Value << req.threads;
   y << YAML::Key << "report_ks" << YAML::Value << YAML::Flow << req.report_ks;
   y << YAML::EndMap;
   y << YAML::Key << "teacher_checkpoint" << YAML::Value << r.teacher_checkpoint;
   y << YAML::Key << "teacher_step" << YAML::Value << r.teacher_step;
   y << YAML::Key << "seed" << YAML::Value << teacher_seed;
-  y << YAML::Key << "dataset_dir" << YAML::Value << absolute(dataset.dir());
+  y << YAML::Key << "dataset_dir" << YAML::Value << absolutePath(dataset.dir());
   y << YAML::Key << "dataset_fingerprint" << YAML::Value << r.dataset_fingerprint;
   y << YAML::Key << "labels_fingerprint" << YAML::Value << labels.dataset_fingerprint;
   y << YAML::Key << "labelled_fraction" << YAML::Value << formatDouble(labels.labelled_fraction);
@@ -212,24 +198,13 @@ std::string summaryYaml(const RelabelRequest& req, const RelabelResult& r,
 }  // namespace
 
 void RelabelRequest::validate() const {
-  if (k <= 0) throw ConfigError("relabel: k must be > 0, got " + std::to_string(k));
+  try {
+    RelabelSettings::validate();
+  } catch (const ConfigError& e) {
+    throw ConfigError(std::string("relabel: ") + e.what());
+  }
   if (round < 1) throw ConfigError("relabel: round must be >= 1, got " + std::to_string(round));
-  if (!isKnnIndex(index))
-    throw ConfigError(std::string("relabel: index must be ") + KNN_INDEX_NAMES + ", got '" + index +
-                      "'");
-  if (ivf_lists < 0) throw ConfigError("relabel: ivf_lists must be >= 0");
-  if (ivf_probe <= 0) throw ConfigError("relabel: ivf_probe must be > 0");
-  if (neighbours != "unlabelled" && neighbours != "training")
-    throw ConfigError("relabel: neighbours must be 'unlabelled' or 'training', got '" + neighbours +
-                      "'");
-  if (!isPairSelection(selection))
-    throw ConfigError(std::string("relabel: selection must be ") + PAIR_SELECTION_NAMES +
-                      ", got '" + selection + "'");
-  if (!(min_confidence >= 0 && min_confidence <= 1))
-    throw ConfigError("relabel: min_confidence must be in [0, 1], got " +
-                      formatDouble(min_confidence));
   if (threads <= 0) throw ConfigError("relabel: threads must be > 0");
-  if (label_clusters < 0) throw ConfigError("relabel: label_clusters must be >= 0");
   if (out_dir.empty()) throw ConfigError("relabel: out_dir is unset");
   if (teacher_checkpoint.empty()) throw ConfigError("relabel: teacher_checkpoint is unset");
   for (int rk : report_ks)
@@ -546,8 +521,8 @@ RelabelResult relabel(const RelabelRequest& request, const DemoDataset& dataset,
   r.num_demos = rows.size();
   r.num_labelled = d.labelled_task.size();
   r.num_unlabelled = d.num_unlabelled;
-  r.dir = absolute(request.out_dir);
-  r.teacher_checkpoint = absolute(embedder->checkpointDir());
+  r.dir = absolutePath(request.out_dir);
+  r.teacher_checkpoint = absolutePath(embedder->checkpointDir());
   r.teacher_step = embedder->step();
   r.dataset_fingerprint = dataset.fingerprint();
   r.git_commit = hooks.git_commit;
@@ -663,7 +638,7 @@ bool relabelComplete(const std::string& dir) {
 RelabelResult loadRelabelResult(const std::string& dir, const DemoDataset& dataset) {
   if (!relabelComplete(dir)) throw DataError("relabel result " + dir + " is missing or incomplete");
   RelabelResult r;
-  r.dir = absolute(dir);
+  r.dir = absolutePath(dir);
   const std::string summary = (fs::path(dir) / SUMMARY_FILE).string();
   try {
     const YAML::Node n = YAML::LoadFile(summary);

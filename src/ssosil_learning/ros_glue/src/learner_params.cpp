@@ -1,7 +1,7 @@
 #include "ssosil_learning/ros_glue/learner_params.h"
 
-#include "ssosil_learning/relabel/knn.h"
-#include "ssosil_learning/relabel/pair_selection.h"
+#include <string>
+
 #include "ssosil_learning/util/errors.h"
 
 namespace ssosil_learning {
@@ -13,21 +13,23 @@ void LearnerNodeOptions::validate() const {
   if (!(labelled_fraction > 0.0 && labelled_fraction <= 1.0))
     throw ConfigError("~labelled_fraction must be in (0, 1], got " +
                       std::to_string(labelled_fraction));
-  if (rounds < 0) throw ConfigError("~rounds must be >= 0 (0 = the teacher only)");
-  if (k <= 0) throw ConfigError("~k must be > 0, got " + std::to_string(k));
   if (steps < 0) throw ConfigError("~steps must be >= 0 (0 = the config's)");
   if (threads < 0) throw ConfigError("~threads must be >= 0 (0 = the config's)");
-  if (!isKnnIndex(index))
-    throw ConfigError(std::string("~index must be ") + KNN_INDEX_NAMES + ", got '" + index + "'");
-  if (neighbours != "unlabelled" && neighbours != "training")
-    throw ConfigError("~neighbours must be 'unlabelled' or 'training', got '" + neighbours + "'");
-  if (!isPairSelection(selection))
-    throw ConfigError(std::string("~selection must be ") + PAIR_SELECTION_NAMES + ", got '" +
-                      selection + "'");
-  if (!(min_confidence >= 0.0 && min_confidence <= 1.0))
-    throw ConfigError("~min_confidence must be in [0, 1], got " + std::to_string(min_confidence));
-  if (label_clusters < 0)
-    throw ConfigError("~label_clusters must be >= 0, got " + std::to_string(label_clusters));
+  try {
+    PipelineOptions p = pipeline;
+    p.dir = run_dir;
+    p.validate();
+  } catch (const ConfigError& e) {
+    // "pipeline: k must be ..." -> "~k must be ...": each setting is the parameter of its name.
+    std::string what = e.what();
+    const std::string prefix = "pipeline: ";
+    if (what.rfind(prefix, 0) == 0) what.erase(0, prefix.size());
+    bool names_a_setting = false;
+    visitPipelineSettings(pipeline, [&](const char* key, const auto&, const char*) {
+      names_a_setting = names_a_setting || what.rfind(std::string(key) + " ", 0) == 0;
+    });
+    throw ConfigError(names_a_setting ? "~" + what : "learner: " + what);
+  }
   if (!(progress_period > 0.0)) throw ConfigError("~progress_period must be > 0");
   try {
     distributed.validate();
@@ -48,21 +50,20 @@ LearnerNodeOptions loadLearnerNodeOptions(const ros::NodeHandle& own) {
   pnh.param("split_seed", o.split_seed, o.split_seed);
   pnh.param("held_out_tasks", o.held_out_tasks, o.held_out_tasks);
   pnh.param("run_dir", o.run_dir, o.run_dir);
-  pnh.param("rounds", o.rounds, o.rounds);
-  pnh.param("k", o.k, o.k);
   pnh.param("steps", o.steps, o.steps);
   pnh.param("seed", o.seed, o.seed);
   pnh.param("env", o.env, o.env);
   pnh.param("threads", o.threads, o.threads);
-  pnh.param("index", o.index, o.index);
-  pnh.param("neighbours", o.neighbours, o.neighbours);
-  pnh.param("selection", o.selection, o.selection);
-  pnh.param("min_confidence", o.min_confidence, o.min_confidence);
-  pnh.param("label_clusters", o.label_clusters, o.label_clusters);
-  pnh.param("stop_on_validation_tr", o.stop_on_validation_tr, o.stop_on_validation_tr);
-  pnh.param("warm_start", o.warm_start, o.warm_start);
+  if (o.steps > 0) o.pipeline.teacher_steps = o.pipeline.student_steps = o.steps;
+  // Unset: the pipeline's default (~teacher_steps, ~student_steps: ~steps); set to a value of
+  // another type: refused, not ignored.
+  visitPipelineSettings(o.pipeline, [&](const char* key, auto& field, const char*) {
+    if (pnh.hasParam(key) && !pnh.getParam(key, field))
+      throw ConfigError("~" + std::string(key) + " has a value of the wrong type");
+  });
+  o.pipeline.dir = o.run_dir;
   pnh.param("overrides", o.overrides, o.overrides);
-  pnh.param("student_overrides", o.student_overrides, o.student_overrides);
+  pnh.param("student_overrides", o.pipeline.student_overrides, o.pipeline.student_overrides);
   pnh.param("report", o.report, o.report);
   pnh.param("progress_period", o.progress_period, o.progress_period);
   pnh.param("exit_when_done", o.exit_when_done, o.exit_when_done);

@@ -43,11 +43,6 @@ LabelSet exampleLabels() {
   return l;
 }
 
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
 // The row of summary.csv whose first cell is `row`, as column -> cell (no quoted commas in
 // the rows these tests read).
 std::map<std::string, std::string> summaryRow(const std::string& csv, const std::string& row) {
@@ -283,17 +278,17 @@ TEST(Evaluation, WritesMarkdownCsvAndJsonWithTheirProvenance) {
   EXPECT_EQ(r.heldOut().n, 0);
   const auto files = writeEvalReport(r);
   ASSERT_EQ(files.size(), 4u);
-  const std::string md = readFile(tmp.file("out/results.md"));
+  const std::string md = test::readBinary(tmp.file("out/results.md"));
   EXPECT_NE(md.find("66.7 ± 28.9 %"), std::string::npos) << md;
   EXPECT_NE(md.find("| n/a |"), std::string::npos) << md;
   // Every result file but the per-episode trials.csv carries the provenance.
   for (const std::string& f : files) {
     if (fs::path(f).filename() == "trials.csv") continue;
-    const std::string text = readFile(f);
+    const std::string text = test::readBinary(f);
     for (const char* needle : {"feedface", "0123abcd", "12.5", "/runs/pm", "/data/pm"})
       EXPECT_NE(text.find(needle), std::string::npos) << f << " lacks " << needle;
   }
-  const auto json = nlohmann::json::parse(readFile(tmp.file("out/results.json")));
+  const auto json = nlohmann::json::parse(test::readBinary(tmp.file("out/results.json")));
   EXPECT_EQ(json["seeds"], nlohmann::json({0, 1, 2}));
   EXPECT_TRUE(json["summary"]["held_out"].is_null());
   EXPECT_EQ(json["trials"][0]["demo"], "a,\"b\".bag") << "JSON strings round-trip";
@@ -306,9 +301,9 @@ TEST(Evaluation, WritesMarkdownCsvAndJsonWithTheirProvenance) {
   EXPECT_DOUBLE_EQ(pooled["ci95"][1].get<double>(), ci.high);
   EXPECT_NE(md.find("66.7 ± 28.9 % (4/6, 95 % CI 30.0-90.3 %)"), std::string::npos) << md;
   EXPECT_NE(md.find("| 2/2 (100.0 %; 34.2-100.0 %) |"), std::string::npos) << md;
-  const std::string trials = readFile(tmp.file("out/trials.csv"));
+  const std::string trials = test::readBinary(tmp.file("out/trials.csv"));
   EXPECT_NE(trials.find("\"a,\"\"b\"\".bag\""), std::string::npos) << "CSV fields are quoted";
-  const std::string summary = readFile(tmp.file("out/summary.csv"));
+  const std::string summary = test::readBinary(tmp.file("out/summary.csv"));
   EXPECT_EQ(std::count(summary.begin(), summary.end(), '\n'), 1 + 3 + 3);
   auto row = summaryRow(summary, "pooled");
   EXPECT_EQ(row["train_trials"], "6");
@@ -360,13 +355,13 @@ TEST(Evaluation, RecordsWhereEpisodesEnd) {
   r.trials.push_back(pinpad);
   r.seeds = aggregate(r.config, r.trials);
   writeEvalReport(r);
-  const std::string trials = readFile(tmp.file("out/trials.csv"));
+  const std::string trials = test::readBinary(tmp.file("out/trials.csv"));
   EXPECT_NE(trials.find(",final_target_distance,final_distractor_distance,min_target_distance,"
                         "success_step,demo_success_hold_steps\n"),
             std::string::npos);
   EXPECT_NE(trials.find(",0.5,0.1,0.1,0,0\n"), std::string::npos) << trials;
   EXPECT_NE(trials.find(",,,0,0\n"), std::string::npos) << trials;
-  const std::string md = readFile(tmp.file("out/results.md"));
+  const std::string md = test::readBinary(tmp.file("out/results.md"));
   // Two failures: one at the distractor (0.5 from the target), one 0.05 from it.
   EXPECT_NE(md.find("| train | 2 | 1 (50.0 %) | 0.275 | 0.100 |"), std::string::npos) << md;
   EXPECT_EQ(md.find("| held_out | "), std::string::npos) << "no positions, no row";
@@ -419,7 +414,7 @@ TEST(Evaluation, ReportsSuccessBesideEarlierRules) {
   EXPECT_EQ(plain[0].train.ever_within, 0);
 
   writeEvalReport(r);
-  const std::string md = readFile(tmp.file("out/results.md"));
+  const std::string md = test::readBinary(tmp.file("out/results.md"));
   EXPECT_NE(md.find("| train | 50.0 % | 50.0 % | 75.0 % | 25 |"), std::string::npos) << md;
   EXPECT_NE(md.find("1 trials were conditioned on demos recorded under another success hold"),
             std::string::npos)
@@ -427,11 +422,11 @@ TEST(Evaluation, ReportsSuccessBesideEarlierRules) {
   EXPECT_NE(md.find("10 consecutive steps within 0.1 m of the target, step limit 50"),
             std::string::npos)
       << md;
-  const auto json = nlohmann::json::parse(readFile(tmp.file("out/results.json")));
+  const auto json = nlohmann::json::parse(test::readBinary(tmp.file("out/results.json")));
   EXPECT_EQ(json["success_rule"]["success_hold_steps"], 10);
   EXPECT_EQ(json["per_seed"][0]["train"]["ends_on_target"], 2);
   EXPECT_EQ(json["summary"]["train"]["pooled"]["ever_within"], 3);
-  const std::string summary = readFile(tmp.file("out/summary.csv"));
+  const std::string summary = test::readBinary(tmp.file("out/summary.csv"));
   EXPECT_NE(summary.find("max_steps,success_hold_steps,success_radius"), std::string::npos);
 }
 

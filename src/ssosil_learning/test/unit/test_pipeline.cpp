@@ -34,11 +34,6 @@ double mean(const std::vector<double>& v, std::size_t begin, std::size_t end) {
   return std::accumulate(v.begin() + begin, v.begin() + end, 0.0) / (end - begin);
 }
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
 // What a pipeline run reported, phase by phase.
 struct Recorder {
   std::vector<std::string> events;  // "phase:event" except steps
@@ -171,7 +166,7 @@ TEST(Pipeline, ResumesAnInterruptedStudentThenRunsMoreRounds) {
     std::string summary_while_running;
     const auto result = pipeline.run(rec.callback([&](const PipelineProgress& p) {
       const bool stop = p.phase == "student_1" && p.event == "step" && p.metrics->step == 30;
-      if (stop) summary_while_running = readFile(dir.file("pipeline.yaml"));
+      if (stop) summary_while_running = test::readBinary(dir.file("pipeline.yaml"));
       return stop;
     }));
     // While the student trains, pipeline.yaml already lists the phases that ended.
@@ -269,6 +264,31 @@ TEST(Pipeline, ResumesAnInterruptedStudentThenRunsMoreRounds) {
         ADD_FAILURE() << "imitation: false was accepted";
       } catch (const ConfigError& e) {
         EXPECT_NE(std::string(e.what()).find("loss.imitation"), std::string::npos) << e.what();
+      }
+    }
+  }
+  // A dir made before some relabel settings were recorded resumes while they keep their
+  // defaults (and in any key order), and is refused, naming the setting, when one differs.
+  for (const bool differs : {false, true}) {
+    summary = YAML::LoadFile(summary_file);
+    summary["settings"]["config"]["loss"].remove("imitation");
+    for (const char* key : {"selection", "min_confidence", "label_clusters", "ivf_lists"})
+      ASSERT_TRUE(summary["settings"].remove(key)) << key;
+    if (differs) summary["settings"]["ivf_probe"] = 3;
+    std::ofstream(summary_file) << YAML::Dump(summary) << "\n";
+    PipelineOptions o = opts;
+    o.rounds = 2;
+    Recorder rec;
+    if (!differs) {
+      EXPECT_NO_THROW(
+          Pipeline(cfg, o, data.dataset, data.labels, syntheticHooks(data)).run(rec.callback()));
+      EXPECT_TRUE(rec.steps.empty());
+    } else {
+      try {
+        Pipeline(cfg, o, data.dataset, data.labels, syntheticHooks(data)).run();
+        ADD_FAILURE() << "ivf_probe: 3 was accepted";
+      } catch (const ConfigError& e) {
+        EXPECT_NE(std::string(e.what()).find("ivf_probe"), std::string::npos) << e.what();
       }
     }
   }

@@ -28,17 +28,12 @@ namespace {
 
 using Pairs = std::vector<std::pair<std::size_t, std::size_t>>;
 
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
 // Every file under `dir` (relative name -> bytes): what "untouched" is checked against.
 std::map<std::string, std::string> snapshot(const fs::path& dir) {
   std::map<std::string, std::string> out;
   if (!fs::exists(dir)) return out;
   for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file()) out[fs::relative(e.path(), dir).string()] = readFile(e.path());
+    if (e.is_regular_file()) out[fs::relative(e.path(), dir).string()] = test::readBinary(e.path());
   return out;
 }
 
@@ -202,7 +197,7 @@ TEST_F(RelabelerTest, LabelClustersPseudoLabelAndPairTheRest) {
   const RelabelResult back = loadRelabelResult(four.dir, *data_->dataset);
   EXPECT_EQ(back.labels_file, four.labels_file);
   EXPECT_EQ(back.num_pseudo_labelled, four.num_pseudo_labelled);
-  EXPECT_NE(readFile(fs::path(four.dir) / "relabel.yaml").find("label_clusters: 4"),
+  EXPECT_NE(test::readBinary(fs::path(four.dir) / "relabel.yaml").find("label_clusters: 4"),
             std::string::npos);
   // The file it names must be there.
   fs::remove(four.labels_file);
@@ -237,7 +232,7 @@ TEST_F(RelabelerTest, WritesInspectableFilesAndScores) {
   EXPECT_EQ(fs::path(r.dir), dir);
   for (const char* f : {"embeddings.csv", "pseudo_pairs.csv", "relabel.yaml"})
     EXPECT_TRUE(fs::exists(dir / f)) << f;
-  const std::string yaml = readFile(dir / "relabel.yaml");
+  const std::string yaml = test::readBinary(dir / "relabel.yaml");
   for (const char* key :
        {"k: 2", "round: 1", "num_pairs: 24", "git_commit: feedbeef",
         "dataset_fingerprint: ", "teacher_checkpoint: ", "tr_score: ", "seconds: ", "seed: "})
@@ -443,7 +438,7 @@ TEST_F(RelabelerTest, RetrievalReportTablesEveryEncoder) {
   EXPECT_NEAR(scores[0].second, retrievalScore(z, embedder.dim(), tasks, 1), 1e-12);
   EXPECT_NEAR(scores[1].second, retrievalScore(z, embedder.dim(), tasks, 10), 1e-12);
 
-  const std::string md = readFile(report.markdown_file);
+  const std::string md = test::readBinary(report.markdown_file);
   EXPECT_NE(md.find("| Labelled | Method | n | TR@1 | TR@10 | TR@23 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| 50% | +Contrastive | 2 |"), std::string::npos) << md;
   EXPECT_NE(md.find(" ± 0.000"), std::string::npos) << md;
@@ -466,7 +461,7 @@ TEST_F(RelabelerTest, RetrievalReportTablesEveryEncoder) {
   EXPECT_EQ(demos, report.rows[0].scores.episodes.size());
   EXPECT_NEAR(weighted / demos, scores[0].second, 1e-12);
   EXPECT_NE(md.find("Not drawn: none asked for"), std::string::npos) << md;
-  const std::string csv = readFile(report.csv_file);
+  const std::string csv = test::readBinary(report.csv_file);
   EXPECT_EQ(csv.rfind("labelled,method,seed,step,checkpoint,subset,num_demos,tr_at_1,tr_at_10,"
                       "tr_at_23,dataset_fingerprint",
                       0),

@@ -9,6 +9,7 @@
 #include <iterator>
 #include <numeric>
 
+#include "bag_fixtures.h"
 #include "ssosil_learning/model/checkpoint.h"
 #include "ssosil_learning/model/precision.h"
 #include "ssosil_learning/relabel/embedder.h"
@@ -23,11 +24,6 @@ using testing_data::SyntheticSpec;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
 
 double mean(const std::vector<double>& v, std::size_t begin, std::size_t end) {
   return std::accumulate(v.begin() + begin, v.begin() + end, 0.0) / (end - begin);
@@ -110,7 +106,7 @@ TEST(Trainer, Bf16TrainingLearnsAndRecordsThePrecisionThatRan) {
   const std::vector<double> imitation = imitationLosses(trainer);
   ASSERT_EQ(imitation.size(), 150u);
   EXPECT_LT(mean(imitation, 140, 150), 0.2 * mean(imitation, 0, 10));
-  EXPECT_NE(readFile(fs::path(cfg.run_dir) / "config.yaml").find("precision: " + ran),
+  EXPECT_NE(test::readBinary(fs::path(cfg.run_dir) / "config.yaml").find("precision: " + ran),
             std::string::npos);
   EXPECT_EQ(readCheckpointMeta(resolveCheckpoint(cfg.run_dir)).config.precision, ran);
   fs::remove_all(tmpl);
@@ -181,7 +177,7 @@ TEST(Trainer, DiscreteCompositionalWithSelfSupervisionAndFiles) {
   int rows = 0;
   while (std::getline(csv, line)) ++rows;
   EXPECT_EQ(rows, 12);
-  const auto meta = readFile(run / "ckpt_000120" / "meta.yaml");
+  const auto meta = test::readBinary(run / "ckpt_000120" / "meta.yaml");
   EXPECT_NE(meta.find("git_commit: 0123456789abcdef"), std::string::npos);
   if (fs::exists(run / "loss_curves.png")) {
     std::cout << "loss curves written\n";
@@ -291,4 +287,25 @@ TEST(GitCommit, MarksUncommittedCodeChangesOnly) {
   EXPECT_EQ(currentGitCommit("."), "unknown");
   EXPECT_EQ(sourceGitCommit(), built);
   fs::current_path(cwd);
+}
+
+// A progress line for the first and the last step, a checkpoint and a skipped update; the
+// steps between wait for the period.
+TEST(ProgressThrottle, TheStepsWorthALine) {
+  ProgressThrottle throttle(3600.0);
+  StepMetrics m;
+  m.total_steps = 100;
+  std::vector<std::int64_t> due;
+  for (m.step = 1; m.step <= m.total_steps; ++m.step) {
+    m.checkpoint = m.step == 50 ? "ckpt_000050" : "";
+    m.skipped = m.step == 70;
+    if (throttle.due(m)) due.push_back(m.step);
+  }
+  EXPECT_EQ(due, (std::vector<std::int64_t>{1, 50, 70, 100}));
+  ProgressThrottle every(0.0);
+  m.step = 2;
+  m.checkpoint.clear();
+  m.skipped = false;
+  EXPECT_TRUE(every.due(m));
+  EXPECT_TRUE(every.due(m));
 }

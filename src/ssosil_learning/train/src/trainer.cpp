@@ -77,6 +77,14 @@ double StepMetrics::loss(const std::string& name) const {
   return it == losses.end() ? std::numeric_limits<double>::quiet_NaN() : it->second;
 }
 
+bool ProgressThrottle::due(const StepMetrics& m) {
+  const auto now = std::chrono::steady_clock::now();
+  const bool due = m.step == 1 || m.step == m.total_steps || !m.checkpoint.empty() || m.skipped ||
+                   std::chrono::duration<double>(now - last_).count() >= period_s_;
+  if (due) last_ = now;
+  return due;
+}
+
 std::string formatMetrics(const StepMetrics& m) {
   std::ostringstream os;
   os << m.phase << " step " << m.step << "/" << m.total_steps << " | total " << std::setprecision(4)
@@ -88,6 +96,7 @@ std::string formatMetrics(const StepMetrics& m) {
   os << " | lr " << std::setprecision(3) << m.lr << " | " << std::fixed << std::setprecision(1)
      << m.it_per_s << " it/s | ETA " << formatDuration(m.eta_seconds);
   if (m.skipped) os << " | SKIPPED (non-finite loss)";
+  if (!m.checkpoint.empty()) os << " | saved " << m.checkpoint;
   return os.str();
 }
 

@@ -191,6 +191,12 @@ void removeStaleSiblings(const std::string& final_dir) {
   for (const fs::path& p : siblings(final_dir, ".old.")) fs::remove_all(p, ec);
 }
 
+std::string absolutePath(const std::string& path) {
+  std::error_code ec;
+  const fs::path p = fs::absolute(path, ec);
+  return ec ? path : p.lexically_normal().string();
+}
+
 std::string formatDouble(double v) {
   if (!std::isfinite(v)) return std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
   char buf[32];

@@ -4,6 +4,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -35,23 +36,15 @@ struct LabelSet;
 // its latest checkpoint (pseudo-pairs are reloaded from relabel_round_<r>/) and redoes an
 // incomplete relabel. Raising `rounds` continues a finished pipeline; changing anything else
 // that shapes the results (config, k, steps, index, dataset, labels) is refused: use a new dir.
-struct PipelineOptions {
-  std::string dir;             // required
-  int rounds = 1;              // students trained in turn; 0 = the teacher only
-  int k = 10;                  // neighbours per unlabelled demo
-  int teacher_steps = 0;       // 0: config.steps
-  int student_steps = 0;       // 0: config.steps
-  std::string index = "flat";  // kNN: "flat" (exact), "ivf" or "hnsw"
-  int ivf_lists = 0;
-  int ivf_probe = 16;
-  std::string neighbours = "unlabelled";  // or "training" (relabeler.h)
-  std::string selection = "knn";  // or "mutual", "propagation", "kmeans", "self" (pair_selection.h)
-  double min_confidence = 0.0;    // propagation / kmeans: queries less certain get no pair
-  // > 0: from round 2 on, each relabel first pseudo-labels the unlabelled demos by this many
-  // clusters of the previous student's embedding (relabeler.h), and the round's student
-  // trains on those labels, `selection` pairing the demos left unlabelled. About twice the
-  // number of tasks.
-  int label_clusters = 0;
+// The relabel settings (relabel_settings.h) are every round's, except that label_clusters
+// applies from round 2 on (round 1's teacher, trained on the few labels alone, embeds too
+// poorly to cluster by): the round's student then trains on those labels, `selection`
+// pairing the demos left unlabelled.
+struct PipelineOptions : RelabelSettings {
+  std::string dir;        // required
+  int rounds = 1;         // students trained in turn; 0 = the teacher only
+  int teacher_steps = 0;  // 0: config.steps
+  int student_steps = 0;  // 0: config.steps
   // Stopping rule: end the rounds once a student's TR@1 on the labelled validation demos
   // (the labels file's validation section) is no better than its teacher's; `rounds` is then
   // the most rounds. Needs 2 or more validation demos.
@@ -67,6 +60,24 @@ struct PipelineOptions {
 
   void validate() const;  // throws ConfigError naming the field
 };
+
+// Calls f(name, field, help) for every setting a user chooses (S: PipelineOptions or a const
+// one), the pipeline's own then the relabel settings; as visitRelabelSettings(). dir,
+// student_overrides and report_ks are not among them (each tool names them its own way).
+template <class S, class F>
+void visitPipelineSettings(S& o, F&& f) {
+  f("rounds", o.rounds, "students trained in turn; 0: the teacher only");
+  f("teacher_steps", o.teacher_steps, "training steps of the teacher; 0: the config's steps");
+  f("student_steps", o.student_steps, "training steps of each student; 0: the config's steps");
+  f("stop_on_validation_tr", o.stop_on_validation_tr,
+    "end the rounds (at most `rounds`) once a student's TR@1 on the labels file's validation "
+    "demos is no better than its teacher's");
+  f("warm_start", o.warm_start,
+    "each student starts from the weights of the encoder that relabelled its round (default: "
+    "from scratch)");
+  using Relabel = std::conditional_t<std::is_const_v<S>, const RelabelSettings, RelabelSettings>;
+  visitRelabelSettings(static_cast<Relabel&>(o), f);
+}
 
 struct PipelineProgress {
   std::string phase;  // "teacher", "relabel_round_1", "student_1", ...

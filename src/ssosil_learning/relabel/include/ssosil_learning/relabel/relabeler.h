@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "ssosil_learning/distributed/workers.h"
+#include "ssosil_learning/relabel/relabel_settings.h"
 
 namespace ssosil_learning {
 
@@ -35,25 +36,12 @@ struct LabelSet;
 // written into a staging directory and swapped in only when complete, so a killed or failed
 // relabel leaves the previous round's files as they were. `true_task` / `same_task` are
 // evaluation-only columns (-1 / empty when unknown): nothing that trains reads them.
-struct RelabelRequest {
-  int k = 10;                  // neighbours per unlabelled demo; 0 < k < pool size
-  int round = 1;               // >= 1; recorded, and names the round in messages
-  std::string index = "flat";  // "flat": exact (FAISS IndexFlatL2); "ivf", "hnsw": approximate
-  int ivf_lists = 0;           // ivf: inverted lists; 0 = about 4 * sqrt(N)
-  int ivf_probe = 16;          // ivf: lists visited per query
-  std::string neighbours = "unlabelled";  // or "training" (unlabelled ∪ labelled)
-  // Which nearest neighbours become pairs (pair_selection.h): "knn" (all k), "mutual",
-  // "propagation", "kmeans" (these two drop queries whose pseudo-task confidence is below
-  // min_confidence, so some unlabelled demos may get no pair) or "self" (each unlabelled demo
-  // with itself).
-  std::string selection = "knn";
-  double min_confidence = 0.0;  // [0, 1]
-  // > 0: pseudo-labels first (self-training's hard labels, pseudo_labels.h): the training
-  // demos are clustered into this many k-means clusters of the teacher's embedding, each
-  // unlabelled demo of a cluster with labelled demos takes their task, and only the demos
-  // left unlabelled are queries for pairs. The round's pseudo_labels.yaml is the labels file
-  // its student trains on. One process only (no worker group).
-  int label_clusters = 0;
+//
+// The settings (relabel_settings.h), then what the caller fixes: the round, the teacher, the
+// directory. With label_clusters, one process only (no worker group); the round's
+// pseudo_labels.yaml is the labels file its student trains on.
+struct RelabelRequest : RelabelSettings {
+  int round = 1;                   // >= 1; recorded, and names the round in messages
   unsigned seed = 0;               // the k-means of label_clusters
   int threads = 2;                 // torch and FAISS threads
   std::string out_dir;             // required: the round's directory
@@ -61,7 +49,7 @@ struct RelabelRequest {
   // TR@k reported for the unlabelled demos (each capped at pool size - 1).
   std::vector<int> report_ks = {1, 10, 50, 100, 200};
 
-  void validate() const;  // throws ConfigError naming the field
+  void validate() const;  // throws ConfigError "relabel: <field> ..."
 };
 
 struct RelabelResult {

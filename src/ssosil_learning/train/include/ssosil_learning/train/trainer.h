@@ -1,5 +1,6 @@
 #pragma once
 
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -40,7 +41,20 @@ struct StepMetrics {
 };
 
 // "teacher step 1200/4000 | total 0.412 imitation 0.103 contrastive 0.031 | 12.3 it/s | ETA 4m10s"
+// (then " | saved <checkpoint>" after a step that saved one)
 std::string formatMetrics(const StepMetrics& m);
+
+// Which steps are worth a progress line: the first and the last, one that saved a checkpoint
+// or skipped its update, and otherwise one per period.
+class ProgressThrottle {
+ public:
+  explicit ProgressThrottle(double period_s) : period_s_(period_s) {}
+  bool due(const StepMetrics& m);  // when true, the period starts again
+
+ private:
+  double period_s_;
+  std::chrono::steady_clock::time_point last_{};
+};
 
 // What the caller hands in besides the config.
 struct TrainerHooks {

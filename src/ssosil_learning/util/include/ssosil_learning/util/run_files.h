@@ -59,6 +59,9 @@ void recoverDir(const std::string& final_dir);
 // Removes `<final_dir>.tmp.*` and `<final_dir>.old.*` siblings (after recoverDir).
 void removeStaleSiblings(const std::string& final_dir);
 
+// `path` made absolute and normal (as recorded in result files); `path` itself if that fails.
+std::string absolutePath(const std::string& path);
+
 // Shortest text that reads back as the same double.
 std::string formatDouble(double v);
 // The same, appended to a buffer (large CSV files are built in memory, then written once).
