@@ -245,27 +245,31 @@ TEST(Pipeline, ResumesAnInterruptedStudentThenRunsMoreRounds) {
     EXPECT_THROW(Pipeline(set, o, data.dataset, data.labels, syntheticHooks(data)).run(),
                  ConfigError);
   }
+  // The finished two-round dir run again: it trains nothing, or it is refused naming `key`.
+  const auto expectResumedOrRefusedNaming = [&](const std::string& key) {
+    PipelineOptions o = opts;
+    o.rounds = 2;
+    Recorder rec;
+    if (key.empty()) {
+      EXPECT_NO_THROW(
+          Pipeline(cfg, o, data.dataset, data.labels, syntheticHooks(data)).run(rec.callback()));
+      EXPECT_TRUE(rec.steps.empty());
+      return;
+    }
+    try {
+      Pipeline(cfg, o, data.dataset, data.labels, syntheticHooks(data)).run();
+      ADD_FAILURE() << "a changed " << key << " was accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  };
   // A dir made before a key was removed (loss.imitation, always on now) resumes while it
   // records the value the code keeps, and is refused, naming the key, otherwise.
   for (const bool recorded : {true, false}) {
     summary = YAML::LoadFile(summary_file);
     summary["settings"]["config"]["loss"]["imitation"] = recorded;
     std::ofstream(summary_file) << YAML::Dump(summary) << "\n";
-    PipelineOptions o = opts;
-    o.rounds = 2;
-    Recorder rec;
-    if (recorded) {
-      EXPECT_NO_THROW(
-          Pipeline(cfg, o, data.dataset, data.labels, syntheticHooks(data)).run(rec.callback()));
-      EXPECT_TRUE(rec.steps.empty());
-    } else {
-      try {
-        Pipeline(cfg, o, data.dataset, data.labels, syntheticHooks(data)).run();
-        ADD_FAILURE() << "imitation: false was accepted";
-      } catch (const ConfigError& e) {
-        EXPECT_NE(std::string(e.what()).find("loss.imitation"), std::string::npos) << e.what();
-      }
-    }
+    expectResumedOrRefusedNaming(recorded ? "" : "loss.imitation");
   }
   // A dir made before some relabel settings were recorded resumes while they keep their
   // defaults (and in any key order), and is refused, naming the setting, when one differs.
@@ -276,21 +280,7 @@ TEST(Pipeline, ResumesAnInterruptedStudentThenRunsMoreRounds) {
       ASSERT_TRUE(summary["settings"].remove(key)) << key;
     if (differs) summary["settings"]["ivf_probe"] = 3;
     std::ofstream(summary_file) << YAML::Dump(summary) << "\n";
-    PipelineOptions o = opts;
-    o.rounds = 2;
-    Recorder rec;
-    if (!differs) {
-      EXPECT_NO_THROW(
-          Pipeline(cfg, o, data.dataset, data.labels, syntheticHooks(data)).run(rec.callback()));
-      EXPECT_TRUE(rec.steps.empty());
-    } else {
-      try {
-        Pipeline(cfg, o, data.dataset, data.labels, syntheticHooks(data)).run();
-        ADD_FAILURE() << "ivf_probe: 3 was accepted";
-      } catch (const ConfigError& e) {
-        EXPECT_NE(std::string(e.what()).find("ivf_probe"), std::string::npos) << e.what();
-      }
-    }
+    expectResumedOrRefusedNaming(differs ? "ivf_probe" : "");
   }
 }
 
