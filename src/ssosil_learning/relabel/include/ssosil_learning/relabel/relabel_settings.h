@@ -29,7 +29,7 @@ struct RelabelSettings {
   // > 0: pseudo-labels first (self-training's hard labels, pseudo_labels.h): the training
   // demos are clustered into this many k-means clusters of the teacher's embedding, each
   // unlabelled demo of a cluster with labelled demos takes their task, and only the demos
-  // left unlabelled are queries for pairs. About twice the number of tasks.
+  // left unlabelled are queries for pairs. About four times the number of tasks.
   int label_clusters = 0;
 
   // Throws ConfigError "<name> must be ..." (callers prefix where the setting came from).
