@@ -1,0 +1,32 @@
+dataset: /work/al/runs/clusters_farthest_lc104_s0/pool
+fingerprint: 17b98a72ee64776d
+strategy: clusters
+seed: 0
+grouping: "their last frames (no --teacher: a rough guide)"
+proposed:
+  - pinpad_task08_seed000894.bag
+  - pinpad_task22_seed002238.bag
+  - pinpad_task28_seed002878.bag
+  - pinpad_task12_seed001282.bag
+  - pinpad_task10_seed001073.bag
+  - pinpad_task21_seed002102.bag
+  - pinpad_task15_seed001556.bag
+  - pinpad_task12_seed001256.bag
+  - pinpad_task08_seed000821.bag
+  - pinpad_task08_seed000866.bag
+  - pinpad_task20_seed002072.bag
+  - pinpad_task25_seed002586.bag
+  - pinpad_task12_seed001288.bag
+  - pinpad_task04_seed000434.bag
+  - pinpad_task25_seed002507.bag
+  - pinpad_task13_seed001327.bag
+  - pinpad_task02_seed000201.bag
+  - pinpad_task29_seed002911.bag
+  - pinpad_task15_seed001525.bag
+  - pinpad_task04_seed000453.bag
+  - pinpad_task00_seed000082.bag
+  - pinpad_task01_seed000133.bag
+  - pinpad_task09_seed000943.bag
+  - pinpad_task16_seed001674.bag
+  - pinpad_task03_seed000330.bag
+  - pinpad_task12_seed001228.bag

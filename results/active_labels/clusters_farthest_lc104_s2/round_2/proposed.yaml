@@ -1,0 +1,32 @@
+dataset: /work/al/runs/clusters_farthest_lc104_s2/pool
+fingerprint: 61288a65b45e9bd5
+strategy: farthest
+seed: 2
+grouping: the embedding of /work/al/runs/clusters_farthest_lc104_s2/round_1/pipeline/teacher/ckpt_003000
+proposed:
+  - pinpad_task10_seed001046.bag
+  - pinpad_task15_seed001596.bag
+  - pinpad_task21_seed002182.bag
+  - pinpad_task00_seed000067.bag
+  - pinpad_task22_seed002275.bag
+  - pinpad_task03_seed000345.bag
+  - pinpad_task14_seed001454.bag
+  - pinpad_task27_seed002799.bag
+  - pinpad_task15_seed001537.bag
+  - pinpad_task15_seed001579.bag
+  - pinpad_task13_seed001331.bag
+  - pinpad_task10_seed001000.bag
+  - pinpad_task07_seed000793.bag
+  - pinpad_task19_seed001900.bag
+  - pinpad_task02_seed000285.bag
+  - pinpad_task20_seed002017.bag
+  - pinpad_task28_seed002868.bag
+  - pinpad_task00_seed000031.bag
+  - pinpad_task08_seed000884.bag
+  - pinpad_task25_seed002574.bag
+  - pinpad_task23_seed002350.bag
+  - pinpad_task27_seed002758.bag
+  - pinpad_task01_seed000174.bag
+  - pinpad_task04_seed000470.bag
+  - pinpad_task23_seed002368.bag
+  - pinpad_task13_seed001351.bag

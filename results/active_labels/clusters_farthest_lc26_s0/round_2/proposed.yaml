@@ -1,0 +1,32 @@
+dataset: /work/al/runs/clusters_farthest_lc26_s0/pool
+fingerprint: 17b98a72ee64776d
+strategy: farthest
+seed: 0
+grouping: the embedding of /work/al/runs/clusters_farthest_lc26_s0/round_1/pipeline/teacher/ckpt_003000
+proposed:
+  - pinpad_task25_seed002576.bag
+  - pinpad_task15_seed001586.bag
+  - pinpad_task10_seed001029.bag
+  - pinpad_task16_seed001614.bag
+  - pinpad_task12_seed001275.bag
+  - pinpad_task04_seed000466.bag
+  - pinpad_task20_seed002008.bag
+  - pinpad_task25_seed002518.bag
+  - pinpad_task17_seed001763.bag
+  - pinpad_task03_seed000300.bag
+  - pinpad_task15_seed001566.bag
+  - pinpad_task02_seed000213.bag
+  - pinpad_task27_seed002730.bag
+  - pinpad_task20_seed002078.bag
+  - pinpad_task16_seed001615.bag
+  - pinpad_task26_seed002632.bag
+  - pinpad_task15_seed001514.bag
+  - pinpad_task25_seed002515.bag
+  - pinpad_task06_seed000649.bag
+  - pinpad_task17_seed001702.bag
+  - pinpad_task22_seed002240.bag
+  - pinpad_task14_seed001429.bag
+  - pinpad_task28_seed002820.bag
+  - pinpad_task09_seed000923.bag
+  - pinpad_task10_seed001076.bag
+  - pinpad_task26_seed002689.bag

@@ -1,0 +1,38 @@
+round: 1
+k: 10
+request:
+  index: flat
+  ivf_lists: 0
+  ivf_probe: 16
+  neighbours: unlabelled
+  selection: self
+  min_confidence: 0
+  threads: 1
+  report_ks: [1, 10, 50, 100, 200]
+teacher_checkpoint: /work/al/runs/clusters_farthest_lc52_s2/pipeline/teacher/ckpt_003000
+teacher_step: 3000
+seed: 2
+dataset_dir: /work/dm/pp/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_fingerprint: 32f48e5901dea707
+labelled_fraction: 0.02
+num_demos: 2340
+num_labelled: 52
+num_unlabelled: 2288
+pool_size: 2288
+num_pairs: 2288
+num_covered: 2288
+tr_score: 1
+pseudo_task_accuracy: -1
+tr_scores:
+  1: 0.2097902097902098
+  10: 0.09742132867132725
+  50: 0.07218531468531533
+  100: 0.06303321678321719
+  200: 0.0561538461538465
+embed_seconds: 0.882564004
+knn_seconds: 0.487288922
+seconds: 1.432748685
+git_commit: 159aedda943150c3dc7e3621abf59810b60fe75c
+created: 2026-12-25T02:20:44Z
+files: [embeddings.csv, pseudo_pairs.csv, relabel.yaml]

@@ -1,0 +1,43 @@
+round: 2
+k: 10
+request:
+  index: flat
+  ivf_lists: 0
+  ivf_probe: 16
+  neighbours: unlabelled
+  selection: self
+  min_confidence: 0
+  label_clusters: 52
+  seed: 2
+  threads: 1
+  report_ks: [1, 10, 50, 100, 200]
+teacher_checkpoint: /work/al/runs/clusters_farthest_lc52_s0/pipeline/student_1/ckpt_003000
+teacher_step: 3000
+seed: 1
+dataset_dir: /work/dm/pp/demos
+dataset_fingerprint: 32f48e5901dea707
+labels_fingerprint: 32f48e5901dea707
+labelled_fraction: 0.02
+num_demos: 2340
+num_labelled: 52
+num_unlabelled: 2288
+pool_size: 1365
+num_pairs: 1365
+num_covered: 1365
+num_pseudo_labelled: 923
+pseudo_labels: pseudo_labels.yaml
+pseudo_label_accuracy: 0.9609967497291441
+tr_score: 1
+pseudo_task_accuracy: -1
+tr_scores:
+  1: 0.9809523809523809
+  10: 0.9650549450549442
+  50: 0.9140952380952393
+  100: 0.6908351648351674
+  200: 0.35883882783883164
+embed_seconds: 0.343070874
+knn_seconds: 0.074605444
+seconds: 0.52186774
+git_commit: 159aedda943150c3dc7e3621abf59810b60fe75c
+created: 2026-12-25T01:55:22Z
+files: [embeddings.csv, pseudo_pairs.csv, relabel.yaml, pseudo_labels.yaml]

@@ -1,0 +1,32 @@
+dataset: /work/al/runs/clusters_farthest_lc52_s1/pool
+fingerprint: 08ae4a646d48a674
+strategy: clusters
+seed: 1
+grouping: "their last frames (no --teacher: a rough guide)"
+proposed:
+  - pinpad_task12_seed001226.bag
+  - pinpad_task26_seed002686.bag
+  - pinpad_task03_seed000341.bag
+  - pinpad_task04_seed000418.bag
+  - pinpad_task14_seed001455.bag
+  - pinpad_task19_seed001905.bag
+  - pinpad_task03_seed000370.bag
+  - pinpad_task29_seed002911.bag
+  - pinpad_task03_seed000323.bag
+  - pinpad_task25_seed002538.bag
+  - pinpad_task25_seed002510.bag
+  - pinpad_task25_seed002547.bag
+  - pinpad_task13_seed001327.bag
+  - pinpad_task02_seed000201.bag
+  - pinpad_task15_seed001564.bag
+  - pinpad_task23_seed002361.bag
+  - pinpad_task25_seed002517.bag
+  - pinpad_task12_seed001284.bag
+  - pinpad_task00_seed000046.bag
+  - pinpad_task25_seed002507.bag
+  - pinpad_task01_seed000151.bag
+  - pinpad_task00_seed000081.bag
+  - pinpad_task09_seed000915.bag
+  - pinpad_task04_seed000458.bag
+  - pinpad_task04_seed000427.bag
+  - pinpad_task22_seed002299.bag

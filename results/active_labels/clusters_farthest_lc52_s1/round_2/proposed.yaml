@@ -1,0 +1,32 @@
+dataset: /work/al/runs/clusters_farthest_lc52_s1/pool
+fingerprint: 08ae4a646d48a674
+strategy: farthest
+seed: 1
+grouping: the embedding of /work/al/runs/clusters_farthest_lc52_s1/round_1/pipeline/teacher/ckpt_003000
+proposed:
+  - pinpad_task10_seed001018.bag
+  - pinpad_task00_seed000012.bag
+  - pinpad_task08_seed000856.bag
+  - pinpad_task29_seed002922.bag
+  - pinpad_task29_seed002914.bag
+  - pinpad_task07_seed000776.bag
+  - pinpad_task14_seed001449.bag
+  - pinpad_task02_seed000267.bag
+  - pinpad_task21_seed002156.bag
+  - pinpad_task23_seed002339.bag
+  - pinpad_task12_seed001281.bag
+  - pinpad_task17_seed001791.bag
+  - pinpad_task25_seed002567.bag
+  - pinpad_task27_seed002707.bag
+  - pinpad_task27_seed002749.bag
+  - pinpad_task20_seed002072.bag
+  - pinpad_task25_seed002591.bag
+  - pinpad_task27_seed002784.bag
+  - pinpad_task25_seed002546.bag
+  - pinpad_task08_seed000830.bag
+  - pinpad_task27_seed002745.bag
+  - pinpad_task01_seed000142.bag
+  - pinpad_task04_seed000415.bag
+  - pinpad_task12_seed001220.bag
+  - pinpad_task08_seed000805.bag
+  - pinpad_task09_seed000928.bag

@@ -1,0 +1,32 @@
+dataset: /work/al/runs/clusters_farthest_lc52_s2/pool
+fingerprint: 61288a65b45e9bd5
+strategy: clusters
+seed: 2
+grouping: "their last frames (no --teacher: a rough guide)"
+proposed:
+  - pinpad_task23_seed002338.bag
+  - pinpad_task13_seed001386.bag
+  - pinpad_task00_seed000045.bag
+  - pinpad_task21_seed002133.bag
+  - pinpad_task03_seed000382.bag
+  - pinpad_task14_seed001455.bag
+  - pinpad_task14_seed001475.bag
+  - pinpad_task08_seed000840.bag
+  - pinpad_task08_seed000821.bag
+  - pinpad_task28_seed002896.bag
+  - pinpad_task00_seed000041.bag
+  - pinpad_task25_seed002510.bag
+  - pinpad_task12_seed001288.bag
+  - pinpad_task25_seed002586.bag
+  - pinpad_task16_seed001657.bag
+  - pinpad_task14_seed001435.bag
+  - pinpad_task15_seed001525.bag
+  - pinpad_task27_seed002774.bag
+  - pinpad_task25_seed002507.bag
+  - pinpad_task22_seed002282.bag
+  - pinpad_task14_seed001412.bag
+  - pinpad_task29_seed002947.bag
+  - pinpad_task26_seed002685.bag
+  - pinpad_task00_seed000064.bag
+  - pinpad_task22_seed002281.bag
+  - pinpad_task29_seed002925.bag

@@ -1,0 +1,58 @@
+dataset: /work/al/runs/random_lc52_s0/pool
+fingerprint: 17b98a72ee64776d
+strategy: random
+seed: 0
+grouping: "their last frames (no --teacher: a rough guide)"
+proposed:
+  - pinpad_task02_seed000250.bag
+  - pinpad_task14_seed001470.bag
+  - pinpad_task17_seed001797.bag
+  - pinpad_task28_seed002871.bag
+  - pinpad_task03_seed000364.bag
+  - pinpad_task15_seed001567.bag
+  - pinpad_task03_seed000349.bag
+  - pinpad_task09_seed000946.bag
+  - pinpad_task10_seed001059.bag
+  - pinpad_task25_seed002500.bag
+  - pinpad_task09_seed000955.bag
+  - pinpad_task28_seed002859.bag
+  - pinpad_task04_seed000482.bag
+  - pinpad_task17_seed001798.bag
+  - pinpad_task00_seed000088.bag
+  - pinpad_task22_seed002263.bag
+  - pinpad_task01_seed000179.bag
+  - pinpad_task00_seed000036.bag
+  - pinpad_task25_seed002535.bag
+  - pinpad_task12_seed001246.bag
+  - pinpad_task28_seed002829.bag
+  - pinpad_task08_seed000834.bag
+  - pinpad_task26_seed002674.bag
+  - pinpad_task04_seed000452.bag
+  - pinpad_task07_seed000710.bag
+  - pinpad_task23_seed002308.bag
+  - pinpad_task20_seed002048.bag
+  - pinpad_task09_seed000999.bag
+  - pinpad_task17_seed001792.bag
+  - pinpad_task28_seed002848.bag
+  - pinpad_task27_seed002768.bag
+  - pinpad_task15_seed001507.bag
+  - pinpad_task15_seed001536.bag
+  - pinpad_task09_seed000966.bag
+  - pinpad_task22_seed002205.bag
+  - pinpad_task13_seed001377.bag
+  - pinpad_task09_seed000992.bag
+  - pinpad_task13_seed001308.bag
+  - pinpad_task07_seed000757.bag
+  - pinpad_task26_seed002683.bag
+  - pinpad_task14_seed001440.bag
+  - pinpad_task15_seed001503.bag
+  - pinpad_task06_seed000654.bag
+  - pinpad_task21_seed002185.bag
+  - pinpad_task09_seed000925.bag
+  - pinpad_task06_seed000686.bag
+  - pinpad_task15_seed001592.bag
+  - pinpad_task04_seed000448.bag
+  - pinpad_task26_seed002617.bag
+  - pinpad_task10_seed001023.bag
+  - pinpad_task02_seed000235.bag
+  - pinpad_task12_seed001226.bag

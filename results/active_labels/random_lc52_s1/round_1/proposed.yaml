@@ -1,0 +1,58 @@
+dataset: /work/al/runs/random_lc52_s1/pool
+fingerprint: 08ae4a646d48a674
+strategy: random
+seed: 1
+grouping: "their last frames (no --teacher: a rough guide)"
+proposed:
+  - pinpad_task16_seed001694.bag
+  - pinpad_task13_seed001391.bag
+  - pinpad_task29_seed002925.bag
+  - pinpad_task10_seed001061.bag
+  - pinpad_task08_seed000887.bag
+  - pinpad_task10_seed001063.bag
+  - pinpad_task20_seed002078.bag
+  - pinpad_task27_seed002711.bag
+  - pinpad_task01_seed000165.bag
+  - pinpad_task01_seed000127.bag
+  - pinpad_task25_seed002576.bag
+  - pinpad_task14_seed001404.bag
+  - pinpad_task20_seed002051.bag
+  - pinpad_task22_seed002261.bag
+  - pinpad_task03_seed000303.bag
+  - pinpad_task10_seed001050.bag
+  - pinpad_task01_seed000116.bag
+  - pinpad_task04_seed000419.bag
+  - pinpad_task28_seed002823.bag
+  - pinpad_task17_seed001769.bag
+  - pinpad_task00_seed000057.bag
+  - pinpad_task23_seed002300.bag
+  - pinpad_task29_seed002957.bag
+  - pinpad_task10_seed001005.bag
+  - pinpad_task26_seed002655.bag
+  - pinpad_task04_seed000423.bag
+  - pinpad_task15_seed001568.bag
+  - pinpad_task22_seed002210.bag
+  - pinpad_task15_seed001571.bag
+  - pinpad_task06_seed000611.bag
+  - pinpad_task20_seed002075.bag
+  - pinpad_task09_seed000986.bag
+  - pinpad_task09_seed000997.bag
+  - pinpad_task07_seed000716.bag
+  - pinpad_task00_seed000010.bag
+  - pinpad_task00_seed000055.bag
+  - pinpad_task06_seed000699.bag
+  - pinpad_task08_seed000811.bag
+  - pinpad_task23_seed002314.bag
+  - pinpad_task15_seed001573.bag
+  - pinpad_task01_seed000184.bag
+  - pinpad_task14_seed001466.bag
+  - pinpad_task03_seed000325.bag
+  - pinpad_task25_seed002500.bag
+  - pinpad_task23_seed002374.bag
+  - pinpad_task20_seed002019.bag
+  - pinpad_task25_seed002502.bag
+  - pinpad_task00_seed000084.bag
+  - pinpad_task07_seed000718.bag
+  - pinpad_task19_seed001957.bag
+  - pinpad_task01_seed000157.bag
+  - pinpad_task17_seed001739.bag

@@ -1,0 +1,58 @@
+dataset: /work/al/runs/random_lc52_s2/pool
+fingerprint: 61288a65b45e9bd5
+strategy: random
+seed: 2
+grouping: "their last frames (no --teacher: a rough guide)"
+proposed:
+  - pinpad_task15_seed001520.bag
+  - pinpad_task08_seed000813.bag
+  - pinpad_task04_seed000421.bag
+  - pinpad_task07_seed000721.bag
+  - pinpad_task27_seed002704.bag
+  - pinpad_task25_seed002528.bag
+  - pinpad_task04_seed000447.bag
+  - pinpad_task08_seed000827.bag
+  - pinpad_task15_seed001592.bag
+  - pinpad_task02_seed000285.bag
+  - pinpad_task08_seed000820.bag
+  - pinpad_task02_seed000280.bag
+  - pinpad_task23_seed002367.bag
+  - pinpad_task27_seed002722.bag
+  - pinpad_task01_seed000161.bag
+  - pinpad_task10_seed001077.bag
+  - pinpad_task17_seed001771.bag
+  - pinpad_task00_seed000084.bag
+  - pinpad_task08_seed000802.bag
+  - pinpad_task12_seed001235.bag
+  - pinpad_task00_seed000089.bag
+  - pinpad_task04_seed000416.bag
+  - pinpad_task26_seed002603.bag
+  - pinpad_task27_seed002731.bag
+  - pinpad_task09_seed000962.bag
+  - pinpad_task08_seed000875.bag
+  - pinpad_task20_seed002047.bag
+  - pinpad_task16_seed001651.bag
+  - pinpad_task03_seed000373.bag
+  - pinpad_task02_seed000231.bag
+  - pinpad_task09_seed000905.bag
+  - pinpad_task26_seed002685.bag
+  - pinpad_task10_seed001045.bag
+  - pinpad_task04_seed000482.bag
+  - pinpad_task06_seed000600.bag
+  - pinpad_task13_seed001331.bag
+  - pinpad_task29_seed002998.bag
+  - pinpad_task15_seed001545.bag
+  - pinpad_task27_seed002773.bag
+  - pinpad_task13_seed001352.bag
+  - pinpad_task29_seed002920.bag
+  - pinpad_task16_seed001610.bag
+  - pinpad_task19_seed001945.bag
+  - pinpad_task21_seed002180.bag
+  - pinpad_task19_seed001953.bag
+  - pinpad_task14_seed001435.bag
+  - pinpad_task03_seed000313.bag
+  - pinpad_task26_seed002671.bag
+  - pinpad_task13_seed001355.bag
+  - pinpad_task13_seed001306.bag
+  - pinpad_task00_seed000028.bag
+  - pinpad_task28_seed002829.bag
