@@ -51,10 +51,9 @@ int main(int argc, char** argv) {
     hooks.log = [](const std::string& m) { std::cerr << m << "\n"; };
     if (workers.enabled())  // every worker must relabel the same thing
       hooks.group = joinWorkers(
-          workers, "k " + std::to_string(request.k) + " index " + request.index + " selection " +
-                       request.selection + " neighbours " + request.neighbours + " teacher " +
-                       request.teacher_checkpoint + " round " + std::to_string(request.round) +
-                       " dataset " + dataset.fingerprint() + " labels " + labels.trainingDigest());
+          workers, relabelSettingsYaml(request) + "\nteacher " + request.teacher_checkpoint +
+                       " round " + std::to_string(request.round) + " dataset " +
+                       dataset.fingerprint() + " labels " + labels.trainingDigest());
     const RelabelResult r = relabel(request, dataset, labels, hooks);
     if (others) others->wait();
     std::printf("embedding %.3f s, kNN %.3f s%s\n", r.embed_seconds, r.knn_seconds,

@@ -235,11 +235,7 @@ struct Pipeline::Impl {
     // The stored settings through their readers: settings added since the dir was made
     // compare equal at their defaults.
     try {
-      YAML::Emitter relabel;
-      relabel << YAML::BeginMap;
-      emitRelabelSettings(relabel, readRelabelSettings(stored));
-      relabel << YAML::EndMap;
-      for (const auto& kv : YAML::Load(relabel.c_str()))
+      for (const auto& kv : YAML::Load(relabelSettingsYaml(readRelabelSettings(stored))))
         stored[kv.first.as<std::string>()] = kv.second;
     } catch (const YAML::Exception& e) {
       throw ConfigError("pipeline: " + summary.string() + ": " + e.what());
@@ -669,9 +665,8 @@ PipelineResult Pipeline::run(const std::function<bool(const PipelineProgress&)>&
       record(rel_phase);
       if (!keep_going) return finish(false);
       const std::string student_phase = studentPhase(round);
-      PhaseResult student =
-          im.trainPhase(student_phase, round, &result.relabels.back().pairs,
-                        (fs::path(rel.dir) / "pseudo_pairs.csv").string(), rel.labels_file, emit);
+      PhaseResult student = im.trainPhase(student_phase, round, &result.relabels.back().pairs,
+                                          rel.pairs_file, rel.labels_file, emit);
       if (student.complete) consider(student);
       record(student);
       if (!student.complete || !keep_going) return finish(false);

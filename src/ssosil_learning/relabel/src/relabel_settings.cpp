@@ -44,6 +44,14 @@ void emitRelabelSettings(YAML::Emitter& y, const RelabelSettings& s) {
   });
 }
 
+std::string relabelSettingsYaml(const RelabelSettings& s) {
+  YAML::Emitter y;
+  y << YAML::BeginMap;
+  emitRelabelSettings(y, s);
+  y << YAML::EndMap;
+  return y.c_str();
+}
+
 RelabelSettings readRelabelSettings(const YAML::Node& map) {
   RelabelSettings s;
   visitRelabelSettings(s, [&](const char* name, auto& field, const char*) {

@@ -42,6 +42,13 @@ constexpr const char* SUMMARY_FILE = "relabel.yaml";
 // a wide graph (the relabel's own k may be 200) would blur the tasks together.
 constexpr std::size_t PROPAGATION_GRAPH_K = 10;
 
+// The files of a complete round, as relabel.yaml lists them.
+std::vector<std::string> roundFiles(bool pseudo_labels) {
+  std::vector<std::string> files = {EMBEDDINGS_FILE, PAIRS_FILE, SUMMARY_FILE};
+  if (pseudo_labels) files.push_back(PSEUDO_LABELS_FILE);
+  return files;
+}
+
 // Ground truth for the scores: evaluation only, read after the pairs exist.
 std::vector<int> evaluationTasks(const DemoDataset& dataset, const RelabelHooks& hooks) {
   const auto note = [&](const std::string& m) {
@@ -188,9 +195,7 @@ std::string summaryYaml(const RelabelRequest& req, const RelabelResult& r,
   y << YAML::Key << "seconds" << YAML::Value << formatDouble(r.seconds);
   y << YAML::Key << "git_commit" << YAML::Value << r.git_commit;
   y << YAML::Key << "created" << YAML::Value << utcNow();
-  std::vector<std::string> files = {EMBEDDINGS_FILE, PAIRS_FILE, SUMMARY_FILE};
-  if (req.label_clusters > 0) files.push_back(PSEUDO_LABELS_FILE);
-  y << YAML::Key << "files" << YAML::Value << YAML::Flow << files;
+  y << YAML::Key << "files" << YAML::Value << YAML::Flow << roundFiles(req.label_clusters > 0);
   y << YAML::EndMap;
   return std::string(y.c_str()) + "\n";
 }
@@ -613,12 +618,10 @@ RelabelResult relabel(const RelabelRequest& request, const DemoDataset& dataset,
     fs::remove_all(staging, ec);
     throw;
   }
-  for (const char* f : {EMBEDDINGS_FILE, PAIRS_FILE, SUMMARY_FILE})
+  for (const std::string& f : roundFiles(request.label_clusters > 0))
     r.files.push_back((fs::path(r.dir) / f).string());
-  if (request.label_clusters > 0) {
-    r.labels_file = (fs::path(r.dir) / PSEUDO_LABELS_FILE).string();
-    r.files.push_back(r.labels_file);
-  }
+  r.pairs_file = (fs::path(r.dir) / PAIRS_FILE).string();
+  if (request.label_clusters > 0) r.labels_file = (fs::path(r.dir) / PSEUDO_LABELS_FILE).string();
   r.pairs = std::move(pp.pairs);
   r.seconds = secondsSince(t0);
   log(round_name + ": TR@" + std::to_string(request.k) + " " +
@@ -630,7 +633,7 @@ RelabelResult relabel(const RelabelRequest& request, const DemoDataset& dataset,
 bool relabelComplete(const std::string& dir) {
   recoverDir(dir);
   std::error_code ec;
-  for (const char* f : {EMBEDDINGS_FILE, PAIRS_FILE, SUMMARY_FILE})
+  for (const std::string& f : roundFiles(false))
     if (!fs::is_regular_file(fs::path(dir) / f, ec)) return false;
   return true;
 }
@@ -697,8 +700,8 @@ RelabelResult loadRelabelResult(const std::string& dir, const DemoDataset& datas
   if (r.pairs.size() != r.num_pairs)
     throw DataError(pairs_path + ": " + std::to_string(r.pairs.size()) + " pairs, " + summary +
                     " says " + std::to_string(r.num_pairs));
-  for (const char* f : {EMBEDDINGS_FILE, PAIRS_FILE, SUMMARY_FILE})
-    r.files.push_back((fs::path(r.dir) / f).string());
+  for (const std::string& f : roundFiles(false)) r.files.push_back((fs::path(r.dir) / f).string());
+  r.pairs_file = (fs::path(r.dir) / PAIRS_FILE).string();
   if (!r.labels_file.empty()) {
     if (!fs::is_regular_file(r.labels_file))
       throw DataError("relabel result " + dir + ": " + summary + " names " + r.labels_file +

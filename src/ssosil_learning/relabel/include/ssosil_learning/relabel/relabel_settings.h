@@ -58,6 +58,8 @@ void visitRelabelSettings(S& s, F&& f) {
 
 // Every setting as a key and its value, into the open map of `y`.
 void emitRelabelSettings(YAML::Emitter& y, const RelabelSettings& s);
+// The same as a YAML map of its own (what two relabels must share to be the same one).
+std::string relabelSettingsYaml(const RelabelSettings& s);
 // The settings of a map written so: a key it lacks (a setting added since) is the default.
 // Throws YAML::Exception on a value of the wrong type.
 RelabelSettings readRelabelSettings(const YAML::Node& map);

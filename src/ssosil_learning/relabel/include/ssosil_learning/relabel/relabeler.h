@@ -76,6 +76,7 @@ struct RelabelResult {
   std::vector<std::pair<int, double>> tr_scores;
   std::string dir;                 // the request's out_dir, absolute
   std::vector<std::string> files;  // absolute paths of the files written
+  std::string pairs_file;          // the one of them that holds the pseudo-pairs
   std::string teacher_checkpoint;  // the checkpoint directory used
   std::int64_t teacher_step = 0;
   std::string dataset_fingerprint;
