@@ -64,6 +64,7 @@ void visitFields(LossConfig& c, V& v) {
   v.field("self_supervised_weight", c.self_supervised_weight);
   v.field("pseudo_pair_weight", c.pseudo_pair_weight);
   v.field("augment_labelled", c.augment_labelled);
+  v.field("hue_rotation", c.hue_rotation);
   v.retired("augment_pseudo_demos");  // removed (no measured gain); recorded off, it loads
   v.section("augment", [&](V& sub) { visitFields(c.augment, sub); });
 }
@@ -298,6 +299,7 @@ void LossConfig::validate() const {
           "loss.self_supervised_weight", "[0, 1e4]");
   require(pseudo_pair_weight >= 0 && pseudo_pair_weight <= 1e4, "loss.pseudo_pair_weight",
           "[0, 1e4]");
+  require(hue_rotation >= 0 && hue_rotation <= 1, "loss.hue_rotation", "[0, 1]");
   augment.validate();
 }
 
@@ -337,6 +339,8 @@ void ExperimentConfig::validate() const {
             "0 for model.conditioning task (the oracle has no demo embedding)");
     require(loss.self_supervised_weight == 0, "loss.self_supervised_weight",
             "0 for model.conditioning task (the oracle has no demo embedding)");
+    require(loss.hue_rotation == 0, "loss.hue_rotation",
+            "0 for model.conditioning task (its task id cannot take the states' colours)");
   }
 }
 

@@ -110,6 +110,17 @@ TEST(ExperimentConfig, OutOfRangeValuesAreRefusedByName) {
             std::string::npos);
   EXPECT_NE(configError([] { experimentConfigFromYaml("seed: -1\n"); }).find("'seed'"),
             std::string::npos);
+  EXPECT_NE(configError([] {
+              experimentConfigFromYaml("loss:\n  hue_rotation: 1.5\n");
+            }).find("'loss.hue_rotation'"),
+            std::string::npos);
+  // The oracle's task id cannot follow recoloured states.
+  EXPECT_NE(configError([] {
+              experimentConfigFromYaml(
+                  "model:\n  conditioning: task\nloss:\n  contrastive_weight: 0\n"
+                  "  hue_rotation: 0.5\n");
+            }).find("'loss.hue_rotation'"),
+            std::string::npos);
   EXPECT_NE(configError([] { experimentConfigFromYaml("steps: many\n"); }).find("'steps'"),
             std::string::npos);
   ExperimentConfig c;

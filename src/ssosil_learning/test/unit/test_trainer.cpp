@@ -238,6 +238,22 @@ TEST(Trainer, AugmentedLabelledViewsAreSeededAndChangeTheLabelledLosses) {
   EXPECT_NE(views.loss("imitation"), plain.loss("imitation"));      // conditions imitation
 }
 
+TEST(Trainer, HueRotationIsSeededAndChangesTheLabelledLosses) {
+  const auto data = makeSynthetic({});
+  ExperimentConfig cfg = testing_data::tinyConfig();
+  auto firstStep = [&](double share) {
+    cfg.loss.hue_rotation = share;
+    Trainer trainer(cfg, data.dataset, data.labels);
+    return trainer.step();
+  };
+  const StepMetrics plain = firstStep(0.0);
+  const StepMetrics turned = firstStep(1.0), turned_again = firstStep(1.0);
+  EXPECT_EQ(turned.loss("contrastive"), turned_again.loss("contrastive"));  // seeded draws
+  EXPECT_EQ(turned.loss("imitation"), turned_again.loss("imitation"));
+  EXPECT_NE(turned.loss("contrastive"), plain.loss("contrastive"));  // z of recoloured demos
+  EXPECT_NE(turned.loss("imitation"), plain.loss("imitation"));      // recoloured states
+}
+
 TEST(Trainer, PlotFailureIsLoggedNotFatal) {
   const auto data = makeSynthetic({});
   ExperimentConfig cfg = testing_data::tinyConfig();

@@ -22,6 +22,7 @@
 #include "ssosil_learning/model/augment.h"
 #include "ssosil_learning/model/batch_tensors.h"
 #include "ssosil_learning/model/checkpoint.h"
+#include "ssosil_learning/model/hue_rotation.h"
 #include "ssosil_learning/model/imitation_loss.h"
 #include "ssosil_learning/model/info_nce.h"
 #include "ssosil_learning/model/one_shot_model.h"
@@ -53,6 +54,21 @@ std::string formatDuration(double seconds) {
   else
     os << s << "s";
   return os.str();
+}
+
+// Every token row of demo i rotated by angles[i] (segment by segment).
+void rotateDemoHue(DemoInput& demos, const std::vector<float>& angles) {
+  for (auto& seg : demos.segments) {
+    const auto per_demo = torch::tensor(angles, torch::kFloat);
+    const auto rows = torch::repeat_interleave(per_demo, torch::tensor(seg.lengths, torch::kLong));
+    seg.frames = rotateHue(seg.frames, rows);
+  }
+}
+
+// The hue angle of each sample of `batch` [begin, end): its pair's.
+void appendSampleHues(const PairBatch& batch, const std::vector<float>& pair_angles,
+                      std::int64_t begin, std::int64_t end, std::vector<float>& out) {
+  for (auto i = begin; i < end; ++i) out.push_back(pair_angles[batch.sample_pair[i]]);
 }
 
 }  // namespace
@@ -264,6 +280,7 @@ struct Trainer::Impl {
   struct StepBatch {
     std::vector<DemoInput> parts;  // [labelled a | pseudo a | ssl view 1 | ssl view 2]
     PairBatch lab, pse;
+    std::vector<float> lab_hue, pse_hue;  // per pair (loss.hue_rotation); empty: none
     std::int64_t pse_z0 = 0, ssl_z0 = 0, ssl_n = 0;
   };
 
@@ -286,6 +303,20 @@ struct Trainer::Impl {
         } else {
           b.parts.push_back(builder->demos(eps));
         }
+        if (cfg.loss.hue_rotation > 0) {
+          // One angle per task of the step: a task's pairs are each other's InfoNCE
+          // positives, so they must keep one colour.
+          std::vector<int> tasks;
+          for (const auto& p : b.lab.pairs)
+            if (std::find(tasks.begin(), tasks.end(), p.task) == tasks.end())
+              tasks.push_back(p.task);
+          auto rng = sampler->generator(s, BatchSampler::HUE);
+          const auto angles = drawHueAngles(tasks.size(), cfg.loss.hue_rotation, rng);
+          for (const auto& p : b.lab.pairs)
+            b.lab_hue.push_back(
+                angles[std::find(tasks.begin(), tasks.end(), p.task) - tasks.begin()]);
+          rotateDemoHue(b.parts.back(), b.lab_hue);
+        }
       }
       z_rows += static_cast<std::int64_t>(eps.size());
     }
@@ -295,6 +326,11 @@ struct Trainer::Impl {
       std::vector<std::size_t> eps;
       for (const auto& p : b.pse.pairs) eps.push_back(p.a);
       b.parts.push_back(builder->demos(eps));
+      if (cfg.loss.hue_rotation > 0) {
+        auto rng = sampler->generator(s, BatchSampler::PSEUDO_HUE);
+        b.pse_hue = drawHueAngles(b.pse.pairs.size(), cfg.loss.hue_rotation, rng);
+        rotateDemoHue(b.parts.back(), b.pse_hue);
+      }
       b.pse_z0 = z_rows;
       z_rows += static_cast<std::int64_t>(eps.size());
     }
@@ -334,7 +370,20 @@ struct Trainer::Impl {
       ts.insert(ts.end(), b.pse.sample_t.begin() + p0, b.pse.sample_t.begin() + p1);
       for (auto i = p0; i < p1; ++i)
         z_index.push_back(b.pse_z0 + static_cast<int64_t>(b.pse.sample_pair[i]));
-      const auto states = builder->states(eps, ts).to(device);
+      auto states = builder->states(eps, ts);
+      if (!b.lab_hue.empty() || !b.pse_hue.empty()) {
+        std::vector<float> hues;
+        if (!b.lab_hue.empty())
+          appendSampleHues(b.lab, b.lab_hue, a0, a1, hues);
+        else
+          hues.resize(a1 - a0, 0.0f);
+        if (!b.pse_hue.empty())
+          appendSampleHues(b.pse, b.pse_hue, p0, p1, hues);
+        else
+          hues.resize(hues.size() + (p1 - p0), 0.0f);
+        states = rotateHue(states, torch::tensor(hues, torch::kFloat));
+      }
+      states = states.to(device);
       const auto target = builder->actions(eps, ts).to(device);
       const auto zi = torch::tensor(z_index, torch::kLong).to(device);
       const auto out = model->act(states, z.index_select(0, zi));

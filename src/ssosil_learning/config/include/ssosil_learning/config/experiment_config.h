@@ -70,6 +70,10 @@ struct LossConfig {
   // Each labelled pair's conditioning demo as an augmented view (the augment draws), so a
   // few labelled demos are harder to memorise.
   bool augment_labelled = false;
+  // Share of a step's labelled tasks (and pseudo pairs) recoloured: one random hue rotation
+  // for a task's conditioning demos and the states they are imitated on alike, so the pair
+  // stays one task while its object takes a colour the dataset may not have.
+  double hue_rotation = 0.0;
   AugmentConfig augment;
 
   void validate() const;

@@ -79,7 +79,9 @@ class BatchSampler {
     SELF_SUPERVISED = 1,
     PSEUDO = 2,
     AUGMENT = 3,
-    LABELLED_AUGMENT = 4
+    LABELLED_AUGMENT = 4,
+    HUE = 5,
+    PSEUDO_HUE = 6
   };
 
   BatchSampler(const DemoDataset& dataset, std::uint32_t seed);
