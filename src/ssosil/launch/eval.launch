@@ -22,6 +22,7 @@
   <arg name="episode_timeout" default="30.0" doc="wall seconds one episode may take before it counts as failed"/>
   <arg name="success_hold_steps" default="10" doc="pointmass success: consecutive steps the agent stays on the target"/>
   <arg name="videos" default="0" doc="rollout videos (the demo beside the rollout, WebM) of the first N successful and N failed trials per group of the first seed, in out/videos/"/>
+  <arg name="demos_per_trial" default="1" doc="demos of the trial's task that condition each trial together (the normalised mean of their embeddings); the first is the one a single-demo evaluation draws"/>
   <arg name="ns" default="sim" doc="namespace of the sim's topics and services"/>
   <arg name="base_dir" default="$(optenv PWD)" doc="relative checkpoint, dataset, labels and out paths are relative to this directory; default: where roslaunch was started"/>
   <arg name="launch_prefix" default="" doc="debug prefix for the evaluator node"/>
@@ -54,5 +55,6 @@
     <param name="episode_timeout" value="$(arg episode_timeout)"/>
     <param name="sim_ns" value="$(arg ns)"/>
     <param name="videos" value="$(arg videos)"/>
+    <param name="demos_per_trial" value="$(arg demos_per_trial)"/>
   </node>
 </launch>

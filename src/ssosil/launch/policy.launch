@@ -3,7 +3,9 @@
        and runs fresh episodes of the demonstrated task (the bag's task id, a new seed),
        printing success; the launch ends after the last episode.
          roslaunch ssosil policy.launch checkpoint:=runs/pointmass_teacher demo:=bags/pointmass/pointmass_task03_seed900003.bag
+       Several demos of one task: demo:=a.bag,b.bag,c.bag (the mean of their embeddings).
        With demo:="" the policy waits for a demo: `rosservice call /policy/set_demo "bag_path: ..."`
+       (several: "bag_paths: [a.bag, b.bag]")
        or `rosbag play -p /demo BAG` (then give task:=N, or episodes:=0 and reset the sim
        yourself: `rosservice call /sim/reset "{task_id: 3, seed: 7}"`).
        On a robot (no sim): robot:=FILE (a robot file: its camera topic, its command type and
@@ -13,7 +15,7 @@
   <arg name="env" default="pointmass" doc="environment: pointmass, pinpad or a scene's name (must match the checkpoint and the demo)"/>
   <arg name="scene" default="" doc="a scene env: its task file (the sim runs env scene with it)"/>
   <arg name="checkpoint" doc="checkpoint directory or run directory (its latest checkpoint)"/>
-  <arg name="demo" default="" doc="demo bag to condition on; empty: wait for policy/set_demo or a bag played on demo_topic_prefix"/>
+  <arg name="demo" default="" doc="demo bag to condition on, or several bags of one task comma separated (the policy takes the normalised mean of their embeddings); empty: wait for policy/set_demo or a bag played on demo_topic_prefix"/>
   <arg name="task" default="-1" doc="task of the episodes the policy runs; -1: the demo's task"/>
   <arg name="seed" default="-1" doc="reset seed of the first episode (then seed+1, ...); -1: a fresh seed from the clock (printed)"/>
   <arg name="episodes" default="1" doc="episodes to run; 0: only answer the sim (reset it yourself)"/>

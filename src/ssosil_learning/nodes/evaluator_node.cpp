@@ -117,8 +117,8 @@ class EvaluatorNode {
         checkpoints.use(config_.checkpointFor(si), seed, labels, config_, report);
       // Videos of the first seed's trials only: one seed shows what the rollouts look like.
       VideoQuota videos(si == 0 ? config_.videos : 0);
-      runSeed(seed, planTrials(conditioning, config_.trials, seed, avoid), checkpoints.runner.get(),
-              demos, videos, report);
+      runSeed(seed, planTrials(conditioning, config_.trials, seed, avoid, config_.demos_per_trial),
+              checkpoints.runner.get(), demos, videos, report);
     }
     report.checkpoint_step = joined(checkpoints.steps);
     report.checkpoint_fingerprint = joined(checkpoints.fingerprints);
@@ -356,7 +356,13 @@ class EvaluatorNode {
       if (runner) {
         const long e = demos.findEpisode(trial.demo_file);
         if (e < 0) throw DataError("demo " + trial.demo_file + " is not in the dataset");
-        runner->setDemo(demos, static_cast<std::size_t>(e));
+        std::vector<std::size_t> episodes = {static_cast<std::size_t>(e)};
+        for (const auto& f : trial.more_demo_files) {
+          const long m = demos.findEpisode(f);
+          if (m < 0) throw DataError("demo " + f + " is not in the dataset");
+          episodes.push_back(static_cast<std::size_t>(m));
+        }
+        runner->setDemos(demos, episodes);
         r.demo_success_hold_steps = demos.episode(static_cast<std::size_t>(e)).success_hold_steps;
         runner->resetEpisode();
       } else {

@@ -83,9 +83,9 @@ class PolicyNode {
     // A bad ~checkpoint, ~demo or ~robot is a startup error (main logs it and exits 1).
     if (!options_.robot.empty()) robot_ = loadRobotConfig(options_.robot);
     if (!options_.checkpoint.empty()) runner_ = makeRunner(options_.checkpoint);
-    if (!options_.demo.empty()) {
+    if (!options_.demos.empty()) {
       if (!runner_) throw ConfigError("~demo needs ~checkpoint");
-      const DemoSummary s = runner_->setDemoFromBag(options_.demo, options_.demo_image_topic);
+      const DemoSummary s = runner_->setDemosFromBags(options_.demos, options_.demo_image_topic);
       ++conditionings_;
       logConditioned(s);
     }
@@ -420,11 +420,15 @@ class PolicyNode {
     try {
       if (!runner_) throw ConfigError("no checkpoint loaded (call policy/load_checkpoint first)");
       if (episodeRunning()) throw DemoError(runningText());
-      const std::string bag = resolvePath(options_.base_dir, req.bag_path);
+      std::vector<std::string> bags;
+      if (!req.bag_path.empty()) bags.push_back(resolvePath(options_.base_dir, req.bag_path));
+      for (const auto& p : req.bag_paths) bags.push_back(resolvePath(options_.base_dir, p));
+      if (bags.empty()) throw DemoError("set_demo: give bag_path or bag_paths");
       const DemoSummary s =
-          condition([&] { return runner_->setDemoFromBag(bag, options_.demo_image_topic); });
+          condition([&] { return runner_->setDemosFromBags(bags, options_.demo_image_topic); });
       res.success = true;
       res.message = "conditioned on " + s.source;
+      res.demos = static_cast<std::uint32_t>(std::max<std::size_t>(1, s.parts.size()));
       res.task_id = s.task_id;
       res.frames = static_cast<std::uint32_t>(s.num_frames);
     } catch (const std::exception& e) {
@@ -517,7 +521,7 @@ class PolicyNode {
       std::string note;
       if (runner_ && runner_->conditioned()) {
         try {
-          next->setDemo(runner_->demoRecording());
+          next->setDemos(runner_->demoRecordings());
           ++conditionings_;
           note = "; still conditioned on " + next->demo().source;
         } catch (const DemoError& e) {

@@ -52,9 +52,13 @@ std::string groupCell(const MeanStd& m, const GroupRate& pooled) {
   return meanStdText(m) + " (" + pooledText(pooled) + ")";
 }
 
-std::string joinedInts(const std::vector<int>& v, const std::string& sep) {
+std::string text(int v) { return std::to_string(v); }
+const std::string& text(const std::string& v) { return v; }
+
+template <class T>
+std::string joined(const std::vector<T>& v, const std::string& sep) {
   std::string out;
-  for (std::size_t i = 0; i < v.size(); ++i) out += (i ? sep : "") + std::to_string(v[i]);
+  for (std::size_t i = 0; i < v.size(); ++i) out += (i ? sep : "") + text(v[i]);
   return out;
 }
 
@@ -164,7 +168,7 @@ std::string formatSummaryCsv(const EvalReport& r) {
         "compute_seconds,started,max_steps,success_hold_steps,success_radius,interval\n";
   std::ostringstream m;
   m << csvField(c.env) << "," << c.policy << "," << c.trials << ","
-    << csvField(joinedInts(c.seeds, " ")) << "," << csvField(c.dataset_dir) << ","
+    << csvField(joined(c.seeds, " ")) << "," << csvField(c.dataset_dir) << ","
     << csvField(c.labels_file) << "," << r.dataset_fingerprint << "," << r.checkpoint_fingerprint
     << "," << r.git_commit << "," << number(r.compute_seconds) << "," << r.started << ","
     << r.rule.max_steps << "," << r.rule.hold_steps << "," << number(r.rule.radius)
@@ -200,14 +204,15 @@ std::string formatTrialsCsv(const EvalReport& r) {
   std::ostringstream os;
   os << "seed,group,trial,task_id,demo,reset_seed,success,steps,seconds,error,"
         "final_target_distance,final_distractor_distance,min_target_distance,success_step,"
-        "demo_success_hold_steps\n";
+        "demo_success_hold_steps,more_demos\n";
   for (const auto& t : r.trials)
     os << t.trial.seed << "," << t.trial.group << "," << t.trial.index << "," << t.trial.task_id
        << "," << csvField(t.trial.demo_file) << "," << t.trial.reset_seed << ","
        << (t.success ? 1 : 0) << "," << t.steps << "," << number(t.seconds) << ","
        << csvField(t.error) << "," << number(t.final_target_distance) << ","
        << number(t.final_distractor_distance) << "," << number(t.min_target_distance) << ","
-       << t.success_step << "," << t.demo_success_hold_steps << "\n";
+       << t.success_step << "," << t.demo_success_hold_steps << ","
+       << csvField(joined(t.trial.more_demo_files, ";")) << "\n";
   return os.str();
 }
 
@@ -235,6 +240,7 @@ std::string formatResultsJson(const EvalReport& r) {
   Json j;
   j["config"] = {{"env", c.env},
                  {"videos", c.videos},
+                 {"demos_per_trial", c.demos_per_trial},
                  {"policy", c.policy},
                  {"dataset", c.dataset_dir},
                  {"labels", c.labels_file},
@@ -275,6 +281,7 @@ std::string formatResultsJson(const EvalReport& r) {
                            {"trial", t.trial.index},
                            {"task_id", t.trial.task_id},
                            {"demo", t.trial.demo_file},
+                           {"more_demos", t.trial.more_demo_files},
                            {"reset_seed", t.trial.reset_seed},
                            {"success", t.success},
                            {"steps", t.steps},
@@ -307,13 +314,16 @@ std::string formatMarkdown(const EvalReport& r) {
          : r.oracle           ? "oracle (true task)"
                               : "one-shot (checkpoint)")
      << " | " << groupCell(r.train(), r.pooledTrain()) << " | "
-     << groupCell(r.heldOut(), r.pooledHeldOut()) << " | " << joinedInts(c.seeds, ", ") << " | "
+     << groupCell(r.heldOut(), r.pooledHeldOut()) << " | " << joined(c.seeds, ", ") << " | "
      << c.trials << " per group |\n\n";
   os << "Mean ± sample standard deviation of the seeds' rates; in brackets the trials of all "
         "seeds pooled with their 95 % interval (Wilson score; it covers the chance in which "
         "trials succeed, not how much another training seed would differ). Each trial "
-        "conditions the policy on one demo never used in training (labels' validation / "
-        "held_out sections) and runs a fresh episode of that demo's task.\n\n";
+        "conditions the policy on "
+     << (c.demos_per_trial > 1 ? "up to " + std::to_string(c.demos_per_trial) + " demos of one task"
+                               : std::string("one demo"))
+     << " never used in training (labels' validation / held_out sections) and runs a fresh "
+        "episode of that task.\n\n";
   os << "| seed | checkpoint | train | held-out | seconds |\n|---|---|---|---|---|\n";
   for (const auto& s : r.seeds)
     os << "| " << s.seed << " | " << (s.checkpoint.empty() ? "-" : s.checkpoint) << " | "
@@ -333,7 +343,7 @@ std::string formatMarkdown(const EvalReport& r) {
      << "\n- dataset fingerprint (labels): " << r.dataset_fingerprint
      << "\n- dataset fingerprint (checkpoint): "
      << (r.checkpoint_fingerprint.empty() ? "-" : r.checkpoint_fingerprint)
-     << "\n- success rule: " << ruleText(r.rule) << "\n- seeds: " << joinedInts(c.seeds, ",")
+     << "\n- success rule: " << ruleText(r.rule) << "\n- seeds: " << joined(c.seeds, ",")
      << "\n- trials: " << c.trials << " per seed and group\n- git commit: " << r.git_commit
      << "\n- started: " << r.started << "\n- compute time: " << std::fixed << std::setprecision(1)
      << r.compute_seconds << " s (" << std::setprecision(0) << r.total_steps << " steps)\n";

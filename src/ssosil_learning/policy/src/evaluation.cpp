@@ -17,6 +17,7 @@ namespace {
 
 constexpr std::uint32_t RESET_SEED_BASE = 1000000000u;
 constexpr int MAX_EVAL_SEED = 3000;  // keeps 1e9 + seed * 1e6 + ... inside uint32
+constexpr int MAX_DEMOS_PER_TRIAL = 50;
 
 std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\n\r[]\"'");
@@ -56,6 +57,11 @@ void EvalConfig::validate() const {
     throw ConfigError("eval: videos " + std::to_string(videos) +
                       " is more than the trials per group (" + std::to_string(trials) + ")");
   if (!(episode_timeout > 0)) throw ConfigError("eval: episode_timeout must be > 0");
+  if (demos_per_trial < 1 || demos_per_trial > MAX_DEMOS_PER_TRIAL)
+    throw ConfigError("eval: demos_per_trial must be in 1.." + std::to_string(MAX_DEMOS_PER_TRIAL) +
+                      ", got " + std::to_string(demos_per_trial));
+  if (demos_per_trial > 1 && policy != "checkpoint")
+    throw ConfigError("eval: demos_per_trial is for the one-shot policy (policy checkpoint)");
 }
 
 std::string EvalConfig::checkpointFor(std::size_t seed_index) const {
@@ -143,8 +149,11 @@ std::set<std::uint32_t> demoSeedsOfLabels(const LabelSet& labels) {
 }
 
 std::vector<EvalTrial> planTrials(const LabelSet& labels, int trials, int seed,
-                                  const std::set<std::uint32_t>& avoid_seeds) {
+                                  const std::set<std::uint32_t>& avoid_seeds, int demos_per_trial) {
   if (trials <= 0) throw ConfigError("eval: trials must be > 0");
+  if (demos_per_trial < 1 || demos_per_trial > MAX_DEMOS_PER_TRIAL)
+    throw ConfigError("eval: demos_per_trial must be in 1.." + std::to_string(MAX_DEMOS_PER_TRIAL) +
+                      ", got " + std::to_string(demos_per_trial));
   if (seed < 0 || seed > MAX_EVAL_SEED)
     throw ConfigError("eval: seed " + std::to_string(seed) + " out of [0, 3000]");
   if (labels.validation.empty() && labels.held_out.empty())
@@ -166,6 +175,9 @@ std::vector<EvalTrial> planTrials(const LabelSet& labels, int trials, int seed,
     }
     std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(g), 0x5eedu};
     std::mt19937 rng(seq);
+    std::seed_seq more_seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(g),
+                           0xde305u};
+    std::mt19937 more_rng(more_seq);
     std::vector<int> cycle;
     for (int i = 0; i < trials; ++i) {
       const std::size_t pos = static_cast<std::size_t>(i) % tasks.size();
@@ -181,6 +193,14 @@ std::vector<EvalTrial> planTrials(const LabelSet& labels, int trials, int seed,
       if (!labels.task_names.empty()) t.task_name = labels.taskName(t.task_id);
       const auto& files = by_task[t.task_id];
       t.demo_file = files[std::uniform_int_distribution<std::size_t>(0, files.size() - 1)(rng)];
+      if (demos_per_trial > 1) {
+        std::vector<std::string> others;
+        for (const auto& f : files)
+          if (f != t.demo_file) others.push_back(f);
+        std::shuffle(others.begin(), others.end(), more_rng);
+        others.resize(std::min<std::size_t>(others.size(), demos_per_trial - 1));
+        t.more_demo_files = std::move(others);
+      }
       std::uint32_t rs = RESET_SEED_BASE + static_cast<std::uint32_t>(seed) * 1000000u +
                          static_cast<std::uint32_t>(g) * 100000u + static_cast<std::uint32_t>(i);
       while (avoid_seeds.count(rs) || used.count(rs)) rs += 1000003u;

@@ -103,7 +103,7 @@ struct PolicyRunner::Impl {
   torch::Tensor z;  // [1, E]
   std::vector<float> z_values;
   DemoSummary summary;
-  RecordedDemo recording;
+  std::vector<RecordedDemo> recordings;
   int input_w = 0;  // observation size; 0 until fixed
   int input_h = 0;
   // Episode.
@@ -201,8 +201,9 @@ struct PolicyRunner::Impl {
     return model->act(state, z);
   }
 
-  DemoSummary condition(const RecordedDemo& demo) {
-    const std::string src = demo.source.empty() ? std::string("in-memory demo") : demo.source;
+  // z of one demo (source set), checked as PolicyRunner::setDemo documents.
+  std::vector<float> embedOne(const RecordedDemo& demo) {
+    const std::string& src = demo.source;
     // A demo without episode info (a camera bag, frames played without it) names no env:
     // its frames are taken as this checkpoint's.
     if (!demo.env.empty() && demo.env != meta.config.env)
@@ -271,8 +272,44 @@ struct PolicyRunner::Impl {
     for (float v : z_new)
       if (!std::isfinite(v)) throw DemoError("demo " + src + ": its embedding is not finite");
 
+    return z_new;
+  }
+
+  // The demos of one conditioning, duplicates dropped; throws DemoError for an empty list
+  // or demos recorded for different tasks.
+  static std::vector<RecordedDemo> oneTaskDemos(std::vector<RecordedDemo> demos) {
+    if (demos.empty()) throw DemoError("no demo to condition on (an empty list)");
+    std::vector<RecordedDemo> unique;
+    for (auto& d : demos) {
+      if (d.source.empty()) d.source = "in-memory demo";
+      bool seen_before = false;
+      for (const auto& u : unique)
+        seen_before =
+            seen_before || (u.width == d.width && u.height == d.height && u.frames == d.frames);
+      if (!seen_before) unique.push_back(std::move(d));
+    }
+    const auto taskText = [](const RecordedDemo& d) {
+      return d.task_name.empty() ? "task " + std::to_string(d.task_id) : "task " + d.task_name;
+    };
+    for (std::size_t i = 0; i < unique.size(); ++i)
+      for (std::size_t j = i + 1; j < unique.size(); ++j) {
+        const auto& a = unique[i];
+        const auto& b = unique[j];
+        const bool differ = !a.task_name.empty() && !b.task_name.empty()
+                                ? a.task_name != b.task_name
+                                : a.task_id >= 0 && b.task_id >= 0 && a.task_id != b.task_id;
+        if (differ)
+          throw DemoError("demos " + a.source + " (" + taskText(a) + ") and " + b.source + " (" +
+                          taskText(b) +
+                          ") show different tasks: one conditioning takes demos "
+                          "of one task");
+      }
+    return unique;
+  }
+
+  DemoSummary summaryOf(const RecordedDemo& demo) const {
     DemoSummary s;
-    s.source = src;
+    s.source = demo.source;
     s.env = meta.config.env;
     s.task_id = demo.task_id;
     s.task_name = demo.task_name;
@@ -281,14 +318,45 @@ struct PolicyRunner::Impl {
     s.width = demo.width;
     s.height = demo.height;
     s.verified = demo.verified;
+    return s;
+  }
+
+  DemoSummary condition(std::vector<RecordedDemo> demos) {
+    demos = oneTaskDemos(std::move(demos));
+    std::vector<float> z_new;
+    for (const auto& d : demos) {
+      const auto zi = embedOne(d);
+      if (z_new.empty()) {
+        z_new = zi;
+      } else {
+        for (std::size_t k = 0; k < z_new.size(); ++k) z_new[k] += zi[k];
+      }
+    }
+    DemoSummary s = summaryOf(demos[0]);
+    if (demos.size() > 1) {
+      // Back to unit length, as every z in training was.
+      double norm = 0;
+      for (float v : z_new) norm += static_cast<double>(v) * v;
+      norm = std::sqrt(norm);
+      if (!(norm > 1e-6)) throw DemoError("the demos' embeddings cancel out: no direction left");
+      for (float& v : z_new) v = static_cast<float>(v / norm);
+      s.source = std::to_string(demos.size()) + " demos (";
+      s.num_frames = 0;
+      for (std::size_t i = 0; i < demos.size(); ++i) {
+        s.parts.push_back(summaryOf(demos[i]));
+        s.source += (i ? ", " : "") + demos[i].source;
+        s.num_frames += demos[i].num_frames;
+        s.verified = s.verified && demos[i].verified;
+      }
+      s.source += ")";
+    }
     {
       std::lock_guard<std::mutex> lock(mutex);
       z = torch::from_blob(z_new.data(), {1, static_cast<int64_t>(z_new.size())}, torch::kFloat)
               .clone();
       z_values = std::move(z_new);
       summary = s;
-      recording = demo;
-      recording.source = src;
+      recordings = std::move(demos);
       conditioned = true;
       if (config.warm_up) {
         forward(torch::zeros({1, 3 * stack, image_size, image_size}));
@@ -308,8 +376,10 @@ PolicyRunner::PolicyRunner(const PolicyRunnerConfig& config) : impl_(std::make_u
 
 PolicyRunner::~PolicyRunner() = default;
 
-DemoSummary PolicyRunner::setDemoFromBag(const std::string& bag_path,
-                                         const std::string& image_topic) {
+namespace {
+
+// A bag read and validated by the dataset loader (PolicyRunner::setDemoFromBag).
+RecordedDemo demoFromBag(const std::string& bag_path, const std::string& image_topic) {
   std::error_code ec;
   if (bag_path.empty()) throw DemoError("demo bag path is empty");
   if (!fs::is_regular_file(bag_path, ec))
@@ -343,10 +413,12 @@ DemoSummary PolicyRunner::setDemoFromBag(const std::string& bag_path,
   demo.seed = ep.seed;
   demo.source = bag_path;
   demo.verified = ep.verified;
-  return impl_->condition(demo);
+  return demo;
 }
 
-DemoSummary PolicyRunner::setDemo(const DemoDataset& dataset, std::size_t episode) {
+// Episode `episode` of a loaded dataset; with read_task (the oracle), its true task from the
+// bag's episode info.
+RecordedDemo demoFromDataset(const DemoDataset& dataset, std::size_t episode, bool read_task) {
   if (episode >= dataset.numEpisodes())
     throw DemoError("demo episode " + std::to_string(episode) + " is not in the dataset (" +
                     std::to_string(dataset.numEpisodes()) + " episodes)");
@@ -365,7 +437,7 @@ DemoSummary PolicyRunner::setDemo(const DemoDataset& dataset, std::size_t episod
   }
   demo.seed = ep.seed;
   demo.source = dataset.dir().empty() ? ep.file : (fs::path(dataset.dir()) / ep.file).string();
-  if (isOracle() && !dataset.dir().empty()) {
+  if (read_task && !dataset.dir().empty()) {
     // The oracle is conditioned on the demo's true task, from its bag's episode info.
     try {
       const auto info = detail::BagReader().readEpisodeInfo(demo.source);
@@ -375,12 +447,41 @@ DemoSummary PolicyRunner::setDemo(const DemoDataset& dataset, std::size_t episod
       throw DemoError("demo " + demo.source + ": cannot read its task: " + e.what());
     }
   }
-  return impl_->condition(demo);
+  return demo;
+}
+
+}  // namespace
+
+DemoSummary PolicyRunner::setDemoFromBag(const std::string& bag_path,
+                                         const std::string& image_topic) {
+  return impl_->condition({demoFromBag(bag_path, image_topic)});
+}
+
+DemoSummary PolicyRunner::setDemosFromBags(const std::vector<std::string>& bag_paths,
+                                           const std::string& image_topic) {
+  std::vector<RecordedDemo> demos;
+  for (const auto& p : bag_paths) demos.push_back(demoFromBag(p, image_topic));
+  return impl_->condition(std::move(demos));
+}
+
+DemoSummary PolicyRunner::setDemo(const DemoDataset& dataset, std::size_t episode) {
+  return impl_->condition({demoFromDataset(dataset, episode, isOracle())});
+}
+
+DemoSummary PolicyRunner::setDemos(const DemoDataset& dataset,
+                                   const std::vector<std::size_t>& episodes) {
+  std::vector<RecordedDemo> demos;
+  for (auto e : episodes) demos.push_back(demoFromDataset(dataset, e, isOracle()));
+  return impl_->condition(std::move(demos));
 }
 
 bool PolicyRunner::isOracle() const { return impl_->model_config.conditioning == "task"; }
 
-DemoSummary PolicyRunner::setDemo(const RecordedDemo& demo) { return impl_->condition(demo); }
+DemoSummary PolicyRunner::setDemo(const RecordedDemo& demo) { return impl_->condition({demo}); }
+
+DemoSummary PolicyRunner::setDemos(const std::vector<RecordedDemo>& demos) {
+  return impl_->condition(demos);
+}
 
 void PolicyRunner::resetEpisode() {
   std::lock_guard<std::mutex> lock(impl_->mutex);
@@ -462,9 +563,9 @@ DemoSummary PolicyRunner::demo() const {
   return impl_->summary;
 }
 
-RecordedDemo PolicyRunner::demoRecording() const {
+std::vector<RecordedDemo> PolicyRunner::demoRecordings() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  return impl_->recording;
+  return impl_->recordings;
 }
 
 std::vector<float> PolicyRunner::embedding() const {

@@ -20,7 +20,7 @@ void PolicyNodeOptions::validate() const {
   if (!(status_period > 0)) throw ConfigError("~status_period must be > 0");
   if (episodes < 0) throw ConfigError("~episodes must be >= 0");
   if (episodes > 0 && checkpoint.empty()) throw ConfigError("~episodes > 0 needs ~checkpoint");
-  if (episodes > 0 && demo.empty() && task < 0)
+  if (episodes > 0 && demos.empty() && task < 0)
     throw ConfigError("~episodes > 0 without ~demo needs ~task (or play a demo and set ~task)");
   if (seed < -1 || seed > 4294967295L) throw ConfigError("~seed must be -1 or in [0, 2^32)");
   if (cameraMode() && episodes > 0)
@@ -44,10 +44,11 @@ PolicyNodeOptions loadPolicyNodeOptions(const ros::NodeHandle& pnh) {
   PolicyNodeOptions o;
   pnh.param("base_dir", o.base_dir, o.base_dir);
   pnh.param("checkpoint", o.checkpoint, o.checkpoint);
-  pnh.param("demo", o.demo, o.demo);
+  std::string demo;
+  pnh.param("demo", demo, demo);
   pnh.param("demo_image_topic", o.demo_image_topic, o.demo_image_topic);
   o.checkpoint = resolvePath(o.base_dir, o.checkpoint);
-  o.demo = resolvePath(o.base_dir, o.demo);
+  for (const auto& d : parseStringList(demo)) o.demos.push_back(resolvePath(o.base_dir, d));
   pnh.param("demo_topic_prefix", o.demo_topic_prefix, o.demo_topic_prefix);
   pnh.param("sim_ns", o.sim_ns, o.sim_ns);
   pnh.param("env", o.env, o.env);
@@ -135,6 +136,7 @@ EvalConfig loadEvalConfig(const ros::NodeHandle& pnh) {
   pnh.param("episode_timeout", c.episode_timeout, c.episode_timeout);
   pnh.param("sim_ns", c.sim_ns, c.sim_ns);
   pnh.param("videos", c.videos, c.videos);
+  pnh.param("demos_per_trial", c.demos_per_trial, c.demos_per_trial);
   std::string base_dir;
   pnh.param("base_dir", base_dir, base_dir);
   for (std::string& ck : c.checkpoints) ck = resolvePath(base_dir, ck);

@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <ros/ros.h>
@@ -37,6 +38,12 @@ class PolicyClient {
   ssosil_msgs::SetDemo::Response setDemo(const std::string& bag) {
     ssosil_msgs::SetDemo srv;
     srv.request.bag_path = bag;
+    EXPECT_TRUE(set_demo_.call(srv)) << "set_demo call failed";
+    return srv.response;
+  }
+  ssosil_msgs::SetDemo::Response setDemos(const std::vector<std::string>& bags) {
+    ssosil_msgs::SetDemo srv;
+    srv.request.bag_paths = bags;
     EXPECT_TRUE(set_demo_.call(srv)) << "set_demo call failed";
     return srv.response;
   }

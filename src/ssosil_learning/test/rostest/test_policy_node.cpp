@@ -168,6 +168,45 @@ TEST_F(PolicyNodeTest, RefusesBadDemoBagsAndKeepsTheConditioning) {
   EXPECT_EQ(after->embedding, before->embedding);
 }
 
+// set_demo with several bags of one task reports each; bags of two tasks or none are
+// refused and the conditioning kept.
+TEST_F(PolicyNodeTest, SetDemoTakesSeveralBagsOfOneTask) {
+  PolicyClient policy("/");
+  ASSERT_TRUE(policy.connect());
+  ASSERT_TRUE(policy.load(fixture->pm_run).success);
+  // The sample bag of task 4 and another demo of it.
+  test::FixtureEpisode e;
+  e.task_id = 4;
+  e.task_name = "go to the magenta cube";  // as the sim names task 4
+  e.width = e.height = 64;
+  e.steps = 8;
+  e.seed = 77;
+  const std::vector<std::string> two = {fixture->bag("pointmass", 4),
+                                        fixture->tmp.file("pointmass_task04_seed000077.bag")};
+  test::writeDemoBag(two[1], e);
+  const auto res = policy.setDemos({two[0], two[1], two[0]});
+  ASSERT_TRUE(res.success) << res.message;
+  EXPECT_EQ(res.demos, 2u);  // the repeated bag counts once
+  EXPECT_EQ(res.task_id, 4);
+  EXPECT_EQ(res.frames, framesOf(two[0]) + framesOf(two[1]));
+  EXPECT_EQ(contains(res.message, two[0]), "");
+  EXPECT_EQ(contains(res.message, two[1]), "");
+  const auto conditioned = policy.waitConditionings(policy.current().conditionings);
+  ASSERT_TRUE(conditioned && conditioned->conditioned);
+
+  const std::string other = fixture->bag("pointmass", 2);
+  const auto mixed = policy.setDemos({two[0], other});
+  EXPECT_FALSE(mixed.success);
+  EXPECT_EQ(contains(mixed.message, "different tasks"), "");
+  EXPECT_EQ(contains(mixed.message, other), "");
+  const auto none = policy.setDemos({});
+  EXPECT_FALSE(none.success);
+  EXPECT_EQ(contains(none.message, "bag_path"), "");
+  const auto after = policy.current();
+  EXPECT_TRUE(after.conditioned);
+  EXPECT_EQ(after.embedding, conditioned->embedding) << "the conditioning must be kept";
+}
+
 TEST_F(PolicyNodeTest, RunsAFullEpisodeAgainstTheSim) {
   PolicyClient policy("/");
   ASSERT_TRUE(policy.connect());

@@ -120,6 +120,44 @@ TEST(Evaluation, PlansBalancedDeterministicTrialsOnUnseenDemos) {
   EXPECT_NE(planTrials(labels, 1, 0, clash)[0].reset_seed, 1000000000u);
 }
 
+// With several demos per trial, the trials, their first demos and reset seeds are the
+// single-demo plan's; the others are distinct demos of the trial's task and group, as many as
+// the task has.
+TEST(Evaluation, SeveralDemosPerTrialKeepTheSingleDemoPlan) {
+  const LabelSet labels = exampleLabels();  // 2 validation demos per task, 3 held-out
+  const auto one = planTrials(labels, 30, 0);
+  const auto five = planTrials(labels, 30, 0, {}, 5);
+  ASSERT_EQ(one.size(), five.size());
+  for (std::size_t i = 0; i < one.size(); ++i) {
+    EXPECT_EQ(five[i].demo_file, one[i].demo_file);
+    EXPECT_EQ(five[i].task_id, one[i].task_id);
+    EXPECT_EQ(five[i].reset_seed, one[i].reset_seed);
+    EXPECT_TRUE(one[i].more_demo_files.empty());
+    const auto& more = five[i].more_demo_files;
+    EXPECT_EQ(more.size(), five[i].group == "train" ? 1u : 2u);  // all the task has
+    std::set<std::string> files = {five[i].demo_file};
+    for (const auto& f : more) {
+      EXPECT_TRUE(files.insert(f).second) << "demo repeated: " << f;
+      EXPECT_NE(f.find("task0" + std::to_string(five[i].task_id)), std::string::npos) << f;
+    }
+  }
+  const auto two = planTrials(labels, 30, 0, {}, 2);
+  for (const auto& t : two) EXPECT_EQ(t.more_demo_files.size(), 1u);
+  EXPECT_THROW(planTrials(labels, 30, 0, {}, 0), ConfigError);
+  EvalConfig c;
+  c.checkpoints = {"ckpt"};
+  c.dataset_dir = "d";
+  c.labels_file = "l";
+  c.out_dir = "o";
+  c.demos_per_trial = 0;
+  EXPECT_THROW(c.validate(), ConfigError);
+  c.demos_per_trial = 3;
+  EXPECT_NO_THROW(c.validate());
+  c.policy = "random";
+  c.checkpoints.clear();
+  EXPECT_THROW(c.validate(), ConfigError);  // the random policy takes no demo
+}
+
 // Another directory's demos (another demonstrator's) condition the trials: each successful
 // demo of a known task, by the labels' held-out tasks; the trials keep their tasks and
 // reset seeds, only the demos change.
@@ -357,10 +395,10 @@ TEST(Evaluation, RecordsWhereEpisodesEnd) {
   writeEvalReport(r);
   const std::string trials = test::readBinary(tmp.file("out/trials.csv"));
   EXPECT_NE(trials.find(",final_target_distance,final_distractor_distance,min_target_distance,"
-                        "success_step,demo_success_hold_steps\n"),
+                        "success_step,demo_success_hold_steps,more_demos\n"),
             std::string::npos);
-  EXPECT_NE(trials.find(",0.5,0.1,0.1,0,0\n"), std::string::npos) << trials;
-  EXPECT_NE(trials.find(",,,0,0\n"), std::string::npos) << trials;
+  EXPECT_NE(trials.find(",0.5,0.1,0.1,0,0,\n"), std::string::npos) << trials;
+  EXPECT_NE(trials.find(",,,0,0,\n"), std::string::npos) << trials;
   const std::string md = test::readBinary(tmp.file("out/results.md"));
   // Two failures: one at the distractor (0.5 from the target), one 0.05 from it.
   EXPECT_NE(md.find("| train | 2 | 1 (50.0 %) | 0.275 | 0.100 |"), std::string::npos) << md;

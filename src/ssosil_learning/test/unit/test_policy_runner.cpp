@@ -192,6 +192,59 @@ TEST_F(PolicyRunnerTest, ActsOnlyWhenConditionedAndClipsActions) {
   EXPECT_NE(bad.error.find("12x8"), std::string::npos) << bad.error;
 }
 
+// Several demos of one task: the normalised mean of their embeddings; copies and duplicates
+// count once; demos of different tasks and an empty list are refused, the previous
+// conditioning kept.
+TEST_F(PolicyRunnerTest, SeveralDemosOfOneTaskConditionOnTheirMeanEmbedding) {
+  PolicyRunner r(config(pm_run_));
+  const std::string a = pmBag(3), b = pmBag(4), other_task = pmBag(6);  // tasks 1, 1, 2
+  r.setDemoFromBag(a);
+  const auto z_a = r.embedding();
+  r.setDemoFromBag(b);
+  const auto z_b = r.embedding();
+  ASSERT_NE(z_a, z_b);
+
+  const DemoSummary s = r.setDemosFromBags({a, b});
+  ASSERT_EQ(s.parts.size(), 2u);
+  EXPECT_EQ(s.parts[0].source, a);
+  EXPECT_EQ(s.parts[1].source, b);
+  EXPECT_NE(s.source.find(a), std::string::npos) << s.source;
+  EXPECT_NE(s.source.find(b), std::string::npos) << s.source;
+  EXPECT_EQ(s.task_id, 1);
+  EXPECT_EQ(s.num_frames, 14);
+  double norm = 0;
+  for (std::size_t k = 0; k < z_a.size(); ++k) norm += std::pow(z_a[k] + z_b[k], 2);
+  norm = std::sqrt(norm);
+  const auto z_ab = r.embedding();
+  for (std::size_t k = 0; k < z_a.size(); ++k) EXPECT_NEAR(z_ab[k], (z_a[k] + z_b[k]) / norm, 1e-6);
+  EXPECT_EQ(r.demoRecordings().size(), 2u);
+
+  // k copies of one demo condition exactly as the demo alone; a list with duplicates as its
+  // unique demos.
+  const DemoSummary copies = r.setDemosFromBags({a, a, a});
+  EXPECT_EQ(r.embedding(), z_a);
+  EXPECT_TRUE(copies.parts.empty());
+  EXPECT_EQ(copies.source, a);
+  r.setDemosFromBags({a, b, a, b});
+  EXPECT_EQ(r.embedding(), z_ab);
+
+  // Refused, previous conditioning kept.
+  try {
+    r.setDemosFromBags({a, other_task});
+    ADD_FAILURE() << "demos of two tasks accepted";
+  } catch (const DemoError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(a), std::string::npos) << m;
+    EXPECT_NE(m.find(other_task), std::string::npos) << m;
+    EXPECT_NE(m.find("different tasks"), std::string::npos) << m;
+  }
+  EXPECT_EQ(r.embedding(), z_ab);
+  EXPECT_THROW(r.setDemosFromBags({}), DemoError);
+  EXPECT_THROW(r.setDemos(std::vector<RecordedDemo>{}), DemoError);
+  EXPECT_THROW(r.setDemosFromBags({a, pm_.dir + "/missing.bag"}), DemoError);
+  EXPECT_EQ(r.embedding(), z_ab);
+}
+
 // The embedding and every action equal what the trainer's own path (FrameStore resize,
 // TensorBuilder tokens and stacked states, the loaded model) computes for the same demo.
 TEST_F(PolicyRunnerTest, MatchesTheTrainerPathExactly) {

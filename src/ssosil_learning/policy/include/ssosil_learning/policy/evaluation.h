@@ -39,6 +39,9 @@ struct EvalConfig {
   // Rollout videos per group: the first `videos` successful and failed trials of the first
   // seed, written to out_dir/videos/ (0: none). At most `trials`.
   int videos = 0;
+  // Demos of the trial's task that condition each trial together (PolicyRunner::setDemos);
+  // the first is the one a single-demo evaluation draws, so k = 1 and k > 1 share trials.
+  int demos_per_trial = 1;
 
   void validate() const;  // throws ConfigError naming the key
   // The checkpoint used with seeds[seed_index] ("" for the random policy).
@@ -53,6 +56,9 @@ struct EvalTrial {
   int task_id = -1;       // the labels file's
   std::string task_name;  // where the labels file names its tasks: the sim resets by this name
   std::string demo_file;  // conditioning demo, relative to the dataset directory
+  // Further demos of the task conditioning the trial with demo_file (demos_per_trial > 1),
+  // as many as the task has, up to demos_per_trial - 1.
+  std::vector<std::string> more_demo_files;
   std::uint32_t reset_seed = 0;
 };
 
@@ -66,8 +72,11 @@ struct EvalTrial {
 // have no validation demo (the split was made without --validation) and no held-out demo,
 // ConfigError when they name their tasks (a labelling page's file: its tasks are not the
 // simulator's).
+// With demos_per_trial > 1, each trial also gets that many - 1 other demos of its task,
+// drawn without replacement from a stream of their own: every other draw stays the same.
 std::vector<EvalTrial> planTrials(const LabelSet& labels, int trials, int seed,
-                                  const std::set<std::uint32_t>& avoid_seeds = {});
+                                  const std::set<std::uint32_t>& avoid_seeds = {},
+                                  int demos_per_trial = 1);
 
 // `labels` with its conditioning demos replaced by `files` (a directory's bags, with `truth`
 // read from their episode info): a demo of one of the labels' held-out tasks goes to

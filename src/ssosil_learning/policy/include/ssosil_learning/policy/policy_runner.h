@@ -71,6 +71,10 @@ struct DemoSummary {
   int width = 0;
   int height = 0;
   bool verified = false;  // see RecordedDemo::verified
+  // Several demos (setDemos): each one's summary in the order given, duplicates dropped
+  // (empty for one demo). The fields above are then the first one's, except source (all of
+  // them), num_frames (their sum) and verified (all verified).
+  std::vector<DemoSummary> parts;
 };
 
 // Where a checkpoint came from (its meta.yaml), for result files.
@@ -126,6 +130,15 @@ class PolicyRunner {
   DemoSummary setDemo(const DemoDataset& dataset, std::size_t episode);
   // Conditions on a demo gathered in memory. Throws DemoError.
   DemoSummary setDemo(const RecordedDemo& demo);
+  // Conditions on several demos of one task: z is the normalised mean of their embeddings,
+  // each embedded as setDemo would. Demos with the same frames count once, so a list with
+  // duplicates conditions as its unique demos do, and k copies of a demo as the demo alone.
+  // Throws DemoError (previous conditioning kept) for an empty list, a demo setDemo would
+  // refuse, or demos recorded for different tasks (both named).
+  DemoSummary setDemos(const std::vector<RecordedDemo>& demos);
+  DemoSummary setDemosFromBags(const std::vector<std::string>& bag_paths,
+                               const std::string& image_topic = "");
+  DemoSummary setDemos(const DemoDataset& dataset, const std::vector<std::size_t>& episodes);
   // An oracle checkpoint (model.conditioning: task, the baseline that bounds the one-shot
   // policy) is conditioned on the demo's true task (its episode info) instead of its frames;
   // a demo without a known task is refused.
@@ -139,8 +152,8 @@ class PolicyRunner {
 
   bool conditioned() const;
   DemoSummary demo() const;  // empty source when unconditioned
-  // The demo's frames as accepted (to condition another runner on the same demo).
-  RecordedDemo demoRecording() const;
+  // The demos as accepted, duplicates dropped (to condition another runner alike).
+  std::vector<RecordedDemo> demoRecordings() const;
   std::vector<float> embedding() const;  // z, embeddingDim() values; empty if unconditioned
 
   const std::string& env() const;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <ros/node_handle.h>
 
@@ -12,7 +13,9 @@ namespace ssosil_learning {
 struct PolicyNodeOptions {
   std::string checkpoint;  // checkpoint or run dir; empty: start without a model and wait
                            // for policy/load_checkpoint
-  std::string demo;        // demo bag to condition on at start; empty: none yet
+  // Demo bags to condition on at start (~demo: one path, or several of one task comma
+  // separated: the policy takes the normalised mean of their embeddings); empty: none yet.
+  std::vector<std::string> demos;
   // Image topic of demo bags not written by our recorder (path and set_demo); empty: the
   // bag's only sensor_msgs/Image or CompressedImage topic.
   std::string demo_image_topic;
