@@ -234,6 +234,7 @@ TEST(EvalLaunch, PointmassTrialsRecordWhereEpisodesEnd) {
     std::stringstream ls(line);
     std::vector<std::string> cells;
     for (std::string c; std::getline(ls, c, ',');) cells.push_back(c);
+    if (!line.empty() && line.back() == ',') cells.emplace_back();  // an empty last cell
     ASSERT_EQ(cells.size(), names.size()) << line;
     for (std::size_t i : cols) {
       ASSERT_FALSE(cells[i].empty()) << "no distance in: " << line;
