@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 16000
+checkpoint: /work/h/runs/hue025s16k_fold0_seed0/pipeline/teacher/ckpt_016000
+config: /work/h/runs/hue025s16k_fold0_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/dm/pm/demos
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/results/pointmass/cpu_f100_contrastive_fold0_seed0/labels.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.940375
+  10: 0.9355999999999984
+  50: 0.9333874999999932
+  100: 0.932078749999992
+  200: 0.92957999999999
+validation_tr1: 0.9583333333333334
+embeddings: embeddings.csv
+compute_seconds: 803.9947476350043
+seconds_this_run: 812.78917239
+git_commit: 733a8d9b182d3910dbb440f7dabd6fe5b4b8cc0c
+created: 2026-12-25T05:25:12Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 16000
+checkpoint: /work/h/runs/hue025s16k_fold1_seed0/pipeline/teacher/ckpt_016000
+config: /work/h/runs/hue025s16k_fold1_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/dm/pm/demos
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/results/pointmass/cpu_f100_contrastive_fold1_seed0/labels.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.956875
+  10: 0.9565124999999951
+  50: 0.9541799999999925
+  100: 0.9529062499999954
+  200: 0.9503237499999968
+validation_tr1: 0.9652777777777778
+embeddings: embeddings.csv
+compute_seconds: 843.1731206969952
+seconds_this_run: 851.282683649
+git_commit: 733a8d9b182d3910dbb440f7dabd6fe5b4b8cc0c
+created: 2026-12-25T05:29:12Z

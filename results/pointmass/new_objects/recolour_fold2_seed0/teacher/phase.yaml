@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 16000
+checkpoint: /work/h/runs/hue025s16k_fold2_seed0/pipeline/teacher/ckpt_016000
+config: /work/h/runs/hue025s16k_fold2_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/dm/pm/demos
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/results/pointmass/cpu_f100_contrastive_fold2_seed0/labels.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.963875
+  10: 0.9646624999999941
+  50: 0.9633749999999826
+  100: 0.9623799999999919
+  200: 0.9606781249999929
+validation_tr1: 0.9527777777777777
+embeddings: embeddings.csv
+compute_seconds: 819.4890751199953
+seconds_this_run: 828.013782827
+git_commit: 733a8d9b182d3910dbb440f7dabd6fe5b4b8cc0c
+created: 2026-12-25T05:39:48Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 16000
+checkpoint: /work/h/runs/hue025s16k_fold3_seed0/pipeline/teacher/ckpt_016000
+config: /work/h/runs/hue025s16k_fold3_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/dm/pm/demos
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/results/pointmass/cpu_f100_contrastive_fold3_seed0/labels.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.964625
+  10: 0.9644124999999945
+  50: 0.9631649999999896
+  100: 0.9619574999999924
+  200: 0.9598243749999995
+validation_tr1: 0.9736111111111111
+embeddings: embeddings.csv
+compute_seconds: 745.7170514639979
+seconds_this_run: 753.793289742
+git_commit: 733a8d9b182d3910dbb440f7dabd6fe5b4b8cc0c
+created: 2026-12-25T05:42:26Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 16000
+checkpoint: /work/h/runs/hue025s16k_fold4_seed0/pipeline/teacher/ckpt_016000
+config: /work/h/runs/hue025s16k_fold4_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/dm/pm/demos
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/results/pointmass/cpu_f100_contrastive_fold4_seed0/labels.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9505
+  10: 0.9505749999999941
+  50: 0.9495549999999887
+  100: 0.9489087499999862
+  200: 0.94779312499999
+validation_tr1: 0.9555555555555556
+embeddings: embeddings.csv
+compute_seconds: 737.2855025029988
+seconds_this_run: 744.923067016
+git_commit: 733a8d9b182d3910dbb440f7dabd6fe5b4b8cc0c
+created: 2026-12-25T05:52:54Z

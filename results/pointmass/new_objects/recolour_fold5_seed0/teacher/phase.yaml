@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 16000
+checkpoint: /work/h/runs/hue025s16k_fold5_seed0/pipeline/teacher/ckpt_016000
+config: /work/h/runs/hue025s16k_fold5_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/dm/pm/demos
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/results/pointmass/cpu_f100_contrastive_fold5_seed0/labels.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.967875
+  10: 0.9665999999999966
+  50: 0.9628924999999938
+  100: 0.9593999999999949
+  200: 0.9532893749999971
+validation_tr1: 0.9680555555555556
+embeddings: embeddings.csv
+compute_seconds: 766.6162201899947
+seconds_this_run: 775.705593392
+git_commit: 733a8d9b182d3910dbb440f7dabd6fe5b4b8cc0c
+created: 2026-12-25T05:07:07Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 16000
+checkpoint: /work/h/runs/hue025s16k_fold6_seed0/pipeline/teacher/ckpt_016000
+config: /work/h/runs/hue025s16k_fold6_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/dm/pm/demos
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/results/pointmass/cpu_f100_contrastive_fold6_seed0/labels.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.955625
+  10: 0.9528749999999979
+  50: 0.9493224999999941
+  100: 0.9471612499999946
+  200: 0.9432956249999965
+validation_tr1: 0.9680555555555556
+embeddings: embeddings.csv
+compute_seconds: 1047.952880685999
+seconds_this_run: 1059.58043845
+git_commit: 733a8d9b182d3910dbb440f7dabd6fe5b4b8cc0c
+created: 2026-12-25T06:11:15Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 16000
+checkpoint: /work/h/runs/hue025s16k_fold7_seed0/pipeline/teacher/ckpt_016000
+config: /work/h/runs/hue025s16k_fold7_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/dm/pm/demos
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/results/pointmass/cpu_f100_contrastive_fold7_seed0/labels.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.976625
+  10: 0.9779500000000007
+  50: 0.9767299999999982
+  100: 0.9747387499999951
+  200: 0.9714474999999945
+validation_tr1: 0.9694444444444444
+embeddings: embeddings.csv
+compute_seconds: 789.8145327649978
+seconds_this_run: 799.683138782
+git_commit: 733a8d9b182d3910dbb440f7dabd6fe5b4b8cc0c
+created: 2026-12-25T05:56:28Z

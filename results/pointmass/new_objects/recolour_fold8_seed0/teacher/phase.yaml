@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 16000
+checkpoint: /work/h/runs/hue025s16k_fold8_seed0/pipeline/teacher/ckpt_016000
+config: /work/h/runs/hue025s16k_fold8_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/dm/pm/demos
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/results/pointmass/cpu_f100_contrastive_fold8_seed0/labels.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.977375
+  10: 0.9755499999999964
+  50: 0.9751574999999926
+  100: 0.9748462499999919
+  200: 0.974360624999995
+validation_tr1: 0.9805555555555555
+embeddings: embeddings.csv
+compute_seconds: 884.6958756120006
+seconds_this_run: 892.68487074
+git_commit: 733a8d9b182d3910dbb440f7dabd6fe5b4b8cc0c
+created: 2026-12-25T06:27:05Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 16000
+checkpoint: /work/h/runs/hue025s16k_fold9_seed0/pipeline/teacher/ckpt_016000
+config: /work/h/runs/hue025s16k_fold9_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/dm/pm/demos
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/results/pointmass/cpu_f100_contrastive_fold9_seed0/labels.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.982625
+  10: 0.9795124999999973
+  50: 0.9769524999999926
+  100: 0.9749512499999882
+  200: 0.9720924999999871
+validation_tr1: 0.975
+embeddings: embeddings.csv
+compute_seconds: 1028.0284823839993
+seconds_this_run: 1040.617571856
+git_commit: 733a8d9b182d3910dbb440f7dabd6fe5b4b8cc0c
+created: 2026-12-25T06:14:46Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 16000
+checkpoint: /work/h/runs/base16k_fold5_seed0/pipeline/teacher/ckpt_016000
+config: /work/h/runs/base16k_fold5_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/dm/pm/demos
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/results/pointmass/cpu_f100_contrastive_fold5_seed0/labels.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.99125
+  10: 0.989837499999999
+  50: 0.9873149999999966
+  100: 0.9842524999999972
+  200: 0.9787693749999961
+validation_tr1: 0.9847222222222223
+embeddings: embeddings.csv
+compute_seconds: 727.7986314139986
+seconds_this_run: 735.290170522
+git_commit: 733a8d9b182d3910dbb440f7dabd6fe5b4b8cc0c
+created: 2026-12-25T06:28:35Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/h/runs/hue05_fold5_seed0/pipeline/teacher/ckpt_008000
+config: /work/h/runs/hue05_fold5_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/dm/pm/demos
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/results/pointmass/cpu_f100_contrastive_fold5_seed0/labels.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9245
+  10: 0.9199249999999991
+  50: 0.9150324999999949
+  100: 0.9125012499999914
+  200: 0.908884374999989
+validation_tr1: 0.9236111111111112
+embeddings: embeddings.csv
+compute_seconds: 471.70611844000194
+seconds_this_run: 481.54780854
+git_commit: 28132ac4d4562c0c4a03677e79c15339b05a0e27-dirty
+created: 2026-12-25T04:33:31Z

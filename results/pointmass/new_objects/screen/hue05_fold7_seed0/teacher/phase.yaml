@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 8000
+checkpoint: /work/h/runs/hue05_fold7_seed0/pipeline/teacher/ckpt_008000
+config: /work/h/runs/hue05_fold7_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/dm/pm/demos
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/results/pointmass/cpu_f100_contrastive_fold7_seed0/labels.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.915125
+  10: 0.9125249999999959
+  50: 0.9095249999999906
+  100: 0.9076887499999873
+  200: 0.9056512499999856
+validation_tr1: 0.9472222222222222
+embeddings: embeddings.csv
+compute_seconds: 461.6889729199995
+seconds_this_run: 472.264539247
+git_commit: 28132ac4d4562c0c4a03677e79c15339b05a0e27-dirty
+created: 2026-12-25T04:33:22Z

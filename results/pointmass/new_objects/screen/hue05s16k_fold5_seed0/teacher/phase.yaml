@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 16000
+checkpoint: /work/h/runs/hue05s16k_fold5_seed0/pipeline/teacher/ckpt_016000
+config: /work/h/runs/hue05s16k_fold5_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/dm/pm/demos
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/results/pointmass/cpu_f100_contrastive_fold5_seed0/labels.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.962
+  10: 0.960412499999999
+  50: 0.9585174999999964
+  100: 0.9571524999999934
+  200: 0.9547468749999946
+validation_tr1: 0.9680555555555556
+embeddings: embeddings.csv
+compute_seconds: 807.4959616910019
+seconds_this_run: 817.666197492
+git_commit: 733a8d9b182d3910dbb440f7dabd6fe5b4b8cc0c
+created: 2026-12-25T04:53:09Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 16000
+checkpoint: /work/h/runs/hue05s16k_fold7_seed0/pipeline/teacher/ckpt_016000
+config: /work/h/runs/hue05s16k_fold7_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/dm/pm/demos
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/results/pointmass/cpu_f100_contrastive_fold7_seed0/labels.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.9305
+  10: 0.9264249999999957
+  50: 0.9237649999999922
+  100: 0.9228062499999911
+  200: 0.920250624999995
+validation_tr1: 0.9666666666666667
+embeddings: embeddings.csv
+compute_seconds: 772.5849837520005
+seconds_this_run: 781.364609069
+git_commit: 733a8d9b182d3910dbb440f7dabd6fe5b4b8cc0c
+created: 2026-12-25T04:52:34Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 24000
+checkpoint: /work/h/runs/hue05s24k_fold5_seed0/pipeline/teacher/ckpt_024000
+config: /work/h/runs/hue05s24k_fold5_seed0/pipeline/teacher/config.yaml
+seed: 0
+dataset_dir: /work/dm/pm/demos
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/results/pointmass/cpu_f100_contrastive_fold5_seed0/labels.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.98625
+  10: 0.986312499999998
+  50: 0.9846824999999964
+  100: 0.9830074999999978
+  200: 0.9798018749999958
+validation_tr1: 0.9819444444444444
+embeddings: embeddings.csv
+compute_seconds: 1182.2883829959835
+seconds_this_run: 1191.394723275
+git_commit: 733a8d9b182d3910dbb440f7dabd6fe5b4b8cc0c
+created: 2026-12-25T05:14:04Z
