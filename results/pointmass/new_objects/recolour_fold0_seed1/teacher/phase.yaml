@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 16000
+checkpoint: /work/h/runs/hue025s16k_fold0_seed1/pipeline/teacher/ckpt_016000
+config: /work/h/runs/hue025s16k_fold0_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/dm/pm/demos
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/results/pointmass/cpu_f100_contrastive_fold0_seed1/labels.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.99275
+  10: 0.9921874999999968
+  50: 0.9919624999999926
+  100: 0.9916437499999939
+  200: 0.9906681249999942
+validation_tr1: 0.9652777777777778
+embeddings: embeddings.csv
+compute_seconds: 740.3217470809954
+seconds_this_run: 749.808114824
+git_commit: 733a8d9b182d3910dbb440f7dabd6fe5b4b8cc0c
+created: 2026-12-25T06:55:28Z

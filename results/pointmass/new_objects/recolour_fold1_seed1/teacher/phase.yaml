@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 16000
+checkpoint: /work/h/runs/hue025s16k_fold1_seed1/pipeline/teacher/ckpt_016000
+config: /work/h/runs/hue025s16k_fold1_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/dm/pm/demos
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/results/pointmass/cpu_f100_contrastive_fold1_seed1/labels.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.931625
+  10: 0.9338999999999953
+  50: 0.9350924999999936
+  100: 0.9347012499999947
+  200: 0.9342937499999858
+validation_tr1: 0.9541666666666667
+embeddings: embeddings.csv
+compute_seconds: 726.1146147240045
+seconds_this_run: 733.871261019
+git_commit: 733a8d9b182d3910dbb440f7dabd6fe5b4b8cc0c
+created: 2026-12-25T06:55:12Z
