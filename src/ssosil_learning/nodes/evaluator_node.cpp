@@ -354,16 +354,16 @@ class EvaluatorNode {
     std::unique_ptr<RandomPolicy> random;
     try {
       if (runner) {
-        const long e = demos.findEpisode(trial.demo_file);
-        if (e < 0) throw DataError("demo " + trial.demo_file + " is not in the dataset");
-        std::vector<std::size_t> episodes = {static_cast<std::size_t>(e)};
-        for (const auto& f : trial.more_demo_files) {
-          const long m = demos.findEpisode(f);
-          if (m < 0) throw DataError("demo " + f + " is not in the dataset");
-          episodes.push_back(static_cast<std::size_t>(m));
+        std::vector<std::string> files = {trial.demo_file};
+        files.insert(files.end(), trial.more_demo_files.begin(), trial.more_demo_files.end());
+        std::vector<std::size_t> episodes;
+        for (const auto& f : files) {
+          const long e = demos.findEpisode(f);
+          if (e < 0) throw DataError("demo " + f + " is not in the dataset");
+          episodes.push_back(static_cast<std::size_t>(e));
         }
         runner->setDemos(demos, episodes);
-        r.demo_success_hold_steps = demos.episode(static_cast<std::size_t>(e)).success_hold_steps;
+        r.demo_success_hold_steps = demos.episode(episodes[0]).success_hold_steps;
         runner->resetEpisode();
       } else {
         random = std::make_unique<RandomPolicy>(discrete_actions_, action_dim_,

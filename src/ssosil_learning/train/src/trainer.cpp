@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iomanip>
 #include <limits>
+#include <map>
 #include <numeric>
 #include <set>
 #include <sstream>
@@ -306,15 +307,11 @@ struct Trainer::Impl {
         if (cfg.loss.hue_rotation > 0) {
           // One angle per task of the step: a task's pairs are each other's InfoNCE
           // positives, so they must keep one colour.
-          std::vector<int> tasks;
-          for (const auto& p : b.lab.pairs)
-            if (std::find(tasks.begin(), tasks.end(), p.task) == tasks.end())
-              tasks.push_back(p.task);
+          std::map<int, std::size_t> group_of;  // task -> its angle, in order of appearance
+          for (const auto& p : b.lab.pairs) group_of.emplace(p.task, group_of.size());
           auto rng = sampler->generator(s, BatchSampler::HUE);
-          const auto angles = drawHueAngles(tasks.size(), cfg.loss.hue_rotation, rng);
-          for (const auto& p : b.lab.pairs)
-            b.lab_hue.push_back(
-                angles[std::find(tasks.begin(), tasks.end(), p.task) - tasks.begin()]);
+          const auto angles = drawHueAngles(group_of.size(), cfg.loss.hue_rotation, rng);
+          for (const auto& p : b.lab.pairs) b.lab_hue.push_back(angles[group_of.at(p.task)]);
           rotateDemoHue(b.parts.back(), b.lab_hue);
         }
       }
