@@ -13,6 +13,7 @@ catkin_install_python(PROGRAMS scripts/robot_standin.py
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   find_package(ssosil_testing REQUIRED)
+  find_package(ssosil_demo_bag REQUIRED)
   find_package(roslaunch REQUIRED)
   roslaunch_add_file_check(launch/sim.launch)
   roslaunch_add_file_check(launch/collect.launch out:=/tmp/ssosil_check)
@@ -33,7 +34,7 @@ if(CATKIN_ENABLE_TESTING)
 
   add_rostest_gtest(${PROJECT_NAME}_test_collect test/collect.test test/test_collect.cpp)
   target_include_directories(${PROJECT_NAME}_test_collect SYSTEM PRIVATE ${catkin_INCLUDE_DIRS}
-                             ${ssosil_testing_INCLUDE_DIRS})
+                             ${ssosil_testing_INCLUDE_DIRS} ${ssosil_demo_bag_INCLUDE_DIRS})
   target_link_libraries(${PROJECT_NAME}_test_collect ${catkin_LIBRARIES})
   add_dependencies(${PROJECT_NAME}_test_collect ${catkin_EXPORTED_TARGETS})
   add_rostest(test/collect_pinpad.test DEPENDENCIES ${PROJECT_NAME}_test_collect)

@@ -20,6 +20,7 @@
   <test_depend>roslaunch</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>ssosil_testing</test_depend>
+  <test_depend>ssosil_demo_bag</test_depend>
   <test_depend>yaml-cpp</test_depend>
   <test_depend>python3-pytest</test_depend>
 </package>

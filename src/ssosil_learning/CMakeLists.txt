@@ -10,18 +10,11 @@ add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS cv_bridge geometry_msgs image_transport message_filters
              roscpp rosbag_storage roscpp_serialization rostime sensor_msgs std_msgs std_srvs
-             ssosil_msgs)
+             ssosil_msgs ssosil_demo_bag)
 find_package(Torch REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-# The bag layout check unpacks chunks itself (lz4 frames, bz2).
-find_package(BZip2 REQUIRED)
-find_library(LZ4_LIBRARY lz4)
-find_path(LZ4_INCLUDE_DIR lz4frame.h)
-if(NOT LZ4_LIBRARY OR NOT LZ4_INCLUDE_DIR)
-  message(FATAL_ERROR "liblz4 not found: install liblz4-dev (scripts/install_deps.sh)")
-endif()
 find_package(OpenMP REQUIRED)
 find_package(faiss REQUIRED)
 
@@ -53,8 +46,8 @@ foreach(layer ${layers})
   add_dependencies(ssosil_learning_${layer} ${catkin_EXPORTED_TARGETS})
 endforeach()
 target_link_libraries(ssosil_learning_data PUBLIC ssosil_learning_util opencv_core
-  PRIVATE ${rosbag_storage_LIBRARIES} ${roscpp_serialization_LIBRARIES} ${rostime_LIBRARIES}
-          ${LZ4_LIBRARY} BZip2::BZip2 ${OpenCV_LIBS} yaml-cpp)
+  PRIVATE ${ssosil_demo_bag_LIBRARIES} ${rosbag_storage_LIBRARIES}
+          ${roscpp_serialization_LIBRARIES} ${rostime_LIBRARIES} ${OpenCV_LIBS} yaml-cpp)
 target_link_libraries(ssosil_learning_config PUBLIC ssosil_learning_util PRIVATE yaml-cpp)
 target_link_libraries(ssosil_learning_model PUBLIC ssosil_learning_data ssosil_learning_config
   PRIVATE ${TORCH_LIBRARIES} ${OpenCV_LIBS} yaml-cpp)

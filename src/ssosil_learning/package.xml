@@ -19,9 +19,8 @@
   <depend>std_msgs</depend>
   <depend>std_srvs</depend>
   <depend>ssosil_msgs</depend>
+  <depend>ssosil_demo_bag</depend>
   <depend>yaml-cpp</depend>
-  <depend>bzip2</depend>
-  <depend>liblz4-dev</depend>
   <test_depend>rostest</test_depend>
   <test_depend>ssosil_sim</test_depend>
   <test_depend>gtest</test_depend>

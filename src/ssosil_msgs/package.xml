@@ -9,7 +9,6 @@
   <build_depend>message_generation</build_depend>
   <depend>std_msgs</depend>
   <depend>geometry_msgs</depend>
-  <build_export_depend>libxxhash-dev</build_export_depend>
   <build_export_depend>roscpp</build_export_depend>
   <build_export_depend>message_runtime</build_export_depend>
   <exec_depend>message_runtime</exec_depend>

@@ -9,7 +9,7 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS roscpp rosbag rosbag_storage sensor_msgs std_msgs geometry_msgs
-             rosgraph_msgs tf2_ros ssosil_msgs cv_bridge image_transport visualization_msgs)
+             rosgraph_msgs tf2_ros ssosil_msgs ssosil_demo_bag cv_bridge image_transport visualization_msgs)
 set(OpenGL_GL_PREFERENCE GLVND)
 find_package(mujoco REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS EGL OpenGL)
@@ -53,7 +53,6 @@ add_library(ssosil_sim_ros
   src/ros_glue/params.cpp
   src/ros_glue/conversions.cpp
   src/ros_glue/dataset_dir.cpp
-  src/ros_glue/episode_bag_writer.cpp
   src/ros_glue/episode_recorder.cpp
   src/ros_glue/expert_responder.cpp
   src/ros_glue/state_markers.cpp)
@@ -113,7 +112,7 @@ if(CATKIN_ENABLE_TESTING)
       SSOSIL_SIM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   endforeach()
 
-  # ROS glue without a master: EpisodeRecorder, EpisodeBagWriter, ExpertResponder.
+  # ROS glue without a master: EpisodeRecorder, ExpertResponder.
   catkin_add_gtest(${PROJECT_NAME}_test_episode_recorder test/unit/test_episode_recorder.cpp)
   target_link_libraries(${PROJECT_NAME}_test_episode_recorder ssosil_sim_ros)
   target_include_directories(${PROJECT_NAME}_test_episode_recorder SYSTEM PRIVATE

@@ -15,6 +15,7 @@
   <depend>rosgraph_msgs</depend>
   <depend>tf2_ros</depend>
   <depend>ssosil_msgs</depend>
+  <depend>ssosil_demo_bag</depend>
   <depend>cv_bridge</depend>
   <depend>image_transport</depend>
   <depend>visualization_msgs</depend>

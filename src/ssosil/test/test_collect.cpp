@@ -19,11 +19,11 @@
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <sensor_msgs/Image.h>
+#include <ssosil_demo_bag/format.h>
 #include <ssosil_msgs/Action.h>
 #include <ssosil_msgs/CollectionSummary.h>
 #include <ssosil_msgs/EpisodeInfo.h>
 #include <ssosil_msgs/EpisodeStatus.h>
-#include <ssosil_msgs/demo_bag.h>
 
 #include "system_test_files.h"
 
@@ -136,9 +136,9 @@ TEST_F(CollectTest, WritesOneCompleteBagPerEpisode) {
   int successes = 0;
   for (const std::string& name : bags) {
     rosbag::Bag bag(out_dir_ + "/" + name, rosbag::bagmode::Read);
-    rosbag::View images(bag, rosbag::TopicQuery(ssosil_msgs::demo_bag::IMAGE_TOPIC));
-    rosbag::View actions(bag, rosbag::TopicQuery(ssosil_msgs::demo_bag::ACTION_TOPIC));
-    rosbag::View infos(bag, rosbag::TopicQuery(ssosil_msgs::demo_bag::EPISODE_INFO_TOPIC));
+    rosbag::View images(bag, rosbag::TopicQuery(ssosil_demo_bag::IMAGE_TOPIC));
+    rosbag::View actions(bag, rosbag::TopicQuery(ssosil_demo_bag::ACTION_TOPIC));
+    rosbag::View infos(bag, rosbag::TopicQuery(ssosil_demo_bag::EPISODE_INFO_TOPIC));
     ASSERT_EQ(infos.size(), 1u) << name;
     const auto info = infos.begin()->instantiate<ssosil_msgs::EpisodeInfo>();
     ASSERT_TRUE(info) << name;
@@ -184,11 +184,11 @@ TEST_F(CollectTest, DemosRecordTheCleanExpertActions) {
   int compared = 0, differ = 0;
   for (const std::string& name : bagsIn(out_dir_)) {
     rosbag::Bag bag(out_dir_ + "/" + name, rosbag::bagmode::Read);
-    rosbag::View infos(bag, rosbag::TopicQuery(ssosil_msgs::demo_bag::EPISODE_INFO_TOPIC));
+    rosbag::View infos(bag, rosbag::TopicQuery(ssosil_demo_bag::EPISODE_INFO_TOPIC));
     ASSERT_EQ(infos.size(), 1u) << name;
     const std::uint32_t seed = infos.begin()->instantiate<ssosil_msgs::EpisodeInfo>()->seed;
     for (const rosbag::MessageInstance& m :
-         rosbag::View(bag, rosbag::TopicQuery(ssosil_msgs::demo_bag::ACTION_TOPIC))) {
+         rosbag::View(bag, rosbag::TopicQuery(ssosil_demo_bag::ACTION_TOPIC))) {
       const auto action = m.instantiate<ssosil_msgs::Action>();
       ASSERT_TRUE(action);
       const ActionLog::Key key{seed, action->observation_seq};

@@ -19,7 +19,7 @@
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <sensor_msgs/Image.h>
-#include <ssosil_msgs/demo_bag.h>
+#include <ssosil_demo_bag/format.h>
 
 #include "ssosil_learning/data/demo_dataset.h"
 #include "tool_cli.h"
@@ -95,7 +95,7 @@ double rosbagRead(const std::vector<std::string>& files, std::size_t* pixels) {
   rosbag::Bag bag;
   for (const std::string& f : files) {
     bag.open(f, rosbag::bagmode::Read);
-    rosbag::View view(bag, rosbag::TopicQuery(ssosil_msgs::demo_bag::IMAGE_TOPIC));
+    rosbag::View view(bag, rosbag::TopicQuery(ssosil_demo_bag::IMAGE_TOPIC));
     for (const rosbag::MessageInstance& m : view)
       if (auto img = m.instantiate<sensor_msgs::Image>()) *pixels += img->data.size();
     bag.close();

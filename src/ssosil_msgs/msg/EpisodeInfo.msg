@@ -12,5 +12,5 @@ string source             # who acted, e.g. "expert"
 uint32 max_steps          # the success rule the episode ran under: step limit and, for
 uint32 success_hold_steps # pointmass, consecutive steps on the target (0 for pinpad)
 string content_digest     # "xxh3-128:<32 hex>" of the episode's images and actions, in order
-                          # (ssosil_msgs/episode_digest.h); readers refuse a bag whose
+                          # (ssosil_demo_bag/episode_digest.h); readers refuse a bag whose
                           # contents no longer match it

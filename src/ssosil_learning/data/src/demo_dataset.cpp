@@ -16,6 +16,8 @@
 #include <thread>
 #include <utility>
 
+#include <ssosil_demo_bag/format.h>
+
 #include "ssosil_learning/data/bag_reader.h"
 #include "ssosil_learning/util/errors.h"
 #include "ssosil_learning/util/fnv_hash.h"
@@ -57,10 +59,10 @@ std::string countProblem(const detail::BagCounts& c, bool require_actions) {
     if (require_actions && c.actions == 0) return "no actions on " + c.topics.action;
     return "";
   }
-  if (c.images == 0) return std::string("missing topic ") + demo_bag::IMAGE_TOPIC;
-  if (c.infos == 0) return std::string("missing topic ") + demo_bag::EPISODE_INFO_TOPIC;
+  if (c.images == 0) return std::string("missing topic ") + ssosil_demo_bag::IMAGE_TOPIC;
+  if (c.infos == 0) return std::string("missing topic ") + ssosil_demo_bag::EPISODE_INFO_TOPIC;
   if (c.actions == 0)
-    return c.images > 1 ? std::string("missing topic ") + demo_bag::ACTION_TOPIC
+    return c.images > 1 ? std::string("missing topic ") + ssosil_demo_bag::ACTION_TOPIC
                         : std::string("empty episode (0 actions)");
   if (c.images != c.actions + 1)
     return std::to_string(c.images) + " images for " + std::to_string(c.actions) +

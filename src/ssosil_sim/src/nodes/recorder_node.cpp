@@ -13,7 +13,6 @@
 #include <ssosil_msgs/RecorderReady.h>
 
 #include "ros_glue/dataset_dir.h"
-#include "ros_glue/episode_bag_writer.h"
 #include "ros_glue/episode_recorder.h"
 #include "ros_glue/params.h"
 #include "ssosil_sim/errors.h"

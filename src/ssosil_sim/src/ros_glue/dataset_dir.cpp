@@ -10,13 +10,14 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 #include <regex>
 #include <set>
 #include <stdexcept>
 
 #include <rosbag/bag.h>
-#include <rosbag/view.h>
-#include <ssosil_msgs/demo_bag.h>
+#include <ssosil_demo_bag/episode_info.h>
+#include <ssosil_demo_bag/format.h>
 
 namespace ssosil_sim {
 namespace {
@@ -61,12 +62,16 @@ bool removeIfAbandoned(const std::string& path) {
   return abandoned;
 }
 
-ssosil_msgs::EpisodeInfo::ConstPtr readEpisodeInfo(const std::string& path) {
-  rosbag::Bag bag(path, rosbag::bagmode::Read);
-  rosbag::View view(bag, rosbag::TopicQuery(ssosil_msgs::demo_bag::EPISODE_INFO_TOPIC));
-  for (const rosbag::MessageInstance& m : view)
-    if (auto info = m.instantiate<ssosil_msgs::EpisodeInfo>()) return info;
-  return nullptr;
+// The episode info of a bag this recorder wrote, or nothing for any other file.
+std::optional<ssosil_msgs::EpisodeInfo> recordedInfo(const std::string& path) {
+  try {
+    rosbag::Bag bag(path, rosbag::bagmode::Read);
+    const ssosil_demo_bag::RecordedInfo r = ssosil_demo_bag::readEpisodeInfo(bag);
+    if (r.schema == ssosil_demo_bag::InfoSchema::CURRENT) return r.info;
+  } catch (const ros::Exception&) {  // not a bag, or a damaged one
+  } catch (const ssosil_demo_bag::FormatError&) {
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -164,11 +169,7 @@ DirRecovery recoverDatasetDir(const std::string& out_dir) {
     if (!endsWith(name, ".bag")) continue;
     // Renamed, so complete; the recorder was killed before it wrote the index line.
     if (!indexed.count(name)) {
-      ssosil_msgs::EpisodeInfo::ConstPtr info;
-      try {
-        info = readEpisodeInfo(path);
-      } catch (const rosbag::BagException&) {
-      }
+      const std::optional<ssosil_msgs::EpisodeInfo> info = recordedInfo(path);
       if (!info) continue;  // not a bag of ours: not part of the dataset's index
       index.append(name, *info);
       recovery.indexed.push_back(name);

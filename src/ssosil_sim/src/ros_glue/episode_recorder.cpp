@@ -21,9 +21,6 @@ double wallNow() {
 
 }  // namespace
 
-// A freshly started sim's first observation; rosbag refuses stamps below ros::TIME_MIN.
-const ros::Time EpisodeRecorder::EPISODE_START(1.0);
-
 EpisodeRecorder::EpisodeRecorder(const std::string& out_dir, const std::string& compression,
                                  const std::string& source)
     : out_dir_(out_dir), source_(source), writer_(out_dir, compression) {}
@@ -182,11 +179,10 @@ void EpisodeRecorder::writeEpisode() {
     if (k.image) bytes += ros::serialization::serializationLength(*k.image);
     if (k.action) bytes += ros::serialization::serializationLength(*k.action);
   }
-  writer_.start(EpisodeBagWriter::sizeBound(bytes, kept_.size() + 1));
-  ssosil_msgs::EpisodeDigest digest;
+  writer_.start(ssosil_demo_bag::BagWriter::sizeBound(bytes, kept_.size() + 1));
   std::uint32_t seq[3] = {0, 0, 0};
   for (Kept& k : kept_) {
-    const ros::Time t = EPISODE_START + (k.stamp - start_stamp_);
+    const ros::Time t = ssosil_demo_bag::EPISODE_START + (k.stamp - start_stamp_);
     if (k.status) {
       ssosil_msgs::EpisodeStatus& s = *k.status;
       s.header.stamp = t;
@@ -194,25 +190,21 @@ void EpisodeRecorder::writeEpisode() {
       s.episode = 1;
       s.rejected_actions -= rejected_at_start_;
       s.clamped_actions -= clamped_at_start_;
-      writer_.write(demo_bag::STATUS_TOPIC, t, s);
+      writer_.writeStatus(t, s);
     } else if (k.image) {
       sensor_msgs::Image& im = *k.image;
       im.header.stamp = t;
       im.header.seq = seq[1]++;
-      writer_.write(demo_bag::IMAGE_TOPIC, t, im);
-      digest.addImage(t.toNSec(), im.width, im.height, im.data.data(), im.data.size());
+      writer_.writeImage(t, im);
     } else {
       ssosil_msgs::Action& a = *k.action;
       a.header.stamp = t;
       a.header.seq = seq[2]++;
-      writer_.write(demo_bag::ACTION_TOPIC, t, a);
-      digest.addAction(t.toNSec(), a);
+      writer_.writeAction(t, a);
     }
   }
   clearKept();
-  info_.content_digest = digest.text();
-  writer_.writeLatched(demo_bag::EPISODE_INFO_TOPIC, EPISODE_START + (last_stamp_ - start_stamp_),
-                       info_);
+  writer_.writeInfo(ssosil_demo_bag::EPISODE_START + (last_stamp_ - start_stamp_), info_);
 }
 
 std::optional<EpisodeRecorder::Dropped> EpisodeRecorder::dropStale(double timeout) {

@@ -10,19 +10,15 @@
 #include <vector>
 
 #include <sensor_msgs/Image.h>
+#include <ssosil_demo_bag/bag_writer.h>
+#include <ssosil_demo_bag/format.h>
 #include <ssosil_msgs/Action.h>
 #include <ssosil_msgs/EpisodeInfo.h>
 #include <ssosil_msgs/EpisodeStatus.h>
-#include <ssosil_msgs/demo_bag.h>
-#include <ssosil_msgs/episode_digest.h>
 
 #include "ros_glue/dataset_dir.h"
-#include "ros_glue/episode_bag_writer.h"
 
 namespace ssosil_sim {
-
-// The bag topics (ssosil_msgs/demo_bag.h).
-namespace demo_bag = ssosil_msgs::demo_bag;
 
 // Assembles the image, applied-action and status streams of the sim into one bag per
 // episode. Messages of one observation share its stamp; an episode opens with the status of
@@ -36,7 +32,8 @@ namespace demo_bag = ssosil_msgs::demo_bag;
 //
 // A bag depends only on the episode (env, task, seed, actor), not on what the sim ran before
 // or how the topics interleaved: the complete episode is written at once, ordered by stamp
-// (status, image, action of each observation), its clock starting at EPISODE_START, each
+// (status, image, action of each observation), its clock starting at the format's
+// EPISODE_START, each
 // header.seq counting that topic's messages in the episode, the status' episode counter 1 and
 // its rejected/clamped counts those of this episode. So serial and parallel collection of the
 // same seeds give byte-identical bags.
@@ -52,9 +49,6 @@ class EpisodeRecorder {
     ssosil_msgs::EpisodeInfo info;
     std::string path;
   };
-
-  // Bag time of an episode's first observation.
-  static const ros::Time EPISODE_START;
 
   // `source` (who acted: "expert", "teleop") goes into every episode info.
   EpisodeRecorder(const std::string& out_dir, const std::string& compression,
@@ -103,7 +97,7 @@ class EpisodeRecorder {
 
   std::string out_dir_;
   std::string source_;
-  EpisodeBagWriter writer_;
+  ssosil_demo_bag::BagWriter writer_;
   std::deque<Pending> pending_;
   ssosil_msgs::EpisodeInfo info_;
   std::vector<Kept> kept_;

@@ -25,12 +25,12 @@
 #include <ros/ros.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
+#include <ssosil_demo_bag/format.h>
 #include <ssosil_msgs/Action.h>
 #include <ssosil_msgs/EpisodeInfo.h>
 #include <ssosil_msgs/EpisodeStatus.h>
 #include <ssosil_msgs/RecorderReady.h>
 #include <ssosil_msgs/Reset.h>
-#include <ssosil_msgs/demo_bag.h>
 #include <ssosil_testing/node_test.h>
 
 namespace ssosil_sim {
@@ -223,9 +223,9 @@ TEST_F(RecorderSigintTest, CompleteEpisodeKeptPartialEpisodeRemoved) {
   ASSERT_TRUE(fs::exists(bag_path));
   rosbag::Bag bag;
   ASSERT_NO_THROW(bag.open(bag_path, rosbag::bagmode::Read));
-  EXPECT_EQ(countMessages(bag, ssosil_msgs::demo_bag::IMAGE_TOPIC), EPISODE_STEPS + 1);
-  EXPECT_EQ(countMessages(bag, ssosil_msgs::demo_bag::ACTION_TOPIC), EPISODE_STEPS);
-  rosbag::View info_view(bag, rosbag::TopicQuery(ssosil_msgs::demo_bag::EPISODE_INFO_TOPIC));
+  EXPECT_EQ(countMessages(bag, ssosil_demo_bag::IMAGE_TOPIC), EPISODE_STEPS + 1);
+  EXPECT_EQ(countMessages(bag, ssosil_demo_bag::ACTION_TOPIC), EPISODE_STEPS);
+  rosbag::View info_view(bag, rosbag::TopicQuery(ssosil_demo_bag::EPISODE_INFO_TOPIC));
   ASSERT_EQ(info_view.size(), 1u);
   const auto bag_info = info_view.begin()->instantiate<ssosil_msgs::EpisodeInfo>();
   ASSERT_TRUE(bag_info);

@@ -23,12 +23,12 @@
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <sensor_msgs/Image.h>
+#include <ssosil_demo_bag/episode_digest.h>
+#include <ssosil_demo_bag/format.h>
 #include <ssosil_msgs/Action.h>
 #include <ssosil_msgs/EpisodeInfo.h>
 #include <ssosil_msgs/EpisodeStatus.h>
 #include <ssosil_msgs/SimState.h>
-#include <ssosil_msgs/demo_bag.h>
-#include <ssosil_msgs/episode_digest.h>
 #include <ssosil_testing/node_test.h>
 #include <std_msgs/String.h>
 
@@ -101,10 +101,9 @@ class TeleopTest : public ::testing::Test {
   Bag readBag(const std::string& path) {
     Bag out;
     rosbag::Bag bag(path, rosbag::bagmode::Read);
-    ssosil_msgs::EpisodeDigest digest;
-    rosbag::View view(
-        bag, rosbag::TopicQuery(std::vector<std::string>{ssosil_msgs::demo_bag::IMAGE_TOPIC,
-                                                         ssosil_msgs::demo_bag::ACTION_TOPIC}));
+    ssosil_demo_bag::EpisodeDigest digest;
+    rosbag::View view(bag, rosbag::TopicQuery(std::vector<std::string>{
+                               ssosil_demo_bag::IMAGE_TOPIC, ssosil_demo_bag::ACTION_TOPIC}));
     for (const rosbag::MessageInstance& m : view) {
       if (auto im = m.instantiate<sensor_msgs::Image>()) {
         digest.addImage(m.getTime().toNSec(), im->width, im->height, im->data.data(),
@@ -118,7 +117,7 @@ class TeleopTest : public ::testing::Test {
     }
     out.digest = digest.text();
     for (const rosbag::MessageInstance& m :
-         rosbag::View(bag, rosbag::TopicQuery(ssosil_msgs::demo_bag::EPISODE_INFO_TOPIC)))
+         rosbag::View(bag, rosbag::TopicQuery(ssosil_demo_bag::EPISODE_INFO_TOPIC)))
       if (auto info = m.instantiate<ssosil_msgs::EpisodeInfo>()) {
         out.info = *info;
         ++out.infos;

@@ -1,4 +1,4 @@
-// Unit tests of EpisodeRecorder, EpisodeBagWriter and the dataset directory's recovery (no
+// Unit tests of EpisodeRecorder and the dataset directory's recovery (no
 // master, no ros::init): messages are fed by hand in the orders the sim's separate topics can
 // deliver them.
 #include <gtest/gtest.h>
@@ -18,11 +18,12 @@
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 
+#include <ssosil_demo_bag/episode_digest.h>
+#include <ssosil_demo_bag/format.h>
 #include <ssosil_testing/node_test.h>
 #include <ssosil_testing/small_disk.h>
 
 #include "ros_glue/dataset_dir.h"
-#include "ros_glue/episode_bag_writer.h"
 #include "ros_glue/episode_recorder.h"
 
 namespace ssosil_sim {
@@ -39,7 +40,7 @@ const char* BASE_NAME = "pointmass_task03_seed000042";
 ros::Time stampOf(int k) { return ros::Time().fromNSec(10'000'000'000ull + 100'000'000ull * k); }
 // Its time in the bag of an episode whose first observation is `k0`.
 ros::Time bagTimeOf(int k, int k0) {
-  return EpisodeRecorder::EPISODE_START + (stampOf(k) - stampOf(k0));
+  return ssosil_demo_bag::EPISODE_START + (stampOf(k) - stampOf(k0));
 }
 
 ssosil_msgs::EpisodeStatus makeStatus(std::uint64_t episode, std::uint32_t step, int k,
@@ -87,7 +88,7 @@ std::size_t countMessages(const std::string& path, const std::string& topic) {
 
 std::vector<ros::Time> imageStamps(const std::string& path) {
   rosbag::Bag bag(path, rosbag::bagmode::Read);
-  rosbag::View view(bag, rosbag::TopicQuery(demo_bag::IMAGE_TOPIC));
+  rosbag::View view(bag, rosbag::TopicQuery(ssosil_demo_bag::IMAGE_TOPIC));
   std::vector<ros::Time> stamps;
   for (const rosbag::MessageInstance& m : view)
     stamps.push_back(m.instantiate<sensor_msgs::Image>()->header.stamp);
@@ -189,10 +190,10 @@ TEST_F(EpisodeRecorderTest, OutOfOrderMessagesGiveACompleteBag) {
   EXPECT_EQ(result->info.image_width, 4u);
   EXPECT_EQ(result->info.image_height, 4u);
 
-  EXPECT_EQ(countMessages(result->path, demo_bag::IMAGE_TOPIC), 4u);
-  EXPECT_EQ(countMessages(result->path, demo_bag::ACTION_TOPIC), 3u);
-  EXPECT_EQ(countMessages(result->path, demo_bag::STATUS_TOPIC), 4u);
-  EXPECT_EQ(countMessages(result->path, demo_bag::EPISODE_INFO_TOPIC), 1u);
+  EXPECT_EQ(countMessages(result->path, ssosil_demo_bag::IMAGE_TOPIC), 4u);
+  EXPECT_EQ(countMessages(result->path, ssosil_demo_bag::ACTION_TOPIC), 3u);
+  EXPECT_EQ(countMessages(result->path, ssosil_demo_bag::STATUS_TOPIC), 4u);
+  EXPECT_EQ(countMessages(result->path, ssosil_demo_bag::EPISODE_INFO_TOPIC), 1u);
   const std::vector<ros::Time> stamps = imageStamps(result->path);
   ASSERT_EQ(stamps.size(), 4u);
   for (int k = 0; k < 4; ++k) EXPECT_EQ(stamps[k], bagTimeOf(k, 0));
@@ -202,11 +203,11 @@ TEST_F(EpisodeRecorderTest, OutOfOrderMessagesGiveACompleteBag) {
 
   // The content digest is that of the bag's messages in bag order (image 3 came before
   // image 2), as a reader computes it.
-  ssosil_msgs::EpisodeDigest digest;
+  ssosil_demo_bag::EpisodeDigest digest;
   {
     rosbag::Bag bag(result->path, rosbag::bagmode::Read);
-    rosbag::View view(bag, rosbag::TopicQuery(std::vector<std::string>{demo_bag::IMAGE_TOPIC,
-                                                                       demo_bag::ACTION_TOPIC}));
+    rosbag::View view(bag, rosbag::TopicQuery(std::vector<std::string>{
+                               ssosil_demo_bag::IMAGE_TOPIC, ssosil_demo_bag::ACTION_TOPIC}));
     for (const rosbag::MessageInstance& m : view) {
       if (auto im = m.instantiate<sensor_msgs::Image>())
         digest.addImage(m.getTime().toNSec(), im->width, im->height, im->data.data(),
@@ -219,7 +220,7 @@ TEST_F(EpisodeRecorderTest, OutOfOrderMessagesGiveACompleteBag) {
   EXPECT_EQ(result->info.content_digest.rfind("xxh3-128:", 0), 0u);
   EXPECT_EQ(result->info.content_digest.size(), 9u + 32u);
   // Any other content gives another digest.
-  ssosil_msgs::EpisodeDigest other = digest;
+  ssosil_demo_bag::EpisodeDigest other = digest;
   other.addAction(0, makeAction(0, 0));
   EXPECT_NE(other.text(), digest.text());
 }
@@ -238,8 +239,8 @@ TEST_F(EpisodeRecorderTest, NextEpisodeImageIsNotMixedIn) {
   const std::optional<Result> first = recorder.addAction(makeAction(1, 1));
   ASSERT_TRUE(first);
   EXPECT_EQ(first->info.steps, 2u);
-  EXPECT_EQ(countMessages(first->path, demo_bag::IMAGE_TOPIC), 3u);
-  EXPECT_EQ(countMessages(first->path, demo_bag::ACTION_TOPIC), 2u);
+  EXPECT_EQ(countMessages(first->path, ssosil_demo_bag::IMAGE_TOPIC), 3u);
+  EXPECT_EQ(countMessages(first->path, ssosil_demo_bag::ACTION_TOPIC), 2u);
   const std::vector<ros::Time> first_stamps = imageStamps(first->path);
   ASSERT_EQ(first_stamps.size(), 3u);
   EXPECT_EQ(first_stamps.back(), bagTimeOf(2, 0));
@@ -256,7 +257,7 @@ TEST_F(EpisodeRecorderTest, NextEpisodeImageIsNotMixedIn) {
   ASSERT_EQ(second_stamps.size(), 2u);
   EXPECT_EQ(second_stamps[0], bagTimeOf(3, 3));
   EXPECT_EQ(second_stamps[1], bagTimeOf(4, 3));
-  EXPECT_EQ(countMessages(second->path, demo_bag::ACTION_TOPIC), 1u);
+  EXPECT_EQ(countMessages(second->path, ssosil_demo_bag::ACTION_TOPIC), 1u);
   EXPECT_EQ(indexDataLines().size(), 2u);
 }
 
@@ -318,7 +319,7 @@ TEST_F(EpisodeRecorderTest, BagDependsOnlyOnTheEpisode) {
   rosbag::Bag bag(b->path, rosbag::bagmode::Read);
   std::uint32_t seq = 0;
   for (const rosbag::MessageInstance& m :
-       rosbag::View(bag, rosbag::TopicQuery(demo_bag::STATUS_TOPIC))) {
+       rosbag::View(bag, rosbag::TopicQuery(ssosil_demo_bag::STATUS_TOPIC))) {
     const auto s = m.instantiate<ssosil_msgs::EpisodeStatus>();
     ASSERT_TRUE(s);
     EXPECT_EQ(s->episode, 1u);
@@ -354,7 +355,7 @@ TEST_F(EpisodeRecorderTest, ResetMidEpisodeKeepsTheNextEpisodeWhole) {
   // of episode 2, which the sim publishes before its status, must not go into episode 1.
   const std::optional<Result> result = recordEpisode(recorder, 2, 2, 1);
   ASSERT_TRUE(result);
-  EXPECT_EQ(countMessages(result->path, demo_bag::IMAGE_TOPIC), 3u);
+  EXPECT_EQ(countMessages(result->path, ssosil_demo_bag::IMAGE_TOPIC), 3u);
   EXPECT_EQ(countFilesEndingWith(".bag"), 1u);
   EXPECT_EQ(countFilesEndingWith(".active"), 0u);
 }
@@ -368,34 +369,11 @@ TEST_F(EpisodeRecorderTest, TakenNameGetsDupSuffix) {
   EXPECT_EQ(second->path, out_dir_ + "/" + BASE_NAME + "_dup1.bag");
   EXPECT_TRUE(fs::exists(first->path));
   EXPECT_TRUE(fs::exists(second->path));
-  EXPECT_EQ(countMessages(first->path, demo_bag::IMAGE_TOPIC), 3u);
-  EXPECT_EQ(countMessages(second->path, demo_bag::IMAGE_TOPIC), 3u);
+  EXPECT_EQ(countMessages(first->path, ssosil_demo_bag::IMAGE_TOPIC), 3u);
+  EXPECT_EQ(countMessages(second->path, ssosil_demo_bag::IMAGE_TOPIC), 3u);
   const std::vector<std::string> lines = indexDataLines();
   ASSERT_EQ(lines.size(), 2u);
   EXPECT_EQ(lines[1].rfind(std::string(BASE_NAME) + "_dup1.bag,", 0), 0u) << lines[1];
-}
-
-TEST_F(EpisodeRecorderTest, BagWriterNumbersDuplicates) {
-  EpisodeBagWriter writer(out_dir_, "lz4");
-  std::vector<std::string> paths;
-  for (int i = 0; i < 3; ++i) {
-    writer.open("demo");
-    writer.start(1 << 20);
-    ASSERT_TRUE(writer.isOpen());
-    EXPECT_EQ(writer.activePath(), out_dir_ + "/demo.bag.active");
-    writer.write(demo_bag::IMAGE_TOPIC, stampOf(i), makeImage(i));
-    paths.push_back(writer.finalize());
-    EXPECT_FALSE(writer.isOpen());
-  }
-  EXPECT_EQ(paths[0], out_dir_ + "/demo.bag");
-  EXPECT_EQ(paths[1], out_dir_ + "/demo_dup1.bag");
-  EXPECT_EQ(paths[2], out_dir_ + "/demo_dup2.bag");
-  for (const std::string& p : paths) EXPECT_EQ(countMessages(p, demo_bag::IMAGE_TOPIC), 1u);
-
-  writer.open("aborted");
-  writer.abort();
-  EXPECT_FALSE(fs::exists(out_dir_ + "/aborted.bag.active"));
-  EXPECT_EQ(files().size(), 3u);
 }
 
 TEST_F(EpisodeRecorderTest, EpisodeInfoConnectionIsLatched) {
@@ -409,18 +387,18 @@ TEST_F(EpisodeRecorderTest, EpisodeInfoConnectionIsLatched) {
     ASSERT_TRUE(c->header) << c->topic;
     const auto latching = c->header->find("latching");
     const bool latched = latching != c->header->end() && latching->second == "1";
-    if (c->topic == demo_bag::EPISODE_INFO_TOPIC) {
+    if (c->topic == ssosil_demo_bag::EPISODE_INFO_TOPIC) {
       saw_info = true;
       EXPECT_TRUE(latched);
       EXPECT_EQ(c->datatype, "ssosil_msgs/EpisodeInfo");
     } else {
       EXPECT_FALSE(latched) << c->topic;
-      saw_image = saw_image || c->topic == demo_bag::IMAGE_TOPIC;
+      saw_image = saw_image || c->topic == ssosil_demo_bag::IMAGE_TOPIC;
     }
   }
   EXPECT_TRUE(saw_info);
   EXPECT_TRUE(saw_image);
-  rosbag::View info_view(bag, rosbag::TopicQuery(demo_bag::EPISODE_INFO_TOPIC));
+  rosbag::View info_view(bag, rosbag::TopicQuery(ssosil_demo_bag::EPISODE_INFO_TOPIC));
   ASSERT_EQ(info_view.size(), 1u);
   const auto info = info_view.begin()->instantiate<ssosil_msgs::EpisodeInfo>();
   ASSERT_TRUE(info);
@@ -490,9 +468,9 @@ TEST_F(EpisodeRecorderTest, RepeatedMessagesOfAnObservationAreRecordedOnce) {
   }
   ASSERT_TRUE(result) << "the episode completes";
   EXPECT_EQ(repeated.repeatsDropped(), 3u);
-  EXPECT_EQ(countMessages(result->path, demo_bag::ACTION_TOPIC), 3u);
-  EXPECT_EQ(countMessages(result->path, demo_bag::IMAGE_TOPIC), 4u);
-  EXPECT_EQ(countMessages(result->path, demo_bag::STATUS_TOPIC), 4u);
+  EXPECT_EQ(countMessages(result->path, ssosil_demo_bag::ACTION_TOPIC), 3u);
+  EXPECT_EQ(countMessages(result->path, ssosil_demo_bag::IMAGE_TOPIC), 4u);
+  EXPECT_EQ(countMessages(result->path, ssosil_demo_bag::STATUS_TOPIC), 4u);
   const std::string clean_bytes = fileBytes(clean_result->path);
   EXPECT_FALSE(clean_bytes.empty());
   EXPECT_TRUE(clean_bytes == fileBytes(result->path)) << "the bag differs from the clean stream's";
@@ -611,7 +589,7 @@ TEST_F(EpisodeRecorderTest, RecoveryListsOnlyEpisodeBags) {
   }
   {
     rosbag::Bag stock(out_dir_ + "/pointmass_task05_seed000009.bag", rosbag::bagmode::Write);
-    stock.write(demo_bag::IMAGE_TOPIC, ros::Time(1.0), makeImage(0));
+    stock.write(ssosil_demo_bag::IMAGE_TOPIC, ros::Time(1.0), makeImage(0));
   }
   const DirRecovery r = recoverDatasetDir(out_dir_);
   EXPECT_TRUE(r.indexed.empty());
@@ -662,7 +640,7 @@ TEST_F(EpisodeRecorderTest, FullDiskFailsTheEpisodeAndKeepsEarlierBags) {
   for (const std::string& name : namesIn(dir)) {
     if (!endsWith(name, ".bag")) continue;
     ++bags;
-    EXPECT_EQ(countMessages(dir + "/" + name, demo_bag::EPISODE_INFO_TOPIC), 1u) << name;
+    EXPECT_EQ(countMessages(dir + "/" + name, ssosil_demo_bag::EPISODE_INFO_TOPIC), 1u) << name;
   }
   // When the index line was what failed, that episode's bag is complete and now indexed.
   const bool bag_complete = error.find("complete but not yet indexed") != std::string::npos;

@@ -12,8 +12,6 @@
 #include <string>
 #include <vector>
 
-#include <ssosil_msgs/demo_bag.h>
-
 #include "ssosil_learning/data/robot_config.h"
 #include "ssosil_learning/util/errors.h"
 
@@ -23,9 +21,6 @@ class Bag;
 
 namespace ssosil_learning {
 namespace detail {
-
-// The recorder's bag topics (ssosil_msgs/demo_bag.h).
-namespace demo_bag = ssosil_msgs::demo_bag;
 
 // Topics to read from a bag that our recorder did not write (stock `rosbag record`, a
 // camera bag); empty: found by type (see BagTopics).
@@ -37,11 +32,11 @@ struct TopicChoice {
   std::optional<CommandMapping> command;
 };
 
-// Where a bag holds its episode. Our recorder's bags (an /episode_info topic) use the fixed
-// topics above. Any other bag: the image topic is the one chosen or the bag's only
-// Image/CompressedImage topic; the action topic the one chosen, the only ssosil_msgs/Action
-// topic, or of several the one named .../action_applied (what the sim applied); the status
-// topic its only ssosil_msgs/EpisodeStatus topic. Action and status are optional.
+// Where a bag holds its episode. Our recorder's bags (an /episode_info topic) use the demo-bag
+// format's fixed topics (ssosil_demo_bag/format.h). Any other bag: the image topic is the one
+// chosen or the bag's only Image/CompressedImage topic; the action topic the one chosen, the only
+// ssosil_msgs/Action topic, or of several the one named .../action_applied (what the sim applied);
+// the status topic its only ssosil_msgs/EpisodeStatus topic. Action and status are optional.
 struct BagTopics {
   bool recorder = false;  // written by our recorder
   std::string image;

@@ -2,8 +2,7 @@
 
 #include <string>
 
-namespace ssosil_learning {
-namespace detail {
+namespace ssosil_demo_bag {
 
 // Checks the record layout of a rosbag 2.0 file before rosbag reads it. rosbag trusts the
 // file: it allocates whatever a length field claims (up to 4 GiB per record; on a host
@@ -18,5 +17,4 @@ namespace detail {
 // also for a file that does not begin as a rosbag 2.0 file does.
 void checkBagRecords(const std::string& path, bool messages);
 
-}  // namespace detail
-}  // namespace ssosil_learning
+}  // namespace ssosil_demo_bag

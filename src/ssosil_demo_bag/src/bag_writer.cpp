@@ -1,6 +1,4 @@
-#include "ros_glue/episode_bag_writer.h"
-
-#include "ros_glue/dataset_dir.h"
+#include "ssosil_demo_bag/bag_writer.h"
 
 #include <dirent.h>
 #include <fcntl.h>
@@ -17,7 +15,9 @@
 #include <filesystem>
 #include <stdexcept>
 
-namespace ssosil_sim {
+#include "ssosil_demo_bag/format.h"
+
+namespace ssosil_demo_bag {
 namespace {
 
 namespace fs = std::filesystem;
@@ -56,14 +56,18 @@ rosbag::CompressionType parseCompression(const std::string& name) {
 
 }  // namespace
 
-EpisodeBagWriter::EpisodeBagWriter(std::string out_dir, const std::string& compression)
+BagWriter::BagWriter(std::string out_dir, const std::string& compression)
     : out_dir_(std::move(out_dir)), compression_(parseCompression(compression)) {}
 
-EpisodeBagWriter::~EpisodeBagWriter() { abort(); }
+BagWriter::~BagWriter() { abort(); }
 
-void EpisodeBagWriter::open(const std::string& base_name) {
+void BagWriter::open(const std::string& base_name) {
   abort();
-  makeDirs(out_dir_);  // here, not at construction: a refused launch leaves no directory
+  // Here, not at construction: a refused launch leaves no directory.
+  std::error_code ec;
+  fs::create_directories(out_dir_, ec);
+  if (ec) throw std::runtime_error("cannot create " + out_dir_ + ": " + ec.message());
+  digest_ = EpisodeDigest();
   base_name_ = base_name;
   active_path_ = out_dir_ + "/" + base_name + ".bag.active";
   // Created and locked before rosbag writes into it, so no recovering recorder takes it for
@@ -78,14 +82,14 @@ void EpisodeBagWriter::open(const std::string& base_name) {
   ::flock(lock_fd_, LOCK_EX);
 }
 
-std::uintmax_t EpisodeBagWriter::sizeBound(std::uintmax_t message_bytes, std::size_t messages) {
+std::uintmax_t BagWriter::sizeBound(std::uintmax_t message_bytes, std::size_t messages) {
   // Messages twice over (an LZ4 or BZ2 chunk never doubles its input), a record header and
   // index entry per message, and the file header, connection and chunk records.
   return 2 * message_bytes + 128 * static_cast<std::uintmax_t>(messages) + 64 * 1024;
 }
 
-void EpisodeBagWriter::start(std::uintmax_t bytes) {
-  if (lock_fd_ < 0) throw std::logic_error("EpisodeBagWriter::start without open");
+void BagWriter::start(std::uintmax_t bytes) {
+  if (lock_fd_ < 0) throw std::logic_error("BagWriter::start without open");
   // KEEP_SIZE: rosbag truncates the file when it opens it; the blocks stay reserved.
   const int err = ::fallocate(lock_fd_, FALLOC_FL_KEEP_SIZE, 0, static_cast<off_t>(bytes));
   if (err != 0 && errno != EOPNOTSUPP) {
@@ -106,26 +110,49 @@ void EpisodeBagWriter::start(std::uintmax_t bytes) {
   }
 }
 
-void EpisodeBagWriter::throwWithCause(const rosbag::BagIOException& e, int err) {
+void BagWriter::writeStatus(const ros::Time& t, const ssosil_msgs::EpisodeStatus& status) {
+  write(STATUS_TOPIC, t, status);
+}
+
+void BagWriter::writeImage(const ros::Time& t, const sensor_msgs::Image& image) {
+  write(IMAGE_TOPIC, t, image);
+  digest_.addImage(t.toNSec(), image.width, image.height, image.data.data(), image.data.size());
+}
+
+void BagWriter::writeAction(const ros::Time& t, const ssosil_msgs::Action& action) {
+  write(ACTION_TOPIC, t, action);
+  digest_.addAction(t.toNSec(), action);
+}
+
+void BagWriter::writeInfo(const ros::Time& t, ssosil_msgs::EpisodeInfo& info, InfoSchema schema) {
+  info.content_digest = schema == InfoSchema::CURRENT ? digest_.text() : std::string();
+  try {
+    writeEpisodeInfo(*bag_, t, info, schema);
+  } catch (const rosbag::BagIOException& e) {
+    throwWithCause(e, errno);
+  }
+}
+
+void BagWriter::throwWithCause(const rosbag::BagIOException& e, int err) {
   throw std::runtime_error(std::string(e.what()) +
                            (err ? std::string(": ") + std::strerror(err) : ""));
 }
 
-void EpisodeBagWriter::abortAndThrow(const rosbag::BagIOException& e) {
+void BagWriter::abortAndThrow(const rosbag::BagIOException& e) {
   const int err = errno;
   abort();
   throwWithCause(e, err);
 }
 
-void EpisodeBagWriter::removeActive() {
+void BagWriter::removeActive() {
   std::remove(active_path_.c_str());
   active_path_.clear();
   if (lock_fd_ >= 0) ::close(lock_fd_);
   lock_fd_ = -1;
 }
 
-std::string EpisodeBagWriter::finalize() {
-  if (!bag_) throw std::logic_error("EpisodeBagWriter::finalize without an open bag");
+std::string BagWriter::finalize() {
+  if (!bag_) throw std::logic_error("BagWriter::finalize without an open bag");
   try {
     bag_->close();  // writes the last chunk and the index: fails on a full disk
   } catch (const rosbag::BagIOException& e) {
@@ -150,7 +177,7 @@ std::string EpisodeBagWriter::finalize() {
   return final_path;
 }
 
-void EpisodeBagWriter::abort() {
+void BagWriter::abort() {
   if (bag_) {
     try {
       bag_->close();
@@ -166,4 +193,4 @@ void EpisodeBagWriter::abort() {
   if (lock_fd_ >= 0) removeActive();  // also after a failed rename
 }
 
-}  // namespace ssosil_sim
+}  // namespace ssosil_demo_bag

@@ -17,8 +17,7 @@
 #include <boost/make_shared.hpp>
 #include <boost/shared_ptr.hpp>
 
-namespace ssosil_learning {
-namespace detail {
+namespace ssosil_demo_bag {
 
 // A message's serialized bytes in rosbag's chunk buffer (valid until the bag reads on).
 template <typename T>
@@ -71,27 +70,26 @@ boost::shared_ptr<T> instantiateBounded(const rosbag::MessageInstance& m) {
   return msg;
 }
 
-}  // namespace detail
-}  // namespace ssosil_learning
+}  // namespace ssosil_demo_bag
 
 namespace ros {
 namespace message_traits {
 
 // The wire type of T, so rosbag's type check accepts Serialized<T> exactly where it would T.
 template <typename T>
-struct MD5Sum<ssosil_learning::detail::Serialized<T>> {
+struct MD5Sum<ssosil_demo_bag::Serialized<T>> {
   static const char* value() { return MD5Sum<T>::value(); }
-  static const char* value(const ssosil_learning::detail::Serialized<T>&) { return value(); }
+  static const char* value(const ssosil_demo_bag::Serialized<T>&) { return value(); }
 };
 template <typename T>
-struct DataType<ssosil_learning::detail::Serialized<T>> {
+struct DataType<ssosil_demo_bag::Serialized<T>> {
   static const char* value() { return DataType<T>::value(); }
-  static const char* value(const ssosil_learning::detail::Serialized<T>&) { return value(); }
+  static const char* value(const ssosil_demo_bag::Serialized<T>&) { return value(); }
 };
 template <typename T>
-struct Definition<ssosil_learning::detail::Serialized<T>> {
+struct Definition<ssosil_demo_bag::Serialized<T>> {
   static const char* value() { return Definition<T>::value(); }
-  static const char* value(const ssosil_learning::detail::Serialized<T>&) { return value(); }
+  static const char* value(const ssosil_demo_bag::Serialized<T>&) { return value(); }
 };
 
 }  // namespace message_traits
@@ -99,9 +97,9 @@ struct Definition<ssosil_learning::detail::Serialized<T>> {
 namespace serialization {
 
 template <typename T>
-struct Serializer<ssosil_learning::detail::Serialized<T>> {
+struct Serializer<ssosil_demo_bag::Serialized<T>> {
   template <typename Stream>
-  inline static void read(Stream& stream, ssosil_learning::detail::Serialized<T>& m) {
+  inline static void read(Stream& stream, ssosil_demo_bag::Serialized<T>& m) {
     m.size = stream.getLength();
     m.data = stream.advance(m.size);
   }

@@ -1,4 +1,4 @@
-#include "bag_records.h"
+#include "ssosil_demo_bag/bag_records.h"
 
 #include <bzlib.h>
 #include <fcntl.h>
@@ -19,8 +19,7 @@
 
 #include <rosbag/exceptions.h>
 
-namespace ssosil_learning {
-namespace detail {
+namespace ssosil_demo_bag {
 namespace {
 
 constexpr char MAGIC[] = "#ROSBAG V2.0\n";
@@ -314,5 +313,4 @@ void checkBagRecords(const std::string& path, bool messages) {
                           ", which the bag's index does not define");
 }
 
-}  // namespace detail
-}  // namespace ssosil_learning
+}  // namespace ssosil_demo_bag
