@@ -10,6 +10,31 @@
 #include "ssosil_learning/util/errors.h"
 
 namespace ssosil_learning {
+namespace {
+
+EpisodeTruth readTruth(detail::BagReader& reader, const std::string& path,
+                       const detail::TopicChoice& choice) {
+  detail::EpisodeInfoFields info;
+  try {
+    info = reader.readEpisodeInfo(path, choice);
+  } catch (const std::exception& e) {
+    throw DataError(path + ": cannot read episode info: " + e.what());
+  }
+  EpisodeTruth t;
+  t.task_id = info.task_id;
+  t.task_name = info.task_name;
+  t.success = info.success;
+  t.source = info.source;
+  t.topics = info.topics;
+  return t;
+}
+
+}  // namespace
+
+EpisodeTruth readBagTruth(const std::string& bag_path) {
+  detail::BagReader reader;
+  return readTruth(reader, bag_path, {});
+}
 
 std::vector<EpisodeTruth> readEpisodeTruth(const DemoDataset& dataset) {
   if (dataset.dir().empty() && dataset.numEpisodes() > 0)
@@ -19,20 +44,8 @@ std::vector<EpisodeTruth> readEpisodeTruth(const DemoDataset& dataset) {
   detail::BagReader reader;
   for (const DemoEpisode& ep : dataset.episodes()) {
     const std::string path = (std::filesystem::path(dataset.dir()) / ep.file).string();
-    detail::EpisodeInfoFields info;
-    try {
-      info = reader.readEpisodeInfo(
-          path, {dataset.topics().image, dataset.topics().action, dataset.topics().command});
-    } catch (const std::exception& e) {
-      throw DataError(path + ": cannot read episode info: " + e.what());
-    }
-    EpisodeTruth t;
-    t.task_id = info.task_id;
-    t.task_name = info.task_name;
-    t.success = info.success;
-    t.source = info.source;
-    t.topics = info.topics;
-    out.push_back(std::move(t));
+    out.push_back(readTruth(
+        reader, path, {dataset.topics().image, dataset.topics().action, dataset.topics().command}));
   }
   return out;
 }

@@ -12,7 +12,6 @@
 #include <sstream>
 #include <tuple>
 
-#include "ssosil_learning/data/bag_reader.h"
 #include "ssosil_learning/data/demo_dataset.h"
 #include "ssosil_learning/data/frame_store.h"
 #include "ssosil_learning/data/ground_truth.h"
@@ -440,11 +439,11 @@ RecordedDemo demoFromDataset(const DemoDataset& dataset, std::size_t episode, bo
   if (read_task && !dataset.dir().empty()) {
     // The oracle is conditioned on the demo's true task, from its bag's episode info.
     try {
-      const auto info = detail::BagReader().readEpisodeInfo(demo.source);
-      demo.task_id = info.task_id;
-      demo.task_name = info.task_name;
+      const EpisodeTruth truth = readBagTruth(demo.source);
+      demo.task_id = truth.task_id;
+      demo.task_name = truth.task_name;
     } catch (const std::exception& e) {
-      throw DemoError("demo " + demo.source + ": cannot read its task: " + e.what());
+      throw DemoError(std::string("the oracle's demo: ") + e.what());  // names the bag
     }
   }
   return demo;

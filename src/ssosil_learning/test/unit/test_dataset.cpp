@@ -560,7 +560,17 @@ TEST(GroundTruth, ReadsTasksFromEpisodeInfo) {
   EXPECT_EQ(truth[1].task_name, "task2");
   EXPECT_TRUE(truth[1].success);
   EXPECT_EQ(truth[1].source, "expert");
+  // One bag given by path (the oracle's demo) reads the same.
+  const EpisodeTruth b = readBagTruth(dir.file("b.bag"));
+  EXPECT_EQ(b.task_id, 2);
+  EXPECT_EQ(b.task_name, "task2");
   std::filesystem::remove(dir.file("b.bag"));
+  try {
+    readBagTruth(dir.file("b.bag"));
+    FAIL() << "no error for a removed bag";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("b.bag"), std::string::npos) << e.what();
+  }
   try {
     readTrueTasks(ds);
     FAIL() << "no error for a removed bag";

@@ -24,6 +24,10 @@ struct EpisodeTruth {
   bool taskKnown() const { return task_id >= 0; }
 };
 
+// One bag's, read as a bag given at run time is (its topics found by type); throws DataError
+// naming the bag.
+EpisodeTruth readBagTruth(const std::string& bag_path);
+
 // One entry per dataset episode, in dataset order. Throws DataError naming the bag when one
 // cannot be read (or the dataset was built in memory and has no bags).
 std::vector<EpisodeTruth> readEpisodeTruth(const DemoDataset& dataset);
