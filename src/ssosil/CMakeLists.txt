@@ -98,6 +98,14 @@ if(CATKIN_ENABLE_TESTING)
             "${_repro_pytest} ${_repro_scripts}/tests --junitxml=${_repro_xml}"
     WORKING_DIRECTORY "${_repro_scripts}")
 
+  # The launch files' parameters as roslaunch resolves them: the sim's defaults come from
+  # sim.yaml alone, arguments given override them.
+  set(_launch_xml "${_repro_results}/pytest-launch_params.xml")
+  catkin_run_tests_target("pytest" "launch_params" "pytest-launch_params.xml"
+    COMMAND "\"${CMAKE_COMMAND}\" -E make_directory ${_repro_results}"
+            "${_repro_pytest} ${CMAKE_CURRENT_SOURCE_DIR}/test/launch --junitxml=${_launch_xml}"
+    WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/test/launch")
+
   # Faults during collection: collect.launch with a node killed, or on a full disk (a small
   # tmpfs; skipped without root), then relaunched (test/faults).
   set(_faults_xml "${_repro_results}/pytest-collect_faults.xml")

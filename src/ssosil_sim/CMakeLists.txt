@@ -121,6 +121,10 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(${PROJECT_NAME}_test_expert_responder ssosil_sim_ros)
   catkin_add_gtest(${PROJECT_NAME}_test_state_markers test/unit/test_state_markers.cpp)
   target_link_libraries(${PROJECT_NAME}_test_state_markers ssosil_sim_ros)
+  catkin_add_gtest(${PROJECT_NAME}_test_sim_yaml test/unit/test_sim_yaml.cpp)
+  target_link_libraries(${PROJECT_NAME}_test_sim_yaml ssosil_sim_ros yaml-cpp)
+  target_compile_definitions(${PROJECT_NAME}_test_sim_yaml PRIVATE
+    SSOSIL_SIM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
   # Node tests: each gtest runs under its .test launch file and needs the node binaries.
   foreach(t sim_node bad_params recorder_sigint collector_retry)

@@ -17,7 +17,7 @@
   <arg name="launch_prefix" default="" doc="debug prefix for the sim node"/>
   <arg name="dart_noise" default="0" doc="DART: noise on the executed action (pointmass: stddev in action units; pinpad: probability of a random move), in [0, 1]; the bags record the expert's clean action"/>
   <arg name="demonstrator" default="expert" doc="who acts: expert, or another demonstrator (pointmass: other_gains, slow, hesitant, detour, teleop, edge, varied_end; pinpad: slow, hesitant, detour; env_info lists them); recorded as each bag's source"/>
-  <arg name="success_hold_steps" default="10" doc="pointmass success: consecutive steps on the target that end an episode"/>
+  <arg name="success_hold_steps" default="" doc="pointmass success: consecutive steps on the target that end an episode (empty: sim.yaml's, 10)"/>
   <arg name="exit_when_done" default="true" doc="end the whole launch when collection finishes"/>
 
   <include file="$(find ssosil)/launch/collect_worker.launch">

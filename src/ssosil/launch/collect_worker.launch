@@ -17,7 +17,7 @@
   <arg name="launch_prefix" default=""/>
   <arg name="dart_noise" default="0"/>
   <arg name="demonstrator" default="expert"/>
-  <arg name="success_hold_steps" default="10"/>
+  <arg name="success_hold_steps" default=""/>
   <arg name="exit_when_done" default="true"/>
   <!-- One worker keeps the plain namespace and /clock; several have no shared clock (the
        sim stamps with its own simulated time in lockstep either way). -->

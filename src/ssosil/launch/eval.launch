@@ -20,7 +20,7 @@
   <arg name="threads" default="1" doc="torch threads of the policy (the sim uses the other core)"/>
   <arg name="precision" default="fp32" doc="arithmetic of the policy: fp32, bf16 or auto (bf16 where the CPU has avx512_bf16 or amx_bf16); any checkpoint runs in either"/>
   <arg name="episode_timeout" default="30.0" doc="wall seconds one episode may take before it counts as failed"/>
-  <arg name="success_hold_steps" default="10" doc="pointmass success: consecutive steps the agent stays on the target"/>
+  <arg name="success_hold_steps" default="" doc="pointmass success: consecutive steps the agent stays on the target (empty: sim.yaml's, 10)"/>
   <arg name="videos" default="0" doc="rollout videos (the demo beside the rollout, WebM) of the first N successful and N failed trials per group of the first seed, in out/videos/"/>
   <arg name="demos_per_trial" default="1" doc="demos of the trial's task that condition each trial together (the normalised mean of their embeddings); the first is the one a single-demo evaluation draws"/>
   <arg name="ns" default="sim" doc="namespace of the sim's topics and services"/>

@@ -20,8 +20,8 @@
   <arg name="seed" default="-1" doc="reset seed of the first episode (then seed+1, ...); -1: a fresh seed from the clock (printed)"/>
   <arg name="episodes" default="1" doc="episodes to run; 0: only answer the sim (reset it yourself)"/>
   <arg name="exit_when_done" default="true" doc="end the launch after the last episode (needs episodes > 0)"/>
-  <arg name="mode" default="lockstep" doc="sim mode: lockstep (the sim waits for each action) or free_running"/>
-  <arg name="rate" default="10" doc="sim steps per second in free_running mode"/>
+  <arg name="mode" default="" doc="sim mode: lockstep (the sim waits for each action) or free_running (empty: sim.yaml's, lockstep)"/>
+  <arg name="rate" default="" doc="sim steps per second in free_running mode (empty: sim.yaml's, 10)"/>
   <arg name="demo_image_topic" default="" doc="image topic of a demo bag not recorded by our recorder (stock rosbag record, a camera bag); empty: the bag's only image topic"/>
   <arg name="demo_topic_prefix" default="/demo" doc="topics a demo is played on: rosbag play -p /demo BAG (our bags), or rosbag play BAG /camera/image:=/demo/image (any image bag; it takes effect when its frames stop, or on rosservice call /policy/finish_demo)"/>
   <arg name="threads" default="1" doc="torch threads of the policy (the sim uses the other core)"/>

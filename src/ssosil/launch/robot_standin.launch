@@ -9,9 +9,9 @@
          rosservice call /sim/reset "{task_id: 3, seed: 7}"
        (`rosrun ssosil robot_standin.py` records demos and runs trials this way). -->
   <arg name="robot" default="$(find ssosil_learning)/config/robot_pointmass_twist.yaml" doc="robot file: the commands the stand-in takes"/>
-  <arg name="rate" default="10" doc="camera frames (sim steps) per second"/>
+  <arg name="rate" default="" doc="camera frames (sim steps) per second (empty: sim.yaml's, 10)"/>
   <arg name="teleop" default="none" doc="none, or expert: the scripted expert sends the commands"/>
-  <arg name="end_on_success" default="true" doc="end an episode when it succeeds"/>
+  <arg name="end_on_success" default="" doc="end an episode when it succeeds (empty: sim.yaml's, true)"/>
   <arg name="base_dir" default="$(optenv PWD)" doc="a relative robot file is relative to this directory"/>
 
   <include file="$(find ssosil)/launch/sim.launch">

@@ -16,7 +16,7 @@
   <arg name="rate" default="10" doc="pointmass: actions (steps) per second"/>
   <arg name="hold_seconds" default="0.25" doc="pointmass: a key counts as held this long after its last press (terminals send repeats, not releases)"/>
   <arg name="force" default="1.0" doc="pointmass: force per axis of a held key, in (0, 1]"/>
-  <arg name="success_hold_steps" default="10" doc="pointmass success: consecutive steps on the target that end an episode"/>
+  <arg name="success_hold_steps" default="" doc="pointmass success: consecutive steps on the target that end an episode (empty: sim.yaml's, 10)"/>
   <arg name="ns" default="sim" doc="namespace of the sim's topics and services"/>
 
   <include file="$(find ssosil)/launch/sim.launch">
