@@ -125,4 +125,22 @@ geometry_msgs::TransformStamped toAgentTransform(const EnvState& state,
   return t;
 }
 
+ssosil_msgs::CollectionSummary toSummaryMsg(const CollectionTally& tally,
+                                            const CollectionPlan& plan, int worker, int workers,
+                                            double seconds) {
+  ssosil_msgs::CollectionSummary s;
+  s.worker = static_cast<std::uint32_t>(worker);
+  s.workers = static_cast<std::uint32_t>(workers);
+  s.recorded = tally.recorded;
+  s.expert_successes = tally.demo_successes;
+  s.already_recorded = static_cast<std::uint32_t>(plan.already_recorded);
+  s.retried = tally.retried;
+  s.failed = tally.failed;
+  s.steps = tally.steps;
+  s.retried_episodes = tally.retried_episodes;
+  s.failed_episodes = tally.failed_episodes;
+  s.seconds = seconds;
+  return s;
+}
+
 }  // namespace ssosil_sim

@@ -6,8 +6,10 @@
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
 #include <ssosil_msgs/Action.h>
+#include <ssosil_msgs/CollectionSummary.h>
 #include <ssosil_msgs/SimState.h>
 
+#include "ssosil_sim/collection.h"
 #include "ssosil_sim/types.h"
 
 namespace ssosil_sim {
@@ -35,5 +37,10 @@ EnvState toEnvState(const ssosil_msgs::SimState& msg);
 geometry_msgs::TransformStamped toAgentTransform(const EnvState& state,
                                                  const std::string& world_frame,
                                                  const std::string& agent_frame);
+
+// What a collection worker did; `seconds`: its wall time.
+ssosil_msgs::CollectionSummary toSummaryMsg(const CollectionTally& tally,
+                                            const CollectionPlan& plan, int worker, int workers,
+                                            double seconds);
 
 }  // namespace ssosil_sim
