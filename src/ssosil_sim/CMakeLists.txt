@@ -41,7 +41,8 @@ add_library(ssosil_sim
   src/experts/scene_expert.cpp
   src/experts/demonstrators.cpp
   src/teleop/teleop_keys.cpp
-  src/teleop/teleop_mapping.cpp)
+  src/teleop/teleop_mapping.cpp
+  src/teleop/teleop_session.cpp)
 target_include_directories(ssosil_sim PUBLIC include PRIVATE src)
 # libEGL and libOSMesa are dlopen()ed at run time: MuJoCo binds its GL entry points once per
 # process and prefers eglGetProcAddress when libEGL is linked, which breaks OSMesa.
@@ -105,8 +106,8 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(${PROJECT_NAME}_test_fuzz_inputs SYSTEM PRIVATE
                              ${ssosil_testing_INCLUDE_DIRS})
 
-  foreach(t point_mass_env pin_pad_env scene_spec scene_env experts demonstrators success_hold collection teleop_keys
-          teleop_mapping)
+  foreach(t point_mass_env pin_pad_env scene_spec scene_env experts demonstrators success_hold
+          collection teleop_keys teleop_mapping teleop_session)
     catkin_add_gtest(${PROJECT_NAME}_test_${t} test/unit/test_${t}.cpp)
     target_link_libraries(${PROJECT_NAME}_test_${t} ssosil_sim)
     target_include_directories(${PROJECT_NAME}_test_${t} PRIVATE src)

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <deque>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "ssosil_sim/teleop_keys.h"
@@ -27,7 +28,10 @@ struct KeyBindings {
   static KeyBindings pointMass();                   // right +x, up +y (as the image shows them)
   static KeyBindings pinPad();                      // one cell per press, space waits
   static KeyBindings scene(const SceneSpec& spec);  // the scene file's `teleop`
-  bool any() const;                                 // whether a key does anything
+  // The bindings of env "pointmass", "pinpad" or "scene" (`spec`'s); throws ConfigError for
+  // a scene file that binds no key.
+  static KeyBindings forEnv(const std::string& env, const SceneSpec& spec);
+  bool any() const;  // whether a key does anything
 };
 
 // Turns key presses into actions of one environment.

@@ -22,6 +22,7 @@
 #include "ssosil_sim/scene_spec.h"
 #include "ssosil_sim/teleop_keys.h"
 #include "ssosil_sim/teleop_mapping.h"
+#include "ssosil_sim/teleop_session.h"
 #include "teleop/terminal_input.h"
 
 namespace ssosil_sim {
@@ -35,7 +36,8 @@ class TeleopNode {
         sim_(nh, options.sim_ns),
         scene_(options.env == "scene" ? loadSceneSpec(options.scene) : SceneSpec()),
         env_name_(options.env == "scene" ? scene_.name : options.env),
-        mapping_(keyBindings(options, scene_), options.hold_seconds, options.force),
+        session_(teleop::TeleopMapping(teleop::KeyBindings::forEnv(options.env, scene_),
+                                       options.hold_seconds, options.force)),
         next_seed_(static_cast<std::uint32_t>(options.seed)) {
     if (options_.key_source == "topic") {
       keys_sub_ = nh.subscribe("teleop/keys", 100, &TeleopNode::onKeyText, this);
@@ -75,43 +77,18 @@ class TeleopNode {
  private:
   static double now() { return ros::SteadyTime::now().toSec(); }
 
-  static teleop::KeyBindings keyBindings(const TeleopOptions& options, const SceneSpec& scene) {
-    if (options.env == "pinpad") return teleop::KeyBindings::pinPad();
-    if (options.env == "pointmass") return teleop::KeyBindings::pointMass();
-    const teleop::KeyBindings b = teleop::KeyBindings::scene(scene);
-    if (!b.any())
-      throw ConfigError(
-          options.scene +
-          ": no teleop keys (add teleop: {up: ..., down: ..., left: ..., right: ...})");
-    return b;
-  }
-
   bool startEpisode(std::string* error) {
     ssosil_msgs::Reset srv;
     srv.request.task_id = options_.task;
     srv.request.seed = next_seed_;
     if (!reset_.call(srv, error)) return false;
-    mapping_.clear();
-    engaged_ = false;
-    answered_.reset();
-    latest_.reset();
-    reported_done_ = false;
     episode_ = srv.response.episode;
+    session_.startEpisode(episode_);
     ROS_INFO("teleop: %s episode %lu, task %d '%s', seed %u. %s", env_name_.c_str(),
              static_cast<unsigned long>(episode_), options_.task, srv.response.task_name.c_str(),
-             next_seed_, helpLine().c_str());
+             next_seed_, session_.helpLine(options_.env).c_str());
     ++next_seed_;
     return true;
-  }
-
-  std::string helpLine() const {
-    if (options_.env == "pinpad")
-      return "Keys: arrows/WASD move one cell, space waits a step, r new episode, q quit.";
-    if (mapping_.actionType() == ActionType::Discrete)
-      return "Keys: arrows/WASD make the scene file's moves, space its no-op, r new episode, q "
-             "quit.";
-    return "Keys: arrows/WASD push (the sim waits for the first one), space lets go, "
-           "r new episode, q quit.";
   }
 
   void onKeyText(const std_msgs::String::ConstPtr& msg) {
@@ -135,27 +112,27 @@ class TeleopNode {
 
   void handleKey(Key key) {
     if (!ros::ok()) return;
-    if (key == Key::Quit) {
-      ROS_INFO("teleop: quit");
-      ros::shutdown();
-      return;
+    switch (session_.press(key, now())) {
+      case teleop::TeleopSession::KeyResult::QUIT:
+        ROS_INFO("teleop: quit");
+        ros::shutdown();
+        return;
+      case teleop::TeleopSession::KeyResult::NEW_EPISODE: {
+        std::string error;
+        if (!startEpisode(&error)) ROS_ERROR("teleop: new episode refused: %s", error.c_str());
+        return;
+      }
+      case teleop::TeleopSession::KeyResult::OVER:
+        ROS_INFO_THROTTLE(2.0, "teleop: the episode is over; r starts a new one, q quits");
+        return;
+      case teleop::TeleopSession::KeyResult::DROPPED:
+        ROS_WARN_THROTTLE(1.0, "teleop: %zu moves already waiting; %s dropped",
+                          session_.queuedMoves(), teleop::keyName(key).c_str());
+        return;
+      case teleop::TeleopSession::KeyResult::TAKEN:
+        if (session_.discrete()) act();
+        return;
     }
-    if (key == Key::Reset) {
-      std::string error;
-      if (!startEpisode(&error)) ROS_ERROR("teleop: new episode refused: %s", error.c_str());
-      return;
-    }
-    if (latest_ && latest_->done) {
-      ROS_INFO_THROTTLE(2.0, "teleop: the episode is over; r starts a new one, q quits");
-      return;
-    }
-    if (!mapping_.press(key, now())) {
-      ROS_WARN_THROTTLE(1.0, "teleop: %zu moves already waiting; %s dropped",
-                        mapping_.queuedMoves(), teleop::keyName(key).c_str());
-      return;
-    }
-    engaged_ = true;
-    if (mapping_.actionType() == ActionType::Discrete) act();
   }
 
   void onStatus(const ssosil_msgs::EpisodeStatus::ConstPtr& msg) {
@@ -166,50 +143,41 @@ class TeleopNode {
       ros::shutdown();
       return;
     }
-    if (msg->episode != episode_) return;  // an earlier episode, or one someone else started
-    latest_ = *msg;
-    if (msg->done && !reported_done_) {
-      reported_done_ = true;
+    const auto result =
+        session_.observe({msg->episode, msg->step, msg->done != 0, msg->header.stamp.toNSec()});
+    if (result == teleop::TeleopSession::StatusResult::ENDED) {
       ROS_INFO("teleop: episode %lu over after %u steps: %s. r: next episode (seed %u), q: quit",
                static_cast<unsigned long>(episode_), msg->step,
                msg->success ? "SUCCESS" : "failure", next_seed_);
       return;
     }
     // Pinpad moves queued while the sim stepped are taken one per observation.
-    if (mapping_.actionType() == ActionType::Discrete) act();
+    if (result == teleop::TeleopSession::StatusResult::ONGOING && session_.discrete()) act();
   }
 
   void onActTimer(const ros::WallTimerEvent&) { act(); }
 
   // Answers the current observation once, if there is one and an action for it.
   void act() {
-    if (!latest_ || latest_->done || !engaged_) return;
-    const std::uint32_t step = latest_->step;
-    if (answered_ && *answered_ == step) return;
     // An action published before the sim's subscription is up would be lost and, in
     // lockstep, stall the episode; the timer tries again.
     if (action_pub_.getNumSubscribers() == 0) return;
-    const std::optional<Action> action = mapping_.next(now());
-    if (!action) return;
-    auto msg = boost::make_shared<ssosil_msgs::Action>(toActionMsg(*action, step));
-    msg->header.stamp = latest_->header.stamp;
+    const std::optional<teleop::TeleopSession::Answer> answer = session_.next(now());
+    if (!answer) return;
+    auto msg = boost::make_shared<ssosil_msgs::Action>(toActionMsg(answer->action, answer->step));
+    msg->header.stamp.fromNSec(answer->stamp_ns);
     action_pub_.publish(msg);
-    answered_ = step;
   }
 
   TeleopOptions options_;
   ros::NodeHandle sim_;
   SceneSpec scene_;       // env scene: its task file; empty for the built-ins
   std::string env_name_;  // what the sim must run: pointmass, pinpad or the scene's name
-  teleop::TeleopMapping mapping_;
+  teleop::TeleopSession session_;
   teleop::KeyDecoder decoder_;
   std::unique_ptr<teleop::TerminalInput> input_;
   std::uint32_t next_seed_;
   std::uint64_t episode_ = 0;
-  std::optional<ssosil_msgs::EpisodeStatus> latest_;  // newest status of episode_
-  std::optional<std::uint32_t> answered_;             // step of episode_ last answered
-  bool engaged_ = false;                              // a movement key was pressed in this episode
-  bool reported_done_ = false;
   int exit_code_ = 0;
 
   ros::Publisher action_pub_;

@@ -24,6 +24,16 @@ KeyBindings KeyBindings::pinPad() {
   return b;
 }
 
+KeyBindings KeyBindings::forEnv(const std::string& env, const SceneSpec& spec) {
+  if (env == "pinpad") return pinPad();
+  if (env == "pointmass") return pointMass();
+  const KeyBindings b = scene(spec);
+  if (!b.any())
+    throw ConfigError(spec.path +
+                      ": no teleop keys (add teleop: {up: ..., down: ..., left: ..., right: ...})");
+  return b;
+}
+
 KeyBindings KeyBindings::scene(const SceneSpec& spec) {
   KeyBindings b;
   b.type = spec.discrete() ? ActionType::Discrete : ActionType::Continuous;
