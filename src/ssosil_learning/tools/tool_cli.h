@@ -40,7 +40,9 @@ int runTool(CLI::App& app, int argc, char** argv, Body&& body, int usage_exit = 
     std::cerr << name << ": " << e.what() << "\n(see " << name << " --help)\n";
     return usage_exit;
   } catch (const std::exception& e) {
-    std::cerr << name << ": " << e.what() << "\n";
+    // A core error may name the tool's layer already ("pipeline: rounds must be ...").
+    const std::string what = e.what();
+    std::cerr << (what.rfind(name + ": ", 0) == 0 ? "" : name + ": ") << what << "\n";
     return 1;
   }
 }
