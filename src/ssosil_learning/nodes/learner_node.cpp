@@ -18,6 +18,7 @@
 #include "ssosil_learning/data/labels.h"
 #include "ssosil_learning/model/checkpoint_files.h"
 #include "ssosil_learning/pipeline/pipeline.h"
+#include "ssosil_learning/pipeline/run_labels.h"
 #include "ssosil_learning/pipeline/run_layout.h"
 #include "ssosil_learning/relabel/relabeler.h"
 #include "ssosil_learning/relabel/retrieval_report.h"
@@ -65,40 +66,19 @@ class LearnerNode {
   bool failed() const { return failed_; }
 
  private:
-  // The labels file, made here (the act of labelling reads the true tasks) when none given.
+  // The labels file: given, made here (worker 0) or waited for (run_labels.h).
   std::string labelsFile(const DemoDataset& dataset) {
-    if (!options_.labels.empty()) return options_.labels;
-    const std::string path = options_.run_dir + "/labels.yaml";
-    if (options_.distributed.rank > 0) {  // worker 0 makes the split; the others read it
-      const ros::WallTime deadline =
-          ros::WallTime::now() + ros::WallDuration(options_.distributed.timeout_s);
-      while (!fs::exists(path) && ros::WallTime::now() < deadline && !stop_)
-        ros::WallDuration(0.2).sleep();
-      if (!fs::exists(path))
-        throw ConfigError("worker " + std::to_string(options_.distributed.rank) + ": no " + path +
-                          " from worker 0 within " +
-                          std::to_string(options_.distributed.timeout_s) + " s");
-      return path;
-    }
-    if (fs::exists(path)) return path;  // made by an earlier, resumed run
-    SplitOptions split;
-    split.seed = static_cast<std::uint32_t>(options_.split_seed);
-    split.labelled_fraction = options_.labelled_fraction;
-    split.held_out_tasks = options_.held_out_tasks;
-    const std::vector<EpisodeTruth> truth = readEpisodeTruth(dataset);
-    std::vector<int> true_tasks;
-    for (const EpisodeTruth& t : truth) true_tasks.push_back(t.task_id);
-    const DatasetTasks env_tasks = datasetTasks(dataset, truth);
-    LabelSet labels = makeSplit(dataset, true_tasks, env_tasks.num_tasks, split);
-    labels.task_names = env_tasks.names;  // a scene env's tasks go by name
-    fs::create_directories(options_.run_dir);
-    labels.save(path);
-    ROS_INFO(
-        "learner: split %zu labelled, %zu unlabelled, %zu validation, %zu held-out demos "
-        "-> %s",
-        labels.labelled.size(), labels.unlabelled.size(), labels.validation.size(),
-        labels.held_out.size(), path.c_str());
-    return path;
+    RunLabels r;
+    r.given = options_.labels;
+    r.run_dir = options_.run_dir;
+    r.split.seed = static_cast<std::uint32_t>(options_.split_seed);
+    r.split.labelled_fraction = options_.labelled_fraction;
+    r.split.held_out_tasks = options_.held_out_tasks;
+    r.rank = options_.distributed.rank;
+    r.timeout_s = options_.distributed.timeout_s;
+    return runLabelsFile(
+        r, dataset, [this] { return stop_.load(); },
+        [](const std::string& line) { ROS_INFO("learner: %s", line.c_str()); });
   }
 
   void work() {
