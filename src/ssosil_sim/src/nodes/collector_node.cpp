@@ -44,7 +44,9 @@ class CollectorNode : public CollectionPort {
     std::set<std::pair<int, std::uint32_t>> recorded;
     if (options_.wait_for_recorder) recorded = waitForRecorder();
     int num_tasks = 0;  // sim_node sets it in its namespace before it offers `reset`
-    nh_.getParam("num_tasks", num_tasks);
+    if (!nh_.getParam("num_tasks", num_tasks) && options_.tasks == "all")
+      throw ConfigError("~tasks is 'all' but " + nh_.resolveName("num_tasks") +
+                        " is not set by sim_node");
     const CollectionPlan plan = planCollection(
         parseTaskList(options_.tasks, num_tasks), options_.episodes_per_task,
         static_cast<std::uint32_t>(options_.seed), options_.worker, options_.workers, recorded);
