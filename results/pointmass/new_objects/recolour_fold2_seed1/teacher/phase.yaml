@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 16000
+checkpoint: /work/h/runs/hue025s16k_fold2_seed1/pipeline/teacher/ckpt_016000
+config: /work/h/runs/hue025s16k_fold2_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/dm/pm/demos
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/results/pointmass/cpu_f100_contrastive_fold2_seed1/labels.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.92375
+  10: 0.9228624999999991
+  50: 0.9201974999999978
+  100: 0.9192149999999869
+  200: 0.9182637499999861
+validation_tr1: 0.9694444444444444
+embeddings: embeddings.csv
+compute_seconds: 726.5415448949988
+seconds_this_run: 734.225735194
+git_commit: 733a8d9b182d3910dbb440f7dabd6fe5b4b8cc0c
+created: 2026-12-25T07:08:24Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 16000
+checkpoint: /work/h/runs/hue025s16k_fold3_seed1/pipeline/teacher/ckpt_016000
+config: /work/h/runs/hue025s16k_fold3_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/dm/pm/demos
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/results/pointmass/cpu_f100_contrastive_fold3_seed1/labels.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.937875
+  10: 0.9387374999999937
+  50: 0.9384924999999831
+  100: 0.937756249999984
+  200: 0.9358081249999812
+validation_tr1: 0.9375
+embeddings: embeddings.csv
+compute_seconds: 734.4090031689993
+seconds_this_run: 742.718459604
+git_commit: 733a8d9b182d3910dbb440f7dabd6fe5b4b8cc0c
+created: 2026-12-25T07:08:17Z

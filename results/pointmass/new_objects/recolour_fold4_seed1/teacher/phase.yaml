@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 16000
+checkpoint: /work/h/runs/hue025s16k_fold4_seed1/pipeline/teacher/ckpt_016000
+config: /work/h/runs/hue025s16k_fold4_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/dm/pm/demos
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/results/pointmass/cpu_f100_contrastive_fold4_seed1/labels.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.971
+  10: 0.970899999999989
+  50: 0.9717424999999771
+  100: 0.9714812499999801
+  200: 0.9711212499999787
+validation_tr1: 0.9472222222222222
+embeddings: embeddings.csv
+compute_seconds: 1103.4192224029994
+seconds_this_run: 1119.693990123
+git_commit: 733a8d9b182d3910dbb440f7dabd6fe5b4b8cc0c
+created: 2026-12-25T07:51:49Z

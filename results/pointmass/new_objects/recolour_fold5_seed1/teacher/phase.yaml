@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 16000
+checkpoint: /work/h/runs/hue025s16k_fold5_seed1/pipeline/teacher/ckpt_016000
+config: /work/h/runs/hue025s16k_fold5_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/dm/pm/demos
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/results/pointmass/cpu_f100_contrastive_fold5_seed1/labels.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.993875
+  10: 0.9917374999999992
+  50: 0.9903399999999976
+  100: 0.9888012499999973
+  200: 0.9863124999999984
+validation_tr1: 0.9944444444444445
+embeddings: embeddings.csv
+compute_seconds: 1109.3170790939892
+seconds_this_run: 1125.09647088
+git_commit: 733a8d9b182d3910dbb440f7dabd6fe5b4b8cc0c
+created: 2026-12-25T07:51:54Z

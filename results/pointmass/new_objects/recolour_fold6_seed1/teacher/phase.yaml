@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 16000
+checkpoint: /work/h/runs/hue025s16k_fold6_seed1/pipeline/teacher/ckpt_016000
+config: /work/h/runs/hue025s16k_fold6_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/dm/pm/demos
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/results/pointmass/cpu_f100_contrastive_fold6_seed1/labels.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.97925
+  10: 0.9777124999999982
+  50: 0.9765124999999889
+  100: 0.9763699999999927
+  200: 0.9755799999999879
+validation_tr1: 0.9652777777777778
+embeddings: embeddings.csv
+compute_seconds: 1212.2521824830021
+seconds_this_run: 1226.342637318
+git_commit: 733a8d9b182d3910dbb440f7dabd6fe5b4b8cc0c
+created: 2026-12-25T08:13:34Z

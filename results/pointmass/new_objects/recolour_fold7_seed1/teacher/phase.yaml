@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 16000
+checkpoint: /work/h/runs/hue025s16k_fold7_seed1/pipeline/teacher/ckpt_016000
+config: /work/h/runs/hue025s16k_fold7_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/dm/pm/demos
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/results/pointmass/cpu_f100_contrastive_fold7_seed1/labels.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.93425
+  10: 0.935999999999995
+  50: 0.9359999999999844
+  100: 0.9353712499999838
+  200: 0.933629374999991
+validation_tr1: 0.9402777777777778
+embeddings: embeddings.csv
+compute_seconds: 1172.8589594189978
+seconds_this_run: 1181.104196084
+git_commit: 733a8d9b182d3910dbb440f7dabd6fe5b4b8cc0c
+created: 2026-12-25T08:12:55Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 16000
+checkpoint: /work/h/runs/hue025s16k_fold8_seed1/pipeline/teacher/ckpt_016000
+config: /work/h/runs/hue025s16k_fold8_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/dm/pm/demos
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/results/pointmass/cpu_f100_contrastive_fold8_seed1/labels.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.909125
+  10: 0.9142499999999945
+  50: 0.9117299999999724
+  100: 0.9113174999999883
+  200: 0.9092974999999927
+validation_tr1: 0.9291666666666667
+embeddings: embeddings.csv
+compute_seconds: 1146.8899113639989
+seconds_this_run: 1158.363523075
+git_commit: 733a8d9b182d3910dbb440f7dabd6fe5b4b8cc0c
+created: 2026-12-25T08:34:04Z

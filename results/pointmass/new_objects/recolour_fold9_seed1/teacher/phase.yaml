@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 16000
+checkpoint: /work/h/runs/hue025s16k_fold9_seed1/pipeline/teacher/ckpt_016000
+config: /work/h/runs/hue025s16k_fold9_seed1/pipeline/teacher/config.yaml
+seed: 1
+dataset_dir: /work/dm/pm/demos
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/results/pointmass/cpu_f100_contrastive_fold9_seed1/labels.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.975
+  10: 0.973924999999995
+  50: 0.9728124999999898
+  100: 0.9721362499999923
+  200: 0.9711787499999917
+validation_tr1: 0.9555555555555556
+embeddings: embeddings.csv
+compute_seconds: 1097.5004373729953
+seconds_this_run: 1111.040280411
+git_commit: 733a8d9b182d3910dbb440f7dabd6fe5b4b8cc0c
+created: 2026-12-25T08:32:17Z
