@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 16000
+checkpoint: /work/h/runs/hue025s16k_fold0_seed2/pipeline/teacher/ckpt_016000
+config: /work/h/runs/hue025s16k_fold0_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/dm/pm/demos
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/results/pointmass/cpu_f100_contrastive_fold0_seed2/labels.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.973625
+  10: 0.9711249999999947
+  50: 0.9706924999999847
+  100: 0.970496249999982
+  200: 0.9701843749999816
+validation_tr1: 0.9444444444444444
+embeddings: embeddings.csv
+compute_seconds: 1087.276718902001
+seconds_this_run: 1096.914497625
+git_commit: 733a8d9b182d3910dbb440f7dabd6fe5b4b8cc0c
+created: 2026-12-25T08:53:29Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 16000
+checkpoint: /work/h/runs/hue025s16k_fold1_seed2/pipeline/teacher/ckpt_016000
+config: /work/h/runs/hue025s16k_fold1_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/dm/pm/demos
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/results/pointmass/cpu_f100_contrastive_fold1_seed2/labels.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.91675
+  10: 0.9147124999999998
+  50: 0.9129174999999995
+  100: 0.9117349999999939
+  200: 0.908789999999991
+validation_tr1: 0.9513888888888888
+embeddings: embeddings.csv
+compute_seconds: 1072.5563914529985
+seconds_this_run: 1087.832583632
+git_commit: 733a8d9b182d3910dbb440f7dabd6fe5b4b8cc0c
+created: 2026-12-25T08:51:49Z

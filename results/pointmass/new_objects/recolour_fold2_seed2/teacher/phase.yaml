@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 16000
+checkpoint: /work/h/runs/hue025s16k_fold2_seed2/pipeline/teacher/ckpt_016000
+config: /work/h/runs/hue025s16k_fold2_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/dm/pm/demos
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/results/pointmass/cpu_f100_contrastive_fold2_seed2/labels.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.96975
+  10: 0.9649999999999958
+  50: 0.9643849999999887
+  100: 0.9633299999999935
+  200: 0.9620237499999985
+validation_tr1: 0.9805555555555555
+embeddings: embeddings.csv
+compute_seconds: 1214.8619042580065
+seconds_this_run: 1229.321372075
+git_commit: 733a8d9b182d3910dbb440f7dabd6fe5b4b8cc0c
+created: 2026-12-25T09:15:17Z

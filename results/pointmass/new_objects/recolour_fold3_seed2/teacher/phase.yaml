@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 16000
+checkpoint: /work/h/runs/hue025s16k_fold3_seed2/pipeline/teacher/ckpt_016000
+config: /work/h/runs/hue025s16k_fold3_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/dm/pm/demos
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/results/pointmass/cpu_f100_contrastive_fold3_seed2/labels.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.91975
+  10: 0.9209124999999981
+  50: 0.9197599999999968
+  100: 0.9180587499999985
+  200: 0.9151456249999971
+validation_tr1: 0.9777777777777777
+embeddings: embeddings.csv
+compute_seconds: 1249.9554908639989
+seconds_this_run: 1264.019448502
+git_commit: 733a8d9b182d3910dbb440f7dabd6fe5b4b8cc0c
+created: 2026-12-25T09:13:37Z

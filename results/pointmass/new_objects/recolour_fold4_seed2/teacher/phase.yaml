@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 16000
+checkpoint: /work/h/runs/hue025s16k_fold4_seed2/pipeline/teacher/ckpt_016000
+config: /work/h/runs/hue025s16k_fold4_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/dm/pm/demos
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/results/pointmass/cpu_f100_contrastive_fold4_seed2/labels.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.97975
+  10: 0.9781999999999972
+  50: 0.9778224999999875
+  100: 0.9769587499999839
+  200: 0.9753518749999842
+validation_tr1: 0.9722222222222222
+embeddings: embeddings.csv
+compute_seconds: 888.930523371994
+seconds_this_run: 897.282560346
+git_commit: 733a8d9b182d3910dbb440f7dabd6fe5b4b8cc0c
+created: 2026-12-25T09:31:18Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 16000
+checkpoint: /work/h/runs/hue025s16k_fold5_seed2/pipeline/teacher/ckpt_016000
+config: /work/h/runs/hue025s16k_fold5_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/dm/pm/demos
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/results/pointmass/cpu_f100_contrastive_fold5_seed2/labels.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.986875
+  10: 0.9860249999999976
+  50: 0.9851249999999913
+  100: 0.9846274999999912
+  200: 0.9838787499999918
+validation_tr1: 0.9666666666666667
+embeddings: embeddings.csv
+compute_seconds: 959.5296790309975
+seconds_this_run: 968.637990525
+git_commit: 733a8d9b182d3910dbb440f7dabd6fe5b4b8cc0c
+created: 2026-12-25T09:30:52Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 16000
+checkpoint: /work/h/runs/hue025s16k_fold6_seed2/pipeline/teacher/ckpt_016000
+config: /work/h/runs/hue025s16k_fold6_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/dm/pm/demos
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/results/pointmass/cpu_f100_contrastive_fold6_seed2/labels.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.989125
+  10: 0.9890499999999978
+  50: 0.9880724999999924
+  100: 0.9873062499999912
+  200: 0.9861224999999899
+validation_tr1: 0.9680555555555556
+embeddings: embeddings.csv
+compute_seconds: 722.8054776640039
+seconds_this_run: 732.287578479
+git_commit: 733a8d9b182d3910dbb440f7dabd6fe5b4b8cc0c
+created: 2026-12-25T09:44:11Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 16000
+checkpoint: /work/h/runs/hue025s16k_fold7_seed2/pipeline/teacher/ckpt_016000
+config: /work/h/runs/hue025s16k_fold7_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/dm/pm/demos
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/results/pointmass/cpu_f100_contrastive_fold7_seed2/labels.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.985375
+  10: 0.9841749999999994
+  50: 0.9823374999999971
+  100: 0.9804587499999933
+  200: 0.9771256249999921
+validation_tr1: 0.9611111111111111
+embeddings: embeddings.csv
+compute_seconds: 733.6771096129996
+seconds_this_run: 741.602106234
+git_commit: 733a8d9b182d3910dbb440f7dabd6fe5b4b8cc0c
+created: 2026-12-25T09:43:55Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 16000
+checkpoint: /work/h/runs/hue025s16k_fold8_seed2/pipeline/teacher/ckpt_016000
+config: /work/h/runs/hue025s16k_fold8_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/dm/pm/demos
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/results/pointmass/cpu_f100_contrastive_fold8_seed2/labels.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.968625
+  10: 0.9645999999999966
+  50: 0.9597024999999914
+  100: 0.9563262499999938
+  200: 0.9502812499999985
+validation_tr1: 0.9652777777777778
+embeddings: embeddings.csv
+compute_seconds: 711.6921980540056
+seconds_this_run: 720.87893952
+git_commit: 733a8d9b182d3910dbb440f7dabd6fe5b4b8cc0c
+created: 2026-12-25T09:56:52Z

@@ -1,0 +1,22 @@
+phase: teacher
+round: 0
+complete: true
+step: 16000
+checkpoint: /work/h/runs/hue025s16k_fold9_seed2/pipeline/teacher/ckpt_016000
+config: /work/h/runs/hue025s16k_fold9_seed2/pipeline/teacher/config.yaml
+seed: 2
+dataset_dir: /work/dm/pm/demos
+dataset_fingerprint: 368751acdbe76340
+labels_file: /work/main/results/pointmass/cpu_f100_contrastive_fold9_seed2/labels.yaml
+tr_scores:  # every dataset demo; evaluation only
+  1: 0.933875
+  10: 0.931612499999999
+  50: 0.9273074999999933
+  100: 0.9246587499999954
+  200: 0.9206549999999959
+validation_tr1: 0.9833333333333333
+embeddings: embeddings.csv
+compute_seconds: 707.2630203260011
+seconds_this_run: 715.178134994
+git_commit: 733a8d9b182d3910dbb440f7dabd6fe5b4b8cc0c
+created: 2026-12-25T09:56:35Z
