@@ -63,7 +63,7 @@ CollectionTally runCollection(const CollectionPlan& plan, int max_attempts, doub
     const CollectionEpisode& e = plan.episodes[i];
     std::string why;
     bool done = false;
-    for (int attempt = 1; attempt <= max_attempts && !done; ++attempt) {
+    for (int attempt = 1; attempt <= max_attempts; ++attempt) {
       const AttemptOutcome out = port.attempt(e, timeout_s);
       if (out.result == AttemptOutcome::STOPPED) return tally;
       if (out.result == AttemptOutcome::RECORDED) {
@@ -76,7 +76,7 @@ CollectionTally runCollection(const CollectionPlan& plan, int max_attempts, doub
                                            " attempts (" + why + ")");
         }
         done = true;
-        continue;
+        break;
       }
       char timeout[64];
       std::snprintf(timeout, sizeof(timeout), "not recorded within %.0f s", timeout_s);

@@ -87,12 +87,20 @@ inline int fixtureDiscreteAction(std::uint32_t seed, int t) {
   return static_cast<int>((seed + static_cast<std::uint32_t>(t)) % 5);
 }
 
+// Frame t's pixels, as written.
+inline std::vector<std::uint8_t> fixtureFrame(const FixtureEpisode& e, int t, int width) {
+  std::vector<std::uint8_t> data(static_cast<std::size_t>(width) * e.height * 3);
+  for (std::size_t i = 0; i < data.size(); ++i) data[i] = fixturePixel(e.seed, t, i);
+  return data;
+}
+
 // Expected dataset contents of one fixture episode (frames then actions), as loaded.
 inline std::vector<std::uint8_t> fixtureFrames(const FixtureEpisode& e) {
-  const std::size_t fb = static_cast<std::size_t>(e.width) * e.height * 3;
   std::vector<std::uint8_t> out;
-  for (int t = 0; t <= e.steps; ++t)
-    for (std::size_t i = 0; i < fb; ++i) out.push_back(fixturePixel(e.seed, t, i));
+  for (int t = 0; t <= e.steps; ++t) {
+    const std::vector<std::uint8_t> frame = fixtureFrame(e, t, e.width);
+    out.insert(out.end(), frame.begin(), frame.end());
+  }
   return out;
 }
 
@@ -121,13 +129,6 @@ inline std::string readBinary(const std::string& path) {
 inline void writeBinary(const std::string& path, const std::string& bytes) {
   std::ofstream f(path, std::ios::binary | std::ios::trunc);
   f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-}
-
-// Frame t's pixels, as written.
-inline std::vector<std::uint8_t> fixtureFrame(const FixtureEpisode& e, int t, int width) {
-  std::vector<std::uint8_t> data(static_cast<std::size_t>(width) * e.height * 3);
-  for (std::size_t i = 0; i < data.size(); ++i) data[i] = fixturePixel(e.seed, t, i);
-  return data;
 }
 
 // Flips the first byte of frame t where it lies in an uncompressed bag: bit rot in a stored
