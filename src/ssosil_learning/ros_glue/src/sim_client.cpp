@@ -22,8 +22,13 @@ SimClient::SimClient(ros::NodeHandle& sim, StatusCallback on_status,
 }
 
 ssosil_msgs::Action::Ptr SimClient::actionFor(const Status& status, const PolicyAction& action) {
+  return actionFor(observationOf(status), action);
+}
+
+ssosil_msgs::Action::Ptr SimClient::actionFor(const SimObservation& status,
+                                              const PolicyAction& action) {
   auto msg = boost::make_shared<ssosil_msgs::Action>();
-  msg->header.stamp = status.header.stamp;
+  msg->header.stamp.fromNSec(status.stamp_ns);
   msg->observation_seq = status.step;
   if (action.discrete) {
     msg->type = ssosil_msgs::Action::TYPE_DISCRETE;
@@ -33,6 +38,32 @@ ssosil_msgs::Action::Ptr SimClient::actionFor(const Status& status, const Policy
     msg->continuous = action.continuous;
   }
   return msg;
+}
+
+SimObservation SimClient::observationOf(const Status& status) {
+  SimObservation o;
+  o.episode = status.episode;
+  o.step = status.step;
+  o.done = status.done;
+  o.success = status.success;
+  o.task_id = status.task_id;
+  o.task_name = status.task_name;
+  o.seed = status.seed;
+  o.env = status.env;
+  o.stamp_ns = status.header.stamp.toNSec();
+  return o;
+}
+
+SimFrame SimClient::frameOf(const Image& image) {
+  SimFrame f;
+  f.stamp_ns = image.header.stamp.toNSec();
+  f.encoding = image.encoding;
+  f.width = static_cast<int>(image.width);
+  f.height = static_cast<int>(image.height);
+  if (image.encoding == "rgb8" && image.step == image.width * 3 &&
+      image.data.size() == static_cast<std::size_t>(image.step) * image.height)
+    f.rgb = image.data;
+  return f;
 }
 
 bool SimClient::waitForSubscriber(double wait_s) const {

@@ -14,6 +14,7 @@
 #include <ssosil_msgs/EpisodeStatus.h>
 
 #include "ssosil_learning/policy/policy_runner.h"
+#include "ssosil_learning/policy/policy_session.h"
 
 namespace ssosil_learning {
 
@@ -30,6 +31,11 @@ class SimClient {
 
   // The action answering `status`'s observation: observation_seq its step, its stamp.
   static ssosil_msgs::Action::Ptr actionFor(const Status& status, const PolicyAction& action);
+  static ssosil_msgs::Action::Ptr actionFor(const SimObservation& status,
+                                            const PolicyAction& action);
+  // The session's view of a status and of an image (pixels copied only when packed rgb8).
+  static SimObservation observationOf(const Status& status);
+  static SimFrame frameOf(const Image& image);
 
   // Waits up to `wait_s` for the sim's subscription to the actions; false if none came.
   bool waitForSubscriber(double wait_s) const;
