@@ -2,19 +2,13 @@
 // two ways of acting are in policy_session_acting.cpp.
 #include "ssosil_learning/policy/policy_session.h"
 
-#include <cstdio>
 #include <random>
 #include <utility>
 
 #include "ssosil_learning/util/errors.h"
+#include "ssosil_learning/util/run_files.h"
 
 namespace ssosil_learning {
-
-std::string formatSeconds(double seconds, int decimals) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, seconds);
-  return buf;
-}
 
 PolicySession::PolicySession(PolicyNodeOptions options, PolicySessionPort& port)
     : options_(std::move(options)), port_(port) {
@@ -208,7 +202,7 @@ void PolicySession::tick() {
   if (awaiting_answer_ && !sim_stuck_ && now - action_time_ > options_.stuck_timeout) {
     sim_stuck_ = true;
     port_.log(LogLevel::Warn,
-              "no new observation " + formatSeconds(options_.stuck_timeout, 1) +
+              "no new observation " + formatFixed(options_.stuck_timeout, 1) +
                   " s after the action for step " + std::to_string(answered_step_) +
                   " of episode " + std::to_string(episode_) +
                   " (is the sim in lockstep and running? did it reject the action? see its "

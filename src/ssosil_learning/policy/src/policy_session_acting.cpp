@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "ssosil_learning/policy/policy_session.h"
+#include "ssosil_learning/util/run_files.h"
 
 namespace ssosil_learning {
 
@@ -214,7 +215,7 @@ void PolicySession::driveCamera() {
   if (pacer_->framesLost(now)) {
     sendZero("frames lost");
     port_.log(LogLevel::Warn, "no frame on " + port_.subscribedCameraTopic() + " for " +
-                                  formatSeconds(options_.frame_timeout, 2) +
+                                  formatFixed(options_.frame_timeout, 2) +
                                   " s while driving: zero command sent; acting again when "
                                   "frames come");
     publishStatus();

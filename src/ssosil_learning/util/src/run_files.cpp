@@ -204,6 +204,12 @@ std::string formatDouble(double v) {
   return std::string(buf, r.ptr);
 }
 
+std::string formatFixed(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
 void appendFloat(std::string& out, float v) {
   if (!std::isfinite(v)) {
     out += std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");

@@ -134,9 +134,6 @@ struct DemoOutcome : ServiceOutcome {
   std::uint32_t frames = 0;
 };
 
-// "1.5" for (1.5, 1): log texts' durations.
-std::string formatSeconds(double seconds, int decimals);
-
 class PolicySession {
  public:
   // Loads options.robot, options.checkpoint and options.demos (each may be empty); throws

@@ -64,6 +64,8 @@ std::string absolutePath(const std::string& path);
 
 // Shortest text that reads back as the same double.
 std::string formatDouble(double v);
+// With `decimals` digits after the point ("%.*f"), for log lines.
+std::string formatFixed(double v, int decimals);
 // The same, appended to a buffer (large CSV files are built in memory, then written once).
 void appendFloat(std::string& out, float v);
 void appendInt(std::string& out, long long v);
