@@ -31,6 +31,7 @@ add_library(ssosil_sim
   src/detail/scene_model.cpp
   src/success_hold.cpp
   src/collection.cpp
+  src/sim_session.cpp
   src/dart_noise.cpp
   src/pin_pad_env.cpp
   src/pin_pad_layout.cpp
@@ -58,7 +59,8 @@ add_library(ssosil_sim_ros
   src/ros_glue/episode_recorder.cpp
   src/ros_glue/expert_responder.cpp
   src/ros_glue/state_markers.cpp
-  src/ros_glue/worker_barrier.cpp)
+  src/ros_glue/worker_barrier.cpp
+  src/ros_glue/sim_ros_port.cpp)
 target_include_directories(ssosil_sim_ros PUBLIC src)
 # The glue's headers include ROS message headers, and only this package's nodes and tests
 # use them (they are not installed); catkin exports no CMake targets, so the fixed path never
@@ -107,7 +109,7 @@ if(CATKIN_ENABLE_TESTING)
                              ${ssosil_testing_INCLUDE_DIRS})
 
   foreach(t point_mass_env pin_pad_env scene_spec scene_env experts demonstrators success_hold
-          collection teleop_keys teleop_mapping teleop_session)
+          collection sim_session teleop_keys teleop_mapping teleop_session)
     catkin_add_gtest(${PROJECT_NAME}_test_${t} test/unit/test_${t}.cpp)
     target_link_libraries(${PROJECT_NAME}_test_${t} ssosil_sim)
     target_include_directories(${PROJECT_NAME}_test_${t} PRIVATE src)

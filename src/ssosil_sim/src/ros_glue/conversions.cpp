@@ -64,6 +64,25 @@ ssosil_msgs::Action toActionMsg(const Action& action, std::uint32_t observation_
   return msg;
 }
 
+ssosil_msgs::EpisodeStatus toStatusMsg(const SimStatus& s) {
+  ssosil_msgs::EpisodeStatus m;
+  m.header.stamp.fromNSec(s.stamp_ns);
+  m.env = s.env;
+  m.episode = s.episode;
+  m.task_id = s.task_id;
+  m.task_name = s.task_name;
+  m.seed = s.seed;
+  m.step = s.step;
+  m.max_steps = s.max_steps;
+  m.success_hold_steps = s.success_hold_steps;
+  m.success_radius = s.success_radius;
+  m.done = s.done;
+  m.success = s.success;
+  m.rejected_actions = s.rejected_actions;
+  m.clamped_actions = s.clamped_actions;
+  return m;
+}
+
 void toSimStateMsg(const EnvState& state, const std::string& env, std::uint64_t episode,
                    ssosil_msgs::SimState& msg) {
   msg.env = env;

@@ -7,9 +7,11 @@
 #include <sensor_msgs/Image.h>
 #include <ssosil_msgs/Action.h>
 #include <ssosil_msgs/CollectionSummary.h>
+#include <ssosil_msgs/EpisodeStatus.h>
 #include <ssosil_msgs/SimState.h>
 
 #include "ssosil_sim/collection.h"
+#include "ssosil_sim/sim_session.h"
 #include "ssosil_sim/types.h"
 
 namespace ssosil_sim {
@@ -37,6 +39,8 @@ EnvState toEnvState(const ssosil_msgs::SimState& msg);
 geometry_msgs::TransformStamped toAgentTransform(const EnvState& state,
                                                  const std::string& world_frame,
                                                  const std::string& agent_frame);
+
+ssosil_msgs::EpisodeStatus toStatusMsg(const SimStatus& status);
 
 // What a collection worker did; `seconds`: its wall time.
 ssosil_msgs::CollectionSummary toSummaryMsg(const CollectionTally& tally,
