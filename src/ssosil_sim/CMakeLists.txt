@@ -76,8 +76,9 @@ foreach(node sim_node expert_node recorder_node collector_node teleop_node state
   target_link_libraries(${PROJECT_NAME}_${node} ssosil_sim_ros)
   install(TARGETS ${PROJECT_NAME}_${node} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endforeach()
-# Reading keys from a terminal is the teleop node's alone.
-target_sources(${PROJECT_NAME}_teleop_node PRIVATE src/teleop/terminal_input.cpp)
+# The teleop node's own glue: keys from a terminal or a topic, the sim as it drives it.
+target_sources(${PROJECT_NAME}_teleop_node PRIVATE src/teleop/terminal_input.cpp
+               src/ros_glue/key_source.cpp src/ros_glue/teleop_sim.cpp)
 
 # ROS-free description of an env (its tasks, action, image), for scripts.
 add_executable(${PROJECT_NAME}_env_info src/tools/env_info.cpp)
