@@ -60,7 +60,8 @@ add_library(ssosil_sim_ros
   src/ros_glue/expert_responder.cpp
   src/ros_glue/state_markers.cpp
   src/ros_glue/worker_barrier.cpp
-  src/ros_glue/sim_ros_port.cpp)
+  src/ros_glue/sim_ros_port.cpp
+  src/ros_glue/recorder_ready.cpp)
 target_include_directories(ssosil_sim_ros PUBLIC src)
 # The glue's headers include ROS message headers, and only this package's nodes and tests
 # use them (they are not installed); catkin exports no CMake targets, so the fixed path never

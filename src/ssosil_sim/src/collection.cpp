@@ -95,4 +95,17 @@ CollectionTally runCollection(const CollectionPlan& plan, int max_attempts, doub
   return tally;
 }
 
+std::string describeCollection(const CollectionTally& t, const CollectionPlan& plan, double seconds,
+                               bool recorder) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "%u episodes %s (%u successful demos), %zu already recorded, %u retried, %u "
+                "failed, %llu steps, %.2f s, %.1f episodes/s, %.0f steps/s",
+                t.recorded, recorder ? "recorded" : "run", t.demo_successes,
+                static_cast<std::size_t>(plan.already_recorded), t.retried, t.failed,
+                static_cast<unsigned long long>(t.steps), seconds, t.recorded / seconds,
+                t.steps / seconds);
+  return buf;
+}
+
 }  // namespace ssosil_sim

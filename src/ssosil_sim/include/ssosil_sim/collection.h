@@ -69,4 +69,10 @@ struct CollectionTally {
 CollectionTally runCollection(const CollectionPlan& plan, int max_attempts, double timeout_s,
                               CollectionPort& port);
 
+// One line on what a run did: "40 episodes recorded (40 successful demos), 0 already
+// recorded, 1 retried, 0 failed, 2000 steps, 12.00 s, 3.3 episodes/s, 167 steps/s"
+// ("run" instead of "recorded" when no recorder writes them).
+std::string describeCollection(const CollectionTally& tally, const CollectionPlan& plan,
+                               double seconds, bool recorder);
+
 }  // namespace ssosil_sim

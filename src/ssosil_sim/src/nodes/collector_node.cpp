@@ -9,15 +9,14 @@
 
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
-#include <ros/topic.h>
 #include <ssosil_msgs/EpisodeInfo.h>
 #include <ssosil_msgs/EpisodeStatus.h>
-#include <ssosil_msgs/RecorderReady.h>
 #include <ssosil_msgs/Reset.h>
 #include <ssosil_msgs/reset_client.h>
 
 #include "ros_glue/conversions.h"
 #include "ros_glue/params.h"
+#include "ros_glue/recorder_ready.h"
 #include "ros_glue/worker_barrier.h"
 #include "ssosil_sim/collection.h"
 #include "ssosil_sim/errors.h"
@@ -42,7 +41,8 @@ class CollectorNode : public CollectionPort {
     if (!reset_.waitForService(30.0))
       throw ConfigError("no reset service at " + reset_.name() + " after 30 s");
     std::set<std::pair<int, std::uint32_t>> recorded;
-    if (options_.wait_for_recorder) recorded = waitForRecorder();
+    if (options_.wait_for_recorder)
+      recorded = waitForRecorder(nh_, {&recorded_sub_, &dropped_sub_});
     int num_tasks = 0;  // sim_node sets it in its namespace before it offers `reset`
     if (!nh_.getParam("num_tasks", num_tasks) && options_.tasks == "all")
       throw ConfigError("~tasks is 'all' but " + nh_.resolveName("num_tasks") +
@@ -55,13 +55,8 @@ class CollectorNode : public CollectionPort {
         runCollection(plan, options_.max_attempts, options_.episode_timeout, *this);
     const ssosil_msgs::CollectionSummary s = toSummaryMsg(
         t, plan, options_.worker, options_.workers, (ros::WallTime::now() - start).toSec());
-    ROS_INFO(
-        "collector: %s%u episodes %s (%u successful demos), %u already recorded, %u retried, "
-        "%u failed, %lu steps, %.2f s, %.1f episodes/s, %.0f steps/s",
-        workerLabel().c_str(), s.recorded, options_.wait_for_recorder ? "recorded" : "run",
-        s.expert_successes, s.already_recorded, s.retried, s.failed,
-        static_cast<unsigned long>(s.steps), s.seconds, s.recorded / s.seconds,
-        s.steps / s.seconds);
+    ROS_INFO("collector: %s%s", workerLabel().c_str(),
+             describeCollection(t, plan, s.seconds, options_.wait_for_recorder).c_str());
     for (const std::string& r : s.retried_episodes) ROS_WARN("collector: retried %s", r.c_str());
     for (const std::string& f : s.failed_episodes) ROS_ERROR("collector: lost %s", f.c_str());
     summary_pub_.publish(s);
@@ -95,29 +90,6 @@ class CollectorNode : public CollectionPort {
  private:
   static void spinOnce(double s) {
     ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(s));
-  }
-
-  // The episodes of this env whose bags the recorder found in its directory at start. Its
-  // answers reach this node only once the links are up (under load they can come after
-  // recorder_ready, and a lost episode_recorded means a retry that writes the episode twice).
-  std::set<std::pair<int, std::uint32_t>> waitForRecorder() {
-    const auto ready = ros::topic::waitForMessage<ssosil_msgs::RecorderReady>("recorder_ready", nh_,
-                                                                              ros::Duration(30.0));
-    if (!ready)
-      throw ConfigError("no recorder on " + nh_.resolveName("recorder_ready") + " after 30 s");
-    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(30.0);
-    while (ros::ok() && ros::WallTime::now() < deadline &&
-           (recorded_sub_.getNumPublishers() == 0 || dropped_sub_.getNumPublishers() == 0))
-      spinOnce(0.01);
-    std::string env;
-    nh_.getParam("env", env);  // set by sim_node before it offers `reset`
-    std::set<std::pair<int, std::uint32_t>> recorded;
-    for (const ssosil_msgs::EpisodeInfo& e : ready->recorded)
-      if (e.env == env) recorded.insert({e.task_id, e.seed});
-    if (!recorded.empty())
-      ROS_INFO("collector: %s already holds %zu %s episodes; recording the missing ones",
-               ready->out_dir.c_str(), recorded.size(), env.c_str());
-    return recorded;
   }
 
   std::string workerLabel() const {

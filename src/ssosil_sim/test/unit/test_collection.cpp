@@ -106,6 +106,9 @@ TEST(Collection, AnEpisodeNotRecordedRunsAgainUpToItsAttempts) {
   EXPECT_EQ(port.warnings.size(), 5u);
   EXPECT_EQ(port.warnings[0], "task 0 seed 1 attempt 1 of 3: the recorder dropped it incomplete");
   EXPECT_EQ(port.tasks_done, (std::vector<std::pair<int, std::uint32_t>>{{0, 2}, {1, 3}}));
+  EXPECT_EQ(describeCollection(t, plan, 2.0, true),
+            "3 episodes recorded (2 successful demos), 0 already recorded, 1 retried, 1 failed, "
+            "60 steps, 2.00 s, 1.5 episodes/s, 30 steps/s");
 }
 
 TEST(Collection, ShutdownStopsAtOnce) {
