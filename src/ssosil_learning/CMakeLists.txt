@@ -18,8 +18,8 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(faiss REQUIRED)
 
-set(layers util data config model distributed train relabel policy pipeline label)
-set(layer_libraries)
+set(layers util data config model distributed train relabel eval policy pipeline label)
+set(layer_libraries ssosil_learning_eval_truth)
 foreach(layer ${layers})
   list(APPEND layer_libraries ssosil_learning_${layer})
 endforeach()
@@ -33,13 +33,19 @@ catkin_package(INCLUDE_DIRS ${layer_include_dirs} LIBRARIES ${layer_libraries}
 
 # The ROS-free core, one library per layer (<layer>/include, <layer>/src), each linking only
 # the layers before it, so a header of a later layer does not even resolve in an earlier one:
-#   util <- {data, config} <- model <- {train, relabel, policy}; {train, relabel} <- pipeline
+#   util <- {data, config} <- model <- {train, relabel}; relabel <- eval <- policy;
+#   {train, relabel, eval} <- pipeline
 #   util <- distributed (c10d worker groups) <- {train, relabel}
 #   relabel <- label (the labelling page and which demos to label)
+# eval holds what only evaluation may read: the ground truth (the bags' true tasks), the
+# retrieval report and the closed-loop result files. train and relabel do not link it, so
+# training never reads the true task; its ground-truth readers are also their own library,
+# ssosil_learning_eval_truth (data only), for the tools that only read bags.
 # (config needs only util; data reads bags with rosbag_storage, needing no ROS master, and
 # links neither torch nor FAISS, so the tools that only read bags stay light.)
 foreach(layer ${layers})
   file(GLOB sources CONFIGURE_DEPENDS ${layer}/src/*.cpp)
+  list(FILTER sources EXCLUDE REGEX "/eval/src/ground_truth\\.cpp$")
   add_library(ssosil_learning_${layer} ${sources})
   target_include_directories(ssosil_learning_${layer} PUBLIC ${layer}/include)
   target_include_directories(ssosil_learning_${layer} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
@@ -57,10 +63,17 @@ target_link_libraries(ssosil_learning_train PUBLIC ssosil_learning_model ssosil_
   PRIVATE ${TORCH_LIBRARIES})
 target_link_libraries(ssosil_learning_relabel PUBLIC ssosil_learning_model
   ssosil_learning_distributed PRIVATE ${TORCH_LIBRARIES} faiss OpenMP::OpenMP_CXX yaml-cpp)
-target_link_libraries(ssosil_learning_policy PUBLIC ssosil_learning_model
-  PRIVATE ${TORCH_LIBRARIES} ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
+add_library(ssosil_learning_eval_truth eval/src/ground_truth.cpp)
+target_include_directories(ssosil_learning_eval_truth PUBLIC eval/include)
+target_include_directories(ssosil_learning_eval_truth SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(ssosil_learning_eval_truth PUBLIC ssosil_learning_data)
+add_dependencies(ssosil_learning_eval_truth ${catkin_EXPORTED_TARGETS})
+target_link_libraries(ssosil_learning_eval PUBLIC ssosil_learning_eval_truth
+  ssosil_learning_relabel PRIVATE ${OpenCV_LIBS} nlohmann_json::nlohmann_json yaml-cpp)
+target_link_libraries(ssosil_learning_policy PUBLIC ssosil_learning_model ssosil_learning_eval
+  PRIVATE ${TORCH_LIBRARIES} ${OpenCV_LIBS})
 target_link_libraries(ssosil_learning_pipeline PUBLIC ssosil_learning_train ssosil_learning_relabel
-  PRIVATE yaml-cpp)
+  ssosil_learning_eval PRIVATE yaml-cpp)
 target_link_libraries(ssosil_learning_label PUBLIC ssosil_learning_relabel
   PRIVATE ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
 # The labelling page's template and script, compiled into the label layer.
@@ -74,9 +87,13 @@ add_custom_command(OUTPUT ${label_web_cpp}
           ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_text.cmake
   COMMENT "Embedding the labelling page" VERBATIM)
 target_sources(ssosil_learning_label PRIVATE ${label_web_cpp})
-foreach(layer model distributed train relabel policy pipeline)
+foreach(layer model distributed train relabel eval policy pipeline)
   target_compile_options(ssosil_learning_${layer} PRIVATE ${TORCH_CXX_FLAGS})
 endforeach()
+# Every symbol of train and relabel resolves in the layers they link: a call into eval (the
+# ground truth) is a link error, not a symbol left for the executable to bring.
+set_target_properties(ssosil_learning_train ssosil_learning_relabel PROPERTIES
+  LINK_FLAGS -Wl,--no-undefined)
 # Data-parallel training uses libtorch's c10d Gloo process group, whose headers need Gloo's
 # (Debian's libgloo-dev; libtorch itself carries the Gloo code).
 find_path(GLOO_INCLUDE_DIR gloo/config.h)
@@ -88,14 +105,14 @@ target_compile_definitions(ssosil_learning_distributed PRIVATE USE_C10D_GLOO)
 
 # ROS-free command-line tools: tools/<name>.cpp -> <name> (target ssosil_learning_tool_<name>),
 # each linking the highest layers it uses.
-set(tool_libraries_dataset_summary ssosil_learning_data)
+set(tool_libraries_dataset_summary ssosil_learning_eval_truth)
 set(tool_libraries_dump_episode ssosil_learning_data)
-set(tool_libraries_make_split ssosil_learning_data)
+set(tool_libraries_make_split ssosil_learning_eval_truth)
 set(tool_libraries_train ssosil_learning_train)
 set(tool_libraries_relabel ssosil_learning_pipeline)
 set(tool_libraries_retrieval_report ssosil_learning_pipeline)
 set(tool_libraries_pipeline ssosil_learning_pipeline)
-set(tool_libraries_label_demos ssosil_learning_label yaml-cpp)
+set(tool_libraries_label_demos ssosil_learning_label ssosil_learning_eval_truth yaml-cpp)
 set(tools dataset_summary dump_episode make_split train relabel retrieval_report pipeline
     label_demos)
 foreach(tool ${tools})
@@ -148,7 +165,8 @@ catkin_install_python(PROGRAMS scripts/plot_losses.py scripts/plot_tsne.py
 set(bench_libraries_bench_dataset_load ssosil_learning_data ${rosbag_storage_LIBRARIES}
     ${roscpp_serialization_LIBRARIES})
 set(bench_libraries_bench_ivf ssosil_learning_relabel ${TORCH_LIBRARIES} faiss OpenMP::OpenMP_CXX)
-set(bench_libraries_bench_relabel ssosil_learning_relabel ssosil_learning_train ${TORCH_LIBRARIES}
+set(bench_libraries_bench_relabel ssosil_learning_relabel ssosil_learning_train
+    ssosil_learning_eval_truth ${TORCH_LIBRARIES}
     faiss OpenMP::OpenMP_CXX)
 set(bench_libraries_bench_train ssosil_learning_train ${TORCH_LIBRARIES})
 set(bench_libraries_policy_bench ssosil_learning_policy ssosil_learning_train ${TORCH_LIBRARIES})

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "ssosil_learning/data/demo_dataset.h"
-#include "ssosil_learning/data/ground_truth.h"
+#include "ssosil_learning/eval/ground_truth.h"
 #include "tool_cli.h"
 
 namespace {

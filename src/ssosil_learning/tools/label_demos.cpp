@@ -12,8 +12,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include "ssosil_learning/data/demo_dataset.h"
-#include "ssosil_learning/data/ground_truth.h"
 #include "ssosil_learning/data/labels.h"
+#include "ssosil_learning/eval/ground_truth.h"
 #include "ssosil_learning/label/demo_proposal.h"
 #include "ssosil_learning/label/label_page.h"
 #include "ssosil_learning/label/last_frame_embedding.h"

@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "ssosil_learning/data/demo_dataset.h"
-#include "ssosil_learning/data/ground_truth.h"
 #include "ssosil_learning/data/labels.h"
+#include "ssosil_learning/eval/ground_truth.h"
 #include "ssosil_learning/util/errors.h"
 #include "tool_cli.h"
 

@@ -11,6 +11,7 @@
 #include "local_workers.h"
 #include "ssosil_learning/data/demo_dataset.h"
 #include "ssosil_learning/data/labels.h"
+#include "ssosil_learning/eval/ground_truth.h"
 #include "ssosil_learning/pipeline/run_layout.h"
 #include "ssosil_learning/relabel/relabeler.h"
 #include "tool_cli.h"
@@ -49,7 +50,8 @@ int main(int argc, char** argv) {
     const LabelSet labels = LabelSet::load(labels_file);
     RelabelHooks hooks;
     hooks.log = [](const std::string& m) { std::cerr << m << "\n"; };
-    if (workers.enabled())  // every worker must relabel the same thing
+    hooks.true_tasks = readTrueTasks;  // the TR scores only
+    if (workers.enabled())             // every worker must relabel the same thing
       hooks.group = joinWorkers(
           workers, relabelSettingsYaml(request) + "\nteacher " + request.teacher_checkpoint +
                        " round " + std::to_string(request.round) + " dataset " +

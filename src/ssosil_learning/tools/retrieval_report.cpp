@@ -4,9 +4,9 @@
 #include <vector>
 
 #include "ssosil_learning/data/demo_dataset.h"
-#include "ssosil_learning/data/ground_truth.h"
+#include "ssosil_learning/eval/ground_truth.h"
+#include "ssosil_learning/eval/retrieval_report.h"
 #include "ssosil_learning/pipeline/run_layout.h"
-#include "ssosil_learning/relabel/retrieval_report.h"
 #include "ssosil_learning/util/errors.h"
 #include "ssosil_learning/util/run_files.h"
 #include "tool_cli.h"

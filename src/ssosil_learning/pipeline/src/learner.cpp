@@ -3,11 +3,11 @@
 #include <filesystem>
 #include <utility>
 
-#include "ssosil_learning/data/ground_truth.h"
+#include "ssosil_learning/eval/ground_truth.h"
+#include "ssosil_learning/eval/retrieval_report.h"
 #include "ssosil_learning/model/checkpoint_files.h"
 #include "ssosil_learning/pipeline/run_labels.h"
 #include "ssosil_learning/pipeline/run_layout.h"
-#include "ssosil_learning/relabel/retrieval_report.h"
 #include "ssosil_learning/util/errors.h"
 #include "ssosil_learning/util/run_files.h"
 
@@ -170,6 +170,7 @@ LearnerRelabel Learner::relabel(int k, int round) {
     RelabelHooks hooks;
     hooks.log = [this](const std::string& line) { port_.info(line); };
     hooks.git_commit = git_commit_;
+    hooks.true_tasks = readTrueTasks;  // the TR scores only
     res.result = ssosil_learning::relabel(request, *dataset, labels, hooks);
     const RelabelResult& r = res.result;
     res.success = true;

@@ -4,8 +4,8 @@
 #include <filesystem>
 
 #include "ssosil_learning/data/demo_dataset.h"
-#include "ssosil_learning/data/ground_truth.h"
-#include "ssosil_learning/relabel/retrieval_report.h"
+#include "ssosil_learning/eval/ground_truth.h"
+#include "ssosil_learning/eval/retrieval_report.h"
 #include "ssosil_learning/util/run_files.h"
 
 namespace ssosil_learning {

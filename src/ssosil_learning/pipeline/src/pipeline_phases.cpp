@@ -8,10 +8,10 @@
 
 #include "ssosil_learning/data/demo_dataset.h"
 #include "ssosil_learning/data/labels.h"
+#include "ssosil_learning/eval/retrieval_report.h"
 #include "ssosil_learning/model/checkpoint_files.h"
 #include "ssosil_learning/pipeline/run_layout.h"
 #include "ssosil_learning/relabel/embedder.h"
-#include "ssosil_learning/relabel/retrieval_report.h"
 #include "ssosil_learning/util/errors.h"
 #include "ssosil_learning/util/run_files.h"
 

@@ -4,8 +4,8 @@
 #include <cctype>
 #include <filesystem>
 
+#include "ssosil_learning/eval/retrieval_report.h"
 #include "ssosil_learning/model/checkpoint_files.h"
-#include "ssosil_learning/relabel/retrieval_report.h"
 #include "ssosil_learning/util/errors.h"
 
 namespace ssosil_learning {

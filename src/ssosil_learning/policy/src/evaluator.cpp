@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "ssosil_learning/data/demo_dataset.h"
-#include "ssosil_learning/data/ground_truth.h"
 #include "ssosil_learning/data/labels.h"
-#include "ssosil_learning/policy/rollout_video.h"
+#include "ssosil_learning/eval/ground_truth.h"
+#include "ssosil_learning/eval/rollout_video.h"
 #include "ssosil_learning/util/errors.h"
 #include "ssosil_learning/util/run_files.h"
 

@@ -9,7 +9,7 @@
 
 #include "ssosil_learning/data/demo_dataset.h"
 #include "ssosil_learning/data/frame_store.h"
-#include "ssosil_learning/data/ground_truth.h"
+#include "ssosil_learning/eval/ground_truth.h"
 #include "ssosil_learning/model/batch_tensors.h"
 
 namespace ssosil_learning {

@@ -11,16 +11,15 @@
 
 #include "relabel_files.h"
 #include "ssosil_learning/data/demo_dataset.h"
-#include "ssosil_learning/data/ground_truth.h"
 #include "ssosil_learning/data/labels.h"
 #include "ssosil_learning/distributed/worker_group.h"
 #include "ssosil_learning/model/checkpoint_files.h"
 #include "ssosil_learning/relabel/demo_clusters.h"
 #include "ssosil_learning/relabel/embedder.h"
+#include "ssosil_learning/relabel/embeddings_file.h"
 #include "ssosil_learning/relabel/encoder_view.h"
 #include "ssosil_learning/relabel/knn.h"
 #include "ssosil_learning/relabel/pseudo_labels.h"
-#include "ssosil_learning/relabel/retrieval_report.h"
 #include "ssosil_learning/util/errors.h"
 #include "ssosil_learning/util/run_files.h"
 
@@ -41,21 +40,19 @@ using detail::SUMMARY_FILE;
 using detail::summaryYaml;
 using detail::writePairs;
 
-// Ground truth for the scores: evaluation only, read after the pairs exist.
+// Ground truth for the scores: evaluation only, read after the pairs exist, and only from the
+// caller (the relabel layer does not link the ground-truth readers).
 std::vector<int> evaluationTasks(const DemoDataset& dataset, const RelabelHooks& hooks) {
   const auto note = [&](const std::string& m) {
     if (hooks.log) hooks.log(m);
   };
   try {
     std::vector<int> tasks;
-    if (hooks.true_tasks) {
-      tasks = hooks.true_tasks(dataset);
-    } else if (!dataset.dir().empty()) {
-      tasks = readTrueTasks(dataset);
-    } else {
-      note("relabel: no ground truth for an in-memory dataset: TR scores are -1");
+    if (!hooks.true_tasks) {
+      note("relabel: no ground truth given: TR scores are -1");
       return {};
     }
+    tasks = hooks.true_tasks(dataset);
     if (tasks.size() != dataset.numEpisodes()) {
       note("relabel: ground truth has " + std::to_string(tasks.size()) + " tasks for " +
            std::to_string(dataset.numEpisodes()) + " demos: TR scores are -1");

@@ -9,7 +9,7 @@
 #include "bag_fixtures.h"
 #include "ssosil_learning/data/demo_dataset.h"
 #include "ssosil_learning/data/episode_strip.h"
-#include "ssosil_learning/data/ground_truth.h"
+#include "ssosil_learning/eval/ground_truth.h"
 #include "ssosil_learning/util/errors.h"
 
 namespace ssosil_learning {

@@ -12,9 +12,9 @@
 #include <nlohmann/json.hpp>
 
 #include "bag_fixtures.h"
-#include "ssosil_learning/data/ground_truth.h"
 #include "ssosil_learning/data/labels.h"
-#include "ssosil_learning/policy/evaluation.h"
+#include "ssosil_learning/eval/evaluation.h"
+#include "ssosil_learning/eval/ground_truth.h"
 #include "ssosil_learning/util/errors.h"
 #include "ssosil_learning/util/run_files.h"
 

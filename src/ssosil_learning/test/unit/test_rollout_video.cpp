@@ -9,8 +9,8 @@
 #include <opencv2/videoio.hpp>
 
 #include "bag_fixtures.h"
-#include "ssosil_learning/policy/evaluation.h"
-#include "ssosil_learning/policy/rollout_video.h"
+#include "ssosil_learning/eval/evaluation.h"
+#include "ssosil_learning/eval/rollout_video.h"
 #include "ssosil_learning/util/errors.h"
 
 using namespace ssosil_learning;

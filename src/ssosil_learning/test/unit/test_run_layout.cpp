@@ -6,9 +6,9 @@
 #include <fstream>
 
 #include "bag_fixtures.h"
+#include "ssosil_learning/eval/retrieval_report.h"
 #include "ssosil_learning/model/checkpoint_files.h"
 #include "ssosil_learning/pipeline/run_layout.h"
-#include "ssosil_learning/relabel/retrieval_report.h"
 #include "ssosil_learning/util/errors.h"
 
 namespace ssosil_learning {

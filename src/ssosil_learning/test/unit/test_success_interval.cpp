@@ -4,8 +4,8 @@
 
 #include <stdexcept>
 
-#include "ssosil_learning/policy/evaluation.h"
-#include "ssosil_learning/policy/success_interval.h"
+#include "ssosil_learning/eval/evaluation.h"
+#include "ssosil_learning/eval/success_interval.h"
 
 using namespace ssosil_learning;
 

@@ -13,7 +13,7 @@
 namespace ssosil_learning {
 
 // One demo episode as training code sees it: no task. The true task lives only in the
-// bag's episode info and is read by the evaluation-only path (ground_truth.h).
+// bag's episode info and is read by the evaluation-only path (eval/ground_truth.h).
 struct DemoEpisode {
   std::string file;  // bag file name, relative to the dataset directory
   std::uint32_t seed = 0;

@@ -5,7 +5,7 @@
 
 namespace ssosil_learning {
 
-struct ReportEntry;  // retrieval_report.h
+struct ReportEntry;  // eval/retrieval_report.h
 
 // A pipeline directory, the one place that names its files and folders:
 //   <dir>/pipeline.yaml           the summary (pipeline.h)

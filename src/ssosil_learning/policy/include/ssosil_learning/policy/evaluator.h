@@ -9,7 +9,7 @@
 #include <optional>
 #include <string>
 
-#include "ssosil_learning/policy/evaluation.h"
+#include "ssosil_learning/eval/evaluation.h"
 #include "ssosil_learning/policy/policy_runner.h"
 
 namespace ssosil_learning {

@@ -92,9 +92,9 @@ struct RelabelResult {
 struct RelabelHooks {
   std::function<void(const std::string&)> log;  // may be empty
   std::string git_commit = "unknown";           // recorded in relabel.yaml
-  // Evaluation only: the true task of every dataset episode, for the TR scores. Empty: read
-  // from the bags' episode info (readTrueTasks) when the dataset has a directory; if that
-  // fails the scores are -1. Called after the pseudo-pairs are made.
+  // Evaluation only: the true task of every dataset episode, for the TR scores (callers that
+  // link the eval layer give readTrueTasks). Empty, or when it throws: the scores are -1.
+  // Called after the pseudo-pairs are made.
   std::function<std::vector<int>(const DemoDataset&)> true_tasks;
   // Test seam: called with the staging directory once every file is in it, before it replaces
   // out_dir. Throwing here is what a kill or a full disk looks like.

@@ -2,7 +2,7 @@
 
 #include <ros/node_handle.h>
 
-#include "ssosil_learning/policy/evaluation.h"
+#include "ssosil_learning/eval/evaluation.h"
 #include "ssosil_learning/policy/policy_options.h"
 
 namespace ssosil_learning {

@@ -9,6 +9,8 @@
 #include "ssosil_learning/config/experiment_config.h"
 #include "ssosil_learning/relabel/knn.h"
 
+#include "ssosil_learning/relabel/embeddings_file.h"
+
 namespace ssosil_learning {
 
 class DemoDataset;
@@ -37,15 +39,6 @@ struct EncoderScores {
 EncoderScores evaluateEncoder(const std::string& checkpoint, const DemoDataset& dataset,
                               const std::vector<int>& true_tasks, const std::vector<int>& ks,
                               const std::vector<std::size_t>& episodes = {}, int threads = 2);
-
-// Writes an embeddings file: row,episode,file,split,label,true_task,z_0..z_{dim-1}. `split`
-// and `label` (the labelled task, -1 otherwise) come from `labels` when given ("labelled",
-// "unlabelled", "validation", "held_out", "unused"); `true_task` is evaluation only (-1 when
-// unknown or `true_tasks` is empty). scripts/plot_tsne.py reads these files. Throws
-// LearningError.
-void writeEmbeddingsCsv(const std::string& path, const DemoDataset& dataset,
-                        const std::vector<std::size_t>& episodes, const std::vector<float>& z,
-                        int dim, const LabelSet* labels, const std::vector<int>& true_tasks);
 
 // The protocol's method name of a run's config: "Imitation", "+Contrastive", "+Contrastive+Aug",
 // with "+Relabel" for a student phase ("+Relabel x2" for round 2, ...).

@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "ssosil_learning/policy/evaluation.h"
-#include "ssosil_learning/policy/success_interval.h"
+#include "ssosil_learning/eval/evaluation.h"
+#include "ssosil_learning/eval/success_interval.h"
 #include "ssosil_learning/util/errors.h"
 #include "ssosil_learning/util/run_files.h"
 

@@ -1,4 +1,4 @@
-#include "ssosil_learning/data/ground_truth.h"
+#include "ssosil_learning/eval/ground_truth.h"
 
 #include <algorithm>
 #include <exception>

@@ -1,4 +1,4 @@
-#include "ssosil_learning/policy/evaluation.h"
+#include "ssosil_learning/eval/evaluation.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -7,8 +7,8 @@
 #include <map>
 #include <optional>
 
-#include "ssosil_learning/data/ground_truth.h"
 #include "ssosil_learning/data/labels.h"
+#include "ssosil_learning/eval/ground_truth.h"
 #include "ssosil_learning/util/errors.h"
 
 namespace ssosil_learning {

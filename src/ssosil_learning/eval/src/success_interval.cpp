@@ -1,4 +1,4 @@
-#include "ssosil_learning/policy/success_interval.h"
+#include "ssosil_learning/eval/success_interval.h"
 
 #include <algorithm>
 #include <cmath>

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "ssosil_learning/policy/success_interval.h"
+#include "ssosil_learning/eval/success_interval.h"
 
 namespace ssosil_learning {
 

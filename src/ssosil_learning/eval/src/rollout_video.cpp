@@ -1,4 +1,4 @@
-#include "ssosil_learning/policy/rollout_video.h"
+#include "ssosil_learning/eval/rollout_video.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -7,7 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "ssosil_learning/policy/evaluation.h"
+#include "ssosil_learning/eval/evaluation.h"
 #include "ssosil_learning/util/errors.h"
 
 namespace ssosil_learning {
