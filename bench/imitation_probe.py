@@ -29,6 +29,7 @@ import torch.nn.functional as F
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import train_bench as tb  # noqa: E402
+import train_bench_model as tbm  # noqa: E402
 
 EARLY_STEPS = 8
 
@@ -74,7 +75,7 @@ def add_spatial_softmax(model, strides):
         side = (side + 2 - 3) // s + 1
     channels = fe.fc.in_features // (side * side)
     fe.fc = nn.Linear(fe.fc.in_features + 2 * channels, fe.fc.out_features)
-    tb.he_init(fe.fc)
+    tbm.he_init(fe.fc)
     ramp = torch.linspace(-1, 1, side)
 
     def forward(x, z=None):
@@ -124,7 +125,7 @@ def main():
              film_blocks=3, conv_film=not args.no_conv_film,
              input_scale=args.input_scale, film_zero_init=args.film_zero_init,
              demo_encoder="final_frame")
-    model = tb.OneShotModel(m, 32, 2, False)
+    model = tbm.OneShotModel(m, 32, 2, False)
     if args.spatial_softmax:
         add_spatial_softmax(model, strides)
     g = torch.Generator().manual_seed(args.seed + 1)
@@ -151,7 +152,7 @@ def main():
         lr = args.lr * 0.5 * (1 + math.cos(math.pi * step / args.steps)) * min(1, (step + 1) / 200)
         for group in opt.param_groups:
             group["lr"] = lr
-        loss = tb.imitation_loss(model.act(S[idx].float() / 255, task_z[T[idx]]), A[idx], False)
+        loss = tbm.imitation_loss(model.act(S[idx].float() / 255, task_z[T[idx]]), A[idx], False)
         opt.zero_grad()
         loss.backward()
         torch.nn.utils.clip_grad_norm_(model.parameters(), 1.0)

@@ -10,7 +10,8 @@ import yaml
 
 from repro import protocol
 from repro.curve import curves, random_floor
-from repro.summary import CURVE, labels_label, rule_stop_round, write_summary
+from repro.summary import CURVE, write_summary
+from repro.summary_runs import labels_label, rule_stop_round
 
 PROTOCOL = protocol.load()
 
