@@ -83,6 +83,14 @@ void PolicySession::logConditioned(const DemoSummary& s) {
                 (s.verified ? ", content digest verified" : ", content digest not checked") + ")");
 }
 
+void PolicySession::onConditioned(const DemoSummary& s) {
+  ++conditionings_;
+  last_error_.clear();
+  logConditioned(s);
+  publishStatus();
+  maybeAct();  // an episode waiting at its first observation starts now
+}
+
 // --- checkpoints and demos ---------------------------------------------------------------------
 
 CheckpointOutcome PolicySession::loadCheckpoint(const std::string& path) {
@@ -132,11 +140,7 @@ DemoOutcome PolicySession::setDemos(const std::vector<std::string>& bag_paths) {
     for (const auto& p : bag_paths) bags.push_back(resolvePath(options_.base_dir, p));
     if (bags.empty()) throw DemoError("set_demo: give bag_path or bag_paths");
     const DemoSummary s = runner_->setDemosFromBags(bags, options_.demo_image_topic);
-    ++conditionings_;
-    last_error_.clear();
-    logConditioned(s);
-    publishStatus();
-    maybeAct();  // an episode waiting at its first observation starts now
+    onConditioned(s);
     res.success = true;
     res.message = "conditioned on " + s.source;
     res.demos = static_cast<std::uint32_t>(std::max<std::size_t>(1, s.parts.size()));
@@ -170,11 +174,7 @@ std::string PolicySession::applyDemo(const RecordedDemo& demo) {
   try {
     if (!runner_) throw ConfigError("no checkpoint loaded: demo from " + demo.source + " dropped");
     const DemoSummary s = runner_->setDemo(demo);
-    ++conditionings_;
-    last_error_.clear();
-    logConditioned(s);
-    publishStatus();
-    maybeAct();
+    onConditioned(s);
     return "conditioned on " + s.source + " (" + std::to_string(s.num_frames) + " frames)";
   } catch (const std::exception& e) {
     return refuseDemo(e.what());

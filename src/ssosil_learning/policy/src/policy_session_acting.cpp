@@ -1,8 +1,9 @@
 // PolicySession's two ways of acting: in lockstep with the sim (and its own episodes), and on
 // a robot's camera between start and stop.
+#include "ssosil_learning/policy/policy_session.h"
+
 #include <algorithm>
 
-#include "ssosil_learning/policy/policy_session.h"
 #include "ssosil_learning/util/run_files.h"
 
 namespace ssosil_learning {

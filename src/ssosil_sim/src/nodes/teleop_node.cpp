@@ -4,13 +4,11 @@
 // Pointmass: one action per observation at ~rate Hz, the force of the keys held; pinpad:
 // one move per key press. r starts a new episode, q quits.
 #include <memory>
-#include <optional>
 #include <string>
 
 #include <ros/ros.h>
 #include <ssosil_msgs/Reset.h>
 
-#include "ros_glue/conversions.h"
 #include "ros_glue/key_source.h"
 #include "ros_glue/params.h"
 #include "ros_glue/teleop_sim.h"

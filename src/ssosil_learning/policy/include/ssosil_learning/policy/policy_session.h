@@ -182,6 +182,8 @@ class PolicySession {
  private:
   std::unique_ptr<PolicyRunner> makeRunner(const std::string& checkpoint) const;
   void logConditioned(const DemoSummary& s);
+  // A demo set: counted, logged, the status published, a waiting observation answered.
+  void onConditioned(const DemoSummary& s);
   // At most once per `period` s per site (a name for the call).
   void logThrottled(LogLevel level, const std::string& site, double period,
                     const std::string& text);
