@@ -20,6 +20,13 @@ case "${1:-}" in
   "") ;;
   *) echo "test.sh: unknown argument $1 (see the comment at the top)" >&2; exit 2 ;;
 esac
+# How long each phase took, printed at the end (where the run's time goes).
+phase_times=""
+phase_start=$SECONDS
+phase_done() {
+  phase_times+="$(printf '%5d s  %s' $((SECONDS - phase_start)) "$1")"$'\n'
+  phase_start=$SECONDS
+}
 scripts/install_deps.sh
 export PATH="/usr/bin:$PATH"
 # Package manifests and CMakeLists: errors and warnings fail the run (notices do not).
@@ -27,8 +34,11 @@ catkin_lint -W1 --strict src
 if [ -n "$sanitize" ]; then
   exec scripts/sanitize.sh "$sanitize"
 fi
+phase_done "packages, catkin_lint"
 scripts/build.sh
+phase_done "build"
 scripts/build.sh tests
+phase_done "build tests"
 rm -rf build/test_results
 set +u
 # shellcheck disable=SC1091
@@ -37,18 +47,24 @@ set -u
 # One test at a time: rostests time their nodes and the machine has two cores.
 catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3 \
   run_tests -j1 || true
+phase_done "run_tests"
 # The install space and a second workspace built against it (not a catkin test: it needs
 # the whole workspace installed).
 install_rc=0
 scripts/check_install.sh || install_rc=$?
+phase_done "install check"
 # Every fuzz target for a few seconds from its seeds (scripts/fuzz.sh --smoke; seed 1).
 fuzz_rc=0
 scripts/fuzz.sh --smoke || fuzz_rc=$?
+phase_done "fuzz smoke"
 # Collection and data-parallel training across two network namespaces, one cut off.
 hosts_rc=0
 scripts/two_hosts.sh || hosts_rc=$?
+phase_done "two hosts"
 bench_rc=0
 scripts/bench_smoke.sh || bench_rc=$?
+phase_done "bench smoke"
+printf '[test.sh] time per phase:\n%s' "$phase_times"
 catkin_test_results build/test_results
 [ "$install_rc" -eq 0 ] || exit "$install_rc"
 [ "$hosts_rc" -eq 0 ] || exit "$hosts_rc"

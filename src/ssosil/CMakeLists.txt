@@ -13,6 +13,7 @@ catkin_install_python(PROGRAMS scripts/robot_standin.py
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   find_package(ssosil_testing REQUIRED)
+  ssosil_test_compile_options()
   find_package(ssosil_demo_bag REQUIRED)
   find_package(roslaunch REQUIRED)
   roslaunch_add_file_check(launch/sim.launch)

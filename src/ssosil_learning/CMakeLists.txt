@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.10)
+cmake_minimum_required(VERSION 3.16)
 project(ssosil_learning)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -30,6 +30,8 @@ endforeach()
 catkin_package(INCLUDE_DIRS ${layer_include_dirs} LIBRARIES ${layer_libraries}
   CATKIN_DEPENDS cv_bridge geometry_msgs image_transport message_filters roscpp sensor_msgs
                  ssosil_msgs std_msgs std_srvs)
+# A precompiled torch header for the sources that include libtorch (ssosil_torch_pch).
+include(cmake/torch_pch.cmake)
 
 # The ROS-free core, one library per layer (<layer>/include, <layer>/src), each linking only
 # the layers before it, so a header of a later layer does not even resolve in an earlier one:
@@ -89,6 +91,9 @@ add_custom_command(OUTPUT ${label_web_cpp}
 target_sources(ssosil_learning_label PRIVATE ${label_web_cpp})
 foreach(layer model distributed train relabel eval policy pipeline)
   target_compile_options(ssosil_learning_${layer} PRIVATE ${TORCH_CXX_FLAGS})
+endforeach()
+foreach(layer ${layers})
+  ssosil_torch_pch(ssosil_learning_${layer})
 endforeach()
 # Every symbol of train and relabel resolves in the layers they link: a call into eval (the
 # ground truth) is a link error, not a symbol left for the executable to bring.
@@ -181,10 +186,12 @@ foreach(bench bench_dataset_load bench_ivf bench_relabel bench_train policy_benc
   if(NOT bench STREQUAL bench_dataset_load)
     target_compile_options(${PROJECT_NAME}_${bench} PRIVATE ${TORCH_CXX_FLAGS})
   endif()
+  ssosil_torch_pch(${PROJECT_NAME}_${bench})
 endforeach()
 
 if(CATKIN_ENABLE_TESTING)
   find_package(ssosil_testing REQUIRED)
+  ssosil_test_compile_options()
   file(GLOB unit_tests CONFIGURE_DEPENDS test/unit/test_*.cpp)
   foreach(src ${unit_tests})
     get_filename_component(name ${src} NAME_WE)
@@ -204,6 +211,10 @@ if(CATKIN_ENABLE_TESTING)
   target_sources(${PROJECT_NAME}_test_fuzz_inputs PRIVATE ${fuzz_sources})
   target_include_directories(${PROJECT_NAME}_test_fuzz_inputs SYSTEM PRIVATE
                              ${ssosil_testing_INCLUDE_DIRS})
+  foreach(src ${unit_tests})
+    get_filename_component(name ${src} NAME_WE)
+    ssosil_torch_pch(${PROJECT_NAME}_${name})
+  endforeach()
 
   # ROS glue without a master (message types, no node).
   target_link_libraries(${PROJECT_NAME}_test_demo_gatherer ssosil_learning_ros)

@@ -102,6 +102,7 @@ install(DIRECTORY config models scenes DESTINATION ${CATKIN_PACKAGE_SHARE_DESTIN
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   find_package(ssosil_testing REQUIRED)
+  ssosil_test_compile_options()
   # Fuzz targets (ssosil_testing's ssosil_fuzz_targets): replayed by test_fuzz_inputs.
   ssosil_fuzz_targets(fuzz_sources TARGETS action_message LIBRARIES ssosil_sim_ros)
   catkin_add_gtest(${PROJECT_NAME}_test_fuzz_inputs test/unit/test_fuzz_inputs.cpp ${fuzz_sources}

@@ -26,3 +26,12 @@ function(ssosil_fuzz_targets sources_var)
   endforeach()
   set(${sources_var} ${sources} PARENT_SCOPE)
 endfunction()
+
+# ssosil_test_compile_options()
+#   Called at the top of a package's testing block: the targets defined after it there (its
+#   tests and fuzz harnesses) compile at -Og, about a third faster to build than Release's
+#   -O3; the code under test keeps its own flags in the libraries the tests link. -Og's flow
+#   analysis warns maybe-uninitialized on libtorch's headers, wrongly: silenced there.
+macro(ssosil_test_compile_options)
+  add_compile_options(-Og $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+endmacro()
