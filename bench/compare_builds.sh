@@ -7,6 +7,7 @@
 #   git worktree add /tmp/base <commit> && (cd /tmp/base && catkin_make -DCMAKE_BUILD_TYPE=Release \
 #     ssosil_learning_bench_train ssosil_learning_bench_relabel ssosil_learning_policy_bench)
 # Usage: bench/compare_builds.sh BASE_DEVEL [DEVEL]   (env: STEPS, train steps, default 30;
+#        ENVS, train_bench.sh's pointmass, pinpad or all (the default);
 #        POLICY_STEPS, default 2000; THREADS, train threads, default 2; relabel_bench.sh's
 #        EPISODES and K pass through; ROUNDS=1 runs A B once, for a smoke run)
 set -euo pipefail
@@ -28,7 +29,7 @@ echo "this: $this"
 echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
 
 run_all() {  # $1 devel, $2 log prefix
-  DEVEL=$1 THREADS=${THREADS:-2} bench/train_bench.sh all "$steps" 5 >"$2.train" 2>&1
+  DEVEL=$1 THREADS=${THREADS:-2} bench/train_bench.sh "${ENVS:-all}" "$steps" 5 >"$2.train" 2>&1
   DEVEL=$1 bench/relabel_bench.sh a >"$2.relabel" 2>&1
   DEVEL=$1 bench/policy_bench.sh "$policy_steps" >"$2.policy" 2>&1
 }

@@ -57,7 +57,7 @@ run sharded_relabel_bench "sharded_relabel_bench" env N=5000 IVF_LISTS=16 \
 run distributed_train_bench "two_workers_1_thread" bench/distributed_train_bench.sh 12 "$data"
 run eval_bench "eval_bench videos:" env TRIALS=2 SEEDS=0 VIDEOS=1 LABELS="$data/labels.yaml" \
   bench/eval_bench.sh "$work/eval" "$teacher" "$data"
-run compare_builds "this/base" env ROUNDS=1 STEPS=2 POLICY_STEPS=20 EPISODES=200 K=20 \
+run compare_builds "this/base" env ROUNDS=1 ENVS=pinpad STEPS=2 POLICY_STEPS=20 EPISODES=200 K=20 \
   bench/compare_builds.sh devel devel
 run label_page_bench "label_page_bench demos=50" /usr/bin/python3 bench/label_page_bench.py \
   "$data" "$work/label_page"

@@ -15,6 +15,8 @@ find_package(Torch REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# The code calls omp.h's functions only (no pragmas): it links libgomp without -fopenmp, whose
+# _OPENMP would keep its sources off the precompiled torch header.
 find_package(OpenMP REQUIRED)
 find_package(faiss REQUIRED)
 
@@ -64,7 +66,7 @@ target_link_libraries(ssosil_learning_distributed PUBLIC ssosil_learning_util
 target_link_libraries(ssosil_learning_train PUBLIC ssosil_learning_model ssosil_learning_distributed
   PRIVATE ${TORCH_LIBRARIES})
 target_link_libraries(ssosil_learning_relabel PUBLIC ssosil_learning_model
-  ssosil_learning_distributed PRIVATE ${TORCH_LIBRARIES} faiss OpenMP::OpenMP_CXX yaml-cpp)
+  ssosil_learning_distributed PRIVATE ${TORCH_LIBRARIES} faiss ${OpenMP_CXX_LIBRARIES} yaml-cpp)
 add_library(ssosil_learning_eval_truth eval/src/ground_truth.cpp)
 target_include_directories(ssosil_learning_eval_truth PUBLIC eval/include)
 target_include_directories(ssosil_learning_eval_truth SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
@@ -169,10 +171,10 @@ catkin_install_python(PROGRAMS scripts/plot_losses.py scripts/plot_tsne.py
 # uninstalled_target is silenced from here on, where only these and the tests follow.
 set(bench_libraries_bench_dataset_load ssosil_learning_data ${rosbag_storage_LIBRARIES}
     ${roscpp_serialization_LIBRARIES})
-set(bench_libraries_bench_ivf ssosil_learning_relabel ${TORCH_LIBRARIES} faiss OpenMP::OpenMP_CXX)
+set(bench_libraries_bench_ivf ssosil_learning_relabel ${TORCH_LIBRARIES} faiss ${OpenMP_CXX_LIBRARIES})
 set(bench_libraries_bench_relabel ssosil_learning_relabel ssosil_learning_train
     ssosil_learning_eval_truth ${TORCH_LIBRARIES}
-    faiss OpenMP::OpenMP_CXX)
+    faiss ${OpenMP_CXX_LIBRARIES})
 set(bench_libraries_bench_train ssosil_learning_train ${TORCH_LIBRARIES})
 set(bench_libraries_policy_bench ssosil_learning_policy ssosil_learning_train ${TORCH_LIBRARIES})
 #catkin_lint: ignore uninstalled_target

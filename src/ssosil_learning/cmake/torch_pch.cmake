@@ -7,8 +7,9 @@
 # with other code-generation flags, so there are two, built once each: position-independent
 # for the libraries, and plain for the executables (tests, benchmarks).
 #
-#   ssosil_torch_pch(TARGET) after TARGET has all its sources and libraries; a target
-#   without a torch source, or compiled with OpenMP, is left alone.
+#   ssosil_torch_pch(TARGET) after TARGET has all its sources; a target without a torch
+#   source is left alone. (A target compiled with -fopenmp defines _OPENMP, which libtorch's
+#   headers test: gcc refuses the copy there and says so, -Winvalid-pch.)
 
 set(_torch_include_regex "#include [<\"](torch|ATen|c10)/")
 file(GLOB_RECURSE _package_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
@@ -51,11 +52,6 @@ endforeach()
 set_target_properties(ssosil_learning_torch_pch_pic PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 function(ssosil_torch_pch target)
-  # -fopenmp defines _OPENMP, which libtorch's headers test, so gcc refuses the copy there.
-  get_target_property(libraries ${target} LINK_LIBRARIES)
-  if(OpenMP::OpenMP_CXX IN_LIST libraries)
-    return()
-  endif()
   get_target_property(type ${target} TYPE)
   get_target_property(sources ${target} SOURCES)
   set(uses_torch FALSE)

@@ -129,7 +129,9 @@ TEST(Evaluator, ASilentSimOrAnotherEnvFailsThatTrialOnly) {
       << report.trials[2].error;
   EXPECT_FALSE(report.trials[2].success);
   for (std::size_t i = 0; i < report.trials.size(); ++i)
-    if (i != 2) EXPECT_TRUE(report.trials[i].error.empty()) << i;
+    if (i != 2) {
+      EXPECT_TRUE(report.trials[i].error.empty()) << i;
+    }
   EXPECT_FALSE(sim.warnings.empty());  // the failed trial is named
 
   ScriptedSim other;

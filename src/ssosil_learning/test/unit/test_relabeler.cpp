@@ -180,7 +180,9 @@ TEST_F(RelabelerTest, LabelClustersPseudoLabelAndPairTheRest) {
   std::set<std::string> was_labelled;
   for (const auto& l : data_->labels.labelled) was_labelled.insert(l.file);
   for (const auto& l : all.labelled)
-    if (!was_labelled.count(l.file)) EXPECT_EQ(l.task_id, 0) << l.file;
+    if (!was_labelled.count(l.file)) {
+      EXPECT_EQ(l.task_id, 0) << l.file;
+    }
   EXPECT_NO_THROW(all.validate(*data_->dataset, 4));
 
   // Four clusters: whatever they label, the rest are the queries, each paired k times (from

@@ -177,7 +177,9 @@ TEST(SceneEnv, RendersEachObjectInItsPaletteColourAtItsPlace) {
     }
     // Colours of the palette not shown in this episode are nowhere in the image.
     for (int colour = 0; colour < 4; ++colour)
-      if (!shown.count(colour)) EXPECT_EQ(pixelsOfColour(image, spec.objects.colours[colour]), 0);
+      if (!shown.count(colour)) {
+        EXPECT_EQ(pixelsOfColour(image, spec.objects.colours[colour]), 0);
+      }
   }
 }
 
@@ -279,7 +281,9 @@ TEST(SceneEnv, GoalsInOrder) {
     }
     successes += env->success();
     EXPECT_TRUE(saw_second_goal);
-    if (env->success()) EXPECT_EQ(env->state().goals_reached, 2);
+    if (env->success()) {
+      EXPECT_EQ(env->state().goals_reached, 2);
+    }
   }
   EXPECT_GE(successes, 19);
 }
