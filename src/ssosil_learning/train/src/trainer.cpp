@@ -6,12 +6,14 @@
 #include <filesystem>
 #include <numeric>
 #include <sstream>
+#include <thread>
 
 #include "ssosil_learning/data/demo_dataset.h"
 #include "ssosil_learning/data/labels.h"
 #include "ssosil_learning/distributed/worker_group.h"
 #include "ssosil_learning/model/checkpoint.h"
 #include "ssosil_learning/train/batch_sampler.h"
+#include "ssosil_learning/util/cpu_share.h"
 #include "ssosil_learning/util/errors.h"
 #include "ssosil_learning/util/process_heap.h"
 #include "trainer_impl.h"
@@ -42,6 +44,10 @@ void Trainer::Impl::setUp(const ExperimentConfig& config, const TrainerHooks& tr
   // Threads and seed are set once, here at the start (torch defaults to one thread per
   // physical core, which is 1 on 2-vCPU machines).
   torch::set_num_threads(config.threads);
+  const std::string crowded =
+      oversubscriptionWarning(config.threads, static_cast<int>(std::thread::hardware_concurrency()),
+                              otherRunnableThreads());
+  if (!crowded.empty()) log("warning: " + crowded);
   torch::manual_seed(config.seed);
   keepFreedHeapMemory();
   device = parseDevice(config.device);
