@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <numeric>
 #include <sstream>
-#include <thread>
 
 #include "ssosil_learning/data/demo_dataset.h"
 #include "ssosil_learning/data/labels.h"
@@ -44,9 +43,7 @@ void Trainer::Impl::setUp(const ExperimentConfig& config, const TrainerHooks& tr
   // Threads and seed are set once, here at the start (torch defaults to one thread per
   // physical core, which is 1 on 2-vCPU machines).
   torch::set_num_threads(config.threads);
-  const std::string crowded =
-      oversubscriptionWarning(config.threads, static_cast<int>(std::thread::hardware_concurrency()),
-                              otherRunnableThreads());
+  const std::string crowded = oversubscriptionWarningNow(config.threads);
   if (!crowded.empty()) log("warning: " + crowded);
   torch::manual_seed(config.seed);
   keepFreedHeapMemory();

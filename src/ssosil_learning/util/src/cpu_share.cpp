@@ -49,4 +49,10 @@ std::string oversubscriptionWarning(int threads, int cores, int others) {
          std::to_string(std::max(1, free_cores)) + " or run it alone";
 }
 
+std::string oversubscriptionWarningNow(int threads) {
+  if (threads < 2) return "";
+  return oversubscriptionWarning(threads, static_cast<int>(std::thread::hardware_concurrency()),
+                                 otherRunnableThreads());
+}
+
 }  // namespace ssosil_learning

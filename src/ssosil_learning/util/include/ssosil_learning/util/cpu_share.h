@@ -14,4 +14,8 @@ int otherRunnableThreads();
 // training runs at a small fraction of its speed instead of half.
 std::string oversubscriptionWarning(int threads, int cores, int others);
 
+// oversubscriptionWarning for this machine now; the load is sampled (~80 ms) only for a job
+// of two threads or more, the only kind it can warn about.
+std::string oversubscriptionWarningNow(int threads);
+
 }  // namespace ssosil_learning
